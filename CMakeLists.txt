@@ -1,0 +1,89 @@
+cmake_minimum_required(VERSION 3.16)
+project(CurviFlow VERSION 0.1.0 LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if (NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif ()
+
+include(GNUInstallDirs)
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/bin")
+set(CMAKE_LIBRARY_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/lib")
+set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/lib")
+
+option(BUILD_TESTING "Build CurviFlow's tests" ON)
+option(BUILD_SHARED_LIBS "Build shared libraries" ON)
+option(CURVIFLOW_WRAP_PYTHON "Build the Python package 'curviflow'" ON)
+# Real CFD data sets used by the tests that read real data (never copied here).
+set(CURVIFLOW_DATA_DIR "${CMAKE_CURRENT_SOURCE_DIR}/../shared/data"
+  CACHE PATH "Folder holding bluntfin/, combustor/, lox_post/, bluntfin_multiblock/")
+
+find_package(VTK 9.1 REQUIRED COMPONENTS
+  CommonCore CommonDataModel CommonExecutionModel CommonMath CommonSystem
+  FiltersCore FiltersGeneral IOParallel IOXML IOLegacy
+  RenderingCore RenderingOpenGL2 TestingCore TestingRendering
+  InteractionStyle RenderingFreeType
+  OPTIONAL_COMPONENTS WrappingPythonCore Python)
+find_package(glm REQUIRED)
+if (TARGET glm::glm)
+  set(CURVIFLOW_GLM_TARGET glm::glm)
+else ()
+  set(CURVIFLOW_GLM_TARGET glm)
+endif ()
+
+include(CTest)
+if (BUILD_TESTING)
+  # Baselines are plain PNG files in the tree; ExternalData needs a local store.
+  set(ExternalData_OBJECT_STORES "${CMAKE_BINARY_DIR}/ExternalData/Objects"
+    CACHE STRING "Local object store for ExternalData")
+  set(VTK_TEST_OUTPUT_DIR "${CMAKE_BINARY_DIR}/Testing/Temporary")
+  file(MAKE_DIRECTORY "${VTK_TEST_OUTPUT_DIR}")
+endif ()
+
+vtk_module_find_modules(curviflow_module_files "${CMAKE_CURRENT_SOURCE_DIR}")
+vtk_module_scan(
+  MODULE_FILES ${curviflow_module_files}
+  REQUEST_MODULES CurviFlow::Filters CurviFlow::Rendering
+  PROVIDES_MODULES curviflow_modules
+  ENABLE_TESTS "${BUILD_TESTING}")
+
+vtk_module_build(
+  MODULES ${curviflow_modules}
+  INSTALL_EXPORT CurviFlow
+  ARCHIVE_DESTINATION "${CMAKE_INSTALL_LIBDIR}"
+  HEADERS_DESTINATION "${CMAKE_INSTALL_INCLUDEDIR}/curviflow"
+  CMAKE_DESTINATION "${CMAKE_INSTALL_LIBDIR}/cmake/curviflow"
+  LIBRARY_DESTINATION "${CMAKE_INSTALL_LIBDIR}"
+  RUNTIME_DESTINATION "${CMAKE_INSTALL_BINDIR}"
+  VERSION "${PROJECT_VERSION}"
+  SOVERSION "0"
+  TEST_DIRECTORY_NAME "Testing"
+  TEST_INPUT_DATA_DIRECTORY "${CMAKE_CURRENT_SOURCE_DIR}/Testing"
+  TEST_OUTPUT_DATA_DIRECTORY "${CMAKE_BINARY_DIR}/ExternalData/Testing")
+
+set(CURVIFLOW_PYTHON_PACKAGE_DIR "")
+if (CURVIFLOW_WRAP_PYTHON AND TARGET VTK::WrappingPythonCore)
+  vtk_module_python_default_destination(curviflow_python_destination)
+  vtk_module_wrap_python(
+    MODULES ${curviflow_modules}
+    TARGET CurviFlow::Python
+    PYTHON_PACKAGE curviflow
+    MODULE_DESTINATION "${curviflow_python_destination}"
+    BUILD_STATIC OFF
+    INSTALL_HEADERS OFF
+    INSTALL_EXPORT CurviFlowPython)
+  set(CURVIFLOW_PYTHON_PACKAGE_DIR "${CMAKE_BINARY_DIR}/${curviflow_python_destination}")
+  configure_file(Python/curviflow/__init__.py
+    "${CURVIFLOW_PYTHON_PACKAGE_DIR}/curviflow/__init__.py" COPYONLY)
+  install(FILES Python/curviflow/__init__.py
+    DESTINATION "${curviflow_python_destination}/curviflow")
+endif ()
+
+add_subdirectory(Examples)
+add_subdirectory(Benchmarks)
+
+if (BUILD_TESTING)
+  add_subdirectory(Testing)
+endif ()

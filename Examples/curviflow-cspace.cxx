@@ -1,0 +1,261 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// curviflow-cspace: the main job for now. Reads a curvilinear data set (PLOT3D xyz + q with
+// auto-detection, or a .vts file) -- or, with no data argument, generates the embedded default
+// (the paper's 16x16x16 cylinder with rigid rotation, axis and periodic seam included) --
+// transforms it to C-Space with vtkCToCSpaceResample, and writes the C-Space image (.vti),
+// the P-Space grid (.vts) and a short report.
+#include "vtkCToCSpaceResample.h"
+#include "vtkCurvilinearFlowSource.h"
+
+#include "vtkCommand.h"
+#include "vtkDataArray.h"
+#include "vtkExecutive.h"
+#include "vtkFieldData.h"
+#include "vtkImageData.h"
+#include "vtkMultiBlockDataSet.h"
+#include "vtkMultiBlockPLOT3DReader.h"
+#include "vtkNew.h"
+#include "vtkPointData.h"
+#include "vtkSmartPointer.h"
+#include "vtkStructuredGrid.h"
+#include "vtkTimerLog.h"
+#include "vtkXMLImageDataWriter.h"
+#include "vtkXMLStructuredGridReader.h"
+#include "vtkXMLStructuredGridWriter.h"
+
+#include <cmath>
+#include <cstdlib>
+#include <cstring>
+#include <fstream>
+#include <iostream>
+#include <sstream>
+#include <string>
+#include <sys/stat.h>
+
+namespace
+{
+void Usage()
+{
+  std::cerr
+    << "usage: curviflow-cspace [options]\n"
+       "  --xyz FILE --q FILE   PLOT3D grid and solution (formats auto-detected; velocity = fn 200)\n"
+       "  --vts FILE            a vtkStructuredGrid file with point vectors\n"
+       "  --array NAME          vector array to transform (default: Velocity or active vectors)\n"
+       "  --block N             block of a multiblock PLOT3D file (default 0)\n"
+       "  --factor F            oversampling factor (default 1)\n"
+       "  --dims I J K          explicit texture dimensions\n"
+       "  --pow2                round texture dimensions up to powers of two (as the paper)\n"
+       "  --out DIR             output folder (default out)\n"
+       "  (no data argument: the embedded synthetic cylinder of the paper)\n";
+}
+
+class ProgressPrinter : public vtkCommand
+{
+public:
+  static ProgressPrinter* New() { return new ProgressPrinter; }
+  void Execute(vtkObject*, unsigned long, void* data) override
+  {
+    const int pct = int(100.0 * *static_cast<double*>(data));
+    if (pct >= this->Next || (pct == 100 && this->Next <= 100 + 10 && !this->Done))
+    {
+      std::cerr << "\rtransforming: " << pct << "%" << (pct >= 100 ? "\n" : "") << std::flush;
+      this->Next = pct + 10;
+      this->Done = pct >= 100;
+    }
+  }
+  int Next = 0;
+  bool Done = false;
+};
+
+long long Count(vtkImageData* img, const char* name)
+{
+  vtkDataArray* a = img->GetFieldData()->GetArray(name);
+  return a ? std::llround(a->GetTuple1(0)) : -1;
+}
+}
+
+int main(int argc, char* argv[])
+{
+  std::string xyz, q, vts, array, out = "out";
+  int block = 0, dims[3] = { 0, 0, 0 };
+  double factor = 1.0;
+  bool pow2 = false;
+  for (int i = 1; i < argc; ++i)
+  {
+    const std::string a = argv[i];
+    auto next = [&]() -> const char* {
+      if (i + 1 >= argc)
+      {
+        Usage();
+        std::exit(2);
+      }
+      return argv[++i];
+    };
+    if (a == "--xyz")
+      xyz = next();
+    else if (a == "--q")
+      q = next();
+    else if (a == "--vts")
+      vts = next();
+    else if (a == "--array")
+      array = next();
+    else if (a == "--block")
+      block = std::atoi(next());
+    else if (a == "--factor")
+      factor = std::atof(next());
+    else if (a == "--dims")
+    {
+      for (int c = 0; c < 3; ++c)
+        dims[c] = std::atoi(next());
+    }
+    else if (a == "--pow2")
+      pow2 = true;
+    else if (a == "--out")
+      out = next();
+    else
+    {
+      Usage();
+      return a == "--help" || a == "-h" ? 0 : 2;
+    }
+  }
+  if (xyz.empty() != q.empty())
+  {
+    std::cerr << "--xyz and --q go together\n";
+    return 2;
+  }
+
+  // Input grid.
+  vtkSmartPointer<vtkStructuredGrid> grid;
+  std::string label;
+  if (!xyz.empty())
+  {
+    vtkNew<vtkMultiBlockPLOT3DReader> reader;
+    reader->SetXYZFileName(xyz.c_str());
+    reader->SetQFileName(q.c_str());
+    reader->AutoDetectFormatOn();
+    reader->SetVectorFunctionNumber(200);
+    reader->Update();
+    auto mb = reader->GetOutput();
+    grid = mb ? vtkStructuredGrid::SafeDownCast(mb->GetBlock(block)) : nullptr;
+    label = xyz;
+  }
+  else if (!vts.empty())
+  {
+    vtkNew<vtkXMLStructuredGridReader> reader;
+    reader->SetFileName(vts.c_str());
+    reader->Update();
+    grid = reader->GetOutput();
+    label = vts;
+  }
+  else
+  {
+    vtkNew<vtkCurvilinearFlowSource> src;
+    src->SetCaseToPaperCylinder();
+    src->SetDimensions(16, 16, 16);
+    src->Update();
+    grid = src->GetOutput();
+    label = "embedded default: the paper's 16x16x16 cylinder (rigid rotation, axis r = 0, "
+            "periodic seam)";
+  }
+  if (!grid || grid->GetNumberOfPoints() == 0)
+  {
+    std::cerr << "could not read a structured grid from " << label << "\n";
+    return 1;
+  }
+
+  vtkNew<vtkCToCSpaceResample> filter;
+  filter->SetInputData(grid);
+  if (!array.empty() || grid->GetPointData()->GetArray("Velocity"))
+  {
+    filter->SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS,
+      array.empty() ? "Velocity" : array.c_str());
+  }
+  filter->SetSamplingFactor(factor);
+  filter->SetOutputDimensions(dims);
+  filter->SetPowerOfTwo(pow2);
+  vtkNew<ProgressPrinter> progress;
+  filter->AddObserver(vtkCommand::ProgressEvent, progress);
+  vtkNew<vtkTimerLog> timer;
+  timer->StartTimer();
+  if (!filter->GetExecutive()->Update())
+  {
+    std::cerr << "the C-Space transformation failed (see the error above)\n";
+    return 1;
+  }
+  timer->StopTimer();
+  vtkImageData* img = vtkImageData::SafeDownCast(filter->GetOutputDataObject(0));
+
+  mkdir(out.c_str(), 0755);
+  vtkNew<vtkXMLImageDataWriter> iw;
+  iw->SetInputData(img);
+  iw->SetFileName((out + "/cspace.vti").c_str());
+  vtkNew<vtkXMLStructuredGridWriter> gw;
+  gw->SetInputData(grid);
+  gw->SetFileName((out + "/grid.vts").c_str());
+  if (!iw->Write() || !gw->Write())
+  {
+    std::cerr << "cannot write into " << out << "\n";
+    return 1;
+  }
+
+  // Report.
+  int gd[3], td[3];
+  grid->GetDimensions(gd);
+  img->GetDimensions(td);
+  vtkDataArray* vel = img->GetPointData()->GetArray("CSpaceVelocity");
+  vtkDataArray* mask = img->GetPointData()->GetArray("ValidMask");
+  vtkDataArray* per = img->GetFieldData()->GetArray("PeriodicAxes");
+  vtkIdType valid = 0;
+  double umax = 0.0;
+  for (vtkIdType t = 0; t < vel->GetNumberOfTuples(); ++t)
+  {
+    valid += mask->GetTuple1(t) != 0.0;
+    double texels = 0.0;
+    for (int c = 0; c < 3; ++c)
+      texels = std::max(texels, std::abs(vel->GetComponent(t, c)) * td[c]);
+    umax = std::max(umax, texels);
+  }
+  std::ostringstream r;
+  r << "CurviFlow C-Space transformation\n"
+    << "input:                " << label << "\n"
+    << "grid (P-Space):       " << gd[0] << " x " << gd[1] << " x " << gd[2] << " nodes\n"
+    << "texture (C-Space):    " << td[0] << " x " << td[1] << " x " << td[2] << " texels\n"
+    << "periodic axes (ijk):  " << per->GetTuple1(0) << " " << per->GetTuple1(1) << " "
+    << per->GetTuple1(2) << "\n"
+    << "regularised nodes:    " << Count(img, "RegularisedNodes") << "\n"
+    << "degenerate cells:     " << Count(img, "DegenerateCells") << "\n"
+    << "folded cells:         " << Count(img, "FoldedCells") << "\n"
+    << "blanked nodes:        " << Count(img, "BlankedNodes") << "\n"
+    << "valid texels:         " << valid << " of " << vel->GetNumberOfTuples() << "\n"
+    << "max |u| (texels/time): " << umax << "  => one-texel (CFL) step dt = "
+    << (umax > 0 ? 1.0 / umax : 0.0) << "\n";
+  if (vtkDataArray* exact = grid->GetPointData()->GetArray("ExactIndexVelocity"))
+  {
+    if (td[0] == gd[0] && td[1] == gd[1] && td[2] == gd[2])
+    {
+      vtkDataArray* sc = img->GetFieldData()->GetArray("TextureVelocityScale");
+      vtkDataArray* flags = img->GetPointData()->GetArray("QualityFlags");
+      double err = 0.0, ref = 0.0;
+      for (vtkIdType n = 0; n < grid->GetNumberOfPoints(); ++n)
+      {
+        if (int(flags->GetTuple1(n)) & 2)
+          continue;
+        for (int c = 0; c < 3; ++c)
+        {
+          if (sc->GetTuple1(c) == 0.0)
+            continue;
+          err = std::max(err, std::abs(vel->GetComponent(n, c) / sc->GetTuple1(c) - exact->GetComponent(n, c)));
+          ref = std::max(ref, std::abs(exact->GetComponent(n, c)));
+        }
+      }
+      r << "error vs analytic:    " << (ref > 0 ? err / ref : 0.0)
+        << " (max relative, regular nodes; second-order central differences)\n";
+    }
+  }
+  r << "transform time:       " << timer->GetElapsedTime() << " s\n"
+    << "wrote:                " << out << "/cspace.vti, " << out << "/grid.vts, " << out
+    << "/report.txt\n";
+  std::cout << r.str();
+  std::ofstream(out + "/report.txt") << r.str();
+  return 0;
+}

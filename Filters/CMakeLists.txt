@@ -1,0 +1,17 @@
+set(classes
+  vtkCToCSpaceResample
+  vtkCurvilinearFlowSource)
+
+# Numerical kernels: plain C++ over arrays (no pipeline code), not wrapped for Python.
+set(kernel_sources
+  CSpaceTransformKernel.cxx
+  SyntheticGrids.cxx)
+set(kernel_headers
+  CSpaceTransformKernel.h
+  SyntheticGrids.h)
+
+vtk_module_add_module(CurviFlow::Filters
+  CLASSES ${classes}
+  SOURCES ${kernel_sources}
+  NOWRAP_HEADERS ${kernel_headers})
+vtk_module_link(CurviFlow::Filters PUBLIC ${CURVIFLOW_GLM_TARGET})

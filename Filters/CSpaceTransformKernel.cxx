@@ -1,0 +1,555 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "CSpaceTransformKernel.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace curviflow
+{
+
+namespace
+{
+constexpr std::uint8_t InvalidNodeMask = NodeBlanked | NodeSanitised;
+
+bool IsValidNode(const StructuredGrid& grid, std::int64_t n)
+{
+  return !grid.NodeFlags || !(grid.NodeFlags[n] & InvalidNodeMask);
+}
+
+bool AllFinite(const glm::dvec3& v)
+{
+  return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z);
+}
+
+/// Two unit vectors completing @p t to an orthonormal frame.
+void OrthonormalComplement(const glm::dvec3& t, glm::dvec3& n1, glm::dvec3& n2)
+{
+  const glm::dvec3 a = glm::abs(t);
+  const glm::dvec3 helper = (a.x <= a.y && a.x <= a.z)
+    ? glm::dvec3(1, 0, 0)
+    : ((a.y <= a.z) ? glm::dvec3(0, 1, 0) : glm::dvec3(0, 0, 1));
+  n1 = glm::normalize(glm::cross(t, helper));
+  n2 = glm::cross(glm::normalize(t), n1);
+}
+} // namespace
+
+int TexelCount(int nodes, int requested, double factor, bool powerOfTwo)
+{
+  if (nodes <= 1)
+  {
+    return 1;
+  }
+  double t = requested > 0 ? double(requested) : std::round(factor * (nodes - 1)) + 1.0;
+  t = std::max(t, 2.0);
+  if (powerOfTwo)
+  {
+    double p = 2.0;
+    while (p < t)
+    {
+      p *= 2.0;
+    }
+    t = p;
+  }
+  // Saturate instead of overflowing: the caller's size guard rejects absurd sizes.
+  return t > double(std::numeric_limits<int>::max()) ? std::numeric_limits<int>::max() : int(t);
+}
+
+glm::dvec3 AxisDerivative(const StructuredGrid& grid, int i, int j, int k, int axis)
+{
+  const int n = grid.Dims[axis];
+  const bool periodic = grid.Periodic[axis] && n >= 4;
+  const int ijk[3] = { i, j, k };
+  // Index of the node at +offset along the axis, or -1 when outside or invalid.
+  auto neighbour = [&](int offset) -> std::int64_t {
+    int a = ijk[axis] + offset;
+    if (periodic)
+    {
+      const int period = n - 1; // plane n-1 duplicates plane 0
+      a = ((a % period) + period) % period;
+    }
+    else if (a < 0 || a >= n)
+    {
+      return -1;
+    }
+    int c[3] = { i, j, k };
+    c[axis] = a;
+    const std::int64_t idx = grid.NodeIndex(c[0], c[1], c[2]);
+    return IsValidNode(grid, idx) ? idx : -1;
+  };
+  const glm::dvec3 x0 = grid.Point(grid.NodeIndex(i, j, k));
+  const std::int64_t p1 = neighbour(1), m1 = neighbour(-1);
+  if (p1 >= 0 && m1 >= 0)
+  {
+    return 0.5 * (grid.Point(p1) - grid.Point(m1));
+  }
+  if (p1 >= 0)
+  {
+    const std::int64_t p2 = neighbour(2);
+    if (p2 >= 0)
+    {
+      return 0.5 * (-3.0 * x0 + 4.0 * grid.Point(p1) - grid.Point(p2));
+    }
+    return grid.Point(p1) - x0;
+  }
+  if (m1 >= 0)
+  {
+    const std::int64_t m2 = neighbour(-2);
+    if (m2 >= 0)
+    {
+      return 0.5 * (3.0 * x0 - 4.0 * grid.Point(m1) + grid.Point(m2));
+    }
+    return x0 - grid.Point(m1);
+  }
+  return glm::dvec3(0.0);
+}
+
+glm::dmat3 NodeJacobian(const StructuredGrid& grid, int i, int j, int k)
+{
+  glm::dmat3 m(0.0);
+  int flat[3], nflat = 0, active[3], nactive = 0;
+  for (int a = 0; a < 3; ++a)
+  {
+    if (grid.Dims[a] > 1)
+    {
+      m[a] = AxisDerivative(grid, i, j, k, a);
+      active[nactive++] = a;
+    }
+    else
+    {
+      flat[nflat++] = a;
+    }
+  }
+  if (nflat == 1)
+  {
+    const glm::dvec3& ca = m[active[0]];
+    const glm::dvec3& cb = m[active[1]];
+    const double la = glm::length(ca), lb = glm::length(cb);
+    glm::dvec3 normal = glm::cross(ca, cb);
+    const double ln = glm::length(normal);
+    normal = (ln > 1e-12 * la * lb && ln > 0.0) ? normal / ln : grid.FlatNormal;
+    m[flat[0]] = normal * std::sqrt(la * lb);
+  }
+  else if (nflat == 2)
+  {
+    const glm::dvec3& t = m[active[0]];
+    const double lt = glm::length(t);
+    if (lt > 0.0)
+    {
+      glm::dvec3 n1, n2;
+      OrthonormalComplement(t, n1, n2);
+      m[flat[0]] = n1 * lt;
+      m[flat[1]] = n2 * lt;
+    }
+  }
+  return m;
+}
+
+void SymmetricEigen(const glm::dmat3& a, glm::dvec3& eigenvalues, glm::dmat3& eigenvectors)
+{
+  double s[3][3];
+  double v[3][3] = { { 1, 0, 0 }, { 0, 1, 0 }, { 0, 0, 1 } };
+  for (int c = 0; c < 3; ++c)
+  {
+    for (int r = 0; r < 3; ++r)
+    {
+      s[r][c] = 0.5 * (a[c][r] + a[r][c]);
+    }
+  }
+  for (int sweep = 0; sweep < 60; ++sweep)
+  {
+    const double off = s[0][1] * s[0][1] + s[0][2] * s[0][2] + s[1][2] * s[1][2];
+    const double diag = s[0][0] * s[0][0] + s[1][1] * s[1][1] + s[2][2] * s[2][2];
+    if (off <= 1e-30 * diag || off == 0.0)
+    {
+      break;
+    }
+    for (int p = 0; p < 2; ++p)
+    {
+      for (int q = p + 1; q < 3; ++q)
+      {
+        if (s[p][q] == 0.0)
+        {
+          continue;
+        }
+        const double theta = (s[q][q] - s[p][p]) / (2.0 * s[p][q]);
+        const double t = (theta >= 0 ? 1.0 : -1.0) / (std::abs(theta) + std::sqrt(theta * theta + 1.0));
+        const double c = 1.0 / std::sqrt(t * t + 1.0), sn = t * c;
+        for (int r = 0; r < 3; ++r)
+        {
+          const double srp = s[r][p], srq = s[r][q];
+          s[r][p] = c * srp - sn * srq;
+          s[r][q] = sn * srp + c * srq;
+        }
+        for (int r = 0; r < 3; ++r)
+        {
+          const double spr = s[p][r], sqr = s[q][r];
+          s[p][r] = c * spr - sn * sqr;
+          s[q][r] = sn * spr + c * sqr;
+        }
+        for (int r = 0; r < 3; ++r)
+        {
+          const double vrp = v[r][p], vrq = v[r][q];
+          v[r][p] = c * vrp - sn * vrq;
+          v[r][q] = sn * vrp + c * vrq;
+        }
+      }
+    }
+  }
+  for (int c = 0; c < 3; ++c)
+  {
+    eigenvalues[c] = s[c][c];
+    eigenvectors[c] = glm::dvec3(v[0][c], v[1][c], v[2][c]);
+  }
+}
+
+NodeSolution SolveRegularised(const glm::dmat3& mIn, const glm::dvec3& vIn, double tolerance)
+{
+  NodeSolution sol;
+  // Work on M / |M|_F so that grids of any scale (1e-200 .. 1e200) neither under- nor
+  // overflow; u = M^-1 v is unchanged by scaling M and v together.
+  double scale = 0.0;
+  for (int c = 0; c < 3; ++c)
+  {
+    for (int r = 0; r < 3; ++r)
+    {
+      scale = std::max(scale, std::abs(mIn[c][r]));
+    }
+  }
+  if (!(scale > 0.0) || !std::isfinite(scale))
+  {
+    sol.Regularised = true;
+    return sol;
+  }
+  const glm::dmat3 m = mIn * (1.0 / scale);
+  const glm::dvec3 v = vIn * (1.0 / scale);
+  const glm::dvec3 &a = m[0], &b = m[1], &c = m[2];
+  const glm::dvec3 bc = glm::cross(b, c), ca = glm::cross(c, a), ab = glm::cross(a, b);
+  const double det = glm::dot(a, bc);
+  const double normM2 = glm::dot(a, a) + glm::dot(b, b) + glm::dot(c, c);
+  const double normAdj2 = glm::dot(bc, bc) + glm::dot(ca, ca) + glm::dot(ab, ab);
+  const double denom = std::sqrt(normM2 * normAdj2);
+  const double realDet = det * scale * scale * scale;
+  sol.Det = std::isfinite(realDet) ? realDet : (realDet > 0 ? 1e308 : -1e308);
+  sol.RCond = denom > 0.0 ? std::min(1.0, 3.0 * std::abs(det) / denom) : 0.0;
+  if (sol.RCond >= tolerance && det != 0.0)
+  {
+    sol.U = glm::dvec3(glm::dot(bc, v), glm::dot(ca, v), glm::dot(ab, v)) / det;
+    if (AllFinite(sol.U))
+    {
+      return sol;
+    }
+  }
+  // Singular or nearly singular: Tikhonov-regularised pseudo-inverse.
+  sol.Regularised = true;
+  sol.U = glm::dvec3(0.0);
+  glm::dvec3 lambda;
+  glm::dmat3 vecs;
+  SymmetricEigen(glm::transpose(m) * m, lambda, vecs);
+  const double smax2 = std::max({ lambda.x, lambda.y, lambda.z, 0.0 });
+  if (!(smax2 > 0.0))
+  {
+    return sol;
+  }
+  const double reg2 = tolerance * tolerance * smax2;
+  glm::dvec3 u(0.0);
+  for (int i = 0; i < 3; ++i)
+  {
+    const double s2 = std::max(lambda[i], 0.0);
+    if (s2 + reg2 > 0.0)
+    {
+      u += vecs[i] * (glm::dot(m * vecs[i], v) / (s2 + reg2));
+    }
+  }
+  sol.U = AllFinite(u) ? u : glm::dvec3(0.0);
+  return sol;
+}
+
+void TransformNodes(const StructuredGrid& grid, const double* velocity, double tolerance,
+  std::int64_t begin, std::int64_t end, NodeField& out)
+{
+  const int nx = grid.Dims[0], ny = grid.Dims[1];
+  for (std::int64_t n = begin; n < end; ++n)
+  {
+    const int i = int(n % nx);
+    const int j = int((n / nx) % ny);
+    const int k = int(n / (std::int64_t(nx) * ny));
+    std::uint8_t flags = grid.NodeFlags ? grid.NodeFlags[n] : 0;
+    const glm::dmat3 m = NodeJacobian(grid, i, j, k);
+    const bool valid = !(flags & InvalidNodeMask);
+    const glm::dvec3 v = valid
+      ? glm::dvec3(velocity[3 * n], velocity[3 * n + 1], velocity[3 * n + 2])
+      : glm::dvec3(0.0);
+    const NodeSolution sol = SolveRegularised(m, v, tolerance);
+    if (sol.Regularised)
+    {
+      flags |= NodeRegularised;
+    }
+    out.U[3 * n] = valid ? sol.U.x : 0.0;
+    out.U[3 * n + 1] = valid ? sol.U.y : 0.0;
+    out.U[3 * n + 2] = valid ? sol.U.z : 0.0;
+    out.Det[n] = sol.Det;
+    out.RCond[n] = sol.RCond;
+    out.Flags[n] = flags;
+  }
+}
+
+bool DetectPeriodicAxis(const StructuredGrid& grid, int axis, double relativeTolerance)
+{
+  const int n = grid.Dims[axis];
+  if (n < 4)
+  {
+    return false;
+  }
+  glm::dvec3 lo(std::numeric_limits<double>::max()), hi(-std::numeric_limits<double>::max());
+  const std::int64_t total = grid.NumberOfNodes();
+  for (std::int64_t p = 0; p < total; ++p)
+  {
+    const glm::dvec3 x = grid.Point(p);
+    lo = glm::min(lo, x);
+    hi = glm::max(hi, x);
+  }
+  const double tol = relativeTolerance * glm::length(hi - lo);
+  if (!(tol > 0.0))
+  {
+    return false;
+  }
+  const int a1 = (axis + 1) % 3, a2 = (axis + 2) % 3;
+  double seam = 0.0, thickness = 0.0;
+  for (int q = 0; q < grid.Dims[a2]; ++q)
+  {
+    for (int p = 0; p < grid.Dims[a1]; ++p)
+    {
+      int c0[3], c1[3], cl[3];
+      c0[axis] = 0;
+      c1[axis] = 1;
+      cl[axis] = n - 1;
+      c0[a1] = c1[a1] = cl[a1] = p;
+      c0[a2] = c1[a2] = cl[a2] = q;
+      const glm::dvec3 x0 = grid.Point(grid.NodeIndex(c0[0], c0[1], c0[2]));
+      seam = std::max(seam, glm::length(grid.Point(grid.NodeIndex(cl[0], cl[1], cl[2])) - x0));
+      thickness =
+        std::max(thickness, glm::length(grid.Point(grid.NodeIndex(c1[0], c1[1], c1[2])) - x0));
+    }
+  }
+  return seam <= tol && thickness > tol;
+}
+
+glm::dvec3 FlatGridNormal(const StructuredGrid& grid)
+{
+  int active[2], na = 0;
+  for (int a = 0; a < 3 && na < 2; ++a)
+  {
+    if (grid.Dims[a] > 1)
+    {
+      active[na++] = a;
+    }
+  }
+  if (na < 2)
+  {
+    return glm::dvec3(0, 0, 1);
+  }
+  glm::dvec3 sum(0.0);
+  const int ea = active[0], eb = active[1];
+  for (int q = 0; q + 1 < grid.Dims[eb]; ++q)
+  {
+    for (int p = 0; p + 1 < grid.Dims[ea]; ++p)
+    {
+      int c00[3] = { 0, 0, 0 };
+      c00[ea] = p;
+      c00[eb] = q;
+      int c11[3] = { c00[0], c00[1], c00[2] }, c10[3] = { c00[0], c00[1], c00[2] },
+          c01[3] = { c00[0], c00[1], c00[2] };
+      c11[ea]++;
+      c11[eb]++;
+      c10[ea]++;
+      c01[eb]++;
+      const glm::dvec3 d1 = grid.Point(grid.NodeIndex(c11[0], c11[1], c11[2])) -
+        grid.Point(grid.NodeIndex(c00[0], c00[1], c00[2]));
+      const glm::dvec3 d2 = grid.Point(grid.NodeIndex(c01[0], c01[1], c01[2])) -
+        grid.Point(grid.NodeIndex(c10[0], c10[1], c10[2]));
+      sum += glm::cross(d1, d2);
+    }
+  }
+  const double l = glm::length(sum);
+  return (l > 0.0 && std::isfinite(l)) ? sum / l : glm::dvec3(0, 0, 1);
+}
+
+std::int64_t NumberOfCells(const StructuredGrid& grid)
+{
+  std::int64_t n = 1;
+  for (int a = 0; a < 3; ++a)
+  {
+    n *= std::max(grid.Dims[a] - 1, 1);
+  }
+  return n;
+}
+
+void CellScaledJacobianRange(
+  const StructuredGrid& grid, std::int64_t cell, double& minJ, double& maxJ)
+{
+  int cd[3];
+  for (int a = 0; a < 3; ++a)
+  {
+    cd[a] = std::max(grid.Dims[a] - 1, 1);
+  }
+  const int c[3] = { int(cell % cd[0]), int((cell / cd[0]) % cd[1]),
+    int(cell / (std::int64_t(cd[0]) * cd[1])) };
+  minJ = std::numeric_limits<double>::max();
+  maxJ = -std::numeric_limits<double>::max();
+  const int nflat = grid.NumberOfFlatAxes();
+  for (int corner = 0; corner < 8; ++corner)
+  {
+    int off[3] = { corner & 1, (corner >> 1) & 1, (corner >> 2) & 1 };
+    bool skip = false;
+    for (int a = 0; a < 3; ++a)
+    {
+      skip = skip || (grid.Dims[a] == 1 && off[a] == 1);
+    }
+    if (skip)
+    {
+      continue;
+    }
+    glm::dvec3 e[3];
+    double len[3];
+    for (int a = 0; a < 3; ++a)
+    {
+      if (grid.Dims[a] == 1)
+      {
+        e[a] = glm::dvec3(0.0);
+        len[a] = 1.0;
+        continue;
+      }
+      int lo[3] = { c[0] + off[0], c[1] + off[1], c[2] + off[2] };
+      int hi[3] = { lo[0], lo[1], lo[2] };
+      lo[a] = c[a];
+      hi[a] = c[a] + 1;
+      e[a] = grid.Point(grid.NodeIndex(hi[0], hi[1], hi[2])) -
+        grid.Point(grid.NodeIndex(lo[0], lo[1], lo[2]));
+      len[a] = glm::length(e[a]);
+    }
+    double scaled = 1.0;
+    if (nflat == 0)
+    {
+      const double l = len[0] * len[1] * len[2];
+      scaled = l > 0.0 ? glm::dot(e[0], glm::cross(e[1], e[2])) / l : 0.0;
+    }
+    else if (nflat == 1)
+    {
+      int act[2], na = 0;
+      for (int a = 0; a < 3; ++a)
+      {
+        if (grid.Dims[a] > 1)
+        {
+          act[na++] = a;
+        }
+      }
+      const double l = len[act[0]] * len[act[1]];
+      // Sign convention: (e_a x e_b) . n for the active axes in cyclic order of the flat one.
+      const bool cyclic = (act[0] + 1) % 3 == act[1];
+      const glm::dvec3 cr = cyclic ? glm::cross(e[act[0]], e[act[1]]) : glm::cross(e[act[1]], e[act[0]]);
+      scaled = l > 0.0 ? glm::dot(cr, grid.FlatNormal) / l : 0.0;
+    }
+    minJ = std::min(minJ, scaled);
+    maxJ = std::max(maxJ, scaled);
+  }
+}
+
+void ClassifyCells(const double* minJ, const double* maxJ, int orientation, double tolerance,
+  std::int64_t begin, std::int64_t end, std::uint8_t* cellFlags)
+{
+  for (std::int64_t c = begin; c < end; ++c)
+  {
+    const double lo = orientation >= 0 ? minJ[c] : -maxJ[c];
+    if (lo < -tolerance)
+    {
+      cellFlags[c] |= CellFolded;
+    }
+    else if (lo <= tolerance)
+    {
+      cellFlags[c] |= CellDegenerate;
+    }
+  }
+}
+
+template <typename Real>
+void ResampleTexels(const StructuredGrid& grid, const NodeField& nodes,
+  const std::uint8_t* cellFlags, const TextureAxis axes[3], std::int64_t begin, std::int64_t end,
+  Real* velocity, Real* det, Real* rcond, std::uint8_t* valid, std::uint8_t* flags)
+{
+  const int t0 = axes[0].Texels, t1 = axes[1].Texels;
+  int cd[3];
+  double scale[3];
+  for (int a = 0; a < 3; ++a)
+  {
+    cd[a] = std::max(grid.Dims[a] - 1, 1);
+    scale[a] = axes[a].VelocityScale();
+  }
+  for (std::int64_t n = begin; n < end; ++n)
+  {
+    const int t[3] = { int(n % t0), int((n / t0) % t1), int(n / (std::int64_t(t0) * t1)) };
+    int c[3];
+    double f[3];
+    for (int a = 0; a < 3; ++a)
+    {
+      if (grid.Dims[a] <= 1)
+      {
+        c[a] = 0;
+        f[a] = 0.0;
+        continue;
+      }
+      const double xi = axes[a].XiOfTexel(t[a]);
+      c[a] = std::min(std::max(int(std::floor(xi)), 0), grid.Dims[a] - 2);
+      f[a] = std::min(std::max(xi - c[a], 0.0), 1.0);
+    }
+    glm::dvec3 u(0.0);
+    double d = 0.0, rc = 1.0;
+    std::uint8_t fl = 0;
+    for (int corner = 0; corner < 8; ++corner)
+    {
+      const int off[3] = { corner & 1, (corner >> 1) & 1, (corner >> 2) & 1 };
+      double w = 1.0;
+      for (int a = 0; a < 3; ++a)
+      {
+        w *= off[a] ? f[a] : 1.0 - f[a];
+      }
+      if (w == 0.0)
+      {
+        continue;
+      }
+      const std::int64_t p = grid.NodeIndex(c[0] + off[0], c[1] + off[1], c[2] + off[2]);
+      u += w * glm::dvec3(nodes.U[3 * p], nodes.U[3 * p + 1], nodes.U[3 * p + 2]);
+      d += w * nodes.Det[p];
+      rc = std::min(rc, nodes.RCond[p]);
+      const std::uint8_t nf = nodes.Flags[p];
+      fl |= (nf & NodeBlanked) ? TexelBlanked : 0;
+      fl |= (nf & NodeRegularised) ? TexelRegularised : 0;
+      fl |= (nf & NodeSanitised) ? TexelSanitised : 0;
+    }
+    if (cellFlags)
+    {
+      const std::uint8_t cf = cellFlags[(std::int64_t(c[2]) * cd[1] + c[1]) * cd[0] + c[0]];
+      fl |= (cf & CellFolded) ? TexelFolded : 0;
+      fl |= (cf & CellDegenerate) ? TexelDegenerate : 0;
+      fl |= (cf & CellHidden) ? TexelBlanked : 0;
+    }
+    const bool ok = !(fl & (TexelBlanked | TexelSanitised));
+    for (int a = 0; a < 3; ++a)
+    {
+      velocity[3 * n + a] = ok ? Real(u[a] * scale[a]) : Real(0);
+    }
+    det[n] = Real(d);
+    rcond[n] = Real(rc);
+    valid[n] = ok ? 1 : 0;
+    flags[n] = fl;
+  }
+}
+
+template CURVIFLOWFILTERS_EXPORT void ResampleTexels<float>(const StructuredGrid&,
+  const NodeField&, const std::uint8_t*, const TextureAxis[3], std::int64_t, std::int64_t,
+  float*, float*, float*, std::uint8_t*, std::uint8_t*);
+template CURVIFLOWFILTERS_EXPORT void ResampleTexels<double>(const StructuredGrid&,
+  const NodeField&, const std::uint8_t*, const TextureAxis[3], std::int64_t, std::int64_t,
+  double*, double*, double*, std::uint8_t*, std::uint8_t*);
+
+} // namespace curviflow

@@ -1,0 +1,16 @@
+vtk_add_test_cxx(CurviFlowFiltersCxxTests tests
+  NO_DATA NO_VALID NO_OUTPUT
+  TestCSpaceKernels.cxx
+  TestCSpaceAffine.cxx
+  TestCSpaceConvergence.cxx
+  TestCSpaceDegenerate.cxx
+  TestCSpaceScaleInvariance.cxx
+  TestCSpaceBadInput.cxx
+  TestCSpaceRealData.cxx
+  TestCSpacePipeline.cxx)
+vtk_test_cxx_executable(CurviFlowFiltersCxxTests tests
+  DISABLE_FLOATING_POINT_EXCEPTIONS)
+target_compile_definitions(CurviFlowFiltersCxxTests PRIVATE
+  "CURVIFLOW_DATA_DIR=\"${CURVIFLOW_DATA_DIR}\"")
+# Real-data checks skip (exit 125) when ../shared/data is absent.
+set_tests_properties("CurviFlow::FiltersCxx-TestCSpaceRealData" PROPERTIES SKIP_RETURN_CODE 125)

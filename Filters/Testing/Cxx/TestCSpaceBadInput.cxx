@@ -1,0 +1,152 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Every kind of bad input gives a vtkErrorMacro and a failed request: never a crash, a hang,
+// NaN output or silently wrong data.
+#include "CSpaceTestUtilities.h"
+#include "vtkCToCSpaceResample.h"
+#include "vtkCurvilinearFlowSource.h"
+
+#include "vtkDoubleArray.h"
+#include "vtkFloatArray.h"
+#include "vtkImageData.h"
+#include "vtkMultiBlockDataSet.h"
+#include "vtkNew.h"
+#include "vtkPoints.h"
+#include "vtkStructuredGrid.h"
+
+#include <limits>
+
+namespace
+{
+/// Runs the filter on @p input; true when it reported an error containing @p expected.
+bool FailsWith(vtkDataObject* input, const std::string& expected,
+  void (*configure)(vtkCToCSpaceResample*) = nullptr)
+{
+  vtkNew<vtkCToCSpaceResample> f;
+  if (configure)
+  {
+    configure(f);
+  }
+  cftest::ErrorCatcher errors(f);
+  f->SetInputDataObject(input);
+  const int ok = f->GetExecutive()->Update();
+  const bool matched = errors.HasError() && errors.Message().find(expected) != std::string::npos;
+  if (ok || !matched)
+  {
+    std::cerr << "expected failure with '" << expected << "', got update=" << ok << " message='"
+              << errors.Message() << "'" << std::endl;
+  }
+  return !ok && matched;
+}
+
+vtkSmartPointer<vtkStructuredGrid> Grid()
+{
+  vtkNew<vtkCurvilinearFlowSource> src;
+  src->SetCaseToAffine();
+  src->SetDimensions(5, 4, 3);
+  src->Update();
+  auto g = vtkSmartPointer<vtkStructuredGrid>::New();
+  g->DeepCopy(src->GetOutput());
+  return g;
+}
+}
+
+int TestCSpaceBadInput(int, char*[])
+{
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  const double inf = std::numeric_limits<double>::infinity();
+
+  // Not a structured grid.
+  vtkNew<vtkImageData> image;
+  image->SetDimensions(4, 4, 4);
+  {
+    vtkNew<vtkCToCSpaceResample> f;
+    cftest::ErrorCatcher errors(f);
+    f->SetInputData(image);
+    CF_CHECK(!f->GetExecutive()->Update());
+    CF_CHECK(errors.HasError() || errors.Executive->GetError());
+  }
+  // A multiblock with a non-structured block.
+  vtkNew<vtkMultiBlockDataSet> mb;
+  mb->SetBlock(0, Grid());
+  mb->SetBlock(1, image);
+  CF_CHECK(FailsWith(mb, "not a vtkStructuredGrid"));
+  // An empty multiblock.
+  vtkNew<vtkMultiBlockDataSet> emptyMB;
+  CF_CHECK(FailsWith(emptyMB, "holds no grid"));
+
+  // No vector array.
+  auto g = Grid();
+  g->GetPointData()->Initialize();
+  CF_CHECK(FailsWith(g, "No point vector array"));
+  // A named array that does not exist.
+  g = Grid();
+  CF_CHECK(FailsWith(g, "No point vector array", [](vtkCToCSpaceResample* f) {
+    f->SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, "Missing");
+  }));
+  // A scalar array where vectors are needed.
+  g = Grid();
+  vtkNew<vtkFloatArray> scalar;
+  scalar->SetName("Pressure");
+  scalar->SetNumberOfTuples(g->GetNumberOfPoints());
+  scalar->FillValue(1.0f);
+  g->GetPointData()->AddArray(scalar);
+  CF_CHECK(FailsWith(g, "is not a point vector array", [](vtkCToCSpaceResample* f) {
+    f->SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, "Pressure");
+  }));
+
+  // Fewer than two nodes along every axis; an empty grid.
+  vtkNew<vtkStructuredGrid> single;
+  {
+    vtkNew<vtkPoints> p;
+    p->InsertNextPoint(0, 0, 0);
+    single->SetDimensions(1, 1, 1);
+    single->SetPoints(p);
+    vtkNew<vtkDoubleArray> v;
+    v->SetNumberOfComponents(3);
+    v->InsertNextTuple3(1, 0, 0);
+    single->GetPointData()->SetVectors(v);
+  }
+  CF_CHECK(FailsWith(single, "fewer than 2 nodes along every axis"));
+  vtkNew<vtkStructuredGrid> empty;
+  CF_CHECK(FailsWith(empty, "empty"));
+
+  // Non-finite coordinates: always an error.
+  g = Grid();
+  g->GetPoints()->SetPoint(7, nan, 0, 0);
+  CF_CHECK(FailsWith(g, "non-finite coordinate"));
+  g = Grid();
+  g->GetPoints()->SetPoint(3, 0, inf, 0);
+  CF_CHECK(FailsWith(g, "non-finite coordinate"));
+
+  // Non-finite vectors: an error by default ...
+  g = Grid();
+  g->GetPointData()->GetVectors()->SetTuple3(11, nan, 0, 0);
+  g->GetPointData()->GetVectors()->SetTuple3(12, 0, -inf, 0);
+  CF_CHECK(FailsWith(g, "non-finite velocity"));
+  // ... or, with SanitizeNonFiniteVectors, counted holes with finite output and a warning.
+  {
+    vtkNew<vtkCToCSpaceResample> f;
+    cftest::ErrorCatcher errors(f);
+    f->SanitizeNonFiniteVectorsOn();
+    f->SetInputData(g);
+    CF_CHECK(f->GetExecutive()->Update() == 1);
+    CF_CHECK(errors.Algorithm->GetWarning());
+    vtkImageData* out = vtkImageData::SafeDownCast(f->GetOutputDataObject(0));
+    CF_CHECK(cftest::FieldCount(out, "SanitisedNodes") == 2);
+    CF_CHECK(cftest::AllFinite(out));
+    CF_CHECK(out->GetPointData()->GetArray("ValidMask")->GetTuple1(11) == 0.0);
+    CF_CHECK(out->GetPointData()->GetArray("ValidMask")->GetTuple1(0) == 1.0);
+    CF_CHECK((int(out->GetPointData()->GetArray("QualityFlags")->GetTuple1(12)) & 16) != 0);
+  }
+
+  // An output that would not fit: a size guard with a clear message, before allocating.
+  g = Grid();
+  CF_CHECK(FailsWith(g, "more than MaximumOutputMemory", [](vtkCToCSpaceResample* f) {
+    f->SetOutputDimensions(100000, 100000, 100000);
+  }));
+  CF_CHECK(FailsWith(g, "more than MaximumOutputMemory", [](vtkCToCSpaceResample* f) {
+    f->SetSamplingFactor(1000.0);
+    f->SetMaximumOutputMemory(1.0);
+  }));
+  return EXIT_SUCCESS;
+}

@@ -1,0 +1,151 @@
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @class   vtkCurvilinearFlowSource
+ * @brief   analytic curvilinear grids with analytic flows, for tests and demos
+ *
+ * Produces a vtkStructuredGrid with point vectors "Velocity" (the active vectors) and
+ * "ExactIndexVelocity", the exact C-Space velocity d(xi)/dt that vtkCToCSpaceResample should
+ * reproduce. Cases: Affine and Sheared grids (uniform or linear flow; the transform is exact
+ * to round-off), Cylinder (annulus or full cylinder O-grid with rigid rotation, optionally
+ * including the singular axis r = 0 and a closed periodic seam), PaperCylinder (Reck et al.'s
+ * 16x16x16 cylinder with the default Dimensions), PotentialCylinder (potential flow around a
+ * circular cylinder), BoundaryLayer (flat-plate grid with wall-cell aspect ratio
+ * AspectRatio) and Folded (one node pushed through its neighbour: 4 folded cells).
+ * A Dimensions entry of 1 gives a 2D grid.
+ */
+#ifndef vtkCurvilinearFlowSource_h
+#define vtkCurvilinearFlowSource_h
+
+#include "CurviFlowFiltersModule.h" // for export macro
+#include "vtkStructuredGridAlgorithm.h"
+
+class CURVIFLOWFILTERS_EXPORT vtkCurvilinearFlowSource : public vtkStructuredGridAlgorithm
+{
+public:
+  static vtkCurvilinearFlowSource* New();
+  vtkTypeMacro(vtkCurvilinearFlowSource, vtkStructuredGridAlgorithm);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  enum CaseType
+  {
+    AFFINE = 0,
+    SHEARED = 1,
+    CYLINDER = 2,
+    PAPER_CYLINDER = 3,
+    POTENTIAL_CYLINDER = 4,
+    BOUNDARY_LAYER = 5,
+    FOLDED = 6
+  };
+
+  ///@{
+  /// The analytic case (default CYLINDER).
+  vtkSetClampMacro(Case, int, AFFINE, FOLDED);
+  vtkGetMacro(Case, int);
+  void SetCaseToAffine() { this->SetCase(AFFINE); }
+  void SetCaseToSheared() { this->SetCase(SHEARED); }
+  void SetCaseToCylinder() { this->SetCase(CYLINDER); }
+  void SetCaseToPaperCylinder() { this->SetCase(PAPER_CYLINDER); }
+  void SetCaseToPotentialCylinder() { this->SetCase(POTENTIAL_CYLINDER); }
+  void SetCaseToBoundaryLayer() { this->SetCase(BOUNDARY_LAYER); }
+  void SetCaseToFolded() { this->SetCase(FOLDED); }
+  const char* GetCaseAsString();
+  ///@}
+
+  ///@{
+  /// Number of nodes along i, j, k (default 16x16x16). 1 along an axis gives a 2D grid.
+  vtkSetVector3Macro(Dimensions, int);
+  vtkGetVector3Macro(Dimensions, int);
+  ///@}
+
+  ///@{
+  /// Affine / Sheared: linear flow v = L x + c instead of a uniform flow (default off).
+  vtkSetMacro(LinearFlow, bool);
+  vtkGetMacro(LinearFlow, bool);
+  vtkBooleanMacro(LinearFlow, bool);
+  ///@}
+
+  ///@{
+  /// Radii of the O-grids (defaults 0.5 and 2). InnerRadius is the body of PotentialCylinder.
+  vtkSetMacro(InnerRadius, double);
+  vtkGetMacro(InnerRadius, double);
+  vtkSetMacro(OuterRadius, double);
+  vtkGetMacro(OuterRadius, double);
+  ///@}
+
+  ///@{
+  /// Extent along z; for BoundaryLayer, the wall-normal height (default 1).
+  vtkSetMacro(Height, double);
+  vtkGetMacro(Height, double);
+  ///@}
+
+  ///@{
+  /// Cylinder: start the radial lines on the axis r = 0, a singular line (default off).
+  vtkSetMacro(IncludeAxis, bool);
+  vtkGetMacro(IncludeAxis, bool);
+  vtkBooleanMacro(IncludeAxis, bool);
+  ///@}
+
+  ///@{
+  /// Angular extent in degrees (default 360: a closed O-grid whose first and last theta
+  /// planes coincide, a periodic seam).
+  vtkSetClampMacro(SectorAngle, double, 1e-3, 360.0);
+  vtkGetMacro(SectorAngle, double);
+  ///@}
+
+  ///@{
+  /// Rigid-rotation rate of the cylinder cases (default 1 rad per time unit).
+  vtkSetMacro(AngularVelocity, double);
+  vtkGetMacro(AngularVelocity, double);
+  ///@}
+
+  ///@{
+  /// Free-stream speed of PotentialCylinder and BoundaryLayer (default 1).
+  vtkSetMacro(FreeStream, double);
+  vtkGetMacro(FreeStream, double);
+  ///@}
+
+  ///@{
+  /// BoundaryLayer: streamwise spacing / first wall-normal spacing (default 1000).
+  vtkSetMacro(AspectRatio, double);
+  vtkGetMacro(AspectRatio, double);
+  ///@}
+
+  ///@{
+  /// Folded: displacement of the centre node along +i, in cells (default 1.5).
+  vtkSetMacro(FoldDisplacement, double);
+  vtkGetMacro(FoldDisplacement, double);
+  ///@}
+
+  ///@{
+  /// Multiplies coordinates and velocities (default 1); the C-Space field is unchanged.
+  vtkSetMacro(Scale, double);
+  vtkGetMacro(Scale, double);
+  ///@}
+
+protected:
+  vtkCurvilinearFlowSource();
+  ~vtkCurvilinearFlowSource() override = default;
+
+  int RequestInformation(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+
+  int Case = CYLINDER;
+  int Dimensions[3] = { 16, 16, 16 };
+  bool LinearFlow = false;
+  double InnerRadius = 0.5;
+  double OuterRadius = 2.0;
+  double Height = 1.0;
+  bool IncludeAxis = false;
+  double SectorAngle = 360.0;
+  double AngularVelocity = 1.0;
+  double FreeStream = 1.0;
+  double AspectRatio = 1000.0;
+  double FoldDisplacement = 1.5;
+  double Scale = 1.0;
+
+private:
+  vtkCurvilinearFlowSource(const vtkCurvilinearFlowSource&) = delete;
+  void operator=(const vtkCurvilinearFlowSource&) = delete;
+};
+
+#endif

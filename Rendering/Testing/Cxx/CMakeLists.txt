@@ -1,0 +1,5 @@
+vtk_add_test_cxx(CurviFlowRenderingCxxTests tests
+  NO_DATA NO_VALID NO_OUTPUT
+  TestGPUContext.cxx)
+vtk_test_cxx_executable(CurviFlowRenderingCxxTests tests
+  RENDERING_FACTORY DISABLE_FLOATING_POINT_EXCEPTIONS)

@@ -1,0 +1,75 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// vtkCurviFlowGPUContext: an offscreen context of its own, a context borrowed from a user's
+// render window, and a clean refusal (no abort) when no display can be reached.
+#include "vtkCurviFlowGPUContext.h"
+
+#include "vtkNew.h"
+#include "vtkRenderWindow.h"
+#include "vtkRenderer.h"
+
+#include <cstdlib>
+#include <iostream>
+#include <string>
+
+#define CF_CHECK(cond)                                                                             \
+  do                                                                                               \
+  {                                                                                                \
+    if (!(cond))                                                                                   \
+    {                                                                                              \
+      std::cerr << __FILE__ << ":" << __LINE__ << ": check failed: " #cond << std::endl;          \
+      return EXIT_FAILURE;                                                                         \
+    }                                                                                              \
+  } while (0)
+
+int TestGPUContext(int, char*[])
+{
+  // Own offscreen window.
+  vtkNew<vtkCurviFlowGPUContext> ctx;
+  CF_CHECK(!ctx->IsUsable());
+  const bool ok = ctx->Initialize();
+  std::cout << "own context: " << ctx->GetStatusMessage() << std::endl;
+  CF_CHECK(ok && ctx->IsUsable());
+  CF_CHECK(ctx->GetOpenGLMajorVersion() * 10 + ctx->GetOpenGLMinorVersion() >= 32);
+  CF_CHECK(ctx->GetMaximum3DTextureSize() >= 256);
+  CF_CHECK(ctx->MakeCurrent());
+  CF_CHECK(std::string(ctx->GetStatusMessage()).rfind("usable: OpenGL", 0) == 0);
+  ctx->ReleaseGraphicsResources();
+  CF_CHECK(!ctx->IsUsable() && !ctx->MakeCurrent());
+
+  // A user's render window: its context is used and the window survives the release.
+  vtkNew<vtkRenderWindow> win;
+  vtkNew<vtkRenderer> ren;
+  win->AddRenderer(ren);
+  win->SetOffScreenRendering(1);
+  win->SetSize(32, 32);
+  win->Render();
+  vtkNew<vtkCurviFlowGPUContext> borrowed;
+  borrowed->SetRenderWindow(win);
+  CF_CHECK(borrowed->Initialize());
+  CF_CHECK(borrowed->GetRenderWindow() == win.GetPointer());
+  borrowed->ReleaseGraphicsResources();
+  win->Render(); // still a working window
+
+  // A huge texture requirement makes the context unusable, with the reason.
+  vtkNew<vtkCurviFlowGPUContext> picky;
+  picky->SetMinimumTextureSize(1 << 20);
+  CF_CHECK(!picky->Initialize());
+  CF_CHECK(std::string(picky->GetStatusMessage()).find("unusable") != std::string::npos);
+
+#if !defined(_WIN32)
+  // No display: a clear refusal instead of VTK's abort on X-only builds.
+  const char* display = std::getenv("DISPLAY");
+  const std::string saved = display ? display : "";
+  setenv("DISPLAY", ":987654", 1);
+  vtkNew<vtkCurviFlowGPUContext> none;
+  const bool got = none->Initialize();
+  std::cout << "unreachable display: " << none->GetStatusMessage() << std::endl;
+  if (!saved.empty())
+    setenv("DISPLAY", saved.c_str(), 1);
+  else
+    unsetenv("DISPLAY");
+  // On OSMesa/EGL builds a context exists without X; on X builds it must be refused.
+  CF_CHECK(got || std::string(none->GetStatusMessage()).find("no OpenGL context") == 0);
+#endif
+  return EXIT_SUCCESS;
+}

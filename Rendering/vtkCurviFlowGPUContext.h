@@ -1,0 +1,84 @@
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @class   vtkCurviFlowGPUContext
+ * @brief   an OpenGL context for CurviFlow's GPU work, or a clear reason why there is none
+ *
+ * GPU stages (texture advection, slicing) run in the context of a VTK render window: the one
+ * given with SetRenderWindow (as vtkImageDataLIC2D::SetContext does), or an offscreen window
+ * of its own. Initialize() makes the context current and checks what CurviFlow needs (OpenGL
+ * >= 3.2 core, 3D textures of MinimumTextureSize texels, float render targets). When no
+ * usable context exists it returns false and GetStatusMessage() says why, so callers can fall
+ * back to their CPU path and log it. In particular, on X-only VTK builds it refuses to open a
+ * window when no X display can be reached, instead of letting VTK abort the process.
+ */
+#ifndef vtkCurviFlowGPUContext_h
+#define vtkCurviFlowGPUContext_h
+
+#include "CurviFlowRenderingModule.h" // for export macro
+#include "vtkObject.h"
+#include "vtkSmartPointer.h" // for member
+
+#include <string> // for member
+
+class vtkRenderWindow;
+
+class CURVIFLOWRENDERING_EXPORT vtkCurviFlowGPUContext : public vtkObject
+{
+public:
+  static vtkCurviFlowGPUContext* New();
+  vtkTypeMacro(vtkCurviFlowGPUContext, vtkObject);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  ///@{
+  /// Window whose context is used; nullptr (default) creates an offscreen window.
+  void SetRenderWindow(vtkRenderWindow* window);
+  vtkRenderWindow* GetRenderWindow();
+  ///@}
+
+  ///@{
+  /// Smallest acceptable GL_MAX_3D_TEXTURE_SIZE (default 256).
+  vtkSetClampMacro(MinimumTextureSize, int, 1, 1 << 20);
+  vtkGetMacro(MinimumTextureSize, int);
+  ///@}
+
+  /// Make a usable context current. False, with GetStatusMessage(), when there is none.
+  bool Initialize();
+
+  /// True after a successful Initialize().
+  bool IsUsable() const { return this->Usable; }
+
+  /// Why the context is (not) usable, and what it is.
+  const char* GetStatusMessage() const { return this->Status.c_str(); }
+
+  ///@{
+  /// OpenGL version of the context (0 0 before a successful Initialize()).
+  int GetOpenGLMajorVersion() const { return this->Major; }
+  int GetOpenGLMinorVersion() const { return this->Minor; }
+  int GetMaximum3DTextureSize() const { return this->Max3DTextureSize; }
+  ///@}
+
+  /// Make the context current again (after other windows rendered). False when unusable.
+  bool MakeCurrent();
+
+  /// Release the own offscreen window (a window given by the user is only dereferenced).
+  void ReleaseGraphicsResources();
+
+protected:
+  vtkCurviFlowGPUContext();
+  ~vtkCurviFlowGPUContext() override;
+
+  vtkSmartPointer<vtkRenderWindow> Window;
+  bool OwnsWindow = false;
+  bool Usable = false;
+  int Major = 0;
+  int Minor = 0;
+  int Max3DTextureSize = 0;
+  int MinimumTextureSize = 256;
+  std::string Status = "not initialized";
+
+private:
+  vtkCurviFlowGPUContext(const vtkCurviFlowGPUContext&) = delete;
+  void operator=(const vtkCurviFlowGPUContext&) = delete;
+};
+
+#endif
