@@ -38,7 +38,8 @@ void Usage()
 {
   std::cerr
     << "usage: curviflow-cspace [options]\n"
-       "  --xyz FILE --q FILE   PLOT3D grid and solution (formats auto-detected; velocity = fn 200)\n"
+       "  --xyz FILE --q FILE   PLOT3D grid and solution (formats auto-detected; velocity = fn "
+       "200)\n"
        "  --vts FILE            a vtkStructuredGrid file with point vectors\n"
        "  --array NAME          vector array to transform (default: Velocity or active vectors)\n"
        "  --block N             block of a multiblock PLOT3D file (default 0)\n"
@@ -83,7 +84,8 @@ int main(int argc, char* argv[])
   for (int i = 1; i < argc; ++i)
   {
     const std::string a = argv[i];
-    auto next = [&]() -> const char* {
+    auto next = [&]() -> const char*
+    {
       if (i + 1 >= argc)
       {
         Usage();
@@ -167,8 +169,8 @@ int main(int argc, char* argv[])
   filter->SetInputData(grid);
   if (!array.empty() || grid->GetPointData()->GetArray("Velocity"))
   {
-    filter->SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS,
-      array.empty() ? "Velocity" : array.c_str());
+    filter->SetInputArrayToProcess(
+      0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, array.empty() ? "Velocity" : array.c_str());
   }
   filter->SetSamplingFactor(factor);
   filter->SetOutputDimensions(dims);
@@ -227,8 +229,8 @@ int main(int argc, char* argv[])
     << "folded cells:         " << Count(img, "FoldedCells") << "\n"
     << "blanked nodes:        " << Count(img, "BlankedNodes") << "\n"
     << "valid texels:         " << valid << " of " << vel->GetNumberOfTuples() << "\n"
-    << "max |u| (texels/time): " << umax << "  => one-texel (CFL) step dt = "
-    << (umax > 0 ? 1.0 / umax : 0.0) << "\n";
+    << "max |u| (texels/time): " << umax
+    << "  => one-texel (CFL) step dt = " << (umax > 0 ? 1.0 / umax : 0.0) << "\n";
   if (vtkDataArray* exact = grid->GetPointData()->GetArray("ExactIndexVelocity"))
   {
     if (td[0] == gd[0] && td[1] == gd[1] && td[2] == gd[2])
@@ -244,7 +246,8 @@ int main(int argc, char* argv[])
         {
           if (sc->GetTuple1(c) == 0.0)
             continue;
-          err = std::max(err, std::abs(vel->GetComponent(n, c) / sc->GetTuple1(c) - exact->GetComponent(n, c)));
+          err = std::max(
+            err, std::abs(vel->GetComponent(n, c) / sc->GetTuple1(c) - exact->GetComponent(n, c)));
           ref = std::max(ref, std::abs(exact->GetComponent(n, c)));
         }
       }

@@ -61,7 +61,8 @@ glm::dvec3 AxisDerivative(const StructuredGrid& grid, int i, int j, int k, int a
   const bool periodic = grid.Periodic[axis] && n >= 4;
   const int ijk[3] = { i, j, k };
   // Index of the node at +offset along the axis, or -1 when outside or invalid.
-  auto neighbour = [&](int offset) -> std::int64_t {
+  auto neighbour = [&](int offset) -> std::int64_t
+  {
     int a = ijk[axis] + offset;
     if (periodic)
     {
@@ -173,7 +174,8 @@ void SymmetricEigen(const glm::dmat3& a, glm::dvec3& eigenvalues, glm::dmat3& ei
           continue;
         }
         const double theta = (s[q][q] - s[p][p]) / (2.0 * s[p][q]);
-        const double t = (theta >= 0 ? 1.0 : -1.0) / (std::abs(theta) + std::sqrt(theta * theta + 1.0));
+        const double t =
+          (theta >= 0 ? 1.0 : -1.0) / (std::abs(theta) + std::sqrt(theta * theta + 1.0));
         const double c = 1.0 / std::sqrt(t * t + 1.0), sn = t * c;
         for (int r = 0; r < 3; ++r)
         {
@@ -395,59 +397,71 @@ void CellScaledJacobianRange(
   }
   const int c[3] = { int(cell % cd[0]), int((cell / cd[0]) % cd[1]),
     int(cell / (std::int64_t(cd[0]) * cd[1])) };
+  // The cell's 8 corner positions (a flat axis repeats its only plane).
+  glm::dvec3 x[8];
+  for (int corner = 0; corner < 8; ++corner)
+  {
+    int n[3];
+    for (int a = 0; a < 3; ++a)
+    {
+      n[a] = c[a] + (grid.Dims[a] > 1 ? (corner >> a) & 1 : 0);
+    }
+    x[corner] = grid.Point(grid.NodeIndex(n[0], n[1], n[2]));
+  }
+  // Its 12 edges, 4 per axis, oriented along +axis; edge[a][q] starts at the corner whose
+  // other two offsets are the bits of q (in increasing axis order).
+  glm::dvec3 edge[3][4];
+  double len[3][4];
+  for (int a = 0; a < 3; ++a)
+  {
+    const int b = (a + 1) % 3, d = (a + 2) % 3, lo = std::min(b, d), hi = std::max(b, d);
+    for (int q = 0; q < 4; ++q)
+    {
+      const int start = ((q & 1) << lo) | (((q >> 1) & 1) << hi);
+      edge[a][q] = grid.Dims[a] > 1 ? x[start | (1 << a)] - x[start] : glm::dvec3(0.0);
+      len[a][q] = glm::length(edge[a][q]);
+    }
+  }
   minJ = std::numeric_limits<double>::max();
   maxJ = -std::numeric_limits<double>::max();
   const int nflat = grid.NumberOfFlatAxes();
+  int act[2] = { 0, 1 }, na = 0;
+  for (int a = 0; a < 3 && na < 2; ++a)
+  {
+    if (grid.Dims[a] > 1)
+    {
+      act[na++] = a;
+    }
+  }
   for (int corner = 0; corner < 8; ++corner)
   {
-    int off[3] = { corner & 1, (corner >> 1) & 1, (corner >> 2) & 1 };
     bool skip = false;
+    int q[3];
     for (int a = 0; a < 3; ++a)
     {
-      skip = skip || (grid.Dims[a] == 1 && off[a] == 1);
+      skip = skip || (grid.Dims[a] == 1 && ((corner >> a) & 1));
+      const int b = (a + 1) % 3, d = (a + 2) % 3, lo = std::min(b, d), hi = std::max(b, d);
+      q[a] = ((corner >> lo) & 1) | (((corner >> hi) & 1) << 1);
     }
     if (skip)
     {
       continue;
     }
-    glm::dvec3 e[3];
-    double len[3];
-    for (int a = 0; a < 3; ++a)
-    {
-      if (grid.Dims[a] == 1)
-      {
-        e[a] = glm::dvec3(0.0);
-        len[a] = 1.0;
-        continue;
-      }
-      int lo[3] = { c[0] + off[0], c[1] + off[1], c[2] + off[2] };
-      int hi[3] = { lo[0], lo[1], lo[2] };
-      lo[a] = c[a];
-      hi[a] = c[a] + 1;
-      e[a] = grid.Point(grid.NodeIndex(hi[0], hi[1], hi[2])) -
-        grid.Point(grid.NodeIndex(lo[0], lo[1], lo[2]));
-      len[a] = glm::length(e[a]);
-    }
     double scaled = 1.0;
     if (nflat == 0)
     {
-      const double l = len[0] * len[1] * len[2];
-      scaled = l > 0.0 ? glm::dot(e[0], glm::cross(e[1], e[2])) / l : 0.0;
+      const double l = len[0][q[0]] * len[1][q[1]] * len[2][q[2]];
+      scaled =
+        l > 0.0 ? glm::dot(edge[0][q[0]], glm::cross(edge[1][q[1]], edge[2][q[2]])) / l : 0.0;
     }
     else if (nflat == 1)
     {
-      int act[2], na = 0;
-      for (int a = 0; a < 3; ++a)
-      {
-        if (grid.Dims[a] > 1)
-        {
-          act[na++] = a;
-        }
-      }
-      const double l = len[act[0]] * len[act[1]];
+      const glm::dvec3& ea = edge[act[0]][q[act[0]]];
+      const glm::dvec3& eb = edge[act[1]][q[act[1]]];
+      const double l = len[act[0]][q[act[0]]] * len[act[1]][q[act[1]]];
       // Sign convention: (e_a x e_b) . n for the active axes in cyclic order of the flat one.
       const bool cyclic = (act[0] + 1) % 3 == act[1];
-      const glm::dvec3 cr = cyclic ? glm::cross(e[act[0]], e[act[1]]) : glm::cross(e[act[1]], e[act[0]]);
+      const glm::dvec3 cr = cyclic ? glm::cross(ea, eb) : glm::cross(eb, ea);
       scaled = l > 0.0 ? glm::dot(cr, grid.FlatNormal) / l : 0.0;
     }
     minJ = std::min(minJ, scaled);
@@ -545,11 +559,11 @@ void ResampleTexels(const StructuredGrid& grid, const NodeField& nodes,
   }
 }
 
-template CURVIFLOWFILTERS_EXPORT void ResampleTexels<float>(const StructuredGrid&,
-  const NodeField&, const std::uint8_t*, const TextureAxis[3], std::int64_t, std::int64_t,
-  float*, float*, float*, std::uint8_t*, std::uint8_t*);
+template CURVIFLOWFILTERS_EXPORT void ResampleTexels<float>(const StructuredGrid&, const NodeField&,
+  const std::uint8_t*, const TextureAxis[3], std::int64_t, std::int64_t, float*, float*, float*,
+  std::uint8_t*, std::uint8_t*);
 template CURVIFLOWFILTERS_EXPORT void ResampleTexels<double>(const StructuredGrid&,
-  const NodeField&, const std::uint8_t*, const TextureAxis[3], std::int64_t, std::int64_t,
-  double*, double*, double*, std::uint8_t*, std::uint8_t*);
+  const NodeField&, const std::uint8_t*, const TextureAxis[3], std::int64_t, std::int64_t, double*,
+  double*, double*, std::uint8_t*, std::uint8_t*);
 
 } // namespace curviflow

@@ -200,9 +200,8 @@ CURVIFLOWFILTERS_EXPORT void CellScaledJacobianRange(
  * opposite sign beyond @p tolerance, degenerate when one is within @p tolerance of zero.
  * ORs CellFlag bits into @p cellFlags.
  */
-CURVIFLOWFILTERS_EXPORT void ClassifyCells(const double* minJ, const double* maxJ,
-  int orientation, double tolerance, std::int64_t begin, std::int64_t end,
-  std::uint8_t* cellFlags);
+CURVIFLOWFILTERS_EXPORT void ClassifyCells(const double* minJ, const double* maxJ, int orientation,
+  double tolerance, std::int64_t begin, std::int64_t end, std::uint8_t* cellFlags);
 
 /**
  * Resample the node field onto texels [begin, end) of a texture with axes @p axes, trilinear
@@ -216,11 +215,11 @@ void ResampleTexels(const StructuredGrid& grid, const NodeField& nodes,
   Real* velocity, Real* det, Real* rcond, std::uint8_t* valid, std::uint8_t* flags);
 
 extern template CURVIFLOWFILTERS_EXPORT void ResampleTexels<float>(const StructuredGrid&,
-  const NodeField&, const std::uint8_t*, const TextureAxis[3], std::int64_t, std::int64_t,
-  float*, float*, float*, std::uint8_t*, std::uint8_t*);
+  const NodeField&, const std::uint8_t*, const TextureAxis[3], std::int64_t, std::int64_t, float*,
+  float*, float*, std::uint8_t*, std::uint8_t*);
 extern template CURVIFLOWFILTERS_EXPORT void ResampleTexels<double>(const StructuredGrid&,
-  const NodeField&, const std::uint8_t*, const TextureAxis[3], std::int64_t, std::int64_t,
-  double*, double*, double*, std::uint8_t*, std::uint8_t*);
+  const NodeField&, const std::uint8_t*, const TextureAxis[3], std::int64_t, std::int64_t, double*,
+  double*, double*, std::uint8_t*, std::uint8_t*);
 
 } // namespace curviflow
 

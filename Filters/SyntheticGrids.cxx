@@ -17,8 +17,8 @@ glm::dmat3 AffineMatrix(SyntheticCase c)
 {
   if (c == SyntheticCase::Sheared)
   {
-    return glm::dmat3(glm::dvec3(0.1, 0.0, 0.0), glm::dvec3(0.6, 0.2, 0.0),
-      glm::dvec3(0.15, 0.9, 0.05));
+    return glm::dmat3(
+      glm::dvec3(0.1, 0.0, 0.0), glm::dvec3(0.6, 0.2, 0.0), glm::dvec3(0.15, 0.9, 0.05));
   }
   // A rotation about a skew axis times an anisotropic scaling, plus a little shear.
   const glm::dvec3 axis = glm::normalize(glm::dvec3(1.0, 2.0, 3.0));
@@ -30,14 +30,14 @@ glm::dmat3 AffineMatrix(SyntheticCase c)
     e[i] = 1.0;
     r[i] = e * cs + glm::cross(axis, e) * sn + axis * glm::dot(axis, e) * (1.0 - cs);
   }
-  const glm::dmat3 s(glm::dvec3(0.5, 0.0, 0.0), glm::dvec3(0.1, 0.35, 0.0),
-    glm::dvec3(0.0, -0.05, 0.8));
+  const glm::dmat3 s(
+    glm::dvec3(0.5, 0.0, 0.0), glm::dvec3(0.1, 0.35, 0.0), glm::dvec3(0.0, -0.05, 0.8));
   return r * s;
 }
 
 const glm::dvec3 AffineOffset(0.3, -0.2, 0.5);
-const glm::dmat3 LinearFlowMatrix(glm::dvec3(0.1, -0.3, 0.2), glm::dvec3(0.5, 0.05, -0.1),
-  glm::dvec3(-0.2, 0.4, -0.15));
+const glm::dmat3 LinearFlowMatrix(
+  glm::dvec3(0.1, -0.3, 0.2), glm::dvec3(0.5, 0.05, -0.1), glm::dvec3(-0.2, 0.4, -0.15));
 const glm::dvec3 FlowConstant(1.0, 0.5, -0.25);
 
 void Put(std::vector<double>& a, std::size_t n, const glm::dvec3& v)
@@ -113,11 +113,13 @@ SyntheticGridData GenerateSyntheticGrid(const SyntheticParameters& p)
   }
   const bool polar = p.Case == SyntheticCase::Cylinder || p.Case == SyntheticCase::PaperCylinder ||
     p.Case == SyntheticCase::PotentialCylinder;
-  const bool withAxis = p.Case == SyntheticCase::PaperCylinder ||
-    (p.Case == SyntheticCase::Cylinder && p.IncludeAxis);
-  const double sector = (p.Case == SyntheticCase::PaperCylinder ? 360.0 : p.SectorAngle) * Pi / 180.0;
+  const bool withAxis =
+    p.Case == SyntheticCase::PaperCylinder || (p.Case == SyntheticCase::Cylinder && p.IncludeAxis);
+  const double sector =
+    (p.Case == SyntheticCase::PaperCylinder ? 360.0 : p.SectorAngle) * Pi / 180.0;
   const double r0 = withAxis ? 0.0 : p.InnerRadius;
-  if (polar && (!(r0 >= 0.0) || !(p.OuterRadius > r0) || !(sector > 0.0) || sector > 2.0 * Pi + 1e-12))
+  if (polar &&
+    (!(r0 >= 0.0) || !(p.OuterRadius > r0) || !(sector > 0.0) || sector > 2.0 * Pi + 1e-12))
   {
     out.Error = "need 0 <= InnerRadius < OuterRadius and 0 < SectorAngle <= 360";
     return out;
@@ -148,12 +150,10 @@ SyntheticGridData GenerateSyntheticGrid(const SyntheticParameters& p)
   const double blDx = 1.0 / std::max(ni - 1, 1);
   const double blH0 = blDx / p.AspectRatio;
   const double blQ = StretchingRatio(blH0, std::max(nj - 1, 1), p.Height);
-  auto blY = [&](double eta) {
-    return blQ == 1.0 ? blH0 * eta : blH0 * (std::pow(blQ, eta) - 1.0) / (blQ - 1.0);
-  };
-  auto blDyDeta = [&](double eta) {
-    return blQ == 1.0 ? blH0 : blH0 * std::log(blQ) * std::pow(blQ, eta) / (blQ - 1.0);
-  };
+  auto blY = [&](double eta)
+  { return blQ == 1.0 ? blH0 * eta : blH0 * (std::pow(blQ, eta) - 1.0) / (blQ - 1.0); };
+  auto blDyDeta = [&](double eta)
+  { return blQ == 1.0 ? blH0 : blH0 * std::log(blQ) * std::pow(blQ, eta) / (blQ - 1.0); };
   const double blDelta = blY(0.25 * (nj - 1));
 
   const glm::dmat3 A = AffineMatrix(p.Case);

@@ -3,6 +3,7 @@
 
 #include "CSpaceTransformKernel.h"
 
+#include "vtkCellData.h"
 #include "vtkDataObjectTreeIterator.h"
 #include "vtkDataSetAttributes.h"
 #include "vtkDoubleArray.h"
@@ -17,7 +18,6 @@
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"
 #include "vtkPointData.h"
-#include "vtkCellData.h"
 #include "vtkPoints.h"
 #include "vtkSMPTools.h"
 #include "vtkSmartPointer.h"
@@ -296,9 +296,8 @@ bool vtkCToCSpaceResample::TransformGrid(
   vtkIdType blanked = 0, sanitised = 0, hiddenCells = 0;
   if (this->UseBlanking)
   {
-    vtkDataArray* iblank = this->BlankingArrayName
-      ? input->GetPointData()->GetArray(this->BlankingArrayName)
-      : nullptr;
+    vtkDataArray* iblank =
+      this->BlankingArrayName ? input->GetPointData()->GetArray(this->BlankingArrayName) : nullptr;
     vtkUnsignedCharArray* ghosts = input->GetPointGhostArray();
     for (vtkIdType n = 0; n < numNodes; ++n)
     {
@@ -318,8 +317,9 @@ bool vtkCToCSpaceResample::TransformGrid(
     {
       if (!this->SanitizeNonFiniteVectors)
       {
-        vtkErrorMacro("Node " << n << " has a non-finite velocity; enable "
-                                      "SanitizeNonFiniteVectors to treat such nodes as holes.");
+        vtkErrorMacro("Node " << n
+                              << " has a non-finite velocity; enable "
+                                 "SanitizeNonFiniteVectors to treat such nodes as holes.");
         return false;
       }
       nodeFlags[n] |= NodeSanitised;
@@ -348,7 +348,8 @@ bool vtkCToCSpaceResample::TransformGrid(
   const double wN = double(numNodes), wC = double(numCells), wT = double(numTexels);
   const double wSum = wN + wC + wT;
   auto stage = [&](vtkIdType count, double from, double to,
-                 const std::function<void(vtkIdType, vtkIdType)>& work) {
+                 const std::function<void(vtkIdType, vtkIdType)>& work)
+  {
     const vtkIdType chunks = std::max<vtkIdType>(1, std::min<vtkIdType>(count, 20));
     for (vtkIdType c = 0; c < chunks; ++c)
     {
@@ -366,9 +367,8 @@ bool vtkCToCSpaceResample::TransformGrid(
   NodeField nodes;
   nodes.Resize(numNodes);
   const double tol = this->SingularityTolerance;
-  if (!stage(numNodes, 0.0, wN / wSum, [&](vtkIdType b, vtkIdType e) {
-        TransformNodes(grid, velocity.data(), tol, b, e, nodes);
-      }))
+  if (!stage(numNodes, 0.0, wN / wSum,
+        [&](vtkIdType b, vtkIdType e) { TransformNodes(grid, velocity.data(), tol, b, e, nodes); }))
   {
     vtkErrorMacro("Aborted.");
     return false;
@@ -377,12 +377,14 @@ bool vtkCToCSpaceResample::TransformGrid(
   // Cells: scaled corner Jacobians, orientation by majority, classification, hidden cells.
   std::vector<double> minJ(numCells), maxJ(numCells);
   std::vector<std::uint8_t> cellFlags(numCells, 0);
-  stage(numCells, wN / wSum, (wN + 0.5 * wC) / wSum, [&](vtkIdType b, vtkIdType e) {
-    for (vtkIdType c = b; c < e; ++c)
+  stage(numCells, wN / wSum, (wN + 0.5 * wC) / wSum,
+    [&](vtkIdType b, vtkIdType e)
     {
-      CellScaledJacobianRange(grid, c, minJ[c], maxJ[c]);
-    }
-  });
+      for (vtkIdType c = b; c < e; ++c)
+      {
+        CellScaledJacobianRange(grid, c, minJ[c], maxJ[c]);
+      }
+    });
   vtkIdType positive = 0, negative = 0;
   for (vtkIdType c = 0; c < numCells; ++c)
   {
@@ -391,9 +393,9 @@ bool vtkCToCSpaceResample::TransformGrid(
   }
   const int orientation = positive >= negative ? 1 : -1;
   const double ctol = this->DegenerateCellTolerance;
-  stage(numCells, (wN + 0.5 * wC) / wSum, (wN + wC) / wSum, [&](vtkIdType b, vtkIdType e) {
-    ClassifyCells(minJ.data(), maxJ.data(), orientation, ctol, b, e, cellFlags.data());
-  });
+  stage(numCells, (wN + 0.5 * wC) / wSum, (wN + wC) / wSum,
+    [&](vtkIdType b, vtkIdType e)
+    { ClassifyCells(minJ.data(), maxJ.data(), orientation, ctol, b, e, cellFlags.data()); });
   vtkUnsignedCharArray* cellGhosts = input->GetCellGhostArray();
   if (this->UseBlanking && cellGhosts && cellGhosts->GetNumberOfTuples() == numCells)
   {
@@ -451,20 +453,23 @@ bool vtkCToCSpaceResample::TransformGrid(
   std::uint8_t* pm = valid->GetPointer(0);
   std::uint8_t* pf = flags->GetPointer(0);
   const std::uint8_t* cf = cellFlags.data();
-  const bool ok = stage(numTexels, (wN + wC) / wSum, 1.0, [&](vtkIdType b, vtkIdType e) {
-    if (dbl)
+  const bool ok = stage(numTexels, (wN + wC) / wSum, 1.0,
+    [&](vtkIdType b, vtkIdType e)
     {
-      ResampleTexels<double>(grid, nodes, cf, axes, b, e,
-        static_cast<double*>(vel->GetVoidPointer(0)), static_cast<double*>(det->GetVoidPointer(0)),
-        static_cast<double*>(rcond->GetVoidPointer(0)), pm, pf);
-    }
-    else
-    {
-      ResampleTexels<float>(grid, nodes, cf, axes, b, e,
-        static_cast<float*>(vel->GetVoidPointer(0)), static_cast<float*>(det->GetVoidPointer(0)),
-        static_cast<float*>(rcond->GetVoidPointer(0)), pm, pf);
-    }
-  });
+      if (dbl)
+      {
+        ResampleTexels<double>(grid, nodes, cf, axes, b, e,
+          static_cast<double*>(vel->GetVoidPointer(0)),
+          static_cast<double*>(det->GetVoidPointer(0)),
+          static_cast<double*>(rcond->GetVoidPointer(0)), pm, pf);
+      }
+      else
+      {
+        ResampleTexels<float>(grid, nodes, cf, axes, b, e,
+          static_cast<float*>(vel->GetVoidPointer(0)), static_cast<float*>(det->GetVoidPointer(0)),
+          static_cast<float*>(rcond->GetVoidPointer(0)), pm, pf);
+      }
+    });
   if (!ok)
   {
     vtkErrorMacro("Aborted.");
@@ -524,8 +529,9 @@ void vtkCToCSpaceResample::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "PeriodicAxes: " << this->PeriodicAxes[0] << " " << this->PeriodicAxes[1] << " "
      << this->PeriodicAxes[2] << "\n";
   os << indent << "UseBlanking: " << this->UseBlanking << "\n";
-  os << indent << "BlankingArrayName: "
-     << (this->BlankingArrayName ? this->BlankingArrayName : "(none)") << "\n";
+  os << indent
+     << "BlankingArrayName: " << (this->BlankingArrayName ? this->BlankingArrayName : "(none)")
+     << "\n";
   os << indent << "SanitizeNonFiniteVectors: " << this->SanitizeNonFiniteVectors << "\n";
   os << indent << "OutputPrecision: " << this->OutputPrecision << "\n";
   os << indent << "MaximumOutputMemory: " << this->MaximumOutputMemory << " MiB\n";

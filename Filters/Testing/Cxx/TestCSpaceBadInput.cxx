@@ -80,9 +80,9 @@ int TestCSpaceBadInput(int, char*[])
   CF_CHECK(FailsWith(g, "No point vector array"));
   // A named array that does not exist.
   g = Grid();
-  CF_CHECK(FailsWith(g, "No point vector array", [](vtkCToCSpaceResample* f) {
-    f->SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, "Missing");
-  }));
+  CF_CHECK(FailsWith(g, "No point vector array",
+    [](vtkCToCSpaceResample* f)
+    { f->SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, "Missing"); }));
   // A scalar array where vectors are needed.
   g = Grid();
   vtkNew<vtkFloatArray> scalar;
@@ -90,9 +90,9 @@ int TestCSpaceBadInput(int, char*[])
   scalar->SetNumberOfTuples(g->GetNumberOfPoints());
   scalar->FillValue(1.0f);
   g->GetPointData()->AddArray(scalar);
-  CF_CHECK(FailsWith(g, "is not a point vector array", [](vtkCToCSpaceResample* f) {
-    f->SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, "Pressure");
-  }));
+  CF_CHECK(FailsWith(g, "is not a point vector array",
+    [](vtkCToCSpaceResample* f)
+    { f->SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, "Pressure"); }));
 
   // Fewer than two nodes along every axis; an empty grid.
   vtkNew<vtkStructuredGrid> single;
@@ -141,12 +141,13 @@ int TestCSpaceBadInput(int, char*[])
 
   // An output that would not fit: a size guard with a clear message, before allocating.
   g = Grid();
-  CF_CHECK(FailsWith(g, "more than MaximumOutputMemory", [](vtkCToCSpaceResample* f) {
-    f->SetOutputDimensions(100000, 100000, 100000);
-  }));
-  CF_CHECK(FailsWith(g, "more than MaximumOutputMemory", [](vtkCToCSpaceResample* f) {
-    f->SetSamplingFactor(1000.0);
-    f->SetMaximumOutputMemory(1.0);
-  }));
+  CF_CHECK(FailsWith(g, "more than MaximumOutputMemory",
+    [](vtkCToCSpaceResample* f) { f->SetOutputDimensions(100000, 100000, 100000); }));
+  CF_CHECK(FailsWith(g, "more than MaximumOutputMemory",
+    [](vtkCToCSpaceResample* f)
+    {
+      f->SetSamplingFactor(1000.0);
+      f->SetMaximumOutputMemory(1.0);
+    }));
   return EXIT_SUCCESS;
 }

@@ -143,7 +143,8 @@ int TestCSpaceDegenerate(int, char*[])
         const double e = exact->GetComponent(n, a);
         if (std::abs(e) > 1e-12)
         {
-          worst = std::max(worst, std::abs(vel->GetComponent(n, a) / scale->GetTuple1(a) - e) / std::abs(e));
+          worst = std::max(
+            worst, std::abs(vel->GetComponent(n, a) / scale->GetTuple1(a) - e) / std::abs(e));
         }
       }
     }

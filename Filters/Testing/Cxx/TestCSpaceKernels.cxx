@@ -9,8 +9,8 @@ using namespace curviflow;
 
 namespace
 {
-StructuredGrid MakeGrid(const int dims[3], std::vector<double>& pts,
-  glm::dvec3 (*map)(double, double, double))
+StructuredGrid MakeGrid(
+  const int dims[3], std::vector<double>& pts, glm::dvec3 (*map)(double, double, double))
 {
   pts.resize(3 * std::size_t(dims[0]) * dims[1] * dims[2]);
   std::size_t n = 0;
@@ -115,10 +115,12 @@ int TestCSpaceKernels(int, char*[])
   // Periodic detection: a closed ring along j, not along i or k.
   const int rdims[3] = { 4, 9, 4 };
   std::vector<double> rpts;
-  StructuredGrid ring = MakeGrid(rdims, rpts, [](double i, double j, double k) {
-    const double th = j * 2.0 * 3.14159265358979323846 / 8.0;
-    return glm::dvec3((1 + i) * std::cos(th), (1 + i) * std::sin(th), k);
-  });
+  StructuredGrid ring = MakeGrid(rdims, rpts,
+    [](double i, double j, double k)
+    {
+      const double th = j * 2.0 * 3.14159265358979323846 / 8.0;
+      return glm::dvec3((1 + i) * std::cos(th), (1 + i) * std::sin(th), k);
+    });
   CF_CHECK(!DetectPeriodicAxis(ring, 0, 1e-6));
   CF_CHECK(DetectPeriodicAxis(ring, 1, 1e-6));
   CF_CHECK(!DetectPeriodicAxis(ring, 2, 1e-6));
@@ -131,9 +133,8 @@ int TestCSpaceKernels(int, char*[])
   // Cell classification: a left-handed grid is not folded.
   const int cdims[3] = { 3, 3, 3 };
   std::vector<double> cpts;
-  StructuredGrid mirror = MakeGrid(cdims, cpts, [](double i, double j, double k) {
-    return glm::dvec3(-i, j, k);
-  });
+  StructuredGrid mirror =
+    MakeGrid(cdims, cpts, [](double i, double j, double k) { return glm::dvec3(-i, j, k); });
   double lo, hi;
   CellScaledJacobianRange(mirror, 0, lo, hi);
   CF_CHECK(std::abs(lo + 1.0) < 1e-15 && std::abs(hi + 1.0) < 1e-15);

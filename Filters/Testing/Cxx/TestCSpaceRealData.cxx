@@ -97,7 +97,9 @@ int TestCSpaceRealData(int, char*[])
   CF_CHECK(cftest::FieldCount(img, "FoldedCells") == 0);
   CF_CHECK(cftest::FieldCount(img, "BlankedNodes") == 0);
   CF_CHECK(cftest::FieldCount(img, "GridOrientation") == 1);
-  CF_CHECK(cftest::PeriodicAxis(img, 0) + cftest::PeriodicAxis(img, 1) + cftest::PeriodicAxis(img, 2) == 0);
+  CF_CHECK(
+    cftest::PeriodicAxis(img, 0) + cftest::PeriodicAxis(img, 1) + cftest::PeriodicAxis(img, 2) ==
+    0);
   // Texels == nodes; a texel belongs to cell floor(xi) (clamped to the last cell), so the 39
   // junction cells (i = 0..38, j = 0, k = 0) hold the 40 texels i = 0..39, j = 0, k = 0.
   CF_CHECK_MSG(CountCellFlag(img, 8) == 40, CountCellFlag(img, 8));
@@ -105,7 +107,8 @@ int TestCSpaceRealData(int, char*[])
   // The paper's texture size.
   f->PowerOfTwoOn();
   f->Update();
-  vtkImageData::SafeDownCast(vtkMultiBlockDataSet::SafeDownCast(f->GetOutputDataObject(0))->GetBlock(0))
+  vtkImageData::SafeDownCast(
+    vtkMultiBlockDataSet::SafeDownCast(f->GetOutputDataObject(0))->GetBlock(0))
     ->GetDimensions(dims);
   CF_CHECK(dims[0] == 64 && dims[1] == 32 && dims[2] == 32);
   f->PowerOfTwoOff();
@@ -123,10 +126,12 @@ int TestCSpaceRealData(int, char*[])
     // Texel (39.5, 0.5, 0.5) lies in cell (39,0,0): oversample by 2 to land inside cells.
     fc->SetSamplingFactor(2.0);
     fc->Update();
-    img = vtkImageData::SafeDownCast(vtkMultiBlockDataSet::SafeDownCast(fc->GetOutputDataObject(0))->GetBlock(0));
+    img = vtkImageData::SafeDownCast(
+      vtkMultiBlockDataSet::SafeDownCast(fc->GetOutputDataObject(0))->GetBlock(0));
     img->GetDimensions(dims);
     vtkDataArray* flags = img->GetPointData()->GetArray("QualityFlags");
-    auto at = [&](int i, int j, int k) { return int(flags->GetTuple1((vtkIdType(k) * dims[1] + j) * dims[0] + i)); };
+    auto at = [&](int i, int j, int k)
+    { return int(flags->GetTuple1((vtkIdType(k) * dims[1] + j) * dims[0] + i)); };
     CF_CHECK(at(79, 1, 1) & 4);
     CF_CHECK(at(79, 63, 1) & 4);
     CF_CHECK(!(at(77, 1, 1) & 4) && !(at(79, 3, 1) & 4) && !(at(79, 1, 3) & 4));
@@ -157,7 +162,8 @@ int TestCSpaceRealData(int, char*[])
         for (int c = 0; c < 3; ++c)
         {
           const double a = vel->GetComponent((vtkIdType(k) * dims[1]) * dims[0] + i, c);
-          const double b = vel->GetComponent((vtkIdType(k) * dims[1] + dims[1] - 1) * dims[0] + i, c);
+          const double b =
+            vel->GetComponent((vtkIdType(k) * dims[1] + dims[1] - 1) * dims[0] + i, c);
           worst = std::max(worst, std::abs(a - b));
           vmax = std::max(vmax, std::abs(a));
         }
@@ -181,8 +187,8 @@ int TestCSpaceRealData(int, char*[])
   }
 
   // --- Two-block blunt fin: multiblock output; the blocks agree with the single-block fin.
-  auto multi = Reader(dir + "/bluntfin_multiblock/multi-bin.xyz",
-    dir + "/bluntfin_multiblock/multi-bin.q", true);
+  auto multi = Reader(
+    dir + "/bluntfin_multiblock/multi-bin.xyz", dir + "/bluntfin_multiblock/multi-bin.q", true);
   vtkNew<vtkCToCSpaceResample> fm;
   fm->SetInputConnection(multi->GetOutputPort());
   fm->SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, "Velocity");
@@ -192,8 +198,8 @@ int TestCSpaceRealData(int, char*[])
   CF_CHECK(mbOut && mbOut->GetNumberOfBlocks() == 2);
   f->SetOutputPrecision(vtkAlgorithm::DOUBLE_PRECISION);
   f->Update();
-  vtkImageData* full =
-    vtkImageData::SafeDownCast(vtkMultiBlockDataSet::SafeDownCast(f->GetOutputDataObject(0))->GetBlock(0));
+  vtkImageData* full = vtkImageData::SafeDownCast(
+    vtkMultiBlockDataSet::SafeDownCast(f->GetOutputDataObject(0))->GetBlock(0));
   auto fullGrid = vtkStructuredGrid::SafeDownCast(bfGrid);
   const int jk[12] = { 0, 3, 6, 9, 12, 15, 18, 21, 24, 27, 30, 31 };
   const int iBlock[2][8] = { { 0, 3, 6, 9, 12, 15, 18, 20 }, { 20, 23, 26, 29, 32, 35, 38, 39 } };
@@ -221,7 +227,8 @@ int TestCSpaceRealData(int, char*[])
           double xb[3], xf[3];
           blockGrid->GetPoint(nb, xb);
           fullGrid->GetPoint(nf, xf);
-          CF_CHECK(std::abs(xb[0] - xf[0]) + std::abs(xb[1] - xf[1]) + std::abs(xb[2] - xf[2]) < 1e-5);
+          CF_CHECK(
+            std::abs(xb[0] - xf[0]) + std::abs(xb[1] - xf[1]) + std::abs(xb[2] - xf[2]) < 1e-5);
           double d2 = 0.0, n2 = 0.0;
           for (int q = 0; q < 3; ++q)
           {

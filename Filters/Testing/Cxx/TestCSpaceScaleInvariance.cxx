@@ -40,8 +40,8 @@ int TestCSpaceScaleInvariance(int, char*[])
         }
       }
       worst /= vmax;
-      std::cout << src->GetCaseAsString() << " scale " << scale << ": relative difference "
-                << worst << std::endl;
+      std::cout << src->GetCaseAsString() << " scale " << scale << ": relative difference " << worst
+                << std::endl;
       CF_CHECK_MSG(worst <= 1e-9, src->GetCaseAsString() << " scale " << scale << ": " << worst);
       for (const char* name : { "QualityFlags", "ValidMask" })
       {

@@ -16,7 +16,7 @@
   {                                                                                                \
     if (!(cond))                                                                                   \
     {                                                                                              \
-      std::cerr << __FILE__ << ":" << __LINE__ << ": check failed: " #cond << std::endl;          \
+      std::cerr << __FILE__ << ":" << __LINE__ << ": check failed: " #cond << std::endl;           \
       return EXIT_FAILURE;                                                                         \
     }                                                                                              \
   } while (0)
