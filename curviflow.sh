@@ -24,8 +24,9 @@ install_packages() {
 }
 
 build_project() {
-  cmake -S "$here" -B "$build" -DCMAKE_BUILD_TYPE=Release >"$build.configure.log" 2>&1 ||
-    { cat "$build.configure.log"; exit 1; }
+  mkdir -p "$build"
+  cmake -S "$here" -B "$build" -DCMAKE_BUILD_TYPE=Release >"$build/configure.log" 2>&1 ||
+    { cat "$build/configure.log"; exit 1; }
   cmake --build "$build" -j "$(nproc)"
 }
 
