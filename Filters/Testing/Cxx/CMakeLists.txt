@@ -14,3 +14,4 @@ target_compile_definitions(CurviFlowFiltersCxxTests PRIVATE
   "CURVIFLOW_DATA_DIR=\"${CURVIFLOW_DATA_DIR}\"")
 # Real-data checks skip (exit 125) when ../shared/data is absent.
 set_tests_properties("CurviFlow::FiltersCxx-TestCSpaceRealData" PROPERTIES SKIP_RETURN_CODE 125)
+target_include_directories(CurviFlowFiltersCxxTests PRIVATE "${PROJECT_SOURCE_DIR}/Testing/Include")

@@ -3,6 +3,8 @@
 #ifndef CSpaceTestUtilities_h
 #define CSpaceTestUtilities_h
 
+#include "CurviFlowTestMacros.h"
+
 #include "vtkAlgorithm.h"
 #include "vtkDataArray.h"
 #include "vtkExecutive.h"
@@ -16,27 +18,6 @@
 #include <iostream>
 #include <string>
 #include <sys/stat.h>
-
-#define CF_CHECK(cond)                                                                             \
-  do                                                                                               \
-  {                                                                                                \
-    if (!(cond))                                                                                   \
-    {                                                                                              \
-      std::cerr << __FILE__ << ":" << __LINE__ << ": check failed: " #cond << std::endl;           \
-      return EXIT_FAILURE;                                                                         \
-    }                                                                                              \
-  } while (0)
-
-#define CF_CHECK_MSG(cond, msg)                                                                    \
-  do                                                                                               \
-  {                                                                                                \
-    if (!(cond))                                                                                   \
-    {                                                                                              \
-      std::cerr << __FILE__ << ":" << __LINE__ << ": check failed: " #cond << ": " << msg          \
-                << std::endl;                                                                      \
-      return EXIT_FAILURE;                                                                         \
-    }                                                                                              \
-  } while (0)
 
 namespace cftest
 {

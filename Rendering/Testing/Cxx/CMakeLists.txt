@@ -3,3 +3,4 @@ vtk_add_test_cxx(CurviFlowRenderingCxxTests tests
   TestGPUContext.cxx)
 vtk_test_cxx_executable(CurviFlowRenderingCxxTests tests
   RENDERING_FACTORY DISABLE_FLOATING_POINT_EXCEPTIONS)
+target_include_directories(CurviFlowRenderingCxxTests PRIVATE "${PROJECT_SOURCE_DIR}/Testing/Include")

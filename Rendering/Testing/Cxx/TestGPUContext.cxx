@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // vtkCurviFlowGPUContext: an offscreen context of its own, a context borrowed from a user's
 // render window, and a clean refusal (no abort) when no display can be reached.
+#include "CurviFlowTestMacros.h"
 #include "vtkCurviFlowGPUContext.h"
 
 #include "vtkNew.h"
@@ -10,16 +11,6 @@
 #include <cstdlib>
 #include <iostream>
 #include <string>
-
-#define CF_CHECK(cond)                                                                             \
-  do                                                                                               \
-  {                                                                                                \
-    if (!(cond))                                                                                   \
-    {                                                                                              \
-      std::cerr << __FILE__ << ":" << __LINE__ << ": check failed: " #cond << std::endl;           \
-      return EXIT_FAILURE;                                                                         \
-    }                                                                                              \
-  } while (0)
 
 int TestGPUContext(int, char*[])
 {
