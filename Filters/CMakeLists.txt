@@ -5,10 +5,12 @@ set(classes
 # Numerical kernels: plain C++ over arrays (no pipeline code), not wrapped for Python.
 set(kernel_sources
   CSpaceTransformKernel.cxx
-  SyntheticGrids.cxx)
+  SyntheticGrids.cxx
+  TextureAdvectionKernel.cxx)
 set(kernel_headers
   CSpaceTransformKernel.h
-  SyntheticGrids.h)
+  SyntheticGrids.h
+  TextureAdvectionKernel.h)
 
 vtk_module_add_module(CurviFlow::Filters
   CLASSES ${classes}

@@ -7,7 +7,8 @@ vtk_add_test_cxx(CurviFlowFiltersCxxTests tests
   TestCSpaceScaleInvariance.cxx
   TestCSpaceBadInput.cxx
   TestCSpaceRealData.cxx
-  TestCSpacePipeline.cxx)
+  TestCSpacePipeline.cxx
+  TestTextureAdvectionKernel.cxx)
 vtk_test_cxx_executable(CurviFlowFiltersCxxTests tests
   DISABLE_FLOATING_POINT_EXCEPTIONS)
 target_compile_definitions(CurviFlowFiltersCxxTests PRIVATE

@@ -1,0 +1,281 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "TextureAdvectionKernel.h"
+
+#include <glm/gtc/packing.hpp>
+
+#include <algorithm>
+#include <cmath>
+
+namespace curviflow
+{
+
+bool CanonicalPosition(const AdvectionField& f, glm::dvec3& p)
+{
+  for (int a = 0; a < 3; ++a)
+  {
+    const int t = f.Dims[a];
+    if (t <= 1)
+    {
+      p[a] = 0.0;
+      continue;
+    }
+    const double last = double(t - 1);
+    if (f.Periodic[a])
+    {
+      p[a] = std::fmod(p[a], last);
+      if (p[a] < 0.0)
+      {
+        p[a] += last;
+      }
+      if (p[a] >= last) // fmod round-off
+      {
+        p[a] = 0.0;
+      }
+      continue;
+    }
+    // Slack for round-off of traces ending exactly on a face: float32 velocities carry a
+    // relative error of ~1e-7, so 1e-4 texel covers any texture size up to 2^20 texels.
+    const double slack = 1e-4;
+    if (!(p[a] >= -slack && p[a] <= last + slack))
+    {
+      return false;
+    }
+    p[a] = std::min(std::max(p[a], 0.0), last);
+  }
+  return true;
+}
+
+namespace
+{
+/// Cell and weights of a canonical position along each axis.
+struct Stencil
+{
+  int C[3];
+  double W[3];
+  Stencil(const AdvectionField& f, const glm::dvec3& p)
+  {
+    for (int a = 0; a < 3; ++a)
+    {
+      if (f.Dims[a] <= 1)
+      {
+        C[a] = 0;
+        W[a] = 0.0;
+        continue;
+      }
+      C[a] = std::min(int(std::floor(p[a])), f.Dims[a] - 2);
+      W[a] = p[a] - C[a];
+    }
+  }
+  /// Weight and texel index of corner @p corner; weight 0 for corners off a flat axis.
+  double Corner(const AdvectionField& f, int corner, std::int64_t& index) const
+  {
+    double w = 1.0;
+    int n[3];
+    for (int a = 0; a < 3; ++a)
+    {
+      const int o = (corner >> a) & 1;
+      if (f.Dims[a] <= 1 && o)
+      {
+        return 0.0;
+      }
+      w *= o ? W[a] : 1.0 - W[a];
+      n[a] = C[a] + o;
+    }
+    index = f.Index(n[0], n[1], n[2]);
+    return w;
+  }
+};
+}
+
+double SampleScalar(const AdvectionField& f, const float* values, const glm::dvec3& p, bool& valid)
+{
+  const Stencil s(f, p);
+  double v = 0.0;
+  valid = true;
+  for (int corner = 0; corner < 8; ++corner)
+  {
+    std::int64_t idx;
+    const double w = s.Corner(f, corner, idx);
+    if (w == 0.0)
+    {
+      continue;
+    }
+    if (f.Valid && !f.Valid[idx])
+    {
+      valid = false;
+    }
+    v += w * values[idx];
+  }
+  return v;
+}
+
+glm::dvec3 SampleVelocity(const AdvectionField& f, const glm::dvec3& p)
+{
+  const Stencil s(f, p);
+  glm::dvec3 u(0.0);
+  for (int corner = 0; corner < 8; ++corner)
+  {
+    std::int64_t idx;
+    const double w = s.Corner(f, corner, idx);
+    if (w == 0.0)
+    {
+      continue;
+    }
+    u += w * glm::dvec3(f.Velocity[3 * idx], f.Velocity[3 * idx + 1], f.Velocity[3 * idx + 2]);
+  }
+  for (int a = 0; a < 3; ++a)
+  {
+    u[a] = f.Dims[a] > 1 ? u[a] * f.Dims[a] : 0.0;
+  }
+  return u;
+}
+
+bool BackTrace(const AdvectionField& f, glm::dvec3& p, double dt, Integrator integrator)
+{
+  // Velocity at p + offset, false when that point is outside the domain.
+  auto velocityAt = [&](const glm::dvec3& q, glm::dvec3& u)
+  {
+    glm::dvec3 c = q;
+    if (!CanonicalPosition(f, c))
+    {
+      return false;
+    }
+    u = SampleVelocity(f, c);
+    return true;
+  };
+  glm::dvec3 k1, k2, k3, k4;
+  if (!velocityAt(p, k1))
+  {
+    return false;
+  }
+  switch (integrator)
+  {
+    case Integrator::Euler:
+      p -= dt * k1;
+      break;
+    case Integrator::RK2:
+      if (!velocityAt(p - 0.5 * dt * k1, k2))
+      {
+        return false;
+      }
+      p -= dt * k2;
+      break;
+    case Integrator::RK4:
+      if (!velocityAt(p - 0.5 * dt * k1, k2) || !velocityAt(p - 0.5 * dt * k2, k3) ||
+        !velocityAt(p - dt * k3, k4))
+      {
+        return false;
+      }
+      p -= dt / 6.0 * (k1 + 2.0 * k2 + 2.0 * k3 + k4);
+      break;
+  }
+  return CanonicalPosition(f, p);
+}
+
+namespace
+{
+glm::dvec3 TexelPosition(const AdvectionField& f, std::int64_t n)
+{
+  const int t0 = f.Dims[0], t1 = f.Dims[1];
+  return glm::dvec3(double(n % t0), double((n / t0) % t1), double(n / (std::int64_t(t0) * t1)));
+}
+}
+
+void AdvectScalarStep(const AdvectionField& f, const float* in, float* out,
+  const AdvectionStepOptions& o, std::int64_t begin, std::int64_t end)
+{
+  const float keep = 1.0f - o.Attenuation;
+  for (std::int64_t n = begin; n < end; ++n)
+  {
+    glm::dvec3 p = TexelPosition(f, n);
+    float v = o.InflowValue;
+    if ((!f.Valid || f.Valid[n]) && BackTrace(f, p, o.TimeStep, o.Method))
+    {
+      bool valid;
+      const double s = SampleScalar(f, in, p, valid);
+      if (valid)
+      {
+        v = static_cast<float>(s);
+      }
+    }
+    v *= keep;
+    if (o.Injection)
+    {
+      v = std::max(v, o.Injection[n]);
+    }
+    if (o.Blend)
+    {
+      v = (1.0f - o.BlendWeight) * v + o.BlendWeight * o.Blend[n];
+    }
+    out[n] = v;
+  }
+}
+
+void AdvectCoordinateStep(const AdvectionField& f, const float* in, float* out, double dt,
+  Integrator method, std::int64_t begin, std::int64_t end)
+{
+  for (std::int64_t n = begin; n < end; ++n)
+  {
+    glm::dvec3 p = TexelPosition(f, n);
+    bool ok = (!f.Valid || f.Valid[n]) && BackTrace(f, p, dt, method);
+    glm::dvec3 c(0.0);
+    if (ok)
+    {
+      const Stencil s(f, p);
+      glm::dvec3 ref(0.0);
+      bool first = true;
+      for (int corner = 0; corner < 8 && ok; ++corner)
+      {
+        std::int64_t idx;
+        const double w = s.Corner(f, corner, idx);
+        if (w == 0.0)
+        {
+          continue;
+        }
+        glm::dvec3 q(in[3 * idx], in[3 * idx + 1], in[3 * idx + 2]);
+        if (q.x < 0.0 || (f.Valid && !f.Valid[idx]))
+        {
+          ok = false; // a corner already came from outside
+          break;
+        }
+        if (first)
+        {
+          ref = q;
+          first = false;
+        }
+        // Unwrap across periodic seams relative to the first corner.
+        for (int a = 0; a < 3; ++a)
+        {
+          const double period = double(f.Dims[a] - 1);
+          if (f.Periodic[a] && period > 0.0)
+          {
+            q[a] += period * std::round((ref[a] - q[a]) / period);
+          }
+        }
+        c += w * q;
+      }
+      ok = ok && CanonicalPosition(f, c);
+    }
+    for (int a = 0; a < 3; ++a)
+    {
+      out[3 * n + a] = ok ? static_cast<float>(c[a]) : -1.0f;
+    }
+  }
+}
+
+float QuantiseHalf(float v)
+{
+  return glm::unpackHalf1x16(glm::packHalf1x16(v));
+}
+
+float HashUniform(std::uint64_t index, std::uint64_t seed)
+{
+  // splitmix64 of (index, seed): reproducible, independent of thread count and platform.
+  std::uint64_t z = index * 0x9E3779B97F4A7C15ull + (seed + 1) * 0xBF58476D1CE4E5B9ull;
+  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
+  z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
+  z ^= z >> 31;
+  return static_cast<float>((z >> 40) * (1.0 / 16777216.0));
+}
+
+} // namespace curviflow

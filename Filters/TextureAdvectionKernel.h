@@ -1,0 +1,118 @@
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @file TextureAdvectionKernel.h
+ * @brief CPU reference of texture advection in C-Space (Weiskopf et al., as used by Reck et
+ * al.): semi-Lagrangian back-traces through the C-Space velocity texture. Plain C++ over
+ * arrays; the GPU path is tested against it.
+ *
+ * Positions are in *texel space*: texel t of an axis sits at p = t (integer texel centres),
+ * related to the normalised texture coordinate by s = (p + 0.5) / T and to C-Space by
+ * p = xi (T-1)/(N-1) (see CSpaceTransformKernel.h). The velocity texture holds u_s
+ * (normalised texture units per time, as vtkCToCSpaceResample writes "CSpaceVelocity"), so
+ * the texel-space velocity is u_p = u_s T. A periodic axis keeps its duplicated seam texel:
+ * positions wrap with period T-1. A flat axis (T == 1) never moves.
+ */
+#ifndef TextureAdvectionKernel_h
+#define TextureAdvectionKernel_h
+
+#include "CurviFlowFiltersModule.h" // for export macro
+
+#include <glm/glm.hpp>
+
+#include <cstdint>
+
+namespace curviflow
+{
+
+enum class Integrator
+{
+  Euler = 0, ///< one velocity lookup per step (the paper)
+  RK2 = 1,   ///< midpoint rule
+  RK4 = 2    ///< classical Runge-Kutta
+};
+
+/// The C-Space velocity texture an advection runs in.
+struct AdvectionField
+{
+  int Dims[3] = { 1, 1, 1 };
+  bool Periodic[3] = { false, false, false };
+  const float* Velocity = nullptr;     ///< 3 per texel, normalised texture units per time
+  const std::uint8_t* Valid = nullptr; ///< optional validity mask (0 = hole)
+
+  std::int64_t NumberOfTexels() const
+  {
+    return static_cast<std::int64_t>(Dims[0]) * Dims[1] * Dims[2];
+  }
+  std::int64_t Index(int i, int j, int k) const
+  {
+    return (static_cast<std::int64_t>(k) * Dims[1] + j) * Dims[0] + i;
+  }
+};
+
+/**
+ * Bring @p p into the texture: wrap periodic axes into [0, T-1), clamp round-off at the
+ * faces. False when @p p lies outside a non-periodic axis (the back-trace left the domain).
+ */
+CURVIFLOWFILTERS_EXPORT bool CanonicalPosition(const AdvectionField& f, glm::dvec3& p);
+
+/**
+ * Exact (double-precision weights) trilinear interpolation of a scalar texture at canonical
+ * position @p p. @p valid is false when a texel with non-zero weight is masked out.
+ */
+CURVIFLOWFILTERS_EXPORT double SampleScalar(
+  const AdvectionField& f, const float* values, const glm::dvec3& p, bool& valid);
+
+/// Texel-space velocity u_p = u_s T at canonical position @p p (trilinear).
+CURVIFLOWFILTERS_EXPORT glm::dvec3 SampleVelocity(const AdvectionField& f, const glm::dvec3& p);
+
+/**
+ * Trace back from @p p over a time @p dt: integrate dp/dt = -u_p(p) with one step of the
+ * integrator. False when the trace leaves the domain (then @p p is undefined).
+ */
+CURVIFLOWFILTERS_EXPORT bool BackTrace(
+  const AdvectionField& f, glm::dvec3& p, double dt, Integrator integrator);
+
+/// How each step treats the advected values.
+struct AdvectionStepOptions
+{
+  double TimeStep = 1.0;
+  Integrator Method = Integrator::RK4;
+  float InflowValue = 0.0f;         ///< taken where the trace leaves the domain or hits a hole
+  float Attenuation = 0.0f;         ///< per-step fading: v <- (1 - a) v (the paper's trail)
+  const float* Injection = nullptr; ///< optional dye source: v <- max(v, source) each step
+  const float* Blend = nullptr;     ///< optional noise for blending: v <- (1 - b) v + b noise
+  float BlendWeight = 0.0f;
+};
+
+/**
+ * One semi-Lagrangian step on texels [begin, end): out(p) = in(backtrace(p)), then fading,
+ * injection and blending. Every output is a convex combination of inputs, inflow, source and
+ * noise values, so the maximum principle holds for any time step.
+ */
+CURVIFLOWFILTERS_EXPORT void AdvectScalarStep(const AdvectionField& f, const float* in, float* out,
+  const AdvectionStepOptions& options, std::int64_t begin, std::int64_t end);
+
+/**
+ * One Lagrangian-Eulerian step of the texture coordinates (3 floats per texel, texel space):
+ * out(p) = in(backtrace(p)), interpolating the coordinates with periodic unwrapping. Texels
+ * whose trace leaves the domain or hits a hole get the marker -1 in all components.
+ */
+CURVIFLOWFILTERS_EXPORT void AdvectCoordinateStep(const AdvectionField& f, const float* in,
+  float* out, double dt, Integrator method, std::int64_t begin, std::int64_t end);
+
+/// Quantise a value in [0, 1] as an 8-bit unorm texture stores it.
+inline float QuantiseUNorm8(float v)
+{
+  const float c = v < 0.0f ? 0.0f : (v > 1.0f ? 1.0f : v);
+  return static_cast<float>(static_cast<int>(c * 255.0f + 0.5f)) / 255.0f;
+}
+
+/// Round a float to the nearest IEEE half-precision value (as a float16 texture stores it).
+CURVIFLOWFILTERS_EXPORT float QuantiseHalf(float v);
+
+/// Deterministic hash-based uniform random number in [0, 1) for texel @p index and @p seed.
+CURVIFLOWFILTERS_EXPORT float HashUniform(std::uint64_t index, std::uint64_t seed);
+
+} // namespace curviflow
+
+#endif
