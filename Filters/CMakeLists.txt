@@ -1,6 +1,7 @@
 set(classes
   vtkCToCSpaceResample
-  vtkCurvilinearFlowSource)
+  vtkCurvilinearFlowSource
+  vtkTextureAdvection)
 
 # Numerical kernels: plain C++ over arrays (no pipeline code), not wrapped for Python.
 set(kernel_sources

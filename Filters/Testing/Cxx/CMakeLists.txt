@@ -8,7 +8,8 @@ vtk_add_test_cxx(CurviFlowFiltersCxxTests tests
   TestCSpaceBadInput.cxx
   TestCSpaceRealData.cxx
   TestCSpacePipeline.cxx
-  TestTextureAdvectionKernel.cxx)
+  TestTextureAdvectionKernel.cxx
+  TestTextureAdvection.cxx)
 vtk_test_cxx_executable(CurviFlowFiltersCxxTests tests
   DISABLE_FLOATING_POINT_EXCEPTIONS)
 target_compile_definitions(CurviFlowFiltersCxxTests PRIVATE

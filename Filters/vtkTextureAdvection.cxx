@@ -1,0 +1,411 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "vtkTextureAdvection.h"
+
+#include "TextureAdvectionKernel.h"
+
+#include "vtkDataArray.h"
+#include "vtkFieldData.h"
+#include "vtkFloatArray.h"
+#include "vtkImageData.h"
+#include "vtkInformation.h"
+#include "vtkInformationVector.h"
+#include "vtkNew.h"
+#include "vtkObjectFactory.h"
+#include "vtkPointData.h"
+#include "vtkSMPTools.h"
+#include "vtkStreamingDemandDrivenPipeline.h"
+#include "vtkUnsignedCharArray.h"
+
+#include <algorithm>
+#include <cmath>
+
+vtkStandardNewMacro(vtkTextureAdvection);
+
+vtkTextureAdvection::vtkTextureAdvection()
+{
+  this->SetNumberOfInputPorts(2);
+}
+
+int vtkTextureAdvection::FillInputPortInformation(int port, vtkInformation* info)
+{
+  info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkImageData");
+  if (port == 1)
+  {
+    info->Set(vtkAlgorithm::INPUT_IS_OPTIONAL(), 1);
+  }
+  return 1;
+}
+
+int vtkTextureAdvection::RequestUpdateExtent(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector*)
+{
+  // Each input is needed whole; their extents are compared in RequestData.
+  for (int port = 0; port < 2; ++port)
+  {
+    if (vtkInformation* info = inputVector[port]->GetInformationObject(0))
+    {
+      if (info->Has(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT()))
+      {
+        info->Set(vtkStreamingDemandDrivenPipeline::UPDATE_EXTENT(),
+          info->Get(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT()), 6);
+      }
+    }
+  }
+  return 1;
+}
+
+void vtkTextureAdvection::MakeInitialTexture(vtkImageData* image, std::vector<float>& tex) const
+{
+  using curviflow::HashUniform;
+  const vtkIdType n = image->GetNumberOfPoints();
+  tex.assign(n, 0.0f);
+  const std::uint64_t seed = static_cast<std::uint64_t>(static_cast<std::int64_t>(this->Seed));
+  switch (this->InitialTexture)
+  {
+    case WHITE_NOISE:
+      for (vtkIdType t = 0; t < n; ++t)
+      {
+        tex[t] = HashUniform(t, seed);
+      }
+      break;
+    case SPARSE_NOISE:
+    {
+      int d[3];
+      image->GetDimensions(d);
+      const double r = std::max(this->SpotRadius, 0.5);
+      const double spotVolume = (4.0 / 3.0) * 3.14159265358979323846 * r * r * r;
+      const vtkIdType spots =
+        std::max<vtkIdType>(1, vtkIdType(std::llround(this->SpotDensity * n / spotVolume)));
+      const int reach = int(std::ceil(r));
+      for (vtkIdType s = 0; s < spots; ++s)
+      {
+        double c[3];
+        for (int a = 0; a < 3; ++a)
+        {
+          c[a] = HashUniform(3 * s + a, seed + 1) * (d[a] - 1);
+        }
+        for (int k = std::max(0, int(c[2]) - reach); k <= std::min(d[2] - 1, int(c[2]) + reach + 1);
+             ++k)
+          for (int j = std::max(0, int(c[1]) - reach);
+               j <= std::min(d[1] - 1, int(c[1]) + reach + 1); ++j)
+            for (int i = std::max(0, int(c[0]) - reach);
+                 i <= std::min(d[0] - 1, int(c[0]) + reach + 1); ++i)
+            {
+              const double q =
+                (i - c[0]) * (i - c[0]) + (j - c[1]) * (j - c[1]) + (k - c[2]) * (k - c[2]);
+              if (q <= r * r)
+              {
+                tex[(vtkIdType(k) * d[1] + j) * d[0] + i] = 1.0f;
+              }
+            }
+      }
+      break;
+    }
+    case DYE_BOX:
+    case DYE_SPHERE:
+    {
+      // Periodic axes (field data of vtkCToCSpaceResample) wrap: dye placed on a seam shows
+      // on both sides of it. Period in xi units: (T - 1) * spacing.
+      int d[3];
+      image->GetDimensions(d);
+      double period[3] = { 0, 0, 0 };
+      if (vtkDataArray* p = image->GetFieldData()->GetArray("PeriodicAxes"))
+      {
+        for (int a = 0; a < 3 && a < p->GetNumberOfTuples(); ++a)
+        {
+          period[a] =
+            (p->GetTuple1(a) != 0.0 && d[a] > 2) ? (d[a] - 1) * image->GetSpacing()[a] : 0.0;
+        }
+      }
+      // Signed offset of xi from the reference along an axis, by the minimum image.
+      auto offset = [&](int a, double xi, double ref)
+      {
+        double o = xi - ref;
+        if (period[a] > 0.0)
+        {
+          o -= period[a] * std::round(o / period[a]);
+        }
+        return o;
+      };
+      for (vtkIdType t = 0; t < n; ++t)
+      {
+        double xi[3];
+        image->GetPoint(t, xi); // C-Space coordinates
+        bool inside = true;
+        if (this->InitialTexture == DYE_BOX)
+        {
+          for (int a = 0; a < 3; ++a)
+          {
+            const double lo = this->DyeBox[2 * a], width = this->DyeBox[2 * a + 1] - lo;
+            double o = xi[a] - lo; // position relative to the box start
+            if (period[a] > 0.0)
+            {
+              o -= period[a] * std::floor((o + 1e-12) / period[a]);
+            }
+            inside = inside && o >= -1e-12 && o <= width + 1e-12;
+          }
+        }
+        else
+        {
+          double q = 0.0;
+          for (int a = 0; a < 3; ++a)
+          {
+            const double o = offset(a, xi[a], this->DyeCenter[a]);
+            q += o * o;
+          }
+          inside = q <= this->DyeRadius * this->DyeRadius;
+        }
+        tex[t] = inside ? 1.0f : 0.0f;
+      }
+      break;
+    }
+    default:
+      break;
+  }
+  // A periodic axis keeps a duplicated seam texel (T-1 == 0): make the texture agree there.
+  int d[3];
+  image->GetDimensions(d);
+  if (vtkDataArray* p = image->GetFieldData()->GetArray("PeriodicAxes"))
+  {
+    for (int a = 0; a < 3 && a < p->GetNumberOfTuples(); ++a)
+    {
+      if (p->GetTuple1(a) == 0.0 || d[a] < 3)
+      {
+        continue;
+      }
+      for (vtkIdType t = 0; t < n; ++t)
+      {
+        const int c[3] = { int(t % d[0]), int((t / d[0]) % d[1]),
+          int(t / (vtkIdType(d[0]) * d[1])) };
+        if (c[a] == d[a] - 1)
+        {
+          int z[3] = { c[0], c[1], c[2] };
+          z[a] = 0;
+          tex[t] = tex[(vtkIdType(z[2]) * d[1] + z[1]) * d[0] + z[0]];
+        }
+      }
+    }
+  }
+}
+
+int vtkTextureAdvection::RequestData(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  using namespace curviflow;
+  vtkImageData* input = vtkImageData::GetData(inputVector[0], 0);
+  vtkImageData* output = vtkImageData::GetData(outputVector, 0);
+  if (!input || input->GetNumberOfPoints() == 0)
+  {
+    vtkErrorMacro("The C-Space image is empty.");
+    return 0;
+  }
+  vtkDataArray* vel = input->GetPointData()->GetArray("CSpaceVelocity");
+  if (!vel)
+  {
+    vel = input->GetPointData()->GetVectors();
+  }
+  if (!vel || vel->GetNumberOfComponents() != 3)
+  {
+    vtkErrorMacro("The C-Space image has no 3-component velocity (\"CSpaceVelocity\" or active "
+                  "vectors): connect the output of vtkCToCSpaceResample.");
+    return 0;
+  }
+  const vtkIdType n = input->GetNumberOfPoints();
+  std::vector<float> velocity(3 * n);
+  for (vtkIdType t = 0; t < n; ++t)
+  {
+    for (int c = 0; c < 3; ++c)
+    {
+      const double v = vel->GetComponent(t, c);
+      if (!std::isfinite(v))
+      {
+        vtkErrorMacro("Texel " << t << " has a non-finite velocity.");
+        return 0;
+      }
+      velocity[3 * t + c] = static_cast<float>(v);
+    }
+  }
+  AdvectionField field;
+  input->GetDimensions(field.Dims);
+  field.Velocity = velocity.data();
+  std::vector<std::uint8_t> valid;
+  if (vtkDataArray* mask = input->GetPointData()->GetArray("ValidMask"))
+  {
+    valid.resize(n);
+    for (vtkIdType t = 0; t < n; ++t)
+    {
+      valid[t] = mask->GetComponent(t, 0) != 0.0 ? 1 : 0;
+    }
+    field.Valid = valid.data();
+  }
+  if (vtkDataArray* periodic = input->GetFieldData()->GetArray("PeriodicAxes"))
+  {
+    for (int a = 0; a < 3 && a < periodic->GetNumberOfTuples(); ++a)
+    {
+      field.Periodic[a] = periodic->GetTuple1(a) != 0.0 && field.Dims[a] > 2;
+    }
+  }
+
+  // Initial texture.
+  std::vector<float> initial;
+  if (this->InitialTexture == INPUT_TEXTURE)
+  {
+    vtkImageData* tex = vtkImageData::GetData(inputVector[1], 0);
+    if (!tex)
+    {
+      vtkErrorMacro("InitialTexture is INPUT_TEXTURE but no texture is connected to port 1.");
+      return 0;
+    }
+    int td[3];
+    tex->GetDimensions(td);
+    if (td[0] != field.Dims[0] || td[1] != field.Dims[1] || td[2] != field.Dims[2])
+    {
+      vtkErrorMacro("The initial texture has "
+        << td[0] << "x" << td[1] << "x" << td[2] << " texels, the C-Space image " << field.Dims[0]
+        << "x" << field.Dims[1] << "x" << field.Dims[2] << ".");
+      return 0;
+    }
+    vtkDataArray* s = tex->GetPointData()->GetScalars();
+    if (!s && tex->GetPointData()->GetNumberOfArrays() > 0)
+    {
+      s = tex->GetPointData()->GetArray(0);
+    }
+    if (!s || s->GetNumberOfTuples() != n)
+    {
+      vtkErrorMacro("The initial texture has no point scalars.");
+      return 0;
+    }
+    initial.resize(n);
+    for (vtkIdType t = 0; t < n; ++t)
+    {
+      const double v = s->GetComponent(t, 0);
+      if (!std::isfinite(v))
+      {
+        vtkErrorMacro("The initial texture has a non-finite value at texel " << t << ".");
+        return 0;
+      }
+      initial[t] = static_cast<float>(v);
+    }
+  }
+  else
+  {
+    this->MakeInitialTexture(input, initial);
+  }
+
+  const curviflow::Integrator method = static_cast<curviflow::Integrator>(this->Integrator);
+  auto quantise = [this](std::vector<float>& v)
+  {
+    if (this->TexturePrecision == UINT8)
+    {
+      std::transform(v.begin(), v.end(), v.begin(), QuantiseUNorm8);
+    }
+    else if (this->TexturePrecision == FLOAT16)
+    {
+      std::transform(v.begin(), v.end(), v.begin(), QuantiseHalf);
+    }
+  };
+  std::vector<float> result;
+  if (this->Mode == PROPERTY)
+  {
+    std::vector<float> a = initial, b(n);
+    quantise(a);
+    std::vector<float> noise;
+    AdvectionStepOptions o;
+    o.TimeStep = this->TimeStep;
+    o.Method = method;
+    o.InflowValue = static_cast<float>(this->InflowValue);
+    o.Attenuation = static_cast<float>(this->Attenuation);
+    o.Injection = this->ContinuousInjection ? initial.data() : nullptr;
+    o.BlendWeight = static_cast<float>(this->NoiseBlend);
+    if (this->NoiseBlend > 0.0)
+    {
+      noise.resize(n);
+      o.Blend = noise.data();
+    }
+    for (int step = 0; step < this->NumberOfSteps; ++step)
+    {
+      if (!noise.empty())
+      {
+        for (vtkIdType t = 0; t < n; ++t)
+        {
+          noise[t] = HashUniform(t, std::uint64_t(this->Seed) * 1000003u + step + 17u);
+        }
+      }
+      vtkSMPTools::For(0, n,
+        [&](vtkIdType begin, vtkIdType end)
+        { AdvectScalarStep(field, a.data(), b.data(), o, begin, end); });
+      a.swap(b);
+      quantise(a);
+      this->UpdateProgress(double(step + 1) / std::max(this->NumberOfSteps, 1));
+      if (this->GetAbortExecute())
+      {
+        vtkErrorMacro("Aborted.");
+        return 0;
+      }
+    }
+    result.swap(a);
+  }
+  else
+  {
+    if (this->Attenuation > 0.0 || this->ContinuousInjection || this->NoiseBlend > 0.0)
+    {
+      vtkWarningMacro("Attenuation, ContinuousInjection and NoiseBlend apply to PROPERTY mode "
+                      "only; COORDINATES mode ignores them.");
+    }
+    std::vector<float> a(3 * n), b(3 * n);
+    for (vtkIdType t = 0; t < n; ++t)
+    {
+      a[3 * t] = float(t % field.Dims[0]);
+      a[3 * t + 1] = float((t / field.Dims[0]) % field.Dims[1]);
+      a[3 * t + 2] = float(t / (vtkIdType(field.Dims[0]) * field.Dims[1]));
+    }
+    for (int step = 0; step < this->NumberOfSteps; ++step)
+    {
+      vtkSMPTools::For(0, n,
+        [&](vtkIdType begin, vtkIdType end)
+        { AdvectCoordinateStep(field, a.data(), b.data(), this->TimeStep, method, begin, end); });
+      a.swap(b);
+      this->UpdateProgress(double(step + 1) / std::max(this->NumberOfSteps, 1));
+    }
+    result.resize(n);
+    for (vtkIdType t = 0; t < n; ++t)
+    {
+      glm::dvec3 p(a[3 * t], a[3 * t + 1], a[3 * t + 2]);
+      bool ok = p.x >= 0.0 && CanonicalPosition(field, p);
+      const double v = ok ? SampleScalar(field, initial.data(), p, ok) : 0.0;
+      result[t] = ok ? static_cast<float>(v) : static_cast<float>(this->InflowValue);
+    }
+  }
+
+  output->CopyStructure(input);
+  output->GetFieldData()->ShallowCopy(input->GetFieldData());
+  vtkNew<vtkFloatArray> out;
+  out->SetName("AdvectedTexture");
+  out->SetNumberOfTuples(n);
+  std::copy(result.begin(), result.end(), out->GetPointer(0));
+  output->GetPointData()->SetScalars(out);
+  return 1;
+}
+
+void vtkTextureAdvection::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "NumberOfSteps: " << this->NumberOfSteps << "\n";
+  os << indent << "TimeStep: " << this->TimeStep << "\n";
+  os << indent << "Integrator: " << this->Integrator << "\n";
+  os << indent << "Mode: " << this->Mode << "\n";
+  os << indent << "InitialTexture: " << this->InitialTexture << "\n";
+  os << indent << "Seed: " << this->Seed << "\n";
+  os << indent << "SpotRadius: " << this->SpotRadius << "\n";
+  os << indent << "SpotDensity: " << this->SpotDensity << "\n";
+  os << indent << "DyeCenter: " << this->DyeCenter[0] << " " << this->DyeCenter[1] << " "
+     << this->DyeCenter[2] << "\n";
+  os << indent << "DyeRadius: " << this->DyeRadius << "\n";
+  os << indent << "DyeBox: " << this->DyeBox[0] << " " << this->DyeBox[1] << " " << this->DyeBox[2]
+     << " " << this->DyeBox[3] << " " << this->DyeBox[4] << " " << this->DyeBox[5] << "\n";
+  os << indent << "Attenuation: " << this->Attenuation << "\n";
+  os << indent << "ContinuousInjection: " << this->ContinuousInjection << "\n";
+  os << indent << "NoiseBlend: " << this->NoiseBlend << "\n";
+  os << indent << "InflowValue: " << this->InflowValue << "\n";
+  os << indent << "TexturePrecision: " << this->TexturePrecision << "\n";
+}

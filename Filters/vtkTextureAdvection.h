@@ -1,0 +1,166 @@
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @class   vtkTextureAdvection
+ * @brief   dense texture advection in C-Space (CPU reference backend)
+ *
+ * Input 0: the C-Space image of vtkCToCSpaceResample ("CSpaceVelocity" in normalised texture
+ * units, optional "ValidMask", field data "PeriodicAxes"). Optional input 1: an initial
+ * texture (point scalars on the same dimensions). Output: the input geometry with the float32
+ * point scalar "AdvectedTexture".
+ *
+ * NumberOfSteps semi-Lagrangian steps of TimeStep, T_{n+1}(s) = T_n(s - dt u(s)), with Euler,
+ * RK2 or RK4 back-traces (TextureAdvectionKernel.h). Modes: PROPERTY advects the values (the
+ * paper); COORDINATES advects texture coordinates and looks the initial texture up once at the
+ * end (Lagrangian-Eulerian: no accumulated numerical diffusion). Attenuation fades the values
+ * each step, ContinuousInjection re-injects the initial dye each step (streaklines with a
+ * fading trail that shows the flow direction), NoiseBlend mixes fresh noise in each step.
+ * Back-traces that leave the domain or land on an invalid texel take InflowValue. Periodic
+ * axes wrap. TexturePrecision quantises the texture after every step as a float16 or 8-bit
+ * texture would store it (to measure the paper-era stagnation of small steps).
+ *
+ * Built-in initial textures, reproducible from Seed: white noise, sparse noise (spots of
+ * SpotRadius texels covering about SpotDensity of the texels), and dye boxes or spheres given
+ * in C-Space coordinates xi (node units, the image coordinates of input 0).
+ */
+#ifndef vtkTextureAdvection_h
+#define vtkTextureAdvection_h
+
+#include "CurviFlowFiltersModule.h" // for export macro
+#include "vtkImageAlgorithm.h"
+
+#include <vector> // for the texture buffers
+
+class vtkImageData;
+
+class CURVIFLOWFILTERS_EXPORT vtkTextureAdvection : public vtkImageAlgorithm
+{
+public:
+  static vtkTextureAdvection* New();
+  vtkTypeMacro(vtkTextureAdvection, vtkImageAlgorithm);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  enum IntegratorType
+  {
+    EULER = 0,
+    RK2 = 1,
+    RK4 = 2
+  };
+  enum ModeType
+  {
+    PROPERTY = 0,
+    COORDINATES = 1
+  };
+  enum InitialTextureType
+  {
+    WHITE_NOISE = 0,
+    SPARSE_NOISE = 1,
+    DYE_BOX = 2,
+    DYE_SPHERE = 3,
+    INPUT_TEXTURE = 4
+  };
+  enum PrecisionType
+  {
+    FLOAT32 = 0,
+    FLOAT16 = 1,
+    UINT8 = 2
+  };
+
+  /// The optional initial texture (port 1).
+  void SetInitialTextureConnection(vtkAlgorithmOutput* output)
+  {
+    this->SetInputConnection(1, output);
+  }
+  void SetInitialTextureData(vtkDataObject* data) { this->SetInputData(1, data); }
+
+  ///@{
+  /// Number of advection steps (default 10) and physical time step (default 1).
+  vtkSetClampMacro(NumberOfSteps, int, 0, 1000000);
+  vtkGetMacro(NumberOfSteps, int);
+  vtkSetMacro(TimeStep, double);
+  vtkGetMacro(TimeStep, double);
+  ///@}
+
+  ///@{
+  /// Back-trace integrator (default RK4).
+  vtkSetClampMacro(Integrator, int, EULER, RK4);
+  vtkGetMacro(Integrator, int);
+  ///@}
+
+  ///@{
+  /// PROPERTY (default) or COORDINATES advection.
+  vtkSetClampMacro(Mode, int, PROPERTY, COORDINATES);
+  vtkGetMacro(Mode, int);
+  ///@}
+
+  ///@{
+  /// Initial texture (default WHITE_NOISE; INPUT_TEXTURE uses port 1).
+  vtkSetClampMacro(InitialTexture, int, WHITE_NOISE, INPUT_TEXTURE);
+  vtkGetMacro(InitialTexture, int);
+  vtkSetMacro(Seed, int);
+  vtkGetMacro(Seed, int);
+  vtkSetClampMacro(SpotRadius, double, 0.0, 1e6);
+  vtkGetMacro(SpotRadius, double);
+  vtkSetClampMacro(SpotDensity, double, 0.0, 1.0);
+  vtkGetMacro(SpotDensity, double);
+  vtkSetVector3Macro(DyeCenter, double);
+  vtkGetVector3Macro(DyeCenter, double);
+  vtkSetClampMacro(DyeRadius, double, 0.0, 1e30);
+  vtkGetMacro(DyeRadius, double);
+  vtkSetVector6Macro(DyeBox, double);
+  vtkGetVector6Macro(DyeBox, double);
+  ///@}
+
+  ///@{
+  /// Per-step fading in [0, 1) (default 0), dye re-injection (default off), noise blending
+  /// weight in [0, 1] (default 0), value of inflowing texels (default 0).
+  vtkSetClampMacro(Attenuation, double, 0.0, 1.0);
+  vtkGetMacro(Attenuation, double);
+  vtkSetMacro(ContinuousInjection, bool);
+  vtkGetMacro(ContinuousInjection, bool);
+  vtkBooleanMacro(ContinuousInjection, bool);
+  vtkSetClampMacro(NoiseBlend, double, 0.0, 1.0);
+  vtkGetMacro(NoiseBlend, double);
+  vtkSetMacro(InflowValue, double);
+  vtkGetMacro(InflowValue, double);
+  ///@}
+
+  ///@{
+  /// Storage precision of the texture between steps (default FLOAT32).
+  vtkSetClampMacro(TexturePrecision, int, FLOAT32, UINT8);
+  vtkGetMacro(TexturePrecision, int);
+  ///@}
+
+protected:
+  vtkTextureAdvection();
+  ~vtkTextureAdvection() override = default;
+
+  int FillInputPortInformation(int port, vtkInformation* info) override;
+  int RequestUpdateExtent(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+
+  /// Fill @p texture (one value per texel) with the built-in initial texture.
+  void MakeInitialTexture(vtkImageData* image, std::vector<float>& texture) const;
+
+  int NumberOfSteps = 10;
+  double TimeStep = 1.0;
+  int Integrator = RK4;
+  int Mode = PROPERTY;
+  int InitialTexture = WHITE_NOISE;
+  int Seed = 0;
+  double SpotRadius = 1.5;
+  double SpotDensity = 0.01;
+  double DyeCenter[3] = { 0, 0, 0 };
+  double DyeRadius = 1.0;
+  double DyeBox[6] = { 0, 1, 0, 1, 0, 1 };
+  double Attenuation = 0.0;
+  bool ContinuousInjection = false;
+  double NoiseBlend = 0.0;
+  double InflowValue = 0.0;
+  int TexturePrecision = FLOAT32;
+
+private:
+  vtkTextureAdvection(const vtkTextureAdvection&) = delete;
+  void operator=(const vtkTextureAdvection&) = delete;
+};
+
+#endif
