@@ -6,10 +6,12 @@ set(classes
 # Numerical kernels: plain C++ over arrays (no pipeline code), not wrapped for Python.
 set(kernel_sources
   CSpaceTransformKernel.cxx
+  CellLocationKernel.cxx
   SyntheticGrids.cxx
   TextureAdvectionKernel.cxx)
 set(kernel_headers
   CSpaceTransformKernel.h
+  CellLocationKernel.h
   SyntheticGrids.h
   TextureAdvectionKernel.h)
 

@@ -1,19 +1,25 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkTextureAdvection.h"
 
+#include "CellLocationKernel.h"
 #include "TextureAdvectionKernel.h"
 
+#include "vtkCellArray.h"
 #include "vtkDataArray.h"
+#include "vtkDoubleArray.h"
 #include "vtkFieldData.h"
 #include "vtkFloatArray.h"
+#include "vtkIdTypeArray.h"
 #include "vtkImageData.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"
 #include "vtkPointData.h"
+#include "vtkPolyData.h"
 #include "vtkSMPTools.h"
 #include "vtkStreamingDemandDrivenPipeline.h"
+#include "vtkStructuredGrid.h"
 #include "vtkUnsignedCharArray.h"
 
 #include <algorithm>
@@ -21,26 +27,236 @@
 
 vtkStandardNewMacro(vtkTextureAdvection);
 
+namespace
+{
+/// A periodic axis keeps a duplicated seam texel (T-1 == 0): make the texture agree there.
+void MakeSeamConsistent(vtkImageData* image, std::vector<float>& tex)
+{
+  const vtkIdType n = image->GetNumberOfPoints();
+  int d[3];
+  image->GetDimensions(d);
+  if (vtkDataArray* p = image->GetFieldData()->GetArray("PeriodicAxes"))
+  {
+    for (int a = 0; a < 3 && a < p->GetNumberOfTuples(); ++a)
+    {
+      if (p->GetTuple1(a) == 0.0 || d[a] < 3)
+      {
+        continue;
+      }
+      for (vtkIdType t = 0; t < n; ++t)
+      {
+        const int c[3] = { int(t % d[0]), int((t / d[0]) % d[1]),
+          int(t / (vtkIdType(d[0]) * d[1])) };
+        if (c[a] == d[a] - 1)
+        {
+          int z[3] = { c[0], c[1], c[2] };
+          z[a] = 0;
+          tex[t] = tex[(vtkIdType(z[2]) * d[1] + z[1]) * d[0] + z[0]];
+        }
+      }
+    }
+  }
+}
+}
+
 vtkTextureAdvection::vtkTextureAdvection()
 {
-  this->SetNumberOfInputPorts(2);
+  this->SetNumberOfInputPorts(4);
 }
 
 int vtkTextureAdvection::FillInputPortInformation(int port, vtkInformation* info)
 {
-  info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkImageData");
-  if (port == 1)
+  const char* types[4] = { "vtkImageData", "vtkImageData", "vtkStructuredGrid", "vtkPolyData" };
+  info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), types[port]);
+  if (port > 0)
   {
     info->Set(vtkAlgorithm::INPUT_IS_OPTIONAL(), 1);
   }
   return 1;
 }
 
+void vtkTextureAdvection::SplatDye(
+  vtkImageData* image, const double xi[3], std::vector<float>& tex) const
+{
+  int d[3];
+  image->GetDimensions(d);
+  const double* sp = image->GetSpacing();
+  double period[3] = { 0, 0, 0 };
+  if (vtkDataArray* p = image->GetFieldData()->GetArray("PeriodicAxes"))
+  {
+    for (int a = 0; a < 3 && a < p->GetNumberOfTuples(); ++a)
+    {
+      period[a] = (p->GetTuple1(a) != 0.0 && d[a] > 2) ? (d[a] - 1) * sp[a] : 0.0;
+    }
+  }
+  const double r = this->DyeRadius;
+  // Texel ranges per axis (in texel indices, before wrapping).
+  int lo[3], hi[3];
+  for (int a = 0; a < 3; ++a)
+  {
+    if (d[a] <= 1)
+    {
+      lo[a] = hi[a] = 0;
+      continue;
+    }
+    lo[a] = int(std::floor((xi[a] - r) / sp[a]));
+    hi[a] = int(std::ceil((xi[a] + r) / sp[a]));
+    if (period[a] <= 0.0)
+    {
+      lo[a] = std::max(lo[a], 0);
+      hi[a] = std::min(hi[a], d[a] - 1);
+    }
+  }
+  for (int k = lo[2]; k <= hi[2]; ++k)
+    for (int j = lo[1]; j <= hi[1]; ++j)
+      for (int i = lo[0]; i <= hi[0]; ++i)
+      {
+        int t[3] = { i, j, k };
+        double q = 0.0;
+        for (int a = 0; a < 3; ++a)
+        {
+          const double o = (d[a] > 1 ? t[a] * sp[a] : 0.0) - xi[a];
+          q += o * o;
+          if (period[a] > 0.0)
+          {
+            const int p = d[a] - 1;
+            t[a] = ((t[a] % p) + p) % p;
+          }
+        }
+        if (q <= r * r)
+        {
+          tex[(vtkIdType(t[2]) * d[1] + t[1]) * d[0] + t[0]] = 1.0f;
+        }
+      }
+}
+
+bool vtkTextureAdvection::SeedDye(vtkImageData* image, vtkInformationVector** inputVector,
+  std::vector<float>& tex, vtkImageData* output)
+{
+  using namespace curviflow;
+  vtkStructuredGrid* grid = vtkStructuredGrid::GetData(inputVector[2], 0);
+  vtkPolyData* seeds = vtkPolyData::GetData(inputVector[3], 0);
+  if (!grid || !seeds)
+  {
+    vtkErrorMacro("DYE_SEEDS needs the P-Space grid (SetGridConnection) and the seeds "
+                  "(SetSeedConnection).");
+    return false;
+  }
+  int gd[3];
+  grid->GetDimensions(gd);
+  vtkDataArray* imgGrid = image->GetFieldData()->GetArray("GridDimensions");
+  if (!imgGrid || imgGrid->GetNumberOfTuples() != 3 || imgGrid->GetTuple1(0) != gd[0] ||
+    imgGrid->GetTuple1(1) != gd[1] || imgGrid->GetTuple1(2) != gd[2])
+  {
+    vtkErrorMacro("The seeding grid (" << gd[0] << "x" << gd[1] << "x" << gd[2]
+                                       << ") is not the grid of the C-Space image.");
+    return false;
+  }
+  std::vector<double> pts(3 * grid->GetNumberOfPoints());
+  for (vtkIdType n = 0; n < grid->GetNumberOfPoints(); ++n)
+  {
+    grid->GetPoint(n, &pts[3 * n]);
+  }
+  StructuredGrid g;
+  std::copy(gd, gd + 3, g.Dims);
+  g.Points = pts.data();
+  StructuredCellLocator locator;
+  if (!locator.Build(g))
+  {
+    vtkErrorMacro("Seeding in P-Space needs a 3D grid.");
+    return false;
+  }
+  tex.assign(image->GetNumberOfPoints(), 0.0f);
+  vtkNew<vtkDoubleArray> coords;
+  coords->SetName("SeedCSpaceCoordinates");
+  coords->SetNumberOfComponents(3);
+  coords->SetNumberOfTuples(seeds->GetNumberOfPoints());
+  std::vector<char> found(seeds->GetNumberOfPoints(), 0);
+  vtkIdType located = 0;
+  for (vtkIdType s = 0; s < seeds->GetNumberOfPoints(); ++s)
+  {
+    double x[3];
+    seeds->GetPoint(s, x);
+    glm::dvec3 xi;
+    found[s] = locator.Locate(glm::dvec3(x[0], x[1], x[2]), xi) ? 1 : 0;
+    if (!found[s])
+    {
+      xi = glm::dvec3(-1.0);
+    }
+    else
+    {
+      ++located;
+      const double c[3] = { xi.x, xi.y, xi.z };
+      this->SplatDye(image, c, tex);
+    }
+    coords->SetTuple3(s, xi.x, xi.y, xi.z);
+  }
+  // Lines: bisect each segment in P-Space until consecutive C-Space samples are closer than
+  // half the dye radius, so that the spheres overlap into a continuous streak.
+  vtkCellArray* lines = seeds->GetLines();
+  const double maxGap = std::max(0.5 * this->DyeRadius, 1e-3);
+  vtkIdType npts;
+  const vtkIdType* ids;
+  for (lines->InitTraversal(); lines->GetNextCell(npts, ids);)
+  {
+    for (vtkIdType q = 0; q + 1 < npts; ++q)
+    {
+      if (!found[ids[q]] || !found[ids[q + 1]])
+      {
+        continue;
+      }
+      double a[3], b[3];
+      seeds->GetPoint(ids[q], a);
+      seeds->GetPoint(ids[q + 1], b);
+      struct Segment
+      {
+        glm::dvec3 Xa, Xb, Ca, Cb;
+        int Depth;
+      };
+      std::vector<Segment> stack;
+      double ca[3], cb[3];
+      coords->GetTuple(ids[q], ca);
+      coords->GetTuple(ids[q + 1], cb);
+      stack.push_back({ glm::dvec3(a[0], a[1], a[2]), glm::dvec3(b[0], b[1], b[2]),
+        glm::dvec3(ca[0], ca[1], ca[2]), glm::dvec3(cb[0], cb[1], cb[2]), 0 });
+      while (!stack.empty())
+      {
+        const Segment sg = stack.back();
+        stack.pop_back();
+        if (glm::length(sg.Cb - sg.Ca) <= maxGap || sg.Depth >= 24)
+        {
+          continue;
+        }
+        const glm::dvec3 xm = 0.5 * (sg.Xa + sg.Xb);
+        glm::dvec3 cm;
+        if (!locator.Locate(xm, cm))
+        {
+          continue; // the segment leaves the grid here
+        }
+        const double c[3] = { cm.x, cm.y, cm.z };
+        this->SplatDye(image, c, tex);
+        stack.push_back({ sg.Xa, xm, sg.Ca, cm, sg.Depth + 1 });
+        stack.push_back({ xm, sg.Xb, cm, sg.Cb, sg.Depth + 1 });
+      }
+    }
+  }
+  MakeSeamConsistent(image, tex);
+  output->GetFieldData()->AddArray(coords);
+  vtkNew<vtkIdTypeArray> nLocated, nOutside;
+  nLocated->SetName("SeedsLocated");
+  nLocated->InsertNextValue(located);
+  nOutside->SetName("SeedsOutside");
+  nOutside->InsertNextValue(seeds->GetNumberOfPoints() - located);
+  output->GetFieldData()->AddArray(nLocated);
+  output->GetFieldData()->AddArray(nOutside);
+  return true;
+}
+
 int vtkTextureAdvection::RequestUpdateExtent(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector*)
 {
   // Each input is needed whole; their extents are compared in RequestData.
-  for (int port = 0; port < 2; ++port)
+  for (int port = 0; port < 4; ++port)
   {
     if (vtkInformation* info = inputVector[port]->GetInformationObject(0))
     {
@@ -162,30 +378,7 @@ void vtkTextureAdvection::MakeInitialTexture(vtkImageData* image, std::vector<fl
     default:
       break;
   }
-  // A periodic axis keeps a duplicated seam texel (T-1 == 0): make the texture agree there.
-  int d[3];
-  image->GetDimensions(d);
-  if (vtkDataArray* p = image->GetFieldData()->GetArray("PeriodicAxes"))
-  {
-    for (int a = 0; a < 3 && a < p->GetNumberOfTuples(); ++a)
-    {
-      if (p->GetTuple1(a) == 0.0 || d[a] < 3)
-      {
-        continue;
-      }
-      for (vtkIdType t = 0; t < n; ++t)
-      {
-        const int c[3] = { int(t % d[0]), int((t / d[0]) % d[1]),
-          int(t / (vtkIdType(d[0]) * d[1])) };
-        if (c[a] == d[a] - 1)
-        {
-          int z[3] = { c[0], c[1], c[2] };
-          z[a] = 0;
-          tex[t] = tex[(vtkIdType(z[2]) * d[1] + z[1]) * d[0] + z[0]];
-        }
-      }
-    }
-  }
+  MakeSeamConsistent(image, tex);
 }
 
 int vtkTextureAdvection::RequestData(
@@ -194,6 +387,7 @@ int vtkTextureAdvection::RequestData(
   using namespace curviflow;
   vtkImageData* input = vtkImageData::GetData(inputVector[0], 0);
   vtkImageData* output = vtkImageData::GetData(outputVector, 0);
+  output->GetFieldData()->Initialize();
   if (!input || input->GetNumberOfPoints() == 0)
   {
     vtkErrorMacro("The C-Space image is empty.");
@@ -246,6 +440,9 @@ int vtkTextureAdvection::RequestData(
     }
   }
 
+  // The output has the input's geometry (CopyStructure resets the output, field data too).
+  output->CopyStructure(input);
+
   // Initial texture.
   std::vector<float> initial;
   if (this->InitialTexture == INPUT_TEXTURE)
@@ -285,6 +482,13 @@ int vtkTextureAdvection::RequestData(
         return 0;
       }
       initial[t] = static_cast<float>(v);
+    }
+  }
+  else if (this->InitialTexture == DYE_SEEDS)
+  {
+    if (!this->SeedDye(input, inputVector, initial, output))
+    {
+      return 0;
     }
   }
   else
@@ -377,8 +581,16 @@ int vtkTextureAdvection::RequestData(
     }
   }
 
-  output->CopyStructure(input);
-  output->GetFieldData()->ShallowCopy(input->GetFieldData());
+  vtkNew<vtkFieldData> fd;
+  fd->ShallowCopy(input->GetFieldData());
+  for (const char* name : { "SeedCSpaceCoordinates", "SeedsLocated", "SeedsOutside" })
+  {
+    if (vtkAbstractArray* a = output->GetFieldData()->GetAbstractArray(name))
+    {
+      fd->AddArray(a);
+    }
+  }
+  output->SetFieldData(fd);
   vtkNew<vtkFloatArray> out;
   out->SetName("AdvectedTexture");
   out->SetNumberOfTuples(n);

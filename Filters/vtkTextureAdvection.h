@@ -31,6 +31,7 @@
 #include <vector> // for the texture buffers
 
 class vtkImageData;
+class vtkInformationVector;
 
 class CURVIFLOWFILTERS_EXPORT vtkTextureAdvection : public vtkImageAlgorithm
 {
@@ -56,7 +57,8 @@ public:
     SPARSE_NOISE = 1,
     DYE_BOX = 2,
     DYE_SPHERE = 3,
-    INPUT_TEXTURE = 4
+    INPUT_TEXTURE = 4,
+    DYE_SEEDS = 5
   };
   enum PrecisionType
   {
@@ -71,6 +73,20 @@ public:
     this->SetInputConnection(1, output);
   }
   void SetInitialTextureData(vtkDataObject* data) { this->SetInputData(1, data); }
+
+  ///@{
+  /// For DYE_SEEDS: the P-Space grid the C-Space image was made from (port 2) and seed
+  /// geometry in P-Space (port 3: vtkPolyData points and lines, e.g. a rake). Each seed point
+  /// is located in the grid (cell bins + Newton inversion of the trilinear cell map) and a
+  /// dye sphere of DyeRadius (xi units) is put at its C-Space position; lines are sampled
+  /// densely enough that the spheres overlap. The output's field data carries
+  /// "SeedCSpaceCoordinates" (xi of each seed point, -1 -1 -1 when outside the grid),
+  /// "SeedsLocated" and "SeedsOutside".
+  void SetGridConnection(vtkAlgorithmOutput* output) { this->SetInputConnection(2, output); }
+  void SetGridData(vtkDataObject* data) { this->SetInputData(2, data); }
+  void SetSeedConnection(vtkAlgorithmOutput* output) { this->SetInputConnection(3, output); }
+  void SetSeedData(vtkDataObject* data) { this->SetInputData(3, data); }
+  ///@}
 
   ///@{
   /// Number of advection steps (default 10) and physical time step (default 1).
@@ -94,7 +110,7 @@ public:
 
   ///@{
   /// Initial texture (default WHITE_NOISE; INPUT_TEXTURE uses port 1).
-  vtkSetClampMacro(InitialTexture, int, WHITE_NOISE, INPUT_TEXTURE);
+  vtkSetClampMacro(InitialTexture, int, WHITE_NOISE, DYE_SEEDS);
   vtkGetMacro(InitialTexture, int);
   vtkSetMacro(Seed, int);
   vtkGetMacro(Seed, int);
@@ -140,6 +156,11 @@ protected:
 
   /// Fill @p texture (one value per texel) with the built-in initial texture.
   void MakeInitialTexture(vtkImageData* image, std::vector<float>& texture) const;
+  /// Put dye at P-Space seeds (DYE_SEEDS); false with an error on bad input.
+  bool SeedDye(vtkImageData* image, vtkInformationVector** inputVector, std::vector<float>& tex,
+    vtkImageData* output);
+  /// Splat a dye sphere of DyeRadius at C-Space position @p xi (periodic axes wrap).
+  void SplatDye(vtkImageData* image, const double xi[3], std::vector<float>& tex) const;
 
   int NumberOfSteps = 10;
   double TimeStep = 1.0;

@@ -9,7 +9,8 @@ vtk_add_test_cxx(CurviFlowFiltersCxxTests tests
   TestCSpaceRealData.cxx
   TestCSpacePipeline.cxx
   TestTextureAdvectionKernel.cxx
-  TestTextureAdvection.cxx)
+  TestTextureAdvection.cxx
+  TestPSpaceSeeding.cxx)
 vtk_test_cxx_executable(CurviFlowFiltersCxxTests tests
   DISABLE_FLOATING_POINT_EXCEPTIONS)
 target_compile_definitions(CurviFlowFiltersCxxTests PRIVATE
