@@ -109,8 +109,90 @@ double SampleScalar(const AdvectionField& f, const float* values, const glm::dve
   return v;
 }
 
-glm::dvec3 SampleVelocity(const AdvectionField& f, const glm::dvec3& p)
+double SamplePadded(
+  const AdvectionField& f, const float* values, const glm::dvec3& pIn, float inflow)
 {
+  // Per axis: two (index, weight) pairs; index -1 or T is the inflow padding layer.
+  int idx[3][2];
+  double w[3][2];
+  for (int a = 0; a < 3; ++a)
+  {
+    const int t = f.Dims[a];
+    double p = pIn[a];
+    if (t <= 1)
+    {
+      idx[a][0] = idx[a][1] = 0;
+      w[a][0] = 1.0;
+      w[a][1] = 0.0;
+      continue;
+    }
+    const double last = double(t - 1);
+    if (f.Periodic[a])
+    {
+      p = std::fmod(p, last);
+      p = p < 0.0 ? p + last : p;
+      p = p >= last ? 0.0 : p;
+    }
+    else if (!(p > -1.0 && p < last + 1.0))
+    {
+      return inflow; // beyond the padding layer (or not a number)
+    }
+    const int c = std::min(int(std::floor(p)), t - 1); // -1 .. T-1
+    const double frac = p - c;
+    idx[a][0] = c;
+    idx[a][1] = c + 1; // 0 .. T
+    w[a][0] = 1.0 - frac;
+    w[a][1] = frac;
+  }
+  double v = 0.0;
+  for (int corner = 0; corner < 8; ++corner)
+  {
+    double wt = 1.0;
+    int n[3];
+    bool pad = false;
+    for (int a = 0; a < 3; ++a)
+    {
+      const int o = (corner >> a) & 1;
+      wt *= w[a][o];
+      n[a] = idx[a][o];
+      pad = pad || n[a] < 0 || n[a] >= f.Dims[a];
+    }
+    if (wt == 0.0)
+    {
+      continue;
+    }
+    if (pad)
+    {
+      v += wt * inflow;
+      continue;
+    }
+    const std::int64_t id = f.Index(n[0], n[1], n[2]);
+    v += wt * ((f.Valid && !f.Valid[id]) ? inflow : values[id]);
+  }
+  return v;
+}
+
+glm::dvec3 SampleVelocity(const AdvectionField& f, const glm::dvec3& pIn)
+{
+  glm::dvec3 p = pIn;
+  for (int a = 0; a < 3; ++a)
+  {
+    const double last = double(std::max(f.Dims[a] - 1, 0));
+    if (f.Dims[a] <= 1)
+    {
+      p[a] = 0.0;
+    }
+    else if (f.Periodic[a])
+    {
+      p[a] = std::fmod(p[a], last);
+      p[a] = p[a] < 0.0 ? p[a] + last : p[a];
+      p[a] = p[a] >= last ? 0.0 : p[a];
+    }
+    else
+    {
+      p[a] = std::isfinite(p[a]) ? std::min(std::max(p[a], 0.0), last) : 0.0;
+    }
+  }
   const Stencil s(f, p);
   glm::dvec3 u(0.0);
   for (int corner = 0; corner < 8; ++corner)
@@ -130,46 +212,36 @@ glm::dvec3 SampleVelocity(const AdvectionField& f, const glm::dvec3& p)
   return u;
 }
 
-bool BackTrace(const AdvectionField& f, glm::dvec3& p, double dt, Integrator integrator)
+void BackTrace(const AdvectionField& f, glm::dvec3& p, double dt, Integrator integrator)
 {
-  // Velocity at p + offset, false when that point is outside the domain.
-  auto velocityAt = [&](const glm::dvec3& q, glm::dvec3& u)
-  {
-    glm::dvec3 c = q;
-    if (!CanonicalPosition(f, c))
-    {
-      return false;
-    }
-    u = SampleVelocity(f, c);
-    return true;
-  };
-  glm::dvec3 k1, k2, k3, k4;
-  if (!velocityAt(p, k1))
-  {
-    return false;
-  }
+  const glm::dvec3 k1 = SampleVelocity(f, p);
   switch (integrator)
   {
     case Integrator::Euler:
       p -= dt * k1;
       break;
     case Integrator::RK2:
-      if (!velocityAt(p - 0.5 * dt * k1, k2))
-      {
-        return false;
-      }
-      p -= dt * k2;
+      p -= dt * SampleVelocity(f, p - 0.5 * dt * k1);
       break;
     case Integrator::RK4:
-      if (!velocityAt(p - 0.5 * dt * k1, k2) || !velocityAt(p - 0.5 * dt * k2, k3) ||
-        !velocityAt(p - dt * k3, k4))
-      {
-        return false;
-      }
+    {
+      const glm::dvec3 k2 = SampleVelocity(f, p - 0.5 * dt * k1);
+      const glm::dvec3 k3 = SampleVelocity(f, p - 0.5 * dt * k2);
+      const glm::dvec3 k4 = SampleVelocity(f, p - dt * k3);
       p -= dt / 6.0 * (k1 + 2.0 * k2 + 2.0 * k3 + k4);
       break;
+    }
   }
-  return CanonicalPosition(f, p);
+  for (int a = 0; a < 3; ++a)
+  {
+    if (f.Periodic[a] && f.Dims[a] > 1)
+    {
+      const double last = double(f.Dims[a] - 1);
+      p[a] = std::fmod(p[a], last);
+      p[a] = p[a] < 0.0 ? p[a] + last : p[a];
+      p[a] = p[a] >= last ? 0.0 : p[a];
+    }
+  }
 }
 
 namespace
@@ -187,17 +259,14 @@ void AdvectScalarStep(const AdvectionField& f, const float* in, float* out,
   const float keep = 1.0f - o.Attenuation;
   for (std::int64_t n = begin; n < end; ++n)
   {
-    glm::dvec3 p = TexelPosition(f, n);
-    float v = o.InflowValue;
-    if ((!f.Valid || f.Valid[n]) && BackTrace(f, p, o.TimeStep, o.Method))
+    if (f.Valid && !f.Valid[n])
     {
-      bool valid;
-      const double s = SampleScalar(f, in, p, valid);
-      if (valid)
-      {
-        v = static_cast<float>(s);
-      }
+      out[n] = o.InflowValue; // holes hold the inflow value
+      continue;
     }
+    glm::dvec3 p = TexelPosition(f, n);
+    BackTrace(f, p, o.TimeStep, o.Method);
+    float v = static_cast<float>(SamplePadded(f, in, p, o.InflowValue));
     v *= keep;
     if (o.Injection)
     {
@@ -217,7 +286,12 @@ void AdvectCoordinateStep(const AdvectionField& f, const float* in, float* out, 
   for (std::int64_t n = begin; n < end; ++n)
   {
     glm::dvec3 p = TexelPosition(f, n);
-    bool ok = (!f.Valid || f.Valid[n]) && BackTrace(f, p, dt, method);
+    bool ok = !f.Valid || f.Valid[n];
+    if (ok)
+    {
+      BackTrace(f, p, dt, method);
+      ok = CanonicalPosition(f, p);
+    }
     glm::dvec3 c(0.0);
     if (ok)
     {

@@ -11,6 +11,16 @@
  * (normalised texture units per time, as vtkCToCSpaceResample writes "CSpaceVelocity"), so
  * the texel-space velocity is u_p = u_s T. A periodic axis keeps its duplicated seam texel:
  * positions wrap with period T-1. A flat axis (T == 1) never moves.
+ *
+ * Boundaries (the "documented inflow value"): the texture is padded, on every non-periodic
+ * axis, by one layer of texels holding the inflow value (texel -1 and texel T), and holes
+ * (invalid texels) hold the inflow value too. A back-trace that leaves the domain therefore
+ * blends continuously into the inflow value over that layer and takes it fully beyond; one
+ * that lands next to a hole interpolates the inflow value there. Velocities are extended
+ * constant beyond the faces. Every rule is continuous in the trace position, so the CPU and
+ * GPU paths agree to float precision, and every value is a convex combination of texture,
+ * inflow, dye and noise values (the maximum principle). This is exactly OpenGL's
+ * GL_CLAMP_TO_BORDER with the inflow value as border colour.
  */
 #ifndef TextureAdvectionKernel_h
 #define TextureAdvectionKernel_h
@@ -62,14 +72,21 @@ CURVIFLOWFILTERS_EXPORT bool CanonicalPosition(const AdvectionField& f, glm::dve
 CURVIFLOWFILTERS_EXPORT double SampleScalar(
   const AdvectionField& f, const float* values, const glm::dvec3& p, bool& valid);
 
-/// Texel-space velocity u_p = u_s T at canonical position @p p (trilinear).
+/**
+ * Trilinear interpolation at any position @p p in the padded texture: periodic axes wrap,
+ * the padding layer and holes hold @p inflow (see the file comment).
+ */
+CURVIFLOWFILTERS_EXPORT double SamplePadded(
+  const AdvectionField& f, const float* values, const glm::dvec3& p, float inflow);
+
+/// Texel-space velocity u_p = u_s T at position @p p, clamped to the domain (trilinear).
 CURVIFLOWFILTERS_EXPORT glm::dvec3 SampleVelocity(const AdvectionField& f, const glm::dvec3& p);
 
 /**
  * Trace back from @p p over a time @p dt: integrate dp/dt = -u_p(p) with one step of the
- * integrator. False when the trace leaves the domain (then @p p is undefined).
+ * integrator. Periodic axes of the result are wrapped; other axes may lie outside the domain.
  */
-CURVIFLOWFILTERS_EXPORT bool BackTrace(
+CURVIFLOWFILTERS_EXPORT void BackTrace(
   const AdvectionField& f, glm::dvec3& p, double dt, Integrator integrator);
 
 /// How each step treats the advected values.
@@ -85,9 +102,10 @@ struct AdvectionStepOptions
 };
 
 /**
- * One semi-Lagrangian step on texels [begin, end): out(p) = in(backtrace(p)), then fading,
- * injection and blending. Every output is a convex combination of inputs, inflow, source and
- * noise values, so the maximum principle holds for any time step.
+ * One semi-Lagrangian step on texels [begin, end): out(p) = in(backtrace(p)) in the padded
+ * texture, then fading, injection and blending; holes get the inflow value. Every output is a
+ * convex combination of inputs, inflow, source and noise values, so the maximum principle
+ * holds for any time step.
  */
 CURVIFLOWFILTERS_EXPORT void AdvectScalarStep(const AdvectionField& f, const float* in, float* out,
   const AdvectionStepOptions& options, std::int64_t begin, std::int64_t end);
@@ -95,7 +113,8 @@ CURVIFLOWFILTERS_EXPORT void AdvectScalarStep(const AdvectionField& f, const flo
 /**
  * One Lagrangian-Eulerian step of the texture coordinates (3 floats per texel, texel space):
  * out(p) = in(backtrace(p)), interpolating the coordinates with periodic unwrapping. Texels
- * whose trace leaves the domain or hits a hole get the marker -1 in all components.
+ * whose trace leaves the domain (beyond round-off) or touches a hole get the marker -1 in all
+ * components (their final value is the inflow value).
  */
 CURVIFLOWFILTERS_EXPORT void AdvectCoordinateStep(const AdvectionField& f, const float* in,
   float* out, double dt, Integrator method, std::int64_t begin, std::int64_t end);

@@ -19,6 +19,7 @@
 #include "vtkPolyData.h"
 #include "vtkSMPTools.h"
 #include "vtkStreamingDemandDrivenPipeline.h"
+#include "vtkStringArray.h"
 #include "vtkStructuredGrid.h"
 #include "vtkUnsignedCharArray.h"
 
@@ -381,6 +382,66 @@ void vtkTextureAdvection::MakeInitialTexture(vtkImageData* image, std::vector<fl
   MakeSeamConsistent(image, tex);
 }
 
+void vtkTextureAdvection::Quantise(std::vector<float>& v) const
+{
+  if (this->TexturePrecision == UINT8)
+  {
+    std::transform(v.begin(), v.end(), v.begin(), curviflow::QuantiseUNorm8);
+  }
+  else if (this->TexturePrecision == FLOAT16)
+  {
+    std::transform(v.begin(), v.end(), v.begin(), curviflow::QuantiseHalf);
+  }
+}
+
+void vtkTextureAdvection::StepNoise(int step, float* noise, vtkIdType n) const
+{
+  const std::uint64_t seed = std::uint64_t(std::int64_t(this->Seed)) * 1000003u + step + 17u;
+  for (vtkIdType t = 0; t < n; ++t)
+  {
+    noise[t] = curviflow::HashUniform(t, seed);
+  }
+}
+
+bool vtkTextureAdvection::AdvectValues(const curviflow::AdvectionField& field,
+  std::vector<float>& values, const std::vector<float>& injection)
+{
+  using namespace curviflow;
+  const vtkIdType n = static_cast<vtkIdType>(values.size());
+  std::vector<float> next(n), noise;
+  AdvectionStepOptions o;
+  o.TimeStep = this->TimeStep;
+  o.Method = static_cast<curviflow::Integrator>(this->Integrator);
+  o.InflowValue = static_cast<float>(this->InflowValue);
+  o.Attenuation = static_cast<float>(this->Attenuation);
+  o.Injection = injection.empty() ? nullptr : injection.data();
+  o.BlendWeight = static_cast<float>(this->NoiseBlend);
+  if (this->NoiseBlend > 0.0)
+  {
+    noise.resize(n);
+    o.Blend = noise.data();
+  }
+  for (int step = 0; step < this->NumberOfSteps; ++step)
+  {
+    if (!noise.empty())
+    {
+      this->StepNoise(step, noise.data(), n);
+    }
+    vtkSMPTools::For(0, n,
+      [&](vtkIdType begin, vtkIdType end)
+      { AdvectScalarStep(field, values.data(), next.data(), o, begin, end); });
+    values.swap(next);
+    this->Quantise(values);
+    this->UpdateProgress(double(step + 1) / std::max(this->NumberOfSteps, 1));
+    if (this->GetAbortExecute())
+    {
+      vtkErrorMacro("Aborted.");
+      return false;
+    }
+  }
+  return true;
+}
+
 int vtkTextureAdvection::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
@@ -497,57 +558,21 @@ int vtkTextureAdvection::RequestData(
   }
 
   const curviflow::Integrator method = static_cast<curviflow::Integrator>(this->Integrator);
-  auto quantise = [this](std::vector<float>& v)
-  {
-    if (this->TexturePrecision == UINT8)
-    {
-      std::transform(v.begin(), v.end(), v.begin(), QuantiseUNorm8);
-    }
-    else if (this->TexturePrecision == FLOAT16)
-    {
-      std::transform(v.begin(), v.end(), v.begin(), QuantiseHalf);
-    }
-  };
   std::vector<float> result;
+  this->LastBackend = "CPU";
   if (this->Mode == PROPERTY)
   {
-    std::vector<float> a = initial, b(n);
-    quantise(a);
-    std::vector<float> noise;
-    AdvectionStepOptions o;
-    o.TimeStep = this->TimeStep;
-    o.Method = method;
-    o.InflowValue = static_cast<float>(this->InflowValue);
-    o.Attenuation = static_cast<float>(this->Attenuation);
-    o.Injection = this->ContinuousInjection ? initial.data() : nullptr;
-    o.BlendWeight = static_cast<float>(this->NoiseBlend);
-    if (this->NoiseBlend > 0.0)
+    result = initial;
+    for (vtkIdType t = 0; field.Valid && t < n; ++t)
     {
-      noise.resize(n);
-      o.Blend = noise.data();
+      result[t] = field.Valid[t] ? result[t] : static_cast<float>(this->InflowValue);
     }
-    for (int step = 0; step < this->NumberOfSteps; ++step)
+    this->Quantise(result);
+    if (!this->AdvectValues(
+          field, result, this->ContinuousInjection ? initial : std::vector<float>()))
     {
-      if (!noise.empty())
-      {
-        for (vtkIdType t = 0; t < n; ++t)
-        {
-          noise[t] = HashUniform(t, std::uint64_t(this->Seed) * 1000003u + step + 17u);
-        }
-      }
-      vtkSMPTools::For(0, n,
-        [&](vtkIdType begin, vtkIdType end)
-        { AdvectScalarStep(field, a.data(), b.data(), o, begin, end); });
-      a.swap(b);
-      quantise(a);
-      this->UpdateProgress(double(step + 1) / std::max(this->NumberOfSteps, 1));
-      if (this->GetAbortExecute())
-      {
-        vtkErrorMacro("Aborted.");
-        return 0;
-      }
+      return 0;
     }
-    result.swap(a);
   }
   else
   {
@@ -590,6 +615,10 @@ int vtkTextureAdvection::RequestData(
       fd->AddArray(a);
     }
   }
+  vtkNew<vtkStringArray> backend;
+  backend->SetName("AdvectionBackend");
+  backend->InsertNextValue(this->LastBackend);
+  fd->AddArray(backend);
   output->SetFieldData(fd);
   vtkNew<vtkFloatArray> out;
   out->SetName("AdvectedTexture");

@@ -14,9 +14,11 @@
  * end (Lagrangian-Eulerian: no accumulated numerical diffusion). Attenuation fades the values
  * each step, ContinuousInjection re-injects the initial dye each step (streaklines with a
  * fading trail that shows the flow direction), NoiseBlend mixes fresh noise in each step.
- * Back-traces that leave the domain or land on an invalid texel take InflowValue. Periodic
- * axes wrap. TexturePrecision quantises the texture after every step as a float16 or 8-bit
- * texture would store it (to measure the paper-era stagnation of small steps).
+ * Boundaries: holes (ValidMask 0) hold InflowValue, and the texture is padded by one layer
+ * of InflowValue texels, so a back-trace that leaves the domain blends into InflowValue over
+ * one texel and takes it beyond (TextureAdvectionKernel.h). Periodic axes wrap. TexturePrecision
+ * quantises the texture after every step as a float16 or 8-bit texture would store it (to measure
+ * the paper-era stagnation of small steps).
  *
  * Built-in initial textures, reproducible from Seed: white noise, sparse noise (spots of
  * SpotRadius texels covering about SpotDensity of the texels), and dye boxes or spheres given
@@ -32,6 +34,10 @@
 
 class vtkImageData;
 class vtkInformationVector;
+namespace curviflow
+{
+struct AdvectionField;
+}
 
 class CURVIFLOWFILTERS_EXPORT vtkTextureAdvection : public vtkImageAlgorithm
 {
@@ -146,6 +152,10 @@ public:
   vtkGetMacro(TexturePrecision, int);
   ///@}
 
+  /// The backend that produced the last output: "CPU" or "GPU" (also in the output's field
+  /// data as "AdvectionBackend").
+  const char* GetLastBackend() const { return this->LastBackend; }
+
 protected:
   vtkTextureAdvection();
   ~vtkTextureAdvection() override = default;
@@ -159,6 +169,22 @@ protected:
   /// Put dye at P-Space seeds (DYE_SEEDS); false with an error on bad input.
   bool SeedDye(vtkImageData* image, vtkInformationVector** inputVector, std::vector<float>& tex,
     vtkImageData* output);
+  /**
+   * Advance @p values by NumberOfSteps PROPERTY-mode steps with the current settings
+   * (@p injection empty when ContinuousInjection is off). This is the CPU reference;
+   * vtkOpenGLTextureAdvection overrides it with the GPU path. False on failure.
+   */
+  virtual bool AdvectValues(const curviflow::AdvectionField& field, std::vector<float>& values,
+    const std::vector<float>& injection);
+
+  /// Noise mixed in at step @p step when NoiseBlend > 0 (reproducible from Seed).
+  void StepNoise(int step, float* noise, vtkIdType n) const;
+
+  /// Quantise values as the TexturePrecision storage would.
+  void Quantise(std::vector<float>& values) const;
+
+  const char* LastBackend = "CPU";
+
   /// Splat a dye sphere of DyeRadius at C-Space position @p xi (periodic axes wrap).
   void SplatDye(vtkImageData* image, const double xi[3], std::vector<float>& tex) const;
 

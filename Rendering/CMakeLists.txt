@@ -1,8 +1,27 @@
 set(classes
-  vtkCurviFlowGPUContext)
+  vtkCurviFlowGPUContext
+  vtkGPUTextureAdvector
+  vtkOpenGLTextureAdvection)
+
+# GLSL sources, embedded as C strings.
+set(shader_files
+  glsl/vtkTextureAdvectionFS.glsl)
+set(shader_sources)
+set(shader_headers)
+foreach (shader IN LISTS shader_files)
+  vtk_encode_string(
+    INPUT "${shader}"
+    HEADER_OUTPUT header
+    SOURCE_OUTPUT source)
+  list(APPEND shader_sources "${source}")
+  list(APPEND shader_headers "${header}")
+endforeach ()
 
 vtk_module_add_module(CurviFlow::Rendering
-  CLASSES ${classes})
+  CLASSES ${classes}
+  SOURCES ${shader_sources}
+  PRIVATE_HEADERS ${shader_headers})
+
 find_package(X11)
 if (X11_FOUND)
   vtk_module_link(CurviFlow::Rendering PRIVATE X11::X11)

@@ -1,6 +1,9 @@
 vtk_add_test_cxx(CurviFlowRenderingCxxTests tests
   NO_DATA NO_VALID NO_OUTPUT
-  TestGPUContext.cxx)
+  TestGPUContext.cxx
+  TestGPUTextureAdvection.cxx)
 vtk_test_cxx_executable(CurviFlowRenderingCxxTests tests
   RENDERING_FACTORY DISABLE_FLOATING_POINT_EXCEPTIONS)
 target_include_directories(CurviFlowRenderingCxxTests PRIVATE "${PROJECT_SOURCE_DIR}/Testing/Include")
+target_compile_definitions(CurviFlowRenderingCxxTests PRIVATE
+  "CURVIFLOW_DATA_DIR=\"${CURVIFLOW_DATA_DIR}\"")

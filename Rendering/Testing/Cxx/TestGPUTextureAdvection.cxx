@@ -1,0 +1,313 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// GPU texture advection against the CPU reference: synthetic cylinder, blunt fin and LOX post
+// (max abs difference <= 1e-4 on unit-range textures with exact interpolation), the hardware
+// filter's difference, uint8 stagnation on the GPU, incremental advancing with textures kept
+// on the GPU, release and re-use, and the logged fall-back to the CPU without a display.
+#include "CurviFlowTestMacros.h"
+#include "TextureAdvectionKernel.h"
+#include "vtkCToCSpaceResample.h"
+#include "vtkCurvilinearFlowSource.h"
+#include "vtkGPUTextureAdvector.h"
+#include "vtkOpenGLTextureAdvection.h"
+
+#include "vtkDataArray.h"
+#include "vtkFieldData.h"
+#include "vtkFloatArray.h"
+#include "vtkImageData.h"
+#include "vtkMultiBlockDataSet.h"
+#include "vtkMultiBlockPLOT3DReader.h"
+#include "vtkNew.h"
+#include "vtkPointData.h"
+#include "vtkRenderWindow.h"
+#include "vtkStringArray.h"
+#include "vtkTestErrorObserver.h"
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+#include <sys/stat.h>
+#include <vector>
+
+namespace
+{
+std::vector<float> Values(vtkTextureAdvection* adv)
+{
+  adv->Update();
+  vtkDataArray* a = adv->GetOutput()->GetPointData()->GetArray("AdvectedTexture");
+  std::vector<float> v(a->GetNumberOfTuples());
+  for (std::size_t t = 0; t < v.size(); ++t)
+    v[t] = float(a->GetTuple1(t));
+  return v;
+}
+
+double MaxDiff(const std::vector<float>& a, const std::vector<float>& b)
+{
+  double d = 0.0;
+  for (std::size_t t = 0; t < a.size(); ++t)
+    d = std::max(d, double(std::abs(a[t] - b[t])));
+  return d;
+}
+
+/// GPU vs CPU on one C-Space image; returns non-zero on failure.
+int Compare(const char* name, vtkImageData* cspace, double dt, int steps)
+{
+  vtkNew<vtkOpenGLTextureAdvection> gpu, cpu;
+  for (vtkOpenGLTextureAdvection* a : { gpu.GetPointer(), cpu.GetPointer() })
+  {
+    a->SetInputData(cspace);
+    a->SetNumberOfSteps(steps);
+    a->SetTimeStep(dt);
+    a->SetInitialTexture(vtkTextureAdvection::WHITE_NOISE);
+    a->SetSeed(5);
+  }
+  cpu->SetBackend(vtkOpenGLTextureAdvection::CPU);
+  for (int method : { vtkTextureAdvection::EULER, vtkTextureAdvection::RK4 })
+  {
+    gpu->SetIntegrator(method);
+    cpu->SetIntegrator(method);
+    gpu->HardwareInterpolationOff();
+    const std::vector<float> c = Values(cpu);
+    const std::vector<float> g = Values(gpu);
+    CF_CHECK(std::string(gpu->GetLastBackend()) == "GPU");
+    CF_CHECK(std::string(cpu->GetLastBackend()) == "CPU");
+    gpu->HardwareInterpolationOn();
+    const std::vector<float> h = Values(gpu);
+    const double exact = MaxDiff(c, g), hw = MaxDiff(c, h);
+    std::cout << name << (method ? " RK4" : " Euler") << ": GPU exact vs CPU max |diff| " << exact
+              << ", GPU hardware filter vs CPU " << hw << std::endl;
+    if (exact > 1e-4)
+    {
+      int d[3];
+      cspace->GetDimensions(d);
+      int shown = 0;
+      for (std::size_t t = 0; t < c.size() && shown < 10; ++t)
+        if (std::abs(c[t] - g[t]) > 1e-4)
+        {
+          vtkDataArray* vv = cspace->GetPointData()->GetArray("CSpaceVelocity");
+          std::cout << "  u_p = (" << vv->GetComponent(t, 0) * d[0] << ", "
+                    << vv->GetComponent(t, 1) * d[1] << ", " << vv->GetComponent(t, 2) * d[2]
+                    << ") dt " << dt << " valid "
+                    << cspace->GetPointData()->GetArray("ValidMask")->GetTuple1(t) << "\n";
+          std::cout << "  texel (" << t % d[0] << "," << (t / d[0]) % d[1] << ","
+                    << t / (d[0] * d[1]) << ") CPU " << c[t] << " GPU " << g[t] << std::endl;
+          ++shown;
+        }
+    }
+    CF_CHECK(exact <= 1e-4);
+    CF_CHECK(hw <= 0.5);
+  }
+  return EXIT_SUCCESS;
+}
+
+bool HaveData(std::string& dir)
+{
+  const char* env = std::getenv("CURVIFLOW_DATA_DIR");
+  dir = (env && *env) ? env : CURVIFLOW_DATA_DIR;
+  struct stat st;
+  return stat((dir + "/bluntfin/bluntfinxyz.bin").c_str(), &st) == 0;
+}
+
+vtkSmartPointer<vtkImageData> RealCSpace(const std::string& xyz, const std::string& q)
+{
+  vtkNew<vtkMultiBlockPLOT3DReader> r;
+  r->SetXYZFileName(xyz.c_str());
+  r->SetQFileName(q.c_str());
+  r->AutoDetectFormatOn();
+  r->SetVectorFunctionNumber(200);
+  vtkNew<vtkCToCSpaceResample> cs;
+  cs->SetInputConnection(r->GetOutputPort());
+  cs->SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, "Velocity");
+  cs->Update();
+  auto img = vtkSmartPointer<vtkImageData>::New();
+  img->ShallowCopy(vtkMultiBlockDataSet::SafeDownCast(cs->GetOutputDataObject(0))->GetBlock(0));
+  return img;
+}
+
+double CFL(vtkImageData* img)
+{
+  vtkDataArray* v = img->GetPointData()->GetArray("CSpaceVelocity");
+  int d[3];
+  img->GetDimensions(d);
+  double m = 0.0;
+  for (vtkIdType t = 0; t < v->GetNumberOfTuples(); ++t)
+    for (int c = 0; c < 3; ++c)
+      m = std::max(m, std::abs(v->GetComponent(t, c)) * d[c]);
+  return 1.0 / m;
+}
+}
+
+int TestGPUTextureAdvection(int, char*[])
+{
+  // Upload / download round trip, zero velocity is the identity, a one-texel shift is exact.
+  {
+    curviflow::AdvectionField f;
+    f.Dims[0] = 8;
+    f.Dims[1] = 5;
+    f.Dims[2] = 3;
+    std::vector<float> vel(3 * f.NumberOfTexels(), 0.0f), v0(f.NumberOfTexels()), got(v0.size());
+    f.Velocity = vel.data();
+    for (std::size_t t = 0; t < v0.size(); ++t)
+      v0[t] = curviflow::HashUniform(t, 1);
+    vtkNew<vtkGPUTextureAdvector> adv;
+    CF_CHECK(adv->Initialize());
+    CF_CHECK(adv->SetField(f) && adv->SetValues(v0.data()) && adv->Download(got.data()));
+    CF_CHECK(got == v0);
+    curviflow::AdvectionStepOptions o;
+    CF_CHECK(adv->Advance(3, o) && adv->Download(got.data()));
+    std::cout << "zero velocity, 3 steps: max |diff| " << MaxDiff(got, v0) << std::endl;
+    CF_CHECK(MaxDiff(got, v0) == 0.0);
+    for (std::size_t t = 0; t < v0.size(); ++t)
+      vel[3 * t] = 1.0f / 8.0f; // one texel per unit time along i
+    o.InflowValue = -1.0f;
+    CF_CHECK(adv->SetField(f) && adv->SetValues(v0.data(), -1.0f) && adv->Advance(1, o));
+    CF_CHECK(adv->Download(got.data()));
+    for (int k = 0; k < 3; ++k)
+      for (int j = 0; j < 5; ++j)
+        for (int i = 0; i < 8; ++i)
+        {
+          const std::size_t t = (std::size_t(k) * 5 + j) * 8 + i;
+          CF_CHECK(std::abs(got[t] - (i == 0 ? -1.0f : v0[t - 1])) < 1e-5f);
+        }
+    for (std::size_t t = 0; t < v0.size(); ++t)
+      vel[3 * t] = -1.0f / 8.0f; // one texel per unit time towards -i: inflow at i = 7
+    CF_CHECK(adv->SetField(f) && adv->SetValues(v0.data(), -1.0f) && adv->Advance(1, o));
+    CF_CHECK(adv->Download(got.data()));
+    for (int k = 0; k < 3; ++k)
+      for (int j = 0; j < 5; ++j)
+        for (int i = 0; i < 8; ++i)
+        {
+          const std::size_t t = (std::size_t(k) * 5 + j) * 8 + i;
+          CF_CHECK_MSG(std::abs(got[t] - (i == 7 ? -1.0f : v0[t + 1])) < 1e-5f,
+            i << " " << j << " " << k << ": " << got[t]);
+        }
+  }
+
+  vtkNew<vtkCurvilinearFlowSource> src;
+  src->SetCaseToPotentialCylinder();
+  src->SetDimensions(17, 49, 6);
+  vtkNew<vtkCToCSpaceResample> cs;
+  cs->SetInputConnection(src->GetOutputPort());
+  cs->SetSamplingFactor(2.0);
+  cs->Update();
+  vtkImageData* cyl = vtkImageData::SafeDownCast(cs->GetOutputDataObject(0));
+  if (Compare("synthetic cylinder", cyl, 2.0 * CFL(cyl), 12) != EXIT_SUCCESS)
+    return EXIT_FAILURE;
+
+  std::string dir;
+  if (HaveData(dir))
+  {
+    auto bf = RealCSpace(dir + "/bluntfin/bluntfinxyz.bin", dir + "/bluntfin/bluntfinq.bin");
+    if (Compare("blunt fin", bf, 1.5 * CFL(bf), 10) != EXIT_SUCCESS)
+      return EXIT_FAILURE;
+    auto lox = RealCSpace(dir + "/lox_post/postxyz.bin", dir + "/lox_post/postq.bin");
+    if (Compare("LOX post", lox, 1.5 * CFL(lox), 10) != EXIT_SUCCESS)
+      return EXIT_FAILURE;
+  }
+  else
+  {
+    std::cout << "shared/data not found: real-data comparisons skipped" << std::endl;
+  }
+
+  // Fading, injection and noise blending match too.
+  {
+    vtkNew<vtkOpenGLTextureAdvection> gpu, cpu;
+    for (vtkOpenGLTextureAdvection* a : { gpu.GetPointer(), cpu.GetPointer() })
+    {
+      a->SetInputData(cyl);
+      a->SetNumberOfSteps(15);
+      a->SetTimeStep(CFL(cyl));
+      a->SetInitialTexture(vtkTextureAdvection::DYE_SPHERE);
+      a->SetDyeCenter(4.0, 10.0, 2.0);
+      a->SetDyeRadius(1.5);
+      a->ContinuousInjectionOn();
+      a->SetAttenuation(0.05);
+      a->SetNoiseBlend(0.1);
+      a->SetInflowValue(0.25);
+    }
+    cpu->SetBackend(vtkOpenGLTextureAdvection::CPU);
+    const double d = MaxDiff(Values(cpu), Values(gpu));
+    std::cout << "fading + injection + blending: GPU vs CPU max |diff| " << d << std::endl;
+    CF_CHECK(std::string(gpu->GetLastBackend()) == "GPU" && d <= 1e-4);
+  }
+
+  // Stagnation on the GPU: 200 steps of 1e-3 texel do not move a uint8 texture.
+  {
+    vtkNew<vtkOpenGLTextureAdvection> a;
+    a->SetInputData(cyl);
+    a->SetInitialTexture(vtkTextureAdvection::WHITE_NOISE);
+    a->SetNumberOfSteps(0);
+    a->SetTexturePrecision(vtkTextureAdvection::UINT8);
+    a->SetBackend(vtkOpenGLTextureAdvection::CPU);
+    const std::vector<float> start = Values(a);
+    a->SetBackend(vtkOpenGLTextureAdvection::GPU);
+    a->SetNumberOfSteps(200);
+    a->SetTimeStep(1e-3 * CFL(cyl));
+    const std::vector<float> u8 = Values(a);
+    a->SetTexturePrecision(vtkTextureAdvection::FLOAT32);
+    const std::vector<float> f32 = Values(a);
+    std::cout << "GPU, 200 steps of 1e-3 CFL: uint8 max change " << MaxDiff(u8, start)
+              << ", float32 " << MaxDiff(f32, start) << std::endl;
+    CF_CHECK(MaxDiff(u8, start) <= 1.0 / 255.0 + 1e-6 && MaxDiff(f32, start) > 1e-3);
+  }
+
+  // The advector keeps its textures on the GPU: 2 x 5 steps == 10 steps; release and re-use.
+  {
+    curviflow::AdvectionField f;
+    cyl->GetDimensions(f.Dims);
+    f.Periodic[1] = true;
+    vtkFloatArray* vel =
+      vtkFloatArray::SafeDownCast(cyl->GetPointData()->GetArray("CSpaceVelocity"));
+    f.Velocity = vel->GetPointer(0);
+    std::vector<float> v0(f.NumberOfTexels());
+    for (std::size_t t = 0; t < v0.size(); ++t)
+      v0[t] = curviflow::HashUniform(t, 9);
+    curviflow::AdvectionStepOptions o;
+    o.TimeStep = CFL(cyl);
+    vtkNew<vtkGPUTextureAdvector> adv;
+    CF_CHECK(adv->Initialize());
+    CF_CHECK(adv->SetField(f) && adv->SetValues(v0.data()));
+    CF_CHECK(adv->Advance(5, o) && adv->Advance(5, o));
+    CF_CHECK(adv->GetCurrentTexture() != nullptr);
+    std::vector<float> twice(v0.size()), once(v0.size());
+    CF_CHECK(adv->Download(twice.data()));
+    adv->ReleaseGraphicsResources(adv->GetRenderWindow());
+    CF_CHECK(adv->GetCurrentTexture() == nullptr);
+    CF_CHECK(adv->SetField(f) && adv->SetValues(v0.data()) && adv->Advance(10, o));
+    CF_CHECK(adv->Download(once.data()));
+    CF_CHECK(twice == once);
+    // Advance before SetField fails cleanly.
+    vtkNew<vtkGPUTextureAdvector> empty;
+    CF_CHECK(!empty->Advance(1, o) && std::string(empty->GetLastError()).size() > 0);
+  }
+
+  // No display: a warning, the CPU backend, and the CPU result.
+  {
+    const char* display = std::getenv("DISPLAY");
+    const std::string saved = display ? display : "";
+    setenv("DISPLAY", ":987654", 1);
+    vtkNew<vtkOpenGLTextureAdvection> a, cpu;
+    for (vtkOpenGLTextureAdvection* x : { a.GetPointer(), cpu.GetPointer() })
+    {
+      x->SetInputData(cyl);
+      x->SetNumberOfSteps(3);
+      x->SetTimeStep(CFL(cyl));
+    }
+    cpu->SetBackend(vtkOpenGLTextureAdvection::CPU);
+    vtkNew<vtkTest::ErrorObserver> warnings;
+    a->AddObserver(vtkCommand::WarningEvent, warnings);
+    const std::vector<float> v = Values(a);
+    if (!saved.empty())
+      setenv("DISPLAY", saved.c_str(), 1);
+    else
+      unsetenv("DISPLAY");
+    std::cout << "without a display: backend " << a->GetLastBackend() << std::endl;
+    CF_CHECK(std::string(a->GetLastBackend()) == "CPU");
+    CF_CHECK(warnings->GetWarning() &&
+      warnings->GetWarningMessage().find("using the CPU backend") != std::string::npos);
+    CF_CHECK(v == Values(cpu));
+    vtkStringArray* used = vtkStringArray::SafeDownCast(
+      a->GetOutput()->GetFieldData()->GetAbstractArray("AdvectionBackend"));
+    CF_CHECK(used && used->GetValue(0) == "CPU");
+  }
+  return EXIT_SUCCESS;
+}

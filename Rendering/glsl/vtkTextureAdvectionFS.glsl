@@ -1,0 +1,178 @@
+//VTK::System::Dec
+// One semi-Lagrangian texture-advection step for one slice of a 3D texture: the GPU twin of
+// curviflow::AdvectScalarStep (Filters/TextureAdvectionKernel.cxx). Positions are in texel
+// space (texel t at p = t); velocities are stored in normalised texture units.
+
+in vec2 texCoord; // from the full-screen-quad vertex shader (unused: gl_FragCoord addresses)
+
+uniform sampler3D valuesTex;    // R: values to advect
+uniform sampler3D velocityTex;  // RGBA: xyz = u_s, a = validity (1 valid, 0 hole)
+uniform sampler3D injectionTex; // R: dye source
+uniform sampler3D blendTex;     // R: noise of this step
+uniform int dimsArr[3];
+uniform int periodicArr[3];
+uniform int slice;
+uniform float dt;
+uniform int method;        // 0 Euler, 1 RK2, 2 RK4
+uniform int hardware;      // 1: hardware-filtered lookups, 0: exact fp32 trilinear
+uniform float inflow;
+uniform float keep;        // 1 - attenuation
+uniform int useInjection;
+uniform int useBlend;
+uniform float blendWeight;
+
+//VTK::Output::Dec
+
+ivec3 dims;     // texels per axis (set from dimsArr)
+ivec3 periodic; // 1 where the axis wraps
+
+// Wrap periodic axes into [0, T-1); flat axes to 0.
+vec3 wrapPeriodic(vec3 p)
+{
+  for (int a = 0; a < 3; ++a)
+  {
+    if (dims[a] <= 1)
+    {
+      p[a] = 0.0;
+    }
+    else if (periodic[a] != 0)
+    {
+      float last = float(dims[a] - 1);
+      p[a] = p[a] - last * floor(p[a] / last);
+      if (p[a] >= last || p[a] < 0.0)
+      {
+        p[a] = 0.0;
+      }
+    }
+  }
+  return p;
+}
+
+// Texel-space velocity at p, extended constant beyond the faces.
+vec3 velocityAt(vec3 pIn)
+{
+  vec3 p = wrapPeriodic(pIn);
+  p = clamp(p, vec3(0.0), vec3(dims - ivec3(1)));
+  vec3 u = vec3(0.0);
+  if (hardware != 0)
+  {
+    u = texture(velocityTex, (p + vec3(0.5)) / vec3(dims)).xyz;
+  }
+  else
+  {
+    ivec3 c;
+    vec3 w;
+    for (int a = 0; a < 3; ++a)
+    {
+      c[a] = dims[a] <= 1 ? 0 : min(int(floor(p[a])), dims[a] - 2);
+      w[a] = dims[a] <= 1 ? 0.0 : p[a] - float(c[a]);
+    }
+    for (int corner = 0; corner < 8; ++corner)
+    {
+      ivec3 o = ivec3(corner & 1, (corner >> 1) & 1, (corner >> 2) & 1);
+      float cw = 1.0;
+      for (int a = 0; a < 3; ++a)
+      {
+        cw *= (o[a] == 1) ? w[a] : 1.0 - w[a];
+      }
+      if (cw != 0.0)
+      {
+        u += cw * texelFetch(velocityTex, c + o, 0).xyz;
+      }
+    }
+  }
+  vec3 v = u * vec3(dims);
+  for (int a = 0; a < 3; ++a)
+  {
+    if (dims[a] <= 1)
+    {
+      v[a] = 0.0;
+    }
+  }
+  return v;
+}
+
+vec3 backTrace(vec3 p)
+{
+  vec3 k1 = velocityAt(p);
+  if (method == 0)
+  {
+    p -= dt * k1;
+  }
+  else if (method == 1)
+  {
+    p -= dt * velocityAt(p - 0.5 * dt * k1);
+  }
+  else
+  {
+    vec3 k2 = velocityAt(p - 0.5 * dt * k1);
+    vec3 k3 = velocityAt(p - 0.5 * dt * k2);
+    vec3 k4 = velocityAt(p - dt * k3);
+    p -= dt / 6.0 * (k1 + 2.0 * k2 + 2.0 * k3 + k4);
+  }
+  return wrapPeriodic(p);
+}
+
+// Trilinear lookup in the texture padded by one layer of inflow texels; holes hold the
+// inflow value already (they are written as such), so no validity test is needed.
+float samplePadded(vec3 p)
+{
+  for (int a = 0; a < 3; ++a)
+  {
+    if (dims[a] > 1 && periodic[a] == 0 && !(p[a] > -1.0 && p[a] < float(dims[a])))
+    {
+      return inflow;
+    }
+  }
+  if (hardware != 0)
+  {
+    return texture(valuesTex, (p + vec3(0.5)) / vec3(dims)).r; // border colour = inflow
+  }
+  ivec3 c;
+  vec3 w;
+  for (int a = 0; a < 3; ++a)
+  {
+    c[a] = dims[a] <= 1 ? 0 : min(int(floor(p[a])), dims[a] - 1);
+    w[a] = dims[a] <= 1 ? 0.0 : p[a] - float(c[a]);
+  }
+  float v = 0.0;
+  for (int corner = 0; corner < 8; ++corner)
+  {
+    ivec3 o = ivec3(corner & 1, (corner >> 1) & 1, (corner >> 2) & 1);
+    float cw = 1.0;
+    bool pad = false;
+    for (int a = 0; a < 3; ++a)
+    {
+      cw *= (o[a] == 1) ? w[a] : 1.0 - w[a];
+      int n = c[a] + o[a];
+      pad = pad || n < 0 || n >= dims[a];
+    }
+    if (cw != 0.0)
+    {
+      v += cw * (pad ? inflow : texelFetch(valuesTex, c + o, 0).r);
+    }
+  }
+  return v;
+}
+
+void main()
+{
+  dims = ivec3(dimsArr[0], dimsArr[1], dimsArr[2]);
+  periodic = ivec3(periodicArr[0], periodicArr[1], periodicArr[2]);
+  ivec3 t = ivec3(int(gl_FragCoord.x), int(gl_FragCoord.y), slice);
+  float v = inflow;
+  if (texelFetch(velocityTex, t, 0).a > 0.5)
+  {
+    v = samplePadded(backTrace(vec3(t))) * keep;
+    if (useInjection != 0)
+    {
+      v = max(v, texelFetch(injectionTex, t, 0).r);
+    }
+    if (useBlend != 0)
+    {
+      v = (1.0 - blendWeight) * v + blendWeight * texelFetch(blendTex, t, 0).r;
+    }
+  }
+  // The target is single-channel: green only keeps texCoord alive for the quad's VAO.
+  gl_FragData[0] = vec4(v, texCoord.x, 0.0, 1.0);
+}

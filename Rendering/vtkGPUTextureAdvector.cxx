@@ -1,0 +1,346 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "vtkGPUTextureAdvector.h"
+
+#include "TextureAdvectionKernel.h"
+
+#include "vtkCurviFlowGPUContext.h"
+#include "vtkObjectFactory.h"
+#include "vtkOpenGLFramebufferObject.h"
+#include "vtkOpenGLQuadHelper.h"
+#include "vtkOpenGLRenderWindow.h"
+#include "vtkOpenGLShaderCache.h"
+#include "vtkOpenGLState.h"
+#include "vtkShaderProgram.h"
+#include "vtkTextureAdvectionFS.h"
+#include "vtkTextureObject.h"
+#include "vtk_glew.h"
+
+#include <vector>
+
+vtkStandardNewMacro(vtkGPUTextureAdvector);
+
+vtkGPUTextureAdvector::vtkGPUTextureAdvector()
+  : GPU(vtkSmartPointer<vtkCurviFlowGPUContext>::New())
+{
+}
+
+vtkGPUTextureAdvector::~vtkGPUTextureAdvector()
+{
+  this->ReleaseGraphicsResources(this->GPU->GetRenderWindow());
+}
+
+void vtkGPUTextureAdvector::SetRenderWindow(vtkRenderWindow* window)
+{
+  this->ReleaseGraphicsResources(this->GPU->GetRenderWindow());
+  this->GPU->SetRenderWindow(window);
+  this->Modified();
+}
+
+vtkRenderWindow* vtkGPUTextureAdvector::GetRenderWindow()
+{
+  return this->GPU->GetRenderWindow();
+}
+
+bool vtkGPUTextureAdvector::Fail(const std::string& why)
+{
+  this->LastError = why;
+  return false;
+}
+
+vtkOpenGLRenderWindow* vtkGPUTextureAdvector::Context()
+{
+  if (!this->GPU->IsUsable() && !this->GPU->Initialize())
+  {
+    this->LastError = this->GPU->GetStatusMessage();
+    return nullptr;
+  }
+  if (!this->GPU->MakeCurrent())
+  {
+    this->LastError = "the OpenGL context cannot be made current";
+    return nullptr;
+  }
+  return vtkOpenGLRenderWindow::SafeDownCast(this->GPU->GetRenderWindow());
+}
+
+bool vtkGPUTextureAdvector::Initialize()
+{
+  return this->Context() != nullptr;
+}
+
+vtkSmartPointer<vtkTextureObject> vtkGPUTextureAdvector::NewTexture(
+  int components, unsigned int internalFormat, const void* data, int vtkType, float border)
+{
+  auto tex = vtkSmartPointer<vtkTextureObject>::New();
+  tex->SetContext(this->Context());
+  if (internalFormat)
+  {
+    tex->SetInternalFormat(internalFormat);
+  }
+  // Values: the inflow value as border colour pads the texture (see TextureAdvectionKernel.h);
+  // velocities are extended constant beyond the faces.
+  const int wrap =
+    components == 1 ? vtkTextureObject::ClampToBorder : vtkTextureObject::ClampToEdge;
+  tex->SetWrapS(wrap);
+  tex->SetWrapT(wrap);
+  tex->SetWrapR(wrap);
+  tex->SetBorderColor(border, border, border, border);
+  const int filter =
+    this->HardwareInterpolation ? vtkTextureObject::Linear : vtkTextureObject::Nearest;
+  tex->SetMinificationFilter(filter);
+  tex->SetMagnificationFilter(filter);
+  if (!tex->Create3DFromRaw(
+        this->Dims[0], this->Dims[1], this->Dims[2], components, vtkType, const_cast<void*>(data)))
+  {
+    return nullptr;
+  }
+  return tex;
+}
+
+bool vtkGPUTextureAdvector::SetField(const curviflow::AdvectionField& field)
+{
+  if (!this->Context())
+  {
+    return false;
+  }
+  const std::int64_t n = field.NumberOfTexels();
+  if (n <= 0 || !field.Velocity)
+  {
+    return this->Fail("empty velocity field");
+  }
+  GLint max3d = 0;
+  glGetIntegerv(GL_MAX_3D_TEXTURE_SIZE, &max3d);
+  for (int a = 0; a < 3; ++a)
+  {
+    if (field.Dims[a] > max3d)
+    {
+      return this->Fail(
+        "the texture is larger than GL_MAX_3D_TEXTURE_SIZE (" + std::to_string(max3d) + ")");
+    }
+    this->Dims[a] = field.Dims[a];
+    this->Periodic[a] = field.Periodic[a];
+  }
+  std::vector<float> rgba(4 * n);
+  for (std::int64_t t = 0; t < n; ++t)
+  {
+    for (int c = 0; c < 3; ++c)
+    {
+      rgba[4 * t + c] = field.Velocity[3 * t + c];
+    }
+    rgba[4 * t + 3] = (!field.Valid || field.Valid[t]) ? 1.0f : 0.0f;
+  }
+  this->Velocity = this->NewTexture(4, GL_RGBA32F, rgba.data(), VTK_FLOAT);
+  this->Values[0] = this->Values[1] = nullptr;
+  this->Injection = this->Noise = nullptr;
+  return this->Velocity ? true : this->Fail("cannot create the velocity texture");
+}
+
+bool vtkGPUTextureAdvector::SetValues(const float* values, float inflow)
+{
+  this->Inflow = inflow;
+  if (!this->Velocity || !this->Context())
+  {
+    return this->Fail("SetField first");
+  }
+  const unsigned int format = this->TexturePrecision == UINT8
+    ? GL_R8
+    : (this->TexturePrecision == FLOAT16 ? GL_R16F : GL_R32F);
+  for (int i = 0; i < 2; ++i)
+  {
+    this->Values[i] = this->NewTexture(1, format, values, VTK_FLOAT, this->Inflow);
+    if (!this->Values[i])
+    {
+      return this->Fail("cannot create the value textures");
+    }
+  }
+  this->Current = 0;
+  return true;
+}
+
+bool vtkGPUTextureAdvector::SetInjection(const float* values)
+{
+  if (!values)
+  {
+    this->Injection = nullptr;
+    return true;
+  }
+  if (!this->Velocity || !this->Context())
+  {
+    return this->Fail("SetField first");
+  }
+  this->Injection = this->NewTexture(1, GL_R32F, values, VTK_FLOAT);
+  return this->Injection ? true : this->Fail("cannot create the injection texture");
+}
+
+bool vtkGPUTextureAdvector::Advance(int steps, const curviflow::AdvectionStepOptions& o,
+  void (*blendNoise)(int, float*, void*), void* user)
+{
+  vtkOpenGLRenderWindow* ctx = this->Context();
+  if (!ctx)
+  {
+    return false;
+  }
+  if (!this->Values[0] || !this->Velocity)
+  {
+    return this->Fail("SetField and SetValues first");
+  }
+  if (o.InflowValue != this->Inflow)
+  {
+    return this->Fail(
+      "the inflow value differs from the one given to SetValues (the border colour)");
+  }
+  if (!this->Quad)
+  {
+    this->Quad.reset(new vtkOpenGLQuadHelper(ctx, nullptr, vtkTextureAdvectionFS, ""));
+  }
+  else
+  {
+    ctx->GetShaderCache()->ReadyShaderProgram(this->Quad->Program);
+  }
+  vtkShaderProgram* prog = this->Quad->Program;
+  if (!prog || !prog->GetCompiled())
+  {
+    return this->Fail("the advection shader did not compile");
+  }
+  if (!this->Framebuffer)
+  {
+    this->Framebuffer = vtkSmartPointer<vtkOpenGLFramebufferObject>::New();
+    this->Framebuffer->SetContext(ctx);
+  }
+  const bool blend = o.BlendWeight > 0.0f && blendNoise;
+  std::vector<float> noise;
+  if (blend)
+  {
+    noise.resize(std::size_t(this->Dims[0]) * this->Dims[1] * this->Dims[2]);
+  }
+
+  vtkOpenGLState* state = ctx->GetState();
+  vtkOpenGLState::ScopedglEnableDisable noBlend(state, GL_BLEND);
+  vtkOpenGLState::ScopedglEnableDisable noDepth(state, GL_DEPTH_TEST);
+  vtkOpenGLState::ScopedglEnableDisable noScissor(state, GL_SCISSOR_TEST);
+  vtkOpenGLState::ScopedglViewport viewport(state);
+  state->vtkglDisable(GL_BLEND);
+  state->vtkglDisable(GL_DEPTH_TEST);
+  state->vtkglDisable(GL_SCISSOR_TEST);
+  this->Framebuffer->SaveCurrentBindingsAndBuffers();
+  this->Framebuffer->Bind(GL_FRAMEBUFFER);
+  state->vtkglViewport(0, 0, this->Dims[0], this->Dims[1]);
+
+  bool ok = true;
+  for (int step = 0; step < steps && ok; ++step)
+  {
+    if (blend)
+    {
+      blendNoise(step, noise.data(), user);
+      this->Noise = this->NewTexture(1, GL_R32F, noise.data(), VTK_FLOAT);
+      ok = this->Noise != nullptr;
+    }
+    ctx->GetShaderCache()->ReadyShaderProgram(prog);
+    vtkTextureObject* src = this->Values[this->Current];
+    vtkTextureObject* dst = this->Values[1 - this->Current];
+    src->Activate();
+    this->Velocity->Activate();
+    prog->SetUniformi("valuesTex", src->GetTextureUnit());
+    prog->SetUniformi("velocityTex", this->Velocity->GetTextureUnit());
+    if (this->Injection)
+    {
+      this->Injection->Activate();
+      prog->SetUniformi("injectionTex", this->Injection->GetTextureUnit());
+    }
+    if (blend && this->Noise)
+    {
+      this->Noise->Activate();
+      prog->SetUniformi("blendTex", this->Noise->GetTextureUnit());
+    }
+    const int dims[3] = { this->Dims[0], this->Dims[1], this->Dims[2] };
+    const int per[3] = { this->Periodic[0], this->Periodic[1], this->Periodic[2] };
+    prog->SetUniform1iv("dimsArr", 3, dims);
+    prog->SetUniform1iv("periodicArr", 3, per);
+    prog->SetUniformf("dt", static_cast<float>(o.TimeStep));
+    prog->SetUniformi("method", static_cast<int>(o.Method));
+    prog->SetUniformi("hardware", this->HardwareInterpolation ? 1 : 0);
+    prog->SetUniformf("inflow", o.InflowValue);
+    prog->SetUniformf("keep", 1.0f - o.Attenuation);
+    prog->SetUniformi("useInjection", this->Injection ? 1 : 0);
+    prog->SetUniformi("useBlend", blend ? 1 : 0);
+    prog->SetUniformf("blendWeight", o.BlendWeight);
+    for (int z = 0; z < this->Dims[2] && ok; ++z)
+    {
+      // Attach slice z of the destination 3D texture as the only colour target.
+      glFramebufferTextureLayer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, dst->GetHandle(), 0, z);
+      glDrawBuffer(GL_COLOR_ATTACHMENT0);
+      if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
+      {
+        ok = this->Fail("the framebuffer for a slice of the 3D texture is incomplete");
+        break;
+      }
+      prog->SetUniformi("slice", z);
+      this->Quad->Render();
+    }
+    src->Deactivate();
+    this->Velocity->Deactivate();
+    if (this->Injection)
+    {
+      this->Injection->Deactivate();
+    }
+    if (blend && this->Noise)
+    {
+      this->Noise->Deactivate();
+    }
+    this->Current = 1 - this->Current;
+  }
+  glFramebufferTextureLayer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, 0, 0, 0);
+  this->Framebuffer->RestorePreviousBindingsAndBuffers();
+  return ok;
+}
+
+bool vtkGPUTextureAdvector::Download(float* values)
+{
+  if (!this->Values[this->Current] || !this->Context())
+  {
+    return this->Fail("nothing to download");
+  }
+  vtkTextureObject* tex = this->Values[this->Current];
+  tex->Activate();
+  glPixelStorei(GL_PACK_ALIGNMENT, 1);
+  glGetTexImage(GL_TEXTURE_3D, 0, GL_RED, GL_FLOAT, values);
+  tex->Deactivate();
+  return glGetError() == GL_NO_ERROR ? true : this->Fail("reading the texture back failed");
+}
+
+vtkTextureObject* vtkGPUTextureAdvector::GetCurrentTexture()
+{
+  return this->Values[this->Current];
+}
+
+void vtkGPUTextureAdvector::ReleaseGraphicsResources(vtkWindow* window)
+{
+  for (auto* t :
+    { &this->Velocity, &this->Values[0], &this->Values[1], &this->Injection, &this->Noise })
+  {
+    if (*t)
+    {
+      (*t)->ReleaseGraphicsResources(window);
+      *t = nullptr;
+    }
+  }
+  if (this->Framebuffer)
+  {
+    this->Framebuffer->ReleaseGraphicsResources(window);
+    this->Framebuffer = nullptr;
+  }
+  if (this->Quad)
+  {
+    this->Quad->ReleaseGraphicsResources(window);
+    this->Quad.reset();
+  }
+}
+
+void vtkGPUTextureAdvector::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "HardwareInterpolation: " << this->HardwareInterpolation << "\n";
+  os << indent << "TexturePrecision: " << this->TexturePrecision << "\n";
+  os << indent << "Dimensions: " << this->Dims[0] << " " << this->Dims[1] << " " << this->Dims[2]
+     << "\n";
+  os << indent << "LastError: " << this->LastError << "\n";
+}

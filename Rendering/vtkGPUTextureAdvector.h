@@ -1,0 +1,141 @@
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @class   vtkGPUTextureAdvector
+ * @brief   texture advection on the GPU, keeping its textures on the GPU
+ *
+ * The OpenGL path of CurviFlow's texture advection (the CPU reference is
+ * TextureAdvectionKernel.h, which this class matches to float precision). The C-Space
+ * velocity and validity live in one RGBA32F 3D texture; the advected values ping-pong between
+ * two 3D textures: each step renders every slice of the destination texture through a
+ * framebuffer object with a fragment shader that traces back (Euler, RK2 or RK4), wraps
+ * periodic axes, takes the inflow value outside the domain or on holes, and applies fading,
+ * dye injection and noise blending exactly as the CPU kernel does.
+ *
+ * Lookups are either exact fp32 trilinear interpolations written in the shader (default) or
+ * the texture unit's hardware-filtered lookups (HardwareInterpolation), whose filter weights
+ * are quantised (commonly to 8 bits): the difference is measurable, see the tests.
+ *
+ * The textures stay on the GPU between calls: a renderer can Advance() a few steps per frame
+ * and draw GetCurrentTexture() without reading back. GL resources are released by
+ * ReleaseGraphicsResources() and the destructor.
+ */
+#ifndef vtkGPUTextureAdvector_h
+#define vtkGPUTextureAdvector_h
+
+#include "CurviFlowRenderingModule.h" // for export macro
+#include "vtkObject.h"
+#include "vtkSmartPointer.h" // for members
+
+#include <memory> // for the quad helper
+#include <string> // for the error message
+
+namespace curviflow
+{
+struct AdvectionField;
+struct AdvectionStepOptions;
+}
+class vtkCurviFlowGPUContext;
+class vtkOpenGLFramebufferObject;
+class vtkOpenGLQuadHelper;
+class vtkOpenGLRenderWindow;
+class vtkRenderWindow;
+class vtkTextureObject;
+class vtkWindow;
+
+class CURVIFLOWRENDERING_EXPORT vtkGPUTextureAdvector : public vtkObject
+{
+public:
+  static vtkGPUTextureAdvector* New();
+  vtkTypeMacro(vtkGPUTextureAdvector, vtkObject);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  enum PrecisionType
+  {
+    FLOAT32 = 0,
+    FLOAT16 = 1,
+    UINT8 = 2
+  };
+
+  ///@{
+  /// The context to work in: a user's render window (as vtkImageDataLIC2D::SetContext), or
+  /// nullptr (default) for an offscreen window of its own.
+  void SetRenderWindow(vtkRenderWindow* window);
+  vtkRenderWindow* GetRenderWindow();
+  ///@}
+
+  ///@{
+  /// Hardware-filtered lookups instead of exact fp32 trilinear interpolation (default off).
+  vtkSetMacro(HardwareInterpolation, bool);
+  vtkGetMacro(HardwareInterpolation, bool);
+  vtkBooleanMacro(HardwareInterpolation, bool);
+  ///@}
+
+  ///@{
+  /// Storage of the advected texture: FLOAT32 (default), FLOAT16 or UINT8 (unorm).
+  vtkSetClampMacro(TexturePrecision, int, FLOAT32, UINT8);
+  vtkGetMacro(TexturePrecision, int);
+  ///@}
+
+  /// Make the context current and check it. False, with GetLastError(), when unusable.
+  bool Initialize();
+
+  /// Upload the velocity field (and validity). False on failure (see GetLastError()).
+  bool SetField(const curviflow::AdvectionField& field);
+
+  /// Upload the values to advect (one float per texel of the field). @p inflow is the value of
+  /// the padding layer (the textures' border colour); Advance must use the same InflowValue.
+  bool SetValues(const float* values, float inflow = 0.0f);
+
+  /// Upload the dye source re-injected at every step (nullptr: none).
+  bool SetInjection(const float* values);
+
+  /**
+   * Advance @p steps steps with @p options (its Injection and Blend pointers are ignored: the
+   * injection comes from SetInjection, and @p blendNoise, when given, is called with the step
+   * index to fill the noise of that step, which is then uploaded).
+   */
+  bool Advance(int steps, const curviflow::AdvectionStepOptions& options,
+    void (*blendNoise)(int step, float* noise, void* user) = nullptr, void* user = nullptr);
+
+  /// Read the current values back (one float per texel).
+  bool Download(float* values);
+
+  /// The texture holding the current values (valid until the next Advance or release).
+  vtkTextureObject* GetCurrentTexture();
+
+  /// Why the last call failed.
+  const char* GetLastError() const { return this->LastError.c_str(); }
+
+  /// Release textures, framebuffer and shader.
+  void ReleaseGraphicsResources(vtkWindow* window);
+
+protected:
+  vtkGPUTextureAdvector();
+  ~vtkGPUTextureAdvector() override;
+
+  bool Fail(const std::string& why);
+  vtkOpenGLRenderWindow* Context();
+  vtkSmartPointer<vtkTextureObject> NewTexture(int components, unsigned int internalFormat,
+    const void* data, int vtkType, float border = 0.0f);
+
+  vtkSmartPointer<vtkCurviFlowGPUContext> GPU;
+  vtkSmartPointer<vtkTextureObject> Velocity;
+  vtkSmartPointer<vtkTextureObject> Values[2];
+  vtkSmartPointer<vtkTextureObject> Injection;
+  vtkSmartPointer<vtkTextureObject> Noise;
+  vtkSmartPointer<vtkOpenGLFramebufferObject> Framebuffer;
+  std::unique_ptr<vtkOpenGLQuadHelper> Quad;
+  int Current = 0;
+  float Inflow = 0.0f;
+  int Dims[3] = { 0, 0, 0 };
+  bool Periodic[3] = { false, false, false };
+  bool HardwareInterpolation = false;
+  int TexturePrecision = FLOAT32;
+  std::string LastError;
+
+private:
+  vtkGPUTextureAdvector(const vtkGPUTextureAdvector&) = delete;
+  void operator=(const vtkGPUTextureAdvector&) = delete;
+};
+
+#endif

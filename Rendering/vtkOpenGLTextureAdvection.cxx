@@ -1,0 +1,110 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "vtkOpenGLTextureAdvection.h"
+
+#include "TextureAdvectionKernel.h"
+#include "vtkGPUTextureAdvector.h"
+#include "vtkObjectFactory.h"
+#include "vtkRenderWindow.h"
+
+#include <algorithm>
+
+vtkStandardNewMacro(vtkOpenGLTextureAdvection);
+
+vtkOpenGLTextureAdvection::vtkOpenGLTextureAdvection()
+  : Advector(vtkSmartPointer<vtkGPUTextureAdvector>::New())
+{
+}
+
+vtkOpenGLTextureAdvection::~vtkOpenGLTextureAdvection()
+{
+  this->ReleaseGraphicsResources(this->Advector->GetRenderWindow());
+}
+
+void vtkOpenGLTextureAdvection::SetRenderWindow(vtkRenderWindow* window)
+{
+  this->Advector->SetRenderWindow(window);
+  this->Modified();
+}
+
+vtkRenderWindow* vtkOpenGLTextureAdvection::GetRenderWindow()
+{
+  return this->Advector->GetRenderWindow();
+}
+
+vtkGPUTextureAdvector* vtkOpenGLTextureAdvection::GetAdvector()
+{
+  return this->Advector;
+}
+
+void vtkOpenGLTextureAdvection::ReleaseGraphicsResources(vtkWindow* window)
+{
+  this->Advector->ReleaseGraphicsResources(window);
+}
+
+namespace
+{
+struct NoiseSource
+{
+  const vtkOpenGLTextureAdvection* Self;
+  int FirstStep;
+  vtkIdType Count;
+  void (*Fill)(const vtkOpenGLTextureAdvection*, int, float*, vtkIdType);
+};
+}
+
+bool vtkOpenGLTextureAdvection::AdvectValues(const curviflow::AdvectionField& field,
+  std::vector<float>& values, const std::vector<float>& injection)
+{
+  if (this->Backend == CPU)
+  {
+    return this->Superclass::AdvectValues(field, values, injection);
+  }
+  vtkGPUTextureAdvector* gpu = this->Advector;
+  gpu->SetHardwareInterpolation(this->HardwareInterpolation);
+  gpu->SetTexturePrecision(this->TexturePrecision);
+  bool ok = gpu->Initialize() && gpu->SetField(field) &&
+    gpu->SetValues(values.data(), static_cast<float>(this->InflowValue)) &&
+    gpu->SetInjection(injection.empty() ? nullptr : injection.data());
+  curviflow::AdvectionStepOptions o;
+  o.TimeStep = this->TimeStep;
+  o.Method = static_cast<curviflow::Integrator>(this->Integrator);
+  o.InflowValue = static_cast<float>(this->InflowValue);
+  o.Attenuation = static_cast<float>(this->Attenuation);
+  o.BlendWeight = static_cast<float>(this->NoiseBlend);
+  // Advance in chunks so that the progress bar moves.
+  NoiseSource source{ this, 0, static_cast<vtkIdType>(values.size()),
+    [](const vtkOpenGLTextureAdvection* s, int step, float* noise, vtkIdType n)
+    { s->StepNoise(step, noise, n); } };
+  auto noise = [](int step, float* out, void* user)
+  {
+    auto* src = static_cast<NoiseSource*>(user);
+    src->Fill(src->Self, src->FirstStep + step, out, src->Count);
+  };
+  const int chunks = std::max(1, std::min(this->NumberOfSteps, 20));
+  for (int c = 0; c < chunks && ok; ++c)
+  {
+    const int first = this->NumberOfSteps * c / chunks;
+    const int last = this->NumberOfSteps * (c + 1) / chunks;
+    source.FirstStep = first;
+    ok = gpu->Advance(last - first, o, this->NoiseBlend > 0.0 ? +noise : nullptr, &source);
+    this->UpdateProgress(double(c + 1) / chunks);
+  }
+  std::vector<float> result(values.size());
+  ok = ok && gpu->Download(result.data());
+  if (!ok)
+  {
+    vtkWarningMacro("GPU texture advection is not available (" << gpu->GetLastError()
+                                                               << "); using the CPU backend.");
+    return this->Superclass::AdvectValues(field, values, injection);
+  }
+  values.swap(result);
+  this->LastBackend = "GPU";
+  return true;
+}
+
+void vtkOpenGLTextureAdvection::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "Backend: " << (this->Backend == GPU ? "GPU" : "CPU") << "\n";
+  os << indent << "HardwareInterpolation: " << this->HardwareInterpolation << "\n";
+}

@@ -1,0 +1,79 @@
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @class   vtkOpenGLTextureAdvection
+ * @brief   vtkTextureAdvection with a GPU (OpenGL) backend and automatic CPU fall-back
+ *
+ * Backend GPU (default) runs PROPERTY-mode advection with vtkGPUTextureAdvector in the
+ * context of the render window given with SetRenderWindow, or an offscreen window of its own;
+ * when no usable context exists (no display, OpenGL < 3.2, texture too large, a shader or
+ * framebuffer failure) it logs a warning saying why and runs the CPU reference instead.
+ * Backend CPU always runs the CPU reference. COORDINATES mode runs on the CPU. The output's
+ * field data "AdvectionBackend" (and GetLastBackend()) says which backend ran.
+ */
+#ifndef vtkOpenGLTextureAdvection_h
+#define vtkOpenGLTextureAdvection_h
+
+#include "CurviFlowRenderingModule.h" // for export macro
+#include "vtkSmartPointer.h"          // for member
+#include "vtkTextureAdvection.h"
+
+class vtkGPUTextureAdvector;
+class vtkRenderWindow;
+class vtkWindow;
+
+class CURVIFLOWRENDERING_EXPORT vtkOpenGLTextureAdvection : public vtkTextureAdvection
+{
+public:
+  static vtkOpenGLTextureAdvection* New();
+  vtkTypeMacro(vtkOpenGLTextureAdvection, vtkTextureAdvection);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  enum BackendType
+  {
+    CPU = 0,
+    GPU = 1
+  };
+
+  ///@{
+  /// GPU (default, falls back to CPU with a warning) or CPU.
+  vtkSetClampMacro(Backend, int, CPU, GPU);
+  vtkGetMacro(Backend, int);
+  ///@}
+
+  ///@{
+  /// GPU lookups through the texture unit's filter instead of exact fp32 trilinear
+  /// interpolation in the shader (default off).
+  vtkSetMacro(HardwareInterpolation, bool);
+  vtkGetMacro(HardwareInterpolation, bool);
+  vtkBooleanMacro(HardwareInterpolation, bool);
+  ///@}
+
+  ///@{
+  /// Render window whose OpenGL context is used (nullptr: an offscreen window of its own).
+  void SetRenderWindow(vtkRenderWindow* window);
+  vtkRenderWindow* GetRenderWindow();
+  ///@}
+
+  /// The GPU advector (its textures stay on the GPU after an update with the GPU backend).
+  vtkGPUTextureAdvector* GetAdvector();
+
+  /// Release the GPU textures, framebuffer and shader.
+  void ReleaseGraphicsResources(vtkWindow* window);
+
+protected:
+  vtkOpenGLTextureAdvection();
+  ~vtkOpenGLTextureAdvection() override;
+
+  bool AdvectValues(const curviflow::AdvectionField& field, std::vector<float>& values,
+    const std::vector<float>& injection) override;
+
+  int Backend = GPU;
+  bool HardwareInterpolation = false;
+  vtkSmartPointer<vtkGPUTextureAdvector> Advector;
+
+private:
+  vtkOpenGLTextureAdvection(const vtkOpenGLTextureAdvection&) = delete;
+  void operator=(const vtkOpenGLTextureAdvection&) = delete;
+};
+
+#endif
