@@ -3,3 +3,8 @@ target_link_libraries(curviflow-cspace PRIVATE CurviFlow::Filters
   VTK::IOParallel VTK::IOXML VTK::CommonSystem)
 vtk_module_autoinit(TARGETS curviflow-cspace MODULES CurviFlow::Filters VTK::IOParallel VTK::IOXML)
 install(TARGETS curviflow-cspace RUNTIME DESTINATION "${CMAKE_INSTALL_BINDIR}")
+
+add_executable(curviflow-accuracy curviflow-accuracy.cxx)
+target_link_libraries(curviflow-accuracy PRIVATE CurviFlow::Filters VTK::IOParallel VTK::IOXML)
+target_compile_definitions(curviflow-accuracy PRIVATE "CURVIFLOW_DATA_DIR=\"${CURVIFLOW_DATA_DIR}\"")
+vtk_module_autoinit(TARGETS curviflow-accuracy MODULES CurviFlow::Filters VTK::IOParallel VTK::IOXML)

@@ -1,15 +1,18 @@
 set(classes
+  vtkCSpacePathAccuracy
   vtkCToCSpaceResample
   vtkCurvilinearFlowSource
   vtkTextureAdvection)
 
 # Numerical kernels: plain C++ over arrays (no pipeline code), not wrapped for Python.
 set(kernel_sources
+  CSpacePathKernel.cxx
   CSpaceTransformKernel.cxx
   CellLocationKernel.cxx
   SyntheticGrids.cxx
   TextureAdvectionKernel.cxx)
 set(kernel_headers
+  CSpacePathKernel.h
   CSpaceTransformKernel.h
   CellLocationKernel.h
   SyntheticGrids.h

@@ -10,7 +10,8 @@ vtk_add_test_cxx(CurviFlowFiltersCxxTests tests
   TestCSpacePipeline.cxx
   TestTextureAdvectionKernel.cxx
   TestTextureAdvection.cxx
-  TestPSpaceSeeding.cxx)
+  TestPSpaceSeeding.cxx
+  TestCSpaceAccuracy.cxx)
 vtk_test_cxx_executable(CurviFlowFiltersCxxTests tests
   DISABLE_FLOATING_POINT_EXCEPTIONS)
 target_compile_definitions(CurviFlowFiltersCxxTests PRIVATE

@@ -1,0 +1,230 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Benchmark: texture advection throughput in voxel-steps per second, CPU reference (vtkSMPTools)
+// and GPU (vtkGPUTextureAdvector, exact fp32 and hardware-filtered lookups), each against a
+// plain copy of the same texture in the same run (the memory-bandwidth floor of its device).
+// Needs an OpenGL context for the GPU rows (run under xvfb-run on X-only VTK builds).
+//
+//   build/bin/BenchTextureAdvection [DATA_DIR]
+#include "TextureAdvectionKernel.h"
+#include "vtkCToCSpaceResample.h"
+#include "vtkCurvilinearFlowSource.h"
+#include "vtkGPUTextureAdvector.h"
+
+#include "vtkDataArray.h"
+#include "vtkFieldData.h"
+#include "vtkImageData.h"
+#include "vtkMultiBlockDataSet.h"
+#include "vtkMultiBlockPLOT3DReader.h"
+#include "vtkNew.h"
+#include "vtkOpenGLRenderWindow.h"
+#include "vtkPointData.h"
+#include "vtkSMPTools.h"
+#include "vtkSmartPointer.h"
+#include "vtkTextureObject.h"
+#include "vtk_glew.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <functional>
+#include <string>
+#include <sys/stat.h>
+#include <vector>
+
+namespace
+{
+double Seconds(const std::function<void()>& work)
+{
+  const auto t0 = std::chrono::steady_clock::now();
+  work();
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+struct Field
+{
+  curviflow::AdvectionField F;
+  std::vector<float> Velocity;
+  std::vector<std::uint8_t> Valid;
+  double CFL = 1.0;
+};
+
+Field FromImage(vtkImageData* img)
+{
+  Field f;
+  img->GetDimensions(f.F.Dims);
+  const vtkIdType n = img->GetNumberOfPoints();
+  vtkDataArray* u = img->GetPointData()->GetArray("CSpaceVelocity");
+  vtkDataArray* m = img->GetPointData()->GetArray("ValidMask");
+  f.Velocity.resize(3 * n);
+  f.Valid.resize(n);
+  double umax = 0.0;
+  for (vtkIdType t = 0; t < n; ++t)
+  {
+    for (int c = 0; c < 3; ++c)
+    {
+      f.Velocity[3 * t + c] = float(u->GetComponent(t, c));
+      umax = std::max(umax, std::abs(u->GetComponent(t, c)) * f.F.Dims[c]);
+    }
+    f.Valid[t] = m->GetTuple1(t) != 0.0;
+  }
+  vtkDataArray* p = img->GetFieldData()->GetArray("PeriodicAxes");
+  for (int a = 0; a < 3; ++a)
+    f.F.Periodic[a] = p && p->GetTuple1(a) != 0.0;
+  f.F.Velocity = f.Velocity.data();
+  f.F.Valid = f.Valid.data();
+  f.CFL = 1.0 / umax;
+  return f;
+}
+
+void Bench(const char* name, vtkImageData* img)
+{
+  Field f = FromImage(img);
+  const std::int64_t n = f.F.NumberOfTexels();
+  const int steps = 20;
+  std::vector<float> a(n), b(n);
+  for (std::int64_t t = 0; t < n; ++t)
+    a[t] = curviflow::HashUniform(t, 1);
+  const double vs = double(n) * steps; // voxel-steps
+  std::printf("%s: %d x %d x %d texels, %d steps of 1 CFL\n", name, f.F.Dims[0], f.F.Dims[1],
+    f.F.Dims[2], steps);
+
+  // CPU floor: copying the texture once per step.
+  const double tCopy = Seconds(
+    [&]
+    {
+      for (int s = 0; s < steps; ++s)
+      {
+        vtkSMPTools::For(0, n,
+          [&](vtkIdType i0, vtkIdType i1)
+          { std::copy(a.begin() + i0, a.begin() + i1, b.begin() + i0); });
+        a.swap(b);
+      }
+    });
+  std::printf(
+    "  %-34s %10.3g voxel-steps/s  (1.00x copy)\n", "CPU copy (bandwidth floor)", vs / tCopy);
+  for (curviflow::Integrator m : { curviflow::Integrator::Euler, curviflow::Integrator::RK4 })
+  {
+    curviflow::AdvectionStepOptions o;
+    o.TimeStep = f.CFL;
+    o.Method = m;
+    const double t = Seconds(
+      [&]
+      {
+        for (int s = 0; s < steps; ++s)
+        {
+          vtkSMPTools::For(0, n,
+            [&](vtkIdType i0, vtkIdType i1)
+            { curviflow::AdvectScalarStep(f.F, a.data(), b.data(), o, i0, i1); });
+          a.swap(b);
+        }
+      });
+    std::printf("  %-34s %10.3g voxel-steps/s  (%.3gx copy time)\n",
+      m == curviflow::Integrator::Euler ? "CPU exact, Euler" : "CPU exact, RK4", vs / t, t / tCopy);
+  }
+
+  vtkNew<vtkGPUTextureAdvector> gpu;
+  if (!gpu->Initialize())
+  {
+    std::printf("  GPU rows skipped: %s\n", gpu->GetLastError());
+    return;
+  }
+  auto* ctx = vtkOpenGLRenderWindow::SafeDownCast(gpu->GetRenderWindow());
+  // GPU floor: copying the texture once per step on the device.
+  double tGpuCopy = 0.0;
+  if (glCopyImageSubData)
+  {
+    vtkNew<vtkTextureObject> t0, t1;
+    for (vtkTextureObject* t : { t0.GetPointer(), t1.GetPointer() })
+    {
+      t->SetContext(ctx);
+      t->Create3DFromRaw(f.F.Dims[0], f.F.Dims[1], f.F.Dims[2], 1, VTK_FLOAT, a.data());
+    }
+    glFinish();
+    tGpuCopy = Seconds(
+      [&]
+      {
+        for (int s = 0; s < steps; ++s)
+        {
+          vtkTextureObject* src = (s % 2) ? t1 : t0;
+          vtkTextureObject* dst = (s % 2) ? t0 : t1;
+          glCopyImageSubData(src->GetHandle(), GL_TEXTURE_3D, 0, 0, 0, 0, dst->GetHandle(),
+            GL_TEXTURE_3D, 0, 0, 0, 0, f.F.Dims[0], f.F.Dims[1], f.F.Dims[2]);
+        }
+        glFinish();
+      });
+    std::printf(
+      "  %-34s %10.3g voxel-steps/s  (1.00x copy)\n", "GPU copy (bandwidth floor)", vs / tGpuCopy);
+    t0->ReleaseGraphicsResources(ctx);
+    t1->ReleaseGraphicsResources(ctx);
+  }
+  for (bool hw : { false, true })
+  {
+    for (curviflow::Integrator m : { curviflow::Integrator::Euler, curviflow::Integrator::RK4 })
+    {
+      gpu->SetHardwareInterpolation(hw);
+      curviflow::AdvectionStepOptions o;
+      o.TimeStep = f.CFL;
+      o.Method = m;
+      gpu->SetField(f.F);
+      gpu->SetValues(a.data());
+      gpu->Advance(1, o); // warm-up: shader compilation
+      glFinish();
+      const double t = Seconds(
+        [&]
+        {
+          gpu->Advance(steps, o);
+          glFinish();
+        });
+      char label[64];
+      std::snprintf(label, sizeof(label), "GPU %s, %s", hw ? "hardware filter" : "exact fp32",
+        m == curviflow::Integrator::Euler ? "Euler" : "RK4");
+      if (tGpuCopy > 0.0)
+        std::printf(
+          "  %-34s %10.3g voxel-steps/s  (%.3gx copy time)\n", label, vs / t, t / tGpuCopy);
+      else
+        std::printf("  %-34s %10.3g voxel-steps/s\n", label, vs / t);
+    }
+  }
+  gpu->ReleaseGraphicsResources(ctx);
+}
+
+vtkSmartPointer<vtkImageData> Real(const std::string& xyz, const std::string& q)
+{
+  struct stat st;
+  if (stat(xyz.c_str(), &st) != 0)
+    return nullptr;
+  vtkNew<vtkMultiBlockPLOT3DReader> r;
+  r->SetXYZFileName(xyz.c_str());
+  r->SetQFileName(q.c_str());
+  r->AutoDetectFormatOn();
+  r->SetVectorFunctionNumber(200);
+  vtkNew<vtkCToCSpaceResample> cs;
+  cs->SetInputConnection(r->GetOutputPort());
+  cs->SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, "Velocity");
+  cs->PowerOfTwoOn();
+  cs->Update();
+  auto img = vtkSmartPointer<vtkImageData>::New();
+  img->ShallowCopy(vtkMultiBlockDataSet::SafeDownCast(cs->GetOutputDataObject(0))->GetBlock(0));
+  return img;
+}
+}
+
+int main(int argc, char* argv[])
+{
+  const std::string data = argc > 1 ? argv[1] : CURVIFLOW_DATA_DIR;
+  std::printf("CurviFlow benchmark: texture advection, %d CPU threads (%s)\n",
+    vtkSMPTools::GetEstimatedNumberOfThreads(), vtkSMPTools::GetBackend());
+  if (auto bf = Real(data + "/bluntfin/bluntfinxyz.bin", data + "/bluntfin/bluntfinq.bin"))
+    Bench("blunt fin (C-Space, power of two)", bf);
+  if (auto lox = Real(data + "/lox_post/postxyz.bin", data + "/lox_post/postq.bin"))
+    Bench("LOX post (C-Space, power of two)", lox);
+  vtkNew<vtkCurvilinearFlowSource> src;
+  src->SetCaseToPotentialCylinder();
+  src->SetDimensions(33, 65, 17);
+  vtkNew<vtkCToCSpaceResample> cs;
+  cs->SetInputConnection(src->GetOutputPort());
+  cs->SetSamplingFactor(2.0);
+  cs->Update();
+  Bench("synthetic O-grid (C-Space)", vtkImageData::SafeDownCast(cs->GetOutputDataObject(0)));
+  return 0;
+}

@@ -1,0 +1,39 @@
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @file CSpacePathKernel.h
+ * @brief Particle paths integrated in C-Space and mapped back to P-Space, to measure the
+ * accuracy of C-Space advection against P-Space integration. Plain C++ (no VTK).
+ *
+ * The field is a C-Space velocity texture with one texel per node (T == N), so texel space
+ * is xi space (TextureAdvectionKernel.h).
+ */
+#ifndef CSpacePathKernel_h
+#define CSpacePathKernel_h
+
+#include "CSpaceTransformKernel.h"  // for StructuredGrid
+#include "CurviFlowFiltersModule.h" // for export macro
+#include "TextureAdvectionKernel.h" // for AdvectionField
+
+#include <glm/glm.hpp>
+
+namespace curviflow
+{
+
+/**
+ * Advance the C-Space position @p xi over time @p t (forward) with classical RK4 steps of at
+ * most @p maxStep time units. False when the path leaves the domain (xi is then the last
+ * position inside).
+ */
+CURVIFLOWFILTERS_EXPORT bool AdvanceCSpacePath(
+  const AdvectionField& field, glm::dvec3& xi, double t, double maxStep);
+
+/// P-Space position of C-Space position @p xi: the trilinear map of cell floor(xi).
+CURVIFLOWFILTERS_EXPORT glm::dvec3 CSpaceToPSpace(const StructuredGrid& grid, const glm::dvec3& xi);
+
+/// Cell of C-Space position @p xi (clamped to the grid's cells) and its mean edge length.
+CURVIFLOWFILTERS_EXPORT std::int64_t CellOfPosition(
+  const StructuredGrid& grid, const glm::dvec3& xi, double* meanEdge = nullptr);
+
+} // namespace curviflow
+
+#endif

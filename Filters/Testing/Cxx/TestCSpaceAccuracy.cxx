@@ -1,0 +1,93 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Accuracy of C-Space paths against P-Space RK45 streamlines (vtkCSpacePathAccuracy): exact on
+// affine grids, small on the smooth cylinder, and reported (loose bounds) on the real data.
+#include "CSpaceTestUtilities.h"
+#include "vtkCSpacePathAccuracy.h"
+#include "vtkCurvilinearFlowSource.h"
+
+#include "vtkCellData.h"
+#include "vtkMultiBlockDataSet.h"
+#include "vtkMultiBlockPLOT3DReader.h"
+#include "vtkNew.h"
+#include "vtkStructuredGrid.h"
+
+namespace
+{
+double Field(vtkDataObject* d, const char* name)
+{
+  return d->GetFieldData()->GetArray(name)->GetTuple1(0);
+}
+
+void Report(const char* name, vtkDataObject* out)
+{
+  std::cout << name << ": " << Field(out, "NumberOfPaths") << " paths, "
+            << Field(out, "NumberOfSamples") << " samples; deviation of C-Space paths from "
+            << "P-Space RK45 in cells: median " << Field(out, "MedianDeviation")
+            << ", 90th percentile " << Field(out, "P90Deviation") << ", max "
+            << Field(out, "MaximumDeviation");
+  vtkDataArray* w = out->GetFieldData()->GetArray("MaximumDeviationCell");
+  std::cout << " in cell (" << w->GetComponent(0, 0) << "," << w->GetComponent(0, 1) << ","
+            << w->GetComponent(0, 2) << ")" << std::endl;
+}
+}
+
+int TestCSpaceAccuracy(int, char*[])
+{
+  vtkNew<vtkCurvilinearFlowSource> src;
+  vtkNew<vtkCSpacePathAccuracy> acc;
+  acc->SetInputConnection(src->GetOutputPort());
+  acc->SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, "Velocity");
+  acc->SetNumberOfSeeds(16);
+
+  // Affine grid, uniform flow: both integrations are exact.
+  src->SetCaseToAffine();
+  src->SetDimensions(12, 10, 9);
+  acc->SetPathLength(5.0);
+  acc->Update();
+  Report("affine", acc->GetOutput());
+  CF_CHECK(Field(acc->GetOutput(), "NumberOfSamples") > 50);
+  CF_CHECK(Field(acc->GetOutput(), "MaximumDeviation") <= 1e-4);
+
+  // Cylinder rotation: the C-Space path carries the second-order Jacobian error only.
+  src->SetCaseToCylinder();
+  src->SetDimensions(9, 65, 5);
+  acc->SetPathLength(10.0);
+  acc->Update();
+  Report("cylinder", acc->GetOutput());
+  CF_CHECK(Field(acc->GetOutput(), "NumberOfSamples") > 100);
+  CF_CHECK(Field(acc->GetOutput(), "MedianDeviation") <= 0.05);
+  vtkDataArray* map = acc->GetOutput()->GetCellData()->GetArray("CSpacePathDeviation");
+  CF_CHECK(map && map->GetNumberOfTuples() == acc->GetOutput()->GetNumberOfCells());
+  CF_CHECK(map->GetRange()[1] == Field(acc->GetOutput(), "MaximumDeviation"));
+
+  // Real data: where and how much (loose bounds; the figures go to the README).
+  const std::string dir = cftest::DataDirectory();
+  if (dir.empty())
+  {
+    std::cout << "shared/data not found: real-data accuracy skipped" << std::endl;
+    return EXIT_SUCCESS;
+  }
+  const char* sets[3][3] = { { "blunt fin", "/bluntfin/bluntfinxyz.bin",
+                               "/bluntfin/bluntfinq.bin" },
+    { "combustor", "/combustor/combxyz.bin", "/combustor/combq.bin" },
+    { "LOX post", "/lox_post/postxyz.bin", "/lox_post/postq.bin" } };
+  for (const auto& set : sets)
+  {
+    vtkNew<vtkMultiBlockPLOT3DReader> r;
+    r->SetXYZFileName((dir + set[1]).c_str());
+    r->SetQFileName((dir + set[2]).c_str());
+    r->AutoDetectFormatOn();
+    r->SetVectorFunctionNumber(200);
+    r->Update();
+    vtkNew<vtkCSpacePathAccuracy> real;
+    real->SetInputData(vtkStructuredGrid::SafeDownCast(r->GetOutput()->GetBlock(0)));
+    real->SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, "Velocity");
+    real->SetNumberOfSeeds(32);
+    real->Update();
+    Report(set[0], real->GetOutput());
+    CF_CHECK(Field(real->GetOutput(), "NumberOfSamples") > 50);
+    CF_CHECK(std::isfinite(Field(real->GetOutput(), "MaximumDeviation")));
+    CF_CHECK(Field(real->GetOutput(), "MedianDeviation") <= 1.0);
+  }
+  return EXIT_SUCCESS;
+}
