@@ -6,6 +6,7 @@
 // the P-Space grid (.vts) and a short report.
 #include "vtkCToCSpaceResample.h"
 #include "vtkCurvilinearFlowSource.h"
+#include "vtkTextureAdvection.h"
 
 #include "vtkCommand.h"
 #include "vtkDataArray.h"
@@ -23,6 +24,7 @@
 #include "vtkXMLStructuredGridReader.h"
 #include "vtkXMLStructuredGridWriter.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <cstring>
@@ -46,6 +48,7 @@ void Usage()
        "  --factor F            oversampling factor (default 1)\n"
        "  --dims I J K          explicit texture dimensions\n"
        "  --pow2                round texture dimensions up to powers of two (as the paper)\n"
+       "  --steps N             texture-advection steps after the transform (default 24)\n"
        "  --out DIR             output folder (default out)\n"
        "  (no data argument: the embedded synthetic cylinder of the paper)\n";
 }
@@ -81,6 +84,7 @@ int main(int argc, char* argv[])
   int block = 0, dims[3] = { 0, 0, 0 };
   double factor = 1.0;
   bool pow2 = false;
+  int steps = 24;
   for (int i = 1; i < argc; ++i)
   {
     const std::string a = argv[i];
@@ -112,6 +116,8 @@ int main(int argc, char* argv[])
     }
     else if (a == "--pow2")
       pow2 = true;
+    else if (a == "--steps")
+      steps = std::atoi(next());
     else if (a == "--out")
       out = next();
     else
@@ -255,9 +261,36 @@ int main(int argc, char* argv[])
         << " (max relative, regular nodes; second-order central differences)\n";
     }
   }
-  r << "transform time:       " << timer->GetElapsedTime() << " s\n"
-    << "wrote:                " << out << "/cspace.vti, " << out << "/grid.vts, " << out
-    << "/report.txt\n";
+  r << "transform time:       " << timer->GetElapsedTime() << " s\n";
+
+  // Texture advection in C-Space (CPU reference): white noise with a fading dye trail
+  // injected at the centre of the index space, one CFL step at a time.
+  vtkNew<vtkTextureAdvection> adv;
+  adv->SetInputData(img);
+  adv->SetInitialTexture(vtkTextureAdvection::DYE_SPHERE);
+  double center[3];
+  for (int c = 0; c < 3; ++c)
+    center[c] = 0.5 * (gd[c] - 1);
+  adv->SetDyeCenter(center);
+  adv->SetDyeRadius(0.08 * std::max({ gd[0], gd[1], gd[2] }));
+  adv->ContinuousInjectionOn();
+  adv->SetAttenuation(0.04);
+  adv->SetNumberOfSteps(steps);
+  adv->SetTimeStep(umax > 0 ? 1.0 / umax : 1.0);
+  timer->StartTimer();
+  adv->Update();
+  timer->StopTimer();
+  vtkNew<vtkXMLImageDataWriter> aw;
+  aw->SetInputData(adv->GetOutput());
+  aw->SetFileName((out + "/advected.vti").c_str());
+  aw->Write();
+  double range[2];
+  adv->GetOutput()->GetPointData()->GetScalars()->GetRange(range);
+  r << "texture advection:    " << steps << " RK4 steps of one CFL step (" << adv->GetLastBackend()
+    << "), dye trail with 4 % fading per step, value range [" << range[0] << ", " << range[1]
+    << "], " << timer->GetElapsedTime() << " s\n"
+    << "wrote:                " << out << "/cspace.vti, " << out << "/advected.vti, " << out
+    << "/grid.vts, " << out << "/report.txt\n";
   std::cout << r.str();
   std::ofstream(out + "/report.txt") << r.str();
   return 0;

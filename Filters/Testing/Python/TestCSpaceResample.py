@@ -143,6 +143,37 @@ def main():
     bad.SetOutputDimensions(100000, 100000, 100000)
     check(bad.GetExecutive().Update() == 0 and errors_seen, "size guard")
 
+    # Texture advection (CPU reference) from Python: dye round the cylinder, maximum principle.
+    from curviflow import vtkTextureAdvection, vtkOpenGLTextureAdvection
+    src.SetCaseToCylinder()
+    src.SetDimensions(9, 33, 5)
+    c2 = vtkCToCSpaceResample()
+    c2.SetInputConnection(src.GetOutputPort())
+    adv = vtkTextureAdvection()
+    adv.SetInputConnection(c2.GetOutputPort())
+    adv.SetInitialTexture(vtkTextureAdvection.DYE_SPHERE)
+    adv.SetDyeCenter(4.0, 5.0, 2.0)
+    adv.SetDyeRadius(1.5)
+    adv.SetNumberOfSteps(16)
+    adv.SetTimeStep(2 * math.pi / 64)
+    adv.Update()
+    tex = adv.GetOutput().GetPointData().GetArray("AdvectedTexture")
+    lo, hi = tex.GetRange()
+    check(0.0 <= lo and hi <= 1.0 and adv.GetLastBackend() == "CPU",
+          "advection from Python keeps the range [0, 1] (%g, %g)" % (lo, hi))
+    # The GPU backend (or its logged CPU fall-back) gives the same texture within 1e-4.
+    gpu = vtkOpenGLTextureAdvection()
+    gpu.SetInputConnection(c2.GetOutputPort())
+    gpu.SetDyeCenter(4.0, 5.0, 2.0)
+    gpu.SetInitialTexture(vtkTextureAdvection.DYE_SPHERE)
+    gpu.SetDyeRadius(1.5)
+    gpu.SetNumberOfSteps(16)
+    gpu.SetTimeStep(2 * math.pi / 64)
+    gpu.Update()
+    g = gpu.GetOutput().GetPointData().GetArray("AdvectedTexture")
+    diff = max(abs(g.GetTuple1(t) - tex.GetTuple1(t)) for t in range(tex.GetNumberOfTuples()))
+    check(diff <= 1e-4, "%s backend matches the CPU (%.2e)" % (gpu.GetLastBackend(), diff))
+
     # Real data.
     data = os.environ.get("CURVIFLOW_DATA_DIR", "")
     if not os.path.exists(os.path.join(data, "bluntfin", "bluntfinxyz.bin")):
