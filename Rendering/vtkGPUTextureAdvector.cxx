@@ -141,9 +141,9 @@ bool vtkGPUTextureAdvector::SetValues(const float* values, float inflow)
   {
     return this->Fail("SetField first");
   }
-  const unsigned int format = this->TexturePrecision == UINT8
+  const unsigned int format = this->TexturePrecision == vtkTextureAdvection::UINT8
     ? GL_R8
-    : (this->TexturePrecision == FLOAT16 ? GL_R16F : GL_R32F);
+    : (this->TexturePrecision == vtkTextureAdvection::FLOAT16 ? GL_R16F : GL_R32F);
   for (int i = 0; i < 2; ++i)
   {
     this->Values[i] = this->NewTexture(1, format, values, VTK_FLOAT, this->Inflow);

@@ -24,7 +24,8 @@
 
 #include "CurviFlowRenderingModule.h" // for export macro
 #include "vtkObject.h"
-#include "vtkSmartPointer.h" // for members
+#include "vtkSmartPointer.h"     // for members
+#include "vtkTextureAdvection.h" // for PrecisionType
 
 #include <memory> // for the quad helper
 #include <string> // for the error message
@@ -49,13 +50,6 @@ public:
   vtkTypeMacro(vtkGPUTextureAdvector, vtkObject);
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
-  enum PrecisionType
-  {
-    FLOAT32 = 0,
-    FLOAT16 = 1,
-    UINT8 = 2
-  };
-
   ///@{
   /// The context to work in: a user's render window (as vtkImageDataLIC2D::SetContext), or
   /// nullptr (default) for an offscreen window of its own.
@@ -71,8 +65,9 @@ public:
   ///@}
 
   ///@{
-  /// Storage of the advected texture: FLOAT32 (default), FLOAT16 or UINT8 (unorm).
-  vtkSetClampMacro(TexturePrecision, int, FLOAT32, UINT8);
+  /// Storage of the advected texture, a vtkTextureAdvection::PrecisionType: FLOAT32 (default),
+  /// FLOAT16 or UINT8 (unorm).
+  vtkSetClampMacro(TexturePrecision, int, vtkTextureAdvection::FLOAT32, vtkTextureAdvection::UINT8);
   vtkGetMacro(TexturePrecision, int);
   ///@}
 
@@ -130,7 +125,7 @@ protected:
   int Dims[3] = { 0, 0, 0 };
   bool Periodic[3] = { false, false, false };
   bool HardwareInterpolation = false;
-  int TexturePrecision = FLOAT32;
+  int TexturePrecision = vtkTextureAdvection::FLOAT32;
   std::string LastError;
 
 private:
