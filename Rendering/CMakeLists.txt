@@ -17,9 +17,16 @@ foreach (shader IN LISTS shader_files)
   list(APPEND shader_headers "${header}")
 endforeach ()
 
+# Slice geometry: plain C++ (no OpenGL), tested without a context; not wrapped for Python.
+set(kernel_sources
+  SliceGeometryKernel.cxx)
+set(kernel_headers
+  SliceGeometryKernel.h)
+
 vtk_module_add_module(CurviFlow::Rendering
   CLASSES ${classes}
-  SOURCES ${shader_sources}
+  SOURCES ${shader_sources} ${kernel_sources}
+  NOWRAP_HEADERS ${kernel_headers}
   PRIVATE_HEADERS ${shader_headers})
 
 find_package(X11)
