@@ -1,10 +1,13 @@
 set(classes
   vtkCurviFlowGPUContext
+  vtkCurvilinearSliceMapper
   vtkGPUTextureAdvector
   vtkOpenGLTextureAdvection)
 
 # GLSL sources, embedded as C strings.
 set(shader_files
+  glsl/vtkCurvilinearSliceFS.glsl
+  glsl/vtkCurvilinearSliceVS.glsl
   glsl/vtkTextureAdvectionFS.glsl)
 set(shader_sources)
 set(shader_headers)

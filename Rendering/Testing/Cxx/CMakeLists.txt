@@ -8,3 +8,12 @@ vtk_test_cxx_executable(CurviFlowRenderingCxxTests tests
 target_include_directories(CurviFlowRenderingCxxTests PRIVATE "${PROJECT_SOURCE_DIR}/Testing/Include")
 target_compile_definitions(CurviFlowRenderingCxxTests PRIVATE
   "CURVIFLOW_DATA_DIR=\"${CURVIFLOW_DATA_DIR}\"")
+
+# Image regression tests: baselines in Rendering/Testing/Data/Baseline.
+vtk_add_test_cxx(CurviFlowRenderingImageTests image_tests
+  TestSliceMapperCylinder.cxx)
+vtk_test_cxx_executable(CurviFlowRenderingImageTests image_tests
+  RENDERING_FACTORY DISABLE_FLOATING_POINT_EXCEPTIONS)
+target_include_directories(CurviFlowRenderingImageTests PRIVATE "${PROJECT_SOURCE_DIR}/Testing/Include")
+target_compile_definitions(CurviFlowRenderingImageTests PRIVATE
+  "CURVIFLOW_DATA_DIR=\"${CURVIFLOW_DATA_DIR}\"")
