@@ -1,0 +1,147 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// vtkCurvilinearSliceMapper on bad input: no texture and no scalar, a texture that does not
+// cover the grid's index space, an empty grid, a non-structured input. Each gives an error
+// and draws nothing; none crashes. Then a valid setup renders.
+#include "CurviFlowTestMacros.h"
+#include "vtkCToCSpaceResample.h"
+#include "vtkCurvilinearFlowSource.h"
+#include "vtkCurvilinearSliceMapper.h"
+
+#include "vtkColorTransferFunction.h"
+#include "vtkExecutive.h"
+#include "vtkFloatArray.h"
+#include "vtkImageData.h"
+#include "vtkNew.h"
+#include "vtkPiecewiseFunction.h"
+#include "vtkPointData.h"
+#include "vtkRenderWindow.h"
+#include "vtkRenderer.h"
+#include "vtkStructuredGrid.h"
+#include "vtkTestErrorObserver.h"
+#include "vtkVolume.h"
+#include "vtkVolumeProperty.h"
+
+#include <cmath>
+#include <string>
+
+namespace
+{
+struct Scene
+{
+  vtkNew<vtkCurvilinearSliceMapper> Mapper;
+  vtkNew<vtkVolume> Volume;
+  vtkNew<vtkVolumeProperty> Property;
+  vtkNew<vtkColorTransferFunction> Color;
+  vtkNew<vtkPiecewiseFunction> Opacity;
+  vtkNew<vtkRenderer> Renderer;
+  vtkNew<vtkRenderWindow> Window;
+  vtkNew<vtkTest::ErrorObserver> Errors;
+  Scene()
+  {
+    this->Color->AddRGBPoint(0.0, 0, 0, 1);
+    this->Color->AddRGBPoint(1.0, 1, 0, 0);
+    this->Opacity->AddPoint(0.0, 0.0);
+    this->Opacity->AddPoint(1.0, 0.5);
+    this->Property->SetColor(this->Color);
+    this->Property->SetScalarOpacity(this->Opacity);
+    this->Volume->SetMapper(this->Mapper);
+    this->Volume->SetProperty(this->Property);
+    this->Renderer->AddVolume(this->Volume);
+    this->Window->AddRenderer(this->Renderer);
+    this->Window->SetSize(64, 64);
+    this->Mapper->AddObserver(vtkCommand::ErrorEvent, this->Errors);
+    this->Mapper->GetExecutive()->AddObserver(vtkCommand::ErrorEvent, this->Errors);
+  }
+  /// Render; true when an error containing @p expected was reported and nothing was drawn.
+  bool Fails(const std::string& expected)
+  {
+    this->Errors->Clear();
+    this->Renderer->ResetCamera();
+    this->Window->Render();
+    const bool ok = this->Errors->GetError() &&
+      this->Errors->GetErrorMessage().find(expected) != std::string::npos &&
+      this->Mapper->GetLastTriangleCount() == 0;
+    if (!ok)
+      std::cerr << "expected '" << expected << "', got '" << this->Errors->GetErrorMessage()
+                << "', triangles " << this->Mapper->GetLastTriangleCount() << std::endl;
+    return ok;
+  }
+};
+}
+
+int TestSliceMapperBadInput(int, char*[])
+{
+  vtkNew<vtkCurvilinearFlowSource> src;
+  src->SetCaseToCylinder();
+  src->SetDimensions(8, 17, 4);
+  src->Update();
+
+  // No texture and no scalar on the grid.
+  {
+    Scene s;
+    vtkNew<vtkStructuredGrid> g;
+    g->DeepCopy(src->GetOutput());
+    g->GetPointData()->Initialize();
+    s.Mapper->SetInputData(g);
+    CF_CHECK(s.Fails("Nothing to render"));
+  }
+  // A texture that does not cover the grid's index space (flat where the grid is not).
+  {
+    Scene s;
+    s.Mapper->SetInputData(src->GetOutput());
+    vtkNew<vtkImageData> tex;
+    tex->SetDimensions(8, 17, 1);
+    vtkNew<vtkFloatArray> v;
+    v->SetNumberOfTuples(8 * 17);
+    v->FillValue(0.5f);
+    tex->GetPointData()->SetScalars(v);
+    s.Mapper->SetTextureData(tex);
+    CF_CHECK(s.Fails("do not cover the grid"));
+  }
+  // An empty grid.
+  {
+    Scene s;
+    vtkNew<vtkStructuredGrid> empty;
+    s.Mapper->SetInputData(empty);
+    CF_CHECK(s.Fails("empty"));
+  }
+  // A non-structured input.
+  {
+    Scene s;
+    vtkNew<vtkImageData> image;
+    image->SetDimensions(4, 4, 4);
+    s.Mapper->SetInputData(static_cast<vtkDataSet*>(image.GetPointer()));
+    CF_CHECK(s.Fails("vtkStructuredGrid"));
+  }
+  // And a valid one renders: the grid's own scalar (no texture), per cell then clustered.
+  {
+    Scene s;
+    vtkNew<vtkStructuredGrid> g;
+    g->DeepCopy(src->GetOutput());
+    vtkNew<vtkFloatArray> r;
+    r->SetName("radius");
+    r->SetNumberOfTuples(g->GetNumberOfPoints());
+    for (vtkIdType p = 0; p < g->GetNumberOfPoints(); ++p)
+    {
+      double x[3];
+      g->GetPoint(p, x);
+      r->SetValue(p, float(std::sqrt(x[0] * x[0] + x[1] * x[1]) / 2.0));
+    }
+    g->GetPointData()->SetScalars(r);
+    s.Mapper->SetInputData(g);
+    s.Renderer->ResetCamera();
+    s.Window->Render();
+    const vtkIdType perCell = s.Mapper->GetLastTriangleCount();
+    s.Mapper->SetMode(vtkCurvilinearSliceMapper::CLUSTERED);
+    s.Mapper->SetClusterSize(7, 4, 3);
+    s.Window->Render();
+    const vtkIdType clustered = s.Mapper->GetLastTriangleCount();
+    std::cout << "triangles: per cell " << perCell << ", clustered 7x4x3 " << clustered
+              << std::endl;
+    CF_CHECK(!s.Errors->GetError() && perCell > 4 * clustered && clustered > 0);
+    s.Mapper->ReleaseGraphicsResources(s.Window);
+    s.Window->Render(); // resources are re-created
+    CF_CHECK(s.Mapper->GetLastTriangleCount() == clustered);
+  }
+  return EXIT_SUCCESS;
+}
