@@ -22,7 +22,7 @@ set(CURVIFLOW_DATA_DIR "${CMAKE_CURRENT_SOURCE_DIR}/../shared/data"
 
 find_package(VTK 9.1 REQUIRED COMPONENTS
   CommonCore CommonDataModel CommonExecutionModel CommonMath CommonSystem
-  FiltersCore FiltersFlowPaths FiltersGeneral FiltersSources IOImage IOParallel IOXML IOLegacy
+  FiltersCore FiltersFlowPaths FiltersGeneral FiltersGeometry FiltersSources IOImage IOParallel IOXML IOLegacy
   RenderingCore RenderingVolume RenderingOpenGL2 TestingCore TestingRendering
   InteractionStyle RenderingFreeType
   OPTIONAL_COMPONENTS WrappingPythonCore Python)
