@@ -23,7 +23,7 @@ set(CURVIFLOW_DATA_DIR "${CMAKE_CURRENT_SOURCE_DIR}/../shared/data"
 find_package(VTK 9.1 REQUIRED COMPONENTS
   CommonCore CommonDataModel CommonExecutionModel CommonMath CommonSystem
   FiltersCore FiltersFlowPaths FiltersGeneral FiltersGeometry FiltersSources IOImage IOParallel IOXML IOLegacy
-  RenderingCore RenderingVolume RenderingOpenGL2 TestingCore TestingRendering
+  RenderingCore RenderingVolume RenderingVolumeOpenGL2 RenderingOpenGL2 TestingCore TestingRendering
   InteractionStyle RenderingFreeType
   OPTIONAL_COMPONENTS WrappingPythonCore Python)
 find_package(glm REQUIRED)

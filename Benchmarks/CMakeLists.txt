@@ -13,3 +13,11 @@ target_compile_definitions(BenchTextureAdvection PRIVATE
   "CURVIFLOW_DATA_DIR=\"${CURVIFLOW_DATA_DIR}\"")
 vtk_module_autoinit(TARGETS BenchTextureAdvection
   MODULES CurviFlow::Filters CurviFlow::Rendering VTK::IOParallel VTK::RenderingOpenGL2)
+
+add_executable(BenchSliceMapper BenchSliceMapper.cxx)
+target_link_libraries(BenchSliceMapper PRIVATE CurviFlow::Filters CurviFlow::Rendering
+  VTK::IOParallel VTK::FiltersGeneral VTK::RenderingVolume VTK::RenderingVolumeOpenGL2
+  VTK::RenderingOpenGL2)
+target_compile_definitions(BenchSliceMapper PRIVATE "CURVIFLOW_DATA_DIR=\"${CURVIFLOW_DATA_DIR}\"")
+vtk_module_autoinit(TARGETS BenchSliceMapper MODULES CurviFlow::Filters CurviFlow::Rendering
+  VTK::IOParallel VTK::RenderingVolumeOpenGL2 VTK::RenderingOpenGL2)

@@ -1,0 +1,158 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Benchmark: frame time of vtkCurvilinearSliceMapper per mode on the blunt fin at 512x512
+// (median of 7 frames after a warm-up, the camera turning 3 degrees per frame so that the
+// slices are recomputed), against VTK's vtkProjectedTetrahedraMapper on the tetrahedralized
+// grid (what a ParaView user's "Volume" representation does), in the same run.
+//
+//   xvfb-run -a build/bin/BenchSliceMapper [DATA_DIR]
+#include "vtkCToCSpaceResample.h"
+#include "vtkCurvilinearFlowSource.h"
+#include "vtkCurvilinearSliceMapper.h"
+#include "vtkTextureAdvection.h"
+
+#include "vtkCamera.h"
+#include "vtkColorTransferFunction.h"
+#include "vtkDataSetTriangleFilter.h"
+#include "vtkMultiBlockDataSet.h"
+#include "vtkMultiBlockPLOT3DReader.h"
+#include "vtkNew.h"
+#include "vtkPiecewiseFunction.h"
+#include "vtkPointData.h"
+#include "vtkProjectedTetrahedraMapper.h"
+#include "vtkRenderWindow.h"
+#include "vtkRenderer.h"
+#include "vtkStructuredGrid.h"
+#include "vtkUnstructuredGrid.h"
+#include "vtkVolume.h"
+#include "vtkVolumeProperty.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <string>
+#include <sys/stat.h>
+#include <vector>
+
+namespace
+{
+double MedianFrame(vtkRenderWindow* win, vtkRenderer* ren)
+{
+  win->Render(); // warm-up: textures, shaders, geometry
+  std::vector<double> t;
+  for (int f = 0; f < 7; ++f)
+  {
+    ren->GetActiveCamera()->Azimuth(3.0);
+    const auto t0 = std::chrono::steady_clock::now();
+    win->Render();
+    t.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+  }
+  std::sort(t.begin(), t.end());
+  return t[t.size() / 2];
+}
+}
+
+int main(int argc, char* argv[])
+{
+  const std::string dir = argc > 1 ? argv[1] : CURVIFLOW_DATA_DIR;
+  vtkSmartPointer<vtkStructuredGrid> grid;
+  struct stat st;
+  std::string name;
+  if (stat((dir + "/bluntfin/bluntfinxyz.bin").c_str(), &st) == 0)
+  {
+    vtkNew<vtkMultiBlockPLOT3DReader> r;
+    r->SetXYZFileName((dir + "/bluntfin/bluntfinxyz.bin").c_str());
+    r->SetQFileName((dir + "/bluntfin/bluntfinq.bin").c_str());
+    r->AutoDetectFormatOn();
+    r->SetVectorFunctionNumber(200);
+    r->Update();
+    grid = vtkStructuredGrid::SafeDownCast(r->GetOutput()->GetBlock(0));
+    grid->GetPointData()->SetActiveScalars("Density");
+    name = "blunt fin 40x32x32";
+  }
+  else
+  {
+    vtkNew<vtkCurvilinearFlowSource> src;
+    src->SetCaseToPotentialCylinder();
+    src->SetDimensions(40, 32, 32);
+    src->Update();
+    grid = src->GetOutput();
+    name = "synthetic O-grid 40x32x32 (no shared/data)";
+  }
+  vtkNew<vtkCToCSpaceResample> cs;
+  cs->SetInputData(grid);
+  cs->SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, "Velocity");
+  vtkNew<vtkTextureAdvection> adv;
+  adv->SetInputConnection(cs->GetOutputPort());
+  adv->SetInitialTexture(vtkTextureAdvection::SPARSE_NOISE);
+  adv->SetNumberOfSteps(10);
+  adv->SetTimeStep(0.01);
+  adv->Update();
+
+  vtkNew<vtkColorTransferFunction> color;
+  color->AddRGBPoint(0.0, 0.2, 0.3, 0.8);
+  color->AddRGBPoint(1.0, 1.0, 0.9, 0.3);
+  vtkNew<vtkPiecewiseFunction> opacity;
+  opacity->AddPoint(0.0, 0.0);
+  opacity->AddPoint(1.0, 0.6);
+  vtkNew<vtkVolumeProperty> prop;
+  prop->SetColor(color);
+  prop->SetScalarOpacity(opacity);
+  vtkNew<vtkVolume> volume;
+  volume->SetProperty(prop);
+  vtkNew<vtkRenderer> ren;
+  ren->AddVolume(volume);
+  vtkNew<vtkRenderWindow> win;
+  win->SetSize(512, 512);
+  win->AddRenderer(ren);
+
+  std::printf("CurviFlow benchmark: frame time at 512x512, %s, median of 7 frames\n", name.c_str());
+  vtkNew<vtkCurvilinearSliceMapper> slicer;
+  slicer->SetInputData(grid);
+  slicer->SetTextureConnection(adv->GetOutputPort());
+  volume->SetMapper(slicer);
+  ren->ResetCamera();
+  ren->GetActiveCamera()->Elevation(30.0);
+  struct Mode
+  {
+    const char* label;
+    int mode;
+    int cluster[3];
+  };
+  const Mode modes[] = { { "PerCell", vtkCurvilinearSliceMapper::PER_CELL, { 1, 1, 1 } },
+    { "Clustered 2x2x2", vtkCurvilinearSliceMapper::CLUSTERED, { 2, 2, 2 } },
+    { "Clustered 4x4x4", vtkCurvilinearSliceMapper::CLUSTERED, { 4, 4, 4 } },
+    { "Clustered 1x1x31 (paper)", vtkCurvilinearSliceMapper::CLUSTERED, { 1, 1, 31 } } };
+  std::vector<double> times;
+  for (const Mode& m : modes)
+  {
+    slicer->SetMode(m.mode);
+    slicer->SetClusterSize(const_cast<int*>(m.cluster));
+    const double t = MedianFrame(win, ren);
+    times.push_back(t);
+    std::printf("  %-28s %8.4f s/frame  %9lld triangles\n", m.label, t,
+      static_cast<long long>(slicer->GetLastTriangleCount()));
+  }
+  vtkNew<vtkDataSetTriangleFilter> tets;
+  tets->SetInputData(grid);
+  vtkNew<vtkProjectedTetrahedraMapper> pt;
+  pt->SetInputConnection(tets->GetOutputPort());
+  volume->SetMapper(pt);
+  double range[2];
+  grid->GetPointData()->GetScalars()->GetRange(range);
+  color->RemoveAllPoints();
+  color->AddRGBPoint(range[0], 0.2, 0.3, 0.8);
+  color->AddRGBPoint(range[1], 1.0, 0.9, 0.3);
+  opacity->RemoveAllPoints();
+  opacity->AddPoint(range[0], 0.0);
+  opacity->AddPoint(range[1], 0.6);
+  const double tPT = MedianFrame(win, ren);
+  std::printf("  %-28s %8.4f s/frame  (tetrahedralized: %lld tetrahedra)\n",
+    "ProjectedTetrahedra (VTK)", tPT,
+    static_cast<long long>(tets->GetOutput()->GetNumberOfCells()));
+  for (std::size_t i = 0; i < times.size(); ++i)
+  {
+    std::printf(
+      "  %-28s %6.2fx the projected-tetrahedra frame time\n", modes[i].label, times[i] / tPT);
+  }
+  return 0;
+}
