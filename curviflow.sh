@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # CurviFlow's two commands (see README.md):
-#   ./curviflow.sh demo [ARGS...]  set up, build, and run the main job (embedded default case
-#                                  without ARGS; ARGS go to curviflow-cspace)
+#   ./curviflow.sh demo [ARGS...]  set up, build, and run the main job, curviflow-render
+#                                  (embedded default case without ARGS; see --help)
 #   ./curviflow.sh test            set up, build, and run the whole test suite through ctest
 # Both install missing Debian packages and (re)build incrementally; they are idempotent.
 set -euo pipefail
@@ -48,7 +48,7 @@ case "$cmd" in
     install_packages
     build_project
     cd "$here"
-    "$build/bin/curviflow-cspace" "$@"
+    with_display "$build/bin/curviflow-render" "$@"
     ;;
   test)
     install_packages

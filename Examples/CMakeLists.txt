@@ -8,3 +8,10 @@ add_executable(curviflow-accuracy curviflow-accuracy.cxx)
 target_link_libraries(curviflow-accuracy PRIVATE CurviFlow::Filters VTK::IOParallel VTK::IOXML)
 target_compile_definitions(curviflow-accuracy PRIVATE "CURVIFLOW_DATA_DIR=\"${CURVIFLOW_DATA_DIR}\"")
 vtk_module_autoinit(TARGETS curviflow-accuracy MODULES CurviFlow::Filters VTK::IOParallel VTK::IOXML)
+
+add_executable(curviflow-render curviflow-render.cxx)
+target_link_libraries(curviflow-render PRIVATE CurviFlow::Filters CurviFlow::Rendering
+  VTK::IOParallel VTK::IOXML VTK::IOImage VTK::RenderingOpenGL2 VTK::RenderingVolume)
+vtk_module_autoinit(TARGETS curviflow-render MODULES CurviFlow::Filters CurviFlow::Rendering
+  VTK::IOParallel VTK::IOXML VTK::IOImage VTK::RenderingOpenGL2)
+install(TARGETS curviflow-render RUNTIME DESTINATION "${CMAKE_INSTALL_BINDIR}")

@@ -1,0 +1,370 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// curviflow-render: the main job. Reads a curvilinear data set (PLOT3D xyz + q with
+// auto-detection, or a .vts file) -- or, with no data argument, the embedded synthetic case --
+// and runs P-Space -> C-Space resampling, texture advection and viewport-aligned slicing
+// offscreen, writing a PNG (or, with --frames, a PNG sequence of the moving flow) and a report.
+#include "vtkCToCSpaceResample.h"
+#include "vtkCurvilinearFlowSource.h"
+#include "vtkCurvilinearSliceMapper.h"
+#include "vtkOpenGLTextureAdvection.h"
+
+#include "vtkCamera.h"
+#include "vtkCellArray.h"
+#include "vtkColorTransferFunction.h"
+#include "vtkCommand.h"
+#include "vtkDataArray.h"
+#include "vtkExecutive.h"
+#include "vtkFieldData.h"
+#include "vtkImageData.h"
+#include "vtkMultiBlockDataSet.h"
+#include "vtkMultiBlockPLOT3DReader.h"
+#include "vtkNew.h"
+#include "vtkPNGWriter.h"
+#include "vtkPiecewiseFunction.h"
+#include "vtkPointData.h"
+#include "vtkPoints.h"
+#include "vtkPolyData.h"
+#include "vtkRenderWindow.h"
+#include "vtkRenderer.h"
+#include "vtkStructuredGrid.h"
+#include "vtkVolume.h"
+#include "vtkVolumeProperty.h"
+#include "vtkWindowToImageFilter.h"
+#include "vtkXMLStructuredGridReader.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <iostream>
+#include <sstream>
+#include <string>
+#include <sys/stat.h>
+#include <vector>
+
+namespace
+{
+void Usage()
+{
+  std::cerr
+    << "usage: curviflow-render [options]\n"
+       "  --xyz FILE --q FILE     PLOT3D grid and solution (auto-detected; velocity = fn 200)\n"
+       "  --vts FILE              a vtkStructuredGrid file with point vectors\n"
+       "  --array NAME            vector array (default Velocity or the active vectors)\n"
+       "  --mode percell|clustered  slicing mode (default percell)\n"
+       "  --cluster A B C         cells per cluster (default 2 2 2)\n"
+       "  --samples N             slices over the depth range (default 256)\n"
+       "  --factor F              C-Space oversampling factor (default 1)\n"
+       "  --steps N               advection steps before the first frame (default 120)\n"
+       "  --dt C                  time step in CFL units (default 3; any step is stable)\n"
+       "  --rake X0 Y0 Z0 X1 Y1 Z1  dye rake in P-Space (default: dye sphere at the grid centre)\n"
+       "  --fade A                per-step fading of the dye trail (default 0.012)\n"
+       "  --azimuth D --elevation D --zoom Z   camera (defaults 0 25 1.3)\n"
+       "  --size W H              image size (default 600 450)\n"
+       "  --frames N              write N frames, advancing --steps-per-frame steps each\n"
+       "  --steps-per-frame K     (default 4)\n"
+       "  --out DIR               output folder (default out)\n";
+}
+
+class Progress : public vtkCommand
+{
+public:
+  static Progress* New() { return new Progress; }
+  void Execute(vtkObject* caller, unsigned long, void* data) override
+  {
+    const int pct = int(100.0 * *static_cast<double*>(data));
+    if (pct >= this->Next || pct == 100)
+    {
+      std::cerr << "\r" << caller->GetClassName() << ": " << pct << "%   " << std::flush;
+      this->Next = pct + 10;
+      if (pct == 100)
+      {
+        std::cerr << "\n";
+        this->Next = 0;
+      }
+    }
+  }
+  int Next = 0;
+};
+}
+
+int main(int argc, char* argv[])
+{
+  std::string xyz, q, vts, array, out = "out", mode = "percell";
+  int cluster[3] = { 2, 2, 2 }, samples = 256, steps = 120, frames = 0, perFrame = 4;
+  int size[2] = { 600, 450 };
+  double factor = 1.0, dtCfl = 3.0, fade = 0.012, azimuth = 0.0, elevation = 25.0, zoom = 1.3;
+  bool rake = false;
+  double rakePts[6] = { 0, 0, 0, 0, 0, 0 };
+  for (int i = 1; i < argc; ++i)
+  {
+    const std::string a = argv[i];
+    auto next = [&]() -> const char* {
+      if (i + 1 >= argc)
+      {
+        Usage();
+        std::exit(2);
+      }
+      return argv[++i];
+    };
+    if (a == "--xyz")
+      xyz = next();
+    else if (a == "--q")
+      q = next();
+    else if (a == "--vts")
+      vts = next();
+    else if (a == "--array")
+      array = next();
+    else if (a == "--mode")
+      mode = next();
+    else if (a == "--cluster")
+      for (int c = 0; c < 3; ++c)
+        cluster[c] = std::atoi(next());
+    else if (a == "--samples")
+      samples = std::atoi(next());
+    else if (a == "--factor")
+      factor = std::atof(next());
+    else if (a == "--steps")
+      steps = std::atoi(next());
+    else if (a == "--dt")
+      dtCfl = std::atof(next());
+    else if (a == "--rake")
+    {
+      rake = true;
+      for (double& v : rakePts)
+        v = std::atof(next());
+    }
+    else if (a == "--fade")
+      fade = std::atof(next());
+    else if (a == "--azimuth")
+      azimuth = std::atof(next());
+    else if (a == "--elevation")
+      elevation = std::atof(next());
+    else if (a == "--zoom")
+      zoom = std::atof(next());
+    else if (a == "--size")
+    {
+      size[0] = std::atoi(next());
+      size[1] = std::atoi(next());
+    }
+    else if (a == "--frames")
+      frames = std::atoi(next());
+    else if (a == "--steps-per-frame")
+      perFrame = std::atoi(next());
+    else if (a == "--out")
+      out = next();
+    else
+    {
+      Usage();
+      return (a == "--help" || a == "-h") ? 0 : 2;
+    }
+  }
+  if (xyz.empty() != q.empty() || (mode != "percell" && mode != "clustered") || samples < 2)
+  {
+    Usage();
+    return 2;
+  }
+
+  // The grid.
+  vtkSmartPointer<vtkStructuredGrid> grid;
+  std::string label;
+  if (!xyz.empty())
+  {
+    vtkNew<vtkMultiBlockPLOT3DReader> reader;
+    reader->SetXYZFileName(xyz.c_str());
+    reader->SetQFileName(q.c_str());
+    reader->AutoDetectFormatOn();
+    reader->SetVectorFunctionNumber(200);
+    reader->Update();
+    grid = reader->GetOutput() ? vtkStructuredGrid::SafeDownCast(reader->GetOutput()->GetBlock(0)) : nullptr;
+    label = xyz;
+  }
+  else if (!vts.empty())
+  {
+    vtkNew<vtkXMLStructuredGridReader> reader;
+    reader->SetFileName(vts.c_str());
+    reader->Update();
+    grid = reader->GetOutput();
+    label = vts;
+  }
+  else
+  {
+    vtkNew<vtkCurvilinearFlowSource> src;
+    src->SetCaseToPotentialCylinder();
+    src->SetInnerRadius(0.5);
+    src->SetOuterRadius(2.5);
+    src->SetHeight(1.0);
+    src->SetDimensions(33, 97, 9);
+    src->Update();
+    grid = src->GetOutput();
+    label = "embedded default: potential flow around a circular cylinder on a 33x97x9 O-grid";
+    if (!rake)
+    {
+      // A rake of dye upstream of the cylinder, across the flow.
+      rake = true;
+      const double pts[6] = { -2.0, -1.4, 0.5, -2.0, 1.4, 0.5 };
+      std::copy(pts, pts + 6, rakePts);
+    }
+  }
+  if (!grid || grid->GetNumberOfPoints() == 0)
+  {
+    std::cerr << "could not read a structured grid from " << label << "\n";
+    return 1;
+  }
+  vtkNew<Progress> progress;
+
+  // P-Space -> C-Space.
+  vtkNew<vtkCToCSpaceResample> cspace;
+  cspace->SetInputData(grid);
+  if (!array.empty() || grid->GetPointData()->GetArray("Velocity"))
+    cspace->SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS,
+      array.empty() ? "Velocity" : array.c_str());
+  cspace->SetSamplingFactor(factor);
+  cspace->AddObserver(vtkCommand::ProgressEvent, progress);
+  if (!cspace->GetExecutive()->Update())
+  {
+    std::cerr << "the C-Space transformation failed\n";
+    return 1;
+  }
+  vtkImageData* img = vtkImageData::SafeDownCast(cspace->GetOutputDataObject(0));
+  int td[3], gd[3];
+  img->GetDimensions(td);
+  grid->GetDimensions(gd);
+  vtkDataArray* vel = img->GetPointData()->GetArray("CSpaceVelocity");
+  double umax = 0.0;
+  for (vtkIdType t = 0; t < vel->GetNumberOfTuples(); ++t)
+    for (int c = 0; c < 3; ++c)
+      umax = std::max(umax, std::abs(vel->GetComponent(t, c)) * td[c]);
+  const double dt = dtCfl * (umax > 0 ? 1.0 / umax : 1.0);
+
+  // Texture advection (GPU when a context is usable, else the CPU).
+  vtkNew<vtkOpenGLTextureAdvection> adv;
+  adv->SetInputData(img);
+  vtkNew<vtkPolyData> seeds;
+  if (rake)
+  {
+    vtkNew<vtkPoints> p;
+    vtkNew<vtkCellArray> l;
+    std::vector<vtkIdType> ids;
+    for (int s = 0; s < 32; ++s)
+    {
+      const double w = s / 31.0;
+      p->InsertNextPoint(rakePts[0] + w * (rakePts[3] - rakePts[0]),
+        rakePts[1] + w * (rakePts[4] - rakePts[1]), rakePts[2] + w * (rakePts[5] - rakePts[2]));
+      ids.push_back(s);
+    }
+    l->InsertNextCell(32, ids.data());
+    seeds->SetPoints(p);
+    seeds->SetLines(l);
+    adv->SetGridData(grid);
+    adv->SetSeedData(seeds);
+    adv->SetInitialTexture(vtkTextureAdvection::DYE_SEEDS);
+    adv->SetDyeRadius(0.7);
+  }
+  else
+  {
+    adv->SetInitialTexture(vtkTextureAdvection::DYE_BOX);
+    // A band of dye across the index space near the first i-plane (the body of an O-grid).
+    adv->SetDyeBox(1.0, 0.35 * (gd[0] - 1), 0.0, 0.04 * (gd[1] - 1), 0.0, gd[2] - 1.0);
+  }
+  adv->ContinuousInjectionOn();
+  adv->SetAttenuation(fade);
+  adv->SetTimeStep(dt);
+  adv->SetNumberOfSteps(steps);
+  adv->AddObserver(vtkCommand::ProgressEvent, progress);
+  adv->Update();
+
+  // The picture.
+  vtkNew<vtkCurvilinearSliceMapper> mapper;
+  mapper->SetInputData(grid);
+  mapper->SetTextureConnection(adv->GetOutputPort());
+  mapper->SetMode(mode == "percell" ? vtkCurvilinearSliceMapper::PER_CELL : vtkCurvilinearSliceMapper::CLUSTERED);
+  mapper->SetClusterSize(cluster);
+  double bounds[6];
+  grid->GetBounds(bounds);
+  const double diag = std::sqrt((bounds[1] - bounds[0]) * (bounds[1] - bounds[0]) +
+    (bounds[3] - bounds[2]) * (bounds[3] - bounds[2]) + (bounds[5] - bounds[4]) * (bounds[5] - bounds[4]));
+  mapper->SetSampleDistance(diag / samples);
+  vtkNew<vtkColorTransferFunction> color;
+  color->AddRGBPoint(0.0, 0.05, 0.15, 0.6);
+  color->AddRGBPoint(0.5, 0.2, 0.8, 0.9);
+  color->AddRGBPoint(1.0, 1.0, 0.95, 0.6);
+  vtkNew<vtkPiecewiseFunction> opacity;
+  opacity->AddPoint(0.0, 0.0);
+  opacity->AddPoint(0.05, 0.0);
+  opacity->AddPoint(1.0, 0.9);
+  vtkNew<vtkVolumeProperty> prop;
+  prop->SetColor(color);
+  prop->SetScalarOpacity(opacity);
+  prop->SetScalarOpacityUnitDistance(diag / 100.0);
+  vtkNew<vtkVolume> volume;
+  volume->SetMapper(mapper);
+  volume->SetProperty(prop);
+  vtkNew<vtkRenderer> ren;
+  ren->SetBackground(0.02, 0.02, 0.05);
+  ren->AddVolume(volume);
+  vtkNew<vtkRenderWindow> win;
+  win->SetOffScreenRendering(1);
+  win->SetSize(size[0], size[1]);
+  win->AddRenderer(ren);
+  adv->SetRenderWindow(win);
+  ren->ResetCamera();
+  ren->GetActiveCamera()->Azimuth(azimuth);
+  ren->GetActiveCamera()->Elevation(elevation);
+  ren->GetActiveCamera()->OrthogonalizeViewUp();
+  ren->GetActiveCamera()->Zoom(zoom);
+  ren->ResetCameraClippingRange();
+  mkdir(out.c_str(), 0755);
+  auto save = [&](const std::string& file) {
+    win->Render();
+    vtkNew<vtkWindowToImageFilter> grab;
+    grab->SetInput(win);
+    grab->ReadFrontBufferOff();
+    vtkNew<vtkPNGWriter> w;
+    w->SetInputConnection(grab->GetOutputPort());
+    w->SetFileName(file.c_str());
+    w->Write();
+  };
+  std::vector<std::string> written;
+  if (frames <= 0)
+  {
+    save(out + "/curviflow.png");
+    written.push_back(out + "/curviflow.png");
+  }
+  for (int f = 0; f < frames; ++f)
+  {
+    adv->SetNumberOfSteps(steps + f * perFrame);
+    char name[64];
+    std::snprintf(name, sizeof(name), "/curviflow-%04d.png", f);
+    save(out + name);
+    written.push_back(out + name);
+    std::cerr << "\rframe " << f + 1 << "/" << frames << std::flush;
+  }
+  if (frames > 0)
+    std::cerr << "\n";
+
+  std::ostringstream r;
+  r << "CurviFlow render\n"
+    << "input:            " << label << "\n"
+    << "grid (P-Space):   " << gd[0] << " x " << gd[1] << " x " << gd[2] << " nodes\n"
+    << "texture (C-Space): " << td[0] << " x " << td[1] << " x " << td[2] << " texels, periodic "
+    << img->GetFieldData()->GetArray("PeriodicAxes")->GetTuple1(0)
+    << img->GetFieldData()->GetArray("PeriodicAxes")->GetTuple1(1)
+    << img->GetFieldData()->GetArray("PeriodicAxes")->GetTuple1(2) << "\n"
+    << "advection:        " << steps << " RK4 steps of " << dtCfl << " CFL on the "
+    << adv->GetLastBackend() << (rake ? ", P-Space rake of dye" : ", dye band") << ", fading "
+    << fade << " per step\n"
+    << "slicing:          " << mode << (mode == "clustered" ? " " + std::to_string(cluster[0]) + "x" +
+                                          std::to_string(cluster[1]) + "x" + std::to_string(cluster[2])
+                                                            : std::string())
+    << ", " << samples << " slices per diagonal, " << mapper->GetLastTriangleCount()
+    << " triangles in the last frame\n"
+    << "wrote:            ";
+  for (const auto& w : written)
+    r << w << " ";
+  r << out << "/render-report.txt\n";
+  std::cout << r.str();
+  std::ofstream(out + "/render-report.txt") << r.str();
+  return 0;
+}
