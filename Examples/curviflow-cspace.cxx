@@ -4,6 +4,7 @@
 // (the paper's 16x16x16 cylinder with rigid rotation, axis and periodic seam included) --
 // transforms it to C-Space with vtkCToCSpaceResample, and writes the C-Space image (.vti),
 // the P-Space grid (.vts) and a short report.
+#include "CurviFlowExampleIO.h"
 #include "vtkCToCSpaceResample.h"
 #include "vtkCurvilinearFlowSource.h"
 #include "vtkTextureAdvection.h"
@@ -52,24 +53,6 @@ void Usage()
        "  --out DIR             output folder (default out)\n"
        "  (no data argument: the embedded synthetic cylinder of the paper)\n";
 }
-
-class ProgressPrinter : public vtkCommand
-{
-public:
-  static ProgressPrinter* New() { return new ProgressPrinter; }
-  void Execute(vtkObject*, unsigned long, void* data) override
-  {
-    const int pct = int(100.0 * *static_cast<double*>(data));
-    if (pct >= this->Next || (pct == 100 && this->Next <= 100 + 10 && !this->Done))
-    {
-      std::cerr << "\rtransforming: " << pct << "%" << (pct >= 100 ? "\n" : "") << std::flush;
-      this->Next = pct + 10;
-      this->Done = pct >= 100;
-    }
-  }
-  int Next = 0;
-  bool Done = false;
-};
 
 long long Count(vtkImageData* img, const char* name)
 {
@@ -133,29 +116,10 @@ int main(int argc, char* argv[])
   }
 
   // Input grid.
-  vtkSmartPointer<vtkStructuredGrid> grid;
   std::string label;
-  if (!xyz.empty())
-  {
-    vtkNew<vtkMultiBlockPLOT3DReader> reader;
-    reader->SetXYZFileName(xyz.c_str());
-    reader->SetQFileName(q.c_str());
-    reader->AutoDetectFormatOn();
-    reader->SetVectorFunctionNumber(200);
-    reader->Update();
-    auto mb = reader->GetOutput();
-    grid = mb ? vtkStructuredGrid::SafeDownCast(mb->GetBlock(block)) : nullptr;
-    label = xyz;
-  }
-  else if (!vts.empty())
-  {
-    vtkNew<vtkXMLStructuredGridReader> reader;
-    reader->SetFileName(vts.c_str());
-    reader->Update();
-    grid = reader->GetOutput();
-    label = vts;
-  }
-  else
+  vtkSmartPointer<vtkStructuredGrid> grid =
+    cfexample::ReadCurvilinearGrid(xyz, q, vts, block, label);
+  if (xyz.empty() && vts.empty())
   {
     vtkNew<vtkCurvilinearFlowSource> src;
     src->SetCaseToPaperCylinder();
@@ -181,7 +145,7 @@ int main(int argc, char* argv[])
   filter->SetSamplingFactor(factor);
   filter->SetOutputDimensions(dims);
   filter->SetPowerOfTwo(pow2);
-  vtkNew<ProgressPrinter> progress;
+  vtkNew<cfexample::ProgressPrinter> progress;
   filter->AddObserver(vtkCommand::ProgressEvent, progress);
   vtkNew<vtkTimerLog> timer;
   timer->StartTimer();

@@ -3,6 +3,7 @@
 // auto-detection, or a .vts file) -- or, with no data argument, the embedded synthetic case --
 // and runs P-Space -> C-Space resampling, texture advection and viewport-aligned slicing
 // offscreen, writing a PNG (or, with --frames, a PNG sequence of the moving flow) and a report.
+#include "CurviFlowExampleIO.h"
 #include "vtkCToCSpaceResample.h"
 #include "vtkCurvilinearFlowSource.h"
 #include "vtkCurvilinearSliceMapper.h"
@@ -67,26 +68,6 @@ void Usage()
        "  --out DIR               output folder (default out)\n";
 }
 
-class Progress : public vtkCommand
-{
-public:
-  static Progress* New() { return new Progress; }
-  void Execute(vtkObject* caller, unsigned long, void* data) override
-  {
-    const int pct = int(100.0 * *static_cast<double*>(data));
-    if (pct >= this->Next || pct == 100)
-    {
-      std::cerr << "\r" << caller->GetClassName() << ": " << pct << "%   " << std::flush;
-      this->Next = pct + 10;
-      if (pct == 100)
-      {
-        std::cerr << "\n";
-        this->Next = 0;
-      }
-    }
-  }
-  int Next = 0;
-};
 }
 
 int main(int argc, char* argv[])
@@ -100,7 +81,8 @@ int main(int argc, char* argv[])
   for (int i = 1; i < argc; ++i)
   {
     const std::string a = argv[i];
-    auto next = [&]() -> const char* {
+    auto next = [&]() -> const char*
+    {
       if (i + 1 >= argc)
       {
         Usage();
@@ -167,28 +149,9 @@ int main(int argc, char* argv[])
   }
 
   // The grid.
-  vtkSmartPointer<vtkStructuredGrid> grid;
   std::string label;
-  if (!xyz.empty())
-  {
-    vtkNew<vtkMultiBlockPLOT3DReader> reader;
-    reader->SetXYZFileName(xyz.c_str());
-    reader->SetQFileName(q.c_str());
-    reader->AutoDetectFormatOn();
-    reader->SetVectorFunctionNumber(200);
-    reader->Update();
-    grid = reader->GetOutput() ? vtkStructuredGrid::SafeDownCast(reader->GetOutput()->GetBlock(0)) : nullptr;
-    label = xyz;
-  }
-  else if (!vts.empty())
-  {
-    vtkNew<vtkXMLStructuredGridReader> reader;
-    reader->SetFileName(vts.c_str());
-    reader->Update();
-    grid = reader->GetOutput();
-    label = vts;
-  }
-  else
+  vtkSmartPointer<vtkStructuredGrid> grid = cfexample::ReadCurvilinearGrid(xyz, q, vts, 0, label);
+  if (xyz.empty() && vts.empty())
   {
     vtkNew<vtkCurvilinearFlowSource> src;
     src->SetCaseToPotentialCylinder();
@@ -212,14 +175,14 @@ int main(int argc, char* argv[])
     std::cerr << "could not read a structured grid from " << label << "\n";
     return 1;
   }
-  vtkNew<Progress> progress;
+  vtkNew<cfexample::ProgressPrinter> progress;
 
   // P-Space -> C-Space.
   vtkNew<vtkCToCSpaceResample> cspace;
   cspace->SetInputData(grid);
   if (!array.empty() || grid->GetPointData()->GetArray("Velocity"))
-    cspace->SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS,
-      array.empty() ? "Velocity" : array.c_str());
+    cspace->SetInputArrayToProcess(
+      0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, array.empty() ? "Velocity" : array.c_str());
   cspace->SetSamplingFactor(factor);
   cspace->AddObserver(vtkCommand::ProgressEvent, progress);
   if (!cspace->GetExecutive()->Update())
@@ -279,12 +242,14 @@ int main(int argc, char* argv[])
   vtkNew<vtkCurvilinearSliceMapper> mapper;
   mapper->SetInputData(grid);
   mapper->SetTextureConnection(adv->GetOutputPort());
-  mapper->SetMode(mode == "percell" ? vtkCurvilinearSliceMapper::PER_CELL : vtkCurvilinearSliceMapper::CLUSTERED);
+  mapper->SetMode(
+    mode == "percell" ? vtkCurvilinearSliceMapper::PER_CELL : vtkCurvilinearSliceMapper::CLUSTERED);
   mapper->SetClusterSize(cluster);
   double bounds[6];
   grid->GetBounds(bounds);
   const double diag = std::sqrt((bounds[1] - bounds[0]) * (bounds[1] - bounds[0]) +
-    (bounds[3] - bounds[2]) * (bounds[3] - bounds[2]) + (bounds[5] - bounds[4]) * (bounds[5] - bounds[4]));
+    (bounds[3] - bounds[2]) * (bounds[3] - bounds[2]) +
+    (bounds[5] - bounds[4]) * (bounds[5] - bounds[4]));
   mapper->SetSampleDistance(diag / samples);
   vtkNew<vtkColorTransferFunction> color;
   color->AddRGBPoint(0.0, 0.05, 0.15, 0.6);
@@ -316,7 +281,8 @@ int main(int argc, char* argv[])
   ren->GetActiveCamera()->Zoom(zoom);
   ren->ResetCameraClippingRange();
   mkdir(out.c_str(), 0755);
-  auto save = [&](const std::string& file) {
+  auto save = [&](const std::string& file)
+  {
     win->Render();
     vtkNew<vtkWindowToImageFilter> grab;
     grab->SetInput(win);
@@ -355,9 +321,10 @@ int main(int argc, char* argv[])
     << "advection:        " << steps << " RK4 steps of " << dtCfl << " CFL on the "
     << adv->GetLastBackend() << (rake ? ", P-Space rake of dye" : ", dye band") << ", fading "
     << fade << " per step\n"
-    << "slicing:          " << mode << (mode == "clustered" ? " " + std::to_string(cluster[0]) + "x" +
-                                          std::to_string(cluster[1]) + "x" + std::to_string(cluster[2])
-                                                            : std::string())
+    << "slicing:          " << mode
+    << (mode == "clustered" ? " " + std::to_string(cluster[0]) + "x" + std::to_string(cluster[1]) +
+             "x" + std::to_string(cluster[2])
+                            : std::string())
     << ", " << samples << " slices per diagonal, " << mapper->GetLastTriangleCount()
     << " triangles in the last frame\n"
     << "wrote:            ";

@@ -1,0 +1,74 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Shared by the example programs: reading a curvilinear data set, and a progress printer.
+#ifndef CurviFlowExampleIO_h
+#define CurviFlowExampleIO_h
+
+#include "vtkCommand.h"
+#include "vtkMultiBlockDataSet.h"
+#include "vtkMultiBlockPLOT3DReader.h"
+#include "vtkNew.h"
+#include "vtkSmartPointer.h"
+#include "vtkStructuredGrid.h"
+#include "vtkXMLStructuredGridReader.h"
+
+#include <iostream>
+#include <string>
+
+namespace cfexample
+{
+/**
+ * Block @p block of a PLOT3D xyz + q pair (formats auto-detected, velocity = function 200), or
+ * a .vts file; nullptr when neither is given or reading fails. @p label names the source.
+ */
+inline vtkSmartPointer<vtkStructuredGrid> ReadCurvilinearGrid(const std::string& xyz,
+  const std::string& q, const std::string& vts, int block, std::string& label)
+{
+  if (!xyz.empty())
+  {
+    vtkNew<vtkMultiBlockPLOT3DReader> reader;
+    reader->SetXYZFileName(xyz.c_str());
+    reader->SetQFileName(q.c_str());
+    reader->AutoDetectFormatOn();
+    reader->SetVectorFunctionNumber(200);
+    reader->Update();
+    label = xyz;
+    vtkMultiBlockDataSet* mb = reader->GetOutput();
+    return mb ? vtkStructuredGrid::SafeDownCast(mb->GetBlock(block)) : nullptr;
+  }
+  if (!vts.empty())
+  {
+    vtkNew<vtkXMLStructuredGridReader> reader;
+    reader->SetFileName(vts.c_str());
+    reader->Update();
+    label = vts;
+    return reader->GetOutput();
+  }
+  return nullptr;
+}
+
+/// Prints "<class>: N%" on stderr every 10 %, for any algorithm's ProgressEvent.
+class ProgressPrinter : public vtkCommand
+{
+public:
+  static ProgressPrinter* New() { return new ProgressPrinter; }
+  void Execute(vtkObject* caller, unsigned long, void* data) override
+  {
+    const int pct = int(100.0 * *static_cast<double*>(data));
+    if (pct >= this->Next || pct == 100)
+    {
+      std::cerr << "\r" << caller->GetClassName() << ": " << pct << "%   " << std::flush;
+      this->Next = pct + 10;
+      if (pct == 100)
+      {
+        std::cerr << "\n";
+        this->Next = 0;
+      }
+    }
+  }
+
+private:
+  int Next = 0;
+};
+} // namespace cfexample
+
+#endif
