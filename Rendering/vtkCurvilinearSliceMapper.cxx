@@ -216,20 +216,36 @@ void vtkCurvilinearSliceMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   int nd[3];
   grid->GetDimensions(nd);
   int td[3];
-  this->VolumeTexture->GetWidth();
   td[0] = this->VolumeTexture->GetWidth();
   td[1] = this->VolumeTexture->GetHeight();
   td[2] = this->VolumeTexture->GetDepth();
 
-  // Slice geometry, back to front along the view direction (model coordinates).
-  std::vector<double> pts(3 * grid->GetNumberOfPoints());
-  for (vtkIdType p = 0; p < grid->GetNumberOfPoints(); ++p)
+  // The grid's hexahedra depend only on the grid, the mode and the cluster size: build them
+  // once, not every frame (only the slicing planes follow the camera).
+  const int one[3] = { 1, 1, 1 };
+  const int* cluster = this->Mode == CLUSTERED ? this->ClusterSize : one;
+  const vtkMTimeType gridTime = grid->GetMTime();
+  if (gridTime != this->HexahedraGridTime || this->Mode != this->HexahedraMode ||
+    !std::equal(cluster, cluster + 3, this->HexahedraCluster))
   {
-    grid->GetPoint(p, &pts[3 * p]);
+    this->GridPoints.resize(3 * grid->GetNumberOfPoints());
+    for (vtkIdType p = 0; p < grid->GetNumberOfPoints(); ++p)
+    {
+      grid->GetPoint(p, &this->GridPoints[3 * p]);
+    }
+    StructuredGrid cells;
+    std::copy(nd, nd + 3, cells.Dims);
+    cells.Points = this->GridPoints.data();
+    this->Hexahedra = GridHexahedra(cells, cluster);
+    this->HexahedraGridTime = gridTime;
+    this->HexahedraMode = this->Mode;
+    std::copy(cluster, cluster + 3, this->HexahedraCluster);
   }
   StructuredGrid g;
   std::copy(nd, nd + 3, g.Dims);
-  g.Points = pts.data();
+  g.Points = this->GridPoints.data();
+
+  // Slice geometry, back to front along the view direction (model coordinates).
   vtkCamera* cam = ren->GetActiveCamera();
   double pos[3], focal[3];
   cam->GetPosition(pos);
@@ -263,10 +279,8 @@ void vtkCurvilinearSliceMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   {
     planes.push_back(d); // farthest first
   }
-  const int one[3] = { 1, 1, 1 };
   std::vector<SliceTriangles> slices;
-  SliceHexahedra(
-    GridHexahedra(g, this->Mode == CLUSTERED ? this->ClusterSize : one), n, planes, slices);
+  SliceHexahedra(this->Hexahedra, n, planes, slices);
   this->Vertices.clear();
   double scale[3];
   for (int a = 0; a < 3; ++a)
@@ -365,6 +379,8 @@ void vtkCurvilinearSliceMapper::ReleaseGraphicsResources(vtkWindow* window)
   this->VBO->ReleaseGraphicsResources();
   this->VAO->ReleaseGraphicsResources();
   this->TextureTime = this->TransferTime = 0;
+  this->Hexahedra.clear();
+  this->HexahedraGridTime = 0;
 }
 
 void vtkCurvilinearSliceMapper::PrintSelf(ostream& os, vtkIndent indent)

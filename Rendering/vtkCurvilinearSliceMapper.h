@@ -27,6 +27,10 @@
 
 #include <vector> // for members
 
+namespace curviflow
+{
+struct Hexahedron;
+}
 class vtkImageData;
 class vtkOpenGLBufferObject;
 class vtkOpenGLVertexArrayObject;
@@ -96,6 +100,12 @@ protected:
   vtkMTimeType TextureTime = 0;
   vtkMTimeType TransferTime = 0;
   std::vector<float> Vertices;
+  // Cached slicing input: the grid's points and hexahedra (per cell or clustered).
+  std::vector<double> GridPoints;
+  std::vector<curviflow::Hexahedron> Hexahedra;
+  vtkMTimeType HexahedraGridTime = 0;
+  int HexahedraMode = -1;
+  int HexahedraCluster[3] = { 0, 0, 0 };
 
 private:
   vtkCurvilinearSliceMapper(const vtkCurvilinearSliceMapper&) = delete;
