@@ -156,30 +156,24 @@ int TestGPUTextureAdvection(int, char*[])
     CF_CHECK(adv->Advance(3, o) && adv->Download(got.data()));
     std::cout << "zero velocity, 3 steps: max |diff| " << MaxDiff(got, v0) << std::endl;
     CF_CHECK(MaxDiff(got, v0) == 0.0);
-    for (std::size_t t = 0; t < v0.size(); ++t)
-      vel[3 * t] = 1.0f / 8.0f; // one texel per unit time along i
+    // One texel per unit time along +i (inflow at i = 0) and along -i (inflow at i = 7).
     o.InflowValue = -1.0f;
-    CF_CHECK(adv->SetField(f) && adv->SetValues(v0.data(), -1.0f) && adv->Advance(1, o));
-    CF_CHECK(adv->Download(got.data()));
-    for (int k = 0; k < 3; ++k)
-      for (int j = 0; j < 5; ++j)
-        for (int i = 0; i < 8; ++i)
-        {
-          const std::size_t t = (std::size_t(k) * 5 + j) * 8 + i;
-          CF_CHECK(std::abs(got[t] - (i == 0 ? -1.0f : v0[t - 1])) < 1e-5f);
-        }
-    for (std::size_t t = 0; t < v0.size(); ++t)
-      vel[3 * t] = -1.0f / 8.0f; // one texel per unit time towards -i: inflow at i = 7
-    CF_CHECK(adv->SetField(f) && adv->SetValues(v0.data(), -1.0f) && adv->Advance(1, o));
-    CF_CHECK(adv->Download(got.data()));
-    for (int k = 0; k < 3; ++k)
-      for (int j = 0; j < 5; ++j)
-        for (int i = 0; i < 8; ++i)
-        {
-          const std::size_t t = (std::size_t(k) * 5 + j) * 8 + i;
-          CF_CHECK_MSG(std::abs(got[t] - (i == 7 ? -1.0f : v0[t + 1])) < 1e-5f,
-            i << " " << j << " " << k << ": " << got[t]);
-        }
+    for (const int dir : { +1, -1 })
+    {
+      for (std::size_t t = 0; t < v0.size(); ++t)
+        vel[3 * t] = dir / 8.0f;
+      CF_CHECK(adv->SetField(f) && adv->SetValues(v0.data(), -1.0f) && adv->Advance(1, o));
+      CF_CHECK(adv->Download(got.data()));
+      const int inflowI = dir > 0 ? 0 : 7;
+      for (int k = 0; k < 3; ++k)
+        for (int j = 0; j < 5; ++j)
+          for (int i = 0; i < 8; ++i)
+          {
+            const std::size_t t = (std::size_t(k) * 5 + j) * 8 + i;
+            CF_CHECK_MSG(std::abs(got[t] - (i == inflowI ? -1.0f : v0[t - dir])) < 1e-5f,
+              "direction " << dir << " at " << i << " " << j << " " << k << ": " << got[t]);
+          }
+    }
   }
 
   vtkNew<vtkCurvilinearFlowSource> src;
