@@ -42,6 +42,9 @@ if (BUILD_TESTING)
   file(MAKE_DIRECTORY "${VTK_TEST_OUTPUT_DIR}")
 endif ()
 
+# Header-only helpers shared by tests, benchmarks and examples (data location, PLOT3D reading).
+include_directories("${CMAKE_CURRENT_SOURCE_DIR}/Utilities")
+
 vtk_module_find_modules(curviflow_module_files "${CMAKE_CURRENT_SOURCE_DIR}")
 vtk_module_scan(
   MODULE_FILES ${curviflow_module_files}

@@ -5,14 +5,13 @@
 // flow (the box resampling wastes texels outside the body-fitted grid).
 //
 //   build/bin/BenchCToCSpaceResample [DATA_DIR]   (default: ../shared/data next to the source)
+#include "CurviFlowData.h"
 #include "vtkCToCSpaceResample.h"
 #include "vtkCurvilinearFlowSource.h"
 
 #include "vtkCharArray.h"
 #include "vtkDataArray.h"
 #include "vtkImageData.h"
-#include "vtkMultiBlockDataSet.h"
-#include "vtkMultiBlockPLOT3DReader.h"
 #include "vtkNew.h"
 #include "vtkPointData.h"
 #include "vtkResampleToImage.h"
@@ -25,7 +24,6 @@
 #include <cstdio>
 #include <functional>
 #include <string>
-#include <sys/stat.h>
 #include <vector>
 
 namespace
@@ -94,19 +92,6 @@ void Bench(const char* name, vtkStructuredGrid* grid, bool pow2)
     100 * validB);
 }
 
-vtkSmartPointer<vtkStructuredGrid> ReadPlot3D(const std::string& xyz, const std::string& q)
-{
-  struct stat st;
-  if (stat(xyz.c_str(), &st) != 0 || stat(q.c_str(), &st) != 0)
-    return nullptr;
-  vtkNew<vtkMultiBlockPLOT3DReader> r;
-  r->SetXYZFileName(xyz.c_str());
-  r->SetQFileName(q.c_str());
-  r->AutoDetectFormatOn();
-  r->SetVectorFunctionNumber(200);
-  r->Update();
-  return vtkStructuredGrid::SafeDownCast(r->GetOutput()->GetBlock(0));
-}
 }
 
 int main(int argc, char* argv[])
@@ -126,7 +111,7 @@ int main(int argc, char* argv[])
     { "LOX post", "/lox_post/postxyz.bin", "/lox_post/postq.bin" } };
   for (const Case& c : cases)
   {
-    auto grid = ReadPlot3D(data + c.xyz, data + c.q);
+    auto grid = cfdata::ReadPlot3D(data + c.xyz, data + c.q);
     if (!grid)
     {
       std::printf("%-28s (data not found in %s: skipped)\n", c.name, data.c_str());

@@ -5,6 +5,7 @@
 // grid (what a ParaView user's "Volume" representation does), in the same run.
 //
 //   xvfb-run -a build/bin/BenchSliceMapper [DATA_DIR]
+#include "CurviFlowData.h"
 #include "vtkCToCSpaceResample.h"
 #include "vtkCurvilinearFlowSource.h"
 #include "vtkCurvilinearSliceMapper.h"
@@ -13,8 +14,6 @@
 #include "vtkCamera.h"
 #include "vtkColorTransferFunction.h"
 #include "vtkDataSetTriangleFilter.h"
-#include "vtkMultiBlockDataSet.h"
-#include "vtkMultiBlockPLOT3DReader.h"
 #include "vtkNew.h"
 #include "vtkPiecewiseFunction.h"
 #include "vtkPointData.h"
@@ -30,7 +29,6 @@
 #include <chrono>
 #include <cstdio>
 #include <string>
-#include <sys/stat.h>
 #include <vector>
 
 namespace
@@ -54,18 +52,11 @@ double MedianFrame(vtkRenderWindow* win, vtkRenderer* ren)
 int main(int argc, char* argv[])
 {
   const std::string dir = argc > 1 ? argv[1] : CURVIFLOW_DATA_DIR;
-  vtkSmartPointer<vtkStructuredGrid> grid;
-  struct stat st;
+  vtkSmartPointer<vtkStructuredGrid> grid =
+    cfdata::ReadPlot3D(dir + "/bluntfin/bluntfinxyz.bin", dir + "/bluntfin/bluntfinq.bin");
   std::string name;
-  if (stat((dir + "/bluntfin/bluntfinxyz.bin").c_str(), &st) == 0)
+  if (grid)
   {
-    vtkNew<vtkMultiBlockPLOT3DReader> r;
-    r->SetXYZFileName((dir + "/bluntfin/bluntfinxyz.bin").c_str());
-    r->SetQFileName((dir + "/bluntfin/bluntfinq.bin").c_str());
-    r->AutoDetectFormatOn();
-    r->SetVectorFunctionNumber(200);
-    r->Update();
-    grid = vtkStructuredGrid::SafeDownCast(r->GetOutput()->GetBlock(0));
     grid->GetPointData()->SetActiveScalars("Density");
     name = "blunt fin 40x32x32";
   }

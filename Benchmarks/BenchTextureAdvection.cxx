@@ -5,6 +5,7 @@
 // Needs an OpenGL context for the GPU rows (run under xvfb-run on X-only VTK builds).
 //
 //   build/bin/BenchTextureAdvection [DATA_DIR]
+#include "CurviFlowData.h"
 #include "TextureAdvectionKernel.h"
 #include "vtkCToCSpaceResample.h"
 #include "vtkCurvilinearFlowSource.h"
@@ -13,8 +14,6 @@
 #include "vtkDataArray.h"
 #include "vtkFieldData.h"
 #include "vtkImageData.h"
-#include "vtkMultiBlockDataSet.h"
-#include "vtkMultiBlockPLOT3DReader.h"
 #include "vtkNew.h"
 #include "vtkOpenGLRenderWindow.h"
 #include "vtkPointData.h"
@@ -28,7 +27,6 @@
 #include <cstdio>
 #include <functional>
 #include <string>
-#include <sys/stat.h>
 #include <vector>
 
 namespace
@@ -190,21 +188,16 @@ void Bench(const char* name, vtkImageData* img)
 
 vtkSmartPointer<vtkImageData> Real(const std::string& xyz, const std::string& q)
 {
-  struct stat st;
-  if (stat(xyz.c_str(), &st) != 0)
+  vtkSmartPointer<vtkStructuredGrid> grid = cfdata::ReadPlot3D(xyz, q);
+  if (!grid)
     return nullptr;
-  vtkNew<vtkMultiBlockPLOT3DReader> r;
-  r->SetXYZFileName(xyz.c_str());
-  r->SetQFileName(q.c_str());
-  r->AutoDetectFormatOn();
-  r->SetVectorFunctionNumber(200);
   vtkNew<vtkCToCSpaceResample> cs;
-  cs->SetInputConnection(r->GetOutputPort());
+  cs->SetInputData(grid);
   cs->SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, "Velocity");
   cs->PowerOfTwoOn();
   cs->Update();
   auto img = vtkSmartPointer<vtkImageData>::New();
-  img->ShallowCopy(vtkMultiBlockDataSet::SafeDownCast(cs->GetOutputDataObject(0))->GetBlock(0));
+  img->ShallowCopy(cs->GetOutputDataObject(0));
   return img;
 }
 }

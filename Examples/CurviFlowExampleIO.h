@@ -3,9 +3,8 @@
 #ifndef CurviFlowExampleIO_h
 #define CurviFlowExampleIO_h
 
+#include "CurviFlowData.h"
 #include "vtkCommand.h"
-#include "vtkMultiBlockDataSet.h"
-#include "vtkMultiBlockPLOT3DReader.h"
 #include "vtkNew.h"
 #include "vtkSmartPointer.h"
 #include "vtkStructuredGrid.h"
@@ -25,15 +24,8 @@ inline vtkSmartPointer<vtkStructuredGrid> ReadCurvilinearGrid(const std::string&
 {
   if (!xyz.empty())
   {
-    vtkNew<vtkMultiBlockPLOT3DReader> reader;
-    reader->SetXYZFileName(xyz.c_str());
-    reader->SetQFileName(q.c_str());
-    reader->AutoDetectFormatOn();
-    reader->SetVectorFunctionNumber(200);
-    reader->Update();
     label = xyz;
-    vtkMultiBlockDataSet* mb = reader->GetOutput();
-    return mb ? vtkStructuredGrid::SafeDownCast(mb->GetBlock(block)) : nullptr;
+    return cfdata::ReadPlot3D(xyz, q, block);
   }
   if (!vts.empty())
   {

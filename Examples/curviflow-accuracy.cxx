@@ -6,12 +6,11 @@
 // OUT_DIR/<name>-accuracy.vts for ParaView.
 //
 //   build/bin/curviflow-accuracy [DATA_DIR] [OUT_DIR]
+#include "CurviFlowData.h"
 #include "vtkCSpacePathAccuracy.h"
 
 #include "vtkDataArray.h"
 #include "vtkFieldData.h"
-#include "vtkMultiBlockDataSet.h"
-#include "vtkMultiBlockPLOT3DReader.h"
 #include "vtkNew.h"
 #include "vtkStructuredGrid.h"
 #include "vtkXMLStructuredGridWriter.h"
@@ -34,21 +33,15 @@ int main(int argc, char* argv[])
   int found = 0;
   for (const auto& set : sets)
   {
-    struct stat st;
-    if (stat((data + set[2]).c_str(), &st) != 0)
+    vtkSmartPointer<vtkStructuredGrid> grid = cfdata::ReadPlot3D(data + set[2], data + set[3]);
+    if (!grid)
     {
       std::printf("%-10s (not found in %s)\n", set[1], data.c_str());
       continue;
     }
     ++found;
-    vtkNew<vtkMultiBlockPLOT3DReader> r;
-    r->SetXYZFileName((data + set[2]).c_str());
-    r->SetQFileName((data + set[3]).c_str());
-    r->AutoDetectFormatOn();
-    r->SetVectorFunctionNumber(200);
-    r->Update();
     vtkNew<vtkCSpacePathAccuracy> acc;
-    acc->SetInputData(vtkStructuredGrid::SafeDownCast(r->GetOutput()->GetBlock(0)));
+    acc->SetInputData(grid);
     acc->SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, "Velocity");
     acc->SetNumberOfSeeds(64);
     acc->SetPathLength(10.0);

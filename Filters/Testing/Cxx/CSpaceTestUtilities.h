@@ -3,6 +3,7 @@
 #ifndef CSpaceTestUtilities_h
 #define CSpaceTestUtilities_h
 
+#include "CurviFlowData.h"
 #include "CurviFlowTestMacros.h"
 
 #include "vtkAlgorithm.h"
@@ -17,7 +18,6 @@
 #include <cstdlib>
 #include <iostream>
 #include <string>
-#include <sys/stat.h>
 
 namespace cftest
 {
@@ -78,10 +78,7 @@ struct ErrorCatcher
 /// Folder of the real CFD data sets, or "" when it is not there.
 inline std::string DataDirectory()
 {
-  const char* env = std::getenv("CURVIFLOW_DATA_DIR");
-  std::string dir = (env && *env) ? env : CURVIFLOW_DATA_DIR;
-  struct stat st;
-  return (stat((dir + "/bluntfin/bluntfinxyz.bin").c_str(), &st) == 0) ? dir : std::string();
+  return cfdata::DataDirectory();
 }
 } // namespace cftest
 

@@ -6,8 +6,6 @@
 #include "vtkCurvilinearFlowSource.h"
 
 #include "vtkCellData.h"
-#include "vtkMultiBlockDataSet.h"
-#include "vtkMultiBlockPLOT3DReader.h"
 #include "vtkNew.h"
 #include "vtkStructuredGrid.h"
 
@@ -73,14 +71,10 @@ int TestCSpaceAccuracy(int, char*[])
     { "LOX post", "/lox_post/postxyz.bin", "/lox_post/postq.bin" } };
   for (const auto& set : sets)
   {
-    vtkNew<vtkMultiBlockPLOT3DReader> r;
-    r->SetXYZFileName((dir + set[1]).c_str());
-    r->SetQFileName((dir + set[2]).c_str());
-    r->AutoDetectFormatOn();
-    r->SetVectorFunctionNumber(200);
-    r->Update();
+    auto grid = cfdata::ReadPlot3D(dir + set[1], dir + set[2]);
+    CF_CHECK(grid);
     vtkNew<vtkCSpacePathAccuracy> real;
-    real->SetInputData(vtkStructuredGrid::SafeDownCast(r->GetOutput()->GetBlock(0)));
+    real->SetInputData(grid);
     real->SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, "Velocity");
     real->SetNumberOfSeeds(32);
     real->Update();

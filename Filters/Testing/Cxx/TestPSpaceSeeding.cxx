@@ -9,8 +9,6 @@
 #include "vtkTextureAdvection.h"
 
 #include "vtkCellArray.h"
-#include "vtkMultiBlockDataSet.h"
-#include "vtkMultiBlockPLOT3DReader.h"
 #include "vtkNew.h"
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
@@ -161,13 +159,9 @@ int TestPSpaceSeeding(int, char*[])
   const std::string dir = cftest::DataDirectory();
   if (!dir.empty())
   {
-    vtkNew<vtkMultiBlockPLOT3DReader> r;
-    r->SetXYZFileName((dir + "/bluntfin/bluntfinxyz.bin").c_str());
-    r->SetQFileName((dir + "/bluntfin/bluntfinq.bin").c_str());
-    r->AutoDetectFormatOn();
-    r->SetVectorFunctionNumber(200);
-    r->Update();
-    auto bf = vtkStructuredGrid::SafeDownCast(r->GetOutput()->GetBlock(0));
+    auto bf =
+      cfdata::ReadPlot3D(dir + "/bluntfin/bluntfinxyz.bin", dir + "/bluntfin/bluntfinq.bin");
+    CF_CHECK(bf);
     vtkNew<vtkCToCSpaceResample> bc;
     bc->SetInputData(bf);
     bc->SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, "Velocity");

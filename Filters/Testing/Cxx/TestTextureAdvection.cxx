@@ -8,8 +8,6 @@
 #include "vtkTextureAdvection.h"
 
 #include "vtkFloatArray.h"
-#include "vtkMultiBlockDataSet.h"
-#include "vtkMultiBlockPLOT3DReader.h"
 #include "vtkNew.h"
 #include "vtkSMPTools.h"
 
@@ -249,17 +247,13 @@ int TestTextureAdvection(int, char*[])
   const std::string dir = cftest::DataDirectory();
   if (!dir.empty())
   {
-    vtkNew<vtkMultiBlockPLOT3DReader> r;
-    r->SetXYZFileName((dir + "/lox_post/postxyz.bin").c_str());
-    r->SetQFileName((dir + "/lox_post/postq.bin").c_str());
-    r->AutoDetectFormatOn();
-    r->SetVectorFunctionNumber(200);
+    auto lox = cfdata::ReadPlot3D(dir + "/lox_post/postxyz.bin", dir + "/lox_post/postq.bin");
+    CF_CHECK(lox);
     vtkNew<vtkCToCSpaceResample> lc;
-    lc->SetInputConnection(r->GetOutputPort());
+    lc->SetInputData(lox);
     lc->SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, "Velocity");
     lc->Update();
-    vtkImageData* limg = vtkImageData::SafeDownCast(
-      vtkMultiBlockDataSet::SafeDownCast(lc->GetOutputDataObject(0))->GetBlock(0));
+    vtkImageData* limg = vtkImageData::SafeDownCast(lc->GetOutputDataObject(0));
     int ld[3];
     limg->GetDimensions(ld);
     auto at = [&](const std::vector<float>& x, int i, int j, int k)

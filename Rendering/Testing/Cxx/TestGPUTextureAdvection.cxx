@@ -3,6 +3,7 @@
 // (max abs difference <= 1e-4 on unit-range textures with exact interpolation), the hardware
 // filter's difference, uint8 stagnation on the GPU, incremental advancing with textures kept
 // on the GPU, release and re-use, and the logged fall-back to the CPU without a display.
+#include "CurviFlowData.h"
 #include "CurviFlowTestMacros.h"
 #include "TextureAdvectionKernel.h"
 #include "vtkCToCSpaceResample.h"
@@ -14,8 +15,6 @@
 #include "vtkFieldData.h"
 #include "vtkFloatArray.h"
 #include "vtkImageData.h"
-#include "vtkMultiBlockDataSet.h"
-#include "vtkMultiBlockPLOT3DReader.h"
 #include "vtkNew.h"
 #include "vtkPointData.h"
 #include "vtkRenderWindow.h"
@@ -25,7 +24,6 @@
 #include <algorithm>
 #include <cmath>
 #include <string>
-#include <sys/stat.h>
 #include <vector>
 
 namespace
@@ -99,27 +97,14 @@ int Compare(const char* name, vtkImageData* cspace, double dt, int steps)
   return EXIT_SUCCESS;
 }
 
-bool HaveData(std::string& dir)
-{
-  const char* env = std::getenv("CURVIFLOW_DATA_DIR");
-  dir = (env && *env) ? env : CURVIFLOW_DATA_DIR;
-  struct stat st;
-  return stat((dir + "/bluntfin/bluntfinxyz.bin").c_str(), &st) == 0;
-}
-
 vtkSmartPointer<vtkImageData> RealCSpace(const std::string& xyz, const std::string& q)
 {
-  vtkNew<vtkMultiBlockPLOT3DReader> r;
-  r->SetXYZFileName(xyz.c_str());
-  r->SetQFileName(q.c_str());
-  r->AutoDetectFormatOn();
-  r->SetVectorFunctionNumber(200);
   vtkNew<vtkCToCSpaceResample> cs;
-  cs->SetInputConnection(r->GetOutputPort());
+  cs->SetInputData(cfdata::ReadPlot3D(xyz, q));
   cs->SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, "Velocity");
   cs->Update();
   auto img = vtkSmartPointer<vtkImageData>::New();
-  img->ShallowCopy(vtkMultiBlockDataSet::SafeDownCast(cs->GetOutputDataObject(0))->GetBlock(0));
+  img->ShallowCopy(cs->GetOutputDataObject(0));
   return img;
 }
 
@@ -187,8 +172,8 @@ int TestGPUTextureAdvection(int, char*[])
   if (Compare("synthetic cylinder", cyl, 2.0 * CFL(cyl), 12) != EXIT_SUCCESS)
     return EXIT_FAILURE;
 
-  std::string dir;
-  if (HaveData(dir))
+  const std::string dir = cfdata::DataDirectory();
+  if (!dir.empty())
   {
     auto bf = RealCSpace(dir + "/bluntfin/bluntfinxyz.bin", dir + "/bluntfin/bluntfinq.bin");
     if (Compare("blunt fin", bf, 1.5 * CFL(bf), 10) != EXIT_SUCCESS)

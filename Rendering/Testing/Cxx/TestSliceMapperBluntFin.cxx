@@ -2,6 +2,7 @@
 // The blunt fin (real data): sparse noise advected in C-Space and a dye rake over the plate in
 // front of the fin (the paper's Fig. 5c), rendered per cell (image regression test) and
 // clustered 2x2x2 (compared with the per-cell image: the clustering error, bounded).
+#include "CurviFlowData.h"
 #include "CurviFlowImageCompare.h"
 #include "vtkCToCSpaceResample.h"
 #include "vtkCurvilinearSliceMapper.h"
@@ -11,8 +12,6 @@
 #include "vtkCamera.h"
 #include "vtkCellArray.h"
 #include "vtkColorTransferFunction.h"
-#include "vtkMultiBlockDataSet.h"
-#include "vtkMultiBlockPLOT3DReader.h"
 #include "vtkNew.h"
 #include "vtkPiecewiseFunction.h"
 #include "vtkPoints.h"
@@ -27,26 +26,22 @@
 #include "vtkVolumeProperty.h"
 #include "vtkWindowToImageFilter.h"
 
-#include <sys/stat.h>
 #include <vector>
 
 int TestSliceMapperBluntFin(int argc, char* argv[])
 {
-  const char* env = std::getenv("CURVIFLOW_DATA_DIR");
-  const std::string dir = (env && *env) ? env : CURVIFLOW_DATA_DIR;
-  struct stat st;
-  if (stat((dir + "/bluntfin/bluntfinxyz.bin").c_str(), &st) != 0)
+  const std::string dir = cfdata::DataDirectory();
+  if (dir.empty())
   {
     std::cout << "shared/data not found: skipped" << std::endl;
     return 125;
   }
-  vtkNew<vtkMultiBlockPLOT3DReader> reader;
-  reader->SetXYZFileName((dir + "/bluntfin/bluntfinxyz.bin").c_str());
-  reader->SetQFileName((dir + "/bluntfin/bluntfinq.bin").c_str());
-  reader->AutoDetectFormatOn();
-  reader->SetVectorFunctionNumber(200);
-  reader->Update();
-  vtkStructuredGrid* grid = vtkStructuredGrid::SafeDownCast(reader->GetOutput()->GetBlock(0));
+  auto grid =
+    cfdata::ReadPlot3D(dir + "/bluntfin/bluntfinxyz.bin", dir + "/bluntfin/bluntfinq.bin");
+  if (!grid)
+  {
+    return EXIT_FAILURE;
+  }
   vtkNew<vtkCToCSpaceResample> cs;
   cs->SetInputData(grid);
   cs->SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, "Velocity");
