@@ -48,7 +48,6 @@ struct NoiseSource
   const vtkOpenGLTextureAdvection* Self;
   int FirstStep;
   vtkIdType Count;
-  void (*Fill)(const vtkOpenGLTextureAdvection*, int, float*, vtkIdType);
 };
 }
 
@@ -72,13 +71,11 @@ bool vtkOpenGLTextureAdvection::AdvectValues(const curviflow::AdvectionField& fi
   o.Attenuation = static_cast<float>(this->Attenuation);
   o.BlendWeight = static_cast<float>(this->NoiseBlend);
   // Advance in chunks so that the progress bar moves.
-  NoiseSource source{ this, 0, static_cast<vtkIdType>(values.size()),
-    [](const vtkOpenGLTextureAdvection* s, int step, float* noise, vtkIdType n)
-    { s->StepNoise(step, noise, n); } };
+  NoiseSource source{ this, 0, static_cast<vtkIdType>(values.size()) };
   auto noise = [](int step, float* out, void* user)
   {
     auto* src = static_cast<NoiseSource*>(user);
-    src->Fill(src->Self, src->FirstStep + step, out, src->Count);
+    src->Self->StepNoise(src->FirstStep + step, out, src->Count);
   };
   const int chunks = std::max(1, std::min(this->NumberOfSteps, 20));
   for (int c = 0; c < chunks && ok; ++c)
