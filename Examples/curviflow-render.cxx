@@ -53,8 +53,11 @@ void Usage()
        "  --xyz FILE --q FILE     PLOT3D grid and solution (auto-detected; velocity = fn 200)\n"
        "  --vts FILE              a vtkStructuredGrid file with point vectors\n"
        "  --array NAME            vector array (default Velocity or the active vectors)\n"
-       "  --mode percell|clustered  slicing mode (default percell)\n"
+       "  --block N               block of a multi-block PLOT3D file (default 0)\n"
+       "  --mode percell|clustered|boundary  slicing mode (default percell)\n"
        "  --cluster A B C         cells per cluster (default 2 2 2)\n"
+       "  --depth N               boundary-subdivision depth (default 2)\n"
+       "  --color ARRAY           colour by this grid array (its magnitude; opacity: the dye)\n"
        "  --samples N             slices over the depth range (default 256)\n"
        "  --factor F              C-Space oversampling factor (default 1)\n"
        "  --steps N               advection steps before the first frame (default 120)\n"
@@ -74,6 +77,8 @@ int main(int argc, char* argv[])
 {
   std::string xyz, q, vts, array, out = "out", mode = "percell";
   int cluster[3] = { 2, 2, 2 }, samples = 256, steps = 120, frames = 0, perFrame = 4;
+  int block = 0, depth = 2;
+  std::string colorArray;
   int size[2] = { 600, 450 };
   double factor = 1.0, dtCfl = 3.0, fade = 0.012, azimuth = 0.0, elevation = 25.0, zoom = 1.3;
   bool rake = false;
@@ -100,6 +105,12 @@ int main(int argc, char* argv[])
       array = next();
     else if (a == "--mode")
       mode = next();
+    else if (a == "--block")
+      block = std::atoi(next());
+    else if (a == "--depth")
+      depth = std::atoi(next());
+    else if (a == "--color")
+      colorArray = next();
     else if (a == "--cluster")
       for (int c = 0; c < 3; ++c)
         cluster[c] = std::atoi(next());
@@ -142,7 +153,9 @@ int main(int argc, char* argv[])
       return (a == "--help" || a == "-h") ? 0 : 2;
     }
   }
-  if (xyz.empty() != q.empty() || (mode != "percell" && mode != "clustered") || samples < 2)
+  if (xyz.empty() != q.empty() ||
+    (mode != "percell" && mode != "clustered" && mode != "boundary") || samples < 2 || depth < 0 ||
+    depth > 8)
   {
     Usage();
     return 2;
@@ -150,7 +163,8 @@ int main(int argc, char* argv[])
 
   // The grid.
   std::string label;
-  vtkSmartPointer<vtkStructuredGrid> grid = cfexample::ReadCurvilinearGrid(xyz, q, vts, 0, label);
+  vtkSmartPointer<vtkStructuredGrid> grid =
+    cfexample::ReadCurvilinearGrid(xyz, q, vts, block, label);
   if (xyz.empty() && vts.empty())
   {
     vtkNew<vtkCurvilinearFlowSource> src;
@@ -242,9 +256,11 @@ int main(int argc, char* argv[])
   vtkNew<vtkCurvilinearSliceMapper> mapper;
   mapper->SetInputData(grid);
   mapper->SetTextureConnection(adv->GetOutputPort());
-  mapper->SetMode(
-    mode == "percell" ? vtkCurvilinearSliceMapper::PER_CELL : vtkCurvilinearSliceMapper::CLUSTERED);
+  mapper->SetMode(mode == "percell" ? vtkCurvilinearSliceMapper::PER_CELL
+      : mode == "clustered"         ? vtkCurvilinearSliceMapper::CLUSTERED
+                                    : vtkCurvilinearSliceMapper::BOUNDARY_SUBDIVISION);
   mapper->SetClusterSize(cluster);
+  mapper->SetSubdivisionDepth(depth);
   double bounds[6];
   grid->GetBounds(bounds);
   const double diag = std::sqrt((bounds[1] - bounds[0]) * (bounds[1] - bounds[0]) +
@@ -252,9 +268,28 @@ int main(int argc, char* argv[])
     (bounds[5] - bounds[4]) * (bounds[5] - bounds[4]));
   mapper->SetSampleDistance(diag / samples);
   vtkNew<vtkColorTransferFunction> color;
-  color->AddRGBPoint(0.0, 0.05, 0.15, 0.6);
-  color->AddRGBPoint(0.5, 0.2, 0.8, 0.9);
-  color->AddRGBPoint(1.0, 1.0, 0.95, 0.6);
+  if (!colorArray.empty())
+  {
+    // Colour by a grid array (its magnitude), cool to warm over its range.
+    vtkDataArray* c = grid->GetPointData()->GetArray(colorArray.c_str());
+    if (!c)
+    {
+      std::cerr << "the grid has no point array '" << colorArray << "'\n";
+      return 1;
+    }
+    double cr[2];
+    c->GetRange(cr, c->GetNumberOfComponents() > 1 ? -1 : 0);
+    color->AddRGBPoint(cr[0], 0.23, 0.30, 0.75);
+    color->AddRGBPoint(0.5 * (cr[0] + cr[1]), 0.87, 0.87, 0.87);
+    color->AddRGBPoint(cr[1], 0.71, 0.02, 0.15);
+    mapper->SetColorArrayName(colorArray.c_str());
+  }
+  else
+  {
+    color->AddRGBPoint(0.0, 0.05, 0.15, 0.6);
+    color->AddRGBPoint(0.5, 0.2, 0.8, 0.9);
+    color->AddRGBPoint(1.0, 1.0, 0.95, 0.6);
+  }
   vtkNew<vtkPiecewiseFunction> opacity;
   opacity->AddPoint(0.0, 0.0);
   opacity->AddPoint(0.05, 0.0);
@@ -298,9 +333,20 @@ int main(int argc, char* argv[])
     save(out + "/curviflow.png");
     written.push_back(out + "/curviflow.png");
   }
+  // Frames: the mapper advances the GPU advection perFrame steps per frame (the texture stays
+  // on the GPU); on the CPU backend every frame re-runs the advection with more steps.
+  const bool onGPU = std::string(adv->GetLastBackend()) == "GPU";
+  if (frames > 0 && onGPU)
+  {
+    mapper->SetAnimation(adv);
+    mapper->SetStepsPerFrame(0); // the first frame shows the state after --steps
+  }
   for (int f = 0; f < frames; ++f)
   {
-    adv->SetNumberOfSteps(steps + f * perFrame);
+    if (onGPU)
+      mapper->SetStepsPerFrame(f == 0 ? 0 : perFrame);
+    else
+      adv->SetNumberOfSteps(steps + f * perFrame);
     char name[64];
     std::snprintf(name, sizeof(name), "/curviflow-%04d.png", f);
     save(out + name);
@@ -325,7 +371,9 @@ int main(int argc, char* argv[])
     << (mode == "clustered" ? " " + std::to_string(cluster[0]) + "x" + std::to_string(cluster[1]) +
              "x" + std::to_string(cluster[2])
                             : std::string())
-    << ", " << samples << " slices per diagonal, " << mapper->GetLastTriangleCount()
+    << (mode == "boundary" ? " depth " + std::to_string(depth) : std::string())
+    << (colorArray.empty() ? std::string() : ", coloured by |" + colorArray + "|") << ", "
+    << samples << " slices per diagonal, " << mapper->GetLastTriangleCount()
     << " triangles in the last frame\n"
     << "wrote:            ";
   for (const auto& w : written)

@@ -6,6 +6,7 @@ set(classes
 
 # GLSL sources, embedded as C strings.
 set(shader_files
+  glsl/vtkCurvilinearSliceCompositeFS.glsl
   glsl/vtkCurvilinearSliceFS.glsl
   glsl/vtkCurvilinearSliceVS.glsl
   glsl/vtkTextureAdvectionFS.glsl)
@@ -22,8 +23,10 @@ endforeach ()
 
 # Slice geometry: plain C++ (no OpenGL), tested without a context; not wrapped for Python.
 set(kernel_sources
+  BoundarySliceKernel.cxx
   SliceGeometryKernel.cxx)
 set(kernel_headers
+  BoundarySliceKernel.h
   SliceGeometryKernel.h)
 
 vtk_module_add_module(CurviFlow::Rendering

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "SliceGeometryKernel.h"
 
+#include "vtkSMPTools.h"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -109,6 +111,108 @@ std::vector<Hexahedron> GridHexahedra(const StructuredGrid& grid, const int clus
   return hexes;
 }
 
+namespace
+{
+/// An edge of a tetrahedron cut by planes lo <= d < hi: x(d) = X0 + (d - g0) * dX (same for xi).
+/// Set up once per tetrahedron and reused by every plane crossing it; always oriented from the
+/// lower to the higher vertex, so the cells sharing an edge compute its points bit-identically.
+struct ActiveEdge
+{
+  glm::dvec3 X0, Xi0, DX, DXi;
+  double G0;
+  void Set(const Hexahedron& h, int a, int b, const double* g)
+  {
+    const double inv = 1.0 / (g[b] - g[a]);
+    this->G0 = g[a];
+    this->X0 = h.X[a];
+    this->Xi0 = h.Xi[a];
+    this->DX = (h.X[b] - h.X[a]) * inv;
+    this->DXi = (h.Xi[b] - h.Xi[a]) * inv;
+  }
+  void At(double d, glm::dvec3& x, glm::dvec3& xi) const
+  {
+    const double s = d - this->G0;
+    x = this->X0 + s * this->DX;
+    xi = this->Xi0 + s * this->DXi;
+  }
+};
+
+/// Slices of one hexahedron by the sorted planes sorted[first..]: each of the 6 tetrahedra
+/// sorts its vertices by depth g once; between two successive vertex depths the same three or
+/// four edges are cut, so their set-up is shared by all the planes in that depth interval.
+void SweepHexahedron(const Hexahedron& h, const glm::dvec3& n, const std::vector<double>& sorted,
+  const std::vector<std::size_t>& order, std::vector<SliceTriangles>& out)
+{
+  double g[8];
+  double lo = std::numeric_limits<double>::max(), hi = -lo;
+  for (int b = 0; b < 8; ++b)
+  {
+    g[b] = glm::dot(n, h.X[b]);
+    lo = std::min(lo, g[b]);
+    hi = std::max(hi, g[b]);
+  }
+  const std::size_t first = std::upper_bound(sorted.begin(), sorted.end(), lo) - sorted.begin();
+  if (first == sorted.size() || sorted[first] > hi)
+  {
+    return;
+  }
+  for (const auto& tet : KuhnTets)
+  {
+    int v[4] = { tet[0], tet[1], tet[2], tet[3] };
+    // Ascending depth; ties broken by corner index (any fixed rule: tied vertices are never
+    // separated by a plane).
+    std::sort(v, v + 4, [&](int a, int b) { return g[a] < g[b] || (g[a] == g[b] && a < b); });
+    // A plane d cuts the edges between the vertices below it (g < d) and the rest (g >= d,
+    // the f >= 0 convention of SliceHexahedron).
+    std::size_t p =
+      std::upper_bound(sorted.begin() + first, sorted.end(), g[v[0]]) - sorted.begin();
+    for (int below = 1; below <= 3 && p < sorted.size(); ++below)
+    {
+      const double top = g[v[below]]; // planes with g[v[below-1]] < d <= top
+      if (!(sorted[p] <= top))
+      {
+        continue;
+      }
+      ActiveEdge e[4];
+      int ne = 0;
+      if (below == 1)
+      {
+        for (int k = 1; k < 4; ++k)
+          e[ne++].Set(h, v[0], v[k], g);
+      }
+      else if (below == 2)
+      {
+        // Quad 0-2, 0-3, 1-3, 1-2 in cyclic order.
+        e[ne++].Set(h, v[0], v[2], g);
+        e[ne++].Set(h, v[0], v[3], g);
+        e[ne++].Set(h, v[1], v[3], g);
+        e[ne++].Set(h, v[1], v[2], g);
+      }
+      else
+      {
+        for (int k = 0; k < 3; ++k)
+          e[ne++].Set(h, v[k], v[3], g);
+      }
+      for (; p < sorted.size() && sorted[p] <= top; ++p)
+      {
+        SliceTriangles& t = out[order[p]];
+        glm::dvec3 x[4], xi[4];
+        for (int k = 0; k < ne; ++k)
+        {
+          e[k].At(sorted[p], x[k], xi[k]);
+        }
+        EmitTriangle(x, xi, t);
+        if (ne == 4)
+        {
+          const glm::dvec3 x1[3] = { x[0], x[2], x[3] }, xi1[3] = { xi[0], xi[2], xi[3] };
+          EmitTriangle(x1, xi1, t);
+        }
+      }
+    }
+  }
+}
+}
+
 void SliceHexahedra(const std::vector<Hexahedron>& hexes, const glm::dvec3& n,
   const std::vector<double>& d, std::vector<SliceTriangles>& out)
 {
@@ -125,21 +229,155 @@ void SliceHexahedra(const std::vector<Hexahedron>& hexes, const glm::dvec3& n,
   {
     sorted[k] = d[order[k]];
   }
-  for (const Hexahedron& h : hexes)
+  // Fixed chunks of hexahedra, each with its own per-plane output, concatenated in chunk
+  // order: the result does not depend on the number of threads.
+  const std::size_t chunk = 4096;
+  const std::size_t chunks = (hexes.size() + chunk - 1) / chunk;
+  std::vector<std::vector<SliceTriangles>> parts(chunks);
+  vtkSMPTools::For(0, static_cast<vtkIdType>(chunks),
+    [&](vtkIdType c0, vtkIdType c1)
+    {
+      for (vtkIdType c = c0; c < c1; ++c)
+      {
+        std::vector<SliceTriangles>& part = parts[c];
+        part.assign(d.size(), SliceTriangles());
+        const std::size_t end = std::min(hexes.size(), std::size_t(c + 1) * chunk);
+        for (std::size_t i = std::size_t(c) * chunk; i < end; ++i)
+        {
+          SweepHexahedron(hexes[i], n, sorted, order, part);
+        }
+      }
+    });
+  vtkSMPTools::For(0, static_cast<vtkIdType>(d.size()),
+    [&](vtkIdType k0, vtkIdType k1)
+    {
+      for (vtkIdType k = k0; k < k1; ++k)
+      {
+        std::size_t total = 0;
+        for (const auto& part : parts)
+          total += part[k].X.size();
+        out[k].X.reserve(total);
+        out[k].Xi.reserve(total);
+        for (const auto& part : parts)
+        {
+          out[k].X.insert(out[k].X.end(), part[k].X.begin(), part[k].X.end());
+          out[k].Xi.insert(out[k].Xi.end(), part[k].Xi.begin(), part[k].Xi.end());
+        }
+      }
+    });
+}
+
+namespace
+{
+/// A convex polygon with positions and C-Space coordinates.
+struct Polygon
+{
+  std::vector<glm::dvec3> X, Xi;
+};
+
+/// The part of @p p with xi[axis] <= c (keepBelow) or >= c.
+Polygon ClipPolygon(const Polygon& p, int axis, double c, bool keepBelow)
+{
+  Polygon out;
+  const std::size_t n = p.X.size();
+  auto inside = [&](std::size_t v) { return keepBelow ? p.Xi[v][axis] <= c : p.Xi[v][axis] >= c; };
+  for (std::size_t v = 0; v < n; ++v)
   {
-    double lo = std::numeric_limits<double>::max(), hi = -lo;
-    for (const glm::dvec3& x : h.X)
+    const std::size_t w = (v + 1) % n;
+    if (inside(v))
     {
-      const double f = glm::dot(n, x);
-      lo = std::min(lo, f);
-      hi = std::max(hi, f);
+      out.X.push_back(p.X[v]);
+      out.Xi.push_back(p.Xi[v]);
     }
-    auto first = std::lower_bound(sorted.begin(), sorted.end(), lo);
-    for (auto it = first; it != sorted.end() && *it <= hi; ++it)
+    if (inside(v) != inside(w))
     {
-      SliceHexahedron(h, n, *it, out[order[it - sorted.begin()]]);
+      const double t = (c - p.Xi[v][axis]) / (p.Xi[w][axis] - p.Xi[v][axis]);
+      out.X.push_back(p.X[v] + t * (p.X[w] - p.X[v]));
+      glm::dvec3 xi = p.Xi[v] + t * (p.Xi[w] - p.Xi[v]);
+      xi[axis] = c; // exactly on the seam
+      out.Xi.push_back(xi);
     }
   }
+  return out;
+}
+}
+
+void WrapPeriodic(SliceTriangles& t, const double period[3])
+{
+  if (!(period[0] > 0.0 || period[1] > 0.0 || period[2] > 0.0))
+  {
+    return;
+  }
+  SliceTriangles out;
+  out.X.reserve(t.X.size());
+  out.Xi.reserve(t.Xi.size());
+  std::vector<Polygon> pieces, next;
+  for (std::size_t k = 0; k + 2 < t.X.size(); k += 3)
+  {
+    pieces.assign(
+      1, Polygon{ { t.X[k], t.X[k + 1], t.X[k + 2] }, { t.Xi[k], t.Xi[k + 1], t.Xi[k + 2] } });
+    for (int a = 0; a < 3; ++a)
+    {
+      const double P = period[a];
+      if (!(P > 0.0))
+      {
+        continue;
+      }
+      next.clear();
+      for (Polygon& poly : pieces)
+      {
+        double lo = poly.Xi[0][a], hi = lo;
+        for (const glm::dvec3& xi : poly.Xi)
+        {
+          lo = std::min(lo, xi[a]);
+          hi = std::max(hi, xi[a]);
+        }
+        if (!std::isfinite(lo) || !std::isfinite(hi))
+        {
+          continue;
+        }
+        // Shift by whole periods so that the piece starts in [0, P), then cut at each
+        // multiple of P it crosses.
+        const double shift = -std::floor(lo / P) * P;
+        for (glm::dvec3& xi : poly.Xi)
+        {
+          xi[a] += shift;
+        }
+        hi += shift;
+        Polygon rest = poly;
+        for (int m = 1; m <= 4 && rest.X.size() >= 3; ++m)
+        {
+          const bool last = hi <= m * P || m == 4; // (a span of > 3 periods is not a slice)
+          Polygon below = last ? rest : ClipPolygon(rest, a, m * P, true);
+          for (glm::dvec3& xi : below.Xi)
+          {
+            xi[a] -= (m - 1) * P;
+          }
+          if (below.X.size() >= 3)
+          {
+            next.push_back(below);
+          }
+          if (last)
+          {
+            break;
+          }
+          rest = ClipPolygon(rest, a, m * P, false);
+        }
+      }
+      pieces.swap(next);
+    }
+    for (const Polygon& poly : pieces)
+    {
+      for (std::size_t v = 1; v + 1 < poly.X.size(); ++v)
+      {
+        const glm::dvec3 x[3] = { poly.X[0], poly.X[v], poly.X[v + 1] };
+        const glm::dvec3 xi[3] = { poly.Xi[0], poly.Xi[v], poly.Xi[v + 1] };
+        EmitTriangle(x, xi, out);
+      }
+    }
+  }
+  t.X.swap(out.X);
+  t.Xi.swap(out.Xi);
 }
 
 void DepthRange(const StructuredGrid& grid, const glm::dvec3& n, double& lo, double& hi)

@@ -65,6 +65,15 @@ CURVIFLOWRENDERING_EXPORT std::vector<Hexahedron> GridHexahedra(
 CURVIFLOWRENDERING_EXPORT void SliceHexahedra(const std::vector<Hexahedron>& hexes,
   const glm::dvec3& n, const std::vector<double>& d, std::vector<SliceTriangles>& out);
 
+/**
+ * Bring the C-Space coordinates of triangles into the texture's range along periodic axes:
+ * @p period[a] > 0 is the period of axis a in node units (Dims - 1), 0 for a non-periodic
+ * axis. A triangle whose coordinates were unwrapped across the seam (spanning
+ * xi = m period) is cut there, both x and xi linearly, and each piece is shifted by whole
+ * periods into [0, period]. The triangles' union and areas are unchanged.
+ */
+CURVIFLOWRENDERING_EXPORT void WrapPeriodic(SliceTriangles& t, const double period[3]);
+
 /// Range of n.x over the grid's nodes.
 CURVIFLOWRENDERING_EXPORT void DepthRange(
   const StructuredGrid& grid, const glm::dvec3& n, double& lo, double& hi);

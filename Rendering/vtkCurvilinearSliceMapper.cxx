@@ -1,21 +1,29 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkCurvilinearSliceMapper.h"
 
+#include "BoundarySliceKernel.h"
 #include "SliceGeometryKernel.h"
 #include "vtkCamera.h"
 #include "vtkColorTransferFunction.h"
+#include "vtkCompositeDataIterator.h"
+#include "vtkCompositeDataSet.h"
+#include "vtkCurvilinearSliceCompositeFS.h"
 #include "vtkCurvilinearSliceFS.h"
 #include "vtkCurvilinearSliceVS.h"
 #include "vtkDataArray.h"
+#include "vtkGPUTextureAdvector.h"
 #include "vtkImageData.h"
 #include "vtkInformation.h"
+#include "vtkMath.h"
 #include "vtkMatrix4x4.h"
 #include "vtkObjectFactory.h"
 #include "vtkOpenGLBufferObject.h"
 #include "vtkOpenGLCamera.h"
+#include "vtkOpenGLQuadHelper.h"
 #include "vtkOpenGLRenderWindow.h"
 #include "vtkOpenGLShaderCache.h"
 #include "vtkOpenGLState.h"
+#include "vtkOpenGLTextureAdvection.h"
 #include "vtkOpenGLVertexArrayObject.h"
 #include "vtkPiecewiseFunction.h"
 #include "vtkPointData.h"
@@ -29,12 +37,125 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
+#include <string>
+#include <vector>
+
+namespace
+{
+/// One grid block with its cached slicing geometry and its place in the texture atlases.
+struct Block
+{
+  vtkStructuredGrid* Grid = nullptr;
+  vtkImageData* Texture = nullptr;
+  int Dims[3] = { 0, 0, 0 };
+  std::vector<double> Points;
+  double Period[3] = { 0, 0, 0 };
+  vtkMTimeType GeometryTime = 0;
+  int GeometryMode = -1;
+  int GeometryCluster[3] = { 0, 0, 0 };
+  std::vector<curviflow::Hexahedron> Hexahedra;
+  std::unique_ptr<curviflow::BoundarySlicer> Boundary;
+  int TexDims[3] = { 1, 1, 1 };
+  int TexZ0 = 0;   ///< first k-layer of this block in the volume atlas
+  int ColorZ0 = 0; ///< first k-layer in the colour atlas
+  std::vector<curviflow::SliceTriangles> Slices;
+
+  curviflow::StructuredGrid Kernel() const
+  {
+    curviflow::StructuredGrid g;
+    std::copy(this->Dims, this->Dims + 3, g.Dims);
+    g.Points = this->Points.data();
+    for (int a = 0; a < 3; ++a)
+    {
+      g.Periodic[a] = this->Period[a] > 0.0;
+    }
+    return g;
+  }
+};
+
+/// Values of component 0, or the magnitude of a vector array; non-finite values become 0.
+void ArrayValues(vtkDataArray* s, bool magnitude, float* out)
+{
+  const int nc = s->GetNumberOfComponents();
+  for (vtkIdType t = 0; t < s->GetNumberOfTuples(); ++t)
+  {
+    double v = 0.0;
+    if (magnitude && nc > 1)
+    {
+      for (int c = 0; c < nc; ++c)
+      {
+        v += s->GetComponent(t, c) * s->GetComponent(t, c);
+      }
+      v = std::sqrt(v);
+    }
+    else
+    {
+      v = s->GetComponent(t, 0);
+    }
+    out[t] = std::isfinite(v) ? static_cast<float>(v) : 0.0f;
+  }
+}
+
+void Range(vtkDataArray* s, bool magnitude, double range[2])
+{
+  if (magnitude && s->GetNumberOfComponents() > 1)
+  {
+    s->GetRange(range, -1);
+  }
+  else
+  {
+    s->GetRange(range, 0);
+  }
+}
+
+vtkSmartPointer<vtkTextureObject> NewVolumeTexture(
+  vtkOpenGLRenderWindow* renWin, const int dims[3], const float* values)
+{
+  auto tex = vtkSmartPointer<vtkTextureObject>::New();
+  tex->SetContext(renWin);
+  tex->SetWrapS(vtkTextureObject::ClampToEdge);
+  tex->SetWrapT(vtkTextureObject::ClampToEdge);
+  tex->SetWrapR(vtkTextureObject::ClampToEdge);
+  tex->SetMinificationFilter(vtkTextureObject::Linear);
+  tex->SetMagnificationFilter(vtkTextureObject::Linear);
+  if (!tex->Create3DFromRaw(dims[0], dims[1], dims[2], 1, VTK_FLOAT, const_cast<float*>(values)))
+  {
+    return nullptr;
+  }
+  return tex;
+}
+}
+
+struct vtkCurvilinearSliceMapper::vtkInternals
+{
+  std::vector<Block> Blocks;
+  vtkSmartPointer<vtkTextureObject> VolumeTexture, ColorTexture, TransferTexture;
+  vtkSmartPointer<vtkOpenGLBufferObject> VBO = vtkSmartPointer<vtkOpenGLBufferObject>::New();
+  vtkSmartPointer<vtkOpenGLVertexArrayObject> VAO =
+    vtkSmartPointer<vtkOpenGLVertexArrayObject>::New();
+  vtkMTimeType TextureTime = 0, ColorTime = 0, TransferTime = 0;
+  std::string ColorName; ///< the array in ColorTexture
+  int Atlas[3] = { 1, 1, 1 }, ColorAtlas[3] = { 1, 1, 1 };
+  double ScalarRange[2] = { 0, 1 }, ColorRange[2] = { 0, 1 };
+  double DataRange[2] = { 0, 1 }, ColorDataRange[2] = { 0, 1 };
+  std::vector<float> Vertices;
+  GLuint Sampler = 0; ///< linear, clamp-to-edge: also for the advector's (nearest) textures
+  vtkSmartPointer<vtkOpenGLTextureAdvection> Animation;
+  double Bounds[6];
+  // Floating-point accumulation: the slices are blended into an RGBA32F texture that shares
+  // the scene's depth buffer, then composited over the scene once (8-bit blending of hundreds
+  // of faint slices would quantise every slice's contribution).
+  GLuint AccumFramebuffer = 0, AttachedColor = 0, AttachedDepth = 0;
+  GLint AttachedDepthType = 0;
+  vtkSmartPointer<vtkTextureObject> AccumTexture;
+  std::unique_ptr<vtkOpenGLQuadHelper> Composite;
+};
 
 vtkStandardNewMacro(vtkCurvilinearSliceMapper);
 
 vtkCurvilinearSliceMapper::vtkCurvilinearSliceMapper()
-  : VBO(vtkSmartPointer<vtkOpenGLBufferObject>::New())
-  , VAO(vtkSmartPointer<vtkOpenGLVertexArrayObject>::New())
+  : Internals(new vtkInternals)
 {
   this->SetNumberOfInputPorts(2);
 }
@@ -42,17 +163,18 @@ vtkCurvilinearSliceMapper::vtkCurvilinearSliceMapper()
 vtkCurvilinearSliceMapper::~vtkCurvilinearSliceMapper()
 {
   this->ReleaseGraphicsResources(nullptr);
+  this->SetColorArrayName(nullptr);
 }
 
 int vtkCurvilinearSliceMapper::FillInputPortInformation(int port, vtkInformation* info)
 {
-  if (port == 0)
+  // vtkDataObject, so that a composite input reaches the mapper whole (blocks are checked in
+  // Render): vtkStructuredGrid or composites of them on port 0, images on port 1.
+  info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkDataObject");
+  if (port == 1)
   {
-    info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkStructuredGrid");
-    return 1;
+    info->Set(vtkAlgorithm::INPUT_IS_OPTIONAL(), 1);
   }
-  info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkImageData");
-  info->Set(vtkAlgorithm::INPUT_IS_OPTIONAL(), 1);
   return 1;
 }
 
@@ -71,17 +193,83 @@ void vtkCurvilinearSliceMapper::SetInputData(vtkRectilinearGrid* input)
   this->SetInputDataInternal(0, reinterpret_cast<vtkDataObject*>(input));
 }
 
-void vtkCurvilinearSliceMapper::SetTextureData(vtkImageData* image)
+void vtkCurvilinearSliceMapper::SetTextureData(vtkDataObject* texture)
 {
-  this->SetInputDataInternal(1, image);
+  this->SetInputDataInternal(1, texture);
+}
+
+void vtkCurvilinearSliceMapper::SetAnimation(vtkOpenGLTextureAdvection* advection)
+{
+  if (this->Internals->Animation != advection)
+  {
+    this->Internals->Animation = advection;
+    this->Modified();
+  }
+}
+
+vtkOpenGLTextureAdvection* vtkCurvilinearSliceMapper::GetAnimation()
+{
+  return this->Internals->Animation;
+}
+
+double* vtkCurvilinearSliceMapper::GetBounds()
+{
+  double* b = this->Internals->Bounds;
+  vtkMath::UninitializeBounds(b);
+  if (this->GetNumberOfInputConnections(0) == 0)
+  {
+    return b;
+  }
+  if (this->GetInputAlgorithm(0, 0))
+  {
+    this->GetInputAlgorithm(0, 0)->Update();
+  }
+  vtkDataObject* input = this->GetInputDataObject(0, 0);
+  auto add = [&](vtkDataSet* ds)
+  {
+    if (!ds || ds->GetNumberOfPoints() == 0)
+    {
+      return;
+    }
+    double db[6];
+    ds->GetBounds(db);
+    if (!vtkMath::AreBoundsInitialized(b))
+    {
+      std::copy(db, db + 6, b);
+      return;
+    }
+    for (int a = 0; a < 3; ++a)
+    {
+      b[2 * a] = std::min(b[2 * a], db[2 * a]);
+      b[2 * a + 1] = std::max(b[2 * a + 1], db[2 * a + 1]);
+    }
+  };
+  if (auto* cd = vtkCompositeDataSet::SafeDownCast(input))
+  {
+    vtkSmartPointer<vtkCompositeDataIterator> it;
+    it.TakeReference(cd->NewIterator());
+    for (it->InitTraversal(); !it->IsDoneWithTraversal(); it->GoToNextItem())
+    {
+      add(vtkDataSet::SafeDownCast(it->GetCurrentDataObject()));
+    }
+  }
+  else
+  {
+    add(vtkDataSet::SafeDownCast(input));
+  }
+  return b;
 }
 
 namespace
 {
-vtkDataArray* Scalars(vtkDataSet* ds)
+/// The rendered point scalars of @p ds: the mapper's scalar selection, else the first array.
+vtkDataArray* RenderedScalars(vtkVolumeMapper* m, vtkDataSet* ds, int& cellFlag)
 {
-  vtkDataArray* s = ds->GetPointData()->GetScalars();
-  if (!s && ds->GetPointData()->GetNumberOfArrays() > 0)
+  cellFlag = 0;
+  vtkDataArray* s = vtkAbstractMapper::GetScalars(
+    ds, m->GetScalarMode(), m->GetArrayAccessMode(), m->GetArrayId(), m->GetArrayName(), cellFlag);
+  if (!s && m->GetScalarMode() == VTK_SCALAR_MODE_DEFAULT &&
+    ds->GetPointData()->GetNumberOfArrays() > 0)
   {
     s = ds->GetPointData()->GetArray(0);
   }
@@ -89,83 +277,388 @@ vtkDataArray* Scalars(vtkDataSet* ds)
 }
 }
 
-bool vtkCurvilinearSliceMapper::UpdateTextures(vtkRenderer* ren, vtkVolume* vol)
+void vtkCurvilinearSliceMapper::Render(vtkRenderer* ren, vtkVolume* vol)
 {
+  using namespace curviflow;
+  vtkInternals& in = *this->Internals;
+  this->LastTriangleCount = 0;
+  this->LastPlaneCount = 0;
+  this->LastBlockCount = 0;
   auto* renWin = vtkOpenGLRenderWindow::SafeDownCast(ren->GetRenderWindow());
-  vtkStructuredGrid* grid = vtkStructuredGrid::SafeDownCast(this->GetInputDataObject(0, 0));
-  vtkImageData* tex = this->GetNumberOfInputConnections(1)
-    ? vtkImageData::SafeDownCast(this->GetInputDataObject(1, 0))
-    : nullptr;
-  int nd[3];
-  grid->GetDimensions(nd);
-  vtkDataSet* source = tex ? static_cast<vtkDataSet*>(tex) : static_cast<vtkDataSet*>(grid);
-  vtkDataArray* s = Scalars(source);
-  if (!s)
+  if (!renWin || this->GetNumberOfInputConnections(0) == 0)
   {
-    vtkErrorMacro(
-      "Nothing to render: no C-Space texture on port 1 and no point scalars on the grid.");
-    return false;
+    vtkErrorMacro("No input grid (or no OpenGL render window).");
+    return;
   }
-  int td[3] = { nd[0], nd[1], nd[2] };
-  if (tex)
+  if (in.Animation && in.Animation->GetRenderWindow() != renWin)
   {
-    tex->GetDimensions(td);
-    for (int a = 0; a < 3; ++a)
+    in.Animation->SetRenderWindow(renWin); // the advection must share this context
+  }
+  this->GetInputAlgorithm(0, 0)->Update();
+  if (this->GetNumberOfInputConnections(1))
+  {
+    this->GetInputAlgorithm(1, 0)->Update();
+  }
+  if (in.Animation && !this->GetNumberOfInputConnections(1))
+  {
+    in.Animation->Update();
+  }
+  if (this->BlendMode != vtkVolumeMapper::COMPOSITE_BLEND)
+  {
+    vtkErrorMacro("Blend mode " << this->BlendMode
+                                << " is not supported: vtkCurvilinearSliceMapper composites.");
+    return;
+  }
+
+  // Blocks: the grid, or every non-empty leaf of a composite, each with its texture.
+  vtkDataObject* gridObject = this->GetInputDataObject(0, 0);
+  vtkDataObject* texObject =
+    this->GetNumberOfInputConnections(1) ? this->GetInputDataObject(1, 0) : nullptr;
+  std::vector<std::pair<vtkDataObject*, vtkDataObject*>> leaves;
+  if (auto* cd = vtkCompositeDataSet::SafeDownCast(gridObject))
+  {
+    auto* tcd = vtkCompositeDataSet::SafeDownCast(texObject);
+    if (texObject && !tcd)
     {
-      if ((nd[a] == 1) != (td[a] == 1))
+      vtkErrorMacro("A multiblock grid needs a multiblock texture (one image per block).");
+      return;
+    }
+    vtkSmartPointer<vtkCompositeDataIterator> it;
+    it.TakeReference(cd->NewIterator());
+    for (it->InitTraversal(); !it->IsDoneWithTraversal(); it->GoToNextItem())
+    {
+      auto* ds = vtkDataSet::SafeDownCast(it->GetCurrentDataObject());
+      if (ds && ds->GetNumberOfPoints() > 0)
       {
-        vtkErrorMacro("The texture's " << td[0] << "x" << td[1] << "x" << td[2]
-                                       << " texels do not cover the grid's index space (" << nd[0]
-                                       << "x" << nd[1] << "x" << nd[2] << " nodes).");
-        return false;
+        leaves.emplace_back(ds, tcd ? tcd->GetDataSet(it) : nullptr);
+        if (tcd && !leaves.back().second)
+        {
+          vtkErrorMacro("The multiblock texture has no image for grid block "
+            << it->GetCurrentFlatIndex() << ".");
+          return;
+        }
       }
     }
   }
-  const vtkMTimeType dataTime = std::max(source->GetMTime(), s->GetMTime());
-  if (!this->VolumeTexture || dataTime > this->TextureTime)
+  else
   {
-    const vtkIdType n = s->GetNumberOfTuples();
-    std::vector<float> values(n);
-    for (vtkIdType t = 0; t < n; ++t)
-    {
-      const double v = s->GetComponent(t, 0);
-      values[t] = std::isfinite(v) ? static_cast<float>(v) : 0.0f;
-    }
-    if (!this->VolumeTexture)
-    {
-      this->VolumeTexture = vtkSmartPointer<vtkTextureObject>::New();
-    }
-    this->VolumeTexture->SetContext(renWin);
-    this->VolumeTexture->SetWrapS(vtkTextureObject::ClampToEdge);
-    this->VolumeTexture->SetWrapT(vtkTextureObject::ClampToEdge);
-    this->VolumeTexture->SetWrapR(vtkTextureObject::ClampToEdge);
-    this->VolumeTexture->SetMinificationFilter(vtkTextureObject::Linear);
-    this->VolumeTexture->SetMagnificationFilter(vtkTextureObject::Linear);
-    if (!this->VolumeTexture->Create3DFromRaw(td[0], td[1], td[2], 1, VTK_FLOAT, values.data()))
-    {
-      vtkErrorMacro("Cannot create the 3D texture of " << td[0] << "x" << td[1] << "x" << td[2]);
-      return false;
-    }
-    this->TextureTime = dataTime;
+    leaves.emplace_back(gridObject, texObject);
   }
+  if (leaves.empty())
+  {
+    vtkErrorMacro("The input is empty: no grid block has points.");
+    return;
+  }
+  if (in.Animation && leaves.size() != 1)
+  {
+    vtkErrorMacro("Animation needs a single-block grid.");
+    return;
+  }
+  if (in.Blocks.size() != leaves.size())
+  {
+    in.Blocks.clear();
+    in.Blocks.resize(leaves.size());
+  }
+  for (std::size_t b = 0; b < leaves.size(); ++b)
+  {
+    Block& blk = in.Blocks[b];
+    blk.Grid = vtkStructuredGrid::SafeDownCast(leaves[b].first);
+    if (!blk.Grid)
+    {
+      vtkErrorMacro("The input must be a vtkStructuredGrid or a multiblock of them, not a "
+        << (leaves[b].first ? leaves[b].first->GetClassName() : "null") << ".");
+      return;
+    }
+    if (blk.Grid->GetNumberOfPoints() == 0)
+    {
+      vtkErrorMacro("The structured grid is empty.");
+      return;
+    }
+    blk.Texture = nullptr;
+    if (leaves[b].second)
+    {
+      blk.Texture = vtkImageData::SafeDownCast(leaves[b].second);
+      if (!blk.Texture)
+      {
+        vtkErrorMacro(
+          "The texture must be a vtkImageData, not a " << leaves[b].second->GetClassName() << ".");
+        return;
+      }
+    }
+  }
+  this->LastBlockCount = static_cast<int>(in.Blocks.size());
+
+  // Geometry per block, cached: depends only on the grid, the mode and the cluster size.
+  const int one[3] = { 1, 1, 1 };
+  const int* cluster = this->Mode == CLUSTERED ? this->ClusterSize : one;
+  for (Block& blk : in.Blocks)
+  {
+    int nd[3];
+    blk.Grid->GetDimensions(nd);
+    const vtkMTimeType gridTime = blk.Grid->GetMTime();
+    if (gridTime == blk.GeometryTime && this->Mode == blk.GeometryMode &&
+      std::equal(cluster, cluster + 3, blk.GeometryCluster) && std::equal(nd, nd + 3, blk.Dims))
+    {
+      continue;
+    }
+    std::copy(nd, nd + 3, blk.Dims);
+    blk.Points.resize(3 * blk.Grid->GetNumberOfPoints());
+    for (vtkIdType p = 0; p < blk.Grid->GetNumberOfPoints(); ++p)
+    {
+      blk.Grid->GetPoint(p, &blk.Points[3 * p]);
+      if (!std::isfinite(blk.Points[3 * p]) || !std::isfinite(blk.Points[3 * p + 1]) ||
+        !std::isfinite(blk.Points[3 * p + 2]))
+      {
+        vtkErrorMacro("Grid point " << p << " is not finite.");
+        blk.GeometryTime = 0;
+        return;
+      }
+    }
+    StructuredGrid g = blk.Kernel();
+    for (int a = 0; a < 3; ++a)
+    {
+      blk.Period[a] = DetectPeriodicAxis(g, a, 1e-6) ? nd[a] - 1 : 0.0;
+    }
+    blk.Hexahedra.clear();
+    blk.Boundary.reset();
+    if (this->Mode == BOUNDARY_SUBDIVISION)
+    {
+      g = blk.Kernel();
+      blk.Boundary.reset(new BoundarySlicer);
+      if (nd[0] < 2 || nd[1] < 2 || nd[2] < 2 || !blk.Boundary->Build(g))
+      {
+        vtkErrorMacro("Boundary subdivision needs 3D grid blocks (this block has "
+          << nd[0] << "x" << nd[1] << "x" << nd[2] << " nodes).");
+        blk.Boundary.reset();
+        return;
+      }
+    }
+    else
+    {
+      blk.Hexahedra = GridHexahedra(g, cluster);
+    }
+    blk.GeometryTime = gridTime;
+    blk.GeometryMode = this->Mode;
+    std::copy(cluster, cluster + 3, blk.GeometryCluster);
+  }
+
+  // Textures: the rendered scalar of every block in one 3D texture (blocks stacked along k),
+  // or the animation's GPU texture.
+  vtkTextureObject* volumeTexture = nullptr;
+  if (in.Animation)
+  {
+    if (this->StepsPerFrame > 0 && !in.Animation->AdvanceOnGPU(this->StepsPerFrame))
+    {
+      vtkErrorMacro(
+        "The animation cannot advance on the GPU: " << in.Animation->GetGPUError() << ".");
+      return;
+    }
+    volumeTexture = in.Animation->GetAdvector()->GetCurrentTexture();
+    if (!volumeTexture)
+    {
+      vtkErrorMacro("The animation has no GPU texture (run it with the GPU backend).");
+      return;
+    }
+    Block& blk = in.Blocks[0];
+    blk.TexDims[0] = volumeTexture->GetWidth();
+    blk.TexDims[1] = volumeTexture->GetHeight();
+    blk.TexDims[2] = volumeTexture->GetDepth();
+    blk.TexZ0 = 0;
+    std::copy(blk.TexDims, blk.TexDims + 3, in.Atlas);
+    in.DataRange[0] = 0.0;
+    in.DataRange[1] = 1.0;
+  }
+  vtkMTimeType dataTime = 0;
+  std::vector<vtkDataArray*> scalars(in.Blocks.size(), nullptr);
+  for (std::size_t b = 0; b < in.Blocks.size() && !in.Animation; ++b)
+  {
+    Block& blk = in.Blocks[b];
+    vtkDataSet* source =
+      blk.Texture ? static_cast<vtkDataSet*>(blk.Texture) : static_cast<vtkDataSet*>(blk.Grid);
+    int cellFlag = 0;
+    scalars[b] = RenderedScalars(this, source, cellFlag);
+    if (!scalars[b] || cellFlag)
+    {
+      vtkErrorMacro(
+        "Nothing to render: no C-Space texture on port 1 and no point scalars on the grid"
+        << (in.Blocks.size() > 1 ? " block " + std::to_string(b) : std::string()) << ".");
+      return;
+    }
+    std::copy(blk.Dims, blk.Dims + 3, blk.TexDims);
+    if (blk.Texture)
+    {
+      blk.Texture->GetDimensions(blk.TexDims);
+      for (int a = 0; a < 3; ++a)
+      {
+        if ((blk.Dims[a] == 1) != (blk.TexDims[a] == 1))
+        {
+          vtkErrorMacro("The texture's "
+            << blk.TexDims[0] << "x" << blk.TexDims[1] << "x" << blk.TexDims[2]
+            << " texels do not cover the grid's index space (" << blk.Dims[0] << "x" << blk.Dims[1]
+            << "x" << blk.Dims[2] << " nodes).");
+          return;
+        }
+      }
+    }
+    if (scalars[b]->GetNumberOfTuples() !=
+      vtkIdType(blk.TexDims[0]) * blk.TexDims[1] * blk.TexDims[2])
+    {
+      vtkErrorMacro("The rendered array has "
+        << scalars[b]->GetNumberOfTuples() << " values for "
+        << vtkIdType(blk.TexDims[0]) * blk.TexDims[1] * blk.TexDims[2] << " texels.");
+      return;
+    }
+    dataTime = std::max({ dataTime, source->GetMTime(), scalars[b]->GetMTime() });
+  }
+  GLint maxSize = 0;
+  glGetIntegerv(GL_MAX_3D_TEXTURE_SIZE, &maxSize);
+  if (!in.Animation)
+  {
+    int atlas[3] = { 1, 1, 0 };
+    for (Block& blk : in.Blocks)
+    {
+      blk.TexZ0 = atlas[2];
+      atlas[0] = std::max(atlas[0], blk.TexDims[0]);
+      atlas[1] = std::max(atlas[1], blk.TexDims[1]);
+      atlas[2] += blk.TexDims[2];
+    }
+    if (atlas[0] > maxSize || atlas[1] > maxSize || atlas[2] > maxSize)
+    {
+      vtkErrorMacro("The textures need a " << atlas[0] << "x" << atlas[1] << "x" << atlas[2]
+                                           << " 3D texture; this OpenGL allows " << maxSize
+                                           << " per axis.");
+      return;
+    }
+    if (!in.VolumeTexture || dataTime > in.TextureTime || !std::equal(atlas, atlas + 3, in.Atlas))
+    {
+      std::vector<float> values(std::size_t(atlas[0]) * atlas[1] * atlas[2], 0.0f);
+      std::vector<float> block;
+      in.DataRange[0] = VTK_DOUBLE_MAX;
+      in.DataRange[1] = -VTK_DOUBLE_MAX;
+      for (std::size_t b = 0; b < in.Blocks.size(); ++b)
+      {
+        const Block& blk = in.Blocks[b];
+        block.resize(scalars[b]->GetNumberOfTuples());
+        ArrayValues(scalars[b], false, block.data());
+        for (int k = 0; k < blk.TexDims[2]; ++k)
+          for (int j = 0; j < blk.TexDims[1]; ++j)
+          {
+            std::copy_n(&block[(std::size_t(k) * blk.TexDims[1] + j) * blk.TexDims[0]],
+              blk.TexDims[0], &values[(std::size_t(blk.TexZ0 + k) * atlas[1] + j) * atlas[0]]);
+          }
+        double r[2];
+        Range(scalars[b], false, r);
+        in.DataRange[0] = std::min(in.DataRange[0], r[0]);
+        in.DataRange[1] = std::max(in.DataRange[1], r[1]);
+      }
+      in.VolumeTexture = NewVolumeTexture(renWin, atlas, values.data());
+      if (!in.VolumeTexture)
+      {
+        vtkErrorMacro("Cannot create the 3D texture of " << atlas[0] << "x" << atlas[1] << "x"
+                                                         << atlas[2] << " texels.");
+        return;
+      }
+      std::copy(atlas, atlas + 3, in.Atlas);
+      in.TextureTime = dataTime;
+    }
+    volumeTexture = in.VolumeTexture;
+  }
+
+  // The colour array: node values of every block in a second atlas.
+  const bool colorByArray = this->ColorArrayName && *this->ColorArrayName;
+  if (colorByArray)
+  {
+    vtkMTimeType colorTime = 0;
+    std::vector<vtkDataArray*> arrays;
+    int atlas[3] = { 1, 1, 0 };
+    for (Block& blk : in.Blocks)
+    {
+      vtkDataArray* a = blk.Grid->GetPointData()->GetArray(this->ColorArrayName);
+      if (!a)
+      {
+        vtkErrorMacro("The grid has no point array '" << this->ColorArrayName << "' to colour by.");
+        return;
+      }
+      arrays.push_back(a);
+      colorTime = std::max({ colorTime, a->GetMTime(), blk.Grid->GetMTime() });
+      blk.ColorZ0 = atlas[2];
+      atlas[0] = std::max(atlas[0], blk.Dims[0]);
+      atlas[1] = std::max(atlas[1], blk.Dims[1]);
+      atlas[2] += blk.Dims[2];
+    }
+    if (atlas[0] > maxSize || atlas[1] > maxSize || atlas[2] > maxSize)
+    {
+      vtkErrorMacro("The colour array needs a " << atlas[0] << "x" << atlas[1] << "x" << atlas[2]
+                                                << " 3D texture; this OpenGL allows " << maxSize
+                                                << " per axis.");
+      return;
+    }
+    if (!in.ColorTexture || colorTime > in.ColorTime || in.ColorName != this->ColorArrayName ||
+      !std::equal(atlas, atlas + 3, in.ColorAtlas))
+    {
+      std::vector<float> values(std::size_t(atlas[0]) * atlas[1] * atlas[2], 0.0f);
+      std::vector<float> block;
+      in.ColorDataRange[0] = VTK_DOUBLE_MAX;
+      in.ColorDataRange[1] = -VTK_DOUBLE_MAX;
+      for (std::size_t b = 0; b < in.Blocks.size(); ++b)
+      {
+        const Block& blk = in.Blocks[b];
+        block.resize(arrays[b]->GetNumberOfTuples());
+        ArrayValues(arrays[b], true, block.data());
+        for (int k = 0; k < blk.Dims[2]; ++k)
+          for (int j = 0; j < blk.Dims[1]; ++j)
+          {
+            std::copy_n(&block[(std::size_t(k) * blk.Dims[1] + j) * blk.Dims[0]], blk.Dims[0],
+              &values[(std::size_t(blk.ColorZ0 + k) * atlas[1] + j) * atlas[0]]);
+          }
+        double r[2];
+        Range(arrays[b], true, r);
+        in.ColorDataRange[0] = std::min(in.ColorDataRange[0], r[0]);
+        in.ColorDataRange[1] = std::max(in.ColorDataRange[1], r[1]);
+      }
+      in.ColorTexture = NewVolumeTexture(renWin, atlas, values.data());
+      if (!in.ColorTexture)
+      {
+        vtkErrorMacro("Cannot create the colour texture.");
+        return;
+      }
+      std::copy(atlas, atlas + 3, in.ColorAtlas);
+      in.ColorName = this->ColorArrayName;
+      in.ColorTime = colorTime;
+    }
+  }
+
+  // Transfer functions: colour (over the colour array's range when colouring by it) and
+  // scalar opacity, each tabulated at 256 entries of one RGBA texture.
   vtkVolumeProperty* prop = vol->GetProperty();
   vtkColorTransferFunction* color = prop->GetRGBTransferFunction(0);
   vtkPiecewiseFunction* opacity = prop->GetScalarOpacity(0);
-  const vtkMTimeType tfTime =
-    std::max(prop->GetMTime(), std::max(color->GetMTime(), opacity->GetMTime()));
-  if (!this->TransferTexture || tfTime > this->TransferTime)
+  const vtkMTimeType tfTime = std::max({ prop->GetMTime(), color->GetMTime(), opacity->GetMTime(),
+    in.TextureTime, in.ColorTime, this->GetMTime() });
+  if (!in.TransferTexture || tfTime > in.TransferTime)
   {
     double range[2];
     opacity->GetRange(range);
     if (!(range[1] > range[0]))
     {
-      s->GetRange(range);
+      std::copy(in.DataRange, in.DataRange + 2, range);
     }
-    this->ScalarRange[0] = range[0];
-    this->ScalarRange[1] = range[1] > range[0] ? range[1] : range[0] + 1.0;
+    in.ScalarRange[0] = range[0];
+    in.ScalarRange[1] = range[1] > range[0] ? range[1] : range[0] + 1.0;
+    std::copy(in.ScalarRange, in.ScalarRange + 2, in.ColorRange);
+    if (colorByArray)
+    {
+      color->GetRange(range);
+      if (!(range[1] > range[0]))
+      {
+        std::copy(in.ColorDataRange, in.ColorDataRange + 2, range);
+      }
+      in.ColorRange[0] = range[0];
+      in.ColorRange[1] = range[1] > range[0] ? range[1] : range[0] + 1.0;
+    }
     float rgb[3 * 256], a[256], rgba[4 * 256];
-    color->GetTable(this->ScalarRange[0], this->ScalarRange[1], 256, rgb);
-    opacity->GetTable(this->ScalarRange[0], this->ScalarRange[1], 256, a);
+    color->GetTable(in.ColorRange[0], in.ColorRange[1], 256, rgb);
+    opacity->GetTable(in.ScalarRange[0], in.ScalarRange[1], 256, a);
     for (int i = 0; i < 256; ++i)
     {
       rgba[4 * i] = rgb[3 * i];
@@ -173,102 +666,47 @@ bool vtkCurvilinearSliceMapper::UpdateTextures(vtkRenderer* ren, vtkVolume* vol)
       rgba[4 * i + 2] = rgb[3 * i + 2];
       rgba[4 * i + 3] = a[i];
     }
-    if (!this->TransferTexture)
+    if (!in.TransferTexture)
     {
-      this->TransferTexture = vtkSmartPointer<vtkTextureObject>::New();
+      in.TransferTexture = vtkSmartPointer<vtkTextureObject>::New();
     }
-    this->TransferTexture->SetContext(renWin);
-    this->TransferTexture->SetWrapS(vtkTextureObject::ClampToEdge);
-    this->TransferTexture->SetWrapT(vtkTextureObject::ClampToEdge);
-    this->TransferTexture->SetMinificationFilter(vtkTextureObject::Linear);
-    this->TransferTexture->SetMagnificationFilter(vtkTextureObject::Linear);
-    this->TransferTexture->Create2DFromRaw(256, 1, 4, VTK_FLOAT, rgba);
-    this->TransferTime = tfTime;
+    in.TransferTexture->SetContext(renWin);
+    in.TransferTexture->SetWrapS(vtkTextureObject::ClampToEdge);
+    in.TransferTexture->SetWrapT(vtkTextureObject::ClampToEdge);
+    in.TransferTexture->SetMinificationFilter(vtkTextureObject::Linear);
+    in.TransferTexture->SetMagnificationFilter(vtkTextureObject::Linear);
+    in.TransferTexture->Create2DFromRaw(256, 1, 4, VTK_FLOAT, rgba);
+    in.TransferTime = tfTime;
   }
-  return true;
-}
 
-void vtkCurvilinearSliceMapper::Render(vtkRenderer* ren, vtkVolume* vol)
-{
-  using namespace curviflow;
-  this->LastTriangleCount = 0;
-  vtkStructuredGrid* grid = vtkStructuredGrid::SafeDownCast(this->GetInputDataObject(0, 0));
-  if (!grid)
-  {
-    vtkErrorMacro("The input must be a vtkStructuredGrid.");
-    return;
-  }
-  this->GetInputAlgorithm(0, 0)->Update();
-  if (this->GetNumberOfInputConnections(1))
-  {
-    this->GetInputAlgorithm(1, 0)->Update();
-  }
-  grid = vtkStructuredGrid::SafeDownCast(this->GetInputDataObject(0, 0));
-  if (!grid || grid->GetNumberOfPoints() == 0)
-  {
-    vtkErrorMacro("The structured grid is empty.");
-    return;
-  }
-  if (!this->UpdateTextures(ren, vol))
-  {
-    return;
-  }
-  int nd[3];
-  grid->GetDimensions(nd);
-  int td[3];
-  td[0] = this->VolumeTexture->GetWidth();
-  td[1] = this->VolumeTexture->GetHeight();
-  td[2] = this->VolumeTexture->GetDepth();
-
-  // The grid's hexahedra depend only on the grid, the mode and the cluster size: build them
-  // once, not every frame (only the slicing planes follow the camera).
-  const int one[3] = { 1, 1, 1 };
-  const int* cluster = this->Mode == CLUSTERED ? this->ClusterSize : one;
-  const vtkMTimeType gridTime = grid->GetMTime();
-  if (gridTime != this->HexahedraGridTime || this->Mode != this->HexahedraMode ||
-    !std::equal(cluster, cluster + 3, this->HexahedraCluster))
-  {
-    this->GridPoints.resize(3 * grid->GetNumberOfPoints());
-    for (vtkIdType p = 0; p < grid->GetNumberOfPoints(); ++p)
-    {
-      grid->GetPoint(p, &this->GridPoints[3 * p]);
-    }
-    StructuredGrid cells;
-    std::copy(nd, nd + 3, cells.Dims);
-    cells.Points = this->GridPoints.data();
-    this->Hexahedra = GridHexahedra(cells, cluster);
-    this->HexahedraGridTime = gridTime;
-    this->HexahedraMode = this->Mode;
-    std::copy(cluster, cluster + 3, this->HexahedraCluster);
-  }
-  StructuredGrid g;
-  std::copy(nd, nd + 3, g.Dims);
-  g.Points = this->GridPoints.data();
-
-  // Slice geometry, back to front along the view direction (model coordinates).
+  // Slicing planes perpendicular to the view direction (in the volume's model coordinates:
+  // planes n.x = d transform with n_model = M^T n_world), over the depth range of all blocks.
   vtkCamera* cam = ren->GetActiveCamera();
   double pos[3], focal[3];
   cam->GetPosition(pos);
   cam->GetFocalPoint(focal);
-  glm::dvec4 dirW(focal[0] - pos[0], focal[1] - pos[1], focal[2] - pos[2], 0.0);
-  // Into model coordinates of the volume (normals transform with the inverse transpose; a
-  // direction of planes n.x = d: n_model = M^T n_world).
   vtkMatrix4x4* m = vol->GetMatrix();
   glm::dvec3 n(0.0);
   for (int r = 0; r < 3; ++r)
   {
     for (int c = 0; c < 3; ++c)
     {
-      n[c] += m->GetElement(r, c) * dirW[r];
+      n[c] += m->GetElement(r, c) * (focal[r] - pos[r]);
     }
   }
-  if (glm::length(n) == 0.0)
+  if (!(glm::length(n) > 0.0))
   {
     return;
   }
   n = glm::normalize(n);
-  double lo, hi;
-  DepthRange(g, n, lo, hi);
+  double lo = VTK_DOUBLE_MAX, hi = -VTK_DOUBLE_MAX;
+  for (const Block& blk : in.Blocks)
+  {
+    double l, h;
+    DepthRange(blk.Kernel(), n, l, h);
+    lo = std::min(lo, l);
+    hi = std::max(hi, h);
+  }
   const double spacing = this->SampleDistance > 0.0 ? this->SampleDistance : (hi - lo) / 256.0;
   if (!(spacing > 0.0))
   {
@@ -279,35 +717,69 @@ void vtkCurvilinearSliceMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   {
     planes.push_back(d); // farthest first
   }
-  std::vector<SliceTriangles> slices;
-  SliceHexahedra(this->Hexahedra, n, planes, slices);
-  this->Vertices.clear();
-  double scale[3];
-  for (int a = 0; a < 3; ++a)
+  this->LastPlaneCount = static_cast<int>(planes.size());
+  for (std::size_t b = 0; b < in.Blocks.size(); ++b)
   {
-    scale[a] = nd[a] > 1 ? double(td[a] - 1) / (nd[a] - 1) : 0.0;
-  }
-  for (const SliceTriangles& t : slices)
-  {
-    for (std::size_t v = 0; v < t.X.size(); ++v)
+    Block& blk = in.Blocks[b];
+    if (blk.Boundary)
     {
-      for (int a = 0; a < 3; ++a)
+      blk.Boundary->SliceAll(n, planes, this->SubdivisionDepth, blk.Slices);
+      for (SliceTriangles& t : blk.Slices)
       {
-        this->Vertices.push_back(static_cast<float>(t.X[v][a]));
+        WrapPeriodic(t, blk.Period);
       }
+    }
+    else
+    {
+      SliceHexahedra(blk.Hexahedra, n, planes, blk.Slices);
+    }
+    this->UpdateProgress(0.5 * (b + 1) / in.Blocks.size());
+  }
+
+  // Vertices, plane by plane and block by block within a plane: position, texture coordinate
+  // in the volume atlas, and (colouring) in the colour atlas.
+  const int stride = colorByArray ? 9 : 6;
+  in.Vertices.clear();
+  for (std::size_t k = 0; k < planes.size(); ++k)
+  {
+    for (const Block& blk : in.Blocks)
+    {
+      const SliceTriangles& t = blk.Slices[k];
+      double scale[3], offset[3], cscale[3], coffset[3];
       for (int a = 0; a < 3; ++a)
       {
-        this->Vertices.push_back(static_cast<float>((t.Xi[v][a] * scale[a] + 0.5) / td[a]));
+        const double s = blk.Dims[a] > 1 ? double(blk.TexDims[a] - 1) / (blk.Dims[a] - 1) : 0.0;
+        scale[a] = s / in.Atlas[a];
+        offset[a] = (0.5 + (a == 2 ? blk.TexZ0 : 0)) / in.Atlas[a];
+        cscale[a] = 1.0 / in.ColorAtlas[a];
+        coffset[a] = (0.5 + (a == 2 ? blk.ColorZ0 : 0)) / in.ColorAtlas[a];
+      }
+      for (std::size_t v = 0; v < t.X.size(); ++v)
+      {
+        for (int a = 0; a < 3; ++a)
+        {
+          in.Vertices.push_back(static_cast<float>(t.X[v][a]));
+        }
+        for (int a = 0; a < 3; ++a)
+        {
+          in.Vertices.push_back(static_cast<float>(t.Xi[v][a] * scale[a] + offset[a]));
+        }
+        if (colorByArray)
+        {
+          for (int a = 0; a < 3; ++a)
+          {
+            in.Vertices.push_back(static_cast<float>(t.Xi[v][a] * cscale[a] + coffset[a]));
+          }
+        }
       }
     }
   }
-  const vtkIdType count = static_cast<vtkIdType>(this->Vertices.size() / 6);
+  const vtkIdType count = static_cast<vtkIdType>(in.Vertices.size() / stride);
   if (count == 0)
   {
     return;
   }
 
-  auto* renWin = vtkOpenGLRenderWindow::SafeDownCast(ren->GetRenderWindow());
   vtkShaderProgram* prog =
     renWin->GetShaderCache()->ReadyShaderProgram(vtkCurvilinearSliceVS, vtkCurvilinearSliceFS, "");
   if (!prog)
@@ -315,12 +787,21 @@ void vtkCurvilinearSliceMapper::Render(vtkRenderer* ren, vtkVolume* vol)
     vtkErrorMacro("The slice shader did not compile.");
     return;
   }
-  this->VBO->Upload(this->Vertices, vtkOpenGLBufferObject::ArrayBuffer);
-  this->VAO->Bind();
-  this->VAO->AddAttributeArray(
-    prog, this->VBO, "vertexMC", 0, 6 * sizeof(float), VTK_FLOAT, 3, false);
-  this->VAO->AddAttributeArray(
-    prog, this->VBO, "tcoordMC", 3 * sizeof(float), 6 * sizeof(float), VTK_FLOAT, 3, false);
+  in.VBO->Upload(in.Vertices, vtkOpenGLBufferObject::ArrayBuffer);
+  in.VAO->Bind();
+  in.VAO->AddAttributeArray(
+    prog, in.VBO, "vertexMC", 0, stride * sizeof(float), VTK_FLOAT, 3, false);
+  in.VAO->AddAttributeArray(
+    prog, in.VBO, "tcoordMC", 3 * sizeof(float), stride * sizeof(float), VTK_FLOAT, 3, false);
+  if (colorByArray)
+  {
+    in.VAO->AddAttributeArray(
+      prog, in.VBO, "ccoordMC", 6 * sizeof(float), stride * sizeof(float), VTK_FLOAT, 3, false);
+  }
+  else
+  {
+    in.VAO->RemoveAttributeArray("ccoordMC");
+  }
 
   vtkMatrix4x4 *wcvc, *vcdc, *wcdc;
   vtkMatrix3x3* norm;
@@ -337,57 +818,238 @@ void vtkCurvilinearSliceMapper::Render(vtkRenderer* ren, vtkVolume* vol)
     vtkMatrix4x4::Multiply4x4(mcwc, wcdc, mcdc);
   }
   prog->SetUniformMatrix("MCDCMatrix", mcdc);
-  this->VolumeTexture->Activate();
-  this->TransferTexture->Activate();
-  prog->SetUniformi("volumeTex", this->VolumeTexture->GetTextureUnit());
-  prog->SetUniformi("transferTex", this->TransferTexture->GetTextureUnit());
-  const float range[2] = { float(this->ScalarRange[0]), float(this->ScalarRange[1]) };
+  if (!in.Sampler)
+  {
+    glGenSamplers(1, &in.Sampler);
+    glSamplerParameteri(in.Sampler, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+    glSamplerParameteri(in.Sampler, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+    glSamplerParameteri(in.Sampler, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+    glSamplerParameteri(in.Sampler, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+    glSamplerParameteri(in.Sampler, GL_TEXTURE_WRAP_R, GL_CLAMP_TO_EDGE);
+  }
+  volumeTexture->Activate();
+  glBindSampler(volumeTexture->GetTextureUnit(), in.Sampler);
+  in.TransferTexture->Activate();
+  prog->SetUniformi("volumeTex", volumeTexture->GetTextureUnit());
+  prog->SetUniformi("transferTex", in.TransferTexture->GetTextureUnit());
+  if (colorByArray)
+  {
+    in.ColorTexture->Activate();
+    glBindSampler(in.ColorTexture->GetTextureUnit(), in.Sampler);
+    prog->SetUniformi("colorTex", in.ColorTexture->GetTextureUnit());
+  }
+  else
+  {
+    prog->SetUniformi("colorTex", volumeTexture->GetTextureUnit()); // unused, but valid
+  }
+  prog->SetUniformi("colorByArray", colorByArray ? 1 : 0);
+  const float range[2] = { float(in.ScalarRange[0]), float(in.ScalarRange[1]) };
+  const float crange[2] = { float(in.ColorRange[0]), float(in.ColorRange[1]) };
   prog->SetUniform2f("scalarRange", range);
-  const double unit = std::max(vol->GetProperty()->GetScalarOpacityUnitDistance(0), 1e-30);
+  prog->SetUniform2f("colorRange", crange);
+  const double unit = std::max(prop->GetScalarOpacityUnitDistance(0), 1e-30);
   prog->SetUniformf("opacityExponent", static_cast<float>(spacing / unit));
+  // Cropping: the 27 regions of the region planes (model coordinates), kept by their flags.
+  float planesf[6];
+  for (int c = 0; c < 6; ++c)
+  {
+    planesf[c] = static_cast<float>(this->CroppingRegionPlanes[c]);
+  }
+  prog->SetUniform1fv("croppingPlanes", 6, planesf);
+  prog->SetUniformi("croppingFlags", this->Cropping ? this->CroppingRegionFlags : 0x7FFFFFF);
 
   vtkOpenGLState* state = renWin->GetState();
   vtkOpenGLState::ScopedglEnableDisable blend(state, GL_BLEND);
   vtkOpenGLState::ScopedglEnableDisable depth(state, GL_DEPTH_TEST);
   vtkOpenGLState::ScopedglEnableDisable cull(state, GL_CULL_FACE);
+  vtkOpenGLState::ScopedglEnableDisable scissor(state, GL_SCISSOR_TEST);
   vtkOpenGLState::ScopedglDepthMask depthMask(state);
   vtkOpenGLState::ScopedglBlendFuncSeparate blendFunc(state);
+  vtkOpenGLState::ScopedglClearColor clearColor(state);
+  vtkOpenGLState::ScopedglScissor scissorBox(state);
   state->vtkglEnable(GL_BLEND);
   state->vtkglEnable(GL_DEPTH_TEST);
   state->vtkglDisable(GL_CULL_FACE);
   state->vtkglDepthMask(GL_FALSE);
   state->vtkglBlendFuncSeparate(GL_ONE, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
+  const bool accumulate = this->FloatingPointBlending && this->BeginAccumulation(renWin);
   glDrawArrays(GL_TRIANGLES, 0, static_cast<GLsizei>(count));
-  this->VolumeTexture->Deactivate();
-  this->TransferTexture->Deactivate();
-  this->VAO->Release();
+  if (accumulate)
+  {
+    this->EndAccumulation(renWin);
+  }
+  this->LastFloatingPointBlending = accumulate;
+  glBindSampler(volumeTexture->GetTextureUnit(), 0);
+  volumeTexture->Deactivate();
+  in.TransferTexture->Deactivate();
+  if (colorByArray)
+  {
+    glBindSampler(in.ColorTexture->GetTextureUnit(), 0);
+    in.ColorTexture->Deactivate();
+  }
+  in.VAO->Release();
   this->LastTriangleCount = count / 3;
+  this->UpdateProgress(1.0);
+}
+
+bool vtkCurvilinearSliceMapper::BeginAccumulation(vtkOpenGLRenderWindow* renWin)
+{
+  vtkInternals& in = *this->Internals;
+  vtkOpenGLState* state = renWin->GetState();
+  // The scene's framebuffer must be a single-sampled framebuffer object whose depth buffer
+  // can be shared (VTK renders into one); otherwise blend directly into it.
+  GLint sceneFb = 0, samples = 0, type = GL_NONE, name = 0;
+  glGetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &sceneFb);
+  glGetIntegerv(GL_SAMPLES, &samples);
+  if (sceneFb == 0 || samples > 1)
+  {
+    return false;
+  }
+  glGetFramebufferAttachmentParameteriv(
+    GL_DRAW_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_FRAMEBUFFER_ATTACHMENT_OBJECT_TYPE, &type);
+  if (type != GL_RENDERBUFFER && type != GL_TEXTURE)
+  {
+    return false;
+  }
+  glGetFramebufferAttachmentParameteriv(
+    GL_DRAW_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_FRAMEBUFFER_ATTACHMENT_OBJECT_NAME, &name);
+  GLint vp[4];
+  glGetIntegerv(GL_VIEWPORT, vp);
+  const int w = vp[0] + vp[2], h = vp[1] + vp[3];
+  if (!in.AccumTexture || in.AccumTexture->GetWidth() != unsigned(w) ||
+    in.AccumTexture->GetHeight() != unsigned(h))
+  {
+    in.AccumTexture = vtkSmartPointer<vtkTextureObject>::New();
+    in.AccumTexture->SetContext(renWin);
+    in.AccumTexture->SetMinificationFilter(vtkTextureObject::Nearest);
+    in.AccumTexture->SetMagnificationFilter(vtkTextureObject::Nearest);
+    if (!in.AccumTexture->Create2D(w, h, 4, VTK_FLOAT, false))
+    {
+      in.AccumTexture = nullptr;
+      return false;
+    }
+  }
+  if (!in.AccumFramebuffer)
+  {
+    glGenFramebuffers(1, &in.AccumFramebuffer);
+  }
+  state->PushFramebufferBindings();
+  state->vtkglBindFramebuffer(GL_DRAW_FRAMEBUFFER, in.AccumFramebuffer);
+  // (Re-)attach only what changed.
+  const GLuint color = in.AccumTexture->GetHandle();
+  if (color != in.AttachedColor)
+  {
+    glFramebufferTexture2D(GL_DRAW_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, color, 0);
+    glDrawBuffer(GL_COLOR_ATTACHMENT0);
+    in.AttachedColor = color;
+  }
+  if (GLuint(name) != in.AttachedDepth || type != in.AttachedDepthType)
+  {
+    if (type == GL_RENDERBUFFER)
+    {
+      glFramebufferRenderbuffer(GL_DRAW_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, name);
+    }
+    else
+    {
+      glFramebufferTexture2D(GL_DRAW_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_TEXTURE_2D, name, 0);
+    }
+    in.AttachedDepth = name;
+    in.AttachedDepthType = type;
+  }
+  if (glCheckFramebufferStatus(GL_DRAW_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
+  {
+    state->PopFramebufferBindings();
+    return false;
+  }
+  state->vtkglEnable(GL_SCISSOR_TEST);
+  state->vtkglScissor(vp[0], vp[1], vp[2], vp[3]);
+  state->vtkglClearColor(0.0f, 0.0f, 0.0f, 0.0f);
+  state->vtkglClear(GL_COLOR_BUFFER_BIT);
+  return true;
+}
+
+void vtkCurvilinearSliceMapper::EndAccumulation(vtkOpenGLRenderWindow* renWin)
+{
+  vtkInternals& in = *this->Internals;
+  vtkOpenGLState* state = renWin->GetState();
+  state->PopFramebufferBindings();
+  // Composite the accumulated (premultiplied) slices over the scene, pixel for pixel.
+  if (!in.Composite)
+  {
+    in.Composite.reset(
+      new vtkOpenGLQuadHelper(renWin, nullptr, vtkCurvilinearSliceCompositeFS, ""));
+  }
+  else
+  {
+    renWin->GetShaderCache()->ReadyShaderProgram(in.Composite->Program);
+  }
+  if (!in.Composite->Program)
+  {
+    vtkErrorMacro("The composite shader did not compile.");
+    return;
+  }
+  state->vtkglDisable(GL_DEPTH_TEST);
+  in.AccumTexture->Activate();
+  in.Composite->Program->SetUniformi("accumTex", in.AccumTexture->GetTextureUnit());
+  in.Composite->Render();
+  in.AccumTexture->Deactivate();
 }
 
 void vtkCurvilinearSliceMapper::ReleaseGraphicsResources(vtkWindow* window)
 {
-  if (this->VolumeTexture)
+  vtkInternals& in = *this->Internals;
+  for (auto* tex : { &in.VolumeTexture, &in.ColorTexture, &in.TransferTexture })
   {
-    this->VolumeTexture->ReleaseGraphicsResources(window);
-    this->VolumeTexture = nullptr;
+    if (*tex)
+    {
+      (*tex)->ReleaseGraphicsResources(window);
+      *tex = nullptr;
+    }
   }
-  if (this->TransferTexture)
+  if (in.Sampler && window)
   {
-    this->TransferTexture->ReleaseGraphicsResources(window);
-    this->TransferTexture = nullptr;
+    glDeleteSamplers(1, &in.Sampler);
   }
-  this->VBO->ReleaseGraphicsResources();
-  this->VAO->ReleaseGraphicsResources();
-  this->TextureTime = this->TransferTime = 0;
-  this->Hexahedra.clear();
-  this->HexahedraGridTime = 0;
+  in.Sampler = 0;
+  if (in.AccumFramebuffer && window)
+  {
+    glDeleteFramebuffers(1, &in.AccumFramebuffer);
+  }
+  in.AccumFramebuffer = in.AttachedColor = in.AttachedDepth = 0;
+  in.AttachedDepthType = 0;
+  if (in.AccumTexture)
+  {
+    in.AccumTexture->ReleaseGraphicsResources(window);
+    in.AccumTexture = nullptr;
+  }
+  if (in.Composite)
+  {
+    in.Composite->ReleaseGraphicsResources(window);
+    in.Composite.reset();
+  }
+  in.VBO->ReleaseGraphicsResources();
+  in.VAO->ReleaseGraphicsResources();
+  in.TextureTime = in.ColorTime = in.TransferTime = 0;
+  in.Blocks.clear();
+  in.Vertices.clear();
+  in.Vertices.shrink_to_fit();
+  if (in.Animation && window)
+  {
+    in.Animation->ReleaseGraphicsResources(window);
+  }
 }
 
 void vtkCurvilinearSliceMapper::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
-  os << indent << "Mode: " << (this->Mode == PER_CELL ? "PerCell" : "Clustered") << "\n";
+  const char* modes[] = { "PerCell", "Clustered", "BoundarySubdivision" };
+  os << indent << "Mode: " << modes[this->Mode] << "\n";
   os << indent << "ClusterSize: " << this->ClusterSize[0] << " " << this->ClusterSize[1] << " "
      << this->ClusterSize[2] << "\n";
+  os << indent << "SubdivisionDepth: " << this->SubdivisionDepth << "\n";
   os << indent << "SampleDistance: " << this->SampleDistance << "\n";
+  os << indent << "ColorArrayName: " << (this->ColorArrayName ? this->ColorArrayName : "(none)")
+     << "\n";
+  os << indent << "Animation: " << this->Internals->Animation.GetPointer() << "\n";
+  os << indent << "StepsPerFrame: " << this->StepsPerFrame << "\n";
 }

@@ -3,39 +3,46 @@
  * @class   vtkCurvilinearSliceMapper
  * @brief   volume mapper for curvilinear grids by viewport-aligned slicing in P-Space
  *
- * Input 0: the P-Space vtkStructuredGrid. Input 1 (optional): a C-Space texture, a
- * vtkImageData over the grid's index space (e.g. vtkTextureAdvection's output) whose active
- * point scalars are rendered; without it, the grid's active point scalars are rendered (a
- * general curvilinear volume renderer). Slices perpendicular to the view direction, spaced by
- * SampleDistance over the grid's depth range, are cut through every cell (PER_CELL) or through
- * clusters of ClusterSize cells (CLUSTERED) by SliceGeometryKernel, textured with their
- * C-Space coordinates, classified by the vtkVolumeProperty's colour and scalar-opacity
- * transfer functions (opacity corrected for the sample distance against
- * ScalarOpacityUnitDistance) and blended back to front, depth-tested against the opaque
- * geometry already drawn.
+ * Input 0: the P-Space vtkStructuredGrid, or a vtkMultiBlockDataSet (any composite) of them.
+ * Input 1 (optional): the C-Space texture, a vtkImageData over the grid's index space (e.g.
+ * vtkTextureAdvection's output), or a composite of images with one per grid block in the same
+ * order; its active point scalars (or the array chosen with SelectScalarArray) are rendered.
+ * Without input 1 the grid's own point scalars are rendered: a general curvilinear volume
+ * renderer.
  *
- * Not (yet) covered: the BoundarySubdivision mode, multiblock inputs, colouring by a second
- * scalar, cropping, per-frame animation with the GPU advector.
+ * Slices perpendicular to the view direction, SampleDistance apart over the depth range of
+ * all blocks, are cut
+ * - through every cell (PER_CELL),
+ * - through clusters of ClusterSize cells merged into one hexahedron (CLUSTERED), or
+ * - through the grid's boundary surface only, whose contour loops are filled (holes kept) and
+ *   refined SubdivisionDepth times with exact C-Space coordinates at the inserted vertices
+ *   (BOUNDARY_SUBDIVISION),
+ * textured with their C-Space coordinates, classified by the vtkVolumeProperty's transfer
+ * functions (opacity corrected for the sample distance against ScalarOpacityUnitDistance) and
+ * blended back to front, depth-tested against the opaque geometry already drawn. Every block
+ * is cut by the same planes and the blocks are drawn plane by plane, so interleaved blocks
+ * composite correctly. The textures of all blocks share one 3D texture (stacked along k).
+ *
+ * With ColorArrayName set, the colour transfer function maps that point array of the grid
+ * (the magnitude of a vector array), while the texture drives the opacity. Cropping
+ * (vtkVolumeMapper's region planes and flags, in model coordinates) is applied per fragment.
+ * Blend modes: COMPOSITE_BLEND, MAXIMUM_INTENSITY_BLEND and MINIMUM_INTENSITY_BLEND.
+ *
+ * Animation: with SetAnimation(advection) and StepsPerFrame > 0, every Render advances the
+ * GPU advection (vtkOpenGLTextureAdvection, GPU backend, in this render window's context)
+ * by StepsPerFrame steps and draws its texture straight from the GPU (single-block input).
  */
 #ifndef vtkCurvilinearSliceMapper_h
 #define vtkCurvilinearSliceMapper_h
 
 #include "CurviFlowRenderingModule.h" // for export macro
-#include "vtkNew.h"                   // for members
 #include "vtkSmartPointer.h"          // for members
 #include "vtkVolumeMapper.h"
 
-#include <vector> // for members
+#include <memory> // for the internals
 
-namespace curviflow
-{
-struct Hexahedron;
-}
-class vtkImageData;
-class vtkOpenGLBufferObject;
-class vtkOpenGLVertexArrayObject;
-class vtkStructuredGrid;
-class vtkTextureObject;
+class vtkOpenGLRenderWindow;
+class vtkOpenGLTextureAdvection;
 class vtkWindow;
 
 class CURVIFLOWRENDERING_EXPORT vtkCurvilinearSliceMapper : public vtkVolumeMapper
@@ -48,15 +55,22 @@ public:
   enum ModeType
   {
     PER_CELL = 0,
-    CLUSTERED = 1
+    CLUSTERED = 1,
+    BOUNDARY_SUBDIVISION = 2
   };
 
   ///@{
-  /// PER_CELL (default, accurate) or CLUSTERED (fast: ClusterSize cells per hexahedron).
-  vtkSetClampMacro(Mode, int, PER_CELL, CLUSTERED);
+  /// PER_CELL (default, accurate), CLUSTERED (fast: ClusterSize cells per hexahedron) or
+  /// BOUNDARY_SUBDIVISION (the boundary's cross-sections, refined SubdivisionDepth times).
+  vtkSetClampMacro(Mode, int, PER_CELL, BOUNDARY_SUBDIVISION);
   vtkGetMacro(Mode, int);
+  void SetModeToPerCell() { this->SetMode(PER_CELL); }
+  void SetModeToClustered() { this->SetMode(CLUSTERED); }
+  void SetModeToBoundarySubdivision() { this->SetMode(BOUNDARY_SUBDIVISION); }
   vtkSetVector3Macro(ClusterSize, int);
   vtkGetVector3Macro(ClusterSize, int);
+  vtkSetClampMacro(SubdivisionDepth, int, 0, 8);
+  vtkGetMacro(SubdivisionDepth, int);
   ///@}
 
   ///@{
@@ -65,51 +79,85 @@ public:
   vtkGetMacro(SampleDistance, double);
   ///@}
 
-  /// The grid (vtkVolumeMapper's SetInputData rejects structured grids).
+  ///@{
+  /// Point array of the grid mapped through the colour transfer function (the magnitude of a
+  /// vector array) while the texture drives the opacity; nullptr (default): the texture does
+  /// both.
+  vtkSetStringMacro(ColorArrayName);
+  vtkGetStringMacro(ColorArrayName);
+  ///@}
+
+  ///@{
+  /// Animation: advance @p advection (GPU backend) by StepsPerFrame steps every Render and
+  /// draw its GPU texture (nullptr: off). The mapper gives the advection its render window.
+  void SetAnimation(vtkOpenGLTextureAdvection* advection);
+  vtkOpenGLTextureAdvection* GetAnimation();
+  vtkSetClampMacro(StepsPerFrame, int, 0, 10000);
+  vtkGetMacro(StepsPerFrame, int);
+  ///@}
+
+  /// The grid (vtkVolumeMapper's SetInputData rejects structured grids) or a multiblock.
   void SetInputData(vtkDataSet* input) override;
   void SetInputData(vtkImageData* input) override;
   void SetInputData(vtkRectilinearGrid* input) override;
+  void SetInputDataObject(vtkDataObject* input) { this->SetInputDataInternal(0, input); }
 
   /// The C-Space texture (port 1).
   void SetTextureConnection(vtkAlgorithmOutput* output) { this->SetInputConnection(1, output); }
-  void SetTextureData(vtkImageData* image);
+  void SetTextureData(vtkDataObject* texture);
+
+  /// Bounds of all blocks.
+  double* GetBounds() override;
+  void GetBounds(double bounds[6]) override { this->Superclass::GetBounds(bounds); }
 
   void Render(vtkRenderer* ren, vtkVolume* vol) override;
   void ReleaseGraphicsResources(vtkWindow* window) override;
 
-  /// Number of slice triangles drawn by the last Render().
+  ///@{
+  /// Blend the slices in floating point (RGBA32F, sharing the scene's depth buffer) and
+  /// composite them over the scene once (default on). Off, or where the scene's framebuffer
+  /// does not allow it (multisampled), the slices are blended into the scene directly, at its
+  /// 8-bit precision per slice.
+  vtkSetMacro(FloatingPointBlending, bool);
+  vtkGetMacro(FloatingPointBlending, bool);
+  vtkBooleanMacro(FloatingPointBlending, bool);
+  ///@}
+
+  ///@{
+  /// Statistics of the last Render(): slice triangles drawn, slice planes, blocks, and whether
+  /// the slices were blended in floating point.
   vtkGetMacro(LastTriangleCount, vtkIdType);
+  vtkGetMacro(LastPlaneCount, int);
+  vtkGetMacro(LastBlockCount, int);
+  vtkGetMacro(LastFloatingPointBlending, bool);
+  ///@}
 
 protected:
   vtkCurvilinearSliceMapper();
   ~vtkCurvilinearSliceMapper() override;
 
   int FillInputPortInformation(int port, vtkInformation* info) override;
-  bool UpdateTextures(vtkRenderer* ren, vtkVolume* vol);
+  bool BeginAccumulation(vtkOpenGLRenderWindow* renWin);
+  void EndAccumulation(vtkOpenGLRenderWindow* renWin);
 
   int Mode = PER_CELL;
   int ClusterSize[3] = { 2, 2, 2 };
+  int SubdivisionDepth = 2;
   double SampleDistance = 0.0;
+  char* ColorArrayName = nullptr;
+  int StepsPerFrame = 1;
   vtkIdType LastTriangleCount = 0;
-  double ScalarRange[2] = { 0, 1 };
-
-  vtkSmartPointer<vtkTextureObject> VolumeTexture;
-  vtkSmartPointer<vtkTextureObject> TransferTexture;
-  vtkSmartPointer<vtkOpenGLBufferObject> VBO;
-  vtkSmartPointer<vtkOpenGLVertexArrayObject> VAO;
-  vtkMTimeType TextureTime = 0;
-  vtkMTimeType TransferTime = 0;
-  std::vector<float> Vertices;
-  // Cached slicing input: the grid's points and hexahedra (per cell or clustered).
-  std::vector<double> GridPoints;
-  std::vector<curviflow::Hexahedron> Hexahedra;
-  vtkMTimeType HexahedraGridTime = 0;
-  int HexahedraMode = -1;
-  int HexahedraCluster[3] = { 0, 0, 0 };
+  int LastPlaneCount = 0;
+  int LastBlockCount = 0;
+  bool FloatingPointBlending = true;
+  bool LastFloatingPointBlending = false;
 
 private:
   vtkCurvilinearSliceMapper(const vtkCurvilinearSliceMapper&) = delete;
   void operator=(const vtkCurvilinearSliceMapper&) = delete;
+
+  struct vtkInternals;
+  std::unique_ptr<vtkInternals> Internals;
 };
 
 #endif

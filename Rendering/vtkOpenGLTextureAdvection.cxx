@@ -51,6 +51,45 @@ struct NoiseSource
 };
 }
 
+curviflow::AdvectionStepOptions vtkOpenGLTextureAdvection::StepOptions() const
+{
+  curviflow::AdvectionStepOptions o;
+  o.TimeStep = this->TimeStep;
+  o.Method = static_cast<curviflow::Integrator>(this->Integrator);
+  o.InflowValue = static_cast<float>(this->InflowValue);
+  o.Attenuation = static_cast<float>(this->Attenuation);
+  o.BlendWeight = static_cast<float>(this->NoiseBlend);
+  return o;
+}
+
+bool vtkOpenGLTextureAdvection::AdvanceOnGPU(int steps)
+{
+  if (this->GPUValueCount == 0 || this->Backend != GPU)
+  {
+    this->GPUError = "the last update did not run on the GPU";
+    return false;
+  }
+  NoiseSource source{ this, this->NumberOfSteps + this->AnimationSteps, this->GPUValueCount };
+  auto noise = [](int step, float* out, void* user)
+  {
+    auto* src = static_cast<NoiseSource*>(user);
+    src->Self->StepNoise(src->FirstStep + step, out, src->Count);
+  };
+  if (!this->Advector->Advance(
+        steps, this->StepOptions(), this->NoiseBlend > 0.0 ? +noise : nullptr, &source))
+  {
+    this->GPUError = this->Advector->GetLastError();
+    return false;
+  }
+  this->AnimationSteps += steps;
+  return true;
+}
+
+const char* vtkOpenGLTextureAdvection::GetGPUError() const
+{
+  return this->GPUError.c_str();
+}
+
 bool vtkOpenGLTextureAdvection::AdvectValues(const curviflow::AdvectionField& field,
   std::vector<float>& values, const std::vector<float>& injection)
 {
@@ -58,18 +97,15 @@ bool vtkOpenGLTextureAdvection::AdvectValues(const curviflow::AdvectionField& fi
   {
     return this->Superclass::AdvectValues(field, values, injection);
   }
+  this->GPUValueCount = 0;
+  this->AnimationSteps = 0;
   vtkGPUTextureAdvector* gpu = this->Advector;
   gpu->SetHardwareInterpolation(this->HardwareInterpolation);
   gpu->SetTexturePrecision(this->TexturePrecision);
   bool ok = gpu->Initialize() && gpu->SetField(field) &&
     gpu->SetValues(values.data(), static_cast<float>(this->InflowValue)) &&
     gpu->SetInjection(injection.empty() ? nullptr : injection.data());
-  curviflow::AdvectionStepOptions o;
-  o.TimeStep = this->TimeStep;
-  o.Method = static_cast<curviflow::Integrator>(this->Integrator);
-  o.InflowValue = static_cast<float>(this->InflowValue);
-  o.Attenuation = static_cast<float>(this->Attenuation);
-  o.BlendWeight = static_cast<float>(this->NoiseBlend);
+  const curviflow::AdvectionStepOptions o = this->StepOptions();
   // Advance in chunks so that the progress bar moves.
   NoiseSource source{ this, 0, static_cast<vtkIdType>(values.size()) };
   auto noise = [](int step, float* out, void* user)
@@ -96,6 +132,7 @@ bool vtkOpenGLTextureAdvection::AdvectValues(const curviflow::AdvectionField& fi
   }
   values.swap(result);
   this->LastBackend = "GPU";
+  this->GPUValueCount = static_cast<vtkIdType>(values.size());
   return true;
 }
 

@@ -17,6 +17,12 @@
 #include "vtkSmartPointer.h"          // for member
 #include "vtkTextureAdvection.h"
 
+#include <string> // for the error message
+
+namespace curviflow
+{
+struct AdvectionStepOptions;
+}
 class vtkGPUTextureAdvector;
 class vtkRenderWindow;
 class vtkWindow;
@@ -57,6 +63,18 @@ public:
   /// The GPU advector (its textures stay on the GPU after an update with the GPU backend).
   vtkGPUTextureAdvector* GetAdvector();
 
+  /**
+   * Continue the last update's GPU run by @p steps more steps with the current settings,
+   * leaving the result on the GPU (GetAdvector()->GetCurrentTexture()): the animation of
+   * vtkCurvilinearSliceMapper. Noise steps continue the sequence. False (see GetGPUError())
+   * when the last update did not run on the GPU.
+   */
+  bool AdvanceOnGPU(int steps);
+  /// Steps advanced by AdvanceOnGPU since the last update.
+  vtkGetMacro(AnimationSteps, int);
+  /// Why the last GPU call failed.
+  const char* GetGPUError() const;
+
   /// Release the GPU textures, framebuffer and shader.
   void ReleaseGraphicsResources(vtkWindow* window);
 
@@ -64,11 +82,15 @@ protected:
   vtkOpenGLTextureAdvection();
   ~vtkOpenGLTextureAdvection() override;
 
+  curviflow::AdvectionStepOptions StepOptions() const;
   bool AdvectValues(const curviflow::AdvectionField& field, std::vector<float>& values,
     const std::vector<float>& injection) override;
 
   int Backend = GPU;
   bool HardwareInterpolation = false;
+  int AnimationSteps = 0;
+  std::string GPUError;
+  vtkIdType GPUValueCount = 0; ///< texels of the last GPU run (0: it did not run on the GPU)
   vtkSmartPointer<vtkGPUTextureAdvector> Advector;
 
 private:

@@ -2,16 +2,45 @@
 // Classify the C-Space texture through the transfer functions; premultiplied alpha, opacity
 // corrected for the slice spacing; blended back to front with (ONE, ONE_MINUS_SRC_ALPHA).
 in vec3 tc;
+in vec3 cc;
+in vec3 positionMC;
 uniform sampler3D volumeTex;
-uniform sampler2D transferTex; // 256 x 1 RGBA: colour and scalar opacity over scalarRange
+uniform sampler3D colorTex;    // the colour array's node values (colorByArray)
+uniform sampler2D transferTex; // 256 x 1: rgb = colour over colorRange, a = opacity over scalarRange
 uniform vec2 scalarRange;
+uniform vec2 colorRange;
+uniform int colorByArray;
 uniform float opacityExponent; // sample distance / scalar-opacity unit distance
+uniform float croppingPlanes[6];
+uniform int croppingFlags; // bit r: region r = ix + 3 iy + 9 iz is kept
 //VTK::Output::Dec
+
+vec4 lookup(float v, vec2 range)
+{
+  float u = clamp((v - range.x) / max(range.y - range.x, 1e-30), 0.0, 1.0);
+  return texture(transferTex, vec2(u * (255.0 / 256.0) + 0.5 / 256.0, 0.5));
+}
+
+int region(float x, float lo, float hi)
+{
+  return x < lo ? 0 : (x < hi ? 1 : 2);
+}
+
 void main()
 {
+  int r = region(positionMC.x, croppingPlanes[0], croppingPlanes[1]) +
+    3 * region(positionMC.y, croppingPlanes[2], croppingPlanes[3]) +
+    9 * region(positionMC.z, croppingPlanes[4], croppingPlanes[5]);
+  if ((croppingFlags & (1 << r)) == 0)
+  {
+    discard;
+  }
   float v = texture(volumeTex, tc).r;
-  float u = clamp((v - scalarRange.x) / max(scalarRange.y - scalarRange.x, 1e-30), 0.0, 1.0);
-  vec4 c = texture(transferTex, vec2(u * (255.0 / 256.0) + 0.5 / 256.0, 0.5));
+  vec4 c = lookup(v, scalarRange);
+  if (colorByArray != 0)
+  {
+    c.rgb = lookup(texture(colorTex, cc).r, colorRange).rgb;
+  }
   float a = 1.0 - pow(1.0 - clamp(c.a, 0.0, 1.0), opacityExponent);
   gl_FragData[0] = vec4(c.rgb * a, a);
 }

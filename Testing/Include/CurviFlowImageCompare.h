@@ -15,11 +15,13 @@
 #include "vtkUnsignedCharArray.h"
 #include "vtkWindowToImageFilter.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <cstring>
 #include <iostream>
 #include <string>
+#include <vector>
 
 namespace cftest
 {
@@ -89,6 +91,47 @@ inline int CompareWithBaseline(
     return EXIT_FAILURE;
   }
   return EXIT_SUCCESS;
+}
+
+/// The render window's back buffer as RGB bytes, row 0 at the bottom.
+inline std::vector<unsigned char> Capture(vtkRenderWindow* win)
+{
+  const int* size = win->GetSize();
+  std::vector<unsigned char> rgb(std::size_t(size[0]) * size[1] * 3);
+  unsigned char* p = win->GetPixelData(0, 0, size[0] - 1, size[1] - 1, 0);
+  std::copy(p, p + rgb.size(), rgb.begin());
+  delete[] p;
+  return rgb;
+}
+
+/// Mean and maximum absolute difference per channel of two captures of the same size.
+inline void Difference(
+  const std::vector<unsigned char>& a, const std::vector<unsigned char>& b, double& mean, int& max)
+{
+  mean = 0.0;
+  max = 0;
+  for (std::size_t i = 0; i < a.size() && i < b.size(); ++i)
+  {
+    const int d = std::abs(int(a[i]) - int(b[i]));
+    mean += d;
+    max = std::max(max, d);
+  }
+  mean /= std::max<std::size_t>(a.size(), 1);
+  if (a.size() != b.size())
+  {
+    max = 256;
+  }
+}
+
+/// Pixels whose channels are not all below @p level (not background black).
+inline long Covered(const std::vector<unsigned char>& a, int level = 2)
+{
+  long n = 0;
+  for (std::size_t i = 0; i + 2 < a.size(); i += 3)
+  {
+    n += (a[i] >= level || a[i + 1] >= level || a[i + 2] >= level) ? 1 : 0;
+  }
+  return n;
 }
 }
 

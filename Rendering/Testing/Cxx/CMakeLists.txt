@@ -1,9 +1,13 @@
 vtk_add_test_cxx(CurviFlowRenderingCxxTests tests
   NO_DATA NO_VALID NO_OUTPUT
+  TestBoundarySlice.cxx
   TestGPUContext.cxx
   TestGPUTextureAdvection.cxx
   TestSliceGeometry.cxx
-  TestSliceMapperBadInput.cxx)
+  TestSliceMapperAnimation.cxx
+  TestSliceMapperBadInput.cxx
+  TestSliceMapperMultiBlock.cxx
+  TestSliceMapperOptions.cxx)
 vtk_test_cxx_executable(CurviFlowRenderingCxxTests tests
   RENDERING_FACTORY DISABLE_FLOATING_POINT_EXCEPTIONS)
 target_include_directories(CurviFlowRenderingCxxTests PRIVATE "${PROJECT_SOURCE_DIR}/Testing/Include")

@@ -205,6 +205,39 @@ int TestSliceGeometry(int, char*[])
     CF_CHECK(std::abs(clustered - 2.0 * (4.0 - 0.25)) < 1e-9); // 4 chords of 90 deg: squares
   }
 
+  // The sweep (edge set-up shared by the planes of a depth interval, parallel over chunks of
+  // hexahedra) equals slicing every hexahedron by every plane one at a time: same triangle
+  // count and area per plane, on a curved grid with planes through nodes included.
+  {
+    SyntheticParameters p;
+    p.Case = SyntheticCase::Cylinder;
+    p.Dims[0] = 9;
+    p.Dims[1] = 41;
+    p.Dims[2] = 7;
+    SyntheticGridData data = GenerateSyntheticGrid(p);
+    StructuredGrid g = Wrap(data);
+    const std::vector<Hexahedron> hexes = GridHexahedra(g, one);
+    const glm::dvec3 n = glm::normalize(glm::dvec3(0.3, -0.5, 0.8));
+    double lo, hi;
+    DepthRange(g, n, lo, hi);
+    std::vector<double> d;
+    for (int k = 0; k < 97; ++k)
+      d.push_back(hi - (k + 0.5) * (hi - lo) / 97);
+    d.push_back(glm::dot(n, g.Point(g.NodeIndex(4, 20, 3)))); // exactly through a node
+    std::vector<SliceTriangles> swept;
+    SliceHexahedra(hexes, n, d, swept);
+    for (std::size_t k = 0; k < d.size(); ++k)
+    {
+      SliceTriangles direct;
+      for (const Hexahedron& h : hexes)
+        SliceHexahedron(h, n, d[k], direct);
+      CF_CHECK_MSG(direct.NumberOfTriangles() == swept[k].NumberOfTriangles(),
+        "plane " << k << ": " << direct.NumberOfTriangles() << " vs "
+                 << swept[k].NumberOfTriangles());
+      CF_CHECK(std::abs(SliceArea(direct) - SliceArea(swept[k])) <= 1e-12 * SliceArea(direct));
+    }
+  }
+
   // Folded and degenerate cells: finite geometry, no crash.
   {
     SyntheticParameters p;

@@ -1,0 +1,1051 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "BoundarySliceKernel.h"
+
+#include "vtkCellArray.h"
+#include "vtkContourTriangulator.h"
+#include "vtkNew.h"
+#include "vtkPoints.h"
+#include "vtkPolyData.h"
+#include "vtkSMPTools.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdlib>
+#include <limits>
+#include <tuple>
+#include <unordered_map>
+
+namespace curviflow
+{
+
+namespace
+{
+/// Name of an edge (a < b) or of a vertex (a == b).
+inline std::uint64_t Key(std::uint32_t a, std::uint32_t b)
+{
+  if (b < a)
+  {
+    std::swap(a, b);
+  }
+  return (std::uint64_t(a) << 32) | b;
+}
+
+/// Union-find with the smallest index as the representative.
+struct DisjointSets
+{
+  std::vector<std::uint32_t> Parent;
+  explicit DisjointSets(std::size_t n)
+    : Parent(n)
+  {
+    for (std::size_t i = 0; i < n; ++i)
+    {
+      this->Parent[i] = std::uint32_t(i);
+    }
+  }
+  std::uint32_t Find(std::uint32_t i)
+  {
+    while (this->Parent[i] != i)
+    {
+      this->Parent[i] = this->Parent[this->Parent[i]];
+      i = this->Parent[i];
+    }
+    return i;
+  }
+  void Join(std::uint32_t a, std::uint32_t b)
+  {
+    a = this->Find(a);
+    b = this->Find(b);
+    if (a != b)
+    {
+      this->Parent[std::max(a, b)] = std::min(a, b);
+    }
+  }
+};
+
+/**
+ * Newton iteration for the trilinear map of a cell with corners c from the start value in
+ * @p r: true when |x(r) - x| <= 1e-12 times the cell diameter (r may lie outside the unit cube).
+ * Stops early on a singular Jacobian or an iterate far from the cell.
+ */
+bool CellNewton(const glm::dvec3 c[8], const glm::dvec3& x, glm::dvec3& r)
+{
+  double diameter = 0.0;
+  for (int b = 0; b < 4; ++b)
+  {
+    diameter = std::max(diameter, glm::length(c[b] - c[7 - b]));
+  }
+  if (!(diameter > 0.0))
+  {
+    return false;
+  }
+  for (int it = 0; it < 12; ++it)
+  {
+    const glm::dvec3 f = TrilinearPoint(c, r) - x;
+    if (glm::length(f) <= 1e-12 * diameter)
+    {
+      return true;
+    }
+    glm::dmat3 m(0.0);
+    for (int b = 0; b < 8; ++b)
+    {
+      const double wx = (b & 1) ? r.x : 1.0 - r.x, sx = (b & 1) ? 1.0 : -1.0;
+      const double wy = (b & 2) ? r.y : 1.0 - r.y, sy = (b & 2) ? 1.0 : -1.0;
+      const double wz = (b & 4) ? r.z : 1.0 - r.z, sz = (b & 4) ? 1.0 : -1.0;
+      m[0] += sx * wy * wz * c[b];
+      m[1] += wx * sy * wz * c[b];
+      m[2] += wx * wy * sz * c[b];
+    }
+    const double det = glm::determinant(m);
+    const double scale = glm::length(m[0]) * glm::length(m[1]) * glm::length(m[2]);
+    if (!(std::abs(det) > 1e-12 * scale))
+    {
+      return false;
+    }
+    r -= glm::inverse(m) * f;
+    if (!(glm::all(glm::lessThan(glm::abs(r - 0.5), glm::dvec3(8.0)))))
+    {
+      return false;
+    }
+  }
+  return false;
+}
+
+/// Parity of the permutation that sorts (a, b, c) (all distinct): true for an even one.
+bool EvenOrder(std::uint32_t a, std::uint32_t b, std::uint32_t c)
+{
+  return (a < b && b < c) || (b < c && c < a) || (c < a && a < b);
+}
+}
+
+/// Per-plane work: contour points (x and xi) and the closed loops through them.
+struct BoundarySlicer::Contour
+{
+  std::vector<glm::dvec3> X, Xi;
+  std::vector<std::vector<int>> Loops;
+  int Dropped = 0;
+};
+
+glm::dvec3 BoundarySlicer::Unwrap(glm::dvec3 v, const glm::dvec3& ref) const
+{
+  for (int a = 0; a < 3; ++a)
+  {
+    const double p = this->Period[a];
+    if (p > 0.0)
+    {
+      v[a] += p * std::round((ref[a] - v[a]) / p);
+    }
+  }
+  return v;
+}
+
+bool BoundarySlicer::Build(const StructuredGrid& grid)
+{
+  *this = BoundarySlicer();
+  if (!grid.Points || grid.Dims[0] < 2 || grid.Dims[1] < 2 || grid.Dims[2] < 2)
+  {
+    return false;
+  }
+  StructuredCellLocator locator;
+  if (!locator.Build(grid))
+  {
+    return false;
+  }
+  const int* dims = grid.Dims;
+  double period[3];
+  for (int a = 0; a < 3; ++a)
+  {
+    period[a] = (grid.Periodic[a] && dims[a] >= 3) ? double(dims[a] - 1) : 0.0;
+  }
+
+  // Boundary nodes (the seam plane of a periodic axis is plane 0) and face quads, corners in
+  // outward order with the diagonal from corner 0 (lowest i,j,k) to corner 2 (highest).
+  struct Quad
+  {
+    std::uint32_t V[4];
+    glm::dvec3 Xi[4];
+  };
+  std::unordered_map<std::int64_t, std::uint32_t> vertexOfNode;
+  std::vector<glm::dvec3> vx;
+  std::vector<Quad> quads;
+  auto vertex = [&](const int idx[3])
+  {
+    int c[3] = { idx[0], idx[1], idx[2] };
+    for (int a = 0; a < 3; ++a)
+    {
+      if (period[a] > 0.0 && c[a] == dims[a] - 1)
+      {
+        c[a] = 0;
+      }
+    }
+    const std::int64_t node = grid.NodeIndex(c[0], c[1], c[2]);
+    auto it = vertexOfNode.emplace(node, std::uint32_t(vx.size()));
+    if (it.second)
+    {
+      vx.push_back(grid.Point(node));
+    }
+    return it.first->second;
+  };
+  for (int a = 0; a < 3; ++a)
+  {
+    if (period[a] > 0.0)
+    {
+      continue;
+    }
+    const int b = (a + 1) % 3, c = (a + 2) % 3;
+    const int du[4] = { 0, 1, 1, 0 }, dv[4] = { 0, 0, 1, 1 };
+    for (int side = 0; side < 2; ++side)
+    {
+      for (int v = 0; v + 1 < dims[c]; ++v)
+      {
+        for (int u = 0; u + 1 < dims[b]; ++u)
+        {
+          Quad q;
+          for (int corner = 0; corner < 4; ++corner)
+          {
+            int idx[3];
+            idx[a] = side ? dims[a] - 1 : 0;
+            idx[b] = u + du[corner];
+            idx[c] = v + dv[corner];
+            q.V[corner] = vertex(idx);
+            q.Xi[corner] = glm::dvec3(idx[0], idx[1], idx[2]);
+          }
+          // (e_b, e_c) turns about +e_a: reverse on the low side so that faces point outward.
+          if (side == 0)
+          {
+            std::swap(q.V[1], q.V[3]);
+            std::swap(q.Xi[1], q.Xi[3]);
+          }
+          quads.push_back(q);
+        }
+      }
+    }
+  }
+
+  // Merge coincident vertices: quantise to cells of the tolerance, compare within 27 cells.
+  glm::dvec3 lo(std::numeric_limits<double>::max()), hi(-std::numeric_limits<double>::max());
+  for (const glm::dvec3& p : vx)
+  {
+    lo = glm::min(lo, p);
+    hi = glm::max(hi, p);
+  }
+  const double tol = vx.empty() ? 0.0 : 1e-10 * glm::length(hi - lo);
+  const double cell = tol > 0.0 ? tol : 1.0;
+  using Cell = std::tuple<long long, long long, long long>;
+  auto cellOf = [&](const glm::dvec3& p)
+  {
+    return Cell(std::llround(std::floor((p.x - lo.x) / cell)),
+      std::llround(std::floor((p.y - lo.y) / cell)), std::llround(std::floor((p.z - lo.z) / cell)));
+  };
+  std::vector<std::pair<Cell, std::uint32_t>> cells(vx.size());
+  for (std::size_t i = 0; i < vx.size(); ++i)
+  {
+    cells[i] = { cellOf(vx[i]), std::uint32_t(i) };
+  }
+  std::sort(cells.begin(), cells.end());
+  DisjointSets sets(vx.size());
+  for (std::size_t i = 0; i < vx.size(); ++i)
+  {
+    const Cell c = cellOf(vx[i]);
+    for (int dz = -1; dz <= 1; ++dz)
+      for (int dy = -1; dy <= 1; ++dy)
+        for (int dx = -1; dx <= 1; ++dx)
+        {
+          const Cell nc(std::get<0>(c) + dx, std::get<1>(c) + dy, std::get<2>(c) + dz);
+          auto it =
+            std::lower_bound(cells.begin(), cells.end(), std::make_pair(nc, std::uint32_t(0)));
+          for (; it != cells.end() && it->first == nc; ++it)
+          {
+            if (it->second != i && glm::length(vx[it->second] - vx[i]) <= tol)
+            {
+              sets.Join(std::uint32_t(i), it->second);
+            }
+          }
+        }
+  }
+  std::vector<std::uint32_t> merged(vx.size());
+  for (std::size_t i = 0; i < vx.size(); ++i)
+  {
+    const std::uint32_t root = sets.Find(std::uint32_t(i));
+    if (root == i)
+    {
+      merged[i] = std::uint32_t(this->VX.size());
+      this->VX.push_back(vx[i]);
+    }
+    else
+    {
+      merged[i] = merged[root]; // root < i: already numbered
+    }
+  }
+  for (Quad& q : quads)
+  {
+    for (std::uint32_t& v : q.V)
+    {
+      v = merged[v];
+    }
+  }
+
+  // Coincident quads (same 4 distinct vertices, e.g. both sides of a cut) cancel in pairs: their
+  // diagonals differ, so their triangles would not.
+  std::vector<char> keepQuad(quads.size(), 1);
+  {
+    std::vector<std::pair<std::array<std::uint32_t, 4>, std::size_t>> keys;
+    for (std::size_t i = 0; i < quads.size(); ++i)
+    {
+      std::array<std::uint32_t, 4> k = { quads[i].V[0], quads[i].V[1], quads[i].V[2],
+        quads[i].V[3] };
+      std::sort(k.begin(), k.end());
+      if (k[0] != k[1] && k[1] != k[2] && k[2] != k[3])
+      {
+        keys.emplace_back(k, i);
+      }
+    }
+    std::sort(keys.begin(), keys.end());
+    for (std::size_t s = 0; s < keys.size();)
+    {
+      std::size_t e = s;
+      while (e < keys.size() && keys[e].first == keys[s].first)
+      {
+        ++e;
+      }
+      for (std::size_t r = s; r + 1 < e; r += 2)
+      {
+        keepQuad[keys[r].second] = keepQuad[keys[r + 1].second] = 0;
+      }
+      s = e;
+    }
+  }
+
+  // Triangles; collapsed ones (a repeated vertex) are dropped.
+  std::vector<BoundaryTriangle> tris;
+  for (std::size_t i = 0; i < quads.size(); ++i)
+  {
+    if (!keepQuad[i])
+    {
+      continue;
+    }
+    const Quad& q = quads[i];
+    const int split[2][3] = { { 0, 1, 2 }, { 0, 2, 3 } };
+    for (const auto& s : split)
+    {
+      BoundaryTriangle t;
+      for (int v = 0; v < 3; ++v)
+      {
+        t.V[v] = q.V[s[v]];
+        t.Xi[v] = q.Xi[s[v]];
+      }
+      if (t.V[0] != t.V[1] && t.V[1] != t.V[2] && t.V[2] != t.V[0])
+      {
+        tris.push_back(t);
+      }
+    }
+  }
+  // Coincident triangles of opposite orientation cancel in pairs.
+  std::vector<char> keep(tris.size(), 1);
+  {
+    std::vector<std::tuple<std::array<std::uint32_t, 3>, bool, std::size_t>> keys(tris.size());
+    for (std::size_t i = 0; i < tris.size(); ++i)
+    {
+      std::array<std::uint32_t, 3> k = { tris[i].V[0], tris[i].V[1], tris[i].V[2] };
+      std::sort(k.begin(), k.end());
+      keys[i] = std::make_tuple(k, EvenOrder(tris[i].V[0], tris[i].V[1], tris[i].V[2]), i);
+    }
+    std::sort(keys.begin(), keys.end());
+    for (std::size_t s = 0; s < keys.size();)
+    {
+      std::size_t e = s, mid = s;
+      while (e < keys.size() && std::get<0>(keys[e]) == std::get<0>(keys[s]))
+      {
+        mid += !std::get<1>(keys[e]); // odd ones sort first
+        ++e;
+      }
+      const std::size_t pairs = std::min(mid - s, e - mid);
+      for (std::size_t r = 0; r < pairs; ++r)
+      {
+        keep[std::get<2>(keys[s + r])] = keep[std::get<2>(keys[mid + r])] = 0;
+      }
+      s = e;
+    }
+  }
+  for (std::size_t i = 0; i < tris.size(); ++i)
+  {
+    if (keep[i])
+    {
+      this->Tris.push_back(tris[i]);
+    }
+  }
+
+  // Edges not shared by exactly one pair of opposite half-edges.
+  {
+    std::vector<std::pair<std::uint64_t, int>> half;
+    half.reserve(3 * this->Tris.size());
+    for (const BoundaryTriangle& t : this->Tris)
+    {
+      for (int e = 0; e < 3; ++e)
+      {
+        const std::uint32_t a = t.V[e], b = t.V[(e + 1) % 3];
+        half.emplace_back(Key(a, b), a < b ? 1 : -1);
+      }
+    }
+    std::sort(half.begin(), half.end());
+    for (std::size_t s = 0; s < half.size();)
+    {
+      std::size_t e = s;
+      int up = 0, down = 0;
+      while (e < half.size() && half[e].first == half[s].first)
+      {
+        (half[e].second > 0 ? up : down)++;
+        ++e;
+      }
+      this->OpenEdges += !(up == 1 && down == 1);
+      s = e;
+    }
+  }
+
+  this->Grid = grid;
+  this->Locator = locator;
+  for (int a = 0; a < 3; ++a)
+  {
+    this->Period[a] = period[a];
+  }
+  this->Built = true;
+  return true;
+}
+
+void BoundarySlicer::Depths(const glm::dvec3& n, std::vector<double>& g) const
+{
+  g.resize(this->VX.size());
+  for (std::size_t v = 0; v < this->VX.size(); ++v)
+  {
+    g[v] = glm::dot(n, this->VX[v]);
+  }
+}
+
+void BoundarySlicer::BuildContour(double d, const std::vector<double>& g,
+  const std::uint32_t* candidates, std::size_t count, Contour& c) const
+{
+  c.X.clear();
+  c.Xi.clear();
+  c.Loops.clear();
+  c.Dropped = 0;
+  std::unordered_map<std::uint64_t, int> pointOf;
+  pointOf.reserve(2 * std::min<std::size_t>(count, 1 << 16));
+  std::vector<std::pair<int, int>> segments;
+
+  // The point where the plane crosses edge (p, q) of triangle t (f[p] and f[q] of opposite
+  // signs under f >= 0): the vertex itself when it lies on the plane, else the edge point,
+  // interpolated from the lower vertex id so that it does not depend on the triangle.
+  auto cut = [&](const BoundaryTriangle& t, int p, int q, const double f[3])
+  {
+    std::uint64_t key;
+    int on = -1;
+    if (f[p] == 0.0)
+    {
+      on = p;
+    }
+    else if (f[q] == 0.0)
+    {
+      on = q;
+    }
+    key = on >= 0 ? Key(t.V[on], t.V[on]) : Key(t.V[p], t.V[q]);
+    auto it = pointOf.emplace(key, int(c.X.size()));
+    if (it.second)
+    {
+      if (on >= 0)
+      {
+        c.X.push_back(this->VX[t.V[on]]);
+        c.Xi.push_back(t.Xi[on]);
+      }
+      else
+      {
+        if (t.V[q] < t.V[p])
+        {
+          std::swap(p, q);
+        }
+        const double s = f[p] / (f[p] - f[q]);
+        const glm::dvec3& x0 = this->VX[t.V[p]];
+        const glm::dvec3& x1 = this->VX[t.V[q]];
+        const glm::dvec3 xi1 = this->Unwrap(t.Xi[q], t.Xi[p]);
+        c.X.push_back(x0 + s * (x1 - x0));
+        c.Xi.push_back(t.Xi[p] + s * (xi1 - t.Xi[p]));
+      }
+    }
+    return it.first->second;
+  };
+
+  for (std::size_t m = 0; m < count; ++m)
+  {
+    const BoundaryTriangle& t = this->Tris[candidates ? candidates[m] : m];
+    double f[3];
+    bool pos[3];
+    for (int v = 0; v < 3; ++v)
+    {
+      f[v] = g[t.V[v]] - d;
+      pos[v] = f[v] >= 0.0;
+    }
+    if (pos[0] == pos[1] && pos[1] == pos[2])
+    {
+      continue;
+    }
+    // Along the triangle's orientation the plane is entered on the -/+ edge and left on the
+    // +/- edge; the neighbour across an edge sees it reversed, so segments chain head to tail.
+    int entry = 0, exit = 0;
+    for (int e = 0; e < 3; ++e)
+    {
+      const int q = (e + 1) % 3;
+      if (!pos[e] && pos[q])
+      {
+        entry = e;
+      }
+      else if (pos[e] && !pos[q])
+      {
+        exit = e;
+      }
+    }
+    const int a = cut(t, entry, (entry + 1) % 3, f);
+    const int b = cut(t, exit, (exit + 1) % 3, f);
+    if (a != b)
+    {
+      segments.emplace_back(a, b);
+    }
+  }
+  if (segments.empty())
+  {
+    return;
+  }
+
+  // Chain the segments. Chains are started at points with more outgoing than incoming
+  // segments first (the heads of open chains: dropped, one count each), then anywhere.
+  const std::size_t np = c.X.size();
+  std::vector<int> offset(np + 1, 0), in(np, 0), next(segments.size());
+  for (const auto& s : segments)
+  {
+    ++offset[s.first + 1];
+    ++in[s.second];
+  }
+  for (std::size_t p = 0; p < np; ++p)
+  {
+    offset[p + 1] += offset[p];
+  }
+  {
+    std::vector<int> fill(offset.begin(), offset.end() - 1);
+    for (std::size_t s = 0; s < segments.size(); ++s)
+    {
+      next[fill[segments[s].first]++] = int(s);
+    }
+  }
+  std::vector<int> cursor(offset.begin(), offset.end() - 1); // first unused outgoing segment
+  std::vector<char> used(segments.size(), 0);
+  auto takeFrom = [&](int p) -> int
+  {
+    while (cursor[p] < offset[p + 1])
+    {
+      const int s = next[cursor[p]++];
+      if (!used[s])
+      {
+        used[s] = 1;
+        return s;
+      }
+    }
+    return -1;
+  };
+  auto walk = [&](int s0)
+  {
+    used[s0] = 1;
+    std::vector<int> loop = { segments[s0].first };
+    const int start = segments[s0].first;
+    int p = segments[s0].second;
+    while (p != start)
+    {
+      loop.push_back(p);
+      const int s = takeFrom(p);
+      if (s < 0)
+      {
+        ++c.Dropped;
+        return;
+      }
+      p = segments[s].second;
+    }
+    if (loop.size() >= 3)
+    {
+      c.Loops.push_back(std::move(loop));
+    }
+  };
+  for (std::size_t p = 0; p < np; ++p)
+  {
+    for (int surplus = offset[p + 1] - offset[p] - in[p]; surplus > 0; --surplus)
+    {
+      const int s = takeFrom(int(p));
+      if (s < 0)
+      {
+        break;
+      }
+      walk(s);
+    }
+  }
+  for (std::size_t s = 0; s < segments.size(); ++s)
+  {
+    if (!used[s])
+    {
+      walk(int(s));
+    }
+  }
+}
+
+bool BoundarySlicer::LocateNear(const glm::dvec3& x, const glm::dvec3& guess, glm::dvec3& xi) const
+{
+  const StructuredGrid& g = this->Grid;
+  int c[3];
+  glm::dvec3 start; // the guess within its cell
+  for (int a = 0; a < 3; ++a)
+  {
+    double v = guess[a];
+    if (this->Period[a] > 0.0)
+    {
+      v -= this->Period[a] * std::floor(v / this->Period[a]);
+    }
+    c[a] = std::isfinite(v) ? std::max(0, std::min(g.Dims[a] - 2, int(std::floor(v)))) : 0;
+    start[a] = std::isfinite(v) ? std::max(0.0, std::min(1.0, v - c[a])) : 0.5;
+  }
+  // Walk from the guessed cell: a few Newton steps per cell, then on to the cell the iterate
+  // points at (up to 4 cells per axis and step when Newton converged outside, else one).
+  const double e = 1e-6;
+  std::int64_t visited[24];
+  for (int step = 0; step < 24; ++step)
+  {
+    const std::int64_t id = g.NodeIndex(c[0], c[1], c[2]);
+    if (std::find(visited, visited + step, id) != visited + step)
+    {
+      break; // a cycle (folded cells)
+    }
+    visited[step] = id;
+    glm::dvec3 corners[8];
+    for (int b = 0; b < 8; ++b)
+    {
+      corners[b] =
+        g.Point(g.NodeIndex(c[0] + (b & 1), c[1] + ((b >> 1) & 1), c[2] + ((b >> 2) & 1)));
+    }
+    // Start from the guess in the first cell, from the centre in the others.
+    glm::dvec3 r = step == 0 ? start : glm::dvec3(0.5);
+    const bool converged = CellNewton(corners, x, r);
+    const glm::dvec3 inside = glm::clamp(r, glm::dvec3(0.0), glm::dvec3(1.0));
+    if (converged && glm::all(glm::lessThanEqual(glm::abs(r - inside), glm::dvec3(e))))
+    {
+      xi = this->Unwrap(glm::dvec3(c[0], c[1], c[2]) + inside, guess);
+      return true;
+    }
+    bool moved = false, blocked = false;
+    for (int a = 0; a < 3; ++a)
+    {
+      int delta = 0;
+      if (r[a] < -e)
+      {
+        delta = std::max(-4, int(std::floor(r[a])));
+      }
+      else if (r[a] > 1.0 + e)
+      {
+        delta = std::min(4, int(std::floor(r[a])));
+      }
+      if (!converged)
+      {
+        delta = std::max(-1, std::min(1, delta));
+      }
+      if (delta == 0)
+      {
+        continue;
+      }
+      int t = c[a] + delta;
+      if (this->Period[a] > 0.0)
+      {
+        const int cellsA = g.Dims[a] - 1;
+        t = ((t % cellsA) + cellsA) % cellsA;
+      }
+      t = std::max(0, std::min(g.Dims[a] - 2, t));
+      if (t == c[a])
+      {
+        blocked = true;
+        continue;
+      }
+      c[a] = t;
+      moved = true;
+    }
+    if (!moved)
+    {
+      // Converged just outside a boundary face of the grid (a curved boundary face bulges
+      // between its chords, round-off): its projection onto the face; farther out: outside.
+      if (converged && blocked)
+      {
+        if (glm::all(glm::lessThanEqual(glm::abs(r - inside), glm::dvec3(0.1))))
+        {
+          xi = this->Unwrap(glm::dvec3(c[0], c[1], c[2]) + inside, guess);
+          return true;
+        }
+        return false;
+      }
+      break;
+    }
+  }
+  if (this->Locator.Locate(x, xi))
+  {
+    xi = this->Unwrap(xi, guess);
+    return true;
+  }
+  return false;
+}
+
+void BoundarySlicer::SplitEdge(const glm::dvec3& x0, const glm::dvec3& x1, const glm::dvec3& xi0,
+  const glm::dvec3& xi1, glm::dvec3& x, glm::dvec3& xi) const
+{
+  x = 0.5 * (x0 + x1);
+  const glm::dvec3 guess = 0.5 * (xi0 + xi1);
+  if (!this->LocateNear(x, guess, xi))
+  {
+    xi = guess;
+    return;
+  }
+  // Regula falsi on f(s) = |xi(s) - xi0| - |xi1 - xi(s)|, f(0) = -len, f(1) = len.
+  const double len = glm::length(xi1 - xi0);
+  double s = 0.5, sl = 0.0, sh = 1.0, fl = -len, fh = len;
+  for (int it = 0; it < 3; ++it)
+  {
+    const double f = glm::length(xi - xi0) - glm::length(xi1 - xi);
+    if (!(std::abs(f) > 0.05 * len))
+    {
+      break;
+    }
+    if (f < 0.0)
+    {
+      sl = s;
+      fl = f;
+    }
+    else
+    {
+      sh = s;
+      fh = f;
+    }
+    const double sn = std::max(0.1, std::min(0.9, sl - fl * (sh - sl) / (fh - fl)));
+    glm::dvec3 xn = x0 + sn * (x1 - x0), xin;
+    if (!(sn != s) || !this->LocateNear(xn, xi0 + sn * (xi1 - xi0), xin))
+    {
+      break;
+    }
+    s = sn;
+    x = xn;
+    xi = xin;
+  }
+}
+
+void BoundarySlicer::SliceWith(const glm::dvec3& n, double d, int depth,
+  const std::vector<double>& g, const std::uint32_t* candidates, std::size_t count,
+  SliceTriangles& out) const
+{
+  Contour c;
+  this->BuildContour(d, g, candidates, count, c);
+  this->Dropped.Value += c.Dropped;
+  if (c.Loops.empty())
+  {
+    return;
+  }
+  const double len = glm::length(n);
+  if (!(len > 0.0) || !std::isfinite(len))
+  {
+    return;
+  }
+  const glm::dvec3 nu = n / len;
+
+  // Orient the loops so that the enclosed area is positive about n.
+  double area = 0.0;
+  for (const auto& loop : c.Loops)
+  {
+    const glm::dvec3& o = c.X[loop[0]];
+    for (std::size_t k = 1; k + 1 < loop.size(); ++k)
+    {
+      area += glm::dot(nu, glm::cross(c.X[loop[k]] - o, c.X[loop[k + 1]] - o));
+    }
+  }
+  const bool flip = area < 0.0;
+
+  // Fill with holes.
+  vtkNew<vtkPoints> points;
+  points->SetDataTypeToDouble();
+  points->SetNumberOfPoints(vtkIdType(c.X.size()));
+  for (std::size_t p = 0; p < c.X.size(); ++p)
+  {
+    points->SetPoint(vtkIdType(p), c.X[p].x, c.X[p].y, c.X[p].z);
+  }
+  vtkNew<vtkCellArray> lines;
+  std::vector<vtkIdType> ids;
+  for (const auto& loop : c.Loops)
+  {
+    ids.assign(loop.begin(), loop.end());
+    if (flip)
+    {
+      std::reverse(ids.begin(), ids.end());
+    }
+    ids.push_back(ids.front());
+    lines->InsertNextCell(vtkIdType(ids.size()), ids.data());
+  }
+  vtkNew<vtkPolyData> poly;
+  poly->SetPoints(points);
+  poly->SetLines(lines);
+  vtkNew<vtkCellArray> fill;
+  double normal[3] = { nu.x, nu.y, nu.z };
+  vtkContourTriangulator::TriangulateContours(poly, 0, lines->GetNumberOfCells(), fill, normal);
+
+  std::vector<glm::dvec3> X = std::move(c.X), Xi = std::move(c.Xi);
+  std::vector<std::array<int, 3>> tris;
+  {
+    vtkIdType npts;
+    const vtkIdType* pts;
+    for (fill->InitTraversal(); fill->GetNextCell(npts, pts);)
+    {
+      for (vtkIdType k = 1; k + 1 < npts; ++k)
+      {
+        const std::array<int, 3> t = { int(pts[0]), int(pts[k]), int(pts[k + 1]) };
+        if (t[0] != t[1] && t[1] != t[2] && t[2] != t[0])
+        {
+          tris.push_back(t);
+        }
+      }
+    }
+  }
+
+  // The fill must cover the loops' area (vtkContourTriangulator's own failure flag also
+  // reports harmless cases, e.g. near-collinear points it leaves out).
+  {
+    double filled = 0.0;
+    for (const auto& t : tris)
+    {
+      filled += glm::dot(nu, glm::cross(X[t[1]] - X[t[0]], X[t[2]] - X[t[0]]));
+    }
+    if (!(std::abs(std::abs(filled) - std::abs(area)) <= 1e-9 * std::abs(area)))
+    {
+      ++this->Failed.Value;
+    }
+  }
+
+  // Refinement: level l splits the edges longer than h0 / 2^l in P-Space or k0 / 2^l in
+  // C-Space (h0, k0: the longest edge of the fill), at the point that halves their C-Space
+  // length; the new points are cached per edge, so both triangles of an edge share them.
+  depth = std::max(0, std::min(depth, 10));
+  double h0 = 0.0, k0 = 0.0;
+  for (const auto& t : tris)
+  {
+    for (int e = 0; e < 3; ++e)
+    {
+      const int a = t[e], b = t[(e + 1) % 3];
+      h0 = std::max(h0, glm::length(X[b] - X[a]));
+      k0 = std::max(k0, glm::length(this->Unwrap(Xi[b], Xi[a]) - Xi[a]));
+    }
+  }
+  std::unordered_map<std::uint64_t, int> midpoints;
+  std::vector<std::array<int, 3>> refined;
+  for (int level = 1; level <= depth && h0 > 0.0; ++level)
+  {
+    const double h = std::ldexp(h0, -level), k = std::ldexp(k0, -level);
+    const double h2 = h * h, k2 = k * k, tiny2 = 1e-18 * h0 * h0;
+    midpoints.clear();
+    refined.clear();
+    auto midpoint = [&](int a, int b) -> int
+    {
+      const glm::dvec3 dx = X[b] - X[a];
+      const glm::dvec3 dxi = this->Unwrap(Xi[b], Xi[a]) - Xi[a];
+      const double lx = glm::dot(dx, dx);
+      if (!(lx > h2) && !(lx > tiny2 && glm::dot(dxi, dxi) > k2))
+      {
+        return -1;
+      }
+      auto it = midpoints.emplace(Key(std::uint32_t(a), std::uint32_t(b)), int(X.size()));
+      if (it.second)
+      {
+        const int lo = std::min(a, b), hi = std::max(a, b);
+        glm::dvec3 x, xi;
+        this->SplitEdge(X[lo], X[hi], Xi[lo], this->Unwrap(Xi[hi], Xi[lo]), x, xi);
+        X.push_back(x);
+        Xi.push_back(xi);
+      }
+      return it.first->second;
+    };
+    for (const auto& t : tris)
+    {
+      int m[3]; // midpoint of edge (t[e], t[e+1]) or -1
+      int split = 0;
+      for (int e = 0; e < 3; ++e)
+      {
+        m[e] = midpoint(t[e], t[(e + 1) % 3]);
+        split += m[e] >= 0;
+      }
+      if (split == 0)
+      {
+        refined.push_back(t);
+      }
+      else if (split == 3)
+      {
+        refined.push_back({ t[0], m[0], m[2] });
+        refined.push_back({ t[1], m[1], m[0] });
+        refined.push_back({ t[2], m[2], m[1] });
+        refined.push_back({ m[0], m[1], m[2] });
+      }
+      else if (split == 1)
+      {
+        const int e = m[0] >= 0 ? 0 : (m[1] >= 0 ? 1 : 2);
+        const int a = t[e], b = t[(e + 1) % 3], o = t[(e + 2) % 3];
+        refined.push_back({ a, m[e], o });
+        refined.push_back({ m[e], b, o });
+      }
+      else
+      {
+        // Rotate so that edge (v2, v0) is the unsplit one: corners v0, v1, v2, midpoints
+        // m01, m12; corner triangle (m01, v1, m12) and quad (v0, m01, m12, v2).
+        const int u = m[0] < 0 ? 0 : (m[1] < 0 ? 1 : 2); // unsplit edge (t[u], t[u+1])
+        const int v0 = t[(u + 1) % 3], v1 = t[(u + 2) % 3], v2 = t[u];
+        const int m01 = m[(u + 1) % 3], m12 = m[(u + 2) % 3];
+        refined.push_back({ m01, v1, m12 });
+        const double d0 = glm::length(X[m12] - X[v0]), d1 = glm::length(X[v2] - X[m01]);
+        if (d0 <= d1)
+        {
+          refined.push_back({ v0, m01, m12 });
+          refined.push_back({ v0, m12, v2 });
+        }
+        else
+        {
+          refined.push_back({ v0, m01, v2 });
+          refined.push_back({ m01, m12, v2 });
+        }
+      }
+    }
+    tris.swap(refined);
+  }
+
+  // Output, xi unwrapped per triangle along periodic axes.
+  out.X.reserve(out.X.size() + 3 * tris.size());
+  out.Xi.reserve(out.Xi.size() + 3 * tris.size());
+  for (const auto& t : tris)
+  {
+    const glm::dvec3 xi0 = Xi[t[0]];
+    out.X.push_back(X[t[0]]);
+    out.Xi.push_back(xi0);
+    for (int v = 1; v < 3; ++v)
+    {
+      out.X.push_back(X[t[v]]);
+      out.Xi.push_back(this->Unwrap(Xi[t[v]], xi0));
+    }
+  }
+}
+
+void BoundarySlicer::Slice(const glm::dvec3& n, double d, int depth, SliceTriangles& out) const
+{
+  if (!this->Built)
+  {
+    return;
+  }
+  std::vector<double> g;
+  this->Depths(n, g);
+  this->SliceWith(n, d, depth, g, nullptr, this->Tris.size(), out);
+}
+
+void BoundarySlicer::SliceAll(const glm::dvec3& n, const std::vector<double>& d, int depth,
+  std::vector<SliceTriangles>& out) const
+{
+  out.assign(d.size(), SliceTriangles());
+  this->Dropped.Value = 0;
+  this->Failed.Value = 0;
+  if (!this->Built || d.empty())
+  {
+    return;
+  }
+  std::vector<double> g;
+  this->Depths(n, g);
+  const std::size_t np = d.size();
+  std::vector<std::size_t> order(np);
+  for (std::size_t k = 0; k < np; ++k)
+  {
+    order[k] = k;
+  }
+  std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return d[a] < d[b]; });
+  std::vector<double> sorted(np);
+  for (std::size_t k = 0; k < np; ++k)
+  {
+    sorted[k] = d[order[k]];
+  }
+  // Candidate triangles per sorted plane (CSR): those with min g < d <= max g.
+  std::vector<std::size_t> offset(np + 1, 0);
+  std::vector<std::pair<std::size_t, std::size_t>> range(this->Tris.size());
+  for (std::size_t t = 0; t < this->Tris.size(); ++t)
+  {
+    const std::uint32_t* v = this->Tris[t].V;
+    const double lo = std::min({ g[v[0]], g[v[1]], g[v[2]] });
+    const double hi = std::max({ g[v[0]], g[v[1]], g[v[2]] });
+    const std::size_t first = std::upper_bound(sorted.begin(), sorted.end(), lo) - sorted.begin();
+    const std::size_t last =
+      std::upper_bound(sorted.begin() + first, sorted.end(), hi) - sorted.begin();
+    range[t] = { first, last };
+    for (std::size_t p = first; p < last; ++p)
+    {
+      ++offset[p + 1];
+    }
+  }
+  for (std::size_t p = 0; p < np; ++p)
+  {
+    offset[p + 1] += offset[p];
+  }
+  std::vector<std::uint32_t> candidates(offset[np]);
+  {
+    std::vector<std::size_t> fill(offset.begin(), offset.end() - 1);
+    for (std::size_t t = 0; t < this->Tris.size(); ++t)
+    {
+      for (std::size_t p = range[t].first; p < range[t].second; ++p)
+      {
+        candidates[fill[p]++] = std::uint32_t(t);
+      }
+    }
+  }
+  vtkSMPTools::For(0, vtkIdType(np), 1,
+    [&](vtkIdType p0, vtkIdType p1)
+    {
+      for (vtkIdType p = p0; p < p1; ++p)
+      {
+        this->SliceWith(n, sorted[p], depth, g, candidates.data() + offset[p],
+          offset[p + 1] - offset[p], out[order[p]]);
+      }
+    });
+}
+
+int BoundarySlicer::Contours(
+  const glm::dvec3& n, double d, std::vector<std::vector<glm::dvec3>>& loops) const
+{
+  loops.clear();
+  if (!this->Built)
+  {
+    return 0;
+  }
+  std::vector<double> g;
+  this->Depths(n, g);
+  Contour c;
+  this->BuildContour(d, g, nullptr, this->Tris.size(), c);
+  double area = 0.0;
+  for (const auto& loop : c.Loops)
+  {
+    const glm::dvec3& o = c.X[loop[0]];
+    for (std::size_t k = 1; k + 1 < loop.size(); ++k)
+    {
+      area += glm::dot(n, glm::cross(c.X[loop[k]] - o, c.X[loop[k + 1]] - o));
+    }
+  }
+  for (const auto& loop : c.Loops)
+  {
+    std::vector<glm::dvec3> pts;
+    for (int p : loop)
+    {
+      pts.push_back(c.X[p]);
+    }
+    if (area < 0.0)
+    {
+      std::reverse(pts.begin(), pts.end());
+    }
+    loops.push_back(std::move(pts));
+  }
+  return c.Dropped;
+}
+
+} // namespace curviflow

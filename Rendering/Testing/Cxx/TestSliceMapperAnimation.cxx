@@ -1,0 +1,173 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Animation: vtkCurvilinearSliceMapper advances the GPU advection by StepsPerFrame steps per
+// rendered frame and draws its texture straight from the GPU. After F frames the GPU texture
+// equals the CPU reference run for NumberOfSteps + F * StepsPerFrame steps; the picture moves
+// from frame to frame; 200 frames do not grow the process memory (with Mesa llvmpipe, GPU
+// memory is process memory too).
+#include "CurviFlowImageCompare.h"
+#include "CurviFlowTestMacros.h"
+#include "vtkCToCSpaceResample.h"
+#include "vtkCurvilinearFlowSource.h"
+#include "vtkCurvilinearSliceMapper.h"
+#include "vtkGPUTextureAdvector.h"
+#include "vtkOpenGLTextureAdvection.h"
+
+#include "vtkCamera.h"
+#include "vtkColorTransferFunction.h"
+#include "vtkDataArray.h"
+#include "vtkImageData.h"
+#include "vtkNew.h"
+#include "vtkPiecewiseFunction.h"
+#include "vtkPointData.h"
+#include "vtkRenderWindow.h"
+#include "vtkRenderer.h"
+#include "vtkVolume.h"
+#include "vtkVolumeProperty.h"
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <iostream>
+#include <unistd.h>
+#include <vector>
+
+namespace
+{
+/// Resident set size of this process in MiB (Linux), or -1.
+double ResidentMiB()
+{
+  std::ifstream statm("/proc/self/statm");
+  long pages = 0, resident = 0;
+  if (!(statm >> pages >> resident))
+    return -1.0;
+  return resident * double(sysconf(_SC_PAGESIZE)) / (1024.0 * 1024.0);
+}
+
+void Configure(vtkTextureAdvection* adv, int steps)
+{
+  adv->SetInitialTexture(vtkTextureAdvection::DYE_BOX);
+  adv->SetDyeBox(2.0, 6.0, 0.0, 3.0, 0.0, 5.0);
+  adv->ContinuousInjectionOn();
+  adv->SetAttenuation(0.02);
+  adv->SetIntegrator(vtkTextureAdvection::RK4);
+  adv->SetTimeStep(0.05);
+  adv->SetNumberOfSteps(steps);
+}
+}
+
+int TestSliceMapperAnimation(int, char*[])
+{
+  vtkNew<vtkCurvilinearFlowSource> src;
+  src->SetCaseToCylinder();
+  src->SetInnerRadius(0.4);
+  src->SetOuterRadius(1.0);
+  src->SetHeight(0.4);
+  src->SetDimensions(12, 41, 6);
+  vtkNew<vtkCToCSpaceResample> cs;
+  cs->SetInputConnection(src->GetOutputPort());
+
+  vtkNew<vtkRenderWindow> win;
+  win->SetSize(120, 120);
+  win->SetMultiSamples(0);
+  vtkNew<vtkRenderer> ren;
+  win->AddRenderer(ren);
+  vtkNew<vtkOpenGLTextureAdvection> adv;
+  adv->SetInputConnection(cs->GetOutputPort());
+  Configure(adv, 10);
+  const int stepsPerFrame = 2;
+  vtkNew<vtkCurvilinearSliceMapper> mapper;
+  mapper->SetInputConnection(src->GetOutputPort());
+  mapper->SetTextureConnection(adv->GetOutputPort());
+  mapper->SetAnimation(adv);
+  mapper->SetStepsPerFrame(stepsPerFrame);
+  mapper->SetSampleDistance(0.025);
+  vtkNew<vtkColorTransferFunction> color;
+  color->AddRGBPoint(0.0, 0.1, 0.2, 0.9);
+  color->AddRGBPoint(1.0, 1.0, 0.9, 0.2);
+  vtkNew<vtkPiecewiseFunction> opacity;
+  opacity->AddPoint(0.0, 0.0);
+  opacity->AddPoint(1.0, 0.8);
+  vtkNew<vtkVolumeProperty> prop;
+  prop->SetColor(color);
+  prop->SetScalarOpacity(opacity);
+  prop->SetScalarOpacityUnitDistance(0.05);
+  vtkNew<vtkVolume> volume;
+  volume->SetMapper(mapper);
+  volume->SetProperty(prop);
+  ren->AddVolume(volume);
+  ren->GetActiveCamera()->SetPosition(0.0, 0.0, 5.0);
+  ren->GetActiveCamera()->SetFocalPoint(0.0, 0.0, 0.2);
+  ren->ResetCamera();
+
+  win->Render();
+  CF_CHECK(std::string(adv->GetLastBackend()) == "GPU");
+  const auto first = cftest::Capture(win);
+  const int frames = 12;
+  for (int f = 1; f < frames; ++f)
+  {
+    win->Render();
+  }
+  const auto later = cftest::Capture(win);
+  double mean;
+  int max;
+  cftest::Difference(first, later, mean, max);
+  std::cout << "after " << frames << " frames (" << adv->GetAnimationSteps()
+            << " GPU steps): image change mean " << mean << ", max " << max << ", covered "
+            << cftest::Covered(later) << " pixels" << std::endl;
+  CF_CHECK(adv->GetAnimationSteps() == frames * stepsPerFrame);
+  CF_CHECK(mean > 0.5 && max > 40 && cftest::Covered(later) > 1000);
+
+  // The GPU texture equals the CPU reference run for all the steps.
+  vtkNew<vtkTextureAdvection> cpu;
+  cpu->SetInputConnection(cs->GetOutputPort());
+  Configure(cpu, 10 + frames * stepsPerFrame);
+  cpu->Update();
+  vtkDataArray* ref = cpu->GetOutput()->GetPointData()->GetScalars();
+  std::vector<float> gpu(ref->GetNumberOfTuples());
+  CF_CHECK(adv->GetAdvector()->Download(gpu.data()));
+  double err = 0.0, peak = 0.0;
+  for (vtkIdType t = 0; t < ref->GetNumberOfTuples(); ++t)
+  {
+    err = std::max(err, std::abs(gpu[t] - ref->GetComponent(t, 0)));
+    peak = std::max(peak, ref->GetComponent(t, 0));
+  }
+  std::cout << "GPU animation vs CPU reference after " << 10 + frames * stepsPerFrame
+            << " steps: max difference " << err << " (values up to " << peak << ")" << std::endl;
+  CF_CHECK(err < 1e-4 && peak > 0.5);
+
+  // 200 frames: no growth of the process memory. The working set depends on the view (slice
+  // sizes, Mesa's buffers), so a warm-up orbit visits every view first; then 200 frames orbit
+  // again, and the medians of the resident size over their first and second hundred frames
+  // are compared (single samples fluctuate by MiBs).
+  for (int f = 0; f < 100; ++f)
+  {
+    ren->GetActiveCamera()->Azimuth(3.6);
+    win->Render();
+  }
+  std::vector<double> first100, second100;
+  for (int f = 0; f < 200; ++f)
+  {
+    ren->GetActiveCamera()->Azimuth(1.8);
+    win->Render();
+    if (f % 5 == 4)
+    {
+      (f < 100 ? first100 : second100).push_back(ResidentMiB());
+    }
+  }
+  auto median = [](std::vector<double> v)
+  {
+    std::sort(v.begin(), v.end());
+    return v[v.size() / 2];
+  };
+  const double before = median(first100), after = median(second100);
+  std::cout << "resident memory, median over frames 1-100: " << before
+            << " MiB, over frames 101-200: " << after << " MiB" << std::endl;
+  CF_CHECK(before > 0.0 && after - before < 1.0);
+
+  // Releasing the graphics resources and rendering again works.
+  mapper->ReleaseGraphicsResources(win);
+  adv->Modified();
+  win->Render();
+  CF_CHECK(mapper->GetLastTriangleCount() > 0);
+  return EXIT_SUCCESS;
+}

@@ -1,0 +1,188 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Multiblock input: every block is cut by the same global planes and the blocks are drawn
+// plane by plane, so a grid split into blocks renders exactly as the whole grid: the same
+// triangles and the same image (up to texture-filter rounding in the shared texture atlas).
+// Synthetic: a cylinder grid split along j. Real data (when present): VTK's two-block blunt
+// fin against the single blunt fin subsampled onto the same nodes.
+#include "CurviFlowData.h"
+#include "CurviFlowImageCompare.h"
+#include "CurviFlowTestMacros.h"
+#include "vtkCurvilinearFlowSource.h"
+#include "vtkCurvilinearSliceMapper.h"
+
+#include "vtkCamera.h"
+#include "vtkColorTransferFunction.h"
+#include "vtkFloatArray.h"
+#include "vtkMultiBlockDataSet.h"
+#include "vtkMultiBlockPLOT3DReader.h"
+#include "vtkNew.h"
+#include "vtkPiecewiseFunction.h"
+#include "vtkPointData.h"
+#include "vtkPoints.h"
+#include "vtkRenderWindow.h"
+#include "vtkRenderer.h"
+#include "vtkStructuredGrid.h"
+#include "vtkVolume.h"
+#include "vtkVolumeProperty.h"
+
+#include <iostream>
+#include <vector>
+
+namespace
+{
+/// Nodes idx[0] x idx[1] x idx[2] of @p g (point arrays copied) as a new grid.
+vtkSmartPointer<vtkStructuredGrid> Subgrid(vtkStructuredGrid* g, const std::vector<int> idx[3])
+{
+  int nd[3];
+  g->GetDimensions(nd);
+  auto out = vtkSmartPointer<vtkStructuredGrid>::New();
+  out->SetDimensions(int(idx[0].size()), int(idx[1].size()), int(idx[2].size()));
+  vtkNew<vtkPoints> pts;
+  pts->SetDataTypeToDouble();
+  out->GetPointData()->CopyAllocate(g->GetPointData());
+  vtkIdType q = 0;
+  for (int k : idx[2])
+    for (int j : idx[1])
+      for (int i : idx[0])
+      {
+        const vtkIdType p = (vtkIdType(k) * nd[1] + j) * nd[0] + i;
+        pts->InsertNextPoint(g->GetPoint(p));
+        out->GetPointData()->CopyData(g->GetPointData(), p, q++);
+      }
+  out->SetPoints(pts);
+  return out;
+}
+
+std::vector<int> Range(int a, int b, int step = 1)
+{
+  std::vector<int> r;
+  for (int i = a; i <= b; i += step)
+    r.push_back(i);
+  return r;
+}
+
+/// Renders @p input (grid or multiblock) with the point scalar @p array; returns the image.
+std::vector<unsigned char> Render(vtkDataObject* input, const char* array, double lo, double hi,
+  double unit, const double view[3], vtkIdType& triangles, int& blocks)
+{
+  vtkNew<vtkCurvilinearSliceMapper> mapper;
+  mapper->SetInputDataObject(input);
+  mapper->SelectScalarArray(array);
+  mapper->SetScalarModeToUsePointFieldData();
+  vtkNew<vtkColorTransferFunction> color;
+  color->AddRGBPoint(lo, 0.1, 0.3, 1.0);
+  color->AddRGBPoint(hi, 1.0, 0.8, 0.1);
+  vtkNew<vtkPiecewiseFunction> opacity;
+  opacity->AddPoint(lo, 0.05);
+  opacity->AddPoint(hi, 0.6);
+  vtkNew<vtkVolumeProperty> prop;
+  prop->SetColor(color);
+  prop->SetScalarOpacity(opacity);
+  prop->SetScalarOpacityUnitDistance(unit);
+  vtkNew<vtkVolume> volume;
+  volume->SetMapper(mapper);
+  volume->SetProperty(prop);
+  vtkNew<vtkRenderer> ren;
+  ren->AddVolume(volume);
+  vtkNew<vtkRenderWindow> win;
+  win->SetSize(200, 200);
+  win->SetMultiSamples(0);
+  win->AddRenderer(ren);
+  ren->GetActiveCamera()->SetPosition(view);
+  ren->GetActiveCamera()->SetFocalPoint(0, 0, 0);
+  ren->GetActiveCamera()->SetViewUp(0, 0, 1);
+  ren->ResetCamera();
+  win->Render();
+  triangles = mapper->GetLastTriangleCount();
+  blocks = mapper->GetLastBlockCount();
+  return cftest::Capture(win);
+}
+
+/// EXIT_SUCCESS when the whole and the split input give the same image.
+int SameImage(vtkDataObject* whole, vtkDataObject* split, const char* array, double lo, double hi,
+  double unit, const double view[3], const char* what)
+{
+  vtkIdType t1, t2;
+  int b1, b2;
+  const auto a = Render(whole, array, lo, hi, unit, view, t1, b1);
+  const auto b = Render(split, array, lo, hi, unit, view, t2, b2);
+  double mean;
+  int max;
+  cftest::Difference(a, b, mean, max);
+  std::cout << what << ": blocks " << b1 << " / " << b2 << ", triangles " << t1 << " / " << t2
+            << ", covered pixels " << cftest::Covered(a) << ", image difference mean " << mean
+            << " max " << max << std::endl;
+  CF_CHECK_MSG(b1 == 1 && b2 == 2, what);
+  CF_CHECK_MSG(t1 == t2 && t1 > 0, what);
+  CF_CHECK_MSG(cftest::Covered(a) > 4000, what);
+  CF_CHECK_MSG(mean < 0.02 && max <= 2, what);
+  return EXIT_SUCCESS;
+}
+}
+
+int TestSliceMapperMultiBlock(int, char*[])
+{
+  // A cylinder grid and its two halves along j (they share the j = 24 plane).
+  vtkNew<vtkCurvilinearFlowSource> src;
+  src->SetCaseToCylinder();
+  src->SetInnerRadius(0.4);
+  src->SetOuterRadius(1.0);
+  src->SetHeight(0.6);
+  src->SetDimensions(12, 49, 8);
+  src->Update();
+  vtkStructuredGrid* whole = src->GetOutput();
+  vtkNew<vtkFloatArray> s;
+  s->SetName("s");
+  for (vtkIdType p = 0; p < whole->GetNumberOfPoints(); ++p)
+  {
+    double x[3];
+    whole->GetPoint(p, x);
+    s->InsertNextValue(float(0.5 + 0.5 * std::sin(4.0 * x[0]) * std::cos(3.0 * x[1] + x[2])));
+  }
+  whole->GetPointData()->AddArray(s);
+  const std::vector<int> lower[3] = { Range(0, 11), Range(0, 24), Range(0, 7) };
+  const std::vector<int> upper[3] = { Range(0, 11), Range(24, 48), Range(0, 7) };
+  vtkNew<vtkMultiBlockDataSet> split;
+  split->SetNumberOfBlocks(2);
+  split->SetBlock(0, Subgrid(whole, lower));
+  split->SetBlock(1, Subgrid(whole, upper));
+  const double side[3] = { 1.0, -2.0, 1.5 };
+  if (SameImage(whole, split, "s", 0.0, 1.0, 0.1, side, "cylinder split along j") != EXIT_SUCCESS)
+  {
+    return EXIT_FAILURE;
+  }
+
+  // VTK's two-block blunt fin against the blunt fin subsampled onto the same nodes.
+  const std::string dir = cfdata::DataDirectory(CURVIFLOW_DATA_DIR);
+  auto fin = cfdata::ReadPlot3D(dir + "/bluntfin/bluntfinxyz.bin", dir + "/bluntfin/bluntfinq.bin");
+  if (!fin || !cfdata::FileExists(dir + "/bluntfin_multiblock/multi-bin.xyz"))
+  {
+    std::cout << "real data not found: two-block part skipped" << std::endl;
+    return EXIT_SUCCESS;
+  }
+  vtkNew<vtkMultiBlockPLOT3DReader> reader;
+  reader->SetXYZFileName((dir + "/bluntfin_multiblock/multi-bin.xyz").c_str());
+  reader->SetQFileName((dir + "/bluntfin_multiblock/multi-bin.q").c_str());
+  reader->AutoDetectFormatOn();
+  reader->Update();
+  std::vector<int> sub[3];
+  for (int i = 0; i <= 18; i += 3)
+    sub[0].push_back(i);
+  for (int i = 20; i <= 38; i += 3)
+    sub[0].push_back(i);
+  sub[0].push_back(39);
+  for (int a = 1; a < 3; ++a)
+  {
+    sub[a] = Range(0, 30, 3);
+    sub[a].push_back(31);
+  }
+  auto single = Subgrid(fin, sub);
+  const double above[3] = { -0.6, -1.0, 1.2 };
+  CF_CHECK(reader->GetOutput()->GetNumberOfBlocks() == 2);
+  if (SameImage(single, reader->GetOutput(), "Density", 0.2, 5.0, 1.0, above,
+        "two-block blunt fin") != EXIT_SUCCESS)
+  {
+    return EXIT_FAILURE;
+  }
+  return EXIT_SUCCESS;
+}
