@@ -26,16 +26,22 @@
  * 3. Fill. The loops, oriented so that the enclosed area is positive about n, are triangulated
  *    with holes (inner loops) by vtkContourTriangulator::TriangulateContours; it adds no points.
  * 4. Refinement to depth D. Fill triangles are long slivers, and xi is interpolated linearly
- *    inside them. Level l = 1..D splits every edge longer than h0 / 2^l at its midpoint, where h0
- *    is the longest edge of the fill, and re-triangulates each triangle by its split edges
- *    (1 edge: 2 triangles, 2 edges: 3, the quad along its shorter diagonal, 3 edges: 4): the
- *    longest edge halves per level, slivers split across their length first, and a triangle
- *    makes at most 4^D triangles. Midpoints are cached per edge, so neighbours share them
- *    bit-identically (no cracks). Every new vertex gets its exact xi by inverting the trilinear
- *    map of its cell (the cell is found by a short walk from the interpolated xi, else by
- *    StructuredCellLocator::Locate); where no cell holds it (round-off at the boundary, a
- *    boundary face that is not planar, folded cells) it keeps the xi interpolated along its
- *    parent edge. The area is that of the fill at every depth.
+ *    inside them. Level l = 1..D splits every edge longer than h0 / 2^l in P-Space or longer
+ *    than k0 / 2^l in C-Space (h0, k0: the longest edge of the fill in each space), and
+ *    re-triangulates each triangle by its split edges (1 edge: 2 triangles, 2 edges: 3, the
+ *    quad along its shorter diagonal, 3 edges: 4 by midpoints): long edges halve per level,
+ *    slivers split across their length first, and a triangle makes at most 4^D triangles. An
+ *    edge is split at the point that halves its C-Space length (at most 3 regula-falsi steps
+ *    from the midpoint, kept within [0.1, 0.9] of the edge): on a grid clustered towards a wall
+ *    the P-Space midpoint of an edge across the boundary layer would leave most cells on one
+ *    side (on the blunt fin this halves the xi error at depth 2 and cuts it 2.5x at depth 3).
+ *    Split points are cached per edge, so both triangles of an edge share them bit-identically
+ *    (no cracks), and they lie on their edge, so the area is that of the fill at every depth.
+ *    Every new vertex gets its exact xi by inverting the trilinear map of its cell, found by a
+ *    short walk from the interpolated xi (else by StructuredCellLocator::Locate). A point just
+ *    outside a boundary face (within 0.1 cell: round-off, a curved face bulging between the
+ *    chords of its triangles) gets the xi of its projection onto the face; a point no cell
+ *    holds (folded cells) keeps the xi interpolated along its parent edge.
  * 5. Periodic axes. Within each output triangle xi is unwrapped along periodic axes (period
  *    Dims[a] - 1 node units) so that its vertices differ by less than half a period; values may
  *    fall outside [0, Dims[a] - 1], and the renderer wraps them (repeat along that axis).

@@ -6,7 +6,6 @@ vtk_add_test_cxx(CurviFlowRenderingCxxTests tests
   TestSliceGeometry.cxx
   TestSliceMapperAnimation.cxx
   TestSliceMapperBadInput.cxx
-  TestSliceMapperMultiBlock.cxx
   TestSliceMapperOptions.cxx)
 vtk_test_cxx_executable(CurviFlowRenderingCxxTests tests
   RENDERING_FACTORY DISABLE_FLOATING_POINT_EXCEPTIONS)
@@ -17,10 +16,18 @@ target_compile_definitions(CurviFlowRenderingCxxTests PRIVATE
 # Image regression tests: baselines in Rendering/Testing/Data/Baseline.
 vtk_add_test_cxx(CurviFlowRenderingImageTests image_tests
   TestSliceMapperBluntFin.cxx
-  TestSliceMapperCylinder.cxx)
+  TestSliceMapperCombustor.cxx
+  TestSliceMapperCylinder.cxx
+  TestSliceMapperLOXPost.cxx
+  TestSliceMapperMultiBlock.cxx)
 vtk_test_cxx_executable(CurviFlowRenderingImageTests image_tests
   RENDERING_FACTORY DISABLE_FLOATING_POINT_EXCEPTIONS)
 target_include_directories(CurviFlowRenderingImageTests PRIVATE "${PROJECT_SOURCE_DIR}/Testing/Include")
 target_compile_definitions(CurviFlowRenderingImageTests PRIVATE
   "CURVIFLOW_DATA_DIR=\"${CURVIFLOW_DATA_DIR}\"")
-set_tests_properties("CurviFlow::RenderingCxx-TestSliceMapperBluntFin" PROPERTIES SKIP_RETURN_CODE 125)
+set_tests_properties(
+  "CurviFlow::RenderingCxx-TestSliceMapperBluntFin"
+  "CurviFlow::RenderingCxx-TestSliceMapperCombustor"
+  "CurviFlow::RenderingCxx-TestSliceMapperLOXPost"
+  "CurviFlow::RenderingCxx-TestSliceMapperMultiBlock"
+  PROPERTIES SKIP_RETURN_CODE 125)

@@ -81,14 +81,19 @@ double LoopArea(const std::vector<glm::dvec3>& loop, const glm::dvec3& n)
 }
 
 /// Largest |xi interpolated at a triangle's centroid - xi located there| (max norm, unwrapped
-/// along j with period @p period when > 0), and the number of centroids outside the grid.
-double CentroidXiError(
-  const StructuredCellLocator& loc, const SliceTriangles& t, double period, std::size_t& outside)
+/// along j with period @p period when > 0; their mean in @p mean), and the number of centroids
+/// outside the grid; over every triangle, or about @p samples evenly strided ones.
+double CentroidXiError(const StructuredCellLocator& loc, const SliceTriangles& t, double period,
+  std::size_t& outside, double* mean = nullptr, std::size_t samples = 0)
 {
-  double err = 0.0;
+  double err = 0.0, sum = 0.0;
   outside = 0;
-  for (std::size_t k = 0; k + 2 < t.X.size(); k += 3)
+  const std::size_t n = t.NumberOfTriangles();
+  const std::size_t stride = samples > 0 && n > samples ? (n + samples - 1) / samples : 1;
+  std::size_t tested = 0;
+  for (std::size_t k = 0; k + 2 < t.X.size(); k += 3 * stride)
   {
+    ++tested;
     const glm::dvec3 c = (t.X[k] + t.X[k + 1] + t.X[k + 2]) / 3.0;
     const glm::dvec3 interp = (t.Xi[k] + t.Xi[k + 1] + t.Xi[k + 2]) / 3.0;
     glm::dvec3 xi;
@@ -99,15 +104,23 @@ double CentroidXiError(
     }
     if (period > 0.0)
       xi.y += period * std::round((interp.y - xi.y) / period);
+    double e = 0.0;
     for (int a = 0; a < 3; ++a)
-      err = std::max(err, std::abs(xi[a] - interp[a]));
+      e = std::max(e, std::abs(xi[a] - interp[a]));
+    err = std::max(err, e);
+    sum += e;
   }
+  if (mean)
+    *mean = sum / std::max(1.0, double(tested - outside));
   return err;
 }
 }
 
 int TestBoundarySlice(int, char*[])
 {
+  const auto begin = std::chrono::steady_clock::now();
+  auto elapsed = [&]()
+  { return std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count(); };
   const double pi = 3.14159265358979323846;
 
   // Affine and sheared grids: boundary slices equal the per-cell slices and the analytic
@@ -289,7 +302,7 @@ int TestBoundarySlice(int, char*[])
     }
     CF_CHECK(crossesSeam);
     for (int depth = 1; depth <= 3; ++depth)
-      CF_CHECK_MSG(err[depth + 1] < err[depth] / 1.8,
+      CF_CHECK_MSG(err[depth + 1] < err[depth] / 2.8,
         "depth " << depth + 1 << ": " << err[depth + 1] << " vs " << err[depth]);
   }
 
@@ -392,7 +405,7 @@ int TestBoundarySlice(int, char*[])
   {
     glm::dvec3 N;
     double D;
-    std::size_t MinLoops;
+    std::size_t Loops;
   };
   // A vertical plane y = 0.1 + 0.05 x runs inside the fin (y < 0.5) from its leading edge to
   // x = 8: two separate pieces. z = 1.2 cuts the C-shaped region round the fin in one loop.
@@ -401,22 +414,30 @@ int TestBoundarySlice(int, char*[])
   {
     std::vector<std::vector<glm::dvec3>> loops;
     CF_CHECK(slicer.Contours(pl.N, pl.D, loops) == 0);
+    CF_CHECK(loops.size() == pl.Loops);
     const double perCell = PerCellArea(g, pl.N, pl.D);
-    for (int depth : { 0, 1, 2 })
+    double maxErr[4], meanErr[4];
+    for (int depth = 0; depth <= 3; ++depth)
     {
       SliceTriangles t;
       slicer.Slice(pl.N, pl.D, depth, t);
       CF_CHECK(Finite(t));
       std::size_t outside;
-      const double err = CentroidXiError(loc, t, 0.0, outside);
+      // The located reference costs ~60 us per point on this clustered grid: 1000 samples.
+      maxErr[depth] = CentroidXiError(loc, t, 0.0, outside, &meanErr[depth], 1000);
       std::cout << "blunt fin plane (" << pl.N.x << ", " << pl.N.y << ", " << pl.N.z
                 << ").x = " << pl.D << ": " << loops.size() << " loop(s), depth " << depth << ": "
                 << t.NumberOfTriangles() << " triangles, area " << SliceArea(t) << " (per cell "
-                << perCell << "), max centroid xi error " << err << ", " << outside
-                << " centroids outside" << std::endl;
-      CF_CHECK(loops.size() >= pl.MinLoops);
+                << perCell << "), centroid xi error max " << maxErr[depth] << " mean "
+                << meanErr[depth] << ", " << outside << " centroids outside" << std::endl;
+      CF_CHECK(outside == 0);
       CF_CHECK_MSG(Relative(SliceArea(t), perCell) < 1e-9, SliceArea(t) << " vs " << perCell);
     }
+    // Refinement pays on the clustered grid too: the mean error falls by > 2.4 per level from
+    // depth 1 on (observed 2.7 - 3.6), the largest by > 4 from depth 1 to 3 (observed 5 - 8.5).
+    for (int depth = 1; depth < 3; ++depth)
+      CF_CHECK(meanErr[depth + 1] < meanErr[depth] / 2.4);
+    CF_CHECK(maxErr[3] < maxErr[1] / 4.0);
   }
   // 256 view-aligned planes at depth 2, timed.
   const glm::dvec3 view = glm::normalize(glm::dvec3(1.0, 1.0, 1.0));
@@ -476,5 +497,6 @@ int TestBoundarySlice(int, char*[])
       CF_CHECK(std::abs(SliceArea(t) - perCell) <= 1e-9 * std::max(perCell, 1.0));
     }
   }
+  std::cout << "test time " << elapsed() << " s" << std::endl;
   return EXIT_SUCCESS;
 }

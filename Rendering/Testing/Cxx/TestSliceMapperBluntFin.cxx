@@ -1,7 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // The blunt fin (real data): sparse noise advected in C-Space and a dye rake over the plate in
 // front of the fin (the paper's Fig. 5c), rendered per cell (image regression test) and
-// clustered 2x2x2 (compared with the per-cell image: the clustering error, bounded).
+// clustered 2x2x2 and by boundary subdivision (each compared with the per-cell image: their
+// approximation errors, bounded).
 #include "CurviFlowData.h"
 #include "CurviFlowImageCompare.h"
 #include "vtkCToCSpaceResample.h"
@@ -24,7 +25,6 @@
 #include "vtkStructuredGridGeometryFilter.h"
 #include "vtkVolume.h"
 #include "vtkVolumeProperty.h"
-#include "vtkWindowToImageFilter.h"
 
 #include <vector>
 
@@ -118,36 +118,30 @@ int TestSliceMapperBluntFin(int argc, char* argv[])
   ren->GetActiveCamera()->SetViewUp(0.0, 0.0, 1.0);
   ren->ResetCameraClippingRange();
 
-  // Clustered first, captured, then per cell for the baseline.
+  // Clustered and boundary subdivision first, captured, then per cell for the baseline.
   mapper->SetMode(vtkCurvilinearSliceMapper::CLUSTERED);
   mapper->SetClusterSize(2, 2, 2);
   win->Render();
   const vtkIdType clusteredTris = mapper->GetLastTriangleCount();
-  vtkNew<vtkWindowToImageFilter> grabC;
-  grabC->SetInput(win);
-  grabC->SetInputBufferTypeToRGB();
-  grabC->ReadFrontBufferOff();
-  grabC->Update();
-  vtkNew<vtkImageData> clustered;
-  clustered->DeepCopy(grabC->GetOutput());
+  const auto clustered = cftest::Capture(win);
+  mapper->SetModeToBoundarySubdivision();
+  mapper->SetSubdivisionDepth(3);
+  win->Render();
+  const vtkIdType boundaryTris = mapper->GetLastTriangleCount();
+  const auto boundary = cftest::Capture(win);
   mapper->SetMode(vtkCurvilinearSliceMapper::PER_CELL);
   win->Render();
   const vtkIdType perCellTris = mapper->GetLastTriangleCount();
-  vtkNew<vtkWindowToImageFilter> grabP;
-  grabP->SetInput(win);
-  grabP->SetInputBufferTypeToRGB();
-  grabP->ReadFrontBufferOff();
-  grabP->Update();
-  auto* a = static_cast<unsigned char*>(clustered->GetScalarPointer());
-  auto* b = static_cast<unsigned char*>(grabP->GetOutput()->GetScalarPointer());
-  double sum = 0.0;
-  const long n = 400L * 300L * 3L;
-  for (long i = 0; i < n; ++i)
-    sum += std::abs(int(a[i]) - int(b[i]));
+  const auto perCell = cftest::Capture(win);
+  double meanC, meanB;
+  int maxC, maxB;
+  cftest::Difference(clustered, perCell, meanC, maxC);
+  cftest::Difference(boundary, perCell, meanB, maxB);
   std::cout << "triangles per cell " << perCellTris << ", clustered 2x2x2 " << clusteredTris
-            << "; clustered vs per-cell image: mean |difference| " << sum / n << " levels"
-            << std::endl;
-  if (!(perCellTris > 3 * clusteredTris) || sum / n > 8.0)
+            << ", boundary subdivision (depth 3) " << boundaryTris
+            << "; vs the per-cell image: clustered mean |difference| " << meanC << " (max " << maxC
+            << "), boundary " << meanB << " (max " << maxB << ") levels" << std::endl;
+  if (!(perCellTris > 3 * clusteredTris) || meanC > 8.0 || meanB > 1.5)
   {
     return EXIT_FAILURE;
   }

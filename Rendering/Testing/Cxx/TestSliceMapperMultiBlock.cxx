@@ -3,7 +3,8 @@
 // plane by plane, so a grid split into blocks renders exactly as the whole grid: the same
 // triangles and the same image (up to texture-filter rounding in the shared texture atlas).
 // Synthetic: a cylinder grid split along j. Real data (when present): VTK's two-block blunt
-// fin against the single blunt fin subsampled onto the same nodes.
+// fin against the single blunt fin subsampled onto the same nodes, and its picture against the
+// baseline (image regression test; skipped without the data, after the synthetic part).
 #include "CurviFlowData.h"
 #include "CurviFlowImageCompare.h"
 #include "CurviFlowTestMacros.h"
@@ -21,6 +22,7 @@
 #include "vtkPoints.h"
 #include "vtkRenderWindow.h"
 #include "vtkRenderer.h"
+#include "vtkRendererCollection.h"
 #include "vtkStructuredGrid.h"
 #include "vtkVolume.h"
 #include "vtkVolumeProperty.h"
@@ -62,8 +64,8 @@ std::vector<int> Range(int a, int b, int step = 1)
 }
 
 /// Renders @p input (grid or multiblock) with the point scalar @p array; returns the image.
-std::vector<unsigned char> Render(vtkDataObject* input, const char* array, double lo, double hi,
-  double unit, const double view[3], vtkIdType& triangles, int& blocks)
+std::vector<unsigned char> Render(vtkRenderWindow* win, vtkDataObject* input, const char* array,
+  double lo, double hi, double unit, const double view[3], vtkIdType& triangles, int& blocks)
 {
   vtkNew<vtkCurvilinearSliceMapper> mapper;
   mapper->SetInputDataObject(input);
@@ -84,7 +86,7 @@ std::vector<unsigned char> Render(vtkDataObject* input, const char* array, doubl
   volume->SetProperty(prop);
   vtkNew<vtkRenderer> ren;
   ren->AddVolume(volume);
-  vtkNew<vtkRenderWindow> win;
+  win->GetRenderers()->RemoveAllItems();
   win->SetSize(200, 200);
   win->SetMultiSamples(0);
   win->AddRenderer(ren);
@@ -99,13 +101,13 @@ std::vector<unsigned char> Render(vtkDataObject* input, const char* array, doubl
 }
 
 /// EXIT_SUCCESS when the whole and the split input give the same image.
-int SameImage(vtkDataObject* whole, vtkDataObject* split, const char* array, double lo, double hi,
-  double unit, const double view[3], const char* what)
+int SameImage(vtkRenderWindow* win, vtkDataObject* whole, vtkDataObject* split, const char* array,
+  double lo, double hi, double unit, const double view[3], const char* what)
 {
   vtkIdType t1, t2;
   int b1, b2;
-  const auto a = Render(whole, array, lo, hi, unit, view, t1, b1);
-  const auto b = Render(split, array, lo, hi, unit, view, t2, b2);
+  const auto a = Render(win, whole, array, lo, hi, unit, view, t1, b1);
+  const auto b = Render(win, split, array, lo, hi, unit, view, t2, b2); // left in the window
   double mean;
   int max;
   cftest::Difference(a, b, mean, max);
@@ -120,8 +122,9 @@ int SameImage(vtkDataObject* whole, vtkDataObject* split, const char* array, dou
 }
 }
 
-int TestSliceMapperMultiBlock(int, char*[])
+int TestSliceMapperMultiBlock(int argc, char* argv[])
 {
+  vtkNew<vtkRenderWindow> win;
   // A cylinder grid and its two halves along j (they share the j = 24 plane).
   vtkNew<vtkCurvilinearFlowSource> src;
   src->SetCaseToCylinder();
@@ -147,7 +150,8 @@ int TestSliceMapperMultiBlock(int, char*[])
   split->SetBlock(0, Subgrid(whole, lower));
   split->SetBlock(1, Subgrid(whole, upper));
   const double side[3] = { 1.0, -2.0, 1.5 };
-  if (SameImage(whole, split, "s", 0.0, 1.0, 0.1, side, "cylinder split along j") != EXIT_SUCCESS)
+  if (SameImage(win, whole, split, "s", 0.0, 1.0, 0.1, side, "cylinder split along j") !=
+    EXIT_SUCCESS)
   {
     return EXIT_FAILURE;
   }
@@ -158,7 +162,7 @@ int TestSliceMapperMultiBlock(int, char*[])
   if (!fin || !cfdata::FileExists(dir + "/bluntfin_multiblock/multi-bin.xyz"))
   {
     std::cout << "real data not found: two-block part skipped" << std::endl;
-    return EXIT_SUCCESS;
+    return 125;
   }
   vtkNew<vtkMultiBlockPLOT3DReader> reader;
   reader->SetXYZFileName((dir + "/bluntfin_multiblock/multi-bin.xyz").c_str());
@@ -179,10 +183,11 @@ int TestSliceMapperMultiBlock(int, char*[])
   auto single = Subgrid(fin, sub);
   const double above[3] = { -0.6, -1.0, 1.2 };
   CF_CHECK(reader->GetOutput()->GetNumberOfBlocks() == 2);
-  if (SameImage(single, reader->GetOutput(), "Density", 0.2, 5.0, 1.0, above,
+  if (SameImage(win, single, reader->GetOutput(), "Density", 0.2, 5.0, 1.0, above,
         "two-block blunt fin") != EXIT_SUCCESS)
   {
     return EXIT_FAILURE;
   }
-  return EXIT_SUCCESS;
+  // The two-block picture as an image regression test.
+  return cftest::CompareWithBaseline(win, argc, argv);
 }
