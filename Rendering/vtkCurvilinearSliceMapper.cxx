@@ -135,7 +135,8 @@ struct vtkCurvilinearSliceMapper::vtkInternals
   vtkSmartPointer<vtkOpenGLVertexArrayObject> VAO =
     vtkSmartPointer<vtkOpenGLVertexArrayObject>::New();
   vtkMTimeType TextureTime = 0, ColorTime = 0, TransferTime = 0;
-  std::string ColorName; ///< the array in ColorTexture
+  std::string ColorName;                    ///< the array in ColorTexture
+  std::vector<vtkDataArray*> TextureArrays; ///< the arrays in VolumeTexture (compared only)
   int Atlas[3] = { 1, 1, 1 }, ColorAtlas[3] = { 1, 1, 1 };
   double ScalarRange[2] = { 0, 1 }, ColorRange[2] = { 0, 1 };
   double DataRange[2] = { 0, 1 }, ColorDataRange[2] = { 0, 1 };
@@ -146,8 +147,9 @@ struct vtkCurvilinearSliceMapper::vtkInternals
   // Floating-point accumulation: the slices are blended into an RGBA32F texture that shares
   // the scene's depth buffer, then composited over the scene once (8-bit blending of hundreds
   // of faint slices would quantise every slice's contribution).
-  GLuint AccumFramebuffer = 0, AttachedColor = 0, AttachedDepth = 0;
-  GLint AttachedDepthType = 0;
+  GLuint AccumFramebuffer = 0, ResolveFramebuffer = 0, AccumRenderbuffer = 0;
+  GLuint AttachedDepth = 0;
+  GLint AttachedDepthType = 0, AccumSamples = -1, Viewport[4] = { 0, 0, 0, 0 };
   vtkSmartPointer<vtkTextureObject> AccumTexture;
   std::unique_ptr<vtkOpenGLQuadHelper> Composite;
 };
@@ -303,10 +305,14 @@ void vtkCurvilinearSliceMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   {
     in.Animation->Update();
   }
-  if (this->BlendMode != vtkVolumeMapper::COMPOSITE_BLEND)
+  const int blendMode = this->BlendMode;
+  if (blendMode != vtkVolumeMapper::COMPOSITE_BLEND &&
+    blendMode != vtkVolumeMapper::MAXIMUM_INTENSITY_BLEND &&
+    blendMode != vtkVolumeMapper::MINIMUM_INTENSITY_BLEND)
   {
-    vtkErrorMacro("Blend mode " << this->BlendMode
-                                << " is not supported: vtkCurvilinearSliceMapper composites.");
+    vtkErrorMacro("Blend mode " << blendMode
+                                << " is not supported: vtkCurvilinearSliceMapper composites, or "
+                                   "projects the maximum or minimum intensity.");
     return;
   }
 
@@ -529,7 +535,9 @@ void vtkCurvilinearSliceMapper::Render(vtkRenderer* ren, vtkVolume* vol)
                                            << " per axis.");
       return;
     }
-    if (!in.VolumeTexture || dataTime > in.TextureTime || !std::equal(atlas, atlas + 3, in.Atlas))
+    // (Re-)upload when the data changed, or another array was selected.
+    if (!in.VolumeTexture || dataTime > in.TextureTime || !std::equal(atlas, atlas + 3, in.Atlas) ||
+      scalars != in.TextureArrays)
     {
       std::vector<float> values(std::size_t(atlas[0]) * atlas[1] * atlas[2], 0.0f);
       std::vector<float> block;
@@ -560,12 +568,15 @@ void vtkCurvilinearSliceMapper::Render(vtkRenderer* ren, vtkVolume* vol)
       }
       std::copy(atlas, atlas + 3, in.Atlas);
       in.TextureTime = dataTime;
+      in.TextureArrays = scalars;
     }
     volumeTexture = in.VolumeTexture;
   }
 
   // The colour array: node values of every block in a second atlas.
-  const bool colorByArray = this->ColorArrayName && *this->ColorArrayName;
+  // (The intensity projections classify the rendered scalar alone.)
+  const bool colorByArray = this->ColorArrayName && *this->ColorArrayName &&
+    this->BlendMode == vtkVolumeMapper::COMPOSITE_BLEND;
   if (colorByArray)
   {
     vtkMTimeType colorTime = 0;
@@ -872,11 +883,42 @@ void vtkCurvilinearSliceMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   state->vtkglDisable(GL_CULL_FACE);
   state->vtkglDepthMask(GL_FALSE);
   state->vtkglBlendFuncSeparate(GL_ONE, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
-  const bool accumulate = this->FloatingPointBlending && this->BeginAccumulation(renWin);
+  // Maximum / minimum intensity: the slices write the normalised scalar (1 - it for the
+  // minimum) and a coverage flag into the floating-point buffer with GL_MAX; the composite
+  // pass classifies the extreme value through the transfer functions.
+  const bool projection = blendMode != vtkVolumeMapper::COMPOSITE_BLEND;
+  prog->SetUniformi(
+    "projection", projection ? (blendMode == vtkVolumeMapper::MINIMUM_INTENSITY_BLEND ? 2 : 1) : 0);
+  const bool accumulate =
+    (this->FloatingPointBlending || projection) && this->BeginAccumulation(renWin);
+  if (projection && !accumulate)
+  {
+    vtkErrorMacro("Maximum and minimum intensity projections need the scene in a framebuffer "
+                  "object with a depth buffer.");
+    glBindSampler(volumeTexture->GetTextureUnit(), 0);
+    volumeTexture->Deactivate();
+    in.TransferTexture->Deactivate();
+    if (colorByArray)
+    {
+      glBindSampler(in.ColorTexture->GetTextureUnit(), 0);
+      in.ColorTexture->Deactivate();
+    }
+    in.VAO->Release();
+    return;
+  }
+  if (projection)
+  {
+    state->vtkglBlendEquation(GL_MAX);
+  }
   glDrawArrays(GL_TRIANGLES, 0, static_cast<GLsizei>(count));
+  if (projection)
+  {
+    state->vtkglBlendEquation(GL_FUNC_ADD);
+  }
   if (accumulate)
   {
-    this->EndAccumulation(renWin);
+    this->EndAccumulation(
+      renWin, projection ? (blendMode == vtkVolumeMapper::MINIMUM_INTENSITY_BLEND ? 2 : 1) : 0);
   }
   this->LastFloatingPointBlending = accumulate;
   glBindSampler(volumeTexture->GetTextureUnit(), 0);
@@ -896,15 +938,17 @@ bool vtkCurvilinearSliceMapper::BeginAccumulation(vtkOpenGLRenderWindow* renWin)
 {
   vtkInternals& in = *this->Internals;
   vtkOpenGLState* state = renWin->GetState();
-  // The scene's framebuffer must be a single-sampled framebuffer object whose depth buffer
-  // can be shared (VTK renders into one); otherwise blend directly into it.
+  // The scene's framebuffer must be a framebuffer object whose depth buffer can be shared (VTK
+  // renders into one); otherwise the slices are blended directly into it. A multisampled scene
+  // gets a multisampled RGBA32F colour buffer of the same sample count, resolved afterwards.
   GLint sceneFb = 0, samples = 0, type = GL_NONE, name = 0;
   glGetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &sceneFb);
   glGetIntegerv(GL_SAMPLES, &samples);
-  if (sceneFb == 0 || samples > 1)
+  if (sceneFb == 0)
   {
     return false;
   }
+  samples = samples > 1 ? samples : 0;
   glGetFramebufferAttachmentParameteriv(
     GL_DRAW_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_FRAMEBUFFER_ATTACHMENT_OBJECT_TYPE, &type);
   if (type != GL_RENDERBUFFER && type != GL_TEXTURE)
@@ -913,9 +957,8 @@ bool vtkCurvilinearSliceMapper::BeginAccumulation(vtkOpenGLRenderWindow* renWin)
   }
   glGetFramebufferAttachmentParameteriv(
     GL_DRAW_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_FRAMEBUFFER_ATTACHMENT_OBJECT_NAME, &name);
-  GLint vp[4];
-  glGetIntegerv(GL_VIEWPORT, vp);
-  const int w = vp[0] + vp[2], h = vp[1] + vp[3];
+  glGetIntegerv(GL_VIEWPORT, in.Viewport);
+  const int w = in.Viewport[0] + in.Viewport[2], h = in.Viewport[1] + in.Viewport[3];
   if (!in.AccumTexture || in.AccumTexture->GetWidth() != unsigned(w) ||
     in.AccumTexture->GetHeight() != unsigned(h))
   {
@@ -928,21 +971,48 @@ bool vtkCurvilinearSliceMapper::BeginAccumulation(vtkOpenGLRenderWindow* renWin)
       in.AccumTexture = nullptr;
       return false;
     }
+    in.AccumSamples = -1; // the multisampled buffer follows the size
   }
   if (!in.AccumFramebuffer)
   {
     glGenFramebuffers(1, &in.AccumFramebuffer);
   }
   state->PushFramebufferBindings();
-  state->vtkglBindFramebuffer(GL_DRAW_FRAMEBUFFER, in.AccumFramebuffer);
-  // (Re-)attach only what changed.
-  const GLuint color = in.AccumTexture->GetHandle();
-  if (color != in.AttachedColor)
+  if (samples != in.AccumSamples)
   {
-    glFramebufferTexture2D(GL_DRAW_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, color, 0);
+    // Colour target: the texture itself, or a multisampled renderbuffer resolved into it.
+    state->vtkglBindFramebuffer(GL_DRAW_FRAMEBUFFER, in.AccumFramebuffer);
+    if (samples)
+    {
+      if (!in.AccumRenderbuffer)
+      {
+        glGenRenderbuffers(1, &in.AccumRenderbuffer);
+      }
+      glBindRenderbuffer(GL_RENDERBUFFER, in.AccumRenderbuffer);
+      glRenderbufferStorageMultisample(GL_RENDERBUFFER, samples, GL_RGBA32F, w, h);
+      glBindRenderbuffer(GL_RENDERBUFFER, 0);
+      glFramebufferRenderbuffer(
+        GL_DRAW_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, in.AccumRenderbuffer);
+      if (!in.ResolveFramebuffer)
+      {
+        glGenFramebuffers(1, &in.ResolveFramebuffer);
+      }
+      state->vtkglBindFramebuffer(GL_DRAW_FRAMEBUFFER, in.ResolveFramebuffer);
+      glFramebufferTexture2D(
+        GL_DRAW_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, in.AccumTexture->GetHandle(), 0);
+      glDrawBuffer(GL_COLOR_ATTACHMENT0);
+      state->vtkglBindFramebuffer(GL_DRAW_FRAMEBUFFER, in.AccumFramebuffer);
+    }
+    else
+    {
+      glFramebufferTexture2D(
+        GL_DRAW_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, in.AccumTexture->GetHandle(), 0);
+    }
     glDrawBuffer(GL_COLOR_ATTACHMENT0);
-    in.AttachedColor = color;
+    in.AccumSamples = samples;
+    in.AttachedDepth = 0;
   }
+  state->vtkglBindFramebuffer(GL_DRAW_FRAMEBUFFER, in.AccumFramebuffer);
   if (GLuint(name) != in.AttachedDepth || type != in.AttachedDepthType)
   {
     if (type == GL_RENDERBUFFER)
@@ -951,7 +1021,8 @@ bool vtkCurvilinearSliceMapper::BeginAccumulation(vtkOpenGLRenderWindow* renWin)
     }
     else
     {
-      glFramebufferTexture2D(GL_DRAW_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_TEXTURE_2D, name, 0);
+      glFramebufferTexture2D(GL_DRAW_FRAMEBUFFER, GL_DEPTH_ATTACHMENT,
+        samples ? GL_TEXTURE_2D_MULTISAMPLE : GL_TEXTURE_2D, name, 0);
     }
     in.AttachedDepth = name;
     in.AttachedDepthType = type;
@@ -959,19 +1030,30 @@ bool vtkCurvilinearSliceMapper::BeginAccumulation(vtkOpenGLRenderWindow* renWin)
   if (glCheckFramebufferStatus(GL_DRAW_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
   {
     state->PopFramebufferBindings();
+    in.AccumSamples = -1;
     return false;
   }
   state->vtkglEnable(GL_SCISSOR_TEST);
-  state->vtkglScissor(vp[0], vp[1], vp[2], vp[3]);
+  state->vtkglScissor(in.Viewport[0], in.Viewport[1], in.Viewport[2], in.Viewport[3]);
   state->vtkglClearColor(0.0f, 0.0f, 0.0f, 0.0f);
   state->vtkglClear(GL_COLOR_BUFFER_BIT);
   return true;
 }
 
-void vtkCurvilinearSliceMapper::EndAccumulation(vtkOpenGLRenderWindow* renWin)
+void vtkCurvilinearSliceMapper::EndAccumulation(vtkOpenGLRenderWindow* renWin, int projection)
 {
   vtkInternals& in = *this->Internals;
   vtkOpenGLState* state = renWin->GetState();
+  if (in.AccumSamples > 0)
+  {
+    // Resolve the samples into the texture.
+    const GLint* v = in.Viewport;
+    state->vtkglBindFramebuffer(GL_READ_FRAMEBUFFER, in.AccumFramebuffer);
+    state->vtkglBindFramebuffer(GL_DRAW_FRAMEBUFFER, in.ResolveFramebuffer);
+    glReadBuffer(GL_COLOR_ATTACHMENT0);
+    glBlitFramebuffer(v[0], v[1], v[0] + v[2], v[1] + v[3], v[0], v[1], v[0] + v[2], v[1] + v[3],
+      GL_COLOR_BUFFER_BIT, GL_NEAREST);
+  }
   state->PopFramebufferBindings();
   // Composite the accumulated (premultiplied) slices over the scene, pixel for pixel.
   if (!in.Composite)
@@ -991,7 +1073,11 @@ void vtkCurvilinearSliceMapper::EndAccumulation(vtkOpenGLRenderWindow* renWin)
   state->vtkglDisable(GL_DEPTH_TEST);
   in.AccumTexture->Activate();
   in.Composite->Program->SetUniformi("accumTex", in.AccumTexture->GetTextureUnit());
+  in.Composite->Program->SetUniformi("projection", projection);
+  in.TransferTexture->Activate();
+  in.Composite->Program->SetUniformi("transferTex", in.TransferTexture->GetTextureUnit());
   in.Composite->Render();
+  in.TransferTexture->Deactivate();
   in.AccumTexture->Deactivate();
 }
 
@@ -1011,12 +1097,23 @@ void vtkCurvilinearSliceMapper::ReleaseGraphicsResources(vtkWindow* window)
     glDeleteSamplers(1, &in.Sampler);
   }
   in.Sampler = 0;
-  if (in.AccumFramebuffer && window)
+  if (window)
   {
-    glDeleteFramebuffers(1, &in.AccumFramebuffer);
+    for (GLuint* fb : { &in.AccumFramebuffer, &in.ResolveFramebuffer })
+    {
+      if (*fb)
+      {
+        glDeleteFramebuffers(1, fb);
+      }
+    }
+    if (in.AccumRenderbuffer)
+    {
+      glDeleteRenderbuffers(1, &in.AccumRenderbuffer);
+    }
   }
-  in.AccumFramebuffer = in.AttachedColor = in.AttachedDepth = 0;
+  in.AccumFramebuffer = in.ResolveFramebuffer = in.AccumRenderbuffer = in.AttachedDepth = 0;
   in.AttachedDepthType = 0;
+  in.AccumSamples = -1;
   if (in.AccumTexture)
   {
     in.AccumTexture->ReleaseGraphicsResources(window);
@@ -1030,6 +1127,7 @@ void vtkCurvilinearSliceMapper::ReleaseGraphicsResources(vtkWindow* window)
   in.VBO->ReleaseGraphicsResources();
   in.VAO->ReleaseGraphicsResources();
   in.TextureTime = in.ColorTime = in.TransferTime = 0;
+  in.TextureArrays.clear();
   in.Blocks.clear();
   in.Vertices.clear();
   in.Vertices.shrink_to_fit();

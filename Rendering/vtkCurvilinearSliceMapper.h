@@ -26,7 +26,9 @@
  * With ColorArrayName set, the colour transfer function maps that point array of the grid
  * (the magnitude of a vector array), while the texture drives the opacity. Cropping
  * (vtkVolumeMapper's region planes and flags, in model coordinates) is applied per fragment.
- * Blend modes: COMPOSITE_BLEND, MAXIMUM_INTENSITY_BLEND and MINIMUM_INTENSITY_BLEND.
+ * Blend modes: COMPOSITE_BLEND, and MAXIMUM_INTENSITY_BLEND / MINIMUM_INTENSITY_BLEND, which
+ * classify the extreme value of the rendered scalar along each ray through the transfer
+ * functions (without opacity correction; a colour array is not used).
  *
  * Animation: with SetAnimation(advection) and StepsPerFrame > 0, every Render advances the
  * GPU advection (vtkOpenGLTextureAdvection, GPU backend, in this render window's context)
@@ -114,10 +116,10 @@ public:
   void ReleaseGraphicsResources(vtkWindow* window) override;
 
   ///@{
-  /// Blend the slices in floating point (RGBA32F, sharing the scene's depth buffer) and
-  /// composite them over the scene once (default on). Off, or where the scene's framebuffer
-  /// does not allow it (multisampled), the slices are blended into the scene directly, at its
-  /// 8-bit precision per slice.
+  /// Blend the slices in floating point (RGBA32F, multisampled like the scene, sharing the
+  /// scene's depth buffer) and composite them over the scene once (default on). Off, or where
+  /// the scene's framebuffer does not allow it (no framebuffer object), the slices are blended
+  /// into the scene directly, at its 8-bit precision per slice.
   vtkSetMacro(FloatingPointBlending, bool);
   vtkGetMacro(FloatingPointBlending, bool);
   vtkBooleanMacro(FloatingPointBlending, bool);
@@ -138,7 +140,7 @@ protected:
 
   int FillInputPortInformation(int port, vtkInformation* info) override;
   bool BeginAccumulation(vtkOpenGLRenderWindow* renWin);
-  void EndAccumulation(vtkOpenGLRenderWindow* renWin);
+  void EndAccumulation(vtkOpenGLRenderWindow* renWin, int projection);
 
   int Mode = PER_CELL;
   int ClusterSize[3] = { 2, 2, 2 };

@@ -1,10 +1,13 @@
 //VTK::System::Dec
-// Composite the slices accumulated in floating point (premultiplied RGBA) over the scene,
-// pixel for pixel, with (ONE, ONE_MINUS_SRC_ALPHA). The accumulation texture is as large as
-// the framebuffer, so gl_FragCoord addresses it directly; texCoord (the quad's [0,1]
+// Composite the slices accumulated in floating point over the scene, pixel for pixel, with
+// (ONE, ONE_MINUS_SRC_ALPHA): premultiplied RGBA (composite), or the extreme normalised scalar
+// and a coverage flag (intensity projections), classified here. The accumulation texture is as
+// large as the framebuffer, so gl_FragCoord addresses it directly; texCoord (the quad's [0,1]
 // coordinate) only bounds the quad.
 in vec2 texCoord;
 uniform sampler2D accumTex;
+uniform sampler2D transferTex; // 256 x 1 RGBA over the scalar range
+uniform int projection;        // 0 composite, 1 maximum, 2 minimum intensity
 //VTK::Output::Dec
 void main()
 {
@@ -12,5 +15,17 @@ void main()
   {
     discard;
   }
-  gl_FragData[0] = texelFetch(accumTex, ivec2(gl_FragCoord.xy), 0);
+  vec4 a = texelFetch(accumTex, ivec2(gl_FragCoord.xy), 0);
+  if (projection == 0)
+  {
+    gl_FragData[0] = a;
+    return;
+  }
+  if (a.g == 0.0)
+  {
+    discard; // no slice covers this pixel
+  }
+  float u = projection == 2 ? 1.0 - a.r : a.r;
+  vec4 c = texture(transferTex, vec2(u * (255.0 / 256.0) + 0.5 / 256.0, 0.5));
+  gl_FragData[0] = vec4(c.rgb * c.a, c.a);
 }

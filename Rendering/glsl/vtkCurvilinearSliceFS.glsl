@@ -1,6 +1,7 @@
 //VTK::System::Dec
 // Classify the C-Space texture through the transfer functions; premultiplied alpha, opacity
 // corrected for the slice spacing; blended back to front with (ONE, ONE_MINUS_SRC_ALPHA).
+// Intensity projections write the normalised scalar and a coverage flag instead.
 in vec3 tc;
 in vec3 cc;
 in vec3 positionMC;
@@ -13,6 +14,7 @@ uniform int colorByArray;
 uniform float opacityExponent; // sample distance / scalar-opacity unit distance
 uniform float croppingPlanes[6];
 uniform int croppingFlags; // bit r: region r = ix + 3 iy + 9 iz is kept
+uniform int projection;    // 0 composite; 1 maximum, 2 minimum intensity (blended with GL_MAX)
 //VTK::Output::Dec
 
 vec4 lookup(float v, vec2 range)
@@ -36,6 +38,12 @@ void main()
     discard;
   }
   float v = texture(volumeTex, tc).r;
+  if (projection != 0)
+  {
+    float u = clamp((v - scalarRange.x) / max(scalarRange.y - scalarRange.x, 1e-30), 0.0, 1.0);
+    gl_FragData[0] = vec4(projection == 2 ? 1.0 - u : u, 1.0, 0.0, 1.0);
+    return;
+  }
   vec4 c = lookup(v, scalarRange);
   if (colorByArray != 0)
   {

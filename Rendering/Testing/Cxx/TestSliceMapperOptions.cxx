@@ -3,7 +3,8 @@
 // parallel camera: the composited opacity of a constant field is 1 - (1 - a)^(L / unit) for
 // any slice spacing (opacity correction); colouring by a second (vector) array maps its
 // magnitude through the colour transfer function while the texture drives the opacity;
-// cropping removes exactly the regions its flags drop; an unsupported blend mode is an error.
+// cropping removes exactly the regions its flags drop; maximum and minimum intensity
+// projections classify the extreme value; an unsupported blend mode is an error.
 #include "CurviFlowImageCompare.h"
 #include "CurviFlowTestMacros.h"
 #include "vtkCurvilinearSliceMapper.h"
@@ -45,15 +46,17 @@ struct Scene
   vtkNew<vtkRenderer> Renderer;
   vtkNew<vtkRenderWindow> Window;
   vtkNew<vtkTest::ErrorObserver> Errors;
-  Scene()
+  explicit Scene(int samples = 0)
   {
     // A sheared-free box [0,1] x [0,1] x [0,L], 6 x 6 x 4 nodes, constant scalar 1 and a
     // vector (x, 0, 0) whose magnitude is x.
     const int n[3] = { 6, 6, 4 };
     this->Grid->SetDimensions(n[0], n[1], n[2]);
     vtkNew<vtkPoints> pts;
-    vtkNew<vtkFloatArray> one, vec;
+    vtkNew<vtkFloatArray> one, vec, xz, w;
     one->SetName("one");
+    xz->SetName("xz");
+    w->SetName("w");
     vec->SetName("vec");
     vec->SetNumberOfComponents(3);
     for (int k = 0; k < n[2]; ++k)
@@ -63,11 +66,15 @@ struct Scene
           const double x = double(i) / (n[0] - 1);
           pts->InsertNextPoint(x, double(j) / (n[1] - 1), L * k / (n[2] - 1));
           one->InsertNextValue(1.0f);
+          xz->InsertNextValue(float(x * k / (n[2] - 1)));      // x z / L: trilinear-exact
+          w->InsertNextValue(float(1.0 - x * k / (n[2] - 1))); // 1 - x z / L
           vec->InsertNextTuple3(x, 0.0, 0.0);
         }
     this->Grid->SetPoints(pts);
     this->Grid->GetPointData()->SetScalars(one);
     this->Grid->GetPointData()->AddArray(vec);
+    this->Grid->GetPointData()->AddArray(xz);
+    this->Grid->GetPointData()->AddArray(w);
     this->Mapper->SetInputData(this->Grid);
     this->Color->AddRGBPoint(0.0, 1.0, 0.0, 0.0);
     this->Color->AddRGBPoint(1.0, 0.0, 0.0, 1.0);
@@ -82,7 +89,7 @@ struct Scene
     this->Renderer->AddVolume(this->Volume);
     this->Window->AddRenderer(this->Renderer);
     this->Window->SetSize(W, W);
-    this->Window->SetMultiSamples(0);
+    this->Window->SetMultiSamples(samples);
     vtkCamera* cam = this->Renderer->GetActiveCamera();
     cam->ParallelProjectionOn();
     cam->SetPosition(0.5, 0.5, 5.0);
@@ -125,6 +132,22 @@ int TestSliceMapperOptions(int, char*[])
     // Uniform over the box, background outside (the box fills the window exactly).
     CF_CHECK(std::abs(Pixel(img, 0.05, 0.95, 2) - blue) <= 1);
     CF_CHECK(!s.Errors->GetError());
+  }
+
+  // A multisampled window accumulates in a multisampled floating-point buffer: same values.
+  {
+    Scene ms(4);
+    ms.Mapper->SetSampleDistance(0.0025);
+    const auto img = ms.Render();
+    const int blue = Pixel(img, 0.5, 0.5, 2);
+    std::cout << "4 samples per pixel, 200 planes: blue " << blue << ", floating point "
+              << ms.Mapper->GetLastFloatingPointBlending() << std::endl;
+    CF_CHECK(ms.Mapper->GetLastFloatingPointBlending() && std::abs(blue - 255.0 * alpha) <= 1.0);
+    // Without floating-point blending, 200 faint slices lose precision in 8 bits.
+    ms.Mapper->FloatingPointBlendingOff();
+    const int blue8 = Pixel(ms.Render(), 0.5, 0.5, 2);
+    std::cout << "8-bit blending, 200 planes: blue " << blue8 << std::endl;
+    CF_CHECK(!ms.Mapper->GetLastFloatingPointBlending() && std::abs(blue8 - 255.0 * alpha) > 5.0);
   }
 
   // Colour by the magnitude of "vec" (= x): colour(x) = (1 - x, 0, x), opacity from "one".
@@ -174,8 +197,39 @@ int TestSliceMapperOptions(int, char*[])
   }
   s.Mapper->CroppingOff();
 
+  // Maximum and minimum intensity projections of x z / L and 1 - x z / L along z: the
+  // extremes over the slice planes are at the top plane z = L - spacing / 2, u = x (1 - h)
+  // with h = spacing / (2 L) (1 - that for the minimum); with colour (1 - u, 0, u) and opacity
+  // u, the pixel is 255 u (1 - u, 0, u).
+  s.Opacity->RemoveAllPoints();
+  s.Opacity->AddPoint(0.0, 0.0);
+  s.Opacity->AddPoint(1.0, 1.0);
+  s.Mapper->SetScalarModeToUsePointFieldData();
+  for (int mode :
+    { vtkVolumeMapper::MAXIMUM_INTENSITY_BLEND, vtkVolumeMapper::MINIMUM_INTENSITY_BLEND })
+  {
+    const bool maximum = mode == vtkVolumeMapper::MAXIMUM_INTENSITY_BLEND;
+    s.Mapper->SelectScalarArray(maximum ? "xz" : "w");
+    s.Mapper->SetBlendMode(mode);
+    const auto img = s.Render();
+    CF_CHECK(!s.Errors->GetError());
+    const double h = s.Mapper->GetSampleDistance() / (2.0 * L);
+    for (double fx : { 0.15, 0.5, 0.85 })
+    {
+      const double x = (int(fx * W) + 0.5) / W;
+      const double u = maximum ? x * (1.0 - h) : 1.0 - x * (1.0 - h);
+      const int red = Pixel(img, fx, 0.5, 0), blue = Pixel(img, fx, 0.5, 2);
+      std::cout << (maximum ? "maximum" : "minimum") << " intensity at x = " << x << ": red " << red
+                << " (analytic " << 255.0 * u * (1 - u) << "), blue " << blue << " (analytic "
+                << 255.0 * u * u << ")" << std::endl;
+      CF_CHECK(std::abs(red - 255.0 * u * (1 - u)) <= 1.0);
+      CF_CHECK(std::abs(blue - 255.0 * u * u) <= 1.0);
+    }
+  }
+  s.Mapper->SetScalarModeToDefault();
+
   // Unsupported blend mode: a clear error, nothing drawn.
-  s.Mapper->SetBlendModeToMaximumIntensity();
+  s.Mapper->SetBlendModeToAdditive();
   s.Render();
   CF_CHECK(
     s.Errors->GetError() && s.Errors->GetErrorMessage().find("not supported") != std::string::npos);
