@@ -110,6 +110,542 @@ bool CellNewton(const glm::dvec3 c[8], const glm::dvec3& x, glm::dvec3& r)
   return false;
 }
 
+/// A point in the slice plane.
+struct Vec2
+{
+  double X, Y;
+};
+
+inline bool Same(const Vec2& a, const Vec2& b)
+{
+  return a.X == b.X && a.Y == b.Y;
+}
+
+/**
+ * Sign of the orientation of (a, b, c): +1 counter-clockwise, -1 clockwise, 0 collinear. A
+ * floating-point filter (Shewchuk's error bound) decides almost all cases; the rest are
+ * recomputed in 113-bit arithmetic, where the differences and products of the doubles are exact
+ * unless the coordinates differ by more than 2^60 in magnitude.
+ */
+int Orient(const Vec2& a, const Vec2& b, const Vec2& c)
+{
+  const double l = (a.X - c.X) * (b.Y - c.Y), r = (a.Y - c.Y) * (b.X - c.X);
+  const double det = l - r, bound = 3.3306690738754716e-16 * (std::abs(l) + std::abs(r));
+  if (det > bound)
+  {
+    return 1;
+  }
+  if (-det > bound)
+  {
+    return -1;
+  }
+#ifdef __SIZEOF_FLOAT128__
+  using Wide = __float128;
+#else
+  using Wide = long double;
+#endif
+  const Wide w = (Wide(a.X) - Wide(c.X)) * (Wide(b.Y) - Wide(c.Y)) -
+    (Wide(a.Y) - Wide(c.Y)) * (Wide(b.X) - Wide(c.X));
+  return w > 0 ? 1 : (w < 0 ? -1 : 0);
+}
+
+/// Twice the signed area of a loop.
+double LoopArea2(const std::vector<int>& loop, const std::vector<Vec2>& p)
+{
+  double a = 0.0;
+  const Vec2& o = p[loop[0]];
+  for (std::size_t k = 1; k + 1 < loop.size(); ++k)
+  {
+    const Vec2& b = p[loop[k]];
+    const Vec2& c = p[loop[k + 1]];
+    a += (b.X - o.X) * (c.Y - o.Y) - (b.Y - o.Y) * (c.X - o.X);
+  }
+  return a;
+}
+
+/// 1 when q is inside the loop, 0 outside, -1 on its boundary (crossing parity, exact).
+int InsideLoop(const Vec2& q, const std::vector<int>& loop, const std::vector<Vec2>& p)
+{
+  bool in = false;
+  for (std::size_t k = 0, n = loop.size(); k < n; ++k)
+  {
+    const Vec2& a = p[loop[k]];
+    const Vec2& b = p[loop[(k + 1) % n]];
+    if (Same(a, q))
+    {
+      return -1;
+    }
+    if ((a.Y > q.Y) != (b.Y > q.Y))
+    {
+      const int o = Orient(a, b, q);
+      if (o == 0)
+      {
+        return -1;
+      }
+      if ((o > 0) == (b.Y > a.Y))
+      {
+        in = !in;
+      }
+    }
+    else if (a.Y == q.Y && b.Y == q.Y && std::min(a.X, b.X) <= q.X && q.X <= std::max(a.X, b.X))
+    {
+      return -1;
+    }
+  }
+  return in ? 1 : 0;
+}
+
+/// Shape quality of a triangle: 4 sqrt(3) area / (sum of squared edges), 1 when equilateral.
+double Quality(const Vec2& a, const Vec2& b, const Vec2& c)
+{
+  const double area2 = (b.X - a.X) * (c.Y - a.Y) - (b.Y - a.Y) * (c.X - a.X);
+  const double l2 = (b.X - a.X) * (b.X - a.X) + (b.Y - a.Y) * (b.Y - a.Y) +
+    (c.X - b.X) * (c.X - b.X) + (c.Y - b.Y) * (c.Y - b.Y) + (a.X - c.X) * (a.X - c.X) +
+    (a.Y - c.Y) * (a.Y - c.Y);
+  return l2 > 0.0 ? 3.4641016151377546 * area2 / l2 : 0.0;
+}
+
+/**
+ * Ear clipping of a counter-clockwise, weakly simple polygon (holes already bridged in, so
+ * vertices may repeat), best-shaped ear first. An ear is a strictly convex vertex whose
+ * triangle holds no other non-convex vertex (closed test, copies of its own corners excepted).
+ * Collinear vertices and spikes are dropped when no ear is left. False when it had to clip a
+ * vertex that is not an ear (self-intersecting input).
+ */
+bool ClipEars(
+  const std::vector<int>& v, const std::vector<Vec2>& p, std::vector<std::array<int, 3>>& tris)
+{
+  const int n = int(v.size());
+  if (n < 3)
+  {
+    return true;
+  }
+  std::vector<int> prv(n), nxt(n), state(n);
+  std::vector<char> ear(n, 0);
+  std::vector<double> quality(n, 0.0);
+  for (int i = 0; i < n; ++i)
+  {
+    prv[i] = (i + n - 1) % n;
+    nxt[i] = (i + 1) % n;
+  }
+  for (int i = 0; i < n; ++i)
+  {
+    state[i] = Orient(p[v[prv[i]]], p[v[i]], p[v[nxt[i]]]);
+  }
+  auto evaluate = [&](int i)
+  {
+    ear[i] = 0;
+    if (state[i] <= 0)
+    {
+      return;
+    }
+    const Vec2& a = p[v[prv[i]]];
+    const Vec2& b = p[v[i]];
+    const Vec2& c = p[v[nxt[i]]];
+    const double x0 = std::min({ a.X, b.X, c.X }), x1 = std::max({ a.X, b.X, c.X });
+    const double y0 = std::min({ a.Y, b.Y, c.Y }), y1 = std::max({ a.Y, b.Y, c.Y });
+    for (int j = nxt[nxt[i]]; j != prv[i]; j = nxt[j])
+    {
+      const Vec2& q = p[v[j]];
+      if (state[j] > 0 || q.X < x0 || q.X > x1 || q.Y < y0 || q.Y > y1 || Same(q, a) ||
+        Same(q, b) || Same(q, c))
+      {
+        continue;
+      }
+      if (Orient(a, b, q) >= 0 && Orient(b, c, q) >= 0 && Orient(c, a, q) >= 0)
+      {
+        return;
+      }
+    }
+    ear[i] = 1;
+    quality[i] = Quality(a, b, c);
+  };
+  int head = 0, m = n;
+  auto remove = [&](int i)
+  {
+    nxt[prv[i]] = nxt[i];
+    prv[nxt[i]] = prv[i];
+    head = nxt[i];
+    for (int j : { prv[i], nxt[i] })
+    {
+      state[j] = Orient(p[v[prv[j]]], p[v[j]], p[v[nxt[j]]]);
+    }
+    --m;
+    if (m > 3)
+    {
+      evaluate(prv[i]);
+      evaluate(nxt[i]);
+    }
+  };
+  for (int i = 0; i < n; ++i)
+  {
+    evaluate(i);
+  }
+  bool ok = true;
+  while (m > 3)
+  {
+    int best = -1;
+    for (int pass = 0; pass < 2 && best < 0; ++pass)
+    {
+      int j = head;
+      for (int k = 0; k < m; ++k, j = nxt[j])
+      {
+        if (pass == 1)
+        {
+          evaluate(j); // a vertex that became convex may have freed other ears
+        }
+        if (ear[j] && (best < 0 || quality[j] > quality[best]))
+        {
+          best = j;
+        }
+      }
+    }
+    if (best >= 0)
+    {
+      tris.push_back({ v[prv[best]], v[best], v[nxt[best]] });
+      remove(best);
+      continue;
+    }
+    // No ear: drop a collinear vertex or spike (no area), else clip a convex vertex anyway.
+    int drop = -1, convex = -1;
+    for (int j = head, k = 0; k < m; ++k, j = nxt[j])
+    {
+      if (state[j] == 0 && drop < 0)
+      {
+        drop = j;
+      }
+      if (state[j] > 0 && convex < 0)
+      {
+        convex = j;
+      }
+    }
+    if (drop >= 0)
+    {
+      remove(drop);
+    }
+    else if (convex >= 0)
+    {
+      tris.push_back({ v[prv[convex]], v[convex], v[nxt[convex]] });
+      remove(convex);
+      ok = false;
+    }
+    else
+    {
+      return false;
+    }
+  }
+  if (state[head] > 0)
+  {
+    tris.push_back({ v[prv[head]], v[head], v[nxt[head]] });
+  }
+  return ok;
+}
+
+/**
+ * Triangulation of loops in the plane (2D points @p p): the nesting depth of each loop
+ * (how many others contain it) makes it an outer boundary (even) or a hole (odd) of the
+ * innermost loop containing it; outer loops are oriented counter-clockwise, holes clockwise,
+ * holes are bridged into their outer loop from their rightmost vertex (Eberly, "Triangulation
+ * by Ear Clipping"), and each resulting polygon is ear-clipped. False when a step failed.
+ */
+bool FillLoops(const std::vector<Vec2>& p, std::vector<std::vector<int>> loops,
+  std::vector<std::array<int, 3>>& tris)
+{
+  bool ok = true;
+  const std::size_t nl = loops.size();
+  std::vector<double> area(nl);
+  for (std::size_t l = 0; l < nl; ++l)
+  {
+    area[l] = LoopArea2(loops[l], p);
+  }
+  // Nesting, from a vertex of each loop that lies on no other loop.
+  std::vector<int> depth(nl, 0), parent(nl, -1);
+  for (std::size_t l = 0; l < nl; ++l)
+  {
+    if (area[l] == 0.0)
+    {
+      continue;
+    }
+    std::vector<int> inside(nl, 0);
+    for (std::size_t k = 0; k < loops[l].size(); ++k)
+    {
+      bool clear = true;
+      for (std::size_t o = 0; o < nl && clear; ++o)
+      {
+        if (o != l && area[o] != 0.0)
+        {
+          inside[o] = InsideLoop(p[loops[l][k]], loops[o], p);
+          clear = inside[o] >= 0;
+        }
+      }
+      if (clear)
+      {
+        break;
+      }
+    }
+    for (std::size_t o = 0; o < nl; ++o)
+    {
+      if (o != l && inside[o] > 0)
+      {
+        ++depth[l];
+        if (parent[l] < 0 || std::abs(area[o]) < std::abs(area[parent[l]]))
+        {
+          parent[l] = int(o);
+        }
+      }
+    }
+  }
+  for (std::size_t l = 0; l < nl; ++l)
+  {
+    const bool hole = depth[l] % 2 == 1;
+    if (area[l] != 0.0 && (area[l] > 0.0) == hole)
+    {
+      std::reverse(loops[l].begin(), loops[l].end());
+    }
+  }
+  for (std::size_t l = 0; l < nl; ++l)
+  {
+    if (area[l] == 0.0 || depth[l] % 2 == 1)
+    {
+      continue;
+    }
+    // Holes of this loop, by decreasing largest x.
+    std::vector<std::pair<double, std::size_t>> holes;
+    for (std::size_t h = 0; h < nl; ++h)
+    {
+      if (area[h] != 0.0 && depth[h] % 2 == 1 && parent[h] == int(l))
+      {
+        double mx = -std::numeric_limits<double>::max();
+        for (int q : loops[h])
+        {
+          mx = std::max(mx, p[q].X);
+        }
+        holes.emplace_back(mx, h);
+      }
+    }
+    std::sort(
+      holes.begin(), holes.end(), [](const auto& a, const auto& b) { return a.first > b.first; });
+    std::vector<int> poly = loops[l];
+    for (const auto& hh : holes)
+    {
+      const std::vector<int>& hole = loops[hh.second];
+      std::size_t im = 0;
+      for (std::size_t k = 1; k < hole.size(); ++k)
+      {
+        if (p[hole[k]].X > p[hole[im]].X)
+        {
+          im = k;
+        }
+      }
+      const Vec2 m = p[hole[im]];
+      // Closest edge hit by the ray from m towards +x.
+      double hit = std::numeric_limits<double>::max();
+      std::size_t edge = poly.size();
+      for (std::size_t k = 0; k < poly.size(); ++k)
+      {
+        const Vec2& a = p[poly[k]];
+        const Vec2& b = p[poly[(k + 1) % poly.size()]];
+        if ((a.Y > m.Y) == (b.Y > m.Y) && a.Y != m.Y && b.Y != m.Y)
+        {
+          continue;
+        }
+        double x;
+        if (a.Y == b.Y)
+        {
+          x = std::min(a.X, b.X) >= m.X ? std::min(a.X, b.X) : std::max(a.X, b.X);
+        }
+        else
+        {
+          x = a.X + (m.Y - a.Y) * (b.X - a.X) / (b.Y - a.Y);
+        }
+        if (x >= m.X && x < hit)
+        {
+          hit = x;
+          edge = k;
+        }
+      }
+      if (edge == poly.size())
+      {
+        ok = false;
+        continue;
+      }
+      // Candidate: the edge's end with the larger x, unless a non-convex vertex of the polygon
+      // lies in the triangle (m, hit point, candidate): then the one closest in angle to +x.
+      std::size_t best =
+        p[poly[edge]].X >= p[poly[(edge + 1) % poly.size()]].X ? edge : (edge + 1) % poly.size();
+      const Vec2 ip{ hit, m.Y };
+      if (Same(p[poly[edge]], ip))
+      {
+        best = edge; // the ray hits a vertex
+      }
+      else if (Same(p[poly[(edge + 1) % poly.size()]], ip))
+      {
+        best = (edge + 1) % poly.size();
+      }
+      const Vec2 c0 = p[poly[best]];
+      if (!Same(c0, ip))
+      {
+        const int side = Orient(m, ip, c0);
+        double bestSlope = std::numeric_limits<double>::max(), bestDist = bestSlope;
+        for (std::size_t k = 0; k < poly.size(); ++k)
+        {
+          const Vec2& q = p[poly[k]];
+          const Vec2& qa = p[poly[(k + poly.size() - 1) % poly.size()]];
+          const Vec2& qb = p[poly[(k + 1) % poly.size()]];
+          if (Orient(qa, q, qb) > 0 || Same(q, c0))
+          {
+            continue;
+          }
+          if (Orient(m, ip, q) * side >= 0 && Orient(ip, c0, q) * side >= 0 &&
+            Orient(c0, m, q) * side >= 0 && q.X > m.X)
+          {
+            const double slope = std::abs(q.Y - m.Y) / (q.X - m.X);
+            const double dist = (q.X - m.X) * (q.X - m.X) + (q.Y - m.Y) * (q.Y - m.Y);
+            if (slope < bestSlope || (slope == bestSlope && dist < bestDist))
+            {
+              bestSlope = slope;
+              bestDist = dist;
+              best = k;
+            }
+          }
+        }
+      }
+      // Several copies of the vertex (earlier bridges): the one whose wedge holds m.
+      for (std::size_t k = 0; k < poly.size(); ++k)
+      {
+        if (poly[k] != poly[best])
+        {
+          continue;
+        }
+        const Vec2& a = p[poly[(k + poly.size() - 1) % poly.size()]];
+        const Vec2& q = p[poly[k]];
+        const Vec2& b = p[poly[(k + 1) % poly.size()]];
+        const bool in = Orient(a, q, b) > 0 ? (Orient(a, q, m) > 0 && Orient(q, b, m) > 0)
+                                            : (Orient(a, q, m) > 0 || Orient(q, b, m) > 0);
+        if (in)
+        {
+          best = k;
+          break;
+        }
+      }
+      std::vector<int> merged(poly.begin(), poly.begin() + best + 1);
+      for (std::size_t k = 0; k <= hole.size(); ++k)
+      {
+        merged.push_back(hole[(im + k) % hole.size()]);
+      }
+      merged.insert(merged.end(), poly.begin() + best, poly.end());
+      poly.swap(merged);
+    }
+    ok = ClipEars(poly, p, tris) && ok;
+  }
+  return ok;
+}
+
+/**
+ * Lawson flips towards the constrained Delaunay triangulation: an edge shared by two triangles
+ * that is not a loop edge is flipped when the opposite vertex lies inside the circumcircle and
+ * the quad is strictly convex (exact orientation), so ear-clipping slivers become well-shaped
+ * triangles; the covered region does not change.
+ */
+void DelaunayFlips(const std::vector<Vec2>& p, const std::vector<std::vector<int>>& loops,
+  std::vector<std::array<int, 3>>& tris)
+{
+  std::unordered_map<std::uint64_t, std::array<int, 2>> edges; // two (triangle, edge) slots
+  std::unordered_map<std::uint64_t, char> fixed;
+  for (const auto& loop : loops)
+  {
+    for (std::size_t k = 0; k < loop.size(); ++k)
+    {
+      fixed[Key(std::uint32_t(loop[k]), std::uint32_t(loop[(k + 1) % loop.size()]))] = 1;
+    }
+  }
+  auto slot = [](int t, int e) { return 3 * t + e; };
+  auto attach = [&](int t)
+  {
+    for (int e = 0; e < 3; ++e)
+    {
+      auto& s = edges
+                  .emplace(Key(std::uint32_t(tris[t][e]), std::uint32_t(tris[t][(e + 1) % 3])),
+                    std::array<int, 2>{ -1, -1 })
+                  .first->second;
+      (s[0] < 0 ? s[0] : s[1]) = slot(t, e);
+    }
+  };
+  auto detach = [&](int t)
+  {
+    for (int e = 0; e < 3; ++e)
+    {
+      auto it = edges.find(Key(std::uint32_t(tris[t][e]), std::uint32_t(tris[t][(e + 1) % 3])));
+      if (it != edges.end())
+      {
+        for (int& s : it->second)
+        {
+          if (s >= 0 && s / 3 == t)
+          {
+            s = -1;
+          }
+        }
+      }
+    }
+  };
+  std::vector<std::uint64_t> stack;
+  for (int t = 0; t < int(tris.size()); ++t)
+  {
+    attach(t);
+  }
+  for (const auto& e : edges)
+  {
+    stack.push_back(e.first);
+  }
+  std::sort(stack.begin(), stack.end()); // deterministic order
+  std::size_t budget = 50 * tris.size() + 100;
+  while (!stack.empty() && budget-- > 0)
+  {
+    const std::uint64_t key = stack.back();
+    stack.pop_back();
+    auto it = edges.find(key);
+    if (it == edges.end() || it->second[0] < 0 || it->second[1] < 0 || fixed.count(key))
+    {
+      continue;
+    }
+    const int t1 = it->second[0] / 3, e1 = it->second[0] % 3;
+    const int t2 = it->second[1] / 3, e2 = it->second[1] % 3;
+    const int a = tris[t1][e1], b = tris[t1][(e1 + 1) % 3], c = tris[t1][(e1 + 2) % 3];
+    if (Key(a, b) != key || tris[t2][e2] != b || tris[t2][(e2 + 1) % 3] != a)
+    {
+      continue; // more than two triangles, or not oppositely oriented: leave alone
+    }
+    const int d = tris[t2][(e2 + 2) % 3];
+    const Vec2 &pa = p[a], &pb = p[b], &pc = p[c], &pd = p[d];
+    if (Orient(pa, pd, pc) <= 0 || Orient(pd, pb, pc) <= 0)
+    {
+      continue;
+    }
+    const double adx = pa.X - pd.X, ady = pa.Y - pd.Y, bdx = pb.X - pd.X, bdy = pb.Y - pd.Y;
+    const double cdx = pc.X - pd.X, cdy = pc.Y - pd.Y;
+    const double al = adx * adx + ady * ady, bl = bdx * bdx + bdy * bdy, cl = cdx * cdx + cdy * cdy;
+    const double det =
+      al * (bdx * cdy - cdx * bdy) + bl * (cdx * ady - adx * cdy) + cl * (adx * bdy - bdx * ady);
+    const double scale = al * std::abs(bdx * cdy - cdx * bdy) +
+      bl * std::abs(cdx * ady - adx * cdy) + cl * std::abs(adx * bdy - bdx * ady);
+    if (!(det > 1e-10 * scale))
+    {
+      continue;
+    }
+    detach(t1);
+    detach(t2);
+    edges.erase(key);
+    tris[t1] = { a, d, c };
+    tris[t2] = { d, b, c };
+    attach(t1);
+    attach(t2);
+    for (const auto& e : { Key(a, d), Key(d, b), Key(b, c), Key(c, a) })
+    {
+      stack.push_back(e);
+    }
+  }
+}
+
 /// Parity of the permutation that sorts (a, b, c) (all distinct): true for an even one.
 bool EvenOrder(std::uint32_t a, std::uint32_t b, std::uint32_t c)
 {
@@ -764,64 +1300,88 @@ void BoundarySlicer::SliceWith(const glm::dvec3& n, double d, int depth,
   }
   const bool flip = area < 0.0;
 
-  // Fill with holes.
-  vtkNew<vtkPoints> points;
-  points->SetDataTypeToDouble();
-  points->SetNumberOfPoints(vtkIdType(c.X.size()));
-  for (std::size_t p = 0; p < c.X.size(); ++p)
-  {
-    points->SetPoint(vtkIdType(p), c.X[p].x, c.X[p].y, c.X[p].z);
-  }
-  vtkNew<vtkCellArray> lines;
-  std::vector<vtkIdType> ids;
-  for (const auto& loop : c.Loops)
-  {
-    ids.assign(loop.begin(), loop.end());
-    if (flip)
-    {
-      std::reverse(ids.begin(), ids.end());
-    }
-    ids.push_back(ids.front());
-    lines->InsertNextCell(vtkIdType(ids.size()), ids.data());
-  }
-  vtkNew<vtkPolyData> poly;
-  poly->SetPoints(points);
-  poly->SetLines(lines);
-  vtkNew<vtkCellArray> fill;
-  double normal[3] = { nu.x, nu.y, nu.z };
-  vtkContourTriangulator::TriangulateContours(poly, 0, lines->GetNumberOfCells(), fill, normal);
-
+  // Fill with holes: own ear clipping in plane coordinates; vtkContourTriangulator when that
+  // does not cover the loops' area exactly (self-intersecting loops of folded grids).
   std::vector<glm::dvec3> X = std::move(c.X), Xi = std::move(c.Xi);
   std::vector<std::array<int, 3>> tris;
+  const glm::dvec3 u =
+    glm::normalize(std::abs(nu.x) < 0.6 ? glm::cross(nu, glm::dvec3(1.0, 0.0, 0.0))
+                                        : glm::cross(nu, glm::dvec3(0.0, 1.0, 0.0)));
+  const glm::dvec3 v = glm::cross(nu, u);
+  auto coverage = [&](const std::vector<std::array<int, 3>>& t)
   {
+    double a = 0.0;
+    for (const auto& tri : t)
+    {
+      a += std::abs(glm::dot(nu, glm::cross(X[tri[1]] - X[tri[0]], X[tri[2]] - X[tri[0]])));
+    }
+    return std::abs(a - std::abs(area));
+  };
+  {
+    const glm::dvec3 o = X[c.Loops[0][0]];
+    std::vector<Vec2> p(X.size());
+    for (std::size_t k = 0; k < X.size(); ++k)
+    {
+      p[k] = Vec2{ glm::dot(X[k] - o, u), glm::dot(X[k] - o, v) };
+    }
+    if (FillLoops(p, c.Loops, tris))
+    {
+      DelaunayFlips(p, c.Loops, tris);
+    }
+  }
+  double miss = coverage(tris);
+  if (!(miss <= 1e-12 * std::abs(area)))
+  {
+    vtkNew<vtkPoints> points;
+    points->SetDataTypeToDouble();
+    points->SetNumberOfPoints(vtkIdType(X.size()));
+    for (std::size_t k = 0; k < X.size(); ++k)
+    {
+      points->SetPoint(vtkIdType(k), X[k].x, X[k].y, X[k].z);
+    }
+    vtkNew<vtkCellArray> lines;
+    std::vector<vtkIdType> ids;
+    for (const auto& loop : c.Loops)
+    {
+      ids.assign(loop.begin(), loop.end());
+      if (flip)
+      {
+        std::reverse(ids.begin(), ids.end());
+      }
+      ids.push_back(ids.front());
+      lines->InsertNextCell(vtkIdType(ids.size()), ids.data());
+    }
+    vtkNew<vtkPolyData> poly;
+    poly->SetPoints(points);
+    poly->SetLines(lines);
+    vtkNew<vtkCellArray> fill;
+    double normal[3] = { nu.x, nu.y, nu.z };
+    vtkContourTriangulator::TriangulateContours(poly, 0, lines->GetNumberOfCells(), fill, normal);
+    std::vector<std::array<int, 3>> other;
     vtkIdType npts;
     const vtkIdType* pts;
     for (fill->InitTraversal(); fill->GetNextCell(npts, pts);)
     {
       for (vtkIdType k = 1; k + 1 < npts; ++k)
       {
-        const std::array<int, 3> t = { int(pts[0]), int(pts[k]), int(pts[k + 1]) };
-        if (t[0] != t[1] && t[1] != t[2] && t[2] != t[0])
-        {
-          tris.push_back(t);
-        }
+        other.push_back({ int(pts[0]), int(pts[k]), int(pts[k + 1]) });
       }
     }
-  }
-
-  // The fill must cover the loops' area (vtkContourTriangulator's own failure flag also
-  // reports harmless cases, e.g. near-collinear points it leaves out).
-  {
-    double filled = 0.0;
-    for (const auto& t : tris)
+    const double otherMiss = coverage(other);
+    if (otherMiss < miss)
     {
-      filled += glm::dot(nu, glm::cross(X[t[1]] - X[t[0]], X[t[2]] - X[t[0]]));
+      tris.swap(other);
+      miss = otherMiss;
     }
-    if (!(std::abs(std::abs(filled) - std::abs(area)) <= 1e-9 * std::abs(area)))
+    if (!(miss <= 1e-9 * std::abs(area)))
     {
       ++this->Failed.Value;
     }
   }
+  tris.erase(
+    std::remove_if(tris.begin(), tris.end(),
+      [](const std::array<int, 3>& t) { return t[0] == t[1] || t[1] == t[2] || t[2] == t[0]; }),
+    tris.end());
 
   // Refinement: level l splits the edges longer than h0 / 2^l in P-Space or k0 / 2^l in
   // C-Space (h0, k0: the longest edge of the fill), at the point that halves their C-Space

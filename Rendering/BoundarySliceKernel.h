@@ -23,8 +23,15 @@
  *    so the segments chain exactly into closed loops. x and xi are interpolated with the same
  *    edge parameter (xi exact on the edges, as in the per-cell slices). Chains that do not
  *    close (open or non-manifold boundary) are dropped and counted (DroppedLoops).
- * 3. Fill. The loops, oriented so that the enclosed area is positive about n, are triangulated
- *    with holes (inner loops) by vtkContourTriangulator::TriangulateContours; it adds no points.
+ * 3. Fill. The loops are triangulated in plane coordinates with holes: the nesting depth of a
+ *    loop (how many others contain it) makes it an outer boundary or a hole of the innermost
+ *    loop around it (the fin of the blunt fin, the core of an annulus); holes are bridged into
+ *    their outer loop (Eberly), the polygons ear-clipped best-shaped ear first with exact
+ *    orientation tests, and Lawson flips make the result constrained Delaunay (no new points,
+ *    loop edges kept). The fill covers exactly the loops' area (checked; to 1e-14 on the blunt
+ *    fin, combustor and LOX post data). Where it does not (loops that intersect themselves:
+ *    folded boundaries) vtkContourTriangulator is tried too and the better cover kept;
+ *    FailedFills counts planes where neither covers the loops to 1e-9.
  * 4. Refinement to depth D. Fill triangles are long slivers, and xi is interpolated linearly
  *    inside them. Level l = 1..D splits every edge longer than h0 / 2^l in P-Space or longer
  *    than k0 / 2^l in C-Space (h0, k0: the longest edge of the fill in each space), and
@@ -104,8 +111,8 @@ public:
   /// (plus any Slice calls since).
   long long DroppedLoops() const { return this->Dropped.Value.load(); }
 
-  /// Planes whose fill vtkContourTriangulator reported as failed (output may miss small parts),
-  /// counted like DroppedLoops.
+  /// Planes whose fill does not cover their loops' area to 1e-9 (self-intersecting loops of
+  /// folded boundaries), counted like DroppedLoops.
   long long FailedFills() const { return this->Failed.Value.load(); }
 
   /**

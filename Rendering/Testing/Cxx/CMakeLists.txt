@@ -13,6 +13,8 @@ target_include_directories(CurviFlowRenderingCxxTests PRIVATE "${PROJECT_SOURCE_
 target_compile_definitions(CurviFlowRenderingCxxTests PRIVATE
   "CURVIFLOW_DATA_DIR=\"${CURVIFLOW_DATA_DIR}\"")
 
+set_tests_properties("CurviFlow::RenderingCxx-TestSliceMapperAnimation" PROPERTIES RUN_SERIAL ON)
+
 # Image regression tests: baselines in Rendering/Testing/Data/Baseline.
 vtk_add_test_cxx(CurviFlowRenderingImageTests image_tests
   TestSliceMapperBluntFin.cxx

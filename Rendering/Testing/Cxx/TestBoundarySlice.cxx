@@ -275,35 +275,42 @@ int TestBoundarySlice(int, char*[])
     StructuredCellLocator loc;
     CF_CHECK(loc.Build(g));
     const glm::dvec3 n(0.0, 0.0, 1.0);
-    double err[5];
-    std::size_t tris[5];
-    bool crossesSeam = false;
+    double err[5], mean[5];
+    std::size_t seamTriangles = 0;
     for (int depth = 0; depth <= 4; ++depth)
     {
       SliceTriangles t;
       slicer.Slice(n, 0.37, depth, t);
       std::size_t outside;
-      err[depth] = CentroidXiError(loc, t, 32.0, outside);
-      tris[depth] = t.NumberOfTriangles();
+      err[depth] = CentroidXiError(loc, t, 32.0, outside, &mean[depth]);
       CF_CHECK(outside == 0);
       for (std::size_t k = 0; k + 2 < t.X.size(); k += 3)
       {
-        double jlo = t.Xi[k].y, jhi = jlo;
-        for (int v = 1; v < 3; ++v)
+        // Unwrapped: span < half the period. Wrapped into [0, 32) each vertex on its own, the
+        // triangles at the seam would span almost the whole period.
+        double jlo = t.Xi[k].y, jhi = jlo, wlo = 32.0, whi = 0.0;
+        for (int v = 0; v < 3; ++v)
         {
-          jlo = std::min(jlo, t.Xi[k + v].y);
-          jhi = std::max(jhi, t.Xi[k + v].y);
+          const double j = t.Xi[k + v].y, w = j - 32.0 * std::floor(j / 32.0);
+          jlo = std::min(jlo, j);
+          jhi = std::max(jhi, j);
+          wlo = std::min(wlo, w);
+          whi = std::max(whi, w);
         }
         CF_CHECK_MSG(jhi - jlo < 16.0, "xi span across the seam: " << jhi - jlo);
-        crossesSeam = crossesSeam || (jlo < 0.0 && jhi > 0.0) || (jlo < 32.0 && jhi > 32.0);
+        seamTriangles += whi - wlo > 16.0;
       }
-      std::cout << "O-grid z = 0.37, depth " << depth << ": " << tris[depth]
-                << " triangles, max centroid xi error " << err[depth] << std::endl;
+      std::cout << "O-grid z = 0.37, depth " << depth << ": " << t.NumberOfTriangles()
+                << " triangles (" << seamTriangles << " across the seam so far), centroid xi "
+                << "error max " << err[depth] << " mean " << mean[depth] << std::endl;
     }
-    CF_CHECK(crossesSeam);
-    for (int depth = 1; depth <= 3; ++depth)
-      CF_CHECK_MSG(err[depth + 1] < err[depth] / 2.8,
-        "depth " << depth + 1 << ": " << err[depth + 1] << " vs " << err[depth]);
+    CF_CHECK(seamTriangles > 0);
+    // The mean error falls ~3x per level (observed 3.0, 3.0, 3.6, 3.9: second order inside the
+    // cells); the largest error, at triangles straddling the cells' kinks, ~2x from depth 2 on.
+    for (int depth = 0; depth < 4; ++depth)
+      CF_CHECK_MSG(mean[depth + 1] < mean[depth] / 2.5,
+        "depth " << depth + 1 << ": " << mean[depth + 1] << " vs " << mean[depth]);
+    CF_CHECK(err[4] < err[0] / 5.0 && err[4] < err[2] / 3.0);
   }
 
   // Degenerate grids: a cylinder including its axis (a collapsed face), the paper's cylinder,
@@ -351,21 +358,37 @@ int TestBoundarySlice(int, char*[])
           data.Points[3 * ((1 * 9 + j) * 9 + i) + a] = data.Points[3 * ((0 * 9 + j) * 9 + i) + a];
     StructuredGrid g = Wrap(data);
     BoundarySlicer slicer;
-    CF_CHECK(slicer.Build(g));
     std::vector<double> d;
     for (int k = 0; k <= 16; ++k)
       d.push_back(0.5 * k);
-    for (const glm::dvec3& n : { glm::normalize(glm::dvec3(1, 0.2, 0.1)), glm::dvec3(1, 0, 0) })
+    // Then fold the boundary too: push two boundary nodes through their neighbours, so that
+    // contour loops intersect themselves.
+    for (int fold = 0; fold < 2; ++fold)
     {
-      std::vector<SliceTriangles> all;
-      slicer.SliceAll(n, d, 3, all);
-      std::size_t count = 0;
-      for (const auto& t : all)
+      if (fold)
       {
-        CF_CHECK(Finite(t));
-        count += t.NumberOfTriangles();
+        data.Points[3 * ((4 * 9 + 0) * 9 + 4)] += 1.5;     // node (4, 0, 4) on face j = 0
+        data.Points[3 * ((0 * 9 + 4) * 9 + 6) + 1] -= 2.5; // node (6, 4, 0) on face k = 0
+      }
+      CF_CHECK(slicer.Build(g));
+      long long failed = 0;
+      std::size_t count = 0;
+      for (const glm::dvec3& n : { glm::normalize(glm::dvec3(1, 0.2, 0.1)), glm::dvec3(1, 0, 0),
+             glm::dvec3(0, 1, 0), glm::dvec3(0.1, 0.3, 1.0) })
+      {
+        std::vector<SliceTriangles> all;
+        slicer.SliceAll(n, d, 3, all);
+        failed += slicer.FailedFills() + slicer.DroppedLoops();
+        for (const auto& t : all)
+        {
+          CF_CHECK(Finite(t));
+          count += t.NumberOfTriangles();
+        }
       }
       CF_CHECK(count > 0);
+      std::cout << (fold ? "folded boundary" : "folded interior, collapsed face") << ": " << count
+                << " triangles, finite; " << failed
+                << " fills not covering their loops exactly or dropped loops" << std::endl;
     }
     // Not built: nothing, no crash.
     BoundarySlicer empty;
@@ -375,7 +398,6 @@ int TestBoundarySlice(int, char*[])
     SliceTriangles t;
     empty.Slice(glm::dvec3(1, 0, 0), 1.0, 2, t);
     CF_CHECK(t.NumberOfTriangles() == 0);
-    std::cout << "folded grid with a collapsed face: finite output" << std::endl;
   }
 
   // The blunt fin (real data, when present).

@@ -3,7 +3,8 @@
 // rendered frame and draws its texture straight from the GPU. After F frames the GPU texture
 // equals the CPU reference run for NumberOfSteps + F * StepsPerFrame steps; the picture moves
 // from frame to frame; 200 frames do not grow the process memory (with Mesa llvmpipe, GPU
-// memory is process memory too).
+// memory is process memory too; the test runs serially, as Mesa's transient buffers vary
+// with the load).
 #include "CurviFlowImageCompare.h"
 #include "CurviFlowTestMacros.h"
 #include "vtkCToCSpaceResample.h"
@@ -162,7 +163,10 @@ int TestSliceMapperAnimation(int, char*[])
   const double before = median(first100), after = median(second100);
   std::cout << "resident memory, median over frames 1-100: " << before
             << " MiB, over frames 101-200: " << after << " MiB" << std::endl;
-  CF_CHECK(before > 0.0 && after - before < 1.0);
+  // 4 MiB over 100 frames: any leak of 40 KiB or more per frame fails (the accumulation
+  // texture is 230 KiB, the slices' vertex buffer larger); the medians of the two halves of a
+  // leak-free run differ by less than 0.1 MiB when run alone.
+  CF_CHECK(before > 0.0 && after - before < 4.0);
 
   // Releasing the graphics resources and rendering again works.
   mapper->ReleaseGraphicsResources(win);
