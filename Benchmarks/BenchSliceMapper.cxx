@@ -44,6 +44,7 @@ double MedianFrame(vtkRenderWindow* win, vtkRenderer* ren)
     win->Render();
     t.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
   }
+  ren->GetActiveCamera()->Azimuth(-21.0); // every mode sees the same 7 views
   std::sort(t.begin(), t.end());
   return t[t.size() / 2];
 }
@@ -108,19 +109,30 @@ int main(int argc, char* argv[])
     const char* label;
     int mode;
     int cluster[3];
+    int depth;
+    bool floatBlending;
   };
-  const Mode modes[] = { { "PerCell", vtkCurvilinearSliceMapper::PER_CELL, { 1, 1, 1 } },
-    { "Clustered 2x2x2", vtkCurvilinearSliceMapper::CLUSTERED, { 2, 2, 2 } },
-    { "Clustered 4x4x4", vtkCurvilinearSliceMapper::CLUSTERED, { 4, 4, 4 } },
-    { "Clustered 1x1x31 (paper)", vtkCurvilinearSliceMapper::CLUSTERED, { 1, 1, 31 } } };
+  const int B = vtkCurvilinearSliceMapper::BOUNDARY_SUBDIVISION;
+  const Mode modes[] = { { "PerCell", vtkCurvilinearSliceMapper::PER_CELL, { 1, 1, 1 }, 0, true },
+    { "PerCell, 8-bit blending", vtkCurvilinearSliceMapper::PER_CELL, { 1, 1, 1 }, 0, false },
+    { "Clustered 2x2x2", vtkCurvilinearSliceMapper::CLUSTERED, { 2, 2, 2 }, 0, true },
+    { "Clustered 4x4x4", vtkCurvilinearSliceMapper::CLUSTERED, { 4, 4, 4 }, 0, true },
+    { "Clustered 4x4x4, 8-bit blending", vtkCurvilinearSliceMapper::CLUSTERED, { 4, 4, 4 }, 0,
+      false },
+    { "Clustered 1x1x31 (paper)", vtkCurvilinearSliceMapper::CLUSTERED, { 1, 1, 31 }, 0, true },
+    { "BoundarySubdivision depth 1", B, { 1, 1, 1 }, 1, true },
+    { "BoundarySubdivision depth 2", B, { 1, 1, 1 }, 2, true },
+    { "BoundarySubdivision depth 3", B, { 1, 1, 1 }, 3, true } };
   std::vector<double> times;
   for (const Mode& m : modes)
   {
     slicer->SetMode(m.mode);
     slicer->SetClusterSize(const_cast<int*>(m.cluster));
+    slicer->SetSubdivisionDepth(m.depth);
+    slicer->SetFloatingPointBlending(m.floatBlending);
     const double t = MedianFrame(win, ren);
     times.push_back(t);
-    std::printf("  %-28s %8.4f s/frame  %9lld triangles\n", m.label, t,
+    std::printf("  %-34s %8.4f s/frame  %9lld triangles\n", m.label, t,
       static_cast<long long>(slicer->GetLastTriangleCount()));
   }
   vtkNew<vtkDataSetTriangleFilter> tets;
@@ -137,13 +149,13 @@ int main(int argc, char* argv[])
   opacity->AddPoint(range[0], 0.0);
   opacity->AddPoint(range[1], 0.6);
   const double tPT = MedianFrame(win, ren);
-  std::printf("  %-28s %8.4f s/frame  (tetrahedralized: %lld tetrahedra)\n",
+  std::printf("  %-34s %8.4f s/frame  (tetrahedralized: %lld tetrahedra)\n",
     "ProjectedTetrahedra (VTK)", tPT,
     static_cast<long long>(tets->GetOutput()->GetNumberOfCells()));
   for (std::size_t i = 0; i < times.size(); ++i)
   {
     std::printf(
-      "  %-28s %6.2fx the projected-tetrahedra frame time\n", modes[i].label, times[i] / tPT);
+      "  %-34s %6.2fx the projected-tetrahedra frame time\n", modes[i].label, times[i] / tPT);
   }
   return 0;
 }

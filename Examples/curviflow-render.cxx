@@ -63,6 +63,8 @@ void Usage()
        "  --steps N               advection steps before the first frame (default 120)\n"
        "  --dt C                  time step in CFL units (default 3; any step is stable)\n"
        "  --rake X0 Y0 Z0 X1 Y1 Z1  dye rake in P-Space (default: dye sphere at the grid centre)\n"
+       "  --seeds N               seed points along the rake (default 7)\n"
+       "  --dye-radius R          dye radius around each seed, index units (default 1.0)\n"
        "  --fade A                per-step fading of the dye trail (default 0.012)\n"
        "  --azimuth D --elevation D --zoom Z   camera (defaults 0 25 1.3)\n"
        "  --size W H              image size (default 600 450)\n"
@@ -77,7 +79,8 @@ int main(int argc, char* argv[])
 {
   std::string xyz, q, vts, array, out = "out", mode = "percell";
   int cluster[3] = { 2, 2, 2 }, samples = 256, steps = 120, frames = 0, perFrame = 4;
-  int block = 0, depth = 2;
+  int block = 0, depth = 2, rakeSeeds = 7;
+  double dyeRadius = 1.0;
   std::string colorArray;
   int size[2] = { 600, 450 };
   double factor = 1.0, dtCfl = 3.0, fade = 0.012, azimuth = 0.0, elevation = 25.0, zoom = 1.3;
@@ -105,6 +108,10 @@ int main(int argc, char* argv[])
       array = next();
     else if (a == "--mode")
       mode = next();
+    else if (a == "--seeds")
+      rakeSeeds = std::atoi(next());
+    else if (a == "--dye-radius")
+      dyeRadius = std::atof(next());
     else if (a == "--block")
       block = std::atoi(next());
     else if (a == "--depth")
@@ -155,7 +162,7 @@ int main(int argc, char* argv[])
   }
   if (xyz.empty() != q.empty() ||
     (mode != "percell" && mode != "clustered" && mode != "boundary") || samples < 2 || depth < 0 ||
-    depth > 8)
+    depth > 8 || rakeSeeds < 1 || !(dyeRadius > 0))
   {
     Usage();
     return 2;
@@ -221,23 +228,24 @@ int main(int argc, char* argv[])
   vtkNew<vtkPolyData> seeds;
   if (rake)
   {
+    // Separate seed points along the rake (vertices, not a line: a line would be sampled
+    // densely into one sheet of dye): each leaves its own streak.
     vtkNew<vtkPoints> p;
-    vtkNew<vtkCellArray> l;
-    std::vector<vtkIdType> ids;
-    for (int s = 0; s < 32; ++s)
+    vtkNew<vtkCellArray> v;
+    for (int s = 0; s < rakeSeeds; ++s)
     {
-      const double w = s / 31.0;
+      const double w = rakeSeeds > 1 ? s / (rakeSeeds - 1.0) : 0.5;
       p->InsertNextPoint(rakePts[0] + w * (rakePts[3] - rakePts[0]),
         rakePts[1] + w * (rakePts[4] - rakePts[1]), rakePts[2] + w * (rakePts[5] - rakePts[2]));
-      ids.push_back(s);
+      const vtkIdType id = s;
+      v->InsertNextCell(1, &id);
     }
-    l->InsertNextCell(32, ids.data());
     seeds->SetPoints(p);
-    seeds->SetLines(l);
+    seeds->SetVerts(v);
     adv->SetGridData(grid);
     adv->SetSeedData(seeds);
     adv->SetInitialTexture(vtkTextureAdvection::DYE_SEEDS);
-    adv->SetDyeRadius(0.7);
+    adv->SetDyeRadius(dyeRadius);
   }
   else
   {

@@ -543,78 +543,64 @@ bool FillLoops(const std::vector<Vec2>& p, std::vector<std::vector<int>> loops,
 
 /**
  * Lawson flips towards the constrained Delaunay triangulation: an edge shared by two triangles
- * that is not a loop edge is flipped when the opposite vertex lies inside the circumcircle and
- * the quad is strictly convex (exact orientation), so ear-clipping slivers become well-shaped
- * triangles; the covered region does not change.
+ * (the loop edges have one) is flipped when the opposite vertex lies inside the circumcircle
+ * and the quad is strictly convex (exact orientation), so ear-clipping slivers become
+ * well-shaped triangles; the covered region does not change.
  */
-void DelaunayFlips(const std::vector<Vec2>& p, const std::vector<std::vector<int>>& loops,
-  std::vector<std::array<int, 3>>& tris)
+void DelaunayFlips(const std::vector<Vec2>& p, std::vector<std::array<int, 3>>& tris)
 {
-  std::unordered_map<std::uint64_t, std::array<int, 2>> edges; // two (triangle, edge) slots
-  std::unordered_map<std::uint64_t, char> fixed;
-  for (const auto& loop : loops)
+  // Neighbour of each triangle edge (slot 3 t + e, edge t[e] -> t[e+1]), -1 on the loops.
+  const int ns = 3 * int(tris.size());
+  std::vector<int> nbr(ns, -1);
   {
-    for (std::size_t k = 0; k < loop.size(); ++k)
+    std::vector<std::pair<std::uint64_t, int>> half(ns);
+    for (int sl = 0; sl < ns; ++sl)
     {
-      fixed[Key(std::uint32_t(loop[k]), std::uint32_t(loop[(k + 1) % loop.size()]))] = 1;
+      const auto& t = tris[sl / 3];
+      half[sl] = { Key(std::uint32_t(t[sl % 3]), std::uint32_t(t[(sl % 3 + 1) % 3])), sl };
     }
-  }
-  auto slot = [](int t, int e) { return 3 * t + e; };
-  auto attach = [&](int t)
-  {
-    for (int e = 0; e < 3; ++e)
+    std::sort(half.begin(), half.end());
+    for (std::size_t k = 0; k + 1 < half.size(); ++k)
     {
-      auto& s = edges
-                  .emplace(Key(std::uint32_t(tris[t][e]), std::uint32_t(tris[t][(e + 1) % 3])),
-                    std::array<int, 2>{ -1, -1 })
-                  .first->second;
-      (s[0] < 0 ? s[0] : s[1]) = slot(t, e);
-    }
-  };
-  auto detach = [&](int t)
-  {
-    for (int e = 0; e < 3; ++e)
-    {
-      auto it = edges.find(Key(std::uint32_t(tris[t][e]), std::uint32_t(tris[t][(e + 1) % 3])));
-      if (it != edges.end())
+      const bool pair = half[k].first == half[k + 1].first &&
+        (k + 2 == half.size() || half[k + 2].first != half[k].first) &&
+        (k == 0 || half[k - 1].first != half[k].first);
+      const int s0 = half[k].second, s1 = half[k + 1].second;
+      if (pair && tris[s0 / 3][s0 % 3] == tris[s1 / 3][(s1 % 3 + 1) % 3])
       {
-        for (int& s : it->second)
-        {
-          if (s >= 0 && s / 3 == t)
-          {
-            s = -1;
-          }
-        }
+        nbr[s0] = s1;
+        nbr[s1] = s0;
       }
     }
+  }
+  auto link = [&](int a, int b)
+  {
+    nbr[a] = b;
+    if (b >= 0)
+    {
+      nbr[b] = a;
+    }
   };
-  std::vector<std::uint64_t> stack;
-  for (int t = 0; t < int(tris.size()); ++t)
+  std::vector<int> stack;
+  for (int sl = ns - 1; sl >= 0; --sl)
   {
-    attach(t);
+    if (nbr[sl] > sl)
+    {
+      stack.push_back(sl);
+    }
   }
-  for (const auto& e : edges)
-  {
-    stack.push_back(e.first);
-  }
-  std::sort(stack.begin(), stack.end()); // deterministic order
   std::size_t budget = 50 * tris.size() + 100;
   while (!stack.empty() && budget-- > 0)
   {
-    const std::uint64_t key = stack.back();
+    const int s1 = stack.back();
     stack.pop_back();
-    auto it = edges.find(key);
-    if (it == edges.end() || it->second[0] < 0 || it->second[1] < 0 || fixed.count(key))
+    const int s2 = nbr[s1];
+    if (s2 < 0)
     {
       continue;
     }
-    const int t1 = it->second[0] / 3, e1 = it->second[0] % 3;
-    const int t2 = it->second[1] / 3, e2 = it->second[1] % 3;
+    const int t1 = s1 / 3, e1 = s1 % 3, t2 = s2 / 3, e2 = s2 % 3;
     const int a = tris[t1][e1], b = tris[t1][(e1 + 1) % 3], c = tris[t1][(e1 + 2) % 3];
-    if (Key(a, b) != key || tris[t2][e2] != b || tris[t2][(e2 + 1) % 3] != a)
-    {
-      continue; // more than two triangles, or not oppositely oriented: leave alone
-    }
     const int d = tris[t2][(e2 + 2) % 3];
     const Vec2 &pa = p[a], &pb = p[b], &pc = p[c], &pd = p[d];
     if (Orient(pa, pd, pc) <= 0 || Orient(pd, pb, pc) <= 0)
@@ -632,16 +618,19 @@ void DelaunayFlips(const std::vector<Vec2>& p, const std::vector<std::vector<int
     {
       continue;
     }
-    detach(t1);
-    detach(t2);
-    edges.erase(key);
+    // (a, b, c) + (b, a, d) -> (a, d, c) + (d, b, c).
+    const int nbc = nbr[3 * t1 + (e1 + 1) % 3], nca = nbr[3 * t1 + (e1 + 2) % 3];
+    const int nad = nbr[3 * t2 + (e2 + 1) % 3], ndb = nbr[3 * t2 + (e2 + 2) % 3];
     tris[t1] = { a, d, c };
     tris[t2] = { d, b, c };
-    attach(t1);
-    attach(t2);
-    for (const auto& e : { Key(a, d), Key(d, b), Key(b, c), Key(c, a) })
+    link(3 * t1, nad);
+    link(3 * t1 + 1, 3 * t2 + 2);
+    link(3 * t1 + 2, nca);
+    link(3 * t2, ndb);
+    link(3 * t2 + 1, nbc);
+    for (int sl : { 3 * t1, 3 * t1 + 2, 3 * t2, 3 * t2 + 1 })
     {
-      stack.push_back(e);
+      stack.push_back(sl);
     }
   }
 }
@@ -1304,10 +1293,10 @@ void BoundarySlicer::SliceWith(const glm::dvec3& n, double d, int depth,
   // does not cover the loops' area exactly (self-intersecting loops of folded grids).
   std::vector<glm::dvec3> X = std::move(c.X), Xi = std::move(c.Xi);
   std::vector<std::array<int, 3>> tris;
-  const glm::dvec3 u =
+  const glm::dvec3 pu =
     glm::normalize(std::abs(nu.x) < 0.6 ? glm::cross(nu, glm::dvec3(1.0, 0.0, 0.0))
                                         : glm::cross(nu, glm::dvec3(0.0, 1.0, 0.0)));
-  const glm::dvec3 v = glm::cross(nu, u);
+  const glm::dvec3 pv = glm::cross(nu, pu); // plane coordinates along pu, pv
   auto coverage = [&](const std::vector<std::array<int, 3>>& t)
   {
     double a = 0.0;
@@ -1322,11 +1311,11 @@ void BoundarySlicer::SliceWith(const glm::dvec3& n, double d, int depth,
     std::vector<Vec2> p(X.size());
     for (std::size_t k = 0; k < X.size(); ++k)
     {
-      p[k] = Vec2{ glm::dot(X[k] - o, u), glm::dot(X[k] - o, v) };
+      p[k] = Vec2{ glm::dot(X[k] - o, pu), glm::dot(X[k] - o, pv) };
     }
     if (FillLoops(p, c.Loops, tris))
     {
-      DelaunayFlips(p, c.Loops, tris);
+      DelaunayFlips(p, tris);
     }
   }
   double miss = coverage(tris);

@@ -32,16 +32,17 @@
  *    fin, combustor and LOX post data). Where it does not (loops that intersect themselves:
  *    folded boundaries) vtkContourTriangulator is tried too and the better cover kept;
  *    FailedFills counts planes where neither covers the loops to 1e-9.
- * 4. Refinement to depth D. Fill triangles are long slivers, and xi is interpolated linearly
+ * 4. Refinement to depth D. Fill triangles span many cells, and xi is interpolated linearly
  *    inside them. Level l = 1..D splits every edge longer than h0 / 2^l in P-Space or longer
  *    than k0 / 2^l in C-Space (h0, k0: the longest edge of the fill in each space), and
  *    re-triangulates each triangle by its split edges (1 edge: 2 triangles, 2 edges: 3, the
- *    quad along its shorter diagonal, 3 edges: 4 by midpoints): long edges halve per level,
+ *    quad along its shorter diagonal, 3 edges: 4): long edges halve per level,
  *    slivers split across their length first, and a triangle makes at most 4^D triangles. An
  *    edge is split at the point that halves its C-Space length (at most 3 regula-falsi steps
  *    from the midpoint, kept within [0.1, 0.9] of the edge): on a grid clustered towards a wall
  *    the P-Space midpoint of an edge across the boundary layer would leave most cells on one
- *    side (on the blunt fin this halves the xi error at depth 2 and cuts it 2.5x at depth 3).
+ *    side (on the blunt fin, at depth 3 the largest centroid xi error falls from 7-9 cells to
+ *    1.1-1.8 for 10-60 % more triangles).
  *    Split points are cached per edge, so both triangles of an edge share them bit-identically
  *    (no cracks), and they lie on their edge, so the area is that of the fill at every depth.
  *    Every new vertex gets its exact xi by inverting the trilinear map of its cell, found by a

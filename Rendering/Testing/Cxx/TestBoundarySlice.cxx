@@ -495,9 +495,9 @@ int TestBoundarySlice(int, char*[])
     CF_CHECK(worst < 1e-9);
     for (int k : { 40, 128, 200 })
     {
-      SliceTriangles one;
-      slicer.Slice(view, d[k], 2, one);
-      CF_CHECK(Same(one, all[k]));
+      SliceTriangles single;
+      slicer.Slice(view, d[k], 2, single);
+      CF_CHECK(Same(single, all[k]));
     }
   }
   // Planes through the block's extreme faces: x = max (the outflow face i = 39, planar),
