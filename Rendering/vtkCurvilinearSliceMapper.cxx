@@ -139,6 +139,8 @@ struct vtkCurvilinearSliceMapper::vtkInternals
   std::vector<vtkDataArray*> TextureArrays; ///< the arrays in VolumeTexture (compared only)
   int Atlas[3] = { 1, 1, 1 }, ColorAtlas[3] = { 1, 1, 1 };
   double ScalarRange[2] = { 0, 1 }, ColorRange[2] = { 0, 1 };
+  double TableExponent = 1.0;              ///< opacity correction baked into the transfer table
+  vtkShaderProgram* LastProgram = nullptr; ///< compared only
   double DataRange[2] = { 0, 1 }, ColorDataRange[2] = { 0, 1 };
   std::vector<float> Vertices;
   GLuint Sampler = 0; ///< linear, clamp-to-edge: also for the advector's (nearest) textures
@@ -639,57 +641,6 @@ void vtkCurvilinearSliceMapper::Render(vtkRenderer* ren, vtkVolume* vol)
     }
   }
 
-  // Transfer functions: colour (over the colour array's range when colouring by it) and
-  // scalar opacity, each tabulated at 256 entries of one RGBA texture.
-  vtkVolumeProperty* prop = vol->GetProperty();
-  vtkColorTransferFunction* color = prop->GetRGBTransferFunction(0);
-  vtkPiecewiseFunction* opacity = prop->GetScalarOpacity(0);
-  const vtkMTimeType tfTime = std::max({ prop->GetMTime(), color->GetMTime(), opacity->GetMTime(),
-    in.TextureTime, in.ColorTime, this->GetMTime() });
-  if (!in.TransferTexture || tfTime > in.TransferTime)
-  {
-    double range[2];
-    opacity->GetRange(range);
-    if (!(range[1] > range[0]))
-    {
-      std::copy(in.DataRange, in.DataRange + 2, range);
-    }
-    in.ScalarRange[0] = range[0];
-    in.ScalarRange[1] = range[1] > range[0] ? range[1] : range[0] + 1.0;
-    std::copy(in.ScalarRange, in.ScalarRange + 2, in.ColorRange);
-    if (colorByArray)
-    {
-      color->GetRange(range);
-      if (!(range[1] > range[0]))
-      {
-        std::copy(in.ColorDataRange, in.ColorDataRange + 2, range);
-      }
-      in.ColorRange[0] = range[0];
-      in.ColorRange[1] = range[1] > range[0] ? range[1] : range[0] + 1.0;
-    }
-    float rgb[3 * 256], a[256], rgba[4 * 256];
-    color->GetTable(in.ColorRange[0], in.ColorRange[1], 256, rgb);
-    opacity->GetTable(in.ScalarRange[0], in.ScalarRange[1], 256, a);
-    for (int i = 0; i < 256; ++i)
-    {
-      rgba[4 * i] = rgb[3 * i];
-      rgba[4 * i + 1] = rgb[3 * i + 1];
-      rgba[4 * i + 2] = rgb[3 * i + 2];
-      rgba[4 * i + 3] = a[i];
-    }
-    if (!in.TransferTexture)
-    {
-      in.TransferTexture = vtkSmartPointer<vtkTextureObject>::New();
-    }
-    in.TransferTexture->SetContext(renWin);
-    in.TransferTexture->SetWrapS(vtkTextureObject::ClampToEdge);
-    in.TransferTexture->SetWrapT(vtkTextureObject::ClampToEdge);
-    in.TransferTexture->SetMinificationFilter(vtkTextureObject::Linear);
-    in.TransferTexture->SetMagnificationFilter(vtkTextureObject::Linear);
-    in.TransferTexture->Create2DFromRaw(256, 1, 4, VTK_FLOAT, rgba);
-    in.TransferTime = tfTime;
-  }
-
   // Slicing planes perpendicular to the view direction (in the volume's model coordinates:
   // planes n.x = d transform with n_model = M^T n_world), over the depth range of all blocks.
   vtkCamera* cam = ren->GetActiveCamera();
@@ -747,6 +698,64 @@ void vtkCurvilinearSliceMapper::Render(vtkRenderer* ren, vtkVolume* vol)
     this->UpdateProgress(0.5 * (b + 1) / in.Blocks.size());
   }
 
+  // Transfer functions: colour (over the colour array's range when colouring by it) and
+  // scalar opacity, each tabulated at 256 entries of one RGBA texture.
+  vtkVolumeProperty* prop = vol->GetProperty();
+  vtkColorTransferFunction* color = prop->GetRGBTransferFunction(0);
+  vtkPiecewiseFunction* opacity = prop->GetScalarOpacity(0);
+  const vtkMTimeType tfTime = std::max({ prop->GetMTime(), color->GetMTime(), opacity->GetMTime(),
+    in.TextureTime, in.ColorTime, this->GetMTime() });
+  // The opacity is corrected for the slice spacing in the table itself:
+  // alpha' = 1 - (1 - alpha)^(spacing / unit distance); not for the intensity projections,
+  // which classify one value per ray.
+  const double unit = std::max(prop->GetScalarOpacityUnitDistance(0), 1e-30);
+  const double exponent = blendMode == vtkVolumeMapper::COMPOSITE_BLEND ? spacing / unit : 1.0;
+  if (!in.TransferTexture || tfTime > in.TransferTime || exponent != in.TableExponent)
+  {
+    double range[2];
+    opacity->GetRange(range);
+    if (!(range[1] > range[0]))
+    {
+      std::copy(in.DataRange, in.DataRange + 2, range);
+    }
+    in.ScalarRange[0] = range[0];
+    in.ScalarRange[1] = range[1] > range[0] ? range[1] : range[0] + 1.0;
+    std::copy(in.ScalarRange, in.ScalarRange + 2, in.ColorRange);
+    if (colorByArray)
+    {
+      color->GetRange(range);
+      if (!(range[1] > range[0]))
+      {
+        std::copy(in.ColorDataRange, in.ColorDataRange + 2, range);
+      }
+      in.ColorRange[0] = range[0];
+      in.ColorRange[1] = range[1] > range[0] ? range[1] : range[0] + 1.0;
+    }
+    float rgb[3 * 256], a[256], rgba[4 * 256];
+    color->GetTable(in.ColorRange[0], in.ColorRange[1], 256, rgb);
+    opacity->GetTable(in.ScalarRange[0], in.ScalarRange[1], 256, a);
+    for (int i = 0; i < 256; ++i)
+    {
+      rgba[4 * i] = rgb[3 * i];
+      rgba[4 * i + 1] = rgb[3 * i + 1];
+      rgba[4 * i + 2] = rgb[3 * i + 2];
+      rgba[4 * i + 3] = static_cast<float>(
+        1.0 - std::pow(1.0 - std::min(std::max(double(a[i]), 0.0), 1.0), exponent));
+    }
+    if (!in.TransferTexture)
+    {
+      in.TransferTexture = vtkSmartPointer<vtkTextureObject>::New();
+    }
+    in.TransferTexture->SetContext(renWin);
+    in.TransferTexture->SetWrapS(vtkTextureObject::ClampToEdge);
+    in.TransferTexture->SetWrapT(vtkTextureObject::ClampToEdge);
+    in.TransferTexture->SetMinificationFilter(vtkTextureObject::Linear);
+    in.TransferTexture->SetMagnificationFilter(vtkTextureObject::Linear);
+    in.TransferTexture->Create2DFromRaw(256, 1, 4, VTK_FLOAT, rgba);
+    in.TransferTime = tfTime;
+    in.TableExponent = exponent;
+  }
+
   // Vertices, plane by plane and block by block within a plane: position, texture coordinate
   // in the volume atlas, and (colouring) in the colour atlas.
   const int stride = colorByArray ? 9 : 6;
@@ -791,14 +800,29 @@ void vtkCurvilinearSliceMapper::Render(vtkRenderer* ren, vtkVolume* vol)
     return;
   }
 
+  std::string fragment = vtkCurvilinearSliceFS;
+  vtkShaderProgram::Substitute(fragment, "//VTK::Cropping::Impl",
+    this->Cropping ? "int r = region(positionMC.x, croppingPlanes[0], croppingPlanes[1]) +\n"
+                     "    3 * region(positionMC.y, croppingPlanes[2], croppingPlanes[3]) +\n"
+                     "    9 * region(positionMC.z, croppingPlanes[4], croppingPlanes[5]);\n"
+                     "  if ((croppingFlags & (1 << r)) == 0)\n"
+                     "  {\n"
+                     "    discard;\n"
+                     "  }\n"
+                   : "");
   vtkShaderProgram* prog =
-    renWin->GetShaderCache()->ReadyShaderProgram(vtkCurvilinearSliceVS, vtkCurvilinearSliceFS, "");
+    renWin->GetShaderCache()->ReadyShaderProgram(vtkCurvilinearSliceVS, fragment.c_str(), "");
   if (!prog)
   {
     vtkErrorMacro("The slice shader did not compile.");
     return;
   }
   in.VBO->Upload(in.Vertices, vtkOpenGLBufferObject::ArrayBuffer);
+  if (prog != in.LastProgram)
+  {
+    in.VAO->ShaderProgramChanged(); // the cropping variant or a re-created program
+    in.LastProgram = prog;
+  }
   in.VAO->Bind();
   in.VAO->AddAttributeArray(
     prog, in.VBO, "vertexMC", 0, stride * sizeof(float), VTK_FLOAT, 3, false);
@@ -858,8 +882,6 @@ void vtkCurvilinearSliceMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   const float crange[2] = { float(in.ColorRange[0]), float(in.ColorRange[1]) };
   prog->SetUniform2f("scalarRange", range);
   prog->SetUniform2f("colorRange", crange);
-  const double unit = std::max(prop->GetScalarOpacityUnitDistance(0), 1e-30);
-  prog->SetUniformf("opacityExponent", static_cast<float>(spacing / unit));
   // Cropping: the 27 regions of the region planes (model coordinates), kept by their flags.
   float planesf[6];
   for (int c = 0; c < 6; ++c)
@@ -1126,6 +1148,7 @@ void vtkCurvilinearSliceMapper::ReleaseGraphicsResources(vtkWindow* window)
   }
   in.VBO->ReleaseGraphicsResources();
   in.VAO->ReleaseGraphicsResources();
+  in.LastProgram = nullptr;
   in.TextureTime = in.ColorTime = in.TransferTime = 0;
   in.TextureArrays.clear();
   in.Blocks.clear();

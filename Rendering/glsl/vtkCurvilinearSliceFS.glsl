@@ -1,17 +1,18 @@
 //VTK::System::Dec
-// Classify the C-Space texture through the transfer functions; premultiplied alpha, opacity
-// corrected for the slice spacing; blended back to front with (ONE, ONE_MINUS_SRC_ALPHA).
-// Intensity projections write the normalised scalar and a coverage flag instead.
+// Classify the C-Space texture through the transfer functions; premultiplied alpha (the
+// table's opacity is corrected for the slice spacing); blended back to front with (ONE,
+// ONE_MINUS_SRC_ALPHA). Intensity projections write the normalised scalar and a coverage flag
+// instead.
 in vec3 tc;
 in vec3 cc;
 in vec3 positionMC;
 uniform sampler3D volumeTex;
 uniform sampler3D colorTex;    // the colour array's node values (colorByArray)
-uniform sampler2D transferTex; // 256 x 1: rgb = colour over colorRange, a = opacity over scalarRange
+uniform sampler2D transferTex; // 256 x 1: rgb = colour over colorRange, a = opacity over
+                               // scalarRange, already corrected for the slice spacing
 uniform vec2 scalarRange;
 uniform vec2 colorRange;
 uniform int colorByArray;
-uniform float opacityExponent; // sample distance / scalar-opacity unit distance
 uniform float croppingPlanes[6];
 uniform int croppingFlags; // bit r: region r = ix + 3 iy + 9 iz is kept
 uniform int projection;    // 0 composite; 1 maximum, 2 minimum intensity (blended with GL_MAX)
@@ -28,15 +29,11 @@ int region(float x, float lo, float hi)
   return x < lo ? 0 : (x < hi ? 1 : 2);
 }
 
+// Cropping (only compiled in when on: a shader that may discard loses the early depth test):
+// the region r = ix + 3 iy + 9 iz of the fragment must be kept by croppingFlags.
 void main()
 {
-  int r = region(positionMC.x, croppingPlanes[0], croppingPlanes[1]) +
-    3 * region(positionMC.y, croppingPlanes[2], croppingPlanes[3]) +
-    9 * region(positionMC.z, croppingPlanes[4], croppingPlanes[5]);
-  if ((croppingFlags & (1 << r)) == 0)
-  {
-    discard;
-  }
+  //VTK::Cropping::Impl
   float v = texture(volumeTex, tc).r;
   if (projection != 0)
   {
@@ -49,6 +46,5 @@ void main()
   {
     c.rgb = lookup(texture(colorTex, cc).r, colorRange).rgb;
   }
-  float a = 1.0 - pow(1.0 - clamp(c.a, 0.0, 1.0), opacityExponent);
-  gl_FragData[0] = vec4(c.rgb * a, a);
+  gl_FragData[0] = vec4(c.rgb * c.a, c.a);
 }
