@@ -33,20 +33,31 @@
 
 namespace
 {
-double MedianFrame(vtkRenderWindow* win, vtkRenderer* ren)
+double Median(std::vector<double> t)
+{
+  std::sort(t.begin(), t.end());
+  return t[t.size() / 2];
+}
+
+/// Median frame time over 7 views; with @p slicer, also the median CPU geometry time.
+double MedianFrame(vtkRenderWindow* win, vtkRenderer* ren,
+  vtkCurvilinearSliceMapper* slicer = nullptr, double* geometry = nullptr)
 {
   win->Render(); // warm-up: textures, shaders, geometry
-  std::vector<double> t;
+  std::vector<double> t, g;
   for (int f = 0; f < 7; ++f)
   {
     ren->GetActiveCamera()->Azimuth(3.0);
     const auto t0 = std::chrono::steady_clock::now();
     win->Render();
     t.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+    if (slicer)
+      g.push_back(slicer->GetLastGeometryTime());
   }
   ren->GetActiveCamera()->Azimuth(-21.0); // every mode sees the same 7 views
-  std::sort(t.begin(), t.end());
-  return t[t.size() / 2];
+  if (geometry)
+    *geometry = g.empty() ? 0.0 : Median(g);
+  return Median(t);
 }
 }
 
@@ -130,10 +141,11 @@ int main(int argc, char* argv[])
     slicer->SetClusterSize(const_cast<int*>(m.cluster));
     slicer->SetSubdivisionDepth(m.depth);
     slicer->SetFloatingPointBlending(m.floatBlending);
-    const double t = MedianFrame(win, ren);
+    double geometry = 0.0;
+    const double t = MedianFrame(win, ren, slicer, &geometry);
     times.push_back(t);
-    std::printf("  %-34s %8.4f s/frame  %9lld triangles\n", m.label, t,
-      static_cast<long long>(slicer->GetLastTriangleCount()));
+    std::printf("  %-34s %8.4f s/frame  %9lld triangles  (CPU slice geometry %.3f s)\n", m.label, t,
+      static_cast<long long>(slicer->GetLastTriangleCount()), geometry);
   }
   vtkNew<vtkDataSetTriangleFilter> tets;
   tets->SetInputData(grid);

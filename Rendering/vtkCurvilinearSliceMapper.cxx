@@ -36,6 +36,7 @@
 #include "vtk_glew.h"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstring>
 #include <string>
@@ -674,6 +675,7 @@ void vtkCurvilinearSliceMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   {
     return;
   }
+  const auto geometryStart = std::chrono::steady_clock::now();
   std::vector<double> planes;
   for (double d = hi - 0.5 * spacing; d > lo && planes.size() < 100000; d -= spacing)
   {
@@ -794,6 +796,8 @@ void vtkCurvilinearSliceMapper::Render(vtkRenderer* ren, vtkVolume* vol)
       }
     }
   }
+  this->LastGeometryTime =
+    std::chrono::duration<double>(std::chrono::steady_clock::now() - geometryStart).count();
   const vtkIdType count = static_cast<vtkIdType>(in.Vertices.size() / stride);
   if (count == 0)
   {

@@ -132,6 +132,8 @@ public:
   vtkGetMacro(LastPlaneCount, int);
   vtkGetMacro(LastBlockCount, int);
   vtkGetMacro(LastFloatingPointBlending, bool);
+  /// CPU seconds of the slice geometry (cut, fill, refine, pack) in the last Render().
+  vtkGetMacro(LastGeometryTime, double);
   ///@}
 
 protected:
@@ -153,6 +155,7 @@ protected:
   int LastBlockCount = 0;
   bool FloatingPointBlending = true;
   bool LastFloatingPointBlending = false;
+  double LastGeometryTime = 0.0;
 
 private:
   vtkCurvilinearSliceMapper(const vtkCurvilinearSliceMapper&) = delete;
