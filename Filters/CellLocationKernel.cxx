@@ -20,8 +20,6 @@ glm::dvec3 TrilinearPoint(const glm::dvec3 c[8], const glm::dvec3& r)
   return x;
 }
 
-namespace
-{
 glm::dmat3 TrilinearJacobian(const glm::dvec3 c[8], const glm::dvec3& r)
 {
   glm::dmat3 m(0.0);
@@ -35,7 +33,6 @@ glm::dmat3 TrilinearJacobian(const glm::dvec3 c[8], const glm::dvec3& r)
     m[2] += wx * wy * sz * c[b];
   }
   return m;
-}
 }
 
 bool InvertTrilinear(const glm::dvec3 c[8], const glm::dvec3& x, glm::dvec3& r, double tolerance)

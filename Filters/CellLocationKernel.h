@@ -22,6 +22,9 @@ namespace curviflow
 /// Trilinear map of a hexahedron with corners c[b] (bit a of b = offset along axis a).
 CURVIFLOWFILTERS_EXPORT glm::dvec3 TrilinearPoint(const glm::dvec3 c[8], const glm::dvec3& r);
 
+/// Jacobian d TrilinearPoint / d r of a hexahedron with corners c at local coordinate r.
+CURVIFLOWFILTERS_EXPORT glm::dmat3 TrilinearJacobian(const glm::dvec3 c[8], const glm::dvec3& r);
+
 /**
  * Newton inversion of the trilinear map: find r with TrilinearPoint(c, r) = x. Converges to
  * |x(r) - x| <= tolerance * (cell diameter). True when converged with r inside the unit cube

@@ -85,16 +85,7 @@ bool CellNewton(const glm::dvec3 c[8], const glm::dvec3& x, glm::dvec3& r)
     {
       return true;
     }
-    glm::dmat3 m(0.0);
-    for (int b = 0; b < 8; ++b)
-    {
-      const double wx = (b & 1) ? r.x : 1.0 - r.x, sx = (b & 1) ? 1.0 : -1.0;
-      const double wy = (b & 2) ? r.y : 1.0 - r.y, sy = (b & 2) ? 1.0 : -1.0;
-      const double wz = (b & 4) ? r.z : 1.0 - r.z, sz = (b & 4) ? 1.0 : -1.0;
-      m[0] += sx * wy * wz * c[b];
-      m[1] += wx * sy * wz * c[b];
-      m[2] += wx * wy * sz * c[b];
-    }
+    const glm::dmat3 m = TrilinearJacobian(c, r);
     const double det = glm::determinant(m);
     const double scale = glm::length(m[0]) * glm::length(m[1]) * glm::length(m[2]);
     if (!(std::abs(det) > 1e-12 * scale))

@@ -110,6 +110,55 @@ void Range(vtkDataArray* s, bool magnitude, double range[2])
   }
 }
 
+/// Several blocks' 3D arrays stacked along k in one 3D texture: its size and each block's first
+/// k-layer. Texture coordinates stay within a block's texel centres, so linear filtering never
+/// mixes blocks.
+struct Atlas
+{
+  int Dims[3] = { 1, 1, 0 };
+  std::vector<int> Z0;
+};
+
+Atlas StackAlongK(const std::vector<const int*>& dims)
+{
+  Atlas a;
+  for (const int* d : dims)
+  {
+    a.Z0.push_back(a.Dims[2]);
+    a.Dims[0] = std::max(a.Dims[0], d[0]);
+    a.Dims[1] = std::max(a.Dims[1], d[1]);
+    a.Dims[2] += d[2];
+  }
+  return a;
+}
+
+/// The atlas values (component 0, or the magnitude) of each block's array, and their range.
+std::vector<float> AtlasValues(const Atlas& atlas, const std::vector<const int*>& dims,
+  const std::vector<vtkDataArray*>& arrays, bool magnitude, double range[2])
+{
+  const int* ad = atlas.Dims;
+  std::vector<float> values(std::size_t(ad[0]) * ad[1] * ad[2], 0.0f), block;
+  range[0] = VTK_DOUBLE_MAX;
+  range[1] = -VTK_DOUBLE_MAX;
+  for (std::size_t b = 0; b < arrays.size(); ++b)
+  {
+    const int* d = dims[b];
+    block.resize(arrays[b]->GetNumberOfTuples());
+    ArrayValues(arrays[b], magnitude, block.data());
+    for (int k = 0; k < d[2]; ++k)
+      for (int j = 0; j < d[1]; ++j)
+      {
+        std::copy_n(&block[(std::size_t(k) * d[1] + j) * d[0]], d[0],
+          &values[(std::size_t(atlas.Z0[b] + k) * ad[1] + j) * ad[0]]);
+      }
+    double r[2];
+    Range(arrays[b], magnitude, r);
+    range[0] = std::min(range[0], r[0]);
+    range[1] = std::max(range[1], r[1]);
+  }
+  return values;
+}
+
 vtkSmartPointer<vtkTextureObject> NewVolumeTexture(
   vtkOpenGLRenderWindow* renWin, const int dims[3], const float* values)
 {
@@ -521,55 +570,45 @@ void vtkCurvilinearSliceMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   }
   GLint maxSize = 0;
   glGetIntegerv(GL_MAX_3D_TEXTURE_SIZE, &maxSize);
+  auto tooLarge = [&](const int dims[3], const char* what)
+  {
+    if (dims[0] <= maxSize && dims[1] <= maxSize && dims[2] <= maxSize)
+    {
+      return false;
+    }
+    vtkErrorMacro(<< what << " need a " << dims[0] << "x" << dims[1] << "x" << dims[2]
+                  << " 3D texture; this OpenGL allows " << maxSize << " per axis.");
+    return true;
+  };
   if (!in.Animation)
   {
-    int atlas[3] = { 1, 1, 0 };
-    for (Block& blk : in.Blocks)
+    std::vector<const int*> dims;
+    for (const Block& blk : in.Blocks)
     {
-      blk.TexZ0 = atlas[2];
-      atlas[0] = std::max(atlas[0], blk.TexDims[0]);
-      atlas[1] = std::max(atlas[1], blk.TexDims[1]);
-      atlas[2] += blk.TexDims[2];
+      dims.push_back(blk.TexDims);
     }
-    if (atlas[0] > maxSize || atlas[1] > maxSize || atlas[2] > maxSize)
+    const Atlas atlas = StackAlongK(dims);
+    for (std::size_t b = 0; b < in.Blocks.size(); ++b)
     {
-      vtkErrorMacro("The textures need a " << atlas[0] << "x" << atlas[1] << "x" << atlas[2]
-                                           << " 3D texture; this OpenGL allows " << maxSize
-                                           << " per axis.");
+      in.Blocks[b].TexZ0 = atlas.Z0[b];
+    }
+    if (tooLarge(atlas.Dims, "The textures"))
+    {
       return;
     }
     // (Re-)upload when the data changed, or another array was selected.
-    if (!in.VolumeTexture || dataTime > in.TextureTime || !std::equal(atlas, atlas + 3, in.Atlas) ||
-      scalars != in.TextureArrays)
+    if (!in.VolumeTexture || dataTime > in.TextureTime ||
+      !std::equal(atlas.Dims, atlas.Dims + 3, in.Atlas) || scalars != in.TextureArrays)
     {
-      std::vector<float> values(std::size_t(atlas[0]) * atlas[1] * atlas[2], 0.0f);
-      std::vector<float> block;
-      in.DataRange[0] = VTK_DOUBLE_MAX;
-      in.DataRange[1] = -VTK_DOUBLE_MAX;
-      for (std::size_t b = 0; b < in.Blocks.size(); ++b)
-      {
-        const Block& blk = in.Blocks[b];
-        block.resize(scalars[b]->GetNumberOfTuples());
-        ArrayValues(scalars[b], false, block.data());
-        for (int k = 0; k < blk.TexDims[2]; ++k)
-          for (int j = 0; j < blk.TexDims[1]; ++j)
-          {
-            std::copy_n(&block[(std::size_t(k) * blk.TexDims[1] + j) * blk.TexDims[0]],
-              blk.TexDims[0], &values[(std::size_t(blk.TexZ0 + k) * atlas[1] + j) * atlas[0]]);
-          }
-        double r[2];
-        Range(scalars[b], false, r);
-        in.DataRange[0] = std::min(in.DataRange[0], r[0]);
-        in.DataRange[1] = std::max(in.DataRange[1], r[1]);
-      }
-      in.VolumeTexture = NewVolumeTexture(renWin, atlas, values.data());
+      const auto values = AtlasValues(atlas, dims, scalars, false, in.DataRange);
+      in.VolumeTexture = NewVolumeTexture(renWin, atlas.Dims, values.data());
       if (!in.VolumeTexture)
       {
-        vtkErrorMacro("Cannot create the 3D texture of " << atlas[0] << "x" << atlas[1] << "x"
-                                                         << atlas[2] << " texels.");
+        vtkErrorMacro("Cannot create the 3D texture of " << atlas.Dims[0] << "x" << atlas.Dims[1]
+                                                         << "x" << atlas.Dims[2] << " texels.");
         return;
       }
-      std::copy(atlas, atlas + 3, in.Atlas);
+      std::copy(atlas.Dims, atlas.Dims + 3, in.Atlas);
       in.TextureTime = dataTime;
       in.TextureArrays = scalars;
     }
@@ -584,8 +623,8 @@ void vtkCurvilinearSliceMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   {
     vtkMTimeType colorTime = 0;
     std::vector<vtkDataArray*> arrays;
-    int atlas[3] = { 1, 1, 0 };
-    for (Block& blk : in.Blocks)
+    std::vector<const int*> dims;
+    for (const Block& blk : in.Blocks)
     {
       vtkDataArray* a = blk.Grid->GetPointData()->GetArray(this->ColorArrayName);
       if (!a)
@@ -594,49 +633,29 @@ void vtkCurvilinearSliceMapper::Render(vtkRenderer* ren, vtkVolume* vol)
         return;
       }
       arrays.push_back(a);
+      dims.push_back(blk.Dims);
       colorTime = std::max({ colorTime, a->GetMTime(), blk.Grid->GetMTime() });
-      blk.ColorZ0 = atlas[2];
-      atlas[0] = std::max(atlas[0], blk.Dims[0]);
-      atlas[1] = std::max(atlas[1], blk.Dims[1]);
-      atlas[2] += blk.Dims[2];
     }
-    if (atlas[0] > maxSize || atlas[1] > maxSize || atlas[2] > maxSize)
+    const Atlas atlas = StackAlongK(dims);
+    for (std::size_t b = 0; b < in.Blocks.size(); ++b)
     {
-      vtkErrorMacro("The colour array needs a " << atlas[0] << "x" << atlas[1] << "x" << atlas[2]
-                                                << " 3D texture; this OpenGL allows " << maxSize
-                                                << " per axis.");
+      in.Blocks[b].ColorZ0 = atlas.Z0[b];
+    }
+    if (tooLarge(atlas.Dims, "The colour array's values"))
+    {
       return;
     }
     if (!in.ColorTexture || colorTime > in.ColorTime || in.ColorName != this->ColorArrayName ||
-      !std::equal(atlas, atlas + 3, in.ColorAtlas))
+      !std::equal(atlas.Dims, atlas.Dims + 3, in.ColorAtlas))
     {
-      std::vector<float> values(std::size_t(atlas[0]) * atlas[1] * atlas[2], 0.0f);
-      std::vector<float> block;
-      in.ColorDataRange[0] = VTK_DOUBLE_MAX;
-      in.ColorDataRange[1] = -VTK_DOUBLE_MAX;
-      for (std::size_t b = 0; b < in.Blocks.size(); ++b)
-      {
-        const Block& blk = in.Blocks[b];
-        block.resize(arrays[b]->GetNumberOfTuples());
-        ArrayValues(arrays[b], true, block.data());
-        for (int k = 0; k < blk.Dims[2]; ++k)
-          for (int j = 0; j < blk.Dims[1]; ++j)
-          {
-            std::copy_n(&block[(std::size_t(k) * blk.Dims[1] + j) * blk.Dims[0]], blk.Dims[0],
-              &values[(std::size_t(blk.ColorZ0 + k) * atlas[1] + j) * atlas[0]]);
-          }
-        double r[2];
-        Range(arrays[b], true, r);
-        in.ColorDataRange[0] = std::min(in.ColorDataRange[0], r[0]);
-        in.ColorDataRange[1] = std::max(in.ColorDataRange[1], r[1]);
-      }
-      in.ColorTexture = NewVolumeTexture(renWin, atlas, values.data());
+      const auto values = AtlasValues(atlas, dims, arrays, true, in.ColorDataRange);
+      in.ColorTexture = NewVolumeTexture(renWin, atlas.Dims, values.data());
       if (!in.ColorTexture)
       {
         vtkErrorMacro("Cannot create the colour texture.");
         return;
       }
-      std::copy(atlas, atlas + 3, in.ColorAtlas);
+      std::copy(atlas.Dims, atlas.Dims + 3, in.ColorAtlas);
       in.ColorName = this->ColorArrayName;
       in.ColorTime = colorTime;
     }

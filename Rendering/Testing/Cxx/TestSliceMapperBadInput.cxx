@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // vtkCurvilinearSliceMapper on bad input: no texture and no scalar, a texture that does not
-// cover the grid's index space, an empty grid, a non-structured input. Each gives an error
-// and draws nothing; none crashes. Then a valid setup renders.
+// cover the grid's index space, an empty grid, a non-structured input, multiblock mismatches. Each
+// gives an error and draws nothing; none crashes. Then a valid setup renders.
 #include "CurviFlowTestMacros.h"
 #include "vtkCToCSpaceResample.h"
 #include "vtkCurvilinearFlowSource.h"
@@ -11,6 +11,7 @@
 #include "vtkExecutive.h"
 #include "vtkFloatArray.h"
 #include "vtkImageData.h"
+#include "vtkMultiBlockDataSet.h"
 #include "vtkNew.h"
 #include "vtkPiecewiseFunction.h"
 #include "vtkPointData.h"
@@ -112,6 +113,29 @@ int TestSliceMapperBadInput(int, char*[])
     image->SetDimensions(4, 4, 4);
     s.Mapper->SetInputData(static_cast<vtkDataSet*>(image.GetPointer()));
     CF_CHECK(s.Fails("vtkStructuredGrid"));
+  }
+  // A multiblock grid with a single image as its texture, and with a block that is not a
+  // structured grid.
+  {
+    Scene s;
+    vtkNew<vtkMultiBlockDataSet> mb;
+    mb->SetNumberOfBlocks(2);
+    mb->SetBlock(0, src->GetOutput());
+    mb->SetBlock(1, src->GetOutput());
+    s.Mapper->SetInputDataObject(mb);
+    vtkNew<vtkImageData> tex;
+    tex->SetDimensions(8, 17, 4);
+    vtkNew<vtkFloatArray> v;
+    v->SetNumberOfTuples(8 * 17 * 4);
+    v->FillValue(0.5f);
+    tex->GetPointData()->SetScalars(v);
+    s.Mapper->SetTextureData(tex);
+    CF_CHECK(s.Fails("needs a multiblock texture"));
+    vtkNew<vtkImageData> image;
+    image->SetDimensions(4, 4, 4);
+    mb->SetBlock(1, image);
+    s.Mapper->RemoveAllInputConnections(1);
+    CF_CHECK(s.Fails("vtkStructuredGrid or a multiblock of them"));
   }
   // And a valid one renders: the grid's own scalar (no texture), per cell then clustered.
   {

@@ -14,6 +14,7 @@
 #include "vtkCamera.h"
 #include "vtkColorTransferFunction.h"
 #include "vtkFloatArray.h"
+#include "vtkImageData.h"
 #include "vtkMultiBlockDataSet.h"
 #include "vtkMultiBlockPLOT3DReader.h"
 #include "vtkNew.h"
@@ -55,6 +56,24 @@ vtkSmartPointer<vtkStructuredGrid> Subgrid(vtkStructuredGrid* g, const std::vect
   return out;
 }
 
+/// A C-Space texture "s" over the cylinder grid's nodes j0..j1, twice as fine as the grid along
+/// every axis: texel (a, b, c) lies at xi = (a / 2, j0 + b / 2, c / 2).
+vtkSmartPointer<vtkImageData> Texture(int ni, int j0, int j1, int nk)
+{
+  auto tex = vtkSmartPointer<vtkImageData>::New();
+  const int d[3] = { 2 * ni - 1, 2 * (j1 - j0) + 1, 2 * nk - 1 };
+  tex->SetDimensions(d[0], d[1], d[2]);
+  vtkNew<vtkFloatArray> v;
+  v->SetName("s");
+  for (int c = 0; c < d[2]; ++c)
+    for (int b = 0; b < d[1]; ++b)
+      for (int a = 0; a < d[0]; ++a)
+        v->InsertNextValue(float(
+          0.5 + 0.5 * std::sin(0.7 * a) * std::cos(0.25 * (2 * j0 + b)) * std::cos(0.45 * c)));
+  tex->GetPointData()->SetScalars(v);
+  return tex;
+}
+
 std::vector<int> Range(int a, int b, int step = 1)
 {
   std::vector<int> r;
@@ -65,10 +84,15 @@ std::vector<int> Range(int a, int b, int step = 1)
 
 /// Renders @p input (grid or multiblock) with the point scalar @p array; returns the image.
 std::vector<unsigned char> Render(vtkRenderWindow* win, vtkDataObject* input, const char* array,
-  double lo, double hi, double unit, const double view[3], vtkIdType& triangles, int& blocks)
+  double lo, double hi, double unit, const double view[3], vtkIdType& triangles, int& blocks,
+  vtkDataObject* texture)
 {
   vtkNew<vtkCurvilinearSliceMapper> mapper;
   mapper->SetInputDataObject(input);
+  if (texture)
+  {
+    mapper->SetTextureData(texture);
+  }
   mapper->SelectScalarArray(array);
   mapper->SetScalarModeToUsePointFieldData();
   vtkNew<vtkColorTransferFunction> color;
@@ -102,12 +126,14 @@ std::vector<unsigned char> Render(vtkRenderWindow* win, vtkDataObject* input, co
 
 /// EXIT_SUCCESS when the whole and the split input give the same image.
 int SameImage(vtkRenderWindow* win, vtkDataObject* whole, vtkDataObject* split, const char* array,
-  double lo, double hi, double unit, const double view[3], const char* what)
+  double lo, double hi, double unit, const double view[3], const char* what,
+  vtkDataObject* wholeTexture = nullptr, vtkDataObject* splitTexture = nullptr)
 {
   vtkIdType t1, t2;
   int b1, b2;
-  const auto a = Render(win, whole, array, lo, hi, unit, view, t1, b1);
-  const auto b = Render(win, split, array, lo, hi, unit, view, t2, b2); // left in the window
+  const auto a = Render(win, whole, array, lo, hi, unit, view, t1, b1, wholeTexture);
+  const auto b =
+    Render(win, split, array, lo, hi, unit, view, t2, b2, splitTexture); // left in the window
   double mean;
   int max;
   cftest::Difference(a, b, mean, max);
@@ -152,6 +178,17 @@ int TestSliceMapperMultiBlock(int argc, char* argv[])
   const double side[3] = { 1.0, -2.0, 1.5 };
   if (SameImage(win, whole, split, "s", 0.0, 1.0, 0.1, side, "cylinder split along j") !=
     EXIT_SUCCESS)
+  {
+    return EXIT_FAILURE;
+  }
+  // The same with C-Space textures twice as fine as the grid: one per block, stacked in one
+  // 3D texture by the mapper.
+  vtkNew<vtkMultiBlockDataSet> textures;
+  textures->SetNumberOfBlocks(2);
+  textures->SetBlock(0, Texture(12, 0, 24, 8));
+  textures->SetBlock(1, Texture(12, 24, 48, 8));
+  if (SameImage(win, whole, split, "s", 0.0, 1.0, 0.1, side, "cylinder split along j, textures",
+        Texture(12, 0, 48, 8), textures) != EXIT_SUCCESS)
   {
     return EXIT_FAILURE;
   }
