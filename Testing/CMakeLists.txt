@@ -8,4 +8,18 @@ if (CURVIFLOW_PYTHON_PACKAGE_DIR)
   set_tests_properties(CurviFlow::Python-TestCSpaceResample PROPERTIES
     ENVIRONMENT "PYTHONPATH=${CURVIFLOW_PYTHON_PACKAGE_DIR};CURVIFLOW_DATA_DIR=${CURVIFLOW_DATA_DIR}"
     LABELS "CurviFlow::Python")
+  add_test(NAME CurviFlow::Python-TestSliceMapper
+    COMMAND "${CURVIFLOW_PYTHON_EXECUTABLE}"
+      "${PROJECT_SOURCE_DIR}/Rendering/Testing/Python/TestSliceMapper.py")
+  set_tests_properties(CurviFlow::Python-TestSliceMapper PROPERTIES
+    ENVIRONMENT "PYTHONPATH=${CURVIFLOW_PYTHON_PACKAGE_DIR}"
+    LABELS "CurviFlow::Python")
 endif ()
+
+# The main job on its embedded default case: it runs and writes its picture and report.
+add_test(NAME CurviFlow::Example-curviflow-render
+  COMMAND curviflow-render --size 200 150 --steps 40 --out "${CMAKE_BINARY_DIR}/Testing/Temporary/curviflow-render")
+set_tests_properties(CurviFlow::Example-curviflow-render PROPERTIES
+  PASS_REGULAR_EXPRESSION "wrote: +[^ ]*/curviflow.png"
+  FAIL_REGULAR_EXPRESSION "ERR\\||rror"
+  LABELS "CurviFlow::Examples")
