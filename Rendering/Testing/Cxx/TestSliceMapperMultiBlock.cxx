@@ -194,7 +194,7 @@ int TestSliceMapperMultiBlock(int argc, char* argv[])
   }
 
   // VTK's two-block blunt fin against the blunt fin subsampled onto the same nodes.
-  const std::string dir = cfdata::DataDirectory(CURVIFLOW_DATA_DIR);
+  const std::string dir = cfdata::DataDirectory();
   auto fin = cfdata::ReadPlot3D(dir + "/bluntfin/bluntfinxyz.bin", dir + "/bluntfin/bluntfinq.bin");
   if (!fin || !cfdata::FileExists(dir + "/bluntfin_multiblock/multi-bin.xyz"))
   {
