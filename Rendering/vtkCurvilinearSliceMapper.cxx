@@ -932,38 +932,32 @@ void vtkCurvilinearSliceMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   // minimum) and a coverage flag into the floating-point buffer with GL_MAX; the composite
   // pass classifies the extreme value through the transfer functions.
   const bool projection = blendMode != vtkVolumeMapper::COMPOSITE_BLEND;
-  prog->SetUniformi(
-    "projection", projection ? (blendMode == vtkVolumeMapper::MINIMUM_INTENSITY_BLEND ? 2 : 1) : 0);
+  const int projectionKind =
+    projection ? (blendMode == vtkVolumeMapper::MINIMUM_INTENSITY_BLEND ? 2 : 1) : 0;
+  prog->SetUniformi("projection", projectionKind);
   const bool accumulate =
     (this->FloatingPointBlending || projection) && this->BeginAccumulation(renWin);
-  if (projection && !accumulate)
+  const bool draw = accumulate || !projection;
+  if (!draw)
   {
     vtkErrorMacro("Maximum and minimum intensity projections need the scene in a framebuffer "
                   "object with a depth buffer.");
-    glBindSampler(volumeTexture->GetTextureUnit(), 0);
-    volumeTexture->Deactivate();
-    in.TransferTexture->Deactivate();
-    if (colorByArray)
+  }
+  else
+  {
+    if (projection)
     {
-      glBindSampler(in.ColorTexture->GetTextureUnit(), 0);
-      in.ColorTexture->Deactivate();
+      state->vtkglBlendEquation(GL_MAX);
     }
-    in.VAO->Release();
-    return;
-  }
-  if (projection)
-  {
-    state->vtkglBlendEquation(GL_MAX);
-  }
-  glDrawArrays(GL_TRIANGLES, 0, static_cast<GLsizei>(count));
-  if (projection)
-  {
-    state->vtkglBlendEquation(GL_FUNC_ADD);
-  }
-  if (accumulate)
-  {
-    this->EndAccumulation(
-      renWin, projection ? (blendMode == vtkVolumeMapper::MINIMUM_INTENSITY_BLEND ? 2 : 1) : 0);
+    glDrawArrays(GL_TRIANGLES, 0, static_cast<GLsizei>(count));
+    if (projection)
+    {
+      state->vtkglBlendEquation(GL_FUNC_ADD);
+    }
+    if (accumulate)
+    {
+      this->EndAccumulation(renWin, projectionKind);
+    }
   }
   this->LastFloatingPointBlending = accumulate;
   glBindSampler(volumeTexture->GetTextureUnit(), 0);
@@ -975,6 +969,10 @@ void vtkCurvilinearSliceMapper::Render(vtkRenderer* ren, vtkVolume* vol)
     in.ColorTexture->Deactivate();
   }
   in.VAO->Release();
+  if (!draw)
+  {
+    return;
+  }
   this->LastTriangleCount = count / 3;
   this->UpdateProgress(1.0);
 }

@@ -39,6 +39,17 @@ SyntheticGridData Cube(int n)
   return g;
 }
 
+/// The synthetic cylinder (annulus r 0.5..2) with ni x nj x nk nodes.
+SyntheticGridData Cylinder(int ni, int nj, int nk)
+{
+  SyntheticParameters p;
+  p.Case = SyntheticCase::Cylinder;
+  p.Dims[0] = ni;
+  p.Dims[1] = nj;
+  p.Dims[2] = nk;
+  return GenerateSyntheticGrid(p);
+}
+
 double TotalArea(const std::vector<SliceTriangles>& s)
 {
   double a = 0.0;
@@ -184,12 +195,7 @@ int TestSliceGeometry(int, char*[])
 
   // A curved grid: clusters approximate the cylinder with chords, per-cell slices converge.
   {
-    SyntheticParameters p;
-    p.Case = SyntheticCase::Cylinder;
-    p.Dims[0] = 5;
-    p.Dims[1] = 65;
-    p.Dims[2] = 5;
-    SyntheticGridData data = GenerateSyntheticGrid(p);
+    SyntheticGridData data = Cylinder(5, 65, 5);
     StructuredGrid g = Wrap(data);
     std::vector<SliceTriangles> s;
     SliceHexahedra(GridHexahedra(g, one), glm::dvec3(0, 0, 1), { 0.5 }, s);
@@ -209,12 +215,7 @@ int TestSliceGeometry(int, char*[])
   // hexahedra) equals slicing every hexahedron by every plane one at a time: same triangle
   // count and area per plane, on a curved grid with planes through nodes included.
   {
-    SyntheticParameters p;
-    p.Case = SyntheticCase::Cylinder;
-    p.Dims[0] = 9;
-    p.Dims[1] = 41;
-    p.Dims[2] = 7;
-    SyntheticGridData data = GenerateSyntheticGrid(p);
+    SyntheticGridData data = Cylinder(9, 41, 7);
     StructuredGrid g = Wrap(data);
     const std::vector<Hexahedron> hexes = GridHexahedra(g, one);
     const glm::dvec3 n = glm::normalize(glm::dvec3(0.3, -0.5, 0.8));
