@@ -62,7 +62,8 @@ void Usage()
        "  --factor F              C-Space oversampling factor (default 1)\n"
        "  --steps N               advection steps before the first frame (default 120)\n"
        "  --dt C                  time step in CFL units (default 3; any step is stable)\n"
-       "  --rake X0 Y0 Z0 X1 Y1 Z1  dye rake in P-Space (default: dye sphere at the grid centre)\n"
+       "  --rake X0 Y0 Z0 X1 Y1 Z1  dye rake in P-Space (default: a dye band in C-Space)\n"
+       "  --dye-box I0 I1 J0 J1 K0 K1  dye box in C-Space (node-index units) instead of a rake\n"
        "  --seeds N               seed points along the rake (default 7)\n"
        "  --dye-radius R          dye radius around each seed, index units (default 1.0)\n"
        "  --fade A                per-step fading of the dye trail (default 0.012)\n"
@@ -84,7 +85,8 @@ int main(int argc, char* argv[])
   std::string colorArray;
   int size[2] = { 600, 450 };
   double factor = 1.0, dtCfl = 3.0, fade = 0.012, azimuth = 0.0, elevation = 25.0, zoom = 1.3;
-  bool rake = false;
+  bool rake = false, dyeBox = false;
+  double box[6] = { 0, 0, 0, 0, 0, 0 };
   double rakePts[6] = { 0, 0, 0, 0, 0, 0 };
   for (int i = 1; i < argc; ++i)
   {
@@ -129,9 +131,17 @@ int main(int argc, char* argv[])
       steps = std::atoi(next());
     else if (a == "--dt")
       dtCfl = std::atof(next());
+    else if (a == "--dye-box")
+    {
+      dyeBox = true; // the last of --dye-box and --rake counts
+      rake = false;
+      for (double& b : box)
+        b = std::atof(next());
+    }
     else if (a == "--rake")
     {
       rake = true;
+      dyeBox = false;
       for (double& v : rakePts)
         v = std::atof(next());
     }
@@ -183,7 +193,7 @@ int main(int argc, char* argv[])
     src->Update();
     grid = src->GetOutput();
     label = "embedded default: potential flow around a circular cylinder on a 33x97x9 O-grid";
-    if (!rake)
+    if (!rake && !dyeBox)
     {
       // A rake of dye upstream of the cylinder, across the flow.
       rake = true;
@@ -251,7 +261,10 @@ int main(int argc, char* argv[])
   {
     adv->SetInitialTexture(vtkTextureAdvection::DYE_BOX);
     // A band of dye across the index space near the first i-plane (the body of an O-grid).
-    adv->SetDyeBox(1.0, 0.35 * (gd[0] - 1), 0.0, 0.04 * (gd[1] - 1), 0.0, gd[2] - 1.0);
+    if (dyeBox)
+      adv->SetDyeBox(box);
+    else
+      adv->SetDyeBox(1.0, 0.35 * (gd[0] - 1), 0.0, 0.04 * (gd[1] - 1), 0.0, gd[2] - 1.0);
   }
   adv->ContinuousInjectionOn();
   adv->SetAttenuation(fade);
@@ -373,8 +386,11 @@ int main(int argc, char* argv[])
     << img->GetFieldData()->GetArray("PeriodicAxes")->GetTuple1(1)
     << img->GetFieldData()->GetArray("PeriodicAxes")->GetTuple1(2) << "\n"
     << "advection:        " << steps << " RK4 steps of " << dtCfl << " CFL on the "
-    << adv->GetLastBackend() << (rake ? ", P-Space rake of dye" : ", dye band") << ", fading "
-    << fade << " per step\n"
+    << adv->GetLastBackend()
+    << (rake        ? ", P-Space rake of dye"
+           : dyeBox ? ", C-Space dye box"
+                    : ", dye band")
+    << ", fading " << fade << " per step\n"
     << "slicing:          " << mode
     << (mode == "clustered" ? " " + std::to_string(cluster[0]) + "x" + std::to_string(cluster[1]) +
              "x" + std::to_string(cluster[2])
