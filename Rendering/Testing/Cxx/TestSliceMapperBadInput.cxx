@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // vtkCurvilinearSliceMapper on bad input: no texture and no scalar, a texture that does not
-// cover the grid's index space, an empty grid, a non-structured input, multiblock mismatches. Each
+// cover the grid's index space, an empty grid, a non-structured input, multiblock mismatches,
+// a non-finite point, boundary subdivision of a 2D grid. Each
 // gives an error and draws nothing; none crashes. Then a valid setup renders.
 #include "CurviFlowTestMacros.h"
 #include "vtkCToCSpaceResample.h"
@@ -15,6 +16,7 @@
 #include "vtkNew.h"
 #include "vtkPiecewiseFunction.h"
 #include "vtkPointData.h"
+#include "vtkPoints.h"
 #include "vtkRenderWindow.h"
 #include "vtkRenderer.h"
 #include "vtkStructuredGrid.h"
@@ -136,6 +138,31 @@ int TestSliceMapperBadInput(int, char*[])
     mb->SetBlock(1, image);
     s.Mapper->RemoveAllInputConnections(1);
     CF_CHECK(s.Fails("vtkStructuredGrid or a multiblock of them"));
+  }
+  // A non-finite grid point; boundary subdivision of a flat (2D) grid.
+  {
+    Scene s;
+    vtkNew<vtkStructuredGrid> g;
+    g->DeepCopy(src->GetOutput());
+    g->GetPoints()->SetPoint(5, std::nan(""), 0.0, 0.0);
+    s.Mapper->SetInputData(g);
+    CF_CHECK(s.Fails("is not finite"));
+  }
+  {
+    Scene s;
+    vtkNew<vtkCurvilinearFlowSource> flat;
+    flat->SetCaseToCylinder();
+    flat->SetDimensions(8, 17, 1);
+    flat->Update();
+    vtkNew<vtkStructuredGrid> g;
+    g->DeepCopy(flat->GetOutput());
+    vtkNew<vtkFloatArray> one;
+    one->SetNumberOfTuples(g->GetNumberOfPoints());
+    one->FillValue(1.0f);
+    g->GetPointData()->SetScalars(one);
+    s.Mapper->SetInputData(g);
+    s.Mapper->SetModeToBoundarySubdivision();
+    CF_CHECK(s.Fails("needs 3D grid blocks"));
   }
   // And a valid one renders: the grid's own scalar (no texture), per cell then clustered.
   {
