@@ -239,6 +239,38 @@ int TestSliceGeometry(int, char*[])
     }
   }
 
+  // Periodic wrapping: triangles unwrapped across the seam xi_j = P are cut there, x and xi
+  // linearly, and shifted into [0, P]; the union (area) is unchanged and x stays the linear
+  // image of xi on every piece.
+  {
+    const double P = 10.0, period[3] = { 0.0, P, 0.0 };
+    SliceTriangles t;
+    // x = (xi_i, xi_j, 0) for the unwrapped coordinates: spans j 9.2 .. 11.5 (one seam),
+    // -0.5 .. 0.5 (one seam, below 0) and 3 .. 4 (none).
+    const glm::dvec3 tris[3][3] = { { { 0, 9.2, 0 }, { 1, 11.5, 0 }, { 0.5, 10.4, 0 } },
+      { { 2, -0.5, 0 }, { 3, 0.5, 0 }, { 2, 0.25, 0 } },
+      { { 4, 3, 0 }, { 5, 4, 0 }, { 4, 4, 0 } } };
+    for (const auto& tri : tris)
+      for (const glm::dvec3& xi : tri)
+      {
+        t.X.push_back(glm::dvec3(xi.x, xi.y, 0.0));
+        t.Xi.push_back(xi);
+      }
+    const double area = SliceArea(t);
+    WrapPeriodic(t, period);
+    std::cout << "periodic wrap: 3 triangles -> " << t.NumberOfTriangles() << std::endl;
+    CF_CHECK(std::abs(SliceArea(t) - area) < 1e-12 * area);
+    CF_CHECK(t.NumberOfTriangles() >= 5);
+    for (std::size_t v = 0; v < t.X.size(); ++v)
+    {
+      CF_CHECK(t.Xi[v].y >= 0.0 && t.Xi[v].y <= P);
+      // x_j = xi_j up to whole periods, within the piece's own shift.
+      const double shift = t.X[v].y - t.Xi[v].y;
+      CF_CHECK(std::abs(shift - P * std::round(shift / P)) < 1e-12);
+      CF_CHECK(t.X[v].x == t.Xi[v].x);
+    }
+  }
+
   // Folded and degenerate cells: finite geometry, no crash.
   {
     SyntheticParameters p;

@@ -3,9 +3,9 @@
 // dye upstream of the post, advected in C-Space across the seam and rendered per cell. The
 // seam is invisible: relabelling the grid so that the seam lies elsewhere (j' = j + 38 mod
 // 75) and running the whole pipeline again gives the same picture. Image regression test on
-// the original labelling. (j = 0 lies downstream of the post, in its wake; j = 38 upstream,
-// on the stagnation line the middle seeds of the rake follow, so the relabelled seam runs
-// through the dye.)
+// the original labelling. Boundary subdivision stays close to the per-cell picture. (j = 0 lies
+// downstream of the post, in its wake; j = 38 upstream, on the stagnation line the middle seeds of
+// the rake follow, so the relabelled seam runs through the dye.)
 #include "CurviFlowData.h"
 #include "CurviFlowImageCompare.h"
 #include "vtkCToCSpaceResample.h"
@@ -158,5 +158,28 @@ int TestSliceMapperLOXPost(int argc, char* argv[])
   {
     return EXIT_FAILURE;
   }
+  // Boundary subdivision of the O-grid: its fill triangles cross the seam and are cut there
+  // (WrapPeriodic). The wall-clustered radial index is far from linear in P-Space, so the
+  // picture needs deeper refinement here than on the blunt fin; it converges to the per-cell
+  // one.
+  a.Mapper->SetModeToBoundarySubdivision();
+  double meanB[2];
+  for (int depth : { 2, 3 })
+  {
+    a.Mapper->SetSubdivisionDepth(depth);
+    a.Window->Render();
+    int maxB;
+    cftest::Difference(original, cftest::Capture(a.Window), meanB[depth - 2], maxB);
+    std::cout << "boundary subdivision (depth " << depth
+              << "): " << a.Mapper->GetLastTriangleCount()
+              << " triangles, vs per cell: mean |difference| " << meanB[depth - 2] << ", max "
+              << maxB << std::endl;
+  }
+  if (!(meanB[1] < 0.5 * meanB[0]) || meanB[1] > 1.5)
+  {
+    return EXIT_FAILURE;
+  }
+  a.Mapper->SetModeToPerCell();
+  a.Window->Render();
   return cftest::CompareWithBaseline(a.Window, argc, argv);
 }
