@@ -1194,4 +1194,9 @@ void vtkCurvilinearSliceMapper::PrintSelf(ostream& os, vtkIndent indent)
      << "\n";
   os << indent << "Animation: " << this->Internals->Animation.GetPointer() << "\n";
   os << indent << "StepsPerFrame: " << this->StepsPerFrame << "\n";
+  os << indent << "FloatingPointBlending: " << this->FloatingPointBlending << "\n";
+  os << indent << "LastTriangleCount: " << this->LastTriangleCount << "\n";
+  os << indent << "LastPlaneCount: " << this->LastPlaneCount << "\n";
+  os << indent << "LastBlockCount: " << this->LastBlockCount << "\n";
+  os << indent << "LastGeometryTime: " << this->LastGeometryTime << "\n";
 }
