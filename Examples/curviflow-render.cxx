@@ -53,7 +53,7 @@ void Usage()
        "  --xyz FILE --q FILE     PLOT3D grid and solution (auto-detected; velocity = fn 200)\n"
        "  --vts FILE              a vtkStructuredGrid file with point vectors\n"
        "  --array NAME            vector array (default Velocity or the active vectors)\n"
-       "  --block N               block of a multi-block PLOT3D file (default 0)\n"
+       "  --block N|all           block of a multi-block PLOT3D file (default all)\n"
        "  --mode percell|clustered|boundary  slicing mode (default percell)\n"
        "  --cluster A B C         cells per cluster (default 2 2 2)\n"
        "  --depth N               boundary-subdivision depth (default 2)\n"
@@ -62,7 +62,9 @@ void Usage()
        "  --factor F              C-Space oversampling factor (default 1)\n"
        "  --steps N               advection steps before the first frame (default 120)\n"
        "  --dt C                  time step in CFL units (default 3; any step is stable)\n"
-       "  --rake X0 Y0 Z0 X1 Y1 Z1  dye rake in P-Space (default: a dye band in C-Space)\n"
+       "  --rake X0 Y0 Z0 X1 Y1 Z1  dye rake in P-Space (default for your data: sparse noise\n"
+       "                          spots re-injected every step, streaks along the flow)\n"
+       "  --spots F               fraction of texels that are noise spots (default 0.02)\n"
        "  --dye-box I0 I1 J0 J1 K0 K1  dye box in C-Space (node-index units) instead of a rake\n"
        "  --seeds N               seed points along the rake (default 7)\n"
        "  --dye-radius R          dye radius around each seed, index units (default 1.0)\n"
@@ -80,8 +82,8 @@ int main(int argc, char* argv[])
 {
   std::string xyz, q, vts, array, out = "out", mode = "percell";
   int cluster[3] = { 2, 2, 2 }, samples = 256, steps = 120, frames = 0, perFrame = 4;
-  int block = 0, depth = 2, rakeSeeds = 7;
-  double dyeRadius = 1.0;
+  int block = -1, depth = 2, rakeSeeds = 7; // block -1: all blocks
+  double dyeRadius = 1.0, spots = 0.02;
   std::string colorArray;
   int size[2] = { 600, 450 };
   double factor = 1.0, dtCfl = 3.0, fade = 0.012, azimuth = 0.0, elevation = 25.0, zoom = 1.3;
@@ -114,8 +116,13 @@ int main(int argc, char* argv[])
       rakeSeeds = std::atoi(next());
     else if (a == "--dye-radius")
       dyeRadius = std::atof(next());
+    else if (a == "--spots")
+      spots = std::atof(next());
     else if (a == "--block")
-      block = std::atoi(next());
+    {
+      const std::string b = next();
+      block = b == "all" ? -1 : std::atoi(b.c_str());
+    }
     else if (a == "--depth")
       depth = std::atoi(next());
     else if (a == "--color")
@@ -180,8 +187,35 @@ int main(int argc, char* argv[])
 
   // The grid.
   std::string label;
-  vtkSmartPointer<vtkStructuredGrid> grid =
-    cfexample::ReadCurvilinearGrid(xyz, q, vts, block, label);
+  vtkSmartPointer<vtkStructuredGrid> grid;
+  // Several blocks of a PLOT3D file go to the mapper together (global planes, one picture);
+  // each is resampled and advected on its own (in C-Space dye boxes: a P-Space rake needs a
+  // single block).
+  vtkSmartPointer<vtkMultiBlockDataSet> multi;
+  if (!xyz.empty() && block < 0)
+  {
+    multi = cfdata::ReadPlot3DBlocks(xyz, q);
+    label = xyz;
+    if (multi && multi->GetNumberOfBlocks() == 1)
+    {
+      grid = vtkStructuredGrid::SafeDownCast(multi->GetBlock(0));
+      multi = nullptr;
+    }
+    else if (multi && rake)
+    {
+      std::cerr << "a P-Space rake needs one block: add --block N (this file has "
+                << multi->GetNumberOfBlocks() << " blocks)\n";
+      return 2;
+    }
+  }
+  else
+  {
+    grid = cfexample::ReadCurvilinearGrid(xyz, q, vts, std::max(block, 0), label);
+  }
+  if (multi)
+  {
+    grid = vtkStructuredGrid::SafeDownCast(multi->GetBlock(0)); // for the defaults below
+  }
   if (xyz.empty() && vts.empty())
   {
     vtkNew<vtkCurvilinearFlowSource> src;
@@ -210,7 +244,8 @@ int main(int argc, char* argv[])
 
   // P-Space -> C-Space.
   vtkNew<vtkCToCSpaceResample> cspace;
-  cspace->SetInputData(grid);
+  vtkDataObject* input = multi ? static_cast<vtkDataObject*>(multi) : grid.GetPointer();
+  cspace->SetInputData(input);
   if (!array.empty() || grid->GetPointData()->GetArray("Velocity"))
     cspace->SetInputArrayToProcess(
       0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, array.empty() ? "Velocity" : array.c_str());
@@ -221,20 +256,52 @@ int main(int argc, char* argv[])
     std::cerr << "the C-Space transformation failed\n";
     return 1;
   }
-  vtkImageData* img = vtkImageData::SafeDownCast(cspace->GetOutputDataObject(0));
+  // The grid blocks and their C-Space images.
+  std::vector<vtkStructuredGrid*> grids;
+  std::vector<vtkImageData*> images;
+  if (multi)
+  {
+    auto* out = vtkMultiBlockDataSet::SafeDownCast(cspace->GetOutputDataObject(0));
+    for (unsigned int b = 0; b < multi->GetNumberOfBlocks(); ++b)
+    {
+      auto* g = vtkStructuredGrid::SafeDownCast(multi->GetBlock(b));
+      auto* i = out ? vtkImageData::SafeDownCast(out->GetBlock(b)) : nullptr;
+      if (g && i)
+      {
+        grids.push_back(g);
+        images.push_back(i);
+      }
+    }
+  }
+  else
+  {
+    grids.push_back(grid);
+    images.push_back(vtkImageData::SafeDownCast(cspace->GetOutputDataObject(0)));
+  }
+  if (images.empty() || !images[0])
+  {
+    std::cerr << "the C-Space transformation gave no image\n";
+    return 1;
+  }
+  vtkImageData* img = images[0];
   int td[3], gd[3];
   img->GetDimensions(td);
   grid->GetDimensions(gd);
-  vtkDataArray* vel = img->GetPointData()->GetArray("CSpaceVelocity");
-  double umax = 0.0;
-  for (vtkIdType t = 0; t < vel->GetNumberOfTuples(); ++t)
-    for (int c = 0; c < 3; ++c)
-      umax = std::max(umax, std::abs(vel->GetComponent(t, c)) * td[c]);
+  double umax = 0.0; // the fastest texel of all blocks sets the CFL step
+  for (vtkImageData* image : images)
+  {
+    int d[3];
+    image->GetDimensions(d);
+    vtkDataArray* vel = image->GetPointData()->GetArray("CSpaceVelocity");
+    for (vtkIdType t = 0; t < vel->GetNumberOfTuples(); ++t)
+      for (int c = 0; c < 3; ++c)
+        umax = std::max(umax, std::abs(vel->GetComponent(t, c)) * d[c]);
+  }
   const double dt = dtCfl * (umax > 0 ? 1.0 / umax : 1.0);
 
   // Texture advection (GPU when a context is usable, else the CPU).
   vtkNew<vtkOpenGLTextureAdvection> adv;
-  adv->SetInputData(img);
+  adv->SetInputConnection(cspace->GetOutputPort()); // a multiblock is advected block by block
   vtkNew<vtkPolyData> seeds;
   if (rake)
   {
@@ -259,12 +326,18 @@ int main(int argc, char* argv[])
   }
   else
   {
-    adv->SetInitialTexture(vtkTextureAdvection::DYE_BOX);
-    // A band of dye across the index space near the first i-plane (the body of an O-grid).
     if (dyeBox)
+    {
+      adv->SetInitialTexture(vtkTextureAdvection::DYE_BOX);
       adv->SetDyeBox(box);
+    }
     else
-      adv->SetDyeBox(1.0, 0.35 * (gd[0] - 1), 0.0, 0.04 * (gd[1] - 1), 0.0, gd[2] - 1.0);
+    {
+      // The dense texture: sparse noise spots, re-injected every step, each leaving a fading
+      // streak along the flow, in every block.
+      adv->SetInitialTexture(vtkTextureAdvection::SPARSE_NOISE);
+      adv->SetSpotDensity(spots);
+    }
   }
   adv->ContinuousInjectionOn();
   adv->SetAttenuation(fade);
@@ -275,7 +348,7 @@ int main(int argc, char* argv[])
 
   // The picture.
   vtkNew<vtkCurvilinearSliceMapper> mapper;
-  mapper->SetInputData(grid);
+  mapper->SetInputDataObject(input);
   mapper->SetTextureConnection(adv->GetOutputPort());
   mapper->SetMode(mode == "percell" ? vtkCurvilinearSliceMapper::PER_CELL
       : mode == "clustered"         ? vtkCurvilinearSliceMapper::CLUSTERED
@@ -283,7 +356,7 @@ int main(int argc, char* argv[])
   mapper->SetClusterSize(cluster);
   mapper->SetSubdivisionDepth(depth);
   double bounds[6];
-  grid->GetBounds(bounds);
+  mapper->GetBounds(bounds); // all blocks
   const double diag = std::sqrt((bounds[1] - bounds[0]) * (bounds[1] - bounds[0]) +
     (bounds[3] - bounds[2]) * (bounds[3] - bounds[2]) +
     (bounds[5] - bounds[4]) * (bounds[5] - bounds[4]));
@@ -356,7 +429,8 @@ int main(int argc, char* argv[])
   }
   // Frames: the mapper advances the GPU advection perFrame steps per frame (the texture stays
   // on the GPU); on the CPU backend every frame re-runs the advection with more steps.
-  const bool onGPU = std::string(adv->GetLastBackend()) == "GPU";
+  // (The mapper animates single grids; blocks re-run their advection per frame.)
+  const bool onGPU = std::string(adv->GetLastBackend()) == "GPU" && !multi;
   if (frames > 0 && onGPU)
   {
     mapper->SetAnimation(adv);
@@ -380,7 +454,9 @@ int main(int argc, char* argv[])
   std::ostringstream r;
   r << "CurviFlow render\n"
     << "input:            " << label << "\n"
-    << "grid (P-Space):   " << gd[0] << " x " << gd[1] << " x " << gd[2] << " nodes\n"
+    << "grid (P-Space):   "
+    << (grids.size() > 1 ? std::to_string(grids.size()) + " blocks, first " : "") << gd[0] << " x "
+    << gd[1] << " x " << gd[2] << " nodes\n"
     << "texture (C-Space): " << td[0] << " x " << td[1] << " x " << td[2] << " texels, periodic "
     << img->GetFieldData()->GetArray("PeriodicAxes")->GetTuple1(0)
     << img->GetFieldData()->GetArray("PeriodicAxes")->GetTuple1(1)
@@ -389,7 +465,7 @@ int main(int argc, char* argv[])
     << adv->GetLastBackend()
     << (rake        ? ", P-Space rake of dye"
            : dyeBox ? ", C-Space dye box"
-                    : ", dye band")
+                    : ", sparse noise spots")
     << ", fading " << fade << " per step\n"
     << "slicing:          " << mode
     << (mode == "clustered" ? " " + std::to_string(cluster[0]) + "x" + std::to_string(cluster[1]) +

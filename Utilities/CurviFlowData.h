@@ -45,11 +45,11 @@ inline std::string DataDirectory(const std::string& preferred = std::string())
 }
 
 /**
- * Block @p block of a PLOT3D xyz + q pair, formats auto-detected, with the point vectors
+ * All blocks of a PLOT3D xyz + q pair, formats auto-detected, with the point vectors
  * "Velocity" (function 200, momentum / density); nullptr when a file is missing or unreadable.
  */
-inline vtkSmartPointer<vtkStructuredGrid> ReadPlot3D(
-  const std::string& xyz, const std::string& q, int block = 0)
+inline vtkSmartPointer<vtkMultiBlockDataSet> ReadPlot3DBlocks(
+  const std::string& xyz, const std::string& q)
 {
   if (!FileExists(xyz) || !FileExists(q))
   {
@@ -61,8 +61,15 @@ inline vtkSmartPointer<vtkStructuredGrid> ReadPlot3D(
   reader->AutoDetectFormatOn();
   reader->SetVectorFunctionNumber(200);
   reader->Update();
-  vtkMultiBlockDataSet* mb = reader->GetOutput();
-  return mb
+  return reader->GetOutput();
+}
+
+/// Block @p block of ReadPlot3DBlocks(xyz, q); nullptr when missing.
+inline vtkSmartPointer<vtkStructuredGrid> ReadPlot3D(
+  const std::string& xyz, const std::string& q, int block = 0)
+{
+  vtkSmartPointer<vtkMultiBlockDataSet> mb = ReadPlot3DBlocks(xyz, q);
+  return mb && block >= 0 && block < int(mb->GetNumberOfBlocks())
     ? vtkSmartPointer<vtkStructuredGrid>(vtkStructuredGrid::SafeDownCast(mb->GetBlock(block)))
     : nullptr;
 }
