@@ -694,6 +694,35 @@ void vtkCurvilinearSliceMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   {
     return;
   }
+  // Only the visible depth range: between the camera's near and far clipping planes (points
+  // on the view axis at those distances, taken into model coordinates, give their offsets).
+  {
+    double range[2];
+    cam->GetClippingRange(range);
+    const double len = std::sqrt(vtkMath::Distance2BetweenPoints(pos, focal));
+    vtkNew<vtkMatrix4x4> inverse;
+    vtkMatrix4x4::Invert(m, inverse);
+    double clip[2];
+    for (int c = 0; c < 2; ++c)
+    {
+      double w[4] = { 0, 0, 0, 1 }, model[4];
+      for (int a = 0; a < 3; ++a)
+      {
+        w[a] = pos[a] + range[c] * (focal[a] - pos[a]) / len;
+      }
+      inverse->MultiplyPoint(w, model);
+      clip[c] = glm::dot(n, glm::dvec3(model[0], model[1], model[2]) / model[3]);
+    }
+    if (std::isfinite(clip[0]) && std::isfinite(clip[1]) && len > 0.0)
+    {
+      lo = std::max(lo, std::min(clip[0], clip[1]));
+      hi = std::min(hi, std::max(clip[0], clip[1]));
+    }
+    if (!(hi > lo))
+    {
+      return; // the grid lies outside the clipping range
+    }
+  }
   const auto geometryStart = std::chrono::steady_clock::now();
   std::vector<double> planes;
   for (double d = hi - 0.5 * spacing; d > lo && planes.size() < 100000; d -= spacing)

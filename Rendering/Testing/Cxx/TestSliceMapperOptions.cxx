@@ -134,6 +134,20 @@ int TestSliceMapperOptions(int, char*[])
     CF_CHECK(!s.Errors->GetError());
   }
 
+  // Only the visible depth range is sliced: with the near clipping plane at z = 0.25 the
+  // planes cover the lower half of the box, and the opacity is that of a depth L / 2.
+  {
+    s.Mapper->SetSampleDistance(0.01);
+    s.Renderer->GetActiveCamera()->SetClippingRange(4.75, 10.0);
+    const auto img = s.Render();
+    const double half = 1.0 - std::pow(1.0 - A, 0.5 * L / U);
+    const int blue = Pixel(img, 0.5, 0.5, 2);
+    std::cout << "near plane inside the box: " << s.Mapper->GetLastPlaneCount() << " planes, blue "
+              << blue << " (analytic " << 255.0 * half << ")" << std::endl;
+    CF_CHECK(s.Mapper->GetLastPlaneCount() == 25 && std::abs(blue - 255.0 * half) <= 1.0);
+    s.Renderer->GetActiveCamera()->SetClippingRange(1.0, 10.0);
+  }
+
   // A multisampled window accumulates in a multisampled floating-point buffer: same values.
   {
     Scene ms(4);
