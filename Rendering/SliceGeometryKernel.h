@@ -53,10 +53,12 @@ CURVIFLOWRENDERING_EXPORT void SliceHexahedron(
 /**
  * The hexahedra of @p grid for clusters of @p cluster cells per axis (1 1 1: every cell).
  * Cluster corners are grid nodes; the last cluster along an axis may be smaller. A flat axis
- * (one node) gives hexahedra of zero thickness along it.
+ * (one node) gives hexahedra of zero thickness along it. With @p hiddenCells (one byte per
+ * cell, x fastest, nonzero = hidden: blanked or ghost), hidden cells are left out; a cluster
+ * is left out when all its cells are hidden.
  */
 CURVIFLOWRENDERING_EXPORT std::vector<Hexahedron> GridHexahedra(
-  const StructuredGrid& grid, const int cluster[3]);
+  const StructuredGrid& grid, const int cluster[3], const std::uint8_t* hiddenCells = nullptr);
 
 /**
  * Slices of a set of hexahedra by the planes n.x = d[k]: out[k] gets the triangles of plane k.

@@ -493,7 +493,18 @@ void vtkCurvilinearSliceMapper::Render(vtkRenderer* ren, vtkVolume* vol)
     }
     else
     {
-      blk.Hexahedra = GridHexahedra(g, cluster);
+      // Hidden cells (blanked points, e.g. PLOT3D IBlank 0, or hidden-cell ghosts) are not
+      // sliced.
+      std::vector<std::uint8_t> hiddenCells;
+      if (blk.Grid->HasAnyBlankCells() || blk.Grid->HasAnyBlankPoints())
+      {
+        hiddenCells.resize(blk.Grid->GetNumberOfCells());
+        for (vtkIdType c = 0; c < blk.Grid->GetNumberOfCells(); ++c)
+        {
+          hiddenCells[c] = blk.Grid->IsCellVisible(c) ? 0 : 1;
+        }
+      }
+      blk.Hexahedra = GridHexahedra(g, cluster, hiddenCells.empty() ? nullptr : hiddenCells.data());
     }
     blk.GeometryTime = gridTime;
     blk.GeometryMode = this->Mode;

@@ -23,6 +23,10 @@
  * is cut by the same planes and the blocks are drawn plane by plane, so interleaved blocks
  * composite correctly. The textures of all blocks share one 3D texture (stacked along k).
  *
+ * Hidden cells (vtkStructuredGrid blanking: PLOT3D IBlank 0 points, hidden-cell ghosts) are
+ * not sliced in PER_CELL mode; CLUSTERED leaves out clusters whose cells are all hidden;
+ * BOUNDARY_SUBDIVISION fills the index box's boundary.
+ *
  * With ColorArrayName set, the colour transfer function maps that point array of the grid
  * (the magnitude of a vector array), while the texture drives the opacity. Cropping
  * (vtkVolumeMapper's region planes and flags, in model coordinates) is applied per fragment.

@@ -9,6 +9,7 @@
 
 #include <array>
 #include <cmath>
+#include <cstdint>
 #include <map>
 #include <tuple>
 #include <vector>
@@ -237,6 +238,26 @@ int TestSliceGeometry(int, char*[])
                  << swept[k].NumberOfTriangles());
       CF_CHECK(std::abs(SliceArea(direct) - SliceArea(swept[k])) <= 1e-12 * SliceArea(direct));
     }
+  }
+
+  // Hidden cells are left out: on the unit-cube lattice, hiding the cells with i = 1 removes
+  // exactly a quarter of the cross-section z = 0.5 (4 x 4 x 4 cells); clusters keep what has
+  // any visible cell.
+  {
+    SyntheticGridData data = Cube(5);
+    StructuredGrid g = Wrap(data);
+    std::vector<std::uint8_t> hidden(64, 0);
+    for (int k = 0; k < 4; ++k)
+      for (int j = 0; j < 4; ++j)
+        hidden[(k * 4 + j) * 4 + 1] = 1;
+    std::vector<SliceTriangles> all, some, clusters;
+    SliceHexahedra(GridHexahedra(g, one), glm::dvec3(0, 0, 1), { 0.5 }, all);
+    SliceHexahedra(GridHexahedra(g, one, hidden.data()), glm::dvec3(0, 0, 1), { 0.5 }, some);
+    const int two[3] = { 2, 2, 2 };
+    SliceHexahedra(GridHexahedra(g, two, hidden.data()), glm::dvec3(0, 0, 1), { 0.5 }, clusters);
+    CF_CHECK(GridHexahedra(g, one, hidden.data()).size() == 48);
+    CF_CHECK(std::abs(SliceArea(some[0]) - 0.75 * SliceArea(all[0])) < 1e-12);
+    CF_CHECK(std::abs(SliceArea(clusters[0]) - SliceArea(all[0])) < 1e-12);
   }
 
   // Periodic wrapping: triangles unwrapped across the seam xi_j = P are cut there, x and xi

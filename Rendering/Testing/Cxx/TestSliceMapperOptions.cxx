@@ -148,6 +148,25 @@ int TestSliceMapperOptions(int, char*[])
     s.Renderer->GetActiveCamera()->SetClippingRange(1.0, 10.0);
   }
 
+  // Hidden cells are not sliced: blanking the column of cells 0.4 <= x <= 0.6 leaves the
+  // background there and the rest unchanged.
+  {
+    const auto full = s.Render();
+    for (int k = 0; k < 3; ++k)
+      for (int j = 0; j < 5; ++j)
+        s.Grid->BlankCell((k * 5 + j) * 5 + 2);
+    s.Grid->Modified();
+    const auto img = s.Render();
+    std::cout << "blanked column: blue " << Pixel(img, 0.5, 0.5, 2) << " (was "
+              << Pixel(full, 0.5, 0.5, 2) << "), beside it " << Pixel(img, 0.2, 0.5, 2)
+              << std::endl;
+    CF_CHECK(Pixel(img, 0.5, 0.5, 2) == 0 && Pixel(full, 0.5, 0.5, 2) > 200);
+    CF_CHECK(Pixel(img, 0.2, 0.5, 2) == Pixel(full, 0.2, 0.5, 2));
+    for (int c = 0; c < 75; ++c)
+      s.Grid->UnBlankCell(c);
+    s.Grid->Modified();
+  }
+
   // A multisampled window accumulates in a multisampled floating-point buffer: same values.
   {
     Scene ms(4);
