@@ -195,7 +195,6 @@ struct vtkCurvilinearSliceMapper::vtkInternals
   std::vector<float> Vertices;
   GLuint Sampler = 0; ///< linear, clamp-to-edge: also for the advector's (nearest) textures
   vtkSmartPointer<vtkOpenGLTextureAdvection> Animation;
-  double Bounds[6];
   // Floating-point accumulation: the slices are blended into an RGBA32F texture that shares
   // the scene's depth buffer, then composited over the scene once (8-bit blending of hundreds
   // of faint slices would quantise every slice's contribution).
@@ -268,7 +267,7 @@ vtkOpenGLTextureAdvection* vtkCurvilinearSliceMapper::GetAnimation()
 
 double* vtkCurvilinearSliceMapper::GetBounds()
 {
-  double* b = this->Internals->Bounds;
+  double* b = this->Bounds; // (vtkAbstractMapper3D::GetBounds(double[6]) copies this member)
   vtkMath::UninitializeBounds(b);
   if (this->GetNumberOfInputConnections(0) == 0)
   {

@@ -175,6 +175,17 @@ int TestSliceMapperMultiBlock(int argc, char* argv[])
   split->SetNumberOfBlocks(2);
   split->SetBlock(0, Subgrid(whole, lower));
   split->SetBlock(1, Subgrid(whole, upper));
+  // Bounds of all blocks, through both GetBounds signatures.
+  {
+    vtkNew<vtkCurvilinearSliceMapper> m;
+    m->SetInputDataObject(split);
+    double b[6], w[6];
+    m->GetBounds(b);
+    whole->GetBounds(w);
+    const double* p = m->GetBounds();
+    for (int c = 0; c < 6; ++c)
+      CF_CHECK(std::abs(b[c] - w[c]) < 1e-12 && p[c] == b[c]);
+  }
   const double side[3] = { 1.0, -2.0, 1.5 };
   if (SameImage(win, whole, split, "s", 0.0, 1.0, 0.1, side, "cylinder split along j") !=
     EXIT_SUCCESS)
