@@ -159,6 +159,20 @@ std::vector<float> AtlasValues(const Atlas& atlas, const std::vector<const int*>
   return values;
 }
 
+/// "" when a 3D texture of @p dims fits this OpenGL, else the reason.
+std::string TooLarge(const int dims[3])
+{
+  GLint maxSize = 0;
+  glGetIntegerv(GL_MAX_3D_TEXTURE_SIZE, &maxSize);
+  if (dims[0] <= maxSize && dims[1] <= maxSize && dims[2] <= maxSize)
+  {
+    return std::string();
+  }
+  return "a " + std::to_string(dims[0]) + "x" + std::to_string(dims[1]) + "x" +
+    std::to_string(dims[2]) + " 3D texture; this OpenGL allows " + std::to_string(maxSize) +
+    " per axis.";
+}
+
 vtkSmartPointer<vtkTextureObject> NewVolumeTexture(
   vtkOpenGLRenderWindow* renWin, const int dims[3], const float* values)
 {
@@ -195,6 +209,19 @@ struct vtkCurvilinearSliceMapper::vtkInternals
   std::vector<float> Vertices;
   GLuint Sampler = 0; ///< linear, clamp-to-edge: also for the advector's (nearest) textures
   vtkSmartPointer<vtkOpenGLTextureAdvection> Animation;
+
+  /// What the stages of one Render() hand on to each other.
+  struct Frame
+  {
+    int BlendMode = vtkVolumeMapper::COMPOSITE_BLEND;
+    bool ColorByArray = false;
+    vtkTextureObject* VolumeTexture = nullptr; ///< the atlas or the animation's texture
+    std::vector<double> Planes;                ///< slice offsets, farthest first
+    double Spacing = 0.0;
+    std::chrono::steady_clock::time_point GeometryStart;
+    int Stride = 6;      ///< floats per vertex
+    vtkIdType Count = 0; ///< vertices
+  } F;
   // Floating-point accumulation: the slices are blended into an RGBA32F texture that shares
   // the scene's depth buffer, then composited over the scene once (8-bit blending of hundreds
   // of faint slices would quantise every slice's contribution).
@@ -357,6 +384,8 @@ void vtkCurvilinearSliceMapper::Render(vtkRenderer* ren, vtkVolume* vol)
     in.Animation->Update();
   }
   const int blendMode = this->BlendMode;
+  in.F = vtkInternals::Frame();
+  in.F.BlendMode = blendMode;
   if (blendMode != vtkVolumeMapper::COMPOSITE_BLEND &&
     blendMode != vtkVolumeMapper::MAXIMUM_INTENSITY_BLEND &&
     blendMode != vtkVolumeMapper::MINIMUM_INTENSITY_BLEND)
@@ -367,6 +396,27 @@ void vtkCurvilinearSliceMapper::Render(vtkRenderer* ren, vtkVolume* vol)
     return;
   }
 
+  if (!this->CollectBlocks() || !this->UpdateGeometry() || !this->UpdateVolumeTexture(renWin))
+  {
+    return;
+  }
+  // (The intensity projections classify the rendered scalar alone.)
+  in.F.ColorByArray =
+    this->ColorArrayName && *this->ColorArrayName && blendMode == vtkVolumeMapper::COMPOSITE_BLEND;
+  if ((in.F.ColorByArray && !this->UpdateColorTexture(renWin)) || !this->SlicePlanes(ren, vol))
+  {
+    return;
+  }
+  this->UpdateTransferTable(renWin, vol);
+  if (this->PackVertices())
+  {
+    this->Draw(ren, vol, renWin);
+  }
+}
+
+bool vtkCurvilinearSliceMapper::CollectBlocks()
+{
+  vtkInternals& in = *this->Internals;
   // Blocks: the grid, or every non-empty leaf of a composite, each with its texture.
   vtkDataObject* gridObject = this->GetInputDataObject(0, 0);
   vtkDataObject* texObject =
@@ -378,7 +428,7 @@ void vtkCurvilinearSliceMapper::Render(vtkRenderer* ren, vtkVolume* vol)
     if (texObject && !tcd)
     {
       vtkErrorMacro("A multiblock grid needs a multiblock texture (one image per block).");
-      return;
+      return false;
     }
     vtkSmartPointer<vtkCompositeDataIterator> it;
     it.TakeReference(cd->NewIterator());
@@ -392,7 +442,7 @@ void vtkCurvilinearSliceMapper::Render(vtkRenderer* ren, vtkVolume* vol)
         {
           vtkErrorMacro("The multiblock texture has no image for grid block "
             << it->GetCurrentFlatIndex() << ".");
-          return;
+          return false;
         }
       }
     }
@@ -404,12 +454,12 @@ void vtkCurvilinearSliceMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   if (leaves.empty())
   {
     vtkErrorMacro("The input is empty: no grid block has points.");
-    return;
+    return false;
   }
   if (in.Animation && leaves.size() != 1)
   {
     vtkErrorMacro("Animation needs a single-block grid.");
-    return;
+    return false;
   }
   if (in.Blocks.size() != leaves.size())
   {
@@ -424,12 +474,12 @@ void vtkCurvilinearSliceMapper::Render(vtkRenderer* ren, vtkVolume* vol)
     {
       vtkErrorMacro("The input must be a vtkStructuredGrid or a multiblock of them, not a "
         << (leaves[b].first ? leaves[b].first->GetClassName() : "null") << ".");
-      return;
+      return false;
     }
     if (blk.Grid->GetNumberOfPoints() == 0)
     {
       vtkErrorMacro("The structured grid is empty.");
-      return;
+      return false;
     }
     blk.Texture = nullptr;
     if (leaves[b].second)
@@ -439,12 +489,19 @@ void vtkCurvilinearSliceMapper::Render(vtkRenderer* ren, vtkVolume* vol)
       {
         vtkErrorMacro(
           "The texture must be a vtkImageData, not a " << leaves[b].second->GetClassName() << ".");
-        return;
+        return false;
       }
     }
   }
   this->LastBlockCount = static_cast<int>(in.Blocks.size());
 
+  return true;
+}
+
+bool vtkCurvilinearSliceMapper::UpdateGeometry()
+{
+  using namespace curviflow;
+  vtkInternals& in = *this->Internals;
   // Geometry per block, cached: depends only on the grid, the mode and the cluster size.
   const int one[3] = { 1, 1, 1 };
   const int* cluster = this->Mode == CLUSTERED ? this->ClusterSize : one;
@@ -468,7 +525,7 @@ void vtkCurvilinearSliceMapper::Render(vtkRenderer* ren, vtkVolume* vol)
       {
         vtkErrorMacro("Grid point " << p << " is not finite.");
         blk.GeometryTime = 0;
-        return;
+        return false;
       }
     }
     StructuredGrid g = blk.Kernel();
@@ -487,7 +544,7 @@ void vtkCurvilinearSliceMapper::Render(vtkRenderer* ren, vtkVolume* vol)
         vtkErrorMacro("Boundary subdivision needs 3D grid blocks (this block has "
           << nd[0] << "x" << nd[1] << "x" << nd[2] << " nodes).");
         blk.Boundary.reset();
-        return;
+        return false;
       }
     }
     else
@@ -510,27 +567,32 @@ void vtkCurvilinearSliceMapper::Render(vtkRenderer* ren, vtkVolume* vol)
     std::copy(cluster, cluster + 3, blk.GeometryCluster);
   }
 
+  return true;
+}
+
+bool vtkCurvilinearSliceMapper::UpdateVolumeTexture(vtkOpenGLRenderWindow* renWin)
+{
+  vtkInternals& in = *this->Internals;
   // Textures: the rendered scalar of every block in one 3D texture (blocks stacked along k),
   // or the animation's GPU texture.
-  vtkTextureObject* volumeTexture = nullptr;
   if (in.Animation)
   {
     if (this->StepsPerFrame > 0 && !in.Animation->AdvanceOnGPU(this->StepsPerFrame))
     {
       vtkErrorMacro(
         "The animation cannot advance on the GPU: " << in.Animation->GetGPUError() << ".");
-      return;
+      return false;
     }
-    volumeTexture = in.Animation->GetAdvector()->GetCurrentTexture();
-    if (!volumeTexture)
+    in.F.VolumeTexture = in.Animation->GetAdvector()->GetCurrentTexture();
+    if (!in.F.VolumeTexture)
     {
       vtkErrorMacro("The animation has no GPU texture (run it with the GPU backend).");
-      return;
+      return false;
     }
     Block& blk = in.Blocks[0];
-    blk.TexDims[0] = volumeTexture->GetWidth();
-    blk.TexDims[1] = volumeTexture->GetHeight();
-    blk.TexDims[2] = volumeTexture->GetDepth();
+    blk.TexDims[0] = in.F.VolumeTexture->GetWidth();
+    blk.TexDims[1] = in.F.VolumeTexture->GetHeight();
+    blk.TexDims[2] = in.F.VolumeTexture->GetDepth();
     blk.TexZ0 = 0;
     std::copy(blk.TexDims, blk.TexDims + 3, in.Atlas);
     in.DataRange[0] = 0.0;
@@ -550,7 +612,7 @@ void vtkCurvilinearSliceMapper::Render(vtkRenderer* ren, vtkVolume* vol)
       vtkErrorMacro(
         "Nothing to render: no C-Space texture on port 1 and no point scalars on the grid"
         << (in.Blocks.size() > 1 ? " block " + std::to_string(b) : std::string()) << ".");
-      return;
+      return false;
     }
     std::copy(blk.Dims, blk.Dims + 3, blk.TexDims);
     if (blk.Texture)
@@ -564,7 +626,7 @@ void vtkCurvilinearSliceMapper::Render(vtkRenderer* ren, vtkVolume* vol)
             << blk.TexDims[0] << "x" << blk.TexDims[1] << "x" << blk.TexDims[2]
             << " texels do not cover the grid's index space (" << blk.Dims[0] << "x" << blk.Dims[1]
             << "x" << blk.Dims[2] << " nodes).");
-          return;
+          return false;
         }
       }
     }
@@ -574,22 +636,10 @@ void vtkCurvilinearSliceMapper::Render(vtkRenderer* ren, vtkVolume* vol)
       vtkErrorMacro("The rendered array has "
         << scalars[b]->GetNumberOfTuples() << " values for "
         << vtkIdType(blk.TexDims[0]) * blk.TexDims[1] * blk.TexDims[2] << " texels.");
-      return;
+      return false;
     }
     dataTime = std::max({ dataTime, source->GetMTime(), scalars[b]->GetMTime() });
   }
-  GLint maxSize = 0;
-  glGetIntegerv(GL_MAX_3D_TEXTURE_SIZE, &maxSize);
-  auto tooLarge = [&](const int dims[3], const char* what)
-  {
-    if (dims[0] <= maxSize && dims[1] <= maxSize && dims[2] <= maxSize)
-    {
-      return false;
-    }
-    vtkErrorMacro(<< what << " need a " << dims[0] << "x" << dims[1] << "x" << dims[2]
-                  << " 3D texture; this OpenGL allows " << maxSize << " per axis.");
-    return true;
-  };
   if (!in.Animation)
   {
     std::vector<const int*> dims;
@@ -602,9 +652,11 @@ void vtkCurvilinearSliceMapper::Render(vtkRenderer* ren, vtkVolume* vol)
     {
       in.Blocks[b].TexZ0 = atlas.Z0[b];
     }
-    if (tooLarge(atlas.Dims, "The textures"))
+    const std::string tooLarge = TooLarge(atlas.Dims);
+    if (!tooLarge.empty())
     {
-      return;
+      vtkErrorMacro("The textures need " << tooLarge);
+      return false;
     }
     // (Re-)upload when the data changed, or another array was selected.
     if (!in.VolumeTexture || dataTime > in.TextureTime ||
@@ -616,20 +668,22 @@ void vtkCurvilinearSliceMapper::Render(vtkRenderer* ren, vtkVolume* vol)
       {
         vtkErrorMacro("Cannot create the 3D texture of " << atlas.Dims[0] << "x" << atlas.Dims[1]
                                                          << "x" << atlas.Dims[2] << " texels.");
-        return;
+        return false;
       }
       std::copy(atlas.Dims, atlas.Dims + 3, in.Atlas);
       in.TextureTime = dataTime;
       in.TextureArrays = scalars;
     }
-    volumeTexture = in.VolumeTexture;
+    in.F.VolumeTexture = in.VolumeTexture;
   }
 
+  return true;
+}
+
+bool vtkCurvilinearSliceMapper::UpdateColorTexture(vtkOpenGLRenderWindow* renWin)
+{
+  vtkInternals& in = *this->Internals;
   // The colour array: node values of every block in a second atlas.
-  // (The intensity projections classify the rendered scalar alone.)
-  const bool colorByArray = this->ColorArrayName && *this->ColorArrayName &&
-    this->BlendMode == vtkVolumeMapper::COMPOSITE_BLEND;
-  if (colorByArray)
   {
     vtkMTimeType colorTime = 0;
     std::vector<vtkDataArray*> arrays;
@@ -640,7 +694,7 @@ void vtkCurvilinearSliceMapper::Render(vtkRenderer* ren, vtkVolume* vol)
       if (!a)
       {
         vtkErrorMacro("The grid has no point array '" << this->ColorArrayName << "' to colour by.");
-        return;
+        return false;
       }
       arrays.push_back(a);
       dims.push_back(blk.Dims);
@@ -651,9 +705,11 @@ void vtkCurvilinearSliceMapper::Render(vtkRenderer* ren, vtkVolume* vol)
     {
       in.Blocks[b].ColorZ0 = atlas.Z0[b];
     }
-    if (tooLarge(atlas.Dims, "The colour array's values"))
+    const std::string tooLarge = TooLarge(atlas.Dims);
+    if (!tooLarge.empty())
     {
-      return;
+      vtkErrorMacro("The colour array's values need " << tooLarge);
+      return false;
     }
     if (!in.ColorTexture || colorTime > in.ColorTime || in.ColorName != this->ColorArrayName ||
       !std::equal(atlas.Dims, atlas.Dims + 3, in.ColorAtlas))
@@ -663,7 +719,7 @@ void vtkCurvilinearSliceMapper::Render(vtkRenderer* ren, vtkVolume* vol)
       if (!in.ColorTexture)
       {
         vtkErrorMacro("Cannot create the colour texture.");
-        return;
+        return false;
       }
       std::copy(atlas.Dims, atlas.Dims + 3, in.ColorAtlas);
       in.ColorName = this->ColorArrayName;
@@ -671,6 +727,13 @@ void vtkCurvilinearSliceMapper::Render(vtkRenderer* ren, vtkVolume* vol)
     }
   }
 
+  return true;
+}
+
+bool vtkCurvilinearSliceMapper::SlicePlanes(vtkRenderer* ren, vtkVolume* vol)
+{
+  using namespace curviflow;
+  vtkInternals& in = *this->Internals;
   // Slicing planes perpendicular to the view direction (in the volume's model coordinates:
   // planes n.x = d transform with n_model = M^T n_world), over the depth range of all blocks.
   vtkCamera* cam = ren->GetActiveCamera();
@@ -688,7 +751,7 @@ void vtkCurvilinearSliceMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   }
   if (!(glm::length(n) > 0.0))
   {
-    return;
+    return false;
   }
   n = glm::normalize(n);
   double lo = VTK_DOUBLE_MAX, hi = -VTK_DOUBLE_MAX;
@@ -702,7 +765,7 @@ void vtkCurvilinearSliceMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   const double spacing = this->SampleDistance > 0.0 ? this->SampleDistance : (hi - lo) / 256.0;
   if (!(spacing > 0.0))
   {
-    return;
+    return false;
   }
   // Only the visible depth range: between the camera's near and far clipping planes (points
   // on the view axis at those distances, taken into model coordinates, give their offsets).
@@ -730,10 +793,10 @@ void vtkCurvilinearSliceMapper::Render(vtkRenderer* ren, vtkVolume* vol)
     }
     if (!(hi > lo))
     {
-      return; // the grid lies outside the clipping range
+      return false; // the grid lies outside the clipping range
     }
   }
-  const auto geometryStart = std::chrono::steady_clock::now();
+  in.F.GeometryStart = std::chrono::steady_clock::now();
   std::vector<double> planes;
   for (double d = hi - 0.5 * spacing; d > lo && planes.size() < 100000; d -= spacing)
   {
@@ -757,7 +820,15 @@ void vtkCurvilinearSliceMapper::Render(vtkRenderer* ren, vtkVolume* vol)
     }
     this->UpdateProgress(0.5 * (b + 1) / in.Blocks.size());
   }
+  in.F.Spacing = spacing;
+  in.F.Planes.swap(planes);
 
+  return true;
+}
+
+void vtkCurvilinearSliceMapper::UpdateTransferTable(vtkOpenGLRenderWindow* renWin, vtkVolume* vol)
+{
+  vtkInternals& in = *this->Internals;
   // Transfer functions: colour (over the colour array's range when colouring by it) and
   // scalar opacity, each tabulated at 256 entries of one RGBA texture.
   vtkVolumeProperty* prop = vol->GetProperty();
@@ -769,7 +840,8 @@ void vtkCurvilinearSliceMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   // alpha' = 1 - (1 - alpha)^(spacing / unit distance); not for the intensity projections,
   // which classify one value per ray.
   const double unit = std::max(prop->GetScalarOpacityUnitDistance(0), 1e-30);
-  const double exponent = blendMode == vtkVolumeMapper::COMPOSITE_BLEND ? spacing / unit : 1.0;
+  const double exponent =
+    in.F.BlendMode == vtkVolumeMapper::COMPOSITE_BLEND ? in.F.Spacing / unit : 1.0;
   if (!in.TransferTexture || tfTime > in.TransferTime || exponent != in.TableExponent)
   {
     double range[2];
@@ -781,7 +853,7 @@ void vtkCurvilinearSliceMapper::Render(vtkRenderer* ren, vtkVolume* vol)
     in.ScalarRange[0] = range[0];
     in.ScalarRange[1] = range[1] > range[0] ? range[1] : range[0] + 1.0;
     std::copy(in.ScalarRange, in.ScalarRange + 2, in.ColorRange);
-    if (colorByArray)
+    if (in.F.ColorByArray)
     {
       color->GetRange(range);
       if (!(range[1] > range[0]))
@@ -815,12 +887,18 @@ void vtkCurvilinearSliceMapper::Render(vtkRenderer* ren, vtkVolume* vol)
     in.TransferTime = tfTime;
     in.TableExponent = exponent;
   }
+}
 
+bool vtkCurvilinearSliceMapper::PackVertices()
+{
+  using namespace curviflow;
+  vtkInternals& in = *this->Internals;
   // Vertices, plane by plane and block by block within a plane: position, texture coordinate
   // in the volume atlas, and (colouring) in the colour atlas.
+  const bool colorByArray = in.F.ColorByArray;
   const int stride = colorByArray ? 9 : 6;
   in.Vertices.clear();
-  for (std::size_t k = 0; k < planes.size(); ++k)
+  for (std::size_t k = 0; k < in.F.Planes.size(); ++k)
   {
     for (const Block& blk : in.Blocks)
     {
@@ -855,13 +933,16 @@ void vtkCurvilinearSliceMapper::Render(vtkRenderer* ren, vtkVolume* vol)
     }
   }
   this->LastGeometryTime =
-    std::chrono::duration<double>(std::chrono::steady_clock::now() - geometryStart).count();
-  const vtkIdType count = static_cast<vtkIdType>(in.Vertices.size() / stride);
-  if (count == 0)
-  {
-    return;
-  }
+    std::chrono::duration<double>(std::chrono::steady_clock::now() - in.F.GeometryStart).count();
+  in.F.Stride = stride;
+  in.F.Count = static_cast<vtkIdType>(in.Vertices.size() / stride);
+  return in.F.Count > 0;
+}
 
+void vtkCurvilinearSliceMapper::Draw(
+  vtkRenderer* ren, vtkVolume* vol, vtkOpenGLRenderWindow* renWin)
+{
+  vtkInternals& in = *this->Internals;
   std::string fragment = vtkCurvilinearSliceFS;
   vtkShaderProgram::Substitute(fragment, "//VTK::Cropping::Impl",
     this->Cropping ? "int r = region(positionMC.x, croppingPlanes[0], croppingPlanes[1]) +\n"
@@ -887,19 +968,20 @@ void vtkCurvilinearSliceMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   }
   in.VAO->Bind();
   in.VAO->AddAttributeArray(
-    prog, in.VBO, "vertexMC", 0, stride * sizeof(float), VTK_FLOAT, 3, false);
+    prog, in.VBO, "vertexMC", 0, in.F.Stride * sizeof(float), VTK_FLOAT, 3, false);
   in.VAO->AddAttributeArray(
-    prog, in.VBO, "tcoordMC", 3 * sizeof(float), stride * sizeof(float), VTK_FLOAT, 3, false);
-  if (colorByArray)
+    prog, in.VBO, "tcoordMC", 3 * sizeof(float), in.F.Stride * sizeof(float), VTK_FLOAT, 3, false);
+  if (in.F.ColorByArray)
   {
-    in.VAO->AddAttributeArray(
-      prog, in.VBO, "ccoordMC", 6 * sizeof(float), stride * sizeof(float), VTK_FLOAT, 3, false);
+    in.VAO->AddAttributeArray(prog, in.VBO, "ccoordMC", 6 * sizeof(float),
+      in.F.Stride * sizeof(float), VTK_FLOAT, 3, false);
   }
   else
   {
     in.VAO->RemoveAttributeArray("ccoordMC");
   }
 
+  vtkCamera* cam = ren->GetActiveCamera();
   vtkMatrix4x4 *wcvc, *vcdc, *wcdc;
   vtkMatrix3x3* norm;
   vtkOpenGLCamera::SafeDownCast(cam)->GetKeyMatrices(ren, wcvc, norm, vcdc, wcdc);
@@ -924,12 +1006,12 @@ void vtkCurvilinearSliceMapper::Render(vtkRenderer* ren, vtkVolume* vol)
     glSamplerParameteri(in.Sampler, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
     glSamplerParameteri(in.Sampler, GL_TEXTURE_WRAP_R, GL_CLAMP_TO_EDGE);
   }
-  volumeTexture->Activate();
-  glBindSampler(volumeTexture->GetTextureUnit(), in.Sampler);
+  in.F.VolumeTexture->Activate();
+  glBindSampler(in.F.VolumeTexture->GetTextureUnit(), in.Sampler);
   in.TransferTexture->Activate();
-  prog->SetUniformi("volumeTex", volumeTexture->GetTextureUnit());
+  prog->SetUniformi("volumeTex", in.F.VolumeTexture->GetTextureUnit());
   prog->SetUniformi("transferTex", in.TransferTexture->GetTextureUnit());
-  if (colorByArray)
+  if (in.F.ColorByArray)
   {
     in.ColorTexture->Activate();
     glBindSampler(in.ColorTexture->GetTextureUnit(), in.Sampler);
@@ -937,9 +1019,9 @@ void vtkCurvilinearSliceMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   }
   else
   {
-    prog->SetUniformi("colorTex", volumeTexture->GetTextureUnit()); // unused, but valid
+    prog->SetUniformi("colorTex", in.F.VolumeTexture->GetTextureUnit()); // unused, but valid
   }
-  prog->SetUniformi("colorByArray", colorByArray ? 1 : 0);
+  prog->SetUniformi("colorByArray", in.F.ColorByArray ? 1 : 0);
   const float range[2] = { float(in.ScalarRange[0]), float(in.ScalarRange[1]) };
   const float crange[2] = { float(in.ColorRange[0]), float(in.ColorRange[1]) };
   prog->SetUniform2f("scalarRange", range);
@@ -970,6 +1052,7 @@ void vtkCurvilinearSliceMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   // Maximum / minimum intensity: the slices write the normalised scalar (1 - it for the
   // minimum) and a coverage flag into the floating-point buffer with GL_MAX; the composite
   // pass classifies the extreme value through the transfer functions.
+  const int blendMode = in.F.BlendMode;
   const bool projection = blendMode != vtkVolumeMapper::COMPOSITE_BLEND;
   const int projectionKind =
     projection ? (blendMode == vtkVolumeMapper::MINIMUM_INTENSITY_BLEND ? 2 : 1) : 0;
@@ -988,7 +1071,7 @@ void vtkCurvilinearSliceMapper::Render(vtkRenderer* ren, vtkVolume* vol)
     {
       state->vtkglBlendEquation(GL_MAX);
     }
-    glDrawArrays(GL_TRIANGLES, 0, static_cast<GLsizei>(count));
+    glDrawArrays(GL_TRIANGLES, 0, static_cast<GLsizei>(in.F.Count));
     if (projection)
     {
       state->vtkglBlendEquation(GL_FUNC_ADD);
@@ -999,10 +1082,10 @@ void vtkCurvilinearSliceMapper::Render(vtkRenderer* ren, vtkVolume* vol)
     }
   }
   this->LastFloatingPointBlending = accumulate;
-  glBindSampler(volumeTexture->GetTextureUnit(), 0);
-  volumeTexture->Deactivate();
+  glBindSampler(in.F.VolumeTexture->GetTextureUnit(), 0);
+  in.F.VolumeTexture->Deactivate();
   in.TransferTexture->Deactivate();
-  if (colorByArray)
+  if (in.F.ColorByArray)
   {
     glBindSampler(in.ColorTexture->GetTextureUnit(), 0);
     in.ColorTexture->Deactivate();
@@ -1012,7 +1095,7 @@ void vtkCurvilinearSliceMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   {
     return;
   }
-  this->LastTriangleCount = count / 3;
+  this->LastTriangleCount = in.F.Count / 3;
   this->UpdateProgress(1.0);
 }
 

@@ -145,6 +145,17 @@ protected:
   ~vtkCurvilinearSliceMapper() override;
 
   int FillInputPortInformation(int port, vtkInformation* info) override;
+  ///@{
+  /// The stages of Render(), in order; false ends the frame (after an error where one is due).
+  bool CollectBlocks();
+  bool UpdateGeometry();
+  bool UpdateVolumeTexture(vtkOpenGLRenderWindow* renWin);
+  bool UpdateColorTexture(vtkOpenGLRenderWindow* renWin);
+  bool SlicePlanes(vtkRenderer* ren, vtkVolume* vol);
+  void UpdateTransferTable(vtkOpenGLRenderWindow* renWin, vtkVolume* vol);
+  bool PackVertices();
+  void Draw(vtkRenderer* ren, vtkVolume* vol, vtkOpenGLRenderWindow* renWin);
+  ///@}
   bool BeginAccumulation(vtkOpenGLRenderWindow* renWin);
   void EndAccumulation(vtkOpenGLRenderWindow* renWin, int projection);
 
