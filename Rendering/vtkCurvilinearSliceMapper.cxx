@@ -207,7 +207,8 @@ struct vtkCurvilinearSliceMapper::vtkInternals
   vtkShaderProgram* LastProgram = nullptr; ///< compared only
   double DataRange[2] = { 0, 1 }, ColorDataRange[2] = { 0, 1 };
   std::vector<float> Vertices;
-  GLuint Sampler = 0; ///< linear, clamp-to-edge: also for the advector's (nearest) textures
+  double WarnedSpacing = 0.0; ///< the last widened spacing warned about
+  GLuint Sampler = 0;         ///< linear, clamp-to-edge: also for the advector's (nearest) textures
   vtkSmartPointer<vtkOpenGLTextureAdvection> Animation;
 
   /// What the stages of one Render() hand on to each other.
@@ -762,7 +763,7 @@ bool vtkCurvilinearSliceMapper::SlicePlanes(vtkRenderer* ren, vtkVolume* vol)
     lo = std::min(lo, l);
     hi = std::max(hi, h);
   }
-  const double spacing = this->SampleDistance > 0.0 ? this->SampleDistance : (hi - lo) / 256.0;
+  double spacing = this->SampleDistance > 0.0 ? this->SampleDistance : (hi - lo) / 256.0;
   if (!(spacing > 0.0))
   {
     return false;
@@ -796,9 +797,23 @@ bool vtkCurvilinearSliceMapper::SlicePlanes(vtkRenderer* ren, vtkVolume* vol)
       return false; // the grid lies outside the clipping range
     }
   }
+  // At most MaximumNumberOfPlanes slices: a tiny SampleDistance widens to fit (the opacity
+  // correction follows the spacing actually used).
+  if ((hi - lo) / spacing > this->MaximumNumberOfPlanes)
+  {
+    const double wider = (hi - lo) / this->MaximumNumberOfPlanes;
+    if (wider != in.WarnedSpacing)
+    {
+      vtkWarningMacro("A sample distance of "
+        << spacing << " needs more than " << this->MaximumNumberOfPlanes
+        << " slices (MaximumNumberOfPlanes); using " << wider << ".");
+      in.WarnedSpacing = wider;
+    }
+    spacing = wider;
+  }
   in.F.GeometryStart = std::chrono::steady_clock::now();
   std::vector<double> planes;
-  for (double d = hi - 0.5 * spacing; d > lo && planes.size() < 100000; d -= spacing)
+  for (double d = hi - 0.5 * spacing; d > lo; d -= spacing)
   {
     planes.push_back(d); // farthest first
   }
@@ -1312,6 +1327,7 @@ void vtkCurvilinearSliceMapper::PrintSelf(ostream& os, vtkIndent indent)
      << this->ClusterSize[2] << "\n";
   os << indent << "SubdivisionDepth: " << this->SubdivisionDepth << "\n";
   os << indent << "SampleDistance: " << this->SampleDistance << "\n";
+  os << indent << "MaximumNumberOfPlanes: " << this->MaximumNumberOfPlanes << "\n";
   os << indent << "ColorArrayName: " << (this->ColorArrayName ? this->ColorArrayName : "(none)")
      << "\n";
   os << indent << "Animation: " << this->Internals->Animation.GetPointer() << "\n";

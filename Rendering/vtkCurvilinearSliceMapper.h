@@ -86,6 +86,13 @@ public:
   ///@}
 
   ///@{
+  /// At most this many slices per frame (default 4096): a smaller SampleDistance is widened
+  /// to fit, with a warning, so that a tiny distance cannot exhaust memory.
+  vtkSetClampMacro(MaximumNumberOfPlanes, int, 1, 1000000);
+  vtkGetMacro(MaximumNumberOfPlanes, int);
+  ///@}
+
+  ///@{
   /// Point array of the grid mapped through the colour transfer function (the magnitude of a
   /// vector array) while the texture drives the opacity; nullptr (default): the texture does
   /// both.
@@ -163,6 +170,7 @@ protected:
   int ClusterSize[3] = { 2, 2, 2 };
   int SubdivisionDepth = 2;
   double SampleDistance = 0.0;
+  int MaximumNumberOfPlanes = 4096;
   char* ColorArrayName = nullptr;
   int StepsPerFrame = 1;
   vtkIdType LastTriangleCount = 0;

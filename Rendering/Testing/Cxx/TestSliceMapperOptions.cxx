@@ -167,6 +167,24 @@ int TestSliceMapperOptions(int, char*[])
     s.Grid->Modified();
   }
 
+  // A tiny sample distance is widened to MaximumNumberOfPlanes slices, with a warning, and
+  // the opacity still follows the depth.
+  {
+    vtkNew<vtkTest::ErrorObserver> warnings;
+    s.Mapper->AddObserver(vtkCommand::WarningEvent, warnings);
+    s.Mapper->SetSampleDistance(1e-9);
+    s.Mapper->SetMaximumNumberOfPlanes(400);
+    const auto img = s.Render();
+    const int blue = Pixel(img, 0.5, 0.5, 2);
+    std::cout << "sample distance 1e-9: " << s.Mapper->GetLastPlaneCount() << " planes, blue "
+              << blue << std::endl;
+    CF_CHECK(s.Mapper->GetLastPlaneCount() == 400 && warnings->GetWarning() &&
+      warnings->GetWarningMessage().find("MaximumNumberOfPlanes") != std::string::npos);
+    CF_CHECK(std::abs(blue - 255.0 * alpha) <= 1.0);
+    s.Mapper->SetMaximumNumberOfPlanes(4096);
+    s.Mapper->SetSampleDistance(0.01);
+  }
+
   // A multisampled window accumulates in a multisampled floating-point buffer: same values.
   {
     Scene ms(4);
