@@ -162,11 +162,16 @@ struct ActiveEdge
   }
 };
 
-/// Slices of one hexahedron by the sorted planes sorted[first..]: each of the 6 tetrahedra
-/// sorts its vertices by depth g once; between two successive vertex depths the same three or
-/// four edges are cut, so their set-up is shared by all the planes in that depth interval.
-void SweepHexahedron(const Hexahedron& h, const glm::dvec3& n, const std::vector<double>& sorted,
-  const std::vector<std::size_t>& order, std::vector<SliceTriangles>& out)
+/**
+ * Slices of one hexahedron by the sorted planes: each of the 6 tetrahedra sorts its vertices
+ * by depth g once; between two successive vertex depths the same three or four edges are cut,
+ * so their set-up is shared by all the planes in that depth interval. For every plane p that
+ * cuts the tetrahedron, @p emit(p, ne, e) gets its ne (3: a triangle, 4: a quad in cyclic
+ * order) cut edges.
+ */
+template <typename Emit>
+void SweepHexahedron(
+  const Hexahedron& h, const glm::dvec3& n, const std::vector<double>& sorted, Emit&& emit)
 {
   double g[8];
   double lo = std::numeric_limits<double>::max(), hi = -lo;
@@ -220,18 +225,7 @@ void SweepHexahedron(const Hexahedron& h, const glm::dvec3& n, const std::vector
       }
       for (; p < sorted.size() && sorted[p] <= top; ++p)
       {
-        SliceTriangles& t = out[order[p]];
-        glm::dvec3 x[4], xi[4];
-        for (int k = 0; k < ne; ++k)
-        {
-          e[k].At(sorted[p], x[k], xi[k]);
-        }
-        EmitTriangle(x, xi, t);
-        if (ne == 4)
-        {
-          const glm::dvec3 x1[3] = { x[0], x[2], x[3] }, xi1[3] = { xi[0], xi[2], xi[3] };
-          EmitTriangle(x1, xi1, t);
-        }
+        emit(p, ne, e);
       }
     }
   }
@@ -254,40 +248,71 @@ void SliceHexahedra(const std::vector<Hexahedron>& hexes, const glm::dvec3& n,
   {
     sorted[k] = d[order[k]];
   }
-  // Fixed chunks of hexahedra, each with its own per-plane output, concatenated in chunk
-  // order: the result does not depend on the number of threads.
+  // Fixed chunks of hexahedra, in parallel. A first sweep counts each chunk's triangles per
+  // plane; their prefix sums place each chunk's triangles in the output, in chunk order (the
+  // result does not depend on the number of threads); a second sweep writes them there, with
+  // no reallocation and no merging copy.
   const std::size_t chunk = 4096;
   const std::size_t chunks = (hexes.size() + chunk - 1) / chunk;
-  std::vector<std::vector<SliceTriangles>> parts(chunks);
-  vtkSMPTools::For(0, static_cast<vtkIdType>(chunks),
-    [&](vtkIdType c0, vtkIdType c1)
-    {
-      for (vtkIdType c = c0; c < c1; ++c)
+  std::vector<std::vector<std::size_t>> start(chunks, std::vector<std::size_t>(d.size(), 0));
+  auto forChunks = [&](auto&& body)
+  {
+    vtkSMPTools::For(0, static_cast<vtkIdType>(chunks),
+      [&](vtkIdType c0, vtkIdType c1)
       {
-        std::vector<SliceTriangles>& part = parts[c];
-        part.assign(d.size(), SliceTriangles());
-        const std::size_t end = std::min(hexes.size(), std::size_t(c + 1) * chunk);
-        for (std::size_t i = std::size_t(c) * chunk; i < end; ++i)
+        for (vtkIdType c = c0; c < c1; ++c)
         {
-          SweepHexahedron(hexes[i], n, sorted, order, part);
+          const std::size_t end = std::min(hexes.size(), std::size_t(c + 1) * chunk);
+          body(std::size_t(c), std::size_t(c) * chunk, end);
         }
+      });
+  };
+  forChunks(
+    [&](std::size_t c, std::size_t begin, std::size_t end)
+    {
+      std::vector<std::size_t>& count = start[c];
+      for (std::size_t i = begin; i < end; ++i)
+      {
+        SweepHexahedron(hexes[i], n, sorted,
+          [&](std::size_t p, int ne, const ActiveEdge*) { count[p] += ne == 4 ? 2 : 1; });
       }
     });
-  vtkSMPTools::For(0, static_cast<vtkIdType>(d.size()),
-    [&](vtkIdType k0, vtkIdType k1)
+  for (std::size_t p = 0; p < d.size(); ++p)
+  {
+    std::size_t total = 0;
+    for (std::size_t c = 0; c < chunks; ++c)
     {
-      for (vtkIdType k = k0; k < k1; ++k)
+      const std::size_t count = start[c][p];
+      start[c][p] = total;
+      total += count;
+    }
+    out[order[p]].X.resize(3 * total);
+    out[order[p]].Xi.resize(3 * total);
+  }
+  forChunks(
+    [&](std::size_t c, std::size_t begin, std::size_t end)
+    {
+      std::vector<std::size_t>& next = start[c];
+      for (std::size_t i = begin; i < end; ++i)
       {
-        std::size_t total = 0;
-        for (const auto& part : parts)
-          total += part[k].X.size();
-        out[k].X.reserve(total);
-        out[k].Xi.reserve(total);
-        for (const auto& part : parts)
-        {
-          out[k].X.insert(out[k].X.end(), part[k].X.begin(), part[k].X.end());
-          out[k].Xi.insert(out[k].Xi.end(), part[k].Xi.begin(), part[k].Xi.end());
-        }
+        SweepHexahedron(hexes[i], n, sorted,
+          [&](std::size_t p, int ne, const ActiveEdge* e)
+          {
+            SliceTriangles& t = out[order[p]];
+            glm::dvec3 x[4], xi[4];
+            for (int k = 0; k < ne; ++k)
+            {
+              e[k].At(sorted[p], x[k], xi[k]);
+            }
+            std::size_t at = 3 * next[p];
+            const int corners[6] = { 0, 1, 2, 0, 2, 3 }; // the quad as two triangles
+            for (int v = 0; v < (ne == 4 ? 6 : 3); ++v, ++at)
+            {
+              t.X[at] = x[corners[v]];
+              t.Xi[at] = xi[corners[v]];
+            }
+            next[p] += ne == 4 ? 2 : 1;
+          });
       }
     });
 }
