@@ -742,19 +742,28 @@ bool vtkCurvilinearSliceMapper::SlicePlanes(vtkRenderer* ren, vtkVolume* vol)
   cam->GetPosition(pos);
   cam->GetFocalPoint(focal);
   vtkMatrix4x4* m = vol->GetMatrix();
+  // The unit view direction in world coordinates, taken into model coordinates unnormalised:
+  // then n.x is the world depth (up to a constant) of model point x, so that the slice
+  // spacing, the clipping range and the opacity correction are in world units also under a
+  // scaling volume matrix.
+  const glm::dvec3 view(focal[0] - pos[0], focal[1] - pos[1], focal[2] - pos[2]);
+  if (!(glm::length(view) > 0.0))
+  {
+    return false;
+  }
+  const glm::dvec3 unitView = glm::normalize(view);
   glm::dvec3 n(0.0);
   for (int r = 0; r < 3; ++r)
   {
     for (int c = 0; c < 3; ++c)
     {
-      n[c] += m->GetElement(r, c) * (focal[r] - pos[r]);
+      n[c] += m->GetElement(r, c) * unitView[r];
     }
   }
   if (!(glm::length(n) > 0.0))
   {
     return false;
   }
-  n = glm::normalize(n);
   double lo = VTK_DOUBLE_MAX, hi = -VTK_DOUBLE_MAX;
   for (const Block& blk : in.Blocks)
   {

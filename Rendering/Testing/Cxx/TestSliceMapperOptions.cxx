@@ -21,6 +21,8 @@
 #include "vtkRenderer.h"
 #include "vtkStructuredGrid.h"
 #include "vtkTestErrorObserver.h"
+#include "vtkTransform.h"
+#include "vtkTransformFilter.h"
 #include "vtkVolume.h"
 #include "vtkVolumeProperty.h"
 
@@ -183,6 +185,36 @@ int TestSliceMapperOptions(int, char*[])
     CF_CHECK(std::abs(blue - 255.0 * alpha) <= 1.0);
     s.Mapper->SetMaximumNumberOfPlanes(4096);
     s.Mapper->SetSampleDistance(0.01);
+  }
+
+  // A volume transform (rotation, anisotropic scale, translation) renders as the grid with
+  // its points transformed and an identity volume: planes, clipping and opacity follow the
+  // model matrix.
+  {
+    s.Volume->SetOrientation(20.0, 10.0, 30.0);
+    s.Volume->SetScale(0.8, 1.2, 0.6);
+    s.Volume->SetPosition(0.1, -0.05, 0.2);
+    const auto moved = s.Render();
+    vtkNew<vtkTransform> t;
+    t->SetMatrix(s.Volume->GetMatrix());
+    vtkNew<vtkTransformFilter> tf;
+    tf->SetInputData(s.Grid);
+    tf->SetTransform(t);
+    tf->Update();
+    vtkNew<vtkStructuredGrid> copy;
+    copy->DeepCopy(tf->GetOutput());
+    s.Volume->SetOrientation(0.0, 0.0, 0.0);
+    s.Volume->SetScale(1.0, 1.0, 1.0);
+    s.Volume->SetPosition(0.0, 0.0, 0.0);
+    s.Mapper->SetInputData(copy);
+    const auto reference = s.Render();
+    double mean;
+    int max;
+    cftest::Difference(moved, reference, mean, max);
+    std::cout << "volume transform vs transformed grid: mean |difference| " << mean << ", max "
+              << max << ", covered " << cftest::Covered(moved) << std::endl;
+    CF_CHECK(cftest::Covered(moved) > 2000 && mean < 0.05 && max <= 3);
+    s.Mapper->SetInputData(s.Grid);
   }
 
   // A multisampled window accumulates in a multisampled floating-point buffer: same values.
