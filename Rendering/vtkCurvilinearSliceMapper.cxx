@@ -33,6 +33,7 @@
 #include "vtkTextureObject.h"
 #include "vtkVolume.h"
 #include "vtkVolumeProperty.h"
+#include "vtkWeakPointer.h"
 #include "vtk_glew.h"
 
 #include <algorithm>
@@ -207,8 +208,9 @@ struct vtkCurvilinearSliceMapper::vtkInternals
   vtkShaderProgram* LastProgram = nullptr; ///< compared only
   double DataRange[2] = { 0, 1 }, ColorDataRange[2] = { 0, 1 };
   std::vector<float> Vertices;
-  double WarnedSpacing = 0.0; ///< the last widened spacing warned about
-  GLuint Sampler = 0;         ///< linear, clamp-to-edge: also for the advector's (nearest) textures
+  double WarnedSpacing = 0.0;                       ///< the last widened spacing warned about
+  vtkWeakPointer<vtkOpenGLRenderWindow> LastWindow; ///< whose context holds the GL objects
+  GLuint Sampler = 0; ///< linear, clamp-to-edge: also for the advector's (nearest) textures
   vtkSmartPointer<vtkOpenGLTextureAdvection> Animation;
 
   /// What the stages of one Render() hand on to each other.
@@ -370,6 +372,18 @@ void vtkCurvilinearSliceMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   {
     vtkErrorMacro("No input grid (or no OpenGL render window).");
     return;
+  }
+  // GL objects live in one context: moving to another window releases them in the old one
+  // (VTK releases them itself when a window closes).
+  if (in.LastWindow != renWin)
+  {
+    if (vtkOpenGLRenderWindow* old = in.LastWindow)
+    {
+      old->MakeCurrent();
+      this->ReleaseGraphicsResources(old);
+      renWin->MakeCurrent();
+    }
+    in.LastWindow = renWin;
   }
   if (in.Animation && in.Animation->GetRenderWindow() != renWin)
   {

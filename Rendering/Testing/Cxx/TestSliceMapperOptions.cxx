@@ -217,6 +217,38 @@ int TestSliceMapperOptions(int, char*[])
     s.Mapper->SetInputData(s.Grid);
   }
 
+  // Two viewports side by side (the accumulation buffer follows the renderer's viewport): each
+  // half equals the single-viewport picture.
+  {
+    const auto single = s.Render();
+    vtkNew<vtkRenderWindow> wide;
+    wide->SetSize(2 * W, W);
+    wide->SetMultiSamples(0);
+    vtkNew<vtkRenderer> left, right;
+    left->SetViewport(0.0, 0.0, 0.5, 1.0);
+    right->SetViewport(0.5, 0.0, 1.0, 1.0);
+    for (vtkRenderer* r : { left.GetPointer(), right.GetPointer() })
+    {
+      r->AddVolume(s.Volume);
+      r->SetActiveCamera(s.Renderer->GetActiveCamera());
+      wide->AddRenderer(r);
+    }
+    wide->Render();
+    const auto both = cftest::Capture(wide);
+    int worst = 0;
+    for (int y = 0; y < W; ++y)
+      for (int x = 0; x < W; ++x)
+        for (int c = 0; c < 3; ++c)
+        {
+          const int v = single[3 * (y * W + x) + c];
+          worst = std::max(worst, std::abs(v - int(both[3 * (y * 2 * W + x) + c])));
+          worst = std::max(worst, std::abs(v - int(both[3 * (y * 2 * W + W + x) + c])));
+        }
+    std::cout << "two viewports vs one: max difference " << worst << std::endl;
+    CF_CHECK(worst <= 1);
+    s.Renderer->AddVolume(s.Volume);
+  }
+
   // A multisampled window accumulates in a multisampled floating-point buffer: same values.
   {
     Scene ms(4);
