@@ -1023,18 +1023,23 @@ void vtkCurvilinearSliceMapper::Draw(
   vtkMatrix4x4 *wcvc, *vcdc, *wcdc;
   vtkMatrix3x3* norm;
   vtkOpenGLCamera::SafeDownCast(cam)->GetKeyMatrices(ren, wcvc, norm, vcdc, wcdc);
-  vtkNew<vtkMatrix4x4> mcdc;
+  vtkNew<vtkMatrix4x4> mcdc, mcvc;
   if (vol->GetIsIdentity())
   {
     mcdc->DeepCopy(wcdc);
+    mcvc->DeepCopy(wcvc);
   }
   else
   {
     vtkNew<vtkMatrix4x4> mcwc;
     vtkMatrix4x4::Transpose(vol->GetMatrix(), mcwc);
     vtkMatrix4x4::Multiply4x4(mcwc, wcdc, mcdc);
+    vtkMatrix4x4::Multiply4x4(mcwc, wcvc, mcvc);
   }
   prog->SetUniformMatrix("MCDCMatrix", mcdc);
+  prog->SetUniformMatrix("MCVCMatrix", mcvc);
+  // Perspective: the opacity of each fragment follows its ray's path between two slices.
+  prog->SetUniformi("perspective", cam->GetParallelProjection() ? 0 : 1);
   if (!in.Sampler)
   {
     glGenSamplers(1, &in.Sampler);

@@ -6,6 +6,7 @@
 in vec3 tc;
 in vec3 cc;
 in vec3 positionMC;
+in vec3 positionVC;
 uniform sampler3D volumeTex;
 uniform sampler3D colorTex;    // the colour array's node values (colorByArray)
 uniform sampler2D transferTex; // 256 x 1: rgb = colour over colorRange, a = opacity over
@@ -16,6 +17,8 @@ uniform int colorByArray;
 uniform float croppingPlanes[6];
 uniform int croppingFlags; // bit r: region r = ix + 3 iy + 9 iz is kept
 uniform int projection;    // 0 composite; 1 maximum, 2 minimum intensity (blended with GL_MAX)
+uniform int perspective;   // a ray at angle theta to the view axis crosses the slab between
+                           // two slices over spacing / cos(theta)
 //VTK::Output::Dec
 
 vec4 lookup(float v, vec2 range)
@@ -45,6 +48,11 @@ void main()
   if (colorByArray != 0)
   {
     c.rgb = lookup(texture(colorTex, cc).r, colorRange).rgb;
+  }
+  if (perspective != 0)
+  {
+    float cosTheta = max(-normalize(positionVC).z, 1e-3);
+    c.a = 1.0 - pow(1.0 - clamp(c.a, 0.0, 1.0), 1.0 / cosTheta);
   }
   gl_FragData[0] = vec4(c.rgb * c.a, c.a);
 }

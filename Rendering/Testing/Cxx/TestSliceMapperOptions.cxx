@@ -26,6 +26,8 @@
 #include "vtkVolume.h"
 #include "vtkVolumeProperty.h"
 
+#include <glm/glm.hpp>
+
 #include <cmath>
 #include <iostream>
 #include <sstream>
@@ -247,6 +249,39 @@ int TestSliceMapperOptions(int, char*[])
     std::cout << "two viewports vs one: max difference " << worst << std::endl;
     CF_CHECK(worst <= 1);
     s.Renderer->AddVolume(s.Volume);
+  }
+
+  // Perspective: a ray at angle theta to the view axis crosses the box over L / cos(theta),
+  // so its opacity is 1 - (1 - a)^(L / (unit cos theta)) although every ray meets the same
+  // number of (parallel) slices.
+  {
+    vtkCamera* cam = s.Renderer->GetActiveCamera();
+    cam->ParallelProjectionOff();
+    cam->SetPosition(0.5, 0.5, 0.9); // 0.4 above the box: rays up to 27 degrees off-axis stay
+    cam->SetViewAngle(90.0);         // inside it from its top to its bottom face
+    cam->SetClippingRange(0.2, 10.0);
+    const auto img = s.Render();
+    for (double f : { 0.5, 0.35, 0.25 })
+    {
+      const int px = int(f * W), py = int(0.5 * W);
+      s.Renderer->SetDisplayPoint(px + 0.5, py + 0.5, 0.0);
+      s.Renderer->DisplayToWorld();
+      double w[4], c[3];
+      s.Renderer->GetWorldPoint(w);
+      cam->GetPosition(c);
+      const glm::dvec3 ray =
+        glm::normalize(glm::dvec3(w[0] / w[3] - c[0], w[1] / w[3] - c[1], w[2] / w[3] - c[2]));
+      const double cosTheta = -ray.z;
+      const double expected = 255.0 * (1.0 - std::pow(1.0 - A, L / (U * cosTheta)));
+      const int blue = img[3 * (std::size_t(py) * W + px) + 2];
+      std::cout << "perspective, cos(theta) = " << cosTheta << ": blue " << blue << " (analytic "
+                << expected << ")" << std::endl;
+      CF_CHECK(std::abs(blue - expected) <= 1.5);
+    }
+    cam->ParallelProjectionOn();
+    cam->SetPosition(0.5, 0.5, 5.0);
+    cam->SetViewAngle(30.0);
+    cam->SetClippingRange(1.0, 10.0);
   }
 
   // A multisampled window accumulates in a multisampled floating-point buffer: same values.
