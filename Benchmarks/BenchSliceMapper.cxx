@@ -100,6 +100,7 @@ int main(int argc, char* argv[])
   vtkNew<vtkVolumeProperty> prop;
   prop->SetColor(color);
   prop->SetScalarOpacity(opacity);
+  prop->SetInterpolationTypeToLinear();
   vtkNew<vtkVolume> volume;
   volume->SetProperty(prop);
   vtkNew<vtkRenderer> ren;

@@ -391,6 +391,7 @@ int main(int argc, char* argv[])
   vtkNew<vtkVolumeProperty> prop;
   prop->SetColor(color);
   prop->SetScalarOpacity(opacity);
+  prop->SetInterpolationTypeToLinear();
   prop->SetScalarOpacityUnitDistance(diag / 100.0);
   vtkNew<vtkVolume> volume;
   volume->SetMapper(mapper);

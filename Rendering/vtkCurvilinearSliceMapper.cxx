@@ -209,6 +209,7 @@ struct vtkCurvilinearSliceMapper::vtkInternals
   double DataRange[2] = { 0, 1 }, ColorDataRange[2] = { 0, 1 };
   std::vector<float> Vertices;
   double WarnedSpacing = 0.0;                       ///< the last widened spacing warned about
+  bool WarnedShade = false;
   vtkWeakPointer<vtkOpenGLRenderWindow> LastWindow; ///< whose context holds the GL objects
   GLuint Sampler = 0; ///< linear, clamp-to-edge: also for the advector's (nearest) textures
   vtkSmartPointer<vtkOpenGLTextureAdvection> Animation;
@@ -421,6 +422,11 @@ void vtkCurvilinearSliceMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   if ((in.F.ColorByArray && !this->UpdateColorTexture(renWin)) || !this->SlicePlanes(ren, vol))
   {
     return;
+  }
+  if (vol->GetProperty()->GetShade(0) && !in.WarnedShade)
+  {
+    vtkWarningMacro("Shading (vtkVolumeProperty::ShadeOn) is not supported: rendering unshaded.");
+    in.WarnedShade = true;
   }
   this->UpdateTransferTable(renWin, vol);
   if (this->PackVertices())
@@ -1043,12 +1049,16 @@ void vtkCurvilinearSliceMapper::Draw(
   if (!in.Sampler)
   {
     glGenSamplers(1, &in.Sampler);
-    glSamplerParameteri(in.Sampler, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
-    glSamplerParameteri(in.Sampler, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
     glSamplerParameteri(in.Sampler, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
     glSamplerParameteri(in.Sampler, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
     glSamplerParameteri(in.Sampler, GL_TEXTURE_WRAP_R, GL_CLAMP_TO_EDGE);
   }
+  // The volume property's interpolation: nearest, or linear (also for cubic).
+  const GLint filter = vol->GetProperty()->GetInterpolationType() == VTK_NEAREST_INTERPOLATION
+    ? GL_NEAREST
+    : GL_LINEAR;
+  glSamplerParameteri(in.Sampler, GL_TEXTURE_MIN_FILTER, filter);
+  glSamplerParameteri(in.Sampler, GL_TEXTURE_MAG_FILTER, filter);
   in.F.VolumeTexture->Activate();
   glBindSampler(in.F.VolumeTexture->GetTextureUnit(), in.Sampler);
   in.TransferTexture->Activate();

@@ -27,6 +27,9 @@
  * not sliced in PER_CELL mode; CLUSTERED leaves out clusters whose cells are all hidden;
  * BOUNDARY_SUBDIVISION fills the index box's boundary.
  *
+ * The volume property's InterpolationType (nearest, or linear; VTK's default is nearest)
+ * applies to the textures; shading is not supported (a warning, the volume renders unshaded).
+ *
  * With ColorArrayName set, the colour transfer function maps that point array of the grid
  * (the magnitude of a vector array), while the texture drives the opacity. Cropping
  * (vtkVolumeMapper's region planes and flags, in model coordinates) is applied per fragment.

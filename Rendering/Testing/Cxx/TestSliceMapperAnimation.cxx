@@ -91,6 +91,7 @@ int TestSliceMapperAnimation(int, char*[])
   vtkNew<vtkVolumeProperty> prop;
   prop->SetColor(color);
   prop->SetScalarOpacity(opacity);
+  prop->SetInterpolationTypeToLinear();
   prop->SetScalarOpacityUnitDistance(0.05);
   vtkNew<vtkVolume> volume;
   volume->SetMapper(mapper);

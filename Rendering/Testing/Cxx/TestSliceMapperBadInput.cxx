@@ -47,6 +47,7 @@ struct Scene
     this->Opacity->AddPoint(1.0, 0.5);
     this->Property->SetColor(this->Color);
     this->Property->SetScalarOpacity(this->Opacity);
+    this->Property->SetInterpolationTypeToLinear();
     this->Volume->SetMapper(this->Mapper);
     this->Volume->SetProperty(this->Property);
     this->Renderer->AddVolume(this->Volume);

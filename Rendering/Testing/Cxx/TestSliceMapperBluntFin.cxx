@@ -83,6 +83,7 @@ int TestSliceMapperBluntFin(int argc, char* argv[])
   vtkNew<vtkVolumeProperty> prop;
   prop->SetColor(color);
   prop->SetScalarOpacity(opacity);
+  prop->SetInterpolationTypeToLinear();
   prop->SetScalarOpacityUnitDistance(0.1);
   vtkNew<vtkVolume> volume;
   volume->SetMapper(mapper);

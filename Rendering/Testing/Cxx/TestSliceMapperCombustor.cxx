@@ -55,6 +55,7 @@ int TestSliceMapperCombustor(int argc, char* argv[])
   vtkNew<vtkVolumeProperty> prop;
   prop->SetColor(color);
   prop->SetScalarOpacity(opacity);
+  prop->SetInterpolationTypeToLinear();
   prop->SetScalarOpacityUnitDistance(1.0);
   vtkNew<vtkVolume> volume;
   volume->SetMapper(mapper);

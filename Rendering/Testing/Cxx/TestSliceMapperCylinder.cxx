@@ -59,6 +59,7 @@ int TestSliceMapperCylinder(int argc, char* argv[])
   vtkNew<vtkVolumeProperty> prop;
   prop->SetColor(color);
   prop->SetScalarOpacity(opacity);
+  prop->SetInterpolationTypeToLinear();
   prop->SetScalarOpacityUnitDistance(0.05);
   vtkNew<vtkVolume> volume;
   volume->SetMapper(mapper);

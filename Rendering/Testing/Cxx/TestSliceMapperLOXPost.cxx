@@ -107,6 +107,7 @@ struct Picture
     this->Opacity->AddPoint(1.0, 0.9);
     this->Property->SetColor(this->Color);
     this->Property->SetScalarOpacity(this->Opacity);
+    this->Property->SetInterpolationTypeToLinear();
     this->Property->SetScalarOpacityUnitDistance(0.3);
     this->Volume->SetMapper(this->Mapper);
     this->Volume->SetProperty(this->Property);

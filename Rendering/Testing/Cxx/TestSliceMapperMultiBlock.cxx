@@ -104,6 +104,7 @@ std::vector<unsigned char> Render(vtkRenderWindow* win, vtkDataObject* input, co
   vtkNew<vtkVolumeProperty> prop;
   prop->SetColor(color);
   prop->SetScalarOpacity(opacity);
+  prop->SetInterpolationTypeToLinear();
   prop->SetScalarOpacityUnitDistance(unit);
   vtkNew<vtkVolume> volume;
   volume->SetMapper(mapper);

@@ -316,6 +316,19 @@ int TestSliceMapperOptions(int, char*[])
       CF_CHECK(std::abs(blue - 255.0 * alpha * x) <= 1.0);
     }
   }
+  // Nearest interpolation (vtkVolumeProperty): the colour is that of the nearest node,
+  // x = 0.2 for the pixel at x = 0.155.
+  s.Property->SetInterpolationTypeToNearest();
+  {
+    const auto img = s.Render();
+    const int red = Pixel(img, 0.15, 0.5, 0), blue = Pixel(img, 0.15, 0.5, 2);
+    std::cout << "nearest interpolation at x = 0.155: red " << red << " (analytic "
+              << 255.0 * alpha * 0.8 << "), blue " << blue << " (analytic " << 255.0 * alpha * 0.2
+              << ")" << std::endl;
+    CF_CHECK(std::abs(red - 255.0 * alpha * 0.8) <= 1.0);
+    CF_CHECK(std::abs(blue - 255.0 * alpha * 0.2) <= 1.0);
+  }
+  s.Property->SetInterpolationTypeToLinear();
   s.Mapper->SetColorArrayName("no such array");
   s.Render();
   CF_CHECK(s.Errors->GetError() &&
