@@ -208,7 +208,7 @@ struct vtkCurvilinearSliceMapper::vtkInternals
   vtkShaderProgram* LastProgram = nullptr; ///< compared only
   double DataRange[2] = { 0, 1 }, ColorDataRange[2] = { 0, 1 };
   std::vector<float> Vertices;
-  double WarnedSpacing = 0.0;                       ///< the last widened spacing warned about
+  double WarnedSpacing = 0.0; ///< the last widened spacing warned about
   bool WarnedShade = false;
   vtkWeakPointer<vtkOpenGLRenderWindow> LastWindow; ///< whose context holds the GL objects
   GLuint Sampler = 0; ///< linear, clamp-to-edge: also for the advector's (nearest) textures
