@@ -99,18 +99,6 @@ void ArrayValues(vtkDataArray* s, bool magnitude, float* out)
   }
 }
 
-void Range(vtkDataArray* s, bool magnitude, double range[2])
-{
-  if (magnitude && s->GetNumberOfComponents() > 1)
-  {
-    s->GetRange(range, -1);
-  }
-  else
-  {
-    s->GetRange(range, 0);
-  }
-}
-
 /// Several blocks' 3D arrays stacked along k in one 3D texture: its size and each block's first
 /// k-layer. Texture coordinates stay within a block's texel centres, so linear filtering never
 /// mixes blocks.
@@ -133,7 +121,8 @@ Atlas StackAlongK(const std::vector<const int*>& dims)
   return a;
 }
 
-/// The atlas values (component 0, or the magnitude) of each block's array, and their range.
+/// The atlas values (component 0, or the magnitude) of each block's array, and the range of
+/// those values (as uploaded: non-finite values are 0).
 std::vector<float> AtlasValues(const Atlas& atlas, const std::vector<const int*>& dims,
   const std::vector<vtkDataArray*>& arrays, bool magnitude, double range[2])
 {
@@ -152,10 +141,11 @@ std::vector<float> AtlasValues(const Atlas& atlas, const std::vector<const int*>
         std::copy_n(&block[(std::size_t(k) * d[1] + j) * d[0]], d[0],
           &values[(std::size_t(atlas.Z0[b] + k) * ad[1] + j) * ad[0]]);
       }
-    double r[2];
-    Range(arrays[b], magnitude, r);
-    range[0] = std::min(range[0], r[0]);
-    range[1] = std::max(range[1], r[1]);
+    for (const float v : block)
+    {
+      range[0] = std::min(range[0], double(v));
+      range[1] = std::max(range[1], double(v));
+    }
   }
   return values;
 }
@@ -217,7 +207,6 @@ struct vtkCurvilinearSliceMapper::vtkInternals
   /// What the stages of one Render() hand on to each other.
   struct Frame
   {
-    int BlendMode = vtkVolumeMapper::COMPOSITE_BLEND;
     bool ColorByArray = false;
     vtkTextureObject* VolumeTexture = nullptr; ///< the atlas or the animation's texture
     std::vector<double> Planes;                ///< slice offsets, farthest first
@@ -401,7 +390,6 @@ void vtkCurvilinearSliceMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   }
   const int blendMode = this->BlendMode;
   in.F = vtkInternals::Frame();
-  in.F.BlendMode = blendMode;
   if (blendMode != vtkVolumeMapper::COMPOSITE_BLEND &&
     blendMode != vtkVolumeMapper::MAXIMUM_INTENSITY_BLEND &&
     blendMode != vtkVolumeMapper::MINIMUM_INTENSITY_BLEND)
@@ -618,10 +606,11 @@ bool vtkCurvilinearSliceMapper::UpdateVolumeTexture(vtkOpenGLRenderWindow* renWi
     std::copy(blk.TexDims, blk.TexDims + 3, in.Atlas);
     in.DataRange[0] = 0.0;
     in.DataRange[1] = 1.0;
+    return true;
   }
   vtkMTimeType dataTime = 0;
   std::vector<vtkDataArray*> scalars(in.Blocks.size(), nullptr);
-  for (std::size_t b = 0; b < in.Blocks.size() && !in.Animation; ++b)
+  for (std::size_t b = 0; b < in.Blocks.size(); ++b)
   {
     Block& blk = in.Blocks[b];
     vtkDataSet* source =
@@ -661,42 +650,39 @@ bool vtkCurvilinearSliceMapper::UpdateVolumeTexture(vtkOpenGLRenderWindow* renWi
     }
     dataTime = std::max({ dataTime, source->GetMTime(), scalars[b]->GetMTime() });
   }
-  if (!in.Animation)
+  std::vector<const int*> dims;
+  for (const Block& blk : in.Blocks)
   {
-    std::vector<const int*> dims;
-    for (const Block& blk : in.Blocks)
+    dims.push_back(blk.TexDims);
+  }
+  const Atlas atlas = StackAlongK(dims);
+  for (std::size_t b = 0; b < in.Blocks.size(); ++b)
+  {
+    in.Blocks[b].TexZ0 = atlas.Z0[b];
+  }
+  const std::string tooLarge = TooLarge(atlas.Dims);
+  if (!tooLarge.empty())
+  {
+    vtkErrorMacro("The textures need " << tooLarge);
+    return false;
+  }
+  // (Re-)upload when the data changed, or another array was selected.
+  if (!in.VolumeTexture || dataTime > in.TextureTime ||
+    !std::equal(atlas.Dims, atlas.Dims + 3, in.Atlas) || scalars != in.TextureArrays)
+  {
+    const auto values = AtlasValues(atlas, dims, scalars, false, in.DataRange);
+    in.VolumeTexture = NewVolumeTexture(renWin, atlas.Dims, values.data());
+    if (!in.VolumeTexture)
     {
-      dims.push_back(blk.TexDims);
-    }
-    const Atlas atlas = StackAlongK(dims);
-    for (std::size_t b = 0; b < in.Blocks.size(); ++b)
-    {
-      in.Blocks[b].TexZ0 = atlas.Z0[b];
-    }
-    const std::string tooLarge = TooLarge(atlas.Dims);
-    if (!tooLarge.empty())
-    {
-      vtkErrorMacro("The textures need " << tooLarge);
+      vtkErrorMacro("Cannot create the 3D texture of " << atlas.Dims[0] << "x" << atlas.Dims[1]
+                                                       << "x" << atlas.Dims[2] << " texels.");
       return false;
     }
-    // (Re-)upload when the data changed, or another array was selected.
-    if (!in.VolumeTexture || dataTime > in.TextureTime ||
-      !std::equal(atlas.Dims, atlas.Dims + 3, in.Atlas) || scalars != in.TextureArrays)
-    {
-      const auto values = AtlasValues(atlas, dims, scalars, false, in.DataRange);
-      in.VolumeTexture = NewVolumeTexture(renWin, atlas.Dims, values.data());
-      if (!in.VolumeTexture)
-      {
-        vtkErrorMacro("Cannot create the 3D texture of " << atlas.Dims[0] << "x" << atlas.Dims[1]
-                                                         << "x" << atlas.Dims[2] << " texels.");
-        return false;
-      }
-      std::copy(atlas.Dims, atlas.Dims + 3, in.Atlas);
-      in.TextureTime = dataTime;
-      in.TextureArrays = scalars;
-    }
-    in.F.VolumeTexture = in.VolumeTexture;
+    std::copy(atlas.Dims, atlas.Dims + 3, in.Atlas);
+    in.TextureTime = dataTime;
+    in.TextureArrays = scalars;
   }
+  in.F.VolumeTexture = in.VolumeTexture;
 
   return true;
 }
@@ -705,47 +691,45 @@ bool vtkCurvilinearSliceMapper::UpdateColorTexture(vtkOpenGLRenderWindow* renWin
 {
   vtkInternals& in = *this->Internals;
   // The colour array: node values of every block in a second atlas.
+  vtkMTimeType colorTime = 0;
+  std::vector<vtkDataArray*> arrays;
+  std::vector<const int*> dims;
+  for (const Block& blk : in.Blocks)
   {
-    vtkMTimeType colorTime = 0;
-    std::vector<vtkDataArray*> arrays;
-    std::vector<const int*> dims;
-    for (const Block& blk : in.Blocks)
+    vtkDataArray* a = blk.Grid->GetPointData()->GetArray(this->ColorArrayName);
+    if (!a)
     {
-      vtkDataArray* a = blk.Grid->GetPointData()->GetArray(this->ColorArrayName);
-      if (!a)
-      {
-        vtkErrorMacro("The grid has no point array '" << this->ColorArrayName << "' to colour by.");
-        return false;
-      }
-      arrays.push_back(a);
-      dims.push_back(blk.Dims);
-      colorTime = std::max({ colorTime, a->GetMTime(), blk.Grid->GetMTime() });
-    }
-    const Atlas atlas = StackAlongK(dims);
-    for (std::size_t b = 0; b < in.Blocks.size(); ++b)
-    {
-      in.Blocks[b].ColorZ0 = atlas.Z0[b];
-    }
-    const std::string tooLarge = TooLarge(atlas.Dims);
-    if (!tooLarge.empty())
-    {
-      vtkErrorMacro("The colour array's values need " << tooLarge);
+      vtkErrorMacro("The grid has no point array '" << this->ColorArrayName << "' to colour by.");
       return false;
     }
-    if (!in.ColorTexture || colorTime > in.ColorTime || in.ColorName != this->ColorArrayName ||
-      !std::equal(atlas.Dims, atlas.Dims + 3, in.ColorAtlas))
+    arrays.push_back(a);
+    dims.push_back(blk.Dims);
+    colorTime = std::max({ colorTime, a->GetMTime(), blk.Grid->GetMTime() });
+  }
+  const Atlas atlas = StackAlongK(dims);
+  for (std::size_t b = 0; b < in.Blocks.size(); ++b)
+  {
+    in.Blocks[b].ColorZ0 = atlas.Z0[b];
+  }
+  const std::string tooLarge = TooLarge(atlas.Dims);
+  if (!tooLarge.empty())
+  {
+    vtkErrorMacro("The colour array's values need " << tooLarge);
+    return false;
+  }
+  if (!in.ColorTexture || colorTime > in.ColorTime || in.ColorName != this->ColorArrayName ||
+    !std::equal(atlas.Dims, atlas.Dims + 3, in.ColorAtlas))
+  {
+    const auto values = AtlasValues(atlas, dims, arrays, true, in.ColorDataRange);
+    in.ColorTexture = NewVolumeTexture(renWin, atlas.Dims, values.data());
+    if (!in.ColorTexture)
     {
-      const auto values = AtlasValues(atlas, dims, arrays, true, in.ColorDataRange);
-      in.ColorTexture = NewVolumeTexture(renWin, atlas.Dims, values.data());
-      if (!in.ColorTexture)
-      {
-        vtkErrorMacro("Cannot create the colour texture.");
-        return false;
-      }
-      std::copy(atlas.Dims, atlas.Dims + 3, in.ColorAtlas);
-      in.ColorName = this->ColorArrayName;
-      in.ColorTime = colorTime;
+      vtkErrorMacro("Cannot create the colour texture.");
+      return false;
     }
+    std::copy(atlas.Dims, atlas.Dims + 3, in.ColorAtlas);
+    in.ColorName = this->ColorArrayName;
+    in.ColorTime = colorTime;
   }
 
   return true;
@@ -885,7 +869,7 @@ void vtkCurvilinearSliceMapper::UpdateTransferTable(vtkOpenGLRenderWindow* renWi
   // which classify one value per ray.
   const double unit = std::max(prop->GetScalarOpacityUnitDistance(0), 1e-30);
   const double exponent =
-    in.F.BlendMode == vtkVolumeMapper::COMPOSITE_BLEND ? in.F.Spacing / unit : 1.0;
+    this->BlendMode == vtkVolumeMapper::COMPOSITE_BLEND ? in.F.Spacing / unit : 1.0;
   if (!in.TransferTexture || tfTime > in.TransferTime || exponent != in.TableExponent)
   {
     double range[2];
@@ -1105,7 +1089,7 @@ void vtkCurvilinearSliceMapper::Draw(
   // Maximum / minimum intensity: the slices write the normalised scalar (1 - it for the
   // minimum) and a coverage flag into the floating-point buffer with GL_MAX; the composite
   // pass classifies the extreme value through the transfer functions.
-  const int blendMode = in.F.BlendMode;
+  const int blendMode = this->BlendMode;
   const bool projection = blendMode != vtkVolumeMapper::COMPOSITE_BLEND;
   const int projectionKind =
     projection ? (blendMode == vtkVolumeMapper::MINIMUM_INTENSITY_BLEND ? 2 : 1) : 0;
