@@ -10,6 +10,7 @@
 #include "vtkStructuredGrid.h"
 #include "vtkXMLStructuredGridReader.h"
 
+#include <cstdlib>
 #include <iostream>
 #include <string>
 
@@ -36,6 +37,18 @@ inline vtkSmartPointer<vtkStructuredGrid> ReadCurvilinearGrid(const std::string&
     return reader->GetOutput();
   }
   return nullptr;
+}
+
+/// The value of the option at argv[i] (argv[++i]); prints @p usage and exits with 2 when the
+/// command line ends first.
+inline const char* NextArgument(int& i, int argc, char* argv[], void (*usage)())
+{
+  if (i + 1 >= argc)
+  {
+    usage();
+    std::exit(2);
+  }
+  return argv[++i];
 }
 
 /// Prints "<class>: N%" on stderr every 10 %, for any algorithm's ProgressEvent.

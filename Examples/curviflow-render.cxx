@@ -93,15 +93,7 @@ int main(int argc, char* argv[])
   for (int i = 1; i < argc; ++i)
   {
     const std::string a = argv[i];
-    auto next = [&]() -> const char*
-    {
-      if (i + 1 >= argc)
-      {
-        Usage();
-        std::exit(2);
-      }
-      return argv[++i];
-    };
+    auto next = [&]() { return cfexample::NextArgument(i, argc, argv, Usage); };
     if (a == "--xyz")
       xyz = next();
     else if (a == "--q")
