@@ -48,7 +48,7 @@ include_directories("${CMAKE_CURRENT_SOURCE_DIR}/Utilities")
 vtk_module_find_modules(curviflow_module_files "${CMAKE_CURRENT_SOURCE_DIR}")
 vtk_module_scan(
   MODULE_FILES ${curviflow_module_files}
-  REQUEST_MODULES CurviFlow::Filters CurviFlow::Rendering
+  REQUEST_MODULES CurviFlow::Kernels CurviFlow::Filters CurviFlow::Rendering
   PROVIDES_MODULES curviflow_modules
   ENABLE_TESTS "${BUILD_TESTING}")
 

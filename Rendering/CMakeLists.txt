@@ -21,18 +21,9 @@ foreach (shader IN LISTS shader_files)
   list(APPEND shader_headers "${header}")
 endforeach ()
 
-# Slice geometry: plain C++ (no OpenGL), tested without a context; not wrapped for Python.
-set(kernel_sources
-  BoundarySliceKernel.cxx
-  SliceGeometryKernel.cxx)
-set(kernel_headers
-  BoundarySliceKernel.h
-  SliceGeometryKernel.h)
-
 vtk_module_add_module(CurviFlow::Rendering
   CLASSES ${classes}
-  SOURCES ${shader_sources} ${kernel_sources}
-  NOWRAP_HEADERS ${kernel_headers}
+  SOURCES ${shader_sources}
   PRIVATE_HEADERS ${shader_headers})
 
 find_package(X11)

@@ -63,7 +63,7 @@
 
 #include "CSpaceTransformKernel.h"    // for StructuredGrid
 #include "CellLocationKernel.h"       // for StructuredCellLocator
-#include "CurviFlowRenderingModule.h" // for export macro
+#include "CurviFlowKernelsModule.h" // for export macro
 #include "SliceGeometryKernel.h"      // for SliceTriangles
 
 #include <glm/glm.hpp>
@@ -77,7 +77,7 @@ namespace curviflow
 {
 
 /// Cross-sections of one 3D structured block by planes, from its boundary surface only.
-class CURVIFLOWRENDERING_EXPORT BoundarySlicer
+class CURVIFLOWKERNELS_EXPORT BoundarySlicer
 {
 public:
   /**

@@ -11,7 +11,7 @@
 #define CSpacePathKernel_h
 
 #include "CSpaceTransformKernel.h"  // for StructuredGrid
-#include "CurviFlowFiltersModule.h" // for export macro
+#include "CurviFlowKernelsModule.h" // for export macro
 #include "TextureAdvectionKernel.h" // for AdvectionField
 
 #include <glm/glm.hpp>
@@ -24,14 +24,14 @@ namespace curviflow
  * most @p maxStep time units. False when the path leaves the domain (xi is then the last
  * position inside).
  */
-CURVIFLOWFILTERS_EXPORT bool AdvanceCSpacePath(
+CURVIFLOWKERNELS_EXPORT bool AdvanceCSpacePath(
   const AdvectionField& field, glm::dvec3& xi, double t, double maxStep);
 
 /// P-Space position of C-Space position @p xi: the trilinear map of cell floor(xi).
-CURVIFLOWFILTERS_EXPORT glm::dvec3 CSpaceToPSpace(const StructuredGrid& grid, const glm::dvec3& xi);
+CURVIFLOWKERNELS_EXPORT glm::dvec3 CSpaceToPSpace(const StructuredGrid& grid, const glm::dvec3& xi);
 
 /// Cell of C-Space position @p xi (clamped to the grid's cells) and its mean edge length.
-CURVIFLOWFILTERS_EXPORT std::int64_t CellOfPosition(
+CURVIFLOWKERNELS_EXPORT std::int64_t CellOfPosition(
   const StructuredGrid& grid, const glm::dvec3& xi, double* meanEdge = nullptr);
 
 } // namespace curviflow

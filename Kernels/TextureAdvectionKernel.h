@@ -25,7 +25,7 @@
 #ifndef TextureAdvectionKernel_h
 #define TextureAdvectionKernel_h
 
-#include "CurviFlowFiltersModule.h" // for export macro
+#include "CurviFlowKernelsModule.h" // for export macro
 
 #include <glm/glm.hpp>
 
@@ -63,30 +63,30 @@ struct AdvectionField
  * Bring @p p into the texture: wrap periodic axes into [0, T-1), clamp round-off at the
  * faces. False when @p p lies outside a non-periodic axis (the back-trace left the domain).
  */
-CURVIFLOWFILTERS_EXPORT bool CanonicalPosition(const AdvectionField& f, glm::dvec3& p);
+CURVIFLOWKERNELS_EXPORT bool CanonicalPosition(const AdvectionField& f, glm::dvec3& p);
 
 /**
  * Exact (double-precision weights) trilinear interpolation of a scalar texture at canonical
  * position @p p. @p valid is false when a texel with non-zero weight is masked out.
  */
-CURVIFLOWFILTERS_EXPORT double SampleScalar(
+CURVIFLOWKERNELS_EXPORT double SampleScalar(
   const AdvectionField& f, const float* values, const glm::dvec3& p, bool& valid);
 
 /**
  * Trilinear interpolation at any position @p p in the padded texture: periodic axes wrap,
  * the padding layer and holes hold @p inflow (see the file comment).
  */
-CURVIFLOWFILTERS_EXPORT double SamplePadded(
+CURVIFLOWKERNELS_EXPORT double SamplePadded(
   const AdvectionField& f, const float* values, const glm::dvec3& p, float inflow);
 
 /// Texel-space velocity u_p = u_s T at position @p p, clamped to the domain (trilinear).
-CURVIFLOWFILTERS_EXPORT glm::dvec3 SampleVelocity(const AdvectionField& f, const glm::dvec3& p);
+CURVIFLOWKERNELS_EXPORT glm::dvec3 SampleVelocity(const AdvectionField& f, const glm::dvec3& p);
 
 /**
  * Trace back from @p p over a time @p dt: integrate dp/dt = -u_p(p) with one step of the
  * integrator. Periodic axes of the result are wrapped; other axes may lie outside the domain.
  */
-CURVIFLOWFILTERS_EXPORT void BackTrace(
+CURVIFLOWKERNELS_EXPORT void BackTrace(
   const AdvectionField& f, glm::dvec3& p, double dt, Integrator integrator);
 
 /// How each step treats the advected values.
@@ -107,7 +107,7 @@ struct AdvectionStepOptions
  * convex combination of inputs, inflow, source and noise values, so the maximum principle
  * holds for any time step.
  */
-CURVIFLOWFILTERS_EXPORT void AdvectScalarStep(const AdvectionField& f, const float* in, float* out,
+CURVIFLOWKERNELS_EXPORT void AdvectScalarStep(const AdvectionField& f, const float* in, float* out,
   const AdvectionStepOptions& options, std::int64_t begin, std::int64_t end);
 
 /**
@@ -116,7 +116,7 @@ CURVIFLOWFILTERS_EXPORT void AdvectScalarStep(const AdvectionField& f, const flo
  * whose trace leaves the domain (beyond round-off) or touches a hole get the marker -1 in all
  * components (their final value is the inflow value).
  */
-CURVIFLOWFILTERS_EXPORT void AdvectCoordinateStep(const AdvectionField& f, const float* in,
+CURVIFLOWKERNELS_EXPORT void AdvectCoordinateStep(const AdvectionField& f, const float* in,
   float* out, double dt, Integrator method, std::int64_t begin, std::int64_t end);
 
 /// Quantise a value in [0, 1] as an 8-bit unorm texture stores it.
@@ -127,10 +127,10 @@ inline float QuantiseUNorm8(float v)
 }
 
 /// Round a float to the nearest IEEE half-precision value (as a float16 texture stores it).
-CURVIFLOWFILTERS_EXPORT float QuantiseHalf(float v);
+CURVIFLOWKERNELS_EXPORT float QuantiseHalf(float v);
 
 /// Deterministic hash-based uniform random number in [0, 1) for texel @p index and @p seed.
-CURVIFLOWFILTERS_EXPORT float HashUniform(std::uint64_t index, std::uint64_t seed);
+CURVIFLOWKERNELS_EXPORT float HashUniform(std::uint64_t index, std::uint64_t seed);
 
 } // namespace curviflow
 

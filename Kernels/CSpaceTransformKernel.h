@@ -21,7 +21,7 @@
 #ifndef CSpaceTransformKernel_h
 #define CSpaceTransformKernel_h
 
-#include "CurviFlowFiltersModule.h" // for export macro
+#include "CurviFlowKernelsModule.h" // for export macro
 
 #include <glm/glm.hpp>
 
@@ -136,7 +136,7 @@ struct TextureAxis
  * Texel count for an axis of @p nodes nodes: @p requested when > 0, else
  * round(factor (nodes - 1)) + 1, optionally rounded up to a power of two; 1 for flat axes.
  */
-CURVIFLOWFILTERS_EXPORT int TexelCount(int nodes, int requested, double factor, bool powerOfTwo);
+CURVIFLOWKERNELS_EXPORT int TexelCount(int nodes, int requested, double factor, bool powerOfTwo);
 
 /**
  * Derivative dx/dxi along @p axis at node (i, j, k): central differences in the interior,
@@ -144,7 +144,7 @@ CURVIFLOWFILTERS_EXPORT int TexelCount(int nodes, int requested, double factor, 
  * neighbour is valid, wrapping across the seam of periodic axes. Zero when no neighbour is
  * valid. Must not be called for a flat axis.
  */
-CURVIFLOWFILTERS_EXPORT glm::dvec3 AxisDerivative(
+CURVIFLOWKERNELS_EXPORT glm::dvec3 AxisDerivative(
   const StructuredGrid& grid, int i, int j, int k, int axis);
 
 /**
@@ -152,7 +152,7 @@ CURVIFLOWFILTERS_EXPORT glm::dvec3 AxisDerivative(
  * to the grid, scaled by the geometric mean of the other column lengths, so that 2D and 1D
  * grids give a regular 3x3 system whose out-of-grid velocity component is ignored.
  */
-CURVIFLOWFILTERS_EXPORT glm::dmat3 NodeJacobian(const StructuredGrid& grid, int i, int j, int k);
+CURVIFLOWKERNELS_EXPORT glm::dmat3 NodeJacobian(const StructuredGrid& grid, int i, int j, int k);
 
 /**
  * Solve M u = v. Exact (adjugate / determinant) when RCond >= @p tolerance; otherwise the
@@ -160,38 +160,38 @@ CURVIFLOWFILTERS_EXPORT glm::dmat3 NodeJacobian(const StructuredGrid& grid, int 
  * eigen-decomposition M^T M = V diag(s_i^2) V^T, which is finite for any M (u = 0 for
  * M = 0). Never returns NaN or Inf for finite input.
  */
-CURVIFLOWFILTERS_EXPORT NodeSolution SolveRegularised(
+CURVIFLOWKERNELS_EXPORT NodeSolution SolveRegularised(
   const glm::dmat3& m, const glm::dvec3& v, double tolerance);
 
 /// Eigen-decomposition of a symmetric 3x3 matrix by cyclic Jacobi rotations.
-CURVIFLOWFILTERS_EXPORT void SymmetricEigen(
+CURVIFLOWKERNELS_EXPORT void SymmetricEigen(
   const glm::dmat3& a, glm::dvec3& eigenvalues, glm::dmat3& eigenvectors);
 
 /**
  * Transform nodes [begin, end): Jacobian, solve, flags. @p velocity holds 3 doubles per node.
  * Blanked/sanitised nodes (grid.NodeFlags) get u = 0 and keep their flags.
  */
-CURVIFLOWFILTERS_EXPORT void TransformNodes(const StructuredGrid& grid, const double* velocity,
+CURVIFLOWKERNELS_EXPORT void TransformNodes(const StructuredGrid& grid, const double* velocity,
   double tolerance, std::int64_t begin, std::int64_t end, NodeField& out);
 
 /**
  * True when plane 0 and plane N-1 of @p axis coincide within @p relativeTolerance times the
  * grid's bounding-box diagonal, and the axis has at least 4 nodes and is not itself collapsed.
  */
-CURVIFLOWFILTERS_EXPORT bool DetectPeriodicAxis(
+CURVIFLOWKERNELS_EXPORT bool DetectPeriodicAxis(
   const StructuredGrid& grid, int axis, double relativeTolerance);
 
 /// Unit normal of a grid with one flat axis (area-weighted over its cells); +z if undefined.
-CURVIFLOWFILTERS_EXPORT glm::dvec3 FlatGridNormal(const StructuredGrid& grid);
+CURVIFLOWKERNELS_EXPORT glm::dvec3 FlatGridNormal(const StructuredGrid& grid);
 
 /// Number of cells of the grid (a flat axis counts as one cell layer).
-CURVIFLOWFILTERS_EXPORT std::int64_t NumberOfCells(const StructuredGrid& grid);
+CURVIFLOWKERNELS_EXPORT std::int64_t NumberOfCells(const StructuredGrid& grid);
 
 /**
  * Minimum and maximum scaled corner Jacobian det(e_i, e_j, e_k) / (|e_i| |e_j| |e_k|) over the
  * 8 corners of cell @p cell (edges oriented along +i, +j, +k); a zero-length edge gives 0.
  */
-CURVIFLOWFILTERS_EXPORT void CellScaledJacobianRange(
+CURVIFLOWKERNELS_EXPORT void CellScaledJacobianRange(
   const StructuredGrid& grid, std::int64_t cell, double& minJ, double& maxJ);
 
 /**
@@ -200,7 +200,7 @@ CURVIFLOWFILTERS_EXPORT void CellScaledJacobianRange(
  * opposite sign beyond @p tolerance, degenerate when one is within @p tolerance of zero.
  * ORs CellFlag bits into @p cellFlags.
  */
-CURVIFLOWFILTERS_EXPORT void ClassifyCells(const double* minJ, const double* maxJ, int orientation,
+CURVIFLOWKERNELS_EXPORT void ClassifyCells(const double* minJ, const double* maxJ, int orientation,
   double tolerance, std::int64_t begin, std::int64_t end, std::uint8_t* cellFlags);
 
 /**
@@ -214,10 +214,10 @@ void ResampleTexels(const StructuredGrid& grid, const NodeField& nodes,
   const std::uint8_t* cellFlags, const TextureAxis axes[3], std::int64_t begin, std::int64_t end,
   Real* velocity, Real* det, Real* rcond, std::uint8_t* valid, std::uint8_t* flags);
 
-extern template CURVIFLOWFILTERS_EXPORT void ResampleTexels<float>(const StructuredGrid&,
+extern template CURVIFLOWKERNELS_EXPORT void ResampleTexels<float>(const StructuredGrid&,
   const NodeField&, const std::uint8_t*, const TextureAxis[3], std::int64_t, std::int64_t, float*,
   float*, float*, std::uint8_t*, std::uint8_t*);
-extern template CURVIFLOWFILTERS_EXPORT void ResampleTexels<double>(const StructuredGrid&,
+extern template CURVIFLOWKERNELS_EXPORT void ResampleTexels<double>(const StructuredGrid&,
   const NodeField&, const std::uint8_t*, const TextureAxis[3], std::int64_t, std::int64_t, double*,
   double*, double*, std::uint8_t*, std::uint8_t*);
 

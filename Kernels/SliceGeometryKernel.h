@@ -16,7 +16,7 @@
 #define SliceGeometryKernel_h
 
 #include "CSpaceTransformKernel.h"    // for StructuredGrid
-#include "CurviFlowRenderingModule.h" // for export macro
+#include "CurviFlowKernelsModule.h" // for export macro
 
 #include <glm/glm.hpp>
 
@@ -47,7 +47,7 @@ struct SliceTriangles
 };
 
 /// Append the slice of @p hex by the plane n.x = d (n need not be normalised).
-CURVIFLOWRENDERING_EXPORT void SliceHexahedron(
+CURVIFLOWKERNELS_EXPORT void SliceHexahedron(
   const Hexahedron& hex, const glm::dvec3& n, double d, SliceTriangles& out);
 
 /**
@@ -57,14 +57,14 @@ CURVIFLOWRENDERING_EXPORT void SliceHexahedron(
  * cell, x fastest, nonzero = hidden: blanked or ghost), hidden cells are left out; a cluster
  * is left out when all its cells are hidden.
  */
-CURVIFLOWRENDERING_EXPORT std::vector<Hexahedron> GridHexahedra(
+CURVIFLOWKERNELS_EXPORT std::vector<Hexahedron> GridHexahedra(
   const StructuredGrid& grid, const int cluster[3], const std::uint8_t* hiddenCells = nullptr);
 
 /**
  * Slices of a set of hexahedra by the planes n.x = d[k]: out[k] gets the triangles of plane k.
  * Each hexahedron is sliced only by the planes inside its depth range.
  */
-CURVIFLOWRENDERING_EXPORT void SliceHexahedra(const std::vector<Hexahedron>& hexes,
+CURVIFLOWKERNELS_EXPORT void SliceHexahedra(const std::vector<Hexahedron>& hexes,
   const glm::dvec3& n, const std::vector<double>& d, std::vector<SliceTriangles>& out);
 
 /**
@@ -74,14 +74,14 @@ CURVIFLOWRENDERING_EXPORT void SliceHexahedra(const std::vector<Hexahedron>& hex
  * xi = m period) is cut there, both x and xi linearly, and each piece is shifted by whole
  * periods into [0, period]. The triangles' union and areas are unchanged.
  */
-CURVIFLOWRENDERING_EXPORT void WrapPeriodic(SliceTriangles& t, const double period[3]);
+CURVIFLOWKERNELS_EXPORT void WrapPeriodic(SliceTriangles& t, const double period[3]);
 
 /// Range of n.x over the grid's nodes.
-CURVIFLOWRENDERING_EXPORT void DepthRange(
+CURVIFLOWKERNELS_EXPORT void DepthRange(
   const StructuredGrid& grid, const glm::dvec3& n, double& lo, double& hi);
 
 /// Sum of the triangles' areas.
-CURVIFLOWRENDERING_EXPORT double SliceArea(const SliceTriangles& t);
+CURVIFLOWKERNELS_EXPORT double SliceArea(const SliceTriangles& t);
 
 } // namespace curviflow
 

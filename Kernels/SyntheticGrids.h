@@ -7,7 +7,7 @@
 #ifndef SyntheticGrids_h
 #define SyntheticGrids_h
 
-#include "CurviFlowFiltersModule.h" // for export macro
+#include "CurviFlowKernelsModule.h" // for export macro
 
 #include <string>
 #include <vector>
@@ -26,7 +26,7 @@ enum class SyntheticCase
   Folded = 6             ///< uniform grid with one node pushed through its neighbour
 };
 
-CURVIFLOWFILTERS_EXPORT const char* SyntheticCaseName(SyntheticCase c);
+CURVIFLOWKERNELS_EXPORT const char* SyntheticCaseName(SyntheticCase c);
 
 struct SyntheticParameters
 {
@@ -55,7 +55,7 @@ struct SyntheticGridData
 };
 
 /// Generate the grid. On invalid parameters, returns empty arrays and sets Error.
-CURVIFLOWFILTERS_EXPORT SyntheticGridData GenerateSyntheticGrid(const SyntheticParameters& p);
+CURVIFLOWKERNELS_EXPORT SyntheticGridData GenerateSyntheticGrid(const SyntheticParameters& p);
 
 } // namespace curviflow
 

@@ -559,10 +559,10 @@ void ResampleTexels(const StructuredGrid& grid, const NodeField& nodes,
   }
 }
 
-template CURVIFLOWFILTERS_EXPORT void ResampleTexels<float>(const StructuredGrid&, const NodeField&,
+template CURVIFLOWKERNELS_EXPORT void ResampleTexels<float>(const StructuredGrid&, const NodeField&,
   const std::uint8_t*, const TextureAxis[3], std::int64_t, std::int64_t, float*, float*, float*,
   std::uint8_t*, std::uint8_t*);
-template CURVIFLOWFILTERS_EXPORT void ResampleTexels<double>(const StructuredGrid&,
+template CURVIFLOWKERNELS_EXPORT void ResampleTexels<double>(const StructuredGrid&,
   const NodeField&, const std::uint8_t*, const TextureAxis[3], std::int64_t, std::int64_t, double*,
   double*, double*, std::uint8_t*, std::uint8_t*);
 

@@ -9,7 +9,7 @@
 #define CellLocationKernel_h
 
 #include "CSpaceTransformKernel.h"  // for StructuredGrid
-#include "CurviFlowFiltersModule.h" // for export macro
+#include "CurviFlowKernelsModule.h" // for export macro
 
 #include <glm/glm.hpp>
 
@@ -20,17 +20,17 @@ namespace curviflow
 {
 
 /// Trilinear map of a hexahedron with corners c[b] (bit a of b = offset along axis a).
-CURVIFLOWFILTERS_EXPORT glm::dvec3 TrilinearPoint(const glm::dvec3 c[8], const glm::dvec3& r);
+CURVIFLOWKERNELS_EXPORT glm::dvec3 TrilinearPoint(const glm::dvec3 c[8], const glm::dvec3& r);
 
 /// Jacobian d TrilinearPoint / d r of a hexahedron with corners c at local coordinate r.
-CURVIFLOWFILTERS_EXPORT glm::dmat3 TrilinearJacobian(const glm::dvec3 c[8], const glm::dvec3& r);
+CURVIFLOWKERNELS_EXPORT glm::dmat3 TrilinearJacobian(const glm::dvec3 c[8], const glm::dvec3& r);
 
 /**
  * Newton inversion of the trilinear map: find r with TrilinearPoint(c, r) = x. Converges to
  * |x(r) - x| <= tolerance * (cell diameter). True when converged with r inside the unit cube
  * (within 1e-6); @p r holds the last iterate either way.
  */
-CURVIFLOWFILTERS_EXPORT bool InvertTrilinear(
+CURVIFLOWKERNELS_EXPORT bool InvertTrilinear(
   const glm::dvec3 c[8], const glm::dvec3& x, glm::dvec3& r, double tolerance = 1e-12);
 
 /**
@@ -38,7 +38,7 @@ CURVIFLOWFILTERS_EXPORT bool InvertTrilinear(
  * point is inverted in the candidate cells of its bin (folded or degenerate cells that do not
  * converge are skipped).
  */
-class CURVIFLOWFILTERS_EXPORT StructuredCellLocator
+class CURVIFLOWKERNELS_EXPORT StructuredCellLocator
 {
 public:
   /// Build the bins for @p grid (whose points must outlive the locator). 2D and 1D grids are

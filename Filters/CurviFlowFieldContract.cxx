@@ -1,0 +1,156 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "CurviFlowFieldContract.h"
+
+#include "vtkArrayDispatch.h"
+#include "vtkDataArray.h"
+#include "vtkDataArrayRange.h"
+#include "vtkFieldData.h"
+#include "vtkImageData.h"
+#include "vtkPointData.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace curviflow
+{
+namespace
+{
+/// Copies a 3-component velocity array into floats; the first non-finite tuple ends it.
+struct CopyVelocity
+{
+  vtkIdType BadTuple = -1;
+  double MaximumTexelSpeed = 0.0;
+
+  template <typename ArrayT>
+  void operator()(ArrayT* array, float* out, const int dims[3])
+  {
+    const auto tuples = vtk::DataArrayTupleRange<3>(array);
+    vtkIdType t = 0;
+    for (const auto tuple : tuples)
+    {
+      for (int c = 0; c < 3; ++c)
+      {
+        const double v = static_cast<double>(tuple[c]);
+        if (!std::isfinite(v))
+        {
+          this->BadTuple = t;
+          return;
+        }
+        out[3 * t + c] = static_cast<float>(v);
+        this->MaximumTexelSpeed = std::max(this->MaximumTexelSpeed, std::abs(v) * dims[c]);
+      }
+      ++t;
+    }
+  }
+};
+
+/// Copies component 0 of a one-value-per-texel mask as 0/1.
+struct CopyMask
+{
+  template <typename ArrayT>
+  void operator()(ArrayT* array, std::uint8_t* out)
+  {
+    const auto values = vtk::DataArrayValueRange<1>(array);
+    std::transform(values.cbegin(), values.cend(), out,
+      [](const auto v) { return static_cast<std::uint8_t>(v != 0 ? 1 : 0); });
+  }
+};
+}
+
+ImageAdvectionField::ImageAdvectionField(ImageAdvectionField&& other) noexcept
+{
+  *this = std::move(other);
+}
+
+ImageAdvectionField& ImageAdvectionField::operator=(ImageAdvectionField&& other) noexcept
+{
+  this->Field = other.Field;
+  this->Velocity = std::move(other.Velocity);
+  this->Valid = std::move(other.Valid);
+  this->MaximumTexelSpeed = other.MaximumTexelSpeed;
+  this->Field.Velocity = this->Velocity.empty() ? nullptr : this->Velocity.data();
+  this->Field.Valid = this->Valid.empty() ? nullptr : this->Valid.data();
+  other.Field = AdvectionField();
+  return *this;
+}
+
+bool PeriodicAxes(vtkDataObject* data, const int dims[3], bool periodic[3])
+{
+  std::fill(periodic, periodic + 3, false);
+  vtkFieldData* fd = data ? data->GetFieldData() : nullptr;
+  vtkDataArray* axes = fd ? fd->GetArray(names::PeriodicAxes) : nullptr;
+  if (!axes || axes->GetNumberOfComponents() * axes->GetNumberOfTuples() < 3)
+  {
+    return false;
+  }
+  for (int a = 0; a < 3; ++a)
+  {
+    const double v = axes->GetNumberOfComponents() == 3 ? axes->GetComponent(0, a)
+                                                        : axes->GetComponent(a, 0);
+    periodic[a] = v != 0.0 && dims[a] > 2;
+  }
+  return true;
+}
+
+bool AdvectionFieldFromImage(vtkImageData* image, ImageAdvectionField& out, std::string& error)
+{
+  out = ImageAdvectionField();
+  if (!image || image->GetNumberOfPoints() == 0)
+  {
+    error = "The C-Space image is empty.";
+    return false;
+  }
+  vtkDataArray* vel = image->GetPointData()->GetArray(names::CSpaceVelocity);
+  if (!vel)
+  {
+    vel = image->GetPointData()->GetVectors();
+  }
+  const vtkIdType n = image->GetNumberOfPoints();
+  if (!vel || vel->GetNumberOfComponents() != 3)
+  {
+    error = "The C-Space image has no 3-component velocity (\"CSpaceVelocity\" or active "
+            "vectors): connect the output of vtkCToCSpaceResample.";
+    return false;
+  }
+  if (vel->GetNumberOfTuples() != n)
+  {
+    error = "The velocity array has " + std::to_string(vel->GetNumberOfTuples()) +
+      " tuples for " + std::to_string(n) + " texels.";
+    return false;
+  }
+  AdvectionField& f = out.Field;
+  image->GetDimensions(f.Dims);
+  out.Velocity.resize(3 * static_cast<std::size_t>(n));
+  CopyVelocity copy;
+  if (!vtkArrayDispatch::Dispatch::Execute(vel, copy, out.Velocity.data(), f.Dims))
+  {
+    copy(vel, out.Velocity.data(), f.Dims);
+  }
+  if (copy.BadTuple >= 0)
+  {
+    error = "Texel " + std::to_string(copy.BadTuple) + " has a non-finite velocity.";
+    out = ImageAdvectionField();
+    return false;
+  }
+  out.MaximumTexelSpeed = copy.MaximumTexelSpeed;
+  f.Velocity = out.Velocity.data();
+  if (vtkDataArray* mask = image->GetPointData()->GetArray(names::ValidMask))
+  {
+    if (mask->GetNumberOfTuples() != n || mask->GetNumberOfComponents() != 1)
+    {
+      error = "The ValidMask array does not hold one value per texel.";
+      out = ImageAdvectionField();
+      return false;
+    }
+    out.Valid.resize(static_cast<std::size_t>(n));
+    CopyMask copyMask;
+    if (!vtkArrayDispatch::Dispatch::Execute(mask, copyMask, out.Valid.data()))
+    {
+      copyMask(mask, out.Valid.data());
+    }
+    f.Valid = out.Valid.data();
+  }
+  PeriodicAxes(image, f.Dims, f.Periodic);
+  return true;
+}
+}

@@ -1,0 +1,97 @@
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @file CurviFlowFieldContract.h
+ * @brief The names of the arrays that the stages hand on, and the one conversion of a C-Space
+ * image into the advection field.
+ *
+ * vtkCToCSpaceResample writes these arrays, vtkTextureAdvection, vtkCSpacePathAccuracy, the
+ * slice mapper, the examples and the benchmarks read them; every reader goes through this
+ * header, so a name or a rule changes in one place.
+ */
+#ifndef CurviFlowFieldContract_h
+#define CurviFlowFieldContract_h
+
+#include "CurviFlowFiltersModule.h" // for export macro
+#include "TextureAdvectionKernel.h" // for AdvectionField
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+class vtkDataObject;
+class vtkImageData;
+
+namespace curviflow
+{
+namespace names
+{
+///@{
+/// Point arrays of the C-Space image.
+constexpr const char* CSpaceVelocity = "CSpaceVelocity";
+constexpr const char* JacobianDeterminant = "JacobianDeterminant";
+constexpr const char* ReciprocalCondition = "ReciprocalCondition";
+constexpr const char* ValidMask = "ValidMask";
+constexpr const char* QualityFlags = "QualityFlags";
+///@}
+///@{
+/// Field data of the C-Space image (and of the advected texture, which keeps them).
+constexpr const char* PeriodicAxes = "PeriodicAxes";
+constexpr const char* GridDimensions = "GridDimensions";
+constexpr const char* TextureVelocityScale = "TextureVelocityScale";
+constexpr const char* GridOrientation = "GridOrientation";
+///@}
+///@{
+/// Counts in the field data of the C-Space image (one value each).
+constexpr const char* RegularisedNodes = "RegularisedNodes";
+constexpr const char* BlankedNodes = "BlankedNodes";
+constexpr const char* SanitisedNodes = "SanitisedNodes";
+constexpr const char* DegenerateCells = "DegenerateCells";
+constexpr const char* FoldedCells = "FoldedCells";
+constexpr const char* HiddenCells = "HiddenCells";
+///@}
+///@{
+/// Arrays of the advected texture: the point scalars "AdvectedTexture", and the field data
+/// "AdvectionBackend" ("CPU" or "GPU") and, after P-Space seeding, "SeedCSpaceCoordinates"
+/// (3 per seed, -1 -1 -1 when outside), "SeedsLocated" and "SeedsOutside".
+constexpr const char* Texture = "AdvectedTexture";
+constexpr const char* AdvectionBackend = "AdvectionBackend";
+constexpr const char* SeedCSpaceCoordinates = "SeedCSpaceCoordinates";
+constexpr const char* SeedsLocated = "SeedsLocated";
+constexpr const char* SeedsOutside = "SeedsOutside";
+///@}
+}
+
+/// An advection field with the storage its pointers refer to (move it, do not copy it).
+struct CURVIFLOWFILTERS_EXPORT ImageAdvectionField
+{
+  AdvectionField Field;
+  std::vector<float> Velocity;     ///< 3 per texel
+  std::vector<std::uint8_t> Valid; ///< empty when the image has no ValidMask
+  /// The largest speed of a texel in texels per time unit (max over axes of |u_a| T_a).
+  double MaximumTexelSpeed = 0.0;
+
+  ImageAdvectionField() = default;
+  ImageAdvectionField(const ImageAdvectionField&) = delete;
+  ImageAdvectionField& operator=(const ImageAdvectionField&) = delete;
+  ImageAdvectionField(ImageAdvectionField&& other) noexcept;
+  ImageAdvectionField& operator=(ImageAdvectionField&& other) noexcept;
+};
+
+/**
+ * The advection field of a C-Space image: the velocity is "CSpaceVelocity", else the active
+ * vectors (3 components, one tuple per texel, every value finite); the validity is "ValidMask"
+ * (one value per texel, 0 = hole) when present; the periodic axes are PeriodicAxes(). False,
+ * with @p error saying why, for anything else.
+ */
+CURVIFLOWFILTERS_EXPORT bool AdvectionFieldFromImage(
+  vtkImageData* image, ImageAdvectionField& field, std::string& error);
+
+/**
+ * The periodic axes recorded in @p data's field data ("PeriodicAxes", 3 values, non-zero =
+ * periodic), an axis counting only where @p dims (nodes or texels) has more than 2 along it.
+ * False when @p data records none: then @p periodic is all false.
+ */
+CURVIFLOWFILTERS_EXPORT bool PeriodicAxes(vtkDataObject* data, const int dims[3], bool periodic[3]);
+}
+
+#endif

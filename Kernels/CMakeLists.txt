@@ -1,0 +1,22 @@
+# The kernel library: plain C++ over arrays and GLM. Interfaces take no VTK pipeline types;
+# implementations use vtkSMPTools (parallel loops) and, as the boundary fill's fall-back,
+# vtkContourTriangulator. Not wrapped for Python.
+set(kernels
+  BoundarySliceKernel
+  CSpacePathKernel
+  CSpaceTransformKernel
+  CellLocationKernel
+  SliceGeometryKernel
+  SyntheticGrids
+  TextureAdvectionKernel)
+set(sources)
+set(headers)
+foreach (kernel IN LISTS kernels)
+  list(APPEND sources "${kernel}.cxx")
+  list(APPEND headers "${kernel}.h")
+endforeach ()
+
+vtk_module_add_module(CurviFlow::Kernels
+  SOURCES ${sources}
+  HEADERS ${headers})
+vtk_module_link(CurviFlow::Kernels PUBLIC ${CURVIFLOW_GLM_TARGET})
