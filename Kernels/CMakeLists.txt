@@ -2,10 +2,13 @@
 # implementations use vtkSMPTools (parallel loops) and, as the boundary fill's fall-back,
 # vtkContourTriangulator. Not wrapped for Python.
 set(kernels
+  BoundaryMesh
+  BoundaryRefinement
   BoundarySliceKernel
   CSpacePathKernel
   CSpaceTransformKernel
   CellLocationKernel
+  PlanarPolygonFill
   SliceGeometryKernel
   SyntheticGrids
   TextureAdvectionKernel)

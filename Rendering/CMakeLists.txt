@@ -1,12 +1,14 @@
 set(classes
   vtkCurviFlowGPUContext
   vtkCurvilinearSliceMapper
+  vtkCurvilinearTextureProvider
   vtkGPUTextureAdvector
   vtkOpenGLTextureAdvection)
 
 # GLSL sources, embedded as C strings.
 set(shader_files
   glsl/vtkCurvilinearSliceCompositeFS.glsl
+  glsl/vtkCurvilinearSliceCroppingFS.glsl
   glsl/vtkCurvilinearSliceFS.glsl
   glsl/vtkCurvilinearSliceVS.glsl
   glsl/vtkTextureAdvectionFS.glsl)
@@ -21,10 +23,25 @@ foreach (shader IN LISTS shader_files)
   list(APPEND shader_headers "${header}")
 endforeach ()
 
+# The slice mapper's internal helpers (not wrapped, not installed), as vtkVolumeTexture and
+# vtkOpenGLVolumeOpacityTable are for VTK's GPU ray caster.
+set(private_classes
+  vtkCurvilinearSliceCompositor
+  vtkCurvilinearSliceGeometry
+  vtkCurvilinearSliceProgram
+  vtkCurvilinearTextureAtlas
+  vtkCurvilinearTransferTable)
+set(private_sources)
+set(private_headers)
+foreach (class IN LISTS private_classes)
+  list(APPEND private_sources "${class}.cxx")
+  list(APPEND private_headers "${class}.h")
+endforeach ()
+
 vtk_module_add_module(CurviFlow::Rendering
   CLASSES ${classes}
-  SOURCES ${shader_sources}
-  PRIVATE_HEADERS ${shader_headers})
+  SOURCES ${shader_sources} ${private_sources}
+  PRIVATE_HEADERS ${shader_headers} ${private_headers})
 
 find_package(X11)
 if (X11_FOUND)

@@ -1,7 +1,6 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkCurviFlowGPUContext.h"
 
-#include "vtkAutoInit.h"
 #include "vtkObjectFactory.h"
 #include "vtkOpenGLRenderWindow.h"
 #include "vtkRenderWindow.h"
@@ -19,9 +18,6 @@
 #undef None
 #define CURVIFLOW_NEEDS_X_DISPLAY 1
 #endif
-
-// Register the OpenGL render-window factory wherever this library is used.
-VTK_MODULE_INIT(vtkRenderingOpenGL2);
 
 vtkStandardNewMacro(vtkCurviFlowGPUContext);
 
@@ -110,6 +106,15 @@ bool vtkCurviFlowGPUContext::Initialize()
       return false;
     }
     this->Window = vtkSmartPointer<vtkRenderWindow>::New();
+    if (!this->Window)
+    {
+      // The consumer registers the implementation (VTK leaves that to it): C++ with
+      // vtk_module_autoinit(... VTK::RenderingOpenGL2), Python by importing the module.
+      this->Status = "no OpenGL context: no render window implementation is registered (link "
+                     "VTK::RenderingOpenGL2 with vtk_module_autoinit, or import "
+                     "vtkmodules.vtkRenderingOpenGL2)";
+      return false;
+    }
     this->OwnsWindow = true;
     this->Window->SetOffScreenRendering(1);
     this->Window->SetSize(8, 8);

@@ -1,17 +1,20 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkCurvilinearSliceMapper.h"
 
-#include "BoundarySliceKernel.h"
-#include "SliceGeometryKernel.h"
 #include "vtkCamera.h"
 #include "vtkColorTransferFunction.h"
 #include "vtkCompositeDataIterator.h"
 #include "vtkCompositeDataSet.h"
-#include "vtkCurvilinearSliceCompositeFS.h"
+#include "vtkCurvilinearSliceCompositor.h"
+#include "vtkCurvilinearSliceCroppingFS.h"
 #include "vtkCurvilinearSliceFS.h"
+#include "vtkCurvilinearSliceGeometry.h"
+#include "vtkCurvilinearSliceProgram.h"
 #include "vtkCurvilinearSliceVS.h"
+#include "vtkCurvilinearTextureAtlas.h"
+#include "vtkCurvilinearTextureProvider.h"
+#include "vtkCurvilinearTransferTable.h"
 #include "vtkDataArray.h"
-#include "vtkGPUTextureAdvector.h"
 #include "vtkImageData.h"
 #include "vtkInformation.h"
 #include "vtkMath.h"
@@ -19,7 +22,6 @@
 #include "vtkObjectFactory.h"
 #include "vtkOpenGLBufferObject.h"
 #include "vtkOpenGLCamera.h"
-#include "vtkOpenGLQuadHelper.h"
 #include "vtkOpenGLRenderWindow.h"
 #include "vtkOpenGLShaderCache.h"
 #include "vtkOpenGLState.h"
@@ -39,190 +41,72 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <cstring>
 #include <string>
 #include <vector>
 
 namespace
 {
-/// One grid block with its cached slicing geometry and its place in the texture atlases.
-struct Block
-{
-  vtkStructuredGrid* Grid = nullptr;
-  vtkImageData* Texture = nullptr;
-  int Dims[3] = { 0, 0, 0 };
-  std::vector<double> Points;
-  double Period[3] = { 0, 0, 0 };
-  vtkMTimeType GeometryTime = 0;
-  int GeometryMode = -1;
-  int GeometryCluster[3] = { 0, 0, 0 };
-  std::vector<curviflow::Hexahedron> Hexahedra;
-  std::unique_ptr<curviflow::BoundarySlicer> Boundary;
-  int TexDims[3] = { 1, 1, 1 };
-  int TexZ0 = 0;   ///< first k-layer of this block in the volume atlas
-  int ColorZ0 = 0; ///< first k-layer in the colour atlas
-  std::vector<curviflow::SliceTriangles> Slices;
+/// Planes per depth range when SampleDistance is not set.
+constexpr double DefaultPlanesPerDepthRange = 256.0;
+/// Smallest ScalarOpacityUnitDistance used in the opacity correction.
+constexpr double MinimumUnitDistance = 1e-30;
+constexpr int VertexStride = vtkCurvilinearSliceProgram::VertexStride;
+constexpr int ColoredVertexStride = vtkCurvilinearSliceProgram::ColoredVertexStride;
+/// Cropping flags that keep all 27 regions.
+constexpr int AllCroppingRegions = 0x7FFFFFF;
 
-  curviflow::StructuredGrid Kernel() const
+/// The rendered point scalars of @p ds: the mapper's scalar selection, else the first array.
+vtkDataArray* RenderedScalars(vtkVolumeMapper* m, vtkDataSet* ds, int& cellFlag)
+{
+  cellFlag = 0;
+  vtkDataArray* s = vtkAbstractMapper::GetScalars(
+    ds, m->GetScalarMode(), m->GetArrayAccessMode(), m->GetArrayId(), m->GetArrayName(), cellFlag);
+  if (!s && m->GetScalarMode() == VTK_SCALAR_MODE_DEFAULT &&
+    ds->GetPointData()->GetNumberOfArrays() > 0)
   {
-    curviflow::StructuredGrid g;
-    std::copy(this->Dims, this->Dims + 3, g.Dims);
-    g.Points = this->Points.data();
-    for (int a = 0; a < 3; ++a)
-    {
-      g.Periodic[a] = this->Period[a] > 0.0;
-    }
-    return g;
+    s = ds->GetPointData()->GetArray(0);
   }
+  return s;
+}
+
+std::string DimsText(const int d[3])
+{
+  return std::to_string(d[0]) + "x" + std::to_string(d[1]) + "x" + std::to_string(d[2]);
+}
+}
+
+/// What the stages of one Render() hand on to each other.
+struct vtkCurvilinearSliceMapper::Frame
+{
+  bool ColorByArray = false;
+  vtkTextureObject* VolumeTexture = nullptr; ///< the atlas or the provider's texture
+  const int* VolumeAtlas = nullptr;          ///< texels of VolumeTexture
+  double DataRange[2] = { 0.0, 1.0 };        ///< of the values in VolumeTexture
+  std::vector<int> VolumeZ0;                 ///< first k-layer of each block in VolumeTexture
+  glm::dvec3 Normal{ 0.0 };                  ///< plane normal in model coordinates
+  double Lo = 0.0, Hi = 0.0;                 ///< visible depth range
+  std::vector<double> Planes;                ///< slice offsets, farthest first
+  double Spacing = 0.0;
+  double ScalarRange[2] = { 0.0, 1.0 }, ColorRange[2] = { 0.0, 1.0 };
+  std::chrono::steady_clock::time_point GeometryStart;
+  int Stride = VertexStride; ///< floats per vertex
+  vtkIdType Count = 0;       ///< vertices
 };
-
-/// Values of component 0, or the magnitude of a vector array; non-finite values become 0.
-void ArrayValues(vtkDataArray* s, bool magnitude, float* out)
-{
-  const int nc = s->GetNumberOfComponents();
-  for (vtkIdType t = 0; t < s->GetNumberOfTuples(); ++t)
-  {
-    double v = 0.0;
-    if (magnitude && nc > 1)
-    {
-      for (int c = 0; c < nc; ++c)
-      {
-        v += s->GetComponent(t, c) * s->GetComponent(t, c);
-      }
-      v = std::sqrt(v);
-    }
-    else
-    {
-      v = s->GetComponent(t, 0);
-    }
-    out[t] = std::isfinite(v) ? static_cast<float>(v) : 0.0f;
-  }
-}
-
-/// Several blocks' 3D arrays stacked along k in one 3D texture: its size and each block's first
-/// k-layer. Texture coordinates stay within a block's texel centres, so linear filtering never
-/// mixes blocks.
-struct Atlas
-{
-  int Dims[3] = { 1, 1, 0 };
-  std::vector<int> Z0;
-};
-
-Atlas StackAlongK(const std::vector<const int*>& dims)
-{
-  Atlas a;
-  for (const int* d : dims)
-  {
-    a.Z0.push_back(a.Dims[2]);
-    a.Dims[0] = std::max(a.Dims[0], d[0]);
-    a.Dims[1] = std::max(a.Dims[1], d[1]);
-    a.Dims[2] += d[2];
-  }
-  return a;
-}
-
-/// The atlas values (component 0, or the magnitude) of each block's array, and the range of
-/// those values (as uploaded: non-finite values are 0).
-std::vector<float> AtlasValues(const Atlas& atlas, const std::vector<const int*>& dims,
-  const std::vector<vtkDataArray*>& arrays, bool magnitude, double range[2])
-{
-  const int* ad = atlas.Dims;
-  std::vector<float> values(std::size_t(ad[0]) * ad[1] * ad[2], 0.0f), block;
-  range[0] = VTK_DOUBLE_MAX;
-  range[1] = -VTK_DOUBLE_MAX;
-  for (std::size_t b = 0; b < arrays.size(); ++b)
-  {
-    const int* d = dims[b];
-    block.resize(arrays[b]->GetNumberOfTuples());
-    ArrayValues(arrays[b], magnitude, block.data());
-    for (int k = 0; k < d[2]; ++k)
-      for (int j = 0; j < d[1]; ++j)
-      {
-        std::copy_n(&block[(std::size_t(k) * d[1] + j) * d[0]], d[0],
-          &values[(std::size_t(atlas.Z0[b] + k) * ad[1] + j) * ad[0]]);
-      }
-    for (const float v : block)
-    {
-      range[0] = std::min(range[0], double(v));
-      range[1] = std::max(range[1], double(v));
-    }
-  }
-  return values;
-}
-
-/// "" when a 3D texture of @p dims fits this OpenGL, else the reason.
-std::string TooLarge(const int dims[3])
-{
-  GLint maxSize = 0;
-  glGetIntegerv(GL_MAX_3D_TEXTURE_SIZE, &maxSize);
-  if (dims[0] <= maxSize && dims[1] <= maxSize && dims[2] <= maxSize)
-  {
-    return std::string();
-  }
-  return "a " + std::to_string(dims[0]) + "x" + std::to_string(dims[1]) + "x" +
-    std::to_string(dims[2]) + " 3D texture; this OpenGL allows " + std::to_string(maxSize) +
-    " per axis.";
-}
-
-vtkSmartPointer<vtkTextureObject> NewVolumeTexture(
-  vtkOpenGLRenderWindow* renWin, const int dims[3], const float* values)
-{
-  auto tex = vtkSmartPointer<vtkTextureObject>::New();
-  tex->SetContext(renWin);
-  tex->SetWrapS(vtkTextureObject::ClampToEdge);
-  tex->SetWrapT(vtkTextureObject::ClampToEdge);
-  tex->SetWrapR(vtkTextureObject::ClampToEdge);
-  tex->SetMinificationFilter(vtkTextureObject::Linear);
-  tex->SetMagnificationFilter(vtkTextureObject::Linear);
-  if (!tex->Create3DFromRaw(dims[0], dims[1], dims[2], 1, VTK_FLOAT, const_cast<float*>(values)))
-  {
-    return nullptr;
-  }
-  return tex;
-}
-}
 
 struct vtkCurvilinearSliceMapper::vtkInternals
 {
-  std::vector<Block> Blocks;
-  vtkSmartPointer<vtkTextureObject> VolumeTexture, ColorTexture, TransferTexture;
-  vtkSmartPointer<vtkOpenGLBufferObject> VBO = vtkSmartPointer<vtkOpenGLBufferObject>::New();
-  vtkSmartPointer<vtkOpenGLVertexArrayObject> VAO =
-    vtkSmartPointer<vtkOpenGLVertexArrayObject>::New();
-  vtkMTimeType TextureTime = 0, ColorTime = 0, TransferTime = 0;
-  std::string ColorName;                    ///< the array in ColorTexture
-  std::vector<vtkDataArray*> TextureArrays; ///< the arrays in VolumeTexture (compared only)
-  int Atlas[3] = { 1, 1, 1 }, ColorAtlas[3] = { 1, 1, 1 };
-  double ScalarRange[2] = { 0, 1 }, ColorRange[2] = { 0, 1 };
-  double TableExponent = 1.0;              ///< opacity correction baked into the transfer table
-  vtkShaderProgram* LastProgram = nullptr; ///< compared only
-  double DataRange[2] = { 0, 1 }, ColorDataRange[2] = { 0, 1 };
+  vtkCurvilinearSliceGeometry Geometry;
+  vtkCurvilinearTextureAtlas VolumeAtlas, ColorAtlas;
+  vtkCurvilinearTransferTable Transfer;
+  vtkCurvilinearSliceCompositor Compositor;
+  vtkCurvilinearSliceProgram Program;
   std::vector<float> Vertices;
   double WarnedSpacing = 0.0; ///< the last widened spacing warned about
   bool WarnedShade = false;
+  vtkIdType WarnedDropped = -1, WarnedFailed = -1;
   vtkWeakPointer<vtkOpenGLRenderWindow> LastWindow; ///< whose context holds the GL objects
-  GLuint Sampler = 0; ///< linear, clamp-to-edge: also for the advector's (nearest) textures
   vtkSmartPointer<vtkOpenGLTextureAdvection> Animation;
-
-  /// What the stages of one Render() hand on to each other.
-  struct Frame
-  {
-    bool ColorByArray = false;
-    vtkTextureObject* VolumeTexture = nullptr; ///< the atlas or the animation's texture
-    std::vector<double> Planes;                ///< slice offsets, farthest first
-    double Spacing = 0.0;
-    std::chrono::steady_clock::time_point GeometryStart;
-    int Stride = 6;      ///< floats per vertex
-    vtkIdType Count = 0; ///< vertices
-  } F;
-  // Floating-point accumulation: the slices are blended into an RGBA32F texture that shares
-  // the scene's depth buffer, then composited over the scene once (8-bit blending of hundreds
-  // of faint slices would quantise every slice's contribution).
-  GLuint AccumFramebuffer = 0, ResolveFramebuffer = 0, AccumRenderbuffer = 0;
-  GLuint AttachedDepth = 0;
-  GLint AttachedDepthType = 0, AccumSamples = -1, Viewport[4] = { 0, 0, 0, 0 };
-  vtkSmartPointer<vtkTextureObject> AccumTexture;
-  std::unique_ptr<vtkOpenGLQuadHelper> Composite;
+  vtkSmartPointer<vtkCurvilinearTextureProvider> Provider;
 };
 
 vtkStandardNewMacro(vtkCurvilinearSliceMapper);
@@ -276,6 +160,7 @@ void vtkCurvilinearSliceMapper::SetAnimation(vtkOpenGLTextureAdvection* advectio
   if (this->Internals->Animation != advection)
   {
     this->Internals->Animation = advection;
+    this->Internals->Provider = advection ? advection->GetTextureProvider() : nullptr;
     this->Modified();
   }
 }
@@ -283,6 +168,21 @@ void vtkCurvilinearSliceMapper::SetAnimation(vtkOpenGLTextureAdvection* advectio
 vtkOpenGLTextureAdvection* vtkCurvilinearSliceMapper::GetAnimation()
 {
   return this->Internals->Animation;
+}
+
+void vtkCurvilinearSliceMapper::SetTextureProvider(vtkCurvilinearTextureProvider* provider)
+{
+  if (this->Internals->Provider != provider)
+  {
+    this->Internals->Provider = provider;
+    this->Internals->Animation = nullptr;
+    this->Modified();
+  }
+}
+
+vtkCurvilinearTextureProvider* vtkCurvilinearSliceMapper::GetTextureProvider()
+{
+  return this->Internals->Provider;
 }
 
 double* vtkCurvilinearSliceMapper::GetBounds()
@@ -333,26 +233,8 @@ double* vtkCurvilinearSliceMapper::GetBounds()
   return b;
 }
 
-namespace
-{
-/// The rendered point scalars of @p ds: the mapper's scalar selection, else the first array.
-vtkDataArray* RenderedScalars(vtkVolumeMapper* m, vtkDataSet* ds, int& cellFlag)
-{
-  cellFlag = 0;
-  vtkDataArray* s = vtkAbstractMapper::GetScalars(
-    ds, m->GetScalarMode(), m->GetArrayAccessMode(), m->GetArrayId(), m->GetArrayName(), cellFlag);
-  if (!s && m->GetScalarMode() == VTK_SCALAR_MODE_DEFAULT &&
-    ds->GetPointData()->GetNumberOfArrays() > 0)
-  {
-    s = ds->GetPointData()->GetArray(0);
-  }
-  return s;
-}
-}
-
 void vtkCurvilinearSliceMapper::Render(vtkRenderer* ren, vtkVolume* vol)
 {
-  using namespace curviflow;
   vtkInternals& in = *this->Internals;
   this->LastTriangleCount = 0;
   this->LastPlaneCount = 0;
@@ -375,21 +257,16 @@ void vtkCurvilinearSliceMapper::Render(vtkRenderer* ren, vtkVolume* vol)
     }
     in.LastWindow = renWin;
   }
-  if (in.Animation && in.Animation->GetRenderWindow() != renWin)
+  if (in.Provider)
   {
-    in.Animation->SetRenderWindow(renWin); // the advection must share this context
+    in.Provider->PrepareRender(renWin);
   }
   this->GetInputAlgorithm(0, 0)->Update();
   if (this->GetNumberOfInputConnections(1))
   {
     this->GetInputAlgorithm(1, 0)->Update();
   }
-  if (in.Animation && !this->GetNumberOfInputConnections(1))
-  {
-    in.Animation->Update();
-  }
   const int blendMode = this->BlendMode;
-  in.F = vtkInternals::Frame();
   if (blendMode != vtkVolumeMapper::COMPOSITE_BLEND &&
     blendMode != vtkVolumeMapper::MAXIMUM_INTENSITY_BLEND &&
     blendMode != vtkVolumeMapper::MINIMUM_INTENSITY_BLEND)
@@ -399,15 +276,16 @@ void vtkCurvilinearSliceMapper::Render(vtkRenderer* ren, vtkVolume* vol)
                                    "projects the maximum or minimum intensity.");
     return;
   }
-
-  if (!this->CollectBlocks() || !this->UpdateGeometry() || !this->UpdateVolumeTexture(renWin))
+  Frame frame;
+  if (!this->CollectBlocks() || !this->UpdateVolumeTexture(renWin, frame))
   {
     return;
   }
   // (The intensity projections classify the rendered scalar alone.)
-  in.F.ColorByArray =
+  frame.ColorByArray =
     this->ColorArrayName && *this->ColorArrayName && blendMode == vtkVolumeMapper::COMPOSITE_BLEND;
-  if ((in.F.ColorByArray && !this->UpdateColorTexture(renWin)) || !this->SlicePlanes(ren, vol))
+  if ((frame.ColorByArray && !this->UpdateColorTexture(renWin)) ||
+    !this->SlicePlanes(ren, vol, frame))
   {
     return;
   }
@@ -416,212 +294,78 @@ void vtkCurvilinearSliceMapper::Render(vtkRenderer* ren, vtkVolume* vol)
     vtkWarningMacro("Shading (vtkVolumeProperty::ShadeOn) is not supported: rendering unshaded.");
     in.WarnedShade = true;
   }
-  this->UpdateTransferTable(renWin, vol);
-  if (this->PackVertices())
+  this->UpdateTransferTable(renWin, vol, frame);
+  if (this->PackVertices(frame))
   {
-    this->Draw(ren, vol, renWin);
+    this->Draw(ren, vol, renWin, frame);
   }
 }
 
 bool vtkCurvilinearSliceMapper::CollectBlocks()
 {
   vtkInternals& in = *this->Internals;
-  // Blocks: the grid, or every non-empty leaf of a composite, each with its texture.
-  vtkDataObject* gridObject = this->GetInputDataObject(0, 0);
-  vtkDataObject* texObject =
+  std::string error;
+  vtkDataObject* textures =
     this->GetNumberOfInputConnections(1) ? this->GetInputDataObject(1, 0) : nullptr;
-  std::vector<std::pair<vtkDataObject*, vtkDataObject*>> leaves;
-  if (auto* cd = vtkCompositeDataSet::SafeDownCast(gridObject))
+  if (!in.Geometry.Collect(this->GetInputDataObject(0, 0), textures, error))
   {
-    auto* tcd = vtkCompositeDataSet::SafeDownCast(texObject);
-    if (texObject && !tcd)
-    {
-      vtkErrorMacro("A multiblock grid needs a multiblock texture (one image per block).");
-      return false;
-    }
-    vtkSmartPointer<vtkCompositeDataIterator> it;
-    it.TakeReference(cd->NewIterator());
-    for (it->InitTraversal(); !it->IsDoneWithTraversal(); it->GoToNextItem())
-    {
-      auto* ds = vtkDataSet::SafeDownCast(it->GetCurrentDataObject());
-      if (ds && ds->GetNumberOfPoints() > 0)
-      {
-        leaves.emplace_back(ds, tcd ? tcd->GetDataSet(it) : nullptr);
-        if (tcd && !leaves.back().second)
-        {
-          vtkErrorMacro("The multiblock texture has no image for grid block "
-            << it->GetCurrentFlatIndex() << ".");
-          return false;
-        }
-      }
-    }
-  }
-  else
-  {
-    leaves.emplace_back(gridObject, texObject);
-  }
-  if (leaves.empty())
-  {
-    vtkErrorMacro("The input is empty: no grid block has points.");
+    vtkErrorMacro(<< error);
     return false;
   }
-  if (in.Animation && leaves.size() != 1)
+  if (in.Provider && in.Geometry.Blocks().size() != 1)
   {
     vtkErrorMacro("Animation needs a single-block grid.");
     return false;
   }
-  if (in.Blocks.size() != leaves.size())
-  {
-    in.Blocks.clear();
-    in.Blocks.resize(leaves.size());
-  }
-  for (std::size_t b = 0; b < leaves.size(); ++b)
-  {
-    Block& blk = in.Blocks[b];
-    blk.Grid = vtkStructuredGrid::SafeDownCast(leaves[b].first);
-    if (!blk.Grid)
-    {
-      vtkErrorMacro("The input must be a vtkStructuredGrid or a multiblock of them, not a "
-        << (leaves[b].first ? leaves[b].first->GetClassName() : "null") << ".");
-      return false;
-    }
-    if (blk.Grid->GetNumberOfPoints() == 0)
-    {
-      vtkErrorMacro("The structured grid is empty.");
-      return false;
-    }
-    blk.Texture = nullptr;
-    if (leaves[b].second)
-    {
-      blk.Texture = vtkImageData::SafeDownCast(leaves[b].second);
-      if (!blk.Texture)
-      {
-        vtkErrorMacro(
-          "The texture must be a vtkImageData, not a " << leaves[b].second->GetClassName() << ".");
-        return false;
-      }
-    }
-  }
-  this->LastBlockCount = static_cast<int>(in.Blocks.size());
-
-  return true;
-}
-
-bool vtkCurvilinearSliceMapper::UpdateGeometry()
-{
-  using namespace curviflow;
-  vtkInternals& in = *this->Internals;
-  // Geometry per block, cached: depends only on the grid, the mode and the cluster size.
+  this->LastBlockCount = static_cast<int>(in.Geometry.Blocks().size());
+  // Geometry per block, cached: depends only on the grid, its periodic axes, the mode and the
+  // cluster size.
   const int one[3] = { 1, 1, 1 };
   const int* cluster = this->Mode == CLUSTERED ? this->ClusterSize : one;
-  for (Block& blk : in.Blocks)
+  vtkDataObject* metaData = in.Provider ? in.Provider->GetTextureMetaData() : nullptr;
+  if (!in.Geometry.Update(this->Mode, cluster, metaData, error))
   {
-    int nd[3];
-    blk.Grid->GetDimensions(nd);
-    const vtkMTimeType gridTime = blk.Grid->GetMTime();
-    if (gridTime == blk.GeometryTime && this->Mode == blk.GeometryMode &&
-      std::equal(cluster, cluster + 3, blk.GeometryCluster) && std::equal(nd, nd + 3, blk.Dims))
-    {
-      continue;
-    }
-    std::copy(nd, nd + 3, blk.Dims);
-    blk.Points.resize(3 * blk.Grid->GetNumberOfPoints());
-    for (vtkIdType p = 0; p < blk.Grid->GetNumberOfPoints(); ++p)
-    {
-      blk.Grid->GetPoint(p, &blk.Points[3 * p]);
-      if (!std::isfinite(blk.Points[3 * p]) || !std::isfinite(blk.Points[3 * p + 1]) ||
-        !std::isfinite(blk.Points[3 * p + 2]))
-      {
-        vtkErrorMacro("Grid point " << p << " is not finite.");
-        blk.GeometryTime = 0;
-        return false;
-      }
-    }
-    StructuredGrid g = blk.Kernel();
-    for (int a = 0; a < 3; ++a)
-    {
-      blk.Period[a] = DetectPeriodicAxis(g, a, 1e-6) ? nd[a] - 1 : 0.0;
-    }
-    blk.Hexahedra.clear();
-    blk.Boundary.reset();
-    if (this->Mode == BOUNDARY_SUBDIVISION)
-    {
-      g = blk.Kernel();
-      blk.Boundary.reset(new BoundarySlicer);
-      if (nd[0] < 2 || nd[1] < 2 || nd[2] < 2 || !blk.Boundary->Build(g))
-      {
-        vtkErrorMacro("Boundary subdivision needs 3D grid blocks (this block has "
-          << nd[0] << "x" << nd[1] << "x" << nd[2] << " nodes).");
-        blk.Boundary.reset();
-        return false;
-      }
-    }
-    else
-    {
-      // Hidden cells (blanked points, e.g. PLOT3D IBlank 0, or hidden-cell ghosts) are not
-      // sliced.
-      std::vector<std::uint8_t> hiddenCells;
-      if (blk.Grid->HasAnyBlankCells() || blk.Grid->HasAnyBlankPoints())
-      {
-        hiddenCells.resize(blk.Grid->GetNumberOfCells());
-        for (vtkIdType c = 0; c < blk.Grid->GetNumberOfCells(); ++c)
-        {
-          hiddenCells[c] = blk.Grid->IsCellVisible(c) ? 0 : 1;
-        }
-      }
-      blk.Hexahedra = GridHexahedra(g, cluster, hiddenCells.empty() ? nullptr : hiddenCells.data());
-    }
-    blk.GeometryTime = gridTime;
-    blk.GeometryMode = this->Mode;
-    std::copy(cluster, cluster + 3, blk.GeometryCluster);
+    vtkErrorMacro(<< error);
+    return false;
   }
-
   return true;
 }
 
-bool vtkCurvilinearSliceMapper::UpdateVolumeTexture(vtkOpenGLRenderWindow* renWin)
+bool vtkCurvilinearSliceMapper::UpdateVolumeTexture(vtkOpenGLRenderWindow* renWin, Frame& frame)
 {
   vtkInternals& in = *this->Internals;
-  // Textures: the rendered scalar of every block in one 3D texture (blocks stacked along k),
-  // or the animation's GPU texture.
-  if (in.Animation)
+  auto& blocks = in.Geometry.Blocks();
+  // The provider's GPU texture, or the rendered scalar of every block in one atlas.
+  if (in.Provider)
   {
-    if (this->StepsPerFrame > 0 && !in.Animation->AdvanceOnGPU(this->StepsPerFrame))
+    frame.VolumeTexture = in.Provider->RequestTexture(renWin, this->StepsPerFrame);
+    if (!frame.VolumeTexture)
     {
-      vtkErrorMacro(
-        "The animation cannot advance on the GPU: " << in.Animation->GetGPUError() << ".");
+      vtkErrorMacro(<< in.Provider->GetLastError());
       return false;
     }
-    in.F.VolumeTexture = in.Animation->GetAdvector()->GetCurrentTexture();
-    if (!in.F.VolumeTexture)
-    {
-      vtkErrorMacro("The animation has no GPU texture (run it with the GPU backend).");
-      return false;
-    }
-    Block& blk = in.Blocks[0];
-    blk.TexDims[0] = in.F.VolumeTexture->GetWidth();
-    blk.TexDims[1] = in.F.VolumeTexture->GetHeight();
-    blk.TexDims[2] = in.F.VolumeTexture->GetDepth();
-    blk.TexZ0 = 0;
-    std::copy(blk.TexDims, blk.TexDims + 3, in.Atlas);
-    in.DataRange[0] = 0.0;
-    in.DataRange[1] = 1.0;
+    auto& blk = blocks[0];
+    blk.TexDims[0] = frame.VolumeTexture->GetWidth();
+    blk.TexDims[1] = frame.VolumeTexture->GetHeight();
+    blk.TexDims[2] = frame.VolumeTexture->GetDepth();
+    frame.VolumeAtlas = blk.TexDims;
+    frame.VolumeZ0.assign(1, 0);
     return true;
   }
   vtkMTimeType dataTime = 0;
-  std::vector<vtkDataArray*> scalars(in.Blocks.size(), nullptr);
-  for (std::size_t b = 0; b < in.Blocks.size(); ++b)
+  std::vector<vtkCurvilinearTextureAtlas::Block> atlasBlocks(blocks.size());
+  for (std::size_t b = 0; b < blocks.size(); ++b)
   {
-    Block& blk = in.Blocks[b];
+    auto& blk = blocks[b];
     vtkDataSet* source =
       blk.Texture ? static_cast<vtkDataSet*>(blk.Texture) : static_cast<vtkDataSet*>(blk.Grid);
     int cellFlag = 0;
-    scalars[b] = RenderedScalars(this, source, cellFlag);
-    if (!scalars[b] || cellFlag)
+    vtkDataArray* scalars = RenderedScalars(this, source, cellFlag);
+    if (!scalars || cellFlag)
     {
       vtkErrorMacro(
         "Nothing to render: no C-Space texture on port 1 and no point scalars on the grid"
-        << (in.Blocks.size() > 1 ? " block " + std::to_string(b) : std::string()) << ".");
+        << (blocks.size() > 1 ? " block " + std::to_string(b) : std::string()) << ".");
       return false;
     }
     std::copy(blk.Dims, blk.Dims + 3, blk.TexDims);
@@ -632,58 +376,37 @@ bool vtkCurvilinearSliceMapper::UpdateVolumeTexture(vtkOpenGLRenderWindow* renWi
       {
         if ((blk.Dims[a] == 1) != (blk.TexDims[a] == 1))
         {
-          vtkErrorMacro("The texture's "
-            << blk.TexDims[0] << "x" << blk.TexDims[1] << "x" << blk.TexDims[2]
-            << " texels do not cover the grid's index space (" << blk.Dims[0] << "x" << blk.Dims[1]
-            << "x" << blk.Dims[2] << " nodes).");
+          vtkErrorMacro("The texture's " << DimsText(blk.TexDims)
+                                         << " texels do not cover the grid's index space ("
+                                         << DimsText(blk.Dims) << " nodes).");
           return false;
         }
       }
     }
-    if (scalars[b]->GetNumberOfTuples() !=
-      vtkIdType(blk.TexDims[0]) * blk.TexDims[1] * blk.TexDims[2])
+    const vtkIdType texels = vtkIdType(blk.TexDims[0]) * blk.TexDims[1] * blk.TexDims[2];
+    if (scalars->GetNumberOfTuples() != texels)
     {
-      vtkErrorMacro("The rendered array has "
-        << scalars[b]->GetNumberOfTuples() << " values for "
-        << vtkIdType(blk.TexDims[0]) * blk.TexDims[1] * blk.TexDims[2] << " texels.");
+      vtkErrorMacro("The rendered array has " << scalars->GetNumberOfTuples() << " values for "
+                                              << texels << " texels.");
       return false;
     }
-    dataTime = std::max({ dataTime, source->GetMTime(), scalars[b]->GetMTime() });
+    atlasBlocks[b].Array = scalars;
+    std::copy(blk.TexDims, blk.TexDims + 3, atlasBlocks[b].Dims.begin());
+    dataTime = std::max({ dataTime, source->GetMTime(), scalars->GetMTime() });
   }
-  std::vector<const int*> dims;
-  for (const Block& blk : in.Blocks)
+  std::string error;
+  if (!in.VolumeAtlas.Update(renWin, atlasBlocks, false, dataTime, error))
   {
-    dims.push_back(blk.TexDims);
-  }
-  const Atlas atlas = StackAlongK(dims);
-  for (std::size_t b = 0; b < in.Blocks.size(); ++b)
-  {
-    in.Blocks[b].TexZ0 = atlas.Z0[b];
-  }
-  const std::string tooLarge = TooLarge(atlas.Dims);
-  if (!tooLarge.empty())
-  {
-    vtkErrorMacro("The textures need " << tooLarge);
+    vtkErrorMacro("The textures need " << error);
     return false;
   }
-  // (Re-)upload when the data changed, or another array was selected.
-  if (!in.VolumeTexture || dataTime > in.TextureTime ||
-    !std::equal(atlas.Dims, atlas.Dims + 3, in.Atlas) || scalars != in.TextureArrays)
+  frame.VolumeTexture = in.VolumeAtlas.GetTexture();
+  frame.VolumeAtlas = in.VolumeAtlas.GetDimensions();
+  std::copy(in.VolumeAtlas.GetRange(), in.VolumeAtlas.GetRange() + 2, frame.DataRange);
+  for (std::size_t b = 0; b < blocks.size(); ++b)
   {
-    const auto values = AtlasValues(atlas, dims, scalars, false, in.DataRange);
-    in.VolumeTexture = NewVolumeTexture(renWin, atlas.Dims, values.data());
-    if (!in.VolumeTexture)
-    {
-      vtkErrorMacro("Cannot create the 3D texture of " << atlas.Dims[0] << "x" << atlas.Dims[1]
-                                                       << "x" << atlas.Dims[2] << " texels.");
-      return false;
-    }
-    std::copy(atlas.Dims, atlas.Dims + 3, in.Atlas);
-    in.TextureTime = dataTime;
-    in.TextureArrays = scalars;
+    frame.VolumeZ0.push_back(in.VolumeAtlas.GetFirstLayer(b));
   }
-  in.F.VolumeTexture = in.VolumeTexture;
-
   return true;
 }
 
@@ -692,9 +415,8 @@ bool vtkCurvilinearSliceMapper::UpdateColorTexture(vtkOpenGLRenderWindow* renWin
   vtkInternals& in = *this->Internals;
   // The colour array: node values of every block in a second atlas.
   vtkMTimeType colorTime = 0;
-  std::vector<vtkDataArray*> arrays;
-  std::vector<const int*> dims;
-  for (const Block& blk : in.Blocks)
+  std::vector<vtkCurvilinearTextureAtlas::Block> atlasBlocks;
+  for (const auto& blk : in.Geometry.Blocks())
   {
     vtkDataArray* a = blk.Grid->GetPointData()->GetArray(this->ColorArrayName);
     if (!a)
@@ -702,42 +424,23 @@ bool vtkCurvilinearSliceMapper::UpdateColorTexture(vtkOpenGLRenderWindow* renWin
       vtkErrorMacro("The grid has no point array '" << this->ColorArrayName << "' to colour by.");
       return false;
     }
-    arrays.push_back(a);
-    dims.push_back(blk.Dims);
+    vtkCurvilinearTextureAtlas::Block ab;
+    ab.Array = a;
+    std::copy(blk.Dims, blk.Dims + 3, ab.Dims.begin());
+    atlasBlocks.push_back(ab);
     colorTime = std::max({ colorTime, a->GetMTime(), blk.Grid->GetMTime() });
   }
-  const Atlas atlas = StackAlongK(dims);
-  for (std::size_t b = 0; b < in.Blocks.size(); ++b)
+  std::string error;
+  if (!in.ColorAtlas.Update(renWin, atlasBlocks, true, colorTime, error))
   {
-    in.Blocks[b].ColorZ0 = atlas.Z0[b];
-  }
-  const std::string tooLarge = TooLarge(atlas.Dims);
-  if (!tooLarge.empty())
-  {
-    vtkErrorMacro("The colour array's values need " << tooLarge);
+    vtkErrorMacro("The colour array's values need " << error);
     return false;
   }
-  if (!in.ColorTexture || colorTime > in.ColorTime || in.ColorName != this->ColorArrayName ||
-    !std::equal(atlas.Dims, atlas.Dims + 3, in.ColorAtlas))
-  {
-    const auto values = AtlasValues(atlas, dims, arrays, true, in.ColorDataRange);
-    in.ColorTexture = NewVolumeTexture(renWin, atlas.Dims, values.data());
-    if (!in.ColorTexture)
-    {
-      vtkErrorMacro("Cannot create the colour texture.");
-      return false;
-    }
-    std::copy(atlas.Dims, atlas.Dims + 3, in.ColorAtlas);
-    in.ColorName = this->ColorArrayName;
-    in.ColorTime = colorTime;
-  }
-
   return true;
 }
 
-bool vtkCurvilinearSliceMapper::SlicePlanes(vtkRenderer* ren, vtkVolume* vol)
+bool vtkCurvilinearSliceMapper::PlaneRange(vtkRenderer* ren, vtkVolume* vol, Frame& frame)
 {
-  using namespace curviflow;
   vtkInternals& in = *this->Internals;
   // Slicing planes perpendicular to the view direction (in the volume's model coordinates:
   // planes n.x = d transform with n_model = M^T n_world), over the depth range of all blocks.
@@ -768,177 +471,153 @@ bool vtkCurvilinearSliceMapper::SlicePlanes(vtkRenderer* ren, vtkVolume* vol)
   {
     return false;
   }
-  double lo = VTK_DOUBLE_MAX, hi = -VTK_DOUBLE_MAX;
-  for (const Block& blk : in.Blocks)
+  double lo, hi;
+  in.Geometry.DepthRange(n, lo, hi);
+  // Only the visible depth range: between the camera's near and far clipping planes (points
+  // on the view axis at those distances, taken into model coordinates, give their offsets).
+  double range[2];
+  cam->GetClippingRange(range);
+  const double len = std::sqrt(vtkMath::Distance2BetweenPoints(pos, focal));
+  vtkNew<vtkMatrix4x4> inverse;
+  vtkMatrix4x4::Invert(m, inverse);
+  double clip[2];
+  for (int c = 0; c < 2; ++c)
   {
-    double l, h;
-    DepthRange(blk.Kernel(), n, l, h);
-    lo = std::min(lo, l);
-    hi = std::max(hi, h);
+    double w[4] = { 0, 0, 0, 1 }, model[4];
+    for (int a = 0; a < 3; ++a)
+    {
+      w[a] = pos[a] + range[c] * (focal[a] - pos[a]) / len;
+    }
+    inverse->MultiplyPoint(w, model);
+    clip[c] = glm::dot(n, glm::dvec3(model[0], model[1], model[2]) / model[3]);
   }
-  double spacing = this->SampleDistance > 0.0 ? this->SampleDistance : (hi - lo) / 256.0;
-  if (!(spacing > 0.0))
+  frame.Normal = n;
+  frame.Spacing =
+    this->SampleDistance > 0.0 ? this->SampleDistance : (hi - lo) / DefaultPlanesPerDepthRange;
+  if (!(frame.Spacing > 0.0))
   {
     return false;
   }
-  // Only the visible depth range: between the camera's near and far clipping planes (points
-  // on the view axis at those distances, taken into model coordinates, give their offsets).
+  if (std::isfinite(clip[0]) && std::isfinite(clip[1]) && len > 0.0)
   {
-    double range[2];
-    cam->GetClippingRange(range);
-    const double len = std::sqrt(vtkMath::Distance2BetweenPoints(pos, focal));
-    vtkNew<vtkMatrix4x4> inverse;
-    vtkMatrix4x4::Invert(m, inverse);
-    double clip[2];
-    for (int c = 0; c < 2; ++c)
-    {
-      double w[4] = { 0, 0, 0, 1 }, model[4];
-      for (int a = 0; a < 3; ++a)
-      {
-        w[a] = pos[a] + range[c] * (focal[a] - pos[a]) / len;
-      }
-      inverse->MultiplyPoint(w, model);
-      clip[c] = glm::dot(n, glm::dvec3(model[0], model[1], model[2]) / model[3]);
-    }
-    if (std::isfinite(clip[0]) && std::isfinite(clip[1]) && len > 0.0)
-    {
-      lo = std::max(lo, std::min(clip[0], clip[1]));
-      hi = std::min(hi, std::max(clip[0], clip[1]));
-    }
-    if (!(hi > lo))
-    {
-      return false; // the grid lies outside the clipping range
-    }
+    lo = std::max(lo, std::min(clip[0], clip[1]));
+    hi = std::min(hi, std::max(clip[0], clip[1]));
+  }
+  frame.Lo = lo;
+  frame.Hi = hi;
+  return hi > lo; // false: the grid lies outside the clipping range
+}
+
+bool vtkCurvilinearSliceMapper::SlicePlanes(vtkRenderer* ren, vtkVolume* vol, Frame& frame)
+{
+  vtkInternals& in = *this->Internals;
+  if (!this->PlaneRange(ren, vol, frame))
+  {
+    return false;
   }
   // At most MaximumNumberOfPlanes slices: a tiny SampleDistance widens to fit (the opacity
   // correction follows the spacing actually used).
-  if ((hi - lo) / spacing > this->MaximumNumberOfPlanes)
+  const double lo = frame.Lo, hi = frame.Hi;
+  if ((hi - lo) / frame.Spacing > this->MaximumNumberOfPlanes)
   {
     const double wider = (hi - lo) / this->MaximumNumberOfPlanes;
     if (wider != in.WarnedSpacing)
     {
       vtkWarningMacro("A sample distance of "
-        << spacing << " needs more than " << this->MaximumNumberOfPlanes
+        << frame.Spacing << " needs more than " << this->MaximumNumberOfPlanes
         << " slices (MaximumNumberOfPlanes); using " << wider << ".");
       in.WarnedSpacing = wider;
     }
-    spacing = wider;
+    frame.Spacing = wider;
   }
-  in.F.GeometryStart = std::chrono::steady_clock::now();
-  std::vector<double> planes;
-  for (double d = hi - 0.5 * spacing; d > lo; d -= spacing)
+  frame.GeometryStart = std::chrono::steady_clock::now();
+  for (double d = hi - 0.5 * frame.Spacing; d > lo; d -= frame.Spacing)
   {
-    planes.push_back(d); // farthest first
+    frame.Planes.push_back(d); // farthest first
   }
-  this->LastPlaneCount = static_cast<int>(planes.size());
-  for (std::size_t b = 0; b < in.Blocks.size(); ++b)
+  this->LastPlaneCount = static_cast<int>(frame.Planes.size());
+  const double blocks = static_cast<double>(in.Geometry.Blocks().size());
+  const curviflow::BoundarySliceStatistics stats = in.Geometry.Slice(frame.Normal, frame.Planes,
+    this->SubdivisionDepth, [&](std::size_t b) { this->UpdateProgress(0.5 * (b + 1) / blocks); });
+  this->LastDroppedLoops = static_cast<vtkIdType>(stats.DroppedLoops);
+  this->LastFailedFills = static_cast<vtkIdType>(stats.FailedFills);
+  if ((stats.DroppedLoops && stats.DroppedLoops != in.WarnedDropped) ||
+    (stats.FailedFills && stats.FailedFills != in.WarnedFailed))
   {
-    Block& blk = in.Blocks[b];
-    if (blk.Boundary)
-    {
-      blk.Boundary->SliceAll(n, planes, this->SubdivisionDepth, blk.Slices);
-      for (SliceTriangles& t : blk.Slices)
-      {
-        WrapPeriodic(t, blk.Period);
-      }
-    }
-    else
-    {
-      SliceHexahedra(blk.Hexahedra, n, planes, blk.Slices);
-    }
-    this->UpdateProgress(0.5 * (b + 1) / in.Blocks.size());
+    vtkWarningMacro("Boundary subdivision: "
+      << stats.DroppedLoops << " contour loops could not be closed (open boundary) and "
+      << stats.FailedFills
+      << " slices could not be filled exactly (folded boundary); the picture may miss parts "
+         "of those slices (PER_CELL slices every cell).");
+    in.WarnedDropped = stats.DroppedLoops;
+    in.WarnedFailed = stats.FailedFills;
   }
-  in.F.Spacing = spacing;
-  in.F.Planes.swap(planes);
-
   return true;
 }
 
-void vtkCurvilinearSliceMapper::UpdateTransferTable(vtkOpenGLRenderWindow* renWin, vtkVolume* vol)
+void vtkCurvilinearSliceMapper::UpdateTransferTable(
+  vtkOpenGLRenderWindow* renWin, vtkVolume* vol, Frame& frame)
 {
   vtkInternals& in = *this->Internals;
   // Transfer functions: colour (over the colour array's range when colouring by it) and
-  // scalar opacity, each tabulated at 256 entries of one RGBA texture.
+  // scalar opacity. The opacity is corrected for the slice spacing in the table itself; not
+  // for the intensity projections, which classify one value per ray.
   vtkVolumeProperty* prop = vol->GetProperty();
   vtkColorTransferFunction* color = prop->GetRGBTransferFunction(0);
   vtkPiecewiseFunction* opacity = prop->GetScalarOpacity(0);
-  const vtkMTimeType tfTime = std::max({ prop->GetMTime(), color->GetMTime(), opacity->GetMTime(),
-    in.TextureTime, in.ColorTime, this->GetMTime() });
-  // The opacity is corrected for the slice spacing in the table itself:
-  // alpha' = 1 - (1 - alpha)^(spacing / unit distance); not for the intensity projections,
-  // which classify one value per ray.
-  const double unit = std::max(prop->GetScalarOpacityUnitDistance(0), 1e-30);
+  const vtkMTimeType time = std::max({ prop->GetMTime(), color->GetMTime(), opacity->GetMTime(),
+    in.VolumeAtlas.GetUploadTime(), in.ColorAtlas.GetUploadTime(), this->GetMTime() });
+  const double unit = std::max(prop->GetScalarOpacityUnitDistance(0), MinimumUnitDistance);
   const double exponent =
-    this->BlendMode == vtkVolumeMapper::COMPOSITE_BLEND ? in.F.Spacing / unit : 1.0;
-  if (!in.TransferTexture || tfTime > in.TransferTime || exponent != in.TableExponent)
+    this->BlendMode == vtkVolumeMapper::COMPOSITE_BLEND ? frame.Spacing / unit : 1.0;
+  // The ranges: the functions' own, else the data's.
+  auto rangeOf = [](const double fn[2], const double data[2], double out[2])
   {
-    double range[2];
-    opacity->GetRange(range);
-    if (!(range[1] > range[0]))
-    {
-      std::copy(in.DataRange, in.DataRange + 2, range);
-    }
-    in.ScalarRange[0] = range[0];
-    in.ScalarRange[1] = range[1] > range[0] ? range[1] : range[0] + 1.0;
-    std::copy(in.ScalarRange, in.ScalarRange + 2, in.ColorRange);
-    if (in.F.ColorByArray)
-    {
-      color->GetRange(range);
-      if (!(range[1] > range[0]))
-      {
-        std::copy(in.ColorDataRange, in.ColorDataRange + 2, range);
-      }
-      in.ColorRange[0] = range[0];
-      in.ColorRange[1] = range[1] > range[0] ? range[1] : range[0] + 1.0;
-    }
-    float rgb[3 * 256], a[256], rgba[4 * 256];
-    color->GetTable(in.ColorRange[0], in.ColorRange[1], 256, rgb);
-    opacity->GetTable(in.ScalarRange[0], in.ScalarRange[1], 256, a);
-    for (int i = 0; i < 256; ++i)
-    {
-      rgba[4 * i] = rgb[3 * i];
-      rgba[4 * i + 1] = rgb[3 * i + 1];
-      rgba[4 * i + 2] = rgb[3 * i + 2];
-      rgba[4 * i + 3] = static_cast<float>(
-        1.0 - std::pow(1.0 - std::min(std::max(double(a[i]), 0.0), 1.0), exponent));
-    }
-    if (!in.TransferTexture)
-    {
-      in.TransferTexture = vtkSmartPointer<vtkTextureObject>::New();
-    }
-    in.TransferTexture->SetContext(renWin);
-    in.TransferTexture->SetWrapS(vtkTextureObject::ClampToEdge);
-    in.TransferTexture->SetWrapT(vtkTextureObject::ClampToEdge);
-    in.TransferTexture->SetMinificationFilter(vtkTextureObject::Linear);
-    in.TransferTexture->SetMagnificationFilter(vtkTextureObject::Linear);
-    in.TransferTexture->Create2DFromRaw(256, 1, 4, VTK_FLOAT, rgba);
-    in.TransferTime = tfTime;
-    in.TableExponent = exponent;
+    const double* r = fn[1] > fn[0] ? fn : data;
+    out[0] = r[0];
+    out[1] = r[1] > r[0] ? r[1] : r[0] + 1.0;
+  };
+  double fnRange[2];
+  opacity->GetRange(fnRange);
+  Frame& f = frame;
+  rangeOf(fnRange, frame.DataRange, f.ScalarRange);
+  std::copy(f.ScalarRange, f.ScalarRange + 2, f.ColorRange);
+  if (frame.ColorByArray)
+  {
+    color->GetRange(fnRange);
+    rangeOf(fnRange, in.ColorAtlas.GetRange(), f.ColorRange);
   }
+  in.Transfer.Update(renWin, color, opacity, f.ScalarRange, f.ColorRange, exponent, time);
 }
 
-bool vtkCurvilinearSliceMapper::PackVertices()
+bool vtkCurvilinearSliceMapper::PackVertices(Frame& frame)
 {
   using namespace curviflow;
   vtkInternals& in = *this->Internals;
   // Vertices, plane by plane and block by block within a plane: position, texture coordinate
   // in the volume atlas, and (colouring) in the colour atlas.
-  const bool colorByArray = in.F.ColorByArray;
-  const int stride = colorByArray ? 9 : 6;
+  const bool colorByArray = frame.ColorByArray;
+  const int stride = colorByArray ? ColoredVertexStride : VertexStride;
+  const int* atlas = frame.VolumeAtlas;
+  const int* colorAtlas = in.ColorAtlas.GetDimensions();
+  const auto& blocks = in.Geometry.Blocks();
   in.Vertices.clear();
-  for (std::size_t k = 0; k < in.F.Planes.size(); ++k)
+  for (std::size_t k = 0; k < frame.Planes.size(); ++k)
   {
-    for (const Block& blk : in.Blocks)
+    for (std::size_t b = 0; b < blocks.size(); ++b)
     {
+      const auto& blk = blocks[b];
       const SliceTriangles& t = blk.Slices[k];
       double scale[3], offset[3], cscale[3], coffset[3];
+      const int z0 = frame.VolumeZ0[b];
+      const int cz0 = colorByArray ? in.ColorAtlas.GetFirstLayer(b) : 0;
       for (int a = 0; a < 3; ++a)
       {
         const double s = blk.Dims[a] > 1 ? double(blk.TexDims[a] - 1) / (blk.Dims[a] - 1) : 0.0;
-        scale[a] = s / in.Atlas[a];
-        offset[a] = (0.5 + (a == 2 ? blk.TexZ0 : 0)) / in.Atlas[a];
-        cscale[a] = 1.0 / in.ColorAtlas[a];
-        coffset[a] = (0.5 + (a == 2 ? blk.ColorZ0 : 0)) / in.ColorAtlas[a];
+        scale[a] = s / atlas[a];
+        offset[a] = (0.5 + (a == 2 ? z0 : 0)) / atlas[a];
+        cscale[a] = 1.0 / colorAtlas[a];
+        coffset[a] = (0.5 + (a == 2 ? cz0 : 0)) / colorAtlas[a];
       }
       for (std::size_t v = 0; v < t.X.size(); ++v)
       {
@@ -961,131 +640,17 @@ bool vtkCurvilinearSliceMapper::PackVertices()
     }
   }
   this->LastGeometryTime =
-    std::chrono::duration<double>(std::chrono::steady_clock::now() - in.F.GeometryStart).count();
-  in.F.Stride = stride;
-  in.F.Count = static_cast<vtkIdType>(in.Vertices.size() / stride);
-  return in.F.Count > 0;
+    std::chrono::duration<double>(std::chrono::steady_clock::now() - frame.GeometryStart).count();
+  frame.Stride = stride;
+  frame.Count = static_cast<vtkIdType>(in.Vertices.size() / stride);
+  return frame.Count > 0;
 }
 
-void vtkCurvilinearSliceMapper::Draw(
-  vtkRenderer* ren, vtkVolume* vol, vtkOpenGLRenderWindow* renWin)
+bool vtkCurvilinearSliceMapper::DrawSlices(
+  vtkOpenGLRenderWindow* renWin, vtkShaderProgram* prog, const Frame& frame)
 {
   vtkInternals& in = *this->Internals;
-  std::string fragment = vtkCurvilinearSliceFS;
-  vtkShaderProgram::Substitute(fragment, "//VTK::Cropping::Impl",
-    this->Cropping ? "int r = region(positionMC.x, croppingPlanes[0], croppingPlanes[1]) +\n"
-                     "    3 * region(positionMC.y, croppingPlanes[2], croppingPlanes[3]) +\n"
-                     "    9 * region(positionMC.z, croppingPlanes[4], croppingPlanes[5]);\n"
-                     "  if ((croppingFlags & (1 << r)) == 0)\n"
-                     "  {\n"
-                     "    discard;\n"
-                     "  }\n"
-                   : "");
-  vtkShaderProgram* prog =
-    renWin->GetShaderCache()->ReadyShaderProgram(vtkCurvilinearSliceVS, fragment.c_str(), "");
-  if (!prog)
-  {
-    vtkErrorMacro("The slice shader did not compile.");
-    return;
-  }
-  in.VBO->Upload(in.Vertices, vtkOpenGLBufferObject::ArrayBuffer);
-  if (prog != in.LastProgram)
-  {
-    in.VAO->ShaderProgramChanged(); // the cropping variant or a re-created program
-    in.LastProgram = prog;
-  }
-  in.VAO->Bind();
-  in.VAO->AddAttributeArray(
-    prog, in.VBO, "vertexMC", 0, in.F.Stride * sizeof(float), VTK_FLOAT, 3, false);
-  in.VAO->AddAttributeArray(
-    prog, in.VBO, "tcoordMC", 3 * sizeof(float), in.F.Stride * sizeof(float), VTK_FLOAT, 3, false);
-  if (in.F.ColorByArray)
-  {
-    in.VAO->AddAttributeArray(prog, in.VBO, "ccoordMC", 6 * sizeof(float),
-      in.F.Stride * sizeof(float), VTK_FLOAT, 3, false);
-  }
-  else
-  {
-    in.VAO->RemoveAttributeArray("ccoordMC");
-  }
-
-  vtkCamera* cam = ren->GetActiveCamera();
-  vtkMatrix4x4 *wcvc, *vcdc, *wcdc;
-  vtkMatrix3x3* norm;
-  vtkOpenGLCamera::SafeDownCast(cam)->GetKeyMatrices(ren, wcvc, norm, vcdc, wcdc);
-  vtkNew<vtkMatrix4x4> mcdc, mcvc;
-  if (vol->GetIsIdentity())
-  {
-    mcdc->DeepCopy(wcdc);
-    mcvc->DeepCopy(wcvc);
-  }
-  else
-  {
-    vtkNew<vtkMatrix4x4> mcwc;
-    vtkMatrix4x4::Transpose(vol->GetMatrix(), mcwc);
-    vtkMatrix4x4::Multiply4x4(mcwc, wcdc, mcdc);
-    vtkMatrix4x4::Multiply4x4(mcwc, wcvc, mcvc);
-  }
-  prog->SetUniformMatrix("MCDCMatrix", mcdc);
-  prog->SetUniformMatrix("MCVCMatrix", mcvc);
-  // Perspective: the opacity of each fragment follows its ray's path between two slices.
-  prog->SetUniformi("perspective", cam->GetParallelProjection() ? 0 : 1);
-  if (!in.Sampler)
-  {
-    glGenSamplers(1, &in.Sampler);
-    glSamplerParameteri(in.Sampler, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
-    glSamplerParameteri(in.Sampler, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
-    glSamplerParameteri(in.Sampler, GL_TEXTURE_WRAP_R, GL_CLAMP_TO_EDGE);
-  }
-  // The volume property's interpolation: nearest, or linear (also for cubic).
-  const GLint filter = vol->GetProperty()->GetInterpolationType() == VTK_NEAREST_INTERPOLATION
-    ? GL_NEAREST
-    : GL_LINEAR;
-  glSamplerParameteri(in.Sampler, GL_TEXTURE_MIN_FILTER, filter);
-  glSamplerParameteri(in.Sampler, GL_TEXTURE_MAG_FILTER, filter);
-  in.F.VolumeTexture->Activate();
-  glBindSampler(in.F.VolumeTexture->GetTextureUnit(), in.Sampler);
-  in.TransferTexture->Activate();
-  prog->SetUniformi("volumeTex", in.F.VolumeTexture->GetTextureUnit());
-  prog->SetUniformi("transferTex", in.TransferTexture->GetTextureUnit());
-  if (in.F.ColorByArray)
-  {
-    in.ColorTexture->Activate();
-    glBindSampler(in.ColorTexture->GetTextureUnit(), in.Sampler);
-    prog->SetUniformi("colorTex", in.ColorTexture->GetTextureUnit());
-  }
-  else
-  {
-    prog->SetUniformi("colorTex", in.F.VolumeTexture->GetTextureUnit()); // unused, but valid
-  }
-  prog->SetUniformi("colorByArray", in.F.ColorByArray ? 1 : 0);
-  const float range[2] = { float(in.ScalarRange[0]), float(in.ScalarRange[1]) };
-  const float crange[2] = { float(in.ColorRange[0]), float(in.ColorRange[1]) };
-  prog->SetUniform2f("scalarRange", range);
-  prog->SetUniform2f("colorRange", crange);
-  // Cropping: the 27 regions of the region planes (model coordinates), kept by their flags.
-  float planesf[6];
-  for (int c = 0; c < 6; ++c)
-  {
-    planesf[c] = static_cast<float>(this->CroppingRegionPlanes[c]);
-  }
-  prog->SetUniform1fv("croppingPlanes", 6, planesf);
-  prog->SetUniformi("croppingFlags", this->Cropping ? this->CroppingRegionFlags : 0x7FFFFFF);
-
   vtkOpenGLState* state = renWin->GetState();
-  vtkOpenGLState::ScopedglEnableDisable blend(state, GL_BLEND);
-  vtkOpenGLState::ScopedglEnableDisable depth(state, GL_DEPTH_TEST);
-  vtkOpenGLState::ScopedglEnableDisable cull(state, GL_CULL_FACE);
-  vtkOpenGLState::ScopedglEnableDisable scissor(state, GL_SCISSOR_TEST);
-  vtkOpenGLState::ScopedglDepthMask depthMask(state);
-  vtkOpenGLState::ScopedglBlendFuncSeparate blendFunc(state);
-  vtkOpenGLState::ScopedglClearColor clearColor(state);
-  vtkOpenGLState::ScopedglScissor scissorBox(state);
-  state->vtkglEnable(GL_BLEND);
-  state->vtkglEnable(GL_DEPTH_TEST);
-  state->vtkglDisable(GL_CULL_FACE);
-  state->vtkglDepthMask(GL_FALSE);
-  state->vtkglBlendFuncSeparate(GL_ONE, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
   // Maximum / minimum intensity: the slices write the normalised scalar (1 - it for the
   // minimum) and a coverage flag into the floating-point buffer with GL_MAX; the composite
   // pass classifies the extreme value through the transfer functions.
@@ -1095,248 +660,93 @@ void vtkCurvilinearSliceMapper::Draw(
     projection ? (blendMode == vtkVolumeMapper::MINIMUM_INTENSITY_BLEND ? 2 : 1) : 0;
   prog->SetUniformi("projection", projectionKind);
   const bool accumulate =
-    (this->FloatingPointBlending || projection) && this->BeginAccumulation(renWin);
-  const bool draw = accumulate || !projection;
-  if (!draw)
+    (this->FloatingPointBlending || projection) && in.Compositor.Begin(renWin);
+  this->LastFloatingPointBlending = accumulate;
+  if (!accumulate && projection)
   {
     vtkErrorMacro("Maximum and minimum intensity projections need the scene in a framebuffer "
                   "object with a depth buffer.");
-  }
-  else
-  {
-    if (projection)
-    {
-      state->vtkglBlendEquation(GL_MAX);
-    }
-    glDrawArrays(GL_TRIANGLES, 0, static_cast<GLsizei>(in.F.Count));
-    if (projection)
-    {
-      state->vtkglBlendEquation(GL_FUNC_ADD);
-    }
-    if (accumulate)
-    {
-      this->EndAccumulation(renWin, projectionKind);
-    }
-  }
-  this->LastFloatingPointBlending = accumulate;
-  glBindSampler(in.F.VolumeTexture->GetTextureUnit(), 0);
-  in.F.VolumeTexture->Deactivate();
-  in.TransferTexture->Deactivate();
-  if (in.F.ColorByArray)
-  {
-    glBindSampler(in.ColorTexture->GetTextureUnit(), 0);
-    in.ColorTexture->Deactivate();
-  }
-  in.VAO->Release();
-  if (!draw)
-  {
-    return;
-  }
-  this->LastTriangleCount = in.F.Count / 3;
-  this->UpdateProgress(1.0);
-}
-
-bool vtkCurvilinearSliceMapper::BeginAccumulation(vtkOpenGLRenderWindow* renWin)
-{
-  vtkInternals& in = *this->Internals;
-  vtkOpenGLState* state = renWin->GetState();
-  // The scene's framebuffer must be a framebuffer object whose depth buffer can be shared (VTK
-  // renders into one); otherwise the slices are blended directly into it. A multisampled scene
-  // gets a multisampled RGBA32F colour buffer of the same sample count, resolved afterwards.
-  GLint sceneFb = 0, samples = 0, type = GL_NONE, name = 0;
-  glGetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &sceneFb);
-  glGetIntegerv(GL_SAMPLES, &samples);
-  if (sceneFb == 0)
-  {
     return false;
   }
-  samples = samples > 1 ? samples : 0;
-  glGetFramebufferAttachmentParameteriv(
-    GL_DRAW_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_FRAMEBUFFER_ATTACHMENT_OBJECT_TYPE, &type);
-  if (type != GL_RENDERBUFFER && type != GL_TEXTURE)
+  if (projection)
   {
-    return false;
+    state->vtkglBlendEquation(GL_MAX);
   }
-  glGetFramebufferAttachmentParameteriv(
-    GL_DRAW_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_FRAMEBUFFER_ATTACHMENT_OBJECT_NAME, &name);
-  glGetIntegerv(GL_VIEWPORT, in.Viewport);
-  const int w = in.Viewport[0] + in.Viewport[2], h = in.Viewport[1] + in.Viewport[3];
-  if (!in.AccumTexture || in.AccumTexture->GetWidth() != unsigned(w) ||
-    in.AccumTexture->GetHeight() != unsigned(h))
+  glDrawArrays(GL_TRIANGLES, 0, static_cast<GLsizei>(frame.Count));
+  if (projection)
   {
-    in.AccumTexture = vtkSmartPointer<vtkTextureObject>::New();
-    in.AccumTexture->SetContext(renWin);
-    in.AccumTexture->SetMinificationFilter(vtkTextureObject::Nearest);
-    in.AccumTexture->SetMagnificationFilter(vtkTextureObject::Nearest);
-    if (!in.AccumTexture->Create2D(w, h, 4, VTK_FLOAT, false))
-    {
-      in.AccumTexture = nullptr;
-      return false;
-    }
-    in.AccumSamples = -1; // the multisampled buffer follows the size
+    state->vtkglBlendEquation(GL_FUNC_ADD);
   }
-  if (!in.AccumFramebuffer)
+  if (accumulate && !in.Compositor.End(renWin, projectionKind, in.Transfer.GetTexture()))
   {
-    glGenFramebuffers(1, &in.AccumFramebuffer);
+    vtkErrorMacro("The composite shader did not compile.");
   }
-  state->PushFramebufferBindings();
-  if (samples != in.AccumSamples)
-  {
-    // Colour target: the texture itself, or a multisampled renderbuffer resolved into it.
-    state->vtkglBindFramebuffer(GL_DRAW_FRAMEBUFFER, in.AccumFramebuffer);
-    if (samples)
-    {
-      if (!in.AccumRenderbuffer)
-      {
-        glGenRenderbuffers(1, &in.AccumRenderbuffer);
-      }
-      glBindRenderbuffer(GL_RENDERBUFFER, in.AccumRenderbuffer);
-      glRenderbufferStorageMultisample(GL_RENDERBUFFER, samples, GL_RGBA32F, w, h);
-      glBindRenderbuffer(GL_RENDERBUFFER, 0);
-      glFramebufferRenderbuffer(
-        GL_DRAW_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, in.AccumRenderbuffer);
-      if (!in.ResolveFramebuffer)
-      {
-        glGenFramebuffers(1, &in.ResolveFramebuffer);
-      }
-      state->vtkglBindFramebuffer(GL_DRAW_FRAMEBUFFER, in.ResolveFramebuffer);
-      glFramebufferTexture2D(
-        GL_DRAW_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, in.AccumTexture->GetHandle(), 0);
-      glDrawBuffer(GL_COLOR_ATTACHMENT0);
-      state->vtkglBindFramebuffer(GL_DRAW_FRAMEBUFFER, in.AccumFramebuffer);
-    }
-    else
-    {
-      glFramebufferTexture2D(
-        GL_DRAW_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, in.AccumTexture->GetHandle(), 0);
-    }
-    glDrawBuffer(GL_COLOR_ATTACHMENT0);
-    in.AccumSamples = samples;
-    in.AttachedDepth = 0;
-  }
-  state->vtkglBindFramebuffer(GL_DRAW_FRAMEBUFFER, in.AccumFramebuffer);
-  if (GLuint(name) != in.AttachedDepth || type != in.AttachedDepthType)
-  {
-    if (type == GL_RENDERBUFFER)
-    {
-      glFramebufferRenderbuffer(GL_DRAW_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, name);
-    }
-    else
-    {
-      glFramebufferTexture2D(GL_DRAW_FRAMEBUFFER, GL_DEPTH_ATTACHMENT,
-        samples ? GL_TEXTURE_2D_MULTISAMPLE : GL_TEXTURE_2D, name, 0);
-    }
-    in.AttachedDepth = name;
-    in.AttachedDepthType = type;
-  }
-  if (glCheckFramebufferStatus(GL_DRAW_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
-  {
-    state->PopFramebufferBindings();
-    in.AccumSamples = -1;
-    return false;
-  }
-  state->vtkglEnable(GL_SCISSOR_TEST);
-  state->vtkglScissor(in.Viewport[0], in.Viewport[1], in.Viewport[2], in.Viewport[3]);
-  state->vtkglClearColor(0.0f, 0.0f, 0.0f, 0.0f);
-  state->vtkglClear(GL_COLOR_BUFFER_BIT);
   return true;
 }
 
-void vtkCurvilinearSliceMapper::EndAccumulation(vtkOpenGLRenderWindow* renWin, int projection)
+void vtkCurvilinearSliceMapper::Draw(
+  vtkRenderer* ren, vtkVolume* vol, vtkOpenGLRenderWindow* renWin, const Frame& frame)
 {
   vtkInternals& in = *this->Internals;
-  vtkOpenGLState* state = renWin->GetState();
-  if (in.AccumSamples > 0)
+  vtkShaderProgram* prog =
+    in.Program.Ready(renWin, in.Vertices, frame.ColorByArray, this->Cropping != 0);
+  if (!prog)
   {
-    // Resolve the samples into the texture.
-    const GLint* v = in.Viewport;
-    state->vtkglBindFramebuffer(GL_READ_FRAMEBUFFER, in.AccumFramebuffer);
-    state->vtkglBindFramebuffer(GL_DRAW_FRAMEBUFFER, in.ResolveFramebuffer);
-    glReadBuffer(GL_COLOR_ATTACHMENT0);
-    glBlitFramebuffer(v[0], v[1], v[0] + v[2], v[1] + v[3], v[0], v[1], v[0] + v[2], v[1] + v[3],
-      GL_COLOR_BUFFER_BIT, GL_NEAREST);
-  }
-  state->PopFramebufferBindings();
-  // Composite the accumulated (premultiplied) slices over the scene, pixel for pixel.
-  if (!in.Composite)
-  {
-    in.Composite.reset(
-      new vtkOpenGLQuadHelper(renWin, nullptr, vtkCurvilinearSliceCompositeFS, ""));
-  }
-  else
-  {
-    renWin->GetShaderCache()->ReadyShaderProgram(in.Composite->Program);
-  }
-  if (!in.Composite->Program)
-  {
-    vtkErrorMacro("The composite shader did not compile.");
+    vtkErrorMacro("The slice shader did not compile.");
     return;
   }
-  state->vtkglDisable(GL_DEPTH_TEST);
-  in.AccumTexture->Activate();
-  in.Composite->Program->SetUniformi("accumTex", in.AccumTexture->GetTextureUnit());
-  in.Composite->Program->SetUniformi("projection", projection);
-  in.TransferTexture->Activate();
-  in.Composite->Program->SetUniformi("transferTex", in.TransferTexture->GetTextureUnit());
-  in.Composite->Render();
-  in.TransferTexture->Deactivate();
-  in.AccumTexture->Deactivate();
+  in.Program.SetUniforms(prog, ren, vol, this->CroppingRegionPlanes,
+    this->Cropping ? this->CroppingRegionFlags : AllCroppingRegions);
+  vtkCurvilinearSliceProgram::Textures textures;
+  textures.Volume = frame.VolumeTexture;
+  textures.Transfer = in.Transfer.GetTexture();
+  textures.Color = frame.ColorByArray ? in.ColorAtlas.GetTexture() : nullptr;
+  // The volume property's interpolation: nearest, or linear (also for cubic).
+  textures.Nearest = vol->GetProperty()->GetInterpolationType() == VTK_NEAREST_INTERPOLATION;
+  std::copy(frame.ScalarRange, frame.ScalarRange + 2, textures.ScalarRange);
+  std::copy(frame.ColorRange, frame.ColorRange + 2, textures.ColorRange);
+  in.Program.Bind(prog, textures);
+  bool drawn = false;
+  {
+    vtkOpenGLState* state = renWin->GetState();
+    vtkOpenGLState::ScopedglEnableDisable blend(state, GL_BLEND);
+    vtkOpenGLState::ScopedglEnableDisable depth(state, GL_DEPTH_TEST);
+    vtkOpenGLState::ScopedglEnableDisable cull(state, GL_CULL_FACE);
+    vtkOpenGLState::ScopedglEnableDisable scissor(state, GL_SCISSOR_TEST);
+    vtkOpenGLState::ScopedglDepthMask depthMask(state);
+    vtkOpenGLState::ScopedglBlendFuncSeparate blendFunc(state);
+    vtkOpenGLState::ScopedglClearColor clearColor(state);
+    vtkOpenGLState::ScopedglScissor scissorBox(state);
+    state->vtkglEnable(GL_BLEND);
+    state->vtkglEnable(GL_DEPTH_TEST);
+    state->vtkglDisable(GL_CULL_FACE);
+    state->vtkglDepthMask(GL_FALSE);
+    state->vtkglBlendFuncSeparate(GL_ONE, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
+    drawn = this->DrawSlices(renWin, prog, frame);
+  }
+  in.Program.Unbind(textures);
+  if (drawn)
+  {
+    this->LastTriangleCount = frame.Count / 3;
+    this->UpdateProgress(1.0);
+  }
 }
 
 void vtkCurvilinearSliceMapper::ReleaseGraphicsResources(vtkWindow* window)
 {
   vtkInternals& in = *this->Internals;
-  for (auto* tex : { &in.VolumeTexture, &in.ColorTexture, &in.TransferTexture })
-  {
-    if (*tex)
-    {
-      (*tex)->ReleaseGraphicsResources(window);
-      *tex = nullptr;
-    }
-  }
-  if (in.Sampler && window)
-  {
-    glDeleteSamplers(1, &in.Sampler);
-  }
-  in.Sampler = 0;
-  if (window)
-  {
-    for (GLuint* fb : { &in.AccumFramebuffer, &in.ResolveFramebuffer })
-    {
-      if (*fb)
-      {
-        glDeleteFramebuffers(1, fb);
-      }
-    }
-    if (in.AccumRenderbuffer)
-    {
-      glDeleteRenderbuffers(1, &in.AccumRenderbuffer);
-    }
-  }
-  in.AccumFramebuffer = in.ResolveFramebuffer = in.AccumRenderbuffer = in.AttachedDepth = 0;
-  in.AttachedDepthType = 0;
-  in.AccumSamples = -1;
-  if (in.AccumTexture)
-  {
-    in.AccumTexture->ReleaseGraphicsResources(window);
-    in.AccumTexture = nullptr;
-  }
-  if (in.Composite)
-  {
-    in.Composite->ReleaseGraphicsResources(window);
-    in.Composite.reset();
-  }
-  in.VBO->ReleaseGraphicsResources();
-  in.VAO->ReleaseGraphicsResources();
-  in.LastProgram = nullptr;
-  in.TextureTime = in.ColorTime = in.TransferTime = 0;
-  in.TextureArrays.clear();
-  in.Blocks.clear();
+  in.VolumeAtlas.ReleaseGraphicsResources(window);
+  in.ColorAtlas.ReleaseGraphicsResources(window);
+  in.Transfer.ReleaseGraphicsResources(window);
+  in.Compositor.ReleaseGraphicsResources(window);
+  in.Program.ReleaseGraphicsResources(window);
+  in.Geometry.Clear();
   in.Vertices.clear();
   in.Vertices.shrink_to_fit();
-  if (in.Animation && window)
+  // The provider's GPU state lives in this window's context too.
+  if (in.Provider && window)
   {
-    in.Animation->ReleaseGraphicsResources(window);
+    in.Provider->ReleaseGraphicsResources(window);
   }
 }
 
@@ -1353,10 +763,13 @@ void vtkCurvilinearSliceMapper::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "ColorArrayName: " << (this->ColorArrayName ? this->ColorArrayName : "(none)")
      << "\n";
   os << indent << "Animation: " << this->Internals->Animation.GetPointer() << "\n";
+  os << indent << "TextureProvider: " << this->Internals->Provider.GetPointer() << "\n";
   os << indent << "StepsPerFrame: " << this->StepsPerFrame << "\n";
   os << indent << "FloatingPointBlending: " << this->FloatingPointBlending << "\n";
   os << indent << "LastTriangleCount: " << this->LastTriangleCount << "\n";
   os << indent << "LastPlaneCount: " << this->LastPlaneCount << "\n";
   os << indent << "LastBlockCount: " << this->LastBlockCount << "\n";
   os << indent << "LastGeometryTime: " << this->LastGeometryTime << "\n";
+  os << indent << "LastDroppedLoops: " << this->LastDroppedLoops << "\n";
+  os << indent << "LastFailedFills: " << this->LastFailedFills << "\n";
 }

@@ -37,9 +37,19 @@
  * classify the extreme value of the rendered scalar along each ray through the transfer
  * functions (without opacity correction; a colour array is not used).
  *
- * Animation: with SetAnimation(advection) and StepsPerFrame > 0, every Render advances the
- * GPU advection (vtkOpenGLTextureAdvection, GPU backend, in this render window's context)
- * by StepsPerFrame steps and draws its texture straight from the GPU (single-block input).
+ * Animation: with SetAnimation(advection) (or any vtkCurvilinearTextureProvider) and
+ * StepsPerFrame > 0, every Render asks the provider for its GPU texture advanced by
+ * StepsPerFrame steps and draws it straight from the GPU (single-block input). The mapper
+ * never updates or releases an upstream algorithm itself.
+ *
+ * Periodic axes (seams along which texture coordinates wrap) are those the texture records in
+ * its field data ("PeriodicAxes", as vtkCToCSpaceResample writes them, a user's override
+ * included); they are detected from the grid only where no texture records them.
+ *
+ * The mapper's parts (as vtkOpenGLGPUVolumeRayCastMapper's): vtkCurvilinearSliceGeometry
+ * (blocks and slicing geometry), vtkCurvilinearTextureAtlas (the volume and colour textures),
+ * vtkCurvilinearTransferTable, vtkCurvilinearSliceCompositor (floating-point accumulation);
+ * shaders in Rendering/glsl.
  */
 #ifndef vtkCurvilinearSliceMapper_h
 #define vtkCurvilinearSliceMapper_h
@@ -50,6 +60,8 @@
 
 #include <memory> // for the internals
 
+class vtkCurvilinearTextureProvider;
+class vtkShaderProgram;
 class vtkOpenGLRenderWindow;
 class vtkOpenGLTextureAdvection;
 class vtkWindow;
@@ -105,18 +117,24 @@ public:
 
   ///@{
   /// Animation: advance @p advection (GPU backend) by StepsPerFrame steps every Render and
-  /// draw its GPU texture (nullptr: off). The mapper gives the advection its render window.
+  /// draw its GPU texture (nullptr: off), through its texture provider
+  /// (vtkOpenGLTextureAdvection::GetTextureProvider(), which moves it into this render
+  /// window's context).
   void SetAnimation(vtkOpenGLTextureAdvection* advection);
   vtkOpenGLTextureAdvection* GetAnimation();
+  /// Any texture provider (a GPU texture per frame); SetAnimation sets the advection's.
+  void SetTextureProvider(vtkCurvilinearTextureProvider* provider);
+  vtkCurvilinearTextureProvider* GetTextureProvider();
   vtkSetClampMacro(StepsPerFrame, int, 0, 10000);
   vtkGetMacro(StepsPerFrame, int);
   ///@}
 
   /// The grid (vtkVolumeMapper's SetInputData rejects structured grids) or a multiblock.
+  /// vtkAlgorithm's SetInputDataObject(port, data) and SetInputConnection(port, output) work
+  /// as for any algorithm (port 0 the grid, port 1 the texture).
   void SetInputData(vtkDataSet* input) override;
   void SetInputData(vtkImageData* input) override;
   void SetInputData(vtkRectilinearGrid* input) override;
-  void SetInputDataObject(vtkDataObject* input) { this->SetInputDataInternal(0, input); }
 
   /// The C-Space texture (port 1).
   void SetTextureConnection(vtkAlgorithmOutput* output) { this->SetInputConnection(1, output); }
@@ -148,6 +166,10 @@ public:
   vtkGetMacro(LastFloatingPointBlending, bool);
   /// CPU seconds of the slice geometry (cut, fill, refine, pack) in the last Render().
   vtkGetMacro(LastGeometryTime, double);
+  /// BOUNDARY_SUBDIVISION: contour loops that could not be closed and were dropped, and
+  /// planes whose fill does not cover its loops, in the last Render() (a warning says so).
+  vtkGetMacro(LastDroppedLoops, vtkIdType);
+  vtkGetMacro(LastFailedFills, vtkIdType);
   ///@}
 
 protected:
@@ -155,19 +177,23 @@ protected:
   ~vtkCurvilinearSliceMapper() override;
 
   int FillInputPortInformation(int port, vtkInformation* info) override;
+  struct Frame;
   ///@{
-  /// The stages of Render(), in order; false ends the frame (after an error where one is due).
+  /// The stages of Render(), in order, handing on the frame's values in @p frame; false ends
+  /// the frame (after an error where one is due).
   bool CollectBlocks();
-  bool UpdateGeometry();
-  bool UpdateVolumeTexture(vtkOpenGLRenderWindow* renWin);
+  bool UpdateVolumeTexture(vtkOpenGLRenderWindow* renWin, Frame& frame);
   bool UpdateColorTexture(vtkOpenGLRenderWindow* renWin);
-  bool SlicePlanes(vtkRenderer* ren, vtkVolume* vol);
-  void UpdateTransferTable(vtkOpenGLRenderWindow* renWin, vtkVolume* vol);
-  bool PackVertices();
-  void Draw(vtkRenderer* ren, vtkVolume* vol, vtkOpenGLRenderWindow* renWin);
+  bool SlicePlanes(vtkRenderer* ren, vtkVolume* vol, Frame& frame);
+  void UpdateTransferTable(vtkOpenGLRenderWindow* renWin, vtkVolume* vol, Frame& frame);
+  bool PackVertices(Frame& frame);
+  void Draw(vtkRenderer* ren, vtkVolume* vol, vtkOpenGLRenderWindow* renWin, const Frame& frame);
   ///@}
-  bool BeginAccumulation(vtkOpenGLRenderWindow* renWin);
-  void EndAccumulation(vtkOpenGLRenderWindow* renWin, int projection);
+  ///@{
+  /// Parts of the stages.
+  bool PlaneRange(vtkRenderer* ren, vtkVolume* vol, Frame& frame);
+  bool DrawSlices(vtkOpenGLRenderWindow* renWin, vtkShaderProgram* prog, const Frame& frame);
+  ///@}
 
   int Mode = PER_CELL;
   int ClusterSize[3] = { 2, 2, 2 };
@@ -182,6 +208,8 @@ protected:
   bool FloatingPointBlending = true;
   bool LastFloatingPointBlending = false;
   double LastGeometryTime = 0.0;
+  vtkIdType LastDroppedLoops = 0;
+  vtkIdType LastFailedFills = 0;
 
 private:
   vtkCurvilinearSliceMapper(const vtkCurvilinearSliceMapper&) = delete;

@@ -2,13 +2,100 @@
 #include "vtkOpenGLTextureAdvection.h"
 
 #include "TextureAdvectionKernel.h"
+#include "vtkCurvilinearTextureProvider.h"
 #include "vtkGPUTextureAdvector.h"
 #include "vtkObjectFactory.h"
+#include "vtkOpenGLRenderWindow.h"
 #include "vtkRenderWindow.h"
+#include "vtkWeakPointer.h"
+
+#include <string>
 
 #include <algorithm>
 
+namespace
+{
+/// The GPU advection as the slice mapper's animation (see GetTextureProvider()).
+class vtkTextureAdvectionProvider : public vtkCurvilinearTextureProvider
+{
+public:
+  static vtkTextureAdvectionProvider* New();
+  vtkTypeMacro(vtkTextureAdvectionProvider, vtkCurvilinearTextureProvider);
+
+  vtkWeakPointer<vtkOpenGLTextureAdvection> Advection;
+  std::string Error;
+
+  void PrepareRender(vtkOpenGLRenderWindow* window) override
+  {
+    // The advection must run in the context that draws its texture.
+    if (vtkOpenGLTextureAdvection* adv = this->Advection)
+    {
+      if (adv->GetRenderWindow() != window)
+      {
+        adv->SetRenderWindow(window);
+      }
+      adv->Update();
+    }
+  }
+
+  vtkTextureObject* RequestTexture(vtkOpenGLRenderWindow* window, int steps) override
+  {
+    vtkOpenGLTextureAdvection* adv = this->Advection;
+    if (!adv)
+    {
+      this->Error = "The animation's advection no longer exists.";
+      return nullptr;
+    }
+    this->PrepareRender(window);
+    adv->Update();
+    if (steps > 0 && !adv->AdvanceOnGPU(steps))
+    {
+      this->Error =
+        std::string("The animation cannot advance on the GPU: ") + adv->GetGPUError() + ".";
+      return nullptr;
+    }
+    vtkTextureObject* tex = adv->GetAdvector()->GetCurrentTexture();
+    if (!tex)
+    {
+      this->Error = "The animation has no GPU texture (run it with the GPU backend).";
+    }
+    return tex;
+  }
+
+  vtkDataObject* GetTextureMetaData() override
+  {
+    return this->Advection ? this->Advection->GetOutputDataObject(0) : nullptr;
+  }
+
+  const char* GetLastError() override { return this->Error.c_str(); }
+
+  void ReleaseGraphicsResources(vtkWindow* window) override
+  {
+    if (this->Advection && window)
+    {
+      this->Advection->ReleaseGraphicsResources(window);
+    }
+  }
+
+protected:
+  vtkTextureAdvectionProvider() = default;
+  ~vtkTextureAdvectionProvider() override = default;
+};
+vtkStandardNewMacro(vtkTextureAdvectionProvider);
+}
+
 vtkStandardNewMacro(vtkOpenGLTextureAdvection);
+
+vtkCurvilinearTextureProvider* vtkOpenGLTextureAdvection::GetTextureProvider()
+{
+  if (!this->TextureProvider)
+  {
+    auto provider = vtkSmartPointer<vtkTextureAdvectionProvider>::New();
+    provider->Advection = this;
+    this->TextureProvider = provider;
+  }
+  return this->TextureProvider;
+}
 
 vtkOpenGLTextureAdvection::vtkOpenGLTextureAdvection()
   : Advector(vtkSmartPointer<vtkGPUTextureAdvector>::New())

@@ -23,6 +23,7 @@ namespace curviflow
 {
 struct AdvectionStepOptions;
 }
+class vtkCurvilinearTextureProvider;
 class vtkGPUTextureAdvector;
 class vtkRenderWindow;
 class vtkWindow;
@@ -78,6 +79,14 @@ public:
   /// Release the GPU textures, framebuffer and shader.
   void ReleaseGraphicsResources(vtkWindow* window);
 
+  /**
+   * This advection as the slice mapper's texture provider (the animation): each frame it moves
+   * into the mapper's render window, updates itself if needed, advances by the requested steps
+   * on the GPU (AdvanceOnGPU) and hands over its GPU texture; its metadata is this filter's
+   * output (PeriodicAxes). The provider refers to this filter weakly (no reference cycle).
+   */
+  vtkCurvilinearTextureProvider* GetTextureProvider();
+
 protected:
   vtkOpenGLTextureAdvection();
   ~vtkOpenGLTextureAdvection() override;
@@ -92,6 +101,7 @@ protected:
   std::string GPUError;
   vtkIdType GPUValueCount = 0; ///< texels of the last GPU run (0: it did not run on the GPU)
   vtkSmartPointer<vtkGPUTextureAdvector> Advector;
+  vtkSmartPointer<vtkCurvilinearTextureProvider> TextureProvider;
 
 private:
   vtkOpenGLTextureAdvection(const vtkOpenGLTextureAdvection&) = delete;

@@ -6,9 +6,10 @@
 // coordinate) only bounds the quad.
 in vec2 texCoord;
 uniform sampler2D accumTex;
-uniform sampler2D transferTex; // 256 x 1 RGBA over the scalar range
+uniform sampler2D transferTex; // transferTableSize x 1 RGBA over the scalar range
 uniform int projection;        // 0 composite, 1 maximum, 2 minimum intensity
 //VTK::Output::Dec
+//VTK::TransferTable::Dec
 void main()
 {
   if (any(lessThan(texCoord, vec2(0.0))) || any(greaterThan(texCoord, vec2(1.0))))
@@ -26,6 +27,6 @@ void main()
     discard; // no slice covers this pixel
   }
   float u = projection == 2 ? 1.0 - a.r : a.r;
-  vec4 c = texture(transferTex, vec2(u * (255.0 / 256.0) + 0.5 / 256.0, 0.5));
+  vec4 c = texture(transferTex, transferTableCoordinate(u));
   gl_FragData[0] = vec4(c.rgb * c.a, c.a);
 }

@@ -9,7 +9,7 @@ in vec3 positionMC;
 in vec3 positionVC;
 uniform sampler3D volumeTex;
 uniform sampler3D colorTex;    // the colour array's node values (colorByArray)
-uniform sampler2D transferTex; // 256 x 1: rgb = colour over colorRange, a = opacity over
+uniform sampler2D transferTex; // transferTableSize x 1: rgb = colour over colorRange, a = opacity over
                                // scalarRange, already corrected for the slice spacing
 uniform vec2 scalarRange;
 uniform vec2 colorRange;
@@ -20,11 +20,13 @@ uniform int projection;    // 0 composite; 1 maximum, 2 minimum intensity (blend
 uniform int perspective;   // a ray at angle theta to the view axis crosses the slab between
                            // two slices over spacing / cos(theta)
 //VTK::Output::Dec
+//VTK::TransferTable::Dec
+const float minimumRangeWidth = 1e-30; // a constant field still maps to a valid entry
 
 vec4 lookup(float v, vec2 range)
 {
-  float u = clamp((v - range.x) / max(range.y - range.x, 1e-30), 0.0, 1.0);
-  return texture(transferTex, vec2(u * (255.0 / 256.0) + 0.5 / 256.0, 0.5));
+  float u = clamp((v - range.x) / max(range.y - range.x, minimumRangeWidth), 0.0, 1.0);
+  return texture(transferTex, transferTableCoordinate(u));
 }
 
 int region(float x, float lo, float hi)
@@ -40,7 +42,7 @@ void main()
   float v = texture(volumeTex, tc).r;
   if (projection != 0)
   {
-    float u = clamp((v - scalarRange.x) / max(scalarRange.y - scalarRange.x, 1e-30), 0.0, 1.0);
+    float u = clamp((v - scalarRange.x) / max(scalarRange.y - scalarRange.x, minimumRangeWidth), 0.0, 1.0);
     gl_FragData[0] = vec4(projection == 2 ? 1.0 - u : u, 1.0, 0.0, 1.0);
     return;
   }

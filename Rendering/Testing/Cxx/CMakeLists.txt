@@ -4,6 +4,7 @@ vtk_add_test_cxx(CurviFlowRenderingCxxTests tests
   TestGPUContext.cxx
   TestGPUTextureAdvection.cxx
   TestSliceGeometry.cxx
+  TestSliceMapperAPI.cxx
   TestSliceMapperAnimation.cxx
   TestSliceMapperBadInput.cxx
   TestSliceMapperOptions.cxx)
@@ -14,6 +15,8 @@ target_compile_definitions(CurviFlowRenderingCxxTests PRIVATE
   "CURVIFLOW_DATA_DIR=\"${CURVIFLOW_DATA_DIR}\"")
 
 set_tests_properties("CurviFlow::RenderingCxx-TestSliceMapperAnimation" PROPERTIES RUN_SERIAL ON)
+set_tests_properties("CurviFlow::RenderingCxx-TestBoundarySlice" PROPERTIES SKIP_RETURN_CODE 125)
+set_tests_properties("CurviFlow::RenderingCxx-TestGPUTextureAdvection" PROPERTIES SKIP_RETURN_CODE 125)
 
 # Image regression tests: baselines in Rendering/Testing/Data/Baseline.
 vtk_add_test_cxx(CurviFlowRenderingImageTests image_tests

@@ -3,7 +3,8 @@
 // analytic cross-sections, exact C-Space coordinates on affine grids, loop counts and holes on
 // annuli (open sector, periodic O-grid, O-grid whose coincident seam faces must cancel), xi
 // error falling with the refinement depth, seam unwrapping, degenerate and folded grids, and
-// the blunt fin when the shared data are present.
+// the blunt fin when the shared data are present (without them the synthetic checks still run
+// and the test reports skipped, 125).
 #include "BoundarySliceKernel.h"
 #include "CellLocationKernel.h"
 #include "CurviFlowData.h"
@@ -114,84 +115,154 @@ double CentroidXiError(const StructuredCellLocator& loc, const SliceTriangles& t
     *mean = sum / std::max(1.0, double(tested - outside));
   return err;
 }
+
+/// Affine and sheared grids: boundary slices equal the per-cell slices and the analytic
+/// cross-section (the whole block as one hexahedron), at every depth; every vertex's xi maps
+/// back onto its x by the affine map; SliceAll equals plane-by-plane Slice bit for bit.
+int CheckAffine(SyntheticCase c)
+{
+  SyntheticGridData data = Generate(c, 9, 7, 6);
+  StructuredGrid g = Wrap(data);
+  BoundarySlicer slicer;
+  CF_CHECK(slicer.Build(g));
+  CF_CHECK(slicer.NumberOfBoundaryTriangles() == 4 * (8 * 6 + 6 * 5 + 8 * 5));
+  CF_CHECK(slicer.NumberOfOpenEdges() == 0);
+  const glm::dvec3 origin = g.Point(0);
+  const glm::dmat3 A(g.Point(g.NodeIndex(1, 0, 0)) - origin, g.Point(g.NodeIndex(0, 1, 0)) - origin,
+    g.Point(g.NodeIndex(0, 0, 1)) - origin);
+  const int whole[3] = { 8, 6, 5 };
+  for (const glm::dvec3& n :
+    { glm::dvec3(0.3, -0.5, 0.8), glm::dvec3(1.0, 1.0, 1.0), glm::dvec3(-0.2, 0.9, 0.1) })
+  {
+    double lo, hi;
+    DepthRange(g, n, lo, hi);
+    std::vector<double> d;
+    for (int k = 1; k < 12; ++k)
+      d.push_back(lo + (hi - lo) * k / 12.0);
+    std::vector<SliceTriangles> analytic;
+    SliceHexahedra(GridHexahedra(g, whole), n, d, analytic);
+    for (int depth : { 0, 2 })
+    {
+      std::vector<SliceTriangles> all;
+      const BoundarySliceStatistics stats = slicer.SliceAll(n, d, depth, all);
+      CF_CHECK(stats.DroppedLoops == 0 && stats.FailedFills == 0);
+      for (std::size_t k = 0; k < d.size(); ++k)
+      {
+        const double area = SliceArea(all[k]), exact = SliceArea(analytic[k]);
+        CF_CHECK_MSG(
+          Relative(area, exact) < 1e-12 && Relative(PerCellArea(g, n, d[k]), exact) < 1e-12,
+          SyntheticCaseName(c) << " plane " << k << " depth " << depth << ": " << area << " vs "
+                               << exact);
+        SliceTriangles one;
+        slicer.Slice(n, d[k], depth, one);
+        CF_CHECK(Same(one, all[k]));
+        std::vector<std::vector<glm::dvec3>> loops;
+        CF_CHECK(slicer.Contours(n, d[k], loops) == 0 && loops.size() == 1);
+        CF_CHECK(LoopArea(loops[0], glm::normalize(n)) > 0.0);
+        for (std::size_t v = 0; v < all[k].X.size(); ++v)
+          CF_CHECK_MSG(glm::length(A * all[k].Xi[v] + origin - all[k].X[v]) < 1e-12,
+            "xi " << all[k].Xi[v].x << " " << all[k].Xi[v].y << " " << all[k].Xi[v].z);
+      }
+    }
+    // Planes missing the block, touching its lowest corner (nothing: f == 0 is positive),
+    // and through its highest one.
+    SliceTriangles t;
+    slicer.Slice(n, lo - 1.0, 2, t);
+    slicer.Slice(n, hi + 1.0, 2, t);
+    slicer.Slice(n, lo, 2, t);
+    CF_CHECK(t.NumberOfTriangles() == 0);
+  }
+  std::cout << SyntheticCaseName(c) << ": 33 oblique planes x depths 0, 2 equal the analytic "
+            << "cross-sections to 1e-12" << std::endl;
+  return EXIT_SUCCESS;
 }
 
-int TestBoundarySlice(int, char*[])
+/// An annulus (or sector of one) of 9 x 33 x 5 nodes, cut by planes z = const.
+struct Annulus
 {
-  const auto begin = std::chrono::steady_clock::now();
-  auto elapsed = [&]()
-  { return std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count(); };
+  const char* Name;
+  double Sector;
+  bool Periodic;
+  std::size_t Loops; // for z = const
+};
+
+/// Annuli cut across their axis by z = const (planes through nodes and between them): the
+/// per-cell area, the expected loops, no filled hole (every centroid inside the grid).
+int CheckAnnulusAcrossAxis(const Annulus& an, const StructuredGrid& g, const BoundarySlicer& slicer,
+  const StructuredCellLocator& loc)
+{
   const double pi = 3.14159265358979323846;
-
-  // Affine and sheared grids: boundary slices equal the per-cell slices and the analytic
-  // cross-section (the whole block as one hexahedron), at every depth; every vertex's xi maps
-  // back onto its x by the affine map; SliceAll equals plane-by-plane Slice bit for bit.
-  for (SyntheticCase c : { SyntheticCase::Affine, SyntheticCase::Sheared })
+  const double period = an.Periodic ? 32.0 : 0.0;
+  const glm::dvec3 z(0, 0, 1);
+  // z = 0 touches the block from outside (nothing: f == 0 is positive), z = 1 is its top face.
+  for (double d : { 0.0, 1.0 })
   {
-    SyntheticGridData data = Generate(c, 9, 7, 6);
-    StructuredGrid g = Wrap(data);
-    BoundarySlicer slicer;
-    CF_CHECK(slicer.Build(g));
-    CF_CHECK(slicer.NumberOfBoundaryTriangles() == 4 * (8 * 6 + 6 * 5 + 8 * 5));
-    CF_CHECK(slicer.NumberOfOpenEdges() == 0);
-    const glm::dvec3 origin = g.Point(0);
-    const glm::dmat3 A(g.Point(g.NodeIndex(1, 0, 0)) - origin,
-      g.Point(g.NodeIndex(0, 1, 0)) - origin, g.Point(g.NodeIndex(0, 0, 1)) - origin);
-    const int whole[3] = { 8, 6, 5 };
-    for (const glm::dvec3& n :
-      { glm::dvec3(0.3, -0.5, 0.8), glm::dvec3(1.0, 1.0, 1.0), glm::dvec3(-0.2, 0.9, 0.1) })
-    {
-      double lo, hi;
-      DepthRange(g, n, lo, hi);
-      std::vector<double> d;
-      for (int k = 1; k < 12; ++k)
-        d.push_back(lo + (hi - lo) * k / 12.0);
-      std::vector<SliceTriangles> analytic;
-      SliceHexahedra(GridHexahedra(g, whole), n, d, analytic);
-      for (int depth : { 0, 2 })
-      {
-        std::vector<SliceTriangles> all;
-        slicer.SliceAll(n, d, depth, all);
-        CF_CHECK(slicer.DroppedLoops() == 0 && slicer.FailedFills() == 0);
-        for (std::size_t k = 0; k < d.size(); ++k)
-        {
-          const double area = SliceArea(all[k]), exact = SliceArea(analytic[k]);
-          CF_CHECK_MSG(
-            Relative(area, exact) < 1e-12 && Relative(PerCellArea(g, n, d[k]), exact) < 1e-12,
-            SyntheticCaseName(c) << " plane " << k << " depth " << depth << ": " << area << " vs "
-                                 << exact);
-          SliceTriangles one;
-          slicer.Slice(n, d[k], depth, one);
-          CF_CHECK(Same(one, all[k]));
-          std::vector<std::vector<glm::dvec3>> loops;
-          CF_CHECK(slicer.Contours(n, d[k], loops) == 0 && loops.size() == 1);
-          CF_CHECK(LoopArea(loops[0], glm::normalize(n)) > 0.0);
-          for (std::size_t v = 0; v < all[k].X.size(); ++v)
-            CF_CHECK_MSG(glm::length(A * all[k].Xi[v] + origin - all[k].X[v]) < 1e-12,
-              "xi " << all[k].Xi[v].x << " " << all[k].Xi[v].y << " " << all[k].Xi[v].z);
-        }
-      }
-      // Planes missing the block, touching its lowest corner (nothing: f == 0 is positive),
-      // and through its highest one.
-      SliceTriangles t;
-      slicer.Slice(n, lo - 1.0, 2, t);
-      slicer.Slice(n, hi + 1.0, 2, t);
-      slicer.Slice(n, lo, 2, t);
-      CF_CHECK(t.NumberOfTriangles() == 0);
-    }
-    std::cout << SyntheticCaseName(c) << ": 33 oblique planes x depths 0, 2 equal the analytic "
-              << "cross-sections to 1e-12" << std::endl;
+    SliceTriangles t;
+    slicer.Slice(z, d, 2, t);
+    CF_CHECK_MSG(std::abs(SliceArea(t) - PerCellArea(g, z, d)) <= 1e-10 * PerCellArea(g, z, 0.5),
+      an.Name << " z = " << d << ": " << SliceArea(t) << " vs " << PerCellArea(g, z, d));
   }
-
-  // Annuli cut across their axis by z = const (planes through nodes and between them) and by
-  // oblique planes: the per-cell area, the expected loops, no filled hole.
-  struct Annulus
+  for (double d : { 0.25, 0.37, 0.5, 0.99 })
   {
-    const char* Name;
-    double Sector;
-    bool Periodic;
-    std::size_t Loops; // for z = const
-  };
+    std::vector<std::vector<glm::dvec3>> loops;
+    CF_CHECK(slicer.Contours(z, d, loops) == 0);
+    CF_CHECK_MSG(loops.size() == an.Loops, an.Name << ": " << loops.size() << " loops");
+    if (an.Loops == 2)
+    {
+      // Outer circle counter-clockwise, the hole (r = 0.5) clockwise.
+      const double a0 = LoopArea(loops[0], z), a1 = LoopArea(loops[1], z);
+      CF_CHECK(std::min(a0, a1) < 0.0 && std::max(a0, a1) > 0.0);
+      const double hole = -std::min(a0, a1); // inscribed 32-gon of r = 0.5
+      CF_CHECK(hole < pi * 0.25 && hole > 0.99 * pi * 0.25);
+    }
+    for (int depth = 0; depth <= 3; ++depth)
+    {
+      SliceTriangles t;
+      slicer.Slice(z, d, depth, t);
+      const double perCell = PerCellArea(g, z, d);
+      CF_CHECK_MSG(Relative(SliceArea(t), perCell) < 1e-10,
+        an.Name << " z = " << d << " depth " << depth << ": " << SliceArea(t) << " vs " << perCell);
+      std::size_t outside;
+      CentroidXiError(loc, t, period, outside);
+      CF_CHECK_MSG(outside == 0, an.Name << ": " << outside << " centroids outside the grid");
+      CF_CHECK(Finite(t));
+    }
+  }
+  return EXIT_SUCCESS;
+}
+
+/// Annuli cut by oblique planes: no dropped loop, the per-cell area, no filled hole.
+int CheckAnnulusOblique(const Annulus& an, const StructuredGrid& g, const BoundarySlicer& slicer,
+  const StructuredCellLocator& loc)
+{
+  const double period = an.Periodic ? 32.0 : 0.0;
+  for (const glm::dvec3& n :
+    { glm::dvec3(0.3, 0.2, 1.0), glm::dvec3(1.0, 0.4, 0.3), glm::dvec3(0.0, 1.0, 0.05) })
+  {
+    double lo, hi;
+    DepthRange(g, n, lo, hi);
+    std::vector<double> d;
+    for (int k = 0; k < 9; ++k)
+      d.push_back(lo + (hi - lo) * (k + 0.5) / 9.0);
+    std::vector<SliceTriangles> all;
+    CF_CHECK(slicer.SliceAll(n, d, 1, all).DroppedLoops == 0);
+    for (std::size_t k = 0; k < d.size(); ++k)
+    {
+      const double perCell = PerCellArea(g, n, d[k]);
+      CF_CHECK_MSG(Relative(SliceArea(all[k]), perCell) < 1e-10,
+        an.Name << " oblique plane " << k << ": " << SliceArea(all[k]) << " vs " << perCell);
+      std::size_t outside;
+      CentroidXiError(loc, all[k], period, outside);
+      CF_CHECK(outside == 0);
+    }
+  }
+  return EXIT_SUCCESS;
+}
+
+/// Annuli: an open sector, a periodic O-grid, and an O-grid whose seam is not flagged periodic
+/// (its coincident seam faces must cancel).
+int CheckAnnuli()
+{
   for (const Annulus& an : { Annulus{ "open sector 270 deg", 270.0, false, 1 },
          Annulus{ "periodic O-grid", 360.0, true, 2 },
          Annulus{ "O-grid, seam not flagged (coincident faces cancel)", 360.0, false, 2 } })
@@ -203,226 +274,168 @@ int TestBoundarySlice(int, char*[])
     StructuredCellLocator loc;
     CF_CHECK(loc.Build(g));
     CF_CHECK_MSG(slicer.NumberOfOpenEdges() == 0, an.Name << ": " << slicer.NumberOfOpenEdges());
-    const double period = an.Periodic ? 32.0 : 0.0;
-    const glm::dvec3 z(0, 0, 1);
-    // z = 0 touches the block from outside (nothing: f == 0 is positive), z = 1 is its top face.
-    for (double d : { 0.0, 1.0 })
-    {
-      SliceTriangles t;
-      slicer.Slice(z, d, 2, t);
-      CF_CHECK_MSG(std::abs(SliceArea(t) - PerCellArea(g, z, d)) <= 1e-10 * PerCellArea(g, z, 0.5),
-        an.Name << " z = " << d << ": " << SliceArea(t) << " vs " << PerCellArea(g, z, d));
-    }
-    for (double d : { 0.25, 0.37, 0.5, 0.99 })
-    {
-      std::vector<std::vector<glm::dvec3>> loops;
-      CF_CHECK(slicer.Contours(z, d, loops) == 0);
-      CF_CHECK_MSG(loops.size() == an.Loops, an.Name << ": " << loops.size() << " loops");
-      if (an.Loops == 2)
-      {
-        // Outer circle counter-clockwise, the hole (r = 0.5) clockwise.
-        const double a0 = LoopArea(loops[0], z), a1 = LoopArea(loops[1], z);
-        CF_CHECK(std::min(a0, a1) < 0.0 && std::max(a0, a1) > 0.0);
-        const double hole = -std::min(a0, a1); // inscribed 32-gon of r = 0.5
-        CF_CHECK(hole < pi * 0.25 && hole > 0.99 * pi * 0.25);
-      }
-      for (int depth = 0; depth <= 3; ++depth)
-      {
-        SliceTriangles t;
-        slicer.Slice(z, d, depth, t);
-        const double perCell = PerCellArea(g, z, d);
-        CF_CHECK_MSG(Relative(SliceArea(t), perCell) < 1e-10,
-          an.Name << " z = " << d << " depth " << depth << ": " << SliceArea(t) << " vs "
-                  << perCell);
-        std::size_t outside;
-        CentroidXiError(loc, t, period, outside);
-        CF_CHECK_MSG(outside == 0, an.Name << ": " << outside << " centroids outside the grid");
-        CF_CHECK(Finite(t));
-      }
-    }
-    for (const glm::dvec3& n :
-      { glm::dvec3(0.3, 0.2, 1.0), glm::dvec3(1.0, 0.4, 0.3), glm::dvec3(0.0, 1.0, 0.05) })
-    {
-      double lo, hi;
-      DepthRange(g, n, lo, hi);
-      std::vector<double> d;
-      for (int k = 0; k < 9; ++k)
-        d.push_back(lo + (hi - lo) * (k + 0.5) / 9.0);
-      std::vector<SliceTriangles> all;
-      slicer.SliceAll(n, d, 1, all);
-      CF_CHECK(slicer.DroppedLoops() == 0);
-      for (std::size_t k = 0; k < d.size(); ++k)
-      {
-        const double perCell = PerCellArea(g, n, d[k]);
-        CF_CHECK_MSG(Relative(SliceArea(all[k]), perCell) < 1e-10,
-          an.Name << " oblique plane " << k << ": " << SliceArea(all[k]) << " vs " << perCell);
-        std::size_t outside;
-        CentroidXiError(loc, all[k], period, outside);
-        CF_CHECK(outside == 0);
-      }
-    }
+    if (CheckAnnulusAcrossAxis(an, g, slicer, loc) != EXIT_SUCCESS ||
+      CheckAnnulusOblique(an, g, slicer, loc) != EXIT_SUCCESS)
+      return EXIT_FAILURE;
     std::cout << an.Name << ": " << an.Loops << " loop(s) across the axis, areas = per cell"
               << std::endl;
   }
+  return EXIT_SUCCESS;
+}
 
-  // Refinement: the xi interpolated at the triangle centroids approaches the located xi. And
-  // the seam of the periodic O-grid: xi unwrapped within each triangle.
-  {
-    SyntheticGridData data = Generate(SyntheticCase::Cylinder, 9, 33, 5);
-    StructuredGrid g = Wrap(data, true);
-    BoundarySlicer slicer;
-    CF_CHECK(slicer.Build(g));
-    StructuredCellLocator loc;
-    CF_CHECK(loc.Build(g));
-    const glm::dvec3 n(0.0, 0.0, 1.0);
-    double err[5], mean[5];
-    std::size_t seamTriangles = 0;
-    for (int depth = 0; depth <= 4; ++depth)
-    {
-      SliceTriangles t;
-      slicer.Slice(n, 0.37, depth, t);
-      std::size_t outside;
-      err[depth] = CentroidXiError(loc, t, 32.0, outside, &mean[depth]);
-      CF_CHECK(outside == 0);
-      for (std::size_t k = 0; k + 2 < t.X.size(); k += 3)
-      {
-        // Unwrapped: span < half the period. Wrapped into [0, 32) each vertex on its own, the
-        // triangles at the seam would span almost the whole period.
-        double jlo = t.Xi[k].y, jhi = jlo, wlo = 32.0, whi = 0.0;
-        for (int v = 0; v < 3; ++v)
-        {
-          const double j = t.Xi[k + v].y, w = j - 32.0 * std::floor(j / 32.0);
-          jlo = std::min(jlo, j);
-          jhi = std::max(jhi, j);
-          wlo = std::min(wlo, w);
-          whi = std::max(whi, w);
-        }
-        CF_CHECK_MSG(jhi - jlo < 16.0, "xi span across the seam: " << jhi - jlo);
-        seamTriangles += whi - wlo > 16.0;
-      }
-      std::cout << "O-grid z = 0.37, depth " << depth << ": " << t.NumberOfTriangles()
-                << " triangles (" << seamTriangles << " across the seam so far), centroid xi "
-                << "error max " << err[depth] << " mean " << mean[depth] << std::endl;
-    }
-    CF_CHECK(seamTriangles > 0);
-    // The mean error falls ~3x per level (observed 3.0, 3.0, 3.6, 3.9: second order inside the
-    // cells); the largest error, at triangles straddling the cells' kinks, ~2x from depth 2 on.
-    for (int depth = 0; depth < 4; ++depth)
-      CF_CHECK_MSG(mean[depth + 1] < mean[depth] / 2.5,
-        "depth " << depth + 1 << ": " << mean[depth + 1] << " vs " << mean[depth]);
-    CF_CHECK(err[4] < err[0] / 5.0 && err[4] < err[2] / 3.0);
-  }
-
-  // Degenerate grids: a cylinder including its axis (a collapsed face), the paper's cylinder,
-  // and a folded grid with a collapsed face: finite output, no crash.
-  {
-    SyntheticGridData data = Generate(SyntheticCase::Cylinder, 9, 33, 5, 360.0, true);
-    StructuredGrid g = Wrap(data, true);
-    BoundarySlicer slicer;
-    CF_CHECK(slicer.Build(g));
-    CF_CHECK(slicer.NumberOfOpenEdges() == 0);
-    std::vector<std::vector<glm::dvec3>> loops;
-    CF_CHECK(slicer.Contours(glm::dvec3(0, 0, 1), 0.37, loops) == 0 && loops.size() == 1);
-    for (const glm::dvec3& n : { glm::dvec3(0, 0, 1), glm::dvec3(0.4, 0.3, 1.0) })
-    {
-      double lo, hi;
-      DepthRange(g, n, lo, hi);
-      for (int k = 0; k <= 8; ++k)
-      {
-        const double d = lo + (hi - lo) * k / 8.0;
-        SliceTriangles t;
-        slicer.Slice(n, d, 2, t);
-        CF_CHECK(Finite(t));
-        CF_CHECK_MSG(Relative(SliceArea(t), PerCellArea(g, n, d)) < 1e-10 ||
-            std::abs(SliceArea(t) - PerCellArea(g, n, d)) < 1e-12,
-          "cylinder with axis, plane " << k << ": " << SliceArea(t) << " vs "
-                                       << PerCellArea(g, n, d));
-      }
-    }
-    SyntheticParameters pp;
-    pp.Case = SyntheticCase::PaperCylinder;
-    SyntheticGridData paper = GenerateSyntheticGrid(pp);
-    StructuredGrid pg = Wrap(paper, true);
-    CF_CHECK(slicer.Build(pg));
-    std::vector<SliceTriangles> all;
-    slicer.SliceAll(glm::dvec3(0.2, 0.1, 1.0), { -0.5, 0.0, 0.3, 0.5, 0.77, 1.0, 1.5 }, 2, all);
-    for (const auto& t : all)
-      CF_CHECK(Finite(t));
-    std::cout << "cylinders with a singular axis: one loop, areas = per cell" << std::endl;
-  }
-  {
-    SyntheticGridData data = Generate(SyntheticCase::Folded, 9, 9, 9);
-    for (int j = 0; j < 9; ++j)
-      for (int i = 0; i < 3; ++i)
-        for (int a = 0; a < 3; ++a)
-          data.Points[3 * ((1 * 9 + j) * 9 + i) + a] = data.Points[3 * ((0 * 9 + j) * 9 + i) + a];
-    StructuredGrid g = Wrap(data);
-    BoundarySlicer slicer;
-    std::vector<double> d;
-    for (int k = 0; k <= 16; ++k)
-      d.push_back(0.5 * k);
-    // Then fold the boundary too: push two boundary nodes through their neighbours, so that
-    // contour loops intersect themselves.
-    for (int fold = 0; fold < 2; ++fold)
-    {
-      if (fold)
-      {
-        data.Points[3 * ((4 * 9 + 0) * 9 + 4)] += 1.5;     // node (4, 0, 4) on face j = 0
-        data.Points[3 * ((0 * 9 + 4) * 9 + 6) + 1] -= 2.5; // node (6, 4, 0) on face k = 0
-      }
-      CF_CHECK(slicer.Build(g));
-      long long failed = 0;
-      std::size_t count = 0;
-      for (const glm::dvec3& n : { glm::normalize(glm::dvec3(1, 0.2, 0.1)), glm::dvec3(1, 0, 0),
-             glm::dvec3(0, 1, 0), glm::dvec3(0.1, 0.3, 1.0) })
-      {
-        std::vector<SliceTriangles> all;
-        slicer.SliceAll(n, d, 3, all);
-        failed += slicer.FailedFills() + slicer.DroppedLoops();
-        for (const auto& t : all)
-        {
-          CF_CHECK(Finite(t));
-          count += t.NumberOfTriangles();
-        }
-      }
-      CF_CHECK(count > 0);
-      std::cout << (fold ? "folded boundary" : "folded interior, collapsed face") << ": " << count
-                << " triangles, finite; " << failed
-                << " fills not covering their loops exactly or dropped loops" << std::endl;
-    }
-    // Not built: nothing, no crash.
-    BoundarySlicer empty;
-    StructuredGrid flat = g;
-    flat.Dims[2] = 1;
-    CF_CHECK(!empty.Build(flat) && !empty.IsBuilt());
-    SliceTriangles t;
-    empty.Slice(glm::dvec3(1, 0, 0), 1.0, 2, t);
-    CF_CHECK(t.NumberOfTriangles() == 0);
-  }
-
-  // The blunt fin (real data, when present).
-  const std::string dir = cfdata::DataDirectory();
-  if (dir.empty())
-  {
-    std::cout << "shared/data not found: blunt-fin checks skipped" << std::endl;
-    return EXIT_SUCCESS;
-  }
-  auto sg = cfdata::ReadPlot3D(dir + "/bluntfin/bluntfinxyz.bin", dir + "/bluntfin/bluntfinq.bin");
-  CF_CHECK(sg != nullptr);
-  std::vector<double> pts(3 * sg->GetNumberOfPoints());
-  for (vtkIdType p = 0; p < sg->GetNumberOfPoints(); ++p)
-    sg->GetPoint(p, &pts[3 * p]);
-  StructuredGrid g;
-  sg->GetDimensions(g.Dims);
-  g.Points = pts.data();
+/// Refinement: the xi interpolated at the triangle centroids approaches the located xi. And
+/// the seam of the periodic O-grid: xi unwrapped within each triangle.
+int CheckRefinementAndSeam()
+{
+  SyntheticGridData data = Generate(SyntheticCase::Cylinder, 9, 33, 5);
+  StructuredGrid g = Wrap(data, true);
   BoundarySlicer slicer;
   CF_CHECK(slicer.Build(g));
   StructuredCellLocator loc;
   CF_CHECK(loc.Build(g));
-  std::cout << "blunt fin: " << slicer.NumberOfBoundaryTriangles() << " boundary triangles, "
-            << slicer.NumberOfBoundaryVertices() << " vertices, " << slicer.NumberOfOpenEdges()
-            << " open edges" << std::endl;
+  const glm::dvec3 n(0.0, 0.0, 1.0);
+  double err[5], mean[5];
+  std::size_t seamTriangles = 0;
+  for (int depth = 0; depth <= 4; ++depth)
+  {
+    SliceTriangles t;
+    slicer.Slice(n, 0.37, depth, t);
+    std::size_t outside;
+    err[depth] = CentroidXiError(loc, t, 32.0, outside, &mean[depth]);
+    CF_CHECK(outside == 0);
+    for (std::size_t k = 0; k + 2 < t.X.size(); k += 3)
+    {
+      // Unwrapped: span < half the period. Wrapped into [0, 32) each vertex on its own, the
+      // triangles at the seam would span almost the whole period.
+      double jlo = t.Xi[k].y, jhi = jlo, wlo = 32.0, whi = 0.0;
+      for (int v = 0; v < 3; ++v)
+      {
+        const double j = t.Xi[k + v].y, w = j - 32.0 * std::floor(j / 32.0);
+        jlo = std::min(jlo, j);
+        jhi = std::max(jhi, j);
+        wlo = std::min(wlo, w);
+        whi = std::max(whi, w);
+      }
+      CF_CHECK_MSG(jhi - jlo < 16.0, "xi span across the seam: " << jhi - jlo);
+      seamTriangles += whi - wlo > 16.0;
+    }
+    std::cout << "O-grid z = 0.37, depth " << depth << ": " << t.NumberOfTriangles()
+              << " triangles (" << seamTriangles << " across the seam so far), centroid xi "
+              << "error max " << err[depth] << " mean " << mean[depth] << std::endl;
+  }
+  CF_CHECK(seamTriangles > 0);
+  // The mean error falls by more than 2.5 per level (second order inside the cells); the
+  // largest error, at triangles straddling the cells' kinks, falls more slowly.
+  for (int depth = 0; depth < 4; ++depth)
+    CF_CHECK_MSG(mean[depth + 1] < mean[depth] / 2.5,
+      "depth " << depth + 1 << ": " << mean[depth + 1] << " vs " << mean[depth]);
+  CF_CHECK(err[4] < err[0] / 5.0 && err[4] < err[2] / 3.0);
+  return EXIT_SUCCESS;
+}
+
+/// Cylinders with a singular axis (a collapsed face): the cylinder including its axis (one
+/// loop, areas = per cell) and the paper's cylinder (finite output).
+int CheckSingularAxis()
+{
+  SyntheticGridData data = Generate(SyntheticCase::Cylinder, 9, 33, 5, 360.0, true);
+  StructuredGrid g = Wrap(data, true);
+  BoundarySlicer slicer;
+  CF_CHECK(slicer.Build(g));
   CF_CHECK(slicer.NumberOfOpenEdges() == 0);
+  std::vector<std::vector<glm::dvec3>> loops;
+  CF_CHECK(slicer.Contours(glm::dvec3(0, 0, 1), 0.37, loops) == 0 && loops.size() == 1);
+  for (const glm::dvec3& n : { glm::dvec3(0, 0, 1), glm::dvec3(0.4, 0.3, 1.0) })
+  {
+    double lo, hi;
+    DepthRange(g, n, lo, hi);
+    for (int k = 0; k <= 8; ++k)
+    {
+      const double d = lo + (hi - lo) * k / 8.0;
+      SliceTriangles t;
+      slicer.Slice(n, d, 2, t);
+      CF_CHECK(Finite(t));
+      CF_CHECK_MSG(Relative(SliceArea(t), PerCellArea(g, n, d)) < 1e-10 ||
+          std::abs(SliceArea(t) - PerCellArea(g, n, d)) < 1e-12,
+        "cylinder with axis, plane " << k << ": " << SliceArea(t) << " vs "
+                                     << PerCellArea(g, n, d));
+    }
+  }
+  SyntheticParameters pp;
+  pp.Case = SyntheticCase::PaperCylinder;
+  SyntheticGridData paper = GenerateSyntheticGrid(pp);
+  StructuredGrid pg = Wrap(paper, true);
+  CF_CHECK(slicer.Build(pg));
+  std::vector<SliceTriangles> all;
+  slicer.SliceAll(glm::dvec3(0.2, 0.1, 1.0), { -0.5, 0.0, 0.3, 0.5, 0.77, 1.0, 1.5 }, 2, all);
+  for (const auto& t : all)
+    CF_CHECK(Finite(t));
+  std::cout << "cylinders with a singular axis: one loop, areas = per cell" << std::endl;
+  return EXIT_SUCCESS;
+}
+
+/// A slicer whose Build failed (a flat copy of @p g): nothing, no crash.
+int CheckNotBuilt(const StructuredGrid& g)
+{
+  BoundarySlicer empty;
+  StructuredGrid flat = g;
+  flat.Dims[2] = 1;
+  CF_CHECK(!empty.Build(flat) && !empty.IsBuilt());
+  SliceTriangles t;
+  empty.Slice(glm::dvec3(1, 0, 0), 1.0, 2, t);
+  CF_CHECK(t.NumberOfTriangles() == 0);
+  return EXIT_SUCCESS;
+}
+
+/// A folded grid with a collapsed face, then with a folded boundary too: finite output.
+int CheckFolded()
+{
+  SyntheticGridData data = Generate(SyntheticCase::Folded, 9, 9, 9);
+  for (int j = 0; j < 9; ++j)
+    for (int i = 0; i < 3; ++i)
+      for (int a = 0; a < 3; ++a)
+        data.Points[3 * ((1 * 9 + j) * 9 + i) + a] = data.Points[3 * ((0 * 9 + j) * 9 + i) + a];
+  StructuredGrid g = Wrap(data);
+  BoundarySlicer slicer;
+  std::vector<double> d;
+  for (int k = 0; k <= 16; ++k)
+    d.push_back(0.5 * k);
+  // Then fold the boundary too: push two boundary nodes through their neighbours, so that
+  // contour loops intersect themselves.
+  for (int fold = 0; fold < 2; ++fold)
+  {
+    if (fold)
+    {
+      data.Points[3 * ((4 * 9 + 0) * 9 + 4)] += 1.5;     // node (4, 0, 4) on face j = 0
+      data.Points[3 * ((0 * 9 + 4) * 9 + 6) + 1] -= 2.5; // node (6, 4, 0) on face k = 0
+    }
+    CF_CHECK(slicer.Build(g));
+    long long failed = 0;
+    std::size_t count = 0;
+    for (const glm::dvec3& n : { glm::normalize(glm::dvec3(1, 0.2, 0.1)), glm::dvec3(1, 0, 0),
+           glm::dvec3(0, 1, 0), glm::dvec3(0.1, 0.3, 1.0) })
+    {
+      std::vector<SliceTriangles> all;
+      const BoundarySliceStatistics stats = slicer.SliceAll(n, d, 3, all);
+      failed += stats.FailedFills + stats.DroppedLoops;
+      for (const auto& t : all)
+      {
+        CF_CHECK(Finite(t));
+        count += t.NumberOfTriangles();
+      }
+    }
+    CF_CHECK(count > 0);
+    std::cout << (fold ? "folded boundary" : "folded interior, collapsed face") << ": " << count
+              << " triangles, finite; " << failed
+              << " fills not covering their loops exactly or dropped loops" << std::endl;
+  }
+  return CheckNotBuilt(g);
+}
+
+/// Blunt fin planes: the expected loops, the per-cell area, no centroid outside the grid, and
+/// the xi error at the centroids falling with the depth.
+int CheckBluntFinPlanes(
+  const StructuredGrid& g, const BoundarySlicer& slicer, const StructuredCellLocator& loc)
+{
   struct Plane
   {
     glm::dvec3 N;
@@ -445,7 +458,7 @@ int TestBoundarySlice(int, char*[])
       slicer.Slice(pl.N, pl.D, depth, t);
       CF_CHECK(Finite(t));
       std::size_t outside;
-      // The located reference costs ~60 us per point on this clustered grid: 1000 samples.
+      // Locating every centroid on this clustered grid is slow: 1000 evenly strided samples.
       maxErr[depth] = CentroidXiError(loc, t, 0.0, outside, &meanErr[depth], 1000);
       std::cout << "blunt fin plane (" << pl.N.x << ", " << pl.N.y << ", " << pl.N.z
                 << ").x = " << pl.D << ": " << loops.size() << " loop(s), depth " << depth << ": "
@@ -455,13 +468,19 @@ int TestBoundarySlice(int, char*[])
       CF_CHECK(outside == 0);
       CF_CHECK_MSG(Relative(SliceArea(t), perCell) < 1e-9, SliceArea(t) << " vs " << perCell);
     }
-    // Refinement pays on the clustered grid too: the mean error falls by > 2.4 per level from
-    // depth 1 on (observed 2.7 - 3.6), the largest by > 4 from depth 1 to 3 (observed 5 - 8.5).
+    // Refinement pays on the clustered grid too: the mean error falls by more than 2.4 per
+    // level from depth 1 on, the largest by more than 4 from depth 1 to 3.
     for (int depth = 1; depth < 3; ++depth)
       CF_CHECK(meanErr[depth + 1] < meanErr[depth] / 2.4);
     CF_CHECK(maxErr[3] < maxErr[1] / 4.0);
   }
-  // 256 view-aligned planes at depth 2, timed.
+  return EXIT_SUCCESS;
+}
+
+/// 256 view-aligned blunt fin planes at depth 2 (timed): no dropped loop or failed fill, areas
+/// equal to the per-cell slices, and equal to single Slice calls.
+int CheckBluntFinSliceAll(const StructuredGrid& g, const BoundarySlicer& slicer)
+{
   const glm::dvec3 view = glm::normalize(glm::dvec3(1.0, 1.0, 1.0));
   double lo, hi;
   DepthRange(g, view, lo, hi);
@@ -470,7 +489,7 @@ int TestBoundarySlice(int, char*[])
     d.push_back(lo + (hi - lo) * (k + 0.5) / 256.0);
   std::vector<SliceTriangles> all;
   const auto t0 = std::chrono::steady_clock::now();
-  slicer.SliceAll(view, d, 2, all);
+  const BoundarySliceStatistics stats = slicer.SliceAll(view, d, 2, all);
   const double seconds =
     std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   std::size_t count = 0;
@@ -480,28 +499,31 @@ int TestBoundarySlice(int, char*[])
     count += t.NumberOfTriangles();
   }
   std::cout << "blunt fin SliceAll: 256 planes, depth 2: " << count << " triangles in " << seconds
-            << " s, " << slicer.DroppedLoops() << " dropped loops, " << slicer.FailedFills()
+            << " s, " << stats.DroppedLoops << " dropped loops, " << stats.FailedFills
             << " failed fills" << std::endl;
-  CF_CHECK(slicer.DroppedLoops() == 0 && slicer.FailedFills() == 0);
+  CF_CHECK(stats.DroppedLoops == 0 && stats.FailedFills == 0);
+  const int one[3] = { 1, 1, 1 };
+  std::vector<SliceTriangles> perCell;
+  SliceHexahedra(GridHexahedra(g, one), view, d, perCell);
+  double worst = 0.0;
+  for (std::size_t k = 0; k < d.size(); ++k)
+    worst = std::max(worst, Relative(SliceArea(all[k]), SliceArea(perCell[k])));
+  std::cout << "blunt fin: worst relative area difference to the per-cell slices over the 256 "
+            << "planes: " << worst << std::endl;
+  CF_CHECK(worst < 1e-9);
+  for (int k : { 40, 128, 200 })
   {
-    const int one[3] = { 1, 1, 1 };
-    std::vector<SliceTriangles> perCell;
-    SliceHexahedra(GridHexahedra(g, one), view, d, perCell);
-    double worst = 0.0;
-    for (std::size_t k = 0; k < d.size(); ++k)
-      worst = std::max(worst, Relative(SliceArea(all[k]), SliceArea(perCell[k])));
-    std::cout << "blunt fin: worst relative area difference to the per-cell slices over the 256 "
-              << "planes: " << worst << std::endl;
-    CF_CHECK(worst < 1e-9);
-    for (int k : { 40, 128, 200 })
-    {
-      SliceTriangles single;
-      slicer.Slice(view, d[k], 2, single);
-      CF_CHECK(Same(single, all[k]));
-    }
+    SliceTriangles single;
+    slicer.Slice(view, d[k], 2, single);
+    CF_CHECK(Same(single, all[k]));
   }
-  // Planes through the block's extreme faces: x = max (the outflow face i = 39, planar),
-  // y = 0 and z = 0 (the symmetry plane and the plate: touched from outside, nothing).
+  return EXIT_SUCCESS;
+}
+
+/// Planes through the blunt fin's extreme faces: x = max (the outflow face i = 39, planar),
+/// y = 0 and z = 0 (the symmetry plane and the plate: touched from outside, nothing).
+int CheckBluntFinExtremePlanes(const StructuredGrid& g, const BoundarySlicer& slicer)
+{
   for (int a = 0; a < 3; ++a)
   {
     glm::dvec3 n(0.0);
@@ -519,6 +541,58 @@ int TestBoundarySlice(int, char*[])
       CF_CHECK(std::abs(SliceArea(t) - perCell) <= 1e-9 * std::max(perCell, 1.0));
     }
   }
+  return EXIT_SUCCESS;
+}
+
+/// The blunt fin of the shared data in @p dir: a closed boundary, then the checks above.
+int CheckBluntFin(const std::string& dir)
+{
+  auto sg = cfdata::ReadPlot3D(dir + "/bluntfin/bluntfinxyz.bin", dir + "/bluntfin/bluntfinq.bin");
+  CF_CHECK(sg != nullptr);
+  std::vector<double> pts(3 * sg->GetNumberOfPoints());
+  for (vtkIdType p = 0; p < sg->GetNumberOfPoints(); ++p)
+    sg->GetPoint(p, &pts[3 * p]);
+  StructuredGrid g;
+  sg->GetDimensions(g.Dims);
+  g.Points = pts.data();
+  BoundarySlicer slicer;
+  CF_CHECK(slicer.Build(g));
+  StructuredCellLocator loc;
+  CF_CHECK(loc.Build(g));
+  std::cout << "blunt fin: " << slicer.NumberOfBoundaryTriangles() << " boundary triangles, "
+            << slicer.NumberOfBoundaryVertices() << " vertices, " << slicer.NumberOfOpenEdges()
+            << " open edges" << std::endl;
+  CF_CHECK(slicer.NumberOfOpenEdges() == 0);
+  if (CheckBluntFinPlanes(g, slicer, loc) != EXIT_SUCCESS ||
+    CheckBluntFinSliceAll(g, slicer) != EXIT_SUCCESS ||
+    CheckBluntFinExtremePlanes(g, slicer) != EXIT_SUCCESS)
+    return EXIT_FAILURE;
+  return EXIT_SUCCESS;
+}
+}
+
+int TestBoundarySlice(int, char*[])
+{
+  const int skipped = 125; // VTK_SKIP_RETURN_CODE: the real data is missing
+  const auto begin = std::chrono::steady_clock::now();
+  auto elapsed = [&]()
+  { return std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count(); };
+
+  for (SyntheticCase c : { SyntheticCase::Affine, SyntheticCase::Sheared })
+    if (CheckAffine(c) != EXIT_SUCCESS)
+      return EXIT_FAILURE;
+  if (CheckAnnuli() != EXIT_SUCCESS || CheckRefinementAndSeam() != EXIT_SUCCESS ||
+    CheckSingularAxis() != EXIT_SUCCESS || CheckFolded() != EXIT_SUCCESS)
+    return EXIT_FAILURE;
+
+  const std::string dir = cfdata::DataDirectory();
+  if (dir.empty())
+  {
+    std::cout << "shared/data not found: blunt-fin checks skipped" << std::endl;
+    return skipped;
+  }
+  if (CheckBluntFin(dir) != EXIT_SUCCESS)
+    return EXIT_FAILURE;
   std::cout << "test time " << elapsed() << " s" << std::endl;
   return EXIT_SUCCESS;
 }

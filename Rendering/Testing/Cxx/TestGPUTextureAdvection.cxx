@@ -3,6 +3,7 @@
 // (max abs difference <= 1e-4 on unit-range textures with exact interpolation), the hardware
 // filter's difference, uint8 stagnation on the GPU, incremental advancing with textures kept
 // on the GPU, release and re-use, and the logged fall-back to the CPU without a display.
+// Without shared/data the synthetic checks still run and the test reports skipped (125).
 #include "CurviFlowData.h"
 #include "CurviFlowTestMacros.h"
 #include "TextureAdvectionKernel.h"
@@ -18,6 +19,7 @@
 #include "vtkNew.h"
 #include "vtkPointData.h"
 #include "vtkRenderWindow.h"
+#include "vtkSmartPointer.h"
 #include "vtkStringArray.h"
 #include "vtkTestErrorObserver.h"
 
@@ -119,48 +121,50 @@ double CFL(vtkImageData* img)
       m = std::max(m, std::abs(v->GetComponent(t, c)) * d[c]);
   return 1.0 / m;
 }
+
+/// Upload / download round trip, zero velocity is the identity, a one-texel shift is exact.
+int TestRoundTripAndShift()
+{
+  curviflow::AdvectionField f;
+  f.Dims[0] = 8;
+  f.Dims[1] = 5;
+  f.Dims[2] = 3;
+  std::vector<float> vel(3 * f.NumberOfTexels(), 0.0f), v0(f.NumberOfTexels()), got(v0.size());
+  f.Velocity = vel.data();
+  for (std::size_t t = 0; t < v0.size(); ++t)
+    v0[t] = curviflow::HashUniform(t, 1);
+  vtkNew<vtkGPUTextureAdvector> adv;
+  CF_CHECK(adv->Initialize());
+  CF_CHECK(adv->SetField(f) && adv->SetValues(v0.data()) && adv->Download(got.data()));
+  CF_CHECK(got == v0);
+  curviflow::AdvectionStepOptions o;
+  CF_CHECK(adv->Advance(3, o) && adv->Download(got.data()));
+  std::cout << "zero velocity, 3 steps: max |diff| " << MaxDiff(got, v0) << std::endl;
+  CF_CHECK(MaxDiff(got, v0) == 0.0);
+  // One texel per unit time along +i (inflow at i = 0) and along -i (inflow at i = 7).
+  o.InflowValue = -1.0f;
+  for (const int dir : { +1, -1 })
+  {
+    for (std::size_t t = 0; t < v0.size(); ++t)
+      vel[3 * t] = dir / 8.0f;
+    CF_CHECK(adv->SetField(f) && adv->SetValues(v0.data(), -1.0f) && adv->Advance(1, o));
+    CF_CHECK(adv->Download(got.data()));
+    const int inflowI = dir > 0 ? 0 : 7;
+    for (int k = 0; k < 3; ++k)
+      for (int j = 0; j < 5; ++j)
+        for (int i = 0; i < 8; ++i)
+        {
+          const std::size_t t = (std::size_t(k) * 5 + j) * 8 + i;
+          CF_CHECK_MSG(std::abs(got[t] - (i == inflowI ? -1.0f : v0[t - dir])) < 1e-5f,
+            "direction " << dir << " at " << i << " " << j << " " << k << ": " << got[t]);
+        }
+  }
+  return EXIT_SUCCESS;
 }
 
-int TestGPUTextureAdvection(int, char*[])
+/// C-Space image of the synthetic potential-flow cylinder (17 x 49 x 6, sampling factor 2).
+vtkSmartPointer<vtkImageData> SyntheticCylinder()
 {
-  // Upload / download round trip, zero velocity is the identity, a one-texel shift is exact.
-  {
-    curviflow::AdvectionField f;
-    f.Dims[0] = 8;
-    f.Dims[1] = 5;
-    f.Dims[2] = 3;
-    std::vector<float> vel(3 * f.NumberOfTexels(), 0.0f), v0(f.NumberOfTexels()), got(v0.size());
-    f.Velocity = vel.data();
-    for (std::size_t t = 0; t < v0.size(); ++t)
-      v0[t] = curviflow::HashUniform(t, 1);
-    vtkNew<vtkGPUTextureAdvector> adv;
-    CF_CHECK(adv->Initialize());
-    CF_CHECK(adv->SetField(f) && adv->SetValues(v0.data()) && adv->Download(got.data()));
-    CF_CHECK(got == v0);
-    curviflow::AdvectionStepOptions o;
-    CF_CHECK(adv->Advance(3, o) && adv->Download(got.data()));
-    std::cout << "zero velocity, 3 steps: max |diff| " << MaxDiff(got, v0) << std::endl;
-    CF_CHECK(MaxDiff(got, v0) == 0.0);
-    // One texel per unit time along +i (inflow at i = 0) and along -i (inflow at i = 7).
-    o.InflowValue = -1.0f;
-    for (const int dir : { +1, -1 })
-    {
-      for (std::size_t t = 0; t < v0.size(); ++t)
-        vel[3 * t] = dir / 8.0f;
-      CF_CHECK(adv->SetField(f) && adv->SetValues(v0.data(), -1.0f) && adv->Advance(1, o));
-      CF_CHECK(adv->Download(got.data()));
-      const int inflowI = dir > 0 ? 0 : 7;
-      for (int k = 0; k < 3; ++k)
-        for (int j = 0; j < 5; ++j)
-          for (int i = 0; i < 8; ++i)
-          {
-            const std::size_t t = (std::size_t(k) * 5 + j) * 8 + i;
-            CF_CHECK_MSG(std::abs(got[t] - (i == inflowI ? -1.0f : v0[t - dir])) < 1e-5f,
-              "direction " << dir << " at " << i << " " << j << " " << k << ": " << got[t]);
-          }
-    }
-  }
-
   vtkNew<vtkCurvilinearFlowSource> src;
   src->SetCaseToPotentialCylinder();
   src->SetDimensions(17, 49, 6);
@@ -168,12 +172,18 @@ int TestGPUTextureAdvection(int, char*[])
   cs->SetInputConnection(src->GetOutputPort());
   cs->SetSamplingFactor(2.0);
   cs->Update();
-  vtkImageData* cyl = vtkImageData::SafeDownCast(cs->GetOutputDataObject(0));
-  if (Compare("synthetic cylinder", cyl, 2.0 * CFL(cyl), 12) != EXIT_SUCCESS)
-    return EXIT_FAILURE;
+  auto img = vtkSmartPointer<vtkImageData>::New();
+  img->ShallowCopy(cs->GetOutputDataObject(0));
+  return img;
+}
 
+/// GPU vs CPU on the blunt fin and the LOX post; @p found is false (and nothing is compared)
+/// when shared/data is missing.
+int TestRealData(bool& found)
+{
   const std::string dir = cfdata::DataDirectory();
-  if (!dir.empty())
+  found = !dir.empty();
+  if (found)
   {
     auto bf = RealCSpace(dir + "/bluntfin/bluntfinxyz.bin", dir + "/bluntfin/bluntfinq.bin");
     if (Compare("blunt fin", bf, 1.5 * CFL(bf), 10) != EXIT_SUCCESS)
@@ -186,107 +196,142 @@ int TestGPUTextureAdvection(int, char*[])
   {
     std::cout << "shared/data not found: real-data comparisons skipped" << std::endl;
   }
+  return EXIT_SUCCESS;
+}
 
-  // Fading, injection and noise blending match too.
+/// Fading, injection and noise blending match too.
+int TestFadingInjectionBlending(vtkImageData* cyl)
+{
+  vtkNew<vtkOpenGLTextureAdvection> gpu, cpu;
+  for (vtkOpenGLTextureAdvection* a : { gpu.GetPointer(), cpu.GetPointer() })
   {
-    vtkNew<vtkOpenGLTextureAdvection> gpu, cpu;
-    for (vtkOpenGLTextureAdvection* a : { gpu.GetPointer(), cpu.GetPointer() })
-    {
-      a->SetInputData(cyl);
-      a->SetNumberOfSteps(15);
-      a->SetTimeStep(CFL(cyl));
-      a->SetInitialTexture(vtkTextureAdvection::DYE_SPHERE);
-      a->SetDyeCenter(4.0, 10.0, 2.0);
-      a->SetDyeRadius(1.5);
-      a->ContinuousInjectionOn();
-      a->SetAttenuation(0.05);
-      a->SetNoiseBlend(0.1);
-      a->SetInflowValue(0.25);
-    }
-    cpu->SetBackend(vtkOpenGLTextureAdvection::CPU);
-    const double d = MaxDiff(Values(cpu), Values(gpu));
-    std::cout << "fading + injection + blending: GPU vs CPU max |diff| " << d << std::endl;
-    CF_CHECK(std::string(gpu->GetLastBackend()) == "GPU" && d <= 1e-4);
-  }
-
-  // Stagnation on the GPU: 200 steps of 1e-3 texel do not move a uint8 texture.
-  {
-    vtkNew<vtkOpenGLTextureAdvection> a;
     a->SetInputData(cyl);
-    a->SetInitialTexture(vtkTextureAdvection::WHITE_NOISE);
-    a->SetNumberOfSteps(0);
-    a->SetTexturePrecision(vtkTextureAdvection::UINT8);
-    a->SetBackend(vtkOpenGLTextureAdvection::CPU);
-    const std::vector<float> start = Values(a);
-    a->SetBackend(vtkOpenGLTextureAdvection::GPU);
-    a->SetNumberOfSteps(200);
-    a->SetTimeStep(1e-3 * CFL(cyl));
-    const std::vector<float> u8 = Values(a);
-    a->SetTexturePrecision(vtkTextureAdvection::FLOAT32);
-    const std::vector<float> f32 = Values(a);
-    std::cout << "GPU, 200 steps of 1e-3 CFL: uint8 max change " << MaxDiff(u8, start)
-              << ", float32 " << MaxDiff(f32, start) << std::endl;
-    CF_CHECK(MaxDiff(u8, start) <= 1.0 / 255.0 + 1e-6 && MaxDiff(f32, start) > 1e-3);
+    a->SetNumberOfSteps(15);
+    a->SetTimeStep(CFL(cyl));
+    a->SetInitialTexture(vtkTextureAdvection::DYE_SPHERE);
+    a->SetDyeCenter(4.0, 10.0, 2.0);
+    a->SetDyeRadius(1.5);
+    a->ContinuousInjectionOn();
+    a->SetAttenuation(0.05);
+    a->SetNoiseBlend(0.1);
+    a->SetInflowValue(0.25);
   }
+  cpu->SetBackend(vtkOpenGLTextureAdvection::CPU);
+  const double d = MaxDiff(Values(cpu), Values(gpu));
+  std::cout << "fading + injection + blending: GPU vs CPU max |diff| " << d << std::endl;
+  CF_CHECK(std::string(gpu->GetLastBackend()) == "GPU" && d <= 1e-4);
+  return EXIT_SUCCESS;
+}
 
-  // The advector keeps its textures on the GPU: 2 x 5 steps == 10 steps; release and re-use.
+/// Stagnation on the GPU: 200 steps of 1e-3 texel do not move a uint8 texture.
+int TestUInt8Stagnation(vtkImageData* cyl)
+{
+  vtkNew<vtkOpenGLTextureAdvection> a;
+  a->SetInputData(cyl);
+  a->SetInitialTexture(vtkTextureAdvection::WHITE_NOISE);
+  a->SetNumberOfSteps(0);
+  a->SetTexturePrecision(vtkTextureAdvection::UINT8);
+  a->SetBackend(vtkOpenGLTextureAdvection::CPU);
+  const std::vector<float> start = Values(a);
+  a->SetBackend(vtkOpenGLTextureAdvection::GPU);
+  a->SetNumberOfSteps(200);
+  a->SetTimeStep(1e-3 * CFL(cyl));
+  const std::vector<float> u8 = Values(a);
+  a->SetTexturePrecision(vtkTextureAdvection::FLOAT32);
+  const std::vector<float> f32 = Values(a);
+  std::cout << "GPU, 200 steps of 1e-3 CFL: uint8 max change " << MaxDiff(u8, start) << ", float32 "
+            << MaxDiff(f32, start) << std::endl;
+  CF_CHECK(MaxDiff(u8, start) <= 1.0 / 255.0 + 1e-6 && MaxDiff(f32, start) > 1e-3);
+  return EXIT_SUCCESS;
+}
+
+/// The advector keeps its textures on the GPU: 2 x 5 steps == 10 steps; release and re-use.
+int TestIncrementalAndRelease(vtkImageData* cyl)
+{
+  curviflow::AdvectionField f;
+  cyl->GetDimensions(f.Dims);
+  f.Periodic[1] = true;
+  vtkFloatArray* vel = vtkFloatArray::SafeDownCast(cyl->GetPointData()->GetArray("CSpaceVelocity"));
+  f.Velocity = vel->GetPointer(0);
+  std::vector<float> v0(f.NumberOfTexels());
+  for (std::size_t t = 0; t < v0.size(); ++t)
+    v0[t] = curviflow::HashUniform(t, 9);
+  curviflow::AdvectionStepOptions o;
+  o.TimeStep = CFL(cyl);
+  vtkNew<vtkGPUTextureAdvector> adv;
+  CF_CHECK(adv->Initialize());
+  CF_CHECK(adv->SetField(f) && adv->SetValues(v0.data()));
+  CF_CHECK(adv->Advance(5, o) && adv->Advance(5, o));
+  CF_CHECK(adv->GetCurrentTexture() != nullptr);
+  std::vector<float> twice(v0.size()), once(v0.size());
+  CF_CHECK(adv->Download(twice.data()));
+  adv->ReleaseGraphicsResources(adv->GetRenderWindow());
+  CF_CHECK(adv->GetCurrentTexture() == nullptr);
+  CF_CHECK(adv->SetField(f) && adv->SetValues(v0.data()) && adv->Advance(10, o));
+  CF_CHECK(adv->Download(once.data()));
+  CF_CHECK(twice == once);
+  // Advance before SetField fails cleanly.
+  vtkNew<vtkGPUTextureAdvector> empty;
+  CF_CHECK(!empty->Advance(1, o) && std::string(empty->GetLastError()).size() > 0);
+  return EXIT_SUCCESS;
+}
+
+/// No display: a warning, the CPU backend, and the CPU result.
+int TestNoDisplayFallback(vtkImageData* cyl)
+{
+  const char* display = std::getenv("DISPLAY");
+  const std::string saved = display ? display : "";
+  setenv("DISPLAY", ":987654", 1);
+  vtkNew<vtkOpenGLTextureAdvection> a, cpu;
+  for (vtkOpenGLTextureAdvection* x : { a.GetPointer(), cpu.GetPointer() })
   {
-    curviflow::AdvectionField f;
-    cyl->GetDimensions(f.Dims);
-    f.Periodic[1] = true;
-    vtkFloatArray* vel =
-      vtkFloatArray::SafeDownCast(cyl->GetPointData()->GetArray("CSpaceVelocity"));
-    f.Velocity = vel->GetPointer(0);
-    std::vector<float> v0(f.NumberOfTexels());
-    for (std::size_t t = 0; t < v0.size(); ++t)
-      v0[t] = curviflow::HashUniform(t, 9);
-    curviflow::AdvectionStepOptions o;
-    o.TimeStep = CFL(cyl);
-    vtkNew<vtkGPUTextureAdvector> adv;
-    CF_CHECK(adv->Initialize());
-    CF_CHECK(adv->SetField(f) && adv->SetValues(v0.data()));
-    CF_CHECK(adv->Advance(5, o) && adv->Advance(5, o));
-    CF_CHECK(adv->GetCurrentTexture() != nullptr);
-    std::vector<float> twice(v0.size()), once(v0.size());
-    CF_CHECK(adv->Download(twice.data()));
-    adv->ReleaseGraphicsResources(adv->GetRenderWindow());
-    CF_CHECK(adv->GetCurrentTexture() == nullptr);
-    CF_CHECK(adv->SetField(f) && adv->SetValues(v0.data()) && adv->Advance(10, o));
-    CF_CHECK(adv->Download(once.data()));
-    CF_CHECK(twice == once);
-    // Advance before SetField fails cleanly.
-    vtkNew<vtkGPUTextureAdvector> empty;
-    CF_CHECK(!empty->Advance(1, o) && std::string(empty->GetLastError()).size() > 0);
+    x->SetInputData(cyl);
+    x->SetNumberOfSteps(3);
+    x->SetTimeStep(CFL(cyl));
   }
+  cpu->SetBackend(vtkOpenGLTextureAdvection::CPU);
+  vtkNew<vtkTest::ErrorObserver> warnings;
+  a->AddObserver(vtkCommand::WarningEvent, warnings);
+  const std::vector<float> v = Values(a);
+  if (!saved.empty())
+    setenv("DISPLAY", saved.c_str(), 1);
+  else
+    unsetenv("DISPLAY");
+  std::cout << "without a display: backend " << a->GetLastBackend() << std::endl;
+  CF_CHECK(std::string(a->GetLastBackend()) == "CPU");
+  CF_CHECK(warnings->GetWarning() &&
+    warnings->GetWarningMessage().find("using the CPU backend") != std::string::npos);
+  CF_CHECK(v == Values(cpu));
+  vtkStringArray* used = vtkStringArray::SafeDownCast(
+    a->GetOutput()->GetFieldData()->GetAbstractArray("AdvectionBackend"));
+  CF_CHECK(used && used->GetValue(0) == "CPU");
+  return EXIT_SUCCESS;
+}
+}
 
-  // No display: a warning, the CPU backend, and the CPU result.
+int TestGPUTextureAdvection(int, char*[])
+{
+  const int skipped = 125; // VTK_SKIP_RETURN_CODE: the real data is missing
+  if (TestRoundTripAndShift() != EXIT_SUCCESS)
+    return EXIT_FAILURE;
+
+  vtkSmartPointer<vtkImageData> cyl = SyntheticCylinder();
+  if (Compare("synthetic cylinder", cyl, 2.0 * CFL(cyl), 12) != EXIT_SUCCESS)
+    return EXIT_FAILURE;
+
+  bool haveData = false;
+  if (TestRealData(haveData) != EXIT_SUCCESS)
+    return EXIT_FAILURE;
+
+  if (TestFadingInjectionBlending(cyl) != EXIT_SUCCESS ||
+    TestUInt8Stagnation(cyl) != EXIT_SUCCESS || TestIncrementalAndRelease(cyl) != EXIT_SUCCESS ||
+    TestNoDisplayFallback(cyl) != EXIT_SUCCESS)
+    return EXIT_FAILURE;
+
+  if (!haveData)
   {
-    const char* display = std::getenv("DISPLAY");
-    const std::string saved = display ? display : "";
-    setenv("DISPLAY", ":987654", 1);
-    vtkNew<vtkOpenGLTextureAdvection> a, cpu;
-    for (vtkOpenGLTextureAdvection* x : { a.GetPointer(), cpu.GetPointer() })
-    {
-      x->SetInputData(cyl);
-      x->SetNumberOfSteps(3);
-      x->SetTimeStep(CFL(cyl));
-    }
-    cpu->SetBackend(vtkOpenGLTextureAdvection::CPU);
-    vtkNew<vtkTest::ErrorObserver> warnings;
-    a->AddObserver(vtkCommand::WarningEvent, warnings);
-    const std::vector<float> v = Values(a);
-    if (!saved.empty())
-      setenv("DISPLAY", saved.c_str(), 1);
-    else
-      unsetenv("DISPLAY");
-    std::cout << "without a display: backend " << a->GetLastBackend() << std::endl;
-    CF_CHECK(std::string(a->GetLastBackend()) == "CPU");
-    CF_CHECK(warnings->GetWarning() &&
-      warnings->GetWarningMessage().find("using the CPU backend") != std::string::npos);
-    CF_CHECK(v == Values(cpu));
-    vtkStringArray* used = vtkStringArray::SafeDownCast(
-      a->GetOutput()->GetFieldData()->GetAbstractArray("AdvectionBackend"));
-    CF_CHECK(used && used->GetValue(0) == "CPU");
+    std::cout << "synthetic checks passed; real data missing: reporting skipped" << std::endl;
+    return skipped;
   }
   return EXIT_SUCCESS;
 }

@@ -71,6 +71,145 @@ struct Scene
     return ok;
   }
 };
+
+/// No texture and no scalar on the grid.
+int TestNoTextureNoScalar(vtkCurvilinearFlowSource* src)
+{
+  Scene s;
+  vtkNew<vtkStructuredGrid> g;
+  g->DeepCopy(src->GetOutput());
+  g->GetPointData()->Initialize();
+  s.Mapper->SetInputData(g);
+  CF_CHECK(s.Fails("Nothing to render"));
+  return EXIT_SUCCESS;
+}
+
+/// A texture that does not cover the grid's index space (flat where the grid is not).
+int TestTextureNotCoveringGrid(vtkCurvilinearFlowSource* src)
+{
+  Scene s;
+  s.Mapper->SetInputData(src->GetOutput());
+  vtkNew<vtkImageData> tex;
+  tex->SetDimensions(8, 17, 1);
+  vtkNew<vtkFloatArray> v;
+  v->SetNumberOfTuples(8 * 17);
+  v->FillValue(0.5f);
+  tex->GetPointData()->SetScalars(v);
+  s.Mapper->SetTextureData(tex);
+  CF_CHECK(s.Fails("do not cover the grid"));
+  return EXIT_SUCCESS;
+}
+
+/// An empty grid.
+int TestEmptyGrid(vtkCurvilinearFlowSource*)
+{
+  Scene s;
+  vtkNew<vtkStructuredGrid> empty;
+  s.Mapper->SetInputData(empty);
+  CF_CHECK(s.Fails("empty"));
+  return EXIT_SUCCESS;
+}
+
+/// A non-structured input.
+int TestNonStructuredInput(vtkCurvilinearFlowSource*)
+{
+  Scene s;
+  vtkNew<vtkImageData> image;
+  image->SetDimensions(4, 4, 4);
+  s.Mapper->SetInputData(static_cast<vtkDataSet*>(image.GetPointer()));
+  CF_CHECK(s.Fails("vtkStructuredGrid"));
+  return EXIT_SUCCESS;
+}
+
+/// A multiblock grid with a single image as its texture, and with a block that is not a
+/// structured grid.
+int TestMultiBlockMismatch(vtkCurvilinearFlowSource* src)
+{
+  Scene s;
+  vtkNew<vtkMultiBlockDataSet> mb;
+  mb->SetNumberOfBlocks(2);
+  mb->SetBlock(0, src->GetOutput());
+  mb->SetBlock(1, src->GetOutput());
+  s.Mapper->SetInputDataObject(mb);
+  vtkNew<vtkImageData> tex;
+  tex->SetDimensions(8, 17, 4);
+  vtkNew<vtkFloatArray> v;
+  v->SetNumberOfTuples(8 * 17 * 4);
+  v->FillValue(0.5f);
+  tex->GetPointData()->SetScalars(v);
+  s.Mapper->SetTextureData(tex);
+  CF_CHECK(s.Fails("needs a multiblock texture"));
+  vtkNew<vtkImageData> image;
+  image->SetDimensions(4, 4, 4);
+  mb->SetBlock(1, image);
+  s.Mapper->RemoveAllInputConnections(1);
+  CF_CHECK(s.Fails("vtkStructuredGrid or a multiblock of them"));
+  return EXIT_SUCCESS;
+}
+
+/// A non-finite grid point.
+int TestNonFinitePoint(vtkCurvilinearFlowSource* src)
+{
+  Scene s;
+  vtkNew<vtkStructuredGrid> g;
+  g->DeepCopy(src->GetOutput());
+  g->GetPoints()->SetPoint(5, std::nan(""), 0.0, 0.0);
+  s.Mapper->SetInputData(g);
+  CF_CHECK(s.Fails("is not finite"));
+  return EXIT_SUCCESS;
+}
+
+/// Boundary subdivision of a flat (2D) grid.
+int TestFlatBoundarySubdivision(vtkCurvilinearFlowSource*)
+{
+  Scene s;
+  vtkNew<vtkCurvilinearFlowSource> flat;
+  flat->SetCaseToCylinder();
+  flat->SetDimensions(8, 17, 1);
+  flat->Update();
+  vtkNew<vtkStructuredGrid> g;
+  g->DeepCopy(flat->GetOutput());
+  vtkNew<vtkFloatArray> one;
+  one->SetNumberOfTuples(g->GetNumberOfPoints());
+  one->FillValue(1.0f);
+  g->GetPointData()->SetScalars(one);
+  s.Mapper->SetInputData(g);
+  s.Mapper->SetModeToBoundarySubdivision();
+  CF_CHECK(s.Fails("needs 3D grid blocks"));
+  return EXIT_SUCCESS;
+}
+
+/// And a valid one renders: the grid's own scalar (no texture), per cell then clustered.
+int TestValidInputRenders(vtkCurvilinearFlowSource* src)
+{
+  Scene s;
+  vtkNew<vtkStructuredGrid> g;
+  g->DeepCopy(src->GetOutput());
+  vtkNew<vtkFloatArray> r;
+  r->SetName("radius");
+  r->SetNumberOfTuples(g->GetNumberOfPoints());
+  for (vtkIdType p = 0; p < g->GetNumberOfPoints(); ++p)
+  {
+    double x[3];
+    g->GetPoint(p, x);
+    r->SetValue(p, float(std::sqrt(x[0] * x[0] + x[1] * x[1]) / 2.0));
+  }
+  g->GetPointData()->SetScalars(r);
+  s.Mapper->SetInputData(g);
+  s.Renderer->ResetCamera();
+  s.Window->Render();
+  const vtkIdType perCell = s.Mapper->GetLastTriangleCount();
+  s.Mapper->SetMode(vtkCurvilinearSliceMapper::CLUSTERED);
+  s.Mapper->SetClusterSize(7, 4, 3);
+  s.Window->Render();
+  const vtkIdType clustered = s.Mapper->GetLastTriangleCount();
+  std::cout << "triangles: per cell " << perCell << ", clustered 7x4x3 " << clustered << std::endl;
+  CF_CHECK(!s.Errors->GetError() && perCell > 4 * clustered && clustered > 0);
+  s.Mapper->ReleaseGraphicsResources(s.Window);
+  s.Window->Render(); // resources are re-created
+  CF_CHECK(s.Mapper->GetLastTriangleCount() == clustered);
+  return EXIT_SUCCESS;
+}
 }
 
 int TestSliceMapperBadInput(int, char*[])
@@ -80,120 +219,10 @@ int TestSliceMapperBadInput(int, char*[])
   src->SetDimensions(8, 17, 4);
   src->Update();
 
-  // No texture and no scalar on the grid.
-  {
-    Scene s;
-    vtkNew<vtkStructuredGrid> g;
-    g->DeepCopy(src->GetOutput());
-    g->GetPointData()->Initialize();
-    s.Mapper->SetInputData(g);
-    CF_CHECK(s.Fails("Nothing to render"));
-  }
-  // A texture that does not cover the grid's index space (flat where the grid is not).
-  {
-    Scene s;
-    s.Mapper->SetInputData(src->GetOutput());
-    vtkNew<vtkImageData> tex;
-    tex->SetDimensions(8, 17, 1);
-    vtkNew<vtkFloatArray> v;
-    v->SetNumberOfTuples(8 * 17);
-    v->FillValue(0.5f);
-    tex->GetPointData()->SetScalars(v);
-    s.Mapper->SetTextureData(tex);
-    CF_CHECK(s.Fails("do not cover the grid"));
-  }
-  // An empty grid.
-  {
-    Scene s;
-    vtkNew<vtkStructuredGrid> empty;
-    s.Mapper->SetInputData(empty);
-    CF_CHECK(s.Fails("empty"));
-  }
-  // A non-structured input.
-  {
-    Scene s;
-    vtkNew<vtkImageData> image;
-    image->SetDimensions(4, 4, 4);
-    s.Mapper->SetInputData(static_cast<vtkDataSet*>(image.GetPointer()));
-    CF_CHECK(s.Fails("vtkStructuredGrid"));
-  }
-  // A multiblock grid with a single image as its texture, and with a block that is not a
-  // structured grid.
-  {
-    Scene s;
-    vtkNew<vtkMultiBlockDataSet> mb;
-    mb->SetNumberOfBlocks(2);
-    mb->SetBlock(0, src->GetOutput());
-    mb->SetBlock(1, src->GetOutput());
-    s.Mapper->SetInputDataObject(mb);
-    vtkNew<vtkImageData> tex;
-    tex->SetDimensions(8, 17, 4);
-    vtkNew<vtkFloatArray> v;
-    v->SetNumberOfTuples(8 * 17 * 4);
-    v->FillValue(0.5f);
-    tex->GetPointData()->SetScalars(v);
-    s.Mapper->SetTextureData(tex);
-    CF_CHECK(s.Fails("needs a multiblock texture"));
-    vtkNew<vtkImageData> image;
-    image->SetDimensions(4, 4, 4);
-    mb->SetBlock(1, image);
-    s.Mapper->RemoveAllInputConnections(1);
-    CF_CHECK(s.Fails("vtkStructuredGrid or a multiblock of them"));
-  }
-  // A non-finite grid point; boundary subdivision of a flat (2D) grid.
-  {
-    Scene s;
-    vtkNew<vtkStructuredGrid> g;
-    g->DeepCopy(src->GetOutput());
-    g->GetPoints()->SetPoint(5, std::nan(""), 0.0, 0.0);
-    s.Mapper->SetInputData(g);
-    CF_CHECK(s.Fails("is not finite"));
-  }
-  {
-    Scene s;
-    vtkNew<vtkCurvilinearFlowSource> flat;
-    flat->SetCaseToCylinder();
-    flat->SetDimensions(8, 17, 1);
-    flat->Update();
-    vtkNew<vtkStructuredGrid> g;
-    g->DeepCopy(flat->GetOutput());
-    vtkNew<vtkFloatArray> one;
-    one->SetNumberOfTuples(g->GetNumberOfPoints());
-    one->FillValue(1.0f);
-    g->GetPointData()->SetScalars(one);
-    s.Mapper->SetInputData(g);
-    s.Mapper->SetModeToBoundarySubdivision();
-    CF_CHECK(s.Fails("needs 3D grid blocks"));
-  }
-  // And a valid one renders: the grid's own scalar (no texture), per cell then clustered.
-  {
-    Scene s;
-    vtkNew<vtkStructuredGrid> g;
-    g->DeepCopy(src->GetOutput());
-    vtkNew<vtkFloatArray> r;
-    r->SetName("radius");
-    r->SetNumberOfTuples(g->GetNumberOfPoints());
-    for (vtkIdType p = 0; p < g->GetNumberOfPoints(); ++p)
-    {
-      double x[3];
-      g->GetPoint(p, x);
-      r->SetValue(p, float(std::sqrt(x[0] * x[0] + x[1] * x[1]) / 2.0));
-    }
-    g->GetPointData()->SetScalars(r);
-    s.Mapper->SetInputData(g);
-    s.Renderer->ResetCamera();
-    s.Window->Render();
-    const vtkIdType perCell = s.Mapper->GetLastTriangleCount();
-    s.Mapper->SetMode(vtkCurvilinearSliceMapper::CLUSTERED);
-    s.Mapper->SetClusterSize(7, 4, 3);
-    s.Window->Render();
-    const vtkIdType clustered = s.Mapper->GetLastTriangleCount();
-    std::cout << "triangles: per cell " << perCell << ", clustered 7x4x3 " << clustered
-              << std::endl;
-    CF_CHECK(!s.Errors->GetError() && perCell > 4 * clustered && clustered > 0);
-    s.Mapper->ReleaseGraphicsResources(s.Window);
-    s.Window->Render(); // resources are re-created
-    CF_CHECK(s.Mapper->GetLastTriangleCount() == clustered);
-  }
+  for (int (*test)(vtkCurvilinearFlowSource*) : { TestNoTextureNoScalar, TestTextureNotCoveringGrid,
+         TestEmptyGrid, TestNonStructuredInput, TestMultiBlockMismatch, TestNonFinitePoint,
+         TestFlatBoundarySubdivision, TestValidInputRenders })
+    if (test(src) != EXIT_SUCCESS)
+      return EXIT_FAILURE;
   return EXIT_SUCCESS;
 }

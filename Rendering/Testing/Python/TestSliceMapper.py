@@ -1,8 +1,9 @@
 # SPDX-License-Identifier: BSD-3-Clause
 """vtkCurvilinearSliceMapper from Python (/usr/bin/python3 with Debian's vtkmodules): the
 synthetic cylinder resampled, advected on the GPU and rendered in each mode; the per-cell,
-clustered and boundary pictures agree, the dye is where the C-Space dye box put it, and a bad
-input reports an error instead of drawing."""
+clustered and boundary pictures agree, the dye is where the C-Space dye box put it, the
+standard vtkAlgorithm calls (SetInputDataObject(port, data), SetInputConnection(port, output),
+SetInputData) work, and a bad input reports an error instead of drawing."""
 import sys
 
 from curviflow import (vtkCToCSpaceResample, vtkCurvilinearFlowSource,
@@ -108,6 +109,29 @@ left = sum(img[3 * (y * 120 + x) + c] for y in range(120) for x in range(60) for
 right = sum(img[3 * (y * 120 + x) + c] for y in range(120) for x in range(60, 120) for c in range(3))
 print(f"left half {left}, right half {right}")
 check(right > 0 and left < right / 100, "the dye is localised")
+
+# The standard vtkAlgorithm calls work on the mapper as on any algorithm: the data objects
+# by port, and connections by port, give the same picture.
+mapper.SetMode(vtkCurvilinearSliceMapper.PER_CELL)
+adv.Update()
+grid = src.GetOutputDataObject(0)
+texture = adv.GetOutputDataObject(0)
+by_port = vtkCurvilinearSliceMapper()
+by_port.SetInputDataObject(0, grid)
+by_port.SetInputDataObject(1, texture)
+by_port.SetSampleDistance(0.02)
+volume.SetMapper(by_port)
+check(mean_difference(render(), images["per cell"]) == 0.0, "SetInputDataObject(port, data)")
+by_data = vtkCurvilinearSliceMapper()
+by_data.SetInputDataObject(grid)
+by_data.SetInputConnection(1, adv.GetOutputPort())
+by_data.SetSampleDistance(0.02)
+volume.SetMapper(by_data)
+check(mean_difference(render(), images["per cell"]) == 0.0,
+      "SetInputDataObject(data), SetInputConnection(1, output)")
+by_data.SetInputData(grid)
+check(mean_difference(render(), images["per cell"]) == 0.0, "SetInputData(grid)")
+volume.SetMapper(mapper)
 
 # Bad input: an error, nothing drawn.
 errors = []

@@ -1,0 +1,109 @@
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @class   vtkCurvilinearSliceGeometry
+ * @brief   internal helper of vtkCurvilinearSliceMapper: the grid blocks, their cached slicing
+ *          geometry, and the slices of one frame
+ *
+ * Collect() takes the mapper's inputs apart into blocks (a vtkStructuredGrid, or every
+ * non-empty leaf of a composite, each with its C-Space image where one is given).
+ * Update() (re)builds what depends only on a block's points, its periodic axes, the mode and
+ * the cluster size: the hexahedra to cut (PER_CELL, CLUSTERED; hidden cells left out) or the
+ * boundary slicer (BOUNDARY_SUBDIVISION). A block's periodic axes are those recorded in its
+ * texture's field data ("PeriodicAxes": the resample's choice, a user's override included);
+ * where no texture records them, they are detected from the points with the resample's default
+ * tolerance. Slice() cuts every block by the frame's planes.
+ */
+#ifndef vtkCurvilinearSliceGeometry_h
+#define vtkCurvilinearSliceGeometry_h
+
+#include "BoundarySliceKernel.h" // for BoundarySlicer, BoundarySliceStatistics
+#include "SliceGeometryKernel.h" // for Hexahedron, SliceTriangles
+#include "vtkType.h"             // for vtkMTimeType
+
+#include <glm/glm.hpp>
+
+#include <memory>
+#include <string>
+#include <vector>
+
+class vtkDataObject;
+class vtkImageData;
+class vtkStructuredGrid;
+
+class vtkCurvilinearSliceGeometry
+{
+public:
+  /// Relative tolerance of periodicity detection where no texture records the axes (the
+  /// resample's default PeriodicTolerance).
+  static constexpr double PeriodicTolerance = 1e-6;
+
+  /// One grid block with its cached slicing geometry and its place in the texture atlases.
+  struct Block
+  {
+    vtkStructuredGrid* Grid = nullptr;
+    vtkImageData* Texture = nullptr;
+    int Dims[3] = { 0, 0, 0 };
+    std::vector<double> Points;
+    double Period[3] = { 0, 0, 0 }; ///< node units along periodic axes, else 0
+    vtkMTimeType GeometryTime = 0;
+    int GeometryMode = -1;
+    int GeometryCluster[3] = { 0, 0, 0 };
+    std::vector<curviflow::Hexahedron> Hexahedra;
+    std::unique_ptr<curviflow::BoundarySlicer> Boundary;
+    int TexDims[3] = { 1, 1, 1 };
+    std::vector<curviflow::SliceTriangles> Slices; ///< one per plane of the frame
+
+    curviflow::StructuredGrid Kernel() const;
+  };
+
+  /// The blocks of @p grids (with the images of @p textures, which may be nullptr). False,
+  /// with @p error, for anything but structured grids and images that match them.
+  bool Collect(vtkDataObject* grids, vtkDataObject* textures, std::string& error);
+
+  /**
+   * Rebuild what changed for @p mode (the mapper's ModeType) and @p cluster. @p metaData: the
+   * data whose field data records the periodic axes where a block has no texture of its own
+   * (the texture provider's), or nullptr.
+   */
+  bool Update(int mode, const int cluster[3], vtkDataObject* metaData, std::string& error);
+
+  /// Depth range n.x over all blocks.
+  void DepthRange(const glm::dvec3& n, double& lo, double& hi) const;
+
+  /// Cut every block by planes n.x = planes[k] into Block::Slices; @p progress(b) after block
+  /// b. Returns the boundary subdivision's statistics, summed over the blocks.
+  template <typename Progress>
+  curviflow::BoundarySliceStatistics Slice(const glm::dvec3& n, const std::vector<double>& planes,
+    int subdivisionDepth, Progress&& progress);
+
+  std::vector<Block>& Blocks() { return this->List; }
+  const std::vector<Block>& Blocks() const { return this->List; }
+
+  void Clear() { this->List.clear(); }
+
+private:
+  bool UpdateBlock(
+    Block& blk, int mode, const int cluster[3], vtkDataObject* metaData, std::string& error);
+  curviflow::BoundarySliceStatistics SliceBlock(
+    Block& blk, const glm::dvec3& n, const std::vector<double>& planes, int subdivisionDepth);
+
+  std::vector<Block> List;
+};
+
+template <typename Progress>
+curviflow::BoundarySliceStatistics vtkCurvilinearSliceGeometry::Slice(
+  const glm::dvec3& n, const std::vector<double>& planes, int subdivisionDepth, Progress&& progress)
+{
+  curviflow::BoundarySliceStatistics total;
+  for (std::size_t b = 0; b < this->List.size(); ++b)
+  {
+    const curviflow::BoundarySliceStatistics s =
+      this->SliceBlock(this->List[b], n, planes, subdivisionDepth);
+    total.DroppedLoops += s.DroppedLoops;
+    total.FailedFills += s.FailedFills;
+    progress(b);
+  }
+  return total;
+}
+
+#endif

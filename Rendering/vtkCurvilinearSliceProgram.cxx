@@ -1,0 +1,161 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "vtkCurvilinearSliceProgram.h"
+
+#include "vtkCamera.h"
+#include "vtkCurvilinearSliceCroppingFS.h"
+#include "vtkCurvilinearSliceFS.h"
+#include "vtkCurvilinearSliceVS.h"
+#include "vtkCurvilinearTransferTable.h"
+#include "vtkMatrix3x3.h"
+#include "vtkMatrix4x4.h"
+#include "vtkNew.h"
+#include "vtkOpenGLBufferObject.h"
+#include "vtkOpenGLCamera.h"
+#include "vtkOpenGLRenderWindow.h"
+#include "vtkOpenGLShaderCache.h"
+#include "vtkOpenGLVertexArrayObject.h"
+#include "vtkRenderer.h"
+#include "vtkShaderProgram.h"
+#include "vtkTextureObject.h"
+#include "vtkVolume.h"
+#include "vtk_glew.h"
+
+#include <string>
+
+vtkCurvilinearSliceProgram::vtkCurvilinearSliceProgram()
+  : VBO(vtkSmartPointer<vtkOpenGLBufferObject>::New())
+  , VAO(vtkSmartPointer<vtkOpenGLVertexArrayObject>::New())
+{
+}
+
+vtkCurvilinearSliceProgram::~vtkCurvilinearSliceProgram() = default;
+
+vtkShaderProgram* vtkCurvilinearSliceProgram::Ready(vtkOpenGLRenderWindow* window,
+  const std::vector<float>& vertices, bool colorByArray, bool cropping)
+{
+  std::string fragment = vtkCurvilinearSliceFS;
+  vtkShaderProgram::Substitute(
+    fragment, "//VTK::TransferTable::Dec", vtkCurvilinearTransferTable::ShaderDeclaration());
+  vtkShaderProgram::Substitute(
+    fragment, "//VTK::Cropping::Impl", cropping ? vtkCurvilinearSliceCroppingFS : "");
+  vtkShaderProgram* prog =
+    window->GetShaderCache()->ReadyShaderProgram(vtkCurvilinearSliceVS, fragment.c_str(), "");
+  if (!prog)
+  {
+    return nullptr;
+  }
+  this->VBO->Upload(vertices, vtkOpenGLBufferObject::ArrayBuffer);
+  if (prog != this->LastProgram)
+  {
+    this->VAO->ShaderProgramChanged(); // the cropping variant or a re-created program
+    this->LastProgram = prog;
+  }
+  const int stride = colorByArray ? ColoredVertexStride : VertexStride;
+  const int bytes = stride * sizeof(float);
+  this->VAO->Bind();
+  this->VAO->AddAttributeArray(prog, this->VBO, "vertexMC", 0, bytes, VTK_FLOAT, 3, false);
+  this->VAO->AddAttributeArray(
+    prog, this->VBO, "tcoordMC", 3 * sizeof(float), bytes, VTK_FLOAT, 3, false);
+  if (colorByArray)
+  {
+    this->VAO->AddAttributeArray(
+      prog, this->VBO, "ccoordMC", 6 * sizeof(float), bytes, VTK_FLOAT, 3, false);
+  }
+  else
+  {
+    this->VAO->RemoveAttributeArray("ccoordMC");
+  }
+  return prog;
+}
+
+void vtkCurvilinearSliceProgram::SetUniforms(vtkShaderProgram* prog, vtkRenderer* ren,
+  vtkVolume* vol, const double croppingPlanes[6], int croppingFlags)
+{
+  vtkCamera* cam = ren->GetActiveCamera();
+  vtkMatrix4x4 *wcvc, *vcdc, *wcdc;
+  vtkMatrix3x3* norm;
+  vtkOpenGLCamera::SafeDownCast(cam)->GetKeyMatrices(ren, wcvc, norm, vcdc, wcdc);
+  vtkNew<vtkMatrix4x4> mcdc, mcvc;
+  if (vol->GetIsIdentity())
+  {
+    mcdc->DeepCopy(wcdc);
+    mcvc->DeepCopy(wcvc);
+  }
+  else
+  {
+    vtkNew<vtkMatrix4x4> mcwc;
+    vtkMatrix4x4::Transpose(vol->GetMatrix(), mcwc);
+    vtkMatrix4x4::Multiply4x4(mcwc, wcdc, mcdc);
+    vtkMatrix4x4::Multiply4x4(mcwc, wcvc, mcvc);
+  }
+  prog->SetUniformMatrix("MCDCMatrix", mcdc);
+  prog->SetUniformMatrix("MCVCMatrix", mcvc);
+  // Perspective: the opacity of each fragment follows its ray's path between two slices.
+  prog->SetUniformi("perspective", cam->GetParallelProjection() ? 0 : 1);
+  float planes[6];
+  for (int c = 0; c < 6; ++c)
+  {
+    planes[c] = static_cast<float>(croppingPlanes[c]);
+  }
+  prog->SetUniform1fv("croppingPlanes", 6, planes);
+  prog->SetUniformi("croppingFlags", croppingFlags);
+}
+
+void vtkCurvilinearSliceProgram::Bind(vtkShaderProgram* prog, const Textures& t)
+{
+  if (!this->Sampler)
+  {
+    glGenSamplers(1, &this->Sampler);
+    glSamplerParameteri(this->Sampler, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+    glSamplerParameteri(this->Sampler, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+    glSamplerParameteri(this->Sampler, GL_TEXTURE_WRAP_R, GL_CLAMP_TO_EDGE);
+  }
+  const GLint filter = t.Nearest ? GL_NEAREST : GL_LINEAR;
+  glSamplerParameteri(this->Sampler, GL_TEXTURE_MIN_FILTER, filter);
+  glSamplerParameteri(this->Sampler, GL_TEXTURE_MAG_FILTER, filter);
+  t.Volume->Activate();
+  glBindSampler(t.Volume->GetTextureUnit(), this->Sampler);
+  t.Transfer->Activate();
+  prog->SetUniformi("volumeTex", t.Volume->GetTextureUnit());
+  prog->SetUniformi("transferTex", t.Transfer->GetTextureUnit());
+  if (t.Color)
+  {
+    t.Color->Activate();
+    glBindSampler(t.Color->GetTextureUnit(), this->Sampler);
+    prog->SetUniformi("colorTex", t.Color->GetTextureUnit());
+  }
+  else
+  {
+    prog->SetUniformi("colorTex", t.Volume->GetTextureUnit()); // unused, but valid
+  }
+  prog->SetUniformi("colorByArray", t.Color ? 1 : 0);
+  const float range[2] = { float(t.ScalarRange[0]), float(t.ScalarRange[1]) };
+  const float crange[2] = { float(t.ColorRange[0]), float(t.ColorRange[1]) };
+  prog->SetUniform2f("scalarRange", range);
+  prog->SetUniform2f("colorRange", crange);
+}
+
+void vtkCurvilinearSliceProgram::Unbind(const Textures& t)
+{
+  glBindSampler(t.Volume->GetTextureUnit(), 0);
+  t.Volume->Deactivate();
+  t.Transfer->Deactivate();
+  if (t.Color)
+  {
+    glBindSampler(t.Color->GetTextureUnit(), 0);
+    t.Color->Deactivate();
+  }
+  this->VAO->Release();
+}
+
+void vtkCurvilinearSliceProgram::ReleaseGraphicsResources(vtkWindow* window)
+{
+  if (this->Sampler && window)
+  {
+    glDeleteSamplers(1, &this->Sampler);
+  }
+  this->Sampler = 0;
+  this->VBO->ReleaseGraphicsResources();
+  this->VAO->ReleaseGraphicsResources();
+  this->LastProgram = nullptr;
+}

@@ -1,0 +1,75 @@
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @class   vtkCurvilinearSliceProgram
+ * @brief   internal helper of vtkCurvilinearSliceMapper: the slice shader (composed from
+ *          Rendering/glsl with //VTK:: replacements), its vertex buffer and its texture bindings
+ *
+ * Ready() composes and readies the fragment shader (the transfer table's declarations, and the
+ * cropping test only when cropping), uploads the packed slice vertices (position, volume
+ * texture coordinate, and the colour atlas coordinate when colouring by an array) and binds
+ * them to the program. SetUniforms() sets the camera, perspective and cropping uniforms;
+ * Bind() / Unbind() the textures, sampled through one sampler object with the volume
+ * property's interpolation (a texture provider's own filter does not apply).
+ */
+#ifndef vtkCurvilinearSliceProgram_h
+#define vtkCurvilinearSliceProgram_h
+
+#include "vtkSmartPointer.h" // for members
+
+#include <vector>
+
+class vtkOpenGLBufferObject;
+class vtkOpenGLRenderWindow;
+class vtkOpenGLVertexArrayObject;
+class vtkRenderer;
+class vtkShaderProgram;
+class vtkTextureObject;
+class vtkVolume;
+class vtkWindow;
+
+class vtkCurvilinearSliceProgram
+{
+public:
+  /// Floats per vertex: position and texture coordinate, plus the colour atlas coordinate.
+  static constexpr int VertexStride = 6;
+  static constexpr int ColoredVertexStride = 9;
+
+  /// The textures of one draw.
+  struct Textures
+  {
+    vtkTextureObject* Volume = nullptr;
+    vtkTextureObject* Transfer = nullptr;
+    vtkTextureObject* Color = nullptr; ///< nullptr: the volume texture colours too
+    bool Nearest = false;              ///< nearest instead of linear interpolation
+    double ScalarRange[2] = { 0.0, 1.0 };
+    double ColorRange[2] = { 0.0, 1.0 };
+  };
+
+  vtkCurvilinearSliceProgram();
+  ~vtkCurvilinearSliceProgram();
+  vtkCurvilinearSliceProgram(const vtkCurvilinearSliceProgram&) = delete;
+  vtkCurvilinearSliceProgram& operator=(const vtkCurvilinearSliceProgram&) = delete;
+
+  /// The program for this draw with @p vertices uploaded and bound; nullptr when the shader
+  /// does not compile.
+  vtkShaderProgram* Ready(vtkOpenGLRenderWindow* window, const std::vector<float>& vertices,
+    bool colorByArray, bool cropping);
+
+  /// Camera matrices (model to view and to display), the perspective flag, and cropping: the
+  /// region planes in model coordinates and the flags of the regions kept.
+  void SetUniforms(vtkShaderProgram* program, vtkRenderer* ren, vtkVolume* vol,
+    const double croppingPlanes[6], int croppingFlags);
+
+  void Bind(vtkShaderProgram* program, const Textures& textures);
+  void Unbind(const Textures& textures);
+
+  void ReleaseGraphicsResources(vtkWindow* window);
+
+private:
+  vtkSmartPointer<vtkOpenGLBufferObject> VBO;
+  vtkSmartPointer<vtkOpenGLVertexArrayObject> VAO;
+  vtkShaderProgram* LastProgram = nullptr; ///< compared only
+  unsigned int Sampler = 0;
+};
+
+#endif

@@ -1,0 +1,167 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "vtkCurvilinearTextureAtlas.h"
+
+#include "vtkArrayDispatch.h"
+#include "vtkDataArray.h"
+#include "vtkDataArrayRange.h"
+#include "vtkOpenGLRenderWindow.h"
+#include "vtkTextureObject.h"
+#include "vtk_glew.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace
+{
+/// Component 0, or the magnitude of the tuple, of every tuple; non-finite values become 0.
+struct NodeValues
+{
+  template <typename ArrayT>
+  void operator()(ArrayT* array, bool magnitude, float* out)
+  {
+    const auto tuples = vtk::DataArrayTupleRange(array);
+    const int nc = tuples.GetTupleSize();
+    for (const auto tuple : tuples)
+    {
+      double v = 0.0;
+      if (magnitude && nc > 1)
+      {
+        for (int c = 0; c < nc; ++c)
+        {
+          const double x = static_cast<double>(tuple[c]);
+          v += x * x;
+        }
+        v = std::sqrt(v);
+      }
+      else
+      {
+        v = static_cast<double>(tuple[0]);
+      }
+      *out++ = std::isfinite(v) ? static_cast<float>(v) : 0.0f;
+    }
+  }
+};
+}
+
+vtkCurvilinearTextureAtlas::vtkCurvilinearTextureAtlas() = default;
+vtkCurvilinearTextureAtlas::~vtkCurvilinearTextureAtlas() = default;
+
+vtkTextureObject* vtkCurvilinearTextureAtlas::GetTexture() const
+{
+  return this->Texture;
+}
+
+bool vtkCurvilinearTextureAtlas::FitsContext(vtkOpenGLRenderWindow* window, std::string& error)
+{
+  if (this->MaximumSize == 0)
+  {
+    window->MakeCurrent();
+    GLint maxSize = 0;
+    glGetIntegerv(GL_MAX_3D_TEXTURE_SIZE, &maxSize);
+    this->MaximumSize = maxSize;
+  }
+  const int* d = this->Dims.data();
+  if (d[0] <= this->MaximumSize && d[1] <= this->MaximumSize && d[2] <= this->MaximumSize)
+  {
+    return true;
+  }
+  error = "a " + std::to_string(d[0]) + "x" + std::to_string(d[1]) + "x" + std::to_string(d[2]) +
+    " 3D texture; this OpenGL allows " + std::to_string(this->MaximumSize) + " per axis.";
+  return false;
+}
+
+void vtkCurvilinearTextureAtlas::Upload(
+  const std::vector<Block>& blocks, bool magnitude, std::vector<float>& values)
+{
+  const int* ad = this->Dims.data();
+  values.assign(std::size_t(ad[0]) * ad[1] * ad[2], 0.0f);
+  std::vector<float> block;
+  this->Range[0] = VTK_DOUBLE_MAX;
+  this->Range[1] = -VTK_DOUBLE_MAX;
+  NodeValues worker;
+  for (std::size_t b = 0; b < blocks.size(); ++b)
+  {
+    const int* d = blocks[b].Dims.data();
+    vtkDataArray* array = blocks[b].Array;
+    block.resize(static_cast<std::size_t>(array->GetNumberOfTuples()));
+    if (!vtkArrayDispatch::Dispatch::Execute(array, worker, magnitude, block.data()))
+    {
+      worker(array, magnitude, block.data());
+    }
+    for (int k = 0; k < d[2]; ++k)
+    {
+      for (int j = 0; j < d[1]; ++j)
+      {
+        std::copy_n(&block[(std::size_t(k) * d[1] + j) * d[0]], d[0],
+          &values[(std::size_t(this->Z0[b] + k) * ad[1] + j) * ad[0]]);
+      }
+    }
+    const auto minMax = std::minmax_element(block.begin(), block.end());
+    if (minMax.first != block.end())
+    {
+      this->Range[0] = std::min(this->Range[0], double(*minMax.first));
+      this->Range[1] = std::max(this->Range[1], double(*minMax.second));
+    }
+  }
+}
+
+bool vtkCurvilinearTextureAtlas::Update(vtkOpenGLRenderWindow* window,
+  const std::vector<Block>& blocks, bool magnitude, vtkMTimeType dataTime, std::string& error)
+{
+  std::array<int, 3> dims{ { 1, 1, 0 } };
+  std::vector<int> z0;
+  std::vector<vtkDataArray*> arrays;
+  for (const Block& b : blocks)
+  {
+    z0.push_back(dims[2]);
+    dims[0] = std::max(dims[0], b.Dims[0]);
+    dims[1] = std::max(dims[1], b.Dims[1]);
+    dims[2] += b.Dims[2];
+    arrays.push_back(b.Array);
+  }
+  const bool sameLayout = this->Texture && dims == this->Dims && z0 == this->Z0;
+  this->Dims = dims;
+  this->Z0 = z0;
+  if (!this->FitsContext(window, error))
+  {
+    return false;
+  }
+  if (sameLayout && dataTime <= this->UploadTime && arrays == this->Arrays &&
+    magnitude == this->Magnitude)
+  {
+    return true;
+  }
+  std::vector<float> values;
+  this->Upload(blocks, magnitude, values);
+  auto tex = vtkSmartPointer<vtkTextureObject>::New();
+  tex->SetContext(window);
+  tex->SetWrapS(vtkTextureObject::ClampToEdge);
+  tex->SetWrapT(vtkTextureObject::ClampToEdge);
+  tex->SetWrapR(vtkTextureObject::ClampToEdge);
+  tex->SetMinificationFilter(vtkTextureObject::Linear);
+  tex->SetMagnificationFilter(vtkTextureObject::Linear);
+  if (!tex->Create3DFromRaw(dims[0], dims[1], dims[2], 1, VTK_FLOAT, values.data()))
+  {
+    error = "Cannot create the 3D texture of " + std::to_string(dims[0]) + "x" +
+      std::to_string(dims[1]) + "x" + std::to_string(dims[2]) + " texels.";
+    this->Texture = nullptr;
+    return false;
+  }
+  this->Texture = tex;
+  this->UploadTime = dataTime;
+  this->Arrays = arrays;
+  this->Magnitude = magnitude;
+  return true;
+}
+
+void vtkCurvilinearTextureAtlas::ReleaseGraphicsResources(vtkWindow* window)
+{
+  if (this->Texture)
+  {
+    this->Texture->ReleaseGraphicsResources(window);
+    this->Texture = nullptr;
+  }
+  this->UploadTime = 0;
+  this->Arrays.clear();
+  this->MaximumSize = 0;
+}

@@ -1,0 +1,62 @@
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @class   vtkCurvilinearTextureProvider
+ * @brief   interface: an object that hands vtkCurvilinearSliceMapper the C-Space texture to
+ *          draw, already on the GPU, frame by frame
+ *
+ * The mapper asks, once per frame and in this order: PrepareRender(window) before it updates
+ * its inputs (a provider that computes on the GPU moves into that window's context),
+ * RequestTexture(window, steps) for the texture of this frame (advanced by @p steps where the
+ * provider animates), and GetTextureMetaData() for the data whose field data describes the
+ * texture ("PeriodicAxes"). The mapper never updates, modifies or releases the object behind
+ * the provider; the provider does what its texture needs. ReleaseGraphicsResources(window)
+ * tells it that @p window's context goes away (VTK's usual contract for graphics resources).
+ *
+ * vtkOpenGLTextureAdvection::GetTextureProvider() is the GPU advection's implementation: the
+ * animation of vtkCurvilinearSliceMapper::SetAnimation.
+ */
+#ifndef vtkCurvilinearTextureProvider_h
+#define vtkCurvilinearTextureProvider_h
+
+#include "CurviFlowRenderingModule.h" // for export macro
+#include "vtkObject.h"
+
+class vtkDataObject;
+class vtkOpenGLRenderWindow;
+class vtkTextureObject;
+class vtkWindow;
+
+class CURVIFLOWRENDERING_EXPORT vtkCurvilinearTextureProvider : public vtkObject
+{
+public:
+  vtkTypeMacro(vtkCurvilinearTextureProvider, vtkObject);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  /// A frame begins in @p window (before the mapper's inputs update).
+  virtual void PrepareRender(vtkOpenGLRenderWindow* window) = 0;
+
+  /**
+   * The single-channel 3D texture to draw this frame in @p window's context, advanced by
+   * @p steps first (0: as it is); nullptr, with GetLastError() saying why, when there is none.
+   */
+  virtual vtkTextureObject* RequestTexture(vtkOpenGLRenderWindow* window, int steps) = 0;
+
+  /// The data whose field data describes the texture (e.g. "PeriodicAxes"), or nullptr.
+  virtual vtkDataObject* GetTextureMetaData() = 0;
+
+  /// Why the last RequestTexture failed.
+  virtual const char* GetLastError() = 0;
+
+  /// @p window's context goes away: release what lives in it.
+  virtual void ReleaseGraphicsResources(vtkWindow* window) = 0;
+
+protected:
+  vtkCurvilinearTextureProvider();
+  ~vtkCurvilinearTextureProvider() override;
+
+private:
+  vtkCurvilinearTextureProvider(const vtkCurvilinearTextureProvider&) = delete;
+  void operator=(const vtkCurvilinearTextureProvider&) = delete;
+};
+
+#endif
