@@ -6,17 +6,15 @@
 //
 //   build/bin/BenchTextureAdvection [DATA_DIR]
 #include "CurviFlowData.h"
+#include "CurviFlowFieldContract.h"
 #include "TextureAdvectionKernel.h"
 #include "vtkCToCSpaceResample.h"
 #include "vtkCurvilinearFlowSource.h"
 #include "vtkGPUTextureAdvector.h"
 
-#include "vtkDataArray.h"
-#include "vtkFieldData.h"
 #include "vtkImageData.h"
 #include "vtkNew.h"
 #include "vtkOpenGLRenderWindow.h"
-#include "vtkPointData.h"
 #include "vtkSMPTools.h"
 #include "vtkSmartPointer.h"
 #include "vtkTextureObject.h"
@@ -38,53 +36,34 @@ double Seconds(const std::function<void()>& work)
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
+/// The advection field of a C-Space image and its one-texel (CFL) time step.
 struct Field
 {
-  curviflow::AdvectionField F;
-  std::vector<float> Velocity;
-  std::vector<std::uint8_t> Valid;
+  curviflow::ImageAdvectionField Image;
   double CFL = 1.0;
 };
 
-Field FromImage(vtkImageData* img)
+/// The field of @p img (CurviFlowFieldContract.h); false with @p error when it has none.
+bool FromImage(vtkImageData* img, Field& f, std::string& error)
 {
-  Field f;
-  img->GetDimensions(f.F.Dims);
-  const vtkIdType n = img->GetNumberOfPoints();
-  vtkDataArray* u = img->GetPointData()->GetArray("CSpaceVelocity");
-  vtkDataArray* m = img->GetPointData()->GetArray("ValidMask");
-  f.Velocity.resize(3 * n);
-  f.Valid.resize(n);
-  double umax = 0.0;
-  for (vtkIdType t = 0; t < n; ++t)
-  {
-    for (int c = 0; c < 3; ++c)
-    {
-      f.Velocity[3 * t + c] = float(u->GetComponent(t, c));
-      umax = std::max(umax, std::abs(u->GetComponent(t, c)) * f.F.Dims[c]);
-    }
-    f.Valid[t] = m->GetTuple1(t) != 0.0;
-  }
-  vtkDataArray* p = img->GetFieldData()->GetArray("PeriodicAxes");
-  for (int a = 0; a < 3; ++a)
-    f.F.Periodic[a] = p && p->GetTuple1(a) != 0.0;
-  f.F.Velocity = f.Velocity.data();
-  f.F.Valid = f.Valid.data();
-  f.CFL = 1.0 / umax;
-  return f;
+  if (!curviflow::AdvectionFieldFromImage(img, f.Image, error))
+    return false;
+  f.CFL = 1.0 / f.Image.MaximumTexelSpeed;
+  return true;
 }
 
-void Bench(const char* name, vtkImageData* img)
+/// Times the CPU and GPU advection of the field @p f against plain copies (see the top).
+void Bench(const char* name, const Field& f)
 {
-  Field f = FromImage(img);
-  const std::int64_t n = f.F.NumberOfTexels();
+  const curviflow::AdvectionField& field = f.Image.Field;
+  const std::int64_t n = field.NumberOfTexels();
   const int steps = 20;
   std::vector<float> a(n), b(n);
   for (std::int64_t t = 0; t < n; ++t)
     a[t] = curviflow::HashUniform(t, 1);
   const double vs = double(n) * steps; // voxel-steps
-  std::printf("%s: %d x %d x %d texels, %d steps of 1 CFL\n", name, f.F.Dims[0], f.F.Dims[1],
-    f.F.Dims[2], steps);
+  std::printf("%s: %d x %d x %d texels, %d steps of 1 CFL\n", name, field.Dims[0], field.Dims[1],
+    field.Dims[2], steps);
 
   // CPU floor: copying the texture once per step.
   const double tCopy = Seconds(
@@ -112,7 +91,7 @@ void Bench(const char* name, vtkImageData* img)
         {
           vtkSMPTools::For(0, n,
             [&](vtkIdType i0, vtkIdType i1)
-            { curviflow::AdvectScalarStep(f.F, a.data(), b.data(), o, i0, i1); });
+            { curviflow::AdvectScalarStep(field, a.data(), b.data(), o, i0, i1); });
           a.swap(b);
         }
       });
@@ -135,7 +114,7 @@ void Bench(const char* name, vtkImageData* img)
     for (vtkTextureObject* t : { t0.GetPointer(), t1.GetPointer() })
     {
       t->SetContext(ctx);
-      t->Create3DFromRaw(f.F.Dims[0], f.F.Dims[1], f.F.Dims[2], 1, VTK_FLOAT, a.data());
+      t->Create3DFromRaw(field.Dims[0], field.Dims[1], field.Dims[2], 1, VTK_FLOAT, a.data());
     }
     glFinish();
     tGpuCopy = Seconds(
@@ -146,7 +125,7 @@ void Bench(const char* name, vtkImageData* img)
           vtkTextureObject* src = (s % 2) ? t1 : t0;
           vtkTextureObject* dst = (s % 2) ? t0 : t1;
           glCopyImageSubData(src->GetHandle(), GL_TEXTURE_3D, 0, 0, 0, 0, dst->GetHandle(),
-            GL_TEXTURE_3D, 0, 0, 0, 0, f.F.Dims[0], f.F.Dims[1], f.F.Dims[2]);
+            GL_TEXTURE_3D, 0, 0, 0, 0, field.Dims[0], field.Dims[1], field.Dims[2]);
         }
         glFinish();
       });
@@ -163,7 +142,7 @@ void Bench(const char* name, vtkImageData* img)
       curviflow::AdvectionStepOptions o;
       o.TimeStep = f.CFL;
       o.Method = m;
-      gpu->SetField(f.F);
+      gpu->SetField(field);
       gpu->SetValues(a.data());
       gpu->Advance(1, o); // warm-up: shader compilation
       glFinish();
@@ -184,6 +163,18 @@ void Bench(const char* name, vtkImageData* img)
     }
   }
   gpu->ReleaseGraphicsResources(ctx);
+}
+
+void Bench(const char* name, vtkImageData* img)
+{
+  Field f;
+  std::string error;
+  if (!FromImage(img, f, error))
+  {
+    std::printf("%s: skipped: %s\n", name, error.c_str());
+    return;
+  }
+  Bench(name, f);
 }
 
 vtkSmartPointer<vtkImageData> Real(const std::string& xyz, const std::string& q)

@@ -4,7 +4,9 @@
 // (the paper's 16x16x16 cylinder with rigid rotation, axis and periodic seam included) --
 // transforms it to C-Space with vtkCToCSpaceResample, and writes the C-Space image (.vti),
 // the P-Space grid (.vts) and a short report.
+#include "CSpaceTransformKernel.h" // for the quality flag bits
 #include "CurviFlowExampleIO.h"
+#include "CurviFlowFieldContract.h"
 #include "vtkCToCSpaceResample.h"
 #include "vtkCurvilinearFlowSource.h"
 #include "vtkTextureAdvection.h"
@@ -37,6 +39,11 @@
 
 namespace
 {
+/// The dye sphere's radius as a fraction of the largest grid dimension.
+constexpr double DyeRadiusFraction = 0.08;
+/// Fading of the dye trail per step (the report says 4 %).
+constexpr double DyeFading = 0.04;
+
 void Usage()
 {
   std::cerr
@@ -59,59 +66,70 @@ long long Count(vtkImageData* img, const char* name)
   vtkDataArray* a = img->GetFieldData()->GetArray(name);
   return a ? std::llround(a->GetTuple1(0)) : -1;
 }
-}
 
-int main(int argc, char* argv[])
+/// The command line (see Usage).
+struct Options
 {
-  std::string xyz, q, vts, array, out = "out";
-  int block = 0, dims[3] = { 0, 0, 0 };
-  double factor = 1.0;
-  bool pow2 = false;
-  int steps = 24;
+  std::string Xyz, Q, Vts, Array, Out = "out";
+  int Block = 0;
+  int Dims[3] = { 0, 0, 0 };
+  double Factor = 1.0;
+  bool PowerOfTwo = false;
+  int Steps = 24;
+};
+
+/// Fills @p o from the command line; false when the program ends here, with @p exitCode.
+bool ParseOptions(int argc, char* argv[], Options& o, int& exitCode)
+{
   for (int i = 1; i < argc; ++i)
   {
     const std::string a = argv[i];
     auto next = [&]() { return cfexample::NextArgument(i, argc, argv, Usage); };
     if (a == "--xyz")
-      xyz = next();
+      o.Xyz = next();
     else if (a == "--q")
-      q = next();
+      o.Q = next();
     else if (a == "--vts")
-      vts = next();
+      o.Vts = next();
     else if (a == "--array")
-      array = next();
+      o.Array = next();
     else if (a == "--block")
-      block = std::atoi(next());
+      o.Block = std::atoi(next());
     else if (a == "--factor")
-      factor = std::atof(next());
+      o.Factor = std::atof(next());
     else if (a == "--dims")
     {
       for (int c = 0; c < 3; ++c)
-        dims[c] = std::atoi(next());
+        o.Dims[c] = std::atoi(next());
     }
     else if (a == "--pow2")
-      pow2 = true;
+      o.PowerOfTwo = true;
     else if (a == "--steps")
-      steps = std::atoi(next());
+      o.Steps = std::atoi(next());
     else if (a == "--out")
-      out = next();
+      o.Out = next();
     else
     {
       Usage();
-      return a == "--help" || a == "-h" ? 0 : 2;
+      exitCode = a == "--help" || a == "-h" ? 0 : 2;
+      return false;
     }
   }
-  if (xyz.empty() != q.empty())
+  if (o.Xyz.empty() != o.Q.empty())
   {
     std::cerr << "--xyz and --q go together\n";
-    return 2;
+    exitCode = 2;
+    return false;
   }
+  return true;
+}
 
-  // Input grid.
-  std::string label;
+/// The grid of the command line, or the embedded default when it names no data.
+vtkSmartPointer<vtkStructuredGrid> LoadGrid(const Options& o, std::string& label)
+{
   vtkSmartPointer<vtkStructuredGrid> grid =
-    cfexample::ReadCurvilinearGrid(xyz, q, vts, block, label);
-  if (xyz.empty() && vts.empty())
+    cfexample::ReadCurvilinearGrid(o.Xyz, o.Q, o.Vts, o.Block, label);
+  if (o.Xyz.empty() && o.Vts.empty())
   {
     vtkNew<vtkCurvilinearFlowSource> src;
     src->SetCaseToPaperCylinder();
@@ -121,22 +139,22 @@ int main(int argc, char* argv[])
     label = "embedded default: the paper's 16x16x16 cylinder (rigid rotation, axis r = 0, "
             "periodic seam)";
   }
-  if (!grid || grid->GetNumberOfPoints() == 0)
-  {
-    std::cerr << "could not read a structured grid from " << label << "\n";
-    return 1;
-  }
+  return grid;
+}
 
-  vtkNew<vtkCToCSpaceResample> filter;
+/// Runs @p filter on @p grid as the options say; false (with a message) when it fails.
+bool Transform(
+  vtkStructuredGrid* grid, const Options& o, vtkCToCSpaceResample* filter, double& seconds)
+{
   filter->SetInputData(grid);
-  if (!array.empty() || grid->GetPointData()->GetArray("Velocity"))
+  if (!o.Array.empty() || grid->GetPointData()->GetArray("Velocity"))
   {
-    filter->SetInputArrayToProcess(
-      0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, array.empty() ? "Velocity" : array.c_str());
+    filter->SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS,
+      o.Array.empty() ? "Velocity" : o.Array.c_str());
   }
-  filter->SetSamplingFactor(factor);
-  filter->SetOutputDimensions(dims);
-  filter->SetPowerOfTwo(pow2);
+  filter->SetSamplingFactor(o.Factor);
+  filter->SetOutputDimensions(o.Dims);
+  filter->SetPowerOfTwo(o.PowerOfTwo);
   vtkNew<cfexample::ProgressPrinter> progress;
   filter->AddObserver(vtkCommand::ProgressEvent, progress);
   vtkNew<vtkTimerLog> timer;
@@ -144,11 +162,16 @@ int main(int argc, char* argv[])
   if (!filter->GetExecutive()->Update())
   {
     std::cerr << "the C-Space transformation failed (see the error above)\n";
-    return 1;
+    return false;
   }
   timer->StopTimer();
-  vtkImageData* img = vtkImageData::SafeDownCast(filter->GetOutputDataObject(0));
+  seconds = timer->GetElapsedTime();
+  return true;
+}
 
+/// Writes the C-Space image and the P-Space grid into @p out; false when it cannot.
+bool WriteTransform(vtkImageData* img, vtkStructuredGrid* grid, const std::string& out)
+{
   mkdir(out.c_str(), 0755);
   vtkNew<vtkXMLImageDataWriter> iw;
   iw->SetInputData(img);
@@ -159,68 +182,102 @@ int main(int argc, char* argv[])
   if (!iw->Write() || !gw->Write())
   {
     std::cerr << "cannot write into " << out << "\n";
-    return 1;
+    return false;
   }
+  return true;
+}
 
-  // Report.
+/**
+ * The maximum relative error of the C-Space velocity against the grid's analytic
+ * "ExactIndexVelocity" over the regular nodes; negative when there is none to compare (no
+ * analytic velocity, or texels that are not the nodes).
+ */
+double AnalyticError(vtkStructuredGrid* grid, vtkImageData* img)
+{
+  namespace names = curviflow::names;
   int gd[3], td[3];
   grid->GetDimensions(gd);
   img->GetDimensions(td);
-  vtkDataArray* vel = img->GetPointData()->GetArray("CSpaceVelocity");
-  vtkDataArray* mask = img->GetPointData()->GetArray("ValidMask");
-  vtkDataArray* per = img->GetFieldData()->GetArray("PeriodicAxes");
-  vtkIdType valid = 0;
-  double umax = 0.0;
-  for (vtkIdType t = 0; t < vel->GetNumberOfTuples(); ++t)
+  vtkDataArray* exact = grid->GetPointData()->GetArray("ExactIndexVelocity");
+  if (!exact || td[0] != gd[0] || td[1] != gd[1] || td[2] != gd[2])
   {
-    valid += mask->GetTuple1(t) != 0.0;
-    double texels = 0.0;
-    for (int c = 0; c < 3; ++c)
-      texels = std::max(texels, std::abs(vel->GetComponent(t, c)) * td[c]);
-    umax = std::max(umax, texels);
+    return -1.0;
   }
-  std::ostringstream r;
+  vtkDataArray* vel = img->GetPointData()->GetArray(names::CSpaceVelocity);
+  vtkDataArray* sc = img->GetFieldData()->GetArray(names::TextureVelocityScale);
+  vtkDataArray* flags = img->GetPointData()->GetArray(names::QualityFlags);
+  double err = 0.0, ref = 0.0;
+  for (vtkIdType n = 0; n < grid->GetNumberOfPoints(); ++n)
+  {
+    if (int(flags->GetTuple1(n)) & curviflow::TexelRegularised)
+      continue;
+    for (int c = 0; c < 3; ++c)
+    {
+      if (sc->GetTuple1(c) == 0.0)
+        continue;
+      err = std::max(
+        err, std::abs(vel->GetComponent(n, c) / sc->GetTuple1(c) - exact->GetComponent(n, c)));
+      ref = std::max(ref, std::abs(exact->GetComponent(n, c)));
+    }
+  }
+  return ref > 0 ? err / ref : 0.0;
+}
+
+/**
+ * The report of the transformation into @p r; @p umax gets the largest texel speed (texels
+ * per time unit). False (with a message) when the image holds no advection field.
+ */
+bool ReportTransform(vtkStructuredGrid* grid, vtkImageData* img, const std::string& label,
+  std::ostringstream& r, double& umax)
+{
+  namespace names = curviflow::names;
+  curviflow::ImageAdvectionField field;
+  std::string error;
+  if (!curviflow::AdvectionFieldFromImage(img, field, error))
+  {
+    std::cerr << error << "\n";
+    return false;
+  }
+  const int* td = field.Field.Dims;
+  const bool* periodic = field.Field.Periodic;
+  const vtkIdType texels = img->GetNumberOfPoints();
+  const vtkIdType valid = field.Valid.empty()
+    ? texels
+    : std::count_if(field.Valid.begin(), field.Valid.end(), [](std::uint8_t v) { return v != 0; });
+  umax = field.MaximumTexelSpeed;
+  int gd[3];
+  grid->GetDimensions(gd);
   r << "CurviFlow C-Space transformation\n"
     << "input:                " << label << "\n"
     << "grid (P-Space):       " << gd[0] << " x " << gd[1] << " x " << gd[2] << " nodes\n"
     << "texture (C-Space):    " << td[0] << " x " << td[1] << " x " << td[2] << " texels\n"
-    << "periodic axes (ijk):  " << per->GetTuple1(0) << " " << per->GetTuple1(1) << " "
-    << per->GetTuple1(2) << "\n"
-    << "regularised nodes:    " << Count(img, "RegularisedNodes") << "\n"
-    << "degenerate cells:     " << Count(img, "DegenerateCells") << "\n"
-    << "folded cells:         " << Count(img, "FoldedCells") << "\n"
-    << "blanked nodes:        " << Count(img, "BlankedNodes") << "\n"
-    << "valid texels:         " << valid << " of " << vel->GetNumberOfTuples() << "\n"
+    << "periodic axes (ijk):  " << periodic[0] << " " << periodic[1] << " " << periodic[2] << "\n"
+    << "regularised nodes:    " << Count(img, names::RegularisedNodes) << "\n"
+    << "degenerate cells:     " << Count(img, names::DegenerateCells) << "\n"
+    << "folded cells:         " << Count(img, names::FoldedCells) << "\n"
+    << "blanked nodes:        " << Count(img, names::BlankedNodes) << "\n"
+    << "valid texels:         " << valid << " of " << texels << "\n"
     << "max |u| (texels/time): " << umax
     << "  => one-texel (CFL) step dt = " << (umax > 0 ? 1.0 / umax : 0.0) << "\n";
-  if (vtkDataArray* exact = grid->GetPointData()->GetArray("ExactIndexVelocity"))
+  const double analytic = AnalyticError(grid, img);
+  if (analytic >= 0.0)
   {
-    if (td[0] == gd[0] && td[1] == gd[1] && td[2] == gd[2])
-    {
-      vtkDataArray* sc = img->GetFieldData()->GetArray("TextureVelocityScale");
-      vtkDataArray* flags = img->GetPointData()->GetArray("QualityFlags");
-      double err = 0.0, ref = 0.0;
-      for (vtkIdType n = 0; n < grid->GetNumberOfPoints(); ++n)
-      {
-        if (int(flags->GetTuple1(n)) & 2)
-          continue;
-        for (int c = 0; c < 3; ++c)
-        {
-          if (sc->GetTuple1(c) == 0.0)
-            continue;
-          err = std::max(
-            err, std::abs(vel->GetComponent(n, c) / sc->GetTuple1(c) - exact->GetComponent(n, c)));
-          ref = std::max(ref, std::abs(exact->GetComponent(n, c)));
-        }
-      }
-      r << "error vs analytic:    " << (ref > 0 ? err / ref : 0.0)
-        << " (max relative, regular nodes; second-order central differences)\n";
-    }
+    r << "error vs analytic:    " << analytic
+      << " (max relative, regular nodes; second-order central differences)\n";
   }
-  r << "transform time:       " << timer->GetElapsedTime() << " s\n";
+  return true;
+}
 
-  // Texture advection in C-Space (CPU reference): white noise with a fading dye trail
-  // injected at the centre of the index space, one CFL step at a time.
+/**
+ * Texture advection in C-Space (CPU reference): white noise with a fading dye trail
+ * injected at the centre of the index space, one CFL step (1 / @p umax) at a time. Writes the
+ * advected texture and reports into @p r.
+ */
+void AdvectAndReport(
+  vtkImageData* img, vtkStructuredGrid* grid, const Options& o, double umax, std::ostringstream& r)
+{
+  int gd[3];
+  grid->GetDimensions(gd);
   vtkNew<vtkTextureAdvection> adv;
   adv->SetInputData(img);
   adv->SetInitialTexture(vtkTextureAdvection::DYE_SPHERE);
@@ -228,26 +285,61 @@ int main(int argc, char* argv[])
   for (int c = 0; c < 3; ++c)
     center[c] = 0.5 * (gd[c] - 1);
   adv->SetDyeCenter(center);
-  adv->SetDyeRadius(0.08 * std::max({ gd[0], gd[1], gd[2] }));
+  adv->SetDyeRadius(DyeRadiusFraction * std::max({ gd[0], gd[1], gd[2] }));
   adv->ContinuousInjectionOn();
-  adv->SetAttenuation(0.04);
-  adv->SetNumberOfSteps(steps);
+  adv->SetAttenuation(DyeFading);
+  adv->SetNumberOfSteps(o.Steps);
   adv->SetTimeStep(umax > 0 ? 1.0 / umax : 1.0);
+  vtkNew<vtkTimerLog> timer;
   timer->StartTimer();
   adv->Update();
   timer->StopTimer();
   vtkNew<vtkXMLImageDataWriter> aw;
   aw->SetInputData(adv->GetOutput());
-  aw->SetFileName((out + "/advected.vti").c_str());
+  aw->SetFileName((o.Out + "/advected.vti").c_str());
   aw->Write();
   double range[2];
   adv->GetOutput()->GetPointData()->GetScalars()->GetRange(range);
-  r << "texture advection:    " << steps << " RK4 steps of one CFL step (" << adv->GetLastBackend()
-    << "), dye trail with 4 % fading per step, value range [" << range[0] << ", " << range[1]
-    << "], " << timer->GetElapsedTime() << " s\n"
+  const std::string& out = o.Out;
+  r << "texture advection:    " << o.Steps << " RK4 steps of one CFL step ("
+    << adv->GetLastBackend() << "), dye trail with 4 % fading per step, value range [" << range[0]
+    << ", " << range[1] << "], " << timer->GetElapsedTime() << " s\n"
     << "wrote:                " << out << "/cspace.vti, " << out << "/advected.vti, " << out
     << "/grid.vts, " << out << "/report.txt\n";
+}
+}
+
+int main(int argc, char* argv[])
+{
+  Options o;
+  int exitCode = 0;
+  if (!ParseOptions(argc, argv, o, exitCode))
+  {
+    return exitCode;
+  }
+  std::string label;
+  vtkSmartPointer<vtkStructuredGrid> grid = LoadGrid(o, label);
+  if (!grid || grid->GetNumberOfPoints() == 0)
+  {
+    std::cerr << "could not read a structured grid from " << label << "\n";
+    return 1;
+  }
+  vtkNew<vtkCToCSpaceResample> filter;
+  double transformSeconds = 0.0;
+  if (!Transform(grid, o, filter, transformSeconds))
+  {
+    return 1;
+  }
+  vtkImageData* img = vtkImageData::SafeDownCast(filter->GetOutputDataObject(0));
+  std::ostringstream r;
+  double umax = 0.0;
+  if (!WriteTransform(img, grid, o.Out) || !ReportTransform(grid, img, label, r, umax))
+  {
+    return 1;
+  }
+  r << "transform time:       " << transformSeconds << " s\n";
+  AdvectAndReport(img, grid, o, umax, r);
   std::cout << r.str();
-  std::ofstream(out + "/report.txt") << r.str();
+  std::ofstream(o.Out + "/report.txt") << r.str();
   return 0;
 }

@@ -4,6 +4,7 @@
 // and runs P-Space -> C-Space resampling, texture advection and viewport-aligned slicing
 // offscreen, writing a PNG (or, with --frames, a PNG sequence of the moving flow) and a report.
 #include "CurviFlowExampleIO.h"
+#include "CurviFlowFieldContract.h"
 #include "vtkCToCSpaceResample.h"
 #include "vtkCurvilinearFlowSource.h"
 #include "vtkCurvilinearSliceMapper.h"
@@ -76,187 +77,227 @@ void Usage()
        "  --out DIR               output folder (default out)\n";
 }
 
-}
-
-int main(int argc, char* argv[])
+/// The command line (see Usage).
+struct Options
 {
-  std::string xyz, q, vts, array, out = "out", mode = "percell";
-  int cluster[3] = { 2, 2, 2 }, samples = 256, steps = 120, frames = 0, perFrame = 4;
-  int block = -1, depth = 2, rakeSeeds = 7; // block -1: all blocks
-  double dyeRadius = 1.0, spots = 0.02;
-  std::string colorArray;
-  int size[2] = { 600, 450 };
-  double factor = 1.0, dtCfl = 3.0, fade = 0.012, azimuth = 0.0, elevation = 25.0, zoom = 1.3;
-  bool rake = false, dyeBox = false;
-  double box[6] = { 0, 0, 0, 0, 0, 0 };
-  double rakePts[6] = { 0, 0, 0, 0, 0, 0 };
+  std::string Xyz, Q, Vts, Array, Out = "out", Mode = "percell";
+  int Cluster[3] = { 2, 2, 2 };
+  int Samples = 256, Steps = 120, Frames = 0, PerFrame = 4;
+  int Block = -1; ///< -1: all blocks
+  int Depth = 2, RakeSeeds = 7;
+  double DyeRadius = 1.0, Spots = 0.02;
+  std::string ColorArray;
+  int Size[2] = { 600, 450 };
+  double Factor = 1.0, DtCfl = 3.0, Fade = 0.012, Azimuth = 0.0, Elevation = 25.0, Zoom = 1.3;
+  bool Rake = false, DyeBox = false; ///< the last of --dye-box and --rake counts
+  double Box[6] = { 0, 0, 0, 0, 0, 0 };
+  double RakePoints[6] = { 0, 0, 0, 0, 0, 0 };
+};
+
+/// Largest --depth of the boundary subdivision.
+constexpr int MaximumDepth = 8;
+
+/// Fills @p o from the command line; false when the program ends here, with @p exitCode.
+bool ParseOptions(int argc, char* argv[], Options& o, int& exitCode)
+{
   for (int i = 1; i < argc; ++i)
   {
     const std::string a = argv[i];
     auto next = [&]() { return cfexample::NextArgument(i, argc, argv, Usage); };
     if (a == "--xyz")
-      xyz = next();
+      o.Xyz = next();
     else if (a == "--q")
-      q = next();
+      o.Q = next();
     else if (a == "--vts")
-      vts = next();
+      o.Vts = next();
     else if (a == "--array")
-      array = next();
+      o.Array = next();
     else if (a == "--mode")
-      mode = next();
+      o.Mode = next();
     else if (a == "--seeds")
-      rakeSeeds = std::atoi(next());
+      o.RakeSeeds = std::atoi(next());
     else if (a == "--dye-radius")
-      dyeRadius = std::atof(next());
+      o.DyeRadius = std::atof(next());
     else if (a == "--spots")
-      spots = std::atof(next());
+      o.Spots = std::atof(next());
     else if (a == "--block")
     {
       const std::string b = next();
-      block = b == "all" ? -1 : std::atoi(b.c_str());
+      o.Block = b == "all" ? -1 : std::atoi(b.c_str());
     }
     else if (a == "--depth")
-      depth = std::atoi(next());
+      o.Depth = std::atoi(next());
     else if (a == "--color")
-      colorArray = next();
+      o.ColorArray = next();
     else if (a == "--cluster")
       for (int c = 0; c < 3; ++c)
-        cluster[c] = std::atoi(next());
+        o.Cluster[c] = std::atoi(next());
     else if (a == "--samples")
-      samples = std::atoi(next());
+      o.Samples = std::atoi(next());
     else if (a == "--factor")
-      factor = std::atof(next());
+      o.Factor = std::atof(next());
     else if (a == "--steps")
-      steps = std::atoi(next());
+      o.Steps = std::atoi(next());
     else if (a == "--dt")
-      dtCfl = std::atof(next());
+      o.DtCfl = std::atof(next());
     else if (a == "--dye-box")
     {
-      dyeBox = true; // the last of --dye-box and --rake counts
-      rake = false;
-      for (double& b : box)
+      o.DyeBox = true;
+      o.Rake = false;
+      for (double& b : o.Box)
         b = std::atof(next());
     }
     else if (a == "--rake")
     {
-      rake = true;
-      dyeBox = false;
-      for (double& v : rakePts)
+      o.Rake = true;
+      o.DyeBox = false;
+      for (double& v : o.RakePoints)
         v = std::atof(next());
     }
     else if (a == "--fade")
-      fade = std::atof(next());
+      o.Fade = std::atof(next());
     else if (a == "--azimuth")
-      azimuth = std::atof(next());
+      o.Azimuth = std::atof(next());
     else if (a == "--elevation")
-      elevation = std::atof(next());
+      o.Elevation = std::atof(next());
     else if (a == "--zoom")
-      zoom = std::atof(next());
+      o.Zoom = std::atof(next());
     else if (a == "--size")
     {
-      size[0] = std::atoi(next());
-      size[1] = std::atoi(next());
+      o.Size[0] = std::atoi(next());
+      o.Size[1] = std::atoi(next());
     }
     else if (a == "--frames")
-      frames = std::atoi(next());
+      o.Frames = std::atoi(next());
     else if (a == "--steps-per-frame")
-      perFrame = std::atoi(next());
+      o.PerFrame = std::atoi(next());
     else if (a == "--out")
-      out = next();
+      o.Out = next();
     else
     {
       Usage();
-      return (a == "--help" || a == "-h") ? 0 : 2;
+      exitCode = (a == "--help" || a == "-h") ? 0 : 2;
+      return false;
     }
   }
-  if (xyz.empty() != q.empty() ||
-    (mode != "percell" && mode != "clustered" && mode != "boundary") || samples < 2 || depth < 0 ||
-    depth > 8 || rakeSeeds < 1 || !(dyeRadius > 0))
+  if (o.Xyz.empty() != o.Q.empty() ||
+    (o.Mode != "percell" && o.Mode != "clustered" && o.Mode != "boundary") || o.Samples < 2 ||
+    o.Depth < 0 || o.Depth > MaximumDepth || o.RakeSeeds < 1 || !(o.DyeRadius > 0))
   {
     Usage();
-    return 2;
+    exitCode = 2;
+    return false;
   }
+  return true;
+}
 
-  // The grid.
-  std::string label;
-  vtkSmartPointer<vtkStructuredGrid> grid;
-  // Several blocks of a PLOT3D file go to the mapper together (global planes, one picture);
-  // each is resampled and advected on its own (in C-Space dye boxes: a P-Space rake needs a
-  // single block).
-  vtkSmartPointer<vtkMultiBlockDataSet> multi;
-  if (!xyz.empty() && block < 0)
+/// What is rendered: one grid, or several blocks of a PLOT3D file.
+struct Input
+{
+  std::string Label;
+  /// The grid (with several blocks: the first, for the defaults).
+  vtkSmartPointer<vtkStructuredGrid> Grid;
+  /// Several blocks go to the mapper together (global planes, one picture); each is
+  /// resampled and advected on its own (in C-Space dye boxes: a P-Space rake needs a single
+  /// block). nullptr for one grid.
+  vtkSmartPointer<vtkMultiBlockDataSet> Multi;
+
+  vtkDataObject* DataObject() const
   {
-    multi = cfdata::ReadPlot3DBlocks(xyz, q);
-    label = xyz;
-    if (multi && multi->GetNumberOfBlocks() == 1)
+    return this->Multi ? static_cast<vtkDataObject*>(this->Multi) : this->Grid.GetPointer();
+  }
+};
+
+/// The embedded default: potential flow around a circular cylinder on a 33x97x9 O-grid.
+vtkSmartPointer<vtkStructuredGrid> EmbeddedGrid()
+{
+  vtkNew<vtkCurvilinearFlowSource> src;
+  src->SetCaseToPotentialCylinder();
+  src->SetInnerRadius(0.5);
+  src->SetOuterRadius(2.5);
+  src->SetHeight(1.0);
+  src->SetDimensions(33, 97, 9);
+  src->Update();
+  return src->GetOutput();
+}
+
+/**
+ * Reads the data the options name, or the embedded default (which brings a default rake into
+ * @p o unless a rake or a dye box is given). False when the program ends here, with
+ * @p exitCode.
+ */
+bool LoadInput(Options& o, Input& in, int& exitCode)
+{
+  if (!o.Xyz.empty() && o.Block < 0)
+  {
+    in.Multi = cfdata::ReadPlot3DBlocks(o.Xyz, o.Q);
+    in.Label = o.Xyz;
+    if (in.Multi && in.Multi->GetNumberOfBlocks() == 1)
     {
-      grid = vtkStructuredGrid::SafeDownCast(multi->GetBlock(0));
-      multi = nullptr;
+      in.Grid = vtkStructuredGrid::SafeDownCast(in.Multi->GetBlock(0));
+      in.Multi = nullptr;
     }
-    else if (multi && rake)
+    else if (in.Multi && o.Rake)
     {
       std::cerr << "a P-Space rake needs one block: add --block N (this file has "
-                << multi->GetNumberOfBlocks() << " blocks)\n";
-      return 2;
+                << in.Multi->GetNumberOfBlocks() << " blocks)\n";
+      exitCode = 2;
+      return false;
     }
   }
   else
   {
-    grid = cfexample::ReadCurvilinearGrid(xyz, q, vts, std::max(block, 0), label);
+    in.Grid = cfexample::ReadCurvilinearGrid(o.Xyz, o.Q, o.Vts, std::max(o.Block, 0), in.Label);
   }
-  if (multi)
+  if (in.Multi)
   {
-    grid = vtkStructuredGrid::SafeDownCast(multi->GetBlock(0)); // for the defaults below
+    in.Grid = vtkStructuredGrid::SafeDownCast(in.Multi->GetBlock(0)); // for the defaults below
   }
-  if (xyz.empty() && vts.empty())
+  if (o.Xyz.empty() && o.Vts.empty())
   {
-    vtkNew<vtkCurvilinearFlowSource> src;
-    src->SetCaseToPotentialCylinder();
-    src->SetInnerRadius(0.5);
-    src->SetOuterRadius(2.5);
-    src->SetHeight(1.0);
-    src->SetDimensions(33, 97, 9);
-    src->Update();
-    grid = src->GetOutput();
-    label = "embedded default: potential flow around a circular cylinder on a 33x97x9 O-grid";
-    if (!rake && !dyeBox)
+    in.Grid = EmbeddedGrid();
+    in.Label = "embedded default: potential flow around a circular cylinder on a 33x97x9 O-grid";
+    if (!o.Rake && !o.DyeBox)
     {
       // A rake of dye upstream of the cylinder, across the flow.
-      rake = true;
+      o.Rake = true;
       const double pts[6] = { -2.0, -1.4, 0.5, -2.0, 1.4, 0.5 };
-      std::copy(pts, pts + 6, rakePts);
+      std::copy(pts, pts + 6, o.RakePoints);
     }
   }
-  if (!grid || grid->GetNumberOfPoints() == 0)
+  if (!in.Grid || in.Grid->GetNumberOfPoints() == 0)
   {
-    std::cerr << "could not read a structured grid from " << label << "\n";
-    return 1;
+    std::cerr << "could not read a structured grid from " << in.Label << "\n";
+    exitCode = 1;
+    return false;
   }
-  vtkNew<cfexample::ProgressPrinter> progress;
+  return true;
+}
 
-  // P-Space -> C-Space.
-  vtkNew<vtkCToCSpaceResample> cspace;
-  vtkDataObject* input = multi ? static_cast<vtkDataObject*>(multi) : grid.GetPointer();
-  cspace->SetInputData(input);
-  if (!array.empty() || grid->GetPointData()->GetArray("Velocity"))
-    cspace->SetInputArrayToProcess(
-      0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, array.empty() ? "Velocity" : array.c_str());
-  cspace->SetSamplingFactor(factor);
+/**
+ * P-Space -> C-Space of the input into @p cspace, and the grid blocks with their C-Space
+ * images into @p grids and @p images. False (with a message) when it fails.
+ */
+bool Resample(const Options& o, const Input& in, vtkCToCSpaceResample* cspace, vtkCommand* progress,
+  std::vector<vtkStructuredGrid*>& grids, std::vector<vtkImageData*>& images)
+{
+  cspace->SetInputData(in.DataObject());
+  if (!o.Array.empty() || in.Grid->GetPointData()->GetArray("Velocity"))
+    cspace->SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS,
+      o.Array.empty() ? "Velocity" : o.Array.c_str());
+  cspace->SetSamplingFactor(o.Factor);
   cspace->AddObserver(vtkCommand::ProgressEvent, progress);
   if (!cspace->GetExecutive()->Update())
   {
     std::cerr << "the C-Space transformation failed\n";
-    return 1;
+    return false;
   }
-  // The grid blocks and their C-Space images.
-  std::vector<vtkStructuredGrid*> grids;
-  std::vector<vtkImageData*> images;
-  if (multi)
+  if (in.Multi)
   {
     auto* out = vtkMultiBlockDataSet::SafeDownCast(cspace->GetOutputDataObject(0));
-    for (unsigned int b = 0; b < multi->GetNumberOfBlocks(); ++b)
+    for (unsigned int b = 0; b < in.Multi->GetNumberOfBlocks(); ++b)
     {
-      auto* g = vtkStructuredGrid::SafeDownCast(multi->GetBlock(b));
+      auto* g = vtkStructuredGrid::SafeDownCast(in.Multi->GetBlock(b));
       auto* i = out ? vtkImageData::SafeDownCast(out->GetBlock(b)) : nullptr;
       if (g && i)
       {
@@ -267,108 +308,120 @@ int main(int argc, char* argv[])
   }
   else
   {
-    grids.push_back(grid);
+    grids.push_back(in.Grid);
     images.push_back(vtkImageData::SafeDownCast(cspace->GetOutputDataObject(0)));
   }
   if (images.empty() || !images[0])
   {
     std::cerr << "the C-Space transformation gave no image\n";
-    return 1;
+    return false;
   }
-  vtkImageData* img = images[0];
-  int td[3], gd[3];
-  img->GetDimensions(td);
-  grid->GetDimensions(gd);
-  double umax = 0.0; // the fastest texel of all blocks sets the CFL step
+  return true;
+}
+
+/// The fastest texel of all @p images (texels per time unit), which sets the CFL step;
+/// negative (with a message) when an image holds no advection field.
+double MaximumTexelSpeed(const std::vector<vtkImageData*>& images)
+{
+  double umax = 0.0;
   for (vtkImageData* image : images)
   {
-    int d[3];
-    image->GetDimensions(d);
-    vtkDataArray* vel = image->GetPointData()->GetArray("CSpaceVelocity");
-    for (vtkIdType t = 0; t < vel->GetNumberOfTuples(); ++t)
-      for (int c = 0; c < 3; ++c)
-        umax = std::max(umax, std::abs(vel->GetComponent(t, c)) * d[c]);
+    curviflow::ImageAdvectionField field;
+    std::string error;
+    if (!curviflow::AdvectionFieldFromImage(image, field, error))
+    {
+      std::cerr << error << "\n";
+      return -1.0;
+    }
+    umax = std::max(umax, field.MaximumTexelSpeed);
   }
-  const double dt = dtCfl * (umax > 0 ? 1.0 / umax : 1.0);
+  return umax;
+}
 
-  // Texture advection (GPU when a context is usable, else the CPU).
-  vtkNew<vtkOpenGLTextureAdvection> adv;
-  adv->SetInputConnection(cspace->GetOutputPort()); // a multiblock is advected block by block
-  vtkNew<vtkPolyData> seeds;
-  if (rake)
+/// The initial texture: dye at the rake's seeds (into @p seeds), a C-Space dye box, or sparse
+/// noise spots.
+void ConfigureInitialTexture(
+  vtkOpenGLTextureAdvection* adv, const Options& o, const Input& in, vtkPolyData* seeds)
+{
+  if (o.Rake)
   {
     // Separate seed points along the rake (vertices, not a line: a line would be sampled
     // densely into one sheet of dye): each leaves its own streak.
+    const double* r = o.RakePoints;
     vtkNew<vtkPoints> p;
     vtkNew<vtkCellArray> v;
-    for (int s = 0; s < rakeSeeds; ++s)
+    for (int s = 0; s < o.RakeSeeds; ++s)
     {
-      const double w = rakeSeeds > 1 ? s / (rakeSeeds - 1.0) : 0.5;
-      p->InsertNextPoint(rakePts[0] + w * (rakePts[3] - rakePts[0]),
-        rakePts[1] + w * (rakePts[4] - rakePts[1]), rakePts[2] + w * (rakePts[5] - rakePts[2]));
+      const double w = o.RakeSeeds > 1 ? s / (o.RakeSeeds - 1.0) : 0.5;
+      p->InsertNextPoint(
+        r[0] + w * (r[3] - r[0]), r[1] + w * (r[4] - r[1]), r[2] + w * (r[5] - r[2]));
       const vtkIdType id = s;
       v->InsertNextCell(1, &id);
     }
     seeds->SetPoints(p);
     seeds->SetVerts(v);
-    adv->SetGridData(grid);
+    adv->SetGridData(in.Grid);
     adv->SetSeedData(seeds);
     adv->SetInitialTexture(vtkTextureAdvection::DYE_SEEDS);
-    adv->SetDyeRadius(dyeRadius);
+    adv->SetDyeRadius(o.DyeRadius);
+  }
+  else if (o.DyeBox)
+  {
+    adv->SetInitialTexture(vtkTextureAdvection::DYE_BOX);
+    adv->SetDyeBox(o.Box);
   }
   else
   {
-    if (dyeBox)
-    {
-      adv->SetInitialTexture(vtkTextureAdvection::DYE_BOX);
-      adv->SetDyeBox(box);
-    }
-    else
-    {
-      // The dense texture: sparse noise spots, re-injected every step, each leaving a fading
-      // streak along the flow, in every block.
-      adv->SetInitialTexture(vtkTextureAdvection::SPARSE_NOISE);
-      adv->SetSpotDensity(spots);
-    }
+    // The dense texture: sparse noise spots, re-injected every step, each leaving a fading
+    // streak along the flow, in every block.
+    adv->SetInitialTexture(vtkTextureAdvection::SPARSE_NOISE);
+    adv->SetSpotDensity(o.Spots);
   }
-  adv->ContinuousInjectionOn();
-  adv->SetAttenuation(fade);
-  adv->SetTimeStep(dt);
-  adv->SetNumberOfSteps(steps);
-  adv->AddObserver(vtkCommand::ProgressEvent, progress);
-  adv->Update();
+}
 
-  // The picture.
-  vtkNew<vtkCurvilinearSliceMapper> mapper;
-  mapper->SetInputDataObject(input);
-  mapper->SetTextureConnection(adv->GetOutputPort());
-  mapper->SetMode(mode == "percell" ? vtkCurvilinearSliceMapper::PER_CELL
-      : mode == "clustered"         ? vtkCurvilinearSliceMapper::CLUSTERED
-                                    : vtkCurvilinearSliceMapper::BOUNDARY_SUBDIVISION);
-  mapper->SetClusterSize(cluster);
-  mapper->SetSubdivisionDepth(depth);
-  double bounds[6];
-  mapper->GetBounds(bounds); // all blocks
-  const double diag = std::sqrt((bounds[1] - bounds[0]) * (bounds[1] - bounds[0]) +
+/// The length of the diagonal of @p bounds.
+double Diagonal(const double bounds[6])
+{
+  return std::sqrt((bounds[1] - bounds[0]) * (bounds[1] - bounds[0]) +
     (bounds[3] - bounds[2]) * (bounds[3] - bounds[2]) +
     (bounds[5] - bounds[4]) * (bounds[5] - bounds[4]));
-  mapper->SetSampleDistance(diag / samples);
+}
+
+/// Opacity unit distance of the volume property, as a fraction of the data's diagonal.
+constexpr double OpacityUnitFraction = 1.0 / 100.0;
+
+/**
+ * Slicing mode, sample distance and the transfer functions of @p prop (colour by the dye, or
+ * by --color's grid array). False (with a message) when the grid lacks that array.
+ */
+bool ConfigureMapper(
+  vtkCurvilinearSliceMapper* mapper, vtkVolumeProperty* prop, const Options& o, const Input& in)
+{
+  mapper->SetMode(o.Mode == "percell" ? vtkCurvilinearSliceMapper::PER_CELL
+      : o.Mode == "clustered"         ? vtkCurvilinearSliceMapper::CLUSTERED
+                                      : vtkCurvilinearSliceMapper::BOUNDARY_SUBDIVISION);
+  mapper->SetClusterSize(o.Cluster);
+  mapper->SetSubdivisionDepth(o.Depth);
+  double bounds[6];
+  mapper->GetBounds(bounds); // all blocks
+  const double diag = Diagonal(bounds);
+  mapper->SetSampleDistance(diag / o.Samples);
   vtkNew<vtkColorTransferFunction> color;
-  if (!colorArray.empty())
+  if (!o.ColorArray.empty())
   {
     // Colour by a grid array (its magnitude), cool to warm over its range.
-    vtkDataArray* c = grid->GetPointData()->GetArray(colorArray.c_str());
+    vtkDataArray* c = in.Grid->GetPointData()->GetArray(o.ColorArray.c_str());
     if (!c)
     {
-      std::cerr << "the grid has no point array '" << colorArray << "'\n";
-      return 1;
+      std::cerr << "the grid has no point array '" << o.ColorArray << "'\n";
+      return false;
     }
     double cr[2];
     c->GetRange(cr, c->GetNumberOfComponents() > 1 ? -1 : 0);
     color->AddRGBPoint(cr[0], 0.23, 0.30, 0.75);
     color->AddRGBPoint(0.5 * (cr[0] + cr[1]), 0.87, 0.87, 0.87);
     color->AddRGBPoint(cr[1], 0.71, 0.02, 0.15);
-    mapper->SetColorArrayName(colorArray.c_str());
+    mapper->SetColorArrayName(o.ColorArray.c_str());
   }
   else
   {
@@ -380,11 +433,159 @@ int main(int argc, char* argv[])
   opacity->AddPoint(0.0, 0.0);
   opacity->AddPoint(0.05, 0.0);
   opacity->AddPoint(1.0, 0.9);
-  vtkNew<vtkVolumeProperty> prop;
   prop->SetColor(color);
   prop->SetScalarOpacity(opacity);
   prop->SetInterpolationTypeToLinear();
-  prop->SetScalarOpacityUnitDistance(diag / 100.0);
+  prop->SetScalarOpacityUnitDistance(diag * OpacityUnitFraction);
+  return true;
+}
+
+/// The camera of the options, around the whole scene.
+void ConfigureCamera(vtkRenderer* ren, const Options& o)
+{
+  ren->ResetCamera();
+  ren->GetActiveCamera()->Azimuth(o.Azimuth);
+  ren->GetActiveCamera()->Elevation(o.Elevation);
+  ren->GetActiveCamera()->OrthogonalizeViewUp();
+  ren->GetActiveCamera()->Zoom(o.Zoom);
+  ren->ResetCameraClippingRange();
+}
+
+/// Renders @p win and writes its back buffer to the PNG file @p file.
+void SavePNG(vtkRenderWindow* win, const std::string& file)
+{
+  win->Render();
+  vtkNew<vtkWindowToImageFilter> grab;
+  grab->SetInput(win);
+  grab->ReadFrontBufferOff();
+  vtkNew<vtkPNGWriter> w;
+  w->SetInputConnection(grab->GetOutputPort());
+  w->SetFileName(file.c_str());
+  w->Write();
+}
+
+/**
+ * Writes the picture, or --frames frames of the moving flow: the mapper advances the GPU
+ * advection --steps-per-frame steps per frame (the texture stays on the GPU); on the CPU
+ * backend every frame re-runs the advection with more steps. (The mapper animates single
+ * grids; blocks re-run their advection per frame.) Returns the files written.
+ */
+std::vector<std::string> WriteOutputs(vtkRenderWindow* win, vtkCurvilinearSliceMapper* mapper,
+  vtkOpenGLTextureAdvection* adv, const Options& o, bool multiblock)
+{
+  std::vector<std::string> written;
+  mkdir(o.Out.c_str(), 0755);
+  if (o.Frames <= 0)
+  {
+    SavePNG(win, o.Out + "/curviflow.png");
+    written.push_back(o.Out + "/curviflow.png");
+  }
+  const bool onGPU = std::string(adv->GetLastBackend()) == "GPU" && !multiblock;
+  if (o.Frames > 0 && onGPU)
+  {
+    mapper->SetAnimation(adv);
+    mapper->SetStepsPerFrame(0); // the first frame shows the state after --steps
+  }
+  for (int f = 0; f < o.Frames; ++f)
+  {
+    if (onGPU)
+      mapper->SetStepsPerFrame(f == 0 ? 0 : o.PerFrame);
+    else
+      adv->SetNumberOfSteps(o.Steps + f * o.PerFrame);
+    char name[64];
+    std::snprintf(name, sizeof(name), "/curviflow-%04d.png", f);
+    SavePNG(win, o.Out + name);
+    written.push_back(o.Out + name);
+    std::cerr << "\rframe " << f + 1 << "/" << o.Frames << std::flush;
+  }
+  if (o.Frames > 0)
+    std::cerr << "\n";
+  return written;
+}
+
+/// The report of a run (printed and written to render-report.txt).
+std::string Report(const Options& o, const Input& in, std::size_t blocks, vtkImageData* img,
+  const char* backend, vtkIdType triangles, const std::vector<std::string>& written)
+{
+  int td[3], gd[3];
+  img->GetDimensions(td);
+  in.Grid->GetDimensions(gd);
+  bool periodic[3];
+  curviflow::PeriodicAxes(img, td, periodic);
+  std::ostringstream r;
+  r << "CurviFlow render\n"
+    << "input:            " << in.Label << "\n"
+    << "grid (P-Space):   " << (blocks > 1 ? std::to_string(blocks) + " blocks, first " : "")
+    << gd[0] << " x " << gd[1] << " x " << gd[2] << " nodes\n"
+    << "texture (C-Space): " << td[0] << " x " << td[1] << " x " << td[2] << " texels, periodic "
+    << periodic[0] << periodic[1] << periodic[2] << "\n"
+    << "advection:        " << o.Steps << " RK4 steps of " << o.DtCfl << " CFL on the " << backend
+    << (o.Rake        ? ", P-Space rake of dye"
+           : o.DyeBox ? ", C-Space dye box"
+                      : ", sparse noise spots")
+    << ", fading " << o.Fade << " per step\n"
+    << "slicing:          " << o.Mode
+    << (o.Mode == "clustered" ? " " + std::to_string(o.Cluster[0]) + "x" +
+             std::to_string(o.Cluster[1]) + "x" + std::to_string(o.Cluster[2])
+                              : std::string())
+    << (o.Mode == "boundary" ? " depth " + std::to_string(o.Depth) : std::string())
+    << (o.ColorArray.empty() ? std::string() : ", coloured by |" + o.ColorArray + "|") << ", "
+    << o.Samples << " slices per diagonal, " << triangles << " triangles in the last frame\n"
+    << "wrote:            ";
+  for (const auto& w : written)
+    r << w << " ";
+  r << o.Out << "/render-report.txt\n";
+  return r.str();
+}
+}
+
+int main(int argc, char* argv[])
+{
+  Options o;
+  Input in;
+  int exitCode = 0;
+  if (!ParseOptions(argc, argv, o, exitCode) || !LoadInput(o, in, exitCode))
+  {
+    return exitCode;
+  }
+  vtkNew<cfexample::ProgressPrinter> progress;
+
+  // P-Space -> C-Space.
+  vtkNew<vtkCToCSpaceResample> cspace;
+  std::vector<vtkStructuredGrid*> grids;
+  std::vector<vtkImageData*> images;
+  if (!Resample(o, in, cspace, progress, grids, images))
+  {
+    return 1;
+  }
+  const double umax = MaximumTexelSpeed(images);
+  if (umax < 0.0)
+  {
+    return 1;
+  }
+  const double dt = o.DtCfl * (umax > 0 ? 1.0 / umax : 1.0);
+
+  // Texture advection (GPU when a context is usable, else the CPU).
+  vtkNew<vtkOpenGLTextureAdvection> adv;
+  adv->SetInputConnection(cspace->GetOutputPort()); // a multiblock is advected block by block
+  vtkNew<vtkPolyData> seeds;
+  ConfigureInitialTexture(adv, o, in, seeds);
+  adv->ContinuousInjectionOn();
+  adv->SetAttenuation(o.Fade);
+  adv->SetTimeStep(dt);
+  adv->SetNumberOfSteps(o.Steps);
+  adv->AddObserver(vtkCommand::ProgressEvent, progress);
+  adv->Update();
+
+  // The picture.
+  vtkNew<vtkCurvilinearSliceMapper> mapper;
+  mapper->SetInputDataObject(in.DataObject());
+  mapper->SetTextureConnection(adv->GetOutputPort());
+  vtkNew<vtkVolumeProperty> prop;
+  if (!ConfigureMapper(mapper, prop, o, in))
+  {
+    return 1;
+  }
   vtkNew<vtkVolume> volume;
   volume->SetMapper(mapper);
   volume->SetProperty(prop);
@@ -393,86 +594,15 @@ int main(int argc, char* argv[])
   ren->AddVolume(volume);
   vtkNew<vtkRenderWindow> win;
   win->SetOffScreenRendering(1);
-  win->SetSize(size[0], size[1]);
+  win->SetSize(o.Size[0], o.Size[1]);
   win->AddRenderer(ren);
   adv->SetRenderWindow(win);
-  ren->ResetCamera();
-  ren->GetActiveCamera()->Azimuth(azimuth);
-  ren->GetActiveCamera()->Elevation(elevation);
-  ren->GetActiveCamera()->OrthogonalizeViewUp();
-  ren->GetActiveCamera()->Zoom(zoom);
-  ren->ResetCameraClippingRange();
-  mkdir(out.c_str(), 0755);
-  auto save = [&](const std::string& file)
-  {
-    win->Render();
-    vtkNew<vtkWindowToImageFilter> grab;
-    grab->SetInput(win);
-    grab->ReadFrontBufferOff();
-    vtkNew<vtkPNGWriter> w;
-    w->SetInputConnection(grab->GetOutputPort());
-    w->SetFileName(file.c_str());
-    w->Write();
-  };
-  std::vector<std::string> written;
-  if (frames <= 0)
-  {
-    save(out + "/curviflow.png");
-    written.push_back(out + "/curviflow.png");
-  }
-  // Frames: the mapper advances the GPU advection perFrame steps per frame (the texture stays
-  // on the GPU); on the CPU backend every frame re-runs the advection with more steps.
-  // (The mapper animates single grids; blocks re-run their advection per frame.)
-  const bool onGPU = std::string(adv->GetLastBackend()) == "GPU" && !multi;
-  if (frames > 0 && onGPU)
-  {
-    mapper->SetAnimation(adv);
-    mapper->SetStepsPerFrame(0); // the first frame shows the state after --steps
-  }
-  for (int f = 0; f < frames; ++f)
-  {
-    if (onGPU)
-      mapper->SetStepsPerFrame(f == 0 ? 0 : perFrame);
-    else
-      adv->SetNumberOfSteps(steps + f * perFrame);
-    char name[64];
-    std::snprintf(name, sizeof(name), "/curviflow-%04d.png", f);
-    save(out + name);
-    written.push_back(out + name);
-    std::cerr << "\rframe " << f + 1 << "/" << frames << std::flush;
-  }
-  if (frames > 0)
-    std::cerr << "\n";
+  ConfigureCamera(ren, o);
+  const std::vector<std::string> written = WriteOutputs(win, mapper, adv, o, in.Multi != nullptr);
 
-  std::ostringstream r;
-  r << "CurviFlow render\n"
-    << "input:            " << label << "\n"
-    << "grid (P-Space):   "
-    << (grids.size() > 1 ? std::to_string(grids.size()) + " blocks, first " : "") << gd[0] << " x "
-    << gd[1] << " x " << gd[2] << " nodes\n"
-    << "texture (C-Space): " << td[0] << " x " << td[1] << " x " << td[2] << " texels, periodic "
-    << img->GetFieldData()->GetArray("PeriodicAxes")->GetTuple1(0)
-    << img->GetFieldData()->GetArray("PeriodicAxes")->GetTuple1(1)
-    << img->GetFieldData()->GetArray("PeriodicAxes")->GetTuple1(2) << "\n"
-    << "advection:        " << steps << " RK4 steps of " << dtCfl << " CFL on the "
-    << adv->GetLastBackend()
-    << (rake        ? ", P-Space rake of dye"
-           : dyeBox ? ", C-Space dye box"
-                    : ", sparse noise spots")
-    << ", fading " << fade << " per step\n"
-    << "slicing:          " << mode
-    << (mode == "clustered" ? " " + std::to_string(cluster[0]) + "x" + std::to_string(cluster[1]) +
-             "x" + std::to_string(cluster[2])
-                            : std::string())
-    << (mode == "boundary" ? " depth " + std::to_string(depth) : std::string())
-    << (colorArray.empty() ? std::string() : ", coloured by |" + colorArray + "|") << ", "
-    << samples << " slices per diagonal, " << mapper->GetLastTriangleCount()
-    << " triangles in the last frame\n"
-    << "wrote:            ";
-  for (const auto& w : written)
-    r << w << " ";
-  r << out << "/render-report.txt\n";
-  std::cout << r.str();
-  std::ofstream(out + "/render-report.txt") << r.str();
+  const std::string report = Report(
+    o, in, grids.size(), images[0], adv->GetLastBackend(), mapper->GetLastTriangleCount(), written);
+  std::cout << report;
+  std::ofstream(o.Out + "/render-report.txt") << report;
   return 0;
 }

@@ -85,8 +85,8 @@ bool PeriodicAxes(vtkDataObject* data, const int dims[3], bool periodic[3])
   }
   for (int a = 0; a < 3; ++a)
   {
-    const double v = axes->GetNumberOfComponents() == 3 ? axes->GetComponent(0, a)
-                                                        : axes->GetComponent(a, 0);
+    const double v =
+      axes->GetNumberOfComponents() == 3 ? axes->GetComponent(0, a) : axes->GetComponent(a, 0);
     periodic[a] = v != 0.0 && dims[a] > 2;
   }
   return true;
@@ -114,8 +114,8 @@ bool AdvectionFieldFromImage(vtkImageData* image, ImageAdvectionField& out, std:
   }
   if (vel->GetNumberOfTuples() != n)
   {
-    error = "The velocity array has " + std::to_string(vel->GetNumberOfTuples()) +
-      " tuples for " + std::to_string(n) + " texels.";
+    error = "The velocity array has " + std::to_string(vel->GetNumberOfTuples()) + " tuples for " +
+      std::to_string(n) + " texels.";
     return false;
   }
   AdvectionField& f = out.Field;

@@ -3,6 +3,7 @@
 
 #include "CSpacePathKernel.h"
 #include "CellLocationKernel.h"
+#include "CurviFlowFieldContract.h"
 #include "vtkCToCSpaceResample.h"
 
 #include "vtkCellArray.h"
@@ -21,14 +22,205 @@
 #include "vtkPointSet.h"
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
+#include "vtkSmartPointer.h"
 #include "vtkStreamTracer.h"
 #include "vtkStructuredGrid.h"
 
 #include <algorithm>
 #include <cmath>
+#include <string>
 #include <vector>
 
 vtkStandardNewMacro(vtkCSpacePathAccuracy);
+
+namespace
+{
+using curviflow::StructuredGrid;
+
+/// Offset added to Seed for the hash of the built-in seed positions.
+constexpr std::uint64_t SeedHashOffset = 99;
+///@{
+/// The P-Space reference: RK45 steps in cell lengths, and its step and speed limits.
+constexpr double TracerInitialStep = 0.1;
+constexpr double TracerMinimumStep = 1e-3;
+constexpr double TracerMaximumStep = 0.25;
+constexpr vtkIdType TracerMaximumSteps = 100000;
+constexpr double TracerTerminalSpeed = 1e-12;
+///@}
+/// Largest C-Space RK4 step, in xi units travelled at the local speed.
+constexpr double CSpaceStepLength = 0.02;
+/// Guards the divisions by a speed or a cell size.
+constexpr double Tiny = 1e-300;
+
+/// The grid's points as doubles in @p points, and the grid over them.
+StructuredGrid GridOf(vtkStructuredGrid* input, std::vector<double>& points)
+{
+  const vtkIdType n = input->GetNumberOfPoints();
+  points.resize(3 * n);
+  for (vtkIdType t = 0; t < n; ++t)
+  {
+    input->GetPoint(t, &points[3 * t]);
+  }
+  StructuredGrid grid;
+  input->GetDimensions(grid.Dims);
+  grid.Points = points.data();
+  return grid;
+}
+
+/// C-Space positions of the points of @p seeds that lie inside @p grid, in order.
+std::vector<glm::dvec3> LocateSeeds(const StructuredGrid& grid, vtkPointSet* seeds)
+{
+  std::vector<glm::dvec3> seedXi;
+  curviflow::StructuredCellLocator locator;
+  locator.Build(grid);
+  for (vtkIdType s = 0; s < seeds->GetNumberOfPoints(); ++s)
+  {
+    double x[3];
+    seeds->GetPoint(s, x);
+    glm::dvec3 xi;
+    if (locator.Locate(glm::dvec3(x[0], x[1], x[2]), xi))
+    {
+      seedXi.push_back(xi);
+    }
+  }
+  return seedXi;
+}
+
+/// @p count reproducible C-Space positions (from @p seed), at least one node from the faces.
+std::vector<glm::dvec3> BuiltInSeeds(const int dims[3], int count, int seed)
+{
+  std::vector<glm::dvec3> seedXi;
+  for (int s = 0; s < count; ++s)
+  {
+    glm::dvec3 xi;
+    for (int a = 0; a < 3; ++a)
+    {
+      xi[a] = 1.0 +
+        curviflow::HashUniform(3 * s + a, std::uint64_t(seed) + SeedHashOffset) * (dims[a] - 3);
+    }
+    seedXi.push_back(xi);
+  }
+  return seedXi;
+}
+
+/// The P-Space points of @p seedXi into @p points; returns the median cell size at them.
+double SeedPoints(
+  const StructuredGrid& grid, const std::vector<glm::dvec3>& seedXi, vtkPoints* points)
+{
+  std::vector<double> seedSize;
+  for (const glm::dvec3& xi : seedXi)
+  {
+    const glm::dvec3 x = curviflow::CSpaceToPSpace(grid, xi);
+    points->InsertNextPoint(x.x, x.y, x.z);
+    double size;
+    curviflow::CellOfPosition(grid, xi, &size);
+    seedSize.push_back(size);
+  }
+  std::sort(seedSize.begin(), seedSize.end());
+  return seedSize[seedSize.size() / 2];
+}
+
+/// What the comparison along the streamlines found.
+struct PathComparison
+{
+  std::vector<double> Samples; ///< every deviation sampled, in cells
+  vtkIdType Paths = 0;
+  vtkIdType WorstCell = -1;
+  double Worst = -1.0;
+};
+
+/**
+ * Follow the C-Space path of streamline @p ids (of seed @p start) to each of its points'
+ * integration times and record its deviation from the point (in local cell sizes) in
+ * @p result and, as the largest per cell, in @p deviation.
+ */
+void ComparePath(const curviflow::AdvectionField& field, const StructuredGrid& grid, glm::dvec3 xi,
+  vtkPolyData* lines, vtkDataArray* times, vtkIdType npts, const vtkIdType* ids,
+  vtkDoubleArray* deviation, PathComparison& result)
+{
+  double t = 0.0;
+  for (vtkIdType q = 1; q < npts; ++q)
+  {
+    const double tq = times->GetTuple1(ids[q]);
+    const glm::dvec3 uNow = curviflow::SampleVelocity(field, xi);
+    const double speed = std::max(glm::length(uNow), Tiny);
+    if (!curviflow::AdvanceCSpacePath(field, xi, tq - t, CSpaceStepLength / speed))
+    {
+      break;
+    }
+    t = tq;
+    double size;
+    const vtkIdType cell = curviflow::CellOfPosition(grid, xi, &size);
+    double xs[3];
+    lines->GetPoint(ids[q], xs);
+    const glm::dvec3 xc = curviflow::CSpaceToPSpace(grid, xi);
+    const double d = glm::length(xc - glm::dvec3(xs[0], xs[1], xs[2])) / std::max(size, Tiny);
+    result.Samples.push_back(d);
+    if (d > result.Worst)
+    {
+      result.Worst = d;
+      result.WorstCell = cell;
+    }
+    deviation->SetValue(cell, std::max(deviation->GetValue(cell), d));
+  }
+}
+
+/// Compare every streamline of @p lines with the C-Space path from its seed; sorted samples.
+PathComparison ComparePaths(const curviflow::AdvectionField& field, const StructuredGrid& grid,
+  const std::vector<glm::dvec3>& seedXi, vtkPolyData* lines, vtkDoubleArray* deviation)
+{
+  PathComparison result;
+  vtkDataArray* times = lines->GetPointData()->GetArray("IntegrationTime");
+  vtkDataArray* seedIds = lines->GetCellData()->GetArray("SeedIds");
+  if (times && seedIds)
+  {
+    vtkIdType npts;
+    const vtkIdType* ids;
+    vtkIdType line = 0;
+    vtkCellArray* cells = lines->GetLines();
+    for (cells->InitTraversal(); cells->GetNextCell(npts, ids); ++line)
+    {
+      const vtkIdType s = static_cast<vtkIdType>(seedIds->GetTuple1(line));
+      if (s < 0 || s >= vtkIdType(seedXi.size()) || npts < 2)
+      {
+        continue;
+      }
+      ++result.Paths;
+      ComparePath(field, grid, seedXi[s], lines, times, npts, ids, deviation, result);
+    }
+  }
+  std::sort(result.Samples.begin(), result.Samples.end());
+  return result;
+}
+
+/// The summary field data of the output (see the class documentation).
+void AddStatistics(vtkFieldData* fd, const PathComparison& c, const int dims[3])
+{
+  auto add = [&](const char* name, double v)
+  {
+    vtkNew<vtkDoubleArray> a;
+    a->SetName(name);
+    a->InsertNextValue(v);
+    fd->AddArray(a);
+  };
+  const std::vector<double>& samples = c.Samples;
+  const std::size_t m = samples.size();
+  add("MedianDeviation", m ? samples[m / 2] : 0.0);
+  add("P90Deviation", m ? samples[std::min(m - 1, m * 9 / 10)] : 0.0);
+  add("MaximumDeviation", m ? samples.back() : 0.0);
+  add("NumberOfSamples", double(m));
+  add("NumberOfPaths", double(c.Paths));
+  vtkNew<vtkIntArray> where;
+  where->SetName("MaximumDeviationCell");
+  where->SetNumberOfComponents(3);
+  const int cd0 = dims[0] - 1, cd1 = dims[1] - 1;
+  const vtkIdType worstCell = c.WorstCell;
+  where->InsertNextTuple3(worstCell < 0 ? -1 : worstCell % cd0,
+    worstCell < 0 ? -1 : (worstCell / cd0) % cd1,
+    worstCell < 0 ? -1 : worstCell / (vtkIdType(cd0) * cd1));
+  fd->AddArray(where);
+}
+}
 
 vtkCSpacePathAccuracy::vtkCSpacePathAccuracy()
 {
@@ -49,10 +241,55 @@ int vtkCSpacePathAccuracy::FillInputPortInformation(int port, vtkInformation* in
   return 1;
 }
 
+bool vtkCSpacePathAccuracy::TransformToCSpace(
+  vtkStructuredGrid* grid, curviflow::ImageAdvectionField& field)
+{
+  // One texel per node: texel space == xi space.
+  vtkNew<vtkCToCSpaceResample> cspace;
+  cspace->SetInputData(grid);
+  cspace->SetOutputPrecision(DOUBLE_PRECISION);
+  cspace->Update();
+  vtkImageData* image = vtkImageData::SafeDownCast(cspace->GetOutputDataObject(0));
+  if (!image || image->GetNumberOfPoints() != grid->GetNumberOfPoints())
+  {
+    vtkErrorMacro("The C-Space transformation failed.");
+    return false;
+  }
+  std::string error;
+  if (!curviflow::AdvectionFieldFromImage(image, field, error))
+  {
+    vtkErrorMacro(<< error);
+    return false;
+  }
+  return true;
+}
+
+void vtkCSpacePathAccuracy::TraceReference(vtkStructuredGrid* grid, vtkDataArray* vectors,
+  vtkPolyData* seeds, double length, vtkPolyData* lines)
+{
+  vtkNew<vtkStreamTracer> tracer;
+  tracer->SetInputData(grid);
+  tracer->SetSourceData(seeds);
+  tracer->SetInputArrayToProcess(
+    0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, vectors->GetName() ? vectors->GetName() : "");
+  tracer->SetIntegratorTypeToRungeKutta45();
+  tracer->SetIntegrationDirectionToForward();
+  tracer->SetIntegrationStepUnit(vtkStreamTracer::CELL_LENGTH_UNIT);
+  tracer->SetInitialIntegrationStep(TracerInitialStep);
+  tracer->SetMinimumIntegrationStep(TracerMinimumStep);
+  tracer->SetMaximumIntegrationStep(TracerMaximumStep);
+  tracer->SetMaximumError(this->MaximumError);
+  tracer->SetMaximumNumberOfSteps(TracerMaximumSteps);
+  tracer->SetMaximumPropagation(length);
+  tracer->SetTerminalSpeed(TracerTerminalSpeed);
+  tracer->SetComputeVorticity(false);
+  tracer->Update();
+  lines->ShallowCopy(tracer->GetOutput());
+}
+
 int vtkCSpacePathAccuracy::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
-  using namespace curviflow;
   vtkStructuredGrid* input = vtkStructuredGrid::GetData(inputVector[0], 0);
   vtkStructuredGrid* output = vtkStructuredGrid::GetData(outputVector, 0);
   vtkPointSet* userSeeds = vtkPointSet::GetData(inputVector[1], 0);
@@ -70,199 +307,45 @@ int vtkCSpacePathAccuracy::RequestData(
     return 0;
   }
 
-  // C-Space field, one texel per node: texel space == xi space.
+  // C-Space field of the grid with the traced vectors active.
   vtkNew<vtkStructuredGrid> copy;
   copy->ShallowCopy(input);
   copy->GetPointData()->SetVectors(vectors);
-  vtkNew<vtkCToCSpaceResample> cspace;
-  cspace->SetInputData(copy);
-  cspace->SetOutputPrecision(DOUBLE_PRECISION);
-  cspace->Update();
-  vtkImageData* image = vtkImageData::SafeDownCast(cspace->GetOutputDataObject(0));
-  if (!image || image->GetNumberOfPoints() != input->GetNumberOfPoints())
+  curviflow::ImageAdvectionField field;
+  if (!this->TransformToCSpace(copy, field))
   {
-    vtkErrorMacro("The C-Space transformation failed.");
     return 0;
   }
-  const vtkIdType n = image->GetNumberOfPoints();
-  std::vector<float> vel(3 * n);
-  std::vector<std::uint8_t> valid(n);
-  vtkDataArray* u = image->GetPointData()->GetArray("CSpaceVelocity");
-  vtkDataArray* mask = image->GetPointData()->GetArray("ValidMask");
-  for (vtkIdType t = 0; t < n; ++t)
-  {
-    for (int c = 0; c < 3; ++c)
-    {
-      vel[3 * t + c] = static_cast<float>(u->GetComponent(t, c));
-    }
-    valid[t] = mask->GetTuple1(t) != 0.0;
-  }
-  AdvectionField field;
-  std::copy(dims, dims + 3, field.Dims);
-  field.Velocity = vel.data();
-  field.Valid = valid.data();
-  vtkDataArray* per = image->GetFieldData()->GetArray("PeriodicAxes");
-  for (int a = 0; a < 3; ++a)
-  {
-    field.Periodic[a] = per && per->GetTuple1(a) != 0.0;
-  }
-  std::vector<double> pts(3 * n);
-  for (vtkIdType t = 0; t < n; ++t)
-  {
-    input->GetPoint(t, &pts[3 * t]);
-  }
-  StructuredGrid grid;
-  std::copy(dims, dims + 3, grid.Dims);
-  grid.Points = pts.data();
+  std::vector<double> points;
+  const StructuredGrid grid = GridOf(input, points);
 
   // Seeds: C-Space positions and their P-Space points.
-  std::vector<glm::dvec3> seedXi;
-  if (userSeeds)
-  {
-    StructuredCellLocator locator;
-    locator.Build(grid);
-    for (vtkIdType s = 0; s < userSeeds->GetNumberOfPoints(); ++s)
-    {
-      double x[3];
-      userSeeds->GetPoint(s, x);
-      glm::dvec3 xi;
-      if (locator.Locate(glm::dvec3(x[0], x[1], x[2]), xi))
-      {
-        seedXi.push_back(xi);
-      }
-    }
-  }
-  else
-  {
-    for (int s = 0; s < this->NumberOfSeeds; ++s)
-    {
-      glm::dvec3 xi;
-      for (int a = 0; a < 3; ++a)
-      {
-        xi[a] = 1.0 + HashUniform(3 * s + a, std::uint64_t(this->Seed) + 99) * (dims[a] - 3);
-      }
-      seedXi.push_back(xi);
-    }
-  }
-  vtkNew<vtkPoints> seedPoints;
-  std::vector<double> seedSize;
-  for (const glm::dvec3& xi : seedXi)
-  {
-    const glm::dvec3 x = CSpaceToPSpace(grid, xi);
-    seedPoints->InsertNextPoint(x.x, x.y, x.z);
-    double size;
-    CellOfPosition(grid, xi, &size);
-    seedSize.push_back(size);
-  }
+  const std::vector<glm::dvec3> seedXi =
+    userSeeds ? LocateSeeds(grid, userSeeds) : BuiltInSeeds(dims, this->NumberOfSeeds, this->Seed);
   if (seedXi.empty())
   {
     vtkErrorMacro("No seed lies inside the grid.");
     return 0;
   }
-  std::vector<double> sorted = seedSize;
-  std::sort(sorted.begin(), sorted.end());
-  const double medianSize = sorted[sorted.size() / 2];
+  vtkNew<vtkPoints> seedPoints;
+  const double medianSize = SeedPoints(grid, seedXi, seedPoints);
 
-  // P-Space reference: RK45 streamlines.
+  // P-Space reference: RK45 streamlines over PathLength median cells.
   vtkNew<vtkPolyData> seeds;
   seeds->SetPoints(seedPoints);
-  vtkNew<vtkStreamTracer> tracer;
-  tracer->SetInputData(copy);
-  tracer->SetSourceData(seeds);
-  tracer->SetInputArrayToProcess(
-    0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, vectors->GetName() ? vectors->GetName() : "");
-  tracer->SetIntegratorTypeToRungeKutta45();
-  tracer->SetIntegrationDirectionToForward();
-  tracer->SetIntegrationStepUnit(vtkStreamTracer::CELL_LENGTH_UNIT);
-  tracer->SetInitialIntegrationStep(0.1);
-  tracer->SetMinimumIntegrationStep(1e-3);
-  tracer->SetMaximumIntegrationStep(0.25);
-  tracer->SetMaximumError(this->MaximumError);
-  tracer->SetMaximumNumberOfSteps(100000);
-  tracer->SetMaximumPropagation(this->PathLength * medianSize);
-  tracer->SetTerminalSpeed(1e-12);
-  tracer->SetComputeVorticity(false);
-  tracer->Update();
+  vtkNew<vtkPolyData> lines;
+  this->TraceReference(copy, vectors, seeds, this->PathLength * medianSize, lines);
   this->UpdateProgress(0.5);
-  vtkPolyData* lines = tracer->GetOutput();
-  vtkDataArray* times = lines->GetPointData()->GetArray("IntegrationTime");
-  vtkDataArray* seedIds = lines->GetCellData()->GetArray("SeedIds");
 
   // Compare along each streamline.
-  const vtkIdType ncells = input->GetNumberOfCells();
   vtkNew<vtkDoubleArray> deviation;
   deviation->SetName("CSpacePathDeviation");
-  deviation->SetNumberOfTuples(ncells);
+  deviation->SetNumberOfTuples(input->GetNumberOfCells());
   deviation->FillValue(-1.0);
-  std::vector<double> samples;
-  vtkIdType paths = 0, worstCell = -1;
-  double worst = -1.0;
-  if (times && seedIds)
-  {
-    vtkIdType npts;
-    const vtkIdType* ids;
-    vtkIdType line = 0;
-    vtkCellArray* cells = lines->GetLines();
-    for (cells->InitTraversal(); cells->GetNextCell(npts, ids); ++line)
-    {
-      const vtkIdType s = static_cast<vtkIdType>(seedIds->GetTuple1(line));
-      if (s < 0 || s >= vtkIdType(seedXi.size()) || npts < 2)
-      {
-        continue;
-      }
-      ++paths;
-      glm::dvec3 xi = seedXi[s];
-      double t = 0.0;
-      for (vtkIdType q = 1; q < npts; ++q)
-      {
-        const double tq = times->GetTuple1(ids[q]);
-        const glm::dvec3 uNow = SampleVelocity(field, xi);
-        const double speed = std::max(glm::length(uNow), 1e-300);
-        if (!AdvanceCSpacePath(field, xi, tq - t, 0.02 / speed))
-        {
-          break;
-        }
-        t = tq;
-        double size;
-        const vtkIdType cell = CellOfPosition(grid, xi, &size);
-        double xs[3];
-        lines->GetPoint(ids[q], xs);
-        const glm::dvec3 xc = CSpaceToPSpace(grid, xi);
-        const double d = glm::length(xc - glm::dvec3(xs[0], xs[1], xs[2])) / std::max(size, 1e-300);
-        samples.push_back(d);
-        if (d > worst)
-        {
-          worst = d;
-          worstCell = cell;
-        }
-        deviation->SetValue(cell, std::max(deviation->GetValue(cell), d));
-      }
-    }
-  }
+  const PathComparison comparison = ComparePaths(field.Field, grid, seedXi, lines, deviation);
   output->ShallowCopy(input);
   output->GetCellData()->AddArray(deviation);
-  std::sort(samples.begin(), samples.end());
-  auto add = [&](const char* name, double v)
-  {
-    vtkNew<vtkDoubleArray> a;
-    a->SetName(name);
-    a->InsertNextValue(v);
-    output->GetFieldData()->AddArray(a);
-  };
-  const std::size_t m = samples.size();
-  add("MedianDeviation", m ? samples[m / 2] : 0.0);
-  add("P90Deviation", m ? samples[std::min(m - 1, m * 9 / 10)] : 0.0);
-  add("MaximumDeviation", m ? samples.back() : 0.0);
-  add("NumberOfSamples", double(m));
-  add("NumberOfPaths", double(paths));
-  vtkNew<vtkIntArray> where;
-  where->SetName("MaximumDeviationCell");
-  where->SetNumberOfComponents(3);
-  const int cd0 = dims[0] - 1, cd1 = dims[1] - 1;
-  where->InsertNextTuple3(worstCell < 0 ? -1 : worstCell % cd0,
-    worstCell < 0 ? -1 : (worstCell / cd0) % cd1,
-    worstCell < 0 ? -1 : worstCell / (vtkIdType(cd0) * cd1));
-  output->GetFieldData()->AddArray(where);
+  AddStatistics(output->GetFieldData(), comparison, dims);
   this->UpdateProgress(1.0);
   return 1;
 }

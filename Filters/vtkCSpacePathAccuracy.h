@@ -22,6 +22,13 @@
 #include "CurviFlowFiltersModule.h" // for export macro
 #include "vtkStructuredGridAlgorithm.h"
 
+class vtkDataArray;
+class vtkPolyData;
+namespace curviflow
+{
+struct ImageAdvectionField;
+}
+
 class CURVIFLOWFILTERS_EXPORT vtkCSpacePathAccuracy : public vtkStructuredGridAlgorithm
 {
 public:
@@ -59,6 +66,14 @@ protected:
 
   int FillInputPortInformation(int port, vtkInformation* info) override;
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+
+  /// The C-Space field of @p grid (its active vectors), one texel per node; false with an
+  /// error when the transformation fails.
+  bool TransformToCSpace(vtkStructuredGrid* grid, curviflow::ImageAdvectionField& field);
+  /// RK45 streamlines of @p vectors on @p grid from @p seeds, forward over @p length, into
+  /// @p lines (with "IntegrationTime" and "SeedIds").
+  void TraceReference(vtkStructuredGrid* grid, vtkDataArray* vectors, vtkPolyData* seeds,
+    double length, vtkPolyData* lines);
 
   int NumberOfSeeds = 64;
   int Seed = 0;

@@ -2,6 +2,7 @@
 #include "vtkCToCSpaceResample.h"
 
 #include "CSpaceTransformKernel.h"
+#include "CurviFlowFieldContract.h"
 
 #include "vtkCellData.h"
 #include "vtkDataObjectTreeIterator.h"
@@ -56,6 +57,204 @@ void AddCount(vtkFieldData* fd, const char* name, vtkIdType value)
   a->SetName(name);
   a->InsertNextValue(value);
   fd->AddArray(a);
+}
+
+constexpr double BytesPerMiB = 1048576.0;
+/// Texel counts beyond this do not fit a vtkIdType (with margin).
+constexpr double MaximumTexelCount = 9.0e18;
+/// A progress stage reports at most this many times.
+constexpr vtkIdType MaximumProgressChunks = 20;
+
+/// The counts of the output's field data.
+struct QualityCounts
+{
+  vtkIdType Blanked = 0;
+  vtkIdType Sanitised = 0;
+  vtkIdType HiddenCells = 0;
+  vtkIdType Regularised = 0;
+  vtkIdType Folded = 0;
+  vtkIdType Degenerate = 0;
+};
+
+/**
+ * Runs the parallel work of a stage over [0, count) in at most MaximumProgressChunks chunks,
+ * reporting progress from @p from to @p to (fractions of the whole transform) mapped into
+ * [p0, p1]. Run is false when the algorithm was aborted.
+ */
+class ProgressStages
+{
+public:
+  ProgressStages(vtkAlgorithm* algorithm, double p0, double p1)
+    : Algorithm(algorithm)
+    , P0(p0)
+    , P1(p1)
+  {
+  }
+
+  bool Run(vtkIdType count, double from, double to,
+    const std::function<void(vtkIdType, vtkIdType)>& work) const
+  {
+    const vtkIdType chunks =
+      std::max<vtkIdType>(1, std::min<vtkIdType>(count, MaximumProgressChunks));
+    for (vtkIdType c = 0; c < chunks; ++c)
+    {
+      const vtkIdType b = count * c / chunks, e = count * (c + 1) / chunks;
+      vtkSMPTools::For(b, e, [&](vtkIdType bb, vtkIdType ee) { work(bb, ee); });
+      this->Algorithm->UpdateProgress(
+        this->P0 + (this->P1 - this->P0) * (from + (to - from) * double(c + 1) / chunks));
+      if (this->Algorithm->GetAbortExecute())
+      {
+        return false;
+      }
+    }
+    return true;
+  }
+
+private:
+  vtkAlgorithm* Algorithm;
+  double P0;
+  double P1;
+};
+
+/**
+ * Cells: scaled corner Jacobians (progress @p from to @p mid), the grid's orientation by
+ * majority (returned, +1 or -1), and each cell's classification into @p cellFlags (progress
+ * @p mid to @p to). An abort shows at the next stage.
+ */
+int ClassifyGridCells(const curviflow::StructuredGrid& grid, double tolerance,
+  const ProgressStages& stages, double from, double mid, double to,
+  std::vector<std::uint8_t>& cellFlags)
+{
+  const vtkIdType numCells = static_cast<vtkIdType>(cellFlags.size());
+  std::vector<double> minJ(numCells), maxJ(numCells);
+  stages.Run(numCells, from, mid,
+    [&](vtkIdType b, vtkIdType e)
+    {
+      for (vtkIdType c = b; c < e; ++c)
+      {
+        curviflow::CellScaledJacobianRange(grid, c, minJ[c], maxJ[c]);
+      }
+    });
+  vtkIdType positive = 0, negative = 0;
+  for (vtkIdType c = 0; c < numCells; ++c)
+  {
+    positive += (minJ[c] + maxJ[c]) > 0.0;
+    negative += (minJ[c] + maxJ[c]) < 0.0;
+  }
+  const int orientation = positive >= negative ? 1 : -1;
+  stages.Run(numCells, mid, to,
+    [&](vtkIdType b, vtkIdType e)
+    {
+      curviflow::ClassifyCells(
+        minJ.data(), maxJ.data(), orientation, tolerance, b, e, cellFlags.data());
+    });
+  return orientation;
+}
+
+/// Add the regularised nodes and the folded and degenerate cells to @p counts.
+void CountQuality(const curviflow::NodeField& nodes, vtkIdType numNodes,
+  const std::vector<std::uint8_t>& cellFlags, QualityCounts& counts)
+{
+  for (vtkIdType n = 0; n < numNodes; ++n)
+  {
+    counts.Regularised += (nodes.Flags[n] & curviflow::NodeRegularised) ? 1 : 0;
+  }
+  for (const std::uint8_t flags : cellFlags)
+  {
+    counts.Folded += (flags & curviflow::CellFolded) ? 1 : 0;
+    counts.Degenerate += (flags & curviflow::CellDegenerate) ? 1 : 0;
+  }
+}
+
+/// The point arrays of the C-Space image (see the class documentation).
+struct TextureArrays
+{
+  bool Double = false;
+  vtkSmartPointer<vtkDataArray> Velocity, Determinant, Condition;
+  vtkSmartPointer<vtkUnsignedCharArray> Valid, Flags;
+
+  TextureArrays(bool dbl, vtkIdType numTexels)
+    : Double(dbl)
+  {
+    namespace names = curviflow::names;
+    if (dbl)
+    {
+      this->Velocity = NewArray<vtkDoubleArray>(names::CSpaceVelocity, 3, numTexels);
+      this->Determinant = NewArray<vtkDoubleArray>(names::JacobianDeterminant, 1, numTexels);
+      this->Condition = NewArray<vtkDoubleArray>(names::ReciprocalCondition, 1, numTexels);
+    }
+    else
+    {
+      this->Velocity = NewArray<vtkFloatArray>(names::CSpaceVelocity, 3, numTexels);
+      this->Determinant = NewArray<vtkFloatArray>(names::JacobianDeterminant, 1, numTexels);
+      this->Condition = NewArray<vtkFloatArray>(names::ReciprocalCondition, 1, numTexels);
+    }
+    this->Valid = NewArray<vtkUnsignedCharArray>(names::ValidMask, 1, numTexels);
+    this->Flags = NewArray<vtkUnsignedCharArray>(names::QualityFlags, 1, numTexels);
+  }
+
+  /// Resample texels [b, e) (ResampleTexels in the arrays' precision).
+  void Resample(const curviflow::StructuredGrid& grid, const curviflow::NodeField& nodes,
+    const std::uint8_t* cellFlags, const curviflow::TextureAxis axes[3], vtkIdType b, vtkIdType e)
+  {
+    std::uint8_t* pm = this->Valid->GetPointer(0);
+    std::uint8_t* pf = this->Flags->GetPointer(0);
+    if (this->Double)
+    {
+      curviflow::ResampleTexels<double>(grid, nodes, cellFlags, axes, b, e,
+        static_cast<double*>(this->Velocity->GetVoidPointer(0)),
+        static_cast<double*>(this->Determinant->GetVoidPointer(0)),
+        static_cast<double*>(this->Condition->GetVoidPointer(0)), pm, pf);
+    }
+    else
+    {
+      curviflow::ResampleTexels<float>(grid, nodes, cellFlags, axes, b, e,
+        static_cast<float*>(this->Velocity->GetVoidPointer(0)),
+        static_cast<float*>(this->Determinant->GetVoidPointer(0)),
+        static_cast<float*>(this->Condition->GetVoidPointer(0)), pm, pf);
+    }
+  }
+
+  void AddTo(vtkPointData* pd) const
+  {
+    pd->SetVectors(this->Velocity);
+    pd->AddArray(this->Determinant);
+    pd->AddArray(this->Condition);
+    pd->AddArray(this->Valid);
+    pd->AddArray(this->Flags);
+  }
+};
+
+/// The field data of the C-Space image (see the class documentation).
+void AddFieldData(vtkFieldData* fd, const bool periodicAxes[3], const int dims[3],
+  const double velocityScale[3], int orientation, const QualityCounts& counts)
+{
+  namespace names = curviflow::names;
+  vtkNew<vtkIntArray> periodic;
+  periodic->SetName(names::PeriodicAxes);
+  vtkNew<vtkIntArray> gridDims;
+  gridDims->SetName(names::GridDimensions);
+  vtkNew<vtkDoubleArray> velScale;
+  velScale->SetName(names::TextureVelocityScale);
+  for (int a = 0; a < 3; ++a)
+  {
+    periodic->InsertNextValue(periodicAxes[a] ? 1 : 0);
+    gridDims->InsertNextValue(dims[a]);
+    velScale->InsertNextValue(velocityScale[a]);
+  }
+  fd->AddArray(periodic);
+  fd->AddArray(gridDims);
+  fd->AddArray(velScale);
+  vtkNew<vtkIntArray> orient;
+  orient->SetName(names::GridOrientation);
+  orient->InsertNextValue(orientation);
+  fd->AddArray(orient);
+  AddCount(fd, names::RegularisedNodes, counts.Regularised);
+  AddCount(fd, names::BlankedNodes, counts.Blanked);
+  AddCount(fd, names::SanitisedNodes, counts.Sanitised);
+  AddCount(fd, names::DegenerateCells, counts.Degenerate);
+  AddCount(fd, names::FoldedCells, counts.Folded);
+  AddCount(fd, names::HiddenCells, counts.HiddenCells);
 }
 
 } // namespace
@@ -215,67 +414,66 @@ int vtkCToCSpaceResample::RequestData(
   return 1;
 }
 
-bool vtkCToCSpaceResample::TransformGrid(
-  vtkStructuredGrid* input, vtkImageData* output, double p0, double p1)
+vtkDataArray* vtkCToCSpaceResample::CheckGrid(vtkStructuredGrid* input, int dims[3])
 {
-  using namespace curviflow;
-  if (!output)
-  {
-    vtkErrorMacro("No output image.");
-    return false;
-  }
-  int dims[3];
   input->GetDimensions(dims);
   const vtkIdType numNodes = vtkIdType(dims[0]) * dims[1] * dims[2];
   if (dims[0] < 1 || dims[1] < 1 || dims[2] < 1 || numNodes == 0 || !input->GetPoints())
   {
     vtkErrorMacro("The structured grid is empty.");
-    return false;
+    return nullptr;
   }
   if (dims[0] < 2 && dims[1] < 2 && dims[2] < 2)
   {
     vtkErrorMacro("The structured grid has fewer than 2 nodes along every axis ("
       << dims[0] << "x" << dims[1] << "x" << dims[2] << "): no flow to transform.");
-    return false;
+    return nullptr;
   }
   if (input->GetNumberOfPoints() != numNodes)
   {
     vtkErrorMacro("The grid has " << input->GetNumberOfPoints() << " points but dimensions "
                                   << dims[0] << "x" << dims[1] << "x" << dims[2] << ".");
-    return false;
+    return nullptr;
   }
   vtkDataArray* vectors = this->GetInputArrayToProcess(0, input);
   if (!vectors)
   {
     vtkErrorMacro("No point vector array to transform: set active vectors or choose one with "
                   "SetInputArrayToProcess.");
-    return false;
+    return nullptr;
   }
   if (vectors->GetNumberOfComponents() != 3 || vectors->GetNumberOfTuples() != numNodes)
   {
     vtkErrorMacro("Array '" << (vectors->GetName() ? vectors->GetName() : "(unnamed)")
                             << "' is not a point vector array (" << vectors->GetNumberOfComponents()
                             << " components, " << vectors->GetNumberOfTuples() << " tuples).");
-    return false;
+    return nullptr;
   }
+  return vectors;
+}
 
-  // Size guard before any large allocation.
-  int texels[3];
+bool vtkCToCSpaceResample::CheckOutputSize(const int dims[3], int texels[3])
+{
   this->ComputeTexelCounts(dims, texels);
-  const double numTexelsD = double(texels[0]) * texels[1] * texels[2];
-  const double outBytes = numTexelsD * BytesPerTexel(this->OutputPrecision);
-  if (outBytes > this->MaximumOutputMemory * 1048576.0 || numTexelsD > 9.0e18)
+  const double numTexels = double(texels[0]) * texels[1] * texels[2];
+  const double outBytes = numTexels * BytesPerTexel(this->OutputPrecision);
+  if (outBytes > this->MaximumOutputMemory * BytesPerMiB || numTexels > MaximumTexelCount)
   {
     vtkErrorMacro("The C-Space image of " << texels[0] << "x" << texels[1] << "x" << texels[2]
-                                          << " texels would need " << outBytes / 1048576.0
+                                          << " texels would need " << outBytes / BytesPerMiB
                                           << " MiB, more than MaximumOutputMemory ("
                                           << this->MaximumOutputMemory << " MiB).");
     return false;
   }
-  const vtkIdType numTexels = vtkIdType(numTexelsD);
+  return true;
+}
 
-  // Coordinates and velocities as doubles; non-finite coordinates are an error.
-  std::vector<double> points(3 * numNodes), velocity(3 * numNodes);
+bool vtkCToCSpaceResample::ReadNodes(vtkStructuredGrid* input, vtkDataArray* vectors,
+  std::vector<double>& points, std::vector<double>& velocity)
+{
+  const vtkIdType numNodes = input->GetNumberOfPoints();
+  points.resize(3 * numNodes);
+  velocity.resize(3 * numNodes);
   vtkDataArray* coords = input->GetPoints()->GetData();
   for (vtkIdType n = 0; n < numNodes; ++n)
   {
@@ -290,10 +488,16 @@ bool vtkCToCSpaceResample::TransformGrid(
       return false;
     }
   }
+  return true;
+}
 
-  // Node flags: holes from blanking and ghost arrays, non-finite velocities.
-  std::vector<std::uint8_t> nodeFlags(numNodes, 0);
-  vtkIdType blanked = 0, sanitised = 0, hiddenCells = 0;
+bool vtkCToCSpaceResample::FlagNodes(vtkStructuredGrid* input, std::vector<double>& velocity,
+  std::vector<std::uint8_t>& nodeFlags, vtkIdType& blanked, vtkIdType& sanitised)
+{
+  using namespace curviflow;
+  const vtkIdType numNodes = input->GetNumberOfPoints();
+  nodeFlags.assign(numNodes, 0);
+  blanked = sanitised = 0;
   if (this->UseBlanking)
   {
     vtkDataArray* iblank =
@@ -327,6 +531,57 @@ bool vtkCToCSpaceResample::TransformGrid(
       ++sanitised;
     }
   }
+  return true;
+}
+
+vtkIdType vtkCToCSpaceResample::FlagHiddenCells(
+  vtkStructuredGrid* input, std::vector<std::uint8_t>& cellFlags) const
+{
+  vtkIdType hidden = 0;
+  const vtkIdType numCells = static_cast<vtkIdType>(cellFlags.size());
+  vtkUnsignedCharArray* cellGhosts = input->GetCellGhostArray();
+  if (this->UseBlanking && cellGhosts && cellGhosts->GetNumberOfTuples() == numCells)
+  {
+    for (vtkIdType c = 0; c < numCells; ++c)
+    {
+      if (cellGhosts->GetValue(c) & vtkDataSetAttributes::HIDDENCELL)
+      {
+        cellFlags[c] |= curviflow::CellHidden;
+        ++hidden;
+      }
+    }
+  }
+  return hidden;
+}
+
+bool vtkCToCSpaceResample::TransformGrid(
+  vtkStructuredGrid* input, vtkImageData* output, double p0, double p1)
+{
+  using namespace curviflow;
+  if (!output)
+  {
+    vtkErrorMacro("No output image.");
+    return false;
+  }
+  int dims[3], texels[3];
+  vtkDataArray* vectors = this->CheckGrid(input, dims);
+  if (!vectors || !this->CheckOutputSize(dims, texels)) // size guard before any allocation
+  {
+    return false;
+  }
+  const vtkIdType numNodes = vtkIdType(dims[0]) * dims[1] * dims[2];
+  const vtkIdType numTexels = vtkIdType(double(texels[0]) * texels[1] * texels[2]);
+
+  // Coordinates and velocities as doubles; node flags: holes from blanking and ghost arrays,
+  // non-finite velocities.
+  std::vector<double> points, velocity;
+  std::vector<std::uint8_t> nodeFlags;
+  QualityCounts counts;
+  if (!this->ReadNodes(input, vectors, points, velocity) ||
+    !this->FlagNodes(input, velocity, nodeFlags, counts.Blanked, counts.Sanitised))
+  {
+    return false;
+  }
 
   StructuredGrid grid;
   std::copy(dims, dims + 3, grid.Dims);
@@ -347,27 +602,12 @@ bool vtkCToCSpaceResample::TransformGrid(
   const vtkIdType numCells = NumberOfCells(grid);
   const double wN = double(numNodes), wC = double(numCells), wT = double(numTexels);
   const double wSum = wN + wC + wT;
-  auto stage = [&](vtkIdType count, double from, double to,
-                 const std::function<void(vtkIdType, vtkIdType)>& work)
-  {
-    const vtkIdType chunks = std::max<vtkIdType>(1, std::min<vtkIdType>(count, 20));
-    for (vtkIdType c = 0; c < chunks; ++c)
-    {
-      const vtkIdType b = count * c / chunks, e = count * (c + 1) / chunks;
-      vtkSMPTools::For(b, e, [&](vtkIdType bb, vtkIdType ee) { work(bb, ee); });
-      this->UpdateProgress(p0 + (p1 - p0) * (from + (to - from) * double(c + 1) / chunks));
-      if (this->GetAbortExecute())
-      {
-        return false;
-      }
-    }
-    return true;
-  };
+  const ProgressStages stages(this, p0, p1);
 
   NodeField nodes;
   nodes.Resize(numNodes);
   const double tol = this->SingularityTolerance;
-  if (!stage(numNodes, 0.0, wN / wSum,
+  if (!stages.Run(numNodes, 0.0, wN / wSum,
         [&](vtkIdType b, vtkIdType e) { TransformNodes(grid, velocity.data(), tol, b, e, nodes); }))
   {
     vtkErrorMacro("Aborted.");
@@ -375,49 +615,11 @@ bool vtkCToCSpaceResample::TransformGrid(
   }
 
   // Cells: scaled corner Jacobians, orientation by majority, classification, hidden cells.
-  std::vector<double> minJ(numCells), maxJ(numCells);
   std::vector<std::uint8_t> cellFlags(numCells, 0);
-  stage(numCells, wN / wSum, (wN + 0.5 * wC) / wSum,
-    [&](vtkIdType b, vtkIdType e)
-    {
-      for (vtkIdType c = b; c < e; ++c)
-      {
-        CellScaledJacobianRange(grid, c, minJ[c], maxJ[c]);
-      }
-    });
-  vtkIdType positive = 0, negative = 0;
-  for (vtkIdType c = 0; c < numCells; ++c)
-  {
-    positive += (minJ[c] + maxJ[c]) > 0.0;
-    negative += (minJ[c] + maxJ[c]) < 0.0;
-  }
-  const int orientation = positive >= negative ? 1 : -1;
-  const double ctol = this->DegenerateCellTolerance;
-  stage(numCells, (wN + 0.5 * wC) / wSum, (wN + wC) / wSum,
-    [&](vtkIdType b, vtkIdType e)
-    { ClassifyCells(minJ.data(), maxJ.data(), orientation, ctol, b, e, cellFlags.data()); });
-  vtkUnsignedCharArray* cellGhosts = input->GetCellGhostArray();
-  if (this->UseBlanking && cellGhosts && cellGhosts->GetNumberOfTuples() == numCells)
-  {
-    for (vtkIdType c = 0; c < numCells; ++c)
-    {
-      if (cellGhosts->GetValue(c) & vtkDataSetAttributes::HIDDENCELL)
-      {
-        cellFlags[c] |= CellHidden;
-        ++hiddenCells;
-      }
-    }
-  }
-  vtkIdType regularised = 0, folded = 0, degenerate = 0;
-  for (vtkIdType n = 0; n < numNodes; ++n)
-  {
-    regularised += (nodes.Flags[n] & NodeRegularised) ? 1 : 0;
-  }
-  for (vtkIdType c = 0; c < numCells; ++c)
-  {
-    folded += (cellFlags[c] & CellFolded) ? 1 : 0;
-    degenerate += (cellFlags[c] & CellDegenerate) ? 1 : 0;
-  }
+  const int orientation = ClassifyGridCells(grid, this->DegenerateCellTolerance, stages, wN / wSum,
+    (wN + 0.5 * wC) / wSum, (wN + wC) / wSum, cellFlags);
+  counts.HiddenCells = this->FlagHiddenCells(input, cellFlags);
+  CountQuality(nodes, numNodes, cellFlags, counts);
 
   // Resample onto the texture.
   TextureAxis axes[3];
@@ -434,83 +636,20 @@ bool vtkCToCSpaceResample::TransformGrid(
   output->SetOrigin(0.0, 0.0, 0.0);
   output->SetSpacing(spacing);
 
-  const bool dbl = this->OutputPrecision == DOUBLE_PRECISION;
-  vtkSmartPointer<vtkDataArray> vel, det, rcond;
-  if (dbl)
-  {
-    vel = NewArray<vtkDoubleArray>("CSpaceVelocity", 3, numTexels);
-    det = NewArray<vtkDoubleArray>("JacobianDeterminant", 1, numTexels);
-    rcond = NewArray<vtkDoubleArray>("ReciprocalCondition", 1, numTexels);
-  }
-  else
-  {
-    vel = NewArray<vtkFloatArray>("CSpaceVelocity", 3, numTexels);
-    det = NewArray<vtkFloatArray>("JacobianDeterminant", 1, numTexels);
-    rcond = NewArray<vtkFloatArray>("ReciprocalCondition", 1, numTexels);
-  }
-  auto valid = NewArray<vtkUnsignedCharArray>("ValidMask", 1, numTexels);
-  auto flags = NewArray<vtkUnsignedCharArray>("QualityFlags", 1, numTexels);
-  std::uint8_t* pm = valid->GetPointer(0);
-  std::uint8_t* pf = flags->GetPointer(0);
-  const std::uint8_t* cf = cellFlags.data();
-  const bool ok = stage(numTexels, (wN + wC) / wSum, 1.0,
-    [&](vtkIdType b, vtkIdType e)
-    {
-      if (dbl)
-      {
-        ResampleTexels<double>(grid, nodes, cf, axes, b, e,
-          static_cast<double*>(vel->GetVoidPointer(0)),
-          static_cast<double*>(det->GetVoidPointer(0)),
-          static_cast<double*>(rcond->GetVoidPointer(0)), pm, pf);
-      }
-      else
-      {
-        ResampleTexels<float>(grid, nodes, cf, axes, b, e,
-          static_cast<float*>(vel->GetVoidPointer(0)), static_cast<float*>(det->GetVoidPointer(0)),
-          static_cast<float*>(rcond->GetVoidPointer(0)), pm, pf);
-      }
-    });
-  if (!ok)
+  TextureArrays arrays(this->OutputPrecision == DOUBLE_PRECISION, numTexels);
+  if (!stages.Run(numTexels, (wN + wC) / wSum, 1.0,
+        [&](vtkIdType b, vtkIdType e)
+        { arrays.Resample(grid, nodes, cellFlags.data(), axes, b, e); }))
   {
     vtkErrorMacro("Aborted.");
     return false;
   }
-  vtkPointData* pd = output->GetPointData();
-  pd->SetVectors(vel);
-  pd->AddArray(det);
-  pd->AddArray(rcond);
-  pd->AddArray(valid);
-  pd->AddArray(flags);
-
-  vtkFieldData* fd = output->GetFieldData();
-  vtkNew<vtkIntArray> periodic;
-  periodic->SetName("PeriodicAxes");
-  vtkNew<vtkIntArray> gridDims;
-  gridDims->SetName("GridDimensions");
-  vtkNew<vtkDoubleArray> velScale;
-  velScale->SetName("TextureVelocityScale");
-  for (int a = 0; a < 3; ++a)
+  arrays.AddTo(output->GetPointData());
+  AddFieldData(output->GetFieldData(), grid.Periodic, dims, scale, orientation, counts);
+  if (counts.Sanitised > 0)
   {
-    periodic->InsertNextValue(grid.Periodic[a] ? 1 : 0);
-    gridDims->InsertNextValue(dims[a]);
-    velScale->InsertNextValue(scale[a]);
-  }
-  fd->AddArray(periodic);
-  fd->AddArray(gridDims);
-  fd->AddArray(velScale);
-  vtkNew<vtkIntArray> orient;
-  orient->SetName("GridOrientation");
-  orient->InsertNextValue(orientation);
-  fd->AddArray(orient);
-  AddCount(fd, "RegularisedNodes", regularised);
-  AddCount(fd, "BlankedNodes", blanked);
-  AddCount(fd, "SanitisedNodes", sanitised);
-  AddCount(fd, "DegenerateCells", degenerate);
-  AddCount(fd, "FoldedCells", folded);
-  AddCount(fd, "HiddenCells", hiddenCells);
-  if (sanitised > 0)
-  {
-    vtkWarningMacro(<< sanitised << " nodes with non-finite velocity were treated as holes.");
+    vtkWarningMacro(<< counts.Sanitised
+                    << " nodes with non-finite velocity were treated as holes.");
   }
   return true;
 }

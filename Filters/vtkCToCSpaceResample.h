@@ -48,6 +48,10 @@
 #include "CurviFlowFiltersModule.h" // for export macro
 #include "vtkDataObjectAlgorithm.h"
 
+#include <cstdint> // for std::uint8_t
+#include <vector>  // for the node buffers
+
+class vtkDataArray;
 class vtkImageData;
 class vtkStructuredGrid;
 
@@ -152,6 +156,25 @@ protected:
   /// Transform one grid into @p output; progress runs from @p p0 to @p p1.
   bool TransformGrid(vtkStructuredGrid* grid, vtkImageData* output, double p0, double p1);
   void ComputeTexelCounts(const int nodes[3], int texels[3]) const;
+  /// The grid's dimensions and its vector array to transform; nullptr with an error when the
+  /// grid is empty, has fewer than 2 nodes along every axis, or has no fitting vector array.
+  vtkDataArray* CheckGrid(vtkStructuredGrid* grid, int dims[3]);
+  /// The texel counts for @p dims nodes; false with an error when the output would exceed
+  /// MaximumOutputMemory.
+  bool CheckOutputSize(const int dims[3], int texels[3]);
+  /// Coordinates and @p vectors of every node as doubles (3 per node); false with an error
+  /// when a coordinate is not finite.
+  bool ReadNodes(vtkStructuredGrid* grid, vtkDataArray* vectors, std::vector<double>& points,
+    std::vector<double>& velocity);
+  /**
+   * Node flags: blanked nodes (blanking array 0 or hidden points, with UseBlanking) and
+   * sanitised ones (non-finite velocity, then set to 0, with SanitizeNonFiniteVectors; an
+   * error and false without), with their counts.
+   */
+  bool FlagNodes(vtkStructuredGrid* grid, std::vector<double>& velocity,
+    std::vector<std::uint8_t>& nodeFlags, vtkIdType& blanked, vtkIdType& sanitised);
+  /// Flag the hidden cells of the grid's ghost array (with UseBlanking); their count.
+  vtkIdType FlagHiddenCells(vtkStructuredGrid* grid, std::vector<std::uint8_t>& cellFlags) const;
 
   int OutputDimensions[3] = { 0, 0, 0 };
   double SamplingFactor = 1.0;

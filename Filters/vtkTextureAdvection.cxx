@@ -2,6 +2,7 @@
 #include "vtkTextureAdvection.h"
 
 #include "CellLocationKernel.h"
+#include "CurviFlowFieldContract.h"
 #include "TextureAdvectionKernel.h"
 
 #include "vtkCellArray.h"
@@ -36,26 +37,38 @@ void MakeSeamConsistent(vtkImageData* image, std::vector<float>& tex)
   const vtkIdType n = image->GetNumberOfPoints();
   int d[3];
   image->GetDimensions(d);
-  if (vtkDataArray* p = image->GetFieldData()->GetArray("PeriodicAxes"))
+  bool periodic[3];
+  curviflow::PeriodicAxes(image, d, periodic);
+  for (int a = 0; a < 3; ++a)
   {
-    for (int a = 0; a < 3 && a < p->GetNumberOfTuples(); ++a)
+    if (!periodic[a])
     {
-      if (p->GetTuple1(a) == 0.0 || d[a] < 3)
+      continue;
+    }
+    for (vtkIdType t = 0; t < n; ++t)
+    {
+      const int c[3] = { int(t % d[0]), int((t / d[0]) % d[1]), int(t / (vtkIdType(d[0]) * d[1])) };
+      if (c[a] == d[a] - 1)
       {
-        continue;
-      }
-      for (vtkIdType t = 0; t < n; ++t)
-      {
-        const int c[3] = { int(t % d[0]), int((t / d[0]) % d[1]),
-          int(t / (vtkIdType(d[0]) * d[1])) };
-        if (c[a] == d[a] - 1)
-        {
-          int z[3] = { c[0], c[1], c[2] };
-          z[a] = 0;
-          tex[t] = tex[(vtkIdType(z[2]) * d[1] + z[1]) * d[0] + z[0]];
-        }
+        int z[3] = { c[0], c[1], c[2] };
+        z[a] = 0;
+        tex[t] = tex[(vtkIdType(z[2]) * d[1] + z[1]) * d[0] + z[0]];
       }
     }
+  }
+}
+
+/// The period of each axis of @p image in xi units ((T - 1) * spacing), 0 where not periodic.
+void PeriodsOf(vtkImageData* image, double period[3])
+{
+  int d[3];
+  image->GetDimensions(d);
+  bool periodic[3];
+  curviflow::PeriodicAxes(image, d, periodic);
+  const double* spacing = image->GetSpacing();
+  for (int a = 0; a < 3; ++a)
+  {
+    period[a] = periodic[a] ? (d[a] - 1) * spacing[a] : 0.0;
   }
 }
 }
@@ -82,14 +95,8 @@ void vtkTextureAdvection::SplatDye(
   int d[3];
   image->GetDimensions(d);
   const double* sp = image->GetSpacing();
-  double period[3] = { 0, 0, 0 };
-  if (vtkDataArray* p = image->GetFieldData()->GetArray("PeriodicAxes"))
-  {
-    for (int a = 0; a < 3 && a < p->GetNumberOfTuples(); ++a)
-    {
-      period[a] = (p->GetTuple1(a) != 0.0 && d[a] > 2) ? (d[a] - 1) * sp[a] : 0.0;
-    }
-  }
+  double period[3];
+  PeriodsOf(image, period);
   const double r = this->DyeRadius;
   // Texel ranges per axis (in texel indices, before wrapping).
   int lo[3], hi[3];
@@ -145,7 +152,7 @@ bool vtkTextureAdvection::SeedDye(vtkImageData* image, vtkInformationVector** in
   }
   int gd[3];
   grid->GetDimensions(gd);
-  vtkDataArray* imgGrid = image->GetFieldData()->GetArray("GridDimensions");
+  vtkDataArray* imgGrid = image->GetFieldData()->GetArray(names::GridDimensions);
   if (!imgGrid || imgGrid->GetNumberOfTuples() != 3 || imgGrid->GetTuple1(0) != gd[0] ||
     imgGrid->GetTuple1(1) != gd[1] || imgGrid->GetTuple1(2) != gd[2])
   {
@@ -169,7 +176,7 @@ bool vtkTextureAdvection::SeedDye(vtkImageData* image, vtkInformationVector** in
   }
   tex.assign(image->GetNumberOfPoints(), 0.0f);
   vtkNew<vtkDoubleArray> coords;
-  coords->SetName("SeedCSpaceCoordinates");
+  coords->SetName(names::SeedCSpaceCoordinates);
   coords->SetNumberOfComponents(3);
   coords->SetNumberOfTuples(seeds->GetNumberOfPoints());
   std::vector<char> found(seeds->GetNumberOfPoints(), 0);
@@ -244,9 +251,9 @@ bool vtkTextureAdvection::SeedDye(vtkImageData* image, vtkInformationVector** in
   MakeSeamConsistent(image, tex);
   output->GetFieldData()->AddArray(coords);
   vtkNew<vtkIdTypeArray> nLocated, nOutside;
-  nLocated->SetName("SeedsLocated");
+  nLocated->SetName(names::SeedsLocated);
   nLocated->InsertNextValue(located);
-  nOutside->SetName("SeedsOutside");
+  nOutside->SetName(names::SeedsOutside);
   nOutside->InsertNextValue(seeds->GetNumberOfPoints() - located);
   output->GetFieldData()->AddArray(nLocated);
   output->GetFieldData()->AddArray(nOutside);
@@ -323,17 +330,8 @@ void vtkTextureAdvection::MakeInitialTexture(vtkImageData* image, std::vector<fl
     {
       // Periodic axes (field data of vtkCToCSpaceResample) wrap: dye placed on a seam shows
       // on both sides of it. Period in xi units: (T - 1) * spacing.
-      int d[3];
-      image->GetDimensions(d);
-      double period[3] = { 0, 0, 0 };
-      if (vtkDataArray* p = image->GetFieldData()->GetArray("PeriodicAxes"))
-      {
-        for (int a = 0; a < 3 && a < p->GetNumberOfTuples(); ++a)
-        {
-          period[a] =
-            (p->GetTuple1(a) != 0.0 && d[a] > 2) ? (d[a] - 1) * image->GetSpacing()[a] : 0.0;
-        }
-      }
+      double period[3];
+      PeriodsOf(image, period);
       // Signed offset of xi from the reference along an axis, by the minimum image.
       auto offset = [&](int a, double xi, double ref)
       {
@@ -442,173 +440,124 @@ bool vtkTextureAdvection::AdvectValues(const curviflow::AdvectionField& field,
   return true;
 }
 
-int vtkTextureAdvection::RequestData(
-  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+bool vtkTextureAdvection::ReadInitialTexture(
+  vtkImageData* texture, const int dims[3], std::vector<float>& initial)
 {
-  using namespace curviflow;
-  vtkImageData* input = vtkImageData::GetData(inputVector[0], 0);
-  vtkImageData* output = vtkImageData::GetData(outputVector, 0);
-  output->GetFieldData()->Initialize();
-  if (!input || input->GetNumberOfPoints() == 0)
+  if (!texture)
   {
-    vtkErrorMacro("The C-Space image is empty.");
-    return 0;
+    vtkErrorMacro("InitialTexture is INPUT_TEXTURE but no texture is connected to port 1.");
+    return false;
   }
-  vtkDataArray* vel = input->GetPointData()->GetArray("CSpaceVelocity");
-  if (!vel)
+  int td[3];
+  texture->GetDimensions(td);
+  if (td[0] != dims[0] || td[1] != dims[1] || td[2] != dims[2])
   {
-    vel = input->GetPointData()->GetVectors();
+    vtkErrorMacro("The initial texture has " << td[0] << "x" << td[1] << "x" << td[2]
+                                             << " texels, the C-Space image " << dims[0] << "x"
+                                             << dims[1] << "x" << dims[2] << ".");
+    return false;
   }
-  if (!vel || vel->GetNumberOfComponents() != 3)
+  const vtkIdType n = vtkIdType(dims[0]) * dims[1] * dims[2];
+  vtkDataArray* s = texture->GetPointData()->GetScalars();
+  if (!s && texture->GetPointData()->GetNumberOfArrays() > 0)
   {
-    vtkErrorMacro("The C-Space image has no 3-component velocity (\"CSpaceVelocity\" or active "
-                  "vectors): connect the output of vtkCToCSpaceResample.");
-    return 0;
+    s = texture->GetPointData()->GetArray(0);
   }
-  const vtkIdType n = input->GetNumberOfPoints();
-  std::vector<float> velocity(3 * n);
+  if (!s || s->GetNumberOfTuples() != n)
+  {
+    vtkErrorMacro("The initial texture has no point scalars.");
+    return false;
+  }
+  initial.resize(n);
   for (vtkIdType t = 0; t < n; ++t)
   {
-    for (int c = 0; c < 3; ++c)
+    const double v = s->GetComponent(t, 0);
+    if (!std::isfinite(v))
     {
-      const double v = vel->GetComponent(t, c);
-      if (!std::isfinite(v))
-      {
-        vtkErrorMacro("Texel " << t << " has a non-finite velocity.");
-        return 0;
-      }
-      velocity[3 * t + c] = static_cast<float>(v);
+      vtkErrorMacro("The initial texture has a non-finite value at texel " << t << ".");
+      return false;
     }
+    initial[t] = static_cast<float>(v);
   }
-  AdvectionField field;
-  input->GetDimensions(field.Dims);
-  field.Velocity = velocity.data();
-  std::vector<std::uint8_t> valid;
-  if (vtkDataArray* mask = input->GetPointData()->GetArray("ValidMask"))
-  {
-    valid.resize(n);
-    for (vtkIdType t = 0; t < n; ++t)
-    {
-      valid[t] = mask->GetComponent(t, 0) != 0.0 ? 1 : 0;
-    }
-    field.Valid = valid.data();
-  }
-  if (vtkDataArray* periodic = input->GetFieldData()->GetArray("PeriodicAxes"))
-  {
-    for (int a = 0; a < 3 && a < periodic->GetNumberOfTuples(); ++a)
-    {
-      field.Periodic[a] = periodic->GetTuple1(a) != 0.0 && field.Dims[a] > 2;
-    }
-  }
+  return true;
+}
 
-  // The output has the input's geometry (CopyStructure resets the output, field data too).
-  output->CopyStructure(input);
-
-  // Initial texture.
-  std::vector<float> initial;
+bool vtkTextureAdvection::PrepareInitialTexture(vtkImageData* input,
+  vtkInformationVector** inputVector, const int dims[3], std::vector<float>& initial,
+  vtkImageData* output)
+{
   if (this->InitialTexture == INPUT_TEXTURE)
   {
-    vtkImageData* tex = vtkImageData::GetData(inputVector[1], 0);
-    if (!tex)
-    {
-      vtkErrorMacro("InitialTexture is INPUT_TEXTURE but no texture is connected to port 1.");
-      return 0;
-    }
-    int td[3];
-    tex->GetDimensions(td);
-    if (td[0] != field.Dims[0] || td[1] != field.Dims[1] || td[2] != field.Dims[2])
-    {
-      vtkErrorMacro("The initial texture has "
-        << td[0] << "x" << td[1] << "x" << td[2] << " texels, the C-Space image " << field.Dims[0]
-        << "x" << field.Dims[1] << "x" << field.Dims[2] << ".");
-      return 0;
-    }
-    vtkDataArray* s = tex->GetPointData()->GetScalars();
-    if (!s && tex->GetPointData()->GetNumberOfArrays() > 0)
-    {
-      s = tex->GetPointData()->GetArray(0);
-    }
-    if (!s || s->GetNumberOfTuples() != n)
-    {
-      vtkErrorMacro("The initial texture has no point scalars.");
-      return 0;
-    }
-    initial.resize(n);
-    for (vtkIdType t = 0; t < n; ++t)
-    {
-      const double v = s->GetComponent(t, 0);
-      if (!std::isfinite(v))
-      {
-        vtkErrorMacro("The initial texture has a non-finite value at texel " << t << ".");
-        return 0;
-      }
-      initial[t] = static_cast<float>(v);
-    }
+    return this->ReadInitialTexture(vtkImageData::GetData(inputVector[1], 0), dims, initial);
   }
-  else if (this->InitialTexture == DYE_SEEDS)
+  if (this->InitialTexture == DYE_SEEDS)
   {
-    if (!this->SeedDye(input, inputVector, initial, output))
-    {
-      return 0;
-    }
+    return this->SeedDye(input, inputVector, initial, output);
   }
-  else
-  {
-    this->MakeInitialTexture(input, initial);
-  }
+  this->MakeInitialTexture(input, initial);
+  return true;
+}
 
+bool vtkTextureAdvection::AdvectProperty(const curviflow::AdvectionField& field,
+  const std::vector<float>& initial, std::vector<float>& result)
+{
+  result = initial;
+  const vtkIdType n = static_cast<vtkIdType>(result.size());
+  for (vtkIdType t = 0; field.Valid && t < n; ++t)
+  {
+    result[t] = field.Valid[t] ? result[t] : static_cast<float>(this->InflowValue);
+  }
+  this->Quantise(result);
+  return this->AdvectValues(
+    field, result, this->ContinuousInjection ? initial : std::vector<float>());
+}
+
+void vtkTextureAdvection::AdvectCoordinates(const curviflow::AdvectionField& field,
+  const std::vector<float>& initial, std::vector<float>& result)
+{
+  using namespace curviflow;
+  if (this->Attenuation > 0.0 || this->ContinuousInjection || this->NoiseBlend > 0.0)
+  {
+    vtkWarningMacro("Attenuation, ContinuousInjection and NoiseBlend apply to PROPERTY mode "
+                    "only; COORDINATES mode ignores them.");
+  }
   const curviflow::Integrator method = static_cast<curviflow::Integrator>(this->Integrator);
-  std::vector<float> result;
-  this->LastBackend = "CPU";
-  if (this->Mode == PROPERTY)
+  const vtkIdType n = static_cast<vtkIdType>(initial.size());
+  // Texture coordinates (texel indices) per texel, advected; looked up once at the end.
+  std::vector<float> a(3 * n), b(3 * n);
+  for (vtkIdType t = 0; t < n; ++t)
   {
-    result = initial;
-    for (vtkIdType t = 0; field.Valid && t < n; ++t)
-    {
-      result[t] = field.Valid[t] ? result[t] : static_cast<float>(this->InflowValue);
-    }
-    this->Quantise(result);
-    if (!this->AdvectValues(
-          field, result, this->ContinuousInjection ? initial : std::vector<float>()))
-    {
-      return 0;
-    }
+    a[3 * t] = float(t % field.Dims[0]);
+    a[3 * t + 1] = float((t / field.Dims[0]) % field.Dims[1]);
+    a[3 * t + 2] = float(t / (vtkIdType(field.Dims[0]) * field.Dims[1]));
   }
-  else
+  for (int step = 0; step < this->NumberOfSteps; ++step)
   {
-    if (this->Attenuation > 0.0 || this->ContinuousInjection || this->NoiseBlend > 0.0)
-    {
-      vtkWarningMacro("Attenuation, ContinuousInjection and NoiseBlend apply to PROPERTY mode "
-                      "only; COORDINATES mode ignores them.");
-    }
-    std::vector<float> a(3 * n), b(3 * n);
-    for (vtkIdType t = 0; t < n; ++t)
-    {
-      a[3 * t] = float(t % field.Dims[0]);
-      a[3 * t + 1] = float((t / field.Dims[0]) % field.Dims[1]);
-      a[3 * t + 2] = float(t / (vtkIdType(field.Dims[0]) * field.Dims[1]));
-    }
-    for (int step = 0; step < this->NumberOfSteps; ++step)
-    {
-      vtkSMPTools::For(0, n,
-        [&](vtkIdType begin, vtkIdType end)
-        { AdvectCoordinateStep(field, a.data(), b.data(), this->TimeStep, method, begin, end); });
-      a.swap(b);
-      this->UpdateProgress(double(step + 1) / std::max(this->NumberOfSteps, 1));
-    }
-    result.resize(n);
-    for (vtkIdType t = 0; t < n; ++t)
-    {
-      glm::dvec3 p(a[3 * t], a[3 * t + 1], a[3 * t + 2]);
-      bool ok = p.x >= 0.0 && CanonicalPosition(field, p);
-      const double v = ok ? SampleScalar(field, initial.data(), p, ok) : 0.0;
-      result[t] = ok ? static_cast<float>(v) : static_cast<float>(this->InflowValue);
-    }
+    vtkSMPTools::For(0, n,
+      [&](vtkIdType begin, vtkIdType end)
+      { AdvectCoordinateStep(field, a.data(), b.data(), this->TimeStep, method, begin, end); });
+    a.swap(b);
+    this->UpdateProgress(double(step + 1) / std::max(this->NumberOfSteps, 1));
   }
+  result.resize(n);
+  for (vtkIdType t = 0; t < n; ++t)
+  {
+    glm::dvec3 p(a[3 * t], a[3 * t + 1], a[3 * t + 2]);
+    bool ok = p.x >= 0.0 && CanonicalPosition(field, p);
+    const double v = ok ? SampleScalar(field, initial.data(), p, ok) : 0.0;
+    result[t] = ok ? static_cast<float>(v) : static_cast<float>(this->InflowValue);
+  }
+}
 
+void vtkTextureAdvection::StoreResult(
+  vtkImageData* input, vtkImageData* output, const std::vector<float>& result)
+{
+  namespace names = curviflow::names;
+  // The input's field data, the seeding results SeedDye put on the output, and the backend.
   vtkNew<vtkFieldData> fd;
   fd->ShallowCopy(input->GetFieldData());
-  for (const char* name : { "SeedCSpaceCoordinates", "SeedsLocated", "SeedsOutside" })
+  for (const char* name :
+    { names::SeedCSpaceCoordinates, names::SeedsLocated, names::SeedsOutside })
   {
     if (vtkAbstractArray* a = output->GetFieldData()->GetAbstractArray(name))
     {
@@ -616,15 +565,54 @@ int vtkTextureAdvection::RequestData(
     }
   }
   vtkNew<vtkStringArray> backend;
-  backend->SetName("AdvectionBackend");
+  backend->SetName(names::AdvectionBackend);
   backend->InsertNextValue(this->LastBackend);
   fd->AddArray(backend);
   output->SetFieldData(fd);
   vtkNew<vtkFloatArray> out;
-  out->SetName("AdvectedTexture");
-  out->SetNumberOfTuples(n);
+  out->SetName(names::Texture);
+  out->SetNumberOfTuples(static_cast<vtkIdType>(result.size()));
   std::copy(result.begin(), result.end(), out->GetPointer(0));
   output->GetPointData()->SetScalars(out);
+}
+
+int vtkTextureAdvection::RequestData(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  vtkImageData* input = vtkImageData::GetData(inputVector[0], 0);
+  vtkImageData* output = vtkImageData::GetData(outputVector, 0);
+  output->GetFieldData()->Initialize();
+  curviflow::ImageAdvectionField field;
+  std::string error;
+  if (!curviflow::AdvectionFieldFromImage(input, field, error))
+  {
+    vtkErrorMacro(<< error);
+    return 0;
+  }
+
+  // The output has the input's geometry (CopyStructure resets the output, field data too).
+  output->CopyStructure(input);
+
+  std::vector<float> initial;
+  if (!this->PrepareInitialTexture(input, inputVector, field.Field.Dims, initial, output))
+  {
+    return 0;
+  }
+
+  std::vector<float> result;
+  this->LastBackend = "CPU";
+  if (this->Mode == PROPERTY)
+  {
+    if (!this->AdvectProperty(field.Field, initial, result))
+    {
+      return 0;
+    }
+  }
+  else
+  {
+    this->AdvectCoordinates(field.Field, initial, result);
+  }
+  this->StoreResult(input, output, result);
   return 1;
 }
 

@@ -4,7 +4,8 @@
  * @brief   dense texture advection in C-Space (CPU reference backend)
  *
  * Input 0: the C-Space image of vtkCToCSpaceResample ("CSpaceVelocity" in normalised texture
- * units, optional "ValidMask", field data "PeriodicAxes"). Optional input 1: an initial
+ * units, optional "ValidMask", field data "PeriodicAxes"; read by
+ * curviflow::AdvectionFieldFromImage, whose errors fail the request). Optional input 1: an initial
  * texture (point scalars on the same dimensions). Output: the input geometry with the float32
  * point scalar "AdvectedTexture".
  *
@@ -164,8 +165,27 @@ protected:
   int RequestUpdateExtent(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
+  /**
+   * Fill @p initial (one value per texel of @p input, whose dimensions are @p dims) with the
+   * texture InitialTexture selects: port 1's, dye at P-Space seeds (whose results go into
+   * @p output's field data), or a built-in one. False with an error on bad input.
+   */
+  bool PrepareInitialTexture(vtkImageData* input, vtkInformationVector** inputVector,
+    const int dims[3], std::vector<float>& initial, vtkImageData* output);
+  /// Copy component 0 of @p texture's point scalars (@p dims texels, finite) into @p initial;
+  /// false with an error when it is missing, of other dimensions, or not finite.
+  bool ReadInitialTexture(vtkImageData* texture, const int dims[3], std::vector<float>& initial);
   /// Fill @p texture (one value per texel) with the built-in initial texture.
   void MakeInitialTexture(vtkImageData* image, std::vector<float>& texture) const;
+  /// PROPERTY mode: holes set to InflowValue, quantised, then AdvectValues. False on failure.
+  bool AdvectProperty(const curviflow::AdvectionField& field, const std::vector<float>& initial,
+    std::vector<float>& result);
+  /// COORDINATES mode: advect texel coordinates, then look @p initial up once per texel.
+  void AdvectCoordinates(const curviflow::AdvectionField& field, const std::vector<float>& initial,
+    std::vector<float>& result);
+  /// Give @p output the texture @p result ("AdvectedTexture") and the field data of @p input,
+  /// plus the seeding results already on @p output and "AdvectionBackend".
+  void StoreResult(vtkImageData* input, vtkImageData* output, const std::vector<float>& result);
   /// Put dye at P-Space seeds (DYE_SEEDS); false with an error on bad input.
   bool SeedDye(vtkImageData* image, vtkInformationVector** inputVector, std::vector<float>& tex,
     vtkImageData* output);

@@ -3,7 +3,9 @@
 
 #include <glm/glm.hpp>
 
+#include <algorithm>
 #include <cmath>
+#include <string>
 
 namespace curviflow
 {
@@ -66,6 +68,190 @@ double StretchingRatio(double h0, int n, double h)
   }
   return 0.5 * (lo + hi);
 }
+
+/// The angular extent of a polar case in radians (the paper's cylinder is closed).
+double SectorRadians(const SyntheticParameters& p)
+{
+  return (p.Case == SyntheticCase::PaperCylinder ? 360.0 : p.SectorAngle) * Pi / 180.0;
+}
+
+/// The radius of the first radial node: 0 when the grid includes the axis.
+double InnerRadiusOf(const SyntheticParameters& p)
+{
+  const bool withAxis =
+    p.Case == SyntheticCase::PaperCylinder || (p.Case == SyntheticCase::Cylinder && p.IncludeAxis);
+  return withAxis ? 0.0 : p.InnerRadius;
+}
+
+/// Empty when @p p describes a grid, else why not.
+std::string ValidateParameters(const SyntheticParameters& p)
+{
+  for (int a = 0; a < 3; ++a)
+  {
+    if (p.Dims[a] < 1)
+    {
+      return "dimensions must be >= 1";
+    }
+  }
+  if (p.Dims[0] * double(p.Dims[1]) * p.Dims[2] < 2)
+  {
+    return "a grid needs at least 2 nodes";
+  }
+  if (!(p.Scale > 0.0) || !std::isfinite(p.Scale))
+  {
+    return "Scale must be positive and finite";
+  }
+  const bool polar = p.Case == SyntheticCase::Cylinder || p.Case == SyntheticCase::PaperCylinder ||
+    p.Case == SyntheticCase::PotentialCylinder;
+  const double sector = SectorRadians(p);
+  const double r0 = InnerRadiusOf(p);
+  if (polar &&
+    (!(r0 >= 0.0) || !(p.OuterRadius > r0) || !(sector > 0.0) || sector > 2.0 * Pi + 1e-12))
+  {
+    return "need 0 <= InnerRadius < OuterRadius and 0 < SectorAngle <= 360";
+  }
+  if (p.Case == SyntheticCase::PotentialCylinder && !(p.InnerRadius > 0.0))
+  {
+    return "PotentialCylinder needs InnerRadius > 0 (the body)";
+  }
+  if (p.Case == SyntheticCase::BoundaryLayer && !(p.AspectRatio >= 1.0))
+  {
+    return "BoundaryLayer needs AspectRatio >= 1";
+  }
+  return std::string();
+}
+
+/// A node of the grid: its position, its P-Space velocity and its exact C-Space velocity
+/// (all before Scale).
+struct NodeSample
+{
+  glm::dvec3 X{ 0.0 };
+  glm::dvec3 V{ 0.0 };
+  glm::dvec3 U{ 0.0 };
+};
+
+/// The spacings and maps of the case @p p, derived once for all nodes.
+class GridLayout
+{
+public:
+  explicit GridLayout(const SyntheticParameters& p)
+    : P(p)
+    , R0(InnerRadiusOf(p))
+    , A(AffineMatrix(p.Case))
+    , Ainv(glm::inverse(A))
+  {
+    const int ni = p.Dims[0], nj = p.Dims[1], nk = p.Dims[2];
+    auto step = [](double len, int count) { return count > 1 ? len / (count - 1) : 0.0; };
+    // Boundary layer: x uniform, y geometric from the wall, z uniform.
+    this->BlDx = 1.0 / std::max(ni - 1, 1);
+    this->BlH0 = this->BlDx / p.AspectRatio;
+    this->BlQ = StretchingRatio(this->BlH0, std::max(nj - 1, 1), p.Height);
+    this->BlDelta = this->BoundaryLayerY(BoundaryLayerThicknessFraction * (nj - 1));
+    this->Dr = step(p.OuterRadius - this->R0, ni);
+    this->Dth = step(SectorRadians(p), nj);
+    this->Dz = step(p.Height, nk);
+    this->Ci = ni / 2;
+    this->Cj = nj / 2;
+    this->Ck = nk / 2;
+  }
+
+  /// Node (i, j, k) of the case.
+  NodeSample Sample(int i, int j, int k) const
+  {
+    const SyntheticParameters& p = this->P;
+    const glm::dvec3 xi(i, j, k);
+    NodeSample s;
+    switch (p.Case)
+    {
+      case SyntheticCase::Affine:
+      case SyntheticCase::Sheared:
+        s.X = this->A * xi + AffineOffset;
+        s.V = p.LinearFlow ? LinearFlowMatrix * s.X + FlowConstant : FlowConstant;
+        s.U = this->Ainv * s.V;
+        break;
+      case SyntheticCase::Cylinder:
+      case SyntheticCase::PaperCylinder:
+        this->RigidRotation(i, j, k, s);
+        break;
+      case SyntheticCase::PotentialCylinder:
+        this->PotentialFlow(i, j, k, s);
+        break;
+      case SyntheticCase::BoundaryLayer:
+        this->BoundaryLayer(i, j, k, s);
+        break;
+      case SyntheticCase::Folded:
+        s.X = xi;
+        if (i == this->Ci && j == this->Cj && k == this->Ck)
+        {
+          s.X.x += p.FoldDisplacement;
+        }
+        s.V = FlowConstant;
+        s.U = s.V; // exact for the unfolded (identity) grid
+        break;
+    }
+    return s;
+  }
+
+private:
+  /// Fraction of the wall-normal index range that the boundary-layer thickness spans.
+  static constexpr double BoundaryLayerThicknessFraction = 0.25;
+  /// Wall-normal velocity of the boundary layer relative to its streamwise free stream.
+  static constexpr double BoundaryLayerNormalFlow = 0.05;
+
+  /// Wall distance of wall-normal index @p eta, and its derivative.
+  double BoundaryLayerY(double eta) const
+  {
+    const double q = this->BlQ, h0 = this->BlH0;
+    return q == 1.0 ? h0 * eta : h0 * (std::pow(q, eta) - 1.0) / (q - 1.0);
+  }
+  double BoundaryLayerDyDeta(double eta) const
+  {
+    const double q = this->BlQ, h0 = this->BlH0;
+    return q == 1.0 ? h0 : h0 * std::log(q) * std::pow(q, eta) / (q - 1.0);
+  }
+
+  void RigidRotation(int i, int j, int k, NodeSample& s) const
+  {
+    const SyntheticParameters& p = this->P;
+    const double r = this->R0 + i * this->Dr, th = j * this->Dth;
+    s.X = glm::dvec3(r * std::cos(th), r * std::sin(th), k * this->Dz);
+    s.V = p.AngularVelocity * glm::dvec3(-s.X.y, s.X.x, 0.0);
+    s.U = glm::dvec3(0.0, this->Dth > 0.0 ? p.AngularVelocity / this->Dth : 0.0, 0.0);
+  }
+
+  void PotentialFlow(int i, int j, int k, NodeSample& s) const
+  {
+    const SyntheticParameters& p = this->P;
+    const double a = p.InnerRadius, r = this->R0 + i * this->Dr, th = j * this->Dth;
+    const double cs = std::cos(th), sn = std::sin(th);
+    s.X = glm::dvec3(r * cs, r * sn, k * this->Dz);
+    const double vr = p.FreeStream * (1.0 - a * a / (r * r)) * cs;
+    const double vt = -p.FreeStream * (1.0 + a * a / (r * r)) * sn;
+    s.V = glm::dvec3(vr * cs - vt * sn, vr * sn + vt * cs, 0.0);
+    s.U = glm::dvec3(
+      this->Dr > 0.0 ? vr / this->Dr : 0.0, this->Dth > 0.0 ? vt / (r * this->Dth) : 0.0, 0.0);
+  }
+
+  void BoundaryLayer(int i, int j, int k, NodeSample& s) const
+  {
+    const SyntheticParameters& p = this->P;
+    const int ni = p.Dims[0], nj = p.Dims[1];
+    const double y = this->BoundaryLayerY(j);
+    s.X = glm::dvec3(i * this->BlDx, y, k * this->BlDx);
+    const double eta = y / this->BlDelta;
+    s.V = p.FreeStream *
+      glm::dvec3(std::tanh(eta), BoundaryLayerNormalFlow * eta * std::exp(-eta), 0.0);
+    s.U = glm::dvec3(
+      ni > 1 ? s.V.x / this->BlDx : 0.0, nj > 1 ? s.V.y / this->BoundaryLayerDyDeta(j) : 0.0, 0.0);
+  }
+
+  const SyntheticParameters& P;
+  double R0;
+  glm::dmat3 A, Ainv;
+  double BlDx = 0.0, BlH0 = 0.0, BlQ = 1.0, BlDelta = 1.0;
+  double Dr = 0.0, Dth = 0.0, Dz = 0.0;
+  int Ci = 0, Cj = 0, Ck = 0;
+};
 } // namespace
 
 const char* SyntheticCaseName(SyntheticCase c)
@@ -93,48 +279,11 @@ const char* SyntheticCaseName(SyntheticCase c)
 SyntheticGridData GenerateSyntheticGrid(const SyntheticParameters& p)
 {
   SyntheticGridData out;
-  for (int a = 0; a < 3; ++a)
+  out.Error = ValidateParameters(p);
+  if (!out.Error.empty())
   {
-    if (p.Dims[a] < 1)
-    {
-      out.Error = "dimensions must be >= 1";
-      return out;
-    }
-  }
-  if (p.Dims[0] * double(p.Dims[1]) * p.Dims[2] < 2)
-  {
-    out.Error = "a grid needs at least 2 nodes";
     return out;
   }
-  if (!(p.Scale > 0.0) || !std::isfinite(p.Scale))
-  {
-    out.Error = "Scale must be positive and finite";
-    return out;
-  }
-  const bool polar = p.Case == SyntheticCase::Cylinder || p.Case == SyntheticCase::PaperCylinder ||
-    p.Case == SyntheticCase::PotentialCylinder;
-  const bool withAxis =
-    p.Case == SyntheticCase::PaperCylinder || (p.Case == SyntheticCase::Cylinder && p.IncludeAxis);
-  const double sector =
-    (p.Case == SyntheticCase::PaperCylinder ? 360.0 : p.SectorAngle) * Pi / 180.0;
-  const double r0 = withAxis ? 0.0 : p.InnerRadius;
-  if (polar &&
-    (!(r0 >= 0.0) || !(p.OuterRadius > r0) || !(sector > 0.0) || sector > 2.0 * Pi + 1e-12))
-  {
-    out.Error = "need 0 <= InnerRadius < OuterRadius and 0 < SectorAngle <= 360";
-    return out;
-  }
-  if (p.Case == SyntheticCase::PotentialCylinder && !(p.InnerRadius > 0.0))
-  {
-    out.Error = "PotentialCylinder needs InnerRadius > 0 (the body)";
-    return out;
-  }
-  if (p.Case == SyntheticCase::BoundaryLayer && !(p.AspectRatio >= 1.0))
-  {
-    out.Error = "BoundaryLayer needs AspectRatio >= 1";
-    return out;
-  }
-
   const int ni = p.Dims[0], nj = p.Dims[1], nk = p.Dims[2];
   const std::size_t n = std::size_t(ni) * nj * nk;
   for (int a = 0; a < 3; ++a)
@@ -144,23 +293,7 @@ SyntheticGridData GenerateSyntheticGrid(const SyntheticParameters& p)
   out.Points.assign(3 * n, 0.0);
   out.Velocity.assign(3 * n, 0.0);
   out.ExactIndexVelocity.assign(3 * n, 0.0);
-  auto step = [](double len, int count) { return count > 1 ? len / (count - 1) : 0.0; };
-
-  // Boundary layer: x uniform, y geometric from the wall, z uniform.
-  const double blDx = 1.0 / std::max(ni - 1, 1);
-  const double blH0 = blDx / p.AspectRatio;
-  const double blQ = StretchingRatio(blH0, std::max(nj - 1, 1), p.Height);
-  auto blY = [&](double eta)
-  { return blQ == 1.0 ? blH0 * eta : blH0 * (std::pow(blQ, eta) - 1.0) / (blQ - 1.0); };
-  auto blDyDeta = [&](double eta)
-  { return blQ == 1.0 ? blH0 : blH0 * std::log(blQ) * std::pow(blQ, eta) / (blQ - 1.0); };
-  const double blDelta = blY(0.25 * (nj - 1));
-
-  const glm::dmat3 A = AffineMatrix(p.Case);
-  const glm::dmat3 Ainv = glm::inverse(A);
-  const double dr = step(p.OuterRadius - r0, ni), dth = step(sector, nj), dz = step(p.Height, nk);
-  const int ci = ni / 2, cj = nj / 2, ck = nk / 2;
-
+  const GridLayout layout(p);
   for (int k = 0; k < nk; ++k)
   {
     for (int j = 0; j < nj; ++j)
@@ -168,62 +301,10 @@ SyntheticGridData GenerateSyntheticGrid(const SyntheticParameters& p)
       for (int i = 0; i < ni; ++i)
       {
         const std::size_t id = (std::size_t(k) * nj + j) * ni + i;
-        const glm::dvec3 xi(i, j, k);
-        glm::dvec3 x(0.0), v(0.0), u(0.0);
-        switch (p.Case)
-        {
-          case SyntheticCase::Affine:
-          case SyntheticCase::Sheared:
-          {
-            x = A * xi + AffineOffset;
-            v = p.LinearFlow ? LinearFlowMatrix * x + FlowConstant : FlowConstant;
-            u = Ainv * v;
-            break;
-          }
-          case SyntheticCase::Cylinder:
-          case SyntheticCase::PaperCylinder:
-          {
-            const double r = r0 + i * dr, th = j * dth;
-            x = glm::dvec3(r * std::cos(th), r * std::sin(th), k * dz);
-            v = p.AngularVelocity * glm::dvec3(-x.y, x.x, 0.0);
-            u = glm::dvec3(0.0, dth > 0.0 ? p.AngularVelocity / dth : 0.0, 0.0);
-            break;
-          }
-          case SyntheticCase::PotentialCylinder:
-          {
-            const double a = p.InnerRadius, r = r0 + i * dr, th = j * dth;
-            const double cs = std::cos(th), sn = std::sin(th);
-            x = glm::dvec3(r * cs, r * sn, k * dz);
-            const double vr = p.FreeStream * (1.0 - a * a / (r * r)) * cs;
-            const double vt = -p.FreeStream * (1.0 + a * a / (r * r)) * sn;
-            v = glm::dvec3(vr * cs - vt * sn, vr * sn + vt * cs, 0.0);
-            u = glm::dvec3(dr > 0.0 ? vr / dr : 0.0, dth > 0.0 ? vt / (r * dth) : 0.0, 0.0);
-            break;
-          }
-          case SyntheticCase::BoundaryLayer:
-          {
-            const double y = blY(j);
-            x = glm::dvec3(i * blDx, y, k * blDx);
-            const double eta = y / blDelta;
-            v = p.FreeStream * glm::dvec3(std::tanh(eta), 0.05 * eta * std::exp(-eta), 0.0);
-            u = glm::dvec3(ni > 1 ? v.x / blDx : 0.0, nj > 1 ? v.y / blDyDeta(j) : 0.0, 0.0);
-            break;
-          }
-          case SyntheticCase::Folded:
-          {
-            x = xi;
-            if (i == ci && j == cj && k == ck)
-            {
-              x.x += p.FoldDisplacement;
-            }
-            v = FlowConstant;
-            u = v; // exact for the unfolded (identity) grid
-            break;
-          }
-        }
-        Put(out.Points, id, x * p.Scale);
-        Put(out.Velocity, id, v * p.Scale);
-        Put(out.ExactIndexVelocity, id, u);
+        const NodeSample node = layout.Sample(i, j, k);
+        Put(out.Points, id, node.X * p.Scale);
+        Put(out.Velocity, id, node.V * p.Scale);
+        Put(out.ExactIndexVelocity, id, node.U);
       }
     }
   }

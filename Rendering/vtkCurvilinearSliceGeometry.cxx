@@ -6,6 +6,7 @@
 #include "vtkCompositeDataSet.h"
 #include "vtkCurvilinearSliceMapper.h"
 #include "vtkImageData.h"
+#include "vtkMath.h"
 #include "vtkSmartPointer.h"
 #include "vtkStructuredGrid.h"
 
@@ -207,6 +208,43 @@ bool vtkCurvilinearSliceGeometry::UpdateBlock(
   blk.GeometryMode = mode;
   std::copy(cluster, cluster + 3, blk.GeometryCluster);
   return true;
+}
+
+void vtkCurvilinearSliceGeometry::Bounds(vtkDataObject* data, double b[6])
+{
+  vtkMath::UninitializeBounds(b);
+  auto add = [&](vtkDataSet* ds)
+  {
+    if (!ds || ds->GetNumberOfPoints() == 0)
+    {
+      return;
+    }
+    double db[6];
+    ds->GetBounds(db);
+    if (!vtkMath::AreBoundsInitialized(b))
+    {
+      std::copy(db, db + 6, b);
+      return;
+    }
+    for (int a = 0; a < 3; ++a)
+    {
+      b[2 * a] = std::min(b[2 * a], db[2 * a]);
+      b[2 * a + 1] = std::max(b[2 * a + 1], db[2 * a + 1]);
+    }
+  };
+  if (auto* cd = vtkCompositeDataSet::SafeDownCast(data))
+  {
+    vtkSmartPointer<vtkCompositeDataIterator> it;
+    it.TakeReference(cd->NewIterator());
+    for (it->InitTraversal(); !it->IsDoneWithTraversal(); it->GoToNextItem())
+    {
+      add(vtkDataSet::SafeDownCast(it->GetCurrentDataObject()));
+    }
+  }
+  else
+  {
+    add(vtkDataSet::SafeDownCast(data));
+  }
 }
 
 void vtkCurvilinearSliceGeometry::DepthRange(const glm::dvec3& n, double& lo, double& hi) const

@@ -67,6 +67,10 @@ public:
    */
   bool Update(int mode, const int cluster[3], vtkDataObject* metaData, std::string& error);
 
+  /// Bounds of all non-empty blocks of @p data (a data set or a composite); uninitialized
+  /// (vtkMath::UninitializeBounds) when there are none.
+  static void Bounds(vtkDataObject* data, double bounds[6]);
+
   /// Depth range n.x over all blocks.
   void DepthRange(const glm::dvec3& n, double& lo, double& hi) const;
 

@@ -3,8 +3,6 @@
 
 #include "vtkCamera.h"
 #include "vtkColorTransferFunction.h"
-#include "vtkCompositeDataIterator.h"
-#include "vtkCompositeDataSet.h"
 #include "vtkCurvilinearSliceCompositor.h"
 #include "vtkCurvilinearSliceCroppingFS.h"
 #include "vtkCurvilinearSliceFS.h"
@@ -17,6 +15,7 @@
 #include "vtkDataArray.h"
 #include "vtkImageData.h"
 #include "vtkInformation.h"
+#include "vtkInformationObjectBaseKey.h"
 #include "vtkMath.h"
 #include "vtkMatrix4x4.h"
 #include "vtkObjectFactory.h"
@@ -197,39 +196,7 @@ double* vtkCurvilinearSliceMapper::GetBounds()
   {
     this->GetInputAlgorithm(0, 0)->Update();
   }
-  vtkDataObject* input = this->GetInputDataObject(0, 0);
-  auto add = [&](vtkDataSet* ds)
-  {
-    if (!ds || ds->GetNumberOfPoints() == 0)
-    {
-      return;
-    }
-    double db[6];
-    ds->GetBounds(db);
-    if (!vtkMath::AreBoundsInitialized(b))
-    {
-      std::copy(db, db + 6, b);
-      return;
-    }
-    for (int a = 0; a < 3; ++a)
-    {
-      b[2 * a] = std::min(b[2 * a], db[2 * a]);
-      b[2 * a + 1] = std::max(b[2 * a + 1], db[2 * a + 1]);
-    }
-  };
-  if (auto* cd = vtkCompositeDataSet::SafeDownCast(input))
-  {
-    vtkSmartPointer<vtkCompositeDataIterator> it;
-    it.TakeReference(cd->NewIterator());
-    for (it->InitTraversal(); !it->IsDoneWithTraversal(); it->GoToNextItem())
-    {
-      add(vtkDataSet::SafeDownCast(it->GetCurrentDataObject()));
-    }
-  }
-  else
-  {
-    add(vtkDataSet::SafeDownCast(input));
-  }
+  vtkCurvilinearSliceGeometry::Bounds(this->GetInputDataObject(0, 0), b);
   return b;
 }
 
@@ -336,6 +303,7 @@ bool vtkCurvilinearSliceMapper::UpdateVolumeTexture(vtkOpenGLRenderWindow* renWi
   vtkInternals& in = *this->Internals;
   auto& blocks = in.Geometry.Blocks();
   // The provider's GPU texture, or the rendered scalar of every block in one atlas.
+  this->LastTextureFromGPU = in.Provider != nullptr;
   if (in.Provider)
   {
     frame.VolumeTexture = in.Provider->RequestTexture(renWin, this->StepsPerFrame);
@@ -394,6 +362,11 @@ bool vtkCurvilinearSliceMapper::UpdateVolumeTexture(vtkOpenGLRenderWindow* renWi
     std::copy(blk.TexDims, blk.TexDims + 3, atlasBlocks[b].Dims.begin());
     dataTime = std::max({ dataTime, source->GetMTime(), scalars->GetMTime() });
   }
+  this->LastTextureFromGPU = this->UseTextureOnGPU(renWin, atlasBlocks[0].Array, frame);
+  if (this->LastTextureFromGPU)
+  {
+    return true;
+  }
   std::string error;
   if (!in.VolumeAtlas.Update(renWin, atlasBlocks, false, dataTime, error))
   {
@@ -407,6 +380,31 @@ bool vtkCurvilinearSliceMapper::UpdateVolumeTexture(vtkOpenGLRenderWindow* renWi
   {
     frame.VolumeZ0.push_back(in.VolumeAtlas.GetFirstLayer(b));
   }
+  return true;
+}
+
+bool vtkCurvilinearSliceMapper::UseTextureOnGPU(
+  vtkOpenGLRenderWindow* renWin, vtkDataArray* rendered, Frame& frame)
+{
+  // A single texture whose producer keeps its active scalars on the GPU, in this context.
+  auto& blocks = this->Internals->Geometry.Blocks();
+  vtkImageData* texture = blocks.size() == 1 ? blocks[0].Texture : nullptr;
+  if (!texture || rendered != texture->GetPointData()->GetScalars())
+  {
+    return false;
+  }
+  auto* provider = vtkCurvilinearTextureProvider::SafeDownCast(
+    texture->GetInformation()->Get(vtkCurvilinearTextureProvider::TEXTURE_PROVIDER()));
+  vtkTextureObject* tex = provider ? provider->GetTextureOf(texture, renWin) : nullptr;
+  if (!tex || int(tex->GetWidth()) != blocks[0].TexDims[0] ||
+    int(tex->GetHeight()) != blocks[0].TexDims[1] || int(tex->GetDepth()) != blocks[0].TexDims[2])
+  {
+    return false;
+  }
+  frame.VolumeTexture = tex;
+  frame.VolumeAtlas = blocks[0].TexDims;
+  frame.VolumeZ0.assign(1, 0);
+  rendered->GetRange(frame.DataRange, 0);
   return true;
 }
 
@@ -772,4 +770,5 @@ void vtkCurvilinearSliceMapper::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "LastGeometryTime: " << this->LastGeometryTime << "\n";
   os << indent << "LastDroppedLoops: " << this->LastDroppedLoops << "\n";
   os << indent << "LastFailedFills: " << this->LastFailedFills << "\n";
+  os << indent << "LastTextureFromGPU: " << this->LastTextureFromGPU << "\n";
 }

@@ -61,6 +61,7 @@
 #include <memory> // for the internals
 
 class vtkCurvilinearTextureProvider;
+class vtkDataArray;
 class vtkShaderProgram;
 class vtkOpenGLRenderWindow;
 class vtkOpenGLTextureAdvection;
@@ -170,6 +171,9 @@ public:
   /// planes whose fill does not cover its loops, in the last Render() (a warning says so).
   vtkGetMacro(LastDroppedLoops, vtkIdType);
   vtkGetMacro(LastFailedFills, vtkIdType);
+  /// Whether the last Render() drew a texture already on the GPU (a provider's, or the GPU
+  /// copy of the texture on port 1 in this context) instead of uploading the array.
+  vtkGetMacro(LastTextureFromGPU, bool);
   ///@}
 
 protected:
@@ -184,6 +188,7 @@ protected:
   bool CollectBlocks();
   bool UpdateVolumeTexture(vtkOpenGLRenderWindow* renWin, Frame& frame);
   bool UpdateColorTexture(vtkOpenGLRenderWindow* renWin);
+  bool UseTextureOnGPU(vtkOpenGLRenderWindow* renWin, vtkDataArray* rendered, Frame& frame);
   bool SlicePlanes(vtkRenderer* ren, vtkVolume* vol, Frame& frame);
   void UpdateTransferTable(vtkOpenGLRenderWindow* renWin, vtkVolume* vol, Frame& frame);
   bool PackVertices(Frame& frame);
@@ -210,6 +215,7 @@ protected:
   double LastGeometryTime = 0.0;
   vtkIdType LastDroppedLoops = 0;
   vtkIdType LastFailedFills = 0;
+  bool LastTextureFromGPU = false;
 
 private:
   vtkCurvilinearSliceMapper(const vtkCurvilinearSliceMapper&) = delete;

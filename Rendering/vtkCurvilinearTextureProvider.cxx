@@ -1,6 +1,10 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkCurvilinearTextureProvider.h"
 
+#include "vtkInformationObjectBaseKey.h"
+
+vtkInformationKeyMacro(vtkCurvilinearTextureProvider, TEXTURE_PROVIDER, ObjectBase);
+
 vtkCurvilinearTextureProvider::vtkCurvilinearTextureProvider() = default;
 vtkCurvilinearTextureProvider::~vtkCurvilinearTextureProvider() = default;
 

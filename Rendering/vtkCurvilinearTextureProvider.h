@@ -22,6 +22,7 @@
 #include "vtkObject.h"
 
 class vtkDataObject;
+class vtkInformationObjectBaseKey;
 class vtkOpenGLRenderWindow;
 class vtkTextureObject;
 class vtkWindow;
@@ -49,6 +50,17 @@ public:
 
   /// @p window's context goes away: release what lives in it.
   virtual void ReleaseGraphicsResources(vtkWindow* window) = 0;
+
+  /**
+   * The GPU copy of @p data's active point scalars when it lives in @p window's context and
+   * still holds exactly those values (nullptr otherwise): an algorithm that computed its output
+   * on the GPU puts its provider under TEXTURE_PROVIDER() in the output's information, and the
+   * mapper draws that texture instead of uploading the array again.
+   */
+  virtual vtkTextureObject* GetTextureOf(vtkDataObject* data, vtkOpenGLRenderWindow* window) = 0;
+
+  /// The key under which a data object's information names the provider of its GPU copy.
+  static vtkInformationObjectBaseKey* TEXTURE_PROVIDER();
 
 protected:
   vtkCurvilinearTextureProvider();

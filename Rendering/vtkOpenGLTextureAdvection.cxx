@@ -3,7 +3,11 @@
 
 #include "TextureAdvectionKernel.h"
 #include "vtkCurvilinearTextureProvider.h"
+#include "vtkDataObject.h"
 #include "vtkGPUTextureAdvector.h"
+#include "vtkInformation.h"
+#include "vtkInformationObjectBaseKey.h"
+#include "vtkInformationVector.h"
 #include "vtkObjectFactory.h"
 #include "vtkOpenGLRenderWindow.h"
 #include "vtkRenderWindow.h"
@@ -12,6 +16,7 @@
 #include <string>
 
 #include <algorithm>
+#include <cstring>
 
 namespace
 {
@@ -77,6 +82,18 @@ public:
     }
   }
 
+  vtkTextureObject* GetTextureOf(vtkDataObject* data, vtkOpenGLRenderWindow* window) override
+  {
+    vtkOpenGLTextureAdvection* adv = this->Advection;
+    // Only the advection's own output, as computed: not advanced since, in this context.
+    if (!adv || !data || data != adv->GetOutputDataObject(0) ||
+      adv->GetAdvector()->GetRenderWindow() != window || !adv->HoldsOutputOnGPU())
+    {
+      return nullptr;
+    }
+    return adv->GetAdvector()->GetCurrentTexture();
+  }
+
 protected:
   vtkTextureAdvectionProvider() = default;
   ~vtkTextureAdvectionProvider() override = default;
@@ -85,6 +102,33 @@ vtkStandardNewMacro(vtkTextureAdvectionProvider);
 }
 
 vtkStandardNewMacro(vtkOpenGLTextureAdvection);
+
+bool vtkOpenGLTextureAdvection::HoldsOutputOnGPU() const
+{
+  return this->GPUValueCount > 0 && this->AnimationSteps == 0 && this->Backend == GPU &&
+    std::strcmp(this->LastBackend, "GPU") == 0;
+}
+
+int vtkOpenGLTextureAdvection::RequestData(
+  vtkInformation* request, vtkInformationVector** inputs, vtkInformationVector* outputs)
+{
+  const int ok = this->Superclass::RequestData(request, inputs, outputs);
+  // The output's values stay on the GPU too: a slice mapper in the same context draws them
+  // from there.
+  if (vtkDataObject* output = vtkDataObject::GetData(outputs, 0))
+  {
+    if (ok && this->HoldsOutputOnGPU())
+    {
+      output->GetInformation()->Set(
+        vtkCurvilinearTextureProvider::TEXTURE_PROVIDER(), this->GetTextureProvider());
+    }
+    else
+    {
+      output->GetInformation()->Remove(vtkCurvilinearTextureProvider::TEXTURE_PROVIDER());
+    }
+  }
+  return ok;
+}
 
 vtkCurvilinearTextureProvider* vtkOpenGLTextureAdvection::GetTextureProvider()
 {

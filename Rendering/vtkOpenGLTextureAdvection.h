@@ -87,10 +87,16 @@ public:
    */
   vtkCurvilinearTextureProvider* GetTextureProvider();
 
+  /// True when the GPU texture holds exactly the last output's values (the last update ran
+  /// on the GPU and AdvanceOnGPU has not moved it since).
+  bool HoldsOutputOnGPU() const;
+
 protected:
   vtkOpenGLTextureAdvection();
   ~vtkOpenGLTextureAdvection() override;
 
+  int RequestData(
+    vtkInformation* request, vtkInformationVector** inputs, vtkInformationVector* outputs) override;
   curviflow::AdvectionStepOptions StepOptions() const;
   bool AdvectValues(const curviflow::AdvectionField& field, std::vector<float>& values,
     const std::vector<float>& injection) override;

@@ -23,3 +23,12 @@ set_tests_properties(CurviFlow::Example-curviflow-render PROPERTIES
   PASS_REGULAR_EXPRESSION "wrote: +[^ ]*/curviflow.png"
   FAIL_REGULAR_EXPRESSION "ERR\\||rror"
   LABELS "CurviFlow::Examples")
+
+# The size rules of the code (no file over 800 lines, no function over 120): a failing check
+# names each offender.
+find_package(Python3 COMPONENTS Interpreter)
+if (Python3_Interpreter_FOUND)
+  add_test(NAME CurviFlow::CodeSize
+    COMMAND "${Python3_EXECUTABLE}" "${PROJECT_SOURCE_DIR}/Utilities/check-code-size.py")
+  set_tests_properties(CurviFlow::CodeSize PROPERTIES LABELS "CurviFlow::Style")
+endif ()

@@ -41,10 +41,26 @@ def long_functions(path, lines):
     return found
 
 
+def tracked_files(root):
+    """The project's sources: git's tracked files, or (outside a git checkout) every source
+    file below the project's own folders."""
+    patterns = ["*.h", "*.cxx", "*.glsl", "*.py"]
+    try:
+        out = subprocess.run(["git", "ls-files"] + patterns, cwd=root, capture_output=True,
+            text=True, check=True).stdout.split()
+        if out:
+            return out
+    except (OSError, subprocess.CalledProcessError):
+        pass
+    folders = ["Benchmarks", "Examples", "Filters", "Kernels", "Python", "Rendering", "Testing",
+        "Utilities"]
+    return sorted(str(p.relative_to(root)) for f in folders for pat in patterns
+        for p in (root / f).rglob(pat))
+
+
 def main(argv):
     root = pathlib.Path(__file__).resolve().parent.parent
-    files = argv or subprocess.run(["git", "ls-files", "*.h", "*.cxx", "*.glsl", "*.py"],
-        cwd=root, capture_output=True, text=True, check=True).stdout.split()
+    files = argv or tracked_files(root)
     problems = []
     for name in files:
         path = root / name if not pathlib.Path(name).is_absolute() else pathlib.Path(name)

@@ -16,6 +16,8 @@ vtk_test_cxx_executable(CurviFlowFiltersCxxTests tests
   DISABLE_FLOATING_POINT_EXCEPTIONS)
 target_compile_definitions(CurviFlowFiltersCxxTests PRIVATE
   "CURVIFLOW_DATA_DIR=\"${CURVIFLOW_DATA_DIR}\"")
-# Real-data checks skip (exit 125) when ../shared/data is absent.
-set_tests_properties("CurviFlow::FiltersCxx-TestCSpaceRealData" PROPERTIES SKIP_RETURN_CODE 125)
+# Real-data checks skip (exit 125) when ../shared/data is absent (TestCSpaceAccuracy after
+# its synthetic checks).
+set_tests_properties("CurviFlow::FiltersCxx-TestCSpaceRealData"
+  "CurviFlow::FiltersCxx-TestCSpaceAccuracy" PROPERTIES SKIP_RETURN_CODE 125)
 target_include_directories(CurviFlowFiltersCxxTests PRIVATE "${PROJECT_SOURCE_DIR}/Testing/Include")

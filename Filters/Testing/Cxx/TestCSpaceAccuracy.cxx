@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // Accuracy of C-Space paths against P-Space RK45 streamlines (vtkCSpacePathAccuracy): exact on
 // affine grids, small on the smooth cylinder, and reported (loose bounds) on the real data.
+// Without the real data (../shared/data) the synthetic checks run and the test reports
+// skipped (SkipReturnCode).
 #include "CSpaceTestUtilities.h"
 #include "vtkCSpacePathAccuracy.h"
 #include "vtkCurvilinearFlowSource.h"
@@ -11,6 +13,9 @@
 
 namespace
 {
+/// ctest's SKIP_RETURN_CODE for this test (VTK_SKIP_RETURN_CODE of vtkTesting.h).
+constexpr int SkipReturnCode = 125;
+
 double Field(vtkDataObject* d, const char* name)
 {
   return d->GetFieldData()->GetArray(name)->GetTuple1(0);
@@ -27,17 +32,10 @@ void Report(const char* name, vtkDataObject* out)
   std::cout << " in cell (" << w->GetComponent(0, 0) << "," << w->GetComponent(0, 1) << ","
             << w->GetComponent(0, 2) << ")" << std::endl;
 }
-}
 
-int TestCSpaceAccuracy(int, char*[])
+/// Affine grid, uniform flow: both integrations are exact.
+int CheckAffine(vtkCurvilinearFlowSource* src, vtkCSpacePathAccuracy* acc)
 {
-  vtkNew<vtkCurvilinearFlowSource> src;
-  vtkNew<vtkCSpacePathAccuracy> acc;
-  acc->SetInputConnection(src->GetOutputPort());
-  acc->SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, "Velocity");
-  acc->SetNumberOfSeeds(16);
-
-  // Affine grid, uniform flow: both integrations are exact.
   src->SetCaseToAffine();
   src->SetDimensions(12, 10, 9);
   acc->SetPathLength(5.0);
@@ -45,8 +43,12 @@ int TestCSpaceAccuracy(int, char*[])
   Report("affine", acc->GetOutput());
   CF_CHECK(Field(acc->GetOutput(), "NumberOfSamples") > 50);
   CF_CHECK(Field(acc->GetOutput(), "MaximumDeviation") <= 1e-4);
+  return EXIT_SUCCESS;
+}
 
-  // Cylinder rotation: the C-Space path carries the second-order Jacobian error only.
+/// Cylinder rotation: the C-Space path carries the second-order Jacobian error only.
+int CheckCylinder(vtkCurvilinearFlowSource* src, vtkCSpacePathAccuracy* acc)
+{
   src->SetCaseToCylinder();
   src->SetDimensions(9, 65, 5);
   acc->SetPathLength(10.0);
@@ -57,14 +59,12 @@ int TestCSpaceAccuracy(int, char*[])
   vtkDataArray* map = acc->GetOutput()->GetCellData()->GetArray("CSpacePathDeviation");
   CF_CHECK(map && map->GetNumberOfTuples() == acc->GetOutput()->GetNumberOfCells());
   CF_CHECK(map->GetRange()[1] == Field(acc->GetOutput(), "MaximumDeviation"));
+  return EXIT_SUCCESS;
+}
 
-  // Real data: where and how much (loose bounds; the figures go to the README).
-  const std::string dir = cftest::DataDirectory();
-  if (dir.empty())
-  {
-    std::cout << "shared/data not found: real-data accuracy skipped" << std::endl;
-    return EXIT_SUCCESS;
-  }
+/// Real data in @p dir: where and how much (loose bounds; the figures go to the README).
+int CheckRealData(const std::string& dir)
+{
   const char* sets[3][3] = { { "blunt fin", "/bluntfin/bluntfinxyz.bin",
                                "/bluntfin/bluntfinq.bin" },
     { "combustor", "/combustor/combxyz.bin", "/combustor/combq.bin" },
@@ -84,4 +84,26 @@ int TestCSpaceAccuracy(int, char*[])
     CF_CHECK(Field(real->GetOutput(), "MedianDeviation") <= 1.0);
   }
   return EXIT_SUCCESS;
+}
+}
+
+int TestCSpaceAccuracy(int, char*[])
+{
+  vtkNew<vtkCurvilinearFlowSource> src;
+  vtkNew<vtkCSpacePathAccuracy> acc;
+  acc->SetInputConnection(src->GetOutputPort());
+  acc->SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, "Velocity");
+  acc->SetNumberOfSeeds(16);
+  if (CheckAffine(src, acc) != EXIT_SUCCESS || CheckCylinder(src, acc) != EXIT_SUCCESS)
+  {
+    return EXIT_FAILURE;
+  }
+  const std::string dir = cftest::DataDirectory();
+  if (dir.empty())
+  {
+    std::cout << "shared/data not found: synthetic checks passed, real-data accuracy skipped"
+              << std::endl;
+    return SkipReturnCode;
+  }
+  return CheckRealData(dir);
 }

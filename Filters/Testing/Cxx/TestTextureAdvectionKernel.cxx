@@ -18,6 +18,8 @@ using namespace curviflow;
 
 namespace
 {
+constexpr double Pi = 3.14159265358979323846;
+
 struct Texture
 {
   AdvectionField F;
@@ -47,7 +49,7 @@ void Step(const AdvectionField& f, std::vector<float>& v, const AdvectionStepOpt
 double EstimateShift(const std::vector<float>& before, const std::vector<float>& after, int t0)
 {
   double num = 0.0, den = 0.0;
-  const double k = 2.0 * 3.14159265358979323846 / (t0 - 1);
+  const double k = 2.0 * Pi / (t0 - 1);
   for (std::size_t n = 0; n < before.size(); ++n)
   {
     const int i = int(n % t0);
@@ -57,188 +59,214 @@ double EstimateShift(const std::vector<float>& before, const std::vector<float>&
   }
   return num / den;
 }
+
+/// Zero velocity: identity for every integrator and any step.
+int CheckZeroVelocity()
+{
+  Texture t(9, 7, 5, glm::dvec3(0.0));
+  std::vector<float> v(t.F.NumberOfTexels());
+  for (std::size_t n = 0; n < v.size(); ++n)
+    v[n] = HashUniform(n, 7);
+  const std::vector<float> v0 = v;
+  for (Integrator m : { Integrator::Euler, Integrator::RK2, Integrator::RK4 })
+  {
+    AdvectionStepOptions o;
+    o.Method = m;
+    o.TimeStep = 123.0;
+    Step(t.F, v, o);
+    CF_CHECK(v == v0);
+  }
+  return EXIT_SUCCESS;
+}
+
+/// Uniform velocity of k texels per step: an exact shift, inflow upstream.
+int CheckExactShift()
+{
+  Texture t(16, 6, 4, glm::dvec3(2.0, 1.0, 0.0));
+  std::vector<float> v(t.F.NumberOfTexels());
+  for (std::size_t n = 0; n < v.size(); ++n)
+    v[n] = HashUniform(n, 3);
+  const std::vector<float> v0 = v;
+  AdvectionStepOptions o;
+  o.InflowValue = -1.0f;
+  for (int s = 0; s < 3; ++s)
+    Step(t.F, v, o);
+  for (int k = 0; k < 4; ++k)
+    for (int j = 0; j < 6; ++j)
+      for (int i = 0; i < 16; ++i)
+      {
+        const float got = v[t.F.Index(i, j, k)];
+        const float want = (i >= 6 && j >= 3) ? v0[t.F.Index(i - 6, j - 3, k)] : -1.0f;
+        CF_CHECK_MSG(std::abs(got - want) <= 1e-5f, i << " " << j << " " << k);
+      }
+  return EXIT_SUCCESS;
+}
+
+/// Periodic axis: a shift of 5 texels on a 21-texel axis (period 20) wraps round the seam.
+int CheckPeriodicWrap()
+{
+  Texture t(21, 3, 1, glm::dvec3(5.0, 0.0, 0.0), true);
+  std::vector<float> v(t.F.NumberOfTexels());
+  for (int j = 0; j < 3; ++j)
+    for (int i = 0; i < 21; ++i)
+      v[t.F.Index(i, j, 0)] = float(i % 20) + 100.0f * j; // seam texel 20 == texel 0
+  AdvectionStepOptions o;
+  o.InflowValue = -1.0f;
+  o.Method = Integrator::Euler;
+  Step(t.F, v, o);
+  for (int j = 0; j < 3; ++j)
+    for (int i = 0; i < 21; ++i)
+      CF_CHECK(std::abs(v[t.F.Index(i, j, 0)] - (float((i + 15) % 20) + 100.0f * j)) < 1e-4f);
+  return EXIT_SUCCESS;
+}
+
+/// Maximum principle: any step from 1e-6 to 1e3 CFL steps, on a curved field with holes.
+int CheckMaximumPrinciple()
+{
+  vtkNew<vtkCurvilinearFlowSource> src;
+  src->SetCaseToPotentialCylinder();
+  src->SetDimensions(17, 49, 5);
+  vtkNew<vtkCToCSpaceResample> cs;
+  cs->SetInputConnection(src->GetOutputPort());
+  cs->SetSamplingFactor(2.0);
+  cs->Update();
+  vtkImageData* img = vtkImageData::SafeDownCast(cs->GetOutputDataObject(0));
+  AdvectionField f;
+  img->GetDimensions(f.Dims);
+  f.Periodic[1] = true;
+  auto vel = vtkFloatArray::SafeDownCast(img->GetPointData()->GetArray("CSpaceVelocity"));
+  f.Velocity = vel->GetPointer(0);
+  std::vector<std::uint8_t> valid(f.NumberOfTexels(), 1);
+  valid[f.Index(10, 20, 3)] = 0;
+  f.Valid = valid.data();
+  double umax = 0.0;
+  for (std::int64_t n = 0; n < f.NumberOfTexels(); ++n)
+    for (int a = 0; a < 3; ++a)
+      umax = std::max(umax, std::abs(double(f.Velocity[3 * n + a])) * f.Dims[a]);
+  const double cfl = 1.0 / umax;
+  for (double factor : { 1e-6, 1e-3, 1.0, 7.5, 1e3 })
+    for (Integrator m : { Integrator::Euler, Integrator::RK4 })
+    {
+      std::vector<float> v(f.NumberOfTexels());
+      for (std::size_t n = 0; n < v.size(); ++n)
+        v[n] = 0.25f + 0.5f * HashUniform(n, 11);
+      AdvectionStepOptions o;
+      o.TimeStep = factor * cfl;
+      o.Method = m;
+      o.InflowValue = 0.25f;
+      for (int s = 0; s < 4; ++s)
+        Step(f, v, o);
+      for (float x : v)
+        CF_CHECK_MSG(std::isfinite(x) && x >= 0.25f - 1e-6f && x <= 0.75f + 1e-6f,
+          "dt " << factor << " CFL: " << x);
+    }
+  return EXIT_SUCCESS;
+}
+
+/// Tiny steps accumulate: 1000 steps of 1e-3 texel move a float32 texture by 1 texel +- 5 %;
+/// an 8-bit texture stagnates (the paper-era trap), float16 drifts.
+int CheckTinySteps()
+{
+  const int t0 = 64;
+  Texture t(t0, 2, 1, glm::dvec3(1e-3, 0.0, 0.0), true);
+  std::vector<float> v0(t.F.NumberOfTexels());
+  for (std::size_t n = 0; n < v0.size(); ++n)
+  {
+    const int i = int(n % t0);
+    v0[n] = float(0.5 + 0.5 * std::sin(2.0 * Pi * i / (t0 - 1)));
+  }
+  double shift[3];
+  for (int precision = 0; precision < 3; ++precision)
+  {
+    std::vector<float> v = v0;
+    for (auto& x : v)
+      x = precision == 1 ? QuantiseUNorm8(x) : (precision == 2 ? QuantiseHalf(x) : x);
+    const std::vector<float> start = v;
+    AdvectionStepOptions o;
+    o.Method = Integrator::Euler;
+    for (int s = 0; s < 1000; ++s)
+    {
+      Step(t.F, v, o);
+      for (auto& x : v)
+        x = precision == 1 ? QuantiseUNorm8(x) : (precision == 2 ? QuantiseHalf(x) : x);
+    }
+    shift[precision] = EstimateShift(start, v, t0);
+  }
+  std::cout << "1000 steps of 1e-3 texel: float32 shift " << shift[0] << ", uint8 " << shift[1]
+            << ", float16 " << shift[2] << " texels" << std::endl;
+  CF_CHECK(std::abs(shift[0] - 1.0) <= 0.05);
+  CF_CHECK(std::abs(shift[1]) <= 0.05); // stagnation: an 8-bit texture does not move
+  return EXIT_SUCCESS;
+}
+
+/// Centroid (i, j) of texture @p x of field @p f: circular mean along the periodic j axis,
+/// plain mean along i.
+glm::dvec2 Centroid(const AdvectionField& f, const std::vector<float>& x)
+{
+  double s = 0.0, c = 0.0, si = 0.0, w = 0.0;
+  for (std::int64_t n = 0; n < f.NumberOfTexels(); ++n)
+  {
+    const int i = int(n % f.Dims[0]), j = int((n / f.Dims[0]) % f.Dims[1]);
+    if (j == f.Dims[1] - 1)
+      continue; // the duplicated seam texel
+    const double th = 2.0 * Pi * j / (f.Dims[1] - 1);
+    s += x[n] * std::sin(th);
+    c += x[n] * std::cos(th);
+    si += x[n] * i;
+    w += x[n];
+  }
+  double j = std::atan2(s, c) / (2.0 * Pi) * (f.Dims[1] - 1);
+  return glm::dvec2(si / w, j < 0 ? j + (f.Dims[1] - 1) : j);
+}
+
+/// Dye blob once round the cylinder (a straight line in C-Space): RK4, 48 steps.
+int CheckBlobRevolution()
+{
+  vtkNew<vtkCurvilinearFlowSource> src;
+  src->SetCaseToCylinder();
+  src->SetDimensions(9, 33, 3);
+  src->SetAngularVelocity(1.0);
+  vtkNew<vtkCToCSpaceResample> cs;
+  cs->SetInputConnection(src->GetOutputPort());
+  cs->SetSamplingFactor(2.0);
+  cs->Update();
+  vtkImageData* img = vtkImageData::SafeDownCast(cs->GetOutputDataObject(0));
+  AdvectionField f;
+  img->GetDimensions(f.Dims); // 17 x 65 x 5, period 64 texels along j
+  f.Periodic[1] = true;
+  f.Velocity =
+    vtkFloatArray::SafeDownCast(img->GetPointData()->GetArray("CSpaceVelocity"))->GetPointer(0);
+  std::vector<float> v(f.NumberOfTexels(), 0.0f);
+  for (std::int64_t n = 0; n < f.NumberOfTexels(); ++n)
+  {
+    const int i = int(n % f.Dims[0]), j = int((n / f.Dims[0]) % f.Dims[1]);
+    const double d2 = (i - 8.0) * (i - 8.0) + (j - 10.0) * (j - 10.0);
+    v[n] = float(std::exp(-d2 / 8.0));
+  }
+  const glm::dvec2 c0 = Centroid(f, v);
+  const int steps = 48;
+  AdvectionStepOptions o;
+  o.TimeStep = 2.0 * Pi / steps; // one revolution at omega = 1
+  o.Method = Integrator::RK4;
+  for (int s = 0; s < steps; ++s)
+    Step(f, v, o);
+  const glm::dvec2 c1 = Centroid(f, v);
+  double dj = std::abs(c1.y - c0.y);
+  dj = std::min(dj, (f.Dims[1] - 1) - dj);
+  std::cout << "blob after one revolution: centroid moved by " << std::abs(c1.x - c0.x)
+            << " (i) and " << dj << " (j) texels" << std::endl;
+  CF_CHECK(std::abs(c1.x - c0.x) <= 1.0 && dj <= 1.0);
+  return EXIT_SUCCESS;
+}
 }
 
 int TestTextureAdvectionKernel(int, char*[])
 {
-  // Zero velocity: identity for every integrator and any step.
+  if (CheckZeroVelocity() != EXIT_SUCCESS || CheckExactShift() != EXIT_SUCCESS ||
+    CheckPeriodicWrap() != EXIT_SUCCESS || CheckMaximumPrinciple() != EXIT_SUCCESS ||
+    CheckTinySteps() != EXIT_SUCCESS || CheckBlobRevolution() != EXIT_SUCCESS)
   {
-    Texture t(9, 7, 5, glm::dvec3(0.0));
-    std::vector<float> v(t.F.NumberOfTexels());
-    for (std::size_t n = 0; n < v.size(); ++n)
-      v[n] = HashUniform(n, 7);
-    const std::vector<float> v0 = v;
-    for (Integrator m : { Integrator::Euler, Integrator::RK2, Integrator::RK4 })
-    {
-      AdvectionStepOptions o;
-      o.Method = m;
-      o.TimeStep = 123.0;
-      Step(t.F, v, o);
-      CF_CHECK(v == v0);
-    }
-  }
-  // Uniform velocity of k texels per step: an exact shift, inflow upstream.
-  {
-    Texture t(16, 6, 4, glm::dvec3(2.0, 1.0, 0.0));
-    std::vector<float> v(t.F.NumberOfTexels());
-    for (std::size_t n = 0; n < v.size(); ++n)
-      v[n] = HashUniform(n, 3);
-    const std::vector<float> v0 = v;
-    AdvectionStepOptions o;
-    o.InflowValue = -1.0f;
-    for (int s = 0; s < 3; ++s)
-      Step(t.F, v, o);
-    for (int k = 0; k < 4; ++k)
-      for (int j = 0; j < 6; ++j)
-        for (int i = 0; i < 16; ++i)
-        {
-          const float got = v[t.F.Index(i, j, k)];
-          const float want = (i >= 6 && j >= 3) ? v0[t.F.Index(i - 6, j - 3, k)] : -1.0f;
-          CF_CHECK_MSG(std::abs(got - want) <= 1e-5f, i << " " << j << " " << k);
-        }
-  }
-  // Periodic axis: a shift of 5 texels on a 21-texel axis (period 20) wraps round the seam.
-  {
-    Texture t(21, 3, 1, glm::dvec3(5.0, 0.0, 0.0), true);
-    std::vector<float> v(t.F.NumberOfTexels());
-    for (int j = 0; j < 3; ++j)
-      for (int i = 0; i < 21; ++i)
-        v[t.F.Index(i, j, 0)] = float(i % 20) + 100.0f * j; // seam texel 20 == texel 0
-    AdvectionStepOptions o;
-    o.InflowValue = -1.0f;
-    o.Method = Integrator::Euler;
-    Step(t.F, v, o);
-    for (int j = 0; j < 3; ++j)
-      for (int i = 0; i < 21; ++i)
-        CF_CHECK(std::abs(v[t.F.Index(i, j, 0)] - (float((i + 15) % 20) + 100.0f * j)) < 1e-4f);
-  }
-  // Maximum principle: any step from 1e-6 to 1e3 CFL steps, on a curved field with holes.
-  {
-    vtkNew<vtkCurvilinearFlowSource> src;
-    src->SetCaseToPotentialCylinder();
-    src->SetDimensions(17, 49, 5);
-    vtkNew<vtkCToCSpaceResample> cs;
-    cs->SetInputConnection(src->GetOutputPort());
-    cs->SetSamplingFactor(2.0);
-    cs->Update();
-    vtkImageData* img = vtkImageData::SafeDownCast(cs->GetOutputDataObject(0));
-    AdvectionField f;
-    img->GetDimensions(f.Dims);
-    f.Periodic[1] = true;
-    auto vel = vtkFloatArray::SafeDownCast(img->GetPointData()->GetArray("CSpaceVelocity"));
-    f.Velocity = vel->GetPointer(0);
-    std::vector<std::uint8_t> valid(f.NumberOfTexels(), 1);
-    valid[f.Index(10, 20, 3)] = 0;
-    f.Valid = valid.data();
-    double umax = 0.0;
-    for (std::int64_t n = 0; n < f.NumberOfTexels(); ++n)
-      for (int a = 0; a < 3; ++a)
-        umax = std::max(umax, std::abs(double(f.Velocity[3 * n + a])) * f.Dims[a]);
-    const double cfl = 1.0 / umax;
-    for (double factor : { 1e-6, 1e-3, 1.0, 7.5, 1e3 })
-      for (Integrator m : { Integrator::Euler, Integrator::RK4 })
-      {
-        std::vector<float> v(f.NumberOfTexels());
-        for (std::size_t n = 0; n < v.size(); ++n)
-          v[n] = 0.25f + 0.5f * HashUniform(n, 11);
-        AdvectionStepOptions o;
-        o.TimeStep = factor * cfl;
-        o.Method = m;
-        o.InflowValue = 0.25f;
-        for (int s = 0; s < 4; ++s)
-          Step(f, v, o);
-        for (float x : v)
-          CF_CHECK_MSG(std::isfinite(x) && x >= 0.25f - 1e-6f && x <= 0.75f + 1e-6f,
-            "dt " << factor << " CFL: " << x);
-      }
-  }
-  // Tiny steps accumulate: 1000 steps of 1e-3 texel move a float32 texture by 1 texel +- 5 %;
-  // an 8-bit texture stagnates (the paper-era trap), float16 drifts.
-  {
-    const int t0 = 64;
-    Texture t(t0, 2, 1, glm::dvec3(1e-3, 0.0, 0.0), true);
-    std::vector<float> v0(t.F.NumberOfTexels());
-    for (std::size_t n = 0; n < v0.size(); ++n)
-    {
-      const int i = int(n % t0);
-      v0[n] = float(0.5 + 0.5 * std::sin(2.0 * 3.14159265358979323846 * i / (t0 - 1)));
-    }
-    double shift[3];
-    for (int precision = 0; precision < 3; ++precision)
-    {
-      std::vector<float> v = v0;
-      for (auto& x : v)
-        x = precision == 1 ? QuantiseUNorm8(x) : (precision == 2 ? QuantiseHalf(x) : x);
-      const std::vector<float> start = v;
-      AdvectionStepOptions o;
-      o.Method = Integrator::Euler;
-      for (int s = 0; s < 1000; ++s)
-      {
-        Step(t.F, v, o);
-        for (auto& x : v)
-          x = precision == 1 ? QuantiseUNorm8(x) : (precision == 2 ? QuantiseHalf(x) : x);
-      }
-      shift[precision] = EstimateShift(start, v, t0);
-    }
-    std::cout << "1000 steps of 1e-3 texel: float32 shift " << shift[0] << ", uint8 " << shift[1]
-              << ", float16 " << shift[2] << " texels" << std::endl;
-    CF_CHECK(std::abs(shift[0] - 1.0) <= 0.05);
-    CF_CHECK(std::abs(shift[1]) <= 0.05); // stagnation: an 8-bit texture does not move
-  }
-  // Dye blob once round the cylinder (a straight line in C-Space): RK4, 48 steps.
-  {
-    vtkNew<vtkCurvilinearFlowSource> src;
-    src->SetCaseToCylinder();
-    src->SetDimensions(9, 33, 3);
-    src->SetAngularVelocity(1.0);
-    vtkNew<vtkCToCSpaceResample> cs;
-    cs->SetInputConnection(src->GetOutputPort());
-    cs->SetSamplingFactor(2.0);
-    cs->Update();
-    vtkImageData* img = vtkImageData::SafeDownCast(cs->GetOutputDataObject(0));
-    AdvectionField f;
-    img->GetDimensions(f.Dims); // 17 x 65 x 5, period 64 texels along j
-    f.Periodic[1] = true;
-    f.Velocity =
-      vtkFloatArray::SafeDownCast(img->GetPointData()->GetArray("CSpaceVelocity"))->GetPointer(0);
-    std::vector<float> v(f.NumberOfTexels(), 0.0f);
-    auto centroid = [&](const std::vector<float>& x)
-    {
-      // Circular mean along the periodic j axis, plain mean along i.
-      double s = 0.0, c = 0.0, si = 0.0, w = 0.0;
-      for (std::int64_t n = 0; n < f.NumberOfTexels(); ++n)
-      {
-        const int i = int(n % f.Dims[0]), j = int((n / f.Dims[0]) % f.Dims[1]);
-        if (j == f.Dims[1] - 1)
-          continue; // the duplicated seam texel
-        const double th = 2.0 * 3.14159265358979323846 * j / (f.Dims[1] - 1);
-        s += x[n] * std::sin(th);
-        c += x[n] * std::cos(th);
-        si += x[n] * i;
-        w += x[n];
-      }
-      double j = std::atan2(s, c) / (2.0 * 3.14159265358979323846) * (f.Dims[1] - 1);
-      return glm::dvec2(si / w, j < 0 ? j + (f.Dims[1] - 1) : j);
-    };
-    for (std::int64_t n = 0; n < f.NumberOfTexels(); ++n)
-    {
-      const int i = int(n % f.Dims[0]), j = int((n / f.Dims[0]) % f.Dims[1]);
-      const double d2 = (i - 8.0) * (i - 8.0) + (j - 10.0) * (j - 10.0);
-      v[n] = float(std::exp(-d2 / 8.0));
-    }
-    const glm::dvec2 c0 = centroid(v);
-    const int steps = 48;
-    AdvectionStepOptions o;
-    o.TimeStep = 2.0 * 3.14159265358979323846 / steps; // one revolution at omega = 1
-    o.Method = Integrator::RK4;
-    for (int s = 0; s < steps; ++s)
-      Step(f, v, o);
-    const glm::dvec2 c1 = centroid(v);
-    double dj = std::abs(c1.y - c0.y);
-    dj = std::min(dj, (f.Dims[1] - 1) - dj);
-    std::cout << "blob after one revolution: centroid moved by " << std::abs(c1.x - c0.x)
-              << " (i) and " << dj << " (j) texels" << std::endl;
-    CF_CHECK(std::abs(c1.x - c0.x) <= 1.0 && dj <= 1.0);
+    return EXIT_FAILURE;
   }
   return EXIT_SUCCESS;
 }

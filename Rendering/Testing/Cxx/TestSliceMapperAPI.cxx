@@ -3,12 +3,14 @@
 // SetInputDataObject(port, data), SetInputDataObject(data), SetInputData, SetTextureData): all
 // give the same picture. And the periodic axes come from the texture's field data: the same
 // O-grid and texture, recorded periodic or (a user's override) not, give different boundary
-// subdivision pictures, and only the periodic one matches the per-cell picture.
+// subdivision pictures, and only the periodic one matches the per-cell picture. A GPU
+// advection's texture reaches the mapper on the GPU when both share a context.
 #include "CurviFlowImageCompare.h"
 #include "CurviFlowTestMacros.h"
 #include "vtkCToCSpaceResample.h"
 #include "vtkCurvilinearFlowSource.h"
 #include "vtkCurvilinearSliceMapper.h"
+#include "vtkOpenGLTextureAdvection.h"
 #include "vtkTextureAdvection.h"
 
 #include "vtkColorTransferFunction.h"
@@ -26,6 +28,7 @@
 #include "vtkVolumeProperty.h"
 
 #include <cmath>
+#include <cstring>
 #include <vector>
 
 namespace
@@ -167,6 +170,51 @@ int TestPeriodicAxesFromTexture(vtkCurvilinearFlowSource* src)
   CF_CHECK(meanN > 2.0 * meanP);
   return EXIT_SUCCESS;
 }
+/// A GPU advection in the mapper's context hands its texture over on the GPU (no upload): the
+/// picture equals that of the same values uploaded from a copy of the output.
+int TestTextureOnGPU(vtkCurvilinearFlowSource* src)
+{
+  Scene s;
+  vtkNew<vtkCToCSpaceResample> resample;
+  resample->SetInputConnection(src->GetOutputPort());
+  vtkNew<vtkOpenGLTextureAdvection> adv;
+  adv->SetInputConnection(resample->GetOutputPort());
+  adv->SetNumberOfSteps(4);
+  adv->SetRenderWindow(s.Window);
+  s.Mapper->SetInputConnection(0, src->GetOutputPort());
+  s.Mapper->SetInputConnection(1, adv->GetOutputPort());
+  const auto onGPU = s.Render();
+  const bool gpu = std::strcmp(adv->GetLastBackend(), "GPU") == 0;
+  std::cout << "advection backend " << adv->GetLastBackend() << ", texture from the GPU "
+            << s.Mapper->GetLastTextureFromGPU() << "\n";
+  CF_CHECK(s.Mapper->GetLastTextureFromGPU() == gpu);
+  CF_CHECK(s.Mapper->GetLastTriangleCount() > 0);
+
+  vtkNew<vtkImageData> copy; // the same values, without the producer's GPU copy
+  copy->DeepCopy(adv->GetOutputDataObject(0));
+  vtkNew<vtkCurvilinearSliceMapper> uploaded;
+  uploaded->SetInputDataObject(0, src->GetOutputDataObject(0));
+  uploaded->SetInputDataObject(1, copy);
+  uploaded->SetSampleDistance(0.02);
+  s.Volume->SetMapper(uploaded);
+  double mean;
+  int max;
+  cftest::Difference(onGPU, s.Render(), mean, max);
+  std::cout << "GPU texture vs uploaded copy: mean " << mean << " max " << max << "\n";
+  CF_CHECK(!uploaded->GetLastTextureFromGPU());
+  CF_CHECK(max <= 1);
+
+  // Advanced on the GPU since the update: the GPU texture no longer equals the output, so
+  // the output's values are uploaded.
+  if (gpu)
+  {
+    s.Volume->SetMapper(s.Mapper);
+    CF_CHECK(adv->AdvanceOnGPU(2));
+    s.Render();
+    CF_CHECK(!s.Mapper->GetLastTextureFromGPU());
+  }
+  return EXIT_SUCCESS;
+}
 }
 
 int TestSliceMapperAPI(int, char*[])
@@ -177,7 +225,8 @@ int TestSliceMapperAPI(int, char*[])
   src->SetOuterRadius(1.0);
   src->SetHeight(0.4);
   src->SetDimensions(12, 41, 6);
-  if (TestStandardCalls(src) != EXIT_SUCCESS || TestPeriodicAxesFromTexture(src) != EXIT_SUCCESS)
+  if (TestStandardCalls(src) != EXIT_SUCCESS || TestPeriodicAxesFromTexture(src) != EXIT_SUCCESS ||
+    TestTextureOnGPU(src) != EXIT_SUCCESS)
   {
     return EXIT_FAILURE;
   }
