@@ -38,6 +38,7 @@ class vtkInformationVector;
 namespace curviflow
 {
 struct AdvectionField;
+struct AdvectionStepOptions;
 }
 
 class CURVIFLOWFILTERS_EXPORT vtkTextureAdvection : public vtkImageAlgorithm
@@ -66,6 +67,12 @@ public:
     DYE_SPHERE = 3,
     INPUT_TEXTURE = 4,
     DYE_SEEDS = 5
+  };
+  enum SchemeType
+  {
+    SEMI_LAGRANGIAN = 0,
+    MACCORMACK = 1,
+    LEVEL_SET = 2
   };
   enum PrecisionType
   {
@@ -107,6 +114,36 @@ public:
   /// Back-trace integrator (default RK4).
   vtkSetClampMacro(Integrator, int, EULER, RK4);
   vtkGetMacro(Integrator, int);
+  ///@}
+
+  ///@{
+  /// PROPERTY-mode transport:
+  /// - SEMI_LAGRANGIAN (default): one trilinear lookup per step, which diffuses a little every
+  ///   step (noise greys out, dye edges spread);
+  /// - MACCORMACK: error-compensated and limited (Selle et al. 2008), second order: smooth
+  ///   textures keep their contrast, the maximum principle holds; three lookups per step;
+  /// - LEVEL_SET: dye without the blur (LevelSetDyeKernel.h): the dye is carried as a signed
+  ///   distance to its boundary, renormalised every ReinitializationInterval steps, and shown
+  ///   as a ramp of InterfaceWidth texels, so its edges keep their width for any number of
+  ///   steps. Needs FLOAT16 or FLOAT32 storage; Attenuation and NoiseBlend do not apply.
+  /// COORDINATES mode ignores the scheme.
+  vtkSetClampMacro(Scheme, int, SEMI_LAGRANGIAN, LEVEL_SET);
+  vtkGetMacro(Scheme, int);
+  void SetSchemeToSemiLagrangian() { this->SetScheme(SEMI_LAGRANGIAN); }
+  void SetSchemeToMacCormack() { this->SetScheme(MACCORMACK); }
+  void SetSchemeToLevelSet() { this->SetScheme(LEVEL_SET); }
+  ///@}
+
+  ///@{
+  /// LEVEL_SET: the narrow band the distance is clamped to (texels, default 4), the width of
+  /// the shown edge (texels, default 0.75: the dye ramps from 0 to 1 over phi in [-0.75, 0.75]),
+  /// and the steps between renormalisations (default 4).
+  vtkSetClampMacro(LevelSetBand, double, 1.0, 64.0);
+  vtkGetMacro(LevelSetBand, double);
+  vtkSetClampMacro(InterfaceWidth, double, 0.25, 16.0);
+  vtkGetMacro(InterfaceWidth, double);
+  vtkSetClampMacro(ReinitializationInterval, int, 1, 1000);
+  vtkGetMacro(ReinitializationInterval, int);
   ///@}
 
   ///@{
@@ -200,6 +237,16 @@ protected:
   /// Noise mixed in at step @p step when NoiseBlend > 0 (reproducible from Seed).
   void StepNoise(int step, float* noise, vtkIdType n) const;
 
+  /// The options of one step from the properties (the level set's inflow as phi).
+  curviflow::AdvectionStepOptions StepOptions() const;
+  /// LEVEL_SET is possible with these properties (an error otherwise; warnings for ignored ones).
+  bool CheckLevelSet();
+
+  /// One MACCORMACK step of @p values into @p next (predictor, reverse predictor, corrector).
+  void MacCormackStep(const curviflow::AdvectionField& field, const std::vector<float>& values,
+    std::vector<float>& next, const curviflow::AdvectionStepOptions& options);
+  std::vector<float> Predictor, Reverse; ///< MACCORMACK scratch textures
+
   /// Quantise values as the TexturePrecision storage would.
   void Quantise(std::vector<float>& values) const;
 
@@ -211,6 +258,10 @@ protected:
   int NumberOfSteps = 10;
   double TimeStep = 1.0;
   int Integrator = RK4;
+  int Scheme = SEMI_LAGRANGIAN;
+  double LevelSetBand = 4.0;
+  double InterfaceWidth = 0.75;
+  int ReinitializationInterval = 4;
   int Mode = PROPERTY;
   int InitialTexture = WHITE_NOISE;
   int Seed = 0;

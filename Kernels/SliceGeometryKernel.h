@@ -15,7 +15,7 @@
 #ifndef SliceGeometryKernel_h
 #define SliceGeometryKernel_h
 
-#include "CSpaceTransformKernel.h"    // for StructuredGrid
+#include "CSpaceTransformKernel.h"  // for StructuredGrid
 #include "CurviFlowKernelsModule.h" // for export macro
 
 #include <glm/glm.hpp>

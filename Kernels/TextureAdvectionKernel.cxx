@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace curviflow
 {
@@ -109,8 +110,16 @@ double SampleScalar(const AdvectionField& f, const float* values, const glm::dve
   return v;
 }
 
-double SamplePadded(
-  const AdvectionField& f, const float* values, const glm::dvec3& pIn, float inflow)
+namespace
+{
+/**
+ * Calls visit(weight, value) for each corner with non-zero weight of a padded trilinear lookup
+ * at @p pIn (padding and holes give the inflow value), in a fixed order. False, without a
+ * call, when the position lies beyond the padding layer (or is not a number).
+ */
+template <typename Visit>
+bool VisitPaddedCorners(
+  const AdvectionField& f, const float* values, const glm::dvec3& pIn, float inflow, Visit&& visit)
 {
   // Per axis: two (index, weight) pairs; index -1 or T is the inflow padding layer.
   int idx[3][2];
@@ -135,7 +144,7 @@ double SamplePadded(
     }
     else if (!(p > -1.0 && p < last + 1.0))
     {
-      return inflow; // beyond the padding layer (or not a number)
+      return false;
     }
     const int c = std::min(int(std::floor(p)), t - 1); // -1 .. T-1
     const double frac = p - c;
@@ -144,7 +153,6 @@ double SamplePadded(
     w[a][0] = 1.0 - frac;
     w[a][1] = frac;
   }
-  double v = 0.0;
   for (int corner = 0; corner < 8; ++corner)
   {
     double wt = 1.0;
@@ -163,13 +171,44 @@ double SamplePadded(
     }
     if (pad)
     {
-      v += wt * inflow;
+      visit(wt, inflow);
       continue;
     }
     const std::int64_t id = f.Index(n[0], n[1], n[2]);
-    v += wt * ((f.Valid && !f.Valid[id]) ? inflow : values[id]);
+    visit(wt, (f.Valid && !f.Valid[id]) ? inflow : values[id]);
+  }
+  return true;
+}
+}
+
+double SamplePadded(
+  const AdvectionField& f, const float* values, const glm::dvec3& pIn, float inflow)
+{
+  double v = 0.0;
+  if (!VisitPaddedCorners(f, values, pIn, inflow, [&](double wt, float value) { v += wt * value; }))
+  {
+    return inflow; // beyond the padding layer (or not a number)
   }
   return v;
+}
+
+void SampleRange(const AdvectionField& f, const float* values, const glm::dvec3& p, float inflow,
+  float& lo, float& hi)
+{
+  lo = std::numeric_limits<float>::max();
+  hi = -std::numeric_limits<float>::max();
+  if (!VisitPaddedCorners(f, values, p, inflow,
+        [&](double weight, float value)
+        {
+          if (weight > LimiterMinimumWeight)
+          {
+            lo = std::min(lo, value);
+            hi = std::max(hi, value);
+          }
+        }))
+  {
+    lo = hi = inflow;
+  }
 }
 
 glm::dvec3 SampleVelocity(const AdvectionField& f, const glm::dvec3& pIn)
@@ -268,6 +307,46 @@ void AdvectScalarStep(const AdvectionField& f, const float* in, float* out,
     BackTrace(f, p, o.TimeStep, o.Method);
     float v = static_cast<float>(SamplePadded(f, in, p, o.InflowValue));
     v *= keep;
+    if (o.Injection)
+    {
+      v = std::max(v, o.Injection[n]);
+    }
+    if (o.Blend)
+    {
+      v = (1.0f - o.BlendWeight) * v + o.BlendWeight * o.Blend[n];
+    }
+    out[n] = v;
+  }
+}
+
+AdvectionStepOptions TransportOnly(const AdvectionStepOptions& options, bool reverse)
+{
+  AdvectionStepOptions o;
+  o.Scheme = AdvectionScheme::SemiLagrangian;
+  o.TimeStep = reverse ? -options.TimeStep : options.TimeStep;
+  o.Method = options.Method;
+  o.InflowValue = options.InflowValue;
+  return o;
+}
+
+void MacCormackCorrectionStep(const AdvectionField& f, const float* in, const float* hat,
+  const float* tilde, float* out, const AdvectionStepOptions& o, std::int64_t begin,
+  std::int64_t end)
+{
+  const float keep = 1.0f - o.Attenuation;
+  for (std::int64_t n = begin; n < end; ++n)
+  {
+    if (f.Valid && !f.Valid[n])
+    {
+      out[n] = o.InflowValue;
+      continue;
+    }
+    glm::dvec3 p = TexelPosition(f, n);
+    BackTrace(f, p, o.TimeStep, o.Method);
+    float lo, hi;
+    SampleRange(f, in, p, o.InflowValue, lo, hi);
+    float v = hat[n] + 0.5f * (in[n] - tilde[n]);
+    v = std::min(std::max(v, lo), hi) * keep;
     if (o.Injection)
     {
       v = std::max(v, o.Injection[n]);

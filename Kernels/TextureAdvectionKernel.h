@@ -89,9 +89,17 @@ CURVIFLOWKERNELS_EXPORT glm::dvec3 SampleVelocity(const AdvectionField& f, const
 CURVIFLOWKERNELS_EXPORT void BackTrace(
   const AdvectionField& f, glm::dvec3& p, double dt, Integrator integrator);
 
+/// How a step transports the values.
+enum class AdvectionScheme
+{
+  SemiLagrangian = 0, ///< one trilinear lookup at the back-traced point (diffuses every step)
+  MacCormack = 1      ///< error-compensated (Selle et al. 2008), limited to the lookup's range
+};
+
 /// How each step treats the advected values.
 struct AdvectionStepOptions
 {
+  AdvectionScheme Scheme = AdvectionScheme::SemiLagrangian;
   double TimeStep = 1.0;
   Integrator Method = Integrator::RK4;
   float InflowValue = 0.0f;         ///< taken where the trace leaves the domain or hits a hole
@@ -99,6 +107,22 @@ struct AdvectionStepOptions
   const float* Injection = nullptr; ///< optional dye source: v <- max(v, source) each step
   const float* Blend = nullptr;     ///< optional noise for blending: v <- (1 - b) v + b noise
   float BlendWeight = 0.0f;
+  ///@{
+  /// Level-set dye (LevelSetDyeKernel.h): the values are phi, renormalised after every
+  /// ReinitializationInterval-th step (counted from FirstStep); LevelSetBand 0: not a level set.
+  float LevelSetBand = 0.0f;
+  float InterfaceWidth = 1.0f;
+  int ReinitializationInterval = 0;
+  int FirstStep = 0;
+  ///@}
+
+  /// Whether the step with index @p step (counted from 0 at FirstStep) ends with a
+  /// renormalisation of the level set.
+  bool RenormalisesAfter(int step) const
+  {
+    return this->LevelSetBand > 0.0f && this->ReinitializationInterval > 0 &&
+      (this->FirstStep + step + 1) % this->ReinitializationInterval == 0;
+  }
 };
 
 /**
@@ -109,6 +133,40 @@ struct AdvectionStepOptions
  */
 CURVIFLOWKERNELS_EXPORT void AdvectScalarStep(const AdvectionField& f, const float* in, float* out,
   const AdvectionStepOptions& options, std::int64_t begin, std::int64_t end);
+
+/**
+ * The options of the transport alone (no fading, injection or blending), for the forward
+ * (@p reverse false) or the reverse (time step negated) predictor of a MacCormack step.
+ */
+CURVIFLOWKERNELS_EXPORT AdvectionStepOptions TransportOnly(
+  const AdvectionStepOptions& options, bool reverse);
+
+/**
+ * The corrector of a MacCormack step on texels [begin, end), after the predictors
+ * hat = A(in) and tilde = A_reverse(hat) (AdvectScalarStep with TransportOnly options):
+ * out = hat + (in - tilde) / 2, clamped to the range of the values the semi-Lagrangian lookup
+ * of the back-traced point interpolates (its 8 corners in the padded texture, so the maximum
+ * principle holds for any time step), then fading, injection and blending as in
+ * AdvectScalarStep; holes get the inflow value. Second order in space and time where the
+ * field is smooth; a sharp edge keeps its width instead of spreading by about one texel per
+ * hundred steps.
+ */
+CURVIFLOWKERNELS_EXPORT void MacCormackCorrectionStep(const AdvectionField& f, const float* in,
+  const float* hat, const float* tilde, float* out, const AdvectionStepOptions& options,
+  std::int64_t begin, std::int64_t end);
+
+/// Corners of a lookup with less weight than this do not widen the MacCormack limiter's range:
+/// a trace that lands on a texel to round-off (float on the GPU, double here) sees the same
+/// corners on both paths.
+constexpr double LimiterMinimumWeight = 1e-4;
+
+/**
+ * Range [lo, hi] of the values a padded trilinear lookup at canonical position @p p
+ * interpolates (the corners with weight above LimiterMinimumWeight; inflow for padding, holes
+ * and positions beyond the padding layer).
+ */
+CURVIFLOWKERNELS_EXPORT void SampleRange(const AdvectionField& f, const float* values,
+  const glm::dvec3& p, float inflow, float& lo, float& hi);
 
 /**
  * One Lagrangian-Eulerian step of the texture coordinates (3 floats per texel, texel space):

@@ -131,6 +131,8 @@ bool vtkGPUTextureAdvector::SetField(const curviflow::AdvectionField& field)
   this->Velocity = this->NewTexture(4, GL_RGBA32F, rgba.data(), VTK_FLOAT);
   this->Values[0] = this->Values[1] = nullptr;
   this->Injection = this->Noise = nullptr;
+  this->Predictors[0] = this->Predictors[1] = this->Display = nullptr;
+  this->LevelSet = false;
   return this->Velocity ? true : this->Fail("cannot create the velocity texture");
 }
 
@@ -225,7 +227,8 @@ bool vtkGPUTextureAdvector::Advance(int steps, const curviflow::AdvectionStepOpt
   this->Framebuffer->Bind(GL_FRAMEBUFFER);
   state->vtkglViewport(0, 0, this->Dims[0], this->Dims[1]);
 
-  bool ok = true;
+  const bool maccormack = o.Scheme == curviflow::AdvectionScheme::MacCormack;
+  bool ok = !maccormack || this->PreparePredictors();
   for (int step = 0; step < steps && ok; ++step)
   {
     if (blend)
@@ -234,62 +237,136 @@ bool vtkGPUTextureAdvector::Advance(int steps, const curviflow::AdvectionStepOpt
       this->Noise = this->NewTexture(1, GL_R32F, noise.data(), VTK_FLOAT);
       ok = this->Noise != nullptr;
     }
-    ctx->GetShaderCache()->ReadyShaderProgram(prog);
     vtkTextureObject* src = this->Values[this->Current];
     vtkTextureObject* dst = this->Values[1 - this->Current];
-    src->Activate();
-    this->Velocity->Activate();
-    prog->SetUniformi("valuesTex", src->GetTextureUnit());
-    prog->SetUniformi("velocityTex", this->Velocity->GetTextureUnit());
-    if (this->Injection)
+    if (maccormack)
     {
-      this->Injection->Activate();
-      prog->SetUniformi("injectionTex", this->Injection->GetTextureUnit());
+      // Predictor, reverse predictor (transport only), then the limited corrector.
+      ok = ok &&
+        this->DrawPass(prog, src, this->Predictors[0], curviflow::TransportOnly(o, false), false,
+          false, Pass::Advect);
+      ok = ok &&
+        this->DrawPass(prog, this->Predictors[0], this->Predictors[1],
+          curviflow::TransportOnly(o, true), false, false, Pass::Advect);
     }
-    if (blend && this->Noise)
-    {
-      this->Noise->Activate();
-      prog->SetUniformi("blendTex", this->Noise->GetTextureUnit());
-    }
-    const int dims[3] = { this->Dims[0], this->Dims[1], this->Dims[2] };
-    const int per[3] = { this->Periodic[0], this->Periodic[1], this->Periodic[2] };
-    prog->SetUniform1iv("dimsArr", 3, dims);
-    prog->SetUniform1iv("periodicArr", 3, per);
-    prog->SetUniformf("dt", static_cast<float>(o.TimeStep));
-    prog->SetUniformi("method", static_cast<int>(o.Method));
-    prog->SetUniformi("hardware", this->HardwareInterpolation ? 1 : 0);
-    prog->SetUniformf("inflow", o.InflowValue);
-    prog->SetUniformf("keep", 1.0f - o.Attenuation);
-    prog->SetUniformi("useInjection", this->Injection ? 1 : 0);
-    prog->SetUniformi("useBlend", blend ? 1 : 0);
-    prog->SetUniformf("blendWeight", o.BlendWeight);
-    for (int z = 0; z < this->Dims[2] && ok; ++z)
-    {
-      // Attach slice z of the destination 3D texture as the only colour target.
-      glFramebufferTextureLayer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, dst->GetHandle(), 0, z);
-      glDrawBuffer(GL_COLOR_ATTACHMENT0);
-      if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
-      {
-        ok = this->Fail("the framebuffer for a slice of the 3D texture is incomplete");
-        break;
-      }
-      prog->SetUniformi("slice", z);
-      this->Quad->Render();
-    }
-    src->Deactivate();
-    this->Velocity->Deactivate();
-    if (this->Injection)
-    {
-      this->Injection->Deactivate();
-    }
-    if (blend && this->Noise)
-    {
-      this->Noise->Deactivate();
-    }
+    ok = ok &&
+      this->DrawPass(prog, src, dst, o, true, blend, maccormack ? Pass::Correction : Pass::Advect);
     this->Current = 1 - this->Current;
+    if (ok && o.RenormalisesAfter(step))
+    {
+      ok = this->DrawPass(prog, this->Values[this->Current], this->Values[1 - this->Current], o,
+        false, false, Pass::Renormalise);
+      this->Current = 1 - this->Current;
+    }
+  }
+  // A level set is shown as dye: its display texture follows every advance.
+  this->LevelSet = o.LevelSetBand > 0.0f;
+  if (ok && this->LevelSet)
+  {
+    if (!this->Display)
+    {
+      this->Display = this->NewTexture(1, GL_R32F, nullptr, VTK_FLOAT, 0.0f);
+    }
+    ok = this->Display &&
+      this->DrawPass(
+        prog, this->Values[this->Current], this->Display, o, false, false, Pass::ToDye);
   }
   glFramebufferTextureLayer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, 0, 0, 0);
   this->Framebuffer->RestorePreviousBindingsAndBuffers();
+  return ok;
+}
+
+bool vtkGPUTextureAdvector::PreparePredictors()
+{
+  for (auto& t : this->Predictors)
+  {
+    if (!t)
+    {
+      t = this->NewTexture(1, GL_R32F, nullptr, VTK_FLOAT, this->Inflow);
+      if (!t)
+      {
+        return this->Fail("cannot create the MacCormack predictor textures");
+      }
+    }
+  }
+  return true;
+}
+
+bool vtkGPUTextureAdvector::DrawPass(vtkShaderProgram* prog, vtkTextureObject* src,
+  vtkTextureObject* dst, const curviflow::AdvectionStepOptions& o, bool lastPass, bool blend,
+  Pass pass)
+{
+  const bool correction = pass == Pass::Correction;
+  vtkOpenGLRenderWindow* ctx = this->Context();
+  ctx->GetShaderCache()->ReadyShaderProgram(prog);
+  // Injection and blending belong to the last pass of a step only.
+  const bool inject = this->Injection && lastPass;
+  blend = blend && lastPass;
+  src->Activate();
+  this->Velocity->Activate();
+  prog->SetUniformi("valuesTex", src->GetTextureUnit());
+  prog->SetUniformi("velocityTex", this->Velocity->GetTextureUnit());
+  if (inject)
+  {
+    this->Injection->Activate();
+    prog->SetUniformi("injectionTex", this->Injection->GetTextureUnit());
+  }
+  if (blend && this->Noise)
+  {
+    this->Noise->Activate();
+    prog->SetUniformi("blendTex", this->Noise->GetTextureUnit());
+  }
+  if (correction)
+  {
+    this->Predictors[0]->Activate();
+    this->Predictors[1]->Activate();
+    prog->SetUniformi("hatTex", this->Predictors[0]->GetTextureUnit());
+    prog->SetUniformi("tildeTex", this->Predictors[1]->GetTextureUnit());
+  }
+  const int dims[3] = { this->Dims[0], this->Dims[1], this->Dims[2] };
+  const int per[3] = { this->Periodic[0], this->Periodic[1], this->Periodic[2] };
+  prog->SetUniform1iv("dimsArr", 3, dims);
+  prog->SetUniform1iv("periodicArr", 3, per);
+  prog->SetUniformf("dt", static_cast<float>(o.TimeStep));
+  prog->SetUniformi("method", static_cast<int>(o.Method));
+  prog->SetUniformi("hardware", this->HardwareInterpolation ? 1 : 0);
+  prog->SetUniformf("inflow", o.InflowValue);
+  prog->SetUniformf("keep", 1.0f - o.Attenuation);
+  prog->SetUniformi("useInjection", inject ? 1 : 0);
+  prog->SetUniformi("useBlend", blend ? 1 : 0);
+  prog->SetUniformf("blendWeight", o.BlendWeight);
+  prog->SetUniformi("pass", static_cast<int>(pass));
+  prog->SetUniformf("band", o.LevelSetBand > 0.0f ? o.LevelSetBand : 1.0f);
+  prog->SetUniformf("interfaceWidth", o.InterfaceWidth);
+  bool ok = true;
+  for (int z = 0; z < this->Dims[2] && ok; ++z)
+  {
+    // Attach slice z of the destination 3D texture as the only colour target.
+    glFramebufferTextureLayer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, dst->GetHandle(), 0, z);
+    glDrawBuffer(GL_COLOR_ATTACHMENT0);
+    if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
+    {
+      ok = this->Fail("the framebuffer for a slice of the 3D texture is incomplete");
+      break;
+    }
+    prog->SetUniformi("slice", z);
+    this->Quad->Render();
+  }
+  src->Deactivate();
+  this->Velocity->Deactivate();
+  if (inject)
+  {
+    this->Injection->Deactivate();
+  }
+  if (blend && this->Noise)
+  {
+    this->Noise->Deactivate();
+  }
+  if (correction)
+  {
+    this->Predictors[0]->Deactivate();
+    this->Predictors[1]->Deactivate();
+  }
   return ok;
 }
 
@@ -309,13 +386,13 @@ bool vtkGPUTextureAdvector::Download(float* values)
 
 vtkTextureObject* vtkGPUTextureAdvector::GetCurrentTexture()
 {
-  return this->Values[this->Current];
+  return this->LevelSet ? this->Display : this->Values[this->Current];
 }
 
 void vtkGPUTextureAdvector::ReleaseGraphicsResources(vtkWindow* window)
 {
-  for (auto* t :
-    { &this->Velocity, &this->Values[0], &this->Values[1], &this->Injection, &this->Noise })
+  for (auto* t : { &this->Velocity, &this->Values[0], &this->Values[1], &this->Injection,
+         &this->Noise, &this->Predictors[0], &this->Predictors[1], &this->Display })
   {
     if (*t)
     {

@@ -40,6 +40,7 @@ class vtkOpenGLFramebufferObject;
 class vtkOpenGLQuadHelper;
 class vtkOpenGLRenderWindow;
 class vtkRenderWindow;
+class vtkShaderProgram;
 class vtkTextureObject;
 class vtkWindow;
 
@@ -95,7 +96,8 @@ public:
   /// Read the current values back (one float per texel).
   bool Download(float* values);
 
-  /// The texture holding the current values (valid until the next Advance or release).
+  /// The texture holding the current values, for a level set the dye it shows (valid until
+  /// the next Advance or release). Download() reads the values themselves.
   vtkTextureObject* GetCurrentTexture();
 
   /// Why the last call failed.
@@ -112,12 +114,29 @@ protected:
   vtkOpenGLRenderWindow* Context();
   vtkSmartPointer<vtkTextureObject> NewTexture(int components, unsigned int internalFormat,
     const void* data, int vtkType, float border = 0.0f);
+  /// The MacCormack predictor textures (float32, created once per field).
+  bool PreparePredictors();
+  /// The passes of the advection shader (its "pass" uniform).
+  enum class Pass
+  {
+    Advect = 0,      ///< a semi-Lagrangian step (or a MacCormack predictor)
+    Correction = 1,  ///< the MacCormack corrector, reading the predictors
+    Renormalise = 2, ///< level set: back to a signed distance
+    ToDye = 3        ///< level set: the dye shown
+  };
+  /// One pass over every slice: @p src into @p dst with @p options; @p lastPass: the step's
+  /// last pass (injection and @p blend apply).
+  bool DrawPass(vtkShaderProgram* prog, vtkTextureObject* src, vtkTextureObject* dst,
+    const curviflow::AdvectionStepOptions& options, bool lastPass, bool blend, Pass pass);
 
   vtkSmartPointer<vtkCurviFlowGPUContext> GPU;
   vtkSmartPointer<vtkTextureObject> Velocity;
   vtkSmartPointer<vtkTextureObject> Values[2];
   vtkSmartPointer<vtkTextureObject> Injection;
   vtkSmartPointer<vtkTextureObject> Noise;
+  vtkSmartPointer<vtkTextureObject> Predictors[2]; ///< MacCormack: forward and reverse
+  vtkSmartPointer<vtkTextureObject> Display;       ///< level set: the dye shown
+  bool LevelSet = false; ///< the values are a level set (GetCurrentTexture() is Display)
   vtkSmartPointer<vtkOpenGLFramebufferObject> Framebuffer;
   std::unique_ptr<vtkOpenGLQuadHelper> Quad;
   int Current = 0;

@@ -182,17 +182,6 @@ struct NoiseSource
 };
 }
 
-curviflow::AdvectionStepOptions vtkOpenGLTextureAdvection::StepOptions() const
-{
-  curviflow::AdvectionStepOptions o;
-  o.TimeStep = this->TimeStep;
-  o.Method = static_cast<curviflow::Integrator>(this->Integrator);
-  o.InflowValue = static_cast<float>(this->InflowValue);
-  o.Attenuation = static_cast<float>(this->Attenuation);
-  o.BlendWeight = static_cast<float>(this->NoiseBlend);
-  return o;
-}
-
 bool vtkOpenGLTextureAdvection::AdvanceOnGPU(int steps)
 {
   if (this->GPUValueCount == 0 || this->Backend != GPU)
@@ -206,8 +195,9 @@ bool vtkOpenGLTextureAdvection::AdvanceOnGPU(int steps)
     auto* src = static_cast<NoiseSource*>(user);
     src->Self->StepNoise(src->FirstStep + step, out, src->Count);
   };
-  if (!this->Advector->Advance(
-        steps, this->StepOptions(), this->NoiseBlend > 0.0 ? +noise : nullptr, &source))
+  curviflow::AdvectionStepOptions o = this->StepOptions();
+  o.FirstStep = this->NumberOfSteps + this->AnimationSteps;
+  if (!this->Advector->Advance(steps, o, o.BlendWeight > 0.0f ? +noise : nullptr, &source))
   {
     this->GPUError = this->Advector->GetLastError();
     return false;
@@ -233,10 +223,10 @@ bool vtkOpenGLTextureAdvection::AdvectValues(const curviflow::AdvectionField& fi
   vtkGPUTextureAdvector* gpu = this->Advector;
   gpu->SetHardwareInterpolation(this->HardwareInterpolation);
   gpu->SetTexturePrecision(this->TexturePrecision);
+  curviflow::AdvectionStepOptions o = this->StepOptions();
   bool ok = gpu->Initialize() && gpu->SetField(field) &&
-    gpu->SetValues(values.data(), static_cast<float>(this->InflowValue)) &&
+    gpu->SetValues(values.data(), o.InflowValue) &&
     gpu->SetInjection(injection.empty() ? nullptr : injection.data());
-  const curviflow::AdvectionStepOptions o = this->StepOptions();
   // Advance in chunks so that the progress bar moves.
   NoiseSource source{ this, 0, static_cast<vtkIdType>(values.size()) };
   auto noise = [](int step, float* out, void* user)
@@ -250,7 +240,8 @@ bool vtkOpenGLTextureAdvection::AdvectValues(const curviflow::AdvectionField& fi
     const int first = this->NumberOfSteps * c / chunks;
     const int last = this->NumberOfSteps * (c + 1) / chunks;
     source.FirstStep = first;
-    ok = gpu->Advance(last - first, o, this->NoiseBlend > 0.0 ? +noise : nullptr, &source);
+    o.FirstStep = first;
+    ok = gpu->Advance(last - first, o, o.BlendWeight > 0.0f ? +noise : nullptr, &source);
     this->UpdateProgress(double(c + 1) / chunks);
   }
   std::vector<float> result(values.size());

@@ -97,7 +97,6 @@ protected:
 
   int RequestData(
     vtkInformation* request, vtkInformationVector** inputs, vtkInformationVector* outputs) override;
-  curviflow::AdvectionStepOptions StepOptions() const;
   bool AdvectValues(const curviflow::AdvectionField& field, std::vector<float>& values,
     const std::vector<float>& injection) override;
 

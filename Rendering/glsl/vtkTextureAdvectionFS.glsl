@@ -9,6 +9,8 @@ uniform sampler3D valuesTex;    // R: values to advect
 uniform sampler3D velocityTex;  // RGBA: xyz = u_s, a = validity (1 valid, 0 hole)
 uniform sampler3D injectionTex; // R: dye source
 uniform sampler3D blendTex;     // R: noise of this step
+uniform sampler3D hatTex;       // R: MacCormack forward predictor (correction pass)
+uniform sampler3D tildeTex;     // R: MacCormack reverse predictor (correction pass)
 uniform int dimsArr[3];
 uniform int periodicArr[3];
 uniform int slice;
@@ -20,6 +22,11 @@ uniform float keep;        // 1 - attenuation
 uniform int useInjection;
 uniform int useBlend;
 uniform float blendWeight;
+uniform int pass;          // 0 advection step (curviflow::AdvectScalarStep); 1 MacCormack
+                           // corrector (MacCormackCorrectionStep); 2 level-set renormalisation
+                           // (RenormaliseLevelSet); 3 level set to dye (LevelSetDye::ToDye)
+uniform float band;           // level set: phi is clamped to [-band, band]
+uniform float interfaceWidth; // level set: the dye ramps over phi in [-w, w]
 
 //VTK::Output::Dec
 
@@ -155,15 +162,142 @@ float samplePadded(vec3 p)
   return v;
 }
 
+// Range of the values the padded lookup at p interpolates (limiter of the MacCormack step):
+// the corners with non-zero weight, inflow for padding; p beyond the padding: inflow.
+vec2 sampleRange(vec3 p)
+{
+  for (int a = 0; a < 3; ++a)
+  {
+    if (dims[a] > 1 && periodic[a] == 0 && !(p[a] > -1.0 && p[a] < float(dims[a])))
+    {
+      return vec2(inflow);
+    }
+  }
+  ivec3 c;
+  vec3 w;
+  for (int a = 0; a < 3; ++a)
+  {
+    c[a] = dims[a] <= 1 ? 0 : min(int(floor(p[a])), dims[a] - 1);
+    w[a] = dims[a] <= 1 ? 0.0 : p[a] - float(c[a]);
+  }
+  vec2 range = vec2(3.0e38, -3.0e38);
+  for (int corner = 0; corner < 8; ++corner)
+  {
+    ivec3 o = ivec3(corner & 1, (corner >> 1) & 1, (corner >> 2) & 1);
+    float cw = 1.0;
+    bool pad = false;
+    for (int a = 0; a < 3; ++a)
+    {
+      cw *= (o[a] == 1) ? w[a] : 1.0 - w[a];
+      int n = c[a] + o[a];
+      pad = pad || n < 0 || n >= dims[a];
+    }
+    if (cw > 1.0e-4) // curviflow::LimiterMinimumWeight
+    {
+      float v = pad ? inflow : texelFetch(valuesTex, c + o, 0).r;
+      range = vec2(min(range.x, v), max(range.y, v));
+    }
+  }
+  return range;
+}
+
+// The neighbour of texel t along axis a one step away: wrapped (periodic); -1 beyond a face
+// or along a flat axis (curviflow::RenormaliseLevelSet's rules).
+int neighbour(int t, int step, int a)
+{
+  if (dims[a] <= 1)
+  {
+    return -1;
+  }
+  int n = t + step;
+  if (periodic[a] != 0)
+  {
+    int period = dims[a] - 1;
+    return ((n % period) + period) % period;
+  }
+  return (n < 0 || n >= dims[a]) ? -1 : n;
+}
+
+// The renormalised phi of texel t (curviflow::RenormaliseLevelSet with the interface kept): a
+// texel next to the interface (a valid neighbour of the other sign) keeps its value; any other
+// texel gets the upwind (Godunov) solution of |grad phi| = 1 from its neighbours' magnitudes;
+// clamped to the band.
+float renormalise(ivec3 t)
+{
+  float phi = texelFetch(valuesTex, t, 0).r;
+  bool negative = phi < 0.0;
+  float big = 3.0e38;
+  vec3 a = vec3(big);
+  for (int axis = 0; axis < 3; ++axis)
+  {
+    for (int side = 0; side < 2; ++side)
+    {
+      int m = neighbour(t[axis], side == 0 ? -1 : 1, axis);
+      if (m < 0 || m == t[axis])
+      {
+        continue;
+      }
+      ivec3 tn = t;
+      tn[axis] = m;
+      if (texelFetch(velocityTex, tn, 0).a <= 0.5)
+      {
+        continue; // holes carry no distance
+      }
+      float v = texelFetch(valuesTex, tn, 0).r;
+      if ((v < 0.0) != negative)
+      {
+        return phi; // next to the interface: kept
+      }
+      a[axis] = min(a[axis], abs(v));
+    }
+  }
+  // Sort the three magnitudes (without arithmetic on absent ones).
+  float a0 = min(a.x, min(a.y, a.z));
+  float a2 = max(a.x, max(a.y, a.z));
+  float a1 = max(min(a.x, a.y), min(max(a.x, a.y), a.z));
+  float x = a0 + 1.0;
+  if (x > a1)
+  {
+    x = 0.5 * (a0 + a1 + sqrt(2.0 - (a0 - a1) * (a0 - a1)));
+    if (x > a2)
+    {
+      float s = a0 + a1 + a2;
+      float q = a0 * a0 + a1 * a1 + a2 * a2;
+      x = (s + sqrt(max(s * s - 3.0 * (q - 1.0), 0.0))) / 3.0;
+    }
+  }
+  return (negative ? -1.0 : 1.0) * min(x, band);
+}
+
 void main()
 {
   dims = ivec3(dimsArr[0], dimsArr[1], dimsArr[2]);
   periodic = ivec3(periodicArr[0], periodicArr[1], periodicArr[2]);
   ivec3 t = ivec3(int(gl_FragCoord.x), int(gl_FragCoord.y), slice);
   float v = inflow;
-  if (texelFetch(velocityTex, t, 0).a > 0.5)
+  bool valid = texelFetch(velocityTex, t, 0).a > 0.5;
+  if (pass == 3)
   {
-    v = samplePadded(backTrace(vec3(t))) * keep;
+    v = clamp(0.5 + 0.5 * texelFetch(valuesTex, t, 0).r / interfaceWidth, 0.0, 1.0);
+  }
+  else if (pass == 2)
+  {
+    v = valid ? renormalise(t) : texelFetch(valuesTex, t, 0).r;
+  }
+  else if (valid)
+  {
+    vec3 p = backTrace(vec3(t));
+    if (pass == 1)
+    {
+      vec2 range = sampleRange(p);
+      float corrected = texelFetch(hatTex, t, 0).r +
+        0.5 * (texelFetch(valuesTex, t, 0).r - texelFetch(tildeTex, t, 0).r);
+      v = clamp(corrected, range.x, range.y) * keep;
+    }
+    else
+    {
+      v = samplePadded(p) * keep;
+    }
     if (useInjection != 0)
     {
       v = max(v, texelFetch(injectionTex, t, 0).r);

@@ -11,6 +11,7 @@ vtk_add_test_cxx(CurviFlowFiltersCxxTests tests
   TestTextureAdvectionKernel.cxx
   TestTextureAdvection.cxx
   TestPSpaceSeeding.cxx
+  TestSharpAdvection.cxx
   TestCSpaceAccuracy.cxx)
 vtk_test_cxx_executable(CurviFlowFiltersCxxTests tests
   DISABLE_FLOATING_POINT_EXCEPTIONS)

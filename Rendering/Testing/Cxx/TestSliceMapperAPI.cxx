@@ -5,7 +5,7 @@
 // O-grid and texture, recorded periodic or (a user's override) not, give different boundary
 // subdivision pictures, and only the periodic one matches the per-cell picture. A GPU
 // advection's texture reaches the mapper on the GPU when both share a context.
-#include "CurviFlowImageCompare.h"
+#include "CurviFlowSliceScene.h"
 #include "CurviFlowTestMacros.h"
 #include "vtkCToCSpaceResample.h"
 #include "vtkCurvilinearFlowSource.h"
@@ -35,37 +35,17 @@ namespace
 {
 constexpr double Pi = 3.14159265358979323846;
 
-struct Scene
+/// The shared scene with a brighter map and opacity, and a finer slicing.
+struct Scene : cftest::SliceScene
 {
-  vtkNew<vtkCurvilinearSliceMapper> Mapper;
-  vtkNew<vtkVolume> Volume;
-  vtkNew<vtkVolumeProperty> Property;
-  vtkNew<vtkColorTransferFunction> Color;
-  vtkNew<vtkPiecewiseFunction> Opacity;
-  vtkNew<vtkRenderer> Renderer;
-  vtkNew<vtkRenderWindow> Window;
   Scene()
+    : cftest::SliceScene(96)
   {
-    this->Color->AddRGBPoint(0.0, 0, 0, 1);
     this->Color->AddRGBPoint(1.0, 1, 1, 0);
     this->Opacity->AddPoint(0.0, 0.2);
     this->Opacity->AddPoint(1.0, 0.8);
-    this->Property->SetColor(this->Color);
-    this->Property->SetScalarOpacity(this->Opacity);
     this->Property->SetScalarOpacityUnitDistance(0.1);
-    this->Property->SetInterpolationTypeToLinear();
-    this->Volume->SetMapper(this->Mapper);
-    this->Volume->SetProperty(this->Property);
-    this->Renderer->AddVolume(this->Volume);
-    this->Window->AddRenderer(this->Renderer);
-    this->Window->SetSize(96, 96);
     this->Mapper->SetSampleDistance(0.02);
-  }
-  std::vector<unsigned char> Render()
-  {
-    this->Renderer->ResetCamera();
-    this->Window->Render();
-    return cftest::Capture(this->Window);
   }
 };
 

@@ -3,6 +3,7 @@
 // cover the grid's index space, an empty grid, a non-structured input, multiblock mismatches,
 // a non-finite point, boundary subdivision of a 2D grid. Each
 // gives an error and draws nothing; none crashes. Then a valid setup renders.
+#include "CurviFlowSliceScene.h"
 #include "CurviFlowTestMacros.h"
 #include "vtkCToCSpaceResample.h"
 #include "vtkCurvilinearFlowSource.h"
@@ -29,30 +30,11 @@
 
 namespace
 {
-struct Scene
+struct Scene : cftest::SliceScene
 {
-  vtkNew<vtkCurvilinearSliceMapper> Mapper;
-  vtkNew<vtkVolume> Volume;
-  vtkNew<vtkVolumeProperty> Property;
-  vtkNew<vtkColorTransferFunction> Color;
-  vtkNew<vtkPiecewiseFunction> Opacity;
-  vtkNew<vtkRenderer> Renderer;
-  vtkNew<vtkRenderWindow> Window;
   vtkNew<vtkTest::ErrorObserver> Errors;
   Scene()
   {
-    this->Color->AddRGBPoint(0.0, 0, 0, 1);
-    this->Color->AddRGBPoint(1.0, 1, 0, 0);
-    this->Opacity->AddPoint(0.0, 0.0);
-    this->Opacity->AddPoint(1.0, 0.5);
-    this->Property->SetColor(this->Color);
-    this->Property->SetScalarOpacity(this->Opacity);
-    this->Property->SetInterpolationTypeToLinear();
-    this->Volume->SetMapper(this->Mapper);
-    this->Volume->SetProperty(this->Property);
-    this->Renderer->AddVolume(this->Volume);
-    this->Window->AddRenderer(this->Renderer);
-    this->Window->SetSize(64, 64);
     this->Mapper->AddObserver(vtkCommand::ErrorEvent, this->Errors);
     this->Mapper->GetExecutive()->AddObserver(vtkCommand::ErrorEvent, this->Errors);
   }

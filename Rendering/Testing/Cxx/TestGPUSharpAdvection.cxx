@@ -1,0 +1,119 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// The MACCORMACK and LEVEL_SET schemes on the GPU equal the CPU reference within 1e-4: a dye
+// box carried round the synthetic cylinder (periodic j), with continuous injection and fading,
+// as a level set (and its animation continues on the GPU), and noise through an open channel
+// (inflow faces).
+#include "CurviFlowTestMacros.h"
+#include "vtkCToCSpaceResample.h"
+#include "vtkCurvilinearFlowSource.h"
+#include "vtkGPUTextureAdvector.h"
+#include "vtkOpenGLTextureAdvection.h"
+
+#include "vtkImageData.h"
+#include "vtkNew.h"
+#include "vtkPointData.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <iostream>
+#include <vector>
+
+namespace
+{
+constexpr double Pi = 3.14159265358979323846;
+constexpr double Tolerance = 1e-4;
+
+/// Largest |GPU - CPU| of @p adv's output with both backends (negative: the GPU did not run).
+double GPUVersusCPU(vtkOpenGLTextureAdvection* adv)
+{
+  adv->SetBackend(vtkOpenGLTextureAdvection::CPU);
+  adv->Update();
+  vtkNew<vtkImageData> cpu;
+  cpu->DeepCopy(adv->GetOutput());
+  adv->SetBackend(vtkOpenGLTextureAdvection::GPU);
+  adv->Update();
+  if (std::strcmp(adv->GetLastBackend(), "GPU") != 0)
+  {
+    return -1.0;
+  }
+  vtkDataArray* a = cpu->GetPointData()->GetScalars();
+  vtkDataArray* b = adv->GetOutput()->GetPointData()->GetScalars();
+  double diff = 0.0;
+  for (vtkIdType t = 0; t < a->GetNumberOfTuples(); ++t)
+  {
+    diff = std::max(diff, std::abs(a->GetComponent(t, 0) - b->GetComponent(t, 0)));
+  }
+  return diff;
+}
+}
+
+int TestGPUSharpAdvection(int, char*[])
+{
+  vtkNew<vtkCurvilinearFlowSource> src;
+  src->SetCaseToCylinder();
+  src->SetDimensions(9, 33, 3);
+  src->SetAngularVelocity(1.0);
+  vtkNew<vtkCToCSpaceResample> cs;
+  cs->SetInputConnection(src->GetOutputPort());
+  cs->SetSamplingFactor(2.0);
+  vtkNew<vtkOpenGLTextureAdvection> adv;
+  adv->SetInputConnection(cs->GetOutputPort());
+  adv->SetSchemeToMacCormack();
+  adv->SetInitialTexture(vtkTextureAdvection::DYE_BOX);
+  adv->SetDyeBox(2.0, 6.0, 4.0, 12.0, 0.0, 2.0);
+  adv->SetNumberOfSteps(100);
+  adv->SetTimeStep(2.0 * Pi / 200.0);
+  const double rotation = GPUVersusCPU(adv);
+  std::cout << "cylinder dye box, 100 MacCormack steps: GPU vs CPU " << rotation << "\n";
+  if (rotation < 0.0)
+  {
+    std::cout << "no GPU context: skipped\n";
+    return 125;
+  }
+  CF_CHECK(rotation <= Tolerance);
+
+  adv->SetContinuousInjection(true);
+  adv->SetAttenuation(0.02);
+  adv->SetIntegrator(vtkTextureAdvection::EULER);
+  const double injected = GPUVersusCPU(adv);
+  std::cout << "with injection and fading (Euler): GPU vs CPU " << injected << "\n";
+  CF_CHECK(injected >= 0.0 && injected <= Tolerance);
+
+  adv->SetContinuousInjection(false);
+  adv->SetAttenuation(0.0);
+  adv->SetIntegrator(vtkTextureAdvection::RK4);
+  adv->SetSchemeToLevelSet();
+  // (GPU and CPU round differently, by about 1e-6 per step; after many steps a texel next to
+  // the interface can be classified differently by that round-off, a local difference.)
+  adv->SetNumberOfSteps(60);
+  const double levelSet = GPUVersusCPU(adv);
+  std::cout << "cylinder dye box, 60 level-set steps: GPU vs CPU " << levelSet << "\n";
+  CF_CHECK(levelSet >= 0.0 && levelSet <= Tolerance);
+  // The animation continues on the GPU: the texture drawn is the dye (in [0, 1]).
+  CF_CHECK(adv->AdvanceOnGPU(8));
+  std::vector<float> phi(adv->GetOutput()->GetNumberOfPoints());
+  CF_CHECK(adv->GetAdvector()->Download(phi.data()));
+  const auto range = std::minmax_element(phi.begin(), phi.end());
+  std::cout << "level set after 8 more GPU steps: phi in [" << *range.first << ", " << *range.second
+            << "]\n";
+  CF_CHECK(*range.first >= -adv->GetLevelSetBand() && *range.second <= adv->GetLevelSetBand());
+  CF_CHECK(*range.first < 0.0f && *range.second > 0.0f); // the dye is still there
+  CF_CHECK(adv->GetAdvector()->GetCurrentTexture() != nullptr);
+
+  vtkNew<vtkCurvilinearFlowSource> channel; // inflow faces and holes
+  channel->SetCaseToBoundaryLayer();
+  vtkNew<vtkCToCSpaceResample> cs2;
+  cs2->SetInputConnection(channel->GetOutputPort());
+  vtkNew<vtkOpenGLTextureAdvection> adv2;
+  adv2->SetInputConnection(cs2->GetOutputPort());
+  adv2->SetSchemeToMacCormack();
+  adv2->SetInitialTexture(vtkTextureAdvection::WHITE_NOISE);
+  adv2->SetNumberOfSteps(20);
+  adv2->SetTimeStep(0.05);
+  adv2->SetInflowValue(0.25);
+  const double open = GPUVersusCPU(adv2);
+  std::cout << "boundary-layer channel noise, 20 MacCormack steps: GPU vs CPU " << open << "\n";
+  CF_CHECK(open >= 0.0 && open <= Tolerance);
+  return EXIT_SUCCESS;
+}
