@@ -62,7 +62,10 @@ void Usage()
        "  --samples N             slices over the depth range (default 256)\n"
        "  --factor F              C-Space oversampling factor (default 1)\n"
        "  --steps N               advection steps before the first frame (default 120)\n"
-       "  --dt C                  time step in CFL units (default 3; any step is stable)\n"
+       "  --dt C                  texels per step of the 95th-percentile texel speed (default 2;\n"
+       "                          any step is stable)\n"
+       "  --scheme S              semilagrangian|maccormack|levelset (default: levelset for a\n"
+       "                          dye box, maccormack for a rake and noise spots)\n"
        "  --rake X0 Y0 Z0 X1 Y1 Z1  dye rake in P-Space (default for your data: sparse noise\n"
        "                          spots re-injected every step, streaks along the flow)\n"
        "  --spots F               fraction of texels that are noise spots (default 0.02)\n"
@@ -88,7 +91,8 @@ struct Options
   double DyeRadius = 1.0, Spots = 0.02;
   std::string ColorArray;
   int Size[2] = { 600, 450 };
-  double Factor = 1.0, DtCfl = 3.0, Fade = 0.012, Azimuth = 0.0, Elevation = 25.0, Zoom = 1.3;
+  std::string Scheme; ///< "" chooses by the initial texture
+  double Factor = 1.0, DtCfl = 2.0, Fade = 0.012, Azimuth = 0.0, Elevation = 25.0, Zoom = 1.3;
   bool Rake = false, DyeBox = false; ///< the last of --dye-box and --rake counts
   double Box[6] = { 0, 0, 0, 0, 0, 0 };
   double RakePoints[6] = { 0, 0, 0, 0, 0, 0 };
@@ -140,6 +144,8 @@ bool ParseOptions(int argc, char* argv[], Options& o, int& exitCode)
       o.Steps = std::atoi(next());
     else if (a == "--dt")
       o.DtCfl = std::atof(next());
+    else if (a == "--scheme")
+      o.Scheme = next();
     else if (a == "--dye-box")
     {
       o.DyeBox = true;
@@ -182,7 +188,10 @@ bool ParseOptions(int argc, char* argv[], Options& o, int& exitCode)
   }
   if (o.Xyz.empty() != o.Q.empty() ||
     (o.Mode != "percell" && o.Mode != "clustered" && o.Mode != "boundary") || o.Samples < 2 ||
-    o.Depth < 0 || o.Depth > MaximumDepth || o.RakeSeeds < 1 || !(o.DyeRadius > 0))
+    o.Depth < 0 || o.Depth > MaximumDepth || o.RakeSeeds < 1 || !(o.DyeRadius > 0) ||
+    (!o.Scheme.empty() && o.Scheme != "semilagrangian" && o.Scheme != "maccormack" &&
+      o.Scheme != "levelset") ||
+    !(o.DtCfl > 0))
   {
     Usage();
     exitCode = 2;
@@ -319,11 +328,13 @@ bool Resample(const Options& o, const Input& in, vtkCToCSpaceResample* cspace, v
   return true;
 }
 
-/// The fastest texel of all @p images (texels per time unit), which sets the CFL step;
-/// negative (with a message) when an image holds no advection field.
-double MaximumTexelSpeed(const std::vector<vtkImageData*>& images)
+/// The speed that scales the time step, over all @p images (texels per time unit): the
+/// largest of the blocks' robust speeds (the 95th percentile of the unregularised texels, as
+/// vtkTextureAdvection's automatic step), so that all blocks advance by the same time; 0 for
+/// a zero field; negative (with a message) when an image holds no advection field.
+double RobustTexelSpeed(const std::vector<vtkImageData*>& images)
 {
-  double umax = 0.0;
+  double speed = 0.0;
   for (vtkImageData* image : images)
   {
     curviflow::ImageAdvectionField field;
@@ -333,9 +344,22 @@ double MaximumTexelSpeed(const std::vector<vtkImageData*>& images)
       std::cerr << error << "\n";
       return -1.0;
     }
-    umax = std::max(umax, field.MaximumTexelSpeed);
+    speed = std::max(speed, curviflow::RobustTexelSpeed(image, field));
   }
-  return umax;
+  return speed;
+}
+
+/// The scheme: the option's, else the level set for a dye box (a region that keeps sharp edges)
+/// and MacCormack for a rake's streaks and noise spots (thin features a level set would thin).
+int SchemeOf(const Options& o)
+{
+  if (o.Scheme == "semilagrangian")
+    return vtkTextureAdvection::SEMI_LAGRANGIAN;
+  if (o.Scheme == "maccormack")
+    return vtkTextureAdvection::MACCORMACK;
+  if (o.Scheme == "levelset" || (o.Scheme.empty() && o.DyeBox))
+    return vtkTextureAdvection::LEVEL_SET;
+  return vtkTextureAdvection::MACCORMACK;
 }
 
 /// The initial texture: dye at the rake's seeds (into @p seeds), a C-Space dye box, or sparse
@@ -504,8 +528,17 @@ std::vector<std::string> WriteOutputs(vtkRenderWindow* win, vtkCurvilinearSliceM
 }
 
 /// The report of a run (printed and written to render-report.txt).
+/// The report's name of a vtkTextureAdvection scheme.
+const char* SchemeName(int scheme)
+{
+  return scheme == vtkTextureAdvection::LEVEL_SET
+    ? "level-set dye"
+    : (scheme == vtkTextureAdvection::MACCORMACK ? "MacCormack" : "semi-Lagrangian");
+}
+
 std::string Report(const Options& o, const Input& in, std::size_t blocks, vtkImageData* img,
-  const char* backend, vtkIdType triangles, const std::vector<std::string>& written)
+  const char* backend, vtkIdType triangles, const std::vector<std::string>& written, double dt,
+  int scheme)
 {
   int td[3], gd[3];
   img->GetDimensions(td);
@@ -519,11 +552,16 @@ std::string Report(const Options& o, const Input& in, std::size_t blocks, vtkIma
     << gd[0] << " x " << gd[1] << " x " << gd[2] << " nodes\n"
     << "texture (C-Space): " << td[0] << " x " << td[1] << " x " << td[2] << " texels, periodic "
     << periodic[0] << periodic[1] << periodic[2] << "\n"
-    << "advection:        " << o.Steps << " RK4 steps of " << o.DtCfl << " CFL on the " << backend
+    << "advection:        " << o.Steps << " RK4 steps of dt = " << dt << " (" << o.DtCfl
+    << " texels per step of the 95th-percentile texel speed) on the " << backend
     << (o.Rake        ? ", P-Space rake of dye"
            : o.DyeBox ? ", C-Space dye box"
                       : ", sparse noise spots")
-    << ", fading " << o.Fade << " per step\n"
+    << ", " << SchemeName(scheme)
+    << (scheme == vtkTextureAdvection::LEVEL_SET
+           ? std::string(" (sharp edges, no fading)")
+           : ", fading " + std::to_string(o.Fade) + " per step")
+    << "\n"
     << "slicing:          " << o.Mode
     << (o.Mode == "clustered" ? " " + std::to_string(o.Cluster[0]) + "x" +
              std::to_string(o.Cluster[1]) + "x" + std::to_string(o.Cluster[2])
@@ -558,12 +596,12 @@ int main(int argc, char* argv[])
   {
     return 1;
   }
-  const double umax = MaximumTexelSpeed(images);
-  if (umax < 0.0)
+  const double speed = RobustTexelSpeed(images);
+  if (speed < 0.0)
   {
     return 1;
   }
-  const double dt = o.DtCfl * (umax > 0 ? 1.0 / umax : 1.0);
+  const double dt = o.DtCfl * (speed > 0 ? 1.0 / speed : 1.0);
 
   // Texture advection (GPU when a context is usable, else the CPU).
   vtkNew<vtkOpenGLTextureAdvection> adv;
@@ -571,7 +609,9 @@ int main(int argc, char* argv[])
   vtkNew<vtkPolyData> seeds;
   ConfigureInitialTexture(adv, o, in, seeds);
   adv->ContinuousInjectionOn();
-  adv->SetAttenuation(o.Fade);
+  adv->SetScheme(SchemeOf(o));
+  // (A level set's boundary does not fade: its streaks stay sharp.)
+  adv->SetAttenuation(adv->GetScheme() == vtkTextureAdvection::LEVEL_SET ? 0.0 : o.Fade);
   adv->SetTimeStep(dt);
   adv->SetNumberOfSteps(o.Steps);
   adv->AddObserver(vtkCommand::ProgressEvent, progress);
@@ -600,8 +640,8 @@ int main(int argc, char* argv[])
   ConfigureCamera(ren, o);
   const std::vector<std::string> written = WriteOutputs(win, mapper, adv, o, in.Multi != nullptr);
 
-  const std::string report = Report(
-    o, in, grids.size(), images[0], adv->GetLastBackend(), mapper->GetLastTriangleCount(), written);
+  const std::string report = Report(o, in, grids.size(), images[0], adv->GetLastBackend(),
+    mapper->GetLastTriangleCount(), written, dt, adv->GetScheme());
   std::cout << report;
   std::ofstream(o.Out + "/render-report.txt") << report;
   return 0;

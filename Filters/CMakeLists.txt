@@ -6,5 +6,5 @@ set(classes
 
 vtk_module_add_module(CurviFlow::Filters
   CLASSES ${classes}
-  SOURCES CurviFlowFieldContract.cxx
+  SOURCES CurviFlowFieldContract.cxx vtkTextureAdvectionSchemes.cxx
   NOWRAP_HEADERS CurviFlowFieldContract.h)

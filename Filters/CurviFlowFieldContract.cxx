@@ -153,4 +153,21 @@ bool AdvectionFieldFromImage(vtkImageData* image, ImageAdvectionField& out, std:
   PeriodicAxes(image, f.Dims, f.Periodic);
   return true;
 }
+
+double RobustTexelSpeed(vtkImageData* image, const ImageAdvectionField& field)
+{
+  std::vector<std::uint8_t> excluded;
+  vtkDataArray* flags = image ? image->GetPointData()->GetArray(names::QualityFlags) : nullptr;
+  if (flags && flags->GetNumberOfTuples() == field.Field.NumberOfTexels())
+  {
+    excluded.resize(static_cast<std::size_t>(flags->GetNumberOfTuples()));
+    for (vtkIdType t = 0; t < flags->GetNumberOfTuples(); ++t)
+    {
+      excluded[t] = (static_cast<int>(flags->GetComponent(t, 0)) & RegularisedNodeFlag) ? 1 : 0;
+    }
+  }
+  const double robust = TexelSpeedQuantile(
+    field.Field, excluded.empty() ? nullptr : excluded.data(), RobustSpeedQuantile);
+  return robust > 0.0 ? robust : field.MaximumTexelSpeed;
+}
 }

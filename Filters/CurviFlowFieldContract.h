@@ -86,6 +86,20 @@ struct CURVIFLOWFILTERS_EXPORT ImageAdvectionField
 CURVIFLOWFILTERS_EXPORT bool AdvectionFieldFromImage(
   vtkImageData* image, ImageAdvectionField& field, std::string& error);
 
+/// The quantile of the texel speeds that scales the automatic time step.
+constexpr double RobustSpeedQuantile = 0.95;
+/// The QualityFlags bit of a regularised node (a singular point of the grid map).
+constexpr int RegularisedNodeFlag = 2;
+
+/**
+ * The speed (texels per time unit) that sets the automatic time step of @p image's field: the
+ * RobustSpeedQuantile of the valid texels' speeds, leaving out texels flagged regularised in
+ * "QualityFlags" (when the image has it), so that a singular line cannot set it; the fastest
+ * texel where that quantile is 0; 0 for a zero field.
+ */
+CURVIFLOWFILTERS_EXPORT double RobustTexelSpeed(
+  vtkImageData* image, const ImageAdvectionField& field);
+
 /**
  * The periodic axes recorded in @p data's field data ("PeriodicAxes", 3 values, non-zero =
  * periodic), an axis counting only where @p dims (nodes or texels) has more than 2 along it.

@@ -451,30 +451,6 @@ bool vtkTextureAdvection::AdvectValues(const curviflow::AdvectionField& field,
   return true;
 }
 
-void vtkTextureAdvection::MacCormackStep(const curviflow::AdvectionField& field,
-  const std::vector<float>& values, std::vector<float>& next,
-  const curviflow::AdvectionStepOptions& o)
-{
-  using namespace curviflow;
-  const vtkIdType n = static_cast<vtkIdType>(values.size());
-  this->Predictor.resize(n);
-  this->Reverse.resize(n);
-  const AdvectionStepOptions forward = TransportOnly(o, false), reverse = TransportOnly(o, true);
-  vtkSMPTools::For(0, n,
-    [&](vtkIdType begin, vtkIdType end)
-    { AdvectScalarStep(field, values.data(), this->Predictor.data(), forward, begin, end); });
-  vtkSMPTools::For(0, n,
-    [&](vtkIdType begin, vtkIdType end) {
-      AdvectScalarStep(field, this->Predictor.data(), this->Reverse.data(), reverse, begin, end);
-    });
-  vtkSMPTools::For(0, n,
-    [&](vtkIdType begin, vtkIdType end)
-    {
-      MacCormackCorrectionStep(field, values.data(), this->Predictor.data(), this->Reverse.data(),
-        next.data(), o, begin, end);
-    });
-}
-
 bool vtkTextureAdvection::ReadInitialTexture(
   vtkImageData* texture, const int dims[3], std::vector<float>& initial)
 {
@@ -533,95 +509,6 @@ bool vtkTextureAdvection::PrepareInitialTexture(vtkImageData* input,
   return true;
 }
 
-curviflow::AdvectionStepOptions vtkTextureAdvection::StepOptions() const
-{
-  curviflow::AdvectionStepOptions o;
-  const bool levelSet = this->Scheme == LEVEL_SET;
-  // The level set is transported by MacCormack too: semi-Lagrangian diffusion of a curved
-  // distance would move its zeros (mean-curvature shrinking).
-  o.Scheme = this->Scheme == SEMI_LAGRANGIAN ? curviflow::AdvectionScheme::SemiLagrangian
-                                             : curviflow::AdvectionScheme::MacCormack;
-  o.TimeStep = this->TimeStep;
-  o.Method = static_cast<curviflow::Integrator>(this->Integrator);
-  o.InflowValue = static_cast<float>(this->InflowValue);
-  o.Attenuation = levelSet ? 0.0f : static_cast<float>(this->Attenuation);
-  o.BlendWeight = levelSet ? 0.0f : static_cast<float>(this->NoiseBlend);
-  if (levelSet)
-  {
-    o.LevelSetBand = static_cast<float>(this->LevelSetBand);
-    o.InterfaceWidth = static_cast<float>(this->InterfaceWidth);
-    o.ReinitializationInterval = this->ReinitializationInterval;
-    o.InflowValue = curviflow::LevelSetDye(o).ToLevelSet(o.InflowValue);
-  }
-  return o;
-}
-
-bool vtkTextureAdvection::AdvectProperty(const curviflow::AdvectionField& field,
-  const std::vector<float>& initial, std::vector<float>& result)
-{
-  using namespace curviflow;
-  const bool levelSet = this->Scheme == LEVEL_SET;
-  if (levelSet && !this->CheckLevelSet())
-  {
-    return false;
-  }
-  result = initial;
-  std::vector<float> injection = this->ContinuousInjection ? initial : std::vector<float>();
-  const vtkIdType n = static_cast<vtkIdType>(result.size());
-  for (vtkIdType t = 0; field.Valid && t < n; ++t)
-  {
-    result[t] = field.Valid[t] ? result[t] : static_cast<float>(this->InflowValue);
-  }
-  const AdvectionStepOptions o = this->StepOptions();
-  const LevelSetDye dye(o);
-  if (levelSet)
-  {
-    // The dye as a distance to its boundary: converted, then renormalised until the slope
-    // reaches the band's edge.
-    for (std::vector<float>* v : { &result, &injection })
-    {
-      std::transform(v->begin(), v->end(), v->begin(), [&](float x) { return dye.ToLevelSet(x); });
-    }
-    std::vector<float> scratch(n);
-    const int passes = static_cast<int>(std::ceil(dye.Band));
-    for (std::vector<float>* v : { &result, &injection })
-    {
-      for (int p = 0; p < passes && !v->empty(); ++p)
-      {
-        RenormaliseLevelSet(field, dye, v->data(), scratch.data(), 0, n);
-        v->swap(scratch);
-      }
-    }
-  }
-  this->Quantise(result);
-  if (!this->AdvectValues(field, result, injection))
-  {
-    return false;
-  }
-  if (levelSet)
-  {
-    std::transform(
-      result.begin(), result.end(), result.begin(), [&](float phi) { return dye.ToDye(phi); });
-  }
-  return true;
-}
-
-bool vtkTextureAdvection::CheckLevelSet()
-{
-  if (this->TexturePrecision == UINT8)
-  {
-    vtkErrorMacro("The LEVEL_SET scheme needs FLOAT16 or FLOAT32 storage: an 8-bit texture "
-                  "cannot hold a signed distance.");
-    return false;
-  }
-  if (this->Attenuation > 0.0 || this->NoiseBlend > 0.0)
-  {
-    vtkWarningMacro("Attenuation and NoiseBlend do not apply to the LEVEL_SET scheme (a dye "
-                    "boundary neither fades nor mixes); they are ignored.");
-  }
-  return true;
-}
-
 void vtkTextureAdvection::AdvectCoordinates(const curviflow::AdvectionField& field,
   const std::vector<float>& initial, std::vector<float>& result)
 {
@@ -646,7 +533,7 @@ void vtkTextureAdvection::AdvectCoordinates(const curviflow::AdvectionField& fie
   {
     vtkSMPTools::For(0, n,
       [&](vtkIdType begin, vtkIdType end)
-      { AdvectCoordinateStep(field, a.data(), b.data(), this->TimeStep, method, begin, end); });
+      { AdvectCoordinateStep(field, a.data(), b.data(), this->LastTimeStep, method, begin, end); });
     a.swap(b);
     this->UpdateProgress(double(step + 1) / std::max(this->NumberOfSteps, 1));
   }
@@ -701,6 +588,11 @@ int vtkTextureAdvection::RequestData(
     return 0;
   }
 
+  if (!this->ChooseTimeStep(input, field))
+  {
+    return 0;
+  }
+
   // The output has the input's geometry (CopyStructure resets the output, field data too).
   output->CopyStructure(input);
 
@@ -724,6 +616,10 @@ int vtkTextureAdvection::RequestData(
     this->AdvectCoordinates(field.Field, initial, result);
   }
   this->StoreResult(input, output, result);
+  vtkNew<vtkDoubleArray> dt;
+  dt->SetName("TimeStep");
+  dt->InsertNextValue(this->LastTimeStep);
+  output->GetFieldData()->AddArray(dt);
   return 1;
 }
 
@@ -732,6 +628,8 @@ void vtkTextureAdvection::PrintSelf(ostream& os, vtkIndent indent)
   this->Superclass::PrintSelf(os, indent);
   os << indent << "NumberOfSteps: " << this->NumberOfSteps << "\n";
   os << indent << "TimeStep: " << this->TimeStep << "\n";
+  os << indent << "TexelsPerStep: " << this->TexelsPerStep << "\n";
+  os << indent << "LastTimeStep: " << this->LastTimeStep << "\n";
   os << indent << "Integrator: " << this->Integrator << "\n";
   os << indent << "Scheme: " << (this->Scheme == MACCORMACK ? "MacCormack" : "SemiLagrangian")
      << "\n";

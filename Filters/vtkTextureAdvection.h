@@ -39,6 +39,7 @@ namespace curviflow
 {
 struct AdvectionField;
 struct AdvectionStepOptions;
+struct ImageAdvectionField;
 }
 
 class CURVIFLOWFILTERS_EXPORT vtkTextureAdvection : public vtkImageAlgorithm
@@ -103,11 +104,21 @@ public:
   ///@}
 
   ///@{
-  /// Number of advection steps (default 10) and physical time step (default 1).
+  /// Number of advection steps (default 10) and the time step in the data's time units (the
+  /// velocity's). TimeStep 0 (default) chooses it from the field: TexelsPerStep (default 1)
+  /// texels per step for the 95th-percentile texel speed over the valid texels that are not
+  /// regularised (QualityFlags bit 2), so that neither a singular line's regularised nodes nor
+  /// stagnant regions set it. A negative or non-finite TimeStep is an error. The step used is
+  /// GetLastTimeStep() and the output's field data "TimeStep"; a step that would move nothing
+  /// in the whole run, or (without ContinuousInjection or NoiseBlend to renew the texture)
+  /// carry most of it out of the domain, gets a warning.
   vtkSetClampMacro(NumberOfSteps, int, 0, 1000000);
   vtkGetMacro(NumberOfSteps, int);
   vtkSetMacro(TimeStep, double);
   vtkGetMacro(TimeStep, double);
+  vtkSetClampMacro(TexelsPerStep, double, 1e-6, 1e6);
+  vtkGetMacro(TexelsPerStep, double);
+  vtkGetMacro(LastTimeStep, double);
   ///@}
 
   ///@{
@@ -237,6 +248,10 @@ protected:
   /// Noise mixed in at step @p step when NoiseBlend > 0 (reproducible from Seed).
   void StepNoise(int step, float* noise, vtkIdType n) const;
 
+  /// The time step of this run (TimeStep, or the automatic one) into LastTimeStep, with the
+  /// warnings and errors documented at TimeStep. False on error.
+  bool ChooseTimeStep(vtkImageData* input, const curviflow::ImageAdvectionField& field);
+
   /// The options of one step from the properties (the level set's inflow as phi).
   curviflow::AdvectionStepOptions StepOptions() const;
   /// LEVEL_SET is possible with these properties (an error otherwise; warnings for ignored ones).
@@ -256,9 +271,11 @@ protected:
   void SplatDye(vtkImageData* image, const double xi[3], std::vector<float>& tex) const;
 
   int NumberOfSteps = 10;
-  double TimeStep = 1.0;
+  double TimeStep = 0.0;
   int Integrator = RK4;
   int Scheme = SEMI_LAGRANGIAN;
+  double TexelsPerStep = 1.0;
+  double LastTimeStep = 0.0;
   double LevelSetBand = 4.0;
   double InterfaceWidth = 0.75;
   int ReinitializationInterval = 4;

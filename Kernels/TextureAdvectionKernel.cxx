@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <vector>
 
 namespace curviflow
 {
@@ -317,6 +318,34 @@ void AdvectScalarStep(const AdvectionField& f, const float* in, float* out,
     }
     out[n] = v;
   }
+}
+
+double TexelSpeedQuantile(const AdvectionField& f, const std::uint8_t* excluded, double quantile)
+{
+  std::vector<double> speeds;
+  speeds.reserve(static_cast<std::size_t>(f.NumberOfTexels()));
+  for (std::int64_t n = 0; n < f.NumberOfTexels(); ++n)
+  {
+    if ((f.Valid && !f.Valid[n]) || (excluded && excluded[n]))
+    {
+      continue;
+    }
+    double s2 = 0.0;
+    for (int a = 0; a < 3; ++a)
+    {
+      const double u = f.Dims[a] > 1 ? double(f.Velocity[3 * n + a]) * f.Dims[a] : 0.0;
+      s2 += u * u;
+    }
+    speeds.push_back(std::sqrt(s2));
+  }
+  if (speeds.empty())
+  {
+    return 0.0;
+  }
+  const double q = std::min(std::max(quantile, 0.0), 1.0);
+  const auto k = static_cast<std::size_t>(q * double(speeds.size() - 1) + 0.5);
+  std::nth_element(speeds.begin(), speeds.begin() + k, speeds.end());
+  return speeds[k];
 }
 
 AdvectionStepOptions TransportOnly(const AdvectionStepOptions& options, bool reverse)

@@ -177,6 +177,14 @@ CURVIFLOWKERNELS_EXPORT void SampleRange(const AdvectionField& f, const float* v
 CURVIFLOWKERNELS_EXPORT void AdvectCoordinateStep(const AdvectionField& f, const float* in,
   float* out, double dt, Integrator method, std::int64_t begin, std::int64_t end);
 
+/**
+ * The @p quantile (in [0, 1]) of the texel speeds |u_p| (texels per time unit) over the valid
+ * texels of @p f whose @p excluded flag (optional, one per texel) is 0: a robust scale of the
+ * field, which one singular texel cannot set. 0 when no texel counts.
+ */
+CURVIFLOWKERNELS_EXPORT double TexelSpeedQuantile(
+  const AdvectionField& f, const std::uint8_t* excluded, double quantile);
+
 /// Quantise a value in [0, 1] as an 8-bit unorm texture stores it.
 inline float QuantiseUNorm8(float v)
 {

@@ -12,6 +12,7 @@ vtk_add_test_cxx(CurviFlowFiltersCxxTests tests
   TestTextureAdvection.cxx
   TestPSpaceSeeding.cxx
   TestSharpAdvection.cxx
+  TestTimeStep.cxx
   TestCSpaceAccuracy.cxx)
 vtk_test_cxx_executable(CurviFlowFiltersCxxTests tests
   DISABLE_FLOATING_POINT_EXCEPTIONS)

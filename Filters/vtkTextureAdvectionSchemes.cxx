@@ -1,0 +1,195 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// vtkTextureAdvection: the time step and the transport schemes of PROPERTY mode
+// (semi-Lagrangian, MacCormack, level-set dye). The pipeline side is vtkTextureAdvection.cxx.
+#include "vtkTextureAdvection.h"
+
+#include "CurviFlowFieldContract.h"
+#include "LevelSetDyeKernel.h"
+#include "TextureAdvectionKernel.h"
+#include "vtkDataArray.h"
+#include "vtkImageData.h"
+#include "vtkPointData.h"
+#include "vtkSMPTools.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <vector>
+
+void vtkTextureAdvection::MacCormackStep(const curviflow::AdvectionField& field,
+  const std::vector<float>& values, std::vector<float>& next,
+  const curviflow::AdvectionStepOptions& o)
+{
+  using namespace curviflow;
+  const vtkIdType n = static_cast<vtkIdType>(values.size());
+  this->Predictor.resize(n);
+  this->Reverse.resize(n);
+  const AdvectionStepOptions forward = TransportOnly(o, false), reverse = TransportOnly(o, true);
+  vtkSMPTools::For(0, n,
+    [&](vtkIdType begin, vtkIdType end)
+    { AdvectScalarStep(field, values.data(), this->Predictor.data(), forward, begin, end); });
+  vtkSMPTools::For(0, n,
+    [&](vtkIdType begin, vtkIdType end) {
+      AdvectScalarStep(field, this->Predictor.data(), this->Reverse.data(), reverse, begin, end);
+    });
+  vtkSMPTools::For(0, n,
+    [&](vtkIdType begin, vtkIdType end)
+    {
+      MacCormackCorrectionStep(field, values.data(), this->Predictor.data(), this->Reverse.data(),
+        next.data(), o, begin, end);
+    });
+}
+
+curviflow::AdvectionStepOptions vtkTextureAdvection::StepOptions() const
+{
+  curviflow::AdvectionStepOptions o;
+  const bool levelSet = this->Scheme == LEVEL_SET;
+  // The level set is transported by MacCormack too: semi-Lagrangian diffusion of a curved
+  // distance would move its zeros (mean-curvature shrinking).
+  o.Scheme = this->Scheme == SEMI_LAGRANGIAN ? curviflow::AdvectionScheme::SemiLagrangian
+                                             : curviflow::AdvectionScheme::MacCormack;
+  o.TimeStep = this->LastTimeStep;
+  o.Method = static_cast<curviflow::Integrator>(this->Integrator);
+  o.InflowValue = static_cast<float>(this->InflowValue);
+  o.Attenuation = levelSet ? 0.0f : static_cast<float>(this->Attenuation);
+  o.BlendWeight = levelSet ? 0.0f : static_cast<float>(this->NoiseBlend);
+  if (levelSet)
+  {
+    o.LevelSetBand = static_cast<float>(this->LevelSetBand);
+    o.InterfaceWidth = static_cast<float>(this->InterfaceWidth);
+    o.ReinitializationInterval = this->ReinitializationInterval;
+    o.InflowValue = curviflow::LevelSetDye(o).ToLevelSet(o.InflowValue);
+  }
+  return o;
+}
+
+bool vtkTextureAdvection::AdvectProperty(const curviflow::AdvectionField& field,
+  const std::vector<float>& initial, std::vector<float>& result)
+{
+  using namespace curviflow;
+  const bool levelSet = this->Scheme == LEVEL_SET;
+  if (levelSet && !this->CheckLevelSet())
+  {
+    return false;
+  }
+  result = initial;
+  std::vector<float> injection = this->ContinuousInjection ? initial : std::vector<float>();
+  const vtkIdType n = static_cast<vtkIdType>(result.size());
+  for (vtkIdType t = 0; field.Valid && t < n; ++t)
+  {
+    result[t] = field.Valid[t] ? result[t] : static_cast<float>(this->InflowValue);
+  }
+  const AdvectionStepOptions o = this->StepOptions();
+  const LevelSetDye dye(o);
+  if (levelSet)
+  {
+    // The dye as a distance to its boundary: converted, then renormalised until the slope
+    // reaches the band's edge.
+    for (std::vector<float>* v : { &result, &injection })
+    {
+      std::transform(v->begin(), v->end(), v->begin(), [&](float x) { return dye.ToLevelSet(x); });
+    }
+    std::vector<float> scratch(n);
+    const int passes = static_cast<int>(std::ceil(dye.Band));
+    for (std::vector<float>* v : { &result, &injection })
+    {
+      for (int p = 0; p < passes && !v->empty(); ++p)
+      {
+        RenormaliseLevelSet(field, dye, v->data(), scratch.data(), 0, n);
+        v->swap(scratch);
+      }
+    }
+  }
+  this->Quantise(result);
+  if (!this->AdvectValues(field, result, injection))
+  {
+    return false;
+  }
+  if (levelSet)
+  {
+    std::transform(
+      result.begin(), result.end(), result.begin(), [&](float phi) { return dye.ToDye(phi); });
+  }
+  return true;
+}
+
+bool vtkTextureAdvection::CheckLevelSet()
+{
+  if (this->TexturePrecision == UINT8)
+  {
+    vtkErrorMacro("The LEVEL_SET scheme needs FLOAT16 or FLOAT32 storage: an 8-bit texture "
+                  "cannot hold a signed distance.");
+    return false;
+  }
+  if (this->Attenuation > 0.0 || this->NoiseBlend > 0.0)
+  {
+    vtkWarningMacro("Attenuation and NoiseBlend do not apply to the LEVEL_SET scheme (a dye "
+                    "boundary neither fades nor mixes); they are ignored.");
+  }
+  return true;
+}
+
+bool vtkTextureAdvection::ChooseTimeStep(
+  vtkImageData* input, const curviflow::ImageAdvectionField& field)
+{
+  using namespace curviflow;
+  if (!std::isfinite(this->TimeStep) || this->TimeStep < 0.0)
+  {
+    vtkErrorMacro(
+      "TimeStep " << this->TimeStep
+                  << " is not a time step: give one >= 0 (0 chooses it from the field).");
+    return false;
+  }
+  const AdvectionField& f = field.Field;
+  const double robust = RobustTexelSpeed(input, field);
+  const double median = TexelSpeedQuantile(f, nullptr, 0.5);
+  this->LastTimeStep = this->TimeStep;
+  if (field.MaximumTexelSpeed == 0.0)
+  {
+    vtkWarningMacro("The velocity field is zero everywhere: nothing can move.");
+    this->LastTimeStep = this->TimeStep > 0.0 ? this->TimeStep : 1.0;
+    return true;
+  }
+  if (this->TimeStep == 0.0)
+  {
+    this->LastTimeStep = this->TexelsPerStep / robust;
+  }
+  // Over the whole run: the median texel's travel, and the texels a straight trace with their
+  // own velocity would carry out of the domain (periodic axes keep them; injection and noise
+  // blending renew the texture, so there leaving is what streaks do).
+  const double time = this->LastTimeStep * this->NumberOfSteps;
+  const double travel = median * time;
+  std::int64_t valid = 0, leaving = 0;
+  for (std::int64_t n = 0; n < f.NumberOfTexels(); ++n)
+  {
+    if (f.Valid && !f.Valid[n])
+    {
+      continue;
+    }
+    ++valid;
+    const std::int64_t idx[3] = { n % f.Dims[0], (n / f.Dims[0]) % f.Dims[1],
+      n / (std::int64_t(f.Dims[0]) * f.Dims[1]) };
+    bool out = false;
+    for (int a = 0; a < 3 && !out; ++a)
+    {
+      const double q = double(idx[a]) - time * f.Velocity[3 * n + a] * f.Dims[a];
+      out = f.Dims[a] > 1 && !f.Periodic[a] && (q < -0.5 || q > f.Dims[a] - 0.5);
+    }
+    leaving += out ? 1 : 0;
+  }
+  constexpr double MostOfTheTexture = 0.5;
+  if (this->NumberOfSteps > 0 && travel < 0.5)
+  {
+    vtkWarningMacro("The median texel moves "
+      << travel << " texels in " << this->NumberOfSteps << " steps of " << this->LastTimeStep
+      << ": the texture will hardly move. Use a larger TimeStep, more steps, or TimeStep 0.");
+  }
+  else if (this->NumberOfSteps > 0 && leaving > MostOfTheTexture * valid &&
+    !this->ContinuousInjection && !(this->NoiseBlend > 0.0))
+  {
+    vtkWarningMacro(<< 100.0 * leaving / valid << " % of the texture leaves the domain in "
+                    << this->NumberOfSteps << " steps of " << this->LastTimeStep
+                    << ". Use a smaller TimeStep, fewer steps, or TimeStep 0.");
+  }
+  return true;
+}
