@@ -7,6 +7,7 @@
 //   build/bin/BenchTextureAdvection [DATA_DIR]
 #include "CurviFlowData.h"
 #include "CurviFlowFieldContract.h"
+#include "LevelSetDyeKernel.h"
 #include "TextureAdvectionKernel.h"
 #include "vtkCToCSpaceResample.h"
 #include "vtkCurvilinearFlowSource.h"
@@ -52,6 +53,90 @@ bool FromImage(vtkImageData* img, Field& f, std::string& error)
   return true;
 }
 
+/// The sharp schemes on the CPU (RK4): MacCormack (two predictors and a limited corrector per
+/// step) and the level set (MacCormack transport, renormalised every 4th step), against the
+/// semi-Lagrangian RK4 step's time @p tProperty.
+void BenchSchemes(const curviflow::AdvectionField& field, double dt, int steps,
+  std::vector<float> a, double tProperty)
+{
+  const std::int64_t n = field.NumberOfTexels();
+  std::vector<float> b(n), hat(n), tilde(n);
+  curviflow::AdvectionStepOptions o;
+  o.TimeStep = dt;
+  o.Scheme = curviflow::AdvectionScheme::MacCormack;
+  const curviflow::LevelSetDye dye;
+  for (bool levelSet : { false, true })
+  {
+    const double t = Seconds(
+      [&]
+      {
+        for (int s = 0; s < steps; ++s)
+        {
+          auto pass = [&](auto&& kernel) { vtkSMPTools::For(0, n, kernel); };
+          const auto forward = curviflow::TransportOnly(o, false);
+          const auto reverse = curviflow::TransportOnly(o, true);
+          pass([&](vtkIdType i0, vtkIdType i1)
+            { curviflow::AdvectScalarStep(field, a.data(), hat.data(), forward, i0, i1); });
+          pass([&](vtkIdType i0, vtkIdType i1)
+            { curviflow::AdvectScalarStep(field, hat.data(), tilde.data(), reverse, i0, i1); });
+          pass(
+            [&](vtkIdType i0, vtkIdType i1)
+            {
+              curviflow::MacCormackCorrectionStep(
+                field, a.data(), hat.data(), tilde.data(), b.data(), o, i0, i1);
+            });
+          a.swap(b);
+          if (levelSet && (s + 1) % dye.ReinitializationInterval == 0)
+          {
+            pass([&](vtkIdType i0, vtkIdType i1)
+              { curviflow::RenormaliseLevelSet(field, dye, a.data(), b.data(), i0, i1, true); });
+            a.swap(b);
+          }
+        }
+      });
+    std::printf("  %-34s %10.3g voxel-steps/s  (%.3gx a semi-Lagrangian RK4 step)\n",
+      levelSet ? "CPU level set, RK4" : "CPU MacCormack, RK4", double(n) * steps / t,
+      t / tProperty);
+  }
+}
+
+/// The schemes on the GPU (exact fp32 lookups, RK4), against its semi-Lagrangian step.
+void BenchGPUSchemes(vtkGPUTextureAdvector* gpu, const curviflow::AdvectionField& field, double dt,
+  int steps, const std::vector<float>& a)
+{
+  double tProperty = 0.0;
+  const char* labels[3] = { "GPU semi-Lagrangian, RK4", "GPU MacCormack, RK4",
+    "GPU level set, RK4" };
+  for (int k = 0; k < 3; ++k)
+  {
+    gpu->SetHardwareInterpolation(false);
+    curviflow::AdvectionStepOptions o;
+    o.TimeStep = dt;
+    o.Scheme =
+      k ? curviflow::AdvectionScheme::MacCormack : curviflow::AdvectionScheme::SemiLagrangian;
+    if (k == 2)
+    {
+      const curviflow::LevelSetDye dye;
+      o.LevelSetBand = dye.Band;
+      o.InterfaceWidth = dye.InterfaceWidth;
+      o.ReinitializationInterval = dye.ReinitializationInterval;
+    }
+    gpu->SetField(field);
+    gpu->SetValues(a.data());
+    gpu->Advance(1, o); // warm-up: shader compilation, predictor textures
+    glFinish();
+    const double t = Seconds(
+      [&]
+      {
+        gpu->Advance(steps, o);
+        glFinish();
+      });
+    tProperty = k ? tProperty : t;
+    std::printf("  %-34s %10.3g voxel-steps/s  (%.3gx the GPU semi-Lagrangian step)\n", labels[k],
+      double(field.NumberOfTexels()) * steps / t, t / tProperty);
+  }
+}
+
 /// Times the CPU and GPU advection of the field @p f against plain copies (see the top).
 void Bench(const char* name, const Field& f)
 {
@@ -79,6 +164,7 @@ void Bench(const char* name, const Field& f)
     });
   std::printf(
     "  %-34s %10.3g voxel-steps/s  (1.00x copy)\n", "CPU copy (bandwidth floor)", vs / tCopy);
+  double tProperty = 0.0; // the semi-Lagrangian RK4 step: the schemes' reference
   for (curviflow::Integrator m : { curviflow::Integrator::Euler, curviflow::Integrator::RK4 })
   {
     curviflow::AdvectionStepOptions o;
@@ -97,7 +183,9 @@ void Bench(const char* name, const Field& f)
       });
     std::printf("  %-34s %10.3g voxel-steps/s  (%.3gx copy time)\n",
       m == curviflow::Integrator::Euler ? "CPU exact, Euler" : "CPU exact, RK4", vs / t, t / tCopy);
+    tProperty = t;
   }
+  BenchSchemes(field, f.CFL, steps, a, tProperty);
 
   vtkNew<vtkGPUTextureAdvector> gpu;
   if (!gpu->Initialize())
@@ -162,6 +250,7 @@ void Bench(const char* name, const Field& f)
         std::printf("  %-34s %10.3g voxel-steps/s\n", label, vs / t);
     }
   }
+  BenchGPUSchemes(gpu, field, f.CFL, steps, a);
   gpu->ReleaseGraphicsResources(ctx);
 }
 
