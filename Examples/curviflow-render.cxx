@@ -37,12 +37,13 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <vtksys/SystemTools.hxx>
+
 #include <cstdlib>
 #include <fstream>
 #include <iostream>
 #include <sstream>
 #include <string>
-#include <sys/stat.h>
 #include <vector>
 
 namespace
@@ -73,6 +74,8 @@ void Usage()
        "  --seeds N               seed points along the rake (default 7)\n"
        "  --dye-radius R          dye radius around each seed, index units (default 1.0)\n"
        "  --fade A                per-step fading of the dye trail (default 0.012)\n"
+       "  --pulse N               inject the dye in the first N/2 steps of every N, so bands\n"
+       "                          travel (default 24 with --frames, else 0: every step)\n"
        "  --azimuth D --elevation D --zoom Z   camera (defaults 0 25 1.3)\n"
        "  --size W H              image size (default 600 450)\n"
        "  --frames N              write N frames, advancing --steps-per-frame steps each\n"
@@ -92,6 +95,7 @@ struct Options
   std::string ColorArray;
   int Size[2] = { 600, 450 };
   std::string Scheme; ///< "" chooses by the initial texture
+  int Pulse = -1;     ///< -1: 24 steps with --frames, else continuous
   double Factor = 1.0, DtCfl = 2.0, Fade = 0.012, Azimuth = 0.0, Elevation = 25.0, Zoom = 1.3;
   bool Rake = false, DyeBox = false; ///< the last of --dye-box and --rake counts
   double Box[6] = { 0, 0, 0, 0, 0, 0 };
@@ -146,6 +150,8 @@ bool ParseOptions(int argc, char* argv[], Options& o, int& exitCode)
       o.DtCfl = std::atof(next());
     else if (a == "--scheme")
       o.Scheme = next();
+    else if (a == "--pulse")
+      o.Pulse = std::atoi(next());
     else if (a == "--dye-box")
     {
       o.DyeBox = true;
@@ -349,6 +355,13 @@ double RobustTexelSpeed(const std::vector<vtkImageData*>& images)
   return speed;
 }
 
+/// Steps of an injection pulse (0: every step): bands that travel in an animation.
+int PulseOf(const Options& o)
+{
+  constexpr int AnimationPulse = 24;
+  return o.Pulse >= 0 ? o.Pulse : (o.Frames > 0 ? AnimationPulse : 0);
+}
+
 /// The scheme: the option's, else the level set for a dye box (a region that keeps sharp edges)
 /// and MacCormack for a rake's streaks and noise spots (thin features a level set would thin).
 int SchemeOf(const Options& o)
@@ -476,7 +489,8 @@ void ConfigureCamera(vtkRenderer* ren, const Options& o)
 }
 
 /// Renders @p win and writes its back buffer to the PNG file @p file.
-void SavePNG(vtkRenderWindow* win, const std::string& file)
+/// Renders and writes @p file; false (with a message) when it could not be written.
+bool SavePNG(vtkRenderWindow* win, const std::string& file)
 {
   win->Render();
   vtkNew<vtkWindowToImageFilter> grab;
@@ -486,6 +500,12 @@ void SavePNG(vtkRenderWindow* win, const std::string& file)
   w->SetInputConnection(grab->GetOutputPort());
   w->SetFileName(file.c_str());
   w->Write();
+  if (w->GetErrorCode() != 0 || !vtksys::SystemTools::FileExists(file, true))
+  {
+    std::cerr << "cannot write " << file << "\n";
+    return false;
+  }
+  return true;
 }
 
 /**
@@ -498,10 +518,15 @@ std::vector<std::string> WriteOutputs(vtkRenderWindow* win, vtkCurvilinearSliceM
   vtkOpenGLTextureAdvection* adv, const Options& o, bool multiblock)
 {
   std::vector<std::string> written;
-  mkdir(o.Out.c_str(), 0755);
+  if (!vtksys::SystemTools::MakeDirectory(o.Out))
+  {
+    std::cerr << "cannot create the output folder " << o.Out << "\n";
+    return written;
+  }
   if (o.Frames <= 0)
   {
-    SavePNG(win, o.Out + "/curviflow.png");
+    if (!SavePNG(win, o.Out + "/curviflow.png"))
+      return written;
     written.push_back(o.Out + "/curviflow.png");
   }
   const bool onGPU = std::string(adv->GetLastBackend()) == "GPU" && !multiblock;
@@ -518,7 +543,8 @@ std::vector<std::string> WriteOutputs(vtkRenderWindow* win, vtkCurvilinearSliceM
       adv->SetNumberOfSteps(o.Steps + f * o.PerFrame);
     char name[64];
     std::snprintf(name, sizeof(name), "/curviflow-%04d.png", f);
-    SavePNG(win, o.Out + name);
+    if (!SavePNG(win, o.Out + name))
+      return std::vector<std::string>();
     written.push_back(o.Out + name);
     std::cerr << "\rframe " << f + 1 << "/" << o.Frames << std::flush;
   }
@@ -558,6 +584,7 @@ std::string Report(const Options& o, const Input& in, std::size_t blocks, vtkIma
            : o.DyeBox ? ", C-Space dye box"
                       : ", sparse noise spots")
     << ", " << SchemeName(scheme)
+    << (PulseOf(o) > 0 ? ", pulsed every " + std::to_string(PulseOf(o)) + " steps" : std::string())
     << (scheme == vtkTextureAdvection::LEVEL_SET
            ? std::string(" (sharp edges, no fading)")
            : ", fading " + std::to_string(o.Fade) + " per step")
@@ -610,6 +637,9 @@ int main(int argc, char* argv[])
   ConfigureInitialTexture(adv, o, in, seeds);
   adv->ContinuousInjectionOn();
   adv->SetScheme(SchemeOf(o));
+  const int pulse = PulseOf(o);
+  adv->SetInjectionPeriod(pulse);
+  adv->SetInjectionSteps(pulse / 2);
   // (A level set's boundary does not fade: its streaks stay sharp.)
   adv->SetAttenuation(adv->GetScheme() == vtkTextureAdvection::LEVEL_SET ? 0.0 : o.Fade);
   adv->SetTimeStep(dt);
@@ -639,10 +669,20 @@ int main(int argc, char* argv[])
   adv->SetRenderWindow(win);
   ConfigureCamera(ren, o);
   const std::vector<std::string> written = WriteOutputs(win, mapper, adv, o, in.Multi != nullptr);
+  if (written.empty())
+  {
+    return 1; // (the reason was printed)
+  }
 
   const std::string report = Report(o, in, grids.size(), images[0], adv->GetLastBackend(),
     mapper->GetLastTriangleCount(), written, dt, adv->GetScheme());
   std::cout << report;
-  std::ofstream(o.Out + "/render-report.txt") << report;
+  std::ofstream file(o.Out + "/render-report.txt");
+  file << report;
+  if (!file.good())
+  {
+    std::cerr << "cannot write " << o.Out << "/render-report.txt\n";
+    return 1;
+  }
   return 0;
 }

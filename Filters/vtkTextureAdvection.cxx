@@ -409,7 +409,7 @@ bool vtkTextureAdvection::AdvectValues(const curviflow::AdvectionField& field,
   const vtkIdType n = static_cast<vtkIdType>(values.size());
   std::vector<float> next(n), noise;
   AdvectionStepOptions o = this->StepOptions();
-  o.Injection = injection.empty() ? nullptr : injection.data();
+  const float* source = injection.empty() ? nullptr : injection.data();
   if (o.BlendWeight > 0.0f)
   {
     noise.resize(n);
@@ -421,6 +421,7 @@ bool vtkTextureAdvection::AdvectValues(const curviflow::AdvectionField& field,
     {
       this->StepNoise(step, noise.data(), n);
     }
+    o.Injection = o.InjectsAt(step) ? source : nullptr;
     if (o.Scheme == AdvectionScheme::MacCormack)
     {
       this->MacCormackStep(field, values, next, o);

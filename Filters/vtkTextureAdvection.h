@@ -188,6 +188,13 @@ public:
   vtkGetMacro(Attenuation, double);
   vtkSetMacro(ContinuousInjection, bool);
   vtkGetMacro(ContinuousInjection, bool);
+  /// Pulsed injection (with ContinuousInjection): inject only in the first InjectionSteps steps
+  /// of every InjectionPeriod steps (default 0: every step), so that the dye leaves in bands
+  /// that travel along the flow and an animation shows the flow's direction.
+  vtkSetClampMacro(InjectionPeriod, int, 0, 1000000);
+  vtkGetMacro(InjectionPeriod, int);
+  vtkSetClampMacro(InjectionSteps, int, 0, 1000000);
+  vtkGetMacro(InjectionSteps, int);
   vtkBooleanMacro(ContinuousInjection, bool);
   vtkSetClampMacro(NoiseBlend, double, 0.0, 1.0);
   vtkGetMacro(NoiseBlend, double);
@@ -275,6 +282,8 @@ protected:
   int Integrator = RK4;
   int Scheme = SEMI_LAGRANGIAN;
   double TexelsPerStep = 1.0;
+  int InjectionPeriod = 0;
+  int InjectionSteps = 0;
   double LastTimeStep = 0.0;
   double LevelSetBand = 4.0;
   double InterfaceWidth = 0.75;

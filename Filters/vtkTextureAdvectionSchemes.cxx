@@ -53,6 +53,8 @@ curviflow::AdvectionStepOptions vtkTextureAdvection::StepOptions() const
   o.InflowValue = static_cast<float>(this->InflowValue);
   o.Attenuation = levelSet ? 0.0f : static_cast<float>(this->Attenuation);
   o.BlendWeight = levelSet ? 0.0f : static_cast<float>(this->NoiseBlend);
+  o.InjectionPeriod = this->InjectionPeriod;
+  o.InjectionSteps = this->InjectionSteps;
   if (levelSet)
   {
     o.LevelSetBand = static_cast<float>(this->LevelSetBand);

@@ -116,6 +116,21 @@ struct AdvectionStepOptions
   int FirstStep = 0;
   ///@}
 
+  ///@{
+  /// Pulsed injection: with InjectionPeriod > 0 the source is injected only in the first
+  /// InjectionSteps steps of every InjectionPeriod steps (counted from 0 at FirstStep = 0 of the
+  /// run), so the dye leaves in bands that travel with the flow.
+  int InjectionPeriod = 0;
+  int InjectionSteps = 0;
+  ///@}
+
+  /// Whether step @p step (counted from FirstStep) injects the source.
+  bool InjectsAt(int step) const
+  {
+    return this->InjectionPeriod <= 0 ||
+      (this->FirstStep + step) % this->InjectionPeriod < this->InjectionSteps;
+  }
+
   /// Whether the step with index @p step (counted from 0 at FirstStep) ends with a
   /// renormalisation of the level set.
   bool RenormalisesAfter(int step) const

@@ -250,7 +250,8 @@ bool vtkGPUTextureAdvector::Advance(int steps, const curviflow::AdvectionStepOpt
           curviflow::TransportOnly(o, true), false, false, Pass::Advect);
     }
     ok = ok &&
-      this->DrawPass(prog, src, dst, o, true, blend, maccormack ? Pass::Correction : Pass::Advect);
+      this->DrawPass(
+        prog, src, dst, o, o.InjectsAt(step), blend, maccormack ? Pass::Correction : Pass::Advect);
     this->Current = 1 - this->Current;
     if (ok && o.RenormalisesAfter(step))
     {
@@ -293,15 +294,13 @@ bool vtkGPUTextureAdvector::PreparePredictors()
 }
 
 bool vtkGPUTextureAdvector::DrawPass(vtkShaderProgram* prog, vtkTextureObject* src,
-  vtkTextureObject* dst, const curviflow::AdvectionStepOptions& o, bool lastPass, bool blend,
+  vtkTextureObject* dst, const curviflow::AdvectionStepOptions& o, bool inject, bool blend,
   Pass pass)
 {
   const bool correction = pass == Pass::Correction;
   vtkOpenGLRenderWindow* ctx = this->Context();
   ctx->GetShaderCache()->ReadyShaderProgram(prog);
-  // Injection and blending belong to the last pass of a step only.
-  const bool inject = this->Injection && lastPass;
-  blend = blend && lastPass;
+  inject = inject && this->Injection;
   src->Activate();
   this->Velocity->Activate();
   prog->SetUniformi("valuesTex", src->GetTextureUnit());

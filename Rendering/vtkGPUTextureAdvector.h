@@ -124,10 +124,10 @@ protected:
     Renormalise = 2, ///< level set: back to a signed distance
     ToDye = 3        ///< level set: the dye shown
   };
-  /// One pass over every slice: @p src into @p dst with @p options; @p lastPass: the step's
-  /// last pass (injection and @p blend apply).
+  /// One pass over every slice: @p src into @p dst with @p options; @p inject and @p blend:
+  /// the dye source and the noise enter (the last pass of a step only).
   bool DrawPass(vtkShaderProgram* prog, vtkTextureObject* src, vtkTextureObject* dst,
-    const curviflow::AdvectionStepOptions& options, bool lastPass, bool blend, Pass pass);
+    const curviflow::AdvectionStepOptions& options, bool inject, bool blend, Pass pass);
 
   vtkSmartPointer<vtkCurviFlowGPUContext> GPU;
   vtkSmartPointer<vtkTextureObject> Velocity;

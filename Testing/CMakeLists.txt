@@ -24,6 +24,18 @@ set_tests_properties(CurviFlow::Example-curviflow-render PROPERTIES
   FAIL_REGULAR_EXPRESSION "ERR\\||rror"
   LABELS "CurviFlow::Examples")
 
+# The main job with nothing but a data file, on every real data set: a picture that shows and
+# moves the flow (skipped without ../shared/data).
+if (CURVIFLOW_PYTHON_PACKAGE_DIR)
+  add_test(NAME CurviFlow::Example-curviflow-render-real-data
+    COMMAND "${CURVIFLOW_PYTHON_EXECUTABLE}"
+      "${PROJECT_SOURCE_DIR}/Examples/Testing/TestRenderRealData.py"
+      $<TARGET_FILE:curviflow-render> "${CURVIFLOW_DATA_DIR}"
+      "${CMAKE_BINARY_DIR}/Testing/Temporary/render-real-data")
+  set_tests_properties(CurviFlow::Example-curviflow-render-real-data PROPERTIES
+    SKIP_RETURN_CODE 125 LABELS "CurviFlow::Examples")
+endif ()
+
 # The size rules of the code (no file over 800 lines, no function over 120): a failing check
 # names each offender.
 find_package(Python3 COMPONENTS Interpreter)

@@ -4,7 +4,8 @@
 // cylinder, whose axis r = 0 is a singular line of regularised nodes, moves its median texel
 // between 0.5 and 5 texels per step (the fastest texel alone would freeze it); the step used
 // is reported; a negative or non-finite step is an error; a zero field, a step that moves
-// nothing and one that flushes the texture out get warnings naming the problem.
+// nothing and one that flushes the texture out get warnings naming the problem. Pulsed
+// injection enters the source in the steps it should.
 #include "CSpaceTestUtilities.h"
 #include "CurviFlowFieldContract.h"
 #include "CurviFlowTestMacros.h"
@@ -125,12 +126,42 @@ int CheckZeroField()
     errors.Algorithm->GetWarningMessage().find("zero everywhere") != std::string::npos);
   return EXIT_SUCCESS;
 }
+
+/// Pulsed injection: the source enters in the first 2 of every 4 steps only (a still field
+/// with fading 1/2 shows it: 1 after an injecting step, halved after each other one).
+int CheckPulsedInjection()
+{
+  vtkNew<vtkCurvilinearFlowSource> src;
+  vtkNew<vtkCToCSpaceResample> cs;
+  vtkNew<vtkImageData> still;
+  still->DeepCopy(PaperCylinder(cs, src));
+  still->GetPointData()->GetArray(curviflow::names::CSpaceVelocity)->Fill(0.0);
+  vtkNew<vtkTextureAdvection> adv;
+  adv->SetInputData(still);
+  adv->SetInitialTexture(vtkTextureAdvection::DYE_BOX);
+  adv->SetDyeBox(4.0, 8.0, 4.0, 8.0, 4.0, 8.0);
+  adv->SetContinuousInjection(true);
+  adv->SetAttenuation(0.5);
+  adv->SetInjectionPeriod(4);
+  adv->SetInjectionSteps(2);
+  adv->SetTimeStep(1.0);
+  const double expected[] = { 1.0, 1.0, 1.0, 0.5, 0.25, 1.0, 1.0, 0.5 }; // after 0..7 steps
+  for (int steps = 0; steps < 8; ++steps)
+  {
+    adv->SetNumberOfSteps(steps);
+    adv->Update();
+    const double v =
+      adv->GetOutput()->GetPointData()->GetScalars()->GetTuple1((vtkIdType(6) * 16 + 6) * 16 + 6);
+    CF_CHECK_MSG(std::abs(v - expected[steps]) < 1e-6, steps << " steps: " << v);
+  }
+  return EXIT_SUCCESS;
+}
 }
 
 int TestTimeStep(int, char*[])
 {
   if (CheckAutomaticStep() != EXIT_SUCCESS || CheckBadSteps() != EXIT_SUCCESS ||
-    CheckZeroField() != EXIT_SUCCESS)
+    CheckZeroField() != EXIT_SUCCESS || CheckPulsedInjection() != EXIT_SUCCESS)
   {
     return EXIT_FAILURE;
   }

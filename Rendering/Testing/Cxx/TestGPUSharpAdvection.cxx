@@ -79,6 +79,12 @@ int TestGPUSharpAdvection(int, char*[])
   const double injected = GPUVersusCPU(adv);
   std::cout << "with injection and fading (Euler): GPU vs CPU " << injected << "\n";
   CF_CHECK(injected >= 0.0 && injected <= Tolerance);
+  adv->SetInjectionPeriod(10);
+  adv->SetInjectionSteps(3);
+  const double pulsed = GPUVersusCPU(adv);
+  std::cout << "pulsed injection (3 of 10 steps): GPU vs CPU " << pulsed << "\n";
+  CF_CHECK(pulsed >= 0.0 && pulsed <= Tolerance);
+  adv->SetInjectionPeriod(0);
 
   adv->SetContinuousInjection(false);
   adv->SetAttenuation(0.0);

@@ -1,0 +1,71 @@
+# SPDX-License-Identifier: BSD-3-Clause
+"""curviflow-render with nothing but a data file, as a new user runs it, on every data set in
+../shared/data (PLOT3D single and multi-block): it exits 0, the picture is not empty (more than
+2 % of the pixels differ from the background) and the flow moves (two frames differ by more
+than 0.05 levels on average). Reports skipped (125) when the data is absent.
+
+usage: TestRenderRealData.py CURVIFLOW_RENDER DATA_DIR OUT_DIR"""
+import os
+import subprocess
+import sys
+
+from vtkmodules.vtkIOImage import vtkPNGReader
+
+COVERED_FRACTION = 0.02   # of the pixels, not background
+MOVING_LEVELS = 0.05      # mean |frame 1 - frame 0| per channel
+BACKGROUND_LEVEL = 24     # a pixel with any channel above this is not background
+
+CASES = [
+    ("bluntfin", "bluntfin/bluntfinxyz.bin", "bluntfin/bluntfinq.bin"),
+    ("combustor", "combustor/combxyz.bin", "combustor/combq.bin"),
+    ("lox_post", "lox_post/postxyz.bin", "lox_post/postq.bin"),
+    ("bluntfin_multiblock", "bluntfin_multiblock/multi-bin.xyz", "bluntfin_multiblock/multi-bin.q"),
+]
+
+
+def pixels(path):
+    r = vtkPNGReader()
+    r.SetFileName(path)
+    r.Update()
+    s = r.GetOutput().GetPointData().GetScalars()
+    nc = s.GetNumberOfComponents()
+    return [s.GetValue(i) for i in range(s.GetNumberOfValues())], nc
+
+
+def main():
+    render, data, out = sys.argv[1:4]
+    failures, ran = [], 0
+    for name, xyz, q in CASES:
+        xyz, q = os.path.join(data, xyz), os.path.join(data, q)
+        if not (os.path.exists(xyz) and os.path.exists(q)):
+            print(f"{name}: data absent")
+            continue
+        ran += 1
+        folder = os.path.join(out, name)
+        cmd = [render, "--xyz", xyz, "--q", q, "--frames", "2", "--size", "240", "180",
+               "--out", folder]
+        p = subprocess.run(cmd, capture_output=True, text=True)
+        if p.returncode != 0:
+            failures.append(f"{name}: exit {p.returncode}: {p.stderr[-400:]}")
+            continue
+        a, nc = pixels(os.path.join(folder, "curviflow-0000.png"))
+        b, _ = pixels(os.path.join(folder, "curviflow-0001.png"))
+        n = len(a) // nc
+        covered = sum(1 for i in range(n) if max(b[i * nc:i * nc + 3]) > BACKGROUND_LEVEL) / n
+        moving = sum(abs(x - y) for x, y in zip(a, b)) / len(a)
+        print(f"{name}: {100 * covered:.1f} % of the pixels show the flow, frames differ by "
+              f"{moving:.3f} levels")
+        if covered <= COVERED_FRACTION:
+            failures.append(f"{name}: empty picture ({100 * covered:.2f} % covered)")
+        if moving <= MOVING_LEVELS:
+            failures.append(f"{name}: the picture does not move ({moving:.4f} levels)")
+    for f in failures:
+        print("FAIL " + f)
+    if ran == 0:
+        print("no data set found: skipped")
+        return 125
+    return 1 if failures else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
