@@ -522,6 +522,11 @@ void vtkTextureAdvection::AdvectCoordinates(const curviflow::AdvectionField& fie
   }
   const curviflow::Integrator method = static_cast<curviflow::Integrator>(this->Integrator);
   const vtkIdType n = static_cast<vtkIdType>(initial.size());
+  if (this->NoiseResetInterval > 0)
+  {
+    this->AdvectLagrangianNoise(field, result);
+    return;
+  }
   // Texture coordinates (texel indices) per texel, advected; looked up once at the end.
   std::vector<float> a(3 * n), b(3 * n);
   for (vtkIdType t = 0; t < n; ++t)
@@ -630,6 +635,7 @@ void vtkTextureAdvection::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "NumberOfSteps: " << this->NumberOfSteps << "\n";
   os << indent << "TimeStep: " << this->TimeStep << "\n";
   os << indent << "TexelsPerStep: " << this->TexelsPerStep << "\n";
+  os << indent << "NoiseResetInterval: " << this->NoiseResetInterval << "\n";
   os << indent << "LastTimeStep: " << this->LastTimeStep << "\n";
   os << indent << "Integrator: " << this->Integrator << "\n";
   os << indent << "Scheme: " << (this->Scheme == MACCORMACK ? "MacCormack" : "SemiLagrangian")

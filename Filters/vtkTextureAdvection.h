@@ -158,6 +158,15 @@ public:
   ///@}
 
   ///@{
+  /// COORDINATES mode with NoiseResetInterval > 0 (steps, at least 2): Lagrangian noise that
+  /// never greys out or freezes (LagrangianNoiseKernel.h): two coordinate sets, reset half an
+  /// interval apart with fresh noise, blended with the noise's variance kept; fresh noise enters
+  /// where traces leave the domain. Default 0: one coordinate set looks up the initial texture.
+  vtkSetClampMacro(NoiseResetInterval, int, 0, 1000000);
+  vtkGetMacro(NoiseResetInterval, int);
+  ///@}
+
+  ///@{
   /// PROPERTY (default) or COORDINATES advection.
   vtkSetClampMacro(Mode, int, PROPERTY, COORDINATES);
   vtkGetMacro(Mode, int);
@@ -259,6 +268,9 @@ protected:
   /// warnings and errors documented at TimeStep. False on error.
   bool ChooseTimeStep(vtkImageData* input, const curviflow::ImageAdvectionField& field);
 
+  /// COORDINATES mode with NoiseResetInterval: the blended Lagrangian noise into @p result.
+  void AdvectLagrangianNoise(const curviflow::AdvectionField& field, std::vector<float>& result);
+
   /// The options of one step from the properties (the level set's inflow as phi).
   curviflow::AdvectionStepOptions StepOptions() const;
   /// LEVEL_SET is possible with these properties (an error otherwise; warnings for ignored ones).
@@ -284,6 +296,7 @@ protected:
   double TexelsPerStep = 1.0;
   int InjectionPeriod = 0;
   int InjectionSteps = 0;
+  int NoiseResetInterval = 0;
   double LastTimeStep = 0.0;
   double LevelSetBand = 4.0;
   double InterfaceWidth = 0.75;

@@ -4,6 +4,7 @@
 #include "vtkTextureAdvection.h"
 
 #include "CurviFlowFieldContract.h"
+#include "LagrangianNoiseKernel.h"
 #include "LevelSetDyeKernel.h"
 #include "TextureAdvectionKernel.h"
 #include "vtkDataArray.h"
@@ -187,11 +188,59 @@ bool vtkTextureAdvection::ChooseTimeStep(
       << ": the texture will hardly move. Use a larger TimeStep, more steps, or TimeStep 0.");
   }
   else if (this->NumberOfSteps > 0 && leaving > MostOfTheTexture * valid &&
-    !this->ContinuousInjection && !(this->NoiseBlend > 0.0))
+    !this->ContinuousInjection && !(this->NoiseBlend > 0.0) &&
+    !(this->Mode == COORDINATES && this->NoiseResetInterval > 0))
   {
     vtkWarningMacro(<< 100.0 * leaving / valid << " % of the texture leaves the domain in "
                     << this->NumberOfSteps << " steps of " << this->LastTimeStep
                     << ". Use a smaller TimeStep, fewer steps, or TimeStep 0.");
   }
   return true;
+}
+
+void vtkTextureAdvection::AdvectLagrangianNoise(
+  const curviflow::AdvectionField& field, std::vector<float>& result)
+{
+  using namespace curviflow;
+  if (this->InitialTexture != WHITE_NOISE)
+  {
+    vtkWarningMacro("NoiseResetInterval shows Lagrangian noise of its own; the initial texture "
+                    "is not used.");
+  }
+  NoiseSchedule schedule;
+  schedule.Period = std::max(this->NoiseResetInterval, 2);
+  schedule.Seed = static_cast<std::uint64_t>(this->Seed);
+  const curviflow::Integrator method = static_cast<curviflow::Integrator>(this->Integrator);
+  const vtkIdType n = static_cast<vtkIdType>(field.NumberOfTexels());
+  std::vector<float> sets[2] = { std::vector<float>(3 * n), std::vector<float>(3 * n) };
+  std::vector<float> scratch(3 * n);
+  for (auto& c : sets)
+  {
+    ResetCoordinates(field, c.data(), 0, n);
+  }
+  for (int step = 0; step < this->NumberOfSteps; ++step)
+  {
+    for (int s = 0; s < 2; ++s)
+    {
+      std::vector<float>& c = sets[s];
+      if (schedule.ResetsBefore(s, step))
+      {
+        ResetCoordinates(field, c.data(), 0, n);
+      }
+      vtkSMPTools::For(0, n,
+        [&](vtkIdType begin, vtkIdType end) {
+          AdvectCoordinateStep(
+            field, c.data(), scratch.data(), this->LastTimeStep, method, begin, end);
+        });
+      c.swap(scratch);
+    }
+    this->UpdateProgress(double(step + 1) / std::max(this->NumberOfSteps, 1));
+  }
+  result.resize(n);
+  vtkSMPTools::For(0, n,
+    [&](vtkIdType begin, vtkIdType end)
+    {
+      BlendLagrangianNoise(field, schedule, this->NumberOfSteps, sets[0].data(), sets[1].data(),
+        result.data(), begin, end);
+    });
 }

@@ -8,6 +8,7 @@ set(kernels
   CSpacePathKernel
   CSpaceTransformKernel
   CellLocationKernel
+  LagrangianNoiseKernel
   LevelSetDyeKernel
   PlanarPolygonFill
   SliceGeometryKernel

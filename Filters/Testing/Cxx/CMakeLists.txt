@@ -11,6 +11,7 @@ vtk_add_test_cxx(CurviFlowFiltersCxxTests tests
   TestTextureAdvectionKernel.cxx
   TestTextureAdvection.cxx
   TestPSpaceSeeding.cxx
+  TestLagrangianNoise.cxx
   TestSharpAdvection.cxx
   TestTimeStep.cxx
   TestCSpaceAccuracy.cxx)
