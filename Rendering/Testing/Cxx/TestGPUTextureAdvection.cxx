@@ -311,7 +311,15 @@ int TestNoDisplayFallback(vtkImageData* cyl)
 
 int TestGPUTextureAdvection(int, char*[])
 {
-  const int skipped = 125; // VTK_SKIP_RETURN_CODE: the real data is missing
+  const int skipped = 125; // VTK_SKIP_RETURN_CODE: no OpenGL context, or the real data is missing
+  {
+    vtkNew<vtkGPUTextureAdvector> probe;
+    if (!probe->Initialize())
+    {
+      std::cout << "no OpenGL context (" << probe->GetLastError() << "): skipped" << std::endl;
+      return skipped;
+    }
+  }
   if (TestRoundTripAndShift() != EXIT_SUCCESS)
     return EXIT_FAILURE;
 
