@@ -120,16 +120,52 @@ vec3 backTrace(vec3 p)
   return wrapPeriodic(p);
 }
 
-// Trilinear lookup in the texture padded by one layer of inflow texels; holes hold the
-// inflow value already (they are written as such), so no validity test is needed.
-float samplePadded(vec3 p)
+// True when p lies beyond the padding layer of a non-periodic axis (the lookup is inflow).
+bool beyondPadding(vec3 p)
 {
   for (int a = 0; a < 3; ++a)
   {
     if (dims[a] > 1 && periodic[a] == 0 && !(p[a] > -1.0 && p[a] < float(dims[a])))
     {
-      return inflow;
+      return true;
     }
+  }
+  return false;
+}
+
+// The lower corner c (-1 .. T-1 per axis) and the weights w of the padded lookup at p.
+void paddedCell(vec3 p, out ivec3 c, out vec3 w)
+{
+  for (int a = 0; a < 3; ++a)
+  {
+    c[a] = dims[a] <= 1 ? 0 : min(int(floor(p[a])), dims[a] - 1);
+    w[a] = dims[a] <= 1 ? 0.0 : p[a] - float(c[a]);
+  }
+}
+
+// The weight (into cw) and the value of corner `corner` of the padded cell (c, w): inflow
+// for the padding layer.
+float cornerValue(ivec3 c, vec3 w, int corner, out float cw)
+{
+  ivec3 o = ivec3(corner & 1, (corner >> 1) & 1, (corner >> 2) & 1);
+  cw = 1.0;
+  bool pad = false;
+  for (int a = 0; a < 3; ++a)
+  {
+    cw *= (o[a] == 1) ? w[a] : 1.0 - w[a];
+    int n = c[a] + o[a];
+    pad = pad || n < 0 || n >= dims[a];
+  }
+  return (pad || cw == 0.0) ? inflow : texelFetch(valuesTex, c + o, 0).r;
+}
+
+// Trilinear lookup in the texture padded by one layer of inflow texels; holes hold the
+// inflow value already (they are written as such), so no validity test is needed.
+float samplePadded(vec3 p)
+{
+  if (beyondPadding(p))
+  {
+    return inflow;
   }
   if (hardware != 0)
   {
@@ -137,64 +173,39 @@ float samplePadded(vec3 p)
   }
   ivec3 c;
   vec3 w;
-  for (int a = 0; a < 3; ++a)
-  {
-    c[a] = dims[a] <= 1 ? 0 : min(int(floor(p[a])), dims[a] - 1);
-    w[a] = dims[a] <= 1 ? 0.0 : p[a] - float(c[a]);
-  }
+  paddedCell(p, c, w);
   float v = 0.0;
   for (int corner = 0; corner < 8; ++corner)
   {
-    ivec3 o = ivec3(corner & 1, (corner >> 1) & 1, (corner >> 2) & 1);
-    float cw = 1.0;
-    bool pad = false;
-    for (int a = 0; a < 3; ++a)
-    {
-      cw *= (o[a] == 1) ? w[a] : 1.0 - w[a];
-      int n = c[a] + o[a];
-      pad = pad || n < 0 || n >= dims[a];
-    }
+    float cw;
+    float value = cornerValue(c, w, corner, cw);
     if (cw != 0.0)
     {
-      v += cw * (pad ? inflow : texelFetch(valuesTex, c + o, 0).r);
+      v += cw * value;
     }
   }
   return v;
 }
 
 // Range of the values the padded lookup at p interpolates (limiter of the MacCormack step):
-// the corners with non-zero weight, inflow for padding; p beyond the padding: inflow.
+// the corners with weight above curviflow::LimiterMinimumWeight, inflow for padding; p beyond
+// the padding: inflow.
 vec2 sampleRange(vec3 p)
 {
-  for (int a = 0; a < 3; ++a)
+  if (beyondPadding(p))
   {
-    if (dims[a] > 1 && periodic[a] == 0 && !(p[a] > -1.0 && p[a] < float(dims[a])))
-    {
-      return vec2(inflow);
-    }
+    return vec2(inflow);
   }
   ivec3 c;
   vec3 w;
-  for (int a = 0; a < 3; ++a)
-  {
-    c[a] = dims[a] <= 1 ? 0 : min(int(floor(p[a])), dims[a] - 1);
-    w[a] = dims[a] <= 1 ? 0.0 : p[a] - float(c[a]);
-  }
+  paddedCell(p, c, w);
   vec2 range = vec2(3.0e38, -3.0e38);
   for (int corner = 0; corner < 8; ++corner)
   {
-    ivec3 o = ivec3(corner & 1, (corner >> 1) & 1, (corner >> 2) & 1);
-    float cw = 1.0;
-    bool pad = false;
-    for (int a = 0; a < 3; ++a)
+    float cw;
+    float v = cornerValue(c, w, corner, cw);
+    if (cw > 1.0e-4)
     {
-      cw *= (o[a] == 1) ? w[a] : 1.0 - w[a];
-      int n = c[a] + o[a];
-      pad = pad || n < 0 || n >= dims[a];
-    }
-    if (cw > 1.0e-4) // curviflow::LimiterMinimumWeight
-    {
-      float v = pad ? inflow : texelFetch(valuesTex, c + o, 0).r;
       range = vec2(min(range.x, v), max(range.y, v));
     }
   }

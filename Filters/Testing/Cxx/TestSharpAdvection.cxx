@@ -154,20 +154,27 @@ void Moments(const std::vector<double>& p, double& centroid, double& spread)
   spread = std::sqrt(m2 / w);
 }
 
-/// One revolution of the box through the filter (CPU) with @p scheme.
-std::vector<float> FilterRevolve(const Cylinder& cyl, int scheme)
+/// @p adv set up to carry the blob on the cylinder's field (an INPUT_TEXTURE).
+void BlobAdvection(const Cylinder& cyl, vtkTextureAdvection* adv)
 {
-  const std::vector<float> box = cyl.Blob();
+  const std::vector<float> blob = cyl.Blob();
   vtkNew<vtkImageData> initial;
   initial->SetDimensions(cyl.F.Dims);
   vtkNew<vtkFloatArray> values;
   values->SetNumberOfTuples(initial->GetNumberOfPoints());
-  std::copy(box.begin(), box.end(), values->GetPointer(0));
+  std::copy(blob.begin(), blob.end(), values->GetPointer(0));
   initial->GetPointData()->SetScalars(values);
-  vtkNew<vtkTextureAdvection> adv;
   adv->SetInputConnection(cyl.Resample->GetOutputPort());
   adv->SetInitialTextureData(initial);
   adv->SetInitialTexture(vtkTextureAdvection::INPUT_TEXTURE);
+}
+
+/// One revolution of the box through the filter (CPU) with @p scheme.
+std::vector<float> FilterRevolve(const Cylinder& cyl, int scheme)
+{
+  const std::vector<float> box = cyl.Blob();
+  vtkNew<vtkTextureAdvection> adv;
+  BlobAdvection(cyl, adv);
   adv->SetScheme(scheme);
   adv->SetNumberOfSteps(StepsPerRevolution);
   adv->SetTimeStep(2.0 * Pi / StepsPerRevolution);
@@ -225,16 +232,8 @@ int CheckSchemes(const Cylinder& cyl)
 int CheckFilter(const Cylinder& cyl)
 {
   const std::vector<float> box = cyl.Blob();
-  vtkNew<vtkImageData> initial;
-  initial->SetDimensions(cyl.F.Dims);
-  vtkNew<vtkFloatArray> values;
-  values->SetNumberOfTuples(initial->GetNumberOfPoints());
-  std::copy(box.begin(), box.end(), values->GetPointer(0));
-  initial->GetPointData()->SetScalars(values);
   vtkNew<vtkTextureAdvection> adv;
-  adv->SetInputConnection(cyl.Resample->GetOutputPort());
-  adv->SetInitialTextureData(initial);
-  adv->SetInitialTexture(vtkTextureAdvection::INPUT_TEXTURE);
+  BlobAdvection(cyl, adv);
   adv->SetSchemeToMacCormack();
   adv->SetNumberOfSteps(StepsPerRevolution);
   adv->SetTimeStep(2.0 * Pi / StepsPerRevolution);

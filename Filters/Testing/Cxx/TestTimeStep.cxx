@@ -20,6 +20,7 @@
 #include "vtkImageData.h"
 #include "vtkNew.h"
 #include "vtkPointData.h"
+#include "vtkSmartPointer.h"
 
 #include <cmath>
 #include <iostream>
@@ -35,6 +36,17 @@ vtkImageData* PaperCylinder(vtkCToCSpaceResample* cs, vtkCurvilinearFlowSource* 
   cs->SetInputConnection(src->GetOutputPort());
   cs->Update();
   return vtkImageData::SafeDownCast(cs->GetOutputDataObject(0));
+}
+
+/// The paper cylinder's C-Space image with its velocity set to zero.
+vtkSmartPointer<vtkImageData> StillCylinder()
+{
+  vtkNew<vtkCurvilinearFlowSource> src;
+  vtkNew<vtkCToCSpaceResample> cs;
+  auto still = vtkSmartPointer<vtkImageData>::New();
+  still->DeepCopy(PaperCylinder(cs, src));
+  still->GetPointData()->GetArray(curviflow::names::CSpaceVelocity)->Fill(0.0);
+  return still;
 }
 
 int CheckAutomaticStep()
@@ -113,11 +125,7 @@ int CheckBadSteps()
 
 int CheckZeroField()
 {
-  vtkNew<vtkCurvilinearFlowSource> src;
-  vtkNew<vtkCToCSpaceResample> cs;
-  vtkNew<vtkImageData> still;
-  still->DeepCopy(PaperCylinder(cs, src));
-  still->GetPointData()->GetArray(curviflow::names::CSpaceVelocity)->Fill(0.0);
+  vtkSmartPointer<vtkImageData> still = StillCylinder();
   vtkNew<vtkTextureAdvection> adv;
   adv->SetInputData(still);
   cftest::ErrorCatcher errors(adv);
@@ -131,11 +139,7 @@ int CheckZeroField()
 /// with fading 1/2 shows it: 1 after an injecting step, halved after each other one).
 int CheckPulsedInjection()
 {
-  vtkNew<vtkCurvilinearFlowSource> src;
-  vtkNew<vtkCToCSpaceResample> cs;
-  vtkNew<vtkImageData> still;
-  still->DeepCopy(PaperCylinder(cs, src));
-  still->GetPointData()->GetArray(curviflow::names::CSpaceVelocity)->Fill(0.0);
+  vtkSmartPointer<vtkImageData> still = StillCylinder();
   vtkNew<vtkTextureAdvection> adv;
   adv->SetInputData(still);
   adv->SetInitialTexture(vtkTextureAdvection::DYE_BOX);
