@@ -524,7 +524,15 @@ void vtkTextureAdvection::AdvectCoordinates(const curviflow::AdvectionField& fie
   const vtkIdType n = static_cast<vtkIdType>(initial.size());
   if (this->NoiseResetInterval > 0)
   {
-    this->AdvectLagrangianNoise(field, result);
+    if (this->InitialTexture != WHITE_NOISE)
+    {
+      vtkWarningMacro("NoiseResetInterval shows Lagrangian noise of its own; the initial texture "
+                      "is not used.");
+    }
+    if (!this->AdvectLagrangianNoise(field, result))
+    {
+      result.assign(n, static_cast<float>(this->InflowValue));
+    }
     return;
   }
   // Texture coordinates (texel indices) per texel, advected; looked up once at the end.

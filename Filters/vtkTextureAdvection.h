@@ -40,6 +40,7 @@ namespace curviflow
 struct AdvectionField;
 struct AdvectionStepOptions;
 struct ImageAdvectionField;
+struct NoiseSchedule;
 }
 
 class CURVIFLOWFILTERS_EXPORT vtkTextureAdvection : public vtkImageAlgorithm
@@ -268,8 +269,12 @@ protected:
   /// warnings and errors documented at TimeStep. False on error.
   bool ChooseTimeStep(vtkImageData* input, const curviflow::ImageAdvectionField& field);
 
-  /// COORDINATES mode with NoiseResetInterval: the blended Lagrangian noise into @p result.
-  void AdvectLagrangianNoise(const curviflow::AdvectionField& field, std::vector<float>& result);
+  /// COORDINATES mode with NoiseResetInterval: the blended Lagrangian noise into @p result
+  /// (vtkOpenGLTextureAdvection runs it on the GPU). False on failure.
+  virtual bool AdvectLagrangianNoise(
+    const curviflow::AdvectionField& field, std::vector<float>& result);
+  /// The schedule of the Lagrangian noise from NoiseResetInterval and Seed.
+  curviflow::NoiseSchedule LagrangianNoiseSchedule() const;
 
   /// The options of one step from the properties (the level set's inflow as phi).
   curviflow::AdvectionStepOptions StepOptions() const;

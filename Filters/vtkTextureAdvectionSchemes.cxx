@@ -198,18 +198,19 @@ bool vtkTextureAdvection::ChooseTimeStep(
   return true;
 }
 
-void vtkTextureAdvection::AdvectLagrangianNoise(
+curviflow::NoiseSchedule vtkTextureAdvection::LagrangianNoiseSchedule() const
+{
+  curviflow::NoiseSchedule schedule;
+  schedule.Period = std::max(this->NoiseResetInterval, 2);
+  schedule.Seed = static_cast<std::uint64_t>(this->Seed);
+  return schedule;
+}
+
+bool vtkTextureAdvection::AdvectLagrangianNoise(
   const curviflow::AdvectionField& field, std::vector<float>& result)
 {
   using namespace curviflow;
-  if (this->InitialTexture != WHITE_NOISE)
-  {
-    vtkWarningMacro("NoiseResetInterval shows Lagrangian noise of its own; the initial texture "
-                    "is not used.");
-  }
-  NoiseSchedule schedule;
-  schedule.Period = std::max(this->NoiseResetInterval, 2);
-  schedule.Seed = static_cast<std::uint64_t>(this->Seed);
+  const NoiseSchedule schedule = this->LagrangianNoiseSchedule();
   const curviflow::Integrator method = static_cast<curviflow::Integrator>(this->Integrator);
   const vtkIdType n = static_cast<vtkIdType>(field.NumberOfTexels());
   std::vector<float> sets[2] = { std::vector<float>(3 * n), std::vector<float>(3 * n) };
@@ -243,4 +244,5 @@ void vtkTextureAdvection::AdvectLagrangianNoise(
       BlendLagrangianNoise(field, schedule, this->NumberOfSteps, sets[0].data(), sets[1].data(),
         result.data(), begin, end);
     });
+  return true;
 }

@@ -40,7 +40,7 @@ endforeach ()
 
 vtk_module_add_module(CurviFlow::Rendering
   CLASSES ${classes}
-  SOURCES ${shader_sources} ${private_sources}
+  SOURCES ${shader_sources} ${private_sources} vtkGPUTextureAdvectorNoise.cxx
   PRIVATE_HEADERS ${shader_headers} ${private_headers})
 
 find_package(X11)

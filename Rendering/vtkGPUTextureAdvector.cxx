@@ -132,7 +132,7 @@ bool vtkGPUTextureAdvector::SetField(const curviflow::AdvectionField& field)
   this->Values[0] = this->Values[1] = nullptr;
   this->Injection = this->Noise = nullptr;
   this->Predictors[0] = this->Predictors[1] = this->Display = nullptr;
-  this->LevelSet = false;
+  this->LevelSet = this->Lagrangian = false;
   return this->Velocity ? true : this->Fail("cannot create the velocity texture");
 }
 
@@ -190,23 +190,10 @@ bool vtkGPUTextureAdvector::Advance(int steps, const curviflow::AdvectionStepOpt
     return this->Fail(
       "the inflow value differs from the one given to SetValues (the border colour)");
   }
-  if (!this->Quad)
+  vtkShaderProgram* prog = this->ReadyProgram();
+  if (!prog)
   {
-    this->Quad.reset(new vtkOpenGLQuadHelper(ctx, nullptr, vtkTextureAdvectionFS, ""));
-  }
-  else
-  {
-    ctx->GetShaderCache()->ReadyShaderProgram(this->Quad->Program);
-  }
-  vtkShaderProgram* prog = this->Quad->Program;
-  if (!prog || !prog->GetCompiled())
-  {
-    return this->Fail("the advection shader did not compile");
-  }
-  if (!this->Framebuffer)
-  {
-    this->Framebuffer = vtkSmartPointer<vtkOpenGLFramebufferObject>::New();
-    this->Framebuffer->SetContext(ctx);
+    return false;
   }
   const bool blend = o.BlendWeight > 0.0f && blendNoise;
   std::vector<float> noise;
@@ -262,6 +249,7 @@ bool vtkGPUTextureAdvector::Advance(int steps, const curviflow::AdvectionStepOpt
   }
   // A level set is shown as dye: its display texture follows every advance.
   this->LevelSet = o.LevelSetBand > 0.0f;
+  this->Lagrangian = false;
   if (ok && this->LevelSet)
   {
     if (!this->Display)
@@ -275,6 +263,48 @@ bool vtkGPUTextureAdvector::Advance(int steps, const curviflow::AdvectionStepOpt
   glFramebufferTextureLayer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, 0, 0, 0);
   this->Framebuffer->RestorePreviousBindingsAndBuffers();
   return ok;
+}
+
+vtkShaderProgram* vtkGPUTextureAdvector::ReadyProgram()
+{
+  vtkOpenGLRenderWindow* ctx = this->Context();
+  if (!this->Quad)
+  {
+    this->Quad.reset(new vtkOpenGLQuadHelper(ctx, nullptr, vtkTextureAdvectionFS, ""));
+  }
+  else
+  {
+    ctx->GetShaderCache()->ReadyShaderProgram(this->Quad->Program);
+  }
+  vtkShaderProgram* prog = this->Quad->Program;
+  if (!prog || !prog->GetCompiled())
+  {
+    this->Fail("the advection shader did not compile");
+    return nullptr;
+  }
+  if (!this->Framebuffer)
+  {
+    this->Framebuffer = vtkSmartPointer<vtkOpenGLFramebufferObject>::New();
+    this->Framebuffer->SetContext(ctx);
+  }
+  return prog;
+}
+
+bool vtkGPUTextureAdvector::DrawSlices(vtkShaderProgram* prog, vtkTextureObject* dst)
+{
+  for (int z = 0; z < this->Dims[2]; ++z)
+  {
+    // Attach slice z of the destination 3D texture as the only colour target.
+    glFramebufferTextureLayer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, dst->GetHandle(), 0, z);
+    glDrawBuffer(GL_COLOR_ATTACHMENT0);
+    if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
+    {
+      return this->Fail("the framebuffer for a slice of the 3D texture is incomplete");
+    }
+    prog->SetUniformi("slice", z);
+    this->Quad->Render();
+  }
+  return true;
 }
 
 bool vtkGPUTextureAdvector::PreparePredictors()
@@ -337,20 +367,7 @@ bool vtkGPUTextureAdvector::DrawPass(vtkShaderProgram* prog, vtkTextureObject* s
   prog->SetUniformi("pass", static_cast<int>(pass));
   prog->SetUniformf("band", o.LevelSetBand > 0.0f ? o.LevelSetBand : 1.0f);
   prog->SetUniformf("interfaceWidth", o.InterfaceWidth);
-  bool ok = true;
-  for (int z = 0; z < this->Dims[2] && ok; ++z)
-  {
-    // Attach slice z of the destination 3D texture as the only colour target.
-    glFramebufferTextureLayer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, dst->GetHandle(), 0, z);
-    glDrawBuffer(GL_COLOR_ATTACHMENT0);
-    if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
-    {
-      ok = this->Fail("the framebuffer for a slice of the 3D texture is incomplete");
-      break;
-    }
-    prog->SetUniformi("slice", z);
-    this->Quad->Render();
-  }
+  const bool ok = this->DrawSlices(prog, dst);
   src->Deactivate();
   this->Velocity->Deactivate();
   if (inject)
@@ -385,13 +402,15 @@ bool vtkGPUTextureAdvector::Download(float* values)
 
 vtkTextureObject* vtkGPUTextureAdvector::GetCurrentTexture()
 {
-  return this->LevelSet ? this->Display : this->Values[this->Current];
+  return (this->LevelSet || this->Lagrangian) ? this->Display : this->Values[this->Current];
 }
 
 void vtkGPUTextureAdvector::ReleaseGraphicsResources(vtkWindow* window)
 {
   for (auto* t : { &this->Velocity, &this->Values[0], &this->Values[1], &this->Injection,
-         &this->Noise, &this->Predictors[0], &this->Predictors[1], &this->Display })
+         &this->Noise, &this->Predictors[0], &this->Predictors[1], &this->Display,
+         &this->Coords[0][0], &this->Coords[0][1], &this->Coords[1][0], &this->Coords[1][1],
+         &this->SetNoise[0], &this->SetNoise[1] })
   {
     if (*t)
     {

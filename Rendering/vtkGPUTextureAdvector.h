@@ -34,6 +34,7 @@ namespace curviflow
 {
 struct AdvectionField;
 struct AdvectionStepOptions;
+struct NoiseSchedule;
 }
 class vtkCurviFlowGPUContext;
 class vtkOpenGLFramebufferObject;
@@ -96,6 +97,18 @@ public:
   /// Read the current values back (one float per texel).
   bool Download(float* values);
 
+  ///@{
+  /// Lagrangian noise on the GPU (LagrangianNoiseKernel.h, the twin of vtkTextureAdvection's
+  /// COORDINATES mode with NoiseResetInterval): StartLagrangianNoise puts both coordinate sets
+  /// at the identity (after SetField); AdvanceLagrangianNoise advances them @p steps steps from
+  /// the schedule's step @p firstStep (resetting each set with its next cycle's noise as the
+  /// schedule says) and blends the shown noise into GetCurrentTexture(); DownloadNoise reads
+  /// the shown noise back.
+  bool StartLagrangianNoise(const curviflow::NoiseSchedule& schedule);
+  bool AdvanceLagrangianNoise(int steps, int firstStep, const curviflow::AdvectionStepOptions& o);
+  bool DownloadNoise(float* values);
+  ///@}
+
   /// The texture holding the current values, for a level set the dye it shows (valid until
   /// the next Advance or release). Download() reads the values themselves.
   vtkTextureObject* GetCurrentTexture();
@@ -114,6 +127,16 @@ protected:
   vtkOpenGLRenderWindow* Context();
   vtkSmartPointer<vtkTextureObject> NewTexture(int components, unsigned int internalFormat,
     const void* data, int vtkType, float border = 0.0f);
+  /// The advection shader and the framebuffer, ready; nullptr (with the reason) on failure.
+  vtkShaderProgram* ReadyProgram();
+  /// Draws every slice of @p dst with @p prog (its uniforms set).
+  bool DrawSlices(vtkShaderProgram* prog, vtkTextureObject* dst);
+  /// Lagrangian noise: set @p set back to the identity with the noise of its @p cycle.
+  bool ResetNoiseSet(int set, int cycle);
+  /// Lagrangian noise: the coordinate step of both sets, or (@p blend) the shown noise.
+  bool DrawNoisePass(vtkShaderProgram* prog, const curviflow::AdvectionStepOptions& o, int set,
+    bool blend, int steps);
+
   /// The MacCormack predictor textures (float32, created once per field).
   bool PreparePredictors();
   /// The passes of the advection shader (its "pass" uniform).
@@ -136,7 +159,13 @@ protected:
   vtkSmartPointer<vtkTextureObject> Noise;
   vtkSmartPointer<vtkTextureObject> Predictors[2]; ///< MacCormack: forward and reverse
   vtkSmartPointer<vtkTextureObject> Display;       ///< level set: the dye shown
-  bool LevelSet = false; ///< the values are a level set (GetCurrentTexture() is Display)
+  bool LevelSet = false;   ///< the values are a level set (GetCurrentTexture() is Display)
+  bool Lagrangian = false; ///< Lagrangian noise runs (GetCurrentTexture() is Display)
+  vtkSmartPointer<vtkTextureObject> Coords[2][2]; ///< per set: ping-pong coordinates
+  int CoordsCurrent[2] = { 0, 0 };
+  vtkSmartPointer<vtkTextureObject> SetNoise[2]; ///< per set: the noise of its cycle
+  int NoisePeriod = 0; ///< the Lagrangian noise's schedule (curviflow::NoiseSchedule)
+  unsigned long long NoiseSeed = 0;
   vtkSmartPointer<vtkOpenGLFramebufferObject> Framebuffer;
   std::unique_ptr<vtkOpenGLQuadHelper> Quad;
   int Current = 0;

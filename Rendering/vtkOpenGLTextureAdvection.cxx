@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkOpenGLTextureAdvection.h"
 
+#include "LagrangianNoiseKernel.h"
 #include "TextureAdvectionKernel.h"
 #include "vtkCurvilinearTextureProvider.h"
 #include "vtkDataObject.h"
@@ -197,7 +198,10 @@ bool vtkOpenGLTextureAdvection::AdvanceOnGPU(int steps)
   };
   curviflow::AdvectionStepOptions o = this->StepOptions();
   o.FirstStep = this->NumberOfSteps + this->AnimationSteps;
-  if (!this->Advector->Advance(steps, o, o.BlendWeight > 0.0f ? +noise : nullptr, &source))
+  const bool ok = this->NoiseOnGPU
+    ? this->Advector->AdvanceLagrangianNoise(steps, o.FirstStep, o)
+    : this->Advector->Advance(steps, o, o.BlendWeight > 0.0f ? +noise : nullptr, &source);
+  if (!ok)
   {
     this->GPUError = this->Advector->GetLastError();
     return false;
@@ -220,6 +224,7 @@ bool vtkOpenGLTextureAdvection::AdvectValues(const curviflow::AdvectionField& fi
   }
   this->GPUValueCount = 0;
   this->AnimationSteps = 0;
+  this->NoiseOnGPU = false;
   vtkGPUTextureAdvector* gpu = this->Advector;
   gpu->SetHardwareInterpolation(this->HardwareInterpolation);
   gpu->SetTexturePrecision(this->TexturePrecision);
@@ -255,6 +260,44 @@ bool vtkOpenGLTextureAdvection::AdvectValues(const curviflow::AdvectionField& fi
   values.swap(result);
   this->LastBackend = "GPU";
   this->GPUValueCount = static_cast<vtkIdType>(values.size());
+  return true;
+}
+
+bool vtkOpenGLTextureAdvection::AdvectLagrangianNoise(
+  const curviflow::AdvectionField& field, std::vector<float>& result)
+{
+  if (this->Backend == CPU)
+  {
+    return this->Superclass::AdvectLagrangianNoise(field, result);
+  }
+  this->GPUValueCount = 0;
+  this->AnimationSteps = 0;
+  this->NoiseOnGPU = false;
+  vtkGPUTextureAdvector* gpu = this->Advector;
+  gpu->SetHardwareInterpolation(this->HardwareInterpolation);
+  const curviflow::AdvectionStepOptions o = this->StepOptions();
+  bool ok = gpu->Initialize() && gpu->SetField(field) &&
+    gpu->StartLagrangianNoise(this->LagrangianNoiseSchedule());
+  // Advance in chunks so that the progress bar moves.
+  const int chunks = std::max(1, std::min(this->NumberOfSteps, 20));
+  for (int c = 0; c < chunks && ok; ++c)
+  {
+    const int first = this->NumberOfSteps * c / chunks;
+    const int last = this->NumberOfSteps * (c + 1) / chunks;
+    ok = gpu->AdvanceLagrangianNoise(last - first, first, o);
+    this->UpdateProgress(double(c + 1) / chunks);
+  }
+  result.resize(field.NumberOfTexels());
+  ok = ok && gpu->DownloadNoise(result.data());
+  if (!ok)
+  {
+    vtkWarningMacro("GPU Lagrangian noise is not available (" << gpu->GetLastError()
+                                                              << "); using the CPU backend.");
+    return this->Superclass::AdvectLagrangianNoise(field, result);
+  }
+  this->LastBackend = "GPU";
+  this->NoiseOnGPU = true;
+  this->GPUValueCount = static_cast<vtkIdType>(result.size());
   return true;
 }
 

@@ -99,6 +99,9 @@ protected:
     vtkInformation* request, vtkInformationVector** inputs, vtkInformationVector* outputs) override;
   bool AdvectValues(const curviflow::AdvectionField& field, std::vector<float>& values,
     const std::vector<float>& injection) override;
+  bool AdvectLagrangianNoise(
+    const curviflow::AdvectionField& field, std::vector<float>& result) override;
+  bool NoiseOnGPU = false; ///< the last GPU run was Lagrangian noise
 
   int Backend = GPU;
   bool HardwareInterpolation = false;

@@ -22,9 +22,16 @@ uniform float keep;        // 1 - attenuation
 uniform int useInjection;
 uniform int useBlend;
 uniform float blendWeight;
+uniform sampler3D coordsTex;  // RGB: advected texture coordinates (-1: left the domain)
+uniform sampler3D coords1Tex; // the second coordinate set (pass 5)
+uniform sampler3D noise0Tex;  // R: the noise of set 0's cycle (pass 5)
+uniform sampler3D noise1Tex;  // R: the noise of set 1's cycle (pass 5)
+uniform vec3 noiseWeights;    // pass 5: w0, w1, 1 / sqrt(w0^2 + w1^2)
 uniform int pass;          // 0 advection step (curviflow::AdvectScalarStep); 1 MacCormack
                            // corrector (MacCormackCorrectionStep); 2 level-set renormalisation
-                           // (RenormaliseLevelSet); 3 level set to dye (LevelSetDye::ToDye)
+                           // (RenormaliseLevelSet); 3 level set to dye (LevelSetDye::ToDye);
+                           // 4 coordinate step (AdvectCoordinateStep); 5 Lagrangian noise
+                           // (BlendLagrangianNoise)
 uniform float band;           // level set: phi is clamped to [-band, band]
 uniform float interfaceWidth; // level set: the dye ramps over phi in [-w, w]
 
@@ -280,6 +287,134 @@ float renormalise(ivec3 t)
   return (negative ? -1.0 : 1.0) * min(x, band);
 }
 
+// curviflow::CanonicalPosition: wrap periodic axes, clamp round-off at faces; false outside.
+bool canonical(inout vec3 p)
+{
+  for (int a = 0; a < 3; ++a)
+  {
+    if (dims[a] <= 1)
+    {
+      p[a] = 0.0;
+      continue;
+    }
+    float last = float(dims[a] - 1);
+    if (periodic[a] != 0)
+    {
+      p[a] = p[a] - last * floor(p[a] / last);
+      if (p[a] >= last || p[a] < 0.0)
+      {
+        p[a] = 0.0;
+      }
+      continue;
+    }
+    if (!(p[a] >= -1.0e-4 && p[a] <= last + 1.0e-4))
+    {
+      return false;
+    }
+    p[a] = clamp(p[a], 0.0, last);
+  }
+  return true;
+}
+
+// One Lagrangian-Eulerian step of the coordinates at texel t (AdvectCoordinateStep): the
+// coordinates interpolated at the back-traced point, unwrapped across periodic seams; -1 when
+// the trace left the domain or a corner already came from outside or a hole.
+vec3 advectCoordinates(ivec3 t)
+{
+  vec3 p = vec3(t);
+  for (int a = 0; a < 3; ++a)
+  {
+    if (dims[a] <= 1)
+    {
+      p[a] = 0.0;
+    }
+  }
+  p = backTrace(p);
+  if (texelFetch(velocityTex, t, 0).a <= 0.5 || !canonical(p))
+  {
+    return vec3(-1.0);
+  }
+  ivec3 c;
+  vec3 w;
+  for (int a = 0; a < 3; ++a)
+  {
+    c[a] = dims[a] <= 1 ? 0 : min(int(floor(p[a])), dims[a] - 2);
+    w[a] = dims[a] <= 1 ? 0.0 : p[a] - float(c[a]);
+  }
+  vec3 sum = vec3(0.0);
+  vec3 ref = vec3(0.0);
+  bool first = true;
+  for (int corner = 0; corner < 8; ++corner)
+  {
+    ivec3 o = ivec3(corner & 1, (corner >> 1) & 1, (corner >> 2) & 1);
+    float cw = 1.0;
+    bool off = false;
+    for (int a = 0; a < 3; ++a)
+    {
+      off = off || (dims[a] <= 1 && o[a] == 1);
+      cw *= (o[a] == 1) ? w[a] : 1.0 - w[a];
+    }
+    if (off || cw == 0.0)
+    {
+      continue;
+    }
+    vec3 q = texelFetch(coordsTex, c + o, 0).xyz;
+    if (q.x < 0.0 || texelFetch(velocityTex, c + o, 0).a <= 0.5)
+    {
+      return vec3(-1.0);
+    }
+    if (first)
+    {
+      ref = q;
+      first = false;
+    }
+    for (int a = 0; a < 3; ++a)
+    {
+      float period = float(dims[a] - 1);
+      if (periodic[a] != 0 && period > 0.0)
+      {
+        q[a] += period * floor((ref[a] - q[a]) / period + 0.5);
+      }
+    }
+    sum += cw * q;
+  }
+  return canonical(sum) ? sum : vec3(-1.0);
+}
+
+// The nearest texel of coordinate x along axis a (wrapped if periodic).
+int nearestTexel(float x, int a)
+{
+  if (dims[a] <= 1)
+  {
+    return 0;
+  }
+  int t = int(floor(x + 0.5));
+  if (periodic[a] != 0)
+  {
+    int period = dims[a] - 1;
+    t = ((t % period) + period) % period;
+  }
+  return clamp(t, 0, dims[a] - 1);
+}
+
+// The blended Lagrangian noise at texel t (BlendLagrangianNoise).
+float lagrangianNoise(ivec3 t)
+{
+  float v = 0.0;
+  for (int set = 0; set < 2; ++set)
+  {
+    vec3 q = set == 0 ? texelFetch(coordsTex, t, 0).xyz : texelFetch(coords1Tex, t, 0).xyz;
+    ivec3 source = t;
+    if (q.x >= 0.0)
+    {
+      source = ivec3(nearestTexel(q.x, 0), nearestTexel(q.y, 1), nearestTexel(q.z, 2));
+    }
+    float n = set == 0 ? texelFetch(noise0Tex, source, 0).r : texelFetch(noise1Tex, source, 0).r;
+    v += noiseWeights[set] * (n - 0.5);
+  }
+  return clamp(0.5 + noiseWeights.z * v, 0.0, 1.0);
+}
+
 void main()
 {
   dims = ivec3(dimsArr[0], dimsArr[1], dimsArr[2]);
@@ -287,7 +422,16 @@ void main()
   ivec3 t = ivec3(int(gl_FragCoord.x), int(gl_FragCoord.y), slice);
   float v = inflow;
   bool valid = texelFetch(velocityTex, t, 0).a > 0.5;
-  if (pass == 3)
+  if (pass == 4)
+  {
+    gl_FragData[0] = vec4(advectCoordinates(t), texCoord.x);
+    return;
+  }
+  if (pass == 5)
+  {
+    v = lagrangianNoise(t);
+  }
+  else if (pass == 3)
   {
     v = clamp(0.5 + 0.5 * texelFetch(valuesTex, t, 0).r / interfaceWidth, 0.0, 1.0);
   }

@@ -2,6 +2,7 @@ vtk_add_test_cxx(CurviFlowRenderingCxxTests tests
   NO_DATA NO_VALID NO_OUTPUT
   TestBoundarySlice.cxx
   TestGPUContext.cxx
+  TestGPULagrangianNoise.cxx
   TestGPUSharpAdvection.cxx
   TestGPUTextureAdvection.cxx
   TestSliceGeometry.cxx
