@@ -615,6 +615,13 @@ int vtkTextureAdvection::RequestData(
   {
     return 0;
   }
+  const bool dye = this->InitialTexture == DYE_BOX || this->InitialTexture == DYE_SPHERE ||
+    this->InitialTexture == DYE_SEEDS;
+  if (dye && std::all_of(initial.begin(), initial.end(), [](float v) { return v == 0.0f; }))
+  {
+    vtkWarningMacro("The dye set is empty (the dye box or sphere lies outside the texture, or no "
+                    "seed lies in the grid): the texture will show nothing.");
+  }
 
   std::vector<float> result;
   this->LastBackend = "CPU";

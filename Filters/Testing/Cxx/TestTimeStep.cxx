@@ -132,6 +132,12 @@ int CheckZeroField()
   CF_CHECK(adv->GetExecutive()->Update());
   CF_CHECK(errors.Algorithm->GetWarning() &&
     errors.Algorithm->GetWarningMessage().find("zero everywhere") != std::string::npos);
+  errors.Clear(); // an empty dye set (a box beyond the texture) is said too
+  adv->SetInitialTexture(vtkTextureAdvection::DYE_BOX);
+  adv->SetDyeBox(100.0, 110.0, 100.0, 110.0, 100.0, 110.0);
+  CF_CHECK(adv->GetExecutive()->Update());
+  CF_CHECK(errors.Algorithm->GetWarning() &&
+    errors.Algorithm->GetWarningMessage().find("dye set is empty") != std::string::npos);
   return EXIT_SUCCESS;
 }
 

@@ -2,7 +2,7 @@
 // The MACCORMACK and LEVEL_SET schemes on the GPU equal the CPU reference within 1e-4: a dye
 // box carried round the synthetic cylinder (periodic j), with continuous injection and fading,
 // as a level set (and its animation continues on the GPU), and noise through an open channel
-// (inflow faces).
+// (inflow faces). And an animation of pulsed noise spots keeps moving for 300 frames.
 #include "CurviFlowTestMacros.h"
 #include "vtkCToCSpaceResample.h"
 #include "vtkCurvilinearFlowSource.h"
@@ -45,6 +45,44 @@ double GPUVersusCPU(vtkOpenGLTextureAdvection* adv)
     diff = std::max(diff, std::abs(a->GetComponent(t, 0) - b->GetComponent(t, 0)));
   }
   return diff;
+}
+
+/// curviflow-render's animation of sparse noise spots (MacCormack, pulsed injection every 24
+/// steps, fading): for 300 frames of 4 GPU steps the texture keeps changing, by at least
+/// MovingFloor on average per frame.
+int CheckKeepsMoving(vtkAlgorithmOutput* cspace)
+{
+  constexpr int Frames = 300, StepsPerFrame = 4;
+  constexpr double MovingFloor = 1e-3;
+  vtkNew<vtkOpenGLTextureAdvection> adv;
+  adv->SetInputConnection(cspace);
+  adv->SetInitialTexture(vtkTextureAdvection::SPARSE_NOISE);
+  adv->SetSpotDensity(0.02);
+  adv->SetSchemeToMacCormack();
+  adv->SetContinuousInjection(true);
+  adv->SetAttenuation(0.012);
+  adv->SetInjectionPeriod(24);
+  adv->SetInjectionSteps(12);
+  adv->SetTexelsPerStep(2.0);
+  adv->SetNumberOfSteps(120);
+  adv->Update();
+  CF_CHECK(std::strcmp(adv->GetLastBackend(), "GPU") == 0);
+  std::vector<float> before(adv->GetOutput()->GetNumberOfPoints()), after(before.size());
+  CF_CHECK(adv->GetAdvector()->Download(before.data()));
+  double least = 1e30;
+  for (int f = 0; f < Frames; ++f)
+  {
+    CF_CHECK(adv->AdvanceOnGPU(StepsPerFrame) && adv->GetAdvector()->Download(after.data()));
+    double change = 0.0;
+    for (std::size_t n = 0; n < after.size(); ++n)
+      change += std::abs(after[n] - before[n]);
+    least = std::min(least, change / after.size());
+    before.swap(after);
+  }
+  std::cout << "animation of noise spots: the smallest mean change of " << Frames << " frames is "
+            << least << "\n";
+  CF_CHECK(least >= MovingFloor);
+  return EXIT_SUCCESS;
 }
 }
 
@@ -121,5 +159,5 @@ int TestGPUSharpAdvection(int, char*[])
   const double open = GPUVersusCPU(adv2);
   std::cout << "boundary-layer channel noise, 20 MacCormack steps: GPU vs CPU " << open << "\n";
   CF_CHECK(open >= 0.0 && open <= Tolerance);
-  return EXIT_SUCCESS;
+  return CheckKeepsMoving(cs2->GetOutputPort());
 }
