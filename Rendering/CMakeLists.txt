@@ -41,7 +41,7 @@ endforeach ()
 vtk_module_add_module(CurviFlow::Rendering
   CLASSES ${classes}
   SOURCES ${shader_sources} ${private_sources} vtkGPUTextureAdvectorNoise.cxx
-  PRIVATE_HEADERS ${shader_headers} ${private_headers})
+  PRIVATE_HEADERS ${shader_headers} ${private_headers} vtkGPUTextureAdvectorPassScope.h)
 
 find_package(X11)
 if (X11_FOUND)

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkGPUTextureAdvector.h"
 
+#include "vtkGPUTextureAdvectorPassScope.h"
+
 #include "TextureAdvectionKernel.h"
 
 #include "vtkCurviFlowGPUContext.h"
@@ -202,17 +204,7 @@ bool vtkGPUTextureAdvector::Advance(int steps, const curviflow::AdvectionStepOpt
     noise.resize(std::size_t(this->Dims[0]) * this->Dims[1] * this->Dims[2]);
   }
 
-  vtkOpenGLState* state = ctx->GetState();
-  vtkOpenGLState::ScopedglEnableDisable noBlend(state, GL_BLEND);
-  vtkOpenGLState::ScopedglEnableDisable noDepth(state, GL_DEPTH_TEST);
-  vtkOpenGLState::ScopedglEnableDisable noScissor(state, GL_SCISSOR_TEST);
-  vtkOpenGLState::ScopedglViewport viewport(state);
-  state->vtkglDisable(GL_BLEND);
-  state->vtkglDisable(GL_DEPTH_TEST);
-  state->vtkglDisable(GL_SCISSOR_TEST);
-  this->Framebuffer->SaveCurrentBindingsAndBuffers();
-  this->Framebuffer->Bind(GL_FRAMEBUFFER);
-  state->vtkglViewport(0, 0, this->Dims[0], this->Dims[1]);
+  const vtkGPUTextureAdvectorPassScope scope(ctx, this->Framebuffer, this->Dims[0], this->Dims[1]);
 
   const bool maccormack = o.Scheme == curviflow::AdvectionScheme::MacCormack;
   bool ok = !maccormack || this->PreparePredictors();
@@ -260,8 +252,6 @@ bool vtkGPUTextureAdvector::Advance(int steps, const curviflow::AdvectionStepOpt
       this->DrawPass(
         prog, this->Values[this->Current], this->Display, o, false, false, Pass::ToDye);
   }
-  glFramebufferTextureLayer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, 0, 0, 0);
-  this->Framebuffer->RestorePreviousBindingsAndBuffers();
   return ok;
 }
 

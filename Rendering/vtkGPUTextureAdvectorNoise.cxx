@@ -3,6 +3,8 @@
 // curviflow::AdvectCoordinateStep and curviflow::BlendLagrangianNoise.
 #include "vtkGPUTextureAdvector.h"
 
+#include "vtkGPUTextureAdvectorPassScope.h"
+
 #include "LagrangianNoiseKernel.h"
 
 #include "vtkOpenGLFramebufferObject.h"
@@ -123,17 +125,7 @@ bool vtkGPUTextureAdvector::AdvanceLagrangianNoise(
   {
     this->Display = this->NewTexture(1, GL_R32F, nullptr, VTK_FLOAT, 0.0f);
   }
-  vtkOpenGLState* state = ctx->GetState();
-  vtkOpenGLState::ScopedglEnableDisable noBlend(state, GL_BLEND);
-  vtkOpenGLState::ScopedglEnableDisable noDepth(state, GL_DEPTH_TEST);
-  vtkOpenGLState::ScopedglEnableDisable noScissor(state, GL_SCISSOR_TEST);
-  vtkOpenGLState::ScopedglViewport viewport(state);
-  state->vtkglDisable(GL_BLEND);
-  state->vtkglDisable(GL_DEPTH_TEST);
-  state->vtkglDisable(GL_SCISSOR_TEST);
-  this->Framebuffer->SaveCurrentBindingsAndBuffers();
-  this->Framebuffer->Bind(GL_FRAMEBUFFER);
-  state->vtkglViewport(0, 0, this->Dims[0], this->Dims[1]);
+  const vtkGPUTextureAdvectorPassScope scope(ctx, this->Framebuffer, this->Dims[0], this->Dims[1]);
   curviflow::NoiseSchedule schedule;
   schedule.Period = this->NoisePeriod;
   schedule.Seed = this->NoiseSeed;
@@ -151,8 +143,6 @@ bool vtkGPUTextureAdvector::AdvanceLagrangianNoise(
     }
   }
   ok = ok && this->DrawNoisePass(prog, o, 0, true, firstStep + steps);
-  glFramebufferTextureLayer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, 0, 0, 0);
-  this->Framebuffer->RestorePreviousBindingsAndBuffers();
   this->Lagrangian = ok;
   return ok;
 }
