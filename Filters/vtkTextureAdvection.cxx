@@ -651,6 +651,8 @@ void vtkTextureAdvection::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "TimeStep: " << this->TimeStep << "\n";
   os << indent << "TexelsPerStep: " << this->TexelsPerStep << "\n";
   os << indent << "NoiseResetInterval: " << this->NoiseResetInterval << "\n";
+  os << indent << "InjectionPeriod: " << this->InjectionPeriod << "\n";
+  os << indent << "InjectionSteps: " << this->InjectionSteps << "\n";
   os << indent << "LastTimeStep: " << this->LastTimeStep << "\n";
   os << indent << "Integrator: " << this->Integrator << "\n";
   os << indent << "Scheme: " << (this->Scheme == MACCORMACK ? "MacCormack" : "SemiLagrangian")
