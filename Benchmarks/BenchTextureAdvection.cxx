@@ -73,18 +73,7 @@ void BenchSchemes(const curviflow::AdvectionField& field, double dt, int steps,
         for (int s = 0; s < steps; ++s)
         {
           auto pass = [&](auto&& kernel) { vtkSMPTools::For(0, n, kernel); };
-          const auto forward = curviflow::TransportOnly(o, false);
-          const auto reverse = curviflow::TransportOnly(o, true);
-          pass([&](vtkIdType i0, vtkIdType i1)
-            { curviflow::AdvectScalarStep(field, a.data(), hat.data(), forward, i0, i1); });
-          pass([&](vtkIdType i0, vtkIdType i1)
-            { curviflow::AdvectScalarStep(field, hat.data(), tilde.data(), reverse, i0, i1); });
-          pass(
-            [&](vtkIdType i0, vtkIdType i1)
-            {
-              curviflow::MacCormackCorrectionStep(
-                field, a.data(), hat.data(), tilde.data(), b.data(), o, i0, i1);
-            });
+          curviflow::MacCormackStep(field, a.data(), hat.data(), tilde.data(), b.data(), o, pass);
           a.swap(b);
           if (levelSet && (s + 1) % dye.ReinitializationInterval == 0)
           {

@@ -25,20 +25,8 @@ void vtkTextureAdvection::MacCormackStep(const curviflow::AdvectionField& field,
   const vtkIdType n = static_cast<vtkIdType>(values.size());
   this->Predictor.resize(n);
   this->Reverse.resize(n);
-  const AdvectionStepOptions forward = TransportOnly(o, false), reverse = TransportOnly(o, true);
-  vtkSMPTools::For(0, n,
-    [&](vtkIdType begin, vtkIdType end)
-    { AdvectScalarStep(field, values.data(), this->Predictor.data(), forward, begin, end); });
-  vtkSMPTools::For(0, n,
-    [&](vtkIdType begin, vtkIdType end) {
-      AdvectScalarStep(field, this->Predictor.data(), this->Reverse.data(), reverse, begin, end);
-    });
-  vtkSMPTools::For(0, n,
-    [&](vtkIdType begin, vtkIdType end)
-    {
-      MacCormackCorrectionStep(field, values.data(), this->Predictor.data(), this->Reverse.data(),
-        next.data(), o, begin, end);
-    });
+  curviflow::MacCormackStep(field, values.data(), this->Predictor.data(), this->Reverse.data(),
+    next.data(), o, [n](auto&& kernel) { vtkSMPTools::For(0, n, kernel); });
 }
 
 curviflow::AdvectionStepOptions vtkTextureAdvection::StepOptions() const
@@ -144,8 +132,6 @@ bool vtkTextureAdvection::ChooseTimeStep(
     return false;
   }
   const AdvectionField& f = field.Field;
-  const double robust = RobustTexelSpeed(input, field);
-  const double median = TexelSpeedQuantile(f, nullptr, 0.5);
   this->LastTimeStep = this->TimeStep;
   if (field.MaximumTexelSpeed == 0.0)
   {
@@ -155,13 +141,13 @@ bool vtkTextureAdvection::ChooseTimeStep(
   }
   if (this->TimeStep == 0.0)
   {
-    this->LastTimeStep = this->TexelsPerStep / robust;
+    this->LastTimeStep = this->TexelsPerStep / RobustTexelSpeed(input, field);
   }
   // Over the whole run: the median texel's travel, and the texels a straight trace with their
   // own velocity would carry out of the domain (periodic axes keep them; injection and noise
   // blending renew the texture, so there leaving is what streaks do).
   const double time = this->LastTimeStep * this->NumberOfSteps;
-  const double travel = median * time;
+  const double travel = TexelSpeedQuantile(f, nullptr, 0.5) * time; // of the median texel
   std::int64_t valid = 0, leaving = 0;
   for (std::int64_t n = 0; n < f.NumberOfTexels(); ++n)
   {

@@ -59,6 +59,13 @@ double NoiseSchedule::Weight0(int steps) const
   return s * s;
 }
 
+void NoiseSchedule::BlendWeights(int steps, double w[3]) const
+{
+  w[0] = this->Weight0(steps);
+  w[1] = 1.0 - w[0];
+  w[2] = 1.0 / std::sqrt(w[0] * w[0] + w[1] * w[1]);
+}
+
 float NoiseSchedule::Noise(std::int64_t texel, int set, int cycle) const
 {
   const std::uint64_t seed =
@@ -79,8 +86,8 @@ void ResetCoordinates(const AdvectionField& f, float* coords, std::int64_t begin
 void BlendLagrangianNoise(const AdvectionField& f, const NoiseSchedule& schedule, int steps,
   const float* coords0, const float* coords1, float* out, std::int64_t begin, std::int64_t end)
 {
-  const double w0 = schedule.Weight0(steps), w1 = 1.0 - w0;
-  const double norm = 1.0 / std::sqrt(w0 * w0 + w1 * w1);
+  double w[3];
+  schedule.BlendWeights(steps, w);
   const int cycle[2] = { schedule.Cycle(0, steps), schedule.Cycle(1, steps) };
   const float* coords[2] = { coords0, coords1 };
   for (std::int64_t n = begin; n < end; ++n)
@@ -95,9 +102,9 @@ void BlendLagrangianNoise(const AdvectionField& f, const NoiseSchedule& schedule
         source = f.Index(Nearest(c[0], f.Dims[0], f.Periodic[0]),
           Nearest(c[1], f.Dims[1], f.Periodic[1]), Nearest(c[2], f.Dims[2], f.Periodic[2]));
       }
-      v += (set == 0 ? w0 : w1) * (schedule.Noise(source, set, cycle[set]) - 0.5);
+      v += w[set] * (schedule.Noise(source, set, cycle[set]) - 0.5);
     }
-    out[n] = static_cast<float>(std::min(std::max(0.5 + norm * v, 0.0), 1.0));
+    out[n] = static_cast<float>(std::min(std::max(0.5 + w[2] * v, 0.0), 1.0));
   }
 }
 

@@ -33,6 +33,9 @@ struct NoiseSchedule
   int Cycle(int set, int steps) const;
   /// The weight of set 0 after @p steps steps (set 1 has 1 - it).
   double Weight0(int steps) const;
+  /// The blend after @p steps steps: w[0], w[1] and the variance-keeping factor
+  /// 1 / sqrt(w0^2 + w1^2).
+  void BlendWeights(int steps, double w[3]) const;
   /// The noise of @p texel for set @p set in cycle @p cycle, uniform in [0, 1).
   float Noise(std::int64_t texel, int set, int cycle) const;
 };

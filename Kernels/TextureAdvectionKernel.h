@@ -176,6 +176,24 @@ CURVIFLOWKERNELS_EXPORT void MacCormackCorrectionStep(const AdvectionField& f, c
 constexpr double LimiterMinimumWeight = 1e-4;
 
 /**
+ * One whole MacCormack step of @p in into @p out: the predictor into @p hat, the reverse
+ * predictor into @p tilde, then the limited corrector. @p forEach(kernel) must run
+ * kernel(begin, end) over all texels [0, n) (serially, or in parallel chunks) and return when
+ * it is done, since each pass reads the previous one's output.
+ */
+template <typename ForEach>
+void MacCormackStep(const AdvectionField& f, const float* in, float* hat, float* tilde, float* out,
+  const AdvectionStepOptions& options, ForEach&& forEach)
+{
+  const AdvectionStepOptions forward = TransportOnly(options, false);
+  const AdvectionStepOptions reverse = TransportOnly(options, true);
+  forEach([&](std::int64_t b, std::int64_t e) { AdvectScalarStep(f, in, hat, forward, b, e); });
+  forEach([&](std::int64_t b, std::int64_t e) { AdvectScalarStep(f, hat, tilde, reverse, b, e); });
+  forEach([&](std::int64_t b, std::int64_t e)
+    { MacCormackCorrectionStep(f, in, hat, tilde, out, options, b, e); });
+}
+
+/**
  * Range [lo, hi] of the values a padded trilinear lookup at canonical position @p p
  * interpolates (the corners with weight above LimiterMinimumWeight; inflow for padding, holes
  * and positions beyond the padding layer).

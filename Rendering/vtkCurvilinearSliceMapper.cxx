@@ -4,11 +4,8 @@
 #include "vtkCamera.h"
 #include "vtkColorTransferFunction.h"
 #include "vtkCurvilinearSliceCompositor.h"
-#include "vtkCurvilinearSliceCroppingFS.h"
-#include "vtkCurvilinearSliceFS.h"
 #include "vtkCurvilinearSliceGeometry.h"
 #include "vtkCurvilinearSliceProgram.h"
-#include "vtkCurvilinearSliceVS.h"
 #include "vtkCurvilinearTextureAtlas.h"
 #include "vtkCurvilinearTextureProvider.h"
 #include "vtkCurvilinearTransferTable.h"
@@ -19,13 +16,9 @@
 #include "vtkMath.h"
 #include "vtkMatrix4x4.h"
 #include "vtkObjectFactory.h"
-#include "vtkOpenGLBufferObject.h"
-#include "vtkOpenGLCamera.h"
 #include "vtkOpenGLRenderWindow.h"
-#include "vtkOpenGLShaderCache.h"
 #include "vtkOpenGLState.h"
 #include "vtkOpenGLTextureAdvection.h"
-#include "vtkOpenGLVertexArrayObject.h"
 #include "vtkPiecewiseFunction.h"
 #include "vtkPointData.h"
 #include "vtkRenderer.h"
@@ -88,8 +81,7 @@ struct vtkCurvilinearSliceMapper::Frame
   double Spacing = 0.0;
   double ScalarRange[2] = { 0.0, 1.0 }, ColorRange[2] = { 0.0, 1.0 };
   std::chrono::steady_clock::time_point GeometryStart;
-  int Stride = VertexStride; ///< floats per vertex
-  vtkIdType Count = 0;       ///< vertices
+  vtkIdType Count = 0; ///< vertices
 };
 
 struct vtkCurvilinearSliceMapper::vtkInternals
@@ -577,15 +569,14 @@ void vtkCurvilinearSliceMapper::UpdateTransferTable(
   };
   double fnRange[2];
   opacity->GetRange(fnRange);
-  Frame& f = frame;
-  rangeOf(fnRange, frame.DataRange, f.ScalarRange);
-  std::copy(f.ScalarRange, f.ScalarRange + 2, f.ColorRange);
+  rangeOf(fnRange, frame.DataRange, frame.ScalarRange);
+  std::copy(frame.ScalarRange, frame.ScalarRange + 2, frame.ColorRange);
   if (frame.ColorByArray)
   {
     color->GetRange(fnRange);
-    rangeOf(fnRange, in.ColorAtlas.GetRange(), f.ColorRange);
+    rangeOf(fnRange, in.ColorAtlas.GetRange(), frame.ColorRange);
   }
-  in.Transfer.Update(renWin, color, opacity, f.ScalarRange, f.ColorRange, exponent, time);
+  in.Transfer.Update(renWin, color, opacity, frame.ScalarRange, frame.ColorRange, exponent, time);
 }
 
 bool vtkCurvilinearSliceMapper::PackVertices(Frame& frame)
@@ -639,7 +630,6 @@ bool vtkCurvilinearSliceMapper::PackVertices(Frame& frame)
   }
   this->LastGeometryTime =
     std::chrono::duration<double>(std::chrono::steady_clock::now() - frame.GeometryStart).count();
-  frame.Stride = stride;
   frame.Count = static_cast<vtkIdType>(in.Vertices.size() / stride);
   return frame.Count > 0;
 }

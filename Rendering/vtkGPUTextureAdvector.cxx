@@ -280,6 +280,18 @@ vtkShaderProgram* vtkGPUTextureAdvector::ReadyProgram()
   return prog;
 }
 
+void vtkGPUTextureAdvector::SetTraceUniforms(
+  vtkShaderProgram* prog, const curviflow::AdvectionStepOptions& o)
+{
+  const int dims[3] = { this->Dims[0], this->Dims[1], this->Dims[2] };
+  const int per[3] = { this->Periodic[0], this->Periodic[1], this->Periodic[2] };
+  prog->SetUniform1iv("dimsArr", 3, dims);
+  prog->SetUniform1iv("periodicArr", 3, per);
+  prog->SetUniformf("dt", static_cast<float>(o.TimeStep));
+  prog->SetUniformi("method", static_cast<int>(o.Method));
+  prog->SetUniformi("hardware", this->HardwareInterpolation ? 1 : 0);
+}
+
 bool vtkGPUTextureAdvector::DrawSlices(vtkShaderProgram* prog, vtkTextureObject* dst)
 {
   for (int z = 0; z < this->Dims[2]; ++z)
@@ -342,13 +354,7 @@ bool vtkGPUTextureAdvector::DrawPass(vtkShaderProgram* prog, vtkTextureObject* s
     prog->SetUniformi("hatTex", this->Predictors[0]->GetTextureUnit());
     prog->SetUniformi("tildeTex", this->Predictors[1]->GetTextureUnit());
   }
-  const int dims[3] = { this->Dims[0], this->Dims[1], this->Dims[2] };
-  const int per[3] = { this->Periodic[0], this->Periodic[1], this->Periodic[2] };
-  prog->SetUniform1iv("dimsArr", 3, dims);
-  prog->SetUniform1iv("periodicArr", 3, per);
-  prog->SetUniformf("dt", static_cast<float>(o.TimeStep));
-  prog->SetUniformi("method", static_cast<int>(o.Method));
-  prog->SetUniformi("hardware", this->HardwareInterpolation ? 1 : 0);
+  this->SetTraceUniforms(prog, o);
   prog->SetUniformf("inflow", o.InflowValue);
   prog->SetUniformf("keep", 1.0f - o.Attenuation);
   prog->SetUniformi("useInjection", inject ? 1 : 0);

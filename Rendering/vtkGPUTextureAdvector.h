@@ -129,6 +129,8 @@ protected:
     const void* data, int vtkType, float border = 0.0f);
   /// The advection shader and the framebuffer, ready; nullptr (with the reason) on failure.
   vtkShaderProgram* ReadyProgram();
+  /// The uniforms of a back-trace: texture dimensions, periodic axes, step, integrator, lookups.
+  void SetTraceUniforms(vtkShaderProgram* prog, const curviflow::AdvectionStepOptions& o);
   /// Draws every slice of @p dst with @p prog (its uniforms set).
   bool DrawSlices(vtkShaderProgram* prog, vtkTextureObject* dst);
   /// Lagrangian noise: set @p set back to the identity with the noise of its @p cycle.

@@ -18,15 +18,25 @@
 #include <cmath>
 #include <vector>
 
+namespace
+{
+/// The schedule StartLagrangianNoise was given.
+curviflow::NoiseSchedule ScheduleOf(int period, unsigned long long seed)
+{
+  curviflow::NoiseSchedule schedule;
+  schedule.Period = period;
+  schedule.Seed = seed;
+  return schedule;
+}
+}
+
 bool vtkGPUTextureAdvector::ResetNoiseSet(int set, int cycle)
 {
   const std::int64_t n = std::int64_t(this->Dims[0]) * this->Dims[1] * this->Dims[2];
   curviflow::AdvectionField f;
   std::copy(this->Dims, this->Dims + 3, f.Dims);
   std::vector<float> coords(3 * n), rgba(4 * n), noise(n);
-  curviflow::NoiseSchedule schedule;
-  schedule.Period = this->NoisePeriod;
-  schedule.Seed = this->NoiseSeed;
+  const curviflow::NoiseSchedule schedule = ScheduleOf(this->NoisePeriod, this->NoiseSeed);
   curviflow::ResetCoordinates(f, coords.data(), 0, n);
   for (std::int64_t t = 0; t < n; ++t)
   {
@@ -59,13 +69,7 @@ bool vtkGPUTextureAdvector::DrawNoisePass(
   vtkShaderProgram* prog, const curviflow::AdvectionStepOptions& o, int set, bool blend, int steps)
 {
   this->Context()->GetShaderCache()->ReadyShaderProgram(prog);
-  const int dims[3] = { this->Dims[0], this->Dims[1], this->Dims[2] };
-  const int per[3] = { this->Periodic[0], this->Periodic[1], this->Periodic[2] };
-  prog->SetUniform1iv("dimsArr", 3, dims);
-  prog->SetUniform1iv("periodicArr", 3, per);
-  prog->SetUniformf("dt", static_cast<float>(o.TimeStep));
-  prog->SetUniformi("method", static_cast<int>(o.Method));
-  prog->SetUniformi("hardware", this->HardwareInterpolation ? 1 : 0);
+  this->SetTraceUniforms(prog, o);
   prog->SetUniformi("pass", blend ? 5 : 4);
   this->Velocity->Activate();
   prog->SetUniformi("velocityTex", this->Velocity->GetTextureUnit());
@@ -79,10 +83,9 @@ bool vtkGPUTextureAdvector::DrawNoisePass(
   vtkTextureObject* dst = nullptr;
   if (blend)
   {
-    curviflow::NoiseSchedule schedule;
-    schedule.Period = this->NoisePeriod;
-    const double w0 = schedule.Weight0(steps), w1 = 1.0 - w0;
-    const float weights[3] = { float(w0), float(w1), float(1.0 / std::sqrt(w0 * w0 + w1 * w1)) };
+    double w[3];
+    ScheduleOf(this->NoisePeriod, this->NoiseSeed).BlendWeights(steps, w);
+    const float weights[3] = { float(w[0]), float(w[1]), float(w[2]) };
     prog->SetUniform3f("noiseWeights", weights);
     bind("coordsTex", this->Coords[0][this->CoordsCurrent[0]]);
     bind("coords1Tex", this->Coords[1][this->CoordsCurrent[1]]);
@@ -126,9 +129,7 @@ bool vtkGPUTextureAdvector::AdvanceLagrangianNoise(
     this->Display = this->NewTexture(1, GL_R32F, nullptr, VTK_FLOAT, 0.0f);
   }
   const vtkGPUTextureAdvectorPassScope scope(ctx, this->Framebuffer, this->Dims[0], this->Dims[1]);
-  curviflow::NoiseSchedule schedule;
-  schedule.Period = this->NoisePeriod;
-  schedule.Seed = this->NoiseSeed;
+  const curviflow::NoiseSchedule schedule = ScheduleOf(this->NoisePeriod, this->NoiseSeed);
   bool ok = this->Display != nullptr;
   for (int step = firstStep; step < firstStep + steps && ok; ++step)
   {

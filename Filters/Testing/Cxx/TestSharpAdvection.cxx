@@ -78,9 +78,8 @@ std::vector<float> Revolve(const AdvectionField& f, std::vector<float> v, Advect
   {
     if (scheme == AdvectionScheme::MacCormack)
     {
-      AdvectScalarStep(f, v.data(), hat.data(), TransportOnly(o, false), 0, n);
-      AdvectScalarStep(f, hat.data(), tilde.data(), TransportOnly(o, true), 0, n);
-      MacCormackCorrectionStep(f, v.data(), hat.data(), tilde.data(), out.data(), o, 0, n);
+      MacCormackStep(f, v.data(), hat.data(), tilde.data(), out.data(), o,
+        [n](auto&& kernel) { kernel(std::int64_t(0), n); });
     }
     else
     {
