@@ -3,6 +3,7 @@
 // cylinder and in a through-flow channel (fresh noise at the inflow) the texture keeps at least
 // 80 % of the variance of uniform noise, and four steps later it has changed by at least 0.1
 // on average (the picture keeps moving); property advection of the same noise greys out.
+#include "CurviFlowTestFlows.h"
 #include "CurviFlowTestMacros.h"
 #include "vtkCToCSpaceResample.h"
 #include "vtkCurvilinearFlowSource.h"
@@ -29,13 +30,7 @@ std::vector<double> Run(vtkTextureAdvection* adv, int steps)
 {
   adv->SetNumberOfSteps(steps);
   adv->Update();
-  vtkDataArray* a = adv->GetOutput()->GetPointData()->GetScalars();
-  std::vector<double> v(a->GetNumberOfTuples());
-  for (vtkIdType t = 0; t < a->GetNumberOfTuples(); ++t)
-  {
-    v[t] = a->GetComponent(t, 0);
-  }
-  return v;
+  return cftest::ScalarValues(adv->GetOutput());
 }
 
 double Variance(const std::vector<double>& v)
@@ -82,18 +77,11 @@ int Check(const char* name, vtkAlgorithmOutput* cspace, bool closed)
 
 int TestLagrangianNoise(int, char*[])
 {
-  vtkNew<vtkCurvilinearFlowSource> cylinder;
-  cylinder->SetCaseToCylinder();
-  cylinder->SetDimensions(9, 33, 3);
-  cylinder->SetAngularVelocity(1.0);
-  vtkNew<vtkCToCSpaceResample> cs;
-  cs->SetInputConnection(cylinder->GetOutputPort());
-  vtkNew<vtkCurvilinearFlowSource> channel;
-  channel->SetCaseToBoundaryLayer();
-  vtkNew<vtkCToCSpaceResample> cs2;
-  cs2->SetInputConnection(channel->GetOutputPort());
-  if (Check("rotating cylinder", cs->GetOutputPort(), true) != EXIT_SUCCESS ||
-    Check("boundary-layer channel", cs2->GetOutputPort(), false) != EXIT_SUCCESS)
+  cftest::ResampledFlow cylinder, channel;
+  cftest::SetRotatingCylinder(cylinder);
+  cftest::SetChannel(channel);
+  if (Check("rotating cylinder", cylinder.Output(), true) != EXIT_SUCCESS ||
+    Check("boundary-layer channel", channel.Output(), false) != EXIT_SUCCESS)
   {
     return EXIT_FAILURE;
   }

@@ -7,6 +7,7 @@
 // width within 2 texels, its size, and brings the centroid back within 1 texel. Every scheme
 // keeps the maximum principle. The filter's MACCORMACK scheme gives the kernel's result.
 #include "CSpaceTestUtilities.h"
+#include "CurviFlowTestFlows.h"
 #include "CurviFlowTestMacros.h"
 #include "TextureAdvectionKernel.h"
 #include "vtkCToCSpaceResample.h"
@@ -33,18 +34,12 @@ constexpr int BlobI = 8, BlobJ = 18; ///< the dye blob: a disk round this texel 
 constexpr double BlobRadius = 6.0;   ///< texels
 
 /// The rotating cylinder's C-Space field (17 x 65 x 5 texels, period 64 along j).
-struct Cylinder
+struct Cylinder : cftest::ResampledFlow
 {
-  vtkNew<vtkCurvilinearFlowSource> Source;
-  vtkNew<vtkCToCSpaceResample> Resample;
   AdvectionField F;
   Cylinder()
   {
-    this->Source->SetCaseToCylinder();
-    this->Source->SetDimensions(9, 33, 3);
-    this->Source->SetAngularVelocity(1.0);
-    this->Resample->SetInputConnection(this->Source->GetOutputPort());
-    this->Resample->SetSamplingFactor(2.0);
+    cftest::SetRotatingCylinder(*this, 2.0);
     this->Resample->Update();
     vtkImageData* img = vtkImageData::SafeDownCast(this->Resample->GetOutputDataObject(0));
     img->GetDimensions(this->F.Dims);

@@ -4,6 +4,7 @@
 // tiny steps (and uint8 stagnation), periodic wrapping, and a dye blob carried once round the
 // synthetic cylinder returning to its start (RK4, centroid error <= 1 texel).
 #include "CSpaceTestUtilities.h"
+#include "CurviFlowTestFlows.h"
 #include "TextureAdvectionKernel.h"
 #include "vtkCToCSpaceResample.h"
 #include "vtkCurvilinearFlowSource.h"
@@ -222,15 +223,10 @@ glm::dvec2 Centroid(const AdvectionField& f, const std::vector<float>& x)
 /// Dye blob once round the cylinder (a straight line in C-Space): RK4, 48 steps.
 int CheckBlobRevolution()
 {
-  vtkNew<vtkCurvilinearFlowSource> src;
-  src->SetCaseToCylinder();
-  src->SetDimensions(9, 33, 3);
-  src->SetAngularVelocity(1.0);
-  vtkNew<vtkCToCSpaceResample> cs;
-  cs->SetInputConnection(src->GetOutputPort());
-  cs->SetSamplingFactor(2.0);
-  cs->Update();
-  vtkImageData* img = vtkImageData::SafeDownCast(cs->GetOutputDataObject(0));
+  cftest::ResampledFlow cylinder;
+  cftest::SetRotatingCylinder(cylinder, 2.0);
+  cylinder.Resample->Update();
+  vtkImageData* img = vtkImageData::SafeDownCast(cylinder.Resample->GetOutputDataObject(0));
   AdvectionField f;
   img->GetDimensions(f.Dims); // 17 x 65 x 5, period 64 texels along j
   f.Periodic[1] = true;

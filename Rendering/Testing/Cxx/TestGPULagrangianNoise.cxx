@@ -4,6 +4,7 @@
 // within 1e-4 except where a coordinate within round-off of a texel boundary picks the other
 // nearest texel (at most 0.5 % of them); the animation continues on the GPU and matches the
 // CPU run of as many steps.
+#include "CurviFlowTestFlows.h"
 #include "CurviFlowTestMacros.h"
 #include "vtkCToCSpaceResample.h"
 #include "vtkCurvilinearFlowSource.h"
@@ -25,13 +26,14 @@ constexpr double Tolerance = 1e-4;
 constexpr double MaximumOffFraction = 0.005;
 constexpr int Steps = 200, Interval = 32;
 
-std::vector<double> Values(vtkImageData* img)
+/// @p adv set up for Lagrangian noise on @p cspace, @p steps steps.
+void ConfigureNoise(vtkTextureAdvection* adv, vtkAlgorithmOutput* cspace, int steps)
 {
-  vtkDataArray* a = img->GetPointData()->GetScalars();
-  std::vector<double> v(a->GetNumberOfTuples());
-  for (vtkIdType t = 0; t < a->GetNumberOfTuples(); ++t)
-    v[t] = a->GetComponent(t, 0);
-  return v;
+  adv->SetInputConnection(cspace);
+  adv->SetMode(vtkTextureAdvection::COORDINATES);
+  adv->SetNoiseResetInterval(Interval);
+  adv->SetTexelsPerStep(0.7);
+  adv->SetNumberOfSteps(steps);
 }
 
 /// Fraction of texels of @p a and @p b that differ by more than Tolerance.
@@ -46,14 +48,10 @@ double OffFraction(const std::vector<double>& a, const std::vector<double>& b)
 int Check(const char* name, vtkAlgorithmOutput* cspace)
 {
   vtkNew<vtkOpenGLTextureAdvection> adv;
-  adv->SetInputConnection(cspace);
-  adv->SetMode(vtkTextureAdvection::COORDINATES);
-  adv->SetNoiseResetInterval(Interval);
-  adv->SetTexelsPerStep(0.7);
-  adv->SetNumberOfSteps(Steps);
+  ConfigureNoise(adv, cspace, Steps);
   adv->SetBackend(vtkOpenGLTextureAdvection::CPU);
   adv->Update();
-  const std::vector<double> cpu = Values(adv->GetOutput());
+  const std::vector<double> cpu = cftest::ScalarValues(adv->GetOutput());
   adv->SetBackend(vtkOpenGLTextureAdvection::GPU);
   adv->Update();
   if (std::strcmp(adv->GetLastBackend(), "GPU") != 0)
@@ -61,7 +59,7 @@ int Check(const char* name, vtkAlgorithmOutput* cspace)
     std::cout << "no GPU context: skipped\n";
     return 125;
   }
-  const double off = OffFraction(cpu, Values(adv->GetOutput()));
+  const double off = OffFraction(cpu, cftest::ScalarValues(adv->GetOutput()));
   std::cout << name << ", " << Steps << " steps: " << 100 * off
             << " % of the texels differ from the CPU by more than " << Tolerance << "\n";
   CF_CHECK(off <= MaximumOffFraction);
@@ -71,13 +69,9 @@ int Check(const char* name, vtkAlgorithmOutput* cspace)
   std::vector<float> gpu(cpu.size());
   CF_CHECK(adv->GetAdvector()->DownloadNoise(gpu.data()));
   vtkNew<vtkTextureAdvection> ref;
-  ref->SetInputConnection(cspace);
-  ref->SetMode(vtkTextureAdvection::COORDINATES);
-  ref->SetNoiseResetInterval(Interval);
-  ref->SetTexelsPerStep(0.7);
-  ref->SetNumberOfSteps(Steps + 8);
+  ConfigureNoise(ref, cspace, Steps + 8);
   ref->Update();
-  const std::vector<double> later = Values(ref->GetOutput());
+  const std::vector<double> later = cftest::ScalarValues(ref->GetOutput());
   const double offLater = OffFraction(later, std::vector<double>(gpu.begin(), gpu.end()));
   std::cout << "  8 animation steps later: " << 100 * offLater << " % differ\n";
   CF_CHECK(offLater <= MaximumOffFraction);
@@ -88,22 +82,9 @@ int Check(const char* name, vtkAlgorithmOutput* cspace)
 
 int TestGPULagrangianNoise(int, char*[])
 {
-  vtkNew<vtkCurvilinearFlowSource> cylinder;
-  cylinder->SetCaseToCylinder();
-  cylinder->SetDimensions(9, 33, 3);
-  cylinder->SetAngularVelocity(1.0);
-  vtkNew<vtkCToCSpaceResample> cs;
-  cs->SetInputConnection(cylinder->GetOutputPort());
-  vtkNew<vtkCurvilinearFlowSource> channel;
-  channel->SetCaseToBoundaryLayer();
-  vtkNew<vtkCToCSpaceResample> cs2;
-  cs2->SetInputConnection(channel->GetOutputPort());
-  for (auto* c : { cs.GetPointer(), cs2.GetPointer() })
-  {
-    const int r =
-      Check(c == cs ? "rotating cylinder" : "boundary-layer channel", c->GetOutputPort());
-    if (r != EXIT_SUCCESS)
-      return r;
-  }
-  return EXIT_SUCCESS;
+  cftest::ResampledFlow cylinder, channel;
+  cftest::SetRotatingCylinder(cylinder);
+  cftest::SetChannel(channel);
+  const int r = Check("rotating cylinder", cylinder.Output());
+  return r != EXIT_SUCCESS ? r : Check("boundary-layer channel", channel.Output());
 }

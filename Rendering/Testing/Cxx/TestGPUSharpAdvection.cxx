@@ -3,6 +3,7 @@
 // box carried round the synthetic cylinder (periodic j), with continuous injection and fading,
 // as a level set (and its animation continues on the GPU), and noise through an open channel
 // (inflow faces). And an animation of pulsed noise spots keeps moving for 300 frames.
+#include "CurviFlowTestFlows.h"
 #include "CurviFlowTestMacros.h"
 #include "vtkCToCSpaceResample.h"
 #include "vtkCurvilinearFlowSource.h"
@@ -88,15 +89,10 @@ int CheckKeepsMoving(vtkAlgorithmOutput* cspace)
 
 int TestGPUSharpAdvection(int, char*[])
 {
-  vtkNew<vtkCurvilinearFlowSource> src;
-  src->SetCaseToCylinder();
-  src->SetDimensions(9, 33, 3);
-  src->SetAngularVelocity(1.0);
-  vtkNew<vtkCToCSpaceResample> cs;
-  cs->SetInputConnection(src->GetOutputPort());
-  cs->SetSamplingFactor(2.0);
+  cftest::ResampledFlow cylinder;
+  cftest::SetRotatingCylinder(cylinder, 2.0);
   vtkNew<vtkOpenGLTextureAdvection> adv;
-  adv->SetInputConnection(cs->GetOutputPort());
+  adv->SetInputConnection(cylinder.Output());
   adv->SetSchemeToMacCormack();
   adv->SetInitialTexture(vtkTextureAdvection::DYE_BOX);
   adv->SetDyeBox(2.0, 6.0, 4.0, 12.0, 0.0, 2.0);
@@ -145,12 +141,10 @@ int TestGPUSharpAdvection(int, char*[])
   CF_CHECK(*range.first < 0.0f && *range.second > 0.0f); // the dye is still there
   CF_CHECK(adv->GetAdvector()->GetCurrentTexture() != nullptr);
 
-  vtkNew<vtkCurvilinearFlowSource> channel; // inflow faces and holes
-  channel->SetCaseToBoundaryLayer();
-  vtkNew<vtkCToCSpaceResample> cs2;
-  cs2->SetInputConnection(channel->GetOutputPort());
+  cftest::ResampledFlow channel; // inflow faces
+  cftest::SetChannel(channel);
   vtkNew<vtkOpenGLTextureAdvection> adv2;
-  adv2->SetInputConnection(cs2->GetOutputPort());
+  adv2->SetInputConnection(channel.Output());
   adv2->SetSchemeToMacCormack();
   adv2->SetInitialTexture(vtkTextureAdvection::WHITE_NOISE);
   adv2->SetNumberOfSteps(20);
@@ -159,5 +153,5 @@ int TestGPUSharpAdvection(int, char*[])
   const double open = GPUVersusCPU(adv2);
   std::cout << "boundary-layer channel noise, 20 MacCormack steps: GPU vs CPU " << open << "\n";
   CF_CHECK(open >= 0.0 && open <= Tolerance);
-  return CheckKeepsMoving(cs2->GetOutputPort());
+  return CheckKeepsMoving(channel.Output());
 }
