@@ -4,7 +4,9 @@
 #include "CSpaceTransformKernel.h"
 #include "CurviFlowFieldContract.h"
 
+#include "vtkArrayDispatch.h"
 #include "vtkCellData.h"
+#include "vtkDataArrayRange.h"
 #include "vtkDataObjectTreeIterator.h"
 #include "vtkDataSetAttributes.h"
 #include "vtkDoubleArray.h"
@@ -27,6 +29,7 @@
 #include "vtkUnsignedCharArray.h"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <functional>
 #include <vector>
@@ -64,6 +67,8 @@ constexpr double BytesPerMiB = 1048576.0;
 constexpr double MaximumTexelCount = 9.0e18;
 /// A progress stage reports at most this many times.
 constexpr vtkIdType MaximumProgressChunks = 20;
+/// Fewest items per progress chunk: a parallel loop costs tens of microseconds to start.
+constexpr vtkIdType MinimumChunkItems = 1 << 14;
 
 /// The counts of the output's field data.
 struct QualityCounts
@@ -95,7 +100,7 @@ public:
     const std::function<void(vtkIdType, vtkIdType)>& work) const
   {
     const vtkIdType chunks =
-      std::max<vtkIdType>(1, std::min<vtkIdType>(count, MaximumProgressChunks));
+      std::max<vtkIdType>(1, std::min<vtkIdType>(count / MinimumChunkItems, MaximumProgressChunks));
     for (vtkIdType c = 0; c < chunks; ++c)
     {
       const vtkIdType b = count * c / chunks, e = count * (c + 1) / chunks;
@@ -119,22 +124,40 @@ private:
 /**
  * Cells: scaled corner Jacobians (progress @p from to @p mid), the grid's orientation by
  * majority (returned, +1 or -1), and each cell's classification into @p cellFlags (progress
- * @p mid to @p to). An abort shows at the next stage.
+ * @p mid to @p to). @p minJ, @p maxJ and @p unitEdges are scratch. An abort shows at the next
+ * stage.
  */
 int ClassifyGridCells(const curviflow::StructuredGrid& grid, double tolerance,
   const ProgressStages& stages, double from, double mid, double to,
-  std::vector<std::uint8_t>& cellFlags)
+  std::vector<std::uint8_t>& cellFlags, std::vector<double>& minJ, std::vector<double>& maxJ,
+  std::vector<double>& unitEdges)
 {
   const vtkIdType numCells = static_cast<vtkIdType>(cellFlags.size());
-  std::vector<double> minJ(numCells), maxJ(numCells);
-  stages.Run(numCells, from, mid,
-    [&](vtkIdType b, vtkIdType e)
-    {
-      for (vtkIdType c = b; c < e; ++c)
+  minJ.resize(numCells);
+  maxJ.resize(numCells);
+  if (grid.NumberOfFlatAxes() == 0)
+  {
+    unitEdges.resize(9 * grid.NumberOfNodes());
+    vtkSMPTools::For(0, grid.NumberOfNodes(),
+      [&](vtkIdType b, vtkIdType e) { curviflow::UnitEdges(grid, b, e, unitEdges.data()); });
+    stages.Run(numCells, from, mid,
+      [&](vtkIdType b, vtkIdType e)
       {
-        curviflow::CellScaledJacobianRange(grid, c, minJ[c], maxJ[c]);
-      }
-    });
+        curviflow::SolidCellScaledJacobianRanges(
+          grid, unitEdges.data(), b, e, minJ.data(), maxJ.data());
+      });
+  }
+  else
+  {
+    stages.Run(numCells, from, mid,
+      [&](vtkIdType b, vtkIdType e)
+      {
+        for (vtkIdType c = b; c < e; ++c)
+        {
+          curviflow::CellScaledJacobianRange(grid, c, minJ[c], maxJ[c]);
+        }
+      });
+  }
   vtkIdType positive = 0, negative = 0;
   for (vtkIdType c = 0; c < numCells; ++c)
   {
@@ -149,6 +172,35 @@ int ClassifyGridCells(const curviflow::StructuredGrid& grid, double tolerance,
         minJ.data(), maxJ.data(), orientation, tolerance, b, e, cellFlags.data());
     });
   return orientation;
+}
+
+/// Copies the 3-component tuples of @p array into @p out as doubles, in parallel (the
+/// value types VTK's readers produce are dispatched without virtual calls per value).
+struct CopyTuplesWorker
+{
+  template <typename ArrayT>
+  void operator()(ArrayT* array, double* out) const
+  {
+    const auto values = vtk::DataArrayValueRange<3>(array);
+    vtkSMPTools::For(0, values.size(),
+      [&](vtkIdType b, vtkIdType e)
+      {
+        for (vtkIdType v = b; v < e; ++v)
+        {
+          out[v] = static_cast<double>(values[v]);
+        }
+      });
+  }
+};
+
+void CopyTuples(vtkDataArray* array, double* out)
+{
+  using Dispatcher = vtkArrayDispatch::DispatchByValueType<vtkArrayDispatch::Reals>;
+  CopyTuplesWorker worker;
+  if (!Dispatcher::Execute(array, worker, out))
+  {
+    worker(array, out);
+  }
 }
 
 /// Add the regularised nodes and the folded and degenerate cells to @p counts.
@@ -173,24 +225,45 @@ struct TextureArrays
   vtkSmartPointer<vtkDataArray> Velocity, Determinant, Condition;
   vtkSmartPointer<vtkUnsignedCharArray> Valid, Flags;
 
-  TextureArrays(bool dbl, vtkIdType numTexels)
+  /// New arrays, or the ones of @p previous (the output's point data before it was cleared)
+  /// where @p reuse and nothing but @p previous holds an array of the same type and size.
+  TextureArrays(bool dbl, vtkIdType numTexels, vtkPointData* previous, bool reuse)
     : Double(dbl)
   {
     namespace names = curviflow::names;
     if (dbl)
     {
-      this->Velocity = NewArray<vtkDoubleArray>(names::CSpaceVelocity, 3, numTexels);
-      this->Determinant = NewArray<vtkDoubleArray>(names::JacobianDeterminant, 1, numTexels);
-      this->Condition = NewArray<vtkDoubleArray>(names::ReciprocalCondition, 1, numTexels);
+      this->Velocity = Take<vtkDoubleArray>(previous, reuse, names::CSpaceVelocity, 3, numTexels);
+      this->Determinant =
+        Take<vtkDoubleArray>(previous, reuse, names::JacobianDeterminant, 1, numTexels);
+      this->Condition =
+        Take<vtkDoubleArray>(previous, reuse, names::ReciprocalCondition, 1, numTexels);
     }
     else
     {
-      this->Velocity = NewArray<vtkFloatArray>(names::CSpaceVelocity, 3, numTexels);
-      this->Determinant = NewArray<vtkFloatArray>(names::JacobianDeterminant, 1, numTexels);
-      this->Condition = NewArray<vtkFloatArray>(names::ReciprocalCondition, 1, numTexels);
+      this->Velocity = Take<vtkFloatArray>(previous, reuse, names::CSpaceVelocity, 3, numTexels);
+      this->Determinant =
+        Take<vtkFloatArray>(previous, reuse, names::JacobianDeterminant, 1, numTexels);
+      this->Condition =
+        Take<vtkFloatArray>(previous, reuse, names::ReciprocalCondition, 1, numTexels);
     }
-    this->Valid = NewArray<vtkUnsignedCharArray>(names::ValidMask, 1, numTexels);
-    this->Flags = NewArray<vtkUnsignedCharArray>(names::QualityFlags, 1, numTexels);
+    this->Valid = Take<vtkUnsignedCharArray>(previous, reuse, names::ValidMask, 1, numTexels);
+    this->Flags = Take<vtkUnsignedCharArray>(previous, reuse, names::QualityFlags, 1, numTexels);
+  }
+
+  template <typename ArrayT>
+  static vtkSmartPointer<ArrayT> Take(
+    vtkPointData* previous, bool reuse, const char* name, int components, vtkIdType tuples)
+  {
+    // Held by @p previous alone: reference count 1 (no consumer shares it).
+    auto old = reuse ? ArrayT::SafeDownCast(previous->GetArray(name)) : nullptr;
+    if (old && old->GetReferenceCount() == 1 && old->GetNumberOfComponents() == components &&
+      old->GetNumberOfTuples() == tuples)
+    {
+      old->Modified();
+      return old;
+    }
+    return NewArray<ArrayT>(name, components, tuples);
   }
 
   /// Resample texels [b, e) (ResampleTexels in the arrays' precision).
@@ -259,7 +332,18 @@ void AddFieldData(vtkFieldData* fd, const bool periodicAxes[3], const int dims[3
 
 } // namespace
 
+/// TransformGrid's scratch arrays; resized (never shrunk) per execution.
+struct vtkCToCSpaceResample::Workspace
+{
+  std::vector<double> Points, Velocity, MinJ, MaxJ, UnitEdges;
+  std::vector<std::uint8_t> NodeFlags, CellFlags;
+  curviflow::NodeField Nodes;
+  /// The output arrays of the last execution (refilled when nobody else holds them).
+  vtkNew<vtkPointData> LastArrays;
+};
+
 vtkCToCSpaceResample::vtkCToCSpaceResample()
+  : Scratch(new Workspace)
 {
   this->SetBlankingArrayName("IBlank");
   this->SetInputArrayToProcess(
@@ -269,6 +353,7 @@ vtkCToCSpaceResample::vtkCToCSpaceResample()
 vtkCToCSpaceResample::~vtkCToCSpaceResample()
 {
   this->SetBlankingArrayName(nullptr);
+  delete this->Scratch;
 }
 
 int vtkCToCSpaceResample::FillInputPortInformation(int, vtkInformation* info)
@@ -364,6 +449,19 @@ int vtkCToCSpaceResample::RequestData(
 {
   vtkDataObject* input = vtkDataObject::GetData(inputVector[0], 0);
   vtkDataObject* output = vtkDataObject::GetData(outputVector, 0);
+  // Without KeepWorkspace the scratch memory goes when the request ends, however it ends.
+  struct ReleaseScratch
+  {
+    vtkCToCSpaceResample* Self;
+    ~ReleaseScratch()
+    {
+      if (!this->Self->KeepWorkspace)
+      {
+        delete this->Self->Scratch;
+        this->Self->Scratch = new Workspace;
+      }
+    }
+  } release{ this };
   if (auto grid = vtkStructuredGrid::SafeDownCast(input))
   {
     auto image = vtkImageData::SafeDownCast(output);
@@ -474,19 +572,24 @@ bool vtkCToCSpaceResample::ReadNodes(vtkStructuredGrid* input, vtkDataArray* vec
   const vtkIdType numNodes = input->GetNumberOfPoints();
   points.resize(3 * numNodes);
   velocity.resize(3 * numNodes);
-  vtkDataArray* coords = input->GetPoints()->GetData();
-  for (vtkIdType n = 0; n < numNodes; ++n)
-  {
-    coords->GetTuple(n, &points[3 * n]);
-    vectors->GetTuple(n, &velocity[3 * n]);
-  }
-  for (vtkIdType n = 0; n < 3 * numNodes; ++n)
-  {
-    if (!std::isfinite(points[n]))
+  CopyTuples(input->GetPoints()->GetData(), points.data());
+  CopyTuples(vectors, velocity.data());
+  // The first non-finite coordinate, found in parallel (std::atomic min over the chunks).
+  std::atomic<vtkIdType> first(3 * numNodes);
+  vtkSMPTools::For(0, 3 * numNodes,
+    [&](vtkIdType b, vtkIdType e)
     {
-      vtkErrorMacro("Node " << n / 3 << " has a non-finite coordinate.");
-      return false;
-    }
+      const auto bad = std::find_if(
+        points.begin() + b, points.begin() + e, [](double x) { return !std::isfinite(x); });
+      vtkIdType at = bad - points.begin(), seen = first.load();
+      while (bad != points.begin() + e && at < seen && !first.compare_exchange_weak(seen, at))
+      {
+      }
+    });
+  if (first.load() < 3 * numNodes)
+  {
+    vtkErrorMacro("Node " << first.load() / 3 << " has a non-finite coordinate.");
+    return false;
   }
   return true;
 }
@@ -574,23 +677,23 @@ bool vtkCToCSpaceResample::TransformGrid(
 
   // Coordinates and velocities as doubles; node flags: holes from blanking and ghost arrays,
   // non-finite velocities.
-  std::vector<double> points, velocity;
-  std::vector<std::uint8_t> nodeFlags;
+  Workspace& ws = *this->Scratch;
   QualityCounts counts;
-  if (!this->ReadNodes(input, vectors, points, velocity) ||
-    !this->FlagNodes(input, velocity, nodeFlags, counts.Blanked, counts.Sanitised))
+  if (!this->ReadNodes(input, vectors, ws.Points, ws.Velocity) ||
+    !this->FlagNodes(input, ws.Velocity, ws.NodeFlags, counts.Blanked, counts.Sanitised))
   {
     return false;
   }
 
   StructuredGrid grid;
   std::copy(dims, dims + 3, grid.Dims);
-  grid.Points = points.data();
-  grid.NodeFlags = nodeFlags.data();
+  grid.Points = ws.Points.data();
+  grid.NodeFlags = ws.NodeFlags.data();
+  const double diagonal = this->AutoDetectPeriodicity ? BoundingBoxDiagonal(grid) : 0.0;
   for (int a = 0; a < 3; ++a)
   {
     grid.Periodic[a] = this->AutoDetectPeriodicity
-      ? DetectPeriodicAxis(grid, a, this->PeriodicTolerance)
+      ? DetectPeriodicAxis(grid, a, this->PeriodicTolerance, diagonal)
       : (this->PeriodicAxes[a] != 0 && dims[a] >= 4);
   }
   if (grid.NumberOfFlatAxes() == 1)
@@ -604,20 +707,22 @@ bool vtkCToCSpaceResample::TransformGrid(
   const double wSum = wN + wC + wT;
   const ProgressStages stages(this, p0, p1);
 
-  NodeField nodes;
+  NodeField& nodes = ws.Nodes;
   nodes.Resize(numNodes);
   const double tol = this->SingularityTolerance;
   if (!stages.Run(numNodes, 0.0, wN / wSum,
-        [&](vtkIdType b, vtkIdType e) { TransformNodes(grid, velocity.data(), tol, b, e, nodes); }))
+        [&](vtkIdType b, vtkIdType e)
+        { TransformNodes(grid, ws.Velocity.data(), tol, b, e, nodes); }))
   {
     vtkErrorMacro("Aborted.");
     return false;
   }
 
   // Cells: scaled corner Jacobians, orientation by majority, classification, hidden cells.
-  std::vector<std::uint8_t> cellFlags(numCells, 0);
+  std::vector<std::uint8_t>& cellFlags = ws.CellFlags;
+  cellFlags.assign(numCells, 0);
   const int orientation = ClassifyGridCells(grid, this->DegenerateCellTolerance, stages, wN / wSum,
-    (wN + 0.5 * wC) / wSum, (wN + wC) / wSum, cellFlags);
+    (wN + 0.5 * wC) / wSum, (wN + wC) / wSum, cellFlags, ws.MinJ, ws.MaxJ, ws.UnitEdges);
   counts.HiddenCells = this->FlagHiddenCells(input, cellFlags);
   CountQuality(nodes, numNodes, cellFlags, counts);
 
@@ -631,12 +736,18 @@ bool vtkCToCSpaceResample::TransformGrid(
     spacing[a] = texels[a] > 1 ? double(dims[a] - 1) / (texels[a] - 1) : 1.0;
     scale[a] = axes[a].VelocityScale();
   }
+  // The executive has cleared the output; the workspace holds the last execution's arrays.
+  vtkNew<vtkPointData> previous;
+  previous->ShallowCopy(ws.LastArrays);
+  ws.LastArrays->Initialize();
   output->Initialize();
   output->SetExtent(0, texels[0] - 1, 0, texels[1] - 1, 0, texels[2] - 1);
   output->SetOrigin(0.0, 0.0, 0.0);
   output->SetSpacing(spacing);
 
-  TextureArrays arrays(this->OutputPrecision == DOUBLE_PRECISION, numTexels);
+  TextureArrays arrays(
+    this->OutputPrecision == DOUBLE_PRECISION, numTexels, previous, this->KeepWorkspace);
+  previous->Initialize();
   if (!stages.Run(numTexels, (wN + wC) / wSum, 1.0,
         [&](vtkIdType b, vtkIdType e)
         { arrays.Resample(grid, nodes, cellFlags.data(), axes, b, e); }))
@@ -645,6 +756,10 @@ bool vtkCToCSpaceResample::TransformGrid(
     return false;
   }
   arrays.AddTo(output->GetPointData());
+  if (this->KeepWorkspace && output->GetPointData()->GetNumberOfArrays() > 0)
+  {
+    ws.LastArrays->ShallowCopy(output->GetPointData());
+  }
   AddFieldData(output->GetFieldData(), grid.Periodic, dims, scale, orientation, counts);
   if (counts.Sanitised > 0)
   {
@@ -674,4 +789,5 @@ void vtkCToCSpaceResample::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "SanitizeNonFiniteVectors: " << this->SanitizeNonFiniteVectors << "\n";
   os << indent << "OutputPrecision: " << this->OutputPrecision << "\n";
   os << indent << "MaximumOutputMemory: " << this->MaximumOutputMemory << " MiB\n";
+  os << indent << "KeepWorkspace: " << this->KeepWorkspace << "\n";
 }

@@ -142,6 +142,18 @@ public:
   vtkGetMacro(MaximumOutputMemory, double);
   ///@}
 
+  ///@{
+  /**
+   * Keep the scratch memory of an execution (about 170 bytes per grid node) for the next one,
+   * and refill output arrays nobody else holds, so that re-executing on a grid of the same
+   * size (a new time step, another texture size) maps no new memory (default on). Off frees
+   * the scratch memory after each execution.
+   */
+  vtkSetMacro(KeepWorkspace, bool);
+  vtkGetMacro(KeepWorkspace, bool);
+  vtkBooleanMacro(KeepWorkspace, bool);
+  ///@}
+
 protected:
   vtkCToCSpaceResample();
   ~vtkCToCSpaceResample() override;
@@ -176,6 +188,10 @@ protected:
   /// Flag the hidden cells of the grid's ghost array (with UseBlanking); their count.
   vtkIdType FlagHiddenCells(vtkStructuredGrid* grid, std::vector<std::uint8_t>& cellFlags) const;
 
+  /// Scratch memory of TransformGrid, kept between executions when KeepWorkspace is on.
+  struct Workspace;
+  Workspace* Scratch;
+
   int OutputDimensions[3] = { 0, 0, 0 };
   double SamplingFactor = 1.0;
   bool PowerOfTwo = false;
@@ -189,6 +205,7 @@ protected:
   bool SanitizeNonFiniteVectors = false;
   int OutputPrecision = SINGLE_PRECISION;
   double MaximumOutputMemory = 4096.0;
+  bool KeepWorkspace = true;
 
 private:
   vtkCToCSpaceResample(const vtkCToCSpaceResample&) = delete;

@@ -236,7 +236,7 @@ NodeSolution SolveRegularised(const glm::dmat3& mIn, const glm::dvec3& vIn, doub
   sol.RCond = denom > 0.0 ? std::min(1.0, 3.0 * std::abs(det) / denom) : 0.0;
   if (sol.RCond >= tolerance && det != 0.0)
   {
-    sol.U = glm::dvec3(glm::dot(bc, v), glm::dot(ca, v), glm::dot(ab, v)) / det;
+    sol.U = glm::dvec3(glm::dot(bc, v), glm::dot(ca, v), glm::dot(ab, v)) * (1.0 / det);
     if (AllFinite(sol.U))
     {
       return sol;
@@ -267,17 +267,54 @@ NodeSolution SolveRegularised(const glm::dmat3& mIn, const glm::dvec3& vIn, doub
   return sol;
 }
 
+namespace
+{
+/// Whether the central difference along @p axis at index @p a uses its direct neighbours
+/// without wrapping (on a periodic axis, plane n-2's +1 neighbour wraps to plane 0).
+bool InteriorAlong(const StructuredGrid& grid, int axis, int a)
+{
+  const int n = grid.Dims[axis];
+  return a >= 1 && a <= n - (grid.Periodic[axis] && n >= 4 ? 3 : 2);
+}
+
+/// The six face neighbours of node @p n are valid (no holes next to it).
+bool NeighboursValid(const StructuredGrid& grid, std::int64_t n, std::int64_t sy, std::int64_t sz)
+{
+  if (!grid.NodeFlags)
+  {
+    return true;
+  }
+  const std::uint8_t* f = grid.NodeFlags;
+  return !((f[n - 1] | f[n + 1] | f[n - sy] | f[n + sy] | f[n - sz] | f[n + sz]) & InvalidNodeMask);
+}
+
+/// NodeJacobian for a node whose three central differences need no special case; the same
+/// arithmetic as AxisDerivative's interior branch.
+glm::dmat3 InteriorJacobian(
+  const StructuredGrid& grid, std::int64_t n, std::int64_t sy, std::int64_t sz)
+{
+  return glm::dmat3(0.5 * (grid.Point(n + 1) - grid.Point(n - 1)),
+    0.5 * (grid.Point(n + sy) - grid.Point(n - sy)),
+    0.5 * (grid.Point(n + sz) - grid.Point(n - sz)));
+}
+} // namespace
+
 void TransformNodes(const StructuredGrid& grid, const double* velocity, double tolerance,
   std::int64_t begin, std::int64_t end, NodeField& out)
 {
   const int nx = grid.Dims[0], ny = grid.Dims[1];
+  const std::int64_t sy = nx, sz = std::int64_t(nx) * ny;
+  const bool solid = grid.NumberOfFlatAxes() == 0;
+  // (i, j, k) of node @p begin, then advanced incrementally (no division per node).
+  int i = int(begin % nx);
+  int j = int((begin / nx) % ny);
+  int k = int(begin / sz);
   for (std::int64_t n = begin; n < end; ++n)
   {
-    const int i = int(n % nx);
-    const int j = int((n / nx) % ny);
-    const int k = int(n / (std::int64_t(nx) * ny));
     std::uint8_t flags = grid.NodeFlags ? grid.NodeFlags[n] : 0;
-    const glm::dmat3 m = NodeJacobian(grid, i, j, k);
+    const bool fast = solid && InteriorAlong(grid, 0, i) && InteriorAlong(grid, 1, j) &&
+      InteriorAlong(grid, 2, k) && NeighboursValid(grid, n, sy, sz);
+    const glm::dmat3 m = fast ? InteriorJacobian(grid, n, sy, sz) : NodeJacobian(grid, i, j, k);
     const bool valid = !(flags & InvalidNodeMask);
     const glm::dvec3 v = valid
       ? glm::dvec3(velocity[3 * n], velocity[3 * n + 1], velocity[3 * n + 2])
@@ -293,16 +330,20 @@ void TransformNodes(const StructuredGrid& grid, const double* velocity, double t
     out.Det[n] = sol.Det;
     out.RCond[n] = sol.RCond;
     out.Flags[n] = flags;
+    if (++i == nx)
+    {
+      i = 0;
+      if (++j == ny)
+      {
+        j = 0;
+        ++k;
+      }
+    }
   }
 }
 
-bool DetectPeriodicAxis(const StructuredGrid& grid, int axis, double relativeTolerance)
+double BoundingBoxDiagonal(const StructuredGrid& grid)
 {
-  const int n = grid.Dims[axis];
-  if (n < 4)
-  {
-    return false;
-  }
   glm::dvec3 lo(std::numeric_limits<double>::max()), hi(-std::numeric_limits<double>::max());
   const std::int64_t total = grid.NumberOfNodes();
   for (std::int64_t p = 0; p < total; ++p)
@@ -311,7 +352,23 @@ bool DetectPeriodicAxis(const StructuredGrid& grid, int axis, double relativeTol
     lo = glm::min(lo, x);
     hi = glm::max(hi, x);
   }
-  const double tol = relativeTolerance * glm::length(hi - lo);
+  return total > 0 ? glm::length(hi - lo) : 0.0;
+}
+
+bool DetectPeriodicAxis(const StructuredGrid& grid, int axis, double relativeTolerance)
+{
+  return DetectPeriodicAxis(grid, axis, relativeTolerance, BoundingBoxDiagonal(grid));
+}
+
+bool DetectPeriodicAxis(
+  const StructuredGrid& grid, int axis, double relativeTolerance, double diagonal)
+{
+  const int n = grid.Dims[axis];
+  if (n < 4)
+  {
+    return false;
+  }
+  const double tol = relativeTolerance * diagonal;
   if (!(tol > 0.0))
   {
     return false;
@@ -469,6 +526,80 @@ void CellScaledJacobianRange(
   }
 }
 
+void UnitEdges(const StructuredGrid& grid, std::int64_t begin, std::int64_t end, double* out)
+{
+  const int nx = grid.Dims[0], ny = grid.Dims[1], nz = grid.Dims[2];
+  const std::int64_t stride[3] = { 1, nx, std::int64_t(nx) * ny };
+  int ijk[3] = { int(begin % nx), int((begin / nx) % ny), int(begin / stride[2]) };
+  const int last[3] = { nx - 1, ny - 1, nz - 1 };
+  for (std::int64_t n = begin; n < end; ++n)
+  {
+    const glm::dvec3 x = grid.Point(n);
+    for (int a = 0; a < 3; ++a)
+    {
+      glm::dvec3 e(0.0);
+      if (ijk[a] < last[a])
+      {
+        e = grid.Point(n + stride[a]) - x;
+        const double l = glm::length(e);
+        e = l > 0.0 ? e * (1.0 / l) : glm::dvec3(0.0);
+      }
+      out[9 * n + 3 * a] = e.x;
+      out[9 * n + 3 * a + 1] = e.y;
+      out[9 * n + 3 * a + 2] = e.z;
+    }
+    if (++ijk[0] == nx)
+    {
+      ijk[0] = 0;
+      if (++ijk[1] == ny)
+      {
+        ijk[1] = 0;
+        ++ijk[2];
+      }
+    }
+  }
+}
+
+void SolidCellScaledJacobianRanges(const StructuredGrid& grid, const double* unitEdges,
+  std::int64_t begin, std::int64_t end, double* minJ, double* maxJ)
+{
+  const int cx = grid.Dims[0] - 1, cy = grid.Dims[1] - 1;
+  const std::int64_t sy = grid.Dims[0], sz = std::int64_t(grid.Dims[0]) * grid.Dims[1];
+  auto edge = [unitEdges](std::int64_t node, int axis)
+  {
+    const double* e = unitEdges + 9 * node + 3 * axis;
+    return glm::dvec3(e[0], e[1], e[2]);
+  };
+  int c[3] = { int(begin % cx), int((begin / cx) % cy), int(begin / (std::int64_t(cx) * cy)) };
+  for (std::int64_t cell = begin; cell < end; ++cell)
+  {
+    const std::int64_t n0 = c[0] + c[1] * sy + c[2] * sz;
+    double lo = std::numeric_limits<double>::max(), hi = -lo;
+    for (int corner = 0; corner < 8; ++corner)
+    {
+      const int o[3] = { corner & 1, (corner >> 1) & 1, corner >> 2 };
+      const std::int64_t at = n0 + o[0] + o[1] * sy + o[2] * sz;
+      // The corner's edge along each axis starts at the corner with that offset cleared.
+      const glm::dvec3 e0 = edge(at - o[0], 0), e1 = edge(at - o[1] * sy, 1),
+                       e2 = edge(at - o[2] * sz, 2);
+      const double scaled = glm::dot(e0, glm::cross(e1, e2));
+      lo = std::min(lo, scaled);
+      hi = std::max(hi, scaled);
+    }
+    minJ[cell] = lo;
+    maxJ[cell] = hi;
+    if (++c[0] == cx)
+    {
+      c[0] = 0;
+      if (++c[1] == cy)
+      {
+        c[1] = 0;
+        ++c[2];
+      }
+    }
+  }
+}
+
 void ClassifyCells(const double* minJ, const double* maxJ, int orientation, double tolerance,
   std::int64_t begin, std::int64_t end, std::uint8_t* cellFlags)
 {
@@ -499,22 +630,33 @@ void ResampleTexels(const StructuredGrid& grid, const NodeField& nodes,
     cd[a] = std::max(grid.Dims[a] - 1, 1);
     scale[a] = axes[a].VelocityScale();
   }
+  // Per axis, each texel's cell and fraction (the same for every row).
+  std::vector<int> cellOf[3];
+  std::vector<double> fracOf[3];
+  for (int a = 0; a < 3; ++a)
+  {
+    cellOf[a].assign(axes[a].Texels, 0);
+    fracOf[a].assign(axes[a].Texels, 0.0);
+    for (int t = 0; grid.Dims[a] > 1 && t < axes[a].Texels; ++t)
+    {
+      const double xi = axes[a].XiOfTexel(t);
+      cellOf[a][t] = std::min(std::max(int(std::floor(xi)), 0), grid.Dims[a] - 2);
+      fracOf[a][t] = std::min(std::max(xi - cellOf[a][t], 0.0), 1.0);
+    }
+  }
+  int t[3] = { int(begin % t0), int((begin / t0) % t1), int(begin / (std::int64_t(t0) * t1)) };
   for (std::int64_t n = begin; n < end; ++n)
   {
-    const int t[3] = { int(n % t0), int((n / t0) % t1), int(n / (std::int64_t(t0) * t1)) };
-    int c[3];
-    double f[3];
-    for (int a = 0; a < 3; ++a)
+    const int c[3] = { cellOf[0][t[0]], cellOf[1][t[1]], cellOf[2][t[2]] };
+    const double f[3] = { fracOf[0][t[0]], fracOf[1][t[1]], fracOf[2][t[2]] };
+    if (++t[0] == t0)
     {
-      if (grid.Dims[a] <= 1)
+      t[0] = 0;
+      if (++t[1] == t1)
       {
-        c[a] = 0;
-        f[a] = 0.0;
-        continue;
+        t[1] = 0;
+        ++t[2];
       }
-      const double xi = axes[a].XiOfTexel(t[a]);
-      c[a] = std::min(std::max(int(std::floor(xi)), 0), grid.Dims[a] - 2);
-      f[a] = std::min(std::max(xi - c[a], 0.0), 1.0);
     }
     glm::dvec3 u(0.0);
     double d = 0.0, rc = 1.0;

@@ -104,12 +104,13 @@ struct NodeField
   std::vector<double> Det;         ///< det M
   std::vector<double> RCond;       ///< reciprocal condition number
   std::vector<std::uint8_t> Flags; ///< NodeFlag bits
+  /// Room for @p n nodes; existing values are kept (TransformNodes writes every node).
   void Resize(std::int64_t n)
   {
-    U.assign(3 * n, 0.0);
-    Det.assign(n, 0.0);
-    RCond.assign(n, 0.0);
-    Flags.assign(n, 0);
+    U.resize(3 * n);
+    Det.resize(n);
+    RCond.resize(n);
+    Flags.resize(n);
   }
 };
 
@@ -180,6 +181,12 @@ CURVIFLOWKERNELS_EXPORT void TransformNodes(const StructuredGrid& grid, const do
  */
 CURVIFLOWKERNELS_EXPORT bool DetectPeriodicAxis(
   const StructuredGrid& grid, int axis, double relativeTolerance);
+/// DetectPeriodicAxis with the grid's bounding-box diagonal (BoundingBoxDiagonal) given.
+CURVIFLOWKERNELS_EXPORT bool DetectPeriodicAxis(
+  const StructuredGrid& grid, int axis, double relativeTolerance, double diagonal);
+
+/// Length of the diagonal of the grid's axis-aligned bounding box (0 for no nodes).
+CURVIFLOWKERNELS_EXPORT double BoundingBoxDiagonal(const StructuredGrid& grid);
 
 /// Unit normal of a grid with one flat axis (area-weighted over its cells); +z if undefined.
 CURVIFLOWKERNELS_EXPORT glm::dvec3 FlatGridNormal(const StructuredGrid& grid);
@@ -193,6 +200,21 @@ CURVIFLOWKERNELS_EXPORT std::int64_t NumberOfCells(const StructuredGrid& grid);
  */
 CURVIFLOWKERNELS_EXPORT void CellScaledJacobianRange(
   const StructuredGrid& grid, std::int64_t cell, double& minJ, double& maxJ);
+
+/**
+ * Unit vectors along the +i, +j and +k edges leaving nodes [begin, end), 9 doubles per node
+ * (edge i, j, k); zero where the edge has zero length or would leave the grid.
+ */
+CURVIFLOWKERNELS_EXPORT void UnitEdges(
+  const StructuredGrid& grid, std::int64_t begin, std::int64_t end, double* out);
+
+/**
+ * CellScaledJacobianRange of cells [begin, end) of a grid with no flat axis, from the
+ * UnitEdges of all its nodes: each edge is normalised once for the up to 4 cells that share
+ * it. Equal to CellScaledJacobianRange up to rounding.
+ */
+CURVIFLOWKERNELS_EXPORT void SolidCellScaledJacobianRanges(const StructuredGrid& grid,
+  const double* unitEdges, std::int64_t begin, std::int64_t end, double* minJ, double* maxJ);
 
 /**
  * Classify cells [begin, end) from their scaled corner Jacobian ranges @p minJ / @p maxJ and

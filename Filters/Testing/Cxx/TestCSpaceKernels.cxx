@@ -3,6 +3,7 @@
 #include "CSpaceTestUtilities.h"
 #include "CSpaceTransformKernel.h"
 
+#include <cmath>
 #include <vector>
 
 using namespace curviflow;
@@ -32,6 +33,40 @@ StructuredGrid MakeGrid(
 glm::dvec3 Quadratic(double i, double j, double k)
 {
   return glm::dvec3(0.5 * i * i + i, 2.0 * j + 0.1 * j * j, k);
+}
+
+int CheckSolidCellRanges()
+{
+  // The shared-edge path for solid grids equals the per-cell one, also on a skewed, twisted
+  // grid with a collapsed edge (scaled Jacobian 0) and a folded node.
+  const int wdims[3] = { 6, 5, 4 };
+  std::vector<double> wpts;
+  StructuredGrid warped = MakeGrid(wdims, wpts,
+    [](double i, double j, double k)
+    {
+      const double t = 0.3 * k;
+      return glm::dvec3((i + 0.4 * j) * std::cos(t) - j * std::sin(t),
+        (i + 0.4 * j) * std::sin(t) + j * std::cos(t), k + 0.1 * i * j);
+    });
+  wpts[3 * 7] = wpts[3 * 8]; // node 7 onto node 8: a zero-length i edge
+  wpts[3 * 7 + 1] = wpts[3 * 8 + 1];
+  wpts[3 * 7 + 2] = wpts[3 * 8 + 2];
+  wpts[3 * 40 + 0] += 3.0; // node 40 pushed past its +i neighbour: folded cells
+  const std::int64_t numCells = NumberOfCells(warped);
+  std::vector<double> edges(9 * warped.NumberOfNodes()), minJ(numCells), maxJ(numCells);
+  UnitEdges(warped, 0, warped.NumberOfNodes(), edges.data());
+  SolidCellScaledJacobianRanges(warped, edges.data(), 0, numCells, minJ.data(), maxJ.data());
+  int collapsed = 0, negative = 0;
+  for (std::int64_t c = 0; c < numCells; ++c)
+  {
+    double lo, hi;
+    CellScaledJacobianRange(warped, c, lo, hi);
+    CF_CHECK(std::abs(lo - minJ[c]) < 1e-12 && std::abs(hi - maxJ[c]) < 1e-12);
+    collapsed += lo == 0.0;
+    negative += lo < 0.0;
+  }
+  CF_CHECK(collapsed >= 1 && negative >= 1);
+  return EXIT_SUCCESS;
 }
 }
 
@@ -143,5 +178,6 @@ int TestCSpaceKernels(int, char*[])
   CF_CHECK(cf == 0);
   ClassifyCells(&lo, &hi, +1, 1e-6, 0, 1, &cf);
   CF_CHECK(cf == CellFolded);
-  return EXIT_SUCCESS;
+
+  return CheckSolidCellRanges();
 }

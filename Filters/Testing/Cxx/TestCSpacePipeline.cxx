@@ -12,6 +12,7 @@
 #include "vtkMultiBlockDataSet.h"
 #include "vtkNew.h"
 #include "vtkSMPTools.h"
+#include "vtkSmartPointer.h"
 #include "vtkStreamingDemandDrivenPipeline.h"
 #include "vtkStructuredGrid.h"
 #include "vtkTestUtilities.h"
@@ -132,17 +133,72 @@ int CheckPipelineInformation(vtkCToCSpaceResample* fc)
   return EXIT_SUCCESS;
 }
 
-/// Progress: many events, increasing, ending at 1; then the output's size and spacing.
-int CheckProgress(vtkCToCSpaceResample* fc)
+/**
+ * Re-execution refills the output arrays nobody else holds (same objects, new values, a newer
+ * MTime), leaves an array a consumer holds untouched, and gives the same texture as a filter
+ * that keeps no workspace.
+ */
+int CheckWorkspaceReuse()
 {
+  vtkNew<vtkCurvilinearFlowSource> src;
+  src->SetCaseToSheared();
+  src->SetDimensions(9, 8, 7);
+  vtkNew<vtkCToCSpaceResample> keep, fresh;
+  keep->SetInputConnection(src->GetOutputPort());
+  fresh->SetInputConnection(src->GetOutputPort());
+  fresh->KeepWorkspaceOff();
+  keep->Update();
+  auto out = vtkImageData::SafeDownCast(keep->GetOutputDataObject(0));
+  vtkDataArray* first = out->GetPointData()->GetArray("JacobianDeterminant");
+  const vtkMTimeType firstTime = first->GetMTime();
+  const double before = first->GetTuple1(10);
+  src->SetCaseToCylinder(); // same size, other geometry
+  keep->Update();
+  vtkDataArray* second = out->GetPointData()->GetArray("JacobianDeterminant");
+  CF_CHECK(second == first && second->GetMTime() > firstTime);
+  CF_CHECK(second->GetTuple1(10) != before);
+  fresh->Update();
+  CF_CHECK(SameArrays(out, vtkImageData::SafeDownCast(fresh->GetOutputDataObject(0))));
+  // A consumer's reference: the next execution writes new arrays.
+  vtkSmartPointer<vtkDataArray> held = second;
+  const double heldValue = held->GetTuple1(10);
+  src->SetCaseToSheared();
+  keep->Update();
+  CF_CHECK(out->GetPointData()->GetArray("JacobianDeterminant") != held.Get());
+  CF_CHECK(held->GetTuple1(10) == heldValue);
+  fresh->Update();
+  CF_CHECK(SameArrays(out, vtkImageData::SafeDownCast(fresh->GetOutputDataObject(0))));
+  return EXIT_SUCCESS;
+}
+
+/// Progress increasing and ending at 1, @p atLeast events.
+int CheckProgressEvents(vtkCToCSpaceResample* fc, std::size_t atLeast)
+{
+  Progress.clear();
   vtkNew<vtkCallbackCommand> cb;
   cb->SetCallback(OnProgress);
-  fc->AddObserver(vtkCommand::ProgressEvent, cb);
+  const unsigned long tag = fc->AddObserver(vtkCommand::ProgressEvent, cb);
+  fc->Modified();
   fc->Update();
-  CF_CHECK(Progress.size() >= 20);
+  fc->RemoveObserver(tag);
+  CF_CHECK(Progress.size() >= atLeast);
   for (std::size_t i = 1; i < Progress.size(); ++i)
     CF_CHECK(Progress[i] >= Progress[i - 1]);
   CF_CHECK(Progress.back() == 1.0);
+  return EXIT_SUCCESS;
+}
+
+/// Progress: every stage reports on a small grid, many events on a large one; then the
+/// output's size and spacing.
+int CheckProgress(vtkCToCSpaceResample* fc)
+{
+  vtkNew<vtkCurvilinearFlowSource> large;
+  large->SetCaseToCylinder();
+  large->SetDimensions(64, 64, 40);
+  vtkNew<vtkCToCSpaceResample> fl;
+  fl->SetInputConnection(large->GetOutputPort());
+  CF_CHECK(CheckProgressEvents(fl, 20) == EXIT_SUCCESS);
+  CF_CHECK(CheckProgressEvents(fc, 4) == EXIT_SUCCESS);
   vtkImageData* img = vtkImageData::SafeDownCast(fc->GetOutputDataObject(0));
   int dims[3];
   img->GetDimensions(dims);
@@ -277,7 +333,7 @@ int TestCSpacePipeline(int argc, char* argv[])
   vtkNew<vtkImageData> many;
   if (CheckPipelineInformation(fc) != EXIT_SUCCESS || CheckProgress(fc) != EXIT_SUCCESS ||
     CheckThreadCountDeterminism(fc, many) != EXIT_SUCCESS ||
-    CheckManualPeriodicity(fc, many) != EXIT_SUCCESS)
+    CheckManualPeriodicity(fc, many) != EXIT_SUCCESS || CheckWorkspaceReuse() != EXIT_SUCCESS)
   {
     return EXIT_FAILURE;
   }
