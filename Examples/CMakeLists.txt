@@ -9,9 +9,13 @@ target_link_libraries(curviflow-accuracy PRIVATE CurviFlow::Filters VTK::IOParal
 target_compile_definitions(curviflow-accuracy PRIVATE "CURVIFLOW_DATA_DIR=\"${CURVIFLOW_DATA_DIR}\"")
 vtk_module_autoinit(TARGETS curviflow-accuracy MODULES CurviFlow::Filters VTK::IOParallel VTK::IOXML)
 
-add_executable(curviflow-render curviflow-render.cxx)
+add_executable(curviflow-render curviflow-render.cxx CurviFlowRenderContext.cxx
+  CurviFlowRenderOptions.cxx CurviFlowRenderSeeding.cxx)
 target_link_libraries(curviflow-render PRIVATE CurviFlow::Filters CurviFlow::Rendering
-  VTK::IOParallel VTK::IOXML VTK::IOImage VTK::RenderingOpenGL2 VTK::RenderingVolume)
+  VTK::IOParallel VTK::IOXML VTK::IOImage VTK::IOOggTheora VTK::RenderingOpenGL2
+  VTK::RenderingVolume VTK::RenderingAnnotation VTK::RenderingFreeType VTK::FiltersCore
+  VTK::FiltersGeometry VTK::FiltersGeneral VTK::CommonSystem)
 vtk_module_autoinit(TARGETS curviflow-render MODULES CurviFlow::Filters CurviFlow::Rendering
-  VTK::IOParallel VTK::IOXML VTK::IOImage VTK::RenderingOpenGL2)
+  VTK::IOParallel VTK::IOXML VTK::IOImage VTK::IOOggTheora VTK::RenderingOpenGL2
+  VTK::RenderingFreeType)
 install(TARGETS curviflow-render RUNTIME DESTINATION "${CMAKE_INSTALL_BINDIR}")

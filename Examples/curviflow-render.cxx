@@ -5,6 +5,9 @@
 // offscreen, writing a PNG (or, with --frames, a PNG sequence of the moving flow) and a report.
 #include "CurviFlowExampleIO.h"
 #include "CurviFlowFieldContract.h"
+#include "CurviFlowRenderContext.h"
+#include "CurviFlowRenderOptions.h"
+#include "CurviFlowRenderSeeding.h"
 #include "vtkCToCSpaceResample.h"
 #include "vtkCurvilinearFlowSource.h"
 #include "vtkCurvilinearSliceMapper.h"
@@ -21,6 +24,7 @@
 #include "vtkMultiBlockDataSet.h"
 #include "vtkMultiBlockPLOT3DReader.h"
 #include "vtkNew.h"
+#include "vtkOggTheoraWriter.h"
 #include "vtkPNGWriter.h"
 #include "vtkPiecewiseFunction.h"
 #include "vtkPointData.h"
@@ -29,6 +33,7 @@
 #include "vtkRenderWindow.h"
 #include "vtkRenderer.h"
 #include "vtkStructuredGrid.h"
+#include "vtkTimerLog.h"
 #include "vtkVolume.h"
 #include "vtkVolumeProperty.h"
 #include "vtkWindowToImageFilter.h"
@@ -48,163 +53,7 @@
 
 namespace
 {
-void Usage()
-{
-  std::cerr
-    << "usage: curviflow-render [options]\n"
-       "  --xyz FILE --q FILE     PLOT3D grid and solution (auto-detected; velocity = fn 200)\n"
-       "  --vts FILE              a vtkStructuredGrid file with point vectors\n"
-       "  --array NAME            vector array (default Velocity or the active vectors)\n"
-       "  --block N|all           block of a multi-block PLOT3D file (default all)\n"
-       "  --mode percell|clustered|boundary  slicing mode (default percell)\n"
-       "  --cluster A B C         cells per cluster (default 2 2 2)\n"
-       "  --depth N               boundary-subdivision depth (default 2)\n"
-       "  --color ARRAY           colour by this grid array (its magnitude; opacity: the dye)\n"
-       "  --samples N             slices over the depth range (default 256)\n"
-       "  --factor F              C-Space oversampling factor (default 1)\n"
-       "  --steps N               advection steps before the first frame (default 120)\n"
-       "  --dt C                  texels per step of the 95th-percentile texel speed (default 2;\n"
-       "                          any step is stable)\n"
-       "  --scheme S              semilagrangian|maccormack|levelset (default: levelset for a\n"
-       "                          dye box, maccormack for a rake and noise spots)\n"
-       "  --rake X0 Y0 Z0 X1 Y1 Z1  dye rake in P-Space (default for your data: sparse noise\n"
-       "                          spots re-injected every step, streaks along the flow)\n"
-       "  --spots F               fraction of texels that are noise spots (default 0.02)\n"
-       "  --dye-box I0 I1 J0 J1 K0 K1  dye box in C-Space (node-index units) instead of a rake\n"
-       "  --seeds N               seed points along the rake (default 7)\n"
-       "  --dye-radius R          dye radius around each seed, index units (default 1.0)\n"
-       "  --fade A                per-step fading of the dye trail (default 0.012)\n"
-       "  --pulse N               inject the dye in the first N/2 steps of every N, so bands\n"
-       "                          travel (default 24 with --frames, else 0: every step)\n"
-       "  --azimuth D --elevation D --zoom Z   camera (defaults 0 25 1.3)\n"
-       "  --size W H              image size (default 600 450)\n"
-       "  --frames N              write N frames, advancing --steps-per-frame steps each\n"
-       "  --steps-per-frame K     (default 4)\n"
-       "  --out DIR               output folder (default out)\n";
-}
-
-/// The command line (see Usage).
-struct Options
-{
-  std::string Xyz, Q, Vts, Array, Out = "out", Mode = "percell";
-  int Cluster[3] = { 2, 2, 2 };
-  int Samples = 256, Steps = 120, Frames = 0, PerFrame = 4;
-  int Block = -1; ///< -1: all blocks
-  int Depth = 2, RakeSeeds = 7;
-  double DyeRadius = 1.0, Spots = 0.02;
-  std::string ColorArray;
-  int Size[2] = { 600, 450 };
-  std::string Scheme; ///< "" chooses by the initial texture
-  int Pulse = -1;     ///< -1: 24 steps with --frames, else continuous
-  double Factor = 1.0, DtCfl = 2.0, Fade = 0.012, Azimuth = 0.0, Elevation = 25.0, Zoom = 1.3;
-  bool Rake = false, DyeBox = false; ///< the last of --dye-box and --rake counts
-  double Box[6] = { 0, 0, 0, 0, 0, 0 };
-  double RakePoints[6] = { 0, 0, 0, 0, 0, 0 };
-};
-
-/// Largest --depth of the boundary subdivision.
-constexpr int MaximumDepth = 8;
-
-/// Fills @p o from the command line; false when the program ends here, with @p exitCode.
-bool ParseOptions(int argc, char* argv[], Options& o, int& exitCode)
-{
-  for (int i = 1; i < argc; ++i)
-  {
-    const std::string a = argv[i];
-    auto next = [&]() { return cfexample::NextArgument(i, argc, argv, Usage); };
-    if (a == "--xyz")
-      o.Xyz = next();
-    else if (a == "--q")
-      o.Q = next();
-    else if (a == "--vts")
-      o.Vts = next();
-    else if (a == "--array")
-      o.Array = next();
-    else if (a == "--mode")
-      o.Mode = next();
-    else if (a == "--seeds")
-      o.RakeSeeds = std::atoi(next());
-    else if (a == "--dye-radius")
-      o.DyeRadius = std::atof(next());
-    else if (a == "--spots")
-      o.Spots = std::atof(next());
-    else if (a == "--block")
-    {
-      const std::string b = next();
-      o.Block = b == "all" ? -1 : std::atoi(b.c_str());
-    }
-    else if (a == "--depth")
-      o.Depth = std::atoi(next());
-    else if (a == "--color")
-      o.ColorArray = next();
-    else if (a == "--cluster")
-      for (int c = 0; c < 3; ++c)
-        o.Cluster[c] = std::atoi(next());
-    else if (a == "--samples")
-      o.Samples = std::atoi(next());
-    else if (a == "--factor")
-      o.Factor = std::atof(next());
-    else if (a == "--steps")
-      o.Steps = std::atoi(next());
-    else if (a == "--dt")
-      o.DtCfl = std::atof(next());
-    else if (a == "--scheme")
-      o.Scheme = next();
-    else if (a == "--pulse")
-      o.Pulse = std::atoi(next());
-    else if (a == "--dye-box")
-    {
-      o.DyeBox = true;
-      o.Rake = false;
-      for (double& b : o.Box)
-        b = std::atof(next());
-    }
-    else if (a == "--rake")
-    {
-      o.Rake = true;
-      o.DyeBox = false;
-      for (double& v : o.RakePoints)
-        v = std::atof(next());
-    }
-    else if (a == "--fade")
-      o.Fade = std::atof(next());
-    else if (a == "--azimuth")
-      o.Azimuth = std::atof(next());
-    else if (a == "--elevation")
-      o.Elevation = std::atof(next());
-    else if (a == "--zoom")
-      o.Zoom = std::atof(next());
-    else if (a == "--size")
-    {
-      o.Size[0] = std::atoi(next());
-      o.Size[1] = std::atoi(next());
-    }
-    else if (a == "--frames")
-      o.Frames = std::atoi(next());
-    else if (a == "--steps-per-frame")
-      o.PerFrame = std::atoi(next());
-    else if (a == "--out")
-      o.Out = next();
-    else
-    {
-      Usage();
-      exitCode = (a == "--help" || a == "-h") ? 0 : 2;
-      return false;
-    }
-  }
-  if (o.Xyz.empty() != o.Q.empty() ||
-    (o.Mode != "percell" && o.Mode != "clustered" && o.Mode != "boundary") || o.Samples < 2 ||
-    o.Depth < 0 || o.Depth > MaximumDepth || o.RakeSeeds < 1 || !(o.DyeRadius > 0) ||
-    (!o.Scheme.empty() && o.Scheme != "semilagrangian" && o.Scheme != "maccormack" &&
-      o.Scheme != "levelset") ||
-    !(o.DtCfl > 0))
-  {
-    Usage();
-    exitCode = 2;
-    return false;
-  }
-  return true;
-}
+using cfrender::Options;
 
 /// What is rendered: one grid, or several blocks of a PLOT3D file.
 struct Input
@@ -424,6 +273,9 @@ double Diagonal(const double bounds[6])
     (bounds[5] - bounds[4]) * (bounds[5] - bounds[4]));
 }
 
+/// Frame rate of --movie.
+constexpr int MovieFramesPerSecond = 24;
+
 /// Opacity unit distance of the volume property, as a fraction of the data's diagonal.
 constexpr double OpacityUnitFraction = 1.0 / 100.0;
 
@@ -477,17 +329,6 @@ bool ConfigureMapper(
   return true;
 }
 
-/// The camera of the options, around the whole scene.
-void ConfigureCamera(vtkRenderer* ren, const Options& o)
-{
-  ren->ResetCamera();
-  ren->GetActiveCamera()->Azimuth(o.Azimuth);
-  ren->GetActiveCamera()->Elevation(o.Elevation);
-  ren->GetActiveCamera()->OrthogonalizeViewUp();
-  ren->GetActiveCamera()->Zoom(o.Zoom);
-  ren->ResetCameraClippingRange();
-}
-
 /// Renders @p win and writes its back buffer to the PNG file @p file.
 /// Renders and writes @p file; false (with a message) when it could not be written.
 bool SavePNG(vtkRenderWindow* win, const std::string& file)
@@ -535,6 +376,19 @@ std::vector<std::string> WriteOutputs(vtkRenderWindow* win, vtkCurvilinearSliceM
     mapper->SetAnimation(adv);
     mapper->SetStepsPerFrame(0); // the first frame shows the state after --steps
   }
+  // The movie: the same frames through VTK's Ogg Theora writer.
+  vtkNew<vtkWindowToImageFilter> movieGrab;
+  movieGrab->SetInput(win);
+  movieGrab->ReadFrontBufferOff();
+  vtkNew<vtkOggTheoraWriter> movie;
+  if (!o.Movie.empty())
+  {
+    movie->SetInputConnection(movieGrab->GetOutputPort());
+    movie->SetFileName(o.Movie.c_str());
+    movie->SetRate(MovieFramesPerSecond);
+    movie->SetQuality(2);
+    movie->Start();
+  }
   for (int f = 0; f < o.Frames; ++f)
   {
     if (onGPU)
@@ -546,10 +400,25 @@ std::vector<std::string> WriteOutputs(vtkRenderWindow* win, vtkCurvilinearSliceM
     if (!SavePNG(win, o.Out + name))
       return std::vector<std::string>();
     written.push_back(o.Out + name);
+    if (!o.Movie.empty())
+    {
+      movieGrab->Modified();
+      movie->Write();
+    }
     std::cerr << "\rframe " << f + 1 << "/" << o.Frames << std::flush;
   }
   if (o.Frames > 0)
     std::cerr << "\n";
+  if (!o.Movie.empty())
+  {
+    movie->End();
+    if (movie->GetError() || !vtksys::SystemTools::FileExists(o.Movie, true))
+    {
+      std::cerr << "cannot write the movie " << o.Movie << "\n";
+      return std::vector<std::string>();
+    }
+    written.push_back(o.Movie);
+  }
   return written;
 }
 
@@ -562,10 +431,31 @@ const char* SchemeName(int scheme)
     : (scheme == vtkTextureAdvection::MACCORMACK ? "MacCormack" : "semi-Lagrangian");
 }
 
-std::string Report(const Options& o, const Input& in, std::size_t blocks, vtkImageData* img,
-  const char* backend, vtkIdType triangles, const std::vector<std::string>& written, double dt,
-  int scheme)
+/// What a run did and found, for the report.
+struct RunSummary
 {
+  std::size_t Blocks = 1;
+  vtkImageData* Image = nullptr;
+  const char* Backend = "";
+  vtkIdType Triangles = 0;
+  std::vector<std::string> Written;
+  double Dt = 0.0;
+  int Scheme = 0;
+  cfrender::ContextReport Context;
+  cfrender::SeedReport Seeds;
+  /// Wall-clock seconds: resample, advection, context (walls, outline), first frame, all frames.
+  double Seconds[5] = { 0, 0, 0, 0, 0 };
+  double GeometrySeconds = 0.0; ///< the mapper's slice geometry in the last frame
+};
+
+std::string Report(const Options& o, const Input& in, const RunSummary& run)
+{
+  const std::size_t blocks = run.Blocks;
+  vtkImageData* img = run.Image;
+  const char* backend = run.Backend;
+  const vtkIdType triangles = run.Triangles;
+  const double dt = run.Dt;
+  const int scheme = run.Scheme;
   int td[3], gd[3];
   img->GetDimensions(td);
   in.Grid->GetDimensions(gd);
@@ -596,12 +486,58 @@ std::string Report(const Options& o, const Input& in, std::size_t blocks, vtkIma
     << (o.Mode == "boundary" ? " depth " + std::to_string(o.Depth) : std::string())
     << (o.ColorArray.empty() ? std::string() : ", coloured by |" + o.ColorArray + "|") << ", "
     << o.Samples << " slices per diagonal, " << triangles << " triangles in the last frame\n"
+    << "context:          " << run.Context.Summary() << "\n"
+    << "seeds:            "
+    << (o.Rake || o.DyeBox || o.SeedEverywhere ? std::string("as the options say")
+                                               : run.Seeds.Summary())
+    << "\n"
+    << "timings (s):      resample " << run.Seconds[0] << ", advection " << run.Seconds[1]
+    << ", walls and outline " << run.Seconds[2] << ", first frame " << run.Seconds[3]
+    << " (slice geometry " << run.GeometrySeconds << "), all frames " << run.Seconds[4] << "\n"
     << "wrote:            ";
-  for (const auto& w : written)
+  for (const auto& w : run.Written)
     r << w << " ";
   r << o.Out << "/render-report.txt\n";
   return r.str();
 }
+}
+
+/**
+ * The advection of @p adv: initial texture (with the default seed region on @p images),
+ * scheme, injection pulses, fading and step. False (with a message) when seeding fails.
+ */
+bool ConfigureAdvection(vtkOpenGLTextureAdvection* adv, const Options& o, const Input& in,
+  const std::vector<vtkStructuredGrid*>& grids, const std::vector<vtkImageData*>& images,
+  vtkPolyData* seeds, double dt, cfrender::SeedReport& seedReport)
+{
+  ConfigureInitialTexture(adv, o, in, seeds);
+  if (!o.Rake && !o.DyeBox && !o.SeedEverywhere)
+  {
+    // Noise spots along the walls and at the vortex cores rather than everywhere (fog).
+    cfrender::SeedOptions so;
+    so.VelocityArray = o.Array.empty() ? "Velocity" : o.Array;
+    for (std::size_t b = 0; b < grids.size(); ++b)
+    {
+      if (!cfrender::AddSeedRegion(grids[b], images[b], so, seedReport))
+      {
+        return false;
+      }
+    }
+    if (seedReport.WallTexels + seedReport.CoreTexels > 0)
+    {
+      adv->SetSeedRegionArrayName(cfrender::SeedRegionName);
+    }
+  }
+  adv->ContinuousInjectionOn();
+  adv->SetScheme(SchemeOf(o));
+  const int pulse = PulseOf(o);
+  adv->SetInjectionPeriod(pulse);
+  adv->SetInjectionSteps(pulse / 2);
+  // (A level set's boundary does not fade: its streaks stay sharp.)
+  adv->SetAttenuation(adv->GetScheme() == vtkTextureAdvection::LEVEL_SET ? 0.0 : o.Fade);
+  adv->SetTimeStep(dt);
+  adv->SetNumberOfSteps(o.Steps);
+  return true;
 }
 
 int main(int argc, char* argv[])
@@ -609,13 +545,16 @@ int main(int argc, char* argv[])
   Options o;
   Input in;
   int exitCode = 0;
-  if (!ParseOptions(argc, argv, o, exitCode) || !LoadInput(o, in, exitCode))
+  if (!cfrender::ParseOptions(argc, argv, o, exitCode) || !LoadInput(o, in, exitCode))
   {
     return exitCode;
   }
   vtkNew<cfexample::ProgressPrinter> progress;
+  RunSummary run;
+  vtkNew<vtkTimerLog> clock;
 
   // P-Space -> C-Space.
+  clock->StartTimer();
   vtkNew<vtkCToCSpaceResample> cspace;
   std::vector<vtkStructuredGrid*> grids;
   std::vector<vtkImageData*> images;
@@ -629,25 +568,30 @@ int main(int argc, char* argv[])
     return 1;
   }
   const double dt = o.DtCfl * (speed > 0 ? 1.0 / speed : 1.0);
+  clock->StopTimer();
+  run.Seconds[0] = clock->GetElapsedTime();
 
-  // Texture advection (GPU when a context is usable, else the CPU).
+  // Texture advection (GPU when the window's context is usable, else the CPU).
+  vtkNew<vtkRenderer> ren;
+  vtkNew<vtkRenderWindow> win;
+  win->SetOffScreenRendering(1);
+  win->SetSize(o.Size[0], o.Size[1]);
+  win->AddRenderer(ren);
+  clock->StartTimer();
   vtkNew<vtkOpenGLTextureAdvection> adv;
+  adv->SetRenderWindow(win);
   adv->SetInputConnection(cspace->GetOutputPort()); // a multiblock is advected block by block
   vtkNew<vtkPolyData> seeds;
-  ConfigureInitialTexture(adv, o, in, seeds);
-  adv->ContinuousInjectionOn();
-  adv->SetScheme(SchemeOf(o));
-  const int pulse = PulseOf(o);
-  adv->SetInjectionPeriod(pulse);
-  adv->SetInjectionSteps(pulse / 2);
-  // (A level set's boundary does not fade: its streaks stay sharp.)
-  adv->SetAttenuation(adv->GetScheme() == vtkTextureAdvection::LEVEL_SET ? 0.0 : o.Fade);
-  adv->SetTimeStep(dt);
-  adv->SetNumberOfSteps(o.Steps);
+  if (!ConfigureAdvection(adv, o, in, grids, images, seeds, dt, run.Seeds))
+  {
+    return 1;
+  }
   adv->AddObserver(vtkCommand::ProgressEvent, progress);
   adv->Update();
+  clock->StopTimer();
+  run.Seconds[1] = clock->GetElapsedTime();
 
-  // The picture.
+  // The picture: the dense texture, the body, the outline, a legend and axes.
   vtkNew<vtkCurvilinearSliceMapper> mapper;
   mapper->SetInputDataObject(in.DataObject());
   mapper->SetTextureConnection(adv->GetOutputPort());
@@ -659,23 +603,42 @@ int main(int argc, char* argv[])
   vtkNew<vtkVolume> volume;
   volume->SetMapper(mapper);
   volume->SetProperty(prop);
-  vtkNew<vtkRenderer> ren;
-  ren->SetBackground(0.02, 0.02, 0.05);
   ren->AddVolume(volume);
-  vtkNew<vtkRenderWindow> win;
-  win->SetOffScreenRendering(1);
-  win->SetSize(o.Size[0], o.Size[1]);
-  win->AddRenderer(ren);
-  adv->SetRenderWindow(win);
-  ConfigureCamera(ren, o);
-  const std::vector<std::string> written = WriteOutputs(win, mapper, adv, o, in.Multi != nullptr);
-  if (written.empty())
+  clock->StartTimer();
+  cfrender::ContextOptions context = o.Context;
+  context.VelocityArray = o.Array.empty() ? "Velocity" : o.Array;
+  if (!cfrender::AddContext(ren, in.DataObject(), context, run.Context))
+  {
+    return 1;
+  }
+  if (!o.ColorArray.empty())
+  {
+    cfrender::AddLegend(ren, prop->GetRGBTransferFunction(), "|" + o.ColorArray + "|", context);
+  }
+  clock->StopTimer();
+  run.Seconds[2] = clock->GetElapsedTime();
+  cfrender::ConfigureCamera(ren, run.Context, o.Camera);
+  clock->StartTimer();
+  win->Render();
+  clock->StopTimer();
+  run.Seconds[3] = clock->GetElapsedTime();
+  clock->StartTimer();
+  run.Written = WriteOutputs(win, mapper, adv, o, in.Multi != nullptr);
+  clock->StopTimer();
+  run.Seconds[4] = clock->GetElapsedTime();
+  if (run.Written.empty())
   {
     return 1; // (the reason was printed)
   }
 
-  const std::string report = Report(o, in, grids.size(), images[0], adv->GetLastBackend(),
-    mapper->GetLastTriangleCount(), written, dt, adv->GetScheme());
+  run.Blocks = grids.size();
+  run.Image = images[0];
+  run.Backend = adv->GetLastBackend();
+  run.Triangles = mapper->GetLastTriangleCount();
+  run.GeometrySeconds = mapper->GetLastGeometryTime();
+  run.Dt = dt;
+  run.Scheme = adv->GetScheme();
+  const std::string report = Report(o, in, run);
   std::cout << report;
   std::ofstream file(o.Out + "/render-report.txt");
   file << report;

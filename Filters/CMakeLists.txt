@@ -2,6 +2,7 @@ set(classes
   vtkCSpacePathAccuracy
   vtkCToCSpaceResample
   vtkCurvilinearFlowSource
+  vtkCurvilinearWallFilter
   vtkTextureAdvection)
 
 vtk_module_add_module(CurviFlow::Filters

@@ -74,6 +74,11 @@ void PeriodsOf(vtkImageData* image, double period[3])
 }
 }
 
+vtkTextureAdvection::~vtkTextureAdvection()
+{
+  this->SetSeedRegionArrayName(nullptr);
+}
+
 vtkTextureAdvection::vtkTextureAdvection()
 {
   this->SetNumberOfInputPorts(4);
@@ -279,7 +284,99 @@ int vtkTextureAdvection::RequestUpdateExtent(
   return 1;
 }
 
-void vtkTextureAdvection::MakeInitialTexture(vtkImageData* image, std::vector<float>& tex) const
+bool vtkTextureAdvection::ReadSeedRegion(vtkImageData* image, std::vector<float>& region)
+{
+  region.clear();
+  if (!this->SeedRegionArrayName || !*this->SeedRegionArrayName)
+  {
+    return true;
+  }
+  vtkDataArray* a = image->GetPointData()->GetArray(this->SeedRegionArrayName);
+  if (!a || a->GetNumberOfComponents() != 1 || a->GetNumberOfTuples() != image->GetNumberOfPoints())
+  {
+    vtkErrorMacro("The seed region '" << this->SeedRegionArrayName
+                                      << "' is not a one-component point array of the C-Space "
+                                         "image.");
+    return false;
+  }
+  region.resize(a->GetNumberOfTuples());
+  vtkIdType inside = 0;
+  for (vtkIdType t = 0; t < a->GetNumberOfTuples(); ++t)
+  {
+    region[t] = a->GetTuple1(t) > 0.0 ? 1.0f : 0.0f;
+    inside += region[t] > 0.0f;
+  }
+  if (inside == 0)
+  {
+    vtkErrorMacro("The seed region '" << this->SeedRegionArrayName << "' holds no texel.");
+    return false;
+  }
+  return true;
+}
+
+void vtkTextureAdvection::MakeSparseNoise(
+  vtkImageData* image, const float* region, std::vector<float>& tex) const
+{
+  using curviflow::HashUniform;
+  const vtkIdType n = image->GetNumberOfPoints();
+  const std::uint64_t seed = static_cast<std::uint64_t>(static_cast<std::int64_t>(this->Seed));
+  int d[3];
+  image->GetDimensions(d);
+  const double r = std::max(this->SpotRadius, 0.5);
+  const double spotVolume = (4.0 / 3.0) * 3.14159265358979323846 * r * r * r;
+  // Spot centres: anywhere, or at texels of the seed region (jittered by half a texel).
+  std::vector<vtkIdType> inside;
+  for (vtkIdType t = 0; region && t < n; ++t)
+  {
+    if (region[t] > 0.0f)
+    {
+      inside.push_back(t);
+    }
+  }
+  const double room = region ? double(inside.size()) : double(n);
+  const vtkIdType spots =
+    std::max<vtkIdType>(1, vtkIdType(std::llround(this->SpotDensity * room / spotVolume)));
+  const int reach = int(std::ceil(r));
+  for (vtkIdType s = 0; s < spots; ++s)
+  {
+    double c[3];
+    if (region)
+    {
+      const vtkIdType t =
+        inside[std::min<std::size_t>(inside.size() - 1, HashUniform(s, seed + 2) * inside.size())];
+      const vtkIdType at[3] = { t % d[0], (t / d[0]) % d[1], t / (vtkIdType(d[0]) * d[1]) };
+      for (int a = 0; a < 3; ++a)
+      {
+        c[a] =
+          std::min(std::max(at[a] + HashUniform(3 * s + a, seed + 1) - 0.5, 0.0), double(d[a] - 1));
+      }
+    }
+    else
+    {
+      for (int a = 0; a < 3; ++a)
+      {
+        c[a] = HashUniform(3 * s + a, seed + 1) * (d[a] - 1);
+      }
+    }
+    for (int k = std::max(0, int(c[2]) - reach); k <= std::min(d[2] - 1, int(c[2]) + reach + 1);
+         ++k)
+      for (int j = std::max(0, int(c[1]) - reach); j <= std::min(d[1] - 1, int(c[1]) + reach + 1);
+           ++j)
+        for (int i = std::max(0, int(c[0]) - reach); i <= std::min(d[0] - 1, int(c[0]) + reach + 1);
+             ++i)
+        {
+          const double q =
+            (i - c[0]) * (i - c[0]) + (j - c[1]) * (j - c[1]) + (k - c[2]) * (k - c[2]);
+          if (q <= r * r)
+          {
+            tex[(vtkIdType(k) * d[1] + j) * d[0] + i] = 1.0f;
+          }
+        }
+  }
+}
+
+void vtkTextureAdvection::MakeInitialTexture(
+  vtkImageData* image, const float* region, std::vector<float>& tex) const
 {
   using curviflow::HashUniform;
   const vtkIdType n = image->GetNumberOfPoints();
@@ -294,38 +391,8 @@ void vtkTextureAdvection::MakeInitialTexture(vtkImageData* image, std::vector<fl
       }
       break;
     case SPARSE_NOISE:
-    {
-      int d[3];
-      image->GetDimensions(d);
-      const double r = std::max(this->SpotRadius, 0.5);
-      const double spotVolume = (4.0 / 3.0) * 3.14159265358979323846 * r * r * r;
-      const vtkIdType spots =
-        std::max<vtkIdType>(1, vtkIdType(std::llround(this->SpotDensity * n / spotVolume)));
-      const int reach = int(std::ceil(r));
-      for (vtkIdType s = 0; s < spots; ++s)
-      {
-        double c[3];
-        for (int a = 0; a < 3; ++a)
-        {
-          c[a] = HashUniform(3 * s + a, seed + 1) * (d[a] - 1);
-        }
-        for (int k = std::max(0, int(c[2]) - reach); k <= std::min(d[2] - 1, int(c[2]) + reach + 1);
-             ++k)
-          for (int j = std::max(0, int(c[1]) - reach);
-               j <= std::min(d[1] - 1, int(c[1]) + reach + 1); ++j)
-            for (int i = std::max(0, int(c[0]) - reach);
-                 i <= std::min(d[0] - 1, int(c[0]) + reach + 1); ++i)
-            {
-              const double q =
-                (i - c[0]) * (i - c[0]) + (j - c[1]) * (j - c[1]) + (k - c[2]) * (k - c[2]);
-              if (q <= r * r)
-              {
-                tex[(vtkIdType(k) * d[1] + j) * d[0] + i] = 1.0f;
-              }
-            }
-      }
+      this->MakeSparseNoise(image, region, tex);
       break;
-    }
     case DYE_BOX:
     case DYE_SPHERE:
     {
@@ -502,11 +569,26 @@ bool vtkTextureAdvection::PrepareInitialTexture(vtkImageData* input,
   {
     return this->ReadInitialTexture(vtkImageData::GetData(inputVector[1], 0), dims, initial);
   }
+  std::vector<float> region;
+  if (!this->ReadSeedRegion(input, region))
+  {
+    return false;
+  }
   if (this->InitialTexture == DYE_SEEDS)
   {
-    return this->SeedDye(input, inputVector, initial, output);
+    if (!this->SeedDye(input, inputVector, initial, output))
+    {
+      return false;
+    }
   }
-  this->MakeInitialTexture(input, initial);
+  else
+  {
+    this->MakeInitialTexture(input, region.empty() ? nullptr : region.data(), initial);
+  }
+  for (std::size_t t = 0; t < region.size(); ++t)
+  {
+    initial[t] *= region[t];
+  }
   return true;
 }
 
@@ -662,6 +744,8 @@ void vtkTextureAdvection::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "Seed: " << this->Seed << "\n";
   os << indent << "SpotRadius: " << this->SpotRadius << "\n";
   os << indent << "SpotDensity: " << this->SpotDensity << "\n";
+  os << indent << "SeedRegionArrayName: "
+     << (this->SeedRegionArrayName ? this->SeedRegionArrayName : "(none)") << "\n";
   os << indent << "DyeCenter: " << this->DyeCenter[0] << " " << this->DyeCenter[1] << " "
      << this->DyeCenter[2] << "\n";
   os << indent << "DyeRadius: " << this->DyeRadius << "\n";

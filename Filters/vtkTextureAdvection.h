@@ -192,6 +192,18 @@ public:
   ///@}
 
   ///@{
+  /**
+   * Where seeds may go: the name of a one-component point array of the C-Space input image
+   * (default none: everywhere). The initial and injected texture is zero where the array is
+   * not positive; sparse noise spots are placed inside the region at SpotDensity of its
+   * texels (dye released along walls, at vortex cores). A named array that is missing, or a
+   * region without a texel, fails the request with an error.
+   */
+  vtkSetStringMacro(SeedRegionArrayName);
+  vtkGetStringMacro(SeedRegionArrayName);
+  ///@}
+
+  ///@{
   /// Per-step fading in [0, 1) (default 0), dye re-injection (default off), noise blending
   /// weight in [0, 1] (default 0), value of inflowing texels (default 0).
   vtkSetClampMacro(Attenuation, double, 0.0, 1.0);
@@ -224,7 +236,7 @@ public:
 
 protected:
   vtkTextureAdvection();
-  ~vtkTextureAdvection() override = default;
+  ~vtkTextureAdvection() override;
 
   int FillInputPortInformation(int port, vtkInformation* info) override;
   int RequestUpdateExtent(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
@@ -241,7 +253,13 @@ protected:
   /// false with an error when it is missing, of other dimensions, or not finite.
   bool ReadInitialTexture(vtkImageData* texture, const int dims[3], std::vector<float>& initial);
   /// Fill @p texture (one value per texel) with the built-in initial texture.
-  void MakeInitialTexture(vtkImageData* image, std::vector<float>& texture) const;
+  void MakeInitialTexture(
+    vtkImageData* image, const float* region, std::vector<float>& texture) const;
+  /// SPARSE_NOISE spots into @p texture (zeroed before), inside @p region when given.
+  void MakeSparseNoise(vtkImageData* image, const float* region, std::vector<float>& texture) const;
+  /// The seed region of @p image (SeedRegionArrayName) as 0/1 per texel into @p region (empty
+  /// without a name); false with an error when it is missing, malformed or empty.
+  bool ReadSeedRegion(vtkImageData* image, std::vector<float>& region);
   /// PROPERTY mode: holes set to InflowValue, quantised, then AdvectValues. False on failure.
   bool AdvectProperty(const curviflow::AdvectionField& field, const std::vector<float>& initial,
     std::vector<float>& result);
@@ -310,6 +328,7 @@ protected:
   int InitialTexture = WHITE_NOISE;
   int Seed = 0;
   double SpotRadius = 1.5;
+  char* SeedRegionArrayName = nullptr;
   double SpotDensity = 0.01;
   double DyeCenter[3] = { 0, 0, 0 };
   double DyeRadius = 1.0;

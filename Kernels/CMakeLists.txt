@@ -13,7 +13,8 @@ set(kernels
   PlanarPolygonFill
   SliceGeometryKernel
   SyntheticGrids
-  TextureAdvectionKernel)
+  TextureAdvectionKernel
+  WallFaceKernel)
 set(sources)
 set(headers)
 foreach (kernel IN LISTS kernels)

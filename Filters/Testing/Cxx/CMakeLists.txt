@@ -14,7 +14,9 @@ vtk_add_test_cxx(CurviFlowFiltersCxxTests tests
   TestLagrangianNoise.cxx
   TestSharpAdvection.cxx
   TestTimeStep.cxx
-  TestCSpaceAccuracy.cxx)
+  TestCSpaceAccuracy.cxx
+  TestWallFilter.cxx
+  TestSeedRegion.cxx)
 vtk_test_cxx_executable(CurviFlowFiltersCxxTests tests
   DISABLE_FLOATING_POINT_EXCEPTIONS)
 target_compile_definitions(CurviFlowFiltersCxxTests PRIVATE
@@ -22,5 +24,6 @@ target_compile_definitions(CurviFlowFiltersCxxTests PRIVATE
 # Real-data checks skip (exit 125) when ../shared/data is absent (TestCSpaceAccuracy after
 # its synthetic checks).
 set_tests_properties("CurviFlow::FiltersCxx-TestCSpaceRealData"
-  "CurviFlow::FiltersCxx-TestCSpaceAccuracy" PROPERTIES SKIP_RETURN_CODE 125)
+  "CurviFlow::FiltersCxx-TestCSpaceAccuracy" "CurviFlow::FiltersCxx-TestWallFilter"
+  PROPERTIES SKIP_RETURN_CODE 125)
 target_include_directories(CurviFlowFiltersCxxTests PRIVATE "${PROJECT_SOURCE_DIR}/Testing/Include")

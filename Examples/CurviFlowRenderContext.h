@@ -1,0 +1,82 @@
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @file CurviFlowRenderContext.h
+ * @brief curviflow-render's context around the dense texture: the body's walls (opaque, lit),
+ * the grid's outline, a colour legend, orientation axes, the palette and the camera.
+ */
+#ifndef CurviFlowRenderContext_h
+#define CurviFlowRenderContext_h
+
+#include "vtkSmartPointer.h"
+
+#include <array>
+#include <string>
+#include <vector>
+
+class vtkDataObject;
+class vtkRenderer;
+class vtkRenderWindow;
+class vtkScalarsToColors;
+
+namespace cfrender
+{
+
+/// What the context shows and how (see curviflow-render --help).
+struct ContextOptions
+{
+  std::string Palette = "paraview"; ///< paraview | white | dark
+  bool Walls = true;                ///< detect no-slip walls and draw them
+  int ForcedFaces = 0;              ///< vtkCurvilinearWallFilter face bits taken whole
+  bool Outline = true;
+  bool Axes = true;
+  std::string VelocityArray = "Velocity";
+};
+
+/// The camera (see curviflow-render --help); unset vectors keep the framing's.
+struct CameraOptions
+{
+  double Azimuth = 0.0, Elevation = 25.0, Zoom = 1.3;
+  bool HasFocalPoint = false, HasPosition = false, HasViewUp = false, Parallel = false;
+  double FocalPoint[3] = { 0, 0, 0 }, Position[3] = { 0, 0, 1 }, ViewUp[3] = { 0, 0, 1 };
+};
+
+/// What the context found, for the report.
+struct ContextReport
+{
+  long long WallQuads = 0;
+  std::array<long long, 6> QuadsPerFace{};
+  double FrameBounds[6] = { 0, 0, 0, 0, 0, 0 }; ///< what the camera frames
+  bool FramedOnWalls = false;
+  /// The framed view: up is the normal of the largest wall face (the floor) into the flow, the
+  /// camera looks across the mean flow from the flow's side of the smallest wall face (the
+  /// body). Valid when FramedOnWalls.
+  double Up[3] = { 0, 0, 1 }, Side[3] = { 0, 1, 0 };
+  std::string Summary() const;
+};
+
+/// Palette colours: background, wall, outline, text.
+struct Palette
+{
+  double Background[3], Wall[3], Outline[3], Text[3];
+};
+
+/// The palette named @p name; false for an unknown name.
+bool PaletteByName(const std::string& name, Palette& palette);
+
+/**
+ * Adds walls, outline and orientation axes for @p data (a vtkStructuredGrid or a multi-block
+ * of them) to @p ren and sets its background; the report says what was found. False (with a
+ * message) when the wall search fails.
+ */
+bool AddContext(vtkRenderer* ren, vtkDataObject* data, const ContextOptions& o, ContextReport& r);
+
+/// A colour legend of @p colors titled @p title, in the palette's text colour.
+void AddLegend(
+  vtkRenderer* ren, vtkScalarsToColors* colors, const std::string& title, const ContextOptions& o);
+
+/// The camera: framed on @p r's bounds, then the options' angles, zoom and vectors.
+void ConfigureCamera(vtkRenderer* ren, const ContextReport& r, const CameraOptions& c);
+
+} // namespace cfrender
+
+#endif

@@ -1,0 +1,269 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "CurviFlowRenderOptions.h"
+
+#include "CurviFlowExampleIO.h"
+
+#include <algorithm>
+#include <cctype>
+#include <cstdlib>
+#include <functional>
+#include <iostream>
+#include <sstream>
+
+namespace cfrender
+{
+namespace
+{
+/// Largest --depth of the boundary subdivision.
+constexpr int MaximumDepth = 8;
+
+std::string Lower(std::string s)
+{
+  std::transform(s.begin(), s.end(), s.begin(), [](unsigned char c) { return std::tolower(c); });
+  return s;
+}
+
+/// Face bits of a comma-separated list such as "jmin,kmin"; -1 for an unknown name.
+int FaceBits(const std::string& list)
+{
+  static const char* names[6] = { "imin", "imax", "jmin", "jmax", "kmin", "kmax" };
+  int bits = 0;
+  std::stringstream s(Lower(list));
+  std::string item;
+  while (std::getline(s, item, ','))
+  {
+    const auto at = std::find(names, names + 6, item);
+    if (at == names + 6)
+    {
+      return -1;
+    }
+    bits |= 1 << int(at - names);
+  }
+  return bits;
+}
+
+bool Valid(const Options& o)
+{
+  return o.Xyz.empty() == o.Q.empty() &&
+    (o.Mode == "percell" || o.Mode == "clustered" || o.Mode == "boundary") && o.Samples >= 2 &&
+    o.Depth >= 0 && o.Depth <= MaximumDepth && o.RakeSeeds >= 1 && o.DyeRadius > 0 &&
+    (o.Scheme.empty() || o.Scheme == "semilagrangian" || o.Scheme == "maccormack" ||
+      o.Scheme == "levelset") &&
+    o.DtCfl > 0 && o.Camera.Zoom > 0 && o.Size[0] > 0 && o.Size[1] > 0;
+}
+
+/// The options of the camera and the context; false when @p a is none of them.
+bool ParseViewOption(
+  const std::string& a, const std::function<const char*()>& next, Options& o, bool& bad)
+{
+  auto triple = [&](double* v)
+  {
+    for (int c = 0; c < 3; ++c)
+      v[c] = std::atof(next());
+  };
+  CameraOptions& c = o.Camera;
+  if (a == "--azimuth")
+    c.Azimuth = std::atof(next());
+  else if (a == "--elevation")
+    c.Elevation = std::atof(next());
+  else if (a == "--zoom")
+    c.Zoom = std::atof(next());
+  else if (a == "--focal-point")
+    triple(c.FocalPoint), c.HasFocalPoint = true;
+  else if (a == "--position")
+    triple(c.Position), c.HasPosition = true;
+  else if (a == "--view-up")
+    triple(c.ViewUp), c.HasViewUp = true;
+  else if (a == "--parallel")
+    c.Parallel = true;
+  else if (a == "--palette")
+  {
+    o.Context.Palette = Lower(next());
+    Palette p;
+    bad = bad || !PaletteByName(o.Context.Palette, p);
+  }
+  else if (a == "--walls")
+  {
+    const std::string w = Lower(next());
+    o.Context.Walls = w != "none";
+    const int bits = (w == "auto" || w == "none") ? 0 : FaceBits(w);
+    bad = bad || bits < 0;
+    o.Context.ForcedFaces = std::max(bits, 0);
+  }
+  else if (a == "--no-outline")
+    o.Context.Outline = false;
+  else if (a == "--no-axes")
+    o.Context.Axes = false;
+  else
+    return false;
+  return true;
+}
+
+/// The options of the texture and its advection; false when @p a is none of them.
+bool ParseTextureOption(const std::string& a, const std::function<const char*()>& next, Options& o)
+{
+  if (a == "--seeds")
+    o.RakeSeeds = std::atoi(next());
+  else if (a == "--dye-radius")
+    o.DyeRadius = std::atof(next());
+  else if (a == "--spots")
+    o.Spots = std::atof(next());
+  else if (a == "--factor")
+    o.Factor = std::atof(next());
+  else if (a == "--steps")
+    o.Steps = std::atoi(next());
+  else if (a == "--dt")
+    o.DtCfl = std::atof(next());
+  else if (a == "--scheme")
+    o.Scheme = Lower(next());
+  else if (a == "--pulse")
+    o.Pulse = std::atoi(next());
+  else if (a == "--dye-box")
+  {
+    o.DyeBox = true;
+    o.Rake = false;
+    for (double& b : o.Box)
+      b = std::atof(next());
+  }
+  else if (a == "--rake")
+  {
+    o.Rake = true;
+    o.DyeBox = false;
+    for (double& v : o.RakePoints)
+      v = std::atof(next());
+  }
+  else if (a == "--fade")
+    o.Fade = std::atof(next());
+  else if (a == "--seed-everywhere")
+    o.SeedEverywhere = true;
+  else
+    return false;
+  return true;
+}
+
+/// Input, slicing and output options; false when @p a is none of them.
+bool ParseJobOption(const std::string& a, const std::function<const char*()>& next, Options& o)
+{
+  if (a == "--xyz")
+    o.Xyz = next();
+  else if (a == "--q")
+    o.Q = next();
+  else if (a == "--vts")
+    o.Vts = next();
+  else if (a == "--array")
+    o.Array = next();
+  else if (a == "--mode")
+    o.Mode = Lower(next());
+  else if (a == "--block")
+  {
+    const std::string b = next();
+    o.Block = b == "all" ? -1 : std::atoi(b.c_str());
+  }
+  else if (a == "--depth")
+    o.Depth = std::atoi(next());
+  else if (a == "--color")
+    o.ColorArray = next();
+  else if (a == "--cluster")
+    for (int c = 0; c < 3; ++c)
+      o.Cluster[c] = std::atoi(next());
+  else if (a == "--samples")
+    o.Samples = std::atoi(next());
+  else if (a == "--size")
+  {
+    o.Size[0] = std::atoi(next());
+    o.Size[1] = std::atoi(next());
+  }
+  else if (a == "--frames")
+    o.Frames = std::atoi(next());
+  else if (a == "--steps-per-frame")
+    o.PerFrame = std::atoi(next());
+  else if (a == "--out")
+    o.Out = next();
+  else if (a == "--movie")
+    o.Movie = next();
+  else
+    return false;
+  return true;
+}
+} // namespace
+
+void Usage()
+{
+  std::cerr
+    << "usage: curviflow-render [options]\n"
+       "  --xyz FILE --q FILE     PLOT3D grid and solution (auto-detected; velocity = fn 200)\n"
+       "  --vts FILE              a vtkStructuredGrid file with point vectors\n"
+       "  --array NAME            vector array (default Velocity or the active vectors)\n"
+       "  --block N|all           block of a multi-block PLOT3D file (default all)\n"
+       "  --mode percell|clustered|boundary  slicing mode (default percell)\n"
+       "  --cluster A B C         cells per cluster (default 2 2 2)\n"
+       "  --depth N               boundary-subdivision depth (default 2)\n"
+       "  --color ARRAY           colour by this grid array (its magnitude; opacity: the dye),\n"
+       "                          with a legend\n"
+       "  --samples N             slices over the depth range (default 256)\n"
+       "  --factor F              C-Space oversampling factor (default 1)\n"
+       "  --steps N               advection steps before the first frame (default 120)\n"
+       "  --dt C                  texels per step of the 95th-percentile texel speed (default 2;\n"
+       "                          any step is stable)\n"
+       "  --scheme S              semilagrangian|maccormack|levelset (default: levelset for a\n"
+       "                          dye box, maccormack for a rake and noise spots)\n"
+       "  --rake X0 Y0 Z0 X1 Y1 Z1  dye rake in P-Space (default for your data: sparse noise\n"
+       "                          spots re-injected every step, streaks along the flow)\n"
+       "  --spots F               fraction of texels that are noise spots (default 0.02)\n"
+       "                          of the seed region: a layer 1-3 nodes off the no-slip walls\n"
+       "                          and the 2 % of nodes of largest Q-criterion (vortex cores)\n"
+       "  --seed-everywhere       noise spots in the whole grid instead\n"
+       "  --dye-box I0 I1 J0 J1 K0 K1  dye box in C-Space (node-index units) instead of a rake\n"
+       "  --seeds N               seed points along the rake (default 7)\n"
+       "  --dye-radius R          dye radius around each seed, index units (default 1.0)\n"
+       "  --fade A                per-step fading of the dye trail (default 0.012)\n"
+       "  --pulse N               inject the dye in the first N/2 steps of every N, so bands\n"
+       "                          travel (default 24 with --frames, else 0: every step)\n"
+       "  --walls auto|none|FACES the body: no-slip walls found from the flow (auto, default),\n"
+       "                          none, or index faces taken whole besides, e.g. jmin,kmin\n"
+       "  --palette paraview|white|dark  background and context colours (default paraview)\n"
+       "  --no-outline --no-axes  leave out the grid's outline / the orientation axes\n"
+       "  --azimuth D --elevation D --zoom Z   camera, framed on the walls (defaults 0 25 1.3)\n"
+       "  --focal-point X Y Z --position X Y Z --view-up X Y Z  camera vectors\n"
+       "  --parallel              parallel projection\n"
+       "  --size W H              image size (default 600 450)\n"
+       "  --frames N              write N frames, advancing --steps-per-frame steps each\n"
+       "  --steps-per-frame K     (default 4)\n"
+       "  --movie FILE.ogv        the frames also as an Ogg Theora movie (needs --frames)\n"
+       "  --out DIR               output folder (default out)\n";
+}
+
+bool ParseOptions(int argc, char* argv[], Options& o, int& exitCode)
+{
+  bool bad = false;
+  for (int i = 1; i < argc; ++i)
+  {
+    const std::string a = argv[i];
+    const std::function<const char*()> next = [&]()
+    { return cfexample::NextArgument(i, argc, argv, Usage); };
+    if (a == "--help" || a == "-h")
+    {
+      Usage();
+      exitCode = 0;
+      return false;
+    }
+    if (!ParseJobOption(a, next, o) && !ParseTextureOption(a, next, o) &&
+      !ParseViewOption(a, next, o, bad))
+    {
+      std::cerr << "curviflow-render: unknown option '" << a << "' (see --help)\n";
+      exitCode = 2;
+      return false;
+    }
+  }
+  if (bad || !Valid(o) || (!o.Movie.empty() && o.Frames <= 0))
+  {
+    Usage();
+    std::cerr << "curviflow-render: invalid option values"
+              << (!o.Movie.empty() && o.Frames <= 0 ? " (--movie needs --frames N)" : "") << "\n";
+    exitCode = 2;
+    return false;
+  }
+  return true;
+}
+
+} // namespace cfrender

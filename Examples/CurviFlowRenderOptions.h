@@ -1,0 +1,46 @@
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @file CurviFlowRenderOptions.h
+ * @brief curviflow-render's command line.
+ */
+#ifndef CurviFlowRenderOptions_h
+#define CurviFlowRenderOptions_h
+
+#include "CurviFlowRenderContext.h"
+
+#include <string>
+
+namespace cfrender
+{
+
+/// The command line (see Usage).
+struct Options
+{
+  std::string Xyz, Q, Vts, Array, Out = "out", Mode = "percell";
+  int Cluster[3] = { 2, 2, 2 };
+  int Samples = 256, Steps = 120, Frames = 0, PerFrame = 4;
+  int Block = -1; ///< -1: all blocks
+  int Depth = 2, RakeSeeds = 7;
+  double DyeRadius = 1.0, Spots = 0.02;
+  std::string ColorArray;
+  int Size[2] = { 600, 450 };
+  std::string Scheme; ///< "" chooses by the initial texture
+  int Pulse = -1;     ///< -1: 24 steps with --frames, else continuous
+  double Factor = 1.0, DtCfl = 2.0, Fade = 0.012;
+  bool Rake = false, DyeBox = false; ///< the last of --dye-box and --rake counts
+  double Box[6] = { 0, 0, 0, 0, 0, 0 };
+  double RakePoints[6] = { 0, 0, 0, 0, 0, 0 };
+  std::string Movie;           ///< --movie FILE (.ogv): the frames as a movie too
+  bool SeedEverywhere = false; ///< noise spots in the whole grid, not along walls and cores
+  ContextOptions Context;
+  CameraOptions Camera;
+};
+
+void Usage();
+
+/// Fills @p o from the command line; false when the program ends here, with @p exitCode.
+bool ParseOptions(int argc, char* argv[], Options& o, int& exitCode);
+
+} // namespace cfrender
+
+#endif

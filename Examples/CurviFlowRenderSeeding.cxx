@@ -1,0 +1,177 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "CurviFlowRenderSeeding.h"
+
+#include "vtkDataArray.h"
+#include "vtkFloatArray.h"
+#include "vtkGradientFilter.h"
+#include "vtkImageData.h"
+#include "vtkMath.h"
+#include "vtkNew.h"
+#include "vtkPointData.h"
+#include "vtkStructuredGrid.h"
+
+#include <algorithm>
+#include <cmath>
+#include <iostream>
+#include <sstream>
+#include <vector>
+
+namespace cfrender
+{
+namespace
+{
+std::vector<double> NodeSpeeds(vtkDataArray* v)
+{
+  std::vector<double> s(v->GetNumberOfTuples());
+  for (vtkIdType n = 0; n < v->GetNumberOfTuples(); ++n)
+  {
+    double t[3];
+    v->GetTuple(n, t);
+    s[n] = std::sqrt(t[0] * t[0] + t[1] * t[1] + t[2] * t[2]);
+  }
+  return s;
+}
+
+/// Per node: 1 where Q is positive and among the largest @p fraction of all nodes; the
+/// smallest Q taken into @p qMin.
+std::vector<char> VortexCores(
+  vtkStructuredGrid* grid, const std::string& velocity, double fraction, double& qMin)
+{
+  vtkNew<vtkGradientFilter> gradient;
+  gradient->SetInputData(grid);
+  gradient->SetInputArrayToProcess(
+    0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, velocity.c_str());
+  gradient->ComputeGradientOff();
+  gradient->ComputeQCriterionOn();
+  gradient->SetQCriterionArrayName("QCriterion");
+  gradient->Update();
+  vtkDataArray* q =
+    vtkDataSet::SafeDownCast(gradient->GetOutput())->GetPointData()->GetArray("QCriterion");
+  std::vector<char> core(grid->GetNumberOfPoints(), 0);
+  qMin = 0.0;
+  if (!q)
+  {
+    return core;
+  }
+  std::vector<double> positive;
+  for (vtkIdType n = 0; n < q->GetNumberOfTuples(); ++n)
+  {
+    const double v = q->GetTuple1(n);
+    if (v > 0.0 && std::isfinite(v))
+      positive.push_back(v);
+  }
+  const std::size_t take =
+    std::min(positive.size(), std::size_t(std::ceil(fraction * grid->GetNumberOfPoints())));
+  if (take == 0)
+  {
+    return core;
+  }
+  std::nth_element(positive.begin(), positive.end() - take, positive.end());
+  qMin = *(positive.end() - take);
+  for (vtkIdType n = 0; n < q->GetNumberOfTuples(); ++n)
+  {
+    core[n] = q->GetTuple1(n) >= qMin ? 1 : 0;
+  }
+  return core;
+}
+/**
+ * Per node: 1 in the layer over a wall node (a boundary node at rest, speed <= @p rest) that
+ * lies within @p fraction of the grid's bounding-box diagonal of it along the grid line
+ * leaving the wall, from the first node off the wall on (the wall itself does not move).
+ */
+std::vector<char> WallLayer(vtkStructuredGrid* grid, const int dims[3],
+  const std::vector<double>& speed, double rest, double fraction)
+{
+  std::vector<char> layer(grid->GetNumberOfPoints(), 0);
+  const double reach = fraction * grid->GetLength();
+  auto index = [&](const int ijk[3])
+  { return (vtkIdType(ijk[2]) * dims[1] + ijk[1]) * dims[0] + ijk[0]; };
+  for (int face = 0; face < 6; ++face)
+  {
+    const int a = face / 2, u = (a + 1) % 3, w = (a + 2) % 3;
+    if (dims[a] < 2)
+      continue;
+    const int step = face % 2 ? -1 : 1;
+    int ijk[3];
+    for (ijk[w] = 0; ijk[w] < dims[w]; ++ijk[w])
+      for (ijk[u] = 0; ijk[u] < dims[u]; ++ijk[u])
+      {
+        ijk[a] = face % 2 ? dims[a] - 1 : 0;
+        const vtkIdType wallNode = index(ijk);
+        if (!(speed[wallNode] <= rest))
+          continue;
+        double x0[3];
+        grid->GetPoint(wallNode, x0);
+        for (int m = 1; m < dims[a]; ++m)
+        {
+          int at[3] = { ijk[0], ijk[1], ijk[2] };
+          at[a] += step * m;
+          const vtkIdType n = index(at);
+          double x[3];
+          grid->GetPoint(n, x);
+          const double d = std::sqrt(vtkMath::Distance2BetweenPoints(x, x0));
+          if (m > 1 && d > reach)
+            break;
+          layer[n] = speed[n] > rest ? 1 : 0;
+        }
+      }
+  }
+  return layer;
+}
+} // namespace
+
+std::string SeedReport::Summary() const
+{
+  std::ostringstream s;
+  if (this->WallTexels + this->CoreTexels == 0)
+  {
+    s << "no walls at rest and no vortex core found: seeds everywhere";
+    return s.str();
+  }
+  s << this->WallTexels << " texels along the walls, " << this->CoreTexels
+    << " at vortex cores (Q >= " << this->CoreQ << ") of " << this->Texels;
+  return s.str();
+}
+
+bool AddSeedRegion(
+  vtkStructuredGrid* grid, vtkImageData* image, const SeedOptions& o, SeedReport& report)
+{
+  vtkDataArray* v = grid->GetPointData()->GetArray(o.VelocityArray.c_str());
+  if (!v || v->GetNumberOfComponents() != 3)
+  {
+    std::cerr << "seeding: the grid has no vector array '" << o.VelocityArray << "'\n";
+    return false;
+  }
+  int dims[3];
+  grid->GetDimensions(dims);
+  const std::vector<double> speed = NodeSpeeds(v);
+  const double maxSpeed = *std::max_element(speed.begin(), speed.end());
+  const double rest = o.RelativeSpeedTolerance * maxSpeed;
+  double qMin = 0.0;
+  const std::vector<char> core = VortexCores(grid, o.VelocityArray, o.CoreFraction, qMin);
+  report.CoreQ = report.CoreTexels > 0 ? std::min(report.CoreQ, qMin) : qMin;
+
+  const std::vector<char> layer = WallLayer(grid, dims, speed, rest, o.WallLayerFraction);
+  vtkNew<vtkFloatArray> region;
+  region->SetName(SeedRegionName);
+  region->SetNumberOfTuples(image->GetNumberOfPoints());
+  for (vtkIdType t = 0; t < image->GetNumberOfPoints(); ++t)
+  {
+    double xi[3];
+    image->GetPoint(t, xi); // C-Space: node-index units
+    int nearest[3];
+    for (int a = 0; a < 3; ++a)
+      nearest[a] = std::min(std::max(int(std::lround(xi[a])), 0), dims[a] - 1);
+    const vtkIdType n = (vtkIdType(nearest[2]) * dims[1] + nearest[1]) * dims[0] + nearest[0];
+    const bool wall = layer[n] != 0;
+    const bool atCore = !wall && core[n];
+    region->SetValue(t, wall || atCore ? 1.0f : 0.0f);
+    report.WallTexels += wall;
+    report.CoreTexels += atCore;
+  }
+  report.Texels += image->GetNumberOfPoints();
+  image->GetPointData()->AddArray(region);
+  return true;
+}
+
+} // namespace cfrender

@@ -1,0 +1,51 @@
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @file CurviFlowRenderSeeding.h
+ * @brief curviflow-render's default seeding on unknown data: a seed region of the C-Space
+ * texture along the no-slip walls (a thin layer just off them, where the near-wall flow --
+ * separation, horseshoe vortices -- shows as streaks) and at the strongest vortex cores (the
+ * nodes of largest positive Q-criterion, computed with vtkGradientFilter).
+ */
+#ifndef CurviFlowRenderSeeding_h
+#define CurviFlowRenderSeeding_h
+
+#include <string>
+
+class vtkImageData;
+class vtkStructuredGrid;
+
+namespace cfrender
+{
+
+/// Name of the seed-region array put on the C-Space image.
+constexpr const char* SeedRegionName = "SeedRegion";
+
+struct SeedOptions
+{
+  std::string VelocityArray = "Velocity";
+  /// Thickness of the layer along the walls, as a fraction of the grid's diagonal (at least
+  /// the first node off the wall).
+  double WallLayerFraction = 0.03;
+  double CoreFraction = 0.02;           ///< the fraction of nodes taken as vortex cores
+  double RelativeSpeedTolerance = 1e-3; ///< a wall node's speed, relative to the largest
+};
+
+struct SeedReport
+{
+  long long WallTexels = 0, CoreTexels = 0, Texels = 0;
+  double CoreQ = 0.0; ///< the smallest Q taken as a core
+  std::string Summary() const;
+};
+
+/**
+ * Puts the point array SeedRegionName (1 inside, 0 outside) on @p image, the C-Space image of
+ * @p grid, and adds its counts to @p report; false (with a message) when the velocity array
+ * is missing. An empty region (no walls, no vortex) is no error: the report says so and the
+ * caller seeds everywhere.
+ */
+bool AddSeedRegion(
+  vtkStructuredGrid* grid, vtkImageData* image, const SeedOptions& o, SeedReport& report);
+
+} // namespace cfrender
+
+#endif
