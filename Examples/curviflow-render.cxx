@@ -117,6 +117,14 @@ bool LoadInput(Options& o, Input& in, int& exitCode)
   {
     in.Grid = vtkStructuredGrid::SafeDownCast(in.Multi->GetBlock(0)); // for the defaults below
   }
+  if (o.ColorArray.empty() && !(o.Xyz.empty() && o.Vts.empty()))
+  {
+    o.ColorArray = o.Array.empty() ? "Velocity" : o.Array; // the speed, with a legend
+  }
+  if (o.ColorArray == "dye")
+  {
+    o.ColorArray.clear(); // colour by the texture's value
+  }
   if (o.Xyz.empty() && o.Vts.empty())
   {
     in.Grid = EmbeddedGrid();

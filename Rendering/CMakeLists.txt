@@ -7,6 +7,7 @@ set(classes
 
 # GLSL sources, embedded as C strings.
 set(shader_files
+  glsl/vtkCurvilinearSliceClippingFS.glsl
   glsl/vtkCurvilinearSliceCompositeFS.glsl
   glsl/vtkCurvilinearSliceCroppingFS.glsl
   glsl/vtkCurvilinearSliceFS.glsl

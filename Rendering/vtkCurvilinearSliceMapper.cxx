@@ -22,6 +22,7 @@
 #include "vtkPiecewiseFunction.h"
 #include "vtkPointData.h"
 #include "vtkRenderer.h"
+#include "vtkPlaneCollection.h"
 #include "vtkShaderProgram.h"
 #include "vtkStructuredGrid.h"
 #include "vtkTextureObject.h"
@@ -94,6 +95,7 @@ struct vtkCurvilinearSliceMapper::vtkInternals
   std::vector<float> Vertices;
   double WarnedSpacing = 0.0; ///< the last widened spacing warned about
   bool WarnedShade = false;
+  bool WarnedClipping = false;
   vtkIdType WarnedDropped = -1, WarnedFailed = -1;
   vtkWeakPointer<vtkOpenGLRenderWindow> LastWindow; ///< whose context holds the GL objects
   vtkSmartPointer<vtkOpenGLTextureAdvection> Animation;
@@ -252,6 +254,15 @@ void vtkCurvilinearSliceMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   {
     vtkWarningMacro("Shading (vtkVolumeProperty::ShadeOn) is not supported: rendering unshaded.");
     in.WarnedShade = true;
+  }
+  if (this->ClippingPlanes &&
+    this->ClippingPlanes->GetNumberOfItems() > vtkCurvilinearSliceProgram::MaximumClippingPlanes &&
+    !in.WarnedClipping)
+  {
+    vtkWarningMacro("Only the first " << vtkCurvilinearSliceProgram::MaximumClippingPlanes << " of "
+                                      << this->ClippingPlanes->GetNumberOfItems()
+                                      << " clipping planes are honoured.");
+    in.WarnedClipping = true;
   }
   this->UpdateTransferTable(renWin, vol, frame);
   if (this->PackVertices(frame))
@@ -677,14 +688,15 @@ void vtkCurvilinearSliceMapper::Draw(
 {
   vtkInternals& in = *this->Internals;
   vtkShaderProgram* prog =
-    in.Program.Ready(renWin, in.Vertices, frame.ColorByArray, this->Cropping != 0);
+    in.Program.Ready(renWin, in.Vertices, frame.ColorByArray, this->Cropping != 0,
+      this->ClippingPlanes && this->ClippingPlanes->GetNumberOfItems() > 0);
   if (!prog)
   {
     vtkErrorMacro("The slice shader did not compile.");
     return;
   }
   in.Program.SetUniforms(prog, ren, vol, this->CroppingRegionPlanes,
-    this->Cropping ? this->CroppingRegionFlags : AllCroppingRegions);
+    this->Cropping ? this->CroppingRegionFlags : AllCroppingRegions, this->ClippingPlanes);
   vtkCurvilinearSliceProgram::Textures textures;
   textures.Volume = frame.VolumeTexture;
   textures.Transfer = in.Transfer.GetTexture();

@@ -2,6 +2,7 @@
 #include "vtkCurvilinearSliceProgram.h"
 
 #include "vtkCamera.h"
+#include "vtkCurvilinearSliceClippingFS.h"
 #include "vtkCurvilinearSliceCroppingFS.h"
 #include "vtkCurvilinearSliceFS.h"
 #include "vtkCurvilinearSliceVS.h"
@@ -14,12 +15,15 @@
 #include "vtkOpenGLRenderWindow.h"
 #include "vtkOpenGLShaderCache.h"
 #include "vtkOpenGLVertexArrayObject.h"
+#include "vtkPlane.h"
+#include "vtkPlaneCollection.h"
 #include "vtkRenderer.h"
 #include "vtkShaderProgram.h"
 #include "vtkTextureObject.h"
 #include "vtkVolume.h"
 #include "vtk_glew.h"
 
+#include <algorithm>
 #include <string>
 
 vtkCurvilinearSliceProgram::vtkCurvilinearSliceProgram()
@@ -31,13 +35,15 @@ vtkCurvilinearSliceProgram::vtkCurvilinearSliceProgram()
 vtkCurvilinearSliceProgram::~vtkCurvilinearSliceProgram() = default;
 
 vtkShaderProgram* vtkCurvilinearSliceProgram::Ready(vtkOpenGLRenderWindow* window,
-  const std::vector<float>& vertices, bool colorByArray, bool cropping)
+  const std::vector<float>& vertices, bool colorByArray, bool cropping, bool clipping)
 {
   std::string fragment = vtkCurvilinearSliceFS;
   vtkShaderProgram::Substitute(
     fragment, "//VTK::TransferTable::Dec", vtkCurvilinearTransferTable::ShaderDeclaration());
   vtkShaderProgram::Substitute(
     fragment, "//VTK::Cropping::Impl", cropping ? vtkCurvilinearSliceCroppingFS : "");
+  vtkShaderProgram::Substitute(
+    fragment, "//VTK::Clipping::Impl", clipping ? vtkCurvilinearSliceClippingFS : "");
   vtkShaderProgram* prog =
     window->GetShaderCache()->ReadyShaderProgram(vtkCurvilinearSliceVS, fragment.c_str(), "");
   if (!prog)
@@ -69,7 +75,8 @@ vtkShaderProgram* vtkCurvilinearSliceProgram::Ready(vtkOpenGLRenderWindow* windo
 }
 
 void vtkCurvilinearSliceProgram::SetUniforms(vtkShaderProgram* prog, vtkRenderer* ren,
-  vtkVolume* vol, const double croppingPlanes[6], int croppingFlags)
+  vtkVolume* vol, const double croppingPlanes[6], int croppingFlags,
+  vtkPlaneCollection* clippingPlanes)
 {
   vtkCamera* cam = ren->GetActiveCamera();
   vtkMatrix4x4 *wcvc, *vcdc, *wcdc;
@@ -99,6 +106,29 @@ void vtkCurvilinearSliceProgram::SetUniforms(vtkShaderProgram* prog, vtkRenderer
   }
   prog->SetUniform1fv("croppingPlanes", 6, planes);
   prog->SetUniformi("croppingFlags", croppingFlags);
+  // Clipping planes n . (x_WC - o) >= 0 kept; in model coordinates x_WC = R x_MC + t, so the
+  // plane is (R^T n, n . (t - o)).
+  float clip[4 * MaximumClippingPlanes] = {};
+  const int count = clippingPlanes
+    ? std::min(clippingPlanes->GetNumberOfItems(), MaximumClippingPlanes)
+    : 0;
+  vtkMatrix4x4* m = vol->GetMatrix();
+  for (int p = 0; p < count; ++p)
+  {
+    vtkPlane* plane = clippingPlanes->GetItem(p);
+    double n[3], o[3];
+    plane->GetNormal(n);
+    plane->GetOrigin(o);
+    for (int c = 0; c < 3; ++c)
+    {
+      clip[4 * p + c] = static_cast<float>(
+        m->GetElement(0, c) * n[0] + m->GetElement(1, c) * n[1] + m->GetElement(2, c) * n[2]);
+    }
+    clip[4 * p + 3] = static_cast<float>(n[0] * (m->GetElement(0, 3) - o[0]) +
+      n[1] * (m->GetElement(1, 3) - o[1]) + n[2] * (m->GetElement(2, 3) - o[2]));
+  }
+  prog->SetUniformi("numberOfClippingPlanes", count);
+  prog->SetUniform4fv("clippingPlanes", MaximumClippingPlanes, reinterpret_cast<float(*)[4]>(clip));
 }
 
 void vtkCurvilinearSliceProgram::Bind(vtkShaderProgram* prog, const Textures& t)

@@ -21,6 +21,7 @@
 class vtkOpenGLBufferObject;
 class vtkOpenGLRenderWindow;
 class vtkOpenGLVertexArrayObject;
+class vtkPlaneCollection;
 class vtkRenderer;
 class vtkShaderProgram;
 class vtkTextureObject;
@@ -53,12 +54,16 @@ public:
   /// The program for this draw with @p vertices uploaded and bound; nullptr when the shader
   /// does not compile.
   vtkShaderProgram* Ready(vtkOpenGLRenderWindow* window, const std::vector<float>& vertices,
-    bool colorByArray, bool cropping);
+    bool colorByArray, bool cropping, bool clipping);
 
-  /// Camera matrices (model to view and to display), the perspective flag, and cropping: the
-  /// region planes in model coordinates and the flags of the regions kept.
+  /// Camera matrices (model to view and to display), the perspective flag, cropping (the
+  /// region planes in model coordinates and the flags of the regions kept) and the clipping
+  /// planes (world coordinates, at most MaximumClippingPlanes; nullptr for none).
   void SetUniforms(vtkShaderProgram* program, vtkRenderer* ren, vtkVolume* vol,
-    const double croppingPlanes[6], int croppingFlags);
+    const double croppingPlanes[6], int croppingFlags, vtkPlaneCollection* clippingPlanes);
+
+  /// Clipping planes the shader honours (as VTK's own OpenGL mappers).
+  static constexpr int MaximumClippingPlanes = 6;
 
   void Bind(vtkShaderProgram* program, const Textures& textures);
   void Unbind(const Textures& textures);

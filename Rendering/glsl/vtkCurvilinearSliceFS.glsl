@@ -16,6 +16,8 @@ uniform vec2 colorRange;
 uniform int colorByArray;
 uniform float croppingPlanes[6];
 uniform int croppingFlags; // bit r: region r = ix + 3 iy + 9 iz is kept
+uniform int numberOfClippingPlanes;
+uniform vec4 clippingPlanes[6]; // model coordinates: kept where dot(plane, (x, 1)) >= 0
 uniform int projection;    // 0 composite; 1 maximum, 2 minimum intensity (blended with GL_MAX)
 uniform int perspective;   // a ray at angle theta to the view axis crosses the slab between
                            // two slices over spacing / cos(theta)
@@ -39,6 +41,7 @@ int region(float x, float lo, float hi)
 void main()
 {
   //VTK::Cropping::Impl
+  //VTK::Clipping::Impl
   float v = texture(volumeTex, tc).r;
   if (projection != 0)
   {

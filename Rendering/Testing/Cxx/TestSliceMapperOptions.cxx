@@ -15,6 +15,7 @@
 #include "vtkFloatArray.h"
 #include "vtkNew.h"
 #include "vtkPiecewiseFunction.h"
+#include "vtkPlane.h"
 #include "vtkPointData.h"
 #include "vtkPoints.h"
 #include "vtkRenderWindow.h"
@@ -390,6 +391,51 @@ int TestCropping(Scene& s)
   return EXIT_SUCCESS;
 }
 
+/// Clipping planes (what ParaView's clip widgets set): x >= 0.5 kept, then also y <= 0.6;
+/// the kept part is unchanged, the clipped part background; on a moved volume the plane stays
+/// in world coordinates. Removing the planes restores the image.
+int TestClippingPlanes(Scene& s)
+{
+  const auto full = s.Render();
+  vtkNew<vtkPlane> px, py;
+  px->SetOrigin(0.5, 0.0, 0.0);
+  px->SetNormal(1.0, 0.0, 0.0);
+  py->SetOrigin(0.0, 0.6, 0.0);
+  py->SetNormal(0.0, -1.0, 0.0);
+  s.Mapper->AddClippingPlane(px);
+  {
+    const auto img = s.Render();
+    const long covered = cftest::Covered(img);
+    std::cout << "clipped at x = 0.5: " << covered << " of " << W * W << " pixels" << std::endl;
+    CF_CHECK(std::abs(covered - 0.5 * W * W) <= W + 2);
+    CF_CHECK(Pixel(img, 0.75, 0.5, 2) == Pixel(full, 0.75, 0.5, 2) &&
+      Pixel(img, 0.75, 0.5, 0) == Pixel(full, 0.75, 0.5, 0));
+    CF_CHECK(Pixel(img, 0.25, 0.5, 2) == 0 && Pixel(img, 0.25, 0.5, 0) == 0);
+  }
+  s.Mapper->AddClippingPlane(py);
+  {
+    const auto img = s.Render();
+    CF_CHECK(std::abs(cftest::Covered(img) - 0.3 * W * W) <= 2 * W + 4);
+    CF_CHECK(Pixel(img, 0.75, 0.3, 2) == Pixel(full, 0.75, 0.3, 2));
+    CF_CHECK(Pixel(img, 0.75, 0.8, 2) == 0);
+  }
+  // The volume moved by 0.2 along x covers the view's x in [0.2, 1]; the world plane x = 0.5
+  // still cuts at x = 0.5 (in model coordinates at 0.3).
+  s.Mapper->RemoveAllClippingPlanes();
+  s.Mapper->AddClippingPlane(px);
+  s.Volume->SetPosition(0.2, 0.0, 0.0);
+  {
+    const auto img = s.Render();
+    CF_CHECK_MSG(std::abs(cftest::Covered(img) - 0.5 * W * W) <= W + 2,
+      "covered " << cftest::Covered(img));
+    CF_CHECK(Pixel(img, 0.45, 0.5, 2) == 0 && Pixel(img, 0.55, 0.5, 2) > 0);
+  }
+  s.Volume->SetPosition(0.0, 0.0, 0.0);
+  s.Mapper->RemoveAllClippingPlanes();
+  CF_CHECK(s.Render() == full);
+  return EXIT_SUCCESS;
+}
+
 /// Maximum and minimum intensity projections of x z / L and 1 - x z / L along z: the
 /// extremes over the slice planes are at the top plane z = L - spacing / 2, u = x (1 - h)
 /// with h = spacing / (2 L) (1 - that for the minimum); with colour (1 - u, 0, u) and opacity
@@ -448,7 +494,8 @@ int TestSliceMapperOptions(int, char*[])
   for (int (*test)(Scene&) : { TestOpacityCorrection, TestNearPlaneInsideBox, TestHiddenCells,
          TestMaximumNumberOfPlanes, TestVolumeTransform, TestTwoViewports, TestPerspective,
          TestMultisampled, TestColorByVectorMagnitude, TestNearestInterpolation,
-         TestMissingColorArray, TestCropping, TestIntensityProjections, TestUnsupportedBlendMode })
+         TestMissingColorArray, TestCropping, TestClippingPlanes, TestIntensityProjections,
+         TestUnsupportedBlendMode })
     if (test(s) != EXIT_SUCCESS)
       return EXIT_FAILURE;
   return EXIT_SUCCESS;
