@@ -94,6 +94,8 @@ bool ParseViewOption(
     o.Context.Outline = false;
   else if (a == "--no-axes")
     o.Context.Axes = false;
+  else if (a == "--no-shade")
+    o.Shade = false;
   else
     return false;
   return true;
@@ -224,6 +226,7 @@ void Usage()
        "                          none, or index faces taken whole besides, e.g. jmin,kmin\n"
        "  --palette paraview|white|dark  background and context colours (default paraview)\n"
        "  --no-outline --no-axes  leave out the grid's outline / the orientation axes\n"
+       "  --no-shade              no gradient shading of the texture (default: lit)\n"
        "  --azimuth D --elevation D --zoom Z   camera, framed on the walls (defaults 0 25 1.3)\n"
        "  --focal-point X Y Z --position X Y Z --view-up X Y Z  camera vectors\n"
        "  --parallel              parallel projection\n"

@@ -281,6 +281,10 @@ double Diagonal(const double bounds[6])
     (bounds[5] - bounds[4]) * (bounds[5] - bounds[4]));
 }
 
+/// The volume's material when shading (--no-shade turns it off).
+constexpr double ShadeAmbient = 0.35, ShadeDiffuse = 0.75, ShadeSpecular = 0.25,
+                 ShadeSpecularPower = 20.0;
+
 /// Frame rate of --movie.
 constexpr int MovieFramesPerSecond = 24;
 
@@ -333,6 +337,12 @@ bool ConfigureMapper(
   prop->SetColor(color);
   prop->SetScalarOpacity(opacity);
   prop->SetInterpolationTypeToLinear();
+  // Gradient shading with the headlight: the dense texture's streaks read as 3D tubes.
+  prop->SetShade(o.Shade);
+  prop->SetAmbient(ShadeAmbient);
+  prop->SetDiffuse(ShadeDiffuse);
+  prop->SetSpecular(ShadeSpecular);
+  prop->SetSpecularPower(ShadeSpecularPower);
   prop->SetScalarOpacityUnitDistance(diag * OpacityUnitFraction);
   return true;
 }

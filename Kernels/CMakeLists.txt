@@ -11,6 +11,7 @@ set(kernels
   LagrangianNoiseKernel
   LevelSetDyeKernel
   PlanarPolygonFill
+  ShadingBasisKernel
   SliceGeometryKernel
   SyntheticGrids
   TextureAdvectionKernel

@@ -11,6 +11,7 @@ set(shader_files
   glsl/vtkCurvilinearSliceCompositeFS.glsl
   glsl/vtkCurvilinearSliceCroppingFS.glsl
   glsl/vtkCurvilinearSliceFS.glsl
+  glsl/vtkCurvilinearSliceShadingFS.glsl
   glsl/vtkCurvilinearSliceVS.glsl
   glsl/vtkTextureAdvectionFS.glsl)
 set(shader_sources)
@@ -29,6 +30,7 @@ endforeach ()
 set(private_classes
   vtkCurvilinearSliceCompositor
   vtkCurvilinearSliceGeometry
+  vtkCurvilinearShadingBasis
   vtkCurvilinearSliceProgram
   vtkCurvilinearTextureAtlas
   vtkCurvilinearTransferTable)

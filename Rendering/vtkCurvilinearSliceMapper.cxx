@@ -3,6 +3,7 @@
 
 #include "vtkCamera.h"
 #include "vtkColorTransferFunction.h"
+#include "vtkCurvilinearShadingBasis.h"
 #include "vtkCurvilinearSliceCompositor.h"
 #include "vtkCurvilinearSliceGeometry.h"
 #include "vtkCurvilinearSliceProgram.h"
@@ -20,9 +21,9 @@
 #include "vtkOpenGLState.h"
 #include "vtkOpenGLTextureAdvection.h"
 #include "vtkPiecewiseFunction.h"
+#include "vtkPlaneCollection.h"
 #include "vtkPointData.h"
 #include "vtkRenderer.h"
-#include "vtkPlaneCollection.h"
 #include "vtkShaderProgram.h"
 #include "vtkStructuredGrid.h"
 #include "vtkTextureObject.h"
@@ -72,6 +73,7 @@ std::string DimsText(const int d[3])
 struct vtkCurvilinearSliceMapper::Frame
 {
   bool ColorByArray = false;
+  bool Shade = false; ///< gradient shading (vtkVolumeProperty::ShadeOn, composite blending)
   vtkTextureObject* VolumeTexture = nullptr; ///< the atlas or the provider's texture
   const int* VolumeAtlas = nullptr;          ///< texels of VolumeTexture
   double DataRange[2] = { 0.0, 1.0 };        ///< of the values in VolumeTexture
@@ -92,9 +94,9 @@ struct vtkCurvilinearSliceMapper::vtkInternals
   vtkCurvilinearTransferTable Transfer;
   vtkCurvilinearSliceCompositor Compositor;
   vtkCurvilinearSliceProgram Program;
+  vtkCurvilinearShadingBasis Shading;
   std::vector<float> Vertices;
   double WarnedSpacing = 0.0; ///< the last widened spacing warned about
-  bool WarnedShade = false;
   bool WarnedClipping = false;
   vtkIdType WarnedDropped = -1, WarnedFailed = -1;
   vtkWeakPointer<vtkOpenGLRenderWindow> LastWindow; ///< whose context holds the GL objects
@@ -250,10 +252,15 @@ void vtkCurvilinearSliceMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   {
     return;
   }
-  if (vol->GetProperty()->GetShade(0) && !in.WarnedShade)
+  // Shading lights the composite; the intensity projections show one value per ray.
+  frame.Shade = vol->GetProperty()->GetShade(0) && blendMode == vtkVolumeMapper::COMPOSITE_BLEND;
+  std::string shadingError;
+  if (frame.Shade &&
+    !in.Shading.Update(
+      renWin, in.Geometry.Blocks(), frame.VolumeAtlas, frame.VolumeZ0, shadingError))
   {
-    vtkWarningMacro("Shading (vtkVolumeProperty::ShadeOn) is not supported: rendering unshaded.");
-    in.WarnedShade = true;
+    vtkErrorMacro("Shading: " << shadingError << ".");
+    return;
   }
   if (this->ClippingPlanes &&
     this->ClippingPlanes->GetNumberOfItems() > vtkCurvilinearSliceProgram::MaximumClippingPlanes &&
@@ -689,7 +696,7 @@ void vtkCurvilinearSliceMapper::Draw(
   vtkInternals& in = *this->Internals;
   vtkShaderProgram* prog =
     in.Program.Ready(renWin, in.Vertices, frame.ColorByArray, this->Cropping != 0,
-      this->ClippingPlanes && this->ClippingPlanes->GetNumberOfItems() > 0);
+      this->ClippingPlanes && this->ClippingPlanes->GetNumberOfItems() > 0, frame.Shade);
   if (!prog)
   {
     vtkErrorMacro("The slice shader did not compile.");
@@ -701,6 +708,14 @@ void vtkCurvilinearSliceMapper::Draw(
   textures.Volume = frame.VolumeTexture;
   textures.Transfer = in.Transfer.GetTexture();
   textures.Color = frame.ColorByArray ? in.ColorAtlas.GetTexture() : nullptr;
+  if (frame.Shade)
+  {
+    in.Program.SetLighting(prog, ren, vol);
+    for (int a = 0; a < 3; ++a)
+    {
+      textures.Basis[a] = in.Shading.GetTexture(a);
+    }
+  }
   // The volume property's interpolation: nearest, or linear (also for cubic).
   textures.Nearest = vol->GetProperty()->GetInterpolationType() == VTK_NEAREST_INTERPOLATION;
   std::copy(frame.ScalarRange, frame.ScalarRange + 2, textures.ScalarRange);
@@ -740,6 +755,7 @@ void vtkCurvilinearSliceMapper::ReleaseGraphicsResources(vtkWindow* window)
   in.Transfer.ReleaseGraphicsResources(window);
   in.Compositor.ReleaseGraphicsResources(window);
   in.Program.ReleaseGraphicsResources(window);
+  in.Shading.ReleaseGraphicsResources(window);
   in.Geometry.Clear();
   in.Vertices.clear();
   in.Vertices.shrink_to_fit();

@@ -5,8 +5,11 @@
 #include "vtkCurvilinearSliceClippingFS.h"
 #include "vtkCurvilinearSliceCroppingFS.h"
 #include "vtkCurvilinearSliceFS.h"
+#include "vtkCurvilinearSliceShadingFS.h"
 #include "vtkCurvilinearSliceVS.h"
 #include "vtkCurvilinearTransferTable.h"
+#include "vtkLight.h"
+#include "vtkLightCollection.h"
 #include "vtkMatrix3x3.h"
 #include "vtkMatrix4x4.h"
 #include "vtkNew.h"
@@ -21,9 +24,11 @@
 #include "vtkShaderProgram.h"
 #include "vtkTextureObject.h"
 #include "vtkVolume.h"
+#include "vtkVolumeProperty.h"
 #include "vtk_glew.h"
 
 #include <algorithm>
+#include <cmath>
 #include <string>
 
 vtkCurvilinearSliceProgram::vtkCurvilinearSliceProgram()
@@ -35,7 +40,7 @@ vtkCurvilinearSliceProgram::vtkCurvilinearSliceProgram()
 vtkCurvilinearSliceProgram::~vtkCurvilinearSliceProgram() = default;
 
 vtkShaderProgram* vtkCurvilinearSliceProgram::Ready(vtkOpenGLRenderWindow* window,
-  const std::vector<float>& vertices, bool colorByArray, bool cropping, bool clipping)
+  const std::vector<float>& vertices, bool colorByArray, bool cropping, bool clipping, bool shading)
 {
   std::string fragment = vtkCurvilinearSliceFS;
   vtkShaderProgram::Substitute(
@@ -44,6 +49,8 @@ vtkShaderProgram* vtkCurvilinearSliceProgram::Ready(vtkOpenGLRenderWindow* windo
     fragment, "//VTK::Cropping::Impl", cropping ? vtkCurvilinearSliceCroppingFS : "");
   vtkShaderProgram::Substitute(
     fragment, "//VTK::Clipping::Impl", clipping ? vtkCurvilinearSliceClippingFS : "");
+  vtkShaderProgram::Substitute(
+    fragment, "//VTK::Shading::Impl", shading ? vtkCurvilinearSliceShadingFS : "");
   vtkShaderProgram* prog =
     window->GetShaderCache()->ReadyShaderProgram(vtkCurvilinearSliceVS, fragment.c_str(), "");
   if (!prog)
@@ -109,9 +116,8 @@ void vtkCurvilinearSliceProgram::SetUniforms(vtkShaderProgram* prog, vtkRenderer
   // Clipping planes n . (x_WC - o) >= 0 kept; in model coordinates x_WC = R x_MC + t, so the
   // plane is (R^T n, n . (t - o)).
   float clip[4 * MaximumClippingPlanes] = {};
-  const int count = clippingPlanes
-    ? std::min(clippingPlanes->GetNumberOfItems(), MaximumClippingPlanes)
-    : 0;
+  const int count =
+    clippingPlanes ? std::min(clippingPlanes->GetNumberOfItems(), MaximumClippingPlanes) : 0;
   vtkMatrix4x4* m = vol->GetMatrix();
   for (int p = 0; p < count; ++p)
   {
@@ -129,6 +135,66 @@ void vtkCurvilinearSliceProgram::SetUniforms(vtkShaderProgram* prog, vtkRenderer
   }
   prog->SetUniformi("numberOfClippingPlanes", count);
   prog->SetUniform4fv("clippingPlanes", MaximumClippingPlanes, reinterpret_cast<float(*)[4]>(clip));
+}
+
+void vtkCurvilinearSliceProgram::SetLighting(
+  vtkShaderProgram* prog, vtkRenderer* ren, vtkVolume* vol)
+{
+  vtkCamera* cam = ren->GetActiveCamera();
+  vtkMatrix4x4 *wcvc, *vcdc, *wcdc;
+  vtkMatrix3x3* norm;
+  vtkOpenGLCamera::SafeDownCast(cam)->GetKeyMatrices(ren, wcvc, norm, vcdc, wcdc);
+  // VTK keeps the key matrices transposed (for OpenGL); the true model-to-view matrix is
+  // A = (mcwc wcvc)^T, the normal matrix N = A^-T, and the uniform gets N^T = A^-1 (uploaded
+  // transposed again, so that the shader's mat3 is N).
+  vtkNew<vtkMatrix4x4> model;
+  model->DeepCopy(vol->GetMatrix());
+  vtkNew<vtkMatrix4x4> wcvcTrue, a;
+  vtkMatrix4x4::Transpose(wcvc, wcvcTrue);
+  vtkMatrix4x4::Multiply4x4(wcvcTrue, model, a);
+  vtkNew<vtkMatrix3x3> a3;
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j)
+      a3->SetElement(i, j, a->GetElement(i, j));
+  a3->Invert();
+  prog->SetUniformMatrix("normalMatrixMCVC", a3);
+  // Lights: the direction towards each (its position from its focal point), world to view.
+  float dirs[3 * MaximumLights] = {}, colors[3 * MaximumLights] = {};
+  int count = 0;
+  vtkLightCollection* lights = ren->GetLights();
+  vtkCollectionSimpleIterator it;
+  lights->InitTraversal(it);
+  while (vtkLight* light = lights->GetNextLight(it))
+  {
+    if (!light->GetSwitch() || count == MaximumLights)
+      continue;
+    double p[3], f[3], d[3];
+    light->GetTransformedPosition(p);
+    light->GetTransformedFocalPoint(f);
+    for (int c = 0; c < 3; ++c)
+      d[c] = p[c] - f[c];
+    double v[3] = { 0, 0, 0 };
+    for (int i = 0; i < 3; ++i)
+      for (int j = 0; j < 3; ++j)
+        v[i] += wcvcTrue->GetElement(i, j) * d[j];
+    const double len = std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
+    double rgb[3];
+    light->GetDiffuseColor(rgb);
+    for (int c = 0; c < 3; ++c)
+    {
+      dirs[3 * count + c] = len > 0.0 ? float(v[c] / len) : (c == 2 ? 1.0f : 0.0f);
+      colors[3 * count + c] = float(rgb[c] * light->GetIntensity());
+    }
+    ++count;
+  }
+  prog->SetUniformi("numberOfLights", count);
+  prog->SetUniform3fv("lightDirectionVC", MaximumLights, reinterpret_cast<float(*)[3]>(dirs));
+  prog->SetUniform3fv("lightColor", MaximumLights, reinterpret_cast<float(*)[3]>(colors));
+  vtkVolumeProperty* property = vol->GetProperty();
+  prog->SetUniformf("ambientCoefficient", float(property->GetAmbient(0)));
+  prog->SetUniformf("diffuseCoefficient", float(property->GetDiffuse(0)));
+  prog->SetUniformf("specularCoefficient", float(property->GetSpecular(0)));
+  prog->SetUniformf("specularPower", float(property->GetSpecularPower(0)));
 }
 
 void vtkCurvilinearSliceProgram::Bind(vtkShaderProgram* prog, const Textures& t)
@@ -159,6 +225,17 @@ void vtkCurvilinearSliceProgram::Bind(vtkShaderProgram* prog, const Textures& t)
     prog->SetUniformi("colorTex", t.Volume->GetTextureUnit()); // unused, but valid
   }
   prog->SetUniformi("colorByArray", t.Color ? 1 : 0);
+  const char* basisNames[3] = { "basisTex0", "basisTex1", "basisTex2" };
+  for (int a = 0; a < 3; ++a)
+  {
+    vtkTextureObject* basis = t.Basis[a] ? t.Basis[a] : t.Volume; // unused without shading
+    if (t.Basis[a])
+    {
+      basis->Activate();
+      glBindSampler(basis->GetTextureUnit(), this->Sampler);
+    }
+    prog->SetUniformi(basisNames[a], basis->GetTextureUnit());
+  }
   const float range[2] = { float(t.ScalarRange[0]), float(t.ScalarRange[1]) };
   const float crange[2] = { float(t.ColorRange[0]), float(t.ColorRange[1]) };
   prog->SetUniform2f("scalarRange", range);
@@ -174,6 +251,14 @@ void vtkCurvilinearSliceProgram::Unbind(const Textures& t)
   {
     glBindSampler(t.Color->GetTextureUnit(), 0);
     t.Color->Deactivate();
+  }
+  for (vtkTextureObject* basis : t.Basis)
+  {
+    if (basis)
+    {
+      glBindSampler(basis->GetTextureUnit(), 0);
+      basis->Deactivate();
+    }
   }
   this->VAO->Release();
 }

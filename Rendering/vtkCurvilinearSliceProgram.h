@@ -44,7 +44,12 @@ public:
     bool Nearest = false;              ///< nearest instead of linear interpolation
     double ScalarRange[2] = { 0.0, 1.0 };
     double ColorRange[2] = { 0.0, 1.0 };
+    /// Shading: the rows of vtkCurvilinearShadingBasis (all nullptr: unshaded).
+    vtkTextureObject* Basis[3] = { nullptr, nullptr, nullptr };
   };
+
+  /// Lights the shader honours (the first ones switched on).
+  static constexpr int MaximumLights = 6;
 
   vtkCurvilinearSliceProgram();
   ~vtkCurvilinearSliceProgram();
@@ -54,7 +59,7 @@ public:
   /// The program for this draw with @p vertices uploaded and bound; nullptr when the shader
   /// does not compile.
   vtkShaderProgram* Ready(vtkOpenGLRenderWindow* window, const std::vector<float>& vertices,
-    bool colorByArray, bool cropping, bool clipping);
+    bool colorByArray, bool cropping, bool clipping, bool shading);
 
   /// Camera matrices (model to view and to display), the perspective flag, cropping (the
   /// region planes in model coordinates and the flags of the regions kept) and the clipping
@@ -64,6 +69,10 @@ public:
 
   /// Clipping planes the shader honours (as VTK's own OpenGL mappers).
   static constexpr int MaximumClippingPlanes = 6;
+
+  /// Shading: the model-to-view normal matrix, the renderer's lights (directions in view
+  /// coordinates, colour times intensity) and the volume property's material.
+  void SetLighting(vtkShaderProgram* program, vtkRenderer* ren, vtkVolume* vol);
 
   void Bind(vtkShaderProgram* program, const Textures& textures);
   void Unbind(const Textures& textures);

@@ -16,6 +16,17 @@ uniform vec2 colorRange;
 uniform int colorByArray;
 uniform float croppingPlanes[6];
 uniform int croppingFlags; // bit r: region r = ix + 3 iy + 9 iz is kept
+uniform sampler3D basisTex0;   // shading: rows of M^-1 (vtkCurvilinearShadingBasis)
+uniform sampler3D basisTex1;
+uniform sampler3D basisTex2;
+uniform mat3 normalMatrixMCVC;
+uniform int numberOfLights;
+uniform vec3 lightDirectionVC[6]; // towards each light, view coordinates
+uniform vec3 lightColor[6];       // diffuse colour times intensity
+uniform float ambientCoefficient;
+uniform float diffuseCoefficient;
+uniform float specularCoefficient;
+uniform float specularPower;
 uniform int numberOfClippingPlanes;
 uniform vec4 clippingPlanes[6]; // model coordinates: kept where dot(plane, (x, 1)) >= 0
 uniform int projection;    // 0 composite; 1 maximum, 2 minimum intensity (blended with GL_MAX)
@@ -24,6 +35,7 @@ uniform int perspective;   // a ray at angle theta to the view axis crosses the 
 //VTK::Output::Dec
 //VTK::TransferTable::Dec
 const float minimumRangeWidth = 1e-30; // a constant field still maps to a valid entry
+const float minimumGradient = 1e-12;   // below it the texture is flat: no normal
 
 vec4 lookup(float v, vec2 range)
 {
@@ -54,6 +66,7 @@ void main()
   {
     c.rgb = lookup(texture(colorTex, cc).r, colorRange).rgb;
   }
+  //VTK::Shading::Impl
   if (perspective != 0)
   {
     float cosTheta = max(-normalize(positionVC).z, 1e-3);

@@ -9,7 +9,8 @@ vtk_add_test_cxx(CurviFlowRenderingCxxTests tests
   TestSliceMapperAPI.cxx
   TestSliceMapperAnimation.cxx
   TestSliceMapperBadInput.cxx
-  TestSliceMapperOptions.cxx)
+  TestSliceMapperOptions.cxx
+  TestSliceMapperShading.cxx)
 vtk_test_cxx_executable(CurviFlowRenderingCxxTests tests
   RENDERING_FACTORY DISABLE_FLOATING_POINT_EXCEPTIONS)
 target_include_directories(CurviFlowRenderingCxxTests PRIVATE "${PROJECT_SOURCE_DIR}/Testing/Include")

@@ -426,8 +426,8 @@ int TestClippingPlanes(Scene& s)
   s.Volume->SetPosition(0.2, 0.0, 0.0);
   {
     const auto img = s.Render();
-    CF_CHECK_MSG(std::abs(cftest::Covered(img) - 0.5 * W * W) <= W + 2,
-      "covered " << cftest::Covered(img));
+    CF_CHECK_MSG(
+      std::abs(cftest::Covered(img) - 0.5 * W * W) <= W + 2, "covered " << cftest::Covered(img));
     CF_CHECK(Pixel(img, 0.45, 0.5, 2) == 0 && Pixel(img, 0.55, 0.5, 2) > 0);
   }
   s.Volume->SetPosition(0.0, 0.0, 0.0);
@@ -491,11 +491,11 @@ int TestSliceMapperOptions(int, char*[])
   // One scene for all checks, in this order: each leaves it as the next expects (the
   // multisampled check builds a scene of its own).
   Scene s;
-  for (int (*test)(Scene&) : { TestOpacityCorrection, TestNearPlaneInsideBox, TestHiddenCells,
-         TestMaximumNumberOfPlanes, TestVolumeTransform, TestTwoViewports, TestPerspective,
-         TestMultisampled, TestColorByVectorMagnitude, TestNearestInterpolation,
-         TestMissingColorArray, TestCropping, TestClippingPlanes, TestIntensityProjections,
-         TestUnsupportedBlendMode })
+  for (int (*test)(Scene&) :
+    { TestOpacityCorrection, TestNearPlaneInsideBox, TestHiddenCells, TestMaximumNumberOfPlanes,
+      TestVolumeTransform, TestTwoViewports, TestPerspective, TestMultisampled,
+      TestColorByVectorMagnitude, TestNearestInterpolation, TestMissingColorArray, TestCropping,
+      TestClippingPlanes, TestIntensityProjections, TestUnsupportedBlendMode })
     if (test(s) != EXIT_SUCCESS)
       return EXIT_FAILURE;
   return EXIT_SUCCESS;

@@ -1,0 +1,146 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Gradient shading (vtkVolumeProperty::ShadeOn) against the analytic light: a texture f = x
+// (a flat sheet of dye across x) has the P-Space normal +-x; with ambient a,
+// diffuse 1, no specular and one light towards L, every pixel is (a + |n . L|) times the
+// unshaded one. On a sheared grid (x = i + 0.4 j) the normal must stay +-x: the C-Space
+// gradient (1, 0.4, 0) mapped with M^-T, not used as it is. Opacity is unchanged by shading
+// (red dye over a green background: the green channel is 255 (1 - alpha)).
+#include "CurviFlowImageCompare.h"
+#include "CurviFlowTestMacros.h"
+#include "vtkCurvilinearSliceMapper.h"
+
+#include "vtkCamera.h"
+#include "vtkColorTransferFunction.h"
+#include "vtkFloatArray.h"
+#include "vtkLight.h"
+#include "vtkNew.h"
+#include "vtkPiecewiseFunction.h"
+#include "vtkPointData.h"
+#include "vtkPoints.h"
+#include "vtkRenderWindow.h"
+#include "vtkRenderer.h"
+#include "vtkStructuredGrid.h"
+#include "vtkVolume.h"
+#include "vtkVolumeProperty.h"
+
+#include <cmath>
+#include <iostream>
+
+namespace
+{
+const int W = 64;
+
+/// A box [0,1]^2 x [0, 0.5] (x sheared by @p shear along j) with the point scalar f = x.
+vtkSmartPointer<vtkStructuredGrid> Box(double shear)
+{
+  const int n[3] = { 9, 9, 5 };
+  auto grid = vtkSmartPointer<vtkStructuredGrid>::New();
+  grid->SetDimensions(n);
+  vtkNew<vtkPoints> pts;
+  vtkNew<vtkFloatArray> f;
+  f->SetName("f");
+  for (int k = 0; k < n[2]; ++k)
+    for (int j = 0; j < n[1]; ++j)
+      for (int i = 0; i < n[0]; ++i)
+      {
+        const double y = double(j) / (n[1] - 1);
+        const double x = double(i) / (n[0] - 1) + shear * (y - 0.5);
+        pts->InsertNextPoint(x, y, 0.5 * k / (n[2] - 1));
+        f->InsertNextValue(float(0.5 + 0.5 * x));
+      }
+  grid->SetPoints(pts);
+  grid->GetPointData()->SetScalars(f);
+  return grid;
+}
+
+struct Scene
+{
+  vtkNew<vtkCurvilinearSliceMapper> Mapper;
+  vtkNew<vtkVolumeProperty> Property;
+  vtkNew<vtkColorTransferFunction> Color;
+  vtkNew<vtkPiecewiseFunction> Opacity;
+  vtkNew<vtkVolume> Volume;
+  vtkNew<vtkRenderer> Renderer;
+  vtkNew<vtkRenderWindow> Window;
+  vtkNew<vtkLight> Light;
+  Scene()
+  {
+    // Red dye over a green background: red shows the light, green the opacity (1 - alpha).
+    this->Color->AddRGBPoint(0.0, 1, 0, 0);
+    this->Color->AddRGBPoint(1.0, 1, 0, 0);
+    this->Renderer->SetBackground(0.0, 1.0, 0.0);
+    this->Opacity->AddPoint(0.0, 0.6);
+    this->Opacity->AddPoint(1.0, 0.6);
+    this->Property->SetColor(this->Color);
+    this->Property->SetScalarOpacity(this->Opacity);
+    this->Property->SetScalarOpacityUnitDistance(0.2);
+    this->Property->SetInterpolationTypeToLinear();
+    this->Property->SetAmbient(0.2);
+    this->Property->SetDiffuse(1.0);
+    this->Property->SetSpecular(0.0);
+    this->Volume->SetMapper(this->Mapper);
+    this->Volume->SetProperty(this->Property);
+    this->Renderer->AddVolume(this->Volume);
+    this->Light->SetLightTypeToSceneLight();
+    this->Light->SetFocalPoint(0.5, 0.5, 0.0);
+    this->Renderer->AddLight(this->Light);
+    this->Window->AddRenderer(this->Renderer);
+    this->Window->SetSize(W, W);
+    vtkCamera* cam = this->Renderer->GetActiveCamera();
+    cam->ParallelProjectionOn();
+    cam->SetPosition(0.5, 0.5, 5.0);
+    cam->SetFocalPoint(0.5, 0.5, 0.0);
+    cam->SetViewUp(0, 1, 0);
+    cam->SetParallelScale(0.5);
+    cam->SetClippingRange(1.0, 10.0);
+  }
+  std::vector<unsigned char> Render(bool shade)
+  {
+    this->Property->SetShade(shade);
+    this->Window->Render();
+    return cftest::Capture(this->Window);
+  }
+};
+
+int Pixel(const std::vector<unsigned char>& img, double fx, double fy, int c)
+{
+  const int x = int(fx * W), y = int(fy * W);
+  return img[3 * (y * W + x) + c];
+}
+
+/// Shaded over unshaded at the centre, against ambient + |n . L| for n = +-x.
+int CheckLight(Scene& s, const double toLight[3], double expected, const char* what)
+{
+  s.Light->SetPosition(0.5 + toLight[0], 0.5 + toLight[1], toLight[2]);
+  const auto plain = s.Render(false);
+  const auto lit = s.Render(true);
+  for (double fx : { 0.3, 0.5, 0.7 })
+  {
+    const double p = Pixel(plain, fx, 0.5, 0), q = Pixel(lit, fx, 0.5, 0);
+    std::cout << what << " at x = " << fx << ": unshaded " << p << ", shaded " << q << ", analytic "
+              << expected * p << std::endl;
+    CF_CHECK(p > 100.0 && std::abs(q - expected * p) <= 2.0);
+    CF_CHECK(Pixel(lit, fx, 0.5, 1) == Pixel(plain, fx, 0.5, 1)); // the opacity unchanged
+  }
+  return EXIT_SUCCESS;
+}
+}
+
+int TestSliceMapperShading(int, char*[])
+{
+  Scene s;
+  const double oblique[3] = { 1.0, 0.0, 1.0 }, across[3] = { 0.0, 1.0, 1.0 };
+  for (double shear : { 0.0, 0.4 })
+  {
+    vtkSmartPointer<vtkStructuredGrid> grid = Box(shear);
+    s.Mapper->SetInputData(grid);
+    // n = +-x: |n . L| = 1/sqrt(2) for L along (1, 0, 1), 0 for L along (0, 1, 1).
+    if (CheckLight(s, oblique, 0.2 + std::sqrt(0.5), shear > 0 ? "sheared, oblique" : "oblique") !=
+        EXIT_SUCCESS ||
+      CheckLight(s, across, 0.2, shear > 0 ? "sheared, across" : "across") != EXIT_SUCCESS)
+    {
+      return EXIT_FAILURE;
+    }
+  }
+  return EXIT_SUCCESS;
+}
