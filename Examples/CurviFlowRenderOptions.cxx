@@ -96,6 +96,8 @@ bool ParseViewOption(
     o.Context.Axes = false;
   else if (a == "--no-shade")
     o.Shade = false;
+  else if (a == "--no-preintegration")
+    o.PreIntegration = false;
   else
     return false;
   return true;
@@ -227,6 +229,7 @@ void Usage()
        "  --palette paraview|white|dark  background and context colours (default paraview)\n"
        "  --no-outline --no-axes  leave out the grid's outline / the orientation axes\n"
        "  --no-shade              no gradient shading of the texture (default: lit)\n"
+       "  --no-preintegration     one sample per slice (default: pre-integrated slabs)\n"
        "  --azimuth D --elevation D --zoom Z   camera, framed on the walls (defaults 0 25 1.3)\n"
        "  --focal-point X Y Z --position X Y Z --view-up X Y Z  camera vectors\n"
        "  --parallel              parallel projection\n"

@@ -32,6 +32,7 @@ struct Options
   double RakePoints[6] = { 0, 0, 0, 0, 0, 0 };
   std::string Movie;           ///< --movie FILE (.ogv): the frames as a movie too
   bool Shade = true;           ///< gradient shading of the texture
+  bool PreIntegration = true;  ///< pre-integrated classification (no slice banding)
   bool SeedEverywhere = false; ///< noise spots in the whole grid, not along walls and cores
   ContextOptions Context;
   CameraOptions Camera;

@@ -303,6 +303,7 @@ bool ConfigureMapper(
                                       : vtkCurvilinearSliceMapper::BOUNDARY_SUBDIVISION);
   mapper->SetClusterSize(o.Cluster);
   mapper->SetSubdivisionDepth(o.Depth);
+  mapper->SetPreIntegration(o.PreIntegration);
   double bounds[6];
   mapper->GetBounds(bounds); // all blocks
   const double diag = Diagonal(bounds);

@@ -11,6 +11,7 @@ set(kernels
   LagrangianNoiseKernel
   LevelSetDyeKernel
   PlanarPolygonFill
+  PreIntegrationKernel
   ShadingBasisKernel
   SliceGeometryKernel
   SyntheticGrids

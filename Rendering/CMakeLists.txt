@@ -11,6 +11,7 @@ set(shader_files
   glsl/vtkCurvilinearSliceCompositeFS.glsl
   glsl/vtkCurvilinearSliceCroppingFS.glsl
   glsl/vtkCurvilinearSliceFS.glsl
+  glsl/vtkCurvilinearSlicePreIntegrationFS.glsl
   glsl/vtkCurvilinearSliceShadingFS.glsl
   glsl/vtkCurvilinearSliceVS.glsl
   glsl/vtkTextureAdvectionFS.glsl)

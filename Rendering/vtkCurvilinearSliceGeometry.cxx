@@ -83,6 +83,16 @@ curviflow::StructuredGrid vtkCurvilinearSliceGeometry::Block::Kernel() const
   return g;
 }
 
+std::vector<std::array<int, 3>> vtkCurvilinearSliceGeometry::TexelDims() const
+{
+  std::vector<std::array<int, 3>> dims;
+  for (const Block& blk : this->List)
+  {
+    dims.push_back({ { blk.TexDims[0], blk.TexDims[1], blk.TexDims[2] } });
+  }
+  return dims;
+}
+
 bool vtkCurvilinearSliceGeometry::Collect(
   vtkDataObject* grids, vtkDataObject* textures, std::string& error)
 {

@@ -22,6 +22,7 @@
 
 #include <glm/glm.hpp>
 
+#include <array>
 #include <memory>
 #include <string>
 #include <vector>
@@ -80,6 +81,8 @@ public:
   curviflow::BoundarySliceStatistics Slice(const glm::dvec3& n, const std::vector<double>& planes,
     int subdivisionDepth, Progress&& progress);
 
+  /// Each block's TexDims.
+  std::vector<std::array<int, 3>> TexelDims() const;
   std::vector<Block>& Blocks() { return this->List; }
   const std::vector<Block>& Blocks() const { return this->List; }
 

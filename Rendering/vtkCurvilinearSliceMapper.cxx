@@ -49,20 +49,6 @@ constexpr int ColoredVertexStride = vtkCurvilinearSliceProgram::ColoredVertexStr
 /// Cropping flags that keep all 27 regions.
 constexpr int AllCroppingRegions = 0x7FFFFFF;
 
-/// The rendered point scalars of @p ds: the mapper's scalar selection, else the first array.
-vtkDataArray* RenderedScalars(vtkVolumeMapper* m, vtkDataSet* ds, int& cellFlag)
-{
-  cellFlag = 0;
-  vtkDataArray* s = vtkAbstractMapper::GetScalars(
-    ds, m->GetScalarMode(), m->GetArrayAccessMode(), m->GetArrayId(), m->GetArrayName(), cellFlag);
-  if (!s && m->GetScalarMode() == VTK_SCALAR_MODE_DEFAULT &&
-    ds->GetPointData()->GetNumberOfArrays() > 0)
-  {
-    s = ds->GetPointData()->GetArray(0);
-  }
-  return s;
-}
-
 std::string DimsText(const int d[3])
 {
   return std::to_string(d[0]) + "x" + std::to_string(d[1]) + "x" + std::to_string(d[2]);
@@ -73,7 +59,8 @@ std::string DimsText(const int d[3])
 struct vtkCurvilinearSliceMapper::Frame
 {
   bool ColorByArray = false;
-  bool Shade = false; ///< gradient shading (vtkVolumeProperty::ShadeOn, composite blending)
+  bool Shade = false;        ///< gradient shading (vtkVolumeProperty::ShadeOn, composite blending)
+  bool PreIntegrate = false; ///< pre-integrated classification (composite blending)
   vtkTextureObject* VolumeTexture = nullptr; ///< the atlas or the provider's texture
   const int* VolumeAtlas = nullptr;          ///< texels of VolumeTexture
   double DataRange[2] = { 0.0, 1.0 };        ///< of the values in VolumeTexture
@@ -252,23 +239,21 @@ void vtkCurvilinearSliceMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   {
     return;
   }
-  // Shading lights the composite; the intensity projections show one value per ray.
-  frame.Shade = vol->GetProperty()->GetShade(0) && blendMode == vtkVolumeMapper::COMPOSITE_BLEND;
-  std::string shadingError;
-  if (frame.Shade &&
-    !in.Shading.Update(
-      renWin, in.Geometry.Blocks(), frame.VolumeAtlas, frame.VolumeZ0, shadingError))
+  const bool composite = blendMode == vtkVolumeMapper::COMPOSITE_BLEND;
+  frame.Shade = vol->GetProperty()->GetShade(0) && composite;
+  frame.PreIntegrate = this->PreIntegration && composite;
+  std::string error; // the rows of M^-1, for shading and pre-integration
+  if ((frame.Shade || frame.PreIntegrate) &&
+    !in.Shading.Update(renWin, in.Geometry.Blocks(), frame.VolumeAtlas, frame.VolumeZ0, error))
   {
-    vtkErrorMacro("Shading: " << shadingError << ".");
+    vtkErrorMacro("Shading: " << error << ".");
     return;
   }
-  if (this->ClippingPlanes &&
-    this->ClippingPlanes->GetNumberOfItems() > vtkCurvilinearSliceProgram::MaximumClippingPlanes &&
-    !in.WarnedClipping)
+  const int planes = this->ClippingPlanes ? this->ClippingPlanes->GetNumberOfItems() : 0;
+  if (planes > vtkCurvilinearSliceProgram::MaximumClippingPlanes && !in.WarnedClipping)
   {
-    vtkWarningMacro("Only the first " << vtkCurvilinearSliceProgram::MaximumClippingPlanes << " of "
-                                      << this->ClippingPlanes->GetNumberOfItems()
-                                      << " clipping planes are honoured.");
+    vtkWarningMacro("Only " << vtkCurvilinearSliceProgram::MaximumClippingPlanes << " of " << planes
+                            << " clipping planes are honoured.");
     in.WarnedClipping = true;
   }
   this->UpdateTransferTable(renWin, vol, frame);
@@ -338,7 +323,7 @@ bool vtkCurvilinearSliceMapper::UpdateVolumeTexture(vtkOpenGLRenderWindow* renWi
     vtkDataSet* source =
       blk.Texture ? static_cast<vtkDataSet*>(blk.Texture) : static_cast<vtkDataSet*>(blk.Grid);
     int cellFlag = 0;
-    vtkDataArray* scalars = RenderedScalars(this, source, cellFlag);
+    vtkDataArray* scalars = vtkCurvilinearTextureAtlas::RenderedScalars(this, source, cellFlag);
     if (!scalars || cellFlag)
     {
       vtkErrorMacro(
@@ -594,7 +579,8 @@ void vtkCurvilinearSliceMapper::UpdateTransferTable(
     color->GetRange(fnRange);
     rangeOf(fnRange, in.ColorAtlas.GetRange(), frame.ColorRange);
   }
-  in.Transfer.Update(renWin, color, opacity, frame.ScalarRange, frame.ColorRange, exponent, time);
+  in.Transfer.Update(renWin, color, opacity, frame.ScalarRange, frame.ColorRange, exponent, time,
+    frame.PreIntegrate);
 }
 
 bool vtkCurvilinearSliceMapper::PackVertices(Frame& frame)
@@ -694,9 +680,10 @@ void vtkCurvilinearSliceMapper::Draw(
   vtkRenderer* ren, vtkVolume* vol, vtkOpenGLRenderWindow* renWin, const Frame& frame)
 {
   vtkInternals& in = *this->Internals;
-  vtkShaderProgram* prog =
-    in.Program.Ready(renWin, in.Vertices, frame.ColorByArray, this->Cropping != 0,
-      this->ClippingPlanes && this->ClippingPlanes->GetNumberOfItems() > 0, frame.Shade);
+  const bool clipping = this->ClippingPlanes && this->ClippingPlanes->GetNumberOfItems() > 0;
+  const vtkCurvilinearSliceProgram::Variant variant{ frame.ColorByArray, this->Cropping != 0,
+    clipping, frame.Shade, frame.PreIntegrate };
+  vtkShaderProgram* prog = in.Program.Ready(renWin, in.Vertices, variant);
   if (!prog)
   {
     vtkErrorMacro("The slice shader did not compile.");
@@ -711,10 +698,17 @@ void vtkCurvilinearSliceMapper::Draw(
   if (frame.Shade)
   {
     in.Program.SetLighting(prog, ren, vol);
-    for (int a = 0; a < 3; ++a)
-    {
-      textures.Basis[a] = in.Shading.GetTexture(a);
-    }
+  }
+  if (frame.PreIntegrate)
+  {
+    const double normal[3] = { frame.Normal.x, frame.Normal.y, frame.Normal.z };
+    in.Program.SetSlabs(
+      prog, normal, frame.Spacing, frame.VolumeAtlas, in.Geometry.TexelDims(), frame.VolumeZ0);
+    textures.PreIntegrated = in.Transfer.GetPreIntegratedTexture();
+  }
+  for (int a = 0; a < 3 && (frame.Shade || frame.PreIntegrate); ++a)
+  {
+    textures.Basis[a] = in.Shading.GetTexture(a);
   }
   // The volume property's interpolation: nearest, or linear (also for cubic).
   textures.Nearest = vol->GetProperty()->GetInterpolationType() == VTK_NEAREST_INTERPOLATION;
@@ -782,6 +776,7 @@ void vtkCurvilinearSliceMapper::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "TextureProvider: " << this->Internals->Provider.GetPointer() << "\n";
   os << indent << "StepsPerFrame: " << this->StepsPerFrame << "\n";
   os << indent << "FloatingPointBlending: " << this->FloatingPointBlending << "\n";
+  os << indent << "PreIntegration: " << this->PreIntegration << "\n";
   os << indent << "LastTriangleCount: " << this->LastTriangleCount << "\n";
   os << indent << "LastPlaneCount: " << this->LastPlaneCount << "\n";
   os << indent << "LastBlockCount: " << this->LastBlockCount << "\n";

@@ -159,6 +159,19 @@ public:
   ///@}
 
   ///@{
+  /**
+   * Pre-integrated classification for composite blending (default on; Engel, Kraus and Ertl
+   * 2001): each slab between two slices is classified by its front and its back sample (the
+   * texture one slice further along the ray), so thin sheets crossing the slices obliquely do
+   * not show as bands. A constant texture gives the per-slice classification exactly. Off:
+   * one sample per slice.
+   */
+  vtkSetMacro(PreIntegration, bool);
+  vtkGetMacro(PreIntegration, bool);
+  vtkBooleanMacro(PreIntegration, bool);
+  ///@}
+
+  ///@{
   /// Statistics of the last Render(): slice triangles drawn, slice planes, blocks, and whether
   /// the slices were blended in floating point.
   vtkGetMacro(LastTriangleCount, vtkIdType);
@@ -211,6 +224,7 @@ protected:
   int LastPlaneCount = 0;
   int LastBlockCount = 0;
   bool FloatingPointBlending = true;
+  bool PreIntegration = true;
   bool LastFloatingPointBlending = false;
   double LastGeometryTime = 0.0;
   vtkIdType LastDroppedLoops = 0;

@@ -5,6 +5,7 @@
 #include "vtkCurvilinearSliceClippingFS.h"
 #include "vtkCurvilinearSliceCroppingFS.h"
 #include "vtkCurvilinearSliceFS.h"
+#include "vtkCurvilinearSlicePreIntegrationFS.h"
 #include "vtkCurvilinearSliceShadingFS.h"
 #include "vtkCurvilinearSliceVS.h"
 #include "vtkCurvilinearTransferTable.h"
@@ -39,18 +40,21 @@ vtkCurvilinearSliceProgram::vtkCurvilinearSliceProgram()
 
 vtkCurvilinearSliceProgram::~vtkCurvilinearSliceProgram() = default;
 
-vtkShaderProgram* vtkCurvilinearSliceProgram::Ready(vtkOpenGLRenderWindow* window,
-  const std::vector<float>& vertices, bool colorByArray, bool cropping, bool clipping, bool shading)
+vtkShaderProgram* vtkCurvilinearSliceProgram::Ready(
+  vtkOpenGLRenderWindow* window, const std::vector<float>& vertices, const Variant& variant)
 {
+  const bool colorByArray = variant.ColorByArray;
   std::string fragment = vtkCurvilinearSliceFS;
   vtkShaderProgram::Substitute(
     fragment, "//VTK::TransferTable::Dec", vtkCurvilinearTransferTable::ShaderDeclaration());
   vtkShaderProgram::Substitute(
-    fragment, "//VTK::Cropping::Impl", cropping ? vtkCurvilinearSliceCroppingFS : "");
+    fragment, "//VTK::Cropping::Impl", variant.Cropping ? vtkCurvilinearSliceCroppingFS : "");
   vtkShaderProgram::Substitute(
-    fragment, "//VTK::Clipping::Impl", clipping ? vtkCurvilinearSliceClippingFS : "");
+    fragment, "//VTK::Clipping::Impl", variant.Clipping ? vtkCurvilinearSliceClippingFS : "");
+  vtkShaderProgram::Substitute(fragment, "//VTK::PreIntegration::Impl",
+    variant.PreIntegration ? vtkCurvilinearSlicePreIntegrationFS : "");
   vtkShaderProgram::Substitute(
-    fragment, "//VTK::Shading::Impl", shading ? vtkCurvilinearSliceShadingFS : "");
+    fragment, "//VTK::Shading::Impl", variant.Shading ? vtkCurvilinearSliceShadingFS : "");
   vtkShaderProgram* prog =
     window->GetShaderCache()->ReadyShaderProgram(vtkCurvilinearSliceVS, fragment.c_str(), "");
   if (!prog)
@@ -104,6 +108,15 @@ void vtkCurvilinearSliceProgram::SetUniforms(vtkShaderProgram* prog, vtkRenderer
   }
   prog->SetUniformMatrix("MCDCMatrix", mcdc);
   prog->SetUniformMatrix("MCVCMatrix", mcvc);
+  // The normal matrix N = A^-T of the true model-to-view matrix A = mcvc^T; the uniform gets
+  // N^T = A^-1 (uploaded transposed again, so that the shader's mat3 is N, and its transpose
+  // A^-1 takes view directions to model coordinates).
+  vtkNew<vtkMatrix3x3> inverse;
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j)
+      inverse->SetElement(i, j, mcvc->GetElement(j, i));
+  inverse->Invert();
+  prog->SetUniformMatrix("normalMatrixMCVC", inverse);
   // Perspective: the opacity of each fragment follows its ray's path between two slices.
   prog->SetUniformi("perspective", cam->GetParallelProjection() ? 0 : 1);
   float planes[6];
@@ -144,20 +157,8 @@ void vtkCurvilinearSliceProgram::SetLighting(
   vtkMatrix4x4 *wcvc, *vcdc, *wcdc;
   vtkMatrix3x3* norm;
   vtkOpenGLCamera::SafeDownCast(cam)->GetKeyMatrices(ren, wcvc, norm, vcdc, wcdc);
-  // VTK keeps the key matrices transposed (for OpenGL); the true model-to-view matrix is
-  // A = (mcwc wcvc)^T, the normal matrix N = A^-T, and the uniform gets N^T = A^-1 (uploaded
-  // transposed again, so that the shader's mat3 is N).
-  vtkNew<vtkMatrix4x4> model;
-  model->DeepCopy(vol->GetMatrix());
-  vtkNew<vtkMatrix4x4> wcvcTrue, a;
+  vtkNew<vtkMatrix4x4> wcvcTrue; // VTK keeps the key matrices transposed (for OpenGL)
   vtkMatrix4x4::Transpose(wcvc, wcvcTrue);
-  vtkMatrix4x4::Multiply4x4(wcvcTrue, model, a);
-  vtkNew<vtkMatrix3x3> a3;
-  for (int i = 0; i < 3; ++i)
-    for (int j = 0; j < 3; ++j)
-      a3->SetElement(i, j, a->GetElement(i, j));
-  a3->Invert();
-  prog->SetUniformMatrix("normalMatrixMCVC", a3);
   // Lights: the direction towards each (its position from its focal point), world to view.
   float dirs[3 * MaximumLights] = {}, colors[3 * MaximumLights] = {};
   int count = 0;
@@ -197,6 +198,29 @@ void vtkCurvilinearSliceProgram::SetLighting(
   prog->SetUniformf("specularPower", float(property->GetSpecularPower(0)));
 }
 
+void vtkCurvilinearSliceProgram::SetSlabs(vtkShaderProgram* prog, const double normal[3],
+  double spacing, const int atlas[3], const std::vector<std::array<int, 3>>& texDims,
+  const std::vector<int>& z0)
+{
+  const float n[3] = { float(normal[0]), float(normal[1]), float(normal[2]) };
+  prog->SetUniform3f("planeNormalMC", n);
+  prog->SetUniformf("sliceSpacing", float(spacing));
+  const int count = texDims.size() <= std::size_t(MaximumClampedBlocks) ? int(texDims.size()) : 0;
+  float lo[3 * MaximumClampedBlocks] = {}, hi[3 * MaximumClampedBlocks] = {};
+  for (int b = 0; b < count; ++b)
+  {
+    for (int a = 0; a < 3; ++a)
+    {
+      const double first = a == 2 ? z0[b] : 0;
+      lo[3 * b + a] = float((first + 0.5) / atlas[a]);
+      hi[3 * b + a] = float((first + texDims[b][a] - 0.5) / atlas[a]);
+    }
+  }
+  prog->SetUniformi("numberOfBlocks", count);
+  prog->SetUniform3fv("blockLo", MaximumClampedBlocks, reinterpret_cast<float(*)[3]>(lo));
+  prog->SetUniform3fv("blockHi", MaximumClampedBlocks, reinterpret_cast<float(*)[3]>(hi));
+}
+
 void vtkCurvilinearSliceProgram::Bind(vtkShaderProgram* prog, const Textures& t)
 {
   if (!this->Sampler)
@@ -225,6 +249,12 @@ void vtkCurvilinearSliceProgram::Bind(vtkShaderProgram* prog, const Textures& t)
     prog->SetUniformi("colorTex", t.Volume->GetTextureUnit()); // unused, but valid
   }
   prog->SetUniformi("colorByArray", t.Color ? 1 : 0);
+  vtkTextureObject* table = t.PreIntegrated ? t.PreIntegrated : t.Transfer;
+  if (t.PreIntegrated)
+  {
+    t.PreIntegrated->Activate();
+  }
+  prog->SetUniformi("preIntegratedTex", table->GetTextureUnit()); // unused without
   const char* basisNames[3] = { "basisTex0", "basisTex1", "basisTex2" };
   for (int a = 0; a < 3; ++a)
   {
@@ -259,6 +289,10 @@ void vtkCurvilinearSliceProgram::Unbind(const Textures& t)
       glBindSampler(basis->GetTextureUnit(), 0);
       basis->Deactivate();
     }
+  }
+  if (t.PreIntegrated)
+  {
+    t.PreIntegrated->Deactivate();
   }
   this->VAO->Release();
 }

@@ -16,6 +16,7 @@
 
 #include "vtkSmartPointer.h" // for members
 
+#include <array>
 #include <vector>
 
 class vtkOpenGLBufferObject;
@@ -46,6 +47,8 @@ public:
     double ColorRange[2] = { 0.0, 1.0 };
     /// Shading: the rows of vtkCurvilinearShadingBasis (all nullptr: unshaded).
     vtkTextureObject* Basis[3] = { nullptr, nullptr, nullptr };
+    /// Pre-integration: the slab table (nullptr: per-slice classification).
+    vtkTextureObject* PreIntegrated = nullptr;
   };
 
   /// Lights the shader honours (the first ones switched on).
@@ -58,8 +61,18 @@ public:
 
   /// The program for this draw with @p vertices uploaded and bound; nullptr when the shader
   /// does not compile.
-  vtkShaderProgram* Ready(vtkOpenGLRenderWindow* window, const std::vector<float>& vertices,
-    bool colorByArray, bool cropping, bool clipping, bool shading);
+  /// What the fragment shader is composed of for a draw.
+  struct Variant
+  {
+    bool ColorByArray = false;
+    bool Cropping = false;
+    bool Clipping = false;
+    bool Shading = false;
+    bool PreIntegration = false;
+  };
+
+  vtkShaderProgram* Ready(
+    vtkOpenGLRenderWindow* window, const std::vector<float>& vertices, const Variant& variant);
 
   /// Camera matrices (model to view and to display), the perspective flag, cropping (the
   /// region planes in model coordinates and the flags of the regions kept) and the clipping
@@ -70,9 +83,20 @@ public:
   /// Clipping planes the shader honours (as VTK's own OpenGL mappers).
   static constexpr int MaximumClippingPlanes = 6;
 
-  /// Shading: the model-to-view normal matrix, the renderer's lights (directions in view
-  /// coordinates, colour times intensity) and the volume property's material.
+  /// Shading: the renderer's lights (directions in view coordinates, colour times intensity)
+  /// and the volume property's material.
   void SetLighting(vtkShaderProgram* program, vtkRenderer* ren, vtkVolume* vol);
+
+  /// Blocks whose atlas box the pre-integration's back sample is kept in (more: unclamped).
+  static constexpr int MaximumClampedBlocks = 64;
+
+  /**
+   * Pre-integration: the slices' normal (model coordinates) and spacing (model units), and the
+   * blocks' texel boxes in the atlas (@p atlas texels; block b has @p texDims[b] texels from
+   * layer @p z0[b]).
+   */
+  void SetSlabs(vtkShaderProgram* program, const double normal[3], double spacing,
+    const int atlas[3], const std::vector<std::array<int, 3>>& texDims, const std::vector<int>& z0);
 
   void Bind(vtkShaderProgram* program, const Textures& textures);
   void Unbind(const Textures& textures);

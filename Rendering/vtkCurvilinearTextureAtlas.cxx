@@ -1,6 +1,14 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkCurvilinearTextureAtlas.h"
 
+#include "vtkAbstractMapper.h"
+
+#include "vtkPointData.h"
+
+#include "vtkDataSet.h"
+
+#include "vtkVolumeMapper.h"
+
 #include "vtkArrayDispatch.h"
 #include "vtkDataArray.h"
 #include "vtkDataArrayRange.h"
@@ -164,4 +172,18 @@ void vtkCurvilinearTextureAtlas::ReleaseGraphicsResources(vtkWindow* window)
   this->UploadTime = 0;
   this->Arrays.clear();
   this->MaximumSize = 0;
+}
+
+vtkDataArray* vtkCurvilinearTextureAtlas::RenderedScalars(
+  vtkVolumeMapper* m, vtkDataSet* ds, int& cellFlag)
+{
+  cellFlag = 0;
+  vtkDataArray* s = vtkAbstractMapper::GetScalars(
+    ds, m->GetScalarMode(), m->GetArrayAccessMode(), m->GetArrayId(), m->GetArrayName(), cellFlag);
+  if (!s && m->GetScalarMode() == VTK_SCALAR_MODE_DEFAULT &&
+    ds->GetPointData()->GetNumberOfArrays() > 0)
+  {
+    s = ds->GetPointData()->GetArray(0);
+  }
+  return s;
 }

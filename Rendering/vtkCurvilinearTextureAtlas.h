@@ -23,6 +23,8 @@
 #include <vector>
 
 class vtkDataArray;
+class vtkDataSet;
+class vtkVolumeMapper;
 class vtkOpenGLRenderWindow;
 class vtkTextureObject;
 class vtkWindow;
@@ -60,6 +62,10 @@ public:
   const double* GetRange() const { return this->Range; }
   /// Time of the data in the texture (0: nothing uploaded).
   vtkMTimeType GetUploadTime() const { return this->UploadTime; }
+
+  /// The rendered point scalars of @p ds: the mapper's scalar selection, else the first array
+  /// (@p cellFlag as vtkAbstractMapper::GetScalars).
+  static vtkDataArray* RenderedScalars(vtkVolumeMapper* mapper, vtkDataSet* ds, int& cellFlag);
 
   /// Release the texture in @p window's context and forget the upload.
   void ReleaseGraphicsResources(vtkWindow* window);

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkCurvilinearTransferTable.h"
 
+#include "PreIntegrationKernel.h"
+
 #include "vtkColorTransferFunction.h"
 #include "vtkPiecewiseFunction.h"
 #include "vtkTextureObject.h"
@@ -25,16 +27,22 @@ std::string vtkCurvilinearTransferTable::ShaderDeclaration()
     "{\n"
     "  return vec2(u * ((transferTableSize - 1.0) / transferTableSize) +\n"
     "    0.5 / transferTableSize, 0.5);\n"
+    "}\n"
+    "vec2 preIntegratedCoordinate(float front, float back)\n"
+    "{\n"
+    "  return vec2(front, back) * ((transferTableSize - 1.0) / transferTableSize) +\n"
+    "    0.5 / transferTableSize;\n"
     "}\n";
 }
 
 void vtkCurvilinearTransferTable::Update(vtkOpenGLRenderWindow* window,
   vtkColorTransferFunction* color, vtkPiecewiseFunction* opacity, const double scalarRange[2],
-  const double colorRange[2], double exponent, vtkMTimeType time)
+  const double colorRange[2], double exponent, vtkMTimeType time, bool preIntegrate)
 {
   const double ranges[4] = { scalarRange[0], scalarRange[1], colorRange[0], colorRange[1] };
   if (this->Texture && time <= this->BuildTime && exponent == this->Exponent &&
-    std::equal(ranges, ranges + 4, this->Ranges))
+    std::equal(ranges, ranges + 4, this->Ranges) &&
+    preIntegrate == (this->PreIntegrated != nullptr))
   {
     return;
   }
@@ -59,6 +67,18 @@ void vtkCurvilinearTransferTable::Update(vtkOpenGLRenderWindow* window,
   this->Texture->SetMinificationFilter(vtkTextureObject::Linear);
   this->Texture->SetMagnificationFilter(vtkTextureObject::Linear);
   this->Texture->Create2DFromRaw(TableSize, 1, 4, VTK_FLOAT, rgba.data());
+  this->PreIntegrated = nullptr;
+  if (preIntegrate)
+  {
+    std::vector<float> table = curviflow::PreIntegratedTable(rgb, a, exponent);
+    this->PreIntegrated = vtkSmartPointer<vtkTextureObject>::New();
+    this->PreIntegrated->SetContext(window);
+    this->PreIntegrated->SetWrapS(vtkTextureObject::ClampToEdge);
+    this->PreIntegrated->SetWrapT(vtkTextureObject::ClampToEdge);
+    this->PreIntegrated->SetMinificationFilter(vtkTextureObject::Linear);
+    this->PreIntegrated->SetMagnificationFilter(vtkTextureObject::Linear);
+    this->PreIntegrated->Create2DFromRaw(TableSize, TableSize, 4, VTK_FLOAT, table.data());
+  }
   this->BuildTime = time;
   this->Exponent = exponent;
   std::copy(ranges, ranges + 4, this->Ranges);
@@ -70,6 +90,11 @@ void vtkCurvilinearTransferTable::ReleaseGraphicsResources(vtkWindow* window)
   {
     this->Texture->ReleaseGraphicsResources(window);
     this->Texture = nullptr;
+  }
+  if (this->PreIntegrated)
+  {
+    this->PreIntegrated->ReleaseGraphicsResources(window);
+    this->PreIntegrated = nullptr;
   }
   this->BuildTime = 0;
 }

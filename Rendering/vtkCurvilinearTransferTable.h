@@ -9,6 +9,7 @@
  * opacity-correction exponent, alpha' = 1 - (1 - alpha)^exponent. Rebuilt only when the
  * functions, the ranges or the exponent change. The GLSL gets the size through the
  * "//VTK::TransferTable::Dec" replacement (ShaderDeclaration()), so C++ and shaders agree.
+ * With pre-integration a second, 2D table holds the slab between a front and a back sample.
  */
 #ifndef vtkCurvilinearTransferTable_h
 #define vtkCurvilinearTransferTable_h
@@ -42,9 +43,12 @@ public:
    */
   void Update(vtkOpenGLRenderWindow* window, vtkColorTransferFunction* color,
     vtkPiecewiseFunction* opacity, const double scalarRange[2], const double colorRange[2],
-    double exponent, vtkMTimeType time);
+    double exponent, vtkMTimeType time, bool preIntegrate);
 
   vtkTextureObject* GetTexture() const;
+  /// The TableSize x TableSize pre-integrated table (PreIntegrationKernel.h; x = front sample,
+  /// y = back sample) of the last Update with @p preIntegrate, else nullptr.
+  vtkTextureObject* GetPreIntegratedTexture() const { return this->PreIntegrated; }
 
   /// GLSL declarations for "//VTK::TransferTable::Dec": the table size and the lookup of a
   /// normalised value u in [0, 1] at the centre of its entry.
@@ -54,6 +58,7 @@ public:
 
 private:
   vtkSmartPointer<vtkTextureObject> Texture;
+  vtkSmartPointer<vtkTextureObject> PreIntegrated;
   vtkMTimeType BuildTime = 0;
   double Exponent = 1.0;
   double Ranges[4] = { 0.0, 0.0, 0.0, 0.0 };

@@ -27,6 +27,12 @@ uniform float ambientCoefficient;
 uniform float diffuseCoefficient;
 uniform float specularCoefficient;
 uniform float specularPower;
+uniform sampler2D preIntegratedTex; // pre-integration: slab colour and opacity, (front, back)
+uniform float sliceSpacing;         // model units between slices along planeNormalMC
+uniform vec3 planeNormalMC;
+uniform int numberOfBlocks;   // pre-integration: each block's texel-centre box in the atlas,
+uniform vec3 blockLo[64];     // by increasing first layer (0 blocks: no clamp)
+uniform vec3 blockHi[64];
 uniform int numberOfClippingPlanes;
 uniform vec4 clippingPlanes[6]; // model coordinates: kept where dot(plane, (x, 1)) >= 0
 uniform int projection;    // 0 composite; 1 maximum, 2 minimum intensity (blended with GL_MAX)
@@ -37,10 +43,14 @@ uniform int perspective;   // a ray at angle theta to the view axis crosses the 
 const float minimumRangeWidth = 1e-30; // a constant field still maps to a valid entry
 const float minimumGradient = 1e-12;   // below it the texture is flat: no normal
 
+float normalised(float v, vec2 range)
+{
+  return clamp((v - range.x) / max(range.y - range.x, minimumRangeWidth), 0.0, 1.0);
+}
+
 vec4 lookup(float v, vec2 range)
 {
-  float u = clamp((v - range.x) / max(range.y - range.x, minimumRangeWidth), 0.0, 1.0);
-  return texture(transferTex, transferTableCoordinate(u));
+  return texture(transferTex, transferTableCoordinate(normalised(v, range)));
 }
 
 int region(float x, float lo, float hi)
@@ -66,6 +76,7 @@ void main()
   {
     c.rgb = lookup(texture(colorTex, cc).r, colorRange).rgb;
   }
+  //VTK::PreIntegration::Impl
   //VTK::Shading::Impl
   if (perspective != 0)
   {

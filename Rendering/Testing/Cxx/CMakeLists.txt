@@ -10,6 +10,7 @@ vtk_add_test_cxx(CurviFlowRenderingCxxTests tests
   TestSliceMapperAnimation.cxx
   TestSliceMapperBadInput.cxx
   TestSliceMapperOptions.cxx
+  TestSliceMapperPreIntegration.cxx
   TestSliceMapperShading.cxx)
 vtk_test_cxx_executable(CurviFlowRenderingCxxTests tests
   RENDERING_FACTORY DISABLE_FLOATING_POINT_EXCEPTIONS)
