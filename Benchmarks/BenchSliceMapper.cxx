@@ -123,9 +123,14 @@ int main(int argc, char* argv[])
     int cluster[3];
     int depth;
     bool floatBlending;
+    bool preIntegrate = true;
+    bool shade = false;
   };
   const int B = vtkCurvilinearSliceMapper::BOUNDARY_SUBDIVISION;
-  const Mode modes[] = { { "PerCell", vtkCurvilinearSliceMapper::PER_CELL, { 1, 1, 1 }, 0, true },
+  const int P = vtkCurvilinearSliceMapper::PER_CELL;
+  const Mode modes[] = { { "PerCell", P, { 1, 1, 1 }, 0, true },
+    { "PerCell, one sample per slice", P, { 1, 1, 1 }, 0, true, false },
+    { "PerCell, shaded", P, { 1, 1, 1 }, 0, true, true, true },
     { "PerCell, 8-bit blending", vtkCurvilinearSliceMapper::PER_CELL, { 1, 1, 1 }, 0, false },
     { "Clustered 2x2x2", vtkCurvilinearSliceMapper::CLUSTERED, { 2, 2, 2 }, 0, true },
     { "Clustered 4x4x4", vtkCurvilinearSliceMapper::CLUSTERED, { 4, 4, 4 }, 0, true },
@@ -142,12 +147,17 @@ int main(int argc, char* argv[])
     slicer->SetClusterSize(const_cast<int*>(m.cluster));
     slicer->SetSubdivisionDepth(m.depth);
     slicer->SetFloatingPointBlending(m.floatBlending);
+    slicer->SetPreIntegration(m.preIntegrate);
+    prop->SetShade(m.shade);
     double geometry = 0.0;
     const double t = MedianFrame(win, ren, slicer, &geometry);
     times.push_back(t);
     std::printf("  %-34s %8.4f s/frame  %9lld triangles  (CPU slice geometry %.3f s)\n", m.label, t,
       static_cast<long long>(slicer->GetLastTriangleCount()), geometry);
   }
+  prop->ShadeOff();
+  std::printf("  pre-integration costs %.2fx one sample per slice; shading %.2fx unshaded\n",
+    times[0] / times[1], times[2] / times[0]);
   vtkNew<vtkDataSetTriangleFilter> tets;
   tets->SetInputData(grid);
   vtkNew<vtkProjectedTetrahedraMapper> pt;
