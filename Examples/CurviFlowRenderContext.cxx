@@ -340,9 +340,12 @@ void AddLegend(
   bar->SetTitle(title.c_str());
   bar->SetNumberOfLabels(5);
   bar->SetOrientationToVertical();
-  bar->SetPosition(0.88, 0.1);
-  bar->SetWidth(0.1);
+  // At the right edge with the labels on its left, so that none is cut off.
+  bar->SetPosition(0.84, 0.1);
+  bar->SetWidth(0.14);
   bar->SetHeight(0.8);
+  bar->SetTextPositionToPrecedeScalarBar();
+  bar->SetLabelFormat("%.3g");
   bar->UnconstrainedFontSizeOn();
   for (vtkTextProperty* t : { bar->GetTitleTextProperty(), bar->GetLabelTextProperty() })
   {

@@ -285,6 +285,27 @@ double Diagonal(const double bounds[6])
 constexpr double ShadeAmbient = 0.35, ShadeDiffuse = 0.75, ShadeSpecular = 0.25,
                  ShadeSpecularPower = 20.0;
 
+/**
+ * The seeds of the rake that @p adv located in the grid, into @p located; false (with a
+ * message) when none was: the rake lies entirely outside the grid.
+ */
+bool RakeInside(vtkOpenGLTextureAdvection* adv, const Input& in, long long& located)
+{
+  vtkDataArray* a =
+    adv->GetOutputDataObject(0)->GetFieldData()->GetArray(curviflow::names::SeedsLocated);
+  located = a && a->GetNumberOfTuples() > 0 ? static_cast<long long>(a->GetTuple1(0)) : 0;
+  if (located > 0)
+  {
+    return true;
+  }
+  double b[6];
+  in.Grid->GetBounds(b);
+  std::cerr << "the rake lies entirely outside the grid (no seed located); the grid spans x ["
+            << b[0] << ", " << b[1] << "], y [" << b[2] << ", " << b[3] << "], z [" << b[4] << ", "
+            << b[5] << "]\n";
+  return false;
+}
+
 /// Frame rate of --movie.
 constexpr int MovieFramesPerSecond = 24;
 
@@ -320,9 +341,15 @@ bool ConfigureMapper(
     }
     double cr[2];
     c->GetRange(cr, c->GetNumberOfComponents() > 1 ? -1 : 0);
-    color->AddRGBPoint(cr[0], 0.23, 0.30, 0.75);
-    color->AddRGBPoint(0.5 * (cr[0] + cr[1]), 0.87, 0.87, 0.87);
-    color->AddRGBPoint(cr[1], 0.71, 0.02, 0.15);
+    // A saturated rainbow ("jet", as CFD codes colour speed): no light grey that the lit walls
+    // would swallow.
+    constexpr double jet[6][4] = { { 0.0, 0.0, 0.0, 0.56 }, { 0.125, 0.0, 0.0, 1.0 },
+      { 0.375, 0.0, 1.0, 1.0 }, { 0.625, 1.0, 1.0, 0.0 }, { 0.875, 1.0, 0.0, 0.0 },
+      { 1.0, 0.5, 0.0, 0.0 } };
+    for (const auto& p : jet)
+    {
+      color->AddRGBPoint(cr[0] + p[0] * (cr[1] - cr[0]), p[1], p[2], p[3]);
+    }
     mapper->SetColorArrayName(o.ColorArray.c_str());
   }
   else
@@ -462,6 +489,7 @@ struct RunSummary
   int Scheme = 0;
   cfrender::ContextReport Context;
   cfrender::SeedReport Seeds;
+  long long SeedsLocated = 0; ///< of a rake
   /// Wall-clock seconds: resample, advection, context (walls, outline), first frame, all frames.
   double Seconds[5] = { 0, 0, 0, 0, 0 };
   double GeometrySeconds = 0.0; ///< the mapper's slice geometry in the last frame
@@ -606,7 +634,15 @@ int main(int argc, char* argv[])
     return 1;
   }
   adv->AddObserver(vtkCommand::ProgressEvent, progress);
-  adv->Update();
+  if (!adv->GetExecutive()->Update())
+  {
+    std::cerr << "the texture advection failed\n";
+    return 1;
+  }
+  if (o.Rake && !RakeInside(adv, in, run.SeedsLocated))
+  {
+    return 1;
+  }
   clock->StopTimer();
   run.Seconds[1] = clock->GetElapsedTime();
 

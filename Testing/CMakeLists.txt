@@ -24,6 +24,18 @@ set_tests_properties(CurviFlow::Example-curviflow-render PROPERTIES
   FAIL_REGULAR_EXPRESSION "ERR\\||rror"
   LABELS "CurviFlow::Examples")
 
+# Its messages: an unknown option is named, a mode in capitals is accepted, a rake outside the
+# grid is an error that says so.
+add_test(NAME CurviFlow::Example-curviflow-render-unknown-option
+  COMMAND curviflow-render --no-such-option)
+set_tests_properties(CurviFlow::Example-curviflow-render-unknown-option PROPERTIES
+  PASS_REGULAR_EXPRESSION "unknown option '--no-such-option'" LABELS "CurviFlow::Examples")
+add_test(NAME CurviFlow::Example-curviflow-render-rake-outside
+  COMMAND curviflow-render --mode PERCELL --rake 50 50 50 60 60 60 --steps 2 --size 64 48
+    --out "${CMAKE_BINARY_DIR}/Testing/Temporary/curviflow-render-rake-outside")
+set_tests_properties(CurviFlow::Example-curviflow-render-rake-outside PROPERTIES
+  PASS_REGULAR_EXPRESSION "the rake lies entirely outside the grid" LABELS "CurviFlow::Examples")
+
 # The main job with nothing but a data file, on every real data set: a picture that shows and
 # moves the flow (skipped without ../shared/data).
 if (CURVIFLOW_PYTHON_PACKAGE_DIR)

@@ -1,10 +1,12 @@
 # SPDX-License-Identifier: BSD-3-Clause
 """curviflow-render with nothing but a data file, as a new user runs it, on every data set in
-../shared/data (PLOT3D single and multi-block): it exits 0, the picture is not empty (more than
-2 % of the pixels differ from the background) and the flow moves (two frames differ by more
+../shared/data (PLOT3D single and multi-block): it exits 0, finds the body's walls (the report
+names wall quads), the picture is not empty (more than 2 % of the pixels differ from the
+background, the picture's most common colour) and the flow moves (two frames differ by more
 than 0.05 levels on average). Reports skipped (125) when the data is absent.
 
 usage: TestRenderRealData.py CURVIFLOW_RENDER DATA_DIR OUT_DIR"""
+import collections
 import os
 import subprocess
 import sys
@@ -13,7 +15,7 @@ from vtkmodules.vtkIOImage import vtkPNGReader
 
 COVERED_FRACTION = 0.02   # of the pixels, not background
 MOVING_LEVELS = 0.05      # mean |frame 1 - frame 0| per channel
-BACKGROUND_LEVEL = 24     # a pixel with any channel above this is not background
+BACKGROUND_LEVEL = 24     # a pixel with a channel this far from the background's is not it
 
 CASES = [
     ("bluntfin", "bluntfin/bluntfinxyz.bin", "bluntfin/bluntfinq.bin"),
@@ -51,7 +53,12 @@ def main():
         a, nc = pixels(os.path.join(folder, "curviflow-0000.png"))
         b, _ = pixels(os.path.join(folder, "curviflow-0001.png"))
         n = len(a) // nc
-        covered = sum(1 for i in range(n) if max(b[i * nc:i * nc + 3]) > BACKGROUND_LEVEL) / n
+        background = collections.Counter(tuple(b[i * nc:i * nc + 3]) for i in range(n))
+        bg = background.most_common(1)[0][0]
+        covered = sum(1 for i in range(n) if max(abs(b[i * nc + c] - bg[c]) for c in range(3))
+                      > BACKGROUND_LEVEL) / n
+        if "wall quads" not in p.stdout:
+            failures.append(f"{name}: no walls found")
         moving = sum(abs(x - y) for x, y in zip(a, b)) / len(a)
         print(f"{name}: {100 * covered:.1f} % of the pixels show the flow, frames differ by "
               f"{moving:.3f} levels")
