@@ -49,7 +49,8 @@ bool Valid(const Options& o)
     o.Depth >= 0 && o.Depth <= MaximumDepth && o.RakeSeeds >= 1 && o.DyeRadius > 0 &&
     (o.Scheme.empty() || o.Scheme == "semilagrangian" || o.Scheme == "maccormack" ||
       o.Scheme == "levelset") &&
-    o.DtCfl > 0 && o.Camera.Zoom > 0 && o.Size[0] > 0 && o.Size[1] > 0;
+    o.DtCfl > 0 && o.Camera.Zoom > 0 && o.Size[0] > 0 && o.Size[1] > 0 &&
+    (o.Focus.empty() || o.Focus == "q" || o.Focus == "vorticity");
 }
 
 /// The options of the camera and the context; false when @p a is none of them.
@@ -140,6 +141,8 @@ bool ParseTextureOption(const std::string& a, const std::function<const char*()>
     o.Fade = std::atof(next());
   else if (a == "--seed-everywhere")
     o.SeedEverywhere = true;
+  else if (a == "--focus")
+    o.Focus = Lower(next());
   else
     return false;
   return true;
@@ -218,6 +221,9 @@ void Usage()
        "                          of the seed region: a layer 1-3 nodes off the no-slip walls\n"
        "                          and the 2 % of nodes of largest Q-criterion (vortex cores)\n"
        "  --seed-everywhere       noise spots in the whole grid instead\n"
+       "  --focus q|vorticity     focus and context: the texture's opacity scaled by the\n"
+       "                          Q-criterion (positive part) or the vorticity magnitude, up to\n"
+       "                          its 95th percentile, so it fades where the flow does little\n"
        "  --dye-box I0 I1 J0 J1 K0 K1  dye box in C-Space (node-index units) instead of a rake\n"
        "  --seeds N               seed points along the rake (default 7)\n"
        "  --dye-radius R          dye radius around each seed, index units (default 1.0)\n"

@@ -30,10 +30,12 @@ struct Options
   bool Rake = false, DyeBox = false; ///< the last of --dye-box and --rake counts
   double Box[6] = { 0, 0, 0, 0, 0, 0 };
   double RakePoints[6] = { 0, 0, 0, 0, 0, 0 };
-  std::string Movie;           ///< --movie FILE (.ogv): the frames as a movie too
-  bool Shade = true;           ///< gradient shading of the texture
-  bool PreIntegration = true;  ///< pre-integrated classification (no slice banding)
-  bool SeedEverywhere = false; ///< noise spots in the whole grid, not along walls and cores
+  std::string Movie;          ///< --movie FILE (.ogv): the frames as a movie too
+  bool Shade = true;          ///< gradient shading of the texture
+  bool PreIntegration = true; ///< pre-integrated classification (no slice banding)
+  bool SeedEverywhere = false;
+  std::string Focus; ///< --focus q|vorticity: opacity modulated by a feature measure ///< noise
+                     ///< spots in the whole grid, not along walls and cores
   ContextOptions Context;
   CameraOptions Camera;
 };

@@ -174,4 +174,58 @@ bool AddSeedRegion(
   return true;
 }
 
+double AddFocusArray(vtkStructuredGrid* grid, const std::string& velocity, const std::string& kind)
+{
+  constexpr double TopQuantile = 0.95;
+  if (kind != "q" && kind != "vorticity")
+  {
+    std::cerr << "--focus: unknown feature '" << kind << "' (q or vorticity)\n";
+    return -1.0;
+  }
+  if (!grid->GetPointData()->GetArray(velocity.c_str()))
+  {
+    std::cerr << "--focus: the grid has no vector array '" << velocity << "'\n";
+    return -1.0;
+  }
+  vtkNew<vtkGradientFilter> gradient;
+  gradient->SetInputData(grid);
+  gradient->SetInputArrayToProcess(
+    0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, velocity.c_str());
+  gradient->ComputeGradientOff();
+  gradient->SetComputeQCriterion(kind == "q");
+  gradient->SetComputeVorticity(kind == "vorticity");
+  gradient->Update();
+  vtkDataArray* f = vtkDataSet::SafeDownCast(gradient->GetOutput())
+                      ->GetPointData()
+                      ->GetArray(kind == "q" ? "Q-criterion" : "Vorticity");
+  vtkNew<vtkFloatArray> focus;
+  focus->SetName(FocusArrayName);
+  focus->SetNumberOfTuples(grid->GetNumberOfPoints());
+  std::vector<double> values(grid->GetNumberOfPoints(), 0.0);
+  for (vtkIdType n = 0; f && n < grid->GetNumberOfPoints(); ++n)
+  {
+    double v = 0.0;
+    if (f->GetNumberOfComponents() == 3)
+    {
+      double t[3];
+      f->GetTuple(n, t);
+      v = std::sqrt(t[0] * t[0] + t[1] * t[1] + t[2] * t[2]);
+    }
+    else
+    {
+      v = std::max(f->GetTuple1(n), 0.0);
+    }
+    values[n] = std::isfinite(v) ? v : 0.0;
+    focus->SetValue(n, float(values[n]));
+  }
+  grid->GetPointData()->AddArray(focus);
+  if (values.empty())
+  {
+    return 0.0;
+  }
+  const auto at = values.begin() + std::ptrdiff_t(TopQuantile * (values.size() - 1));
+  std::nth_element(values.begin(), at, values.end());
+  return *at;
+}
+
 } // namespace cfrender

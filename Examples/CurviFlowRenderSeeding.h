@@ -46,6 +46,17 @@ struct SeedReport
 bool AddSeedRegion(
   vtkStructuredGrid* grid, vtkImageData* image, const SeedOptions& o, SeedReport& report);
 
+/// Name of the focus array --focus puts on the grid.
+constexpr const char* FocusArrayName = "Focus";
+
+/**
+ * Puts the feature measure @p kind ("q": the Q-criterion where positive, else 0; "vorticity":
+ * the vorticity magnitude; both with vtkGradientFilter) on @p grid as FocusArrayName and
+ * returns its 95th percentile over the nodes (the top of the opacity modulation); -1 (with a
+ * message) for an unknown kind or a missing velocity array.
+ */
+double AddFocusArray(vtkStructuredGrid* grid, const std::string& velocity, const std::string& kind);
+
 } // namespace cfrender
 
 #endif

@@ -306,6 +306,38 @@ bool RakeInside(vtkOpenGLTextureAdvection* adv, const Input& in, long long& loca
   return false;
 }
 
+/**
+ * --focus: the feature measure on every block, the mapper's opacity modulated by it over
+ * [0, its largest 95th percentile]; @p report says what. False (with a message) on bad input.
+ */
+bool ConfigureFocus(vtkCurvilinearSliceMapper* mapper, const Options& o,
+  const std::vector<vtkStructuredGrid*>& grids, std::string& report)
+{
+  double top = 0.0;
+  for (vtkStructuredGrid* g : grids)
+  {
+    const double t = cfrender::AddFocusArray(g, o.Array.empty() ? "Velocity" : o.Array, o.Focus);
+    if (t < 0.0)
+    {
+      return false;
+    }
+    top = std::max(top, t);
+  }
+  std::ostringstream r;
+  if (!(top > 0.0))
+  {
+    r << "the " << o.Focus << " feature is zero everywhere: no focus, the texture as it is";
+    report = r.str();
+    return true;
+  }
+  mapper->SetOpacityModulationArrayName(cfrender::FocusArrayName);
+  mapper->SetOpacityModulationRange(0.0, top);
+  r << "opacity times " << (o.Focus == "q" ? "the Q-criterion" : "|vorticity|") << " / " << top
+    << " (its 95th percentile), clamped to 1";
+  report = r.str();
+  return true;
+}
+
 /// Frame rate of --movie.
 constexpr int MovieFramesPerSecond = 24;
 
@@ -490,6 +522,7 @@ struct RunSummary
   cfrender::ContextReport Context;
   cfrender::SeedReport Seeds;
   long long SeedsLocated = 0; ///< of a rake
+  std::string Focus;          ///< what --focus did
   /// Wall-clock seconds: resample, advection, context (walls, outline), first frame, all frames.
   double Seconds[5] = { 0, 0, 0, 0, 0 };
   double GeometrySeconds = 0.0; ///< the mapper's slice geometry in the last frame
@@ -535,9 +568,12 @@ std::string Report(const Options& o, const Input& in, const RunSummary& run)
     << o.Samples << " slices per diagonal, " << triangles << " triangles in the last frame\n"
     << "context:          " << run.Context.Summary() << "\n"
     << "seeds:            "
-    << (o.Rake || o.DyeBox || o.SeedEverywhere ? std::string("as the options say")
-                                               : run.Seeds.Summary())
+    << (o.Rake ? std::to_string(run.SeedsLocated) + " of " + std::to_string(o.RakeSeeds) +
+             " rake seeds located in the grid"
+           : (o.DyeBox || o.SeedEverywhere) ? std::string("as the options say")
+                                            : run.Seeds.Summary())
     << "\n"
+    << (run.Focus.empty() ? std::string() : "focus:            " + run.Focus + "\n")
     << "timings (s):      resample " << run.Seconds[0] << ", advection " << run.Seconds[1]
     << ", walls and outline " << run.Seconds[2] << ", first frame " << run.Seconds[3]
     << " (slice geometry " << run.GeometrySeconds << "), all frames " << run.Seconds[4] << "\n"
@@ -652,6 +688,10 @@ int main(int argc, char* argv[])
   mapper->SetTextureConnection(adv->GetOutputPort());
   vtkNew<vtkVolumeProperty> prop;
   if (!ConfigureMapper(mapper, prop, o, in))
+  {
+    return 1;
+  }
+  if (!o.Focus.empty() && !ConfigureFocus(mapper, o, grids, run.Focus))
   {
     return 1;
   }

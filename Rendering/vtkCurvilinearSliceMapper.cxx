@@ -59,6 +59,8 @@ std::string DimsText(const int d[3])
 struct vtkCurvilinearSliceMapper::Frame
 {
   bool ColorByArray = false;
+  bool Modulate = false; ///< opacity scaled by OpacityModulationArrayName
+  double ModulationRange[2] = { 0.0, 1.0 };
   bool Shade = false;        ///< gradient shading (vtkVolumeProperty::ShadeOn, composite blending)
   bool PreIntegrate = false; ///< pre-integrated classification (composite blending)
   vtkTextureObject* VolumeTexture = nullptr; ///< the atlas or the provider's texture
@@ -77,7 +79,7 @@ struct vtkCurvilinearSliceMapper::Frame
 struct vtkCurvilinearSliceMapper::vtkInternals
 {
   vtkCurvilinearSliceGeometry Geometry;
-  vtkCurvilinearTextureAtlas VolumeAtlas, ColorAtlas;
+  vtkCurvilinearTextureAtlas VolumeAtlas, ColorAtlas, ModulationAtlas;
   vtkCurvilinearTransferTable Transfer;
   vtkCurvilinearSliceCompositor Compositor;
   vtkCurvilinearSliceProgram Program;
@@ -103,6 +105,7 @@ vtkCurvilinearSliceMapper::~vtkCurvilinearSliceMapper()
 {
   this->ReleaseGraphicsResources(nullptr);
   this->SetColorArrayName(nullptr);
+  this->SetOpacityModulationArrayName(nullptr);
 }
 
 int vtkCurvilinearSliceMapper::FillInputPortInformation(int port, vtkInformation* info)
@@ -234,7 +237,10 @@ void vtkCurvilinearSliceMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   // (The intensity projections classify the rendered scalar alone.)
   frame.ColorByArray =
     this->ColorArrayName && *this->ColorArrayName && blendMode == vtkVolumeMapper::COMPOSITE_BLEND;
-  if ((frame.ColorByArray && !this->UpdateColorTexture(renWin)) ||
+  frame.Modulate = this->OpacityModulationArrayName && *this->OpacityModulationArrayName &&
+    blendMode == vtkVolumeMapper::COMPOSITE_BLEND;
+  if ((frame.ColorByArray && !this->UpdateNodeTexture(renWin, false)) ||
+    (frame.Modulate && !this->UpdateNodeTexture(renWin, true)) ||
     !this->SlicePlanes(ren, vol, frame))
   {
     return;
@@ -403,30 +409,16 @@ bool vtkCurvilinearSliceMapper::UseTextureOnGPU(
   return true;
 }
 
-bool vtkCurvilinearSliceMapper::UpdateColorTexture(vtkOpenGLRenderWindow* renWin)
+bool vtkCurvilinearSliceMapper::UpdateNodeTexture(vtkOpenGLRenderWindow* renWin, bool modulation)
 {
+  // The colour (or modulation) array: node values of every block in an atlas of its own.
   vtkInternals& in = *this->Internals;
-  // The colour array: node values of every block in a second atlas.
-  vtkMTimeType colorTime = 0;
-  std::vector<vtkCurvilinearTextureAtlas::Block> atlasBlocks;
-  for (const auto& blk : in.Geometry.Blocks())
-  {
-    vtkDataArray* a = blk.Grid->GetPointData()->GetArray(this->ColorArrayName);
-    if (!a)
-    {
-      vtkErrorMacro("The grid has no point array '" << this->ColorArrayName << "' to colour by.");
-      return false;
-    }
-    vtkCurvilinearTextureAtlas::Block ab;
-    ab.Array = a;
-    std::copy(blk.Dims, blk.Dims + 3, ab.Dims.begin());
-    atlasBlocks.push_back(ab);
-    colorTime = std::max({ colorTime, a->GetMTime(), blk.Grid->GetMTime() });
-  }
+  const char* name = modulation ? this->OpacityModulationArrayName : this->ColorArrayName;
+  vtkCurvilinearTextureAtlas& atlas = modulation ? in.ModulationAtlas : in.ColorAtlas;
   std::string error;
-  if (!in.ColorAtlas.Update(renWin, atlasBlocks, true, colorTime, error))
+  if (!atlas.UpdateNodeArray(renWin, in.Geometry.Blocks(), name, error))
   {
-    vtkErrorMacro("The colour array's values need " << error);
+    vtkErrorMacro(<< (modulation ? "Opacity modulation: " : "Colour: ") << error);
     return false;
   }
   return true;
@@ -589,10 +581,13 @@ bool vtkCurvilinearSliceMapper::PackVertices(Frame& frame)
   vtkInternals& in = *this->Internals;
   // Vertices, plane by plane and block by block within a plane: position, texture coordinate
   // in the volume atlas, and (colouring) in the colour atlas.
-  const bool colorByArray = frame.ColorByArray;
+  // (The colour and modulation atlases hold node arrays of the same blocks: one layout.)
+  const bool colorByArray = frame.ColorByArray || frame.Modulate;
+  const vtkCurvilinearTextureAtlas& nodeAtlas =
+    frame.ColorByArray ? in.ColorAtlas : in.ModulationAtlas;
   const int stride = colorByArray ? ColoredVertexStride : VertexStride;
   const int* atlas = frame.VolumeAtlas;
-  const int* colorAtlas = in.ColorAtlas.GetDimensions();
+  const int* colorAtlas = nodeAtlas.GetDimensions();
   const auto& blocks = in.Geometry.Blocks();
   in.Vertices.clear();
   for (std::size_t k = 0; k < frame.Planes.size(); ++k)
@@ -603,7 +598,7 @@ bool vtkCurvilinearSliceMapper::PackVertices(Frame& frame)
       const SliceTriangles& t = blk.Slices[k];
       double scale[3], offset[3], cscale[3], coffset[3];
       const int z0 = frame.VolumeZ0[b];
-      const int cz0 = colorByArray ? in.ColorAtlas.GetFirstLayer(b) : 0;
+      const int cz0 = colorByArray ? nodeAtlas.GetFirstLayer(b) : 0;
       for (int a = 0; a < 3; ++a)
       {
         const double s = blk.Dims[a] > 1 ? double(blk.TexDims[a] - 1) / (blk.Dims[a] - 1) : 0.0;
@@ -681,8 +676,8 @@ void vtkCurvilinearSliceMapper::Draw(
 {
   vtkInternals& in = *this->Internals;
   const bool clipping = this->ClippingPlanes && this->ClippingPlanes->GetNumberOfItems() > 0;
-  const vtkCurvilinearSliceProgram::Variant variant{ frame.ColorByArray, this->Cropping != 0,
-    clipping, frame.Shade, frame.PreIntegrate };
+  const vtkCurvilinearSliceProgram::Variant variant{ frame.ColorByArray || frame.Modulate,
+    this->Cropping != 0, clipping, frame.Shade, frame.PreIntegrate };
   vtkShaderProgram* prog = in.Program.Ready(renWin, in.Vertices, variant);
   if (!prog)
   {
@@ -695,6 +690,13 @@ void vtkCurvilinearSliceMapper::Draw(
   textures.Volume = frame.VolumeTexture;
   textures.Transfer = in.Transfer.GetTexture();
   textures.Color = frame.ColorByArray ? in.ColorAtlas.GetTexture() : nullptr;
+  textures.Modulation = frame.Modulate ? in.ModulationAtlas.GetTexture() : nullptr;
+  if (frame.Modulate)
+  {
+    const double* r = this->OpacityModulationRange;
+    const double* data = in.ModulationAtlas.GetRange();
+    std::copy(r[1] > r[0] ? r : data, (r[1] > r[0] ? r : data) + 2, textures.ModulationRange);
+  }
   if (frame.Shade)
   {
     in.Program.SetLighting(prog, ren, vol);
@@ -746,6 +748,7 @@ void vtkCurvilinearSliceMapper::ReleaseGraphicsResources(vtkWindow* window)
   vtkInternals& in = *this->Internals;
   in.VolumeAtlas.ReleaseGraphicsResources(window);
   in.ColorAtlas.ReleaseGraphicsResources(window);
+  in.ModulationAtlas.ReleaseGraphicsResources(window);
   in.Transfer.ReleaseGraphicsResources(window);
   in.Compositor.ReleaseGraphicsResources(window);
   in.Program.ReleaseGraphicsResources(window);
@@ -772,6 +775,9 @@ void vtkCurvilinearSliceMapper::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "MaximumNumberOfPlanes: " << this->MaximumNumberOfPlanes << "\n";
   os << indent << "ColorArrayName: " << (this->ColorArrayName ? this->ColorArrayName : "(none)")
      << "\n";
+  os << indent << "OpacityModulationArrayName: "
+     << (this->OpacityModulationArrayName ? this->OpacityModulationArrayName : "(none)") << " over "
+     << this->OpacityModulationRange[0] << " .. " << this->OpacityModulationRange[1] << "\n";
   os << indent << "Animation: " << this->Internals->Animation.GetPointer() << "\n";
   os << indent << "TextureProvider: " << this->Internals->Provider.GetPointer() << "\n";
   os << indent << "StepsPerFrame: " << this->StepsPerFrame << "\n";

@@ -117,6 +117,20 @@ public:
   ///@}
 
   ///@{
+  /**
+   * Focus and context: a point array of the grid (the magnitude of a vector array; e.g. a
+   * feature measure such as vorticity or the Q-criterion from vtkGradientFilter) that scales
+   * each slab's opacity by its value normalised over OpacityModulationRange (clamped to
+   * [0, 1]), so the texture shows where the flow does something and fades elsewhere. nullptr
+   * (default): no modulation. The range defaults to the array's (when its two values are equal).
+   */
+  vtkSetStringMacro(OpacityModulationArrayName);
+  vtkGetStringMacro(OpacityModulationArrayName);
+  vtkSetVector2Macro(OpacityModulationRange, double);
+  vtkGetVector2Macro(OpacityModulationRange, double);
+  ///@}
+
+  ///@{
   /// Animation: advance @p advection (GPU backend) by StepsPerFrame steps every Render and
   /// draw its GPU texture (nullptr: off), through its texture provider
   /// (vtkOpenGLTextureAdvection::GetTextureProvider(), which moves it into this render
@@ -200,7 +214,8 @@ protected:
   /// the frame (after an error where one is due).
   bool CollectBlocks();
   bool UpdateVolumeTexture(vtkOpenGLRenderWindow* renWin, Frame& frame);
-  bool UpdateColorTexture(vtkOpenGLRenderWindow* renWin);
+  /// The colour array's (@p modulation false) or the opacity modulation array's node values.
+  bool UpdateNodeTexture(vtkOpenGLRenderWindow* renWin, bool modulation);
   bool UseTextureOnGPU(vtkOpenGLRenderWindow* renWin, vtkDataArray* rendered, Frame& frame);
   bool SlicePlanes(vtkRenderer* ren, vtkVolume* vol, Frame& frame);
   void UpdateTransferTable(vtkOpenGLRenderWindow* renWin, vtkVolume* vol, Frame& frame);
@@ -219,6 +234,8 @@ protected:
   double SampleDistance = 0.0;
   int MaximumNumberOfPlanes = 4096;
   char* ColorArrayName = nullptr;
+  char* OpacityModulationArrayName = nullptr;
+  double OpacityModulationRange[2] = { 0.0, 0.0 };
   int StepsPerFrame = 1;
   vtkIdType LastTriangleCount = 0;
   int LastPlaneCount = 0;

@@ -249,6 +249,16 @@ void vtkCurvilinearSliceProgram::Bind(vtkShaderProgram* prog, const Textures& t)
     prog->SetUniformi("colorTex", t.Volume->GetTextureUnit()); // unused, but valid
   }
   prog->SetUniformi("colorByArray", t.Color ? 1 : 0);
+  if (t.Modulation)
+  {
+    t.Modulation->Activate();
+    glBindSampler(t.Modulation->GetTextureUnit(), this->Sampler);
+  }
+  prog->SetUniformi(
+    "modulationTex", (t.Modulation ? t.Modulation : t.Volume)->GetTextureUnit()); // valid
+  prog->SetUniformi("modulateOpacity", t.Modulation ? 1 : 0);
+  const float mrange[2] = { float(t.ModulationRange[0]), float(t.ModulationRange[1]) };
+  prog->SetUniform2f("modulationRange", mrange);
   vtkTextureObject* table = t.PreIntegrated ? t.PreIntegrated : t.Transfer;
   if (t.PreIntegrated)
   {
@@ -293,6 +303,11 @@ void vtkCurvilinearSliceProgram::Unbind(const Textures& t)
   if (t.PreIntegrated)
   {
     t.PreIntegrated->Deactivate();
+  }
+  if (t.Modulation)
+  {
+    glBindSampler(t.Modulation->GetTextureUnit(), 0);
+    t.Modulation->Deactivate();
   }
   this->VAO->Release();
 }

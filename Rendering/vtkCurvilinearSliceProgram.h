@@ -41,8 +41,10 @@ public:
   {
     vtkTextureObject* Volume = nullptr;
     vtkTextureObject* Transfer = nullptr;
-    vtkTextureObject* Color = nullptr; ///< nullptr: the volume texture colours too
-    bool Nearest = false;              ///< nearest instead of linear interpolation
+    vtkTextureObject* Color = nullptr;      ///< nullptr: the volume texture colours too
+    vtkTextureObject* Modulation = nullptr; ///< opacity modulation (node atlas; nullptr: none)
+    double ModulationRange[2] = { 0.0, 1.0 };
+    bool Nearest = false; ///< nearest instead of linear interpolation
     double ScalarRange[2] = { 0.0, 1.0 };
     double ColorRange[2] = { 0.0, 1.0 };
     /// Shading: the rows of vtkCurvilinearShadingBasis (all nullptr: unshaded).
@@ -64,7 +66,7 @@ public:
   /// What the fragment shader is composed of for a draw.
   struct Variant
   {
-    bool ColorByArray = false;
+    bool ColorByArray = false; ///< vertices carry node-atlas coordinates (colour, modulation)
     bool Cropping = false;
     bool Clipping = false;
     bool Shading = false;

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkCurvilinearTextureAtlas.h"
 
+#include "vtkStructuredGrid.h"
+
 #include "vtkAbstractMapper.h"
 
 #include "vtkPointData.h"
@@ -159,6 +161,34 @@ bool vtkCurvilinearTextureAtlas::Update(vtkOpenGLRenderWindow* window,
   this->UploadTime = dataTime;
   this->Arrays = arrays;
   this->Magnitude = magnitude;
+  return true;
+}
+
+bool vtkCurvilinearTextureAtlas::UpdateNodeArray(vtkOpenGLRenderWindow* window,
+  const std::vector<vtkCurvilinearSliceGeometry::Block>& blocks, const char* name,
+  std::string& error)
+{
+  vtkMTimeType time = 0;
+  std::vector<Block> atlasBlocks;
+  for (const auto& blk : blocks)
+  {
+    vtkDataArray* a = blk.Grid->GetPointData()->GetArray(name);
+    if (!a)
+    {
+      error = std::string("the grid has no point array '") + name + "'.";
+      return false;
+    }
+    Block ab;
+    ab.Array = a;
+    std::copy(blk.Dims, blk.Dims + 3, ab.Dims.begin());
+    atlasBlocks.push_back(ab);
+    time = std::max({ time, a->GetMTime(), blk.Grid->GetMTime() });
+  }
+  if (!this->Update(window, atlasBlocks, true, time, error))
+  {
+    error = "the array's values need " + error;
+    return false;
+  }
   return true;
 }
 

@@ -22,6 +22,8 @@
 #include <string>
 #include <vector>
 
+#include "vtkCurvilinearSliceGeometry.h" // for Block
+
 class vtkDataArray;
 class vtkDataSet;
 class vtkVolumeMapper;
@@ -51,6 +53,14 @@ public:
    */
   bool Update(vtkOpenGLRenderWindow* window, const std::vector<Block>& blocks, bool magnitude,
     vtkMTimeType dataTime, std::string& error);
+
+  /**
+   * Update with the point array @p name (its magnitude) of every block's grid at the blocks'
+   * node dimensions. False, with @p error, when a grid lacks the array or Update fails.
+   */
+  bool UpdateNodeArray(vtkOpenGLRenderWindow* window,
+    const std::vector<vtkCurvilinearSliceGeometry::Block>& blocks, const char* name,
+    std::string& error);
 
   /// The texture (nullptr before the first successful Update).
   vtkTextureObject* GetTexture() const;

@@ -14,6 +14,9 @@ uniform sampler2D transferTex; // transferTableSize x 1: rgb = colour over color
 uniform vec2 scalarRange;
 uniform vec2 colorRange;
 uniform int colorByArray;
+uniform sampler3D modulationTex; // focus and context: the modulation array's node values
+uniform int modulateOpacity;
+uniform vec2 modulationRange;
 uniform float croppingPlanes[6];
 uniform int croppingFlags; // bit r: region r = ix + 3 iy + 9 iz is kept
 uniform sampler3D basisTex0;   // shading: rows of M^-1 (vtkCurvilinearShadingBasis)
@@ -77,6 +80,10 @@ void main()
     c.rgb = lookup(texture(colorTex, cc).r, colorRange).rgb;
   }
   //VTK::PreIntegration::Impl
+  if (modulateOpacity != 0)
+  {
+    c.a *= normalised(texture(modulationTex, cc).r, modulationRange);
+  }
   //VTK::Shading::Impl
   if (perspective != 0)
   {

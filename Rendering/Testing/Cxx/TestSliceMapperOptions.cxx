@@ -436,6 +436,38 @@ int TestClippingPlanes(Scene& s)
   return EXIT_SUCCESS;
 }
 
+/// Focus and context: the opacity scaled by |vec| = x over [0, 1]. Each of the N slabs'
+/// opacity a becomes x a, so for many thin slabs the box's opacity 1 - (1 - A)^(L/U) becomes
+/// 1 - (1 - x a)^N = 1 - (1 - A)^(x L/U): the blue pixel is 255 (1 - 0.7^(5 x)) (±2 levels).
+int TestOpacityModulation(Scene& s)
+{
+  const auto full = s.Render();
+  s.Mapper->SetOpacityModulationArrayName("vec");
+  s.Mapper->SetOpacityModulationRange(0.0, 1.0);
+  const auto img = s.Render();
+  int last = -1;
+  for (double fx : { 0.02, 0.25, 0.5, 0.75, 0.98 })
+  {
+    const int b0 = Pixel(full, fx, 0.5, 2) + Pixel(full, fx, 0.5, 0);
+    const int b1 = Pixel(img, fx, 0.5, 2) + Pixel(img, fx, 0.5, 0);
+    const double x = (int(fx * W) + 0.5) / W;
+    const double analytic = 255.0 * (1.0 - std::pow(1.0 - A, x * L / U));
+    std::cout << "opacity modulated by x at x = " << x << ": " << b1 << " of " << b0
+              << " (analytic " << analytic << ")" << std::endl;
+    CF_CHECK(b1 > last && b1 <= b0 && std::abs(b1 - analytic) <= 2.0);
+    last = b1;
+  }
+  s.Mapper->SetOpacityModulationArrayName("no such array");
+  s.Render();
+  CF_CHECK(s.Errors->GetError() &&
+    s.Errors->GetErrorMessage().find("Opacity modulation: the grid has no point array") !=
+      std::string::npos);
+  s.Errors->Clear();
+  s.Mapper->SetOpacityModulationArrayName(nullptr);
+  CF_CHECK(s.Render() == full);
+  return EXIT_SUCCESS;
+}
+
 /// Maximum and minimum intensity projections of x z / L and 1 - x z / L along z: the
 /// extremes over the slice planes are at the top plane z = L - spacing / 2, u = x (1 - h)
 /// with h = spacing / (2 L) (1 - that for the minimum); with colour (1 - u, 0, u) and opacity
@@ -491,11 +523,11 @@ int TestSliceMapperOptions(int, char*[])
   // One scene for all checks, in this order: each leaves it as the next expects (the
   // multisampled check builds a scene of its own).
   Scene s;
-  for (int (*test)(Scene&) :
-    { TestOpacityCorrection, TestNearPlaneInsideBox, TestHiddenCells, TestMaximumNumberOfPlanes,
-      TestVolumeTransform, TestTwoViewports, TestPerspective, TestMultisampled,
-      TestColorByVectorMagnitude, TestNearestInterpolation, TestMissingColorArray, TestCropping,
-      TestClippingPlanes, TestIntensityProjections, TestUnsupportedBlendMode })
+  for (int (*test)(Scene&) : { TestOpacityCorrection, TestNearPlaneInsideBox, TestHiddenCells,
+         TestMaximumNumberOfPlanes, TestVolumeTransform, TestTwoViewports, TestPerspective,
+         TestMultisampled, TestColorByVectorMagnitude, TestNearestInterpolation,
+         TestMissingColorArray, TestCropping, TestClippingPlanes, TestOpacityModulation,
+         TestIntensityProjections, TestUnsupportedBlendMode })
     if (test(s) != EXIT_SUCCESS)
       return EXIT_FAILURE;
   return EXIT_SUCCESS;
