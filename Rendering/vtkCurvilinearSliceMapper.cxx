@@ -63,6 +63,7 @@ struct vtkCurvilinearSliceMapper::Frame
   double ModulationRange[2] = { 0.0, 1.0 };
   bool Shade = false;        ///< gradient shading (vtkVolumeProperty::ShadeOn, composite blending)
   bool PreIntegrate = false; ///< pre-integrated classification (composite blending)
+  bool GradientOpacity = false;              ///< the volume property's gradient opacity
   vtkTextureObject* VolumeTexture = nullptr; ///< the atlas or the provider's texture
   const int* VolumeAtlas = nullptr;          ///< texels of VolumeTexture
   double DataRange[2] = { 0.0, 1.0 };        ///< of the values in VolumeTexture
@@ -246,10 +247,12 @@ void vtkCurvilinearSliceMapper::Render(vtkRenderer* ren, vtkVolume* vol)
     return;
   }
   const bool composite = blendMode == vtkVolumeMapper::COMPOSITE_BLEND;
-  frame.Shade = vol->GetProperty()->GetShade(0) && composite;
+  vtkVolumeProperty* property = vol->GetProperty();
+  frame.Shade = property->GetShade(0) && composite;
   frame.PreIntegrate = this->PreIntegration && composite;
-  std::string error; // the rows of M^-1, for shading and pre-integration
-  if ((frame.Shade || frame.PreIntegrate) &&
+  frame.GradientOpacity = composite && property->HasGradientOpacity(0);
+  std::string error; // the rows of M^-1, for shading, pre-integration, gradient opacity
+  if ((frame.Shade || frame.PreIntegrate || frame.GradientOpacity) &&
     !in.Shading.Update(renWin, in.Geometry.Blocks(), frame.VolumeAtlas, frame.VolumeZ0, error))
   {
     vtkErrorMacro("Shading: " << error << ".");
@@ -708,7 +711,11 @@ void vtkCurvilinearSliceMapper::Draw(
       prog, normal, frame.Spacing, frame.VolumeAtlas, in.Geometry.TexelDims(), frame.VolumeZ0);
     textures.PreIntegrated = in.Transfer.GetPreIntegratedTexture();
   }
-  for (int a = 0; a < 3 && (frame.Shade || frame.PreIntegrate); ++a)
+  textures.GradientOpacity = frame.GradientOpacity
+    ? in.Transfer.UpdateGradientOpacity(
+        renWin, vol->GetProperty()->GetGradientOpacity(0), textures.GradientRange)
+    : nullptr;
+  for (int a = 0; a < 3 && (frame.Shade || frame.PreIntegrate || frame.GradientOpacity); ++a)
   {
     textures.Basis[a] = in.Shading.GetTexture(a);
   }

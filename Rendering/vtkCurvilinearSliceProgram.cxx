@@ -257,6 +257,15 @@ void vtkCurvilinearSliceProgram::Bind(vtkShaderProgram* prog, const Textures& t)
   prog->SetUniformi(
     "modulationTex", (t.Modulation ? t.Modulation : t.Volume)->GetTextureUnit()); // valid
   prog->SetUniformi("modulateOpacity", t.Modulation ? 1 : 0);
+  if (t.GradientOpacity)
+  {
+    t.GradientOpacity->Activate();
+  }
+  prog->SetUniformi("gradientOpacityTex",
+    (t.GradientOpacity ? t.GradientOpacity : t.Transfer)->GetTextureUnit()); // valid
+  prog->SetUniformi("gradientOpacity", t.GradientOpacity ? 1 : 0);
+  const float grange[2] = { float(t.GradientRange[0]), float(t.GradientRange[1]) };
+  prog->SetUniform2f("gradientRange", grange);
   const float mrange[2] = { float(t.ModulationRange[0]), float(t.ModulationRange[1]) };
   prog->SetUniform2f("modulationRange", mrange);
   vtkTextureObject* table = t.PreIntegrated ? t.PreIntegrated : t.Transfer;
@@ -308,6 +317,10 @@ void vtkCurvilinearSliceProgram::Unbind(const Textures& t)
   {
     glBindSampler(t.Modulation->GetTextureUnit(), 0);
     t.Modulation->Deactivate();
+  }
+  if (t.GradientOpacity)
+  {
+    t.GradientOpacity->Deactivate();
   }
   this->VAO->Release();
 }

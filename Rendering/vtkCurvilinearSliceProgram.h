@@ -41,8 +41,10 @@ public:
   {
     vtkTextureObject* Volume = nullptr;
     vtkTextureObject* Transfer = nullptr;
-    vtkTextureObject* Color = nullptr;      ///< nullptr: the volume texture colours too
-    vtkTextureObject* Modulation = nullptr; ///< opacity modulation (node atlas; nullptr: none)
+    vtkTextureObject* Color = nullptr;           ///< nullptr: the volume texture colours too
+    vtkTextureObject* Modulation = nullptr;      ///< opacity modulation (node atlas; nullptr: none)
+    vtkTextureObject* GradientOpacity = nullptr; ///< the property's (nullptr: none)
+    double GradientRange[2] = { 0.0, 1.0 };
     double ModulationRange[2] = { 0.0, 1.0 };
     bool Nearest = false; ///< nearest instead of linear interpolation
     double ScalarRange[2] = { 0.0, 1.0 };

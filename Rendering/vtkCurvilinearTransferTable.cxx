@@ -84,8 +84,39 @@ void vtkCurvilinearTransferTable::Update(vtkOpenGLRenderWindow* window,
   std::copy(ranges, ranges + 4, this->Ranges);
 }
 
+vtkTextureObject* vtkCurvilinearTransferTable::UpdateGradientOpacity(
+  vtkOpenGLRenderWindow* window, vtkPiecewiseFunction* gradient, double range[2])
+{
+  gradient->GetRange(range);
+  if (!(range[1] > range[0]))
+  {
+    range[0] = 0.0;
+    range[1] = 1.0;
+  }
+  if (this->Gradient && gradient->GetMTime() <= this->GradientTime)
+  {
+    return this->Gradient;
+  }
+  std::vector<float> table(TableSize);
+  gradient->GetTable(range[0], range[1], TableSize, table.data());
+  this->Gradient = vtkSmartPointer<vtkTextureObject>::New();
+  this->Gradient->SetContext(window);
+  this->Gradient->SetWrapS(vtkTextureObject::ClampToEdge);
+  this->Gradient->SetWrapT(vtkTextureObject::ClampToEdge);
+  this->Gradient->SetMinificationFilter(vtkTextureObject::Linear);
+  this->Gradient->SetMagnificationFilter(vtkTextureObject::Linear);
+  this->Gradient->Create2DFromRaw(TableSize, 1, 1, VTK_FLOAT, table.data());
+  this->GradientTime = gradient->GetMTime();
+  return this->Gradient;
+}
+
 void vtkCurvilinearTransferTable::ReleaseGraphicsResources(vtkWindow* window)
 {
+  if (this->Gradient)
+  {
+    this->Gradient->ReleaseGraphicsResources(window);
+    this->Gradient = nullptr;
+  }
   if (this->Texture)
   {
     this->Texture->ReleaseGraphicsResources(window);

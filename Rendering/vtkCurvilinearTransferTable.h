@@ -50,6 +50,13 @@ public:
   /// y = back sample) of the last Update with @p preIntegrate, else nullptr.
   vtkTextureObject* GetPreIntegratedTexture() const { return this->PreIntegrated; }
 
+  /**
+   * The gradient opacity function tabulated (TableSize x 1, red) over its own range (or
+   * [0, 1] when that is empty) into @p range; rebuilt when @p gradient changed.
+   */
+  vtkTextureObject* UpdateGradientOpacity(
+    vtkOpenGLRenderWindow* window, vtkPiecewiseFunction* gradient, double range[2]);
+
   /// GLSL declarations for "//VTK::TransferTable::Dec": the table size and the lookup of a
   /// normalised value u in [0, 1] at the centre of its entry.
   static std::string ShaderDeclaration();
@@ -59,6 +66,8 @@ public:
 private:
   vtkSmartPointer<vtkTextureObject> Texture;
   vtkSmartPointer<vtkTextureObject> PreIntegrated;
+  vtkSmartPointer<vtkTextureObject> Gradient;
+  vtkMTimeType GradientTime = 0;
   vtkMTimeType BuildTime = 0;
   double Exponent = 1.0;
   double Ranges[4] = { 0.0, 0.0, 0.0, 0.0 };

@@ -16,6 +16,9 @@ uniform vec2 colorRange;
 uniform int colorByArray;
 uniform sampler3D modulationTex; // focus and context: the modulation array's node values
 uniform int modulateOpacity;
+uniform sampler2D gradientOpacityTex; // the property's gradient opacity over gradientRange
+uniform int gradientOpacity;
+uniform vec2 gradientRange;
 uniform vec2 modulationRange;
 uniform float croppingPlanes[6];
 uniform int croppingFlags; // bit r: region r = ix + 3 iy + 9 iz is kept
@@ -56,6 +59,21 @@ vec4 lookup(float v, vec2 range)
   return texture(transferTex, transferTableCoordinate(normalised(v, range)));
 }
 
+// The texture's P-Space gradient at tc, in model coordinates (M^-T grad_xi f): the texture
+// differenced one texel either way along each C-Space axis, the differences weighing the
+// P-Space gradients of the C-Space coordinates (basisTex0..2: rows of M^-1 scaled for the
+// differences; bound for shading, pre-integration and gradient opacity).
+vec3 gradientMC()
+{
+  vec3 d = 1.0 / vec3(textureSize(volumeTex, 0));
+  return (texture(volumeTex, tc + vec3(d.x, 0.0, 0.0)).r -
+           texture(volumeTex, tc - vec3(d.x, 0.0, 0.0)).r) * texture(basisTex0, tc).rgb +
+    (texture(volumeTex, tc + vec3(0.0, d.y, 0.0)).r -
+      texture(volumeTex, tc - vec3(0.0, d.y, 0.0)).r) * texture(basisTex1, tc).rgb +
+    (texture(volumeTex, tc + vec3(0.0, 0.0, d.z)).r -
+      texture(volumeTex, tc - vec3(0.0, 0.0, d.z)).r) * texture(basisTex2, tc).rgb;
+}
+
 int region(float x, float lo, float hi)
 {
   return x < lo ? 0 : (x < hi ? 1 : 2);
@@ -83,6 +101,11 @@ void main()
   if (modulateOpacity != 0)
   {
     c.a *= normalised(texture(modulationTex, cc).r, modulationRange);
+  }
+  if (gradientOpacity != 0)
+  {
+    c.a *= texture(gradientOpacityTex,
+      transferTableCoordinate(normalised(length(gradientMC()), gradientRange))).r;
   }
   //VTK::Shading::Impl
   if (perspective != 0)

@@ -4,7 +4,8 @@
 // diffuse 1, no specular and one light towards L, every pixel is (a + |n . L|) times the
 // unshaded one. On a sheared grid (x = i + 0.4 j) the normal must stay +-x: the C-Space
 // gradient (1, 0.4, 0) mapped with M^-T, not used as it is. Opacity is unchanged by shading
-// (red dye over a green background: the green channel is 255 (1 - alpha)).
+// (red dye over a green background: the green channel is 255 (1 - alpha)). The volume
+// property's gradient opacity takes the same P-Space gradient.
 #include "CurviFlowImageCompare.h"
 #include "CurviFlowTestMacros.h"
 #include "vtkCurvilinearSliceMapper.h"
@@ -126,6 +127,32 @@ int CheckLight(Scene& s, const double toLight[3], double expected, const char* w
 }
 }
 
+/**
+ * Gradient opacity g(|grad f|) = |grad f| over [0, 1]: f = 0.5 + 0.5 x has |grad f| = 0.5 in
+ * P-Space on the plain and the sheared box (in C-Space the sheared one's would differ), so
+ * every slab's opacity is halved and the box's opacity 1 - (1 - A)^(L/U) becomes
+ * 1 - (1 - A)^(L/(2U)) for many thin slabs: red = 255 (1 - 0.4^1.25) = 174 (±2 levels).
+ */
+int CheckGradientOpacity(Scene& s)
+{
+  vtkNew<vtkPiecewiseFunction> g;
+  g->AddPoint(0.0, 0.0);
+  g->AddPoint(1.0, 1.0);
+  s.Property->SetGradientOpacity(g);
+  s.Property->DisableGradientOpacityOff();
+  const auto img = s.Render(false);
+  s.Property->DisableGradientOpacityOn(); // (VTK 9.1 cannot remove it: the default 1)
+  const double analytic = 255.0 * (1.0 - std::pow(0.4, 1.25));
+  for (double fx : { 0.3, 0.5, 0.7 })
+  {
+    const int red = Pixel(img, fx, 0.5, 0);
+    std::cout << "gradient opacity at x = " << fx << ": red " << red << ", analytic " << analytic
+              << std::endl;
+    CF_CHECK(std::abs(red - analytic) <= 2.0);
+  }
+  return EXIT_SUCCESS;
+}
+
 int TestSliceMapperShading(int, char*[])
 {
   Scene s;
@@ -135,7 +162,8 @@ int TestSliceMapperShading(int, char*[])
     vtkSmartPointer<vtkStructuredGrid> grid = Box(shear);
     s.Mapper->SetInputData(grid);
     // n = +-x: |n . L| = 1/sqrt(2) for L along (1, 0, 1), 0 for L along (0, 1, 1).
-    if (CheckLight(s, oblique, 0.2 + std::sqrt(0.5), shear > 0 ? "sheared, oblique" : "oblique") !=
+    if (CheckGradientOpacity(s) != EXIT_SUCCESS ||
+      CheckLight(s, oblique, 0.2 + std::sqrt(0.5), shear > 0 ? "sheared, oblique" : "oblique") !=
         EXIT_SUCCESS ||
       CheckLight(s, across, 0.2, shear > 0 ? "sheared, across" : "across") != EXIT_SUCCESS)
     {
