@@ -2,6 +2,7 @@
 #include "vtkCurvilinearShadingBasis.h"
 
 #include "ShadingBasisKernel.h"
+#include "vtkCurvilinearTextureAtlas.h"
 
 #include "vtkOpenGLRenderWindow.h"
 #include "vtkSMPTools.h"
@@ -79,13 +80,8 @@ bool vtkCurvilinearShadingBasis::Update(vtkOpenGLRenderWindow* window,
   }
   for (int a = 0; a < 3; ++a)
   {
-    auto tex = vtkSmartPointer<vtkTextureObject>::New();
-    tex->SetContext(window);
-    tex->SetWrapS(vtkTextureObject::ClampToEdge);
-    tex->SetWrapT(vtkTextureObject::ClampToEdge);
-    tex->SetWrapR(vtkTextureObject::ClampToEdge);
-    tex->SetMinificationFilter(vtkTextureObject::Linear);
-    tex->SetMagnificationFilter(vtkTextureObject::Linear);
+    vtkSmartPointer<vtkTextureObject> tex =
+      vtkCurvilinearTextureAtlas::NewClampedLinearTexture(window);
     if (!tex->Create3DFromRaw(dims[0], dims[1], dims[2], 3, VTK_FLOAT, rows[a].data()))
     {
       error = "cannot create the shading textures of " + std::to_string(dims[0]) + "x" +

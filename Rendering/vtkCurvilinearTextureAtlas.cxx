@@ -143,13 +143,7 @@ bool vtkCurvilinearTextureAtlas::Update(vtkOpenGLRenderWindow* window,
   }
   std::vector<float> values;
   this->Upload(blocks, magnitude, values);
-  auto tex = vtkSmartPointer<vtkTextureObject>::New();
-  tex->SetContext(window);
-  tex->SetWrapS(vtkTextureObject::ClampToEdge);
-  tex->SetWrapT(vtkTextureObject::ClampToEdge);
-  tex->SetWrapR(vtkTextureObject::ClampToEdge);
-  tex->SetMinificationFilter(vtkTextureObject::Linear);
-  tex->SetMagnificationFilter(vtkTextureObject::Linear);
+  vtkSmartPointer<vtkTextureObject> tex = NewClampedLinearTexture(window);
   if (!tex->Create3DFromRaw(dims[0], dims[1], dims[2], 1, VTK_FLOAT, values.data()))
   {
     error = "Cannot create the 3D texture of " + std::to_string(dims[0]) + "x" +
@@ -162,6 +156,19 @@ bool vtkCurvilinearTextureAtlas::Update(vtkOpenGLRenderWindow* window,
   this->Arrays = arrays;
   this->Magnitude = magnitude;
   return true;
+}
+
+vtkSmartPointer<vtkTextureObject> vtkCurvilinearTextureAtlas::NewClampedLinearTexture(
+  vtkOpenGLRenderWindow* window)
+{
+  auto tex = vtkSmartPointer<vtkTextureObject>::New();
+  tex->SetContext(window);
+  tex->SetWrapS(vtkTextureObject::ClampToEdge);
+  tex->SetWrapT(vtkTextureObject::ClampToEdge);
+  tex->SetWrapR(vtkTextureObject::ClampToEdge);
+  tex->SetMinificationFilter(vtkTextureObject::Linear);
+  tex->SetMagnificationFilter(vtkTextureObject::Linear);
+  return tex;
 }
 
 bool vtkCurvilinearTextureAtlas::UpdateNodeArray(vtkOpenGLRenderWindow* window,

@@ -77,6 +77,10 @@ public:
   /// (@p cellFlag as vtkAbstractMapper::GetScalars).
   static vtkDataArray* RenderedScalars(vtkVolumeMapper* mapper, vtkDataSet* ds, int& cellFlag);
 
+  /// A float texture object in @p window's context, clamped to its edges and linearly
+  /// filtered: what every table and atlas of the mapper is (before its Create*FromRaw).
+  static vtkSmartPointer<vtkTextureObject> NewClampedLinearTexture(vtkOpenGLRenderWindow* window);
+
   /// Release the texture in @p window's context and forget the upload.
   void ReleaseGraphicsResources(vtkWindow* window);
 

@@ -4,6 +4,8 @@
 #include "PreIntegrationKernel.h"
 
 #include "vtkColorTransferFunction.h"
+#include "vtkCurvilinearTextureAtlas.h"
+#include "vtkOpenGLRenderWindow.h"
 #include "vtkPiecewiseFunction.h"
 #include "vtkTextureObject.h"
 
@@ -57,26 +59,16 @@ void vtkCurvilinearTransferTable::Update(vtkOpenGLRenderWindow* window,
     rgba[4 * i + 3] = static_cast<float>(
       1.0 - std::pow(1.0 - std::min(std::max(double(a[i]), 0.0), 1.0), exponent));
   }
-  if (!this->Texture)
+  if (!this->Texture || this->Texture->GetContext() != window)
   {
-    this->Texture = vtkSmartPointer<vtkTextureObject>::New();
+    this->Texture = vtkCurvilinearTextureAtlas::NewClampedLinearTexture(window);
   }
-  this->Texture->SetContext(window);
-  this->Texture->SetWrapS(vtkTextureObject::ClampToEdge);
-  this->Texture->SetWrapT(vtkTextureObject::ClampToEdge);
-  this->Texture->SetMinificationFilter(vtkTextureObject::Linear);
-  this->Texture->SetMagnificationFilter(vtkTextureObject::Linear);
   this->Texture->Create2DFromRaw(TableSize, 1, 4, VTK_FLOAT, rgba.data());
   this->PreIntegrated = nullptr;
   if (preIntegrate)
   {
     std::vector<float> table = curviflow::PreIntegratedTable(rgb, a, exponent);
-    this->PreIntegrated = vtkSmartPointer<vtkTextureObject>::New();
-    this->PreIntegrated->SetContext(window);
-    this->PreIntegrated->SetWrapS(vtkTextureObject::ClampToEdge);
-    this->PreIntegrated->SetWrapT(vtkTextureObject::ClampToEdge);
-    this->PreIntegrated->SetMinificationFilter(vtkTextureObject::Linear);
-    this->PreIntegrated->SetMagnificationFilter(vtkTextureObject::Linear);
+    this->PreIntegrated = vtkCurvilinearTextureAtlas::NewClampedLinearTexture(window);
     this->PreIntegrated->Create2DFromRaw(TableSize, TableSize, 4, VTK_FLOAT, table.data());
   }
   this->BuildTime = time;
@@ -99,12 +91,7 @@ vtkTextureObject* vtkCurvilinearTransferTable::UpdateGradientOpacity(
   }
   std::vector<float> table(TableSize);
   gradient->GetTable(range[0], range[1], TableSize, table.data());
-  this->Gradient = vtkSmartPointer<vtkTextureObject>::New();
-  this->Gradient->SetContext(window);
-  this->Gradient->SetWrapS(vtkTextureObject::ClampToEdge);
-  this->Gradient->SetWrapT(vtkTextureObject::ClampToEdge);
-  this->Gradient->SetMinificationFilter(vtkTextureObject::Linear);
-  this->Gradient->SetMagnificationFilter(vtkTextureObject::Linear);
+  this->Gradient = vtkCurvilinearTextureAtlas::NewClampedLinearTexture(window);
   this->Gradient->Create2DFromRaw(TableSize, 1, 1, VTK_FLOAT, table.data());
   this->GradientTime = gradient->GetMTime();
   return this->Gradient;
