@@ -3,11 +3,13 @@
 // (a flat sheet of dye across x) has the P-Space normal +-x; with ambient a,
 // diffuse 1, no specular and one light towards L, every pixel is (a + |n . L|) times the
 // unshaded one. On a sheared grid (x = i + 0.4 j) the normal must stay +-x: the C-Space
-// gradient (1, 0.4, 0) mapped with M^-T, not used as it is. Opacity is unchanged by shading
+// gradient (1, 0.4, 0) mapped with M^-T, not used as it is; and on the synthetic O-grid cylinder
+// all round its axis. Opacity is unchanged by shading
 // (red dye over a green background: the green channel is 255 (1 - alpha)). The volume
 // property's gradient opacity takes the same P-Space gradient.
 #include "CurviFlowImageCompare.h"
 #include "CurviFlowTestMacros.h"
+#include "vtkCurvilinearFlowSource.h"
 #include "vtkCurvilinearSliceMapper.h"
 
 #include "vtkCamera.h"
@@ -153,6 +155,61 @@ int CheckGradientOpacity(Scene& s)
   return EXIT_SUCCESS;
 }
 
+/**
+ * The synthetic cylinder (an O-grid annulus 0.5 <= r <= 2, periodic in theta) with the sheet
+ * f = 0.5 + 0.1 x: its normal is +-x in P-Space although the grid lines turn round the axis;
+ * all round the hole the light gives ambient + |n . L| (L along (1, 0, 1)), within 2 levels.
+ */
+int CheckCylinder(Scene& s)
+{
+  vtkNew<vtkCurvilinearFlowSource> src;
+  src->SetCaseToCylinder();
+  src->SetInnerRadius(0.5);
+  src->SetOuterRadius(2.0);
+  src->SetDimensions(17, 65, 5);
+  src->Update();
+  vtkNew<vtkStructuredGrid> grid;
+  grid->DeepCopy(src->GetOutput());
+  vtkNew<vtkFloatArray> f;
+  f->SetName("f");
+  for (vtkIdType n = 0; n < grid->GetNumberOfPoints(); ++n)
+  {
+    double x[3];
+    grid->GetPoint(n, x);
+    f->InsertNextValue(float(0.5 + 0.1 * x[0]));
+  }
+  grid->GetPointData()->SetScalars(f);
+  s.Mapper->SetInputData(grid);
+  vtkCamera* cam = s.Renderer->GetActiveCamera();
+  cam->SetPosition(0.0, 0.0, 5.0);
+  cam->SetFocalPoint(0.0, 0.0, 0.0);
+  cam->SetParallelScale(2.0);
+  s.Light->SetFocalPoint(0.0, 0.0, 0.0);
+  s.Light->SetPosition(1.0, 0.0, 1.0);
+  const auto plain = s.Render(false);
+  const auto lit = s.Render(true);
+  const double expected = 0.2 + std::sqrt(0.5);
+  // (x, y) = (1.25, 0), (0, 1.25), (0.9, 0.9), (0, -1.25), (-1.25, 0): fractions (x + 2) / 4.
+  // (The sheet is edge-on to the eye: a two-sided normal turned towards the eye would be left to
+  // the sign of rounding noise; the light is |n . L| on either side.)
+  const double at[5][2] = { { 0.8125, 0.5 }, { 0.5, 0.8125 }, { 0.725, 0.725 }, { 0.5, 0.1875 },
+    { 0.1875, 0.5 } };
+  bool ok = true;
+  for (const auto& p : at)
+  {
+    const double a = Pixel(plain, p[0], p[1], 0), b = Pixel(lit, p[0], p[1], 0);
+    std::cout << "cylinder at " << p[0] << ", " << p[1] << ": unshaded " << a << ", shaded " << b
+              << ", analytic " << expected * a << std::endl;
+    ok = ok && a > 100.0 && std::abs(b - expected * a) <= 2.0;
+  }
+  CF_CHECK(ok);
+  cam->SetPosition(0.5, 0.5, 5.0);
+  cam->SetFocalPoint(0.5, 0.5, 0.0);
+  cam->SetParallelScale(0.5);
+  s.Light->SetFocalPoint(0.5, 0.5, 0.0);
+  return EXIT_SUCCESS;
+}
+
 int TestSliceMapperShading(int, char*[])
 {
   Scene s;
@@ -170,5 +227,5 @@ int TestSliceMapperShading(int, char*[])
       return EXIT_FAILURE;
     }
   }
-  return EXIT_SUCCESS;
+  return CheckCylinder(s);
 }
