@@ -5,6 +5,7 @@
 #ifndef CurviFlowImageCompare_h
 #define CurviFlowImageCompare_h
 
+#include "vtkCamera.h"
 #include "vtkImageData.h"
 #include "vtkNew.h"
 #include "vtkPNGReader.h"
@@ -91,6 +92,18 @@ inline int CompareWithBaseline(
     return EXIT_FAILURE;
   }
   return EXIT_SUCCESS;
+}
+
+/// A parallel camera looking down -z at the square [x - s, x + s] x [y - s, y + s] of the
+/// plane z = 0 (the face-on view of the analytic pixel tests), from z = 5.
+inline void FaceOnCamera(vtkCamera* cam, double x, double y, double s)
+{
+  cam->ParallelProjectionOn();
+  cam->SetPosition(x, y, 5.0);
+  cam->SetFocalPoint(x, y, 0.0);
+  cam->SetViewUp(0, 1, 0);
+  cam->SetParallelScale(s);
+  cam->SetClippingRange(1.0, 10.0);
 }
 
 /// The render window's back buffer as RGB bytes, row 0 at the bottom.

@@ -95,13 +95,7 @@ struct Scene
     this->Window->AddRenderer(this->Renderer);
     this->Window->SetSize(W, W);
     this->Window->SetMultiSamples(samples);
-    vtkCamera* cam = this->Renderer->GetActiveCamera();
-    cam->ParallelProjectionOn();
-    cam->SetPosition(0.5, 0.5, 5.0);
-    cam->SetFocalPoint(0.5, 0.5, 0.0);
-    cam->SetViewUp(0, 1, 0);
-    cam->SetParallelScale(0.5);
-    cam->SetClippingRange(1.0, 10.0);
+    cftest::FaceOnCamera(this->Renderer->GetActiveCamera(), 0.5, 0.5, 0.5);
     this->Mapper->AddObserver(vtkCommand::ErrorEvent, this->Errors);
   }
   std::vector<unsigned char> Render()

@@ -79,13 +79,7 @@ struct Scene
     this->Window->AddRenderer(this->Renderer);
     this->Window->SetSize(W, W);
     this->Mapper->SetSampleDistance(0.5 / 24.0);
-    vtkCamera* cam = this->Renderer->GetActiveCamera();
-    cam->ParallelProjectionOn();
-    cam->SetPosition(0.5, 0.5, 5.0);
-    cam->SetFocalPoint(0.5, 0.5, 0.0);
-    cam->SetViewUp(0, 1, 0);
-    cam->SetParallelScale(0.5);
-    cam->SetClippingRange(1.0, 10.0);
+    cftest::FaceOnCamera(this->Renderer->GetActiveCamera(), 0.5, 0.5, 0.5);
   }
   std::vector<unsigned char> Render(bool preIntegrate)
   {

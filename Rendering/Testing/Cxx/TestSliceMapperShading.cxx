@@ -89,13 +89,7 @@ struct Scene
     this->Renderer->AddLight(this->Light);
     this->Window->AddRenderer(this->Renderer);
     this->Window->SetSize(W, W);
-    vtkCamera* cam = this->Renderer->GetActiveCamera();
-    cam->ParallelProjectionOn();
-    cam->SetPosition(0.5, 0.5, 5.0);
-    cam->SetFocalPoint(0.5, 0.5, 0.0);
-    cam->SetViewUp(0, 1, 0);
-    cam->SetParallelScale(0.5);
-    cam->SetClippingRange(1.0, 10.0);
+    cftest::FaceOnCamera(this->Renderer->GetActiveCamera(), 0.5, 0.5, 0.5);
   }
   std::vector<unsigned char> Render(bool shade)
   {
@@ -180,10 +174,7 @@ int CheckCylinder(Scene& s)
   }
   grid->GetPointData()->SetScalars(f);
   s.Mapper->SetInputData(grid);
-  vtkCamera* cam = s.Renderer->GetActiveCamera();
-  cam->SetPosition(0.0, 0.0, 5.0);
-  cam->SetFocalPoint(0.0, 0.0, 0.0);
-  cam->SetParallelScale(2.0);
+  cftest::FaceOnCamera(s.Renderer->GetActiveCamera(), 0.0, 0.0, 2.0);
   s.Light->SetFocalPoint(0.0, 0.0, 0.0);
   s.Light->SetPosition(1.0, 0.0, 1.0);
   const auto plain = s.Render(false);
@@ -203,9 +194,7 @@ int CheckCylinder(Scene& s)
     ok = ok && a > 100.0 && std::abs(b - expected * a) <= 2.0;
   }
   CF_CHECK(ok);
-  cam->SetPosition(0.5, 0.5, 5.0);
-  cam->SetFocalPoint(0.5, 0.5, 0.0);
-  cam->SetParallelScale(0.5);
+  cftest::FaceOnCamera(s.Renderer->GetActiveCamera(), 0.5, 0.5, 0.5);
   s.Light->SetFocalPoint(0.5, 0.5, 0.0);
   return EXIT_SUCCESS;
 }
