@@ -5,15 +5,56 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cmath>
 #include <cstdlib>
 #include <functional>
 #include <iostream>
+#include <limits>
 #include <sstream>
 
 namespace cfrender
 {
 namespace
 {
+/// Numbers of the command line, checked: the first that is not one is recorded in Error.
+struct NumberParser
+{
+  std::string Error;
+
+  double Real(const std::string& option, const char* text)
+  {
+    char* end = nullptr;
+    const double v = std::strtod(text, &end);
+    if (end == text || *end != '\0' || !std::isfinite(v))
+    {
+      this->Fail(option, text, "a finite number");
+      return 0.0;
+    }
+    return v;
+  }
+
+  int Integer(const std::string& option, const char* text)
+  {
+    char* end = nullptr;
+    const long v = std::strtol(text, &end, 10);
+    if (end == text || *end != '\0' || v < std::numeric_limits<int>::min() ||
+      v > std::numeric_limits<int>::max())
+    {
+      this->Fail(option, text, "an integer");
+      return 0;
+    }
+    return int(v);
+  }
+
+  void Fail(const std::string& option, const char* text, const char* what)
+  {
+    if (this->Error.empty())
+    {
+      this->Error = option + " needs " + what + ", not '" + text + "'";
+    }
+  }
+};
+
 /// Largest --depth of the boundary subdivision.
 constexpr int MaximumDepth = 8;
 
@@ -54,21 +95,21 @@ bool Valid(const Options& o)
 }
 
 /// The options of the camera and the context; false when @p a is none of them.
-bool ParseViewOption(
-  const std::string& a, const std::function<const char*()>& next, Options& o, bool& bad)
+bool ParseViewOption(const std::string& a, const std::function<const char*()>& next, Options& o,
+  bool& bad, NumberParser& num)
 {
   auto triple = [&](double* v)
   {
     for (int c = 0; c < 3; ++c)
-      v[c] = std::atof(next());
+      v[c] = num.Real(a, next());
   };
   CameraOptions& c = o.Camera;
   if (a == "--azimuth")
-    c.Azimuth = std::atof(next());
+    c.Azimuth = num.Real(a, next());
   else if (a == "--elevation")
-    c.Elevation = std::atof(next());
+    c.Elevation = num.Real(a, next());
   else if (a == "--zoom")
-    c.Zoom = std::atof(next());
+    c.Zoom = num.Real(a, next());
   else if (a == "--focal-point")
     triple(c.FocalPoint), c.HasFocalPoint = true;
   else if (a == "--position")
@@ -105,40 +146,41 @@ bool ParseViewOption(
 }
 
 /// The options of the texture and its advection; false when @p a is none of them.
-bool ParseTextureOption(const std::string& a, const std::function<const char*()>& next, Options& o)
+bool ParseTextureOption(
+  const std::string& a, const std::function<const char*()>& next, Options& o, NumberParser& num)
 {
   if (a == "--seeds")
-    o.RakeSeeds = std::atoi(next());
+    o.RakeSeeds = num.Integer(a, next());
   else if (a == "--dye-radius")
-    o.DyeRadius = std::atof(next());
+    o.DyeRadius = num.Real(a, next());
   else if (a == "--spots")
-    o.Spots = std::atof(next());
+    o.Spots = num.Real(a, next());
   else if (a == "--factor")
-    o.Factor = std::atof(next());
+    o.Factor = num.Real(a, next());
   else if (a == "--steps")
-    o.Steps = std::atoi(next());
+    o.Steps = num.Integer(a, next());
   else if (a == "--dt")
-    o.DtCfl = std::atof(next());
+    o.DtCfl = num.Real(a, next());
   else if (a == "--scheme")
     o.Scheme = Lower(next());
   else if (a == "--pulse")
-    o.Pulse = std::atoi(next());
+    o.Pulse = num.Integer(a, next());
   else if (a == "--dye-box")
   {
     o.DyeBox = true;
     o.Rake = false;
     for (double& b : o.Box)
-      b = std::atof(next());
+      b = num.Real(a, next());
   }
   else if (a == "--rake")
   {
     o.Rake = true;
     o.DyeBox = false;
     for (double& v : o.RakePoints)
-      v = std::atof(next());
+      v = num.Real(a, next());
   }
   else if (a == "--fade")
-    o.Fade = std::atof(next());
+    o.Fade = num.Real(a, next());
   else if (a == "--seed-everywhere")
     o.SeedEverywhere = true;
   else if (a == "--focus")
@@ -149,7 +191,8 @@ bool ParseTextureOption(const std::string& a, const std::function<const char*()>
 }
 
 /// Input, slicing and output options; false when @p a is none of them.
-bool ParseJobOption(const std::string& a, const std::function<const char*()>& next, Options& o)
+bool ParseJobOption(
+  const std::string& a, const std::function<const char*()>& next, Options& o, NumberParser& num)
 {
   if (a == "--xyz")
     o.Xyz = next();
@@ -164,26 +207,26 @@ bool ParseJobOption(const std::string& a, const std::function<const char*()>& ne
   else if (a == "--block")
   {
     const std::string b = next();
-    o.Block = b == "all" ? -1 : std::atoi(b.c_str());
+    o.Block = b == "all" ? -1 : num.Integer(a, b.c_str());
   }
   else if (a == "--depth")
-    o.Depth = std::atoi(next());
+    o.Depth = num.Integer(a, next());
   else if (a == "--color")
     o.ColorArray = next();
   else if (a == "--cluster")
     for (int c = 0; c < 3; ++c)
-      o.Cluster[c] = std::atoi(next());
+      o.Cluster[c] = num.Integer(a, next());
   else if (a == "--samples")
-    o.Samples = std::atoi(next());
+    o.Samples = num.Integer(a, next());
   else if (a == "--size")
   {
-    o.Size[0] = std::atoi(next());
-    o.Size[1] = std::atoi(next());
+    o.Size[0] = num.Integer(a, next());
+    o.Size[1] = num.Integer(a, next());
   }
   else if (a == "--frames")
-    o.Frames = std::atoi(next());
+    o.Frames = num.Integer(a, next());
   else if (a == "--steps-per-frame")
-    o.PerFrame = std::atoi(next());
+    o.PerFrame = num.Integer(a, next());
   else if (a == "--out")
     o.Out = next();
   else if (a == "--movie")
@@ -249,6 +292,7 @@ void Usage()
 bool ParseOptions(int argc, char* argv[], Options& o, int& exitCode)
 {
   bool bad = false;
+  NumberParser num;
   for (int i = 1; i < argc; ++i)
   {
     const std::string a = argv[i];
@@ -260,13 +304,19 @@ bool ParseOptions(int argc, char* argv[], Options& o, int& exitCode)
       exitCode = 0;
       return false;
     }
-    if (!ParseJobOption(a, next, o) && !ParseTextureOption(a, next, o) &&
-      !ParseViewOption(a, next, o, bad))
+    if (!ParseJobOption(a, next, o, num) && !ParseTextureOption(a, next, o, num) &&
+      !ParseViewOption(a, next, o, bad, num))
     {
       std::cerr << "curviflow-render: unknown option '" << a << "' (see --help)\n";
       exitCode = 2;
       return false;
     }
+  }
+  if (!num.Error.empty())
+  {
+    std::cerr << "curviflow-render: " << num.Error << "\n";
+    exitCode = 2;
+    return false;
   }
   if (bad || !Valid(o) || (!o.Movie.empty() && o.Frames <= 0))
   {

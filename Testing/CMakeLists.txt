@@ -24,12 +24,16 @@ set_tests_properties(CurviFlow::Example-curviflow-render PROPERTIES
   FAIL_REGULAR_EXPRESSION "ERR\\||rror"
   LABELS "CurviFlow::Examples")
 
-# Its messages: an unknown option is named, a mode in capitals is accepted, a rake outside the
-# grid is an error that says so.
+# Its messages: an unknown option is named, a value that is not a number is named, a mode in
+# capitals is accepted, a rake outside the grid is an error that says so.
 add_test(NAME CurviFlow::Example-curviflow-render-unknown-option
   COMMAND curviflow-render --no-such-option)
 set_tests_properties(CurviFlow::Example-curviflow-render-unknown-option PROPERTIES
   PASS_REGULAR_EXPRESSION "unknown option '--no-such-option'" LABELS "CurviFlow::Examples")
+add_test(NAME CurviFlow::Example-curviflow-render-bad-number
+  COMMAND curviflow-render --steps abc)
+set_tests_properties(CurviFlow::Example-curviflow-render-bad-number PROPERTIES
+  PASS_REGULAR_EXPRESSION "--steps needs an integer, not 'abc'" LABELS "CurviFlow::Examples")
 add_test(NAME CurviFlow::Example-curviflow-render-rake-outside
   COMMAND curviflow-render --mode PERCELL --rake 50 50 50 60 60 60 --steps 2 --size 64 48
     --out "${CMAKE_BINARY_DIR}/Testing/Temporary/curviflow-render-rake-outside")
