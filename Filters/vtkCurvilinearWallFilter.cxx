@@ -85,14 +85,15 @@ int vtkCurvilinearWallFilter::FillInputPortInformation(int, vtkInformation* info
   return 1;
 }
 
-double vtkCurvilinearWallFilter::MaximumSpeed(vtkStructuredGrid* grid)
+bool vtkCurvilinearWallFilter::BlockSpeeds(vtkStructuredGrid* grid, std::vector<double>& speed)
 {
+  speed.clear();
   vtkDataArray* vectors = this->GetInputArrayToProcess(0, grid);
   if (!vectors && this->ForcedFaces == 0)
   {
     vtkErrorMacro("No point vector array to find the walls at rest by: set active vectors, "
                   "choose one with SetInputArrayToProcess, or give ForcedFaces.");
-    return -1.0;
+    return false;
   }
   if (vectors &&
     (vectors->GetNumberOfComponents() != 3 ||
@@ -101,23 +102,20 @@ double vtkCurvilinearWallFilter::MaximumSpeed(vtkStructuredGrid* grid)
     vtkErrorMacro("Array '" << (vectors->GetName() ? vectors->GetName() : "(unnamed)")
                             << "' is not a point vector array (" << vectors->GetNumberOfComponents()
                             << " components, " << vectors->GetNumberOfTuples() << " tuples).");
-    return -1.0;
+    return false;
   }
-  if (!vectors)
+  if (vectors)
   {
-    return 0.0;
+    speed = Speeds(vectors);
   }
-  const std::vector<double> speed = Speeds(vectors);
-  return speed.empty() ? 0.0 : *std::max_element(speed.begin(), speed.end());
+  return true;
 }
 
-void vtkCurvilinearWallFilter::AddBlock(vtkStructuredGrid* grid, int block, double threshold,
-  vtkPolyData* output, vtkIdTypeArray* perFace)
+void vtkCurvilinearWallFilter::AddBlock(vtkStructuredGrid* grid, int block,
+  const std::vector<double>& speed, double threshold, vtkPolyData* output, vtkIdTypeArray* perFace)
 {
   int dims[3];
   grid->GetDimensions(dims);
-  vtkDataArray* vectors = this->GetInputArrayToProcess(0, grid);
-  const std::vector<double> speed = vectors ? Speeds(vectors) : std::vector<double>();
   const std::vector<curviflow::WallQuad> quads =
     curviflow::FindWallQuads(dims, speed.empty() ? nullptr : speed.data(), threshold,
       unsigned(this->DetectedFaces), unsigned(this->ForcedFaces), PeriodicAxes(grid, dims));
@@ -192,15 +190,19 @@ int vtkCurvilinearWallFilter::RequestData(
       grids.push_back(grid);
     }
   }
+  // Each block's node speeds (computed once), and the largest over all blocks.
+  std::vector<std::vector<double>> speeds(grids.size());
   double maximum = 0.0;
-  for (vtkStructuredGrid* grid : grids)
+  for (std::size_t b = 0; b < grids.size(); ++b)
   {
-    const double m = this->MaximumSpeed(grid);
-    if (m < 0.0)
+    if (!this->BlockSpeeds(grids[b], speeds[b]))
     {
       return 0;
     }
-    maximum = std::max(maximum, m);
+    for (const double v : speeds[b])
+    {
+      maximum = std::max(maximum, v);
+    }
   }
   // A field at rest everywhere has no walls to tell from the flow.
   const double threshold = maximum > 0.0 ? this->RelativeSpeedTolerance * maximum : -1.0;
@@ -211,7 +213,7 @@ int vtkCurvilinearWallFilter::RequestData(
   for (std::size_t b = 0; b < grids.size(); ++b)
   {
     vtkNew<vtkPolyData> piece;
-    this->AddBlock(grids[b], int(b), threshold, piece, perFace);
+    this->AddBlock(grids[b], int(b), speeds[b], threshold, piece, perFace);
     this->UpdateProgress(double(b + 1) / double(grids.size()));
     append->AddInputData(piece);
   }

@@ -23,6 +23,8 @@
 #include "CurviFlowFiltersModule.h" // for export macro
 #include "vtkPolyDataAlgorithm.h"
 
+#include <vector> // for the block speeds
+
 class vtkIdTypeArray;
 class vtkStructuredGrid;
 
@@ -70,12 +72,13 @@ protected:
   int FillInputPortInformation(int port, vtkInformation* info) override;
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
-  /// Largest speed of the vectors of @p grid; negative (with an error) without fitting vectors.
-  double MaximumSpeed(vtkStructuredGrid* grid);
-  /// The wall quads of @p grid (block @p block) into @p output, their counts per face into
-  /// @p perFace.
-  void AddBlock(vtkStructuredGrid* grid, int block, double threshold, vtkPolyData* output,
-    vtkIdTypeArray* perFace);
+  /// The speed of every node of @p grid's vectors into @p speed (empty without vectors, when
+  /// ForcedFaces alone chooses); false (with an error) for missing or ill-fitting vectors.
+  bool BlockSpeeds(vtkStructuredGrid* grid, std::vector<double>& speed);
+  /// The wall quads of @p grid (block @p block, node speeds @p speed, empty for none) into
+  /// @p output, their counts per face into @p perFace.
+  void AddBlock(vtkStructuredGrid* grid, int block, const std::vector<double>& speed,
+    double threshold, vtkPolyData* output, vtkIdTypeArray* perFace);
 
   double RelativeSpeedTolerance = 1e-3;
   int DetectedFaces = ALL_FACES;
