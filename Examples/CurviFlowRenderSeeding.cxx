@@ -13,6 +13,7 @@
 #include <algorithm>
 #include <cmath>
 #include <iostream>
+#include <iterator>
 #include <sstream>
 #include <vector>
 
@@ -32,34 +33,47 @@ std::vector<double> NodeSpeeds(vtkDataArray* v)
   return s;
 }
 
-/// Per node: 1 where Q is positive and among the largest @p fraction of all nodes; the
-/// smallest Q taken into @p qMin.
-std::vector<char> VortexCores(
-  vtkStructuredGrid* grid, const std::string& velocity, double fraction, double& qMin)
+/**
+ * A feature measure of the flow at every node, from vtkGradientFilter: the Q-criterion's
+ * positive part (@p vorticity false) or the vorticity magnitude; non-finite values are 0.
+ */
+std::vector<double> FeatureMeasure(
+  vtkStructuredGrid* grid, const std::string& velocity, bool vorticity)
 {
   vtkNew<vtkGradientFilter> gradient;
   gradient->SetInputData(grid);
   gradient->SetInputArrayToProcess(
     0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, velocity.c_str());
   gradient->ComputeGradientOff();
-  gradient->ComputeQCriterionOn();
+  gradient->SetComputeQCriterion(!vorticity);
+  gradient->SetComputeVorticity(vorticity);
+  const char* name = vorticity ? "Vorticity" : "QCriterion";
+  gradient->SetVorticityArrayName("Vorticity");
   gradient->SetQCriterionArrayName("QCriterion");
   gradient->Update();
-  vtkDataArray* q =
-    vtkDataSet::SafeDownCast(gradient->GetOutput())->GetPointData()->GetArray("QCriterion");
-  std::vector<char> core(grid->GetNumberOfPoints(), 0);
+  vtkDataArray* f = vtkDataSet::SafeDownCast(gradient->GetOutput())->GetPointData()->GetArray(name);
+  std::vector<double> values(grid->GetNumberOfPoints(), 0.0);
+  for (vtkIdType n = 0; f && n < grid->GetNumberOfPoints(); ++n)
+  {
+    double t[3] = { 0.0, 0.0, 0.0 };
+    f->GetTuple(n, t);
+    const double v =
+      vorticity ? std::sqrt(t[0] * t[0] + t[1] * t[1] + t[2] * t[2]) : std::max(t[0], 0.0);
+    values[n] = std::isfinite(v) ? v : 0.0;
+  }
+  return values;
+}
+
+/// Per node: 1 where Q is positive and among the largest @p fraction of all nodes; the
+/// smallest Q taken into @p qMin.
+std::vector<char> VortexCores(
+  vtkStructuredGrid* grid, const std::string& velocity, double fraction, double& qMin)
+{
+  const std::vector<double> q = FeatureMeasure(grid, velocity, false);
+  std::vector<char> core(q.size(), 0);
   qMin = 0.0;
-  if (!q)
-  {
-    return core;
-  }
   std::vector<double> positive;
-  for (vtkIdType n = 0; n < q->GetNumberOfTuples(); ++n)
-  {
-    const double v = q->GetTuple1(n);
-    if (v > 0.0 && std::isfinite(v))
-      positive.push_back(v);
-  }
+  std::copy_if(q.begin(), q.end(), std::back_inserter(positive), [](double v) { return v > 0.0; });
   const std::size_t take =
     std::min(positive.size(), std::size_t(std::ceil(fraction * grid->GetNumberOfPoints())));
   if (take == 0)
@@ -68,12 +82,13 @@ std::vector<char> VortexCores(
   }
   std::nth_element(positive.begin(), positive.end() - take, positive.end());
   qMin = *(positive.end() - take);
-  for (vtkIdType n = 0; n < q->GetNumberOfTuples(); ++n)
+  for (std::size_t n = 0; n < q.size(); ++n)
   {
-    core[n] = q->GetTuple1(n) >= qMin ? 1 : 0;
+    core[n] = q[n] >= qMin ? 1 : 0;
   }
   return core;
 }
+
 /**
  * Per node: 1 in the layer over a wall node (a boundary node at rest, speed <= @p rest) that
  * lies within @p fraction of the grid's bounding-box diagonal of it along the grid line
@@ -187,36 +202,13 @@ double AddFocusArray(vtkStructuredGrid* grid, const std::string& velocity, const
     std::cerr << "--focus: the grid has no vector array '" << velocity << "'\n";
     return -1.0;
   }
-  vtkNew<vtkGradientFilter> gradient;
-  gradient->SetInputData(grid);
-  gradient->SetInputArrayToProcess(
-    0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, velocity.c_str());
-  gradient->ComputeGradientOff();
-  gradient->SetComputeQCriterion(kind == "q");
-  gradient->SetComputeVorticity(kind == "vorticity");
-  gradient->Update();
-  vtkDataArray* f = vtkDataSet::SafeDownCast(gradient->GetOutput())
-                      ->GetPointData()
-                      ->GetArray(kind == "q" ? "Q-criterion" : "Vorticity");
+  std::vector<double> values = FeatureMeasure(grid, velocity, kind == "vorticity");
   vtkNew<vtkFloatArray> focus;
   focus->SetName(FocusArrayName);
   focus->SetNumberOfTuples(grid->GetNumberOfPoints());
-  std::vector<double> values(grid->GetNumberOfPoints(), 0.0);
-  for (vtkIdType n = 0; f && n < grid->GetNumberOfPoints(); ++n)
+  for (std::size_t n = 0; n < values.size(); ++n)
   {
-    double v = 0.0;
-    if (f->GetNumberOfComponents() == 3)
-    {
-      double t[3];
-      f->GetTuple(n, t);
-      v = std::sqrt(t[0] * t[0] + t[1] * t[1] + t[2] * t[2]);
-    }
-    else
-    {
-      v = std::max(f->GetTuple1(n), 0.0);
-    }
-    values[n] = std::isfinite(v) ? v : 0.0;
-    focus->SetValue(n, float(values[n]));
+    focus->SetValue(vtkIdType(n), float(values[n]));
   }
   grid->GetPointData()->AddArray(focus);
   if (values.empty())
