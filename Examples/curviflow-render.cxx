@@ -530,32 +530,27 @@ struct RunSummary
 
 std::string Report(const Options& o, const Input& in, const RunSummary& run)
 {
-  const std::size_t blocks = run.Blocks;
-  vtkImageData* img = run.Image;
-  const char* backend = run.Backend;
-  const vtkIdType triangles = run.Triangles;
-  const double dt = run.Dt;
-  const int scheme = run.Scheme;
   int td[3], gd[3];
-  img->GetDimensions(td);
+  run.Image->GetDimensions(td);
   in.Grid->GetDimensions(gd);
   bool periodic[3];
-  curviflow::PeriodicAxes(img, td, periodic);
+  curviflow::PeriodicAxes(run.Image, td, periodic);
   std::ostringstream r;
   r << "CurviFlow render\n"
     << "input:            " << in.Label << "\n"
-    << "grid (P-Space):   " << (blocks > 1 ? std::to_string(blocks) + " blocks, first " : "")
-    << gd[0] << " x " << gd[1] << " x " << gd[2] << " nodes\n"
+    << "grid (P-Space):   "
+    << (run.Blocks > 1 ? std::to_string(run.Blocks) + " blocks, first " : "") << gd[0] << " x "
+    << gd[1] << " x " << gd[2] << " nodes\n"
     << "texture (C-Space): " << td[0] << " x " << td[1] << " x " << td[2] << " texels, periodic "
     << periodic[0] << periodic[1] << periodic[2] << "\n"
-    << "advection:        " << o.Steps << " RK4 steps of dt = " << dt << " (" << o.DtCfl
-    << " texels per step of the 95th-percentile texel speed) on the " << backend
+    << "advection:        " << o.Steps << " RK4 steps of dt = " << run.Dt << " (" << o.DtCfl
+    << " texels per step of the 95th-percentile texel speed) on the " << run.Backend
     << (o.Rake        ? ", P-Space rake of dye"
            : o.DyeBox ? ", C-Space dye box"
                       : ", sparse noise spots")
-    << ", " << SchemeName(scheme)
+    << ", " << SchemeName(run.Scheme)
     << (PulseOf(o) > 0 ? ", pulsed every " + std::to_string(PulseOf(o)) + " steps" : std::string())
-    << (scheme == vtkTextureAdvection::LEVEL_SET
+    << (run.Scheme == vtkTextureAdvection::LEVEL_SET
            ? std::string(" (sharp edges, no fading)")
            : ", fading " + std::to_string(o.Fade) + " per step")
     << "\n"
@@ -565,7 +560,7 @@ std::string Report(const Options& o, const Input& in, const RunSummary& run)
                               : std::string())
     << (o.Mode == "boundary" ? " depth " + std::to_string(o.Depth) : std::string())
     << (o.ColorArray.empty() ? std::string() : ", coloured by |" + o.ColorArray + "|") << ", "
-    << o.Samples << " slices per diagonal, " << triangles << " triangles in the last frame\n"
+    << o.Samples << " slices per diagonal, " << run.Triangles << " triangles in the last frame\n"
     << "context:          " << run.Context.Summary() << "\n"
     << "seeds:            "
     << (o.Rake ? std::to_string(run.SeedsLocated) + " of " + std::to_string(o.RakeSeeds) +
