@@ -10,7 +10,8 @@ target_compile_definitions(curviflow-accuracy PRIVATE "CURVIFLOW_DATA_DIR=\"${CU
 vtk_module_autoinit(TARGETS curviflow-accuracy MODULES CurviFlow::Filters VTK::IOParallel VTK::IOXML)
 
 add_executable(curviflow-render curviflow-render.cxx CurviFlowRenderContext.cxx
-  CurviFlowRenderOptions.cxx CurviFlowRenderSeeding.cxx)
+  CurviFlowRenderOptions.cxx CurviFlowRenderOutput.cxx CurviFlowRenderSeeding.cxx
+  CurviFlowRenderSizing.cxx)
 target_link_libraries(curviflow-render PRIVATE CurviFlow::Filters CurviFlow::Rendering
   VTK::IOParallel VTK::IOXML VTK::IOImage VTK::IOOggTheora VTK::RenderingOpenGL2
   VTK::RenderingVolume VTK::RenderingAnnotation VTK::RenderingFreeType VTK::FiltersCore

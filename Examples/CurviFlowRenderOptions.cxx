@@ -90,7 +90,8 @@ bool Valid(const Options& o)
     o.Depth >= 0 && o.Depth <= MaximumDepth && o.RakeSeeds >= 1 && o.DyeRadius > 0 &&
     (o.Scheme.empty() || o.Scheme == "semilagrangian" || o.Scheme == "maccormack" ||
       o.Scheme == "levelset") &&
-    o.DtCfl > 0 && o.Camera.Zoom > 0 && o.Size[0] > 0 && o.Size[1] > 0 &&
+    o.DtCfl > 0 && (!o.FactorGiven || o.Factor > 0) && o.MemoryBudget > 0 && o.TimeBudget >= 0 &&
+    o.PixelsPerTexel > 0 && o.Camera.Zoom > 0 && o.Size[0] > 0 && o.Size[1] > 0 &&
     (o.Focus.empty() || o.Focus == "q" || o.Focus == "vorticity");
 }
 
@@ -156,7 +157,13 @@ bool ParseTextureOption(
   else if (a == "--spots")
     o.Spots = num.Real(a, next());
   else if (a == "--factor")
-    o.Factor = num.Real(a, next());
+    o.Factor = num.Real(a, next()), o.FactorGiven = true;
+  else if (a == "--memory-budget")
+    o.MemoryBudget = num.Real(a, next());
+  else if (a == "--time-budget")
+    o.TimeBudget = num.Real(a, next());
+  else if (a == "--pixels-per-texel")
+    o.PixelsPerTexel = num.Real(a, next());
   else if (a == "--steps")
     o.Steps = num.Integer(a, next());
   else if (a == "--dt")
@@ -252,7 +259,15 @@ void Usage()
        "                          with a legend (default for your data: the velocity), or by\n"
        "                          the dye (the embedded default's)\n"
        "  --samples N             slices over the depth range (default 256)\n"
-       "  --factor F              C-Space oversampling factor (default 1)\n"
+       "  --factor F              texels per cell along every axis (default: from the screen,\n"
+       "                          a texel per pixel of the cells' projected size, within the\n"
+       "                          budgets below; 1 is one texel per node)\n"
+       "  --pixels-per-texel P    screen pixels per texel when sized from the screen (default 1)\n"
+       "  --memory-budget MIB     memory of all textures together (default 512); a texture\n"
+       "                          above it is scaled down (from the screen) or refused (--factor)\n"
+       "  --time-budget S         seconds of advection the screen-sized texture may take,\n"
+       "                          from the cost of a step measured on this machine (default 20;\n"
+       "                          0: no limit)\n"
        "  --steps N               advection steps before the first frame (default 120)\n"
        "  --dt C                  texels per step of the 95th-percentile texel speed (default 2;\n"
        "                          any step is stable)\n"
@@ -260,9 +275,10 @@ void Usage()
        "                          dye box, maccormack for a rake and noise spots)\n"
        "  --rake X0 Y0 Z0 X1 Y1 Z1  dye rake in P-Space (default for your data: sparse noise\n"
        "                          spots re-injected every step, streaks along the flow)\n"
-       "  --spots F               fraction of texels that are noise spots (default 0.02)\n"
-       "                          of the seed region: a layer 1-3 nodes off the no-slip walls\n"
-       "                          and the 2 % of nodes of largest Q-criterion (vortex cores)\n"
+       "  --spots F               fraction of texels that are noise spots (default 0.02) of\n"
+       "                          the seed region (default: a layer 1-3 nodes off the no-slip\n"
+       "                          walls and the 2 % of nodes of largest Q-criterion, the\n"
+       "                          vortex cores)\n"
        "  --seed-everywhere       noise spots in the whole grid instead\n"
        "  --focus q|vorticity     focus and context: the texture's opacity scaled by the\n"
        "                          Q-criterion (positive part) or the vorticity magnitude, up to\n"

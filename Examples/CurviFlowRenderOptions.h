@@ -26,16 +26,19 @@ struct Options
   int Size[2] = { 600, 450 };
   std::string Scheme; ///< "" chooses by the initial texture
   int Pulse = -1;     ///< -1: 24 steps with --frames, else continuous
-  double Factor = 1.0, DtCfl = 2.0, Fade = 0.012;
+  double DtCfl = 2.0, Fade = 0.012;
+  /// The texture's size: --factor F (> 0) texels per cell, else from the screen within the
+  /// memory budget (MiB) and the time budget (seconds of advection; 0: none).
+  bool FactorGiven = false;
+  double Factor = 0.0, MemoryBudget = 512.0, TimeBudget = 20.0, PixelsPerTexel = 1.0;
   bool Rake = false, DyeBox = false; ///< the last of --dye-box and --rake counts
   double Box[6] = { 0, 0, 0, 0, 0, 0 };
   double RakePoints[6] = { 0, 0, 0, 0, 0, 0 };
-  std::string Movie;          ///< --movie FILE (.ogv): the frames as a movie too
-  bool Shade = true;          ///< gradient shading of the texture
-  bool PreIntegration = true; ///< pre-integrated classification (no slice banding)
-  bool SeedEverywhere = false;
-  std::string Focus; ///< --focus q|vorticity: opacity modulated by a feature measure ///< noise
-                     ///< spots in the whole grid, not along walls and cores
+  std::string Movie;           ///< --movie FILE (.ogv): the frames as a movie too
+  bool Shade = true;           ///< gradient shading of the texture
+  bool PreIntegration = true;  ///< pre-integrated classification (no slice banding)
+  bool SeedEverywhere = false; ///< noise spots in the whole grid, not along walls and cores
+  std::string Focus;           ///< --focus q|vorticity: opacity modulated by a feature measure
   ContextOptions Context;
   CameraOptions Camera;
 };

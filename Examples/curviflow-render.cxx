@@ -7,7 +7,9 @@
 #include "CurviFlowFieldContract.h"
 #include "CurviFlowRenderContext.h"
 #include "CurviFlowRenderOptions.h"
+#include "CurviFlowRenderOutput.h"
 #include "CurviFlowRenderSeeding.h"
+#include "CurviFlowRenderSizing.h"
 #include "vtkCToCSpaceResample.h"
 #include "vtkCurvilinearFlowSource.h"
 #include "vtkCurvilinearSliceMapper.h"
@@ -24,8 +26,6 @@
 #include "vtkMultiBlockDataSet.h"
 #include "vtkMultiBlockPLOT3DReader.h"
 #include "vtkNew.h"
-#include "vtkOggTheoraWriter.h"
-#include "vtkPNGWriter.h"
 #include "vtkPiecewiseFunction.h"
 #include "vtkPointData.h"
 #include "vtkPoints.h"
@@ -36,7 +36,6 @@
 #include "vtkTimerLog.h"
 #include "vtkVolume.h"
 #include "vtkVolumeProperty.h"
-#include "vtkWindowToImageFilter.h"
 #include "vtkXMLStructuredGridReader.h"
 
 #include <algorithm>
@@ -157,7 +156,7 @@ bool Resample(const Options& o, const Input& in, vtkCToCSpaceResample* cspace, v
   if (!o.Array.empty() || in.Grid->GetPointData()->GetArray("Velocity"))
     cspace->SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS,
       o.Array.empty() ? "Velocity" : o.Array.c_str());
-  cspace->SetSamplingFactor(o.Factor);
+  cspace->SetSamplingFactor(o.FactorGiven ? o.Factor : 1.0);
   cspace->AddObserver(vtkCommand::ProgressEvent, progress);
   if (!cspace->GetExecutive()->Update())
   {
@@ -338,9 +337,6 @@ bool ConfigureFocus(vtkCurvilinearSliceMapper* mapper, const Options& o,
   return true;
 }
 
-/// Frame rate of --movie.
-constexpr int MovieFramesPerSecond = 24;
-
 /// Opacity unit distance of the volume property, as a fraction of the data's diagonal.
 constexpr double OpacityUnitFraction = 1.0 / 100.0;
 
@@ -407,99 +403,6 @@ bool ConfigureMapper(
   return true;
 }
 
-/// Renders @p win and writes its back buffer to the PNG file @p file.
-/// Renders and writes @p file; false (with a message) when it could not be written.
-bool SavePNG(vtkRenderWindow* win, const std::string& file)
-{
-  win->Render();
-  vtkNew<vtkWindowToImageFilter> grab;
-  grab->SetInput(win);
-  grab->ReadFrontBufferOff();
-  vtkNew<vtkPNGWriter> w;
-  w->SetInputConnection(grab->GetOutputPort());
-  w->SetFileName(file.c_str());
-  w->Write();
-  if (w->GetErrorCode() != 0 || !vtksys::SystemTools::FileExists(file, true))
-  {
-    std::cerr << "cannot write " << file << "\n";
-    return false;
-  }
-  return true;
-}
-
-/**
- * Writes the picture, or --frames frames of the moving flow: the mapper advances the GPU
- * advection --steps-per-frame steps per frame (the texture stays on the GPU); on the CPU
- * backend every frame re-runs the advection with more steps. (The mapper animates single
- * grids; blocks re-run their advection per frame.) Returns the files written.
- */
-std::vector<std::string> WriteOutputs(vtkRenderWindow* win, vtkCurvilinearSliceMapper* mapper,
-  vtkOpenGLTextureAdvection* adv, const Options& o, bool multiblock)
-{
-  std::vector<std::string> written;
-  if (!vtksys::SystemTools::MakeDirectory(o.Out))
-  {
-    std::cerr << "cannot create the output folder " << o.Out << "\n";
-    return written;
-  }
-  if (o.Frames <= 0)
-  {
-    if (!SavePNG(win, o.Out + "/curviflow.png"))
-      return written;
-    written.push_back(o.Out + "/curviflow.png");
-  }
-  const bool onGPU = std::string(adv->GetLastBackend()) == "GPU" && !multiblock;
-  if (o.Frames > 0 && onGPU)
-  {
-    mapper->SetAnimation(adv);
-    mapper->SetStepsPerFrame(0); // the first frame shows the state after --steps
-  }
-  // The movie: the same frames through VTK's Ogg Theora writer.
-  vtkNew<vtkWindowToImageFilter> movieGrab;
-  movieGrab->SetInput(win);
-  movieGrab->ReadFrontBufferOff();
-  vtkNew<vtkOggTheoraWriter> movie;
-  if (!o.Movie.empty())
-  {
-    movie->SetInputConnection(movieGrab->GetOutputPort());
-    movie->SetFileName(o.Movie.c_str());
-    movie->SetRate(MovieFramesPerSecond);
-    movie->SetQuality(2);
-    movie->Start();
-  }
-  for (int f = 0; f < o.Frames; ++f)
-  {
-    if (onGPU)
-      mapper->SetStepsPerFrame(f == 0 ? 0 : o.PerFrame);
-    else
-      adv->SetNumberOfSteps(o.Steps + f * o.PerFrame);
-    char name[64];
-    std::snprintf(name, sizeof(name), "/curviflow-%04d.png", f);
-    if (!SavePNG(win, o.Out + name))
-      return std::vector<std::string>();
-    written.push_back(o.Out + name);
-    if (!o.Movie.empty())
-    {
-      movieGrab->Modified();
-      movie->Write();
-    }
-    std::cerr << "\rframe " << f + 1 << "/" << o.Frames << std::flush;
-  }
-  if (o.Frames > 0)
-    std::cerr << "\n";
-  if (!o.Movie.empty())
-  {
-    movie->End();
-    if (movie->GetError() || !vtksys::SystemTools::FileExists(o.Movie, true))
-    {
-      std::cerr << "cannot write the movie " << o.Movie << "\n";
-      return std::vector<std::string>();
-    }
-    written.push_back(o.Movie);
-  }
-  return written;
-}
-
 /// The report of a run (printed and written to render-report.txt).
 /// The report's name of a vtkTextureAdvection scheme.
 const char* SchemeName(int scheme)
@@ -523,8 +426,10 @@ struct RunSummary
   cfrender::SeedReport Seeds;
   long long SeedsLocated = 0; ///< of a rake
   std::string Focus;          ///< what --focus did
-  /// Wall-clock seconds: resample, advection, context (walls, outline), first frame, all frames.
-  double Seconds[5] = { 0, 0, 0, 0, 0 };
+  cfrender::SizingReport Sizing;
+  /// Wall-clock seconds: resample, advection, context (walls, outline), first frame, all
+  /// frames, sizing the texture (measuring a step's cost).
+  double Seconds[6] = { 0, 0, 0, 0, 0, 0 };
   double GeometrySeconds = 0.0; ///< the mapper's slice geometry in the last frame
 };
 
@@ -541,8 +446,9 @@ std::string Report(const Options& o, const Input& in, const RunSummary& run)
     << "grid (P-Space):   "
     << (run.Blocks > 1 ? std::to_string(run.Blocks) + " blocks, first " : "") << gd[0] << " x "
     << gd[1] << " x " << gd[2] << " nodes\n"
-    << "texture (C-Space): " << td[0] << " x " << td[1] << " x " << td[2] << " texels, periodic "
-    << periodic[0] << periodic[1] << periodic[2] << "\n"
+    << "texture (C-Space): " << (run.Blocks > 1 ? "first block " : "") << td[0] << " x " << td[1]
+    << " x " << td[2] << " texels, periodic " << periodic[0] << periodic[1] << periodic[2] << "\n"
+    << "texture size:     " << run.Sizing.Summary() << "\n"
     << "advection:        " << o.Steps << " RK4 steps of dt = " << run.Dt << " (" << o.DtCfl
     << " texels per step of the 95th-percentile texel speed) on the " << run.Backend
     << (o.Rake        ? ", P-Space rake of dye"
@@ -569,9 +475,10 @@ std::string Report(const Options& o, const Input& in, const RunSummary& run)
                                             : run.Seeds.Summary())
     << "\n"
     << (run.Focus.empty() ? std::string() : "focus:            " + run.Focus + "\n")
-    << "timings (s):      resample " << run.Seconds[0] << ", advection " << run.Seconds[1]
-    << ", walls and outline " << run.Seconds[2] << ", first frame " << run.Seconds[3]
-    << " (slice geometry " << run.GeometrySeconds << "), all frames " << run.Seconds[4] << "\n"
+    << "timings (s):      resample " << run.Seconds[0] << ", sizing " << run.Seconds[5]
+    << ", advection " << run.Seconds[1] << ", walls and outline " << run.Seconds[2]
+    << ", first frame " << run.Seconds[3] << " (slice geometry " << run.GeometrySeconds
+    << "), all frames " << run.Seconds[4] << "\n"
     << "wrote:            ";
   for (const auto& w : run.Written)
     r << w << " ";
@@ -618,6 +525,90 @@ bool ConfigureAdvection(vtkOpenGLTextureAdvection* adv, const Options& o, const 
   return true;
 }
 
+/// The time step: --dt texels per step of the blocks' robust texel speed; negative (with a
+/// message) when an image holds no advection field.
+double TimeStepOf(const Options& o, const std::vector<vtkImageData*>& images)
+{
+  const double speed = RobustTexelSpeed(images);
+  return speed < 0.0 ? -1.0 : o.DtCfl * (speed > 0 ? 1.0 / speed : 1.0);
+}
+
+/**
+ * The texture's size (unless --factor gives it): from the screen (the camera of @p ren) within the
+ * memory budget and the time budget, which needs the cost of a step of @p adv measured on the
+ * one-texel-per-node texture. Resamples again when the size changes. False (with a message) when it
+ * fails.
+ */
+bool SizeTexture(const Options& o, const Input& in, vtkRenderer* ren, vtkCToCSpaceResample* cspace,
+  vtkOpenGLTextureAdvection* adv, vtkCommand* progress, std::vector<vtkStructuredGrid*>& grids,
+  std::vector<vtkImageData*>& images, RunSummary& run)
+{
+  if (o.FactorGiven)
+  {
+    return true; // (checked against the budget before resampling)
+  }
+  cfrender::SizingRequest request;
+  request.PixelsPerTexel = o.PixelsPerTexel;
+  request.MemoryBudget = o.MemoryBudget;
+  request.TimeBudget = o.TimeBudget;
+  request.Steps = o.Steps + std::max(o.Frames - 1, 0) * o.PerFrame;
+  if (o.TimeBudget > 0.0)
+  {
+    const double dt = TimeStepOf(o, images);
+    vtkNew<vtkPolyData> seeds;
+    cfrender::SeedReport probeSeeds;
+    if (dt < 0.0 || !ConfigureAdvection(adv, o, in, grids, images, seeds, dt, probeSeeds))
+    {
+      return false;
+    }
+    long long texels = 0;
+    for (vtkImageData* image : images)
+      texels += image->GetNumberOfPoints();
+    request.StepSeconds = cfrender::MeasureStepCost(adv, texels);
+    if (request.StepSeconds < 0.0)
+    {
+      return false;
+    }
+  }
+  double f[3];
+  if (!cfrender::FactorsFromScreen(in.DataObject(), ren, request, f, run.Sizing))
+  {
+    return false;
+  }
+  if (f[0] == 1.0 && f[1] == 1.0 && f[2] == 1.0)
+  {
+    return true; // the texture at hand
+  }
+  cspace->SetAxisSamplingFactors(f);
+  grids.clear();
+  images.clear();
+  return Resample(o, in, cspace, progress, grids, images);
+}
+
+/// Fills the report's remaining fields of @p run, prints the report and writes it to
+/// --out; false (with a message) when it cannot be written.
+bool FinishReport(const Options& o, const Input& in, const std::vector<vtkImageData*>& images,
+  vtkCurvilinearSliceMapper* mapper, vtkOpenGLTextureAdvection* adv, RunSummary& run)
+{
+  run.Blocks = images.size();
+  run.Image = images[0];
+  run.Backend = adv->GetLastBackend();
+  run.Triangles = mapper->GetLastTriangleCount();
+  run.GeometrySeconds = mapper->GetLastGeometryTime();
+  run.Dt = adv->GetTimeStep();
+  run.Scheme = adv->GetScheme();
+  const std::string report = Report(o, in, run);
+  std::cout << report;
+  std::ofstream file(o.Out + "/render-report.txt");
+  file << report;
+  if (!file.good())
+  {
+    std::cerr << "cannot write " << o.Out << "/render-report.txt\n";
+    return false;
+  }
+  return true;
+}
+
 int main(int argc, char* argv[])
 {
   Options o;
@@ -630,37 +621,53 @@ int main(int argc, char* argv[])
   vtkNew<cfexample::ProgressPrinter> progress;
   RunSummary run;
   vtkNew<vtkTimerLog> clock;
-
-  // P-Space -> C-Space.
-  clock->StartTimer();
-  vtkNew<vtkCToCSpaceResample> cspace;
-  std::vector<vtkStructuredGrid*> grids;
-  std::vector<vtkImageData*> images;
-  if (!Resample(o, in, cspace, progress, grids, images))
-  {
-    return 1;
-  }
-  const double speed = RobustTexelSpeed(images);
-  if (speed < 0.0)
-  {
-    return 1;
-  }
-  const double dt = o.DtCfl * (speed > 0 ? 1.0 / speed : 1.0);
-  clock->StopTimer();
-  run.Seconds[0] = clock->GetElapsedTime();
-
-  // Texture advection (GPU when the window's context is usable, else the CPU).
   vtkNew<vtkRenderer> ren;
   vtkNew<vtkRenderWindow> win;
   win->SetOffScreenRendering(1);
   win->SetSize(o.Size[0], o.Size[1]);
   win->AddRenderer(ren);
+
+  // The body, the outline and the camera first: the texture's size follows the view.
   clock->StartTimer();
-  vtkNew<vtkOpenGLTextureAdvection> adv;
+  cfrender::ContextOptions context = o.Context;
+  context.VelocityArray = o.Array.empty() ? "Velocity" : o.Array;
+  if (!cfrender::AddContext(ren, in.DataObject(), context, run.Context))
+  {
+    return 1;
+  }
+  cfrender::ConfigureCamera(ren, run.Context, o.Camera);
+  clock->StopTimer();
+  run.Seconds[2] = clock->GetElapsedTime();
+
+  // P-Space -> C-Space, at the size the screen resolves.
+  clock->StartTimer();
+  vtkNew<vtkCToCSpaceResample> cspace;
+  std::vector<vtkStructuredGrid*> grids;
+  std::vector<vtkImageData*> images;
+  if ((o.FactorGiven &&
+        !cfrender::FactorFits(in.DataObject(), o.Factor, o.MemoryBudget, run.Sizing)) ||
+    !Resample(o, in, cspace, progress, grids, images))
+  {
+    return 1;
+  }
+  clock->StopTimer();
+  run.Seconds[0] = clock->GetElapsedTime();
+  clock->StartTimer();
+  vtkNew<vtkOpenGLTextureAdvection> adv; // (GPU when the window's context is usable)
   adv->SetRenderWindow(win);
   adv->SetInputConnection(cspace->GetOutputPort()); // a multiblock is advected block by block
+  if (!SizeTexture(o, in, ren, cspace, adv, progress, grids, images, run))
+  {
+    return 1;
+  }
+  const double dt = TimeStepOf(o, images);
+  clock->StopTimer();
+  run.Seconds[5] = clock->GetElapsedTime();
+
+  // Texture advection.
+  clock->StartTimer();
   vtkNew<vtkPolyData> seeds;
-  if (!ConfigureAdvection(adv, o, in, grids, images, seeds, dt, run.Seeds))
+  if (dt < 0.0 || !ConfigureAdvection(adv, o, in, grids, images, seeds, dt, run.Seeds))
   {
     return 1;
   }
@@ -677,16 +684,13 @@ int main(int argc, char* argv[])
   clock->StopTimer();
   run.Seconds[1] = clock->GetElapsedTime();
 
-  // The picture: the dense texture, the body, the outline, a legend and axes.
+  // The picture: the dense texture with a legend, in the context drawn above.
   vtkNew<vtkCurvilinearSliceMapper> mapper;
   mapper->SetInputDataObject(in.DataObject());
   mapper->SetTextureConnection(adv->GetOutputPort());
   vtkNew<vtkVolumeProperty> prop;
-  if (!ConfigureMapper(mapper, prop, o, in))
-  {
-    return 1;
-  }
-  if (!o.Focus.empty() && !ConfigureFocus(mapper, o, grids, run.Focus))
+  if (!ConfigureMapper(mapper, prop, o, in) ||
+    (!o.Focus.empty() && !ConfigureFocus(mapper, o, grids, run.Focus)))
   {
     return 1;
   }
@@ -694,48 +698,19 @@ int main(int argc, char* argv[])
   volume->SetMapper(mapper);
   volume->SetProperty(prop);
   ren->AddVolume(volume);
-  clock->StartTimer();
-  cfrender::ContextOptions context = o.Context;
-  context.VelocityArray = o.Array.empty() ? "Velocity" : o.Array;
-  if (!cfrender::AddContext(ren, in.DataObject(), context, run.Context))
-  {
-    return 1;
-  }
   if (!o.ColorArray.empty())
   {
     cfrender::AddLegend(ren, prop->GetRGBTransferFunction(), "|" + o.ColorArray + "|", context);
   }
-  clock->StopTimer();
-  run.Seconds[2] = clock->GetElapsedTime();
-  cfrender::ConfigureCamera(ren, run.Context, o.Camera);
+  ren->ResetCameraClippingRange();
   clock->StartTimer();
   win->Render();
   clock->StopTimer();
   run.Seconds[3] = clock->GetElapsedTime();
   clock->StartTimer();
-  run.Written = WriteOutputs(win, mapper, adv, o, in.Multi != nullptr);
+  run.Written = cfrender::WriteOutputs(win, mapper, adv, o, in.Multi != nullptr);
   clock->StopTimer();
   run.Seconds[4] = clock->GetElapsedTime();
-  if (run.Written.empty())
-  {
-    return 1; // (the reason was printed)
-  }
-
-  run.Blocks = grids.size();
-  run.Image = images[0];
-  run.Backend = adv->GetLastBackend();
-  run.Triangles = mapper->GetLastTriangleCount();
-  run.GeometrySeconds = mapper->GetLastGeometryTime();
-  run.Dt = dt;
-  run.Scheme = adv->GetScheme();
-  const std::string report = Report(o, in, run);
-  std::cout << report;
-  std::ofstream file(o.Out + "/render-report.txt");
-  file << report;
-  if (!file.good())
-  {
-    std::cerr << "cannot write " << o.Out << "/render-report.txt\n";
-    return 1;
-  }
-  return 0;
+  // (When nothing was written, the reason was printed.)
+  return !run.Written.empty() && FinishReport(o, in, images, mapper, adv, run) ? 0 : 1;
 }

@@ -399,8 +399,8 @@ void vtkCToCSpaceResample::ComputeTexelCounts(const int nodes[3], int texels[3])
 {
   for (int a = 0; a < 3; ++a)
   {
-    texels[a] = curviflow::TexelCount(
-      nodes[a], this->OutputDimensions[a], this->SamplingFactor, this->PowerOfTwo);
+    texels[a] = curviflow::TexelCount(nodes[a], this->OutputDimensions[a],
+      this->SamplingFactor * this->AxisSamplingFactors[a], this->PowerOfTwo);
   }
 }
 
@@ -774,7 +774,9 @@ void vtkCToCSpaceResample::PrintSelf(ostream& os, vtkIndent indent)
   this->Superclass::PrintSelf(os, indent);
   os << indent << "OutputDimensions: " << this->OutputDimensions[0] << " "
      << this->OutputDimensions[1] << " " << this->OutputDimensions[2] << "\n";
-  os << indent << "SamplingFactor: " << this->SamplingFactor << "\n";
+  os << indent << "SamplingFactor: " << this->SamplingFactor << " (per axis "
+     << this->AxisSamplingFactors[0] << " " << this->AxisSamplingFactors[1] << " "
+     << this->AxisSamplingFactors[2] << ")\n";
   os << indent << "PowerOfTwo: " << this->PowerOfTwo << "\n";
   os << indent << "SingularityTolerance: " << this->SingularityTolerance << "\n";
   os << indent << "DegenerateCellTolerance: " << this->DegenerateCellTolerance << "\n";

@@ -17,10 +17,10 @@
  * output never holds NaN or Inf. Grids one node thick along an axis are handled as 2D.
  *
  * Output: a vtkImageData of the grid's index space, OutputDimensions texels (or
- * round(SamplingFactor (N-1)) + 1, optionally rounded up to a power of two), trilinearly
- * resampled. Image coordinates are C-Space coordinates: origin 0, spacing (N-1)/(T-1), so
- * texel 0 sits on node 0 and texel T-1 on node N-1 (a periodic axis keeps its duplicated
- * seam texel). Point arrays:
+ * round(SamplingFactor f_a (N-1)) + 1 with the AxisSamplingFactors f_a, optionally rounded up to a
+ * power of two), trilinearly resampled. Image coordinates are C-Space coordinates: origin 0,
+ * spacing (N-1)/(T-1), so texel 0 sits on node 0 and texel T-1 on node N-1 (a periodic axis keeps
+ * its duplicated seam texel). Point arrays:
  * - "CSpaceVelocity" (active vectors): u in normalised texture units per time unit,
  *   u_s = u (T-1)/((N-1) T), so that an advection step is s <- s - dt u_s(s);
  * - "JacobianDeterminant": det M (interpolated), "ReciprocalCondition": the minimum over the
@@ -72,6 +72,15 @@ public:
   /// Oversampling factor for derived dimensions: T = round(factor (N-1)) + 1 (default 1).
   vtkSetClampMacro(SamplingFactor, double, 1e-3, 1e3);
   vtkGetMacro(SamplingFactor, double);
+  ///@}
+
+  ///@{
+  /**
+   * Per-axis factors multiplying SamplingFactor, T_a = round(SamplingFactor f_a (N_a-1)) + 1
+   * (default 1 1 1); vtkCurvilinearTextureSizer derives them from the screen.
+   */
+  vtkSetVector3Macro(AxisSamplingFactors, double);
+  vtkGetVector3Macro(AxisSamplingFactors, double);
   ///@}
 
   ///@{
@@ -194,6 +203,7 @@ protected:
 
   int OutputDimensions[3] = { 0, 0, 0 };
   double SamplingFactor = 1.0;
+  double AxisSamplingFactors[3] = { 1.0, 1.0, 1.0 };
   bool PowerOfTwo = false;
   double SingularityTolerance = 1e-7;
   double DegenerateCellTolerance = 1e-6;

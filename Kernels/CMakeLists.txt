@@ -16,6 +16,7 @@ set(kernels
   SliceGeometryKernel
   SyntheticGrids
   TextureAdvectionKernel
+  TextureSizeKernel
   WallFaceKernel)
 set(sources)
 set(headers)

@@ -2,6 +2,7 @@ set(classes
   vtkCurviFlowGPUContext
   vtkCurvilinearSliceMapper
   vtkCurvilinearTextureProvider
+  vtkCurvilinearTextureSizer
   vtkGPUTextureAdvector
   vtkOpenGLTextureAdvection)
 

@@ -39,6 +39,26 @@ add_test(NAME CurviFlow::Example-curviflow-render-rake-outside
     --out "${CMAKE_BINARY_DIR}/Testing/Temporary/curviflow-render-rake-outside")
 set_tests_properties(CurviFlow::Example-curviflow-render-rake-outside PROPERTIES
   PASS_REGULAR_EXPRESSION "the rake lies entirely outside the grid" LABELS "CurviFlow::Examples")
+add_test(NAME CurviFlow::Example-curviflow-render-factor-over-budget
+  COMMAND curviflow-render --factor 60 --steps 2 --size 64 48
+    --out "${CMAKE_BINARY_DIR}/Testing/Temporary/curviflow-render-factor-over-budget")
+set_tests_properties(CurviFlow::Example-curviflow-render-factor-over-budget PROPERTIES
+  PASS_REGULAR_EXPRESSION "above the memory budget of 512 MiB.*--factor 60 exceeds the memory budget"
+  LABELS "CurviFlow::Examples")
+add_test(NAME CurviFlow::Example-curviflow-render-grid-over-budget
+  COMMAND curviflow-render --memory-budget 1 --steps 2 --size 64 48
+    --out "${CMAKE_BINARY_DIR}/Testing/Temporary/curviflow-render-grid-over-budget")
+set_tests_properties(CurviFlow::Example-curviflow-render-grid-over-budget PROPERTIES
+  PASS_REGULAR_EXPRESSION "One texel per grid node already needs 28809 texels"
+  LABELS "CurviFlow::Examples")
+# The default sizes the texture from the screen and says so, here within a 16 MiB budget.
+add_test(NAME CurviFlow::Example-curviflow-render-screen-size
+  COMMAND curviflow-render --size 400 300 --steps 4 --time-budget 0 --memory-budget 16
+    --out "${CMAKE_BINARY_DIR}/Testing/Temporary/curviflow-render-screen-size")
+set_tests_properties(CurviFlow::Example-curviflow-render-screen-size PROPERTIES
+  PASS_REGULAR_EXPRESSION "texture size: +factors [0-9.]+ x [0-9.]+ x [0-9.]+ texels per cell, [0-9.]+ MiB of textures \\(budget 16 MiB\\); from the screen: cells of [0-9.]+ x [0-9.]+ x [0-9.]+ px \\(90th percentile of the edges\\), 1 px per texel, scaled down to the memory budget"
+  FAIL_REGULAR_EXPRESSION "ERR\\||rror"
+  LABELS "CurviFlow::Examples")
 
 # The main job with nothing but a data file, on every real data set: a picture that shows and
 # moves the flow (skipped without ../shared/data).

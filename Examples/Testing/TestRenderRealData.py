@@ -3,7 +3,8 @@
 ../shared/data (PLOT3D single and multi-block): it exits 0, finds the body's walls (the report
 names wall quads), the picture is not empty (more than 2 % of the pixels differ from the
 background, the picture's most common colour) and the flow moves (two frames differ by more
-than 0.05 levels on average). Reports skipped (125) when the data is absent.
+than 0.05 levels on average); the texture is sized from the screen, within a shorter time
+budget than the default. Reports skipped (125) when the data is absent.
 
 usage: TestRenderRealData.py CURVIFLOW_RENDER DATA_DIR OUT_DIR"""
 import collections
@@ -16,6 +17,7 @@ from vtkmodules.vtkIOImage import vtkPNGReader
 COVERED_FRACTION = 0.02   # of the pixels, not background
 MOVING_LEVELS = 0.05      # mean |frame 1 - frame 0| per channel
 BACKGROUND_LEVEL = 24     # a pixel with a channel this far from the background's is not it
+TIME_BUDGET = 5           # seconds of advection (the default, 20, makes a long test)
 
 CASES = [
     ("bluntfin", "bluntfin/bluntfinxyz.bin", "bluntfin/bluntfinq.bin"),
@@ -45,7 +47,7 @@ def main():
         ran += 1
         folder = os.path.join(out, name)
         cmd = [render, "--xyz", xyz, "--q", q, "--frames", "2", "--size", "240", "180",
-               "--out", folder]
+               "--time-budget", str(TIME_BUDGET), "--out", folder]
         p = subprocess.run(cmd, capture_output=True, text=True)
         if p.returncode != 0:
             failures.append(f"{name}: exit {p.returncode}: {p.stderr[-400:]}")

@@ -11,7 +11,8 @@ vtk_add_test_cxx(CurviFlowRenderingCxxTests tests
   TestSliceMapperBadInput.cxx
   TestSliceMapperOptions.cxx
   TestSliceMapperPreIntegration.cxx
-  TestSliceMapperShading.cxx)
+  TestSliceMapperShading.cxx
+  TestTextureSizer.cxx)
 vtk_test_cxx_executable(CurviFlowRenderingCxxTests tests
   RENDERING_FACTORY DISABLE_FLOATING_POINT_EXCEPTIONS)
 target_include_directories(CurviFlowRenderingCxxTests PRIVATE "${PROJECT_SOURCE_DIR}/Testing/Include")

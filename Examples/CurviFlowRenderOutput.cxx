@@ -1,0 +1,111 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "CurviFlowRenderOutput.h"
+
+#include "vtkCurvilinearSliceMapper.h"
+#include "vtkNew.h"
+#include "vtkOggTheoraWriter.h"
+#include "vtkOpenGLTextureAdvection.h"
+#include "vtkPNGWriter.h"
+#include "vtkRenderWindow.h"
+#include "vtkWindowToImageFilter.h"
+
+#include <vtksys/SystemTools.hxx>
+
+#include <cstdio>
+#include <iostream>
+
+namespace cfrender
+{
+namespace
+{
+/// Frame rate of --movie.
+constexpr int MovieFramesPerSecond = 24;
+
+} // namespace
+
+bool SavePNG(vtkRenderWindow* win, const std::string& file)
+{
+  win->Render();
+  vtkNew<vtkWindowToImageFilter> grab;
+  grab->SetInput(win);
+  grab->ReadFrontBufferOff();
+  vtkNew<vtkPNGWriter> w;
+  w->SetInputConnection(grab->GetOutputPort());
+  w->SetFileName(file.c_str());
+  w->Write();
+  if (w->GetErrorCode() != 0 || !vtksys::SystemTools::FileExists(file, true))
+  {
+    std::cerr << "cannot write " << file << "\n";
+    return false;
+  }
+  return true;
+}
+
+std::vector<std::string> WriteOutputs(vtkRenderWindow* win, vtkCurvilinearSliceMapper* mapper,
+  vtkOpenGLTextureAdvection* adv, const Options& o, bool multiblock)
+{
+  std::vector<std::string> written;
+  if (!vtksys::SystemTools::MakeDirectory(o.Out))
+  {
+    std::cerr << "cannot create the output folder " << o.Out << "\n";
+    return written;
+  }
+  if (o.Frames <= 0)
+  {
+    if (!SavePNG(win, o.Out + "/curviflow.png"))
+      return written;
+    written.push_back(o.Out + "/curviflow.png");
+  }
+  const bool onGPU = std::string(adv->GetLastBackend()) == "GPU" && !multiblock;
+  if (o.Frames > 0 && onGPU)
+  {
+    mapper->SetAnimation(adv);
+    mapper->SetStepsPerFrame(0); // the first frame shows the state after --steps
+  }
+  // The movie: the same frames through VTK's Ogg Theora writer.
+  vtkNew<vtkWindowToImageFilter> movieGrab;
+  movieGrab->SetInput(win);
+  movieGrab->ReadFrontBufferOff();
+  vtkNew<vtkOggTheoraWriter> movie;
+  if (!o.Movie.empty())
+  {
+    movie->SetInputConnection(movieGrab->GetOutputPort());
+    movie->SetFileName(o.Movie.c_str());
+    movie->SetRate(MovieFramesPerSecond);
+    movie->SetQuality(2);
+    movie->Start();
+  }
+  for (int f = 0; f < o.Frames; ++f)
+  {
+    if (onGPU)
+      mapper->SetStepsPerFrame(f == 0 ? 0 : o.PerFrame);
+    else
+      adv->SetNumberOfSteps(o.Steps + f * o.PerFrame);
+    char name[64];
+    std::snprintf(name, sizeof(name), "/curviflow-%04d.png", f);
+    if (!SavePNG(win, o.Out + name))
+      return std::vector<std::string>();
+    written.push_back(o.Out + name);
+    if (!o.Movie.empty())
+    {
+      movieGrab->Modified();
+      movie->Write();
+    }
+    std::cerr << "\rframe " << f + 1 << "/" << o.Frames << std::flush;
+  }
+  if (o.Frames > 0)
+    std::cerr << "\n";
+  if (!o.Movie.empty())
+  {
+    movie->End();
+    if (movie->GetError() || !vtksys::SystemTools::FileExists(o.Movie, true))
+    {
+      std::cerr << "cannot write the movie " << o.Movie << "\n";
+      return std::vector<std::string>();
+    }
+    written.push_back(o.Movie);
+  }
+  return written;
+}
+
+} // namespace cfrender

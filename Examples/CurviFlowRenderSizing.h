@@ -1,0 +1,65 @@
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @file CurviFlowRenderSizing.h
+ * @brief curviflow-render's texture size: from the screen (vtkCurvilinearTextureSizer)
+ * within a memory budget and a time budget measured on this machine, or an explicit factor
+ * checked against the memory budget.
+ */
+#ifndef CurviFlowRenderSizing_h
+#define CurviFlowRenderSizing_h
+
+#include <string>
+
+class vtkDataObject;
+class vtkRenderer;
+class vtkTextureAdvection;
+
+namespace cfrender
+{
+
+/// What the sizing chose and why, for the report.
+struct SizingReport
+{
+  bool FromScreen = false;
+  double Factors[3] = { 1.0, 1.0, 1.0 };
+  double PixelsPerCell[3] = { 0.0, 0.0, 0.0 };
+  double PixelsPerTexel = 1.0;
+  long long Texels = 0;
+  double MiB = 0.0, BudgetMiB = 0.0;
+  bool LimitedByMemory = false, LimitedByTime = false;
+  double StepSeconds = 0.0; ///< measured seconds per texel-step (0: not measured)
+  double TimeBudget = 0.0;
+  std::string Summary() const;
+};
+
+/**
+ * Seconds per texel and step of @p adv as configured, on its input of @p texels texels: the
+ * difference of a short and a longer run, per step and texel (so that set-up costs cancel);
+ * negative (with a message) when a run fails. NumberOfSteps is restored.
+ */
+double MeasureStepCost(vtkTextureAdvection* adv, long long texels);
+
+/// The budgets and the cost the sizing works with.
+struct SizingRequest
+{
+  double PixelsPerTexel = 1.0;
+  double MemoryBudget = 512.0; ///< MiB
+  double TimeBudget = 0.0;     ///< seconds of advection; 0: none
+  double StepSeconds = 0.0;    ///< seconds per texel-step (with TimeBudget)
+  int Steps = 0;               ///< advection steps the run makes (first picture and frames)
+};
+
+/**
+ * Per-axis sampling factors into @p factors that resolve @p input as @p ren's camera shows
+ * it, within @p request's budgets, with @p report; false (with a message) when even one
+ * texel per node exceeds the memory budget.
+ */
+bool FactorsFromScreen(vtkDataObject* input, vtkRenderer* ren, const SizingRequest& request,
+  double factors[3], SizingReport& report);
+
+/// True when @p factor texels per cell fit @p memoryBudget MiB; else false with a message.
+bool FactorFits(vtkDataObject* input, double factor, double memoryBudget, SizingReport& report);
+
+} // namespace cfrender
+
+#endif
