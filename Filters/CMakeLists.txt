@@ -8,4 +8,5 @@ set(classes
 vtk_module_add_module(CurviFlow::Filters
   CLASSES ${classes}
   SOURCES CurviFlowFieldContract.cxx vtkTextureAdvectionSchemes.cxx
-  NOWRAP_HEADERS CurviFlowFieldContract.h)
+  NOWRAP_HEADERS CurviFlowFieldContract.h
+  PRIVATE_HEADERS CurviFlowProgressStages.h)

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkCToCSpaceResample.h"
 
+#include "CurviFlowProgressStages.h"
+
 #include "CSpaceTransformKernel.h"
 #include "CurviFlowFieldContract.h"
 
@@ -36,6 +38,8 @@
 
 vtkStandardNewMacro(vtkCToCSpaceResample);
 
+using curviflow::ProgressStages;
+
 namespace
 {
 // Bytes per texel of the output: 3 + 1 + 1 reals and two uint8 arrays.
@@ -65,11 +69,6 @@ void AddCount(vtkFieldData* fd, const char* name, vtkIdType value)
 constexpr double BytesPerMiB = 1048576.0;
 /// Texel counts beyond this do not fit a vtkIdType (with margin).
 constexpr double MaximumTexelCount = 9.0e18;
-/// A progress stage reports at most this many times.
-constexpr vtkIdType MaximumProgressChunks = 20;
-/// Fewest items per progress chunk: a parallel loop costs tens of microseconds to start.
-constexpr vtkIdType MinimumChunkItems = 1 << 14;
-
 /// The counts of the output's field data.
 struct QualityCounts
 {
@@ -82,69 +81,40 @@ struct QualityCounts
 };
 
 /**
- * Runs the parallel work of a stage over [0, count) in at most MaximumProgressChunks chunks,
- * reporting progress from @p from to @p to (fractions of the whole transform) mapped into
- * [p0, p1]. Run is false when the algorithm was aborted.
- */
-class ProgressStages
-{
-public:
-  ProgressStages(vtkAlgorithm* algorithm, double p0, double p1)
-    : Algorithm(algorithm)
-    , P0(p0)
-    , P1(p1)
-  {
-  }
-
-  bool Run(vtkIdType count, double from, double to,
-    const std::function<void(vtkIdType, vtkIdType)>& work) const
-  {
-    const vtkIdType chunks =
-      std::max<vtkIdType>(1, std::min<vtkIdType>(count / MinimumChunkItems, MaximumProgressChunks));
-    for (vtkIdType c = 0; c < chunks; ++c)
-    {
-      const vtkIdType b = count * c / chunks, e = count * (c + 1) / chunks;
-      vtkSMPTools::For(b, e, [&](vtkIdType bb, vtkIdType ee) { work(bb, ee); });
-      this->Algorithm->UpdateProgress(
-        this->P0 + (this->P1 - this->P0) * (from + (to - from) * double(c + 1) / chunks));
-      if (this->Algorithm->GetAbortExecute())
-      {
-        return false;
-      }
-    }
-    return true;
-  }
-
-private:
-  vtkAlgorithm* Algorithm;
-  double P0;
-  double P1;
-};
-
-/**
  * Cells: scaled corner Jacobians (progress @p from to @p mid), the grid's orientation by
  * majority (returned, +1 or -1), and each cell's classification into @p cellFlags (progress
- * @p mid to @p to). @p minJ, @p maxJ and @p unitEdges are scratch. An abort shows at the next
- * stage.
+ * @p mid to @p to). @p minJ and @p maxJ are scratch; @p unitEdges holds UnitEdges of every node
+ * of a solid grid (no flat axis). An abort shows at the next stage.
  */
 int ClassifyGridCells(const curviflow::StructuredGrid& grid, double tolerance,
   const ProgressStages& stages, double from, double mid, double to,
   std::vector<std::uint8_t>& cellFlags, std::vector<double>& minJ, std::vector<double>& maxJ,
-  std::vector<double>& unitEdges)
+  const std::vector<double>& unitEdges)
 {
   const vtkIdType numCells = static_cast<vtkIdType>(cellFlags.size());
   minJ.resize(numCells);
   maxJ.resize(numCells);
+  // The cells' orientation votes are counted where their ranges are computed.
+  std::atomic<vtkIdType> positive{ 0 }, negative{ 0 };
+  auto vote = [&](vtkIdType b, vtkIdType e)
+  {
+    vtkIdType p = 0, n = 0;
+    for (vtkIdType c = b; c < e; ++c)
+    {
+      p += (minJ[c] + maxJ[c]) > 0.0;
+      n += (minJ[c] + maxJ[c]) < 0.0;
+    }
+    positive += p;
+    negative += n;
+  };
   if (grid.NumberOfFlatAxes() == 0)
   {
-    unitEdges.resize(9 * grid.NumberOfNodes());
-    vtkSMPTools::For(0, grid.NumberOfNodes(),
-      [&](vtkIdType b, vtkIdType e) { curviflow::UnitEdges(grid, b, e, unitEdges.data()); });
     stages.Run(numCells, from, mid,
       [&](vtkIdType b, vtkIdType e)
       {
         curviflow::SolidCellScaledJacobianRanges(
           grid, unitEdges.data(), b, e, minJ.data(), maxJ.data());
+        vote(b, e);
       });
   }
   else
@@ -156,13 +126,8 @@ int ClassifyGridCells(const curviflow::StructuredGrid& grid, double tolerance,
         {
           curviflow::CellScaledJacobianRange(grid, c, minJ[c], maxJ[c]);
         }
+        vote(b, e);
       });
-  }
-  vtkIdType positive = 0, negative = 0;
-  for (vtkIdType c = 0; c < numCells; ++c)
-  {
-    positive += (minJ[c] + maxJ[c]) > 0.0;
-    negative += (minJ[c] + maxJ[c]) < 0.0;
   }
   const int orientation = positive >= negative ? 1 : -1;
   stages.Run(numCells, mid, to,
@@ -710,9 +675,16 @@ bool vtkCToCSpaceResample::TransformGrid(
   NodeField& nodes = ws.Nodes;
   nodes.Resize(numNodes);
   const double tol = this->SingularityTolerance;
+  // (The unit edges of the cell stage are taken with the nodes: one pass over the points.)
+  const bool solid = grid.NumberOfFlatAxes() == 0;
+  ws.UnitEdges.resize(solid ? 9 * numNodes : 0);
   if (!stages.Run(numNodes, 0.0, wN / wSum,
         [&](vtkIdType b, vtkIdType e)
-        { TransformNodes(grid, ws.Velocity.data(), tol, b, e, nodes); }))
+        {
+          TransformNodes(grid, ws.Velocity.data(), tol, b, e, nodes);
+          if (solid)
+            UnitEdges(grid, b, e, ws.UnitEdges.data());
+        }))
   {
     vtkErrorMacro("Aborted.");
     return false;

@@ -25,6 +25,8 @@ foreach (kernel IN LISTS kernels)
   list(APPEND headers "${kernel}.h")
 endforeach ()
 
+# (CSpaceTransformKernel.h's resampling stage has a source file of its own.)
+list(APPEND sources CSpaceResampleKernel.cxx)
 vtk_module_add_module(CurviFlow::Kernels
   SOURCES ${sources}
   HEADERS ${headers})

@@ -297,6 +297,47 @@ glm::dmat3 InteriorJacobian(
     0.5 * (grid.Point(n + sy) - grid.Point(n - sy)),
     0.5 * (grid.Point(n + sz) - grid.Point(n - sz)));
 }
+
+/// Largest magnitude of an entry of M for which SolveDirect needs no normalisation: the
+/// determinant and the adjugate's norm (products of up to 4 entries) stay far from overflow
+/// and underflow.
+constexpr double DirectScaleLimit = 1e60;
+
+/**
+ * SolveRegularised's well-conditioned case without its normalisation, for M whose entries
+ * are of magnitude in [1 / DirectScaleLimit, DirectScaleLimit]: the same formulas, unscaled.
+ * False when M is outside that range, is ill-conditioned (RCond < @p tolerance) or gives a
+ * non-finite u: then SolveRegularised decides.
+ */
+inline bool SolveDirect(
+  const glm::dmat3& m, const glm::dvec3& v, double tolerance, NodeSolution& sol)
+{
+  double scale = 0.0;
+  for (int c = 0; c < 3; ++c)
+  {
+    scale = std::max({ scale, std::abs(m[c].x), std::abs(m[c].y), std::abs(m[c].z) });
+  }
+  if (!(scale >= 1.0 / DirectScaleLimit && scale <= DirectScaleLimit))
+  {
+    return false;
+  }
+  const glm::dvec3 &a = m[0], &b = m[1], &c = m[2];
+  const glm::dvec3 bc = glm::cross(b, c), ca = glm::cross(c, a), ab = glm::cross(a, b);
+  const double det = glm::dot(a, bc);
+  const double normM2 = glm::dot(a, a) + glm::dot(b, b) + glm::dot(c, c);
+  const double normAdj2 = glm::dot(bc, bc) + glm::dot(ca, ca) + glm::dot(ab, ab);
+  const double denom = std::sqrt(normM2 * normAdj2);
+  const double rcond = denom > 0.0 ? std::min(1.0, 3.0 * std::abs(det) / denom) : 0.0;
+  if (!(rcond >= tolerance) || det == 0.0)
+  {
+    return false;
+  }
+  sol.U = glm::dvec3(glm::dot(bc, v), glm::dot(ca, v), glm::dot(ab, v)) * (1.0 / det);
+  sol.Det = det;
+  sol.RCond = rcond;
+  sol.Regularised = false;
+  return AllFinite(sol.U);
+}
 } // namespace
 
 void TransformNodes(const StructuredGrid& grid, const double* velocity, double tolerance,
@@ -319,7 +360,11 @@ void TransformNodes(const StructuredGrid& grid, const double* velocity, double t
     const glm::dvec3 v = valid
       ? glm::dvec3(velocity[3 * n], velocity[3 * n + 1], velocity[3 * n + 2])
       : glm::dvec3(0.0);
-    const NodeSolution sol = SolveRegularised(m, v, tolerance);
+    NodeSolution sol;
+    if (!SolveDirect(m, v, tolerance, sol))
+    {
+      sol = SolveRegularised(m, v, tolerance);
+    }
     if (sol.Regularised)
     {
       flags |= NodeRegularised;
@@ -616,96 +661,5 @@ void ClassifyCells(const double* minJ, const double* maxJ, int orientation, doub
     }
   }
 }
-
-template <typename Real>
-void ResampleTexels(const StructuredGrid& grid, const NodeField& nodes,
-  const std::uint8_t* cellFlags, const TextureAxis axes[3], std::int64_t begin, std::int64_t end,
-  Real* velocity, Real* det, Real* rcond, std::uint8_t* valid, std::uint8_t* flags)
-{
-  const int t0 = axes[0].Texels, t1 = axes[1].Texels;
-  int cd[3];
-  double scale[3];
-  for (int a = 0; a < 3; ++a)
-  {
-    cd[a] = std::max(grid.Dims[a] - 1, 1);
-    scale[a] = axes[a].VelocityScale();
-  }
-  // Per axis, each texel's cell and fraction (the same for every row).
-  std::vector<int> cellOf[3];
-  std::vector<double> fracOf[3];
-  for (int a = 0; a < 3; ++a)
-  {
-    cellOf[a].assign(axes[a].Texels, 0);
-    fracOf[a].assign(axes[a].Texels, 0.0);
-    for (int t = 0; grid.Dims[a] > 1 && t < axes[a].Texels; ++t)
-    {
-      const double xi = axes[a].XiOfTexel(t);
-      cellOf[a][t] = std::min(std::max(int(std::floor(xi)), 0), grid.Dims[a] - 2);
-      fracOf[a][t] = std::min(std::max(xi - cellOf[a][t], 0.0), 1.0);
-    }
-  }
-  int t[3] = { int(begin % t0), int((begin / t0) % t1), int(begin / (std::int64_t(t0) * t1)) };
-  for (std::int64_t n = begin; n < end; ++n)
-  {
-    const int c[3] = { cellOf[0][t[0]], cellOf[1][t[1]], cellOf[2][t[2]] };
-    const double f[3] = { fracOf[0][t[0]], fracOf[1][t[1]], fracOf[2][t[2]] };
-    if (++t[0] == t0)
-    {
-      t[0] = 0;
-      if (++t[1] == t1)
-      {
-        t[1] = 0;
-        ++t[2];
-      }
-    }
-    glm::dvec3 u(0.0);
-    double d = 0.0, rc = 1.0;
-    std::uint8_t fl = 0;
-    for (int corner = 0; corner < 8; ++corner)
-    {
-      const int off[3] = { corner & 1, (corner >> 1) & 1, (corner >> 2) & 1 };
-      double w = 1.0;
-      for (int a = 0; a < 3; ++a)
-      {
-        w *= off[a] ? f[a] : 1.0 - f[a];
-      }
-      if (w == 0.0)
-      {
-        continue;
-      }
-      const std::int64_t p = grid.NodeIndex(c[0] + off[0], c[1] + off[1], c[2] + off[2]);
-      u += w * glm::dvec3(nodes.U[3 * p], nodes.U[3 * p + 1], nodes.U[3 * p + 2]);
-      d += w * nodes.Det[p];
-      rc = std::min(rc, nodes.RCond[p]);
-      const std::uint8_t nf = nodes.Flags[p];
-      fl |= (nf & NodeBlanked) ? TexelBlanked : 0;
-      fl |= (nf & NodeRegularised) ? TexelRegularised : 0;
-      fl |= (nf & NodeSanitised) ? TexelSanitised : 0;
-    }
-    if (cellFlags)
-    {
-      const std::uint8_t cf = cellFlags[(std::int64_t(c[2]) * cd[1] + c[1]) * cd[0] + c[0]];
-      fl |= (cf & CellFolded) ? TexelFolded : 0;
-      fl |= (cf & CellDegenerate) ? TexelDegenerate : 0;
-      fl |= (cf & CellHidden) ? TexelBlanked : 0;
-    }
-    const bool ok = !(fl & (TexelBlanked | TexelSanitised));
-    for (int a = 0; a < 3; ++a)
-    {
-      velocity[3 * n + a] = ok ? Real(u[a] * scale[a]) : Real(0);
-    }
-    det[n] = Real(d);
-    rcond[n] = Real(rc);
-    valid[n] = ok ? 1 : 0;
-    flags[n] = fl;
-  }
-}
-
-template CURVIFLOWKERNELS_EXPORT void ResampleTexels<float>(const StructuredGrid&, const NodeField&,
-  const std::uint8_t*, const TextureAxis[3], std::int64_t, std::int64_t, float*, float*, float*,
-  std::uint8_t*, std::uint8_t*);
-template CURVIFLOWKERNELS_EXPORT void ResampleTexels<double>(const StructuredGrid&,
-  const NodeField&, const std::uint8_t*, const TextureAxis[3], std::int64_t, std::int64_t, double*,
-  double*, double*, std::uint8_t*, std::uint8_t*);
 
 } // namespace curviflow
