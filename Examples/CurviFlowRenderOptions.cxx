@@ -141,6 +141,8 @@ bool ParseViewOption(const std::string& a, const std::function<const char*()>& n
     o.Shade = false;
   else if (a == "--no-preintegration")
     o.PreIntegration = false;
+  else if (a == "--jitter")
+    o.Jitter = true, o.PreIntegration = false;
   else
     return false;
   return true;
@@ -295,6 +297,8 @@ void Usage()
        "  --no-outline --no-axes  leave out the grid's outline / the orientation axes\n"
        "  --no-shade              no gradient shading of the texture (default: lit)\n"
        "  --no-preintegration     one sample per slice (default: pre-integrated slabs)\n"
+       "  --jitter                one jittered sample per slice: banding becomes fine noise\n"
+       "                          (instead of pre-integrated slabs)\n"
        "  --azimuth D --elevation D --zoom Z   camera, framed on the walls (defaults 0 25 1.3)\n"
        "  --focal-point X Y Z --position X Y Z --view-up X Y Z  camera vectors\n"
        "  --parallel              parallel projection\n"

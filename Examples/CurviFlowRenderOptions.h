@@ -37,6 +37,7 @@ struct Options
   std::string Movie;           ///< --movie FILE (.ogv): the frames as a movie too
   bool Shade = true;           ///< gradient shading of the texture
   bool PreIntegration = true;  ///< pre-integrated classification (no slice banding)
+  bool Jitter = false;         ///< jittered per-slice samples instead
   bool SeedEverywhere = false; ///< noise spots in the whole grid, not along walls and cores
   std::string Focus;           ///< --focus q|vorticity: opacity modulated by a feature measure
   ContextOptions Context;

@@ -353,6 +353,7 @@ bool ConfigureMapper(
   mapper->SetClusterSize(o.Cluster);
   mapper->SetSubdivisionDepth(o.Depth);
   mapper->SetPreIntegration(o.PreIntegration);
+  mapper->SetUseJittering(o.Jitter);
   double bounds[6];
   mapper->GetBounds(bounds); // all blocks
   const double diag = Diagonal(bounds);
@@ -466,7 +467,11 @@ std::string Report(const Options& o, const Input& in, const RunSummary& run)
                               : std::string())
     << (o.Mode == "boundary" ? " depth " + std::to_string(o.Depth) : std::string())
     << (o.ColorArray.empty() ? std::string() : ", coloured by |" + o.ColorArray + "|") << ", "
-    << o.Samples << " slices per diagonal, " << run.Triangles << " triangles in the last frame\n"
+    << o.Samples << " slices per diagonal ("
+    << (o.PreIntegration ? "pre-integrated slabs"
+           : o.Jitter    ? "one jittered sample each"
+                         : "one sample each")
+    << "), " << run.Triangles << " triangles in the last frame\n"
     << "context:          " << run.Context.Summary() << "\n"
     << "seeds:            "
     << (o.Rake ? std::to_string(run.SeedsLocated) + " of " + std::to_string(o.RakeSeeds) +

@@ -12,6 +12,7 @@ set(shader_files
   glsl/vtkCurvilinearSliceCompositeFS.glsl
   glsl/vtkCurvilinearSliceCroppingFS.glsl
   glsl/vtkCurvilinearSliceFS.glsl
+  glsl/vtkCurvilinearSliceJitterFS.glsl
   glsl/vtkCurvilinearSlicePreIntegrationFS.glsl
   glsl/vtkCurvilinearSliceShadingFS.glsl
   glsl/vtkCurvilinearSliceVS.glsl
@@ -46,7 +47,8 @@ endforeach ()
 vtk_module_add_module(CurviFlow::Rendering
   CLASSES ${classes}
   SOURCES ${shader_sources} ${private_sources} vtkGPUTextureAdvectorNoise.cxx
-  PRIVATE_HEADERS ${shader_headers} ${private_headers} vtkGPUTextureAdvectorPassScope.h)
+  PRIVATE_HEADERS ${shader_headers} ${private_headers} vtkGPUTextureAdvectorPassScope.h
+    vtkCurvilinearSliceMapperFrame.h)
 
 find_package(X11)
 if (X11_FOUND)

@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkCurvilinearSliceMapper.h"
+#include "vtkCurvilinearSliceMapperFrame.h"
 
 #include "vtkCamera.h"
 #include "vtkColorTransferFunction.h"
@@ -54,28 +55,6 @@ std::string DimsText(const int d[3])
   return std::to_string(d[0]) + "x" + std::to_string(d[1]) + "x" + std::to_string(d[2]);
 }
 }
-
-/// What the stages of one Render() hand on to each other.
-struct vtkCurvilinearSliceMapper::Frame
-{
-  bool ColorByArray = false;
-  bool Modulate = false; ///< opacity scaled by OpacityModulationArrayName
-  double ModulationRange[2] = { 0.0, 1.0 };
-  bool Shade = false;        ///< gradient shading (vtkVolumeProperty::ShadeOn, composite blending)
-  bool PreIntegrate = false; ///< pre-integrated classification (composite blending)
-  bool GradientOpacity = false;              ///< the volume property's gradient opacity
-  vtkTextureObject* VolumeTexture = nullptr; ///< the atlas or the provider's texture
-  const int* VolumeAtlas = nullptr;          ///< texels of VolumeTexture
-  double DataRange[2] = { 0.0, 1.0 };        ///< of the values in VolumeTexture
-  std::vector<int> VolumeZ0;                 ///< first k-layer of each block in VolumeTexture
-  glm::dvec3 Normal{ 0.0 };                  ///< plane normal in model coordinates
-  double Lo = 0.0, Hi = 0.0;                 ///< visible depth range
-  std::vector<double> Planes;                ///< slice offsets, farthest first
-  double Spacing = 0.0;
-  double ScalarRange[2] = { 0.0, 1.0 }, ColorRange[2] = { 0.0, 1.0 };
-  std::chrono::steady_clock::time_point GeometryStart;
-  vtkIdType Count = 0; ///< vertices
-};
 
 struct vtkCurvilinearSliceMapper::vtkInternals
 {
@@ -250,9 +229,10 @@ void vtkCurvilinearSliceMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   vtkVolumeProperty* property = vol->GetProperty();
   frame.Shade = property->GetShade(0) && composite;
   frame.PreIntegrate = this->PreIntegration && composite;
+  frame.Jitter = this->UseJittering && composite && !frame.PreIntegrate;
   frame.GradientOpacity = composite && property->HasGradientOpacity(0);
   std::string error; // the rows of M^-1, for shading, pre-integration, gradient opacity
-  if ((frame.Shade || frame.PreIntegrate || frame.GradientOpacity) &&
+  if ((frame.Shade || frame.PreIntegrate || frame.Jitter || frame.GradientOpacity) &&
     !in.Shading.Update(renWin, in.Geometry.Blocks(), frame.VolumeAtlas, frame.VolumeZ0, error))
   {
     vtkErrorMacro("Shading: " << error << ".");
@@ -680,7 +660,7 @@ void vtkCurvilinearSliceMapper::Draw(
   vtkInternals& in = *this->Internals;
   const bool clipping = this->ClippingPlanes && this->ClippingPlanes->GetNumberOfItems() > 0;
   const vtkCurvilinearSliceProgram::Variant variant{ frame.ColorByArray || frame.Modulate,
-    this->Cropping != 0, clipping, frame.Shade, frame.PreIntegrate };
+    this->Cropping != 0, clipping, frame.Shade, frame.PreIntegrate, frame.Jitter };
   vtkShaderProgram* prog = in.Program.Ready(renWin, in.Vertices, variant);
   if (!prog)
   {
@@ -704,18 +684,19 @@ void vtkCurvilinearSliceMapper::Draw(
   {
     in.Program.SetLighting(prog, ren, vol);
   }
-  if (frame.PreIntegrate)
+  if (frame.PreIntegrate || frame.Jitter)
   {
     const double normal[3] = { frame.Normal.x, frame.Normal.y, frame.Normal.z };
     in.Program.SetSlabs(
       prog, normal, frame.Spacing, frame.VolumeAtlas, in.Geometry.TexelDims(), frame.VolumeZ0);
-    textures.PreIntegrated = in.Transfer.GetPreIntegratedTexture();
+    textures.PreIntegrated = frame.PreIntegrate ? in.Transfer.GetPreIntegratedTexture() : nullptr;
   }
   textures.GradientOpacity = frame.GradientOpacity
     ? in.Transfer.UpdateGradientOpacity(
         renWin, vol->GetProperty()->GetGradientOpacity(0), textures.GradientRange)
     : nullptr;
-  for (int a = 0; a < 3 && (frame.Shade || frame.PreIntegrate || frame.GradientOpacity); ++a)
+  for (int a = 0;
+       a < 3 && (frame.Shade || frame.PreIntegrate || frame.Jitter || frame.GradientOpacity); ++a)
   {
     textures.Basis[a] = in.Shading.GetTexture(a);
   }
@@ -790,6 +771,7 @@ void vtkCurvilinearSliceMapper::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "StepsPerFrame: " << this->StepsPerFrame << "\n";
   os << indent << "FloatingPointBlending: " << this->FloatingPointBlending << "\n";
   os << indent << "PreIntegration: " << this->PreIntegration << "\n";
+  os << indent << "UseJittering: " << this->UseJittering << "\n";
   os << indent << "LastTriangleCount: " << this->LastTriangleCount << "\n";
   os << indent << "LastPlaneCount: " << this->LastPlaneCount << "\n";
   os << indent << "LastBlockCount: " << this->LastBlockCount << "\n";

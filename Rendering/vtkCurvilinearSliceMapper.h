@@ -186,6 +186,19 @@ public:
   ///@}
 
   ///@{
+  /**
+   * Jittered samples for per-slice classification (composite blending without
+   * PreIntegration; default off), as VTK's ray casters jitter their rays: each slice samples
+   * the texture a fraction of a slab behind itself, the fraction fixed per pixel and varying
+   * from pixel to pixel, so that slice banding becomes fine noise. The opacity law is the
+   * per-slice one; a constant texture gives the same picture.
+   */
+  vtkSetMacro(UseJittering, bool);
+  vtkGetMacro(UseJittering, bool);
+  vtkBooleanMacro(UseJittering, bool);
+  ///@}
+
+  ///@{
   /// Statistics of the last Render(): slice triangles drawn, slice planes, blocks, and whether
   /// the slices were blended in floating point.
   vtkGetMacro(LastTriangleCount, vtkIdType);
@@ -242,6 +255,7 @@ protected:
   int LastBlockCount = 0;
   bool FloatingPointBlending = true;
   bool PreIntegration = true;
+  bool UseJittering = false;
   bool LastFloatingPointBlending = false;
   double LastGeometryTime = 0.0;
   vtkIdType LastDroppedLoops = 0;

@@ -5,6 +5,7 @@
 #include "vtkCurvilinearSliceClippingFS.h"
 #include "vtkCurvilinearSliceCroppingFS.h"
 #include "vtkCurvilinearSliceFS.h"
+#include "vtkCurvilinearSliceJitterFS.h"
 #include "vtkCurvilinearSlicePreIntegrationFS.h"
 #include "vtkCurvilinearSliceShadingFS.h"
 #include "vtkCurvilinearSliceVS.h"
@@ -55,6 +56,8 @@ vtkShaderProgram* vtkCurvilinearSliceProgram::Ready(
     variant.PreIntegration ? vtkCurvilinearSlicePreIntegrationFS : "");
   vtkShaderProgram::Substitute(
     fragment, "//VTK::Shading::Impl", variant.Shading ? vtkCurvilinearSliceShadingFS : "");
+  vtkShaderProgram::Substitute(
+    fragment, "//VTK::Jitter::Impl", variant.Jitter ? vtkCurvilinearSliceJitterFS : "");
   vtkShaderProgram* prog =
     window->GetShaderCache()->ReadyShaderProgram(vtkCurvilinearSliceVS, fragment.c_str(), "");
   if (!prog)

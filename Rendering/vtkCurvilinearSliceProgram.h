@@ -73,6 +73,7 @@ public:
     bool Clipping = false;
     bool Shading = false;
     bool PreIntegration = false;
+    bool Jitter = false;
   };
 
   vtkShaderProgram* Ready(
@@ -95,9 +96,9 @@ public:
   static constexpr int MaximumClampedBlocks = 64;
 
   /**
-   * Pre-integration: the slices' normal (model coordinates) and spacing (model units), and the
-   * blocks' texel boxes in the atlas (@p atlas texels; block b has @p texDims[b] texels from
-   * layer @p z0[b]).
+   * Pre-integration and jittering: the slices' normal (model coordinates) and spacing (model
+   * units), and the blocks' texel boxes in the atlas (@p atlas texels; block b has @p texDims[b]
+   * texels from layer @p z0[b]).
    */
   void SetSlabs(vtkShaderProgram* program, const double normal[3], double spacing,
     const int atlas[3], const std::vector<std::array<int, 3>>& texDims, const std::vector<int>& z0);

@@ -74,6 +74,29 @@ vec3 gradientMC()
       texture(volumeTex, tc - vec3(0.0, 0.0, d.z)).r) * texture(basisTex2, tc).rgb;
 }
 
+// The texture coordinate one slab further along the fragment's ray, kept inside the fragment's
+// block: the C-Space step of that P-Space step dMC comes from the rows of M^-1 (basisTex0..2,
+// scaled for one-texel differences: 2 rows . dMC texels). For pre-integration and jittering.
+vec3 slabBackTc()
+{
+  vec3 toBackVC = perspective != 0 ? normalize(positionVC) : vec3(0.0, 0.0, -1.0);
+  vec3 dirMC = normalize(transpose(normalMatrixMCVC) * toBackVC);
+  float along = max(abs(dot(dirMC, planeNormalMC)), 1e-3);
+  vec3 dMC = dirMC * (sliceSpacing / along);
+  vec3 steps = 2.0 * vec3(dot(texture(basisTex0, tc).rgb, dMC), dot(texture(basisTex1, tc).rgb, dMC),
+    dot(texture(basisTex2, tc).rgb, dMC));
+  // Blocks are stacked along z in the atlas; beyond a block lie padding or another block.
+  vec3 backTc = tc + steps / vec3(textureSize(volumeTex, 0));
+  for (int b = numberOfBlocks - 1; b >= 0; --b)
+  {
+    if (tc.z >= blockLo[b].z)
+    {
+      return clamp(backTc, blockLo[b], blockHi[b]);
+    }
+  }
+  return backTc;
+}
+
 int region(float x, float lo, float hi)
 {
   return x < lo ? 0 : (x < hi ? 1 : 2);
@@ -85,7 +108,9 @@ void main()
 {
   //VTK::Cropping::Impl
   //VTK::Clipping::Impl
-  float v = texture(volumeTex, tc).r;
+  vec3 sampleTc = tc;
+  //VTK::Jitter::Impl
+  float v = texture(volumeTex, sampleTc).r;
   if (projection != 0)
   {
     float u = clamp((v - scalarRange.x) / max(scalarRange.y - scalarRange.x, minimumRangeWidth), 0.0, 1.0);

@@ -6,6 +6,10 @@
 // shows one band. Measured: the high-frequency energy of the image along x (squared second
 // differences of a row) must fall by at least a factor of 4, the total brightness stay within 10 %,
 // and a constant texture give the same picture either way (the opacity law is unchanged).
+// Jittering (UseJittering, per-slice classification) turns the stripes into per-pixel noise:
+// averaged over a band of rows (the noise averages out, the stripes run across the rows) the
+// energy must fall by at least a factor of 4, the brightness stay within 10 %, and a constant
+// texture again give the same picture.
 #include "CurviFlowImageCompare.h"
 #include "CurviFlowTestMacros.h"
 #include "vtkCurvilinearSliceMapper.h"
@@ -81,22 +85,30 @@ struct Scene
     this->Mapper->SetSampleDistance(0.5 / 24.0);
     cftest::FaceOnCamera(this->Renderer->GetActiveCamera(), 0.5, 0.5, 0.5);
   }
-  std::vector<unsigned char> Render(bool preIntegrate)
+  std::vector<unsigned char> Render(bool preIntegrate, bool jitter = false)
   {
     this->Mapper->SetPreIntegration(preIntegrate);
+    this->Mapper->SetUseJittering(jitter);
     this->Window->Render();
     return cftest::Capture(this->Window);
   }
 };
 
-/// Sum of squared second differences along x of the middle row, and the row's sum.
-void RowEnergy(const std::vector<unsigned char>& img, double& energy, double& sum)
+/// Sum of squared second differences along x of the middle row (averaged over @p rows rows
+/// about it), and the row's sum.
+void RowEnergy(const std::vector<unsigned char>& img, double& energy, double& sum, int rows = 1)
 {
   energy = sum = 0.0;
-  const int y = W / 2;
+  const int y0 = W / 2 - rows / 2;
   for (int x = 1; x + 1 < W; ++x)
   {
-    auto at = [&](int i) { return double(img[3 * (y * W + i)]); };
+    auto at = [&](int i)
+    {
+      double v = 0.0;
+      for (int y = y0; y < y0 + rows; ++y)
+        v += double(img[3 * (y * W + i)]);
+      return v / rows;
+    };
     const double d2 = at(x - 1) - 2.0 * at(x) + at(x + 1);
     energy += d2 * d2;
     sum += at(x);
@@ -125,6 +137,25 @@ int TestSliceMapperPreIntegration(int, char*[])
   int max;
   cftest::Difference(s.Render(false), s.Render(true), mean, max);
   std::cout << "constant texture: mean |difference| " << mean << ", max " << max << std::endl;
+  CF_CHECK(max <= 1);
+
+  // Jittering, over a band of rows.
+  constexpr int BandRows = 32;
+  s.Mapper->SetInputData(SheetGrid(false));
+  const auto jittered = s.Render(false, true);
+  double eb, sb, ej, sj;
+  RowEnergy(sliced, eb, sb, BandRows);
+  RowEnergy(jittered, ej, sj, BandRows);
+  std::cout << "jittered: band energy per slice " << eb << ", jittered " << ej << " (ratio "
+            << eb / std::max(ej, 1e-9) << "); brightness " << sb << " / " << sj << std::endl;
+  CF_CHECK(eb > 0.0 && eb >= 4.0 * ej);
+  CF_CHECK(std::abs(sj - sb) <= 0.1 * sb);
+  cftest::Difference(sliced, jittered, mean, max);
+  CF_CHECK(max > 0); // it does jitter
+  s.Mapper->SetInputData(SheetGrid(true));
+  cftest::Difference(s.Render(false), s.Render(false, true), mean, max);
+  std::cout << "constant texture, jittered: mean |difference| " << mean << ", max " << max
+            << std::endl;
   CF_CHECK(max <= 1);
   return EXIT_SUCCESS;
 }
