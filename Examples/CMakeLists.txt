@@ -15,8 +15,9 @@ add_executable(curviflow-render curviflow-render.cxx CurviFlowRenderContext.cxx
 target_link_libraries(curviflow-render PRIVATE CurviFlow::Filters CurviFlow::Rendering
   VTK::IOParallel VTK::IOXML VTK::IOImage VTK::IOOggTheora VTK::RenderingOpenGL2
   VTK::RenderingVolume VTK::RenderingAnnotation VTK::RenderingFreeType VTK::FiltersCore
-  VTK::FiltersGeometry VTK::FiltersGeneral VTK::CommonSystem)
+  VTK::FiltersGeometry VTK::FiltersGeneral VTK::CommonSystem VTK::InteractionStyle
+  VTK::RenderingUI)
 vtk_module_autoinit(TARGETS curviflow-render MODULES CurviFlow::Filters CurviFlow::Rendering
   VTK::IOParallel VTK::IOXML VTK::IOImage VTK::IOOggTheora VTK::RenderingOpenGL2
-  VTK::RenderingFreeType)
+  VTK::RenderingFreeType VTK::InteractionStyle VTK::RenderingUI)
 install(TARGETS curviflow-render RUNTIME DESTINATION "${CMAKE_INSTALL_BINDIR}")

@@ -240,6 +240,10 @@ bool ParseJobOption(
     o.Out = next();
   else if (a == "--movie")
     o.Movie = next();
+  else if (a == "--interactive")
+    o.Interactive = true;
+  else if (a == "--exit-after")
+    o.ExitAfter = num.Real(a, next());
   else
     return false;
   return true;
@@ -306,6 +310,9 @@ void Usage()
        "  --frames N              write N frames, advancing --steps-per-frame steps each\n"
        "  --steps-per-frame K     (default 4)\n"
        "  --movie FILE.ogv        the frames also as an Ogg Theora movie (needs --frames)\n"
+       "  --interactive           then a window to orbit in (trackball camera), the flow moving\n"
+       "                          --steps-per-frame steps per frame (needs a display)\n"
+       "  --exit-after S          close that window after S seconds (default: when closed)\n"
        "  --out DIR               output folder (default out)\n";
 }
 
@@ -335,6 +342,13 @@ bool ParseOptions(int argc, char* argv[], Options& o, int& exitCode)
   if (!num.Error.empty())
   {
     std::cerr << "curviflow-render: " << num.Error << "\n";
+    exitCode = 2;
+    return false;
+  }
+  const char* display = std::getenv("DISPLAY");
+  if (o.Interactive && !(display && *display))
+  {
+    std::cerr << "curviflow-render: --interactive needs a display (DISPLAY is not set)\n";
     exitCode = 2;
     return false;
   }

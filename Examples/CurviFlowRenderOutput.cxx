@@ -1,12 +1,16 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "CurviFlowRenderOutput.h"
 
+#include "vtkCallbackCommand.h"
 #include "vtkCurvilinearSliceMapper.h"
+#include "vtkInteractorStyleTrackballCamera.h"
 #include "vtkNew.h"
 #include "vtkOggTheoraWriter.h"
 #include "vtkOpenGLTextureAdvection.h"
 #include "vtkPNGWriter.h"
 #include "vtkRenderWindow.h"
+#include "vtkRenderWindowInteractor.h"
+#include "vtkTimerLog.h"
 #include "vtkWindowToImageFilter.h"
 
 #include <vtksys/SystemTools.hxx>
@@ -20,6 +24,29 @@ namespace
 {
 /// Frame rate of --movie.
 constexpr int MovieFramesPerSecond = 24;
+/// Milliseconds between the frames of --interactive.
+constexpr int InteractiveFrameMilliseconds = 40;
+
+/// What the timer of --interactive works with.
+struct InteractiveState
+{
+  vtkRenderWindowInteractor* Interactor = nullptr;
+  vtkRenderWindow* Window = nullptr;
+  double ExitAfter = 0.0; ///< seconds (0: until the window is closed)
+  double Start = 0.0;     ///< wall-clock seconds when the window opened
+  int Frames = 0;
+};
+
+void OnTimer(vtkObject*, unsigned long, void* clientData, void*)
+{
+  auto* s = static_cast<InteractiveState*>(clientData);
+  s->Window->Render(); // (the mapper advances the advection)
+  ++s->Frames;
+  if (s->ExitAfter > 0.0 && vtkTimerLog::GetUniversalTime() - s->Start >= s->ExitAfter)
+  {
+    s->Interactor->TerminateApp();
+  }
+}
 
 } // namespace
 
@@ -106,6 +133,34 @@ std::vector<std::string> WriteOutputs(vtkRenderWindow* win, vtkCurvilinearSliceM
     written.push_back(o.Movie);
   }
   return written;
+}
+
+int RunInteractive(vtkRenderWindowInteractor* iren, vtkRenderWindow* win,
+  vtkCurvilinearSliceMapper* mapper, vtkOpenGLTextureAdvection* adv, const Options& o,
+  bool multiblock)
+{
+  if (std::string(adv->GetLastBackend()) == "GPU" && !multiblock)
+  {
+    mapper->SetAnimation(adv);
+    mapper->SetStepsPerFrame(o.PerFrame);
+  }
+  vtkNew<vtkInteractorStyleTrackballCamera> style;
+  iren->SetInteractorStyle(style);
+  InteractiveState state;
+  state.Interactor = iren;
+  state.Window = win;
+  state.ExitAfter = o.ExitAfter;
+  state.Start = vtkTimerLog::GetUniversalTime();
+  vtkNew<vtkCallbackCommand> timer;
+  timer->SetCallback(OnTimer);
+  timer->SetClientData(&state);
+  iren->AddObserver(vtkCommand::TimerEvent, timer);
+  iren->CreateRepeatingTimer(InteractiveFrameMilliseconds);
+  win->Render();
+  iren->Start();
+  iren->RemoveObserver(timer);
+  mapper->SetAnimation(nullptr);
+  return state.Frames;
 }
 
 } // namespace cfrender

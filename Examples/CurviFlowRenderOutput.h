@@ -15,6 +15,7 @@
 class vtkCurvilinearSliceMapper;
 class vtkOpenGLTextureAdvection;
 class vtkRenderWindow;
+class vtkRenderWindowInteractor;
 
 namespace cfrender
 {
@@ -32,6 +33,17 @@ bool SavePNG(vtkRenderWindow* win, const std::string& file);
  */
 std::vector<std::string> WriteOutputs(vtkRenderWindow* win, vtkCurvilinearSliceMapper* mapper,
   vtkOpenGLTextureAdvection* adv, const Options& o, bool multiblock);
+
+/**
+ * --interactive: the window on the screen, to orbit in with VTK's trackball camera, the flow
+ * moving while it is shown (the mapper advances the GPU advection --steps-per-frame steps per
+ * frame, on a repeating timer; single grids on the GPU backend, else a still texture), until
+ * the window is closed or --exit-after seconds have passed. @p iren was initialised on
+ * @p win before the advection first used the window's context. Returns the frames drawn.
+ */
+int RunInteractive(vtkRenderWindowInteractor* iren, vtkRenderWindow* win,
+  vtkCurvilinearSliceMapper* mapper, vtkOpenGLTextureAdvection* adv, const Options& o,
+  bool multiblock);
 
 } // namespace cfrender
 

@@ -31,6 +31,7 @@
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
 #include "vtkRenderWindow.h"
+#include "vtkRenderWindowInteractor.h"
 #include "vtkRenderer.h"
 #include "vtkStructuredGrid.h"
 #include "vtkTimerLog.h"
@@ -432,6 +433,7 @@ struct RunSummary
   /// frames, sizing the texture (measuring a step's cost).
   double Seconds[6] = { 0, 0, 0, 0, 0, 0 };
   double GeometrySeconds = 0.0; ///< the mapper's slice geometry in the last frame
+  int InteractiveFrames = -1;   ///< drawn in the --interactive window (-1: none)
 };
 
 std::string Report(const Options& o, const Input& in, const RunSummary& run)
@@ -484,6 +486,9 @@ std::string Report(const Options& o, const Input& in, const RunSummary& run)
     << ", advection " << run.Seconds[1] << ", walls and outline " << run.Seconds[2]
     << ", first frame " << run.Seconds[3] << " (slice geometry " << run.GeometrySeconds
     << "), all frames " << run.Seconds[4] << "\n"
+    << (run.InteractiveFrames >= 0
+           ? "interactive:      " + std::to_string(run.InteractiveFrames) + " frames drawn\n"
+           : std::string())
     << "wrote:            ";
   for (const auto& w : run.Written)
     r << w << " ";
@@ -614,6 +619,22 @@ bool FinishReport(const Options& o, const Input& in, const std::vector<vtkImageD
   return true;
 }
 
+/// The window: offscreen, or with --interactive on the screen with @p iren initialised on it
+/// (before the advection first makes its context current).
+void PrepareWindow(
+  const Options& o, vtkRenderer* ren, vtkRenderWindow* win, vtkRenderWindowInteractor* iren)
+{
+  win->SetOffScreenRendering(o.Interactive ? 0 : 1);
+  win->SetSize(o.Size[0], o.Size[1]);
+  win->AddRenderer(ren);
+  if (o.Interactive)
+  {
+    win->SetWindowName("CurviFlow");
+    iren->SetRenderWindow(win);
+    iren->Initialize();
+  }
+}
+
 int main(int argc, char* argv[])
 {
   Options o;
@@ -628,9 +649,8 @@ int main(int argc, char* argv[])
   vtkNew<vtkTimerLog> clock;
   vtkNew<vtkRenderer> ren;
   vtkNew<vtkRenderWindow> win;
-  win->SetOffScreenRendering(1);
-  win->SetSize(o.Size[0], o.Size[1]);
-  win->AddRenderer(ren);
+  vtkNew<vtkRenderWindowInteractor> iren;
+  PrepareWindow(o, ren, win, iren);
 
   // The body, the outline and the camera first: the texture's size follows the view.
   clock->StartTimer();
@@ -716,6 +736,11 @@ int main(int argc, char* argv[])
   run.Written = cfrender::WriteOutputs(win, mapper, adv, o, in.Multi != nullptr);
   clock->StopTimer();
   run.Seconds[4] = clock->GetElapsedTime();
+  if (!run.Written.empty() && o.Interactive)
+  {
+    run.InteractiveFrames =
+      cfrender::RunInteractive(iren, win, mapper, adv, o, in.Multi != nullptr);
+  }
   // (When nothing was written, the reason was printed.)
   return !run.Written.empty() && FinishReport(o, in, images, mapper, adv, run) ? 0 : 1;
 }

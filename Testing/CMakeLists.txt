@@ -59,6 +59,18 @@ set_tests_properties(CurviFlow::Example-curviflow-render-screen-size PROPERTIES
   PASS_REGULAR_EXPRESSION "texture size: +factors [0-9.]+ x [0-9.]+ x [0-9.]+ texels per cell, [0-9.]+ MiB of textures \\(budget 16 MiB\\); from the screen: cells of [0-9.]+ x [0-9.]+ x [0-9.]+ px \\(90th percentile of the edges\\), 1 px per texel, scaled down to the memory budget"
   FAIL_REGULAR_EXPRESSION "ERR\\||rror"
   LABELS "CurviFlow::Examples")
+# --interactive: a window on the display to orbit in, the flow moving (closed after 1 s), and
+# a clear refusal without a display.
+add_test(NAME CurviFlow::Example-curviflow-render-interactive
+  COMMAND curviflow-render --interactive --exit-after 1 --steps 4 --size 160 120 --samples 32
+    --time-budget 1 --out "${CMAKE_BINARY_DIR}/Testing/Temporary/curviflow-render-interactive")
+set_tests_properties(CurviFlow::Example-curviflow-render-interactive PROPERTIES
+  PASS_REGULAR_EXPRESSION "interactive: +[1-9][0-9]* frames drawn"
+  FAIL_REGULAR_EXPRESSION "ERR\\||rror" LABELS "CurviFlow::Examples")
+add_test(NAME CurviFlow::Example-curviflow-render-interactive-no-display
+  COMMAND "${CMAKE_COMMAND}" -E env --unset=DISPLAY $<TARGET_FILE:curviflow-render> --interactive)
+set_tests_properties(CurviFlow::Example-curviflow-render-interactive-no-display PROPERTIES
+  PASS_REGULAR_EXPRESSION "--interactive needs a display" LABELS "CurviFlow::Examples")
 
 # The main job with nothing but a data file, on every real data set: a picture that shows and
 # moves the flow (skipped without ../shared/data).
