@@ -23,6 +23,9 @@ constexpr int LongProbeFactor = 5;
 /// than the short one, or makes MaximumProbeSteps.
 constexpr double MinimumProbeSeconds = 0.1;
 constexpr int MaximumProbeSteps = 1250;
+/// The share of the time budget the sizing plans for: a larger texture costs more per texel
+/// than the small one measured (its textures leave the caches).
+constexpr double TimeBudgetShare = 0.6;
 
 /// Seconds of one Update of @p adv at @p steps steps (its warnings, e.g. that so few steps
 /// hardly move the texture, are not the user's concern); negative when it fails.
@@ -104,8 +107,8 @@ bool FactorsFromScreen(vtkDataObject* input, vtkRenderer* ren, const SizingReque
   long long timeTexels = 0;
   if (request.TimeBudget > 0.0 && request.StepSeconds > 0.0 && request.Steps > 0)
   {
-    timeTexels = static_cast<long long>(
-      request.TimeBudget / (request.StepSeconds * static_cast<double>(request.Steps)));
+    timeTexels = static_cast<long long>(TimeBudgetShare * request.TimeBudget /
+      (request.StepSeconds * static_cast<double>(request.Steps)));
   }
   report.LimitedByTime = false;
   if (timeTexels > 0 && timeTexels < memoryTexels)

@@ -453,7 +453,7 @@ std::string Report(const Options& o, const Input& in, const RunSummary& run)
     << " x " << td[2] << " texels, periodic " << periodic[0] << periodic[1] << periodic[2] << "\n"
     << "texture size:     " << run.Sizing.Summary() << "\n"
     << "advection:        " << o.Steps << " RK4 steps of dt = " << run.Dt << " (" << o.DtCfl
-    << " texels per step of the 95th-percentile texel speed) on the " << run.Backend
+    << " grid cells per step at the 95th-percentile speed) on the " << run.Backend
     << (o.Rake        ? ", P-Space rake of dye"
            : o.DyeBox ? ", C-Space dye box"
                       : ", sparse noise spots")
@@ -535,7 +535,7 @@ bool ConfigureAdvection(vtkOpenGLTextureAdvection* adv, const Options& o, const 
   return true;
 }
 
-/// The time step: --dt texels per step of the blocks' robust texel speed; negative (with a
+/// --dt texels per step of the blocks' robust texel speed on @p images; negative (with a
 /// message) when an image holds no advection field.
 double TimeStepOf(const Options& o, const std::vector<vtkImageData*>& images)
 {
@@ -550,8 +550,8 @@ double TimeStepOf(const Options& o, const std::vector<vtkImageData*>& images)
  * fails.
  */
 bool SizeTexture(const Options& o, const Input& in, vtkRenderer* ren, vtkCToCSpaceResample* cspace,
-  vtkOpenGLTextureAdvection* adv, vtkCommand* progress, std::vector<vtkStructuredGrid*>& grids,
-  std::vector<vtkImageData*>& images, RunSummary& run)
+  vtkOpenGLTextureAdvection* adv, vtkCommand* progress, double dt,
+  std::vector<vtkStructuredGrid*>& grids, std::vector<vtkImageData*>& images, RunSummary& run)
 {
   if (o.FactorGiven)
   {
@@ -564,10 +564,9 @@ bool SizeTexture(const Options& o, const Input& in, vtkRenderer* ren, vtkCToCSpa
   request.Steps = o.Steps + std::max(o.Frames - 1, 0) * o.PerFrame;
   if (o.TimeBudget > 0.0)
   {
-    const double dt = TimeStepOf(o, images);
     vtkNew<vtkPolyData> seeds;
     cfrender::SeedReport probeSeeds;
-    if (dt < 0.0 || !ConfigureAdvection(adv, o, in, grids, images, seeds, dt, probeSeeds))
+    if (!ConfigureAdvection(adv, o, in, grids, images, seeds, dt, probeSeeds))
     {
       return false;
     }
@@ -681,18 +680,20 @@ int main(int argc, char* argv[])
   vtkNew<vtkOpenGLTextureAdvection> adv; // (GPU when the window's context is usable)
   adv->SetRenderWindow(win);
   adv->SetInputConnection(cspace->GetOutputPort()); // a multiblock is advected block by block
-  if (!SizeTexture(o, in, ren, cspace, adv, progress, grids, images, run))
+  // The step in grid cells (the texture at hand has one texel per node, or --factor per
+  // cell), so that the flow travels as far on any texture size.
+  const double dt = TimeStepOf(o, images) * (o.FactorGiven ? o.Factor : 1.0);
+  if (dt < 0.0 || !SizeTexture(o, in, ren, cspace, adv, progress, dt, grids, images, run))
   {
     return 1;
   }
-  const double dt = TimeStepOf(o, images);
   clock->StopTimer();
   run.Seconds[5] = clock->GetElapsedTime();
 
   // Texture advection.
   clock->StartTimer();
   vtkNew<vtkPolyData> seeds;
-  if (dt < 0.0 || !ConfigureAdvection(adv, o, in, grids, images, seeds, dt, run.Seeds))
+  if (!ConfigureAdvection(adv, o, in, grids, images, seeds, dt, run.Seeds))
   {
     return 1;
   }

@@ -566,11 +566,12 @@ bool vtkCToCSpaceResample::FlagNodes(vtkStructuredGrid* input, std::vector<doubl
   const vtkIdType numNodes = input->GetNumberOfPoints();
   nodeFlags.assign(numNodes, 0);
   blanked = sanitised = 0;
-  if (this->UseBlanking)
+  vtkDataArray* iblank = this->UseBlanking && this->BlankingArrayName
+    ? input->GetPointData()->GetArray(this->BlankingArrayName)
+    : nullptr;
+  vtkUnsignedCharArray* ghosts = this->UseBlanking ? input->GetPointGhostArray() : nullptr;
+  if (iblank || ghosts)
   {
-    vtkDataArray* iblank =
-      this->BlankingArrayName ? input->GetPointData()->GetArray(this->BlankingArrayName) : nullptr;
-    vtkUnsignedCharArray* ghosts = input->GetPointGhostArray();
     for (vtkIdType n = 0; n < numNodes; ++n)
     {
       const bool hole = (iblank && iblank->GetComponent(n, 0) == 0.0) ||
@@ -582,7 +583,18 @@ bool vtkCToCSpaceResample::FlagNodes(vtkStructuredGrid* input, std::vector<doubl
       }
     }
   }
-  for (vtkIdType n = 0; n < numNodes; ++n)
+  // A parallel scan first: the nodes are visited one by one only when one is not finite.
+  std::atomic<bool> nonFinite{ false };
+  vtkSMPTools::For(0, 3 * numNodes,
+    [&](vtkIdType b, vtkIdType e)
+    {
+      bool finite = true;
+      for (vtkIdType c = b; c < e; ++c)
+        finite = finite && std::isfinite(velocity[c]);
+      if (!finite)
+        nonFinite = true;
+    });
+  for (vtkIdType n = 0; nonFinite && n < numNodes; ++n)
   {
     const double* v = &velocity[3 * n];
     if (!(std::isfinite(v[0]) && std::isfinite(v[1]) && std::isfinite(v[2])))

@@ -4,7 +4,8 @@
 // diffuse 1, no specular and one light towards L, every pixel is (a + |n . L|) times the
 // unshaded one. On a sheared grid (x = i + 0.4 j) the normal must stay +-x: the C-Space
 // gradient (1, 0.4, 0) mapped with M^-T, not used as it is; and on the synthetic O-grid cylinder
-// all round its axis. Opacity is unchanged by shading
+// all round its axis; clustered and boundary slicing are lit as per cell. Opacity is unchanged
+// by shading
 // (red dye over a green background: the green channel is 255 (1 - alpha)). The volume
 // property's gradient opacity takes the same P-Space gradient.
 #include "CurviFlowImageCompare.h"
@@ -216,5 +217,14 @@ int TestSliceMapperShading(int, char*[])
       return EXIT_FAILURE;
     }
   }
+  // Every slicing mode is lit the same way (clusters and the boundary are exact on an affine
+  // grid).
+  s.Mapper->SetInputData(Box(0.4));
+  s.Mapper->SetMode(vtkCurvilinearSliceMapper::CLUSTERED);
+  const bool clustered = CheckLight(s, oblique, 0.2 + std::sqrt(0.5), "clustered") == EXIT_SUCCESS;
+  s.Mapper->SetMode(vtkCurvilinearSliceMapper::BOUNDARY_SUBDIVISION);
+  const bool boundary = CheckLight(s, oblique, 0.2 + std::sqrt(0.5), "boundary") == EXIT_SUCCESS;
+  s.Mapper->SetMode(vtkCurvilinearSliceMapper::PER_CELL);
+  CF_CHECK(clustered && boundary);
   return CheckCylinder(s);
 }
