@@ -429,6 +429,7 @@ struct RunSummary
   long long SeedsLocated = 0; ///< of a rake
   std::string Focus;          ///< what --focus did
   cfrender::SizingReport Sizing;
+  std::string Interfaces; ///< ", N block interfaces (M nodes)" of a multiblock
   /// Wall-clock seconds: resample, advection, context (walls, outline), first frame, all
   /// frames, sizing the texture (measuring a step's cost).
   double Seconds[6] = { 0, 0, 0, 0, 0, 0 };
@@ -448,7 +449,7 @@ std::string Report(const Options& o, const Input& in, const RunSummary& run)
     << "input:            " << in.Label << "\n"
     << "grid (P-Space):   "
     << (run.Blocks > 1 ? std::to_string(run.Blocks) + " blocks, first " : "") << gd[0] << " x "
-    << gd[1] << " x " << gd[2] << " nodes\n"
+    << gd[1] << " x " << gd[2] << " nodes" << run.Interfaces << "\n"
     << "texture (C-Space): " << (run.Blocks > 1 ? "first block " : "") << td[0] << " x " << td[1]
     << " x " << td[2] << " texels, periodic " << periodic[0] << periodic[1] << periodic[2] << "\n"
     << "texture size:     " << run.Sizing.Summary() << "\n"
@@ -618,6 +619,20 @@ bool FinishReport(const Options& o, const Input& in, const std::vector<vtkImageD
   return true;
 }
 
+/// ", N block interfaces (M nodes)" from the C-Space output's field data ("" for one grid).
+std::string InterfacesOf(vtkDataObject* cspaceOutput)
+{
+  vtkFieldData* fd = cspaceOutput ? cspaceOutput->GetFieldData() : nullptr;
+  vtkDataArray* table = fd ? fd->GetArray(curviflow::names::BlockInterfaces) : nullptr;
+  vtkDataArray* nodes = fd ? fd->GetArray(curviflow::names::InterfaceNodes) : nullptr;
+  if (!table || !nodes || nodes->GetNumberOfTuples() < 1)
+    return std::string();
+  const vtkIdType n = table->GetNumberOfTuples();
+  return ", " + std::to_string(n) + (n == 1 ? " block interface (" : " block interfaces (") +
+    std::to_string(static_cast<long long>(nodes->GetTuple1(0))) +
+    " nodes; each block still advected alone)";
+}
+
 /// The window: offscreen, or with --interactive on the screen with @p iren initialised on it
 /// (before the advection first makes its context current).
 void PrepareWindow(
@@ -676,6 +691,7 @@ int main(int argc, char* argv[])
   }
   clock->StopTimer();
   run.Seconds[0] = clock->GetElapsedTime();
+  run.Interfaces = InterfacesOf(cspace->GetOutputDataObject(0));
   clock->StartTimer();
   vtkNew<vtkOpenGLTextureAdvection> adv; // (GPU when the window's context is usable)
   adv->SetRenderWindow(win);

@@ -7,6 +7,7 @@ set(classes
 
 vtk_module_add_module(CurviFlow::Filters
   CLASSES ${classes}
-  SOURCES CurviFlowFieldContract.cxx vtkTextureAdvectionSchemes.cxx
+  SOURCES CurviFlowBlockConnectivity.cxx CurviFlowFieldContract.cxx
+    vtkTextureAdvectionSchemes.cxx
   NOWRAP_HEADERS CurviFlowFieldContract.h
-  PRIVATE_HEADERS CurviFlowProgressStages.h)
+  PRIVATE_HEADERS CurviFlowBlockConnectivity.h CurviFlowProgressStages.h)

@@ -50,6 +50,17 @@ constexpr const char* FoldedCells = "FoldedCells";
 constexpr const char* HiddenCells = "HiddenCells";
 ///@}
 ///@{
+/// Field data of the multiblock C-Space output: the block-to-block interfaces found from the
+/// geometry (BlockConnectivityKernel), "BlockInterfaces" with one tuple of 22 named integers
+/// per interface (BlockA, FaceA, BlockB, FaceB, RangeA[6], RangeB[6], Transform[3],
+/// OriginB[3]; blocks are the non-empty leaves in traversal order, faces 0..5 imin..kmax), and
+/// the counts "InterfaceNodes", "UnmatchedBlockFaces" and "RejectedBlockContacts".
+constexpr const char* BlockInterfaces = "BlockInterfaces";
+constexpr const char* InterfaceNodes = "InterfaceNodes";
+constexpr const char* UnmatchedBlockFaces = "UnmatchedBlockFaces";
+constexpr const char* RejectedBlockContacts = "RejectedBlockContacts";
+///@}
+///@{
 /// Arrays of the advected texture: the point scalars "AdvectedTexture", and the field data
 /// "AdvectionBackend" ("CPU" or "GPU") and, after P-Space seeding, "SeedCSpaceCoordinates"
 /// (3 per seed, -1 -1 -1 when outside), "SeedsLocated" and "SeedsOutside".

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkCToCSpaceResample.h"
 
+#include "CurviFlowBlockConnectivity.h"
 #include "CurviFlowProgressStages.h"
 
 #include "CSpaceTransformKernel.h"
@@ -456,6 +457,7 @@ int vtkCToCSpaceResample::RequestData(
     return 0;
   }
   int done = 0;
+  std::vector<vtkStructuredGrid*> grids;
   for (it->InitTraversal(); !it->IsDoneWithTraversal(); it->GoToNextItem(), ++done)
   {
     auto grid = vtkStructuredGrid::SafeDownCast(it->GetCurrentDataObject());
@@ -473,6 +475,17 @@ int vtkCToCSpaceResample::RequestData(
       return 0;
     }
     outMB->SetDataSet(it, image);
+    grids.push_back(grid);
+  }
+  // Block-to-block interfaces, matched within the seam tolerance.
+  curviflow::ConnectivityReport connectivity;
+  curviflow::AddBlockConnectivity(
+    grids, this->PeriodicTolerance, outMB->GetFieldData(), connectivity);
+  if (connectivity.RejectedContacts > 0)
+  {
+    vtkWarningMacro(<< connectivity.RejectedContacts
+                    << " pairs of block faces touch without matching node by node: they are "
+                       "not connected.");
   }
   return 1;
 }

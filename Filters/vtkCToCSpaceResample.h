@@ -33,6 +33,11 @@
  * "GridOrientation" (+1 right-handed, -1 left-handed), and the counts "RegularisedNodes",
  * "BlankedNodes", "SanitisedNodes", "DegenerateCells", "FoldedCells", "HiddenCells".
  *
+ * A multiblock output's field data lists the block-to-block interfaces found from the
+ * geometry (faces whose nodes coincide within PeriodicTolerance, with the index map between
+ * the blocks; names::BlockInterfaces in CurviFlowFieldContract.h); each block is still
+ * transformed on its own (one-sided differences at its faces).
+ *
  * Periodic axes are detected when the first and last planes coincide within
  * PeriodicTolerance times the bounding-box diagonal (AutoDetectPeriodicity), or set with
  * PeriodicAxes. Negative IBlank values (fringe points) are valid; only 0 is a hole.
@@ -112,7 +117,9 @@ public:
   ///@}
 
   ///@{
-  /// Seam tolerance relative to the grid's bounding-box diagonal (default 1e-6).
+  /// Seam tolerance relative to the grid's bounding-box diagonal (default 1e-6); with a
+  /// multiblock input also the tolerance of the block-to-block interfaces (relative to all
+  /// blocks' diagonal), put on the output's field data (names::BlockInterfaces).
   vtkSetClampMacro(PeriodicTolerance, double, 0.0, 1.0);
   vtkGetMacro(PeriodicTolerance, double);
   ///@}

@@ -16,7 +16,8 @@ vtk_add_test_cxx(CurviFlowFiltersCxxTests tests
   TestTimeStep.cxx
   TestCSpaceAccuracy.cxx
   TestWallFilter.cxx
-  TestSeedRegion.cxx)
+  TestSeedRegion.cxx
+  TestBlockConnectivity.cxx)
 vtk_test_cxx_executable(CurviFlowFiltersCxxTests tests
   DISABLE_FLOATING_POINT_EXCEPTIONS)
 target_compile_definitions(CurviFlowFiltersCxxTests PRIVATE

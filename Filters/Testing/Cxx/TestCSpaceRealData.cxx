@@ -6,6 +6,8 @@
 #include "CSpaceTestUtilities.h"
 #include "vtkCToCSpaceResample.h"
 
+#include "CurviFlowFieldContract.h"
+#include "vtkFieldData.h"
 #include "vtkMultiBlockDataSet.h"
 #include "vtkMultiBlockPLOT3DReader.h"
 #include "vtkNew.h"
@@ -249,6 +251,14 @@ int CheckTwoBlockBluntFin(const std::string& dir, vtkCToCSpaceResample* f, vtkDa
   fm->Update();
   auto mbOut = vtkMultiBlockDataSet::SafeDownCast(fm->GetOutputDataObject(0));
   CF_CHECK(mbOut && mbOut->GetNumberOfBlocks() == 2);
+  // Their interface: block 0's i-max face is block 1's i-min face, node for node (12 x 12).
+  vtkDataArray* table = mbOut->GetFieldData()->GetArray(curviflow::names::BlockInterfaces);
+  CF_CHECK(table && table->GetNumberOfTuples() == 1 && table->GetNumberOfComponents() == 22);
+  const int expected[22] = { 0, 1, 1, 0, 7, 0, 0, 7, 11, 11, 0, 0, 0, 0, 11, 11, 1, 2, 3, 0, 0, 0 };
+  for (int c = 0; c < 22; ++c)
+    CF_CHECK_MSG(table->GetComponent(0, c) == expected[c], "component " << c);
+  CF_CHECK(mbOut->GetFieldData()->GetArray(curviflow::names::InterfaceNodes)->GetTuple1(0) == 144);
+  std::cout << "two-block blunt fin: the interface i-max(0) = i-min(1), 144 nodes" << std::endl;
   f->SetOutputPrecision(vtkAlgorithm::DOUBLE_PRECISION);
   f->Update();
   vtkImageData* full = vtkImageData::SafeDownCast(

@@ -1,0 +1,70 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "CurviFlowBlockConnectivity.h"
+
+#include "CurviFlowFieldContract.h"
+
+#include "vtkFieldData.h"
+#include "vtkIdTypeArray.h"
+#include "vtkIntArray.h"
+#include "vtkNew.h"
+#include "vtkPoints.h"
+#include "vtkStructuredGrid.h"
+
+namespace curviflow
+{
+namespace
+{
+constexpr int InterfaceComponents = 22;
+const char* const ComponentNames[InterfaceComponents] = { "BlockA", "FaceA", "BlockB", "FaceB",
+  "RangeA_ILo", "RangeA_JLo", "RangeA_KLo", "RangeA_IHi", "RangeA_JHi", "RangeA_KHi", "RangeB_ILo",
+  "RangeB_JLo", "RangeB_KLo", "RangeB_IHi", "RangeB_JHi", "RangeB_KHi", "TransformI", "TransformJ",
+  "TransformK", "OriginB_I", "OriginB_J", "OriginB_K" };
+
+void AddCount(vtkFieldData* fd, const char* name, vtkIdType value)
+{
+  vtkNew<vtkIdTypeArray> a;
+  a->SetName(name);
+  a->InsertNextValue(value);
+  fd->AddArray(a);
+}
+} // namespace
+
+std::vector<BlockInterface> AddBlockConnectivity(const std::vector<vtkStructuredGrid*>& grids,
+  double relativeTolerance, vtkFieldData* fd, ConnectivityReport& report)
+{
+  std::vector<std::vector<double>> points(grids.size());
+  std::vector<BlockNodes> blocks(grids.size());
+  for (std::size_t b = 0; b < grids.size(); ++b)
+  {
+    grids[b]->GetDimensions(blocks[b].Dims.data());
+    const vtkIdType n = grids[b]->GetNumberOfPoints();
+    points[b].resize(3 * static_cast<std::size_t>(n));
+    for (vtkIdType p = 0; p < n; ++p)
+      grids[b]->GetPoint(p, &points[b][3 * p]);
+    blocks[b].Points = points[b].data();
+  }
+  const std::vector<BlockInterface> found = FindBlockInterfaces(blocks, relativeTolerance, &report);
+  vtkNew<vtkIntArray> table;
+  table->SetName(names::BlockInterfaces);
+  table->SetNumberOfComponents(InterfaceComponents);
+  for (int c = 0; c < InterfaceComponents; ++c)
+    table->SetComponentName(c, ComponentNames[c]);
+  vtkIdType nodes = 0;
+  for (const BlockInterface& i : found)
+  {
+    int t[InterfaceComponents] = { i.BlockA, i.FaceA, i.BlockB, i.FaceB };
+    std::copy(i.RangeA.begin(), i.RangeA.end(), t + 4);
+    std::copy(i.RangeB.begin(), i.RangeB.end(), t + 10);
+    std::copy(i.Transform.begin(), i.Transform.end(), t + 16);
+    std::copy(i.OriginB.begin(), i.OriginB.end(), t + 19);
+    table->InsertNextTypedTuple(t);
+    nodes += i.Nodes;
+  }
+  fd->AddArray(table);
+  AddCount(fd, names::InterfaceNodes, nodes);
+  AddCount(fd, names::UnmatchedBlockFaces, report.UnmatchedFaces);
+  AddCount(fd, names::RejectedBlockContacts, report.RejectedContacts);
+  return found;
+}
+
+} // namespace curviflow
