@@ -205,6 +205,38 @@ void SymmetricEigen(const glm::dmat3& a, glm::dvec3& eigenvalues, glm::dmat3& ei
   }
 }
 
+namespace
+{
+/// Cramer's rule for M = (a b c): the adjugate's rows (b x c, c x a, a x b), det M and the
+/// reciprocal Frobenius condition number 3 |det| / (|M|_F |adj M|_F).
+struct Cramer
+{
+  glm::dvec3 BC, CA, AB;
+  double Det = 0.0, RCond = 0.0;
+
+  explicit Cramer(const glm::dmat3& m)
+  {
+    const glm::dvec3 &a = m[0], &b = m[1], &c = m[2];
+    this->BC = glm::cross(b, c);
+    this->CA = glm::cross(c, a);
+    this->AB = glm::cross(a, b);
+    this->Det = glm::dot(a, this->BC);
+    const double normM2 = glm::dot(a, a) + glm::dot(b, b) + glm::dot(c, c);
+    const double normAdj2 =
+      glm::dot(this->BC, this->BC) + glm::dot(this->CA, this->CA) + glm::dot(this->AB, this->AB);
+    const double denom = std::sqrt(normM2 * normAdj2);
+    this->RCond = denom > 0.0 ? std::min(1.0, 3.0 * std::abs(this->Det) / denom) : 0.0;
+  }
+
+  /// M^-1 v.
+  glm::dvec3 Solve(const glm::dvec3& v) const
+  {
+    return glm::dvec3(glm::dot(this->BC, v), glm::dot(this->CA, v), glm::dot(this->AB, v)) *
+      (1.0 / this->Det);
+  }
+};
+} // namespace
+
 NodeSolution SolveRegularised(const glm::dmat3& mIn, const glm::dvec3& vIn, double tolerance)
 {
   NodeSolution sol;
@@ -225,18 +257,13 @@ NodeSolution SolveRegularised(const glm::dmat3& mIn, const glm::dvec3& vIn, doub
   }
   const glm::dmat3 m = mIn * (1.0 / scale);
   const glm::dvec3 v = vIn * (1.0 / scale);
-  const glm::dvec3 &a = m[0], &b = m[1], &c = m[2];
-  const glm::dvec3 bc = glm::cross(b, c), ca = glm::cross(c, a), ab = glm::cross(a, b);
-  const double det = glm::dot(a, bc);
-  const double normM2 = glm::dot(a, a) + glm::dot(b, b) + glm::dot(c, c);
-  const double normAdj2 = glm::dot(bc, bc) + glm::dot(ca, ca) + glm::dot(ab, ab);
-  const double denom = std::sqrt(normM2 * normAdj2);
-  const double realDet = det * scale * scale * scale;
+  const Cramer cramer(m);
+  const double realDet = cramer.Det * scale * scale * scale;
   sol.Det = std::isfinite(realDet) ? realDet : (realDet > 0 ? 1e308 : -1e308);
-  sol.RCond = denom > 0.0 ? std::min(1.0, 3.0 * std::abs(det) / denom) : 0.0;
-  if (sol.RCond >= tolerance && det != 0.0)
+  sol.RCond = cramer.RCond;
+  if (sol.RCond >= tolerance && cramer.Det != 0.0)
   {
-    sol.U = glm::dvec3(glm::dot(bc, v), glm::dot(ca, v), glm::dot(ab, v)) * (1.0 / det);
+    sol.U = cramer.Solve(v);
     if (AllFinite(sol.U))
     {
       return sol;
@@ -321,20 +348,14 @@ inline bool SolveDirect(
   {
     return false;
   }
-  const glm::dvec3 &a = m[0], &b = m[1], &c = m[2];
-  const glm::dvec3 bc = glm::cross(b, c), ca = glm::cross(c, a), ab = glm::cross(a, b);
-  const double det = glm::dot(a, bc);
-  const double normM2 = glm::dot(a, a) + glm::dot(b, b) + glm::dot(c, c);
-  const double normAdj2 = glm::dot(bc, bc) + glm::dot(ca, ca) + glm::dot(ab, ab);
-  const double denom = std::sqrt(normM2 * normAdj2);
-  const double rcond = denom > 0.0 ? std::min(1.0, 3.0 * std::abs(det) / denom) : 0.0;
-  if (!(rcond >= tolerance) || det == 0.0)
+  const Cramer cramer(m);
+  if (!(cramer.RCond >= tolerance) || cramer.Det == 0.0)
   {
     return false;
   }
-  sol.U = glm::dvec3(glm::dot(bc, v), glm::dot(ca, v), glm::dot(ab, v)) * (1.0 / det);
-  sol.Det = det;
-  sol.RCond = rcond;
+  sol.U = cramer.Solve(v);
+  sol.Det = cramer.Det;
+  sol.RCond = cramer.RCond;
   sol.Regularised = false;
   return AllFinite(sol.U);
 }
