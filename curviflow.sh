@@ -37,7 +37,7 @@ with_display() {
       /usr/include/vtk-9.1/vtkRenderingOpenGLConfigure.h 2>/dev/null; then
     "$@"
   else
-    xvfb-run -a -s "-screen 0 1024x768x24 -noreset" "$@"
+    xvfb-run -a -s "-screen 0 1024x768x24" "$@"
   fi
 }
 

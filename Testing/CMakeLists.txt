@@ -71,6 +71,19 @@ add_test(NAME CurviFlow::Example-curviflow-render-interactive-no-display
   COMMAND "${CMAKE_COMMAND}" -E env --unset=DISPLAY $<TARGET_FILE:curviflow-render> --interactive)
 set_tests_properties(CurviFlow::Example-curviflow-render-interactive-no-display PROPERTIES
   PASS_REGULAR_EXPRESSION "--interactive needs a display" LABELS "CurviFlow::Examples")
+# Under an X server of its own that resets when its last client leaves (xvfb-run without
+# -noreset), the main job runs 5 times in a row without losing its display: it opens one
+# window and hands it to every stage.
+find_program(CURVIFLOW_XVFB_RUN xvfb-run)
+if (CURVIFLOW_XVFB_RUN)
+  add_test(NAME CurviFlow::Example-curviflow-render-xvfb-reset
+    COMMAND sh -c "for i in 1 2 3 4 5; do '${CURVIFLOW_XVFB_RUN}' -a -s '-screen 0 640x480x24' \
+      '$<TARGET_FILE:curviflow-render>' --size 120 90 --steps 4 --time-budget 1 --samples 32 \
+      --out '${CMAKE_BINARY_DIR}/Testing/Temporary/curviflow-render-xvfb-reset' || exit 1; \
+      done; echo all 5 runs wrote their picture")
+  set_tests_properties(CurviFlow::Example-curviflow-render-xvfb-reset PROPERTIES
+    PASS_REGULAR_EXPRESSION "all 5 runs wrote their picture" LABELS "CurviFlow::Examples")
+endif ()
 
 # The main job with nothing but a data file, on every real data set: a picture that shows and
 # moves the flow (skipped without ../shared/data).
