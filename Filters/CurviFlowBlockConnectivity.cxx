@@ -30,7 +30,8 @@ void AddCount(vtkFieldData* fd, const char* name, vtkIdType value)
 } // namespace
 
 std::vector<BlockInterface> AddBlockConnectivity(const std::vector<vtkStructuredGrid*>& grids,
-  double relativeTolerance, vtkFieldData* fd, ConnectivityReport& report)
+  double relativeTolerance, vtkFieldData* fd, ConnectivityReport& report,
+  std::vector<GhostLayers>* ghosts)
 {
   std::vector<std::vector<double>> points(grids.size());
   std::vector<BlockNodes> blocks(grids.size());
@@ -44,6 +45,8 @@ std::vector<BlockInterface> AddBlockConnectivity(const std::vector<vtkStructured
     blocks[b].Points = points[b].data();
   }
   const std::vector<BlockInterface> found = FindBlockInterfaces(blocks, relativeTolerance, &report);
+  if (ghosts)
+    *ghosts = InterfaceGhostLayers(blocks, found);
   vtkNew<vtkIntArray> table;
   table->SetName(names::BlockInterfaces);
   table->SetNumberOfComponents(InterfaceComponents);

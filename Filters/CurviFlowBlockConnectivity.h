@@ -20,10 +20,12 @@ namespace curviflow
 /**
  * The interfaces between @p grids (nodes coinciding within @p relativeTolerance of the
  * diagonal of their bounding box), put on @p fd as names::BlockInterfaces and the counts;
- * @p report receives what the kernel reported.
+ * @p report receives what the kernel reported, @p ghosts (when given) every block's ghost
+ * layers across the interfaces (InterfaceGhostLayers).
  */
 std::vector<BlockInterface> AddBlockConnectivity(const std::vector<vtkStructuredGrid*>& grids,
-  double relativeTolerance, vtkFieldData* fd, ConnectivityReport& report);
+  double relativeTolerance, vtkFieldData* fd, ConnectivityReport& report,
+  std::vector<GhostLayers>* ghosts = nullptr);
 
 } // namespace curviflow
 

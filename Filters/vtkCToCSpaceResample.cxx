@@ -446,19 +446,10 @@ int vtkCToCSpaceResample::RequestData(
   it.TakeReference(inMB->NewTreeIterator());
   it->SkipEmptyNodesOn();
   it->VisitOnlyLeavesOn();
-  int leaves = 0;
-  for (it->InitTraversal(); !it->IsDoneWithTraversal(); it->GoToNextItem())
-  {
-    ++leaves;
-  }
-  if (leaves == 0)
-  {
-    vtkErrorMacro("The multiblock input holds no grid.");
-    return 0;
-  }
-  int done = 0;
+  // The grids, then their interfaces (whose ghost layers give central differences across
+  // them), then each grid's transform.
   std::vector<vtkStructuredGrid*> grids;
-  for (it->InitTraversal(); !it->IsDoneWithTraversal(); it->GoToNextItem(), ++done)
+  for (it->InitTraversal(); !it->IsDoneWithTraversal(); it->GoToNextItem())
   {
     auto grid = vtkStructuredGrid::SafeDownCast(it->GetCurrentDataObject());
     if (!grid)
@@ -468,24 +459,35 @@ int vtkCToCSpaceResample::RequestData(
                              << ", not a vtkStructuredGrid.");
       return 0;
     }
-    vtkNew<vtkImageData> image;
-    if (!this->TransformGrid(grid, image, double(done) / leaves, double(done + 1) / leaves))
-    {
-      vtkErrorMacro("Block " << it->GetCurrentFlatIndex() << " could not be transformed.");
-      return 0;
-    }
-    outMB->SetDataSet(it, image);
     grids.push_back(grid);
   }
-  // Block-to-block interfaces, matched within the seam tolerance.
+  const int leaves = static_cast<int>(grids.size());
+  if (leaves == 0)
+  {
+    vtkErrorMacro("The multiblock input holds no grid.");
+    return 0;
+  }
   curviflow::ConnectivityReport connectivity;
+  std::vector<curviflow::GhostLayers> ghosts;
   curviflow::AddBlockConnectivity(
-    grids, this->PeriodicTolerance, outMB->GetFieldData(), connectivity);
+    grids, this->PeriodicTolerance, outMB->GetFieldData(), connectivity, &ghosts);
   if (connectivity.RejectedContacts > 0)
   {
     vtkWarningMacro(<< connectivity.RejectedContacts
                     << " pairs of block faces touch without matching node by node: they are "
                        "not connected.");
+  }
+  int done = 0;
+  for (it->InitTraversal(); !it->IsDoneWithTraversal(); it->GoToNextItem(), ++done)
+  {
+    vtkNew<vtkImageData> image;
+    if (!this->TransformGrid(grids[done], image, double(done) / leaves, double(done + 1) / leaves,
+          std::size_t(done) < ghosts.size() ? &ghosts[done] : nullptr))
+    {
+      vtkErrorMacro("Block " << it->GetCurrentFlatIndex() << " could not be transformed.");
+      return 0;
+    }
+    outMB->SetDataSet(it, image);
   }
   return 1;
 }
@@ -647,8 +649,8 @@ vtkIdType vtkCToCSpaceResample::FlagHiddenCells(
   return hidden;
 }
 
-bool vtkCToCSpaceResample::TransformGrid(
-  vtkStructuredGrid* input, vtkImageData* output, double p0, double p1)
+bool vtkCToCSpaceResample::TransformGrid(vtkStructuredGrid* input, vtkImageData* output, double p0,
+  double p1, const curviflow::GhostLayers* ghosts)
 {
   using namespace curviflow;
   if (!output)
@@ -679,6 +681,10 @@ bool vtkCToCSpaceResample::TransformGrid(
   std::copy(dims, dims + 3, grid.Dims);
   grid.Points = ws.Points.data();
   grid.NodeFlags = ws.NodeFlags.data();
+  for (int f = 0; ghosts && f < 6; ++f)
+  {
+    grid.Ghost[f] = (*ghosts)[f].empty() ? nullptr : (*ghosts)[f].data();
+  }
   const double diagonal = this->AutoDetectPeriodicity ? BoundingBoxDiagonal(grid) : 0.0;
   for (int a = 0; a < 3; ++a)
   {

@@ -35,8 +35,9 @@
  *
  * A multiblock output's field data lists the block-to-block interfaces found from the
  * geometry (faces whose nodes coincide within PeriodicTolerance, with the index map between
- * the blocks; names::BlockInterfaces in CurviFlowFieldContract.h); each block is still
- * transformed on its own (one-sided differences at its faces).
+ * the blocks; names::BlockInterfaces in CurviFlowFieldContract.h). Across an interface the
+ * Jacobian takes central differences with the neighbour's nodes, so the C-Space velocity is
+ * as accurate at a block face as inside and continuous across it.
  *
  * Periodic axes are detected when the first and last planes coincide within
  * PeriodicTolerance times the bounding-box diagonal (AutoDetectPeriodicity), or set with
@@ -53,6 +54,7 @@
 #include "CurviFlowFiltersModule.h" // for export macro
 #include "vtkDataObjectAlgorithm.h"
 
+#include <array>   // for the ghost layers
 #include <cstdint> // for std::uint8_t
 #include <vector>  // for the node buffers
 
@@ -181,8 +183,10 @@ protected:
   int RequestUpdateExtent(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
-  /// Transform one grid into @p output; progress runs from @p p0 to @p p1.
-  bool TransformGrid(vtkStructuredGrid* grid, vtkImageData* output, double p0, double p1);
+  /// Transform one grid into @p output; progress runs from @p p0 to @p p1. @p ghosts: the
+  /// grid's ghost layers across block interfaces (central differences there), or nullptr.
+  bool TransformGrid(vtkStructuredGrid* grid, vtkImageData* output, double p0, double p1,
+    const std::array<std::vector<double>, 6>* ghosts = nullptr);
   void ComputeTexelCounts(const int nodes[3], int texels[3]) const;
   /// The grid's dimensions and its vector array to transform; nullptr with an error when the
   /// grid is empty, has fewer than 2 nodes along every axis, or has no fitting vector array.

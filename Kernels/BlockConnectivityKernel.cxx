@@ -279,4 +279,42 @@ std::vector<BlockInterface> FindBlockInterfaces(
   return interfaces;
 }
 
+std::vector<GhostLayers> InterfaceGhostLayers(
+  const std::vector<BlockNodes>& blocks, const std::vector<BlockInterface>& interfaces)
+{
+  std::vector<GhostLayers> ghosts(blocks.size());
+  // Writes, for the face node p of block @p a's face @p face, the node q + step of block b.
+  auto put = [&](int a, int face, const std::array<int, 3>& p, int b, std::array<int, 3> q,
+               int stepAxis, int step)
+  {
+    const auto& da = blocks[a].Dims;
+    const auto& db = blocks[b].Dims;
+    std::vector<double>& layer = ghosts[a][face];
+    const int u = (face / 2 + 1) % 3, v = (face / 2 + 2) % 3;
+    if (layer.empty())
+      layer.assign(3 * std::size_t(da[u]) * da[v], std::numeric_limits<double>::quiet_NaN());
+    q[stepAxis] += step;
+    if (q[stepAxis] < 0 || q[stepAxis] >= db[stepAxis])
+      return;
+    const double* x = blocks[b].Points + 3 * NodeId(db, q);
+    const std::size_t at = 3 * (p[u] + std::size_t(da[u]) * p[v]);
+    std::copy(x, x + 3, layer.begin() + at);
+  };
+  for (const BlockInterface& f : interfaces)
+  {
+    const int aA = f.FaceA / 2, aB = f.FaceB / 2;
+    const int inA = (f.FaceA % 2) ? -1 : 1, inB = (f.FaceB % 2) ? -1 : 1;
+    std::array<int, 3> p;
+    for (p[2] = f.RangeA[2]; p[2] <= f.RangeA[5]; ++p[2])
+      for (p[1] = f.RangeA[1]; p[1] <= f.RangeA[4]; ++p[1])
+        for (p[0] = f.RangeA[0]; p[0] <= f.RangeA[3]; ++p[0])
+        {
+          const std::array<int, 3> q = f.MapToB(p);
+          put(f.BlockA, f.FaceA, p, f.BlockB, q, aB, inB);
+          put(f.BlockB, f.FaceB, q, f.BlockA, p, aA, inA);
+        }
+  }
+  return ghosts;
+}
+
 } // namespace curviflow

@@ -65,6 +65,17 @@ struct ConnectivityReport
 CURVIFLOWKERNELS_EXPORT std::vector<BlockInterface> FindBlockInterfaces(
   const std::vector<BlockNodes>& blocks, double relativeTolerance, ConnectivityReport* report);
 
+/// Per block, the ghost layers of its six faces in StructuredGrid::Ghost's layout (empty for
+/// a face without an interface; NaN at face nodes no interface covers).
+using GhostLayers = std::array<std::vector<double>, 6>;
+
+/**
+ * The ghost layers of @p blocks across @p interfaces: at every patch node of either side the
+ * partner block's node one step beyond the face (into the partner).
+ */
+CURVIFLOWKERNELS_EXPORT std::vector<GhostLayers> InterfaceGhostLayers(
+  const std::vector<BlockNodes>& blocks, const std::vector<BlockInterface>& interfaces);
+
 } // namespace curviflow
 
 #endif

@@ -55,6 +55,20 @@ int TexelCount(int nodes, int requested, double factor, bool powerOfTwo)
   return t > double(std::numeric_limits<int>::max()) ? std::numeric_limits<int>::max() : int(t);
 }
 
+namespace
+{
+/// The ghost of face @p face at the face node @p ijk into @p x; false when there is none.
+bool GhostPoint(const StructuredGrid& grid, int face, const int ijk[3], glm::dvec3& x)
+{
+  const double* g = grid.Ghost[face];
+  if (!g)
+    return false;
+  const double* p = g + 3 * grid.FaceIndex(face / 2, ijk);
+  x = glm::dvec3(p[0], p[1], p[2]);
+  return std::isfinite(p[0]) && std::isfinite(p[1]) && std::isfinite(p[2]);
+}
+} // namespace
+
 glm::dvec3 AxisDerivative(const StructuredGrid& grid, int i, int j, int k, int axis)
 {
   const int n = grid.Dims[axis];
@@ -83,6 +97,16 @@ glm::dvec3 AxisDerivative(const StructuredGrid& grid, int i, int j, int k, int a
   if (p1 >= 0 && m1 >= 0)
   {
     return 0.5 * (grid.Point(p1) - grid.Point(m1));
+  }
+  // A face node with a ghost (the neighbouring block's node beyond the face): central.
+  glm::dvec3 ghost;
+  if (!periodic && ijk[axis] == 0 && p1 >= 0 && GhostPoint(grid, 2 * axis, ijk, ghost))
+  {
+    return 0.5 * (grid.Point(p1) - ghost);
+  }
+  if (!periodic && ijk[axis] == n - 1 && m1 >= 0 && GhostPoint(grid, 2 * axis + 1, ijk, ghost))
+  {
+    return 0.5 * (ghost - grid.Point(m1));
   }
   if (p1 >= 0)
   {

@@ -70,6 +70,18 @@ struct StructuredGrid
   bool Periodic[3] = { false, false, false };
   /// Unit normal used as the Jacobian column of a flat axis when exactly one axis is flat.
   glm::dvec3 FlatNormal = glm::dvec3(0.0, 0.0, 1.0);
+  /**
+   * Optional ghost layers beyond the faces (imin, imax, jmin, ...; nullptr: none): for face f
+   * of axis a, 3 coordinates per node of the face, at FaceIndex(a, i, j, k), of the node one
+   * step beyond it (a neighbouring block's, across an interface); non-finite where there is
+   * none. A face node with a ghost takes the central difference along a.
+   */
+  const double* Ghost[6] = { nullptr, nullptr, nullptr, nullptr, nullptr, nullptr };
+  std::int64_t FaceIndex(int axis, const int ijk[3]) const
+  {
+    const int u = (axis + 1) % 3, v = (axis + 2) % 3;
+    return ijk[u] + static_cast<std::int64_t>(Dims[u]) * ijk[v];
+  }
 
   std::int64_t NumberOfNodes() const
   {

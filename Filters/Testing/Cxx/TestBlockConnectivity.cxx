@@ -4,12 +4,15 @@
 // annulus O-grid cut into 4 blocks along its periodic angle (4 interfaces, the wrap-around one
 // included, one block reversed and transposed), a face split between two neighbours, a 2:1
 // refined neighbour (touching, not matching: rejected), blocks meeting along an edge only (no
-// interface); and vtkCToCSpaceResample's field data of the interfaces on a multiblock.
+// interface); vtkCToCSpaceResample's field data of the interfaces on a multiblock, and its
+// C-Space velocity of the 4-block annulus equal to the whole periodic annulus's (central
+// differences across the interfaces).
 #include "BlockConnectivityKernel.h"
 #include "CSpaceTestUtilities.h"
 #include "CurviFlowFieldContract.h"
 #include "vtkCToCSpaceResample.h"
 
+#include "vtkDataSet.h"
 #include "vtkDoubleArray.h"
 #include "vtkFieldData.h"
 #include "vtkIntArray.h"
@@ -116,6 +119,10 @@ int CheckOrientations()
   return EXIT_SUCCESS;
 }
 
+int CheckAnnulusResample(const std::vector<std::vector<double>>& pts,
+  const std::vector<BlockNodes>& blocks, const std::vector<BlockInterface>& found,
+  const std::function<std::array<double, 3>(int, int, int)>& at);
+
 int CheckAnnulus()
 {
   // r in [0.5, 2] (9 nodes), theta all round (33 nodes, the last on the first), z (3 nodes),
@@ -163,6 +170,19 @@ int CheckAnnulus()
   CF_CHECK(wrap == 1);
   CF_CHECK(r.RejectedContacts == 0 && r.UnmatchedFaces == 4 * 6 - 8);
 
+  std::cout << "annulus in 4 blocks: 4 interfaces (the wrap-around one included)" << std::endl;
+  return CheckAnnulusResample(pts, blocks, found, at);
+}
+
+/**
+ * The annulus's 4 blocks through vtkCToCSpaceResample: the interfaces in the output's field
+ * data (as the kernel @p found them), and every node's C-Space velocity, in index units,
+ * equal to the whole periodic annulus's (@p at: its node positions).
+ */
+int CheckAnnulusResample(const std::vector<std::vector<double>>& pts,
+  const std::vector<BlockNodes>& blocks, const std::vector<BlockInterface>& found,
+  const std::function<std::array<double, 3>(int, int, int)>& at)
+{
   // The same blocks through vtkCToCSpaceResample: the interfaces on the output's field data.
   vtkNew<vtkMultiBlockDataSet> mb;
   for (int b = 0; b < 4; ++b)
@@ -184,6 +204,7 @@ int CheckAnnulus()
   }
   vtkNew<vtkCToCSpaceResample> cspace;
   cspace->SetInputData(mb);
+  cspace->SetOutputPrecision(vtkAlgorithm::DOUBLE_PRECISION);
   cspace->Update();
   vtkFieldData* fd = cspace->GetOutputDataObject(0)->GetFieldData();
   vtkDataArray* table = fd->GetArray(names::BlockInterfaces);
@@ -200,7 +221,68 @@ int CheckAnnulus()
     for (int c = 0; c < 3; ++c)
       CF_CHECK(table->GetComponent(t, 16 + c) == f.Transform[c]);
   }
-  std::cout << "annulus in 4 blocks: 4 interfaces (the wrap-around one included)" << std::endl;
+  // The C-Space velocity of every node, in index units, equals the whole periodic annulus's:
+  // across the interfaces the Jacobian takes the neighbour's nodes (central differences), as
+  // inside one grid. Block 2's axes are (reversed i, k, j) of the whole grid's.
+  vtkNew<vtkStructuredGrid> whole;
+  whole->SetDimensions(9, 33, 3);
+  vtkNew<vtkPoints> wp;
+  vtkNew<vtkDoubleArray> wv;
+  wv->SetName("Velocity");
+  wv->SetNumberOfComponents(3);
+  for (int k = 0; k < 3; ++k)
+    for (int j = 0; j < 33; ++j)
+      for (int i = 0; i < 9; ++i)
+      {
+        const auto x = at(i, j, k);
+        wp->InsertNextPoint(x.data());
+        wv->InsertNextTuple3(-x[1], x[0], 0.0);
+      }
+  whole->SetPoints(wp);
+  whole->GetPointData()->SetVectors(wv);
+  vtkNew<vtkCToCSpaceResample> single;
+  single->SetInputData(whole);
+  single->SetOutputPrecision(vtkAlgorithm::DOUBLE_PRECISION);
+  single->Update();
+  auto indexVelocity =
+    [](vtkDataObject* image, const std::array<int, 3>& d, const std::array<int, 3>& ijk)
+  {
+    auto* u = vtkDataSet::SafeDownCast(image)->GetPointData()->GetArray(names::CSpaceVelocity);
+    auto* scale = image->GetFieldData()->GetArray(names::TextureVelocityScale);
+    std::array<double, 3> r;
+    for (int c = 0; c < 3; ++c)
+    {
+      const double sc = scale->GetComponent(0, c);
+      r[c] = sc != 0.0 ? u->GetComponent(ijk[0] + d[0] * (ijk[1] + d[1] * ijk[2]), c) / sc : 0.0;
+    }
+    return r;
+  };
+  auto* out = vtkMultiBlockDataSet::SafeDownCast(cspace->GetOutputDataObject(0));
+  double worst = 0.0, largest = 0.0;
+  for (int b = 0; b < 4; ++b)
+  {
+    const auto& d = blocks[b].Dims;
+    for (int k = 0; k < d[2]; ++k)
+      for (int j = 0; j < d[1]; ++j)
+        for (int i = 0; i < d[0]; ++i)
+        {
+          const auto ub = indexVelocity(out->GetBlock(b), d, { { i, j, k } });
+          const bool odd = b == 2;
+          const std::array<int, 3> g = odd ? std::array<int, 3>{ { 8 - i, 8 * b + k, j } }
+                                           : std::array<int, 3>{ { i, 8 * b + j, k } };
+          const auto uw = indexVelocity(single->GetOutputDataObject(0), { { 9, 33, 3 } }, g);
+          const std::array<double, 3> expected =
+            odd ? std::array<double, 3>{ { -uw[0], uw[2], uw[1] } } : uw;
+          for (int c = 0; c < 3; ++c)
+          {
+            worst = std::max(worst, std::abs(ub[c] - expected[c]));
+            largest = std::max(largest, std::abs(uw[c]));
+          }
+        }
+  }
+  std::cout << "C-Space velocity of the 4 blocks against the whole annulus: max difference "
+            << worst / largest << " (relative)" << std::endl;
+  CF_CHECK(largest > 0.0 && worst <= 1e-12 * largest);
   return EXIT_SUCCESS;
 }
 
