@@ -16,44 +16,7 @@ namespace cfrender
 {
 namespace
 {
-/// Numbers of the command line, checked: the first that is not one is recorded in Error.
-struct NumberParser
-{
-  std::string Error;
-
-  double Real(const std::string& option, const char* text)
-  {
-    char* end = nullptr;
-    const double v = std::strtod(text, &end);
-    if (end == text || *end != '\0' || !std::isfinite(v))
-    {
-      this->Fail(option, text, "a finite number");
-      return 0.0;
-    }
-    return v;
-  }
-
-  int Integer(const std::string& option, const char* text)
-  {
-    char* end = nullptr;
-    const long v = std::strtol(text, &end, 10);
-    if (end == text || *end != '\0' || v < std::numeric_limits<int>::min() ||
-      v > std::numeric_limits<int>::max())
-    {
-      this->Fail(option, text, "an integer");
-      return 0;
-    }
-    return int(v);
-  }
-
-  void Fail(const std::string& option, const char* text, const char* what)
-  {
-    if (this->Error.empty())
-    {
-      this->Error = option + " needs " + what + ", not '" + text + "'";
-    }
-  }
-};
+using cfexample::NumberParser;
 
 /// Largest --depth of the boundary subdivision.
 constexpr int MaximumDepth = 8;

@@ -81,6 +81,7 @@ struct Options
 /// Fills @p o from the command line; false when the program ends here, with @p exitCode.
 bool ParseOptions(int argc, char* argv[], Options& o, int& exitCode)
 {
+  cfexample::NumberParser num;
   for (int i = 1; i < argc; ++i)
   {
     const std::string a = argv[i];
@@ -94,18 +95,18 @@ bool ParseOptions(int argc, char* argv[], Options& o, int& exitCode)
     else if (a == "--array")
       o.Array = next();
     else if (a == "--block")
-      o.Block = std::atoi(next());
+      o.Block = num.Integer(a, next());
     else if (a == "--factor")
-      o.Factor = std::atof(next());
+      o.Factor = num.Real(a, next());
     else if (a == "--dims")
     {
       for (int c = 0; c < 3; ++c)
-        o.Dims[c] = std::atoi(next());
+        o.Dims[c] = num.Integer(a, next());
     }
     else if (a == "--pow2")
       o.PowerOfTwo = true;
     else if (a == "--steps")
-      o.Steps = std::atoi(next());
+      o.Steps = num.Integer(a, next());
     else if (a == "--out")
       o.Out = next();
     else
@@ -118,6 +119,16 @@ bool ParseOptions(int argc, char* argv[], Options& o, int& exitCode)
   if (o.Xyz.empty() != o.Q.empty())
   {
     std::cerr << "--xyz and --q go together\n";
+    exitCode = 2;
+    return false;
+  }
+  if (num.Error.empty() && !(o.Factor > 0.0 && o.Steps >= 0 && o.Block >= 0))
+  {
+    num.Error = "--factor must be positive, --steps and --block at least 0";
+  }
+  if (!num.Error.empty())
+  {
+    std::cerr << "curviflow-cspace: " << num.Error << "\n";
     exitCode = 2;
     return false;
   }

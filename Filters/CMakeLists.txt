@@ -10,4 +10,5 @@ vtk_module_add_module(CurviFlow::Filters
   SOURCES CurviFlowBlockConnectivity.cxx CurviFlowFieldContract.cxx
     vtkTextureAdvectionSchemes.cxx
   NOWRAP_HEADERS CurviFlowFieldContract.h
-  PRIVATE_HEADERS CurviFlowBlockConnectivity.h CurviFlowProgressStages.h)
+  PRIVATE_HEADERS CurviFlowBlockConnectivity.h CurviFlowCSpaceArrays.h
+    CurviFlowProgressStages.h)

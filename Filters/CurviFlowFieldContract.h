@@ -14,7 +14,9 @@
 #include "CurviFlowFiltersModule.h" // for export macro
 #include "TextureAdvectionKernel.h" // for AdvectionField
 
+#include <cmath>
 #include <cstdint>
+#include <initializer_list>
 #include <string>
 #include <vector>
 
@@ -96,6 +98,27 @@ struct CURVIFLOWFILTERS_EXPORT ImageAdvectionField
  */
 CURVIFLOWFILTERS_EXPORT bool AdvectionFieldFromImage(
   vtkImageData* image, ImageAdvectionField& field, std::string& error);
+
+/// A floating-point property of a VTK class, by name, for FirstNonFinite.
+struct NamedValue
+{
+  const char* Name;
+  double Value;
+};
+
+/**
+ * The name of the first of @p values that is not finite, or nullptr: VTK's clamp macros let
+ * NaN through, so every class checks its floating-point properties before it uses them.
+ */
+inline const char* FirstNonFinite(std::initializer_list<NamedValue> values)
+{
+  for (const NamedValue& v : values)
+  {
+    if (!std::isfinite(v.Value))
+      return v.Name;
+  }
+  return nullptr;
+}
 
 /// The quantile of the texel speeds that scales the automatic time step.
 constexpr double RobustSpeedQuantile = 0.95;

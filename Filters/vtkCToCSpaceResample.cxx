@@ -2,6 +2,7 @@
 #include "vtkCToCSpaceResample.h"
 
 #include "CurviFlowBlockConnectivity.h"
+#include "CurviFlowCSpaceArrays.h"
 #include "CurviFlowProgressStages.h"
 
 #include "CSpaceTransformKernel.h"
@@ -40,6 +41,7 @@
 vtkStandardNewMacro(vtkCToCSpaceResample);
 
 using curviflow::ProgressStages;
+using curviflow::TextureArrays;
 
 namespace
 {
@@ -47,16 +49,6 @@ namespace
 double BytesPerTexel(int precision)
 {
   return 5.0 * (precision == vtkAlgorithm::DOUBLE_PRECISION ? 8.0 : 4.0) + 2.0;
-}
-
-template <typename ArrayT>
-vtkSmartPointer<ArrayT> NewArray(const char* name, int components, vtkIdType tuples)
-{
-  auto a = vtkSmartPointer<ArrayT>::New();
-  a->SetName(name);
-  a->SetNumberOfComponents(components);
-  a->SetNumberOfTuples(tuples);
-  return a;
 }
 
 void AddCount(vtkFieldData* fd, const char* name, vtkIdType value)
@@ -184,86 +176,6 @@ void CountQuality(const curviflow::NodeField& nodes, vtkIdType numNodes,
   }
 }
 
-/// The point arrays of the C-Space image (see the class documentation).
-struct TextureArrays
-{
-  bool Double = false;
-  vtkSmartPointer<vtkDataArray> Velocity, Determinant, Condition;
-  vtkSmartPointer<vtkUnsignedCharArray> Valid, Flags;
-
-  /// New arrays, or the ones of @p previous (the output's point data before it was cleared)
-  /// where @p reuse and nothing but @p previous holds an array of the same type and size.
-  TextureArrays(bool dbl, vtkIdType numTexels, vtkPointData* previous, bool reuse)
-    : Double(dbl)
-  {
-    namespace names = curviflow::names;
-    if (dbl)
-    {
-      this->Velocity = Take<vtkDoubleArray>(previous, reuse, names::CSpaceVelocity, 3, numTexels);
-      this->Determinant =
-        Take<vtkDoubleArray>(previous, reuse, names::JacobianDeterminant, 1, numTexels);
-      this->Condition =
-        Take<vtkDoubleArray>(previous, reuse, names::ReciprocalCondition, 1, numTexels);
-    }
-    else
-    {
-      this->Velocity = Take<vtkFloatArray>(previous, reuse, names::CSpaceVelocity, 3, numTexels);
-      this->Determinant =
-        Take<vtkFloatArray>(previous, reuse, names::JacobianDeterminant, 1, numTexels);
-      this->Condition =
-        Take<vtkFloatArray>(previous, reuse, names::ReciprocalCondition, 1, numTexels);
-    }
-    this->Valid = Take<vtkUnsignedCharArray>(previous, reuse, names::ValidMask, 1, numTexels);
-    this->Flags = Take<vtkUnsignedCharArray>(previous, reuse, names::QualityFlags, 1, numTexels);
-  }
-
-  template <typename ArrayT>
-  static vtkSmartPointer<ArrayT> Take(
-    vtkPointData* previous, bool reuse, const char* name, int components, vtkIdType tuples)
-  {
-    // Held by @p previous alone: reference count 1 (no consumer shares it).
-    auto old = reuse ? ArrayT::SafeDownCast(previous->GetArray(name)) : nullptr;
-    if (old && old->GetReferenceCount() == 1 && old->GetNumberOfComponents() == components &&
-      old->GetNumberOfTuples() == tuples)
-    {
-      old->Modified();
-      return old;
-    }
-    return NewArray<ArrayT>(name, components, tuples);
-  }
-
-  /// Resample texels [b, e) (ResampleTexels in the arrays' precision).
-  void Resample(const curviflow::StructuredGrid& grid, const curviflow::NodeField& nodes,
-    const std::uint8_t* cellFlags, const curviflow::TextureAxis axes[3], vtkIdType b, vtkIdType e)
-  {
-    std::uint8_t* pm = this->Valid->GetPointer(0);
-    std::uint8_t* pf = this->Flags->GetPointer(0);
-    if (this->Double)
-    {
-      curviflow::ResampleTexels<double>(grid, nodes, cellFlags, axes, b, e,
-        static_cast<double*>(this->Velocity->GetVoidPointer(0)),
-        static_cast<double*>(this->Determinant->GetVoidPointer(0)),
-        static_cast<double*>(this->Condition->GetVoidPointer(0)), pm, pf);
-    }
-    else
-    {
-      curviflow::ResampleTexels<float>(grid, nodes, cellFlags, axes, b, e,
-        static_cast<float*>(this->Velocity->GetVoidPointer(0)),
-        static_cast<float*>(this->Determinant->GetVoidPointer(0)),
-        static_cast<float*>(this->Condition->GetVoidPointer(0)), pm, pf);
-    }
-  }
-
-  void AddTo(vtkPointData* pd) const
-  {
-    pd->SetVectors(this->Velocity);
-    pd->AddArray(this->Determinant);
-    pd->AddArray(this->Condition);
-    pd->AddArray(this->Valid);
-    pd->AddArray(this->Flags);
-  }
-};
-
 /// The field data of the C-Space image (see the class documentation).
 void AddFieldData(vtkFieldData* fd, const bool periodicAxes[3], const int dims[3],
   const double velocityScale[3], int orientation, const QualityCounts& counts)
@@ -361,6 +273,28 @@ int vtkCToCSpaceResample::RequestDataObject(
   return 1;
 }
 
+bool vtkCToCSpaceResample::CheckProperties()
+{
+  const double* f = this->AxisSamplingFactors;
+  if (const char* bad = curviflow::FirstNonFinite({ { "SamplingFactor", this->SamplingFactor },
+        { "AxisSamplingFactors", f[0] }, { "AxisSamplingFactors", f[1] },
+        { "AxisSamplingFactors", f[2] }, { "SingularityTolerance", this->SingularityTolerance },
+        { "DegenerateCellTolerance", this->DegenerateCellTolerance },
+        { "PeriodicTolerance", this->PeriodicTolerance },
+        { "MaximumOutputMemory", this->MaximumOutputMemory } }))
+  {
+    vtkErrorMacro("The property " << bad << " is not a finite number.");
+    return false;
+  }
+  if (!(f[0] > 0.0 && f[1] > 0.0 && f[2] > 0.0))
+  {
+    vtkErrorMacro(
+      "AxisSamplingFactors must be positive (" << f[0] << " " << f[1] << " " << f[2] << ").");
+    return false;
+  }
+  return true;
+}
+
 void vtkCToCSpaceResample::ComputeTexelCounts(const int nodes[3], int texels[3]) const
 {
   for (int a = 0; a < 3; ++a)
@@ -375,6 +309,10 @@ int vtkCToCSpaceResample::RequestInformation(
 {
   vtkInformation* inInfo = inputVector[0]->GetInformationObject(0);
   vtkInformation* outInfo = outputVector->GetInformationObject(0);
+  if (!this->CheckProperties())
+  {
+    return 0;
+  }
   if (!inInfo->Has(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT()))
   {
     return 1; // composite input: one image per block, described in RequestData
@@ -428,6 +366,10 @@ int vtkCToCSpaceResample::RequestData(
       }
     }
   } release{ this };
+  if (!this->CheckProperties())
+  {
+    return 0;
+  }
   if (auto grid = vtkStructuredGrid::SafeDownCast(input))
   {
     auto image = vtkImageData::SafeDownCast(output);

@@ -46,7 +46,7 @@
  * Bad input fails the request with an error: not a structured grid, no or non-3-component
  * vector array, fewer than two nodes along every axis, non-finite coordinates, non-finite
  * vectors (unless SanitizeNonFiniteVectors, which turns them into counted holes), an output
- * larger than MaximumOutputMemory.
+ * larger than MaximumOutputMemory, a floating-point property that is not finite.
  */
 #ifndef vtkCToCSpaceResample_h
 #define vtkCToCSpaceResample_h
@@ -188,6 +188,9 @@ protected:
   bool TransformGrid(vtkStructuredGrid* grid, vtkImageData* output, double p0, double p1,
     const std::array<std::vector<double>, 6>* ghosts = nullptr);
   void ComputeTexelCounts(const int nodes[3], int texels[3]) const;
+  /// False with an error when a floating-point property is not finite (VTK's clamp macros let
+  /// NaN through) or an axis sampling factor is not positive.
+  bool CheckProperties();
   /// The grid's dimensions and its vector array to transform; nullptr with an error when the
   /// grid is empty, has fewer than 2 nodes along every axis, or has no fitting vector array.
   vtkDataArray* CheckGrid(vtkStructuredGrid* grid, int dims[3]);

@@ -684,7 +684,7 @@ int vtkTextureAdvection::RequestData(
     return 0;
   }
 
-  if (!this->ChooseTimeStep(input, field))
+  if (!this->CheckProperties() || !this->ChooseTimeStep(input, field))
   {
     return 0;
   }

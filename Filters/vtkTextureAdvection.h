@@ -286,6 +286,9 @@ protected:
   /// The time step of this run (TimeStep, or the automatic one) into LastTimeStep, with the
   /// warnings and errors documented at TimeStep. False on error.
   bool ChooseTimeStep(vtkImageData* input, const curviflow::ImageAdvectionField& field);
+  /// False with an error when a floating-point property (besides TimeStep, which
+  /// ChooseTimeStep checks) is not finite: VTK's clamp macros let NaN through.
+  bool CheckProperties();
 
   /// COORDINATES mode with NoiseResetInterval: the blended Lagrangian noise into @p result
   /// (vtkOpenGLTextureAdvection runs it on the GPU). False on failure.

@@ -120,6 +120,25 @@ bool vtkTextureAdvection::CheckLevelSet()
   return true;
 }
 
+bool vtkTextureAdvection::CheckProperties()
+{
+  const double* c = this->DyeCenter;
+  const double* b = this->DyeBox;
+  if (const char* bad = curviflow::FirstNonFinite(
+        { { "TexelsPerStep", this->TexelsPerStep }, { "LevelSetBand", this->LevelSetBand },
+          { "InterfaceWidth", this->InterfaceWidth }, { "SpotRadius", this->SpotRadius },
+          { "SpotDensity", this->SpotDensity }, { "DyeCenter", c[0] }, { "DyeCenter", c[1] },
+          { "DyeCenter", c[2] }, { "DyeRadius", this->DyeRadius }, { "DyeBox", b[0] },
+          { "DyeBox", b[1] }, { "DyeBox", b[2] }, { "DyeBox", b[3] }, { "DyeBox", b[4] },
+          { "DyeBox", b[5] }, { "Attenuation", this->Attenuation },
+          { "NoiseBlend", this->NoiseBlend }, { "InflowValue", this->InflowValue } }))
+  {
+    vtkErrorMacro("The property " << bad << " is not a finite number.");
+    return false;
+  }
+  return true;
+}
+
 bool vtkTextureAdvection::ChooseTimeStep(
   vtkImageData* input, const curviflow::ImageAdvectionField& field)
 {

@@ -1,5 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkCurvilinearSliceMapper.h"
+
+#include "CurviFlowFieldContract.h"
 #include "vtkCurvilinearSliceMapperFrame.h"
 
 #include "vtkCamera.h"
@@ -176,6 +178,13 @@ void vtkCurvilinearSliceMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   if (!renWin || this->GetNumberOfInputConnections(0) == 0)
   {
     vtkErrorMacro("No input grid (or no OpenGL render window).");
+    return;
+  }
+  const double* mr = this->OpacityModulationRange;
+  if (const char* bad = curviflow::FirstNonFinite({ { "SampleDistance", this->SampleDistance },
+        { "OpacityModulationRange", mr[0] }, { "OpacityModulationRange", mr[1] } }))
+  {
+    vtkErrorMacro("The property " << bad << " is not a finite number: nothing is drawn.");
     return;
   }
   // GL objects live in one context: moving to another window releases them in the old one

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkCurvilinearTextureSizer.h"
 
+#include "CurviFlowFieldContract.h"
 #include "TextureSizeKernel.h"
 
 #include "vtkCamera.h"
@@ -15,6 +16,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cmath>
 #include <limits>
 #include <vector>
 
@@ -89,6 +91,14 @@ bool vtkCurvilinearTextureSizer::Compute(vtkDataObject* input, vtkRenderer* rend
 bool vtkCurvilinearTextureSizer::Compute(
   vtkDataObject* input, vtkCamera* camera, int width, int height)
 {
+  if (const char* bad = curviflow::FirstNonFinite(
+        { { "PixelsPerTexel", this->PixelsPerTexel }, { "EdgeQuantile", this->EdgeQuantile },
+          { "MaximumSamplingFactor", this->MaximumSamplingFactor },
+          { "MemoryBudget", this->MemoryBudget }, { "BytesPerTexel", this->BytesPerTexel } }))
+  {
+    vtkErrorMacro("The property " << bad << " is not a finite number.");
+    return false;
+  }
   const std::vector<vtkStructuredGrid*> grids = Grids(input);
   if (grids.empty())
   {
@@ -146,6 +156,12 @@ bool vtkCurvilinearTextureSizer::Compute(
 
 bool vtkCurvilinearTextureSizer::CheckBudget(vtkDataObject* input, double factor)
 {
+  if (!std::isfinite(factor) || factor <= 0.0 || !std::isfinite(this->MemoryBudget))
+  {
+    vtkErrorMacro("A sampling factor of " << factor << " (budget " << this->MemoryBudget
+                                          << " MiB) is no texture size.");
+    return false;
+  }
   const auto nodes = NodeCounts(Grids(input));
   vtkIdType texels = 0;
   for (const auto& n : nodes)

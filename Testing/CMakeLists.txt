@@ -24,6 +24,12 @@ set_tests_properties(CurviFlow::Example-curviflow-render PROPERTIES
   FAIL_REGULAR_EXPRESSION "ERR\\||rror"
   LABELS "CurviFlow::Examples")
 
+# curviflow-cspace checks its numbers too (a NaN factor crashed it).
+add_test(NAME CurviFlow::Example-curviflow-cspace-bad-number
+  COMMAND curviflow-cspace --factor nan)
+set_tests_properties(CurviFlow::Example-curviflow-cspace-bad-number PROPERTIES
+  PASS_REGULAR_EXPRESSION "--factor needs a finite number, not 'nan'" LABELS "CurviFlow::Examples")
+
 # Its messages: an unknown option is named, a value that is not a number is named, a mode in
 # capitals is accepted, a rake outside the grid is an error that says so.
 add_test(NAME CurviFlow::Example-curviflow-render-unknown-option

@@ -13,6 +13,7 @@
 #include "vtkPoints.h"
 #include "vtkStructuredGrid.h"
 
+#include <cmath>
 #include <limits>
 
 namespace
@@ -149,5 +150,17 @@ int TestCSpaceBadInput(int, char*[])
       f->SetSamplingFactor(1000.0);
       f->SetMaximumOutputMemory(1.0);
     }));
+  // NaN passes VTK's clamp macros (which clamp +-Inf): a NaN factor gave int(NaN) texels, a
+  // NaN memory guard none. Errors naming the property; a factor that is not positive.
+  CF_CHECK(FailsWith(g, "The property SamplingFactor is not a finite number",
+    [](vtkCToCSpaceResample* f) { f->SetSamplingFactor(std::nan("")); }));
+  CF_CHECK(FailsWith(g, "The property MaximumOutputMemory is not a finite number",
+    [](vtkCToCSpaceResample* f) { f->SetMaximumOutputMemory(std::nan("")); }));
+  CF_CHECK(FailsWith(g, "The property PeriodicTolerance is not a finite number",
+    [](vtkCToCSpaceResample* f) { f->SetPeriodicTolerance(std::nan("")); }));
+  CF_CHECK(FailsWith(g, "The property AxisSamplingFactors is not a finite number",
+    [](vtkCToCSpaceResample* f) { f->SetAxisSamplingFactors(1.0, std::nan(""), 1.0); }));
+  CF_CHECK(FailsWith(g, "AxisSamplingFactors must be positive",
+    [](vtkCToCSpaceResample* f) { f->SetAxisSamplingFactors(1.0, 0.0, 1.0); }));
   return EXIT_SUCCESS;
 }

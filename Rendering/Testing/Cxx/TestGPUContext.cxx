@@ -1,10 +1,16 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // vtkCurviFlowGPUContext: an offscreen context of its own, a context borrowed from a user's
-// render window, and a clean refusal (no abort) when no display can be reached.
+// render window, and a clean refusal (no abort) when no display can be reached; no reference
+// cycle through a user's window (it is held weakly).
 #include "CurviFlowTestMacros.h"
 #include "vtkCurviFlowGPUContext.h"
 
+#include "vtkCallbackCommand.h"
+#include "vtkCommand.h"
+#include "vtkCurvilinearSliceMapper.h"
 #include "vtkNew.h"
+#include "vtkOpenGLTextureAdvection.h"
+#include "vtkVolume.h"
 #include "vtkRenderWindow.h"
 #include "vtkRenderer.h"
 
@@ -12,8 +18,52 @@
 #include <iostream>
 #include <string>
 
+namespace
+{
+/// Counts DeleteEvents.
+void CountDelete(vtkObject*, unsigned long, void* clientData, void*)
+{
+  ++*static_cast<int*>(clientData);
+}
+
+/**
+ * No reference cycle through the render window: window -> renderer -> volume -> mapper ->
+ * (animation) advection -> advector -> context -> window. When the program lets go of them,
+ * the window and the advection are deleted.
+ */
+int CheckNoCycle()
+{
+  int deleted = 0;
+  vtkNew<vtkCallbackCommand> count;
+  count->SetCallback(CountDelete);
+  count->SetClientData(&deleted);
+  {
+    vtkNew<vtkRenderWindow> win;
+    vtkNew<vtkRenderer> ren;
+    vtkNew<vtkVolume> volume;
+    vtkNew<vtkCurvilinearSliceMapper> mapper;
+    vtkNew<vtkOpenGLTextureAdvection> adv;
+    win->SetOffScreenRendering(1);
+    win->AddRenderer(ren);
+    ren->AddVolume(volume);
+    volume->SetMapper(mapper);
+    adv->SetRenderWindow(win);
+    mapper->SetAnimation(adv);
+    win->AddObserver(vtkCommand::DeleteEvent, count);
+    adv->AddObserver(vtkCommand::DeleteEvent, count);
+  }
+  std::cout << "window and advection deleted: " << deleted << " of 2" << std::endl;
+  CF_CHECK(deleted == 2);
+  return EXIT_SUCCESS;
+}
+} // namespace
+
 int TestGPUContext(int, char*[])
 {
+  if (CheckNoCycle() != EXIT_SUCCESS)
+  {
+    return EXIT_FAILURE;
+  }
   // Own offscreen window.
   vtkNew<vtkCurviFlowGPUContext> ctx;
   CF_CHECK(!ctx->IsUsable());

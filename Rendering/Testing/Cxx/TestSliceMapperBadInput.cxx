@@ -138,6 +138,15 @@ int TestNonFinitePoint(vtkCurvilinearFlowSource* src)
   g->GetPoints()->SetPoint(5, std::nan(""), 0.0, 0.0);
   s.Mapper->SetInputData(g);
   CF_CHECK(s.Fails("is not finite"));
+  // A NaN property (VTK's set macros pass it): an error naming it, nothing drawn.
+  vtkNew<vtkStructuredGrid> good;
+  good->DeepCopy(src->GetOutput());
+  s.Mapper->SetInputData(good);
+  s.Mapper->SetSampleDistance(std::nan(""));
+  CF_CHECK(s.Fails("The property SampleDistance is not a finite number"));
+  s.Mapper->SetSampleDistance(0.0);
+  s.Mapper->SetOpacityModulationRange(0.0, std::nan(""));
+  CF_CHECK(s.Fails("The property OpacityModulationRange is not a finite number"));
   return EXIT_SUCCESS;
 }
 

@@ -146,7 +146,14 @@ int CheckRefusals()
     errors->GetErrorMessage().find("One texel per grid node already needs 1386 texels") !=
       std::string::npos);
   errors->Clear();
-  // No grid, no viewport.
+  // A NaN property (it passes the clamp macros); no grid, no viewport.
+  sizer->SetPixelsPerTexel(std::nan(""));
+  CF_CHECK(!sizer->Compute(grid, cam, 1000, 500) && errors->GetError() &&
+    errors->GetErrorMessage().find("PixelsPerTexel is not a finite number") != std::string::npos);
+  errors->Clear();
+  sizer->SetPixelsPerTexel(1.0);
+  CF_CHECK(!sizer->CheckBudget(grid, std::nan("")) && errors->GetError());
+  errors->Clear();
   vtkNew<vtkImageData> image;
   CF_CHECK(!sizer->Compute(image, cam, 1000, 500) && errors->GetError());
   errors->Clear();
