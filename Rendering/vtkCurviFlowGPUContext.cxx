@@ -105,7 +105,8 @@ bool vtkCurviFlowGPUContext::Initialize()
       this->Status = "no OpenGL context: " + why;
       return false;
     }
-    this->Window = vtkSmartPointer<vtkRenderWindow>::New();
+    this->OwnWindow = vtkSmartPointer<vtkRenderWindow>::New();
+    this->Window = this->OwnWindow;
     if (!this->Window)
     {
       // The consumer registers the implementation (VTK leaves that to it): C++ with
@@ -175,6 +176,7 @@ void vtkCurviFlowGPUContext::ReleaseGraphicsResources()
     this->Window->Finalize();
   }
   this->Window = nullptr;
+  this->OwnWindow = nullptr;
   this->OwnsWindow = false;
   this->Usable = false;
   this->Status = "not initialized";

@@ -17,6 +17,7 @@
 #include "CurviFlowRenderingModule.h" // for export macro
 #include "vtkObject.h"
 #include "vtkSmartPointer.h" // for member
+#include "vtkWeakPointer.h"  // for member
 
 #include <string> // for member
 
@@ -30,7 +31,11 @@ public:
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
   ///@{
-  /// Window whose context is used; nullptr (default) creates an offscreen window.
+  /**
+   * Window whose context is used; nullptr (default) creates an offscreen window. A given
+   * window is referred to weakly (it usually owns, through its renderers and props, the
+   * stage that owns this context: a strong reference would make a cycle that is never freed).
+   */
   void SetRenderWindow(vtkRenderWindow* window);
   vtkRenderWindow* GetRenderWindow();
   ///@}
@@ -67,7 +72,8 @@ protected:
   vtkCurviFlowGPUContext();
   ~vtkCurviFlowGPUContext() override;
 
-  vtkSmartPointer<vtkRenderWindow> Window;
+  vtkWeakPointer<vtkRenderWindow> Window;     ///< the window in use (own or given)
+  vtkSmartPointer<vtkRenderWindow> OwnWindow; ///< holds the own offscreen window
   bool OwnsWindow = false;
   bool Usable = false;
   int Major = 0;

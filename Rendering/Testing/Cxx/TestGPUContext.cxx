@@ -10,9 +10,9 @@
 #include "vtkCurvilinearSliceMapper.h"
 #include "vtkNew.h"
 #include "vtkOpenGLTextureAdvection.h"
-#include "vtkVolume.h"
 #include "vtkRenderWindow.h"
 #include "vtkRenderer.h"
+#include "vtkVolume.h"
 
 #include <cstdlib>
 #include <iostream>
