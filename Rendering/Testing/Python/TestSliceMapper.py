@@ -3,7 +3,8 @@
 synthetic cylinder resampled, advected on the GPU and rendered in each mode; the per-cell,
 clustered and boundary pictures agree, the dye is where the C-Space dye box put it, the
 standard vtkAlgorithm calls (SetInputDataObject(port, data), SetInputConnection(port, output),
-SetInputData) work, and a bad input reports an error instead of drawing."""
+SetInputData) work, a bad input reports an error instead of drawing, and a window with an
+animated advection in its context is deleted when Python lets go of it."""
 import sys
 
 from curviflow import (vtkCToCSpaceResample, vtkCurvilinearFlowSource,
@@ -139,4 +140,26 @@ mapper.AddObserver(vtkCommand.ErrorEvent, lambda obj, ev: errors.append(ev))
 mapper.SetColorArrayName("missing")
 render()
 check(len(errors) > 0 and mapper.GetLastTriangleCount() == 0, "a missing colour array is an error")
+
+
+def cycle_deleted():
+    """A window whose mapper animates an advection in that window's context: once Python lets
+    go of them, both are deleted (no reference cycle through the window)."""
+    gone = []
+    win, ren, vol, m, a = (vtkRenderWindow(), vtkRenderer(), vtkVolume(),
+                           vtkCurvilinearSliceMapper(), vtkOpenGLTextureAdvection())
+    win.SetOffScreenRendering(1)
+    win.AddRenderer(ren)
+    ren.AddVolume(vol)
+    vol.SetMapper(m)
+    a.SetRenderWindow(win)
+    m.SetAnimation(a)
+    win.AddObserver(vtkCommand.DeleteEvent, lambda obj, ev: gone.append("window"))
+    a.AddObserver(vtkCommand.DeleteEvent, lambda obj, ev: gone.append("advection"))
+    del win, ren, vol, m, a
+    return sorted(gone)
+
+
+check(cycle_deleted() == ["advection", "window"],
+      "no reference cycle: the window and the animated advection are deleted when let go")
 sys.exit(1 if failures else 0)
