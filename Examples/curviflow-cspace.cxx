@@ -27,6 +27,8 @@
 #include "vtkXMLStructuredGridReader.h"
 #include "vtkXMLStructuredGridWriter.h"
 
+#include <vtksys/SystemTools.hxx>
+
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
@@ -35,7 +37,6 @@
 #include <iostream>
 #include <sstream>
 #include <string>
-#include <sys/stat.h>
 
 namespace
 {
@@ -183,14 +184,19 @@ bool Transform(
 /// Writes the C-Space image and the P-Space grid into @p out; false when it cannot.
 bool WriteTransform(vtkImageData* img, vtkStructuredGrid* grid, const std::string& out)
 {
-  mkdir(out.c_str(), 0755);
+  if (!vtksys::SystemTools::MakeDirectory(out))
+  {
+    std::cerr << "cannot create the output folder " << out << "\n";
+    return false;
+  }
   vtkNew<vtkXMLImageDataWriter> iw;
   iw->SetInputData(img);
   iw->SetFileName((out + "/cspace.vti").c_str());
   vtkNew<vtkXMLStructuredGridWriter> gw;
   gw->SetInputData(grid);
   gw->SetFileName((out + "/grid.vts").c_str());
-  if (!iw->Write() || !gw->Write())
+  // (VTK 9.1's XML writers return 1 after "Error opening output file": the error code says.)
+  if (!iw->Write() || iw->GetErrorCode() != 0 || !gw->Write() || gw->GetErrorCode() != 0)
   {
     std::cerr << "cannot write into " << out << "\n";
     return false;
@@ -282,9 +288,9 @@ bool ReportTransform(vtkStructuredGrid* grid, vtkImageData* img, const std::stri
 /**
  * Texture advection in C-Space (CPU reference): white noise with a fading dye trail
  * injected at the centre of the index space, one CFL step (1 / @p umax) at a time. Writes the
- * advected texture and reports into @p r.
+ * advected texture and reports into @p r; false (with a message) when either fails.
  */
-void AdvectAndReport(
+bool AdvectAndReport(
   vtkImageData* img, vtkStructuredGrid* grid, const Options& o, double umax, std::ostringstream& r)
 {
   int gd[3];
@@ -303,12 +309,20 @@ void AdvectAndReport(
   adv->SetTimeStep(umax > 0 ? 1.0 / umax : 1.0);
   vtkNew<vtkTimerLog> timer;
   timer->StartTimer();
-  adv->Update();
+  if (!adv->GetExecutive()->Update())
+  {
+    std::cerr << "the texture advection failed\n";
+    return false;
+  }
   timer->StopTimer();
   vtkNew<vtkXMLImageDataWriter> aw;
   aw->SetInputData(adv->GetOutput());
   aw->SetFileName((o.Out + "/advected.vti").c_str());
-  aw->Write();
+  if (!aw->Write() || aw->GetErrorCode() != 0)
+  {
+    std::cerr << "cannot write " << o.Out << "/advected.vti\n";
+    return false;
+  }
   double range[2];
   adv->GetOutput()->GetPointData()->GetScalars()->GetRange(range);
   const std::string& out = o.Out;
@@ -317,6 +331,7 @@ void AdvectAndReport(
     << ", " << range[1] << "], " << timer->GetElapsedTime() << " s\n"
     << "wrote:                " << out << "/cspace.vti, " << out << "/advected.vti, " << out
     << "/grid.vts, " << out << "/report.txt\n";
+  return true;
 }
 }
 
@@ -349,8 +364,17 @@ int main(int argc, char* argv[])
     return 1;
   }
   r << "transform time:       " << transformSeconds << " s\n";
-  AdvectAndReport(img, grid, o, umax, r);
+  if (!AdvectAndReport(img, grid, o, umax, r))
+  {
+    return 1;
+  }
   std::cout << r.str();
-  std::ofstream(o.Out + "/report.txt") << r.str();
+  std::ofstream report(o.Out + "/report.txt");
+  report << r.str();
+  if (!report.good())
+  {
+    std::cerr << "cannot write " << o.Out << "/report.txt\n";
+    return 1;
+  }
   return 0;
 }

@@ -30,6 +30,19 @@ add_test(NAME CurviFlow::Example-curviflow-cspace-bad-number
 set_tests_properties(CurviFlow::Example-curviflow-cspace-bad-number PROPERTIES
   PASS_REGULAR_EXPRESSION "--factor needs a finite number, not 'nan'" LABELS "CurviFlow::Examples")
 
+# An output folder that cannot be made (here: a file) is an error, not "wrote: ..." (issue 14).
+add_test(NAME CurviFlow::Example-curviflow-cspace-bad-out
+  COMMAND curviflow-cspace --steps 2 --out "${CMAKE_BINARY_DIR}/CMakeCache.txt")
+set_tests_properties(CurviFlow::Example-curviflow-cspace-bad-out PROPERTIES
+  PASS_REGULAR_EXPRESSION "cannot create the output folder" FAIL_REGULAR_EXPRESSION "wrote:"
+  LABELS "CurviFlow::Examples")
+add_test(NAME CurviFlow::Example-curviflow-render-bad-out
+  COMMAND curviflow-render --steps 2 --size 64 48 --factor 1
+    --out "${CMAKE_BINARY_DIR}/CMakeCache.txt")
+set_tests_properties(CurviFlow::Example-curviflow-render-bad-out PROPERTIES
+  PASS_REGULAR_EXPRESSION "cannot create the output folder" FAIL_REGULAR_EXPRESSION "wrote:"
+  LABELS "CurviFlow::Examples")
+
 # Its messages: an unknown option is named, a value that is not a number is named, a mode in
 # capitals is accepted, a rake outside the grid is an error that says so.
 add_test(NAME CurviFlow::Example-curviflow-render-unknown-option
