@@ -4,9 +4,13 @@
 #include "vtkArrayDispatch.h"
 #include "vtkDataArray.h"
 #include "vtkDataArrayRange.h"
+#include "vtkDataObjectTreeIterator.h"
 #include "vtkFieldData.h"
 #include "vtkImageData.h"
+#include "vtkMultiBlockDataSet.h"
 #include "vtkPointData.h"
+#include "vtkSmartPointer.h"
+#include "vtkStructuredGrid.h"
 
 #include <algorithm>
 #include <cmath>
@@ -169,5 +173,39 @@ double RobustTexelSpeed(vtkImageData* image, const ImageAdvectionField& field)
   const double robust = TexelSpeedQuantile(
     field.Field, excluded.empty() ? nullptr : excluded.data(), RobustSpeedQuantile);
   return robust > 0.0 ? robust : field.MaximumTexelSpeed;
+}
+
+bool StructuredLeaves(
+  vtkDataObject* data, std::vector<vtkStructuredGrid*>& grids, std::string& error)
+{
+  grids.clear();
+  if (auto grid = vtkStructuredGrid::SafeDownCast(data))
+  {
+    grids.push_back(grid);
+    return true;
+  }
+  auto mb = vtkMultiBlockDataSet::SafeDownCast(data);
+  if (!mb)
+  {
+    error = std::string("the input is a ") + (data ? data->GetClassName() : "null object") +
+      ", not a vtkStructuredGrid or a vtkMultiBlockDataSet of them";
+    return false;
+  }
+  vtkSmartPointer<vtkDataObjectTreeIterator> it;
+  it.TakeReference(mb->NewTreeIterator());
+  it->SkipEmptyNodesOn();
+  it->VisitOnlyLeavesOn();
+  for (it->InitTraversal(); !it->IsDoneWithTraversal(); it->GoToNextItem())
+  {
+    auto grid = vtkStructuredGrid::SafeDownCast(it->GetCurrentDataObject());
+    if (!grid)
+    {
+      error = "Block " + std::to_string(it->GetCurrentFlatIndex()) + " is a " +
+        it->GetCurrentDataObject()->GetClassName() + ", not a vtkStructuredGrid.";
+      return false;
+    }
+    grids.push_back(grid);
+  }
+  return true;
 }
 }

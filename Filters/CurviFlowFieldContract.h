@@ -22,6 +22,7 @@
 
 class vtkDataObject;
 class vtkImageData;
+class vtkStructuredGrid;
 
 namespace curviflow
 {
@@ -98,6 +99,14 @@ struct CURVIFLOWFILTERS_EXPORT ImageAdvectionField
  */
 CURVIFLOWFILTERS_EXPORT bool AdvectionFieldFromImage(
   vtkImageData* image, ImageAdvectionField& field, std::string& error);
+
+/**
+ * The structured grids of @p data: itself, or the leaves of a vtkMultiBlockDataSet in
+ * traversal order (empty nodes skipped). False, with @p error naming the block, when a leaf is
+ * not a vtkStructuredGrid (or @p data is neither).
+ */
+CURVIFLOWFILTERS_EXPORT bool StructuredLeaves(
+  vtkDataObject* data, std::vector<vtkStructuredGrid*>& grids, std::string& error);
 
 /// A floating-point property of a VTK class, by name, for FirstNonFinite.
 struct NamedValue

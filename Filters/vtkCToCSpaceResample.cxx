@@ -391,17 +391,11 @@ int vtkCToCSpaceResample::RequestData(
   // The grids, then their interfaces (whose ghost layers give central differences across
   // them), then each grid's transform.
   std::vector<vtkStructuredGrid*> grids;
-  for (it->InitTraversal(); !it->IsDoneWithTraversal(); it->GoToNextItem())
+  std::string error;
+  if (!curviflow::StructuredLeaves(inMB, grids, error))
   {
-    auto grid = vtkStructuredGrid::SafeDownCast(it->GetCurrentDataObject());
-    if (!grid)
-    {
-      vtkErrorMacro("Block " << it->GetCurrentFlatIndex() << " is a "
-                             << it->GetCurrentDataObject()->GetClassName()
-                             << ", not a vtkStructuredGrid.");
-      return 0;
-    }
-    grids.push_back(grid);
+    vtkErrorMacro(<< error);
+    return 0;
   }
   const int leaves = static_cast<int>(grids.size());
   if (leaves == 0)

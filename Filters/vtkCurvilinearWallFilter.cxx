@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkCurvilinearWallFilter.h"
 
+#include "CurviFlowFieldContract.h"
+
 #include "CSpaceTransformKernel.h"
 #include "WallFaceKernel.h"
 
@@ -9,7 +11,6 @@
 #include "vtkCellData.h"
 #include "vtkDataArray.h"
 #include "vtkDataArrayRange.h"
-#include "vtkDataObjectTreeIterator.h"
 #include "vtkFieldData.h"
 #include "vtkIdList.h"
 #include "vtkIdTypeArray.h"
@@ -167,28 +168,11 @@ int vtkCurvilinearWallFilter::RequestData(
   vtkDataObject* input = vtkDataObject::GetData(inputVector[0], 0);
   vtkPolyData* output = vtkPolyData::GetData(outputVector, 0);
   std::vector<vtkStructuredGrid*> grids;
-  if (auto grid = vtkStructuredGrid::SafeDownCast(input))
+  std::string error;
+  if (!curviflow::StructuredLeaves(input, grids, error))
   {
-    grids.push_back(grid);
-  }
-  else if (auto mb = vtkMultiBlockDataSet::SafeDownCast(input))
-  {
-    vtkSmartPointer<vtkDataObjectTreeIterator> it;
-    it.TakeReference(mb->NewTreeIterator());
-    it->SkipEmptyNodesOn();
-    it->VisitOnlyLeavesOn();
-    for (it->InitTraversal(); !it->IsDoneWithTraversal(); it->GoToNextItem())
-    {
-      auto grid = vtkStructuredGrid::SafeDownCast(it->GetCurrentDataObject());
-      if (!grid)
-      {
-        vtkErrorMacro("Block " << it->GetCurrentFlatIndex() << " is a "
-                               << it->GetCurrentDataObject()->GetClassName()
-                               << ", not a vtkStructuredGrid.");
-        return 0;
-      }
-      grids.push_back(grid);
-    }
+    vtkErrorMacro(<< error);
+    return 0;
   }
   // Each block's node speeds (computed once), and the largest over all blocks.
   std::vector<std::vector<double>> speeds(grids.size());

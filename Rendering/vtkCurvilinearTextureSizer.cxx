@@ -5,13 +5,10 @@
 #include "TextureSizeKernel.h"
 
 #include "vtkCamera.h"
-#include "vtkCompositeDataIterator.h"
-#include "vtkCompositeDataSet.h"
 #include "vtkMatrix4x4.h"
 #include "vtkObjectFactory.h"
 #include "vtkPoints.h"
 #include "vtkRenderer.h"
-#include "vtkSmartPointer.h"
 #include "vtkStructuredGrid.h"
 
 #include <algorithm>
@@ -25,29 +22,6 @@ vtkStandardNewMacro(vtkCurvilinearTextureSizer);
 namespace
 {
 constexpr double BytesPerMiB = 1024.0 * 1024.0;
-
-/// The non-empty structured grids of @p input (itself, or a composite's leaves).
-std::vector<vtkStructuredGrid*> Grids(vtkDataObject* input)
-{
-  std::vector<vtkStructuredGrid*> grids;
-  if (auto* g = vtkStructuredGrid::SafeDownCast(input))
-  {
-    if (g->GetNumberOfPoints() > 0)
-      grids.push_back(g);
-  }
-  else if (auto* cd = vtkCompositeDataSet::SafeDownCast(input))
-  {
-    vtkSmartPointer<vtkCompositeDataIterator> it;
-    it.TakeReference(cd->NewIterator());
-    for (it->InitTraversal(); !it->IsDoneWithTraversal(); it->GoToNextItem())
-    {
-      auto* leaf = vtkStructuredGrid::SafeDownCast(it->GetCurrentDataObject());
-      if (leaf && leaf->GetNumberOfPoints() > 0)
-        grids.push_back(leaf);
-    }
-  }
-  return grids;
-}
 
 std::vector<std::array<int, 3>> NodeCounts(const std::vector<vtkStructuredGrid*>& grids)
 {
@@ -99,10 +73,11 @@ bool vtkCurvilinearTextureSizer::Compute(
     vtkErrorMacro("The property " << bad << " is not a finite number.");
     return false;
   }
-  const std::vector<vtkStructuredGrid*> grids = Grids(input);
-  if (grids.empty())
+  std::vector<vtkStructuredGrid*> grids;
+  std::string error;
+  if (!curviflow::StructuredLeaves(input, grids, error) || grids.empty())
   {
-    vtkErrorMacro("The input holds no structured grid with points.");
+    vtkErrorMacro("The input holds no structured grid" << (error.empty() ? "" : ": ") << error);
     return false;
   }
   if (!camera || width <= 0 || height <= 0)
@@ -162,7 +137,14 @@ bool vtkCurvilinearTextureSizer::CheckBudget(vtkDataObject* input, double factor
                                           << " MiB) is no texture size.");
     return false;
   }
-  const auto nodes = NodeCounts(Grids(input));
+  std::vector<vtkStructuredGrid*> grids;
+  std::string error;
+  if (!curviflow::StructuredLeaves(input, grids, error))
+  {
+    vtkErrorMacro(<< error);
+    return false;
+  }
+  const auto nodes = NodeCounts(grids);
   vtkIdType texels = 0;
   for (const auto& n : nodes)
     texels += curviflow::TexelsAt(n, { { factor, factor, factor } });
