@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "CurviFlowRenderContext.h"
 
+#include "CurviFlowFieldContract.h"
+
 #include "vtkCurvilinearWallFilter.h"
 
 #include "vtkActor.h"
@@ -13,7 +15,6 @@
 #include "vtkCellData.h"
 #include "vtkCompositeDataIterator.h"
 #include "vtkCompositeDataSet.h"
-#include "vtkDataObjectTreeIterator.h"
 #include "vtkExecutive.h"
 #include "vtkFieldData.h"
 #include "vtkIdTypeArray.h"
@@ -47,29 +48,13 @@ constexpr double AxesViewport[4] = { 0.0, 0.0, 0.16, 0.2 };
 /// a crease.
 constexpr double WallFeatureAngle = 50.0;
 
-/// The structured blocks of @p data.
+/// The structured blocks of @p data (none when a leaf is not one: the resample said so).
 std::vector<vtkStructuredGrid*> Blocks(vtkDataObject* data)
 {
   std::vector<vtkStructuredGrid*> blocks;
-  if (auto grid = vtkStructuredGrid::SafeDownCast(data))
-  {
-    blocks.push_back(grid);
-  }
-  else if (auto mb = vtkMultiBlockDataSet::SafeDownCast(data))
-  {
-    vtkSmartPointer<vtkDataObjectTreeIterator> it;
-    it.TakeReference(mb->NewTreeIterator());
-    it->VisitOnlyLeavesOn();
-    it->SkipEmptyNodesOn();
-    for (it->InitTraversal(); !it->IsDoneWithTraversal(); it->GoToNextItem())
-    {
-      if (auto g = vtkStructuredGrid::SafeDownCast(it->GetCurrentDataObject()))
-      {
-        blocks.push_back(g);
-      }
-    }
-  }
-  return blocks;
+  std::string error;
+  return curviflow::StructuredLeaves(data, blocks, error) ? blocks
+                                                          : std::vector<vtkStructuredGrid*>();
 }
 
 /// Keeps the axes renderer's camera looking from the main camera's direction.
