@@ -521,6 +521,16 @@ bool vtkCToCSpaceResample::FlagNodes(vtkStructuredGrid* input, std::vector<doubl
     ? input->GetPointData()->GetArray(this->BlankingArrayName)
     : nullptr;
   vtkUnsignedCharArray* ghosts = this->UseBlanking ? input->GetPointGhostArray() : nullptr;
+  for (vtkDataArray* a : { iblank, static_cast<vtkDataArray*>(ghosts) })
+  {
+    if (a && a->GetNumberOfTuples() != numNodes)
+    {
+      vtkErrorMacro("The blanking array '" << (a->GetName() ? a->GetName() : "(unnamed)")
+                                           << "' has " << a->GetNumberOfTuples() << " values for "
+                                           << numNodes << " points.");
+      return false;
+    }
+  }
   if (iblank || ghosts)
   {
     for (vtkIdType n = 0; n < numNodes; ++n)

@@ -185,6 +185,13 @@ bool vtkCurvilinearTextureAtlas::UpdateNodeArray(vtkOpenGLRenderWindow* window,
       error = std::string("the grid has no point array '") + name + "'.";
       return false;
     }
+    if (a->GetNumberOfTuples() != blk.Grid->GetNumberOfPoints())
+    {
+      error = std::string("the point array '") + name + "' has " +
+        std::to_string(a->GetNumberOfTuples()) + " values for " +
+        std::to_string(blk.Grid->GetNumberOfPoints()) + " points.";
+      return false;
+    }
     Block ab;
     ab.Array = a;
     std::copy(blk.Dims, blk.Dims + 3, ab.Dims.begin());

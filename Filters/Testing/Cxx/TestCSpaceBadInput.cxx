@@ -8,8 +8,10 @@
 #include "vtkDoubleArray.h"
 #include "vtkFloatArray.h"
 #include "vtkImageData.h"
+#include "vtkIntArray.h"
 #include "vtkMultiBlockDataSet.h"
 #include "vtkNew.h"
+#include "vtkPointData.h"
 #include "vtkPoints.h"
 #include "vtkStructuredGrid.h"
 
@@ -150,6 +152,15 @@ int TestCSpaceBadInput(int, char*[])
       f->SetSamplingFactor(1000.0);
       f->SetMaximumOutputMemory(1.0);
     }));
+  // A blanking array shorter than the points (it was read past its end).
+  g = Grid();
+  vtkNew<vtkIntArray> iblank;
+  iblank->SetName("IBlank");
+  iblank->SetNumberOfTuples(g->GetNumberOfPoints() - 3);
+  iblank->FillValue(1);
+  g->GetPointData()->AddArray(iblank);
+  CF_CHECK(FailsWith(g, "The blanking array 'IBlank' has 57 values for 60 points"));
+  g = Grid();
   // NaN passes VTK's clamp macros (which clamp +-Inf): a NaN factor gave int(NaN) texels, a
   // NaN memory guard none. Errors naming the property; a factor that is not positive.
   CF_CHECK(FailsWith(g, "The property SamplingFactor is not a finite number",

@@ -147,6 +147,20 @@ int TestNonFinitePoint(vtkCurvilinearFlowSource* src)
   s.Mapper->SetSampleDistance(0.0);
   s.Mapper->SetOpacityModulationRange(0.0, std::nan(""));
   CF_CHECK(s.Fails("The property OpacityModulationRange is not a finite number"));
+  s.Mapper->SetOpacityModulationRange(0.0, 0.0);
+  // A colour array shorter than the points (it was read past its end).
+  vtkNew<vtkFloatArray> scalars;
+  scalars->SetNumberOfTuples(good->GetNumberOfPoints());
+  scalars->FillValue(0.5f);
+  good->GetPointData()->SetScalars(scalars);
+  vtkNew<vtkFloatArray> shortArray;
+  shortArray->SetName("Short");
+  shortArray->SetNumberOfTuples(good->GetNumberOfPoints() - 5);
+  shortArray->FillValue(1.0f);
+  good->GetPointData()->AddArray(shortArray);
+  s.Mapper->SetColorArrayName("Short");
+  CF_CHECK(s.Fails("the point array 'Short' has"));
+  s.Mapper->SetColorArrayName(nullptr);
   return EXIT_SUCCESS;
 }
 
