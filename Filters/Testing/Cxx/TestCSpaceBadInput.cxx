@@ -53,6 +53,34 @@ vtkSmartPointer<vtkStructuredGrid> Grid()
 }
 }
 
+/// Arrays shorter than the points and non-finite properties.
+int CheckArraysAndProperties()
+{
+  vtkSmartPointer<vtkStructuredGrid> g;
+  // A blanking array shorter than the points (it was read past its end).
+  g = Grid();
+  vtkNew<vtkIntArray> iblank;
+  iblank->SetName("IBlank");
+  iblank->SetNumberOfTuples(g->GetNumberOfPoints() - 3);
+  iblank->FillValue(1);
+  g->GetPointData()->AddArray(iblank);
+  CF_CHECK(FailsWith(g, "The blanking array 'IBlank' has 57 values for 60 points"));
+  g = Grid();
+  // NaN passes VTK's clamp macros (which clamp +-Inf): a NaN factor gave int(NaN) texels, a
+  // NaN memory guard none. Errors naming the property; a factor that is not positive.
+  CF_CHECK(FailsWith(g, "The property SamplingFactor is not a finite number",
+    [](vtkCToCSpaceResample* f) { f->SetSamplingFactor(std::nan("")); }));
+  CF_CHECK(FailsWith(g, "The property MaximumOutputMemory is not a finite number",
+    [](vtkCToCSpaceResample* f) { f->SetMaximumOutputMemory(std::nan("")); }));
+  CF_CHECK(FailsWith(g, "The property PeriodicTolerance is not a finite number",
+    [](vtkCToCSpaceResample* f) { f->SetPeriodicTolerance(std::nan("")); }));
+  CF_CHECK(FailsWith(g, "The property AxisSamplingFactors is not a finite number",
+    [](vtkCToCSpaceResample* f) { f->SetAxisSamplingFactors(1.0, std::nan(""), 1.0); }));
+  CF_CHECK(FailsWith(g, "AxisSamplingFactors must be positive",
+    [](vtkCToCSpaceResample* f) { f->SetAxisSamplingFactors(1.0, 0.0, 1.0); }));
+  return EXIT_SUCCESS;
+}
+
 int TestCSpaceBadInput(int, char*[])
 {
   const double nan = std::numeric_limits<double>::quiet_NaN();
@@ -152,26 +180,5 @@ int TestCSpaceBadInput(int, char*[])
       f->SetSamplingFactor(1000.0);
       f->SetMaximumOutputMemory(1.0);
     }));
-  // A blanking array shorter than the points (it was read past its end).
-  g = Grid();
-  vtkNew<vtkIntArray> iblank;
-  iblank->SetName("IBlank");
-  iblank->SetNumberOfTuples(g->GetNumberOfPoints() - 3);
-  iblank->FillValue(1);
-  g->GetPointData()->AddArray(iblank);
-  CF_CHECK(FailsWith(g, "The blanking array 'IBlank' has 57 values for 60 points"));
-  g = Grid();
-  // NaN passes VTK's clamp macros (which clamp +-Inf): a NaN factor gave int(NaN) texels, a
-  // NaN memory guard none. Errors naming the property; a factor that is not positive.
-  CF_CHECK(FailsWith(g, "The property SamplingFactor is not a finite number",
-    [](vtkCToCSpaceResample* f) { f->SetSamplingFactor(std::nan("")); }));
-  CF_CHECK(FailsWith(g, "The property MaximumOutputMemory is not a finite number",
-    [](vtkCToCSpaceResample* f) { f->SetMaximumOutputMemory(std::nan("")); }));
-  CF_CHECK(FailsWith(g, "The property PeriodicTolerance is not a finite number",
-    [](vtkCToCSpaceResample* f) { f->SetPeriodicTolerance(std::nan("")); }));
-  CF_CHECK(FailsWith(g, "The property AxisSamplingFactors is not a finite number",
-    [](vtkCToCSpaceResample* f) { f->SetAxisSamplingFactors(1.0, std::nan(""), 1.0); }));
-  CF_CHECK(FailsWith(g, "AxisSamplingFactors must be positive",
-    [](vtkCToCSpaceResample* f) { f->SetAxisSamplingFactors(1.0, 0.0, 1.0); }));
-  return EXIT_SUCCESS;
+  return CheckArraysAndProperties();
 }
