@@ -27,6 +27,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <new>
 
 vtkStandardNewMacro(vtkTextureAdvection);
 
@@ -673,9 +674,27 @@ void vtkTextureAdvection::StoreResult(
 int vtkTextureAdvection::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
+  try
+  {
+    return this->Advect(inputVector, outputVector);
+  }
+  catch (const std::bad_alloc&)
+  {
+    vtkErrorMacro("Out of memory advecting the texture: lower MaximumMemory or the texture.");
+    return 0;
+  }
+}
+
+int vtkTextureAdvection::Advect(
+  vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
   vtkImageData* input = vtkImageData::GetData(inputVector[0], 0);
   vtkImageData* output = vtkImageData::GetData(outputVector, 0);
   output->GetFieldData()->Initialize();
+  if (!input || !this->CheckProperties(input->GetNumberOfPoints()))
+  {
+    return 0;
+  }
   curviflow::ImageAdvectionField field;
   std::string error;
   if (!curviflow::AdvectionFieldFromImage(input, field, error))
@@ -683,8 +702,7 @@ int vtkTextureAdvection::RequestData(
     vtkErrorMacro(<< error);
     return 0;
   }
-
-  if (!this->CheckProperties() || !this->ChooseTimeStep(input, field))
+  if (!this->ChooseTimeStep(input, field))
   {
     return 0;
   }
@@ -729,6 +747,7 @@ int vtkTextureAdvection::RequestData(
 void vtkTextureAdvection::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
+  os << indent << "MaximumMemory: " << this->MaximumMemory << " MiB\n";
   os << indent << "NumberOfSteps: " << this->NumberOfSteps << "\n";
   os << indent << "TimeStep: " << this->TimeStep << "\n";
   os << indent << "TexelsPerStep: " << this->TexelsPerStep << "\n";

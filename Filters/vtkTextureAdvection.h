@@ -225,6 +225,13 @@ public:
   ///@}
 
   ///@{
+  /// Size guard: the largest working memory of an advection, in MiB (default 4096); a larger
+  /// texture is an error before anything is allocated (and running out of memory is one too).
+  vtkSetClampMacro(MaximumMemory, double, 0.0, 1e12);
+  vtkGetMacro(MaximumMemory, double);
+  ///@}
+
+  ///@{
   /// Storage precision of the texture between steps (default FLOAT32).
   vtkSetClampMacro(TexturePrecision, int, FLOAT32, UINT8);
   vtkGetMacro(TexturePrecision, int);
@@ -241,6 +248,8 @@ protected:
   int FillInputPortInformation(int port, vtkInformation* info) override;
   int RequestUpdateExtent(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+  /// RequestData's work (RequestData turns std::bad_alloc into an error).
+  int Advect(vtkInformationVector** inputVector, vtkInformationVector* outputVector);
 
   /**
    * Fill @p initial (one value per texel of @p input, whose dimensions are @p dims) with the
@@ -287,8 +296,9 @@ protected:
   /// warnings and errors documented at TimeStep. False on error.
   bool ChooseTimeStep(vtkImageData* input, const curviflow::ImageAdvectionField& field);
   /// False with an error when a floating-point property (besides TimeStep, which
-  /// ChooseTimeStep checks) is not finite: VTK's clamp macros let NaN through.
-  bool CheckProperties();
+  /// ChooseTimeStep checks) is not finite (VTK's clamp macros let NaN through), or when
+  /// @p texels texels would need more than MaximumMemory.
+  bool CheckProperties(vtkIdType texels);
 
   /// COORDINATES mode with NoiseResetInterval: the blended Lagrangian noise into @p result
   /// (vtkOpenGLTextureAdvection runs it on the GPU). False on failure.
@@ -340,6 +350,7 @@ protected:
   bool ContinuousInjection = false;
   double NoiseBlend = 0.0;
   double InflowValue = 0.0;
+  double MaximumMemory = 4096.0;
   int TexturePrecision = FLOAT32;
 
 private:

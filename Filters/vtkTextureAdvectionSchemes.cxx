@@ -120,20 +120,33 @@ bool vtkTextureAdvection::CheckLevelSet()
   return true;
 }
 
-bool vtkTextureAdvection::CheckProperties()
+bool vtkTextureAdvection::CheckProperties(vtkIdType texels)
 {
   const double* c = this->DyeCenter;
   const double* b = this->DyeBox;
-  if (const char* bad = curviflow::FirstNonFinite(
-        { { "TexelsPerStep", this->TexelsPerStep }, { "LevelSetBand", this->LevelSetBand },
-          { "InterfaceWidth", this->InterfaceWidth }, { "SpotRadius", this->SpotRadius },
-          { "SpotDensity", this->SpotDensity }, { "DyeCenter", c[0] }, { "DyeCenter", c[1] },
-          { "DyeCenter", c[2] }, { "DyeRadius", this->DyeRadius }, { "DyeBox", b[0] },
-          { "DyeBox", b[1] }, { "DyeBox", b[2] }, { "DyeBox", b[3] }, { "DyeBox", b[4] },
-          { "DyeBox", b[5] }, { "Attenuation", this->Attenuation },
-          { "NoiseBlend", this->NoiseBlend }, { "InflowValue", this->InflowValue } }))
+  if (const char* bad = curviflow::FirstNonFinite({ { "TexelsPerStep", this->TexelsPerStep },
+        { "LevelSetBand", this->LevelSetBand }, { "InterfaceWidth", this->InterfaceWidth },
+        { "SpotRadius", this->SpotRadius }, { "SpotDensity", this->SpotDensity },
+        { "DyeCenter", c[0] }, { "DyeCenter", c[1] }, { "DyeCenter", c[2] },
+        { "DyeRadius", this->DyeRadius }, { "DyeBox", b[0] }, { "DyeBox", b[1] },
+        { "DyeBox", b[2] }, { "DyeBox", b[3] }, { "DyeBox", b[4] }, { "DyeBox", b[5] },
+        { "Attenuation", this->Attenuation }, { "NoiseBlend", this->NoiseBlend },
+        { "InflowValue", this->InflowValue }, { "MaximumMemory", this->MaximumMemory } }))
   {
     vtkErrorMacro("The property " << bad << " is not a finite number.");
+    return false;
+  }
+  // The CPU path's arrays per texel: the velocity (12 bytes), two value buffers and the
+  // initial texture (12), a scheme's temporaries (8), injection and noise (8), the output (4),
+  // and margin.
+  constexpr double WorkingBytesPerTexel = 48.0;
+  constexpr double BytesPerMiB = 1048576.0;
+  const double mib = static_cast<double>(texels) * WorkingBytesPerTexel / BytesPerMiB;
+  if (mib > this->MaximumMemory)
+  {
+    vtkErrorMacro("Advecting " << texels << " texels needs about " << mib
+                               << " MiB, more than MaximumMemory (" << this->MaximumMemory
+                               << " MiB).");
     return false;
   }
   return true;

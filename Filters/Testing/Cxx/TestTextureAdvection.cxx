@@ -258,6 +258,10 @@ int CheckInputTexture(vtkTextureAdvection* adv)
   CF_CHECK(Fails(adv, "The property InflowValue is not a finite number"));
   adv->SetInflowValue(0.0);
   adv->SetAttenuation(0.0);
+  // The size guard: an error before anything is allocated.
+  adv->SetMaximumMemory(0.1);
+  CF_CHECK(Fails(adv, "texels needs about 0.455"));
+  adv->SetMaximumMemory(4096.0);
   return EXIT_SUCCESS;
 }
 
