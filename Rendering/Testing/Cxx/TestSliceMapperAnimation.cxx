@@ -139,21 +139,23 @@ int TestSliceMapperAnimation(int, char*[])
 
   // 200 frames: no growth of the process memory. The working set depends on the view (slice
   // sizes, Mesa's buffers), so a warm-up orbit visits every view first; then 200 frames orbit
-  // again, and the medians of the resident size over their first and second hundred frames
-  // are compared (single samples fluctuate by MiBs).
+  // again, and the medians of the resident size over each quarter of them (50 frames) are
+  // compared (single samples fluctuate by MiBs, and Mesa may grow once by a few MiB at some
+  // frame: a leak grows every quarter).
   for (int f = 0; f < 100; ++f)
   {
     ren->GetActiveCamera()->Azimuth(3.6);
     win->Render();
   }
-  std::vector<double> first100, second100;
-  for (int f = 0; f < 200; ++f)
+  constexpr int Quarters = 4, QuarterFrames = 50;
+  std::vector<double> samples[Quarters];
+  for (int f = 0; f < Quarters * QuarterFrames; ++f)
   {
     ren->GetActiveCamera()->Azimuth(1.8);
     win->Render();
     if (f % 5 == 4)
     {
-      (f < 100 ? first100 : second100).push_back(ResidentMiB());
+      samples[f / QuarterFrames].push_back(ResidentMiB());
     }
   }
   auto median = [](std::vector<double> v)
@@ -161,13 +163,20 @@ int TestSliceMapperAnimation(int, char*[])
     std::sort(v.begin(), v.end());
     return v[v.size() / 2];
   };
-  const double before = median(first100), after = median(second100);
-  std::cout << "resident memory, median over frames 1-100: " << before
-            << " MiB, over frames 101-200: " << after << " MiB" << std::endl;
-  // 4 MiB over 100 frames: any leak of 40 KiB or more per frame fails (the accumulation
-  // texture is 230 KiB, the slices' vertex buffer larger); the medians of the two halves of a
-  // leak-free run differ by less than 0.1 MiB when run alone.
-  CF_CHECK(before > 0.0 && after - before < 4.0);
+  double m[Quarters], smallestGrowth = 1e30;
+  for (int q = 0; q < Quarters; ++q)
+  {
+    m[q] = median(samples[q]);
+    if (q > 0)
+      smallestGrowth = std::min(smallestGrowth, m[q] - m[q - 1]);
+  }
+  std::cout << "resident memory, medians over frames 1-50, 51-100, 101-150, 151-200: " << m[0]
+            << ", " << m[1] << ", " << m[2] << ", " << m[3] << " MiB" << std::endl;
+  // 2 MiB per 50 frames in every quarter: any leak of 40 KiB or more per frame fails (the
+  // accumulation texture is 230 KiB, the slices' vertex buffer larger); a leak-free run's
+  // quarters differ by less than 0.1 MiB when run alone, and a one-time step of Mesa's shows in
+  // one quarter only. The whole run must not grow by more than 16 MiB either.
+  CF_CHECK(m[0] > 0.0 && smallestGrowth < 2.0 && m[3] - m[0] < 16.0);
 
   // Releasing the graphics resources and rendering again works.
   mapper->ReleaseGraphicsResources(win);
