@@ -56,6 +56,52 @@ void Configure(vtkTextureAdvection* adv, int steps)
 }
 }
 
+/// Orbits @p ren for a warm-up and 200 more frames: no growth of the process memory.
+int CheckMemory(vtkRenderer* ren, vtkRenderWindow* win)
+{
+  // 200 frames: no growth of the process memory. The working set depends on the view (slice
+  // sizes, Mesa's buffers), so a warm-up orbit visits every view first; then 200 frames orbit
+  // again, and the medians of the resident size over each quarter of them (50 frames) are
+  // compared (single samples fluctuate by MiBs, and Mesa may grow once by a few MiB at some
+  // frame: a leak grows every quarter).
+  for (int f = 0; f < 100; ++f)
+  {
+    ren->GetActiveCamera()->Azimuth(3.6);
+    win->Render();
+  }
+  constexpr int Quarters = 4, QuarterFrames = 50;
+  std::vector<double> samples[Quarters];
+  for (int f = 0; f < Quarters * QuarterFrames; ++f)
+  {
+    ren->GetActiveCamera()->Azimuth(1.8);
+    win->Render();
+    if (f % 5 == 4)
+    {
+      samples[f / QuarterFrames].push_back(ResidentMiB());
+    }
+  }
+  auto median = [](std::vector<double> v)
+  {
+    std::sort(v.begin(), v.end());
+    return v[v.size() / 2];
+  };
+  double m[Quarters], smallestGrowth = 1e30;
+  for (int q = 0; q < Quarters; ++q)
+  {
+    m[q] = median(samples[q]);
+    if (q > 0)
+      smallestGrowth = std::min(smallestGrowth, m[q] - m[q - 1]);
+  }
+  std::cout << "resident memory, medians over frames 1-50, 51-100, 101-150, 151-200: " << m[0]
+            << ", " << m[1] << ", " << m[2] << ", " << m[3] << " MiB" << std::endl;
+  // 2 MiB per 50 frames in every quarter: any leak of 40 KiB or more per frame fails (the
+  // accumulation texture is 230 KiB, the slices' vertex buffer larger); a leak-free run's
+  // quarters differ by less than 0.1 MiB when run alone, and a one-time step of Mesa's shows in
+  // one quarter only. The whole run must not grow by more than 16 MiB either.
+  CF_CHECK(m[0] > 0.0 && smallestGrowth < 2.0 && m[3] - m[0] < 16.0);
+  return EXIT_SUCCESS;
+}
+
 int TestSliceMapperAnimation(int, char*[])
 {
   vtkNew<vtkCurvilinearFlowSource> src;
@@ -137,46 +183,10 @@ int TestSliceMapperAnimation(int, char*[])
             << " steps: max difference " << err << " (values up to " << peak << ")" << std::endl;
   CF_CHECK(err < 1e-4 && peak > 0.5);
 
-  // 200 frames: no growth of the process memory. The working set depends on the view (slice
-  // sizes, Mesa's buffers), so a warm-up orbit visits every view first; then 200 frames orbit
-  // again, and the medians of the resident size over each quarter of them (50 frames) are
-  // compared (single samples fluctuate by MiBs, and Mesa may grow once by a few MiB at some
-  // frame: a leak grows every quarter).
-  for (int f = 0; f < 100; ++f)
+  if (CheckMemory(ren, win) != EXIT_SUCCESS)
   {
-    ren->GetActiveCamera()->Azimuth(3.6);
-    win->Render();
+    return EXIT_FAILURE;
   }
-  constexpr int Quarters = 4, QuarterFrames = 50;
-  std::vector<double> samples[Quarters];
-  for (int f = 0; f < Quarters * QuarterFrames; ++f)
-  {
-    ren->GetActiveCamera()->Azimuth(1.8);
-    win->Render();
-    if (f % 5 == 4)
-    {
-      samples[f / QuarterFrames].push_back(ResidentMiB());
-    }
-  }
-  auto median = [](std::vector<double> v)
-  {
-    std::sort(v.begin(), v.end());
-    return v[v.size() / 2];
-  };
-  double m[Quarters], smallestGrowth = 1e30;
-  for (int q = 0; q < Quarters; ++q)
-  {
-    m[q] = median(samples[q]);
-    if (q > 0)
-      smallestGrowth = std::min(smallestGrowth, m[q] - m[q - 1]);
-  }
-  std::cout << "resident memory, medians over frames 1-50, 51-100, 101-150, 151-200: " << m[0]
-            << ", " << m[1] << ", " << m[2] << ", " << m[3] << " MiB" << std::endl;
-  // 2 MiB per 50 frames in every quarter: any leak of 40 KiB or more per frame fails (the
-  // accumulation texture is 230 KiB, the slices' vertex buffer larger); a leak-free run's
-  // quarters differ by less than 0.1 MiB when run alone, and a one-time step of Mesa's shows in
-  // one quarter only. The whole run must not grow by more than 16 MiB either.
-  CF_CHECK(m[0] > 0.0 && smallestGrowth < 2.0 && m[3] - m[0] < 16.0);
 
   // Releasing the graphics resources and rendering again works.
   mapper->ReleaseGraphicsResources(win);
