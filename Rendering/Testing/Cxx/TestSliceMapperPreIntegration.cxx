@@ -11,6 +11,7 @@
 // energy must fall by at least a factor of 4, the brightness stay within 10 %, and a constant
 // texture again give the same picture.
 #include "CurviFlowImageCompare.h"
+#include "CurviFlowSliceScene.h"
 #include "CurviFlowTestMacros.h"
 #include "vtkCurvilinearSliceMapper.h"
 
@@ -55,17 +56,13 @@ vtkSmartPointer<vtkStructuredGrid> SheetGrid(bool constant)
   return grid;
 }
 
-struct Scene
+struct Scene : cftest::SliceScene
 {
-  vtkNew<vtkCurvilinearSliceMapper> Mapper;
-  vtkNew<vtkVolumeProperty> Property;
-  vtkNew<vtkColorTransferFunction> Color;
-  vtkNew<vtkPiecewiseFunction> Opacity;
-  vtkNew<vtkVolume> Volume;
-  vtkNew<vtkRenderer> Renderer;
-  vtkNew<vtkRenderWindow> Window;
   Scene()
+    : cftest::SliceScene(W)
   {
+    this->Color->RemoveAllPoints();
+    this->Opacity->RemoveAllPoints();
     this->Color->AddRGBPoint(0.0, 1, 1, 1);
     this->Color->AddRGBPoint(1.0, 1, 1, 1);
     this->Opacity->AddPoint(0.0, 0.0);
@@ -73,15 +70,7 @@ struct Scene
     this->Opacity->AddPoint(0.5, 0.8);
     this->Opacity->AddPoint(0.51, 0.0);
     this->Opacity->AddPoint(1.0, 0.0);
-    this->Property->SetColor(this->Color);
-    this->Property->SetScalarOpacity(this->Opacity);
     this->Property->SetScalarOpacityUnitDistance(0.02);
-    this->Property->SetInterpolationTypeToLinear();
-    this->Volume->SetMapper(this->Mapper);
-    this->Volume->SetProperty(this->Property);
-    this->Renderer->AddVolume(this->Volume);
-    this->Window->AddRenderer(this->Renderer);
-    this->Window->SetSize(W, W);
     this->Mapper->SetSampleDistance(0.5 / 24.0);
     cftest::FaceOnCamera(this->Renderer->GetActiveCamera(), 0.5, 0.5, 0.5);
   }

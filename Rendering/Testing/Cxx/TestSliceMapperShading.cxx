@@ -9,6 +9,7 @@
 // (red dye over a green background: the green channel is 255 (1 - alpha)). The volume
 // property's gradient opacity takes the same P-Space gradient.
 #include "CurviFlowImageCompare.h"
+#include "CurviFlowSliceScene.h"
 #include "CurviFlowTestMacros.h"
 #include "vtkCurvilinearFlowSource.h"
 #include "vtkCurvilinearSliceMapper.h"
@@ -57,39 +58,27 @@ vtkSmartPointer<vtkStructuredGrid> Box(double shear)
   return grid;
 }
 
-struct Scene
+struct Scene : cftest::SliceScene
 {
-  vtkNew<vtkCurvilinearSliceMapper> Mapper;
-  vtkNew<vtkVolumeProperty> Property;
-  vtkNew<vtkColorTransferFunction> Color;
-  vtkNew<vtkPiecewiseFunction> Opacity;
-  vtkNew<vtkVolume> Volume;
-  vtkNew<vtkRenderer> Renderer;
-  vtkNew<vtkRenderWindow> Window;
   vtkNew<vtkLight> Light;
   Scene()
+    : cftest::SliceScene(W)
   {
     // Red dye over a green background: red shows the light, green the opacity (1 - alpha).
+    this->Color->RemoveAllPoints();
+    this->Opacity->RemoveAllPoints();
     this->Color->AddRGBPoint(0.0, 1, 0, 0);
     this->Color->AddRGBPoint(1.0, 1, 0, 0);
     this->Renderer->SetBackground(0.0, 1.0, 0.0);
     this->Opacity->AddPoint(0.0, 0.6);
     this->Opacity->AddPoint(1.0, 0.6);
-    this->Property->SetColor(this->Color);
-    this->Property->SetScalarOpacity(this->Opacity);
     this->Property->SetScalarOpacityUnitDistance(0.2);
-    this->Property->SetInterpolationTypeToLinear();
     this->Property->SetAmbient(0.2);
     this->Property->SetDiffuse(1.0);
     this->Property->SetSpecular(0.0);
-    this->Volume->SetMapper(this->Mapper);
-    this->Volume->SetProperty(this->Property);
-    this->Renderer->AddVolume(this->Volume);
     this->Light->SetLightTypeToSceneLight();
     this->Light->SetFocalPoint(0.5, 0.5, 0.0);
     this->Renderer->AddLight(this->Light);
-    this->Window->AddRenderer(this->Renderer);
-    this->Window->SetSize(W, W);
     cftest::FaceOnCamera(this->Renderer->GetActiveCamera(), 0.5, 0.5, 0.5);
   }
   std::vector<unsigned char> Render(bool shade)
