@@ -36,6 +36,8 @@
 #include <atomic>
 #include <cmath>
 #include <functional>
+#include <limits>
+#include <mutex>
 #include <vector>
 
 vtkStandardNewMacro(vtkCToCSpaceResample);
@@ -82,7 +84,7 @@ struct QualityCounts
 int ClassifyGridCells(const curviflow::StructuredGrid& grid, double tolerance,
   const ProgressStages& stages, double from, double mid, double to,
   std::vector<std::uint8_t>& cellFlags, std::vector<double>& minJ, std::vector<double>& maxJ,
-  const std::vector<double>& unitEdges)
+  const std::vector<curviflow::EdgeReal>& unitEdges)
 {
   const vtkIdType numCells = static_cast<vtkIdType>(cellFlags.size());
   minJ.resize(numCells);
@@ -106,7 +108,7 @@ int ClassifyGridCells(const curviflow::StructuredGrid& grid, double tolerance,
       [&](vtkIdType b, vtkIdType e)
       {
         curviflow::SolidCellScaledJacobianRanges(
-          grid, unitEdges.data(), b, e, minJ.data(), maxJ.data());
+          grid, unitEdges.data(), tolerance, b, e, minJ.data(), maxJ.data());
         vote(b, e);
       });
   }
@@ -132,33 +134,62 @@ int ClassifyGridCells(const curviflow::StructuredGrid& grid, double tolerance,
   return orientation;
 }
 
+/// What CopyTuples saw: whether every value is finite and, when asked, the tuples' bounds.
+struct TupleScan
+{
+  bool Finite = true;
+  glm::dvec3 Lo{ std::numeric_limits<double>::max() };
+  glm::dvec3 Hi{ -std::numeric_limits<double>::max() };
+};
+
 /// Copies the 3-component tuples of @p array into @p out as doubles, in parallel (the
-/// value types VTK's readers produce are dispatched without virtual calls per value).
+/// value types VTK's readers produce are dispatched without virtual calls per value), and
+/// scans them in the same pass.
 struct CopyTuplesWorker
 {
   template <typename ArrayT>
-  void operator()(ArrayT* array, double* out) const
+  void operator()(ArrayT* array, double* out, bool bounds, TupleScan& scan) const
   {
     const auto values = vtk::DataArrayValueRange<3>(array);
-    vtkSMPTools::For(0, values.size(),
+    std::mutex merge;
+    vtkSMPTools::For(0, values.size() / 3,
       [&](vtkIdType b, vtkIdType e)
       {
-        for (vtkIdType v = b; v < e; ++v)
+        TupleScan local;
+        bool finite = true;
+        for (vtkIdType t = b; t < e; ++t)
         {
-          out[v] = static_cast<double>(values[v]);
+          const glm::dvec3 x(static_cast<double>(values[3 * t]),
+            static_cast<double>(values[3 * t + 1]), static_cast<double>(values[3 * t + 2]));
+          out[3 * t] = x.x;
+          out[3 * t + 1] = x.y;
+          out[3 * t + 2] = x.z;
+          const glm::dvec3 zero = x - x; // 0 exactly when finite, NaN otherwise
+          finite = finite && zero.x == 0.0 && zero.y == 0.0 && zero.z == 0.0;
+          if (bounds)
+          {
+            local.Lo = glm::min(local.Lo, x);
+            local.Hi = glm::max(local.Hi, x);
+          }
         }
+        const std::lock_guard<std::mutex> lock(merge);
+        scan.Finite = scan.Finite && finite;
+        scan.Lo = glm::min(scan.Lo, local.Lo);
+        scan.Hi = glm::max(scan.Hi, local.Hi);
       });
   }
 };
 
-void CopyTuples(vtkDataArray* array, double* out)
+TupleScan CopyTuples(vtkDataArray* array, double* out, bool bounds)
 {
   using Dispatcher = vtkArrayDispatch::DispatchByValueType<vtkArrayDispatch::Reals>;
   CopyTuplesWorker worker;
-  if (!Dispatcher::Execute(array, worker, out))
+  TupleScan scan;
+  if (!Dispatcher::Execute(array, worker, out, bounds, scan))
   {
-    worker(array, out);
+    worker(array, out, bounds, scan);
   }
+  return scan;
 }
 
 /// Add the regularised nodes and the folded and degenerate cells to @p counts.
@@ -213,7 +244,10 @@ void AddFieldData(vtkFieldData* fd, const bool periodicAxes[3], const int dims[3
 /// TransformGrid's scratch arrays; resized (never shrunk) per execution.
 struct vtkCToCSpaceResample::Workspace
 {
-  std::vector<double> Points, Velocity, MinJ, MaxJ, UnitEdges;
+  std::vector<double> Points, Velocity, MinJ, MaxJ;
+  std::vector<curviflow::EdgeReal> UnitEdges;
+  double Diagonal = 0.0;      ///< of the points' bounding box
+  bool VelocityFinite = true; ///< every velocity component is finite
   std::vector<std::uint8_t> NodeFlags, CellFlags;
   curviflow::NodeField Nodes;
   /// The output arrays of the last execution (refilled when nobody else holds them).
@@ -482,36 +516,27 @@ bool vtkCToCSpaceResample::CheckOutputSize(const int dims[3], int texels[3])
   return true;
 }
 
-bool vtkCToCSpaceResample::ReadNodes(vtkStructuredGrid* input, vtkDataArray* vectors,
-  std::vector<double>& points, std::vector<double>& velocity)
+bool vtkCToCSpaceResample::ReadNodes(vtkStructuredGrid* input, vtkDataArray* vectors, Workspace& ws)
 {
   const vtkIdType numNodes = input->GetNumberOfPoints();
-  points.resize(3 * numNodes);
-  velocity.resize(3 * numNodes);
-  CopyTuples(input->GetPoints()->GetData(), points.data());
-  CopyTuples(vectors, velocity.data());
-  // The first non-finite coordinate, found in parallel (std::atomic min over the chunks).
-  std::atomic<vtkIdType> first(3 * numNodes);
-  vtkSMPTools::For(0, 3 * numNodes,
-    [&](vtkIdType b, vtkIdType e)
-    {
-      const auto bad = std::find_if(
-        points.begin() + b, points.begin() + e, [](double x) { return !std::isfinite(x); });
-      vtkIdType at = bad - points.begin(), seen = first.load();
-      while (bad != points.begin() + e && at < seen && !first.compare_exchange_weak(seen, at))
-      {
-      }
-    });
-  if (first.load() < 3 * numNodes)
+  ws.Points.resize(3 * numNodes);
+  ws.Velocity.resize(3 * numNodes);
+  const TupleScan points = CopyTuples(input->GetPoints()->GetData(), ws.Points.data(), true);
+  ws.VelocityFinite = CopyTuples(vectors, ws.Velocity.data(), false).Finite;
+  if (!points.Finite)
   {
-    vtkErrorMacro("Node " << first.load() / 3 << " has a non-finite coordinate.");
+    const auto bad =
+      std::find_if(ws.Points.begin(), ws.Points.end(), [](double x) { return !std::isfinite(x); });
+    vtkErrorMacro("Node " << (bad - ws.Points.begin()) / 3 << " has a non-finite coordinate.");
     return false;
   }
+  ws.Diagonal = numNodes > 0 ? glm::length(points.Hi - points.Lo) : 0.0;
   return true;
 }
 
 bool vtkCToCSpaceResample::FlagNodes(vtkStructuredGrid* input, std::vector<double>& velocity,
-  std::vector<std::uint8_t>& nodeFlags, vtkIdType& blanked, vtkIdType& sanitised)
+  bool velocityFinite, std::vector<std::uint8_t>& nodeFlags, vtkIdType& blanked,
+  vtkIdType& sanitised)
 {
   using namespace curviflow;
   const vtkIdType numNodes = input->GetNumberOfPoints();
@@ -544,18 +569,8 @@ bool vtkCToCSpaceResample::FlagNodes(vtkStructuredGrid* input, std::vector<doubl
       }
     }
   }
-  // A parallel scan first: the nodes are visited one by one only when one is not finite.
-  std::atomic<bool> nonFinite{ false };
-  vtkSMPTools::For(0, 3 * numNodes,
-    [&](vtkIdType b, vtkIdType e)
-    {
-      bool finite = true;
-      for (vtkIdType c = b; c < e; ++c)
-        finite = finite && std::isfinite(velocity[c]);
-      if (!finite)
-        nonFinite = true;
-    });
-  for (vtkIdType n = 0; nonFinite && n < numNodes; ++n)
+  // (ReadNodes scanned the velocities: the nodes are visited only when one is not finite.)
+  for (vtkIdType n = 0; !velocityFinite && n < numNodes; ++n)
   {
     const double* v = &velocity[3 * n];
     if (!(std::isfinite(v[0]) && std::isfinite(v[1]) && std::isfinite(v[2])))
@@ -617,8 +632,9 @@ bool vtkCToCSpaceResample::TransformGrid(vtkStructuredGrid* input, vtkImageData*
   // non-finite velocities.
   Workspace& ws = *this->Scratch;
   QualityCounts counts;
-  if (!this->ReadNodes(input, vectors, ws.Points, ws.Velocity) ||
-    !this->FlagNodes(input, ws.Velocity, ws.NodeFlags, counts.Blanked, counts.Sanitised))
+  if (!this->ReadNodes(input, vectors, ws) ||
+    !this->FlagNodes(
+      input, ws.Velocity, ws.VelocityFinite, ws.NodeFlags, counts.Blanked, counts.Sanitised))
   {
     return false;
   }
@@ -631,7 +647,7 @@ bool vtkCToCSpaceResample::TransformGrid(vtkStructuredGrid* input, vtkImageData*
   {
     grid.Ghost[f] = (*ghosts)[f].empty() ? nullptr : (*ghosts)[f].data();
   }
-  const double diagonal = this->AutoDetectPeriodicity ? BoundingBoxDiagonal(grid) : 0.0;
+  const double diagonal = ws.Diagonal;
   for (int a = 0; a < 3; ++a)
   {
     grid.Periodic[a] = this->AutoDetectPeriodicity
@@ -658,9 +674,8 @@ bool vtkCToCSpaceResample::TransformGrid(vtkStructuredGrid* input, vtkImageData*
   if (!stages.Run(numNodes, 0.0, wN / wSum,
         [&](vtkIdType b, vtkIdType e)
         {
-          TransformNodes(grid, ws.Velocity.data(), tol, b, e, nodes);
-          if (solid)
-            UnitEdges(grid, b, e, ws.UnitEdges.data());
+          TransformNodes(
+            grid, ws.Velocity.data(), tol, b, e, nodes, solid ? ws.UnitEdges.data() : nullptr);
         }))
   {
     vtkErrorMacro("Aborted.");

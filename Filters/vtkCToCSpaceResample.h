@@ -197,22 +197,22 @@ protected:
   /// The texel counts for @p dims nodes; false with an error when the output would exceed
   /// MaximumOutputMemory.
   bool CheckOutputSize(const int dims[3], int texels[3]);
-  /// Coordinates and @p vectors of every node as doubles (3 per node); false with an error
+  struct Workspace;
+  /// Coordinates and @p vectors of every node as doubles (3 per node) into @p ws, with the
+  /// points' bounding-box diagonal and whether every velocity is finite; false with an error
   /// when a coordinate is not finite.
-  bool ReadNodes(vtkStructuredGrid* grid, vtkDataArray* vectors, std::vector<double>& points,
-    std::vector<double>& velocity);
+  bool ReadNodes(vtkStructuredGrid* grid, vtkDataArray* vectors, Workspace& ws);
   /**
    * Node flags: blanked nodes (blanking array 0 or hidden points, with UseBlanking) and
    * sanitised ones (non-finite velocity, then set to 0, with SanitizeNonFiniteVectors; an
    * error and false without), with their counts.
    */
-  bool FlagNodes(vtkStructuredGrid* grid, std::vector<double>& velocity,
+  bool FlagNodes(vtkStructuredGrid* grid, std::vector<double>& velocity, bool velocityFinite,
     std::vector<std::uint8_t>& nodeFlags, vtkIdType& blanked, vtkIdType& sanitised);
   /// Flag the hidden cells of the grid's ghost array (with UseBlanking); their count.
   vtkIdType FlagHiddenCells(vtkStructuredGrid* grid, std::vector<std::uint8_t>& cellFlags) const;
 
   /// Scratch memory of TransformGrid, kept between executions when KeepWorkspace is on.
-  struct Workspace;
   Workspace* Scratch;
 
   int OutputDimensions[3] = { 0, 0, 0 };

@@ -75,6 +75,33 @@ void CopyNodesToTexels(const StructuredGrid& grid, const NodeField& nodes,
     }
   }
 }
+/// A node column of a texel row, interpolated bilinearly in (j, k).
+struct RowNode
+{
+  glm::dvec3 U{ 0.0 };
+  double Det = 0.0;
+  double RCond = 1.0;
+  std::uint8_t Flags = 0;
+};
+
+/// Fill @p row: for each i, the nodes at i + @p base + @p off[q] weighted by @p w[q].
+void InterpolateRow(const NodeField& nodes, std::int64_t base, const double w[4],
+  const std::int64_t off[4], std::vector<RowNode>& row)
+{
+  for (std::size_t i = 0; i < row.size(); ++i)
+  {
+    RowNode r;
+    for (int q = 0; q < 4; ++q)
+    {
+      const std::int64_t p = base + std::int64_t(i) + off[q];
+      r.U += w[q] * glm::dvec3(nodes.U[3 * p], nodes.U[3 * p + 1], nodes.U[3 * p + 2]);
+      r.Det += w[q] * nodes.Det[p];
+      r.RCond = w[q] != 0.0 ? std::min(r.RCond, nodes.RCond[p]) : r.RCond;
+      r.Flags |= w[q] != 0.0 ? nodes.Flags[p] : std::uint8_t(0);
+    }
+    row[i] = r;
+  }
+}
 } // namespace
 
 template <typename Real>
@@ -110,11 +137,28 @@ void ResampleTexels(const StructuredGrid& grid, const NodeField& nodes,
       fracOf[a][t] = std::min(std::max(xi - cellOf[a][t], 0.0), 1.0);
     }
   }
+  // The texels of one row share their (j, k) cell and fractions: each row first interpolates
+  // the node columns i = 0 .. Dims[0]-1 bilinearly in (j, k), then each texel linearly in i.
+  // Corners of weight 0 neither bound the condition nor pass on their flags.
+  const std::int64_t sy = grid.Dims[0], sz = std::int64_t(grid.Dims[0]) * grid.Dims[1];
+  const std::int64_t stepY = grid.Dims[1] > 1 ? sy : 0, stepZ = grid.Dims[2] > 1 ? sz : 0;
+  const int stepX = grid.Dims[0] > 1 ? 1 : 0;
+  std::vector<RowNode> row(grid.Dims[0]);
+  int rowOf[2] = { -1, -1 };
   int t[3] = { int(begin % t0), int((begin / t0) % t1), int(begin / (std::int64_t(t0) * t1)) };
   for (std::int64_t n = begin; n < end; ++n)
   {
     const int c[3] = { cellOf[0][t[0]], cellOf[1][t[1]], cellOf[2][t[2]] };
-    const double f[3] = { fracOf[0][t[0]], fracOf[1][t[1]], fracOf[2][t[2]] };
+    const double f0 = fracOf[0][t[0]];
+    if (t[1] != rowOf[0] || t[2] != rowOf[1])
+    {
+      rowOf[0] = t[1];
+      rowOf[1] = t[2];
+      const double f1 = fracOf[1][t[1]], f2 = fracOf[2][t[2]];
+      const double w[4] = { (1.0 - f1) * (1.0 - f2), f1 * (1.0 - f2), (1.0 - f1) * f2, f1 * f2 };
+      const std::int64_t off[4] = { 0, stepY, stepZ, stepY + stepZ };
+      InterpolateRow(nodes, c[1] * sy + c[2] * sz, w, off, row);
+    }
     if (++t[0] == t0)
     {
       t[0] = 0;
@@ -124,27 +168,13 @@ void ResampleTexels(const StructuredGrid& grid, const NodeField& nodes,
         ++t[2];
       }
     }
-    glm::dvec3 u(0.0);
-    double d = 0.0, rc = 1.0;
-    std::uint8_t nodeFlags = 0;
-    for (int corner = 0; corner < 8; ++corner)
-    {
-      const int off[3] = { corner & 1, (corner >> 1) & 1, (corner >> 2) & 1 };
-      double w = 1.0;
-      for (int a = 0; a < 3; ++a)
-      {
-        w *= off[a] ? f[a] : 1.0 - f[a];
-      }
-      if (w == 0.0)
-      {
-        continue;
-      }
-      const std::int64_t p = grid.NodeIndex(c[0] + off[0], c[1] + off[1], c[2] + off[2]);
-      u += w * glm::dvec3(nodes.U[3 * p], nodes.U[3 * p + 1], nodes.U[3 * p + 2]);
-      d += w * nodes.Det[p];
-      rc = std::min(rc, nodes.RCond[p]);
-      nodeFlags |= nodes.Flags[p];
-    }
+    const RowNode& a = row[c[0]];
+    const RowNode& b = row[c[0] + stepX];
+    const double wa = 1.0 - f0, wb = f0;
+    const glm::dvec3 u = wa * a.U + wb * b.U;
+    const double d = wa * a.Det + wb * b.Det;
+    const double rc = std::min(wa != 0.0 ? a.RCond : 1.0, wb != 0.0 ? b.RCond : 1.0);
+    const std::uint8_t nodeFlags = (wa != 0.0 ? a.Flags : 0) | (wb != 0.0 ? b.Flags : 0);
     const std::uint8_t fl = TexelFlags(
       nodeFlags, cellFlags ? cellFlags[(std::int64_t(c[2]) * cd[1] + c[1]) * cd[0] + c[0]] : 0);
     const bool ok = !(fl & (TexelBlanked | TexelSanitised));

@@ -232,11 +232,14 @@ void SymmetricEigen(const glm::dmat3& a, glm::dvec3& eigenvalues, glm::dmat3& ei
 namespace
 {
 /// Cramer's rule for M = (a b c): the adjugate's rows (b x c, c x a, a x b), det M and the
-/// reciprocal Frobenius condition number 3 |det| / (|M|_F |adj M|_F).
+/// reciprocal Frobenius condition number 3 |det| / (|M|_F |adj M|_F), with one division
+/// (1 / (det |M|_F |adj M|_F) gives both 1 / det and the condition number). Needs M's entries
+/// within 1e+-40 of 1 (products of 6 entries neither overflow nor underflow); otherwise the
+/// result may be non-finite, which the callers treat as singular.
 struct Cramer
 {
   glm::dvec3 BC, CA, AB;
-  double Det = 0.0, RCond = 0.0;
+  double Det = 0.0, RCond = 0.0, InvDet = 0.0;
 
   explicit Cramer(const glm::dmat3& m)
   {
@@ -248,15 +251,22 @@ struct Cramer
     const double normM2 = glm::dot(a, a) + glm::dot(b, b) + glm::dot(c, c);
     const double normAdj2 =
       glm::dot(this->BC, this->BC) + glm::dot(this->CA, this->CA) + glm::dot(this->AB, this->AB);
-    const double denom = std::sqrt(normM2 * normAdj2);
-    this->RCond = denom > 0.0 ? std::min(1.0, 3.0 * std::abs(this->Det) / denom) : 0.0;
+    const double norms = std::sqrt(normM2 * normAdj2);
+    const double denom = this->Det * norms;
+    const double inv = 1.0 / denom;
+    if (denom != 0.0 && std::isfinite(inv))
+    {
+      this->InvDet = inv * norms;
+      // 3 |det| / norms, as 3 |det| (|det| / (|det| norms)).
+      this->RCond = std::min(1.0, 3.0 * std::abs(this->Det) * std::abs(this->Det * inv));
+    }
   }
 
   /// M^-1 v.
   glm::dvec3 Solve(const glm::dvec3& v) const
   {
     return glm::dvec3(glm::dot(this->BC, v), glm::dot(this->CA, v), glm::dot(this->AB, v)) *
-      (1.0 / this->Det);
+      this->InvDet;
   }
 };
 } // namespace
@@ -328,31 +338,51 @@ bool InteriorAlong(const StructuredGrid& grid, int axis, int a)
   return a >= 1 && a <= n - (grid.Periodic[axis] && n >= 4 ? 3 : 2);
 }
 
-/// The six face neighbours of node @p n are valid (no holes next to it).
-bool NeighboursValid(const StructuredGrid& grid, std::int64_t n, std::int64_t sy, std::int64_t sz)
+/// The two neighbours of node @p n at -@p stride and +@p stride are valid (not holes).
+bool PairValid(const StructuredGrid& grid, std::int64_t n, std::int64_t stride)
 {
-  if (!grid.NodeFlags)
-  {
-    return true;
-  }
   const std::uint8_t* f = grid.NodeFlags;
-  return !((f[n - 1] | f[n + 1] | f[n - sy] | f[n + sy] | f[n - sz] | f[n + sz]) & InvalidNodeMask);
+  return !f || !((f[n - stride] | f[n + stride]) & InvalidNodeMask);
 }
 
-/// NodeJacobian for a node whose three central differences need no special case; the same
-/// arithmetic as AxisDerivative's interior branch.
-glm::dmat3 InteriorJacobian(
-  const StructuredGrid& grid, std::int64_t n, std::int64_t sy, std::int64_t sz)
+/// NodeJacobian of node @p n = (i, j, k) of a grid with no flat axis: AxisDerivative's
+/// interior branch inline where it applies, AxisDerivative itself elsewhere.
+glm::dmat3 SolidJacobian(
+  const StructuredGrid& grid, std::int64_t n, const int ijk[3], const std::int64_t stride[3])
 {
-  return glm::dmat3(0.5 * (grid.Point(n + 1) - grid.Point(n - 1)),
-    0.5 * (grid.Point(n + sy) - grid.Point(n - sy)),
-    0.5 * (grid.Point(n + sz) - grid.Point(n - sz)));
+  glm::dmat3 m;
+  for (int a = 0; a < 3; ++a)
+  {
+    m[a] = InteriorAlong(grid, a, ijk[a]) && PairValid(grid, n, stride[a])
+      ? 0.5 * (grid.Point(n + stride[a]) - grid.Point(n - stride[a]))
+      : AxisDerivative(grid, ijk[0], ijk[1], ijk[2], a);
+  }
+  return m;
 }
 
-/// Largest magnitude of an entry of M for which SolveDirect needs no normalisation: the
-/// determinant and the adjugate's norm (products of up to 4 entries) stay far from overflow
-/// and underflow.
-constexpr double DirectScaleLimit = 1e60;
+/// UnitEdges of node @p n = @p ijk into @p out (9 doubles).
+inline void NodeUnitEdges(const StructuredGrid& grid, std::int64_t n, const int ijk[3],
+  const std::int64_t stride[3], EdgeReal* out)
+{
+  const glm::dvec3 x = grid.Point(n);
+  for (int a = 0; a < 3; ++a)
+  {
+    glm::dvec3 e(0.0);
+    if (ijk[a] < grid.Dims[a] - 1)
+    {
+      e = grid.Point(n + stride[a]) - x;
+      const double l = glm::length(e);
+      e = l > 0.0 ? e * (1.0 / l) : glm::dvec3(0.0);
+    }
+    out[3 * a] = e.x;
+    out[3 * a + 1] = e.y;
+    out[3 * a + 2] = e.z;
+  }
+}
+
+/// Largest magnitude of an entry of M for which SolveDirect needs no normalisation: Cramer's
+/// products of up to 6 entries stay far from overflow and underflow.
+constexpr double DirectScaleLimit = 1e40;
 
 /**
  * SolveRegularised's well-conditioned case without its normalisation, for M whose entries
@@ -386,21 +416,22 @@ inline bool SolveDirect(
 } // namespace
 
 void TransformNodes(const StructuredGrid& grid, const double* velocity, double tolerance,
-  std::int64_t begin, std::int64_t end, NodeField& out)
+  std::int64_t begin, std::int64_t end, NodeField& out, EdgeReal* unitEdges)
 {
   const int nx = grid.Dims[0], ny = grid.Dims[1];
-  const std::int64_t sy = nx, sz = std::int64_t(nx) * ny;
+  const std::int64_t stride[3] = { 1, nx, std::int64_t(nx) * ny };
   const bool solid = grid.NumberOfFlatAxes() == 0;
   // (i, j, k) of node @p begin, then advanced incrementally (no division per node).
-  int i = int(begin % nx);
-  int j = int((begin / nx) % ny);
-  int k = int(begin / sz);
+  int ijk[3] = { int(begin % nx), int((begin / nx) % ny), int(begin / stride[2]) };
   for (std::int64_t n = begin; n < end; ++n)
   {
     std::uint8_t flags = grid.NodeFlags ? grid.NodeFlags[n] : 0;
-    const bool fast = solid && InteriorAlong(grid, 0, i) && InteriorAlong(grid, 1, j) &&
-      InteriorAlong(grid, 2, k) && NeighboursValid(grid, n, sy, sz);
-    const glm::dmat3 m = fast ? InteriorJacobian(grid, n, sy, sz) : NodeJacobian(grid, i, j, k);
+    const glm::dmat3 m =
+      solid ? SolidJacobian(grid, n, ijk, stride) : NodeJacobian(grid, ijk[0], ijk[1], ijk[2]);
+    if (unitEdges)
+    {
+      NodeUnitEdges(grid, n, ijk, stride, unitEdges + 9 * n);
+    }
     const bool valid = !(flags & InvalidNodeMask);
     const glm::dvec3 v = valid
       ? glm::dvec3(velocity[3 * n], velocity[3 * n + 1], velocity[3 * n + 2])
@@ -420,13 +451,13 @@ void TransformNodes(const StructuredGrid& grid, const double* velocity, double t
     out.Det[n] = sol.Det;
     out.RCond[n] = sol.RCond;
     out.Flags[n] = flags;
-    if (++i == nx)
+    if (++ijk[0] == nx)
     {
-      i = 0;
-      if (++j == ny)
+      ijk[0] = 0;
+      if (++ijk[1] == ny)
       {
-        j = 0;
-        ++k;
+        ijk[1] = 0;
+        ++ijk[2];
       }
     }
   }
@@ -616,28 +647,14 @@ void CellScaledJacobianRange(
   }
 }
 
-void UnitEdges(const StructuredGrid& grid, std::int64_t begin, std::int64_t end, double* out)
+void UnitEdges(const StructuredGrid& grid, std::int64_t begin, std::int64_t end, EdgeReal* out)
 {
-  const int nx = grid.Dims[0], ny = grid.Dims[1], nz = grid.Dims[2];
+  const int nx = grid.Dims[0], ny = grid.Dims[1];
   const std::int64_t stride[3] = { 1, nx, std::int64_t(nx) * ny };
   int ijk[3] = { int(begin % nx), int((begin / nx) % ny), int(begin / stride[2]) };
-  const int last[3] = { nx - 1, ny - 1, nz - 1 };
   for (std::int64_t n = begin; n < end; ++n)
   {
-    const glm::dvec3 x = grid.Point(n);
-    for (int a = 0; a < 3; ++a)
-    {
-      glm::dvec3 e(0.0);
-      if (ijk[a] < last[a])
-      {
-        e = grid.Point(n + stride[a]) - x;
-        const double l = glm::length(e);
-        e = l > 0.0 ? e * (1.0 / l) : glm::dvec3(0.0);
-      }
-      out[9 * n + 3 * a] = e.x;
-      out[9 * n + 3 * a + 1] = e.y;
-      out[9 * n + 3 * a + 2] = e.z;
-    }
+    NodeUnitEdges(grid, n, ijk, stride, out + 9 * n);
     if (++ijk[0] == nx)
     {
       ijk[0] = 0;
@@ -650,14 +667,18 @@ void UnitEdges(const StructuredGrid& grid, std::int64_t begin, std::int64_t end,
   }
 }
 
-void SolidCellScaledJacobianRanges(const StructuredGrid& grid, const double* unitEdges,
-  std::int64_t begin, std::int64_t end, double* minJ, double* maxJ)
+void SolidCellScaledJacobianRanges(const StructuredGrid& grid, const EdgeReal* unitEdges,
+  double tolerance, std::int64_t begin, std::int64_t end, double* minJ, double* maxJ)
 {
+  // Where a decision is closer than this to its threshold, the cell is recomputed exactly.
+  const double margin = ScaledJacobianRefineMargin;
+  auto undecided = [tolerance, margin](double x)
+  { return std::abs(std::abs(x) - tolerance) < margin || std::abs(x) < margin; };
   const int cx = grid.Dims[0] - 1, cy = grid.Dims[1] - 1;
   const std::int64_t sy = grid.Dims[0], sz = std::int64_t(grid.Dims[0]) * grid.Dims[1];
   auto edge = [unitEdges](std::int64_t node, int axis)
   {
-    const double* e = unitEdges + 9 * node + 3 * axis;
+    const EdgeReal* e = unitEdges + 9 * node + 3 * axis;
     return glm::dvec3(e[0], e[1], e[2]);
   };
   int c[3] = { int(begin % cx), int((begin / cx) % cy), int(begin / (std::int64_t(cx) * cy)) };
@@ -675,6 +696,10 @@ void SolidCellScaledJacobianRanges(const StructuredGrid& grid, const double* uni
       const double scaled = glm::dot(e0, glm::cross(e1, e2));
       lo = std::min(lo, scaled);
       hi = std::max(hi, scaled);
+    }
+    if (undecided(lo) || undecided(hi) || std::abs(lo + hi) < margin)
+    {
+      CellScaledJacobianRange(grid, cell, lo, hi);
     }
     minJ[cell] = lo;
     maxJ[cell] = hi;

@@ -109,6 +109,15 @@ struct NodeSolution
   bool Regularised = false;
 };
 
+/// Precision of UnitEdges' output: single, for memory bandwidth (SolidCellScaledJacobianRanges
+/// recomputes in double where single precision could change a decision).
+using EdgeReal = float;
+/// Bound on the error of a scaled Jacobian from EdgeReal unit edges (3 edges, each component
+/// within 2^-24 of its double value, give at most 3 * sqrt(3) * 2^-24 ~ 3.1e-7).
+constexpr double ScaledJacobianFloatError = 3.2e-7;
+/// SolidCellScaledJacobianRanges recomputes a cell exactly when a value is within this of a
+/// threshold (30 times ScaledJacobianFloatError).
+constexpr double ScaledJacobianRefineMargin = 1e-5;
 /// Per-node output of the transform stage.
 struct NodeField
 {
@@ -182,10 +191,12 @@ CURVIFLOWKERNELS_EXPORT void SymmetricEigen(
 
 /**
  * Transform nodes [begin, end): Jacobian, solve, flags. @p velocity holds 3 doubles per node.
- * Blanked/sanitised nodes (grid.NodeFlags) get u = 0 and keep their flags.
+ * Blanked/sanitised nodes (grid.NodeFlags) get u = 0 and keep their flags. With @p unitEdges
+ * (9 values per node of the whole grid), the nodes' UnitEdges are written in the same pass.
  */
 CURVIFLOWKERNELS_EXPORT void TransformNodes(const StructuredGrid& grid, const double* velocity,
-  double tolerance, std::int64_t begin, std::int64_t end, NodeField& out);
+  double tolerance, std::int64_t begin, std::int64_t end, NodeField& out,
+  EdgeReal* unitEdges = nullptr);
 
 /**
  * True when plane 0 and plane N-1 of @p axis coincide within @p relativeTolerance times the
@@ -214,19 +225,24 @@ CURVIFLOWKERNELS_EXPORT void CellScaledJacobianRange(
   const StructuredGrid& grid, std::int64_t cell, double& minJ, double& maxJ);
 
 /**
- * Unit vectors along the +i, +j and +k edges leaving nodes [begin, end), 9 doubles per node
- * (edge i, j, k); zero where the edge has zero length or would leave the grid.
+ * Unit vectors along the +i, +j and +k edges leaving nodes [begin, end), 9 values per node
+ * (edge i, j, k), normalised in double and stored as EdgeReal; zero where the edge has zero
+ * length or would leave the grid.
  */
 CURVIFLOWKERNELS_EXPORT void UnitEdges(
-  const StructuredGrid& grid, std::int64_t begin, std::int64_t end, double* out);
+  const StructuredGrid& grid, std::int64_t begin, std::int64_t end, EdgeReal* out);
 
 /**
  * CellScaledJacobianRange of cells [begin, end) of a grid with no flat axis, from the
- * UnitEdges of all its nodes: each edge is normalised once for the up to 4 cells that share
- * it. Equal to CellScaledJacobianRange up to rounding.
+ * UnitEdges of all its nodes (each edge normalised once for the up to 4 cells that share it):
+ * within ScaledJacobianFloatError of CellScaledJacobianRange, and equal to it (up to double
+ * rounding) for every cell where a bound is within ScaledJacobianRefineMargin of 0 or of
+ * +-@p tolerance, or where minJ + maxJ is within it of 0. So ClassifyCells with @p tolerance
+ * and the orientation vote (the sign of minJ + maxJ) decide as in double precision.
  */
 CURVIFLOWKERNELS_EXPORT void SolidCellScaledJacobianRanges(const StructuredGrid& grid,
-  const double* unitEdges, std::int64_t begin, std::int64_t end, double* minJ, double* maxJ);
+  const EdgeReal* unitEdges, double tolerance, std::int64_t begin, std::int64_t end, double* minJ,
+  double* maxJ);
 
 /**
  * Classify cells [begin, end) from their scaled corner Jacobian ranges @p minJ / @p maxJ and

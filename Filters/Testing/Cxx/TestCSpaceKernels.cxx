@@ -53,17 +53,36 @@ int CheckSolidCellRanges()
   wpts[3 * 7 + 2] = wpts[3 * 8 + 2];
   wpts[3 * 40 + 0] += 3.0; // node 40 pushed past its +i neighbour: folded cells
   const std::int64_t numCells = NumberOfCells(warped);
-  std::vector<double> edges(9 * warped.NumberOfNodes()), minJ(numCells), maxJ(numCells);
+  std::vector<EdgeReal> edges(9 * warped.NumberOfNodes());
+  std::vector<double> minJ(numCells), maxJ(numCells), exactMin(numCells), exactMax(numCells);
   UnitEdges(warped, 0, warped.NumberOfNodes(), edges.data());
-  SolidCellScaledJacobianRanges(warped, edges.data(), 0, numCells, minJ.data(), maxJ.data());
   int collapsed = 0, negative = 0;
   for (std::int64_t c = 0; c < numCells; ++c)
   {
-    double lo, hi;
-    CellScaledJacobianRange(warped, c, lo, hi);
-    CF_CHECK(std::abs(lo - minJ[c]) < 1e-12 && std::abs(hi - maxJ[c]) < 1e-12);
-    collapsed += lo == 0.0;
-    negative += lo < 0.0;
+    CellScaledJacobianRange(warped, c, exactMin[c], exactMax[c]);
+    collapsed += exactMin[c] == 0.0;
+    negative += exactMin[c] < 0.0;
+  }
+  // Single-precision edges: within the stated error everywhere, exact where a decision is
+  // close (a tolerance equal to one cell's exact minimum puts that cell on the threshold),
+  // and the classification the same as from the exact ranges.
+  for (const double tolerance : { 1e-6, exactMin[numCells / 2], 0.3 })
+  {
+    SolidCellScaledJacobianRanges(
+      warped, edges.data(), tolerance, 0, numCells, minJ.data(), maxJ.data());
+    std::vector<std::uint8_t> flags(numCells, 0), exactFlags(numCells, 0);
+    ClassifyCells(minJ.data(), maxJ.data(), 1, tolerance, 0, numCells, flags.data());
+    ClassifyCells(exactMin.data(), exactMax.data(), 1, tolerance, 0, numCells, exactFlags.data());
+    for (std::int64_t c = 0; c < numCells; ++c)
+    {
+      CF_CHECK(std::abs(exactMin[c] - minJ[c]) <= ScaledJacobianFloatError &&
+        std::abs(exactMax[c] - maxJ[c]) <= ScaledJacobianFloatError);
+      const bool near =
+        std::abs(std::abs(exactMin[c]) - tolerance) < 1e-6 || std::abs(exactMin[c]) < 1e-6;
+      CF_CHECK(!near || std::abs(exactMin[c] - minJ[c]) < 1e-12);
+      CF_CHECK(flags[c] == exactFlags[c]);
+      CF_CHECK((minJ[c] + maxJ[c] > 0.0) == (exactMin[c] + exactMax[c] > 0.0));
+    }
   }
   CF_CHECK(collapsed >= 1 && negative >= 1);
   return EXIT_SUCCESS;
