@@ -61,9 +61,10 @@ struct Input
   std::string Label;
   /// The grid (with several blocks: the first, for the defaults).
   vtkSmartPointer<vtkStructuredGrid> Grid;
-  /// Several blocks go to the mapper together (global planes, one picture); each is
-  /// resampled and advected on its own (in C-Space dye boxes: a P-Space rake needs a single
-  /// block). nullptr for one grid.
+  /// Several blocks go to the mapper together (global planes, one picture); they are
+  /// resampled with central differences across their interfaces and advected as one field
+  /// (vtkTextureAdvection's BlocksAsOneField); a rake seeds in every block it crosses.
+  /// nullptr for one grid.
   vtkSmartPointer<vtkMultiBlockDataSet> Multi;
 
   vtkDataObject* DataObject() const
@@ -100,13 +101,6 @@ bool LoadInput(Options& o, Input& in, int& exitCode)
     {
       in.Grid = vtkStructuredGrid::SafeDownCast(in.Multi->GetBlock(0));
       in.Multi = nullptr;
-    }
-    else if (in.Multi && o.Rake)
-    {
-      std::cerr << "a P-Space rake needs one block: add --block N (this file has "
-                << in.Multi->GetNumberOfBlocks() << " blocks)\n";
-      exitCode = 2;
-      return false;
     }
   }
   else
@@ -254,7 +248,7 @@ void ConfigureInitialTexture(
     }
     seeds->SetPoints(p);
     seeds->SetVerts(v);
-    adv->SetGridData(in.Grid);
+    adv->SetGridData(in.DataObject()); // a multi-block: the seeds located in every block
     adv->SetSeedData(seeds);
     adv->SetInitialTexture(vtkTextureAdvection::DYE_SEEDS);
     adv->SetDyeRadius(o.DyeRadius);
@@ -291,9 +285,29 @@ constexpr double ShadeAmbient = 0.35, ShadeDiffuse = 0.75, ShadeSpecular = 0.25,
  */
 bool RakeInside(vtkOpenGLTextureAdvection* adv, const Input& in, long long& located)
 {
-  vtkDataArray* a =
-    adv->GetOutputDataObject(0)->GetFieldData()->GetArray(curviflow::names::SeedsLocated);
-  located = a && a->GetNumberOfTuples() > 0 ? static_cast<long long>(a->GetTuple1(0)) : 0;
+  // A seed is located when some block holds it (one on an interface is in both).
+  std::vector<char> found;
+  auto count = [&](vtkDataObject* image)
+  {
+    vtkDataArray* xi =
+      image ? image->GetFieldData()->GetArray(curviflow::names::SeedCSpaceCoordinates) : nullptr;
+    for (vtkIdType s = 0; xi && s < xi->GetNumberOfTuples(); ++s)
+    {
+      found.resize(std::max<std::size_t>(found.size(), std::size_t(s) + 1), 0);
+      found[s] = found[s] || xi->GetComponent(s, 0) >= 0.0;
+    }
+  };
+  vtkDataObject* out = adv->GetOutputDataObject(0);
+  if (auto* mb = vtkMultiBlockDataSet::SafeDownCast(out))
+  {
+    for (unsigned int b = 0; b < mb->GetNumberOfBlocks(); ++b)
+      count(mb->GetBlock(b));
+  }
+  else
+  {
+    count(out);
+  }
+  located = std::count(found.begin(), found.end(), 1);
   if (located > 0)
   {
     return true;
@@ -630,7 +644,7 @@ std::string InterfacesOf(vtkDataObject* cspaceOutput)
   const vtkIdType n = table->GetNumberOfTuples();
   return ", " + std::to_string(n) + (n == 1 ? " block interface (" : " block interfaces (") +
     std::to_string(static_cast<long long>(nodes->GetTuple1(0))) +
-    " nodes; each block still advected alone)";
+    " nodes; advected as one field across them)";
 }
 
 /// The window: offscreen, or with --interactive on the screen with @p iren initialised on it

@@ -62,6 +62,9 @@ constexpr const char* BlockInterfaces = "BlockInterfaces";
 constexpr const char* InterfaceNodes = "InterfaceNodes";
 constexpr const char* UnmatchedBlockFaces = "UnmatchedBlockFaces";
 constexpr const char* RejectedBlockContacts = "RejectedBlockContacts";
+/// Field data of vtkTextureAdvection's multi-block output: the ghost layers of its halo
+/// exchange (texels deep, 0 when the blocks were advected alone).
+constexpr const char* HaloWidth = "HaloWidth";
 ///@}
 ///@{
 /// Arrays of the advected texture: the point scalars "AdvectedTexture", and the field data

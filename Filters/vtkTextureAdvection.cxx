@@ -15,6 +15,7 @@
 #include "vtkImageData.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
+#include "vtkMultiBlockDataSet.h"
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"
 #include "vtkPointData.h"
@@ -89,6 +90,10 @@ int vtkTextureAdvection::FillInputPortInformation(int port, vtkInformation* info
 {
   const char* types[4] = { "vtkImageData", "vtkImageData", "vtkStructuredGrid", "vtkPolyData" };
   info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), types[port]);
+  if (port < 3) // a multi-block is advected as a whole (BlocksAsOneField)
+  {
+    info->Append(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkMultiBlockDataSet");
+  }
   if (port > 0)
   {
     info->Set(vtkAlgorithm::INPUT_IS_OPTIONAL(), 1);
@@ -145,12 +150,10 @@ void vtkTextureAdvection::SplatDye(
       }
 }
 
-bool vtkTextureAdvection::SeedDye(vtkImageData* image, vtkInformationVector** inputVector,
+bool vtkTextureAdvection::SeedDye(vtkImageData* image, vtkStructuredGrid* grid, vtkPolyData* seeds,
   std::vector<float>& tex, vtkImageData* output)
 {
   using namespace curviflow;
-  vtkStructuredGrid* grid = vtkStructuredGrid::GetData(inputVector[2], 0);
-  vtkPolyData* seeds = vtkPolyData::GetData(inputVector[3], 0);
   if (!grid || !seeds)
   {
     vtkErrorMacro("DYE_SEEDS needs the P-Space grid (SetGridConnection) and the seeds "
@@ -216,13 +219,20 @@ bool vtkTextureAdvection::SeedDye(vtkImageData* image, vtkInformationVector** in
   {
     for (vtkIdType q = 0; q + 1 < npts; ++q)
     {
-      if (!found[ids[q]] || !found[ids[q + 1]])
+      if (!found[ids[q]] && !found[ids[q + 1]])
       {
         continue;
       }
       double a[3], b[3];
       seeds->GetPoint(ids[q], a);
       seeds->GetPoint(ids[q + 1], b);
+      if (!found[ids[q]] || !found[ids[q + 1]])
+      {
+        // The segment leaves this grid (into another block, or out of the domain): the part
+        // inside, sampled finely enough that the dye spheres overlap there.
+        this->SeedPartialSegment(image, locator, a, b, tex);
+        continue;
+      }
       struct Segment
       {
         glm::dvec3 Xa, Xb, Ca, Cb;
@@ -562,13 +572,12 @@ bool vtkTextureAdvection::ReadInitialTexture(
   return true;
 }
 
-bool vtkTextureAdvection::PrepareInitialTexture(vtkImageData* input,
-  vtkInformationVector** inputVector, const int dims[3], std::vector<float>& initial,
-  vtkImageData* output)
+bool vtkTextureAdvection::PrepareInitialTexture(vtkImageData* input, const BlockSources& sources,
+  const int dims[3], std::vector<float>& initial, vtkImageData* output)
 {
   if (this->InitialTexture == INPUT_TEXTURE)
   {
-    return this->ReadInitialTexture(vtkImageData::GetData(inputVector[1], 0), dims, initial);
+    return this->ReadInitialTexture(sources.Texture, dims, initial);
   }
   std::vector<float> region;
   if (!this->ReadSeedRegion(input, region))
@@ -577,7 +586,7 @@ bool vtkTextureAdvection::PrepareInitialTexture(vtkImageData* input,
   }
   if (this->InitialTexture == DYE_SEEDS)
   {
-    if (!this->SeedDye(input, inputVector, initial, output))
+    if (!this->SeedDye(input, sources.Grid, sources.Seeds, initial, output))
     {
       return false;
     }
@@ -685,9 +694,49 @@ int vtkTextureAdvection::RequestData(
   }
 }
 
+int vtkTextureAdvection::FillOutputPortInformation(int, vtkInformation* info)
+{
+  info->Set(vtkDataObject::DATA_TYPE_NAME(), "vtkDataObject");
+  return 1;
+}
+
+vtkTypeBool vtkTextureAdvection::ProcessRequest(
+  vtkInformation* request, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  if (request->Has(vtkDemandDrivenPipeline::REQUEST_DATA_OBJECT()))
+  {
+    return this->RequestDataObject(inputVector, outputVector);
+  }
+  return this->Superclass::ProcessRequest(request, inputVector, outputVector);
+}
+
+int vtkTextureAdvection::RequestDataObject(
+  vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  vtkDataObject* input = vtkDataObject::GetData(inputVector[0], 0);
+  vtkInformation* outInfo = outputVector->GetInformationObject(0);
+  const bool multi = vtkMultiBlockDataSet::SafeDownCast(input) != nullptr;
+  vtkDataObject* output = outInfo->Get(vtkDataObject::DATA_OBJECT());
+  if (multi && !vtkMultiBlockDataSet::SafeDownCast(output))
+  {
+    vtkNew<vtkMultiBlockDataSet> mb;
+    outInfo->Set(vtkDataObject::DATA_OBJECT(), mb);
+  }
+  else if (!multi && !vtkImageData::SafeDownCast(output))
+  {
+    vtkNew<vtkImageData> image;
+    outInfo->Set(vtkDataObject::DATA_OBJECT(), image);
+  }
+  return 1;
+}
+
 int vtkTextureAdvection::Advect(
   vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
+  if (vtkMultiBlockDataSet::GetData(inputVector[0], 0))
+  {
+    return this->AdvectMultiBlock(inputVector, outputVector);
+  }
   vtkImageData* input = vtkImageData::GetData(inputVector[0], 0);
   vtkImageData* output = vtkImageData::GetData(outputVector, 0);
   output->GetFieldData()->Initialize();
@@ -711,7 +760,9 @@ int vtkTextureAdvection::Advect(
   output->CopyStructure(input);
 
   std::vector<float> initial;
-  if (!this->PrepareInitialTexture(input, inputVector, field.Field.Dims, initial, output))
+  const BlockSources sources{ vtkImageData::GetData(inputVector[1], 0),
+    vtkStructuredGrid::GetData(inputVector[2], 0), vtkPolyData::GetData(inputVector[3], 0) };
+  if (!this->PrepareInitialTexture(input, sources, field.Field.Dims, initial, output))
   {
     return 0;
   }

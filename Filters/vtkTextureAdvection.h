@@ -35,9 +35,16 @@
 
 class vtkImageData;
 class vtkInformationVector;
+class vtkMultiBlockDataSet;
+class vtkPolyData;
+class vtkStructuredGrid;
 namespace curviflow
 {
+class StructuredCellLocator;
 struct AdvectionField;
+struct BlockInterface;
+struct HaloBlock;
+struct HaloPlan;
 struct AdvectionStepOptions;
 struct ImageAdvectionField;
 struct NoiseSchedule;
@@ -241,23 +248,91 @@ public:
   /// data as "AdvectionBackend").
   const char* GetLastBackend() const { return this->LastBackend; }
 
+  ///@{
+  /**
+   * A vtkMultiBlockDataSet of C-Space images (vtkCToCSpaceResample's output for a multi-block
+   * grid, with its "BlockInterfaces" field data) gives a multi-block output with the same
+   * structure. With BlocksAsOneField (default on) PROPERTY-mode advection runs over all blocks
+   * as one field: each block's texture is padded by ghost texels on its interface faces,
+   * refreshed from the neighbours after every pass (BlockHaloKernel.h), so dye and noise cross
+   * the interfaces; this runs on the CPU. Off, or in COORDINATES mode (warned), each block is
+   * advected alone. All blocks take the same time step (the smallest of their automatic ones).
+   * The optional inputs may be multi-blocks too, their leaves in the same order: port 1's
+   * initial textures, port 2's grids (DYE_SEEDS: the seeds are located in every block, so a
+   * rake that crosses blocks seeds in each).
+   */
+  vtkSetMacro(BlocksAsOneField, bool);
+  vtkGetMacro(BlocksAsOneField, bool);
+  vtkBooleanMacro(BlocksAsOneField, bool);
+  ///@}
+  /// Ghost layers of the last multi-block run (texels deep; 0: none) and its ghost texels.
+  vtkGetMacro(LastHaloWidth, int);
+  vtkGetMacro(LastHaloTexels, vtkIdType);
+  vtkTypeBool ProcessRequest(vtkInformation* request, vtkInformationVector** inputVector,
+    vtkInformationVector* outputVector) override;
+
 protected:
   vtkTextureAdvection();
   ~vtkTextureAdvection() override;
 
   int FillInputPortInformation(int port, vtkInformation* info) override;
+  /// vtkDataObject: RequestDataObject makes an image or a multi-block.
+  int FillOutputPortInformation(int port, vtkInformation* info) override;
   int RequestUpdateExtent(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
   /// RequestData's work (RequestData turns std::bad_alloc into an error).
   int Advect(vtkInformationVector** inputVector, vtkInformationVector* outputVector);
+  /// The output's type follows the input's: vtkImageData, or vtkMultiBlockDataSet.
+  int RequestDataObject(vtkInformationVector** inputVector, vtkInformationVector* outputVector);
 
+  /// A multi-block run's blocks: inputs, fields, initial textures, outputs.
+  struct BlockRun;
+  /// Advect's work for a multi-block input (see BlocksAsOneField).
+  int AdvectMultiBlock(vtkInformationVector** inputVector, vtkInformationVector* outputVector);
+  /// Every block's field, the common time step and initial texture into @p run; @p output
+  /// gets the input's structure. False with an error naming the block.
+  bool PrepareBlocks(
+    vtkInformationVector** inputVector, vtkMultiBlockDataSet* output, BlockRun& run);
+  /// PROPERTY-mode advection of the blocks' @p values (initial in, result out) as one field
+  /// across @p interfaces (AdvectProperty over all blocks, with halo exchange).
+  bool AdvectBlocks(const std::vector<curviflow::AdvectionField>& fields,
+    const std::vector<curviflow::HaloBlock>& blocks,
+    const std::vector<curviflow::BlockInterface>& interfaces,
+    std::vector<std::vector<float>>& values);
+  /// LEVEL_SET: the extended textures (and injection) as renormalised distances.
+  void BlocksToLevelSet(const curviflow::HaloPlan& plan,
+    const std::vector<curviflow::AdvectionField>& fields, std::vector<std::vector<float>>& values,
+    std::vector<std::vector<float>>& injection);
+  /// NumberOfSteps steps of all blocks' extended textures, ghosts refreshed after each pass.
+  bool StepBlocks(const curviflow::HaloPlan& plan,
+    const std::vector<curviflow::AdvectionField>& fields, std::vector<std::vector<float>>& values,
+    const std::vector<std::vector<float>>& injection);
+  /// The deepest halo: a back-trace that reaches further into a neighbour meets the padding.
+  static constexpr int MaximumHaloWidth = 8;
+  /// Noise of block b uses the noise sequence shifted by b times this many steps.
+  static constexpr int BlockNoiseSeedStride = 1000003;
+  bool BlocksAsOneField = true;
+  /// Set while ChooseTimeStep looks at a block whose faces pass the texture on to its
+  /// neighbours (no "leaves the domain" warning then).
+  bool PassesThroughInterfaces = false;
+  int LastHaloWidth = 0;
+  vtkIdType LastHaloTexels = 0;
+
+  /// What one block's initial texture may come from: port 1's texture, port 2's grid and
+  /// port 3's seeds (each nullptr when not connected).
+  struct BlockSources
+  {
+    vtkImageData* Texture;
+    vtkStructuredGrid* Grid;
+    vtkPolyData* Seeds;
+  };
   /**
    * Fill @p initial (one value per texel of @p input, whose dimensions are @p dims) with the
-   * texture InitialTexture selects: port 1's, dye at P-Space seeds (whose results go into
-   * @p output's field data), or a built-in one. False with an error on bad input.
+   * texture InitialTexture selects: @p sources' texture, dye at P-Space seeds (whose results
+   * go into @p output's field data), or a built-in one. False with an error on bad input.
    */
-  bool PrepareInitialTexture(vtkImageData* input, vtkInformationVector** inputVector,
-    const int dims[3], std::vector<float>& initial, vtkImageData* output);
+  bool PrepareInitialTexture(vtkImageData* input, const BlockSources& sources, const int dims[3],
+    std::vector<float>& initial, vtkImageData* output);
   /// Copy component 0 of @p texture's point scalars (@p dims texels, finite) into @p initial;
   /// false with an error when it is missing, of other dimensions, or not finite.
   bool ReadInitialTexture(vtkImageData* texture, const int dims[3], std::vector<float>& initial);
@@ -278,9 +353,13 @@ protected:
   /// Give @p output the texture @p result ("AdvectedTexture") and the field data of @p input,
   /// plus the seeding results already on @p output and "AdvectionBackend".
   void StoreResult(vtkImageData* input, vtkImageData* output, const std::vector<float>& result);
-  /// Put dye at P-Space seeds (DYE_SEEDS); false with an error on bad input.
-  bool SeedDye(vtkImageData* image, vtkInformationVector** inputVector, std::vector<float>& tex,
-    vtkImageData* output);
+  /// Put dye at P-Space @p seeds located in @p grid (DYE_SEEDS); false with an error on bad
+  /// input.
+  bool SeedDye(vtkImageData* image, vtkStructuredGrid* grid, vtkPolyData* seeds,
+    std::vector<float>& tex, vtkImageData* output);
+  /// Dye along the part of the P-Space segment @p a - @p b that lies in @p locator's grid.
+  void SeedPartialSegment(vtkImageData* image, const curviflow::StructuredCellLocator& locator,
+    const double a[3], const double b[3], std::vector<float>& tex) const;
   /**
    * Advance @p values by NumberOfSteps PROPERTY-mode steps with the current settings
    * (@p injection empty when ContinuousInjection is off). This is the CPU reference;

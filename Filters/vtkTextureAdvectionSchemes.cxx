@@ -205,8 +205,8 @@ bool vtkTextureAdvection::ChooseTimeStep(
       << travel << " texels in " << this->NumberOfSteps << " steps of " << this->LastTimeStep
       << ": the texture will hardly move. Use a larger TimeStep, more steps, or TimeStep 0.");
   }
-  else if (this->NumberOfSteps > 0 && leaving > MostOfTheTexture * valid &&
-    !this->ContinuousInjection && !(this->NoiseBlend > 0.0) &&
+  else if (!this->PassesThroughInterfaces && this->NumberOfSteps > 0 &&
+    leaving > MostOfTheTexture * valid && !this->ContinuousInjection && !(this->NoiseBlend > 0.0) &&
     !(this->Mode == COORDINATES && this->NoiseResetInterval > 0))
   {
     vtkWarningMacro(<< 100.0 * leaving / valid << " % of the texture leaves the domain in "

@@ -142,6 +142,21 @@ bool Interface(const std::vector<BlockNodes>& blocks, const FacePair& pair, cons
   for (int a = 0; a < 3; ++a)
     if (a != aA && dA[a] > 1 && box[3 + a] == box[a])
       contact = false;
+  // Shared nodes on the face's rim only, not filling their box (two blocks that touch along
+  // two separate edges, as the halves of an O-grid do besides their interfaces), are edges.
+  std::int64_t boxNodes = 1;
+  bool rimOnly = true;
+  for (int a = 0; a < 3; ++a)
+    boxNodes *= box[3 + a] - box[a] + 1;
+  for (const auto& p : m)
+  {
+    bool rim = false;
+    for (int a = 0; a < 3; ++a)
+      rim = rim || (a != aA && dA[a] > 1 && (p.first[a] == 0 || p.first[a] == dA[a] - 1));
+    rimOnly = rimOnly && rim;
+  }
+  if (rimOnly && std::int64_t(m.size()) < boxNodes)
+    contact = false;
   if (!contact)
     return false;
   auto unique = [&](const std::array<int, 3>& ijk, std::array<int, 3>& b)

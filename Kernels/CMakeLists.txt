@@ -3,6 +3,7 @@
 # vtkContourTriangulator. Not wrapped for Python.
 set(kernels
   BlockConnectivityKernel
+  BlockHaloKernel
   BoundaryMesh
   BoundaryRefinement
   BoundarySliceKernel

@@ -17,7 +17,8 @@ vtk_add_test_cxx(CurviFlowFiltersCxxTests tests
   TestCSpaceAccuracy.cxx
   TestWallFilter.cxx
   TestSeedRegion.cxx
-  TestBlockConnectivity.cxx)
+  TestBlockConnectivity.cxx
+  TestBlockHalo.cxx)
 vtk_test_cxx_executable(CurviFlowFiltersCxxTests tests
   DISABLE_FLOATING_POINT_EXCEPTIONS)
 target_compile_definitions(CurviFlowFiltersCxxTests PRIVATE
@@ -26,5 +27,6 @@ target_compile_definitions(CurviFlowFiltersCxxTests PRIVATE
 # its synthetic checks).
 set_tests_properties("CurviFlow::FiltersCxx-TestCSpaceRealData"
   "CurviFlow::FiltersCxx-TestCSpaceAccuracy" "CurviFlow::FiltersCxx-TestWallFilter"
+  "CurviFlow::FiltersCxx-TestBlockHalo"
   PROPERTIES SKIP_RETURN_CODE 125)
 target_include_directories(CurviFlowFiltersCxxTests PRIVATE "${PROJECT_SOURCE_DIR}/Testing/Include")

@@ -1,0 +1,467 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// vtkTextureAdvection on a multi-block C-Space input: every block advected, as one field
+// across the block interfaces (BlockHaloKernel.h) or each alone; and dye along seed segments
+// that leave a block.
+#include "vtkTextureAdvection.h"
+
+#include "BlockHaloKernel.h"
+#include "CellLocationKernel.h"
+#include "CurviFlowFieldContract.h"
+#include "LevelSetDyeKernel.h"
+#include "TextureAdvectionKernel.h"
+
+#include "vtkDataArray.h"
+#include "vtkDataObjectTreeIterator.h"
+#include "vtkDoubleArray.h"
+#include "vtkFieldData.h"
+#include "vtkImageData.h"
+#include "vtkInformation.h"
+#include "vtkInformationVector.h"
+#include "vtkIntArray.h"
+#include "vtkMultiBlockDataSet.h"
+#include "vtkNew.h"
+#include "vtkPolyData.h"
+#include "vtkSMPTools.h"
+#include "vtkSmartPointer.h"
+#include "vtkStructuredGrid.h"
+
+#include <algorithm>
+#include <cmath>
+
+struct vtkTextureAdvection::BlockRun
+{
+  std::vector<vtkImageData*> Inputs;
+  std::vector<curviflow::ImageAdvectionField> Fields;
+  std::vector<std::vector<float>> Values; ///< initial textures
+  std::vector<vtkSmartPointer<vtkImageData>> Outputs;
+};
+
+namespace
+{
+/// Samples along a seed segment that leaves the grid (the part inside is dyed at each).
+constexpr int PartialSegmentSamples = 1024;
+/// Columns of a row of the "BlockInterfaces" field array (CurviFlowBlockConnectivity).
+constexpr int InterfaceComponents = 22;
+
+/// The leaves of @p data in traversal order (nullptr for a non-composite @p data: none).
+std::vector<vtkDataObject*> Leaves(vtkDataObject* data)
+{
+  std::vector<vtkDataObject*> leaves;
+  auto* tree = vtkDataObjectTree::SafeDownCast(data);
+  if (!tree)
+  {
+    return leaves;
+  }
+  vtkSmartPointer<vtkDataObjectTreeIterator> it;
+  it.TakeReference(tree->NewTreeIterator());
+  it->VisitOnlyLeavesOn();
+  for (it->InitTraversal(); !it->IsDoneWithTraversal(); it->GoToNextItem())
+  {
+    leaves.push_back(it->GetCurrentDataObject());
+  }
+  return leaves;
+}
+
+/// The interfaces of the input's "BlockInterfaces" field array (empty without one).
+std::vector<curviflow::BlockInterface> ReadInterfaces(vtkFieldData* fd)
+{
+  std::vector<curviflow::BlockInterface> found;
+  vtkDataArray* table = fd ? fd->GetArray(curviflow::names::BlockInterfaces) : nullptr;
+  if (!table || table->GetNumberOfComponents() != InterfaceComponents)
+  {
+    return found;
+  }
+  for (vtkIdType r = 0; r < table->GetNumberOfTuples(); ++r)
+  {
+    int t[InterfaceComponents];
+    for (int c = 0; c < InterfaceComponents; ++c)
+    {
+      t[c] = static_cast<int>(table->GetComponent(r, c));
+    }
+    curviflow::BlockInterface i;
+    i.BlockA = t[0];
+    i.FaceA = t[1];
+    i.BlockB = t[2];
+    i.FaceB = t[3];
+    std::copy(t + 4, t + 10, i.RangeA.begin());
+    std::copy(t + 10, t + 16, i.RangeB.begin());
+    std::copy(t + 16, t + 19, i.Transform.begin());
+    std::copy(t + 19, t + 22, i.OriginB.begin());
+    found.push_back(i);
+  }
+  return found;
+}
+
+/// The block of @p image for the halo: texels, the grid's nodes (GridDimensions), periodic axes.
+curviflow::HaloBlock HaloBlockOf(vtkImageData* image, const curviflow::AdvectionField& f)
+{
+  curviflow::HaloBlock b;
+  vtkDataArray* nodes = image->GetFieldData()->GetArray(curviflow::names::GridDimensions);
+  for (int a = 0; a < 3; ++a)
+  {
+    b.Texels[a] = f.Dims[a];
+    b.Nodes[a] =
+      nodes && nodes->GetNumberOfTuples() == 3 ? static_cast<int>(nodes->GetTuple1(a)) : f.Dims[a];
+    b.Periodic[a] = f.Periodic[a];
+  }
+  return b;
+}
+
+/// Runs @p kernel(b, begin, end) over every block's texels, each block in parallel.
+template <typename Kernel>
+void ForEachBlock(const std::vector<curviflow::AdvectionField>& fields, Kernel&& kernel)
+{
+  for (std::size_t b = 0; b < fields.size(); ++b)
+  {
+    vtkSMPTools::For(0, fields[b].NumberOfTexels(),
+      [&](vtkIdType begin, vtkIdType end) { kernel(b, begin, end); });
+  }
+}
+
+/// Pointers to the blocks' buffers.
+std::vector<float*> Pointers(std::vector<std::vector<float>>& v)
+{
+  std::vector<float*> p;
+  for (auto& x : v)
+  {
+    p.push_back(x.data());
+  }
+  return p;
+}
+} // namespace
+
+void vtkTextureAdvection::SeedPartialSegment(vtkImageData* image,
+  const curviflow::StructuredCellLocator& locator, const double a[3], const double b[3],
+  std::vector<float>& tex) const
+{
+  const glm::dvec3 xa(a[0], a[1], a[2]), xb(b[0], b[1], b[2]);
+  for (int s = 0; s <= PartialSegmentSamples; ++s)
+  {
+    const glm::dvec3 x = xa + (xb - xa) * (double(s) / PartialSegmentSamples);
+    glm::dvec3 xi;
+    if (locator.Locate(x, xi))
+    {
+      const double c[3] = { xi.x, xi.y, xi.z };
+      this->SplatDye(image, c, tex);
+    }
+  }
+}
+
+bool vtkTextureAdvection::PrepareBlocks(
+  vtkInformationVector** inputVector, vtkMultiBlockDataSet* output, BlockRun& run)
+{
+  using namespace curviflow;
+  vtkDataObject* input = vtkDataObject::GetData(inputVector[0], 0);
+  const std::vector<vtkDataObject*> leaves = Leaves(input);
+  const std::vector<vtkDataObject*> textures = Leaves(vtkDataObject::GetData(inputVector[1], 0));
+  const std::vector<vtkDataObject*> grids = Leaves(vtkDataObject::GetData(inputVector[2], 0));
+  vtkPolyData* seeds = vtkPolyData::GetData(inputVector[3], 0);
+  vtkImageData* oneTexture = vtkImageData::GetData(inputVector[1], 0);
+  vtkStructuredGrid* oneGrid = vtkStructuredGrid::GetData(inputVector[2], 0);
+  output->CopyStructure(vtkMultiBlockDataSet::SafeDownCast(input));
+  this->PassesThroughInterfaces = this->BlocksAsOneField && this->Mode == PROPERTY &&
+    !ReadInterfaces(input->GetFieldData()).empty();
+  double dt = 0.0;
+  for (std::size_t b = 0; b < leaves.size(); ++b)
+  {
+    auto* image = vtkImageData::SafeDownCast(leaves[b]);
+    if (!image)
+    {
+      vtkErrorMacro("Block " << b << " of the input is a "
+                             << (leaves[b] ? leaves[b]->GetClassName() : "null block")
+                             << ", not a C-Space image.");
+      return false;
+    }
+    run.Inputs.push_back(image);
+    run.Fields.emplace_back();
+    std::string error;
+    if (!this->CheckProperties(image->GetNumberOfPoints()) ||
+      !AdvectionFieldFromImage(image, run.Fields.back(), error))
+    {
+      vtkErrorMacro(<< "Block " << b << ": " << error);
+      return false;
+    }
+    const bool chosen = this->ChooseTimeStep(image, run.Fields.back());
+    if (!chosen)
+    {
+      this->PassesThroughInterfaces = false;
+      return false;
+    }
+    // All blocks advance by the same time: the step of the fastest block.
+    dt = b == 0 ? this->LastTimeStep : std::min(dt, this->LastTimeStep);
+  }
+  this->PassesThroughInterfaces = false;
+  this->LastTimeStep = dt;
+  for (std::size_t b = 0; b < leaves.size(); ++b)
+  {
+    vtkNew<vtkImageData> out;
+    out->CopyStructure(run.Inputs[b]);
+    const BlockSources sources{ b < textures.size() ? vtkImageData::SafeDownCast(textures[b])
+                                                    : oneTexture,
+      b < grids.size() ? vtkStructuredGrid::SafeDownCast(grids[b]) : oneGrid, seeds };
+    run.Values.emplace_back();
+    if (!this->PrepareInitialTexture(
+          run.Inputs[b], sources, run.Fields[b].Field.Dims, run.Values.back(), out))
+    {
+      vtkErrorMacro("Block " << b << ": no initial texture.");
+      return false;
+    }
+    run.Outputs.push_back(out);
+  }
+  return true;
+}
+
+int vtkTextureAdvection::AdvectMultiBlock(
+  vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  using namespace curviflow;
+  vtkDataObject* input = vtkDataObject::GetData(inputVector[0], 0);
+  auto* output = vtkMultiBlockDataSet::GetData(outputVector, 0);
+  if (!output)
+  {
+    vtkErrorMacro("A multi-block input needs a multi-block output.");
+    return 0;
+  }
+  BlockRun run;
+  if (!this->PrepareBlocks(inputVector, output, run))
+  {
+    return 0;
+  }
+  const std::vector<BlockInterface> interfaces = ReadInterfaces(input->GetFieldData());
+  this->LastBackend = "CPU";
+  this->LastHaloWidth = 0;
+  this->LastHaloTexels = 0;
+  const bool joined = this->BlocksAsOneField && !interfaces.empty() && this->Mode == PROPERTY;
+  if (this->BlocksAsOneField && !interfaces.empty() && this->Mode != PROPERTY)
+  {
+    vtkWarningMacro("COORDINATES mode advects each block alone: texture coordinates do not "
+                    "cross block interfaces.");
+  }
+  std::vector<std::vector<float>> results(run.Values.size());
+  if (joined)
+  {
+    std::vector<AdvectionField> fields;
+    std::vector<HaloBlock> blocks;
+    for (std::size_t b = 0; b < run.Fields.size(); ++b)
+    {
+      fields.push_back(run.Fields[b].Field);
+      blocks.push_back(HaloBlockOf(run.Inputs[b], run.Fields[b].Field));
+    }
+    results = run.Values;
+    if (!this->AdvectBlocks(fields, blocks, interfaces, results))
+    {
+      return 0;
+    }
+  }
+  else
+  {
+    for (std::size_t b = 0; b < run.Values.size(); ++b)
+    {
+      if (this->Mode != PROPERTY)
+      {
+        this->AdvectCoordinates(run.Fields[b].Field, run.Values[b], results[b]);
+      }
+      else if (!this->AdvectProperty(run.Fields[b].Field, run.Values[b], results[b]))
+      {
+        return 0;
+      }
+    }
+  }
+  vtkSmartPointer<vtkDataObjectTreeIterator> in;
+  in.TakeReference(vtkMultiBlockDataSet::SafeDownCast(input)->NewTreeIterator());
+  in->VisitOnlyLeavesOn();
+  std::size_t b = 0;
+  for (in->InitTraversal(); !in->IsDoneWithTraversal(); in->GoToNextItem(), ++b)
+  {
+    this->StoreResult(run.Inputs[b], run.Outputs[b], results[b]);
+    vtkNew<vtkDoubleArray> dt;
+    dt->SetName("TimeStep");
+    dt->InsertNextValue(this->LastTimeStep);
+    run.Outputs[b]->GetFieldData()->AddArray(dt);
+    output->SetDataSet(in, run.Outputs[b]);
+  }
+  vtkNew<vtkFieldData> fd;
+  fd->ShallowCopy(input->GetFieldData());
+  vtkNew<vtkIntArray> width;
+  width->SetName(names::HaloWidth);
+  width->InsertNextValue(this->LastHaloWidth);
+  fd->AddArray(width);
+  output->SetFieldData(fd);
+  return 1;
+}
+
+bool vtkTextureAdvection::AdvectBlocks(const std::vector<curviflow::AdvectionField>& own,
+  const std::vector<curviflow::HaloBlock>& blocks,
+  const std::vector<curviflow::BlockInterface>& interfaces, std::vector<std::vector<float>>& values)
+{
+  using namespace curviflow;
+  const bool levelSet = this->Scheme == LEVEL_SET;
+  if (levelSet && !this->CheckLevelSet())
+  {
+    return false;
+  }
+  const int width = HaloWidthFor(own, this->LastTimeStep, MaximumHaloWidth);
+  const HaloPlan plan = BuildHaloPlan(blocks, interfaces, width);
+  this->LastHaloWidth = width;
+  this->LastHaloTexels = plan.NumberOfGathers();
+  std::vector<std::vector<float>> velocity;
+  std::vector<std::vector<std::uint8_t>> valid;
+  const std::vector<AdvectionField> fields = ExtendFields(plan, own, velocity, valid);
+
+  // The values on the extended layouts: holes (and uncovered ghosts) hold the inflow value.
+  const float inflow = static_cast<float>(this->InflowValue);
+  const std::size_t nb = own.size();
+  std::vector<std::vector<float>> cur(nb), injection;
+  for (std::size_t b = 0; b < nb; ++b)
+  {
+    cur[b].resize(static_cast<std::size_t>(fields[b].NumberOfTexels()));
+    ToExtended(plan.Layouts[b], values[b].data(), 1, inflow, cur[b].data());
+    for (std::size_t t = 0; t < cur[b].size(); ++t)
+    {
+      cur[b][t] = fields[b].Valid[t] ? cur[b][t] : inflow;
+    }
+  }
+  ExchangeHalo(plan, Pointers(cur));
+  if (this->ContinuousInjection)
+  {
+    injection = cur;
+  }
+  if (levelSet)
+  {
+    this->BlocksToLevelSet(plan, fields, cur, injection);
+  }
+  for (auto& v : cur)
+  {
+    this->Quantise(v);
+  }
+  if (!this->StepBlocks(plan, fields, cur, injection))
+  {
+    return false;
+  }
+  const LevelSetDye dye(this->StepOptions());
+  for (std::size_t b = 0; b < nb; ++b)
+  {
+    if (levelSet)
+    {
+      std::transform(
+        cur[b].begin(), cur[b].end(), cur[b].begin(), [&](float phi) { return dye.ToDye(phi); });
+    }
+    values[b].resize(static_cast<std::size_t>(own[b].NumberOfTexels()));
+    FromExtended(plan.Layouts[b], cur[b].data(), 1, values[b].data());
+  }
+  return true;
+}
+
+void vtkTextureAdvection::BlocksToLevelSet(const curviflow::HaloPlan& plan,
+  const std::vector<curviflow::AdvectionField>& fields, std::vector<std::vector<float>>& values,
+  std::vector<std::vector<float>>& injection)
+{
+  using namespace curviflow;
+  const LevelSetDye dye(this->StepOptions());
+  // The dye as a distance to its boundary: converted, then renormalised (ghosts refreshed
+  // after every pass) until the slope reaches the band's edge.
+  const int passes = static_cast<int>(std::ceil(dye.Band));
+  for (std::vector<std::vector<float>>* set : { &values, &injection })
+  {
+    if (set->empty())
+    {
+      continue;
+    }
+    std::vector<std::vector<float>> scratch(*set);
+    for (auto& v : *set)
+    {
+      std::transform(v.begin(), v.end(), v.begin(), [&](float x) { return dye.ToLevelSet(x); });
+    }
+    for (int p = 0; p < passes; ++p)
+    {
+      ForEachBlock(fields,
+        [&](std::size_t b, vtkIdType begin, vtkIdType end)
+        { RenormaliseLevelSet(fields[b], dye, (*set)[b].data(), scratch[b].data(), begin, end); });
+      set->swap(scratch);
+      ExchangeHalo(plan, Pointers(*set));
+    }
+  }
+}
+
+bool vtkTextureAdvection::StepBlocks(const curviflow::HaloPlan& plan,
+  const std::vector<curviflow::AdvectionField>& fields, std::vector<std::vector<float>>& values,
+  const std::vector<std::vector<float>>& injection)
+{
+  using namespace curviflow;
+  const std::size_t nb = fields.size();
+  std::vector<std::vector<float>> next(values), hat, tilde, noise;
+  AdvectionStepOptions o = this->StepOptions();
+  const bool maccormack = o.Scheme == AdvectionScheme::MacCormack;
+  if (maccormack)
+  {
+    hat = values;
+    tilde = values;
+  }
+  if (o.BlendWeight > 0.0f)
+  {
+    noise = values;
+  }
+  const AdvectionStepOptions forward = TransportOnly(o, false), reverse = TransportOnly(o, true);
+  for (int step = 0; step < this->NumberOfSteps; ++step)
+  {
+    for (std::size_t b = 0; b < noise.size(); ++b)
+    {
+      // Each block its own noise (the block index in the seed).
+      this->StepNoise(step + int(b) * BlockNoiseSeedStride, noise[b].data(),
+        static_cast<vtkIdType>(noise[b].size()));
+    }
+    const bool inject = o.InjectsAt(step) && !injection.empty();
+    auto stepOptions = [&](std::size_t b)
+    {
+      AdvectionStepOptions ob = o;
+      ob.Injection = inject ? injection[b].data() : nullptr;
+      ob.Blend = noise.empty() ? nullptr : noise[b].data();
+      return ob;
+    };
+    if (maccormack)
+    {
+      ForEachBlock(fields,
+        [&](std::size_t b, vtkIdType i, vtkIdType e)
+        { AdvectScalarStep(fields[b], values[b].data(), hat[b].data(), forward, i, e); });
+      ExchangeHalo(plan, Pointers(hat));
+      ForEachBlock(fields,
+        [&](std::size_t b, vtkIdType i, vtkIdType e)
+        { AdvectScalarStep(fields[b], hat[b].data(), tilde[b].data(), reverse, i, e); });
+      ExchangeHalo(plan, Pointers(tilde));
+      ForEachBlock(fields,
+        [&](std::size_t b, vtkIdType i, vtkIdType e)
+        {
+          MacCormackCorrectionStep(fields[b], values[b].data(), hat[b].data(), tilde[b].data(),
+            next[b].data(), stepOptions(b), i, e);
+        });
+    }
+    else
+    {
+      ForEachBlock(fields,
+        [&](std::size_t b, vtkIdType i, vtkIdType e)
+        { AdvectScalarStep(fields[b], values[b].data(), next[b].data(), stepOptions(b), i, e); });
+    }
+    ExchangeHalo(plan, Pointers(next));
+    values.swap(next);
+    if (o.RenormalisesAfter(step))
+    {
+      const LevelSetDye dye(o);
+      ForEachBlock(fields,
+        [&](std::size_t b, vtkIdType i, vtkIdType e)
+        { RenormaliseLevelSet(fields[b], dye, values[b].data(), next[b].data(), i, e, true); });
+      values.swap(next);
+      ExchangeHalo(plan, Pointers(values));
+    }
+    for (std::size_t b = 0; b < nb; ++b)
+    {
+      this->Quantise(values[b]);
+    }
+    this->UpdateProgress(double(step + 1) / std::max(this->NumberOfSteps, 1));
+    if (this->GetAbortExecute())
+    {
+      vtkErrorMacro("Aborted.");
+      return false;
+    }
+  }
+  return true;
+}
