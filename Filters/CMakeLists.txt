@@ -9,7 +9,7 @@ vtk_module_add_module(CurviFlow::Filters
   CLASSES ${classes}
   SOURCES CurviFlowBlockConnectivity.cxx CurviFlowFieldContract.cxx
     vtkTextureAdvectionSchemes.cxx
-    vtkTextureAdvectionBlocks.cxx
+    vtkTextureAdvectionBlocks.cxx vtkTextureAdvectionSeeding.cxx
   NOWRAP_HEADERS CurviFlowFieldContract.h
   PRIVATE_HEADERS CurviFlowBlockConnectivity.h CurviFlowCSpaceArrays.h
     CurviFlowProgressStages.h)

@@ -33,6 +33,7 @@
 
 #include <vector> // for the texture buffers
 
+class vtkDataArray;
 class vtkImageData;
 class vtkInformationVector;
 class vtkMultiBlockDataSet;
@@ -357,6 +358,13 @@ protected:
   /// input.
   bool SeedDye(vtkImageData* image, vtkStructuredGrid* grid, vtkPolyData* seeds,
     std::vector<float>& tex, vtkImageData* output);
+  /// Dye along the lines of @p seeds, whose points' C-Space positions are @p coords where
+  /// @p found: each segment bisected until the dye spheres overlap.
+  void SeedLines(vtkImageData* image, const curviflow::StructuredCellLocator& locator,
+    vtkPolyData* seeds, vtkDataArray* coords, const std::vector<char>& found,
+    std::vector<float>& tex) const;
+  /// A periodic axis keeps a duplicated seam texel (T-1 == 0): make @p tex agree there.
+  static void MakeSeamConsistent(vtkImageData* image, std::vector<float>& tex);
   /// Dye along the part of the P-Space segment @p a - @p b that lies in @p locator's grid.
   void SeedPartialSegment(vtkImageData* image, const curviflow::StructuredCellLocator& locator,
     const double a[3], const double b[3], std::vector<float>& tex) const;

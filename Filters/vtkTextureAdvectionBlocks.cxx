@@ -38,8 +38,6 @@ struct vtkTextureAdvection::BlockRun
 
 namespace
 {
-/// Samples along a seed segment that leaves the grid (the part inside is dyed at each).
-constexpr int PartialSegmentSamples = 1024;
 /// Columns of a row of the "BlockInterfaces" field array (CurviFlowBlockConnectivity).
 constexpr int InterfaceComponents = 22;
 
@@ -129,23 +127,6 @@ std::vector<float*> Pointers(std::vector<std::vector<float>>& v)
   return p;
 }
 } // namespace
-
-void vtkTextureAdvection::SeedPartialSegment(vtkImageData* image,
-  const curviflow::StructuredCellLocator& locator, const double a[3], const double b[3],
-  std::vector<float>& tex) const
-{
-  const glm::dvec3 xa(a[0], a[1], a[2]), xb(b[0], b[1], b[2]);
-  for (int s = 0; s <= PartialSegmentSamples; ++s)
-  {
-    const glm::dvec3 x = xa + (xb - xa) * (double(s) / PartialSegmentSamples);
-    glm::dvec3 xi;
-    if (locator.Locate(x, xi))
-    {
-      const double c[3] = { xi.x, xi.y, xi.z };
-      this->SplatDye(image, c, tex);
-    }
-  }
-}
 
 bool vtkTextureAdvection::PrepareBlocks(
   vtkInformationVector** inputVector, vtkMultiBlockDataSet* output, BlockRun& run)

@@ -7,13 +7,15 @@
 // round-off), for the semi-Lagrangian and the MacCormack scheme; blocks advected alone differ
 // by the dye that stops at the interfaces. The interface map's inverse is checked for all 48
 // orientations. VTK's two-block blunt fin: dye released in block 0 next to the interface
-// arrives in block 1 (skipped, 125, without ../shared/data).
+// arrives in block 1, and a P-Space rake line from one block into the other dyes both
+// (skipped, 125, without ../shared/data).
 #include "BlockHaloKernel.h"
 #include "CSpaceTestUtilities.h"
 #include "CurviFlowFieldContract.h"
 #include "vtkCToCSpaceResample.h"
 #include "vtkTextureAdvection.h"
 
+#include "vtkCellArray.h"
 #include "vtkDataArray.h"
 #include "vtkDoubleArray.h"
 #include "vtkFieldData.h"
@@ -23,6 +25,7 @@
 #include "vtkNew.h"
 #include "vtkPointData.h"
 #include "vtkPoints.h"
+#include "vtkPolyData.h"
 #include "vtkStructuredGrid.h"
 
 #include <algorithm>
@@ -286,6 +289,43 @@ int CheckAnnulusBlocks()
   return EXIT_SUCCESS;
 }
 
+/// A P-Space rake line from block 0 (x < -1) into block 1 (x > 0.5): seeds and dye in each.
+int CheckRakeAcrossBlocks(vtkMultiBlockDataSet* grids, vtkMultiBlockDataSet* images)
+{
+  vtkNew<vtkPolyData> rake;
+  vtkNew<vtkPoints> p;
+  p->InsertNextPoint(-5.0, 3.0, 0.3);
+  p->InsertNextPoint(6.0, 3.0, 0.3);
+  rake->SetPoints(p);
+  vtkNew<vtkCellArray> line;
+  const vtkIdType ids[2] = { 0, 1 };
+  line->InsertNextCell(2, ids);
+  rake->SetLines(line);
+  vtkNew<vtkTextureAdvection> adv;
+  adv->SetInputData(images);
+  adv->SetGridData(grids);
+  adv->SetSeedData(rake);
+  adv->SetInitialTexture(vtkTextureAdvection::DYE_SEEDS);
+  adv->SetNumberOfSteps(0);
+  adv->Update();
+  auto* out = vtkMultiBlockDataSet::SafeDownCast(adv->GetOutputDataObject(0));
+  CF_CHECK(out && out->GetNumberOfBlocks() == 2);
+  for (int b = 0; b < 2; ++b)
+  {
+    auto* img = vtkImageData::SafeDownCast(out->GetBlock(b));
+    vtkDataArray* located = img->GetFieldData()->GetArray(names::SeedsLocated);
+    vtkDataArray* t = img->GetPointData()->GetArray(names::Texture);
+    double dye = 0.0;
+    for (vtkIdType v = 0; v < t->GetNumberOfTuples(); ++v)
+      dye += t->GetTuple1(v);
+    std::cout << "rake across the blocks: block " << b << " holds " << located->GetTuple1(0)
+              << " of its 2 end points, dye " << dye << std::endl;
+    // One end point each, and dye along the line: more than two spheres of radius 1 (7 texels).
+    CF_CHECK(located->GetTuple1(0) == 1 && dye > 14.0);
+  }
+  return EXIT_SUCCESS;
+}
+
 /// VTK's two-block blunt fin: dye in block 0's texels next to the interface reaches block 1.
 int CheckTwoBlockBluntFin()
 {
@@ -333,7 +373,7 @@ int CheckTwoBlockBluntFin()
   std::cout << "two-block blunt fin: dye in block 1 after 20 steps " << crossed[0]
             << " as one field, " << crossed[1] << " advected alone" << std::endl;
   CF_CHECK(crossed[0] > 5.0 && crossed[1] == 0.0);
-  return EXIT_SUCCESS;
+  return CheckRakeAcrossBlocks(mb, images);
 }
 } // namespace
 
