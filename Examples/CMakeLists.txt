@@ -9,14 +9,14 @@ target_link_libraries(curviflow-accuracy PRIVATE CurviFlow::Filters VTK::IOParal
 target_compile_definitions(curviflow-accuracy PRIVATE "CURVIFLOW_DATA_DIR=\"${CURVIFLOW_DATA_DIR}\"")
 vtk_module_autoinit(TARGETS curviflow-accuracy MODULES CurviFlow::Filters VTK::IOParallel VTK::IOXML)
 
-add_executable(curviflow-render curviflow-render.cxx CurviFlowRenderContext.cxx
+add_executable(curviflow-render curviflow-render.cxx CurviFlowDataInput.cxx CurviFlowRenderContext.cxx
   CurviFlowRenderOptions.cxx CurviFlowRenderOutput.cxx CurviFlowRenderSeeding.cxx
   CurviFlowRenderSizing.cxx)
 target_link_libraries(curviflow-render PRIVATE CurviFlow::Filters CurviFlow::Rendering
   VTK::IOParallel VTK::IOXML VTK::IOImage VTK::IOOggTheora VTK::RenderingOpenGL2
   VTK::RenderingVolume VTK::RenderingAnnotation VTK::RenderingFreeType VTK::FiltersCore
   VTK::FiltersGeometry VTK::FiltersGeneral VTK::CommonSystem VTK::InteractionStyle
-  VTK::RenderingUI)
+  VTK::RenderingUI VTK::IOCGNSReader)
 vtk_module_autoinit(TARGETS curviflow-render MODULES CurviFlow::Filters CurviFlow::Rendering
   VTK::IOParallel VTK::IOXML VTK::IOImage VTK::IOOggTheora VTK::RenderingOpenGL2
   VTK::RenderingFreeType VTK::InteractionStyle VTK::RenderingUI)

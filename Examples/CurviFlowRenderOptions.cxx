@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "CurviFlowRenderOptions.h"
+#include "CurviFlowDataInput.h"
 
 #include "CurviFlowExampleIO.h"
 
@@ -170,16 +171,17 @@ bool ParseJobOption(
     o.Xyz = next();
   else if (a == "--q")
     o.Q = next();
-  else if (a == "--vts")
+  else if (a == "--vts" || a == "--data")
     o.Vts = next();
   else if (a == "--array")
     o.Array = next();
   else if (a == "--mode")
     o.Mode = Lower(next());
-  else if (a == "--block")
+  else if (a == "--block" || a == "--blocks")
   {
     const std::string b = next();
-    o.Block = b == "all" ? -1 : num.Integer(a, b.c_str());
+    if (b != "all" && !cfexample::ParseBlockList(b, o.Blocks))
+      num.Fail(a, b.c_str(), "a block number, a list such as 0,2, or all");
   }
   else if (a == "--depth")
     o.Depth = num.Integer(a, next());
@@ -218,9 +220,10 @@ void Usage()
   std::cerr
     << "usage: curviflow-render [options]\n"
        "  --xyz FILE --q FILE     PLOT3D grid and solution (auto-detected; velocity = fn 200)\n"
-       "  --vts FILE              a vtkStructuredGrid file with point vectors\n"
+       "  --data FILE             structured grids with a velocity: .vts, .pvts, .vtm or\n"
+       "                          .cgns (every zone; cell data moved to the points)\n"
        "  --array NAME            vector array (default Velocity or the active vectors)\n"
-       "  --block N|all           block of a multi-block PLOT3D file (default all)\n"
+       "  --blocks N,M,..|all     blocks of a multi-block file to show (default all)\n"
        "  --mode percell|clustered|boundary  slicing mode (default percell)\n"
        "  --cluster A B C         cells per cluster (default 2 2 2)\n"
        "  --depth N               boundary-subdivision depth (default 2)\n"

@@ -9,6 +9,7 @@
 #include "CurviFlowRenderContext.h"
 
 #include <string>
+#include <vector>
 
 namespace cfrender
 {
@@ -19,7 +20,7 @@ struct Options
   std::string Xyz, Q, Vts, Array, Out = "out", Mode = "percell";
   int Cluster[3] = { 2, 2, 2 };
   int Samples = 256, Steps = 120, Frames = 0, PerFrame = 4;
-  int Block = -1; ///< -1: all blocks
+  std::vector<int> Blocks; ///< the blocks to show (empty: all)
   int Depth = 2, RakeSeeds = 7;
   double DyeRadius = 1.0, Spots = 0.02;
   std::string ColorArray;

@@ -3,6 +3,7 @@
 // auto-detection, or a .vts file) -- or, with no data argument, the embedded synthetic case --
 // and runs P-Space -> C-Space resampling, texture advection and viewport-aligned slicing
 // offscreen, writing a PNG (or, with --frames, a PNG sequence of the moving flow) and a report.
+#include "CurviFlowDataInput.h"
 #include "CurviFlowExampleIO.h"
 #include "CurviFlowFieldContract.h"
 #include "CurviFlowRenderContext.h"
@@ -93,20 +94,31 @@ vtkSmartPointer<vtkStructuredGrid> EmbeddedGrid()
  */
 bool LoadInput(Options& o, Input& in, int& exitCode)
 {
-  if (!o.Xyz.empty() && o.Block < 0)
+  cfexample::DataInput data;
+  std::string error;
+  if (!o.Xyz.empty())
   {
-    in.Multi = cfdata::ReadPlot3DBlocks(o.Xyz, o.Q);
     in.Label = o.Xyz;
-    if (in.Multi && in.Multi->GetNumberOfBlocks() == 1)
+    vtkSmartPointer<vtkMultiBlockDataSet> all = cfdata::ReadPlot3DBlocks(o.Xyz, o.Q);
+    if (all && !cfexample::SelectBlocks(all, o.Xyz, o.Blocks, o.Array, data, error))
     {
-      in.Grid = vtkStructuredGrid::SafeDownCast(in.Multi->GetBlock(0));
-      in.Multi = nullptr;
+      std::cerr << error << "\n";
+      exitCode = 1;
+      return false;
     }
   }
-  else
+  else if (!o.Vts.empty())
   {
-    in.Grid = cfexample::ReadCurvilinearGrid(o.Xyz, o.Q, o.Vts, std::max(o.Block, 0), in.Label);
+    in.Label = o.Vts;
+    if (!cfexample::ReadDataFile(o.Vts, o.Blocks, o.Array, data, error))
+    {
+      std::cerr << error << "\n";
+      exitCode = 1;
+      return false;
+    }
   }
+  in.Grid = data.Grid;
+  in.Multi = data.Multi;
   if (in.Multi)
   {
     in.Grid = vtkStructuredGrid::SafeDownCast(in.Multi->GetBlock(0)); // for the defaults below

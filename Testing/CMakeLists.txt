@@ -16,6 +16,18 @@ if (CURVIFLOW_PYTHON_PACKAGE_DIR)
     LABELS "CurviFlow::Python")
 endif ()
 
+# The example programs' data files: CGNS against .vtm, cell data, .pvts pieces, bad files.
+add_executable(TestDataInput TestDataInput.cxx "${PROJECT_SOURCE_DIR}/Examples/CurviFlowDataInput.cxx")
+target_include_directories(TestDataInput PRIVATE "${PROJECT_SOURCE_DIR}/Examples"
+  "${PROJECT_SOURCE_DIR}/Testing/Include")
+target_link_libraries(TestDataInput PRIVATE CurviFlow::Filters VTK::IOCGNSReader VTK::cgns
+  VTK::IOXML VTK::IOParallelXML VTK::FiltersCore)
+vtk_module_autoinit(TARGETS TestDataInput MODULES CurviFlow::Filters VTK::IOCGNSReader VTK::IOXML)
+file(MAKE_DIRECTORY "${CMAKE_BINARY_DIR}/Testing/Temporary/data-input")
+add_test(NAME CurviFlow::Example-data-input
+  COMMAND TestDataInput "${CMAKE_BINARY_DIR}/Testing/Temporary/data-input")
+set_tests_properties(CurviFlow::Example-data-input PROPERTIES LABELS "CurviFlow::Examples")
+
 # The main job on its embedded default case: it runs and writes its picture and report.
 add_test(NAME CurviFlow::Example-curviflow-render
   COMMAND curviflow-render --size 200 150 --steps 40 --out "${CMAKE_BINARY_DIR}/Testing/Temporary/curviflow-render")

@@ -1,0 +1,270 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// The example programs' data files (CurviFlowDataInput): a two-block annulus written as a
+// two-zone CGNS file (VTK's bundled CGNS library) and as a .vtm reads back as the same two
+// structured grids with the same velocity, and gives the same advected texture (exactly);
+// a velocity stored as cell data is moved to the points (a linear field: exact at interior
+// nodes); a .pvts of two pieces reads as one grid; the block set is chosen; a block of
+// another type, a block without cells, a missing velocity and an unknown extension are errors
+// that name the problem.
+#include "CurviFlowDataInput.h"
+#include "CurviFlowFieldContract.h"
+#include "CurviFlowTestMacros.h"
+#include "vtkCToCSpaceResample.h"
+#include "vtkTextureAdvection.h"
+
+#include "vtkCellData.h"
+#include "vtkDataArray.h"
+#include "vtkDoubleArray.h"
+#include "vtkImageData.h"
+#include "vtkMultiBlockDataSet.h"
+#include "vtkNew.h"
+#include "vtkPointData.h"
+#include "vtkPoints.h"
+#include "vtkStructuredGrid.h"
+#include "vtkUnstructuredGrid.h"
+#include "vtkXMLMultiBlockDataWriter.h"
+#include "vtkXMLPStructuredGridWriter.h"
+#include "vtkXMLStructuredGridWriter.h"
+#include "vtk_cgns.h"
+#include VTK_CGNS(cgnslib.h)
+
+#include <array>
+#include <cmath>
+#include <fstream>
+#include <iostream>
+#include <string>
+#include <vector>
+
+namespace
+{
+/// Half @p half (0 or 1) of an annulus in rotation: 9 radii, 17 angles over pi, 3 heights.
+vtkSmartPointer<vtkStructuredGrid> HalfAnnulus(int half)
+{
+  const double pi = std::acos(-1.0);
+  auto g = vtkSmartPointer<vtkStructuredGrid>::New();
+  g->SetDimensions(9, 17, 3);
+  vtkNew<vtkPoints> p;
+  vtkNew<vtkDoubleArray> v;
+  v->SetName("Velocity");
+  v->SetNumberOfComponents(3);
+  for (int k = 0; k < 3; ++k)
+    for (int j = 0; j < 17; ++j)
+      for (int i = 0; i < 9; ++i)
+      {
+        const double r = 0.5 + 1.5 * i / 8.0, t = pi * (half + j / 16.0);
+        p->InsertNextPoint(r * std::cos(t), r * std::sin(t), 0.5 * k);
+        v->InsertNextTuple3(-r * std::sin(t), r * std::cos(t), 0.0);
+      }
+  g->SetPoints(p);
+  g->GetPointData()->SetVectors(v);
+  return g;
+}
+
+/// @p grids as zones of one CGNS base, velocity at the vertices; false when a call fails.
+bool WriteCGNS(const std::string& path, const std::vector<vtkStructuredGrid*>& grids)
+{
+  int fn = 0, base = 0;
+  if (cg_open(path.c_str(), CG_MODE_WRITE, &fn) != CG_OK ||
+    cg_base_write(fn, "Base", 3, 3, &base) != CG_OK)
+    return false;
+  for (std::size_t z = 0; z < grids.size(); ++z)
+  {
+    int d[3];
+    grids[z]->GetDimensions(d);
+    cgsize_t size[9] = { d[0], d[1], d[2], d[0] - 1, d[1] - 1, d[2] - 1, 0, 0, 0 };
+    int zone = 0, index = 0, sol = 0;
+    const std::string name = "Zone" + std::to_string(z + 1);
+    if (cg_zone_write(fn, base, name.c_str(), size, CGNS_ENUMV(Structured), &zone) != CG_OK ||
+      cg_sol_write(fn, base, zone, "FlowSolution", CGNS_ENUMV(Vertex), &sol) != CG_OK)
+      return false;
+    const vtkIdType n = grids[z]->GetNumberOfPoints();
+    vtkDataArray* u = grids[z]->GetPointData()->GetVectors();
+    const char* coord[3] = { "CoordinateX", "CoordinateY", "CoordinateZ" };
+    const char* vel[3] = { "VelocityX", "VelocityY", "VelocityZ" };
+    for (int c = 0; c < 3; ++c)
+    {
+      std::vector<double> x(n), w(n);
+      for (vtkIdType q = 0; q < n; ++q)
+      {
+        x[q] = grids[z]->GetPoint(q)[c];
+        w[q] = u->GetComponent(q, c);
+      }
+      if (cg_coord_write(fn, base, zone, CGNS_ENUMV(RealDouble), coord[c], x.data(), &index) !=
+          CG_OK ||
+        cg_field_write(fn, base, zone, sol, CGNS_ENUMV(RealDouble), vel[c], w.data(), &index) !=
+          CG_OK)
+        return false;
+    }
+  }
+  return cg_close(fn) == CG_OK;
+}
+
+/// The advected texture of @p data's blocks (white noise of a fixed seed, 10 steps).
+std::vector<std::vector<float>> Advect(vtkMultiBlockDataSet* data)
+{
+  vtkNew<vtkCToCSpaceResample> cspace;
+  cspace->SetInputData(data);
+  vtkNew<vtkTextureAdvection> adv;
+  adv->SetInputConnection(cspace->GetOutputPort());
+  adv->SetNumberOfSteps(10);
+  adv->Update();
+  std::vector<std::vector<float>> out;
+  auto* mb = vtkMultiBlockDataSet::SafeDownCast(adv->GetOutputDataObject(0));
+  for (unsigned int b = 0; mb && b < mb->GetNumberOfBlocks(); ++b)
+  {
+    vtkDataArray* t = vtkImageData::SafeDownCast(mb->GetBlock(b))
+                        ->GetPointData()
+                        ->GetArray(curviflow::names::Texture);
+    out.emplace_back();
+    for (vtkIdType q = 0; q < t->GetNumberOfTuples(); ++q)
+      out.back().push_back(float(t->GetTuple1(q)));
+  }
+  return out;
+}
+
+int CheckCGNSAgainstVTM(const std::string& dir)
+{
+  vtkSmartPointer<vtkStructuredGrid> halves[2] = { HalfAnnulus(0), HalfAnnulus(1) };
+  CF_CHECK(WriteCGNS(dir + "/annulus.cgns", { halves[0], halves[1] }));
+  vtkNew<vtkMultiBlockDataSet> mb;
+  mb->SetBlock(0, halves[0]);
+  mb->SetBlock(1, halves[1]);
+  vtkNew<vtkXMLMultiBlockDataWriter> w;
+  w->SetInputData(mb);
+  w->SetFileName((dir + "/annulus.vtm").c_str());
+  CF_CHECK(w->Write() == 1 && w->GetErrorCode() == 0);
+  cfexample::DataInput cgns, vtm;
+  std::string error;
+  CF_CHECK_MSG(cfexample::ReadDataFile(dir + "/annulus.cgns", {}, "", cgns, error), error);
+  CF_CHECK_MSG(cfexample::ReadDataFile(dir + "/annulus.vtm", {}, "", vtm, error), error);
+  CF_CHECK(cgns.Multi && vtm.Multi && cgns.Multi->GetNumberOfBlocks() == 2 &&
+    vtm.Multi->GetNumberOfBlocks() == 2);
+  double worst = 0.0;
+  for (unsigned int b = 0; b < 2; ++b)
+  {
+    auto* a = vtkStructuredGrid::SafeDownCast(cgns.Multi->GetBlock(b));
+    auto* c = vtkStructuredGrid::SafeDownCast(vtm.Multi->GetBlock(b));
+    CF_CHECK(a->GetNumberOfPoints() == c->GetNumberOfPoints());
+    vtkDataArray* ua = a->GetPointData()->GetVectors();
+    vtkDataArray* uc = c->GetPointData()->GetVectors();
+    CF_CHECK(ua && uc);
+    for (vtkIdType q = 0; q < a->GetNumberOfPoints(); ++q)
+      for (int k = 0; k < 3; ++k)
+        worst = std::max({ worst, std::abs(a->GetPoint(q)[k] - c->GetPoint(q)[k]),
+          std::abs(ua->GetComponent(q, k) - uc->GetComponent(q, k)) });
+  }
+  const auto ta = Advect(cgns.Multi), tc = Advect(vtm.Multi);
+  CF_CHECK(ta.size() == 2 && ta == tc);
+  std::cout << "CGNS (2 zones) and .vtm: points and velocity differ by " << worst
+            << ", advected textures equal" << std::endl;
+  CF_CHECK(worst == 0.0);
+  // The block set: block 1 alone is one grid.
+  cfexample::DataInput one;
+  CF_CHECK(cfexample::ReadDataFile(dir + "/annulus.cgns", { 1 }, "", one, error) && !one.Multi &&
+    one.Grid->GetNumberOfPoints() == halves[1]->GetNumberOfPoints());
+  return EXIT_SUCCESS;
+}
+
+int CheckCellDataAndPieces(const std::string& dir)
+{
+  // A box with a linear velocity at the cell centres only.
+  vtkNew<vtkStructuredGrid> box;
+  box->SetDimensions(6, 5, 4);
+  vtkNew<vtkPoints> p;
+  for (int k = 0; k < 4; ++k)
+    for (int j = 0; j < 5; ++j)
+      for (int i = 0; i < 6; ++i)
+        p->InsertNextPoint(i, 2.0 * j, 0.5 * k);
+  box->SetPoints(p);
+  vtkNew<vtkDoubleArray> u;
+  u->SetName("Momentum");
+  u->SetNumberOfComponents(3);
+  for (vtkIdType c = 0; c < box->GetNumberOfCells(); ++c)
+  {
+    double b[6];
+    box->GetCellBounds(c, b);
+    const double x = 0.5 * (b[0] + b[1]), y = 0.5 * (b[2] + b[3]), z = 0.5 * (b[4] + b[5]);
+    u->InsertNextTuple3(1.0 + x, 2.0 * y, x + z);
+  }
+  box->GetCellData()->AddArray(u);
+  vtkNew<vtkXMLStructuredGridWriter> w;
+  w->SetInputData(box);
+  w->SetFileName((dir + "/cells.vts").c_str());
+  CF_CHECK(w->Write() == 1);
+  cfexample::DataInput in;
+  std::string error;
+  CF_CHECK_MSG(cfexample::ReadDataFile(dir + "/cells.vts", {}, "Momentum", in, error), error);
+  vtkDataArray* v = in.Grid->GetPointData()->GetVectors();
+  CF_CHECK(v && std::string(v->GetName()) == "Momentum");
+  const vtkIdType node = (2 * 5 + 2) * 6 + 3; // interior node (3, 2, 2) at (3, 4, 1)
+  CF_CHECK(std::abs(v->GetComponent(node, 0) - 4.0) < 1e-12 &&
+    std::abs(v->GetComponent(node, 1) - 8.0) < 1e-12 &&
+    std::abs(v->GetComponent(node, 2) - 4.0) < 1e-12);
+  // Two pieces of one grid.
+  vtkNew<vtkXMLPStructuredGridWriter> pw;
+  pw->SetInputData(HalfAnnulus(0));
+  pw->SetFileName((dir + "/half.pvts").c_str());
+  pw->SetNumberOfPieces(2);
+  pw->SetStartPiece(0);
+  pw->SetEndPiece(1);
+  CF_CHECK(pw->Write() == 1);
+  cfexample::DataInput pieces;
+  CF_CHECK_MSG(cfexample::ReadDataFile(dir + "/half.pvts", {}, "", pieces, error), error);
+  CF_CHECK(!pieces.Multi && pieces.Grid->GetNumberOfPoints() == 9 * 17 * 3);
+  std::cout << "cell data moved to the points (linear field exact), .pvts of 2 pieces read as "
+            << pieces.Grid->GetNumberOfPoints() << " nodes" << std::endl;
+  return EXIT_SUCCESS;
+}
+
+int CheckBadInput(const std::string& dir)
+{
+  auto fails = [&](const std::string& file, const std::string& vectors, const std::string& says)
+  {
+    cfexample::DataInput in;
+    std::string error;
+    const bool ok = cfexample::ReadDataFile(file, {}, vectors, in, error);
+    std::cout << file << ": " << error << std::endl;
+    return !ok && error.find(says) != std::string::npos;
+  };
+  vtkNew<vtkMultiBlockDataSet> mixed;
+  mixed->SetBlock(0, HalfAnnulus(0));
+  vtkNew<vtkUnstructuredGrid> ug;
+  vtkNew<vtkPoints> pts;
+  pts->InsertNextPoint(0, 0, 0);
+  ug->SetPoints(pts);
+  mixed->SetBlock(1, ug);
+  vtkNew<vtkStructuredGrid> flat;
+  flat->SetDimensions(1, 1, 1);
+  vtkNew<vtkPoints> one;
+  one->InsertNextPoint(0, 0, 0);
+  flat->SetPoints(one);
+  vtkNew<vtkMultiBlockDataSet> empty;
+  empty->SetBlock(0, flat);
+  for (const auto& f :
+    { std::make_pair(mixed.Get(), "/mixed.vtm"), std::make_pair(empty.Get(), "/empty.vtm") })
+  {
+    vtkNew<vtkXMLMultiBlockDataWriter> w;
+    w->SetInputData(f.first);
+    w->SetFileName((dir + f.second).c_str());
+    CF_CHECK(w->Write() == 1);
+  }
+  CF_CHECK(fails(dir + "/mixed.vtm", "", "is a vtkUnstructuredGrid, not a structured grid"));
+  CF_CHECK(fails(dir + "/empty.vtm", "", "has no cell"));
+  CF_CHECK(fails(dir + "/annulus.vtm", "Pressure", "no point or cell array 'Pressure'"));
+  CF_CHECK(fails(dir + "/annulus.txt", "", "no such file"));
+  std::ofstream(dir + "/notes.txt") << "not a grid\n";
+  CF_CHECK(fails(dir + "/notes.txt", "", "unknown data file type '.txt'"));
+  return EXIT_SUCCESS;
+}
+} // namespace
+
+int main(int argc, char* argv[])
+{
+  const std::string dir = argc > 1 ? argv[1] : ".";
+  if (CheckCGNSAgainstVTM(dir) != EXIT_SUCCESS || CheckCellDataAndPieces(dir) != EXIT_SUCCESS ||
+    CheckBadInput(dir) != EXIT_SUCCESS)
+  {
+    return EXIT_FAILURE;
+  }
+  return EXIT_SUCCESS;
+}
