@@ -11,7 +11,7 @@ vtk_module_autoinit(TARGETS curviflow-accuracy MODULES CurviFlow::Filters VTK::I
 
 add_executable(curviflow-render curviflow-render.cxx CurviFlowDataInput.cxx CurviFlowRenderContext.cxx
   CurviFlowRenderOptions.cxx CurviFlowRenderOutput.cxx CurviFlowRenderSeeding.cxx
-  CurviFlowRenderSizing.cxx)
+  CurviFlowRenderSizing.cxx CurviFlowRenderTextures.cxx)
 target_link_libraries(curviflow-render PRIVATE CurviFlow::Filters CurviFlow::Rendering
   VTK::IOParallel VTK::IOXML VTK::IOImage VTK::IOOggTheora VTK::RenderingOpenGL2
   VTK::RenderingVolume VTK::RenderingAnnotation VTK::RenderingFreeType VTK::FiltersCore

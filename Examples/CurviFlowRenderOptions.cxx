@@ -205,6 +205,8 @@ bool ParseJobOption(
     o.Out = next();
   else if (a == "--movie")
     o.Movie = next();
+  else if (a == "--save-textures")
+    o.SaveTextures = next();
   else if (a == "--interactive")
     o.Interactive = true;
   else if (a == "--exit-after")
@@ -276,6 +278,8 @@ void Usage()
        "  --frames N              write N frames, advancing --steps-per-frame steps each\n"
        "  --steps-per-frame K     (default 4)\n"
        "  --movie FILE.ogv        the frames also as an Ogg Theora movie (needs --frames)\n"
+       "  --save-textures DIR     the advected C-Space textures (textures.vtm of .vti) and the\n"
+       "                          grid with the texture at its nodes (grid-textures.vtm of .vts)\n"
        "  --interactive           then a window to orbit in (trackball camera), the flow moving\n"
        "                          --steps-per-frame steps per frame (needs a display)\n"
        "  --exit-after S          close that window after S seconds (default: when closed)\n"

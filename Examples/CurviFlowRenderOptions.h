@@ -36,6 +36,7 @@ struct Options
   double Box[6] = { 0, 0, 0, 0, 0, 0 };
   double RakePoints[6] = { 0, 0, 0, 0, 0, 0 };
   std::string Movie;           ///< --movie FILE (.ogv): the frames as a movie too
+  std::string SaveTextures;    ///< --save-textures DIR: the advected textures for ParaView
   bool Interactive = false;    ///< a window to orbit in after the outputs are written
   double ExitAfter = 0.0;      ///< --exit-after S: close that window after S seconds
   bool Shade = true;           ///< gradient shading of the texture

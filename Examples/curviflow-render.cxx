@@ -11,6 +11,7 @@
 #include "CurviFlowRenderOutput.h"
 #include "CurviFlowRenderSeeding.h"
 #include "CurviFlowRenderSizing.h"
+#include "CurviFlowRenderTextures.h"
 #include "vtkCToCSpaceResample.h"
 #include "vtkCurvilinearFlowSource.h"
 #include "vtkCurvilinearSliceMapper.h"
@@ -777,6 +778,15 @@ int main(int argc, char* argv[])
   run.Seconds[3] = clock->GetElapsedTime();
   clock->StartTimer();
   run.Written = cfrender::WriteOutputs(win, mapper, adv, o, in.Multi != nullptr);
+  if (!run.Written.empty() && !o.SaveTextures.empty())
+  {
+    const std::vector<std::string> saved =
+      cfrender::SaveTextures(adv->GetOutputDataObject(0), in.DataObject(), o.SaveTextures);
+    if (saved.empty())
+      run.Written.clear(); // (the reason was printed)
+    else
+      run.Written.insert(run.Written.end(), saved.begin(), saved.end());
+  }
   clock->StopTimer();
   run.Seconds[4] = clock->GetElapsedTime();
   if (!run.Written.empty() && o.Interactive)

@@ -28,6 +28,16 @@ add_test(NAME CurviFlow::Example-data-input
   COMMAND TestDataInput "${CMAKE_BINARY_DIR}/Testing/Temporary/data-input")
 set_tests_properties(CurviFlow::Example-data-input PROPERTIES LABELS "CurviFlow::Examples")
 
+# --save-textures: the textures and the grid with the texture at its nodes, read back.
+if (CURVIFLOW_PYTHON_PACKAGE_DIR)
+  add_test(NAME CurviFlow::Example-curviflow-render-save-textures
+    COMMAND "${CURVIFLOW_PYTHON_EXECUTABLE}"
+      "${PROJECT_SOURCE_DIR}/Examples/Testing/TestSaveTextures.py" $<TARGET_FILE:curviflow-render>
+      "${CMAKE_BINARY_DIR}/Testing/Temporary/save-textures" "${CURVIFLOW_DATA_DIR}")
+  set_tests_properties(CurviFlow::Example-curviflow-render-save-textures PROPERTIES
+    SKIP_RETURN_CODE 125 LABELS "CurviFlow::Examples")
+endif ()
+
 # The main job on its embedded default case: it runs and writes its picture and report.
 add_test(NAME CurviFlow::Example-curviflow-render
   COMMAND curviflow-render --size 200 150 --steps 40 --out "${CMAKE_BINARY_DIR}/Testing/Temporary/curviflow-render")
