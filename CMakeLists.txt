@@ -24,7 +24,7 @@ find_package(VTK 9.1 REQUIRED COMPONENTS
   CommonCore CommonDataModel CommonExecutionModel CommonMath CommonSystem
   FiltersCore FiltersFlowPaths FiltersGeneral FiltersGeometry FiltersSources IOImage IOParallel IOXML IOLegacy
   RenderingCore RenderingVolume RenderingVolumeOpenGL2 RenderingOpenGL2 TestingCore TestingRendering
-  InteractionStyle RenderingFreeType IOCGNSReader cgns IOParallelXML
+  InteractionStyle RenderingFreeType IOCGNSReader cgns IOParallelXML FiltersExtraction
   OPTIONAL_COMPONENTS WrappingPythonCore Python)
 find_package(glm REQUIRED)
 if (TARGET glm::glm)

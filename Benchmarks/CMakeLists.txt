@@ -21,3 +21,8 @@ target_link_libraries(BenchSliceMapper PRIVATE CurviFlow::Filters CurviFlow::Ren
 target_compile_definitions(BenchSliceMapper PRIVATE "CURVIFLOW_DATA_DIR=\"${CURVIFLOW_DATA_DIR}\"")
 vtk_module_autoinit(TARGETS BenchSliceMapper MODULES CurviFlow::Filters CurviFlow::Rendering
   VTK::IOParallel VTK::RenderingVolumeOpenGL2 VTK::RenderingOpenGL2)
+
+add_executable(BenchBlockHalo BenchBlockHalo.cxx)
+target_link_libraries(BenchBlockHalo PRIVATE CurviFlow::Filters VTK::FiltersExtraction
+  VTK::CommonCore)
+vtk_module_autoinit(TARGETS BenchBlockHalo MODULES CurviFlow::Filters)

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "BlockHaloKernel.h"
 
+#include "vtkSMPTools.h"
+
 #include <algorithm>
 #include <cmath>
 
@@ -267,18 +269,25 @@ void FromExtended(const HaloLayout& layout, const float* ext, int components, fl
 
 void ExchangeHalo(const HaloPlan& plan, const std::vector<float*>& values)
 {
+  // Gathers read interior texels and write ghosts only: all of them may run at once.
   for (std::size_t b = 0; b < plan.Gathers.size(); ++b)
   {
-    for (const HaloGather& g : plan.Gathers[b])
-    {
-      const float* src = values[g.Source];
-      double v = 0.0;
-      for (int c = 0; c < g.Corners; ++c)
+    const std::vector<HaloGather>& gathers = plan.Gathers[b];
+    vtkSMPTools::For(0, static_cast<vtkIdType>(gathers.size()),
+      [&](vtkIdType begin, vtkIdType end)
       {
-        v += double(g.Weight[c]) * src[g.Corner[c]];
-      }
-      values[b][g.Target] = float(v);
-    }
+        for (vtkIdType q = begin; q < end; ++q)
+        {
+          const HaloGather& g = gathers[q];
+          const float* src = values[g.Source];
+          double v = 0.0;
+          for (int c = 0; c < g.Corners; ++c)
+          {
+            v += double(g.Weight[c]) * src[g.Corner[c]];
+          }
+          values[b][g.Target] = float(v);
+        }
+      });
   }
 }
 

@@ -1,0 +1,121 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Benchmark: the cost of advecting a multi-block grid as one field (ghost layers refreshed
+// from the neighbours after every pass, BlockHaloKernel.h) against the same blocks advected
+// alone and against the whole grid in one block, on the CPU, in one run. The grid is the
+// synthetic O-grid cylinder (periodic in its angle) cut along the angle with vtkExtractGrid;
+// the resample of the blocks (with the interfaces found and central differences across
+// them) is timed against the whole grid's too. Prints median wall times and ratios.
+//
+//   build/bin/BenchBlockHalo
+#include "vtkCToCSpaceResample.h"
+#include "vtkCurvilinearFlowSource.h"
+#include "vtkTextureAdvection.h"
+
+#include "vtkExtractGrid.h"
+#include "vtkMultiBlockDataSet.h"
+#include "vtkNew.h"
+#include "vtkObject.h"
+#include "vtkSMPTools.h"
+#include "vtkSmartPointer.h"
+#include "vtkStructuredGrid.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <functional>
+#include <vector>
+
+namespace
+{
+constexpr int Runs = 5;
+constexpr int Steps = 20;
+
+double MedianSeconds(const std::function<void()>& work)
+{
+  std::vector<double> t;
+  for (int r = 0; r < Runs; ++r)
+  {
+    const auto t0 = std::chrono::steady_clock::now();
+    work();
+    t.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+  }
+  std::sort(t.begin(), t.end());
+  return t[t.size() / 2];
+}
+
+/// Seconds of Steps steps of @p data's texture (an image or a multi-block of images).
+double AdvectSeconds(vtkDataObject* data, bool joined, int& halo)
+{
+  vtkNew<vtkTextureAdvection> adv;
+  adv->SetInputData(data);
+  adv->SetNumberOfSteps(Steps);
+  adv->SetBlocksAsOneField(joined);
+  adv->Update();
+  halo = adv->GetLastHaloWidth();
+  return MedianSeconds(
+    [&]
+    {
+      adv->Modified();
+      adv->Update();
+    });
+}
+
+/// Seconds of the resample of @p data, and its output.
+double ResampleSeconds(vtkDataObject* data, vtkSmartPointer<vtkDataObject>& out)
+{
+  vtkNew<vtkCToCSpaceResample> cspace;
+  cspace->SetInputData(data);
+  cspace->Update();
+  const double t = MedianSeconds(
+    [&]
+    {
+      cspace->Modified();
+      cspace->Update();
+    });
+  out = cspace->GetOutputDataObject(0);
+  return t;
+}
+}
+
+int main()
+{
+  vtkObject::GlobalWarningDisplayOff(); // blocks advected alone leak texture at the interfaces
+  std::printf("CurviFlow benchmark: multi-block advection as one field (halo exchange) vs blocks "
+              "alone vs the whole grid, CPU, %d threads (%s), %d steps, median of %d runs\n",
+    vtkSMPTools::GetEstimatedNumberOfThreads(), vtkSMPTools::GetBackend(), Steps, Runs);
+  vtkNew<vtkCurvilinearFlowSource> src;
+  src->SetCaseToPotentialCylinder();
+  src->SetDimensions(33, 129, 17);
+  src->Update();
+  vtkSmartPointer<vtkDataObject> wholeImage;
+  const double resampleWhole = ResampleSeconds(src->GetOutput(), wholeImage);
+  int halo = 0;
+  const double whole = AdvectSeconds(wholeImage, true, halo);
+  std::printf("%-10s resample %8.4f s  advection %8.4f s (%.1f ns per texel-step)\n", "1 block",
+    resampleWhole, whole, 1e9 * whole / (Steps * 33.0 * 129 * 17));
+  for (const int n : { 2, 4, 8 })
+  {
+    vtkNew<vtkMultiBlockDataSet> mb;
+    const int span = 128 / n;
+    for (int b = 0; b < n; ++b)
+    {
+      vtkNew<vtkExtractGrid> cut;
+      cut->SetInputConnection(src->GetOutputPort());
+      cut->SetVOI(0, 32, b * span, (b + 1) * span, 0, 16);
+      cut->Update();
+      auto block = vtkSmartPointer<vtkStructuredGrid>::New();
+      block->DeepCopy(cut->GetOutput());
+      mb->SetBlock(b, block);
+    }
+    vtkSmartPointer<vtkDataObject> images;
+    const double resample = ResampleSeconds(mb, images);
+    int width = 0, none = 0;
+    const double joined = AdvectSeconds(images, true, width);
+    const double alone = AdvectSeconds(images, false, none);
+    std::printf("%d blocks   resample %8.4f s (%.2fx the whole grid's)  advection as one field "
+                "%8.4f s (halo %d texels: %.2fx blocks alone, %.2fx the whole grid), alone "
+                "%8.4f s\n",
+      n, resample, resample / resampleWhole, joined, width, joined / alone, joined / whole, alone);
+  }
+  return 0;
+}
