@@ -2,14 +2,19 @@
 // Multiblock input: every block is cut by the same global planes and the blocks are drawn
 // plane by plane, so a grid split into blocks renders exactly as the whole grid: the same
 // triangles and the same image (up to texture-filter rounding in the shared texture atlas).
-// Synthetic: a cylinder grid split along j. Real data (when present): VTK's two-block blunt
-// fin against the single blunt fin subsampled onto the same nodes, and its picture against the
-// baseline (image regression test; skipped without the data, after the synthetic part).
+// Synthetic: a cylinder grid split along j, with textures given and with textures advected
+// (the halves as one field across their interface, vtkTextureAdvection's BlocksAsOneField). Real
+// data (when present): VTK's two-block blunt fin against the single blunt fin subsampled onto the
+// same nodes, and its picture against the baseline (image regression test; skipped without the
+// data, after the synthetic part).
 #include "CurviFlowData.h"
+#include "CurviFlowFieldContract.h"
 #include "CurviFlowImageCompare.h"
 #include "CurviFlowTestMacros.h"
+#include "vtkCToCSpaceResample.h"
 #include "vtkCurvilinearFlowSource.h"
 #include "vtkCurvilinearSliceMapper.h"
+#include "vtkTextureAdvection.h"
 
 #include "vtkCamera.h"
 #include "vtkColorTransferFunction.h"
@@ -33,6 +38,8 @@
 
 namespace
 {
+namespace names = curviflow::names;
+
 /// Nodes idx[0] x idx[1] x idx[2] of @p g (point arrays copied) as a new grid.
 vtkSmartPointer<vtkStructuredGrid> Subgrid(vtkStructuredGrid* g, const std::vector<int> idx[3])
 {
@@ -72,6 +79,25 @@ vtkSmartPointer<vtkImageData> Texture(int ni, int j0, int j1, int nk)
           0.5 + 0.5 * std::sin(0.7 * a) * std::cos(0.25 * (2 * j0 + b)) * std::cos(0.45 * c)));
   tex->GetPointData()->SetScalars(v);
   return tex;
+}
+
+/// @p initial (C-Space textures of @p grid at twice the grid's resolution) advected 20 steps
+/// through @p grid's C-Space velocity; a multi-block as one field.
+vtkSmartPointer<vtkDataObject> Advected(
+  vtkDataObject* grid, vtkDataObject* initial, bool joined = true)
+{
+  vtkNew<vtkCToCSpaceResample> cspace;
+  cspace->SetInputData(grid);
+  cspace->SetSamplingFactor(2.0);
+  vtkNew<vtkTextureAdvection> adv;
+  adv->SetInputConnection(cspace->GetOutputPort());
+  adv->SetInitialTextureData(initial);
+  adv->SetInitialTexture(vtkTextureAdvection::INPUT_TEXTURE);
+  adv->SetNumberOfSteps(20);
+  adv->SetTexelsPerStep(2.0);
+  adv->SetBlocksAsOneField(joined);
+  adv->Update();
+  return adv->GetOutputDataObject(0);
 }
 
 std::vector<int> Range(int a, int b, int step = 1)
@@ -203,6 +229,30 @@ int TestSliceMapperMultiBlock(int argc, char* argv[])
         Texture(12, 0, 48, 8), textures) != EXIT_SUCCESS)
   {
     return EXIT_FAILURE;
+  }
+
+  // The textures advected, the whole grid's alone and the halves' as one field across their
+  // interface: the same picture.
+  if (SameImage(win, whole, split, names::Texture, 0.0, 1.0, 0.1, side,
+        "cylinder split along j, advected as one field", Advected(whole, Texture(12, 0, 48, 8)),
+        Advected(split, textures)) != EXIT_SUCCESS)
+  {
+    return EXIT_FAILURE;
+  }
+  {
+    // (The halves advected alone show their interface: the check above can fail.)
+    vtkIdType t;
+    int b;
+    const auto one = Render(win, whole, names::Texture, 0.0, 1.0, 0.1, side, t, b,
+      Advected(whole, Texture(12, 0, 48, 8)));
+    const auto alone = Render(
+      win, split, names::Texture, 0.0, 1.0, 0.1, side, t, b, Advected(split, textures, false));
+    double mean;
+    int max;
+    cftest::Difference(one, alone, mean, max);
+    std::cout << "cylinder split along j, advected alone: image difference mean " << mean << " max "
+              << max << std::endl;
+    CF_CHECK(max > 2);
   }
 
   // VTK's two-block blunt fin against the blunt fin subsampled onto the same nodes.
