@@ -29,4 +29,5 @@ run gallery/combustor-focus-q $CO --focus q --seed-everywhere
 run gallery/loxpost-default $LP
 run gallery/loxpost-wake $LP --dye-box 3 12 0 75 1 36 --steps 200 --elevation 50 --focal-point 0 0 1 --zoom 4
 run gallery/twoblock-default $MB
+run gallery/twoblock-rake $MB --rake -6 3 0.3 6 3 0.3
 rm -rf "$T"
