@@ -16,6 +16,14 @@ set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/lib")
 option(BUILD_TESTING "Build CurviFlow's tests" ON)
 option(BUILD_SHARED_LIBS "Build shared libraries" ON)
 option(CURVIFLOW_WRAP_PYTHON "Build the Python package 'curviflow'" ON)
+# AddressSanitizer + UndefinedBehaviorSanitizer for every target (.ci/run builds a second tree
+# with it; Python wrapping off there: Debian's python3 is not built with ASan).
+option(CURVIFLOW_SANITIZE "Build with -fsanitize=address,undefined" OFF)
+if (CURVIFLOW_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined
+    -fno-omit-frame-pointer -g)
+  add_link_options(-fsanitize=address,undefined)
+endif ()
 # Real CFD data sets used by the tests that read real data (never copied here).
 set(CURVIFLOW_DATA_DIR "${CMAKE_CURRENT_SOURCE_DIR}/../shared/data"
   CACHE PATH "Folder holding bluntfin/, combustor/, lox_post/, bluntfin_multiblock/")

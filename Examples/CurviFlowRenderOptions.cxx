@@ -47,16 +47,68 @@ int FaceBits(const std::string& list)
   return bits;
 }
 
-bool Valid(const Options& o)
+/// Accepted ranges of the numeric options (beyond them a run is empty, fails in the window
+/// system, or runs for hours without a word).
+constexpr int MaximumSteps = 100000, MaximumFrames = 100000, MaximumSamples = 8192;
+constexpr int MinimumSize = 16, MaximumSize = 8192, MaximumCluster = 256;
+constexpr int MaximumRakeSeeds = 10000;
+constexpr double MaximumFactor = 64.0;
+
+/// The first option value out of its range, as a message naming the option and the range;
+/// "" when all are valid.
+std::string Problem(const Options& o)
 {
-  return o.Xyz.empty() == o.Q.empty() &&
-    (o.Mode == "percell" || o.Mode == "clustered" || o.Mode == "boundary") && o.Samples >= 2 &&
-    o.Depth >= 0 && o.Depth <= MaximumDepth && o.RakeSeeds >= 1 && o.DyeRadius > 0 &&
-    (o.Scheme.empty() || o.Scheme == "semilagrangian" || o.Scheme == "maccormack" ||
-      o.Scheme == "levelset") &&
-    o.DtCfl > 0 && (!o.FactorGiven || o.Factor > 0) && o.MemoryBudget > 0 && o.TimeBudget >= 0 &&
-    o.PixelsPerTexel > 0 && o.Camera.Zoom > 0 && o.Size[0] > 0 && o.Size[1] > 0 &&
-    (o.Focus.empty() || o.Focus == "q" || o.Focus == "vorticity");
+  auto range = [](const char* option, double v, double lo, double hi) -> std::string
+  {
+    if (v >= lo && v <= hi)
+      return std::string();
+    std::ostringstream m;
+    m << option << " " << v << " is out of range: give a value in [" << lo << ", " << hi << "]";
+    return m.str();
+  };
+  const std::string checks[] = { range("--steps", o.Steps, 0, MaximumSteps),
+    range("--frames", o.Frames, 0, MaximumFrames),
+    range("--steps-per-frame", o.PerFrame, 0, MaximumSteps),
+    range("--samples", o.Samples, 2, MaximumSamples), range("--depth", o.Depth, 0, MaximumDepth),
+    range("--size (width)", o.Size[0], MinimumSize, MaximumSize),
+    range("--size (height)", o.Size[1], MinimumSize, MaximumSize),
+    range("--cluster (i)", o.Cluster[0], 1, MaximumCluster),
+    range("--cluster (j)", o.Cluster[1], 1, MaximumCluster),
+    range("--cluster (k)", o.Cluster[2], 1, MaximumCluster),
+    range("--seeds", o.RakeSeeds, 1, MaximumRakeSeeds),
+    range("--dye-radius", o.DyeRadius, 1e-3, 1e6), range("--spots", o.Spots, 0.0, 1.0),
+    range("--fade", o.Fade, 0.0, 0.999), range("--dt", o.DtCfl, 1e-6, 1e6),
+    o.FactorGiven ? range("--factor", o.Factor, 1e-3, MaximumFactor) : std::string(),
+    range("--memory-budget", o.MemoryBudget, 1.0, 1e7),
+    range("--time-budget", o.TimeBudget, 0.0, 1e7),
+    range("--pixels-per-texel", o.PixelsPerTexel, 1e-3, 1e3),
+    range("--zoom", o.Camera.Zoom, 1e-6, 1e6) };
+  for (const std::string& c : checks)
+  {
+    if (!c.empty())
+      return c;
+  }
+  if (o.Xyz.empty() != o.Q.empty())
+    return "--xyz and --q go together";
+  if (!(o.Mode == "percell" || o.Mode == "clustered" || o.Mode == "boundary"))
+    return "--mode '" + o.Mode + "' is not percell, clustered or boundary";
+  if (!(o.Scheme.empty() || o.Scheme == "semilagrangian" || o.Scheme == "maccormack" ||
+        o.Scheme == "levelset"))
+    return "--scheme '" + o.Scheme + "' is not semilagrangian, maccormack or levelset";
+  if (!(o.Focus.empty() || o.Focus == "q" || o.Focus == "vorticity"))
+    return "--focus '" + o.Focus + "' is not q or vorticity";
+  for (int a = 0; o.DyeBox && a < 3; ++a)
+  {
+    if (!(o.Box[2 * a] < o.Box[2 * a + 1]))
+      return "--dye-box is empty or inverted along axis " + std::to_string(a) +
+        " (give lo < hi for i, j and k)";
+  }
+  if (o.Rake && o.RakePoints[0] == o.RakePoints[3] && o.RakePoints[1] == o.RakePoints[4] &&
+    o.RakePoints[2] == o.RakePoints[5] && o.RakeSeeds > 1)
+    return "--rake has two equal end points (give --seeds 1 for one seed)";
+  if (!o.Movie.empty() && o.Frames <= 0)
+    return "--movie needs --frames N";
+  return std::string();
 }
 
 /// The options of the camera and the context; false when @p a is none of them.
@@ -322,11 +374,10 @@ bool ParseOptions(int argc, char* argv[], Options& o, int& exitCode)
     exitCode = 2;
     return false;
   }
-  if (bad || !Valid(o) || (!o.Movie.empty() && o.Frames <= 0))
+  const std::string problem = bad ? "an unknown --palette or --walls name" : Problem(o);
+  if (!problem.empty())
   {
-    Usage();
-    std::cerr << "curviflow-render: invalid option values"
-              << (!o.Movie.empty() && o.Frames <= 0 ? " (--movie needs --frames N)" : "") << "\n";
+    std::cerr << "curviflow-render: " << problem << " (see --help)\n";
     exitCode = 2;
     return false;
   }

@@ -581,6 +581,11 @@ bool vtkCurvilinearSliceMapper::PackVertices(Frame& frame)
   const int* atlas = frame.VolumeAtlas;
   const int* colorAtlas = nodeAtlas.GetDimensions();
   const auto& blocks = in.Geometry.Blocks();
+  const double* bounds = this->GetBounds();
+  for (int a = 0; a < 3; ++a)
+  {
+    frame.Shift[a] = 0.5 * (bounds[2 * a] + bounds[2 * a + 1]);
+  }
   in.Vertices.clear();
   for (std::size_t k = 0; k < frame.Planes.size(); ++k)
   {
@@ -603,7 +608,7 @@ bool vtkCurvilinearSliceMapper::PackVertices(Frame& frame)
       {
         for (int a = 0; a < 3; ++a)
         {
-          in.Vertices.push_back(static_cast<float>(t.X[v][a]));
+          in.Vertices.push_back(static_cast<float>(t.X[v][a] - frame.Shift[a]));
         }
         for (int a = 0; a < 3; ++a)
         {
@@ -676,7 +681,7 @@ void vtkCurvilinearSliceMapper::Draw(
     vtkErrorMacro("The slice shader did not compile.");
     return;
   }
-  in.Program.SetUniforms(prog, ren, vol, this->CroppingRegionPlanes,
+  in.Program.SetUniforms(prog, ren, vol, frame.Shift, this->CroppingRegionPlanes,
     this->Cropping ? this->CroppingRegionFlags : AllCroppingRegions, this->ClippingPlanes);
   vtkCurvilinearSliceProgram::Textures textures;
   textures.Volume = frame.VolumeTexture;

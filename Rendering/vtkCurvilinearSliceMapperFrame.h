@@ -33,6 +33,9 @@ struct vtkCurvilinearSliceMapper::Frame
   double Lo = 0.0, Hi = 0.0;                 ///< visible depth range
   std::vector<double> Planes;                ///< slice offsets, farthest first
   double Spacing = 0.0;
+  /// Subtracted from the vertices before they become floats (the bounds' centre), so that a
+  /// grid far from the origin keeps float precision relative to its size.
+  double Shift[3] = { 0.0, 0.0, 0.0 };
   double ScalarRange[2] = { 0.0, 1.0 }, ColorRange[2] = { 0.0, 1.0 };
   std::chrono::steady_clock::time_point GeometryStart;
   vtkIdType Count = 0; ///< vertices

@@ -89,7 +89,7 @@ vtkShaderProgram* vtkCurvilinearSliceProgram::Ready(
 }
 
 void vtkCurvilinearSliceProgram::SetUniforms(vtkShaderProgram* prog, vtkRenderer* ren,
-  vtkVolume* vol, const double croppingPlanes[6], int croppingFlags,
+  vtkVolume* vol, const double shift[3], const double croppingPlanes[6], int croppingFlags,
   vtkPlaneCollection* clippingPlanes)
 {
   vtkCamera* cam = ren->GetActiveCamera();
@@ -109,8 +109,17 @@ void vtkCurvilinearSliceProgram::SetUniforms(vtkShaderProgram* prog, vtkRenderer
     vtkMatrix4x4::Multiply4x4(mcwc, wcdc, mcdc);
     vtkMatrix4x4::Multiply4x4(mcwc, wcvc, mcvc);
   }
-  prog->SetUniformMatrix("MCDCMatrix", mcdc);
-  prog->SetUniformMatrix("MCVCMatrix", mcvc);
+  // The vertices are x - shift: (VTK's row-vector matrices) x_DC = (x - s, 1) T_s MCDC with
+  // T_s the translation by s, multiplied out in double before the matrices become floats.
+  vtkNew<vtkMatrix4x4> translate, shiftedDC, shiftedVC;
+  for (int c = 0; c < 3; ++c)
+  {
+    translate->SetElement(3, c, shift[c]);
+  }
+  vtkMatrix4x4::Multiply4x4(translate, mcdc, shiftedDC);
+  vtkMatrix4x4::Multiply4x4(translate, mcvc, shiftedVC);
+  prog->SetUniformMatrix("MCDCMatrix", shiftedDC);
+  prog->SetUniformMatrix("MCVCMatrix", shiftedVC);
   // The normal matrix N = A^-T of the true model-to-view matrix A = mcvc^T; the uniform gets
   // N^T = A^-1 (uploaded transposed again, so that the shader's mat3 is N, and its transpose
   // A^-1 takes view directions to model coordinates).
@@ -125,7 +134,7 @@ void vtkCurvilinearSliceProgram::SetUniforms(vtkShaderProgram* prog, vtkRenderer
   float planes[6];
   for (int c = 0; c < 6; ++c)
   {
-    planes[c] = static_cast<float>(croppingPlanes[c]);
+    planes[c] = static_cast<float>(croppingPlanes[c] - shift[c / 2]);
   }
   prog->SetUniform1fv("croppingPlanes", 6, planes);
   prog->SetUniformi("croppingFlags", croppingFlags);
@@ -141,13 +150,16 @@ void vtkCurvilinearSliceProgram::SetUniforms(vtkShaderProgram* prog, vtkRenderer
     double n[3], o[3];
     plane->GetNormal(n);
     plane->GetOrigin(o);
+    double nm[3];
     for (int c = 0; c < 3; ++c)
     {
-      clip[4 * p + c] = static_cast<float>(
-        m->GetElement(0, c) * n[0] + m->GetElement(1, c) * n[1] + m->GetElement(2, c) * n[2]);
+      nm[c] = m->GetElement(0, c) * n[0] + m->GetElement(1, c) * n[1] + m->GetElement(2, c) * n[2];
+      clip[4 * p + c] = static_cast<float>(nm[c]);
     }
+    // (At x_MC = x' + s the constant term gains the plane's model normal dotted with s.)
     clip[4 * p + 3] = static_cast<float>(n[0] * (m->GetElement(0, 3) - o[0]) +
-      n[1] * (m->GetElement(1, 3) - o[1]) + n[2] * (m->GetElement(2, 3) - o[2]));
+      n[1] * (m->GetElement(1, 3) - o[1]) + n[2] * (m->GetElement(2, 3) - o[2]) + nm[0] * shift[0] +
+      nm[1] * shift[1] + nm[2] * shift[2]);
   }
   prog->SetUniformi("numberOfClippingPlanes", count);
   prog->SetUniform4fv("clippingPlanes", MaximumClippingPlanes, reinterpret_cast<float(*)[4]>(clip));

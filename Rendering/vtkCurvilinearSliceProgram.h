@@ -81,9 +81,11 @@ public:
 
   /// Camera matrices (model to view and to display), the perspective flag, cropping (the
   /// region planes in model coordinates and the flags of the regions kept) and the clipping
-  /// planes (world coordinates, at most MaximumClippingPlanes; nullptr for none).
+  /// planes (world coordinates, at most MaximumClippingPlanes; nullptr for none), for
+  /// vertices uploaded as model coordinates minus @p shift (all in double until here).
   void SetUniforms(vtkShaderProgram* program, vtkRenderer* ren, vtkVolume* vol,
-    const double croppingPlanes[6], int croppingFlags, vtkPlaneCollection* clippingPlanes);
+    const double shift[3], const double croppingPlanes[6], int croppingFlags,
+    vtkPlaneCollection* clippingPlanes);
 
   /// Clipping planes the shader honours (as VTK's own OpenGL mappers).
   static constexpr int MaximumClippingPlanes = 6;

@@ -75,6 +75,21 @@ add_test(NAME CurviFlow::Example-curviflow-render-bad-number
   COMMAND curviflow-render --steps abc)
 set_tests_properties(CurviFlow::Example-curviflow-render-bad-number PROPERTIES
   PASS_REGULAR_EXPRESSION "--steps needs an integer, not 'abc'" LABELS "CurviFlow::Examples")
+# Values out of range are named with their range (issue 14 #9, #10): no silent clamp, no
+# minutes-long run, no X error, no blank picture.
+foreach (case IN ITEMS "size;--size;0;0;--size \\(width\\) 0 is out of range: give a value in \\[16, 8192\\]"
+    "steps;--steps;-1;--steps -1 is out of range"
+    "samples;--samples;100000000;--samples 1e\\+08 is out of range"
+    "factor;--factor;0;--factor 0 is out of range"
+    "cluster;--cluster;1000000;2;2;--cluster \\(i\\) 1e\\+06 is out of range"
+    "dye-box;--dye-box;5;2;0;1;0;1;--dye-box is empty or inverted along axis 0")
+  list(GET case 0 name)
+  list(POP_BACK case expected)
+  list(REMOVE_AT case 0)
+  add_test(NAME CurviFlow::Example-curviflow-render-range-${name} COMMAND curviflow-render ${case})
+  set_tests_properties(CurviFlow::Example-curviflow-render-range-${name} PROPERTIES
+    PASS_REGULAR_EXPRESSION "${expected}" LABELS "CurviFlow::Examples")
+endforeach ()
 add_test(NAME CurviFlow::Example-curviflow-render-rake-outside
   COMMAND curviflow-render --mode PERCELL --rake 50 50 50 60 60 60 --steps 2 --size 64 48
     --out "${CMAKE_BINARY_DIR}/Testing/Temporary/curviflow-render-rake-outside")

@@ -9,6 +9,7 @@ vtk_add_test_cxx(CurviFlowRenderingCxxTests tests
   TestSliceMapperAPI.cxx
   TestSliceMapperAnimation.cxx
   TestSliceMapperBadInput.cxx
+  TestSliceMapperLargeCoordinates.cxx
   TestSliceMapperOptions.cxx
   TestSliceMapperPreIntegration.cxx
   TestSliceMapperShading.cxx

@@ -1,0 +1,116 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Grids far from the origin (issue 14 #6): the mapper uploads its vertices relative to the
+// bounds' centre (in double until then) and folds the shift into the camera matrices, the
+// cropping and the clipping planes, so a cylinder grid translated by 1e6 and by 1e8 (with the
+// camera and a clipping plane translated alike) renders the untranslated grid's picture.
+// In float without the shift, 1e8 has a spacing of 8 and the grid of size 2 collapses.
+#include "CurviFlowImageCompare.h"
+#include "CurviFlowTestMacros.h"
+#include "vtkCurvilinearFlowSource.h"
+#include "vtkCurvilinearSliceMapper.h"
+
+#include "vtkCamera.h"
+#include "vtkColorTransferFunction.h"
+#include "vtkFloatArray.h"
+#include "vtkNew.h"
+#include "vtkPiecewiseFunction.h"
+#include "vtkPlane.h"
+#include "vtkPlaneCollection.h"
+#include "vtkPointData.h"
+#include "vtkPoints.h"
+#include "vtkRenderWindow.h"
+#include "vtkRenderer.h"
+#include "vtkRendererCollection.h"
+#include "vtkStructuredGrid.h"
+#include "vtkVolume.h"
+#include "vtkVolumeProperty.h"
+
+#include <cmath>
+#include <iostream>
+#include <vector>
+
+namespace
+{
+/// The picture of the cylinder grid translated by @p t (double points), seen and clipped
+/// from the same relative place.
+std::vector<unsigned char> Picture(vtkRenderWindow* win, const double t[3])
+{
+  vtkNew<vtkCurvilinearFlowSource> src;
+  src->SetCaseToCylinder();
+  src->SetDimensions(12, 49, 8);
+  src->Update();
+  vtkNew<vtkStructuredGrid> grid;
+  grid->DeepCopy(src->GetOutput());
+  vtkNew<vtkPoints> pts;
+  pts->SetDataTypeToDouble();
+  vtkNew<vtkFloatArray> s;
+  s->SetName("s");
+  for (vtkIdType p = 0; p < grid->GetNumberOfPoints(); ++p)
+  {
+    double x[3];
+    src->GetOutput()->GetPoint(p, x);
+    s->InsertNextValue(float(0.5 + 0.5 * std::sin(4.0 * x[0]) * std::cos(3.0 * x[1] + x[2])));
+    pts->InsertNextPoint(x[0] + t[0], x[1] + t[1], x[2] + t[2]);
+  }
+  grid->SetPoints(pts);
+  grid->GetPointData()->AddArray(s);
+  vtkNew<vtkCurvilinearSliceMapper> mapper;
+  mapper->SetInputDataObject(grid);
+  mapper->SelectScalarArray("s");
+  mapper->SetScalarModeToUsePointFieldData();
+  vtkNew<vtkPlane> plane; // keeps x >= -0.3 (relative)
+  plane->SetOrigin(t[0] - 0.3, t[1], t[2]);
+  plane->SetNormal(1.0, 0.0, 0.0);
+  vtkNew<vtkPlaneCollection> planes;
+  planes->AddItem(plane);
+  mapper->SetClippingPlanes(planes);
+  vtkNew<vtkColorTransferFunction> color;
+  color->AddRGBPoint(0.0, 0.1, 0.3, 1.0);
+  color->AddRGBPoint(1.0, 1.0, 0.8, 0.1);
+  vtkNew<vtkPiecewiseFunction> opacity;
+  opacity->AddPoint(0.0, 0.05);
+  opacity->AddPoint(1.0, 0.6);
+  vtkNew<vtkVolumeProperty> prop;
+  prop->SetColor(color);
+  prop->SetScalarOpacity(opacity);
+  prop->SetInterpolationTypeToLinear();
+  prop->SetScalarOpacityUnitDistance(0.1);
+  vtkNew<vtkVolume> volume;
+  volume->SetMapper(mapper);
+  volume->SetProperty(prop);
+  vtkNew<vtkRenderer> ren;
+  ren->AddVolume(volume);
+  win->GetRenderers()->RemoveAllItems();
+  win->SetSize(160, 160);
+  win->SetMultiSamples(0);
+  win->AddRenderer(ren);
+  vtkCamera* cam = ren->GetActiveCamera();
+  cam->SetFocalPoint(t[0], t[1], t[2]);
+  cam->SetPosition(t[0] + 2.0, t[1] - 4.0, t[2] + 3.0);
+  cam->SetViewUp(0, 0, 1);
+  cam->SetClippingRange(1.0, 12.0);
+  win->Render();
+  return cftest::Capture(win);
+}
+}
+
+int TestSliceMapperLargeCoordinates(int, char*[])
+{
+  vtkNew<vtkRenderWindow> win;
+  const double origin[3] = { 0.0, 0.0, 0.0 };
+  const std::vector<unsigned char> base = Picture(win, origin);
+  CF_CHECK(cftest::Covered(base) > 2000);
+  for (const double offset : { 1e6, 1e8 })
+  {
+    const double t[3] = { offset, -2.0 * offset, 0.5 * offset };
+    const std::vector<unsigned char> far = Picture(win, t);
+    double mean;
+    int max;
+    cftest::Difference(base, far, mean, max);
+    std::cout << "grid translated by " << offset << ": covered pixels " << cftest::Covered(far)
+              << " (at the origin " << cftest::Covered(base) << "), image difference mean " << mean
+              << " max " << max << std::endl;
+    CF_CHECK(mean < 0.05 && max <= 8);
+  }
+  return EXIT_SUCCESS;
+}
