@@ -7,6 +7,7 @@
 // them) is timed against the whole grid's too. Prints median wall times and ratios.
 //
 //   build/bin/BenchBlockHalo
+#include "CurviFlowBenchTiming.h"
 #include "vtkCToCSpaceResample.h"
 #include "vtkCurvilinearFlowSource.h"
 #include "vtkTextureAdvection.h"
@@ -30,19 +31,6 @@ namespace
 constexpr int Runs = 5;
 constexpr int Steps = 20;
 
-double MedianSeconds(const std::function<void()>& work)
-{
-  std::vector<double> t;
-  for (int r = 0; r < Runs; ++r)
-  {
-    const auto t0 = std::chrono::steady_clock::now();
-    work();
-    t.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
-  }
-  std::sort(t.begin(), t.end());
-  return t[t.size() / 2];
-}
-
 /// Seconds of Steps steps of @p data's texture (an image or a multi-block of images).
 double AdvectSeconds(vtkDataObject* data, bool joined, int& halo)
 {
@@ -52,7 +40,7 @@ double AdvectSeconds(vtkDataObject* data, bool joined, int& halo)
   adv->SetBlocksAsOneField(joined);
   adv->Update();
   halo = adv->GetLastHaloWidth();
-  return MedianSeconds(
+  return cfbench::MedianSeconds(Runs,
     [&]
     {
       adv->Modified();
@@ -66,7 +54,7 @@ double ResampleSeconds(vtkDataObject* data, vtkSmartPointer<vtkDataObject>& out)
   vtkNew<vtkCToCSpaceResample> cspace;
   cspace->SetInputData(data);
   cspace->Update();
-  const double t = MedianSeconds(
+  const double t = cfbench::MedianSeconds(Runs,
     [&]
     {
       cspace->Modified();

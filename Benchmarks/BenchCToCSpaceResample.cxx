@@ -5,6 +5,7 @@
 // flow (the box resampling wastes texels outside the body-fitted grid).
 //
 //   build/bin/BenchCToCSpaceResample [DATA_DIR]   (default: ../shared/data next to the source)
+#include "CurviFlowBenchTiming.h"
 #include "CurviFlowData.h"
 #include "vtkCToCSpaceResample.h"
 #include "vtkCurvilinearFlowSource.h"
@@ -28,18 +29,6 @@
 
 namespace
 {
-double MedianSeconds(int runs, const std::function<void()>& work)
-{
-  std::vector<double> t;
-  for (int r = 0; r < runs; ++r)
-  {
-    const auto t0 = std::chrono::steady_clock::now();
-    work();
-    t.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
-  }
-  std::sort(t.begin(), t.end());
-  return t[t.size() / 2];
-}
 
 double ValidFraction(vtkDataArray* mask)
 {
@@ -62,7 +51,7 @@ void Bench(const char* name, vtkStructuredGrid* grid, bool pow2)
   vtkImageData* img = vtkImageData::SafeDownCast(cspace->GetOutputDataObject(0));
   int dims[3];
   img->GetDimensions(dims);
-  const double tC = MedianSeconds(7,
+  const double tC = cfbench::MedianSeconds(7,
     [&]
     {
       cspace->Modified();
@@ -75,7 +64,7 @@ void Bench(const char* name, vtkStructuredGrid* grid, bool pow2)
   box->UseInputBoundsOn();
   box->SetSamplingDimensions(dims);
   box->Update(); // warm-up
-  const double tB = MedianSeconds(3,
+  const double tB = cfbench::MedianSeconds(3,
     [&]
     {
       box->Modified();

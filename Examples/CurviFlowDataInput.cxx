@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "CurviFlowDataInput.h"
 
+#include "CurviFlowFieldContract.h"
+
 #include "vtkCGNSReader.h"
 #include "vtkCellData.h"
 #include "vtkCellDataToPointData.h"
@@ -83,26 +85,6 @@ vtkSmartPointer<vtkDataObject> ReadFile(const std::string& path, std::string& er
   return data;
 }
 
-/// The leaves of @p data (itself when it is not a tree), in traversal order.
-std::vector<vtkDataObject*> LeavesOf(vtkDataObject* data)
-{
-  std::vector<vtkDataObject*> leaves;
-  auto* tree = vtkDataObjectTree::SafeDownCast(data);
-  if (!tree)
-  {
-    leaves.push_back(data);
-    return leaves;
-  }
-  vtkSmartPointer<vtkDataObjectTreeIterator> it;
-  it.TakeReference(tree->NewTreeIterator());
-  it->VisitOnlyLeavesOn();
-  for (it->InitTraversal(); !it->IsDoneWithTraversal(); it->GoToNextItem())
-  {
-    leaves.push_back(it->GetCurrentDataObject());
-  }
-  return leaves;
-}
-
 /**
  * A copy of @p grid whose point data holds the velocity @p name ("" for "Velocity" or the
  * active vectors) as the active vectors, moved from the cells when it is cell data.
@@ -151,7 +133,7 @@ bool ReadDataFile(const std::string& path, const std::vector<int>& blocks,
 bool SelectBlocks(vtkDataObject* data, const std::string& path, const std::vector<int>& blocks,
   const std::string& vectors, DataInput& out, std::string& error)
 {
-  const std::vector<vtkDataObject*> leaves = LeavesOf(data);
+  const std::vector<vtkDataObject*> leaves = curviflow::LeavesOf(data);
   std::vector<int> keep = blocks;
   if (keep.empty())
   {

@@ -4,6 +4,7 @@
 #include "vtkArrayDispatch.h"
 #include "vtkDataArray.h"
 #include "vtkDataArrayRange.h"
+#include "vtkDataObjectTree.h"
 #include "vtkDataObjectTreeIterator.h"
 #include "vtkFieldData.h"
 #include "vtkImageData.h"
@@ -207,5 +208,26 @@ bool StructuredLeaves(
     grids.push_back(grid);
   }
   return true;
+}
+
+std::vector<vtkDataObject*> LeavesOf(vtkDataObject* data)
+{
+  std::vector<vtkDataObject*> leaves;
+  auto* tree = vtkDataObjectTree::SafeDownCast(data);
+  if (!tree)
+  {
+    if (data)
+      leaves.push_back(data);
+    return leaves;
+  }
+  vtkSmartPointer<vtkDataObjectTreeIterator> it;
+  it.TakeReference(tree->NewTreeIterator());
+  it->SkipEmptyNodesOn();
+  it->VisitOnlyLeavesOn();
+  for (it->InitTraversal(); !it->IsDoneWithTraversal(); it->GoToNextItem())
+  {
+    leaves.push_back(it->GetCurrentDataObject());
+  }
+  return leaves;
 }
 }

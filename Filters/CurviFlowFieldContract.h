@@ -111,6 +111,10 @@ CURVIFLOWFILTERS_EXPORT bool AdvectionFieldFromImage(
 CURVIFLOWFILTERS_EXPORT bool StructuredLeaves(
   vtkDataObject* data, std::vector<vtkStructuredGrid*>& grids, std::string& error);
 
+/// @p data itself when it is not a vtkDataObjectTree (nothing for nullptr), else its
+/// non-empty leaves in traversal order (the block order of the multi-block outputs).
+CURVIFLOWFILTERS_EXPORT std::vector<vtkDataObject*> LeavesOf(vtkDataObject* data);
+
 /// A floating-point property of a VTK class, by name, for FirstNonFinite.
 struct NamedValue
 {

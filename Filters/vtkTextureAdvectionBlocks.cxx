@@ -41,25 +41,6 @@ namespace
 /// Columns of a row of the "BlockInterfaces" field array (CurviFlowBlockConnectivity).
 constexpr int InterfaceComponents = 22;
 
-/// The leaves of @p data in traversal order (nullptr for a non-composite @p data: none).
-std::vector<vtkDataObject*> Leaves(vtkDataObject* data)
-{
-  std::vector<vtkDataObject*> leaves;
-  auto* tree = vtkDataObjectTree::SafeDownCast(data);
-  if (!tree)
-  {
-    return leaves;
-  }
-  vtkSmartPointer<vtkDataObjectTreeIterator> it;
-  it.TakeReference(tree->NewTreeIterator());
-  it->VisitOnlyLeavesOn();
-  for (it->InitTraversal(); !it->IsDoneWithTraversal(); it->GoToNextItem())
-  {
-    leaves.push_back(it->GetCurrentDataObject());
-  }
-  return leaves;
-}
-
 /// The interfaces of the input's "BlockInterfaces" field array (empty without one).
 std::vector<curviflow::BlockInterface> ReadInterfaces(vtkFieldData* fd)
 {
@@ -133,9 +114,9 @@ bool vtkTextureAdvection::PrepareBlocks(
 {
   using namespace curviflow;
   vtkDataObject* input = vtkDataObject::GetData(inputVector[0], 0);
-  const std::vector<vtkDataObject*> leaves = Leaves(input);
-  const std::vector<vtkDataObject*> textures = Leaves(vtkDataObject::GetData(inputVector[1], 0));
-  const std::vector<vtkDataObject*> grids = Leaves(vtkDataObject::GetData(inputVector[2], 0));
+  const std::vector<vtkDataObject*> leaves = LeavesOf(input);
+  const std::vector<vtkDataObject*> textures = LeavesOf(vtkDataObject::GetData(inputVector[1], 0));
+  const std::vector<vtkDataObject*> grids = LeavesOf(vtkDataObject::GetData(inputVector[2], 0));
   vtkPolyData* seeds = vtkPolyData::GetData(inputVector[3], 0);
   vtkImageData* oneTexture = vtkImageData::GetData(inputVector[1], 0);
   vtkStructuredGrid* oneGrid = vtkStructuredGrid::GetData(inputVector[2], 0);

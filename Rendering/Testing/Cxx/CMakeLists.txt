@@ -1,6 +1,7 @@
 vtk_add_test_cxx(CurviFlowRenderingCxxTests tests
   NO_DATA NO_VALID NO_OUTPUT
   TestBoundarySlice.cxx
+  TestFuzzPipeline.cxx
   TestGPUContext.cxx
   TestGPULagrangianNoise.cxx
   TestGPUSharpAdvection.cxx
