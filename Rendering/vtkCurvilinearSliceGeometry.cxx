@@ -198,6 +198,16 @@ bool vtkCurvilinearSliceGeometry::UpdateBlock(
   StructuredGrid g = blk.Kernel();
   blk.Hexahedra.clear();
   blk.Boundary.reset();
+  if (mode != vtkCurvilinearSliceMapper::BOUNDARY_SUBDIVISION &&
+    (nd[0] < 2 || nd[1] < 2 || nd[2] < 2))
+  {
+    // A flat block has no volume: its slices would be empty and the picture blank.
+    error = "Slicing needs 3D grid blocks: this block has " + std::to_string(nd[0]) + "x" +
+      std::to_string(nd[1]) + "x" + std::to_string(nd[2]) +
+      " nodes, a surface with no volume to slice (show it as a surface, e.g. with "
+      "vtkSurfaceLICMapper).";
+    return false;
+  }
   if (mode == vtkCurvilinearSliceMapper::BOUNDARY_SUBDIVISION)
   {
     blk.Boundary.reset(new BoundarySlicer);

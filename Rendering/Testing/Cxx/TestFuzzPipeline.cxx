@@ -177,8 +177,16 @@ int TestFuzzPipeline(int, char*[])
     win->AddRenderer(ren);
     ren->ResetCamera();
     win->Render();
-    ++drawn;
-    std::cout << ", drawn (" << mapper->GetLastTriangleCount() << " triangles)" << std::endl;
+    // A flat grid is refused (an error, nothing drawn); any other is drawn.
+    int d[3];
+    grid->GetDimensions(d);
+    const bool flat = d[0] < 2 || d[1] < 2 || d[2] < 2;
+    const vtkIdType triangles = mapper->GetLastTriangleCount();
+    CF_CHECK_MSG(
+      flat ? triangles == 0 : triangles > 0, "case " << c << ": " << triangles << " triangles");
+    drawn += triangles > 0 ? 1 : 0;
+    std::cout << (flat ? ", flat: refused by the mapper" : ", drawn (")
+              << (flat ? "" : std::to_string(triangles) + " triangles)") << std::endl;
     ren->RemoveVolume(volume);
     mapper->ReleaseGraphicsResources(win);
   }

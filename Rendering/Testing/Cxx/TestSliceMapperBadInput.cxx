@@ -164,7 +164,7 @@ int TestNonFinitePoint(vtkCurvilinearFlowSource* src)
   return EXIT_SUCCESS;
 }
 
-/// Boundary subdivision of a flat (2D) grid.
+/// A flat (2D) grid: boundary subdivision and per-cell slicing refuse it.
 int TestFlatBoundarySubdivision(vtkCurvilinearFlowSource*)
 {
   Scene s;
@@ -181,6 +181,9 @@ int TestFlatBoundarySubdivision(vtkCurvilinearFlowSource*)
   s.Mapper->SetInputData(g);
   s.Mapper->SetModeToBoundarySubdivision();
   CF_CHECK(s.Fails("needs 3D grid blocks"));
+  // Per cell it would draw nothing: an error too, not a blank picture.
+  s.Mapper->SetMode(vtkCurvilinearSliceMapper::PER_CELL);
+  CF_CHECK(s.Fails("Slicing needs 3D grid blocks: this block has 8x17x1 nodes"));
   return EXIT_SUCCESS;
 }
 
