@@ -34,6 +34,8 @@ struct vtkTextureAdvection::BlockRun
   std::vector<curviflow::ImageAdvectionField> Fields;
   std::vector<std::vector<float>> Values; ///< initial textures
   std::vector<vtkSmartPointer<vtkImageData>> Outputs;
+  std::vector<curviflow::BlockInterface> Interfaces; ///< of the input's field data
+  bool Joined = false; ///< advected as one field (BlocksAsOneField, PROPERTY, interfaces)
 };
 
 namespace
@@ -121,8 +123,9 @@ bool vtkTextureAdvection::PrepareBlocks(
   vtkImageData* oneTexture = vtkImageData::GetData(inputVector[1], 0);
   vtkStructuredGrid* oneGrid = vtkStructuredGrid::GetData(inputVector[2], 0);
   output->CopyStructure(vtkMultiBlockDataSet::SafeDownCast(input));
-  this->PassesThroughInterfaces = this->BlocksAsOneField && this->Mode == PROPERTY &&
-    !ReadInterfaces(input->GetFieldData()).empty();
+  run.Interfaces = ReadInterfaces(input->GetFieldData());
+  run.Joined = this->BlocksAsOneField && this->Mode == PROPERTY && !run.Interfaces.empty();
+  this->PassesThroughInterfaces = run.Joined;
   double dt = 0.0;
   for (std::size_t b = 0; b < leaves.size(); ++b)
   {
@@ -189,18 +192,16 @@ int vtkTextureAdvection::AdvectMultiBlock(
   {
     return 0;
   }
-  const std::vector<BlockInterface> interfaces = ReadInterfaces(input->GetFieldData());
   this->LastBackend = "CPU";
   this->LastHaloWidth = 0;
   this->LastHaloTexels = 0;
-  const bool joined = this->BlocksAsOneField && !interfaces.empty() && this->Mode == PROPERTY;
-  if (this->BlocksAsOneField && !interfaces.empty() && this->Mode != PROPERTY)
+  if (this->BlocksAsOneField && !run.Interfaces.empty() && this->Mode != PROPERTY)
   {
     vtkWarningMacro("COORDINATES mode advects each block alone: texture coordinates do not "
                     "cross block interfaces.");
   }
   std::vector<std::vector<float>> results(run.Values.size());
-  if (joined)
+  if (run.Joined)
   {
     std::vector<AdvectionField> fields;
     std::vector<HaloBlock> blocks;
@@ -210,7 +211,7 @@ int vtkTextureAdvection::AdvectMultiBlock(
       blocks.push_back(HaloBlockOf(run.Inputs[b], run.Fields[b].Field));
     }
     results = run.Values;
-    if (!this->AdvectBlocks(fields, blocks, interfaces, results))
+    if (!this->AdvectBlocks(fields, blocks, run.Interfaces, results))
     {
       return 0;
     }

@@ -5,27 +5,21 @@
 // seeded cases: no crash, and every stage that reports success leaves only finite values
 // (C-Space velocity, advected texture) and draws; a failed stage is an error, not a success.
 #include "CurviFlowFieldContract.h"
+#include "CurviFlowImageCompare.h"
+#include "CurviFlowSliceScene.h"
 #include "CurviFlowTestMacros.h"
 #include "vtkCToCSpaceResample.h"
-#include "vtkCurvilinearSliceMapper.h"
 #include "vtkTextureAdvection.h"
 
-#include "vtkColorTransferFunction.h"
 #include "vtkDataArray.h"
 #include "vtkDoubleArray.h"
 #include "vtkExecutive.h"
 #include "vtkImageData.h"
 #include "vtkNew.h"
 #include "vtkObject.h"
-#include "vtkPiecewiseFunction.h"
 #include "vtkPointData.h"
 #include "vtkPoints.h"
-#include "vtkRenderWindow.h"
-#include "vtkRenderer.h"
-#include "vtkRendererCollection.h"
 #include "vtkStructuredGrid.h"
-#include "vtkVolume.h"
-#include "vtkVolumeProperty.h"
 
 #include <cmath>
 #include <iostream>
@@ -110,9 +104,6 @@ int TestFuzzPipeline(int, char*[])
   vtkObject::GlobalWarningDisplayOff(); // the errors are expected; outcomes are checked
   std::mt19937 rng(Seed);
   std::uniform_real_distribution<double> u(0.0, 1.0);
-  vtkNew<vtkRenderWindow> win;
-  win->SetSize(64, 64);
-  win->SetOffScreenRendering(1);
   int resampled = 0, advected = 0, drawn = 0;
   for (int c = 0; c < Cases; ++c)
   {
@@ -154,41 +145,22 @@ int TestFuzzPipeline(int, char*[])
     ++advected;
     vtkDataArray* tex = adv->GetOutput()->GetPointData()->GetArray(curviflow::names::Texture);
     CF_CHECK_MSG(AllFinite(tex), "case " << c << ": a successful advection with non-finite values");
-    vtkNew<vtkCurvilinearSliceMapper> mapper;
-    mapper->SetInputDataObject(grid);
-    mapper->SetTextureConnection(adv->GetOutputPort());
-    mapper->SetMaximumNumberOfPlanes(16 + int(64 * u(rng)));
-    mapper->SetMode(std::uniform_int_distribution<int>(0, 2)(rng));
-    vtkNew<vtkColorTransferFunction> color;
-    color->AddRGBPoint(0.0, 0.0, 0.0, 1.0);
-    color->AddRGBPoint(1.0, 1.0, 1.0, 0.0);
-    vtkNew<vtkPiecewiseFunction> opacity;
-    opacity->AddPoint(0.0, 0.0);
-    opacity->AddPoint(1.0, 0.5);
-    vtkNew<vtkVolumeProperty> prop;
-    prop->SetColor(color);
-    prop->SetScalarOpacity(opacity);
-    vtkNew<vtkVolume> volume;
-    volume->SetMapper(mapper);
-    volume->SetProperty(prop);
-    vtkNew<vtkRenderer> ren;
-    ren->AddVolume(volume);
-    win->GetRenderers()->RemoveAllItems();
-    win->AddRenderer(ren);
-    ren->ResetCamera();
-    win->Render();
+    cftest::SliceScene scene(64);
+    scene.Mapper->SetInputDataObject(grid);
+    scene.Mapper->SetTextureConnection(adv->GetOutputPort());
+    scene.Mapper->SetMaximumNumberOfPlanes(16 + int(64 * u(rng)));
+    scene.Mapper->SetMode(std::uniform_int_distribution<int>(0, 2)(rng));
+    scene.Render();
     // A flat grid is refused (an error, nothing drawn); any other is drawn.
     int d[3];
     grid->GetDimensions(d);
     const bool flat = d[0] < 2 || d[1] < 2 || d[2] < 2;
-    const vtkIdType triangles = mapper->GetLastTriangleCount();
+    const vtkIdType triangles = scene.Mapper->GetLastTriangleCount();
     CF_CHECK_MSG(
       flat ? triangles == 0 : triangles > 0, "case " << c << ": " << triangles << " triangles");
     drawn += triangles > 0 ? 1 : 0;
     std::cout << (flat ? ", flat: refused by the mapper" : ", drawn (")
               << (flat ? "" : std::to_string(triangles) + " triangles)") << std::endl;
-    ren->RemoveVolume(volume);
-    mapper->ReleaseGraphicsResources(win);
   }
   std::cout << Cases << " random cases: " << resampled << " resampled, " << advected
             << " advected, " << drawn << " drawn; the rest refused with an error" << std::endl;
