@@ -149,17 +149,21 @@ void AddFaceGathers(const std::vector<HaloBlock>& blocks, const BlockInterface& 
       }
 }
 
-/// Nearest interior texel of extended index @p e.
-std::int64_t NearestInterior(const HaloLayout& l, std::int64_t e)
+/// The block's own index of the interior texel nearest to extended index @p e; @p inside
+/// says whether @p e is that texel itself.
+std::int64_t NearestInterior(const HaloLayout& l, std::int64_t e, bool& inside)
 {
   const std::int64_t d0 = l.Dim(0), d1 = l.Dim(1);
-  int p[3] = { int(e % d0) - l.Lower[0], int((e / d0) % d1) - l.Lower[1],
+  const int p[3] = { int(e % d0) - l.Lower[0], int((e / d0) % d1) - l.Lower[1],
     int(e / (d0 * d1)) - l.Lower[2] };
+  int q[3];
+  inside = true;
   for (int a = 0; a < 3; ++a)
   {
-    p[a] = std::min(std::max(p[a], 0), l.Texels[a] - 1);
+    q[a] = std::min(std::max(p[a], 0), l.Texels[a] - 1);
+    inside = inside && q[a] == p[a];
   }
-  return l.Index(p[0], p[1], p[2]);
+  return (std::int64_t(q[2]) * l.Texels[1] + q[1]) * l.Texels[0] + q[0];
 }
 } // namespace
 
@@ -308,16 +312,13 @@ std::vector<AdvectionField> ExtendFields(const HaloPlan& plan,
     for (std::int64_t e = 0; e < n; ++e)
     {
       // Interior texels map to themselves; ghosts to the nearest interior texel (a hole).
-      const std::int64_t at = NearestInterior(l, e);
-      const std::int64_t d0 = l.Dim(0), d1 = l.Dim(1);
-      const int p[3] = { int(at % d0) - l.Lower[0], int((at / d0) % d1) - l.Lower[1],
-        int(at / (d0 * d1)) - l.Lower[2] };
-      const std::int64_t own = (std::int64_t(p[2]) * l.Texels[1] + p[1]) * l.Texels[0] + p[0];
+      bool inside = false;
+      const std::int64_t own = NearestInterior(l, e, inside);
       for (int c = 0; c < 3; ++c)
       {
         velocity[b][3 * e + c] = fields[b].Velocity[3 * own + c];
       }
-      valid[b][e] = (at == e) ? (fields[b].Valid ? fields[b].Valid[own] : 1) : 0;
+      valid[b][e] = inside ? (fields[b].Valid ? fields[b].Valid[own] : 1) : 0;
     }
   }
   // Covered ghosts: the source's velocity in the target's frame, valid where the source is.
