@@ -304,8 +304,9 @@ protected:
   void BlocksToLevelSet(const curviflow::HaloPlan& plan,
     const std::vector<curviflow::AdvectionField>& fields, std::vector<std::vector<float>>& values,
     std::vector<std::vector<float>>& injection);
-  /// NumberOfSteps steps of all blocks' extended textures, ghosts refreshed after each pass.
-  bool StepBlocks(const curviflow::HaloPlan& plan,
+  /// NumberOfSteps steps of all blocks' extended textures, ghosts refreshed after each pass
+  /// (vtkOpenGLTextureAdvection: on the GPU).
+  virtual bool StepBlocks(const curviflow::HaloPlan& plan,
     const std::vector<curviflow::AdvectionField>& fields, std::vector<std::vector<float>>& values,
     const std::vector<std::vector<float>>& injection);
   /// The deepest halo: a back-trace that reaches further into a neighbour meets the padding.

@@ -47,6 +47,7 @@ endforeach ()
 vtk_module_add_module(CurviFlow::Rendering
   CLASSES ${classes}
   SOURCES ${shader_sources} ${private_sources} vtkGPUTextureAdvectorNoise.cxx
+    vtkGPUTextureAdvectorBlocks.cxx
   PRIVATE_HEADERS ${shader_headers} ${private_headers} vtkGPUTextureAdvectorPassScope.h
     vtkCurvilinearSliceMapperFrame.h)
 

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkGPUTextureAdvector.h"
 
+#include "BlockAtlasKernel.h"
+
 #include "vtkGPUTextureAdvectorPassScope.h"
 
 #include "TextureAdvectionKernel.h"
@@ -130,6 +132,10 @@ bool vtkGPUTextureAdvector::SetField(const curviflow::AdvectionField& field)
     }
     rgba[4 * t + 3] = (!field.Valid || field.Valid[t]) ? 1.0f : 0.0f;
   }
+  this->Atlas.reset();
+  this->LayerBlock.clear();
+  this->BlockPeriodic.clear();
+  this->HaloIndex = this->Gathers = this->HaloSpare = nullptr;
   this->Velocity = this->NewTexture(4, GL_RGBA32F, rgba.data(), VTK_FLOAT);
   this->Values[0] = this->Values[1] = nullptr;
   this->Injection = this->Noise = nullptr;
@@ -221,22 +227,27 @@ bool vtkGPUTextureAdvector::Advance(int steps, const curviflow::AdvectionStepOpt
     if (maccormack)
     {
       // Predictor, reverse predictor (transport only), then the limited corrector.
+      // (Blocks: each pass's ghosts refreshed before the next pass reads them.)
       ok = ok &&
         this->DrawPass(prog, src, this->Predictors[0], curviflow::TransportOnly(o, false), false,
-          false, Pass::Advect);
+          false, Pass::Advect) &&
+        (!this->Atlas || this->RefreshHalo(prog, this->Predictors[0], this->HaloSpare));
       ok = ok &&
         this->DrawPass(prog, this->Predictors[0], this->Predictors[1],
-          curviflow::TransportOnly(o, true), false, false, Pass::Advect);
+          curviflow::TransportOnly(o, true), false, false, Pass::Advect) &&
+        (!this->Atlas || this->RefreshHalo(prog, this->Predictors[1], this->HaloSpare));
     }
     ok = ok &&
       this->DrawPass(
         prog, src, dst, o, o.InjectsAt(step), blend, maccormack ? Pass::Correction : Pass::Advect);
     this->Current = 1 - this->Current;
+    ok = ok && this->RefreshValues(prog);
     if (ok && o.RenormalisesAfter(step))
     {
       ok = this->DrawPass(prog, this->Values[this->Current], this->Values[1 - this->Current], o,
         false, false, Pass::Renormalise);
       this->Current = 1 - this->Current;
+      ok = ok && this->RefreshValues(prog);
     }
   }
   // A level set is shown as dye: its display texture follows every advance.
@@ -285,8 +296,10 @@ void vtkGPUTextureAdvector::SetTraceUniforms(
 {
   const int dims[3] = { this->Dims[0], this->Dims[1], this->Dims[2] };
   const int per[3] = { this->Periodic[0], this->Periodic[1], this->Periodic[2] };
+  const int origin[3] = { 0, 0, 0 };
   prog->SetUniform1iv("dimsArr", 3, dims);
   prog->SetUniform1iv("periodicArr", 3, per);
+  prog->SetUniform1iv("originArr", 3, origin);
   prog->SetUniformf("dt", static_cast<float>(o.TimeStep));
   prog->SetUniformi("method", static_cast<int>(o.Method));
   prog->SetUniformi("hardware", this->HardwareInterpolation ? 1 : 0);
@@ -304,6 +317,10 @@ bool vtkGPUTextureAdvector::DrawSlices(vtkShaderProgram* prog, vtkTextureObject*
       return this->Fail("the framebuffer for a slice of the 3D texture is incomplete");
     }
     prog->SetUniformi("slice", z);
+    if (this->Atlas)
+    {
+      this->SetBlockUniforms(prog, z);
+    }
     this->Quad->Render();
   }
   return true;
@@ -404,9 +421,9 @@ vtkTextureObject* vtkGPUTextureAdvector::GetCurrentTexture()
 void vtkGPUTextureAdvector::ReleaseGraphicsResources(vtkWindow* window)
 {
   for (auto* t : { &this->Velocity, &this->Values[0], &this->Values[1], &this->Injection,
-         &this->Noise, &this->Predictors[0], &this->Predictors[1], &this->Display,
-         &this->Coords[0][0], &this->Coords[0][1], &this->Coords[1][0], &this->Coords[1][1],
-         &this->SetNoise[0], &this->SetNoise[1] })
+         &this->HaloIndex, &this->Gathers, &this->HaloSpare, &this->Noise, &this->Predictors[0],
+         &this->Predictors[1], &this->Display, &this->Coords[0][0], &this->Coords[0][1],
+         &this->Coords[1][0], &this->Coords[1][1], &this->SetNoise[0], &this->SetNoise[1] })
   {
     if (*t)
     {

@@ -27,13 +27,17 @@
 #include "vtkSmartPointer.h"     // for members
 #include "vtkTextureAdvection.h" // for PrecisionType
 
-#include <memory> // for the quad helper
+#include <array>  // for the blocks' periodic axes
+#include <memory> // for the quad helper and the atlas
 #include <string> // for the error message
+#include <vector> // for the blocks
 
 namespace curviflow
 {
 struct AdvectionField;
 struct AdvectionStepOptions;
+struct BlockAtlas;
+struct HaloPlan;
 struct NoiseSchedule;
 }
 class vtkCurviFlowGPUContext;
@@ -78,6 +82,19 @@ public:
 
   /// Upload the velocity field (and validity). False on failure (see GetLastError()).
   bool SetField(const curviflow::AdvectionField& field);
+
+  /**
+   * Upload the velocity fields of several blocks advected as one field (BlockHaloKernel.h):
+   * @p fields are the blocks' extended fields (curviflow::ExtendFields with @p plan). The
+   * blocks share one texture, an atlas (BlockAtlasKernel.h, GetAtlas()), in which SetValues,
+   * SetInjection, Advance's noise and Download address the texels; after every pass the ghost
+   * texels are refreshed from their neighbours on the GPU (the exchange pass). Lookups are
+   * always exact fp32 (HardwareInterpolation would filter across blocks). False on failure.
+   */
+  bool SetBlocks(
+    const curviflow::HaloPlan& plan, const std::vector<curviflow::AdvectionField>& fields);
+  /// The blocks' atlas after SetBlocks (nullptr after SetField).
+  const curviflow::BlockAtlas* GetAtlas() const { return this->Atlas.get(); }
 
   /// Upload the values to advect (one float per texel of the field). @p inflow is the value of
   /// the padding layer (the textures' border colour); Advance must use the same InflowValue.
@@ -141,6 +158,16 @@ protected:
 
   /// The MacCormack predictor textures (float32, created once per field).
   bool PreparePredictors();
+  /// SetBlocks: the exchange's textures (ghost index, gather table, float32 spare).
+  bool UploadGathers(const curviflow::HaloPlan& plan);
+  /// Blocks: @p tex's ghosts refreshed (the exchange pass into @p spare, then the two swapped).
+  bool RefreshHalo(vtkShaderProgram* prog, vtkSmartPointer<vtkTextureObject>& tex,
+    vtkSmartPointer<vtkTextureObject>& spare);
+  /// Blocks: the current values' ghosts refreshed (into the other value texture); true
+  /// without blocks.
+  bool RefreshValues(vtkShaderProgram* prog);
+  /// The block uniforms (origin, dimensions, periodic axes) of layer @p z.
+  void SetBlockUniforms(vtkShaderProgram* prog, int z);
   /// The passes of the advection shader (its "pass" uniform).
   enum class Pass
   {
@@ -168,6 +195,13 @@ protected:
   vtkSmartPointer<vtkTextureObject> SetNoise[2]; ///< per set: the noise of its cycle
   int NoisePeriod = 0; ///< the Lagrangian noise's schedule (curviflow::NoiseSchedule)
   unsigned long long NoiseSeed = 0;
+  std::unique_ptr<curviflow::BlockAtlas> Atlas; ///< blocks (SetBlocks), else nullptr
+  std::vector<int> LayerBlock;                  ///< blocks: the block of each layer
+  std::vector<std::array<bool, 3>> BlockPeriodic;
+  vtkSmartPointer<vtkTextureObject> HaloIndex; ///< blocks: gather + 1 per texel
+  vtkSmartPointer<vtkTextureObject> Gathers;   ///< blocks: the gather table (one layer)
+  vtkSmartPointer<vtkTextureObject> HaloSpare; ///< blocks: float32 target of an exchange
+  int GathersPerRow = 1;
   vtkSmartPointer<vtkOpenGLFramebufferObject> Framebuffer;
   std::unique_ptr<vtkOpenGLQuadHelper> Quad;
   int Current = 0;

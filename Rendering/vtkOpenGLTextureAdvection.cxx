@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkOpenGLTextureAdvection.h"
 
+#include "BlockAtlasKernel.h"
 #include "LagrangianNoiseKernel.h"
 #include "TextureAdvectionKernel.h"
 #include "vtkCurvilinearTextureProvider.h"
@@ -298,6 +299,86 @@ bool vtkOpenGLTextureAdvection::AdvectLagrangianNoise(
   this->LastBackend = "GPU";
   this->NoiseOnGPU = true;
   this->GPUValueCount = static_cast<vtkIdType>(result.size());
+  return true;
+}
+
+namespace
+{
+/// The noise of every block of an atlas (StepBlocks' noise, each block its own sequence).
+struct BlockNoiseSource
+{
+  const vtkOpenGLTextureAdvection* Self;
+  const curviflow::BlockAtlas* Atlas;
+  int FirstStep;
+  int Stride;
+  std::vector<float> Block;
+};
+}
+
+bool vtkOpenGLTextureAdvection::StepBlocks(const curviflow::HaloPlan& plan,
+  const std::vector<curviflow::AdvectionField>& fields, std::vector<std::vector<float>>& values,
+  const std::vector<std::vector<float>>& injection)
+{
+  this->GPUValueCount = 0;
+  this->AnimationSteps = 0;
+  this->NoiseOnGPU = false;
+  if (this->Backend == CPU)
+  {
+    return this->Superclass::StepBlocks(plan, fields, values, injection);
+  }
+  vtkGPUTextureAdvector* gpu = this->Advector;
+  gpu->SetTexturePrecision(this->TexturePrecision);
+  curviflow::AdvectionStepOptions o = this->StepOptions();
+  bool ok = gpu->Initialize() && gpu->SetBlocks(plan, fields);
+  const curviflow::BlockAtlas* atlas = gpu->GetAtlas();
+  std::vector<float> packed;
+  auto pack = [&](const std::vector<std::vector<float>>& blocks)
+  {
+    packed.assign(static_cast<std::size_t>(atlas->NumberOfTexels()), o.InflowValue);
+    for (std::size_t b = 0; b < blocks.size(); ++b)
+    {
+      curviflow::PackBlock(*atlas, b, blocks[b].data(), 1, packed.data());
+    }
+    return packed.data();
+  };
+  ok = ok && gpu->SetValues(pack(values), o.InflowValue) &&
+    gpu->SetInjection(injection.empty() ? nullptr : pack(injection));
+  BlockNoiseSource source{ this, atlas, 0, BlockNoiseSeedStride, {} };
+  auto noise = [](int step, float* out, void* user)
+  {
+    auto* src = static_cast<BlockNoiseSource*>(user);
+    for (std::size_t b = 0; b < src->Atlas->Layouts.size(); ++b)
+    {
+      src->Block.resize(static_cast<std::size_t>(src->Atlas->Layouts[b].NumberOfTexels()));
+      src->Self->StepNoise(src->FirstStep + step + int(b) * src->Stride, src->Block.data(),
+        static_cast<vtkIdType>(src->Block.size()));
+      curviflow::PackBlock(*src->Atlas, b, src->Block.data(), 1, out);
+    }
+  };
+  // Advance in chunks so that the progress bar moves.
+  const int chunks = std::max(1, std::min(this->NumberOfSteps, 20));
+  for (int c = 0; c < chunks && ok; ++c)
+  {
+    const int first = this->NumberOfSteps * c / chunks;
+    const int last = this->NumberOfSteps * (c + 1) / chunks;
+    source.FirstStep = first;
+    o.FirstStep = first;
+    ok = gpu->Advance(last - first, o, o.BlendWeight > 0.0f ? +noise : nullptr, &source);
+    this->UpdateProgress(double(c + 1) / chunks);
+  }
+  std::vector<float> result(ok ? static_cast<std::size_t>(atlas->NumberOfTexels()) : 0);
+  ok = ok && gpu->Download(result.data());
+  if (!ok)
+  {
+    vtkWarningMacro("GPU texture advection of the blocks is not available ("
+      << gpu->GetLastError() << "); using the CPU backend.");
+    return this->Superclass::StepBlocks(plan, fields, values, injection);
+  }
+  for (std::size_t b = 0; b < values.size(); ++b)
+  {
+    curviflow::UnpackBlock(*atlas, b, result.data(), 1, values[b].data());
+  }
+  this->LastBackend = "GPU";
   return true;
 }
 

@@ -101,6 +101,12 @@ protected:
     const std::vector<float>& injection) override;
   bool AdvectLagrangianNoise(
     const curviflow::AdvectionField& field, std::vector<float>& result) override;
+  /// Blocks as one field on the GPU (vtkGPUTextureAdvector::SetBlocks); the CPU reference when
+  /// the GPU cannot (with a warning saying why). The result is read back: the slice mapper
+  /// draws it from the output, and AdvanceOnGPU does not continue it.
+  bool StepBlocks(const curviflow::HaloPlan& plan,
+    const std::vector<curviflow::AdvectionField>& fields, std::vector<std::vector<float>>& values,
+    const std::vector<std::vector<float>>& injection) override;
   bool NoiseOnGPU = false; ///< the last GPU run was Lagrangian noise
 
   int Backend = GPU;

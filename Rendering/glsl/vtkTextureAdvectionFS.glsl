@@ -11,9 +11,10 @@ uniform sampler3D injectionTex; // R: dye source
 uniform sampler3D blendTex;     // R: noise of this step
 uniform sampler3D hatTex;       // R: MacCormack forward predictor (correction pass)
 uniform sampler3D tildeTex;     // R: MacCormack reverse predictor (correction pass)
-uniform int dimsArr[3];
+uniform int dimsArr[3];     // the block's texels per axis
 uniform int periodicArr[3];
-uniform int slice;
+uniform int originArr[3];   // the block's first texel in the texture (an atlas of blocks)
+uniform int slice;          // the texture's layer drawn
 uniform float dt;
 uniform int method;        // 0 Euler, 1 RK2, 2 RK4
 uniform int hardware;      // 1: hardware-filtered lookups, 0: exact fp32 trilinear
@@ -31,14 +32,20 @@ uniform int pass;          // 0 advection step (curviflow::AdvectScalarStep); 1 
                            // corrector (MacCormackCorrectionStep); 2 level-set renormalisation
                            // (RenormaliseLevelSet); 3 level set to dye (LevelSetDye::ToDye);
                            // 4 coordinate step (AdvectCoordinateStep); 5 Lagrangian noise
-                           // (BlendLagrangianNoise)
+                           // (BlendLagrangianNoise); 6 halo exchange (curviflow::ExchangeAtlas)
 uniform float band;           // level set: phi is clamped to [-band, band]
 uniform float interfaceWidth; // level set: the dye ramps over phi in [-w, w]
+uniform sampler3D haloIndexTex; // R: gather + 1 of a ghost texel, 0 elsewhere (pass 6)
+// RGBA, one layer: per gather 8 corners (atlas texel, weight) (pass 6); a 3D texture as every
+// other sampler (samplers of different types must not share a texture unit)
+uniform sampler3D gatherTex;
+uniform int gathersPerRow;
 
 //VTK::Output::Dec
 
 ivec3 dims;     // texels per axis (set from dimsArr)
 ivec3 periodic; // 1 where the axis wraps
+ivec3 origin;   // the block's first texel (set from originArr); every lookup is block-local
 
 // Wrap periodic axes into [0, T-1); flat axes to 0.
 vec3 wrapPeriodic(vec3 p)
@@ -70,7 +77,7 @@ vec3 velocityAt(vec3 pIn)
   vec3 u = vec3(0.0);
   if (hardware != 0)
   {
-    u = texture(velocityTex, (p + vec3(0.5)) / vec3(dims)).xyz;
+    u = texture(velocityTex, (vec3(origin) + p + vec3(0.5)) / vec3(textureSize(velocityTex, 0))).xyz;
   }
   else
   {
@@ -91,7 +98,7 @@ vec3 velocityAt(vec3 pIn)
       }
       if (cw != 0.0)
       {
-        u += cw * texelFetch(velocityTex, c + o, 0).xyz;
+        u += cw * texelFetch(velocityTex, origin + c + o, 0).xyz;
       }
     }
   }
@@ -163,7 +170,7 @@ float cornerValue(ivec3 c, vec3 w, int corner, out float cw)
     int n = c[a] + o[a];
     pad = pad || n < 0 || n >= dims[a];
   }
-  return (pad || cw == 0.0) ? inflow : texelFetch(valuesTex, c + o, 0).r;
+  return (pad || cw == 0.0) ? inflow : texelFetch(valuesTex, origin + c + o, 0).r;
 }
 
 // Trilinear lookup in the texture padded by one layer of inflow texels; holes hold the
@@ -176,7 +183,7 @@ float samplePadded(vec3 p)
   }
   if (hardware != 0)
   {
-    return texture(valuesTex, (p + vec3(0.5)) / vec3(dims)).r; // border colour = inflow
+    return texture(valuesTex, (vec3(origin) + p + vec3(0.5)) / vec3(textureSize(valuesTex, 0))).r; // border colour = inflow
   }
   ivec3 c;
   vec3 w;
@@ -242,7 +249,7 @@ int neighbour(int t, int step, int a)
 // clamped to the band.
 float renormalise(ivec3 t)
 {
-  float phi = texelFetch(valuesTex, t, 0).r;
+  float phi = texelFetch(valuesTex, origin + t, 0).r;
   bool negative = phi < 0.0;
   float big = 3.0e38;
   vec3 a = vec3(big);
@@ -257,11 +264,11 @@ float renormalise(ivec3 t)
       }
       ivec3 tn = t;
       tn[axis] = m;
-      if (texelFetch(velocityTex, tn, 0).a <= 0.5)
+      if (texelFetch(velocityTex, origin + tn, 0).a <= 0.5)
       {
         continue; // holes carry no distance
       }
-      float v = texelFetch(valuesTex, tn, 0).r;
+      float v = texelFetch(valuesTex, origin + tn, 0).r;
       if ((v < 0.0) != negative)
       {
         return phi; // next to the interface: kept
@@ -330,7 +337,7 @@ vec3 advectCoordinates(ivec3 t)
     }
   }
   p = backTrace(p);
-  if (texelFetch(velocityTex, t, 0).a <= 0.5 || !canonical(p))
+  if (texelFetch(velocityTex, origin + t, 0).a <= 0.5 || !canonical(p))
   {
     return vec3(-1.0);
   }
@@ -358,8 +365,8 @@ vec3 advectCoordinates(ivec3 t)
     {
       continue;
     }
-    vec3 q = texelFetch(coordsTex, c + o, 0).xyz;
-    if (q.x < 0.0 || texelFetch(velocityTex, c + o, 0).a <= 0.5)
+    vec3 q = texelFetch(coordsTex, origin + c + o, 0).xyz;
+    if (q.x < 0.0 || texelFetch(velocityTex, origin + c + o, 0).a <= 0.5)
     {
       return vec3(-1.0);
     }
@@ -403,25 +410,61 @@ float lagrangianNoise(ivec3 t)
   float v = 0.0;
   for (int set = 0; set < 2; ++set)
   {
-    vec3 q = set == 0 ? texelFetch(coordsTex, t, 0).xyz : texelFetch(coords1Tex, t, 0).xyz;
+    vec3 q = set == 0 ? texelFetch(coordsTex, origin + t, 0).xyz
+                      : texelFetch(coords1Tex, origin + t, 0).xyz;
     ivec3 source = t;
     if (q.x >= 0.0)
     {
       source = ivec3(nearestTexel(q.x, 0), nearestTexel(q.y, 1), nearestTexel(q.z, 2));
     }
-    float n = set == 0 ? texelFetch(noise0Tex, source, 0).r : texelFetch(noise1Tex, source, 0).r;
+    float n = set == 0 ? texelFetch(noise0Tex, origin + source, 0).r
+                       : texelFetch(noise1Tex, origin + source, 0).r;
     v += noiseWeights[set] * (n - 0.5);
   }
   return clamp(0.5 + noiseWeights.z * v, 0.0, 1.0);
+}
+
+// The refreshed value of atlas texel a: its gather's weighted corners for a ghost, else its own.
+float exchangeHalo(ivec3 a)
+{
+  int g = int(texelFetch(haloIndexTex, a, 0).r) - 1;
+  if (g < 0)
+  {
+    return texelFetch(valuesTex, a, 0).r;
+  }
+  ivec3 first = ivec3(8 * (g % gathersPerRow), g / gathersPerRow, 0);
+  float v = 0.0;
+  for (int c = 0; c < 8; ++c)
+  {
+    vec4 corner = texelFetch(gatherTex, first + ivec3(c, 0, 0), 0);
+    if (corner.w != 0.0)
+    {
+      v += corner.w * texelFetch(valuesTex, ivec3(corner.xyz), 0).r;
+    }
+  }
+  return v;
 }
 
 void main()
 {
   dims = ivec3(dimsArr[0], dimsArr[1], dimsArr[2]);
   periodic = ivec3(periodicArr[0], periodicArr[1], periodicArr[2]);
-  ivec3 t = ivec3(int(gl_FragCoord.x), int(gl_FragCoord.y), slice);
+  origin = ivec3(originArr[0], originArr[1], originArr[2]);
+  ivec3 atlasTexel = ivec3(int(gl_FragCoord.x), int(gl_FragCoord.y), slice);
+  if (pass == 6)
+  {
+    gl_FragData[0] = vec4(exchangeHalo(atlasTexel), texCoord.x, 0.0, 1.0);
+    return;
+  }
+  ivec3 t = atlasTexel - origin;
   float v = inflow;
-  bool valid = texelFetch(velocityTex, t, 0).a > 0.5;
+  if (any(greaterThanEqual(t, dims)))
+  {
+    // Beside a narrower block of an atlas: a gap no block reads.
+    gl_FragData[0] = vec4(v, texCoord.x, 0.0, 1.0);
+    return;
+  }
+  bool valid = texelFetch(velocityTex, origin + t, 0).a > 0.5;
   if (pass == 4)
   {
     gl_FragData[0] = vec4(advectCoordinates(t), texCoord.x);
@@ -433,11 +476,11 @@ void main()
   }
   else if (pass == 3)
   {
-    v = clamp(0.5 + 0.5 * texelFetch(valuesTex, t, 0).r / interfaceWidth, 0.0, 1.0);
+    v = clamp(0.5 + 0.5 * texelFetch(valuesTex, origin + t, 0).r / interfaceWidth, 0.0, 1.0);
   }
   else if (pass == 2)
   {
-    v = valid ? renormalise(t) : texelFetch(valuesTex, t, 0).r;
+    v = valid ? renormalise(t) : texelFetch(valuesTex, origin + t, 0).r;
   }
   else if (valid)
   {
@@ -445,8 +488,8 @@ void main()
     if (pass == 1)
     {
       vec2 range = sampleRange(p);
-      float corrected = texelFetch(hatTex, t, 0).r +
-        0.5 * (texelFetch(valuesTex, t, 0).r - texelFetch(tildeTex, t, 0).r);
+      float corrected = texelFetch(hatTex, origin + t, 0).r +
+        0.5 * (texelFetch(valuesTex, origin + t, 0).r - texelFetch(tildeTex, origin + t, 0).r);
       v = clamp(corrected, range.x, range.y) * keep;
     }
     else
@@ -455,11 +498,11 @@ void main()
     }
     if (useInjection != 0)
     {
-      v = max(v, texelFetch(injectionTex, t, 0).r);
+      v = max(v, texelFetch(injectionTex, origin + t, 0).r);
     }
     if (useBlend != 0)
     {
-      v = (1.0 - blendWeight) * v + blendWeight * texelFetch(blendTex, t, 0).r;
+      v = (1.0 - blendWeight) * v + blendWeight * texelFetch(blendTex, origin + t, 0).r;
     }
   }
   // The target is single-channel: green only keeps texCoord alive for the quad's VAO.

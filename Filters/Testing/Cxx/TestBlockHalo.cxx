@@ -9,8 +9,10 @@
 // orientations. VTK's two-block blunt fin: dye released in block 0 next to the interface
 // arrives in block 1, and a P-Space rake line from one block into the other dyes both
 // (skipped, 125, without ../shared/data).
+#include "BlockAtlasKernel.h"
 #include "BlockHaloKernel.h"
 #include "CSpaceTestUtilities.h"
+#include "CurviFlowAnnulusBlocks.h"
 #include "CurviFlowFieldContract.h"
 #include "vtkCToCSpaceResample.h"
 #include "vtkTextureAdvection.h"
@@ -36,104 +38,11 @@
 #include <vector>
 
 using namespace curviflow;
+using namespace cftest::annulus;
 
 namespace
 {
-constexpr int RadialNodes = 9, AngleNodes = 65, AxialNodes = 3; // the whole annulus
 constexpr int Steps = 30;
-
-/// Node (i, j, k) of the whole annulus: r in [0.5, 2], the angle all round (the last node on
-/// the first), z in [0, 1].
-std::array<double, 3> AnnulusPoint(int i, int j, int k)
-{
-  const double pi = std::acos(-1.0);
-  const double r = 0.5 + 1.5 * i / (RadialNodes - 1.0), t = 2.0 * pi * j / (AngleNodes - 1.0);
-  return { { r * std::cos(t), r * std::sin(t), 0.5 * k } };
-}
-
-/// How a block stores its part of the whole grid: local axis a runs along whole axis Axis[a],
-/// backwards when Reverse[a].
-struct Storage
-{
-  std::array<int, 3> Axis;
-  std::array<bool, 3> Reverse;
-};
-
-const Storage Orientations[4] = { { { { 0, 1, 2 } }, { { false, false, false } } },
-  { { { 0, 1, 2 } }, { { true, false, false } } }, { { { 0, 2, 1 } }, { { false, false, true } } },
-  { { { 1, 2, 0 } }, { { false, true, false } } } };
-
-/// One block: whole-grid node ranges lo..hi (inclusive) stored as @p s.
-struct Block
-{
-  std::array<int, 3> Lo, Hi;
-  Storage S;
-  std::array<int, 3> Dims() const
-  {
-    std::array<int, 3> d;
-    for (int a = 0; a < 3; ++a)
-      d[a] = this->Hi[this->S.Axis[a]] - this->Lo[this->S.Axis[a]] + 1;
-    return d;
-  }
-  /// The whole grid's node of local node @p l.
-  std::array<int, 3> Whole(const std::array<int, 3>& l) const
-  {
-    std::array<int, 3> g = this->Lo;
-    const std::array<int, 3> d = this->Dims();
-    for (int a = 0; a < 3; ++a)
-      g[this->S.Axis[a]] =
-        this->Lo[this->S.Axis[a]] + (this->S.Reverse[a] ? d[a] - 1 - l[a] : l[a]);
-    return g;
-  }
-};
-
-/// A grid over @p d nodes at the whole annulus's nodes @p whole(local), rotating (u = -y, x).
-vtkSmartPointer<vtkStructuredGrid> MakeGrid(const std::array<int, 3>& d,
-  const std::function<std::array<int, 3>(const std::array<int, 3>&)>& whole)
-{
-  auto g = vtkSmartPointer<vtkStructuredGrid>::New();
-  g->SetDimensions(d.data());
-  vtkNew<vtkPoints> p;
-  vtkNew<vtkDoubleArray> v;
-  v->SetName("Velocity");
-  v->SetNumberOfComponents(3);
-  for (int k = 0; k < d[2]; ++k)
-    for (int j = 0; j < d[1]; ++j)
-      for (int i = 0; i < d[0]; ++i)
-      {
-        const std::array<int, 3> w = whole({ { i, j, k } });
-        const auto x = AnnulusPoint(w[0], w[1], w[2]);
-        p->InsertNextPoint(x.data());
-        v->InsertNextTuple3(-x[1], x[0], 0.0);
-      }
-  g->SetPoints(p);
-  g->GetPointData()->SetVectors(v);
-  return g;
-}
-
-/// The initial dye at a whole-grid node: a box of angles and radii.
-float InitialDye(const std::array<int, 3>& g)
-{
-  return (g[0] >= 2 && g[0] <= 6 && g[1] >= 3 && g[1] <= 12) ? 1.0f : 0.0f;
-}
-
-/// An image on @p cspace's geometry whose scalars are InitialDye at @p whole(local).
-vtkSmartPointer<vtkImageData> DyeImage(
-  vtkImageData* cspace, const std::function<std::array<int, 3>(const std::array<int, 3>&)>& whole)
-{
-  auto img = vtkSmartPointer<vtkImageData>::New();
-  img->CopyStructure(cspace);
-  int d[3];
-  cspace->GetDimensions(d);
-  vtkNew<vtkFloatArray> s;
-  s->SetNumberOfTuples(vtkIdType(d[0]) * d[1] * d[2]);
-  for (int k = 0; k < d[2]; ++k)
-    for (int j = 0; j < d[1]; ++j)
-      for (int i = 0; i < d[0]; ++i)
-        s->SetValue((vtkIdType(k) * d[1] + j) * d[0] + i, InitialDye(whole({ { i, j, k } })));
-  img->GetPointData()->SetScalars(s);
-  return img;
-}
 
 /// The advection filter set up alike for the whole grid and the blocks.
 void Configure(vtkTextureAdvection* adv, int scheme)
@@ -169,25 +78,12 @@ vtkSmartPointer<vtkImageData> WholeTexture(int scheme)
 double BlocksAgainstWhole(int n, int scheme, bool joined, vtkImageData* whole, int& halo)
 {
   std::vector<Block> blocks;
-  vtkNew<vtkMultiBlockDataSet> mb;
-  const int span = (AngleNodes - 1) / n;
-  for (int b = 0; b < n; ++b)
-  {
-    const Block blk{ { { 0, b * span, 0 } },
-      { { RadialNodes - 1, (b + 1) * span, AxialNodes - 1 } }, Orientations[b % 4] };
-    blocks.push_back(blk);
-    mb->SetBlock(
-      b, MakeGrid(blk.Dims(), [&](const std::array<int, 3>& l) { return blk.Whole(l); }));
-  }
+  const vtkSmartPointer<vtkMultiBlockDataSet> mb = CutInto(n, blocks);
   vtkNew<vtkCToCSpaceResample> cspace;
   cspace->SetInputData(mb);
   cspace->Update();
   auto* images = vtkMultiBlockDataSet::SafeDownCast(cspace->GetOutputDataObject(0));
-  vtkNew<vtkMultiBlockDataSet> dye;
-  for (int b = 0; b < n; ++b)
-    dye->SetBlock(b,
-      DyeImage(vtkImageData::SafeDownCast(images->GetBlock(b)),
-        [&](const std::array<int, 3>& l) { return blocks[b].Whole(l); }));
+  const vtkSmartPointer<vtkMultiBlockDataSet> dye = BlockDye(images, blocks);
   vtkNew<vtkTextureAdvection> adv;
   adv->SetInputData(images);
   adv->SetInitialTextureData(dye);
@@ -261,6 +157,61 @@ int CheckInverseInterfaces()
     }
   } while (std::next_permutation(perm.begin(), perm.end()));
   CF_CHECK(checked == 48);
+  return EXIT_SUCCESS;
+}
+
+/**
+ * The atlas of the GPU exchange (BlockAtlasKernel): two blocks joined at A's imax face and B's
+ * imin face with B's j reversed and B sampled finer (ghosts interpolate): packing round-trips,
+ * and the exchange in atlas texels (ExchangeAtlas, the GPU pass's twin) refreshes the same
+ * ghosts to the same values as ExchangeHalo.
+ */
+int CheckAtlasExchange()
+{
+  std::vector<HaloBlock> blocks(2);
+  blocks[0].Texels = blocks[0].Nodes = blocks[1].Nodes = { { 5, 4, 3 } };
+  blocks[1].Texels = { { 9, 7, 3 } };
+  BlockInterface i;
+  i.BlockA = 0;
+  i.FaceA = 1;
+  i.BlockB = 1;
+  i.FaceB = 0;
+  i.RangeA = { { 4, 0, 0, 4, 3, 2 } };
+  i.RangeB = { { 0, 0, 0, 0, 3, 2 } };
+  i.Transform = { { 1, -2, 3 } };
+  i.OriginB = { { 0, 3, 0 } };
+  const HaloPlan plan = BuildHaloPlan(blocks, { i }, 2);
+  CF_CHECK(plan.Gathers[0].size() == 2 * 4 * 3 && plan.Gathers[1].size() == 2 * 7 * 3);
+  const BlockAtlas atlas = LayOutBlockAtlas(plan);
+  CF_CHECK(atlas.Dims[0] == 11 && atlas.Dims[1] == 7 && atlas.Dims[2] == 6);
+  std::vector<std::vector<float>> ext(2);
+  std::vector<float> packed(static_cast<std::size_t>(atlas.NumberOfTexels()), -1.0f);
+  for (std::size_t b = 0; b < 2; ++b)
+  {
+    ext[b].resize(static_cast<std::size_t>(plan.Layouts[b].NumberOfTexels()));
+    for (std::size_t t = 0; t < ext[b].size(); ++t)
+      ext[b][t] = float(std::sin(0.37 * t + 1.3 * b));
+    PackBlock(atlas, b, ext[b].data(), 1, packed.data());
+  }
+  std::vector<float> exchanged(packed.size());
+  ExchangeAtlas(atlas, AtlasGatherTable(atlas, plan, 5), packed.data(), exchanged.data());
+  ExchangeHalo(plan, { ext[0].data(), ext[1].data() });
+  double worst = 0.0;
+  int changed = 0;
+  for (std::size_t b = 0; b < 2; ++b)
+  {
+    std::vector<float> back(ext[b].size()), before(ext[b].size());
+    UnpackBlock(atlas, b, exchanged.data(), 1, back.data());
+    UnpackBlock(atlas, b, packed.data(), 1, before.data());
+    for (std::size_t t = 0; t < back.size(); ++t)
+    {
+      worst = std::max(worst, double(std::abs(back[t] - ext[b][t])));
+      changed += back[t] != before[t];
+    }
+  }
+  std::cout << "atlas exchange: " << changed << " ghosts refreshed, max difference from "
+            << "ExchangeHalo " << worst << std::endl;
+  CF_CHECK(worst <= 1e-6 && changed == int(plan.NumberOfGathers()));
   return EXIT_SUCCESS;
 }
 
@@ -379,7 +330,8 @@ int CheckTwoBlockBluntFin()
 
 int TestBlockHalo(int, char*[])
 {
-  if (CheckInverseInterfaces() != EXIT_SUCCESS || CheckAnnulusBlocks() != EXIT_SUCCESS)
+  if (CheckInverseInterfaces() != EXIT_SUCCESS || CheckAtlasExchange() != EXIT_SUCCESS ||
+    CheckAnnulusBlocks() != EXIT_SUCCESS)
     return EXIT_FAILURE;
   return CheckTwoBlockBluntFin();
 }

@@ -2,6 +2,7 @@ vtk_add_test_cxx(CurviFlowRenderingCxxTests tests
   NO_DATA NO_VALID NO_OUTPUT
   TestBoundarySlice.cxx
   TestFuzzPipeline.cxx
+  TestGPUBlockHalo.cxx
   TestGPUContext.cxx
   TestGPULagrangianNoise.cxx
   TestGPUSharpAdvection.cxx
@@ -23,7 +24,8 @@ target_compile_definitions(CurviFlowRenderingCxxTests PRIVATE
 
 set_tests_properties("CurviFlow::RenderingCxx-TestSliceMapperAnimation" PROPERTIES RUN_SERIAL ON)
 set_tests_properties("CurviFlow::RenderingCxx-TestBoundarySlice" PROPERTIES SKIP_RETURN_CODE 125)
-set_tests_properties("CurviFlow::RenderingCxx-TestGPUTextureAdvection" PROPERTIES SKIP_RETURN_CODE 125)
+set_tests_properties("CurviFlow::RenderingCxx-TestGPUTextureAdvection"
+  "CurviFlow::RenderingCxx-TestGPUBlockHalo" PROPERTIES SKIP_RETURN_CODE 125)
 
 # Image regression tests: baselines in Rendering/Testing/Data/Baseline.
 vtk_add_test_cxx(CurviFlowRenderingImageTests image_tests

@@ -1,0 +1,123 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "BlockAtlasKernel.h"
+
+#include "vtkSMPTools.h"
+
+#include <algorithm>
+
+namespace curviflow
+{
+
+std::int64_t BlockAtlas::AtlasIndex(std::size_t b, std::int64_t e) const
+{
+  const HaloLayout& l = this->Layouts[b];
+  const std::int64_t d0 = l.Dim(0), d1 = l.Dim(1);
+  const std::int64_t i = e % d0, j = (e / d0) % d1, k = e / (d0 * d1) + this->FirstLayer[b];
+  return (k * this->Dims[1] + j) * this->Dims[0] + i;
+}
+
+BlockAtlas LayOutBlockAtlas(const HaloPlan& plan)
+{
+  BlockAtlas atlas;
+  atlas.Layouts = plan.Layouts;
+  for (const HaloLayout& l : plan.Layouts)
+  {
+    atlas.FirstLayer.push_back(atlas.Dims[2]);
+    atlas.Dims[0] = std::max(atlas.Dims[0], l.Dim(0));
+    atlas.Dims[1] = std::max(atlas.Dims[1], l.Dim(1));
+    atlas.Dims[2] += l.Dim(2);
+  }
+  return atlas;
+}
+
+void PackBlock(const BlockAtlas& atlas, std::size_t b, const float* ext, int components, float* out)
+{
+  const HaloLayout& l = atlas.Layouts[b];
+  const int d0 = l.Dim(0), d1 = l.Dim(1), d2 = l.Dim(2);
+  for (int k = 0; k < d2; ++k)
+    for (int j = 0; j < d1; ++j)
+    {
+      const std::int64_t e = (std::int64_t(k) * d1 + j) * d0;
+      std::copy(ext + e * components, ext + (e + d0) * components,
+        out + atlas.AtlasIndex(b, e) * components);
+    }
+}
+
+void UnpackBlock(
+  const BlockAtlas& atlas, std::size_t b, const float* in, int components, float* ext)
+{
+  const HaloLayout& l = atlas.Layouts[b];
+  const int d0 = l.Dim(0), d1 = l.Dim(1), d2 = l.Dim(2);
+  for (int k = 0; k < d2; ++k)
+    for (int j = 0; j < d1; ++j)
+    {
+      const std::int64_t e = (std::int64_t(k) * d1 + j) * d0;
+      const std::int64_t a = atlas.AtlasIndex(b, e);
+      std::copy(in + a * components, in + (a + d0) * components, ext + e * components);
+    }
+}
+
+AtlasGathers AtlasGatherTable(const BlockAtlas& atlas, const HaloPlan& plan, int perRow)
+{
+  AtlasGathers g;
+  g.PerRow = std::max(perRow, 1);
+  const std::int64_t n = plan.NumberOfGathers();
+  g.Rows = static_cast<int>((n + g.PerRow - 1) / g.PerRow);
+  g.Index.assign(static_cast<std::size_t>(atlas.NumberOfTexels()), 0.0f);
+  g.Table.assign(std::size_t(4) * AtlasGathers::Corners * g.PerRow * g.Rows, 0.0f);
+  const std::int64_t plane = std::int64_t(atlas.Dims[0]) * atlas.Dims[1];
+  std::int64_t q = 0;
+  for (std::size_t b = 0; b < plan.Gathers.size(); ++b)
+  {
+    for (const HaloGather& h : plan.Gathers[b])
+    {
+      g.Index[static_cast<std::size_t>(atlas.AtlasIndex(b, h.Target))] = float(q + 1);
+      float* row = g.Table.data() + std::size_t(4) * AtlasGathers::Corners * q;
+      for (int c = 0; c < h.Corners; ++c)
+      {
+        const std::int64_t a = atlas.AtlasIndex(std::size_t(h.Source), h.Corner[c]);
+        row[4 * c + 0] = float(a % atlas.Dims[0]);
+        row[4 * c + 1] = float((a / atlas.Dims[0]) % atlas.Dims[1]);
+        row[4 * c + 2] = float(a / plane);
+        row[4 * c + 3] = h.Weight[c];
+      }
+      ++q;
+    }
+  }
+  return g;
+}
+
+void ExchangeAtlas(
+  const BlockAtlas& atlas, const AtlasGathers& gathers, const float* in, float* out)
+{
+  const std::int64_t d0 = atlas.Dims[0], plane = d0 * atlas.Dims[1];
+  vtkSMPTools::For(0, atlas.NumberOfTexels(),
+    [&](vtkIdType begin, vtkIdType end)
+    {
+      for (vtkIdType t = begin; t < end; ++t)
+      {
+        const int q = static_cast<int>(gathers.Index[t]) - 1;
+        if (q < 0)
+        {
+          out[t] = in[t];
+          continue;
+        }
+        const float* row = gathers.Table.data() + std::size_t(4) * AtlasGathers::Corners * q;
+        float v = 0.0f;
+        for (int c = 0; c < AtlasGathers::Corners; ++c)
+        {
+          const float w = row[4 * c + 3];
+          if (w != 0.0f)
+          {
+            const std::int64_t x = static_cast<std::int64_t>(row[4 * c + 0]),
+                               y = static_cast<std::int64_t>(row[4 * c + 1]),
+                               z = static_cast<std::int64_t>(row[4 * c + 2]);
+            v += w * in[z * plane + y * d0 + x];
+          }
+        }
+        out[t] = v;
+      }
+    });
+}
+
+} // namespace curviflow

@@ -1,0 +1,80 @@
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @file BlockAtlasKernel.h
+ * @brief The blocks of a multi-block texture (their extended layouts, BlockHaloKernel.h) in
+ * one 3D texture, stacked along k, and the halo exchange expressed in that texture's texels:
+ * the data of the GPU advection over all blocks (vtkGPUTextureAdvector::SetBlocks), with a CPU
+ * twin of its exchange pass.
+ *
+ * Block b occupies texels [0, Dim_b(0)) x [0, Dim_b(1)) x [FirstLayer[b], FirstLayer[b] +
+ * Dim_b(2)) of an atlas as wide and high as the widest block's extended texture; the rest of
+ * a layer (beside a narrower block) is a gap that no block reads.
+ *
+ * The exchange: each ghost texel of the atlas has a gather (its entry in Index is the gather's
+ * number + 1; 0 for every other texel), and gather g's eight corners are the RGBA texels
+ * (8 (g % PerRow) + c, g / PerRow) of Table: the corner's atlas texel (x, y, z) and its
+ * weight (0 for unused corners). A ghost takes the weighted sum of its corners' values; every
+ * other texel keeps its value. Corners are interior texels of the source block, so all
+ * gathers read values no gather writes.
+ */
+#ifndef BlockAtlasKernel_h
+#define BlockAtlasKernel_h
+
+#include "BlockHaloKernel.h"
+#include "CurviFlowKernelsModule.h" // for export macro
+
+#include <array>
+#include <cstdint>
+#include <vector>
+
+namespace curviflow
+{
+
+/// Where the blocks' extended textures lie in the atlas.
+struct BlockAtlas
+{
+  std::array<int, 3> Dims = { { 0, 0, 0 } };
+  std::vector<HaloLayout> Layouts;
+  std::vector<int> FirstLayer; ///< per block
+
+  std::int64_t NumberOfTexels() const
+  {
+    return std::int64_t(this->Dims[0]) * this->Dims[1] * this->Dims[2];
+  }
+  /// The atlas index of block @p b's extended texel index @p e.
+  std::int64_t AtlasIndex(std::size_t b, std::int64_t e) const;
+};
+
+/// The halo exchange in atlas texels (see the file comment).
+struct AtlasGathers
+{
+  static constexpr int Corners = 8;
+  int PerRow = 1;
+  int Rows = 0;
+  std::vector<float> Index; ///< per atlas texel: gather + 1, or 0
+  std::vector<float> Table; ///< RGBA per corner, Corners * PerRow texels per row
+};
+
+/// The atlas of @p plan's layouts.
+CURVIFLOWKERNELS_EXPORT BlockAtlas LayOutBlockAtlas(const HaloPlan& plan);
+
+/// Block @p b's extended texture @p ext (@p components per texel) into @p atlas.
+CURVIFLOWKERNELS_EXPORT void PackBlock(
+  const BlockAtlas& atlas, std::size_t b, const float* ext, int components, float* out);
+
+/// Block @p b's extended texture out of @p atlas into @p ext.
+CURVIFLOWKERNELS_EXPORT void UnpackBlock(
+  const BlockAtlas& atlas, std::size_t b, const float* in, int components, float* ext);
+
+/// @p plan's gathers in atlas texels, @p perRow gathers per row of the table.
+CURVIFLOWKERNELS_EXPORT AtlasGathers AtlasGatherTable(
+  const BlockAtlas& atlas, const HaloPlan& plan, int perRow);
+
+/// The CPU twin of the GPU exchange pass: @p in's ghosts refreshed into @p out (both of the
+/// atlas's size; every other texel copied).
+CURVIFLOWKERNELS_EXPORT void ExchangeAtlas(
+  const BlockAtlas& atlas, const AtlasGathers& gathers, const float* in, float* out);
+
+} // namespace curviflow
+
+#endif

@@ -1,0 +1,186 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Texture advection over a multi-block grid as one field on the GPU (vtkGPUTextureAdvector's
+// block atlas and exchange pass) equals the CPU reference (vtkTextureAdvection's halo
+// exchange) within 1e-4: the rotating annulus cut into 2, 4 and 8 blocks of different index
+// orientations, semi-Lagrangian and MacCormack; the level set with continuous injection;
+// injection with fading and noise blending; float16 storage. VTK's two-block blunt fin: the dye
+// crosses the interface on the GPU as on the CPU (skipped, 125, without ../shared/data, after the
+// synthetic checks; 125 too without a GPU context).
+#include "CurviFlowAnnulusBlocks.h"
+#include "CurviFlowData.h"
+#include "CurviFlowFieldContract.h"
+#include "CurviFlowTestMacros.h"
+#include "vtkCToCSpaceResample.h"
+#include "vtkOpenGLTextureAdvection.h"
+
+#include "vtkDataArray.h"
+#include "vtkImageData.h"
+#include "vtkMultiBlockDataSet.h"
+#include "vtkNew.h"
+#include "vtkPointData.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <iostream>
+#include <string>
+
+using namespace cftest::annulus;
+
+namespace
+{
+constexpr double Tolerance = 1e-4;
+
+/// The Texture array of block @p b of @p adv's output.
+vtkDataArray* BlockTexture(vtkOpenGLTextureAdvection* adv, unsigned b)
+{
+  auto* out = vtkMultiBlockDataSet::SafeDownCast(adv->GetOutputDataObject(0));
+  auto* img = out ? vtkImageData::SafeDownCast(out->GetBlock(b)) : nullptr;
+  return img ? img->GetPointData()->GetArray(curviflow::names::Texture) : nullptr;
+}
+
+/// Largest |GPU - CPU| over every block of @p adv's output (-1: the GPU did not run, -2: no
+/// output); @p sum gets the GPU's total of block @p sumBlock.
+double GPUVersusCPU(vtkOpenGLTextureAdvection* adv, double* sum = nullptr, unsigned sumBlock = 0)
+{
+  adv->SetBackend(vtkOpenGLTextureAdvection::CPU);
+  adv->Update();
+  vtkNew<vtkMultiBlockDataSet> cpu;
+  cpu->DeepCopy(adv->GetOutputDataObject(0));
+  adv->SetBackend(vtkOpenGLTextureAdvection::GPU);
+  adv->Update();
+  if (std::strcmp(adv->GetLastBackend(), "GPU") != 0)
+    return -1.0;
+  double diff = 0.0;
+  for (unsigned b = 0; b < cpu->GetNumberOfBlocks(); ++b)
+  {
+    auto* img = vtkImageData::SafeDownCast(cpu->GetBlock(b));
+    vtkDataArray* c = img ? img->GetPointData()->GetArray(curviflow::names::Texture) : nullptr;
+    vtkDataArray* g = BlockTexture(adv, b);
+    if (!c || !g || c->GetNumberOfTuples() != g->GetNumberOfTuples())
+      return -2.0;
+    double total = 0.0;
+    for (vtkIdType t = 0; t < c->GetNumberOfTuples(); ++t)
+    {
+      diff = std::max(diff, std::abs(c->GetTuple1(t) - g->GetTuple1(t)));
+      total += g->GetTuple1(t);
+    }
+    if (sum && b == sumBlock)
+      *sum = total;
+  }
+  return diff;
+}
+
+/// The annulus in @p n blocks, resampled, with its dye, into a GPU advection of 30 steps.
+struct AnnulusRun
+{
+  std::vector<Block> Blocks;
+  vtkNew<vtkCToCSpaceResample> CSpace;
+  vtkSmartPointer<vtkMultiBlockDataSet> Dye;
+  vtkNew<vtkOpenGLTextureAdvection> Advection;
+
+  explicit AnnulusRun(int n)
+  {
+    this->CSpace->SetInputData(CutInto(n, this->Blocks));
+    this->CSpace->Update();
+    auto* images = vtkMultiBlockDataSet::SafeDownCast(this->CSpace->GetOutputDataObject(0));
+    this->Dye = BlockDye(images, this->Blocks);
+    this->Advection->SetInputData(images);
+    this->Advection->SetInitialTextureData(this->Dye);
+    this->Advection->SetInitialTexture(vtkTextureAdvection::INPUT_TEXTURE);
+    this->Advection->SetNumberOfSteps(30);
+    this->Advection->SetTimeStep(0.15); // about 1.5 texels per step along the angle
+  }
+};
+
+int CheckAnnulus()
+{
+  for (const int n : { 2, 4, 8 })
+  {
+    AnnulusRun run(n);
+    const double semi = GPUVersusCPU(run.Advection);
+    std::cout << n << " blocks, semi-Lagrangian: GPU vs CPU " << semi << " (halo "
+              << run.Advection->GetLastHaloWidth() << " texels)" << std::endl;
+    if (semi == -1.0)
+    {
+      std::cout << "no GPU context: skipped" << std::endl;
+      return 125;
+    }
+    CF_CHECK(semi >= 0.0 && semi <= Tolerance && run.Advection->GetLastHaloWidth() >= 2);
+    if (n != 4)
+      continue;
+    vtkOpenGLTextureAdvection* adv = run.Advection;
+    adv->SetSchemeToMacCormack();
+    const double mac = GPUVersusCPU(adv);
+    std::cout << "4 blocks, MacCormack: GPU vs CPU " << mac << std::endl;
+    CF_CHECK(mac >= 0.0 && mac <= Tolerance);
+    adv->SetSchemeToLevelSet();
+    adv->SetContinuousInjection(true);
+    const double levelSet = GPUVersusCPU(adv);
+    std::cout << "4 blocks, level set with continuous injection: GPU vs CPU " << levelSet
+              << std::endl;
+    CF_CHECK(levelSet >= 0.0 && levelSet <= Tolerance);
+    adv->SetSchemeToSemiLagrangian();
+    adv->SetAttenuation(0.02);
+    adv->SetNoiseBlend(0.1);
+    const double blended = GPUVersusCPU(adv);
+    std::cout << "4 blocks, injection, fading and noise blending: GPU vs CPU " << blended
+              << std::endl;
+    CF_CHECK(blended >= 0.0 && blended <= Tolerance);
+    adv->SetNoiseBlend(0.0);
+    adv->SetContinuousInjection(false);
+    adv->SetAttenuation(0.0);
+    adv->SetTexturePrecision(vtkTextureAdvection::FLOAT16);
+    const double half = GPUVersusCPU(adv);
+    std::cout << "4 blocks, float16 storage: GPU vs CPU " << half << std::endl;
+    // GPU and CPU round to float16 each step, not always alike: at most one float16 spacing
+    // of [0.5, 1) (2^-11) per step apart.
+    CF_CHECK(half >= 0.0 && half <= 30.0 * std::ldexp(1.0, -11));
+  }
+  return EXIT_SUCCESS;
+}
+
+/// VTK's two-block blunt fin: dye over block 0 reaches block 1 on the GPU as on the CPU.
+int CheckTwoBlockBluntFin()
+{
+  const std::string dir = cfdata::DataDirectory();
+  vtkSmartPointer<vtkMultiBlockDataSet> mb = dir.empty()
+    ? nullptr
+    : cfdata::ReadPlot3DBlocks(
+        dir + "/bluntfin_multiblock/multi-bin.xyz", dir + "/bluntfin_multiblock/multi-bin.q");
+  if (!mb || mb->GetNumberOfBlocks() != 2)
+  {
+    std::cout << "two-block blunt fin not found: skipped" << std::endl;
+    return 125;
+  }
+  vtkNew<vtkCToCSpaceResample> cspace;
+  cspace->SetInputData(mb);
+  cspace->Update();
+  auto* images = vtkMultiBlockDataSet::SafeDownCast(cspace->GetOutputDataObject(0));
+  vtkNew<vtkMultiBlockDataSet> dye;
+  for (unsigned b = 0; b < 2; ++b)
+    dye->SetBlock(b,
+      DyeImage(vtkImageData::SafeDownCast(images->GetBlock(b)),
+        [b](const std::array<int, 3>&)
+        {
+          return std::array<int, 3>{ { b == 0 ? 4 : 0, 5, 0 } }; // inside the dye box: 1
+        }));
+  vtkNew<vtkOpenGLTextureAdvection> adv;
+  adv->SetInputData(images);
+  adv->SetInitialTextureData(dye);
+  adv->SetInitialTexture(vtkTextureAdvection::INPUT_TEXTURE);
+  adv->SetNumberOfSteps(20);
+  double crossed = 0.0;
+  const double diff = GPUVersusCPU(adv, &crossed, 1);
+  std::cout << "two-block blunt fin, 20 steps: GPU vs CPU " << diff << ", dye in block 1 "
+            << crossed << std::endl;
+  CF_CHECK(diff >= 0.0 && diff <= Tolerance && crossed > 5.0);
+  return EXIT_SUCCESS;
+}
+}
+
+int TestGPUBlockHalo(int, char*[])
+{
+  const int annulus = CheckAnnulus();
+  return annulus != EXIT_SUCCESS ? annulus : CheckTwoBlockBluntFin();
+}

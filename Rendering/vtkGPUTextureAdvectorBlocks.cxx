@@ -1,0 +1,162 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// vtkGPUTextureAdvector: several blocks advected as one field in one atlas texture
+// (BlockAtlasKernel.h), their ghost texels refreshed after every pass by the shader's exchange
+// pass (pass 6), the twin of curviflow::ExchangeAtlas.
+#include "vtkGPUTextureAdvector.h"
+
+#include "vtkGPUTextureAdvectorPassScope.h"
+
+#include "BlockAtlasKernel.h"
+#include "BlockHaloKernel.h"
+#include "TextureAdvectionKernel.h"
+
+#include "vtkOpenGLRenderWindow.h"
+#include "vtkOpenGLShaderCache.h"
+#include "vtkShaderProgram.h"
+#include "vtkTextureObject.h"
+#include "vtk_glew.h"
+
+#include <algorithm>
+#include <string>
+#include <vector>
+
+namespace
+{
+/// Gathers per row of the gather table (8 RGBA texels each: a row of 2048 texels).
+constexpr int GathersPerTableRow = 256;
+}
+
+bool vtkGPUTextureAdvector::SetBlocks(
+  const curviflow::HaloPlan& plan, const std::vector<curviflow::AdvectionField>& fields)
+{
+  if (!this->Context())
+  {
+    return false;
+  }
+  if (fields.empty() || fields.size() != plan.Layouts.size())
+  {
+    return this->Fail("the blocks' fields do not match the halo plan");
+  }
+  auto atlas = std::make_unique<curviflow::BlockAtlas>(curviflow::LayOutBlockAtlas(plan));
+  GLint max3d = 0;
+  glGetIntegerv(GL_MAX_3D_TEXTURE_SIZE, &max3d);
+  if (*std::max_element(atlas->Dims.begin(), atlas->Dims.end()) > max3d)
+  {
+    return this->Fail("the blocks' atlas (" + std::to_string(atlas->Dims[0]) + " x " +
+      std::to_string(atlas->Dims[1]) + " x " + std::to_string(atlas->Dims[2]) +
+      " texels) is larger than GL_MAX_3D_TEXTURE_SIZE (" + std::to_string(max3d) + ")");
+  }
+  // The atlas's velocity and validity: gaps are holes.
+  std::vector<float> rgba(static_cast<std::size_t>(4 * atlas->NumberOfTexels()), 0.0f);
+  std::vector<std::array<bool, 3>> periodic;
+  for (std::size_t b = 0; b < fields.size(); ++b)
+  {
+    const curviflow::AdvectionField& f = fields[b];
+    const std::int64_t n = f.NumberOfTexels();
+    if (n != plan.Layouts[b].NumberOfTexels() || !f.Velocity)
+    {
+      return this->Fail("block " + std::to_string(b) + "'s field does not match its layout");
+    }
+    std::vector<float> block(static_cast<std::size_t>(4 * n));
+    for (std::int64_t t = 0; t < n; ++t)
+    {
+      std::copy_n(f.Velocity + 3 * t, 3, &block[4 * t]);
+      block[4 * t + 3] = (!f.Valid || f.Valid[t]) ? 1.0f : 0.0f;
+    }
+    curviflow::PackBlock(*atlas, b, block.data(), 4, rgba.data());
+    periodic.push_back({ { f.Periodic[0], f.Periodic[1], f.Periodic[2] } });
+  }
+  this->HardwareInterpolation = false;
+  for (int a = 0; a < 3; ++a)
+  {
+    this->Dims[a] = atlas->Dims[a];
+    this->Periodic[a] = false;
+  }
+  this->Velocity = this->NewTexture(4, GL_RGBA32F, rgba.data(), VTK_FLOAT);
+  this->Values[0] = this->Values[1] = nullptr;
+  this->Injection = this->Noise = nullptr;
+  this->Predictors[0] = this->Predictors[1] = this->Display = nullptr;
+  this->LevelSet = this->Lagrangian = false;
+  if (!this->Velocity)
+  {
+    return this->Fail("cannot create the blocks' velocity texture");
+  }
+  this->LayerBlock.assign(static_cast<std::size_t>(atlas->Dims[2]), 0);
+  for (std::size_t b = 0; b < fields.size(); ++b)
+  {
+    std::fill_n(this->LayerBlock.begin() + atlas->FirstLayer[b], plan.Layouts[b].Dim(2), int(b));
+  }
+  this->BlockPeriodic = periodic;
+  this->Atlas = std::move(atlas);
+  return this->UploadGathers(plan);
+}
+
+bool vtkGPUTextureAdvector::UploadGathers(const curviflow::HaloPlan& plan)
+{
+  const curviflow::AtlasGathers g =
+    curviflow::AtlasGatherTable(*this->Atlas, plan, GathersPerTableRow);
+  GLint max2d = 0;
+  glGetIntegerv(GL_MAX_3D_TEXTURE_SIZE, &max2d);
+  const int width = curviflow::AtlasGathers::Corners * g.PerRow, rows = std::max(g.Rows, 1);
+  if (width > max2d || rows > max2d)
+  {
+    return this->Fail("the halo's gather table (" + std::to_string(plan.NumberOfGathers()) +
+      " gathers) is larger than GL_MAX_3D_TEXTURE_SIZE (" + std::to_string(max2d) + ")");
+  }
+  this->GathersPerRow = g.PerRow;
+  this->HaloIndex = this->NewTexture(1, GL_R32F, g.Index.data(), VTK_FLOAT);
+  this->HaloSpare = this->NewTexture(1, GL_R32F, nullptr, VTK_FLOAT, this->Inflow);
+  std::vector<float> table(g.Table);
+  table.resize(std::size_t(4) * width * rows, 0.0f);
+  auto gathers = vtkSmartPointer<vtkTextureObject>::New();
+  gathers->SetContext(this->Context());
+  gathers->SetInternalFormat(GL_RGBA32F);
+  gathers->SetMinificationFilter(vtkTextureObject::Nearest);
+  gathers->SetMagnificationFilter(vtkTextureObject::Nearest);
+  if (!this->HaloIndex || !this->HaloSpare ||
+    !gathers->Create3DFromRaw(width, rows, 1, 4, VTK_FLOAT, table.data()))
+  {
+    return this->Fail("cannot create the halo exchange's textures");
+  }
+  this->Gathers = gathers;
+  return true;
+}
+
+void vtkGPUTextureAdvector::SetBlockUniforms(vtkShaderProgram* prog, int z)
+{
+  const std::size_t b = static_cast<std::size_t>(this->LayerBlock[z]);
+  const curviflow::HaloLayout& l = this->Atlas->Layouts[b];
+  const int dims[3] = { l.Dim(0), l.Dim(1), l.Dim(2) };
+  const int origin[3] = { 0, 0, this->Atlas->FirstLayer[b] };
+  const int per[3] = { this->BlockPeriodic[b][0], this->BlockPeriodic[b][1],
+    this->BlockPeriodic[b][2] };
+  prog->SetUniform1iv("dimsArr", 3, dims);
+  prog->SetUniform1iv("periodicArr", 3, per);
+  prog->SetUniform1iv("originArr", 3, origin);
+}
+
+bool vtkGPUTextureAdvector::RefreshHalo(vtkShaderProgram* prog,
+  vtkSmartPointer<vtkTextureObject>& tex, vtkSmartPointer<vtkTextureObject>& spare)
+{
+  this->Context()->GetShaderCache()->ReadyShaderProgram(prog);
+  tex->Activate();
+  this->HaloIndex->Activate();
+  this->Gathers->Activate();
+  prog->SetUniformi("valuesTex", tex->GetTextureUnit());
+  prog->SetUniformi("haloIndexTex", this->HaloIndex->GetTextureUnit());
+  prog->SetUniformi("gatherTex", this->Gathers->GetTextureUnit());
+  prog->SetUniformi("gathersPerRow", this->GathersPerRow);
+  prog->SetUniformi("pass", 6);
+  const bool ok = this->DrawSlices(prog, spare);
+  tex->Deactivate();
+  this->HaloIndex->Deactivate();
+  this->Gathers->Deactivate();
+  std::swap(tex, spare);
+  return ok;
+}
+
+bool vtkGPUTextureAdvector::RefreshValues(vtkShaderProgram* prog)
+{
+  return !this->Atlas ||
+    this->RefreshHalo(prog, this->Values[this->Current], this->Values[1 - this->Current]);
+}
