@@ -1,16 +1,17 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // Benchmark: the cost of advecting a multi-block grid as one field (ghost layers refreshed
 // from the neighbours after every pass, BlockHaloKernel.h) against the same blocks advected
-// alone and against the whole grid in one block, on the CPU, in one run. The grid is the
+// alone and against the whole grid in one block, on the CPU and on the GPU (one atlas of all
+// blocks, the exchange as a pass: vtkGPUTextureAdvector::SetBlocks), in one run. The grid is the
 // synthetic O-grid cylinder (periodic in its angle) cut along the angle with vtkExtractGrid;
 // the resample of the blocks (with the interfaces found and central differences across
 // them) is timed against the whole grid's too. Prints median wall times and ratios.
 //
-//   build/bin/BenchBlockHalo
+//   xvfb-run -a build/bin/BenchBlockHalo   (without a display: the CPU rows only)
 #include "CurviFlowBenchTiming.h"
 #include "vtkCToCSpaceResample.h"
 #include "vtkCurvilinearFlowSource.h"
-#include "vtkTextureAdvection.h"
+#include "vtkOpenGLTextureAdvection.h"
 
 #include "vtkExtractGrid.h"
 #include "vtkMultiBlockDataSet.h"
@@ -23,6 +24,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <cstring>
 #include <functional>
 #include <vector>
 
@@ -31,15 +33,21 @@ namespace
 constexpr int Runs = 5;
 constexpr int Steps = 20;
 
-/// Seconds of Steps steps of @p data's texture (an image or a multi-block of images).
-double AdvectSeconds(vtkDataObject* data, bool joined, int& halo)
+/// Seconds of Steps steps of @p data's texture (an image or a multi-block of images) on the
+/// CPU or the GPU; -1 when the GPU did not run.
+double AdvectSeconds(vtkDataObject* data, bool joined, int& halo, bool gpu = false)
 {
-  vtkNew<vtkTextureAdvection> adv;
+  vtkNew<vtkOpenGLTextureAdvection> adv;
+  adv->SetBackend(gpu ? vtkOpenGLTextureAdvection::GPU : vtkOpenGLTextureAdvection::CPU);
   adv->SetInputData(data);
   adv->SetNumberOfSteps(Steps);
   adv->SetBlocksAsOneField(joined);
   adv->Update();
   halo = adv->GetLastHaloWidth();
+  if (gpu && std::strcmp(adv->GetLastBackend(), "GPU") != 0)
+  {
+    return -1.0;
+  }
   return cfbench::MedianSeconds(Runs,
     [&]
     {
@@ -69,7 +77,8 @@ int main()
 {
   vtkObject::GlobalWarningDisplayOff(); // blocks advected alone leak texture at the interfaces
   std::printf("CurviFlow benchmark: multi-block advection as one field (halo exchange) vs blocks "
-              "alone vs the whole grid, CPU, %d threads (%s), %d steps, median of %d runs\n",
+              "alone vs the whole grid, CPU (%d threads, %s) and GPU, %d steps, median of %d "
+              "runs\n",
     vtkSMPTools::GetEstimatedNumberOfThreads(), vtkSMPTools::GetBackend(), Steps, Runs);
   vtkNew<vtkCurvilinearFlowSource> src;
   src->SetCaseToPotentialCylinder();
@@ -81,6 +90,12 @@ int main()
   const double whole = AdvectSeconds(wholeImage, true, halo);
   std::printf("%-10s resample %8.4f s  advection %8.4f s (%.1f ns per texel-step)\n", "1 block",
     resampleWhole, whole, 1e9 * whole / (Steps * 33.0 * 129 * 17));
+  const double wholeGPU = AdvectSeconds(wholeImage, true, halo, true);
+  if (wholeGPU > 0.0)
+  {
+    std::printf("%-10s GPU advection %8.4f s (%.1f ns per texel-step)\n", "1 block", wholeGPU,
+      1e9 * wholeGPU / (Steps * 33.0 * 129 * 17));
+  }
   for (const int n : { 2, 4, 8 })
   {
     vtkNew<vtkMultiBlockDataSet> mb;
@@ -104,6 +119,14 @@ int main()
                 "%8.4f s (halo %d texels: %.2fx blocks alone, %.2fx the whole grid), alone "
                 "%8.4f s\n",
       n, resample, resample / resampleWhole, joined, width, joined / alone, joined / whole, alone);
+    const double joinedGPU = wholeGPU > 0.0 ? AdvectSeconds(images, true, width, true) : -1.0;
+    const double aloneGPU = joinedGPU > 0.0 ? AdvectSeconds(images, false, none, true) : -1.0;
+    if (joinedGPU > 0.0 && aloneGPU > 0.0)
+    {
+      std::printf("%d blocks   GPU advection as one field %8.4f s (%.2fx blocks alone, %.2fx the "
+                  "whole grid), alone %8.4f s\n",
+        n, joinedGPU, joinedGPU / aloneGPU, joinedGPU / wholeGPU, aloneGPU);
+    }
   }
   return 0;
 }

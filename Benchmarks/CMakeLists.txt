@@ -23,6 +23,7 @@ vtk_module_autoinit(TARGETS BenchSliceMapper MODULES CurviFlow::Filters CurviFlo
   VTK::IOParallel VTK::RenderingVolumeOpenGL2 VTK::RenderingOpenGL2)
 
 add_executable(BenchBlockHalo BenchBlockHalo.cxx)
-target_link_libraries(BenchBlockHalo PRIVATE CurviFlow::Filters VTK::FiltersExtraction
-  VTK::CommonCore)
-vtk_module_autoinit(TARGETS BenchBlockHalo MODULES CurviFlow::Filters)
+target_link_libraries(BenchBlockHalo PRIVATE CurviFlow::Filters CurviFlow::Rendering
+  VTK::FiltersExtraction VTK::CommonCore VTK::RenderingOpenGL2)
+vtk_module_autoinit(TARGETS BenchBlockHalo MODULES CurviFlow::Filters CurviFlow::Rendering
+  VTK::RenderingOpenGL2)

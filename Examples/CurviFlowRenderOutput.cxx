@@ -68,6 +68,15 @@ bool SavePNG(vtkRenderWindow* win, const std::string& file)
   return true;
 }
 
+namespace
+{
+/// The frames continue the advection on the GPU: one block, or all blocks as one field there.
+bool AnimatesOnGPU(vtkOpenGLTextureAdvection* adv, bool multiblock)
+{
+  return std::string(adv->GetLastBackend()) == "GPU" && (!multiblock || adv->HoldsBlocksOnGPU());
+}
+}
+
 std::vector<std::string> WriteOutputs(vtkRenderWindow* win, vtkCurvilinearSliceMapper* mapper,
   vtkOpenGLTextureAdvection* adv, const Options& o, bool multiblock)
 {
@@ -83,7 +92,7 @@ std::vector<std::string> WriteOutputs(vtkRenderWindow* win, vtkCurvilinearSliceM
       return written;
     written.push_back(o.Out + "/curviflow.png");
   }
-  const bool onGPU = std::string(adv->GetLastBackend()) == "GPU" && !multiblock;
+  const bool onGPU = AnimatesOnGPU(adv, multiblock);
   if (o.Frames > 0 && onGPU)
   {
     mapper->SetAnimation(adv);
@@ -139,7 +148,7 @@ int RunInteractive(vtkRenderWindowInteractor* iren, vtkRenderWindow* win,
   vtkCurvilinearSliceMapper* mapper, vtkOpenGLTextureAdvection* adv, const Options& o,
   bool multiblock)
 {
-  if (std::string(adv->GetLastBackend()) == "GPU" && !multiblock)
+  if (AnimatesOnGPU(adv, multiblock))
   {
     mapper->SetAnimation(adv);
     mapper->SetStepsPerFrame(o.PerFrame);

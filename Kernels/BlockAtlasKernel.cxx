@@ -12,22 +12,47 @@ std::int64_t BlockAtlas::AtlasIndex(std::size_t b, std::int64_t e) const
 {
   const HaloLayout& l = this->Layouts[b];
   const std::int64_t d0 = l.Dim(0), d1 = l.Dim(1);
-  const std::int64_t i = e % d0, j = (e / d0) % d1, k = e / (d0 * d1) + this->FirstLayer[b];
+  const std::array<int, 3>& o = this->Origin[b];
+  const std::int64_t i = e % d0 + o[0], j = (e / d0) % d1 + o[1], k = e / (d0 * d1) + o[2];
   return (k * this->Dims[1] + j) * this->Dims[0] + i;
 }
 
-BlockAtlas LayOutBlockAtlas(const HaloPlan& plan)
+BlockAtlas StackBlocks(const HaloPlan& plan, int axis)
 {
   BlockAtlas atlas;
   atlas.Layouts = plan.Layouts;
+  atlas.StackAxis = axis;
   for (const HaloLayout& l : plan.Layouts)
   {
-    atlas.FirstLayer.push_back(atlas.Dims[2]);
-    atlas.Dims[0] = std::max(atlas.Dims[0], l.Dim(0));
-    atlas.Dims[1] = std::max(atlas.Dims[1], l.Dim(1));
-    atlas.Dims[2] += l.Dim(2);
+    std::array<int, 3> origin = { { 0, 0, 0 } };
+    origin[axis] = atlas.Dims[axis];
+    atlas.Origin.push_back(origin);
+    for (int a = 0; a < 3; ++a)
+    {
+      atlas.Dims[a] = a == axis ? atlas.Dims[a] + l.Dim(a) : std::max(atlas.Dims[a], l.Dim(a));
+    }
   }
   return atlas;
+}
+
+BlockAtlas LayOutBlockAtlas(const HaloPlan& plan, int maximumSide)
+{
+  BlockAtlas best;
+  best.StackAxis = -1;
+  for (int axis = 0; axis < 3; ++axis)
+  {
+    BlockAtlas a = StackBlocks(plan, axis);
+    if (*std::max_element(a.Dims.begin(), a.Dims.end()) > maximumSide)
+    {
+      continue;
+    }
+    if (best.StackAxis < 0 || a.Dims[2] < best.Dims[2] ||
+      (a.Dims[2] == best.Dims[2] && a.NumberOfTexels() < best.NumberOfTexels()))
+    {
+      best = a;
+    }
+  }
+  return best;
 }
 
 void PackBlock(const BlockAtlas& atlas, std::size_t b, const float* ext, int components, float* out)

@@ -2,13 +2,16 @@
 /**
  * @file BlockAtlasKernel.h
  * @brief The blocks of a multi-block texture (their extended layouts, BlockHaloKernel.h) in
- * one 3D texture, stacked along k, and the halo exchange expressed in that texture's texels:
+ * one 3D texture, side by side along one axis, and the halo exchange expressed in that
+ * texture's texels:
  * the data of the GPU advection over all blocks (vtkGPUTextureAdvector::SetBlocks), with a CPU
  * twin of its exchange pass.
  *
- * Block b occupies texels [0, Dim_b(0)) x [0, Dim_b(1)) x [FirstLayer[b], FirstLayer[b] +
- * Dim_b(2)) of an atlas as wide and high as the widest block's extended texture; the rest of
- * a layer (beside a narrower block) is a gap that no block reads.
+ * Block b occupies texels Origin[b] + [0, Dim_b(a)) along every axis a: the blocks follow one
+ * another along StackAxis (Origin[b][StackAxis] grows with b, the other components are 0),
+ * and the atlas is as large as the largest block along the other two axes; the rest (beside
+ * a smaller block) is a gap that no block reads. LayOutBlockAtlas stacks along the axis that
+ * gives the fewest k-layers (the GPU draws one quad per layer and pass) within a size limit.
  *
  * The exchange: each ghost texel of the atlas has a gather (its entry in Index is the gather's
  * number + 1; 0 for every other texel), and gather g's eight corners are the RGBA texels
@@ -35,7 +38,8 @@ struct BlockAtlas
 {
   std::array<int, 3> Dims = { { 0, 0, 0 } };
   std::vector<HaloLayout> Layouts;
-  std::vector<int> FirstLayer; ///< per block
+  int StackAxis = 2;
+  std::vector<std::array<int, 3>> Origin; ///< per block: its first texel
 
   std::int64_t NumberOfTexels() const
   {
@@ -55,8 +59,12 @@ struct AtlasGathers
   std::vector<float> Table; ///< RGBA per corner, Corners * PerRow texels per row
 };
 
-/// The atlas of @p plan's layouts.
-CURVIFLOWKERNELS_EXPORT BlockAtlas LayOutBlockAtlas(const HaloPlan& plan);
+/// The atlas of @p plan's layouts stacked along @p axis.
+CURVIFLOWKERNELS_EXPORT BlockAtlas StackBlocks(const HaloPlan& plan, int axis);
+
+/// The atlas of @p plan's layouts with the fewest k-layers (then the fewest texels) whose
+/// sides are all at most @p maximumSide texels; StackAxis -1 when no stacking fits.
+CURVIFLOWKERNELS_EXPORT BlockAtlas LayOutBlockAtlas(const HaloPlan& plan, int maximumSide);
 
 /// Block @p b's extended texture @p ext (@p components per texel) into @p atlas.
 CURVIFLOWKERNELS_EXPORT void PackBlock(

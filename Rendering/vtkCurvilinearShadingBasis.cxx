@@ -20,7 +20,7 @@ vtkCurvilinearShadingBasis::~vtkCurvilinearShadingBasis() = default;
 
 bool vtkCurvilinearShadingBasis::Update(vtkOpenGLRenderWindow* window,
   const std::vector<vtkCurvilinearSliceGeometry::Block>& blocks, const int atlas[3],
-  const std::vector<int>& z0, std::string& error)
+  const std::vector<std::array<int, 3>>& origin, std::string& error)
 {
   std::vector<std::array<int, 3>> texDims;
   std::vector<vtkMTimeType> times;
@@ -30,7 +30,7 @@ bool vtkCurvilinearShadingBasis::Update(vtkOpenGLRenderWindow* window,
     times.push_back(blk.Grid->GetMTime());
   }
   const std::array<int, 3> dims{ { atlas[0], atlas[1], atlas[2] } };
-  if (this->Rows[0] && dims == this->Dims && z0 == this->Z0 && texDims == this->TexDims &&
+  if (this->Rows[0] && dims == this->Dims && origin == this->Origin && texDims == this->TexDims &&
     times == this->GridTimes)
   {
     return true;
@@ -72,7 +72,8 @@ bool vtkCurvilinearShadingBasis::Update(vtkOpenGLRenderWindow* window,
     {
       const int i = int(t % d[0]), j = int((t / d[0]) % d[1]),
                 k = int(t / (vtkIdType(d[0]) * d[1]));
-      const std::size_t at = (std::size_t(z0[b] + k) * dims[1] + j) * dims[0] + i;
+      const std::array<int, 3>& o = origin[b];
+      const std::size_t at = (std::size_t(o[2] + k) * dims[1] + (o[1] + j)) * dims[0] + (o[0] + i);
       for (int a = 0; a < 3; ++a)
         for (int c = 0; c < 3; ++c)
           rows[a][3 * at + c] = texel[9 * t + 3 * a + c];
@@ -92,7 +93,7 @@ bool vtkCurvilinearShadingBasis::Update(vtkOpenGLRenderWindow* window,
     this->Rows[a] = tex;
   }
   this->Dims = dims;
-  this->Z0 = z0;
+  this->Origin = origin;
   this->TexDims = texDims;
   this->GridTimes = times;
   return true;

@@ -35,13 +35,13 @@ public:
   vtkCurvilinearShadingBasis& operator=(const vtkCurvilinearShadingBasis&) = delete;
 
   /**
-   * The rows for @p blocks (their TexDims) in an atlas of @p atlas texels with block b from
-   * layer @p z0[b]; uploaded when anything changed. False, with @p error, when a texture cannot
-   * be created.
+   * The rows for @p blocks (their TexDims) in an atlas of @p atlas texels with block b's first
+   * texel at @p origin[b]; uploaded when anything changed. False, with @p error, when a texture
+   * cannot be created.
    */
   bool Update(vtkOpenGLRenderWindow* window,
     const std::vector<vtkCurvilinearSliceGeometry::Block>& blocks, const int atlas[3],
-    const std::vector<int>& z0, std::string& error);
+    const std::vector<std::array<int, 3>>& origin, std::string& error);
 
   /// Row @p a (0..2) of every texel (nullptr before the first successful Update).
   vtkTextureObject* GetTexture(int a) const { return this->Rows[a]; }
@@ -51,7 +51,7 @@ public:
 private:
   std::array<vtkSmartPointer<vtkTextureObject>, 3> Rows;
   std::array<int, 3> Dims{ { 0, 0, 0 } };
-  std::vector<int> Z0;
+  std::vector<std::array<int, 3>> Origin;
   std::vector<std::array<int, 3>> TexDims;
   std::vector<vtkMTimeType> GridTimes;
 };

@@ -71,6 +71,28 @@ std::vector<std::uint8_t> HiddenCells(vtkStructuredGrid* grid)
 }
 }
 
+bool vtkCurvilinearSliceGeometry::Block::TakeTextureDims(std::string& error)
+{
+  std::copy(this->Dims, this->Dims + 3, this->TexDims);
+  if (!this->Texture)
+  {
+    return true;
+  }
+  this->Texture->GetDimensions(this->TexDims);
+  auto text = [](const int d[3])
+  { return std::to_string(d[0]) + "x" + std::to_string(d[1]) + "x" + std::to_string(d[2]); };
+  for (int a = 0; a < 3; ++a)
+  {
+    if ((this->Dims[a] == 1) != (this->TexDims[a] == 1))
+    {
+      error = "The texture's " + text(this->TexDims) +
+        " texels do not cover the grid's index space (" + text(this->Dims) + " nodes).";
+      return false;
+    }
+  }
+  return true;
+}
+
 curviflow::StructuredGrid vtkCurvilinearSliceGeometry::Block::Kernel() const
 {
   curviflow::StructuredGrid g;

@@ -55,6 +55,9 @@ public:
     std::vector<curviflow::SliceTriangles> Slices; ///< one per plane of the frame
 
     curviflow::StructuredGrid Kernel() const;
+    /// TexDims from the texture (the grid's nodes without one); false, with @p error, when
+    /// the texture does not cover the grid's index space (flat along other axes).
+    bool TakeTextureDims(std::string& error);
   };
 
   /// The blocks of @p grids (with the images of @p textures, which may be nullptr). False,

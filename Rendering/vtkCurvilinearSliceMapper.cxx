@@ -51,11 +51,6 @@ constexpr int VertexStride = vtkCurvilinearSliceProgram::VertexStride;
 constexpr int ColoredVertexStride = vtkCurvilinearSliceProgram::ColoredVertexStride;
 /// Cropping flags that keep all 27 regions.
 constexpr int AllCroppingRegions = 0x7FFFFFF;
-
-std::string DimsText(const int d[3])
-{
-  return std::to_string(d[0]) + "x" + std::to_string(d[1]) + "x" + std::to_string(d[2]);
-}
 }
 
 struct vtkCurvilinearSliceMapper::vtkInternals
@@ -73,6 +68,7 @@ struct vtkCurvilinearSliceMapper::vtkInternals
   vtkWeakPointer<vtkOpenGLRenderWindow> LastWindow; ///< whose context holds the GL objects
   vtkSmartPointer<vtkOpenGLTextureAdvection> Animation;
   vtkSmartPointer<vtkCurvilinearTextureProvider> Provider;
+  std::array<int, 3> ProviderDims{ { 1, 1, 1 } }; ///< texels of the provider's texture
 };
 
 vtkStandardNewMacro(vtkCurvilinearSliceMapper);
@@ -242,7 +238,7 @@ void vtkCurvilinearSliceMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   frame.GradientOpacity = composite && property->HasGradientOpacity(0);
   std::string error; // the rows of M^-1, for shading, pre-integration, gradient opacity
   if ((frame.Shade || frame.PreIntegrate || frame.Jitter || frame.GradientOpacity) &&
-    !in.Shading.Update(renWin, in.Geometry.Blocks(), frame.VolumeAtlas, frame.VolumeZ0, error))
+    !in.Shading.Update(renWin, in.Geometry.Blocks(), frame.VolumeAtlas, frame.VolumeOrigin, error))
   {
     vtkErrorMacro("Shading: " << error << ".");
     return;
@@ -272,9 +268,9 @@ bool vtkCurvilinearSliceMapper::CollectBlocks()
     vtkErrorMacro(<< error);
     return false;
   }
-  if (in.Provider && in.Geometry.Blocks().size() != 1)
+  if (in.Provider && !in.Provider->HoldsBlocks(in.Geometry.Blocks().size(), error))
   {
-    vtkErrorMacro("Animation needs a single-block grid.");
+    vtkErrorMacro(<< error);
     return false;
   }
   this->LastBlockCount = static_cast<int>(in.Geometry.Blocks().size());
@@ -299,18 +295,22 @@ bool vtkCurvilinearSliceMapper::UpdateVolumeTexture(vtkOpenGLRenderWindow* renWi
   this->LastTextureFromGPU = in.Provider != nullptr;
   if (in.Provider)
   {
-    frame.VolumeTexture = in.Provider->RequestTexture(renWin, this->StepsPerFrame);
+    std::vector<std::array<int, 3>> texels;
+    std::string error;
+    frame.VolumeTexture = in.Provider->RequestBlocks(
+      renWin, this->StepsPerFrame, blocks.size(), frame.VolumeOrigin, texels, error);
     if (!frame.VolumeTexture)
     {
-      vtkErrorMacro(<< in.Provider->GetLastError());
+      vtkErrorMacro(<< error);
       return false;
     }
-    auto& blk = blocks[0];
-    blk.TexDims[0] = frame.VolumeTexture->GetWidth();
-    blk.TexDims[1] = frame.VolumeTexture->GetHeight();
-    blk.TexDims[2] = frame.VolumeTexture->GetDepth();
-    frame.VolumeAtlas = blk.TexDims;
-    frame.VolumeZ0.assign(1, 0);
+    in.ProviderDims = { { int(frame.VolumeTexture->GetWidth()),
+      int(frame.VolumeTexture->GetHeight()), int(frame.VolumeTexture->GetDepth()) } };
+    frame.VolumeAtlas = in.ProviderDims.data();
+    for (std::size_t b = 0; b < blocks.size(); ++b)
+    {
+      std::copy(texels[b].begin(), texels[b].end(), blocks[b].TexDims);
+    }
     return true;
   }
   vtkMTimeType dataTime = 0;
@@ -329,20 +329,11 @@ bool vtkCurvilinearSliceMapper::UpdateVolumeTexture(vtkOpenGLRenderWindow* renWi
         << (blocks.size() > 1 ? " block " + std::to_string(b) : std::string()) << ".");
       return false;
     }
-    std::copy(blk.Dims, blk.Dims + 3, blk.TexDims);
-    if (blk.Texture)
+    std::string error;
+    if (!blk.TakeTextureDims(error))
     {
-      blk.Texture->GetDimensions(blk.TexDims);
-      for (int a = 0; a < 3; ++a)
-      {
-        if ((blk.Dims[a] == 1) != (blk.TexDims[a] == 1))
-        {
-          vtkErrorMacro("The texture's " << DimsText(blk.TexDims)
-                                         << " texels do not cover the grid's index space ("
-                                         << DimsText(blk.Dims) << " nodes).");
-          return false;
-        }
-      }
+      vtkErrorMacro(<< error);
+      return false;
     }
     const vtkIdType texels = vtkIdType(blk.TexDims[0]) * blk.TexDims[1] * blk.TexDims[2];
     if (scalars->GetNumberOfTuples() != texels)
@@ -371,7 +362,7 @@ bool vtkCurvilinearSliceMapper::UpdateVolumeTexture(vtkOpenGLRenderWindow* renWi
   std::copy(in.VolumeAtlas.GetRange(), in.VolumeAtlas.GetRange() + 2, frame.DataRange);
   for (std::size_t b = 0; b < blocks.size(); ++b)
   {
-    frame.VolumeZ0.push_back(in.VolumeAtlas.GetFirstLayer(b));
+    frame.VolumeOrigin.push_back({ { 0, 0, in.VolumeAtlas.GetFirstLayer(b) } });
   }
   return true;
 }
@@ -396,7 +387,7 @@ bool vtkCurvilinearSliceMapper::UseTextureOnGPU(
   }
   frame.VolumeTexture = tex;
   frame.VolumeAtlas = blocks[0].TexDims;
-  frame.VolumeZ0.assign(1, 0);
+  frame.VolumeOrigin.assign(1, { { 0, 0, 0 } });
   rendered->GetRange(frame.DataRange, 0);
   return true;
 }
@@ -594,13 +585,13 @@ bool vtkCurvilinearSliceMapper::PackVertices(Frame& frame)
       const auto& blk = blocks[b];
       const SliceTriangles& t = blk.Slices[k];
       double scale[3], offset[3], cscale[3], coffset[3];
-      const int z0 = frame.VolumeZ0[b];
+      const std::array<int, 3>& origin = frame.VolumeOrigin[b];
       const int cz0 = colorByArray ? nodeAtlas.GetFirstLayer(b) : 0;
       for (int a = 0; a < 3; ++a)
       {
         const double s = blk.Dims[a] > 1 ? double(blk.TexDims[a] - 1) / (blk.Dims[a] - 1) : 0.0;
         scale[a] = s / atlas[a];
-        offset[a] = (0.5 + (a == 2 ? z0 : 0)) / atlas[a];
+        offset[a] = (0.5 + origin[a]) / atlas[a];
         cscale[a] = 1.0 / colorAtlas[a];
         coffset[a] = (0.5 + (a == 2 ? cz0 : 0)) / colorAtlas[a];
       }
@@ -702,7 +693,7 @@ void vtkCurvilinearSliceMapper::Draw(
   {
     const double normal[3] = { frame.Normal.x, frame.Normal.y, frame.Normal.z };
     in.Program.SetSlabs(
-      prog, normal, frame.Spacing, frame.VolumeAtlas, in.Geometry.TexelDims(), frame.VolumeZ0);
+      prog, normal, frame.Spacing, frame.VolumeAtlas, in.Geometry.TexelDims(), frame.VolumeOrigin);
     textures.PreIntegrated = frame.PreIntegrate ? in.Transfer.GetPreIntegratedTexture() : nullptr;
   }
   textures.GradientOpacity = frame.GradientOpacity

@@ -24,14 +24,14 @@ struct vtkCurvilinearSliceMapper::Frame
   bool Shade = false;        ///< gradient shading (vtkVolumeProperty::ShadeOn, composite blending)
   bool PreIntegrate = false; ///< pre-integrated classification (composite blending)
   bool Jitter = false;       ///< jittered samples (UseJittering, per-slice classification)
-  bool GradientOpacity = false;              ///< the volume property's gradient opacity
-  vtkTextureObject* VolumeTexture = nullptr; ///< the atlas or the provider's texture
-  const int* VolumeAtlas = nullptr;          ///< texels of VolumeTexture
-  double DataRange[2] = { 0.0, 1.0 };        ///< of the values in VolumeTexture
-  std::vector<int> VolumeZ0;                 ///< first k-layer of each block in VolumeTexture
-  glm::dvec3 Normal{ 0.0 };                  ///< plane normal in model coordinates
-  double Lo = 0.0, Hi = 0.0;                 ///< visible depth range
-  std::vector<double> Planes;                ///< slice offsets, farthest first
+  bool GradientOpacity = false;                 ///< the volume property's gradient opacity
+  vtkTextureObject* VolumeTexture = nullptr;    ///< the atlas or the provider's texture
+  const int* VolumeAtlas = nullptr;             ///< texels of VolumeTexture
+  double DataRange[2] = { 0.0, 1.0 };           ///< of the values in VolumeTexture
+  std::vector<std::array<int, 3>> VolumeOrigin; ///< first texel of each block in VolumeTexture
+  glm::dvec3 Normal{ 0.0 };                     ///< plane normal in model coordinates
+  double Lo = 0.0, Hi = 0.0;                    ///< visible depth range
+  std::vector<double> Planes;                   ///< slice offsets, farthest first
   double Spacing = 0.0;
   /// Subtracted from the vertices before they become floats (the bounds' centre), so that a
   /// grid far from the origin keeps float precision relative to its size.

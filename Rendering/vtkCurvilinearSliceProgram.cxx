@@ -215,7 +215,7 @@ void vtkCurvilinearSliceProgram::SetLighting(
 
 void vtkCurvilinearSliceProgram::SetSlabs(vtkShaderProgram* prog, const double normal[3],
   double spacing, const int atlas[3], const std::vector<std::array<int, 3>>& texDims,
-  const std::vector<int>& z0)
+  const std::vector<std::array<int, 3>>& origin)
 {
   const float n[3] = { float(normal[0]), float(normal[1]), float(normal[2]) };
   prog->SetUniform3f("planeNormalMC", n);
@@ -226,7 +226,7 @@ void vtkCurvilinearSliceProgram::SetSlabs(vtkShaderProgram* prog, const double n
   {
     for (int a = 0; a < 3; ++a)
     {
-      const double first = a == 2 ? z0[b] : 0;
+      const double first = origin[b][a];
       lo[3 * b + a] = float((first + 0.5) / atlas[a]);
       hi[3 * b + a] = float((first + texDims[b][a] - 0.5) / atlas[a]);
     }

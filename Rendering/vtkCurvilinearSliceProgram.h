@@ -100,10 +100,11 @@ public:
   /**
    * Pre-integration and jittering: the slices' normal (model coordinates) and spacing (model
    * units), and the blocks' texel boxes in the atlas (@p atlas texels; block b has @p texDims[b]
-   * texels from layer @p z0[b]).
+   * texels from texel @p origin[b]).
    */
   void SetSlabs(vtkShaderProgram* program, const double normal[3], double spacing,
-    const int atlas[3], const std::vector<std::array<int, 3>>& texDims, const std::vector<int>& z0);
+    const int atlas[3], const std::vector<std::array<int, 3>>& texDims,
+    const std::vector<std::array<int, 3>>& origin);
 
   void Bind(vtkShaderProgram* program, const Textures& textures);
   void Unbind(const Textures& textures);

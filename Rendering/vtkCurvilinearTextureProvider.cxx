@@ -2,11 +2,44 @@
 #include "vtkCurvilinearTextureProvider.h"
 
 #include "vtkInformationObjectBaseKey.h"
+#include "vtkTextureObject.h"
 
 vtkInformationKeyMacro(vtkCurvilinearTextureProvider, TEXTURE_PROVIDER, ObjectBase);
 
 vtkCurvilinearTextureProvider::vtkCurvilinearTextureProvider() = default;
 vtkCurvilinearTextureProvider::~vtkCurvilinearTextureProvider() = default;
+
+bool vtkCurvilinearTextureProvider::HoldsBlocks(std::size_t blocks, std::string& error)
+{
+  std::vector<std::array<int, 3>> origin, texels;
+  const std::size_t held = this->GetBlockLayout(origin, texels) ? origin.size() : 1;
+  if (held != blocks)
+  {
+    error = "The animation of a grid of " + std::to_string(blocks) +
+      " blocks needs them advected as one field on the GPU (its texture holds " +
+      std::to_string(held) + ").";
+    return false;
+  }
+  return true;
+}
+
+vtkTextureObject* vtkCurvilinearTextureProvider::RequestBlocks(vtkOpenGLRenderWindow* window,
+  int steps, std::size_t blocks, std::vector<std::array<int, 3>>& origin,
+  std::vector<std::array<int, 3>>& texels, std::string& error)
+{
+  vtkTextureObject* tex = this->RequestTexture(window, steps);
+  if (!tex)
+  {
+    error = this->GetLastError();
+    return nullptr;
+  }
+  if (!this->GetBlockLayout(origin, texels))
+  {
+    origin.assign(1, { { 0, 0, 0 } });
+    texels.assign(1, { { int(tex->GetWidth()), int(tex->GetHeight()), int(tex->GetDepth()) } });
+  }
+  return this->HoldsBlocks(blocks, error) ? tex : nullptr;
+}
 
 void vtkCurvilinearTextureProvider::PrintSelf(ostream& os, vtkIndent indent)
 {

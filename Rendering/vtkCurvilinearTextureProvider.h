@@ -21,6 +21,10 @@
 #include "CurviFlowRenderingModule.h" // for export macro
 #include "vtkObject.h"
 
+#include <array>  // for the block layout
+#include <string> // for the error message
+#include <vector> // for the block layout
+
 class vtkDataObject;
 class vtkInformationObjectBaseKey;
 class vtkOpenGLRenderWindow;
@@ -58,6 +62,33 @@ public:
    * mapper draws that texture instead of uploading the array again.
    */
   virtual vtkTextureObject* GetTextureOf(vtkDataObject* data, vtkOpenGLRenderWindow* window) = 0;
+
+  /**
+   * Where the blocks of a multi-block grid lie in RequestTexture's texture when it holds them
+   * all (an atlas): each block's first texel and its texels per axis, in the grid's block
+   * order. False (the default) when the texture holds one block that fills it.
+   */
+  virtual bool GetBlockLayout(
+    std::vector<std::array<int, 3>>& origin, std::vector<std::array<int, 3>>& texels)
+  {
+    (void)origin;
+    (void)texels;
+    return false;
+  }
+
+  /**
+   * The mapper's request: RequestTexture(window, steps) for a grid of @p blocks blocks, with
+   * where each lies in the texture (@p origin, @p texels: GetBlockLayout, or one block filling
+   * it). nullptr, with @p error saying why, when there is no texture or it holds another number
+   * of blocks.
+   */
+  vtkTextureObject* RequestBlocks(vtkOpenGLRenderWindow* window, int steps, std::size_t blocks,
+    std::vector<std::array<int, 3>>& origin, std::vector<std::array<int, 3>>& texels,
+    std::string& error);
+
+  /// The texture holds (or will hold) @p blocks blocks: one, or GetBlockLayout's; else
+  /// @p error says why not.
+  bool HoldsBlocks(std::size_t blocks, std::string& error);
 
   /// The key under which a data object's information names the provider of its GPU copy.
   static vtkInformationObjectBaseKey* TEXTURE_PROVIDER();

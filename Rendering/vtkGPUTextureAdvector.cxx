@@ -133,7 +133,6 @@ bool vtkGPUTextureAdvector::SetField(const curviflow::AdvectionField& field)
     rgba[4 * t + 3] = (!field.Valid || field.Valid[t]) ? 1.0f : 0.0f;
   }
   this->Atlas.reset();
-  this->LayerBlock.clear();
   this->BlockPeriodic.clear();
   this->HaloIndex = this->Gathers = this->HaloSpare = nullptr;
   this->Velocity = this->NewTexture(4, GL_RGBA32F, rgba.data(), VTK_FLOAT);
@@ -307,6 +306,14 @@ void vtkGPUTextureAdvector::SetTraceUniforms(
 
 bool vtkGPUTextureAdvector::DrawSlices(vtkShaderProgram* prog, vtkTextureObject* dst)
 {
+  if (this->Atlas)
+  {
+    this->SetBlockUniforms(prog);
+  }
+  else
+  {
+    prog->SetUniformi("numberOfBlocks", 0);
+  }
   for (int z = 0; z < this->Dims[2]; ++z)
   {
     // Attach slice z of the destination 3D texture as the only colour target.
@@ -317,10 +324,6 @@ bool vtkGPUTextureAdvector::DrawSlices(vtkShaderProgram* prog, vtkTextureObject*
       return this->Fail("the framebuffer for a slice of the 3D texture is incomplete");
     }
     prog->SetUniformi("slice", z);
-    if (this->Atlas)
-    {
-      this->SetBlockUniforms(prog, z);
-    }
     this->Quad->Render();
   }
   return true;

@@ -86,7 +86,8 @@ public:
   /**
    * Upload the velocity fields of several blocks advected as one field (BlockHaloKernel.h):
    * @p fields are the blocks' extended fields (curviflow::ExtendFields with @p plan). The
-   * blocks share one texture, an atlas (BlockAtlasKernel.h, GetAtlas()), in which SetValues,
+   * blocks (at most 64) share one texture, an atlas (BlockAtlasKernel.h, GetAtlas()), in
+   * which SetValues,
    * SetInjection, Advance's noise and Download address the texels; after every pass the ghost
    * texels are refreshed from their neighbours on the GPU (the exchange pass). Lookups are
    * always exact fp32 (HardwareInterpolation would filter across blocks). False on failure.
@@ -166,8 +167,8 @@ protected:
   /// Blocks: the current values' ghosts refreshed (into the other value texture); true
   /// without blocks.
   bool RefreshValues(vtkShaderProgram* prog);
-  /// The block uniforms (origin, dimensions, periodic axes) of layer @p z.
-  void SetBlockUniforms(vtkShaderProgram* prog, int z);
+  /// The blocks' uniforms (origins, dimensions, periodic axes, the stacking axis).
+  void SetBlockUniforms(vtkShaderProgram* prog);
   /// The passes of the advection shader (its "pass" uniform).
   enum class Pass
   {
@@ -196,7 +197,6 @@ protected:
   int NoisePeriod = 0; ///< the Lagrangian noise's schedule (curviflow::NoiseSchedule)
   unsigned long long NoiseSeed = 0;
   std::unique_ptr<curviflow::BlockAtlas> Atlas; ///< blocks (SetBlocks), else nullptr
-  std::vector<int> LayerBlock;                  ///< blocks: the block of each layer
   std::vector<std::array<bool, 3>> BlockPeriodic;
   vtkSmartPointer<vtkTextureObject> HaloIndex; ///< blocks: gather + 1 per texel
   vtkSmartPointer<vtkTextureObject> Gathers;   ///< blocks: the gather table (one layer)

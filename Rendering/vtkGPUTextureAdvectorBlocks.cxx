@@ -24,6 +24,8 @@ namespace
 {
 /// Gathers per row of the gather table (8 RGBA texels each: a row of 2048 texels).
 constexpr int GathersPerTableRow = 256;
+/// Blocks the shader's uniform arrays hold (MaxAtlasBlocks in vtkTextureAdvectionFS.glsl).
+constexpr int MaximumAtlasBlocks = 64;
 }
 
 bool vtkGPUTextureAdvector::SetBlocks(
@@ -37,14 +39,17 @@ bool vtkGPUTextureAdvector::SetBlocks(
   {
     return this->Fail("the blocks' fields do not match the halo plan");
   }
-  auto atlas = std::make_unique<curviflow::BlockAtlas>(curviflow::LayOutBlockAtlas(plan));
+  if (fields.size() > std::size_t(MaximumAtlasBlocks))
+  {
+    return this->Fail("more than " + std::to_string(MaximumAtlasBlocks) + " blocks");
+  }
   GLint max3d = 0;
   glGetIntegerv(GL_MAX_3D_TEXTURE_SIZE, &max3d);
-  if (*std::max_element(atlas->Dims.begin(), atlas->Dims.end()) > max3d)
+  auto atlas = std::make_unique<curviflow::BlockAtlas>(curviflow::LayOutBlockAtlas(plan, max3d));
+  if (atlas->StackAxis < 0)
   {
-    return this->Fail("the blocks' atlas (" + std::to_string(atlas->Dims[0]) + " x " +
-      std::to_string(atlas->Dims[1]) + " x " + std::to_string(atlas->Dims[2]) +
-      " texels) is larger than GL_MAX_3D_TEXTURE_SIZE (" + std::to_string(max3d) + ")");
+    return this->Fail("the blocks side by side along any axis exceed GL_MAX_3D_TEXTURE_SIZE (" +
+      std::to_string(max3d) + ")");
   }
   // The atlas's velocity and validity: gaps are holes.
   std::vector<float> rgba(static_cast<std::size_t>(4 * atlas->NumberOfTexels()), 0.0f);
@@ -80,11 +85,6 @@ bool vtkGPUTextureAdvector::SetBlocks(
   if (!this->Velocity)
   {
     return this->Fail("cannot create the blocks' velocity texture");
-  }
-  this->LayerBlock.assign(static_cast<std::size_t>(atlas->Dims[2]), 0);
-  for (std::size_t b = 0; b < fields.size(); ++b)
-  {
-    std::fill_n(this->LayerBlock.begin() + atlas->FirstLayer[b], plan.Layouts[b].Dim(2), int(b));
   }
   this->BlockPeriodic = periodic;
   this->Atlas = std::move(atlas);
@@ -122,17 +122,26 @@ bool vtkGPUTextureAdvector::UploadGathers(const curviflow::HaloPlan& plan)
   return true;
 }
 
-void vtkGPUTextureAdvector::SetBlockUniforms(vtkShaderProgram* prog, int z)
+void vtkGPUTextureAdvector::SetBlockUniforms(vtkShaderProgram* prog)
 {
-  const std::size_t b = static_cast<std::size_t>(this->LayerBlock[z]);
-  const curviflow::HaloLayout& l = this->Atlas->Layouts[b];
-  const int dims[3] = { l.Dim(0), l.Dim(1), l.Dim(2) };
-  const int origin[3] = { 0, 0, this->Atlas->FirstLayer[b] };
-  const int per[3] = { this->BlockPeriodic[b][0], this->BlockPeriodic[b][1],
-    this->BlockPeriodic[b][2] };
-  prog->SetUniform1iv("dimsArr", 3, dims);
-  prog->SetUniform1iv("periodicArr", 3, per);
-  prog->SetUniform1iv("originArr", 3, origin);
+  const curviflow::BlockAtlas& atlas = *this->Atlas;
+  const int n = static_cast<int>(atlas.Layouts.size());
+  std::vector<int> origin(3 * MaximumAtlasBlocks, 0), dims(3 * MaximumAtlasBlocks, 1),
+    periodic(3 * MaximumAtlasBlocks, 0);
+  for (int b = 0; b < n; ++b)
+  {
+    for (int a = 0; a < 3; ++a)
+    {
+      origin[3 * b + a] = atlas.Origin[b][a];
+      dims[3 * b + a] = atlas.Layouts[b].Dim(a);
+      periodic[3 * b + a] = this->BlockPeriodic[b][a] ? 1 : 0;
+    }
+  }
+  prog->SetUniformi("numberOfBlocks", n);
+  prog->SetUniformi("stackAxis", atlas.StackAxis);
+  prog->SetUniform1iv("blockOrigin", 3 * MaximumAtlasBlocks, origin.data());
+  prog->SetUniform1iv("blockDims", 3 * MaximumAtlasBlocks, dims.data());
+  prog->SetUniform1iv("blockPeriodic", 3 * MaximumAtlasBlocks, periodic.data());
 }
 
 bool vtkGPUTextureAdvector::RefreshHalo(vtkShaderProgram* prog,

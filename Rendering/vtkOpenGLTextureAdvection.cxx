@@ -10,6 +10,7 @@
 #include "vtkInformation.h"
 #include "vtkInformationObjectBaseKey.h"
 #include "vtkInformationVector.h"
+#include "vtkMultiBlockDataSet.h"
 #include "vtkObjectFactory.h"
 #include "vtkOpenGLRenderWindow.h"
 #include "vtkRenderWindow.h"
@@ -76,6 +77,12 @@ public:
 
   const char* GetLastError() override { return this->Error.c_str(); }
 
+  bool GetBlockLayout(
+    std::vector<std::array<int, 3>>& origin, std::vector<std::array<int, 3>>& texels) override
+  {
+    return this->Advection && this->Advection->GetBlockLayout(origin, texels);
+  }
+
   void ReleaseGraphicsResources(vtkWindow* window) override
   {
     if (this->Advection && window)
@@ -105,6 +112,32 @@ vtkStandardNewMacro(vtkTextureAdvectionProvider);
 
 vtkStandardNewMacro(vtkOpenGLTextureAdvection);
 
+bool vtkOpenGLTextureAdvection::HoldsBlocksOnGPU() const
+{
+  return this->BlocksOnGPU && this->GPUValueCount > 0 && this->Backend == GPU &&
+    std::strcmp(this->LastBackend, "GPU") == 0 && this->Advector->GetAtlas();
+}
+
+bool vtkOpenGLTextureAdvection::GetBlockLayout(
+  std::vector<std::array<int, 3>>& origin, std::vector<std::array<int, 3>>& texels) const
+{
+  origin.clear();
+  texels.clear();
+  if (!this->HoldsBlocksOnGPU())
+  {
+    return false;
+  }
+  const curviflow::BlockAtlas& atlas = *this->Advector->GetAtlas();
+  for (std::size_t b = 0; b < atlas.Layouts.size(); ++b)
+  {
+    const curviflow::HaloLayout& l = atlas.Layouts[b];
+    const std::array<int, 3>& o = atlas.Origin[b];
+    origin.push_back({ { o[0] + l.Lower[0], o[1] + l.Lower[1], o[2] + l.Lower[2] } });
+    texels.push_back(l.Texels);
+  }
+  return true;
+}
+
 bool vtkOpenGLTextureAdvection::HoldsOutputOnGPU() const
 {
   return this->GPUValueCount > 0 && this->AnimationSteps == 0 && this->Backend == GPU &&
@@ -114,7 +147,12 @@ bool vtkOpenGLTextureAdvection::HoldsOutputOnGPU() const
 int vtkOpenGLTextureAdvection::RequestData(
   vtkInformation* request, vtkInformationVector** inputs, vtkInformationVector* outputs)
 {
+  this->BlocksOnGPU = false;
   const int ok = this->Superclass::RequestData(request, inputs, outputs);
+  if (vtkMultiBlockDataSet::GetData(outputs, 0) && !this->BlocksOnGPU)
+  {
+    this->GPUValueCount = 0; // blocks advected alone: the GPU holds the last block only
+  }
   // The output's values stay on the GPU too: a slice mapper in the same context draws them
   // from there.
   if (vtkDataObject* output = vtkDataObject::GetData(outputs, 0))
@@ -184,6 +222,28 @@ struct NoiseSource
 };
 }
 
+/// The noise of every block of an atlas (StepBlocks' noise, each block its own sequence).
+struct vtkOpenGLTextureAdvection::BlockNoiseSource
+{
+  const vtkOpenGLTextureAdvection* Self;
+  const curviflow::BlockAtlas* Atlas;
+  int FirstStep;
+  int Stride;
+  std::vector<float> Block;
+};
+
+void vtkOpenGLTextureAdvection::FillBlockNoise(int step, float* out, void* user)
+{
+  auto* src = static_cast<BlockNoiseSource*>(user);
+  for (std::size_t b = 0; b < src->Atlas->Layouts.size(); ++b)
+  {
+    src->Block.resize(static_cast<std::size_t>(src->Atlas->Layouts[b].NumberOfTexels()));
+    src->Self->StepNoise(src->FirstStep + step + int(b) * src->Stride, src->Block.data(),
+      static_cast<vtkIdType>(src->Block.size()));
+    curviflow::PackBlock(*src->Atlas, b, src->Block.data(), 1, out);
+  }
+}
+
 bool vtkOpenGLTextureAdvection::AdvanceOnGPU(int steps)
 {
   if (this->GPUValueCount == 0 || this->Backend != GPU)
@@ -199,9 +259,14 @@ bool vtkOpenGLTextureAdvection::AdvanceOnGPU(int steps)
   };
   curviflow::AdvectionStepOptions o = this->StepOptions();
   o.FirstStep = this->NumberOfSteps + this->AnimationSteps;
+  BlockNoiseSource blocks{ this, this->Advector->GetAtlas(), o.FirstStep, BlockNoiseSeedStride,
+    {} };
+  const bool blend = o.BlendWeight > 0.0f;
   const bool ok = this->NoiseOnGPU
     ? this->Advector->AdvanceLagrangianNoise(steps, o.FirstStep, o)
-    : this->Advector->Advance(steps, o, o.BlendWeight > 0.0f ? +noise : nullptr, &source);
+    : (this->BlocksOnGPU
+          ? this->Advector->Advance(steps, o, blend ? &FillBlockNoise : nullptr, &blocks)
+          : this->Advector->Advance(steps, o, blend ? +noise : nullptr, &source));
   if (!ok)
   {
     this->GPUError = this->Advector->GetLastError();
@@ -302,19 +367,6 @@ bool vtkOpenGLTextureAdvection::AdvectLagrangianNoise(
   return true;
 }
 
-namespace
-{
-/// The noise of every block of an atlas (StepBlocks' noise, each block its own sequence).
-struct BlockNoiseSource
-{
-  const vtkOpenGLTextureAdvection* Self;
-  const curviflow::BlockAtlas* Atlas;
-  int FirstStep;
-  int Stride;
-  std::vector<float> Block;
-};
-}
-
 bool vtkOpenGLTextureAdvection::StepBlocks(const curviflow::HaloPlan& plan,
   const std::vector<curviflow::AdvectionField>& fields, std::vector<std::vector<float>>& values,
   const std::vector<std::vector<float>>& injection)
@@ -344,17 +396,6 @@ bool vtkOpenGLTextureAdvection::StepBlocks(const curviflow::HaloPlan& plan,
   ok = ok && gpu->SetValues(pack(values), o.InflowValue) &&
     gpu->SetInjection(injection.empty() ? nullptr : pack(injection));
   BlockNoiseSource source{ this, atlas, 0, BlockNoiseSeedStride, {} };
-  auto noise = [](int step, float* out, void* user)
-  {
-    auto* src = static_cast<BlockNoiseSource*>(user);
-    for (std::size_t b = 0; b < src->Atlas->Layouts.size(); ++b)
-    {
-      src->Block.resize(static_cast<std::size_t>(src->Atlas->Layouts[b].NumberOfTexels()));
-      src->Self->StepNoise(src->FirstStep + step + int(b) * src->Stride, src->Block.data(),
-        static_cast<vtkIdType>(src->Block.size()));
-      curviflow::PackBlock(*src->Atlas, b, src->Block.data(), 1, out);
-    }
-  };
   // Advance in chunks so that the progress bar moves.
   const int chunks = std::max(1, std::min(this->NumberOfSteps, 20));
   for (int c = 0; c < chunks && ok; ++c)
@@ -363,7 +404,7 @@ bool vtkOpenGLTextureAdvection::StepBlocks(const curviflow::HaloPlan& plan,
     const int last = this->NumberOfSteps * (c + 1) / chunks;
     source.FirstStep = first;
     o.FirstStep = first;
-    ok = gpu->Advance(last - first, o, o.BlendWeight > 0.0f ? +noise : nullptr, &source);
+    ok = gpu->Advance(last - first, o, o.BlendWeight > 0.0f ? &FillBlockNoise : nullptr, &source);
     this->UpdateProgress(double(c + 1) / chunks);
   }
   std::vector<float> result(ok ? static_cast<std::size_t>(atlas->NumberOfTexels()) : 0);
@@ -379,6 +420,8 @@ bool vtkOpenGLTextureAdvection::StepBlocks(const curviflow::HaloPlan& plan,
     curviflow::UnpackBlock(*atlas, b, result.data(), 1, values[b].data());
   }
   this->LastBackend = "GPU";
+  this->BlocksOnGPU = true;
+  this->GPUValueCount = static_cast<vtkIdType>(result.size());
   return true;
 }
 

@@ -17,7 +17,9 @@
 #include "vtkSmartPointer.h"          // for member
 #include "vtkTextureAdvection.h"
 
+#include <array>  // for the block layout
 #include <string> // for the error message
+#include <vector> // for the block layout
 
 namespace curviflow
 {
@@ -91,6 +93,16 @@ public:
   /// on the GPU and AdvanceOnGPU has not moved it since).
   bool HoldsOutputOnGPU() const;
 
+  /// True when the last update advected a multi-block input's blocks as one field on the GPU:
+  /// the GPU texture is their atlas, AdvanceOnGPU continues all of them, and the texture
+  /// provider says where each block lies (GetBlockLayout).
+  bool HoldsBlocksOnGPU() const;
+
+  /// The blocks' first interior texels and texels per axis in the atlas (false unless
+  /// HoldsBlocksOnGPU()).
+  bool GetBlockLayout(
+    std::vector<std::array<int, 3>>& origin, std::vector<std::array<int, 3>>& texels) const;
+
 protected:
   vtkOpenGLTextureAdvection();
   ~vtkOpenGLTextureAdvection() override;
@@ -107,7 +119,11 @@ protected:
   bool StepBlocks(const curviflow::HaloPlan& plan,
     const std::vector<curviflow::AdvectionField>& fields, std::vector<std::vector<float>>& values,
     const std::vector<std::vector<float>>& injection) override;
-  bool NoiseOnGPU = false; ///< the last GPU run was Lagrangian noise
+  bool NoiseOnGPU = false;  ///< the last GPU run was Lagrangian noise
+  bool BlocksOnGPU = false; ///< the last GPU run was all blocks as one field (StepBlocks)
+  struct BlockNoiseSource;
+  /// Advance's noise callback for the blocks' atlas (@p user: a BlockNoiseSource).
+  static void FillBlockNoise(int step, float* out, void* user);
 
   int Backend = GPU;
   bool HardwareInterpolation = false;

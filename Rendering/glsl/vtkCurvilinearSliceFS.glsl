@@ -36,8 +36,8 @@ uniform float specularPower;
 uniform sampler2D preIntegratedTex; // pre-integration: slab colour and opacity, (front, back)
 uniform float sliceSpacing;         // model units between slices along planeNormalMC
 uniform vec3 planeNormalMC;
-uniform int numberOfBlocks;   // pre-integration: each block's texel-centre box in the atlas,
-uniform vec3 blockLo[64];     // by increasing first layer (0 blocks: no clamp)
+uniform int numberOfBlocks;   // pre-integration: each block's texel-centre box in the atlas
+uniform vec3 blockLo[64];     // (0 blocks: no clamp)
 uniform vec3 blockHi[64];
 uniform int numberOfClippingPlanes;
 uniform vec4 clippingPlanes[6]; // model coordinates: kept where dot(plane, (x, 1)) >= 0
@@ -85,11 +85,14 @@ vec3 slabBackTc()
   vec3 dMC = dirMC * (sliceSpacing / along);
   vec3 steps = 2.0 * vec3(dot(texture(basisTex0, tc).rgb, dMC), dot(texture(basisTex1, tc).rgb, dMC),
     dot(texture(basisTex2, tc).rgb, dMC));
-  // Blocks are stacked along z in the atlas; beyond a block lie padding or another block.
-  vec3 backTc = tc + steps / vec3(textureSize(volumeTex, 0));
-  for (int b = numberOfBlocks - 1; b >= 0; --b)
+  // The block whose box holds tc (boxes lie a texel or more apart in the atlas); beyond it lie
+  // padding or other blocks.
+  vec3 texel = 1.0 / vec3(textureSize(volumeTex, 0));
+  vec3 backTc = tc + steps * texel;
+  for (int b = 0; b < numberOfBlocks; ++b)
   {
-    if (tc.z >= blockLo[b].z)
+    if (all(greaterThanEqual(tc, blockLo[b] - 0.25 * texel)) &&
+      all(lessThanEqual(tc, blockHi[b] + 0.25 * texel)))
     {
       return clamp(backTc, blockLo[b], blockHi[b]);
     }

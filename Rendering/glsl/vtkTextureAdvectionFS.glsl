@@ -13,7 +13,16 @@ uniform sampler3D hatTex;       // R: MacCormack forward predictor (correction p
 uniform sampler3D tildeTex;     // R: MacCormack reverse predictor (correction pass)
 uniform int dimsArr[3];     // the block's texels per axis
 uniform int periodicArr[3];
-uniform int originArr[3];   // the block's first texel in the texture (an atlas of blocks)
+uniform int originArr[3];   // the block's first texel in the texture (one block: 0)
+// An atlas of blocks side by side along stackAxis (numberOfBlocks > 0; BlockAtlasKernel.h): the
+// fragment's block is the last whose origin along that axis it has reached, and its origin,
+// size and periodic axes replace originArr, dimsArr and periodicArr.
+const int MaxAtlasBlocks = 64;
+uniform int numberOfBlocks;
+uniform int stackAxis;
+uniform int blockOrigin[3 * MaxAtlasBlocks];
+uniform int blockDims[3 * MaxAtlasBlocks];
+uniform int blockPeriodic[3 * MaxAtlasBlocks];
 uniform int slice;          // the texture's layer drawn
 uniform float dt;
 uniform int method;        // 0 Euler, 1 RK2, 2 RK4
@@ -77,7 +86,8 @@ vec3 velocityAt(vec3 pIn)
   vec3 u = vec3(0.0);
   if (hardware != 0)
   {
-    u = texture(velocityTex, (vec3(origin) + p + vec3(0.5)) / vec3(textureSize(velocityTex, 0))).xyz;
+    vec3 size = vec3(textureSize(velocityTex, 0));
+    u = texture(velocityTex, (vec3(origin) + p + vec3(0.5)) / size).xyz;
   }
   else
   {
@@ -183,7 +193,9 @@ float samplePadded(vec3 p)
   }
   if (hardware != 0)
   {
-    return texture(valuesTex, (vec3(origin) + p + vec3(0.5)) / vec3(textureSize(valuesTex, 0))).r; // border colour = inflow
+    // (the border colour is the inflow value)
+    vec3 size = vec3(textureSize(valuesTex, 0));
+    return texture(valuesTex, (vec3(origin) + p + vec3(0.5)) / size).r;
   }
   ivec3 c;
   vec3 w;
@@ -455,6 +467,17 @@ void main()
   {
     gl_FragData[0] = vec4(exchangeHalo(atlasTexel), texCoord.x, 0.0, 1.0);
     return;
+  }
+  if (numberOfBlocks > 0)
+  {
+    int b = 0;
+    for (int q = 1; q < numberOfBlocks; ++q)
+    {
+      b = atlasTexel[stackAxis] >= blockOrigin[3 * q + stackAxis] ? q : b;
+    }
+    origin = ivec3(blockOrigin[3 * b], blockOrigin[3 * b + 1], blockOrigin[3 * b + 2]);
+    dims = ivec3(blockDims[3 * b], blockDims[3 * b + 1], blockDims[3 * b + 2]);
+    periodic = ivec3(blockPeriodic[3 * b], blockPeriodic[3 * b + 1], blockPeriodic[3 * b + 2]);
   }
   ivec3 t = atlasTexel - origin;
   float v = inflow;

@@ -182,36 +182,44 @@ int CheckAtlasExchange()
   i.OriginB = { { 0, 3, 0 } };
   const HaloPlan plan = BuildHaloPlan(blocks, { i }, 2);
   CF_CHECK(plan.Gathers[0].size() == 2 * 4 * 3 && plan.Gathers[1].size() == 2 * 7 * 3);
-  const BlockAtlas atlas = LayOutBlockAtlas(plan);
-  CF_CHECK(atlas.Dims[0] == 11 && atlas.Dims[1] == 7 && atlas.Dims[2] == 6);
+  // The fewest layers: side by side along j (11 x 11 x 3); along k it would take 6 layers.
+  const BlockAtlas chosen = LayOutBlockAtlas(plan, 2048);
+  CF_CHECK(chosen.StackAxis == 1 && chosen.Dims == (std::array<int, 3>{ { 11, 11, 3 } }));
+  CF_CHECK(LayOutBlockAtlas(plan, 10).StackAxis == -1); // no stacking fits 10 texels
   std::vector<std::vector<float>> ext(2);
-  std::vector<float> packed(static_cast<std::size_t>(atlas.NumberOfTexels()), -1.0f);
   for (std::size_t b = 0; b < 2; ++b)
   {
     ext[b].resize(static_cast<std::size_t>(plan.Layouts[b].NumberOfTexels()));
     for (std::size_t t = 0; t < ext[b].size(); ++t)
       ext[b][t] = float(std::sin(0.37 * t + 1.3 * b));
-    PackBlock(atlas, b, ext[b].data(), 1, packed.data());
   }
-  std::vector<float> exchanged(packed.size());
-  ExchangeAtlas(atlas, AtlasGatherTable(atlas, plan, 5), packed.data(), exchanged.data());
-  ExchangeHalo(plan, { ext[0].data(), ext[1].data() });
-  double worst = 0.0;
-  int changed = 0;
-  for (std::size_t b = 0; b < 2; ++b)
+  std::vector<std::vector<float>> expected(ext);
+  ExchangeHalo(plan, { expected[0].data(), expected[1].data() });
+  for (int axis = 0; axis < 3; ++axis)
   {
-    std::vector<float> back(ext[b].size()), before(ext[b].size());
-    UnpackBlock(atlas, b, exchanged.data(), 1, back.data());
-    UnpackBlock(atlas, b, packed.data(), 1, before.data());
-    for (std::size_t t = 0; t < back.size(); ++t)
+    const BlockAtlas atlas = StackBlocks(plan, axis);
+    std::vector<float> packed(static_cast<std::size_t>(atlas.NumberOfTexels()), -1.0f);
+    for (std::size_t b = 0; b < 2; ++b)
+      PackBlock(atlas, b, ext[b].data(), 1, packed.data());
+    std::vector<float> exchanged(packed.size());
+    ExchangeAtlas(atlas, AtlasGatherTable(atlas, plan, 5), packed.data(), exchanged.data());
+    double worst = 0.0;
+    int changed = 0;
+    for (std::size_t b = 0; b < 2; ++b)
     {
-      worst = std::max(worst, double(std::abs(back[t] - ext[b][t])));
-      changed += back[t] != before[t];
+      std::vector<float> back(ext[b].size());
+      UnpackBlock(atlas, b, exchanged.data(), 1, back.data());
+      for (std::size_t t = 0; t < back.size(); ++t)
+      {
+        worst = std::max(worst, double(std::abs(back[t] - expected[b][t])));
+        changed += back[t] != ext[b][t];
+      }
     }
+    std::cout << "atlas exchange, blocks side by side along axis " << axis << " (" << atlas.Dims[0]
+              << " x " << atlas.Dims[1] << " x " << atlas.Dims[2] << "): " << changed
+              << " ghosts refreshed, max difference from ExchangeHalo " << worst << std::endl;
+    CF_CHECK(worst <= 1e-6 && changed == int(plan.NumberOfGathers()));
   }
-  std::cout << "atlas exchange: " << changed << " ghosts refreshed, max difference from "
-            << "ExchangeHalo " << worst << std::endl;
-  CF_CHECK(worst <= 1e-6 && changed == int(plan.NumberOfGathers()));
   return EXIT_SUCCESS;
 }
 

@@ -3,21 +3,33 @@
 // block atlas and exchange pass) equals the CPU reference (vtkTextureAdvection's halo
 // exchange) within 1e-4: the rotating annulus cut into 2, 4 and 8 blocks of different index
 // orientations, semi-Lagrangian and MacCormack; the level set with continuous injection;
-// injection with fading and noise blending; float16 storage. VTK's two-block blunt fin: the dye
+// injection with fading and noise blending; float16 storage. The slice mapper's animation of
+// the blocks continues on the GPU from the advection's atlas: its frames are the pictures of
+// the CPU's textures after as many steps. VTK's two-block blunt fin: the dye
 // crosses the interface on the GPU as on the CPU (skipped, 125, without ../shared/data, after the
 // synthetic checks; 125 too without a GPU context).
 #include "CurviFlowAnnulusBlocks.h"
 #include "CurviFlowData.h"
 #include "CurviFlowFieldContract.h"
+#include "CurviFlowImageCompare.h"
 #include "CurviFlowTestMacros.h"
 #include "vtkCToCSpaceResample.h"
+#include "vtkCurvilinearSliceMapper.h"
 #include "vtkOpenGLTextureAdvection.h"
 
+#include "vtkCamera.h"
+#include "vtkColorTransferFunction.h"
 #include "vtkDataArray.h"
 #include "vtkImageData.h"
 #include "vtkMultiBlockDataSet.h"
 #include "vtkNew.h"
+#include "vtkPiecewiseFunction.h"
 #include "vtkPointData.h"
+#include "vtkRenderWindow.h"
+#include "vtkRenderer.h"
+#include "vtkRendererCollection.h"
+#include "vtkVolume.h"
+#include "vtkVolumeProperty.h"
 
 #include <algorithm>
 #include <cmath>
@@ -140,6 +152,105 @@ int CheckAnnulus()
   return EXIT_SUCCESS;
 }
 
+/**
+ * The annulus's blocks drawn by the slice mapper from @p textures (the advection's output,
+ * uploaded by the mapper), or, with @p animation, from the advection's own atlas on the GPU
+ * advanced by @p steps first: the image.
+ */
+std::vector<unsigned char> DrawAnnulus(vtkRenderWindow* win, vtkDataObject* grids,
+  vtkDataObject* textures, vtkOpenGLTextureAdvection* animation, int steps)
+{
+  vtkNew<vtkCurvilinearSliceMapper> mapper;
+  mapper->SetInputDataObject(grids);
+  if (animation)
+  {
+    mapper->SetTextureConnection(animation->GetOutputPort());
+    mapper->SetAnimation(animation);
+    mapper->SetStepsPerFrame(steps);
+  }
+  else
+  {
+    mapper->SetTextureData(textures);
+  }
+  mapper->SelectScalarArray(curviflow::names::Texture);
+  mapper->SetScalarModeToUsePointFieldData();
+  vtkNew<vtkColorTransferFunction> color;
+  color->AddRGBPoint(0.0, 0.1, 0.3, 1.0);
+  color->AddRGBPoint(1.0, 1.0, 0.8, 0.1);
+  vtkNew<vtkPiecewiseFunction> opacity;
+  opacity->AddPoint(0.0, 0.05);
+  opacity->AddPoint(1.0, 0.8);
+  vtkNew<vtkVolumeProperty> prop;
+  prop->SetColor(color);
+  prop->SetScalarOpacity(opacity);
+  prop->SetInterpolationTypeToLinear();
+  prop->SetScalarOpacityUnitDistance(0.2);
+  vtkNew<vtkVolume> volume;
+  volume->SetMapper(mapper);
+  volume->SetProperty(prop);
+  vtkNew<vtkRenderer> ren;
+  ren->AddVolume(volume);
+  win->GetRenderers()->RemoveAllItems();
+  win->SetSize(200, 200);
+  win->SetMultiSamples(0);
+  win->AddRenderer(ren);
+  ren->GetActiveCamera()->SetPosition(0.5, -1.0, 4.0);
+  ren->GetActiveCamera()->SetFocalPoint(0, 0, 0);
+  ren->ResetCamera();
+  win->Render();
+  std::vector<unsigned char> image = cftest::Capture(win);
+  mapper->SetAnimation(nullptr);
+  return image;
+}
+
+/**
+ * The animation of the annulus's 4 blocks continues on the GPU, all blocks in the
+ * advection's atlas: its first frame (no steps) is the picture of the output drawn as data,
+ * and a frame 8 steps on is the picture of the CPU's 38 steps.
+ */
+int CheckAnimation()
+{
+  AnnulusRun run(4);
+  vtkNew<vtkRenderWindow> win;
+  vtkOpenGLTextureAdvection* adv = run.Advection;
+  vtkDataObject* grids = run.CSpace->GetInputDataObject(0, 0);
+  const std::vector<unsigned char> first = DrawAnnulus(win, grids, nullptr, adv, 0);
+  CF_CHECK(adv->HoldsBlocksOnGPU());
+  vtkNew<vtkMultiBlockDataSet> output;
+  output->DeepCopy(adv->GetOutputDataObject(0));
+  const std::vector<unsigned char> drawn = DrawAnnulus(win, grids, output, nullptr, 0);
+  double mean = 0.0;
+  int max = 0;
+  cftest::Difference(first, drawn, mean, max);
+  std::cout << "animation's first frame (the blocks' atlas on the GPU) against the output drawn "
+            << "as data: covered pixels " << cftest::Covered(drawn) << ", mean " << mean << ", max "
+            << max << std::endl;
+  CF_CHECK(cftest::Covered(drawn) > 4000 && mean < 0.02 && max <= 2);
+  const std::vector<unsigned char> later = DrawAnnulus(win, grids, nullptr, adv, 8);
+  CF_CHECK(adv->GetAnimationSteps() == 8);
+  vtkNew<vtkOpenGLTextureAdvection> cpu;
+  cpu->SetBackend(vtkOpenGLTextureAdvection::CPU);
+  cpu->SetInputConnection(run.CSpace->GetOutputPort());
+  cpu->SetInitialTextureData(run.Dye);
+  cpu->SetInitialTexture(vtkTextureAdvection::INPUT_TEXTURE);
+  cpu->SetNumberOfSteps(38);
+  cpu->SetTimeStep(0.15);
+  cpu->Update();
+  const std::vector<unsigned char> expected =
+    DrawAnnulus(win, grids, cpu->GetOutputDataObject(0), nullptr, 0);
+  double moved = 0.0;
+  cftest::Difference(first, expected, moved, max);
+  cftest::Difference(later, expected, mean, max);
+  std::cout << "8 animated steps on the GPU against 38 CPU steps: mean " << mean << ", max " << max
+            << " (the dye moved: " << moved << " from the first frame)" << std::endl;
+  CF_CHECK(mean < 0.02 && max <= 2 && moved > 1.0);
+  // Blocks advected alone: the GPU holds only the last one, so nothing continues there.
+  adv->SetBlocksAsOneField(false);
+  adv->Update();
+  CF_CHECK(!adv->HoldsBlocksOnGPU() && !adv->AdvanceOnGPU(1));
+  return EXIT_SUCCESS;
+}
+
 /// VTK's two-block blunt fin: dye over block 0 reaches block 1 on the GPU as on the CPU.
 int CheckTwoBlockBluntFin()
 {
@@ -182,5 +293,7 @@ int CheckTwoBlockBluntFin()
 int TestGPUBlockHalo(int, char*[])
 {
   const int annulus = CheckAnnulus();
-  return annulus != EXIT_SUCCESS ? annulus : CheckTwoBlockBluntFin();
+  if (annulus != EXIT_SUCCESS)
+    return annulus;
+  return CheckAnimation() != EXIT_SUCCESS ? EXIT_FAILURE : CheckTwoBlockBluntFin();
 }
