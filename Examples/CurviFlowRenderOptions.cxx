@@ -88,6 +88,8 @@ std::string Problem(const Options& o)
     if (!c.empty())
       return c;
   }
+  if (o.Backend != "auto" && o.Backend != "gpu" && o.Backend != "cpu")
+    return "--backend is auto, gpu or cpu, not '" + o.Backend + "'";
   if (o.Xyz.empty() != o.Q.empty())
     return "--xyz and --q go together";
   if (!(o.Mode == "percell" || o.Mode == "clustered" || o.Mode == "boundary"))
@@ -255,6 +257,8 @@ bool ParseJobOption(
     o.PerFrame = num.Integer(a, next());
   else if (a == "--out")
     o.Out = next();
+  else if (a == "--backend")
+    o.Backend = next();
   else if (a == "--movie")
     o.Movie = next();
   else if (a == "--save-textures")
@@ -294,6 +298,8 @@ void Usage()
        "  --time-budget S         seconds of advection the screen-sized texture may take,\n"
        "                          from the cost of a step measured on this machine (default 20;\n"
        "                          0: no limit)\n"
+       "  --backend B             auto (default: the faster of the two, measured, for a still\n"
+       "                          picture; the GPU for frames), gpu or cpu\n"
        "  --steps N               advection steps before the first frame (default 120)\n"
        "  --dt C                  grid cells per step at the 95th-percentile speed, whatever\n"
        "                          the texture's size (default 2; any step is stable)\n"

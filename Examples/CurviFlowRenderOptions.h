@@ -35,15 +35,16 @@ struct Options
   bool Rake = false, DyeBox = false; ///< the last of --dye-box and --rake counts
   double Box[6] = { 0, 0, 0, 0, 0, 0 };
   double RakePoints[6] = { 0, 0, 0, 0, 0, 0 };
-  std::string Movie;           ///< --movie FILE (.ogv): the frames as a movie too
-  std::string SaveTextures;    ///< --save-textures DIR: the advected textures for ParaView
-  bool Interactive = false;    ///< a window to orbit in after the outputs are written
-  double ExitAfter = 0.0;      ///< --exit-after S: close that window after S seconds
-  bool Shade = true;           ///< gradient shading of the texture
-  bool PreIntegration = true;  ///< pre-integrated classification (no slice banding)
-  bool Jitter = false;         ///< jittered per-slice samples instead
-  bool SeedEverywhere = false; ///< noise spots in the whole grid, not along walls and cores
-  std::string Focus;           ///< --focus q|vorticity: opacity modulated by a feature measure
+  std::string Movie;            ///< --movie FILE (.ogv): the frames as a movie too
+  std::string Backend = "auto"; ///< --backend: auto, gpu or cpu
+  std::string SaveTextures;     ///< --save-textures DIR: the advected textures for ParaView
+  bool Interactive = false;     ///< a window to orbit in after the outputs are written
+  double ExitAfter = 0.0;       ///< --exit-after S: close that window after S seconds
+  bool Shade = true;            ///< gradient shading of the texture
+  bool PreIntegration = true;   ///< pre-integrated classification (no slice banding)
+  bool Jitter = false;          ///< jittered per-slice samples instead
+  bool SeedEverywhere = false;  ///< noise spots in the whole grid, not along walls and cores
+  std::string Focus;            ///< --focus q|vorticity: opacity modulated by a feature measure
   ContextOptions Context;
   CameraOptions Camera;
 };

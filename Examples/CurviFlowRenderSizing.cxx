@@ -1,16 +1,21 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "CurviFlowRenderSizing.h"
 
+#include "CurviFlowFieldContract.h"
 #include "vtkCallbackCommand.h"
 #include "vtkCurvilinearTextureSizer.h"
 #include "vtkExecutive.h"
+#include "vtkImageData.h"
 #include "vtkNew.h"
+#include "vtkOpenGLTextureAdvection.h"
 #include "vtkTextureAdvection.h"
 #include "vtkTimerLog.h"
 
 #include <algorithm>
 #include <iostream>
 #include <sstream>
+#include <string>
+#include <vector>
 
 namespace cfrender
 {
@@ -41,7 +46,34 @@ double TimeRun(vtkTextureAdvection* adv, int steps)
   adv->RemoveObserver(tag);
   return ok ? clock->GetElapsedTime() : -1.0;
 }
+/// The speed that scales the time step, over all @p images (texels per time unit): the
+/// largest of the blocks' robust speeds (the 95th percentile of the unregularised texels, as
+/// vtkTextureAdvection's automatic step), so that all blocks advance by the same time; 0 for
+/// a zero field; negative (with a message) when an image holds no advection field.
+double RobustTexelSpeed(const std::vector<vtkImageData*>& images)
+{
+  double speed = 0.0;
+  for (vtkImageData* image : images)
+  {
+    curviflow::ImageAdvectionField field;
+    std::string error;
+    if (!curviflow::AdvectionFieldFromImage(image, field, error))
+    {
+      std::cerr << error << "\n";
+      return -1.0;
+    }
+    speed = std::max(speed, curviflow::RobustTexelSpeed(image, field));
+  }
+  return speed;
+}
+
 } // namespace
+
+double TimeStepOf(double cellsPerStep, const std::vector<vtkImageData*>& images)
+{
+  const double speed = RobustTexelSpeed(images);
+  return speed < 0.0 ? -1.0 : cellsPerStep * (speed > 0 ? 1.0 / speed : 1.0);
+}
 
 std::string SizingReport::Summary() const
 {
@@ -89,6 +121,44 @@ double MeasureStepCost(vtkTextureAdvection* adv, long long texels)
   // A run shorter than the clock resolves still costs something: at least 1 ns per texel-step.
   constexpr double FloorSeconds = 1e-9;
   return std::max(perStep / std::max(texels, 1LL), FloorSeconds);
+}
+
+double ChooseBackend(vtkOpenGLTextureAdvection* adv, long long texels, const std::string& choice,
+  bool still, std::string& why)
+{
+  if (choice != "auto" || !still)
+  {
+    adv->SetBackend(
+      choice == "cpu" ? vtkOpenGLTextureAdvection::CPU : vtkOpenGLTextureAdvection::GPU);
+    why = choice == "auto" ? " (auto: frames continue on the GPU)" : "";
+    return MeasureStepCost(adv, texels);
+  }
+  adv->SetBackend(vtkOpenGLTextureAdvection::GPU);
+  const double gpu = MeasureStepCost(adv, texels);
+  const bool ranOnGPU = std::string(adv->GetLastBackend()) == "GPU";
+  adv->SetBackend(vtkOpenGLTextureAdvection::CPU);
+  const double cpu = MeasureStepCost(adv, texels);
+  if (gpu < 0.0 || cpu < 0.0)
+  {
+    return -1.0;
+  }
+  std::ostringstream s;
+  s << " (auto: measured " << cpu * 1e9 << " ns per texel-step on the CPU, ";
+  if (!ranOnGPU)
+  {
+    s << "no usable GPU)";
+  }
+  else
+  {
+    s << gpu * 1e9 << " on the GPU)";
+  }
+  why = s.str();
+  if (ranOnGPU && gpu < cpu)
+  {
+    adv->SetBackend(vtkOpenGLTextureAdvection::GPU);
+    return gpu;
+  }
+  return cpu;
 }
 
 bool FactorsFromScreen(vtkDataObject* input, vtkRenderer* ren, const SizingRequest& request,

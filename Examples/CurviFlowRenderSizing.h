@@ -9,8 +9,11 @@
 #define CurviFlowRenderSizing_h
 
 #include <string>
+#include <vector>
 
 class vtkDataObject;
+class vtkImageData;
+class vtkOpenGLTextureAdvection;
 class vtkRenderer;
 class vtkTextureAdvection;
 
@@ -48,6 +51,22 @@ struct SizingRequest
   double StepSeconds = 0.0;    ///< seconds per texel-step (with TimeBudget)
   int Steps = 0;               ///< advection steps the run makes (first picture and frames)
 };
+
+/// The time step that moves @p cellsPerStep texels per step at the blocks' robust texel speed
+/// (the largest of @p images' 95th percentiles over unregularised texels, as
+/// vtkTextureAdvection's automatic step, so that all blocks advance by the same time);
+/// negative (with a message) when an image holds no advection field.
+double TimeStepOf(double cellsPerStep, const std::vector<vtkImageData*>& images);
+
+/**
+ * The cost of a step per texel (MeasureStepCost) of the backend @p adv will run, which
+ * @p choice picks: "gpu" or "cpu" that one; "auto" measures both for a still picture
+ * (@p still) and keeps the faster (an OpenGL that rasterises on the CPU cores, such as Mesa's
+ * llvmpipe, is often slower than the CPU path), and the GPU for frames (they continue on the
+ * GPU). @p why says what was chosen and why. Negative (with a message) when a run fails.
+ */
+double ChooseBackend(vtkOpenGLTextureAdvection* adv, long long texels, const std::string& choice,
+  bool still, std::string& why);
 
 /**
  * Per-axis sampling factors into @p factors that resolve @p input as @p ren's camera shows

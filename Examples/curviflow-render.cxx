@@ -198,27 +198,6 @@ bool Resample(const Options& o, const Input& in, vtkCToCSpaceResample* cspace, v
   return true;
 }
 
-/// The speed that scales the time step, over all @p images (texels per time unit): the
-/// largest of the blocks' robust speeds (the 95th percentile of the unregularised texels, as
-/// vtkTextureAdvection's automatic step), so that all blocks advance by the same time; 0 for
-/// a zero field; negative (with a message) when an image holds no advection field.
-double RobustTexelSpeed(const std::vector<vtkImageData*>& images)
-{
-  double speed = 0.0;
-  for (vtkImageData* image : images)
-  {
-    curviflow::ImageAdvectionField field;
-    std::string error;
-    if (!curviflow::AdvectionFieldFromImage(image, field, error))
-    {
-      std::cerr << error << "\n";
-      return -1.0;
-    }
-    speed = std::max(speed, curviflow::RobustTexelSpeed(image, field));
-  }
-  return speed;
-}
-
 /// Steps of an injection pulse (0: every step): bands that travel in an animation.
 int PulseOf(const Options& o)
 {
@@ -447,6 +426,7 @@ struct RunSummary
   std::size_t Blocks = 1;
   vtkImageData* Image = nullptr;
   const char* Backend = "";
+  std::string Chosen; ///< why that backend (--backend auto)
   vtkIdType Triangles = 0;
   std::vector<std::string> Written;
   double Dt = 0.0;
@@ -481,7 +461,7 @@ std::string Report(const Options& o, const Input& in, const RunSummary& run)
     << " x " << td[2] << " texels, periodic " << periodic[0] << periodic[1] << periodic[2] << "\n"
     << "texture size:     " << run.Sizing.Summary() << "\n"
     << "advection:        " << o.Steps << " RK4 steps of dt = " << run.Dt << " (" << o.DtCfl
-    << " grid cells per step at the 95th-percentile speed) on the " << run.Backend
+    << " grid cells per step at the 95th-percentile speed) on the " << run.Backend << run.Chosen
     << (o.Rake        ? ", P-Space rake of dye"
            : o.DyeBox ? ", C-Space dye box"
                       : ", sparse noise spots")
@@ -560,15 +540,10 @@ bool ConfigureAdvection(vtkOpenGLTextureAdvection* adv, const Options& o, const 
   adv->SetAttenuation(adv->GetScheme() == vtkTextureAdvection::LEVEL_SET ? 0.0 : o.Fade);
   adv->SetTimeStep(dt);
   adv->SetNumberOfSteps(o.Steps);
+  if (o.Backend != "auto") // (auto: SizeTexture chooses)
+    adv->SetBackend(
+      o.Backend == "cpu" ? vtkOpenGLTextureAdvection::CPU : vtkOpenGLTextureAdvection::GPU);
   return true;
-}
-
-/// --dt texels per step of the blocks' robust texel speed on @p images; negative (with a
-/// message) when an image holds no advection field.
-double TimeStepOf(const Options& o, const std::vector<vtkImageData*>& images)
-{
-  const double speed = RobustTexelSpeed(images);
-  return speed < 0.0 ? -1.0 : o.DtCfl * (speed > 0 ? 1.0 / speed : 1.0);
 }
 
 /**
@@ -601,7 +576,8 @@ bool SizeTexture(const Options& o, const Input& in, vtkRenderer* ren, vtkCToCSpa
     long long texels = 0;
     for (vtkImageData* image : images)
       texels += image->GetNumberOfPoints();
-    request.StepSeconds = cfrender::MeasureStepCost(adv, texels);
+    request.StepSeconds =
+      cfrender::ChooseBackend(adv, texels, o.Backend, o.Frames == 0 && !o.Interactive, run.Chosen);
     if (request.StepSeconds < 0.0)
     {
       return false;
@@ -725,7 +701,7 @@ int main(int argc, char* argv[])
   adv->SetInputConnection(cspace->GetOutputPort()); // a multiblock is advected block by block
   // The step in grid cells (the texture at hand has one texel per node, or --factor per
   // cell), so that the flow travels as far on any texture size.
-  const double dt = TimeStepOf(o, images) * (o.FactorGiven ? o.Factor : 1.0);
+  const double dt = cfrender::TimeStepOf(o.DtCfl, images) * (o.FactorGiven ? o.Factor : 1.0);
   if (dt < 0.0 || !SizeTexture(o, in, ren, cspace, adv, progress, dt, grids, images, run))
   {
     return 1;

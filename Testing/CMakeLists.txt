@@ -38,6 +38,19 @@ if (CURVIFLOW_PYTHON_PACKAGE_DIR)
     SKIP_RETURN_CODE 125 LABELS "CurviFlow::Examples")
 endif ()
 
+# --backend auto measures both backends for a still picture and says which ran and why;
+# --backend cpu runs the CPU path.
+add_test(NAME CurviFlow::Example-curviflow-render-backend-auto
+  COMMAND curviflow-render --size 160 120 --steps 8 --out "${CMAKE_BINARY_DIR}/Testing/Temporary/backend-auto")
+set_tests_properties(CurviFlow::Example-curviflow-render-backend-auto PROPERTIES
+  PASS_REGULAR_EXPRESSION "on the (CPU|GPU) \\(auto: measured [0-9.e+]+ ns per texel-step on the CPU, ([0-9.e+]+ on the GPU|no usable GPU)\\)"
+  LABELS "CurviFlow::Examples")
+add_test(NAME CurviFlow::Example-curviflow-render-backend-cpu
+  COMMAND curviflow-render --size 160 120 --steps 8 --backend cpu --frames 2 --out "${CMAKE_BINARY_DIR}/Testing/Temporary/backend-cpu")
+set_tests_properties(CurviFlow::Example-curviflow-render-backend-cpu PROPERTIES
+  PASS_REGULAR_EXPRESSION "on the CPU, P-Space rake" FAIL_REGULAR_EXPRESSION "ERR\\||rror|cannot"
+  LABELS "CurviFlow::Examples")
+
 # The main job on its embedded default case: it runs and writes its picture and report.
 add_test(NAME CurviFlow::Example-curviflow-render
   COMMAND curviflow-render --size 200 150 --steps 40 --out "${CMAKE_BINARY_DIR}/Testing/Temporary/curviflow-render")
@@ -82,7 +95,8 @@ foreach (case IN ITEMS "size;--size;0;0;--size \\(width\\) 0 is out of range: gi
     "samples;--samples;100000000;--samples 1e\\+08 is out of range"
     "factor;--factor;0;--factor 0 is out of range"
     "cluster;--cluster;1000000;2;2;--cluster \\(i\\) 1e\\+06 is out of range"
-    "dye-box;--dye-box;5;2;0;1;0;1;--dye-box is empty or inverted along axis 0")
+    "dye-box;--dye-box;5;2;0;1;0;1;--dye-box is empty or inverted along axis 0"
+    "backend;--backend;fast;--backend is auto, gpu or cpu, not 'fast'")
   list(GET case 0 name)
   list(POP_BACK case expected)
   list(REMOVE_AT case 0)
