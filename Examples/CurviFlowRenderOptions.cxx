@@ -92,8 +92,9 @@ std::string Problem(const Options& o)
     return "--backend is auto, gpu or cpu, not '" + o.Backend + "'";
   if (o.Xyz.empty() != o.Q.empty())
     return "--xyz and --q go together";
-  if (!(o.Mode == "percell" || o.Mode == "clustered" || o.Mode == "boundary"))
-    return "--mode '" + o.Mode + "' is not percell, clustered or boundary";
+  if (!(o.Mode == "percell" || o.Mode == "clustered" || o.Mode == "boundary" ||
+        o.Mode == "reference"))
+    return "--mode '" + o.Mode + "' is not percell, clustered, boundary or reference";
   if (!(o.Scheme.empty() || o.Scheme == "semilagrangian" || o.Scheme == "maccormack" ||
         o.Scheme == "levelset"))
     return "--scheme '" + o.Scheme + "' is not semilagrangian, maccormack or levelset";
@@ -282,7 +283,8 @@ void Usage()
        "                          .cgns (every zone; cell data moved to the points)\n"
        "  --array NAME            vector array (default Velocity or the active vectors)\n"
        "  --blocks N,M,..|all     blocks of a multi-block file to show (default all)\n"
-       "  --mode percell|clustered|boundary  slicing mode (default percell)\n"
+       "  --mode percell|clustered|boundary|reference  slicing mode (default percell);\n"
+       "                          reference: the exact picture, ray-cast on the CPU (slow)\n"
        "  --cluster A B C         cells per cluster (default 2 2 2)\n"
        "  --depth N               boundary-subdivision depth (default 2)\n"
        "  --color ARRAY|dye       colour by this grid array (its magnitude; opacity: the dye),\n"

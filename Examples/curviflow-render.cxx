@@ -356,10 +356,11 @@ bool ConfigureMapper(
 {
   mapper->SetMode(o.Mode == "percell" ? vtkCurvilinearSliceMapper::PER_CELL
       : o.Mode == "clustered"         ? vtkCurvilinearSliceMapper::CLUSTERED
+      : o.Mode == "reference"         ? vtkCurvilinearSliceMapper::REFERENCE
                                       : vtkCurvilinearSliceMapper::BOUNDARY_SUBDIVISION);
   mapper->SetClusterSize(o.Cluster);
   mapper->SetSubdivisionDepth(o.Depth);
-  mapper->SetPreIntegration(o.PreIntegration);
+  mapper->SetPreIntegration(o.PreIntegration && o.Mode != "reference");
   mapper->SetUseJittering(o.Jitter);
   double bounds[6];
   mapper->GetBounds(bounds); // all blocks
@@ -402,7 +403,7 @@ bool ConfigureMapper(
   prop->SetScalarOpacity(opacity);
   prop->SetInterpolationTypeToLinear();
   // Gradient shading with the headlight: the dense texture's streaks read as 3D tubes.
-  prop->SetShade(o.Shade);
+  prop->SetShade(o.Shade && o.Mode != "reference"); // (the reference classifies points)
   prop->SetAmbient(ShadeAmbient);
   prop->SetDiffuse(ShadeDiffuse);
   prop->SetSpecular(ShadeSpecular);
@@ -478,9 +479,10 @@ std::string Report(const Options& o, const Input& in, const RunSummary& run)
     << (o.Mode == "boundary" ? " depth " + std::to_string(o.Depth) : std::string())
     << (o.ColorArray.empty() ? std::string() : ", coloured by |" + o.ColorArray + "|") << ", "
     << o.Samples << " slices per diagonal ("
-    << (o.PreIntegration ? "pre-integrated slabs"
-           : o.Jitter    ? "one jittered sample each"
-                         : "one sample each")
+    << (o.Mode == "reference" ? "exact: ray-cast point samples on the slice planes, unshaded"
+           : o.PreIntegration ? "pre-integrated slabs"
+           : o.Jitter         ? "one jittered sample each"
+                              : "one sample each")
     << "), " << run.Triangles << " triangles in the last frame\n"
     << "context:          " << run.Context.Summary() << "\n"
     << "seeds:            "

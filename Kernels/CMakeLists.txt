@@ -15,6 +15,7 @@ set(kernels
   LevelSetDyeKernel
   PlanarPolygonFill
   PreIntegrationKernel
+  ReferenceRayCastKernel
   ShadingBasisKernel
   SliceGeometryKernel
   SyntheticGrids

@@ -31,6 +31,7 @@ endforeach ()
 # The slice mapper's internal helpers (not wrapped, not installed), as vtkVolumeTexture and
 # vtkOpenGLVolumeOpacityTable are for VTK's GPU ray caster.
 set(private_classes
+  vtkCurvilinearReferenceRenderer
   vtkCurvilinearSliceCompositor
   vtkCurvilinearSliceGeometry
   vtkCurvilinearShadingBasis
@@ -47,9 +48,9 @@ endforeach ()
 vtk_module_add_module(CurviFlow::Rendering
   CLASSES ${classes}
   SOURCES ${shader_sources} ${private_sources} vtkGPUTextureAdvectorNoise.cxx
-    vtkGPUTextureAdvectorBlocks.cxx
+    vtkGPUTextureAdvectorBlocks.cxx vtkCurvilinearSliceMapperReference.cxx
   PRIVATE_HEADERS ${shader_headers} ${private_headers} vtkGPUTextureAdvectorPassScope.h
-    vtkCurvilinearSliceMapperFrame.h)
+    vtkCurvilinearSliceMapperFrame.h vtkCurvilinearSliceMapperInternals.h)
 
 find_package(X11)
 if (X11_FOUND)

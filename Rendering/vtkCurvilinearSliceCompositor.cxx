@@ -160,6 +160,39 @@ bool vtkCurvilinearSliceCompositor::End(
       GL_COLOR_BUFFER_BIT, GL_NEAREST);
   }
   state->PopFramebufferBindings();
+  return this->DrawComposite(window, projection, transferTable);
+}
+
+bool vtkCurvilinearSliceCompositor::DrawImage(vtkOpenGLRenderWindow* window, const int viewport[4],
+  const float* rgba, vtkTextureObject* transferTable)
+{
+  const int width = viewport[0] + viewport[2], height = viewport[1] + viewport[3];
+  if (!this->Texture || this->Texture->GetWidth() != unsigned(width) ||
+    this->Texture->GetHeight() != unsigned(height))
+  {
+    this->Texture = vtkSmartPointer<vtkTextureObject>::New();
+    this->Texture->SetContext(window);
+    this->Texture->SetMinificationFilter(vtkTextureObject::Nearest);
+    this->Texture->SetMagnificationFilter(vtkTextureObject::Nearest);
+    if (!this->Texture->Create2D(width, height, 4, VTK_FLOAT, false))
+    {
+      this->Texture = nullptr;
+      return false;
+    }
+    this->Samples = -1; // the accumulation target follows the size
+  }
+  this->Texture->Activate();
+  glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+  glTexSubImage2D(
+    GL_TEXTURE_2D, 0, viewport[0], viewport[1], viewport[2], viewport[3], GL_RGBA, GL_FLOAT, rgba);
+  this->Texture->Deactivate();
+  return this->DrawComposite(window, 0, transferTable);
+}
+
+bool vtkCurvilinearSliceCompositor::DrawComposite(
+  vtkOpenGLRenderWindow* window, int projection, vtkTextureObject* transferTable)
+{
+  vtkOpenGLState* state = window->GetState();
   // Composite the accumulated (premultiplied) slices over the scene, pixel for pixel.
   if (!this->Composite)
   {

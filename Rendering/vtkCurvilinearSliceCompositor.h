@@ -45,10 +45,21 @@ public:
    */
   bool End(vtkOpenGLRenderWindow* window, int projection, vtkTextureObject* transferTable);
 
+  /**
+   * Composite a premultiplied RGBA picture computed elsewhere (the reference renderer's) over
+   * the scene: @p rgba has 4 floats per pixel of @p viewport (x, y, width, height), row-major
+   * from the bottom. False when the texture cannot be made or the shader does not compile.
+   */
+  bool DrawImage(vtkOpenGLRenderWindow* window, const int viewport[4], const float* rgba,
+    vtkTextureObject* transferTable);
+
   void ReleaseGraphicsResources(vtkWindow* window);
 
 private:
   bool PrepareTarget(vtkOpenGLRenderWindow* window, int width, int height, int samples);
+  /// Draw Texture over the scene (the composite quad, premultiplied blending set by the caller).
+  bool DrawComposite(
+    vtkOpenGLRenderWindow* window, int projection, vtkTextureObject* transferTable);
   void ShareDepth(unsigned int type, unsigned int name, int samples);
 
   vtkSmartPointer<vtkOpenGLFramebufferObject> Accumulation, Resolve;

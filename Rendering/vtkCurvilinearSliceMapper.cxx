@@ -3,6 +3,7 @@
 
 #include "CurviFlowFieldContract.h"
 #include "vtkCurvilinearSliceMapperFrame.h"
+#include "vtkCurvilinearSliceMapperInternals.h"
 
 #include "vtkCamera.h"
 #include "vtkColorTransferFunction.h"
@@ -52,24 +53,6 @@ constexpr int ColoredVertexStride = vtkCurvilinearSliceProgram::ColoredVertexStr
 /// Cropping flags that keep all 27 regions.
 constexpr int AllCroppingRegions = 0x7FFFFFF;
 }
-
-struct vtkCurvilinearSliceMapper::vtkInternals
-{
-  vtkCurvilinearSliceGeometry Geometry;
-  vtkCurvilinearTextureAtlas VolumeAtlas, ColorAtlas, ModulationAtlas;
-  vtkCurvilinearTransferTable Transfer;
-  vtkCurvilinearSliceCompositor Compositor;
-  vtkCurvilinearSliceProgram Program;
-  vtkCurvilinearShadingBasis Shading;
-  std::vector<float> Vertices;
-  double WarnedSpacing = 0.0; ///< the last widened spacing warned about
-  bool WarnedClipping = false;
-  vtkIdType WarnedDropped = -1, WarnedFailed = -1;
-  vtkWeakPointer<vtkOpenGLRenderWindow> LastWindow; ///< whose context holds the GL objects
-  vtkSmartPointer<vtkOpenGLTextureAdvection> Animation;
-  vtkSmartPointer<vtkCurvilinearTextureProvider> Provider;
-  std::array<int, 3> ProviderDims{ { 1, 1, 1 } }; ///< texels of the provider's texture
-};
 
 vtkStandardNewMacro(vtkCurvilinearSliceMapper);
 
@@ -251,7 +234,11 @@ void vtkCurvilinearSliceMapper::Render(vtkRenderer* ren, vtkVolume* vol)
     in.WarnedClipping = true;
   }
   this->UpdateTransferTable(renWin, vol, frame);
-  if (this->PackVertices(frame))
+  if (this->Mode == REFERENCE)
+  {
+    this->DrawReference(ren, vol, renWin, frame);
+  }
+  else if (this->PackVertices(frame))
   {
     this->Draw(ren, vol, renWin, frame);
   }
@@ -504,6 +491,10 @@ bool vtkCurvilinearSliceMapper::SlicePlanes(vtkRenderer* ren, vtkVolume* vol, Fr
     frame.Planes.push_back(d); // farthest first
   }
   this->LastPlaneCount = static_cast<int>(frame.Planes.size());
+  if (this->Mode == REFERENCE)
+  {
+    return true; // (rays, not slices)
+  }
   const double blocks = static_cast<double>(in.Geometry.Blocks().size());
   const curviflow::BoundarySliceStatistics stats = in.Geometry.Slice(frame.Normal, frame.Planes,
     this->SubdivisionDepth, [&](std::size_t b) { this->UpdateProgress(0.5 * (b + 1) / blocks); });
@@ -759,7 +750,7 @@ void vtkCurvilinearSliceMapper::ReleaseGraphicsResources(vtkWindow* window)
 void vtkCurvilinearSliceMapper::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
-  const char* modes[] = { "PerCell", "Clustered", "BoundarySubdivision" };
+  const char* modes[] = { "PerCell", "Clustered", "BoundarySubdivision", "Reference" };
   os << indent << "Mode: " << modes[this->Mode] << "\n";
   os << indent << "ClusterSize: " << this->ClusterSize[0] << " " << this->ClusterSize[1] << " "
      << this->ClusterSize[2] << "\n";

@@ -78,17 +78,24 @@ public:
   {
     PER_CELL = 0,
     CLUSTERED = 1,
-    BOUNDARY_SUBDIVISION = 2
+    BOUNDARY_SUBDIVISION = 2,
+    REFERENCE = 3
   };
 
   ///@{
-  /// PER_CELL (default, accurate), CLUSTERED (fast: ClusterSize cells per hexahedron) or
-  /// BOUNDARY_SUBDIVISION (the boundary's cross-sections, refined SubdivisionDepth times).
-  vtkSetClampMacro(Mode, int, PER_CELL, BOUNDARY_SUBDIVISION);
+  /// PER_CELL (default, accurate), CLUSTERED (fast: ClusterSize cells per hexahedron),
+  /// BOUNDARY_SUBDIVISION (the boundary's cross-sections, refined SubdivisionDepth times) or
+  /// REFERENCE: the exact picture, ray-cast on the CPU with the samples on the same planes
+  /// (ReferenceRayCastKernel.h; slow, for measuring the others' error). REFERENCE classifies
+  /// the rendered scalar point by point (and the colour array): no pre-integration or
+  /// jittering, and shading, opacity modulation, gradient opacity, cropping, clipping planes,
+  /// the intensity projections and animations do not apply (warned; an error for animations).
+  vtkSetClampMacro(Mode, int, PER_CELL, REFERENCE);
   vtkGetMacro(Mode, int);
   void SetModeToPerCell() { this->SetMode(PER_CELL); }
   void SetModeToClustered() { this->SetMode(CLUSTERED); }
   void SetModeToBoundarySubdivision() { this->SetMode(BOUNDARY_SUBDIVISION); }
+  void SetModeToReference() { this->SetMode(REFERENCE); }
   vtkSetVector3Macro(ClusterSize, int);
   vtkGetVector3Macro(ClusterSize, int);
   vtkSetClampMacro(SubdivisionDepth, int, 0, 8);
@@ -202,6 +209,8 @@ public:
   /// Statistics of the last Render(): slice triangles drawn, slice planes, blocks, and whether
   /// the slices were blended in floating point.
   vtkGetMacro(LastTriangleCount, vtkIdType);
+  /// REFERENCE mode: the last picture's samples inside a cell.
+  vtkGetMacro(LastReferenceSamples, vtkIdType);
   vtkGetMacro(LastPlaneCount, int);
   vtkGetMacro(LastBlockCount, int);
   vtkGetMacro(LastFloatingPointBlending, bool);
@@ -234,6 +243,9 @@ protected:
   void UpdateTransferTable(vtkOpenGLRenderWindow* renWin, vtkVolume* vol, Frame& frame);
   bool PackVertices(Frame& frame);
   void Draw(vtkRenderer* ren, vtkVolume* vol, vtkOpenGLRenderWindow* renWin, const Frame& frame);
+  /// REFERENCE mode: the exact picture (vtkCurvilinearSliceMapperReference.cxx).
+  void DrawReference(
+    vtkRenderer* ren, vtkVolume* vol, vtkOpenGLRenderWindow* renWin, const Frame& frame);
   ///@}
   ///@{
   /// Parts of the stages.
@@ -259,6 +271,7 @@ protected:
   bool LastFloatingPointBlending = false;
   double LastGeometryTime = 0.0;
   vtkIdType LastDroppedLoops = 0;
+  vtkIdType LastReferenceSamples = 0;
   vtkIdType LastFailedFills = 0;
   bool LastTextureFromGPU = false;
 

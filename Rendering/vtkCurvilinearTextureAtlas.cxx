@@ -24,7 +24,7 @@
 namespace
 {
 /// Component 0, or the magnitude of the tuple, of every tuple; non-finite values become 0.
-struct NodeValues
+struct NodeValueWorker
 {
   template <typename ArrayT>
   void operator()(ArrayT* array, bool magnitude, float* out)
@@ -51,6 +51,17 @@ struct NodeValues
     }
   }
 };
+}
+
+void vtkCurvilinearTextureAtlas::NodeValues(
+  vtkDataArray* array, bool magnitude, std::vector<float>& values)
+{
+  values.resize(static_cast<std::size_t>(array->GetNumberOfTuples()));
+  NodeValueWorker worker;
+  if (!vtkArrayDispatch::Dispatch::Execute(array, worker, magnitude, values.data()))
+  {
+    worker(array, magnitude, values.data());
+  }
 }
 
 vtkCurvilinearTextureAtlas::vtkCurvilinearTextureAtlas() = default;
@@ -88,7 +99,7 @@ void vtkCurvilinearTextureAtlas::Upload(
   std::vector<float> block;
   this->Range[0] = VTK_DOUBLE_MAX;
   this->Range[1] = -VTK_DOUBLE_MAX;
-  NodeValues worker;
+  NodeValueWorker worker;
   for (std::size_t b = 0; b < blocks.size(); ++b)
   {
     const int* d = blocks[b].Dims.data();

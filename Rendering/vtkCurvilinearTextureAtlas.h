@@ -73,6 +73,10 @@ public:
   /// Time of the data in the texture (0: nothing uploaded).
   vtkMTimeType GetUploadTime() const { return this->UploadTime; }
 
+  /// Component 0 (or, with @p magnitude, the magnitude) of every tuple of @p array as floats;
+  /// non-finite values become 0 (what the atlas uploads).
+  static void NodeValues(vtkDataArray* array, bool magnitude, std::vector<float>& values);
+
   /// The rendered point scalars of @p ds: the mapper's scalar selection, else the first array
   /// (@p cellFlag as vtkAbstractMapper::GetScalars).
   static vtkDataArray* RenderedScalars(vtkVolumeMapper* mapper, vtkDataSet* ds, int& cellFlag);

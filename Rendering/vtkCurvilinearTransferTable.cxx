@@ -64,6 +64,7 @@ void vtkCurvilinearTransferTable::Update(vtkOpenGLRenderWindow* window,
     this->Texture = vtkCurvilinearTextureAtlas::NewClampedLinearTexture(window);
   }
   this->Texture->Create2DFromRaw(TableSize, 1, 4, VTK_FLOAT, rgba.data());
+  this->Table = rgba;
   this->PreIntegrated = nullptr;
   if (preIntegrate)
   {

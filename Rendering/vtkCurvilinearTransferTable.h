@@ -18,6 +18,7 @@
 #include "vtkType.h"         // for vtkMTimeType
 
 #include <string>
+#include <vector>
 
 class vtkColorTransferFunction;
 class vtkOpenGLRenderWindow;
@@ -46,6 +47,9 @@ public:
     double exponent, vtkMTimeType time, bool preIntegrate);
 
   vtkTextureObject* GetTexture() const;
+  /// The table itself (TableSize RGBA entries, opacity raised to the exponent): the CPU
+  /// reference renderer's classification.
+  const std::vector<float>& GetTable() const { return this->Table; }
   /// The TableSize x TableSize pre-integrated table (PreIntegrationKernel.h; x = front sample,
   /// y = back sample) of the last Update with @p preIntegrate, else nullptr.
   vtkTextureObject* GetPreIntegratedTexture() const { return this->PreIntegrated; }
@@ -65,6 +69,7 @@ public:
 
 private:
   vtkSmartPointer<vtkTextureObject> Texture;
+  std::vector<float> Table;
   vtkSmartPointer<vtkTextureObject> PreIntegrated;
   vtkSmartPointer<vtkTextureObject> Gradient;
   vtkMTimeType GradientTime = 0;

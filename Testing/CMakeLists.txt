@@ -51,6 +51,15 @@ set_tests_properties(CurviFlow::Example-curviflow-render-backend-cpu PROPERTIES
   PASS_REGULAR_EXPRESSION "on the CPU, P-Space rake" FAIL_REGULAR_EXPRESSION "ERR\\||rror|cannot"
   LABELS "CurviFlow::Examples")
 
+# --mode reference: the exact picture (the CPU ray caster), under a parallel camera.
+add_test(NAME CurviFlow::Example-curviflow-render-reference
+  COMMAND curviflow-render --mode reference --parallel --size 120 90 --steps 4 --factor 1
+    --out "${CMAKE_BINARY_DIR}/Testing/Temporary/reference")
+set_tests_properties(CurviFlow::Example-curviflow-render-reference PROPERTIES
+  PASS_REGULAR_EXPRESSION "slicing: +reference, [^\n]*exact: ray-cast point samples on the slice planes"
+  FAIL_REGULAR_EXPRESSION "ERR\\||rror"
+  LABELS "CurviFlow::Examples")
+
 # The main job on its embedded default case: it runs and writes its picture and report.
 add_test(NAME CurviFlow::Example-curviflow-render
   COMMAND curviflow-render --size 200 150 --steps 40 --out "${CMAKE_BINARY_DIR}/Testing/Temporary/curviflow-render")

@@ -7,6 +7,7 @@ vtk_add_test_cxx(CurviFlowRenderingCxxTests tests
   TestGPULagrangianNoise.cxx
   TestGPUSharpAdvection.cxx
   TestGPUTextureAdvection.cxx
+  TestReferenceRenderer.cxx
   TestSliceGeometry.cxx
   TestSliceMapperAPI.cxx
   TestSliceMapperAnimation.cxx
@@ -25,7 +26,8 @@ target_compile_definitions(CurviFlowRenderingCxxTests PRIVATE
 set_tests_properties("CurviFlow::RenderingCxx-TestSliceMapperAnimation" PROPERTIES RUN_SERIAL ON)
 set_tests_properties("CurviFlow::RenderingCxx-TestBoundarySlice" PROPERTIES SKIP_RETURN_CODE 125)
 set_tests_properties("CurviFlow::RenderingCxx-TestGPUTextureAdvection"
-  "CurviFlow::RenderingCxx-TestGPUBlockHalo" PROPERTIES SKIP_RETURN_CODE 125)
+  "CurviFlow::RenderingCxx-TestGPUBlockHalo" "CurviFlow::RenderingCxx-TestReferenceRenderer"
+  PROPERTIES SKIP_RETURN_CODE 125)
 
 # Image regression tests: baselines in Rendering/Testing/Data/Baseline.
 vtk_add_test_cxx(CurviFlowRenderingImageTests image_tests
