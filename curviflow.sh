@@ -8,7 +8,7 @@ set -euo pipefail
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
 build="${CURVIFLOW_BUILD_DIR:-$here/build}"
 packages=(cmake make g++ libvtk9-dev python3-vtk9 libglm-dev libx11-dev
-  xvfb xauth libgl1-mesa-dri)
+  xvfb xauth libgl1-mesa-dri python3-matplotlib)
 
 install_packages() {
   local missing=()

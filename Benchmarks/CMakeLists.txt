@@ -27,3 +27,12 @@ target_link_libraries(BenchBlockHalo PRIVATE CurviFlow::Filters CurviFlow::Rende
   VTK::FiltersExtraction VTK::CommonCore VTK::RenderingOpenGL2)
 vtk_module_autoinit(TARGETS BenchBlockHalo MODULES CurviFlow::Filters CurviFlow::Rendering
   VTK::RenderingOpenGL2)
+
+add_executable(BenchSliceStudy BenchSliceStudy.cxx)
+target_link_libraries(BenchSliceStudy PRIVATE CurviFlow::Filters CurviFlow::Rendering
+  VTK::IOParallel VTK::FiltersGeneral VTK::RenderingVolume VTK::RenderingVolumeOpenGL2
+  VTK::RenderingOpenGL2)
+target_include_directories(BenchSliceStudy PRIVATE "${PROJECT_SOURCE_DIR}/Utilities")
+target_compile_definitions(BenchSliceStudy PRIVATE "CURVIFLOW_DATA_DIR=\"${CURVIFLOW_DATA_DIR}\"")
+vtk_module_autoinit(TARGETS BenchSliceStudy MODULES CurviFlow::Filters CurviFlow::Rendering
+  VTK::IOParallel VTK::RenderingVolumeOpenGL2 VTK::RenderingOpenGL2)

@@ -18,8 +18,8 @@
 vtkCurvilinearSliceCompositor::vtkCurvilinearSliceCompositor() = default;
 vtkCurvilinearSliceCompositor::~vtkCurvilinearSliceCompositor() = default;
 
-bool vtkCurvilinearSliceCompositor::PrepareTarget(
-  vtkOpenGLRenderWindow* window, int width, int height, int samples)
+bool vtkCurvilinearSliceCompositor::SizeTexture(
+  vtkOpenGLRenderWindow* window, int width, int height)
 {
   if (!this->Texture || this->Texture->GetWidth() != unsigned(width) ||
     this->Texture->GetHeight() != unsigned(height))
@@ -34,6 +34,16 @@ bool vtkCurvilinearSliceCompositor::PrepareTarget(
       return false;
     }
     this->Samples = -1; // the colour target follows the size
+  }
+  return true;
+}
+
+bool vtkCurvilinearSliceCompositor::PrepareTarget(
+  vtkOpenGLRenderWindow* window, int width, int height, int samples)
+{
+  if (!this->SizeTexture(window, width, height))
+  {
+    return false;
   }
   if (!this->Accumulation)
   {
@@ -166,20 +176,9 @@ bool vtkCurvilinearSliceCompositor::End(
 bool vtkCurvilinearSliceCompositor::DrawImage(vtkOpenGLRenderWindow* window, const int viewport[4],
   const float* rgba, vtkTextureObject* transferTable)
 {
-  const int width = viewport[0] + viewport[2], height = viewport[1] + viewport[3];
-  if (!this->Texture || this->Texture->GetWidth() != unsigned(width) ||
-    this->Texture->GetHeight() != unsigned(height))
+  if (!this->SizeTexture(window, viewport[0] + viewport[2], viewport[1] + viewport[3]))
   {
-    this->Texture = vtkSmartPointer<vtkTextureObject>::New();
-    this->Texture->SetContext(window);
-    this->Texture->SetMinificationFilter(vtkTextureObject::Nearest);
-    this->Texture->SetMagnificationFilter(vtkTextureObject::Nearest);
-    if (!this->Texture->Create2D(width, height, 4, VTK_FLOAT, false))
-    {
-      this->Texture = nullptr;
-      return false;
-    }
-    this->Samples = -1; // the accumulation target follows the size
+    return false;
   }
   this->Texture->Activate();
   glPixelStorei(GL_UNPACK_ALIGNMENT, 1);

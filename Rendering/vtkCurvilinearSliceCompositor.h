@@ -57,6 +57,8 @@ public:
 
 private:
   bool PrepareTarget(vtkOpenGLRenderWindow* window, int width, int height, int samples);
+  /// The float RGBA texture at @p width x @p height (re-made, and the target reset, on a change).
+  bool SizeTexture(vtkOpenGLRenderWindow* window, int width, int height);
   /// Draw Texture over the scene (the composite quad, premultiplied blending set by the caller).
   bool DrawComposite(
     vtkOpenGLRenderWindow* window, int projection, vtkTextureObject* transferTable);

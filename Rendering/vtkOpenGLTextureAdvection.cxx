@@ -214,6 +214,26 @@ void vtkOpenGLTextureAdvection::ReleaseGraphicsResources(vtkWindow* window)
 
 namespace
 {
+/// @p steps steps on @p gpu in at most ProgressChunks chunks, @p filter's progress reported
+/// after each; @p source's FirstStep follows (the noise callback's state).
+constexpr int ProgressChunks = 20;
+template <typename Source>
+bool AdvanceInChunks(vtkGPUTextureAdvector* gpu, int steps, curviflow::AdvectionStepOptions o,
+  void (*noise)(int, float*, void*), Source& source, vtkOpenGLTextureAdvection* filter)
+{
+  const int chunks = std::max(1, std::min(steps, ProgressChunks));
+  bool ok = true;
+  for (int c = 0; c < chunks && ok; ++c)
+  {
+    const int first = steps * c / chunks, last = steps * (c + 1) / chunks;
+    source.FirstStep = first;
+    o.FirstStep = first;
+    ok = gpu->Advance(last - first, o, o.BlendWeight > 0.0f ? noise : nullptr, &source);
+    filter->UpdateProgress(double(c + 1) / chunks);
+  }
+  return ok;
+}
+
 struct NoiseSource
 {
   const vtkOpenGLTextureAdvection* Self;
@@ -298,23 +318,13 @@ bool vtkOpenGLTextureAdvection::AdvectValues(const curviflow::AdvectionField& fi
   bool ok = gpu->Initialize() && gpu->SetField(field) &&
     gpu->SetValues(values.data(), o.InflowValue) &&
     gpu->SetInjection(injection.empty() ? nullptr : injection.data());
-  // Advance in chunks so that the progress bar moves.
   NoiseSource source{ this, 0, static_cast<vtkIdType>(values.size()) };
   auto noise = [](int step, float* out, void* user)
   {
     auto* src = static_cast<NoiseSource*>(user);
     src->Self->StepNoise(src->FirstStep + step, out, src->Count);
   };
-  const int chunks = std::max(1, std::min(this->NumberOfSteps, 20));
-  for (int c = 0; c < chunks && ok; ++c)
-  {
-    const int first = this->NumberOfSteps * c / chunks;
-    const int last = this->NumberOfSteps * (c + 1) / chunks;
-    source.FirstStep = first;
-    o.FirstStep = first;
-    ok = gpu->Advance(last - first, o, o.BlendWeight > 0.0f ? +noise : nullptr, &source);
-    this->UpdateProgress(double(c + 1) / chunks);
-  }
+  ok = ok && AdvanceInChunks(gpu, this->NumberOfSteps, o, +noise, source, this);
   std::vector<float> result(values.size());
   ok = ok && gpu->Download(result.data());
   if (!ok)
@@ -396,17 +406,7 @@ bool vtkOpenGLTextureAdvection::StepBlocks(const curviflow::HaloPlan& plan,
   ok = ok && gpu->SetValues(pack(values), o.InflowValue) &&
     gpu->SetInjection(injection.empty() ? nullptr : pack(injection));
   BlockNoiseSource source{ this, atlas, 0, BlockNoiseSeedStride, {} };
-  // Advance in chunks so that the progress bar moves.
-  const int chunks = std::max(1, std::min(this->NumberOfSteps, 20));
-  for (int c = 0; c < chunks && ok; ++c)
-  {
-    const int first = this->NumberOfSteps * c / chunks;
-    const int last = this->NumberOfSteps * (c + 1) / chunks;
-    source.FirstStep = first;
-    o.FirstStep = first;
-    ok = gpu->Advance(last - first, o, o.BlendWeight > 0.0f ? &FillBlockNoise : nullptr, &source);
-    this->UpdateProgress(double(c + 1) / chunks);
-  }
+  ok = ok && AdvanceInChunks(gpu, this->NumberOfSteps, o, &FillBlockNoise, source, this);
   std::vector<float> result(ok ? static_cast<std::size_t>(atlas->NumberOfTexels()) : 0);
   ok = ok && gpu->Download(result.data());
   if (!ok)

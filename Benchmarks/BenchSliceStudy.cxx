@@ -1,0 +1,301 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Benchmark: the speed/accuracy trade of the slicing modes (issue 12's study). For the
+// synthetic O-grid and, when ../shared/data is there, the blunt fin, the combustor and the LOX
+// post, two textures (dense noise, and a sparse release of noise spots) are drawn at
+// WIDTHxWIDTH under a parallel camera by every mode, by VTK's projected tetrahedra on the
+// tetrahedralized grid (the texture at the grid's nodes), and by the exact reference
+// (vtkCurvilinearSliceMapper's REFERENCE mode, the samples on the same planes): median frame
+// time after a warm-up (the reference: one frame), triangles, and the image error against the
+// reference (RMSE, max, PSNR in 8-bit levels, the share of pixels off by more than 2 levels).
+// Point-sampled, unshaded classification throughout (what the reference computes). Writes study.csv
+// and study.md to OUT_DIR; Utilities/Scripts/plot-slice-study.py draws the plots.
+//
+//   xvfb-run -a build/bin/BenchSliceStudy [DATA_DIR [OUT_DIR [WIDTH]]]
+#include "CurviFlowData.h"
+#include "vtkCToCSpaceResample.h"
+#include "vtkCurvilinearFlowSource.h"
+#include "vtkCurvilinearSliceMapper.h"
+#include "vtkTextureAdvection.h"
+
+#include "vtkCamera.h"
+#include "vtkColorTransferFunction.h"
+#include "vtkDataSetTriangleFilter.h"
+#include "vtkFloatArray.h"
+#include "vtkImageData.h"
+#include "vtkNew.h"
+#include "vtkPiecewiseFunction.h"
+#include "vtkPointData.h"
+#include "vtkProjectedTetrahedraMapper.h"
+#include "vtkRenderWindow.h"
+#include "vtkRenderer.h"
+#include "vtkStructuredGrid.h"
+#include "vtkUnsignedCharArray.h"
+#include "vtkUnstructuredGrid.h"
+#include "vtkVolume.h"
+#include "vtkVolumeProperty.h"
+#include "vtksys/SystemTools.hxx"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <string>
+#include <vector>
+
+namespace
+{
+constexpr int TimedFrames = 3;
+constexpr int DefaultWidth = 512;
+
+struct Scene
+{
+  vtkNew<vtkColorTransferFunction> Color;
+  vtkNew<vtkPiecewiseFunction> Opacity;
+  vtkNew<vtkVolumeProperty> Property;
+  vtkNew<vtkVolume> Volume;
+  vtkNew<vtkRenderer> Renderer;
+  vtkNew<vtkRenderWindow> Window;
+
+  explicit Scene(int width)
+  {
+    this->Color->AddRGBPoint(0.0, 0.2, 0.3, 0.9);
+    this->Color->AddRGBPoint(1.0, 1.0, 0.85, 0.2);
+    this->Opacity->AddPoint(0.0, 0.0);
+    this->Opacity->AddPoint(1.0, 0.7);
+    this->Property->SetColor(this->Color);
+    this->Property->SetScalarOpacity(this->Opacity);
+    this->Property->SetInterpolationTypeToLinear();
+    this->Volume->SetProperty(this->Property);
+    this->Renderer->AddVolume(this->Volume);
+    this->Window->SetSize(width, width);
+    this->Window->SetMultiSamples(0);
+    this->Window->AddRenderer(this->Renderer);
+  }
+
+  /// Median seconds of @p frames frames after a warm-up (none for one frame); the last
+  /// frame's pixels.
+  double Time(std::vector<unsigned char>& pixels, int frames = TimedFrames)
+  {
+    if (frames > 1)
+    {
+      this->Window->Render();
+    }
+    std::vector<double> t;
+    for (int f = 0; f < frames; ++f)
+    {
+      const auto t0 = std::chrono::steady_clock::now();
+      this->Window->Render();
+      t.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+    }
+    vtkNew<vtkUnsignedCharArray> rgb;
+    this->Window->GetPixelData(
+      0, 0, this->Window->GetSize()[0] - 1, this->Window->GetSize()[1] - 1, 0, rgb);
+    pixels.assign(rgb->GetPointer(0), rgb->GetPointer(0) + rgb->GetNumberOfValues());
+    std::sort(t.begin(), t.end());
+    return t[t.size() / 2];
+  }
+};
+
+/// Error of @p a against the reference @p r: RMSE, max, PSNR (8-bit levels), share of pixels
+/// with a channel off by more than 2 levels.
+struct ImageError
+{
+  double Rmse = 0, Psnr = 0, Over2 = 0;
+  int Max = 0;
+};
+
+ImageError Compare(const std::vector<unsigned char>& a, const std::vector<unsigned char>& r)
+{
+  ImageError e;
+  double sum = 0.0;
+  std::size_t over = 0;
+  for (std::size_t p = 0; p + 2 < a.size() && p + 2 < r.size(); p += 3)
+  {
+    int worst = 0;
+    for (int c = 0; c < 3; ++c)
+    {
+      const int d = std::abs(int(a[p + c]) - int(r[p + c]));
+      sum += double(d) * d;
+      worst = std::max(worst, d);
+    }
+    e.Max = std::max(e.Max, worst);
+    over += worst > 2;
+  }
+  e.Rmse = std::sqrt(sum / std::max<std::size_t>(a.size(), 1));
+  e.Psnr = e.Rmse > 0.0 ? 20.0 * std::log10(255.0 / e.Rmse) : 99.0;
+  e.Over2 = double(over) / std::max<std::size_t>(a.size() / 3, 1);
+  return e;
+}
+
+struct Row
+{
+  std::string Data, Texture, Mode;
+  double Seconds = 0;
+  long long Triangles = 0;
+  ImageError Error;
+};
+
+/// The texture of @p grid (one texel per node): 10 steps of dense white noise or sparse spots.
+vtkSmartPointer<vtkImageData> Texture(vtkStructuredGrid* grid, bool sparse)
+{
+  vtkNew<vtkCToCSpaceResample> cs;
+  cs->SetInputData(grid);
+  vtkNew<vtkTextureAdvection> adv;
+  adv->SetInputConnection(cs->GetOutputPort());
+  adv->SetInitialTexture(
+    sparse ? vtkTextureAdvection::SPARSE_NOISE : vtkTextureAdvection::WHITE_NOISE);
+  adv->SetSpotDensity(0.01);
+  adv->SetNumberOfSteps(10);
+  adv->Update();
+  return vtkSmartPointer<vtkImageData>(adv->GetOutput());
+}
+
+void Study(const std::string& data, vtkStructuredGrid* grid, int width, std::vector<Row>& rows)
+{
+  int nd[3];
+  grid->GetDimensions(nd);
+  const int longest = std::max({ nd[0], nd[1], nd[2] }) - 1;
+  const int axis = int(std::max_element(nd, nd + 3) - nd);
+  for (const bool sparse : { false, true })
+  {
+    const vtkSmartPointer<vtkImageData> texture = Texture(grid, sparse);
+    const std::string kind = sparse ? "sparse spots" : "dense noise";
+    Scene scene(width);
+    vtkNew<vtkCurvilinearSliceMapper> slicer;
+    slicer->SetInputData(grid);
+    slicer->SetTextureData(texture);
+    slicer->PreIntegrationOff();
+    scene.Volume->SetMapper(slicer);
+    vtkCamera* cam = scene.Renderer->GetActiveCamera();
+    cam->ParallelProjectionOn();
+    scene.Renderer->ResetCamera();
+    cam->Elevation(30.0);
+    cam->Azimuth(30.0);
+    scene.Renderer->ResetCamera();
+    double bounds[6];
+    slicer->GetBounds(bounds);
+    scene.Property->SetScalarOpacityUnitDistance(0.02 *
+      std::sqrt(std::pow(bounds[1] - bounds[0], 2) + std::pow(bounds[3] - bounds[2], 2) +
+        std::pow(bounds[5] - bounds[4], 2)));
+    std::vector<unsigned char> reference, pixels;
+    slicer->SetModeToReference();
+    Row ref{ data, kind, "Reference (CPU ray cast)" };
+    ref.Seconds = scene.Time(reference, 1); // (one frame: it is slow)
+    rows.push_back(ref);
+    std::printf(
+      "%-22s %-13s %-30s %8.3f s\n", data.c_str(), kind.c_str(), ref.Mode.c_str(), ref.Seconds);
+    struct Mode
+    {
+      std::string Label;
+      int M;
+      int Cluster[3];
+      int Depth;
+    };
+    int paper[3] = { 1, 1, 1 };
+    paper[axis] = longest;
+    const int C = vtkCurvilinearSliceMapper::CLUSTERED,
+              B = vtkCurvilinearSliceMapper::BOUNDARY_SUBDIVISION;
+    std::vector<Mode> modes = { { "PerCell", vtkCurvilinearSliceMapper::PER_CELL, { 1, 1, 1 }, 0 },
+      { "Clustered 2x2x2", C, { 2, 2, 2 }, 0 }, { "Clustered 4x4x4", C, { 4, 4, 4 }, 0 },
+      { "Clustered 8x8x8", C, { 8, 8, 8 }, 0 },
+      { "Clustered 1x1xN (longest index)", C, { paper[0], paper[1], paper[2] }, 0 } };
+    for (int d = 0; d <= 4; ++d)
+      modes.push_back({ "BoundarySubdivision depth " + std::to_string(d), B, { 1, 1, 1 }, d });
+    for (const Mode& m : modes)
+    {
+      slicer->SetMode(m.M);
+      slicer->SetClusterSize(const_cast<int*>(m.Cluster));
+      slicer->SetSubdivisionDepth(m.Depth);
+      Row r{ data, kind, m.Label };
+      r.Seconds = scene.Time(pixels);
+      r.Triangles = slicer->GetLastTriangleCount();
+      r.Error = Compare(pixels, reference);
+      rows.push_back(r);
+      std::printf("%-22s %-13s %-30s %8.3f s  %9lld triangles  RMSE %6.2f  max %3d  PSNR %5.1f dB"
+                  "  >2 levels %5.1f %%\n",
+        data.c_str(), kind.c_str(), m.Label.c_str(), r.Seconds, r.Triangles, r.Error.Rmse,
+        r.Error.Max, r.Error.Psnr, 100.0 * r.Error.Over2);
+    }
+    // What a ParaView user does instead: the grid tetrahedralized, the texture at its nodes.
+    vtkNew<vtkStructuredGrid> withTexture;
+    withTexture->ShallowCopy(grid);
+    withTexture->GetPointData()->SetScalars(texture->GetPointData()->GetScalars());
+    vtkNew<vtkDataSetTriangleFilter> tets;
+    tets->SetInputData(withTexture);
+    vtkNew<vtkProjectedTetrahedraMapper> pt;
+    pt->SetInputConnection(tets->GetOutputPort());
+    scene.Volume->SetMapper(pt);
+    Row r{ data, kind, "ProjectedTetrahedra (VTK)" };
+    r.Seconds = scene.Time(pixels);
+    r.Error = Compare(pixels, reference);
+    rows.push_back(r);
+    std::printf(
+      "%-22s %-13s %-30s %8.3f s  RMSE %6.2f  max %3d  PSNR %5.1f dB  >2 levels %5.1f %%\n",
+      data.c_str(), kind.c_str(), r.Mode.c_str(), r.Seconds, r.Error.Rmse, r.Error.Max,
+      r.Error.Psnr, 100.0 * r.Error.Over2);
+  }
+}
+
+bool Write(const std::string& dir, const std::vector<Row>& rows, int width)
+{
+  vtksys::SystemTools::MakeDirectory(dir);
+  std::ofstream csv(dir + "/study.csv"), md(dir + "/study.md");
+  csv << "data,texture,mode,frame_s,triangles,rmse,max,psnr_db,over2\n";
+  md << "| data | texture | mode | frame (s) | triangles | RMSE | max | PSNR (dB) | > 2 levels |\n"
+     << "|---|---|---|---|---|---|---|---|---|\n";
+  for (const Row& r : rows)
+  {
+    const bool ref = r.Mode.rfind("Reference", 0) == 0;
+    csv << r.Data << "," << r.Texture << "," << r.Mode << "," << r.Seconds << "," << r.Triangles
+        << "," << r.Error.Rmse << "," << r.Error.Max << "," << r.Error.Psnr << "," << r.Error.Over2
+        << "\n";
+    char line[512];
+    std::snprintf(line, sizeof(line), "| %s | %s | %s | %.3f | %lld | %s | %s | %s | %s |\n",
+      r.Data.c_str(), r.Texture.c_str(), r.Mode.c_str(), r.Seconds, r.Triangles,
+      ref ? "—" : std::to_string(r.Error.Rmse).substr(0, 5).c_str(),
+      ref ? "—" : std::to_string(r.Error.Max).c_str(),
+      ref ? "—" : std::to_string(r.Error.Psnr).substr(0, 4).c_str(),
+      ref ? "—" : (std::to_string(100.0 * r.Error.Over2).substr(0, 4) + " %").c_str());
+    md << line;
+  }
+  md << "\n(" << width << "x" << width << " pixels, parallel camera, median of " << TimedFrames
+     << " frames after a warm-up.)\n";
+  return bool(csv) && bool(md);
+}
+}
+
+int main(int argc, char* argv[])
+{
+  const std::string dir = argc > 1 ? argv[1] : CURVIFLOW_DATA_DIR;
+  const std::string out = argc > 2 ? argv[2] : "out/study";
+  const int width = argc > 3 ? std::max(64, std::atoi(argv[3])) : DefaultWidth;
+  std::setvbuf(stdout, nullptr, _IOLBF, 0); // each result as it comes
+  std::vector<Row> rows;
+  vtkNew<vtkCurvilinearFlowSource> src;
+  src->SetCaseToPotentialCylinder();
+  src->SetDimensions(33, 65, 17);
+  src->Update();
+  Study("synthetic O-grid", src->GetOutput(), width, rows);
+  const struct
+  {
+    const char *Name, *Xyz, *Q;
+  } sets[] = { { "blunt fin", "/bluntfin/bluntfinxyz.bin", "/bluntfin/bluntfinq.bin" },
+    { "combustor", "/combustor/combxyz.bin", "/combustor/combq.bin" },
+    { "LOX post", "/lox_post/postxyz.bin", "/lox_post/postq.bin" } };
+  for (const auto& s : sets)
+  {
+    vtkSmartPointer<vtkStructuredGrid> grid = cfdata::ReadPlot3D(dir + s.Xyz, dir + s.Q);
+    if (grid)
+      Study(s.Name, grid, width, rows);
+    else
+      std::printf("%s: not found in %s, skipped\n", s.Name, dir.c_str());
+  }
+  if (!Write(out, rows, width))
+  {
+    std::fprintf(stderr, "cannot write %s/study.csv and study.md\n", out.c_str());
+    return 1;
+  }
+  std::printf("wrote %s/study.csv and %s/study.md\n", out.c_str(), out.c_str());
+  return 0;
+}
