@@ -35,8 +35,17 @@ glm::dmat3 TrilinearJacobian(const glm::dvec3 c[8], const glm::dvec3& r)
   return m;
 }
 
-bool InvertTrilinear(const glm::dvec3 c[8], const glm::dvec3& x, glm::dvec3& r, double tolerance)
+bool InvertTrilinear(
+  const glm::dvec3 corners[8], const glm::dvec3& point, glm::dvec3& r, double tolerance)
 {
+  // Relative to corner 0 (exact subtractions for a nearby point): far from the origin the
+  // residual keeps its precision relative to the cell's size.
+  glm::dvec3 c[8];
+  for (int b = 0; b < 8; ++b)
+  {
+    c[b] = corners[b] - corners[0];
+  }
+  const glm::dvec3 x = point - corners[0];
   double diameter = 0.0;
   for (int b = 0; b < 8; ++b)
   {

@@ -28,7 +28,8 @@ CURVIFLOWKERNELS_EXPORT glm::dmat3 TrilinearJacobian(const glm::dvec3 c[8], cons
 /**
  * Newton inversion of the trilinear map: find r with TrilinearPoint(c, r) = x. Converges to
  * |x(r) - x| <= tolerance * (cell diameter). True when converged with r inside the unit cube
- * (within 1e-6); @p r holds the last iterate either way.
+ * (within 1e-6); @p r holds the last iterate either way. Works relative to the first corner,
+ * so that the tolerance holds far from the origin too.
  */
 CURVIFLOWKERNELS_EXPORT bool InvertTrilinear(
   const glm::dvec3 c[8], const glm::dvec3& x, glm::dvec3& r, double tolerance = 1e-12);

@@ -192,7 +192,7 @@ ReferenceStatistics ReferenceRayCaster::Render(
   auto device = [&](double x, double y, double z)
   {
     const glm::dvec4 p = view.DeviceToModel * glm::dvec4(x, y, z, 1.0);
-    return glm::dvec3(p) / p.w;
+    return glm::dvec3(p) / p.w; // (relative to view.Origin)
   };
   auto lookup = [&](double v, double lo, double hi, glm::dvec4& c)
   {
@@ -229,13 +229,14 @@ ReferenceStatistics ReferenceRayCaster::Render(
           const std::size_t pixel = std::size_t(py) * view.Width + px;
           const double x = 2.0 * (px + 0.5) / view.Width - 1.0;
           const double y = 2.0 * (py + 0.5) / view.Height - 1.0;
-          const glm::dvec3 o = device(x, y, -1.0), d = device(x, y, 1.0) - o;
+          const glm::dvec3 near = device(x, y, -1.0), d = device(x, y, 1.0) - near;
           double t0 = 0.0, t1 = 1.0;
           if (view.Depth)
           {
-            const glm::dvec3 stop = device(x, y, view.Depth[pixel]) - o;
+            const glm::dvec3 stop = device(x, y, view.Depth[pixel]) - near;
             t1 = glm::dot(stop, d) / glm::dot(d, d);
           }
+          const glm::dvec3 o = view.Origin + near;
           ClipToBox(o, d, lo, hi, t0, t1);
           const double denom = glm::dot(view.Normal, d);
           if (!(t1 >= t0) || std::abs(denom) < ParallelRay * glm::length(d))

@@ -52,8 +52,11 @@ struct ReferenceBlock
 struct ReferenceView
 {
   int Width = 0, Height = 0;
-  /// Normalised device coordinates (x, y, z in [-1, 1]) to model coordinates.
+  /// Normalised device coordinates (x, y, z in [-1, 1]) to model coordinates relative to
+  /// Origin (a point near the grid: far from the model's origin, a matrix with the grid's
+  /// large coordinates in it would lose their precision when inverted).
   glm::dmat4 DeviceToModel = glm::dmat4(1.0);
+  glm::dvec3 Origin = glm::dvec3(0.0);
   glm::dvec3 Normal = glm::dvec3(0.0, 0.0, 1.0);    ///< of the planes
   std::vector<double> Planes;                       ///< offsets n.x of the planes
   glm::dvec3 ViewAxis = glm::dvec3(0.0, 0.0, -1.0); ///< unit, model coordinates

@@ -147,12 +147,17 @@ bool vtkCurvilinearReferenceRenderer::Draw(vtkRenderer* ren, vtkVolume* vol,
   }
   vtkCamera* cam = ren->GetActiveCamera();
   const double aspect = double(viewport[2]) / viewport[3];
-  const glm::dmat4 modelToDevice =
-    ToGlm(cam->GetCompositeProjectionTransformMatrix(aspect, -1, 1)) * ToGlm(vol->GetMatrix());
+  // Model coordinates relative to the origin: the view's translation and the grid's cancel in
+  // V M T(origin) before anything is inverted.
+  const glm::dmat4 local = ToGlm(cam->GetModelViewTransformMatrix()) * ToGlm(vol->GetMatrix()) *
+    glm::dmat4(
+      1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, request.Origin.x, request.Origin.y, request.Origin.z, 1);
+  const glm::dmat4 modelToDevice = ToGlm(cam->GetProjectionTransformMatrix(aspect, -1, 1)) * local;
   curviflow::ReferenceView view;
   view.Width = viewport[2];
   view.Height = viewport[3];
   view.DeviceToModel = glm::inverse(modelToDevice);
+  view.Origin = request.Origin;
   view.Normal = request.Normal;
   view.Planes = *request.Planes;
   view.Perspective = cam->GetParallelProjection() == 0;

@@ -42,6 +42,7 @@ public:
     const std::vector<double>* Planes = nullptr;
     double ScalarRange[2] = { 0.0, 1.0 };
     const char* ColorArray = nullptr; ///< colour by this grid array's magnitude (or nullptr)
+    glm::dvec3 Origin{ 0.0 };         ///< a point near the grid (the bounds' centre)
     double ColorRange[2] = { 0.0, 1.0 };
   };
 

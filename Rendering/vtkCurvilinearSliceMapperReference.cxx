@@ -37,6 +37,9 @@ void vtkCurvilinearSliceMapper::DrawReference(
   std::copy(frame.ScalarRange, frame.ScalarRange + 2, request.ScalarRange);
   std::copy(frame.ColorRange, frame.ColorRange + 2, request.ColorRange);
   request.ColorArray = frame.ColorByArray ? this->ColorArrayName : nullptr;
+  double b[6];
+  this->GetBounds(b); // (the rays relative to the bounds' centre: precision far from 0)
+  request.Origin = 0.5 * glm::dvec3(b[0] + b[1], b[2] + b[3], b[4] + b[5]);
   std::string error;
   if (!in.Reference.Draw(
         ren, vol, renWin, in.Geometry.Blocks(), this, request, in.Transfer, in.Compositor, error))

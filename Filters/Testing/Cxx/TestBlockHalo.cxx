@@ -4,7 +4,9 @@
 // and 8 blocks stored in different index orientations (reversed, transposed, permuted axes).
 // After 30 steps that carry the dye through several blocks, every block's texture, mapped back
 // to the whole grid's index space, equals the whole periodic annulus's texture (float
-// round-off), for the semi-Lagrangian and the MacCormack scheme; blocks advected alone differ
+// round-off), for the semi-Lagrangian and the MacCormack scheme, the level set (its
+// renormalisation passes through the halo too) and continuous injection with fading; blocks
+// advected alone differ
 // by the dye that stops at the interfaces. The interface map's inverse is checked for all 48
 // orientations. VTK's two-block blunt fin: dye released in block 0 next to the interface
 // arrives in block 1, and a P-Space rake line from one block into the other dyes both
@@ -45,16 +47,19 @@ namespace
 constexpr int Steps = 30;
 
 /// The advection filter set up alike for the whole grid and the blocks.
-void Configure(vtkTextureAdvection* adv, int scheme)
+void Configure(vtkTextureAdvection* adv, int scheme, bool inject)
 {
   adv->SetInitialTexture(vtkTextureAdvection::INPUT_TEXTURE);
   adv->SetNumberOfSteps(Steps);
   adv->SetTimeStep(0.15); // about 1.5 texels per step along the angle
   adv->SetScheme(scheme);
+  // The dye re-injected where it started, fading as it travels (not for a level set).
+  adv->SetContinuousInjection(inject);
+  adv->SetAttenuation(inject && scheme != vtkTextureAdvection::LEVEL_SET ? 0.02 : 0.0);
 }
 
 /// The whole annulus's texture after the steps.
-vtkSmartPointer<vtkImageData> WholeTexture(int scheme)
+vtkSmartPointer<vtkImageData> WholeTexture(int scheme, bool inject)
 {
   auto grid = MakeGrid(
     { { RadialNodes, AngleNodes, AxialNodes } }, [](const std::array<int, 3>& l) { return l; });
@@ -65,7 +70,7 @@ vtkSmartPointer<vtkImageData> WholeTexture(int scheme)
   vtkNew<vtkTextureAdvection> adv;
   adv->SetInputData(image);
   adv->SetInitialTextureData(DyeImage(image, [](const std::array<int, 3>& l) { return l; }));
-  Configure(adv, scheme);
+  Configure(adv, scheme, inject);
   adv->Update();
   return vtkSmartPointer<vtkImageData>(adv->GetOutput());
 }
@@ -75,7 +80,8 @@ vtkSmartPointer<vtkImageData> WholeTexture(int scheme)
  * Orientations): the largest difference of a block texel from the whole annulus's texture at
  * the same node, with the blocks as one field (@p joined) or alone. -1 on failure.
  */
-double BlocksAgainstWhole(int n, int scheme, bool joined, vtkImageData* whole, int& halo)
+double BlocksAgainstWhole(
+  int n, int scheme, bool inject, bool joined, vtkImageData* whole, int& halo)
 {
   std::vector<Block> blocks;
   const vtkSmartPointer<vtkMultiBlockDataSet> mb = CutInto(n, blocks);
@@ -87,7 +93,7 @@ double BlocksAgainstWhole(int n, int scheme, bool joined, vtkImageData* whole, i
   vtkNew<vtkTextureAdvection> adv;
   adv->SetInputData(images);
   adv->SetInitialTextureData(dye);
-  Configure(adv, scheme);
+  Configure(adv, scheme, inject);
   adv->SetBlocksAsOneField(joined);
   adv->Update();
   halo = adv->GetLastHaloWidth();
@@ -225,19 +231,28 @@ int CheckAtlasExchange()
 
 int CheckAnnulusBlocks()
 {
-  for (const int scheme :
-    { int(vtkTextureAdvection::SEMI_LAGRANGIAN), int(vtkTextureAdvection::MACCORMACK) })
+  const char* names[] = { "semi-Lagrangian", "MacCormack", "level set" };
+  const struct
   {
-    const vtkSmartPointer<vtkImageData> whole = WholeTexture(scheme);
+    int Scheme;
+    bool Inject;
+  } variants[] = { { vtkTextureAdvection::SEMI_LAGRANGIAN, false },
+    { vtkTextureAdvection::MACCORMACK, false }, { vtkTextureAdvection::LEVEL_SET, false },
+    { vtkTextureAdvection::SEMI_LAGRANGIAN, true }, { vtkTextureAdvection::LEVEL_SET, true } };
+  for (const auto& v : variants)
+  {
+    const int scheme = v.Scheme;
+    const vtkSmartPointer<vtkImageData> whole = WholeTexture(scheme, v.Inject);
     for (const int n : { 2, 4, 8 })
     {
-      if (scheme == vtkTextureAdvection::MACCORMACK && n != 4)
+      if ((scheme != vtkTextureAdvection::SEMI_LAGRANGIAN || v.Inject) && n != 4)
         continue;
       int halo = 0, none = 0;
-      const double joined = BlocksAgainstWhole(n, scheme, true, whole, halo);
-      const double alone = BlocksAgainstWhole(n, scheme, false, whole, none);
-      std::cout << (scheme ? "MacCormack" : "semi-Lagrangian") << ", " << n
-                << " blocks: max difference from the whole annulus " << joined
+      const double joined = BlocksAgainstWhole(n, scheme, v.Inject, true, whole, halo);
+      const double alone = BlocksAgainstWhole(n, scheme, v.Inject, false, whole, none);
+      std::cout << names[scheme] << (v.Inject ? " with continuous injection" : "")
+                << (v.Inject && scheme != vtkTextureAdvection::LEVEL_SET ? " and fading" : "")
+                << ", " << n << " blocks: max difference from the whole annulus " << joined
                 << " as one field (halo " << halo << " texels), " << alone << " advected alone"
                 << std::endl;
       CF_CHECK(joined >= 0.0 && joined <= 1e-5);

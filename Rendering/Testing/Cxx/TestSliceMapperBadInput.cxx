@@ -164,7 +164,7 @@ int TestNonFinitePoint(vtkCurvilinearFlowSource* src)
   return EXIT_SUCCESS;
 }
 
-/// A flat (2D) grid: boundary subdivision and per-cell slicing refuse it.
+/// A flat (2D) grid: boundary subdivision, per-cell slicing and the reference refuse it.
 int TestFlatBoundarySubdivision(vtkCurvilinearFlowSource*)
 {
   Scene s;
@@ -183,6 +183,9 @@ int TestFlatBoundarySubdivision(vtkCurvilinearFlowSource*)
   CF_CHECK(s.Fails("needs 3D grid blocks"));
   // Per cell it would draw nothing: an error too, not a blank picture.
   s.Mapper->SetMode(vtkCurvilinearSliceMapper::PER_CELL);
+  CF_CHECK(s.Fails("Slicing needs 3D grid blocks: this block has 8x17x1 nodes"));
+  // The exact reference refuses it as well.
+  s.Mapper->SetModeToReference();
   CF_CHECK(s.Fails("Slicing needs 3D grid blocks: this block has 8x17x1 nodes"));
   return EXIT_SUCCESS;
 }

@@ -3,7 +3,8 @@
 // bounds' centre (in double until then) and folds the shift into the camera matrices, the
 // cropping and the clipping planes, so a cylinder grid translated by 1e6 and by 1e8 (with the
 // camera and a clipping plane translated alike) renders the untranslated grid's picture.
-// In float without the shift, 1e8 has a spacing of 8 and the grid of size 2 collapses.
+// In float without the shift, 1e8 has a spacing of 8 and the grid of size 2 collapses. The
+// exact reference (REFERENCE mode) renders the grid translated by 1e8 as at the origin too.
 #include "CurviFlowImageCompare.h"
 #include "CurviFlowTestMacros.h"
 #include "vtkCurvilinearFlowSource.h"
@@ -33,7 +34,8 @@ namespace
 {
 /// The picture of the cylinder grid translated by @p t (double points), seen and clipped
 /// from the same relative place.
-std::vector<unsigned char> Picture(vtkRenderWindow* win, const double t[3])
+std::vector<unsigned char> Picture(
+  vtkRenderWindow* win, const double t[3], int mode = vtkCurvilinearSliceMapper::PER_CELL)
 {
   vtkNew<vtkCurvilinearFlowSource> src;
   src->SetCaseToCylinder();
@@ -63,7 +65,9 @@ std::vector<unsigned char> Picture(vtkRenderWindow* win, const double t[3])
   plane->SetNormal(1.0, 0.0, 0.0);
   vtkNew<vtkPlaneCollection> planes;
   planes->AddItem(plane);
-  mapper->SetClippingPlanes(planes);
+  mapper->SetMode(mode);
+  if (mode != vtkCurvilinearSliceMapper::REFERENCE) // (the reference does not clip)
+    mapper->SetClippingPlanes(planes);
   vtkNew<vtkColorTransferFunction> color;
   color->AddRGBPoint(0.0, 0.1, 0.3, 1.0);
   color->AddRGBPoint(1.0, 1.0, 0.8, 0.1);
@@ -112,5 +116,17 @@ int TestSliceMapperLargeCoordinates(int, char*[])
               << " max " << max << std::endl;
     CF_CHECK(mean < 0.05 && max <= 8);
   }
+  // The exact reference (REFERENCE mode: rays in double) too.
+  const std::vector<unsigned char> exact =
+    Picture(win, origin, vtkCurvilinearSliceMapper::REFERENCE);
+  const double t[3] = { 1e8, -2e8, 0.5e8 };
+  const std::vector<unsigned char> farExact = Picture(win, t, vtkCurvilinearSliceMapper::REFERENCE);
+  double mean;
+  int max;
+  cftest::Difference(exact, farExact, mean, max);
+  std::cout << "reference, grid translated by 1e8: covered pixels " << cftest::Covered(farExact)
+            << " (at the origin " << cftest::Covered(exact) << "), image difference mean " << mean
+            << " max " << max << std::endl;
+  CF_CHECK(cftest::Covered(exact) > 2000 && mean < 0.05 && max <= 8);
   return EXIT_SUCCESS;
 }
