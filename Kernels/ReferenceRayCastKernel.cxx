@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "ReferenceRayCastKernel.h"
 
+#include "TextureAdvectionKernel.h"
+
 #include "vtkSMPTools.h"
 
 #include <algorithm>
@@ -148,32 +150,19 @@ float ReferenceRayCaster::Sample(std::size_t b, const glm::dvec3& xi, bool color
     ? std::array<int, 3>{ { blk.Grid.Dims[0], blk.Grid.Dims[1], blk.Grid.Dims[2] } }
     : blk.TexDims;
   const float* values = color ? blk.Color : blk.Texture;
-  int base[3];
-  double w[3];
+  // The texel position of xi (clamped to the texels, as the GPU's linear filter), looked up as
+  // the advection's CPU reference does.
+  AdvectionField f;
+  glm::dvec3 p(0.0);
   for (int a = 0; a < 3; ++a)
   {
     const int t = dims[a], n = blk.Grid.Dims[a];
-    const double p =
+    f.Dims[a] = t;
+    p[a] =
       (t > 1 && n > 1) ? std::min(std::max(xi[a] * (t - 1) / (n - 1), 0.0), double(t - 1)) : 0.0;
-    base[a] = t > 1 ? std::min(int(std::floor(p)), t - 2) : 0;
-    w[a] = t > 1 ? p - base[a] : 0.0;
   }
-  const std::int64_t d0 = dims[0], d1 = dims[1];
-  double v = 0.0;
-  for (int c = 0; c < 8; ++c)
-  {
-    const int o[3] = { c & 1, (c >> 1) & 1, c >> 2 };
-    double cw = 1.0;
-    for (int a = 0; a < 3; ++a)
-    {
-      cw *= o[a] ? w[a] : 1.0 - w[a];
-    }
-    if (cw != 0.0)
-    {
-      v += cw * values[(std::int64_t(base[2] + o[2]) * d1 + base[1] + o[1]) * d0 + base[0] + o[0]];
-    }
-  }
-  return float(v);
+  bool valid = true;
+  return float(SampleScalar(f, values, p, valid));
 }
 
 ReferenceStatistics ReferenceRayCaster::Render(

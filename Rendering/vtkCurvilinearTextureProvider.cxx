@@ -9,10 +9,11 @@ vtkInformationKeyMacro(vtkCurvilinearTextureProvider, TEXTURE_PROVIDER, ObjectBa
 vtkCurvilinearTextureProvider::vtkCurvilinearTextureProvider() = default;
 vtkCurvilinearTextureProvider::~vtkCurvilinearTextureProvider() = default;
 
-bool vtkCurvilinearTextureProvider::HoldsBlocks(std::size_t blocks, std::string& error)
+namespace
 {
-  std::vector<std::array<int, 3>> origin, texels;
-  const std::size_t held = this->GetBlockLayout(origin, texels) ? origin.size() : 1;
+/// True when a texture holding @p held blocks serves a grid of @p blocks; else @p error.
+bool SameBlockCount(std::size_t held, std::size_t blocks, std::string& error)
+{
   if (held != blocks)
   {
     error = "The animation of a grid of " + std::to_string(blocks) +
@@ -21,6 +22,13 @@ bool vtkCurvilinearTextureProvider::HoldsBlocks(std::size_t blocks, std::string&
     return false;
   }
   return true;
+}
+}
+
+bool vtkCurvilinearTextureProvider::HoldsBlocks(std::size_t blocks, std::string& error)
+{
+  std::vector<std::array<int, 3>> origin, texels;
+  return SameBlockCount(this->GetBlockLayout(origin, texels) ? origin.size() : 1, blocks, error);
 }
 
 vtkTextureObject* vtkCurvilinearTextureProvider::RequestBlocks(vtkOpenGLRenderWindow* window,
@@ -38,7 +46,7 @@ vtkTextureObject* vtkCurvilinearTextureProvider::RequestBlocks(vtkOpenGLRenderWi
     origin.assign(1, { { 0, 0, 0 } });
     texels.assign(1, { { int(tex->GetWidth()), int(tex->GetHeight()), int(tex->GetDepth()) } });
   }
-  return this->HoldsBlocks(blocks, error) ? tex : nullptr;
+  return SameBlockCount(origin.size(), blocks, error) ? tex : nullptr;
 }
 
 void vtkCurvilinearTextureProvider::PrintSelf(ostream& os, vtkIndent indent)

@@ -123,24 +123,32 @@ bool vtkGPUTextureAdvector::SetField(const curviflow::AdvectionField& field)
     this->Dims[a] = field.Dims[a];
     this->Periodic[a] = field.Periodic[a];
   }
-  std::vector<float> rgba(4 * n);
-  for (std::int64_t t = 0; t < n; ++t)
-  {
-    for (int c = 0; c < 3; ++c)
-    {
-      rgba[4 * t + c] = field.Velocity[3 * t + c];
-    }
-    rgba[4 * t + 3] = (!field.Valid || field.Valid[t]) ? 1.0f : 0.0f;
-  }
   this->Atlas.reset();
   this->BlockPeriodic.clear();
   this->HaloIndex = this->Gathers = this->HaloSpare = nullptr;
-  this->Velocity = this->NewTexture(4, GL_RGBA32F, rgba.data(), VTK_FLOAT);
+  this->Velocity = this->NewTexture(4, GL_RGBA32F, VelocityRGBA(field).data(), VTK_FLOAT);
+  this->ForgetValues();
+  return this->Velocity ? true : this->Fail("cannot create the velocity texture");
+}
+
+std::vector<float> vtkGPUTextureAdvector::VelocityRGBA(const curviflow::AdvectionField& field)
+{
+  const std::int64_t n = field.NumberOfTexels();
+  std::vector<float> rgba(static_cast<std::size_t>(4 * n));
+  for (std::int64_t t = 0; t < n; ++t)
+  {
+    std::copy_n(field.Velocity + 3 * t, 3, &rgba[4 * t]);
+    rgba[4 * t + 3] = (!field.Valid || field.Valid[t]) ? 1.0f : 0.0f;
+  }
+  return rgba;
+}
+
+void vtkGPUTextureAdvector::ForgetValues()
+{
   this->Values[0] = this->Values[1] = nullptr;
   this->Injection = this->Noise = nullptr;
   this->Predictors[0] = this->Predictors[1] = this->Display = nullptr;
   this->LevelSet = this->Lagrangian = false;
-  return this->Velocity ? true : this->Fail("cannot create the velocity texture");
 }
 
 bool vtkGPUTextureAdvector::SetValues(const float* values, float inflow)

@@ -157,6 +157,10 @@ protected:
   bool DrawNoisePass(vtkShaderProgram* prog, const curviflow::AdvectionStepOptions& o, int set,
     bool blend, int steps);
 
+  /// The field's velocity and validity as RGBA texels (SetField, SetBlocks' blocks).
+  static std::vector<float> VelocityRGBA(const curviflow::AdvectionField& field);
+  /// A new field: the value, injection, noise, predictor and display textures go.
+  void ForgetValues();
   /// The MacCormack predictor textures (float32, created once per field).
   bool PreparePredictors();
   /// SetBlocks: the exchange's textures (ghost index, gather table, float32 spare).

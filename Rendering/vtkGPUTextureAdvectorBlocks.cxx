@@ -62,13 +62,7 @@ bool vtkGPUTextureAdvector::SetBlocks(
     {
       return this->Fail("block " + std::to_string(b) + "'s field does not match its layout");
     }
-    std::vector<float> block(static_cast<std::size_t>(4 * n));
-    for (std::int64_t t = 0; t < n; ++t)
-    {
-      std::copy_n(f.Velocity + 3 * t, 3, &block[4 * t]);
-      block[4 * t + 3] = (!f.Valid || f.Valid[t]) ? 1.0f : 0.0f;
-    }
-    curviflow::PackBlock(*atlas, b, block.data(), 4, rgba.data());
+    curviflow::PackBlock(*atlas, b, VelocityRGBA(f).data(), 4, rgba.data());
     periodic.push_back({ { f.Periodic[0], f.Periodic[1], f.Periodic[2] } });
   }
   this->HardwareInterpolation = false;
@@ -78,10 +72,7 @@ bool vtkGPUTextureAdvector::SetBlocks(
     this->Periodic[a] = false;
   }
   this->Velocity = this->NewTexture(4, GL_RGBA32F, rgba.data(), VTK_FLOAT);
-  this->Values[0] = this->Values[1] = nullptr;
-  this->Injection = this->Noise = nullptr;
-  this->Predictors[0] = this->Predictors[1] = this->Display = nullptr;
-  this->LevelSet = this->Lagrangian = false;
+  this->ForgetValues();
   if (!this->Velocity)
   {
     return this->Fail("cannot create the blocks' velocity texture");

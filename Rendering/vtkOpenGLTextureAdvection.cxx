@@ -114,8 +114,7 @@ vtkStandardNewMacro(vtkOpenGLTextureAdvection);
 
 bool vtkOpenGLTextureAdvection::HoldsBlocksOnGPU() const
 {
-  return this->BlocksOnGPU && this->GPUValueCount > 0 && this->Backend == GPU &&
-    std::strcmp(this->LastBackend, "GPU") == 0 && this->Advector->GetAtlas();
+  return this->BlocksOnGPU && this->RanOnGPU() && this->Advector->GetAtlas();
 }
 
 bool vtkOpenGLTextureAdvection::GetBlockLayout(
@@ -140,7 +139,12 @@ bool vtkOpenGLTextureAdvection::GetBlockLayout(
 
 bool vtkOpenGLTextureAdvection::HoldsOutputOnGPU() const
 {
-  return this->GPUValueCount > 0 && this->AnimationSteps == 0 && this->Backend == GPU &&
+  return this->AnimationSteps == 0 && this->RanOnGPU();
+}
+
+bool vtkOpenGLTextureAdvection::RanOnGPU() const
+{
+  return this->GPUValueCount > 0 && this->Backend == GPU &&
     std::strcmp(this->LastBackend, "GPU") == 0;
 }
 
@@ -252,6 +256,12 @@ struct vtkOpenGLTextureAdvection::BlockNoiseSource
   std::vector<float> Block;
 };
 
+void vtkOpenGLTextureAdvection::FillNoise(int step, float* out, void* user)
+{
+  auto* src = static_cast<NoiseSource*>(user);
+  src->Self->StepNoise(src->FirstStep + step, out, src->Count);
+}
+
 void vtkOpenGLTextureAdvection::FillBlockNoise(int step, float* out, void* user)
 {
   auto* src = static_cast<BlockNoiseSource*>(user);
@@ -272,11 +282,6 @@ bool vtkOpenGLTextureAdvection::AdvanceOnGPU(int steps)
     return false;
   }
   NoiseSource source{ this, this->NumberOfSteps + this->AnimationSteps, this->GPUValueCount };
-  auto noise = [](int step, float* out, void* user)
-  {
-    auto* src = static_cast<NoiseSource*>(user);
-    src->Self->StepNoise(src->FirstStep + step, out, src->Count);
-  };
   curviflow::AdvectionStepOptions o = this->StepOptions();
   o.FirstStep = this->NumberOfSteps + this->AnimationSteps;
   BlockNoiseSource blocks{ this, this->Advector->GetAtlas(), o.FirstStep, BlockNoiseSeedStride,
@@ -286,7 +291,7 @@ bool vtkOpenGLTextureAdvection::AdvanceOnGPU(int steps)
     ? this->Advector->AdvanceLagrangianNoise(steps, o.FirstStep, o)
     : (this->BlocksOnGPU
           ? this->Advector->Advance(steps, o, blend ? &FillBlockNoise : nullptr, &blocks)
-          : this->Advector->Advance(steps, o, blend ? +noise : nullptr, &source));
+          : this->Advector->Advance(steps, o, blend ? &FillNoise : nullptr, &source));
   if (!ok)
   {
     this->GPUError = this->Advector->GetLastError();
@@ -319,12 +324,7 @@ bool vtkOpenGLTextureAdvection::AdvectValues(const curviflow::AdvectionField& fi
     gpu->SetValues(values.data(), o.InflowValue) &&
     gpu->SetInjection(injection.empty() ? nullptr : injection.data());
   NoiseSource source{ this, 0, static_cast<vtkIdType>(values.size()) };
-  auto noise = [](int step, float* out, void* user)
-  {
-    auto* src = static_cast<NoiseSource*>(user);
-    src->Self->StepNoise(src->FirstStep + step, out, src->Count);
-  };
-  ok = ok && AdvanceInChunks(gpu, this->NumberOfSteps, o, +noise, source, this);
+  ok = ok && AdvanceInChunks(gpu, this->NumberOfSteps, o, &FillNoise, source, this);
   std::vector<float> result(values.size());
   ok = ok && gpu->Download(result.data());
   if (!ok)

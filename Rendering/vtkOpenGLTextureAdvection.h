@@ -122,8 +122,12 @@ protected:
   bool NoiseOnGPU = false;  ///< the last GPU run was Lagrangian noise
   bool BlocksOnGPU = false; ///< the last GPU run was all blocks as one field (StepBlocks)
   struct BlockNoiseSource;
-  /// Advance's noise callback for the blocks' atlas (@p user: a BlockNoiseSource).
+  /// Advance's noise callbacks: one texture (@p user: a NoiseSource), the blocks' atlas
+  /// (@p user: a BlockNoiseSource).
+  static void FillNoise(int step, float* out, void* user);
   static void FillBlockNoise(int step, float* out, void* user);
+  /// The last update ran on the GPU and its values are there (GPUValueCount > 0).
+  bool RanOnGPU() const;
 
   int Backend = GPU;
   bool HardwareInterpolation = false;
