@@ -75,9 +75,9 @@ void Bench(const char* name, vtkStructuredGrid* grid, bool pow2)
 
   int nd[3];
   grid->GetDimensions(nd);
-  std::printf("%-28s %3dx%3dx%3d -> %3dx%3dx%3d  CToCSpace %8.4f s  ResampleToImage %8.4f s  "
+  std::printf("%-28s %3dx%3dx%3d -> %3dx%3dx%3d  CToCSpace %7.3f ms  ResampleToImage %7.3f ms  "
               "speed-up %6.1fx  texels with flow %5.1f%% vs %5.1f%%\n",
-    name, nd[0], nd[1], nd[2], dims[0], dims[1], dims[2], tC, tB, tB / tC, 100 * validC,
+    name, nd[0], nd[1], nd[2], dims[0], dims[1], dims[2], 1e3 * tC, 1e3 * tB, tB / tC, 100 * validC,
     100 * validB);
 }
 

@@ -5,6 +5,12 @@
 #include <cmath>
 #include <limits>
 
+#if defined(__GNUC__) && defined(__x86_64__) && !defined(__clang__)
+#define CURVIFLOW_VECTOR_CLONES __attribute__((target_clones("avx2", "default")))
+#else
+#define CURVIFLOW_VECTOR_CLONES
+#endif
+
 namespace curviflow
 {
 
@@ -360,10 +366,12 @@ glm::dmat3 SolidJacobian(
   return m;
 }
 
-/// UnitEdges of node @p n = @p ijk into @p out (9 doubles).
+/// UnitEdges of node @p n = @p ijk into the 9 planes of @p out (plane 3 a + c holds
+/// component c of the edge along axis a, one value per node of the grid).
 inline void NodeUnitEdges(const StructuredGrid& grid, std::int64_t n, const int ijk[3],
   const std::int64_t stride[3], EdgeReal* out)
 {
+  const std::int64_t plane = grid.NumberOfNodes();
   const glm::dvec3 x = grid.Point(n);
   for (int a = 0; a < 3; ++a)
   {
@@ -374,9 +382,10 @@ inline void NodeUnitEdges(const StructuredGrid& grid, std::int64_t n, const int 
       const double l = glm::length(e);
       e = l > 0.0 ? e * (1.0 / l) : glm::dvec3(0.0);
     }
-    out[3 * a] = e.x;
-    out[3 * a + 1] = e.y;
-    out[3 * a + 2] = e.z;
+    EdgeReal* o = out + 3 * a * plane + n;
+    o[0] = EdgeReal(e.x);
+    o[plane] = EdgeReal(e.y);
+    o[2 * plane] = EdgeReal(e.z);
   }
 }
 
@@ -415,12 +424,18 @@ inline bool SolveDirect(
 }
 } // namespace
 
-void TransformNodes(const StructuredGrid& grid, const double* velocity, double tolerance,
-  std::int64_t begin, std::int64_t end, NodeField& out, EdgeReal* unitEdges)
+CURVIFLOW_VECTOR_CLONES void TransformNodes(const StructuredGrid& grid, const double* velocity,
+  double tolerance, std::int64_t begin, std::int64_t end, NodeField& out, EdgeReal* unitEdges)
 {
   const int nx = grid.Dims[0], ny = grid.Dims[1];
   const std::int64_t stride[3] = { 1, nx, std::int64_t(nx) * ny };
   const bool solid = grid.NumberOfFlatAxes() == 0;
+  // Outputs through restrict pointers: a store of a flag byte may otherwise alias every
+  // pointer and size the loop reads, and each would be reloaded after it.
+  double* __restrict u = out.U.data();
+  double* __restrict det = out.Det.data();
+  double* __restrict rcond = out.RCond.data();
+  std::uint8_t* __restrict outFlags = out.Flags.data();
   // (i, j, k) of node @p begin, then advanced incrementally (no division per node).
   int ijk[3] = { int(begin % nx), int((begin / nx) % ny), int(begin / stride[2]) };
   for (std::int64_t n = begin; n < end; ++n)
@@ -430,7 +445,7 @@ void TransformNodes(const StructuredGrid& grid, const double* velocity, double t
       solid ? SolidJacobian(grid, n, ijk, stride) : NodeJacobian(grid, ijk[0], ijk[1], ijk[2]);
     if (unitEdges)
     {
-      NodeUnitEdges(grid, n, ijk, stride, unitEdges + 9 * n);
+      NodeUnitEdges(grid, n, ijk, stride, unitEdges);
     }
     const bool valid = !(flags & InvalidNodeMask);
     const glm::dvec3 v = valid
@@ -445,12 +460,12 @@ void TransformNodes(const StructuredGrid& grid, const double* velocity, double t
     {
       flags |= NodeRegularised;
     }
-    out.U[3 * n] = valid ? sol.U.x : 0.0;
-    out.U[3 * n + 1] = valid ? sol.U.y : 0.0;
-    out.U[3 * n + 2] = valid ? sol.U.z : 0.0;
-    out.Det[n] = sol.Det;
-    out.RCond[n] = sol.RCond;
-    out.Flags[n] = flags;
+    u[3 * n] = valid ? sol.U.x : 0.0;
+    u[3 * n + 1] = valid ? sol.U.y : 0.0;
+    u[3 * n + 2] = valid ? sol.U.z : 0.0;
+    det[n] = sol.Det;
+    rcond[n] = sol.RCond;
+    outFlags[n] = flags;
     if (++ijk[0] == nx)
     {
       ijk[0] = 0;
@@ -654,7 +669,7 @@ void UnitEdges(const StructuredGrid& grid, std::int64_t begin, std::int64_t end,
   int ijk[3] = { int(begin % nx), int((begin / nx) % ny), int(begin / stride[2]) };
   for (std::int64_t n = begin; n < end; ++n)
   {
-    NodeUnitEdges(grid, n, ijk, stride, out + 9 * n);
+    NodeUnitEdges(grid, n, ijk, stride, out);
     if (++ijk[0] == nx)
     {
       ijk[0] = 0;
@@ -667,8 +682,9 @@ void UnitEdges(const StructuredGrid& grid, std::int64_t begin, std::int64_t end,
   }
 }
 
-void SolidCellScaledJacobianRanges(const StructuredGrid& grid, const EdgeReal* unitEdges,
-  double tolerance, std::int64_t begin, std::int64_t end, double* minJ, double* maxJ)
+CURVIFLOW_VECTOR_CLONES void SolidCellScaledJacobianRanges(const StructuredGrid& grid,
+  const EdgeReal* unitEdges, double tolerance, std::int64_t begin, std::int64_t end, double* minJ,
+  double* maxJ)
 {
   // Where a decision is closer than this to its threshold, the cell is recomputed exactly.
   const double margin = ScaledJacobianRefineMargin;
@@ -676,42 +692,48 @@ void SolidCellScaledJacobianRanges(const StructuredGrid& grid, const EdgeReal* u
   { return std::abs(std::abs(x) - tolerance) < margin || std::abs(x) < margin; };
   const int cx = grid.Dims[0] - 1, cy = grid.Dims[1] - 1;
   const std::int64_t sy = grid.Dims[0], sz = std::int64_t(grid.Dims[0]) * grid.Dims[1];
-  auto edge = [unitEdges](std::int64_t node, int axis)
+  const std::int64_t plane = grid.NumberOfNodes();
+  std::vector<EdgeReal> rowLo(std::max(cx, 0)), rowHi(std::max(cx, 0));
+  // Cells are taken a row (fixed j, k) at a time: for each corner, the three edges of
+  // consecutive cells are consecutive values of each plane (a loop the compiler vectorises).
+  for (std::int64_t cell = begin; cell < end;)
   {
-    const EdgeReal* e = unitEdges + 9 * node + 3 * axis;
-    return glm::dvec3(e[0], e[1], e[2]);
-  };
-  int c[3] = { int(begin % cx), int((begin / cx) % cy), int(begin / (std::int64_t(cx) * cy)) };
-  for (std::int64_t cell = begin; cell < end; ++cell)
-  {
-    const std::int64_t n0 = c[0] + c[1] * sy + c[2] * sz;
-    double lo = std::numeric_limits<double>::max(), hi = -lo;
+    const std::int64_t row = cell / cx;
+    const int ci = int(cell - row * cx);
+    const std::int64_t count = std::min<std::int64_t>(cx - ci, end - cell);
+    const std::int64_t n0 = ci + (row % cy) * sy + (row / cy) * sz;
+    EdgeReal* lo = rowLo.data();
+    EdgeReal* hi = rowHi.data();
+    std::fill(lo, lo + count, std::numeric_limits<EdgeReal>::max());
+    std::fill(hi, hi + count, -std::numeric_limits<EdgeReal>::max());
     for (int corner = 0; corner < 8; ++corner)
     {
-      const int o[3] = { corner & 1, (corner >> 1) & 1, corner >> 2 };
-      const std::int64_t at = n0 + o[0] + o[1] * sy + o[2] * sz;
+      const int o0 = corner & 1, o1 = (corner >> 1) & 1, o2 = corner >> 2;
       // The corner's edge along each axis starts at the corner with that offset cleared.
-      const glm::dvec3 e0 = edge(at - o[0], 0), e1 = edge(at - o[1] * sy, 1),
-                       e2 = edge(at - o[2] * sz, 2);
-      const double scaled = glm::dot(e0, glm::cross(e1, e2));
-      lo = std::min(lo, scaled);
-      hi = std::max(hi, scaled);
-    }
-    if (undecided(lo) || undecided(hi) || std::abs(lo + hi) < margin)
-    {
-      CellScaledJacobianRange(grid, cell, lo, hi);
-    }
-    minJ[cell] = lo;
-    maxJ[cell] = hi;
-    if (++c[0] == cx)
-    {
-      c[0] = 0;
-      if (++c[1] == cy)
+      const EdgeReal* a = unitEdges + n0 + o1 * sy + o2 * sz;
+      const EdgeReal* b = unitEdges + 3 * plane + n0 + o0 + o2 * sz;
+      const EdgeReal* c = unitEdges + 6 * plane + n0 + o0 + o1 * sy;
+      const EdgeReal *ax = a, *ay = a + plane, *az = a + 2 * plane;
+      const EdgeReal *bx = b, *by = b + plane, *bz = b + 2 * plane;
+      const EdgeReal *cxp = c, *cyp = c + plane, *czp = c + 2 * plane;
+      for (std::int64_t t = 0; t < count; ++t)
       {
-        c[1] = 0;
-        ++c[2];
+        const EdgeReal scaled = ax[t] * (by[t] * czp[t] - bz[t] * cyp[t]) +
+          ay[t] * (bz[t] * cxp[t] - bx[t] * czp[t]) + az[t] * (bx[t] * cyp[t] - by[t] * cxp[t]);
+        lo[t] = std::min(lo[t], scaled);
+        hi[t] = std::max(hi[t], scaled);
       }
     }
+    for (std::int64_t t = 0; t < count; ++t)
+    {
+      minJ[cell + t] = lo[t];
+      maxJ[cell + t] = hi[t];
+      if (undecided(lo[t]) || undecided(hi[t]) || std::abs(double(lo[t]) + hi[t]) < margin)
+      {
+        CellScaledJacobianRange(grid, cell + t, minJ[cell + t], maxJ[cell + t]);
+      }
+    }
+    cell += count;
   }
 }
 

@@ -109,15 +109,18 @@ struct NodeSolution
   bool Regularised = false;
 };
 
-/// Precision of UnitEdges' output: single, for memory bandwidth (SolidCellScaledJacobianRanges
-/// recomputes in double where single precision could change a decision).
+/// Precision of UnitEdges' output and of SolidCellScaledJacobianRanges' arithmetic: single,
+/// for memory bandwidth and vector width (SolidCellScaledJacobianRanges recomputes in double
+/// where single precision could change a decision).
 using EdgeReal = float;
-/// Bound on the error of a scaled Jacobian from EdgeReal unit edges (3 edges, each component
-/// within 2^-24 of its double value, give at most 3 * sqrt(3) * 2^-24 ~ 3.1e-7).
-constexpr double ScaledJacobianFloatError = 3.2e-7;
+/// Bound on the error of a scaled Jacobian from EdgeReal unit edges in EdgeReal arithmetic:
+/// the rounded edges (each component within 2^-24 of its double value) give at most
+/// 3 sqrt(3) 2^-24 ~ 3.1e-7, the single-precision triple product of unit vectors at most
+/// 15.2 2^-24 ~ 9.1e-7 more.
+constexpr double ScaledJacobianFloatError = 1.3e-6;
 /// SolidCellScaledJacobianRanges recomputes a cell exactly when a value is within this of a
-/// threshold (30 times ScaledJacobianFloatError).
-constexpr double ScaledJacobianRefineMargin = 1e-5;
+/// threshold (more than 20 times ScaledJacobianFloatError).
+constexpr double ScaledJacobianRefineMargin = 3e-5;
 /// Per-node output of the transform stage.
 struct NodeField
 {
@@ -192,7 +195,7 @@ CURVIFLOWKERNELS_EXPORT void SymmetricEigen(
 /**
  * Transform nodes [begin, end): Jacobian, solve, flags. @p velocity holds 3 doubles per node.
  * Blanked/sanitised nodes (grid.NodeFlags) get u = 0 and keep their flags. With @p unitEdges
- * (9 values per node of the whole grid), the nodes' UnitEdges are written in the same pass.
+ * (UnitEdges' 9 planes over the whole grid), the nodes' UnitEdges are written in the same pass.
  */
 CURVIFLOWKERNELS_EXPORT void TransformNodes(const StructuredGrid& grid, const double* velocity,
   double tolerance, std::int64_t begin, std::int64_t end, NodeField& out,
@@ -225,9 +228,10 @@ CURVIFLOWKERNELS_EXPORT void CellScaledJacobianRange(
   const StructuredGrid& grid, std::int64_t cell, double& minJ, double& maxJ);
 
 /**
- * Unit vectors along the +i, +j and +k edges leaving nodes [begin, end), 9 values per node
- * (edge i, j, k), normalised in double and stored as EdgeReal; zero where the edge has zero
- * length or would leave the grid.
+ * Unit vectors along the +i, +j and +k edges leaving nodes [begin, end), normalised in double
+ * and stored as EdgeReal in 9 planes of grid.NumberOfNodes() values each (plane 3 a + c:
+ * component c of the edge along axis a); zero where the edge has zero length or would leave
+ * the grid.
  */
 CURVIFLOWKERNELS_EXPORT void UnitEdges(
   const StructuredGrid& grid, std::int64_t begin, std::int64_t end, EdgeReal* out);

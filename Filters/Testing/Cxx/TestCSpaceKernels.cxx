@@ -83,6 +83,15 @@ int CheckSolidCellRanges()
       CF_CHECK(flags[c] == exactFlags[c]);
       CF_CHECK((minJ[c] + maxJ[c] > 0.0) == (exactMin[c] + exactMax[c] > 0.0));
     }
+    // Ranges that start and end inside rows of cells give the same values.
+    std::vector<double> splitMin(numCells), splitMax(numCells);
+    const std::int64_t cuts[] = { 0, 3, 4, 17, numCells - 2, numCells };
+    for (int r = 0; r + 1 < 6; ++r)
+    {
+      SolidCellScaledJacobianRanges(
+        warped, edges.data(), tolerance, cuts[r], cuts[r + 1], splitMin.data(), splitMax.data());
+    }
+    CF_CHECK(splitMin == minJ && splitMax == maxJ);
   }
   CF_CHECK(collapsed >= 1 && negative >= 1);
   return EXIT_SUCCESS;
