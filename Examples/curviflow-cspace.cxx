@@ -368,13 +368,17 @@ int main(int argc, char* argv[])
   {
     return 1;
   }
-  std::cout << r.str();
+  // The report file first: "wrote:" is printed only when everything it names was written.
+  const std::string text = r.str();
   std::ofstream report(o.Out + "/report.txt");
-  report << r.str();
-  if (!report.good())
+  report << text;
+  report.close();
+  if (report.fail())
   {
+    std::cout << text.substr(0, text.rfind("wrote:"));
     std::cerr << "cannot write " << o.Out << "/report.txt\n";
     return 1;
   }
+  std::cout << text;
   return 0;
 }

@@ -195,7 +195,7 @@ bool Resample(const Options& o, const Input& in, vtkCToCSpaceResample* cspace, v
     std::cerr << "the C-Space transformation gave no image\n";
     return false;
   }
-  return true;
+  return cfrender::CheckVolume(grids, images);
 }
 
 /// Steps of an injection pulse (0: every step): bands that travel in an animation.
@@ -429,6 +429,7 @@ struct RunSummary
   const char* Backend = "";
   std::string Chosen; ///< why that backend (--backend auto)
   vtkIdType Triangles = 0;
+  vtkIdType ShallowSlices = 0, MaximumTriangles = 0; ///< boundary subdivision's budget
   std::vector<std::string> Written;
   double Dt = 0.0;
   int Scheme = 0;
@@ -477,6 +478,9 @@ std::string Report(const Options& o, const Input& in, const RunSummary& run)
              std::to_string(o.Cluster[1]) + "x" + std::to_string(o.Cluster[2])
                               : std::string())
     << (o.Mode == "boundary" ? " depth " + std::to_string(o.Depth) : std::string())
+    << (run.ShallowSlices > 0 ? " (less deep on " + std::to_string(run.ShallowSlices) +
+             " slices: within " + std::to_string(run.MaximumTriangles) + " triangles per frame)"
+                              : std::string())
     << (o.ColorArray.empty() ? std::string() : ", coloured by |" + o.ColorArray + "|") << ", "
     << o.Samples << " slices per diagonal ("
     << (o.Mode == "reference" ? "exact: ray-cast point samples on the slice planes, unshaded"
@@ -609,18 +613,23 @@ bool FinishReport(const Options& o, const Input& in, const std::vector<vtkImageD
   run.Image = images[0];
   run.Backend = adv->GetLastBackend();
   run.Triangles = mapper->GetLastTriangleCount();
+  run.ShallowSlices = mapper->GetLastShallowSlices();
+  run.MaximumTriangles = mapper->GetMaximumSliceTriangles();
   run.GeometrySeconds = mapper->GetLastGeometryTime();
   run.Dt = adv->GetTimeStep();
   run.Scheme = adv->GetScheme();
   const std::string report = Report(o, in, run);
-  std::cout << report;
+  // The report file first: "wrote:" is printed only when everything it names was written.
   std::ofstream file(o.Out + "/render-report.txt");
   file << report;
-  if (!file.good())
+  file.close();
+  if (file.fail())
   {
+    std::cout << report.substr(0, report.rfind("wrote:"));
     std::cerr << "cannot write " << o.Out << "/render-report.txt\n";
     return false;
   }
+  std::cout << report;
   return true;
 }
 

@@ -689,6 +689,13 @@ bool vtkCToCSpaceResample::TransformGrid(vtkStructuredGrid* input, vtkImageData*
     (wN + 0.5 * wC) / wSum, (wN + wC) / wSum, cellFlags, ws.MinJ, ws.MaxJ, ws.UnitEdges);
   counts.HiddenCells = this->FlagHiddenCells(input, cellFlags);
   CountQuality(nodes, numNodes, cellFlags, counts);
+  if (numCells > 0 && counts.Degenerate == numCells)
+  {
+    vtkWarningMacro("Every one of the " << numCells
+                                        << " cells is degenerate (no volume: the points coincide, "
+                                           "lie in one plane or collapse): the C-Space velocity is "
+                                           "regularised everywhere and no cell can be drawn.");
+  }
 
   // Resample onto the texture.
   TextureAxis axes[3];

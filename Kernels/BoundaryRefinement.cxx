@@ -297,8 +297,8 @@ void BoundaryRefiner::SplitEdge(const glm::dvec3& x0, const glm::dvec3& x1, cons
   }
 }
 
-void BoundaryRefiner::Refine(int depth, std::vector<glm::dvec3>& X, std::vector<glm::dvec3>& Xi,
-  std::vector<std::array<int, 3>>& tris) const
+int BoundaryRefiner::Refine(int depth, std::vector<glm::dvec3>& X, std::vector<glm::dvec3>& Xi,
+  std::vector<std::array<int, 3>>& tris, std::size_t maxTriangles) const
 {
   depth = std::max(0, std::min(depth, MaxRefinementDepth));
   double h0 = 0.0, k0 = 0.0;
@@ -315,6 +315,7 @@ void BoundaryRefiner::Refine(int depth, std::vector<glm::dvec3>& X, std::vector<
   std::vector<std::array<int, 3>> refined;
   for (int level = 1; level <= depth && h0 > 0.0; ++level)
   {
+    const std::size_t points = X.size();
     const double h = std::ldexp(h0, -level), k = std::ldexp(k0, -level);
     const double h2 = h * h, k2 = k * k, tiny2 = ShortEdge2 * h0 * h0;
     midpoints.clear();
@@ -349,8 +350,15 @@ void BoundaryRefiner::Refine(int depth, std::vector<glm::dvec3>& X, std::vector<
       }
       SplitTriangle(t, m, X, refined);
     }
+    if (refined.size() > maxTriangles)
+    {
+      X.resize(points); // (the level's split points)
+      Xi.resize(points);
+      return depth - level + 1;
+    }
     tris.swap(refined);
   }
+  return 0;
 }
 
 } // namespace curviflow

@@ -35,6 +35,7 @@
 #include <glm/glm.hpp>
 
 #include <array>
+#include <limits>
 #include <vector>
 
 namespace curviflow
@@ -88,10 +89,13 @@ public:
    * Refine @p tris (indices into @p X and @p Xi, the P-Space points and their xi) @p depth
    * times (clamped to [0, MaxRefinementDepth]) as described in BoundaryRefinement.h; new points
    * are appended to X and Xi, and @p tris is replaced by the refined triangles, each oriented
-   * like its parent.
+   * like its parent. A level that would leave more than @p maxTriangles triangles is not
+   * applied (nor any after it; X, Xi and tris stay as the level before). Returns the number of
+   * levels left out for that budget (0 when every level asked was applied).
    */
-  void Refine(int depth, std::vector<glm::dvec3>& X, std::vector<glm::dvec3>& Xi,
-    std::vector<std::array<int, 3>>& tris) const;
+  int Refine(int depth, std::vector<glm::dvec3>& X, std::vector<glm::dvec3>& Xi,
+    std::vector<std::array<int, 3>>& tris,
+    std::size_t maxTriangles = std::numeric_limits<std::size_t>::max()) const;
 
 private:
   StructuredGrid Grid;

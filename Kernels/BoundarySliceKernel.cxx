@@ -247,7 +247,7 @@ void BoundarySlicer::Depths(const glm::dvec3& n, std::vector<double>& g) const
 
 BoundarySliceStatistics BoundarySlicer::SliceWith(const glm::dvec3& n, double d, int depth,
   const std::vector<double>& g, const std::uint32_t* candidates, std::size_t count,
-  SliceTriangles& out) const
+  SliceTriangles& out, std::size_t maxTriangles) const
 {
   BoundarySliceStatistics stats;
   Contour c;
@@ -270,7 +270,10 @@ BoundarySliceStatistics BoundarySlicer::SliceWith(const glm::dvec3& n, double d,
   {
     stats.FailedFills = 1;
   }
-  this->Refiner.Refine(depth, X, Xi, tris);
+  if (this->Refiner.Refine(depth, X, Xi, tris, maxTriangles) > 0)
+  {
+    stats.ShallowPlanes = 1;
+  }
 
   // Output, xi unwrapped per triangle along periodic axes.
   out.X.reserve(out.X.size() + 3 * tris.size());
@@ -290,7 +293,7 @@ BoundarySliceStatistics BoundarySlicer::SliceWith(const glm::dvec3& n, double d,
 }
 
 BoundarySliceStatistics BoundarySlicer::Slice(
-  const glm::dvec3& n, double d, int depth, SliceTriangles& out) const
+  const glm::dvec3& n, double d, int depth, SliceTriangles& out, std::size_t maxTriangles) const
 {
   if (!this->Built)
   {
@@ -298,11 +301,11 @@ BoundarySliceStatistics BoundarySlicer::Slice(
   }
   std::vector<double> g;
   this->Depths(n, g);
-  return this->SliceWith(n, d, depth, g, nullptr, this->Mesh.Tris.size(), out);
+  return this->SliceWith(n, d, depth, g, nullptr, this->Mesh.Tris.size(), out, maxTriangles);
 }
 
 BoundarySliceStatistics BoundarySlicer::SliceAll(const glm::dvec3& n, const std::vector<double>& d,
-  int depth, std::vector<SliceTriangles>& out) const
+  int depth, std::vector<SliceTriangles>& out, std::size_t maxTriangles) const
 {
   out.assign(d.size(), SliceTriangles());
   if (!this->Built || d.empty())
@@ -363,7 +366,7 @@ BoundarySliceStatistics BoundarySlicer::SliceAll(const glm::dvec3& n, const std:
       for (vtkIdType p = p0; p < p1; ++p)
       {
         perPlane[p] = this->SliceWith(n, sorted[p], depth, g, candidates.data() + offset[p],
-          offset[p + 1] - offset[p], out[order[p]]);
+          offset[p + 1] - offset[p], out[order[p]], maxTriangles);
       }
     });
   BoundarySliceStatistics stats;

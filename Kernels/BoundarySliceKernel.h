@@ -54,6 +54,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <limits>
 #include <vector>
 
 namespace curviflow
@@ -67,11 +68,15 @@ struct BoundarySliceStatistics
   /// Planes whose fill does not cover their loops' area to FillCoverTolerance
   /// (PlanarPolygonFill.h; self-intersecting loops of folded boundaries).
   long long FailedFills = 0;
+  /// Planes refined fewer times than asked: their next level would have exceeded the
+  /// per-plane triangle budget.
+  long long ShallowPlanes = 0;
 
   BoundarySliceStatistics& operator+=(const BoundarySliceStatistics& o)
   {
     this->DroppedLoops += o.DroppedLoops;
     this->FailedFills += o.FailedFills;
+    this->ShallowPlanes += o.ShallowPlanes;
     return *this;
   }
 };
@@ -98,10 +103,12 @@ public:
    * @p out: the boundary contour loops of the block in that plane, filled (inner loops are
    * holes), then refined @p depth times (clamped to [0, MaxRefinementDepth]); every vertex
    * carries its P-Space point and its C-Space coordinate xi (unwrapped per triangle along
-   * periodic axes). Returns the plane's dropped loops and failed fill (all 0 when not built).
+   * periodic axes). The refinement stops at the last level that leaves at most
+   * @p maxTriangles triangles (BoundaryRefiner::Refine). Returns the plane's dropped loops,
+   * failed fill and shallow refinement (all 0 when not built).
    */
-  BoundarySliceStatistics Slice(
-    const glm::dvec3& n, double d, int depth, SliceTriangles& out) const;
+  BoundarySliceStatistics Slice(const glm::dvec3& n, double d, int depth, SliceTriangles& out,
+    std::size_t maxTriangles = std::numeric_limits<std::size_t>::max()) const;
 
   /**
    * All planes; out[k] gets plane k (out is resized to d.size() and cleared). Parallel over the
@@ -110,7 +117,8 @@ public:
    * statistics, summed over the planes.
    */
   BoundarySliceStatistics SliceAll(const glm::dvec3& n, const std::vector<double>& d, int depth,
-    std::vector<SliceTriangles>& out) const;
+    std::vector<SliceTriangles>& out,
+    std::size_t maxTriangles = std::numeric_limits<std::size_t>::max()) const;
 
   /**
    * The closed contour loops of plane n.x = d (P-Space points in order, without repeating the
@@ -131,7 +139,7 @@ private:
   void Depths(const glm::dvec3& n, std::vector<double>& g) const;
   BoundarySliceStatistics SliceWith(const glm::dvec3& n, double d, int depth,
     const std::vector<double>& g, const std::uint32_t* candidates, std::size_t count,
-    SliceTriangles& out) const;
+    SliceTriangles& out, std::size_t maxTriangles) const;
 
   bool Built = false;
   BoundaryMesh Mesh;

@@ -302,14 +302,15 @@ void vtkCurvilinearSliceGeometry::DepthRange(const glm::dvec3& n, double& lo, do
   }
 }
 
-curviflow::BoundarySliceStatistics vtkCurvilinearSliceGeometry::SliceBlock(
-  Block& blk, const glm::dvec3& n, const std::vector<double>& planes, int subdivisionDepth)
+curviflow::BoundarySliceStatistics vtkCurvilinearSliceGeometry::SliceBlock(Block& blk,
+  const glm::dvec3& n, const std::vector<double>& planes, int subdivisionDepth,
+  std::size_t planeTriangles)
 {
   using namespace curviflow;
   BoundarySliceStatistics stats;
   if (blk.Boundary)
   {
-    stats = blk.Boundary->SliceAll(n, planes, subdivisionDepth, blk.Slices);
+    stats = blk.Boundary->SliceAll(n, planes, subdivisionDepth, blk.Slices, planeTriangles);
     for (SliceTriangles& t : blk.Slices)
     {
       WrapPeriodic(t, blk.Period);

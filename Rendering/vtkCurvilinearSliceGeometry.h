@@ -79,10 +79,11 @@ public:
   void DepthRange(const glm::dvec3& n, double& lo, double& hi) const;
 
   /// Cut every block by planes n.x = planes[k] into Block::Slices; @p progress(b) after block
-  /// b. Returns the boundary subdivision's statistics, summed over the blocks.
+  /// b. A boundary-subdivided plane of a block refines to at most @p planeTriangles
+  /// triangles. Returns the boundary subdivision's statistics, summed over the blocks.
   template <typename Progress>
   curviflow::BoundarySliceStatistics Slice(const glm::dvec3& n, const std::vector<double>& planes,
-    int subdivisionDepth, Progress&& progress);
+    int subdivisionDepth, std::size_t planeTriangles, Progress&& progress);
 
   /// Each block's TexDims.
   std::vector<std::array<int, 3>> TexelDims() const;
@@ -94,23 +95,21 @@ public:
 private:
   bool UpdateBlock(
     Block& blk, int mode, const int cluster[3], vtkDataObject* metaData, std::string& error);
-  curviflow::BoundarySliceStatistics SliceBlock(
-    Block& blk, const glm::dvec3& n, const std::vector<double>& planes, int subdivisionDepth);
+  curviflow::BoundarySliceStatistics SliceBlock(Block& blk, const glm::dvec3& n,
+    const std::vector<double>& planes, int subdivisionDepth, std::size_t planeTriangles);
 
   std::vector<Block> List;
 };
 
 template <typename Progress>
-curviflow::BoundarySliceStatistics vtkCurvilinearSliceGeometry::Slice(
-  const glm::dvec3& n, const std::vector<double>& planes, int subdivisionDepth, Progress&& progress)
+curviflow::BoundarySliceStatistics vtkCurvilinearSliceGeometry::Slice(const glm::dvec3& n,
+  const std::vector<double>& planes, int subdivisionDepth, std::size_t planeTriangles,
+  Progress&& progress)
 {
   curviflow::BoundarySliceStatistics total;
   for (std::size_t b = 0; b < this->List.size(); ++b)
   {
-    const curviflow::BoundarySliceStatistics s =
-      this->SliceBlock(this->List[b], n, planes, subdivisionDepth);
-    total.DroppedLoops += s.DroppedLoops;
-    total.FailedFills += s.FailedFills;
+    total += this->SliceBlock(this->List[b], n, planes, subdivisionDepth, planeTriangles);
     progress(b);
   }
   return total;

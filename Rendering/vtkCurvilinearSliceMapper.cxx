@@ -496,10 +496,23 @@ bool vtkCurvilinearSliceMapper::SlicePlanes(vtkRenderer* ren, vtkVolume* vol, Fr
     return true; // (rays, not slices)
   }
   const double blocks = static_cast<double>(in.Geometry.Blocks().size());
-  const curviflow::BoundarySliceStatistics stats = in.Geometry.Slice(frame.Normal, frame.Planes,
-    this->SubdivisionDepth, [&](std::size_t b) { this->UpdateProgress(0.5 * (b + 1) / blocks); });
+  const std::size_t planeTriangles = std::size_t(std::max<vtkIdType>(
+    1, this->MaximumSliceTriangles / std::max<vtkIdType>(1, vtkIdType(frame.Planes.size()))));
+  const curviflow::BoundarySliceStatistics stats =
+    in.Geometry.Slice(frame.Normal, frame.Planes, this->SubdivisionDepth, planeTriangles,
+      [&](std::size_t b) { this->UpdateProgress(0.5 * (b + 1) / blocks); });
   this->LastDroppedLoops = static_cast<vtkIdType>(stats.DroppedLoops);
   this->LastFailedFills = static_cast<vtkIdType>(stats.FailedFills);
+  this->LastShallowSlices = static_cast<vtkIdType>(stats.ShallowPlanes);
+  if (stats.ShallowPlanes && stats.ShallowPlanes != in.WarnedShallow)
+  {
+    vtkWarningMacro("Boundary subdivision: " << stats.ShallowPlanes << " of " << frame.Planes.size()
+                                             << " slices were refined less than SubdivisionDepth "
+                                             << this->SubdivisionDepth
+                                             << " times: more would exceed MaximumSliceTriangles ("
+                                             << this->MaximumSliceTriangles << " per frame).");
+    in.WarnedShallow = stats.ShallowPlanes;
+  }
   if ((stats.DroppedLoops && stats.DroppedLoops != in.WarnedDropped) ||
     (stats.FailedFills && stats.FailedFills != in.WarnedFailed))
   {
@@ -774,5 +787,7 @@ void vtkCurvilinearSliceMapper::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "LastGeometryTime: " << this->LastGeometryTime << "\n";
   os << indent << "LastDroppedLoops: " << this->LastDroppedLoops << "\n";
   os << indent << "LastFailedFills: " << this->LastFailedFills << "\n";
+  os << indent << "MaximumSliceTriangles: " << this->MaximumSliceTriangles << "\n";
+  os << indent << "LastShallowSlices: " << this->LastShallowSlices << "\n";
   os << indent << "LastTextureFromGPU: " << this->LastTextureFromGPU << "\n";
 }

@@ -100,6 +100,12 @@ public:
   vtkGetVector3Macro(ClusterSize, int);
   vtkSetClampMacro(SubdivisionDepth, int, 0, 8);
   vtkGetMacro(SubdivisionDepth, int);
+  /// BOUNDARY_SUBDIVISION: the most slice triangles of a frame (default 2^22). Each plane may
+  /// have its share (this over the number of planes); a plane's refinement stops at the last
+  /// level within it, so a deep SubdivisionDepth costs bounded memory and time (each level
+  /// roughly triples the triangles). A warning and GetLastShallowSlices() say when it did.
+  vtkSetClampMacro(MaximumSliceTriangles, vtkIdType, 1, VTK_ID_MAX);
+  vtkGetMacro(MaximumSliceTriangles, vtkIdType);
   ///@}
 
   ///@{
@@ -220,6 +226,9 @@ public:
   /// planes whose fill does not cover its loops, in the last Render() (a warning says so).
   vtkGetMacro(LastDroppedLoops, vtkIdType);
   vtkGetMacro(LastFailedFills, vtkIdType);
+  /// BOUNDARY_SUBDIVISION: planes refined less deeply than SubdivisionDepth in the last
+  /// Render(), to stay within MaximumSliceTriangles.
+  vtkGetMacro(LastShallowSlices, vtkIdType);
   /// Whether the last Render() drew a texture already on the GPU (a provider's, or the GPU
   /// copy of the texture on port 1 in this context) instead of uploading the array.
   vtkGetMacro(LastTextureFromGPU, bool);
@@ -273,6 +282,8 @@ protected:
   vtkIdType LastDroppedLoops = 0;
   vtkIdType LastReferenceSamples = 0;
   vtkIdType LastFailedFills = 0;
+  vtkIdType LastShallowSlices = 0;
+  vtkIdType MaximumSliceTriangles = vtkIdType(1) << 22;
   bool LastTextureFromGPU = false;
 
 private:

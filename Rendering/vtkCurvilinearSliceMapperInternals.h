@@ -37,7 +37,7 @@ struct vtkCurvilinearSliceMapper::vtkInternals
   std::vector<float> Vertices;
   double WarnedSpacing = 0.0; ///< the last widened spacing warned about
   bool WarnedClipping = false;
-  vtkIdType WarnedDropped = -1, WarnedFailed = -1;
+  vtkIdType WarnedDropped = -1, WarnedFailed = -1, WarnedShallow = -1;
   vtkWeakPointer<vtkOpenGLRenderWindow> LastWindow; ///< whose context holds the GL objects
   vtkSmartPointer<vtkOpenGLTextureAdvection> Animation;
   vtkSmartPointer<vtkCurvilinearTextureProvider> Provider;

@@ -7,7 +7,8 @@
 # cannot unwind (libraries without frame pointers; slow unwinding takes minutes per test) and
 # so cannot be told from the project's: the project's own GPU objects are checked for leaks
 # by TestGPUContext (DeleteEvent observers) and TestSliceMapperAnimation (host memory over
-# 200 frames). Called by .ci/run after the README's test command.
+# 200 frames; the 1,000-frame TestAnimationSoak, label CurviFlow::Soak, runs only in the
+# README's test command). Called by .ci/run after the README's test command.
 set -euo pipefail
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 build="${CURVIFLOW_SANITIZE_DIR:-$here/build-sanitize}"
@@ -19,7 +20,8 @@ cmake --build "$build" -j "$(nproc)" --target CurviFlowFiltersCxxTests CurviFlow
 cd "$build"
 export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
 ASAN_OPTIONS="detect_leaks=1" ctest --output-on-failure -j "$(nproc)" -L "CurviFlow::Filters"
-rendering=(env ASAN_OPTIONS=detect_leaks=0 ctest --output-on-failure -j "$(nproc)" -L "CurviFlow::Rendering")
+rendering=(env ASAN_OPTIONS=detect_leaks=0 ctest --output-on-failure -j "$(nproc)" -L "CurviFlow::Rendering"
+  -LE "CurviFlow::Soak")
 if [ -n "${DISPLAY:-}" ]; then
   "${rendering[@]}"
 else

@@ -110,9 +110,16 @@ int CheckCollapsedGrid(vtkCurvilinearFlowSource* src)
   }
   vtkNew<vtkCToCSpaceResample> fw;
   fw->SetInputData(point);
+  cftest::ErrorCatcher catcher(fw);
   fw->Update();
   vtkImageData* img = vtkImageData::SafeDownCast(fw->GetOutputDataObject(0));
   CF_CHECK(cftest::AllFinite(img));
+  // Said, not silent: no cell of it can be drawn.
+  const std::string warning = catcher.Algorithm->GetWarningMessage();
+  CF_CHECK_MSG(warning.find("Every one of the") != std::string::npos &&
+      warning.find("cells is degenerate") != std::string::npos,
+    warning);
+  CF_CHECK(cftest::FieldCount(img, "DegenerateCells") == point->GetNumberOfCells());
   CF_CHECK(cftest::FieldCount(img, "RegularisedNodes") == point->GetNumberOfPoints());
   CF_CHECK(img->GetPointData()->GetArray("CSpaceVelocity")->GetRange(-1)[1] == 0.0);
   return EXIT_SUCCESS;

@@ -24,6 +24,12 @@ target_compile_definitions(CurviFlowRenderingCxxTests PRIVATE
   "CURVIFLOW_DATA_DIR=\"${CURVIFLOW_DATA_DIR}\"")
 
 set_tests_properties("CurviFlow::RenderingCxx-TestSliceMapperAnimation" PROPERTIES RUN_SERIAL ON)
+# The 1,000-frame soak (issue 14): host memory flat, the texture finite and moving. Labelled
+# Soak as well, so that the sanitizer run (where memory and time mean nothing) leaves it out.
+add_test(NAME "CurviFlow::RenderingCxx-TestAnimationSoak"
+  COMMAND CurviFlowRenderingCxxTests TestSliceMapperAnimation --soak)
+set_tests_properties("CurviFlow::RenderingCxx-TestAnimationSoak" PROPERTIES RUN_SERIAL ON
+  LABELS "CurviFlow::Rendering;CurviFlow::Soak")
 set_tests_properties("CurviFlow::RenderingCxx-TestBoundarySlice" PROPERTIES SKIP_RETURN_CODE 125)
 set_tests_properties("CurviFlow::RenderingCxx-TestGPUTextureAdvection"
   "CurviFlow::RenderingCxx-TestGPUBlockHalo" "CurviFlow::RenderingCxx-TestReferenceRenderer"

@@ -227,6 +227,18 @@ int CheckAnnulusAcrossAxis(const Annulus& an, const StructuredGrid& g, const Bou
       CF_CHECK_MSG(outside == 0, an.Name << ": " << outside << " centroids outside the grid");
       CF_CHECK(Finite(t));
     }
+    // A triangle budget: depth 3 asked with room for depth 1's triangles gives depth 1's
+    // slice exactly (the levels beyond are left out whole), and says so; room for all of
+    // depth 3 changes nothing.
+    SliceTriangles one, three, capped, roomy;
+    slicer.Slice(z, d, 1, one);
+    slicer.Slice(z, d, 3, three);
+    CF_CHECK(slicer.Slice(z, d, 3, capped, one.NumberOfTriangles()).ShallowPlanes == 1);
+    CF_CHECK_MSG(capped.X == one.X && capped.Xi == one.Xi,
+      an.Name << ": " << capped.NumberOfTriangles() << " vs " << one.NumberOfTriangles());
+    CF_CHECK(one.NumberOfTriangles() < three.NumberOfTriangles());
+    CF_CHECK(slicer.Slice(z, d, 3, roomy, three.NumberOfTriangles()).ShallowPlanes == 0);
+    CF_CHECK(roomy.X == three.X);
   }
   return EXIT_SUCCESS;
 }

@@ -4,7 +4,10 @@
 // equals the CPU reference run for NumberOfSteps + F * StepsPerFrame steps; the picture moves
 // from frame to frame; 200 frames do not grow the process memory (with Mesa llvmpipe, GPU
 // memory is process memory too; the test runs serially, as Mesa's transient buffers vary
-// with the load).
+// with the load). With the argument --soak (the ctest TestAnimationSoak): 1,000 frames in a
+// smaller window, the same memory bounds, and the texture still finite and bounded (the
+// continuously injected, fading dye of this steady rotation settles; that pulsed injection
+// keeps a picture moving is TestGPUSharpAdvection's).
 #include "CurviFlowImageCompare.h"
 #include "CurviFlowTestMacros.h"
 #include "vtkCToCSpaceResample.h"
@@ -29,6 +32,7 @@
 #include <cmath>
 #include <fstream>
 #include <iostream>
+#include <string>
 #include <unistd.h>
 #include <vector>
 
@@ -56,8 +60,9 @@ void Configure(vtkTextureAdvection* adv, int steps)
 }
 }
 
-/// Orbits @p ren for a warm-up and 200 more frames: no growth of the process memory.
-int CheckMemory(vtkRenderer* ren, vtkRenderWindow* win)
+/// Orbits @p ren for a warm-up and 4 @p quarterFrames more frames: no growth of the process
+/// memory.
+int CheckMemory(vtkRenderer* ren, vtkRenderWindow* win, int quarterFrames)
 {
   // 200 frames: no growth of the process memory. The working set depends on the view (slice
   // sizes, Mesa's buffers), so a warm-up orbit visits every view first; then 200 frames orbit
@@ -69,7 +74,8 @@ int CheckMemory(vtkRenderer* ren, vtkRenderWindow* win)
     ren->GetActiveCamera()->Azimuth(3.6);
     win->Render();
   }
-  constexpr int Quarters = 4, QuarterFrames = 50;
+  constexpr int Quarters = 4;
+  const int QuarterFrames = quarterFrames;
   std::vector<double> samples[Quarters];
   for (int f = 0; f < Quarters * QuarterFrames; ++f)
   {
@@ -92,9 +98,11 @@ int CheckMemory(vtkRenderer* ren, vtkRenderWindow* win)
     if (q > 0)
       smallestGrowth = std::min(smallestGrowth, m[q] - m[q - 1]);
   }
-  std::cout << "resident memory, medians over frames 1-50, 51-100, 101-150, 151-200: " << m[0]
-            << ", " << m[1] << ", " << m[2] << ", " << m[3] << " MiB" << std::endl;
-  // 2 MiB per 50 frames in every quarter: any leak of 40 KiB or more per frame fails (the
+  std::cout << "resident memory, medians over the 4 quarters of " << Quarters * QuarterFrames
+            << " frames: " << m[0] << ", " << m[1] << ", " << m[2] << ", " << m[3] << " MiB"
+            << std::endl;
+  // 2 MiB per quarter in every quarter: any leak of 40 KiB (soak: 8 KiB) or more per frame fails
+  // (the
   // accumulation texture is 230 KiB, the slices' vertex buffer larger); a leak-free run's
   // quarters differ by less than 0.1 MiB when run alone, and a one-time step of Mesa's shows in
   // one quarter only. The whole run must not grow by more than 16 MiB either.
@@ -102,8 +110,26 @@ int CheckMemory(vtkRenderer* ren, vtkRenderWindow* win)
   return EXIT_SUCCESS;
 }
 
-int TestSliceMapperAnimation(int, char*[])
+/// The GPU texture after the animation: finite, within the dye's [0, 1], and not faded away.
+int CheckTexture(vtkOpenGLTextureAdvection* adv, vtkIdType texels)
 {
+  std::vector<float> values(texels);
+  CF_CHECK(adv->GetAdvector()->Download(values.data()));
+  double peak = 0.0;
+  for (const float v : values)
+  {
+    CF_CHECK_MSG(std::isfinite(v) && v >= -1e-4f && v <= 1.0f + 1e-4f, "texel value " << v);
+    peak = std::max(peak, double(v));
+  }
+  std::cout << "after " << adv->GetAnimationSteps() << " GPU steps: all " << texels
+            << " texels finite in [0, 1], peak " << peak << std::endl;
+  CF_CHECK(peak > 0.5);
+  return EXIT_SUCCESS;
+}
+
+int TestSliceMapperAnimation(int argc, char* argv[])
+{
+  const bool soak = argc > 1 && std::string(argv[argc - 1]) == "--soak";
   vtkNew<vtkCurvilinearFlowSource> src;
   src->SetCaseToCylinder();
   src->SetInnerRadius(0.4);
@@ -183,7 +209,13 @@ int TestSliceMapperAnimation(int, char*[])
             << " steps: max difference " << err << " (values up to " << peak << ")" << std::endl;
   CF_CHECK(err < 1e-4 && peak > 0.5);
 
-  if (CheckMemory(ren, win) != EXIT_SUCCESS)
+  if (soak)
+  {
+    win->SetSize(64, 64);
+    mapper->SetSampleDistance(0.1);
+  }
+  if (CheckMemory(ren, win, soak ? 250 : 50) != EXIT_SUCCESS ||
+    CheckTexture(adv, ref->GetNumberOfTuples()) != EXIT_SUCCESS)
   {
     return EXIT_FAILURE;
   }
