@@ -38,6 +38,7 @@
 #include <functional>
 #include <limits>
 #include <mutex>
+#include <string>
 #include <vector>
 
 vtkStandardNewMacro(vtkCToCSpaceResample);
@@ -205,6 +206,24 @@ void CountQuality(const curviflow::NodeField& nodes, vtkIdType numNodes,
     counts.Folded += (flags & curviflow::CellFolded) ? 1 : 0;
     counts.Degenerate += (flags & curviflow::CellDegenerate) ? 1 : 0;
   }
+}
+
+/// What the user must hear of @p counts: sanitised nodes, a grid without volume.
+std::vector<std::string> QualityWarnings(const QualityCounts& counts, vtkIdType numCells)
+{
+  std::vector<std::string> out;
+  if (counts.Sanitised > 0)
+  {
+    out.push_back(
+      std::to_string(counts.Sanitised) + " nodes with non-finite velocity were treated as holes.");
+  }
+  if (numCells > 0 && counts.Degenerate == numCells)
+  {
+    out.push_back("Every one of the " + std::to_string(numCells) +
+      " cells is degenerate (no volume: the points coincide, lie in one plane or collapse): "
+      "the C-Space velocity is regularised everywhere and no cell can be drawn.");
+  }
+  return out;
 }
 
 /// The field data of the C-Space image (see the class documentation).
@@ -689,13 +708,6 @@ bool vtkCToCSpaceResample::TransformGrid(vtkStructuredGrid* input, vtkImageData*
     (wN + 0.5 * wC) / wSum, (wN + wC) / wSum, cellFlags, ws.MinJ, ws.MaxJ, ws.UnitEdges);
   counts.HiddenCells = this->FlagHiddenCells(input, cellFlags);
   CountQuality(nodes, numNodes, cellFlags, counts);
-  if (numCells > 0 && counts.Degenerate == numCells)
-  {
-    vtkWarningMacro("Every one of the " << numCells
-                                        << " cells is degenerate (no volume: the points coincide, "
-                                           "lie in one plane or collapse): the C-Space velocity is "
-                                           "regularised everywhere and no cell can be drawn.");
-  }
 
   // Resample onto the texture.
   TextureAxis axes[3];
@@ -732,10 +744,9 @@ bool vtkCToCSpaceResample::TransformGrid(vtkStructuredGrid* input, vtkImageData*
     ws.LastArrays->ShallowCopy(output->GetPointData());
   }
   AddFieldData(output->GetFieldData(), grid.Periodic, dims, scale, orientation, counts);
-  if (counts.Sanitised > 0)
+  for (const std::string& warning : QualityWarnings(counts, numCells))
   {
-    vtkWarningMacro(<< counts.Sanitised
-                    << " nodes with non-finite velocity were treated as holes.");
+    vtkWarningMacro(<< warning);
   }
   return true;
 }
