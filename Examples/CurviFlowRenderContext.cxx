@@ -6,12 +6,12 @@
 #include "vtkCurvilinearWallFilter.h"
 
 #include "vtkActor.h"
-#include "vtkAppendPolyData.h"
 #include "vtkAxesActor.h"
 #include "vtkCallbackCommand.h"
 #include "vtkCamera.h"
 #include "vtkCaptionActor2D.h"
 #include "vtkCell.h"
+#include "vtkCellArray.h"
 #include "vtkCellData.h"
 #include "vtkCompositeDataIterator.h"
 #include "vtkCompositeDataSet.h"
@@ -22,6 +22,7 @@
 #include "vtkMultiBlockDataSet.h"
 #include "vtkNew.h"
 #include "vtkPointData.h"
+#include "vtkPoints.h"
 #include "vtkPolyData.h"
 #include "vtkPolyDataMapper.h"
 #include "vtkPolyDataNormals.h"
@@ -31,7 +32,6 @@
 #include "vtkScalarBarActor.h"
 #include "vtkScalarsToColors.h"
 #include "vtkStructuredGrid.h"
-#include "vtkStructuredGridOutlineFilter.h"
 #include "vtkTextProperty.h"
 
 #include <cmath>
@@ -55,6 +55,33 @@ std::vector<vtkStructuredGrid*> Blocks(vtkDataObject* data)
   std::string error;
   return curviflow::StructuredLeaves(data, blocks, error) ? blocks
                                                           : std::vector<vtkStructuredGrid*>();
+}
+
+/**
+ * The 12 index edges of @p g as polylines through its nodes, in double precision (VTK 9.1's
+ * vtkStructuredGridOutlineFilter writes single-precision points: a grid translated by 1e8
+ * got an outline 8 units off).
+ */
+void AddOutline(vtkStructuredGrid* g, vtkPoints* points, vtkCellArray* lines)
+{
+  int d[3];
+  g->GetDimensions(d);
+  for (int a = 0; a < 3; ++a)
+  {
+    const int b = (a + 1) % 3, c = (a + 2) % 3;
+    for (int e = 0; e < 4; ++e)
+    {
+      int ijk[3];
+      ijk[b] = (e & 1) ? d[b] - 1 : 0;
+      ijk[c] = (e & 2) ? d[c] - 1 : 0;
+      lines->InsertNextCell(d[a]);
+      for (ijk[a] = 0; ijk[a] < d[a]; ++ijk[a])
+      {
+        lines->InsertCellPoint(points->InsertNextPoint(
+          g->GetPoint(ijk[0] + vtkIdType(d[0]) * (ijk[1] + vtkIdType(d[1]) * ijk[2]))));
+      }
+    }
+  }
 }
 
 /// Keeps the axes renderer's camera looking from the main camera's direction.
@@ -234,7 +261,10 @@ bool AddContext(vtkRenderer* ren, vtkDataObject* data, const ContextOptions& o, 
   PaletteByName(o.Palette, p);
   ren->SetBackground(p.Background);
   const std::vector<vtkStructuredGrid*> blocks = Blocks(data);
-  double bounds[6] = { 1, -1, 1, -1, 1, -1 };
+  // (Merged from empty: a start of { 1, -1, ... } pulled every grid's box towards the origin,
+  // and a grid far from it was framed from afar.)
+  double bounds[6] = { VTK_DOUBLE_MAX, -VTK_DOUBLE_MAX, VTK_DOUBLE_MAX, -VTK_DOUBLE_MAX,
+    VTK_DOUBLE_MAX, -VTK_DOUBLE_MAX };
   for (vtkStructuredGrid* g : blocks)
   {
     double b[6];
@@ -289,18 +319,18 @@ bool AddContext(vtkRenderer* ren, vtkDataObject* data, const ContextOptions& o, 
   }
   if (o.Outline || r.WallQuads == 0)
   {
-    vtkNew<vtkAppendPolyData> outlines;
+    vtkNew<vtkPoints> points;
+    points->SetDataTypeToDouble();
+    vtkNew<vtkCellArray> lines;
     for (vtkStructuredGrid* g : blocks)
     {
-      vtkNew<vtkStructuredGridOutlineFilter> outline;
-      outline->SetInputData(g);
-      outline->Update();
-      vtkNew<vtkPolyData> copy;
-      copy->ShallowCopy(outline->GetOutput());
-      outlines->AddInputData(copy);
+      AddOutline(g, points, lines);
     }
+    vtkNew<vtkPolyData> outlines;
+    outlines->SetPoints(points);
+    outlines->SetLines(lines);
     vtkNew<vtkPolyDataMapper> mapper;
-    mapper->SetInputConnection(outlines->GetOutputPort());
+    mapper->SetInputData(outlines);
     vtkNew<vtkActor> actor;
     actor->SetMapper(mapper);
     actor->GetProperty()->SetColor(p.Outline);

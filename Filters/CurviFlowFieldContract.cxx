@@ -119,8 +119,9 @@ bool AdvectionFieldFromImage(vtkImageData* image, ImageAdvectionField& out, std:
   }
   if (vel->GetNumberOfTuples() != n)
   {
-    error = "The velocity array has " + std::to_string(vel->GetNumberOfTuples()) + " tuples for " +
-      std::to_string(n) + " texels.";
+    error = std::string("The velocity array '") + (vel->GetName() ? vel->GetName() : "") +
+      "' has " + std::to_string(vel->GetNumberOfTuples()) + " tuples for " + std::to_string(n) +
+      " texels.";
     return false;
   }
   AdvectionField& f = out.Field;

@@ -68,51 +68,19 @@ set_tests_properties(CurviFlow::Example-curviflow-render PROPERTIES
   FAIL_REGULAR_EXPRESSION "ERR\\||rror"
   LABELS "CurviFlow::Examples")
 
-# curviflow-cspace checks its numbers too (a NaN factor crashed it).
-add_test(NAME CurviFlow::Example-curviflow-cspace-bad-number
-  COMMAND curviflow-cspace --factor nan)
-set_tests_properties(CurviFlow::Example-curviflow-cspace-bad-number PROPERTIES
-  PASS_REGULAR_EXPRESSION "--factor needs a finite number, not 'nan'" LABELS "CurviFlow::Examples")
-
-# An output folder that cannot be made (here: a file) is an error, not "wrote: ..." (issue 14).
-add_test(NAME CurviFlow::Example-curviflow-cspace-bad-out
-  COMMAND curviflow-cspace --steps 2 --out "${CMAKE_BINARY_DIR}/CMakeCache.txt")
-set_tests_properties(CurviFlow::Example-curviflow-cspace-bad-out PROPERTIES
-  PASS_REGULAR_EXPRESSION "cannot create the output folder" FAIL_REGULAR_EXPRESSION "wrote:"
-  LABELS "CurviFlow::Examples")
-add_test(NAME CurviFlow::Example-curviflow-render-bad-out
-  COMMAND curviflow-render --steps 2 --size 64 48 --factor 1
-    --out "${CMAKE_BINARY_DIR}/CMakeCache.txt")
-set_tests_properties(CurviFlow::Example-curviflow-render-bad-out PROPERTIES
-  PASS_REGULAR_EXPRESSION "cannot create the output folder" FAIL_REGULAR_EXPRESSION "wrote:"
-  LABELS "CurviFlow::Examples")
-
-# Its messages: an unknown option is named, a value that is not a number is named, a mode in
-# capitals is accepted, a rake outside the grid is an error that says so.
-add_test(NAME CurviFlow::Example-curviflow-render-unknown-option
-  COMMAND curviflow-render --no-such-option)
-set_tests_properties(CurviFlow::Example-curviflow-render-unknown-option PROPERTIES
-  PASS_REGULAR_EXPRESSION "unknown option '--no-such-option'" LABELS "CurviFlow::Examples")
-add_test(NAME CurviFlow::Example-curviflow-render-bad-number
-  COMMAND curviflow-render --steps abc)
-set_tests_properties(CurviFlow::Example-curviflow-render-bad-number PROPERTIES
-  PASS_REGULAR_EXPRESSION "--steps needs an integer, not 'abc'" LABELS "CurviFlow::Examples")
-# Values out of range are named with their range (issue 14 #9, #10): no silent clamp, no
-# minutes-long run, no X error, no blank picture.
-foreach (case IN ITEMS "size;--size;0;0;--size \\(width\\) 0 is out of range: give a value in \\[16, 8192\\]"
-    "steps;--steps;-1;--steps -1 is out of range"
-    "samples;--samples;100000000;--samples 1e\\+08 is out of range"
-    "factor;--factor;0;--factor 0 is out of range"
-    "cluster;--cluster;1000000;2;2;--cluster \\(i\\) 1e\\+06 is out of range"
-    "dye-box;--dye-box;5;2;0;1;0;1;--dye-box is empty or inverted along axis 0"
-    "backend;--backend;fast;--backend is auto, gpu or cpu, not 'fast'")
-  list(GET case 0 name)
-  list(POP_BACK case expected)
-  list(REMOVE_AT case 0)
-  add_test(NAME CurviFlow::Example-curviflow-render-range-${name} COMMAND curviflow-render ${case})
-  set_tests_properties(CurviFlow::Example-curviflow-render-range-${name} PROPERTIES
-    PASS_REGULAR_EXPRESSION "${expected}" LABELS "CurviFlow::Examples")
-endforeach ()
+# The bad-input catalogue (issue 14): the library from Python and both programs, every case
+# with its expected message, a non-zero exit and no "wrote:" (values out of range are named
+# with their range, not clamped; numbers that are not numbers are named; unwritable outputs
+# are errors; grids without volume are errors; a grid translated by 1e8 renders as at the
+# origin).
+if (CURVIFLOW_PYTHON_PACKAGE_DIR)
+  add_test(NAME CurviFlow::Example-bad-input-catalogue
+    COMMAND "${CURVIFLOW_PYTHON_EXECUTABLE}" "${PROJECT_SOURCE_DIR}/Testing/TestBadInputCatalogue.py"
+      $<TARGET_FILE:curviflow-render> $<TARGET_FILE:curviflow-cspace>
+      "${CMAKE_BINARY_DIR}/Testing/Temporary/bad-input-catalogue")
+  set_tests_properties(CurviFlow::Example-bad-input-catalogue PROPERTIES
+    ENVIRONMENT "PYTHONPATH=${CURVIFLOW_PYTHON_PACKAGE_DIR}" LABELS "CurviFlow::Examples")
+endif ()
 add_test(NAME CurviFlow::Example-curviflow-render-rake-outside
   COMMAND curviflow-render --mode PERCELL --rake 50 50 50 60 60 60 --steps 2 --size 64 48
     --out "${CMAKE_BINARY_DIR}/Testing/Temporary/curviflow-render-rake-outside")

@@ -1,0 +1,320 @@
+# SPDX-License-Identifier: BSD-3-Clause
+"""The bad-input catalogue (issue 14), run from /usr/bin/python3 under an X server.
+
+Every case of the catalogue with its expected outcome: the library from Python (an error or a
+warning naming the problem, a failed request, no exception, no non-finite output), and the
+command-line programs (a message naming the problem, a non-zero exit, and no "wrote:" for a
+file that was not written). Cases with a dedicated test elsewhere are listed at the end with
+that test's name (the README's catalogue table has them all).
+
+usage: TestBadInputCatalogue.py CURVIFLOW_RENDER CURVIFLOW_CSPACE WORK_DIR
+"""
+import math
+import os
+import re
+import shutil
+import subprocess
+import sys
+
+from curviflow import (vtkCToCSpaceResample, vtkCurvilinearFlowSource,
+                       vtkCurvilinearSliceMapper, vtkTextureAdvection)
+from vtkmodules.vtkCommonCore import (vtkCommand, vtkFloatArray, vtkPoints,
+                                      vtkUnsignedCharArray)
+from vtkmodules.vtkCommonDataModel import (vtkPiecewiseFunction, vtkStructuredGrid)
+from vtkmodules.vtkIOImage import vtkPNGReader
+from vtkmodules.vtkIOXML import vtkXMLStructuredGridWriter
+from vtkmodules.vtkRenderingCore import (vtkColorTransferFunction, vtkRenderer,
+                                         vtkRenderWindow, vtkVolume, vtkVolumeProperty)
+import vtkmodules.vtkRenderingOpenGL2  # noqa: F401 (the OpenGL render window)
+import vtkmodules.vtkRenderingVolumeOpenGL2  # noqa: F401
+
+RENDER, CSPACE, WORK = sys.argv[1], sys.argv[2], sys.argv[3]
+failures = []
+
+
+def check(cond, what):
+    print(("ok   " if cond else "FAIL ") + what)
+    if not cond:
+        failures.append(what)
+
+
+class Messages:
+    """Errors and warnings of a VTK object (and its executive), kept quiet."""
+
+    def __init__(self, obj):
+        self.errors, self.warnings = [], []
+        for o in (obj, obj.GetExecutive()) if hasattr(obj, "GetExecutive") else (obj,):
+            o.AddObserver(vtkCommand.ErrorEvent, self._error)
+            o.AddObserver(vtkCommand.WarningEvent, self._warning)
+
+    def _error(self, obj, event, data=None):
+        self.errors.append(str(data))
+
+    _error.CallDataType = 13  # VTK_STRING: the message
+
+    def _warning(self, obj, event, data=None):
+        self.warnings.append(str(data))
+
+    _warning.CallDataType = 13
+
+    def clear(self):
+        self.errors.clear()
+        self.warnings.clear()
+
+    def said(self, pattern, warnings=False):
+        return any(re.search(pattern, m) for m in (self.warnings if warnings else self.errors))
+
+
+def cylinder(dims=(9, 17, 5)):
+    src = vtkCurvilinearFlowSource()
+    src.SetCaseToCylinder()
+    src.SetDimensions(*dims)
+    src.Update()
+    grid = vtkStructuredGrid()
+    grid.DeepCopy(src.GetOutput())
+    return grid
+
+
+def short_array(name, components, tuples, value=1.0, kind=vtkFloatArray):
+    a = kind()
+    a.SetName(name)
+    a.SetNumberOfComponents(components)
+    a.SetNumberOfTuples(tuples)
+    a.Fill(value)
+    return a
+
+
+def library_cases():
+    # vtkCToCSpaceResample: non-finite properties (VTK's clamp macros let NaN through).
+    for prop in ("SamplingFactor", "MaximumOutputMemory", "PeriodicTolerance"):
+        f = vtkCToCSpaceResample()
+        f.SetInputData(cylinder())
+        msgs = Messages(f)
+        getattr(f, "Set" + prop)(float("nan"))
+        check(f.GetExecutive().Update() == 0 and msgs.said(prop),
+              "resample: a NaN %s is an error naming it" % prop)
+    # Arrays shorter than the points: the velocity, IBlank, the ghost array.
+    for what, add in (("velocity", lambda g: g.GetPointData().AddArray(
+                          short_array("Velocity", 3, g.GetNumberOfPoints() - 5))),
+                      ("IBlank", lambda g: g.GetPointData().AddArray(
+                          short_array("IBlank", 1, g.GetNumberOfPoints() // 2))),
+                      ("ghost", lambda g: g.GetPointData().AddArray(
+                          short_array("vtkGhostType", 1, 3, 0.0, vtkUnsignedCharArray)))):
+        g = cylinder()
+        add(g)
+        f = vtkCToCSpaceResample()
+        f.SetInputData(g)
+        f.SetInputArrayToProcess(0, 0, 0, 0, "Velocity")
+        msgs = Messages(f)
+        ok = f.GetExecutive().Update()
+        check(ok == 0 and msgs.said(r"values for|tuples"),
+              "resample: a %s array shorter than the points is an error" % what)
+    # A grid without volume: a warning that says no cell can be drawn.
+    g = cylinder()
+    for n in range(g.GetNumberOfPoints()):
+        x = g.GetPoint(n)
+        g.GetPoints().SetPoint(n, x[0], x[1], 0.0)
+    f = vtkCToCSpaceResample()
+    f.SetInputData(g)
+    msgs = Messages(f)
+    f.Update()
+    check(msgs.said("cells is degenerate", warnings=True),
+          "resample: a coplanar 3D grid is a warning (no cell can be drawn)")
+
+    # vtkTextureAdvection: non-finite and negative steps, short C-Space arrays, huge textures.
+    cs = vtkCToCSpaceResample()
+    cs.SetInputData(cylinder())
+    cs.Update()
+    for step in (float("nan"), float("inf"), -1.0):
+        a = vtkTextureAdvection()
+        a.SetInputConnection(cs.GetOutputPort())
+        a.SetTimeStep(step)
+        msgs = Messages(a)
+        check(a.GetExecutive().Update() == 0 and msgs.said("TimeStep"),
+              "advection: TimeStep %g is an error naming it" % step)
+    for name in ("CSpaceVelocity", "ValidMask"):
+        img = cs.GetOutputDataObject(0).NewInstance()
+        img.DeepCopy(cs.GetOutputDataObject(0))
+        old = img.GetPointData().GetArray(name)
+        img.GetPointData().RemoveArray(name)
+        img.GetPointData().AddArray(
+            short_array(name, old.GetNumberOfComponents(), old.GetNumberOfTuples() - 7))
+        a = vtkTextureAdvection()
+        a.SetInputData(img)
+        msgs = Messages(a)
+        check(a.GetExecutive().Update() == 0 and msgs.said(name),
+              "advection: a %s shorter than the texels is an error naming it" % name)
+    a = vtkTextureAdvection()
+    a.SetInputConnection(cs.GetOutputPort())
+    a.SetMaximumMemory(1e-3)
+    msgs = Messages(a)
+    check(a.GetExecutive().Update() == 0 and msgs.said("MaximumMemory"),
+          "advection: a texture above MaximumMemory is an error before anything is allocated")
+
+    # vtkCurvilinearSliceMapper: a NaN sample distance; a deep subdivision within its budget.
+    src = vtkCurvilinearFlowSource()
+    src.SetCaseToCylinder()
+    src.SetDimensions(9, 33, 5)
+    cs2 = vtkCToCSpaceResample()
+    cs2.SetInputConnection(src.GetOutputPort())
+    adv = vtkTextureAdvection()
+    adv.SetInputConnection(cs2.GetOutputPort())
+    adv.SetNumberOfSteps(2)
+    win, ren, vol, m = vtkRenderWindow(), vtkRenderer(), vtkVolume(), vtkCurvilinearSliceMapper()
+    win.SetOffScreenRendering(1)
+    win.SetSize(64, 64)
+    win.AddRenderer(ren)
+    ren.AddVolume(vol)
+    vol.SetMapper(m)
+    prop = vtkVolumeProperty()
+    color, opacity = vtkColorTransferFunction(), vtkPiecewiseFunction()
+    color.AddRGBPoint(0.0, 0.2, 0.3, 0.9)
+    color.AddRGBPoint(1.0, 1.0, 0.9, 0.2)
+    opacity.AddPoint(0.0, 0.0)
+    opacity.AddPoint(1.0, 0.6)
+    prop.SetColor(color)
+    prop.SetScalarOpacity(opacity)
+    vol.SetProperty(prop)
+    m.SetInputConnection(src.GetOutputPort())
+    m.SetTextureConnection(adv.GetOutputPort())
+    msgs = Messages(m)
+    m.SetSampleDistance(float("nan"))
+    win.Render()
+    check(msgs.said("SampleDistance") and m.GetLastTriangleCount() == 0,
+          "mapper: a NaN SampleDistance is an error and nothing is drawn")
+    m.SetSampleDistance(0.05)
+    m.SetModeToBoundarySubdivision()
+    m.SetSubdivisionDepth(8)
+    m.SetMaximumSliceTriangles(20000)
+    msgs.clear()
+    ren.ResetCamera()
+    win.Render()
+    check(m.GetLastShallowSlices() > 0 and m.GetLastTriangleCount() <= 20000 and
+          m.GetLastTriangleCount() > 0 and msgs.said("MaximumSliceTriangles", warnings=True),
+          "mapper: SubdivisionDepth 8 stays within MaximumSliceTriangles (%d triangles, %d "
+          "shallow slices) with a warning" % (m.GetLastTriangleCount(), m.GetLastShallowSlices()))
+    m.ReleaseGraphicsResources(win)
+
+
+def write_grid(path, position, n=6):
+    g = vtkStructuredGrid()
+    g.SetDimensions(n, n, n)
+    p, v = vtkPoints(), vtkFloatArray()
+    p.SetDataTypeToDouble()  # (1e8 + 1 in single precision is 1e8)
+    v.SetName("Velocity")
+    v.SetNumberOfComponents(3)
+    for k in range(n):
+        for j in range(n):
+            for i in range(n):
+                p.InsertNextPoint(*position(i, j, k))
+                v.InsertNextTuple3(1.0, 0.3 * math.sin(j), 0.2)
+    g.SetPoints(p)
+    g.GetPointData().AddArray(v)
+    w = vtkXMLStructuredGridWriter()
+    w.SetFileName(path)
+    w.SetInputData(g)
+    check(w.Write() == 1, "wrote the test grid " + os.path.basename(path))
+
+
+def run(args, timeout=240):
+    p = subprocess.run(args, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, timeout=timeout)
+    return p.returncode, p.stdout.decode("utf-8", "replace")
+
+
+def png(path):
+    r = vtkPNGReader()
+    r.SetFileName(path)
+    r.Update()
+    s = r.GetOutput().GetPointData().GetScalars()
+    return [s.GetValue(t) for t in range(s.GetNumberOfValues())]
+
+
+def program_cases():
+    if os.path.isdir(WORK):
+        shutil.rmtree(WORK)
+    os.makedirs(WORK)
+    w = lambda *p: os.path.join(WORK, *p)
+    write_grid(w("point.vts"), lambda i, j, k: (1.0, 2.0, 3.0))
+    write_grid(w("coplanar.vts"), lambda i, j, k: (i, j + 0.1 * i, 0.0))
+    write_grid(w("box.vts"), lambda i, j, k: (i, j, k))
+    write_grid(w("far.vts"), lambda i, j, k: (i + 1e8, j - 1e8, k + 1e8))
+    a_file = w("a-file")
+    open(a_file, "w").close()
+    for d in ("png-dir/curviflow.png", "report-dir/render-report.txt", "cspace-vti/cspace.vti",
+              "cspace-report/report.txt"):
+        os.makedirs(w(d))
+    small = ["--size", "64", "48", "--steps", "2", "--factor", "1"]
+    # (name, command, expected message; every case must exit non-zero without "wrote:")
+    cases = [
+        ("render --out is a file", [RENDER] + small + ["--out", a_file],
+         "cannot create the output folder"),
+        ("render --out cannot be made", [RENDER] + small + ["--out", "/proc/curviflow-out"],
+         "cannot create the output folder"),
+        ("render picture cannot be written", [RENDER] + small + ["--out", w("png-dir")],
+         "cannot write .*curviflow.png"),
+        ("render report cannot be written", [RENDER] + small + ["--out", w("report-dir")],
+         "cannot write .*render-report.txt"),
+        ("cspace --out is a file", [CSPACE, "--steps", "2", "--out", a_file],
+         "cannot create the output folder"),
+        ("cspace texture cannot be written", [CSPACE, "--steps", "2", "--out", w("cspace-vti")],
+         "cannot write"),
+        ("cspace report cannot be written", [CSPACE, "--steps", "2", "--out",
+                                             w("cspace-report")], "cannot write .*report.txt"),
+        ("cspace --factor nan", [CSPACE, "--factor", "nan"], "--factor needs a finite number"),
+        ("--steps abc", [RENDER, "--steps", "abc"], "--steps needs an integer, not 'abc'"),
+        ("--size --out X", [RENDER, "--size", "--out", "X"], "--size needs an integer"),
+        ("--size 0 0", [RENDER, "--size", "0", "0"], r"--size \(width\) 0 is out of range"),
+        ("--size 100000 100000", [RENDER, "--size", "100000", "100000"],
+         r"--size \(width\) 100000 is out of range: give a value in \[16, 8192\]"),
+        ("--steps -1", [RENDER, "--steps", "-1"], "--steps -1 is out of range"),
+        ("--steps 1000000000", [RENDER, "--steps", "1000000000"], r"--steps 1e\+09 is out of range"),
+        ("--samples 100000000", [RENDER, "--samples", "100000000"],
+         r"--samples 1e\+08 is out of range"),
+        ("--depth 9", [RENDER, "--mode", "boundary", "--depth", "9"], "--depth 9 is out of range"),
+        ("--cluster 1000000 2 2", [RENDER, "--cluster", "1000000", "2", "2"],
+         r"--cluster \(i\) 1e\+06 is out of range"),
+        ("--factor 0", [RENDER, "--factor", "0"], "--factor 0 is out of range"),
+        ("--zoom nan", [RENDER, "--zoom", "nan"], "--zoom needs a finite number"),
+        ("--rake nan", [RENDER, "--rake", "nan", "0", "0", "1", "1", "1"],
+         "--rake needs a finite number"),
+        ("inverted --dye-box", [RENDER, "--dye-box", "5", "2", "0", "1", "0", "1"],
+         "--dye-box is empty or inverted along axis 0"),
+        ("--mode nonsense", [RENDER, "--mode", "nonsense"], "--mode"),
+        ("--backend fast", [RENDER, "--backend", "fast"], "--backend is auto, gpu or cpu, not 'fast'"),
+        ("unknown option", [RENDER, "--no-such-option"], "unknown option '--no-such-option'"),
+        ("all points identical", [RENDER, "--data", w("point.vts")] + small + ["--out",
+                                                                              w("o-point")],
+         "the grid has no volume: all 125 cells are degenerate"),
+        ("a coplanar 3D grid", [RENDER, "--data", w("coplanar.vts")] + small + ["--out",
+                                                                               w("o-plane")],
+         "the grid has no volume"),
+        ("a missing file", [RENDER, "--data", w("missing.vts")], "no such file"),
+    ]
+    for name, cmd, expected in cases:
+        rc, out = run(cmd)
+        check(rc != 0 and re.search(expected, out) is not None and "wrote:" not in out,
+              "program: %s -> exit %d, says '%s'" % (name, rc, expected))
+    # A missing parent folder is made; a grid far from the origin renders as at the origin.
+    rc, out = run([RENDER] + small + ["--out", w("new", "deeper", "out")])
+    check(rc == 0 and os.path.isfile(w("new", "deeper", "out", "curviflow.png")),
+          "program: --out with missing parents is made (exit %d)" % rc)
+    pictures = []
+    for name in ("box", "far"):
+        rc, out = run([RENDER, "--data", w(name + ".vts"), "--out", w("o-" + name),
+                       "--backend", "cpu"] + small)
+        check(rc == 0, "program: %s.vts renders (exit %d)" % (name, rc))
+        pictures.append(png(w("o-" + name, "curviflow.png")) if rc == 0 else [])
+    if all(pictures):
+        diff = sum(abs(a - b) for a, b in zip(*pictures)) / len(pictures[0])
+        check(len(pictures[0]) == len(pictures[1]) and diff < 1.0,
+              "program: a grid translated by 1e8 renders as at the origin (mean %.3f levels)"
+              % diff)
+
+
+library_cases()
+program_cases()
+print("\nelsewhere in the suite: Xvfb resets (Example-curviflow-render-xvfb-reset); reference "
+      "cycles (TestGPUContext, Python-TestSliceMapper); std::bad_alloc (TestTextureAdvection); "
+      "large coordinates in pictures (TestSliceMapperLargeCoordinates); random grids "
+      "(TestFuzzPipeline); 1,000 frames (TestAnimationSoak)")
+sys.exit(1 if failures else 0)
