@@ -26,7 +26,20 @@ vtk_module_autoinit(TARGETS TestDataInput MODULES CurviFlow::Filters VTK::IOCGNS
 file(MAKE_DIRECTORY "${CMAKE_BINARY_DIR}/Testing/Temporary/data-input")
 add_test(NAME CurviFlow::Example-data-input
   COMMAND TestDataInput "${CMAKE_BINARY_DIR}/Testing/Temporary/data-input")
-set_tests_properties(CurviFlow::Example-data-input PROPERTIES LABELS "CurviFlow::Examples")
+set_tests_properties(CurviFlow::Example-data-input PROPERTIES LABELS "CurviFlow::Examples"
+  FIXTURES_SETUP data-input-files)
+
+# The plain VTK Python example on every format it reads (the files above, ../shared/data).
+if (CURVIFLOW_PYTHON_PACKAGE_DIR)
+  add_test(NAME CurviFlow::Example-python-picture
+    COMMAND "${CURVIFLOW_PYTHON_EXECUTABLE}" "${PROJECT_SOURCE_DIR}/Examples/Testing/TestPythonPicture.py"
+      "${PROJECT_SOURCE_DIR}/Examples/Python/curviflow_picture.py" "${CURVIFLOW_DATA_DIR}"
+      "${CMAKE_BINARY_DIR}/Testing/Temporary/data-input"
+      "${CMAKE_BINARY_DIR}/Testing/Temporary/python-picture")
+  set_tests_properties(CurviFlow::Example-python-picture PROPERTIES
+    ENVIRONMENT "PYTHONPATH=${CURVIFLOW_PYTHON_PACKAGE_DIR}" FIXTURES_REQUIRED data-input-files
+    SKIP_RETURN_CODE 125 LABELS "CurviFlow::Examples")
+endif ()
 
 # --save-textures: the textures and the grid with the texture at its nodes, read back.
 if (CURVIFLOW_PYTHON_PACKAGE_DIR)
