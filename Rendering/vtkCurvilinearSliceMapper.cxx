@@ -15,6 +15,7 @@
 #include "vtkCurvilinearTextureProvider.h"
 #include "vtkCurvilinearTransferTable.h"
 #include "vtkDataArray.h"
+#include "vtkGarbageCollector.h"
 #include "vtkImageData.h"
 #include "vtkInformation.h"
 #include "vtkInformationObjectBaseKey.h"
@@ -738,6 +739,12 @@ void vtkCurvilinearSliceMapper::Draw(
     this->LastTriangleCount = frame.Count / 3;
     this->UpdateProgress(1.0);
   }
+}
+
+void vtkCurvilinearSliceMapper::ReportReferences(vtkGarbageCollector* collector)
+{
+  this->Superclass::ReportReferences(collector);
+  vtkGarbageCollectorReport(collector, this->Internals->Animation, "Animation");
 }
 
 void vtkCurvilinearSliceMapper::ReleaseGraphicsResources(vtkWindow* window)

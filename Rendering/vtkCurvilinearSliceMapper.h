@@ -236,6 +236,9 @@ public:
 
 protected:
   vtkCurvilinearSliceMapper();
+  /// The animation (an algorithm that is also this mapper's texture input) is reported to
+  /// VTK's garbage collector: unreported, it stayed alive after the mapper.
+  void ReportReferences(vtkGarbageCollector* collector) override;
   ~vtkCurvilinearSliceMapper() override;
 
   int FillInputPortInformation(int port, vtkInformation* info) override;

@@ -142,9 +142,11 @@ render()
 check(len(errors) > 0 and mapper.GetLastTriangleCount() == 0, "a missing colour array is an error")
 
 
-def cycle_deleted():
+def cycle_deleted(drawn):
     """A window whose mapper animates an advection in that window's context: once Python lets
-    go of them, both are deleted (no reference cycle through the window)."""
+    go of them, both are deleted (no reference cycle through the window). With @p drawn the
+    advection is also the mapper's texture input and a frame is drawn (the mapper reports its
+    animation to VTK's garbage collector: unreported, the advection outlived the mapper)."""
     gone = []
     win, ren, vol, m, a = (vtkRenderWindow(), vtkRenderer(), vtkVolume(),
                            vtkCurvilinearSliceMapper(), vtkOpenGLTextureAdvection())
@@ -154,12 +156,24 @@ def cycle_deleted():
     vol.SetMapper(m)
     a.SetRenderWindow(win)
     m.SetAnimation(a)
+    if drawn:
+        win.SetSize(48, 48)
+        vol.SetProperty(prop)
+        a.SetInputConnection(cs.GetOutputPort())
+        a.SetNumberOfSteps(2)
+        m.SetInputConnection(src.GetOutputPort())
+        m.SetTextureConnection(a.GetOutputPort())
+        ren.ResetCamera()
+        win.Render()
     win.AddObserver(vtkCommand.DeleteEvent, lambda obj, ev: gone.append("window"))
     a.AddObserver(vtkCommand.DeleteEvent, lambda obj, ev: gone.append("advection"))
+    m.AddObserver(vtkCommand.DeleteEvent, lambda obj, ev: gone.append("mapper"))
     del win, ren, vol, m, a
     return sorted(gone)
 
 
-check(cycle_deleted() == ["advection", "window"],
+check(cycle_deleted(False) == ["advection", "mapper", "window"],
       "no reference cycle: the window and the animated advection are deleted when let go")
+check(cycle_deleted(True) == ["advection", "mapper", "window"],
+      "no reference cycle after drawing the advection as the mapper's texture and animation")
 sys.exit(1 if failures else 0)
