@@ -110,15 +110,21 @@ int main()
       block->DeepCopy(cut->GetOutput());
       mb->SetBlock(b, block);
     }
-    vtkSmartPointer<vtkDataObject> images;
+    vtkSmartPointer<vtkDataObject> images, single;
     const double resample = ResampleSeconds(mb, images);
+    double resampleAlone = 0.0; // each block on its own: no interfaces, one-sided faces
+    for (int b = 0; b < n; ++b)
+    {
+      resampleAlone += ResampleSeconds(mb->GetBlock(b), single);
+    }
     int width = 0, none = 0;
     const double joined = AdvectSeconds(images, true, width);
     const double alone = AdvectSeconds(images, false, none);
-    std::printf("%d blocks   resample %8.4f s (%.2fx the whole grid's)  advection as one field "
-                "%8.4f s (halo %d texels: %.2fx blocks alone, %.2fx the whole grid), alone "
-                "%8.4f s\n",
-      n, resample, resample / resampleWhole, joined, width, joined / alone, joined / whole, alone);
+    std::printf("%d blocks   resample %8.4f s (%.2fx the whole grid's, %.2fx the blocks "
+                "resampled alone)  advection as one field %8.4f s (halo %d texels: %.2fx blocks "
+                "alone, %.2fx the whole grid), alone %8.4f s\n",
+      n, resample, resample / resampleWhole, resample / resampleAlone, joined, width,
+      joined / alone, joined / whole, alone);
     const double joinedGPU = wholeGPU > 0.0 ? AdvectSeconds(images, true, width, true) : -1.0;
     const double aloneGPU = joinedGPU > 0.0 ? AdvectSeconds(images, false, none, true) : -1.0;
     if (joinedGPU > 0.0 && aloneGPU > 0.0)
