@@ -1,14 +1,13 @@
 #!/usr/bin/env bash
 # Builds the libraries and their C++ test suites with AddressSanitizer and
 # UndefinedBehaviorSanitizer (CURVIFLOW_SANITIZE, Python wrapping off: Debian's python3 is not
-# built with ASan) in build-sanitize/ and runs them; any ASan or UBSan report fails the test
-# that produced it. Leak detection: on for the Filters tests (no OpenGL); off for the
-# Rendering tests, whose leak reports come from Mesa's llvmpipe and X allocations that LSan
-# cannot unwind (libraries without frame pointers; slow unwinding takes minutes per test) and
-# so cannot be told from the project's: the project's own GPU objects are checked for leaks
-# by TestGPUContext (DeleteEvent observers) and TestSliceMapperAnimation (host memory over
-# 200 frames; the 1,000-frame TestAnimationSoak, label CurviFlow::Soak, runs only in the
-# README's test command). Called by .ci/run after the README's test command.
+# built with ASan) in build-sanitize/ and runs them; any ASan, UBSan or LeakSanitizer report
+# fails the test that produced it. Leak detection is on for both suites. The Rendering tests
+# run with Utilities/Sanitizers/nodlclose.c preloaded (Mesa's driver stays mapped, so that its
+# allocations stay reachable and leak stacks name their modules) and with the documented
+# suppressions of Utilities/Sanitizers/lsan-suppressions.txt (X, GLX, Mesa, LLVM); the
+# 1,000-frame TestAnimationSoak (label CurviFlow::Soak) runs only in the README's test command.
+# Called by .ci/run after the README's test command.
 set -euo pipefail
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 build="${CURVIFLOW_SANITIZE_DIR:-$here/build-sanitize}"
@@ -20,8 +19,11 @@ cmake --build "$build" -j "$(nproc)" --target CurviFlowFiltersCxxTests CurviFlow
 cd "$build"
 export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
 ASAN_OPTIONS="detect_leaks=1" ctest --output-on-failure -j "$(nproc)" -L "CurviFlow::Filters"
-rendering=(env ASAN_OPTIONS=detect_leaks=0 ctest --output-on-failure -j "$(nproc)" -L "CurviFlow::Rendering"
-  -LE "CurviFlow::Soak")
+cc -shared -fPIC -O2 -o "$build/libnodlclose.so" "$here/Utilities/Sanitizers/nodlclose.c"
+rendering=(env LD_PRELOAD="$build/libnodlclose.so"
+  ASAN_OPTIONS=detect_leaks=1:verify_asan_link_order=0
+  LSAN_OPTIONS="suppressions=$here/Utilities/Sanitizers/lsan-suppressions.txt:print_suppressions=0"
+  ctest --output-on-failure -j "$(nproc)" -L "CurviFlow::Rendering" -LE "CurviFlow::Soak")
 if [ -n "${DISPLAY:-}" ]; then
   "${rendering[@]}"
 else
