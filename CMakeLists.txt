@@ -9,6 +9,8 @@ if (NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
 endif ()
 
 include(GNUInstallDirs)
+# Installed programs find the installed libraries next to them.
+set(CMAKE_INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/bin")
 set(CMAKE_LIBRARY_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/lib")
 set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/lib")
@@ -28,11 +30,12 @@ endif ()
 set(CURVIFLOW_DATA_DIR "${CMAKE_CURRENT_SOURCE_DIR}/../shared/data"
   CACHE PATH "Folder holding bluntfin/, combustor/, lox_post/, bluntfin_multiblock/")
 
-find_package(VTK 9.1 REQUIRED COMPONENTS
+set(CURVIFLOW_VTK_COMPONENTS
   CommonCore CommonDataModel CommonExecutionModel CommonMath CommonSystem
   FiltersCore FiltersFlowPaths FiltersGeneral FiltersGeometry FiltersSources IOImage IOParallel IOXML IOLegacy
   RenderingCore RenderingVolume RenderingVolumeOpenGL2 RenderingOpenGL2 TestingCore TestingRendering
-  InteractionStyle RenderingFreeType IOCGNSReader cgns IOParallelXML FiltersExtraction
+  InteractionStyle RenderingFreeType IOCGNSReader cgns IOParallelXML FiltersExtraction)
+find_package(VTK 9.1 REQUIRED COMPONENTS ${CURVIFLOW_VTK_COMPONENTS}
   OPTIONAL_COMPONENTS WrappingPythonCore Python)
 find_package(glm REQUIRED)
 if (TARGET glm::glm)
@@ -91,6 +94,18 @@ if (CURVIFLOW_WRAP_PYTHON AND TARGET VTK::WrappingPythonCore)
   install(FILES Python/curviflow/__init__.py
     DESTINATION "${curviflow_python_destination}/curviflow")
 endif ()
+
+# find_package(curviflow): the package configuration next to the exported targets.
+include(CMakePackageConfigHelpers)
+string(REPLACE ";" " " CURVIFLOW_VTK_COMPONENTS "${CURVIFLOW_VTK_COMPONENTS}")
+configure_package_config_file(CMake/curviflow-config.cmake.in
+  "${CMAKE_BINARY_DIR}/curviflow-config.cmake"
+  INSTALL_DESTINATION "${CMAKE_INSTALL_LIBDIR}/cmake/curviflow")
+write_basic_package_version_file("${CMAKE_BINARY_DIR}/curviflow-config-version.cmake"
+  VERSION "${PROJECT_VERSION}" COMPATIBILITY SameMinorVersion)
+install(FILES "${CMAKE_BINARY_DIR}/curviflow-config.cmake"
+  "${CMAKE_BINARY_DIR}/curviflow-config-version.cmake"
+  DESTINATION "${CMAKE_INSTALL_LIBDIR}/cmake/curviflow")
 
 add_subdirectory(Examples)
 add_subdirectory(Benchmarks)

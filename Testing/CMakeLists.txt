@@ -157,6 +157,13 @@ if (CURVIFLOW_PYTHON_PACKAGE_DIR)
     SKIP_RETURN_CODE 125 LABELS "CurviFlow::Examples")
 endif ()
 
+# The install tree: an installed program runs (RPATH), and a project outside this tree finds
+# the package (find_package(curviflow)), builds against its targets and runs.
+add_test(NAME CurviFlow::Example-install-consumer
+  COMMAND sh "${PROJECT_SOURCE_DIR}/Testing/Consumer/run-consumer.sh" "${CMAKE_BINARY_DIR}"
+    "${CMAKE_BINARY_DIR}/Testing/Temporary/install-consumer" "${CMAKE_COMMAND}")
+set_tests_properties(CurviFlow::Example-install-consumer PROPERTIES LABELS "CurviFlow::Examples")
+
 # The size rules of the code (no file over 800 lines, no function over 120): a failing check
 # names each offender.
 find_package(Python3 COMPONENTS Interpreter)
