@@ -57,9 +57,12 @@ double AdvectSeconds(vtkDataObject* data, bool joined, int& halo, bool gpu = fal
 }
 
 /// Seconds of the resample of @p data, and its output.
-double ResampleSeconds(vtkDataObject* data, vtkSmartPointer<vtkDataObject>& out)
+/// Median time of re-executing a resample of @p data (its workspace and interface search kept
+/// between executions; @p keep false: every execution starts afresh).
+double ResampleSeconds(vtkDataObject* data, vtkSmartPointer<vtkDataObject>& out, bool keep = true)
 {
   vtkNew<vtkCToCSpaceResample> cspace;
+  cspace->SetKeepWorkspace(keep);
   cspace->SetInputData(data);
   cspace->Update();
   const double t = cfbench::MedianSeconds(Runs,
@@ -112,6 +115,7 @@ int main()
     }
     vtkSmartPointer<vtkDataObject> images, single;
     const double resample = ResampleSeconds(mb, images);
+    const double fresh = ResampleSeconds(mb, single, false);
     double resampleAlone = 0.0; // each block on its own: no interfaces, one-sided faces
     for (int b = 0; b < n; ++b)
     {
@@ -121,10 +125,10 @@ int main()
     const double joined = AdvectSeconds(images, true, width);
     const double alone = AdvectSeconds(images, false, none);
     std::printf("%d blocks   resample %8.4f s (%.2fx the whole grid's, %.2fx the blocks "
-                "resampled alone)  advection as one field %8.4f s (halo %d texels: %.2fx blocks "
-                "alone, %.2fx the whole grid), alone %8.4f s\n",
-      n, resample, resample / resampleWhole, resample / resampleAlone, joined, width,
-      joined / alone, joined / whole, alone);
+                "resampled alone; afresh every time %.2fx)  advection as one field %8.4f s (halo "
+                "%d texels: %.2fx blocks alone, %.2fx the whole grid), alone %8.4f s\n",
+      n, resample, resample / resampleWhole, resample / resampleAlone, fresh / resampleAlone,
+      joined, width, joined / alone, joined / whole, alone);
     const double joinedGPU = wholeGPU > 0.0 ? AdvectSeconds(images, true, width, true) : -1.0;
     const double aloneGPU = joinedGPU > 0.0 ? AdvectSeconds(images, false, none, true) : -1.0;
     if (joinedGPU > 0.0 && aloneGPU > 0.0)

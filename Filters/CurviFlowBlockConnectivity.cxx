@@ -10,6 +10,8 @@
 #include "vtkPoints.h"
 #include "vtkStructuredGrid.h"
 
+#include <algorithm>
+
 namespace curviflow
 {
 namespace
@@ -20,6 +22,30 @@ const char* const ComponentNames[InterfaceComponents] = { "BlockA", "FaceA", "Bl
   "RangeB_JLo", "RangeB_KLo", "RangeB_IHi", "RangeB_JHi", "RangeB_KHi", "TransformI", "TransformJ",
   "TransformK", "OriginB_I", "OriginB_J", "OriginB_K" };
 
+/// The modification time of @p g and its points: what the interface search reads.
+vtkMTimeType PointsTime(vtkStructuredGrid* g)
+{
+  return std::max(g->GetMTime(), g->GetPoints() ? g->GetPoints()->GetMTime() : vtkMTimeType(0));
+}
+
+/// Whether @p cache holds the search of @p grids with @p tolerance.
+bool CacheHolds(
+  const ConnectivityCache& cache, const std::vector<vtkStructuredGrid*>& grids, double tolerance)
+{
+  if (cache.Grids != grids || cache.Tolerance != tolerance)
+  {
+    return false;
+  }
+  for (std::size_t b = 0; b < grids.size(); ++b)
+  {
+    if (cache.Times[b] != PointsTime(grids[b]))
+    {
+      return false;
+    }
+  }
+  return true;
+}
+
 void AddCount(vtkFieldData* fd, const char* name, vtkIdType value)
 {
   vtkNew<vtkIdTypeArray> a;
@@ -29,10 +55,23 @@ void AddCount(vtkFieldData* fd, const char* name, vtkIdType value)
 }
 } // namespace
 
+/// names::BlockInterfaces and the counts of @p found and @p report on @p fd.
+void WriteConnectivity(
+  const std::vector<BlockInterface>& found, const ConnectivityReport& report, vtkFieldData* fd);
+
 std::vector<BlockInterface> AddBlockConnectivity(const std::vector<vtkStructuredGrid*>& grids,
   double relativeTolerance, vtkFieldData* fd, ConnectivityReport& report,
-  std::vector<GhostLayers>* ghosts)
+  std::vector<GhostLayers>* ghosts, ConnectivityCache* cache)
 {
+  if (cache && CacheHolds(*cache, grids, relativeTolerance))
+  {
+    cache->Reused = true;
+    report = cache->Report;
+    if (ghosts)
+      *ghosts = cache->Ghosts;
+    WriteConnectivity(cache->Found, report, fd);
+    return cache->Found;
+  }
   std::vector<std::vector<double>> points(grids.size());
   std::vector<BlockNodes> blocks(grids.size());
   for (std::size_t b = 0; b < grids.size(); ++b)
@@ -45,8 +84,31 @@ std::vector<BlockInterface> AddBlockConnectivity(const std::vector<vtkStructured
     blocks[b].Points = points[b].data();
   }
   const std::vector<BlockInterface> found = FindBlockInterfaces(blocks, relativeTolerance, &report);
-  if (ghosts)
-    *ghosts = InterfaceGhostLayers(blocks, found);
+  if (ghosts || cache)
+  {
+    std::vector<GhostLayers> layers = InterfaceGhostLayers(blocks, found);
+    if (cache)
+    {
+      cache->Grids = grids;
+      cache->Times.clear();
+      for (vtkStructuredGrid* g : grids)
+        cache->Times.push_back(PointsTime(g));
+      cache->Tolerance = relativeTolerance;
+      cache->Found = found;
+      cache->Report = report;
+      cache->Ghosts = layers;
+      cache->Reused = false;
+    }
+    if (ghosts)
+      *ghosts = std::move(layers);
+  }
+  WriteConnectivity(found, report, fd);
+  return found;
+}
+
+void WriteConnectivity(
+  const std::vector<BlockInterface>& found, const ConnectivityReport& report, vtkFieldData* fd)
+{
   vtkNew<vtkIntArray> table;
   table->SetName(names::BlockInterfaces);
   table->SetNumberOfComponents(InterfaceComponents);
@@ -67,7 +129,6 @@ std::vector<BlockInterface> AddBlockConnectivity(const std::vector<vtkStructured
   AddCount(fd, names::InterfaceNodes, nodes);
   AddCount(fd, names::UnmatchedBlockFaces, report.UnmatchedFaces);
   AddCount(fd, names::RejectedBlockContacts, report.RejectedContacts);
-  return found;
 }
 
 } // namespace curviflow

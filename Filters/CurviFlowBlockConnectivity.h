@@ -9,6 +9,8 @@
 
 #include "BlockConnectivityKernel.h"
 
+#include "vtkType.h"
+
 #include <vector>
 
 class vtkFieldData;
@@ -18,14 +20,31 @@ namespace curviflow
 {
 
 /**
+ * The last interface search of a filter, reused while its blocks are the same grids with the
+ * same points (each grid's and its points' modification time) and the tolerance is the same.
+ */
+struct ConnectivityCache
+{
+  std::vector<vtkStructuredGrid*> Grids;
+  std::vector<vtkMTimeType> Times;
+  double Tolerance = -1.0;
+  std::vector<BlockInterface> Found;
+  ConnectivityReport Report;
+  std::vector<GhostLayers> Ghosts;
+  /// Whether the last AddBlockConnectivity call reused the search.
+  bool Reused = false;
+};
+
+/**
  * The interfaces between @p grids (nodes coinciding within @p relativeTolerance of the
  * diagonal of their bounding box), put on @p fd as names::BlockInterfaces and the counts;
  * @p report receives what the kernel reported, @p ghosts (when given) every block's ghost
- * layers across the interfaces (InterfaceGhostLayers).
+ * layers across the interfaces (InterfaceGhostLayers). With @p cache, an unchanged set of
+ * blocks reuses the last search (the same results) instead of searching again.
  */
 std::vector<BlockInterface> AddBlockConnectivity(const std::vector<vtkStructuredGrid*>& grids,
   double relativeTolerance, vtkFieldData* fd, ConnectivityReport& report,
-  std::vector<GhostLayers>* ghosts = nullptr);
+  std::vector<GhostLayers>* ghosts = nullptr, ConnectivityCache* cache = nullptr);
 
 } // namespace curviflow
 

@@ -271,6 +271,8 @@ struct vtkCToCSpaceResample::Workspace
   curviflow::NodeField Nodes;
   /// The output arrays of the last execution (refilled when nobody else holds them).
   vtkNew<vtkPointData> LastArrays;
+  /// The last multiblock input's interfaces (searched again when its blocks change).
+  curviflow::ConnectivityCache Connectivity;
 };
 
 vtkCToCSpaceResample::vtkCToCSpaceResample()
@@ -458,8 +460,8 @@ int vtkCToCSpaceResample::RequestData(
   }
   curviflow::ConnectivityReport connectivity;
   std::vector<curviflow::GhostLayers> ghosts;
-  curviflow::AddBlockConnectivity(
-    grids, this->PeriodicTolerance, outMB->GetFieldData(), connectivity, &ghosts);
+  curviflow::AddBlockConnectivity(grids, this->PeriodicTolerance, outMB->GetFieldData(),
+    connectivity, &ghosts, &this->Scratch->Connectivity);
   if (connectivity.RejectedContacts > 0)
   {
     vtkWarningMacro(<< connectivity.RejectedContacts

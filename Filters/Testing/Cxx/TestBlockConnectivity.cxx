@@ -175,6 +175,52 @@ int CheckAnnulus()
 }
 
 /**
+ * The filter keeps its last interface search while the blocks are unchanged: executed again,
+ * the output is the same; once a block has moved away (its points modified), its interfaces
+ * are gone from the output (the search ran again), and moved back they return.
+ */
+int CheckConnectivityCache(vtkCToCSpaceResample* cspace, vtkMultiBlockDataSet* mb)
+{
+  auto interfaces = [&]
+  {
+    cspace->Modified();
+    cspace->Update();
+    return cspace->GetOutputDataObject(0)->GetFieldData()->GetArray(names::BlockInterfaces);
+  };
+  auto velocity = [&](int b)
+  {
+    auto* out = vtkMultiBlockDataSet::SafeDownCast(cspace->GetOutputDataObject(0));
+    return vtkDataSet::SafeDownCast(out->GetBlock(b))
+      ->GetPointData()
+      ->GetArray(names::CSpaceVelocity);
+  };
+  vtkNew<vtkDoubleArray> before;
+  before->DeepCopy(velocity(1));
+  CF_CHECK(interfaces()->GetNumberOfTuples() == 4);
+  for (vtkIdType t = 0; t < before->GetNumberOfValues(); ++t)
+    CF_CHECK(velocity(1)->GetComponent(t / 3, t % 3) == before->GetValue(t));
+  auto* block1 = vtkStructuredGrid::SafeDownCast(mb->GetBlock(1));
+  vtkNew<vtkPoints> original;
+  original->DeepCopy(block1->GetPoints());
+  for (vtkIdType n = 0; n < block1->GetNumberOfPoints(); ++n)
+  {
+    double x[3];
+    block1->GetPoints()->GetPoint(n, x);
+    block1->GetPoints()->SetPoint(n, x[0] + 10.0, x[1], x[2]);
+  }
+  block1->GetPoints()->Modified();
+  CF_CHECK(interfaces()->GetNumberOfTuples() == 2); // block 1's two interfaces gone
+  block1->GetPoints()->DeepCopy(original);
+  CF_CHECK(interfaces()->GetNumberOfTuples() == 4);
+  for (vtkIdType t = 0; t < before->GetNumberOfValues(); ++t)
+    CF_CHECK(velocity(1)->GetComponent(t / 3, t % 3) == before->GetValue(t));
+  cspace->KeepWorkspaceOff(); // (no cache kept: the same output)
+  CF_CHECK(interfaces()->GetNumberOfTuples() == 4);
+  cspace->KeepWorkspaceOn();
+  return EXIT_SUCCESS;
+}
+
+/**
  * The annulus's 4 blocks through vtkCToCSpaceResample: the interfaces in the output's field
  * data (as the kernel @p found them), and every node's C-Space velocity, in index units,
  * equal to the whole periodic annulus's (@p at: its node positions).
@@ -283,7 +329,7 @@ int CheckAnnulusResample(const std::vector<std::vector<double>>& pts,
   std::cout << "C-Space velocity of the 4 blocks against the whole annulus: max difference "
             << worst / largest << " (relative)" << std::endl;
   CF_CHECK(largest > 0.0 && worst <= 1e-12 * largest);
-  return EXIT_SUCCESS;
+  return CheckConnectivityCache(cspace, mb);
 }
 
 int CheckSplitRefinedAndEdge()
