@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// Shared by the example programs: reading a curvilinear data set, and a progress printer.
+// Shared by the example programs: reading a curvilinear data set, writing the report, and a
+// progress printer.
 #ifndef CurviFlowExampleIO_h
 #define CurviFlowExampleIO_h
 
@@ -12,6 +13,7 @@
 
 #include <cmath>
 #include <cstdlib>
+#include <fstream>
 #include <iostream>
 #include <limits>
 #include <string>
@@ -90,6 +92,26 @@ inline const char* NextArgument(int& i, int argc, char* argv[], void (*usage)())
     std::exit(2);
   }
   return argv[++i];
+}
+
+/**
+ * Writes the report @p text to the file @p path, then prints it on stdout: its "wrote:" line
+ * only when the file was written. False (the text up to that line printed, and a message on
+ * stderr) when it could not be.
+ */
+inline bool WriteReport(const std::string& text, const std::string& path)
+{
+  std::ofstream file(path);
+  file << text;
+  file.close();
+  if (file.fail())
+  {
+    std::cout << text.substr(0, text.rfind("wrote:"));
+    std::cerr << "cannot write " << path << "\n";
+    return false;
+  }
+  std::cout << text;
+  return true;
 }
 
 /// Prints "<class>: N%" on stderr every 10 %, for any algorithm's ProgressEvent.

@@ -33,7 +33,6 @@
 #include <cmath>
 #include <cstdlib>
 #include <cstring>
-#include <fstream>
 #include <iostream>
 #include <sstream>
 #include <string>
@@ -368,17 +367,5 @@ int main(int argc, char* argv[])
   {
     return 1;
   }
-  // The report file first: "wrote:" is printed only when everything it names was written.
-  const std::string text = r.str();
-  std::ofstream report(o.Out + "/report.txt");
-  report << text;
-  report.close();
-  if (report.fail())
-  {
-    std::cout << text.substr(0, text.rfind("wrote:"));
-    std::cerr << "cannot write " << o.Out << "/report.txt\n";
-    return 1;
-  }
-  std::cout << text;
-  return 0;
+  return cfexample::WriteReport(r.str(), o.Out + "/report.txt") ? 0 : 1;
 }

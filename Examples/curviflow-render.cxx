@@ -47,7 +47,6 @@
 #include <vtksys/SystemTools.hxx>
 
 #include <cstdlib>
-#include <fstream>
 #include <iostream>
 #include <sstream>
 #include <string>
@@ -618,19 +617,7 @@ bool FinishReport(const Options& o, const Input& in, const std::vector<vtkImageD
   run.GeometrySeconds = mapper->GetLastGeometryTime();
   run.Dt = adv->GetTimeStep();
   run.Scheme = adv->GetScheme();
-  const std::string report = Report(o, in, run);
-  // The report file first: "wrote:" is printed only when everything it names was written.
-  std::ofstream file(o.Out + "/render-report.txt");
-  file << report;
-  file.close();
-  if (file.fail())
-  {
-    std::cout << report.substr(0, report.rfind("wrote:"));
-    std::cerr << "cannot write " << o.Out << "/render-report.txt\n";
-    return false;
-  }
-  std::cout << report;
-  return true;
+  return cfexample::WriteReport(Report(o, in, run), o.Out + "/render-report.txt");
 }
 
 /// ", N block interfaces (M nodes)" from the C-Space output's field data ("" for one grid).

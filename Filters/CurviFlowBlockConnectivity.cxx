@@ -10,8 +10,6 @@
 #include "vtkPoints.h"
 #include "vtkStructuredGrid.h"
 
-#include <algorithm>
-
 namespace curviflow
 {
 namespace
@@ -21,12 +19,6 @@ const char* const ComponentNames[InterfaceComponents] = { "BlockA", "FaceA", "Bl
   "RangeA_ILo", "RangeA_JLo", "RangeA_KLo", "RangeA_IHi", "RangeA_JHi", "RangeA_KHi", "RangeB_ILo",
   "RangeB_JLo", "RangeB_KLo", "RangeB_IHi", "RangeB_JHi", "RangeB_KHi", "TransformI", "TransformJ",
   "TransformK", "OriginB_I", "OriginB_J", "OriginB_K" };
-
-/// The modification time of @p g and its points: what the interface search reads.
-vtkMTimeType PointsTime(vtkStructuredGrid* g)
-{
-  return std::max(g->GetMTime(), g->GetPoints() ? g->GetPoints()->GetMTime() : vtkMTimeType(0));
-}
 
 /// Whether @p cache holds the search of @p grids with @p tolerance.
 bool CacheHolds(
@@ -38,7 +30,7 @@ bool CacheHolds(
   }
   for (std::size_t b = 0; b < grids.size(); ++b)
   {
-    if (cache.Times[b] != PointsTime(grids[b]))
+    if (cache.Times[b] != grids[b]->GetMTime()) // (vtkPointSet's includes its points')
     {
       return false;
     }
@@ -65,7 +57,6 @@ std::vector<BlockInterface> AddBlockConnectivity(const std::vector<vtkStructured
 {
   if (cache && CacheHolds(*cache, grids, relativeTolerance))
   {
-    cache->Reused = true;
     report = cache->Report;
     if (ghosts)
       *ghosts = cache->Ghosts;
@@ -92,12 +83,11 @@ std::vector<BlockInterface> AddBlockConnectivity(const std::vector<vtkStructured
       cache->Grids = grids;
       cache->Times.clear();
       for (vtkStructuredGrid* g : grids)
-        cache->Times.push_back(PointsTime(g));
+        cache->Times.push_back(g->GetMTime());
       cache->Tolerance = relativeTolerance;
       cache->Found = found;
       cache->Report = report;
       cache->Ghosts = layers;
-      cache->Reused = false;
     }
     if (ghosts)
       *ghosts = std::move(layers);

@@ -21,7 +21,8 @@ namespace curviflow
 
 /**
  * The last interface search of a filter, reused while its blocks are the same grids with the
- * same points (each grid's and its points' modification time) and the tolerance is the same.
+ * same points (each grid's modification time, which includes its points') and the tolerance is the
+ * same.
  */
 struct ConnectivityCache
 {
@@ -31,8 +32,6 @@ struct ConnectivityCache
   std::vector<BlockInterface> Found;
   ConnectivityReport Report;
   std::vector<GhostLayers> Ghosts;
-  /// Whether the last AddBlockConnectivity call reused the search.
-  bool Reused = false;
 };
 
 /**
