@@ -21,12 +21,15 @@ from curviflow import (vtkCToCSpaceResample, vtkCurvilinearFlowSource,
 from vtkmodules.vtkCommonCore import (vtkCommand, vtkFloatArray, vtkPoints,
                                       vtkUnsignedCharArray)
 from vtkmodules.vtkCommonDataModel import (vtkPiecewiseFunction, vtkStructuredGrid)
-from vtkmodules.vtkIOImage import vtkPNGReader
 from vtkmodules.vtkIOXML import vtkXMLStructuredGridWriter
 from vtkmodules.vtkRenderingCore import (vtkColorTransferFunction, vtkRenderer,
                                          vtkRenderWindow, vtkVolume, vtkVolumeProperty)
 import vtkmodules.vtkRenderingOpenGL2  # noqa: F401 (the OpenGL render window)
 import vtkmodules.vtkRenderingVolumeOpenGL2  # noqa: F401
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "Examples",
+                                "Testing"))
+from picture_checks import pixels  # noqa: E402
 
 RENDER, CSPACE, WORK = sys.argv[1], sys.argv[2], sys.argv[3]
 failures = []
@@ -221,14 +224,6 @@ def run(args, timeout=240):
     return p.returncode, p.stdout.decode("utf-8", "replace")
 
 
-def png(path):
-    r = vtkPNGReader()
-    r.SetFileName(path)
-    r.Update()
-    s = r.GetOutput().GetPointData().GetScalars()
-    return [s.GetValue(t) for t in range(s.GetNumberOfValues())]
-
-
 def program_cases():
     if os.path.isdir(WORK):
         shutil.rmtree(WORK)
@@ -303,7 +298,7 @@ def program_cases():
         rc, out = run([RENDER, "--data", w(name + ".vts"), "--out", w("o-" + name),
                        "--backend", "cpu"] + small)
         check(rc == 0, "program: %s.vts renders (exit %d)" % (name, rc))
-        pictures.append(png(w("o-" + name, "curviflow.png")) if rc == 0 else [])
+        pictures.append(pixels(w("o-" + name, "curviflow.png"))[0] if rc == 0 else [])
     if all(pictures):
         diff = sum(abs(a - b) for a, b in zip(*pictures)) / len(pictures[0])
         check(len(pictures[0]) == len(pictures[1]) and diff < 1.0,

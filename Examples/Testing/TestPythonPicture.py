@@ -8,32 +8,16 @@ a file of an unknown type is an error. The PLOT3D cases are skipped without ../s
 (the test reports skipped, 125, only when nothing could run).
 
 usage: TestPythonPicture.py SCRIPT DATA_DIR DATA_INPUT_DIR OUT_DIR"""
-import collections
 import os
 import subprocess
 import sys
 
-from vtkmodules.vtkIOImage import vtkPNGReader
+from picture_checks import covered, pixels
 
 COVERED_FRACTION = 0.02  # of the pixels, not background
 BACKGROUND_LEVEL = 24    # a pixel with a channel this far from the background's is not it
 SAME_LEVELS = 0.5        # mean |CGNS - vtm| per channel
 SMALL = ["--size", "200", "150", "--steps", "20"]
-
-
-def pixels(path):
-    r = vtkPNGReader()
-    r.SetFileName(path)
-    r.Update()
-    s = r.GetOutput().GetPointData().GetScalars()
-    return [s.GetValue(i) for i in range(s.GetNumberOfValues())], s.GetNumberOfComponents()
-
-
-def covered(values, nc):
-    px = [tuple(values[i:i + nc]) for i in range(0, len(values), nc)]
-    background = collections.Counter(px).most_common(1)[0][0]
-    return sum(1 for p in px if max(abs(a - b) for a, b in zip(p, background)) > BACKGROUND_LEVEL)\
-        / len(px)
 
 
 def main():
@@ -62,7 +46,7 @@ def main():
             continue
         values, nc = pixels(picture)
         pictures[name] = values
-        c = covered(values, nc)
+        c = covered(values, nc, BACKGROUND_LEVEL)
         print(f"{name}: exit 0, {100 * c:.1f} % of the pixels show the grid or the flow; "
               + text.strip().splitlines()[-2])
         if c <= COVERED_FRACTION:

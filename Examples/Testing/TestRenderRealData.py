@@ -7,12 +7,11 @@ than 0.05 levels on average); the texture is sized from the screen, within a sho
 budget than the default. Reports skipped (125) when the data is absent.
 
 usage: TestRenderRealData.py CURVIFLOW_RENDER DATA_DIR OUT_DIR"""
-import collections
 import os
 import subprocess
 import sys
 
-from vtkmodules.vtkIOImage import vtkPNGReader
+from picture_checks import covered, pixels
 
 COVERED_FRACTION = 0.02   # of the pixels, not background
 MOVING_LEVELS = 0.05      # mean |frame 1 - frame 0| per channel
@@ -25,15 +24,6 @@ CASES = [
     ("lox_post", "lox_post/postxyz.bin", "lox_post/postq.bin"),
     ("bluntfin_multiblock", "bluntfin_multiblock/multi-bin.xyz", "bluntfin_multiblock/multi-bin.q"),
 ]
-
-
-def pixels(path):
-    r = vtkPNGReader()
-    r.SetFileName(path)
-    r.Update()
-    s = r.GetOutput().GetPointData().GetScalars()
-    nc = s.GetNumberOfComponents()
-    return [s.GetValue(i) for i in range(s.GetNumberOfValues())], nc
 
 
 def main():
@@ -54,18 +44,14 @@ def main():
             continue
         a, nc = pixels(os.path.join(folder, "curviflow-0000.png"))
         b, _ = pixels(os.path.join(folder, "curviflow-0001.png"))
-        n = len(a) // nc
-        background = collections.Counter(tuple(b[i * nc:i * nc + 3]) for i in range(n))
-        bg = background.most_common(1)[0][0]
-        covered = sum(1 for i in range(n) if max(abs(b[i * nc + c] - bg[c]) for c in range(3))
-                      > BACKGROUND_LEVEL) / n
+        fraction = covered(b, nc, BACKGROUND_LEVEL)
         if "wall quads" not in p.stdout:
             failures.append(f"{name}: no walls found")
         moving = sum(abs(x - y) for x, y in zip(a, b)) / len(a)
-        print(f"{name}: {100 * covered:.1f} % of the pixels show the flow, frames differ by "
+        print(f"{name}: {100 * fraction:.1f} % of the pixels show the flow, frames differ by "
               f"{moving:.3f} levels")
-        if covered <= COVERED_FRACTION:
-            failures.append(f"{name}: empty picture ({100 * covered:.2f} % covered)")
+        if fraction <= COVERED_FRACTION:
+            failures.append(f"{name}: empty picture ({100 * fraction:.2f} % covered)")
         if moving <= MOVING_LEVELS:
             failures.append(f"{name}: the picture does not move ({moving:.4f} levels)")
     for f in failures:
