@@ -36,3 +36,8 @@ target_include_directories(BenchSliceStudy PRIVATE "${PROJECT_SOURCE_DIR}/Utilit
 target_compile_definitions(BenchSliceStudy PRIVATE "CURVIFLOW_DATA_DIR=\"${CURVIFLOW_DATA_DIR}\"")
 vtk_module_autoinit(TARGETS BenchSliceStudy MODULES CurviFlow::Filters CurviFlow::Rendering
   VTK::IOParallel VTK::RenderingVolumeOpenGL2 VTK::RenderingOpenGL2)
+
+# The rendering benchmarks hold their X display from their start (see the file).
+foreach(bench IN ITEMS BenchTextureAdvection BenchSliceMapper BenchBlockHalo BenchSliceStudy)
+  target_sources(${bench} PRIVATE "${PROJECT_SOURCE_DIR}/Testing/Include/CurviFlowHoldDisplay.cxx")
+endforeach()

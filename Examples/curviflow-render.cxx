@@ -13,6 +13,7 @@
 #include "CurviFlowRenderSizing.h"
 #include "CurviFlowRenderTextures.h"
 #include "vtkCToCSpaceResample.h"
+#include "vtkCurviFlowGPUContext.h"
 #include "vtkCurvilinearFlowSource.h"
 #include "vtkCurvilinearSliceMapper.h"
 #include "vtkOpenGLTextureAdvection.h"
@@ -634,11 +635,30 @@ std::string InterfacesOf(vtkDataObject* cspaceOutput)
     " nodes; advected as one field across them)";
 }
 
+/// Run the advection with @p progress reported; false, said, when it failed.
+bool UpdateAdvection(vtkOpenGLTextureAdvection* adv, vtkCommand* progress)
+{
+  adv->AddObserver(vtkCommand::ProgressEvent, progress);
+  if (!adv->GetExecutive()->Update())
+  {
+    std::cerr << "the texture advection failed\n";
+    return false;
+  }
+  return true;
+}
+
 /// The window: offscreen, or with --interactive on the screen with @p iren initialised on it
-/// (before the advection first makes its context current).
-void PrepareWindow(
+/// (before the advection first makes its context current). False, said, when there is no
+/// display to render to (VTK's X window would abort the process).
+bool PrepareWindow(
   const Options& o, vtkRenderer* ren, vtkRenderWindow* win, vtkRenderWindowInteractor* iren)
 {
+  if (!vtkCurviFlowGPUContext::HoldDisplay())
+  {
+    std::cerr << "curviflow-render: no display to render to: "
+              << vtkCurviFlowGPUContext::GetDisplayStatus() << "\n";
+    return false;
+  }
   win->SetOffScreenRendering(o.Interactive ? 0 : 1);
   win->SetSize(o.Size[0], o.Size[1]);
   win->AddRenderer(ren);
@@ -648,6 +668,7 @@ void PrepareWindow(
     iren->SetRenderWindow(win);
     iren->Initialize();
   }
+  return true;
 }
 
 int main(int argc, char* argv[])
@@ -665,7 +686,10 @@ int main(int argc, char* argv[])
   vtkNew<vtkRenderer> ren;
   vtkNew<vtkRenderWindow> win;
   vtkNew<vtkRenderWindowInteractor> iren;
-  PrepareWindow(o, ren, win, iren);
+  if (!PrepareWindow(o, ren, win, iren))
+  {
+    return 1;
+  }
 
   // The body, the outline and the camera first: the texture's size follows the view.
   clock->StartTimer();
@@ -710,17 +734,8 @@ int main(int argc, char* argv[])
   // Texture advection.
   clock->StartTimer();
   vtkNew<vtkPolyData> seeds;
-  if (!ConfigureAdvection(adv, o, in, grids, images, seeds, dt, run.Seeds))
-  {
-    return 1;
-  }
-  adv->AddObserver(vtkCommand::ProgressEvent, progress);
-  if (!adv->GetExecutive()->Update())
-  {
-    std::cerr << "the texture advection failed\n";
-    return 1;
-  }
-  if (o.Rake && !RakeInside(adv, in, run.SeedsLocated))
+  if (!ConfigureAdvection(adv, o, in, grids, images, seeds, dt, run.Seeds) ||
+    !UpdateAdvection(adv, progress) || (o.Rake && !RakeInside(adv, in, run.SeedsLocated)))
   {
     return 1;
   }

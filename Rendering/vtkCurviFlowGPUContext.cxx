@@ -6,9 +6,14 @@
 #include "vtkRenderWindow.h"
 #include "vtkRenderingOpenGLConfigure.h"
 #include "vtk_glew.h"
+#include <vtksys/SystemTools.hxx>
 
+#include <algorithm>
+#include <chrono>
 #include <cstdlib>
+#include <map>
 #include <sstream>
+#include <thread>
 
 #if defined(VTK_USE_X) && !defined(VTK_OPENGL_HAS_OSMESA) && !defined(VTK_OPENGL_HAS_EGL)
 #include <X11/Xlib.h>
@@ -47,62 +52,108 @@ vtkRenderWindow* vtkCurviFlowGPUContext::GetRenderWindow()
 
 namespace
 {
+/// How often HoldDisplay tries to connect while it waits.
+constexpr double DisplayRetrySeconds = 0.05;
+/// How long Initialize waits for a refusing X server (HoldDisplay's default).
+constexpr double DefaultDisplayWaitSeconds = 10.0;
+
 /**
- * Can an X display be opened? (VTK's X window aborts the process when it cannot.) The probe
- * connection stays open until the window has connected: closing the last client would make
- * an X server without -noreset reset, and refuse the window's connection meanwhile.
+ * This process's own connections to X displays (one per DISPLAY name it rendered on), opened
+ * once and kept until exit. An X server without -noreset resets when its last client leaves
+ * and refuses connections meanwhile; VTK's X window aborts the process when its connection is
+ * refused. Holding a connection keeps the server from resetting between this process's
+ * windows, and opening it with retries rides out a reset that another process's exit started.
  */
-class DisplayProbe
+struct HeldDisplay
 {
-public:
-  bool Reachable(std::string& why)
-  {
 #ifdef CURVIFLOW_NEEDS_X_DISPLAY
-    const char* name = std::getenv("DISPLAY");
-    if (!name || !*name)
+  std::map<std::string, Display*> Connections;
+  ~HeldDisplay()
+  {
+    for (auto& c : this->Connections)
     {
-      why = "VTK is built for X only and DISPLAY is not set (run under xvfb-run)";
-      return false;
+      XCloseDisplay(c.second);
     }
-    this->Connection = XOpenDisplay(name);
-    if (!this->Connection)
-    {
-      why = std::string("cannot open X display '") + name + "'";
-      return false;
-    }
-#else
-    (void)why;
+  }
 #endif
+  std::string Status = "not tried";
+};
+
+HeldDisplay& TheHeldDisplay()
+{
+  static HeldDisplay held;
+  return held;
+}
+
+/// A local display (":N" or ":N.S") whose server socket does not exist: no server to wait for.
+bool NoLocalServer(const std::string& name)
+{
+  if (name.size() < 2 || name[0] != ':')
+  {
+    return false;
+  }
+  const std::size_t digits = name.find_first_not_of("0123456789", 1);
+  const std::string number = name.substr(1, digits == std::string::npos ? digits : digits - 1);
+  return !number.empty() && !vtksys::SystemTools::FileExists("/tmp/.X11-unix/X" + number);
+}
+}
+
+bool vtkCurviFlowGPUContext::HoldDisplay(double seconds)
+{
+  HeldDisplay& held = TheHeldDisplay();
+#ifdef CURVIFLOW_NEEDS_X_DISPLAY
+  const char* env = std::getenv("DISPLAY");
+  if (!env || !*env)
+  {
+    held.Status = "VTK is built for X only and DISPLAY is not set (run under xvfb-run)";
+    return false;
+  }
+  const std::string name = env;
+  if (held.Connections.count(name))
+  {
     return true;
   }
-  ~DisplayProbe()
+  const auto start = std::chrono::steady_clock::now();
+  const auto wait = std::chrono::duration<double>(std::max(seconds, 0.0));
+  Display* connection = nullptr;
+  for (;;)
   {
-#ifdef CURVIFLOW_NEEDS_X_DISPLAY
-    if (this->Connection)
+    connection = XOpenDisplay(name.c_str());
+    if (connection || NoLocalServer(name) || std::chrono::steady_clock::now() - start >= wait)
     {
-      XCloseDisplay(this->Connection);
+      break;
     }
-#endif
+    std::this_thread::sleep_for(std::chrono::duration<double>(DisplayRetrySeconds));
   }
-
-private:
-#ifdef CURVIFLOW_NEEDS_X_DISPLAY
-  Display* Connection = nullptr;
+  if (!connection)
+  {
+    held.Status = "cannot open X display '" + name + "'";
+    return false;
+  }
+  held.Connections[name] = connection;
+  held.Status = "holding a connection to X display '" + name + "'";
+#else
+  (void)seconds;
+  held.Status = "this VTK renders without an X display";
 #endif
-};
+  return true;
+}
+
+const char* vtkCurviFlowGPUContext::GetDisplayStatus()
+{
+  return TheHeldDisplay().Status.c_str();
 }
 
 bool vtkCurviFlowGPUContext::Initialize()
 {
   this->Usable = false;
   this->Major = this->Minor = this->Max3DTextureSize = 0;
-  DisplayProbe probe;
   if (!this->Window)
   {
-    std::string why;
-    if (!probe.Reachable(why))
+    if (!vtkCurviFlowGPUContext::HoldDisplay(DefaultDisplayWaitSeconds))
     {
-      this->Status = "no OpenGL context: " + why;
+      this->Status =
+        std::string("no OpenGL context: ") + vtkCurviFlowGPUContext::GetDisplayStatus();
       return false;
     }
     this->OwnWindow = vtkSmartPointer<vtkRenderWindow>::New();

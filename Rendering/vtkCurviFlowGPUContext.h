@@ -68,6 +68,21 @@ public:
   /// Release the own offscreen window (a window given by the user is only dereferenced).
   void ReleaseGraphicsResources();
 
+  /**
+   * On X-only VTK builds: open this process's own connection to the X display (DISPLAY) and
+   * keep it until the process ends, trying for up to @p seconds while the server refuses
+   * connections. An X server without -noreset resets when its last client leaves and refuses
+   * connections meanwhile, and VTK's X render window aborts the process when it cannot
+   * connect; while the process holds its connection the server does not reset between its
+   * windows. Programs call this before their first render window (Initialize does, before
+   * its own window). True when held (or not needed); false, with GetDisplayStatus(), when
+   * no display could be reached.
+   */
+  static bool HoldDisplay(double seconds = 10.0);
+
+  /// What HoldDisplay did, or why it failed.
+  static const char* GetDisplayStatus();
+
 protected:
   vtkCurviFlowGPUContext();
   ~vtkCurviFlowGPUContext() override;

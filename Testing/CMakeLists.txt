@@ -143,6 +143,13 @@ if (CURVIFLOW_XVFB_RUN)
       done; echo all 5 runs wrote their picture")
   set_tests_properties(CurviFlow::Example-curviflow-render-xvfb-reset PROPERTIES
     PASS_REGULAR_EXPRESSION "all 5 runs wrote their picture" LABELS "CurviFlow::Examples")
+  # Rendering processes starting while others exit, on one such server: none refused.
+  add_test(NAME CurviFlow::Example-xvfb-reset-race
+    COMMAND sh "${CMAKE_CURRENT_SOURCE_DIR}/TestDisplayReset.sh" "${CURVIFLOW_XVFB_RUN}"
+      $<TARGET_FILE:CurviFlowRenderingCxxTests>
+    WORKING_DIRECTORY "${CMAKE_BINARY_DIR}/Testing/Temporary")
+  set_tests_properties(CurviFlow::Example-xvfb-reset-race PROPERTIES
+    LABELS "CurviFlow::Examples")
 endif ()
 
 # The main job with nothing but a data file, on every real data set: a picture that shows and

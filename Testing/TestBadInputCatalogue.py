@@ -16,7 +16,7 @@ import shutil
 import subprocess
 import sys
 
-from curviflow import (vtkCToCSpaceResample, vtkCurvilinearFlowSource,
+from curviflow import (vtkCToCSpaceResample, vtkCurviFlowGPUContext, vtkCurvilinearFlowSource,
                        vtkCurvilinearSliceMapper, vtkTextureAdvection)
 from vtkmodules.vtkCommonCore import (vtkCommand, vtkFloatArray, vtkPoints,
                                       vtkUnsignedCharArray)
@@ -26,6 +26,9 @@ from vtkmodules.vtkRenderingCore import (vtkColorTransferFunction, vtkRenderer,
                                          vtkRenderWindow, vtkVolume, vtkVolumeProperty)
 import vtkmodules.vtkRenderingOpenGL2  # noqa: F401 (the OpenGL render window)
 import vtkmodules.vtkRenderingVolumeOpenGL2  # noqa: F401
+
+# Hold this process's X display connection before the first window (see HoldDisplay).
+vtkCurviFlowGPUContext.HoldDisplay()
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "Examples",
                                 "Testing"))

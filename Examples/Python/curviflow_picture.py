@@ -17,7 +17,7 @@ import argparse
 import os
 import sys
 
-from curviflow import (vtkCToCSpaceResample, vtkCurvilinearSliceMapper,
+from curviflow import (vtkCToCSpaceResample, vtkCurviFlowGPUContext, vtkCurvilinearSliceMapper,
                        vtkCurvilinearWallFilter, vtkOpenGLTextureAdvection, vtkTextureAdvection)
 from vtkmodules.vtkCommonDataModel import (vtkDataObject, vtkMultiBlockDataSet,
                                            vtkPiecewiseFunction, vtkStructuredGrid)
@@ -133,6 +133,10 @@ def main():
         fail("--steps in [0, 100000] and --size in [16, 8192], please")
     data, grids = structured(read(args), args.array)
 
+    # VTK's X window aborts the process when the display refuses it (an Xvfb resetting after
+    # another program's exit): hold a connection first, or say why there is none.
+    if not vtkCurviFlowGPUContext.HoldDisplay():
+        fail("no display to render to: " + vtkCurviFlowGPUContext.GetDisplayStatus())
     win, ren = vtkRenderWindow(), vtkRenderer()
     win.SetOffScreenRendering(1)
     win.SetSize(*args.size)

@@ -7,7 +7,7 @@ SetInputData) work, a bad input reports an error instead of drawing, and a windo
 animated advection in its context is deleted when Python lets go of it."""
 import sys
 
-from curviflow import (vtkCToCSpaceResample, vtkCurvilinearFlowSource,
+from curviflow import (vtkCToCSpaceResample, vtkCurviFlowGPUContext, vtkCurvilinearFlowSource,
                        vtkCurvilinearSliceMapper, vtkOpenGLTextureAdvection,
                        vtkTextureAdvection)
 from vtkmodules.vtkCommonCore import vtkCommand
@@ -17,6 +17,9 @@ from vtkmodules.vtkRenderingCore import (vtkColorTransferFunction, vtkRenderer,
                                          vtkWindowToImageFilter)
 import vtkmodules.vtkRenderingOpenGL2  # noqa: F401 (the OpenGL render window)
 import vtkmodules.vtkRenderingVolumeOpenGL2  # noqa: F401
+
+# Hold this process's X display connection before the first window (see HoldDisplay).
+vtkCurviFlowGPUContext.HoldDisplay()
 
 failures = []
 
