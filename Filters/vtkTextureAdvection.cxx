@@ -474,25 +474,30 @@ bool vtkTextureAdvection::PrepareInitialTexture(vtkImageData* input, const Block
   return true;
 }
 
-void vtkTextureAdvection::AdvectCoordinates(const curviflow::AdvectionField& field,
-  const std::vector<float>& initial, std::vector<float>& result)
+void vtkTextureAdvection::WarnIgnoredByCoordinates()
 {
-  using namespace curviflow;
   if (this->Attenuation > 0.0 || this->ContinuousInjection || this->NoiseBlend > 0.0 ||
     this->Scheme != SEMI_LAGRANGIAN)
   {
     vtkWarningMacro("Attenuation, ContinuousInjection, NoiseBlend and Scheme apply to PROPERTY "
                     "mode only; COORDINATES mode ignores them.");
   }
+  if (this->NoiseResetInterval > 0 && this->InitialTexture != WHITE_NOISE)
+  {
+    vtkWarningMacro("NoiseResetInterval shows Lagrangian noise of its own; the initial texture "
+                    "is not used.");
+  }
+}
+
+void vtkTextureAdvection::AdvectCoordinates(const curviflow::AdvectionField& field,
+  const std::vector<float>& initial, std::vector<float>& result)
+{
+  using namespace curviflow;
+  this->WarnIgnoredByCoordinates();
   const curviflow::Integrator method = static_cast<curviflow::Integrator>(this->Integrator);
   const vtkIdType n = static_cast<vtkIdType>(initial.size());
   if (this->NoiseResetInterval > 0)
   {
-    if (this->InitialTexture != WHITE_NOISE)
-    {
-      vtkWarningMacro("NoiseResetInterval shows Lagrangian noise of its own; the initial texture "
-                      "is not used.");
-    }
     if (!this->AdvectLagrangianNoise(field, result))
     {
       result.assign(n, static_cast<float>(this->InflowValue));

@@ -253,14 +253,16 @@ public:
   /**
    * A vtkMultiBlockDataSet of C-Space images (vtkCToCSpaceResample's output for a multi-block
    * grid, with its "BlockInterfaces" field data) gives a multi-block output with the same
-   * structure. With BlocksAsOneField (default on) PROPERTY-mode advection runs over all blocks
-   * as one field: each block's texture is padded by ghost texels on its interface faces,
-   * refreshed from the neighbours after every pass (BlockHaloKernel.h), so dye and noise cross
-   * the interfaces; this runs on the CPU. Off, or in COORDINATES mode (warned), each block is
-   * advected alone. All blocks take the same time step (the smallest of their automatic ones).
-   * The optional inputs may be multi-blocks too, their leaves in the same order: port 1's
-   * initial textures, port 2's grids (DYE_SEEDS: the seeds are located in every block, so a
-   * rake that crosses blocks seeds in each).
+   * structure. With BlocksAsOneField (default on) advection runs over all blocks as one field:
+   * each block's texture is padded by ghost texels on its interface faces, refreshed from the
+   * neighbours after every pass (BlockHaloKernel.h), so dye and noise cross the interfaces.
+   * COORDINATES mode does the same with the texture coordinates (BlockCoordinateKernel.h):
+   * a texel whose trace crossed interfaces looks the initial texture (or, with
+   * NoiseResetInterval, the Lagrangian noise) up in the block its origin lies in; that runs
+   * on the CPU (vtkOpenGLTextureAdvection too). Off, each block is advected alone. All blocks take
+   * the same time step (the smallest of their automatic ones). The optional inputs may be
+   * multi-blocks too, their leaves in the same order: port 1's initial textures, port 2's grids
+   * (DYE_SEEDS: the seeds are located in every block, so a rake that crosses blocks seeds in each).
    */
   vtkSetMacro(BlocksAsOneField, bool);
   vtkGetMacro(BlocksAsOneField, bool);
@@ -300,6 +302,16 @@ protected:
     const std::vector<curviflow::HaloBlock>& blocks,
     const std::vector<curviflow::BlockInterface>& interfaces,
     std::vector<std::vector<float>>& values);
+  /// COORDINATES-mode advection of the blocks as one field across @p interfaces: texture
+  /// coordinates that cross interfaces (BlockCoordinateKernel.h), then @p values (initial
+  /// in) looked up once per texel in the block that holds its origin, or the blocks'
+  /// Lagrangian noise with NoiseResetInterval. False on failure (aborted).
+  bool AdvectBlockCoordinates(const std::vector<curviflow::AdvectionField>& fields,
+    const std::vector<curviflow::HaloBlock>& blocks,
+    const std::vector<curviflow::BlockInterface>& interfaces,
+    std::vector<std::vector<float>>& values);
+  /// COORDINATES mode ignores the PROPERTY-mode options: warn when one is set.
+  void WarnIgnoredByCoordinates();
   /// LEVEL_SET: the extended textures (and injection) as renormalised distances.
   void BlocksToLevelSet(const curviflow::HaloPlan& plan,
     const std::vector<curviflow::AdvectionField>& fields, std::vector<std::vector<float>>& values,

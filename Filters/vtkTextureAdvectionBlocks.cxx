@@ -4,6 +4,7 @@
 // that leave a block.
 #include "vtkTextureAdvection.h"
 
+#include "BlockCoordinateKernel.h"
 #include "BlockHaloKernel.h"
 #include "CellLocationKernel.h"
 #include "CurviFlowFieldContract.h"
@@ -35,7 +36,7 @@ struct vtkTextureAdvection::BlockRun
   std::vector<std::vector<float>> Values; ///< initial textures
   std::vector<vtkSmartPointer<vtkImageData>> Outputs;
   std::vector<curviflow::BlockInterface> Interfaces; ///< of the input's field data
-  bool Joined = false; ///< advected as one field (BlocksAsOneField, PROPERTY, interfaces)
+  bool Joined = false; ///< advected as one field (BlocksAsOneField and interfaces)
 };
 
 namespace
@@ -99,6 +100,24 @@ void ForEachBlock(const std::vector<curviflow::AdvectionField>& fields, Kernel&&
   }
 }
 
+/// The halo of one run: ghost layers deep enough for a step of @p dt, their plan, and the
+/// blocks' fields on the extended layouts (ExtendFields; the arrays they point into).
+struct BlockHalo
+{
+  curviflow::HaloPlan Plan;
+  std::vector<std::vector<float>> Velocity;
+  std::vector<std::vector<std::uint8_t>> Valid;
+  std::vector<curviflow::AdvectionField> Fields;
+  BlockHalo(const std::vector<curviflow::AdvectionField>& own,
+    const std::vector<curviflow::HaloBlock>& blocks,
+    const std::vector<curviflow::BlockInterface>& interfaces, double dt, int maximumWidth)
+    : Plan(curviflow::BuildHaloPlan(
+        blocks, interfaces, curviflow::HaloWidthFor(own, dt, maximumWidth)))
+  {
+    this->Fields = curviflow::ExtendFields(this->Plan, own, this->Velocity, this->Valid);
+  }
+};
+
 /// Pointers to the blocks' buffers.
 std::vector<float*> Pointers(std::vector<std::vector<float>>& v)
 {
@@ -124,7 +143,7 @@ bool vtkTextureAdvection::PrepareBlocks(
   vtkStructuredGrid* oneGrid = vtkStructuredGrid::GetData(inputVector[2], 0);
   output->CopyStructure(vtkMultiBlockDataSet::SafeDownCast(input));
   run.Interfaces = ReadInterfaces(input->GetFieldData());
-  run.Joined = this->BlocksAsOneField && this->Mode == PROPERTY && !run.Interfaces.empty();
+  run.Joined = this->BlocksAsOneField && !run.Interfaces.empty();
   this->PassesThroughInterfaces = run.Joined;
   double dt = 0.0;
   for (std::size_t b = 0; b < leaves.size(); ++b)
@@ -195,11 +214,6 @@ int vtkTextureAdvection::AdvectMultiBlock(
   this->LastBackend = "CPU";
   this->LastHaloWidth = 0;
   this->LastHaloTexels = 0;
-  if (this->BlocksAsOneField && !run.Interfaces.empty() && this->Mode != PROPERTY)
-  {
-    vtkWarningMacro("COORDINATES mode advects each block alone: texture coordinates do not "
-                    "cross block interfaces.");
-  }
   std::vector<std::vector<float>> results(run.Values.size());
   if (run.Joined)
   {
@@ -211,7 +225,10 @@ int vtkTextureAdvection::AdvectMultiBlock(
       blocks.push_back(HaloBlockOf(run.Inputs[b], run.Fields[b].Field));
     }
     results = run.Values;
-    if (!this->AdvectBlocks(fields, blocks, run.Interfaces, results))
+    const bool joined = this->Mode == PROPERTY
+      ? this->AdvectBlocks(fields, blocks, run.Interfaces, results)
+      : this->AdvectBlockCoordinates(fields, blocks, run.Interfaces, results);
+    if (!joined)
     {
       return 0;
     }
@@ -263,13 +280,11 @@ bool vtkTextureAdvection::AdvectBlocks(const std::vector<curviflow::AdvectionFie
   {
     return false;
   }
-  const int width = HaloWidthFor(own, this->LastTimeStep, MaximumHaloWidth);
-  const HaloPlan plan = BuildHaloPlan(blocks, interfaces, width);
-  this->LastHaloWidth = width;
-  this->LastHaloTexels = plan.NumberOfGathers();
-  std::vector<std::vector<float>> velocity;
-  std::vector<std::vector<std::uint8_t>> valid;
-  const std::vector<AdvectionField> fields = ExtendFields(plan, own, velocity, valid);
+  const BlockHalo halo(own, blocks, interfaces, this->LastTimeStep, MaximumHaloWidth);
+  this->LastHaloWidth = halo.Plan.Width;
+  this->LastHaloTexels = halo.Plan.NumberOfGathers();
+  const HaloPlan& plan = halo.Plan;
+  const std::vector<AdvectionField>& fields = halo.Fields;
 
   // The values on the extended layouts: holes (and uncovered ghosts) hold the inflow value.
   const float inflow = static_cast<float>(this->InflowValue);
@@ -425,6 +440,105 @@ bool vtkTextureAdvection::StepBlocks(const curviflow::HaloPlan& plan,
       vtkErrorMacro("Aborted.");
       return false;
     }
+  }
+  return true;
+}
+
+bool vtkTextureAdvection::AdvectBlockCoordinates(const std::vector<curviflow::AdvectionField>& own,
+  const std::vector<curviflow::HaloBlock>& blocks,
+  const std::vector<curviflow::BlockInterface>& interfaces, std::vector<std::vector<float>>& values)
+{
+  using namespace curviflow;
+  this->WarnIgnoredByCoordinates();
+  const BlockHalo halo(own, blocks, interfaces, this->LastTimeStep, MaximumHaloWidth);
+  this->LastHaloWidth = halo.Plan.Width;
+  this->LastHaloTexels = halo.Plan.NumberOfGathers();
+  const HaloPlan& plan = halo.Plan;
+  const std::vector<AdvectionField>& fields = halo.Fields;
+  const curviflow::Integrator method = static_cast<curviflow::Integrator>(this->Integrator);
+  const NoiseSchedule schedule = this->LagrangianNoiseSchedule();
+  const bool noise = this->NoiseResetInterval > 0;
+  const std::size_t nb = own.size();
+
+  // One coordinate set (two for the Lagrangian noise) per block, on the extended layouts.
+  std::vector<std::vector<float>> sets[2], scratch(nb);
+  auto reset = [&](std::vector<std::vector<float>>& set, std::size_t b)
+  { ResetBlockCoordinates(plan.Layouts[b], set[b].data(), 0, fields[b].NumberOfTexels()); };
+  for (int s = 0; s < (noise ? 2 : 1); ++s)
+  {
+    sets[s].resize(nb);
+    for (std::size_t b = 0; b < nb; ++b)
+    {
+      sets[s][b].resize(static_cast<std::size_t>(3 * fields[b].NumberOfTexels()));
+      reset(sets[s], b);
+    }
+  }
+  for (std::size_t b = 0; b < nb; ++b)
+  {
+    scratch[b].resize(sets[0][b].size());
+  }
+  for (int step = 0; step < this->NumberOfSteps; ++step)
+  {
+    for (int s = 0; s < (noise ? 2 : 1); ++s)
+    {
+      if (noise && schedule.ResetsBefore(s, step))
+      {
+        for (std::size_t b = 0; b < nb; ++b)
+        {
+          reset(sets[s], b);
+        }
+      }
+      ForEachBlock(fields,
+        [&](std::size_t b, vtkIdType i, vtkIdType e)
+        {
+          AdvectBlockCoordinateStep(
+            fields[b], sets[s][b].data(), scratch[b].data(), this->LastTimeStep, method, i, e);
+        });
+      sets[s].swap(scratch);
+      ExchangeCoordinateHalo(plan, blocks, Pointers(sets[s]));
+    }
+    this->UpdateProgress(double(step + 1) / std::max(this->NumberOfSteps, 1));
+    if (this->GetAbortExecute())
+    {
+      vtkErrorMacro("Aborted.");
+      return false;
+    }
+  }
+
+  const std::vector<std::vector<float>> initial(values);
+  std::vector<std::int64_t> offsets(nb, 0);
+  for (std::size_t b = 1; b < nb; ++b)
+  {
+    offsets[b] = offsets[b - 1] + own[b - 1].NumberOfTexels();
+  }
+  const float inflow = static_cast<float>(this->InflowValue);
+  for (std::size_t b = 0; b < nb; ++b)
+  {
+    const HaloLayout& layout = plan.Layouts[b];
+    values[b].resize(static_cast<std::size_t>(own[b].NumberOfTexels()));
+    if (noise)
+    {
+      BlendBlockLagrangianNoise(plan, blocks, offsets, int(b), schedule, this->NumberOfSteps,
+        sets[0][b].data(), sets[1][b].data(), values[b].data());
+      continue;
+    }
+    vtkSMPTools::For(0, own[b].NumberOfTexels(),
+      [&](vtkIdType begin, vtkIdType end)
+      {
+        const int* t = own[b].Dims;
+        for (vtkIdType n = begin; n < end; ++n)
+        {
+          const int i = int(n % t[0]), j = int((n / t[0]) % t[1]);
+          const int k = int(n / (vtkIdType(t[0]) * t[1]));
+          const float* c = sets[0][b].data() + 3 * layout.Index(i, j, k);
+          int origin = int(b);
+          glm::dvec3 p(c[0], c[1], c[2]);
+          bool ok = c[0] >= LostCoordinateBelow &&
+            ResolveBlockCoordinate(plan, blocks, origin, p) && CanonicalPosition(own[origin], p);
+          const double v = ok ? SampleScalar(own[origin], initial[origin].data(), p, ok) : 0.0;
+          values[b][n] = ok ? static_cast<float>(v) : inflow;
+        }
+      });
   }
   return true;
 }

@@ -177,6 +177,19 @@ std::int64_t HaloPlan::NumberOfGathers() const
   return n;
 }
 
+std::array<double, 3> MapTexelPosition(
+  const BlockInterface& i, const HaloBlock& a, const HaloBlock& b, const std::array<double, 3>& pA)
+{
+  const std::array<double, 3> ta = TexelsPerNode(a), tb = TexelsPerNode(b);
+  std::array<double, 3> xi{};
+  for (int d = 0; d < 3; ++d)
+  {
+    xi[d] = ta[d] > 0.0 ? pA[d] / ta[d] : 0.0;
+  }
+  const std::array<double, 3> xiB = MapXi(i, xi);
+  return { { xiB[0] * tb[0], xiB[1] * tb[1], xiB[2] * tb[2] } };
+}
+
 BlockInterface InverseInterface(const BlockInterface& i)
 {
   BlockInterface r;
@@ -240,6 +253,7 @@ HaloPlan BuildHaloPlan(
       continue;
     }
     plan.Frames.push_back(VelocityFrame(s, blocks[s.BlockA], blocks[s.BlockB]));
+    plan.Sides.push_back(s);
     AddFaceGathers(blocks, s, int(plan.Frames.size()) - 1, plan, taken[s.BlockA]);
   }
   return plan;

@@ -92,12 +92,21 @@ struct HaloPlan
   /// Row-major 3x3 maps of "CSpaceVelocity" (normalised texture units) from a source block's
   /// frame to a target's, one per interface side.
   std::vector<std::array<float, 9>> Frames;
+  /// Per frame, the interface it belongs to as seen from the target (the target is BlockA).
+  std::vector<BlockInterface> Sides;
 
   std::int64_t NumberOfGathers() const;
 };
 
 /// The interface seen from block B: B's patch, A's index of B's nodes.
 CURVIFLOWKERNELS_EXPORT BlockInterface InverseInterface(const BlockInterface& i);
+
+/**
+ * Block B's texel position of block A's texel position @p pA through interface @p i (whose
+ * BlockA is @p a, BlockB @p b): the interface's affine index map, beyond the patch as well.
+ */
+CURVIFLOWKERNELS_EXPORT std::array<double, 3> MapTexelPosition(
+  const BlockInterface& i, const HaloBlock& a, const HaloBlock& b, const std::array<double, 3>& pA);
 
 /**
  * The plan for @p blocks joined by @p interfaces with ghost layers @p width texels deep on

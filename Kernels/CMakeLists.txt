@@ -4,6 +4,7 @@
 set(kernels
   BlockAtlasKernel
   BlockConnectivityKernel
+  BlockCoordinateKernel
   BlockHaloKernel
   BoundaryMesh
   BoundaryRefinement

@@ -16,9 +16,9 @@ int Offset(const NoiseSchedule& s, int set)
 {
   return set == 0 ? 0 : s.Period / 2;
 }
+}
 
-/// The texel nearest to coordinate @p c along an axis of @p dims texels (wrapped if periodic).
-int Nearest(double c, int dims, bool periodic)
+int NearestTexel(double c, int dims, bool periodic)
 {
   if (dims <= 1)
   {
@@ -31,7 +31,6 @@ int Nearest(double c, int dims, bool periodic)
     t = ((t % period) + period) % period;
   }
   return std::min(std::max(t, 0), dims - 1);
-}
 }
 
 bool NoiseSchedule::ResetsBefore(int set, int step) const
@@ -99,8 +98,9 @@ void BlendLagrangianNoise(const AdvectionField& f, const NoiseSchedule& schedule
       std::int64_t source = n; // inflow, holes: the fresh noise of the texel itself
       if (c[0] >= 0.0f)
       {
-        source = f.Index(Nearest(c[0], f.Dims[0], f.Periodic[0]),
-          Nearest(c[1], f.Dims[1], f.Periodic[1]), Nearest(c[2], f.Dims[2], f.Periodic[2]));
+        source = f.Index(NearestTexel(c[0], f.Dims[0], f.Periodic[0]),
+          NearestTexel(c[1], f.Dims[1], f.Periodic[1]),
+          NearestTexel(c[2], f.Dims[2], f.Periodic[2]));
       }
       v += w[set] * (schedule.Noise(source, set, cycle[set]) - 0.5);
     }

@@ -40,6 +40,9 @@ struct NoiseSchedule
   float Noise(std::int64_t texel, int set, int cycle) const;
 };
 
+/// The texel nearest to coordinate @p c along an axis of @p dims texels (wrapped if periodic).
+CURVIFLOWKERNELS_EXPORT int NearestTexel(double c, int dims, bool periodic);
+
 /// Identity coordinates (texel indices, 3 per texel) on texels [begin, end).
 CURVIFLOWKERNELS_EXPORT void ResetCoordinates(
   const AdvectionField& f, float* coords, std::int64_t begin, std::int64_t end);

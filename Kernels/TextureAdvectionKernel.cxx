@@ -89,6 +89,22 @@ struct Stencil
 };
 }
 
+int TrilinearCorners(
+  const AdvectionField& f, const glm::dvec3& p, std::int64_t index[8], double weight[8])
+{
+  const Stencil s(f, p);
+  int n = 0;
+  for (int corner = 0; corner < 8; ++corner)
+  {
+    const double w = s.Corner(f, corner, index[n]);
+    if (w != 0.0)
+    {
+      weight[n++] = w;
+    }
+  }
+  return n;
+}
+
 double SampleScalar(const AdvectionField& f, const float* values, const glm::dvec3& p, bool& valid)
 {
   const Stencil s(f, p);

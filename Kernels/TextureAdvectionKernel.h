@@ -66,6 +66,13 @@ struct AdvectionField
 CURVIFLOWKERNELS_EXPORT bool CanonicalPosition(const AdvectionField& f, glm::dvec3& p);
 
 /**
+ * The texels (indices) and weights of the trilinear interpolation at canonical position
+ * @p p, leaving out corners of weight 0; returns how many (at most 8).
+ */
+CURVIFLOWKERNELS_EXPORT int TrilinearCorners(
+  const AdvectionField& f, const glm::dvec3& p, std::int64_t index[8], double weight[8]);
+
+/**
  * Exact (double-precision weights) trilinear interpolation of a scalar texture at canonical
  * position @p p. @p valid is false when a texel with non-zero weight is masked out.
  */

@@ -5,10 +5,11 @@
 // After 30 steps that carry the dye through several blocks, every block's texture, mapped back
 // to the whole grid's index space, equals the whole periodic annulus's texture (float
 // round-off), for the semi-Lagrangian and the MacCormack scheme, the level set (its
-// renormalisation passes through the halo too) and continuous injection with fading; blocks
-// advected alone differ
-// by the dye that stops at the interfaces. The interface map's inverse is checked for all 48
-// orientations. VTK's two-block blunt fin: dye released in block 0 next to the interface
+// renormalisation passes through the halo too), continuous injection with fading and
+// COORDINATES mode (the texture coordinates cross the interfaces); blocks advected alone
+// differ by the dye that stops at the interfaces. The Lagrangian noise as one field shows at
+// every texel the noise of its trace's origin, blocks away. The interface map's inverse is checked
+// for all 48 orientations. VTK's two-block blunt fin: dye released in block 0 next to the interface
 // arrives in block 1, and a P-Space rake line from one block into the other dyes both
 // (skipped, 125, without ../shared/data).
 #include "BlockAtlasKernel.h"
@@ -16,6 +17,7 @@
 #include "CSpaceTestUtilities.h"
 #include "CurviFlowAnnulusBlocks.h"
 #include "CurviFlowFieldContract.h"
+#include "LagrangianNoiseKernel.h"
 #include "vtkCToCSpaceResample.h"
 #include "vtkTextureAdvection.h"
 
@@ -46,10 +48,16 @@ namespace
 {
 constexpr int Steps = 30;
 
-/// The advection filter set up alike for the whole grid and the blocks.
+/// The advection filter set up alike for the whole grid and the blocks (COORDINATES mode
+/// for scheme -1).
 void Configure(vtkTextureAdvection* adv, int scheme, bool inject)
 {
   adv->SetInitialTexture(vtkTextureAdvection::INPUT_TEXTURE);
+  if (scheme < 0)
+  {
+    adv->SetMode(vtkTextureAdvection::COORDINATES);
+    scheme = vtkTextureAdvection::SEMI_LAGRANGIAN;
+  }
   adv->SetNumberOfSteps(Steps);
   adv->SetTimeStep(0.15); // about 1.5 texels per step along the angle
   adv->SetScheme(scheme);
@@ -231,12 +239,12 @@ int CheckAtlasExchange()
 
 int CheckAnnulusBlocks()
 {
-  const char* names[] = { "semi-Lagrangian", "MacCormack", "level set" };
+  const char* names[] = { "coordinates", "semi-Lagrangian", "MacCormack", "level set" };
   const struct
   {
     int Scheme;
     bool Inject;
-  } variants[] = { { vtkTextureAdvection::SEMI_LAGRANGIAN, false },
+  } variants[] = { { -1, false }, { vtkTextureAdvection::SEMI_LAGRANGIAN, false },
     { vtkTextureAdvection::MACCORMACK, false }, { vtkTextureAdvection::LEVEL_SET, false },
     { vtkTextureAdvection::SEMI_LAGRANGIAN, true }, { vtkTextureAdvection::LEVEL_SET, true } };
   for (const auto& v : variants)
@@ -245,19 +253,111 @@ int CheckAnnulusBlocks()
     const vtkSmartPointer<vtkImageData> whole = WholeTexture(scheme, v.Inject);
     for (const int n : { 2, 4, 8 })
     {
-      if ((scheme != vtkTextureAdvection::SEMI_LAGRANGIAN || v.Inject) && n != 4)
+      if ((scheme > vtkTextureAdvection::SEMI_LAGRANGIAN || v.Inject) && n != 4)
         continue;
       int halo = 0, none = 0;
       const double joined = BlocksAgainstWhole(n, scheme, v.Inject, true, whole, halo);
       const double alone = BlocksAgainstWhole(n, scheme, v.Inject, false, whole, none);
-      std::cout << names[scheme] << (v.Inject ? " with continuous injection" : "")
+      std::cout << names[scheme + 1] << (v.Inject ? " with continuous injection" : "")
                 << (v.Inject && scheme != vtkTextureAdvection::LEVEL_SET ? " and fading" : "")
                 << ", " << n << " blocks: max difference from the whole annulus " << joined
                 << " as one field (halo " << halo << " texels), " << alone << " advected alone"
                 << std::endl;
-      CF_CHECK(joined >= 0.0 && joined <= 1e-5);
+      // Coordinates (up to 64 texels) carry float round-off of 4e-6 per pass; times the dye
+      // box's slope of one per texel.
+      CF_CHECK(joined >= 0.0 && joined <= (scheme < 0 ? 1e-4 : 1e-5));
       CF_CHECK(halo >= 2 && none == 0);
       CF_CHECK(alone > 0.3); // the dye stops at the interfaces
+    }
+  }
+  return EXIT_SUCCESS;
+}
+
+/**
+ * Lagrangian noise across the interfaces. The C-Space speed along the annulus's angle is
+ * uniform (rigid rotation), so a time step that turns it by exactly Turn angle nodes in Steps
+ * steps puts every trace's origin on the node Turn nodes upstream, in whichever block holds
+ * it; with a reset period of 64 neither coordinate set resets within the steps. As one field
+ * every texel shows the noise hashed from its origin's index over all blocks (either block's
+ * where the origin is an interface node); advected alone the texels whose origin lies in
+ * another block show their own fresh noise instead.
+ */
+int CheckBlockLagrangianNoise()
+{
+  constexpr int Turn = 20, Period = 64;
+  for (const int n : { 4, 8 })
+  {
+    std::vector<Block> blocks;
+    const vtkSmartPointer<vtkMultiBlockDataSet> mb = CutInto(n, blocks);
+    vtkNew<vtkCToCSpaceResample> cspace;
+    cspace->SetInputData(mb);
+    cspace->Update();
+    auto* images = vtkMultiBlockDataSet::SafeDownCast(cspace->GetOutputDataObject(0));
+    // Block 0 is stored as the whole grid is (angle along j): its angular speed in nodes.
+    auto* first = vtkImageData::SafeDownCast(images->GetBlock(0));
+    vtkDataArray* u = first->GetPointData()->GetArray(names::CSpaceVelocity);
+    const double speed = u->GetComponent(u->GetNumberOfTuples() / 2, 1) * first->GetDimensions()[1];
+    CF_CHECK(std::abs(u->GetComponent(0, 1) * first->GetDimensions()[1] - speed) < 1e-5 * speed);
+    std::vector<std::int64_t> offsets(1, 0);
+    for (const Block& b : blocks)
+    {
+      const std::array<int, 3> d = b.Dims();
+      offsets.push_back(offsets.back() + std::int64_t(d[0]) * d[1] * d[2]);
+    }
+    for (const bool joined : { true, false })
+    {
+      vtkNew<vtkTextureAdvection> adv;
+      adv->SetInputData(images);
+      adv->SetMode(vtkTextureAdvection::COORDINATES);
+      adv->SetNoiseResetInterval(Period);
+      adv->SetNumberOfSteps(Steps);
+      adv->SetTimeStep(Turn / (Steps * speed));
+      adv->SetBlocksAsOneField(joined);
+      adv->Update();
+      auto* out = vtkMultiBlockDataSet::SafeDownCast(adv->GetOutputDataObject(0));
+      NoiseSchedule schedule;
+      schedule.Period = Period;
+      schedule.Seed = static_cast<std::uint64_t>(adv->GetSeed());
+      double w[3];
+      schedule.BlendWeights(Steps, w);
+      auto expected = [&](std::int64_t id)
+      {
+        const double v =
+          w[0] * (schedule.Noise(id, 0, 0) - 0.5) + w[1] * (schedule.Noise(id, 1, 0) - 0.5);
+        return std::min(std::max(0.5 + w[2] * v, 0.0), 1.0);
+      };
+      vtkIdType texels = 0, matched = 0;
+      for (int b = 0; b < n; ++b)
+      {
+        vtkDataArray* t =
+          vtkImageData::SafeDownCast(out->GetBlock(b))->GetPointData()->GetArray(names::Texture);
+        const std::array<int, 3> d = blocks[b].Dims();
+        for (vtkIdType id = 0; id < t->GetNumberOfTuples(); ++id, ++texels)
+        {
+          const std::array<int, 3> l{ { int(id % d[0]), int((id / d[0]) % d[1]),
+            int(id / (vtkIdType(d[0]) * d[1])) } };
+          std::array<int, 3> origin = blocks[b].Whole(l);
+          origin[1] = (origin[1] - Turn + 2 * (AngleNodes - 1)) % (AngleNodes - 1);
+          bool found = false;
+          for (int c = 0; c < n && !found; ++c) // every block that holds the origin node
+          {
+            const std::array<int, 3> dc = blocks[c].Dims();
+            for (vtkIdType q = 0; q < vtkIdType(dc[0]) * dc[1] * dc[2] && !found; ++q)
+            {
+              std::array<int, 3> g = blocks[c].Whole({ { int(q % dc[0]), int((q / dc[0]) % dc[1]),
+                int(q / (vtkIdType(dc[0]) * dc[1])) } });
+              g[1] %= AngleNodes - 1;
+              found = g == origin && std::abs(t->GetTuple1(id) - expected(offsets[c] + q)) < 1e-6;
+            }
+          }
+          matched += found ? 1 : 0;
+        }
+      }
+      std::cout << "Lagrangian noise, " << n << " blocks "
+                << (joined ? "as one field" : "advected alone") << ": " << matched << " of "
+                << texels << " texels show their origin's noise " << Turn << " angle nodes upstream"
+                << std::endl;
+      CF_CHECK(joined ? matched == texels : matched < texels / 2);
     }
   }
   return EXIT_SUCCESS;
@@ -354,7 +454,7 @@ int CheckTwoBlockBluntFin()
 int TestBlockHalo(int, char*[])
 {
   if (CheckInverseInterfaces() != EXIT_SUCCESS || CheckAtlasExchange() != EXIT_SUCCESS ||
-    CheckAnnulusBlocks() != EXIT_SUCCESS)
+    CheckAnnulusBlocks() != EXIT_SUCCESS || CheckBlockLagrangianNoise() != EXIT_SUCCESS)
     return EXIT_FAILURE;
   return CheckTwoBlockBluntFin();
 }
