@@ -34,7 +34,6 @@
 #include "vtkTextureObject.h"
 #include "vtkVolume.h"
 #include "vtkVolumeProperty.h"
-#include "vtkWeakPointer.h"
 #include "vtk_glew.h"
 
 #include <algorithm>
@@ -471,8 +470,8 @@ bool vtkCurvilinearSliceMapper::SlicePlanes(vtkRenderer* ren, vtkVolume* vol, Fr
   {
     return false;
   }
-  // At most MaximumNumberOfPlanes slices: a tiny SampleDistance widens to fit (the opacity
-  // correction follows the spacing actually used).
+  // At most MaximumNumberOfPlanes slices: a tiny SampleDistance widens to fit, one beyond the
+  // depth is one slice (the opacity correction follows the spacing actually used).
   const double lo = frame.Lo, hi = frame.Hi;
   if ((hi - lo) / frame.Spacing > this->MaximumNumberOfPlanes)
   {
@@ -486,6 +485,7 @@ bool vtkCurvilinearSliceMapper::SlicePlanes(vtkRenderer* ren, vtkVolume* vol, Fr
     }
     frame.Spacing = wider;
   }
+  frame.Spacing = std::min(frame.Spacing, hi - lo);
   frame.GeometryStart = std::chrono::steady_clock::now();
   for (double d = hi - 0.5 * frame.Spacing; d > lo; d -= frame.Spacing)
   {

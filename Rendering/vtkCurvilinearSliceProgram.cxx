@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkCurvilinearSliceProgram.h"
 
+#include "vtkAbstractVolumeMapper.h"
 #include "vtkCamera.h"
 #include "vtkCurvilinearSliceClippingFS.h"
 #include "vtkCurvilinearSliceCroppingFS.h"
@@ -118,6 +119,23 @@ void vtkCurvilinearSliceProgram::SetUniforms(vtkShaderProgram* prog, vtkRenderer
   }
   vtkMatrix4x4::Multiply4x4(translate, mcdc, shiftedDC);
   vtkMatrix4x4::Multiply4x4(translate, mcvc, shiftedVC);
+  // The shaders use view coordinates for directions only: scaled by the grid's size they stay
+  // near 1, so that their squared lengths neither overflow nor underflow in float (grids of
+  // size 1e30 or 1e-30).
+  const double* bounds = vol->GetMapper()->GetBounds();
+  double size = 0.0;
+  for (int a = 0; a < 3; ++a)
+  {
+    size = std::max(size, bounds[2 * a + 1] - bounds[2 * a]);
+  }
+  const double toUnit = size > 0.0 && std::isfinite(size) ? 1.0 / size : 1.0;
+  for (int i = 0; i < 4; ++i)
+  {
+    for (int c = 0; c < 3; ++c)
+    {
+      shiftedVC->SetElement(i, c, shiftedVC->GetElement(i, c) * toUnit);
+    }
+  }
   prog->SetUniformMatrix("MCDCMatrix", shiftedDC);
   prog->SetUniformMatrix("MCVCMatrix", shiftedVC);
   // The normal matrix N = A^-T of the true model-to-view matrix A = mcvc^T; the uniform gets

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// The grid and velocity scaled by 1e-6 and 1e6 give the same C-Space field (relative
+// The grid and velocity scaled by 1e-30, 1e-6, 1e6 and 1e30 give the same C-Space field (relative
 // difference <= 1e-9), flags and periodicity, for every synthetic case, singular ones included.
 #include "CSpaceTestUtilities.h"
 #include "vtkCToCSpaceResample.h"
@@ -25,7 +25,7 @@ int TestCSpaceScaleInvariance(int, char*[])
     ref->DeepCopy(f->GetOutputDataObject(0));
     vtkDataArray* rv = ref->GetPointData()->GetArray("CSpaceVelocity");
     const double vmax = std::max(std::abs(rv->GetRange(-1)[1]), 1e-300);
-    for (double scale : { 1e-6, 1e6 })
+    for (double scale : { 1e-30, 1e-6, 1e6, 1e30 })
     {
       src->SetScale(scale);
       f->Update();

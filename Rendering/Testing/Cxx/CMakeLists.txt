@@ -16,9 +16,11 @@ vtk_add_test_cxx(CurviFlowRenderingCxxTests tests
   TestSliceMapperOptions.cxx
   TestSliceMapperPreIntegration.cxx
   TestSliceMapperShading.cxx
+  TestStabilityExtremes.cxx
   TestTextureSizer.cxx)
 vtk_test_cxx_executable(CurviFlowRenderingCxxTests tests
-  RENDERING_FACTORY DISABLE_FLOATING_POINT_EXCEPTIONS)
+  RENDERING_FACTORY DISABLE_FLOATING_POINT_EXCEPTIONS
+  "${PROJECT_SOURCE_DIR}/Testing/Include/CurviFlowHoldDisplay.cxx")
 target_include_directories(CurviFlowRenderingCxxTests PRIVATE "${PROJECT_SOURCE_DIR}/Testing/Include")
 target_compile_definitions(CurviFlowRenderingCxxTests PRIVATE
   "CURVIFLOW_DATA_DIR=\"${CURVIFLOW_DATA_DIR}\"")
@@ -43,7 +45,8 @@ vtk_add_test_cxx(CurviFlowRenderingImageTests image_tests
   TestSliceMapperLOXPost.cxx
   TestSliceMapperMultiBlock.cxx)
 vtk_test_cxx_executable(CurviFlowRenderingImageTests image_tests
-  RENDERING_FACTORY DISABLE_FLOATING_POINT_EXCEPTIONS)
+  RENDERING_FACTORY DISABLE_FLOATING_POINT_EXCEPTIONS
+  "${PROJECT_SOURCE_DIR}/Testing/Include/CurviFlowHoldDisplay.cxx")
 target_include_directories(CurviFlowRenderingImageTests PRIVATE "${PROJECT_SOURCE_DIR}/Testing/Include")
 target_compile_definitions(CurviFlowRenderingImageTests PRIVATE
   "CURVIFLOW_DATA_DIR=\"${CURVIFLOW_DATA_DIR}\"")

@@ -6,6 +6,7 @@
 // In float without the shift, 1e8 has a spacing of 8 and the grid of size 2 collapses. The
 // exact reference (REFERENCE mode) renders the grid translated by 1e8 as at the origin too.
 #include "CurviFlowImageCompare.h"
+#include "CurviFlowScalarCylinder.h"
 #include "CurviFlowTestMacros.h"
 #include "vtkCurvilinearFlowSource.h"
 #include "vtkCurvilinearSliceMapper.h"
@@ -37,25 +38,8 @@ namespace
 std::vector<unsigned char> Picture(
   vtkRenderWindow* win, const double t[3], int mode = vtkCurvilinearSliceMapper::PER_CELL)
 {
-  vtkNew<vtkCurvilinearFlowSource> src;
-  src->SetCaseToCylinder();
-  src->SetDimensions(12, 49, 8);
-  src->Update();
-  vtkNew<vtkStructuredGrid> grid;
-  grid->DeepCopy(src->GetOutput());
-  vtkNew<vtkPoints> pts;
-  pts->SetDataTypeToDouble();
-  vtkNew<vtkFloatArray> s;
-  s->SetName("s");
-  for (vtkIdType p = 0; p < grid->GetNumberOfPoints(); ++p)
-  {
-    double x[3];
-    src->GetOutput()->GetPoint(p, x);
-    s->InsertNextValue(float(0.5 + 0.5 * std::sin(4.0 * x[0]) * std::cos(3.0 * x[1] + x[2])));
-    pts->InsertNextPoint(x[0] + t[0], x[1] + t[1], x[2] + t[2]);
-  }
-  grid->SetPoints(pts);
-  grid->GetPointData()->AddArray(s);
+  const vtkSmartPointer<vtkStructuredGrid> grid =
+    cftest::ScalarCylinder({ { 12, 49, 8 } }, 1.0, { { t[0], t[1], t[2] } });
   vtkNew<vtkCurvilinearSliceMapper> mapper;
   mapper->SetInputDataObject(grid);
   mapper->SelectScalarArray("s");
@@ -68,17 +52,8 @@ std::vector<unsigned char> Picture(
   mapper->SetMode(mode);
   if (mode != vtkCurvilinearSliceMapper::REFERENCE) // (the reference does not clip)
     mapper->SetClippingPlanes(planes);
-  vtkNew<vtkColorTransferFunction> color;
-  color->AddRGBPoint(0.0, 0.1, 0.3, 1.0);
-  color->AddRGBPoint(1.0, 1.0, 0.8, 0.1);
-  vtkNew<vtkPiecewiseFunction> opacity;
-  opacity->AddPoint(0.0, 0.05);
-  opacity->AddPoint(1.0, 0.6);
   vtkNew<vtkVolumeProperty> prop;
-  prop->SetColor(color);
-  prop->SetScalarOpacity(opacity);
-  prop->SetInterpolationTypeToLinear();
-  prop->SetScalarOpacityUnitDistance(0.1);
+  cftest::ScalarCylinderProperty(prop, 0.1);
   vtkNew<vtkVolume> volume;
   volume->SetMapper(mapper);
   volume->SetProperty(prop);
