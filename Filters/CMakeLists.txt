@@ -7,9 +7,9 @@ set(classes
 
 vtk_module_add_module(CurviFlow::Filters
   CLASSES ${classes}
-  SOURCES CurviFlowBlockConnectivity.cxx CurviFlowFieldContract.cxx
+  SOURCES CurviFlowBlockConnectivity.cxx CurviFlowChimera.cxx CurviFlowFieldContract.cxx
     vtkTextureAdvectionSchemes.cxx
     vtkTextureAdvectionBlocks.cxx vtkTextureAdvectionSeeding.cxx
   NOWRAP_HEADERS CurviFlowFieldContract.h
-  PRIVATE_HEADERS CurviFlowBlockConnectivity.h CurviFlowCSpaceArrays.h
+  PRIVATE_HEADERS CurviFlowBlockConnectivity.h CurviFlowChimera.h CurviFlowCSpaceArrays.h
     CurviFlowProgressStages.h)

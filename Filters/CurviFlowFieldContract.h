@@ -62,6 +62,13 @@ constexpr const char* BlockInterfaces = "BlockInterfaces";
 constexpr const char* InterfaceNodes = "InterfaceNodes";
 constexpr const char* UnmatchedBlockFaces = "UnmatchedBlockFaces";
 constexpr const char* RejectedBlockContacts = "RejectedBlockContacts";
+/// Overlapping (Chimera) blocks (ChimeraDonorKernel): "ChimeraDonors", one tuple of 6
+/// doubles per fringe node with a donor (Block, Node, Donor, XiI, XiJ, XiK: the donor block's
+/// C-Space coordinate in node units), and the counts "ChimeraFringeNodes" and
+/// "ChimeraOrphans" (fringe nodes without a donor cell).
+constexpr const char* ChimeraDonors = "ChimeraDonors";
+constexpr const char* ChimeraFringeNodes = "ChimeraFringeNodes";
+constexpr const char* ChimeraOrphans = "ChimeraOrphans";
 /// Field data of vtkTextureAdvection's multi-block output: the ghost layers of its halo
 /// exchange (texels deep, 0 when the blocks were advected alone).
 constexpr const char* HaloWidth = "HaloWidth";

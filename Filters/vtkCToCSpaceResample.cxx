@@ -3,6 +3,7 @@
 
 #include "CurviFlowBlockConnectivity.h"
 #include "CurviFlowCSpaceArrays.h"
+#include "CurviFlowChimera.h"
 #include "CurviFlowProgressStages.h"
 
 #include "CSpaceTransformKernel.h"
@@ -467,6 +468,14 @@ int vtkCToCSpaceResample::RequestData(
     vtkWarningMacro(<< connectivity.RejectedContacts
                     << " pairs of block faces touch without matching node by node: they are "
                        "not connected.");
+  }
+  const curviflow::ChimeraReport chimera = curviflow::AddChimeraDonors(
+    grids, this->UseBlanking ? this->BlankingArrayName : nullptr, outMB->GetFieldData());
+  if (chimera.Orphans > 0)
+  {
+    vtkWarningMacro(<< chimera.Orphans << " of the " << chimera.FringeNodes
+                    << " fringe nodes (IBlank < 0) lie in no cell of another block without "
+                       "holes: they keep their own values.");
   }
   int done = 0;
   for (it->InitTraversal(); !it->IsDoneWithTraversal(); it->GoToNextItem(), ++done)

@@ -41,7 +41,11 @@
  *
  * Periodic axes are detected when the first and last planes coincide within
  * PeriodicTolerance times the bounding-box diagonal (AutoDetectPeriodicity), or set with
- * PeriodicAxes. Negative IBlank values (fringe points) are valid; only 0 is a hole.
+ * PeriodicAxes. Negative IBlank values (fringe points) are valid; only 0 is a hole. For a
+ * multi-block input with fringe points (overlapping, Chimera blocks) the output's field data
+ * gets each fringe node's donor, the cell of another block that holds it ("ChimeraDonors",
+ * ChimeraDonorKernel.h; a warning counts the fringe nodes without one), which
+ * vtkTextureAdvection uses to carry the texture from block to block.
  *
  * Bad input fails the request with an error: not a structured grid, no or non-3-component
  * vector array, fewer than two nodes along every axis, non-finite coordinates, non-finite

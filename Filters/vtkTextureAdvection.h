@@ -44,6 +44,7 @@ namespace curviflow
 class StructuredCellLocator;
 struct AdvectionField;
 struct BlockInterface;
+struct FringeTexel;
 struct HaloBlock;
 struct HaloPlan;
 struct AdvectionStepOptions;
@@ -297,11 +298,12 @@ protected:
   bool PrepareBlocks(
     vtkInformationVector** inputVector, vtkMultiBlockDataSet* output, BlockRun& run);
   /// PROPERTY-mode advection of the blocks' @p values (initial in, result out) as one field
-  /// across @p interfaces (AdvectProperty over all blocks, with halo exchange).
+  /// across @p interfaces and Chimera @p fringe texels (AdvectProperty over all blocks, with
+  /// halo exchange).
   bool AdvectBlocks(const std::vector<curviflow::AdvectionField>& fields,
     const std::vector<curviflow::HaloBlock>& blocks,
     const std::vector<curviflow::BlockInterface>& interfaces,
-    std::vector<std::vector<float>>& values);
+    const std::vector<curviflow::FringeTexel>& fringe, std::vector<std::vector<float>>& values);
   /// COORDINATES-mode advection of the blocks as one field across @p interfaces: texture
   /// coordinates that cross interfaces (BlockCoordinateKernel.h), then @p values (initial
   /// in) looked up once per texel in the block that holds its origin, or the blocks'
@@ -309,7 +311,7 @@ protected:
   bool AdvectBlockCoordinates(const std::vector<curviflow::AdvectionField>& fields,
     const std::vector<curviflow::HaloBlock>& blocks,
     const std::vector<curviflow::BlockInterface>& interfaces,
-    std::vector<std::vector<float>>& values);
+    const std::vector<curviflow::FringeTexel>& fringe, std::vector<std::vector<float>>& values);
   /// COORDINATES mode ignores the PROPERTY-mode options: warn when one is set.
   void WarnIgnoredByCoordinates();
   /// LEVEL_SET: the extended textures (and injection) as renormalised distances.

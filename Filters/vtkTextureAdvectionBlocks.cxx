@@ -7,6 +7,7 @@
 #include "BlockCoordinateKernel.h"
 #include "BlockHaloKernel.h"
 #include "CellLocationKernel.h"
+#include "CurviFlowChimera.h"
 #include "CurviFlowFieldContract.h"
 #include "LevelSetDyeKernel.h"
 #include "TextureAdvectionKernel.h"
@@ -36,7 +37,8 @@ struct vtkTextureAdvection::BlockRun
   std::vector<std::vector<float>> Values; ///< initial textures
   std::vector<vtkSmartPointer<vtkImageData>> Outputs;
   std::vector<curviflow::BlockInterface> Interfaces; ///< of the input's field data
-  bool Joined = false; ///< advected as one field (BlocksAsOneField and interfaces)
+  std::vector<curviflow::ChimeraDonor> Donors;       ///< of the input's field data
+  bool Joined = false; ///< advected as one field (BlocksAsOneField, interfaces or donors)
 };
 
 namespace
@@ -110,13 +112,96 @@ struct BlockHalo
   std::vector<curviflow::AdvectionField> Fields;
   BlockHalo(const std::vector<curviflow::AdvectionField>& own,
     const std::vector<curviflow::HaloBlock>& blocks,
-    const std::vector<curviflow::BlockInterface>& interfaces, double dt, int maximumWidth)
+    const std::vector<curviflow::BlockInterface>& interfaces,
+    const std::vector<curviflow::FringeTexel>& fringe, double dt, int maximumWidth)
     : Plan(curviflow::BuildHaloPlan(
         blocks, interfaces, curviflow::HaloWidthFor(own, dt, maximumWidth)))
   {
+    curviflow::AddFringeGathers(blocks, fringe, this->Plan);
     this->Fields = curviflow::ExtendFields(this->Plan, own, this->Velocity, this->Valid);
   }
 };
+
+/**
+ * The Chimera fringe texels of @p blocks from the fringe nodes' @p donors: a texel whose eight
+ * surrounding nodes all have donors in the same block takes their donor positions' trilinear
+ * blend (exact with one texel per node), else a texel whose nearest node has a donor takes
+ * that donor position.
+ */
+std::vector<curviflow::FringeTexel> FringeTexels(const std::vector<curviflow::ChimeraDonor>& donors,
+  const std::vector<curviflow::HaloBlock>& blocks)
+{
+  std::vector<curviflow::FringeTexel> fringe;
+  std::vector<std::vector<int>> donorOf(blocks.size());
+  for (std::size_t d = 0; d < donors.size(); ++d)
+  {
+    const curviflow::ChimeraDonor& c = donors[d];
+    const std::size_t b = static_cast<std::size_t>(c.Block);
+    if (b >= blocks.size() || c.Donor < 0 || std::size_t(c.Donor) >= blocks.size())
+    {
+      continue;
+    }
+    const curviflow::HaloBlock& blk = blocks[b];
+    donorOf[b].resize(std::size_t(blk.Nodes[0]) * blk.Nodes[1] * blk.Nodes[2], -1);
+    if (c.Node >= 0 && std::size_t(c.Node) < donorOf[b].size())
+    {
+      donorOf[b][std::size_t(c.Node)] = int(d);
+    }
+  }
+  for (std::size_t b = 0; b < blocks.size(); ++b)
+  {
+    if (donorOf[b].empty())
+    {
+      continue;
+    }
+    const curviflow::HaloBlock& blk = blocks[b];
+    auto nodeIndex = [&](const int n[3])
+    { return (std::size_t(n[2]) * blk.Nodes[1] + n[1]) * blk.Nodes[0] + n[0]; };
+    for (int k = 0; k < blk.Texels[2]; ++k)
+      for (int j = 0; j < blk.Texels[1]; ++j)
+        for (int i = 0; i < blk.Texels[0]; ++i)
+        {
+          const int t[3] = { i, j, k };
+          double xi[3], w[3];
+          int base[3], nearest[3];
+          for (int a = 0; a < 3; ++a)
+          {
+            xi[a] = blk.Texels[a] > 1 ? t[a] * double(blk.Nodes[a] - 1) / (blk.Texels[a] - 1) : 0.0;
+            base[a] = std::min(int(std::floor(xi[a])), std::max(blk.Nodes[a] - 2, 0));
+            w[a] = blk.Nodes[a] > 1 ? xi[a] - base[a] : 0.0;
+            nearest[a] = int(std::lround(xi[a]));
+          }
+          const int own = donorOf[b][nodeIndex(nearest)];
+          curviflow::FringeTexel f;
+          f.Block = int(b);
+          f.Texel = { { i, j, k } };
+          f.Donor = own >= 0 ? donors[std::size_t(own)].Donor : -1;
+          f.DonorXi = own >= 0 ? donors[std::size_t(own)].Xi : f.DonorXi;
+          std::array<double, 3> blend{ { 0.0, 0.0, 0.0 } };
+          bool all = own >= 0;
+          for (int c = 0; c < 8 && all; ++c)
+          {
+            const int n[3] = { std::min(base[0] + (c & 1), blk.Nodes[0] - 1),
+              std::min(base[1] + ((c >> 1) & 1), blk.Nodes[1] - 1),
+              std::min(base[2] + (c >> 2), blk.Nodes[2] - 1) };
+            const int d = donorOf[b][nodeIndex(n)];
+            all = d >= 0 && donors[std::size_t(d)].Donor == f.Donor;
+            const double weight = ((c & 1) ? w[0] : 1.0 - w[0]) *
+              (((c >> 1) & 1) ? w[1] : 1.0 - w[1]) * ((c >> 2) ? w[2] : 1.0 - w[2]);
+            for (int a = 0; all && a < 3; ++a)
+            {
+              blend[a] += weight * donors[std::size_t(d)].Xi[a];
+            }
+          }
+          f.DonorXi = all ? blend : f.DonorXi;
+          if (own >= 0)
+          {
+            fringe.push_back(f);
+          }
+        }
+  }
+  return fringe;
+}
 
 /// Pointers to the blocks' buffers.
 std::vector<float*> Pointers(std::vector<std::vector<float>>& v)
@@ -143,7 +228,8 @@ bool vtkTextureAdvection::PrepareBlocks(
   vtkStructuredGrid* oneGrid = vtkStructuredGrid::GetData(inputVector[2], 0);
   output->CopyStructure(vtkMultiBlockDataSet::SafeDownCast(input));
   run.Interfaces = ReadInterfaces(input->GetFieldData());
-  run.Joined = this->BlocksAsOneField && !run.Interfaces.empty();
+  run.Donors = ReadChimeraDonors(input->GetFieldData());
+  run.Joined = this->BlocksAsOneField && (!run.Interfaces.empty() || !run.Donors.empty());
   this->PassesThroughInterfaces = run.Joined;
   double dt = 0.0;
   for (std::size_t b = 0; b < leaves.size(); ++b)
@@ -225,9 +311,10 @@ int vtkTextureAdvection::AdvectMultiBlock(
       blocks.push_back(HaloBlockOf(run.Inputs[b], run.Fields[b].Field));
     }
     results = run.Values;
+    const std::vector<FringeTexel> fringe = FringeTexels(run.Donors, blocks);
     const bool joined = this->Mode == PROPERTY
-      ? this->AdvectBlocks(fields, blocks, run.Interfaces, results)
-      : this->AdvectBlockCoordinates(fields, blocks, run.Interfaces, results);
+      ? this->AdvectBlocks(fields, blocks, run.Interfaces, fringe, results)
+      : this->AdvectBlockCoordinates(fields, blocks, run.Interfaces, fringe, results);
     if (!joined)
     {
       return 0;
@@ -272,7 +359,8 @@ int vtkTextureAdvection::AdvectMultiBlock(
 
 bool vtkTextureAdvection::AdvectBlocks(const std::vector<curviflow::AdvectionField>& own,
   const std::vector<curviflow::HaloBlock>& blocks,
-  const std::vector<curviflow::BlockInterface>& interfaces, std::vector<std::vector<float>>& values)
+  const std::vector<curviflow::BlockInterface>& interfaces,
+  const std::vector<curviflow::FringeTexel>& fringe, std::vector<std::vector<float>>& values)
 {
   using namespace curviflow;
   const bool levelSet = this->Scheme == LEVEL_SET;
@@ -280,7 +368,7 @@ bool vtkTextureAdvection::AdvectBlocks(const std::vector<curviflow::AdvectionFie
   {
     return false;
   }
-  const BlockHalo halo(own, blocks, interfaces, this->LastTimeStep, MaximumHaloWidth);
+  const BlockHalo halo(own, blocks, interfaces, fringe, this->LastTimeStep, MaximumHaloWidth);
   this->LastHaloWidth = halo.Plan.Width;
   this->LastHaloTexels = halo.Plan.NumberOfGathers();
   const HaloPlan& plan = halo.Plan;
@@ -446,11 +534,17 @@ bool vtkTextureAdvection::StepBlocks(const curviflow::HaloPlan& plan,
 
 bool vtkTextureAdvection::AdvectBlockCoordinates(const std::vector<curviflow::AdvectionField>& own,
   const std::vector<curviflow::HaloBlock>& blocks,
-  const std::vector<curviflow::BlockInterface>& interfaces, std::vector<std::vector<float>>& values)
+  const std::vector<curviflow::BlockInterface>& interfaces,
+  const std::vector<curviflow::FringeTexel>& fringe, std::vector<std::vector<float>>& values)
 {
   using namespace curviflow;
   this->WarnIgnoredByCoordinates();
-  const BlockHalo halo(own, blocks, interfaces, this->LastTimeStep, MaximumHaloWidth);
+  if (!fringe.empty())
+  {
+    vtkWarningMacro("Chimera fringe points take their donors' values in PROPERTY mode only; in "
+                    "COORDINATES mode they keep their own.");
+  }
+  const BlockHalo halo(own, blocks, interfaces, fringe, this->LastTimeStep, MaximumHaloWidth);
   this->LastHaloWidth = halo.Plan.Width;
   this->LastHaloTexels = halo.Plan.NumberOfGathers();
   const HaloPlan& plan = halo.Plan;

@@ -86,15 +86,25 @@ AtlasGathers AtlasGatherTable(const BlockAtlas& atlas, const HaloPlan& plan, int
 {
   AtlasGathers g;
   g.PerRow = std::max(perRow, 1);
-  const std::int64_t n = plan.NumberOfGathers();
+  std::int64_t n = plan.NumberOfGathers();
+  for (const auto& f : plan.Fringe)
+  {
+    n += static_cast<std::int64_t>(f.size());
+  }
   g.Rows = static_cast<int>((n + g.PerRow - 1) / g.PerRow);
   g.Index.assign(static_cast<std::size_t>(atlas.NumberOfTexels()), 0.0f);
   g.Table.assign(std::size_t(4) * AtlasGathers::Corners * g.PerRow * g.Rows, 0.0f);
   const std::int64_t plane = std::int64_t(atlas.Dims[0]) * atlas.Dims[1];
   std::int64_t q = 0;
+  // The exchange pass reads the texture before it: ghosts and fringe texels alike.
   for (std::size_t b = 0; b < plan.Gathers.size(); ++b)
   {
-    for (const HaloGather& h : plan.Gathers[b])
+    std::vector<HaloGather> all(plan.Gathers[b]);
+    if (b < plan.Fringe.size())
+    {
+      all.insert(all.end(), plan.Fringe[b].begin(), plan.Fringe[b].end());
+    }
+    for (const HaloGather& h : all)
     {
       g.Index[static_cast<std::size_t>(atlas.AtlasIndex(b, h.Target))] = float(q + 1);
       float* row = g.Table.data() + std::size_t(4) * AtlasGathers::Corners * q;

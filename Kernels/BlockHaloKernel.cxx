@@ -285,6 +285,26 @@ void FromExtended(const HaloLayout& layout, const float* ext, int components, fl
     }
 }
 
+void AddFringeGathers(
+  const std::vector<HaloBlock>& blocks, const std::vector<FringeTexel>& fringe, HaloPlan& plan)
+{
+  plan.Fringe.resize(blocks.size());
+  for (const FringeTexel& f : fringe)
+  {
+    const std::array<double, 3> ds = TexelsPerNode(blocks[f.Donor]);
+    const std::array<double, 3> p{ { f.DonorXi[0] * ds[0], f.DonorXi[1] * ds[1],
+      f.DonorXi[2] * ds[2] } };
+    HaloGather g;
+    g.Target = plan.Layouts[f.Block].Index(f.Texel[0], f.Texel[1], f.Texel[2]);
+    g.Source = f.Donor;
+    g.Frame = -1;
+    if (Corners(plan.Layouts[f.Donor], p, g))
+    {
+      plan.Fringe[f.Block].push_back(g);
+    }
+  }
+}
+
 void ExchangeHalo(const HaloPlan& plan, const std::vector<float*>& values)
 {
   // Gathers read interior texels and write ghosts only: all of them may run at once.
@@ -306,6 +326,27 @@ void ExchangeHalo(const HaloPlan& plan, const std::vector<float*>& values)
           values[b][g.Target] = float(v);
         }
       });
+  }
+  // Fringe texels are interior texels that donors may read: all computed, then written.
+  std::vector<std::vector<float>> fringe(plan.Fringe.size());
+  for (std::size_t b = 0; b < plan.Fringe.size(); ++b)
+  {
+    for (const HaloGather& g : plan.Fringe[b])
+    {
+      double v = 0.0;
+      for (int c = 0; c < g.Corners; ++c)
+      {
+        v += double(g.Weight[c]) * values[g.Source][g.Corner[c]];
+      }
+      fringe[b].push_back(float(v));
+    }
+  }
+  for (std::size_t b = 0; b < plan.Fringe.size(); ++b)
+  {
+    for (std::size_t q = 0; q < fringe[b].size(); ++q)
+    {
+      values[b][plan.Fringe[b][q].Target] = fringe[b][q];
+    }
   }
 }
 

@@ -72,6 +72,15 @@ struct HaloLayout
   }
 };
 
+/// A texel of a block that takes its value from another block (a Chimera fringe point).
+struct FringeTexel
+{
+  int Block = 0;
+  std::array<int, 3> Texel = { { 0, 0, 0 } };
+  int Donor = 0;
+  std::array<double, 3> DonorXi = { { 0.0, 0.0, 0.0 } }; ///< in the donor block, node units
+};
+
 /// One ghost texel's value: the weighted texels of its source block (extended indices).
 struct HaloGather
 {
@@ -94,6 +103,9 @@ struct HaloPlan
   std::vector<std::array<float, 9>> Frames;
   /// Per frame, the interface it belongs to as seen from the target (the target is BlockA).
   std::vector<BlockInterface> Sides;
+  /// Per target block, the gathers of its Chimera fringe texels (interior texels that take
+  /// their donor block's values; Frame unused).
+  std::vector<std::vector<HaloGather>> Fringe;
 
   std::int64_t NumberOfGathers() const;
 };
@@ -115,6 +127,14 @@ CURVIFLOWKERNELS_EXPORT std::array<double, 3> MapTexelPosition(
 CURVIFLOWKERNELS_EXPORT HaloPlan BuildHaloPlan(
   const std::vector<HaloBlock>& blocks, const std::vector<BlockInterface>& interfaces, int width);
 
+/**
+ * Add @p fringe to @p plan (BuildHaloPlan's, for the same @p blocks): after every exchange
+ * each fringe texel holds its donor's texture, trilinear at the donor position (fringe
+ * texels outside their donor's texels are left out).
+ */
+CURVIFLOWKERNELS_EXPORT void AddFringeGathers(
+  const std::vector<HaloBlock>& blocks, const std::vector<FringeTexel>& fringe, HaloPlan& plan);
+
 /// Block @p layout's interior values (@p components per texel) into the extended @p ext;
 /// ghosts get @p fill.
 CURVIFLOWKERNELS_EXPORT void ToExtended(
@@ -124,7 +144,8 @@ CURVIFLOWKERNELS_EXPORT void ToExtended(
 CURVIFLOWKERNELS_EXPORT void FromExtended(
   const HaloLayout& layout, const float* ext, int components, float* interior);
 
-/// Refresh every ghost texel of every block's extended scalar texture @p values[b].
+/// Refresh every ghost texel of every block's extended scalar texture @p values[b], then
+/// every fringe texel (all fringe texels from the values before their own refresh).
 CURVIFLOWKERNELS_EXPORT void ExchangeHalo(const HaloPlan& plan, const std::vector<float*>& values);
 
 /**

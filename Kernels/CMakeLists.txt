@@ -12,6 +12,7 @@ set(kernels
   CSpacePathKernel
   CSpaceTransformKernel
   CellLocationKernel
+  ChimeraDonorKernel
   LagrangianNoiseKernel
   LevelSetDyeKernel
   PlanarPolygonFill

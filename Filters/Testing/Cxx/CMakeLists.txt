@@ -18,7 +18,8 @@ vtk_add_test_cxx(CurviFlowFiltersCxxTests tests
   TestWallFilter.cxx
   TestSeedRegion.cxx
   TestBlockConnectivity.cxx
-  TestBlockHalo.cxx)
+  TestBlockHalo.cxx
+  TestChimera.cxx)
 vtk_test_cxx_executable(CurviFlowFiltersCxxTests tests
   DISABLE_FLOATING_POINT_EXCEPTIONS)
 target_compile_definitions(CurviFlowFiltersCxxTests PRIVATE

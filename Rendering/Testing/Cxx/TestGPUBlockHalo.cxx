@@ -5,10 +5,12 @@
 // orientations, semi-Lagrangian and MacCormack; the level set with continuous injection;
 // injection with fading and noise blending; float16 storage. The slice mapper's animation of
 // the blocks continues on the GPU from the advection's atlas: its frames are the pictures of
-// the CPU's textures after as many steps. VTK's two-block blunt fin: the dye
-// crosses the interface on the GPU as on the CPU (skipped, 125, without ../shared/data, after the
-// synthetic checks; 125 too without a GPU context).
+// the CPU's textures after as many steps. Overlapping (Chimera) blocks: the fringe texels
+// take their donors' values on the GPU as on the CPU. VTK's two-block blunt fin: the dye
+// crosses the interface on the GPU as on the CPU (skipped, 125, without ../shared/data, after
+// the synthetic checks; 125 too without a GPU context).
 #include "CurviFlowAnnulusBlocks.h"
+#include "CurviFlowChimeraBlocks.h"
 #include "CurviFlowData.h"
 #include "CurviFlowFieldContract.h"
 #include "CurviFlowImageCompare.h"
@@ -288,6 +290,28 @@ int CheckTwoBlockBluntFin()
   CF_CHECK(diff >= 0.0 && diff <= Tolerance && crossed > 5.0);
   return EXIT_SUCCESS;
 }
+
+/// Overlapping (Chimera) blocks: the exchange pass refreshes the fringe texels as the CPU does.
+int CheckChimera()
+{
+  using namespace cftest::chimera;
+  const vtkSmartPointer<vtkMultiBlockDataSet> grids = OverlappingBlocks();
+  vtkNew<vtkCToCSpaceResample> cspace;
+  cspace->SetInputData(grids);
+  cspace->Update();
+  auto* images = vtkMultiBlockDataSet::SafeDownCast(cspace->GetOutputDataObject(0));
+  vtkNew<vtkOpenGLTextureAdvection> adv;
+  adv->SetInputData(images);
+  adv->SetInitialTextureData(LinearTextures(grids, images));
+  adv->SetInitialTexture(vtkTextureAdvection::INPUT_TEXTURE);
+  adv->SetNumberOfSteps(Steps);
+  adv->SetTimeStep(TimeStep);
+  const double diff = GPUVersusCPU(adv);
+  std::cout << "overlapping (Chimera) blocks, " << Steps << " steps: GPU vs CPU " << diff
+            << std::endl;
+  CF_CHECK(diff >= 0.0 && diff <= Tolerance);
+  return EXIT_SUCCESS;
+}
 }
 
 int TestGPUBlockHalo(int, char*[])
@@ -295,5 +319,7 @@ int TestGPUBlockHalo(int, char*[])
   const int annulus = CheckAnnulus();
   if (annulus != EXIT_SUCCESS)
     return annulus;
-  return CheckAnimation() != EXIT_SUCCESS ? EXIT_FAILURE : CheckTwoBlockBluntFin();
+  if (CheckAnimation() != EXIT_SUCCESS || CheckChimera() != EXIT_SUCCESS)
+    return EXIT_FAILURE;
+  return CheckTwoBlockBluntFin();
 }
