@@ -59,7 +59,73 @@ double MedianFrame(vtkRenderWindow* win, vtkRenderer* ren,
     *geometry = g.empty() ? 0.0 : Median(g);
   return Median(t);
 }
+
+/// The slicing modes timed, in order.
+struct Mode
+{
+  const char* label;
+  int mode;
+  int cluster[3];
+  int depth;
+  bool floatBlending;
+  bool preIntegrate = true;
+  bool shade = false;
+};
+constexpr int B = vtkCurvilinearSliceMapper::BOUNDARY_SUBDIVISION;
+constexpr int P = vtkCurvilinearSliceMapper::PER_CELL;
+const Mode modes[] = { { "PerCell", P, { 1, 1, 1 }, 0, true },
+  { "PerCell, one sample per slice", P, { 1, 1, 1 }, 0, true, false },
+  { "PerCell, shaded", P, { 1, 1, 1 }, 0, true, true, true },
+  { "PerCell, 8-bit blending", vtkCurvilinearSliceMapper::PER_CELL, { 1, 1, 1 }, 0, false },
+  { "Clustered 2x2x2", vtkCurvilinearSliceMapper::CLUSTERED, { 2, 2, 2 }, 0, true },
+  { "Clustered 4x4x4", vtkCurvilinearSliceMapper::CLUSTERED, { 4, 4, 4 }, 0, true },
+  { "Clustered 4x4x4, 8-bit blending", vtkCurvilinearSliceMapper::CLUSTERED, { 4, 4, 4 }, 0,
+    false },
+  { "Clustered 1x1x31 (paper)", vtkCurvilinearSliceMapper::CLUSTERED, { 1, 1, 31 }, 0, true },
+  { "BoundarySubdivision depth 1", B, { 1, 1, 1 }, 1, true },
+  { "BoundarySubdivision depth 2", B, { 1, 1, 1 }, 2, true },
+  { "BoundarySubdivision depth 3", B, { 1, 1, 1 }, 3, true } };
+
+/// A dye release (a box of dye, zero elsewhere): the frame time with empty-space skipping
+/// and without, per cell and in 4x4x4 clusters.
+void DyeRelease(vtkRenderWindow* win, vtkRenderer* ren, vtkCurvilinearSliceMapper* slicer,
+  vtkTextureAdvection* adv)
+{
+  struct Sparse
+  {
+    const char* label;
+    int mode;
+    int cluster[3];
+  };
+  const Sparse sparse[] = { { "PerCell", vtkCurvilinearSliceMapper::PER_CELL, { 1, 1, 1 } },
+    { "Clustered 4x4x4", vtkCurvilinearSliceMapper::CLUSTERED, { 4, 4, 4 } } };
+  adv->SetInitialTexture(vtkTextureAdvection::DYE_BOX);
+  adv->SetDyeBox(12.0, 20.0, 10.0, 18.0, 0.0, 10.0); // node units, by the wall
+  adv->Update();
+  slicer->SetPreIntegration(true);
+  slicer->SetFloatingPointBlending(true);
+  for (const Sparse& m : sparse)
+  {
+    slicer->SetMode(m.mode);
+    slicer->SetClusterSize(const_cast<int*>(m.cluster));
+    double t[2];
+    vtkIdType triangles[2], skipped = 0;
+    for (int on = 1; on >= 0; --on)
+    {
+      slicer->SetEmptySpaceSkipping(on == 1);
+      t[on] = MedianFrame(win, ren, slicer);
+      triangles[on] = slicer->GetLastTriangleCount();
+      skipped = on ? slicer->GetLastSkippedCells() : skipped;
+    }
+    std::printf("  dye release, %-21s %8.4f s/frame with empty-space skipping (%lld cells "
+                "skipped, %lld triangles), %8.4f without (%lld): %.2fx\n",
+      m.label, t[1], static_cast<long long>(skipped), static_cast<long long>(triangles[1]), t[0],
+      static_cast<long long>(triangles[0]), t[0] / t[1]);
+  }
+  slicer->EmptySpaceSkippingOn();
 }
+
+} // namespace
 
 int main(int argc, char* argv[])
 {
@@ -116,30 +182,6 @@ int main(int argc, char* argv[])
   volume->SetMapper(slicer);
   ren->ResetCamera();
   ren->GetActiveCamera()->Elevation(30.0);
-  struct Mode
-  {
-    const char* label;
-    int mode;
-    int cluster[3];
-    int depth;
-    bool floatBlending;
-    bool preIntegrate = true;
-    bool shade = false;
-  };
-  const int B = vtkCurvilinearSliceMapper::BOUNDARY_SUBDIVISION;
-  const int P = vtkCurvilinearSliceMapper::PER_CELL;
-  const Mode modes[] = { { "PerCell", P, { 1, 1, 1 }, 0, true },
-    { "PerCell, one sample per slice", P, { 1, 1, 1 }, 0, true, false },
-    { "PerCell, shaded", P, { 1, 1, 1 }, 0, true, true, true },
-    { "PerCell, 8-bit blending", vtkCurvilinearSliceMapper::PER_CELL, { 1, 1, 1 }, 0, false },
-    { "Clustered 2x2x2", vtkCurvilinearSliceMapper::CLUSTERED, { 2, 2, 2 }, 0, true },
-    { "Clustered 4x4x4", vtkCurvilinearSliceMapper::CLUSTERED, { 4, 4, 4 }, 0, true },
-    { "Clustered 4x4x4, 8-bit blending", vtkCurvilinearSliceMapper::CLUSTERED, { 4, 4, 4 }, 0,
-      false },
-    { "Clustered 1x1x31 (paper)", vtkCurvilinearSliceMapper::CLUSTERED, { 1, 1, 31 }, 0, true },
-    { "BoundarySubdivision depth 1", B, { 1, 1, 1 }, 1, true },
-    { "BoundarySubdivision depth 2", B, { 1, 1, 1 }, 2, true },
-    { "BoundarySubdivision depth 3", B, { 1, 1, 1 }, 3, true } };
   std::vector<double> times;
   for (const Mode& m : modes)
   {
@@ -158,6 +200,8 @@ int main(int argc, char* argv[])
   prop->ShadeOff();
   std::printf("  pre-integration costs %.2fx one sample per slice; shading %.2fx unshaded\n",
     times[0] / times[1], times[2] / times[0]);
+
+  DyeRelease(win, ren, slicer, adv);
   vtkNew<vtkDataSetTriangleFilter> tets;
   tets->SetInputData(grid);
   vtkNew<vtkProjectedTetrahedraMapper> pt;

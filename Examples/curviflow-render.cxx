@@ -427,8 +427,8 @@ struct RunSummary
   std::size_t Blocks = 1;
   vtkImageData* Image = nullptr;
   const char* Backend = "";
-  std::string Chosen; ///< why that backend (--backend auto)
-  vtkIdType Triangles = 0;
+  std::string Chosen;                                ///< why that backend (--backend auto)
+  vtkIdType Triangles = 0, Culled = 0, Skipped = 0;  ///< slice triangles; cells left out
   vtkIdType ShallowSlices = 0, MaximumTriangles = 0; ///< boundary subdivision's budget
   std::vector<std::string> Written;
   double Dt = 0.0;
@@ -487,7 +487,8 @@ std::string Report(const Options& o, const Input& in, const RunSummary& run)
            : o.PreIntegration ? "pre-integrated slabs"
            : o.Jitter         ? "one jittered sample each"
                               : "one sample each")
-    << "), " << run.Triangles << " triangles in the last frame\n"
+    << "), " << run.Triangles << " triangles in the last frame (cells left out: " << run.Culled
+    << " outside the view, " << run.Skipped << " empty)\n"
     << "context:          " << run.Context.Summary() << "\n"
     << "seeds:            "
     << (o.Rake ? std::to_string(run.SeedsLocated) + " of " + std::to_string(o.RakeSeeds) +
@@ -613,6 +614,8 @@ bool FinishReport(const Options& o, const Input& in, const std::vector<vtkImageD
   run.Image = images[0];
   run.Backend = adv->GetLastBackend();
   run.Triangles = mapper->GetLastTriangleCount();
+  run.Culled = mapper->GetLastCulledCells();
+  run.Skipped = mapper->GetLastSkippedCells();
   run.ShallowSlices = mapper->GetLastShallowSlices();
   run.MaximumTriangles = mapper->GetMaximumSliceTriangles();
   run.GeometrySeconds = mapper->GetLastGeometryTime();

@@ -19,6 +19,7 @@ set(kernels
   PreIntegrationKernel
   ReferenceRayCastKernel
   ShadingBasisKernel
+  SliceCullingKernel
   SliceGeometryKernel
   SyntheticGrids
   TextureAdvectionKernel

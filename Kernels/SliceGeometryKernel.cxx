@@ -233,7 +233,7 @@ void SweepHexahedron(
 }
 
 void SliceHexahedra(const std::vector<Hexahedron>& hexes, const glm::dvec3& n,
-  const std::vector<double>& d, std::vector<SliceTriangles>& out)
+  const std::vector<double>& d, std::vector<SliceTriangles>& out, const std::uint8_t* skip)
 {
   out.assign(d.size(), SliceTriangles());
   // Plane indices sorted by offset, so each hexahedron visits only the planes it spans.
@@ -273,6 +273,10 @@ void SliceHexahedra(const std::vector<Hexahedron>& hexes, const glm::dvec3& n,
       std::vector<std::size_t>& count = start[c];
       for (std::size_t i = begin; i < end; ++i)
       {
+        if (skip && skip[i])
+        {
+          continue;
+        }
         SweepHexahedron(hexes[i], n, sorted,
           [&](std::size_t p, int ne, const ActiveEdge*) { count[p] += ne == 4 ? 2 : 1; });
       }
@@ -295,6 +299,10 @@ void SliceHexahedra(const std::vector<Hexahedron>& hexes, const glm::dvec3& n,
       std::vector<std::size_t>& next = start[c];
       for (std::size_t i = begin; i < end; ++i)
       {
+        if (skip && skip[i])
+        {
+          continue;
+        }
         SweepHexahedron(hexes[i], n, sorted,
           [&](std::size_t p, int ne, const ActiveEdge* e)
           {

@@ -62,10 +62,12 @@ CURVIFLOWKERNELS_EXPORT std::vector<Hexahedron> GridHexahedra(
 
 /**
  * Slices of a set of hexahedra by the planes n.x = d[k]: out[k] gets the triangles of plane k.
- * Each hexahedron is sliced only by the planes inside its depth range.
+ * Each hexahedron is sliced only by the planes inside its depth range; hexahedra with a
+ * non-zero @p skip flag (optional, one per hexahedron) are left out.
  */
 CURVIFLOWKERNELS_EXPORT void SliceHexahedra(const std::vector<Hexahedron>& hexes,
-  const glm::dvec3& n, const std::vector<double>& d, std::vector<SliceTriangles>& out);
+  const glm::dvec3& n, const std::vector<double>& d, std::vector<SliceTriangles>& out,
+  const std::uint8_t* skip = nullptr);
 
 /**
  * Bring the C-Space coordinates of triangles into the texture's range along periodic axes:

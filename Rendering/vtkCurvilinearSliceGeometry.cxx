@@ -318,7 +318,8 @@ curviflow::BoundarySliceStatistics vtkCurvilinearSliceGeometry::SliceBlock(Block
   }
   else
   {
-    SliceHexahedra(blk.Hexahedra, n, planes, blk.Slices);
+    SliceHexahedra(blk.Hexahedra, n, planes, blk.Slices,
+      blk.Skip.size() == blk.Hexahedra.size() ? blk.Skip.data() : nullptr);
   }
   return stats;
 }

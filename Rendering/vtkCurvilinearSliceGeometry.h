@@ -23,6 +23,7 @@
 #include <glm/glm.hpp>
 
 #include <array>
+#include <cstdint>
 #include <memory>
 #include <string>
 #include <vector>
@@ -53,6 +54,8 @@ public:
     std::unique_ptr<curviflow::BoundarySlicer> Boundary;
     int TexDims[3] = { 1, 1, 1 };
     std::vector<curviflow::SliceTriangles> Slices; ///< one per plane of the frame
+    /// Per hexahedron, 1 when this frame leaves it out (culled or skipped); empty: none.
+    std::vector<std::uint8_t> Skip;
 
     curviflow::StructuredGrid Kernel() const;
     /// TexDims from the texture (the grid's nodes without one); false, with @p error, when

@@ -44,8 +44,6 @@
 
 namespace
 {
-/// Planes per depth range when SampleDistance is not set.
-constexpr double DefaultPlanesPerDepthRange = 256.0;
 /// Smallest ScalarOpacityUnitDistance used in the opacity correction.
 constexpr double MinimumUnitDistance = 1e-30;
 constexpr int VertexStride = vtkCurvilinearSliceProgram::VertexStride;
@@ -394,140 +392,6 @@ bool vtkCurvilinearSliceMapper::UpdateNodeTexture(vtkOpenGLRenderWindow* renWin,
   return true;
 }
 
-bool vtkCurvilinearSliceMapper::PlaneRange(vtkRenderer* ren, vtkVolume* vol, Frame& frame)
-{
-  vtkInternals& in = *this->Internals;
-  // Slicing planes perpendicular to the view direction (in the volume's model coordinates:
-  // planes n.x = d transform with n_model = M^T n_world), over the depth range of all blocks.
-  vtkCamera* cam = ren->GetActiveCamera();
-  double pos[3], focal[3];
-  cam->GetPosition(pos);
-  cam->GetFocalPoint(focal);
-  vtkMatrix4x4* m = vol->GetMatrix();
-  // The unit view direction in world coordinates, taken into model coordinates unnormalised:
-  // then n.x is the world depth (up to a constant) of model point x, so that the slice
-  // spacing, the clipping range and the opacity correction are in world units also under a
-  // scaling volume matrix.
-  const glm::dvec3 view(focal[0] - pos[0], focal[1] - pos[1], focal[2] - pos[2]);
-  if (!(glm::length(view) > 0.0))
-  {
-    return false;
-  }
-  const glm::dvec3 unitView = glm::normalize(view);
-  glm::dvec3 n(0.0);
-  for (int r = 0; r < 3; ++r)
-  {
-    for (int c = 0; c < 3; ++c)
-    {
-      n[c] += m->GetElement(r, c) * unitView[r];
-    }
-  }
-  if (!(glm::length(n) > 0.0))
-  {
-    return false;
-  }
-  double lo, hi;
-  in.Geometry.DepthRange(n, lo, hi);
-  // Only the visible depth range: between the camera's near and far clipping planes (points
-  // on the view axis at those distances, taken into model coordinates, give their offsets).
-  double range[2];
-  cam->GetClippingRange(range);
-  const double len = std::sqrt(vtkMath::Distance2BetweenPoints(pos, focal));
-  vtkNew<vtkMatrix4x4> inverse;
-  vtkMatrix4x4::Invert(m, inverse);
-  double clip[2];
-  for (int c = 0; c < 2; ++c)
-  {
-    double w[4] = { 0, 0, 0, 1 }, model[4];
-    for (int a = 0; a < 3; ++a)
-    {
-      w[a] = pos[a] + range[c] * (focal[a] - pos[a]) / len;
-    }
-    inverse->MultiplyPoint(w, model);
-    clip[c] = glm::dot(n, glm::dvec3(model[0], model[1], model[2]) / model[3]);
-  }
-  frame.Normal = n;
-  frame.Spacing =
-    this->SampleDistance > 0.0 ? this->SampleDistance : (hi - lo) / DefaultPlanesPerDepthRange;
-  if (!(frame.Spacing > 0.0))
-  {
-    return false;
-  }
-  if (std::isfinite(clip[0]) && std::isfinite(clip[1]) && len > 0.0)
-  {
-    lo = std::max(lo, std::min(clip[0], clip[1]));
-    hi = std::min(hi, std::max(clip[0], clip[1]));
-  }
-  frame.Lo = lo;
-  frame.Hi = hi;
-  return hi > lo; // false: the grid lies outside the clipping range
-}
-
-bool vtkCurvilinearSliceMapper::SlicePlanes(vtkRenderer* ren, vtkVolume* vol, Frame& frame)
-{
-  vtkInternals& in = *this->Internals;
-  if (!this->PlaneRange(ren, vol, frame))
-  {
-    return false;
-  }
-  // At most MaximumNumberOfPlanes slices: a tiny SampleDistance widens to fit, one beyond the
-  // depth is one slice (the opacity correction follows the spacing actually used).
-  const double lo = frame.Lo, hi = frame.Hi;
-  if ((hi - lo) / frame.Spacing > this->MaximumNumberOfPlanes)
-  {
-    const double wider = (hi - lo) / this->MaximumNumberOfPlanes;
-    if (wider != in.WarnedSpacing)
-    {
-      vtkWarningMacro("A sample distance of "
-        << frame.Spacing << " needs more than " << this->MaximumNumberOfPlanes
-        << " slices (MaximumNumberOfPlanes); using " << wider << ".");
-      in.WarnedSpacing = wider;
-    }
-    frame.Spacing = wider;
-  }
-  frame.Spacing = std::min(frame.Spacing, hi - lo);
-  frame.GeometryStart = std::chrono::steady_clock::now();
-  for (double d = hi - 0.5 * frame.Spacing; d > lo; d -= frame.Spacing)
-  {
-    frame.Planes.push_back(d); // farthest first
-  }
-  this->LastPlaneCount = static_cast<int>(frame.Planes.size());
-  if (this->Mode == REFERENCE)
-  {
-    return true; // (rays, not slices)
-  }
-  const double blocks = static_cast<double>(in.Geometry.Blocks().size());
-  const std::size_t planeTriangles = std::size_t(std::max<vtkIdType>(
-    1, this->MaximumSliceTriangles / std::max<vtkIdType>(1, vtkIdType(frame.Planes.size()))));
-  const curviflow::BoundarySliceStatistics stats =
-    in.Geometry.Slice(frame.Normal, frame.Planes, this->SubdivisionDepth, planeTriangles,
-      [&](std::size_t b) { this->UpdateProgress(0.5 * (b + 1) / blocks); });
-  this->LastDroppedLoops = static_cast<vtkIdType>(stats.DroppedLoops);
-  this->LastFailedFills = static_cast<vtkIdType>(stats.FailedFills);
-  this->LastShallowSlices = static_cast<vtkIdType>(stats.ShallowPlanes);
-  if (stats.ShallowPlanes && stats.ShallowPlanes != in.WarnedShallow)
-  {
-    vtkWarningMacro("Boundary subdivision: " << stats.ShallowPlanes << " of " << frame.Planes.size()
-                                             << " slices were refined less than SubdivisionDepth "
-                                             << this->SubdivisionDepth
-                                             << " times: more would exceed MaximumSliceTriangles ("
-                                             << this->MaximumSliceTriangles << " per frame).");
-    in.WarnedShallow = stats.ShallowPlanes;
-  }
-  if ((stats.DroppedLoops && stats.DroppedLoops != in.WarnedDropped) ||
-    (stats.FailedFills && stats.FailedFills != in.WarnedFailed))
-  {
-    vtkWarningMacro("Boundary subdivision: "
-      << stats.DroppedLoops << " contour loops could not be closed (open boundary) and "
-      << stats.FailedFills
-      << " slices could not be filled exactly (folded boundary); the picture may miss parts "
-         "of those slices (PER_CELL slices every cell).");
-    in.WarnedDropped = stats.DroppedLoops;
-    in.WarnedFailed = stats.FailedFills;
-  }
-  return true;
-}
-
 void vtkCurvilinearSliceMapper::UpdateTransferTable(
   vtkOpenGLRenderWindow* renWin, vtkVolume* vol, Frame& frame)
 {
@@ -795,6 +659,10 @@ void vtkCurvilinearSliceMapper::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "LastDroppedLoops: " << this->LastDroppedLoops << "\n";
   os << indent << "LastFailedFills: " << this->LastFailedFills << "\n";
   os << indent << "MaximumSliceTriangles: " << this->MaximumSliceTriangles << "\n";
+  os << indent << "FrustumCulling: " << this->FrustumCulling << "\n";
+  os << indent << "EmptySpaceSkipping: " << this->EmptySpaceSkipping << "\n";
+  os << indent << "LastCulledCells: " << this->LastCulledCells << "\n";
+  os << indent << "LastSkippedCells: " << this->LastSkippedCells << "\n";
   os << indent << "LastShallowSlices: " << this->LastShallowSlices << "\n";
   os << indent << "LastTextureFromGPU: " << this->LastTextureFromGPU << "\n";
 }

@@ -212,6 +212,28 @@ public:
   ///@}
 
   ///@{
+  /**
+   * What a frame leaves out (PER_CELL and CLUSTERED; default both on). FrustumCulling: cells
+   * (or clusters) entirely outside the camera's view frustum are not sliced.
+   * EmptySpaceSkipping: cells whose texture values the scalar opacity function maps to zero
+   * are not sliced (composite blending, the texture's values at hand: not while an animation
+   * draws from the GPU). Both are conservative, so the picture is the same: a cell is left
+   * out only when its slices' fragments, with the trilinear stencil and the samples
+   * pre-integration and jittering take up to two slabs beyond the slice, see opacity 0
+   * everywhere.
+   */
+  vtkSetMacro(FrustumCulling, bool);
+  vtkGetMacro(FrustumCulling, bool);
+  vtkBooleanMacro(FrustumCulling, bool);
+  vtkSetMacro(EmptySpaceSkipping, bool);
+  vtkGetMacro(EmptySpaceSkipping, bool);
+  vtkBooleanMacro(EmptySpaceSkipping, bool);
+  /// Cells (or clusters) the last Render() left out: outside the frustum, and empty.
+  vtkGetMacro(LastCulledCells, vtkIdType);
+  vtkGetMacro(LastSkippedCells, vtkIdType);
+  ///@}
+
+  ///@{
   /// Statistics of the last Render(): slice triangles drawn, slice planes, blocks, and whether
   /// the slices were blended in floating point.
   vtkGetMacro(LastTriangleCount, vtkIdType);
@@ -262,6 +284,8 @@ protected:
   ///@{
   /// Parts of the stages.
   bool PlaneRange(vtkRenderer* ren, vtkVolume* vol, Frame& frame);
+  /// Flag the cells this frame leaves out (FrustumCulling, EmptySpaceSkipping).
+  void CullCells(vtkRenderer* ren, vtkVolume* vol, const Frame& frame);
   bool DrawSlices(vtkOpenGLRenderWindow* renWin, vtkShaderProgram* prog, const Frame& frame);
   ///@}
 
@@ -288,6 +312,10 @@ protected:
   vtkIdType LastShallowSlices = 0;
   vtkIdType MaximumSliceTriangles = vtkIdType(1) << 22;
   bool LastTextureFromGPU = false;
+  bool FrustumCulling = true;
+  bool EmptySpaceSkipping = true;
+  vtkIdType LastCulledCells = 0;
+  vtkIdType LastSkippedCells = 0;
 
 private:
   vtkCurvilinearSliceMapper(const vtkCurvilinearSliceMapper&) = delete;

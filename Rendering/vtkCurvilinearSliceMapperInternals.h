@@ -9,6 +9,7 @@
 
 #include "vtkCurvilinearSliceMapper.h"
 
+#include "SliceCullingKernel.h"
 #include "vtkCurvilinearReferenceRenderer.h"
 #include "vtkCurvilinearShadingBasis.h"
 #include "vtkCurvilinearSliceCompositor.h"
@@ -24,6 +25,7 @@
 #include "vtkWeakPointer.h"
 
 #include <array>
+#include <utility>
 #include <vector>
 
 struct vtkCurvilinearSliceMapper::vtkInternals
@@ -44,6 +46,9 @@ struct vtkCurvilinearSliceMapper::vtkInternals
   std::array<int, 3> ProviderDims{ { 1, 1, 1 } }; ///< texels of the provider's texture
   vtkCurvilinearReferenceRenderer Reference;      ///< REFERENCE mode
   bool WarnedReference = false;
+  /// Empty-space skipping: each block's texture range per brick, and what it was built from.
+  std::vector<curviflow::ValueBricks> Bricks;
+  std::vector<std::pair<vtkDataArray*, vtkMTimeType>> BrickSources;
 };
 
 #endif

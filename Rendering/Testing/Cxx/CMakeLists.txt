@@ -12,6 +12,7 @@ vtk_add_test_cxx(CurviFlowRenderingCxxTests tests
   TestSliceMapperAPI.cxx
   TestSliceMapperAnimation.cxx
   TestSliceMapperBadInput.cxx
+  TestSliceMapperCulling.cxx
   TestSliceMapperLargeCoordinates.cxx
   TestSliceMapperOptions.cxx
   TestSliceMapperPreIntegration.cxx

@@ -155,7 +155,15 @@ int TestFuzzPipeline(int, char*[])
     int d[3];
     grid->GetDimensions(d);
     const bool flat = d[0] < 2 || d[1] < 2 || d[2] < 2;
-    const vtkIdType triangles = scene.Mapper->GetLastTriangleCount();
+    vtkIdType triangles = scene.Mapper->GetLastTriangleCount();
+    if (!flat && triangles == 0 && scene.Mapper->GetLastSkippedCells() > 0)
+    {
+      // Every cell empty (zero opacity): drawn without skipping, the same invisible slices.
+      scene.Mapper->EmptySpaceSkippingOff();
+      scene.Render();
+      triangles = scene.Mapper->GetLastTriangleCount();
+      std::cout << ", every cell empty";
+    }
     CF_CHECK_MSG(
       flat ? triangles == 0 : triangles > 0, "case " << c << ": " << triangles << " triangles");
     drawn += triangles > 0 ? 1 : 0;

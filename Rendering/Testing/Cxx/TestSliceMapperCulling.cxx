@@ -1,0 +1,168 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// What a frame leaves out changes nothing in the picture (issue 12): frustum culling with the
+// camera close to the cylinder grid (part of it out of view), and empty-space skipping of a
+// sparse dye (a ball of dye, zero elsewhere, zero opacity at zero) with pre-integration,
+// without it, and jittered: each picture equals the one drawn with the option off, pixel for
+// pixel, while cells are left out and fewer triangles drawn. Skipping stays off for an opacity
+// function that is not zero at the background value and for maximum intensity projection.
+#include "CurviFlowImageCompare.h"
+#include "CurviFlowScalarCylinder.h"
+#include "CurviFlowTestMacros.h"
+#include "vtkCurvilinearSliceMapper.h"
+
+#include "vtkCamera.h"
+#include "vtkFloatArray.h"
+#include "vtkNew.h"
+#include "vtkPiecewiseFunction.h"
+#include "vtkPointData.h"
+#include "vtkRenderWindow.h"
+#include "vtkRenderer.h"
+#include "vtkStructuredGrid.h"
+#include "vtkVolume.h"
+#include "vtkVolumeProperty.h"
+
+#include <cmath>
+#include <iostream>
+#include <vector>
+
+namespace
+{
+constexpr int Size = 160;
+
+/// The cylinder grid with a ball of dye "d" (1 at its centre, 0 beyond radius 0.35).
+vtkSmartPointer<vtkStructuredGrid> DyedCylinder()
+{
+  auto grid = cftest::ScalarCylinder({ { 16, 65, 10 } }, 1.0, { { 0.0, 0.0, 0.0 } });
+  vtkNew<vtkFloatArray> d;
+  d->SetName("d");
+  for (vtkIdType p = 0; p < grid->GetNumberOfPoints(); ++p)
+  {
+    double x[3];
+    grid->GetPoint(p, x);
+    const double r = std::sqrt(std::pow(x[0] - 0.9, 2) + x[1] * x[1] + std::pow(x[2] - 0.5, 2));
+    d->InsertNextValue(float(std::max(0.0, 1.0 - r / 0.35)));
+  }
+  grid->GetPointData()->AddArray(d);
+  return grid;
+}
+
+struct Scene
+{
+  vtkNew<vtkRenderWindow> Window;
+  vtkNew<vtkRenderer> Renderer;
+  vtkNew<vtkCurvilinearSliceMapper> Mapper;
+  vtkNew<vtkVolume> Volume;
+  vtkNew<vtkVolumeProperty> Property;
+
+  Scene(vtkStructuredGrid* grid, const char* array)
+  {
+    this->Mapper->SetInputDataObject(grid);
+    this->Mapper->SelectScalarArray(array);
+    this->Mapper->SetScalarModeToUsePointFieldData();
+    cftest::ScalarCylinderProperty(this->Property, 0.1);
+    this->Volume->SetMapper(this->Mapper);
+    this->Volume->SetProperty(this->Property);
+    this->Renderer->AddVolume(this->Volume);
+    this->Window->SetSize(Size, Size);
+    this->Window->SetMultiSamples(0);
+    this->Window->SetOffScreenRendering(1);
+    this->Window->AddRenderer(this->Renderer);
+    vtkCamera* cam = this->Renderer->GetActiveCamera();
+    cam->SetFocalPoint(0.0, 0.0, 0.3);
+    cam->SetPosition(2.0, -4.0, 3.0);
+    cam->SetViewUp(0, 0, 1);
+    cam->SetClippingRange(1.0, 12.0);
+  }
+  std::vector<unsigned char> Render()
+  {
+    this->Window->Render();
+    return cftest::Capture(this->Window);
+  }
+};
+
+/// The picture with @p on and off (through @p set), which must be the same; @p left gets the
+/// cells left out with it on, @p triangles the triangles with it on and off.
+template <typename Set, typename Left>
+bool SamePicture(Scene& s, Set set, Left left, vtkIdType& leftOut, vtkIdType triangles[2])
+{
+  set(false);
+  const std::vector<unsigned char> off = s.Render();
+  triangles[1] = s.Mapper->GetLastTriangleCount();
+  set(true);
+  const std::vector<unsigned char> on = s.Render();
+  triangles[0] = s.Mapper->GetLastTriangleCount();
+  leftOut = left();
+  double mean;
+  int max;
+  cftest::Difference(off, on, mean, max);
+  std::cout << "  covered " << cftest::Covered(on) << ", difference mean " << mean << " max " << max
+            << std::endl;
+  return cftest::Covered(on) > 100 && max == 0;
+}
+
+int CheckCulling()
+{
+  auto grid = DyedCylinder();
+  Scene s(grid, "s");
+  s.Mapper->EmptySpaceSkippingOff();
+  // Close to the grid, looking at one side: much of it out of view.
+  vtkCamera* cam = s.Renderer->GetActiveCamera();
+  cam->SetFocalPoint(0.8, -0.6, 0.5);
+  cam->SetPosition(1.6, -2.2, 1.3);
+  cam->SetClippingRange(0.1, 12.0);
+  vtkIdType culled = 0, triangles[2];
+  std::cout << "frustum culling, camera close to the grid:" << std::endl;
+  const bool same = SamePicture(
+    s, [&](bool on) { s.Mapper->SetFrustumCulling(on); },
+    [&] { return s.Mapper->GetLastCulledCells(); }, culled, triangles);
+  std::cout << "  " << culled << " cells culled, triangles " << triangles[0] << " (without "
+            << triangles[1] << ")" << std::endl;
+  CF_CHECK(same && culled > 1000 && triangles[0] < triangles[1]);
+  return EXIT_SUCCESS;
+}
+
+int CheckSkipping()
+{
+  auto grid = DyedCylinder();
+  Scene s(grid, "d");
+  vtkNew<vtkPiecewiseFunction> opacity; // zero at zero
+  opacity->AddPoint(0.0, 0.0);
+  opacity->AddPoint(1.0, 0.8);
+  s.Property->SetScalarOpacity(opacity);
+  const char* variants[] = { "pre-integrated", "one sample per slice", "jittered" };
+  for (int v = 0; v < 3; ++v)
+  {
+    s.Mapper->SetPreIntegration(v == 0);
+    s.Mapper->SetUseJittering(v == 2);
+    vtkIdType skipped = 0, triangles[2];
+    std::cout << "empty-space skipping of a ball of dye, " << variants[v] << ":" << std::endl;
+    const bool same = SamePicture(
+      s, [&](bool on) { s.Mapper->SetEmptySpaceSkipping(on); },
+      [&] { return s.Mapper->GetLastSkippedCells(); }, skipped, triangles);
+    std::cout << "  " << skipped << " of " << (15 * 64 * 9) << " cells skipped, triangles "
+              << triangles[0] << " (without " << triangles[1] << ")" << std::endl;
+    CF_CHECK(same && skipped > 4000 && triangles[0] < triangles[1] / 2);
+  }
+  // Not skipped: opacity above zero at zero, and maximum intensity projection.
+  opacity->AddPoint(0.0, 0.01);
+  s.Render();
+  const vtkIdType visibleBackground = s.Mapper->GetLastSkippedCells();
+  opacity->AddPoint(0.0, 0.0);
+  s.Mapper->SetBlendModeToMaximumIntensity();
+  s.Render();
+  const vtkIdType mip = s.Mapper->GetLastSkippedCells();
+  std::cout << "skipped with opacity 0.01 at zero: " << visibleBackground
+            << ", with maximum intensity projection: " << mip << std::endl;
+  CF_CHECK(visibleBackground == 0 && mip == 0);
+  return EXIT_SUCCESS;
+}
+} // namespace
+
+int TestSliceMapperCulling(int, char*[])
+{
+  if (CheckCulling() != EXIT_SUCCESS)
+  {
+    return EXIT_FAILURE;
+  }
+  return CheckSkipping();
+}
