@@ -2,21 +2,25 @@
 /**
  * @file CurviFlowScalarCylinder.h
  * @brief Tests' cylinder grid moved and scaled in double precision, with a smooth point
- * scalar "s" of the untransformed points, and the volume property it is rendered with; the
- * pictures of a transformed grid are compared with the untransformed one's.
+ * scalar "s" of the untransformed points, the volume property it is rendered with, and a scene
+ * that renders it; the pictures of a transformed grid are compared with the untransformed one's.
  */
 #ifndef CurviFlowScalarCylinder_h
 #define CurviFlowScalarCylinder_h
 
 #include "vtkColorTransferFunction.h"
 #include "vtkCurvilinearFlowSource.h"
+#include "vtkCurvilinearSliceMapper.h"
 #include "vtkFloatArray.h"
 #include "vtkNew.h"
 #include "vtkPiecewiseFunction.h"
 #include "vtkPointData.h"
 #include "vtkPoints.h"
+#include "vtkRenderWindow.h"
+#include "vtkRenderer.h"
 #include "vtkSmartPointer.h"
 #include "vtkStructuredGrid.h"
+#include "vtkVolume.h"
 #include "vtkVolumeProperty.h"
 
 #include <array>
@@ -64,6 +68,31 @@ inline void ScalarCylinderProperty(vtkVolumeProperty* prop, double unit)
   prop->SetInterpolationTypeToLinear();
   prop->SetScalarOpacityUnitDistance(unit);
 }
+/// An offscreen window of @p size pixels with one renderer showing point array @p array of
+/// @p grid through a slice mapper with ScalarCylinderProperty (@p unit).
+struct ScalarScene
+{
+  vtkNew<vtkRenderWindow> Window;
+  vtkNew<vtkRenderer> Renderer;
+  vtkNew<vtkCurvilinearSliceMapper> Mapper;
+  vtkNew<vtkVolume> Volume;
+  vtkNew<vtkVolumeProperty> Property;
+
+  ScalarScene(vtkDataObject* grid, const char* array, double unit, int size)
+  {
+    this->Mapper->SetInputDataObject(grid);
+    this->Mapper->SelectScalarArray(array);
+    this->Mapper->SetScalarModeToUsePointFieldData();
+    ScalarCylinderProperty(this->Property, unit);
+    this->Volume->SetMapper(this->Mapper);
+    this->Volume->SetProperty(this->Property);
+    this->Renderer->AddVolume(this->Volume);
+    this->Window->SetSize(size, size);
+    this->Window->SetMultiSamples(0);
+    this->Window->SetOffScreenRendering(1);
+    this->Window->AddRenderer(this->Renderer);
+  }
+};
 } // namespace cftest
 
 #endif

@@ -8,6 +8,7 @@ vtk_add_test_cxx(CurviFlowRenderingCxxTests tests
   TestGPUSharpAdvection.cxx
   TestGPUTextureAdvection.cxx
   TestReferenceRenderer.cxx
+  TestSliceCulling.cxx
   TestSliceGeometry.cxx
   TestSliceMapperAPI.cxx
   TestSliceMapperAnimation.cxx

@@ -46,27 +46,12 @@ vtkSmartPointer<vtkStructuredGrid> DyedCylinder()
   return grid;
 }
 
-struct Scene
+/// The scene seen from the side and above.
+struct Scene : cftest::ScalarScene
 {
-  vtkNew<vtkRenderWindow> Window;
-  vtkNew<vtkRenderer> Renderer;
-  vtkNew<vtkCurvilinearSliceMapper> Mapper;
-  vtkNew<vtkVolume> Volume;
-  vtkNew<vtkVolumeProperty> Property;
-
   Scene(vtkStructuredGrid* grid, const char* array)
+    : cftest::ScalarScene(grid, array, 0.1, Size)
   {
-    this->Mapper->SetInputDataObject(grid);
-    this->Mapper->SelectScalarArray(array);
-    this->Mapper->SetScalarModeToUsePointFieldData();
-    cftest::ScalarCylinderProperty(this->Property, 0.1);
-    this->Volume->SetMapper(this->Mapper);
-    this->Volume->SetProperty(this->Property);
-    this->Renderer->AddVolume(this->Volume);
-    this->Window->SetSize(Size, Size);
-    this->Window->SetMultiSamples(0);
-    this->Window->SetOffScreenRendering(1);
-    this->Window->AddRenderer(this->Renderer);
     vtkCamera* cam = this->Renderer->GetActiveCamera();
     cam->SetFocalPoint(0.0, 0.0, 0.3);
     cam->SetPosition(2.0, -4.0, 3.0);

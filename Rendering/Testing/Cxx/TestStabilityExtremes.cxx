@@ -51,28 +51,13 @@ vtkSmartPointer<vtkStructuredGrid> Cylinder(double scale)
 }
 
 /// A render window with one renderer showing @p grid's scalar "s" through a slice mapper.
-struct Scene
+struct Scene : cftest::ScalarScene
 {
-  vtkNew<vtkRenderWindow> Window;
-  vtkNew<vtkRenderer> Renderer;
-  vtkNew<vtkCurvilinearSliceMapper> Mapper;
-  vtkNew<vtkVolume> Volume;
-  vtkNew<vtkVolumeProperty> Property;
   vtkNew<vtkTest::ErrorObserver> Errors;
 
   Scene(vtkDataObject* grid, double unit)
+    : cftest::ScalarScene(grid, "s", unit, Size)
   {
-    this->Mapper->SetInputDataObject(grid);
-    this->Mapper->SelectScalarArray("s");
-    this->Mapper->SetScalarModeToUsePointFieldData();
-    cftest::ScalarCylinderProperty(this->Property, unit);
-    this->Volume->SetMapper(this->Mapper);
-    this->Volume->SetProperty(this->Property);
-    this->Renderer->AddVolume(this->Volume);
-    this->Window->SetSize(Size, Size);
-    this->Window->SetMultiSamples(0);
-    this->Window->SetOffScreenRendering(1);
-    this->Window->AddRenderer(this->Renderer);
     this->Mapper->AddObserver(vtkCommand::ErrorEvent, this->Errors);
   }
   /// Render with the camera at @p position looking at @p focal, clipping range @p clip.
