@@ -131,6 +131,12 @@ add_test(NAME CurviFlow::Example-curviflow-render-interactive-no-display
   COMMAND "${CMAKE_COMMAND}" -E env --unset=DISPLAY $<TARGET_FILE:curviflow-render> --interactive)
 set_tests_properties(CurviFlow::Example-curviflow-render-interactive-no-display PROPERTIES
   PASS_REGULAR_EXPRESSION "--interactive needs a display" LABELS "CurviFlow::Examples")
+# Without a display at all: a message and exit 1 (VTK's X window would abort the process).
+add_test(NAME CurviFlow::Example-curviflow-render-no-display
+  COMMAND sh "${CMAKE_CURRENT_SOURCE_DIR}/TestNoDisplay.sh" $<TARGET_FILE:curviflow-render>
+    "${CMAKE_BINARY_DIR}/Testing/Temporary/no-display")
+set_tests_properties(CurviFlow::Example-curviflow-render-no-display PROPERTIES
+  LABELS "CurviFlow::Examples")
 # Under an X server of its own that resets when its last client leaves (xvfb-run without
 # -noreset), the main job runs 5 times in a row without losing its display: it opens one
 # window and hands it to every stage.
