@@ -37,19 +37,12 @@ ChimeraReport AddChimeraDonors(
   std::vector<ChimeraBlock> blocks(grids.size());
   std::vector<std::vector<double>> points(grids.size());
   std::vector<std::vector<int>> iblank(grids.size());
+  // The blanking arrays first: without a fringe node the points are not copied at all.
   bool fringe = false;
   for (std::size_t b = 0; b < grids.size(); ++b)
   {
-    vtkStructuredGrid* g = grids[b];
-    g->GetDimensions(blocks[b].Dims.data());
-    const vtkIdType n = g->GetNumberOfPoints();
-    points[b].resize(3 * static_cast<std::size_t>(n));
-    for (vtkIdType p = 0; p < n; ++p)
-    {
-      g->GetPoint(p, &points[b][3 * p]);
-    }
-    blocks[b].Points = points[b].data();
-    vtkDataArray* a = blanking ? g->GetPointData()->GetArray(blanking) : nullptr;
+    const vtkIdType n = grids[b]->GetNumberOfPoints();
+    vtkDataArray* a = blanking ? grids[b]->GetPointData()->GetArray(blanking) : nullptr;
     if (a && a->GetNumberOfTuples() == n)
     {
       iblank[b].resize(static_cast<std::size_t>(n));
@@ -65,6 +58,17 @@ ChimeraReport AddChimeraDonors(
   if (!fringe)
   {
     return report;
+  }
+  for (std::size_t b = 0; b < grids.size(); ++b)
+  {
+    grids[b]->GetDimensions(blocks[b].Dims.data());
+    const vtkIdType n = grids[b]->GetNumberOfPoints();
+    points[b].resize(3 * static_cast<std::size_t>(n));
+    for (vtkIdType p = 0; p < n; ++p)
+    {
+      grids[b]->GetPoint(p, &points[b][3 * p]);
+    }
+    blocks[b].Points = points[b].data();
   }
   const std::vector<ChimeraDonor> donors = FindChimeraDonors(blocks, &report);
   vtkNew<vtkDoubleArray> table;

@@ -172,13 +172,17 @@ std::vector<curviflow::FringeTexel> FringeTexels(const std::vector<curviflow::Ch
             nearest[a] = int(std::lround(xi[a]));
           }
           const int own = donorOf[b][nodeIndex(nearest)];
+          if (own < 0)
+          {
+            continue;
+          }
           curviflow::FringeTexel f;
           f.Block = int(b);
           f.Texel = { { i, j, k } };
-          f.Donor = own >= 0 ? donors[std::size_t(own)].Donor : -1;
-          f.DonorXi = own >= 0 ? donors[std::size_t(own)].Xi : f.DonorXi;
+          f.Donor = donors[std::size_t(own)].Donor;
+          f.DonorXi = donors[std::size_t(own)].Xi;
           std::array<double, 3> blend{ { 0.0, 0.0, 0.0 } };
-          bool all = own >= 0;
+          bool all = true;
           for (int c = 0; c < 8 && all; ++c)
           {
             const int n[3] = { std::min(base[0] + (c & 1), blk.Nodes[0] - 1),
@@ -194,10 +198,7 @@ std::vector<curviflow::FringeTexel> FringeTexels(const std::vector<curviflow::Ch
             }
           }
           f.DonorXi = all ? blend : f.DonorXi;
-          if (own >= 0)
-          {
-            fringe.push_back(f);
-          }
+          fringe.push_back(f);
         }
   }
   return fringe;

@@ -13,17 +13,22 @@ namespace
 /// A coordinate this close to a block's texels (in texels) lies inside the block.
 constexpr double InsideTexels = 1e-4;
 
-/// Wrap the periodic axes of @p c into [0, period) of @p blk.
-void WrapPeriodic(const HaloBlock& blk, glm::dvec3& c)
+/// Wrap the @p periodic axes of @p c into [0, T-1) of @p texels.
+void WrapPeriodic(const bool periodic[3], const int texels[3], glm::dvec3& c)
 {
   for (int a = 0; a < 3; ++a)
   {
-    const double period = double(blk.Texels[a] - 1);
-    if (blk.Periodic[a] && period > 0.0)
+    const double period = double(texels[a] - 1);
+    if (periodic[a] && period > 0.0)
     {
       c[a] -= period * std::floor(c[a] / period);
     }
   }
+}
+
+void WrapPeriodic(const HaloBlock& blk, glm::dvec3& c)
+{
+  WrapPeriodic(blk.Periodic.data(), blk.Texels.data(), c);
 }
 
 /// Unwrap @p q across @p periodic seams (period T-1 of @p texels) to lie nearest @p ref.
@@ -105,14 +110,7 @@ void AdvectBlockCoordinateStep(const AdvectionField& f, const float* in, float* 
         c += weight[q] * x;
       }
       // Periodic axes have no ghost layers: the extended texture's period is the block's.
-      for (int a = 0; a < 3; ++a)
-      {
-        const double period = double(f.Dims[a] - 1);
-        if (f.Periodic[a] && period > 0.0)
-        {
-          c[a] -= period * std::floor(c[a] / period);
-        }
-      }
+      WrapPeriodic(f.Periodic, f.Dims, c);
     }
     for (int a = 0; a < 3; ++a)
     {

@@ -327,6 +327,10 @@ void ExchangeHalo(const HaloPlan& plan, const std::vector<float*>& values)
         }
       });
   }
+  if (std::all_of(plan.Fringe.begin(), plan.Fringe.end(), [](const auto& f) { return f.empty(); }))
+  {
+    return;
+  }
   // Fringe texels are interior texels that donors may read: all computed, then written.
   std::vector<std::vector<float>> fringe(plan.Fringe.size());
   for (std::size_t b = 0; b < plan.Fringe.size(); ++b)

@@ -54,8 +54,6 @@ namespace
 {
 /// How often HoldDisplay tries to connect while it waits.
 constexpr double DisplayRetrySeconds = 0.05;
-/// How long Initialize waits for a refusing X server (HoldDisplay's default).
-constexpr double DefaultDisplayWaitSeconds = 10.0;
 
 /**
  * This process's own connections to X displays (one per DISPLAY name it rendered on), opened
@@ -150,7 +148,7 @@ bool vtkCurviFlowGPUContext::Initialize()
   this->Major = this->Minor = this->Max3DTextureSize = 0;
   if (!this->Window)
   {
-    if (!vtkCurviFlowGPUContext::HoldDisplay(DefaultDisplayWaitSeconds))
+    if (!vtkCurviFlowGPUContext::HoldDisplay())
     {
       this->Status =
         std::string("no OpenGL context: ") + vtkCurviFlowGPUContext::GetDisplayStatus();
