@@ -323,6 +323,16 @@ protected:
   virtual bool StepBlocks(const curviflow::HaloPlan& plan,
     const std::vector<curviflow::AdvectionField>& fields, std::vector<std::vector<float>>& values,
     const std::vector<std::vector<float>>& injection);
+  /**
+   * NumberOfSteps coordinate steps of the blocks' coordinate sets @p sets (one; two for the
+   * Lagrangian noise: per set, per block its extended coordinates, BlockCoordinateKernel.h):
+   * each set reset to the identity where the noise schedule says, its ghosts refreshed after
+   * every step (vtkOpenGLTextureAdvection: on the GPU). False on failure (aborted).
+   */
+  virtual bool StepBlockCoordinates(const curviflow::HaloPlan& plan,
+    const std::vector<curviflow::HaloBlock>& blocks,
+    const std::vector<curviflow::AdvectionField>& fields,
+    std::vector<std::vector<std::vector<float>>>& sets);
   /// The deepest halo: a back-trace that reaches further into a neighbour meets the padding.
   static constexpr int MaximumHaloWidth = 8;
   /// Noise of block b uses the noise sequence shifted by b times this many steps.

@@ -550,54 +550,24 @@ bool vtkTextureAdvection::AdvectBlockCoordinates(const std::vector<curviflow::Ad
   this->LastHaloTexels = halo.Plan.NumberOfGathers();
   const HaloPlan& plan = halo.Plan;
   const std::vector<AdvectionField>& fields = halo.Fields;
-  const curviflow::Integrator method = static_cast<curviflow::Integrator>(this->Integrator);
   const NoiseSchedule schedule = this->LagrangianNoiseSchedule();
   const bool noise = this->NoiseResetInterval > 0;
   const std::size_t nb = own.size();
 
   // One coordinate set (two for the Lagrangian noise) per block, on the extended layouts.
-  std::vector<std::vector<float>> sets[2], scratch(nb);
-  auto reset = [&](std::vector<std::vector<float>>& set, std::size_t b)
-  { ResetBlockCoordinates(plan.Layouts[b], set[b].data(), 0, fields[b].NumberOfTexels()); };
-  for (int s = 0; s < (noise ? 2 : 1); ++s)
+  std::vector<std::vector<std::vector<float>>> sets(noise ? 2 : 1);
+  for (auto& set : sets)
   {
-    sets[s].resize(nb);
+    set.resize(nb);
     for (std::size_t b = 0; b < nb; ++b)
     {
-      sets[s][b].resize(static_cast<std::size_t>(3 * fields[b].NumberOfTexels()));
-      reset(sets[s], b);
+      set[b].resize(static_cast<std::size_t>(3 * fields[b].NumberOfTexels()));
+      ResetBlockCoordinates(plan.Layouts[b], set[b].data(), 0, fields[b].NumberOfTexels());
     }
   }
-  for (std::size_t b = 0; b < nb; ++b)
+  if (!this->StepBlockCoordinates(plan, blocks, fields, sets))
   {
-    scratch[b].resize(sets[0][b].size());
-  }
-  for (int step = 0; step < this->NumberOfSteps; ++step)
-  {
-    for (int s = 0; s < (noise ? 2 : 1); ++s)
-    {
-      if (noise && schedule.ResetsBefore(s, step))
-      {
-        for (std::size_t b = 0; b < nb; ++b)
-        {
-          reset(sets[s], b);
-        }
-      }
-      ForEachBlock(fields,
-        [&](std::size_t b, vtkIdType i, vtkIdType e)
-        {
-          AdvectBlockCoordinateStep(
-            fields[b], sets[s][b].data(), scratch[b].data(), this->LastTimeStep, method, i, e);
-        });
-      sets[s].swap(scratch);
-      ExchangeCoordinateHalo(plan, blocks, Pointers(sets[s]));
-    }
-    this->UpdateProgress(double(step + 1) / std::max(this->NumberOfSteps, 1));
-    if (this->GetAbortExecute())
-    {
-      vtkErrorMacro("Aborted.");
-      return false;
-    }
+    return false;
   }
 
   const std::vector<std::vector<float>> initial(values);
@@ -634,6 +604,50 @@ bool vtkTextureAdvection::AdvectBlockCoordinates(const std::vector<curviflow::Ad
           values[b][n] = ok ? static_cast<float>(v) : inflow;
         }
       });
+  }
+  return true;
+}
+
+bool vtkTextureAdvection::StepBlockCoordinates(const curviflow::HaloPlan& plan,
+  const std::vector<curviflow::HaloBlock>& blocks,
+  const std::vector<curviflow::AdvectionField>& fields,
+  std::vector<std::vector<std::vector<float>>>& sets)
+{
+  using namespace curviflow;
+  const curviflow::Integrator method = static_cast<curviflow::Integrator>(this->Integrator);
+  const NoiseSchedule schedule = this->LagrangianNoiseSchedule();
+  const bool noise = sets.size() > 1;
+  std::vector<std::vector<float>> scratch(fields.size());
+  for (std::size_t b = 0; b < fields.size(); ++b)
+  {
+    scratch[b].resize(sets[0][b].size());
+  }
+  for (int step = 0; step < this->NumberOfSteps; ++step)
+  {
+    for (std::size_t s = 0; s < sets.size(); ++s)
+    {
+      if (noise && schedule.ResetsBefore(int(s), step))
+      {
+        for (std::size_t b = 0; b < fields.size(); ++b)
+        {
+          ResetBlockCoordinates(plan.Layouts[b], sets[s][b].data(), 0, fields[b].NumberOfTexels());
+        }
+      }
+      ForEachBlock(fields,
+        [&](std::size_t b, vtkIdType i, vtkIdType e)
+        {
+          AdvectBlockCoordinateStep(
+            fields[b], sets[s][b].data(), scratch[b].data(), this->LastTimeStep, method, i, e);
+        });
+      sets[s].swap(scratch);
+      ExchangeCoordinateHalo(plan, blocks, Pointers(sets[s]));
+    }
+    this->UpdateProgress(double(step + 1) / std::max(this->NumberOfSteps, 1));
+    if (this->GetAbortExecute())
+    {
+      vtkErrorMacro("Aborted.");
+      return false;
+    }
   }
   return true;
 }

@@ -93,6 +93,7 @@ AtlasGathers AtlasGatherTable(const BlockAtlas& atlas, const HaloPlan& plan, int
   }
   g.Rows = static_cast<int>((n + g.PerRow - 1) / g.PerRow);
   g.Index.assign(static_cast<std::size_t>(atlas.NumberOfTexels()), 0.0f);
+  g.Frame.assign(g.Index.size(), 0.0f);
   g.Table.assign(std::size_t(4) * AtlasGathers::Corners * g.PerRow * g.Rows, 0.0f);
   const std::int64_t plane = std::int64_t(atlas.Dims[0]) * atlas.Dims[1];
   std::int64_t q = 0;
@@ -104,9 +105,12 @@ AtlasGathers AtlasGatherTable(const BlockAtlas& atlas, const HaloPlan& plan, int
     {
       all.insert(all.end(), plan.Fringe[b].begin(), plan.Fringe[b].end());
     }
-    for (const HaloGather& h : all)
+    for (std::size_t n = 0; n < all.size(); ++n)
     {
-      g.Index[static_cast<std::size_t>(atlas.AtlasIndex(b, h.Target))] = float(q + 1);
+      const HaloGather& h = all[n];
+      const auto target = static_cast<std::size_t>(atlas.AtlasIndex(b, h.Target));
+      g.Index[target] = float(q + 1);
+      g.Frame[target] = n < plan.Gathers[b].size() ? float(h.Frame + 1) : 0.0f;
       float* row = g.Table.data() + std::size_t(4) * AtlasGathers::Corners * q;
       for (int c = 0; c < h.Corners; ++c)
       {

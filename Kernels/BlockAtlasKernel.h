@@ -56,6 +56,9 @@ struct AtlasGathers
   int PerRow = 1;
   int Rows = 0;
   std::vector<float> Index; ///< per atlas texel: gather + 1, or 0
+  /// Per atlas texel: the frame + 1 (HaloPlan::Frames) of its ghost gather, 0 elsewhere
+  /// (fringe texels included): the coordinate exchange maps coordinates through that frame.
+  std::vector<float> Frame;
   std::vector<float> Table; ///< RGBA per corner, Corners * PerRow texels per row
 };
 

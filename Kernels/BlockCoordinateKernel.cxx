@@ -171,6 +171,34 @@ void ExchangeCoordinateHalo(
   }
 }
 
+std::vector<AffineTexelMap> CoordinateFrameMaps(
+  const HaloPlan& plan, const std::vector<HaloBlock>& blocks)
+{
+  std::vector<AffineTexelMap> maps;
+  maps.reserve(plan.Sides.size());
+  for (const BlockInterface& s : plan.Sides)
+  {
+    const BlockInterface i = InverseInterface(s);
+    auto map = [&](double x, double y, double z) {
+      return MapTexelPosition(i, blocks[i.BlockA], blocks[i.BlockB], { { x, y, z } });
+    };
+    const std::array<double, 3> o = map(0.0, 0.0, 0.0);
+    const std::array<std::array<double, 3>, 3> column = { { map(1.0, 0.0, 0.0), map(0.0, 1.0, 0.0),
+      map(0.0, 0.0, 1.0) } };
+    AffineTexelMap m{};
+    for (int r = 0; r < 3; ++r)
+    {
+      for (int c = 0; c < 3; ++c)
+      {
+        m[4 * r + c] = static_cast<float>(column[c][r] - o[r]);
+      }
+      m[4 * r + 3] = static_cast<float>(o[r]);
+    }
+    maps.push_back(m);
+  }
+  return maps;
+}
+
 bool ResolveBlockCoordinate(
   const HaloPlan& plan, const std::vector<HaloBlock>& blocks, int& block, glm::dvec3& c)
 {

@@ -25,6 +25,7 @@
 
 #include <glm/glm.hpp>
 
+#include <array>
 #include <cstdint>
 #include <vector>
 
@@ -56,6 +57,17 @@ CURVIFLOWKERNELS_EXPORT void AdvectBlockCoordinateStep(const AdvectionField& f, 
  */
 CURVIFLOWKERNELS_EXPORT void ExchangeCoordinateHalo(
   const HaloPlan& plan, const std::vector<HaloBlock>& blocks, const std::vector<float*>& coords);
+
+/// Row-major 3x4 affine map [M | o] (x' = M x + o) of a texel position.
+using AffineTexelMap = std::array<float, 12>;
+
+/**
+ * Per frame of @p plan (HaloPlan::Frames), the affine map ExchangeCoordinateHalo applies to a
+ * gather's coordinates: the source block's texel positions to the target's (the inverse of
+ * HaloPlan::Sides[frame], MapTexelPosition), for the GPU's coordinate exchange.
+ */
+CURVIFLOWKERNELS_EXPORT std::vector<AffineTexelMap> CoordinateFrameMaps(
+  const HaloPlan& plan, const std::vector<HaloBlock>& blocks);
 
 /**
  * The block that holds coordinate @p c of block @p block's frame, and @p c in that block's

@@ -125,7 +125,7 @@ bool vtkGPUTextureAdvector::SetField(const curviflow::AdvectionField& field)
   }
   this->Atlas.reset();
   this->BlockPeriodic.clear();
-  this->HaloIndex = this->Gathers = this->HaloSpare = nullptr;
+  this->HaloIndex = this->Gathers = this->HaloSpare = this->HaloFrame = this->FrameMaps = nullptr;
   this->Velocity = this->NewTexture(4, GL_RGBA32F, VelocityRGBA(field).data(), VTK_FLOAT);
   this->ForgetValues();
   return this->Velocity ? true : this->Fail("cannot create the velocity texture");
@@ -432,9 +432,10 @@ vtkTextureObject* vtkGPUTextureAdvector::GetCurrentTexture()
 void vtkGPUTextureAdvector::ReleaseGraphicsResources(vtkWindow* window)
 {
   for (auto* t : { &this->Velocity, &this->Values[0], &this->Values[1], &this->Injection,
-         &this->HaloIndex, &this->Gathers, &this->HaloSpare, &this->Noise, &this->Predictors[0],
-         &this->Predictors[1], &this->Display, &this->Coords[0][0], &this->Coords[0][1],
-         &this->Coords[1][0], &this->Coords[1][1], &this->SetNoise[0], &this->SetNoise[1] })
+         &this->HaloIndex, &this->Gathers, &this->HaloSpare, &this->HaloFrame, &this->FrameMaps,
+         &this->Noise, &this->Predictors[0], &this->Predictors[1], &this->Display,
+         &this->Coords[0][0], &this->Coords[0][1], &this->Coords[1][0], &this->Coords[1][1],
+         &this->SetNoise[0], &this->SetNoise[1] })
   {
     if (*t)
     {

@@ -37,6 +37,7 @@ namespace curviflow
 struct AdvectionField;
 struct AdvectionStepOptions;
 struct BlockAtlas;
+struct HaloBlock;
 struct HaloPlan;
 struct NoiseSchedule;
 }
@@ -127,6 +128,22 @@ public:
   bool DownloadNoise(float* values);
   ///@}
 
+  ///@{
+  /**
+   * COORDINATES mode over blocks (BlockCoordinateKernel.h, after SetBlocks): coordinate set
+   * @p set (0 or 1) of every block, 3 floats per extended texel in the block's own frame.
+   * SetBlockCoordinates uploads @p coords (per block, @p plan's layouts; the first call also
+   * uploads the interfaces' affine maps from @p plan and @p blocks);
+   * StepBlockCoordinates advances the set one step (AdvectBlockCoordinateStep on every block,
+   * then ExchangeCoordinateHalo's twin: ghosts mapped into their block's frame; fringe texels
+   * keep their own); DownloadBlockCoordinates reads the set back per block.
+   */
+  bool SetBlockCoordinates(int set, const curviflow::HaloPlan& plan,
+    const std::vector<curviflow::HaloBlock>& blocks, const std::vector<const float*>& coords);
+  bool StepBlockCoordinates(int set, const curviflow::AdvectionStepOptions& o);
+  bool DownloadBlockCoordinates(int set, const std::vector<float*>& coords);
+  ///@}
+
   /// The texture holding the current values, for a level set the dye it shows (valid until
   /// the next Advance or release). Download() reads the values themselves.
   vtkTextureObject* GetCurrentTexture();
@@ -205,6 +222,8 @@ protected:
   vtkSmartPointer<vtkTextureObject> HaloIndex; ///< blocks: gather + 1 per texel
   vtkSmartPointer<vtkTextureObject> Gathers;   ///< blocks: the gather table (one layer)
   vtkSmartPointer<vtkTextureObject> HaloSpare; ///< blocks: float32 target of an exchange
+  vtkSmartPointer<vtkTextureObject> HaloFrame; ///< blocks: frame + 1 of a ghost's gather
+  vtkSmartPointer<vtkTextureObject> FrameMaps; ///< blocks: per frame its affine texel map
   int GathersPerRow = 1;
   vtkSmartPointer<vtkOpenGLFramebufferObject> Framebuffer;
   std::unique_ptr<vtkOpenGLQuadHelper> Quad;

@@ -96,6 +96,8 @@ bool vtkGPUTextureAdvector::UploadGathers(const curviflow::HaloPlan& plan)
   }
   this->GathersPerRow = g.PerRow;
   this->HaloIndex = this->NewTexture(1, GL_R32F, g.Index.data(), VTK_FLOAT);
+  this->HaloFrame = this->NewTexture(1, GL_R32F, g.Frame.data(), VTK_FLOAT);
+  this->FrameMaps = nullptr;
   this->HaloSpare = this->NewTexture(1, GL_R32F, nullptr, VTK_FLOAT, this->Inflow);
   std::vector<float> table(g.Table);
   table.resize(std::size_t(4) * width * rows, 0.0f);
@@ -104,7 +106,7 @@ bool vtkGPUTextureAdvector::UploadGathers(const curviflow::HaloPlan& plan)
   gathers->SetInternalFormat(GL_RGBA32F);
   gathers->SetMinificationFilter(vtkTextureObject::Nearest);
   gathers->SetMagnificationFilter(vtkTextureObject::Nearest);
-  if (!this->HaloIndex || !this->HaloSpare ||
+  if (!this->HaloIndex || !this->HaloFrame || !this->HaloSpare ||
     !gathers->Create3DFromRaw(width, rows, 1, 4, VTK_FLOAT, table.data()))
   {
     return this->Fail("cannot create the halo exchange's textures");

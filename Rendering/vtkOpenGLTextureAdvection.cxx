@@ -2,6 +2,7 @@
 #include "vtkOpenGLTextureAdvection.h"
 
 #include "BlockAtlasKernel.h"
+#include "BlockCoordinateKernel.h"
 #include "LagrangianNoiseKernel.h"
 #include "TextureAdvectionKernel.h"
 #include "vtkCurvilinearTextureProvider.h"
@@ -422,6 +423,68 @@ bool vtkOpenGLTextureAdvection::StepBlocks(const curviflow::HaloPlan& plan,
   this->LastBackend = "GPU";
   this->BlocksOnGPU = true;
   this->GPUValueCount = static_cast<vtkIdType>(result.size());
+  return true;
+}
+
+bool vtkOpenGLTextureAdvection::StepBlockCoordinates(const curviflow::HaloPlan& plan,
+  const std::vector<curviflow::HaloBlock>& blocks,
+  const std::vector<curviflow::AdvectionField>& fields,
+  std::vector<std::vector<std::vector<float>>>& sets)
+{
+  this->GPUValueCount = 0;
+  this->AnimationSteps = 0;
+  this->NoiseOnGPU = false;
+  if (this->Backend == CPU)
+  {
+    return this->Superclass::StepBlockCoordinates(plan, blocks, fields, sets);
+  }
+  // The identity of every set, for its resets.
+  const std::vector<std::vector<float>> identity(sets[0]);
+  std::vector<const float*> start;
+  for (const std::vector<float>& c : identity)
+  {
+    start.push_back(c.data());
+  }
+  vtkGPUTextureAdvector* gpu = this->Advector;
+  const curviflow::AdvectionStepOptions o = this->StepOptions();
+  const curviflow::NoiseSchedule schedule = this->LagrangianNoiseSchedule();
+  bool ok = gpu->Initialize() && gpu->SetBlocks(plan, fields);
+  for (std::size_t s = 0; s < sets.size() && ok; ++s)
+  {
+    ok = gpu->SetBlockCoordinates(int(s), plan, blocks, start);
+  }
+  for (int step = 0; step < this->NumberOfSteps && ok; ++step)
+  {
+    for (int s = 0; s < int(sets.size()) && ok; ++s)
+    {
+      if (sets.size() > 1 && schedule.ResetsBefore(s, step))
+      {
+        ok = gpu->SetBlockCoordinates(s, plan, blocks, start);
+      }
+      ok = ok && gpu->StepBlockCoordinates(s, o);
+    }
+    this->UpdateProgress(double(step + 1) / std::max(this->NumberOfSteps, 1));
+  }
+  for (std::size_t s = 0; s < sets.size() && ok; ++s)
+  {
+    std::vector<float*> out;
+    for (std::vector<float>& c : sets[s])
+    {
+      out.push_back(c.data());
+    }
+    ok = gpu->DownloadBlockCoordinates(int(s), out);
+  }
+  if (!ok)
+  {
+    vtkWarningMacro("GPU coordinate advection of the blocks is not available ("
+      << gpu->GetLastError() << "); using the CPU backend.");
+    for (std::size_t s = 0; s < sets.size(); ++s)
+    {
+      sets[s] = identity;
+    }
+    return this->Superclass::StepBlockCoordinates(plan, blocks, fields, sets);
+  }
+  this->LastBackend = "GPU";
   return true;
 }
 

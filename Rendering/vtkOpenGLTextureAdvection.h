@@ -7,7 +7,9 @@
  * context of the render window given with SetRenderWindow, or an offscreen window of its own;
  * when no usable context exists (no display, OpenGL < 3.2, texture too large, a shader or
  * framebuffer failure) it logs a warning saying why and runs the CPU reference instead.
- * Backend CPU always runs the CPU reference. COORDINATES mode runs on the CPU. The output's
+ * Backend CPU always runs the CPU reference. COORDINATES mode runs on the CPU, except the
+ * Lagrangian noise of one block and the coordinate steps of blocks advected as one field
+ * (their origins are then looked up on the CPU). The output's
  * field data "AdvectionBackend" (and GetLastBackend()) says which backend ran.
  */
 #ifndef vtkOpenGLTextureAdvection_h
@@ -119,6 +121,13 @@ protected:
   bool StepBlocks(const curviflow::HaloPlan& plan,
     const std::vector<curviflow::AdvectionField>& fields, std::vector<std::vector<float>>& values,
     const std::vector<std::vector<float>>& injection) override;
+  /// COORDINATES mode over blocks: the coordinate steps and exchanges on the GPU (the sets
+  /// are read back; the final lookup of every texel's origin runs on the CPU, and
+  /// AdvanceOnGPU does not continue it); the CPU reference when the GPU cannot (warned).
+  bool StepBlockCoordinates(const curviflow::HaloPlan& plan,
+    const std::vector<curviflow::HaloBlock>& blocks,
+    const std::vector<curviflow::AdvectionField>& fields,
+    std::vector<std::vector<std::vector<float>>>& sets) override;
   bool NoiseOnGPU = false;  ///< the last GPU run was Lagrangian noise
   bool BlocksOnGPU = false; ///< the last GPU run was all blocks as one field (StepBlocks)
   struct BlockNoiseSource;

@@ -41,7 +41,9 @@ uniform int pass;          // 0 advection step (curviflow::AdvectScalarStep); 1 
                            // corrector (MacCormackCorrectionStep); 2 level-set renormalisation
                            // (RenormaliseLevelSet); 3 level set to dye (LevelSetDye::ToDye);
                            // 4 coordinate step (AdvectCoordinateStep); 5 Lagrangian noise
-                           // (BlendLagrangianNoise); 6 halo exchange (curviflow::ExchangeAtlas)
+                           // (BlendLagrangianNoise); 6 halo exchange (curviflow::ExchangeAtlas);
+                           // 7 block coordinate step (AdvectBlockCoordinateStep); 8 coordinate
+                           // exchange (ExchangeCoordinateHalo)
 uniform float band;           // level set: phi is clamped to [-band, band]
 uniform float interfaceWidth; // level set: the dye ramps over phi in [-w, w]
 uniform sampler3D haloIndexTex; // R: gather + 1 of a ghost texel, 0 elsewhere (pass 6)
@@ -49,6 +51,8 @@ uniform sampler3D haloIndexTex; // R: gather + 1 of a ghost texel, 0 elsewhere (
 // other sampler (samplers of different types must not share a texture unit)
 uniform sampler3D gatherTex;
 uniform int gathersPerRow;
+uniform sampler3D haloFrameTex; // R: frame + 1 of a ghost texel's gather, 0 elsewhere (pass 8)
+uniform sampler3D frameMapTex;  // RGBA, 3 texels per frame row: [M | o] (pass 8)
 
 //VTK::Output::Dec
 
@@ -335,11 +339,34 @@ bool canonical(inout vec3 p)
   return true;
 }
 
+// A block coordinate below this is lost (curviflow::LostCoordinateBelow); lost ones carry
+// BlockLost (curviflow::LostCoordinate).
+const float BlockLostBelow = -1.0e29;
+const float BlockLost = -1.0e30;
+
+// Wrap the periodic axes of a block coordinate into [0, T-1) (BlockCoordinateKernel's wrap).
+vec3 wrapBlockCoordinate(vec3 c, ivec3 texels, ivec3 per)
+{
+  for (int a = 0; a < 3; ++a)
+  {
+    float period = float(texels[a] - 1);
+    if (per[a] != 0 && period > 0.0)
+    {
+      c[a] -= period * floor(c[a] / period);
+    }
+  }
+  return c;
+}
+
 // One Lagrangian-Eulerian step of the coordinates at texel t (AdvectCoordinateStep): the
 // coordinates interpolated at the back-traced point, unwrapped across periodic seams; -1 when
-// the trace left the domain or a corner already came from outside or a hole.
+// the trace left the domain or a corner already came from outside or a hole. Pass 7 (blocks,
+// AdvectBlockCoordinateStep): coordinates in the block's frame, any value above BlockLostBelow,
+// only periodic axes wrapped at the end; lost is BlockLost.
 vec3 advectCoordinates(ivec3 t)
 {
+  bool blockFrame = pass == 7;
+  vec3 lost = vec3(blockFrame ? BlockLost : -1.0);
   vec3 p = vec3(t);
   for (int a = 0; a < 3; ++a)
   {
@@ -351,7 +378,7 @@ vec3 advectCoordinates(ivec3 t)
   p = backTrace(p);
   if (texelFetch(velocityTex, origin + t, 0).a <= 0.5 || !canonical(p))
   {
-    return vec3(-1.0);
+    return lost;
   }
   ivec3 c;
   vec3 w;
@@ -378,9 +405,10 @@ vec3 advectCoordinates(ivec3 t)
       continue;
     }
     vec3 q = texelFetch(coordsTex, origin + c + o, 0).xyz;
-    if (q.x < 0.0 || texelFetch(velocityTex, origin + c + o, 0).a <= 0.5)
+    if (q.x < (blockFrame ? BlockLostBelow : 0.0) ||
+      texelFetch(velocityTex, origin + c + o, 0).a <= 0.5)
     {
-      return vec3(-1.0);
+      return lost;
     }
     if (first)
     {
@@ -397,7 +425,11 @@ vec3 advectCoordinates(ivec3 t)
     }
     sum += cw * q;
   }
-  return canonical(sum) ? sum : vec3(-1.0);
+  if (blockFrame)
+  {
+    return wrapBlockCoordinate(sum, dims, periodic);
+  }
+  return canonical(sum) ? sum : lost;
 }
 
 // The nearest texel of coordinate x along axis a (wrapped if periodic).
@@ -457,6 +489,89 @@ float exchangeHalo(ivec3 a)
   return v;
 }
 
+// The block of atlas texel a: the last whose origin along the stacking axis it has reached.
+int blockOf(ivec3 a)
+{
+  int b = 0;
+  for (int q = 1; q < numberOfBlocks; ++q)
+  {
+    b = a[stackAxis] >= blockOrigin[3 * q + stackAxis] ? q : b;
+  }
+  return b;
+}
+
+ivec3 blockOriginOf(int b)
+{
+  return ivec3(blockOrigin[3 * b], blockOrigin[3 * b + 1], blockOrigin[3 * b + 2]);
+}
+
+ivec3 blockDimsOf(int b)
+{
+  return ivec3(blockDims[3 * b], blockDims[3 * b + 1], blockDims[3 * b + 2]);
+}
+
+ivec3 blockPeriodicOf(int b)
+{
+  return ivec3(blockPeriodic[3 * b], blockPeriodic[3 * b + 1], blockPeriodic[3 * b + 2]);
+}
+
+// The refreshed coordinates of atlas texel a (ExchangeCoordinateHalo): a ghost's gather of its
+// source block's coordinates, unwrapped across the source's periodic seams, mapped into the
+// target block's frame by its frame's affine map; lost if a weighted corner is; other texels
+// (fringe texels included) keep their own.
+vec3 exchangeCoordinates(ivec3 a)
+{
+  vec3 own = texelFetch(coordsTex, a, 0).xyz;
+  int frame = int(texelFetch(haloFrameTex, a, 0).r) - 1;
+  int g = int(texelFetch(haloIndexTex, a, 0).r) - 1;
+  if (frame < 0 || g < 0)
+  {
+    return own;
+  }
+  ivec3 first = ivec3(8 * (g % gathersPerRow), g / gathersPerRow, 0);
+  vec3 sum = vec3(0.0);
+  vec3 ref = vec3(0.0);
+  int source = -1;
+  for (int c = 0; c < 8; ++c)
+  {
+    vec4 corner = texelFetch(gatherTex, first + ivec3(c, 0, 0), 0);
+    if (corner.w == 0.0)
+    {
+      continue;
+    }
+    vec3 q = texelFetch(coordsTex, ivec3(corner.xyz), 0).xyz;
+    if (q.x < BlockLostBelow)
+    {
+      return vec3(BlockLost);
+    }
+    if (source < 0)
+    {
+      source = blockOf(ivec3(corner.xyz));
+      ref = q;
+    }
+    ivec3 texels = blockDimsOf(source);
+    ivec3 per = blockPeriodicOf(source);
+    for (int x = 0; x < 3; ++x)
+    {
+      float period = float(texels[x] - 1);
+      if (per[x] != 0 && period > 0.0)
+      {
+        q[x] += period * floor((ref[x] - q[x]) / period + 0.5);
+      }
+    }
+    sum += corner.w * q;
+  }
+  vec3 mapped;
+  for (int r = 0; r < 3; ++r)
+  {
+    vec4 row = texelFetch(frameMapTex, ivec3(r, frame, 0), 0);
+    mapped[r] = dot(row.xyz, sum) + row.w;
+  }
+  int target = blockOf(a);
+  return wrapBlockCoordinate(mapped, blockDimsOf(target),
+    blockPeriodicOf(target));
+}
+
 void main()
 {
   dims = ivec3(dimsArr[0], dimsArr[1], dimsArr[2]);
@@ -468,16 +583,17 @@ void main()
     gl_FragData[0] = vec4(exchangeHalo(atlasTexel), texCoord.x, 0.0, 1.0);
     return;
   }
+  if (pass == 8)
+  {
+    gl_FragData[0] = vec4(exchangeCoordinates(atlasTexel), texCoord.x);
+    return;
+  }
   if (numberOfBlocks > 0)
   {
-    int b = 0;
-    for (int q = 1; q < numberOfBlocks; ++q)
-    {
-      b = atlasTexel[stackAxis] >= blockOrigin[3 * q + stackAxis] ? q : b;
-    }
-    origin = ivec3(blockOrigin[3 * b], blockOrigin[3 * b + 1], blockOrigin[3 * b + 2]);
-    dims = ivec3(blockDims[3 * b], blockDims[3 * b + 1], blockDims[3 * b + 2]);
-    periodic = ivec3(blockPeriodic[3 * b], blockPeriodic[3 * b + 1], blockPeriodic[3 * b + 2]);
+    int b = blockOf(atlasTexel);
+    origin = blockOriginOf(b);
+    dims = blockDimsOf(b);
+    periodic = blockPeriodicOf(b);
   }
   ivec3 t = atlasTexel - origin;
   float v = inflow;
@@ -488,7 +604,7 @@ void main()
     return;
   }
   bool valid = texelFetch(velocityTex, origin + t, 0).a > 0.5;
-  if (pass == 4)
+  if (pass == 4 || pass == 7)
   {
     gl_FragData[0] = vec4(advectCoordinates(t), texCoord.x);
     return;

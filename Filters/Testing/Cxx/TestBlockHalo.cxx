@@ -13,6 +13,7 @@
 // arrives in block 1, and a P-Space rake line from one block into the other dyes both
 // (skipped, 125, without ../shared/data).
 #include "BlockAtlasKernel.h"
+#include "BlockCoordinateKernel.h"
 #include "BlockHaloKernel.h"
 #include "CSpaceTestUtilities.h"
 #include "CurviFlowAnnulusBlocks.h"
@@ -200,6 +201,35 @@ int CheckAtlasExchange()
   const BlockAtlas chosen = LayOutBlockAtlas(plan, 2048);
   CF_CHECK(chosen.StackAxis == 1 && chosen.Dims == (std::array<int, 3>{ { 11, 11, 3 } }));
   CF_CHECK(LayOutBlockAtlas(plan, 10).StackAxis == -1); // no stacking fits 10 texels
+  // The coordinate exchange's affine maps (the GPU's) are MapTexelPosition's, beyond the patch
+  // too; the gather table names every ghost's frame.
+  const std::vector<AffineTexelMap> maps = CoordinateFrameMaps(plan, blocks);
+  CF_CHECK(maps.size() == plan.Sides.size());
+  double mapWorst = 0.0;
+  for (std::size_t f = 0; f < maps.size(); ++f)
+  {
+    const BlockInterface back = InverseInterface(plan.Sides[f]);
+    for (int q = 0; q < 20; ++q)
+    {
+      const std::array<double, 3> p = { { -3.0 + 0.7 * q, 8.5 - 0.45 * q, 0.1 * q } };
+      const std::array<double, 3> m =
+        MapTexelPosition(back, blocks[back.BlockA], blocks[back.BlockB], p);
+      for (int r = 0; r < 3; ++r)
+      {
+        const float* row = maps[f].data() + 4 * r;
+        mapWorst = std::max(
+          mapWorst, std::abs(row[0] * p[0] + row[1] * p[1] + row[2] * p[2] + row[3] - m[r]));
+      }
+    }
+  }
+  const AtlasGathers table = AtlasGatherTable(chosen, plan, 5);
+  int framed = 0;
+  for (std::size_t b = 0; b < 2; ++b)
+    for (const HaloGather& h : plan.Gathers[b])
+      framed += table.Frame[std::size_t(chosen.AtlasIndex(b, h.Target))] == float(h.Frame + 1);
+  std::cout << "coordinate maps of " << maps.size() << " frames: max difference from "
+            << "MapTexelPosition " << mapWorst << "; " << framed << " ghosts framed" << std::endl;
+  CF_CHECK(mapWorst <= 1e-5 && framed == int(plan.NumberOfGathers()));
   std::vector<std::vector<float>> ext(2);
   for (std::size_t b = 0; b < 2; ++b)
   {

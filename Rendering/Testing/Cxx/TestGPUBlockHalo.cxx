@@ -6,9 +6,10 @@
 // injection with fading and noise blending; float16 storage. The slice mapper's animation of
 // the blocks continues on the GPU from the advection's atlas: its frames are the pictures of
 // the CPU's textures after as many steps. Overlapping (Chimera) blocks: the fringe texels
-// take their donors' values on the GPU as on the CPU. VTK's two-block blunt fin: the dye
-// crosses the interface on the GPU as on the CPU (skipped, 125, without ../shared/data, after
-// the synthetic checks; 125 too without a GPU context).
+// take their donors' values on the GPU as on the CPU. COORDINATES mode and the Lagrangian
+// noise over blocks: the GPU's coordinate passes give the CPU's textures. VTK's two-block blunt
+// fin: the dye crosses the interface on the GPU as on the CPU (skipped, 125, without
+// ../shared/data, after the synthetic checks; 125 too without a GPU context).
 #include "CurviFlowAnnulusBlocks.h"
 #include "CurviFlowChimeraBlocks.h"
 #include "CurviFlowData.h"
@@ -53,9 +54,17 @@ vtkDataArray* BlockTexture(vtkOpenGLTextureAdvection* adv, unsigned b)
   return img ? img->GetPointData()->GetArray(curviflow::names::Texture) : nullptr;
 }
 
+/// Texels of a comparison, and how many of them differ by more than Tolerance.
+struct Mismatch
+{
+  vtkIdType Texels = 0;
+  vtkIdType Off = 0;
+};
+
 /// Largest |GPU - CPU| over every block of @p adv's output (-1: the GPU did not run, -2: no
-/// output); @p sum gets the GPU's total of block @p sumBlock.
-double GPUVersusCPU(vtkOpenGLTextureAdvection* adv, double* sum = nullptr, unsigned sumBlock = 0)
+/// output); @p sum gets the GPU's total of block @p sumBlock, @p mismatch the texels off.
+double GPUVersusCPU(vtkOpenGLTextureAdvection* adv, double* sum = nullptr, unsigned sumBlock = 0,
+  Mismatch* mismatch = nullptr)
 {
   adv->SetBackend(vtkOpenGLTextureAdvection::CPU);
   adv->Update();
@@ -76,8 +85,14 @@ double GPUVersusCPU(vtkOpenGLTextureAdvection* adv, double* sum = nullptr, unsig
     double total = 0.0;
     for (vtkIdType t = 0; t < c->GetNumberOfTuples(); ++t)
     {
-      diff = std::max(diff, std::abs(c->GetTuple1(t) - g->GetTuple1(t)));
+      const double d = std::abs(c->GetTuple1(t) - g->GetTuple1(t));
+      diff = std::max(diff, d);
       total += g->GetTuple1(t);
+      if (mismatch)
+      {
+        mismatch->Texels += 1;
+        mismatch->Off += d > Tolerance ? 1 : 0;
+      }
     }
     if (sum && b == sumBlock)
       *sum = total;
@@ -150,6 +165,34 @@ int CheckAnnulus()
     // GPU and CPU round to float16 each step, not always alike: at most one float16 spacing
     // of [0.5, 1) (2^-11) per step apart.
     CF_CHECK(half >= 0.0 && half <= 30.0 * std::ldexp(1.0, -11));
+  }
+  return EXIT_SUCCESS;
+}
+
+/**
+ * COORDINATES mode over blocks: the GPU's coordinate steps and exchanges (passes 7 and 8)
+ * give the CPU's texture, every texel's origin looked up alike; the Lagrangian noise over
+ * blocks the CPU's noise (a texel whose origin lies within round-off of the midpoint of two
+ * texels may take the other's noise: at most one in a thousand).
+ */
+int CheckCoordinates()
+{
+  constexpr int NoisePeriod = 12;
+  for (const int n : { 2, 4, 8 })
+  {
+    AnnulusRun run(n);
+    vtkOpenGLTextureAdvection* adv = run.Advection;
+    adv->SetMode(vtkTextureAdvection::COORDINATES);
+    const double coords = GPUVersusCPU(adv);
+    std::cout << n << " blocks, COORDINATES mode: GPU vs CPU " << coords << std::endl;
+    CF_CHECK(coords >= 0.0 && coords <= Tolerance);
+    adv->SetNoiseResetInterval(NoisePeriod);
+    Mismatch m;
+    const double noise = GPUVersusCPU(adv, nullptr, 0, &m);
+    std::cout << n << " blocks, Lagrangian noise: " << m.Off << " of " << m.Texels
+              << " texels differ from the CPU's by more than " << Tolerance << " (largest " << noise
+              << ")" << std::endl;
+    CF_CHECK(noise >= 0.0 && m.Texels > 0 && m.Off * 1000 <= m.Texels);
   }
   return EXIT_SUCCESS;
 }
@@ -319,7 +362,8 @@ int TestGPUBlockHalo(int, char*[])
   const int annulus = CheckAnnulus();
   if (annulus != EXIT_SUCCESS)
     return annulus;
-  if (CheckAnimation() != EXIT_SUCCESS || CheckChimera() != EXIT_SUCCESS)
+  if (CheckCoordinates() != EXIT_SUCCESS || CheckAnimation() != EXIT_SUCCESS ||
+    CheckChimera() != EXIT_SUCCESS)
     return EXIT_FAILURE;
   return CheckTwoBlockBluntFin();
 }
