@@ -78,6 +78,7 @@ std::string Problem(const Options& o)
     range("--seeds", o.RakeSeeds, 1, MaximumRakeSeeds),
     range("--dye-radius", o.DyeRadius, 1e-3, 1e6), range("--spots", o.Spots, 0.0, 1.0),
     range("--fade", o.Fade, 0.0, 0.999), range("--dt", o.DtCfl, 1e-6, 1e6),
+    range("--tau", o.Tau, 1e-6, 1e6),
     o.FactorGiven ? range("--factor", o.Factor, 1e-3, MaximumFactor) : std::string(),
     range("--memory-budget", o.MemoryBudget, 1.0, 1e7),
     range("--time-budget", o.TimeBudget, 0.0, 1e7),
@@ -93,8 +94,8 @@ std::string Problem(const Options& o)
   if (o.Xyz.empty() != o.Q.empty())
     return "--xyz and --q go together";
   if (!(o.Mode == "percell" || o.Mode == "clustered" || o.Mode == "boundary" ||
-        o.Mode == "reference"))
-    return "--mode '" + o.Mode + "' is not percell, clustered, boundary or reference";
+        o.Mode == "reference" || o.Mode == "adaptive"))
+    return "--mode '" + o.Mode + "' is not percell, clustered, adaptive, boundary or reference";
   if (!(o.Scheme.empty() || o.Scheme == "semilagrangian" || o.Scheme == "maccormack" ||
         o.Scheme == "levelset"))
     return "--scheme '" + o.Scheme + "' is not semilagrangian, maccormack or levelset";
@@ -209,6 +210,8 @@ bool ParseTextureOption(
   }
   else if (a == "--fade")
     o.Fade = num.Real(a, next());
+  else if (a == "--tau")
+    o.Tau = num.Real(a, next());
   else if (a == "--seed-everywhere")
     o.SeedEverywhere = true;
   else if (a == "--focus")
@@ -283,9 +286,12 @@ void Usage()
        "                          .cgns (every zone; cell data moved to the points)\n"
        "  --array NAME            vector array (default Velocity or the active vectors)\n"
        "  --blocks N,M,..|all     blocks of a multi-block file to show (default all)\n"
-       "  --mode percell|clustered|boundary|reference  slicing mode (default percell);\n"
+       "  --mode percell|clustered|adaptive|boundary|reference  slicing mode (default\n"
+       "                          percell); adaptive: the fewest clusters that draw every\n"
+       "                          grid node within --tau pixels of where percell does;\n"
        "                          reference: the exact picture, ray-cast on the CPU (slow)\n"
        "  --cluster A B C         cells per cluster (default 2 2 2)\n"
+       "  --tau T                 adaptive: the pixels a grid node may move (default 1)\n"
        "  --depth N               boundary-subdivision depth (default 2)\n"
        "  --color ARRAY|dye       colour by this grid array (its magnitude; opacity: the dye),\n"
        "                          with a legend (default for your data: the velocity), or by\n"

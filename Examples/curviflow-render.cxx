@@ -48,6 +48,7 @@
 #include <vtksys/SystemTools.hxx>
 
 #include <cstdlib>
+#include <iomanip>
 #include <iostream>
 #include <sstream>
 #include <string>
@@ -357,8 +358,10 @@ bool ConfigureMapper(
   mapper->SetMode(o.Mode == "percell" ? vtkCurvilinearSliceMapper::PER_CELL
       : o.Mode == "clustered"         ? vtkCurvilinearSliceMapper::CLUSTERED
       : o.Mode == "reference"         ? vtkCurvilinearSliceMapper::REFERENCE
+      : o.Mode == "adaptive"          ? vtkCurvilinearSliceMapper::ADAPTIVE
                                       : vtkCurvilinearSliceMapper::BOUNDARY_SUBDIVISION);
   mapper->SetClusterSize(o.Cluster);
+  mapper->SetTau(o.Tau);
   mapper->SetSubdivisionDepth(o.Depth);
   mapper->SetPreIntegration(o.PreIntegration && o.Mode != "reference");
   mapper->SetUseJittering(o.Jitter);
@@ -430,6 +433,8 @@ struct RunSummary
   std::string Chosen;                                ///< why that backend (--backend auto)
   vtkIdType Triangles = 0, Culled = 0, Skipped = 0;  ///< slice triangles; cells left out
   vtkIdType ShallowSlices = 0, MaximumTriangles = 0; ///< boundary subdivision's budget
+  vtkIdType AdaptiveClusters = 0;                    ///< adaptive: clusters, largest
+  double AdaptiveDeviation = 0.0;                    ///< node deviation (px)
   std::vector<std::string> Written;
   double Dt = 0.0;
   int Scheme = 0;
@@ -453,6 +458,13 @@ std::string Report(const Options& o, const Input& in, const RunSummary& run)
   in.Grid->GetDimensions(gd);
   bool periodic[3];
   curviflow::PeriodicAxes(run.Image, td, periodic);
+  std::ostringstream adaptive;
+  if (o.Mode == "adaptive")
+  {
+    adaptive << " tau " << o.Tau << " px: " << run.AdaptiveClusters
+             << " clusters, every grid node within " << std::setprecision(3)
+             << run.AdaptiveDeviation << " px of where per cell draws it";
+  }
   std::ostringstream r;
   r << "CurviFlow render\n"
     << "input:            " << in.Label << "\n"
@@ -478,6 +490,7 @@ std::string Report(const Options& o, const Input& in, const RunSummary& run)
              std::to_string(o.Cluster[1]) + "x" + std::to_string(o.Cluster[2])
                               : std::string())
     << (o.Mode == "boundary" ? " depth " + std::to_string(o.Depth) : std::string())
+    << adaptive.str()
     << (run.ShallowSlices > 0 ? " (less deep on " + std::to_string(run.ShallowSlices) +
              " slices: within " + std::to_string(run.MaximumTriangles) + " triangles per frame)"
                               : std::string())
@@ -616,6 +629,8 @@ bool FinishReport(const Options& o, const Input& in, const std::vector<vtkImageD
   run.Triangles = mapper->GetLastTriangleCount();
   run.Culled = mapper->GetLastCulledCells();
   run.Skipped = mapper->GetLastSkippedCells();
+  run.AdaptiveClusters = mapper->GetLastAdaptiveClusters();
+  run.AdaptiveDeviation = mapper->GetLastAdaptiveDeviation();
   run.ShallowSlices = mapper->GetLastShallowSlices();
   run.MaximumTriangles = mapper->GetMaximumSliceTriangles();
   run.GeometrySeconds = mapper->GetLastGeometryTime();

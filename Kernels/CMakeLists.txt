@@ -2,6 +2,7 @@
 # implementations use vtkSMPTools (parallel loops) and, as the boundary fill's fall-back,
 # vtkContourTriangulator. Not wrapped for Python.
 set(kernels
+  AdaptiveClusterKernel
   BlockAtlasKernel
   BlockConnectivityKernel
   BlockCoordinateKernel

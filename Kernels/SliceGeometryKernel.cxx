@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "SliceGeometryKernel.h"
 
+#include "AdaptiveClusterKernel.h"
+
 #include "vtkSMPTools.h"
 
 #include <algorithm>
@@ -81,59 +83,7 @@ void SliceHexahedron(const Hexahedron& hex, const glm::dvec3& n, double d, Slice
 std::vector<Hexahedron> GridHexahedra(
   const StructuredGrid& grid, const int cluster[3], const std::uint8_t* hiddenCells)
 {
-  int count[3], step[3], cells[3];
-  for (int a = 0; a < 3; ++a)
-  {
-    step[a] = std::max(cluster[a], 1);
-    cells[a] = std::max(grid.Dims[a] - 1, 1);
-    count[a] = (cells[a] + step[a] - 1) / step[a];
-  }
-  // True when every cell of cluster c is hidden.
-  auto hidden = [&](const int c[3])
-  {
-    if (!hiddenCells)
-    {
-      return false;
-    }
-    const int hi[3] = { std::min((c[0] + 1) * step[0], cells[0]),
-      std::min((c[1] + 1) * step[1], cells[1]), std::min((c[2] + 1) * step[2], cells[2]) };
-    for (int k = c[2] * step[2]; k < hi[2]; ++k)
-      for (int j = c[1] * step[1]; j < hi[1]; ++j)
-        for (int i = c[0] * step[0]; i < hi[0]; ++i)
-        {
-          if (!hiddenCells[(std::int64_t(k) * cells[1] + j) * cells[0] + i])
-          {
-            return false;
-          }
-        }
-    return true;
-  };
-  std::vector<Hexahedron> hexes;
-  hexes.reserve(std::size_t(count[0]) * count[1] * count[2]);
-  for (int k = 0; k < count[2]; ++k)
-    for (int j = 0; j < count[1]; ++j)
-      for (int i = 0; i < count[0]; ++i)
-      {
-        const int c[3] = { i, j, k };
-        if (hidden(c))
-        {
-          continue;
-        }
-        Hexahedron h;
-        for (int b = 0; b < 8; ++b)
-        {
-          int node[3];
-          for (int a = 0; a < 3; ++a)
-          {
-            const int lo = c[a] * step[a];
-            node[a] = std::min(lo + ((b >> a) & 1) * step[a], grid.Dims[a] - 1);
-          }
-          h.X[b] = grid.Point(grid.NodeIndex(node[0], node[1], node[2]));
-          h.Xi[b] = glm::dvec3(node[0], node[1], node[2]);
-        }
-        hexes.push_back(h);
-      }
-  return hexes;
+  return PartitionHexahedra(grid, UniformBreaks(grid, cluster), hiddenCells);
 }
 
 namespace

@@ -163,12 +163,17 @@ bool vtkCurvilinearSliceGeometry::Collect(
   return true;
 }
 
-bool vtkCurvilinearSliceGeometry::Update(
-  int mode, const int cluster[3], vtkDataObject* metaData, std::string& error)
+bool vtkCurvilinearSliceGeometry::Update(int mode, const int cluster[3], vtkDataObject* metaData,
+  std::string& error, const AdaptiveView* adaptive)
 {
+  if (mode == vtkCurvilinearSliceMapper::ADAPTIVE && !adaptive)
+  {
+    error = "ADAPTIVE mode needs a view to choose its clusters for.";
+    return false;
+  }
   for (Block& blk : this->List)
   {
-    if (!this->UpdateBlock(blk, mode, cluster, metaData, error))
+    if (!this->UpdateBlock(blk, mode, cluster, metaData, error, adaptive))
     {
       return false;
     }
@@ -176,8 +181,8 @@ bool vtkCurvilinearSliceGeometry::Update(
   return true;
 }
 
-bool vtkCurvilinearSliceGeometry::UpdateBlock(
-  Block& blk, int mode, const int cluster[3], vtkDataObject* metaData, std::string& error)
+bool vtkCurvilinearSliceGeometry::UpdateBlock(Block& blk, int mode, const int cluster[3],
+  vtkDataObject* metaData, std::string& error, const AdaptiveView* adaptive)
 {
   using namespace curviflow;
   int nd[3];
@@ -194,7 +199,12 @@ bool vtkCurvilinearSliceGeometry::UpdateBlock(
   const vtkMTimeType gridTime = blk.Grid->GetMTime();
   if (gridTime == blk.GeometryTime && mode == blk.GeometryMode &&
     std::equal(cluster, cluster + 3, blk.GeometryCluster) && std::equal(nd, nd + 3, blk.Dims) &&
-    (!recorded || std::equal(period, period + 3, blk.Period)))
+    (!recorded || std::equal(period, period + 3, blk.Period)) &&
+    (mode != vtkCurvilinearSliceMapper::ADAPTIVE ||
+      (adaptive->Tau == blk.GeometryTau &&
+        adaptive->View.ModelToClip == blk.GeometryView.ModelToClip &&
+        adaptive->View.Width == blk.GeometryView.Width &&
+        adaptive->View.Height == blk.GeometryView.Height)))
   {
     return true;
   }
@@ -244,7 +254,18 @@ bool vtkCurvilinearSliceGeometry::UpdateBlock(
   else
   {
     const std::vector<std::uint8_t> hidden = HiddenCells(blk.Grid);
-    blk.Hexahedra = GridHexahedra(g, cluster, hidden.empty() ? nullptr : hidden.data());
+    const std::uint8_t* flags = hidden.empty() ? nullptr : hidden.data();
+    if (mode == vtkCurvilinearSliceMapper::ADAPTIVE)
+    {
+      blk.Hexahedra = PartitionHexahedra(
+        g, AdaptiveBreaks(g, adaptive->View, adaptive->Tau, flags, &blk.Adaptive), flags);
+      blk.GeometryView = adaptive->View;
+      blk.GeometryTau = adaptive->Tau;
+    }
+    else
+    {
+      blk.Hexahedra = GridHexahedra(g, cluster, flags);
+    }
   }
   blk.GeometryTime = gridTime;
   blk.GeometryMode = mode;

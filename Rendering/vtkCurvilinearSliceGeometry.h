@@ -16,9 +16,10 @@
 #ifndef vtkCurvilinearSliceGeometry_h
 #define vtkCurvilinearSliceGeometry_h
 
-#include "BoundarySliceKernel.h" // for BoundarySlicer, BoundarySliceStatistics
-#include "SliceGeometryKernel.h" // for Hexahedron, SliceTriangles
-#include "vtkType.h"             // for vtkMTimeType
+#include "AdaptiveClusterKernel.h" // for ScreenProjection, AdaptiveStatistics
+#include "BoundarySliceKernel.h"   // for BoundarySlicer, BoundarySliceStatistics
+#include "SliceGeometryKernel.h"   // for Hexahedron, SliceTriangles
+#include "vtkType.h"               // for vtkMTimeType
 
 #include <glm/glm.hpp>
 
@@ -50,6 +51,10 @@ public:
     vtkMTimeType GeometryTime = 0;
     int GeometryMode = -1;
     int GeometryCluster[3] = { 0, 0, 0 };
+    /// ADAPTIVE: the view and τ the clusters were chosen for, and what the choice found.
+    curviflow::ScreenProjection GeometryView;
+    double GeometryTau = 0.0;
+    curviflow::AdaptiveStatistics Adaptive;
     std::vector<curviflow::Hexahedron> Hexahedra;
     std::unique_ptr<curviflow::BoundarySlicer> Boundary;
     int TexDims[3] = { 1, 1, 1 };
@@ -67,12 +72,21 @@ public:
   /// with @p error, for anything but structured grids and images that match them.
   bool Collect(vtkDataObject* grids, vtkDataObject* textures, std::string& error);
 
+  /// ADAPTIVE mode's request: the view the clusters are chosen for, and τ in pixels.
+  struct AdaptiveView
+  {
+    curviflow::ScreenProjection View;
+    double Tau = 1.0;
+  };
+
   /**
-   * Rebuild what changed for @p mode (the mapper's ModeType) and @p cluster. @p metaData: the
-   * data whose field data records the periodic axes where a block has no texture of its own
-   * (the texture provider's), or nullptr.
+   * Rebuild what changed for @p mode (the mapper's ModeType) and @p cluster (ADAPTIVE:
+   * @p adaptive's view and τ; the clusters are chosen again when either changes). @p metaData:
+   * the data whose field data records the periodic axes where a block has no texture of its
+   * own (the texture provider's), or nullptr.
    */
-  bool Update(int mode, const int cluster[3], vtkDataObject* metaData, std::string& error);
+  bool Update(int mode, const int cluster[3], vtkDataObject* metaData, std::string& error,
+    const AdaptiveView* adaptive = nullptr);
 
   /// Bounds of all non-empty blocks of @p data (a data set or a composite); uninitialized
   /// (vtkMath::UninitializeBounds) when there are none.
@@ -96,8 +110,8 @@ public:
   void Clear() { this->List.clear(); }
 
 private:
-  bool UpdateBlock(
-    Block& blk, int mode, const int cluster[3], vtkDataObject* metaData, std::string& error);
+  bool UpdateBlock(Block& blk, int mode, const int cluster[3], vtkDataObject* metaData,
+    std::string& error, const AdaptiveView* adaptive);
   curviflow::BoundarySliceStatistics SliceBlock(Block& blk, const glm::dvec3& n,
     const std::vector<double>& planes, int subdivisionDepth, std::size_t planeTriangles);
 

@@ -196,7 +196,7 @@ void vtkCurvilinearSliceMapper::Render(vtkRenderer* ren, vtkVolume* vol)
     return;
   }
   Frame frame;
-  if (!this->CollectBlocks() || !this->UpdateVolumeTexture(renWin, frame))
+  if (!this->CollectBlocks(ren, vol) || !this->UpdateVolumeTexture(renWin, frame))
   {
     return;
   }
@@ -242,7 +242,22 @@ void vtkCurvilinearSliceMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   }
 }
 
-bool vtkCurvilinearSliceMapper::CollectBlocks()
+void vtkCurvilinearSliceMapper::SetTau(double tau)
+{
+  if (!(tau > 0.0) || !std::isfinite(tau))
+  {
+    vtkErrorMacro("Tau must be a positive, finite number of pixels, not " << tau << "; it stays "
+                                                                          << this->Tau << ".");
+    return;
+  }
+  if (tau != this->Tau)
+  {
+    this->Tau = tau;
+    this->Modified();
+  }
+}
+
+bool vtkCurvilinearSliceMapper::CollectBlocks(vtkRenderer* ren, vtkVolume* vol)
 {
   vtkInternals& in = *this->Internals;
   std::string error;
@@ -264,10 +279,27 @@ bool vtkCurvilinearSliceMapper::CollectBlocks()
   const int one[3] = { 1, 1, 1 };
   const int* cluster = this->Mode == CLUSTERED ? this->ClusterSize : one;
   vtkDataObject* metaData = in.Provider ? in.Provider->GetTextureMetaData() : nullptr;
-  if (!in.Geometry.Update(this->Mode, cluster, metaData, error))
+  vtkCurvilinearSliceGeometry::AdaptiveView adaptive;
+  if (this->Mode == ADAPTIVE)
+  {
+    adaptive.View = vtkCurvilinearSliceModelToPixels(ren, vol);
+    adaptive.Tau = this->Tau;
+  }
+  if (!in.Geometry.Update(this->Mode, cluster, metaData, error, &adaptive))
   {
     vtkErrorMacro(<< error);
     return false;
+  }
+  this->LastAdaptiveClusters = 0;
+  this->LastAdaptiveDeviation = 0.0;
+  if (this->Mode == ADAPTIVE)
+  {
+    for (const auto& blk : in.Geometry.Blocks())
+    {
+      this->LastAdaptiveClusters += blk.Adaptive.Clusters;
+      this->LastAdaptiveDeviation =
+        std::max(this->LastAdaptiveDeviation, blk.Adaptive.LargestDeviation);
+    }
   }
   return true;
 }
@@ -634,10 +666,11 @@ void vtkCurvilinearSliceMapper::ReleaseGraphicsResources(vtkWindow* window)
 void vtkCurvilinearSliceMapper::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
-  const char* modes[] = { "PerCell", "Clustered", "BoundarySubdivision", "Reference" };
+  const char* modes[] = { "PerCell", "Clustered", "BoundarySubdivision", "Reference", "Adaptive" };
   os << indent << "Mode: " << modes[this->Mode] << "\n";
   os << indent << "ClusterSize: " << this->ClusterSize[0] << " " << this->ClusterSize[1] << " "
      << this->ClusterSize[2] << "\n";
+  os << indent << "Tau: " << this->Tau << "\n";
   os << indent << "SubdivisionDepth: " << this->SubdivisionDepth << "\n";
   os << indent << "SampleDistance: " << this->SampleDistance << "\n";
   os << indent << "MaximumNumberOfPlanes: " << this->MaximumNumberOfPlanes << "\n";

@@ -79,7 +79,8 @@ public:
     PER_CELL = 0,
     CLUSTERED = 1,
     BOUNDARY_SUBDIVISION = 2,
-    REFERENCE = 3
+    REFERENCE = 3,
+    ADAPTIVE = 4
   };
 
   ///@{
@@ -90,12 +91,21 @@ public:
   /// the rendered scalar point by point (and the colour array): no pre-integration or
   /// jittering, and shading, opacity modulation, gradient opacity, cropping, clipping planes,
   /// the intensity projections and animations do not apply (warned; an error for animations).
-  vtkSetClampMacro(Mode, int, PER_CELL, REFERENCE);
+  /// ADAPTIVE: error-bounded clusters (AdaptiveClusterKernel.h), the coarsest tensor-product
+  /// clusters of each block that draw every grid node within Tau pixels of where PER_CELL
+  /// draws it, chosen again whenever the camera, the viewport or Tau changes.
+  vtkSetClampMacro(Mode, int, PER_CELL, ADAPTIVE);
   vtkGetMacro(Mode, int);
   void SetModeToPerCell() { this->SetMode(PER_CELL); }
   void SetModeToClustered() { this->SetMode(CLUSTERED); }
   void SetModeToBoundarySubdivision() { this->SetMode(BOUNDARY_SUBDIVISION); }
   void SetModeToReference() { this->SetMode(REFERENCE); }
+  void SetModeToAdaptive() { this->SetMode(ADAPTIVE); }
+  /// ADAPTIVE: the screen deviation in pixels that no grid node exceeds (default 1; positive
+  /// and finite, else an error and the value is kept). Near 0 it gives PER_CELL's cells;
+  /// very large, one cluster per block.
+  void SetTau(double tau);
+  vtkGetMacro(Tau, double);
   vtkSetVector3Macro(ClusterSize, int);
   vtkGetVector3Macro(ClusterSize, int);
   vtkSetClampMacro(SubdivisionDepth, int, 0, 8);
@@ -239,6 +249,10 @@ public:
   vtkGetMacro(LastTriangleCount, vtkIdType);
   /// REFERENCE mode: the last picture's samples inside a cell.
   vtkGetMacro(LastReferenceSamples, vtkIdType);
+  /// ADAPTIVE mode: the clusters of the last Render() (all blocks), and the largest screen
+  /// deviation of a grid node among them, in pixels (at most Tau).
+  vtkGetMacro(LastAdaptiveClusters, vtkIdType);
+  vtkGetMacro(LastAdaptiveDeviation, double);
   vtkGetMacro(LastPlaneCount, int);
   vtkGetMacro(LastBlockCount, int);
   vtkGetMacro(LastFloatingPointBlending, bool);
@@ -268,7 +282,7 @@ protected:
   ///@{
   /// The stages of Render(), in order, handing on the frame's values in @p frame; false ends
   /// the frame (after an error where one is due).
-  bool CollectBlocks();
+  bool CollectBlocks(vtkRenderer* ren, vtkVolume* vol);
   bool UpdateVolumeTexture(vtkOpenGLRenderWindow* renWin, Frame& frame);
   /// The colour array's (@p modulation false) or the opacity modulation array's node values.
   bool UpdateNodeTexture(vtkOpenGLRenderWindow* renWin, bool modulation);
@@ -291,6 +305,7 @@ protected:
 
   int Mode = PER_CELL;
   int ClusterSize[3] = { 2, 2, 2 };
+  double Tau = 1.0;
   int SubdivisionDepth = 2;
   double SampleDistance = 0.0;
   int MaximumNumberOfPlanes = 4096;
@@ -299,6 +314,8 @@ protected:
   double OpacityModulationRange[2] = { 0.0, 0.0 };
   int StepsPerFrame = 1;
   vtkIdType LastTriangleCount = 0;
+  vtkIdType LastAdaptiveClusters = 0;
+  double LastAdaptiveDeviation = 0.0;
   int LastPlaneCount = 0;
   int LastBlockCount = 0;
   bool FloatingPointBlending = true;

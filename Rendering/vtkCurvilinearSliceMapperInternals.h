@@ -51,4 +51,8 @@ struct vtkCurvilinearSliceMapper::vtkInternals
   std::vector<std::pair<vtkDataArray*, vtkMTimeType>> BrickSources;
 };
 
+/// The volume's model coordinates to the renderer's viewport pixels, through the active
+/// camera (ADAPTIVE mode's view; vtkCurvilinearSliceMapperView.cxx).
+curviflow::ScreenProjection vtkCurvilinearSliceModelToPixels(vtkRenderer* ren, vtkVolume* vol);
+
 #endif

@@ -1,5 +1,6 @@
 vtk_add_test_cxx(CurviFlowRenderingCxxTests tests
   NO_DATA NO_VALID NO_OUTPUT
+  TestAdaptiveClusters.cxx
   TestBoundarySlice.cxx
   TestFuzzPipeline.cxx
   TestGPUBlockHalo.cxx
