@@ -3,15 +3,18 @@
 // synthetic O-grid and, when ../shared/data is there, the blunt fin, the combustor and the LOX
 // post, two textures (dense noise, and a sparse release of noise spots) are drawn at
 // WIDTHxWIDTH under a parallel camera by every mode, by VTK's projected tetrahedra on the
-// tetrahedralized grid (the texture at the grid's nodes), and by the exact reference
+// tetrahedralized grid (the texture at the grid's nodes) and its ray caster, by
+// vtkResampleToImage (64^3, 128^3, 256^3) + vtkSmartVolumeMapper, and by the exact reference
 // (vtkCurvilinearSliceMapper's REFERENCE mode, the samples on the same planes): median frame
 // time after a warm-up (the reference: one frame), triangles, and the image error against the
 // reference (RMSE, max, PSNR in 8-bit levels, the share of pixels off by more than 2 levels).
-// Point-sampled, unshaded classification throughout (what the reference computes). Writes study.csv
-// and study.md to OUT_DIR; Utilities/Scripts/plot-slice-study.py draws the plots.
+// Point-sampled, unshaded classification throughout (what the reference computes). The physical
+// floor: as many slice fragments with one texture fetch each (CurviFlowStudyBaselines.h). Writes
+// study.csv and study.md to OUT_DIR; Utilities/Scripts/plot-slice-study.py draws the plots.
 //
 //   xvfb-run -a build/bin/BenchSliceStudy [DATA_DIR [OUT_DIR [WIDTH]]]
 #include "CurviFlowData.h"
+#include "CurviFlowStudyBaselines.h"
 #include "vtkCToCSpaceResample.h"
 #include "vtkCurvilinearFlowSource.h"
 #include "vtkCurvilinearSliceMapper.h"
@@ -31,6 +34,7 @@
 #include "vtkStructuredGrid.h"
 #include "vtkUnsignedCharArray.h"
 #include "vtkUnstructuredGrid.h"
+#include "vtkUnstructuredGridVolumeRayCastMapper.h"
 #include "vtkVolume.h"
 #include "vtkVolumeProperty.h"
 #include "vtksys/SystemTools.hxx"
@@ -136,6 +140,30 @@ struct Row
   ImageError Error;
 };
 
+void Print(const Row& r)
+{
+  if (r.Error.Rmse < 0.0)
+  {
+    std::printf(
+      "%-22s %-13s %-30s %8.3f s\n", r.Data.c_str(), r.Texture.c_str(), r.Mode.c_str(), r.Seconds);
+    return;
+  }
+  std::printf("%-22s %-13s %-30s %8.3f s  RMSE %6.2f  max %3d  PSNR %5.1f dB  >2 levels %5.1f %%\n",
+    r.Data.c_str(), r.Texture.c_str(), r.Mode.c_str(), r.Seconds, r.Error.Rmse, r.Error.Max,
+    r.Error.Psnr, 100.0 * r.Error.Over2);
+}
+
+/// The share of @p rgb's pixels that are not background (a channel above 2 levels).
+double Coverage(const std::vector<unsigned char>& rgb)
+{
+  std::size_t covered = 0;
+  for (std::size_t p = 0; p + 2 < rgb.size(); p += 3)
+  {
+    covered += (rgb[p] > 2 || rgb[p + 1] > 2 || rgb[p + 2] > 2) ? 1 : 0;
+  }
+  return double(covered) / std::max<std::size_t>(rgb.size() / 3, 1);
+}
+
 /// The texture of @p grid (one texel per node): 10 steps of dense white noise or sparse spots.
 vtkSmartPointer<vtkImageData> Texture(vtkStructuredGrid* grid, bool sparse)
 {
@@ -149,6 +177,66 @@ vtkSmartPointer<vtkImageData> Texture(vtkStructuredGrid* grid, bool sparse)
   adv->SetNumberOfSteps(10);
   adv->Update();
   return vtkSmartPointer<vtkImageData>(adv->GetOutput());
+}
+
+/**
+ * What a VTK user would pick instead, each against the same @p reference: projected tetrahedra
+ * and the unstructured-grid ray caster on the tetrahedralized grid (the texture at its nodes),
+ * vtkResampleToImage + vtkSmartVolumeMapper; and the physical floor of @p planes slices.
+ */
+void Baselines(Scene& scene, const std::string& data, const std::string& kind,
+  vtkStructuredGrid* grid, vtkImageData* texture, const std::vector<unsigned char>& reference,
+  int planes, std::vector<Row>& rows)
+{
+  std::vector<unsigned char> pixels;
+  // What a ParaView user does instead: the grid tetrahedralized, the texture at its nodes.
+  vtkNew<vtkStructuredGrid> withTexture;
+  withTexture->ShallowCopy(grid);
+  withTexture->GetPointData()->SetScalars(texture->GetPointData()->GetScalars());
+  vtkNew<vtkDataSetTriangleFilter> tets;
+  tets->SetInputData(withTexture);
+  vtkNew<vtkProjectedTetrahedraMapper> pt;
+  pt->SetInputConnection(tets->GetOutputPort());
+  scene.Volume->SetMapper(pt);
+  Row r{ data, kind, "ProjectedTetrahedra (VTK)" };
+  r.Seconds = scene.Time(pixels);
+  r.Error = Compare(pixels, reference);
+  rows.push_back(r);
+  Print(r);
+  // The tetrahedralized grid ray-cast (one frame: it is slow).
+  vtkNew<vtkUnstructuredGridVolumeRayCastMapper> ugrc;
+  ugrc->SetInputConnection(tets->GetOutputPort());
+  scene.Volume->SetMapper(ugrc);
+  Row u{ data, kind, "UnstructuredGridRayCast (VTK)" };
+  u.Seconds = scene.Time(pixels, 1);
+  u.Error = Compare(pixels, reference);
+  rows.push_back(u);
+  Print(u);
+  // The texture resampled to a box, through the smart volume mapper.
+  for (const int n : { 64, 128, 256 })
+  {
+    vtkSmartPointer<vtkSmartVolumeMapper> box = cfstudy::ResampledMapper(withTexture, n);
+    scene.Volume->SetMapper(box);
+    Row b{ data, kind, "ResampleToImage " + std::to_string(n) + "^3 + SmartVolumeMapper" };
+    b.Seconds = scene.Time(pixels);
+    b.Error = Compare(pixels, reference);
+    rows.push_back(b);
+    Print(b);
+  }
+  // The physical floor: the slices' fragments (as many planes, the grid's pixel coverage)
+  // with one texture fetch and a blend each.
+  std::vector<float> texels(static_cast<std::size_t>(texture->GetNumberOfPoints()));
+  vtkDataArray* values = texture->GetPointData()->GetScalars();
+  for (vtkIdType t = 0; t < texture->GetNumberOfPoints(); ++t)
+  {
+    texels[t] = static_cast<float>(values->GetTuple1(t));
+  }
+  Row f{ data, kind, "Physical floor (" + std::to_string(planes) + " quads, 1 fetch)" };
+  f.Seconds = cfstudy::PhysicalFloor(vtkOpenGLRenderWindow::SafeDownCast(scene.Window), texels,
+    texture->GetDimensions(), planes, Coverage(reference), TimedFrames);
+  f.Error.Rmse = -1.0; // (no picture)
+  rows.push_back(f);
+  Print(f);
 }
 
 void Study(const std::string& data, vtkStructuredGrid* grid, int width, std::vector<Row>& rows)
@@ -191,6 +279,8 @@ void Study(const std::string& data, vtkStructuredGrid* grid, int width, std::vec
       int M;
       int Cluster[3];
       int Depth;
+      double Tau = 1.0;
+      bool Skipping = true;
     };
     int paper[3] = { 1, 1, 1 };
     paper[axis] = longest;
@@ -202,38 +292,36 @@ void Study(const std::string& data, vtkStructuredGrid* grid, int width, std::vec
       { "Clustered 1x1xN (longest index)", C, { paper[0], paper[1], paper[2] }, 0 } };
     for (int d = 0; d <= 4; ++d)
       modes.push_back({ "BoundarySubdivision depth " + std::to_string(d), B, { 1, 1, 1 }, d });
+    const int A = vtkCurvilinearSliceMapper::ADAPTIVE;
+    for (const double tau : { 0.25, 0.5, 1.0, 2.0, 4.0 })
+    {
+      char label[64];
+      std::snprintf(label, sizeof(label), "Adaptive tau %.2g px", tau);
+      modes.push_back({ label, A, { 1, 1, 1 }, 0, tau, true });
+    }
+    modes.push_back({ "Adaptive tau 1 px, no skipping", A, { 1, 1, 1 }, 0, 1.0, false });
+    modes.push_back(
+      { "PerCell, no skipping", vtkCurvilinearSliceMapper::PER_CELL, { 1, 1, 1 }, 0, 1.0, false });
+    int planes = 0;
     for (const Mode& m : modes)
     {
       slicer->SetMode(m.M);
       slicer->SetClusterSize(const_cast<int*>(m.Cluster));
       slicer->SetSubdivisionDepth(m.Depth);
+      slicer->SetTau(m.Tau);
+      slicer->SetEmptySpaceSkipping(m.Skipping);
       Row r{ data, kind, m.Label };
       r.Seconds = scene.Time(pixels);
       r.Triangles = slicer->GetLastTriangleCount();
       r.Error = Compare(pixels, reference);
+      planes = std::max(planes, slicer->GetLastPlaneCount());
       rows.push_back(r);
       std::printf("%-22s %-13s %-30s %8.3f s  %9lld triangles  RMSE %6.2f  max %3d  PSNR %5.1f dB"
                   "  >2 levels %5.1f %%\n",
         data.c_str(), kind.c_str(), m.Label.c_str(), r.Seconds, r.Triangles, r.Error.Rmse,
         r.Error.Max, r.Error.Psnr, 100.0 * r.Error.Over2);
     }
-    // What a ParaView user does instead: the grid tetrahedralized, the texture at its nodes.
-    vtkNew<vtkStructuredGrid> withTexture;
-    withTexture->ShallowCopy(grid);
-    withTexture->GetPointData()->SetScalars(texture->GetPointData()->GetScalars());
-    vtkNew<vtkDataSetTriangleFilter> tets;
-    tets->SetInputData(withTexture);
-    vtkNew<vtkProjectedTetrahedraMapper> pt;
-    pt->SetInputConnection(tets->GetOutputPort());
-    scene.Volume->SetMapper(pt);
-    Row r{ data, kind, "ProjectedTetrahedra (VTK)" };
-    r.Seconds = scene.Time(pixels);
-    r.Error = Compare(pixels, reference);
-    rows.push_back(r);
-    std::printf(
-      "%-22s %-13s %-30s %8.3f s  RMSE %6.2f  max %3d  PSNR %5.1f dB  >2 levels %5.1f %%\n",
-      data.c_str(), kind.c_str(), r.Mode.c_str(), r.Seconds, r.Error.Rmse, r.Error.Max,
-      r.Error.Psnr, 100.0 * r.Error.Over2);
+    Baselines(scene, data, kind, grid, texture, reference, planes, rows);
   }
 }
 
@@ -246,7 +334,7 @@ bool Write(const std::string& dir, const std::vector<Row>& rows, int width)
      << "|---|---|---|---|---|---|---|---|---|\n";
   for (const Row& r : rows)
   {
-    const bool ref = r.Mode.rfind("Reference", 0) == 0;
+    const bool ref = r.Mode.rfind("Reference", 0) == 0 || r.Error.Rmse < 0.0;
     csv << r.Data << "," << r.Texture << "," << r.Mode << "," << r.Seconds << "," << r.Triangles
         << "," << r.Error.Rmse << "," << r.Error.Max << "," << r.Error.Psnr << "," << r.Error.Over2
         << "\n";

@@ -30,8 +30,8 @@ vtk_module_autoinit(TARGETS BenchBlockHalo MODULES CurviFlow::Filters CurviFlow:
 
 add_executable(BenchSliceStudy BenchSliceStudy.cxx)
 target_link_libraries(BenchSliceStudy PRIVATE CurviFlow::Filters CurviFlow::Rendering
-  VTK::IOParallel VTK::FiltersGeneral VTK::RenderingVolume VTK::RenderingVolumeOpenGL2
-  VTK::RenderingOpenGL2)
+  VTK::IOParallel VTK::FiltersCore VTK::FiltersGeneral VTK::RenderingVolume
+  VTK::RenderingVolumeOpenGL2 VTK::RenderingOpenGL2 VTK::glew VTK::opengl)
 target_include_directories(BenchSliceStudy PRIVATE "${PROJECT_SOURCE_DIR}/Utilities")
 target_compile_definitions(BenchSliceStudy PRIVATE "CURVIFLOW_DATA_DIR=\"${CURVIFLOW_DATA_DIR}\"")
 vtk_module_autoinit(TARGETS BenchSliceStudy MODULES CurviFlow::Filters CurviFlow::Rendering

@@ -9,7 +9,7 @@ target_link_libraries(curviflow-accuracy PRIVATE CurviFlow::Filters VTK::IOParal
 target_compile_definitions(curviflow-accuracy PRIVATE "CURVIFLOW_DATA_DIR=\"${CURVIFLOW_DATA_DIR}\"")
 vtk_module_autoinit(TARGETS curviflow-accuracy MODULES CurviFlow::Filters VTK::IOParallel VTK::IOXML)
 
-add_executable(curviflow-render curviflow-render.cxx CurviFlowDataInput.cxx CurviFlowRenderContext.cxx
+add_executable(curviflow-render curviflow-render.cxx CurviFlowDataInput.cxx CurviFlowRenderReport.cxx CurviFlowRenderContext.cxx
   CurviFlowRenderOptions.cxx CurviFlowRenderOutput.cxx CurviFlowRenderSeeding.cxx
   CurviFlowRenderSizing.cxx CurviFlowRenderTextures.cxx)
 target_link_libraries(curviflow-render PRIVATE CurviFlow::Filters CurviFlow::Rendering

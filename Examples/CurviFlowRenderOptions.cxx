@@ -78,7 +78,7 @@ std::string Problem(const Options& o)
     range("--seeds", o.RakeSeeds, 1, MaximumRakeSeeds),
     range("--dye-radius", o.DyeRadius, 1e-3, 1e6), range("--spots", o.Spots, 0.0, 1.0),
     range("--fade", o.Fade, 0.0, 0.999), range("--dt", o.DtCfl, 1e-6, 1e6),
-    range("--tau", o.Tau, 1e-6, 1e6),
+    range("--tau", o.Tau, 1e-6, 1e6), range("--frame-time", o.FrameTime, 0.0, 1e6),
     o.FactorGiven ? range("--factor", o.Factor, 1e-3, MaximumFactor) : std::string(),
     range("--memory-budget", o.MemoryBudget, 1.0, 1e7),
     range("--time-budget", o.TimeBudget, 0.0, 1e7),
@@ -96,6 +96,8 @@ std::string Problem(const Options& o)
   if (!(o.Mode == "percell" || o.Mode == "clustered" || o.Mode == "boundary" ||
         o.Mode == "reference" || o.Mode == "adaptive"))
     return "--mode '" + o.Mode + "' is not percell, clustered, adaptive, boundary or reference";
+  if (o.FrameTime > 0.0 && o.Mode != "adaptive")
+    return "--frame-time chooses the adaptive mode's tau: give --mode adaptive with it";
   if (!(o.Scheme.empty() || o.Scheme == "semilagrangian" || o.Scheme == "maccormack" ||
         o.Scheme == "levelset"))
     return "--scheme '" + o.Scheme + "' is not semilagrangian, maccormack or levelset";
@@ -212,6 +214,8 @@ bool ParseTextureOption(
     o.Fade = num.Real(a, next());
   else if (a == "--tau")
     o.Tau = num.Real(a, next());
+  else if (a == "--frame-time")
+    o.FrameTime = num.Real(a, next());
   else if (a == "--seed-everywhere")
     o.SeedEverywhere = true;
   else if (a == "--focus")
@@ -292,6 +296,8 @@ void Usage()
        "                          reference: the exact picture, ray-cast on the CPU (slow)\n"
        "  --cluster A B C         cells per cluster (default 2 2 2)\n"
        "  --tau T                 adaptive: the pixels a grid node may move (default 1)\n"
+       "  --frame-time S          adaptive: choose tau frame by frame for S seconds a frame\n"
+       "                          (from --tau; a still picture takes trial frames first)\n"
        "  --depth N               boundary-subdivision depth (default 2)\n"
        "  --color ARRAY|dye       colour by this grid array (its magnitude; opacity: the dye),\n"
        "                          with a legend (default for your data: the velocity), or by\n"

@@ -27,7 +27,7 @@ struct Options
   int Size[2] = { 600, 450 };
   std::string Scheme; ///< "" chooses by the initial texture
   int Pulse = -1;     ///< -1: 24 steps with --frames, else continuous
-  double DtCfl = 2.0, Fade = 0.012, Tau = 1.0;
+  double DtCfl = 2.0, Fade = 0.012, Tau = 1.0, FrameTime = 0.0;
   /// The texture's size: --factor F (> 0) texels per cell, else from the screen within the
   /// memory budget (MiB) and the time budget (seconds of advection; 0: none).
   bool FactorGiven = false;

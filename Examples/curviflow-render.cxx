@@ -9,6 +9,7 @@
 #include "CurviFlowRenderContext.h"
 #include "CurviFlowRenderOptions.h"
 #include "CurviFlowRenderOutput.h"
+#include "CurviFlowRenderReport.h"
 #include "CurviFlowRenderSeeding.h"
 #include "CurviFlowRenderSizing.h"
 #include "CurviFlowRenderTextures.h"
@@ -57,6 +58,7 @@
 namespace
 {
 using cfrender::Options;
+using cfrender::RunSummary;
 
 /// What is rendered: one grid, or several blocks of a PLOT3D file.
 struct Input
@@ -347,6 +349,8 @@ bool ConfigureFocus(vtkCurvilinearSliceMapper* mapper, const Options& o,
 
 /// Opacity unit distance of the volume property, as a fraction of the data's diagonal.
 constexpr double OpacityUnitFraction = 1.0 / 100.0;
+/// --frame-time with a still picture: at most this many trial frames before it is written.
+constexpr int MaximumTrialFrames = 16;
 
 /**
  * Slicing mode, sample distance and the transfer functions of @p prop (colour by the dye, or
@@ -362,6 +366,7 @@ bool ConfigureMapper(
                                       : vtkCurvilinearSliceMapper::BOUNDARY_SUBDIVISION);
   mapper->SetClusterSize(o.Cluster);
   mapper->SetTau(o.Tau);
+  mapper->SetFrameTimeTarget(o.FrameTime);
   mapper->SetSubdivisionDepth(o.Depth);
   mapper->SetPreIntegration(o.PreIntegration && o.Mode != "reference");
   mapper->SetUseJittering(o.Jitter);
@@ -415,115 +420,7 @@ bool ConfigureMapper(
   return true;
 }
 
-/// The report of a run (printed and written to render-report.txt).
-/// The report's name of a vtkTextureAdvection scheme.
-const char* SchemeName(int scheme)
-{
-  return scheme == vtkTextureAdvection::LEVEL_SET
-    ? "level-set dye"
-    : (scheme == vtkTextureAdvection::MACCORMACK ? "MacCormack" : "semi-Lagrangian");
-}
-
-/// What a run did and found, for the report.
-struct RunSummary
-{
-  std::size_t Blocks = 1;
-  vtkImageData* Image = nullptr;
-  const char* Backend = "";
-  std::string Chosen;                                ///< why that backend (--backend auto)
-  vtkIdType Triangles = 0, Culled = 0, Skipped = 0;  ///< slice triangles; cells left out
-  vtkIdType ShallowSlices = 0, MaximumTriangles = 0; ///< boundary subdivision's budget
-  vtkIdType AdaptiveClusters = 0;                    ///< adaptive: clusters, largest
-  double AdaptiveDeviation = 0.0;                    ///< node deviation (px)
-  std::vector<std::string> Written;
-  double Dt = 0.0;
-  int Scheme = 0;
-  cfrender::ContextReport Context;
-  cfrender::SeedReport Seeds;
-  long long SeedsLocated = 0; ///< of a rake
-  std::string Focus;          ///< what --focus did
-  cfrender::SizingReport Sizing;
-  std::string Interfaces; ///< ", N block interfaces (M nodes)" of a multiblock
-  /// Wall-clock seconds: resample, advection, context (walls, outline), first frame, all
-  /// frames, sizing the texture (measuring a step's cost).
-  double Seconds[6] = { 0, 0, 0, 0, 0, 0 };
-  double GeometrySeconds = 0.0; ///< the mapper's slice geometry in the last frame
-  int InteractiveFrames = -1;   ///< drawn in the --interactive window (-1: none)
-};
-
-std::string Report(const Options& o, const Input& in, const RunSummary& run)
-{
-  int td[3], gd[3];
-  run.Image->GetDimensions(td);
-  in.Grid->GetDimensions(gd);
-  bool periodic[3];
-  curviflow::PeriodicAxes(run.Image, td, periodic);
-  std::ostringstream adaptive;
-  if (o.Mode == "adaptive")
-  {
-    adaptive << " tau " << o.Tau << " px: " << run.AdaptiveClusters
-             << " clusters, every grid node within " << std::setprecision(3)
-             << run.AdaptiveDeviation << " px of where per cell draws it";
-  }
-  std::ostringstream r;
-  r << "CurviFlow render\n"
-    << "input:            " << in.Label << "\n"
-    << "grid (P-Space):   "
-    << (run.Blocks > 1 ? std::to_string(run.Blocks) + " blocks, first " : "") << gd[0] << " x "
-    << gd[1] << " x " << gd[2] << " nodes" << run.Interfaces << "\n"
-    << "texture (C-Space): " << (run.Blocks > 1 ? "first block " : "") << td[0] << " x " << td[1]
-    << " x " << td[2] << " texels, periodic " << periodic[0] << periodic[1] << periodic[2] << "\n"
-    << "texture size:     " << run.Sizing.Summary() << "\n"
-    << "advection:        " << o.Steps << " RK4 steps of dt = " << run.Dt << " (" << o.DtCfl
-    << " grid cells per step at the 95th-percentile speed) on the " << run.Backend << run.Chosen
-    << (o.Rake        ? ", P-Space rake of dye"
-           : o.DyeBox ? ", C-Space dye box"
-                      : ", sparse noise spots")
-    << ", " << SchemeName(run.Scheme)
-    << (PulseOf(o) > 0 ? ", pulsed every " + std::to_string(PulseOf(o)) + " steps" : std::string())
-    << (run.Scheme == vtkTextureAdvection::LEVEL_SET
-           ? std::string(" (sharp edges, no fading)")
-           : ", fading " + std::to_string(o.Fade) + " per step")
-    << "\n"
-    << "slicing:          " << o.Mode
-    << (o.Mode == "clustered" ? " " + std::to_string(o.Cluster[0]) + "x" +
-             std::to_string(o.Cluster[1]) + "x" + std::to_string(o.Cluster[2])
-                              : std::string())
-    << (o.Mode == "boundary" ? " depth " + std::to_string(o.Depth) : std::string())
-    << adaptive.str()
-    << (run.ShallowSlices > 0 ? " (less deep on " + std::to_string(run.ShallowSlices) +
-             " slices: within " + std::to_string(run.MaximumTriangles) + " triangles per frame)"
-                              : std::string())
-    << (o.ColorArray.empty() ? std::string() : ", coloured by |" + o.ColorArray + "|") << ", "
-    << o.Samples << " slices per diagonal ("
-    << (o.Mode == "reference" ? "exact: ray-cast point samples on the slice planes, unshaded"
-           : o.PreIntegration ? "pre-integrated slabs"
-           : o.Jitter         ? "one jittered sample each"
-                              : "one sample each")
-    << "), " << run.Triangles << " triangles in the last frame (cells left out: " << run.Culled
-    << " outside the view, " << run.Skipped << " empty)\n"
-    << "context:          " << run.Context.Summary() << "\n"
-    << "seeds:            "
-    << (o.Rake ? std::to_string(run.SeedsLocated) + " of " + std::to_string(o.RakeSeeds) +
-             " rake seeds located in the grid"
-           : (o.DyeBox || o.SeedEverywhere) ? std::string("as the options say")
-                                            : run.Seeds.Summary())
-    << "\n"
-    << (run.Focus.empty() ? std::string() : "focus:            " + run.Focus + "\n")
-    << "timings (s):      resample " << run.Seconds[0] << ", sizing " << run.Seconds[5]
-    << ", advection " << run.Seconds[1] << ", walls and outline " << run.Seconds[2]
-    << ", first frame " << run.Seconds[3] << " (slice geometry " << run.GeometrySeconds
-    << "), all frames " << run.Seconds[4] << "\n"
-    << (run.InteractiveFrames >= 0
-           ? "interactive:      " + std::to_string(run.InteractiveFrames) + " frames drawn\n"
-           : std::string())
-    << "wrote:            ";
-  for (const auto& w : run.Written)
-    r << w << " ";
-  r << o.Out << "/render-report.txt\n";
-  return r.str();
-}
-}
+} // namespace
 
 /**
  * The advection of @p adv: initial texture (with the default seed region on @p images),
@@ -618,27 +515,6 @@ bool SizeTexture(const Options& o, const Input& in, vtkRenderer* ren, vtkCToCSpa
   return Resample(o, in, cspace, progress, grids, images);
 }
 
-/// Fills the report's remaining fields of @p run, prints the report and writes it to
-/// --out; false (with a message) when it cannot be written.
-bool FinishReport(const Options& o, const Input& in, const std::vector<vtkImageData*>& images,
-  vtkCurvilinearSliceMapper* mapper, vtkOpenGLTextureAdvection* adv, RunSummary& run)
-{
-  run.Blocks = images.size();
-  run.Image = images[0];
-  run.Backend = adv->GetLastBackend();
-  run.Triangles = mapper->GetLastTriangleCount();
-  run.Culled = mapper->GetLastCulledCells();
-  run.Skipped = mapper->GetLastSkippedCells();
-  run.AdaptiveClusters = mapper->GetLastAdaptiveClusters();
-  run.AdaptiveDeviation = mapper->GetLastAdaptiveDeviation();
-  run.ShallowSlices = mapper->GetLastShallowSlices();
-  run.MaximumTriangles = mapper->GetMaximumSliceTriangles();
-  run.GeometrySeconds = mapper->GetLastGeometryTime();
-  run.Dt = adv->GetTimeStep();
-  run.Scheme = adv->GetScheme();
-  return cfexample::WriteReport(Report(o, in, run), o.Out + "/render-report.txt");
-}
-
 /// ", N block interfaces (M nodes)" from the C-Space output's field data ("" for one grid).
 std::string InterfacesOf(vtkDataObject* cspaceOutput)
 {
@@ -689,6 +565,21 @@ bool PrepareWindow(
   return true;
 }
 
+/// --frame-time with a still picture: trial frames until the target's tau settles; how many.
+int TrialFrames(const Options& o, vtkRenderWindow* win, vtkCurvilinearSliceMapper* mapper)
+{
+  int frames = 0;
+  double tau = 0.0;
+  while (o.FrameTime > 0.0 && o.Frames == 0 && !o.Interactive && frames < MaximumTrialFrames &&
+    tau != mapper->GetLastTau())
+  {
+    tau = mapper->GetLastTau();
+    win->Render();
+    ++frames;
+  }
+  return frames;
+}
+
 int main(int argc, char* argv[])
 {
   Options o;
@@ -700,6 +591,9 @@ int main(int argc, char* argv[])
   }
   vtkNew<cfexample::ProgressPrinter> progress;
   RunSummary run;
+  run.Label = in.Label;
+  in.Grid->GetDimensions(run.GridDims);
+  run.Pulse = PulseOf(o);
   vtkNew<vtkTimerLog> clock;
   vtkNew<vtkRenderer> ren;
   vtkNew<vtkRenderWindow> win;
@@ -783,6 +677,7 @@ int main(int argc, char* argv[])
   win->Render();
   clock->StopTimer();
   run.Seconds[3] = clock->GetElapsedTime();
+  run.TrialFrames = TrialFrames(o, win, mapper);
   clock->StartTimer();
   run.Written = cfrender::WriteOutputs(win, mapper, adv, o, in.Multi != nullptr);
   if (!run.Written.empty() && !o.SaveTextures.empty())
@@ -802,5 +697,5 @@ int main(int argc, char* argv[])
       cfrender::RunInteractive(iren, win, mapper, adv, o, in.Multi != nullptr);
   }
   // (When nothing was written, the reason was printed.)
-  return !run.Written.empty() && FinishReport(o, in, images, mapper, adv, run) ? 0 : 1;
+  return !run.Written.empty() && cfrender::FinishReport(o, images, mapper, adv, run) ? 0 : 1;
 }

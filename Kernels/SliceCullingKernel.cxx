@@ -7,6 +7,11 @@
 
 namespace curviflow
 {
+namespace
+{
+/// A corner whose Jacobian's volume is below this share of its edges' product is degenerate.
+constexpr double DegenerateVolumeShare = 1e-9;
+}
 
 bool OutsidePlanes(const Hexahedron& hex, const std::vector<std::array<double, 4>>& planes)
 {
@@ -109,6 +114,30 @@ double TexelsPerLength(
     }
   }
   return most;
+}
+
+double TexelsPerDepth(const Hexahedron& hex, const glm::dvec3& n, const std::array<int, 3>& nodes,
+  const std::array<int, 3>& texels)
+{
+  glm::dmat3 j(0.0); // columns: P-Space length of one texel step along each axis
+  for (int a = 0; a < 3; ++a)
+  {
+    const double scale = nodes[a] > 1 ? double(texels[a] - 1) / (nodes[a] - 1) : 0.0;
+    const double steps = glm::length(hex.Xi[1 << a] - hex.Xi[0]) * scale;
+    if (!(steps > 0.0))
+    {
+      return std::numeric_limits<double>::infinity();
+    }
+    j[a] = (hex.X[1 << a] - hex.X[0]) / steps;
+  }
+  const double det = glm::determinant(j);
+  const double size = glm::length(j[0]) * glm::length(j[1]) * glm::length(j[2]);
+  if (!(std::abs(det) > DegenerateVolumeShare * size))
+  {
+    return std::numeric_limits<double>::infinity();
+  }
+  const glm::dvec3 d = glm::inverse(j) * n;
+  return std::max({ std::abs(d.x), std::abs(d.y), std::abs(d.z) });
 }
 
 bool ZeroOver(

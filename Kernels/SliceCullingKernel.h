@@ -59,6 +59,16 @@ CURVIFLOWKERNELS_EXPORT double TexelsPerLength(
   const Hexahedron& hex, const std::array<int, 3>& nodes, const std::array<int, 3>& texels);
 
 /**
+ * The most texel steps along any texture axis per unit of P-Space length along the unit
+ * direction @p n within @p hex (a block of @p nodes nodes and @p texels texels per axis), from
+ * the Jacobian of its corner 0 (its three edges there): max_a |(J^-1 n)_a| in texels. Infinity
+ * for a degenerate corner. Slices spaced by 1 / (2 times the largest over a grid) sample every
+ * texel along the view twice: more cannot show more of the texture.
+ */
+CURVIFLOWKERNELS_EXPORT double TexelsPerDepth(const Hexahedron& hex, const glm::dvec3& n,
+  const std::array<int, 3>& nodes, const std::array<int, 3>& texels);
+
+/**
  * Whether the piecewise-linear function through @p points ((x, y), x ascending) is zero on
  * all of [a, b]; outside its points it takes the end values when @p clamping, else 0 (as
  * vtkPiecewiseFunction does).

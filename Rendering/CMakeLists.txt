@@ -49,7 +49,7 @@ vtk_module_add_module(CurviFlow::Rendering
   CLASSES ${classes}
   SOURCES ${shader_sources} ${private_sources} vtkGPUTextureAdvectorNoise.cxx
     vtkGPUTextureAdvectorBlocks.cxx vtkGPUTextureAdvectorBlockCoordinates.cxx
-    vtkCurvilinearSliceMapperReference.cxx
+    vtkCurvilinearSliceMapperAdaptive.cxx vtkCurvilinearSliceMapperReference.cxx
     vtkCurvilinearSliceMapperView.cxx
   PRIVATE_HEADERS ${shader_headers} ${private_headers} vtkGPUTextureAdvectorPassScope.h
     vtkCurvilinearSliceMapperFrame.h vtkCurvilinearSliceMapperInternals.h)

@@ -147,6 +147,7 @@ double* vtkCurvilinearSliceMapper::GetBounds()
 
 void vtkCurvilinearSliceMapper::Render(vtkRenderer* ren, vtkVolume* vol)
 {
+  const auto start = std::chrono::steady_clock::now();
   vtkInternals& in = *this->Internals;
   this->LastTriangleCount = 0;
   this->LastPlaneCount = 0;
@@ -240,20 +241,10 @@ void vtkCurvilinearSliceMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   {
     this->Draw(ren, vol, renWin, frame);
   }
-}
-
-void vtkCurvilinearSliceMapper::SetTau(double tau)
-{
-  if (!(tau > 0.0) || !std::isfinite(tau))
+  if (this->Mode == ADAPTIVE && this->FrameTimeTarget > 0.0)
   {
-    vtkErrorMacro("Tau must be a positive, finite number of pixels, not " << tau << "; it stays "
-                                                                          << this->Tau << ".");
-    return;
-  }
-  if (tau != this->Tau)
-  {
-    this->Tau = tau;
-    this->Modified();
+    glFinish(); // (the frame's time includes its drawing)
+    this->AdaptTau(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
   }
 }
 
@@ -283,7 +274,7 @@ bool vtkCurvilinearSliceMapper::CollectBlocks(vtkRenderer* ren, vtkVolume* vol)
   if (this->Mode == ADAPTIVE)
   {
     adaptive.View = vtkCurvilinearSliceModelToPixels(ren, vol);
-    adaptive.Tau = this->Tau;
+    adaptive.Tau = this->FrameTau();
   }
   if (!in.Geometry.Update(this->Mode, cluster, metaData, error, &adaptive))
   {
@@ -292,6 +283,7 @@ bool vtkCurvilinearSliceMapper::CollectBlocks(vtkRenderer* ren, vtkVolume* vol)
   }
   this->LastAdaptiveClusters = 0;
   this->LastAdaptiveDeviation = 0.0;
+  this->LastTau = this->Mode == ADAPTIVE ? adaptive.Tau : 0.0;
   if (this->Mode == ADAPTIVE)
   {
     for (const auto& blk : in.Geometry.Blocks())
@@ -671,6 +663,7 @@ void vtkCurvilinearSliceMapper::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "ClusterSize: " << this->ClusterSize[0] << " " << this->ClusterSize[1] << " "
      << this->ClusterSize[2] << "\n";
   os << indent << "Tau: " << this->Tau << "\n";
+  os << indent << "FrameTimeTarget: " << this->FrameTimeTarget << "\n";
   os << indent << "SubdivisionDepth: " << this->SubdivisionDepth << "\n";
   os << indent << "SampleDistance: " << this->SampleDistance << "\n";
   os << indent << "MaximumNumberOfPlanes: " << this->MaximumNumberOfPlanes << "\n";

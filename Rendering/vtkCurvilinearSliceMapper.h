@@ -106,6 +106,19 @@ public:
   /// very large, one cluster per block.
   void SetTau(double tau);
   vtkGetMacro(Tau, double);
+  /**
+   * ADAPTIVE: a frame-time target in seconds (default 0: off; negative or non-finite: an
+   * error, the value kept). When set, τ is chosen frame by frame, starting from Tau: a frame
+   * (its geometry and drawing, finished) slower than the target by a tenth multiplies the next
+   * frame's τ by FrameTimeTauStep, one faster than 70 % of it divides τ by that, within
+   * [min(Tau, MinimumTargetTau), MaximumTargetTau] pixels. A target not reached at the largest
+   * τ is warned once.
+   */
+  void SetFrameTimeTarget(double seconds);
+  vtkGetMacro(FrameTimeTarget, double);
+  static constexpr double MinimumTargetTau = 0.25;
+  static constexpr double MaximumTargetTau = 64.0;
+  static constexpr double FrameTimeTauStep = 1.5;
   vtkSetVector3Macro(ClusterSize, int);
   vtkGetVector3Macro(ClusterSize, int);
   vtkSetClampMacro(SubdivisionDepth, int, 0, 8);
@@ -119,9 +132,19 @@ public:
   ///@}
 
   ///@{
-  /// Distance between slices in world units; <= 0 (default) uses the depth range / 256.
+  /// Distance between slices in world units; <= 0 (default) uses the depth range / 256, or
+  /// with SliceCountFromTexture fewer slices where the texture has fewer texels along the view.
   vtkSetMacro(SampleDistance, double);
   vtkGetMacro(SampleDistance, double);
+  /// Without a SampleDistance: no more slices than sample every texel along the view twice
+  /// (SliceCullingKernel's TexelsPerDepth, the largest over the grid's cells). Default off:
+  /// fewer slices sample the trilinear texture less often along each ray, which changes the
+  /// picture by more than round-off (the README has the figures).
+  vtkSetMacro(SliceCountFromTexture, bool);
+  vtkGetMacro(SliceCountFromTexture, bool);
+  vtkBooleanMacro(SliceCountFromTexture, bool);
+  /// Whether the last Render()'s slices were fewer than the default's because of the texture.
+  vtkGetMacro(LastSlicesFromTexture, bool);
   ///@}
 
   ///@{
@@ -253,6 +276,10 @@ public:
   /// deviation of a grid node among them, in pixels (at most Tau).
   vtkGetMacro(LastAdaptiveClusters, vtkIdType);
   vtkGetMacro(LastAdaptiveDeviation, double);
+  /// ADAPTIVE mode: the τ of the last Render() (Tau, or the frame-time target's choice) and,
+  /// with a frame-time target, that frame's seconds.
+  vtkGetMacro(LastTau, double);
+  vtkGetMacro(LastFrameTime, double);
   vtkGetMacro(LastPlaneCount, int);
   vtkGetMacro(LastBlockCount, int);
   vtkGetMacro(LastFloatingPointBlending, bool);
@@ -298,6 +325,9 @@ protected:
   ///@{
   /// Parts of the stages.
   bool PlaneRange(vtkRenderer* ren, vtkVolume* vol, Frame& frame);
+  /// The most texel steps per unit length along the unit view direction @p n (model
+  /// coordinates) over every block's cells (TexelsPerDepth); infinity without cells.
+  double MostTexelsPerDepth(const double n[3]) const;
   /// Flag the cells this frame leaves out (FrustumCulling, EmptySpaceSkipping).
   void CullCells(vtkRenderer* ren, vtkVolume* vol, const Frame& frame);
   bool DrawSlices(vtkOpenGLRenderWindow* renWin, vtkShaderProgram* prog, const Frame& frame);
@@ -306,8 +336,17 @@ protected:
   int Mode = PER_CELL;
   int ClusterSize[3] = { 2, 2, 2 };
   double Tau = 1.0;
+  double FrameTimeTarget = 0.0;
+  double TargetTau = 0.0; ///< the frame-time target's τ for the next frame (0: Tau)
+  bool WarnedTarget = false;
+  /// ADAPTIVE: the τ this frame uses.
+  double FrameTau() const;
+  /// ADAPTIVE with a frame-time target: the next frame's τ after a frame of @p seconds.
+  void AdaptTau(double seconds);
   int SubdivisionDepth = 2;
   double SampleDistance = 0.0;
+  bool SliceCountFromTexture = false;
+  bool LastSlicesFromTexture = false;
   int MaximumNumberOfPlanes = 4096;
   char* ColorArrayName = nullptr;
   char* OpacityModulationArrayName = nullptr;
@@ -316,6 +355,8 @@ protected:
   vtkIdType LastTriangleCount = 0;
   vtkIdType LastAdaptiveClusters = 0;
   double LastAdaptiveDeviation = 0.0;
+  double LastTau = 0.0;
+  double LastFrameTime = 0.0;
   int LastPlaneCount = 0;
   int LastBlockCount = 0;
   bool FloatingPointBlending = true;

@@ -15,6 +15,7 @@
 #include "vtkNew.h"
 #include "vtkPiecewiseFunction.h"
 #include "vtkRenderer.h"
+#include "vtkSMPThreadLocal.h"
 #include "vtkSMPTools.h"
 #include "vtkStructuredGrid.h"
 #include "vtkVolume.h"
@@ -23,6 +24,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <limits>
 #include <vector>
 
 namespace
@@ -34,6 +36,8 @@ constexpr std::uint8_t Culled = 1, Skipped = 2;
 /// Slabs beyond its slice that a fragment's samples may reach (pre-integration's back
 /// sample, a jittered sample), with room for oblique rays.
 constexpr double SampleSlabs = 2.0;
+/// SliceCountFromTexture: samples per texel along the view.
+constexpr double SamplesPerTexel = 2.0;
 /// A margin beyond this many texels (degenerate cells) covers any texture.
 constexpr double MaximumMarginTexels = 1 << 20;
 
@@ -154,6 +158,16 @@ bool vtkCurvilinearSliceMapper::PlaneRange(vtkRenderer* ren, vtkVolume* vol, Fra
   if (!(frame.Spacing > 0.0))
   {
     return false;
+  }
+  this->LastSlicesFromTexture = false;
+  if (this->SampleDistance <= 0.0 && this->SliceCountFromTexture)
+  {
+    // (Planes n.x = d lie |n| units of d apart per model length along n.)
+    const double direction[3] = { n.x, n.y, n.z };
+    const double texelSpacing =
+      glm::length(n) / (SamplesPerTexel * this->MostTexelsPerDepth(direction));
+    this->LastSlicesFromTexture = texelSpacing > frame.Spacing;
+    frame.Spacing = std::max(frame.Spacing, texelSpacing);
   }
   if (std::isfinite(clip[0]) && std::isfinite(clip[1]) && len > 0.0)
   {
@@ -335,4 +349,34 @@ void vtkCurvilinearSliceMapper::CullCells(vtkRenderer* ren, vtkVolume* vol, cons
       this->LastSkippedCells += f == Skipped ? 1 : 0;
     }
   }
+}
+
+double vtkCurvilinearSliceMapper::MostTexelsPerDepth(const double direction[3]) const
+{
+  const glm::dvec3 n = glm::normalize(glm::dvec3(direction[0], direction[1], direction[2]));
+  double most = 0.0;
+  for (const auto& blk : this->Internals->Geometry.Blocks())
+  {
+    if (blk.Hexahedra.empty())
+    {
+      return std::numeric_limits<double>::infinity(); // (boundary subdivision: no cells)
+    }
+    const std::array<int, 3> nodes = { { blk.Dims[0], blk.Dims[1], blk.Dims[2] } };
+    const std::array<int, 3> texels = { { blk.TexDims[0], blk.TexDims[1], blk.TexDims[2] } };
+    vtkSMPThreadLocal<double> local(0.0);
+    vtkSMPTools::For(0, static_cast<vtkIdType>(blk.Hexahedra.size()),
+      [&](vtkIdType begin, vtkIdType end)
+      {
+        double& m = local.Local();
+        for (vtkIdType h = begin; h < end; ++h)
+        {
+          m = std::max(m, curviflow::TexelsPerDepth(blk.Hexahedra[h], n, nodes, texels));
+        }
+      });
+    for (const double m : local)
+    {
+      most = std::max(most, m);
+    }
+  }
+  return most;
 }

@@ -8,8 +8,8 @@
 // clusters share their faces' corners (no crack, no overlap); partly hidden clusters are split
 // until no drawn cluster holds a hidden cell; nodes behind the eye are ignored. The mapper:
 // τ → 0 draws PER_CELL's picture (but for a few edge pixels) and τ → ∞ that of one CLUSTERED
-// hexahedron per block, pixel for pixel; τ = 1 draws fewer triangles, its largest deviation at most 1 px; a bad τ is an
-// error that keeps the last one.
+// hexahedron per block, pixel for pixel; τ = 1 draws fewer triangles, its largest deviation at most
+// 1 px; a bad τ is an error that keeps the last one.
 #include "AdaptiveClusterKernel.h"
 #include "CurviFlowImageCompare.h"
 #include "CurviFlowScalarCylinder.h"
@@ -247,8 +247,8 @@ int CheckMapper()
             << " (covered " << cftest::Covered(perCell) << ")" << std::endl;
   // τ → 0 merges cells only where they are drawn alike: the same picture but for a few
   // pixels at triangle edges that round-off puts on the other side.
-  CF_CHECK(cftest::Covered(perCell) > 1000 && mean[0] < 0.005 && max[1] == 0 &&
-    coarseClusters == 1);
+  CF_CHECK(
+    cftest::Covered(perCell) > 1000 && mean[0] < 0.005 && max[1] == 0 && coarseClusters == 1);
   CF_CHECK(oneTriangles < perCellTriangles && oneDeviation <= 1.0 && oneClusters > 1);
   CF_CHECK(mean[2] < 2.0);
   // A bad τ: an error, the last τ kept.
@@ -260,6 +260,27 @@ int CheckMapper()
   s.Mapper->SetTau(std::numeric_limits<double>::infinity());
   std::cout << "bad tau: " << errors->Errors << " errors, tau " << s.Mapper->GetTau() << std::endl;
   CF_CHECK(errors->Errors == 4 && s.Mapper->GetTau() == 1.0);
+  // The frame-time target: one nanosecond coarsens τ frame by frame to its largest, a
+  // thousand seconds refines it to its smallest; a bad target is an error.
+  constexpr int Frames = 14; // enough factors of 1.5 between 0.25 and 64
+  s.Mapper->SetModeToAdaptive();
+  s.Mapper->SetFrameTimeTarget(1e-9);
+  for (int f = 0; f < Frames; ++f)
+    s.Window->Render();
+  const double coarsest = s.Mapper->GetLastTau();
+  const vtkIdType coarsestClusters = s.Mapper->GetLastAdaptiveClusters();
+  s.Mapper->SetFrameTimeTarget(1000.0);
+  for (int f = 0; f < Frames; ++f)
+    s.Window->Render();
+  const double finest = s.Mapper->GetLastTau();
+  std::cout << "frame-time target 1 ns: tau " << coarsest << " px (" << coarsestClusters
+            << " clusters, last frame " << s.Mapper->GetLastFrameTime()
+            << " s at the finest); 1000 s: tau " << finest << " px" << std::endl;
+  CF_CHECK(coarsest == vtkCurvilinearSliceMapper::MaximumTargetTau &&
+    coarsestClusters < oneClusters && finest == vtkCurvilinearSliceMapper::MinimumTargetTau);
+  s.Mapper->SetFrameTimeTarget(-1.0);
+  s.Mapper->SetFrameTimeTarget(std::numeric_limits<double>::quiet_NaN());
+  CF_CHECK(errors->Errors == 6 && s.Mapper->GetFrameTimeTarget() == 1000.0);
   return EXIT_SUCCESS;
 }
 }

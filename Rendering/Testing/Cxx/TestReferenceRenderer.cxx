@@ -6,8 +6,8 @@
 // on an affine grid per-cell slicing equals the reference to round-off (the texture unit's
 // quantised filter weights); on a curved grid and
 // on the blunt fin (a non-convex grid: rays leave and re-enter it) the per-cell picture is
-// closer to the reference than 4x4x4 clusters, also coloured by another array; an animation
-// is refused (skipped, 125, without
+// closer to the reference than adaptive clusters (τ = 1 px), and they than 4x4x4 clusters, also
+// coloured by another array; an animation is refused (skipped, 125, without
 // ../shared/data after the synthetic checks).
 #include "CurviFlowData.h"
 #include "CurviFlowImageCompare.h"
@@ -214,9 +214,12 @@ int CheckMapper(vtkStructuredGrid* cylinder)
   SetUp(scene, cylinder, view, 0.1);
   const double perCell = ErrorAgainstReference(scene, 0, one);
   const double clustered = ErrorAgainstReference(scene, 1, four);
+  const double adaptive = ErrorAgainstReference(scene, vtkCurvilinearSliceMapper::ADAPTIVE, one);
   std::cout << "curved grid (cylinder): mean error against the reference, per cell " << perCell
-            << ", clusters of 4x4x4 " << clustered << " levels" << std::endl;
+            << ", adaptive tau 1 px " << adaptive << ", clusters of 4x4x4 " << clustered
+            << " levels" << std::endl;
   CF_CHECK(perCell < clustered && perCell < 1.0);
+  CF_CHECK(perCell <= adaptive && adaptive < clustered);
   // Coloured by another array (the colour from it, the opacity from the scalar).
   vtkNew<vtkFloatArray> c;
   c->SetName("c");
@@ -280,10 +283,13 @@ int CheckBluntFin()
   std::vector<unsigned char> exact;
   const double perCell = ErrorAgainstReference(scene, 0, one, &exact);
   const double clustered = ErrorAgainstReference(scene, 1, four);
+  const double adaptive = ErrorAgainstReference(scene, vtkCurvilinearSliceMapper::ADAPTIVE, one);
   std::cout << "blunt fin: covered " << cftest::Covered(exact)
             << " pixels; mean error against the reference, per cell " << perCell
-            << ", clusters of 4x4x4 " << clustered << " levels" << std::endl;
+            << ", adaptive tau 1 px " << adaptive << " (" << scene.Mapper->GetLastAdaptiveClusters()
+            << " clusters), clusters of 4x4x4 " << clustered << " levels" << std::endl;
   CF_CHECK(cftest::Covered(exact) > 5000 && perCell < clustered);
+  CF_CHECK(perCell <= adaptive && adaptive < clustered);
   return EXIT_SUCCESS;
 }
 }

@@ -3,7 +3,8 @@
 // (clamped and not, ranges inside, across and beyond its points, a point inside a zero
 // stretch); ValueBricks' ranges equal the brute-force range over random boxes of random
 // values (a NaN makes its brick unbounded); OutsidePlanes on a unit cube against the planes
-// of a box around it and beside it; TexelBox and TexelsPerLength on a stretched cell.
+// of a box around it and beside it; TexelBox, TexelsPerLength and TexelsPerDepth on a
+// stretched cell (and a flat one).
 #include "CurviFlowTestMacros.h"
 #include "SliceCullingKernel.h"
 
@@ -141,6 +142,20 @@ int CheckGeometry()
             << lo[2] << ".." << hi[2] << "; texels per length " << perLength << std::endl;
   CF_CHECK(lo[0] == 5 && hi[0] == 9 && lo[1] == 1 && hi[1] == 4 && lo[2] == 0 && hi[2] == 1);
   CF_CHECK(std::abs(perLength - 1.0) < 1e-12); // (2 texels over 4 along x, 1 over 1 along y)
+  // Texel steps per length along a direction: x 2 texels over 4 (0.5), y 1 over 1, z 1 over 1;
+  // along (1, 1, 0)/sqrt 2 the larger of 0.5 and 1 times 1/sqrt 2; a flat cell: infinity.
+  const double alongX = TexelsPerDepth(cell, { 1, 0, 0 }, { { 10, 5, 2 } }, { { 19, 5, 2 } });
+  const double alongY = TexelsPerDepth(cell, { 0, 1, 0 }, { { 10, 5, 2 } }, { { 19, 5, 2 } });
+  const double diagonal =
+    TexelsPerDepth(cell, glm::normalize(glm::dvec3(1, 1, 0)), { { 10, 5, 2 } }, { { 19, 5, 2 } });
+  Hexahedron flat = cell;
+  for (int c = 0; c < 8; ++c)
+    flat.X[c].z = 0.0;
+  const double degenerate = TexelsPerDepth(flat, { 0, 0, 1 }, { { 10, 5, 2 } }, { { 19, 5, 2 } });
+  std::cout << "texels per depth: along x " << alongX << ", y " << alongY << ", diagonal "
+            << diagonal << ", flat cell " << degenerate << std::endl;
+  CF_CHECK(std::abs(alongX - 0.5) < 1e-12 && std::abs(alongY - 1.0) < 1e-12);
+  CF_CHECK(std::abs(diagonal - 1.0 / std::sqrt(2.0)) < 1e-12 && std::isinf(degenerate));
   return EXIT_SUCCESS;
 }
 } // namespace

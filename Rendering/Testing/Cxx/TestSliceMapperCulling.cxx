@@ -141,11 +141,38 @@ int CheckSkipping()
   CF_CHECK(visibleBackground == 0 && mip == 0);
   return EXIT_SUCCESS;
 }
+
+/// SliceCountFromTexture: fewer slices where the texture (one texel per node) has fewer
+/// texels along the view, the picture close to the default's (pre-integrated); a
+/// SampleDistance of the user's stays.
+int CheckSliceCount()
+{
+  auto grid = DyedCylinder();
+  Scene s(grid, "s");
+  const std::vector<unsigned char> all = s.Render();
+  const int planes = s.Mapper->GetLastPlaneCount();
+  s.Mapper->SliceCountFromTextureOn();
+  const std::vector<unsigned char> fewer = s.Render();
+  const int chosen = s.Mapper->GetLastPlaneCount();
+  const bool fromTexture = s.Mapper->GetLastSlicesFromTexture();
+  double mean;
+  int max;
+  cftest::Difference(all, fewer, mean, max);
+  s.Mapper->SetSampleDistance(0.01);
+  s.Render();
+  const int given = s.Mapper->GetLastPlaneCount();
+  std::cout << "slice count from the texture: " << chosen << " slices instead of " << planes
+            << ", difference mean " << mean << " max " << max
+            << "; a sample distance of 0.01: " << given << " slices" << std::endl;
+  CF_CHECK(fromTexture && chosen < planes && mean < 1.0 && given > planes &&
+    !s.Mapper->GetLastSlicesFromTexture());
+  return EXIT_SUCCESS;
+}
 } // namespace
 
 int TestSliceMapperCulling(int, char*[])
 {
-  if (CheckCulling() != EXIT_SUCCESS)
+  if (CheckCulling() != EXIT_SUCCESS || CheckSliceCount() != EXIT_SUCCESS)
   {
     return EXIT_FAILURE;
   }

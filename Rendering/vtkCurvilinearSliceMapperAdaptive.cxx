@@ -1,0 +1,77 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// vtkCurvilinearSliceMapper's ADAPTIVE mode: τ, and the frame-time target that chooses it.
+#include "vtkCurvilinearSliceMapper.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace
+{
+/// A frame slower than the target by this factor coarsens the next frame's clusters...
+constexpr double SlowerThanTarget = 1.1;
+/// ... one faster than this share of it refines them.
+constexpr double FasterThanTarget = 0.7;
+}
+
+void vtkCurvilinearSliceMapper::SetTau(double tau)
+{
+  if (!(tau > 0.0) || !std::isfinite(tau))
+  {
+    vtkErrorMacro("Tau must be a positive, finite number of pixels, not " << tau << "; it stays "
+                                                                          << this->Tau << ".");
+    return;
+  }
+  if (tau != this->Tau)
+  {
+    this->Tau = tau;
+    this->TargetTau = 0.0; // a frame-time target starts again from it
+    this->Modified();
+  }
+}
+
+void vtkCurvilinearSliceMapper::SetFrameTimeTarget(double seconds)
+{
+  if (!(seconds >= 0.0) || !std::isfinite(seconds))
+  {
+    vtkErrorMacro("FrameTimeTarget must be a non-negative, finite number of seconds (0: off), not "
+      << seconds << "; it stays " << this->FrameTimeTarget << ".");
+    return;
+  }
+  if (seconds != this->FrameTimeTarget)
+  {
+    this->FrameTimeTarget = seconds;
+    this->TargetTau = 0.0;
+    this->WarnedTarget = false;
+    this->Modified();
+  }
+}
+
+double vtkCurvilinearSliceMapper::FrameTau() const
+{
+  return this->FrameTimeTarget > 0.0 && this->TargetTau > 0.0 ? this->TargetTau : this->Tau;
+}
+
+void vtkCurvilinearSliceMapper::AdaptTau(double seconds)
+{
+  this->LastFrameTime = seconds;
+  const double lowest = std::min(this->Tau, MinimumTargetTau);
+  double tau = this->FrameTau();
+  if (seconds > SlowerThanTarget * this->FrameTimeTarget)
+  {
+    if (tau >= MaximumTargetTau && !this->WarnedTarget)
+    {
+      vtkWarningMacro("The frame-time target of " << this->FrameTimeTarget
+                                                  << " s is not reached with the coarsest clusters "
+                                                     "(tau "
+                                                  << MaximumTargetTau << " px): a frame takes "
+                                                  << seconds << " s.");
+      this->WarnedTarget = true;
+    }
+    tau = std::min(tau * FrameTimeTauStep, MaximumTargetTau);
+  }
+  else if (seconds < FasterThanTarget * this->FrameTimeTarget)
+  {
+    tau = std::max(tau / FrameTimeTauStep, lowest);
+  }
+  this->TargetTau = tau;
+}
