@@ -82,12 +82,13 @@ const Mode modes[] = { { "PerCell", P, { 1, 1, 1 }, 0, true },
   { "Clustered 4x4x4, 8-bit blending", vtkCurvilinearSliceMapper::CLUSTERED, { 4, 4, 4 }, 0,
     false },
   { "Clustered 1x1x31 (paper)", vtkCurvilinearSliceMapper::CLUSTERED, { 1, 1, 31 }, 0, true },
+  { "Adaptive tau 1 px", vtkCurvilinearSliceMapper::ADAPTIVE, { 1, 1, 1 }, 0, true },
   { "BoundarySubdivision depth 1", B, { 1, 1, 1 }, 1, true },
   { "BoundarySubdivision depth 2", B, { 1, 1, 1 }, 2, true },
   { "BoundarySubdivision depth 3", B, { 1, 1, 1 }, 3, true } };
 
 /// A dye release (a box of dye, zero elsewhere): the frame time with empty-space skipping
-/// and without, per cell and in 4x4x4 clusters.
+/// and without, per cell, in 4x4x4 clusters and in adaptive clusters (tau 1 px).
 void DyeRelease(vtkRenderWindow* win, vtkRenderer* ren, vtkCurvilinearSliceMapper* slicer,
   vtkTextureAdvection* adv)
 {
@@ -98,7 +99,8 @@ void DyeRelease(vtkRenderWindow* win, vtkRenderer* ren, vtkCurvilinearSliceMappe
     int cluster[3];
   };
   const Sparse sparse[] = { { "PerCell", vtkCurvilinearSliceMapper::PER_CELL, { 1, 1, 1 } },
-    { "Clustered 4x4x4", vtkCurvilinearSliceMapper::CLUSTERED, { 4, 4, 4 } } };
+    { "Clustered 4x4x4", vtkCurvilinearSliceMapper::CLUSTERED, { 4, 4, 4 } },
+    { "Adaptive tau 1 px", vtkCurvilinearSliceMapper::ADAPTIVE, { 1, 1, 1 } } };
   adv->SetInitialTexture(vtkTextureAdvection::DYE_BOX);
   adv->SetDyeBox(12.0, 20.0, 10.0, 18.0, 0.0, 10.0); // node units, by the wall
   adv->Update();

@@ -73,6 +73,15 @@ set_tests_properties(CurviFlow::Example-curviflow-render-reference PROPERTIES
   FAIL_REGULAR_EXPRESSION "ERR\\||rror"
   LABELS "CurviFlow::Examples")
 
+# --mode adaptive: the clusters, the bound reached, and a frame-time target's trial frames.
+add_test(NAME CurviFlow::Example-curviflow-render-adaptive
+  COMMAND curviflow-render --mode adaptive --tau 2 --frame-time 0.5 --size 160 120 --steps 4
+    --out "${CMAKE_BINARY_DIR}/Testing/Temporary/adaptive")
+set_tests_properties(CurviFlow::Example-curviflow-render-adaptive PROPERTIES
+  PASS_REGULAR_EXPRESSION "slicing: +adaptive tau [0-9.e+-]+ px \\(chosen for 0.5[0-9]* s a frame after [0-9]+ trial frames: [0-9.e+-]+ s\\): [0-9]+ clusters, every grid node within [0-9.e+-]+ px of where per cell draws it"
+  FAIL_REGULAR_EXPRESSION "ERR\\||rror"
+  LABELS "CurviFlow::Examples")
+
 # The main job on its embedded default case: it runs and writes its picture and report.
 add_test(NAME CurviFlow::Example-curviflow-render
   COMMAND curviflow-render --size 200 150 --steps 40 --out "${CMAKE_BINARY_DIR}/Testing/Temporary/curviflow-render")

@@ -199,6 +199,23 @@ def library_cases():
           m.GetLastTriangleCount() > 0 and msgs.said("MaximumSliceTriangles", warnings=True),
           "mapper: SubdivisionDepth 8 stays within MaximumSliceTriangles (%d triangles, %d "
           "shallow slices) with a warning" % (m.GetLastTriangleCount(), m.GetLastShallowSlices()))
+    # ADAPTIVE: a bad tau or frame-time target is an error and keeps the last value; a
+    # picture is still drawn with the kept tau.
+    m.SetModeToAdaptive()
+    for bad in (0.0, -1.0, float("nan"), float("inf")):
+        msgs.clear()
+        m.SetTau(bad)
+        check(msgs.said("Tau must be a positive, finite number") and m.GetTau() == 1.0,
+              "mapper: Tau %r is an error, Tau stays 1" % bad)
+    for bad in (-1.0, float("nan")):
+        msgs.clear()
+        m.SetFrameTimeTarget(bad)
+        check(msgs.said("FrameTimeTarget must be") and m.GetFrameTimeTarget() == 0.0,
+              "mapper: FrameTimeTarget %r is an error, it stays 0" % bad)
+    win.Render()
+    check(m.GetLastTriangleCount() > 0 and 0.0 < m.GetLastAdaptiveDeviation() <= 1.0,
+          "mapper: ADAPTIVE draws with the kept tau (deviation %g px)"
+          % m.GetLastAdaptiveDeviation())
     m.ReleaseGraphicsResources(win)
 
 
@@ -278,6 +295,12 @@ def program_cases():
         ("inverted --dye-box", [RENDER, "--dye-box", "5", "2", "0", "1", "0", "1"],
          "--dye-box is empty or inverted along axis 0"),
         ("--mode nonsense", [RENDER, "--mode", "nonsense"], "--mode"),
+        ("--tau 0", [RENDER, "--mode", "adaptive", "--tau", "0"], "--tau 0 is out of range"),
+        ("--tau nan", [RENDER, "--mode", "adaptive", "--tau", "nan"], "--tau needs a finite"),
+        ("--frame-time -1", [RENDER, "--mode", "adaptive", "--frame-time", "-1"],
+         "--frame-time -1 is out of range"),
+        ("--frame-time without adaptive", [RENDER, "--frame-time", "0.5"],
+         "--frame-time chooses the adaptive mode's tau: give --mode adaptive"),
         ("--backend fast", [RENDER, "--backend", "fast"], "--backend is auto, gpu or cpu, not 'fast'"),
         ("unknown option", [RENDER, "--no-such-option"], "unknown option '--no-such-option'"),
         ("all points identical", [RENDER, "--data", w("point.vts")] + small + ["--out",

@@ -2,7 +2,9 @@
 # SPDX-License-Identifier: BSD-3-Clause
 """Plots of build/bin/BenchSliceStudy's study.csv: per data set, the image error against the
 exact reference (RMSE, 8-bit levels) over the frame time, one marker per mode and texture, the
-Pareto front (the modes no other beats in both) drawn as a line.
+Pareto front (the modes no other beats in both) drawn as a line, and the physical floor (the
+same slice fragments with one texture fetch each) as a vertical line: no slicing mode's frame
+can be faster on that machine.
 
     python3 Utilities/Scripts/plot-slice-study.py out/study/study.csv docs/study
 """
@@ -34,14 +36,22 @@ def main():
     for data in sorted({r["data"] for r in rows}):
         fig, ax = plt.subplots(figsize=(7.5, 5))
         for texture, marker in (("dense noise", "o"), ("sparse spots", "s")):
+            mine = [r for r in rows if r["data"] == data and r["texture"] == texture]
+            for r in mine:
+                if r["mode"].startswith("Physical floor") and float(r["frame_s"]) > 0:
+                    ax.axvline(float(r["frame_s"]), linestyle=":", linewidth=0.8,
+                               color="grey" if marker == "o" else "black",
+                               label="physical floor, " + texture)
             pts = [(float(r["frame_s"]), float(r["rmse"]), r["mode"])
-                   for r in rows if r["data"] == data and r["texture"] == texture]
+                   for r in mine if float(r["rmse"]) > 0]
             if not pts:
                 continue
             ax.scatter([p[0] for p in pts], [p[1] for p in pts], marker=marker,
                        label=texture)
             for t, e, label in pts:
-                ax.annotate(label.replace("BoundarySubdivision", "Boundary"), (t, e),
+                short = label.replace("BoundarySubdivision", "Boundary").replace(
+                    " + SmartVolumeMapper", "").replace("ResampleToImage", "Resample")
+                ax.annotate(short, (t, e),
                             fontsize=6, xytext=(3, 2), textcoords="offset points")
             front = pareto(pts)
             ax.plot([p[0] for p in front], [p[1] for p in front], "--", linewidth=0.8)
