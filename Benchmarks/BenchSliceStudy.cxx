@@ -182,11 +182,12 @@ vtkSmartPointer<vtkImageData> Texture(vtkStructuredGrid* grid, bool sparse)
 /**
  * What a VTK user would pick instead, each against the same @p reference: projected tetrahedra
  * and the unstructured-grid ray caster on the tetrahedralized grid (the texture at its nodes),
- * vtkResampleToImage + vtkSmartVolumeMapper; and the physical floor of @p planes slices.
+ * vtkResampleToImage + vtkSmartVolumeMapper; and the physical floor of @p planes slices
+ * over @p coverage of the pixels (the grid's: what the slicer rasterises, skipping aside).
  */
 void Baselines(Scene& scene, const std::string& data, const std::string& kind,
   vtkStructuredGrid* grid, vtkImageData* texture, const std::vector<unsigned char>& reference,
-  int planes, std::vector<Row>& rows)
+  int planes, double coverage, std::vector<Row>& rows)
 {
   std::vector<unsigned char> pixels;
   // What a ParaView user does instead: the grid tetrahedralized, the texture at its nodes.
@@ -233,7 +234,7 @@ void Baselines(Scene& scene, const std::string& data, const std::string& kind,
   }
   Row f{ data, kind, "Physical floor (" + std::to_string(planes) + " quads, 1 fetch)" };
   f.Seconds = cfstudy::PhysicalFloor(vtkOpenGLRenderWindow::SafeDownCast(scene.Window), texels,
-    texture->GetDimensions(), planes, Coverage(reference), TimedFrames);
+    texture->GetDimensions(), planes, coverage, TimedFrames);
   f.Error.Rmse = -1.0; // (no picture)
   rows.push_back(f);
   Print(f);
@@ -245,6 +246,7 @@ void Study(const std::string& data, vtkStructuredGrid* grid, int width, std::vec
   grid->GetDimensions(nd);
   const int longest = std::max({ nd[0], nd[1], nd[2] }) - 1;
   const int axis = int(std::max_element(nd, nd + 3) - nd);
+  double coverage = 1.0; // the grid's share of the pixels: the dense texture's picture's
   for (const bool sparse : { false, true })
   {
     const vtkSmartPointer<vtkImageData> texture = Texture(grid, sparse);
@@ -321,7 +323,8 @@ void Study(const std::string& data, vtkStructuredGrid* grid, int width, std::vec
         data.c_str(), kind.c_str(), m.Label.c_str(), r.Seconds, r.Triangles, r.Error.Rmse,
         r.Error.Max, r.Error.Psnr, 100.0 * r.Error.Over2);
     }
-    Baselines(scene, data, kind, grid, texture, reference, planes, rows);
+    coverage = sparse ? coverage : Coverage(reference);
+    Baselines(scene, data, kind, grid, texture, reference, planes, coverage, rows);
   }
 }
 
@@ -335,7 +338,7 @@ bool Write(const std::string& dir, const std::vector<Row>& rows, int width)
   for (const Row& r : rows)
   {
     const bool ref = r.Mode.rfind("Reference", 0) == 0 || r.Error.Rmse < 0.0;
-    csv << r.Data << "," << r.Texture << "," << r.Mode << "," << r.Seconds << "," << r.Triangles
+    csv << r.Data << "," << r.Texture << ",\"" << r.Mode << "\"," << r.Seconds << "," << r.Triangles
         << "," << r.Error.Rmse << "," << r.Error.Max << "," << r.Error.Psnr << "," << r.Error.Over2
         << "\n";
     char line[512];
