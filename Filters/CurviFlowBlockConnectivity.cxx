@@ -66,14 +66,7 @@ std::vector<BlockInterface> AddBlockConnectivity(const std::vector<vtkStructured
   std::vector<std::vector<double>> points(grids.size());
   std::vector<BlockNodes> blocks(grids.size());
   for (std::size_t b = 0; b < grids.size(); ++b)
-  {
-    grids[b]->GetDimensions(blocks[b].Dims.data());
-    const vtkIdType n = grids[b]->GetNumberOfPoints();
-    points[b].resize(3 * static_cast<std::size_t>(n));
-    for (vtkIdType p = 0; p < n; ++p)
-      grids[b]->GetPoint(p, &points[b][3 * p]);
-    blocks[b].Points = points[b].data();
-  }
+    blocks[b].Points = CopyBlockPoints(grids[b], points[b], blocks[b].Dims);
   const std::vector<BlockInterface> found = FindBlockInterfaces(blocks, relativeTolerance, &report);
   if (ghosts || cache)
   {
@@ -119,6 +112,17 @@ void WriteConnectivity(
   AddCount(fd, names::InterfaceNodes, nodes);
   AddCount(fd, names::UnmatchedBlockFaces, report.UnmatchedFaces);
   AddCount(fd, names::RejectedBlockContacts, report.RejectedContacts);
+}
+
+const double* CopyBlockPoints(
+  vtkStructuredGrid* grid, std::vector<double>& points, std::array<int, 3>& dims)
+{
+  grid->GetDimensions(dims.data());
+  const vtkIdType n = grid->GetNumberOfPoints();
+  points.resize(3 * static_cast<std::size_t>(n));
+  for (vtkIdType p = 0; p < n; ++p)
+    grid->GetPoint(p, &points[3 * p]);
+  return points.data();
 }
 
 } // namespace curviflow

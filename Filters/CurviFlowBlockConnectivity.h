@@ -11,6 +11,7 @@
 
 #include "vtkType.h"
 
+#include <array>
 #include <vector>
 
 class vtkFieldData;
@@ -44,6 +45,14 @@ struct ConnectivityCache
 std::vector<BlockInterface> AddBlockConnectivity(const std::vector<vtkStructuredGrid*>& grids,
   double relativeTolerance, vtkFieldData* fd, ConnectivityReport& report,
   std::vector<GhostLayers>* ghosts = nullptr, ConnectivityCache* cache = nullptr);
+
+/**
+ * @p grid's points copied into @p points (3 doubles per node, the grid's order) and its node
+ * counts into @p dims, as the kernels' block structs take them (BlockNodes, ChimeraBlock):
+ * returns points.data().
+ */
+const double* CopyBlockPoints(
+  vtkStructuredGrid* grid, std::vector<double>& points, std::array<int, 3>& dims);
 
 } // namespace curviflow
 

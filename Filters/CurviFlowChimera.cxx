@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "CurviFlowChimera.h"
 
+#include "CurviFlowBlockConnectivity.h"
 #include "CurviFlowFieldContract.h"
 
 #include "vtkDataArray.h"
@@ -61,14 +62,7 @@ ChimeraReport AddChimeraDonors(
   }
   for (std::size_t b = 0; b < grids.size(); ++b)
   {
-    grids[b]->GetDimensions(blocks[b].Dims.data());
-    const vtkIdType n = grids[b]->GetNumberOfPoints();
-    points[b].resize(3 * static_cast<std::size_t>(n));
-    for (vtkIdType p = 0; p < n; ++p)
-    {
-      grids[b]->GetPoint(p, &points[b][3 * p]);
-    }
-    blocks[b].Points = points[b].data();
+    blocks[b].Points = CopyBlockPoints(grids[b], points[b], blocks[b].Dims);
   }
   const std::vector<ChimeraDonor> donors = FindChimeraDonors(blocks, &report);
   vtkNew<vtkDoubleArray> table;

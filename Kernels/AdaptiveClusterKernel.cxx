@@ -134,6 +134,48 @@ int AxisToSplit(const StructuredGrid& grid, const int lo[3], const int hi[3],
   }
   return best >= 0 ? best : longest;
 }
+/// The interval per axis of cluster number @p c of a partition of @p n0 x @p n1 x ... intervals.
+std::array<int, 3> ClusterIndex(std::int64_t c, int n0, int n1)
+{
+  return { { int(c % n0), int((c / n0) % n1), int(c / (std::int64_t(n0) * n1)) } };
+}
+
+/// The node range [@p lo, @p hi] of the cluster of intervals @p idx.
+void Bounds(const ClusterBreaks& breaks, const std::array<int, 3>& idx, int lo[3], int hi[3])
+{
+  for (int a = 0; a < 3; ++a)
+  {
+    lo[a] = breaks.Nodes[a][idx[a]];
+    hi[a] = breaks.Nodes[a][idx[a] + 1];
+  }
+}
+
+/// Halve the intervals @p split marks (of two cells or more); @p kept[a][i]: the interval
+/// before the halving that interval i is, unsplit, else -1.
+void HalveMarked(const std::vector<char> split[3], ClusterBreaks& breaks, std::vector<int> kept[3])
+{
+  for (int a = 0; a < 3; ++a)
+  {
+    std::vector<int> refined;
+    kept[a].clear();
+    for (std::size_t i = 0; i + 1 < breaks.Nodes[a].size(); ++i)
+    {
+      const int lo = breaks.Nodes[a][i], hi = breaks.Nodes[a][i + 1];
+      refined.push_back(lo);
+      if (split[a][i] && hi - lo >= 2)
+      {
+        refined.push_back(lo + (hi - lo) / 2);
+        kept[a].insert(kept[a].end(), { -1, -1 });
+      }
+      else
+      {
+        kept[a].push_back(int(i));
+      }
+    }
+    refined.push_back(breaks.Nodes[a].back());
+    breaks.Nodes[a] = refined;
+  }
+}
 }
 
 bool ScreenProjection::ToPixels(const glm::dvec3& x, glm::dvec2& pixel) const
@@ -224,35 +266,39 @@ ClusterBreaks AdaptiveBreaks(const StructuredGrid& grid, const ScreenProjection&
   const std::uint8_t* hiddenCells, AdaptiveStatistics* statistics)
 {
   ClusterBreaks breaks;
+  std::vector<int> kept[3]; // per interval, the last pass's it was (unsplit), else -1
   for (int a = 0; a < 3; ++a)
   {
     const int last = std::max(grid.Dims[a] - 1, 0);
     breaks.Nodes[a] = { 0, last };
+    kept[a] = { -1 };
   }
   constexpr double Violates = std::numeric_limits<double>::infinity();
   AdaptiveStatistics stats;
+  std::vector<double> previous; // the last pass's deviations
+  int previousN0 = 1, previousN1 = 1;
   for (;; ++stats.Passes)
   {
     const int n0 = int(breaks.Nodes[0].size()) - 1, n1 = int(breaks.Nodes[1].size()) - 1;
     const std::int64_t count = breaks.NumberOfClusters();
-    auto bounds = [&](std::int64_t c, int lo[3], int hi[3])
-    {
-      const int idx[3] = { int(c % n0), int((c / n0) % n1), int(c / (std::int64_t(n0) * n1)) };
-      for (int a = 0; a < 3; ++a)
-      {
-        lo[a] = breaks.Nodes[a][idx[a]];
-        hi[a] = breaks.Nodes[a][idx[a] + 1];
-      }
-    };
-    // Deviation per cluster (-1: all hidden, left out; infinity: partly hidden).
+    // Deviation per cluster (-1: all hidden, left out; infinity: partly hidden); a cluster
+    // the last pass's split left alone keeps its deviation.
     std::vector<double> deviation(static_cast<std::size_t>(count), 0.0);
     vtkSMPTools::For(0, count,
       [&](std::int64_t begin, std::int64_t end)
       {
         for (std::int64_t c = begin; c < end; ++c)
         {
+          const std::array<int, 3> idx = ClusterIndex(c, n0, n1);
+          const std::array<int, 3> old = { { kept[0][idx[0]], kept[1][idx[1]], kept[2][idx[2]] } };
+          if (old[0] >= 0 && old[1] >= 0 && old[2] >= 0)
+          {
+            deviation[c] =
+              previous[(std::int64_t(old[2]) * previousN1 + old[1]) * previousN0 + old[0]];
+            continue;
+          }
           int lo[3], hi[3];
-          bounds(c, lo, hi);
+          Bounds(breaks, idx, lo, hi);
           const int hidden = HiddenState(grid, lo, hi, hiddenCells);
           const bool cell = hi[0] - lo[0] <= 1 && hi[1] - lo[1] <= 1 && hi[2] - lo[2] <= 1;
           deviation[c] = hidden == 2 ? -1.0
@@ -275,15 +321,13 @@ ClusterBreaks AdaptiveBreaks(const StructuredGrid& grid, const ScreenProjection&
         stats.LargestDeviation = std::max(stats.LargestDeviation, deviation[c]);
         continue;
       }
+      const std::array<int, 3> idx = ClusterIndex(c, n0, n1);
       int lo[3], hi[3];
-      bounds(c, lo, hi);
+      Bounds(breaks, idx, lo, hi);
       const int axis = AxisToSplit(grid, lo, hi, view, tau);
       if (axis >= 0)
       {
-        const int idx = axis == 0 ? int(c % n0)
-          : axis == 1             ? int((c / n0) % n1)
-                                  : int(c / (std::int64_t(n0) * n1));
-        split[axis][idx] = 1;
+        split[axis][idx[axis]] = 1;
         any = true;
       }
     }
@@ -291,21 +335,10 @@ ClusterBreaks AdaptiveBreaks(const StructuredGrid& grid, const ScreenProjection&
     {
       break;
     }
-    for (int a = 0; a < 3; ++a)
-    {
-      std::vector<int> refined;
-      for (std::size_t i = 0; i + 1 < breaks.Nodes[a].size(); ++i)
-      {
-        const int lo = breaks.Nodes[a][i], hi = breaks.Nodes[a][i + 1];
-        refined.push_back(lo);
-        if (split[a][i] && hi - lo >= 2)
-        {
-          refined.push_back(lo + (hi - lo) / 2);
-        }
-      }
-      refined.push_back(breaks.Nodes[a].back());
-      breaks.Nodes[a] = refined;
-    }
+    HalveMarked(split, breaks, kept);
+    previous.swap(deviation);
+    previousN0 = n0;
+    previousN1 = n1;
   }
   stats.Clusters = breaks.NumberOfClusters();
   if (statistics)

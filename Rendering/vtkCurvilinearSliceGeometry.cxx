@@ -181,6 +181,16 @@ bool vtkCurvilinearSliceGeometry::Update(int mode, const int cluster[3], vtkData
   return true;
 }
 
+void vtkCurvilinearSliceGeometry::ChooseClusters(Block& blk, const AdaptiveView& adaptive)
+{
+  const curviflow::StructuredGrid g = blk.Kernel();
+  const std::uint8_t* flags = blk.Hidden.empty() ? nullptr : blk.Hidden.data();
+  blk.Hexahedra = curviflow::PartitionHexahedra(
+    g, curviflow::AdaptiveBreaks(g, adaptive.View, adaptive.Tau, flags, &blk.Adaptive), flags);
+  blk.GeometryView = adaptive.View;
+  blk.GeometryTau = adaptive.Tau;
+}
+
 bool vtkCurvilinearSliceGeometry::UpdateBlock(Block& blk, int mode, const int cluster[3],
   vtkDataObject* metaData, std::string& error, const AdaptiveView* adaptive)
 {
@@ -197,15 +207,20 @@ bool vtkCurvilinearSliceGeometry::UpdateBlock(Block& blk, int mode, const int cl
     period[a] = periodic[a] ? nd[a] - 1 : 0.0;
   }
   const vtkMTimeType gridTime = blk.Grid->GetMTime();
+  const bool adaptiveMode = mode == vtkCurvilinearSliceMapper::ADAPTIVE;
   if (gridTime == blk.GeometryTime && mode == blk.GeometryMode &&
     std::equal(cluster, cluster + 3, blk.GeometryCluster) && std::equal(nd, nd + 3, blk.Dims) &&
-    (!recorded || std::equal(period, period + 3, blk.Period)) &&
-    (mode != vtkCurvilinearSliceMapper::ADAPTIVE ||
-      (adaptive->Tau == blk.GeometryTau &&
+    (!recorded || std::equal(period, period + 3, blk.Period)))
+  {
+    // The points are current: ADAPTIVE chooses its clusters again for a new view or τ only.
+    if (adaptiveMode &&
+      !(adaptive->Tau == blk.GeometryTau &&
         adaptive->View.ModelToClip == blk.GeometryView.ModelToClip &&
         adaptive->View.Width == blk.GeometryView.Width &&
-        adaptive->View.Height == blk.GeometryView.Height)))
-  {
+        adaptive->View.Height == blk.GeometryView.Height))
+    {
+      ChooseClusters(blk, *adaptive);
+    }
     return true;
   }
   std::copy(nd, nd + 3, blk.Dims);
@@ -253,18 +268,14 @@ bool vtkCurvilinearSliceGeometry::UpdateBlock(Block& blk, int mode, const int cl
   }
   else
   {
-    const std::vector<std::uint8_t> hidden = HiddenCells(blk.Grid);
-    const std::uint8_t* flags = hidden.empty() ? nullptr : hidden.data();
-    if (mode == vtkCurvilinearSliceMapper::ADAPTIVE)
+    blk.Hidden = HiddenCells(blk.Grid);
+    if (adaptiveMode)
     {
-      blk.Hexahedra = PartitionHexahedra(
-        g, AdaptiveBreaks(g, adaptive->View, adaptive->Tau, flags, &blk.Adaptive), flags);
-      blk.GeometryView = adaptive->View;
-      blk.GeometryTau = adaptive->Tau;
+      ChooseClusters(blk, *adaptive);
     }
     else
     {
-      blk.Hexahedra = GridHexahedra(g, cluster, flags);
+      blk.Hexahedra = GridHexahedra(g, cluster, blk.Hidden.empty() ? nullptr : blk.Hidden.data());
     }
   }
   blk.GeometryTime = gridTime;

@@ -7,7 +7,8 @@
  * Collect() takes the mapper's inputs apart into blocks (a vtkStructuredGrid, or every
  * non-empty leaf of a composite, each with its C-Space image where one is given).
  * Update() (re)builds what depends only on a block's points, its periodic axes, the mode and
- * the cluster size: the hexahedra to cut (PER_CELL, CLUSTERED; hidden cells left out) or the
+ * the cluster size (ADAPTIVE: also the view and τ, for which only the clusters are chosen
+ * again): the hexahedra to cut (PER_CELL, CLUSTERED; hidden cells left out) or the
  * boundary slicer (BOUNDARY_SUBDIVISION). A block's periodic axes are those recorded in its
  * texture's field data ("PeriodicAxes": the resample's choice, a user's override included);
  * where no texture records them, they are detected from the points with the resample's default
@@ -56,6 +57,7 @@ public:
     double GeometryTau = 0.0;
     curviflow::AdaptiveStatistics Adaptive;
     std::vector<curviflow::Hexahedron> Hexahedra;
+    std::vector<std::uint8_t> Hidden; ///< per cell, nonzero: blanked or ghost (empty: none)
     std::unique_ptr<curviflow::BoundarySlicer> Boundary;
     int TexDims[3] = { 1, 1, 1 };
     std::vector<curviflow::SliceTriangles> Slices; ///< one per plane of the frame
@@ -112,6 +114,8 @@ public:
 private:
   bool UpdateBlock(Block& blk, int mode, const int cluster[3], vtkDataObject* metaData,
     std::string& error, const AdaptiveView* adaptive);
+  /// ADAPTIVE: @p blk's clusters for @p adaptive's view and τ (its points and Hidden current).
+  static void ChooseClusters(Block& blk, const AdaptiveView& adaptive);
   curviflow::BoundarySliceStatistics SliceBlock(Block& blk, const glm::dvec3& n,
     const std::vector<double>& planes, int subdivisionDepth, std::size_t planeTriangles);
 

@@ -41,30 +41,6 @@ constexpr double SamplesPerTexel = 2.0;
 /// A margin beyond this many texels (degenerate cells) covers any texture.
 constexpr double MaximumMarginTexels = 1 << 20;
 
-}
-
-curviflow::ScreenProjection vtkCurvilinearSliceModelToPixels(vtkRenderer* ren, vtkVolume* vol)
-{
-  vtkNew<vtkMatrix4x4> clip;
-  vtkMatrix4x4::Multiply4x4(ren->GetActiveCamera()->GetCompositeProjectionTransformMatrix(
-                              ren->GetTiledAspectRatio(), -1, 1),
-    vol->GetMatrix(), clip);
-  curviflow::ScreenProjection view;
-  for (int r = 0; r < 4; ++r)
-  {
-    for (int c = 0; c < 4; ++c)
-    {
-      view.ModelToClip[c][r] = clip->GetElement(r, c); // (GLM: column, row)
-    }
-  }
-  const int* size = ren->GetSize();
-  view.Width = std::max(size[0], 1);
-  view.Height = std::max(size[1], 1);
-  return view;
-}
-
-namespace
-{
 /// The camera's frustum planes (inward normals) in the volume's model coordinates.
 std::vector<std::array<double, 4>> ModelFrustum(vtkRenderer* ren, vtkVolume* vol)
 {
@@ -98,6 +74,26 @@ std::vector<std::pair<double, double>> FunctionPoints(vtkPiecewiseFunction* f)
   }
   return points;
 }
+}
+
+curviflow::ScreenProjection vtkCurvilinearSliceModelToPixels(vtkRenderer* ren, vtkVolume* vol)
+{
+  vtkNew<vtkMatrix4x4> clip;
+  vtkMatrix4x4::Multiply4x4(ren->GetActiveCamera()->GetCompositeProjectionTransformMatrix(
+                              ren->GetTiledAspectRatio(), -1, 1),
+    vol->GetMatrix(), clip);
+  curviflow::ScreenProjection view;
+  for (int r = 0; r < 4; ++r)
+  {
+    for (int c = 0; c < 4; ++c)
+    {
+      view.ModelToClip[c][r] = clip->GetElement(r, c); // (GLM: column, row)
+    }
+  }
+  const int* size = ren->GetSize();
+  view.Width = std::max(size[0], 1);
+  view.Height = std::max(size[1], 1);
+  return view;
 }
 
 bool vtkCurvilinearSliceMapper::PlaneRange(vtkRenderer* ren, vtkVolume* vol, Frame& frame)
