@@ -15,6 +15,7 @@
 //   xvfb-run -a build/bin/BenchSliceStudy [DATA_DIR [OUT_DIR [WIDTH]]]
 #include "CurviFlowData.h"
 #include "CurviFlowStudyBaselines.h"
+#include "CurviFlowStudyScene.h"
 #include "vtkCToCSpaceResample.h"
 #include "vtkCurvilinearFlowSource.h"
 #include "vtkCurvilinearSliceMapper.h"
@@ -49,57 +50,10 @@
 
 namespace
 {
-constexpr int TimedFrames = 3;
+using cfstudy::Scene;
+using cfstudy::TimedFrames;
+constexpr double OpacityUnitFraction = 0.02; ///< of the bounds' diagonal
 constexpr int DefaultWidth = 512;
-
-struct Scene
-{
-  vtkNew<vtkColorTransferFunction> Color;
-  vtkNew<vtkPiecewiseFunction> Opacity;
-  vtkNew<vtkVolumeProperty> Property;
-  vtkNew<vtkVolume> Volume;
-  vtkNew<vtkRenderer> Renderer;
-  vtkNew<vtkRenderWindow> Window;
-
-  explicit Scene(int width)
-  {
-    this->Color->AddRGBPoint(0.0, 0.2, 0.3, 0.9);
-    this->Color->AddRGBPoint(1.0, 1.0, 0.85, 0.2);
-    this->Opacity->AddPoint(0.0, 0.0);
-    this->Opacity->AddPoint(1.0, 0.7);
-    this->Property->SetColor(this->Color);
-    this->Property->SetScalarOpacity(this->Opacity);
-    this->Property->SetInterpolationTypeToLinear();
-    this->Volume->SetProperty(this->Property);
-    this->Renderer->AddVolume(this->Volume);
-    this->Window->SetSize(width, width);
-    this->Window->SetMultiSamples(0);
-    this->Window->AddRenderer(this->Renderer);
-  }
-
-  /// Median seconds of @p frames frames after a warm-up (none for one frame); the last
-  /// frame's pixels.
-  double Time(std::vector<unsigned char>& pixels, int frames = TimedFrames)
-  {
-    if (frames > 1)
-    {
-      this->Window->Render();
-    }
-    std::vector<double> t;
-    for (int f = 0; f < frames; ++f)
-    {
-      const auto t0 = std::chrono::steady_clock::now();
-      this->Window->Render();
-      t.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
-    }
-    vtkNew<vtkUnsignedCharArray> rgb;
-    this->Window->GetPixelData(
-      0, 0, this->Window->GetSize()[0] - 1, this->Window->GetSize()[1] - 1, 0, rgb);
-    pixels.assign(rgb->GetPointer(0), rgb->GetPointer(0) + rgb->GetNumberOfValues());
-    std::sort(t.begin(), t.end());
-    return t[t.size() / 2];
-  }
-};
 
 /// Error of @p a against the reference @p r: RMSE, max, PSNR (8-bit levels), share of pixels
 /// with a channel off by more than 2 levels.
@@ -257,17 +211,9 @@ void Study(const std::string& data, vtkStructuredGrid* grid, int width, std::vec
     slicer->SetTextureData(texture);
     slicer->PreIntegrationOff();
     scene.Volume->SetMapper(slicer);
-    vtkCamera* cam = scene.Renderer->GetActiveCamera();
-    cam->ParallelProjectionOn();
-    scene.Renderer->ResetCamera();
-    cam->Elevation(30.0);
-    cam->Azimuth(30.0);
-    scene.Renderer->ResetCamera();
     double bounds[6];
     slicer->GetBounds(bounds);
-    scene.Property->SetScalarOpacityUnitDistance(0.02 *
-      std::sqrt(std::pow(bounds[1] - bounds[0], 2) + std::pow(bounds[3] - bounds[2], 2) +
-        std::pow(bounds[5] - bounds[4], 2)));
+    scene.ParallelView(bounds, OpacityUnitFraction);
     std::vector<unsigned char> reference, pixels;
     slicer->SetModeToReference();
     Row ref{ data, kind, "Reference (CPU ray cast)" };

@@ -37,7 +37,36 @@ target_compile_definitions(BenchSliceStudy PRIVATE "CURVIFLOW_DATA_DIR=\"${CURVI
 vtk_module_autoinit(TARGETS BenchSliceStudy MODULES CurviFlow::Filters CurviFlow::Rendering
   VTK::IOParallel VTK::RenderingVolumeOpenGL2 VTK::RenderingOpenGL2)
 
+add_executable(BenchSliceScaling BenchSliceScaling.cxx)
+target_link_libraries(BenchSliceScaling PRIVATE CurviFlow::Filters CurviFlow::Rendering
+  VTK::FiltersGeneral VTK::RenderingVolume VTK::RenderingVolumeOpenGL2 VTK::RenderingOpenGL2)
+vtk_module_autoinit(TARGETS BenchSliceScaling MODULES CurviFlow::Filters CurviFlow::Rendering
+  VTK::RenderingVolumeOpenGL2 VTK::RenderingOpenGL2)
+
+add_executable(BenchGPUSlicing BenchGPUSlicing.cxx)
+target_link_libraries(BenchGPUSlicing PRIVATE CurviFlow::Filters CurviFlow::Rendering
+  VTK::IOParallel VTK::RenderingOpenGL2 VTK::glew VTK::opengl)
+target_include_directories(BenchGPUSlicing PRIVATE "${PROJECT_SOURCE_DIR}/Utilities")
+target_compile_definitions(BenchGPUSlicing PRIVATE "CURVIFLOW_DATA_DIR=\"${CURVIFLOW_DATA_DIR}\"")
+vtk_module_autoinit(TARGETS BenchGPUSlicing MODULES CurviFlow::Filters CurviFlow::Rendering VTK::IOParallel
+  VTK::RenderingOpenGL2)
+
 # The rendering benchmarks hold their X display from their start (see the file).
-foreach(bench IN ITEMS BenchTextureAdvection BenchSliceMapper BenchBlockHalo BenchSliceStudy)
+foreach(bench IN ITEMS BenchTextureAdvection BenchSliceMapper BenchBlockHalo BenchSliceStudy
+    BenchSliceScaling BenchGPUSlicing)
   target_sources(${bench} PRIVATE "${PROJECT_SOURCE_DIR}/Testing/Include/CurviFlowHoldDisplay.cxx")
 endforeach()
+
+add_executable(BenchAdvectionStudy BenchAdvectionStudy.cxx)
+target_link_libraries(BenchAdvectionStudy PRIVATE CurviFlow::Filters CurviFlow::Kernels
+  VTK::IOParallel VTK::FiltersFlowPaths VTK::CommonCore)
+target_include_directories(BenchAdvectionStudy PRIVATE "${PROJECT_SOURCE_DIR}/Utilities")
+target_compile_definitions(BenchAdvectionStudy PRIVATE
+  "CURVIFLOW_DATA_DIR=\"${CURVIFLOW_DATA_DIR}\"")
+vtk_module_autoinit(TARGETS BenchAdvectionStudy
+  MODULES CurviFlow::Filters VTK::IOParallel VTK::FiltersFlowPaths)
+
+# The vertex-program slicing draws what the CPU slicing draws (pictures, not timings).
+add_test(NAME CurviFlow::Bench-gpu-slicing-pictures
+  COMMAND BenchGPUSlicing "${CURVIFLOW_DATA_DIR}" 128 64)
+set_tests_properties(CurviFlow::Bench-gpu-slicing-pictures PROPERTIES LABELS "CurviFlow::Rendering")
