@@ -35,6 +35,10 @@ set(CURVIFLOW_VTK_COMPONENTS
   FiltersCore FiltersFlowPaths FiltersGeneral FiltersGeometry FiltersSources IOImage IOParallel IOXML IOLegacy
   RenderingCore RenderingVolume RenderingVolumeOpenGL2 RenderingOpenGL2 TestingCore TestingRendering
   InteractionStyle RenderingFreeType IOCGNSReader cgns IOParallelXML FiltersExtraction)
+# ParaView's CMake package, where it is installed (Debian's paraview-dev), brings ParaView's own
+# VTK (9.2 for ParaView 5.11), which the modules then build on, and the plugin (Plugin/).
+# Without it, a standalone VTK >= 9.1 (Debian's libvtk9-dev) and no plugin.
+find_package(ParaView QUIET)
 find_package(VTK 9.1 REQUIRED COMPONENTS ${CURVIFLOW_VTK_COMPONENTS}
   OPTIONAL_COMPONENTS WrappingPythonCore Python)
 find_package(glm REQUIRED)
@@ -106,6 +110,34 @@ write_basic_package_version_file("${CMAKE_BINARY_DIR}/curviflow-config-version.c
 install(FILES "${CMAKE_BINARY_DIR}/curviflow-config.cmake"
   "${CMAKE_BINARY_DIR}/curviflow-config-version.cmake"
   DESTINATION "${CMAKE_INSTALL_LIBDIR}/cmake/curviflow")
+
+# The ParaView plugin, when the project is built on ParaView's VTK (see find_package(ParaView)
+# above): the same modules, wrapped for ParaView's client-server layer, with the filters'
+# proxies (Plugin/).
+option(CURVIFLOW_PARAVIEW_PLUGIN "Build the ParaView plugin (needs ParaView's CMake package)"
+  "${ParaView_FOUND}")
+if (CURVIFLOW_PARAVIEW_PLUGIN)
+  if (NOT ParaView_FOUND)
+    message(FATAL_ERROR "CURVIFLOW_PARAVIEW_PLUGIN needs ParaView (paraview-dev, python3-paraview).")
+  endif ()
+  paraview_plugin_scan(
+    PLUGIN_FILES "${CMAKE_CURRENT_SOURCE_DIR}/Plugin/paraview.plugin"
+    PROVIDES_PLUGINS curviflow_plugins
+    ENABLE_BY_DEFAULT ON
+    HIDE_PLUGINS_FROM_CACHE ON)
+  paraview_plugin_build(
+    PLUGINS ${curviflow_plugins}
+    TARGET CurviFlowParaViewPlugins
+    RUNTIME_DESTINATION "${CMAKE_INSTALL_BINDIR}"
+    LIBRARY_DESTINATION "${CMAKE_INSTALL_LIBDIR}"
+    LIBRARY_SUBDIRECTORY "curviflow/plugins"
+    ADD_INSTALL_RPATHS ON)
+  set(CURVIFLOW_PARAVIEW_PLUGIN_FILE
+    "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}/curviflow/plugins/CurviFlow/CurviFlow.so")
+  if (BUILD_TESTING)
+    add_subdirectory(Plugin/Testing)
+  endif ()
+endif ()
 
 add_subdirectory(Examples)
 add_subdirectory(Benchmarks)

@@ -69,4 +69,4 @@ vtk_module_autoinit(TARGETS BenchAdvectionStudy
 # The vertex-program slicing draws what the CPU slicing draws (pictures, not timings).
 add_test(NAME CurviFlow::Bench-gpu-slicing-pictures
   COMMAND BenchGPUSlicing "${CURVIFLOW_DATA_DIR}" 128 64)
-set_tests_properties(CurviFlow::Bench-gpu-slicing-pictures PROPERTIES LABELS "CurviFlow::Rendering")
+set_tests_properties(CurviFlow::Bench-gpu-slicing-pictures PROPERTIES LABELS "CurviFlow::Benchmarks")

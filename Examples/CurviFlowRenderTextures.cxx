@@ -80,6 +80,7 @@ vtkSmartPointer<vtkFloatArray> SampleAtNodes(vtkDataArray* values, const int t[3
 bool Write(vtkMultiBlockDataSet* data, const std::string& file)
 {
   vtkNew<vtkXMLMultiBlockDataWriter> w;
+  w->SetDataModeToBinary(); // ParaView 5.11 on Debian reads no appended data
   w->SetInputData(data);
   w->SetFileName(file.c_str());
   if (w->Write() != 1 || w->GetErrorCode() != 0 || !vtksys::SystemTools::FileExists(file, true))

@@ -189,9 +189,11 @@ bool WriteTransform(vtkImageData* img, vtkStructuredGrid* grid, const std::strin
     return false;
   }
   vtkNew<vtkXMLImageDataWriter> iw;
+  iw->SetDataModeToBinary(); // ParaView 5.11 on Debian reads no appended data
   iw->SetInputData(img);
   iw->SetFileName((out + "/cspace.vti").c_str());
   vtkNew<vtkXMLStructuredGridWriter> gw;
+  gw->SetDataModeToBinary(); // ParaView 5.11 on Debian reads no appended data
   gw->SetInputData(grid);
   gw->SetFileName((out + "/grid.vts").c_str());
   // (VTK 9.1's XML writers return 1 after "Error opening output file": the error code says.)
@@ -315,6 +317,7 @@ bool AdvectAndReport(
   }
   timer->StopTimer();
   vtkNew<vtkXMLImageDataWriter> aw;
+  aw->SetDataModeToBinary(); // ParaView 5.11 on Debian reads no appended data
   aw->SetInputData(adv->GetOutput());
   aw->SetFileName((o.Out + "/advected.vti").c_str());
   if (!aw->Write() || aw->GetErrorCode() != 0)

@@ -234,6 +234,7 @@ def write_grid(path, position, n=6):
     g.SetPoints(p)
     g.GetPointData().AddArray(v)
     w = vtkXMLStructuredGridWriter()
+    w.SetDataModeToBinary()  # ParaView 5.11 on Debian reads no appended data
     w.SetFileName(path)
     w.SetInputData(g)
     check(w.Write() == 1, "wrote the test grid " + os.path.basename(path))

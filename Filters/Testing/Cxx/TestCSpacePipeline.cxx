@@ -292,6 +292,7 @@ int CheckRoundTrip(vtkCToCSpaceResample* fc, int argc, char* argv[])
   const std::string file = std::string(tmp) + "/TestCSpacePipeline.vti";
   delete[] tmp;
   vtkNew<vtkXMLImageDataWriter> writer;
+  writer->SetDataModeToBinary(); // ParaView 5.11 on Debian reads no appended data
   writer->SetInputConnection(fc->GetOutputPort());
   writer->SetFileName(file.c_str());
   CF_CHECK(writer->Write() == 1);
