@@ -61,9 +61,14 @@ endif ()
 include_directories("${CMAKE_CURRENT_SOURCE_DIR}/Utilities")
 
 vtk_module_find_modules(curviflow_module_files "${CMAKE_CURRENT_SOURCE_DIR}")
+set(curviflow_requested CurviFlow::Kernels CurviFlow::Filters CurviFlow::Rendering)
+if (ParaView_FOUND)
+  # The ParaView representation (Plugin/Representation) builds on ParaView's RemotingViews.
+  list(APPEND curviflow_requested CurviFlow::ParaViewRepresentation)
+endif ()
 vtk_module_scan(
   MODULE_FILES ${curviflow_module_files}
-  REQUEST_MODULES CurviFlow::Kernels CurviFlow::Filters CurviFlow::Rendering
+  REQUEST_MODULES ${curviflow_requested}
   PROVIDES_MODULES curviflow_modules
   ENABLE_TESTS "${BUILD_TESTING}")
 
@@ -83,9 +88,12 @@ vtk_module_build(
 
 set(CURVIFLOW_PYTHON_PACKAGE_DIR "")
 if (CURVIFLOW_WRAP_PYTHON AND TARGET VTK::WrappingPythonCore)
-  vtk_module_python_default_destination(curviflow_python_destination)
+  # Debian's layout, whichever VTK (ParaView's suggests lib/python3.11/site-packages).
+  set(curviflow_python_destination "lib/python3/dist-packages")
+  set(curviflow_python_modules ${curviflow_modules})
+  list(REMOVE_ITEM curviflow_python_modules CurviFlow::ParaViewRepresentation)
   vtk_module_wrap_python(
-    MODULES ${curviflow_modules}
+    MODULES ${curviflow_python_modules}
     TARGET CurviFlow::Python
     PYTHON_PACKAGE curviflow
     MODULE_DESTINATION "${curviflow_python_destination}"
@@ -102,6 +110,10 @@ endif ()
 # find_package(curviflow): the package configuration next to the exported targets.
 include(CMakePackageConfigHelpers)
 string(REPLACE ";" " " CURVIFLOW_VTK_COMPONENTS "${CURVIFLOW_VTK_COMPONENTS}")
+set(CURVIFLOW_WITH_PARAVIEW OFF)
+if (ParaView_FOUND)
+  set(CURVIFLOW_WITH_PARAVIEW ON)
+endif ()
 configure_package_config_file(CMake/curviflow-config.cmake.in
   "${CMAKE_BINARY_DIR}/curviflow-config.cmake"
   INSTALL_DESTINATION "${CMAKE_INSTALL_LIBDIR}/cmake/curviflow")

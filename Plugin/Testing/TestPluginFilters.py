@@ -11,6 +11,10 @@ import math
 import os
 import sys
 
+import hold_display
+
+hold_display.hold()  # before ParaView opens any window
+
 from paraview import servermanager
 from paraview.simple import LoadPlugin, PLOT3DReader
 
