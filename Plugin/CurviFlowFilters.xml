@@ -296,5 +296,57 @@
         <ShowInMenu category="CurviFlow"/>
       </Hints>
     </SourceProxy>
+
+    <!-- vtkCurvilinearWallFilter -->
+    <SourceProxy name="CurviFlowCurvilinearWalls" class="vtkCurvilinearWallFilter"
+                 label="Curvilinear Walls">
+      <Documentation short_help="The body of a curvilinear CFD grid: its no-slip wall faces."
+                     long_help="Extracts the boundary faces of a structured grid where the flow is at rest (no-slip walls) as a surface.">
+        Curvilinear Walls finds the walls of a body-fitted grid from its flow: a quad of a
+        boundary face belongs to a wall when the speed of the chosen vectors at its four nodes
+        is at most RelativeSpeedTolerance times the largest speed. Faces can be forced whole or
+        left out of the detection (bits: 1 i-min, 2 i-max, 4 j-min, 8 j-max, 16 k-min,
+        32 k-max). The output carries the cell arrays "WallFace" and "BlockIndex".
+      </Documentation>
+      <InputProperty name="Input" command="SetInputConnection">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources"/>
+          <Group name="filters"/>
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type" composite_data_supported="1">
+          <DataType value="vtkStructuredGrid"/>
+        </DataTypeDomain>
+        <InputArrayDomain name="input_array" attribute_type="point" number_of_components="3"/>
+        <Documentation>A vtkStructuredGrid, or a multi-block of them, with point vectors.</Documentation>
+      </InputProperty>
+      <StringVectorProperty name="SelectInputVectors" label="Vectors"
+                            command="SetInputArrayToProcess" number_of_elements="5"
+                            element_types="0 0 0 0 2" animateable="0">
+        <ArrayListDomain name="array_list" attribute_type="Vectors" input_domain_name="input_array">
+          <RequiredProperties>
+            <Property name="Input" function="Input"/>
+          </RequiredProperties>
+        </ArrayListDomain>
+        <Documentation>The point vectors whose rest marks a wall (the velocity).</Documentation>
+      </StringVectorProperty>
+      <DoubleVectorProperty name="RelativeSpeedTolerance" command="SetRelativeSpeedTolerance"
+                            number_of_elements="1" default_values="0.001">
+        <DoubleRangeDomain name="range" min="0" max="1"/>
+        <Documentation>Speed at rest, relative to the largest speed.</Documentation>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="DetectedFaces" command="SetDetectedFaces" number_of_elements="1"
+                         default_values="63">
+        <IntRangeDomain name="range" min="0" max="63"/>
+        <Documentation>Faces searched for walls at rest (bits as above).</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="ForcedFaces" command="SetForcedFaces" number_of_elements="1"
+                         default_values="0">
+        <IntRangeDomain name="range" min="0" max="63"/>
+        <Documentation>Faces taken whole as walls, whatever the flow (bits as above).</Documentation>
+      </IntVectorProperty>
+      <Hints>
+        <ShowInMenu category="CurviFlow"/>
+      </Hints>
+    </SourceProxy>
   </ProxyGroup>
 </ServerManagerConfiguration>

@@ -20,6 +20,13 @@ if (CURVIFLOW_PVPYTHON)
       "${CMAKE_CURRENT_SOURCE_DIR}/Baselines/representation.png")
   set_tests_properties(CurviFlow::ParaView-pvpython-representation PROPERTIES
     SKIP_RETURN_CODE 125 LABELS "CurviFlow::ParaView")
+  # The README's pvpython example, as written (walls, the representation, a legend, a PNG).
+  add_test(NAME CurviFlow::ParaView-pvpython-example
+    COMMAND "${CURVIFLOW_PVPYTHON}" "${PROJECT_SOURCE_DIR}/Examples/Python/curviflow_paraview.py"
+      --plugin "${CURVIFLOW_PARAVIEW_PLUGIN_FILE}" --data "${CURVIFLOW_DATA_DIR}"
+      --out "${out}/example/paraview-bluntfin.png")
+  set_tests_properties(CurviFlow::ParaView-pvpython-example PROPERTIES
+    PASS_REGULAR_EXPRESSION "wrote .*paraview-bluntfin.png" LABELS "CurviFlow::ParaView")
 endif ()
 if (CURVIFLOW_PVBATCH)
   add_test(NAME CurviFlow::ParaView-pvbatch-filters

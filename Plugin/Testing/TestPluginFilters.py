@@ -11,9 +11,14 @@ import math
 import os
 import sys
 
-import hold_display
+try:  # hold the X display before ParaView opens any window (Examples/Python/hold_display.py)
+    sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..",
+                                    "Examples", "Python"))
+    import hold_display
 
-hold_display.hold()  # before ParaView opens any window
+    hold_display.hold()
+except (NameError, ImportError):
+    pass  # (the GUI runs this through --script, without __file__; Qt holds its display)
 
 from paraview import servermanager
 from paraview.simple import LoadPlugin, PLOT3DReader

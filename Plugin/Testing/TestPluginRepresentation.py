@@ -12,12 +12,14 @@ data are missing.
 import os
 import sys
 
-try:
+try:  # hold the X display before ParaView opens any window (Examples/Python/hold_display.py)
+    sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..",
+                                    "Examples", "Python"))
     import hold_display
 
-    hold_display.hold()  # before ParaView opens any window
-except ImportError:
-    pass  # (the GUI runs this without the script's folder on the path; Qt holds the display)
+    hold_display.hold()
+except (NameError, ImportError):
+    pass  # (the GUI runs this through --script, without __file__; Qt holds its display)
 
 from paraview.simple import (GetColorTransferFunction, GetOpacityTransferFunction,
                              GetActiveViewOrCreate, LoadPlugin, PLOT3DReader, Render,
