@@ -20,8 +20,11 @@ cd "$build"
 export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
 ASAN_OPTIONS="detect_leaks=1" ctest --output-on-failure -j "$(nproc)" -L "CurviFlow::Filters"
 cc -shared -fPIC -O2 -o "$build/libnodlclose.so" "$here/Utilities/Sanitizers/nodlclose.c"
+# intercept_tls_get_addr=0: with ParaView's VTK, LeakSanitizer's thread scan read a bogus
+# dynamic-TLS range of a dlopen'ed library and crashed ("Tracer caught signal 11") at the exit
+# of TestGPUTextureAdvection and TestReferenceRenderer; without tracking dynamic TLS it does not.
 rendering=(env LD_PRELOAD="$build/libnodlclose.so"
-  ASAN_OPTIONS=detect_leaks=1:verify_asan_link_order=0
+  ASAN_OPTIONS=detect_leaks=1:verify_asan_link_order=0:intercept_tls_get_addr=0
   LSAN_OPTIONS="suppressions=$here/Utilities/Sanitizers/lsan-suppressions.txt:print_suppressions=0"
   ctest --output-on-failure -j "$(nproc)" -L "CurviFlow::Rendering" -LE "CurviFlow::Soak")
 if [ -n "${DISPLAY:-}" ]; then
