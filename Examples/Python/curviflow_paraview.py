@@ -53,14 +53,16 @@ def main():
     rep = Show(fin, view)
     rep.Representation = "Curvilinear Texture Advection"
     rep.AdvectionVectors = "Velocity"
-    rep.AdvectedTexture = "Sparse noise"
-    rep.AdvectionSteps = 60
+    # White noise smeared along the flow by a few steps (a dense, LIC-like texture): longer
+    # runs flush the noise out through the inflow, and moving spots fade below the opacity.
+    rep.AdvectedTexture = "White noise"
+    rep.AdvectionSteps = 12
     ColorBy(rep, ("POINTS", "Density"))
     lut = GetColorTransferFunction("Density")
     lut.ApplyPreset("Inferno (matplotlib)", True)
     lut.RescaleTransferFunction(0.0, 1.0)  # the advected texture's values
     pwf = GetOpacityTransferFunction("Density")
-    pwf.Points = [0.0, 0.0, 0.5, 0.0, 0.25, 0.6, 0.5, 0.0, 1.0, 1.0, 0.5, 0.0]
+    pwf.Points = [0.0, 0.0, 0.5, 0.0, 0.6, 0.0, 0.5, 0.0, 1.0, 0.8, 0.5, 0.0]  # bright streaks
     pwf.RescaleTransferFunction(0.0, 1.0)
     bar = GetScalarBar(lut, view)
     bar.Title = "advected noise"
