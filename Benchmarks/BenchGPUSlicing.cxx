@@ -224,6 +224,9 @@ Result CPUSlicing(Scene& s, const std::vector<curviflow::Hexahedron>& hexes)
   std::vector<curviflow::SliceTriangles> slices;
   std::vector<float> v;
   std::vector<double> times;
+  vtkShaderProgram* p = Program(s, CPUVertexShader); // (compiled once, outside the frames)
+  if (!p)
+    return r;
   for (int f = 0; f <= TimedFrames; ++f)
   {
     const auto t0 = std::chrono::steady_clock::now();
@@ -236,9 +239,7 @@ Result CPUSlicing(Scene& s, const std::vector<curviflow::Hexahedron>& hexes)
                             : float(t.Xi[q][a - 3] * s.TexScale[a - 3] + s.TexOffset[a - 3]));
     vbo->Upload(v, vtkOpenGLBufferObject::ArrayBuffer);
     const double cpu = Since(t0);
-    vtkShaderProgram* p = Program(s, CPUVertexShader);
-    if (!p)
-      return r;
+    s.GL->GetShaderCache()->ReadyShaderProgram(p);
     vao->Bind();
     vao->AddAttributeArray(p, vbo, "vertexMC", 0, 6 * sizeof(float), VTK_FLOAT, 3, false);
     vao->AddAttributeArray(
@@ -290,11 +291,15 @@ Result GPUSlicing(Scene& s, const std::vector<curviflow::Hexahedron>& hexes)
   std::vector<std::uint32_t> ids(ntet);
   vtkNew<vtkOpenGLVertexArrayObject> vao; // (no attributes: the strips come from the buffers)
   std::vector<double> times;
+  std::vector<float> extent(ntet), sorted(ntet);
+  std::vector<std::uint8_t> cls(ntet);
+  vtkShaderProgram* p = Program(s, GPUVertexShader); // (compiled once, outside the frames)
+  if (!p)
+    return r;
   for (int f = 0; f <= TimedFrames; ++f)
   {
     const auto t0 = std::chrono::steady_clock::now();
     // Nearest depth and extent per tetrahedron, sorted.
-    std::vector<float> extent(ntet);
     vtkSMPTools::For(0, vtkIdType(ntet),
       [&](vtkIdType b, vtkIdType e)
       {
@@ -312,7 +317,6 @@ Result GPUSlicing(Scene& s, const std::vector<curviflow::Hexahedron>& hexes)
       });
     // Classes of depth extent (powers of two of the plane spacing), each sorted by nearest
     // depth, so that a plane's candidates in a class are those within its widest extent.
-    std::vector<std::uint8_t> cls(ntet);
     for (std::size_t t = 0; t < ntet; ++t)
       cls[t] = std::uint8_t(std::min<double>(
         MaxExtentClass, std::ceil(std::log2(std::max(1.0, double(extent[t]) / spacing)))));
@@ -322,7 +326,6 @@ Result GPUSlicing(Scene& s, const std::vector<curviflow::Hexahedron>& hexes)
       { return cls[a] != cls[b] ? cls[a] < cls[b] : nearest[a] < nearest[b]; });
     std::vector<std::size_t> begin(MaxExtentClass + 2, ntet);
     std::vector<float> widest(MaxExtentClass + 1, 0.0f);
-    std::vector<float> sorted(ntet);
     for (std::size_t t = ntet; t-- > 0;)
     {
       order[t] = float(ids[t]), sorted[t] = nearest[ids[t]];
@@ -334,9 +337,7 @@ Result GPUSlicing(Scene& s, const std::vector<curviflow::Hexahedron>& hexes)
     orderBuffer->Upload(order, vtkOpenGLBufferObject::TextureBuffer);
     if (f == 0)
       orderTex->CreateTextureBuffer(unsigned(ntet), 1, VTK_FLOAT, orderBuffer);
-    vtkShaderProgram* p = Program(s, GPUVertexShader);
-    if (!p)
-      return r;
+    s.GL->GetShaderCache()->ReadyShaderProgram(p);
     cornerTex->Activate();
     orderTex->Activate();
     p->SetUniformi("corners", cornerTex->GetTextureUnit());

@@ -85,7 +85,6 @@ protected:
   vtkNew<vtkOpenGLTextureAdvection> Advection;
   vtkNew<vtkCurvilinearSliceMapper> Mapper;
   vtkNew<vtkVolume> Volume;
-  vtkDataObject* Delivered = nullptr; ///< the grid the internal pipeline runs on
   std::string VectorsName;
 
 private:
