@@ -7,19 +7,22 @@ find_program(CURVIFLOW_PARAVIEW_GUI paraview)
 set(script "${CMAKE_CURRENT_SOURCE_DIR}/TestPluginFilters.py")
 set(representation "${CMAKE_CURRENT_SOURCE_DIR}/TestPluginRepresentation.py")
 set(out "${CMAKE_BINARY_DIR}/Testing/Temporary/paraview")
+
+# CurviFlow::ParaView-NAME running ARGN; the scripts exit 125 (skipped) without the data.
+function(curviflow_paraview_test name)
+  add_test(NAME CurviFlow::ParaView-${name} COMMAND ${ARGN})
+  set_tests_properties(CurviFlow::ParaView-${name} PROPERTIES
+    SKIP_RETURN_CODE 125 LABELS "CurviFlow::ParaView")
+endfunction()
+
 if (CURVIFLOW_PVPYTHON)
-  add_test(NAME CurviFlow::ParaView-pvpython-filters
-    COMMAND "${CURVIFLOW_PVPYTHON}" "${script}" "${CURVIFLOW_PARAVIEW_PLUGIN_FILE}"
-      "${CURVIFLOW_DATA_DIR}")
-  set_tests_properties(CurviFlow::ParaView-pvpython-filters PROPERTIES
-    SKIP_RETURN_CODE 125 LABELS "CurviFlow::ParaView")
+  curviflow_paraview_test(pvpython-filters
+    "${CURVIFLOW_PVPYTHON}" "${script}" "${CURVIFLOW_PARAVIEW_PLUGIN_FILE}" "${CURVIFLOW_DATA_DIR}")
   # The representation in a render view, against its baseline.
-  add_test(NAME CurviFlow::ParaView-pvpython-representation
-    COMMAND "${CURVIFLOW_PVPYTHON}" "${representation}" "${CURVIFLOW_PARAVIEW_PLUGIN_FILE}"
-      "${CURVIFLOW_DATA_DIR}" "${out}/pvpython"
-      "${CMAKE_CURRENT_SOURCE_DIR}/Baselines/representation.png")
-  set_tests_properties(CurviFlow::ParaView-pvpython-representation PROPERTIES
-    SKIP_RETURN_CODE 125 LABELS "CurviFlow::ParaView")
+  curviflow_paraview_test(pvpython-representation
+    "${CURVIFLOW_PVPYTHON}" "${representation}" "${CURVIFLOW_PARAVIEW_PLUGIN_FILE}"
+    "${CURVIFLOW_DATA_DIR}" "${out}/pvpython"
+    "${CMAKE_CURRENT_SOURCE_DIR}/Baselines/representation.png")
   # The README's pvpython example, as written (walls, the representation, a legend, a PNG).
   add_test(NAME CurviFlow::ParaView-pvpython-example
     COMMAND "${CURVIFLOW_PVPYTHON}" "${PROJECT_SOURCE_DIR}/Examples/Python/curviflow_paraview.py"
@@ -29,25 +32,16 @@ if (CURVIFLOW_PVPYTHON)
     PASS_REGULAR_EXPRESSION "wrote .*paraview-bluntfin.png" LABELS "CurviFlow::ParaView")
 endif ()
 if (CURVIFLOW_PVBATCH)
-  add_test(NAME CurviFlow::ParaView-pvbatch-filters
-    COMMAND "${CURVIFLOW_PVBATCH}" "${script}" "${CURVIFLOW_PARAVIEW_PLUGIN_FILE}"
-      "${CURVIFLOW_DATA_DIR}")
-  set_tests_properties(CurviFlow::ParaView-pvbatch-filters PROPERTIES
-    SKIP_RETURN_CODE 125 LABELS "CurviFlow::ParaView")
+  curviflow_paraview_test(pvbatch-filters
+    "${CURVIFLOW_PVBATCH}" "${script}" "${CURVIFLOW_PARAVIEW_PLUGIN_FILE}" "${CURVIFLOW_DATA_DIR}")
   if (CURVIFLOW_MPIEXEC)
-    add_test(NAME CurviFlow::ParaView-pvbatch-mpi-filters
-      COMMAND "${CURVIFLOW_MPIEXEC}" --allow-run-as-root --oversubscribe -np 2
-        "${CURVIFLOW_PVBATCH}" "${script}" "${CURVIFLOW_PARAVIEW_PLUGIN_FILE}"
-        "${CURVIFLOW_DATA_DIR}")
-    set_tests_properties(CurviFlow::ParaView-pvbatch-mpi-filters PROPERTIES
-      SKIP_RETURN_CODE 125 LABELS "CurviFlow::ParaView")
+    set(mpi "${CURVIFLOW_MPIEXEC}" --allow-run-as-root --oversubscribe -np 2 "${CURVIFLOW_PVBATCH}")
+    curviflow_paraview_test(pvbatch-mpi-filters
+      ${mpi} "${script}" "${CURVIFLOW_PARAVIEW_PLUGIN_FILE}" "${CURVIFLOW_DATA_DIR}")
     # Each rank shows its piece, composited in order (no baseline: the pieces differ).
-    add_test(NAME CurviFlow::ParaView-pvbatch-mpi-representation
-      COMMAND "${CURVIFLOW_MPIEXEC}" --allow-run-as-root --oversubscribe -np 2
-        "${CURVIFLOW_PVBATCH}" "${representation}" "${CURVIFLOW_PARAVIEW_PLUGIN_FILE}"
-        "${CURVIFLOW_DATA_DIR}" "${out}/mpi")
-    set_tests_properties(CurviFlow::ParaView-pvbatch-mpi-representation PROPERTIES
-      SKIP_RETURN_CODE 125 LABELS "CurviFlow::ParaView")
+    curviflow_paraview_test(pvbatch-mpi-representation
+      ${mpi} "${representation}" "${CURVIFLOW_PARAVIEW_PLUGIN_FILE}" "${CURVIFLOW_DATA_DIR}"
+      "${out}/mpi")
   endif ()
 endif ()
 
