@@ -10,7 +10,7 @@ target_compile_definitions(curviflow-accuracy PRIVATE "CURVIFLOW_DATA_DIR=\"${CU
 vtk_module_autoinit(TARGETS curviflow-accuracy MODULES CurviFlow::Filters VTK::IOParallel VTK::IOXML)
 
 add_executable(curviflow-render curviflow-render.cxx CurviFlowDataInput.cxx CurviFlowRenderReport.cxx CurviFlowRenderContext.cxx
-  CurviFlowRenderOptions.cxx CurviFlowRenderOutput.cxx CurviFlowRenderSeeding.cxx
+  CurviFlowRenderOptions.cxx CurviFlowRenderOutput.cxx
   CurviFlowRenderSizing.cxx CurviFlowRenderTextures.cxx)
 target_link_libraries(curviflow-render PRIVATE CurviFlow::Filters CurviFlow::Rendering
   VTK::IOParallel VTK::IOXML VTK::IOImage VTK::IOOggTheora VTK::RenderingOpenGL2

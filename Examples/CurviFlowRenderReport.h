@@ -9,7 +9,7 @@
 
 #include "CurviFlowRenderContext.h"
 #include "CurviFlowRenderOptions.h"
-#include "CurviFlowRenderSeeding.h"
+#include "CurviFlowSeedRegion.h"
 #include "CurviFlowRenderSizing.h"
 
 #include "vtkType.h"
@@ -43,7 +43,7 @@ struct RunSummary
   int Scheme = 0;
   int Pulse = 0; ///< --pulse's period in effect (0: none)
   ContextReport Context;
-  SeedReport Seeds;
+  curviflow::SeedReport Seeds;
   long long SeedsLocated = 0; ///< of a rake
   std::string Focus;          ///< what --focus did
   SizingReport Sizing;

@@ -10,9 +10,9 @@
 #include "CurviFlowRenderOptions.h"
 #include "CurviFlowRenderOutput.h"
 #include "CurviFlowRenderReport.h"
-#include "CurviFlowRenderSeeding.h"
 #include "CurviFlowRenderSizing.h"
 #include "CurviFlowRenderTextures.h"
+#include "CurviFlowSeedRegion.h"
 #include "vtkCToCSpaceResample.h"
 #include "vtkCurviFlowGPUContext.h"
 #include "vtkCurvilinearFlowSource.h"
@@ -325,9 +325,12 @@ bool ConfigureFocus(vtkCurvilinearSliceMapper* mapper, const Options& o,
   double top = 0.0;
   for (vtkStructuredGrid* g : grids)
   {
-    const double t = cfrender::AddFocusArray(g, o.Array.empty() ? "Velocity" : o.Array, o.Focus);
+    std::string error;
+    const double t =
+      curviflow::AddFocusArray(g, o.Array.empty() ? "Velocity" : o.Array, o.Focus, error);
     if (t < 0.0)
     {
+      std::cerr << "--" << error << "\n";
       return false;
     }
     top = std::max(top, t);
@@ -339,7 +342,7 @@ bool ConfigureFocus(vtkCurvilinearSliceMapper* mapper, const Options& o,
     report = r.str();
     return true;
   }
-  mapper->SetOpacityModulationArrayName(cfrender::FocusArrayName);
+  mapper->SetOpacityModulationArrayName(curviflow::FocusArrayName);
   mapper->SetOpacityModulationRange(0.0, top);
   r << "opacity times " << (o.Focus == "q" ? "the Q-criterion" : "|vorticity|") << " / " << top
     << " (its 95th percentile), clamped to 1";
@@ -428,24 +431,26 @@ bool ConfigureMapper(
  */
 bool ConfigureAdvection(vtkOpenGLTextureAdvection* adv, const Options& o, const Input& in,
   const std::vector<vtkStructuredGrid*>& grids, const std::vector<vtkImageData*>& images,
-  vtkPolyData* seeds, double dt, cfrender::SeedReport& seedReport)
+  vtkPolyData* seeds, double dt, curviflow::SeedReport& seedReport)
 {
   ConfigureInitialTexture(adv, o, in, seeds);
   if (!o.Rake && !o.DyeBox && !o.SeedEverywhere)
   {
     // Noise spots along the walls and at the vortex cores rather than everywhere (fog).
-    cfrender::SeedOptions so;
+    curviflow::SeedOptions so;
     so.VelocityArray = o.Array.empty() ? "Velocity" : o.Array;
     for (std::size_t b = 0; b < grids.size(); ++b)
     {
-      if (!cfrender::AddSeedRegion(grids[b], images[b], so, seedReport))
+      std::string error;
+      if (!curviflow::AddSeedRegion(grids[b], images[b], so, seedReport, error))
       {
+        std::cerr << error << "\n";
         return false;
       }
     }
     if (seedReport.WallTexels + seedReport.CoreTexels > 0)
     {
-      adv->SetSeedRegionArrayName(cfrender::SeedRegionName);
+      adv->SetSeedRegionArrayName(curviflow::SeedRegionName);
     }
   }
   adv->ContinuousInjectionOn();
@@ -485,7 +490,7 @@ bool SizeTexture(const Options& o, const Input& in, vtkRenderer* ren, vtkCToCSpa
   if (o.TimeBudget > 0.0)
   {
     vtkNew<vtkPolyData> seeds;
-    cfrender::SeedReport probeSeeds;
+    curviflow::SeedReport probeSeeds;
     if (!ConfigureAdvection(adv, o, in, grids, images, seeds, dt, probeSeeds))
     {
       return false;

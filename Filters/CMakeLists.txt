@@ -8,8 +8,9 @@ set(classes
 vtk_module_add_module(CurviFlow::Filters
   CLASSES ${classes}
   SOURCES CurviFlowBlockConnectivity.cxx CurviFlowChimera.cxx CurviFlowFieldContract.cxx
+    CurviFlowSeedRegion.cxx
     vtkTextureAdvectionSchemes.cxx
     vtkTextureAdvectionBlocks.cxx vtkTextureAdvectionSeeding.cxx
-  NOWRAP_HEADERS CurviFlowFieldContract.h
+  NOWRAP_HEADERS CurviFlowFieldContract.h CurviFlowSeedRegion.h
   PRIVATE_HEADERS CurviFlowBlockConnectivity.h CurviFlowChimera.h CurviFlowCSpaceArrays.h
     CurviFlowProgressStages.h)

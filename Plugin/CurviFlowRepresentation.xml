@@ -6,14 +6,45 @@
                          processes="client|renderserver|dataserver">
       <Documentation short_help="The grid as it is, by texture advection and P-Space slicing.">
         Resamples the grid's vectors to C-Space, advects a noise or dye texture and slices the
-        curvilinear grid in P-Space (no tetrahedralization, no box). The colour and opacity
-        transfer functions apply to the advected texture (values in [0, 1]).
+        curvilinear grid in P-Space (no tetrahedralization, no box). Noise spots (or dye at the
+        Seeds) are re-injected every step and fade, so that each leaves a streak along the flow.
+        Coloured by a point array, the colour map and legend are that array's and the texture
+        gives the opacity (with the colour map's opacity mapping on, the array's opacity
+        function scales it: a focus on a range of the array); coloured by a solid colour, the
+        texture's value is mapped by the dye's colours.
       </Documentation>
       <InputProperty name="Input" command="SetInputConnection">
         <DataTypeDomain name="input_type" composite_data_supported="1">
           <DataType value="vtkStructuredGrid"/>
         </DataTypeDomain>
       </InputProperty>
+      <InputProperty name="Seeds" command="SetInputConnection" port_index="1"
+                     label="Dye Seeds">
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkDataSet"/>
+        </DataTypeDomain>
+        <ProxyListDomain name="proxy_list">
+          <Proxy group="sources" name="LineSource"/>
+          <Proxy group="sources" name="PointSource"/>
+          <Proxy group="internal_filters" name="PipelineConnection"/>
+        </ProxyListDomain>
+        <Documentation>P-Space points and lines where the "Dye at seeds" texture releases dye
+          (ParaView's Line, Point Cloud, or any data set of the pipeline).</Documentation>
+        <Hints>
+          <ProxyPropertyWidget selected_proxy_panel_visibility="default"/>
+        </Hints>
+      </InputProperty>
+      <StringVectorProperty name="ColorArrayName" command="SetInputArrayToProcess"
+                            element_types="0 0 0 0 2" number_of_elements="5"
+                            no_custom_default="1">
+        <Documentation>The point array coloured by (its magnitude for vectors); none: the
+          texture's own value.</Documentation>
+        <ArrayListDomain name="array_list" attribute_type="Scalars">
+          <RequiredProperties>
+            <Property function="Input" name="Input"/>
+          </RequiredProperties>
+        </ArrayListDomain>
+      </StringVectorProperty>
       <IntVectorProperty name="Visibility" command="SetVisibility" number_of_elements="1"
                          default_values="1">
         <BooleanDomain name="bool"/>
@@ -49,20 +80,55 @@
         <Documentation>Texels per grid cell along every axis.</Documentation>
       </DoubleVectorProperty>
       <IntVectorProperty name="AdvectionSteps" command="SetNumberOfSteps" number_of_elements="1"
-                         default_values="20">
+                         default_values="120">
         <IntRangeDomain name="range" min="0" max="10000"/>
         <Documentation>Advection steps before the first picture.</Documentation>
       </IntVectorProperty>
       <DoubleVectorProperty name="TexelsPerStep" command="SetTexelsPerStep"
-                            number_of_elements="1" default_values="1">
+                            number_of_elements="1" default_values="4">
         <DoubleRangeDomain name="range" min="0.01" max="100"/>
-        <Documentation>Texels the 95th-percentile speed moves per step.</Documentation>
+        <Documentation>Texels the 95th-percentile speed moves per step (when TimeStep is 0).</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="TimeStep" command="SetTimeStep" number_of_elements="1"
+                            default_values="0" label="Time Step (dt)">
+        <DoubleRangeDomain name="range" min="0"/>
+        <Documentation>The advection's step in the velocity's time units (0: from TexelsPerStep).</Documentation>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="ContinuousInjection" command="SetContinuousInjection"
+                         number_of_elements="1" default_values="1">
+        <BooleanDomain name="bool"/>
+        <Documentation>Re-inject the noise spots or dye every step (streaks rather than moving spots).</Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="Fading" command="SetFading" number_of_elements="1"
+                            default_values="0.012">
+        <DoubleRangeDomain name="range" min="0" max="0.5"/>
+        <Documentation>Per-step fading of the texture (a streak's length: about 1/Fading steps).</Documentation>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="SeedRegion" command="SetSeedRegion" number_of_elements="1"
+                         default_values="1">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Everywhere"/>
+          <Entry value="1" text="Walls and vortex cores"/>
+        </EnumerationDomain>
+        <Documentation>Where noise spots are placed: a layer along the no-slip walls and the
+          strongest vortex cores (Q-criterion), where the flow does something; or the whole grid.</Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="SpotDensity" command="SetSpotDensity" number_of_elements="1"
+                            default_values="0.02">
+        <DoubleRangeDomain name="range" min="0" max="1"/>
+        <Documentation>Sparse noise: the share of texels that are spots.</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="DyeRadius" command="SetDyeRadius" number_of_elements="1"
+                            default_values="1">
+        <DoubleRangeDomain name="range" min="0"/>
+        <Documentation>Dye at seeds: the dye's radius around each seed, in texels.</Documentation>
       </DoubleVectorProperty>
       <IntVectorProperty name="AdvectedTexture" command="SetInitialTexture" number_of_elements="1"
                          default_values="1">
         <EnumerationDomain name="enum">
           <Entry value="0" text="White noise"/>
           <Entry value="1" text="Sparse noise"/>
+          <Entry value="5" text="Dye at seeds"/>
         </EnumerationDomain>
         <Documentation>The texture advected.</Documentation>
       </IntVectorProperty>
@@ -111,9 +177,25 @@
         <IntRangeDomain name="range" min="0" max="100"/>
         <Documentation>Advection steps every render (0: a still picture).</Documentation>
       </IntVectorProperty>
-      <IntVectorProperty name="Shade" command="SetShade" number_of_elements="1" default_values="0">
+      <DoubleVectorProperty name="TextureOpacity" command="SetTextureOpacity"
+                            number_of_elements="1" default_values="0.9">
+        <DoubleRangeDomain name="range" min="0" max="1"/>
+        <Documentation>The opacity of the texture's brightest value.</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="OpacityThreshold" command="SetOpacityThreshold"
+                            number_of_elements="1" default_values="0.05">
+        <DoubleRangeDomain name="range" min="0" max="0.99"/>
+        <Documentation>Texture values below this are transparent.</Documentation>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="GradientShading" command="SetShade" number_of_elements="1"
+                         default_values="1">
         <BooleanDomain name="bool"/>
-        <Documentation>Gradient shading of the texture.</Documentation>
+        <Documentation>Shade the texture by its gradient (streaks read as tubes).</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="PreIntegration" command="SetPreIntegration" number_of_elements="1"
+                         default_values="1">
+        <BooleanDomain name="bool"/>
+        <Documentation>Pre-integrated classification between slices (no slice banding).</Documentation>
       </IntVectorProperty>
     </RepresentationProxy>
 
@@ -133,7 +215,14 @@
             <Property name="TextureSamplingFactor"/>
             <Property name="AdvectionSteps"/>
             <Property name="TexelsPerStep"/>
+            <Property name="TimeStep"/>
             <Property name="AdvectedTexture"/>
+            <Property name="Seeds"/>
+            <Property name="DyeRadius"/>
+            <Property name="SeedRegion"/>
+            <Property name="SpotDensity"/>
+            <Property name="ContinuousInjection"/>
+            <Property name="Fading"/>
             <Property name="AdvectionScheme"/>
             <Property name="AdvectionBackend"/>
             <Property name="SliceMode"/>
@@ -141,6 +230,10 @@
             <Property name="ClusterSize"/>
             <Property name="SliceSampleDistance"/>
             <Property name="StepsPerFrame"/>
+            <Property name="TextureOpacity"/>
+            <Property name="OpacityThreshold"/>
+            <Property name="GradientShading"/>
+            <Property name="PreIntegration"/>
             <Hints>
               <PropertyWidgetDecorator type="GenericDecorator" mode="visibility"
                                        property="Representation"

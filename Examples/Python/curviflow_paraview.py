@@ -1,11 +1,12 @@
 # SPDX-License-Identifier: BSD-3-Clause
 """The blunt fin through ParaView (pvpython or pvbatch): the plugin's "Curvilinear Walls" as
-the body, the grid shown with the "Curvilinear Texture Advection" representation, a legend,
-and a PNG.
+the body, the grid shown with the "Curvilinear Texture Advection" representation at its
+defaults (noise spots along the walls and at the vortex cores, each leaving a fading streak
+along the flow), coloured by the speed with ParaView's legend, and a PNG.
 
     xvfb-run -a pvpython Examples/Python/curviflow_paraview.py \\
         [--plugin build/lib/curviflow/plugins/CurviFlow/CurviFlow.so] [--data ../shared/data] \\
-        [--out out/paraview-bluntfin.png]
+        [--out out/paraview-bluntfin.png] [--backend GPU|CPU]
 """
 import argparse
 import os
@@ -16,8 +17,8 @@ import hold_display
 hold_display.hold()  # before ParaView opens any window (an X server without -noreset)
 
 from paraview.simple import (  # noqa: E402
-    ColorBy, GetActiveViewOrCreate, GetColorTransferFunction, GetOpacityTransferFunction,
-    GetScalarBar, LoadPlugin, PLOT3DReader, Render, SaveScreenshot, Show)
+    ColorBy, GetActiveViewOrCreate, GetColorTransferFunction, GetScalarBar, LoadPlugin,
+    PLOT3DReader, Render, SaveScreenshot, Show)
 
 HERE = os.path.dirname(os.path.abspath(__file__))  # (holds hold_display.py too)
 ROOT = os.path.normpath(os.path.join(HERE, "..", ".."))
@@ -29,6 +30,8 @@ def main():
         ROOT, "build", "lib", "curviflow", "plugins", "CurviFlow", "CurviFlow.so"))
     ap.add_argument("--data", default=os.path.join(ROOT, "..", "shared", "data"))
     ap.add_argument("--out", default=os.path.join(ROOT, "out", "paraview-bluntfin.png"))
+    ap.add_argument("--backend", default="GPU", choices=["GPU", "CPU"],
+                    help="the advection's (default GPU; the CPU is faster on a software GL)")
     args = ap.parse_args()
     xyz = os.path.join(args.data, "bluntfin", "bluntfinxyz.bin")
     q = os.path.join(args.data, "bluntfin", "bluntfinq.bin")
@@ -53,24 +56,18 @@ def main():
     rep = Show(fin, view)
     rep.Representation = "Curvilinear Texture Advection"
     rep.AdvectionVectors = "Velocity"
-    # White noise smeared along the flow by a few steps (a dense, LIC-like texture): longer
-    # runs flush the noise out through the inflow, and moving spots fade below the opacity.
-    rep.AdvectedTexture = "White noise"
-    rep.AdvectionSteps = 12
-    ColorBy(rep, ("POINTS", "Density"))
-    lut = GetColorTransferFunction("Density")
-    lut.ApplyPreset("Inferno (matplotlib)", True)
-    lut.RescaleTransferFunction(0.0, 1.0)  # the advected texture's values
-    pwf = GetOpacityTransferFunction("Density")
-    pwf.Points = [0.0, 0.0, 0.5, 0.0, 0.6, 0.0, 0.5, 0.0, 1.0, 0.8, 0.5, 0.0]  # bright streaks
-    pwf.RescaleTransferFunction(0.0, 1.0)
+    rep.AdvectionBackend = args.backend
+    ColorBy(rep, ("POINTS", "Velocity", "Magnitude"))
+    lut = GetColorTransferFunction("Velocity")
+    lut.ApplyPreset("Turbo", True)
+    lut.RescaleTransferFunction(0.0, 3.2)
     bar = GetScalarBar(lut, view)
-    bar.Title = "advected noise"
+    bar.Title = "speed"
     bar.ComponentTitle = ""
     bar.TitleColor = bar.LabelColor = [0.1, 0.1, 0.1]
     rep.SetScalarBarVisibility(view, True)
 
-    view.CameraPosition = [-6.0, -16.0, 12.0]
+    view.CameraPosition = [-1.5, 14.0, 7.0]
     view.CameraFocalPoint = [2.5, 4.0, 2.0]
     view.CameraViewUp = [0.0, 0.0, 1.0]
     Render(view)

@@ -6,11 +6,16 @@
  * Shows a vtkStructuredGrid (or a multi-block of them) as the slice mapper draws it: the grid's
  * point vectors (VectorsName) are resampled to C-Space (vtkCToCSpaceResample, SamplingFactor),
  * a noise or dye texture is advected NumberOfSteps steps (vtkOpenGLTextureAdvection, GPU with
- * CPU fall-back) and the grid is sliced in P-Space (vtkCurvilinearSliceMapper: Mode, Tau,
- * ClusterSize) with the volume property of ParaView's colour and opacity editors applied to
- * the advected texture (values in [0, 1]). With StepsPerFrame > 0 (and the GPU backend) every
- * render advances the animation. The grid stays curvilinear: nothing is tetrahedralized or
- * resampled to a box.
+ * CPU fall-back; noise spots or dye at the seeds of input port 1 re-injected every step and
+ * fading, so that each leaves a streak along the flow) and the grid is sliced in P-Space
+ * (vtkCurvilinearSliceMapper: Mode, Tau, ClusterSize). The texture's value gives the opacity
+ * (TextureOpacity over [OpacityThreshold, 1]). The colour is ParaView's: coloured by a point
+ * array, the colour transfer function maps that array (ParaView's legend shows it) and, with
+ * the function's "opacity mapping" enabled, ParaView's opacity function of that array scales
+ * the texture's opacity (focus on a range); not coloured by an array, the texture's value is
+ * mapped by ParaView's colour and opacity functions as they are. With StepsPerFrame > 0 (and
+ * the GPU backend) every render advances the animation. The grid stays curvilinear: nothing
+ * is tetrahedralized or resampled to a box.
  *
  * The data server delivers the grid; the texture is made where it is rendered. With several
  * pieces (MPI), each rank shows its own piece as a grid of its own.
@@ -26,8 +31,13 @@
 
 class vtkCToCSpaceResample;
 class vtkCurvilinearSliceMapper;
+class vtkColorTransferFunction;
+class vtkCurviFlowOpacityFocus;
+class vtkCurviFlowSeedRegionStage;
 class vtkOpenGLTextureAdvection;
+class vtkPiecewiseFunction;
 class vtkVolume;
+class vtkVolumeProperty;
 
 class CURVIFLOWPARAVIEWREPRESENTATION_EXPORT vtkCurvilinearTextureAdvectionRepresentation
   : public vtkVolumeRepresentation
@@ -56,6 +66,20 @@ public:
   void SetInitialTexture(int texture);
   void SetScheme(int scheme);
   void SetBackend(int backend);
+  /// Noise spots: 1 (default) along the no-slip walls and at the vortex cores, 0 everywhere.
+  void SetSeedRegion(int region);
+  void SetTimeStep(double dt);
+  void SetContinuousInjection(bool inject);
+  void SetFading(double attenuation);
+  void SetSpotDensity(double density);
+  void SetDyeRadius(double radius);
+  ///@}
+
+  ///@{
+  /// The texture's opacity: 0 up to OpacityThreshold, rising to TextureOpacity at 1
+  /// (defaults 0.05 and 0.9). Used when colouring by a grid array.
+  void SetTextureOpacity(double opacity);
+  void SetOpacityThreshold(double threshold);
   ///@}
 
   ///@{
@@ -66,6 +90,7 @@ public:
   void SetSampleDistance(double distance);
   void SetStepsPerFrame(int steps);
   void SetShade(bool shade);
+  void SetPreIntegration(bool on);
   ///@}
 
   /// The internal mapper (for tests and statistics).
@@ -80,12 +105,27 @@ protected:
   bool AddToView(vtkView* view) override;
   bool RemoveFromView(vtkView* view) override;
 
+  /// The mapper's material from ParaView's (this->Property) and the colouring array.
+  void UpdateTextureProperty();
+  /// The texture's opacity function from TextureOpacity and OpacityThreshold.
+  void BuildTextureOpacity();
+
   vtkSmartPointer<vtkDataObject> Cache;
+  vtkSmartPointer<vtkDataObject> Seeds;
   vtkNew<vtkCToCSpaceResample> CSpace;
+  vtkNew<vtkCurviFlowSeedRegionStage> Seeding;
+  vtkNew<vtkCurviFlowOpacityFocus> Focus;
   vtkNew<vtkOpenGLTextureAdvection> Advection;
   vtkNew<vtkCurvilinearSliceMapper> Mapper;
   vtkNew<vtkVolume> Volume;
+  vtkNew<vtkVolumeProperty> TextureProperty;
+  vtkNew<vtkPiecewiseFunction> TextureOpacityFunction;
+  vtkNew<vtkColorTransferFunction> TextureColors;
   std::string VectorsName;
+  double TextureOpacity = 0.9;
+  double OpacityThreshold = 0.05;
+  bool WarnedCellColors = false;
+  bool SeedAlongWalls = true;
 
 private:
   vtkCurvilinearTextureAdvectionRepresentation(

@@ -27,7 +27,7 @@ if (CURVIFLOW_PVPYTHON)
   add_test(NAME CurviFlow::ParaView-pvpython-example
     COMMAND "${CURVIFLOW_PVPYTHON}" "${PROJECT_SOURCE_DIR}/Examples/Python/curviflow_paraview.py"
       --plugin "${CURVIFLOW_PARAVIEW_PLUGIN_FILE}" --data "${CURVIFLOW_DATA_DIR}"
-      --out "${out}/example/paraview-bluntfin.png")
+      --out "${out}/example/paraview-bluntfin.png" --backend CPU)
   set_tests_properties(CurviFlow::ParaView-pvpython-example PROPERTIES
     PASS_REGULAR_EXPRESSION "wrote .*paraview-bluntfin.png" LABELS "CurviFlow::ParaView")
 endif ()
@@ -55,5 +55,17 @@ if (CURVIFLOW_PARAVIEW_GUI)
     PASS_REGULAR_EXPRESSION "PASS"
     FAIL_REGULAR_EXPRESSION "FAIL:;Traceback"
     SKIP_REGULAR_EXPRESSION "SKIP:"
+    LABELS "CurviFlow::ParaView")
+  # The animation: renders that nobody asked for (the plugin's auto-start component). Without
+  # them the GUI idles and the test fails by its TIMEOUT (the script's own time limit needs a
+  # Python thread, which the GUI's interpreter does not run while idle).
+  add_test(NAME CurviFlow::ParaView-gui-animation
+    COMMAND "${CURVIFLOW_PARAVIEW_GUI}" "--script=${CMAKE_CURRENT_SOURCE_DIR}/TestPluginAnimation.py")
+  set_tests_properties(CurviFlow::ParaView-gui-animation PROPERTIES
+    ENVIRONMENT "CURVIFLOW_PLUGIN_TEST_ARGS=${CURVIFLOW_PARAVIEW_PLUGIN_FILE}|${CURVIFLOW_DATA_DIR}|${out}/gui-animation"
+    PASS_REGULAR_EXPRESSION "PASS"
+    FAIL_REGULAR_EXPRESSION "FAIL:;Traceback"
+    SKIP_REGULAR_EXPRESSION "SKIP:"
+    TIMEOUT 180
     LABELS "CurviFlow::ParaView")
 endif ()

@@ -1,6 +1,9 @@
 # SPDX-License-Identifier: BSD-3-Clause
 """pvpython test of the plugin's representation: the blunt fin shown as "Curvilinear Texture
-Advection" in a render view, its screenshot compared with the baseline.
+Advection" in a render view (coloured by the speed, noise spots along the walls and at the
+vortex cores, streaks by injection and fading), its screenshot compared with the baseline. In
+pvpython with a baseline, also the properties that change the picture: the colour map's
+opacity mapping (a focus), the seed region, and dye released at a ParaView Line source.
 
     pvpython TestPluginRepresentation.py PLUGIN_FILE DATA_DIR OUT_DIR [BASELINE_PNG]
     CURVIFLOW_PLUGIN_TEST_ARGS="PLUGIN_FILE|DATA_DIR|OUT_DIR|BASELINE_PNG" \
@@ -25,11 +28,14 @@ from paraview.simple import (GetColorTransferFunction, GetOpacityTransferFunctio
                              GetActiveViewOrCreate, LoadPlugin, PLOT3DReader, Render,
                              SaveScreenshot, Show, ColorBy)
 
+GUI = False  # (set when run by the GUI)
+
 
 MaxLevels = 8      # a pixel counts as different beyond this many levels in a channel
 MaxMean = 1.0      # mean largest-channel difference, levels
 MaxShare = 0.01    # share of pixels beyond MaxLevels
 MinLit = 0.04      # share of pixels the flow must light
+MinMoved = 0.002   # share of pixels an animated render must change
 
 
 def fail(why):
@@ -40,7 +46,9 @@ def fail(why):
 def main():
     # The GUI (paraview --script=THIS --exit) passes no arguments: they come from the
     # environment, '|'-separated.
+    global GUI
     if len(sys.argv) < 2 and os.environ.get("CURVIFLOW_PLUGIN_TEST_ARGS"):
+        GUI = True
         sys.argv = [sys.argv[0] if sys.argv else "paraview"] + \
             os.environ["CURVIFLOW_PLUGIN_TEST_ARGS"].split("|")
     if len(sys.argv) not in (4, 5):
@@ -64,25 +72,71 @@ def main():
     rep.Representation = "Curvilinear Texture Advection"
     rep.AdvectionVectors = "Velocity"
     rep.AdvectionBackend = "CPU"
-    ColorBy(rep, ("POINTS", "Density"))
-    lut = GetColorTransferFunction("Density")
-    lut.RescaleTransferFunction(0.0, 1.0)  # the advected texture's values
-    pwf = GetOpacityTransferFunction("Density")
-    pwf.Points = [0.0, 0.0, 0.5, 0.0, 0.3, 0.5, 0.5, 0.0, 1.0, 1.0, 0.5, 0.0]
-    pwf.RescaleTransferFunction(0.0, 1.0)
-    rep.AdvectedTexture = "Sparse noise"
-    rep.AdvectionSteps = 60
-    view.CameraPosition = [-6.0, -16.0, 12.0]
+    rep.AdvectionSteps = 60  # (half the default: the test's time)
+    ColorBy(rep, ("POINTS", "Velocity", "Magnitude"))
+    lut = GetColorTransferFunction("Velocity")
+    lut.ApplyPreset("Turbo", True)
+    lut.RescaleTransferFunction(0.0, 3.2)
+    view.CameraPosition = [-2.0, 17.0, 8.0]
     view.CameraFocalPoint = [2.5, 4.0, 2.0]
     view.CameraViewUp = [0.0, 0.0, 1.0]
-    Render(view)
-    png = os.path.join(out, "representation.png")
-    SaveScreenshot(png, view, ImageResolution=[480, 360])
-    print("wrote", png)
-    check_lit(png)
+    png = shot(view, out, "representation")
+    lit = check_lit(png, MinLit)
     if len(sys.argv) == 5:
         compare(png, sys.argv[4])
+        if not GUI:
+            check_properties(rep, view, out, lit)
     print("PASS")
+
+
+def shot(view, out, name):
+    Render(view)
+    png = os.path.join(out, name + ".png")
+    SaveScreenshot(png, view, ImageResolution=[480, 360])
+    print("wrote", png)
+    return png
+
+
+def check_properties(rep, view, out, lit):
+    """Properties that must change the picture, each against the default's lit share."""
+    # The colour map's opacity mapping: ParaView's opacity function of the speed scales the
+    # texture's opacity; zero below 2.5 leaves only the fast flow.
+    lut = GetColorTransferFunction("Velocity")
+    pwf = GetOpacityTransferFunction("Velocity")
+    pwf.Points = [0.0, 0.0, 0.5, 0.0, 2.5, 0.0, 0.5, 0.0, 2.6, 1.0, 0.5, 0.0, 3.2, 1.0, 0.5, 0.0]
+    lut.EnableOpacityMapping = 1
+    focus = check_lit(shot(view, out, "focus"), 0.2 * lit)
+    if not focus < 0.8 * lit:
+        fail(f"the opacity mapping did not thin the picture ({focus:.3f} against {lit:.3f})")
+    lut.EnableOpacityMapping = 0
+    # Noise spots in the whole grid: more of the picture lit (fog) than along walls and cores.
+    rep.SeedRegion = "Everywhere"
+    everywhere = check_lit(shot(view, out, "everywhere"), lit)
+    if not everywhere > 1.2 * lit:
+        fail(f"seeding everywhere lit no more ({everywhere:.3f} against {lit:.3f})")
+    rep.SeedRegion = "Walls and vortex cores"
+    # Dye from seeds on a ParaView Line across the inflow: a few streaks.
+    rep.AdvectedTexture = "Dye at seeds"
+    rep.Seeds = "Line"
+    rep.Seeds.Point1 = [-3.0, 2.0, 0.5]
+    rep.Seeds.Point2 = [-3.0, 2.0, 6.0]
+    rep.Seeds.Resolution = 8
+    rep.DyeRadius = 1.5
+    dye = check_lit(shot(view, out, "dye-seeds"), 0.002)
+    if not dye < 0.8 * lit:
+        fail(f"the dye at 9 seeds lit as much as the noise ({dye:.3f} against {lit:.3f})")
+    # The animation: on the GPU, with StepsPerFrame > 0, every render advances the texture
+    # (the injection pulses, so that bands travel).
+    rep.AdvectedTexture = "Sparse noise"
+    rep.AdvectionBackend = "GPU"
+    rep.AdvectionSteps = 10
+    rep.StepsPerFrame = 4
+    a = pixels(shot(view, out, "animation-1"))[1]
+    b = pixels(shot(view, out, "animation-2"))[1]
+    moved = float((abs(a[:, :3] - b[:, :3]).max(axis=1) > MaxLevels).mean())
+    print(f"animation: {100 * moved:.2f} % of pixels changed between two renders")
+    if moved < MinMoved:
+        fail("with StepsPerFrame > 0 the picture did not move between renders")
 
 
 def pixels(png):
@@ -107,13 +161,14 @@ def compare(png, baseline):
         fail("the screenshot differs from the baseline")
 
 
-def check_lit(png):
-    """The flow lights at least MinLit of the pixels (brighter than the corner's background)."""
+def check_lit(png, least):
+    """The share of pixels the flow lights (unlike the corner's background), at least @p least."""
     _, a = pixels(png)
-    lit = float((a[:, :3].max(axis=1) > a[0, :3].max() + MaxLevels).mean())
-    print(f"{100 * lit:.1f} % of pixels lit")
-    if lit < MinLit:
-        fail("the picture is nearly empty")
+    lit = float((abs(a[:, :3] - a[0, :3]).max(axis=1) > MaxLevels).mean())
+    print(f"{os.path.basename(png)}: {100 * lit:.1f} % of pixels lit")
+    if lit < least:
+        fail(f"{os.path.basename(png)} is nearly empty")
+    return lit
 
 
 if __name__ == "__main__":

@@ -1,26 +1,29 @@
 // SPDX-License-Identifier: BSD-3-Clause
 /**
- * @file CurviFlowRenderSeeding.h
- * @brief curviflow-render's default seeding on unknown data: a seed region of the C-Space
+ * @file CurviFlowSeedRegion.h
+ * @brief The default seeding on unknown data (curviflow-render's and the ParaView
+ * representation's): a seed region of the C-Space
  * texture along the no-slip walls (a thin layer just off them, where the near-wall flow --
  * separation, horseshoe vortices -- shows as streaks) and at the strongest vortex cores (the
  * nodes of largest positive Q-criterion, computed with vtkGradientFilter).
  */
-#ifndef CurviFlowRenderSeeding_h
-#define CurviFlowRenderSeeding_h
+#ifndef CurviFlowSeedRegion_h
+#define CurviFlowSeedRegion_h
+
+#include "CurviFlowFiltersModule.h" // for export macro
 
 #include <string>
 
 class vtkImageData;
 class vtkStructuredGrid;
 
-namespace cfrender
+namespace curviflow
 {
 
 /// Name of the seed-region array put on the C-Space image.
 constexpr const char* SeedRegionName = "SeedRegion";
 
-struct SeedOptions
+struct CURVIFLOWFILTERS_EXPORT SeedOptions
 {
   std::string VelocityArray = "Velocity";
   /// Thickness of the layer along the walls, as a fraction of the grid's diagonal (at least
@@ -30,7 +33,7 @@ struct SeedOptions
   double RelativeSpeedTolerance = 1e-3; ///< a wall node's speed, relative to the largest
 };
 
-struct SeedReport
+struct CURVIFLOWFILTERS_EXPORT SeedReport
 {
   long long WallTexels = 0, CoreTexels = 0, Texels = 0;
   double CoreQ = 0.0; ///< the smallest Q taken as a core
@@ -39,24 +42,25 @@ struct SeedReport
 
 /**
  * Puts the point array SeedRegionName (1 inside, 0 outside) on @p image, the C-Space image of
- * @p grid, and adds its counts to @p report; false (with a message) when the velocity array
- * is missing. An empty region (no walls, no vortex) is no error: the report says so and the
- * caller seeds everywhere.
+ * @p grid, and adds its counts to @p report; false (with the reason in @p error) when the
+ * velocity array is missing. An empty region (no walls, no vortex) is no error: the report
+ * says so and the caller seeds everywhere.
  */
-bool AddSeedRegion(
-  vtkStructuredGrid* grid, vtkImageData* image, const SeedOptions& o, SeedReport& report);
+CURVIFLOWFILTERS_EXPORT bool AddSeedRegion(vtkStructuredGrid* grid, vtkImageData* image,
+  const SeedOptions& o, SeedReport& report, std::string& error);
 
-/// Name of the focus array --focus puts on the grid.
+/// Name of the focus array AddFocusArray puts on the grid (curviflow-render --focus).
 constexpr const char* FocusArrayName = "Focus";
 
 /**
  * Puts the feature measure @p kind ("q": the Q-criterion where positive, else 0; "vorticity":
  * the vorticity magnitude; both with vtkGradientFilter) on @p grid as FocusArrayName and
- * returns its 95th percentile over the nodes (the top of the opacity modulation); -1 (with a
- * message) for an unknown kind or a missing velocity array.
+ * returns its 95th percentile over the nodes (the top of the opacity modulation); -1 (with the
+ * reason in @p error) for an unknown kind or a missing velocity array.
  */
-double AddFocusArray(vtkStructuredGrid* grid, const std::string& velocity, const std::string& kind);
+CURVIFLOWFILTERS_EXPORT double AddFocusArray(vtkStructuredGrid* grid, const std::string& velocity,
+  const std::string& kind, std::string& error);
 
-} // namespace cfrender
+} // namespace curviflow
 
 #endif

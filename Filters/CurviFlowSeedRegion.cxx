@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: BSD-3-Clause
-#include "CurviFlowRenderSeeding.h"
+#include "CurviFlowSeedRegion.h"
 
 #include "vtkDataArray.h"
 #include "vtkFloatArray.h"
@@ -12,12 +12,11 @@
 
 #include <algorithm>
 #include <cmath>
-#include <iostream>
 #include <iterator>
 #include <sstream>
 #include <vector>
 
-namespace cfrender
+namespace curviflow
 {
 namespace
 {
@@ -148,13 +147,13 @@ std::string SeedReport::Summary() const
   return s.str();
 }
 
-bool AddSeedRegion(
-  vtkStructuredGrid* grid, vtkImageData* image, const SeedOptions& o, SeedReport& report)
+bool AddSeedRegion(vtkStructuredGrid* grid, vtkImageData* image, const SeedOptions& o,
+  SeedReport& report, std::string& error)
 {
   vtkDataArray* v = grid->GetPointData()->GetArray(o.VelocityArray.c_str());
   if (!v || v->GetNumberOfComponents() != 3)
   {
-    std::cerr << "seeding: the grid has no vector array '" << o.VelocityArray << "'\n";
+    error = "seeding: the grid has no vector array '" + o.VelocityArray + "'";
     return false;
   }
   int dims[3];
@@ -189,17 +188,18 @@ bool AddSeedRegion(
   return true;
 }
 
-double AddFocusArray(vtkStructuredGrid* grid, const std::string& velocity, const std::string& kind)
+double AddFocusArray(
+  vtkStructuredGrid* grid, const std::string& velocity, const std::string& kind, std::string& error)
 {
   constexpr double TopQuantile = 0.95;
   if (kind != "q" && kind != "vorticity")
   {
-    std::cerr << "--focus: unknown feature '" << kind << "' (q or vorticity)\n";
+    error = "focus: unknown feature '" + kind + "' (q or vorticity)";
     return -1.0;
   }
   if (!grid->GetPointData()->GetArray(velocity.c_str()))
   {
-    std::cerr << "--focus: the grid has no vector array '" << velocity << "'\n";
+    error = "focus: the grid has no vector array '" + velocity + "'";
     return -1.0;
   }
   std::vector<double> values = FeatureMeasure(grid, velocity, kind == "vorticity");
@@ -220,4 +220,4 @@ double AddFocusArray(vtkStructuredGrid* grid, const std::string& velocity, const
   return *at;
 }
 
-} // namespace cfrender
+} // namespace curviflow
