@@ -86,6 +86,7 @@ def main():
         compare(png, sys.argv[4])
         if not GUI:
             check_properties(rep, view, out, lit)
+            check_multiblock(data, out)
     print("PASS")
 
 
@@ -137,6 +138,41 @@ def check_properties(rep, view, out, lit):
     print(f"animation: {100 * moved:.2f} % of pixels changed between two renders")
     if moved < MinMoved:
         fail("with StepsPerFrame > 0 the picture did not move between renders")
+
+
+def check_multiblock(data, out):
+    """The two-block blunt fin (a multi-block of structured grids): both blocks drawn."""
+    xyz = os.path.join(data, "bluntfin_multiblock", "multi-bin.xyz")
+    q = os.path.join(data, "bluntfin_multiblock", "multi-bin.q")
+    if not (os.path.exists(xyz) and os.path.exists(q)):
+        print("no two-block blunt fin: its check skipped")
+        return
+    from paraview.simple import CreateView, Hide
+    fin = PLOT3DReader(FileName=xyz, QFileName=[q], AutoDetectFormat=1)
+    fin.Functions = [200]
+    view = CreateView("RenderView")
+    view.ViewSize = [480, 360]
+    view.OrientationAxesVisibility = 0
+    rep = Show(fin, view)
+    rep.Representation = "Curvilinear Texture Advection"
+    rep.AdvectionVectors = "Velocity"
+    rep.AdvectionBackend = "CPU"
+    ColorBy(rep, ("POINTS", "Velocity", "Magnitude"))
+    view.CameraPosition = [-2.0, 17.0, 8.0]
+    view.CameraFocalPoint = [2.5, 4.0, 2.0]
+    view.CameraViewUp = [0.0, 0.0, 1.0]
+    png = shot(view, out, "two-block")
+    check_lit(png, 0.01)
+    # Each block lights its half of the picture (block 0 holds i <= 20 of the fin's 40 nodes).
+    (w, h, _), a = pixels(png)
+    lit = (abs(a[:, :3] - a[0, :3]).max(axis=1) > MaxLevels).reshape(h, w)
+    columns = lit.any(axis=0).nonzero()[0]
+    middle = (columns.min() + columns.max()) // 2
+    left, right = float(lit[:, :middle].mean()), float(lit[:, middle:].mean())
+    print(f"two-block: {100 * left:.1f} % and {100 * right:.1f} % of the halves lit")
+    if min(left, right) < 0.2 * max(left, right):
+        fail("one block of the two-block fin is (nearly) not drawn")
+    Hide(fin, view)
 
 
 def pixels(png):
