@@ -61,25 +61,12 @@ def main():
         sys.exit(125)
     os.makedirs(out, exist_ok=True)
     LoadPlugin(plugin, remote=False, ns=globals())
-    fin = PLOT3DReader(FileName=xyz, QFileName=[q], AutoDetectFormat=1)
-    fin.Functions = [200]
     view = GetActiveViewOrCreate("RenderView")
-    view.ViewSize = [480, 360]
-    view.OrientationAxesVisibility = 0
-    rep = Show(fin, view)
-    if "Curvilinear Texture Advection" not in rep.GetProperty("Representation").Available:
-        fail("the representation is not offered for the structured grid")
-    rep.Representation = "Curvilinear Texture Advection"
-    rep.AdvectionVectors = "Velocity"
-    rep.AdvectionBackend = "CPU"
+    rep = show_fin(xyz, q, view)
     rep.AdvectionSteps = 60  # (half the default: the test's time)
-    ColorBy(rep, ("POINTS", "Velocity", "Magnitude"))
     lut = GetColorTransferFunction("Velocity")
     lut.ApplyPreset("Turbo", True)
     lut.RescaleTransferFunction(0.0, 3.2)
-    view.CameraPosition = [-2.0, 17.0, 8.0]
-    view.CameraFocalPoint = [2.5, 4.0, 2.0]
-    view.CameraViewUp = [0.0, 0.0, 1.0]
     png = shot(view, out, "representation")
     lit = check_lit(png, MinLit)
     if len(sys.argv) == 5:
@@ -88,6 +75,26 @@ def main():
             check_properties(rep, view, out, lit)
             check_multiblock(data, out)
     print("PASS")
+
+
+def show_fin(xyz, q, view):
+    """A blunt fin (PLOT3D, velocity = momentum / density) in @p view as "Curvilinear Texture
+    Advection" (CPU advection), coloured by the speed, seen from the side of the flow."""
+    fin = PLOT3DReader(FileName=xyz, QFileName=[q], AutoDetectFormat=1)
+    fin.Functions = [200]
+    view.ViewSize = [480, 360]
+    view.OrientationAxesVisibility = 0
+    rep = Show(fin, view)
+    if "Curvilinear Texture Advection" not in rep.GetProperty("Representation").Available:
+        fail("the representation is not offered for the structured grid")
+    rep.Representation = "Curvilinear Texture Advection"
+    rep.AdvectionVectors = "Velocity"
+    rep.AdvectionBackend = "CPU"
+    ColorBy(rep, ("POINTS", "Velocity", "Magnitude"))
+    view.CameraPosition = [-2.0, 17.0, 8.0]
+    view.CameraFocalPoint = [2.5, 4.0, 2.0]
+    view.CameraViewUp = [0.0, 0.0, 1.0]
+    return rep
 
 
 def shot(view, out, name):
@@ -148,19 +155,8 @@ def check_multiblock(data, out):
         print("no two-block blunt fin: its check skipped")
         return
     from paraview.simple import CreateView, Hide
-    fin = PLOT3DReader(FileName=xyz, QFileName=[q], AutoDetectFormat=1)
-    fin.Functions = [200]
     view = CreateView("RenderView")
-    view.ViewSize = [480, 360]
-    view.OrientationAxesVisibility = 0
-    rep = Show(fin, view)
-    rep.Representation = "Curvilinear Texture Advection"
-    rep.AdvectionVectors = "Velocity"
-    rep.AdvectionBackend = "CPU"
-    ColorBy(rep, ("POINTS", "Velocity", "Magnitude"))
-    view.CameraPosition = [-2.0, 17.0, 8.0]
-    view.CameraFocalPoint = [2.5, 4.0, 2.0]
-    view.CameraViewUp = [0.0, 0.0, 1.0]
+    rep = show_fin(xyz, q, view)
     png = shot(view, out, "two-block")
     check_lit(png, 0.01)
     # Each block lights its half of the picture (block 0 holds i <= 20 of the fin's 40 nodes).
@@ -172,7 +168,7 @@ def check_multiblock(data, out):
     print(f"two-block: {100 * left:.1f} % and {100 * right:.1f} % of the halves lit")
     if min(left, right) < 0.2 * max(left, right):
         fail("one block of the two-block fin is (nearly) not drawn")
-    Hide(fin, view)
+    Hide(rep.Input, view)
 
 
 def pixels(png):
