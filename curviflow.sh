@@ -15,7 +15,6 @@ common=(cmake make g++ libglm-dev libx11-dev xvfb xauth libgl1-mesa-dri python3-
 case "$vtk" in
   standalone)
     packages=("${common[@]}" libvtk9-dev python3-vtk9)
-    vtk_dir=""
     vtk_config=/usr/include/vtk-9.1/vtkRenderingOpenGLConfigure.h
     ;;
   paraview)
@@ -28,7 +27,6 @@ case "$vtk" in
       libeigen3-dev libgl2ps-dev libavformat-dev libavcodec-dev libavutil-dev libswscale-dev
       libgdal-dev qtbase5-dev libqt5svg5-dev qttools5-dev libqt5x11extras5-dev
       libqt5opengl5-dev qtxmlpatterns5-dev-tools libqt5xmlpatterns5-dev qtmultimedia5-dev)
-    vtk_dir=/usr/lib/x86_64-linux-gnu/cmake/paraview-5.11/vtk
     vtk_config=/usr/include/paraview-5.11/vtkRenderingOpenGLConfigure.h
     ;;
   *)
@@ -52,7 +50,8 @@ install_packages() {
 
 build_project() {
   mkdir -p "$build"
-  cmake -S "$here" -B "$build" -DCMAKE_BUILD_TYPE=Release ${vtk_dir:+-DVTK_DIR="$vtk_dir"} \
+  # (CMakeLists.txt finds ParaView's package first, and with it ParaView's VTK.)
+  cmake -S "$here" -B "$build" -DCMAKE_BUILD_TYPE=Release \
     >"$build/configure.log" 2>&1 ||
     { cat "$build/configure.log"; exit 1; }
   cmake --build "$build" -j "$(nproc)"

@@ -3,6 +3,7 @@
 
 #include "CurviFlowFieldContract.h"
 
+#include "CurviFlowXMLWriting.h"
 #include "vtkDataArray.h"
 #include "vtkFieldData.h"
 #include "vtkFloatArray.h"
@@ -80,7 +81,7 @@ vtkSmartPointer<vtkFloatArray> SampleAtNodes(vtkDataArray* values, const int t[3
 bool Write(vtkMultiBlockDataSet* data, const std::string& file)
 {
   vtkNew<vtkXMLMultiBlockDataWriter> w;
-  w->SetDataModeToBinary(); // ParaView 5.11 on Debian reads no appended data
+  curviflow::UseReadableDataMode(w);
   w->SetInputData(data);
   w->SetFileName(file.c_str());
   if (w->Write() != 1 || w->GetErrorCode() != 0 || !vtksys::SystemTools::FileExists(file, true))

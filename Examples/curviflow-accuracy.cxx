@@ -7,6 +7,7 @@
 //
 //   build/bin/curviflow-accuracy [DATA_DIR] [OUT_DIR]
 #include "CurviFlowData.h"
+#include "CurviFlowXMLWriting.h"
 #include "vtkCSpacePathAccuracy.h"
 
 #include "vtkDataArray.h"
@@ -54,7 +55,7 @@ int main(int argc, char* argv[])
       get("MaximumDeviation"), int(w->GetComponent(0, 0)), int(w->GetComponent(0, 1)),
       int(w->GetComponent(0, 2)));
     vtkNew<vtkXMLStructuredGridWriter> writer;
-    writer->SetDataModeToBinary(); // ParaView 5.11 on Debian reads no appended data
+    curviflow::UseReadableDataMode(writer);
     writer->SetInputData(acc->GetOutput());
     writer->SetFileName((out + "/" + set[0] + "-accuracy.vts").c_str());
     writer->Write();

@@ -7,6 +7,7 @@
 #include "CSpaceTransformKernel.h" // for the quality flag bits
 #include "CurviFlowExampleIO.h"
 #include "CurviFlowFieldContract.h"
+#include "CurviFlowXMLWriting.h"
 #include "vtkCToCSpaceResample.h"
 #include "vtkCurvilinearFlowSource.h"
 #include "vtkTextureAdvection.h"
@@ -189,11 +190,11 @@ bool WriteTransform(vtkImageData* img, vtkStructuredGrid* grid, const std::strin
     return false;
   }
   vtkNew<vtkXMLImageDataWriter> iw;
-  iw->SetDataModeToBinary(); // ParaView 5.11 on Debian reads no appended data
+  curviflow::UseReadableDataMode(iw);
   iw->SetInputData(img);
   iw->SetFileName((out + "/cspace.vti").c_str());
   vtkNew<vtkXMLStructuredGridWriter> gw;
-  gw->SetDataModeToBinary(); // ParaView 5.11 on Debian reads no appended data
+  curviflow::UseReadableDataMode(gw);
   gw->SetInputData(grid);
   gw->SetFileName((out + "/grid.vts").c_str());
   // (VTK 9.1's XML writers return 1 after "Error opening output file": the error code says.)
@@ -317,7 +318,7 @@ bool AdvectAndReport(
   }
   timer->StopTimer();
   vtkNew<vtkXMLImageDataWriter> aw;
-  aw->SetDataModeToBinary(); // ParaView 5.11 on Debian reads no appended data
+  curviflow::UseReadableDataMode(aw);
   aw->SetInputData(adv->GetOutput());
   aw->SetFileName((o.Out + "/advected.vti").c_str());
   if (!aw->Write() || aw->GetErrorCode() != 0)

@@ -9,6 +9,7 @@
 #include "CurviFlowDataInput.h"
 #include "CurviFlowFieldContract.h"
 #include "CurviFlowTestMacros.h"
+#include "CurviFlowXMLWriting.h"
 #include "vtkCToCSpaceResample.h"
 #include "vtkTextureAdvection.h"
 
@@ -130,7 +131,7 @@ int CheckCGNSAgainstVTM(const std::string& dir)
   mb->SetBlock(0, halves[0]);
   mb->SetBlock(1, halves[1]);
   vtkNew<vtkXMLMultiBlockDataWriter> w;
-  w->SetDataModeToBinary(); // ParaView 5.11 on Debian reads no appended data
+  curviflow::UseReadableDataMode(w);
   w->SetInputData(mb);
   w->SetFileName((dir + "/annulus.vtm").c_str());
   CF_CHECK(w->Write() == 1 && w->GetErrorCode() == 0);
@@ -189,7 +190,7 @@ int CheckCellDataAndPieces(const std::string& dir)
   }
   box->GetCellData()->AddArray(u);
   vtkNew<vtkXMLStructuredGridWriter> w;
-  w->SetDataModeToBinary(); // ParaView 5.11 on Debian reads no appended data
+  curviflow::UseReadableDataMode(w);
   w->SetInputData(box);
   w->SetFileName((dir + "/cells.vts").c_str());
   CF_CHECK(w->Write() == 1);
@@ -204,7 +205,7 @@ int CheckCellDataAndPieces(const std::string& dir)
     std::abs(v->GetComponent(node, 2) - 4.0) < 1e-12);
   // Two pieces of one grid.
   vtkNew<vtkXMLPStructuredGridWriter> pw;
-  pw->SetDataModeToBinary(); // ParaView 5.11 on Debian reads no appended data
+  curviflow::UseReadableDataMode(pw);
   pw->SetInputData(HalfAnnulus(0));
   pw->SetFileName((dir + "/half.pvts").c_str());
   pw->SetNumberOfPieces(2);
@@ -247,7 +248,7 @@ int CheckBadInput(const std::string& dir)
     { std::make_pair(mixed.Get(), "/mixed.vtm"), std::make_pair(empty.Get(), "/empty.vtm") })
   {
     vtkNew<vtkXMLMultiBlockDataWriter> w;
-    w->SetDataModeToBinary(); // ParaView 5.11 on Debian reads no appended data
+    curviflow::UseReadableDataMode(w);
     w->SetInputData(f.first);
     w->SetFileName((dir + f.second).c_str());
     CF_CHECK(w->Write() == 1);

@@ -3,6 +3,7 @@
 // input, pipeline information, progress, thread-count determinism, manual periodicity,
 // 2D grids, and a round trip through a .vti file.
 #include "CSpaceTestUtilities.h"
+#include "CurviFlowXMLWriting.h"
 #include "vtkCToCSpaceResample.h"
 #include "vtkCurvilinearFlowSource.h"
 
@@ -292,7 +293,7 @@ int CheckRoundTrip(vtkCToCSpaceResample* fc, int argc, char* argv[])
   const std::string file = std::string(tmp) + "/TestCSpacePipeline.vti";
   delete[] tmp;
   vtkNew<vtkXMLImageDataWriter> writer;
-  writer->SetDataModeToBinary(); // ParaView 5.11 on Debian reads no appended data
+  curviflow::UseReadableDataMode(writer);
   writer->SetInputConnection(fc->GetOutputPort());
   writer->SetFileName(file.c_str());
   CF_CHECK(writer->Write() == 1);
