@@ -20,6 +20,7 @@
 #include "CSpacePathKernel.h"
 #include "CurviFlowData.h"
 #include "CurviFlowFieldContract.h"
+#include "CurviFlowGridPoints.h"
 #include "TextureAdvectionKernel.h"
 #include "vtkCToCSpaceResample.h"
 #include "vtkCurvilinearFlowSource.h"
@@ -65,19 +66,7 @@ const char* IntegratorNames[] = { "Euler", "RK2", "RK4" };
 const char* PrecisionNames[] = { "float32", "float16", "uint8" };
 
 /// The grid's points and its kernel view.
-struct Grid
-{
-  std::vector<double> Points;
-  StructuredGrid View;
-  explicit Grid(vtkStructuredGrid* g)
-  {
-    Points.resize(3 * g->GetNumberOfPoints());
-    for (vtkIdType t = 0; t < g->GetNumberOfPoints(); ++t)
-      g->GetPoint(t, &Points[3 * t]);
-    g->GetDimensions(View.Dims);
-    View.Points = Points.data();
-  }
-};
+using Grid = curviflow::GridPoints;
 
 /// One texture resolution's field.
 struct Texture
@@ -121,11 +110,7 @@ float Quantise(float v, int precision, double range)
 /// Seeds: C-Space positions inside the grid, reproducible.
 std::vector<glm::dvec3> Seeds(const int dims[3])
 {
-  std::vector<glm::dvec3> s(NumberOfSeeds);
-  for (int i = 0; i < NumberOfSeeds; ++i)
-    for (int a = 0; a < 3; ++a)
-      s[i][a] = 1.0 + curviflow::HashUniform(3 * i + a, SeedHash) * (dims[a] - 3);
-  return s;
+  return curviflow::InteriorSeeds(dims, NumberOfSeeds, SeedHash);
 }
 
 /// The P-Space origins of the seeds' particles a time @p t earlier (RK45 traced back); NaN where
@@ -368,12 +353,10 @@ void PathErrors(const Texture& tex, const Grid& g, const std::vector<float>& coo
   }
   std::sort(d.begin(), d.end());
   row.Paths = int(d.size());
-  if (!d.empty())
-  {
-    row.PathMedian = d[d.size() / 2];
-    row.PathP90 = d[std::min(d.size() - 1, d.size() * 9 / 10)];
-    row.PathMax = d.back();
-  }
+  const curviflow::SampleSummary summary = curviflow::SummaryOfSorted(d);
+  row.PathMedian = summary.Median;
+  row.PathP90 = summary.P90;
+  row.PathMax = summary.Maximum;
 }
 
 void Study(const std::string& name, vtkStructuredGrid* grid, std::vector<Row>& rows)

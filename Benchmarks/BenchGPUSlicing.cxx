@@ -18,6 +18,7 @@
 //
 //   xvfb-run -a build/bin/BenchGPUSlicing [DATA_DIR [WIDTH [PLANES]]]
 #include "CurviFlowData.h"
+#include "CurviFlowGridPoints.h"
 #include "SliceGeometryKernel.h"
 #include "TextureAdvectionKernel.h"
 #include "vtkCurvilinearFlowSource.h"
@@ -425,14 +426,9 @@ bool Run(const std::string& name, vtkStructuredGrid* grid, int width, int planes
   double dir[3];
   cam->GetDirectionOfProjection(dir);
   s.Normal = -glm::dvec3(dir[0], dir[1], dir[2]); // depth grows towards the camera
-  int nd[3];
-  grid->GetDimensions(nd);
-  std::vector<double> pts(3 * grid->GetNumberOfPoints());
-  for (vtkIdType t = 0; t < grid->GetNumberOfPoints(); ++t)
-    grid->GetPoint(t, &pts[3 * t]);
-  curviflow::StructuredGrid g;
-  std::copy(nd, nd + 3, g.Dims);
-  g.Points = pts.data();
+  const curviflow::GridPoints points(grid);
+  const curviflow::StructuredGrid& g = points.View;
+  const int* nd = g.Dims;
   double lo, hi;
   curviflow::DepthRange(g, s.Normal, lo, hi);
   const double spacing = (hi - lo) / planes;

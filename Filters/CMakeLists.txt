@@ -11,6 +11,6 @@ vtk_module_add_module(CurviFlow::Filters
     CurviFlowSeedRegion.cxx
     vtkTextureAdvectionSchemes.cxx
     vtkTextureAdvectionBlocks.cxx vtkTextureAdvectionSeeding.cxx
-  NOWRAP_HEADERS CurviFlowFieldContract.h CurviFlowSeedRegion.h
+  NOWRAP_HEADERS CurviFlowFieldContract.h CurviFlowGridPoints.h CurviFlowSeedRegion.h
   PRIVATE_HEADERS CurviFlowBlockConnectivity.h CurviFlowChimera.h CurviFlowCSpaceArrays.h
     CurviFlowProgressStages.h)

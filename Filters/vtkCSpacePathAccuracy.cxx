@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkCSpacePathAccuracy.h"
 
+#include "CurviFlowGridPoints.h"
+
 #include "CSpacePathKernel.h"
 #include "CellLocationKernel.h"
 #include "CurviFlowFieldContract.h"
@@ -52,21 +54,6 @@ constexpr double CSpaceStepLength = 0.02;
 /// Guards the divisions by a speed or a cell size.
 constexpr double Tiny = 1e-300;
 
-/// The grid's points as doubles in @p points, and the grid over them.
-StructuredGrid GridOf(vtkStructuredGrid* input, std::vector<double>& points)
-{
-  const vtkIdType n = input->GetNumberOfPoints();
-  points.resize(3 * n);
-  for (vtkIdType t = 0; t < n; ++t)
-  {
-    input->GetPoint(t, &points[3 * t]);
-  }
-  StructuredGrid grid;
-  input->GetDimensions(grid.Dims);
-  grid.Points = points.data();
-  return grid;
-}
-
 /// C-Space positions of the points of @p seeds that lie inside @p grid, in order.
 std::vector<glm::dvec3> LocateSeeds(const StructuredGrid& grid, vtkPointSet* seeds)
 {
@@ -82,23 +69,6 @@ std::vector<glm::dvec3> LocateSeeds(const StructuredGrid& grid, vtkPointSet* see
     {
       seedXi.push_back(xi);
     }
-  }
-  return seedXi;
-}
-
-/// @p count reproducible C-Space positions (from @p seed), at least one node from the faces.
-std::vector<glm::dvec3> BuiltInSeeds(const int dims[3], int count, int seed)
-{
-  std::vector<glm::dvec3> seedXi;
-  for (int s = 0; s < count; ++s)
-  {
-    glm::dvec3 xi;
-    for (int a = 0; a < 3; ++a)
-    {
-      xi[a] = 1.0 +
-        curviflow::HashUniform(3 * s + a, std::uint64_t(seed) + SeedHashOffset) * (dims[a] - 3);
-    }
-    seedXi.push_back(xi);
   }
   return seedXi;
 }
@@ -203,12 +173,11 @@ void AddStatistics(vtkFieldData* fd, const PathComparison& c, const int dims[3])
     a->InsertNextValue(v);
     fd->AddArray(a);
   };
-  const std::vector<double>& samples = c.Samples;
-  const std::size_t m = samples.size();
-  add("MedianDeviation", m ? samples[m / 2] : 0.0);
-  add("P90Deviation", m ? samples[std::min(m - 1, m * 9 / 10)] : 0.0);
-  add("MaximumDeviation", m ? samples.back() : 0.0);
-  add("NumberOfSamples", double(m));
+  const curviflow::SampleSummary summary = curviflow::SummaryOfSorted(c.Samples);
+  add("MedianDeviation", summary.Median);
+  add("P90Deviation", summary.P90);
+  add("MaximumDeviation", summary.Maximum);
+  add("NumberOfSamples", double(c.Samples.size()));
   add("NumberOfPaths", double(c.Paths));
   vtkNew<vtkIntArray> where;
   where->SetName("MaximumDeviationCell");
@@ -316,12 +285,14 @@ int vtkCSpacePathAccuracy::RequestData(
   {
     return 0;
   }
-  std::vector<double> points;
-  const StructuredGrid grid = GridOf(input, points);
+  const curviflow::GridPoints gridPoints(input);
+  const StructuredGrid& grid = gridPoints.View;
 
   // Seeds: C-Space positions and their P-Space points.
-  const std::vector<glm::dvec3> seedXi =
-    userSeeds ? LocateSeeds(grid, userSeeds) : BuiltInSeeds(dims, this->NumberOfSeeds, this->Seed);
+  const std::vector<glm::dvec3> seedXi = userSeeds
+    ? LocateSeeds(grid, userSeeds)
+    : curviflow::InteriorSeeds(
+        dims, this->NumberOfSeeds, std::uint64_t(this->Seed) + SeedHashOffset);
   if (seedXi.empty())
   {
     vtkErrorMacro("No seed lies inside the grid.");

@@ -95,4 +95,32 @@ glm::dvec3 CSpaceToPSpace(const StructuredGrid& grid, const glm::dvec3& xi)
   return TrilinearPoint(corners, r);
 }
 
+std::vector<glm::dvec3> InteriorSeeds(const int dims[3], int count, std::uint64_t seed)
+{
+  std::vector<glm::dvec3> seeds;
+  for (int s = 0; s < count; ++s)
+  {
+    glm::dvec3 xi;
+    for (int a = 0; a < 3; ++a)
+    {
+      xi[a] = 1.0 + HashUniform(3 * std::uint64_t(s) + a, seed) * (dims[a] - 3);
+    }
+    seeds.push_back(xi);
+  }
+  return seeds;
+}
+
+SampleSummary SummaryOfSorted(const std::vector<double>& sorted)
+{
+  SampleSummary summary;
+  const std::size_t m = sorted.size();
+  if (m > 0)
+  {
+    summary.Median = sorted[m / 2];
+    summary.P90 = sorted[std::min(m - 1, m * 9 / 10)];
+    summary.Maximum = sorted.back();
+  }
+  return summary;
+}
+
 } // namespace curviflow

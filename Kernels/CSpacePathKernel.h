@@ -16,6 +16,9 @@
 
 #include <glm/glm.hpp>
 
+#include <cstdint>
+#include <vector>
+
 namespace curviflow
 {
 
@@ -33,6 +36,20 @@ CURVIFLOWKERNELS_EXPORT glm::dvec3 CSpaceToPSpace(const StructuredGrid& grid, co
 /// Cell of C-Space position @p xi (clamped to the grid's cells) and its mean edge length.
 CURVIFLOWKERNELS_EXPORT std::int64_t CellOfPosition(
   const StructuredGrid& grid, const glm::dvec3& xi, double* meanEdge = nullptr);
+
+/**
+ * @p count reproducible C-Space positions in a grid of @p dims nodes, uniform in the interior
+ * at least one node from every face (from HashUniform with @p seed): the path studies' seeds.
+ */
+CURVIFLOWKERNELS_EXPORT std::vector<glm::dvec3> InteriorSeeds(
+  const int dims[3], int count, std::uint64_t seed);
+
+/// Median, 90th percentile and maximum of a sorted sample (zeros when it is empty).
+struct SampleSummary
+{
+  double Median = 0.0, P90 = 0.0, Maximum = 0.0;
+};
+CURVIFLOWKERNELS_EXPORT SampleSummary SummaryOfSorted(const std::vector<double>& sorted);
 
 } // namespace curviflow
 
