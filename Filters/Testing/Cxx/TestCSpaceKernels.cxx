@@ -100,6 +100,31 @@ int CheckSolidCellRanges()
 }
 }
 
+namespace
+{
+/// CSpacePathKernel's helpers of the path studies: the seeds and the sample summary.
+int CheckPathStudyHelpers()
+{
+  // The path studies' seeds: reproducible, at least one node inside every face.
+  const int sdims[3] = { 5, 9, 40 };
+  const std::vector<glm::dvec3> seeds = InteriorSeeds(sdims, 500, 7);
+  CF_CHECK(seeds.size() == 500 && InteriorSeeds(sdims, 500, 7) == seeds);
+  CF_CHECK(InteriorSeeds(sdims, 500, 8) != seeds);
+  for (const glm::dvec3& xi : seeds)
+    for (int a = 0; a < 3; ++a)
+      CF_CHECK(xi[a] >= 1.0 && xi[a] <= sdims[a] - 2.0);
+  // The sample summary: median, 90th percentile (index floor(0.9 m)) and maximum.
+  const SampleSummary ten = SummaryOfSorted({ 1, 2, 3, 4, 5, 6, 7, 8, 9, 11 });
+  CF_CHECK(ten.Median == 6 && ten.P90 == 11 && ten.Maximum == 11);
+  const SampleSummary one = SummaryOfSorted({ 0.25 });
+  CF_CHECK(one.Median == 0.25 && one.P90 == 0.25 && one.Maximum == 0.25);
+  const SampleSummary none = SummaryOfSorted({});
+  CF_CHECK(none.Median == 0 && none.P90 == 0 && none.Maximum == 0);
+  return EXIT_SUCCESS;
+}
+
+}
+
 int TestCSpaceKernels(int, char*[])
 {
   // Texel counts: explicit, oversampled, power of two, flat axes.
@@ -209,21 +234,10 @@ int TestCSpaceKernels(int, char*[])
   ClassifyCells(&lo, &hi, +1, 1e-6, 0, 1, &cf);
   CF_CHECK(cf == CellFolded);
 
-  // The path studies' seeds: reproducible, at least one node inside every face.
-  const int sdims[3] = { 5, 9, 40 };
-  const std::vector<glm::dvec3> seeds = InteriorSeeds(sdims, 500, 7);
-  CF_CHECK(seeds.size() == 500 && InteriorSeeds(sdims, 500, 7) == seeds);
-  CF_CHECK(InteriorSeeds(sdims, 500, 8) != seeds);
-  for (const glm::dvec3& xi : seeds)
-    for (int a = 0; a < 3; ++a)
-      CF_CHECK(xi[a] >= 1.0 && xi[a] <= sdims[a] - 2.0);
-  // The sample summary: median, 90th percentile (index floor(0.9 m)) and maximum.
-  const SampleSummary ten = SummaryOfSorted({ 1, 2, 3, 4, 5, 6, 7, 8, 9, 11 });
-  CF_CHECK(ten.Median == 6 && ten.P90 == 11 && ten.Maximum == 11);
-  const SampleSummary one = SummaryOfSorted({ 0.25 });
-  CF_CHECK(one.Median == 0.25 && one.P90 == 0.25 && one.Maximum == 0.25);
-  const SampleSummary none = SummaryOfSorted({});
-  CF_CHECK(none.Median == 0 && none.P90 == 0 && none.Maximum == 0);
+  if (CheckPathStudyHelpers() != EXIT_SUCCESS)
+  {
+    return EXIT_FAILURE;
+  }
 
   return CheckSolidCellRanges();
 }
