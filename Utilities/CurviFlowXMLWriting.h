@@ -6,7 +6,7 @@
 #ifndef CurviFlowXMLWriting_h
 #define CurviFlowXMLWriting_h
 
-#include "vtkXMLWriterBase.h"
+#include "vtkXMLWriter.h"
 
 namespace curviflow
 {
@@ -14,7 +14,7 @@ namespace curviflow
  * Inline binary data instead of VTK's default appended data: Debian's ParaView 5.11 (its
  * VTK 9.2) cannot read XML files with appended data, and what we write must open there.
  */
-inline void UseReadableDataMode(vtkXMLWriterBase* writer)
+inline void UseReadableDataMode(vtkXMLWriter* writer)
 {
   writer->SetDataModeToBinary();
 }
