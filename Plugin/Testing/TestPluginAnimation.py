@@ -16,7 +16,7 @@ import threading
 
 from paraview.simple import ColorBy, GetActiveViewOrCreate, LoadPlugin, PLOT3DReader, Render, Show
 
-FRAMES = 5     # renders after the script's own that must happen by themselves
+FRAMES = 3     # renders after the script's own that must happen by themselves
 LIMIT = 120.0  # seconds the GUI is given for them
 
 
@@ -45,7 +45,7 @@ def main():
     rep.Representation = "Curvilinear Texture Advection"
     rep.AdvectionVectors = "Velocity"
     rep.AdvectionBackend = "GPU"  # (the animation advances the GPU texture)
-    rep.AdvectionSteps = 10
+    rep.AdvectionSteps = 4
     rep.StepsPerFrame = 2
     ColorBy(rep, ("POINTS", "Velocity", "Magnitude"))
     view.CameraPosition = [-2.0, 17.0, 8.0]

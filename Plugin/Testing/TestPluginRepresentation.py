@@ -63,7 +63,8 @@ def main():
     LoadPlugin(plugin, remote=False, ns=globals())
     view = GetActiveViewOrCreate("RenderView")
     rep = show_fin(xyz, q, view)
-    rep.AdvectionSteps = 60  # (half the default: the test's time)
+    # (Half the default steps: the test's time; without a baseline -- the MPI run -- a third.)
+    rep.AdvectionSteps = 60 if len(sys.argv) == 5 else 20
     lut = GetColorTransferFunction("Velocity")
     lut.ApplyPreset("Turbo", True)
     lut.RescaleTransferFunction(0.0, 3.2)
