@@ -35,7 +35,7 @@ constexpr int DefaultSteps = 120;
 constexpr double DefaultFading = 0.012;
 constexpr double DefaultSpotDensity = 0.02;
 constexpr double DefaultSamplingFactor = 2.0;
-constexpr int AnimationPulse = 24; // steps of an injection pulse while animating
+constexpr int AnimationPulse = 24;           // steps of an injection pulse while animating
 constexpr double DefaultTexelsPerStep = 4.0; // (two cells at the default sampling factor)
 // The material when shading (the texture's streaks read as tubes under the headlight).
 constexpr double ShadeAmbient = 0.35, ShadeDiffuse = 0.75, ShadeSpecular = 0.25,
@@ -460,5 +460,10 @@ void vtkCurvilinearTextureAdvectionRepresentation::PrintSelf(ostream& os, vtkInd
   this->Superclass::PrintSelf(os, indent);
   os << indent << "VectorsName: " << (this->VectorsName.empty() ? "(active)" : this->VectorsName)
      << "\n";
+  os << indent << "SeedRegion: " << (this->SeedAlongWalls ? "walls and vortex cores" : "everywhere")
+     << "\n";
+  os << indent << "TextureOpacity: " << this->TextureOpacity << "\n";
+  os << indent << "OpacityThreshold: " << this->OpacityThreshold << "\n";
+  os << indent << "Advection: " << this->Advection << "\n";
   os << indent << "Mapper: " << this->Mapper << "\n";
 }
