@@ -121,7 +121,7 @@
       <DoubleVectorProperty name="DyeRadius" command="SetDyeRadius" number_of_elements="1"
                             default_values="1">
         <DoubleRangeDomain name="range" min="0"/>
-        <Documentation>Dye at seeds: the dye's radius around each seed, in texels.</Documentation>
+        <Documentation>Dye at seeds: the dye's radius around each seed, in C-Space node units.</Documentation>
       </DoubleVectorProperty>
       <IntVectorProperty name="AdvectedTexture" command="SetInitialTexture" number_of_elements="1"
                          default_values="1">
