@@ -9,8 +9,8 @@
 
 #include "CurviFlowRenderContext.h"
 #include "CurviFlowRenderOptions.h"
-#include "CurviFlowSeedRegion.h"
 #include "CurviFlowRenderSizing.h"
+#include "CurviFlowSeedRegion.h"
 
 #include "vtkType.h"
 
