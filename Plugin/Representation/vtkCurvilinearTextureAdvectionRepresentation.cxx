@@ -41,40 +41,22 @@ constexpr double DefaultTexelsPerStep = 4.0; // (two cells at the default sampli
 constexpr double ShadeAmbient = 0.35, ShadeDiffuse = 0.75, ShadeSpecular = 0.25,
                  ShadeSpecularPower = 20.0;
 
-/// Bounds of a data set or of a composite's leaves; false when there is nothing.
-bool DataBoundsOf(vtkDataObject* data, double bounds[6])
+/// Bounds of a data set or of a composite's leaves (uninitialized when there is nothing).
+void DataBoundsOf(vtkDataObject* data, double bounds[6])
 {
   vtkMath::UninitializeBounds(bounds);
   if (auto* ds = vtkDataSet::SafeDownCast(data))
   {
     ds->GetBounds(bounds);
-    return vtkMath::AreBoundsInitialized(bounds);
   }
-  auto* cds = vtkCompositeDataSet::SafeDownCast(data);
-  if (!cds)
+  else if (auto* cds = vtkCompositeDataSet::SafeDownCast(data))
   {
-    return false;
+    cds->GetBounds(bounds); // (its leaves' bounding box; invalid when no leaf has a point)
   }
-  vtkSmartPointer<vtkCompositeDataIterator> it;
-  it.TakeReference(cds->NewIterator());
-  bool any = false;
-  for (it->InitTraversal(); !it->IsDoneWithTraversal(); it->GoToNextItem())
+  if (!vtkMath::AreBoundsInitialized(bounds))
   {
-    auto* leaf = vtkDataSet::SafeDownCast(it->GetCurrentDataObject());
-    if (!leaf || leaf->GetNumberOfPoints() == 0)
-    {
-      continue;
-    }
-    double b[6];
-    leaf->GetBounds(b);
-    for (int a = 0; a < 3; ++a)
-    {
-      bounds[2 * a] = any ? std::min(bounds[2 * a], b[2 * a]) : b[2 * a];
-      bounds[2 * a + 1] = any ? std::max(bounds[2 * a + 1], b[2 * a + 1]) : b[2 * a + 1];
-    }
-    any = true;
+    vtkMath::UninitializeBounds(bounds);
   }
-  return any;
 }
 
 /**
