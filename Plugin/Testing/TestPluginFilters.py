@@ -11,14 +11,10 @@ import math
 import os
 import sys
 
-try:  # hold the X display before ParaView opens any window (Examples/Python/hold_display.py)
-    sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..",
-                                    "Examples", "Python"))
-    import hold_display
-
-    hold_display.hold()
-except (NameError, ImportError):
-    pass  # (the GUI runs this through --script, without __file__; Qt holds its display)
+try:
+    import plugin_test_display  # noqa: F401 (holds the X display: plugin_test_display.py)
+except ImportError:
+    pass  # (the GUI, through --script: Qt holds its display)
 
 from paraview import servermanager
 from paraview.simple import LoadPlugin, PLOT3DReader

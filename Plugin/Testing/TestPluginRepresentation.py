@@ -3,7 +3,8 @@
 Advection" in a render view (coloured by the speed, noise spots along the walls and at the
 vortex cores, streaks by injection and fading), its screenshot compared with the baseline. In
 pvpython with a baseline, also the properties that change the picture: the colour map's
-opacity mapping (a focus), the seed region, and dye released at a ParaView Line source.
+opacity mapping (a focus), the seed region, dye released at a ParaView Line source, the
+animation (two renders differ); and the two-block fin.
 
     pvpython TestPluginRepresentation.py PLUGIN_FILE DATA_DIR OUT_DIR [BASELINE_PNG]
     CURVIFLOW_PLUGIN_TEST_ARGS="PLUGIN_FILE|DATA_DIR|OUT_DIR|BASELINE_PNG" \
@@ -15,14 +16,10 @@ data are missing.
 import os
 import sys
 
-try:  # hold the X display before ParaView opens any window (Examples/Python/hold_display.py)
-    sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..",
-                                    "Examples", "Python"))
-    import hold_display
-
-    hold_display.hold()
-except (NameError, ImportError):
-    pass  # (the GUI runs this through --script, without __file__; Qt holds its display)
+try:
+    import plugin_test_display  # noqa: F401 (holds the X display: plugin_test_display.py)
+except ImportError:
+    pass  # (the GUI, through --script: Qt holds its display)
 
 from paraview.simple import (GetColorTransferFunction, GetOpacityTransferFunction,
                              GetActiveViewOrCreate, LoadPlugin, PLOT3DReader, Render,
