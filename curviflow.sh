@@ -51,8 +51,7 @@ install_packages() {
 build_project() {
   mkdir -p "$build"
   # (CMakeLists.txt finds ParaView's package first, and with it ParaView's VTK.)
-  cmake -S "$here" -B "$build" -DCMAKE_BUILD_TYPE=Release \
-    >"$build/configure.log" 2>&1 ||
+  cmake -S "$here" -B "$build" -DCMAKE_BUILD_TYPE=Release >"$build/configure.log" 2>&1 ||
     { cat "$build/configure.log"; exit 1; }
   cmake --build "$build" -j "$(nproc)"
 }
