@@ -81,7 +81,7 @@ void ResetBlockCoordinates(
 }
 
 void AdvectBlockCoordinateStep(const AdvectionField& f, const float* in, float* out, double dt,
-  Integrator method, std::int64_t begin, std::int64_t end)
+  Integrator method, std::int64_t begin, std::int64_t end, const SubStepRule& rule)
 {
   const std::int64_t d0 = f.Dims[0], d1 = f.Dims[1];
   for (std::int64_t n = begin; n < end; ++n)
@@ -90,7 +90,7 @@ void AdvectBlockCoordinateStep(const AdvectionField& f, const float* in, float* 
     bool ok = !f.Valid || f.Valid[n];
     if (ok)
     {
-      BackTrace(f, p, dt, method);
+      BackTrace(f, p, dt, method, rule);
       ok = CanonicalPosition(f, p);
     }
     glm::dvec3 c(0.0);

@@ -48,7 +48,8 @@ CURVIFLOWKERNELS_EXPORT void ResetBlockCoordinates(
  * leaves the extended texture, meets a hole, or touches a lost texel.
  */
 CURVIFLOWKERNELS_EXPORT void AdvectBlockCoordinateStep(const AdvectionField& f, const float* in,
-  float* out, double dt, Integrator method, std::int64_t begin, std::int64_t end);
+  float* out, double dt, Integrator method, std::int64_t begin, std::int64_t end,
+  const SubStepRule& rule = SubStepRule());
 
 /**
  * Refresh every ghost texel of every block's extended coordinates @p coords[b]: the gather's

@@ -268,25 +268,59 @@ glm::dvec3 SampleVelocity(const AdvectionField& f, const glm::dvec3& pIn)
   return u;
 }
 
-void BackTrace(const AdvectionField& f, glm::dvec3& p, double dt, Integrator integrator)
+namespace
 {
-  const glm::dvec3 k1 = SampleVelocity(f, p);
+/// One integrator step of @p h back from @p p, @p k1 the velocity at @p p.
+glm::dvec3 IntegratorStep(const AdvectionField& f, const glm::dvec3& p, double h,
+  const glm::dvec3& k1, Integrator integrator)
+{
   switch (integrator)
   {
     case Integrator::Euler:
-      p -= dt * k1;
-      break;
+      return p - h * k1;
     case Integrator::RK2:
-      p -= dt * SampleVelocity(f, p - 0.5 * dt * k1);
-      break;
+      return p - h * SampleVelocity(f, p - 0.5 * h * k1);
     case Integrator::RK4:
+    default:
     {
-      const glm::dvec3 k2 = SampleVelocity(f, p - 0.5 * dt * k1);
-      const glm::dvec3 k3 = SampleVelocity(f, p - 0.5 * dt * k2);
-      const glm::dvec3 k4 = SampleVelocity(f, p - dt * k3);
-      p -= dt / 6.0 * (k1 + 2.0 * k2 + 2.0 * k3 + k4);
+      const glm::dvec3 k2 = SampleVelocity(f, p - 0.5 * h * k1);
+      const glm::dvec3 k3 = SampleVelocity(f, p - 0.5 * h * k2);
+      const glm::dvec3 k4 = SampleVelocity(f, p - h * k3);
+      return p - h / 6.0 * (k1 + 2.0 * k2 + 2.0 * k3 + k4);
+    }
+  }
+}
+
+/// A sub-step ends the trace when it covers the remaining time to this relative slack, so
+/// that round-off never leaves a vanishing last sub-step (on either path).
+constexpr double SubStepSlack = 1e-5;
+}
+
+int BackTrace(const AdvectionField& f, glm::dvec3& p, double dt, Integrator integrator,
+  const SubStepRule& rule, bool* capped)
+{
+  const double sign = dt < 0.0 ? -1.0 : 1.0;
+  double remaining = std::abs(dt);
+  const int cap = std::max(rule.MaximumSubSteps, 1);
+  int taken = 0;
+  while (taken < cap)
+  {
+    const glm::dvec3 k1 = SampleVelocity(f, p);
+    const double travel = glm::length(k1) * remaining;
+    const bool fits = !(travel > rule.MaximumTexels * (1.0 + SubStepSlack));
+    const bool last = fits || taken + 1 == cap;
+    if (capped)
+    {
+      *capped = !fits;
+    }
+    const double h = last ? remaining : rule.MaximumTexels / glm::length(k1);
+    p = IntegratorStep(f, p, sign * h, k1, integrator);
+    ++taken;
+    if (last)
+    {
       break;
     }
+    remaining -= h;
   }
   for (int a = 0; a < 3; ++a)
   {
@@ -298,6 +332,7 @@ void BackTrace(const AdvectionField& f, glm::dvec3& p, double dt, Integrator int
       p[a] = p[a] >= last ? 0.0 : p[a];
     }
   }
+  return taken;
 }
 
 namespace
@@ -321,7 +356,7 @@ void AdvectScalarStep(const AdvectionField& f, const float* in, float* out,
       continue;
     }
     glm::dvec3 p = TexelPosition(f, n);
-    BackTrace(f, p, o.TimeStep, o.Method);
+    BackTrace(f, p, o.TimeStep, o.Method, o.SubSteps);
     float v = static_cast<float>(SamplePadded(f, in, p, o.InflowValue));
     v *= keep;
     if (o.Injection)
@@ -371,6 +406,7 @@ AdvectionStepOptions TransportOnly(const AdvectionStepOptions& options, bool rev
   o.TimeStep = reverse ? -options.TimeStep : options.TimeStep;
   o.Method = options.Method;
   o.InflowValue = options.InflowValue;
+  o.SubSteps = options.SubSteps;
   return o;
 }
 
@@ -387,7 +423,7 @@ void MacCormackCorrectionStep(const AdvectionField& f, const float* in, const fl
       continue;
     }
     glm::dvec3 p = TexelPosition(f, n);
-    BackTrace(f, p, o.TimeStep, o.Method);
+    BackTrace(f, p, o.TimeStep, o.Method, o.SubSteps);
     float lo, hi;
     SampleRange(f, in, p, o.InflowValue, lo, hi);
     float v = hat[n] + 0.5f * (in[n] - tilde[n]);
@@ -405,7 +441,7 @@ void MacCormackCorrectionStep(const AdvectionField& f, const float* in, const fl
 }
 
 void AdvectCoordinateStep(const AdvectionField& f, const float* in, float* out, double dt,
-  Integrator method, std::int64_t begin, std::int64_t end)
+  Integrator method, std::int64_t begin, std::int64_t end, const SubStepRule& rule)
 {
   for (std::int64_t n = begin; n < end; ++n)
   {
@@ -413,7 +449,7 @@ void AdvectCoordinateStep(const AdvectionField& f, const float* in, float* out, 
     bool ok = !f.Valid || f.Valid[n];
     if (ok)
     {
-      BackTrace(f, p, dt, method);
+      BackTrace(f, p, dt, method, rule);
       ok = CanonicalPosition(f, p);
     }
     glm::dvec3 c(0.0);
@@ -459,6 +495,31 @@ void AdvectCoordinateStep(const AdvectionField& f, const float* in, float* out, 
       out[3 * n + a] = ok ? static_cast<float>(c[a]) : -1.0f;
     }
   }
+}
+
+SubStepStatistics MeasureSubSteps(
+  const AdvectionField& f, double dt, Integrator integrator, const SubStepRule& rule)
+{
+  SubStepStatistics s;
+  double total = 0.0;
+  for (std::int64_t n = 0; n < f.NumberOfTexels(); ++n)
+  {
+    if (f.Valid && !f.Valid[n])
+    {
+      continue;
+    }
+    glm::dvec3 p = TexelPosition(f, n);
+    bool capped = false;
+    const int k = BackTrace(f, p, dt, integrator, rule, &capped);
+    ++s.Texels;
+    total += k;
+    s.Maximum = std::max(s.Maximum, k);
+    s.Capped += capped ? 1 : 0;
+    const int bin = k <= 1 ? 0 : k <= 2 ? 1 : k <= 4 ? 2 : k <= 8 ? 3 : k <= 16 ? 4 : 5;
+    ++s.Histogram[bin];
+  }
+  s.Mean = s.Texels > 0 ? total / double(s.Texels) : 0.0;
+  return s;
 }
 
 float QuantiseHalf(float v)

@@ -90,11 +90,49 @@ CURVIFLOWKERNELS_EXPORT double SamplePadded(
 CURVIFLOWKERNELS_EXPORT glm::dvec3 SampleVelocity(const AdvectionField& f, const glm::dvec3& p);
 
 /**
- * Trace back from @p p over a time @p dt: integrate dp/dt = -u_p(p) with one step of the
- * integrator. Periodic axes of the result are wrapped; other axes may lie outside the domain.
+ * Local sub-stepping of a back-trace: each texel integrates its trace over the global step in
+ * as many sub-steps as its own C-Space speed needs, so that the global step need not be chosen
+ * for the fastest texels. A sub-step starts with the velocity k1 at its start point (the
+ * integrator's first stage) and lasts h = MaximumTexels / |k1|, the remaining time where that is
+ * shorter, and the remaining time in any case when it is the MaximumSubSteps-th. The GPU's
+ * fragment program applies the same rule.
  */
-CURVIFLOWKERNELS_EXPORT void BackTrace(
-  const AdvectionField& f, glm::dvec3& p, double dt, Integrator integrator);
+struct SubStepRule
+{
+  double MaximumTexels = 1.0; ///< the longest sub-step, in texels at its start point's speed
+  int MaximumSubSteps = 1;    ///< the cap per texel and step; 1: one step of dt (the paper's)
+};
+
+/// The advection filters' default cap of sub-steps per texel and step.
+constexpr int DefaultMaximumSubSteps = 16;
+/// The sub-step travel the advection filters default to (texels).
+constexpr double DefaultSubStepTexels = 1.0;
+
+/**
+ * Trace back from @p p over a time @p dt: integrate dp/dt = -u_p(p) with the integrator in the
+ * sub-steps of @p rule (by default one step of dt). Periodic axes of the result are wrapped;
+ * other axes may lie outside the domain. Returns the number of sub-steps taken; @p capped
+ * (optional) tells whether the last one was longer than the rule's MaximumTexels.
+ */
+CURVIFLOWKERNELS_EXPORT int BackTrace(const AdvectionField& f, glm::dvec3& p, double dt,
+  Integrator integrator, const SubStepRule& rule = SubStepRule(), bool* capped = nullptr);
+
+/// Sub-steps of the back-traces of one step of @p dt over the valid texels of a field.
+struct SubStepStatistics
+{
+  std::int64_t Texels = 0;                          ///< valid texels traced
+  double Mean = 0.0;                                ///< sub-steps per texel
+  int Maximum = 0;                                  ///< the most sub-steps of a texel
+  std::int64_t Capped = 0;                          ///< texels whose trace reached the cap
+  std::int64_t Histogram[6] = { 0, 0, 0, 0, 0, 0 }; ///< 1, 2, 3-4, 5-8, 9-16, >16 sub-steps
+};
+
+/**
+ * The sub-steps one step of @p dt takes at every valid texel of @p f under @p rule (the same
+ * back-traces as the step itself), for the advection's report.
+ */
+CURVIFLOWKERNELS_EXPORT SubStepStatistics MeasureSubSteps(
+  const AdvectionField& f, double dt, Integrator integrator, const SubStepRule& rule);
 
 /// How a step transports the values.
 enum class AdvectionScheme
@@ -114,6 +152,7 @@ struct AdvectionStepOptions
   const float* Injection = nullptr; ///< optional dye source: v <- max(v, source) each step
   const float* Blend = nullptr;     ///< optional noise for blending: v <- (1 - b) v + b noise
   float BlendWeight = 0.0f;
+  SubStepRule SubSteps; ///< local sub-stepping of every back-trace
   ///@{
   /// Level-set dye (LevelSetDyeKernel.h): the values are phi, renormalised after every
   /// ReinitializationInterval-th step (counted from FirstStep); LevelSetBand 0: not a level set.
@@ -215,7 +254,8 @@ CURVIFLOWKERNELS_EXPORT void SampleRange(const AdvectionField& f, const float* v
  * components (their final value is the inflow value).
  */
 CURVIFLOWKERNELS_EXPORT void AdvectCoordinateStep(const AdvectionField& f, const float* in,
-  float* out, double dt, Integrator method, std::int64_t begin, std::int64_t end);
+  float* out, double dt, Integrator method, std::int64_t begin, std::int64_t end,
+  const SubStepRule& rule = SubStepRule());
 
 /**
  * The @p quantile (in [0, 1]) of the texel speeds |u_p| (texels per time unit) over the valid

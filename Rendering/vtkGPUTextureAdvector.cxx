@@ -309,6 +309,8 @@ void vtkGPUTextureAdvector::SetTraceUniforms(
   prog->SetUniform1iv("originArr", 3, origin);
   prog->SetUniformf("dt", static_cast<float>(o.TimeStep));
   prog->SetUniformi("method", static_cast<int>(o.Method));
+  prog->SetUniformi("maxSubSteps", o.SubSteps.MaximumSubSteps);
+  prog->SetUniformf("subStepTexels", static_cast<float>(o.SubSteps.MaximumTexels));
   prog->SetUniformi("hardware", this->HardwareInterpolation ? 1 : 0);
 }
 

@@ -26,6 +26,8 @@ uniform int blockPeriodic[3 * MaxAtlasBlocks];
 uniform int slice;          // the texture's layer drawn
 uniform float dt;
 uniform int method;        // 0 Euler, 1 RK2, 2 RK4
+uniform int maxSubSteps;   // local sub-stepping (curviflow::SubStepRule): the cap per texel
+uniform float subStepTexels; // the longest sub-step, texels at its start point's speed
 uniform int hardware;      // 1: hardware-filtered lookups, 0: exact fp32 trilinear
 uniform float inflow;
 uniform float keep;        // 1 - attenuation
@@ -127,23 +129,42 @@ vec3 velocityAt(vec3 pIn)
   return v;
 }
 
-vec3 backTrace(vec3 p)
+// One integrator step of h back from p, k1 the velocity at p.
+vec3 integratorStep(vec3 p, float h, vec3 k1)
 {
-  vec3 k1 = velocityAt(p);
   if (method == 0)
   {
-    p -= dt * k1;
+    return p - h * k1;
   }
-  else if (method == 1)
+  if (method == 1)
   {
-    p -= dt * velocityAt(p - 0.5 * dt * k1);
+    return p - h * velocityAt(p - 0.5 * h * k1);
   }
-  else
+  vec3 k2 = velocityAt(p - 0.5 * h * k1);
+  vec3 k3 = velocityAt(p - 0.5 * h * k2);
+  vec3 k4 = velocityAt(p - h * k3);
+  return p - h / 6.0 * (k1 + 2.0 * k2 + 2.0 * k3 + k4);
+}
+
+// curviflow::BackTrace: sub-steps of at most subStepTexels texels of travel at their start
+// point's speed, at most maxSubSteps of them, the last one taking the remaining time.
+vec3 backTrace(vec3 p)
+{
+  float sgn = dt < 0.0 ? -1.0 : 1.0;
+  float remaining = abs(dt);
+  int cap = max(maxSubSteps, 1);
+  for (int n = 0; n < cap; ++n)
   {
-    vec3 k2 = velocityAt(p - 0.5 * dt * k1);
-    vec3 k3 = velocityAt(p - 0.5 * dt * k2);
-    vec3 k4 = velocityAt(p - dt * k3);
-    p -= dt / 6.0 * (k1 + 2.0 * k2 + 2.0 * k3 + k4);
+    vec3 k1 = velocityAt(p);
+    float speed = length(k1);
+    bool last = n + 1 == cap || !(speed * remaining > subStepTexels * (1.0 + 1e-5));
+    float h = last ? remaining : subStepTexels / speed;
+    p = integratorStep(p, sgn * h, k1);
+    if (last)
+    {
+      break;
+    }
+    remaining -= h;
   }
   return wrapPeriodic(p);
 }
