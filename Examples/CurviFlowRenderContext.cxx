@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "CurviFlowRenderContext.h"
 
+#include "BodyViewKernel.h"
 #include "CurviFlowFieldContract.h"
 
 #include "vtkCurvilinearWallFilter.h"
@@ -99,41 +100,6 @@ void SyncAxesCamera(vtkObject* caller, unsigned long, void* clientData, void*)
   axes->ResetCameraClippingRange();
 }
 
-/// Area-weighted normal sum, area and area-weighted centroid of each wall face's quads.
-struct FaceGeometry
-{
-  double Normal[3] = { 0, 0, 0 }, Centroid[3] = { 0, 0, 0 }, Area = 0.0;
-};
-
-std::array<FaceGeometry, 6> WallFaceGeometry(vtkPolyData* walls)
-{
-  std::array<FaceGeometry, 6> faces;
-  vtkDataArray* faceOf = walls->GetCellData()->GetArray("WallFace");
-  for (vtkIdType c = 0; faceOf && c < walls->GetNumberOfCells(); ++c)
-  {
-    vtkCell* quad = walls->GetCell(c);
-    double p[4][3];
-    for (int k = 0; k < 4; ++k)
-      walls->GetPoint(quad->GetPointId(k), p[k]);
-    double d1[3], d2[3], n[3];
-    vtkMath::Subtract(p[2], p[0], d1);
-    vtkMath::Subtract(p[3], p[1], d2);
-    vtkMath::Cross(d1, d2, n); // twice the quad's area vector
-    const double area = 0.5 * vtkMath::Norm(n);
-    FaceGeometry& f = faces[int(faceOf->GetTuple1(c))];
-    for (int a = 0; a < 3; ++a)
-    {
-      f.Normal[a] += 0.5 * n[a];
-      f.Centroid[a] += area * 0.25 * (p[0][a] + p[1][a] + p[2][a] + p[3][a]);
-    }
-    f.Area += area;
-  }
-  for (FaceGeometry& f : faces)
-    for (int a = 0; f.Area > 0.0 && a < 3; ++a)
-      f.Centroid[a] /= f.Area;
-  return faces;
-}
-
 /// The mean direction of @p name over the blocks' nodes (zero when absent).
 void MeanFlow(const std::vector<vtkStructuredGrid*>& blocks, const std::string& name, double m[3])
 {
@@ -150,35 +116,41 @@ void MeanFlow(const std::vector<vtkStructuredGrid*>& blocks, const std::string& 
   }
 }
 
-/// The framed view of ContextReport (Up, Side) from the wall surface.
+/// The framed view of ContextReport (Up, Side, wall areas) from the wall surface: the body
+/// seen from where it is largest on the screen with the flow across it (BodyViewKernel).
 void FrameOnWalls(vtkPolyData* walls, const std::vector<vtkStructuredGrid*>& blocks,
   const std::string& velocity, const double gridBounds[6], ContextReport& r)
 {
-  const std::array<FaceGeometry, 6> faces = WallFaceGeometry(walls);
-  int floor = -1, body = -1;
-  for (int f = 0; f < 6; ++f)
+  r.WallAreas.clear();
+  glm::dvec3 centroid(0.0);
+  double total = 0.0;
+  for (vtkIdType c = 0; c < walls->GetNumberOfCells(); ++c)
   {
-    if (faces[f].Area <= 0.0)
+    vtkCell* quad = walls->GetCell(c);
+    if (quad->GetNumberOfPoints() != 4)
       continue;
-    floor = (floor < 0 || faces[f].Area > faces[floor].Area) ? f : floor;
-    body = (body < 0 || faces[f].Area < faces[body].Area) ? f : body;
+    glm::dvec3 p[4];
+    for (int k = 0; k < 4; ++k)
+      walls->GetPoint(quad->GetPointId(k), &p[k][0]);
+    const glm::dvec3 area = 0.5 * glm::cross(p[2] - p[0], p[3] - p[1]);
+    r.WallAreas.push_back(area);
+    centroid += glm::length(area) * 0.25 * (p[0] + p[1] + p[2] + p[3]);
+    total += glm::length(area);
   }
-  // Quads point into the body: up is the floor's normal reversed.
-  for (int a = 0; a < 3; ++a)
-    r.Up[a] = -faces[floor].Normal[a];
-  if (vtkMath::Normalize(r.Up) == 0.0)
-    r.Up[0] = 0.0, r.Up[1] = 0.0, r.Up[2] = 1.0;
+  if (total > 0.0)
+    centroid /= total;
   double flow[3];
   MeanFlow(blocks, velocity, flow);
-  vtkMath::Cross(r.Up, flow, r.Side);
-  if (vtkMath::Normalize(r.Side) == 0.0)
-    vtkMath::Perpendiculars(r.Up, r.Side, flow, 0.0);
-  // Look from the side of the body where the flow is (the grid's centre).
-  double toFluid[3];
+  const glm::dvec3 centre(0.5 * (gridBounds[0] + gridBounds[1]),
+    0.5 * (gridBounds[2] + gridBounds[3]), 0.5 * (gridBounds[4] + gridBounds[5]));
+  const curviflow::BodyView view = curviflow::ChooseBodyView(
+    r.WallAreas, glm::dvec3(flow[0], flow[1], flow[2]), centre - centroid);
   for (int a = 0; a < 3; ++a)
-    toFluid[a] = 0.5 * (gridBounds[2 * a] + gridBounds[2 * a + 1]) - faces[body].Centroid[a];
-  if (vtkMath::Dot(toFluid, r.Side) < 0.0)
-    vtkMath::MultiplyScalar(r.Side, -1.0);
+  {
+    r.Side[a] = view.Direction[a];
+    r.Up[a] = view.Up[a];
+  }
+  r.LargestWallArea = view.Largest;
 }
 
 void AddAxes(vtkRenderer* ren, const Palette& p)
@@ -373,14 +345,14 @@ void AddLegend(
   ren->AddActor2D(bar);
 }
 
-void ConfigureCamera(vtkRenderer* ren, const ContextReport& r, const CameraOptions& c)
+double ConfigureCamera(vtkRenderer* ren, const ContextReport& r, const CameraOptions& c)
 {
   vtkCamera* cam = ren->GetActiveCamera();
   cam->SetParallelProjection(c.Parallel);
   if (r.FramedOnWalls)
   {
-    // Across the flow, level with the floor, then the options' angles about the floor's normal
-    // and up from it.
+    // The body where it is largest on the screen, the flow across it; then the options' angles
+    // (the elevation turns the view about the flow, the azimuth towards it).
     cam->SetFocalPoint(0.0, 0.0, 0.0);
     cam->SetPosition(r.Side);
     cam->SetViewUp(r.Up);
@@ -399,6 +371,13 @@ void ConfigureCamera(vtkRenderer* ren, const ContextReport& r, const CameraOptio
     cam->OrthogonalizeViewUp();
   cam->Zoom(c.Zoom);
   ren->ResetCameraClippingRange();
+  if (r.FramedOnWalls && r.LargestWallArea > 0.0)
+  {
+    double d[3];
+    cam->GetDirectionOfProjection(d);
+    return curviflow::ProjectedArea(r.WallAreas, glm::dvec3(d[0], d[1], d[2])) / r.LargestWallArea;
+  }
+  return 0.0;
 }
 
 } // namespace cfrender

@@ -9,6 +9,8 @@
 
 #include "vtkSmartPointer.h"
 
+#include <glm/glm.hpp>
+
 #include <array>
 #include <string>
 #include <vector>
@@ -47,10 +49,13 @@ struct ContextReport
   std::array<long long, 6> QuadsPerFace{};
   double FrameBounds[6] = { 0, 0, 0, 0, 0, 0 }; ///< what the camera frames
   bool FramedOnWalls = false;
-  /// The framed view: up is the normal of the largest wall face (the floor) into the flow, the
-  /// camera looks across the mean flow from the flow's side of the smallest wall face (the
-  /// body). Valid when FramedOnWalls.
+  /// The framed view (curviflow::ChooseBodyView): the camera looks along -Side, the direction
+  /// perpendicular to the mean flow from which the walls are largest on the screen, from the
+  /// fluid's side; Up is perpendicular to it and to the flow, so the flow runs across the
+  /// screen. Valid when FramedOnWalls.
   double Up[3] = { 0, 0, 1 }, Side[3] = { 0, 1, 0 };
+  std::vector<glm::dvec3> WallAreas; ///< the wall quads' area vectors
+  double LargestWallArea = 0.0;      ///< their largest projected area over all directions
   std::string Summary() const;
 };
 
@@ -74,8 +79,9 @@ bool AddContext(vtkRenderer* ren, vtkDataObject* data, const ContextOptions& o, 
 void AddLegend(
   vtkRenderer* ren, vtkScalarsToColors* colors, const std::string& title, const ContextOptions& o);
 
-/// The camera: framed on @p r's bounds, then the options' angles, zoom and vectors.
-void ConfigureCamera(vtkRenderer* ren, const ContextReport& r, const CameraOptions& c);
+/// The camera: framed on @p r's bounds, then the options' angles, zoom and vectors. Returns the
+/// walls' projected area in the final view as a share of their largest (0 without walls).
+double ConfigureCamera(vtkRenderer* ren, const ContextReport& r, const CameraOptions& c);
 
 } // namespace cfrender
 
