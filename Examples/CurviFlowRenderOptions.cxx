@@ -77,7 +77,8 @@ std::string Problem(const Options& o)
     range("--cluster (k)", o.Cluster[2], 1, MaximumCluster),
     range("--seeds", o.RakeSeeds, 1, MaximumRakeSeeds),
     range("--dye-radius", o.DyeRadius, 1e-3, 1e6), range("--spots", o.Spots, 0.0, 1.0),
-    range("--fade", o.Fade, 0.0, 0.999), range("--dt", o.DtCfl, 1e-6, 1e6),
+    range("--fade", o.TrailBodies, 0.0, 1e3),
+    o.DtBodies == 0.0 ? std::string() : range("--dt", o.DtBodies, 1e-6, 1e3),
     range("--tau", o.Tau, 1e-6, 1e6), range("--frame-time", o.FrameTime, 0.0, 1e6),
     o.FactorGiven ? range("--factor", o.Factor, 1e-3, MaximumFactor) : std::string(),
     range("--memory-budget", o.MemoryBudget, 1.0, 1e7),
@@ -191,7 +192,7 @@ bool ParseTextureOption(
   else if (a == "--steps")
     o.Steps = num.Integer(a, next());
   else if (a == "--dt")
-    o.DtCfl = num.Real(a, next());
+    o.DtBodies = num.Real(a, next());
   else if (a == "--scheme")
     o.Scheme = Lower(next());
   else if (a == "--pulse")
@@ -211,7 +212,7 @@ bool ParseTextureOption(
       v = num.Real(a, next());
   }
   else if (a == "--fade")
-    o.Fade = num.Real(a, next());
+    o.TrailBodies = num.Real(a, next());
   else if (a == "--tau")
     o.Tau = num.Real(a, next());
   else if (a == "--frame-time")
@@ -315,8 +316,11 @@ void Usage()
        "  --backend B             auto (default: the faster of the two, measured, for a still\n"
        "                          picture; the GPU for frames), gpu or cpu\n"
        "  --steps N               advection steps before the first frame (default 120)\n"
-       "  --dt C                  grid cells per step at the 95th-percentile speed, whatever\n"
-       "                          the texture's size (default 2; any step is stable)\n"
+       "  --dt D                  body lengths per step at the flow's reference speed (its\n"
+       "                          volume-weighted median; the body: the no-slip walls along\n"
+       "                          the mean flow, or the domain); default: the run carries the\n"
+       "                          dye 2 body lengths; each texel traces in sub-steps of at\n"
+       "                          most one texel of its own travel (any step is stable)\n"
        "  --scheme S              semilagrangian|maccormack|levelset (default: levelset for a\n"
        "                          dye box, maccormack for a rake and noise spots)\n"
        "  --rake X0 Y0 Z0 X1 Y1 Z1  dye rake in P-Space (default for your data: sparse noise\n"
@@ -332,7 +336,8 @@ void Usage()
        "  --dye-box I0 I1 J0 J1 K0 K1  dye box in C-Space (node-index units) instead of a rake\n"
        "  --seeds N               seed points along the rake (default 7)\n"
        "  --dye-radius R          dye radius around each seed, index units (default 1.0)\n"
-       "  --fade A                per-step fading of the dye trail (default 0.012)\n"
+       "  --fade B                the dye trail's length in body lengths: it fades to 1/e\n"
+       "                          over B body lengths of travel (default 1; 0: no fading)\n"
        "  --pulse N               inject the dye in the first N/2 steps of every N, so bands\n"
        "                          travel (default 24 with --frames, else 0: every step)\n"
        "  --walls auto|none|FACES the body: no-slip walls found from the flow (auto, default),\n"

@@ -7,6 +7,7 @@
 #define CurviFlowRenderOptions_h
 
 #include "CurviFlowRenderContext.h"
+#include "FlowScaleKernel.h" // for the run's defaults
 
 #include <string>
 #include <vector>
@@ -19,7 +20,7 @@ struct Options
 {
   std::string Xyz, Q, Vts, Array, Out = "out", Mode = "percell";
   int Cluster[3] = { 2, 2, 2 };
-  int Samples = 256, Steps = 120, Frames = 0, PerFrame = 4;
+  int Samples = 256, Steps = curviflow::DefaultRunSteps, Frames = 0, PerFrame = 4;
   std::vector<int> Blocks; ///< the blocks to show (empty: all)
   int Depth = 2, RakeSeeds = 7;
   double DyeRadius = 1.0, Spots = 0.02;
@@ -27,7 +28,11 @@ struct Options
   int Size[2] = { 600, 450 };
   std::string Scheme; ///< "" chooses by the initial texture
   int Pulse = -1;     ///< -1: 24 steps with --frames, else continuous
-  double DtCfl = 2.0, Fade = 0.012, Tau = 1.0, FrameTime = 0.0;
+  /// The run in the flow's own terms (FlowScaleKernel.h): --dt body lengths per step at the
+  /// reference speed (0: the run carries the dye DefaultRunBodies body lengths), --fade the
+  /// trail's length in body lengths (0: no fading).
+  double DtBodies = 0.0, TrailBodies = curviflow::DefaultTrailBodies;
+  double Tau = 1.0, FrameTime = 0.0;
   /// The texture's size: --factor F (> 0) texels per cell, else from the screen within the
   /// memory budget (MiB) and the time budget (seconds of advection; 0: none).
   bool FactorGiven = false;

@@ -7,6 +7,7 @@
 #include "vtkImageData.h"
 #include "vtkOpenGLTextureAdvection.h"
 
+#include <algorithm>
 #include <iomanip>
 #include <sstream>
 
@@ -51,16 +52,25 @@ std::string Report(const Options& o, const RunSummary& run)
     << "texture (C-Space): " << (run.Blocks > 1 ? "first block " : "") << td[0] << " x " << td[1]
     << " x " << td[2] << " texels, periodic " << periodic[0] << periodic[1] << periodic[2] << "\n"
     << "texture size:     " << run.Sizing.Summary() << "\n"
-    << "advection:        " << o.Steps << " RK4 steps of dt = " << run.Dt << " (" << o.DtCfl
-    << " grid cells per step at the 95th-percentile speed) on the " << run.Backend << run.Chosen
+    << "flow scales:      reference speed " << run.ReferenceSpeed
+    << " (the cells' volume-weighted median), body length " << run.BodyLength
+    << (run.BodyFromWalls ? " (the walls along the mean flow)" : " (the domain: no walls)") << "\n"
+    << "advection:        " << o.Steps << " RK4 steps of dt = " << run.Dt << " ("
+    << run.Dt * run.ReferenceSpeed / std::max(run.BodyLength, 1e-300)
+    << " body lengths per step at the reference speed: the run carries the dye "
+    << o.Steps * run.Dt * run.ReferenceSpeed / std::max(run.BodyLength, 1e-300)
+    << " body lengths), sub-steps per texel mean " << run.SubStepMean << ", most "
+    << run.SubStepMaximum << " (" << 100.0 * run.CappedFraction
+    << " % of texels at the cap), on the " << run.Backend << run.Chosen
     << (o.Rake        ? ", P-Space rake of dye"
            : o.DyeBox ? ", C-Space dye box"
                       : ", sparse noise spots")
     << ", " << SchemeName(run.Scheme)
     << (run.Pulse > 0 ? ", pulsed every " + std::to_string(run.Pulse) + " steps" : std::string())
-    << (run.Scheme == vtkTextureAdvection::LEVEL_SET
-           ? std::string(" (sharp edges, no fading)")
-           : ", fading " + std::to_string(o.Fade) + " per step")
+    << (run.Scheme == vtkTextureAdvection::LEVEL_SET ? std::string(" (sharp edges, no fading)")
+           : run.Attenuation > 0.0 ? ", a trail of " + std::to_string(o.TrailBodies) +
+             " body lengths (fading " + std::to_string(run.Attenuation) + " per step)"
+                                   : std::string(", no fading"))
     << "\n"
     << "slicing:          " << o.Mode
     << (o.Mode == "clustered" ? " " + std::to_string(o.Cluster[0]) + "x" +
@@ -79,7 +89,12 @@ std::string Report(const Options& o, const RunSummary& run)
                               : "one sample each")
     << "), " << run.Triangles << " triangles in the last frame (cells left out: " << run.Culled
     << " outside the view, " << run.Skipped << " empty)\n"
-    << "context:          " << run.Context.Summary() << "\n"
+    << "context:          " << run.Context.Summary()
+    << (run.WallViewShare > 0.0 ? "; the view shows the walls at " +
+             std::to_string(int(100.0 * run.WallViewShare + 0.5)) +
+             " % of their largest projected area, the mean flow across the screen"
+                                : std::string())
+    << "\n"
     << "seeds:            "
     << (o.Rake ? std::to_string(run.SeedsLocated) + " of " + std::to_string(o.RakeSeeds) +
              " rake seeds located in the grid"
@@ -117,7 +132,14 @@ bool FinishReport(const Options& o, const std::vector<vtkImageData*>& images,
   run.ShallowSlices = mapper->GetLastShallowSlices();
   run.MaximumTriangles = mapper->GetMaximumSliceTriangles();
   run.GeometrySeconds = mapper->GetLastGeometryTime();
-  run.Dt = adv->GetTimeStep();
+  run.Dt = adv->GetLastTimeStep();
+  run.ReferenceSpeed = adv->GetLastReferenceSpeed();
+  run.BodyLength = adv->GetLastBodyLength();
+  run.BodyFromWalls = adv->GetLastBodyFromWalls();
+  run.Attenuation = adv->GetLastAttenuation();
+  run.SubStepMean = adv->GetLastSubStepMean();
+  run.SubStepMaximum = adv->GetLastSubStepMaximum();
+  run.CappedFraction = adv->GetLastCappedFraction();
   run.Scheme = adv->GetScheme();
   return cfexample::WriteReport(Report(o, run), o.Out + "/render-report.txt");
 }

@@ -40,9 +40,14 @@ struct RunSummary
   double Tau = 0.0, FrameTime = 0.0;                 ///< adaptive: the last frame's
   std::vector<std::string> Written;
   double Dt = 0.0;
+  double ReferenceSpeed = 0.0, BodyLength = 0.0, Attenuation = 0.0; ///< the flow's terms
+  bool BodyFromWalls = false;
+  double SubStepMean = 0.0, CappedFraction = 0.0;
+  int SubStepMaximum = 0;
   int Scheme = 0;
   int Pulse = 0; ///< --pulse's period in effect (0: none)
   ContextReport Context;
+  double WallViewShare = 0.0; ///< the walls' projected area in the view / their largest
   curviflow::SeedReport Seeds;
   long long SeedsLocated = 0; ///< of a rake
   std::string Focus;          ///< what --focus did

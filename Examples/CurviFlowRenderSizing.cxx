@@ -46,34 +46,7 @@ double TimeRun(vtkTextureAdvection* adv, int steps)
   adv->RemoveObserver(tag);
   return ok ? clock->GetElapsedTime() : -1.0;
 }
-/// The speed that scales the time step, over all @p images (texels per time unit): the
-/// largest of the blocks' robust speeds (the 95th percentile of the unregularised texels, as
-/// vtkTextureAdvection's automatic step), so that all blocks advance by the same time; 0 for
-/// a zero field; negative (with a message) when an image holds no advection field.
-double RobustTexelSpeed(const std::vector<vtkImageData*>& images)
-{
-  double speed = 0.0;
-  for (vtkImageData* image : images)
-  {
-    curviflow::ImageAdvectionField field;
-    std::string error;
-    if (!curviflow::AdvectionFieldFromImage(image, field, error))
-    {
-      std::cerr << error << "\n";
-      return -1.0;
-    }
-    speed = std::max(speed, curviflow::RobustTexelSpeed(image, field));
-  }
-  return speed;
-}
-
 } // namespace
-
-double TimeStepOf(double cellsPerStep, const std::vector<vtkImageData*>& images)
-{
-  const double speed = RobustTexelSpeed(images);
-  return speed < 0.0 ? -1.0 : cellsPerStep * (speed > 0 ? 1.0 / speed : 1.0);
-}
 
 std::string SizingReport::Summary() const
 {

@@ -52,12 +52,6 @@ struct SizingRequest
   int Steps = 0;               ///< advection steps the run makes (first picture and frames)
 };
 
-/// The time step that moves @p cellsPerStep texels per step at the blocks' robust texel speed
-/// (the largest of @p images' 95th percentiles over unregularised texels, as
-/// vtkTextureAdvection's automatic step, so that all blocks advance by the same time);
-/// negative (with a message) when an image holds no advection field.
-double TimeStepOf(double cellsPerStep, const std::vector<vtkImageData*>& images);
-
 /**
  * The cost of a step per texel (MeasureStepCost) of the backend @p adv will run, which
  * @p choice picks: "gpu" or "cpu" that one; "auto" measures both for a still picture

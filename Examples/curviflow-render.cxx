@@ -243,8 +243,7 @@ void ConfigureInitialTexture(
     }
     seeds->SetPoints(p);
     seeds->SetVerts(v);
-    adv->SetGridData(in.DataObject()); // a multi-block: the seeds located in every block
-    adv->SetSeedData(seeds);
+    adv->SetSeedData(seeds); // (located in every block of the grid ConfigureAdvection sets)
     adv->SetInitialTexture(vtkTextureAdvection::DYE_SEEDS);
     adv->SetDyeRadius(o.DyeRadius);
   }
@@ -431,7 +430,7 @@ bool ConfigureMapper(
  */
 bool ConfigureAdvection(vtkOpenGLTextureAdvection* adv, const Options& o, const Input& in,
   const std::vector<vtkStructuredGrid*>& grids, const std::vector<vtkImageData*>& images,
-  vtkPolyData* seeds, double dt, curviflow::SeedReport& seedReport)
+  vtkPolyData* seeds, curviflow::SeedReport& seedReport)
 {
   ConfigureInitialTexture(adv, o, in, seeds);
   if (!o.Rake && !o.DyeBox && !o.SeedEverywhere)
@@ -458,9 +457,18 @@ bool ConfigureAdvection(vtkOpenGLTextureAdvection* adv, const Options& o, const 
   const int pulse = PulseOf(o);
   adv->SetInjectionPeriod(pulse);
   adv->SetInjectionSteps(pulse / 2);
-  // (A level set's boundary does not fade: its streaks stay sharp.)
-  adv->SetAttenuation(adv->GetScheme() == vtkTextureAdvection::LEVEL_SET ? 0.0 : o.Fade);
-  adv->SetTimeStep(dt);
+  // The step and the trails in the flow's own terms (body lengths), whatever the grading; the
+  // grid (port 2) gives the scales. (A level set's boundary does not fade: its streaks stay
+  // sharp.)
+  adv->SetGridData(in.DataObject());
+  if (!o.Array.empty())
+    adv->SetInputArrayToProcess(1, 2, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, o.Array.c_str());
+  adv->UseFlowTermDefaults();
+  if (o.DtBodies > 0.0)
+    adv->SetBodyLengthsPerStep(o.DtBodies);
+  adv->SetAttenuation(0.0);
+  adv->SetTrailBodyLengths(
+    adv->GetScheme() == vtkTextureAdvection::LEVEL_SET ? 0.0 : o.TrailBodies);
   adv->SetNumberOfSteps(o.Steps);
   if (o.Backend != "auto") // (auto: SizeTexture chooses)
     adv->SetBackend(
@@ -475,8 +483,8 @@ bool ConfigureAdvection(vtkOpenGLTextureAdvection* adv, const Options& o, const 
  * fails.
  */
 bool SizeTexture(const Options& o, const Input& in, vtkRenderer* ren, vtkCToCSpaceResample* cspace,
-  vtkOpenGLTextureAdvection* adv, vtkCommand* progress, double dt,
-  std::vector<vtkStructuredGrid*>& grids, std::vector<vtkImageData*>& images, RunSummary& run)
+  vtkOpenGLTextureAdvection* adv, vtkCommand* progress, std::vector<vtkStructuredGrid*>& grids,
+  std::vector<vtkImageData*>& images, RunSummary& run)
 {
   if (o.FactorGiven)
   {
@@ -491,7 +499,7 @@ bool SizeTexture(const Options& o, const Input& in, vtkRenderer* ren, vtkCToCSpa
   {
     vtkNew<vtkPolyData> seeds;
     curviflow::SeedReport probeSeeds;
-    if (!ConfigureAdvection(adv, o, in, grids, images, seeds, dt, probeSeeds))
+    if (!ConfigureAdvection(adv, o, in, grids, images, seeds, probeSeeds))
     {
       return false;
     }
@@ -616,7 +624,7 @@ int main(int argc, char* argv[])
   {
     return 1;
   }
-  cfrender::ConfigureCamera(ren, run.Context, o.Camera);
+  run.WallViewShare = cfrender::ConfigureCamera(ren, run.Context, o.Camera);
   clock->StopTimer();
   run.Seconds[2] = clock->GetElapsedTime();
 
@@ -638,10 +646,7 @@ int main(int argc, char* argv[])
   vtkNew<vtkOpenGLTextureAdvection> adv; // (GPU when the window's context is usable)
   adv->SetRenderWindow(win);
   adv->SetInputConnection(cspace->GetOutputPort()); // a multiblock is advected block by block
-  // The step in grid cells (the texture at hand has one texel per node, or --factor per
-  // cell), so that the flow travels as far on any texture size.
-  const double dt = cfrender::TimeStepOf(o.DtCfl, images) * (o.FactorGiven ? o.Factor : 1.0);
-  if (dt < 0.0 || !SizeTexture(o, in, ren, cspace, adv, progress, dt, grids, images, run))
+  if (!SizeTexture(o, in, ren, cspace, adv, progress, grids, images, run))
   {
     return 1;
   }
@@ -651,7 +656,7 @@ int main(int argc, char* argv[])
   // Texture advection.
   clock->StartTimer();
   vtkNew<vtkPolyData> seeds;
-  if (!ConfigureAdvection(adv, o, in, grids, images, seeds, dt, run.Seeds) ||
+  if (!ConfigureAdvection(adv, o, in, grids, images, seeds, run.Seeds) ||
     !UpdateAdvection(adv, progress) || (o.Rake && !RakeInside(adv, in, run.SeedsLocated)))
   {
     return 1;

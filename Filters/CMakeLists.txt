@@ -8,9 +8,11 @@ set(classes
 vtk_module_add_module(CurviFlow::Filters
   CLASSES ${classes}
   SOURCES CurviFlowBlockConnectivity.cxx CurviFlowChimera.cxx CurviFlowFieldContract.cxx
-    CurviFlowSeedRegion.cxx
+    CurviFlowFlowScales.cxx CurviFlowSeedRegion.cxx
     vtkTextureAdvectionSchemes.cxx
-    vtkTextureAdvectionBlocks.cxx vtkTextureAdvectionSeeding.cxx
-  NOWRAP_HEADERS CurviFlowFieldContract.h CurviFlowGridPoints.h CurviFlowSeedRegion.h
+    vtkTextureAdvectionBlocks.cxx vtkTextureAdvectionFlowScales.cxx
+    vtkTextureAdvectionSeeding.cxx
+  NOWRAP_HEADERS CurviFlowFieldContract.h CurviFlowFlowScales.h CurviFlowGridPoints.h
+    CurviFlowSeedRegion.h
   PRIVATE_HEADERS CurviFlowBlockConnectivity.h CurviFlowChimera.h CurviFlowCSpaceArrays.h
     CurviFlowProgressStages.h)

@@ -3,11 +3,13 @@
 
 #include "CellLocationKernel.h"
 #include "CurviFlowFieldContract.h"
+#include "FlowScaleKernel.h"
 #include "LevelSetDyeKernel.h"
 #include "TextureAdvectionKernel.h"
 
 #include "vtkCellArray.h"
 #include "vtkDataArray.h"
+#include "vtkDataSetAttributes.h"
 #include "vtkDoubleArray.h"
 #include "vtkFieldData.h"
 #include "vtkFloatArray.h"
@@ -81,8 +83,13 @@ vtkTextureAdvection::~vtkTextureAdvection()
 }
 
 vtkTextureAdvection::vtkTextureAdvection()
+  : BodyLengthsPerStep(curviflow::DefaultBodyLengthsPerStep)
+  , MaximumSubSteps(curviflow::DefaultMaximumSubSteps)
+  , SubStepTexels(curviflow::DefaultSubStepTexels)
 {
   this->SetNumberOfInputPorts(4);
+  this->SetInputArrayToProcess(
+    1, 2, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, vtkDataSetAttributes::VECTORS);
 }
 
 int vtkTextureAdvection::FillInputPortInformation(int port, vtkInformation* info)
@@ -516,7 +523,10 @@ void vtkTextureAdvection::AdvectCoordinates(const curviflow::AdvectionField& fie
   {
     vtkSMPTools::For(0, n,
       [&](vtkIdType begin, vtkIdType end)
-      { AdvectCoordinateStep(field, a.data(), b.data(), this->LastTimeStep, method, begin, end); });
+      {
+        AdvectCoordinateStep(field, a.data(), b.data(), this->LastTimeStep, method, begin, end,
+          this->SubStepRuleInUse());
+      });
     a.swap(b);
     this->UpdateProgress(double(step + 1) / std::max(this->NumberOfSteps, 1));
   }
@@ -628,10 +638,12 @@ int vtkTextureAdvection::Advect(
     vtkErrorMacro(<< error);
     return 0;
   }
-  if (!this->ChooseTimeStep(input, field))
+  if (!this->PrepareFlowScales(vtkDataObject::GetData(inputVector[2], 0)) ||
+    !this->ChooseTimeStep(input, field))
   {
     return 0;
   }
+  this->ChooseAttenuation();
 
   // The output has the input's geometry (CopyStructure resets the output, field data too).
   output->CopyStructure(input);
@@ -669,6 +681,7 @@ int vtkTextureAdvection::Advect(
   dt->SetName("TimeStep");
   dt->InsertNextValue(this->LastTimeStep);
   output->GetFieldData()->AddArray(dt);
+  this->MeasureSubSteps({ &field.Field }, output->GetFieldData());
   return 1;
 }
 
@@ -679,13 +692,29 @@ void vtkTextureAdvection::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "NumberOfSteps: " << this->NumberOfSteps << "\n";
   os << indent << "TimeStep: " << this->TimeStep << "\n";
   os << indent << "TexelsPerStep: " << this->TexelsPerStep << "\n";
+  os << indent << "StepRule: "
+     << (this->StepRule == BODY_LENGTHS_PER_STEP ? "BodyLengthsPerStep" : "TexelsPerStep") << "\n";
+  os << indent << "BodyLengthsPerStep: " << this->BodyLengthsPerStep << "\n";
+  os << indent << "TrailBodyLengths: " << this->TrailBodyLengths << "\n";
+  os << indent << "LastReferenceSpeed: " << this->LastReferenceSpeed << "\n";
+  os << indent << "LastBodyLength: " << this->LastBodyLength
+     << (this->LastBodyFromWalls ? " (walls)" : " (domain)") << "\n";
+  os << indent << "LastAttenuation: " << this->LastAttenuation << "\n";
+  os << indent << "MaximumSubSteps: " << this->MaximumSubSteps << "\n";
+  os << indent << "SubStepTexels: " << this->SubStepTexels << "\n";
+  os << indent << "LastSubStepMean: " << this->LastSubStepMean << "\n";
+  os << indent << "LastSubStepMaximum: " << this->LastSubStepMaximum << "\n";
+  os << indent << "LastCappedFraction: " << this->LastCappedFraction << "\n";
   os << indent << "NoiseResetInterval: " << this->NoiseResetInterval << "\n";
   os << indent << "InjectionPeriod: " << this->InjectionPeriod << "\n";
   os << indent << "InjectionSteps: " << this->InjectionSteps << "\n";
   os << indent << "LastTimeStep: " << this->LastTimeStep << "\n";
   os << indent << "Integrator: " << this->Integrator << "\n";
-  os << indent << "Scheme: " << (this->Scheme == MACCORMACK ? "MacCormack" : "SemiLagrangian")
-     << "\n";
+  const char* schemes[3] = { "SemiLagrangian", "MacCormack", "LevelSet" };
+  os << indent << "Scheme: " << schemes[this->Scheme] << "\n";
+  os << indent << "LevelSetBand: " << this->LevelSetBand << "\n";
+  os << indent << "InterfaceWidth: " << this->InterfaceWidth << "\n";
+  os << indent << "ReinitializationInterval: " << this->ReinitializationInterval << "\n";
   os << indent << "Mode: " << this->Mode << "\n";
   os << indent << "InitialTexture: " << this->InitialTexture << "\n";
   os << indent << "Seed: " << this->Seed << "\n";
@@ -703,4 +732,8 @@ void vtkTextureAdvection::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "NoiseBlend: " << this->NoiseBlend << "\n";
   os << indent << "InflowValue: " << this->InflowValue << "\n";
   os << indent << "TexturePrecision: " << this->TexturePrecision << "\n";
+  os << indent << "BlocksAsOneField: " << this->BlocksAsOneField << "\n";
+  os << indent << "LastHaloWidth: " << this->LastHaloWidth << "\n";
+  os << indent << "LastHaloTexels: " << this->LastHaloTexels << "\n";
+  os << indent << "LastBackend: " << this->LastBackend << "\n";
 }

@@ -31,9 +31,11 @@
 #include "CurviFlowFiltersModule.h" // for export macro
 #include "vtkImageAlgorithm.h"
 
+#include <string> // for the scales' array name
 #include <vector> // for the texture buffers
 
 class vtkDataArray;
+class vtkFieldData;
 class vtkImageData;
 class vtkInformationVector;
 class vtkMultiBlockDataSet;
@@ -48,6 +50,7 @@ struct FringeTexel;
 struct HaloBlock;
 struct HaloPlan;
 struct AdvectionStepOptions;
+struct SubStepRule;
 struct ImageAdvectionField;
 struct NoiseSchedule;
 }
@@ -84,6 +87,11 @@ public:
     SEMI_LAGRANGIAN = 0,
     MACCORMACK = 1,
     LEVEL_SET = 2
+  };
+  enum StepRuleType
+  {
+    TEXELS_PER_STEP = 0,      ///< TimeStep 0: TexelsPerStep at the robust texel speed
+    BODY_LENGTHS_PER_STEP = 1 ///< TimeStep 0: BodyLengthsPerStep at the flow's reference speed
   };
   enum PrecisionType
   {
@@ -129,6 +137,68 @@ public:
   vtkSetClampMacro(TexelsPerStep, double, 1e-6, 1e6);
   vtkGetMacro(TexelsPerStep, double);
   vtkGetMacro(LastTimeStep, double);
+  ///@}
+
+  ///@{
+  /**
+   * The step and the trails in the flow's own terms (FlowScaleKernel.h). With StepRule
+   * BODY_LENGTHS_PER_STEP and the P-Space grid on port 2 (SetGridConnection), TimeStep 0
+   * chooses the step that carries the dye BodyLengthsPerStep body lengths per step at the
+   * flow's reference speed (the volume-weighted median speed of the grid's cells; the body:
+   * the no-slip walls vtkCurvilinearWallFilter finds, along the mean flow, or the domain where
+   * there are none), whatever the grid's grading; the local sub-stepping keeps the fine cells'
+   * traces accurate. Without a grid, or for a flow at rest, the step falls back to
+   * TEXELS_PER_STEP with a warning. Default TEXELS_PER_STEP, and BodyLengthsPerStep
+   * DefaultBodyLengthsPerStep (DefaultRunSteps steps carry the dye DefaultRunBodies body
+   * lengths). The grid's velocity is input array 1 (SetInputArrayToProcess(1, 2, 0, points,
+   * name); default the active vectors; index 0 is vtkImageAlgorithm's, which copies its
+   * attributes to the output).
+   *
+   * TrailBodyLengths > 0 (default 0: Attenuation as set) replaces Attenuation by the fading that
+   * lets a trail last that many body lengths (it fades to 1/e there) at any time step; it needs
+   * the flow's scales as above. The fading used is GetLastAttenuation().
+   */
+  /// The front ends' defaults in the flow's terms, in one place: StepRule BODY_LENGTHS_PER_STEP,
+  /// DefaultRunSteps steps of DefaultBodyLengthsPerStep, TrailBodyLengths DefaultTrailBodies
+  /// (FlowScaleKernel.h), TimeStep 0. Connect the grid (SetGridConnection) too.
+  void UseFlowTermDefaults();
+  vtkSetClampMacro(StepRule, int, TEXELS_PER_STEP, BODY_LENGTHS_PER_STEP);
+  vtkGetMacro(StepRule, int);
+  void SetStepRuleToBodyLengths() { this->SetStepRule(BODY_LENGTHS_PER_STEP); }
+  vtkSetClampMacro(BodyLengthsPerStep, double, 1e-9, 1e3);
+  vtkGetMacro(BodyLengthsPerStep, double);
+  vtkSetClampMacro(TrailBodyLengths, double, 0.0, 1e6);
+  vtkGetMacro(TrailBodyLengths, double);
+  /// The flow's scales the last run used (0 when it used none) and the fading it applied.
+  vtkGetMacro(LastReferenceSpeed, double);
+  vtkGetMacro(LastBodyLength, double);
+  vtkGetMacro(LastBodyFromWalls, bool);
+  vtkGetMacro(LastAttenuation, double);
+  ///@}
+
+  ///@{
+  /**
+   * Local sub-stepping of the back-traces (TextureAdvectionKernel.h, SubStepRule): each texel
+   * traces back over the step in sub-steps of at most SubStepTexels texels of its own travel
+   * (default 1), at most MaximumSubSteps of them (default 16; 1 turns sub-stepping off: one
+   * integrator step of the whole time step, the paper's rule). So the time step can follow the
+   * flow while the fast texels of fine cells (graded walls, singular lines) still trace in short
+   * steps. The GPU path (vtkOpenGLTextureAdvection) applies the same rule.
+   */
+  vtkSetClampMacro(MaximumSubSteps, int, 1, 1024);
+  vtkGetMacro(MaximumSubSteps, int);
+  vtkSetClampMacro(SubStepTexels, double, 0.05, 1e6);
+  vtkGetMacro(SubStepTexels, double);
+  ///@}
+
+  ///@{
+  /// The sub-steps of the last run's back-traces (one step's traces over the valid texels of
+  /// all blocks, MeasureSubSteps): the mean per texel, the most of a texel, and the share of
+  /// texels whose trace reached MaximumSubSteps with a longer last sub-step. Also in the
+  /// output's field data "SubSteps" (mean, maximum, capped share).
+  vtkGetMacro(LastSubStepMean, double);
+  vtkGetMacro(LastSubStepMaximum, int);
+  vtkGetMacro(LastCappedFraction, double);
   ///@}
 
   ///@{
@@ -419,6 +489,27 @@ protected:
   /// The schedule of the Lagrangian noise from NoiseResetInterval and Seed.
   curviflow::NoiseSchedule LagrangianNoiseSchedule() const;
 
+  /**
+   * The flow's scales of port 2's grid (@p grid; cached while it is unchanged) into the Last*
+   * scale members, for StepRule BODY_LENGTHS_PER_STEP or TrailBodyLengths; false with an error
+   * when they cannot be measured (a missing velocity array).
+   */
+  bool PrepareFlowScales(vtkDataObject* grid);
+  /// The time step of the flow's scales (0: none), and the fading for the step LastTimeStep.
+  double BodyStep() const;
+  void ChooseAttenuation();
+  vtkDataObject* ScalesGrid = nullptr; ///< (not referenced: compared only)
+  vtkMTimeType ScalesTime = 0;
+  std::string ScalesArray;
+  bool HasScales = false;
+
+  /// The sub-step rule of the back-traces (MaximumSubSteps, SubStepTexels).
+  curviflow::SubStepRule SubStepRuleInUse() const;
+  /// The sub-step statistics of one step of LastTimeStep over @p fields into the Last*
+  /// members and the field data @p fd ("SubSteps").
+  void MeasureSubSteps(
+    const std::vector<const curviflow::AdvectionField*>& fields, vtkFieldData* fd);
+
   /// The options of one step from the properties (the level set's inflow as phi).
   curviflow::AdvectionStepOptions StepOptions() const;
   /// LEVEL_SET is possible with these properties (an error otherwise; warnings for ignored ones).
@@ -442,6 +533,18 @@ protected:
   int Integrator = RK4;
   int Scheme = SEMI_LAGRANGIAN;
   double TexelsPerStep = 1.0;
+  int StepRule = TEXELS_PER_STEP;
+  double BodyLengthsPerStep;
+  double TrailBodyLengths = 0.0;
+  double LastReferenceSpeed = 0.0;
+  double LastBodyLength = 0.0;
+  bool LastBodyFromWalls = false;
+  double LastAttenuation = 0.0;
+  int MaximumSubSteps;
+  double SubStepTexels;
+  double LastSubStepMean = 0.0;
+  int LastSubStepMaximum = 0;
+  double LastCappedFraction = 0.0;
   int InjectionPeriod = 0;
   int InjectionSteps = 0;
   int NoiseResetInterval = 0;

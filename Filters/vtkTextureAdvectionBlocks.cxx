@@ -228,6 +228,10 @@ bool vtkTextureAdvection::PrepareBlocks(
   vtkImageData* oneTexture = vtkImageData::GetData(inputVector[1], 0);
   vtkStructuredGrid* oneGrid = vtkStructuredGrid::GetData(inputVector[2], 0);
   output->CopyStructure(vtkMultiBlockDataSet::SafeDownCast(input));
+  if (!this->PrepareFlowScales(vtkDataObject::GetData(inputVector[2], 0)))
+  {
+    return false;
+  }
   run.Interfaces = ReadInterfaces(input->GetFieldData());
   run.Donors = ReadChimeraDonors(input->GetFieldData());
   run.Joined = this->BlocksAsOneField && (!run.Interfaces.empty() || !run.Donors.empty());
@@ -263,6 +267,7 @@ bool vtkTextureAdvection::PrepareBlocks(
   }
   this->PassesThroughInterfaces = false;
   this->LastTimeStep = dt;
+  this->ChooseAttenuation();
   for (std::size_t b = 0; b < leaves.size(); ++b)
   {
     vtkNew<vtkImageData> out;
@@ -350,6 +355,12 @@ int vtkTextureAdvection::AdvectMultiBlock(
   }
   vtkNew<vtkFieldData> fd;
   fd->ShallowCopy(input->GetFieldData());
+  std::vector<const AdvectionField*> own;
+  for (const auto& field : run.Fields)
+  {
+    own.push_back(&field.Field);
+  }
+  this->MeasureSubSteps(own, fd);
   vtkNew<vtkIntArray> width;
   width->SetName(names::HaloWidth);
   width->InsertNextValue(this->LastHaloWidth);
@@ -636,8 +647,8 @@ bool vtkTextureAdvection::StepBlockCoordinates(const curviflow::HaloPlan& plan,
       ForEachBlock(fields,
         [&](std::size_t b, vtkIdType i, vtkIdType e)
         {
-          AdvectBlockCoordinateStep(
-            fields[b], sets[s][b].data(), scratch[b].data(), this->LastTimeStep, method, i, e);
+          AdvectBlockCoordinateStep(fields[b], sets[s][b].data(), scratch[b].data(),
+            this->LastTimeStep, method, i, e, this->SubStepRuleInUse());
         });
       sets[s].swap(scratch);
       ExchangeCoordinateHalo(plan, blocks, Pointers(sets[s]));

@@ -8,7 +8,10 @@
 #include "LevelSetDyeKernel.h"
 #include "TextureAdvectionKernel.h"
 #include "vtkDataArray.h"
+#include "vtkDoubleArray.h"
+#include "vtkFieldData.h"
 #include "vtkImageData.h"
+#include "vtkNew.h"
 #include "vtkPointData.h"
 #include "vtkSMPTools.h"
 
@@ -29,6 +32,40 @@ void vtkTextureAdvection::MacCormackStep(const curviflow::AdvectionField& field,
     next.data(), o, [n](auto&& kernel) { vtkSMPTools::For(0, n, kernel); });
 }
 
+curviflow::SubStepRule vtkTextureAdvection::SubStepRuleInUse() const
+{
+  curviflow::SubStepRule rule;
+  rule.MaximumSubSteps = this->MaximumSubSteps;
+  rule.MaximumTexels = this->SubStepTexels;
+  return rule;
+}
+
+void vtkTextureAdvection::MeasureSubSteps(
+  const std::vector<const curviflow::AdvectionField*>& fields, vtkFieldData* fd)
+{
+  std::int64_t texels = 0, capped = 0;
+  double total = 0.0;
+  int most = 0;
+  for (const curviflow::AdvectionField* f : fields)
+  {
+    const curviflow::SubStepStatistics s = curviflow::MeasureSubSteps(*f, this->LastTimeStep,
+      static_cast<curviflow::Integrator>(this->Integrator), this->SubStepRuleInUse());
+    texels += s.Texels;
+    capped += s.Capped;
+    total += s.Mean * double(s.Texels);
+    most = std::max(most, s.Maximum);
+  }
+  this->LastSubStepMean = texels > 0 ? total / double(texels) : 0.0;
+  this->LastSubStepMaximum = most;
+  this->LastCappedFraction = texels > 0 ? double(capped) / double(texels) : 0.0;
+  vtkNew<vtkDoubleArray> a;
+  a->SetName("SubSteps");
+  a->InsertNextValue(this->LastSubStepMean);
+  a->InsertNextValue(this->LastSubStepMaximum);
+  a->InsertNextValue(this->LastCappedFraction);
+  fd->AddArray(a);
+}
+
 curviflow::AdvectionStepOptions vtkTextureAdvection::StepOptions() const
 {
   curviflow::AdvectionStepOptions o;
@@ -39,8 +76,9 @@ curviflow::AdvectionStepOptions vtkTextureAdvection::StepOptions() const
                                              : curviflow::AdvectionScheme::MacCormack;
   o.TimeStep = this->LastTimeStep;
   o.Method = static_cast<curviflow::Integrator>(this->Integrator);
+  o.SubSteps = this->SubStepRuleInUse();
   o.InflowValue = static_cast<float>(this->InflowValue);
-  o.Attenuation = levelSet ? 0.0f : static_cast<float>(this->Attenuation);
+  o.Attenuation = levelSet ? 0.0f : static_cast<float>(this->LastAttenuation);
   o.BlendWeight = levelSet ? 0.0f : static_cast<float>(this->NoiseBlend);
   o.InjectionPeriod = this->InjectionPeriod;
   o.InjectionSteps = this->InjectionSteps;
@@ -124,14 +162,15 @@ bool vtkTextureAdvection::CheckProperties(vtkIdType texels)
 {
   const double* c = this->DyeCenter;
   const double* b = this->DyeBox;
-  if (const char* bad = curviflow::FirstNonFinite({ { "TexelsPerStep", this->TexelsPerStep },
-        { "LevelSetBand", this->LevelSetBand }, { "InterfaceWidth", this->InterfaceWidth },
-        { "SpotRadius", this->SpotRadius }, { "SpotDensity", this->SpotDensity },
-        { "DyeCenter", c[0] }, { "DyeCenter", c[1] }, { "DyeCenter", c[2] },
-        { "DyeRadius", this->DyeRadius }, { "DyeBox", b[0] }, { "DyeBox", b[1] },
-        { "DyeBox", b[2] }, { "DyeBox", b[3] }, { "DyeBox", b[4] }, { "DyeBox", b[5] },
-        { "Attenuation", this->Attenuation }, { "NoiseBlend", this->NoiseBlend },
-        { "InflowValue", this->InflowValue }, { "MaximumMemory", this->MaximumMemory } }))
+  if (const char* bad = curviflow::FirstNonFinite(
+        { { "TexelsPerStep", this->TexelsPerStep }, { "SubStepTexels", this->SubStepTexels },
+          { "LevelSetBand", this->LevelSetBand }, { "InterfaceWidth", this->InterfaceWidth },
+          { "SpotRadius", this->SpotRadius }, { "SpotDensity", this->SpotDensity },
+          { "DyeCenter", c[0] }, { "DyeCenter", c[1] }, { "DyeCenter", c[2] },
+          { "DyeRadius", this->DyeRadius }, { "DyeBox", b[0] }, { "DyeBox", b[1] },
+          { "DyeBox", b[2] }, { "DyeBox", b[3] }, { "DyeBox", b[4] }, { "DyeBox", b[5] },
+          { "Attenuation", this->Attenuation }, { "NoiseBlend", this->NoiseBlend },
+          { "InflowValue", this->InflowValue }, { "MaximumMemory", this->MaximumMemory } }))
   {
     vtkErrorMacro("The property " << bad << " is not a finite number.");
     return false;
@@ -173,7 +212,8 @@ bool vtkTextureAdvection::ChooseTimeStep(
   }
   if (this->TimeStep == 0.0)
   {
-    this->LastTimeStep = this->TexelsPerStep / RobustTexelSpeed(input, field);
+    const double body = this->BodyStep();
+    this->LastTimeStep = body > 0.0 ? body : this->TexelsPerStep / RobustTexelSpeed(input, field);
   }
   // Over the whole run: the median texel's travel, and the texels a straight trace with their
   // own velocity would carry out of the domain (periodic axes keep them; injection and noise
@@ -247,9 +287,10 @@ bool vtkTextureAdvection::AdvectLagrangianNoise(
         ResetCoordinates(field, c.data(), 0, n);
       }
       vtkSMPTools::For(0, n,
-        [&](vtkIdType begin, vtkIdType end) {
-          AdvectCoordinateStep(
-            field, c.data(), scratch.data(), this->LastTimeStep, method, begin, end);
+        [&](vtkIdType begin, vtkIdType end)
+        {
+          AdvectCoordinateStep(field, c.data(), scratch.data(), this->LastTimeStep, method, begin,
+            end, this->SubStepRuleInUse());
         });
       c.swap(scratch);
     }

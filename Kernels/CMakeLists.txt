@@ -7,6 +7,7 @@ set(kernels
   BlockConnectivityKernel
   BlockCoordinateKernel
   BlockHaloKernel
+  BodyViewKernel
   BoundaryMesh
   BoundaryRefinement
   BoundarySliceKernel
@@ -14,6 +15,7 @@ set(kernels
   CSpaceTransformKernel
   CellLocationKernel
   ChimeraDonorKernel
+  FlowScaleKernel
   LagrangianNoiseKernel
   LevelSetDyeKernel
   PlanarPolygonFill

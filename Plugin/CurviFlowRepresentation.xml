@@ -84,25 +84,29 @@
         <IntRangeDomain name="range" min="0" max="10000"/>
         <Documentation>Advection steps before the first picture.</Documentation>
       </IntVectorProperty>
-      <DoubleVectorProperty name="TexelsPerStep" command="SetTexelsPerStep"
-                            number_of_elements="1" default_values="4">
-        <DoubleRangeDomain name="range" min="0.01" max="100"/>
-        <Documentation>Texels the 95th-percentile speed moves per step (when TimeStep is 0).</Documentation>
+      <DoubleVectorProperty name="BodyLengthsPerStep" command="SetBodyLengthsPerStep"
+                            number_of_elements="1" default_values="0.0166667">
+        <DoubleRangeDomain name="range" min="0.0001" max="1"/>
+        <Documentation>Body lengths (the no-slip walls along the mean flow, or the domain) the
+          flow's reference speed (its volume-weighted median) carries the dye per step, when
+          TimeStep is 0; the default 120 steps carry it 2 body lengths, whatever the grid's
+          grading (each texel traces in sub-steps of at most one texel).</Documentation>
       </DoubleVectorProperty>
       <DoubleVectorProperty name="TimeStep" command="SetTimeStep" number_of_elements="1"
                             default_values="0" label="Time Step (dt)">
         <DoubleRangeDomain name="range" min="0"/>
-        <Documentation>The advection's step in the velocity's time units (0: from TexelsPerStep).</Documentation>
+        <Documentation>The advection's step in the velocity's time units (0: from BodyLengthsPerStep).</Documentation>
       </DoubleVectorProperty>
       <IntVectorProperty name="ContinuousInjection" command="SetContinuousInjection"
                          number_of_elements="1" default_values="1">
         <BooleanDomain name="bool"/>
         <Documentation>Re-inject the noise spots or dye every step (streaks rather than moving spots).</Documentation>
       </IntVectorProperty>
-      <DoubleVectorProperty name="Fading" command="SetFading" number_of_elements="1"
-                            default_values="0.012">
-        <DoubleRangeDomain name="range" min="0" max="0.5"/>
-        <Documentation>Per-step fading of the texture (a streak's length: about 1/Fading steps).</Documentation>
+      <DoubleVectorProperty name="TrailLength" command="SetTrailLength" number_of_elements="1"
+                            default_values="1">
+        <DoubleRangeDomain name="range" min="0" max="100"/>
+        <Documentation>The streaks' length in body lengths: the texture fades to 1/e over that
+          travel at the reference speed (0: no fading).</Documentation>
       </DoubleVectorProperty>
       <IntVectorProperty name="SeedRegion" command="SetSeedRegion" number_of_elements="1"
                          default_values="1">
@@ -214,7 +218,7 @@
             <Property name="AdvectionVectors"/>
             <Property name="TextureSamplingFactor"/>
             <Property name="AdvectionSteps"/>
-            <Property name="TexelsPerStep"/>
+            <Property name="BodyLengthsPerStep"/>
             <Property name="TimeStep"/>
             <Property name="AdvectedTexture"/>
             <Property name="Seeds"/>
@@ -222,7 +226,7 @@
             <Property name="SeedRegion"/>
             <Property name="SpotDensity"/>
             <Property name="ContinuousInjection"/>
-            <Property name="Fading"/>
+            <Property name="TrailLength"/>
             <Property name="AdvectionScheme"/>
             <Property name="AdvectionBackend"/>
             <Property name="SliceMode"/>

@@ -118,14 +118,17 @@ bool vtkCurvilinearTextureSizer::Compute(
   this->TexelCount = sizing.Texels;
   this->BudgetLimited = sizing.Limited;
   this->Modified();
-  if (sizing.Texels > limit)
+  // Only the memory budget can stop the run: one texel per node above MaximumTexels (the
+  // caller's time budget) is taken as it is, and BudgetLimited says the budget decided.
+  if (this->MemoryOf(sizing.Texels) > this->MemoryBudget)
   {
     vtkErrorMacro("One texel per grid node already needs "
       << sizing.Texels << " texels (" << this->MemoryOf(sizing.Texels)
-      << " MiB of textures), above the budget of " << limit << " texels (" << this->MemoryBudget
-      << " MiB at " << this->BytesPerTexel << " bytes per texel).");
+      << " MiB of textures), above the memory budget of " << this->MemoryBudget << " MiB ("
+      << this->BytesPerTexel << " bytes per texel).");
     return false;
   }
+  this->BudgetLimited = this->BudgetLimited || sizing.Texels > limit;
   return true;
 }
 

@@ -13,7 +13,8 @@
  * texture the pipeline keeps of a texel: the C-Space image, the advection's textures and the
  * mapper's) and, when set, MaximumTexels (a caller's time budget): the factors are scaled
  * down together until they do, and BudgetLimited says so. One texel per node above the
- * budget is an error, as is an explicit factor above it (CheckBudget).
+ * memory budget is an error, as is an explicit factor above it (CheckBudget); one texel per
+ * node above MaximumTexels alone is taken (BudgetLimited: the time budget decided).
  *
  * Hand the result to vtkCToCSpaceResample::SetAxisSamplingFactors.
  */

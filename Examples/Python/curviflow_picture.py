@@ -123,13 +123,14 @@ def main():
     p.add_argument("--xyz")
     p.add_argument("--q")
     p.add_argument("--array", default="Velocity")
-    p.add_argument("--steps", type=int, default=80)
+    p.add_argument("--steps", type=int, default=-1,
+                   help="advection steps (default: the library's, in the flow's terms)")
     p.add_argument("--size", type=int, nargs=2, default=(600, 450))
     p.add_argument("--azimuth", type=float, default=150.0)
     p.add_argument("--elevation", type=float, default=35.0)
     p.add_argument("--out", default="curviflow.png")
     args = p.parse_args()
-    if not 0 <= args.steps <= 100000 or not all(16 <= s <= 8192 for s in args.size):
+    if not -1 <= args.steps <= 100000 or not all(16 <= s <= 8192 for s in args.size):
         fail("--steps in [0, 100000] and --size in [16, 8192], please")
     data, grids = structured(read(args), args.array)
 
@@ -153,9 +154,14 @@ def main():
     adv.SetSpotDensity(0.01)
     adv.SetSpotRadius(1.0)
     adv.ContinuousInjectionOn()  # spots re-injected every step: streaks along the flow
-    adv.SetAttenuation(0.03)
     adv.SetScheme(vtkTextureAdvection.MACCORMACK)
-    adv.SetNumberOfSteps(args.steps)
+    # The run in the flow's own terms (steps and trails in body lengths, the library's
+    # defaults); the grid gives the flow's scales.
+    adv.UseFlowTermDefaults()
+    adv.SetGridData(data)
+    adv.SetInputArrayToProcess(1, 2, 0, vtkDataObject.FIELD_ASSOCIATION_POINTS, args.array)
+    if args.steps >= 0:
+        adv.SetNumberOfSteps(args.steps)
     if not adv.GetExecutive().Update():
         fail("the C-Space transformation or the advection failed (see the messages above)")
 

@@ -31,12 +31,9 @@ namespace
 {
 // The representation's advection defaults (a dense texture of streaks, as curviflow-render's):
 // noise spots re-injected every step, each leaving a fading streak along the flow.
-constexpr int DefaultSteps = 120;
-constexpr double DefaultFading = 0.012;
 constexpr double DefaultSpotDensity = 0.02;
 constexpr double DefaultSamplingFactor = 2.0;
-constexpr int AnimationPulse = 24;           // steps of an injection pulse while animating
-constexpr double DefaultTexelsPerStep = 4.0; // (two cells at the default sampling factor)
+constexpr int AnimationPulse = 24; // steps of an injection pulse while animating
 // The material when shading (the texture's streaks read as tubes under the headlight).
 constexpr double ShadeAmbient = 0.35, ShadeDiffuse = 0.75, ShadeSpecular = 0.25,
                  ShadeSpecularPower = 20.0;
@@ -95,10 +92,10 @@ vtkCurvilinearTextureAdvectionRepresentation::vtkCurvilinearTextureAdvectionRepr
   this->Advection->SetInputConnection(this->Seeding->GetOutputPort());
   this->Advection->SetInitialTexture(vtkTextureAdvection::SPARSE_NOISE);
   this->Advection->SetSpotDensity(DefaultSpotDensity);
-  this->Advection->SetNumberOfSteps(DefaultSteps);
-  this->Advection->SetTexelsPerStep(DefaultTexelsPerStep);
+  // The run in the flow's own terms (FlowScaleKernel.h): the default steps carry the dye
+  // DefaultRunBodies body lengths, with trails of DefaultTrailBodies, whatever the grading.
+  this->Advection->UseFlowTermDefaults();
   this->Advection->ContinuousInjectionOn();
-  this->Advection->SetAttenuation(DefaultFading);
   this->Advection->SetScheme(vtkTextureAdvection::MACCORMACK);
   this->Mapper->SetTextureConnection(this->Advection->GetOutputPort());
   this->Mapper->SetPreIntegration(true);
@@ -236,11 +233,15 @@ void vtkCurvilinearTextureAdvectionRepresentation::SetVectorsName(const char* na
   {
     this->CSpace->SetInputArrayToProcess(
       0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, vtkDataSetAttributes::VECTORS);
+    this->Advection->SetInputArrayToProcess(
+      1, 2, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, vtkDataSetAttributes::VECTORS);
   }
   else
   {
     this->CSpace->SetInputArrayToProcess(
       0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, this->VectorsName.c_str());
+    this->Advection->SetInputArrayToProcess(
+      1, 2, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, this->VectorsName.c_str());
   }
   this->MarkModified();
 }
@@ -257,9 +258,9 @@ void vtkCurvilinearTextureAdvectionRepresentation::SetNumberOfSteps(int steps)
   this->MarkModified();
 }
 
-void vtkCurvilinearTextureAdvectionRepresentation::SetTexelsPerStep(double texels)
+void vtkCurvilinearTextureAdvectionRepresentation::SetBodyLengthsPerStep(double bodies)
 {
-  this->Advection->SetTexelsPerStep(texels);
+  this->Advection->SetBodyLengthsPerStep(bodies);
   this->MarkModified();
 }
 
@@ -299,9 +300,9 @@ void vtkCurvilinearTextureAdvectionRepresentation::SetContinuousInjection(bool i
   this->MarkModified();
 }
 
-void vtkCurvilinearTextureAdvectionRepresentation::SetFading(double attenuation)
+void vtkCurvilinearTextureAdvectionRepresentation::SetTrailLength(double bodies)
 {
-  this->Advection->SetAttenuation(attenuation);
+  this->Advection->SetTrailBodyLengths(bodies);
   this->MarkModified();
 }
 

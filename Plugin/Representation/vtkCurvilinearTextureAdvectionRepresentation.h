@@ -62,7 +62,9 @@ public:
   ///@{
   /// Forwarded to vtkOpenGLTextureAdvection.
   void SetNumberOfSteps(int steps);
-  void SetTexelsPerStep(double texels);
+  /// The step in the flow's own terms: body lengths per step at the reference speed
+  /// (vtkTextureAdvection's BODY_LENGTHS_PER_STEP; default DefaultBodyLengthsPerStep).
+  void SetBodyLengthsPerStep(double bodies);
   void SetInitialTexture(int texture);
   void SetScheme(int scheme);
   void SetBackend(int backend);
@@ -70,7 +72,8 @@ public:
   void SetSeedRegion(int region);
   void SetTimeStep(double dt);
   void SetContinuousInjection(bool inject);
-  void SetFading(double attenuation);
+  /// The trails' length in body lengths (TrailBodyLengths; 0: no fading).
+  void SetTrailLength(double bodies);
   void SetSpotDensity(double density);
   void SetDyeRadius(double radius);
   ///@}

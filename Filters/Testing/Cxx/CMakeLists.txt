@@ -14,6 +14,7 @@ vtk_add_test_cxx(CurviFlowFiltersCxxTests tests
   TestLagrangianNoise.cxx
   TestSharpAdvection.cxx
   TestTimeStep.cxx
+  TestFlowTerms.cxx
   TestCSpaceAccuracy.cxx
   TestWallFilter.cxx
   TestSeedRegion.cxx
