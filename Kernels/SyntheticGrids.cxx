@@ -4,6 +4,7 @@
 #include <glm/glm.hpp>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <string>
 
@@ -83,6 +84,67 @@ double InnerRadiusOf(const SyntheticParameters& p)
   return withAxis ? 0.0 : p.InnerRadius;
 }
 
+/// tan of the delta wing's half apex angle, 90 degrees - LeadingEdgeSweep.
+double HalfApexTangent(const SyntheticParameters& p)
+{
+  return std::tan((90.0 - p.LeadingEdgeSweep) * Pi / 180.0);
+}
+
+/// Unit direction of the core of the starboard (@p side +1) or port (-1) vortex.
+glm::dvec3 CoreDirection(const SyntheticParameters& p, int side)
+{
+  const double t = HalfApexTangent(p);
+  return glm::normalize(glm::dvec3(1.0, DeltaWingCoreHeight * t, side * DeltaWingCoreSpan * t));
+}
+
+/// DeltaWingVelocity before Scale (chord 1).
+glm::dvec3 DeltaWingVelocityUnscaled(const SyntheticParameters& p, const glm::dvec3& x)
+{
+  glm::dvec3 v(p.FreeStream, 0.0, 0.0);
+  if (x.x > 0.0)
+  {
+    const double rc2 = p.VortexCoreRadius * x.x * p.VortexCoreRadius * x.x;
+    const double gamma = p.VortexCirculation * p.FreeStream * x.x;
+    for (const int side : { +1, -1 })
+    {
+      const glm::dvec3 e = CoreDirection(p, side);
+      const glm::dvec3 d = x - glm::dot(x, e) * e;
+      const double r2 = glm::dot(d, d), t = r2 / rc2;
+      // (1 - exp(-r^2 / r_c^2)) / r^2, by its series on the core line.
+      const double f = t < 1e-8 ? (1.0 - 0.5 * t) / rc2 : -std::expm1(-t) / r2;
+      v -= double(side) * gamma / (2.0 * Pi) * f * glm::cross(e, d);
+    }
+  }
+  return -std::expm1(-x.y / DeltaWingWallLayer) * v;
+}
+
+/// Empty when the DeltaWingVortex parameters of @p p describe a grid, else why not.
+std::string ValidateDeltaWing(const SyntheticParameters& p)
+{
+  if (p.Dims[0] < 3 || p.Dims[1] < 3 || p.Dims[2] < 3)
+  {
+    return "DeltaWingVortex needs at least 3 nodes along every axis";
+  }
+  if (!(p.LeadingEdgeSweep > 0.0 && p.LeadingEdgeSweep < 90.0))
+  {
+    return "DeltaWingVortex needs 0 < LeadingEdgeSweep < 90";
+  }
+  if (!(p.WallGradingRatio >= 1.0) || !std::isfinite(p.WallGradingRatio))
+  {
+    return "DeltaWingVortex needs a finite WallGradingRatio >= 1";
+  }
+  if (!(p.VortexCoreRadius > 0.0) || !std::isfinite(p.VortexCoreRadius) || !(p.Height > 0.0) ||
+    !std::isfinite(p.Height))
+  {
+    return "DeltaWingVortex needs VortexCoreRadius > 0 and Height > 0";
+  }
+  if (!std::isfinite(p.VortexCirculation) || !std::isfinite(p.FreeStream))
+  {
+    return "DeltaWingVortex needs a finite VortexCirculation and FreeStream";
+  }
+  return std::string();
+}
+
 /// Empty when @p p describes a grid, else why not.
 std::string ValidateParameters(const SyntheticParameters& p)
 {
@@ -118,8 +180,39 @@ std::string ValidateParameters(const SyntheticParameters& p)
   {
     return "BoundaryLayer needs AspectRatio >= 1";
   }
-  return std::string();
+  return p.Case == SyntheticCase::DeltaWingVortex ? ValidateDeltaWing(p) : std::string();
 }
+
+/// An axis of @p cells cells over [0, @p length] whose spacings grow geometrically from the
+/// first to the last by @p ratio: node m at length expm1(m ln q) / expm1(n ln q), with
+/// q = ratio^(1 / (n - 1)) (uniform for a ratio of 1 or a single cell).
+class GeometricAxis
+{
+public:
+  GeometricAxis(double length, int cells, double ratio)
+    : Length(length)
+    , Cells(std::max(cells, 1))
+    , LogQ(cells > 1 && ratio > 1.0 ? std::log(ratio) / (cells - 1) : 0.0)
+  {
+  }
+  double At(double m) const
+  {
+    return this->LogQ == 0.0
+      ? this->Length * m / this->Cells
+      : this->Length * std::expm1(m * this->LogQ) / std::expm1(this->Cells * this->LogQ);
+  }
+  double Derivative(double m) const
+  {
+    return this->LogQ == 0.0
+      ? this->Length / this->Cells
+      : this->Length * this->LogQ * std::exp(m * this->LogQ) / std::expm1(this->Cells * this->LogQ);
+  }
+
+private:
+  double Length;
+  int Cells;
+  double LogQ;
+};
 
 /// A node of the grid: its position, its P-Space velocity and its exact C-Space velocity
 /// (all before Scale).
@@ -139,6 +232,8 @@ public:
     , R0(InnerRadiusOf(p))
     , A(AffineMatrix(p.Case))
     , Ainv(glm::inverse(A))
+    , DwX(1.0, p.Dims[0] - 1, DeltaWingChordwiseGrading)
+    , DwY(p.Height, p.Dims[1] - 1, p.WallGradingRatio)
   {
     const int ni = p.Dims[0], nj = p.Dims[1], nk = p.Dims[2];
     auto step = [](double len, int count) { return count > 1 ? len / (count - 1) : 0.0; };
@@ -187,6 +282,9 @@ public:
         }
         s.V = FlowConstant;
         s.U = s.V; // exact for the unfolded (identity) grid
+        break;
+      case SyntheticCase::DeltaWingVortex:
+        this->DeltaWing(i, j, k, s);
         break;
     }
     return s;
@@ -245,9 +343,25 @@ private:
       ni > 1 ? s.V.x / this->BlDx : 0.0, nj > 1 ? s.V.y / this->BoundaryLayerDyDeta(j) : 0.0, 0.0);
   }
 
+  /// The conical grid over the delta wing; the Jacobian's columns are X'(i) (1, 0, S t),
+  /// Y'(j) e_y and S' X t e_z. At the apex line (X = 0) u_k = 0 (see the header).
+  void DeltaWing(int i, int j, int k, NodeSample& s) const
+  {
+    const SyntheticParameters& p = this->P;
+    const double t = HalfApexTangent(p), nk = p.Dims[2] - 1.0;
+    const double x = this->DwX.At(i), dx = this->DwX.Derivative(i);
+    const double sk = (2.0 * k - nk) / nk, ds = 2.0 / nk; // exact at -1, 0 and 1
+    s.X = glm::dvec3(x, this->DwY.At(j), sk * x * t);
+    s.V = DeltaWingVelocityUnscaled(p, s.X);
+    s.U.x = s.V.x / dx;
+    s.U.y = s.V.y / this->DwY.Derivative(j);
+    s.U.z = x > 0.0 ? (s.V.z - sk * t * s.V.x) / (ds * x * t) : 0.0;
+  }
+
   const SyntheticParameters& P;
   double R0;
   glm::dmat3 A, Ainv;
+  GeometricAxis DwX, DwY;
   double BlDx = 0.0, BlH0 = 0.0, BlQ = 1.0, BlDelta = 1.0;
   double Dr = 0.0, Dth = 0.0, Dz = 0.0;
   int Ci = 0, Cj = 0, Ck = 0;
@@ -272,6 +386,8 @@ const char* SyntheticCaseName(SyntheticCase c)
       return "BoundaryLayer";
     case SyntheticCase::Folded:
       return "Folded";
+    case SyntheticCase::DeltaWingVortex:
+      return "DeltaWingVortex";
   }
   return "Unknown";
 }
@@ -309,6 +425,89 @@ SyntheticGridData GenerateSyntheticGrid(const SyntheticParameters& p)
     }
   }
   return out;
+}
+
+namespace
+{
+/// Signed distances of @p x to the planes bounding the delta wing's grid, all >= 0 inside.
+std::array<double, 6> WedgeDistances(const SyntheticParameters& p, const glm::dvec3& x)
+{
+  const double t = HalfApexTangent(p);
+  return { { x.x, p.Scale - x.x, x.y, p.Height * p.Scale - x.y, x.x * t - x.z, x.x * t + x.z } };
+}
+}
+
+glm::dvec3 DeltaWingVelocity(const SyntheticParameters& p, const glm::dvec3& x)
+{
+  return p.Scale * DeltaWingVelocityUnscaled(p, x / p.Scale);
+}
+
+glm::dvec3 DeltaWingCorePoint(const SyntheticParameters& p, double x, int side)
+{
+  const double t = HalfApexTangent(p);
+  return glm::dvec3(
+    x, DeltaWingCoreHeight * t * x, (side < 0 ? -1.0 : 1.0) * DeltaWingCoreSpan * t * x);
+}
+
+AnalyticStreamline TraceDeltaWingStreamline(
+  const SyntheticParameters& p, const glm::dvec3& seed, double dt, int maxSteps)
+{
+  AnalyticStreamline out;
+  if (!ValidateParameters(p).empty() || !(dt > 0.0))
+  {
+    return out;
+  }
+  out.Points.push_back(seed);
+  std::array<double, 6> a = WedgeDistances(p, seed);
+  out.LeftDomain = *std::min_element(a.begin(), a.end()) < 0.0;
+  glm::dvec3 x = seed;
+  for (int n = 0; n < maxSteps && !out.LeftDomain; ++n)
+  {
+    const glm::dvec3 k1 = DeltaWingVelocity(p, x);
+    const glm::dvec3 k2 = DeltaWingVelocity(p, x + 0.5 * dt * k1);
+    const glm::dvec3 k3 = DeltaWingVelocity(p, x + 0.5 * dt * k2);
+    const glm::dvec3 k4 = DeltaWingVelocity(p, x + dt * k3);
+    glm::dvec3 next = x + dt / 6.0 * (k1 + 2.0 * k2 + 2.0 * k3 + k4);
+    // The boundaries are planes: cut the step where its segment crosses the first one.
+    const std::array<double, 6> b = WedgeDistances(p, next);
+    double f = 1.0;
+    for (int c = 0; c < 6; ++c)
+    {
+      if (b[c] < 0.0)
+      {
+        f = std::min(f, a[c] / (a[c] - b[c]));
+        out.LeftDomain = true;
+      }
+    }
+    next = x + f * (next - x);
+    out.Length += glm::length(next - x);
+    out.Points.push_back(next);
+    x = next;
+    a = WedgeDistances(p, x);
+  }
+  return out;
+}
+
+double TurnsAboutDeltaWingCore(
+  const SyntheticParameters& p, const std::vector<glm::dvec3>& points, int side)
+{
+  // A right-handed frame (b1, b2, e) about the core direction e.
+  const glm::dvec3 e = CoreDirection(p, side < 0 ? -1 : 1);
+  const glm::dvec3 b1 = glm::normalize(glm::dvec3(0.0, 1.0, 0.0) - e.y * e);
+  const glm::dvec3 b2 = glm::cross(e, b1);
+  double total = 0.0, previous = 0.0;
+  for (std::size_t n = 0; n < points.size(); ++n)
+  {
+    const glm::dvec3 d = points[n] - glm::dot(points[n], e) * e; // offset from the core line
+    const double angle = std::atan2(glm::dot(d, b2), glm::dot(d, b1));
+    if (n > 0)
+    {
+      const double step = angle - previous;
+      total += step - 2.0 * Pi * std::round(step / (2.0 * Pi));
+    }
+    previous = angle;
+  }
+  return total / (2.0 * Pi);
 }
 
 } // namespace curviflow
