@@ -69,6 +69,10 @@ int vtkCurvilinearFlowSource::RequestData(
   p.AspectRatio = this->AspectRatio;
   p.FoldDisplacement = this->FoldDisplacement;
   p.Scale = this->Scale;
+  p.LeadingEdgeSweep = this->LeadingEdgeSweep;
+  p.WallGradingRatio = this->WallGradingRatio;
+  p.VortexCirculation = this->VortexCirculation;
+  p.VortexCoreRadius = this->VortexCoreRadius;
   const curviflow::SyntheticGridData g = curviflow::GenerateSyntheticGrid(p);
   if (!g.Error.empty())
   {
@@ -105,4 +109,8 @@ void vtkCurvilinearFlowSource::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "AspectRatio: " << this->AspectRatio << "\n";
   os << indent << "FoldDisplacement: " << this->FoldDisplacement << "\n";
   os << indent << "Scale: " << this->Scale << "\n";
+  os << indent << "LeadingEdgeSweep: " << this->LeadingEdgeSweep << "\n";
+  os << indent << "WallGradingRatio: " << this->WallGradingRatio << "\n";
+  os << indent << "VortexCirculation: " << this->VortexCirculation << "\n";
+  os << indent << "VortexCoreRadius: " << this->VortexCoreRadius << "\n";
 }

@@ -10,8 +10,13 @@
  * including the singular axis r = 0 and a closed periodic seam), PaperCylinder (Reck et al.'s
  * 16x16x16 cylinder with the default Dimensions), PotentialCylinder (potential flow around a
  * circular cylinder), BoundaryLayer (flat-plate grid with wall-cell aspect ratio
- * AspectRatio) and Folded (one node pushed through its neighbour: 4 folded cells).
- * A Dimensions entry of 1 gives a 2D grid.
+ * AspectRatio), Folded (one node pushed through its neighbour: 4 folded cells) and
+ * DeltaWingVortex (a conical grid over a delta wing whose i = 0 face collapses to the apex
+ * line, graded towards the wing, the j = 0 face, by WallGradingRatio; a symmetric pair of
+ * conical leading-edge vortices over it; the velocity is zero on the wing, a no-slip wall;
+ * the reported failing case has Dimensions 37 x 65 x 65; see curviflow::DeltaWingVelocity in
+ * Kernels/SyntheticGrids.h). A Dimensions entry of 1 gives a 2D grid (not for DeltaWingVortex,
+ * which needs 3 nodes per axis).
  */
 #ifndef vtkCurvilinearFlowSource_h
 #define vtkCurvilinearFlowSource_h
@@ -34,12 +39,13 @@ public:
     PAPER_CYLINDER = 3,
     POTENTIAL_CYLINDER = 4,
     BOUNDARY_LAYER = 5,
-    FOLDED = 6
+    FOLDED = 6,
+    DELTA_WING_VORTEX = 7
   };
 
   ///@{
   /// The analytic case (default CYLINDER).
-  vtkSetClampMacro(Case, int, AFFINE, FOLDED);
+  vtkSetClampMacro(Case, int, AFFINE, DELTA_WING_VORTEX);
   vtkGetMacro(Case, int);
   void SetCaseToAffine() { this->SetCase(AFFINE); }
   void SetCaseToSheared() { this->SetCase(SHEARED); }
@@ -48,6 +54,7 @@ public:
   void SetCaseToPotentialCylinder() { this->SetCase(POTENTIAL_CYLINDER); }
   void SetCaseToBoundaryLayer() { this->SetCase(BOUNDARY_LAYER); }
   void SetCaseToFolded() { this->SetCase(FOLDED); }
+  void SetCaseToDeltaWingVortex() { this->SetCase(DELTA_WING_VORTEX); }
   const char* GetCaseAsString();
   ///@}
 
@@ -73,7 +80,7 @@ public:
   ///@}
 
   ///@{
-  /// Extent along z; for BoundaryLayer, the wall-normal height (default 1).
+  /// Extent along z; for BoundaryLayer and DeltaWingVortex, the wall-normal height (default 1).
   vtkSetMacro(Height, double);
   vtkGetMacro(Height, double);
   ///@}
@@ -99,7 +106,7 @@ public:
   ///@}
 
   ///@{
-  /// Free-stream speed of PotentialCylinder and BoundaryLayer (default 1).
+  /// Free-stream speed of PotentialCylinder, BoundaryLayer and DeltaWingVortex (default 1).
   vtkSetMacro(FreeStream, double);
   vtkGetMacro(FreeStream, double);
   ///@}
@@ -114,6 +121,35 @@ public:
   /// Folded: displacement of the centre node along +i, in cells (default 1.5).
   vtkSetMacro(FoldDisplacement, double);
   vtkGetMacro(FoldDisplacement, double);
+  ///@}
+
+  ///@{
+  /// DeltaWingVortex: sweep of the leading edges in degrees (default 65, a half apex angle of
+  /// 25 degrees).
+  vtkSetClampMacro(LeadingEdgeSweep, double, 1.0, 89.0);
+  vtkGetMacro(LeadingEdgeSweep, double);
+  ///@}
+
+  ///@{
+  /// DeltaWingVortex: largest / smallest wall-normal spacing (default 1e4; 1e6 for stress
+  /// tests).
+  vtkSetClampMacro(WallGradingRatio, double, 1.0, 1e12);
+  vtkGetMacro(WallGradingRatio, double);
+  ///@}
+
+  ///@{
+  /// DeltaWingVortex: circulation of each vortex at the trailing edge, in FreeStream x chord
+  /// (default 0.8: a particle released a core radius from the core at a tenth of the chord
+  /// turns about 8.6 times about it before the trailing edge).
+  vtkSetMacro(VortexCirculation, double);
+  vtkGetMacro(VortexCirculation, double);
+  ///@}
+
+  ///@{
+  /// DeltaWingVortex: Lamb-Oseen core radius per unit chordwise distance from the apex
+  /// (default 0.06: r_c = 0.06 x).
+  vtkSetClampMacro(VortexCoreRadius, double, 1e-6, 1.0);
+  vtkGetMacro(VortexCoreRadius, double);
   ///@}
 
   ///@{
@@ -142,6 +178,10 @@ protected:
   double AspectRatio = 1000.0;
   double FoldDisplacement = 1.5;
   double Scale = 1.0;
+  double LeadingEdgeSweep = 65.0;
+  double WallGradingRatio = 1e4;
+  double VortexCirculation = 0.8;
+  double VortexCoreRadius = 0.06;
 
 private:
   vtkCurvilinearFlowSource(const vtkCurvilinearFlowSource&) = delete;
