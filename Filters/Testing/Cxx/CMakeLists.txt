@@ -4,6 +4,7 @@ vtk_add_test_cxx(CurviFlowFiltersCxxTests tests
   TestCSpaceAffine.cxx
   TestCSpaceConvergence.cxx
   TestCSpaceDegenerate.cxx
+  TestDeltaWingVortex.cxx
   TestCSpaceScaleInvariance.cxx
   TestCSpaceBadInput.cxx
   TestCSpaceRealData.cxx
