@@ -9,7 +9,8 @@
 
 int TestCSpaceScaleInvariance(int, char*[])
 {
-  for (int c = vtkCurvilinearFlowSource::AFFINE; c <= vtkCurvilinearFlowSource::FOLDED; ++c)
+  for (int c = vtkCurvilinearFlowSource::AFFINE; c <= vtkCurvilinearFlowSource::DELTA_WING_VORTEX;
+       ++c)
   {
     vtkNew<vtkCurvilinearFlowSource> src;
     src->SetCase(c);
