@@ -1,4 +1,5 @@
 # Tests outside the VTK module test harness: Python checks of the wrapped modules.
+include("${PROJECT_SOURCE_DIR}/CMake/CurviFlowOutputTest.cmake")
 if (CURVIFLOW_PYTHON_PACKAGE_DIR)
   set(CURVIFLOW_PYTHON_EXECUTABLE "/usr/bin/python3" CACHE FILEPATH
     "Python interpreter that has Debian's vtkmodules (python3-vtk9)")
@@ -53,41 +54,36 @@ endif ()
 
 # --backend auto measures both backends for a still picture and says which ran and why;
 # --backend cpu runs the CPU path.
-add_test(NAME CurviFlow::Example-curviflow-render-backend-auto
-  COMMAND curviflow-render --size 160 120 --steps 8 --out "${CMAKE_BINARY_DIR}/Testing/Temporary/backend-auto")
-set_tests_properties(CurviFlow::Example-curviflow-render-backend-auto PROPERTIES
-  PASS_REGULAR_EXPRESSION "on the (CPU|GPU) \\(auto: measured [0-9.e+]+ ns per texel-step on the CPU, ([0-9.e+]+ on the GPU|no usable GPU)\\)"
+curviflow_add_output_test(NAME CurviFlow::Example-curviflow-render-backend-auto
+  COMMAND curviflow-render --size 160 120 --steps 8 --out "${CMAKE_BINARY_DIR}/Testing/Temporary/backend-auto"
+  MATCH "on the (CPU|GPU) \\(auto: measured [0-9.e+]+ ns per texel-step on the CPU, ([0-9.e+]+ on the GPU|no usable GPU)\\)"
   LABELS "CurviFlow::Examples")
-add_test(NAME CurviFlow::Example-curviflow-render-backend-cpu
-  COMMAND curviflow-render --size 160 120 --steps 8 --backend cpu --frames 2 --out "${CMAKE_BINARY_DIR}/Testing/Temporary/backend-cpu")
-set_tests_properties(CurviFlow::Example-curviflow-render-backend-cpu PROPERTIES
-  PASS_REGULAR_EXPRESSION "on the CPU, P-Space rake" FAIL_REGULAR_EXPRESSION "ERR\\||rror|cannot"
+curviflow_add_output_test(NAME CurviFlow::Example-curviflow-render-backend-cpu
+  COMMAND curviflow-render --size 160 120 --steps 8 --backend cpu --frames 2 --out "${CMAKE_BINARY_DIR}/Testing/Temporary/backend-cpu"
+  MATCH "on the CPU, P-Space rake" FAIL "ERR\\||rror|cannot"
   LABELS "CurviFlow::Examples")
 
 # --mode reference: the exact picture (the CPU ray caster), under a parallel camera.
-add_test(NAME CurviFlow::Example-curviflow-render-reference
+curviflow_add_output_test(NAME CurviFlow::Example-curviflow-render-reference
   COMMAND curviflow-render --mode reference --parallel --size 120 90 --steps 4 --factor 1
-    --out "${CMAKE_BINARY_DIR}/Testing/Temporary/reference")
-set_tests_properties(CurviFlow::Example-curviflow-render-reference PROPERTIES
-  PASS_REGULAR_EXPRESSION "slicing: +reference, [^\n]*exact: ray-cast point samples on the slice planes"
-  FAIL_REGULAR_EXPRESSION "ERR\\||rror"
+    --out "${CMAKE_BINARY_DIR}/Testing/Temporary/reference"
+  MATCH "slicing: +reference, [^\n]*exact: ray-cast point samples on the slice planes"
+  FAIL "ERR\\||rror"
   LABELS "CurviFlow::Examples")
 
 # --mode adaptive: the clusters, the bound reached, and a frame-time target's trial frames.
-add_test(NAME CurviFlow::Example-curviflow-render-adaptive
+curviflow_add_output_test(NAME CurviFlow::Example-curviflow-render-adaptive
   COMMAND curviflow-render --mode adaptive --tau 2 --frame-time 0.5 --size 160 120 --steps 4
-    --out "${CMAKE_BINARY_DIR}/Testing/Temporary/adaptive")
-set_tests_properties(CurviFlow::Example-curviflow-render-adaptive PROPERTIES
-  PASS_REGULAR_EXPRESSION "slicing: +adaptive tau [0-9.e+-]+ px \\(chosen for 0.5[0-9]* s a frame after [0-9]+ trial frames: [0-9.e+-]+ s\\): [0-9]+ clusters, every grid node within [0-9.e+-]+ px of where per cell draws it"
-  FAIL_REGULAR_EXPRESSION "ERR\\||rror"
+    --out "${CMAKE_BINARY_DIR}/Testing/Temporary/adaptive"
+  MATCH "slicing: +adaptive tau [0-9.e+-]+ px \\(chosen for 0.5[0-9]* s a frame after [0-9]+ trial frames: [0-9.e+-]+ s\\): [0-9]+ clusters, every grid node within [0-9.e+-]+ px of where per cell draws it"
+  FAIL "ERR\\||rror"
   LABELS "CurviFlow::Examples")
 
 # The main job on its embedded default case: it runs and writes its picture and report.
-add_test(NAME CurviFlow::Example-curviflow-render
-  COMMAND curviflow-render --size 200 150 --steps 40 --out "${CMAKE_BINARY_DIR}/Testing/Temporary/curviflow-render")
-set_tests_properties(CurviFlow::Example-curviflow-render PROPERTIES
-  PASS_REGULAR_EXPRESSION "wrote: +[^ ]*/curviflow.png"
-  FAIL_REGULAR_EXPRESSION "ERR\\||rror"
+curviflow_add_output_test(NAME CurviFlow::Example-curviflow-render
+  COMMAND curviflow-render --size 200 150 --steps 40 --out "${CMAKE_BINARY_DIR}/Testing/Temporary/curviflow-render"
+  MATCH "wrote: +[^ ]*/curviflow.png"
+  FAIL "ERR\\||rror"
   LABELS "CurviFlow::Examples")
 
 # The bad-input catalogue (issue 14): the library from Python and both programs, every case
@@ -103,43 +99,37 @@ if (CURVIFLOW_PYTHON_PACKAGE_DIR)
   set_tests_properties(CurviFlow::Example-bad-input-catalogue PROPERTIES
     ENVIRONMENT "PYTHONPATH=${CURVIFLOW_PYTHON_PACKAGE_DIR}" LABELS "CurviFlow::Examples")
 endif ()
-add_test(NAME CurviFlow::Example-curviflow-render-rake-outside
+curviflow_add_output_test(NAME CurviFlow::Example-curviflow-render-rake-outside
   COMMAND curviflow-render --mode PERCELL --rake 50 50 50 60 60 60 --steps 2 --size 64 48
-    --out "${CMAKE_BINARY_DIR}/Testing/Temporary/curviflow-render-rake-outside")
-set_tests_properties(CurviFlow::Example-curviflow-render-rake-outside PROPERTIES
-  PASS_REGULAR_EXPRESSION "the rake lies entirely outside the grid" LABELS "CurviFlow::Examples")
-add_test(NAME CurviFlow::Example-curviflow-render-factor-over-budget
+    --out "${CMAKE_BINARY_DIR}/Testing/Temporary/curviflow-render-rake-outside"
+  MATCH "the rake lies entirely outside the grid" EXIT_CODE 1 LABELS "CurviFlow::Examples")
+curviflow_add_output_test(NAME CurviFlow::Example-curviflow-render-factor-over-budget
   COMMAND curviflow-render --factor 60 --steps 2 --size 64 48
-    --out "${CMAKE_BINARY_DIR}/Testing/Temporary/curviflow-render-factor-over-budget")
-set_tests_properties(CurviFlow::Example-curviflow-render-factor-over-budget PROPERTIES
-  PASS_REGULAR_EXPRESSION "above the memory budget of 512 MiB.*--factor 60 exceeds the memory budget"
+    --out "${CMAKE_BINARY_DIR}/Testing/Temporary/curviflow-render-factor-over-budget"
+  MATCH "above the memory budget of 512 MiB.*--factor 60 exceeds the memory budget" EXIT_CODE 1
   LABELS "CurviFlow::Examples")
-add_test(NAME CurviFlow::Example-curviflow-render-grid-over-budget
+curviflow_add_output_test(NAME CurviFlow::Example-curviflow-render-grid-over-budget
   COMMAND curviflow-render --memory-budget 1 --steps 2 --size 64 48
-    --out "${CMAKE_BINARY_DIR}/Testing/Temporary/curviflow-render-grid-over-budget")
-set_tests_properties(CurviFlow::Example-curviflow-render-grid-over-budget PROPERTIES
-  PASS_REGULAR_EXPRESSION "One texel per grid node already needs 28809 texels"
+    --out "${CMAKE_BINARY_DIR}/Testing/Temporary/curviflow-render-grid-over-budget"
+  MATCH "One texel per grid node already needs 28809 texels" EXIT_CODE 1
   LABELS "CurviFlow::Examples")
 # The default sizes the texture from the screen and says so, here within a 16 MiB budget.
-add_test(NAME CurviFlow::Example-curviflow-render-screen-size
+curviflow_add_output_test(NAME CurviFlow::Example-curviflow-render-screen-size
   COMMAND curviflow-render --size 400 300 --steps 4 --time-budget 0 --memory-budget 16
-    --out "${CMAKE_BINARY_DIR}/Testing/Temporary/curviflow-render-screen-size")
-set_tests_properties(CurviFlow::Example-curviflow-render-screen-size PROPERTIES
-  PASS_REGULAR_EXPRESSION "texture size: +factors [0-9.]+ x [0-9.]+ x [0-9.]+ texels per cell, [0-9.]+ MiB of textures \\(budget 16 MiB\\); from the screen: cells of [0-9.]+ x [0-9.]+ x [0-9.]+ px \\(90th percentile of the edges\\), 1 px per texel, scaled down to the memory budget"
-  FAIL_REGULAR_EXPRESSION "ERR\\||rror"
+    --out "${CMAKE_BINARY_DIR}/Testing/Temporary/curviflow-render-screen-size"
+  MATCH "texture size: +factors [0-9.]+ x [0-9.]+ x [0-9.]+ texels per cell, [0-9.]+ MiB of textures \\(budget 16 MiB\\); from the screen: cells of [0-9.]+ x [0-9.]+ x [0-9.]+ px \\(90th percentile of the edges\\), 1 px per texel, scaled down to the memory budget"
+  FAIL "ERR\\||rror"
   LABELS "CurviFlow::Examples")
 # --interactive: a window on the display to orbit in, the flow moving (closed after 1 s), and
 # a clear refusal without a display.
-add_test(NAME CurviFlow::Example-curviflow-render-interactive
+curviflow_add_output_test(NAME CurviFlow::Example-curviflow-render-interactive
   COMMAND curviflow-render --interactive --exit-after 1 --steps 4 --size 160 120 --samples 32
-    --time-budget 1 --out "${CMAKE_BINARY_DIR}/Testing/Temporary/curviflow-render-interactive")
-set_tests_properties(CurviFlow::Example-curviflow-render-interactive PROPERTIES
-  PASS_REGULAR_EXPRESSION "interactive: +[1-9][0-9]* frames drawn"
-  FAIL_REGULAR_EXPRESSION "ERR\\||rror" LABELS "CurviFlow::Examples")
-add_test(NAME CurviFlow::Example-curviflow-render-interactive-no-display
-  COMMAND "${CMAKE_COMMAND}" -E env --unset=DISPLAY $<TARGET_FILE:curviflow-render> --interactive)
-set_tests_properties(CurviFlow::Example-curviflow-render-interactive-no-display PROPERTIES
-  PASS_REGULAR_EXPRESSION "--interactive needs a display" LABELS "CurviFlow::Examples")
+    --time-budget 1 --out "${CMAKE_BINARY_DIR}/Testing/Temporary/curviflow-render-interactive"
+  MATCH "interactive: +[1-9][0-9]* frames drawn"
+  FAIL "ERR\\||rror" LABELS "CurviFlow::Examples")
+curviflow_add_output_test(NAME CurviFlow::Example-curviflow-render-interactive-no-display
+  COMMAND "${CMAKE_COMMAND}" -E env --unset=DISPLAY $<TARGET_FILE:curviflow-render> --interactive
+  MATCH "--interactive needs a display" EXIT_CODE 2 LABELS "CurviFlow::Examples")
 # Without a display at all: a message and exit 1 (VTK's X window would abort the process).
 add_test(NAME CurviFlow::Example-curviflow-render-no-display
   COMMAND sh "${CMAKE_CURRENT_SOURCE_DIR}/TestNoDisplay.sh" $<TARGET_FILE:curviflow-render>
@@ -151,13 +141,12 @@ set_tests_properties(CurviFlow::Example-curviflow-render-no-display PROPERTIES
 # window and hands it to every stage.
 find_program(CURVIFLOW_XVFB_RUN xvfb-run)
 if (CURVIFLOW_XVFB_RUN)
-  add_test(NAME CurviFlow::Example-curviflow-render-xvfb-reset
+  curviflow_add_output_test(NAME CurviFlow::Example-curviflow-render-xvfb-reset
     COMMAND sh -c "for i in 1 2 3 4 5; do '${CURVIFLOW_XVFB_RUN}' -a -s '-screen 0 640x480x24' \
       '$<TARGET_FILE:curviflow-render>' --size 120 90 --steps 4 --time-budget 1 --samples 32 \
       --out '${CMAKE_BINARY_DIR}/Testing/Temporary/curviflow-render-xvfb-reset' || exit 1; \
-      done; echo all 5 runs wrote their picture")
-  set_tests_properties(CurviFlow::Example-curviflow-render-xvfb-reset PROPERTIES
-    PASS_REGULAR_EXPRESSION "all 5 runs wrote their picture" LABELS "CurviFlow::Examples")
+      done; echo all 5 runs wrote their picture"
+    MATCH "all 5 runs wrote their picture" LABELS "CurviFlow::Examples")
   # Rendering processes starting while others exit, on one such server: none refused.
   add_test(NAME CurviFlow::Example-xvfb-reset-race
     COMMAND sh "${CMAKE_CURRENT_SOURCE_DIR}/TestDisplayReset.sh" "${CURVIFLOW_XVFB_RUN}"
