@@ -1,3 +1,5 @@
+include("${PROJECT_SOURCE_DIR}/CMake/CurviFlowOutputTest.cmake")
+
 # The plugin in pvpython, pvbatch and pvbatch under MPI (2 ranks): the filters and the
 # representation on the blunt fin.
 find_program(CURVIFLOW_PVPYTHON pvpython)
@@ -24,12 +26,11 @@ if (CURVIFLOW_PVPYTHON)
     "${CURVIFLOW_DATA_DIR}" "${out}/pvpython"
     "${CMAKE_CURRENT_SOURCE_DIR}/Baselines/representation.png")
   # The README's pvpython example, as written (walls, the representation, a legend, a PNG).
-  add_test(NAME CurviFlow::ParaView-pvpython-example
+  curviflow_add_output_test(NAME CurviFlow::ParaView-pvpython-example
     COMMAND "${CURVIFLOW_PVPYTHON}" "${PROJECT_SOURCE_DIR}/Examples/Python/curviflow_paraview.py"
       --plugin "${CURVIFLOW_PARAVIEW_PLUGIN_FILE}" --data "${CURVIFLOW_DATA_DIR}"
-      --out "${out}/example/paraview-bluntfin.png" --backend CPU)
-  set_tests_properties(CurviFlow::ParaView-pvpython-example PROPERTIES
-    PASS_REGULAR_EXPRESSION "wrote .*paraview-bluntfin.png" LABELS "CurviFlow::ParaView")
+      --out "${out}/example/paraview-bluntfin.png" --backend CPU
+    MATCH "wrote .*paraview-bluntfin.png" LABELS "CurviFlow::ParaView")
 endif ()
 if (CURVIFLOW_PVBATCH)
   curviflow_paraview_test(pvbatch-filters
@@ -46,26 +47,22 @@ if (CURVIFLOW_PVBATCH)
 endif ()
 
 # The GUI: paraview runs the representation's script (its arguments from the environment) and
-# exits; it returns 0 whatever the script did, so the verdict is read from its output.
+# exits. Both its exit code (the script's sys.exit code: 1 failed, 125 skipped; ParaView 5.11)
+# and its output (PASS, FAIL:, SKIP:, a Traceback) are read.
 if (CURVIFLOW_PARAVIEW_GUI)
-  add_test(NAME CurviFlow::ParaView-gui-representation
-    COMMAND "${CURVIFLOW_PARAVIEW_GUI}" "--script=${representation}" --exit)
-  set_tests_properties(CurviFlow::ParaView-gui-representation PROPERTIES
+  curviflow_add_output_test(NAME CurviFlow::ParaView-gui-representation
+    COMMAND "${CURVIFLOW_PARAVIEW_GUI}" "--script=${representation}" --exit
     ENVIRONMENT "CURVIFLOW_PLUGIN_TEST_ARGS=${CURVIFLOW_PARAVIEW_PLUGIN_FILE}|${CURVIFLOW_DATA_DIR}|${out}/gui|${CMAKE_CURRENT_SOURCE_DIR}/Baselines/representation.png"
-    PASS_REGULAR_EXPRESSION "PASS"
-    FAIL_REGULAR_EXPRESSION "FAIL:;Traceback"
-    SKIP_REGULAR_EXPRESSION "SKIP:"
+    MATCH "PASS" FAIL "FAIL:" "Traceback" SKIP "SKIP:" SKIP_RETURN_CODE 125
     LABELS "CurviFlow::ParaView")
   # The animation: renders that nobody asked for (the plugin's auto-start component). Without
-  # them the GUI idles and the test fails by its TIMEOUT (the script's own time limit needs a
-  # Python thread, which the GUI's interpreter does not run while idle).
-  add_test(NAME CurviFlow::ParaView-gui-animation
-    COMMAND "${CURVIFLOW_PARAVIEW_GUI}" "--script=${CMAKE_CURRENT_SOURCE_DIR}/TestPluginAnimation.py")
-  set_tests_properties(CurviFlow::ParaView-gui-animation PROPERTIES
+  # them the GUI idles and the test fails by its TIMEOUT (the judge ends the GUI at 95% of it;
+  # the script's own time limit needs a Python thread, which the GUI's interpreter does not
+  # run while idle).
+  curviflow_add_output_test(NAME CurviFlow::ParaView-gui-animation
+    COMMAND "${CURVIFLOW_PARAVIEW_GUI}" "--script=${CMAKE_CURRENT_SOURCE_DIR}/TestPluginAnimation.py"
     ENVIRONMENT "CURVIFLOW_PLUGIN_TEST_ARGS=${CURVIFLOW_PARAVIEW_PLUGIN_FILE}|${CURVIFLOW_DATA_DIR}|${out}/gui-animation"
-    PASS_REGULAR_EXPRESSION "PASS"
-    FAIL_REGULAR_EXPRESSION "FAIL:;Traceback"
-    SKIP_REGULAR_EXPRESSION "SKIP:"
+    MATCH "PASS" FAIL "FAIL:" "Traceback" SKIP "SKIP:" SKIP_RETURN_CODE 125
     TIMEOUT 180
     LABELS "CurviFlow::ParaView")
 endif ()
