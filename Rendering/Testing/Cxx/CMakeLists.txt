@@ -35,9 +35,12 @@ add_test(NAME "CurviFlow::RenderingCxx-TestAnimationSoak"
   COMMAND CurviFlowRenderingCxxTests TestSliceMapperAnimation --soak)
 set_tests_properties("CurviFlow::RenderingCxx-TestAnimationSoak" PROPERTIES RUN_SERIAL ON
   LABELS "CurviFlow::Rendering;CurviFlow::Soak")
+# The tests that exit 125 (skipped) without the real data or without a GPU context, stated
+# here rather than left to the VTK version's vtk_add_test_cxx.
 set_tests_properties("CurviFlow::RenderingCxx-TestBoundarySlice" PROPERTIES SKIP_RETURN_CODE 125)
 set_tests_properties("CurviFlow::RenderingCxx-TestGPUTextureAdvection"
   "CurviFlow::RenderingCxx-TestGPUBlockHalo" "CurviFlow::RenderingCxx-TestReferenceRenderer"
+  "CurviFlow::RenderingCxx-TestGPULagrangianNoise" "CurviFlow::RenderingCxx-TestGPUSharpAdvection"
   PROPERTIES SKIP_RETURN_CODE 125)
 
 # Image regression tests: baselines in Rendering/Testing/Data/Baseline.
