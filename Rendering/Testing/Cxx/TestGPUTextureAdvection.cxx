@@ -1,9 +1,10 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // GPU texture advection against the CPU reference: synthetic cylinder, blunt fin and LOX post
 // (max abs difference <= 1e-4 on unit-range textures with exact interpolation), the hardware
-// filter's difference, uint8 stagnation on the GPU, incremental advancing with textures kept
-// on the GPU, release and re-use, and the logged fall-back to the CPU without a display.
-// Without shared/data the synthetic checks still run and the test reports skipped (125).
+// filter's difference (within what its measured weight precision allows), uint8 stagnation on the
+// GPU, incremental advancing with textures kept on the GPU, release and re-use, and the logged
+// fall-back to the CPU without a display. Without shared/data the synthetic checks still run and
+// the test reports skipped (125).
 #include "CurviFlowData.h"
 #include "CurviFlowTestMacros.h"
 #include "TextureAdvectionKernel.h"
@@ -48,8 +49,43 @@ double MaxDiff(const std::vector<float>& a, const std::vector<float>& b)
   return d;
 }
 
-/// GPU vs CPU on one C-Space image; returns non-zero on failure.
-int Compare(const char* name, vtkImageData* cspace, double dt, int steps)
+/// The texture unit's filter-weight error: the largest |got - exact| of one hardware-filtered
+/// lookup at a fraction s of a texel between texels 0 and 1 (a uniform shift by s over
+/// alternating 0/1 texels; the uniform velocity's own lookups are exact whatever the weights).
+/// OpenGL leaves the weights' precision to the implementation: fp32 in Mesa's llvmpipe, 8
+/// fractional bits (an error up to 2^-9) on common GPUs. Negative on failure.
+double HardwareWeightError()
+{
+  curviflow::AdvectionField f;
+  f.Dims[0] = 8;
+  f.Dims[1] = 3;
+  f.Dims[2] = 3;
+  std::vector<float> vel(3 * f.NumberOfTexels(), 0.0f), v0(f.NumberOfTexels()), got(v0.size());
+  f.Velocity = vel.data();
+  for (std::size_t t = 0; t < v0.size(); ++t)
+    v0[t] = float(t % 2); // (i = t % 8 alternates)
+  vtkNew<vtkGPUTextureAdvector> adv;
+  adv->HardwareInterpolationOn();
+  curviflow::AdvectionStepOptions o;
+  o.Method = curviflow::Integrator::Euler;
+  double worst = 0.0;
+  for (const double shift : { 0.1, 0.3, 0.377, 0.6, 0.85 })
+  {
+    for (std::size_t t = 0; t < v0.size(); ++t)
+      vel[3 * t] = float(shift / 8.0);
+    if (!adv->Initialize() || !adv->SetField(f) || !adv->SetValues(v0.data()) ||
+      !adv->Advance(1, o) || !adv->Download(got.data()))
+      return -1.0;
+    for (std::size_t t = 0; t < v0.size(); ++t)
+      if (t % 8 != 0) // (i = 0 traces back out of the domain)
+        worst = std::max(worst, std::abs(got[t] - ((1.0 - shift) * v0[t] + shift * v0[t - 1])));
+  }
+  return worst;
+}
+
+/// GPU vs CPU on one C-Space image; returns non-zero on failure. @p weightError is
+/// HardwareWeightError().
+int Compare(const char* name, vtkImageData* cspace, double dt, int steps, double weightError)
 {
   vtkNew<vtkOpenGLTextureAdvection> gpu, cpu;
   for (vtkOpenGLTextureAdvection* a : { gpu.GetPointer(), cpu.GetPointer() })
@@ -94,7 +130,14 @@ int Compare(const char* name, vtkImageData* cspace, double dt, int steps)
         }
     }
     CF_CHECK(exact <= 1e-4);
-    CF_CHECK(hw <= 0.5);
+    // The hardware filter's contract is its weight precision (HardwareWeightError): per step
+    // the value lookup may be off by 3 weight errors (three axes, unit-range noise), and the
+    // velocity lookups move the traced point by as much again (an allowance: dt |u| <= 2
+    // texels here); the errors add over the steps, on top of the exact path's 1e-4. (llvmpipe:
+    // weight error 1.9e-7, the bound 1.1e-4 for 10 steps against 5.2e-5 on the LOX post; 8-bit
+    // weights: 0.12.)
+    const double hwBound = 1e-4 + steps * 6.0 * weightError;
+    CF_CHECK_MSG(hw <= hwBound, "hardware filter vs CPU " << hw << ", bound " << hwBound);
   }
   return EXIT_SUCCESS;
 }
@@ -179,17 +222,17 @@ vtkSmartPointer<vtkImageData> SyntheticCylinder()
 
 /// GPU vs CPU on the blunt fin and the LOX post; @p found is false (and nothing is compared)
 /// when shared/data is missing.
-int TestRealData(bool& found)
+int TestRealData(bool& found, double weightError)
 {
   const std::string dir = cfdata::DataDirectory();
   found = !dir.empty();
   if (found)
   {
     auto bf = RealCSpace(dir + "/bluntfin/bluntfinxyz.bin", dir + "/bluntfin/bluntfinq.bin");
-    if (Compare("blunt fin", bf, 1.5 * CFL(bf), 10) != EXIT_SUCCESS)
+    if (Compare("blunt fin", bf, 1.5 * CFL(bf), 10, weightError) != EXIT_SUCCESS)
       return EXIT_FAILURE;
     auto lox = RealCSpace(dir + "/lox_post/postxyz.bin", dir + "/lox_post/postq.bin");
-    if (Compare("LOX post", lox, 1.5 * CFL(lox), 10) != EXIT_SUCCESS)
+    if (Compare("LOX post", lox, 1.5 * CFL(lox), 10, weightError) != EXIT_SUCCESS)
       return EXIT_FAILURE;
   }
   else
@@ -323,12 +366,15 @@ int TestGPUTextureAdvection(int, char*[])
   if (TestRoundTripAndShift() != EXIT_SUCCESS)
     return EXIT_FAILURE;
 
+  const double weightError = HardwareWeightError();
+  std::cout << "hardware filter weight error " << weightError << std::endl;
+  CF_CHECK(weightError >= 0.0 && weightError <= std::ldexp(1.0, -8));
   vtkSmartPointer<vtkImageData> cyl = SyntheticCylinder();
-  if (Compare("synthetic cylinder", cyl, 2.0 * CFL(cyl), 12) != EXIT_SUCCESS)
+  if (Compare("synthetic cylinder", cyl, 2.0 * CFL(cyl), 12, weightError) != EXIT_SUCCESS)
     return EXIT_FAILURE;
 
   bool haveData = false;
-  if (TestRealData(haveData) != EXIT_SUCCESS)
+  if (TestRealData(haveData, weightError) != EXIT_SUCCESS)
     return EXIT_FAILURE;
 
   if (TestFadingInjectionBlending(cyl) != EXIT_SUCCESS ||
