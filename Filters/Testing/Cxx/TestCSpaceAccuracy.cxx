@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // Accuracy of C-Space paths against P-Space RK45 streamlines (vtkCSpacePathAccuracy): exact on
-// affine grids, small on the smooth cylinder, and reported (loose bounds) on the real data.
+// affine grids, small on the smooth cylinder, and on the real data a median within a quarter
+// cell (the maxima reported).
 // Without the real data (../shared/data) the synthetic checks run and the test reports
 // skipped (SkipReturnCode).
 #include "CSpaceTestUtilities.h"
@@ -42,7 +43,9 @@ int CheckAffine(vtkCurvilinearFlowSource* src, vtkCSpacePathAccuracy* acc)
   acc->Update();
   Report("affine", acc->GetOutput());
   CF_CHECK(Field(acc->GetOutput(), "NumberOfSamples") > 50);
-  CF_CHECK(Field(acc->GetOutput(), "MaximumDeviation") <= 1e-4);
+  // Exact but for rounding: float32 velocities (relative 6e-8) over paths of length 5 come to
+  // about 1e-6 cells (9.3e-7 measured); 1e-5 leaves ten times that.
+  CF_CHECK(Field(acc->GetOutput(), "MaximumDeviation") <= 1e-5);
   return EXIT_SUCCESS;
 }
 
@@ -62,7 +65,7 @@ int CheckCylinder(vtkCurvilinearFlowSource* src, vtkCSpacePathAccuracy* acc)
   return EXIT_SUCCESS;
 }
 
-/// Real data in @p dir: where and how much (loose bounds; the figures go to the README).
+/// Real data in @p dir: where and how much (the median bounded; the figures go to the README).
 int CheckRealData(const std::string& dir)
 {
   const char* sets[3][3] = { { "blunt fin", "/bluntfin/bluntfinxyz.bin",
@@ -81,7 +84,10 @@ int CheckRealData(const std::string& dir)
     Report(set[0], real->GetOutput());
     CF_CHECK(Field(real->GetOutput(), "NumberOfSamples") > 50);
     CF_CHECK(std::isfinite(Field(real->GetOutput(), "MaximumDeviation")));
-    CF_CHECK(Field(real->GetOutput(), "MedianDeviation") <= 1.0);
+    // The median path stays within a quarter cell of the P-Space streamline (measured: 0.059
+    // blunt fin, 0.043 combustor, 0.085 LOX post); the maxima, near walls and in the LOX
+    // post's recirculation, are only reported.
+    CF_CHECK(Field(real->GetOutput(), "MedianDeviation") <= 0.25);
   }
   return EXIT_SUCCESS;
 }
