@@ -28,7 +28,9 @@
  * BOUNDARY_SUBDIVISION fills the index box's boundary.
  *
  * The volume property's InterpolationType (nearest, or linear; VTK's default is nearest)
- * applies to the textures; shading is not supported (a warning, the volume renders unshaded).
+ * applies to the textures. With the property's shading on (ShadeOn), the texture is lit by the
+ * renderer's lights with the property's material, its gradient taken from the texture's C-Space
+ * differences mapped to P-Space by the rows of the inverse Jacobian (vtkCurvilinearShadingBasis).
  *
  * With ColorArrayName set, the colour transfer function maps that point array of the grid
  * (the magnitude of a vector array), while the texture drives the opacity. Cropping
