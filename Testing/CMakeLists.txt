@@ -52,6 +52,19 @@ if (CURVIFLOW_PYTHON_PACKAGE_DIR)
     SKIP_RETURN_CODE 125 LABELS "CurviFlow::Examples")
 endif ()
 
+# The defaults on a grid of the kind that broke them (the synthetic delta wing, graded 1e4 : 1,
+# a singular apex line): the view, the run in body lengths, the animation, a rake's reach and
+# winding against vtkStreamTracer.
+if (CURVIFLOW_PYTHON_PACKAGE_DIR)
+  add_test(NAME CurviFlow::Example-curviflow-render-delta-wing
+    COMMAND "${CURVIFLOW_PYTHON_EXECUTABLE}"
+      "${PROJECT_SOURCE_DIR}/Examples/Testing/TestDeltaWingDefaults.py" $<TARGET_FILE:curviflow-render>
+      "${CMAKE_BINARY_DIR}/Testing/Temporary/delta-wing")
+  set_tests_properties(CurviFlow::Example-curviflow-render-delta-wing PROPERTIES
+    ENVIRONMENT "PYTHONPATH=${CURVIFLOW_PYTHON_PACKAGE_DIR}"
+    SKIP_RETURN_CODE 125 LABELS "CurviFlow::Examples")
+endif ()
+
 # --backend auto measures both backends for a still picture and says which ran and why;
 # --backend cpu runs the CPU path.
 curviflow_add_output_test(NAME CurviFlow::Example-curviflow-render-backend-auto
