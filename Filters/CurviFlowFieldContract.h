@@ -143,6 +143,9 @@ inline const char* FirstNonFinite(std::initializer_list<NamedValue> values)
   return nullptr;
 }
 
+/// The seed-region value (vtkTextureAdvection's SeedRegionArrayName) of texels that are dyed
+/// whole; other positive values take sparse noise spots.
+constexpr float DenseSeedValue = 2.0f;
 /// The quantile of the texel speeds that scales the automatic time step.
 constexpr double RobustSpeedQuantile = 0.95;
 /// The QualityFlags bit of a regularised node (a singular point of the grid map).

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "CurviFlowSeedRegion.h"
 
+#include "CurviFlowFieldContract.h"
+
 #include "vtkDataArray.h"
 #include "vtkFloatArray.h"
 #include "vtkGradientFilter.h"
@@ -132,6 +134,117 @@ std::vector<char> WallLayer(vtkStructuredGrid* grid, const int dims[3],
   }
   return layer;
 }
+/**
+ * Per node: 1 in a ball round the upstream end of each of the largest core components (the
+ * connected sets of @p core nodes, 6-neighbours in index space, of at least MinimumCoreNodes):
+ * where a vortex starts, so that the dye released there winds round the core downstream. The
+ * ball's radius is the component's mean cross-section radius in node units (its nodes over pi
+ * times its longest index extent), at least one node; the upstream end is the node furthest
+ * against the mean flow @p flow. @p starts gets the number of balls.
+ */
+std::vector<char> CoreStarts(vtkStructuredGrid* grid, const int dims[3],
+  const std::vector<char>& core, const double flow[3], const SeedOptions& o, long long& starts)
+{
+  const vtkIdType n = grid->GetNumberOfPoints();
+  std::vector<int> label(n, -1);
+  std::vector<std::vector<vtkIdType>> components;
+  auto ijk = [&](vtkIdType t, int at[3])
+  {
+    at[0] = int(t % dims[0]);
+    at[1] = int((t / dims[0]) % dims[1]);
+    at[2] = int(t / (vtkIdType(dims[0]) * dims[1]));
+  };
+  for (vtkIdType seed = 0; seed < n; ++seed)
+  {
+    if (!core[seed] || label[seed] >= 0)
+      continue;
+    components.emplace_back();
+    std::vector<vtkIdType> stack{ seed };
+    label[seed] = int(components.size() - 1);
+    while (!stack.empty())
+    {
+      const vtkIdType t = stack.back();
+      stack.pop_back();
+      components.back().push_back(t);
+      int at[3];
+      ijk(t, at);
+      for (int a = 0; a < 6; ++a)
+      {
+        int nb[3] = { at[0], at[1], at[2] };
+        nb[a / 2] += a % 2 ? 1 : -1;
+        if (nb[a / 2] < 0 || nb[a / 2] >= dims[a / 2])
+          continue;
+        const vtkIdType m = (vtkIdType(nb[2]) * dims[1] + nb[1]) * dims[0] + nb[0];
+        if (core[m] && label[m] < 0)
+        {
+          label[m] = label[seed];
+          stack.push_back(m);
+        }
+      }
+    }
+  }
+  std::sort(components.begin(), components.end(),
+    [](const std::vector<vtkIdType>& a, const std::vector<vtkIdType>& b)
+    { return a.size() > b.size(); });
+  std::vector<char> ball(n, 0);
+  starts = 0;
+  for (const auto& c : components)
+  {
+    if (starts >= o.MaximumCoreStarts || c.size() < std::size_t(o.MinimumCoreNodes))
+      break;
+    vtkIdType start = c[0];
+    double lowest = 0.0;
+    int lo[3] = { dims[0], dims[1], dims[2] }, hi[3] = { -1, -1, -1 };
+    for (std::size_t k = 0; k < c.size(); ++k)
+    {
+      double x[3];
+      grid->GetPoint(c[k], x);
+      const double along = vtkMath::Dot(x, flow);
+      if (k == 0 || along < lowest)
+      {
+        lowest = along;
+        start = c[k];
+      }
+      int at[3];
+      ijk(c[k], at);
+      for (int a = 0; a < 3; ++a)
+      {
+        lo[a] = std::min(lo[a], at[a]);
+        hi[a] = std::max(hi[a], at[a]);
+      }
+    }
+    const int extent = std::max({ hi[0] - lo[0], hi[1] - lo[1], hi[2] - lo[2], 1 });
+    const double radius = std::max(1.0, std::sqrt(double(c.size()) / (vtkMath::Pi() * extent)));
+    const int reach = int(std::ceil(radius));
+    int s[3];
+    ijk(start, s);
+    for (int k = std::max(0, s[2] - reach); k <= std::min(dims[2] - 1, s[2] + reach); ++k)
+      for (int j = std::max(0, s[1] - reach); j <= std::min(dims[1] - 1, s[1] + reach); ++j)
+        for (int i = std::max(0, s[0] - reach); i <= std::min(dims[0] - 1, s[0] + reach); ++i)
+        {
+          const double d2 = double(i - s[0]) * (i - s[0]) + double(j - s[1]) * (j - s[1]) +
+            double(k - s[2]) * (k - s[2]);
+          if (d2 <= radius * radius)
+            ball[(vtkIdType(k) * dims[1] + j) * dims[0] + i] = 1;
+        }
+    ++starts;
+  }
+  return ball;
+}
+
+/// The mean of the point vectors @p v (unit; zero when they sum to nothing).
+void MeanDirection(vtkDataArray* v, double m[3])
+{
+  m[0] = m[1] = m[2] = 0.0;
+  for (vtkIdType t = 0; t < v->GetNumberOfTuples(); ++t)
+  {
+    double x[3];
+    v->GetTuple(t, x);
+    if (std::isfinite(x[0] + x[1] + x[2]))
+      vtkMath::Add(m, x, m);
+  }
+  vtkMath::Normalize(m);
+}
 } // namespace
 
 std::string SeedReport::Summary() const
@@ -143,7 +256,9 @@ std::string SeedReport::Summary() const
     return s.str();
   }
   s << this->WallTexels << " texels along the walls, " << this->CoreTexels
-    << " at vortex cores (Q >= " << this->CoreQ << ") of " << this->Texels;
+    << " at vortex cores (Q >= " << this->CoreQ << "), dye at the start of " << this->CoreStarts
+    << (this->CoreStarts == 1 ? " core (" : " cores (") << this->StartTexels << " texels), of "
+    << this->Texels;
   return s.str();
 }
 
@@ -166,6 +281,11 @@ bool AddSeedRegion(vtkStructuredGrid* grid, vtkImageData* image, const SeedOptio
   report.CoreQ = report.CoreTexels > 0 ? std::min(report.CoreQ, qMin) : qMin;
 
   const std::vector<char> layer = WallLayer(grid, dims, speed, rest, o.WallLayerFraction);
+  double flow[3];
+  MeanDirection(v, flow);
+  long long starts = 0;
+  const std::vector<char> ball = CoreStarts(grid, dims, core, flow, o, starts);
+  report.CoreStarts += starts;
   vtkNew<vtkFloatArray> region;
   region->SetName(SeedRegionName);
   region->SetNumberOfTuples(image->GetNumberOfPoints());
@@ -179,9 +299,11 @@ bool AddSeedRegion(vtkStructuredGrid* grid, vtkImageData* image, const SeedOptio
     const vtkIdType n = (vtkIdType(nearest[2]) * dims[1] + nearest[1]) * dims[0] + nearest[0];
     const bool wall = layer[n] != 0;
     const bool atCore = !wall && core[n];
-    region->SetValue(t, wall || atCore ? 1.0f : 0.0f);
+    // (DenseSeedValue: dye everywhere there, not spots.)
+    region->SetValue(t, ball[n] ? DenseSeedValue : (wall || atCore ? 1.0f : 0.0f));
     report.WallTexels += wall;
     report.CoreTexels += atCore;
+    report.StartTexels += ball[n] ? 1 : 0;
   }
   report.Texels += image->GetNumberOfPoints();
   image->GetPointData()->AddArray(region);

@@ -5,7 +5,9 @@
  * representation's): a seed region of the C-Space
  * texture along the no-slip walls (a thin layer just off them, where the near-wall flow --
  * separation, horseshoe vortices -- shows as streaks) and at the strongest vortex cores (the
- * nodes of largest positive Q-criterion, computed with vtkGradientFilter).
+ * nodes of largest positive Q-criterion, computed with vtkGradientFilter), where sparse spots
+ * are placed; and, dyed whole (DenseSeedValue), a ball across the upstream end of each of the
+ * largest cores, so that the dye released where a vortex starts winds round it downstream.
  */
 #ifndef CurviFlowSeedRegion_h
 #define CurviFlowSeedRegion_h
@@ -30,13 +32,16 @@ struct CURVIFLOWFILTERS_EXPORT SeedOptions
   /// the first node off the wall).
   double WallLayerFraction = 0.03;
   double CoreFraction = 0.02;           ///< the fraction of nodes taken as vortex cores
+  int MaximumCoreStarts = 4;            ///< the largest cores whose start is dyed whole
+  int MinimumCoreNodes = 8;             ///< the smallest core component that counts
   double RelativeSpeedTolerance = 1e-3; ///< a wall node's speed, relative to the largest
 };
 
 struct CURVIFLOWFILTERS_EXPORT SeedReport
 {
   long long WallTexels = 0, CoreTexels = 0, Texels = 0;
-  double CoreQ = 0.0; ///< the smallest Q taken as a core
+  long long CoreStarts = 0, StartTexels = 0; ///< the cores whose start is dyed, their texels
+  double CoreQ = 0.0;                        ///< the smallest Q taken as a core
   std::string Summary() const;
 };
 

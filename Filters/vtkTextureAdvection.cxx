@@ -193,7 +193,9 @@ bool vtkTextureAdvection::ReadSeedRegion(vtkImageData* image, std::vector<float>
   vtkIdType inside = 0;
   for (vtkIdType t = 0; t < a->GetNumberOfTuples(); ++t)
   {
-    region[t] = a->GetTuple1(t) > 0.0 ? 1.0f : 0.0f;
+    const double value = a->GetTuple1(t);
+    const float dense = curviflow::DenseSeedValue;
+    region[t] = value >= dense ? dense : (value > 0.0 ? 1.0f : 0.0f);
     inside += region[t] > 0.0f;
   }
   if (inside == 0)
@@ -218,10 +220,18 @@ void vtkTextureAdvection::MakeSparseNoise(
   std::vector<vtkIdType> inside;
   for (vtkIdType t = 0; region && t < n; ++t)
   {
-    if (region[t] > 0.0f)
+    if (region[t] > 0.0f && region[t] < curviflow::DenseSeedValue)
     {
       inside.push_back(t);
     }
+    else if (region[t] >= curviflow::DenseSeedValue)
+    {
+      tex[t] = 1.0f; // dyed whole
+    }
+  }
+  if (region && inside.empty())
+  {
+    return; // (only texels dyed whole)
   }
   const double room = region ? double(inside.size()) : double(n);
   const vtkIdType spots =
@@ -476,7 +486,7 @@ bool vtkTextureAdvection::PrepareInitialTexture(vtkImageData* input, const Block
   }
   for (std::size_t t = 0; t < region.size(); ++t)
   {
-    initial[t] *= region[t];
+    initial[t] *= std::min(region[t], 1.0f);
   }
   return true;
 }

@@ -275,8 +275,9 @@ public:
    * Where seeds may go: the name of a one-component point array of the C-Space input image
    * (default none: everywhere). The initial and injected texture is zero where the array is
    * not positive; sparse noise spots are placed inside the region at SpotDensity of its
-   * texels (dye released along walls, at vortex cores). A named array that is missing, or a
-   * region without a texel, fails the request with an error.
+   * texels (dye released along walls, at vortex cores), and texels of at least DenseSeedValue
+   * (CurviFlowFieldContract.h) are dyed whole (where a vortex starts). A named array that is
+   * missing, or a region without a texel, fails the request with an error.
    */
   vtkSetStringMacro(SeedRegionArrayName);
   vtkGetStringMacro(SeedRegionArrayName);
