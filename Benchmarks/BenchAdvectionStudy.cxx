@@ -16,7 +16,10 @@
 // Writes OUT/advection.csv and OUT/advection.md; Utilities/Scripts/plot-advection-study.py
 // draws the plots.
 //
-//   build/bin/BenchAdvectionStudy [DATA_DIR] [OUT_DIR]
+// Also the local sub-stepping's rows (SubStepStudy: OUT/substeps.md), on the LOX post and the
+// synthetic delta wing too; --substeps makes only those.
+//
+//   build/bin/BenchAdvectionStudy [DATA_DIR] [OUT_DIR] [--substeps]
 #include "CSpacePathKernel.h"
 #include "CurviFlowData.h"
 #include "CurviFlowFieldContract.h"
@@ -211,9 +214,10 @@ double ElapsedSince(std::chrono::steady_clock::time_point t0)
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
-/// COORDINATES mode over @p steps of @p dt; returns the seconds per step.
-double AdvectCoordinates(
-  const Texture& tex, Integrator m, int precision, int steps, double dt, std::vector<float>& coords)
+/// COORDINATES mode over @p steps of @p dt (back-traces sub-stepped by @p rule); returns the
+/// seconds per step.
+double AdvectCoordinates(const Texture& tex, Integrator m, int precision, int steps, double dt,
+  std::vector<float>& coords, const curviflow::SubStepRule& rule = curviflow::SubStepRule())
 {
   const AdvectionField& f = tex.Field.Field;
   const std::int64_t n = f.NumberOfTexels();
@@ -233,7 +237,7 @@ double AdvectCoordinates(
     vtkSMPTools::For(0, n,
       [&](vtkIdType b, vtkIdType e)
       {
-        curviflow::AdvectCoordinateStep(f, coords.data(), next.data(), dt, m, b, e);
+        curviflow::AdvectCoordinateStep(f, coords.data(), next.data(), dt, m, b, e, rule);
         for (vtkIdType t = 3 * b; t < 3 * e; ++t)
           next[t] = Quantise(next[t], precision, range);
       });
@@ -328,7 +332,14 @@ struct Row
   double PathMedian = 0, PathP90 = 0, PathMax = 0;
   int Paths = 0, Lost = 0;
   double Spread = 0, Peak = 0, Mass = 0, PropertySeconds = 0, CoordinateSeconds = 0;
+  int StepTexels = 1;    ///< texels the fastest texel moves per step
+  bool SubSteps = false; ///< local sub-stepping (the advection's default rule) or one step
 };
+
+/// Steps of the sub-stepping rows: the fastest texel moves this many texels per step, over a
+/// time in which it moves SubStepPathCells cells.
+constexpr int SubStepStudyTexels[] = { 1, 4, 16 };
+constexpr double SubStepPathCells = 24.0;
 
 /// Path deviations (cells) of the coordinates at the seeds against the reference origins.
 void PathErrors(const Texture& tex, const Grid& g, const std::vector<float>& coords,
@@ -418,6 +429,61 @@ void Study(const std::string& name, vtkStructuredGrid* grid, std::vector<Row>& r
       }
 }
 
+/**
+ * The local sub-stepping's accuracy and cost on @p grid (factor 1, RK4, float32): the time in
+ * which the fastest texel moves SubStepPathCells cells, in steps of SubStepStudyTexels texels at
+ * the fastest texel, each texel tracing back in one step or in the advection's default sub-steps;
+ * path error against the P-Space streamlines.
+ */
+void SubStepStudy(const std::string& name, vtkStructuredGrid* grid, std::vector<Row>& rows)
+{
+  const Grid g(grid);
+  Texture tex;
+  if (!MakeTexture(grid, 1, tex))
+    return;
+  const double T = SubStepPathCells / (tex.Speed / tex.Scale[0]);
+  const std::vector<glm::dvec3> seeds = Seeds(g.View.Dims);
+  const std::vector<glm::dvec3> ref = ReferenceOrigins(grid, g, seeds, T);
+  std::vector<float> coords;
+  for (int k : SubStepStudyTexels)
+    for (bool sub : { false, true })
+    {
+      Row r;
+      r.Data = name, r.Method = 2, r.StepTexels = k, r.SubSteps = sub;
+      r.Texels = tex.Field.Field.NumberOfTexels();
+      r.Steps = std::max(1, int(std::ceil(T * tex.Speed / k)));
+      curviflow::SubStepRule rule;
+      rule.MaximumSubSteps = sub ? curviflow::DefaultMaximumSubSteps : 1;
+      rule.MaximumTexels = curviflow::DefaultSubStepTexels;
+      r.CoordinateSeconds =
+        AdvectCoordinates(tex, Integrator::RK4, 0, r.Steps, T / r.Steps, coords, rule);
+      PathErrors(tex, g, coords, seeds, ref, r);
+      std::printf("  %-18s %2d texels a step, %-10s %4d steps: path median %.3g p90 %.3g max %.3g "
+                  "cells (%d paths, %d lost), %.3g s/step\n",
+        name.c_str(), k, sub ? "sub-steps" : "one step", r.Steps, r.PathMedian, r.PathP90,
+        r.PathMax, r.Paths, r.Lost, r.CoordinateSeconds);
+      rows.push_back(r);
+    }
+}
+
+/// The sub-stepping rows as OUT/substeps.md.
+bool WriteSubSteps(const std::string& out, const std::vector<Row>& rows)
+{
+  std::ofstream md(out + "/substeps.md");
+  md << "| data | texels a step (fastest) | back-trace | steps | path median / p90 / max (cells) "
+        "| paths (lost) | s/step |\n|---|---|---|---|---|---|---|\n";
+  for (const Row& r : rows)
+  {
+    char line[384];
+    std::snprintf(line, sizeof(line),
+      "| %s | %d | %s | %d | %.3g / %.3g / %.3g | %d (%d) | %.3g |\n", r.Data.c_str(), r.StepTexels,
+      r.SubSteps ? "sub-steps" : "one step", r.Steps, r.PathMedian, r.PathP90, r.PathMax, r.Paths,
+      r.Lost, r.CoordinateSeconds);
+    md << line;
+  }
+  return bool(md);
+}
+
 bool Write(const std::string& out, const std::vector<Row>& rows)
 {
   ::mkdir(out.c_str(), 0755);
@@ -453,24 +519,46 @@ int main(int argc, char* argv[])
   const std::string out = argc > 2 ? argv[2] : "out/advection";
   std::setvbuf(stdout, nullptr, _IOLBF, 0);
   std::printf("threads: %d\n", vtkSMPTools::GetEstimatedNumberOfThreads());
-  std::vector<Row> rows;
+  std::vector<Row> rows, subRows;
+  const bool subStepsOnly = argc > 3 && std::string(argv[3]) == "--substeps";
   vtkNew<vtkCurvilinearFlowSource> src;
   src->SetCaseToPotentialCylinder();
   src->SetDimensions(33, 65, 17);
   src->Update();
-  Study("synthetic O-grid", src->GetOutput(), rows);
+  if (!subStepsOnly)
+    Study("synthetic O-grid", src->GetOutput(), rows);
+  SubStepStudy("synthetic O-grid", src->GetOutput(), subRows);
+  vtkNew<vtkCurvilinearFlowSource> wing;
+  wing->SetCaseToDeltaWingVortex();
+  wing->SetDimensions(37, 65, 65);
+  wing->Update();
+  SubStepStudy("delta wing 1e4", wing->GetOutput(), subRows);
   const struct
   {
     const char *Name, *Xyz, *Q;
   } sets[] = { { "blunt fin", "/bluntfin/bluntfinxyz.bin", "/bluntfin/bluntfinq.bin" },
-    { "combustor", "/combustor/combxyz.bin", "/combustor/combq.bin" } };
+    { "combustor", "/combustor/combxyz.bin", "/combustor/combq.bin" },
+    { "LOX post", "/lox_post/postxyz.bin", "/lox_post/postq.bin" } };
   for (const auto& s : sets)
   {
     vtkSmartPointer<vtkStructuredGrid> grid = cfdata::ReadPlot3D(dir + s.Xyz, dir + s.Q);
+    if (grid && !subStepsOnly && std::string(s.Name) != "LOX post")
+      Study(s.Name, grid, rows); // (the full study: the O-grid, the blunt fin, the combustor)
     if (grid)
-      Study(s.Name, grid, rows);
+      SubStepStudy(s.Name, grid, subRows);
     else
       std::printf("%s: not found in %s, skipped\n", s.Name, dir.c_str());
+  }
+  ::mkdir(out.c_str(), 0755);
+  if (!WriteSubSteps(out, subRows))
+  {
+    std::fprintf(stderr, "cannot write %s/substeps.md\n", out.c_str());
+    return 1;
+  }
+  if (subStepsOnly)
+  {
+    std::printf("wrote %s/substeps.md\n", out.c_str());
+    return 0;
   }
   if (rows.empty() || !Write(out, rows))
   {

@@ -122,6 +122,8 @@ void FrameOnWalls(vtkPolyData* walls, const std::vector<vtkStructuredGrid*>& blo
   const std::string& velocity, const double gridBounds[6], ContextReport& r)
 {
   r.WallAreas.clear();
+  std::vector<std::vector<glm::dvec3>> faces(6);
+  vtkDataArray* faceOf = walls->GetCellData()->GetArray("WallFace");
   glm::dvec3 centroid(0.0);
   double total = 0.0;
   for (vtkIdType c = 0; c < walls->GetNumberOfCells(); ++c)
@@ -134,6 +136,7 @@ void FrameOnWalls(vtkPolyData* walls, const std::vector<vtkStructuredGrid*>& blo
       walls->GetPoint(quad->GetPointId(k), &p[k][0]);
     const glm::dvec3 area = 0.5 * glm::cross(p[2] - p[0], p[3] - p[1]);
     r.WallAreas.push_back(area);
+    faces[faceOf ? std::min(std::max(int(faceOf->GetTuple1(c)), 0), 5) : 0].push_back(area);
     centroid += glm::length(area) * 0.25 * (p[0] + p[1] + p[2] + p[3]);
     total += glm::length(area);
   }
@@ -143,8 +146,8 @@ void FrameOnWalls(vtkPolyData* walls, const std::vector<vtkStructuredGrid*>& blo
   MeanFlow(blocks, velocity, flow);
   const glm::dvec3 centre(0.5 * (gridBounds[0] + gridBounds[1]),
     0.5 * (gridBounds[2] + gridBounds[3]), 0.5 * (gridBounds[4] + gridBounds[5]));
-  const curviflow::BodyView view = curviflow::ChooseBodyView(
-    r.WallAreas, glm::dvec3(flow[0], flow[1], flow[2]), centre - centroid);
+  const curviflow::BodyView view =
+    curviflow::ChooseBodyView(faces, glm::dvec3(flow[0], flow[1], flow[2]), centre - centroid);
   for (int a = 0; a < 3; ++a)
   {
     r.Side[a] = view.Direction[a];

@@ -30,26 +30,60 @@ double ProjectedArea(const std::vector<glm::dvec3>& areas, const glm::dvec3& dir
   return sum;
 }
 
-BodyView ChooseBodyView(
-  const std::vector<glm::dvec3>& areas, const glm::dvec3& flowIn, const glm::dvec3& toFluid)
+BodyView ChooseBodyView(const std::vector<std::vector<glm::dvec3>>& faces, const glm::dvec3& flowIn,
+  const glm::dvec3& toFluid)
 {
   const glm::dvec3 flow =
     glm::length(flowIn) > 0.0 ? glm::normalize(flowIn) : glm::dvec3(1.0, 0.0, 0.0);
   glm::dvec3 e1, e2;
   Perpendiculars(flow, e1, e2);
-  BodyView view;
-  view.Direction = e1;
-  double best = -1.0;
   const int steps = static_cast<int>(180.0 / BodyViewStepDegrees); // (P(d) = P(-d))
+  std::vector<glm::dvec3> circle, all;
   for (int s = 0; s < steps; ++s)
   {
     const double t = Pi * s / steps;
-    const glm::dvec3 d = std::cos(t) * e1 + std::sin(t) * e2;
-    const double p = ProjectedArea(areas, d);
-    if (p > best * (1.0 + 1e-9))
+    circle.push_back(std::cos(t) * e1 + std::sin(t) * e2);
+  }
+  double total = 0.0;
+  for (const auto& face : faces)
+  {
+    all.insert(all.end(), face.begin(), face.end());
+    for (const glm::dvec3& a : face)
+      total += glm::length(a);
+  }
+  // Each face's projected areas round the flow, and whether it counts.
+  std::vector<std::vector<double>> seen;
+  for (const auto& face : faces)
+  {
+    double area = 0.0;
+    for (const glm::dvec3& a : face)
+      area += glm::length(a);
+    std::vector<double> p;
+    double most = 0.0;
+    for (const glm::dvec3& d : circle)
     {
-      best = p;
-      view.Direction = d;
+      p.push_back(ProjectedArea(face, d));
+      most = std::max(most, p.back());
+    }
+    if (area >= BodyViewFaceShare * total && most > BodyViewFaceShare * area)
+    {
+      for (double& v : p)
+        v /= most;
+      seen.push_back(p);
+    }
+  }
+  BodyView view;
+  view.Direction = e1;
+  double best = -1.0;
+  for (std::size_t s = 0; s < circle.size(); ++s)
+  {
+    double worst = seen.empty() ? ProjectedArea(all, circle[s]) : 1.0;
+    for (const auto& p : seen)
+      worst = std::min(worst, p[s]);
+    if (worst > best * (1.0 + 1e-9))
+    {
+      best = worst;
+      view.Direction = circle[s];
     }
   }
   if (glm::dot(view.Direction, toFluid) < 0.0)
@@ -57,14 +91,37 @@ BodyView ChooseBodyView(
     view.Direction = -view.Direction;
   }
   view.Up = glm::normalize(glm::cross(view.Direction, flow));
+  // The largest face (a floor) below: up along its normal towards the fluid where it has one.
+  glm::dvec3 floor(0.0);
+  double floorArea = 0.0;
+  for (const auto& face : faces)
+  {
+    glm::dvec3 n(0.0);
+    double area = 0.0;
+    for (const glm::dvec3& a : face)
+    {
+      n += a;
+      area += glm::length(a);
+    }
+    if (area > floorArea)
+    {
+      floorArea = area;
+      floor = glm::dot(n, toFluid) < 0.0 ? -n : n;
+    }
+  }
+  if (glm::dot(view.Up, floor) < -1e-6 * glm::length(floor))
+  {
+    view.Up = -view.Up;
+  }
   for (int s = 0; s < SphereSamples; ++s)
   {
     const double z = 1.0 - (2.0 * s + 1.0) / SphereSamples;
     const double r = std::sqrt(1.0 - z * z), phi = s * Pi * (3.0 - std::sqrt(5.0));
     view.Largest = std::max(
-      view.Largest, ProjectedArea(areas, glm::dvec3(r * std::cos(phi), r * std::sin(phi), z)));
+      view.Largest, ProjectedArea(all, glm::dvec3(r * std::cos(phi), r * std::sin(phi), z)));
   }
-  view.Largest = std::max(view.Largest, best);
+  for (const glm::dvec3& d : circle)
+    view.Largest = std::max(view.Largest, ProjectedArea(all, d));
   return view;
 }
 

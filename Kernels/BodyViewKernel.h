@@ -1,9 +1,9 @@
 // SPDX-License-Identifier: BSD-3-Clause
 /**
  * @file BodyViewKernel.h
- * @brief A view that sees the body: the direction from which the walls (given as the area
- * vectors of their quads) are largest on the screen while the mean flow runs across it, on
- * the side of the walls where the fluid is. Plain C++ and GLM.
+ * @brief A view that sees the body: the direction from which every wall face (the area vectors
+ * of its quads) is large on the screen while the mean flow runs across it, on the side of the
+ * walls where the fluid is. Plain C++ and GLM.
  */
 #ifndef BodyViewKernel_h
 #define BodyViewKernel_h
@@ -31,14 +31,22 @@ struct BodyView
 };
 
 /**
- * The direction perpendicular to the mean flow @p flow along which the walls' projected area
- * is largest (sampled every BodyViewStepDegrees round the flow), turned to the side of
- * @p toFluid (from the walls towards the fluid), with the view-up perpendicular to it and to the
- * flow, so that the flow runs across the screen; Largest over all directions (a sphere of
- * samples). A zero flow counts as +x; no walls give +z.
+ * The direction perpendicular to the mean flow @p flow (sampled every BodyViewStepDegrees round
+ * it) from which the wall face seen worst is seen best: each face of @p faces (the area vectors
+ * of its quads) counts with its projected area as a share of its largest round the flow, the
+ * faces that matter being those of at least BodyViewFaceShare of the walls' area that can be
+ * seen across the flow at all (a floor and a fin are both seen obliquely, a single wing from
+ * above). Turned to the side of @p toFluid (from the walls towards the fluid), with the
+ * view-up perpendicular to it and to the flow, so that the flow runs across the screen, and
+ * pointing away from the largest face (a floor stays below) where that decides;
+ * Largest: the walls' largest projected area over all directions (a sphere of samples). A zero
+ * flow counts as +x.
  */
-CURVIFLOWKERNELS_EXPORT BodyView ChooseBodyView(
-  const std::vector<glm::dvec3>& areas, const glm::dvec3& flow, const glm::dvec3& toFluid);
+CURVIFLOWKERNELS_EXPORT BodyView ChooseBodyView(const std::vector<std::vector<glm::dvec3>>& faces,
+  const glm::dvec3& flow, const glm::dvec3& toFluid);
+
+/// The smallest share of the walls' area a face needs to count in ChooseBodyView.
+constexpr double BodyViewFaceShare = 0.05;
 
 /// The angular step of the search round the flow.
 constexpr double BodyViewStepDegrees = 2.0;

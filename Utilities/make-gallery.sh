@@ -1,6 +1,7 @@
 #!/bin/sh
-# Re-makes the README's pictures (docs/gallery, docs/*.png) with build/bin/curviflow-render on
-# ../shared/data: each command below is the one the README shows. Run from the repository root
+# Re-makes the docs' pictures (docs/gallery, docs/*.png) with build/bin/curviflow-render on
+# ../shared/data and the synthetic delta wing: each command below is the one docs/gallery.md
+# shows. Run from the repository root
 # after a build; needs a display or xvfb-run.
 set -e
 D=../shared/data
@@ -30,4 +31,14 @@ run gallery/loxpost-default $LP
 run gallery/loxpost-wake $LP --dye-box 3 12 0 75 1 36 --steps 200 --elevation 50 --focal-point 0 0 1 --zoom 4
 run gallery/twoblock-default $MB
 run gallery/twoblock-rake $MB --rake -6 3 0.3 6 3 0.3
+# The synthetic delta wing (graded 1e4 : 1, a singular apex line), written by the Python package.
+DW="$T/delta-wing.vts"
+PYTHONPATH=build/lib/python3/dist-packages /usr/bin/python3 -c "
+from curviflow import vtkCurvilinearFlowSource
+from vtkmodules.vtkIOXML import vtkXMLStructuredGridWriter
+s = vtkCurvilinearFlowSource(); s.SetCaseToDeltaWingVortex(); s.SetDimensions(37, 65, 65)
+w = vtkXMLStructuredGridWriter(); w.SetInputConnection(s.GetOutputPort()); w.SetFileName('$DW')
+w.SetDataModeToBinary(); raise SystemExit(0 if w.Write() else 1)"
+run gallery/deltawing-default --vts "$DW"
+run gallery/deltawing-rake --vts "$DW" --rake 0.15 0.021 -0.07 0.15 0.021 0.07 --seeds 40
 rm -rf "$T"
