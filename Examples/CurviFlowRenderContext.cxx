@@ -154,6 +154,7 @@ void FrameOnWalls(vtkPolyData* walls, const std::vector<vtkStructuredGrid*>& blo
     r.Up[a] = view.Up[a];
   }
   r.LargestWallArea = view.Largest;
+  r.BalancedFaces = view.Faces;
 }
 
 void AddAxes(vtkRenderer* ren, const Palette& p)
@@ -362,7 +363,8 @@ double ConfigureCamera(vtkRenderer* ren, const ContextReport& r, const CameraOpt
   }
   ren->ResetCamera(const_cast<double*>(r.FrameBounds));
   cam->Azimuth(c.Azimuth);
-  cam->Elevation(c.Elevation);
+  // (A view that balances several faces is oblique already: no default elevation on top.)
+  cam->Elevation(r.FramedOnWalls && r.BalancedFaces >= 2 && !c.HasElevation ? 0.0 : c.Elevation);
   cam->OrthogonalizeViewUp();
   if (c.HasFocalPoint)
     cam->SetFocalPoint(c.FocalPoint);

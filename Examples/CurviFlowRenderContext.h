@@ -37,7 +37,11 @@ struct ContextOptions
 /// The camera (see curviflow-render --help); unset vectors keep the framing's.
 struct CameraOptions
 {
-  double Azimuth = 0.0, Elevation = 25.0, Zoom = 1.3;
+  /// Elevation: DefaultElevation, or 0 where the framed view already balances several wall
+  /// faces (a floor and a fin seen obliquely), unless given.
+  double Azimuth = 0.0, Elevation = DefaultElevation, Zoom = 1.3;
+  static constexpr double DefaultElevation = 25.0;
+  bool HasElevation = false;
   bool HasFocalPoint = false, HasPosition = false, HasViewUp = false, Parallel = false;
   double FocalPoint[3] = { 0, 0, 0 }, Position[3] = { 0, 0, 1 }, ViewUp[3] = { 0, 0, 1 };
 };
@@ -56,6 +60,7 @@ struct ContextReport
   double Up[3] = { 0, 0, 1 }, Side[3] = { 0, 1, 0 };
   std::vector<glm::dvec3> WallAreas; ///< the wall quads' area vectors
   double LargestWallArea = 0.0;      ///< their largest projected area over all directions
+  int BalancedFaces = 0;             ///< the wall faces the framed view balances
   std::string Summary() const;
 };
 

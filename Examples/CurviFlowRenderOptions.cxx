@@ -131,7 +131,10 @@ bool ParseViewOption(const std::string& a, const std::function<const char*()>& n
   if (a == "--azimuth")
     c.Azimuth = num.Real(a, next());
   else if (a == "--elevation")
+  {
     c.Elevation = num.Real(a, next());
+    c.HasElevation = true;
+  }
   else if (a == "--zoom")
     c.Zoom = num.Real(a, next());
   else if (a == "--focal-point")
@@ -348,7 +351,8 @@ void Usage()
        "  --no-preintegration     one sample per slice (default: pre-integrated slabs)\n"
        "  --jitter                one jittered sample per slice: banding becomes fine noise\n"
        "                          (instead of pre-integrated slabs)\n"
-       "  --azimuth D --elevation D --zoom Z   camera, framed on the walls (defaults 0 25 1.3)\n"
+       "  --azimuth D --elevation D --zoom Z   camera, framed on the walls (defaults 0, 25 -- 0\n"
+       "                          where the view balances several wall faces -- and 1.3)\n"
        "  --focal-point X Y Z --position X Y Z --view-up X Y Z  camera vectors\n"
        "  --parallel              parallel projection\n"
        "  --size W H              image size (default 600 450)\n"

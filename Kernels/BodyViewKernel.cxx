@@ -72,17 +72,26 @@ BodyView ChooseBodyView(const std::vector<std::vector<glm::dvec3>>& faces, const
       seen.push_back(p);
     }
   }
-  BodyView view;
-  view.Direction = e1;
-  double best = -1.0;
+  std::vector<double> score(circle.size());
+  const int counted = static_cast<int>(seen.size());
+  double best = 0.0;
   for (std::size_t s = 0; s < circle.size(); ++s)
   {
-    double worst = seen.empty() ? ProjectedArea(all, circle[s]) : 1.0;
+    score[s] = seen.empty() ? ProjectedArea(all, circle[s]) : 1.0;
     for (const auto& p : seen)
-      worst = std::min(worst, p[s]);
-    if (worst > best * (1.0 + 1e-9))
+      score[s] = std::min(score[s], p[s]);
+    best = std::max(best, score[s]);
+  }
+  // Among the (nearly) best, the one that looks most from the fluid's side.
+  BodyView view;
+  view.Direction = e1;
+  double facing = -1.0;
+  for (std::size_t s = 0; s < circle.size(); ++s)
+  {
+    const double f = std::abs(glm::dot(circle[s], toFluid));
+    if (score[s] >= (1.0 - BodyViewTieShare) * best && f > facing)
     {
-      best = worst;
+      facing = f;
       view.Direction = circle[s];
     }
   }
@@ -91,6 +100,7 @@ BodyView ChooseBodyView(const std::vector<std::vector<glm::dvec3>>& faces, const
     view.Direction = -view.Direction;
   }
   view.Up = glm::normalize(glm::cross(view.Direction, flow));
+  view.Faces = counted;
   // The largest face (a floor) below: up along its normal towards the fluid where it has one.
   glm::dvec3 floor(0.0);
   double floorArea = 0.0;

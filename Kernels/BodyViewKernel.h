@@ -28,6 +28,7 @@ struct BodyView
   glm::dvec3 Direction{ 0.0, 0.0, 1.0 }; ///< from the focal point to the camera (unit)
   glm::dvec3 Up{ 0.0, 1.0, 0.0 };        ///< unit, perpendicular to Direction and the flow
   double Largest = 0.0;                  ///< the walls' largest projected area, any direction
+  int Faces = 0;                         ///< the faces that counted (balanced when >= 2)
 };
 
 /**
@@ -46,7 +47,10 @@ CURVIFLOWKERNELS_EXPORT BodyView ChooseBodyView(const std::vector<std::vector<gl
   const glm::dvec3& flow, const glm::dvec3& toFluid);
 
 /// The smallest share of the walls' area a face needs to count in ChooseBodyView.
-constexpr double BodyViewFaceShare = 0.05;
+constexpr double BodyViewFaceShare = 0.01;
+/// Directions whose worst face is seen within this share of the best tie; of those the one most
+/// along the direction to the fluid is taken.
+constexpr double BodyViewTieShare = 0.02;
 
 /// The angular step of the search round the flow.
 constexpr double BodyViewStepDegrees = 2.0;

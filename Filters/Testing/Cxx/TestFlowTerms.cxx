@@ -3,7 +3,9 @@
 // rule, its cap, exactness in uniform flow, second-order convergence in a rigid rotation,
 // reversibility, no hang on NaN), the flow's scales (the volume-weighted median speed that a
 // grid's grading does not bias, the mean flow, the body length from the walls or the domain),
-// and vtkTextureAdvection's StepRule BODY_LENGTHS_PER_STEP and TrailBodyLengths.
+// vtkTextureAdvection's StepRule BODY_LENGTHS_PER_STEP and TrailBodyLengths, and the view that
+// sees the body (BodyViewKernel: a wing from above, a floor and a fin both obliquely).
+#include "BodyViewKernel.h"
 #include "CSpaceTestUtilities.h"
 #include "CurviFlowFlowScales.h"
 #include "FlowScaleKernel.h"
@@ -192,6 +194,36 @@ int CheckFlowScales()
   return EXIT_SUCCESS;
 }
 
+/// A plate of @p n x @p n quads of unit area with normal @p normal.
+std::vector<glm::dvec3> Plate(const glm::dvec3& normal, int n)
+{
+  return std::vector<glm::dvec3>(static_cast<std::size_t>(n * n), normal);
+}
+
+int CheckBodyView()
+{
+  const glm::dvec3 flow(1.0, 0.0, 0.0);
+  // A wing in the plane z = 0 with the fluid above: seen from above, the flow across the screen.
+  BodyView v = ChooseBodyView({ Plate(glm::dvec3(0, 0, -1), 4) }, flow, glm::dvec3(0, 0, 1));
+  CF_CHECK_MSG(glm::length(v.Direction - glm::dvec3(0, 0, 1)) < 1e-9, v.Direction.z);
+  CF_CHECK(std::abs(glm::dot(v.Up, flow)) < 1e-12 && std::abs(glm::dot(v.Up, v.Direction)) < 1e-12);
+  CF_CHECK(std::abs(v.Largest - 16.0) < 1e-9);
+  CF_CHECK(std::abs(ProjectedArea(Plate(glm::dvec3(0, 0, -1), 4), v.Direction) - 16.0) < 1e-9);
+  // A floor (z) and a fin (y) four times smaller: both seen at 45 degrees, the floor below.
+  v = ChooseBodyView(
+    { Plate(glm::dvec3(0, 0, -1), 4), Plate(glm::dvec3(0, -1, 0), 2) }, flow, glm::dvec3(0, 1, 1));
+  std::cout << "floor and fin: view (" << v.Direction.x << ", " << v.Direction.y << ", "
+            << v.Direction.z << "), up (" << v.Up.x << ", " << v.Up.y << ", " << v.Up.z << ")\n";
+  CF_CHECK(std::abs(v.Direction.y - std::sqrt(0.5)) < 0.03 &&
+    std::abs(v.Direction.z - std::sqrt(0.5)) < 0.03);
+  CF_CHECK(v.Up.z > 0.5); // (the floor's normal into the fluid is +z)
+  // A face seen only along the flow (an inlet) does not count; a zero flow counts as +x.
+  v = ChooseBodyView({ Plate(glm::dvec3(0, 0, -1), 4), Plate(glm::dvec3(-1, 0, 0), 4) },
+    glm::dvec3(0.0), glm::dvec3(0, 0, 1));
+  CF_CHECK(std::abs(v.Direction.z - 1.0) < 1e-9);
+  return EXIT_SUCCESS;
+}
+
 int CheckFilterStepRule()
 {
   // The boundary-layer grid (walls at j = 0, graded 1000 : 1): the step in body lengths.
@@ -237,7 +269,8 @@ int CheckFilterStepRule()
 int TestFlowTerms(int, char*[])
 {
   if (CheckSubStepCount() != EXIT_SUCCESS || CheckRotationAccuracy() != EXIT_SUCCESS ||
-    CheckFlowScales() != EXIT_SUCCESS || CheckFilterStepRule() != EXIT_SUCCESS)
+    CheckFlowScales() != EXIT_SUCCESS || CheckBodyView() != EXIT_SUCCESS ||
+    CheckFilterStepRule() != EXIT_SUCCESS)
   {
     return EXIT_FAILURE;
   }
