@@ -15,9 +15,12 @@
 #include "vtkTextureAdvection.h"
 
 #include "vtkDataArray.h"
+#include "vtkExecutive.h"
 #include "vtkFieldData.h"
 #include "vtkImageData.h"
 #include "vtkNew.h"
+#include "vtkPointData.h"
+#include "vtkStructuredGrid.h"
 #include "vtkTestErrorObserver.h"
 
 #include <cmath>
@@ -224,6 +227,36 @@ int CheckBodyView()
   return EXIT_SUCCESS;
 }
 
+/// A flow at rest but for one node: no scale (a warning), the texel rule's step, a finite texture.
+int CheckAtRestButOneNode(vtkCurvilinearFlowSource* src)
+{
+  vtkNew<vtkStructuredGrid> grid;
+  grid->DeepCopy(src->GetOutput());
+  vtkDataArray* v = grid->GetPointData()->GetArray("Velocity");
+  for (vtkIdType t = 0; t < v->GetNumberOfTuples(); ++t)
+    v->SetTuple3(t, 0.0, 0.0, 0.0);
+  const int* d = grid->GetDimensions();
+  v->SetTuple3((vtkIdType(d[2] / 2) * d[1] + d[1] / 2) * d[0] + d[0] / 2, 1.0, 0.0, 0.0);
+  vtkNew<vtkCToCSpaceResample> cs;
+  cs->SetInputData(grid);
+  vtkNew<vtkTextureAdvection> adv;
+  adv->SetInputConnection(cs->GetOutputPort());
+  adv->SetGridData(grid);
+  adv->UseFlowTermDefaults();
+  adv->SetNumberOfSteps(4);
+  vtkNew<vtkTest::ErrorObserver> warnings;
+  adv->AddObserver(vtkCommand::WarningEvent, warnings);
+  adv->AddObserver(vtkCommand::ErrorEvent, warnings);
+  CF_CHECK(adv->GetExecutive()->Update() == 1 && !warnings->GetError());
+  std::cout << "at rest but one node: " << warnings->GetWarningMessage() << "\n";
+  CF_CHECK(warnings->GetWarningMessage().find("no speed or length scale") != std::string::npos);
+  CF_CHECK(adv->GetLastReferenceSpeed() == 0.0 && adv->GetLastTimeStep() > 0.0);
+  vtkDataArray* tex = adv->GetOutput()->GetPointData()->GetArray("AdvectedTexture");
+  for (vtkIdType t = 0; t < tex->GetNumberOfTuples(); ++t)
+    CF_CHECK(std::isfinite(tex->GetTuple1(t)));
+  return EXIT_SUCCESS;
+}
+
 int CheckFilterStepRule()
 {
   // The boundary-layer grid (walls at j = 0, graded 1000 : 1): the step in body lengths.
@@ -262,7 +295,7 @@ int CheckFilterStepRule()
   CF_CHECK(warnings->GetWarning() &&
     warnings->GetWarningMessage().find("need the P-Space grid on port 2") != std::string::npos);
   CF_CHECK(alone->GetLastTimeStep() > 0.0 && alone->GetLastReferenceSpeed() == 0.0);
-  return EXIT_SUCCESS;
+  return CheckAtRestButOneNode(src);
 }
 }
 
