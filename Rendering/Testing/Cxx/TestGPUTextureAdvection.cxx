@@ -49,6 +49,23 @@ double MaxDiff(const std::vector<float>& a, const std::vector<float>& b)
   return d;
 }
 
+/// A field at rest on @p d0 x @p d1 x @p d2 texels with value and result buffers.
+struct RestingField
+{
+  curviflow::AdvectionField F;
+  std::vector<float> Velocity, Values, Got;
+  RestingField(int d0, int d1, int d2)
+  {
+    F.Dims[0] = d0;
+    F.Dims[1] = d1;
+    F.Dims[2] = d2;
+    Velocity.assign(3 * F.NumberOfTexels(), 0.0f);
+    Values.resize(F.NumberOfTexels());
+    Got.resize(Values.size());
+    F.Velocity = Velocity.data();
+  }
+};
+
 /// The texture unit's filter-weight error: the largest |got - exact| of one hardware-filtered
 /// lookup at a fraction s of a texel between texels 0 and 1 (a uniform shift by s over
 /// alternating 0/1 texels; the uniform velocity's own lookups are exact whatever the weights).
@@ -56,12 +73,9 @@ double MaxDiff(const std::vector<float>& a, const std::vector<float>& b)
 /// fractional bits (an error up to 2^-9) on common GPUs. Negative on failure.
 double HardwareWeightError()
 {
-  curviflow::AdvectionField f;
-  f.Dims[0] = 8;
-  f.Dims[1] = 3;
-  f.Dims[2] = 3;
-  std::vector<float> vel(3 * f.NumberOfTexels(), 0.0f), v0(f.NumberOfTexels()), got(v0.size());
-  f.Velocity = vel.data();
+  RestingField rest(8, 3, 3);
+  curviflow::AdvectionField& f = rest.F;
+  std::vector<float>&vel = rest.Velocity, &v0 = rest.Values, &got = rest.Got;
   for (std::size_t t = 0; t < v0.size(); ++t)
     v0[t] = float(t % 2); // (i = t % 8 alternates)
   vtkNew<vtkGPUTextureAdvector> adv;
@@ -168,12 +182,9 @@ double CFL(vtkImageData* img)
 /// Upload / download round trip, zero velocity is the identity, a one-texel shift is exact.
 int TestRoundTripAndShift()
 {
-  curviflow::AdvectionField f;
-  f.Dims[0] = 8;
-  f.Dims[1] = 5;
-  f.Dims[2] = 3;
-  std::vector<float> vel(3 * f.NumberOfTexels(), 0.0f), v0(f.NumberOfTexels()), got(v0.size());
-  f.Velocity = vel.data();
+  RestingField rest(8, 5, 3);
+  curviflow::AdvectionField& f = rest.F;
+  std::vector<float>&vel = rest.Velocity, &v0 = rest.Values, &got = rest.Got;
   for (std::size_t t = 0; t < v0.size(); ++t)
     v0[t] = curviflow::HashUniform(t, 1);
   vtkNew<vtkGPUTextureAdvector> adv;
