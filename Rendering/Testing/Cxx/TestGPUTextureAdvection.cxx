@@ -124,7 +124,11 @@ int Compare(const char* name, vtkImageData* cspace, double dt, int steps, double
     const std::vector<float> h = Values(gpu);
     const double exact = MaxDiff(c, g), hw = MaxDiff(c, h);
     std::cout << name << (method ? " RK4" : " Euler") << ": GPU exact vs CPU max |diff| " << exact
-              << ", GPU hardware filter vs CPU " << hw << std::endl;
+              << ", GPU hardware filter vs CPU " << hw << " (sub-steps: mean "
+              << cpu->GetLastSubStepMean() << ", most " << cpu->GetLastSubStepMaximum() << ")"
+              << std::endl;
+    // The steps of 1.5-2 CFL make the fast texels sub-step: GPU = CPU covers the rule.
+    CF_CHECK(cpu->GetLastSubStepMaximum() >= 2);
     if (exact > 1e-4)
     {
       int d[3];
@@ -381,7 +385,9 @@ int TestGPUTextureAdvection(int, char*[])
   std::cout << "hardware filter weight error " << weightError << std::endl;
   CF_CHECK(weightError >= 0.0 && weightError <= std::ldexp(1.0, -8));
   vtkSmartPointer<vtkImageData> cyl = SyntheticCylinder();
-  if (Compare("synthetic cylinder", cyl, 2.0 * CFL(cyl), 12, weightError) != EXIT_SUCCESS)
+  // (Steps of 8 CFL: the fastest texels trace in 8 sub-steps on both paths.)
+  if (Compare("synthetic cylinder", cyl, 2.0 * CFL(cyl), 12, weightError) != EXIT_SUCCESS ||
+    Compare("synthetic cylinder, 8 CFL", cyl, 8.0 * CFL(cyl), 4, weightError) != EXIT_SUCCESS)
     return EXIT_FAILURE;
 
   bool haveData = false;
