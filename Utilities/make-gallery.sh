@@ -23,7 +23,7 @@ run curviflow-demo
 run demo-semi-lagrangian --scheme semilagrangian
 run demo-level-set-box --dye-box 2 10 0 6 0 8
 run gallery/bluntfin-default $BF
-run gallery/bluntfin-rake $BF --rake -2 0.05 0.15 -2 3 0.15 --seeds 11 --dye-radius 1.5 --steps 200 --elevation 55 --azimuth 20
+run gallery/bluntfin-rake $BF --rake -2 0.05 0.15 -2 3 0.15 --seeds 11 --dye-radius 1.5
 run gallery/combustor-default $CO
 run gallery/combustor-inlet $CO --dye-box 0 3 0 32 0 24 --steps 200 --walls none
 run gallery/combustor-focus-q $CO --focus q --seed-everywhere
