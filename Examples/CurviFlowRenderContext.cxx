@@ -3,6 +3,7 @@
 
 #include "BodyViewKernel.h"
 #include "CurviFlowFieldContract.h"
+#include "CurviFlowFlowScales.h"
 
 #include "vtkCurvilinearWallFilter.h"
 
@@ -100,22 +101,6 @@ void SyncAxesCamera(vtkObject* caller, unsigned long, void* clientData, void*)
   axes->ResetCameraClippingRange();
 }
 
-/// The mean direction of @p name over the blocks' nodes (zero when absent).
-void MeanFlow(const std::vector<vtkStructuredGrid*>& blocks, const std::string& name, double m[3])
-{
-  m[0] = m[1] = m[2] = 0.0;
-  for (vtkStructuredGrid* g : blocks)
-  {
-    vtkDataArray* v = g->GetPointData()->GetArray(name.c_str());
-    for (vtkIdType n = 0; v && v->GetNumberOfComponents() == 3 && n < v->GetNumberOfTuples(); ++n)
-    {
-      double t[3];
-      v->GetTuple(n, t);
-      vtkMath::Add(m, t, m);
-    }
-  }
-}
-
 /// The framed view of ContextReport (Up, Side, wall areas) from the wall surface: the body
 /// seen from where it is largest on the screen with the flow across it (BodyViewKernel).
 void FrameOnWalls(vtkPolyData* walls, const std::vector<vtkStructuredGrid*>& blocks,
@@ -143,7 +128,7 @@ void FrameOnWalls(vtkPolyData* walls, const std::vector<vtkStructuredGrid*>& blo
   if (total > 0.0)
     centroid /= total;
   double flow[3];
-  MeanFlow(blocks, velocity, flow);
+  curviflow::MeanFlowDirection(blocks, velocity, flow);
   const glm::dvec3 centre(0.5 * (gridBounds[0] + gridBounds[1]),
     0.5 * (gridBounds[2] + gridBounds[3]), 0.5 * (gridBounds[4] + gridBounds[5]));
   const curviflow::BodyView view =

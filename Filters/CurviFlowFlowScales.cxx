@@ -1,12 +1,14 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "CurviFlowFlowScales.h"
 
+#include "CurviFlowGridPoints.h"
 #include "vtkDataArray.h"
+#include "vtkMath.h"
 #include "vtkPointData.h"
 #include "vtkPolyData.h"
 #include "vtkStructuredGrid.h"
 
-#include <sstream>
+#include <cmath>
 
 namespace curviflow
 {
@@ -14,7 +16,7 @@ bool MeasureFlowScales(const std::vector<vtkStructuredGrid*>& grids, const std::
   vtkPolyData* walls, FlowScales& scales, std::string& error)
 {
   FlowScaleAccumulator acc;
-  std::vector<double> points, vectors;
+  std::vector<double> vectors;
   for (std::size_t b = 0; b < grids.size(); ++b)
   {
     vtkStructuredGrid* grid = grids[b];
@@ -24,26 +26,22 @@ bool MeasureFlowScales(const std::vector<vtkStructuredGrid*>& grids, const std::
       error = "block " + std::to_string(b) + " has no 3-component point array '" + velocity + "'";
       return false;
     }
-    const vtkIdType n = grid->GetNumberOfPoints();
-    points.resize(3 * static_cast<std::size_t>(n));
-    vectors.resize(3 * static_cast<std::size_t>(n));
-    for (vtkIdType t = 0; t < n; ++t)
+    const GridPoints points(grid);
+    vectors.resize(points.Points.size());
+    for (vtkIdType t = 0; t < grid->GetNumberOfPoints(); ++t)
     {
-      grid->GetPoint(t, &points[3 * t]);
       v->GetTuple(t, &vectors[3 * t]);
     }
-    int dims[3];
-    grid->GetDimensions(dims);
-    acc.AddBlock(dims, points.data(), vectors.data());
+    acc.AddBlock(points.View.Dims, points.Points.data(), vectors.data());
   }
   if (walls && walls->GetNumberOfPoints() > 0)
   {
-    points.resize(3 * static_cast<std::size_t>(walls->GetNumberOfPoints()));
+    std::vector<double> wall(3 * static_cast<std::size_t>(walls->GetNumberOfPoints()));
     for (vtkIdType t = 0; t < walls->GetNumberOfPoints(); ++t)
     {
-      walls->GetPoint(t, &points[3 * t]);
+      walls->GetPoint(t, &wall[3 * t]);
     }
-    acc.AddWallPoints(points.data(), walls->GetNumberOfPoints());
+    acc.AddWallPoints(wall.data(), walls->GetNumberOfPoints());
   }
   scales = acc.Finish();
   if (scales.Cells == 0)
@@ -54,14 +52,21 @@ bool MeasureFlowScales(const std::vector<vtkStructuredGrid*>& grids, const std::
   return true;
 }
 
-std::string FlowScalesSummary(const FlowScales& s)
+void MeanFlowDirection(
+  const std::vector<vtkStructuredGrid*>& grids, const std::string& velocity, double m[3])
 {
-  std::ostringstream o;
-  o << "reference speed " << s.ReferenceSpeed << " (volume-weighted median), body length "
-    << s.BodyLength
-    << (s.FromWalls ? " (the walls along the mean flow)"
-                    : " (the domain along the mean flow: no walls)")
-    << ", mean flow (" << s.MeanFlow[0] << ", " << s.MeanFlow[1] << ", " << s.MeanFlow[2] << ")";
-  return o.str();
+  m[0] = m[1] = m[2] = 0.0;
+  for (vtkStructuredGrid* g : grids)
+  {
+    vtkDataArray* v = g->GetPointData()->GetArray(velocity.c_str());
+    for (vtkIdType t = 0; v && v->GetNumberOfComponents() == 3 && t < v->GetNumberOfTuples(); ++t)
+    {
+      double x[3];
+      v->GetTuple(t, x);
+      if (std::isfinite(x[0] + x[1] + x[2]))
+        vtkMath::Add(m, x, m);
+    }
+  }
+  vtkMath::Normalize(m);
 }
 }

@@ -28,8 +28,12 @@ namespace curviflow
 CURVIFLOWFILTERS_EXPORT bool MeasureFlowScales(const std::vector<vtkStructuredGrid*>& grids,
   const std::string& velocity, vtkPolyData* walls, FlowScales& scales, std::string& error);
 
-/// One line for a report: the speed, the body length and where it came from.
-CURVIFLOWFILTERS_EXPORT std::string FlowScalesSummary(const FlowScales& scales);
+/**
+ * The direction of the sum of @p grids' point vectors @p velocity (unit; the finite tuples;
+ * zero when they sum to nothing or a grid lacks the array as three components).
+ */
+CURVIFLOWFILTERS_EXPORT void MeanFlowDirection(
+  const std::vector<vtkStructuredGrid*>& grids, const std::string& velocity, double direction[3]);
 }
 
 #endif

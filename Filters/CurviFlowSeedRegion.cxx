@@ -2,6 +2,7 @@
 #include "CurviFlowSeedRegion.h"
 
 #include "CurviFlowFieldContract.h"
+#include "CurviFlowFlowScales.h"
 
 #include "vtkDataArray.h"
 #include "vtkFloatArray.h"
@@ -232,19 +233,6 @@ std::vector<char> CoreStarts(vtkStructuredGrid* grid, const int dims[3],
   return ball;
 }
 
-/// The mean of the point vectors @p v (unit; zero when they sum to nothing).
-void MeanDirection(vtkDataArray* v, double m[3])
-{
-  m[0] = m[1] = m[2] = 0.0;
-  for (vtkIdType t = 0; t < v->GetNumberOfTuples(); ++t)
-  {
-    double x[3];
-    v->GetTuple(t, x);
-    if (std::isfinite(x[0] + x[1] + x[2]))
-      vtkMath::Add(m, x, m);
-  }
-  vtkMath::Normalize(m);
-}
 } // namespace
 
 std::string SeedReport::Summary() const
@@ -282,7 +270,7 @@ bool AddSeedRegion(vtkStructuredGrid* grid, vtkImageData* image, const SeedOptio
 
   const std::vector<char> layer = WallLayer(grid, dims, speed, rest, o.WallLayerFraction);
   double flow[3];
-  MeanDirection(v, flow);
+  MeanFlowDirection({ grid }, o.VelocityArray, flow);
   long long starts = 0;
   const std::vector<char> ball = CoreStarts(grid, dims, core, flow, o, starts);
   report.CoreStarts += starts;

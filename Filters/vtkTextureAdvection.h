@@ -51,6 +51,7 @@ struct HaloBlock;
 struct HaloPlan;
 struct AdvectionStepOptions;
 struct SubStepRule;
+struct FlowScales;
 struct ImageAdvectionField;
 struct NoiseSchedule;
 }
@@ -498,6 +499,8 @@ protected:
   bool PrepareFlowScales(vtkDataObject* grid);
   /// The time step of the flow's scales (0: none), and the fading for the step LastTimeStep.
   double BodyStep() const;
+  /// The scales the last PrepareFlowScales measured (LastReferenceSpeed, LastBodyLength).
+  curviflow::FlowScales LastFlowScales() const;
   void ChooseAttenuation();
   vtkDataObject* ScalesGrid = nullptr; ///< (not referenced: compared only)
   vtkMTimeType ScalesTime = 0;

@@ -85,16 +85,20 @@ bool vtkTextureAdvection::PrepareFlowScales(vtkDataObject* grid)
   return true;
 }
 
-double vtkTextureAdvection::BodyStep() const
+curviflow::FlowScales vtkTextureAdvection::LastFlowScales() const
 {
-  if (!this->HasScales || this->StepRule != BODY_LENGTHS_PER_STEP)
-  {
-    return 0.0;
-  }
   curviflow::FlowScales s;
   s.ReferenceSpeed = this->LastReferenceSpeed;
   s.BodyLength = this->LastBodyLength;
-  return curviflow::BodyTimeStep(s, this->BodyLengthsPerStep);
+  s.FromWalls = this->LastBodyFromWalls;
+  return s;
+}
+
+double vtkTextureAdvection::BodyStep() const
+{
+  return this->HasScales && this->StepRule == BODY_LENGTHS_PER_STEP
+    ? curviflow::BodyTimeStep(this->LastFlowScales(), this->BodyLengthsPerStep)
+    : 0.0;
 }
 
 void vtkTextureAdvection::ChooseAttenuation()
@@ -102,10 +106,8 @@ void vtkTextureAdvection::ChooseAttenuation()
   this->LastAttenuation = this->Attenuation;
   if (this->HasScales && this->TrailBodyLengths > 0.0)
   {
-    curviflow::FlowScales s;
-    s.ReferenceSpeed = this->LastReferenceSpeed;
-    s.BodyLength = this->LastBodyLength;
-    const double a = curviflow::TrailAttenuation(s, this->LastTimeStep, this->TrailBodyLengths);
+    const double a = curviflow::TrailAttenuation(
+      this->LastFlowScales(), this->LastTimeStep, this->TrailBodyLengths);
     this->LastAttenuation = a > 0.0 ? a : this->Attenuation;
   }
 }

@@ -44,20 +44,22 @@ BodyView ChooseBodyView(const std::vector<std::vector<glm::dvec3>>& faces, const
     const double t = Pi * s / steps;
     circle.push_back(std::cos(t) * e1 + std::sin(t) * e2);
   }
+  std::vector<double> areas;
   double total = 0.0;
   for (const auto& face : faces)
   {
     all.insert(all.end(), face.begin(), face.end());
+    areas.push_back(0.0);
     for (const glm::dvec3& a : face)
-      total += glm::length(a);
+      areas.back() += glm::length(a);
+    total += areas.back();
   }
   // Each face's projected areas round the flow, and whether it counts.
   std::vector<std::vector<double>> seen;
-  for (const auto& face : faces)
+  for (std::size_t f = 0; f < faces.size(); ++f)
   {
-    double area = 0.0;
-    for (const glm::dvec3& a : face)
-      area += glm::length(a);
+    const std::vector<glm::dvec3>& face = faces[f];
+    const double area = areas[f];
     std::vector<double> p;
     double most = 0.0;
     for (const glm::dvec3& d : circle)
@@ -104,18 +106,14 @@ BodyView ChooseBodyView(const std::vector<std::vector<glm::dvec3>>& faces, const
   // The largest face (a floor) below: up along its normal towards the fluid where it has one.
   glm::dvec3 floor(0.0);
   double floorArea = 0.0;
-  for (const auto& face : faces)
+  for (std::size_t f = 0; f < faces.size(); ++f)
   {
-    glm::dvec3 n(0.0);
-    double area = 0.0;
-    for (const glm::dvec3& a : face)
+    if (areas[f] > floorArea)
     {
-      n += a;
-      area += glm::length(a);
-    }
-    if (area > floorArea)
-    {
-      floorArea = area;
+      glm::dvec3 n(0.0);
+      for (const glm::dvec3& a : faces[f])
+        n += a;
+      floorArea = areas[f];
       floor = glm::dot(n, toFluid) < 0.0 ? -n : n;
     }
   }

@@ -235,7 +235,8 @@ int CheckAtRestButOneNode(vtkCurvilinearFlowSource* src)
   vtkDataArray* v = grid->GetPointData()->GetArray("Velocity");
   for (vtkIdType t = 0; t < v->GetNumberOfTuples(); ++t)
     v->SetTuple3(t, 0.0, 0.0, 0.0);
-  const int* d = grid->GetDimensions();
+  int d[3];
+  grid->GetDimensions(d);
   v->SetTuple3((vtkIdType(d[2] / 2) * d[1] + d[1] / 2) * d[0] + d[0] / 2, 1.0, 0.0, 0.0);
   vtkNew<vtkCToCSpaceResample> cs;
   cs->SetInputData(grid);
