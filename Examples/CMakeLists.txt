@@ -9,9 +9,9 @@ target_link_libraries(curviflow-accuracy PRIVATE CurviFlow::Filters VTK::IOParal
 target_compile_definitions(curviflow-accuracy PRIVATE "CURVIFLOW_DATA_DIR=\"${CURVIFLOW_DATA_DIR}\"")
 vtk_module_autoinit(TARGETS curviflow-accuracy MODULES CurviFlow::Filters VTK::IOParallel VTK::IOXML)
 
-add_executable(curviflow-render curviflow-render.cxx CurviFlowDataInput.cxx CurviFlowRenderReport.cxx CurviFlowRenderContext.cxx
+add_executable(curviflow-render curviflow-render.cxx CurviFlowDataInput.cxx
   CurviFlowRenderOptions.cxx CurviFlowRenderOutput.cxx
-  CurviFlowRenderSizing.cxx CurviFlowRenderTextures.cxx)
+  CurviFlowRenderTextures.cxx)
 target_link_libraries(curviflow-render PRIVATE CurviFlow::Filters CurviFlow::Rendering
   VTK::IOParallel VTK::IOXML VTK::IOImage VTK::IOOggTheora VTK::RenderingOpenGL2
   VTK::RenderingVolume VTK::RenderingAnnotation VTK::RenderingFreeType VTK::FiltersCore

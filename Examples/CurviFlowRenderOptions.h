@@ -6,7 +6,8 @@
 #ifndef CurviFlowRenderOptions_h
 #define CurviFlowRenderOptions_h
 
-#include "CurviFlowRenderContext.h"
+#include "CurviFlowPipelineDefaults.h" // for the defaults
+#include "CurviFlowSceneContext.h"
 #include "FlowScaleKernel.h" // for the run's defaults
 
 #include <string>
@@ -14,20 +15,25 @@
 
 namespace cfrender
 {
+using curviflow::CameraOptions;
+using curviflow::ContextOptions;
+using curviflow::Palette;
+using curviflow::PaletteByName;
+namespace defaults = curviflow::defaults;
 
 /// The command line (see Usage).
 struct Options
 {
   std::string Xyz, Q, Vts, Array, Out = "out", Mode = "percell";
   int Cluster[3] = { 2, 2, 2 };
-  int Samples = 256, Steps = curviflow::DefaultRunSteps, Frames = 0, PerFrame = 4;
+  int Samples = defaults::SlicesPerDiagonal, Steps = curviflow::DefaultRunSteps, Frames = 0, PerFrame = 4;
   std::vector<int> Blocks; ///< the blocks to show (empty: all)
   int Depth = 2, RakeSeeds = 7;
-  double DyeRadius = 1.0, Spots = 0.02;
+  double DyeRadius = defaults::DyeRadius, Spots = defaults::SpotDensity;
   std::string ColorArray;
   int Size[2] = { 600, 450 };
   std::string Scheme; ///< "" chooses by the initial texture
-  int Pulse = -1;     ///< -1: 24 steps with --frames, else continuous
+  int Pulse = -1;     ///< -1: defaults::AnimationPulse with --frames, else continuous
   /// The run in the flow's own terms (FlowScaleKernel.h): --dt body lengths per step at the
   /// reference speed (0: the run carries the dye DefaultRunBodies body lengths), --fade the
   /// trail's length in body lengths (0: no fading).
@@ -36,7 +42,8 @@ struct Options
   /// The texture's size: --factor F (> 0) texels per cell, else from the screen within the
   /// memory budget (MiB) and the time budget (seconds of advection; 0: none).
   bool FactorGiven = false;
-  double Factor = 0.0, MemoryBudget = 512.0, TimeBudget = 20.0, PixelsPerTexel = 1.0;
+  double Factor = 0.0, MemoryBudget = defaults::MemoryBudget, TimeBudget = defaults::TimeBudget,
+         PixelsPerTexel = defaults::PixelsPerTexel;
   bool Rake = false, DyeBox = false; ///< the last of --dye-box and --rake counts
   double Box[6] = { 0, 0, 0, 0, 0, 0 };
   double RakePoints[6] = { 0, 0, 0, 0, 0, 0 };

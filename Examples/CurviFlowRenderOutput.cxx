@@ -2,11 +2,10 @@
 #include "CurviFlowRenderOutput.h"
 
 #include "vtkCallbackCommand.h"
-#include "vtkCurvilinearSliceMapper.h"
+#include "vtkCurviFlowPipeline.h"
 #include "vtkInteractorStyleTrackballCamera.h"
 #include "vtkNew.h"
 #include "vtkOggTheoraWriter.h"
-#include "vtkOpenGLTextureAdvection.h"
 #include "vtkPNGWriter.h"
 #include "vtkRenderWindow.h"
 #include "vtkRenderWindowInteractor.h"
@@ -35,12 +34,16 @@ struct InteractiveState
   double ExitAfter = 0.0; ///< seconds (0: until the window is closed)
   double Start = 0.0;     ///< wall-clock seconds when the window opened
   int Frames = 0;
+  vtkCurviFlowPipeline* Pipeline = nullptr; ///< advanced before each frame (nullptr: still)
+  int StepsPerFrame = 0;
 };
 
 void OnTimer(vtkObject*, unsigned long, void* clientData, void*)
 {
   auto* s = static_cast<InteractiveState*>(clientData);
-  s->Window->Render(); // (the mapper advances the advection)
+  if (s->Pipeline)
+    s->Pipeline->Advance(s->StepsPerFrame);
+  s->Window->Render();
   ++s->Frames;
   if (s->ExitAfter > 0.0 && vtkTimerLog::GetUniversalTime() - s->Start >= s->ExitAfter)
   {
@@ -68,17 +71,8 @@ bool SavePNG(vtkRenderWindow* win, const std::string& file)
   return true;
 }
 
-namespace
-{
-/// The frames continue the advection on the GPU: one block, or all blocks as one field there.
-bool AnimatesOnGPU(vtkOpenGLTextureAdvection* adv, bool multiblock)
-{
-  return std::string(adv->GetLastBackend()) == "GPU" && (!multiblock || adv->HoldsBlocksOnGPU());
-}
-}
-
-std::vector<std::string> WriteOutputs(vtkRenderWindow* win, vtkCurvilinearSliceMapper* mapper,
-  vtkOpenGLTextureAdvection* adv, const Options& o, bool multiblock)
+std::vector<std::string> WriteOutputs(
+  vtkRenderWindow* win, vtkCurviFlowPipeline* pipeline, const Options& o)
 {
   std::vector<std::string> written;
   if (!vtksys::SystemTools::MakeDirectory(o.Out))
@@ -91,12 +85,6 @@ std::vector<std::string> WriteOutputs(vtkRenderWindow* win, vtkCurvilinearSliceM
     if (!SavePNG(win, o.Out + "/curviflow.png"))
       return written;
     written.push_back(o.Out + "/curviflow.png");
-  }
-  const bool onGPU = AnimatesOnGPU(adv, multiblock);
-  if (o.Frames > 0 && onGPU)
-  {
-    mapper->SetAnimation(adv);
-    mapper->SetStepsPerFrame(0); // the first frame shows the state after --steps
   }
   // The movie: the same frames through VTK's Ogg Theora writer.
   vtkNew<vtkWindowToImageFilter> movieGrab;
@@ -113,10 +101,9 @@ std::vector<std::string> WriteOutputs(vtkRenderWindow* win, vtkCurvilinearSliceM
   }
   for (int f = 0; f < o.Frames; ++f)
   {
-    if (onGPU)
-      mapper->SetStepsPerFrame(f == 0 ? 0 : o.PerFrame);
-    else
-      adv->SetNumberOfSteps(o.Steps + f * o.PerFrame);
+    // (The first frame shows the state after --steps.)
+    if (f > 0 && !pipeline->Advance(o.PerFrame))
+      return std::vector<std::string>();
     char name[64];
     std::snprintf(name, sizeof(name), "/curviflow-%04d.png", f);
     if (!SavePNG(win, o.Out + name))
@@ -145,14 +132,8 @@ std::vector<std::string> WriteOutputs(vtkRenderWindow* win, vtkCurvilinearSliceM
 }
 
 int RunInteractive(vtkRenderWindowInteractor* iren, vtkRenderWindow* win,
-  vtkCurvilinearSliceMapper* mapper, vtkOpenGLTextureAdvection* adv, const Options& o,
-  bool multiblock)
+  vtkCurviFlowPipeline* pipeline, const Options& o)
 {
-  if (AnimatesOnGPU(adv, multiblock))
-  {
-    mapper->SetAnimation(adv);
-    mapper->SetStepsPerFrame(o.PerFrame);
-  }
   vtkNew<vtkInteractorStyleTrackballCamera> style;
   iren->SetInteractorStyle(style);
   InteractiveState state;
@@ -160,6 +141,8 @@ int RunInteractive(vtkRenderWindowInteractor* iren, vtkRenderWindow* win,
   state.Window = win;
   state.ExitAfter = o.ExitAfter;
   state.Start = vtkTimerLog::GetUniversalTime();
+  state.Pipeline = pipeline->AnimatesOnGPU() ? pipeline : nullptr;
+  state.StepsPerFrame = o.PerFrame;
   vtkNew<vtkCallbackCommand> timer;
   timer->SetCallback(OnTimer);
   timer->SetClientData(&state);
@@ -168,7 +151,6 @@ int RunInteractive(vtkRenderWindowInteractor* iren, vtkRenderWindow* win,
   win->Render();
   iren->Start();
   iren->RemoveObserver(timer);
-  mapper->SetAnimation(nullptr);
   return state.Frames;
 }
 

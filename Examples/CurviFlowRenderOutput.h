@@ -12,8 +12,7 @@
 #include <string>
 #include <vector>
 
-class vtkCurvilinearSliceMapper;
-class vtkOpenGLTextureAdvection;
+class vtkCurviFlowPipeline;
 class vtkRenderWindow;
 class vtkRenderWindowInteractor;
 
@@ -25,25 +24,23 @@ namespace cfrender
 bool SavePNG(vtkRenderWindow* win, const std::string& file);
 
 /**
- * Writes the picture, or --frames frames of the moving flow: the mapper advances the GPU
- * advection --steps-per-frame steps per frame (the texture stays on the GPU); on the CPU
- * backend every frame re-runs the advection with more steps. (The mapper animates single
- * grids; blocks re-run their advection per frame.) Returns the files written (none, with a
- * message, when one could not be).
+ * Writes the picture, or --frames frames of the moving flow: the pipeline advances
+ * --steps-per-frame steps between frames (vtkCurviFlowPipeline::Advance: on the GPU the
+ * texture stays there; else the advection runs again with more steps). Returns the files
+ * written (none, with a message, when one could not be).
  */
-std::vector<std::string> WriteOutputs(vtkRenderWindow* win, vtkCurvilinearSliceMapper* mapper,
-  vtkOpenGLTextureAdvection* adv, const Options& o, bool multiblock);
+std::vector<std::string> WriteOutputs(
+  vtkRenderWindow* win, vtkCurviFlowPipeline* pipeline, const Options& o);
 
 /**
  * --interactive: the window on the screen, to orbit in with VTK's trackball camera, the flow
- * moving while it is shown (the mapper advances the GPU advection --steps-per-frame steps per
- * frame, on a repeating timer; single grids on the GPU backend, else a still texture), until
- * the window is closed or --exit-after seconds have passed. @p iren was initialised on
- * @p win before the advection first used the window's context. Returns the frames drawn.
+ * moving while it is shown (the pipeline advances --steps-per-frame steps per frame on a
+ * repeating timer where it animates on the GPU, else a still texture), until the window is
+ * closed or --exit-after seconds have passed. @p iren was initialised on @p win before the
+ * advection first used the window's context. Returns the frames drawn.
  */
 int RunInteractive(vtkRenderWindowInteractor* iren, vtkRenderWindow* win,
-  vtkCurvilinearSliceMapper* mapper, vtkOpenGLTextureAdvection* adv, const Options& o,
-  bool multiblock);
+  vtkCurviFlowPipeline* pipeline, const Options& o);
 
 } // namespace cfrender
 

@@ -138,25 +138,4 @@ std::vector<std::string> SaveTextures(
   return { a, c };
 }
 
-bool CheckVolume(
-  const std::vector<vtkStructuredGrid*>& grids, const std::vector<vtkImageData*>& images)
-{
-  vtkIdType cells = 0, degenerate = 0;
-  for (std::size_t b = 0; b < grids.size(); ++b)
-  {
-    vtkDataArray* d =
-      images[b] ? images[b]->GetFieldData()->GetArray(curviflow::names::DegenerateCells) : nullptr;
-    cells += grids[b]->GetNumberOfCells();
-    degenerate += d ? vtkIdType(d->GetTuple1(0)) : 0;
-  }
-  if (cells > 0 && degenerate == cells)
-  {
-    std::cerr << "the grid has no volume: all " << cells
-              << " cells are degenerate (its points coincide, lie in one plane or collapse); "
-                 "nothing can be drawn\n";
-    return false;
-  }
-  return true;
-}
-
 } // namespace cfrender

@@ -1,8 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 /**
  * @file CurviFlowRenderTextures.h
- * @brief curviflow-render's C-Space textures: the check that they can show anything, and
- * --save-textures (what a user opens in ParaView next to the picture).
+ * @brief curviflow-render's --save-textures: the C-Space textures a user opens in ParaView
+ * next to the picture.
  */
 #ifndef CurviFlowRenderTextures_h
 #define CurviFlowRenderTextures_h
@@ -28,13 +28,6 @@ namespace cfrender
 std::vector<std::string> SaveTextures(
   vtkDataObject* advected, vtkDataObject* grids, const std::string& dir);
 
-/**
- * False (with a message) when no cell of the blocks @p grids has a volume according to their
- * C-Space @p images' DegenerateCells count (points that coincide, lie in one plane or
- * collapse): nothing of them could be drawn.
- */
-bool CheckVolume(
-  const std::vector<vtkStructuredGrid*>& grids, const std::vector<vtkImageData*>& images);
 } // namespace cfrender
 
 #endif

@@ -3,6 +3,7 @@ set(classes
   vtkCToCSpaceResample
   vtkCurvilinearFlowSource
   vtkCurvilinearWallFilter
+  vtkCurviFlowSeedRegionStage
   vtkTextureAdvection)
 
 vtk_module_add_module(CurviFlow::Filters

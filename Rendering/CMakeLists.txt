@@ -1,5 +1,6 @@
 set(classes
   vtkCurviFlowGPUContext
+  vtkCurviFlowPipeline
   vtkCurvilinearSliceMapper
   vtkCurvilinearTextureProvider
   vtkCurvilinearTextureSizer
@@ -51,6 +52,9 @@ vtk_module_add_module(CurviFlow::Rendering
     vtkGPUTextureAdvectorBlocks.cxx vtkGPUTextureAdvectorBlockCoordinates.cxx
     vtkCurvilinearSliceMapperAdaptive.cxx vtkCurvilinearSliceMapperReference.cxx
     vtkCurvilinearSliceMapperView.cxx
+    CurviFlowPipelineReport.cxx CurviFlowSceneContext.cxx CurviFlowTextureBudget.cxx
+  NOWRAP_HEADERS CurviFlowPipelineDefaults.h CurviFlowPipelineReport.h CurviFlowSceneContext.h
+    CurviFlowTextureBudget.h
   PRIVATE_HEADERS ${shader_headers} ${private_headers} vtkGPUTextureAdvectorPassScope.h
     vtkCurvilinearSliceMapperFrame.h vtkCurvilinearSliceMapperInternals.h)
 

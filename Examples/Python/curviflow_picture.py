@@ -3,34 +3,31 @@
 Debian's vtkmodules and this project's curviflow package on PYTHONPATH).
 
     curviflow_picture.py [DATA] [--xyz XYZ --q Q] [--array NAME] [--steps N] [--size W H]
-                         [--azimuth DEG] [--elevation DEG] [--out PICTURE.png]
+                         [--out PICTURE.png]
 
 DATA is a .vts, .pvts, .vtm (structured grids) or .cgns file (every structured zone; a cell
 velocity is moved to the points); --xyz/--q read PLOT3D (single or multi-grid, velocity =
-momentum / density). Without either: the blunt fin of ../shared/data. The pipeline is
-vtkCToCSpaceResample -> vtkOpenGLTextureAdvection (noise spots streaking along the flow,
-blocks advected as one field across their interfaces) -> vtkCurvilinearSliceMapper, with the
-no-slip walls as the body and a colour legend of |velocity|. Exits non-zero with a message when
+momentum / density). Without either: the blunt fin of ../shared/data. The pipeline is the
+library's vtkCurviFlowPipeline with its defaults (the same as curviflow-render's and the
+ParaView representation's): the texture sized from the screen, noise spots along the walls and
+at the vortex cores streaking along the flow, blocks advected as one field across their
+interfaces, with the no-slip walls as the body, a camera that sees it across the flow and a
+colour legend of |velocity|. Prints the pipeline's report. Exits non-zero with a message when
 something cannot be read, computed or written.
 """
 import argparse
 import os
 import sys
 
-from curviflow import (vtkCToCSpaceResample, vtkCurviFlowGPUContext, vtkCurvilinearSliceMapper,
-                       vtkCurvilinearWallFilter, vtkOpenGLTextureAdvection, vtkTextureAdvection)
-from vtkmodules.vtkCommonDataModel import (vtkDataObject, vtkMultiBlockDataSet,
-                                           vtkPiecewiseFunction, vtkStructuredGrid)
+from curviflow import vtkCurviFlowGPUContext, vtkCurviFlowPipeline
+from vtkmodules.vtkCommonDataModel import vtkMultiBlockDataSet, vtkStructuredGrid
 from vtkmodules.vtkFiltersCore import vtkCellDataToPointData
 from vtkmodules.vtkIOCGNSReader import vtkCGNSReader
 from vtkmodules.vtkIOImage import vtkPNGWriter
 from vtkmodules.vtkIOParallel import vtkMultiBlockPLOT3DReader
 from vtkmodules.vtkIOXML import (vtkXMLMultiBlockDataReader, vtkXMLPStructuredGridReader,
                                  vtkXMLStructuredGridReader)
-from vtkmodules.vtkRenderingAnnotation import vtkScalarBarActor
-from vtkmodules.vtkRenderingCore import (vtkActor, vtkColorTransferFunction, vtkPolyDataMapper,
-                                         vtkRenderer, vtkRenderWindow, vtkVolume,
-                                         vtkVolumeProperty, vtkWindowToImageFilter)
+from vtkmodules.vtkRenderingCore import vtkRenderer, vtkRenderWindow, vtkWindowToImageFilter
 import vtkmodules.vtkRenderingOpenGL2  # noqa: F401 (the OpenGL render window)
 import vtkmodules.vtkRenderingVolumeOpenGL2  # noqa: F401
 import vtkmodules.vtkRenderingFreeType  # noqa: F401 (the legend's text)
@@ -126,8 +123,6 @@ def main():
     p.add_argument("--steps", type=int, default=-1,
                    help="advection steps (default: the library's, in the flow's terms)")
     p.add_argument("--size", type=int, nargs=2, default=(600, 450))
-    p.add_argument("--azimuth", type=float, default=150.0)
-    p.add_argument("--elevation", type=float, default=35.0)
     p.add_argument("--out", default="curviflow.png")
     args = p.parse_args()
     if not -1 <= args.steps <= 100000 or not all(16 <= s <= 8192 for s in args.size):
@@ -142,90 +137,27 @@ def main():
     win.SetOffScreenRendering(1)
     win.SetSize(*args.size)
     win.AddRenderer(ren)
-    ren.SetBackground(0.32, 0.34, 0.43)
 
-    cspace = vtkCToCSpaceResample()
-    cspace.SetInputData(data)
-    cspace.SetInputArrayToProcess(0, 0, 0, vtkDataObject.FIELD_ASSOCIATION_POINTS, args.array)
-    adv = vtkOpenGLTextureAdvection()
-    adv.SetRenderWindow(win)  # the GPU in this window's context (the CPU where it cannot)
-    adv.SetInputConnection(cspace.GetOutputPort())
-    adv.SetInitialTexture(vtkTextureAdvection.SPARSE_NOISE)
-    adv.SetSpotDensity(0.01)
-    adv.SetSpotRadius(1.0)
-    adv.ContinuousInjectionOn()  # spots re-injected every step: streaks along the flow
-    adv.SetScheme(vtkTextureAdvection.MACCORMACK)
-    # The run in the flow's own terms (steps and trails in body lengths, the library's
-    # defaults); the grid gives the flow's scales.
-    adv.UseFlowTermDefaults()
-    adv.SetGridData(data)
-    adv.SetInputArrayToProcess(1, 2, 0, vtkDataObject.FIELD_ASSOCIATION_POINTS, args.array)
+    # The whole pipeline with the library's defaults: the texture sized from the screen, noise
+    # spots along the walls and at the vortex cores, streaks of the flow's own length.
+    pipeline = vtkCurviFlowPipeline()
+    pipeline.SetInputData(data)
+    pipeline.SetVectorsName(args.array)
+    pipeline.SetColorArrayName(args.array)  # colour by |velocity|, opacity by the texture
+    pipeline.SetRenderer(ren)
     if args.steps >= 0:
-        adv.SetNumberOfSteps(args.steps)
-    if not adv.GetExecutive().Update():
-        fail("the C-Space transformation or the advection failed (see the messages above)")
-
-    walls = vtkCurvilinearWallFilter()  # the body: faces where the flow is at rest
-    walls.SetInputData(data)
-    walls.SetInputArrayToProcess(0, 0, 0, vtkDataObject.FIELD_ASSOCIATION_POINTS, args.array)
-    walls.Update()
-    body = vtkActor()
-    body_mapper = vtkPolyDataMapper()
-    body_mapper.SetInputConnection(walls.GetOutputPort())
-    body_mapper.ScalarVisibilityOff()
-    body.SetMapper(body_mapper)
-    body.GetProperty().SetColor(0.75, 0.75, 0.75)
-    ren.AddActor(body)
-
-    speed = [float("inf"), -float("inf")]
-    for g in grids:
-        lo, hi = g.GetPointData().GetArray(args.array).GetRange(-1)
-        speed = [min(speed[0], lo), max(speed[1], hi)]
-    color = vtkColorTransferFunction()
-    for t, rgb in ((0.0, (0.0, 0.0, 0.56)), (0.125, (0.0, 0.0, 1.0)), (0.375, (0.0, 1.0, 1.0)),
-                   (0.625, (1.0, 1.0, 0.0)), (0.875, (1.0, 0.0, 0.0)), (1.0, (0.5, 0.0, 0.0))):
-        color.AddRGBPoint(speed[0] + t * (speed[1] - speed[0]), *rgb)
-    opacity = vtkPiecewiseFunction()  # opacity from the advected texture
-    opacity.AddPoint(0.0, 0.0)
-    opacity.AddPoint(0.05, 0.0)
-    opacity.AddPoint(1.0, 0.9)
-    prop = vtkVolumeProperty()
-    prop.SetColor(color)
-    prop.SetScalarOpacity(opacity)
-    prop.SetInterpolationTypeToLinear()
-    prop.ShadeOn()
-    mapper = vtkCurvilinearSliceMapper()
-    mapper.SetInputDataObject(data)
-    mapper.SetTextureConnection(adv.GetOutputPort())
-    mapper.SetColorArrayName(args.array)  # colour by |velocity|, opacity by the texture
-    b = mapper.GetBounds()
-    diagonal = sum((b[2 * a + 1] - b[2 * a]) ** 2 for a in range(3)) ** 0.5
-    prop.SetScalarOpacityUnitDistance(diagonal / 60.0)
-    volume = vtkVolume()
-    volume.SetMapper(mapper)
-    volume.SetProperty(prop)
-    ren.AddVolume(volume)
-    bar = vtkScalarBarActor()
-    bar.SetLookupTable(color)
-    bar.SetTitle("|%s|" % args.array)
-    bar.SetNumberOfLabels(5)
-    bar.SetPosition(0.84, 0.1)
-    bar.SetWidth(0.12)
-    ren.AddActor2D(bar)
-
-    cam = ren.GetActiveCamera()  # from -y with +z up (the blunt fin's plate is z = 0), turned
-    center = [0.5 * (b[2 * a] + b[2 * a + 1]) for a in range(3)]
-    cam.SetFocalPoint(center)
-    cam.SetPosition(center[0], center[1] - diagonal, center[2])
-    cam.SetViewUp(0.0, 0.0, 1.0)
-    ren.ResetCamera(b)
-    ren.GetActiveCamera().Azimuth(args.azimuth)
-    ren.GetActiveCamera().Elevation(args.elevation)
-    ren.GetActiveCamera().OrthogonalizeViewUp()
-    ren.GetActiveCamera().Zoom(1.2)
+        pipeline.SetNumberOfSteps(args.steps)
+    # The body (the no-slip walls), the outline and a camera that sees the body across the flow.
+    if not pipeline.AddContext(ren):
+        fail(pipeline.GetLastError())
+    pipeline.FrameCamera(ren)
+    if not pipeline.Update():
+        fail(pipeline.GetLastError())
+    ren.AddVolume(pipeline.GetVolume())
+    pipeline.AddLegend(ren)
     ren.ResetCameraClippingRange()
     win.Render()
-    if mapper.GetLastTriangleCount() == 0:
+    if pipeline.GetMapper().GetLastTriangleCount() == 0:
         fail("nothing was drawn (see the messages above)")
     grab = vtkWindowToImageFilter()
     grab.SetInput(win)
@@ -235,9 +167,7 @@ def main():
     writer.Write()
     if writer.GetErrorCode() != 0 or not os.path.isfile(args.out):
         fail("cannot write " + args.out)
-    print("blocks: %d, texture advected on the %s, %d slice triangles, %d wall quads"
-          % (len(grids), adv.GetLastBackend(), mapper.GetLastTriangleCount(),
-             walls.GetOutput().GetNumberOfCells()))
+    print(pipeline.GetReportText(), end="")
     print("wrote: " + args.out)
 
 

@@ -1,3 +1,3 @@
 vtk_module_add_module(CurviFlow::ParaViewRepresentation
   CLASSES vtkCurvilinearTextureAdvectionRepresentation
-  PRIVATE_CLASSES vtkCurviFlowOpacityFocus vtkCurviFlowSeedRegionStage) # (internal to the representation, not wrapped)
+  PRIVATE_CLASSES vtkCurviFlowOpacityFocus) # (internal to the representation, not wrapped)

@@ -1,16 +1,15 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkCurvilinearTextureAdvectionRepresentation.h"
 
-#include "CurviFlowSeedRegion.h"
+#include "CurviFlowPipelineDefaults.h"
 #include "vtkCToCSpaceResample.h"
 #include "vtkColorTransferFunction.h"
 #include "vtkCompositeDataIterator.h"
 #include "vtkCompositeDataSet.h"
 #include "vtkCurviFlowOpacityFocus.h"
-#include "vtkCurviFlowSeedRegionStage.h"
+#include "vtkCurviFlowPipeline.h"
 #include "vtkCurvilinearSliceMapper.h"
 #include "vtkDataSet.h"
-#include "vtkDataSetAttributes.h"
 #include "vtkDiscretizableColorTransferFunction.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
@@ -29,15 +28,6 @@ vtkStandardNewMacro(vtkCurvilinearTextureAdvectionRepresentation);
 
 namespace
 {
-// The representation's advection defaults (a dense texture of streaks, as curviflow-render's):
-// noise spots re-injected every step, each leaving a fading streak along the flow.
-constexpr double DefaultSpotDensity = 0.02;
-constexpr double DefaultSamplingFactor = 2.0;
-constexpr int AnimationPulse = 24; // steps of an injection pulse while animating
-// The material when shading (the texture's streaks read as tubes under the headlight).
-constexpr double ShadeAmbient = 0.35, ShadeDiffuse = 0.75, ShadeSpecular = 0.25,
-                 ShadeSpecularPower = 20.0;
-
 /// Bounds of a data set or of a composite's leaves (uninitialized when there is nothing).
 void DataBoundsOf(vtkDataObject* data, double bounds[6])
 {
@@ -87,39 +77,17 @@ vtkDataObject* SingleGridOf(vtkDataObject* data)
 vtkCurvilinearTextureAdvectionRepresentation::vtkCurvilinearTextureAdvectionRepresentation()
 {
   this->SetNumberOfInputPorts(2); // the grid, and optional P-Space dye seeds
-  this->CSpace->SetSamplingFactor(DefaultSamplingFactor);
-  this->Seeding->SetInputConnection(this->CSpace->GetOutputPort());
-  this->Advection->SetInputConnection(this->Seeding->GetOutputPort());
-  this->Advection->SetInitialTexture(vtkTextureAdvection::SPARSE_NOISE);
-  this->Advection->SetSpotDensity(DefaultSpotDensity);
-  // The run in the flow's own terms (FlowScaleKernel.h): the default steps carry the dye
-  // DefaultRunBodies body lengths, with trails of DefaultTrailBodies, whatever the grading.
-  this->Advection->UseFlowTermDefaults();
-  this->Advection->ContinuousInjectionOn();
-  this->Advection->SetScheme(vtkTextureAdvection::MACCORMACK);
-  this->Mapper->SetTextureConnection(this->Advection->GetOutputPort());
-  this->Mapper->SetPreIntegration(true);
-  // The mapper's material: ParaView's colours, the texture's opacity (UpdateTextureProperty).
+  this->Pipeline->SetSamplingFactor(curviflow::defaults::ParaViewSamplingFactor);
   this->Property->SetInterpolationTypeToLinear(); // (vtkVolumeProperty's default is nearest)
-  this->TextureProperty->SetInterpolationTypeToLinear();
-  this->TextureProperty->SetShade(true);
-  this->TextureProperty->SetAmbient(ShadeAmbient);
-  this->TextureProperty->SetDiffuse(ShadeDiffuse);
-  this->TextureProperty->SetSpecular(ShadeSpecular);
-  this->TextureProperty->SetSpecularPower(ShadeSpecularPower);
-  this->TextureColors->AddRGBPoint(0.0, 0.05, 0.15, 0.6); // (no colouring array: the dye's)
-  this->TextureColors->AddRGBPoint(0.5, 0.2, 0.8, 0.9);
-  this->TextureColors->AddRGBPoint(1.0, 1.0, 0.95, 0.6);
-  this->BuildTextureOpacity();
-  // A plain vtkVolume (the base's LOD volume does not hand custom mappers their render).
-  this->Volume->SetProperty(this->TextureProperty);
-  this->Volume->SetMapper(this->Mapper);
   vtkMath::UninitializeBounds(this->DataBounds);
 }
 
-vtkCurvilinearTextureAdvectionRepresentation::~vtkCurvilinearTextureAdvectionRepresentation()
+vtkCurvilinearTextureAdvectionRepresentation::~vtkCurvilinearTextureAdvectionRepresentation() =
+  default;
+
+vtkCurvilinearSliceMapper* vtkCurvilinearTextureAdvectionRepresentation::GetSliceMapper()
 {
-  this->Mapper->SetAnimation(nullptr);
+  return this->Pipeline->GetMapper();
 }
 
 int vtkCurvilinearTextureAdvectionRepresentation::FillInputPortInformation(
@@ -162,7 +130,7 @@ int vtkCurvilinearTextureAdvectionRepresentation::RequestData(
       this->Seeds->ShallowCopy(seeds);
     }
   }
-  this->Advection->SetSeedData(this->Seeds);
+  this->Pipeline->SetSeedData(this->Seeds);
   return this->Superclass::RequestData(request, inputVector, outputVector);
 }
 
@@ -186,19 +154,17 @@ int vtkCurvilinearTextureAdvectionRepresentation::ProcessViewRequest(
   }
   else if (request == vtkPVView::REQUEST_RENDER())
   {
-    // The delivered grid feeds the resample and the mapper (the texture is made here).
+    // The delivered grid feeds the pipeline (the texture is made here, before the render;
+    // an animation advances here too, never inside the mapper's Render).
     vtkAlgorithmOutput* producer = vtkPVRenderView::GetPieceProducer(inInfo, this);
-    this->CSpace->SetInputConnection(producer);
-    this->Advection->SetGridConnection(producer); // (locates dye seeds)
-    this->Seeding->SetGridConnection(producer);
-    // Noise spots along the walls and at the vortex cores (not for dye at the seeds).
-    const bool region = this->SeedAlongWalls &&
-      this->Advection->GetInitialTexture() != vtkTextureAdvection::DYE_SEEDS;
-    this->Seeding->SetEnabled(region);
-    this->Advection->SetSeedRegionArrayName(region ? curviflow::SeedRegionName : nullptr);
+    this->Pipeline->SetInputConnection(producer);
     this->Focus->SetInputConnection(producer);
-    this->Mapper->SetInputConnection(this->Focus->GetOutputPort());
+    this->Pipeline->SetMapperInputConnection(this->Focus->GetOutputPort());
     this->UpdateTextureProperty();
+    if (this->Pipeline->Update() && this->StepsPerFrame > 0 && this->Pipeline->AnimatesOnGPU())
+    {
+      this->Pipeline->Advance(this->StepsPerFrame);
+    }
   }
   return 1;
 }
@@ -210,7 +176,8 @@ bool vtkCurvilinearTextureAdvectionRepresentation::AddToView(vtkView* view)
   {
     return false;
   }
-  rview->GetRenderer()->AddActor(this->Volume);
+  rview->GetRenderer()->AddActor(this->Pipeline->GetVolume());
+  this->Pipeline->SetRenderer(rview->GetRenderer());
   return this->Superclass::AddToView(view);
 }
 
@@ -221,126 +188,76 @@ bool vtkCurvilinearTextureAdvectionRepresentation::RemoveFromView(vtkView* view)
   {
     return false;
   }
-  rview->GetRenderer()->RemoveActor(this->Volume);
+  rview->GetRenderer()->RemoveActor(this->Pipeline->GetVolume());
+  this->Pipeline->SetRenderer(nullptr);
   return this->Superclass::RemoveFromView(view);
 }
 
 void vtkCurvilinearTextureAdvectionRepresentation::SetVectorsName(const char* name)
 {
-  this->VectorsName = name ? name : "";
-  this->Seeding->SetVelocityArray(this->VectorsName);
-  if (this->VectorsName.empty())
-  {
-    this->CSpace->SetInputArrayToProcess(
-      0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, vtkDataSetAttributes::VECTORS);
-    this->Advection->SetInputArrayToProcess(
-      1, 2, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, vtkDataSetAttributes::VECTORS);
+  this->Pipeline->SetVectorsName(name ? name : "");
+  this->MarkModified();
+}
+
+// The properties onto the pipeline (and a stage's own settings onto that stage). The texture
+// is made at render time: MarkModified asks the view to render again.
+#define curviflowOnto(method, type, target)                                                    \
+  void vtkCurvilinearTextureAdvectionRepresentation::method(type value)                        \
+  {                                                                                            \
+    target->method(value);                                                                     \
+    this->MarkModified();                                                                      \
   }
-  else
-  {
-    this->CSpace->SetInputArrayToProcess(
-      0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, this->VectorsName.c_str());
-    this->Advection->SetInputArrayToProcess(
-      1, 2, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, this->VectorsName.c_str());
-  }
-  this->MarkModified();
-}
-
-void vtkCurvilinearTextureAdvectionRepresentation::SetSamplingFactor(double factor)
-{
-  this->CSpace->SetSamplingFactor(factor);
-  this->MarkModified();
-}
-
-void vtkCurvilinearTextureAdvectionRepresentation::SetNumberOfSteps(int steps)
-{
-  this->Advection->SetNumberOfSteps(steps);
-  this->MarkModified();
-}
-
-void vtkCurvilinearTextureAdvectionRepresentation::SetBodyLengthsPerStep(double bodies)
-{
-  this->Advection->SetBodyLengthsPerStep(bodies);
-  this->MarkModified();
-}
-
-void vtkCurvilinearTextureAdvectionRepresentation::SetInitialTexture(int texture)
-{
-  this->Advection->SetInitialTexture(texture);
-  this->MarkModified();
-}
-
-void vtkCurvilinearTextureAdvectionRepresentation::SetScheme(int scheme)
-{
-  this->Advection->SetScheme(scheme);
-  this->MarkModified();
-}
-
-void vtkCurvilinearTextureAdvectionRepresentation::SetBackend(int backend)
-{
-  this->Advection->SetBackend(backend);
-  this->MarkModified();
-}
+curviflowOnto(SetSamplingFactor, double, this->Pipeline);
+curviflowOnto(SetNumberOfSteps, int, this->Pipeline);
+curviflowOnto(SetBodyLengthsPerStep, double, this->Pipeline);
+curviflowOnto(SetInitialTexture, int, this->Pipeline);
+curviflowOnto(SetScheme, int, this->Pipeline);
+curviflowOnto(SetBackend, int, this->Pipeline);
+curviflowOnto(SetSpotDensity, double, this->Pipeline);
+curviflowOnto(SetDyeRadius, double, this->Pipeline);
+curviflowOnto(SetTextureOpacity, double, this->Pipeline);
+curviflowOnto(SetOpacityThreshold, double, this->Pipeline);
+curviflowOnto(SetShade, bool, this->Pipeline);
+curviflowOnto(SetPreIntegration, bool, this->Pipeline);
+curviflowOnto(SetTimeStep, double, this->Pipeline->GetAdvection());
+curviflowOnto(SetContinuousInjection, bool, this->Pipeline->GetAdvection());
+curviflowOnto(SetMode, int, this->Pipeline->GetMapper());
+curviflowOnto(SetTau, double, this->Pipeline->GetMapper());
+#undef curviflowOnto
 
 void vtkCurvilinearTextureAdvectionRepresentation::SetSeedRegion(int region)
 {
-  this->SeedAlongWalls = region == 1;
-  this->MarkModified();
-}
-
-void vtkCurvilinearTextureAdvectionRepresentation::SetTimeStep(double dt)
-{
-  this->Advection->SetTimeStep(dt);
-  this->MarkModified();
-}
-
-void vtkCurvilinearTextureAdvectionRepresentation::SetContinuousInjection(bool inject)
-{
-  this->Advection->SetContinuousInjection(inject);
+  this->Pipeline->SetSeedRegion(region == 1);
   this->MarkModified();
 }
 
 void vtkCurvilinearTextureAdvectionRepresentation::SetTrailLength(double bodies)
 {
-  this->Advection->SetTrailBodyLengths(bodies);
+  this->Pipeline->SetTrailBodyLengths(bodies);
   this->MarkModified();
 }
 
-void vtkCurvilinearTextureAdvectionRepresentation::SetSpotDensity(double density)
+void vtkCurvilinearTextureAdvectionRepresentation::SetClusterSize(int i, int j, int k)
 {
-  this->Advection->SetSpotDensity(density);
+  this->Pipeline->GetMapper()->SetClusterSize(i, j, k);
   this->MarkModified();
 }
 
-void vtkCurvilinearTextureAdvectionRepresentation::SetDyeRadius(double radius)
+void vtkCurvilinearTextureAdvectionRepresentation::SetSampleDistance(double distance)
 {
-  this->Advection->SetDyeRadius(radius);
+  this->Pipeline->SetSlicesPerDiagonal(
+    distance > 0.0 ? 0 : curviflow::defaults::SlicesPerDiagonal);
+  this->Pipeline->GetMapper()->SetSampleDistance(distance);
   this->MarkModified();
 }
 
-void vtkCurvilinearTextureAdvectionRepresentation::SetTextureOpacity(double opacity)
+void vtkCurvilinearTextureAdvectionRepresentation::SetStepsPerFrame(int steps)
 {
-  this->TextureOpacity = vtkMath::ClampValue(opacity, 0.0, 1.0);
-  this->BuildTextureOpacity();
-}
-
-void vtkCurvilinearTextureAdvectionRepresentation::SetOpacityThreshold(double threshold)
-{
-  this->OpacityThreshold = vtkMath::ClampValue(threshold, 0.0, 0.99);
-  this->BuildTextureOpacity();
-}
-
-void vtkCurvilinearTextureAdvectionRepresentation::BuildTextureOpacity()
-{
-  this->TextureOpacityFunction->RemoveAllPoints();
-  this->TextureOpacityFunction->AddPoint(0.0, 0.0);
-  this->TextureOpacityFunction->AddPoint(this->OpacityThreshold, 0.0);
-  this->TextureOpacityFunction->AddPoint(1.0, this->TextureOpacity);
-}
-
-void vtkCurvilinearTextureAdvectionRepresentation::SetPreIntegration(bool on)
-{
-  this->Mapper->SetPreIntegration(on);
+  // Animated, the injection pulses so that bands travel along the flow (streaks from steady
+  // injection stand still in a steady flow); still, it injects every step.
+  this->StepsPerFrame = std::max(steps, 0);
+  this->Pipeline->SetAnimated(this->StepsPerFrame > 0);
+  this->MarkModified();
 }
 
 void vtkCurvilinearTextureAdvectionRepresentation::UpdateTextureProperty()
@@ -368,85 +285,32 @@ void vtkCurvilinearTextureAdvectionRepresentation::UpdateTextureProperty()
   // the array when the colour function maps opacity). Else ParaView's functions map the
   // texture's values in [0, 1], or (a solid colour) the dye's colours and the texture's opacity.
   const bool focus = byArray && paraviewColors && paraviewColors->GetEnableOpacityMapping();
-  this->Mapper->SetColorArrayName(byArray ? name : nullptr);
+  this->Pipeline->SetColorArrayName(byArray ? name : "");
   this->Focus->SetArrayName(focus ? name : "");
   this->Focus->SetFunction(focus ? paraviewOpacity : nullptr);
-  this->Mapper->SetOpacityModulationArrayName(
+  vtkCurvilinearSliceMapper* mapper = this->Pipeline->GetMapper();
+  mapper->SetOpacityModulationArrayName(
     focus ? vtkCurviFlowOpacityFocus::OutputArrayName : nullptr);
-  this->Mapper->SetOpacityModulationRange(0.0, 1.0);
+  mapper->SetOpacityModulationRange(0.0, 1.0);
+  // (No colour function: the pipeline's dye colours; no opacity of ParaView's: the texture's.)
   const bool textureOpacity = byArray || !paraviewColors;
-  vtkColorTransferFunction* colors =
-    paraviewColors ? static_cast<vtkColorTransferFunction*>(paraviewColors) : this->TextureColors;
-  if (this->TextureProperty->GetRGBTransferFunction(0) != colors)
-  {
-    this->TextureProperty->SetColor(colors);
-  }
-  vtkPiecewiseFunction* opacity =
-    textureOpacity ? this->TextureOpacityFunction.GetPointer() : paraviewOpacity;
-  if (this->TextureProperty->GetScalarOpacity(0) != opacity)
-  {
-    this->TextureProperty->SetScalarOpacity(opacity);
-  }
-  this->TextureProperty->SetScalarOpacityUnitDistance(
-    this->Property->GetScalarOpacityUnitDistance(0));
-}
-
-void vtkCurvilinearTextureAdvectionRepresentation::SetMode(int mode)
-{
-  this->Mapper->SetMode(mode);
-}
-
-void vtkCurvilinearTextureAdvectionRepresentation::SetTau(double tau)
-{
-  this->Mapper->SetTau(tau);
-}
-
-void vtkCurvilinearTextureAdvectionRepresentation::SetClusterSize(int i, int j, int k)
-{
-  this->Mapper->SetClusterSize(i, j, k);
-}
-
-void vtkCurvilinearTextureAdvectionRepresentation::SetSampleDistance(double distance)
-{
-  this->Mapper->SetSampleDistance(distance);
-}
-
-void vtkCurvilinearTextureAdvectionRepresentation::SetStepsPerFrame(int steps)
-{
-  // The mapper advances the GPU texture itself; a still picture needs no animation.
-  this->Mapper->SetStepsPerFrame(steps);
-  this->Mapper->SetAnimation(steps > 0 ? this->Advection.GetPointer() : nullptr);
-  // Animated, the injection pulses so that bands travel along the flow (streaks from steady
-  // injection stand still in a steady flow); still, it injects every step.
-  const int period = steps > 0 ? AnimationPulse : 0;
-  if (this->Advection->GetInjectionPeriod() != period)
-  {
-    this->Advection->SetInjectionPeriod(period);
-    this->Advection->SetInjectionSteps(period / 2);
-    this->MarkModified();
-  }
+  this->Pipeline->SetColorFunction(paraviewColors);
+  this->Pipeline->SetOpacityFunction(textureOpacity ? nullptr : paraviewOpacity);
+  this->Pipeline->SetOpacityUnitDistance(this->Property->GetScalarOpacityUnitDistance(0));
 }
 
 void vtkCurvilinearTextureAdvectionRepresentation::SetVisibility(bool visible)
 {
   this->Superclass::SetVisibility(visible);
-  this->Volume->SetVisibility(visible);
-}
-
-void vtkCurvilinearTextureAdvectionRepresentation::SetShade(bool shade)
-{
-  this->TextureProperty->SetShade(shade);
+  this->Pipeline->GetVolume()->SetVisibility(visible);
 }
 
 void vtkCurvilinearTextureAdvectionRepresentation::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
-  os << indent << "VectorsName: " << (this->VectorsName.empty() ? "(active)" : this->VectorsName)
-     << "\n";
-  os << indent << "SeedRegion: " << (this->SeedAlongWalls ? "walls and vortex cores" : "everywhere")
-     << "\n";
-  os << indent << "TextureOpacity: " << this->TextureOpacity << "\n";
-  os << indent << "OpacityThreshold: " << this->OpacityThreshold << "\n";
-  os << indent << "Advection: " << this->Advection << "\n";
-  os << indent << "Mapper: " << this->Mapper << "\n";
+  os << indent << "StepsPerFrame: " << this->StepsPerFrame << "\n";
+  os << indent << "WarnedCellColors: " << this->WarnedCellColors << "\n";
+  os << indent << "Focus: " << this->Focus.GetPointer() << "\n";
+  os << indent << "Pipeline:\n";
+  this->Pipeline->PrintSelf(os, indent.GetNextIndent());
 }

@@ -3,19 +3,20 @@
  * @class   vtkCurvilinearTextureAdvectionRepresentation
  * @brief   ParaView representation of a curvilinear grid by texture advection
  *
- * Shows a vtkStructuredGrid (or a multi-block of them) as the slice mapper draws it: the grid's
- * point vectors (VectorsName) are resampled to C-Space (vtkCToCSpaceResample, SamplingFactor),
- * a noise or dye texture is advected NumberOfSteps steps (vtkOpenGLTextureAdvection, GPU with
- * CPU fall-back; noise spots or dye at the seeds of input port 1 re-injected every step and
- * fading, so that each leaves a streak along the flow) and the grid is sliced in P-Space
- * (vtkCurvilinearSliceMapper: Mode, Tau, ClusterSize). The texture's value gives the opacity
- * (TextureOpacity over [OpacityThreshold, 1]). The colour is ParaView's: coloured by a point
- * array, the colour transfer function maps that array (ParaView's legend shows it) and, with
- * the function's "opacity mapping" enabled, ParaView's opacity function of that array scales
- * the texture's opacity (focus on a range); not coloured by an array, the texture's value is
- * mapped by ParaView's colour and opacity functions as they are. With StepsPerFrame > 0 (and
- * the GPU backend) every render advances the animation. The grid stays curvilinear: nothing
- * is tetrahedralized or resampled to a box.
+ * Shows a vtkStructuredGrid (or a multi-block of them) through the library's
+ * vtkCurviFlowPipeline, the same pipeline and defaults as curviflow-render and the Python
+ * example: the grid's point vectors (VectorsName) resampled to C-Space, a noise or dye texture
+ * advected (noise spots along the walls and at the vortex cores, or dye at the seeds of input
+ * port 1, re-injected every step and fading, so that each leaves a streak along the flow) and
+ * the grid sliced in P-Space. The properties map onto the pipeline (or, for a stage's own
+ * settings, onto that stage). The texture's value gives the opacity (TextureOpacity over
+ * [OpacityThreshold, 1]). The colour is ParaView's: coloured by a point array, the colour
+ * transfer function maps that array (ParaView's legend shows it) and, with the function's
+ * "opacity mapping" enabled, ParaView's opacity function of that array scales the texture's
+ * opacity (vtkCurviFlowOpacityFocus); not coloured by an array, the texture's value is mapped
+ * by ParaView's colour and opacity functions as they are. With StepsPerFrame > 0 every render
+ * is preceded by the pipeline's Advance (on the GPU). The grid stays curvilinear: nothing is
+ * tetrahedralized or resampled to a box.
  *
  * The data server delivers the grid; the texture is made where it is rendered. With several
  * pieces (MPI), each rank shows its own piece as a grid of its own.
@@ -27,17 +28,10 @@
 #include "vtkNew.h"                                // for vtkNew
 #include "vtkVolumeRepresentation.h"
 
-#include <string> // for the vectors' name
 
-class vtkCToCSpaceResample;
-class vtkCurvilinearSliceMapper;
-class vtkColorTransferFunction;
 class vtkCurviFlowOpacityFocus;
-class vtkCurviFlowSeedRegionStage;
-class vtkOpenGLTextureAdvection;
-class vtkPiecewiseFunction;
-class vtkVolume;
-class vtkVolumeProperty;
+class vtkCurviFlowPipeline;
+class vtkCurvilinearSliceMapper;
 
 class CURVIFLOWPARAVIEWREPRESENTATION_EXPORT vtkCurvilinearTextureAdvectionRepresentation
   : public vtkVolumeRepresentation
@@ -55,12 +49,8 @@ public:
   void SetVectorsName(const char* name);
 
   ///@{
-  /// Forwarded to vtkCToCSpaceResample.
+  /// Onto vtkCurviFlowPipeline (SetTimeStep and SetContinuousInjection onto its advection).
   void SetSamplingFactor(double factor);
-  ///@}
-
-  ///@{
-  /// Forwarded to vtkOpenGLTextureAdvection.
   void SetNumberOfSteps(int steps);
   /// The step in the flow's own terms: body lengths per step at the reference speed
   /// (vtkTextureAdvection's BODY_LENGTHS_PER_STEP; default DefaultBodyLengthsPerStep).
@@ -86,18 +76,22 @@ public:
   ///@}
 
   ///@{
-  /// Forwarded to vtkCurvilinearSliceMapper.
+  /// Onto vtkCurvilinearSliceMapper (the distance: 0, the default, the pipeline's slices per
+  /// diagonal) and the pipeline.
   void SetMode(int mode);
   void SetTau(double tau);
   void SetClusterSize(int i, int j, int k);
   void SetSampleDistance(double distance);
-  void SetStepsPerFrame(int steps);
   void SetShade(bool shade);
   void SetPreIntegration(bool on);
   ///@}
 
-  /// The internal mapper (for tests and statistics).
-  vtkCurvilinearSliceMapper* GetSliceMapper() { return this->Mapper; }
+  /// Advection steps before every render (0: a still picture; the animation pulses).
+  void SetStepsPerFrame(int steps);
+
+  /// The pipeline and its mapper (for tests and statistics).
+  vtkCurviFlowPipeline* GetPipeline() { return this->Pipeline; }
+  vtkCurvilinearSliceMapper* GetSliceMapper();
 
 protected:
   vtkCurvilinearTextureAdvectionRepresentation();
@@ -108,27 +102,16 @@ protected:
   bool AddToView(vtkView* view) override;
   bool RemoveFromView(vtkView* view) override;
 
-  /// The mapper's material from ParaView's (this->Property) and the colouring array.
+  /// The pipeline's colours and opacity from ParaView's (this->Property) and the colouring
+  /// array.
   void UpdateTextureProperty();
-  /// The texture's opacity function from TextureOpacity and OpacityThreshold.
-  void BuildTextureOpacity();
 
   vtkSmartPointer<vtkDataObject> Cache;
   vtkSmartPointer<vtkDataObject> Seeds;
-  vtkNew<vtkCToCSpaceResample> CSpace;
-  vtkNew<vtkCurviFlowSeedRegionStage> Seeding;
+  vtkNew<vtkCurviFlowPipeline> Pipeline;
   vtkNew<vtkCurviFlowOpacityFocus> Focus;
-  vtkNew<vtkOpenGLTextureAdvection> Advection;
-  vtkNew<vtkCurvilinearSliceMapper> Mapper;
-  vtkNew<vtkVolume> Volume;
-  vtkNew<vtkVolumeProperty> TextureProperty;
-  vtkNew<vtkPiecewiseFunction> TextureOpacityFunction;
-  vtkNew<vtkColorTransferFunction> TextureColors;
-  std::string VectorsName;
-  double TextureOpacity = 0.9;
-  double OpacityThreshold = 0.05;
+  int StepsPerFrame = 0;
   bool WarnedCellColors = false;
-  bool SeedAlongWalls = true;
 
 private:
   vtkCurvilinearTextureAdvectionRepresentation(

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: BSD-3-Clause
-#include "CurviFlowRenderContext.h"
+#include "CurviFlowSceneContext.h"
 
 #include "BodyViewKernel.h"
 #include "CurviFlowFieldContract.h"
@@ -37,10 +37,9 @@
 #include "vtkTextProperty.h"
 
 #include <cmath>
-#include <iostream>
 #include <sstream>
 
-namespace cfrender
+namespace curviflow
 {
 namespace
 {
@@ -177,7 +176,7 @@ std::string ContextReport::Summary() const
   std::ostringstream s;
   if (this->WallQuads == 0)
   {
-    s << "no walls at rest found (showing the grid's outline; name faces with --walls)";
+    s << "no walls at rest found (showing the grid's outline; name the wall faces to draw them)";
     return s.str();
   }
   s << this->WallQuads << " wall quads (";
@@ -216,7 +215,8 @@ bool PaletteByName(const std::string& name, Palette& p)
   return true;
 }
 
-bool AddContext(vtkRenderer* ren, vtkDataObject* data, const ContextOptions& o, ContextReport& r)
+bool AddContext(vtkRenderer* ren, vtkDataObject* data, const ContextOptions& o, ContextReport& r,
+  std::string& error)
 {
   Palette p;
   PaletteByName(o.Palette, p);
@@ -246,7 +246,7 @@ bool AddContext(vtkRenderer* ren, vtkDataObject* data, const ContextOptions& o, 
     walls->SetForcedFaces(o.ForcedFaces);
     if (!walls->GetExecutive()->Update())
     {
-      std::cerr << "the wall search failed\n";
+      error = "the wall search failed";
       return false;
     }
     vtkPolyData* surface = walls->GetOutput();
@@ -370,4 +370,4 @@ double ConfigureCamera(vtkRenderer* ren, const ContextReport& r, const CameraOpt
   return 0.0;
 }
 
-} // namespace cfrender
+} // namespace curviflow

@@ -1,12 +1,14 @@
 // SPDX-License-Identifier: BSD-3-Clause
 /**
- * @file CurviFlowRenderSizing.h
- * @brief curviflow-render's texture size: from the screen (vtkCurvilinearTextureSizer)
+ * @file CurviFlowTextureBudget.h
+ * @brief vtkCurviFlowPipeline's texture size: from the screen (vtkCurvilinearTextureSizer)
  * within a memory budget and a time budget measured on this machine, or an explicit factor
- * checked against the memory budget.
+ * checked against the memory budget; the backend that advects faster here.
  */
-#ifndef CurviFlowRenderSizing_h
-#define CurviFlowRenderSizing_h
+#ifndef CurviFlowTextureBudget_h
+#define CurviFlowTextureBudget_h
+
+#include "CurviFlowRenderingModule.h" // for export macro
 
 #include <string>
 #include <vector>
@@ -17,11 +19,12 @@ class vtkOpenGLTextureAdvection;
 class vtkRenderer;
 class vtkTextureAdvection;
 
-namespace cfrender
+namespace curviflow
 {
 
+
 /// What the sizing chose and why, for the report.
-struct SizingReport
+struct CURVIFLOWRENDERING_EXPORT SizingReport
 {
   bool FromScreen = false;
   double Factors[3] = { 1.0, 1.0, 1.0 };
@@ -38,9 +41,9 @@ struct SizingReport
 /**
  * Seconds per texel and step of @p adv as configured, on its input of @p texels texels: the
  * difference of a short and a longer run, per step and texel (so that set-up costs cancel);
- * negative (with a message) when a run fails. NumberOfSteps is restored.
+ * negative (with @p error) when a run fails. NumberOfSteps is restored.
  */
-double MeasureStepCost(vtkTextureAdvection* adv, long long texels);
+double MeasureStepCost(vtkTextureAdvection* adv, long long texels, std::string& error);
 
 /// The budgets and the cost the sizing works with.
 struct SizingRequest
@@ -60,7 +63,7 @@ struct SizingRequest
  * GPU). @p why says what was chosen and why. Negative (with a message) when a run fails.
  */
 double ChooseBackend(vtkOpenGLTextureAdvection* adv, long long texels, const std::string& choice,
-  bool still, std::string& why);
+  bool still, std::string& why, std::string& error);
 
 /**
  * Per-axis sampling factors into @p factors that resolve @p input as @p ren's camera shows
@@ -70,9 +73,10 @@ double ChooseBackend(vtkOpenGLTextureAdvection* adv, long long texels, const std
 bool FactorsFromScreen(vtkDataObject* input, vtkRenderer* ren, const SizingRequest& request,
   double factors[3], SizingReport& report);
 
-/// True when @p factor texels per cell fit @p memoryBudget MiB; else false with a message.
-bool FactorFits(vtkDataObject* input, double factor, double memoryBudget, SizingReport& report);
+/// True when @p factor texels per cell fit @p memoryBudget MiB; else false with @p error.
+bool FactorFits(vtkDataObject* input, double factor, double memoryBudget, SizingReport& report,
+  std::string& error);
 
-} // namespace cfrender
+} // namespace curviflow
 
 #endif

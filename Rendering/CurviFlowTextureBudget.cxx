@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: BSD-3-Clause
-#include "CurviFlowRenderSizing.h"
+#include "CurviFlowTextureBudget.h"
 
 #include "CurviFlowFieldContract.h"
 #include "vtkCallbackCommand.h"
@@ -12,12 +12,11 @@
 #include "vtkTimerLog.h"
 
 #include <algorithm>
-#include <iostream>
 #include <sstream>
 #include <string>
 #include <vector>
 
-namespace cfrender
+namespace curviflow
 {
 namespace
 {
@@ -56,7 +55,7 @@ std::string SizingReport::Summary() const
     << " MiB)";
   if (!this->FromScreen)
   {
-    s << ", as --factor says";
+    s << ", as the sampling factor says";
     return s.str();
   }
   s << "; from the screen: cells of " << this->PixelsPerCell[0] << " x " << this->PixelsPerCell[1]
@@ -70,7 +69,7 @@ std::string SizingReport::Summary() const
   return s.str();
 }
 
-double MeasureStepCost(vtkTextureAdvection* adv, long long texels)
+double MeasureStepCost(vtkTextureAdvection* adv, long long texels, std::string& error)
 {
   const int steps = adv->GetNumberOfSteps();
   const double shortRun = TimeRun(adv, ProbeSteps);
@@ -87,7 +86,7 @@ double MeasureStepCost(vtkTextureAdvection* adv, long long texels)
   adv->SetNumberOfSteps(steps);
   if (longRun < 0.0)
   {
-    std::cerr << "the texture advection failed (measuring the cost of a step)\n";
+    error = "the texture advection failed (measuring the cost of a step)";
     return -1.0;
   }
   const double perStep = (longRun - shortRun) / (longSteps - ProbeSteps);
@@ -97,20 +96,20 @@ double MeasureStepCost(vtkTextureAdvection* adv, long long texels)
 }
 
 double ChooseBackend(vtkOpenGLTextureAdvection* adv, long long texels, const std::string& choice,
-  bool still, std::string& why)
+  bool still, std::string& why, std::string& error)
 {
   if (choice != "auto" || !still)
   {
     adv->SetBackend(
       choice == "cpu" ? vtkOpenGLTextureAdvection::CPU : vtkOpenGLTextureAdvection::GPU);
     why = choice == "auto" ? " (auto: frames continue on the GPU)" : "";
-    return MeasureStepCost(adv, texels);
+    return MeasureStepCost(adv, texels, error);
   }
   adv->SetBackend(vtkOpenGLTextureAdvection::GPU);
-  const double gpu = MeasureStepCost(adv, texels);
+  const double gpu = MeasureStepCost(adv, texels, error);
   const bool ranOnGPU = std::string(adv->GetLastBackend()) == "GPU";
   adv->SetBackend(vtkOpenGLTextureAdvection::CPU);
-  const double cpu = MeasureStepCost(adv, texels);
+  const double cpu = MeasureStepCost(adv, texels, error);
   if (gpu < 0.0 || cpu < 0.0)
   {
     return -1.0;
@@ -174,7 +173,8 @@ bool FactorsFromScreen(vtkDataObject* input, vtkRenderer* ren, const SizingReque
   return true;
 }
 
-bool FactorFits(vtkDataObject* input, double factor, double memoryBudget, SizingReport& report)
+bool FactorFits(vtkDataObject* input, double factor, double memoryBudget, SizingReport& report,
+  std::string& error)
 {
   vtkNew<vtkCurvilinearTextureSizer> sizer;
   sizer->SetMemoryBudget(memoryBudget);
@@ -186,11 +186,13 @@ bool FactorFits(vtkDataObject* input, double factor, double memoryBudget, Sizing
   report.MiB = sizer->MemoryOf(sizer->GetTexelCount());
   if (!fits)
   {
-    std::cerr << "--factor " << factor << " exceeds the memory budget: lower it, or raise "
-              << "--memory-budget\n";
+    std::ostringstream m;
+    m << "a sampling factor of " << factor
+      << " exceeds the memory budget: lower the factor, or raise the budget";
+    error = m.str();
     return false;
   }
   return true;
 }
 
-} // namespace cfrender
+} // namespace curviflow

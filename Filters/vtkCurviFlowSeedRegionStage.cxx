@@ -1,8 +1,6 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkCurviFlowSeedRegionStage.h"
 
-#include "CurviFlowSeedRegion.h"
-
 #include "vtkDataArray.h"
 #include "vtkDataSetAttributes.h"
 #include "vtkFloatArray.h"
@@ -13,6 +11,7 @@
 #include "vtkObjectFactory.h"
 #include "vtkPointData.h"
 #include "vtkSmartPointer.h"
+#include "vtkStreamingDemandDrivenPipeline.h"
 #include "vtkStructuredGrid.h"
 
 #include <utility>
@@ -47,6 +46,21 @@ int vtkCurviFlowSeedRegionStage::FillInputPortInformation(int port, vtkInformati
   return 1;
 }
 
+int vtkCurviFlowSeedRegionStage::RequestUpdateExtent(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector*)
+{
+  for (int port = 0; port < 2; ++port)
+  {
+    vtkInformation* info = inputVector[port]->GetInformationObject(0);
+    if (info && info->Has(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT()))
+    {
+      info->Set(vtkStreamingDemandDrivenPipeline::UPDATE_EXTENT(),
+        info->Get(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT()), 6);
+    }
+  }
+  return 1;
+}
+
 int vtkCurviFlowSeedRegionStage::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
@@ -58,6 +72,7 @@ int vtkCurviFlowSeedRegionStage::RequestData(
     return 0;
   }
   output->ShallowCopy(images);
+  this->LastReport = curviflow::SeedReport();
   if (!this->Enabled || !grids)
   {
     return 1;
@@ -124,6 +139,7 @@ int vtkCurviFlowSeedRegionStage::RequestData(
       region->Fill(1.0);
     }
   }
+  this->LastReport = report;
   return 1;
 }
 

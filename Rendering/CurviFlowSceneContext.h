@@ -1,12 +1,14 @@
 // SPDX-License-Identifier: BSD-3-Clause
 /**
- * @file CurviFlowRenderContext.h
- * @brief curviflow-render's context around the dense texture: the body's walls (opaque, lit),
- * the grid's outline, a colour legend, orientation axes, the palette and the camera.
+ * @file CurviFlowSceneContext.h
+ * @brief The context around the dense texture (vtkCurviFlowPipeline's AddContext, AddLegend
+ * and FrameCamera): the body's walls (opaque, lit), the grid's outline, a colour legend,
+ * orientation axes, the palette and the camera framed on the body.
  */
-#ifndef CurviFlowRenderContext_h
-#define CurviFlowRenderContext_h
+#ifndef CurviFlowSceneContext_h
+#define CurviFlowSceneContext_h
 
+#include "CurviFlowRenderingModule.h" // for export macro
 #include "vtkSmartPointer.h"
 
 #include <glm/glm.hpp>
@@ -20,10 +22,10 @@ class vtkRenderer;
 class vtkRenderWindow;
 class vtkScalarsToColors;
 
-namespace cfrender
+namespace curviflow
 {
 
-/// What the context shows and how (see curviflow-render --help).
+/// What the context shows and how.
 struct ContextOptions
 {
   std::string Palette = "paraview"; ///< paraview | white | dark
@@ -34,7 +36,7 @@ struct ContextOptions
   std::string VelocityArray = "Velocity";
 };
 
-/// The camera (see curviflow-render --help); unset vectors keep the framing's.
+/// The camera; unset vectors keep the framing's.
 struct CameraOptions
 {
   /// Elevation: DefaultElevation, or 0 where the framed view already balances several wall
@@ -47,7 +49,7 @@ struct CameraOptions
 };
 
 /// What the context found, for the report.
-struct ContextReport
+struct CURVIFLOWRENDERING_EXPORT ContextReport
 {
   long long WallQuads = 0;
   std::array<long long, 6> QuadsPerFace{};
@@ -71,23 +73,24 @@ struct Palette
 };
 
 /// The palette named @p name; false for an unknown name.
-bool PaletteByName(const std::string& name, Palette& palette);
+CURVIFLOWRENDERING_EXPORT bool PaletteByName(const std::string& name, Palette& palette);
 
 /**
  * Adds walls, outline and orientation axes for @p data (a vtkStructuredGrid or a multi-block
- * of them) to @p ren and sets its background; the report says what was found. False (with a
- * message) when the wall search fails.
+ * of them) to @p ren and sets its background; the report says what was found. False (with
+ * @p error) when the wall search fails.
  */
-bool AddContext(vtkRenderer* ren, vtkDataObject* data, const ContextOptions& o, ContextReport& r);
+CURVIFLOWRENDERING_EXPORT bool AddContext(vtkRenderer* ren, vtkDataObject* data,
+  const ContextOptions& o, ContextReport& r, std::string& error);
 
 /// A colour legend of @p colors titled @p title, in the palette's text colour.
-void AddLegend(
+CURVIFLOWRENDERING_EXPORT void AddLegend(
   vtkRenderer* ren, vtkScalarsToColors* colors, const std::string& title, const ContextOptions& o);
 
 /// The camera: framed on @p r's bounds, then the options' angles, zoom and vectors. Returns the
 /// walls' projected area in the final view as a share of their largest (0 without walls).
-double ConfigureCamera(vtkRenderer* ren, const ContextReport& r, const CameraOptions& c);
+CURVIFLOWRENDERING_EXPORT double ConfigureCamera(vtkRenderer* ren, const ContextReport& r, const CameraOptions& c);
 
-} // namespace cfrender
+} // namespace curviflow
 
 #endif

@@ -1,0 +1,41 @@
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @file CurviFlowPipelineDefaults.h
+ * @brief The defaults of vtkCurviFlowPipeline, in one place: the front ends (curviflow-render,
+ * the Python example, the ParaView representation) take theirs from here or from the pipeline.
+ */
+#ifndef CurviFlowPipelineDefaults_h
+#define CurviFlowPipelineDefaults_h
+
+namespace curviflow
+{
+namespace defaults
+{
+/// Noise spots: the share of the seed region's texels that start a spot.
+constexpr double SpotDensity = 0.02;
+/// Dye at P-Space seeds: the radius of each seed's ball, in texels.
+constexpr double DyeRadius = 1.0;
+/// Steps of an injection pulse while animating (bands that travel along the flow; streaks
+/// of steady injection stand still in a steady flow).
+constexpr int AnimationPulse = 24;
+/// The texture from the screen: texels per pixel of the cells' screen size, the memory budget
+/// of all textures (MiB) and the time budget of the advection (seconds; 0: none).
+constexpr double PixelsPerTexel = 1.0;
+constexpr double MemoryBudget = 512.0;
+constexpr double TimeBudget = 20.0;
+/// The ParaView representation's texels per cell (until the view sizes the texture).
+constexpr double ParaViewSamplingFactor = 2.0;
+/// Slices per diagonal of the data's bounds.
+constexpr int SlicesPerDiagonal = 256;
+/// The opacity unit distance, as a fraction of the data's diagonal.
+constexpr double OpacityUnitFraction = 1.0 / 100.0;
+/// The texture's opacity: 0 up to the threshold, rising to TextureOpacity at 1.
+constexpr double TextureOpacity = 0.9;
+constexpr double OpacityThreshold = 0.05;
+/// The material when shading (the texture's streaks read as tubes under the headlight).
+constexpr double ShadeAmbient = 0.35, ShadeDiffuse = 0.75, ShadeSpecular = 0.25,
+                 ShadeSpecularPower = 20.0;
+} // namespace defaults
+} // namespace curviflow
+
+#endif

@@ -1,0 +1,154 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "CurviFlowPipelineReport.h"
+
+#include "vtkCurvilinearSliceMapper.h"
+#include "vtkTextureAdvection.h"
+
+#include <algorithm>
+#include <iomanip>
+#include <sstream>
+
+namespace curviflow
+{
+namespace
+{
+/// The report's name of a vtkTextureAdvection scheme.
+const char* SchemeName(int scheme)
+{
+  return scheme == vtkTextureAdvection::LEVEL_SET
+    ? "level-set dye"
+    : (scheme == vtkTextureAdvection::MACCORMACK ? "MacCormack" : "semi-Lagrangian");
+}
+
+/// The report's name of an initial texture.
+const char* TextureName(int texture)
+{
+  switch (texture)
+  {
+    case vtkTextureAdvection::DYE_SEEDS:
+      return "dye at P-Space seeds";
+    case vtkTextureAdvection::DYE_BOX:
+      return "C-Space dye box";
+    case vtkTextureAdvection::DYE_SPHERE:
+      return "C-Space dye sphere";
+    case vtkTextureAdvection::WHITE_NOISE:
+      return "white noise";
+    case vtkTextureAdvection::INPUT_TEXTURE:
+      return "the given texture";
+    default:
+      return "sparse noise spots";
+  }
+}
+
+/// The advection line (after "advection:").
+std::string AdvectionLine(const PipelineReport& r)
+{
+  const double bodies = r.Dt * r.ReferenceSpeed / std::max(r.BodyLength, 1e-300);
+  std::ostringstream s;
+  s << r.Steps << " RK4 steps of dt = " << r.Dt << " (" << bodies
+    << " body lengths per step at the reference speed: the run carries the dye "
+    << r.Steps * bodies << " body lengths), sub-steps per texel mean " << r.SubStepMean
+    << ", most " << r.SubStepMaximum << " (" << 100.0 * r.CappedFraction
+    << " % of texels at the cap), on the " << r.Backend << r.Chosen << ", "
+    << TextureName(r.InitialTexture) << ", " << SchemeName(r.Scheme);
+  if (r.Pulse > 0)
+    s << ", pulsed every " << r.Pulse << " steps";
+  if (r.Scheme == vtkTextureAdvection::LEVEL_SET)
+    s << " (sharp edges, no fading)";
+  else if (r.Attenuation > 0.0)
+    s << ", a trail of " << std::to_string(r.TrailBodies) << " body lengths (fading "
+      << std::to_string(r.Attenuation) << " per step)";
+  else
+    s << ", no fading";
+  return s.str();
+}
+
+/// The slicing line (after "slicing:").
+std::string SlicingLine(const PipelineReport& r)
+{
+  std::ostringstream s;
+  s << ModeName(r.Mode);
+  if (r.Mode == vtkCurvilinearSliceMapper::CLUSTERED)
+    s << " " << r.Cluster[0] << "x" << r.Cluster[1] << "x" << r.Cluster[2];
+  if (r.Mode == vtkCurvilinearSliceMapper::BOUNDARY_SUBDIVISION)
+    s << " depth " << r.Depth;
+  if (r.Mode == vtkCurvilinearSliceMapper::ADAPTIVE)
+  {
+    s << " tau " << r.Tau << " px";
+    if (r.FrameTimeTarget > 0.0)
+      s << " (chosen for " << std::to_string(r.FrameTimeTarget) << " s a frame after "
+        << r.TrialFrames << " trial frames: " << std::to_string(r.FrameTime) << " s)";
+    s << ": " << r.AdaptiveClusters << " clusters, every grid node within "
+      << std::setprecision(3) << r.AdaptiveDeviation << std::setprecision(6)
+      << " px of where per cell draws it";
+  }
+  if (r.ShallowSlices > 0)
+    s << " (less deep on " << r.ShallowSlices << " slices: within " << r.MaximumTriangles
+      << " triangles per frame)";
+  if (!r.ColorArray.empty())
+    s << ", coloured by |" << r.ColorArray << "|";
+  s << ", " << r.SlicesPerDiagonal << " slices per diagonal ("
+    << (r.Mode == vtkCurvilinearSliceMapper::REFERENCE
+           ? "exact: ray-cast point samples on the slice planes, unshaded"
+           : r.PreIntegration ? "pre-integrated slabs"
+           : r.Jittering      ? "one jittered sample each"
+                              : "one sample each")
+    << "), " << r.Triangles << " triangles in the last frame (cells left out: " << r.Culled
+    << " outside the view, " << r.Skipped << " empty)";
+  return s.str();
+}
+
+/// The seeds line (after "seeds:").
+std::string SeedsLine(const PipelineReport& r)
+{
+  if (r.InitialTexture == vtkTextureAdvection::DYE_SEEDS)
+    return std::to_string(r.SeedsLocated) + " of " + std::to_string(r.SeedPoints) +
+      " seed points located in the grid";
+  if (!r.SeedRegion)
+    return std::string(TextureName(r.InitialTexture)) + " in the whole grid (no seed region)";
+  return r.Seeds.Summary();
+}
+} // namespace
+
+const char* ModeName(int mode)
+{
+  switch (mode)
+  {
+    case vtkCurvilinearSliceMapper::CLUSTERED:
+      return "clustered";
+    case vtkCurvilinearSliceMapper::BOUNDARY_SUBDIVISION:
+      return "boundary";
+    case vtkCurvilinearSliceMapper::REFERENCE:
+      return "reference";
+    case vtkCurvilinearSliceMapper::ADAPTIVE:
+      return "adaptive";
+    default:
+      return "percell";
+  }
+}
+
+std::string PipelineReport::Text() const
+{
+  const bool several = this->Blocks > 1;
+  std::ostringstream r;
+  r << "grid (P-Space):   "
+    << (several ? std::to_string(this->Blocks) + " blocks, first " : std::string())
+    << this->GridDims[0] << " x " << this->GridDims[1] << " x " << this->GridDims[2] << " nodes"
+    << this->Interfaces << "\n"
+    << "texture (C-Space): " << (several ? "first block " : "") << this->TextureDims[0] << " x "
+    << this->TextureDims[1] << " x " << this->TextureDims[2] << " texels, periodic "
+    << this->Periodic[0] << this->Periodic[1] << this->Periodic[2] << "\n"
+    << "texture size:     " << this->Sizing.Summary() << "\n"
+    << "flow scales:      reference speed " << this->ReferenceSpeed
+    << " (the cells' volume-weighted median), body length " << this->BodyLength
+    << (this->BodyFromWalls ? " (the walls along the mean flow)" : " (the domain: no walls)")
+    << "\n"
+    << "advection:        " << AdvectionLine(*this) << "\n"
+    << "slicing:          " << SlicingLine(*this) << "\n"
+    << "seeds:            " << SeedsLine(*this) << "\n";
+  if (!this->Focus.empty())
+    r << "focus:            " << this->Focus << "\n";
+  return r.str();
+}
+
+} // namespace curviflow

@@ -1,0 +1,788 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "vtkCurviFlowPipeline.h"
+
+#include "CurviFlowFieldContract.h"
+#include "CurviFlowPipelineDefaults.h"
+#include "CurviFlowPipelineReport.h"
+#include "CurviFlowSceneContext.h"
+#include "CurviFlowSeedRegion.h"
+#include "CurviFlowTextureBudget.h"
+#include "FlowScaleKernel.h"
+#include "vtkCToCSpaceResample.h"
+#include "vtkCurviFlowSeedRegionStage.h"
+#include "vtkCurvilinearSliceMapper.h"
+#include "vtkOpenGLTextureAdvection.h"
+
+#include "vtkAlgorithmOutput.h"
+#include "vtkColorTransferFunction.h"
+#include "vtkDataArray.h"
+#include "vtkDataSetAttributes.h"
+#include "vtkExecutive.h"
+#include "vtkFieldData.h"
+#include "vtkImageData.h"
+#include "vtkMultiBlockDataSet.h"
+#include "vtkObjectFactory.h"
+#include "vtkPiecewiseFunction.h"
+#include "vtkPointData.h"
+#include "vtkRenderWindow.h"
+#include "vtkRenderer.h"
+#include "vtkStructuredGrid.h"
+#include "vtkTimerLog.h"
+#include "vtkTrivialProducer.h"
+#include "vtkVolume.h"
+#include "vtkVolumeProperty.h"
+#include "vtkWeakPointer.h"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+#include <vector>
+
+vtkStandardNewMacro(vtkCurviFlowPipeline);
+
+class vtkCurviFlowPipeline::vtkInternals
+{
+public:
+  vtkWeakPointer<vtkRenderer> Renderer;
+  vtkSmartPointer<vtkAlgorithmOutput> Seeds;
+  curviflow::PipelineReport Report;
+  curviflow::ContextReport Context;
+  std::vector<vtkStructuredGrid*> Grids;
+  std::vector<vtkImageData*> Images;
+};
+
+namespace
+{
+/// The length of the diagonal of @p bounds.
+double Diagonal(const double b[6])
+{
+  return std::sqrt(
+    (b[1] - b[0]) * (b[1] - b[0]) + (b[3] - b[2]) * (b[3] - b[2]) + (b[5] - b[4]) * (b[5] - b[4]));
+}
+
+/// ", N block interfaces (M nodes; ...)" from the C-Space output's field data ("" for one grid).
+std::string InterfacesOf(vtkDataObject* cspaceOutput)
+{
+  vtkFieldData* fd = cspaceOutput ? cspaceOutput->GetFieldData() : nullptr;
+  vtkDataArray* table = fd ? fd->GetArray(curviflow::names::BlockInterfaces) : nullptr;
+  vtkDataArray* nodes = fd ? fd->GetArray(curviflow::names::InterfaceNodes) : nullptr;
+  if (!table || !nodes || nodes->GetNumberOfTuples() < 1)
+    return std::string();
+  const vtkIdType n = table->GetNumberOfTuples();
+  return ", " + std::to_string(n) + (n == 1 ? " block interface (" : " block interfaces (") +
+    std::to_string(static_cast<long long>(nodes->GetTuple1(0))) +
+    " nodes; advected as one field across them)";
+}
+
+/// The seeds that some block located (one on an interface is in both), of all seed points.
+long long LocatedSeeds(vtkDataObject* advected, long long& points)
+{
+  std::vector<char> found;
+  for (vtkDataObject* image : curviflow::LeavesOf(advected))
+  {
+    vtkDataArray* xi = image->GetFieldData()->GetArray(curviflow::names::SeedCSpaceCoordinates);
+    for (vtkIdType s = 0; xi && s < xi->GetNumberOfTuples(); ++s)
+    {
+      found.resize(std::max<std::size_t>(found.size(), std::size_t(s) + 1), 0);
+      found[s] = found[s] || xi->GetComponent(s, 0) >= 0.0;
+    }
+  }
+  points = static_cast<long long>(found.size());
+  return std::count(found.begin(), found.end(), 1);
+}
+
+/// A saturated rainbow ("jet", as CFD codes colour speed) over [lo, hi]: no light grey that
+/// the lit walls would swallow.
+void Jet(vtkColorTransferFunction* color, double lo, double hi)
+{
+  constexpr double jet[6][4] = { { 0.0, 0.0, 0.0, 0.56 }, { 0.125, 0.0, 0.0, 1.0 },
+    { 0.375, 0.0, 1.0, 1.0 }, { 0.625, 1.0, 1.0, 0.0 }, { 0.875, 1.0, 0.0, 0.0 },
+    { 1.0, 0.5, 0.0, 0.0 } };
+  color->RemoveAllPoints();
+  for (const auto& p : jet)
+    color->AddRGBPoint(lo + p[0] * (hi - lo), p[1], p[2], p[3]);
+}
+
+/// The dye's colours over the texture's values in [0, 1].
+void DyeColors(vtkColorTransferFunction* color)
+{
+  color->RemoveAllPoints();
+  color->AddRGBPoint(0.0, 0.05, 0.15, 0.6);
+  color->AddRGBPoint(0.5, 0.2, 0.8, 0.9);
+  color->AddRGBPoint(1.0, 1.0, 0.95, 0.6);
+}
+} // namespace
+
+vtkCurviFlowPipeline::vtkCurviFlowPipeline()
+  : InitialTexture(vtkTextureAdvection::SPARSE_NOISE)
+  , SpotDensity(curviflow::defaults::SpotDensity)
+  , DyeRadius(curviflow::defaults::DyeRadius)
+  , NumberOfSteps(curviflow::DefaultRunSteps)
+  , TrailBodyLengths(curviflow::DefaultTrailBodies)
+  , PixelsPerTexel(curviflow::defaults::PixelsPerTexel)
+  , MemoryBudget(curviflow::defaults::MemoryBudget)
+  , TimeBudget(curviflow::defaults::TimeBudget)
+  , SlicesPerDiagonal(curviflow::defaults::SlicesPerDiagonal)
+  , TextureOpacity(curviflow::defaults::TextureOpacity)
+  , OpacityThreshold(curviflow::defaults::OpacityThreshold)
+  , Internals(new vtkInternals)
+{
+  this->Seeding->SetInputConnection(this->CSpace->GetOutputPort());
+  this->Advection->SetInputConnection(this->Seeding->GetOutputPort());
+  this->Advection->UseFlowTermDefaults();
+  this->Advection->ContinuousInjectionOn();
+  this->Advection->SetAttenuation(0.0); // (the trails fade by TrailBodyLengths)
+  this->Mapper->SetTextureConnection(this->Advection->GetOutputPort());
+  this->Property->SetInterpolationTypeToLinear();
+  this->Property->SetAmbient(curviflow::defaults::ShadeAmbient);
+  this->Property->SetDiffuse(curviflow::defaults::ShadeDiffuse);
+  this->Property->SetSpecular(curviflow::defaults::ShadeSpecular);
+  this->Property->SetSpecularPower(curviflow::defaults::ShadeSpecularPower);
+  this->Volume->SetMapper(this->Mapper);
+  this->Volume->SetProperty(this->Property);
+}
+
+vtkCurviFlowPipeline::~vtkCurviFlowPipeline() = default;
+
+void vtkCurviFlowPipeline::SetInputConnection(vtkAlgorithmOutput* output)
+{
+  if (this->Input != output)
+  {
+    this->Input = output;
+    this->Modified();
+  }
+}
+
+void vtkCurviFlowPipeline::SetInputData(vtkDataObject* data)
+{
+  this->InputProducer->SetOutput(data);
+  this->SetInputConnection(data ? this->InputProducer->GetOutputPort() : nullptr);
+}
+
+void vtkCurviFlowPipeline::SetSeedConnection(vtkAlgorithmOutput* output)
+{
+  this->Internals->Seeds = output;
+  this->Advection->SetSeedConnection(output);
+  this->Modified();
+}
+
+void vtkCurviFlowPipeline::SetSeedData(vtkDataObject* data)
+{
+  this->Internals->Seeds = nullptr;
+  this->Advection->SetSeedData(data);
+  this->Modified();
+}
+
+void vtkCurviFlowPipeline::SetMapperInputConnection(vtkAlgorithmOutput* output)
+{
+  if (this->MapperInput != output)
+  {
+    this->MapperInput = output;
+    this->Modified();
+  }
+}
+
+void vtkCurviFlowPipeline::SetVectorsName(const std::string& name)
+{
+  if (this->VectorsName != name)
+  {
+    this->VectorsName = name;
+    this->Modified();
+  }
+}
+
+void vtkCurviFlowPipeline::SetColorArrayName(const std::string& name)
+{
+  if (this->ColorArrayName != name)
+  {
+    this->ColorArrayName = name;
+    this->Modified();
+  }
+}
+
+void vtkCurviFlowPipeline::SetPalette(const std::string& name)
+{
+  if (this->Palette != name)
+  {
+    this->Palette = name;
+    this->Modified();
+  }
+}
+
+void vtkCurviFlowPipeline::SetRenderer(vtkRenderer* renderer)
+{
+  if (this->Internals->Renderer != renderer)
+  {
+    this->Internals->Renderer = renderer;
+    this->Modified();
+  }
+}
+
+vtkRenderer* vtkCurviFlowPipeline::GetRenderer()
+{
+  return this->Internals->Renderer;
+}
+
+void vtkCurviFlowPipeline::SetColorFunction(vtkColorTransferFunction* colors)
+{
+  if (this->UserColors != colors)
+  {
+    this->UserColors = colors;
+    this->Modified();
+  }
+}
+
+void vtkCurviFlowPipeline::SetOpacityFunction(vtkPiecewiseFunction* opacity)
+{
+  if (this->UserOpacity != opacity)
+  {
+    this->UserOpacity = opacity;
+    this->Modified();
+  }
+}
+
+vtkVolume* vtkCurviFlowPipeline::GetVolume()
+{
+  return this->Volume;
+}
+
+vtkCToCSpaceResample* vtkCurviFlowPipeline::GetResample()
+{
+  return this->CSpace;
+}
+
+vtkCurviFlowSeedRegionStage* vtkCurviFlowPipeline::GetSeeding()
+{
+  return this->Seeding;
+}
+
+vtkOpenGLTextureAdvection* vtkCurviFlowPipeline::GetAdvection()
+{
+  return this->Advection;
+}
+
+vtkCurvilinearSliceMapper* vtkCurviFlowPipeline::GetMapper()
+{
+  return this->Mapper;
+}
+
+vtkVolumeProperty* vtkCurviFlowPipeline::GetVolumeProperty()
+{
+  return this->Property;
+}
+
+bool vtkCurviFlowPipeline::Fail(const std::string& error)
+{
+  this->LastError = error;
+  vtkErrorMacro(<< error);
+  return false;
+}
+
+vtkDataObject* vtkCurviFlowPipeline::UpdateInput()
+{
+  vtkAlgorithmOutput* in = this->Input;
+  vtkAlgorithm* producer = in ? in->GetProducer() : nullptr;
+  if (!producer)
+  {
+    this->Fail("No input: give a vtkStructuredGrid or a multi-block of them.");
+    return nullptr;
+  }
+  if (!producer->GetExecutive()->Update(in->GetIndex()))
+  {
+    this->Fail("The input's pipeline failed.");
+    return nullptr;
+  }
+  vtkDataObject* data = producer->GetOutputDataObject(in->GetIndex());
+  std::string error;
+  this->Internals->Grids.clear();
+  if (!curviflow::StructuredLeaves(data, this->Internals->Grids, error) ||
+    this->Internals->Grids.empty() || this->Internals->Grids[0]->GetNumberOfPoints() == 0)
+  {
+    this->Fail(error.empty() ? std::string("The input holds no structured grid with points.")
+                             : error);
+    return nullptr;
+  }
+  return data;
+}
+
+std::string vtkCurviFlowPipeline::ResolvedVectors(vtkDataObject*) const
+{
+  if (!this->VectorsName.empty())
+    return this->VectorsName;
+  vtkPointData* pd = this->Internals->Grids.empty() ? nullptr : this->Internals->Grids[0]->GetPointData();
+  if (!pd || pd->GetArray("Velocity"))
+    return "Velocity";
+  vtkDataArray* v = pd->GetVectors();
+  return v && v->GetName() ? v->GetName() : std::string();
+}
+
+bool vtkCurviFlowPipeline::Resample(vtkDataObject* input)
+{
+  const std::string vectors = this->ResolvedVectors(input);
+  if (vectors.empty())
+    this->CSpace->SetInputArrayToProcess(
+      0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, vtkDataSetAttributes::VECTORS);
+  else
+    this->CSpace->SetInputArrayToProcess(
+      0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, vectors.c_str());
+  this->CSpace->SetInputConnection(this->Input);
+  this->CSpace->SetSamplingFactor(this->SamplingFactor > 0.0 ? this->SamplingFactor : 1.0);
+  if (!this->CSpace->GetExecutive()->Update())
+  {
+    return this->Fail("The C-Space transformation failed.");
+  }
+  auto& images = this->Internals->Images;
+  images.clear();
+  for (vtkDataObject* leaf : curviflow::LeavesOf(this->CSpace->GetOutputDataObject(0)))
+    images.push_back(vtkImageData::SafeDownCast(leaf));
+  const auto& grids = this->Internals->Grids;
+  if (images.size() != grids.size() || std::count(images.begin(), images.end(), nullptr) > 0)
+  {
+    return this->Fail("The C-Space transformation gave no image for every block.");
+  }
+  vtkIdType cells = 0, degenerate = 0;
+  for (std::size_t b = 0; b < grids.size(); ++b)
+  {
+    vtkDataArray* d = images[b]->GetFieldData()->GetArray(curviflow::names::DegenerateCells);
+    cells += grids[b]->GetNumberOfCells();
+    degenerate += d ? vtkIdType(d->GetTuple1(0)) : 0;
+  }
+  if (cells > 0 && degenerate == cells)
+  {
+    return this->Fail("The grid has no volume: all " + std::to_string(cells) +
+      " cells are degenerate (its points coincide, lie in one plane or collapse); nothing can "
+      "be drawn.");
+  }
+  return true;
+}
+
+void vtkCurviFlowPipeline::ConfigureAdvection(vtkDataObject* input)
+{
+  vtkOpenGLTextureAdvection* adv = this->Advection;
+  if (vtkRenderer* ren = this->Internals->Renderer)
+    adv->SetRenderWindow(ren->GetRenderWindow()); // (the GPU in the window's context)
+  adv->SetInitialTexture(this->InitialTexture);
+  adv->SetSpotDensity(this->SpotDensity);
+  adv->SetDyeRadius(this->DyeRadius);
+  adv->SetDyeBox(this->DyeBox);
+  // Noise spots along the walls and at the vortex cores rather than everywhere (fog).
+  const std::string vectors = this->ResolvedVectors(input);
+  const bool region = this->SeedRegion && this->InitialTexture == vtkTextureAdvection::SPARSE_NOISE;
+  this->Seeding->SetEnabled(region);
+  this->Seeding->SetVelocityArray(vectors);
+  this->Seeding->SetGridConnection(this->Input);
+  adv->SetSeedRegionArrayName(region ? curviflow::SeedRegionName : nullptr);
+  // A region that keeps sharp edges (a dye box) by the level set; thin streaks, which a level
+  // set would thin, by MacCormack.
+  adv->SetScheme(this->Scheme >= 0                               ? this->Scheme
+      : this->InitialTexture == vtkTextureAdvection::DYE_BOX ? vtkTextureAdvection::LEVEL_SET
+                                                             : vtkTextureAdvection::MACCORMACK);
+  const int pulse = this->InjectionPulse >= 0 ? this->InjectionPulse
+                                              : (this->Animated ? curviflow::defaults::AnimationPulse : 0);
+  adv->SetInjectionPeriod(pulse);
+  adv->SetInjectionSteps(pulse / 2);
+  // The step and the trails in the flow's own terms (body lengths), whatever the grading; the
+  // grid (port 2) gives the scales.
+  adv->SetGridConnection(this->Input);
+  if (vectors.empty())
+    adv->SetInputArrayToProcess(
+      1, 2, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, vtkDataSetAttributes::VECTORS);
+  else
+    adv->SetInputArrayToProcess(1, 2, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, vectors.c_str());
+  adv->SetStepRuleToBodyLengths();
+  adv->SetBodyLengthsPerStep(this->BodyLengthsPerStep > 0.0 ? this->BodyLengthsPerStep
+                                                            : curviflow::DefaultBodyLengthsPerStep);
+  adv->SetTrailBodyLengths(
+    adv->GetScheme() == vtkTextureAdvection::LEVEL_SET ? 0.0 : this->TrailBodyLengths);
+  adv->SetNumberOfSteps(this->NumberOfSteps);
+  adv->SetBackend(
+    this->Backend == CPU ? vtkOpenGLTextureAdvection::CPU : vtkOpenGLTextureAdvection::GPU);
+}
+
+bool vtkCurviFlowPipeline::SizeTexture(vtkDataObject* input)
+{
+  curviflow::PipelineReport& r = this->Internals->Report;
+  std::string error;
+  curviflow::SizingRequest request;
+  request.PixelsPerTexel = this->PixelsPerTexel;
+  request.MemoryBudget = this->MemoryBudget;
+  request.TimeBudget = this->TimeBudget;
+  request.Steps = this->NumberOfSteps + this->PlannedFrameSteps;
+  if (this->TimeBudget > 0.0)
+  {
+    long long texels = 0;
+    for (vtkImageData* image : this->Internals->Images)
+      texels += image->GetNumberOfPoints();
+    const char* choice = this->Backend == CPU ? "cpu" : this->Backend == GPU ? "gpu" : "auto";
+    request.StepSeconds = curviflow::ChooseBackend(
+      this->Advection, texels, choice, !this->Animated, r.Chosen, error);
+    if (request.StepSeconds < 0.0)
+      return this->Fail(error);
+  }
+  double f[3];
+  if (!curviflow::FactorsFromScreen(input, this->Internals->Renderer, request, f, r.Sizing))
+  {
+    return this->Fail("The texture does not fit the memory budget (see the sizer's message).");
+  }
+  this->CSpace->SetAxisSamplingFactors(f);
+  return (f[0] == 1.0 && f[1] == 1.0 && f[2] == 1.0) || this->Resample(input);
+}
+
+bool vtkCurviFlowPipeline::CheckSeeds(vtkDataObject*)
+{
+  curviflow::PipelineReport& r = this->Internals->Report;
+  r.SeedsLocated = r.SeedPoints = 0;
+  if (this->InitialTexture != vtkTextureAdvection::DYE_SEEDS)
+    return true;
+  r.SeedsLocated = LocatedSeeds(this->Advection->GetOutputDataObject(0), r.SeedPoints);
+  if (r.SeedsLocated > 0 || r.SeedPoints == 0)
+    return true;
+  double b[6];
+  this->Internals->Grids[0]->GetBounds(b);
+  std::ostringstream m;
+  m << "the seeds lie entirely outside the grid (no seed located); the grid spans x [" << b[0]
+    << ", " << b[1] << "], y [" << b[2] << ", " << b[3] << "], z [" << b[4] << ", " << b[5]
+    << "]";
+  return this->Fail(m.str());
+}
+
+bool vtkCurviFlowPipeline::ConfigureFocus(vtkDataObject* input)
+{
+  curviflow::PipelineReport& r = this->Internals->Report;
+  r.Focus.clear();
+  if (this->Focus == NO_FOCUS)
+  {
+    this->FocusGrids = nullptr;
+    this->Mapper->SetInputConnection(this->MapperInput ? this->MapperInput : this->Input);
+    if (!this->MapperInput)
+      this->Mapper->SetOpacityModulationArrayName(nullptr);
+    return true;
+  }
+  // The feature on copies of the blocks (the input stays as it is).
+  const std::string kind = this->Focus == Q_CRITERION ? "q" : "vorticity";
+  auto copies = vtkSmartPointer<vtkMultiBlockDataSet>::New();
+  double top = 0.0;
+  for (std::size_t b = 0; b < this->Internals->Grids.size(); ++b)
+  {
+    auto copy = vtkSmartPointer<vtkStructuredGrid>::New();
+    copy->ShallowCopy(this->Internals->Grids[b]);
+    std::string error;
+    const double t = curviflow::AddFocusArray(copy, this->ResolvedVectors(input), kind, error);
+    if (t < 0.0)
+      return this->Fail(error);
+    top = std::max(top, t);
+    copies->SetBlock(static_cast<unsigned int>(b), copy);
+  }
+  this->FocusGrids = vtkMultiBlockDataSet::SafeDownCast(input)
+    ? static_cast<vtkDataObject*>(copies)
+    : copies->GetBlock(0);
+  this->Mapper->SetInputDataObject(this->FocusGrids);
+  std::ostringstream s;
+  if (!(top > 0.0))
+  {
+    s << "the " << kind << " feature is zero everywhere: no focus, the texture as it is";
+    this->Mapper->SetOpacityModulationArrayName(nullptr);
+  }
+  else
+  {
+    this->Mapper->SetOpacityModulationArrayName(curviflow::FocusArrayName);
+    this->Mapper->SetOpacityModulationRange(0.0, top);
+    s << "opacity times " << (this->Focus == Q_CRITERION ? "the Q-criterion" : "|vorticity|")
+      << " / " << top << " (its 95th percentile), clamped to 1";
+  }
+  r.Focus = s.str();
+  return true;
+}
+
+bool vtkCurviFlowPipeline::ConfigureLook(vtkDataObject*)
+{
+  const bool reference = this->Mapper->GetMode() == vtkCurvilinearSliceMapper::REFERENCE;
+  this->Mapper->SetPreIntegration(this->PreIntegration && !reference);
+  double bounds[6];
+  this->Mapper->GetBounds(bounds); // (all blocks)
+  const double diagonal = Diagonal(bounds);
+  if (this->SlicesPerDiagonal > 0)
+    this->Mapper->SetSampleDistance(diagonal / this->SlicesPerDiagonal);
+  vtkColorTransferFunction* colors = this->UserColors;
+  if (!this->ColorArrayName.empty())
+  {
+    // Colour by a grid array (its magnitude) over its range in all blocks.
+    double range[2] = { VTK_DOUBLE_MAX, -VTK_DOUBLE_MAX };
+    for (vtkStructuredGrid* g : this->Internals->Grids)
+    {
+      vtkDataArray* c = g->GetPointData()->GetArray(this->ColorArrayName.c_str());
+      if (!c)
+        return this->Fail("The grid has no point array '" + this->ColorArrayName + "'.");
+      double cr[2];
+      c->GetRange(cr, c->GetNumberOfComponents() > 1 ? -1 : 0);
+      range[0] = std::min(range[0], cr[0]);
+      range[1] = std::max(range[1], cr[1]);
+    }
+    if (!colors)
+      Jet(this->Colors, range[0], range[1]);
+  }
+  else if (!colors)
+  {
+    DyeColors(this->Colors);
+  }
+  this->Mapper->SetColorArrayName(
+    this->ColorArrayName.empty() ? nullptr : this->ColorArrayName.c_str());
+  colors = colors ? colors : this->Colors.GetPointer();
+  if (this->Property->GetRGBTransferFunction(0) != colors)
+    this->Property->SetColor(colors);
+  vtkPiecewiseFunction* opacity = this->UserOpacity;
+  if (!opacity)
+  {
+    opacity = this->Opacity;
+    this->Opacity->RemoveAllPoints();
+    this->Opacity->AddPoint(0.0, 0.0);
+    this->Opacity->AddPoint(this->OpacityThreshold, 0.0);
+    this->Opacity->AddPoint(1.0, this->TextureOpacity);
+  }
+  if (this->Property->GetScalarOpacity(0) != opacity)
+    this->Property->SetScalarOpacity(opacity);
+  // Gradient shading with the headlight: the streaks read as 3D tubes (the reference
+  // classifies points, unshaded).
+  this->Property->SetShade(this->Shade && !reference);
+  this->Property->SetScalarOpacityUnitDistance(this->OpacityUnitDistance > 0.0
+      ? this->OpacityUnitDistance
+      : diagonal * curviflow::defaults::OpacityUnitFraction);
+  return true;
+}
+
+bool vtkCurviFlowPipeline::Update()
+{
+  this->LastError.clear();
+  vtkNew<vtkTimerLog> clock;
+  curviflow::PipelineReport& r = this->Internals->Report;
+  vtkDataObject* input = this->UpdateInput();
+  if (!input)
+    return false;
+  // The texture's size: the factor given (checked against the budget first), or from the
+  // screen after a first resample at one texel per node.
+  const bool fromScreen = this->SamplingFactor <= 0.0 && this->Internals->Renderer;
+  r.Chosen.clear();
+  r.SizingSeconds = 0.0;
+  std::string error;
+  const double factor = this->SamplingFactor > 0.0 ? this->SamplingFactor : 1.0;
+  if (!fromScreen && !curviflow::FactorFits(input, factor, this->MemoryBudget, r.Sizing, error))
+    return this->Fail(error);
+  const double one[3] = { 1.0, 1.0, 1.0 };
+  this->CSpace->SetAxisSamplingFactors(one);
+  clock->StartTimer();
+  if (!this->Resample(input))
+    return false;
+  clock->StopTimer();
+  r.ResampleSeconds = clock->GetElapsedTime();
+  this->ConfigureAdvection(input);
+  clock->StartTimer();
+  if (fromScreen && !this->SizeTexture(input))
+    return false;
+  clock->StopTimer();
+  r.SizingSeconds = fromScreen ? clock->GetElapsedTime() : 0.0;
+  clock->StartTimer();
+  if (!this->Advection->GetExecutive()->Update())
+    return this->Fail("The texture advection failed.");
+  clock->StopTimer();
+  r.AdvectionSeconds = clock->GetElapsedTime();
+  if (!this->CheckSeeds(input) || !this->ConfigureFocus(input) || !this->ConfigureLook(input))
+    return false;
+  this->AdvancedSteps = 0;
+  this->Mapper->SetTextureProvider(nullptr); // (the output's own texture until Advance)
+  this->FillReport(input);
+  return true;
+}
+
+void vtkCurviFlowPipeline::FillReport(vtkDataObject* input)
+{
+  curviflow::PipelineReport& r = this->Internals->Report;
+  vtkImageData* image = this->Internals->Images[0];
+  this->Internals->Grids[0]->GetDimensions(r.GridDims);
+  image->GetDimensions(r.TextureDims);
+  curviflow::PeriodicAxes(image, r.TextureDims, r.Periodic);
+  r.Blocks = this->Internals->Grids.size();
+  r.Interfaces = InterfacesOf(this->CSpace->GetOutputDataObject(0));
+  (void)input;
+  vtkOpenGLTextureAdvection* adv = this->Advection;
+  r.Backend = adv->GetLastBackend();
+  r.Steps = adv->GetNumberOfSteps();
+  r.Dt = adv->GetLastTimeStep();
+  r.ReferenceSpeed = adv->GetLastReferenceSpeed();
+  r.BodyLength = adv->GetLastBodyLength();
+  r.BodyFromWalls = adv->GetLastBodyFromWalls();
+  r.Attenuation = adv->GetLastAttenuation();
+  r.TrailBodies = adv->GetTrailBodyLengths();
+  r.SubStepMean = adv->GetLastSubStepMean();
+  r.SubStepMaximum = adv->GetLastSubStepMaximum();
+  r.CappedFraction = adv->GetLastCappedFraction();
+  r.InitialTexture = adv->GetInitialTexture();
+  r.Scheme = adv->GetScheme();
+  r.Pulse = adv->GetInjectionPeriod();
+  r.SeedRegion = this->Seeding->GetEnabled();
+  r.Seeds = this->Seeding->GetLastReport();
+}
+
+const curviflow::PipelineReport& vtkCurviFlowPipeline::GetReport()
+{
+  // The slicing: the mapper's settings and its last frame.
+  curviflow::PipelineReport& r = this->Internals->Report;
+  vtkCurvilinearSliceMapper* m = this->Mapper;
+  r.Mode = m->GetMode();
+  m->GetClusterSize(r.Cluster);
+  r.Depth = m->GetSubdivisionDepth();
+  r.SlicesPerDiagonal = this->SlicesPerDiagonal;
+  r.PreIntegration = m->GetPreIntegration();
+  r.Jittering = m->GetUseJittering();
+  r.ColorArray = this->ColorArrayName;
+  r.FrameTimeTarget = m->GetFrameTimeTarget();
+  r.Triangles = m->GetLastTriangleCount();
+  r.Culled = m->GetLastCulledCells();
+  r.Skipped = m->GetLastSkippedCells();
+  r.AdaptiveClusters = m->GetLastAdaptiveClusters();
+  r.AdaptiveDeviation = m->GetLastAdaptiveDeviation();
+  r.Tau = m->GetLastTau();
+  r.FrameTime = m->GetLastFrameTime();
+  r.ShallowSlices = m->GetLastShallowSlices();
+  r.MaximumTriangles = m->GetMaximumSliceTriangles();
+  r.GeometrySeconds = m->GetLastGeometryTime();
+  return r;
+}
+
+std::string vtkCurviFlowPipeline::GetReportText()
+{
+  return this->GetReport().Text();
+}
+
+bool vtkCurviFlowPipeline::AnimatesOnGPU()
+{
+  vtkOpenGLTextureAdvection* adv = this->Advection;
+  const bool blocks = vtkMultiBlockDataSet::SafeDownCast(adv->GetOutputDataObject(0)) != nullptr;
+  return std::string(adv->GetLastBackend()) == "GPU" && (!blocks || adv->HoldsBlocksOnGPU());
+}
+
+bool vtkCurviFlowPipeline::Advance(int steps)
+{
+  this->LastError.clear();
+  if (steps <= 0)
+    return true;
+  if (this->AnimatesOnGPU())
+  {
+    // The texture stays on the GPU; the mapper draws the advection's current one.
+    if (!this->Advection->AdvanceOnGPU(steps))
+      return this->Fail(
+        std::string("The flow cannot advance on the GPU: ") + this->Advection->GetGPUError());
+    this->Mapper->SetTextureProvider(this->Advection->GetTextureProvider());
+  }
+  else
+  {
+    // On the CPU: the run again, that many steps longer (at the next render's update).
+    this->Advection->SetNumberOfSteps(this->Advection->GetNumberOfSteps() + steps);
+  }
+  this->AdvancedSteps += steps;
+  return true;
+}
+
+int vtkCurviFlowPipeline::SettleFrameTime(vtkRenderWindow* window)
+{
+  int frames = 0;
+  double tau = 0.0;
+  while (window && this->Mapper->GetMode() == vtkCurvilinearSliceMapper::ADAPTIVE &&
+    this->Mapper->GetFrameTimeTarget() > 0.0 && frames < MaximumTrialFrames &&
+    tau != this->Mapper->GetLastTau())
+  {
+    tau = this->Mapper->GetLastTau();
+    window->Render();
+    ++frames;
+  }
+  this->Internals->Report.TrialFrames = frames;
+  return frames;
+}
+
+bool vtkCurviFlowPipeline::AddContext(vtkRenderer* renderer)
+{
+  curviflow::ContextOptions options;
+  options.Palette = this->Palette;
+  return this->AddContext(renderer, options, this->Internals->Context);
+}
+
+bool vtkCurviFlowPipeline::AddContext(
+  vtkRenderer* renderer, const curviflow::ContextOptions& options, curviflow::ContextReport& r)
+{
+  this->LastError.clear();
+  vtkDataObject* input = this->UpdateInput();
+  if (!renderer || !input)
+    return renderer ? false : this->Fail("AddContext needs a renderer.");
+  curviflow::ContextOptions o = options;
+  o.VelocityArray = this->ResolvedVectors(input);
+  std::string error;
+  if (!curviflow::AddContext(renderer, input, o, r, error))
+    return this->Fail(error);
+  this->Internals->Context = r;
+  return true;
+}
+
+double vtkCurviFlowPipeline::FrameCamera(vtkRenderer* renderer)
+{
+  return this->FrameCamera(renderer, this->Internals->Context, curviflow::CameraOptions());
+}
+
+double vtkCurviFlowPipeline::FrameCamera(
+  vtkRenderer* renderer, const curviflow::ContextReport& r, const curviflow::CameraOptions& c)
+{
+  return renderer ? curviflow::ConfigureCamera(renderer, r, c) : 0.0;
+}
+
+void vtkCurviFlowPipeline::AddLegend(vtkRenderer* renderer)
+{
+  if (!renderer || this->ColorArrayName.empty())
+    return;
+  curviflow::ContextOptions options;
+  options.Palette = this->Palette;
+  curviflow::AddLegend(renderer, this->Property->GetRGBTransferFunction(0),
+    "|" + this->ColorArrayName + "|", options);
+}
+
+void vtkCurviFlowPipeline::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "Input: " << this->Input.GetPointer() << "\n";
+  os << indent << "Renderer: " << this->Internals->Renderer.GetPointer() << "\n";
+  os << indent << "VectorsName: " << (this->VectorsName.empty() ? "(automatic)" : this->VectorsName)
+     << "\n";
+  os << indent << "InitialTexture: " << this->InitialTexture << "\n";
+  os << indent << "SeedRegion: " << this->SeedRegion << "\n";
+  os << indent << "SpotDensity: " << this->SpotDensity << "\n";
+  os << indent << "DyeRadius: " << this->DyeRadius << "\n";
+  os << indent << "DyeBox: " << this->DyeBox[0] << " " << this->DyeBox[1] << " " << this->DyeBox[2]
+     << " " << this->DyeBox[3] << " " << this->DyeBox[4] << " " << this->DyeBox[5] << "\n";
+  os << indent << "NumberOfSteps: " << this->NumberOfSteps << "\n";
+  os << indent << "BodyLengthsPerStep: " << this->BodyLengthsPerStep << "\n";
+  os << indent << "TrailBodyLengths: " << this->TrailBodyLengths << "\n";
+  os << indent << "Scheme: " << this->Scheme << "\n";
+  os << indent << "InjectionPulse: " << this->InjectionPulse << "\n";
+  os << indent << "Animated: " << this->Animated << "\n";
+  os << indent << "Backend: "
+     << (this->Backend == CPU ? "CPU" : this->Backend == GPU ? "GPU" : "AUTOMATIC") << "\n";
+  os << indent << "SamplingFactor: " << this->SamplingFactor << "\n";
+  os << indent << "PixelsPerTexel: " << this->PixelsPerTexel << "\n";
+  os << indent << "MemoryBudget: " << this->MemoryBudget << "\n";
+  os << indent << "TimeBudget: " << this->TimeBudget << "\n";
+  os << indent << "PlannedFrameSteps: " << this->PlannedFrameSteps << "\n";
+  os << indent << "ColorArrayName: " << this->ColorArrayName << "\n";
+  os << indent << "SlicesPerDiagonal: " << this->SlicesPerDiagonal << "\n";
+  os << indent << "Shade: " << this->Shade << "\n";
+  os << indent << "PreIntegration: " << this->PreIntegration << "\n";
+  os << indent << "TextureOpacity: " << this->TextureOpacity << "\n";
+  os << indent << "OpacityThreshold: " << this->OpacityThreshold << "\n";
+  os << indent << "OpacityUnitDistance: " << this->OpacityUnitDistance << "\n";
+  os << indent << "ColorFunction: " << this->UserColors.GetPointer() << "\n";
+  os << indent << "OpacityFunction: " << this->UserOpacity.GetPointer() << "\n";
+  os << indent << "Focus: " << this->Focus << "\n";
+  os << indent << "MapperInput: " << this->MapperInput.GetPointer() << "\n";
+  os << indent << "Palette: " << this->Palette << "\n";
+  os << indent << "AdvancedSteps: " << this->AdvancedSteps << "\n";
+  os << indent << "Resample: " << this->CSpace.GetPointer() << "\n";
+  os << indent << "Seeding: " << this->Seeding.GetPointer() << "\n";
+  os << indent << "Advection: " << this->Advection.GetPointer() << "\n";
+  os << indent << "Mapper: " << this->Mapper.GetPointer() << "\n";
+}

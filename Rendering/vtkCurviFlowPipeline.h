@@ -1,0 +1,361 @@
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @class   vtkCurviFlowPipeline
+ * @brief   the whole CurviFlow pipeline behind every front end: grid -> C-Space resample ->
+ *          seeding -> texture advection -> slice mapper, with the project's defaults
+ *
+ * Owns the stages and wires them: vtkCToCSpaceResample (the texture's size given by
+ * SamplingFactor, or from the renderer's screen within MemoryBudget and TimeBudget),
+ * vtkCurviFlowSeedRegionStage (noise spots along the no-slip walls and at the vortex cores),
+ * vtkOpenGLTextureAdvection (in the renderer's OpenGL context; the backend measured on this
+ * machine when automatic; the step and the trails in the flow's own terms) and
+ * vtkCurvilinearSliceMapper with a vtkVolume and its property (colours, the texture's opacity,
+ * the shading material). Every default lives here or in CurviFlowPipelineDefaults.h;
+ * curviflow-render, the Python example and the ParaView representation map their options or
+ * properties onto this object and add nothing of their own to the picture.
+ *
+ * Use: SetInputData or SetInputConnection (a vtkStructuredGrid or a multi-block of them),
+ * SetRenderer, the settings, Update() (false, with an error, when a stage fails), then
+ * GetVolume() into the renderer. Advance(steps) moves the flow on between renders (on the GPU
+ * where the last update ran there, else by advecting again); the mapper only draws the texture
+ * it is handed. GetReport() says what was chosen and found. AddContext, AddLegend and
+ * FrameCamera are the separate calls that put the body's walls, the outline, the axes, a
+ * legend and a camera that sees the body into a renderer.
+ *
+ * The advanced settings of a stage are set on it directly (GetResample(), GetAdvection(),
+ * GetMapper(), GetVolumeProperty()); Update() sets only what this object owns (the list in
+ * PrintSelf), so a stage's other settings stay as the caller left them.
+ *
+ * Time and pieces (the design that unsteady flow and MPI extend): the stages are connected
+ * through the VTK pipeline from the input connection, so an UPDATE_TIME_STEP request set on
+ * the input (vtkStreamingDemandDrivenPipeline's time keys) travels to the reader, and a time
+ * series re-executes the resample and the advection for the requested time; the advection's
+ * texture is carried from one time to the next by the advection itself (it keeps its own
+ * state), not by this object. A piece (UPDATE_PIECE_NUMBER / UPDATE_NUMBER_OF_PIECES) is a
+ * set of whole blocks that one rank owns; its ghost layers come from vtkGhostCellsGenerator
+ * ahead of the input, and the resample and the advection treat them as any block interface.
+ * Neither is implemented yet: today Update() requests the whole data at the input's time.
+ */
+#ifndef vtkCurviFlowPipeline_h
+#define vtkCurviFlowPipeline_h
+
+#include "CurviFlowRenderingModule.h" // for export macro
+#include "vtkNew.h"                   // for members
+#include "vtkObject.h"
+#include "vtkSmartPointer.h" // for members
+
+#include <memory> // for the report
+#include <string> // for names
+
+class vtkAlgorithmOutput;
+class vtkColorTransferFunction;
+class vtkCToCSpaceResample;
+class vtkCurviFlowSeedRegionStage;
+class vtkCurvilinearSliceMapper;
+class vtkDataObject;
+class vtkOpenGLTextureAdvection;
+class vtkPiecewiseFunction;
+class vtkRenderer;
+class vtkRenderWindow;
+class vtkTrivialProducer;
+class vtkVolume;
+class vtkVolumeProperty;
+
+namespace curviflow
+{
+struct CameraOptions;
+struct ContextOptions;
+struct ContextReport;
+struct PipelineReport;
+}
+
+class CURVIFLOWRENDERING_EXPORT vtkCurviFlowPipeline : public vtkObject
+{
+public:
+  static vtkCurviFlowPipeline* New();
+  vtkTypeMacro(vtkCurviFlowPipeline, vtkObject);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  enum BackendType
+  {
+    CPU = 0,
+    GPU = 1,
+    AUTOMATIC = 2 ///< a still picture: the faster measured here; frames: the GPU
+  };
+  enum FocusType
+  {
+    NO_FOCUS = 0,
+    Q_CRITERION = 1, ///< opacity times the Q-criterion (where positive), over its 95th percentile
+    VORTICITY = 2    ///< opacity times |vorticity|, over its 95th percentile
+  };
+
+  ///@{
+  /// The grid: a vtkStructuredGrid or a multi-block of them (blocks advected as one field).
+  void SetInputConnection(vtkAlgorithmOutput* output);
+  void SetInputData(vtkDataObject* data);
+  ///@}
+
+  ///@{
+  /// P-Space dye seeds (points and lines, vtkPolyData) for the DYE_SEEDS texture.
+  void SetSeedConnection(vtkAlgorithmOutput* output);
+  void SetSeedData(vtkDataObject* data);
+  ///@}
+
+  ///@{
+  /// The grid's point vectors (empty, the default: "Velocity" where the grid has it, else its
+  /// active vectors).
+  void SetVectorsName(const std::string& name);
+  const std::string& GetVectorsName() const { return this->VectorsName; }
+  ///@}
+
+  /// The renderer: its window's context runs the GPU advection, its camera sizes the texture.
+  /// Held weakly (the renderer holds the volume; no reference cycle).
+  void SetRenderer(vtkRenderer* renderer);
+  vtkRenderer* GetRenderer();
+
+  ///@{
+  /// The initial texture (vtkTextureAdvection::InitialTextureType; default SPARSE_NOISE),
+  /// re-injected every step (or in pulses when animated).
+  vtkSetMacro(InitialTexture, int);
+  vtkGetMacro(InitialTexture, int);
+  ///@}
+  ///@{
+  /// Noise spots along the no-slip walls and at the vortex cores (default on); off: in the
+  /// whole grid. (Dye textures ignore it.)
+  vtkSetMacro(SeedRegion, bool);
+  vtkGetMacro(SeedRegion, bool);
+  vtkBooleanMacro(SeedRegion, bool);
+  ///@}
+  ///@{
+  /// The noise spots' density and the dye's radius (texels) and C-Space box.
+  vtkSetClampMacro(SpotDensity, double, 0.0, 1.0);
+  vtkGetMacro(SpotDensity, double);
+  vtkSetClampMacro(DyeRadius, double, 0.0, 1e30);
+  vtkGetMacro(DyeRadius, double);
+  vtkSetVector6Macro(DyeBox, double);
+  vtkGetVector6Macro(DyeBox, double);
+  ///@}
+
+  ///@{
+  /// Steps of the first picture (default curviflow::DefaultRunSteps).
+  vtkSetClampMacro(NumberOfSteps, int, 0, 1000000);
+  vtkGetMacro(NumberOfSteps, int);
+  ///@}
+  ///@{
+  /// The step in body lengths per step at the reference speed (0, the default: the run of
+  /// NumberOfSteps carries the dye curviflow::DefaultRunBodies body lengths) and the trails'
+  /// length in body lengths (default curviflow::DefaultTrailBodies; 0: no fading; a level set
+  /// never fades).
+  vtkSetClampMacro(BodyLengthsPerStep, double, 0.0, 1e3);
+  vtkGetMacro(BodyLengthsPerStep, double);
+  vtkSetClampMacro(TrailBodyLengths, double, 0.0, 1e6);
+  vtkGetMacro(TrailBodyLengths, double);
+  ///@}
+  ///@{
+  /// The transport (vtkTextureAdvection::SchemeType; -1, the default: the level set for a dye
+  /// box, whose edges stay sharp, MacCormack for spots and seeds, which a level set thins).
+  vtkSetClampMacro(Scheme, int, -1, 2);
+  vtkGetMacro(Scheme, int);
+  ///@}
+  ///@{
+  /// Steps of an injection pulse (0: every step; -1, the default: AnimationPulse when
+  /// Animated, else every step).
+  vtkSetClampMacro(InjectionPulse, int, -1, 1000000);
+  vtkGetMacro(InjectionPulse, int);
+  ///@}
+  ///@{
+  /// Frames follow the first picture (Advance): the backend stays on the GPU and the
+  /// injection pulses. Default off.
+  vtkSetMacro(Animated, bool);
+  vtkGetMacro(Animated, bool);
+  vtkBooleanMacro(Animated, bool);
+  ///@}
+  ///@{
+  /// CPU, GPU (with a CPU fall-back) or AUTOMATIC (default).
+  vtkSetClampMacro(Backend, int, CPU, AUTOMATIC);
+  vtkGetMacro(Backend, int);
+  ///@}
+
+  ///@{
+  /// Texels per cell along every axis (0, the default: from the renderer's screen within the
+  /// budgets; without a renderer, 1).
+  vtkSetClampMacro(SamplingFactor, double, 0.0, 64.0);
+  vtkGetMacro(SamplingFactor, double);
+  vtkSetClampMacro(PixelsPerTexel, double, 1e-3, 1e3);
+  vtkGetMacro(PixelsPerTexel, double);
+  /// MiB of all textures.
+  vtkSetClampMacro(MemoryBudget, double, 1.0, 1e7);
+  vtkGetMacro(MemoryBudget, double);
+  /// Seconds of advection, for NumberOfSteps plus PlannedFrameSteps (0: no time budget).
+  vtkSetClampMacro(TimeBudget, double, 0.0, 1e7);
+  vtkGetMacro(TimeBudget, double);
+  /// Steps the frames after the first picture will add (for the time budget).
+  vtkSetClampMacro(PlannedFrameSteps, int, 0, 100000000);
+  vtkGetMacro(PlannedFrameSteps, int);
+  ///@}
+
+  ///@{
+  /// The look: colour by a point array's magnitude (empty: by the texture's value), the
+  /// slices per diagonal (the mapper's sample distance; 0: the mapper's own), shading and
+  /// pre-integration (both off in the mapper's REFERENCE mode), the texture's opacity ramp.
+  void SetColorArrayName(const std::string& name);
+  const std::string& GetColorArrayName() const { return this->ColorArrayName; }
+  vtkSetClampMacro(SlicesPerDiagonal, int, 0, 8192);
+  vtkGetMacro(SlicesPerDiagonal, int);
+  vtkSetMacro(Shade, bool);
+  vtkGetMacro(Shade, bool);
+  vtkSetMacro(PreIntegration, bool);
+  vtkGetMacro(PreIntegration, bool);
+  vtkSetClampMacro(TextureOpacity, double, 0.0, 1.0);
+  vtkGetMacro(TextureOpacity, double);
+  vtkSetClampMacro(OpacityThreshold, double, 0.0, 0.99);
+  vtkGetMacro(OpacityThreshold, double);
+  ///@}
+  ///@{
+  /// Colour and opacity functions to use instead of the pipeline's (nullptr: its own: a
+  /// saturated rainbow over ColorArrayName's range or the dye's colours, and the opacity ramp).
+  void SetColorFunction(vtkColorTransferFunction* colors);
+  void SetOpacityFunction(vtkPiecewiseFunction* opacity);
+  /// The opacity unit distance (0, the default: OpacityUnitFraction of the diagonal).
+  vtkSetClampMacro(OpacityUnitDistance, double, 0.0, 1e30);
+  vtkGetMacro(OpacityUnitDistance, double);
+  ///@}
+  ///@{
+  /// Opacity modulated by a feature of the flow (NO_FOCUS, Q_CRITERION, VORTICITY).
+  vtkSetClampMacro(Focus, int, NO_FOCUS, VORTICITY);
+  vtkGetMacro(Focus, int);
+  ///@}
+  /// What the mapper draws the texture on (nullptr, the default: the input): a filter of the
+  /// input that adds the array the mapper's opacity modulation reads.
+  void SetMapperInputConnection(vtkAlgorithmOutput* output);
+
+  /**
+   * Resample, size, seed and advect as set; the mapper and its property are configured. False,
+   * with an error (GetLastError()), when a stage fails or nothing could be drawn. Re-executes
+   * only the stages whose inputs or settings changed.
+   */
+  bool Update();
+  /// Why the last Update or Advance failed ("" when it did not).
+  const char* GetLastError() { return this->LastError.c_str(); }
+
+  /**
+   * The flow @p steps steps further, for the next render: on the GPU where the last update's
+   * texture is there (the mapper then draws it from the GPU), else by advecting again with
+   * that many more steps. False (with an error) when it cannot.
+   */
+  bool Advance(int steps);
+  /// True when Advance continues on the GPU (the last update ran there, as one field).
+  bool AnimatesOnGPU();
+  /// Steps advanced since the last update.
+  vtkGetMacro(AdvancedSteps, int);
+
+  /// The volume to add to the renderer (its mapper and property are the pipeline's).
+  vtkVolume* GetVolume();
+
+  ///@{
+  /// The stages, for their advanced settings.
+  vtkCToCSpaceResample* GetResample();
+  vtkCurviFlowSeedRegionStage* GetSeeding();
+  vtkOpenGLTextureAdvection* GetAdvection();
+  vtkCurvilinearSliceMapper* GetMapper();
+  vtkVolumeProperty* GetVolumeProperty();
+  ///@}
+
+  /// The ADAPTIVE mode with a frame-time target: renders @p window until the mapper's tau
+  /// settles (at most MaximumTrialFrames frames); the frames rendered.
+  int SettleFrameTime(vtkRenderWindow* window);
+  static constexpr int MaximumTrialFrames = 16;
+
+  ///@{
+  /**
+   * The context: the input's no-slip walls (lit), its outline and orientation axes in
+   * @p renderer, with the palette's background ("paraview", "white", "dark"); then a camera
+   * that sees the body across the mean flow (FrameCamera, with the options' angles). False
+   * (with an error) when the wall search fails. The C++ overloads take all options.
+   */
+  bool AddContext(vtkRenderer* renderer);
+  bool AddContext(
+    vtkRenderer* renderer, const curviflow::ContextOptions& options, curviflow::ContextReport& r);
+  /// Returns the walls' projected area in the final view as a share of their largest.
+  double FrameCamera(vtkRenderer* renderer);
+  double FrameCamera(
+    vtkRenderer* renderer, const curviflow::ContextReport& r, const curviflow::CameraOptions& c);
+  /// A colour legend of the colour array (nothing when colouring by the texture).
+  void AddLegend(vtkRenderer* renderer);
+  void SetPalette(const std::string& name);
+  const std::string& GetPalette() const { return this->Palette; }
+  ///@}
+
+  /// What the last update chose and found, with the last frame's slicing statistics.
+  const curviflow::PipelineReport& GetReport();
+  /// GetReport() as the report's lines.
+  std::string GetReportText();
+
+protected:
+  vtkCurviFlowPipeline();
+  ~vtkCurviFlowPipeline() override;
+
+  vtkDataObject* UpdateInput();
+  bool Resample(vtkDataObject* input);
+  void ConfigureAdvection(vtkDataObject* input);
+  bool SizeTexture(vtkDataObject* input);
+  bool CheckSeeds(vtkDataObject* input);
+  bool ConfigureLook(vtkDataObject* input);
+  bool ConfigureFocus(vtkDataObject* input);
+  void FillReport(vtkDataObject* input);
+  bool Fail(const std::string& error);
+  std::string ResolvedVectors(vtkDataObject* input) const;
+
+  std::string VectorsName;
+  int InitialTexture;
+  bool SeedRegion = true;
+  double SpotDensity;
+  double DyeRadius;
+  double DyeBox[6] = { 0, 0, 0, 0, 0, 0 };
+  int NumberOfSteps;
+  double BodyLengthsPerStep = 0.0;
+  double TrailBodyLengths;
+  int Scheme = -1;
+  int InjectionPulse = -1;
+  bool Animated = false;
+  int Backend = AUTOMATIC;
+  double SamplingFactor = 0.0;
+  double PixelsPerTexel;
+  double MemoryBudget;
+  double TimeBudget;
+  int PlannedFrameSteps = 0;
+  std::string ColorArrayName;
+  int SlicesPerDiagonal;
+  bool Shade = true;
+  bool PreIntegration = true;
+  double TextureOpacity;
+  double OpacityThreshold;
+  double OpacityUnitDistance = 0.0;
+  int Focus = NO_FOCUS;
+  std::string Palette = "paraview";
+  int AdvancedSteps = 0;
+  std::string LastError;
+
+  vtkSmartPointer<vtkAlgorithmOutput> Input;
+  vtkSmartPointer<vtkAlgorithmOutput> MapperInput;
+  vtkNew<vtkTrivialProducer> InputProducer;
+  vtkNew<vtkCToCSpaceResample> CSpace;
+  vtkNew<vtkCurviFlowSeedRegionStage> Seeding;
+  vtkNew<vtkOpenGLTextureAdvection> Advection;
+  vtkNew<vtkCurvilinearSliceMapper> Mapper;
+  vtkNew<vtkVolume> Volume;
+  vtkNew<vtkVolumeProperty> Property;
+  vtkSmartPointer<vtkColorTransferFunction> UserColors;
+  vtkSmartPointer<vtkPiecewiseFunction> UserOpacity;
+  vtkNew<vtkColorTransferFunction> Colors;
+  vtkNew<vtkPiecewiseFunction> Opacity;
+  vtkSmartPointer<vtkDataObject> FocusGrids;
+  class vtkInternals;
+  std::unique_ptr<vtkInternals> Internals;
+
+private:
+  vtkCurviFlowPipeline(const vtkCurviFlowPipeline&) = delete;
+  void operator=(const vtkCurviFlowPipeline&) = delete;
+};
+
+#endif
