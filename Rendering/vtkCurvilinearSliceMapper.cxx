@@ -15,7 +15,6 @@
 #include "vtkCurvilinearTextureProvider.h"
 #include "vtkCurvilinearTransferTable.h"
 #include "vtkDataArray.h"
-#include "vtkGarbageCollector.h"
 #include "vtkImageData.h"
 #include "vtkInformation.h"
 #include "vtkInformationObjectBaseKey.h"
@@ -24,7 +23,6 @@
 #include "vtkObjectFactory.h"
 #include "vtkOpenGLRenderWindow.h"
 #include "vtkOpenGLState.h"
-#include "vtkOpenGLTextureAdvection.h"
 #include "vtkPiecewiseFunction.h"
 #include "vtkPlaneCollection.h"
 #include "vtkPointData.h"
@@ -99,27 +97,11 @@ void vtkCurvilinearSliceMapper::SetTextureData(vtkDataObject* texture)
   this->SetInputDataInternal(1, texture);
 }
 
-void vtkCurvilinearSliceMapper::SetAnimation(vtkOpenGLTextureAdvection* advection)
-{
-  if (this->Internals->Animation != advection)
-  {
-    this->Internals->Animation = advection;
-    this->Internals->Provider = advection ? advection->GetTextureProvider() : nullptr;
-    this->Modified();
-  }
-}
-
-vtkOpenGLTextureAdvection* vtkCurvilinearSliceMapper::GetAnimation()
-{
-  return this->Internals->Animation;
-}
-
 void vtkCurvilinearSliceMapper::SetTextureProvider(vtkCurvilinearTextureProvider* provider)
 {
   if (this->Internals->Provider != provider)
   {
     this->Internals->Provider = provider;
-    this->Internals->Animation = nullptr;
     this->Modified();
   }
 }
@@ -177,10 +159,7 @@ void vtkCurvilinearSliceMapper::Render(vtkRenderer* ren, vtkVolume* vol)
     }
     in.LastWindow = renWin;
   }
-  if (in.Provider)
-  {
-    in.Provider->PrepareRender(renWin);
-  }
+  // The mapper's own inputs; a texture provider is only asked for its texture (below).
   this->GetInputAlgorithm(0, 0)->Update();
   if (this->GetNumberOfInputConnections(1))
   {
@@ -306,8 +285,8 @@ bool vtkCurvilinearSliceMapper::UpdateVolumeTexture(vtkOpenGLRenderWindow* renWi
   {
     std::vector<std::array<int, 3>> texels;
     std::string error;
-    frame.VolumeTexture = in.Provider->RequestBlocks(
-      renWin, this->StepsPerFrame, blocks.size(), frame.VolumeOrigin, texels, error);
+    frame.VolumeTexture =
+      in.Provider->RequestBlocks(renWin, blocks.size(), frame.VolumeOrigin, texels, error);
     if (!frame.VolumeTexture)
     {
       vtkErrorMacro(<< error);
@@ -629,12 +608,6 @@ void vtkCurvilinearSliceMapper::Draw(
   }
 }
 
-void vtkCurvilinearSliceMapper::ReportReferences(vtkGarbageCollector* collector)
-{
-  this->Superclass::ReportReferences(collector);
-  vtkGarbageCollectorReport(collector, this->Internals->Animation, "Animation");
-}
-
 void vtkCurvilinearSliceMapper::ReleaseGraphicsResources(vtkWindow* window)
 {
   vtkInternals& in = *this->Internals;
@@ -648,7 +621,8 @@ void vtkCurvilinearSliceMapper::ReleaseGraphicsResources(vtkWindow* window)
   in.Geometry.Clear();
   in.Vertices.clear();
   in.Vertices.shrink_to_fit();
-  // The provider's GPU state lives in this window's context too.
+  // VTK's contract: the provider hears that @p window's context goes away too (it releases
+  // only what lives there).
   if (in.Provider && window)
   {
     in.Provider->ReleaseGraphicsResources(window);
@@ -672,9 +646,7 @@ void vtkCurvilinearSliceMapper::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "OpacityModulationArrayName: "
      << (this->OpacityModulationArrayName ? this->OpacityModulationArrayName : "(none)") << " over "
      << this->OpacityModulationRange[0] << " .. " << this->OpacityModulationRange[1] << "\n";
-  os << indent << "Animation: " << this->Internals->Animation.GetPointer() << "\n";
   os << indent << "TextureProvider: " << this->Internals->Provider.GetPointer() << "\n";
-  os << indent << "StepsPerFrame: " << this->StepsPerFrame << "\n";
   os << indent << "FloatingPointBlending: " << this->FloatingPointBlending << "\n";
   os << indent << "PreIntegration: " << this->PreIntegration << "\n";
   os << indent << "UseJittering: " << this->UseJittering << "\n";

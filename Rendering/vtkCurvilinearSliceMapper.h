@@ -39,10 +39,21 @@
  * classify the extreme value of the rendered scalar along each ray through the transfer
  * functions (without opacity correction; a colour array is not used).
  *
- * Animation: with SetAnimation(advection) (or any vtkCurvilinearTextureProvider) and
- * StepsPerFrame > 0, every Render asks the provider for its GPU texture advanced by
- * StepsPerFrame steps and draws it straight from the GPU (single-block input). The mapper
- * never updates or releases an upstream algorithm itself.
+ * Textures on the GPU: SetTextureProvider(provider) (e.g. the GPU advection's,
+ * vtkOpenGLTextureAdvection::GetTextureProvider()) draws the provider's texture, already on
+ * the GPU, instead of the texture on port 1 (several blocks when the provider's texture holds
+ * them all). Each Render updates the mapper's own inputs (ports 0 and 1, as every VTK mapper
+ * does) and then only asks the provider for its current texture in this window's context;
+ * neither the mapper nor the provider updates, moves or advances the provider's algorithm
+ * there. Without a provider, a texture input whose information names one
+ * (vtkCurvilinearTextureProvider::TEXTURE_PROVIDER(), as the GPU advection's output does) is
+ * drawn from the GPU when that provider holds exactly its values in this context.
+ *
+ * Animation: the caller drives it between renders. Set the advection's window to this
+ * mapper's (adv->SetRenderWindow(window)) before the advection updates, give the mapper
+ * adv->GetTextureProvider(), and before each window->Render() that should show @p n more steps
+ * call adv->AdvanceOnGPU(n). An advection computing in another context gives no texture: the
+ * frame is not drawn and the error says to call SetRenderWindow on the advection.
  *
  * Periodic axes (seams along which texture coordinates wrap) are those the texture records in
  * its field data ("PeriodicAxes", as vtkCToCSpaceResample writes them, a user's override
@@ -66,7 +77,6 @@ class vtkCurvilinearTextureProvider;
 class vtkDataArray;
 class vtkShaderProgram;
 class vtkOpenGLRenderWindow;
-class vtkOpenGLTextureAdvection;
 class vtkWindow;
 
 class CURVIFLOWRENDERING_EXPORT vtkCurvilinearSliceMapper : public vtkVolumeMapper
@@ -92,7 +102,8 @@ public:
   /// (ReferenceRayCastKernel.h; slow, for measuring the others' error). REFERENCE classifies
   /// the rendered scalar point by point (and the colour array): no pre-integration or
   /// jittering, and shading, opacity modulation, gradient opacity, cropping, clipping planes,
-  /// the intensity projections and animations do not apply (warned; an error for animations).
+  /// the intensity projections and a texture provider do not apply (warned; an error for a
+  /// texture provider).
   /// ADAPTIVE: error-bounded clusters (AdaptiveClusterKernel.h), the coarsest tensor-product
   /// clusters of each block that draw every grid node within Tau pixels of where PER_CELL
   /// draws it, chosen again whenever the camera, the viewport or Tau changes.
@@ -179,17 +190,11 @@ public:
   ///@}
 
   ///@{
-  /// Animation: advance @p advection (GPU backend) by StepsPerFrame steps every Render and
-  /// draw its GPU texture (nullptr: off), through its texture provider
-  /// (vtkOpenGLTextureAdvection::GetTextureProvider(), which moves it into this render
-  /// window's context).
-  void SetAnimation(vtkOpenGLTextureAdvection* advection);
-  vtkOpenGLTextureAdvection* GetAnimation();
-  /// Any texture provider (a GPU texture per frame); SetAnimation sets the advection's.
+  /// The texture provider whose current GPU texture every Render draws (nullptr, the
+  /// default: the texture on port 1, or the grid's scalars). See the class comment: the
+  /// mapper only asks it; the caller updates and advances what is behind it.
   void SetTextureProvider(vtkCurvilinearTextureProvider* provider);
   vtkCurvilinearTextureProvider* GetTextureProvider();
-  vtkSetClampMacro(StepsPerFrame, int, 0, 10000);
-  vtkGetMacro(StepsPerFrame, int);
   ///@}
 
   /// The grid (vtkVolumeMapper's SetInputData rejects structured grids) or a multiblock.
@@ -251,8 +256,8 @@ public:
    * What a frame leaves out (PER_CELL and CLUSTERED; default both on). FrustumCulling: cells
    * (or clusters) entirely outside the camera's view frustum are not sliced.
    * EmptySpaceSkipping: cells whose texture values the scalar opacity function maps to zero
-   * are not sliced (composite blending, the texture's values at hand: not while an animation
-   * draws from the GPU). Both are conservative, so the picture is the same: a cell is left
+   * are not sliced (composite blending, the texture's values at hand: not while a texture
+   * provider's texture is drawn). Both are conservative, so the picture is the same: a cell is left
    * out only when its slices' fragments, with the trilinear stencil and the samples
    * pre-integration and jittering take up to two slabs beyond the slice, see opacity 0
    * everywhere.
@@ -301,9 +306,6 @@ public:
 
 protected:
   vtkCurvilinearSliceMapper();
-  /// The animation (an algorithm that is also this mapper's texture input) is reported to
-  /// VTK's garbage collector: unreported, it stayed alive after the mapper.
-  void ReportReferences(vtkGarbageCollector* collector) override;
   ~vtkCurvilinearSliceMapper() override;
 
   int FillInputPortInformation(int port, vtkInformation* info) override;
@@ -353,7 +355,6 @@ protected:
   char* ColorArrayName = nullptr;
   char* OpacityModulationArrayName = nullptr;
   double OpacityModulationRange[2] = { 0.0, 0.0 };
-  int StepsPerFrame = 1;
   vtkIdType LastTriangleCount = 0;
   vtkIdType LastAdaptiveClusters = 0;
   double LastAdaptiveDeviation = 0.0;

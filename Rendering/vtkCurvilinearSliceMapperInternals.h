@@ -19,7 +19,6 @@
 #include "vtkCurvilinearTextureProvider.h"
 #include "vtkCurvilinearTransferTable.h"
 #include "vtkOpenGLRenderWindow.h"
-#include "vtkOpenGLTextureAdvection.h"
 #include "vtkSmartPointer.h"
 #include "vtkTextureObject.h" // for the helpers' smart pointers
 #include "vtkWeakPointer.h"
@@ -41,7 +40,6 @@ struct vtkCurvilinearSliceMapper::vtkInternals
   bool WarnedClipping = false;
   vtkIdType WarnedDropped = -1, WarnedFailed = -1, WarnedShallow = -1;
   vtkWeakPointer<vtkOpenGLRenderWindow> LastWindow; ///< whose context holds the GL objects
-  vtkSmartPointer<vtkOpenGLTextureAdvection> Animation;
   vtkSmartPointer<vtkCurvilinearTextureProvider> Provider;
   std::array<int, 3> ProviderDims{ { 1, 1, 1 } }; ///< texels of the provider's texture
   vtkCurvilinearReferenceRenderer Reference;      ///< REFERENCE mode

@@ -16,9 +16,9 @@ bool SameBlockCount(std::size_t held, std::size_t blocks, std::string& error)
 {
   if (held != blocks)
   {
-    error = "The animation of a grid of " + std::to_string(blocks) +
-      " blocks needs them advected as one field on the GPU (its texture holds " +
-      std::to_string(held) + ").";
+    error = "The texture provider's texture holds " + std::to_string(held) +
+      " block(s) for a grid of " + std::to_string(blocks) +
+      " (a GPU advection holds several when it advected them as one field on the GPU).";
     return false;
   }
   return true;
@@ -32,10 +32,10 @@ bool vtkCurvilinearTextureProvider::HoldsBlocks(std::size_t blocks, std::string&
 }
 
 vtkTextureObject* vtkCurvilinearTextureProvider::RequestBlocks(vtkOpenGLRenderWindow* window,
-  int steps, std::size_t blocks, std::vector<std::array<int, 3>>& origin,
+  std::size_t blocks, std::vector<std::array<int, 3>>& origin,
   std::vector<std::array<int, 3>>& texels, std::string& error)
 {
-  vtkTextureObject* tex = this->RequestTexture(window, steps);
+  vtkTextureObject* tex = this->RequestTexture(window);
   if (!tex)
   {
     error = this->GetLastError();

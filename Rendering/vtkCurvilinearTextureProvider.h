@@ -2,18 +2,24 @@
 /**
  * @class   vtkCurvilinearTextureProvider
  * @brief   interface: an object that hands vtkCurvilinearSliceMapper the C-Space texture to
- *          draw, already on the GPU, frame by frame
+ *          draw, already on the GPU
  *
- * The mapper asks, once per frame and in this order: PrepareRender(window) before it updates
- * its inputs (a provider that computes on the GPU moves into that window's context),
- * RequestTexture(window, steps) for the texture of this frame (advanced by @p steps where the
- * provider animates), and GetTextureMetaData() for the data whose field data describes the
- * texture ("PeriodicAxes"). The mapper never updates, modifies or releases the object behind
- * the provider; the provider does what its texture needs. ReleaseGraphicsResources(window)
- * tells it that @p window's context goes away (VTK's usual contract for graphics resources).
+ * The mapper only asks. Each frame, after it has updated its own inputs (ports 0 and 1), it
+ * calls HoldsBlocks(blocks) and GetTextureMetaData() (the data whose field data describes the
+ * texture: "PeriodicAxes"), then RequestTexture(window) (through RequestBlocks) for the
+ * texture as it is now. A provider answers from the state it has: it never updates, moves
+ * (into another context) or advances the algorithm behind it from inside these calls, and
+ * returns nullptr, with GetLastError() saying what the caller must do, when it has no texture
+ * in @p window's context. Whatever changes the texture (an update, an animation step) is the
+ * caller's, between renders: for the GPU advection, adv->SetRenderWindow(window) before its
+ * update, then adv->AdvanceOnGPU(steps) before each window->Render() that shows @p steps more
+ * steps. ReleaseGraphicsResources(window) tells the provider that @p window's context goes
+ * away (VTK's usual contract for graphics resources: the mapper passes its own release on), so
+ * that it releases what lives there.
  *
- * vtkOpenGLTextureAdvection::GetTextureProvider() is the GPU advection's implementation: the
- * animation of vtkCurvilinearSliceMapper::SetAnimation.
+ * vtkOpenGLTextureAdvection::GetTextureProvider() is the GPU advection's implementation, given
+ * to the mapper with vtkCurvilinearSliceMapper::SetTextureProvider; an algorithm's output may
+ * also name its provider under TEXTURE_PROVIDER(), for GetTextureOf.
  */
 #ifndef vtkCurvilinearTextureProvider_h
 #define vtkCurvilinearTextureProvider_h
@@ -37,19 +43,17 @@ public:
   vtkTypeMacro(vtkCurvilinearTextureProvider, vtkObject);
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
-  /// A frame begins in @p window (before the mapper's inputs update).
-  virtual void PrepareRender(vtkOpenGLRenderWindow* window) = 0;
-
   /**
-   * The single-channel 3D texture to draw this frame in @p window's context, advanced by
-   * @p steps first (0: as it is); nullptr, with GetLastError() saying why, when there is none.
+   * The single-channel 3D texture to draw in @p window's context, as it is now (the provider
+   * neither updates nor advances anything to make it); nullptr, with GetLastError() saying
+   * why and what to do, when there is none or it lives in another context.
    */
-  virtual vtkTextureObject* RequestTexture(vtkOpenGLRenderWindow* window, int steps) = 0;
+  virtual vtkTextureObject* RequestTexture(vtkOpenGLRenderWindow* window) = 0;
 
   /// The data whose field data describes the texture (e.g. "PeriodicAxes"), or nullptr.
   virtual vtkDataObject* GetTextureMetaData() = 0;
 
-  /// Why the last RequestTexture failed.
+  /// Why the last RequestTexture failed (and what the caller must do).
   virtual const char* GetLastError() = 0;
 
   /// @p window's context goes away: release what lives in it.
@@ -77,12 +81,12 @@ public:
   }
 
   /**
-   * The mapper's request: RequestTexture(window, steps) for a grid of @p blocks blocks, with
-   * where each lies in the texture (@p origin, @p texels: GetBlockLayout, or one block filling
-   * it). nullptr, with @p error saying why, when there is no texture or it holds another number
-   * of blocks.
+   * The mapper's request: RequestTexture(window) for a grid of @p blocks blocks, with where
+   * each lies in the texture (@p origin, @p texels: GetBlockLayout, or one block filling it).
+   * nullptr, with @p error saying why, when there is no texture or it holds another number of
+   * blocks.
    */
-  vtkTextureObject* RequestBlocks(vtkOpenGLRenderWindow* window, int steps, std::size_t blocks,
+  vtkTextureObject* RequestBlocks(vtkOpenGLRenderWindow* window, std::size_t blocks,
     std::vector<std::array<int, 3>>& origin, std::vector<std::array<int, 3>>& texels,
     std::string& error);
 

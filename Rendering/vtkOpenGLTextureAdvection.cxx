@@ -24,7 +24,11 @@
 
 namespace
 {
-/// The GPU advection as the slice mapper's animation (see GetTextureProvider()).
+/**
+ * The GPU advection as the slice mapper's texture provider (see GetTextureProvider()): it
+ * hands over the advection's current GPU texture when that lives in the mapper's context, and
+ * never sets the advection's window, updates or advances it.
+ */
 class vtkTextureAdvectionProvider : public vtkCurvilinearTextureProvider
 {
 public:
@@ -34,39 +38,29 @@ public:
   vtkWeakPointer<vtkOpenGLTextureAdvection> Advection;
   std::string Error;
 
-  void PrepareRender(vtkOpenGLRenderWindow* window) override
-  {
-    // The advection must run in the context that draws its texture.
-    if (vtkOpenGLTextureAdvection* adv = this->Advection)
-    {
-      if (adv->GetRenderWindow() != window)
-      {
-        adv->SetRenderWindow(window);
-      }
-      adv->Update();
-    }
-  }
-
-  vtkTextureObject* RequestTexture(vtkOpenGLRenderWindow* window, int steps) override
+  vtkTextureObject* RequestTexture(vtkOpenGLRenderWindow* window) override
   {
     vtkOpenGLTextureAdvection* adv = this->Advection;
     if (!adv)
     {
-      this->Error = "The animation's advection no longer exists.";
+      this->Error = "The texture provider's advection no longer exists.";
       return nullptr;
     }
-    this->PrepareRender(window);
-    adv->Update();
-    if (steps > 0 && !adv->AdvanceOnGPU(steps))
+    if (!window || adv->GetRenderWindow() != window)
     {
-      this->Error =
-        std::string("The animation cannot advance on the GPU: ") + adv->GetGPUError() + ".";
+      this->Error = std::string("The advection's GPU texture is not in this render window's "
+                                "OpenGL context (the advection computes in ") +
+        (adv->GetRenderWindow() ? "another window's context" : "no context yet") +
+        "): call SetRenderWindow(<the mapper's render window>) on the advection before "
+        "updating it.";
       return nullptr;
     }
-    vtkTextureObject* tex = adv->GetAdvector()->GetCurrentTexture();
+    vtkTextureObject* tex = adv->RanOnGPU() ? adv->GetAdvector()->GetCurrentTexture() : nullptr;
     if (!tex)
     {
-      this->Error = "The animation has no GPU texture (run it with the GPU backend).";
+      this->Error = std::string("The advection holds no GPU texture (its last update ran on the ") +
+        adv->GetLastBackend() +
+        ", or its graphics resources were released): update it with the GPU backend.";
     }
     return tex;
   }
@@ -86,7 +80,9 @@ public:
 
   void ReleaseGraphicsResources(vtkWindow* window) override
   {
-    if (this->Advection && window)
+    // Only the context the advection's GPU state lives in (another window's going away
+    // leaves it alone).
+    if (this->Advection && window && window == this->Advection->GetRenderWindow())
     {
       this->Advection->ReleaseGraphicsResources(window);
     }
@@ -198,6 +194,10 @@ vtkOpenGLTextureAdvection::~vtkOpenGLTextureAdvection()
 
 void vtkOpenGLTextureAdvection::SetRenderWindow(vtkRenderWindow* window)
 {
+  if (window && window == this->Advector->GetRenderWindow())
+  {
+    return; // (the same context: the GPU state stays, no new update is due)
+  }
   this->Advector->SetRenderWindow(window);
   this->Modified();
 }

@@ -61,6 +61,9 @@ public:
 
   ///@{
   /// Render window whose OpenGL context is used (nullptr: an offscreen window of its own).
+  /// A slice mapper draws the GPU texture only in that window: set it to the mapper's window
+  /// before the update. Another window releases the GPU state and modifies this filter; the
+  /// same window again changes nothing.
   void SetRenderWindow(vtkRenderWindow* window);
   vtkRenderWindow* GetRenderWindow();
   ///@}
@@ -70,9 +73,11 @@ public:
 
   /**
    * Continue the last update's GPU run by @p steps more steps with the current settings,
-   * leaving the result on the GPU (GetAdvector()->GetCurrentTexture()): the animation of
-   * vtkCurvilinearSliceMapper. Noise steps continue the sequence. False (see GetGPUError())
-   * when the last update did not run on the GPU.
+   * leaving the result on the GPU (GetAdvector()->GetCurrentTexture()). Noise steps continue
+   * the sequence. False (see GetGPUError()) when the last update did not run on the GPU. The
+   * animation: call it between renders (adv->AdvanceOnGPU(steps), then window->Render()); the
+   * slice mapper draws what it left. It does not modify this filter (the output keeps the
+   * update's values; a new update starts again from NumberOfSteps).
    */
   bool AdvanceOnGPU(int steps);
   /// Steps advanced by AdvanceOnGPU since the last update.
@@ -84,12 +89,22 @@ public:
   void ReleaseGraphicsResources(vtkWindow* window);
 
   /**
-   * This advection as the slice mapper's texture provider (the animation): each frame it moves
-   * into the mapper's render window, updates itself if needed, advances by the requested steps
-   * on the GPU (AdvanceOnGPU) and hands over its GPU texture; its metadata is this filter's
-   * output (PeriodicAxes). The provider refers to this filter weakly (no reference cycle).
+   * This advection as the slice mapper's texture provider
+   * (vtkCurvilinearSliceMapper::SetTextureProvider): asked for a texture, it hands over the
+   * current GPU texture (the last update's, advanced by AnimationSteps) when this filter's
+   * render window is the mapper's; else nullptr, and its GetLastError() says to call
+   * SetRenderWindow(<the mapper's render window>) on this filter before updating it (or to
+   * update it with the GPU backend when there is no GPU run). It never sets the window,
+   * updates or advances this filter: the caller does, between renders. Its metadata is this
+   * filter's output (PeriodicAxes); told that this filter's window goes away
+   * (ReleaseGraphicsResources), it releases the GPU state. The provider refers to this filter
+   * weakly (no reference cycle).
    */
   vtkCurvilinearTextureProvider* GetTextureProvider();
+
+  /// True when the last update ran on the GPU and its values (advanced by AnimationSteps) are
+  /// there: AdvanceOnGPU continues them and the texture provider hands them over.
+  bool RanOnGPU() const;
 
   /// True when the GPU texture holds exactly the last output's values (the last update ran
   /// on the GPU and AdvanceOnGPU has not moved it since).
@@ -135,8 +150,6 @@ protected:
   /// (@p user: a BlockNoiseSource).
   static void FillNoise(int step, float* out, void* user);
   static void FillBlockNoise(int step, float* out, void* user);
-  /// The last update ran on the GPU and its values are there (GPUValueCount > 0).
-  bool RanOnGPU() const;
 
   int Backend = GPU;
   bool HardwareInterpolation = false;

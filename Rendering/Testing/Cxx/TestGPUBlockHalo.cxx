@@ -201,8 +201,9 @@ int CheckCoordinates()
 /**
  * The annulus's blocks drawn by the slice mapper from @p textures (the advection's output,
  * uploaded by the mapper), or, with @p animation, from the advection's own atlas on the GPU
- * advanced by @p steps first: the image (@p preIntegrate: pre-integrated slabs, else one
- * sample per slice).
+ * (its texture provider), which this caller moves into @p win, updates and advances by
+ * @p steps before the render: the image (@p preIntegrate: pre-integrated slabs, else one
+ * sample per slice; empty when the advection cannot advance).
  */
 std::vector<unsigned char> DrawAnnulus(vtkRenderWindow* win, vtkDataObject* grids,
   vtkDataObject* textures, vtkOpenGLTextureAdvection* animation, int steps,
@@ -214,8 +215,7 @@ std::vector<unsigned char> DrawAnnulus(vtkRenderWindow* win, vtkDataObject* grid
   if (animation)
   {
     mapper->SetTextureConnection(animation->GetOutputPort());
-    mapper->SetAnimation(animation);
-    mapper->SetStepsPerFrame(steps);
+    mapper->SetTextureProvider(animation->GetTextureProvider());
   }
   else
   {
@@ -246,9 +246,21 @@ std::vector<unsigned char> DrawAnnulus(vtkRenderWindow* win, vtkDataObject* grid
   ren->GetActiveCamera()->SetPosition(0.5, -1.0, 4.0);
   ren->GetActiveCamera()->SetFocalPoint(0, 0, 0);
   ren->ResetCamera();
+  if (animation)
+  {
+    // The caller drives the animation: the advection computes in this window's context, and
+    // is updated and advanced before the render.
+    animation->SetRenderWindow(win);
+    animation->Update();
+    if (steps > 0 && !animation->AdvanceOnGPU(steps))
+    {
+      std::cerr << "AdvanceOnGPU: " << animation->GetGPUError() << std::endl;
+      return {};
+    }
+  }
   win->Render();
   std::vector<unsigned char> image = cftest::Capture(win);
-  mapper->SetAnimation(nullptr);
+  mapper->SetTextureProvider(nullptr);
   return image;
 }
 

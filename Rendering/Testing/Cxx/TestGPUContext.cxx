@@ -28,8 +28,8 @@ void CountDelete(vtkObject*, unsigned long, void* clientData, void*)
 
 /**
  * No reference cycle through the render window: window -> renderer -> volume -> mapper ->
- * (animation) advection -> advector -> context -> window. When the program lets go of them,
- * the window and the advection are deleted.
+ * texture provider -> (weakly) advection -> advector -> context -> (weakly) window. When the
+ * program lets go of them, the window and the advection are deleted.
  */
 int CheckNoCycle()
 {
@@ -48,7 +48,7 @@ int CheckNoCycle()
     ren->AddVolume(volume);
     volume->SetMapper(mapper);
     adv->SetRenderWindow(win);
-    mapper->SetAnimation(adv);
+    mapper->SetTextureProvider(adv->GetTextureProvider());
     win->AddObserver(vtkCommand::DeleteEvent, count);
     adv->AddObserver(vtkCommand::DeleteEvent, count);
   }

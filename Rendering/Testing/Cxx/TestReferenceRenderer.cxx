@@ -238,13 +238,17 @@ int CheckMapper(vtkStructuredGrid* cylinder)
   std::cout << "coloured by another array: per cell against the reference " << coloured
             << " levels (the colour array changes the reference by " << changed << ")" << std::endl;
   CF_CHECK(coloured < 1.0 && changed > 5.0 * coloured);
-  // An animation is refused in REFERENCE mode.
+  // A texture provider (the GPU advection's, in this window's context) is refused in
+  // REFERENCE mode.
   vtkNew<vtkCToCSpaceResample> cspace;
   cspace->SetInputData(cylinder);
   vtkNew<vtkOpenGLTextureAdvection> adv;
   adv->SetInputConnection(cspace->GetOutputPort());
   adv->SetNumberOfSteps(2);
-  scene.Mapper->SetAnimation(adv);
+  adv->SetRenderWindow(scene.Window);
+  adv->Update();
+  CF_CHECK(adv->RanOnGPU());
+  scene.Mapper->SetTextureProvider(adv->GetTextureProvider());
   scene.Mapper->SetModeToReference();
   int errors = 0;
   vtkNew<vtkCallbackCommand> count;
@@ -258,7 +262,7 @@ int CheckMapper(vtkStructuredGrid* cylinder)
     });
   scene.Mapper->AddObserver(vtkCommand::ErrorEvent, count);
   scene.Window->Render();
-  scene.Mapper->SetAnimation(nullptr);
+  scene.Mapper->SetTextureProvider(nullptr);
   CF_CHECK(errors == 1);
   return EXIT_SUCCESS;
 }

@@ -1,18 +1,22 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// Animation: vtkCurvilinearSliceMapper advances the GPU advection by StepsPerFrame steps per
-// rendered frame and draws its texture straight from the GPU. After F frames the GPU texture
-// equals the CPU reference run for NumberOfSteps + F * StepsPerFrame steps; the picture moves
-// from frame to frame; 200 frames do not grow the process memory (with Mesa llvmpipe, GPU
-// memory is process memory too; the test runs serially, as Mesa's transient buffers vary
-// with the load). With the argument --soak (the ctest TestAnimationSoak): 1,000 frames in a
-// smaller window, the same memory bounds, and the texture still finite and bounded (the
-// continuously injected, fading dye of this steady rotation settles; that pulsed injection
-// keeps a picture moving is TestGPUSharpAdvection's).
+// Animation: the caller advances the GPU advection by StepsPerFrame steps before each render
+// (adv->AdvanceOnGPU, then window->Render()) and vtkCurvilinearSliceMapper draws the
+// advection's texture straight from the GPU through its texture provider. After F frames the
+// GPU texture equals the CPU reference run for NumberOfSteps + F * StepsPerFrame steps; the
+// picture moves from frame to frame; a mapper in another window gets no texture and an error
+// that says to call SetRenderWindow, and the advection stays where it is, unchanged; a
+// provider of an advection without a GPU run gives no texture either; 200 frames do not grow
+// the process memory (with Mesa llvmpipe, GPU memory is process memory too; the test runs
+// serially, as Mesa's transient buffers vary with the load). With the argument --soak (the
+// ctest TestAnimationSoak): 1,000 frames in a smaller window, the same memory bounds, and the
+// texture still finite and bounded (the continuously injected, fading dye of this steady
+// rotation settles; that pulsed injection keeps a picture moving is TestGPUSharpAdvection's).
 #include "CurviFlowImageCompare.h"
 #include "CurviFlowTestMacros.h"
 #include "vtkCToCSpaceResample.h"
 #include "vtkCurvilinearFlowSource.h"
 #include "vtkCurvilinearSliceMapper.h"
+#include "vtkCurvilinearTextureProvider.h"
 #include "vtkGPUTextureAdvector.h"
 #include "vtkOpenGLTextureAdvection.h"
 
@@ -21,10 +25,12 @@
 #include "vtkDataArray.h"
 #include "vtkImageData.h"
 #include "vtkNew.h"
+#include "vtkOpenGLRenderWindow.h"
 #include "vtkPiecewiseFunction.h"
 #include "vtkPointData.h"
 #include "vtkRenderWindow.h"
 #include "vtkRenderer.h"
+#include "vtkTestErrorObserver.h"
 #include "vtkVolume.h"
 #include "vtkVolumeProperty.h"
 
@@ -60,9 +66,10 @@ void Configure(vtkTextureAdvection* adv, int steps)
 }
 }
 
-/// Orbits @p ren for a warm-up and 4 @p quarterFrames more frames: no growth of the process
-/// memory.
-int CheckMemory(vtkRenderer* ren, vtkRenderWindow* win, int quarterFrames)
+/// Orbits @p ren for a warm-up and 4 @p quarterFrames more frames, @p adv advanced by
+/// @p stepsPerFrame steps before each: no growth of the process memory.
+int CheckMemory(vtkRenderer* ren, vtkRenderWindow* win, vtkOpenGLTextureAdvection* adv,
+  int stepsPerFrame, int quarterFrames)
 {
   // 200 frames: no growth of the process memory. The working set depends on the view (slice
   // sizes, Mesa's buffers), so a warm-up orbit visits every view first; then 200 frames orbit
@@ -72,6 +79,7 @@ int CheckMemory(vtkRenderer* ren, vtkRenderWindow* win, int quarterFrames)
   for (int f = 0; f < 100; ++f)
   {
     ren->GetActiveCamera()->Azimuth(3.6);
+    CF_CHECK(adv->AdvanceOnGPU(stepsPerFrame));
     win->Render();
   }
   constexpr int Quarters = 4;
@@ -80,6 +88,7 @@ int CheckMemory(vtkRenderer* ren, vtkRenderWindow* win, int quarterFrames)
   for (int f = 0; f < Quarters * QuarterFrames; ++f)
   {
     ren->GetActiveCamera()->Azimuth(1.8);
+    CF_CHECK(adv->AdvanceOnGPU(stepsPerFrame));
     win->Render();
     if (f % 5 == 4)
     {
@@ -127,6 +136,64 @@ int CheckTexture(vtkOpenGLTextureAdvection* adv, vtkIdType texels)
   return EXIT_SUCCESS;
 }
 
+/**
+ * The contract's refusals. A mapper in @p other's window, given the provider of @p adv
+ * (which computes in another window's context), draws nothing and reports an error that
+ * tells the caller to call SetRenderWindow; @p adv is not moved, modified or advanced, and
+ * its texture is still there for its own window @p own. An advection whose last update ran on
+ * the CPU gives no texture either, with an error saying so.
+ */
+int CheckRefusals(vtkOpenGLTextureAdvection* adv, vtkRenderWindow* own, vtkAlgorithm* grid)
+{
+  vtkCurvilinearTextureProvider* provider = adv->GetTextureProvider();
+  const int steps = adv->GetAnimationSteps();
+  const vtkMTimeType mtime = adv->GetMTime();
+  {
+    vtkNew<vtkRenderWindow> other;
+    other->SetSize(64, 64);
+    other->SetMultiSamples(0);
+    vtkNew<vtkRenderer> ren;
+    other->AddRenderer(ren);
+    vtkNew<vtkCurvilinearSliceMapper> mapper;
+    mapper->SetInputConnection(grid->GetOutputPort());
+    mapper->SetTextureProvider(provider);
+    vtkNew<vtkTest::ErrorObserver> errors;
+    mapper->AddObserver(vtkCommand::ErrorEvent, errors);
+    vtkNew<vtkVolume> volume;
+    volume->SetMapper(mapper);
+    ren->AddVolume(volume);
+    ren->ResetCamera();
+    other->Render();
+    const std::string message = errors->GetErrorMessage();
+    std::cout << "a mapper in another window: " << mapper->GetLastTriangleCount()
+              << " triangles, error: " << message << std::endl;
+    CF_CHECK(errors->GetError() && mapper->GetLastTriangleCount() == 0);
+    CF_CHECK(message.find("call SetRenderWindow(<the mapper's render window>) on the advection "
+                          "before updating it") != std::string::npos);
+    auto* otherGL = vtkOpenGLRenderWindow::SafeDownCast(other);
+    CF_CHECK(otherGL && provider->RequestTexture(otherGL) == nullptr);
+    CF_CHECK(std::string(provider->GetLastError()).find("SetRenderWindow") != std::string::npos);
+    CF_CHECK(adv->GetRenderWindow() == own);
+  } // (the other window goes away: its release leaves the advection's GPU state alone)
+  CF_CHECK(adv->GetAnimationSteps() == steps && adv->GetMTime() == mtime);
+  CF_CHECK(adv->RanOnGPU() &&
+    provider->RequestTexture(vtkOpenGLRenderWindow::SafeDownCast(own)) != nullptr);
+
+  // No GPU run: no texture, and the error says to update with the GPU backend.
+  vtkNew<vtkOpenGLTextureAdvection> cpu;
+  cpu->SetInputConnection(adv->GetInputConnection(0, 0));
+  cpu->SetBackend(vtkOpenGLTextureAdvection::CPU);
+  cpu->SetRenderWindow(own);
+  Configure(cpu, 2);
+  cpu->Update();
+  vtkCurvilinearTextureProvider* none = cpu->GetTextureProvider();
+  CF_CHECK(none->RequestTexture(vtkOpenGLRenderWindow::SafeDownCast(own)) == nullptr);
+  std::cout << "an advection run on the CPU: " << none->GetLastError() << std::endl;
+  CF_CHECK(
+    std::string(none->GetLastError()).find("update it with the GPU backend") != std::string::npos);
+  return EXIT_SUCCESS;
+}
+
 int TestSliceMapperAnimation(int argc, char* argv[])
 {
   const bool soak = argc > 1 && std::string(argv[argc - 1]) == "--soak";
@@ -146,13 +213,13 @@ int TestSliceMapperAnimation(int argc, char* argv[])
   win->AddRenderer(ren);
   vtkNew<vtkOpenGLTextureAdvection> adv;
   adv->SetInputConnection(cs->GetOutputPort());
+  adv->SetRenderWindow(win); // (the mapper draws the GPU texture only in this context)
   Configure(adv, 10);
   const int stepsPerFrame = 2;
   vtkNew<vtkCurvilinearSliceMapper> mapper;
   mapper->SetInputConnection(src->GetOutputPort());
   mapper->SetTextureConnection(adv->GetOutputPort());
-  mapper->SetAnimation(adv);
-  mapper->SetStepsPerFrame(stepsPerFrame);
+  mapper->SetTextureProvider(adv->GetTextureProvider());
   mapper->SetSampleDistance(0.025);
   vtkNew<vtkColorTransferFunction> color;
   color->AddRGBPoint(0.0, 0.1, 0.2, 0.9);
@@ -173,12 +240,16 @@ int TestSliceMapperAnimation(int argc, char* argv[])
   ren->GetActiveCamera()->SetFocalPoint(0.0, 0.0, 0.2);
   ren->ResetCamera();
 
-  win->Render();
+  adv->Update();
   CF_CHECK(std::string(adv->GetLastBackend()) == "GPU");
+  // Each frame shows stepsPerFrame more steps: the caller advances, then renders.
+  CF_CHECK(adv->AdvanceOnGPU(stepsPerFrame));
+  win->Render();
   const auto first = cftest::Capture(win);
   const int frames = 12;
   for (int f = 1; f < frames; ++f)
   {
+    CF_CHECK(adv->AdvanceOnGPU(stepsPerFrame));
     win->Render();
   }
   const auto later = cftest::Capture(win);
@@ -208,13 +279,17 @@ int TestSliceMapperAnimation(int argc, char* argv[])
   std::cout << "GPU animation vs CPU reference after " << 10 + frames * stepsPerFrame
             << " steps: max difference " << err << " (values up to " << peak << ")" << std::endl;
   CF_CHECK(err < 1e-4 && peak > 0.5);
+  if (CheckRefusals(adv, win, src) != EXIT_SUCCESS)
+  {
+    return EXIT_FAILURE;
+  }
 
   if (soak)
   {
     win->SetSize(64, 64);
     mapper->SetSampleDistance(0.1);
   }
-  if (CheckMemory(ren, win, soak ? 250 : 50) != EXIT_SUCCESS ||
+  if (CheckMemory(ren, win, adv, stepsPerFrame, soak ? 250 : 50) != EXIT_SUCCESS ||
     CheckTexture(adv, ref->GetNumberOfTuples()) != EXIT_SUCCESS)
   {
     return EXIT_FAILURE;
