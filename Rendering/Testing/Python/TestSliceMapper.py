@@ -146,10 +146,11 @@ check(len(errors) > 0 and mapper.GetLastTriangleCount() == 0, "a missing colour 
 
 
 def cycle_deleted(drawn):
-    """A window whose mapper animates an advection in that window's context: once Python lets
-    go of them, both are deleted (no reference cycle through the window). With @p drawn the
-    advection is also the mapper's texture input and a frame is drawn (the mapper reports its
-    animation to VTK's garbage collector: unreported, the advection outlived the mapper)."""
+    """A window whose mapper draws, through its texture provider, an advection in that
+    window's context: once Python lets go of them, all are deleted (no reference cycle through
+    the window; the provider refers to the advection weakly). With @p drawn the advection is
+    also the mapper's texture input, is updated and advanced by the caller, and a frame is
+    drawn from its GPU texture."""
     gone = []
     win, ren, vol, m, a = (vtkRenderWindow(), vtkRenderer(), vtkVolume(),
                            vtkCurvilinearSliceMapper(), vtkOpenGLTextureAdvection())
@@ -158,7 +159,7 @@ def cycle_deleted(drawn):
     ren.AddVolume(vol)
     vol.SetMapper(m)
     a.SetRenderWindow(win)
-    m.SetAnimation(a)
+    m.SetTextureProvider(a.GetTextureProvider())
     if drawn:
         win.SetSize(48, 48)
         vol.SetProperty(prop)
@@ -167,7 +168,11 @@ def cycle_deleted(drawn):
         m.SetInputConnection(src.GetOutputPort())
         m.SetTextureConnection(a.GetOutputPort())
         ren.ResetCamera()
+        a.Update()
+        check(a.AdvanceOnGPU(1), "the caller advances the advection on the GPU")
         win.Render()
+        check(m.GetLastTextureFromGPU() and m.GetLastTriangleCount() > 0,
+              "a frame drawn from the texture provider's GPU texture")
     win.AddObserver(vtkCommand.DeleteEvent, lambda obj, ev: gone.append("window"))
     a.AddObserver(vtkCommand.DeleteEvent, lambda obj, ev: gone.append("advection"))
     m.AddObserver(vtkCommand.DeleteEvent, lambda obj, ev: gone.append("mapper"))
@@ -176,7 +181,7 @@ def cycle_deleted(drawn):
 
 
 check(cycle_deleted(False) == ["advection", "mapper", "window"],
-      "no reference cycle: the window and the animated advection are deleted when let go")
+      "no reference cycle: the window and the provider's advection are deleted when let go")
 check(cycle_deleted(True) == ["advection", "mapper", "window"],
-      "no reference cycle after drawing the advection as the mapper's texture and animation")
+      "no reference cycle after drawing the advection as the mapper's texture and provider")
 sys.exit(1 if failures else 0)
