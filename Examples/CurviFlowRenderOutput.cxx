@@ -35,12 +35,18 @@ struct InteractiveState
   double ExitAfter = 0.0; ///< seconds (0: until the window is closed)
   double Start = 0.0;     ///< wall-clock seconds when the window opened
   int Frames = 0;
+  vtkOpenGLTextureAdvection* Advection = nullptr; ///< advanced before each render (GPU)
+  int PerFrame = 0;
 };
 
 void OnTimer(vtkObject*, unsigned long, void* clientData, void*)
 {
   auto* s = static_cast<InteractiveState*>(clientData);
-  s->Window->Render(); // (the mapper advances the advection)
+  if (s->Advection)
+  {
+    s->Advection->AdvanceOnGPU(s->PerFrame); // (the mapper draws what it left)
+  }
+  s->Window->Render();
   ++s->Frames;
   if (s->ExitAfter > 0.0 && vtkTimerLog::GetUniversalTime() - s->Start >= s->ExitAfter)
   {
@@ -95,8 +101,7 @@ std::vector<std::string> WriteOutputs(vtkRenderWindow* win, vtkCurvilinearSliceM
   const bool onGPU = AnimatesOnGPU(adv, multiblock);
   if (o.Frames > 0 && onGPU)
   {
-    mapper->SetAnimation(adv);
-    mapper->SetStepsPerFrame(0); // the first frame shows the state after --steps
+    mapper->SetTextureProvider(adv->GetTextureProvider()); // the first frame: after --steps
   }
   // The movie: the same frames through VTK's Ogg Theora writer.
   vtkNew<vtkWindowToImageFilter> movieGrab;
@@ -114,7 +119,10 @@ std::vector<std::string> WriteOutputs(vtkRenderWindow* win, vtkCurvilinearSliceM
   for (int f = 0; f < o.Frames; ++f)
   {
     if (onGPU)
-      mapper->SetStepsPerFrame(f == 0 ? 0 : o.PerFrame);
+    {
+      if (f > 0)
+        adv->AdvanceOnGPU(o.PerFrame);
+    }
     else
       adv->SetNumberOfSteps(o.Steps + f * o.PerFrame);
     char name[64];
@@ -148,14 +156,15 @@ int RunInteractive(vtkRenderWindowInteractor* iren, vtkRenderWindow* win,
   vtkCurvilinearSliceMapper* mapper, vtkOpenGLTextureAdvection* adv, const Options& o,
   bool multiblock)
 {
+  InteractiveState state;
   if (AnimatesOnGPU(adv, multiblock))
   {
-    mapper->SetAnimation(adv);
-    mapper->SetStepsPerFrame(o.PerFrame);
+    mapper->SetTextureProvider(adv->GetTextureProvider());
+    state.Advection = adv;
+    state.PerFrame = o.PerFrame;
   }
   vtkNew<vtkInteractorStyleTrackballCamera> style;
   iren->SetInteractorStyle(style);
-  InteractiveState state;
   state.Interactor = iren;
   state.Window = win;
   state.ExitAfter = o.ExitAfter;
@@ -168,7 +177,7 @@ int RunInteractive(vtkRenderWindowInteractor* iren, vtkRenderWindow* win,
   win->Render();
   iren->Start();
   iren->RemoveObserver(timer);
-  mapper->SetAnimation(nullptr);
+  mapper->SetTextureProvider(nullptr);
   return state.Frames;
 }
 

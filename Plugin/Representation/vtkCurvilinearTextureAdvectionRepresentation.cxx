@@ -119,7 +119,7 @@ vtkCurvilinearTextureAdvectionRepresentation::vtkCurvilinearTextureAdvectionRepr
 
 vtkCurvilinearTextureAdvectionRepresentation::~vtkCurvilinearTextureAdvectionRepresentation()
 {
-  this->Mapper->SetAnimation(nullptr);
+  this->Mapper->SetTextureProvider(nullptr);
 }
 
 int vtkCurvilinearTextureAdvectionRepresentation::FillInputPortInformation(
@@ -199,6 +199,12 @@ int vtkCurvilinearTextureAdvectionRepresentation::ProcessViewRequest(
     this->Focus->SetInputConnection(producer);
     this->Mapper->SetInputConnection(this->Focus->GetOutputPort());
     this->UpdateTextureProperty();
+    // The animation: the GPU texture moves on before the render (the mapper only draws it;
+    // before the advection's first update there is nothing to advance).
+    if (this->StepsPerFrame > 0 && this->Advection->RanOnGPU())
+    {
+      this->Advection->AdvanceOnGPU(this->StepsPerFrame);
+    }
   }
   return 1;
 }
@@ -211,6 +217,8 @@ bool vtkCurvilinearTextureAdvectionRepresentation::AddToView(vtkView* view)
     return false;
   }
   rview->GetRenderer()->AddActor(this->Volume);
+  // The advection computes in the view's context, where the mapper draws its GPU texture.
+  this->Advection->SetRenderWindow(rview->GetRenderWindow());
   return this->Superclass::AddToView(view);
 }
 
@@ -413,9 +421,10 @@ void vtkCurvilinearTextureAdvectionRepresentation::SetSampleDistance(double dist
 
 void vtkCurvilinearTextureAdvectionRepresentation::SetStepsPerFrame(int steps)
 {
-  // The mapper advances the GPU texture itself; a still picture needs no animation.
-  this->Mapper->SetStepsPerFrame(steps);
-  this->Mapper->SetAnimation(steps > 0 ? this->Advection.GetPointer() : nullptr);
+  // ProcessViewRequest advances the GPU texture before each render and the mapper draws it
+  // through the advection's texture provider; a still picture needs no animation.
+  this->StepsPerFrame = steps;
+  this->Mapper->SetTextureProvider(steps > 0 ? this->Advection->GetTextureProvider() : nullptr);
   // Animated, the injection pulses so that bands travel along the flow (streaks from steady
   // injection stand still in a steady flow); still, it injects every step.
   const int period = steps > 0 ? AnimationPulse : 0;

@@ -14,7 +14,9 @@
  * the function's "opacity mapping" enabled, ParaView's opacity function of that array scales
  * the texture's opacity (focus on a range); not coloured by an array, the texture's value is
  * mapped by ParaView's colour and opacity functions as they are. With StepsPerFrame > 0 (and
- * the GPU backend) every render advances the animation. The grid stays curvilinear: nothing
+ * the GPU backend) the advection, computing in the view's render window, is advanced by
+ * StepsPerFrame steps before every render (REQUEST_RENDER) and the mapper draws its GPU
+ * texture through its texture provider. The grid stays curvilinear: nothing
  * is tetrahedralized or resampled to a box.
  *
  * The data server delivers the grid; the texture is made where it is rendered. With several
@@ -129,6 +131,7 @@ protected:
   double OpacityThreshold = 0.05;
   bool WarnedCellColors = false;
   bool SeedAlongWalls = true;
+  int StepsPerFrame = 0; ///< GPU steps advanced before each render (REQUEST_RENDER)
 
 private:
   vtkCurvilinearTextureAdvectionRepresentation(
