@@ -16,13 +16,12 @@
 #define vtkCurviFlowSeedRegionStage_h
 
 #include "CurviFlowFiltersModule.h" // for export macro
-#include "CurviFlowSeedRegion.h" // for the report
+#include "CurviFlowSeedRegion.h"    // for the report
 #include "vtkPassInputTypeAlgorithm.h"
 
 #include <string> // for the array's name
 
-class CURVIFLOWFILTERS_EXPORT vtkCurviFlowSeedRegionStage
-  : public vtkPassInputTypeAlgorithm
+class CURVIFLOWFILTERS_EXPORT vtkCurviFlowSeedRegionStage : public vtkPassInputTypeAlgorithm
 {
 public:
   static vtkCurviFlowSeedRegionStage* New();

@@ -46,11 +46,10 @@ std::string AdvectionLine(const PipelineReport& r)
   const double bodies = r.Dt * r.ReferenceSpeed / std::max(r.BodyLength, 1e-300);
   std::ostringstream s;
   s << r.Steps << " RK4 steps of dt = " << r.Dt << " (" << bodies
-    << " body lengths per step at the reference speed: the run carries the dye "
-    << r.Steps * bodies << " body lengths), sub-steps per texel mean " << r.SubStepMean
-    << ", most " << r.SubStepMaximum << " (" << 100.0 * r.CappedFraction
-    << " % of texels at the cap), on the " << r.Backend << r.Chosen << ", "
-    << TextureName(r.InitialTexture) << ", " << SchemeName(r.Scheme);
+    << " body lengths per step at the reference speed: the run carries the dye " << r.Steps * bodies
+    << " body lengths), sub-steps per texel mean " << r.SubStepMean << ", most " << r.SubStepMaximum
+    << " (" << 100.0 * r.CappedFraction << " % of texels at the cap), on the " << r.Backend
+    << r.Chosen << ", " << TextureName(r.InitialTexture) << ", " << SchemeName(r.Scheme);
   if (r.Pulse > 0)
     s << ", pulsed every " << r.Pulse << " steps";
   if (r.Scheme == vtkTextureAdvection::LEVEL_SET)
@@ -78,9 +77,8 @@ std::string SlicingLine(const PipelineReport& r)
     if (r.FrameTimeTarget > 0.0)
       s << " (chosen for " << std::to_string(r.FrameTimeTarget) << " s a frame after "
         << r.TrialFrames << " trial frames: " << std::to_string(r.FrameTime) << " s)";
-    s << ": " << r.AdaptiveClusters << " clusters, every grid node within "
-      << std::setprecision(3) << r.AdaptiveDeviation << std::setprecision(6)
-      << " px of where per cell draws it";
+    s << ": " << r.AdaptiveClusters << " clusters, every grid node within " << std::setprecision(3)
+      << r.AdaptiveDeviation << std::setprecision(6) << " px of where per cell draws it";
   }
   if (r.ShallowSlices > 0)
     s << " (less deep on " << r.ShallowSlices << " slices: within " << r.MaximumTriangles

@@ -89,7 +89,8 @@ CURVIFLOWRENDERING_EXPORT void AddLegend(
 
 /// The camera: framed on @p r's bounds, then the options' angles, zoom and vectors. Returns the
 /// walls' projected area in the final view as a share of their largest (0 without walls).
-CURVIFLOWRENDERING_EXPORT double ConfigureCamera(vtkRenderer* ren, const ContextReport& r, const CameraOptions& c);
+CURVIFLOWRENDERING_EXPORT double ConfigureCamera(
+  vtkRenderer* ren, const ContextReport& r, const CameraOptions& c);
 
 } // namespace curviflow
 

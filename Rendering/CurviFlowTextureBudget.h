@@ -22,7 +22,6 @@ class vtkTextureAdvection;
 namespace curviflow
 {
 
-
 /// What the sizing chose and why, for the report.
 struct CURVIFLOWRENDERING_EXPORT SizingReport
 {

@@ -98,6 +98,10 @@ void Jet(vtkColorTransferFunction* color, double lo, double hi)
   constexpr double jet[6][4] = { { 0.0, 0.0, 0.0, 0.56 }, { 0.125, 0.0, 0.0, 1.0 },
     { 0.375, 0.0, 1.0, 1.0 }, { 0.625, 1.0, 1.0, 0.0 }, { 0.875, 1.0, 0.0, 0.0 },
     { 1.0, 0.5, 0.0, 0.0 } };
+  double first[6];
+  if (color->GetSize() == 6 && color->GetNodeValue(0, first) && first[0] == lo &&
+    color->GetNodeValue(5, first) && first[0] == hi)
+    return; // (as it is: no new transfer table)
   color->RemoveAllPoints();
   for (const auto& p : jet)
     color->AddRGBPoint(lo + p[0] * (hi - lo), p[1], p[2], p[3]);
@@ -106,6 +110,9 @@ void Jet(vtkColorTransferFunction* color, double lo, double hi)
 /// The dye's colours over the texture's values in [0, 1].
 void DyeColors(vtkColorTransferFunction* color)
 {
+  double first[6];
+  if (color->GetSize() == 3 && color->GetNodeValue(0, first) && first[0] == 0.0 && first[1] == 0.05)
+    return; // (as it is)
   color->RemoveAllPoints();
   color->AddRGBPoint(0.0, 0.05, 0.15, 0.6);
   color->AddRGBPoint(0.5, 0.2, 0.8, 0.9);
@@ -298,8 +305,8 @@ vtkDataObject* vtkCurviFlowPipeline::UpdateInput()
   if (!curviflow::StructuredLeaves(data, this->Internals->Grids, error) ||
     this->Internals->Grids.empty() || this->Internals->Grids[0]->GetNumberOfPoints() == 0)
   {
-    this->Fail(error.empty() ? std::string("The input holds no structured grid with points.")
-                             : error);
+    this->Fail(
+      error.empty() ? std::string("The input holds no structured grid with points.") : error);
     return nullptr;
   }
   return data;
@@ -309,7 +316,8 @@ std::string vtkCurviFlowPipeline::ResolvedVectors(vtkDataObject*) const
 {
   if (!this->VectorsName.empty())
     return this->VectorsName;
-  vtkPointData* pd = this->Internals->Grids.empty() ? nullptr : this->Internals->Grids[0]->GetPointData();
+  vtkPointData* pd =
+    this->Internals->Grids.empty() ? nullptr : this->Internals->Grids[0]->GetPointData();
   if (!pd || pd->GetArray("Velocity"))
     return "Velocity";
   vtkDataArray* v = pd->GetVectors();
@@ -349,9 +357,9 @@ bool vtkCurviFlowPipeline::Resample(vtkDataObject* input)
   }
   if (cells > 0 && degenerate == cells)
   {
-    return this->Fail("The grid has no volume: all " + std::to_string(cells) +
+    return this->Fail("the grid has no volume: all " + std::to_string(cells) +
       " cells are degenerate (its points coincide, lie in one plane or collapse); nothing can "
-      "be drawn.");
+      "be drawn");
   }
   return true;
 }
@@ -374,11 +382,12 @@ void vtkCurviFlowPipeline::ConfigureAdvection(vtkDataObject* input)
   adv->SetSeedRegionArrayName(region ? curviflow::SeedRegionName : nullptr);
   // A region that keeps sharp edges (a dye box) by the level set; thin streaks, which a level
   // set would thin, by MacCormack.
-  adv->SetScheme(this->Scheme >= 0                               ? this->Scheme
+  adv->SetScheme(this->Scheme >= 0                           ? this->Scheme
       : this->InitialTexture == vtkTextureAdvection::DYE_BOX ? vtkTextureAdvection::LEVEL_SET
                                                              : vtkTextureAdvection::MACCORMACK);
-  const int pulse = this->InjectionPulse >= 0 ? this->InjectionPulse
-                                              : (this->Animated ? curviflow::defaults::AnimationPulse : 0);
+  const int pulse = this->InjectionPulse >= 0
+    ? this->InjectionPulse
+    : (this->Animated ? curviflow::defaults::AnimationPulse : 0);
   adv->SetInjectionPeriod(pulse);
   adv->SetInjectionSteps(pulse / 2);
   // The step and the trails in the flow's own terms (body lengths), whatever the grading; the
@@ -414,8 +423,8 @@ bool vtkCurviFlowPipeline::SizeTexture(vtkDataObject* input)
     for (vtkImageData* image : this->Internals->Images)
       texels += image->GetNumberOfPoints();
     const char* choice = this->Backend == CPU ? "cpu" : this->Backend == GPU ? "gpu" : "auto";
-    request.StepSeconds = curviflow::ChooseBackend(
-      this->Advection, texels, choice, !this->Animated, r.Chosen, error);
+    request.StepSeconds =
+      curviflow::ChooseBackend(this->Advection, texels, choice, !this->Animated, r.Chosen, error);
     if (request.StepSeconds < 0.0)
       return this->Fail(error);
   }
@@ -441,8 +450,7 @@ bool vtkCurviFlowPipeline::CheckSeeds(vtkDataObject*)
   this->Internals->Grids[0]->GetBounds(b);
   std::ostringstream m;
   m << "the seeds lie entirely outside the grid (no seed located); the grid spans x [" << b[0]
-    << ", " << b[1] << "], y [" << b[2] << ", " << b[3] << "], z [" << b[4] << ", " << b[5]
-    << "]";
+    << ", " << b[1] << "], y [" << b[2] << ", " << b[3] << "], z [" << b[4] << ", " << b[5] << "]";
   return this->Fail(m.str());
 }
 
@@ -473,9 +481,8 @@ bool vtkCurviFlowPipeline::ConfigureFocus(vtkDataObject* input)
     top = std::max(top, t);
     copies->SetBlock(static_cast<unsigned int>(b), copy);
   }
-  this->FocusGrids = vtkMultiBlockDataSet::SafeDownCast(input)
-    ? static_cast<vtkDataObject*>(copies)
-    : copies->GetBlock(0);
+  this->FocusGrids = vtkMultiBlockDataSet::SafeDownCast(input) ? static_cast<vtkDataObject*>(copies)
+                                                               : copies->GetBlock(0);
   this->Mapper->SetInputDataObject(this->FocusGrids);
   std::ostringstream s;
   if (!(top > 0.0))
@@ -534,10 +541,17 @@ bool vtkCurviFlowPipeline::ConfigureLook(vtkDataObject*)
   if (!opacity)
   {
     opacity = this->Opacity;
-    this->Opacity->RemoveAllPoints();
-    this->Opacity->AddPoint(0.0, 0.0);
-    this->Opacity->AddPoint(this->OpacityThreshold, 0.0);
-    this->Opacity->AddPoint(1.0, this->TextureOpacity);
+    double node[4];
+    const bool same = this->Opacity->GetSize() == 3 && this->Opacity->GetNodeValue(1, node) == 1 &&
+      node[0] == this->OpacityThreshold && this->Opacity->GetNodeValue(2, node) == 1 &&
+      node[1] == this->TextureOpacity;
+    if (!same)
+    {
+      this->Opacity->RemoveAllPoints();
+      this->Opacity->AddPoint(0.0, 0.0);
+      this->Opacity->AddPoint(this->OpacityThreshold, 0.0);
+      this->Opacity->AddPoint(1.0, this->TextureOpacity);
+    }
   }
   if (this->Property->GetScalarOpacity(0) != opacity)
     this->Property->SetScalarOpacity(opacity);
@@ -580,15 +594,21 @@ bool vtkCurviFlowPipeline::Update()
     return false;
   clock->StopTimer();
   r.SizingSeconds = fromScreen ? clock->GetElapsedTime() : 0.0;
+  vtkDataObject* before = this->Advection->GetOutputDataObject(0);
+  const vtkMTimeType advected = before ? before->GetMTime() : 0;
   clock->StartTimer();
   if (!this->Advection->GetExecutive()->Update())
     return this->Fail("The texture advection failed.");
   clock->StopTimer();
-  r.AdvectionSeconds = clock->GetElapsedTime();
+  if (this->Advection->GetOutputDataObject(0)->GetMTime() != advected)
+  {
+    // A new texture: the mapper draws the output's own (its GPU copy) until Advance.
+    r.AdvectionSeconds = clock->GetElapsedTime();
+    this->AdvancedSteps = 0;
+    this->Mapper->SetTextureProvider(nullptr);
+  }
   if (!this->CheckSeeds(input) || !this->ConfigureFocus(input) || !this->ConfigureLook(input))
     return false;
-  this->AdvancedSteps = 0;
-  this->Mapper->SetTextureProvider(nullptr); // (the output's own texture until Advance)
   this->FillReport(input);
   return true;
 }
@@ -738,8 +758,8 @@ void vtkCurviFlowPipeline::AddLegend(vtkRenderer* renderer)
     return;
   curviflow::ContextOptions options;
   options.Palette = this->Palette;
-  curviflow::AddLegend(renderer, this->Property->GetRGBTransferFunction(0),
-    "|" + this->ColorArrayName + "|", options);
+  curviflow::AddLegend(
+    renderer, this->Property->GetRGBTransferFunction(0), "|" + this->ColorArrayName + "|", options);
 }
 
 void vtkCurviFlowPipeline::PrintSelf(ostream& os, vtkIndent indent)
@@ -762,7 +782,10 @@ void vtkCurviFlowPipeline::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "InjectionPulse: " << this->InjectionPulse << "\n";
   os << indent << "Animated: " << this->Animated << "\n";
   os << indent << "Backend: "
-     << (this->Backend == CPU ? "CPU" : this->Backend == GPU ? "GPU" : "AUTOMATIC") << "\n";
+     << (this->Backend == CPU      ? "CPU"
+            : this->Backend == GPU ? "GPU"
+                                   : "AUTOMATIC")
+     << "\n";
   os << indent << "SamplingFactor: " << this->SamplingFactor << "\n";
   os << indent << "PixelsPerTexel: " << this->PixelsPerTexel << "\n";
   os << indent << "MemoryBudget: " << this->MemoryBudget << "\n";

@@ -73,7 +73,7 @@ curviflow_add_output_test(NAME CurviFlow::Example-curviflow-render-backend-auto
   LABELS "CurviFlow::Examples")
 curviflow_add_output_test(NAME CurviFlow::Example-curviflow-render-backend-cpu
   COMMAND curviflow-render --size 160 120 --steps 8 --backend cpu --frames 2 --out "${CMAKE_BINARY_DIR}/Testing/Temporary/backend-cpu"
-  MATCH "on the CPU, P-Space rake" FAIL "ERR\\||rror|cannot"
+  MATCH "on the CPU, dye at P-Space seeds" FAIL "ERR\\||rror|cannot"
   LABELS "CurviFlow::Examples")
 
 # --mode reference: the exact picture (the CPU ray caster), under a parallel camera.
@@ -115,11 +115,11 @@ endif ()
 curviflow_add_output_test(NAME CurviFlow::Example-curviflow-render-rake-outside
   COMMAND curviflow-render --mode PERCELL --rake 50 50 50 60 60 60 --steps 2 --size 64 48
     --out "${CMAKE_BINARY_DIR}/Testing/Temporary/curviflow-render-rake-outside"
-  MATCH "the rake lies entirely outside the grid" EXIT_CODE 1 LABELS "CurviFlow::Examples")
+  MATCH "the seeds lie entirely outside the grid" EXIT_CODE 1 LABELS "CurviFlow::Examples")
 curviflow_add_output_test(NAME CurviFlow::Example-curviflow-render-factor-over-budget
   COMMAND curviflow-render --factor 60 --steps 2 --size 64 48
     --out "${CMAKE_BINARY_DIR}/Testing/Temporary/curviflow-render-factor-over-budget"
-  MATCH "above the memory budget of 512 MiB.*--factor 60 exceeds the memory budget" EXIT_CODE 1
+  MATCH "above the memory budget of 512 MiB.*a sampling factor of 60 exceeds the memory budget" EXIT_CODE 1
   LABELS "CurviFlow::Examples")
 curviflow_add_output_test(NAME CurviFlow::Example-curviflow-render-grid-over-budget
   COMMAND curviflow-render --memory-budget 1 --steps 2 --size 64 48

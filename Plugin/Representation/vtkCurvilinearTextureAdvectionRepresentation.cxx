@@ -201,11 +201,11 @@ void vtkCurvilinearTextureAdvectionRepresentation::SetVectorsName(const char* na
 
 // The properties onto the pipeline (and a stage's own settings onto that stage). The texture
 // is made at render time: MarkModified asks the view to render again.
-#define curviflowOnto(method, type, target)                                                    \
-  void vtkCurvilinearTextureAdvectionRepresentation::method(type value)                        \
-  {                                                                                            \
-    target->method(value);                                                                     \
-    this->MarkModified();                                                                      \
+#define curviflowOnto(method, type, target)                                                        \
+  void vtkCurvilinearTextureAdvectionRepresentation::method(type value)                            \
+  {                                                                                                \
+    target->method(value);                                                                         \
+    this->MarkModified();                                                                          \
   }
 curviflowOnto(SetSamplingFactor, double, this->Pipeline);
 curviflowOnto(SetNumberOfSteps, int, this->Pipeline);
@@ -245,8 +245,7 @@ void vtkCurvilinearTextureAdvectionRepresentation::SetClusterSize(int i, int j, 
 
 void vtkCurvilinearTextureAdvectionRepresentation::SetSampleDistance(double distance)
 {
-  this->Pipeline->SetSlicesPerDiagonal(
-    distance > 0.0 ? 0 : curviflow::defaults::SlicesPerDiagonal);
+  this->Pipeline->SetSlicesPerDiagonal(distance > 0.0 ? 0 : curviflow::defaults::SlicesPerDiagonal);
   this->Pipeline->GetMapper()->SetSampleDistance(distance);
   this->MarkModified();
 }

@@ -28,7 +28,6 @@
 #include "vtkNew.h"                                // for vtkNew
 #include "vtkVolumeRepresentation.h"
 
-
 class vtkCurviFlowOpacityFocus;
 class vtkCurviFlowPipeline;
 class vtkCurvilinearSliceMapper;
