@@ -45,6 +45,7 @@ public:
 
   /// The grid (input 1).
   void SetGridConnection(vtkAlgorithmOutput* output) { this->SetInputConnection(1, output); }
+  void SetGridData(vtkDataObject* data) { this->SetInputData(1, data); }
 
 protected:
   vtkCurviFlowSeedRegionStage();

@@ -174,7 +174,7 @@
       <DoubleVectorProperty name="SliceSampleDistance" command="SetSampleDistance"
                             number_of_elements="1" default_values="0">
         <DoubleRangeDomain name="range" min="0"/>
-        <Documentation>Distance between slices (0: 256 over the depth).</Documentation>
+        <Documentation>Distance between slices (0: the pipeline's 256 over the data's diagonal).</Documentation>
       </DoubleVectorProperty>
       <IntVectorProperty name="StepsPerFrame" command="SetStepsPerFrame" number_of_elements="1"
                          default_values="0">

@@ -2,6 +2,7 @@ vtk_add_test_cxx(CurviFlowRenderingCxxTests tests
   NO_DATA NO_VALID NO_OUTPUT
   TestAdaptiveClusters.cxx
   TestBoundarySlice.cxx
+  TestCurviFlowPipeline.cxx
   TestFuzzPipeline.cxx
   TestGPUBlockHalo.cxx
   TestGPUContext.cxx

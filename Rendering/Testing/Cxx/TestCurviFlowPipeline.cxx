@@ -1,0 +1,167 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// vtkCurviFlowPipeline, the object behind every front end, on the CPU backend (no context):
+// - its texture equals a hand-wired resample -> seed region -> advection with the same settings
+//   (max |difference| 0), and its defaults are the project's: DefaultRunSteps steps that carry
+//   the dye DefaultRunBodies body lengths, trails of DefaultTrailBodies;
+// - an Update without changes re-executes nothing (the advection's output is the same object
+//   at the same modification time), so a representation may call it before every render;
+// - Advance on the CPU runs the advection that many steps longer, and the next Update starts
+//   over (AdvancedSteps 0);
+// - the report says what it chose (texture dims = grid dims at factor 1, the seeds' region);
+// - the bad inputs fail with a message: no input, a colour array the grid lacks, seeds outside
+//   the grid, a factor over the memory budget, a grid without volume.
+#include "CurviFlowPipelineReport.h"
+#include "CurviFlowSeedRegion.h"
+#include "CurviFlowTestMacros.h"
+#include "FlowScaleKernel.h"
+#include "vtkCToCSpaceResample.h"
+#include "vtkCurviFlowPipeline.h"
+#include "vtkCurviFlowSeedRegionStage.h"
+#include "vtkCurvilinearFlowSource.h"
+#include "vtkOpenGLTextureAdvection.h"
+
+#include "vtkCellArray.h"
+#include "vtkDataArray.h"
+#include "vtkImageData.h"
+#include "vtkNew.h"
+#include "vtkPointData.h"
+#include "vtkPoints.h"
+#include "vtkPolyData.h"
+#include "vtkStructuredGrid.h"
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+namespace
+{
+/// A pipeline on @p grid on the CPU backend at one texel per node, with @p steps steps.
+void CPUPipeline(vtkCurviFlowPipeline* p, vtkStructuredGrid* grid, int steps)
+{
+  p->SetInputData(grid);
+  p->SetBackend(vtkCurviFlowPipeline::CPU);
+  p->SetSamplingFactor(1.0);
+  p->SetNumberOfSteps(steps);
+}
+
+/// The largest |a - b| of two images' active scalars (infinity when they do not match).
+double MaxDifference(vtkImageData* a, vtkImageData* b)
+{
+  vtkDataArray* x = a ? a->GetPointData()->GetScalars() : nullptr;
+  vtkDataArray* y = b ? b->GetPointData()->GetScalars() : nullptr;
+  if (!x || !y || x->GetNumberOfTuples() != y->GetNumberOfTuples())
+    return HUGE_VAL;
+  double m = 0.0;
+  for (vtkIdType i = 0; i < x->GetNumberOfTuples(); ++i)
+    m = std::max(m, std::abs(x->GetTuple1(i) - y->GetTuple1(i)));
+  return m;
+}
+
+/// True when the last error of @p p contains @p text.
+bool Says(vtkCurviFlowPipeline* p, const char* text)
+{
+  const bool says = std::string(p->GetLastError()).find(text) != std::string::npos;
+  if (!says)
+    std::cerr << "expected '" << text << "', the error was '" << p->GetLastError() << "'\n";
+  return says;
+}
+} // namespace
+
+int TestCurviFlowPipeline(int, char*[])
+{
+  vtkNew<vtkCurvilinearFlowSource> src;
+  src->SetCaseToPotentialCylinder();
+  src->SetDimensions(17, 33, 5);
+  src->Update();
+  vtkStructuredGrid* grid = src->GetOutput();
+  constexpr int Steps = 12;
+
+  vtkNew<vtkCurviFlowPipeline> pipeline;
+  CPUPipeline(pipeline, grid, Steps);
+  CF_CHECK_MSG(pipeline->Update(), pipeline->GetLastError());
+
+  // The same stages wired by hand with the pipeline's settings.
+  vtkNew<vtkCToCSpaceResample> cspace;
+  cspace->SetInputData(grid);
+  vtkNew<vtkCurviFlowSeedRegionStage> seeding;
+  seeding->SetInputConnection(cspace->GetOutputPort());
+  seeding->SetGridData(grid);
+  seeding->SetVelocityArray("Velocity");
+  vtkNew<vtkOpenGLTextureAdvection> adv;
+  adv->SetInputConnection(seeding->GetOutputPort());
+  adv->SetGridData(grid);
+  adv->SetBackend(vtkOpenGLTextureAdvection::CPU);
+  adv->UseFlowTermDefaults();
+  adv->SetNumberOfSteps(Steps);
+  adv->ContinuousInjectionOn();
+  adv->SetAttenuation(0.0);
+  adv->SetScheme(vtkTextureAdvection::MACCORMACK);
+  adv->SetInitialTexture(vtkTextureAdvection::SPARSE_NOISE);
+  adv->SetSpotDensity(pipeline->GetSpotDensity());
+  adv->SetSeedRegionArrayName(curviflow::SeedRegionName);
+  adv->Update();
+  auto* mine = vtkImageData::SafeDownCast(pipeline->GetAdvection()->GetOutputDataObject(0));
+  const double diff = MaxDifference(mine, adv->GetOutput());
+  CF_CHECK_MSG(diff == 0.0, "the pipeline's texture differs from the hand-wired one by " << diff);
+
+  // The defaults in the flow's terms, and the report.
+  const curviflow::PipelineReport& r = pipeline->GetReport();
+  const double bodies = r.Steps * r.Dt * r.ReferenceSpeed / r.BodyLength;
+  CF_CHECK_MSG(r.Steps == Steps && r.Backend == "CPU", r.Steps << " steps on the " << r.Backend);
+  CF_CHECK_MSG(std::abs(bodies - Steps * curviflow::DefaultBodyLengthsPerStep) < 1e-9,
+    "the run carries the dye " << bodies << " body lengths");
+  CF_CHECK(r.TrailBodies == curviflow::DefaultTrailBodies && r.Attenuation > 0.0);
+  CF_CHECK(r.TextureDims[0] == 17 && r.TextureDims[1] == 33 && r.TextureDims[2] == 5);
+  CF_CHECK(r.SeedRegion && r.Seeds.Texels == 17 * 33 * 5);
+  CF_CHECK(pipeline->GetReportText().find("seeds:") != std::string::npos);
+  vtkNew<vtkCurviFlowPipeline> defaults;
+  CF_CHECK(defaults->GetNumberOfSteps() == curviflow::DefaultRunSteps &&
+    defaults->GetTrailBodyLengths() == curviflow::DefaultTrailBodies);
+
+  // An Update without changes re-executes nothing; Advance on the CPU runs longer.
+  vtkDataObject* before = pipeline->GetAdvection()->GetOutputDataObject(0);
+  const vtkMTimeType time = before->GetMTime();
+  CF_CHECK(pipeline->Update());
+  CF_CHECK(
+    pipeline->GetAdvection()->GetOutputDataObject(0) == before && before->GetMTime() == time);
+  CF_CHECK(!pipeline->AnimatesOnGPU() && pipeline->Advance(5));
+  CF_CHECK(
+    pipeline->GetAdvancedSteps() == 5 && pipeline->GetAdvection()->GetNumberOfSteps() == Steps + 5);
+  CF_CHECK(pipeline->Update() && pipeline->GetAdvancedSteps() == 0 &&
+    pipeline->GetAdvection()->GetNumberOfSteps() == Steps);
+
+  // Bad input: a clear error (GetLastError; not displayed here) and a failed update.
+  vtkObject::GlobalWarningDisplayOff();
+  vtkNew<vtkCurviFlowPipeline> empty;
+  CF_CHECK(!empty->Update() && Says(empty, "No input"));
+  pipeline->SetColorArrayName("NoSuchArray");
+  CF_CHECK(!pipeline->Update() && Says(pipeline, "no point array 'NoSuchArray'"));
+  pipeline->SetColorArrayName("");
+  vtkNew<vtkPolyData> seeds;
+  vtkNew<vtkPoints> far;
+  far->InsertNextPoint(100.0, 100.0, 100.0);
+  vtkNew<vtkCellArray> verts;
+  const vtkIdType id = 0;
+  verts->InsertNextCell(1, &id);
+  seeds->SetPoints(far);
+  seeds->SetVerts(verts);
+  pipeline->SetSeedData(seeds);
+  pipeline->SetInitialTexture(vtkTextureAdvection::DYE_SEEDS);
+  CF_CHECK(!pipeline->Update() && Says(pipeline, "the seeds lie entirely outside the grid"));
+  pipeline->SetInitialTexture(vtkTextureAdvection::SPARSE_NOISE);
+  pipeline->SetMemoryBudget(1.0);
+  pipeline->SetSamplingFactor(40.0);
+  CF_CHECK(!pipeline->Update() && Says(pipeline, "exceeds the memory budget"));
+  vtkNew<vtkStructuredGrid> flat;
+  flat->DeepCopy(grid);
+  for (vtkIdType i = 0; i < flat->GetNumberOfPoints(); ++i)
+  {
+    double x[3];
+    flat->GetPoint(i, x);
+    flat->GetPoints()->SetPoint(i, x[0], x[1], 0.0);
+  }
+  vtkNew<vtkCurviFlowPipeline> planar;
+  CPUPipeline(planar, flat, 2);
+  CF_CHECK(!planar->Update() && Says(planar, "the grid has no volume"));
+  return EXIT_SUCCESS;
+}
