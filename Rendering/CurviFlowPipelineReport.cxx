@@ -125,6 +125,44 @@ const char* ModeName(int mode)
   }
 }
 
+void PipelineReport::FromAdvection(vtkTextureAdvection* adv)
+{
+  this->Backend = adv->GetLastBackend();
+  this->Steps = adv->GetNumberOfSteps();
+  this->Dt = adv->GetLastTimeStep();
+  this->ReferenceSpeed = adv->GetLastReferenceSpeed();
+  this->BodyLength = adv->GetLastBodyLength();
+  this->BodyFromWalls = adv->GetLastBodyFromWalls();
+  this->Attenuation = adv->GetLastAttenuation();
+  this->TrailBodies = adv->GetTrailBodyLengths();
+  this->SubStepMean = adv->GetLastSubStepMean();
+  this->SubStepMaximum = adv->GetLastSubStepMaximum();
+  this->CappedFraction = adv->GetLastCappedFraction();
+  this->InitialTexture = adv->GetInitialTexture();
+  this->Scheme = adv->GetScheme();
+  this->Pulse = adv->GetInjectionPeriod();
+}
+
+void PipelineReport::FromMapper(vtkCurvilinearSliceMapper* m)
+{
+  this->Mode = m->GetMode();
+  m->GetClusterSize(this->Cluster);
+  this->Depth = m->GetSubdivisionDepth();
+  this->PreIntegration = m->GetPreIntegration();
+  this->Jittering = m->GetUseJittering();
+  this->FrameTimeTarget = m->GetFrameTimeTarget();
+  this->Triangles = m->GetLastTriangleCount();
+  this->Culled = m->GetLastCulledCells();
+  this->Skipped = m->GetLastSkippedCells();
+  this->AdaptiveClusters = m->GetLastAdaptiveClusters();
+  this->AdaptiveDeviation = m->GetLastAdaptiveDeviation();
+  this->Tau = m->GetLastTau();
+  this->FrameTime = m->GetLastFrameTime();
+  this->ShallowSlices = m->GetLastShallowSlices();
+  this->MaximumTriangles = m->GetMaximumSliceTriangles();
+  this->GeometrySeconds = m->GetLastGeometryTime();
+}
+
 std::string PipelineReport::Text() const
 {
   const bool several = this->Blocks > 1;

@@ -15,6 +15,9 @@
 
 #include <string>
 
+class vtkCurvilinearSliceMapper;
+class vtkTextureAdvection;
+
 namespace curviflow
 {
 /// What a vtkCurviFlowPipeline update and its last frame did and found.
@@ -56,6 +59,11 @@ struct CURVIFLOWRENDERING_EXPORT PipelineReport
   double AdaptiveDeviation = 0.0, Tau = 0.0, FrameTime = 0.0, GeometrySeconds = 0.0;
   /// Wall-clock seconds of the last update: resample, sizing, advection.
   double ResampleSeconds = 0.0, SizingSeconds = 0.0, AdvectionSeconds = 0.0;
+
+  /// The advection's choices and statistics of its last update (backend, step, scales, ...).
+  void FromAdvection(vtkTextureAdvection* advection);
+  /// The mapper's settings and its last frame's statistics.
+  void FromMapper(vtkCurvilinearSliceMapper* mapper);
 
   /// The report's lines: grid, texture, texture size, flow scales, advection, slicing, seeds
   /// and (with a focus) focus, each ending in a newline.

@@ -613,7 +613,7 @@ bool vtkCurviFlowPipeline::Update()
   return true;
 }
 
-void vtkCurviFlowPipeline::FillReport(vtkDataObject* input)
+void vtkCurviFlowPipeline::FillReport(vtkDataObject*)
 {
   curviflow::PipelineReport& r = this->Internals->Report;
   vtkImageData* image = this->Internals->Images[0];
@@ -622,49 +622,17 @@ void vtkCurviFlowPipeline::FillReport(vtkDataObject* input)
   curviflow::PeriodicAxes(image, r.TextureDims, r.Periodic);
   r.Blocks = this->Internals->Grids.size();
   r.Interfaces = InterfacesOf(this->CSpace->GetOutputDataObject(0));
-  (void)input;
-  vtkOpenGLTextureAdvection* adv = this->Advection;
-  r.Backend = adv->GetLastBackend();
-  r.Steps = adv->GetNumberOfSteps();
-  r.Dt = adv->GetLastTimeStep();
-  r.ReferenceSpeed = adv->GetLastReferenceSpeed();
-  r.BodyLength = adv->GetLastBodyLength();
-  r.BodyFromWalls = adv->GetLastBodyFromWalls();
-  r.Attenuation = adv->GetLastAttenuation();
-  r.TrailBodies = adv->GetTrailBodyLengths();
-  r.SubStepMean = adv->GetLastSubStepMean();
-  r.SubStepMaximum = adv->GetLastSubStepMaximum();
-  r.CappedFraction = adv->GetLastCappedFraction();
-  r.InitialTexture = adv->GetInitialTexture();
-  r.Scheme = adv->GetScheme();
-  r.Pulse = adv->GetInjectionPeriod();
+  r.FromAdvection(this->Advection);
   r.SeedRegion = this->Seeding->GetEnabled();
   r.Seeds = this->Seeding->GetLastReport();
 }
 
 const curviflow::PipelineReport& vtkCurviFlowPipeline::GetReport()
 {
-  // The slicing: the mapper's settings and its last frame.
   curviflow::PipelineReport& r = this->Internals->Report;
-  vtkCurvilinearSliceMapper* m = this->Mapper;
-  r.Mode = m->GetMode();
-  m->GetClusterSize(r.Cluster);
-  r.Depth = m->GetSubdivisionDepth();
+  r.FromMapper(this->Mapper); // (the slicing of the last frame)
   r.SlicesPerDiagonal = this->SlicesPerDiagonal;
-  r.PreIntegration = m->GetPreIntegration();
-  r.Jittering = m->GetUseJittering();
   r.ColorArray = this->ColorArrayName;
-  r.FrameTimeTarget = m->GetFrameTimeTarget();
-  r.Triangles = m->GetLastTriangleCount();
-  r.Culled = m->GetLastCulledCells();
-  r.Skipped = m->GetLastSkippedCells();
-  r.AdaptiveClusters = m->GetLastAdaptiveClusters();
-  r.AdaptiveDeviation = m->GetLastAdaptiveDeviation();
-  r.Tau = m->GetLastTau();
-  r.FrameTime = m->GetLastFrameTime();
-  r.ShallowSlices = m->GetLastShallowSlices();
-  r.MaximumTriangles = m->GetMaximumSliceTriangles();
-  r.GeometrySeconds = m->GetLastGeometryTime();
   return r;
 }
 
