@@ -15,6 +15,14 @@ if (CURVIFLOW_PYTHON_PACKAGE_DIR)
   set_tests_properties(CurviFlow::Python-TestSliceMapper PROPERTIES
     ENVIRONMENT "PYTHONPATH=${CURVIFLOW_PYTHON_PACKAGE_DIR}"
     LABELS "CurviFlow::Python")
+  # Every PrintSelf prints every property its class's header declares (issue 26, item 6):
+  # judged by the exit code (1 names the missing properties; 125: no class could be created).
+  add_test(NAME CurviFlow::Python-TestPrintSelf
+    COMMAND "${CURVIFLOW_PYTHON_EXECUTABLE}" "${PROJECT_SOURCE_DIR}/Testing/TestPrintSelf.py"
+      "${PROJECT_SOURCE_DIR}")
+  set_tests_properties(CurviFlow::Python-TestPrintSelf PROPERTIES
+    ENVIRONMENT "PYTHONPATH=${CURVIFLOW_PYTHON_PACKAGE_DIR}"
+    SKIP_RETURN_CODE 125 LABELS "CurviFlow::Python")
 endif ()
 
 # The example programs' data files: CGNS against .vtm, cell data, .pvts pieces, bad files.
