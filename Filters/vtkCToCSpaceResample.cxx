@@ -767,9 +767,9 @@ void vtkCToCSpaceResample::PrintSelf(ostream& os, vtkIndent indent)
   this->Superclass::PrintSelf(os, indent);
   os << indent << "OutputDimensions: " << this->OutputDimensions[0] << " "
      << this->OutputDimensions[1] << " " << this->OutputDimensions[2] << "\n";
-  os << indent << "SamplingFactor: " << this->SamplingFactor << " (per axis "
-     << this->AxisSamplingFactors[0] << " " << this->AxisSamplingFactors[1] << " "
-     << this->AxisSamplingFactors[2] << ")\n";
+  os << indent << "SamplingFactor: " << this->SamplingFactor << "\n";
+  os << indent << "AxisSamplingFactors: " << this->AxisSamplingFactors[0] << " "
+     << this->AxisSamplingFactors[1] << " " << this->AxisSamplingFactors[2] << "\n";
   os << indent << "PowerOfTwo: " << this->PowerOfTwo << "\n";
   os << indent << "SingularityTolerance: " << this->SingularityTolerance << "\n";
   os << indent << "DegenerateCellTolerance: " << this->DegenerateCellTolerance << "\n";
@@ -782,7 +782,8 @@ void vtkCToCSpaceResample::PrintSelf(ostream& os, vtkIndent indent)
      << "BlankingArrayName: " << (this->BlankingArrayName ? this->BlankingArrayName : "(none)")
      << "\n";
   os << indent << "SanitizeNonFiniteVectors: " << this->SanitizeNonFiniteVectors << "\n";
-  os << indent << "OutputPrecision: " << this->OutputPrecision << "\n";
+  os << indent << "OutputPrecision: "
+     << (this->OutputPrecision == DOUBLE_PRECISION ? "DoublePrecision" : "SinglePrecision") << "\n";
   os << indent << "MaximumOutputMemory: " << this->MaximumOutputMemory << " MiB\n";
   os << indent << "KeepWorkspace: " << this->KeepWorkspace << "\n";
 }

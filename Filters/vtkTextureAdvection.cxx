@@ -709,6 +709,7 @@ void vtkTextureAdvection::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "LastReferenceSpeed: " << this->LastReferenceSpeed << "\n";
   os << indent << "LastBodyLength: " << this->LastBodyLength
      << (this->LastBodyFromWalls ? " (walls)" : " (domain)") << "\n";
+  os << indent << "LastBodyFromWalls: " << this->LastBodyFromWalls << "\n";
   os << indent << "LastAttenuation: " << this->LastAttenuation << "\n";
   os << indent << "MaximumSubSteps: " << this->MaximumSubSteps << "\n";
   os << indent << "SubStepTexels: " << this->SubStepTexels << "\n";
@@ -719,14 +720,17 @@ void vtkTextureAdvection::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "InjectionPeriod: " << this->InjectionPeriod << "\n";
   os << indent << "InjectionSteps: " << this->InjectionSteps << "\n";
   os << indent << "LastTimeStep: " << this->LastTimeStep << "\n";
-  os << indent << "Integrator: " << this->Integrator << "\n";
+  const char* integrators[3] = { "Euler", "RK2", "RK4" };
+  os << indent << "Integrator: " << integrators[this->Integrator] << "\n";
   const char* schemes[3] = { "SemiLagrangian", "MacCormack", "LevelSet" };
   os << indent << "Scheme: " << schemes[this->Scheme] << "\n";
   os << indent << "LevelSetBand: " << this->LevelSetBand << "\n";
   os << indent << "InterfaceWidth: " << this->InterfaceWidth << "\n";
   os << indent << "ReinitializationInterval: " << this->ReinitializationInterval << "\n";
-  os << indent << "Mode: " << this->Mode << "\n";
-  os << indent << "InitialTexture: " << this->InitialTexture << "\n";
+  os << indent << "Mode: " << (this->Mode == COORDINATES ? "Coordinates" : "Property") << "\n";
+  const char* textures[6] = { "WhiteNoise", "SparseNoise", "DyeBox", "DyeSphere", "InputTexture",
+    "DyeSeeds" };
+  os << indent << "InitialTexture: " << textures[this->InitialTexture] << "\n";
   os << indent << "Seed: " << this->Seed << "\n";
   os << indent << "SpotRadius: " << this->SpotRadius << "\n";
   os << indent << "SpotDensity: " << this->SpotDensity << "\n";
@@ -741,7 +745,8 @@ void vtkTextureAdvection::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "ContinuousInjection: " << this->ContinuousInjection << "\n";
   os << indent << "NoiseBlend: " << this->NoiseBlend << "\n";
   os << indent << "InflowValue: " << this->InflowValue << "\n";
-  os << indent << "TexturePrecision: " << this->TexturePrecision << "\n";
+  const char* precisions[3] = { "Float32", "Float16", "UInt8" };
+  os << indent << "TexturePrecision: " << precisions[this->TexturePrecision] << "\n";
   os << indent << "BlocksAsOneField: " << this->BlocksAsOneField << "\n";
   os << indent << "LastHaloWidth: " << this->LastHaloWidth << "\n";
   os << indent << "LastHaloTexels: " << this->LastHaloTexels << "\n";
