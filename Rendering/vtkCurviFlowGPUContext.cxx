@@ -237,5 +237,9 @@ void vtkCurviFlowGPUContext::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "RenderWindow: " << this->Window.GetPointer()
      << (this->OwnsWindow ? " (own offscreen window)" : "") << "\n";
   os << indent << "MinimumTextureSize: " << this->MinimumTextureSize << "\n";
+  os << indent << "Usable: " << this->Usable << "\n";
+  os << indent << "OpenGLMajorVersion: " << this->Major << "\n";
+  os << indent << "OpenGLMinorVersion: " << this->Minor << "\n";
+  os << indent << "Maximum3DTextureSize: " << this->Max3DTextureSize << "\n";
   os << indent << "Status: " << this->Status << "\n";
 }

@@ -640,17 +640,26 @@ void vtkCurvilinearSliceMapper::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "FrameTimeTarget: " << this->FrameTimeTarget << "\n";
   os << indent << "SubdivisionDepth: " << this->SubdivisionDepth << "\n";
   os << indent << "SampleDistance: " << this->SampleDistance << "\n";
+  os << indent << "SliceCountFromTexture: " << this->SliceCountFromTexture << "\n";
+  os << indent << "LastSlicesFromTexture: " << this->LastSlicesFromTexture << "\n";
   os << indent << "MaximumNumberOfPlanes: " << this->MaximumNumberOfPlanes << "\n";
   os << indent << "ColorArrayName: " << (this->ColorArrayName ? this->ColorArrayName : "(none)")
      << "\n";
   os << indent << "OpacityModulationArrayName: "
-     << (this->OpacityModulationArrayName ? this->OpacityModulationArrayName : "(none)") << " over "
-     << this->OpacityModulationRange[0] << " .. " << this->OpacityModulationRange[1] << "\n";
+     << (this->OpacityModulationArrayName ? this->OpacityModulationArrayName : "(none)") << "\n";
+  os << indent << "OpacityModulationRange: " << this->OpacityModulationRange[0] << " "
+     << this->OpacityModulationRange[1] << "\n";
   os << indent << "TextureProvider: " << this->Internals->Provider.GetPointer() << "\n";
   os << indent << "FloatingPointBlending: " << this->FloatingPointBlending << "\n";
   os << indent << "PreIntegration: " << this->PreIntegration << "\n";
   os << indent << "UseJittering: " << this->UseJittering << "\n";
+  os << indent << "LastFloatingPointBlending: " << this->LastFloatingPointBlending << "\n";
   os << indent << "LastTriangleCount: " << this->LastTriangleCount << "\n";
+  os << indent << "LastReferenceSamples: " << this->LastReferenceSamples << "\n";
+  os << indent << "LastAdaptiveClusters: " << this->LastAdaptiveClusters << "\n";
+  os << indent << "LastAdaptiveDeviation: " << this->LastAdaptiveDeviation << "\n";
+  os << indent << "LastTau: " << this->LastTau << "\n";
+  os << indent << "LastFrameTime: " << this->LastFrameTime << "\n";
   os << indent << "LastPlaneCount: " << this->LastPlaneCount << "\n";
   os << indent << "LastBlockCount: " << this->LastBlockCount << "\n";
   os << indent << "LastGeometryTime: " << this->LastGeometryTime << "\n";

@@ -460,8 +460,10 @@ void vtkGPUTextureAdvector::ReleaseGraphicsResources(vtkWindow* window)
 void vtkGPUTextureAdvector::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
+  os << indent << "RenderWindow: " << this->GPU->GetRenderWindow() << "\n";
   os << indent << "HardwareInterpolation: " << this->HardwareInterpolation << "\n";
-  os << indent << "TexturePrecision: " << this->TexturePrecision << "\n";
+  const char* precisions[3] = { "Float32", "Float16", "UInt8" };
+  os << indent << "TexturePrecision: " << precisions[this->TexturePrecision] << "\n";
   os << indent << "Dimensions: " << this->Dims[0] << " " << this->Dims[1] << " " << this->Dims[2]
      << "\n";
   os << indent << "LastError: " << this->LastError << "\n";

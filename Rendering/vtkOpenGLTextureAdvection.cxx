@@ -493,4 +493,9 @@ void vtkOpenGLTextureAdvection::PrintSelf(ostream& os, vtkIndent indent)
   this->Superclass::PrintSelf(os, indent);
   os << indent << "Backend: " << (this->Backend == GPU ? "GPU" : "CPU") << "\n";
   os << indent << "HardwareInterpolation: " << this->HardwareInterpolation << "\n";
+  os << indent << "RenderWindow: " << this->Advector->GetRenderWindow() << "\n";
+  os << indent << "AnimationSteps: " << this->AnimationSteps << "\n";
+  os << indent << "GPUError: " << (this->GPUError.empty() ? "(none)" : this->GPUError) << "\n";
+  os << indent << "Advector: " << this->Advector.GetPointer() << "\n";
+  os << indent << "TextureProvider: " << this->TextureProvider.GetPointer() << "\n";
 }
