@@ -357,7 +357,7 @@ void Usage()
        "  --parallel              parallel projection\n"
        "  --size W H              image size (default 600 450)\n"
        "  --frames N              write N frames, advancing --steps-per-frame steps each\n"
-       "  --steps-per-frame K     (default 4)\n"
+       "  --steps-per-frame K     (default 8)\n"
        "  --movie FILE.ogv        the frames also as an Ogg Theora movie (needs --frames)\n"
        "  --save-textures DIR     the advected C-Space textures (textures.vtm of .vti) and the\n"
        "                          grid with the texture at its nodes (grid-textures.vtm of .vts)\n"

@@ -27,7 +27,7 @@ struct Options
   std::string Xyz, Q, Vts, Array, Out = "out", Mode = "percell";
   int Cluster[3] = { 2, 2, 2 };
   int Samples = defaults::SlicesPerDiagonal, Steps = curviflow::DefaultRunSteps, Frames = 0,
-      PerFrame = 4;
+      PerFrame = defaults::StepsPerFrame;
   std::vector<int> Blocks; ///< the blocks to show (empty: all)
   int Depth = 2, RakeSeeds = 7;
   double DyeRadius = defaults::DyeRadius, Spots = defaults::SpotDensity;

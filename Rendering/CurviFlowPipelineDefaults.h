@@ -18,6 +18,8 @@ constexpr double DyeRadius = 1.0;
 /// Steps of an injection pulse while animating (bands that travel along the flow; streaks
 /// of steady injection stand still in a steady flow).
 constexpr int AnimationPulse = 24;
+/// Steps between the frames of an animation (Advance): bands that visibly travel.
+constexpr int StepsPerFrame = 8;
 /// The texture from the screen: texels per pixel of the cells' screen size, the memory budget
 /// of all textures (MiB) and the time budget of the advection (seconds; 0: none).
 constexpr double PixelsPerTexel = 1.0;

@@ -3,7 +3,7 @@
 Debian's vtkmodules and this project's curviflow package on PYTHONPATH).
 
     curviflow_picture.py [DATA] [--xyz XYZ --q Q] [--array NAME] [--steps N] [--size W H]
-                         [--time-budget S] [--out PICTURE.png]
+                         [--factor F] [--out PICTURE.png]
 
 DATA is a .vts, .pvts, .vtm (structured grids) or .cgns file (every structured zone; a cell
 velocity is moved to the points); --xyz/--q read PLOT3D (single or multi-grid, velocity =
@@ -123,15 +123,15 @@ def main():
     p.add_argument("--steps", type=int, default=-1,
                    help="advection steps (default: the library's, in the flow's terms)")
     p.add_argument("--size", type=int, nargs=2, default=(600, 450))
-    p.add_argument("--time-budget", type=float, default=-1.0,
-                   help="seconds of advection the texture's size may cost (0: no limit; "
-                        "default: the library's)")
+    p.add_argument("--factor", type=float, default=0.0,
+                   help="texels per cell (default: from the screen, within the library's "
+                        "memory and time budgets)")
     p.add_argument("--out", default="curviflow.png")
     args = p.parse_args()
     if not -1 <= args.steps <= 100000 or not all(16 <= s <= 8192 for s in args.size):
         fail("--steps in [0, 100000] and --size in [16, 8192], please")
-    if args.time_budget != -1.0 and not 0.0 <= args.time_budget <= 1e7:
-        fail("--time-budget in [0, 1e7], please")
+    if args.factor != 0.0 and not 1e-3 <= args.factor <= 64.0:
+        fail("--factor in [0.001, 64], please")
     data, grids = structured(read(args), args.array)
 
     # VTK's X window aborts the process when the display refuses it (an Xvfb resetting after
@@ -152,8 +152,8 @@ def main():
     pipeline.SetRenderer(ren)
     if args.steps >= 0:
         pipeline.SetNumberOfSteps(args.steps)
-    if args.time_budget >= 0.0:
-        pipeline.SetTimeBudget(args.time_budget)
+    if args.factor > 0.0:
+        pipeline.SetSamplingFactor(args.factor)
     # The body (the no-slip walls), the outline and a camera that sees the body across the flow.
     if not pipeline.AddContext(ren):
         fail(pipeline.GetLastError())

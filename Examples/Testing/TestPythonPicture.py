@@ -17,8 +17,9 @@ from picture_checks import covered, pixels
 COVERED_FRACTION = 0.02  # of the pixels, not background
 BACKGROUND_LEVEL = 24    # a pixel with a channel this far from the background's is not it
 SAME_LEVELS = 0.5        # mean |CGNS - vtm| per channel
-# (No time budget: the texture's size then follows the screen alone, the same in every run.)
-SMALL = ["--size", "200", "150", "--steps", "20", "--time-budget", "0"]
+# (One texel per cell: the same texture in every run; from the screen, its size would follow a
+# step's measured cost.)
+SMALL = ["--size", "200", "150", "--steps", "20", "--factor", "1"]
 
 
 def main():
