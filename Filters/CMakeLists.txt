@@ -4,7 +4,8 @@ set(classes
   vtkCurvilinearFlowSource
   vtkCurvilinearWallFilter
   vtkCurviFlowSeedRegionStage
-  vtkTextureAdvection)
+  vtkTextureAdvection
+  vtkTextureSeeding)
 
 vtk_module_add_module(CurviFlow::Filters
   CLASSES ${classes}
@@ -12,8 +13,8 @@ vtk_module_add_module(CurviFlow::Filters
     CurviFlowFlowScales.cxx CurviFlowSeedRegion.cxx
     vtkTextureAdvectionSchemes.cxx
     vtkTextureAdvectionBlocks.cxx vtkTextureAdvectionFlowScales.cxx
-    vtkTextureAdvectionSeeding.cxx
+    vtkTextureSeedingDye.cxx
   NOWRAP_HEADERS CurviFlowFieldContract.h CurviFlowFlowScales.h CurviFlowGridPoints.h
     CurviFlowSeedRegion.h
   PRIVATE_HEADERS CurviFlowBlockConnectivity.h CurviFlowChimera.h CurviFlowCSpaceArrays.h
-    CurviFlowProgressStages.h)
+    CurviFlowProgressStages.h vtkTextureSeedingError.h)

@@ -34,49 +34,6 @@
 
 vtkStandardNewMacro(vtkTextureAdvection);
 
-namespace
-{
-/// The period of each axis of @p image in xi units ((T - 1) * spacing), 0 where not periodic.
-void PeriodsOf(vtkImageData* image, double period[3])
-{
-  int d[3];
-  image->GetDimensions(d);
-  bool periodic[3];
-  curviflow::PeriodicAxes(image, d, periodic);
-  const double* spacing = image->GetSpacing();
-  for (int a = 0; a < 3; ++a)
-  {
-    period[a] = periodic[a] ? (d[a] - 1) * spacing[a] : 0.0;
-  }
-}
-}
-
-void vtkTextureAdvection::MakeSeamConsistent(vtkImageData* image, std::vector<float>& tex)
-{
-  const vtkIdType n = image->GetNumberOfPoints();
-  int d[3];
-  image->GetDimensions(d);
-  bool periodic[3];
-  curviflow::PeriodicAxes(image, d, periodic);
-  for (int a = 0; a < 3; ++a)
-  {
-    if (!periodic[a])
-    {
-      continue;
-    }
-    for (vtkIdType t = 0; t < n; ++t)
-    {
-      const int c[3] = { int(t % d[0]), int((t / d[0]) % d[1]), int(t / (vtkIdType(d[0]) * d[1])) };
-      if (c[a] == d[a] - 1)
-      {
-        int z[3] = { c[0], c[1], c[2] };
-        z[a] = 0;
-        tex[t] = tex[(vtkIdType(z[2]) * d[1] + z[1]) * d[0] + z[0]];
-      }
-    }
-  }
-}
-
 vtkTextureAdvection::~vtkTextureAdvection()
 {
   this->SetSeedRegionArrayName(nullptr);
@@ -107,55 +64,6 @@ int vtkTextureAdvection::FillInputPortInformation(int port, vtkInformation* info
   return 1;
 }
 
-void vtkTextureAdvection::SplatDye(
-  vtkImageData* image, const double xi[3], std::vector<float>& tex) const
-{
-  int d[3];
-  image->GetDimensions(d);
-  const double* sp = image->GetSpacing();
-  double period[3];
-  PeriodsOf(image, period);
-  const double r = this->DyeRadius;
-  // Texel ranges per axis (in texel indices, before wrapping).
-  int lo[3], hi[3];
-  for (int a = 0; a < 3; ++a)
-  {
-    if (d[a] <= 1)
-    {
-      lo[a] = hi[a] = 0;
-      continue;
-    }
-    lo[a] = int(std::floor((xi[a] - r) / sp[a]));
-    hi[a] = int(std::ceil((xi[a] + r) / sp[a]));
-    if (period[a] <= 0.0)
-    {
-      lo[a] = std::max(lo[a], 0);
-      hi[a] = std::min(hi[a], d[a] - 1);
-    }
-  }
-  for (int k = lo[2]; k <= hi[2]; ++k)
-    for (int j = lo[1]; j <= hi[1]; ++j)
-      for (int i = lo[0]; i <= hi[0]; ++i)
-      {
-        int t[3] = { i, j, k };
-        double q = 0.0;
-        for (int a = 0; a < 3; ++a)
-        {
-          const double o = (d[a] > 1 ? t[a] * sp[a] : 0.0) - xi[a];
-          q += o * o;
-          if (period[a] > 0.0)
-          {
-            const int p = d[a] - 1;
-            t[a] = ((t[a] % p) + p) % p;
-          }
-        }
-        if (q <= r * r)
-        {
-          tex[(vtkIdType(t[2]) * d[1] + t[1]) * d[0] + t[0]] = 1.0f;
-        }
-      }
-}
-
 int vtkTextureAdvection::RequestUpdateExtent(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector*)
 {
@@ -172,180 +80,6 @@ int vtkTextureAdvection::RequestUpdateExtent(
     }
   }
   return 1;
-}
-
-bool vtkTextureAdvection::ReadSeedRegion(vtkImageData* image, std::vector<float>& region)
-{
-  region.clear();
-  if (!this->SeedRegionArrayName || !*this->SeedRegionArrayName)
-  {
-    return true;
-  }
-  vtkDataArray* a = image->GetPointData()->GetArray(this->SeedRegionArrayName);
-  if (!a || a->GetNumberOfComponents() != 1 || a->GetNumberOfTuples() != image->GetNumberOfPoints())
-  {
-    vtkErrorMacro("The seed region '" << this->SeedRegionArrayName
-                                      << "' is not a one-component point array of the C-Space "
-                                         "image.");
-    return false;
-  }
-  region.resize(a->GetNumberOfTuples());
-  vtkIdType inside = 0;
-  for (vtkIdType t = 0; t < a->GetNumberOfTuples(); ++t)
-  {
-    const double value = a->GetTuple1(t);
-    const float dense = curviflow::DenseSeedValue;
-    region[t] = value >= dense ? dense : (value > 0.0 ? 1.0f : 0.0f);
-    inside += region[t] > 0.0f;
-  }
-  if (inside == 0)
-  {
-    vtkErrorMacro("The seed region '" << this->SeedRegionArrayName << "' holds no texel.");
-    return false;
-  }
-  return true;
-}
-
-void vtkTextureAdvection::MakeSparseNoise(
-  vtkImageData* image, const float* region, std::vector<float>& tex) const
-{
-  using curviflow::HashUniform;
-  const vtkIdType n = image->GetNumberOfPoints();
-  const std::uint64_t seed = static_cast<std::uint64_t>(static_cast<std::int64_t>(this->Seed));
-  int d[3];
-  image->GetDimensions(d);
-  const double r = std::max(this->SpotRadius, 0.5);
-  const double spotVolume = (4.0 / 3.0) * 3.14159265358979323846 * r * r * r;
-  // Spot centres: anywhere, or at texels of the seed region (jittered by half a texel).
-  std::vector<vtkIdType> inside;
-  for (vtkIdType t = 0; region && t < n; ++t)
-  {
-    if (region[t] > 0.0f && region[t] < curviflow::DenseSeedValue)
-    {
-      inside.push_back(t);
-    }
-    else if (region[t] >= curviflow::DenseSeedValue)
-    {
-      tex[t] = 1.0f; // dyed whole
-    }
-  }
-  if (region && inside.empty())
-  {
-    return; // (only texels dyed whole)
-  }
-  const double room = region ? double(inside.size()) : double(n);
-  const vtkIdType spots =
-    std::max<vtkIdType>(1, vtkIdType(std::llround(this->SpotDensity * room / spotVolume)));
-  const int reach = int(std::ceil(r));
-  for (vtkIdType s = 0; s < spots; ++s)
-  {
-    double c[3];
-    if (region)
-    {
-      const vtkIdType t =
-        inside[std::min<std::size_t>(inside.size() - 1, HashUniform(s, seed + 2) * inside.size())];
-      const vtkIdType at[3] = { t % d[0], (t / d[0]) % d[1], t / (vtkIdType(d[0]) * d[1]) };
-      for (int a = 0; a < 3; ++a)
-      {
-        c[a] =
-          std::min(std::max(at[a] + HashUniform(3 * s + a, seed + 1) - 0.5, 0.0), double(d[a] - 1));
-      }
-    }
-    else
-    {
-      for (int a = 0; a < 3; ++a)
-      {
-        c[a] = HashUniform(3 * s + a, seed + 1) * (d[a] - 1);
-      }
-    }
-    for (int k = std::max(0, int(c[2]) - reach); k <= std::min(d[2] - 1, int(c[2]) + reach + 1);
-         ++k)
-      for (int j = std::max(0, int(c[1]) - reach); j <= std::min(d[1] - 1, int(c[1]) + reach + 1);
-           ++j)
-        for (int i = std::max(0, int(c[0]) - reach); i <= std::min(d[0] - 1, int(c[0]) + reach + 1);
-             ++i)
-        {
-          const double q =
-            (i - c[0]) * (i - c[0]) + (j - c[1]) * (j - c[1]) + (k - c[2]) * (k - c[2]);
-          if (q <= r * r)
-          {
-            tex[(vtkIdType(k) * d[1] + j) * d[0] + i] = 1.0f;
-          }
-        }
-  }
-}
-
-void vtkTextureAdvection::MakeInitialTexture(
-  vtkImageData* image, const float* region, std::vector<float>& tex) const
-{
-  using curviflow::HashUniform;
-  const vtkIdType n = image->GetNumberOfPoints();
-  tex.assign(n, 0.0f);
-  const std::uint64_t seed = static_cast<std::uint64_t>(static_cast<std::int64_t>(this->Seed));
-  switch (this->InitialTexture)
-  {
-    case WHITE_NOISE:
-      for (vtkIdType t = 0; t < n; ++t)
-      {
-        tex[t] = HashUniform(t, seed);
-      }
-      break;
-    case SPARSE_NOISE:
-      this->MakeSparseNoise(image, region, tex);
-      break;
-    case DYE_BOX:
-    case DYE_SPHERE:
-    {
-      // Periodic axes (field data of vtkCToCSpaceResample) wrap: dye placed on a seam shows
-      // on both sides of it. Period in xi units: (T - 1) * spacing.
-      double period[3];
-      PeriodsOf(image, period);
-      // Signed offset of xi from the reference along an axis, by the minimum image.
-      auto offset = [&](int a, double xi, double ref)
-      {
-        double o = xi - ref;
-        if (period[a] > 0.0)
-        {
-          o -= period[a] * std::round(o / period[a]);
-        }
-        return o;
-      };
-      for (vtkIdType t = 0; t < n; ++t)
-      {
-        double xi[3];
-        image->GetPoint(t, xi); // C-Space coordinates
-        bool inside = true;
-        if (this->InitialTexture == DYE_BOX)
-        {
-          for (int a = 0; a < 3; ++a)
-          {
-            const double lo = this->DyeBox[2 * a], width = this->DyeBox[2 * a + 1] - lo;
-            double o = xi[a] - lo; // position relative to the box start
-            if (period[a] > 0.0)
-            {
-              o -= period[a] * std::floor((o + 1e-12) / period[a]);
-            }
-            inside = inside && o >= -1e-12 && o <= width + 1e-12;
-          }
-        }
-        else
-        {
-          double q = 0.0;
-          for (int a = 0; a < 3; ++a)
-          {
-            const double o = offset(a, xi[a], this->DyeCenter[a]);
-            q += o * o;
-          }
-          inside = q <= this->DyeRadius * this->DyeRadius;
-        }
-        tex[t] = inside ? 1.0f : 0.0f;
-      }
-      break;
-    }
-    default:
-      break;
-  }
-  MakeSeamConsistent(image, tex);
 }
 
 void vtkTextureAdvection::Quantise(std::vector<float>& v) const
@@ -468,25 +202,20 @@ bool vtkTextureAdvection::PrepareInitialTexture(vtkImageData* input, const Block
   {
     return this->ReadInitialTexture(sources.Texture, dims, initial);
   }
-  std::vector<float> region;
-  if (!this->ReadSeedRegion(input, region))
+  // The built-in textures are vtkTextureSeeding's, with this filter's seeding properties.
+  vtkNew<vtkTextureSeeding> seeding;
+  seeding->SetTexture(this->InitialTexture);
+  seeding->SetSeed(this->Seed);
+  seeding->SetSpotRadius(this->SpotRadius);
+  seeding->SetSpotDensity(this->SpotDensity);
+  seeding->SetDyeCenter(this->DyeCenter);
+  seeding->SetDyeRadius(this->DyeRadius);
+  seeding->SetDyeBox(this->DyeBox);
+  seeding->SetSeedRegionArrayName(this->SeedRegionArrayName);
+  if (!seeding->SeedBlock(input, sources.Grid, sources.Seeds, initial, output->GetFieldData()))
   {
+    vtkErrorMacro(<< seeding->GetLastError());
     return false;
-  }
-  if (this->InitialTexture == DYE_SEEDS)
-  {
-    if (!this->SeedDye(input, sources.Grid, sources.Seeds, initial, output))
-    {
-      return false;
-    }
-  }
-  else
-  {
-    this->MakeInitialTexture(input, region.empty() ? nullptr : region.data(), initial);
-  }
-  for (std::size_t t = 0; t < region.size(); ++t)
-  {
-    initial[t] *= std::min(region[t], 1.0f);
   }
   return true;
 }

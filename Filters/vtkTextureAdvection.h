@@ -29,6 +29,7 @@
 #define vtkTextureAdvection_h
 
 #include "CurviFlowFiltersModule.h" // for export macro
+#include "vtkTextureSeeding.h"      // for the seeding defaults
 #include "vtkImageAlgorithm.h"
 
 #include <string> // for the scales' array name
@@ -434,14 +435,6 @@ protected:
   /// Copy component 0 of @p texture's point scalars (@p dims texels, finite) into @p initial;
   /// false with an error when it is missing, of other dimensions, or not finite.
   bool ReadInitialTexture(vtkImageData* texture, const int dims[3], std::vector<float>& initial);
-  /// Fill @p texture (one value per texel) with the built-in initial texture.
-  void MakeInitialTexture(
-    vtkImageData* image, const float* region, std::vector<float>& texture) const;
-  /// SPARSE_NOISE spots into @p texture (zeroed before), inside @p region when given.
-  void MakeSparseNoise(vtkImageData* image, const float* region, std::vector<float>& texture) const;
-  /// The seed region of @p image (SeedRegionArrayName) as 0/1 per texel into @p region (empty
-  /// without a name); false with an error when it is missing, malformed or empty.
-  bool ReadSeedRegion(vtkImageData* image, std::vector<float>& region);
   /// PROPERTY mode: holes set to InflowValue, quantised, then AdvectValues. False on failure.
   bool AdvectProperty(const curviflow::AdvectionField& field, const std::vector<float>& initial,
     std::vector<float>& result);
@@ -451,20 +444,6 @@ protected:
   /// Give @p output the texture @p result ("AdvectedTexture") and the field data of @p input,
   /// plus the seeding results already on @p output and "AdvectionBackend".
   void StoreResult(vtkImageData* input, vtkImageData* output, const std::vector<float>& result);
-  /// Put dye at P-Space @p seeds located in @p grid (DYE_SEEDS); false with an error on bad
-  /// input.
-  bool SeedDye(vtkImageData* image, vtkStructuredGrid* grid, vtkPolyData* seeds,
-    std::vector<float>& tex, vtkImageData* output);
-  /// Dye along the lines of @p seeds, whose points' C-Space positions are @p coords where
-  /// @p found: each segment bisected until the dye spheres overlap.
-  void SeedLines(vtkImageData* image, const curviflow::StructuredCellLocator& locator,
-    vtkPolyData* seeds, vtkDataArray* coords, const std::vector<char>& found,
-    std::vector<float>& tex) const;
-  /// A periodic axis keeps a duplicated seam texel (T-1 == 0): make @p tex agree there.
-  static void MakeSeamConsistent(vtkImageData* image, std::vector<float>& tex);
-  /// Dye along the part of the P-Space segment @p a - @p b that lies in @p locator's grid.
-  void SeedPartialSegment(vtkImageData* image, const curviflow::StructuredCellLocator& locator,
-    const double a[3], const double b[3], std::vector<float>& tex) const;
   /**
    * Advance @p values by NumberOfSteps PROPERTY-mode steps with the current settings
    * (@p injection empty when ContinuousInjection is off). This is the CPU reference;
@@ -529,9 +508,6 @@ protected:
 
   const char* LastBackend = "CPU";
 
-  /// Splat a dye sphere of DyeRadius at C-Space position @p xi (periodic axes wrap).
-  void SplatDye(vtkImageData* image, const double xi[3], std::vector<float>& tex) const;
-
   int NumberOfSteps = 10;
   double TimeStep = 0.0;
   int Integrator = RK4;
@@ -559,11 +535,11 @@ protected:
   int Mode = PROPERTY;
   int InitialTexture = WHITE_NOISE;
   int Seed = 0;
-  double SpotRadius = 1.5;
+  double SpotRadius = vtkTextureSeeding::DefaultSpotRadius;
   char* SeedRegionArrayName = nullptr;
-  double SpotDensity = 0.01;
+  double SpotDensity = vtkTextureSeeding::DefaultSpotDensity;
   double DyeCenter[3] = { 0, 0, 0 };
-  double DyeRadius = 1.0;
+  double DyeRadius = vtkTextureSeeding::DefaultDyeRadius;
   double DyeBox[6] = { 0, 1, 0, 1, 0, 1 };
   double Attenuation = 0.0;
   bool ContinuousInjection = false;

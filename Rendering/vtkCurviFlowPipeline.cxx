@@ -12,6 +12,7 @@
 #include "vtkCurviFlowSeedRegionStage.h"
 #include "vtkCurvilinearSliceMapper.h"
 #include "vtkOpenGLTextureAdvection.h"
+#include "vtkTextureSeeding.h"
 
 #include "vtkAlgorithmOutput.h"
 #include "vtkColorTransferFunction.h"
@@ -134,8 +135,13 @@ vtkCurviFlowPipeline::vtkCurviFlowPipeline()
   , OpacityThreshold(curviflow::defaults::OpacityThreshold)
   , Internals(new vtkInternals)
 {
-  this->Seeding->SetInputConnection(this->CSpace->GetOutputPort());
+  // resample -> seed region -> seeding (the initial texture) -> advection (its port 0, the
+  // C-Space velocity, and port 1, the initial texture, are the seeding's output).
+  this->SeedRegionStage->SetInputConnection(this->CSpace->GetOutputPort());
+  this->Seeding->SetInputConnection(this->SeedRegionStage->GetOutputPort());
   this->Advection->SetInputConnection(this->Seeding->GetOutputPort());
+  this->Advection->SetInitialTextureConnection(this->Seeding->GetOutputPort());
+  this->Advection->SetInitialTexture(vtkTextureAdvection::INPUT_TEXTURE);
   this->Advection->UseFlowTermDefaults();
   this->Advection->ContinuousInjectionOn();
   this->Advection->SetAttenuation(0.0); // (the trails fade by TrailBodyLengths)
@@ -169,14 +175,14 @@ void vtkCurviFlowPipeline::SetInputData(vtkDataObject* data)
 void vtkCurviFlowPipeline::SetSeedConnection(vtkAlgorithmOutput* output)
 {
   this->Internals->Seeds = output;
-  this->Advection->SetSeedConnection(output);
+  this->Seeding->SetSeedConnection(output);
   this->Modified();
 }
 
 void vtkCurviFlowPipeline::SetSeedData(vtkDataObject* data)
 {
   this->Internals->Seeds = nullptr;
-  this->Advection->SetSeedData(data);
+  this->Seeding->SetSeedData(data);
   this->Modified();
 }
 
@@ -258,7 +264,12 @@ vtkCToCSpaceResample* vtkCurviFlowPipeline::GetResample()
   return this->CSpace;
 }
 
-vtkCurviFlowSeedRegionStage* vtkCurviFlowPipeline::GetSeeding()
+vtkCurviFlowSeedRegionStage* vtkCurviFlowPipeline::GetSeedRegionStage()
+{
+  return this->SeedRegionStage;
+}
+
+vtkTextureSeeding* vtkCurviFlowPipeline::GetSeeding()
 {
   return this->Seeding;
 }
@@ -369,17 +380,20 @@ void vtkCurviFlowPipeline::ConfigureAdvection(vtkDataObject* input)
   vtkOpenGLTextureAdvection* adv = this->Advection;
   if (vtkRenderer* ren = this->Internals->Renderer)
     adv->SetRenderWindow(ren->GetRenderWindow()); // (the GPU in the window's context)
-  adv->SetInitialTexture(this->InitialTexture);
-  adv->SetSpotDensity(this->SpotDensity);
-  adv->SetDyeRadius(this->DyeRadius);
-  adv->SetDyeBox(this->DyeBox);
-  // Noise spots along the walls and at the vortex cores rather than everywhere (fog).
+  // The initial texture: noise spots along the walls and at the vortex cores rather than
+  // everywhere (fog), or dye.
+  vtkTextureSeeding* seeding = this->Seeding;
+  seeding->SetTexture(this->InitialTexture);
+  seeding->SetSpotDensity(this->SpotDensity);
+  seeding->SetDyeRadius(this->DyeRadius);
+  seeding->SetDyeBox(this->DyeBox);
+  seeding->SetGridConnection(this->Input);
   const std::string vectors = this->ResolvedVectors(input);
   const bool region = this->SeedRegion && this->InitialTexture == vtkTextureAdvection::SPARSE_NOISE;
-  this->Seeding->SetEnabled(region);
-  this->Seeding->SetVelocityArray(vectors);
-  this->Seeding->SetGridConnection(this->Input);
-  adv->SetSeedRegionArrayName(region ? curviflow::SeedRegionName : nullptr);
+  this->SeedRegionStage->SetEnabled(region);
+  this->SeedRegionStage->SetVelocityArray(vectors);
+  this->SeedRegionStage->SetGridConnection(this->Input);
+  seeding->SetSeedRegionArrayName(region ? curviflow::SeedRegionName : nullptr);
   // A region that keeps sharp edges (a dye box) by the level set; thin streaks, which a level
   // set would thin, by MacCormack.
   adv->SetScheme(this->Scheme >= 0                           ? this->Scheme
@@ -623,8 +637,9 @@ void vtkCurviFlowPipeline::FillReport(vtkDataObject*)
   r.Blocks = this->Internals->Grids.size();
   r.Interfaces = InterfacesOf(this->CSpace->GetOutputDataObject(0));
   r.FromAdvection(this->Advection);
-  r.SeedRegion = this->Seeding->GetEnabled();
-  r.Seeds = this->Seeding->GetLastReport();
+  r.InitialTexture = this->InitialTexture; // (the advection's is the seeding's output)
+  r.SeedRegion = this->SeedRegionStage->GetEnabled();
+  r.Seeds = this->SeedRegionStage->GetLastReport();
 }
 
 const curviflow::PipelineReport& vtkCurviFlowPipeline::GetReport()
@@ -773,6 +788,7 @@ void vtkCurviFlowPipeline::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "Palette: " << this->Palette << "\n";
   os << indent << "AdvancedSteps: " << this->AdvancedSteps << "\n";
   os << indent << "Resample: " << this->CSpace.GetPointer() << "\n";
+  os << indent << "SeedRegionStage: " << this->SeedRegionStage.GetPointer() << "\n";
   os << indent << "Seeding: " << this->Seeding.GetPointer() << "\n";
   os << indent << "Advection: " << this->Advection.GetPointer() << "\n";
   os << indent << "Mapper: " << this->Mapper.GetPointer() << "\n";

@@ -6,7 +6,8 @@
  *
  * Owns the stages and wires them: vtkCToCSpaceResample (the texture's size given by
  * SamplingFactor, or from the renderer's screen within MemoryBudget and TimeBudget),
- * vtkCurviFlowSeedRegionStage (noise spots along the no-slip walls and at the vortex cores),
+ * vtkCurviFlowSeedRegionStage (where noise spots go: along the no-slip walls and at the vortex
+ * cores), vtkTextureSeeding (the initial texture, on the advection's initial-texture port),
  * vtkOpenGLTextureAdvection (in the renderer's OpenGL context; the backend measured on this
  * machine when automatic; the step and the trails in the flow's own terms) and
  * vtkCurvilinearSliceMapper with a vtkVolume and its property (colours, the texture's opacity,
@@ -51,6 +52,7 @@ class vtkAlgorithmOutput;
 class vtkColorTransferFunction;
 class vtkCToCSpaceResample;
 class vtkCurviFlowSeedRegionStage;
+class vtkTextureSeeding;
 class vtkCurvilinearSliceMapper;
 class vtkDataObject;
 class vtkOpenGLTextureAdvection;
@@ -253,9 +255,10 @@ public:
   vtkVolume* GetVolume();
 
   ///@{
-  /// The stages, for their advanced settings.
+  /// The stages, for their advanced settings (GetSeeding: the initial texture).
   vtkCToCSpaceResample* GetResample();
-  vtkCurviFlowSeedRegionStage* GetSeeding();
+  vtkCurviFlowSeedRegionStage* GetSeedRegionStage();
+  vtkTextureSeeding* GetSeeding();
   vtkOpenGLTextureAdvection* GetAdvection();
   vtkCurvilinearSliceMapper* GetMapper();
   vtkVolumeProperty* GetVolumeProperty();
@@ -340,7 +343,8 @@ protected:
   vtkSmartPointer<vtkAlgorithmOutput> MapperInput;
   vtkNew<vtkTrivialProducer> InputProducer;
   vtkNew<vtkCToCSpaceResample> CSpace;
-  vtkNew<vtkCurviFlowSeedRegionStage> Seeding;
+  vtkNew<vtkCurviFlowSeedRegionStage> SeedRegionStage;
+  vtkNew<vtkTextureSeeding> Seeding;
   vtkNew<vtkOpenGLTextureAdvection> Advection;
   vtkNew<vtkCurvilinearSliceMapper> Mapper;
   vtkNew<vtkVolume> Volume;

@@ -25,6 +25,15 @@ if (CURVIFLOW_PYTHON_PACKAGE_DIR)
     SKIP_RETURN_CODE 125 LABELS "CurviFlow::Python")
 endif ()
 
+# The ParaView representation's XML defaults are vtkCurviFlowPipeline's (or named exceptions).
+if (CURVIFLOW_PYTHON_PACKAGE_DIR)
+  add_test(NAME CurviFlow::Python-TestRepresentationDefaults
+    COMMAND "${CURVIFLOW_PYTHON_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/TestRepresentationDefaults.py"
+      "${PROJECT_SOURCE_DIR}/Plugin/CurviFlowRepresentation.xml")
+  set_tests_properties(CurviFlow::Python-TestRepresentationDefaults PROPERTIES
+    ENVIRONMENT "PYTHONPATH=${CURVIFLOW_PYTHON_PACKAGE_DIR}" LABELS "CurviFlow::Python")
+endif ()
+
 # The example programs' data files: CGNS against .vtm, cell data, .pvts pieces, bad files.
 add_executable(TestDataInput TestDataInput.cxx "${PROJECT_SOURCE_DIR}/Examples/CurviFlowDataInput.cxx")
 target_include_directories(TestDataInput PRIVATE "${PROJECT_SOURCE_DIR}/Examples"

@@ -1,7 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// vtkTextureAdvection's DYE_SEEDS: dye at P-Space seed points and along seed lines, located in
+// vtkTextureSeeding's DYE_SEEDS: dye at P-Space seed points and along seed lines, located in
 // the grid the C-Space image was made from (one block of a multi-block among others).
-#include "vtkTextureAdvection.h"
+#include "vtkTextureSeeding.h"
+#include "vtkTextureSeedingError.h"
 
 #include "CellLocationKernel.h"
 #include "CurviFlowFieldContract.h"
@@ -17,7 +18,9 @@
 #include "vtkStructuredGrid.h"
 
 #include <algorithm>
+#include <sstream>
 #include <vector>
+
 
 namespace
 {
@@ -25,13 +28,13 @@ namespace
 constexpr int PartialSegmentSamples = 1024;
 }
 
-bool vtkTextureAdvection::SeedDye(vtkImageData* image, vtkStructuredGrid* grid, vtkPolyData* seeds,
-  std::vector<float>& tex, vtkImageData* output)
+bool vtkTextureSeeding::SeedDye(vtkImageData* image, vtkStructuredGrid* grid, vtkPolyData* seeds,
+  std::vector<float>& tex, vtkFieldData* results)
 {
   using namespace curviflow;
   if (!grid || !seeds)
   {
-    vtkErrorMacro("DYE_SEEDS needs the P-Space grid (SetGridConnection) and the seeds "
+    cfSeedError("DYE_SEEDS needs the P-Space grid (SetGridConnection) and the seeds "
                   "(SetSeedConnection).");
     return false;
   }
@@ -41,7 +44,7 @@ bool vtkTextureAdvection::SeedDye(vtkImageData* image, vtkStructuredGrid* grid, 
   if (!imgGrid || imgGrid->GetNumberOfTuples() != 3 || imgGrid->GetTuple1(0) != gd[0] ||
     imgGrid->GetTuple1(1) != gd[1] || imgGrid->GetTuple1(2) != gd[2])
   {
-    vtkErrorMacro("The seeding grid (" << gd[0] << "x" << gd[1] << "x" << gd[2]
+    cfSeedError("The seeding grid (" << gd[0] << "x" << gd[1] << "x" << gd[2]
                                        << ") is not the grid of the C-Space image.");
     return false;
   }
@@ -56,7 +59,7 @@ bool vtkTextureAdvection::SeedDye(vtkImageData* image, vtkStructuredGrid* grid, 
   StructuredCellLocator locator;
   if (!locator.Build(g))
   {
-    vtkErrorMacro("Seeding in P-Space needs a 3D grid.");
+    cfSeedError("Seeding in P-Space needs a 3D grid.");
     return false;
   }
   tex.assign(image->GetNumberOfPoints(), 0.0f);
@@ -86,18 +89,18 @@ bool vtkTextureAdvection::SeedDye(vtkImageData* image, vtkStructuredGrid* grid, 
   }
   this->SeedLines(image, locator, seeds, coords, found, tex);
   MakeSeamConsistent(image, tex);
-  output->GetFieldData()->AddArray(coords);
+  results->AddArray(coords);
   vtkNew<vtkIdTypeArray> nLocated, nOutside;
   nLocated->SetName(names::SeedsLocated);
   nLocated->InsertNextValue(located);
   nOutside->SetName(names::SeedsOutside);
   nOutside->InsertNextValue(seeds->GetNumberOfPoints() - located);
-  output->GetFieldData()->AddArray(nLocated);
-  output->GetFieldData()->AddArray(nOutside);
+  results->AddArray(nLocated);
+  results->AddArray(nOutside);
   return true;
 }
 
-void vtkTextureAdvection::SeedLines(vtkImageData* image,
+void vtkTextureSeeding::SeedLines(vtkImageData* image,
   const curviflow::StructuredCellLocator& locator, vtkPolyData* seeds, vtkDataArray* coords,
   const std::vector<char>& found, std::vector<float>& tex) const
 {
@@ -159,7 +162,7 @@ void vtkTextureAdvection::SeedLines(vtkImageData* image,
   }
 }
 
-void vtkTextureAdvection::SeedPartialSegment(vtkImageData* image,
+void vtkTextureSeeding::SeedPartialSegment(vtkImageData* image,
   const curviflow::StructuredCellLocator& locator, const double a[3], const double b[3],
   std::vector<float>& tex) const
 {
