@@ -29,8 +29,8 @@
 #define vtkTextureAdvection_h
 
 #include "CurviFlowFiltersModule.h" // for export macro
-#include "vtkTextureSeeding.h"      // for the seeding defaults
 #include "vtkImageAlgorithm.h"
+#include "vtkTextureSeeding.h" // for the seeding defaults
 
 #include <string> // for the scales' array name
 #include <vector> // for the texture buffers

@@ -25,7 +25,6 @@
 #include <cstdint>
 #include <sstream>
 
-
 vtkStandardNewMacro(vtkTextureSeeding);
 
 vtkTextureSeeding::vtkTextureSeeding()
@@ -68,8 +67,8 @@ int vtkTextureSeeding::RequestUpdateExtent(
   return 1;
 }
 
-bool vtkTextureSeeding::SeedBlock(vtkImageData* image, vtkStructuredGrid* grid,
-  vtkPolyData* seeds, std::vector<float>& texture, vtkFieldData* results)
+bool vtkTextureSeeding::SeedBlock(vtkImageData* image, vtkStructuredGrid* grid, vtkPolyData* seeds,
+  std::vector<float>& texture, vtkFieldData* results)
 {
   this->LastError.clear();
   std::vector<float> region;
@@ -245,8 +244,8 @@ bool vtkTextureSeeding::ReadSeedRegion(vtkImageData* image, std::vector<float>& 
   if (!a || a->GetNumberOfComponents() != 1 || a->GetNumberOfTuples() != image->GetNumberOfPoints())
   {
     cfSeedError("The seed region '" << this->SeedRegionArrayName
-                                      << "' is not a one-component point array of the C-Space "
-                                         "image.");
+                                    << "' is not a one-component point array of the C-Space "
+                                       "image.");
     return false;
   }
   region.resize(a->GetNumberOfTuples());
@@ -407,7 +406,6 @@ void vtkTextureSeeding::MakeTexture(
   }
   MakeSeamConsistent(image, tex);
 }
-
 
 void vtkTextureSeeding::PrintSelf(ostream& os, vtkIndent indent)
 {

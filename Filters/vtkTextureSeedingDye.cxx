@@ -21,7 +21,6 @@
 #include <sstream>
 #include <vector>
 
-
 namespace
 {
 /// Samples along a seed segment that leaves the grid (the part inside is dyed at each).
@@ -35,7 +34,7 @@ bool vtkTextureSeeding::SeedDye(vtkImageData* image, vtkStructuredGrid* grid, vt
   if (!grid || !seeds)
   {
     cfSeedError("DYE_SEEDS needs the P-Space grid (SetGridConnection) and the seeds "
-                  "(SetSeedConnection).");
+                "(SetSeedConnection).");
     return false;
   }
   int gd[3];
@@ -45,7 +44,7 @@ bool vtkTextureSeeding::SeedDye(vtkImageData* image, vtkStructuredGrid* grid, vt
     imgGrid->GetTuple1(1) != gd[1] || imgGrid->GetTuple1(2) != gd[2])
   {
     cfSeedError("The seeding grid (" << gd[0] << "x" << gd[1] << "x" << gd[2]
-                                       << ") is not the grid of the C-Space image.");
+                                     << ") is not the grid of the C-Space image.");
     return false;
   }
   std::vector<double> pts(3 * grid->GetNumberOfPoints());

@@ -79,6 +79,100 @@
       </Hints>
     </SourceProxy>
 
+    <!-- vtkTextureSeeding -->
+    <SourceProxy name="CurviFlowTextureSeeding" class="vtkTextureSeeding"
+                 label="Texture Seeding">
+      <Documentation short_help="The initial texture of a Texture Advection (noise or dye)."
+                     long_help="Puts a noise or dye texture on the C-Space images of Curvilinear To C-Space.">
+        Texture Seeding puts the texture a Texture Advection starts from on the C-Space images
+        of Curvilinear To C-Space, as the point array InitialTexture: white noise, sparse noise
+        spots (within SeedRegionArrayName's region where given), a dye box or sphere in C-Space,
+        or dye at P-Space seeds (Seeds, located in Grid). Connect it to a Texture Advection's
+        Initial Texture input with Initial Texture "Input texture".
+      </Documentation>
+      <InputProperty name="Input" command="SetInputConnection" port_index="0">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources"/>
+          <Group name="filters"/>
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type" composite_data_supported="1">
+          <DataType value="vtkImageData"/>
+        </DataTypeDomain>
+        <Documentation>The C-Space image of Curvilinear To C-Space.</Documentation>
+      </InputProperty>
+      <InputProperty name="Grid" command="SetInputConnection" port_index="1">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources"/>
+          <Group name="filters"/>
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type" composite_data_supported="1">
+          <DataType value="vtkStructuredGrid"/>
+        </DataTypeDomain>
+        <Hints>
+          <Optional/>
+        </Hints>
+        <Documentation>For dye seeds: the P-Space grid the C-Space image was made from.</Documentation>
+      </InputProperty>
+      <InputProperty name="Seeds" command="SetInputConnection" port_index="2">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources"/>
+          <Group name="filters"/>
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkPolyData"/>
+        </DataTypeDomain>
+        <Hints>
+          <Optional/>
+        </Hints>
+        <Documentation>For dye seeds: P-Space points and lines (a Line or Point Cloud source).</Documentation>
+      </InputProperty>
+      <IntVectorProperty name="Texture" command="SetTexture" number_of_elements="1"
+                         default_values="1">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="White noise"/>
+          <Entry value="1" text="Sparse noise"/>
+          <Entry value="2" text="Dye box"/>
+          <Entry value="3" text="Dye sphere"/>
+          <Entry value="5" text="Dye seeds"/>
+        </EnumerationDomain>
+        <Documentation>The texture (Dye seeds: at the Seeds, located in Grid).</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="RandomSeed" command="SetSeed" number_of_elements="1"
+                         default_values="0">
+        <Documentation>The noise's random seed.</Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="SpotDensity" command="SetSpotDensity" number_of_elements="1"
+                            default_values="0.01">
+        <DoubleRangeDomain name="range" min="0" max="1"/>
+        <Documentation>Sparse noise: the share of the region's texels a spot starts at.</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="SpotRadius" command="SetSpotRadius" number_of_elements="1"
+                            default_values="1.5">
+        <DoubleRangeDomain name="range" min="0"/>
+        <Documentation>Sparse noise: the spots' radius in texels.</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="DyeRadius" command="SetDyeRadius" number_of_elements="1"
+                            default_values="1">
+        <DoubleRangeDomain name="range" min="0"/>
+        <Documentation>Dye sphere and dye seeds: the radius in C-Space node units.</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="DyeCenter" command="SetDyeCenter" number_of_elements="3"
+                            default_values="0 0 0">
+        <Documentation>Dye sphere: its centre in C-Space.</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="DyeBox" command="SetDyeBox" number_of_elements="6"
+                            default_values="0 1 0 1 0 1">
+        <Documentation>Dye box: i, j and k ranges in C-Space.</Documentation>
+      </DoubleVectorProperty>
+      <StringVectorProperty name="SeedRegionArrayName" command="SetSeedRegionArrayName"
+                            number_of_elements="1" default_values="">
+        <Documentation>A one-component point array of the C-Space image where seeds may go (empty: everywhere).</Documentation>
+      </StringVectorProperty>
+      <Hints>
+        <ShowInMenu category="CurviFlow"/>
+      </Hints>
+    </SourceProxy>
+
     <!-- vtkOpenGLTextureAdvection -->
     <SourceProxy name="CurviFlowTextureAdvection" class="vtkOpenGLTextureAdvection"
                  label="Texture Advection">
@@ -99,6 +193,20 @@
           <DataType value="vtkImageData"/>
         </DataTypeDomain>
         <Documentation>The C-Space image of Curvilinear To C-Space.</Documentation>
+      </InputProperty>
+      <InputProperty name="InitialTextureInput" command="SetInputConnection" port_index="1"
+                     label="Initial Texture Input">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources"/>
+          <Group name="filters"/>
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type" composite_data_supported="1">
+          <DataType value="vtkImageData"/>
+        </DataTypeDomain>
+        <Hints>
+          <Optional/>
+        </Hints>
+        <Documentation>With Initial Texture "Input texture": the texture to advect (Texture Seeding's output).</Documentation>
       </InputProperty>
       <InputProperty name="Grid" command="SetInputConnection" port_index="2">
         <ProxyGroupDomain name="groups">
@@ -181,9 +289,10 @@
           <Entry value="1" text="Sparse noise"/>
           <Entry value="2" text="Dye box"/>
           <Entry value="3" text="Dye sphere"/>
+          <Entry value="4" text="Input texture"/>
           <Entry value="5" text="Dye seeds"/>
         </EnumerationDomain>
-        <Documentation>The texture advected (Dye seeds: at the Seeds, located in Grid).</Documentation>
+        <Documentation>The texture advected (Dye seeds: at the Seeds, located in Grid; Input texture: the Initial Texture Input's, e.g. Texture Seeding).</Documentation>
       </IntVectorProperty>
       <IntVectorProperty name="RandomSeed" command="SetSeed" number_of_elements="1"
                          default_values="0">

@@ -38,17 +38,37 @@ def array_range(proxy, name, association="POINTS"):
     return lo, hi
 
 
+def leaves_of(data):
+    """@p data, or the leaves of a composite data set in traversal order."""
+    if not data.IsA("vtkCompositeDataSet"):
+        return [data]
+    it = data.NewIterator()
+    it.InitTraversal()
+    leaves = []
+    while not it.IsDoneWithTraversal():
+        leaves.append(it.GetCurrentDataObject())
+        it.GoToNextItem()
+    return leaves
+
+
+def max_difference(a, b, name):
+    """The largest |a - b| of the point array @p name over the leaves of two data objects."""
+    pairs = list(zip(leaves_of(a), leaves_of(b)))
+    if not pairs or len(leaves_of(a)) != len(leaves_of(b)):
+        return math.inf
+    diff = 0.0
+    for x, y in pairs:
+        u, v = x.GetPointData().GetArray(name), y.GetPointData().GetArray(name)
+        if u is None or v is None or u.GetNumberOfTuples() != v.GetNumberOfTuples():
+            return math.inf
+        for t in range(u.GetNumberOfTuples()):
+            diff = max(diff, abs(u.GetTuple1(t) - v.GetTuple1(t)))
+    return diff
+
+
 def backend_that_ran(data):
     """The "AdvectionBackend" field data of the first leaf of @p data that has it."""
-    leaves = [data]
-    if data.IsA("vtkCompositeDataSet"):
-        it = data.NewIterator()
-        it.InitTraversal()
-        leaves = []
-        while not it.IsDoneWithTraversal():
-            leaves.append(it.GetCurrentDataObject())
-            it.GoToNextItem()
-    for leaf in leaves:
+    for leaf in leaves_of(data):
         a = leaf.GetFieldData().GetAbstractArray("AdvectionBackend")
         if a is not None:
             return a.GetValue(0)
@@ -100,6 +120,24 @@ def main():
             fail(f"Texture Advection asked for the CPU ran on {ran}")
         print(f"Texture Advection ({'GPU' if backend else 'CPU'} asked, {ran} ran): "
               f"AdvectedTexture [{lo:.3f}, {hi:.3f}]")
+
+    # The seeding as its own filter on the advection's initial-texture input gives the
+    # advection's own sparse noise, exactly.
+    seeding = TextureSeeding(Input=cspace)  # noqa: F821
+    seeding.Texture = "Sparse noise"
+    fed = TextureAdvection(Input=cspace, InitialTextureInput=seeding)  # noqa: F821
+    fed.InitialTexture = "Input texture"
+    fed.Backend = 0
+    fed.NumberOfSteps = 8
+    own = TextureAdvection(Input=cspace)  # noqa: F821
+    own.InitialTexture = "Sparse noise"
+    own.Backend = 0
+    own.NumberOfSteps = 8
+    a, b = servermanager.Fetch(fed), servermanager.Fetch(own)
+    diff = max_difference(a, b, "AdvectedTexture")
+    if diff != 0.0:
+        fail(f"Texture Seeding -> Texture Advection differs from the built-in noise by {diff}")
+    print(f"Texture Seeding -> Texture Advection = the built-in sparse noise (max |diff| {diff})")
 
     acc = CSpacePathAccuracy(Input=reader)  # noqa: F821
     acc.Vectors = ["POINTS", "Velocity"]

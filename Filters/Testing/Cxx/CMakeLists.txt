@@ -19,6 +19,7 @@ vtk_add_test_cxx(CurviFlowFiltersCxxTests tests
   TestCSpaceAccuracy.cxx
   TestWallFilter.cxx
   TestSeedRegion.cxx
+  TestTextureSeeding.cxx
   TestBlockConnectivity.cxx
   TestBlockHalo.cxx
   TestChimera.cxx)
