@@ -5,9 +5,11 @@
 //   white noise, sparse noise within a seed region, a dye box, a dye sphere and dye at
 //   P-Space seeds, on one grid and on a two-block multi-block;
 // - its output texture is in [0, 1], zero outside the region, the dye box's texels exactly the
-//   box's (off the periodic seam), and DYE_SEEDS records where each seed lies ("SeedCSpaceCoordinates");
+//   box's (off the periodic seam), and DYE_SEEDS records where each seed lies
+//   ("SeedCSpaceCoordinates");
 // - bad input fails with a message: DYE_SEEDS without a grid, a seed region that is missing.
 #include "CurviFlowTestMacros.h"
+#include "CurviFlowTextureCompare.h"
 #include "vtkCToCSpaceResample.h"
 #include "vtkCurvilinearFlowSource.h"
 #include "vtkTextureAdvection.h"
@@ -33,30 +35,6 @@
 namespace
 {
 constexpr int Steps = 6;
-
-/// The largest |a - b| of the active scalars of two images or of two multi-blocks' images.
-double MaxDifference(vtkDataObject* a, vtkDataObject* b)
-{
-  auto* ma = vtkMultiBlockDataSet::SafeDownCast(a);
-  auto* mb = vtkMultiBlockDataSet::SafeDownCast(b);
-  if (ma && mb)
-  {
-    double m = ma->GetNumberOfBlocks() == mb->GetNumberOfBlocks() ? 0.0 : HUGE_VAL;
-    for (unsigned int i = 0; i < ma->GetNumberOfBlocks() && m < HUGE_VAL; ++i)
-      m = std::max(m, MaxDifference(ma->GetBlock(i), mb->GetBlock(i)));
-    return m;
-  }
-  auto* ia = vtkImageData::SafeDownCast(a);
-  auto* ib = vtkImageData::SafeDownCast(b);
-  vtkDataArray* x = ia ? ia->GetPointData()->GetScalars() : nullptr;
-  vtkDataArray* y = ib ? ib->GetPointData()->GetScalars() : nullptr;
-  if (!x || !y || x->GetNumberOfTuples() != y->GetNumberOfTuples())
-    return HUGE_VAL;
-  double m = 0.0;
-  for (vtkIdType i = 0; i < x->GetNumberOfTuples(); ++i)
-    m = std::max(m, std::abs(x->GetTuple1(i) - y->GetTuple1(i)));
-  return m;
-}
 
 /// A seed region on @p image: the texels with i below the middle.
 void AddRegion(vtkImageData* image)
@@ -105,7 +83,7 @@ double BuiltInAgainstSeeding(vtkDataObject* cspace, vtkDataObject* grid, vtkPoly
   fed->SetNumberOfSteps(Steps);
   fed->ContinuousInjectionOn();
   fed->Update();
-  return MaxDifference(builtIn->GetOutputDataObject(0), fed->GetOutputDataObject(0));
+  return cftest::MaxTextureDifference(builtIn->GetOutputDataObject(0), fed->GetOutputDataObject(0));
 }
 } // namespace
 

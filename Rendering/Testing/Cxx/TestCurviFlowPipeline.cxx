@@ -13,6 +13,7 @@
 #include "CurviFlowPipelineReport.h"
 #include "CurviFlowSeedRegion.h"
 #include "CurviFlowTestMacros.h"
+#include "CurviFlowTextureCompare.h"
 #include "FlowScaleKernel.h"
 #include "vtkCToCSpaceResample.h"
 #include "vtkCurviFlowPipeline.h"
@@ -42,19 +43,6 @@ void CPUPipeline(vtkCurviFlowPipeline* p, vtkStructuredGrid* grid, int steps)
   p->SetBackend(vtkCurviFlowPipeline::CPU);
   p->SetSamplingFactor(1.0);
   p->SetNumberOfSteps(steps);
-}
-
-/// The largest |a - b| of two images' active scalars (infinity when they do not match).
-double MaxDifference(vtkImageData* a, vtkImageData* b)
-{
-  vtkDataArray* x = a ? a->GetPointData()->GetScalars() : nullptr;
-  vtkDataArray* y = b ? b->GetPointData()->GetScalars() : nullptr;
-  if (!x || !y || x->GetNumberOfTuples() != y->GetNumberOfTuples())
-    return HUGE_VAL;
-  double m = 0.0;
-  for (vtkIdType i = 0; i < x->GetNumberOfTuples(); ++i)
-    m = std::max(m, std::abs(x->GetTuple1(i) - y->GetTuple1(i)));
-  return m;
 }
 
 /// True when the last error of @p p contains @p text.
@@ -101,7 +89,7 @@ int TestCurviFlowPipeline(int, char*[])
   adv->SetSeedRegionArrayName(curviflow::SeedRegionName);
   adv->Update();
   auto* mine = vtkImageData::SafeDownCast(pipeline->GetAdvection()->GetOutputDataObject(0));
-  const double diff = MaxDifference(mine, adv->GetOutput());
+  const double diff = cftest::MaxTextureDifference(mine, adv->GetOutput());
   CF_CHECK_MSG(diff == 0.0, "the pipeline's texture differs from the hand-wired one by " << diff);
 
   // The defaults in the flow's terms, and the report.
