@@ -287,6 +287,7 @@ bool ParseJobOption(
 
 void Usage()
 {
+  const Options d; // (the defaults, most of them the pipeline's)
   std::cerr
     << "usage: curviflow-render [options]\n"
        "  --xyz FILE --q FILE     PLOT3D grid and solution (auto-detected; velocity = fn 200)\n"
@@ -298,37 +299,57 @@ void Usage()
        "                          percell); adaptive: the fewest clusters that draw every\n"
        "                          grid node within --tau pixels of where percell does;\n"
        "                          reference: the exact picture, ray-cast on the CPU (slow)\n"
-       "  --cluster A B C         cells per cluster (default 2 2 2)\n"
-       "  --tau T                 adaptive: the pixels a grid node may move (default 1)\n"
+       "  --cluster A B C         cells per cluster (default "
+    << d.Cluster[0] << " " << d.Cluster[1] << " " << d.Cluster[2]
+    << ")\n"
+       "  --tau T                 adaptive: the pixels a grid node may move (default "
+    << d.Tau
+    << ")\n"
        "  --frame-time S          adaptive: choose tau frame by frame for S seconds a frame\n"
        "                          (from --tau; a still picture takes trial frames first)\n"
-       "  --depth N               boundary-subdivision depth (default 2)\n"
+       "  --depth N               boundary-subdivision depth (default "
+    << d.Depth
+    << ")\n"
        "  --color ARRAY|dye       colour by this grid array (its magnitude; opacity: the dye),\n"
        "                          with a legend (default for your data: the velocity), or by\n"
        "                          the dye (the embedded default's)\n"
-       "  --samples N             slices over the depth range (default 256)\n"
+       "  --samples N             slices per diagonal of the data's bounds (default "
+    << d.Samples
+    << ")\n"
        "  --factor F              texels per cell along every axis (default: from the screen,\n"
        "                          a texel per pixel of the cells' projected size, within the\n"
        "                          budgets below; 1 is one texel per node)\n"
-       "  --pixels-per-texel P    screen pixels per texel when sized from the screen (default 1)\n"
-       "  --memory-budget MIB     memory of all textures together (default 512); a texture\n"
+       "  --pixels-per-texel P    screen pixels per texel when sized from the screen (default "
+    << d.PixelsPerTexel
+    << ")\n"
+       "  --memory-budget MIB     memory of all textures together (default "
+    << d.MemoryBudget
+    << "); a texture\n"
        "                          above it is scaled down (from the screen) or refused (--factor)\n"
        "  --time-budget S         seconds of advection the screen-sized texture may take,\n"
-       "                          from the cost of a step measured on this machine (default 20;\n"
+       "                          from the cost of a step measured on this machine (default "
+    << d.TimeBudget
+    << ";\n"
        "                          0: no limit)\n"
        "  --backend B             auto (default: the faster of the two, measured, for a still\n"
        "                          picture; the GPU for frames), gpu or cpu\n"
-       "  --steps N               advection steps before the first frame (default 120)\n"
+       "  --steps N               advection steps before the first frame (default "
+    << d.Steps
+    << ")\n"
        "  --dt D                  body lengths per step at the flow's reference speed (its\n"
        "                          volume-weighted median; the body: the no-slip walls along\n"
        "                          the mean flow, or the domain); default: the run carries the\n"
-       "                          dye 2 body lengths; each texel traces in sub-steps of at\n"
+       "                          dye "
+    << curviflow::DefaultRunBodies
+    << " body lengths; each texel traces in sub-steps of at\n"
        "                          most one texel of its own travel (any step is stable)\n"
        "  --scheme S              semilagrangian|maccormack|levelset (default: levelset for a\n"
        "                          dye box, maccormack for a rake and noise spots)\n"
        "  --rake X0 Y0 Z0 X1 Y1 Z1  dye rake in P-Space (default for your data: sparse noise\n"
        "                          spots re-injected every step, streaks along the flow)\n"
-       "  --spots F               fraction of texels that are noise spots (default 0.02) of\n"
+       "  --spots F               fraction of texels that are noise spots (default "
+    << d.Spots
+    << ") of\n"
        "                          the seed region (default: a layer 1-3 nodes off the no-slip\n"
        "                          walls and the 2 % of nodes of largest Q-criterion, the\n"
        "                          vortex cores)\n"
@@ -337,12 +358,20 @@ void Usage()
        "                          Q-criterion (positive part) or the vorticity magnitude, up to\n"
        "                          its 95th percentile, so it fades where the flow does little\n"
        "  --dye-box I0 I1 J0 J1 K0 K1  dye box in C-Space (node-index units) instead of a rake\n"
-       "  --seeds N               seed points along the rake (default 7)\n"
-       "  --dye-radius R          dye radius around each seed, index units (default 1.0)\n"
+       "  --seeds N               seed points along the rake (default "
+    << d.RakeSeeds
+    << ")\n"
+       "  --dye-radius R          dye radius around each seed, index units (default "
+    << d.DyeRadius
+    << ")\n"
        "  --fade B                the dye trail's length in body lengths: it fades to 1/e\n"
-       "                          over B body lengths of travel (default 1; 0: no fading)\n"
+       "                          over B body lengths of travel (default "
+    << d.TrailBodies
+    << "; 0: no fading)\n"
        "  --pulse N               inject the dye in the first N/2 steps of every N, so bands\n"
-       "                          travel (default 24 with --frames, else 0: every step)\n"
+       "                          travel (default "
+    << defaults::AnimationPulse
+    << " with --frames, else 0: every step)\n"
        "  --walls auto|none|FACES the body: no-slip walls found from the flow (auto, default),\n"
        "                          none, or index faces taken whole besides, e.g. jmin,kmin\n"
        "  --palette paraview|white|dark  background and context colours (default paraview)\n"
@@ -355,9 +384,13 @@ void Usage()
        "                          where the view balances several wall faces -- and 1.3)\n"
        "  --focal-point X Y Z --position X Y Z --view-up X Y Z  camera vectors\n"
        "  --parallel              parallel projection\n"
-       "  --size W H              image size (default 600 450)\n"
+       "  --size W H              image size (default "
+    << d.Size[0] << " " << d.Size[1]
+    << ")\n"
        "  --frames N              write N frames, advancing --steps-per-frame steps each\n"
-       "  --steps-per-frame K     (default 8)\n"
+       "  --steps-per-frame K     (default "
+    << d.PerFrame
+    << ")\n"
        "  --movie FILE.ogv        the frames also as an Ogg Theora movie (needs --frames)\n"
        "  --save-textures DIR     the advected C-Space textures (textures.vtm of .vti) and the\n"
        "                          grid with the texture at its nodes (grid-textures.vtm of .vts)\n"
