@@ -8,9 +8,12 @@
 #include "vtkDataObjectTreeIterator.h"
 #include "vtkFieldData.h"
 #include "vtkImageData.h"
+#include "vtkInformation.h"
+#include "vtkInformationVector.h"
 #include "vtkMultiBlockDataSet.h"
 #include "vtkPointData.h"
 #include "vtkSmartPointer.h"
+#include "vtkStreamingDemandDrivenPipeline.h"
 #include "vtkStructuredGrid.h"
 
 #include <algorithm>
@@ -175,6 +178,19 @@ double RobustTexelSpeed(vtkImageData* image, const ImageAdvectionField& field)
   const double robust = TexelSpeedQuantile(
     field.Field, excluded.empty() ? nullptr : excluded.data(), RobustSpeedQuantile);
   return robust > 0.0 ? robust : field.MaximumTexelSpeed;
+}
+
+void RequestWholeExtents(vtkInformationVector** inputs, int ports)
+{
+  for (int port = 0; port < ports; ++port)
+  {
+    vtkInformation* info = inputs[port]->GetInformationObject(0);
+    if (info && info->Has(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT()))
+    {
+      info->Set(vtkStreamingDemandDrivenPipeline::UPDATE_EXTENT(),
+        info->Get(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT()), 6);
+    }
+  }
 }
 
 bool StructuredLeaves(

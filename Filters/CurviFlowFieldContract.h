@@ -24,6 +24,8 @@ class vtkDataObject;
 class vtkImageData;
 class vtkStructuredGrid;
 
+class vtkInformationVector;
+
 namespace curviflow
 {
 namespace names
@@ -117,6 +119,13 @@ CURVIFLOWFILTERS_EXPORT bool AdvectionFieldFromImage(
  */
 CURVIFLOWFILTERS_EXPORT bool StructuredLeaves(
   vtkDataObject* data, std::vector<vtkStructuredGrid*>& grids, std::string& error);
+
+/**
+ * Requests the whole extent of every connected input on ports 0 .. @p ports - 1 (the
+ * RequestUpdateExtent of the stages whose inputs differ in extent: C-Space images, P-Space
+ * grids, textures).
+ */
+CURVIFLOWFILTERS_EXPORT void RequestWholeExtents(vtkInformationVector** inputs, int ports);
 
 /// @p data itself when it is not a vtkDataObjectTree (nothing for nullptr), else its
 /// non-empty leaves in traversal order (the block order of the multi-block outputs).

@@ -68,17 +68,7 @@ int vtkTextureAdvection::RequestUpdateExtent(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector*)
 {
   // Each input is needed whole; their extents are compared in RequestData.
-  for (int port = 0; port < 4; ++port)
-  {
-    if (vtkInformation* info = inputVector[port]->GetInformationObject(0))
-    {
-      if (info->Has(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT()))
-      {
-        info->Set(vtkStreamingDemandDrivenPipeline::UPDATE_EXTENT(),
-          info->Get(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT()), 6);
-      }
-    }
-  }
+  curviflow::RequestWholeExtents(inputVector, 4);
   return 1;
 }
 

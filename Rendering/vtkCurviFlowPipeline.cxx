@@ -45,7 +45,6 @@ class vtkCurviFlowPipeline::vtkInternals
 {
 public:
   vtkWeakPointer<vtkRenderer> Renderer;
-  vtkSmartPointer<vtkAlgorithmOutput> Seeds;
   curviflow::PipelineReport Report;
   curviflow::ContextReport Context;
   std::vector<vtkStructuredGrid*> Grids;
@@ -174,14 +173,12 @@ void vtkCurviFlowPipeline::SetInputData(vtkDataObject* data)
 
 void vtkCurviFlowPipeline::SetSeedConnection(vtkAlgorithmOutput* output)
 {
-  this->Internals->Seeds = output;
   this->Seeding->SetSeedConnection(output);
   this->Modified();
 }
 
 void vtkCurviFlowPipeline::SetSeedData(vtkDataObject* data)
 {
-  this->Internals->Seeds = nullptr;
   this->Seeding->SetSeedData(data);
   this->Modified();
 }
@@ -323,7 +320,7 @@ vtkDataObject* vtkCurviFlowPipeline::UpdateInput()
   return data;
 }
 
-std::string vtkCurviFlowPipeline::ResolvedVectors(vtkDataObject*) const
+std::string vtkCurviFlowPipeline::ResolvedVectors() const
 {
   if (!this->VectorsName.empty())
     return this->VectorsName;
@@ -337,7 +334,7 @@ std::string vtkCurviFlowPipeline::ResolvedVectors(vtkDataObject*) const
 
 bool vtkCurviFlowPipeline::Resample(vtkDataObject* input)
 {
-  const std::string vectors = this->ResolvedVectors(input);
+  const std::string vectors = this->ResolvedVectors();
   if (vectors.empty())
     this->CSpace->SetInputArrayToProcess(
       0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, vtkDataSetAttributes::VECTORS);
@@ -388,7 +385,7 @@ void vtkCurviFlowPipeline::ConfigureAdvection(vtkDataObject* input)
   seeding->SetDyeRadius(this->DyeRadius);
   seeding->SetDyeBox(this->DyeBox);
   seeding->SetGridConnection(this->Input);
-  const std::string vectors = this->ResolvedVectors(input);
+  const std::string vectors = this->ResolvedVectors();
   const bool region = this->SeedRegion && this->InitialTexture == vtkTextureAdvection::SPARSE_NOISE;
   this->SeedRegionStage->SetEnabled(region);
   this->SeedRegionStage->SetVelocityArray(vectors);
@@ -451,7 +448,7 @@ bool vtkCurviFlowPipeline::SizeTexture(vtkDataObject* input)
   return (f[0] == 1.0 && f[1] == 1.0 && f[2] == 1.0) || this->Resample(input);
 }
 
-bool vtkCurviFlowPipeline::CheckSeeds(vtkDataObject*)
+bool vtkCurviFlowPipeline::CheckSeeds()
 {
   curviflow::PipelineReport& r = this->Internals->Report;
   r.SeedsLocated = r.SeedPoints = 0;
@@ -484,12 +481,13 @@ bool vtkCurviFlowPipeline::ConfigureFocus(vtkDataObject* input)
   const std::string kind = this->Focus == Q_CRITERION ? "q" : "vorticity";
   auto copies = vtkSmartPointer<vtkMultiBlockDataSet>::New();
   double top = 0.0;
+  const std::string vectors = this->ResolvedVectors();
   for (std::size_t b = 0; b < this->Internals->Grids.size(); ++b)
   {
     auto copy = vtkSmartPointer<vtkStructuredGrid>::New();
     copy->ShallowCopy(this->Internals->Grids[b]);
     std::string error;
-    const double t = curviflow::AddFocusArray(copy, this->ResolvedVectors(input), kind, error);
+    const double t = curviflow::AddFocusArray(copy, vectors, kind, error);
     if (t < 0.0)
       return this->Fail(error);
     top = std::max(top, t);
@@ -515,7 +513,7 @@ bool vtkCurviFlowPipeline::ConfigureFocus(vtkDataObject* input)
   return true;
 }
 
-bool vtkCurviFlowPipeline::ConfigureLook(vtkDataObject*)
+bool vtkCurviFlowPipeline::ConfigureLook()
 {
   const bool reference = this->Mapper->GetMode() == vtkCurvilinearSliceMapper::REFERENCE;
   this->Mapper->SetPreIntegration(this->PreIntegration && !reference);
@@ -621,13 +619,13 @@ bool vtkCurviFlowPipeline::Update()
     this->AdvancedSteps = 0;
     this->Mapper->SetTextureProvider(nullptr);
   }
-  if (!this->CheckSeeds(input) || !this->ConfigureFocus(input) || !this->ConfigureLook(input))
+  if (!this->CheckSeeds() || !this->ConfigureFocus(input) || !this->ConfigureLook())
     return false;
-  this->FillReport(input);
+  this->FillReport();
   return true;
 }
 
-void vtkCurviFlowPipeline::FillReport(vtkDataObject*)
+void vtkCurviFlowPipeline::FillReport()
 {
   curviflow::PipelineReport& r = this->Internals->Report;
   vtkImageData* image = this->Internals->Images[0];
@@ -716,7 +714,7 @@ bool vtkCurviFlowPipeline::AddContext(
   if (!renderer || !input)
     return renderer ? false : this->Fail("AddContext needs a renderer.");
   curviflow::ContextOptions o = options;
-  o.VelocityArray = this->ResolvedVectors(input);
+  o.VelocityArray = this->ResolvedVectors();
   std::string error;
   if (!curviflow::AddContext(renderer, input, o, r, error))
     return this->Fail(error);

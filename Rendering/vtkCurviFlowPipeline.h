@@ -302,12 +302,13 @@ protected:
   bool Resample(vtkDataObject* input);
   void ConfigureAdvection(vtkDataObject* input);
   bool SizeTexture(vtkDataObject* input);
-  bool CheckSeeds(vtkDataObject* input);
-  bool ConfigureLook(vtkDataObject* input);
+  bool CheckSeeds();
+  bool ConfigureLook();
   bool ConfigureFocus(vtkDataObject* input);
-  void FillReport(vtkDataObject* input);
+  void FillReport();
   bool Fail(const std::string& error);
-  std::string ResolvedVectors(vtkDataObject* input) const;
+  /// VectorsName, or "Velocity" where the first grid has it, else its active vectors' name.
+  std::string ResolvedVectors() const;
 
   std::string VectorsName;
   int InitialTexture;
