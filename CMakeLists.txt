@@ -61,7 +61,7 @@ endif ()
 include_directories("${CMAKE_CURRENT_SOURCE_DIR}/Utilities")
 
 vtk_module_find_modules(curviflow_module_files "${CMAKE_CURRENT_SOURCE_DIR}")
-set(curviflow_requested CurviFlow::Kernels CurviFlow::Filters CurviFlow::Rendering)
+set(curviflow_requested CurviFlow::Kernels CurviFlow::Filters CurviFlow::IO CurviFlow::Rendering)
 if (ParaView_FOUND)
   # The ParaView representation (Plugin/Representation) builds on ParaView's RemotingViews.
   list(APPEND curviflow_requested CurviFlow::ParaViewRepresentation)

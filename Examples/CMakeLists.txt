@@ -1,18 +1,12 @@
-add_executable(curviflow-cspace curviflow-cspace.cxx)
-target_link_libraries(curviflow-cspace PRIVATE CurviFlow::Filters
-  VTK::IOParallel VTK::IOXML VTK::CommonSystem)
-vtk_module_autoinit(TARGETS curviflow-cspace MODULES CurviFlow::Filters VTK::IOParallel VTK::IOXML)
-install(TARGETS curviflow-cspace RUNTIME DESTINATION "${CMAKE_INSTALL_BINDIR}")
-
 add_executable(curviflow-accuracy curviflow-accuracy.cxx)
 target_link_libraries(curviflow-accuracy PRIVATE CurviFlow::Filters VTK::IOParallel VTK::IOXML)
 target_compile_definitions(curviflow-accuracy PRIVATE "CURVIFLOW_DATA_DIR=\"${CURVIFLOW_DATA_DIR}\"")
 vtk_module_autoinit(TARGETS curviflow-accuracy MODULES CurviFlow::Filters VTK::IOParallel VTK::IOXML)
 
-add_executable(curviflow-render curviflow-render.cxx CurviFlowDataInput.cxx
+add_executable(curviflow-render curviflow-render.cxx
   CurviFlowRenderOptions.cxx CurviFlowRenderOutput.cxx
   CurviFlowRenderTextures.cxx)
-target_link_libraries(curviflow-render PRIVATE CurviFlow::Filters CurviFlow::Rendering
+target_link_libraries(curviflow-render PRIVATE CurviFlow::Filters CurviFlow::IO CurviFlow::Rendering
   VTK::IOParallel VTK::IOXML VTK::IOImage VTK::IOOggTheora VTK::RenderingOpenGL2
   VTK::RenderingVolume VTK::RenderingAnnotation VTK::RenderingFreeType VTK::FiltersCore
   VTK::FiltersGeometry VTK::FiltersGeneral VTK::CommonSystem VTK::InteractionStyle

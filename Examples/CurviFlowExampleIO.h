@@ -1,15 +1,11 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// Shared by the example programs: reading a curvilinear data set, writing the report, and a
-// progress printer.
+// Shared by the example programs: checked numbers of the command line, writing the report,
+// and a progress printer.
 #ifndef CurviFlowExampleIO_h
 #define CurviFlowExampleIO_h
 
-#include "CurviFlowData.h"
 #include "vtkCommand.h"
 #include "vtkNew.h"
-#include "vtkSmartPointer.h"
-#include "vtkStructuredGrid.h"
-#include "vtkXMLStructuredGridReader.h"
 
 #include <cmath>
 #include <cstdlib>
@@ -20,29 +16,6 @@
 
 namespace cfexample
 {
-/**
- * Block @p block of a PLOT3D xyz + q pair (formats auto-detected, velocity = function 200), or
- * a .vts file; nullptr when neither is given or reading fails. @p label names the source.
- */
-inline vtkSmartPointer<vtkStructuredGrid> ReadCurvilinearGrid(const std::string& xyz,
-  const std::string& q, const std::string& vts, int block, std::string& label)
-{
-  if (!xyz.empty())
-  {
-    label = xyz;
-    return cfdata::ReadPlot3D(xyz, q, block);
-  }
-  if (!vts.empty())
-  {
-    vtkNew<vtkXMLStructuredGridReader> reader;
-    reader->SetFileName(vts.c_str());
-    reader->Update();
-    label = vts;
-    return reader->GetOutput();
-  }
-  return nullptr;
-}
-
 /// Numbers of the command line, checked: the first that is not one is recorded in Error.
 struct NumberParser
 {

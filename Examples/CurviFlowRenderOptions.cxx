@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "CurviFlowRenderOptions.h"
-#include "CurviFlowDataInput.h"
+#include "vtkCurviFlowReader.h"
 
 #include "CurviFlowExampleIO.h"
 
@@ -246,8 +246,10 @@ bool ParseJobOption(
   else if (a == "--block" || a == "--blocks")
   {
     const std::string b = next();
-    if (b != "all" && !cfexample::ParseBlockList(b, o.Blocks))
+    vtkNew<vtkCurviFlowReader> blocks;
+    if (b.empty() || !blocks->SetBlockList(b))
       num.Fail(a, b.c_str(), "a block number, a list such as 0,2, or all");
+    o.Blocks = blocks->GetBlocks();
   }
   else if (a == "--depth")
     o.Depth = num.Integer(a, next());
@@ -392,8 +394,9 @@ void Usage()
     << d.PerFrame
     << ")\n"
        "  --movie FILE.ogv        the frames also as an Ogg Theora movie (needs --frames)\n"
-       "  --save-textures DIR     the advected C-Space textures (textures.vtm of .vti) and the\n"
+       "  --save-textures DIR     the advected C-Space textures (textures.vtm of .vti), the\n"
        "                          grid with the texture at its nodes (grid-textures.vtm of .vts)\n"
+       "                          and the C-Space velocity with its quality flags (cspace.vtm)\n"
        "  --interactive           then a window to orbit in (trackball camera), the flow moving\n"
        "                          --steps-per-frame steps per frame (needs a display)\n"
        "  --exit-after S          close that window after S seconds (default: when closed)\n"

@@ -11,22 +11,21 @@
 #include <vector>
 
 class vtkDataObject;
-class vtkImageData;
-class vtkStructuredGrid;
 
 namespace cfrender
 {
 /**
- * Writes into the folder @p dir (made if missing) the advected C-Space textures of
- * @p advected (an image or a multi-block of images: the advection's output) as
- * "textures.vtm" with one .vti per block in the input's block order, and the grid blocks of
- * @p grids with the texture sampled at their nodes (trilinear in texel space, texel
- * p = xi (T - 1) / (N - 1)) as the active point scalars "AdvectedTexture", as
- * "grid-textures.vtm" with one .vts per block. Returns the two files, or nothing (with a
- * message) when a block is missing or a file could not be written.
+ * Writes into the folder @p dir (made if missing): the advected C-Space textures of
+ * @p advected (the advection's output: an image or a multi-block of images) as
+ * "textures.vtm", one .vti per block in the input's block order; the grid blocks of @p grids
+ * with the texture at their nodes as the active point scalars "AdvectedTexture"
+ * (vtkTextureToGrid) as "grid-textures.vtm", one .vts per block; and the C-Space
+ * transformation @p cspace (the resample's output: the velocity the texture moves in, the
+ * quality flags) as "cspace.vtm". Returns the three files, or nothing (with a message) when a
+ * block is missing or a file could not be written.
  */
 std::vector<std::string> SaveTextures(
-  vtkDataObject* advected, vtkDataObject* grids, const std::string& dir);
+  vtkDataObject* cspace, vtkDataObject* advected, vtkDataObject* grids, const std::string& dir);
 
 } // namespace cfrender
 

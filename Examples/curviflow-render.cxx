@@ -3,7 +3,6 @@
 // auto-detection, or a .vts file) -- or, with no data argument, the embedded synthetic case --
 // and runs P-Space -> C-Space resampling, texture advection and viewport-aligned slicing
 // offscreen, writing a PNG (or, with --frames, a PNG sequence of the moving flow) and a report.
-#include "CurviFlowDataInput.h"
 #include "CurviFlowExampleIO.h"
 #include "CurviFlowPipelineReport.h"
 #include "CurviFlowRenderOptions.h"
@@ -12,11 +11,13 @@
 #include "vtkCToCSpaceResample.h"
 #include "vtkCurviFlowGPUContext.h"
 #include "vtkCurviFlowPipeline.h"
+#include "vtkCurviFlowReader.h"
 #include "vtkCurvilinearFlowSource.h"
 #include "vtkCurvilinearSliceMapper.h"
 #include "vtkOpenGLTextureAdvection.h"
 
 #include "vtkCellArray.h"
+#include "vtkExecutive.h"
 #include "vtkMultiBlockDataSet.h"
 #include "vtkNew.h"
 #include "vtkPoints.h"
@@ -75,34 +76,23 @@ vtkSmartPointer<vtkStructuredGrid> EmbeddedGrid()
  */
 bool LoadInput(Options& o, Input& in, int& exitCode)
 {
-  cfexample::DataInput data;
-  std::string error;
-  if (!o.Xyz.empty())
+  if (!o.Xyz.empty() || !o.Vts.empty())
   {
-    in.Label = o.Xyz;
-    vtkSmartPointer<vtkMultiBlockDataSet> all = cfdata::ReadPlot3DBlocks(o.Xyz, o.Q);
-    if (all && !cfexample::SelectBlocks(all, o.Xyz, o.Blocks, o.Array, data, error))
+    in.Label = o.Xyz.empty() ? o.Vts : o.Xyz;
+    vtkNew<vtkCurviFlowReader> reader;
+    reader->SetFileName(in.Label.c_str());
+    reader->SetQFileName(o.Xyz.empty() ? "" : o.Q.c_str());
+    reader->SetVectorsName(o.Array.c_str());
+    reader->SetBlocks(o.Blocks);
+    if (!reader->GetExecutive()->Update())
     {
-      std::cerr << error << "\n";
+      std::cerr << reader->GetLastError() << "\n";
       exitCode = 1;
       return false;
     }
-  }
-  else if (!o.Vts.empty())
-  {
-    in.Label = o.Vts;
-    if (!cfexample::ReadDataFile(o.Vts, o.Blocks, o.Array, data, error))
-    {
-      std::cerr << error << "\n";
-      exitCode = 1;
-      return false;
-    }
-  }
-  in.Grid = data.Grid;
-  in.Multi = data.Multi;
-  if (in.Multi)
-  {
-    in.Grid = vtkStructuredGrid::SafeDownCast(in.Multi->GetBlock(0)); // for the defaults below
+    vtkMultiBlockDataSet* blocks = reader->GetOutput();
+    in.Grid = vtkStructuredGrid::SafeDownCast(blocks->GetBlock(0)); // (for the defaults below)
+    in.Multi = blocks->GetNumberOfBlocks() > 1 ? blocks : nullptr;
   }
   if (o.ColorArray.empty() && !(o.Xyz.empty() && o.Vts.empty()))
   {
@@ -220,13 +210,13 @@ void Configure(vtkCurviFlowPipeline* p, const Options& o)
       : o.Focus == "vorticity" ? vtkCurviFlowPipeline::VORTICITY
                                : vtkCurviFlowPipeline::NO_FOCUS);
   p->SetPalette(o.Context.Palette);
+  p->SetSliceMode(o.Mode == "clustered" ? vtkCurvilinearSliceMapper::CLUSTERED
+      : o.Mode == "reference"           ? vtkCurvilinearSliceMapper::REFERENCE
+      : o.Mode == "adaptive"            ? vtkCurvilinearSliceMapper::ADAPTIVE
+      : o.Mode == "boundary"            ? vtkCurvilinearSliceMapper::BOUNDARY_SUBDIVISION
+                                        : vtkCurvilinearSliceMapper::PER_CELL);
+  p->SetClusterSize(const_cast<int*>(o.Cluster));
   vtkCurvilinearSliceMapper* m = p->GetMapper();
-  m->SetMode(o.Mode == "clustered" ? vtkCurvilinearSliceMapper::CLUSTERED
-      : o.Mode == "reference"      ? vtkCurvilinearSliceMapper::REFERENCE
-      : o.Mode == "adaptive"       ? vtkCurvilinearSliceMapper::ADAPTIVE
-      : o.Mode == "boundary"       ? vtkCurvilinearSliceMapper::BOUNDARY_SUBDIVISION
-                                   : vtkCurvilinearSliceMapper::PER_CELL);
-  m->SetClusterSize(const_cast<int*>(o.Cluster));
   m->SetTau(o.Tau);
   m->SetFrameTimeTarget(o.FrameTime);
   m->SetSubdivisionDepth(o.Depth);
@@ -329,8 +319,9 @@ int main(int argc, char* argv[])
   run.Written = cfrender::WriteOutputs(win, pipeline, o);
   if (!run.Written.empty() && !o.SaveTextures.empty())
   {
-    const std::vector<std::string> saved = cfrender::SaveTextures(
-      pipeline->GetAdvection()->GetOutputDataObject(0), in.DataObject(), o.SaveTextures);
+    const std::vector<std::string> saved =
+      cfrender::SaveTextures(pipeline->GetResample()->GetOutputDataObject(0),
+        pipeline->GetAdvection()->GetOutputDataObject(0), in.DataObject(), o.SaveTextures);
     if (saved.empty())
       run.Written.clear(); // (the reason was printed)
     else

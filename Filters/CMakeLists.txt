@@ -3,9 +3,11 @@ set(classes
   vtkCToCSpaceResample
   vtkCurvilinearFlowSource
   vtkCurvilinearWallFilter
+  vtkCurviFlowOpacityFocus
   vtkCurviFlowSeedRegionStage
   vtkTextureAdvection
-  vtkTextureSeeding)
+  vtkTextureSeeding
+  vtkTextureToGrid)
 
 vtk_module_add_module(CurviFlow::Filters
   CLASSES ${classes}

@@ -54,8 +54,8 @@ struct CURVIFLOWFILTERS_EXPORT SeedReport
 CURVIFLOWFILTERS_EXPORT bool AddSeedRegion(vtkStructuredGrid* grid, vtkImageData* image,
   const SeedOptions& o, SeedReport& report, std::string& error);
 
-/// Name of the focus array AddFocusArray puts on the grid (curviflow-render --focus).
-constexpr const char* FocusArrayName = "Focus";
+/// Name of the focus array AddFocusArray and vtkCurviFlowOpacityFocus put on the grid.
+constexpr const char* FocusArrayName = "CurviFlowOpacityFocus";
 
 /**
  * Puts the feature measure @p kind ("q": the Q-criterion where positive, else 0; "vorticity":

@@ -1,6 +1,136 @@
 <ServerManagerConfiguration>
+  <ProxyGroup name="curviflow_internals">
+    <!-- vtkCurviFlowPipeline: the library's pipeline behind the representation; its properties
+         are set on it directly and exposed by the representation. -->
+    <Proxy name="CurviFlowPipeline" class="vtkCurviFlowPipeline"
+           processes="client|renderserver|dataserver">
+      <StringVectorProperty name="AdvectionVectors" command="SetVectorsName" number_of_elements="1"
+                            default_values="">
+        <Documentation>The point vectors to advect along (empty: the active vectors).</Documentation>
+      </StringVectorProperty>
+      <DoubleVectorProperty name="TextureSamplingFactor" command="SetSamplingFactor"
+                            number_of_elements="1" default_values="2">
+        <DoubleRangeDomain name="range" min="0.25" max="8"/>
+        <Documentation>Texels per grid cell along every axis.</Documentation>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="AdvectionSteps" command="SetNumberOfSteps" number_of_elements="1"
+                         default_values="120">
+        <IntRangeDomain name="range" min="0" max="10000"/>
+        <Documentation>Advection steps before the first picture.</Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="BodyLengthsPerStep" command="SetBodyLengthsPerStep"
+                            number_of_elements="1" default_values="0">
+        <DoubleRangeDomain name="range" min="0" max="1"/>
+        <Documentation>Body lengths (the no-slip walls along the mean flow, or the domain) the
+          flow's reference speed (its volume-weighted median) carries the dye per step, when
+          TimeStep is 0 (0: the Advection Steps carry it 2 body lengths), whatever the grid's
+          grading (each texel traces in sub-steps of at most one texel).</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="TrailLength" command="SetTrailBodyLengths" number_of_elements="1"
+                            default_values="1">
+        <DoubleRangeDomain name="range" min="0" max="100"/>
+        <Documentation>The streaks' length in body lengths: the texture fades to 1/e over that
+          travel at the reference speed (0: no fading).</Documentation>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="SeedRegion" command="SetSeedRegion" number_of_elements="1"
+                         default_values="1">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Everywhere"/>
+          <Entry value="1" text="Walls and vortex cores"/>
+        </EnumerationDomain>
+        <Documentation>Where noise spots are placed: a layer along the no-slip walls and the
+          strongest vortex cores (Q-criterion), where the flow does something; or the whole grid.</Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="SpotDensity" command="SetSpotDensity" number_of_elements="1"
+                            default_values="0.02">
+        <DoubleRangeDomain name="range" min="0" max="1"/>
+        <Documentation>Sparse noise: the share of texels that are spots.</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="DyeRadius" command="SetDyeRadius" number_of_elements="1"
+                            default_values="1">
+        <DoubleRangeDomain name="range" min="0"/>
+        <Documentation>Dye at seeds: the dye's radius around each seed, in C-Space node units.</Documentation>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="AdvectedTexture" command="SetInitialTexture" number_of_elements="1"
+                         default_values="1">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="White noise"/>
+          <Entry value="1" text="Sparse noise"/>
+          <Entry value="5" text="Dye at seeds"/>
+        </EnumerationDomain>
+        <Documentation>The texture advected.</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="AdvectionScheme" command="SetScheme" number_of_elements="1"
+                         default_values="1">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Semi-Lagrangian"/>
+          <Entry value="1" text="MacCormack"/>
+        </EnumerationDomain>
+        <Documentation>How each step transports the texture (MacCormack keeps it sharp).</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="AdvectionBackend" command="SetBackend" number_of_elements="1"
+                         default_values="1">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="CPU"/>
+          <Entry value="1" text="GPU"/>
+        </EnumerationDomain>
+        <Documentation>GPU (CPU fall-back with a warning) or CPU.</Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="TextureOpacity" command="SetTextureOpacity"
+                            number_of_elements="1" default_values="0.9">
+        <DoubleRangeDomain name="range" min="0" max="1"/>
+        <Documentation>The opacity of the texture's brightest value.</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="OpacityThreshold" command="SetOpacityThreshold"
+                            number_of_elements="1" default_values="0.05">
+        <DoubleRangeDomain name="range" min="0" max="0.99"/>
+        <Documentation>Texture values below this are transparent.</Documentation>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="GradientShading" command="SetShade" number_of_elements="1"
+                         default_values="1">
+        <BooleanDomain name="bool"/>
+        <Documentation>Shade the texture by its gradient (streaks read as tubes).</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="PreIntegration" command="SetPreIntegration" number_of_elements="1"
+                         default_values="1">
+        <BooleanDomain name="bool"/>
+        <Documentation>Pre-integrated classification between slices (no slice banding).</Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="TimeStep" command="SetTimeStep" number_of_elements="1"
+                            default_values="0" label="Time Step (dt)">
+        <DoubleRangeDomain name="range" min="0"/>
+        <Documentation>The advection's step in the velocity's time units (0: from BodyLengthsPerStep).</Documentation>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="ContinuousInjection" command="SetContinuousInjection"
+                         number_of_elements="1" default_values="1">
+        <BooleanDomain name="bool"/>
+        <Documentation>Re-inject the noise spots or dye every step (streaks rather than moving spots).</Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="SliceSampleDistance" command="SetSampleDistance"
+                            number_of_elements="1" default_values="0">
+        <DoubleRangeDomain name="range" min="0"/>
+        <Documentation>Distance between slices (0: 256 over the data's diagonal, the pipeline's slices per diagonal).</Documentation>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="SliceMode" command="SetSliceMode" number_of_elements="1"
+                         default_values="4">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Per cell"/>
+          <Entry value="1" text="Clustered"/>
+          <Entry value="2" text="Boundary subdivision"/>
+          <Entry value="4" text="Adaptive"/>
+        </EnumerationDomain>
+        <Documentation>How the grid is sliced: every cell, clusters of ClusterSize cells, the refined boundary, or adaptive clusters within Tau pixels of per cell.</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="ClusterSize" command="SetClusterSize" number_of_elements="3"
+                         default_values="2 2 2">
+        <IntRangeDomain name="range" min="1 1 1"/>
+        <Documentation>Clustered: cells per cluster along i, j, k.</Documentation>
+      </IntVectorProperty>
+    </Proxy>
+  </ProxyGroup>
   <ProxyGroup name="representations">
-    <!-- vtkCurvilinearTextureAdvectionRepresentation -->
+    <!-- vtkCurvilinearTextureAdvectionRepresentation: the pipeline's properties are its
+         sub-proxy's (curviflow_internals/CurviFlowPipeline), set on the pipeline itself. -->
     <RepresentationProxy name="CurviFlowTextureAdvectionRepresentation"
                          class="vtkCurvilinearTextureAdvectionRepresentation"
                          processes="client|renderserver|dataserver">
@@ -70,137 +200,40 @@
         </BoundsDomain>
         <Documentation>The distance over which an opacity applies.</Documentation>
       </DoubleVectorProperty>
-      <StringVectorProperty name="AdvectionVectors" command="SetVectorsName" number_of_elements="1"
-                            default_values="">
-        <Documentation>The point vectors to advect along (empty: the active vectors).</Documentation>
-      </StringVectorProperty>
-      <DoubleVectorProperty name="TextureSamplingFactor" command="SetSamplingFactor"
-                            number_of_elements="1" default_values="2">
-        <DoubleRangeDomain name="range" min="0.25" max="8"/>
-        <Documentation>Texels per grid cell along every axis.</Documentation>
-      </DoubleVectorProperty>
-      <IntVectorProperty name="AdvectionSteps" command="SetNumberOfSteps" number_of_elements="1"
-                         default_values="120">
-        <IntRangeDomain name="range" min="0" max="10000"/>
-        <Documentation>Advection steps before the first picture.</Documentation>
-      </IntVectorProperty>
-      <DoubleVectorProperty name="BodyLengthsPerStep" command="SetBodyLengthsPerStep"
-                            number_of_elements="1" default_values="0.0166667">
-        <DoubleRangeDomain name="range" min="0.0001" max="1"/>
-        <Documentation>Body lengths (the no-slip walls along the mean flow, or the domain) the
-          flow's reference speed (its volume-weighted median) carries the dye per step, when
-          TimeStep is 0; the default 120 steps carry it 2 body lengths, whatever the grid's
-          grading (each texel traces in sub-steps of at most one texel).</Documentation>
-      </DoubleVectorProperty>
-      <DoubleVectorProperty name="TimeStep" command="SetTimeStep" number_of_elements="1"
-                            default_values="0" label="Time Step (dt)">
-        <DoubleRangeDomain name="range" min="0"/>
-        <Documentation>The advection's step in the velocity's time units (0: from BodyLengthsPerStep).</Documentation>
-      </DoubleVectorProperty>
-      <IntVectorProperty name="ContinuousInjection" command="SetContinuousInjection"
-                         number_of_elements="1" default_values="1">
-        <BooleanDomain name="bool"/>
-        <Documentation>Re-inject the noise spots or dye every step (streaks rather than moving spots).</Documentation>
-      </IntVectorProperty>
-      <DoubleVectorProperty name="TrailLength" command="SetTrailLength" number_of_elements="1"
-                            default_values="1">
-        <DoubleRangeDomain name="range" min="0" max="100"/>
-        <Documentation>The streaks' length in body lengths: the texture fades to 1/e over that
-          travel at the reference speed (0: no fading).</Documentation>
-      </DoubleVectorProperty>
-      <IntVectorProperty name="SeedRegion" command="SetSeedRegion" number_of_elements="1"
-                         default_values="1">
-        <EnumerationDomain name="enum">
-          <Entry value="0" text="Everywhere"/>
-          <Entry value="1" text="Walls and vortex cores"/>
-        </EnumerationDomain>
-        <Documentation>Where noise spots are placed: a layer along the no-slip walls and the
-          strongest vortex cores (Q-criterion), where the flow does something; or the whole grid.</Documentation>
-      </IntVectorProperty>
-      <DoubleVectorProperty name="SpotDensity" command="SetSpotDensity" number_of_elements="1"
-                            default_values="0.02">
-        <DoubleRangeDomain name="range" min="0" max="1"/>
-        <Documentation>Sparse noise: the share of texels that are spots.</Documentation>
-      </DoubleVectorProperty>
-      <DoubleVectorProperty name="DyeRadius" command="SetDyeRadius" number_of_elements="1"
-                            default_values="1">
-        <DoubleRangeDomain name="range" min="0"/>
-        <Documentation>Dye at seeds: the dye's radius around each seed, in C-Space node units.</Documentation>
-      </DoubleVectorProperty>
-      <IntVectorProperty name="AdvectedTexture" command="SetInitialTexture" number_of_elements="1"
-                         default_values="1">
-        <EnumerationDomain name="enum">
-          <Entry value="0" text="White noise"/>
-          <Entry value="1" text="Sparse noise"/>
-          <Entry value="5" text="Dye at seeds"/>
-        </EnumerationDomain>
-        <Documentation>The texture advected.</Documentation>
-      </IntVectorProperty>
-      <IntVectorProperty name="AdvectionScheme" command="SetScheme" number_of_elements="1"
-                         default_values="1">
-        <EnumerationDomain name="enum">
-          <Entry value="0" text="Semi-Lagrangian"/>
-          <Entry value="1" text="MacCormack"/>
-        </EnumerationDomain>
-        <Documentation>How each step transports the texture (MacCormack keeps it sharp).</Documentation>
-      </IntVectorProperty>
-      <IntVectorProperty name="AdvectionBackend" command="SetBackend" number_of_elements="1"
-                         default_values="1">
-        <EnumerationDomain name="enum">
-          <Entry value="0" text="CPU"/>
-          <Entry value="1" text="GPU"/>
-        </EnumerationDomain>
-        <Documentation>GPU (CPU fall-back with a warning) or CPU.</Documentation>
-      </IntVectorProperty>
-      <IntVectorProperty name="SliceMode" command="SetMode" number_of_elements="1"
-                         default_values="4">
-        <EnumerationDomain name="enum">
-          <Entry value="0" text="Per cell"/>
-          <Entry value="1" text="Clustered"/>
-          <Entry value="2" text="Boundary subdivision"/>
-          <Entry value="4" text="Adaptive"/>
-        </EnumerationDomain>
-        <Documentation>How the grid is sliced: every cell, clusters of ClusterSize cells, the refined boundary, or adaptive clusters within Tau pixels of per cell.</Documentation>
-      </IntVectorProperty>
       <DoubleVectorProperty name="Tau" command="SetTau" number_of_elements="1" default_values="1">
         <DoubleRangeDomain name="range" min="0.01" max="64"/>
         <Documentation>Adaptive: every grid node drawn within this many pixels of per cell.</Documentation>
-      </DoubleVectorProperty>
-      <IntVectorProperty name="ClusterSize" command="SetClusterSize" number_of_elements="3"
-                         default_values="2 2 2">
-        <IntRangeDomain name="range" min="1 1 1"/>
-        <Documentation>Clustered: cells per cluster along i, j, k.</Documentation>
-      </IntVectorProperty>
-      <DoubleVectorProperty name="SliceSampleDistance" command="SetSampleDistance"
-                            number_of_elements="1" default_values="0">
-        <DoubleRangeDomain name="range" min="0"/>
-        <Documentation>Distance between slices (0: the pipeline's 256 over the data's diagonal).</Documentation>
       </DoubleVectorProperty>
       <IntVectorProperty name="StepsPerFrame" command="SetStepsPerFrame" number_of_elements="1"
                          default_values="0">
         <IntRangeDomain name="range" min="0" max="100"/>
         <Documentation>Advection steps every render (0: a still picture).</Documentation>
       </IntVectorProperty>
-      <DoubleVectorProperty name="TextureOpacity" command="SetTextureOpacity"
-                            number_of_elements="1" default_values="0.9">
-        <DoubleRangeDomain name="range" min="0" max="1"/>
-        <Documentation>The opacity of the texture's brightest value.</Documentation>
-      </DoubleVectorProperty>
-      <DoubleVectorProperty name="OpacityThreshold" command="SetOpacityThreshold"
-                            number_of_elements="1" default_values="0.05">
-        <DoubleRangeDomain name="range" min="0" max="0.99"/>
-        <Documentation>Texture values below this are transparent.</Documentation>
-      </DoubleVectorProperty>
-      <IntVectorProperty name="GradientShading" command="SetShade" number_of_elements="1"
-                         default_values="1">
-        <BooleanDomain name="bool"/>
-        <Documentation>Shade the texture by its gradient (streaks read as tubes).</Documentation>
-      </IntVectorProperty>
-      <IntVectorProperty name="PreIntegration" command="SetPreIntegration" number_of_elements="1"
-                         default_values="1">
-        <BooleanDomain name="bool"/>
-        <Documentation>Pre-integrated classification between slices (no slice banding).</Documentation>
-      </IntVectorProperty>
+      <SubProxy command="SetPipeline">
+        <Proxy name="Pipeline" proxygroup="curviflow_internals" proxyname="CurviFlowPipeline"/>
+        <ExposedProperties>
+          <Property name="AdvectionVectors"/>
+          <Property name="TextureSamplingFactor"/>
+          <Property name="AdvectionSteps"/>
+          <Property name="BodyLengthsPerStep"/>
+          <Property name="TrailLength"/>
+          <Property name="SeedRegion"/>
+          <Property name="SpotDensity"/>
+          <Property name="DyeRadius"/>
+          <Property name="AdvectedTexture"/>
+          <Property name="AdvectionScheme"/>
+          <Property name="AdvectionBackend"/>
+          <Property name="TextureOpacity"/>
+          <Property name="OpacityThreshold"/>
+          <Property name="GradientShading"/>
+          <Property name="PreIntegration"/>
+          <Property name="TimeStep"/>
+          <Property name="ContinuousInjection"/>
+          <Property name="SliceSampleDistance"/>
+          <Property name="SliceMode"/>
+          <Property name="ClusterSize"/>
+        </ExposedProperties>
+      </SubProxy>
     </RepresentationProxy>
 
     <Extension name="StructuredGridRepresentation">

@@ -53,8 +53,9 @@ vtk_module_add_module(CurviFlow::Rendering
     vtkCurvilinearSliceMapperAdaptive.cxx vtkCurvilinearSliceMapperReference.cxx
     vtkCurvilinearSliceMapperView.cxx
     CurviFlowPipelineReport.cxx CurviFlowSceneContext.cxx CurviFlowTextureBudget.cxx
+    CurviFlowTextureLook.cxx
   NOWRAP_HEADERS CurviFlowPipelineDefaults.h CurviFlowPipelineReport.h CurviFlowSceneContext.h
-    CurviFlowTextureBudget.h
+    CurviFlowTextureBudget.h CurviFlowTextureLook.h
   PRIVATE_HEADERS ${shader_headers} ${private_headers} vtkGPUTextureAdvectorPassScope.h
     vtkCurvilinearSliceMapperFrame.h vtkCurvilinearSliceMapperInternals.h)
 

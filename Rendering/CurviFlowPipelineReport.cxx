@@ -1,12 +1,17 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "CurviFlowPipelineReport.h"
 
+#include "CurviFlowFieldContract.h"
 #include "vtkCurvilinearSliceMapper.h"
+#include "vtkDataArray.h"
+#include "vtkDataObject.h"
+#include "vtkFieldData.h"
 #include "vtkTextureAdvection.h"
 
 #include <algorithm>
 #include <iomanip>
 #include <sstream>
+#include <vector>
 
 namespace curviflow
 {
@@ -174,6 +179,7 @@ std::string PipelineReport::Text() const
     << "texture (C-Space): " << (several ? "first block " : "") << this->TextureDims[0] << " x "
     << this->TextureDims[1] << " x " << this->TextureDims[2] << " texels, periodic "
     << this->Periodic[0] << this->Periodic[1] << this->Periodic[2] << "\n"
+    << "c-space quality:  " << this->Quality << "\n"
     << "texture size:     " << this->Sizing.Summary() << "\n"
     << "flow scales:      reference speed " << this->ReferenceSpeed
     << " (the cells' volume-weighted median), body length " << this->BodyLength
@@ -185,6 +191,54 @@ std::string PipelineReport::Text() const
   if (!this->Focus.empty())
     r << "focus:            " << this->Focus << "\n";
   return r.str();
+}
+
+std::string CSpaceQualityOf(vtkDataObject* cspaceOutput)
+{
+  const char* counted[4] = { names::RegularisedNodes, names::DegenerateCells, names::FoldedCells,
+    names::BlankedNodes };
+  long long n[4] = { 0, 0, 0, 0 };
+  for (vtkDataObject* image : LeavesOf(cspaceOutput))
+    for (int c = 0; c < 4; ++c)
+    {
+      vtkDataArray* a = image->GetFieldData()->GetArray(counted[c]);
+      n[c] += a && a->GetNumberOfTuples() > 0 ? static_cast<long long>(a->GetTuple1(0)) : 0;
+    }
+  std::ostringstream s;
+  s << n[0] << " regularised nodes (singular lines), " << n[1] << " degenerate and " << n[2]
+    << " folded cells, " << n[3] << " blanked nodes";
+  return s.str();
+}
+
+/// ", N block interfaces (M nodes; ...)" from the C-Space output's field data ("" for one grid).
+std::string InterfacesOf(vtkDataObject* cspaceOutput)
+{
+  vtkFieldData* fd = cspaceOutput ? cspaceOutput->GetFieldData() : nullptr;
+  vtkDataArray* table = fd ? fd->GetArray(names::BlockInterfaces) : nullptr;
+  vtkDataArray* nodes = fd ? fd->GetArray(names::InterfaceNodes) : nullptr;
+  if (!table || !nodes || nodes->GetNumberOfTuples() < 1)
+    return std::string();
+  const vtkIdType n = table->GetNumberOfTuples();
+  return ", " + std::to_string(n) + (n == 1 ? " block interface (" : " block interfaces (") +
+    std::to_string(static_cast<long long>(nodes->GetTuple1(0))) +
+    " nodes; advected as one field across them)";
+}
+
+/// The seeds that some block located (one on an interface is in both), of all seed points.
+long long LocatedSeeds(vtkDataObject* advected, long long& points)
+{
+  std::vector<char> found;
+  for (vtkDataObject* image : LeavesOf(advected))
+  {
+    vtkDataArray* xi = image->GetFieldData()->GetArray(names::SeedCSpaceCoordinates);
+    for (vtkIdType s = 0; xi && s < xi->GetNumberOfTuples(); ++s)
+    {
+      found.resize(std::max<std::size_t>(found.size(), std::size_t(s) + 1), 0);
+      found[s] = found[s] || xi->GetComponent(s, 0) >= 0.0;
+    }
+  }
+  points = static_cast<long long>(found.size());
+  return std::count(found.begin(), found.end(), 1);
 }
 
 } // namespace curviflow

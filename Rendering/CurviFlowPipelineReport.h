@@ -16,6 +16,7 @@
 #include <string>
 
 class vtkCurvilinearSliceMapper;
+class vtkDataObject;
 class vtkTextureAdvection;
 
 namespace curviflow
@@ -28,6 +29,7 @@ struct CURVIFLOWRENDERING_EXPORT PipelineReport
   bool Periodic[3] = { false, false, false };
   std::size_t Blocks = 0;
   std::string Interfaces; ///< ", N block interfaces (M nodes; ...)" of a multi-block, or ""
+  std::string Quality;    ///< the C-Space transformation's counts (CSpaceQualityOf)
   SizingReport Sizing;
   std::string Backend; ///< the backend that ran ("CPU", "GPU")
   std::string Chosen;  ///< why that backend (automatic choice)
@@ -65,10 +67,19 @@ struct CURVIFLOWRENDERING_EXPORT PipelineReport
   /// The mapper's settings and its last frame's statistics.
   void FromMapper(vtkCurvilinearSliceMapper* mapper);
 
-  /// The report's lines: grid, texture, texture size, flow scales, advection, slicing, seeds
-  /// and (with a focus) focus, each ending in a newline.
+  /// The report's lines: grid, texture, its quality, texture size, flow scales, advection, slicing,
+  /// seeds and (with a focus) focus, each ending in a newline.
   std::string Text() const;
 };
+
+/// ", N block interfaces (M nodes; ...)" from the C-Space output's field data ("" for one grid).
+CURVIFLOWRENDERING_EXPORT std::string InterfacesOf(vtkDataObject* cspaceOutput);
+/// "N regularised nodes (singular lines), N degenerate and N folded cells, N blanked nodes"
+/// summed over the blocks of the C-Space output.
+CURVIFLOWRENDERING_EXPORT std::string CSpaceQualityOf(vtkDataObject* cspaceOutput);
+/// The seeds that some block of the advection's output located (one on an interface is in
+/// both), of all seed points (@p points).
+CURVIFLOWRENDERING_EXPORT long long LocatedSeeds(vtkDataObject* advected, long long& points);
 
 /// The report's name of a vtkCurvilinearSliceMapper mode ("percell", "clustered", ...).
 CURVIFLOWRENDERING_EXPORT const char* ModeName(int mode);

@@ -7,8 +7,10 @@
 #include "CurviFlowSceneContext.h"
 #include "CurviFlowSeedRegion.h"
 #include "CurviFlowTextureBudget.h"
+#include "CurviFlowTextureLook.h"
 #include "FlowScaleKernel.h"
 #include "vtkCToCSpaceResample.h"
+#include "vtkCurviFlowOpacityFocus.h"
 #include "vtkCurviFlowSeedRegionStage.h"
 #include "vtkCurvilinearSliceMapper.h"
 #include "vtkOpenGLTextureAdvection.h"
@@ -47,6 +49,7 @@ public:
   vtkWeakPointer<vtkRenderer> Renderer;
   curviflow::PipelineReport Report;
   curviflow::ContextReport Context;
+  curviflow::TextureLook Look;
   std::vector<vtkStructuredGrid*> Grids;
   std::vector<vtkImageData*> Images;
 };
@@ -60,64 +63,6 @@ double Diagonal(const double b[6])
     (b[1] - b[0]) * (b[1] - b[0]) + (b[3] - b[2]) * (b[3] - b[2]) + (b[5] - b[4]) * (b[5] - b[4]));
 }
 
-/// ", N block interfaces (M nodes; ...)" from the C-Space output's field data ("" for one grid).
-std::string InterfacesOf(vtkDataObject* cspaceOutput)
-{
-  vtkFieldData* fd = cspaceOutput ? cspaceOutput->GetFieldData() : nullptr;
-  vtkDataArray* table = fd ? fd->GetArray(curviflow::names::BlockInterfaces) : nullptr;
-  vtkDataArray* nodes = fd ? fd->GetArray(curviflow::names::InterfaceNodes) : nullptr;
-  if (!table || !nodes || nodes->GetNumberOfTuples() < 1)
-    return std::string();
-  const vtkIdType n = table->GetNumberOfTuples();
-  return ", " + std::to_string(n) + (n == 1 ? " block interface (" : " block interfaces (") +
-    std::to_string(static_cast<long long>(nodes->GetTuple1(0))) +
-    " nodes; advected as one field across them)";
-}
-
-/// The seeds that some block located (one on an interface is in both), of all seed points.
-long long LocatedSeeds(vtkDataObject* advected, long long& points)
-{
-  std::vector<char> found;
-  for (vtkDataObject* image : curviflow::LeavesOf(advected))
-  {
-    vtkDataArray* xi = image->GetFieldData()->GetArray(curviflow::names::SeedCSpaceCoordinates);
-    for (vtkIdType s = 0; xi && s < xi->GetNumberOfTuples(); ++s)
-    {
-      found.resize(std::max<std::size_t>(found.size(), std::size_t(s) + 1), 0);
-      found[s] = found[s] || xi->GetComponent(s, 0) >= 0.0;
-    }
-  }
-  points = static_cast<long long>(found.size());
-  return std::count(found.begin(), found.end(), 1);
-}
-
-/// A saturated rainbow ("jet", as CFD codes colour speed) over [lo, hi]: no light grey that
-/// the lit walls would swallow.
-void Jet(vtkColorTransferFunction* color, double lo, double hi)
-{
-  constexpr double jet[6][4] = { { 0.0, 0.0, 0.0, 0.56 }, { 0.125, 0.0, 0.0, 1.0 },
-    { 0.375, 0.0, 1.0, 1.0 }, { 0.625, 1.0, 1.0, 0.0 }, { 0.875, 1.0, 0.0, 0.0 },
-    { 1.0, 0.5, 0.0, 0.0 } };
-  double first[6];
-  if (color->GetSize() == 6 && color->GetNodeValue(0, first) && first[0] == lo &&
-    color->GetNodeValue(5, first) && first[0] == hi)
-    return; // (as it is: no new transfer table)
-  color->RemoveAllPoints();
-  for (const auto& p : jet)
-    color->AddRGBPoint(lo + p[0] * (hi - lo), p[1], p[2], p[3]);
-}
-
-/// The dye's colours over the texture's values in [0, 1].
-void DyeColors(vtkColorTransferFunction* color)
-{
-  double first[6];
-  if (color->GetSize() == 3 && color->GetNodeValue(0, first) && first[0] == 0.0 && first[1] == 0.05)
-    return; // (as it is)
-  color->RemoveAllPoints();
-  color->AddRGBPoint(0.0, 0.05, 0.15, 0.6);
-  color->AddRGBPoint(0.5, 0.2, 0.8, 0.9);
-  color->AddRGBPoint(1.0, 1.0, 0.95, 0.6);
-}
 } // namespace
 
 vtkCurviFlowPipeline::vtkCurviFlowPipeline()
@@ -142,7 +87,6 @@ vtkCurviFlowPipeline::vtkCurviFlowPipeline()
   this->Advection->SetInitialTextureConnection(this->Seeding->GetOutputPort());
   this->Advection->SetInitialTexture(vtkTextureAdvection::INPUT_TEXTURE);
   this->Advection->UseFlowTermDefaults();
-  this->Advection->ContinuousInjectionOn();
   this->Advection->SetAttenuation(0.0); // (the trails fade by TrailBodyLengths)
   this->Mapper->SetTextureConnection(this->Advection->GetOutputPort());
   this->Property->SetInterpolationTypeToLinear();
@@ -150,6 +94,8 @@ vtkCurviFlowPipeline::vtkCurviFlowPipeline()
   this->Property->SetDiffuse(curviflow::defaults::ShadeDiffuse);
   this->Property->SetSpecular(curviflow::defaults::ShadeSpecular);
   this->Property->SetSpecularPower(curviflow::defaults::ShadeSpecularPower);
+  this->SliceMode = this->Mapper->GetMode(); // (the mapper's defaults)
+  this->Mapper->GetClusterSize(this->ClusterSize);
   this->Volume->SetMapper(this->Mapper);
   this->Volume->SetProperty(this->Property);
 }
@@ -183,13 +129,34 @@ void vtkCurviFlowPipeline::SetSeedData(vtkDataObject* data)
   this->Modified();
 }
 
-void vtkCurviFlowPipeline::SetMapperInputConnection(vtkAlgorithmOutput* output)
+void vtkCurviFlowPipeline::SetFocusArrayName(const std::string& name)
 {
-  if (this->MapperInput != output)
+  if (this->FocusArrayName != name)
   {
-    this->MapperInput = output;
+    this->FocusArrayName = name;
     this->Modified();
   }
+}
+
+void vtkCurviFlowPipeline::SetFocusFunction(vtkPiecewiseFunction* function)
+{
+  if (this->FocusFunction != function)
+  {
+    this->FocusFunction = function;
+    this->Modified();
+  }
+}
+
+void vtkCurviFlowPipeline::ColorLike(vtkVolumeProperty* property, const std::string& pointArray)
+{
+  const curviflow::Coloring c = curviflow::ColoringOf(property, pointArray);
+  this->SetColorArrayName(c.ColorArray);
+  this->SetColorFunction(c.Colors);
+  this->SetOpacityFunction(c.Opacity);
+  this->SetFocus(c.Focus ? ARRAY_FUNCTION : NO_FOCUS);
+  this->SetFocusArrayName(c.Focus ? pointArray : std::string());
+  this->SetFocusFunction(c.Focus);
+  this->SetOpacityUnitDistance(property->GetScalarOpacityUnitDistance(0));
 }
 
 void vtkCurviFlowPipeline::SetVectorsName(const std::string& name)
@@ -317,6 +284,16 @@ vtkDataObject* vtkCurviFlowPipeline::UpdateInput()
       error.empty() ? std::string("The input holds no structured grid with points.") : error);
     return nullptr;
   }
+  // A composite of one grid (a PLOT3D file's single block) is that grid: one field, which
+  // animates on the GPU as one texture.
+  this->GridPort = in;
+  if (data->IsA("vtkCompositeDataSet") && this->Internals->Grids.size() == 1)
+  {
+    if (this->SingleGrid->GetOutputDataObject(0) != this->Internals->Grids[0])
+      this->SingleGrid->SetOutput(this->Internals->Grids[0]);
+    this->GridPort = this->SingleGrid->GetOutputPort();
+    return this->Internals->Grids[0];
+  }
   return data;
 }
 
@@ -341,7 +318,7 @@ bool vtkCurviFlowPipeline::Resample(vtkDataObject* input)
   else
     this->CSpace->SetInputArrayToProcess(
       0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, vectors.c_str());
-  this->CSpace->SetInputConnection(this->Input);
+  this->CSpace->SetInputConnection(this->GridPort);
   this->CSpace->SetSamplingFactor(this->SamplingFactor > 0.0 ? this->SamplingFactor : 1.0);
   if (!this->CSpace->GetExecutive()->Update())
   {
@@ -384,12 +361,12 @@ void vtkCurviFlowPipeline::ConfigureAdvection(vtkDataObject* input)
   seeding->SetSpotDensity(this->SpotDensity);
   seeding->SetDyeRadius(this->DyeRadius);
   seeding->SetDyeBox(this->DyeBox);
-  seeding->SetGridConnection(this->Input);
+  seeding->SetGridConnection(this->GridPort);
   const std::string vectors = this->ResolvedVectors();
   const bool region = this->SeedRegion && this->InitialTexture == vtkTextureAdvection::SPARSE_NOISE;
   this->SeedRegionStage->SetEnabled(region);
   this->SeedRegionStage->SetVelocityArray(vectors);
-  this->SeedRegionStage->SetGridConnection(this->Input);
+  this->SeedRegionStage->SetGridConnection(this->GridPort);
   seeding->SetSeedRegionArrayName(region ? curviflow::SeedRegionName : nullptr);
   // A region that keeps sharp edges (a dye box) by the level set; thin streaks, which a level
   // set would thin, by MacCormack.
@@ -403,7 +380,7 @@ void vtkCurviFlowPipeline::ConfigureAdvection(vtkDataObject* input)
   adv->SetInjectionSteps(pulse / 2);
   // The step and the trails in the flow's own terms (body lengths), whatever the grading; the
   // grid (port 2) gives the scales.
-  adv->SetGridConnection(this->Input);
+  adv->SetGridConnection(this->GridPort);
   if (vectors.empty())
     adv->SetInputArrayToProcess(
       1, 2, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, vtkDataSetAttributes::VECTORS);
@@ -415,6 +392,8 @@ void vtkCurviFlowPipeline::ConfigureAdvection(vtkDataObject* input)
   adv->SetTrailBodyLengths(
     adv->GetScheme() == vtkTextureAdvection::LEVEL_SET ? 0.0 : this->TrailBodyLengths);
   adv->SetNumberOfSteps(this->NumberOfSteps);
+  adv->SetTimeStep(this->TimeStep);
+  adv->SetContinuousInjection(this->ContinuousInjection);
   adv->SetBackend(
     this->Backend == CPU ? vtkOpenGLTextureAdvection::CPU : vtkOpenGLTextureAdvection::GPU);
 }
@@ -454,7 +433,7 @@ bool vtkCurviFlowPipeline::CheckSeeds()
   r.SeedsLocated = r.SeedPoints = 0;
   if (this->InitialTexture != vtkTextureAdvection::DYE_SEEDS)
     return true;
-  r.SeedsLocated = LocatedSeeds(this->Advection->GetOutputDataObject(0), r.SeedPoints);
+  r.SeedsLocated = curviflow::LocatedSeeds(this->Advection->GetOutputDataObject(0), r.SeedPoints);
   if (r.SeedsLocated > 0 || r.SeedPoints == 0)
     return true;
   double b[6];
@@ -465,108 +444,66 @@ bool vtkCurviFlowPipeline::CheckSeeds()
   return this->Fail(m.str());
 }
 
-bool vtkCurviFlowPipeline::ConfigureFocus(vtkDataObject* input)
+bool vtkCurviFlowPipeline::ConfigureFocus()
 {
   curviflow::PipelineReport& r = this->Internals->Report;
   r.Focus.clear();
+  vtkCurviFlowOpacityFocus* stage = this->FocusStage;
+  stage->SetInputConnection(this->GridPort);
+  stage->SetFeature(this->Focus);
+  stage->SetVectorsName(this->ResolvedVectors().c_str());
+  stage->SetArrayName(this->FocusArrayName.c_str());
+  stage->SetFunction(this->FocusFunction);
+  this->Mapper->SetInputConnection(
+    this->Focus == NO_FOCUS ? this->GridPort : stage->GetOutputPort());
   if (this->Focus == NO_FOCUS)
   {
-    this->FocusGrids = nullptr;
-    this->Mapper->SetInputConnection(this->MapperInput ? this->MapperInput : this->Input);
-    if (!this->MapperInput)
-      this->Mapper->SetOpacityModulationArrayName(nullptr);
+    this->Mapper->SetOpacityModulationArrayName(nullptr);
     return true;
   }
-  // The feature on copies of the blocks (the input stays as it is).
-  const std::string kind = this->Focus == Q_CRITERION ? "q" : "vorticity";
-  auto copies = vtkSmartPointer<vtkMultiBlockDataSet>::New();
-  double top = 0.0;
-  const std::string vectors = this->ResolvedVectors();
-  for (std::size_t b = 0; b < this->Internals->Grids.size(); ++b)
-  {
-    auto copy = vtkSmartPointer<vtkStructuredGrid>::New();
-    copy->ShallowCopy(this->Internals->Grids[b]);
-    std::string error;
-    const double t = curviflow::AddFocusArray(copy, vectors, kind, error);
-    if (t < 0.0)
-      return this->Fail(error);
-    top = std::max(top, t);
-    copies->SetBlock(static_cast<unsigned int>(b), copy);
-  }
-  this->FocusGrids = vtkMultiBlockDataSet::SafeDownCast(input) ? static_cast<vtkDataObject*>(copies)
-                                                               : copies->GetBlock(0);
-  this->Mapper->SetInputDataObject(this->FocusGrids);
+  if (!stage->GetExecutive()->Update())
+    return this->Fail(std::string("The focus failed: ") + stage->GetLastError());
+  const double top = stage->GetTop();
+  this->Mapper->SetOpacityModulationArrayName(
+    stage->IsActive() ? curviflow::FocusArrayName : nullptr);
+  this->Mapper->SetOpacityModulationRange(0.0, stage->IsActive() ? top : 1.0);
   std::ostringstream s;
-  if (!(top > 0.0))
-  {
-    s << "the " << kind << " feature is zero everywhere: no focus, the texture as it is";
-    this->Mapper->SetOpacityModulationArrayName(nullptr);
-  }
+  if (this->Focus == ARRAY_FUNCTION)
+    s << "opacity times the opacity function of '" << this->FocusArrayName << "'"
+      << (stage->IsActive() ? "" : " (no such point array: the texture as it is)");
+  else if (!(top > 0.0))
+    s << "the " << (this->Focus == Q_CRITERION ? "q" : "vorticity")
+      << " feature is zero everywhere: no focus, the texture as it is";
   else
-  {
-    this->Mapper->SetOpacityModulationArrayName(curviflow::FocusArrayName);
-    this->Mapper->SetOpacityModulationRange(0.0, top);
     s << "opacity times " << (this->Focus == Q_CRITERION ? "the Q-criterion" : "|vorticity|")
       << " / " << top << " (its 95th percentile), clamped to 1";
-  }
   r.Focus = s.str();
   return true;
 }
 
 bool vtkCurviFlowPipeline::ConfigureLook()
 {
+  this->Mapper->SetMode(this->SliceMode);
+  this->Mapper->SetClusterSize(this->ClusterSize);
   const bool reference = this->Mapper->GetMode() == vtkCurvilinearSliceMapper::REFERENCE;
   this->Mapper->SetPreIntegration(this->PreIntegration && !reference);
   double bounds[6];
   this->Mapper->GetBounds(bounds); // (all blocks)
   const double diagonal = Diagonal(bounds);
-  if (this->SlicesPerDiagonal > 0)
-    this->Mapper->SetSampleDistance(diagonal / this->SlicesPerDiagonal);
-  vtkColorTransferFunction* colors = this->UserColors;
-  if (!this->ColorArrayName.empty())
-  {
-    // Colour by a grid array (its magnitude) over its range in all blocks.
-    double range[2] = { VTK_DOUBLE_MAX, -VTK_DOUBLE_MAX };
-    for (vtkStructuredGrid* g : this->Internals->Grids)
-    {
-      vtkDataArray* c = g->GetPointData()->GetArray(this->ColorArrayName.c_str());
-      if (!c)
-        return this->Fail("The grid has no point array '" + this->ColorArrayName + "'.");
-      double cr[2];
-      c->GetRange(cr, c->GetNumberOfComponents() > 1 ? -1 : 0);
-      range[0] = std::min(range[0], cr[0]);
-      range[1] = std::max(range[1], cr[1]);
-    }
-    if (!colors)
-      Jet(this->Colors, range[0], range[1]);
-  }
-  else if (!colors)
-  {
-    DyeColors(this->Colors);
-  }
+  if (this->SampleDistance > 0.0 || this->SlicesPerDiagonal > 0)
+    this->Mapper->SetSampleDistance(
+      this->SampleDistance > 0.0 ? this->SampleDistance : diagonal / this->SlicesPerDiagonal);
+  curviflow::LookSettings look;
+  look.ColorArray = this->ColorArrayName;
+  look.TextureOpacity = this->TextureOpacity;
+  look.OpacityThreshold = this->OpacityThreshold;
+  look.Colors = this->UserColors;
+  look.Opacity = this->UserOpacity;
+  std::string error;
+  if (!this->Internals->Look.Apply(this->Internals->Grids, look, this->Property, error))
+    return this->Fail(error);
   this->Mapper->SetColorArrayName(
     this->ColorArrayName.empty() ? nullptr : this->ColorArrayName.c_str());
-  colors = colors ? colors : this->Colors.GetPointer();
-  if (this->Property->GetRGBTransferFunction(0) != colors)
-    this->Property->SetColor(colors);
-  vtkPiecewiseFunction* opacity = this->UserOpacity;
-  if (!opacity)
-  {
-    opacity = this->Opacity;
-    double node[4];
-    const bool same = this->Opacity->GetSize() == 3 && this->Opacity->GetNodeValue(1, node) == 1 &&
-      node[0] == this->OpacityThreshold && this->Opacity->GetNodeValue(2, node) == 1 &&
-      node[1] == this->TextureOpacity;
-    if (!same)
-    {
-      this->Opacity->RemoveAllPoints();
-      this->Opacity->AddPoint(0.0, 0.0);
-      this->Opacity->AddPoint(this->OpacityThreshold, 0.0);
-      this->Opacity->AddPoint(1.0, this->TextureOpacity);
-    }
-  }
-  if (this->Property->GetScalarOpacity(0) != opacity)
-    this->Property->SetScalarOpacity(opacity);
   // Gradient shading with the headlight: the streaks read as 3D tubes (the reference
   // classifies points, unshaded).
   this->Property->SetShade(this->Shade && !reference);
@@ -619,7 +556,7 @@ bool vtkCurviFlowPipeline::Update()
     this->AdvancedSteps = 0;
     this->Mapper->SetTextureProvider(nullptr);
   }
-  if (!this->CheckSeeds() || !this->ConfigureFocus(input) || !this->ConfigureLook())
+  if (!this->CheckSeeds() || !this->ConfigureFocus() || !this->ConfigureLook())
     return false;
   this->FillReport();
   return true;
@@ -633,7 +570,8 @@ void vtkCurviFlowPipeline::FillReport()
   image->GetDimensions(r.TextureDims);
   curviflow::PeriodicAxes(image, r.TextureDims, r.Periodic);
   r.Blocks = this->Internals->Grids.size();
-  r.Interfaces = InterfacesOf(this->CSpace->GetOutputDataObject(0));
+  r.Interfaces = curviflow::InterfacesOf(this->CSpace->GetOutputDataObject(0));
+  r.Quality = curviflow::CSpaceQualityOf(this->CSpace->GetOutputDataObject(0));
   r.FromAdvection(this->Advection);
   r.InitialTexture = this->InitialTexture; // (the advection's is the seeding's output)
   r.SeedRegion = this->SeedRegionStage->GetEnabled();
@@ -782,7 +720,14 @@ void vtkCurviFlowPipeline::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "ColorFunction: " << this->UserColors.GetPointer() << "\n";
   os << indent << "OpacityFunction: " << this->UserOpacity.GetPointer() << "\n";
   os << indent << "Focus: " << this->Focus << "\n";
-  os << indent << "MapperInput: " << this->MapperInput.GetPointer() << "\n";
+  os << indent << "TimeStep: " << this->TimeStep << "\n";
+  os << indent << "ContinuousInjection: " << this->ContinuousInjection << "\n";
+  os << indent << "SliceMode: " << this->SliceMode << "\n";
+  os << indent << "ClusterSize: " << this->ClusterSize[0] << " " << this->ClusterSize[1] << " "
+     << this->ClusterSize[2] << "\n";
+  os << indent << "SampleDistance: " << this->SampleDistance << "\n";
+  os << indent << "FocusArrayName: " << this->FocusArrayName << "\n";
+  os << indent << "FocusFunction: " << this->FocusFunction.GetPointer() << "\n";
   os << indent << "Palette: " << this->Palette << "\n";
   os << indent << "AdvancedSteps: " << this->AdvancedSteps << "\n";
   os << indent << "Resample: " << this->CSpace.GetPointer() << "\n";

@@ -51,6 +51,7 @@
 class vtkAlgorithmOutput;
 class vtkColorTransferFunction;
 class vtkCToCSpaceResample;
+class vtkCurviFlowOpacityFocus;
 class vtkCurviFlowSeedRegionStage;
 class vtkTextureSeeding;
 class vtkCurvilinearSliceMapper;
@@ -87,12 +88,14 @@ public:
   enum FocusType
   {
     NO_FOCUS = 0,
-    Q_CRITERION = 1, ///< opacity times the Q-criterion (where positive), over its 95th percentile
-    VORTICITY = 2    ///< opacity times |vorticity|, over its 95th percentile
+    Q_CRITERION = 1,   ///< opacity times the Q-criterion (where positive), over its 95th percentile
+    VORTICITY = 2,     ///< opacity times |vorticity|, over its 95th percentile
+    ARRAY_FUNCTION = 3 ///< opacity times FocusFunction of the point array FocusArrayName
   };
 
   ///@{
-  /// The grid: a vtkStructuredGrid or a multi-block of them (blocks advected as one field).
+  /// The grid: a vtkStructuredGrid or a multi-block of them (blocks advected as one field; a
+  /// multi-block of one grid is that grid).
   void SetInputConnection(vtkAlgorithmOutput* output);
   void SetInputData(vtkDataObject* data);
   ///@}
@@ -154,6 +157,16 @@ public:
   vtkGetMacro(TrailBodyLengths, double);
   ///@}
   ///@{
+  /// The step in the velocity's time units instead (0, the default: in body lengths).
+  vtkSetClampMacro(TimeStep, double, 0.0, 1e30);
+  vtkGetMacro(TimeStep, double);
+  ///@}
+  ///@{
+  /// Re-inject the texture every step (or pulse; default on); off: only the first.
+  vtkSetMacro(ContinuousInjection, bool);
+  vtkGetMacro(ContinuousInjection, bool);
+  ///@}
+  ///@{
   /// The transport (vtkTextureAdvection::SchemeType; -1, the default: the level set for a dye
   /// box, whose edges stay sharp, MacCormack for spots and seeds, which a level set thins).
   vtkSetClampMacro(Scheme, int, -1, 2);
@@ -204,6 +217,15 @@ public:
   const std::string& GetColorArrayName() const { return this->ColorArrayName; }
   vtkSetClampMacro(SlicesPerDiagonal, int, 0, 8192);
   vtkGetMacro(SlicesPerDiagonal, int);
+  /// The slice mapper's mode (vtkCurvilinearSliceMapper::ModeType; default its own) and
+  /// cells per cluster (CLUSTERED).
+  vtkSetMacro(SliceMode, int);
+  vtkGetMacro(SliceMode, int);
+  vtkSetVector3Macro(ClusterSize, int);
+  vtkGetVector3Macro(ClusterSize, int);
+  /// The distance between slices instead (0, the default: from SlicesPerDiagonal).
+  vtkSetClampMacro(SampleDistance, double, 0.0, 1e30);
+  vtkGetMacro(SampleDistance, double);
   vtkSetMacro(Shade, bool);
   vtkGetMacro(Shade, bool);
   vtkSetMacro(PreIntegration, bool);
@@ -218,18 +240,24 @@ public:
   /// saturated rainbow over ColorArrayName's range or the dye's colours, and the opacity ramp).
   void SetColorFunction(vtkColorTransferFunction* colors);
   void SetOpacityFunction(vtkPiecewiseFunction* opacity);
+  /// Colour and opacity as @p property colours the point array @p pointArray (empty: none),
+  /// the way ParaView colours a volume (curviflow::ColoringOf): sets ColorArrayName, the
+  /// colour and opacity functions, the focus (ARRAY_FUNCTION with the array's opacity function,
+  /// or NO_FOCUS) and the opacity unit distance.
+  void ColorLike(vtkVolumeProperty* property, const std::string& pointArray);
   /// The opacity unit distance (0, the default: OpacityUnitFraction of the diagonal).
   vtkSetClampMacro(OpacityUnitDistance, double, 0.0, 1e30);
   vtkGetMacro(OpacityUnitDistance, double);
   ///@}
   ///@{
-  /// Opacity modulated by a feature of the flow (NO_FOCUS, Q_CRITERION, VORTICITY).
-  vtkSetClampMacro(Focus, int, NO_FOCUS, VORTICITY);
+  /// Opacity modulated by a feature of the flow or by a function of an array (FocusType;
+  /// vtkCurviFlowOpacityFocus): focus and context.
+  vtkSetClampMacro(Focus, int, NO_FOCUS, ARRAY_FUNCTION);
   vtkGetMacro(Focus, int);
+  void SetFocusArrayName(const std::string& name);
+  const std::string& GetFocusArrayName() const { return this->FocusArrayName; }
+  void SetFocusFunction(vtkPiecewiseFunction* function);
   ///@}
-  /// What the mapper draws the texture on (nullptr, the default: the input): a filter of the
-  /// input that adds the array the mapper's opacity modulation reads.
-  void SetMapperInputConnection(vtkAlgorithmOutput* output);
 
   /**
    * Resample, size, seed and advect as set; the mapper and its property are configured. False,
@@ -304,7 +332,7 @@ protected:
   bool SizeTexture(vtkDataObject* input);
   bool CheckSeeds();
   bool ConfigureLook();
-  bool ConfigureFocus(vtkDataObject* input);
+  bool ConfigureFocus();
   void FillReport();
   bool Fail(const std::string& error);
   /// VectorsName, or "Velocity" where the first grid has it, else its active vectors' name.
@@ -319,6 +347,8 @@ protected:
   int NumberOfSteps;
   double BodyLengthsPerStep = 0.0;
   double TrailBodyLengths;
+  double TimeStep = 0.0;
+  bool ContinuousInjection = true;
   int Scheme = -1;
   int InjectionPulse = -1;
   bool Animated = false;
@@ -330,19 +360,25 @@ protected:
   int PlannedFrameSteps = 0;
   std::string ColorArrayName;
   int SlicesPerDiagonal;
+  double SampleDistance = 0.0;
+  int SliceMode;
+  int ClusterSize[3];
   bool Shade = true;
   bool PreIntegration = true;
   double TextureOpacity;
   double OpacityThreshold;
   double OpacityUnitDistance = 0.0;
   int Focus = NO_FOCUS;
+  std::string FocusArrayName;
+  vtkSmartPointer<vtkPiecewiseFunction> FocusFunction;
   std::string Palette = "paraview";
   int AdvancedSteps = 0;
   std::string LastError;
 
   vtkSmartPointer<vtkAlgorithmOutput> Input;
-  vtkSmartPointer<vtkAlgorithmOutput> MapperInput;
   vtkNew<vtkTrivialProducer> InputProducer;
+  vtkNew<vtkTrivialProducer> SingleGrid;  ///< a composite's only grid
+  vtkAlgorithmOutput* GridPort = nullptr; ///< what the stages read: Input or SingleGrid's
   vtkNew<vtkCToCSpaceResample> CSpace;
   vtkNew<vtkCurviFlowSeedRegionStage> SeedRegionStage;
   vtkNew<vtkTextureSeeding> Seeding;
@@ -352,9 +388,7 @@ protected:
   vtkNew<vtkVolumeProperty> Property;
   vtkSmartPointer<vtkColorTransferFunction> UserColors;
   vtkSmartPointer<vtkPiecewiseFunction> UserOpacity;
-  vtkNew<vtkColorTransferFunction> Colors;
-  vtkNew<vtkPiecewiseFunction> Opacity;
-  vtkSmartPointer<vtkDataObject> FocusGrids;
+  vtkNew<vtkCurviFlowOpacityFocus> FocusStage;
   class vtkInternals;
   std::unique_ptr<vtkInternals> Internals;
 

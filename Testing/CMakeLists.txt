@@ -34,11 +34,10 @@ if (CURVIFLOW_PYTHON_PACKAGE_DIR)
     ENVIRONMENT "PYTHONPATH=${CURVIFLOW_PYTHON_PACKAGE_DIR}" LABELS "CurviFlow::Python")
 endif ()
 
-# The example programs' data files: CGNS against .vtm, cell data, .pvts pieces, bad files.
-add_executable(TestDataInput TestDataInput.cxx "${PROJECT_SOURCE_DIR}/Examples/CurviFlowDataInput.cxx")
-target_include_directories(TestDataInput PRIVATE "${PROJECT_SOURCE_DIR}/Examples"
-  "${PROJECT_SOURCE_DIR}/Testing/Include")
-target_link_libraries(TestDataInput PRIVATE CurviFlow::Filters VTK::IOCGNSReader VTK::cgns
+# The library's reader of the data files: CGNS against .vtm, cell data, .pvts pieces, bad files.
+add_executable(TestDataInput TestDataInput.cxx)
+target_include_directories(TestDataInput PRIVATE "${PROJECT_SOURCE_DIR}/Testing/Include")
+target_link_libraries(TestDataInput PRIVATE CurviFlow::Filters CurviFlow::IO VTK::IOCGNSReader VTK::cgns
   VTK::IOXML VTK::IOParallelXML VTK::FiltersCore)
 vtk_module_autoinit(TARGETS TestDataInput MODULES CurviFlow::Filters VTK::IOCGNSReader VTK::IOXML)
 file(MAKE_DIRECTORY "${CMAKE_BINARY_DIR}/Testing/Temporary/data-input")
@@ -71,7 +70,8 @@ endif ()
 
 # The defaults on a grid of the kind that broke them (the synthetic delta wing, graded 1e4 : 1,
 # a singular apex line): the view, the run in body lengths, the animation, a rake's reach and
-# winding against vtkStreamTracer.
+# winding against vtkStreamTracer. Alone (RUN_SERIAL): at its defaults the texture's size comes
+# from a step cost measured at run time (the time budget), which concurrent tests disturb.
 if (CURVIFLOW_PYTHON_PACKAGE_DIR)
   add_test(NAME CurviFlow::Example-curviflow-render-delta-wing
     COMMAND "${CURVIFLOW_PYTHON_EXECUTABLE}"
@@ -79,7 +79,7 @@ if (CURVIFLOW_PYTHON_PACKAGE_DIR)
       "${CMAKE_BINARY_DIR}/Testing/Temporary/delta-wing")
   set_tests_properties(CurviFlow::Example-curviflow-render-delta-wing PROPERTIES
     ENVIRONMENT "PYTHONPATH=${CURVIFLOW_PYTHON_PACKAGE_DIR}"
-    SKIP_RETURN_CODE 125 LABELS "CurviFlow::Examples")
+    SKIP_RETURN_CODE 125 LABELS "CurviFlow::Examples" RUN_SERIAL TRUE)
 endif ()
 
 # --backend auto measures both backends for a still picture and says which ran and why;
@@ -124,7 +124,7 @@ curviflow_add_output_test(NAME CurviFlow::Example-curviflow-render
 if (CURVIFLOW_PYTHON_PACKAGE_DIR)
   add_test(NAME CurviFlow::Example-bad-input-catalogue
     COMMAND "${CURVIFLOW_PYTHON_EXECUTABLE}" "${PROJECT_SOURCE_DIR}/Testing/TestBadInputCatalogue.py"
-      $<TARGET_FILE:curviflow-render> $<TARGET_FILE:curviflow-cspace>
+      $<TARGET_FILE:curviflow-render>
       "${CMAKE_BINARY_DIR}/Testing/Temporary/bad-input-catalogue")
   set_tests_properties(CurviFlow::Example-bad-input-catalogue PROPERTIES
     ENVIRONMENT "PYTHONPATH=${CURVIFLOW_PYTHON_PACKAGE_DIR}" LABELS "CurviFlow::Examples")

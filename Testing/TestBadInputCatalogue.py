@@ -7,7 +7,7 @@ command-line programs (a message naming the problem, a non-zero exit, and no "wr
 file that was not written). Cases with a dedicated test elsewhere are listed at the end with
 that test's name (the README's catalogue table has them all).
 
-usage: TestBadInputCatalogue.py CURVIFLOW_RENDER CURVIFLOW_CSPACE WORK_DIR
+usage: TestBadInputCatalogue.py CURVIFLOW_RENDER WORK_DIR
 """
 import math
 import os
@@ -34,7 +34,7 @@ sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."
                                 "Testing"))
 from picture_checks import pixels  # noqa: E402
 
-RENDER, CSPACE, WORK = sys.argv[1], sys.argv[2], sys.argv[3]
+RENDER, WORK = sys.argv[1], sys.argv[2]
 failures = []
 
 
@@ -256,8 +256,7 @@ def program_cases():
     write_grid(w("far.vts"), lambda i, j, k: (i + 1e8, j - 1e8, k + 1e8))
     a_file = w("a-file")
     open(a_file, "w").close()
-    for d in ("png-dir/curviflow.png", "report-dir/render-report.txt", "cspace-vti/cspace.vti",
-              "cspace-report/report.txt"):
+    for d in ("png-dir/curviflow.png", "report-dir/render-report.txt", "tex-dir/cspace.vtm"):
         os.makedirs(w(d))
     small = ["--size", "64", "48", "--steps", "2", "--factor", "1"]
     # (name, command, expected message; every case must exit non-zero without "wrote:")
@@ -270,13 +269,9 @@ def program_cases():
          "cannot write .*curviflow.png"),
         ("render report cannot be written", [RENDER] + small + ["--out", w("report-dir")],
          "cannot write .*render-report.txt"),
-        ("cspace --out is a file", [CSPACE, "--steps", "2", "--out", a_file],
-         "cannot create the output folder"),
-        ("cspace texture cannot be written", [CSPACE, "--steps", "2", "--out", w("cspace-vti")],
-         "cannot write"),
-        ("cspace report cannot be written", [CSPACE, "--steps", "2", "--out",
-                                             w("cspace-report")], "cannot write .*report.txt"),
-        ("cspace --factor nan", [CSPACE, "--factor", "nan"], "--factor needs a finite number"),
+        ("render C-Space texture cannot be written",
+         [RENDER] + small + ["--out", w("tex-out"), "--save-textures", w("tex-dir")],
+         "cannot write .*cspace.vtm"),
         ("--steps abc", [RENDER, "--steps", "abc"], "--steps needs an integer, not 'abc'"),
         ("--size --out X", [RENDER, "--size", "--out", "X"], "--size needs an integer"),
         ("--size 0 0", [RENDER, "--size", "0", "0"], r"--size \(width\) 0 is out of range"),

@@ -1,21 +1,22 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// The example programs' data files (CurviFlowDataInput): a two-block annulus written as a
+// The library's reader (vtkCurviFlowReader) of the data files: a two-block annulus written as a
 // two-zone CGNS file (VTK's bundled CGNS library) and as a .vtm reads back as the same two
 // structured grids with the same velocity, and gives the same advected texture (exactly);
 // a velocity stored as cell data is moved to the points (a linear field: exact at interior
 // nodes); a .pvts of two pieces reads as one grid; the block set is chosen; a block of
 // another type, a block without cells, a missing velocity and an unknown extension are errors
 // that name the problem.
-#include "CurviFlowDataInput.h"
 #include "CurviFlowFieldContract.h"
 #include "CurviFlowTestMacros.h"
 #include "CurviFlowXMLWriting.h"
 #include "vtkCToCSpaceResample.h"
+#include "vtkCurviFlowReader.h"
 #include "vtkTextureAdvection.h"
 
 #include "vtkCellData.h"
 #include "vtkDataArray.h"
 #include "vtkDoubleArray.h"
+#include "vtkExecutive.h"
 #include "vtkImageData.h"
 #include "vtkMultiBlockDataSet.h"
 #include "vtkNew.h"
@@ -38,6 +39,29 @@
 
 namespace
 {
+/// One structured grid (Multi null), or several as a flat multi-block (Grid: the first).
+struct DataInput
+{
+  vtkSmartPointer<vtkStructuredGrid> Grid;
+  vtkSmartPointer<vtkMultiBlockDataSet> Multi;
+};
+
+/// @p path through vtkCurviFlowReader (the blocks @p blocks, the velocity @p vectors).
+bool ReadDataFile(const std::string& path, const std::vector<int>& blocks,
+  const std::string& vectors, DataInput& out, std::string& error)
+{
+  vtkNew<vtkCurviFlowReader> reader;
+  reader->SetFileName(path.c_str());
+  reader->SetVectorsName(vectors.c_str());
+  reader->SetBlocks(blocks);
+  const bool ok = reader->GetExecutive()->Update() != 0;
+  error = reader->GetLastError();
+  vtkMultiBlockDataSet* all = reader->GetOutput();
+  out.Grid = ok ? vtkStructuredGrid::SafeDownCast(all->GetBlock(0)) : nullptr;
+  out.Multi = ok && all->GetNumberOfBlocks() > 1 ? all : nullptr;
+  return ok && error.empty();
+}
+
 /// Half @p half (0 or 1) of an annulus in rotation: 9 radii, 17 angles over pi, 3 heights.
 vtkSmartPointer<vtkStructuredGrid> HalfAnnulus(int half)
 {
@@ -135,10 +159,10 @@ int CheckCGNSAgainstVTM(const std::string& dir)
   w->SetInputData(mb);
   w->SetFileName((dir + "/annulus.vtm").c_str());
   CF_CHECK(w->Write() == 1 && w->GetErrorCode() == 0);
-  cfexample::DataInput cgns, vtm;
+  DataInput cgns, vtm;
   std::string error;
-  CF_CHECK_MSG(cfexample::ReadDataFile(dir + "/annulus.cgns", {}, "", cgns, error), error);
-  CF_CHECK_MSG(cfexample::ReadDataFile(dir + "/annulus.vtm", {}, "", vtm, error), error);
+  CF_CHECK_MSG(ReadDataFile(dir + "/annulus.cgns", {}, "", cgns, error), error);
+  CF_CHECK_MSG(ReadDataFile(dir + "/annulus.vtm", {}, "", vtm, error), error);
   CF_CHECK(cgns.Multi && vtm.Multi && cgns.Multi->GetNumberOfBlocks() == 2 &&
     vtm.Multi->GetNumberOfBlocks() == 2);
   double worst = 0.0;
@@ -161,8 +185,8 @@ int CheckCGNSAgainstVTM(const std::string& dir)
             << ", advected textures equal" << std::endl;
   CF_CHECK(worst == 0.0);
   // The block set: block 1 alone is one grid.
-  cfexample::DataInput one;
-  CF_CHECK(cfexample::ReadDataFile(dir + "/annulus.cgns", { 1 }, "", one, error) && !one.Multi &&
+  DataInput one;
+  CF_CHECK(ReadDataFile(dir + "/annulus.cgns", { 1 }, "", one, error) && !one.Multi &&
     one.Grid->GetNumberOfPoints() == halves[1]->GetNumberOfPoints());
   return EXIT_SUCCESS;
 }
@@ -194,9 +218,9 @@ int CheckCellDataAndPieces(const std::string& dir)
   w->SetInputData(box);
   w->SetFileName((dir + "/cells.vts").c_str());
   CF_CHECK(w->Write() == 1);
-  cfexample::DataInput in;
+  DataInput in;
   std::string error;
-  CF_CHECK_MSG(cfexample::ReadDataFile(dir + "/cells.vts", {}, "Momentum", in, error), error);
+  CF_CHECK_MSG(ReadDataFile(dir + "/cells.vts", {}, "Momentum", in, error), error);
   vtkDataArray* v = in.Grid->GetPointData()->GetVectors();
   CF_CHECK(v && std::string(v->GetName()) == "Momentum");
   const vtkIdType node = (2 * 5 + 2) * 6 + 3; // interior node (3, 2, 2) at (3, 4, 1)
@@ -212,8 +236,8 @@ int CheckCellDataAndPieces(const std::string& dir)
   pw->SetStartPiece(0);
   pw->SetEndPiece(1);
   CF_CHECK(pw->Write() == 1);
-  cfexample::DataInput pieces;
-  CF_CHECK_MSG(cfexample::ReadDataFile(dir + "/half.pvts", {}, "", pieces, error), error);
+  DataInput pieces;
+  CF_CHECK_MSG(ReadDataFile(dir + "/half.pvts", {}, "", pieces, error), error);
   CF_CHECK(!pieces.Multi && pieces.Grid->GetNumberOfPoints() == 9 * 17 * 3);
   std::cout << "cell data moved to the points (linear field exact), .pvts of 2 pieces read as "
             << pieces.Grid->GetNumberOfPoints() << " nodes" << std::endl;
@@ -224,9 +248,9 @@ int CheckBadInput(const std::string& dir)
 {
   auto fails = [&](const std::string& file, const std::string& vectors, const std::string& says)
   {
-    cfexample::DataInput in;
+    DataInput in;
     std::string error;
-    const bool ok = cfexample::ReadDataFile(file, {}, vectors, in, error);
+    const bool ok = ReadDataFile(file, {}, vectors, in, error);
     std::cout << file << ": " << error << std::endl;
     return !ok && error.find(says) != std::string::npos;
   };

@@ -1,7 +1,8 @@
 # SPDX-License-Identifier: BSD-3-Clause
 """The ParaView representation's defaults are the pipeline's: every default_values of
-Plugin/CurviFlowRepresentation.xml that maps onto vtkCurviFlowPipeline (or one of its stages)
-equals what a new pipeline holds, except the differences named below with their reason. The
+Plugin/CurviFlowRepresentation.xml equals what a new vtkCurviFlowPipeline holds (the pipeline
+proxy's properties: read through the getter of each property's command; the representation's
+own: from the pipeline's stages), except the differences named below with their reason. The
 server-manager XML must state its defaults; this test keeps them those of the one place,
 vtkCurviFlowPipeline. Exits 1 naming every property that differs.
 usage: TestRepresentationDefaults.py REPRESENTATION_XML"""
@@ -21,40 +22,45 @@ OWN = {
 }
 
 
-def pipeline_defaults():
+def value_of(getter):
+    v = getter()
+    return [float(x) for x in v] if isinstance(v, (tuple, list)) else [float(v)]
+
+
+def numeric_defaults(proxy):
+    """{name: (default values, command)} of a proxy's numeric properties."""
+    return {e.get("name"): ([float(v) for v in e.get("default_values").split()], e.get("command"))
+            for e in proxy if e.get("default_values") and e.tag.endswith("VectorProperty")
+            and e.tag != "StringVectorProperty"}
+
+
+def pipeline_defaults(pipeline_proxy):
+    """What a new pipeline holds, for the pipeline proxy's properties (by their commands) and
+    for the representation's settings of the pipeline's stages."""
     p = vtkCurviFlowPipeline()
-    a, m = p.GetAdvection(), p.GetMapper()
-    return {
-        "AdvectionSteps": [p.GetNumberOfSteps()],
-        "BodyLengthsPerStep": [a.GetBodyLengthsPerStep()],
-        "TimeStep": [a.GetTimeStep()],
-        "AdvectedTexture": [p.GetInitialTexture()],
-        "SeedRegion": [1 if p.GetSeedRegion() else 0],
-        "SpotDensity": [p.GetSpotDensity()],
-        "DyeRadius": [p.GetDyeRadius()],
-        "ContinuousInjection": [1 if a.GetContinuousInjection() else 0],
-        "TrailLength": [p.GetTrailBodyLengths()],
+    m = p.GetMapper()
+    values = {name: value_of(getattr(p, "G" + command[1:]))
+              for name, (_, command) in numeric_defaults(pipeline_proxy).items()}
+    values.update({
         "Tau": [m.GetTau()],
-        "ClusterSize": list(m.GetClusterSize()),
-        "SliceSampleDistance": [m.GetSampleDistance()],
-        "TextureOpacity": [p.GetTextureOpacity()],
-        "OpacityThreshold": [p.GetOpacityThreshold()],
-        "GradientShading": [1 if p.GetShade() else 0],
-        "PreIntegration": [1 if p.GetPreIntegration() else 0],
-    }
+    })
+    return values
 
 
 def main():
     root = ET.parse(sys.argv[1]).getroot()
     proxy = root.find(".//RepresentationProxy[@name='CurviFlowTextureAdvectionRepresentation']")
-    if proxy is None:
-        print("FAIL: no CurviFlowTextureAdvectionRepresentation in", sys.argv[1])
+    pipeline = root.find(".//Proxy[@name='CurviFlowPipeline']")
+    if proxy is None or pipeline is None:
+        print("FAIL: no CurviFlowTextureAdvectionRepresentation or CurviFlowPipeline in",
+              sys.argv[1])
         return 1
-    xml = {e.get("name"): [float(v) for v in e.get("default_values").split()]
-           for e in proxy if e.get("default_values") and e.tag.endswith("VectorProperty")
-           and e.tag != "StringVectorProperty"}
+    xml = {name: v for name, (v, _) in numeric_defaults(proxy).items()}
+    xml.update({name: v for name, (v, _) in numeric_defaults(pipeline).items()})
     failures = []
-    for name, value in pipeline_defaults().items():
+    for name, value in pipeline_defaults(pipeline).items():
+        if name in OWN:
+            continue
         if name not in xml:
             failures.append(f"{name}: not a property of the representation")
             continue

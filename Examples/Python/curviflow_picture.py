@@ -7,7 +7,7 @@ Debian's vtkmodules and this project's curviflow package on PYTHONPATH).
 
 DATA is a .vts, .pvts, .vtm (structured grids) or .cgns file (every structured zone; a cell
 velocity is moved to the points); --xyz/--q read PLOT3D (single or multi-grid, velocity =
-momentum / density). Without either: the blunt fin of ../shared/data. The pipeline is the
+momentum / density): the library's vtkCurviFlowReader. Without either: the blunt fin of ../shared/data. The pipeline is the
 library's vtkCurviFlowPipeline with its defaults (the same as curviflow-render's and the
 ParaView representation's): the texture sized from the screen, noise spots along the walls and
 at the vortex cores streaking along the flow, blocks advected as one field across their
@@ -19,14 +19,8 @@ import argparse
 import os
 import sys
 
-from curviflow import vtkCurviFlowGPUContext, vtkCurviFlowPipeline
-from vtkmodules.vtkCommonDataModel import vtkMultiBlockDataSet, vtkStructuredGrid
-from vtkmodules.vtkFiltersCore import vtkCellDataToPointData
-from vtkmodules.vtkIOCGNSReader import vtkCGNSReader
+from curviflow import vtkCurviFlowGPUContext, vtkCurviFlowPipeline, vtkCurviFlowReader
 from vtkmodules.vtkIOImage import vtkPNGWriter
-from vtkmodules.vtkIOParallel import vtkMultiBlockPLOT3DReader
-from vtkmodules.vtkIOXML import (vtkXMLMultiBlockDataReader, vtkXMLPStructuredGridReader,
-                                 vtkXMLStructuredGridReader)
 from vtkmodules.vtkRenderingCore import vtkRenderer, vtkRenderWindow, vtkWindowToImageFilter
 import vtkmodules.vtkRenderingOpenGL2  # noqa: F401 (the OpenGL render window)
 import vtkmodules.vtkRenderingVolumeOpenGL2  # noqa: F401
@@ -42,76 +36,18 @@ def fail(message):
 
 
 def read(args):
-    """The data object of the arguments: a structured grid or a multi-block of them."""
+    """The library's reader of the arguments' data set (the velocity as point vectors)."""
+    reader = vtkCurviFlowReader()
     if args.xyz or not args.data:
-        xyz = args.xyz or os.path.join(DATA, "bluntfin", "bluntfinxyz.bin")
-        q = args.q or os.path.join(DATA, "bluntfin", "bluntfinq.bin")
-        r = vtkMultiBlockPLOT3DReader()
-        r.SetXYZFileName(xyz)
-        r.SetQFileName(q)
-        r.AutoDetectFormatOn()
-        r.SetVectorFunctionNumber(200)  # velocity = momentum / density
-        path = xyz
+        reader.SetFileName(args.xyz or os.path.join(DATA, "bluntfin", "bluntfinxyz.bin"))
+        reader.SetQFileName(args.q or os.path.join(DATA, "bluntfin", "bluntfinq.bin"))
     else:
-        path = args.data
-        ext = os.path.splitext(path)[1].lower()
-        kinds = {".vts": vtkXMLStructuredGridReader, ".pvts": vtkXMLPStructuredGridReader,
-                 ".vtm": vtkXMLMultiBlockDataReader, ".cgns": vtkCGNSReader}
-        if ext not in kinds:
-            fail("unknown data file type '%s' (.vts, .pvts, .vtm, .cgns; PLOT3D with --xyz)" % ext)
-        r = kinds[ext]()
-        r.SetFileName(path)
-        if ext == ".cgns":
-            r.UpdateInformation()
-            r.EnableAllBases()
-            r.EnableAllPointArrays()
-            r.EnableAllCellArrays()
-    if not os.path.isfile(path):
-        fail("no such file: " + path)
-    r.Update()
-    data = r.GetOutputDataObject(0)
-    if data is None or r.GetErrorCode() != 0:
-        fail("cannot read " + path)
-    return data
-
-
-def leaves(data):
-    if isinstance(data, vtkMultiBlockDataSet):
-        out = []
-        for b in range(data.GetNumberOfBlocks()):
-            child = data.GetBlock(b)
-            if child is not None:
-                out += leaves(child)
-        return out
-    return [data]
-
-
-def structured(data, array):
-    """The grids of @p data, each with the velocity @p array as point data, as one grid or a flat
-    multi-block."""
-    grids = []
-    for leaf in leaves(data):
-        if not isinstance(leaf, vtkStructuredGrid) or leaf.GetNumberOfCells() == 0:
-            fail("a block is not a structured grid with cells (%s)" % leaf.GetClassName())
-        grid = vtkStructuredGrid()
-        grid.ShallowCopy(leaf)
-        if grid.GetPointData().GetArray(array) is None and grid.GetCellData().GetArray(array):
-            to_points = vtkCellDataToPointData()  # the average of the cells around each node
-            to_points.SetInputData(grid)
-            to_points.Update()
-            grid.ShallowCopy(to_points.GetOutput())
-        v = grid.GetPointData().GetArray(array)
-        if v is None or v.GetNumberOfComponents() != 3:
-            fail("no 3-component point or cell array '%s' (choose one with --array)" % array)
-        grids.append(grid)
-    if not grids:
-        fail("no structured grid in the data")
-    if len(grids) == 1:
-        return grids[0], grids
-    multi = vtkMultiBlockDataSet()
-    for b, g in enumerate(grids):
-        multi.SetBlock(b, g)
-    return multi, grids
+        reader.SetFileName(args.data)
+    reader.SetVectorsName(args.array)
+    reader.Update()
+    if reader.GetLastError():
+        fail(reader.GetLastError())
+    return reader
 
 
 def main():
@@ -132,7 +68,7 @@ def main():
         fail("--steps in [0, 100000] and --size in [16, 8192], please")
     if args.factor != 0.0 and not 1e-3 <= args.factor <= 64.0:
         fail("--factor in [0.001, 64], please")
-    data, grids = structured(read(args), args.array)
+    reader = read(args)
 
     # VTK's X window aborts the process when the display refuses it (an Xvfb resetting after
     # another program's exit): hold a connection first, or say why there is none.
@@ -146,7 +82,7 @@ def main():
     # The whole pipeline with the library's defaults: the texture sized from the screen, noise
     # spots along the walls and at the vortex cores, streaks of the flow's own length.
     pipeline = vtkCurviFlowPipeline()
-    pipeline.SetInputData(data)
+    pipeline.SetInputConnection(reader.GetOutputPort())
     pipeline.SetVectorsName(args.array)
     pipeline.SetColorArrayName(args.array)  # colour by |velocity|, opacity by the texture
     pipeline.SetRenderer(ren)

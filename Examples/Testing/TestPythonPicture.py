@@ -59,6 +59,9 @@ def main():
         print(f"CGNS vs .vtm of the same blocks: mean difference {diff:.3f} levels")
         if len(a) != len(b) or diff > SAME_LEVELS:
             failures.append(f"the CGNS picture differs from the .vtm one ({diff:.3f} levels)")
+    # A PLOT3D grid file given as DATA, without its solution: refused by its type.
+    with open(os.path.join(out, "grid.xyz"), "wb") as f:
+        f.write(b"\0" * 64)
     p = subprocess.run([sys.executable, script, os.path.join(out, "grid.xyz")],
                        stdout=subprocess.PIPE, stderr=subprocess.STDOUT, timeout=60)
     if p.returncode == 0 or b"unknown data file type '.xyz'" not in p.stdout:

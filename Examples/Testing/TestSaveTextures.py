@@ -2,7 +2,8 @@
 """curviflow-render --save-textures on a multi-block grid: textures.vtm holds one C-Space
 texture (.vti, "AdvectedTexture") per block in the input's order, grid-textures.vtm the grid
 blocks (.vts) with the texture at their nodes as the active point scalars; with one texel per
-node (--factor 1) the node values are the texels' exactly. A folder that cannot be made is an
+node (--factor 1) the node values are the texels' exactly; cspace.vtm holds each block's C-Space
+velocity and quality flags. A folder that cannot be made is an
 error. Usage: TestSaveTextures.py CURVIFLOW_RENDER OUT_DIR [DATA_DIR]; exit 125 without data."""
 import os
 import subprocess
@@ -46,8 +47,13 @@ for b in range(2):
     print("block", b, "node values against texels: max difference", worst)
     assert worst == 0.0
 assert total > 0.0, "the textures are blank"
+cspace = read("cspace.vtm")
+assert cspace.GetNumberOfBlocks() == 2
+for b in range(2):
+    pd = cspace.GetBlock(b).GetPointData()
+    assert pd.GetArray("CSpaceVelocity").GetNumberOfComponents() == 3 and pd.GetArray("QualityFlags")
 
 bad = subprocess.run(common + ["--save-textures", os.path.join(out, "picture", "curviflow.png")],
                      capture_output=True, text=True)
 assert bad.returncode != 0 and "cannot create the texture folder" in bad.stderr, bad.stderr
-print("--save-textures: 2 blocks written and read back; a bad folder is an error")
+print("--save-textures: 2 blocks of 3 files written and read back; a bad folder is an error")

@@ -2,25 +2,16 @@
 #include "vtkCurvilinearTextureAdvectionRepresentation.h"
 
 #include "CurviFlowPipelineDefaults.h"
-#include "vtkCToCSpaceResample.h"
-#include "vtkColorTransferFunction.h"
-#include "vtkCompositeDataIterator.h"
 #include "vtkCompositeDataSet.h"
-#include "vtkCurviFlowOpacityFocus.h"
 #include "vtkCurviFlowPipeline.h"
 #include "vtkCurvilinearSliceMapper.h"
 #include "vtkDataSet.h"
-#include "vtkDiscretizableColorTransferFunction.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
 #include "vtkMath.h"
 #include "vtkObjectFactory.h"
-#include "vtkOpenGLTextureAdvection.h"
 #include "vtkPVRenderView.h"
-#include "vtkPiecewiseFunction.h"
 #include "vtkRenderer.h"
-#include "vtkSmartPointer.h"
-#include "vtkStructuredGrid.h"
 #include "vtkVolume.h"
 #include "vtkVolumeProperty.h"
 
@@ -33,50 +24,16 @@ void DataBoundsOf(vtkDataObject* data, double bounds[6])
 {
   vtkMath::UninitializeBounds(bounds);
   if (auto* ds = vtkDataSet::SafeDownCast(data))
-  {
     ds->GetBounds(bounds);
-  }
   else if (auto* cds = vtkCompositeDataSet::SafeDownCast(data))
-  {
-    cds->GetBounds(bounds); // (its leaves' bounding box; invalid when no leaf has a point)
-  }
-  if (!vtkMath::AreBoundsInitialized(bounds))
-  {
-    vtkMath::UninitializeBounds(bounds);
-  }
-}
-
-/**
- * The one structured grid of a composite that holds only it (a PLOT3D file's single block),
- * else @p data: one grid is advected as one texture (and animated on the GPU), a composite
- * block by block.
- */
-vtkDataObject* SingleGridOf(vtkDataObject* data)
-{
-  auto* cds = vtkCompositeDataSet::SafeDownCast(data);
-  if (!cds)
-  {
-    return data;
-  }
-  vtkSmartPointer<vtkCompositeDataIterator> it;
-  it.TakeReference(cds->NewIterator());
-  vtkStructuredGrid* single = nullptr;
-  for (it->InitTraversal(); !it->IsDoneWithTraversal(); it->GoToNextItem())
-  {
-    auto* grid = vtkStructuredGrid::SafeDownCast(it->GetCurrentDataObject());
-    if (!grid || single)
-    {
-      return data;
-    }
-    single = grid;
-  }
-  return single ? single : data;
+    cds->GetBounds(bounds);
 }
 }
 
 vtkCurvilinearTextureAdvectionRepresentation::vtkCurvilinearTextureAdvectionRepresentation()
 {
   this->SetNumberOfInputPorts(2); // the grid, and optional P-Space dye seeds
+  this->Pipeline = vtkSmartPointer<vtkCurviFlowPipeline>::New();
   this->Pipeline->SetSamplingFactor(curviflow::defaults::ParaViewSamplingFactor);
   this->Property->SetInterpolationTypeToLinear(); // (vtkVolumeProperty's default is nearest)
   vtkMath::UninitializeBounds(this->DataBounds);
@@ -84,6 +41,21 @@ vtkCurvilinearTextureAdvectionRepresentation::vtkCurvilinearTextureAdvectionRepr
 
 vtkCurvilinearTextureAdvectionRepresentation::~vtkCurvilinearTextureAdvectionRepresentation() =
   default;
+
+void vtkCurvilinearTextureAdvectionRepresentation::SetPipeline(vtkCurviFlowPipeline* pipeline)
+{
+  if (pipeline && pipeline != this->Pipeline)
+  {
+    pipeline->SetAnimated(this->StepsPerFrame > 0);
+    this->Pipeline = pipeline;
+    this->MarkModified();
+  }
+}
+
+vtkCurviFlowPipeline* vtkCurvilinearTextureAdvectionRepresentation::GetPipeline()
+{
+  return this->Pipeline;
+}
 
 vtkCurvilinearSliceMapper* vtkCurvilinearTextureAdvectionRepresentation::GetSliceMapper()
 {
@@ -113,7 +85,7 @@ int vtkCurvilinearTextureAdvectionRepresentation::RequestData(
   this->Cache = nullptr;
   if (inputVector[0]->GetNumberOfInformationObjects() == 1)
   {
-    vtkDataObject* input = SingleGridOf(vtkDataObject::GetData(inputVector[0], 0));
+    vtkDataObject* input = vtkDataObject::GetData(inputVector[0], 0);
     if (input)
     {
       this->Cache.TakeReference(input->NewInstance());
@@ -156,10 +128,7 @@ int vtkCurvilinearTextureAdvectionRepresentation::ProcessViewRequest(
   {
     // The delivered grid feeds the pipeline (the texture is made here, before the render;
     // an animation advances here too, never inside the mapper's Render).
-    vtkAlgorithmOutput* producer = vtkPVRenderView::GetPieceProducer(inInfo, this);
-    this->Pipeline->SetInputConnection(producer);
-    this->Focus->SetInputConnection(producer);
-    this->Pipeline->SetMapperInputConnection(this->Focus->GetOutputPort());
+    this->Pipeline->SetInputConnection(vtkPVRenderView::GetPieceProducer(inInfo, this));
     this->UpdateTextureProperty();
     if (this->Pipeline->Update() && this->StepsPerFrame > 0 && this->Pipeline->AnimatesOnGPU())
     {
@@ -193,61 +162,10 @@ bool vtkCurvilinearTextureAdvectionRepresentation::RemoveFromView(vtkView* view)
   return this->Superclass::RemoveFromView(view);
 }
 
-void vtkCurvilinearTextureAdvectionRepresentation::SetVectorsName(const char* name)
+void vtkCurvilinearTextureAdvectionRepresentation::SetTau(double tau)
 {
-  this->Pipeline->SetVectorsName(name ? name : "");
-  this->MarkModified();
-}
-
-// The properties onto the pipeline (and a stage's own settings onto that stage). The texture
-// is made at render time: MarkModified asks the view to render again.
-#define curviflowOnto(method, type, target)                                                        \
-  void vtkCurvilinearTextureAdvectionRepresentation::method(type value)                            \
-  {                                                                                                \
-    target->method(value);                                                                         \
-    this->MarkModified();                                                                          \
-  }
-curviflowOnto(SetSamplingFactor, double, this->Pipeline);
-curviflowOnto(SetNumberOfSteps, int, this->Pipeline);
-curviflowOnto(SetBodyLengthsPerStep, double, this->Pipeline);
-curviflowOnto(SetInitialTexture, int, this->Pipeline);
-curviflowOnto(SetScheme, int, this->Pipeline);
-curviflowOnto(SetBackend, int, this->Pipeline);
-curviflowOnto(SetSpotDensity, double, this->Pipeline);
-curviflowOnto(SetDyeRadius, double, this->Pipeline);
-curviflowOnto(SetTextureOpacity, double, this->Pipeline);
-curviflowOnto(SetOpacityThreshold, double, this->Pipeline);
-curviflowOnto(SetShade, bool, this->Pipeline);
-curviflowOnto(SetPreIntegration, bool, this->Pipeline);
-curviflowOnto(SetTimeStep, double, this->Pipeline->GetAdvection());
-curviflowOnto(SetContinuousInjection, bool, this->Pipeline->GetAdvection());
-curviflowOnto(SetMode, int, this->Pipeline->GetMapper());
-curviflowOnto(SetTau, double, this->Pipeline->GetMapper());
-#undef curviflowOnto
-
-void vtkCurvilinearTextureAdvectionRepresentation::SetSeedRegion(int region)
-{
-  this->Pipeline->SetSeedRegion(region == 1);
-  this->MarkModified();
-}
-
-void vtkCurvilinearTextureAdvectionRepresentation::SetTrailLength(double bodies)
-{
-  this->Pipeline->SetTrailBodyLengths(bodies);
-  this->MarkModified();
-}
-
-void vtkCurvilinearTextureAdvectionRepresentation::SetClusterSize(int i, int j, int k)
-{
-  this->Pipeline->GetMapper()->SetClusterSize(i, j, k);
-  this->MarkModified();
-}
-
-void vtkCurvilinearTextureAdvectionRepresentation::SetSampleDistance(double distance)
-{
-  this->Pipeline->SetSlicesPerDiagonal(distance > 0.0 ? 0 : curviflow::defaults::SlicesPerDiagonal);
-  this->Pipeline->GetMapper()->SetSampleDistance(distance);
-  this->MarkModified();
+  this->Pipeline->GetMapper()->SetTau(tau);
+  this->MarkModified(); // (the texture is made at render time: the view renders again)
 }
 
 void vtkCurvilinearTextureAdvectionRepresentation::SetStepsPerFrame(int steps)
@@ -276,26 +194,7 @@ void vtkCurvilinearTextureAdvectionRepresentation::UpdateTextureProperty()
                                                     << "texture is coloured by its own value");
     this->WarnedCellColors = true;
   }
-  // ParaView's colour function (a discretizable one; none when coloured by a solid colour).
-  auto* paraviewColors =
-    vtkDiscretizableColorTransferFunction::SafeDownCast(this->Property->GetRGBTransferFunction(0));
-  vtkPiecewiseFunction* paraviewOpacity = this->Property->GetScalarOpacity(0);
-  // By an array: its colours, the texture's opacity (scaled by ParaView's opacity function of
-  // the array when the colour function maps opacity). Else ParaView's functions map the
-  // texture's values in [0, 1], or (a solid colour) the dye's colours and the texture's opacity.
-  const bool focus = byArray && paraviewColors && paraviewColors->GetEnableOpacityMapping();
-  this->Pipeline->SetColorArrayName(byArray ? name : "");
-  this->Focus->SetArrayName(focus ? name : "");
-  this->Focus->SetFunction(focus ? paraviewOpacity : nullptr);
-  vtkCurvilinearSliceMapper* mapper = this->Pipeline->GetMapper();
-  mapper->SetOpacityModulationArrayName(
-    focus ? vtkCurviFlowOpacityFocus::OutputArrayName : nullptr);
-  mapper->SetOpacityModulationRange(0.0, 1.0);
-  // (No colour function: the pipeline's dye colours; no opacity of ParaView's: the texture's.)
-  const bool textureOpacity = byArray || !paraviewColors;
-  this->Pipeline->SetColorFunction(paraviewColors);
-  this->Pipeline->SetOpacityFunction(textureOpacity ? nullptr : paraviewOpacity);
-  this->Pipeline->SetOpacityUnitDistance(this->Property->GetScalarOpacityUnitDistance(0));
+  this->Pipeline->ColorLike(this->Property, byArray ? name : "");
 }
 
 void vtkCurvilinearTextureAdvectionRepresentation::SetVisibility(bool visible)
@@ -309,7 +208,6 @@ void vtkCurvilinearTextureAdvectionRepresentation::PrintSelf(ostream& os, vtkInd
   this->Superclass::PrintSelf(os, indent);
   os << indent << "StepsPerFrame: " << this->StepsPerFrame << "\n";
   os << indent << "WarnedCellColors: " << this->WarnedCellColors << "\n";
-  os << indent << "Focus: " << this->Focus.GetPointer() << "\n";
   os << indent << "Pipeline:\n";
   this->Pipeline->PrintSelf(os, indent.GetNextIndent());
 }

@@ -12,4 +12,5 @@ import vtkmodules.vtkRenderingCore  # noqa: F401
 import vtkmodules.vtkRenderingOpenGL2  # noqa: F401
 
 from .CurviFlowFilters import *  # noqa: F401,F403
+from .CurviFlowIO import *  # noqa: F401,F403
 from .CurviFlowRendering import *  # noqa: F401,F403

@@ -20,6 +20,7 @@ vtk_add_test_cxx(CurviFlowFiltersCxxTests tests
   TestWallFilter.cxx
   TestSeedRegion.cxx
   TestTextureSeeding.cxx
+  TestTextureToGrid.cxx
   TestBlockConnectivity.cxx
   TestBlockHalo.cxx
   TestChimera.cxx)

@@ -13,14 +13,18 @@
 #include "vtkPiecewiseFunction.h"
 #include "vtkPointData.h"
 #include "vtkSmartPointer.h"
+#include "vtkStructuredGrid.h"
 
+#include "CurviFlowSeedRegion.h"
+
+#include <algorithm>
 #include <cmath>
 
 vtkStandardNewMacro(vtkCurviFlowOpacityFocus);
 
 namespace
 {
-/// Adds the opacity array to @p ds when it has the point array @p name; false when not.
+/// Adds the function's opacities of @p ds's point array @p name; false when it has none.
 bool AddOpacity(vtkDataSet* ds, const std::string& name, vtkPiecewiseFunction* function)
 {
   vtkDataArray* values = ds->GetPointData()->GetArray(name.c_str());
@@ -30,7 +34,7 @@ bool AddOpacity(vtkDataSet* ds, const std::string& name, vtkPiecewiseFunction* f
   }
   const int components = values->GetNumberOfComponents();
   vtkNew<vtkFloatArray> opacity;
-  opacity->SetName(vtkCurviFlowOpacityFocus::OutputArrayName);
+  opacity->SetName(curviflow::FocusArrayName);
   opacity->SetNumberOfTuples(values->GetNumberOfTuples());
   for (vtkIdType p = 0; p < values->GetNumberOfTuples(); ++p)
   {
@@ -55,15 +59,6 @@ bool AddOpacity(vtkDataSet* ds, const std::string& name, vtkPiecewiseFunction* f
 }
 }
 
-void vtkCurviFlowOpacityFocus::SetArrayName(const std::string& name)
-{
-  if (name != this->ArrayName)
-  {
-    this->ArrayName = name;
-    this->Modified();
-  }
-}
-
 void vtkCurviFlowOpacityFocus::SetFunction(vtkPiecewiseFunction* function)
 {
   if (function != this->Function)
@@ -71,6 +66,11 @@ void vtkCurviFlowOpacityFocus::SetFunction(vtkPiecewiseFunction* function)
     this->Function = function;
     this->Modified();
   }
+}
+
+vtkPiecewiseFunction* vtkCurviFlowOpacityFocus::GetFunction()
+{
+  return this->Function;
 }
 
 vtkMTimeType vtkCurviFlowOpacityFocus::GetMTime()
@@ -86,24 +86,47 @@ int vtkCurviFlowOpacityFocus::FillInputPortInformation(int, vtkInformation* info
   return 1;
 }
 
+bool vtkCurviFlowOpacityFocus::AddFocus(vtkDataSet* ds)
+{
+  if (this->Feature == ARRAY_FUNCTION)
+  {
+    this->Top = 1.0;
+    return AddOpacity(ds, this->ArrayName, this->Function);
+  }
+  auto* grid = vtkStructuredGrid::SafeDownCast(ds);
+  if (!grid)
+  {
+    this->LastError = "the focus on a feature needs structured grids";
+    return false;
+  }
+  const std::string kind = this->Feature == Q_CRITERION ? "q" : "vorticity";
+  const double top = curviflow::AddFocusArray(grid, this->VectorsName, kind, this->LastError);
+  this->Top = std::max(this->Top, top);
+  return top >= 0.0;
+}
+
 int vtkCurviFlowOpacityFocus::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
   vtkDataObject* input = vtkDataObject::GetData(inputVector[0], 0);
   vtkDataObject* output = vtkDataObject::GetData(outputVector, 0);
+  this->Active = false;
+  this->Top = 0.0;
+  this->LastError.clear();
   if (!input || !output)
   {
     return 0;
   }
-  output->ShallowCopy(input); // (arrays are shared; the opacity array is added to the copy)
-  if (!this->IsActive())
+  output->ShallowCopy(input); // (arrays are shared; the focus array is added to copies)
+  const bool byArray = this->Feature == ARRAY_FUNCTION;
+  if (this->Feature == NO_FOCUS || (byArray && (!this->Function || this->ArrayName.empty())))
   {
     return 1;
   }
   bool any = false;
   if (auto* ds = vtkDataSet::SafeDownCast(output))
   {
-    any = AddOpacity(ds, this->ArrayName, this->Function);
+    any = this->AddFocus(ds);
   }
   else if (auto* cds = vtkCompositeDataSet::SafeDownCast(output))
   {
@@ -117,22 +140,33 @@ int vtkCurviFlowOpacityFocus::RequestData(
         vtkSmartPointer<vtkDataSet> copy;
         copy.TakeReference(leaf->NewInstance());
         copy->ShallowCopy(leaf);
-        any = AddOpacity(copy, this->ArrayName, this->Function) || any;
+        any = this->AddFocus(copy) || any;
         cds->SetDataSet(it, copy);
       }
     }
+  }
+  if (!this->LastError.empty())
+  {
+    vtkErrorMacro("Opacity focus: " << this->LastError);
+    return 0;
   }
   if (!any)
   {
     vtkWarningMacro("Opacity focus: no point array '" << this->ArrayName
                                                       << "' on the grid; the texture's opacity");
   }
+  this->Active = any && this->Top > 0.0;
   return 1;
 }
 
 void vtkCurviFlowOpacityFocus::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
+  os << indent << "Feature: " << this->Feature << "\n";
+  os << indent << "VectorsName: " << this->VectorsName << "\n";
   os << indent << "ArrayName: " << (this->ArrayName.empty() ? "(none)" : this->ArrayName) << "\n";
+  os << indent << "Active: " << this->Active << "\n";
+  os << indent << "Top: " << this->Top << "\n";
+  os << indent << "LastError: " << this->LastError << "\n";
   os << indent << "Function: " << this->Function.Get() << "\n";
 }
