@@ -8,7 +8,7 @@
                             default_values="">
         <Documentation>The point vectors to advect along (empty: the active vectors).</Documentation>
       </StringVectorProperty>
-      <DoubleVectorProperty name="TextureSamplingFactor" command="SetSamplingFactor"
+      <DoubleVectorProperty name="TextureSamplingFactor" panel_visibility="advanced" command="SetSamplingFactor"
                             number_of_elements="1" default_values="2">
         <DoubleRangeDomain name="range" min="0.25" max="8"/>
         <Documentation>Texels per grid cell along every axis.</Documentation>
@@ -18,7 +18,7 @@
         <IntRangeDomain name="range" min="0" max="10000"/>
         <Documentation>Advection steps before the first picture.</Documentation>
       </IntVectorProperty>
-      <DoubleVectorProperty name="BodyLengthsPerStep" command="SetBodyLengthsPerStep"
+      <DoubleVectorProperty name="BodyLengthsPerStep" panel_visibility="advanced" command="SetBodyLengthsPerStep"
                             number_of_elements="1" default_values="0">
         <DoubleRangeDomain name="range" min="0" max="1"/>
         <Documentation>Body lengths (the no-slip walls along the mean flow, or the domain) the
@@ -41,12 +41,12 @@
         <Documentation>Where noise spots are placed: a layer along the no-slip walls and the
           strongest vortex cores (Q-criterion), where the flow does something; or the whole grid.</Documentation>
       </IntVectorProperty>
-      <DoubleVectorProperty name="SpotDensity" command="SetSpotDensity" number_of_elements="1"
+      <DoubleVectorProperty name="SpotDensity" panel_visibility="advanced" command="SetSpotDensity" number_of_elements="1"
                             default_values="0.02">
         <DoubleRangeDomain name="range" min="0" max="1"/>
         <Documentation>Sparse noise: the share of texels that are spots.</Documentation>
       </DoubleVectorProperty>
-      <DoubleVectorProperty name="DyeRadius" command="SetDyeRadius" number_of_elements="1"
+      <DoubleVectorProperty name="DyeRadius" panel_visibility="advanced" command="SetDyeRadius" number_of_elements="1"
                             default_values="1">
         <DoubleRangeDomain name="range" min="0"/>
         <Documentation>Dye at seeds: the dye's radius around each seed, in C-Space node units.</Documentation>
@@ -60,7 +60,7 @@
         </EnumerationDomain>
         <Documentation>The texture advected.</Documentation>
       </IntVectorProperty>
-      <IntVectorProperty name="AdvectionScheme" command="SetScheme" number_of_elements="1"
+      <IntVectorProperty name="AdvectionScheme" panel_visibility="advanced" command="SetScheme" number_of_elements="1"
                          default_values="1">
         <EnumerationDomain name="enum">
           <Entry value="0" text="Semi-Lagrangian"/>
@@ -68,7 +68,7 @@
         </EnumerationDomain>
         <Documentation>How each step transports the texture (MacCormack keeps it sharp).</Documentation>
       </IntVectorProperty>
-      <IntVectorProperty name="AdvectionBackend" command="SetBackend" number_of_elements="1"
+      <IntVectorProperty name="AdvectionBackend" panel_visibility="advanced" command="SetBackend" number_of_elements="1"
                          default_values="1">
         <EnumerationDomain name="enum">
           <Entry value="0" text="CPU"/>
@@ -81,7 +81,7 @@
         <DoubleRangeDomain name="range" min="0" max="1"/>
         <Documentation>The opacity of the texture's brightest value.</Documentation>
       </DoubleVectorProperty>
-      <DoubleVectorProperty name="OpacityThreshold" command="SetOpacityThreshold"
+      <DoubleVectorProperty name="OpacityThreshold" panel_visibility="advanced" command="SetOpacityThreshold"
                             number_of_elements="1" default_values="0.05">
         <DoubleRangeDomain name="range" min="0" max="0.99"/>
         <Documentation>Texture values below this are transparent.</Documentation>
@@ -91,22 +91,22 @@
         <BooleanDomain name="bool"/>
         <Documentation>Shade the texture by its gradient (streaks read as tubes).</Documentation>
       </IntVectorProperty>
-      <IntVectorProperty name="PreIntegration" command="SetPreIntegration" number_of_elements="1"
+      <IntVectorProperty name="PreIntegration" panel_visibility="advanced" command="SetPreIntegration" number_of_elements="1"
                          default_values="1">
         <BooleanDomain name="bool"/>
         <Documentation>Pre-integrated classification between slices (no slice banding).</Documentation>
       </IntVectorProperty>
-      <DoubleVectorProperty name="TimeStep" command="SetTimeStep" number_of_elements="1"
+      <DoubleVectorProperty name="TimeStep" panel_visibility="advanced" command="SetTimeStep" number_of_elements="1"
                             default_values="0" label="Time Step (dt)">
         <DoubleRangeDomain name="range" min="0"/>
         <Documentation>The advection's step in the velocity's time units (0: from BodyLengthsPerStep).</Documentation>
       </DoubleVectorProperty>
-      <IntVectorProperty name="ContinuousInjection" command="SetContinuousInjection"
+      <IntVectorProperty name="ContinuousInjection" panel_visibility="advanced" command="SetContinuousInjection"
                          number_of_elements="1" default_values="1">
         <BooleanDomain name="bool"/>
         <Documentation>Re-inject the noise spots or dye every step (streaks rather than moving spots).</Documentation>
       </IntVectorProperty>
-      <DoubleVectorProperty name="SliceSampleDistance" command="SetSampleDistance"
+      <DoubleVectorProperty name="SliceSampleDistance" panel_visibility="advanced" command="SetSampleDistance"
                             number_of_elements="1" default_values="0">
         <DoubleRangeDomain name="range" min="0"/>
         <Documentation>Distance between slices (0: 256 over the data's diagonal, the pipeline's slices per diagonal).</Documentation>
@@ -121,11 +121,26 @@
         </EnumerationDomain>
         <Documentation>How the grid is sliced: every cell, clusters of ClusterSize cells, the refined boundary, or adaptive clusters within Tau pixels of per cell.</Documentation>
       </IntVectorProperty>
-      <IntVectorProperty name="ClusterSize" command="SetClusterSize" number_of_elements="3"
+      <IntVectorProperty name="ClusterSize" panel_visibility="advanced" command="SetClusterSize" number_of_elements="3"
                          default_values="2 2 2">
         <IntRangeDomain name="range" min="1 1 1"/>
         <Documentation>Clustered: cells per cluster along i, j, k.</Documentation>
       </IntVectorProperty>
+      <IntVectorProperty name="ShowWalls" command="SetShowWalls" number_of_elements="1"
+                         default_values="1">
+        <BooleanDomain name="bool"/>
+        <Documentation>Draw the body: the grid's no-slip walls (the faces where the flow is at
+          rest), opaque and lit.</Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="WallColor" command="SetWallColor" number_of_elements="3"
+                            default_values="0.85 0.85 0.85">
+        <DoubleRangeDomain name="range" min="0 0 0" max="1 1 1"/>
+        <Documentation>The colour of the body's walls.</Documentation>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="enabled_state"
+                                   property="ShowWalls" value="1"/>
+        </Hints>
+      </DoubleVectorProperty>
     </Proxy>
   </ProxyGroup>
   <ProxyGroup name="representations">
@@ -200,7 +215,7 @@
         </BoundsDomain>
         <Documentation>The distance over which an opacity applies.</Documentation>
       </DoubleVectorProperty>
-      <DoubleVectorProperty name="Tau" command="SetTau" number_of_elements="1" default_values="1">
+      <DoubleVectorProperty name="Tau" panel_visibility="advanced" command="SetTau" number_of_elements="1" default_values="1">
         <DoubleRangeDomain name="range" min="0.01" max="64"/>
         <Documentation>Adaptive: every grid node drawn within this many pixels of per cell.</Documentation>
       </DoubleVectorProperty>
@@ -232,6 +247,8 @@
           <Property name="SliceSampleDistance"/>
           <Property name="SliceMode"/>
           <Property name="ClusterSize"/>
+          <Property name="ShowWalls"/>
+          <Property name="WallColor"/>
         </ExposedProperties>
       </SubProxy>
     </RepresentationProxy>
@@ -247,30 +264,46 @@
           <Exception name="Visibility"/>
         </ShareProperties>
         <ExposedProperties>
-          <PropertyGroup label="Curvilinear Texture Advection">
+          <PropertyGroup label="Texture and Seeds">
             <Property name="AdvectionVectors"/>
+            <Property name="AdvectedTexture"/>
+            <Property name="Seeds"/>
+            <Property name="SeedRegion"/>
+            <Property name="SpotDensity"/>
+            <Property name="DyeRadius"/>
             <Property name="TextureSamplingFactor"/>
+            <Hints>
+              <PropertyWidgetDecorator type="GenericDecorator" mode="visibility"
+                                       property="Representation"
+                                       value="Curvilinear Texture Advection"/>
+            </Hints>
+          </PropertyGroup>
+          <PropertyGroup label="Advection">
             <Property name="AdvectionSteps"/>
             <Property name="BodyLengthsPerStep"/>
             <Property name="TimeStep"/>
-            <Property name="AdvectedTexture"/>
-            <Property name="Seeds"/>
-            <Property name="DyeRadius"/>
-            <Property name="SeedRegion"/>
-            <Property name="SpotDensity"/>
-            <Property name="ContinuousInjection"/>
             <Property name="TrailLength"/>
+            <Property name="ContinuousInjection"/>
+            <Property name="StepsPerFrame"/>
             <Property name="AdvectionScheme"/>
             <Property name="AdvectionBackend"/>
-            <Property name="SliceMode"/>
-            <Property name="Tau"/>
-            <Property name="ClusterSize"/>
-            <Property name="SliceSampleDistance"/>
-            <Property name="StepsPerFrame"/>
+            <Hints>
+              <PropertyWidgetDecorator type="GenericDecorator" mode="visibility"
+                                       property="Representation"
+                                       value="Curvilinear Texture Advection"/>
+            </Hints>
+          </PropertyGroup>
+          <PropertyGroup label="Texture Rendering">
+            <Property name="ShowWalls"/>
+            <Property name="WallColor"/>
             <Property name="TextureOpacity"/>
             <Property name="OpacityThreshold"/>
             <Property name="GradientShading"/>
             <Property name="PreIntegration"/>
+            <Property name="SliceMode"/>
+            <Property name="Tau"/>
+            <Property name="ClusterSize"/>
+            <Property name="SliceSampleDistance"/>
             <Hints>
               <PropertyWidgetDecorator type="GenericDecorator" mode="visibility"
                                        property="Representation"

@@ -215,6 +215,21 @@ bool PaletteByName(const std::string& name, Palette& p)
   return true;
 }
 
+void ShowWalls(vtkActor* actor, vtkAlgorithmOutput* walls, const double color[3])
+{
+  vtkNew<vtkPolyDataNormals> normals;
+  normals->SetInputConnection(walls);
+  normals->SetFeatureAngle(WallFeatureAngle);
+  normals->ConsistencyOn();
+  vtkNew<vtkPolyDataMapper> mapper;
+  mapper->SetInputConnection(normals->GetOutputPort());
+  mapper->ScalarVisibilityOff();
+  actor->SetMapper(mapper);
+  actor->GetProperty()->SetColor(color[0], color[1], color[2]);
+  actor->GetProperty()->SetSpecular(0.25);
+  actor->GetProperty()->SetSpecularPower(30.0);
+}
+
 bool AddContext(vtkRenderer* ren, vtkDataObject* data, const ContextOptions& o, ContextReport& r,
   std::string& error)
 {
@@ -260,18 +275,8 @@ bool AddContext(vtkRenderer* ren, vtkDataObject* data, const ContextOptions& o, 
     }
     if (r.WallQuads > 0)
     {
-      vtkNew<vtkPolyDataNormals> normals;
-      normals->SetInputData(surface);
-      normals->SetFeatureAngle(WallFeatureAngle);
-      normals->ConsistencyOn();
-      vtkNew<vtkPolyDataMapper> mapper;
-      mapper->SetInputConnection(normals->GetOutputPort());
-      mapper->ScalarVisibilityOff();
       vtkNew<vtkActor> actor;
-      actor->SetMapper(mapper);
-      actor->GetProperty()->SetColor(p.Wall);
-      actor->GetProperty()->SetSpecular(0.25);
-      actor->GetProperty()->SetSpecularPower(30.0);
+      ShowWalls(actor, walls->GetOutputPort(), p.Wall);
       ren->AddActor(actor);
       surface->GetBounds(r.FrameBounds);
       r.FramedOnWalls = true;

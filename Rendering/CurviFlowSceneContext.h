@@ -17,6 +17,8 @@
 #include <string>
 #include <vector>
 
+class vtkActor;
+class vtkAlgorithmOutput;
 class vtkDataObject;
 class vtkRenderer;
 class vtkRenderWindow;
@@ -82,6 +84,14 @@ CURVIFLOWRENDERING_EXPORT bool PaletteByName(const std::string& name, Palette& p
  */
 CURVIFLOWRENDERING_EXPORT bool AddContext(vtkRenderer* ren, vtkDataObject* data,
   const ContextOptions& o, ContextReport& r, std::string& error);
+
+/**
+ * The no-slip walls of @p walls (a vtkCurvilinearWallFilter's output) drawn by @p actor:
+ * opaque and lit, normals split at creases (the fin's junction with the plate), coloured
+ * @p color. AddContext draws its walls so; vtkCurviFlowPipeline's GetWalls() is such an actor.
+ */
+CURVIFLOWRENDERING_EXPORT void ShowWalls(
+  vtkActor* actor, vtkAlgorithmOutput* walls, const double color[3]);
 
 /// A colour legend of @p colors titled @p title, in the palette's text colour.
 CURVIFLOWRENDERING_EXPORT void AddLegend(

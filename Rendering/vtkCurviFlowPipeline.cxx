@@ -13,9 +13,11 @@
 #include "vtkCurviFlowOpacityFocus.h"
 #include "vtkCurviFlowSeedRegionStage.h"
 #include "vtkCurvilinearSliceMapper.h"
+#include "vtkCurvilinearWallFilter.h"
 #include "vtkOpenGLTextureAdvection.h"
 #include "vtkTextureSeeding.h"
 
+#include "vtkActor.h"
 #include "vtkAlgorithmOutput.h"
 #include "vtkColorTransferFunction.h"
 #include "vtkDataArray.h"
@@ -27,6 +29,7 @@
 #include "vtkObjectFactory.h"
 #include "vtkPiecewiseFunction.h"
 #include "vtkPointData.h"
+#include "vtkProperty.h"
 #include "vtkRenderWindow.h"
 #include "vtkRenderer.h"
 #include "vtkStructuredGrid.h"
@@ -50,6 +53,8 @@ public:
   curviflow::PipelineReport Report;
   curviflow::ContextReport Context;
   curviflow::TextureLook Look;
+  vtkNew<vtkCurvilinearWallFilter> WallFilter;
+  vtkNew<vtkActor> Walls;
   std::vector<vtkStructuredGrid*> Grids;
   std::vector<vtkImageData*> Images;
 };
@@ -96,6 +101,12 @@ vtkCurviFlowPipeline::vtkCurviFlowPipeline()
   this->Property->SetSpecularPower(curviflow::defaults::ShadeSpecularPower);
   this->SliceMode = this->Mapper->GetMode(); // (the mapper's defaults)
   this->Mapper->GetClusterSize(this->ClusterSize);
+  curviflow::Palette palette;
+  curviflow::PaletteByName("paraview", palette);
+  std::copy(palette.Wall, palette.Wall + 3, this->WallColor);
+  curviflow::ShowWalls(
+    this->Internals->Walls, this->Internals->WallFilter->GetOutputPort(), palette.Wall);
+  this->Internals->Walls->VisibilityOff();
   this->Volume->SetMapper(this->Mapper);
   this->Volume->SetProperty(this->Property);
 }
@@ -221,6 +232,32 @@ void vtkCurviFlowPipeline::SetOpacityFunction(vtkPiecewiseFunction* opacity)
 vtkVolume* vtkCurviFlowPipeline::GetVolume()
 {
   return this->Volume;
+}
+
+vtkActor* vtkCurviFlowPipeline::GetWalls()
+{
+  return this->Internals->Walls;
+}
+
+void vtkCurviFlowPipeline::AddProps(vtkRenderer* renderer)
+{
+  renderer->AddVolume(this->Volume);
+  renderer->AddActor(this->Internals->Walls);
+}
+
+void vtkCurviFlowPipeline::RemoveProps(vtkRenderer* renderer)
+{
+  renderer->RemoveVolume(this->Volume);
+  renderer->RemoveActor(this->Internals->Walls);
+}
+
+void vtkCurviFlowPipeline::SetVisibility(bool visible)
+{
+  this->Visibility = visible;
+  this->Volume->SetVisibility(visible);
+  // (before the first Update, the wall search has no input yet)
+  this->Internals->Walls->SetVisibility(
+    visible && this->ShowWalls && this->Internals->WallFilter->GetNumberOfInputConnections(0) > 0);
 }
 
 vtkCToCSpaceResample* vtkCurviFlowPipeline::GetResample()
@@ -483,6 +520,13 @@ bool vtkCurviFlowPipeline::ConfigureFocus()
 
 bool vtkCurviFlowPipeline::ConfigureLook()
 {
+  // The body's walls (when shown, the actor's mapper runs the wall search at the render).
+  vtkCurvilinearWallFilter* walls = this->Internals->WallFilter;
+  walls->SetInputConnection(this->GridPort);
+  walls->SetInputArrayToProcess(
+    0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, this->ResolvedVectors().c_str());
+  this->Internals->Walls->GetProperty()->SetColor(this->WallColor);
+  this->Internals->Walls->SetVisibility(this->Visibility && this->ShowWalls);
   this->Mapper->SetMode(this->SliceMode);
   this->Mapper->SetClusterSize(this->ClusterSize);
   const bool reference = this->Mapper->GetMode() == vtkCurvilinearSliceMapper::REFERENCE;
@@ -726,6 +770,10 @@ void vtkCurviFlowPipeline::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "ClusterSize: " << this->ClusterSize[0] << " " << this->ClusterSize[1] << " "
      << this->ClusterSize[2] << "\n";
   os << indent << "SampleDistance: " << this->SampleDistance << "\n";
+  os << indent << "ShowWalls: " << this->ShowWalls << "\n";
+  os << indent << "WallColor: " << this->WallColor[0] << " " << this->WallColor[1] << " "
+     << this->WallColor[2] << "\n";
+  os << indent << "Visibility: " << this->Visibility << "\n";
   os << indent << "FocusArrayName: " << this->FocusArrayName << "\n";
   os << indent << "FocusFunction: " << this->FocusFunction.GetPointer() << "\n";
   os << indent << "Palette: " << this->Palette << "\n";

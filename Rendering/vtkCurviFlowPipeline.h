@@ -48,6 +48,7 @@
 #include <memory> // for the report
 #include <string> // for names
 
+class vtkActor;
 class vtkAlgorithmOutput;
 class vtkColorTransferFunction;
 class vtkCToCSpaceResample;
@@ -283,6 +284,24 @@ public:
   vtkVolume* GetVolume();
 
   ///@{
+  /// The body: the input's no-slip walls (vtkCurvilinearWallFilter) drawn opaque and lit by
+  /// GetWalls() in WallColor (default the "paraview" palette's), when ShowWalls is on (default
+  /// off: programs draw the walls with AddContext; ParaView's representation shows them).
+  vtkSetMacro(ShowWalls, bool);
+  vtkGetMacro(ShowWalls, bool);
+  vtkBooleanMacro(ShowWalls, bool);
+  vtkSetVector3Macro(WallColor, double);
+  vtkGetVector3Macro(WallColor, double);
+  vtkActor* GetWalls();
+  ///@}
+  ///@{
+  /// The props (the volume, the walls) into or out of @p renderer, and shown or hidden.
+  void AddProps(vtkRenderer* renderer);
+  void RemoveProps(vtkRenderer* renderer);
+  void SetVisibility(bool visible);
+  ///@}
+
+  ///@{
   /// The stages, for their advanced settings (GetSeeding: the initial texture).
   vtkCToCSpaceResample* GetResample();
   vtkCurviFlowSeedRegionStage* GetSeedRegionStage();
@@ -369,6 +388,9 @@ protected:
   double OpacityThreshold;
   double OpacityUnitDistance = 0.0;
   int Focus = NO_FOCUS;
+  bool ShowWalls = false;
+  double WallColor[3];
+  bool Visibility = true;
   std::string FocusArrayName;
   vtkSmartPointer<vtkPiecewiseFunction> FocusFunction;
   std::string Palette = "paraview";

@@ -19,6 +19,8 @@ OWN = {
     "AdvectionScheme": (1.0, "the property has no automatic choice; MacCormack is the "
                              "pipeline's for noise"),
     "StepsPerFrame": (0.0, "a still picture until asked to animate"),
+    "ShowWalls": (1.0, "the representation draws the body itself (programs draw it with "
+                       "AddContext)"),
 }
 
 

@@ -1,7 +1,8 @@
 # SPDX-License-Identifier: BSD-3-Clause
 """The blunt fin's ParaView scene shared by Examples/Python/curviflow_paraview.py and
 Utilities/Scripts/paraview-stream-tracer.py (so that their pictures compare): the arguments,
-the plugin, the reader, a white view, the plugin's Curvilinear Walls as a grey body, colours
+the plugin, the reader, a white view, a grey body (the plugin's Curvilinear Walls, or the
+representation's own walls), colours
 by the speed with a legend, the camera, the PNG. Import it before paraview.simple is used:
 it holds the X display first (hold_display.py)."""
 import argparse
@@ -19,6 +20,7 @@ from paraview.simple import (  # noqa: E402
 ROOT = os.path.normpath(os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", ".."))
 SIZE = [800, 500]
 SPEED_RANGE = (0.0, 3.2)  # the blunt fin's speeds (|velocity| up to 3.12)
+WALL_COLOR = [0.55, 0.55, 0.6]  # the body's grey in both pictures
 
 
 def arguments(description, png, extra=None):
@@ -33,9 +35,10 @@ def arguments(description, png, extra=None):
     return ap.parse_args()
 
 
-def open_scene(args, program):
+def open_scene(args, program, walls=True):
     """The plugin loaded, the blunt fin read (velocity = momentum / density), a white view and
-    the walls in grey: (fin, view). Exits naming a missing file."""
+    (with @p walls) the plugin's Curvilinear Walls in grey: (fin, view). Exits naming a missing
+    file."""
     xyz = os.path.join(args.data, "bluntfin", "bluntfinxyz.bin")
     q = os.path.join(args.data, "bluntfin", "bluntfinq.bin")
     for path in (args.plugin, xyz, q):
@@ -49,11 +52,12 @@ def open_scene(args, program):
     view.UseColorPaletteForBackground = 0
     view.Background = [1.0, 1.0, 1.0]
     view.OrientationAxesVisibility = 0
-    walls = globals()["CurvilinearWalls"](Input=fin)
-    walls.Vectors = ["POINTS", "Velocity"]
-    body = Show(walls, view)
-    ColorBy(body, None)
-    body.DiffuseColor = [0.55, 0.55, 0.6]
+    if walls:
+        surface = globals()["CurvilinearWalls"](Input=fin)
+        surface.Vectors = ["POINTS", "Velocity"]
+        body = Show(surface, view)
+        ColorBy(body, None)
+        body.DiffuseColor = WALL_COLOR
     return fin, view
 
 

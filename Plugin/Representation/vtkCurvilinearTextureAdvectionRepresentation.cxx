@@ -12,7 +12,6 @@
 #include "vtkObjectFactory.h"
 #include "vtkPVRenderView.h"
 #include "vtkRenderer.h"
-#include "vtkVolume.h"
 #include "vtkVolumeProperty.h"
 
 vtkStandardNewMacro(vtkCurvilinearTextureAdvectionRepresentation);
@@ -145,7 +144,7 @@ bool vtkCurvilinearTextureAdvectionRepresentation::AddToView(vtkView* view)
   {
     return false;
   }
-  rview->GetRenderer()->AddActor(this->Pipeline->GetVolume());
+  this->Pipeline->AddProps(rview->GetRenderer());
   this->Pipeline->SetRenderer(rview->GetRenderer());
   return this->Superclass::AddToView(view);
 }
@@ -157,7 +156,7 @@ bool vtkCurvilinearTextureAdvectionRepresentation::RemoveFromView(vtkView* view)
   {
     return false;
   }
-  rview->GetRenderer()->RemoveActor(this->Pipeline->GetVolume());
+  this->Pipeline->RemoveProps(rview->GetRenderer());
   this->Pipeline->SetRenderer(nullptr);
   return this->Superclass::RemoveFromView(view);
 }
@@ -200,7 +199,7 @@ void vtkCurvilinearTextureAdvectionRepresentation::UpdateTextureProperty()
 void vtkCurvilinearTextureAdvectionRepresentation::SetVisibility(bool visible)
 {
   this->Superclass::SetVisibility(visible);
-  this->Pipeline->GetVolume()->SetVisibility(visible);
+  this->Pipeline->SetVisibility(visible);
 }
 
 void vtkCurvilinearTextureAdvectionRepresentation::PrintSelf(ostream& os, vtkIndent indent)

@@ -1,8 +1,9 @@
 # SPDX-License-Identifier: BSD-3-Clause
 """pvpython test of the plugin's representation: the blunt fin shown as "Curvilinear Texture
-Advection" in a render view (coloured by the speed, noise spots along the walls and at the
-vortex cores, streaks by injection and fading), its screenshot compared with the baseline. In
-pvpython with a baseline, also the properties that change the picture: the colour map's
+Advection" in a render view (coloured by the speed, the body's walls drawn by the
+representation, noise spots along the walls and at the vortex cores, streaks by injection and
+fading), its screenshot compared with the baseline. In pvpython with a baseline, also the
+walls (at least 5 % of the view, in WallColor) and the properties that change the picture: the colour map's
 opacity mapping (a focus), the seed region, dye released at a ParaView Line source, the
 animation (two renders differ); and the two-block fin.
 
@@ -33,6 +34,7 @@ MaxMean = 1.0      # mean largest-channel difference, levels
 MaxShare = 0.01    # share of pixels beyond MaxLevels
 MinLit = 0.04      # share of pixels the flow must light
 MinMoved = 0.002   # share of pixels an animated render must change
+MinWalls = 0.05    # share of the view the body's walls must take at the defaults
 
 
 def fail(why):
@@ -66,10 +68,11 @@ def main():
     lut.ApplyPreset("Turbo", True)
     lut.RescaleTransferFunction(0.0, 3.2)
     png = shot(view, out, "representation")
-    lit = check_lit(png, MinLit)
+    check_lit(png, MinLit)
     if len(sys.argv) == 5:
         compare(png, sys.argv[4])
         if not GUI:
+            lit = check_walls(rep, view, out, png)
             check_properties(rep, view, out, lit)
             check_multiblock(data, out)
     print("PASS")
@@ -101,6 +104,32 @@ def shot(view, out, name):
     SaveScreenshot(png, view, ImageResolution=[480, 360])
     print("wrote", png)
     return png
+
+
+def check_walls(rep, view, out, png):
+    """The body at the defaults: the walls (ShowWalls, on by default) change at least
+    MinWalls of the view against the same view without them, and they take WallColor. Leaves
+    them off for the checks that follow (the texture's lit share alone); returns that share."""
+    if rep.ShowWalls != 1:
+        fail("the walls are not on by default")
+    rep.ShowWalls = 0
+    bare = shot(view, out, "no-walls")
+    lit = check_lit(bare, MinLit)
+    walls = float((abs(pixels(png)[1][:, :3] - pixels(bare)[1][:, :3]).max(axis=1)
+                   > MaxLevels).mean())
+    print(f"the walls: {100 * walls:.1f} % of the view")
+    if walls < MinWalls:
+        fail(f"the walls show on {100 * walls:.1f} % of the view (< {100 * MinWalls:.0f} %)")
+    rep.ShowWalls = 1
+    rep.WallColor = [0.9, 0.3, 0.2]
+    (_, red), (_, grey) = pixels(shot(view, out, "red-walls")), pixels(png)
+    redder = float(((red[:, 0] - red[:, 2]) - (grey[:, 0] - grey[:, 2]) > 40).mean())
+    print(f"red walls: {100 * redder:.1f} % of the view redder")
+    if redder < 0.5 * walls:
+        fail("WallColor did not colour the walls")
+    rep.WallColor = [0.85, 0.85, 0.85]
+    rep.ShowWalls = 0
+    return lit
 
 
 def check_properties(rep, view, out, lit):
@@ -155,6 +184,7 @@ def check_multiblock(data, out):
     from paraview.simple import CreateView, Hide
     view = CreateView("RenderView")
     rep = show_fin(xyz, q, view)
+    rep.ShowWalls = 0  # (the texture of each block; the walls fill this closer view)
     png = shot(view, out, "two-block")
     check_lit(png, 0.01)
     # Each block lights its half of the picture (block 0 holds i <= 20 of the fin's 40 nodes).
