@@ -8,10 +8,12 @@
                             default_values="">
         <Documentation>The point vectors to advect along (empty: the active vectors).</Documentation>
       </StringVectorProperty>
-      <DoubleVectorProperty name="TextureSamplingFactor" panel_visibility="advanced" command="SetSamplingFactor"
-                            number_of_elements="1" default_values="2">
-        <DoubleRangeDomain name="range" min="0.25" max="8"/>
-        <Documentation>Texels per grid cell along every axis.</Documentation>
+      <DoubleVectorProperty name="TextureSamplingFactor" command="SetSamplingFactor"
+                            number_of_elements="1" default_values="2" panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0" max="8"/>
+        <Documentation>Texels per grid cell along every axis (default 2); 0: from the view, a
+          texel per pixel of the cells' size on the screen within the memory and time budgets
+          (measured on this machine), sized again only when the view's factors move by half.</Documentation>
       </DoubleVectorProperty>
       <IntVectorProperty name="AdvectionSteps" command="SetNumberOfSteps" number_of_elements="1"
                          default_values="120">

@@ -25,8 +25,12 @@ constexpr int StepsPerFrame = 8;
 constexpr double PixelsPerTexel = 1.0;
 constexpr double MemoryBudget = 512.0;
 constexpr double TimeBudget = 20.0;
-/// The ParaView representation's texels per cell (until the view sizes the texture).
+/// The ParaView representation's texels per cell (a texture sized from its view: factor 0).
 constexpr double ParaViewSamplingFactor = 2.0;
+/// The texture sized from the screen is sized again for a new view only when the view's
+/// factors differ from the kept ones by more than this ratio on an axis (camera moves do not
+/// re-advect the texture).
+constexpr double ResizeRatio = 1.5;
 /// Slices per diagonal of the data's bounds.
 constexpr int SlicesPerDiagonal = 256;
 /// The opacity unit distance, as a fraction of the data's diagonal.

@@ -2,8 +2,10 @@
 #include "CurviFlowTextureBudget.h"
 
 #include "CurviFlowFieldContract.h"
+#include "CurviFlowPipelineDefaults.h"
 #include "vtkCallbackCommand.h"
 #include "vtkCurvilinearTextureSizer.h"
+#include "vtkDataObject.h"
 #include "vtkExecutive.h"
 #include "vtkImageData.h"
 #include "vtkNew.h"
@@ -192,6 +194,63 @@ bool FactorFits(vtkDataObject* input, double factor, double memoryBudget, Sizing
     error = m.str();
     return false;
   }
+  return true;
+}
+
+bool ScreenSizing::Keep(vtkDataObject* input, vtkRenderer* ren, const SizingRequest& request,
+  const std::string& backend, double factors[3], SizingReport& report)
+{
+  const SizingRequest& k = this->Request;
+  if (!this->Valid || input != this->Input || input->GetMTime() != this->Time ||
+    backend != this->Backend || request.PixelsPerTexel != k.PixelsPerTexel ||
+    request.MemoryBudget != k.MemoryBudget || request.TimeBudget != k.TimeBudget ||
+    request.Steps != k.Steps)
+  {
+    return false;
+  }
+  double view[3];
+  SizingReport fresh;
+  if (!FactorsFromScreen(input, ren, this->Request, view, fresh))
+  {
+    return false;
+  }
+  bool within = true;
+  for (int a = 0; a < 3; ++a)
+  {
+    within = within && view[a] <= this->Factors[a] * defaults::ResizeRatio &&
+      view[a] * defaults::ResizeRatio >= this->Factors[a];
+  }
+  if (!within)
+  {
+    std::copy(view, view + 3, this->Factors);
+    report = fresh;
+  }
+  std::copy(this->Factors, this->Factors + 3, factors);
+  return true;
+}
+
+bool ScreenSizing::Size(vtkDataObject* input, vtkRenderer* ren, SizingRequest request,
+  const std::string& backend, vtkOpenGLTextureAdvection* adv, long long texels, bool still,
+  double factors[3], SizingReport& report, std::string& chosen, std::string& error)
+{
+  this->Valid = false;
+  if (request.TimeBudget > 0.0)
+  {
+    request.StepSeconds = ChooseBackend(adv, texels, backend, still, chosen, error);
+    if (request.StepSeconds < 0.0)
+      return false;
+  }
+  if (!FactorsFromScreen(input, ren, request, factors, report))
+  {
+    error = "The texture does not fit the memory budget (see the sizer's message).";
+    return false;
+  }
+  this->Valid = true;
+  this->Input = input;
+  this->Time = input->GetMTime();
+  this->Request = request;
+  this->Backend = backend;
+  std::copy(factors, factors + 3, this->Factors);
   return true;
 }
 

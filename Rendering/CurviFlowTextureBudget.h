@@ -72,6 +72,37 @@ double ChooseBackend(vtkOpenGLTextureAdvection* adv, long long texels, const std
 bool FactorsFromScreen(vtkDataObject* input, vtkRenderer* ren, const SizingRequest& request,
   double factors[3], SizingReport& report);
 
+/**
+ * The texture sized from the screen, kept from one update to the next (vtkCurviFlowPipeline,
+ * the ParaView representation's every render): Size measures the step cost (ChooseBackend,
+ * with a time budget) and sizes (FactorsFromScreen); Keep, for the same input (object and
+ * modification time), request and backend, keeps those factors while the view's stay within
+ * defaults::ResizeRatio of them on every axis, and adopts the view's beyond it without
+ * measuring again.
+ */
+class CURVIFLOWRENDERING_EXPORT ScreenSizing
+{
+public:
+  /// True (with @p factors and, when they changed, @p report) when the last sizing holds.
+  bool Keep(vtkDataObject* input, vtkRenderer* ren, const SizingRequest& request,
+    const std::string& backend, double factors[3], SizingReport& report);
+  /// Measures (on @p adv's input of @p texels texels, @p backend's choice, @p still) and sizes
+  /// anew; false (with @p error) when a run fails or nothing fits the memory budget.
+  bool Size(vtkDataObject* input, vtkRenderer* ren, SizingRequest request,
+    const std::string& backend, vtkOpenGLTextureAdvection* adv, long long texels, bool still,
+    double factors[3], SizingReport& report, std::string& chosen, std::string& error);
+  /// Forgets the last sizing.
+  void Reset() { this->Valid = false; }
+
+private:
+  bool Valid = false;
+  vtkDataObject* Input = nullptr;
+  unsigned long long Time = 0;
+  SizingRequest Request;
+  std::string Backend;
+  double Factors[3] = { 1.0, 1.0, 1.0 };
+};
+
 /// True when @p factor texels per cell fit @p memoryBudget MiB; else false with @p error.
 bool FactorFits(vtkDataObject* input, double factor, double memoryBudget, SizingReport& report,
   std::string& error);

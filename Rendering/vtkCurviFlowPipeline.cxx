@@ -53,6 +53,7 @@ public:
   curviflow::PipelineReport Report;
   curviflow::ContextReport Context;
   curviflow::TextureLook Look;
+  curviflow::ScreenSizing Sizing;
   vtkNew<vtkCurvilinearWallFilter> WallFilter;
   vtkNew<vtkActor> Walls;
   std::vector<vtkStructuredGrid*> Grids;
@@ -435,31 +436,28 @@ void vtkCurviFlowPipeline::ConfigureAdvection(vtkDataObject* input)
     this->Backend == CPU ? vtkOpenGLTextureAdvection::CPU : vtkOpenGLTextureAdvection::GPU);
 }
 
-bool vtkCurviFlowPipeline::SizeTexture(vtkDataObject* input)
+curviflow::SizingRequest vtkCurviFlowPipeline::SizingRequest() const
 {
-  curviflow::PipelineReport& r = this->Internals->Report;
-  std::string error;
   curviflow::SizingRequest request;
   request.PixelsPerTexel = this->PixelsPerTexel;
   request.MemoryBudget = this->MemoryBudget;
   request.TimeBudget = this->TimeBudget;
   request.Steps = this->NumberOfSteps + this->PlannedFrameSteps;
-  if (this->TimeBudget > 0.0)
-  {
-    long long texels = 0;
-    for (vtkImageData* image : this->Internals->Images)
-      texels += image->GetNumberOfPoints();
-    const char* choice = this->Backend == CPU ? "cpu" : this->Backend == GPU ? "gpu" : "auto";
-    request.StepSeconds =
-      curviflow::ChooseBackend(this->Advection, texels, choice, !this->Animated, r.Chosen, error);
-    if (request.StepSeconds < 0.0)
-      return this->Fail(error);
-  }
+  return request;
+}
+
+bool vtkCurviFlowPipeline::SizeTexture(vtkDataObject* input)
+{
+  curviflow::PipelineReport& r = this->Internals->Report;
+  long long texels = 0;
+  for (vtkImageData* image : this->Internals->Images)
+    texels += image->GetNumberOfPoints();
   double f[3];
-  if (!curviflow::FactorsFromScreen(input, this->Internals->Renderer, request, f, r.Sizing))
-  {
-    return this->Fail("The texture does not fit the memory budget (see the sizer's message).");
-  }
+  std::string error;
+  if (!this->Internals->Sizing.Size(input, this->Internals->Renderer, this->SizingRequest(),
+        this->BackendChoice(), this->Advection, texels, !this->Animated, f, r.Sizing, r.Chosen,
+        error))
+    return this->Fail(error);
   this->CSpace->SetAxisSamplingFactors(f);
   return (f[0] == 1.0 && f[1] == 1.0 && f[2] == 1.0) || this->Resample(input);
 }
@@ -566,16 +564,22 @@ bool vtkCurviFlowPipeline::Update()
   if (!input)
     return false;
   // The texture's size: the factor given (checked against the budget first), or from the
-  // screen after a first resample at one texel per node.
+  // screen after a first resample at one texel per node (the last sizing kept while it holds).
   const bool fromScreen = this->SamplingFactor <= 0.0 && this->Internals->Renderer;
-  r.Chosen.clear();
+  double f[3] = { 1.0, 1.0, 1.0 };
+  const bool kept = fromScreen &&
+    this->Internals->Sizing.Keep(
+      input, this->Internals->Renderer, this->SizingRequest(), this->BackendChoice(), f, r.Sizing);
   r.SizingSeconds = 0.0;
   std::string error;
   const double factor = this->SamplingFactor > 0.0 ? this->SamplingFactor : 1.0;
   if (!fromScreen && !curviflow::FactorFits(input, factor, this->MemoryBudget, r.Sizing, error))
     return this->Fail(error);
-  const double one[3] = { 1.0, 1.0, 1.0 };
-  this->CSpace->SetAxisSamplingFactors(one);
+  if (!fromScreen)
+    this->Internals->Sizing.Reset();
+  if (!kept)
+    r.Chosen.clear();
+  this->CSpace->SetAxisSamplingFactors(f);
   clock->StartTimer();
   if (!this->Resample(input))
     return false;
@@ -583,10 +587,10 @@ bool vtkCurviFlowPipeline::Update()
   r.ResampleSeconds = clock->GetElapsedTime();
   this->ConfigureAdvection(input);
   clock->StartTimer();
-  if (fromScreen && !this->SizeTexture(input))
+  if (fromScreen && !kept && !this->SizeTexture(input))
     return false;
   clock->StopTimer();
-  r.SizingSeconds = fromScreen ? clock->GetElapsedTime() : 0.0;
+  r.SizingSeconds = fromScreen && !kept ? clock->GetElapsedTime() : 0.0;
   vtkDataObject* before = this->Advection->GetOutputDataObject(0);
   const vtkMTimeType advected = before ? before->GetMTime() : 0;
   clock->StartTimer();

@@ -71,6 +71,7 @@ struct CameraOptions;
 struct ContextOptions;
 struct ContextReport;
 struct PipelineReport;
+struct SizingRequest;
 }
 
 class CURVIFLOWRENDERING_EXPORT vtkCurviFlowPipeline : public vtkObject
@@ -349,6 +350,13 @@ protected:
   bool Resample(vtkDataObject* input);
   void ConfigureAdvection(vtkDataObject* input);
   bool SizeTexture(vtkDataObject* input);
+  /// The budgets of a sizing from the screen.
+  curviflow::SizingRequest SizingRequest() const;
+  /// "cpu", "gpu" or "auto" (Backend).
+  const char* BackendChoice() const
+  {
+    return this->Backend == CPU ? "cpu" : this->Backend == GPU ? "gpu" : "auto";
+  }
   bool CheckSeeds();
   bool ConfigureLook();
   bool ConfigureFocus();

@@ -13,7 +13,7 @@ from curviflow import vtkCurviFlowPipeline
 
 # The representation's own choices (property: (its default, why it is not the pipeline's)).
 OWN = {
-    "TextureSamplingFactor": (2.0, "2 texels per cell until the view sizes the texture"),
+    "TextureSamplingFactor": (2.0, "2 texels per cell (0, from the view, on request)"),
     "SliceMode": (4.0, "adaptive clusters keep the GUI interactive (the pipeline: per cell)"),
     "AdvectionBackend": (1.0, "the property offers CPU and GPU; GPU falls back to the CPU"),
     "AdvectionScheme": (1.0, "the property has no automatic choice; MacCormack is the "

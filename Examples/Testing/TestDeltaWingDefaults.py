@@ -6,7 +6,8 @@ its apex face collapsed to a singular line, a pair of conical leading-edge vorti
 Asserts, with nothing but the data file given:
 - the view shows the wing at >= 1/3 of its largest projected area (the report's share);
 - the run carries the dye 2 body lengths at the reference speed, with sub-steps counted;
-- consecutive frames of the default animation differ by >= 1 grey level on average;
+- consecutive frames of the default animation differ by >= MIN_FRAME_LEVELS grey levels on
+  average;
 - a rake across the starboard core near its start (from the core line outwards, 2 core radii):
   its dye reaches >= 80 % of the arc length over the wing of vtkStreamTracer's streamlines from the
   same seeds, and downstream it winds round the core (>= 6 of 8 sectors of a ring about the core
@@ -25,6 +26,11 @@ from vtkmodules.vtkFiltersFlowPaths import vtkStreamTracer
 from vtkmodules.vtkIOImage import vtkPNGReader
 from vtkmodules.vtkIOXML import vtkXMLMultiBlockDataReader, vtkXMLStructuredGridWriter
 
+# The motion between frames varies with the texture's size, which the time budget takes from a
+# step cost measured at run time: 0.86 to 1.29 grey levels for 27 to 34 texels along i
+# (--memory-budget 3.6 to 4.6 MiB without a time budget, 2026-12-24, the 2-core VM); a still
+# animation gives 0.
+MIN_FRAME_LEVELS = 0.75
 render, out = sys.argv[1], sys.argv[2]
 os.makedirs(out, exist_ok=True)
 # The core line of the case (Kernels/SyntheticGrids.h: DeltaWingCorePoint): (x, h t x, w t x),
@@ -91,8 +97,9 @@ frames = [grey(os.path.join(out, "default", f"curviflow-{f:04d}.png")) for f in 
 for f in range(2):
     diff = sum(abs(p - q) for p, q in zip(frames[f], frames[f + 1])) / len(frames[f])
     print(f"frames {f} -> {f + 1}: mean difference {diff:.2f} grey levels")
-    if diff < 1.0:
-        fail(f"consecutive frames differ by {diff:.2f} grey levels on average (< 1)")
+    if diff < MIN_FRAME_LEVELS:
+        fail(f"consecutive frames differ by {diff:.2f} grey levels on average "
+             f"(< {MIN_FRAME_LEVELS})")
 
 # A rake across the starboard core near its start.
 x0 = 0.15

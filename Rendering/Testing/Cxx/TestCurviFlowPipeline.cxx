@@ -7,9 +7,13 @@
 //   at the same modification time), so a representation may call it before every render;
 // - Advance on the CPU runs the advection that many steps longer, and the next Update starts
 //   over (AdvancedSteps 0);
+// - sized from the screen (SamplingFactor 0, a renderer), the texture is kept while the view's
+//   factors stay within defaults::ResizeRatio (an Update after a small zoom re-executes
+//   nothing) and sized again beyond it (a larger zoom gives more texels, without measuring);
 // - the report says what it chose (texture dims = grid dims at factor 1, the seeds' region);
 // - the bad inputs fail with a message: no input, a colour array the grid lacks, seeds outside
 //   the grid, a factor over the memory budget, a grid without volume.
+#include "CurviFlowPipelineDefaults.h"
 #include "CurviFlowPipelineReport.h"
 #include "CurviFlowSeedRegion.h"
 #include "CurviFlowTestMacros.h"
@@ -21,6 +25,7 @@
 #include "vtkCurvilinearFlowSource.h"
 #include "vtkOpenGLTextureAdvection.h"
 
+#include "vtkCamera.h"
 #include "vtkCellArray.h"
 #include "vtkDataArray.h"
 #include "vtkImageData.h"
@@ -28,10 +33,13 @@
 #include "vtkPointData.h"
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
+#include "vtkRenderWindow.h"
+#include "vtkRenderer.h"
 #include "vtkStructuredGrid.h"
 
 #include <algorithm>
 #include <cmath>
+#include <iostream>
 #include <string>
 
 namespace
@@ -43,6 +51,40 @@ void CPUPipeline(vtkCurviFlowPipeline* p, vtkStructuredGrid* grid, int steps)
   p->SetBackend(vtkCurviFlowPipeline::CPU);
   p->SetSamplingFactor(1.0);
   p->SetNumberOfSteps(steps);
+}
+
+/// Texels of @p p's texture.
+long long Texels(vtkCurviFlowPipeline* p)
+{
+  auto* image = vtkImageData::SafeDownCast(p->GetAdvection()->GetOutputDataObject(0));
+  return image ? image->GetNumberOfPoints() : 0;
+}
+
+/// The texture from the screen, kept for small view changes, sized again for large ones.
+int CheckScreenSizing(vtkStructuredGrid* grid)
+{
+  vtkNew<vtkRenderWindow> window; // (no context: nothing is rendered)
+  window->SetSize(120, 80);
+  vtkNew<vtkRenderer> ren;
+  window->AddRenderer(ren);
+  ren->ResetCamera(grid->GetBounds());
+  ren->GetActiveCamera()->Zoom(1.5);
+  vtkNew<vtkCurviFlowPipeline> p;
+  CPUPipeline(p, grid, 2);
+  p->SetSamplingFactor(0.0);
+  p->SetTimeBudget(0.0);
+  p->SetRenderer(ren);
+  CF_CHECK_MSG(p->Update(), p->GetLastError());
+  const long long first = Texels(p);
+  vtkDataObject* texture = p->GetAdvection()->GetOutputDataObject(0);
+  const vtkMTimeType time = texture->GetMTime();
+  ren->GetActiveCamera()->Zoom(1.2); // (within the resize ratio: kept)
+  CF_CHECK(p->Update() && p->GetAdvection()->GetOutputDataObject(0)->GetMTime() == time);
+  ren->GetActiveCamera()->Zoom(2.0); // (2.4 times the kept view: sized again)
+  CF_CHECK(p->Update());
+  std::cout << "texels from the screen: " << first << ", after a 2.4x zoom " << Texels(p) << "\n";
+  CF_CHECK(Texels(p) > 2 * first && curviflow::defaults::ResizeRatio < 2.4);
+  return EXIT_SUCCESS;
 }
 
 /// True when the last error of @p p contains @p text.
@@ -105,6 +147,8 @@ int TestCurviFlowPipeline(int, char*[])
   vtkNew<vtkCurviFlowPipeline> defaults;
   CF_CHECK(defaults->GetNumberOfSteps() == curviflow::DefaultRunSteps &&
     defaults->GetTrailBodyLengths() == curviflow::DefaultTrailBodies);
+
+  CF_CHECK(CheckScreenSizing(grid) == EXIT_SUCCESS);
 
   // An Update without changes re-executes nothing; Advance on the CPU runs longer.
   vtkDataObject* before = pipeline->GetAdvection()->GetOutputDataObject(0);
