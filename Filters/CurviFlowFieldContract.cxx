@@ -6,6 +6,7 @@
 #include "vtkDataArrayRange.h"
 #include "vtkDataObjectTree.h"
 #include "vtkDataObjectTreeIterator.h"
+#include "vtkDataSet.h"
 #include "vtkFieldData.h"
 #include "vtkImageData.h"
 #include "vtkInformation.h"
@@ -223,6 +224,35 @@ bool StructuredLeaves(
       return false;
     }
     grids.push_back(grid);
+  }
+  return true;
+}
+
+bool ForEachLeafCopy(
+  vtkDataObject* output, const std::function<bool(vtkDataSet*, std::size_t)>& visit)
+{
+  auto* tree = vtkDataObjectTree::SafeDownCast(output);
+  if (!tree)
+  {
+    auto* ds = vtkDataSet::SafeDownCast(output);
+    return !ds || visit(ds, 0);
+  }
+  vtkSmartPointer<vtkDataObjectTreeIterator> it;
+  it.TakeReference(tree->NewTreeIterator());
+  it->SkipEmptyNodesOn();
+  it->VisitOnlyLeavesOn();
+  std::size_t index = 0;
+  for (it->InitTraversal(); !it->IsDoneWithTraversal(); it->GoToNextItem(), ++index)
+  {
+    auto* leaf = vtkDataSet::SafeDownCast(it->GetCurrentDataObject());
+    if (!leaf)
+      continue;
+    vtkSmartPointer<vtkDataSet> copy;
+    copy.TakeReference(leaf->NewInstance());
+    copy->ShallowCopy(leaf);
+    tree->SetDataSet(it, copy);
+    if (!visit(copy, index))
+      return false;
   }
   return true;
 }

@@ -16,11 +16,13 @@
 
 #include <cmath>
 #include <cstdint>
+#include <functional>
 #include <initializer_list>
 #include <string>
 #include <vector>
 
 class vtkDataObject;
+class vtkDataSet;
 class vtkImageData;
 class vtkStructuredGrid;
 
@@ -130,6 +132,15 @@ CURVIFLOWFILTERS_EXPORT void RequestWholeExtents(vtkInformationVector** inputs, 
 /// @p data itself when it is not a vtkDataObjectTree (nothing for nullptr), else its
 /// non-empty leaves in traversal order (the block order of the multi-block outputs).
 CURVIFLOWFILTERS_EXPORT std::vector<vtkDataObject*> LeavesOf(vtkDataObject* data);
+
+/**
+ * Calls @p visit(leaf, index) on every leaf data set of @p output in LeavesOf's order: @p output
+ * itself when it is a vtkDataSet, else a shallow copy put in each leaf's place first (a
+ * composite's leaves after ShallowCopy are the input's objects), so that arrays added to them
+ * stay in @p output. False as soon as @p visit returns false.
+ */
+CURVIFLOWFILTERS_EXPORT bool ForEachLeafCopy(
+  vtkDataObject* output, const std::function<bool(vtkDataSet*, std::size_t)>& visit);
 
 /// A floating-point property of a VTK class, by name, for FirstNonFinite.
 struct NamedValue

@@ -1,8 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkCurviFlowOpacityFocus.h"
 
-#include "vtkCompositeDataIterator.h"
-#include "vtkCompositeDataSet.h"
+#include "CurviFlowFieldContract.h"
+
 #include "vtkDataArray.h"
 #include "vtkDataSet.h"
 #include "vtkFloatArray.h"
@@ -124,27 +124,12 @@ int vtkCurviFlowOpacityFocus::RequestData(
     return 1;
   }
   bool any = false;
-  if (auto* ds = vtkDataSet::SafeDownCast(output))
-  {
-    any = this->AddFocus(ds);
-  }
-  else if (auto* cds = vtkCompositeDataSet::SafeDownCast(output))
-  {
-    vtkSmartPointer<vtkCompositeDataIterator> it;
-    it.TakeReference(cds->NewIterator());
-    for (it->InitTraversal(); !it->IsDoneWithTraversal(); it->GoToNextItem())
+  curviflow::ForEachLeafCopy(output,
+    [&](vtkDataSet* leaf, std::size_t)
     {
-      if (auto* leaf = vtkDataSet::SafeDownCast(it->GetCurrentDataObject()))
-      {
-        // (a leaf's point data is shared with the input's: copy it before adding)
-        vtkSmartPointer<vtkDataSet> copy;
-        copy.TakeReference(leaf->NewInstance());
-        copy->ShallowCopy(leaf);
-        any = this->AddFocus(copy) || any;
-        cds->SetDataSet(it, copy);
-      }
-    }
-  }
+      any = this->AddFocus(leaf) || any;
+      return true;
+    });
   if (!this->LastError.empty())
   {
     vtkErrorMacro("Opacity focus: " << this->LastError);

@@ -4,14 +4,11 @@
 #include "CurviFlowFieldContract.h"
 #include "TextureAdvectionKernel.h"
 
-#include "vtkCompositeDataSet.h"
 #include "vtkDataArray.h"
-#include "vtkDataObjectTreeIterator.h"
 #include "vtkFloatArray.h"
 #include "vtkImageData.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
-#include "vtkMultiBlockDataSet.h"
 #include "vtkObjectFactory.h"
 #include "vtkPointData.h"
 #include "vtkSmartPointer.h"
@@ -90,44 +87,29 @@ int vtkTextureToGrid::RequestData(
     return 0;
   }
   output->ShallowCopy(grids);
-  const std::vector<vtkDataObject*> blocks = curviflow::LeavesOf(output);
   const std::vector<vtkDataObject*> images = curviflow::LeavesOf(textures);
-  if (blocks.size() != images.size())
+  const std::size_t blocks = curviflow::LeavesOf(output).size();
+  if (blocks != images.size())
   {
-    vtkErrorMacro(<< images.size() << " textures for " << blocks.size() << " grid blocks.");
+    vtkErrorMacro(<< images.size() << " textures for " << blocks << " grid blocks.");
     return 0;
   }
-  auto* composite = vtkCompositeDataSet::SafeDownCast(output);
-  vtkSmartPointer<vtkDataObjectTreeIterator> it;
-  if (composite)
-  {
-    it.TakeReference(vtkDataObjectTree::SafeDownCast(composite)->NewTreeIterator());
-    it->VisitOnlyLeavesOn();
-    it->SkipEmptyNodesOn();
-    it->InitTraversal();
-  }
-  for (std::size_t b = 0; b < blocks.size(); ++b, composite ? it->GoToNextItem() : void())
-  {
-    auto* grid = vtkStructuredGrid::SafeDownCast(blocks[b]);
-    auto* image = vtkImageData::SafeDownCast(images[b]);
-    vtkSmartPointer<vtkFloatArray> sampled = grid && image ? SampleAtNodes(image, grid) : nullptr;
-    if (!sampled)
+  return curviflow::ForEachLeafCopy(output,
+    [&](vtkDataSet* block, std::size_t b)
     {
-      vtkErrorMacro("Block " << b << " has no advected texture ('" << curviflow::names::Texture
-                             << "') for its grid.");
-      return 0;
-    }
-    // (a leaf's point data is shared with the input's: the array goes on a copy)
-    vtkNew<vtkStructuredGrid> copy;
-    copy->ShallowCopy(grid);
-    copy->GetPointData()->AddArray(sampled);
-    copy->GetPointData()->SetActiveScalars(sampled->GetName());
-    if (composite)
-      composite->SetDataSet(it, copy);
-    else
-      output->ShallowCopy(copy);
-  }
-  return 1;
+      auto* grid = vtkStructuredGrid::SafeDownCast(block);
+      auto* image = vtkImageData::SafeDownCast(images[b]);
+      vtkSmartPointer<vtkFloatArray> sampled = grid && image ? SampleAtNodes(image, grid) : nullptr;
+      if (!sampled)
+      {
+        vtkErrorMacro("Block " << b << " has no advected texture ('" << curviflow::names::Texture
+                               << "') for its grid.");
+        return false;
+      }
+      block->GetPointData()->AddArray(sampled);
+      block->GetPointData()->SetActiveScalars(sampled->GetName());
+      return true;
+    });
 }
 
 void vtkTextureToGrid::PrintSelf(ostream& os, vtkIndent indent)

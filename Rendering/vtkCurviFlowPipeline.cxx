@@ -256,9 +256,14 @@ void vtkCurviFlowPipeline::SetVisibility(bool visible)
 {
   this->Visibility = visible;
   this->Volume->SetVisibility(visible);
+  this->UpdateWallsVisibility();
+}
+
+void vtkCurviFlowPipeline::UpdateWallsVisibility()
+{
   // (before the first Update, the wall search has no input yet)
-  this->Internals->Walls->SetVisibility(
-    visible && this->ShowWalls && this->Internals->WallFilter->GetNumberOfInputConnections(0) > 0);
+  this->Internals->Walls->SetVisibility(this->Visibility && this->ShowWalls &&
+    this->Internals->WallFilter->GetNumberOfInputConnections(0) > 0);
 }
 
 vtkCToCSpaceResample* vtkCurviFlowPipeline::GetResample()
@@ -524,7 +529,7 @@ bool vtkCurviFlowPipeline::ConfigureLook()
   walls->SetInputArrayToProcess(
     0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, this->ResolvedVectors().c_str());
   this->Internals->Walls->GetProperty()->SetColor(this->WallColor);
-  this->Internals->Walls->SetVisibility(this->Visibility && this->ShowWalls);
+  this->UpdateWallsVisibility();
   this->Mapper->SetMode(this->SliceMode);
   this->Mapper->SetClusterSize(this->ClusterSize);
   const bool reference = this->Mapper->GetMode() == vtkCurvilinearSliceMapper::REFERENCE;

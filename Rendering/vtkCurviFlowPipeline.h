@@ -360,6 +360,8 @@ protected:
   bool CheckSeeds();
   bool ConfigureLook();
   bool ConfigureFocus();
+  /// The walls shown when visible, ShowWalls is on and the wall search has its input.
+  void UpdateWallsVisibility();
   void FillReport();
   bool Fail(const std::string& error);
   /// VectorsName, or "Velocity" where the first grid has it, else its active vectors' name.
