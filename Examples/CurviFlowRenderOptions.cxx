@@ -49,10 +49,10 @@ int FaceBits(const std::string& list)
 
 /// Accepted ranges of the numeric options (beyond them a run is empty, fails in the window
 /// system, or runs for hours without a word).
-constexpr int MaximumSteps = 100000, MaximumFrames = 100000, MaximumSamples = 8192;
-constexpr int MinimumSize = 16, MaximumSize = 8192, MaximumCluster = 256;
+using namespace curviflow::limits;
+constexpr int MaximumFrames = 100000;
+constexpr int MinimumSize = 16, MaximumSize = 8192;
 constexpr int MaximumRakeSeeds = 10000;
-constexpr double MaximumFactor = 64.0;
 
 /// The first option value out of its range, as a message naming the option and the range;
 /// "" when all are valid.
@@ -69,18 +69,19 @@ std::string Problem(const Options& o)
   const std::string checks[] = { range("--steps", o.Steps, 0, MaximumSteps),
     range("--frames", o.Frames, 0, MaximumFrames),
     range("--steps-per-frame", o.PerFrame, 0, MaximumSteps),
-    range("--samples", o.Samples, 2, MaximumSamples), range("--depth", o.Depth, 0, MaximumDepth),
+    range("--samples", o.Samples, 2, MaximumSlicesPerDiagonal),
+    range("--depth", o.Depth, 0, MaximumDepth),
     range("--size (width)", o.Size[0], MinimumSize, MaximumSize),
     range("--size (height)", o.Size[1], MinimumSize, MaximumSize),
-    range("--cluster (i)", o.Cluster[0], 1, MaximumCluster),
-    range("--cluster (j)", o.Cluster[1], 1, MaximumCluster),
-    range("--cluster (k)", o.Cluster[2], 1, MaximumCluster),
+    range("--cluster (i)", o.Cluster[0], 1, MaximumClusterSize),
+    range("--cluster (j)", o.Cluster[1], 1, MaximumClusterSize),
+    range("--cluster (k)", o.Cluster[2], 1, MaximumClusterSize),
     range("--seeds", o.RakeSeeds, 1, MaximumRakeSeeds),
-    range("--dye-radius", o.DyeRadius, 1e-3, 1e6), range("--spots", o.Spots, 0.0, 1.0),
-    range("--fade", o.TrailBodies, 0.0, 1e3),
-    o.DtBodies == 0.0 ? std::string() : range("--dt", o.DtBodies, 1e-6, 1e3),
+    range("--dye-radius", o.DyeRadius, 1e-3, MaximumDyeRadius), range("--spots", o.Spots, 0.0, 1.0),
+    range("--fade", o.TrailBodies, 0.0, MaximumTrailBodyLengths),
+    o.DtBodies == 0.0 ? std::string() : range("--dt", o.DtBodies, 1e-6, MaximumBodyLengthsPerStep),
     range("--tau", o.Tau, 1e-6, 1e6), range("--frame-time", o.FrameTime, 0.0, 1e6),
-    o.FactorGiven ? range("--factor", o.Factor, 1e-3, MaximumFactor) : std::string(),
+    o.FactorGiven ? range("--factor", o.Factor, 1e-3, MaximumSamplingFactor) : std::string(),
     range("--memory-budget", o.MemoryBudget, 1.0, 1e7),
     range("--time-budget", o.TimeBudget, 0.0, 1e7),
     range("--pixels-per-texel", o.PixelsPerTexel, 1e-3, 1e3),

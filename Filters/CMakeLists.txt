@@ -16,7 +16,7 @@ vtk_module_add_module(CurviFlow::Filters
     vtkTextureAdvectionSchemes.cxx
     vtkTextureAdvectionBlocks.cxx vtkTextureAdvectionFlowScales.cxx
     vtkTextureSeedingDye.cxx
-  NOWRAP_HEADERS CurviFlowFieldContract.h CurviFlowFlowScales.h CurviFlowGridPoints.h
+  NOWRAP_HEADERS CurviFlowFieldContract.h CurviFlowSetRange.h CurviFlowFlowScales.h CurviFlowGridPoints.h
     CurviFlowSeedRegion.h
   PRIVATE_HEADERS CurviFlowBlockConnectivity.h CurviFlowChimera.h CurviFlowCSpaceArrays.h
     CurviFlowProgressStages.h vtkTextureSeedingError.h)

@@ -277,4 +277,33 @@ std::vector<vtkDataObject*> LeavesOf(vtkDataObject* data)
   }
   return leaves;
 }
+
+std::string VolumeGridProblem(
+  const std::vector<vtkStructuredGrid*>& grids, const std::string& vectors)
+{
+  for (std::size_t b = 0; b < grids.size(); ++b)
+  {
+    int d[3];
+    grids[b]->GetDimensions(d);
+    if (std::min({ d[0], d[1], d[2] }) < 2)
+    {
+      return "Grid " + std::to_string(b) + " is 2D (" + std::to_string(d[0]) + " x " +
+        std::to_string(d[1]) + " x " + std::to_string(d[2]) +
+        " nodes): the texture is sliced through cells with volume; show a 2D grid as a surface "
+        "(e.g. ParaView's Surface LIC).";
+    }
+  }
+  vtkPointData* pd = grids.empty() ? nullptr : grids[0]->GetPointData();
+  vtkDataArray* v = !pd ? nullptr
+    : vectors.empty()   ? pd->GetVectors()
+                        : pd->GetArray(vectors.c_str());
+  if (!v || v->GetNumberOfComponents() != 3)
+  {
+    return "The grid has no point vectors" +
+      (vectors.empty() ? std::string() : " '" + vectors + "'") +
+      " of 3 components to advect (choose them: the pipeline's VectorsName, ParaView's Advection "
+      "Vectors, curviflow-render's --array).";
+  }
+  return std::string();
+}
 }

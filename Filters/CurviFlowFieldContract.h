@@ -123,6 +123,14 @@ CURVIFLOWFILTERS_EXPORT bool StructuredLeaves(
   vtkDataObject* data, std::vector<vtkStructuredGrid*>& grids, std::string& error);
 
 /**
+ * Why the grids cannot be advected and sliced as a volume ("" when they can): a grid of one node
+ * along an axis (2D: the slices need cells with volume), or the first grid without the point
+ * vectors @p vectors ("": its active vectors).
+ */
+CURVIFLOWFILTERS_EXPORT std::string VolumeGridProblem(
+  const std::vector<vtkStructuredGrid*>& grids, const std::string& vectors);
+
+/**
  * Requests the whole extent of every connected input on ports 0 .. @p ports - 1 (the
  * RequestUpdateExtent of the stages whose inputs differ in extent: C-Space images, P-Space
  * grids, textures).

@@ -1,7 +1,7 @@
 # The ParaView plugin: the project's modules (built by the top level against ParaView's VTK),
 # client-server wrapped, with the filters' and the representation's server-manager proxies;
-# in the GUI (ParaView built with Qt), the auto-start component that keeps the
-# representation's animation rendering while it is shown.
+# in the GUI (ParaView built with Qt), the auto-start components that keep the
+# representation's animation rendering while it is shown and frame the body at its first use.
 set(sources)
 set(interfaces)
 if (PARAVIEW_USE_QT)
@@ -16,6 +16,16 @@ if (PARAVIEW_USE_QT)
   list(APPEND interfaces ${autostart_interface})
   list(APPEND sources ${autostart_sources}
     pqCurviFlowAnimationManager.cxx pqCurviFlowAnimationManager.h)
+  # ... and the one that moves the camera to the body at the first switch to the representation.
+  paraview_plugin_add_auto_start(
+    CLASS_NAME pqCurviFlowFirstView
+    STARTUP onStartup
+    SHUTDOWN onShutdown
+    INTERFACES first_view_interface
+    SOURCES first_view_sources)
+  list(APPEND interfaces ${first_view_interface})
+  list(APPEND sources ${first_view_sources} pqCurviFlowFirstView.cxx pqCurviFlowFirstView.h
+    pqCurviFlowRepresentationName.h)
 endif ()
 
 paraview_add_plugin(CurviFlow

@@ -458,4 +458,57 @@
       </Hints>
     </SourceProxy>
   </ProxyGroup>
+  <ProxyGroup name="sources">
+    <!-- vtkCurvilinearFlowSource: the analytic grids the project is tested on -->
+    <SourceProxy name="CurviFlowCurvilinearFlowSource" class="vtkCurvilinearFlowSource"
+                 label="Curvilinear Flow Source">
+      <Documentation short_help="Analytic flows on curvilinear grids, built to be hard."
+                     long_help="A structured grid with an analytic point velocity: O-grids about a cylinder (rigid rotation or potential flow), a graded boundary layer, a folded grid, and a delta wing at incidence on a conical grid graded towards the wing with a singular apex line and a pair of leading-edge vortices.">
+        The analytic cases the project is tested on, for trying the method on grids that are
+        hard by construction: grading of 10^4 : 1 and more, singular lines, thin bodies,
+        vortices. The point vectors are "Velocity".
+      </Documentation>
+      <IntVectorProperty name="Case" command="SetCase" number_of_elements="1" default_values="2">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Affine"/>
+          <Entry value="1" text="Sheared"/>
+          <Entry value="2" text="Cylinder (rigid rotation)"/>
+          <Entry value="3" text="Cylinder (the paper's)"/>
+          <Entry value="4" text="Potential flow about a cylinder"/>
+          <Entry value="5" text="Boundary layer"/>
+          <Entry value="6" text="Folded grid"/>
+          <Entry value="7" text="Delta wing with leading-edge vortices"/>
+        </EnumerationDomain>
+        <Documentation>The analytic case.</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="Dimensions" command="SetDimensions" number_of_elements="3"
+                         default_values="16 16 16">
+        <IntRangeDomain name="range" min="2 2 1"/>
+        <Documentation>Nodes along i, j, k.</Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="WallGradingRatio" command="SetWallGradingRatio"
+                            number_of_elements="1" default_values="10000">
+        <DoubleRangeDomain name="range" min="1" max="1e12"/>
+        <Documentation>Delta wing: the largest over the smallest wall-normal spacing.</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="LeadingEdgeSweep" command="SetLeadingEdgeSweep"
+                            number_of_elements="1" default_values="65">
+        <DoubleRangeDomain name="range" min="1" max="89"/>
+        <Documentation>Delta wing: the leading edges' sweep, degrees.</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="AspectRatio" command="SetAspectRatio" number_of_elements="1"
+                            default_values="1000">
+        <DoubleRangeDomain name="range" min="1"/>
+        <Documentation>Boundary layer: the streamwise over the first wall-normal spacing.</Documentation>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="IncludeAxis" command="SetIncludeAxis" number_of_elements="1"
+                         default_values="0">
+        <BooleanDomain name="bool"/>
+        <Documentation>Cylinder: radial lines from the axis (a singular line).</Documentation>
+      </IntVectorProperty>
+      <Hints>
+        <ShowInMenu category="CurviFlow"/>
+      </Hints>
+    </SourceProxy>
+  </ProxyGroup>
 </ServerManagerConfiguration>

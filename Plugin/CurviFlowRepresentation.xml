@@ -9,15 +9,25 @@
         <Documentation>The point vectors to advect along (empty: the active vectors).</Documentation>
       </StringVectorProperty>
       <DoubleVectorProperty name="TextureSamplingFactor" command="SetSamplingFactor"
-                            number_of_elements="1" default_values="2" panel_visibility="advanced">
-        <DoubleRangeDomain name="range" min="0" max="8"/>
-        <Documentation>Texels per grid cell along every axis (default 2); 0: from the view, a
+                            number_of_elements="1" default_values="0" panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0" max="64"/>
+        <Documentation>Texels per grid cell along every axis; 0 (the default): from the view, a
           texel per pixel of the cells' size on the screen within the memory and time budgets
           (measured on this machine), sized again only when the view's factors move by half.</Documentation>
       </DoubleVectorProperty>
+      <StringVectorProperty name="PipelineError" command="GetLastError" information_only="1">
+        <SimpleStringInformationHelper/>
+        <Documentation>Why the last update drew nothing ("" when it did), as the output window
+          says it.</Documentation>
+      </StringVectorProperty>
+      <StringVectorProperty name="PipelineReport" command="GetReportText" information_only="1">
+        <SimpleStringInformationHelper/>
+        <Documentation>What the last update chose and found (the texture's size and why, the
+          flow's scales, the step, the seeds, the slicing), as curviflow-render reports it.</Documentation>
+      </StringVectorProperty>
       <IntVectorProperty name="AdvectionSteps" command="SetNumberOfSteps" number_of_elements="1"
                          default_values="120">
-        <IntRangeDomain name="range" min="0" max="10000"/>
+        <IntRangeDomain name="range" min="0" max="100000"/>
         <Documentation>Advection steps before the first picture.</Documentation>
       </IntVectorProperty>
       <DoubleVectorProperty name="BodyLengthsPerStep" panel_visibility="advanced" command="SetBodyLengthsPerStep"
@@ -30,7 +40,7 @@
       </DoubleVectorProperty>
       <DoubleVectorProperty name="TrailLength" command="SetTrailBodyLengths" number_of_elements="1"
                             default_values="1">
-        <DoubleRangeDomain name="range" min="0" max="100"/>
+        <DoubleRangeDomain name="range" min="0" max="1000"/>
         <Documentation>The streaks' length in body lengths: the texture fades to 1/e over that
           travel at the reference speed (0: no fading).</Documentation>
       </DoubleVectorProperty>
@@ -50,7 +60,7 @@
       </DoubleVectorProperty>
       <DoubleVectorProperty name="DyeRadius" panel_visibility="advanced" command="SetDyeRadius" number_of_elements="1"
                             default_values="1">
-        <DoubleRangeDomain name="range" min="0"/>
+        <DoubleRangeDomain name="range" min="0" max="1000000"/>
         <Documentation>Dye at seeds: the dye's radius around each seed, in C-Space node units.</Documentation>
       </DoubleVectorProperty>
       <IntVectorProperty name="AdvectedTexture" command="SetInitialTexture" number_of_elements="1"
@@ -63,20 +73,25 @@
         <Documentation>The texture advected.</Documentation>
       </IntVectorProperty>
       <IntVectorProperty name="AdvectionScheme" panel_visibility="advanced" command="SetScheme" number_of_elements="1"
-                         default_values="1">
+                         default_values="-1">
         <EnumerationDomain name="enum">
+          <Entry value="-1" text="Automatic"/>
           <Entry value="0" text="Semi-Lagrangian"/>
           <Entry value="1" text="MacCormack"/>
+          <Entry value="2" text="Level set"/>
         </EnumerationDomain>
-        <Documentation>How each step transports the texture (MacCormack keeps it sharp).</Documentation>
+        <Documentation>How each step transports the texture: automatic (MacCormack for noise
+          and dye at seeds, which it keeps sharp; the level set for a dye box, whose edges it keeps).</Documentation>
       </IntVectorProperty>
       <IntVectorProperty name="AdvectionBackend" panel_visibility="advanced" command="SetBackend" number_of_elements="1"
-                         default_values="1">
+                         default_values="2">
         <EnumerationDomain name="enum">
           <Entry value="0" text="CPU"/>
           <Entry value="1" text="GPU"/>
+          <Entry value="2" text="Automatic"/>
         </EnumerationDomain>
-        <Documentation>GPU (CPU fall-back with a warning) or CPU.</Documentation>
+        <Documentation>Automatic (the faster on this machine; the GPU while animating), GPU
+          (CPU fall-back with a warning) or CPU.</Documentation>
       </IntVectorProperty>
       <DoubleVectorProperty name="TextureOpacity" command="SetTextureOpacity"
                             number_of_elements="1" default_values="0.9">
@@ -125,7 +140,7 @@
       </IntVectorProperty>
       <IntVectorProperty name="ClusterSize" panel_visibility="advanced" command="SetClusterSize" number_of_elements="3"
                          default_values="2 2 2">
-        <IntRangeDomain name="range" min="1 1 1"/>
+        <IntRangeDomain name="range" min="1 1 1" max="256 256 256"/>
         <Documentation>Clustered: cells per cluster along i, j, k.</Documentation>
       </IntVectorProperty>
       <IntVectorProperty name="ShowWalls" command="SetShowWalls" number_of_elements="1"
@@ -209,14 +224,23 @@
         <Documentation>Opacity of the advected texture's values.</Documentation>
       </ProxyProperty>
       <DoubleVectorProperty name="ScalarOpacityUnitDistance" command="SetScalarOpacityUnitDistance"
-                            number_of_elements="1" default_values="1">
-        <BoundsDomain name="bounds" mode="approximate_cell_length" scale_factor="1.0">
-          <RequiredProperties>
-            <Property function="Input" name="Input"/>
-          </RequiredProperties>
-        </BoundsDomain>
-        <Documentation>The distance over which an opacity applies.</Documentation>
+                            number_of_elements="1" default_values="0">
+        <DoubleRangeDomain name="range" min="0"/>
+        <Documentation>The distance over which an opacity applies (0: the pipeline's, a
+          hundredth of the data's diagonal, as in curviflow-render).</Documentation>
       </DoubleVectorProperty>
+      <DoubleVectorProperty name="BodyView" command="GetBodyView" information_only="1"
+                            number_of_elements="10" default_values="0 0 0 0 0 0 0 0 0 0">
+        <SimpleDoubleInformationHelper/>
+        <Documentation>The camera that sees the body (position, focal point, view up, view angle), as
+          curviflow-render frames it; zero before the grid is delivered or without walls.</Documentation>
+      </DoubleVectorProperty>
+      <StringVectorProperty name="AdvectedVectors" command="GetAdvectedVectors"
+                            information_only="1">
+        <SimpleStringInformationHelper/>
+        <Documentation>The point vectors advected (the pipeline's choice where Advection
+          Vectors is empty).</Documentation>
+      </StringVectorProperty>
       <DoubleVectorProperty name="Tau" panel_visibility="advanced" command="SetTau" number_of_elements="1" default_values="1">
         <DoubleRangeDomain name="range" min="0.01" max="64"/>
         <Documentation>Adaptive: every grid node drawn within this many pixels of per cell.</Documentation>
@@ -231,6 +255,8 @@
         <ExposedProperties>
           <Property name="AdvectionVectors"/>
           <Property name="TextureSamplingFactor"/>
+          <Property name="PipelineReport"/>
+          <Property name="PipelineError"/>
           <Property name="AdvectionSteps"/>
           <Property name="BodyLengthsPerStep"/>
           <Property name="TrailLength"/>
@@ -264,6 +290,7 @@
         <ShareProperties subproxy="VolumeRepresentation">
           <Exception name="Input"/>
           <Exception name="Visibility"/>
+          <Exception name="ScalarOpacityUnitDistance"/>
         </ShareProperties>
         <ExposedProperties>
           <PropertyGroup label="Texture and Seeds">
@@ -306,6 +333,10 @@
             <Property name="Tau"/>
             <Property name="ClusterSize"/>
             <Property name="SliceSampleDistance"/>
+            <Property name="PipelineReport"/>
+            <Property name="PipelineError"/>
+            <Property name="BodyView"/>
+            <Property name="AdvectedVectors"/>
             <Hints>
               <PropertyWidgetDecorator type="GenericDecorator" mode="visibility"
                                        property="Representation"

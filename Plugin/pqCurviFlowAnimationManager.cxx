@@ -2,6 +2,7 @@
 #include "pqCurviFlowAnimationManager.h"
 
 #include "pqApplicationCore.h"
+#include "pqCurviFlowRepresentationName.h"
 #include "pqRenderView.h"
 #include "pqRepresentation.h"
 #include "pqServerManagerModel.h"
@@ -14,8 +15,7 @@
 
 namespace
 {
-/// The representation's name in the Representation menu (CurviFlowRepresentation.xml).
-constexpr const char* RepresentationName = "Curvilinear Texture Advection";
+using curviflow::ParaViewRepresentationName;
 }
 
 pqCurviFlowAnimationManager::pqCurviFlowAnimationManager(QObject* parent)
@@ -44,7 +44,7 @@ bool pqCurviFlowAnimationManager::IsAnimating(pqView* view)
       continue;
     }
     const char* kind = vtkSMPropertyHelper(proxy, "Representation").GetAsString();
-    if (kind && std::strcmp(kind, RepresentationName) == 0 &&
+    if (kind && std::strcmp(kind, ParaViewRepresentationName) == 0 &&
       vtkSMPropertyHelper(proxy, "Visibility").GetAsInt() != 0 &&
       vtkSMPropertyHelper(proxy, "StepsPerFrame").GetAsInt() > 0)
     {

@@ -25,8 +25,6 @@ constexpr int StepsPerFrame = 8;
 constexpr double PixelsPerTexel = 1.0;
 constexpr double MemoryBudget = 512.0;
 constexpr double TimeBudget = 20.0;
-/// The ParaView representation's texels per cell (a texture sized from its view: factor 0).
-constexpr double ParaViewSamplingFactor = 2.0;
 /// The texture sized from the screen is sized again for a new view only when the view's
 /// factors differ from the kept ones by more than this ratio on an axis (camera moves do not
 /// re-advect the texture).
@@ -42,6 +40,19 @@ constexpr double OpacityThreshold = 0.05;
 constexpr double ShadeAmbient = 0.35, ShadeDiffuse = 0.75, ShadeSpecular = 0.25,
                  ShadeSpecularPower = 20.0;
 } // namespace defaults
+
+/// The ranges of the settings that a front end passes on (the pipeline's setters refuse a
+/// value beyond them; curviflow-render's options and the ParaView properties have the same).
+namespace limits
+{
+constexpr int MaximumSteps = 100000;
+constexpr double MaximumSamplingFactor = 64.0;
+constexpr double MaximumBodyLengthsPerStep = 1.0;
+constexpr double MaximumTrailBodyLengths = 1000.0;
+constexpr double MaximumDyeRadius = 1e6;
+constexpr int MaximumClusterSize = 256;
+constexpr int MaximumSlicesPerDiagonal = 8192;
+} // namespace limits
 } // namespace curviflow
 
 #endif

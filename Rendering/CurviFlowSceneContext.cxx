@@ -17,6 +17,8 @@
 #include "vtkCellData.h"
 #include "vtkCompositeDataIterator.h"
 #include "vtkCompositeDataSet.h"
+#include "vtkDataArray.h"
+#include "vtkDataSet.h"
 #include "vtkExecutive.h"
 #include "vtkFieldData.h"
 #include "vtkIdTypeArray.h"
@@ -230,12 +232,9 @@ void ShowWalls(vtkActor* actor, vtkAlgorithmOutput* walls, const double color[3]
   actor->GetProperty()->SetSpecularPower(30.0);
 }
 
-bool AddContext(vtkRenderer* ren, vtkDataObject* data, const ContextOptions& o, ContextReport& r,
-  std::string& error)
+bool FindBody(vtkDataObject* data, const ContextOptions& o, ContextReport& r,
+  vtkSmartPointer<vtkAlgorithm>& wallSearch, std::string& error)
 {
-  Palette p;
-  PaletteByName(o.Palette, p);
-  ren->SetBackground(p.Background);
   const std::vector<vtkStructuredGrid*> blocks = Blocks(data);
   // (Merged from empty: a start of { 1, -1, ... } pulled every grid's box towards the origin,
   // and a grid far from it was framed from afar.)
@@ -252,37 +251,54 @@ bool AddContext(vtkRenderer* ren, vtkDataObject* data, const ContextOptions& o, 
     }
   }
   std::copy(bounds, bounds + 6, r.FrameBounds);
-  if (o.Walls)
+  wallSearch = nullptr;
+  if (!o.Walls)
+    return true;
+  vtkNew<vtkCurvilinearWallFilter> walls;
+  walls->SetInputDataObject(data);
+  walls->SetInputArrayToProcess(
+    0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, o.VelocityArray.c_str());
+  walls->SetForcedFaces(o.ForcedFaces);
+  if (!walls->GetExecutive()->Update())
   {
-    vtkNew<vtkCurvilinearWallFilter> walls;
-    walls->SetInputDataObject(data);
-    walls->SetInputArrayToProcess(
-      0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, o.VelocityArray.c_str());
-    walls->SetForcedFaces(o.ForcedFaces);
-    if (!walls->GetExecutive()->Update())
-    {
-      error = "the wall search failed";
-      return false;
-    }
-    vtkPolyData* surface = walls->GetOutput();
-    r.WallQuads = surface->GetNumberOfCells();
-    if (auto perFace =
-          vtkIdTypeArray::SafeDownCast(surface->GetFieldData()->GetArray("WallQuadsPerFace")))
-    {
-      for (vtkIdType b = 0; b < perFace->GetNumberOfTuples(); ++b)
-        for (int f = 0; f < 6; ++f)
-          r.QuadsPerFace[f] += perFace->GetTypedComponent(b, f);
-    }
-    if (r.WallQuads > 0)
-    {
-      vtkNew<vtkActor> actor;
-      ShowWalls(actor, walls->GetOutputPort(), p.Wall);
-      ren->AddActor(actor);
-      surface->GetBounds(r.FrameBounds);
-      r.FramedOnWalls = true;
-      FrameOnWalls(surface, blocks, o.VelocityArray, bounds, r);
-    }
+    error = "the wall search failed";
+    return false;
   }
+  vtkPolyData* surface = walls->GetOutput();
+  r.WallQuads = surface->GetNumberOfCells();
+  if (auto perFace =
+        vtkIdTypeArray::SafeDownCast(surface->GetFieldData()->GetArray("WallQuadsPerFace")))
+  {
+    for (vtkIdType b = 0; b < perFace->GetNumberOfTuples(); ++b)
+      for (int f = 0; f < 6; ++f)
+        r.QuadsPerFace[f] += perFace->GetTypedComponent(b, f);
+  }
+  if (r.WallQuads > 0)
+  {
+    surface->GetBounds(r.FrameBounds);
+    r.FramedOnWalls = true;
+    FrameOnWalls(surface, blocks, o.VelocityArray, bounds, r);
+  }
+  wallSearch = walls;
+  return true;
+}
+
+bool AddContext(vtkRenderer* ren, vtkDataObject* data, const ContextOptions& o, ContextReport& r,
+  std::string& error)
+{
+  Palette p;
+  PaletteByName(o.Palette, p);
+  ren->SetBackground(p.Background);
+  vtkSmartPointer<vtkAlgorithm> walls;
+  if (!FindBody(data, o, r, walls, error))
+    return false;
+  if (walls && r.WallQuads > 0)
+  {
+    vtkNew<vtkActor> actor;
+    ShowWalls(actor, walls->GetOutputPort(), p.Wall);
+    ren->AddActor(actor);
+  }
+  const std::vector<vtkStructuredGrid*> blocks = Blocks(data);
   if (o.Outline || r.WallQuads == 0)
   {
     vtkNew<vtkPoints> points;
@@ -373,6 +389,37 @@ double ConfigureCamera(vtkRenderer* ren, const ContextReport& r, const CameraOpt
     return curviflow::ProjectedArea(r.WallAreas, glm::dvec3(d[0], d[1], d[2])) / r.LargestWallArea;
   }
   return 0.0;
+}
+
+std::string ResolveVectors(vtkDataSet* grid, const std::string& name)
+{
+  if (!name.empty())
+    return name;
+  vtkPointData* pd = grid ? grid->GetPointData() : nullptr;
+  if (!pd || pd->GetArray("Velocity"))
+    return "Velocity";
+  vtkDataArray* v = pd->GetVectors();
+  return v && v->GetName() ? v->GetName() : std::string();
+}
+
+bool BodyCamera(vtkRenderer* ren, vtkDataObject* data, const ContextOptions& o, double view[10],
+  std::string& error)
+{
+  ContextReport r;
+  vtkSmartPointer<vtkAlgorithm> walls;
+  if (!ren || !data || !FindBody(data, o, r, walls, error) || !r.FramedOnWalls)
+    return false;
+  vtkCamera* cam = ren->GetActiveCamera();
+  vtkNew<vtkCamera> kept;
+  kept->DeepCopy(cam);
+  ConfigureCamera(ren, r, CameraOptions());
+  cam->GetPosition(view);
+  cam->GetFocalPoint(view + 3);
+  cam->GetViewUp(view + 6);
+  view[9] = cam->GetViewAngle();
+  cam->DeepCopy(kept);
+  ren->ResetCameraClippingRange();
+  return true;
 }
 
 } // namespace curviflow

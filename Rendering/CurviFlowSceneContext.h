@@ -18,8 +18,10 @@
 #include <vector>
 
 class vtkActor;
+class vtkAlgorithm;
 class vtkAlgorithmOutput;
 class vtkDataObject;
+class vtkDataSet;
 class vtkRenderer;
 class vtkRenderWindow;
 class vtkScalarsToColors;
@@ -78,6 +80,15 @@ struct Palette
 CURVIFLOWRENDERING_EXPORT bool PaletteByName(const std::string& name, Palette& palette);
 
 /**
+ * The body of @p data (a vtkStructuredGrid or a multi-block of them): its no-slip walls (when
+ * @p o asks for them; @p wallSearch is the vtkCurvilinearWallFilter that found them, nullptr
+ * otherwise) and the view that frames them, into @p r. False (with @p error) when the wall
+ * search fails.
+ */
+CURVIFLOWRENDERING_EXPORT bool FindBody(vtkDataObject* data, const ContextOptions& o,
+  ContextReport& r, vtkSmartPointer<vtkAlgorithm>& wallSearch, std::string& error);
+
+/**
  * Adds walls, outline and orientation axes for @p data (a vtkStructuredGrid or a multi-block
  * of them) to @p ren and sets its background; the report says what was found. False (with
  * @p error) when the wall search fails.
@@ -96,6 +107,19 @@ CURVIFLOWRENDERING_EXPORT void ShowWalls(
 /// A colour legend of @p colors titled @p title, in the palette's text colour.
 CURVIFLOWRENDERING_EXPORT void AddLegend(
   vtkRenderer* ren, vtkScalarsToColors* colors, const std::string& title, const ContextOptions& o);
+
+/// The vectors to advect: @p name when given, else "Velocity" where @p grid has it (or there is
+/// no grid), else @p grid's active vectors ("" without them).
+CURVIFLOWRENDERING_EXPORT std::string ResolveVectors(vtkDataSet* grid, const std::string& name);
+
+/**
+ * The camera that ConfigureCamera(ren, FindBody's report, CameraOptions()) gives for @p data
+ * (the view that sees the body, curviflow-render's default) in @p view: position, focal point,
+ * view up and view angle. @p ren's camera is left as it was. False without walls to frame, or when
+ * the wall search fails (@p error).
+ */
+CURVIFLOWRENDERING_EXPORT bool BodyCamera(vtkRenderer* ren, vtkDataObject* data,
+  const ContextOptions& o, double view[10], std::string& error);
 
 /// The camera: framed on @p r's bounds, then the options' angles, zoom and vectors. Returns the
 /// walls' projected area in the final view as a share of their largest (0 without walls).

@@ -327,6 +327,13 @@ vtkDataObject* vtkCurviFlowPipeline::UpdateInput()
       error.empty() ? std::string("The input holds no structured grid with points.") : error);
     return nullptr;
   }
+  const std::string problem =
+    curviflow::VolumeGridProblem(this->Internals->Grids, this->ResolvedVectors());
+  if (!problem.empty())
+  {
+    this->Fail(problem);
+    return nullptr;
+  }
   // A composite of one grid (a PLOT3D file's single block) is that grid: one field, which
   // animates on the GPU as one texture.
   this->GridPort = in;
@@ -342,14 +349,8 @@ vtkDataObject* vtkCurviFlowPipeline::UpdateInput()
 
 std::string vtkCurviFlowPipeline::ResolvedVectors() const
 {
-  if (!this->VectorsName.empty())
-    return this->VectorsName;
-  vtkPointData* pd =
-    this->Internals->Grids.empty() ? nullptr : this->Internals->Grids[0]->GetPointData();
-  if (!pd || pd->GetArray("Velocity"))
-    return "Velocity";
-  vtkDataArray* v = pd->GetVectors();
-  return v && v->GetName() ? v->GetName() : std::string();
+  return curviflow::ResolveVectors(
+    this->Internals->Grids.empty() ? nullptr : this->Internals->Grids[0], this->VectorsName);
 }
 
 bool vtkCurviFlowPipeline::Resample(vtkDataObject* input)

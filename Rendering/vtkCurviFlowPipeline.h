@@ -40,8 +40,10 @@
 #ifndef vtkCurviFlowPipeline_h
 #define vtkCurviFlowPipeline_h
 
-#include "CurviFlowRenderingModule.h" // for export macro
-#include "vtkNew.h"                   // for members
+#include "CurviFlowPipelineDefaults.h" // for the limits
+#include "CurviFlowRenderingModule.h"  // for export macro
+#include "CurviFlowSetRange.h"         // for the setters that refuse
+#include "vtkNew.h"                    // for members
 #include "vtkObject.h"
 #include "vtkSmartPointer.h" // for members
 
@@ -123,7 +125,7 @@ public:
   ///@{
   /// The initial texture (vtkTextureAdvection::InitialTextureType; default SPARSE_NOISE),
   /// re-injected every step (or in pulses when animated).
-  vtkSetMacro(InitialTexture, int);
+  curviflowSetRangeMacro(InitialTexture, int, 0, 5, "Advected Texture");
   vtkGetMacro(InitialTexture, int);
   ///@}
   ///@{
@@ -135,9 +137,9 @@ public:
   ///@}
   ///@{
   /// The noise spots' density and the dye's radius (texels) and C-Space box.
-  vtkSetClampMacro(SpotDensity, double, 0.0, 1.0);
+  curviflowSetRangeMacro(SpotDensity, double, 0.0, 1.0, "Spot Density");
   vtkGetMacro(SpotDensity, double);
-  vtkSetClampMacro(DyeRadius, double, 0.0, 1e30);
+  curviflowSetRangeMacro(DyeRadius, double, 0.0, curviflow::limits::MaximumDyeRadius, "Dye Radius");
   vtkGetMacro(DyeRadius, double);
   vtkSetVector6Macro(DyeBox, double);
   vtkGetVector6Macro(DyeBox, double);
@@ -145,7 +147,7 @@ public:
 
   ///@{
   /// Steps of the first picture (default curviflow::DefaultRunSteps).
-  vtkSetClampMacro(NumberOfSteps, int, 0, 1000000);
+  curviflowSetRangeMacro(NumberOfSteps, int, 0, curviflow::limits::MaximumSteps, "Advection Steps");
   vtkGetMacro(NumberOfSteps, int);
   ///@}
   ///@{
@@ -153,14 +155,16 @@ public:
   /// NumberOfSteps carries the dye curviflow::DefaultRunBodies body lengths) and the trails'
   /// length in body lengths (default curviflow::DefaultTrailBodies; 0: no fading; a level set
   /// never fades).
-  vtkSetClampMacro(BodyLengthsPerStep, double, 0.0, 1e3);
+  curviflowSetRangeMacro(BodyLengthsPerStep, double, 0.0,
+    curviflow::limits::MaximumBodyLengthsPerStep, "Body Lengths Per Step");
   vtkGetMacro(BodyLengthsPerStep, double);
-  vtkSetClampMacro(TrailBodyLengths, double, 0.0, 1e6);
+  curviflowSetRangeMacro(
+    TrailBodyLengths, double, 0.0, curviflow::limits::MaximumTrailBodyLengths, "Trail Length");
   vtkGetMacro(TrailBodyLengths, double);
   ///@}
   ///@{
   /// The step in the velocity's time units instead (0, the default: in body lengths).
-  vtkSetClampMacro(TimeStep, double, 0.0, 1e30);
+  curviflowSetRangeMacro(TimeStep, double, 0.0, 1e30, "Time Step (dt)");
   vtkGetMacro(TimeStep, double);
   ///@}
   ///@{
@@ -171,13 +175,13 @@ public:
   ///@{
   /// The transport (vtkTextureAdvection::SchemeType; -1, the default: the level set for a dye
   /// box, whose edges stay sharp, MacCormack for spots and seeds, which a level set thins).
-  vtkSetClampMacro(Scheme, int, -1, 2);
+  curviflowSetRangeMacro(Scheme, int, -1, 2, "Advection Scheme");
   vtkGetMacro(Scheme, int);
   ///@}
   ///@{
   /// Steps of an injection pulse (0: every step; -1, the default: AnimationPulse when
   /// Animated, else every step).
-  vtkSetClampMacro(InjectionPulse, int, -1, 1000000);
+  curviflowSetRangeMacro(InjectionPulse, int, -1, 1000000, "");
   vtkGetMacro(InjectionPulse, int);
   ///@}
   ///@{
@@ -189,25 +193,26 @@ public:
   ///@}
   ///@{
   /// CPU, GPU (with a CPU fall-back) or AUTOMATIC (default).
-  vtkSetClampMacro(Backend, int, CPU, AUTOMATIC);
+  curviflowSetRangeMacro(Backend, int, CPU, AUTOMATIC, "Advection Backend");
   vtkGetMacro(Backend, int);
   ///@}
 
   ///@{
   /// Texels per cell along every axis (0, the default: from the renderer's screen within the
   /// budgets; without a renderer, 1).
-  vtkSetClampMacro(SamplingFactor, double, 0.0, 64.0);
+  curviflowSetRangeMacro(SamplingFactor, double, 0.0, curviflow::limits::MaximumSamplingFactor,
+    "Texture Sampling Factor");
   vtkGetMacro(SamplingFactor, double);
-  vtkSetClampMacro(PixelsPerTexel, double, 1e-3, 1e3);
+  curviflowSetRangeMacro(PixelsPerTexel, double, 1e-3, 1e3, "");
   vtkGetMacro(PixelsPerTexel, double);
   /// MiB of all textures.
-  vtkSetClampMacro(MemoryBudget, double, 1.0, 1e7);
+  curviflowSetRangeMacro(MemoryBudget, double, 1.0, 1e7, "");
   vtkGetMacro(MemoryBudget, double);
   /// Seconds of advection, for NumberOfSteps plus PlannedFrameSteps (0: no time budget).
-  vtkSetClampMacro(TimeBudget, double, 0.0, 1e7);
+  curviflowSetRangeMacro(TimeBudget, double, 0.0, 1e7, "");
   vtkGetMacro(TimeBudget, double);
   /// Steps the frames after the first picture will add (for the time budget).
-  vtkSetClampMacro(PlannedFrameSteps, int, 0, 100000000);
+  curviflowSetRangeMacro(PlannedFrameSteps, int, 0, 100000000, "");
   vtkGetMacro(PlannedFrameSteps, int);
   ///@}
 
@@ -217,24 +222,26 @@ public:
   /// pre-integration (both off in the mapper's REFERENCE mode), the texture's opacity ramp.
   void SetColorArrayName(const std::string& name);
   const std::string& GetColorArrayName() const { return this->ColorArrayName; }
-  vtkSetClampMacro(SlicesPerDiagonal, int, 0, 8192);
+  curviflowSetRangeMacro(
+    SlicesPerDiagonal, int, 0, curviflow::limits::MaximumSlicesPerDiagonal, "");
   vtkGetMacro(SlicesPerDiagonal, int);
   /// The slice mapper's mode (vtkCurvilinearSliceMapper::ModeType; default its own) and
   /// cells per cluster (CLUSTERED).
-  vtkSetMacro(SliceMode, int);
+  curviflowSetRangeMacro(SliceMode, int, 0, 4, "Slice Mode");
   vtkGetMacro(SliceMode, int);
-  vtkSetVector3Macro(ClusterSize, int);
+  curviflowSetVector3RangeMacro(
+    ClusterSize, int, 1, curviflow::limits::MaximumClusterSize, "Cluster Size");
   vtkGetVector3Macro(ClusterSize, int);
   /// The distance between slices instead (0, the default: from SlicesPerDiagonal).
-  vtkSetClampMacro(SampleDistance, double, 0.0, 1e30);
+  curviflowSetRangeMacro(SampleDistance, double, 0.0, 1e30, "Slice Sample Distance");
   vtkGetMacro(SampleDistance, double);
   vtkSetMacro(Shade, bool);
   vtkGetMacro(Shade, bool);
   vtkSetMacro(PreIntegration, bool);
   vtkGetMacro(PreIntegration, bool);
-  vtkSetClampMacro(TextureOpacity, double, 0.0, 1.0);
+  curviflowSetRangeMacro(TextureOpacity, double, 0.0, 1.0, "Texture Opacity");
   vtkGetMacro(TextureOpacity, double);
-  vtkSetClampMacro(OpacityThreshold, double, 0.0, 0.99);
+  curviflowSetRangeMacro(OpacityThreshold, double, 0.0, 0.99, "Opacity Threshold");
   vtkGetMacro(OpacityThreshold, double);
   ///@}
   ///@{
@@ -248,13 +255,13 @@ public:
   /// or NO_FOCUS) and the opacity unit distance.
   void ColorLike(vtkVolumeProperty* property, const std::string& pointArray);
   /// The opacity unit distance (0, the default: OpacityUnitFraction of the diagonal).
-  vtkSetClampMacro(OpacityUnitDistance, double, 0.0, 1e30);
+  curviflowSetRangeMacro(OpacityUnitDistance, double, 0.0, 1e30, "Scalar Opacity Unit Distance");
   vtkGetMacro(OpacityUnitDistance, double);
   ///@}
   ///@{
   /// Opacity modulated by a feature of the flow or by a function of an array (FocusType;
   /// vtkCurviFlowOpacityFocus): focus and context.
-  vtkSetClampMacro(Focus, int, NO_FOCUS, ARRAY_FUNCTION);
+  curviflowSetRangeMacro(Focus, int, NO_FOCUS, ARRAY_FUNCTION, "");
   vtkGetMacro(Focus, int);
   void SetFocusArrayName(const std::string& name);
   const std::string& GetFocusArrayName() const { return this->FocusArrayName; }
@@ -291,7 +298,7 @@ public:
   vtkSetMacro(ShowWalls, bool);
   vtkGetMacro(ShowWalls, bool);
   vtkBooleanMacro(ShowWalls, bool);
-  vtkSetVector3Macro(WallColor, double);
+  curviflowSetVector3RangeMacro(WallColor, double, 0.0, 1.0, "Wall Color");
   vtkGetVector3Macro(WallColor, double);
   vtkActor* GetWalls();
   ///@}

@@ -1,7 +1,10 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkCurvilinearTextureAdvectionRepresentation.h"
 
-#include "CurviFlowPipelineDefaults.h"
+#include "CurviFlowSceneContext.h"
+#include "CurviFlowSetRange.h"
+
+#include "vtkCompositeDataIterator.h"
 #include "vtkCompositeDataSet.h"
 #include "vtkCurviFlowPipeline.h"
 #include "vtkCurvilinearSliceMapper.h"
@@ -33,7 +36,6 @@ vtkCurvilinearTextureAdvectionRepresentation::vtkCurvilinearTextureAdvectionRepr
 {
   this->SetNumberOfInputPorts(2); // the grid, and optional P-Space dye seeds
   this->Pipeline = vtkSmartPointer<vtkCurviFlowPipeline>::New();
-  this->Pipeline->SetSamplingFactor(curviflow::defaults::ParaViewSamplingFactor);
   this->Property->SetInterpolationTypeToLinear(); // (vtkVolumeProperty's default is nearest)
   vtkMath::UninitializeBounds(this->DataBounds);
 }
@@ -161,8 +163,47 @@ bool vtkCurvilinearTextureAdvectionRepresentation::RemoveFromView(vtkView* view)
   return this->Superclass::RemoveFromView(view);
 }
 
+const char* vtkCurvilinearTextureAdvectionRepresentation::GetAdvectedVectors()
+{
+  vtkDataObject* grid = this->Cache;
+  if (auto* cds = vtkCompositeDataSet::SafeDownCast(grid))
+  {
+    vtkSmartPointer<vtkCompositeDataIterator> it;
+    it.TakeReference(cds->NewIterator());
+    it->InitTraversal();
+    grid = it->IsDoneWithTraversal() ? nullptr : it->GetCurrentDataObject();
+  }
+  auto* first = vtkDataSet::SafeDownCast(grid);
+  this->AdvectedVectors =
+    first ? curviflow::ResolveVectors(first, this->Pipeline->GetVectorsName()) : std::string();
+  return this->AdvectedVectors.c_str();
+}
+
+double* vtkCurvilinearTextureAdvectionRepresentation::GetBodyView()
+{
+  std::fill(std::begin(this->BodyView), std::end(this->BodyView), 0.0);
+  curviflow::ContextOptions options;
+  options.VelocityArray = this->GetAdvectedVectors();
+  std::string error;
+  if (this->Cache &&
+    !curviflow::BodyCamera(
+      this->Pipeline->GetRenderer(), this->Cache, options, this->BodyView, error))
+  {
+    std::fill(std::begin(this->BodyView), std::end(this->BodyView), 0.0);
+    if (!error.empty())
+      vtkWarningMacro(<< "No view of the body: " << error);
+  }
+  return this->BodyView;
+}
+
 void vtkCurvilinearTextureAdvectionRepresentation::SetTau(double tau)
 {
+  if (!curviflow::InRange(&tau, 1, MinimumTau, MaximumTau))
+  {
+    vtkErrorMacro(<< curviflow::OutOfRange(
+                    "Tau", "", tau, MinimumTau, MaximumTau, this->Pipeline->GetMapper()->GetTau()));
+    return;
+  }
   this->Pipeline->GetMapper()->SetTau(tau);
   this->MarkModified(); // (the texture is made at render time: the view renders again)
 }
@@ -171,7 +212,13 @@ void vtkCurvilinearTextureAdvectionRepresentation::SetStepsPerFrame(int steps)
 {
   // Animated, the injection pulses so that bands travel along the flow (streaks from steady
   // injection stand still in a steady flow); still, it injects every step.
-  this->StepsPerFrame = std::max(steps, 0);
+  if (!curviflow::InRange(&steps, 1, 0, MaximumStepsPerFrame))
+  {
+    vtkErrorMacro(<< curviflow::OutOfRange("StepsPerFrame", "Steps Per Frame", steps, 0,
+                    MaximumStepsPerFrame, this->StepsPerFrame));
+    return;
+  }
+  this->StepsPerFrame = steps;
   this->Pipeline->SetAnimated(this->StepsPerFrame > 0);
   this->MarkModified();
 }
@@ -207,6 +254,12 @@ void vtkCurvilinearTextureAdvectionRepresentation::PrintSelf(ostream& os, vtkInd
   this->Superclass::PrintSelf(os, indent);
   os << indent << "StepsPerFrame: " << this->StepsPerFrame << "\n";
   os << indent << "WarnedCellColors: " << this->WarnedCellColors << "\n";
+  os << indent << "BodyView (last asked):";
+  for (double v : this->BodyView)
+    os << " " << v;
+  os << "\n" << indent << "AdvectedVectors (last asked): " << this->AdvectedVectors << "\n";
+  os << indent << "Cache: " << this->Cache.GetPointer() << "\n";
+  os << indent << "Seeds: " << this->Seeds.GetPointer() << "\n";
   os << indent << "Pipeline:\n";
   this->Pipeline->PrintSelf(os, indent.GetNextIndent());
 }

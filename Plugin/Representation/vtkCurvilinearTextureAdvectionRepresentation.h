@@ -21,6 +21,8 @@
 #include "vtkSmartPointer.h"                       // for members
 #include "vtkVolumeRepresentation.h"
 
+#include <string> // for members
+
 class vtkCurviFlowPipeline;
 class vtkCurvilinearSliceMapper;
 
@@ -43,11 +45,28 @@ public:
   vtkCurviFlowPipeline* GetPipeline();
   ///@}
 
-  /// The slice mapper's tau (ADAPTIVE: every grid node within tau pixels of per cell).
+  /// The slice mapper's tau (ADAPTIVE: every grid node within tau pixels of per cell), in
+  /// [MinimumTau, MaximumTau] (else refused with an error).
   void SetTau(double tau);
+  static constexpr double MinimumTau = 0.01, MaximumTau = 64.0;
 
-  /// Advection steps before every render (0: a still picture; the animation pulses).
+  /// Advection steps before every render (0: a still picture; the animation pulses), at most
+  /// MaximumStepsPerFrame (else refused with an error).
   void SetStepsPerFrame(int steps);
+  static constexpr int MaximumStepsPerFrame = 100;
+
+  /**
+   * The camera that sees the body (curviflow-render's default view: curviflow::BodyCamera) for
+   * the grid last delivered, in this view's renderer: position, focal point, view up and view
+   * angle; all
+   * zero before a grid was delivered or where it has no walls. ParaView's GUI moves the view's
+   * camera there when a data set is first shown so (pqCurviFlowFirstView).
+   */
+  double* GetBodyView() VTK_SIZEHINT(10);
+
+  /// The point vectors the pipeline advects in the grid last delivered (its AdvectionVectors,
+  /// else "Velocity" where the grid has it, else its active vectors); "" before a grid.
+  const char* GetAdvectedVectors();
 
   /// The pipeline's mapper (for tests and statistics).
   vtkCurvilinearSliceMapper* GetSliceMapper();
@@ -69,6 +88,8 @@ protected:
   vtkSmartPointer<vtkDataObject> Seeds;
   vtkSmartPointer<vtkCurviFlowPipeline> Pipeline;
   int StepsPerFrame = 0;
+  double BodyView[10] = { 0, 0, 0, 0, 0, 0, 0, 0, 0, 0 };
+  std::string AdvectedVectors;
   bool WarnedCellColors = false;
 
 private:

@@ -55,6 +55,14 @@ if (CURVIFLOW_PARAVIEW_GUI)
     ENVIRONMENT "CURVIFLOW_PLUGIN_TEST_ARGS=${CURVIFLOW_PARAVIEW_PLUGIN_FILE}|${CURVIFLOW_DATA_DIR}|${out}/gui|${CMAKE_CURRENT_SOURCE_DIR}/Baselines/representation.png"
     MATCH "PASS" FAIL "FAIL:" "Traceback" SKIP "SKIP:" SKIP_RETURN_CODE 125
     LABELS "CurviFlow::ParaView")
+  # The first click on every shared data set and the synthetic delta wing: the GUI frames the
+  # body, the walls and the texture show, no blocks (Plugin/Testing/TestPluginFirstClick.py).
+  curviflow_add_output_test(NAME CurviFlow::ParaView-gui-first-click
+    COMMAND "${CURVIFLOW_PARAVIEW_GUI}" "--script=${CMAKE_CURRENT_SOURCE_DIR}/TestPluginFirstClick.py" --exit
+    ENVIRONMENT "CURVIFLOW_PLUGIN_TEST_ARGS=${CURVIFLOW_PARAVIEW_PLUGIN_FILE}|${CURVIFLOW_DATA_DIR}|${out}/gui-first-click"
+    MATCH "PASS" FAIL "FAIL:" "Traceback" SKIP "SKIP:" SKIP_RETURN_CODE 125
+    TIMEOUT 1200 LABELS "CurviFlow::ParaView")
+  set_tests_properties(CurviFlow::ParaView-gui-first-click PROPERTIES RUN_SERIAL TRUE)
   # The animation: renders that nobody asked for (the plugin's auto-start component). Without
   # them the GUI idles and the test fails by its TIMEOUT (the judge ends the GUI at 95% of it;
   # the script's own time limit needs a Python thread, which the GUI's interpreter does not

@@ -91,6 +91,8 @@ def show_fin(xyz, q, view):
     rep.Representation = "Curvilinear Texture Advection"
     rep.AdvectionVectors = "Velocity"
     rep.AdvectionBackend = "CPU"
+    # (A fixed size: the default's, from the view, depends on this machine's measured speed.)
+    rep.TextureSamplingFactor = 2
     ColorBy(rep, ("POINTS", "Velocity", "Magnitude"))
     view.CameraPosition = [-2.0, 17.0, 8.0]
     view.CameraFocalPoint = [2.5, 4.0, 2.0]
