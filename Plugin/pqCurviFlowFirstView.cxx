@@ -36,10 +36,13 @@ pqCurviFlowFirstView::pqCurviFlowFirstView(QObject* parent)
   pqServerManagerModel* model = pqApplicationCore::instance()->getServerManagerModel();
   QObject::connect(model, &pqServerManagerModel::representationAdded, this,
     &pqCurviFlowFirstView::onRepresentationAdded);
-  QObject::connect(model, &pqServerManagerModel::representationRemoved, this,
+  QObject::connect(model, &pqServerManagerModel::preRepresentationRemoved, this,
     [this](pqRepresentation* rep)
     {
       auto* data = qobject_cast<pqDataRepresentation*>(rep);
+      vtkSMProxy* proxy = data ? data->getProxy() : nullptr;
+      if (proxy && proxy->GetProperty("Representation"))
+        this->Connections->Disconnect(proxy->GetProperty("Representation"));
       this->Framed.remove(data);
       this->Pending.remove(data);
     });

@@ -56,10 +56,11 @@ if (CURVIFLOW_PARAVIEW_GUI)
     MATCH "PASS" FAIL "FAIL:" "Traceback" SKIP "SKIP:" SKIP_RETURN_CODE 125
     LABELS "CurviFlow::ParaView")
   # The first click on every shared data set and the synthetic delta wing: the GUI frames the
-  # body, the walls and the texture show, no blocks (Plugin/Testing/TestPluginFirstClick.py).
+  # body, the walls and the texture show, no blocks, the defaults are curviflow-render's
+  # (Plugin/Testing/TestPluginFirstClick.py).
   curviflow_add_output_test(NAME CurviFlow::ParaView-gui-first-click
     COMMAND "${CURVIFLOW_PARAVIEW_GUI}" "--script=${CMAKE_CURRENT_SOURCE_DIR}/TestPluginFirstClick.py" --exit
-    ENVIRONMENT "CURVIFLOW_PLUGIN_TEST_ARGS=${CURVIFLOW_PARAVIEW_PLUGIN_FILE}|${CURVIFLOW_DATA_DIR}|${out}/gui-first-click"
+    ENVIRONMENT "CURVIFLOW_PLUGIN_TEST_ARGS=${CURVIFLOW_PARAVIEW_PLUGIN_FILE}|${CURVIFLOW_DATA_DIR}|${out}/gui-first-click|$<TARGET_FILE:curviflow-render>"
     MATCH "PASS" FAIL "FAIL:" "Traceback" SKIP "SKIP:" SKIP_RETURN_CODE 125
     TIMEOUT 1200 LABELS "CurviFlow::ParaView")
   set_tests_properties(CurviFlow::ParaView-gui-first-click PROPERTIES RUN_SERIAL TRUE)

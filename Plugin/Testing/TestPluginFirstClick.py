@@ -16,13 +16,15 @@ wing, a singular apex line, two leading-edge vortices). For each, asserts what a
 - the representation says what it chose (the PipelineReport property);
 - in the GUI, the camera is the representation's BodyView (the view that sees the body);
 - data it cannot draw: not offered (image data, polydata), or the reason in PipelineError (a 2D
-  grid, a grid without vectors), no crash.
+  grid, a grid without vectors, an empty multi-block), no crash;
+- the same defaults as curviflow-render: on the blunt fin at one texel per cell on the CPU, the
+  two reports give the same texture, flow scales, step, trail and seeds.
 
 Writes OUT_DIR/first-click-CASE.png (the first picture) and OUT_DIR/streamtracer-CASE.png
 (ParaView's Stream Tracer at its defaults, the same view, to look at beside it).
 
-    pvpython TestPluginFirstClick.py PLUGIN_FILE DATA_DIR OUT_DIR [CASE ...]
-    CURVIFLOW_PLUGIN_TEST_ARGS="PLUGIN_FILE|DATA_DIR|OUT_DIR" \\
+    pvpython TestPluginFirstClick.py PLUGIN_FILE DATA_DIR OUT_DIR CURVIFLOW_RENDER [CASE ...]
+    CURVIFLOW_PLUGIN_TEST_ARGS="PLUGIN_FILE|DATA_DIR|OUT_DIR|CURVIFLOW_RENDER" \\
         paraview --script=TestPluginFirstClick.py --exit
 
 Without the shared data only the synthetic grid runs.
@@ -178,7 +180,8 @@ def first_click(name, source, out):
 
 def check_bad_input():
     """Data the representation cannot draw: not offered (image data, polydata), or drawn as
-    nothing with the reason in PipelineError (a 2D grid, a grid without vectors); no crash."""
+    nothing with the reason in PipelineError (a 2D grid, a grid without vectors, an empty
+    multi-block where it is offered); no crash."""
     from paraview.simple import PassArrays, Sphere, Wavelet
     view = GetActiveViewOrCreate("RenderView")
     for name, source in (("image data", Wavelet()), ("polydata", Sphere())):
@@ -203,6 +206,63 @@ def check_bad_input():
         Hide(source, view)
     Delete(bare)
     Delete(flat)
+    from paraview.simple import ProgrammableSource
+    empty = ProgrammableSource(OutputDataSetType="vtkMultiblockDataSet", Script="pass")
+    rep = Show(empty, view)
+    if "Curvilinear Texture Advection" in rep.GetProperty("Representation").Available:
+        rep.Representation = "Curvilinear Texture Advection"
+        Render(view)
+        rep.UpdatePropertyInformation()
+        error = rep.SMProxy.GetProperty("PipelineError").GetElement(0)
+        print(f"an empty multi-block: {error}")
+        if "no structured grid" not in error:
+            fail(f"an empty multi-block: PipelineError does not say why: '{error}'")
+    else:
+        print("an empty multi-block: the representation is not offered")
+    Delete(empty)
+
+
+def report_lines(text):
+    """The report's lines that the defaults decide, by their labels (the texture, the flow's
+    scales, the step and the trail without the backend's timings, the seeds)."""
+    lines = {}
+    for line in text.splitlines():
+        label, _, value = line.partition(":")
+        if label in ("texture (C-Space)", "flow scales", "seeds"):
+            lines[label] = value.strip()
+        elif label == "advection":
+            lines[label] = re.sub(r", on the [GC]PU[^,]*(\([^)]*\))?", "", value.strip())
+    return lines
+
+
+def check_same_as_render(render, data, out):
+    """The representation and curviflow-render on the blunt fin with nothing but the file (a
+    fixed texture size, one texel per cell, and the CPU, for a result that does not depend on
+    this machine's timings): the same texture, flow scales, step, trail and seeds."""
+    import subprocess
+    xyz, q = (os.path.join(data, f) for f in PLOT3D[0][1:])
+    if not os.path.exists(xyz):
+        return
+    fin = open_case("bluntfin", data)
+    view = GetActiveViewOrCreate("RenderView")
+    rep = Show(fin, view)
+    rep.Representation = "Curvilinear Texture Advection"
+    rep.TextureSamplingFactor = 1
+    rep.AdvectionBackend = "CPU"
+    Render(view)
+    ours = report_lines(report_of(rep))
+    Delete(fin)
+    r = subprocess.run([render, "--xyz", xyz, "--q", q, "--factor", "1", "--backend", "cpu",
+                        "--size", str(Size[0]), str(Size[1]), "--out",
+                        os.path.join(out, "render-same")], capture_output=True, text=True)
+    if r.returncode != 0:
+        fail(f"curviflow-render: exit {r.returncode}: {r.stderr[-500:]}")
+    theirs = report_lines(r.stdout)
+    for label in ("texture (C-Space)", "flow scales", "advection", "seeds"):
+        if label not in ours or ours.get(label) != theirs.get(label):
+            fail(f"the representation's {label} is not curviflow-render's:\n  ParaView: "
+                 f"{ours.get(label)}\n  curviflow-render: {theirs.get(label)}")
+        print(f"{label}: the same in ParaView and curviflow-render ({ours[label][:60]}...)")
 
 
 def main():
@@ -211,10 +271,11 @@ def main():
         GUI = True
         sys.argv = [sys.argv[0] if sys.argv else "paraview"] + \
             os.environ["CURVIFLOW_PLUGIN_TEST_ARGS"].split("|")
-    if len(sys.argv) < 4:
-        sys.exit("usage: TestPluginFirstClick.py PLUGIN_FILE DATA_DIR OUT_DIR [CASE ...]")
-    plugin, data, out = sys.argv[1:4]
-    cases = sys.argv[4:] or [c[0] for c in PLOT3D] + ["deltawing"]
+    if len(sys.argv) < 5:
+        sys.exit("usage: TestPluginFirstClick.py PLUGIN_FILE DATA_DIR OUT_DIR CURVIFLOW_RENDER "
+                 "[CASE ...]")
+    plugin, data, out, render = sys.argv[1:5]
+    cases = sys.argv[5:] or [c[0] for c in PLOT3D] + ["deltawing"]
     os.makedirs(out, exist_ok=True)
     LoadPlugin(plugin, remote=False, ns=globals())
     for name in cases:
@@ -224,6 +285,7 @@ def main():
             continue
         first_click(name, source, out)
     check_bad_input()
+    check_same_as_render(render, data, out)
     print("PASS", flush=True)
 
 
