@@ -1,10 +1,10 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkCurvilinearTextureAdvectionRepresentation.h"
 
+#include "CurviFlowFieldContract.h"
 #include "CurviFlowSceneContext.h"
 #include "CurviFlowSetRange.h"
 
-#include "vtkCompositeDataIterator.h"
 #include "vtkCompositeDataSet.h"
 #include "vtkCurviFlowPipeline.h"
 #include "vtkCurvilinearSliceMapper.h"
@@ -165,15 +165,8 @@ bool vtkCurvilinearTextureAdvectionRepresentation::RemoveFromView(vtkView* view)
 
 const char* vtkCurvilinearTextureAdvectionRepresentation::GetAdvectedVectors()
 {
-  vtkDataObject* grid = this->Cache;
-  if (auto* cds = vtkCompositeDataSet::SafeDownCast(grid))
-  {
-    vtkSmartPointer<vtkCompositeDataIterator> it;
-    it.TakeReference(cds->NewIterator());
-    it->InitTraversal();
-    grid = it->IsDoneWithTraversal() ? nullptr : it->GetCurrentDataObject();
-  }
-  auto* first = vtkDataSet::SafeDownCast(grid);
+  const std::vector<vtkDataObject*> leaves = curviflow::LeavesOf(this->Cache);
+  auto* first = leaves.empty() ? nullptr : vtkDataSet::SafeDownCast(leaves[0]);
   this->AdvectedVectors =
     first ? curviflow::ResolveVectors(first, this->Pipeline->GetVectorsName()) : std::string();
   return this->AdvectedVectors.c_str();
@@ -185,11 +178,11 @@ double* vtkCurvilinearTextureAdvectionRepresentation::GetBodyView()
   curviflow::ContextOptions options;
   options.VelocityArray = this->GetAdvectedVectors();
   std::string error;
+  // (BodyCamera writes the view only where it succeeds.)
   if (this->Cache &&
     !curviflow::BodyCamera(
       this->Pipeline->GetRenderer(), this->Cache, options, this->BodyView, error))
   {
-    std::fill(std::begin(this->BodyView), std::end(this->BodyView), 0.0);
     if (!error.empty())
       vtkWarningMacro(<< "No view of the body: " << error);
   }
