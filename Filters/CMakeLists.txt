@@ -7,7 +7,8 @@ set(classes
   vtkCurviFlowSeedRegionStage
   vtkTextureAdvection
   vtkTextureSeeding
-  vtkTextureToGrid)
+  vtkTextureToGrid
+  vtkUnsteadyTextureAdvection)
 
 vtk_module_add_module(CurviFlow::Filters
   CLASSES ${classes}

@@ -228,7 +228,7 @@ void SampleRange(const AdvectionField& f, const float* values, const glm::dvec3&
   }
 }
 
-glm::dvec3 SampleVelocity(const AdvectionField& f, const glm::dvec3& pIn)
+glm::dvec3 SampleVelocityAt(const AdvectionField& f, const glm::dvec3& pIn, double t)
 {
   glm::dvec3 p = pIn;
   for (int a = 0; a < 3; ++a)
@@ -250,6 +250,7 @@ glm::dvec3 SampleVelocity(const AdvectionField& f, const glm::dvec3& pIn)
     }
   }
   const Stencil s(f, p);
+  const double later = f.LaterWeight(t);
   glm::dvec3 u(0.0);
   for (int corner = 0; corner < 8; ++corner)
   {
@@ -259,7 +260,14 @@ glm::dvec3 SampleVelocity(const AdvectionField& f, const glm::dvec3& pIn)
     {
       continue;
     }
-    u += w * glm::dvec3(f.Velocity[3 * idx], f.Velocity[3 * idx + 1], f.Velocity[3 * idx + 2]);
+    const float* v0 = f.Velocity + 3 * idx;
+    glm::dvec3 v(v0[0], v0[1], v0[2]);
+    if (later > 0.0)
+    {
+      const float* v1 = f.LaterVelocity + 3 * idx;
+      v += later * (glm::dvec3(v1[0], v1[1], v1[2]) - v); // exactly v0 where v1 == v0
+    }
+    u += w * v;
   }
   for (int a = 0; a < 3; ++a)
   {
@@ -270,22 +278,23 @@ glm::dvec3 SampleVelocity(const AdvectionField& f, const glm::dvec3& pIn)
 
 namespace
 {
-/// One integrator step of @p h back from @p p, @p k1 the velocity at @p p.
-glm::dvec3 IntegratorStep(const AdvectionField& f, const glm::dvec3& p, double h,
+/// One integrator step of @p h back from @p p at time @p t, @p k1 the velocity there.
+glm::dvec3 IntegratorStep(const AdvectionField& f, const glm::dvec3& p, double t, double h,
   const glm::dvec3& k1, Integrator integrator)
 {
+  const double mid = t - 0.5 * h;
   switch (integrator)
   {
     case Integrator::Euler:
       return p - h * k1;
     case Integrator::RK2:
-      return p - h * SampleVelocity(f, p - 0.5 * h * k1);
+      return p - h * SampleVelocityAt(f, p - 0.5 * h * k1, mid);
     case Integrator::RK4:
     default:
     {
-      const glm::dvec3 k2 = SampleVelocity(f, p - 0.5 * h * k1);
-      const glm::dvec3 k3 = SampleVelocity(f, p - 0.5 * h * k2);
-      const glm::dvec3 k4 = SampleVelocity(f, p - h * k3);
+      const glm::dvec3 k2 = SampleVelocityAt(f, p - 0.5 * h * k1, mid);
+      const glm::dvec3 k3 = SampleVelocityAt(f, p - 0.5 * h * k2, mid);
+      const glm::dvec3 k4 = SampleVelocityAt(f, p - h * k3, t - h);
       return p - h / 6.0 * (k1 + 2.0 * k2 + 2.0 * k3 + k4);
     }
   }
@@ -299,13 +308,20 @@ constexpr double SubStepSlack = 1e-5;
 int BackTrace(const AdvectionField& f, glm::dvec3& p, double dt, Integrator integrator,
   const SubStepRule& rule, bool* capped)
 {
+  return BackTraceFrom(f, p, f.LaterTime, dt, integrator, rule, capped);
+}
+
+int BackTraceFrom(const AdvectionField& f, glm::dvec3& p, double time, double dt,
+  Integrator integrator, const SubStepRule& rule, bool* capped)
+{
   const double sign = dt < 0.0 ? -1.0 : 1.0;
   double remaining = std::abs(dt);
   const int cap = std::max(rule.MaximumSubSteps, 1);
   int taken = 0;
+  double t = time;
   while (taken < cap)
   {
-    const glm::dvec3 k1 = SampleVelocity(f, p);
+    const glm::dvec3 k1 = SampleVelocityAt(f, p, t);
     const double travel = glm::length(k1) * remaining;
     const bool fits = !(travel > rule.MaximumTexels * (1.0 + SubStepSlack));
     const bool last = fits || taken + 1 == cap;
@@ -314,13 +330,14 @@ int BackTrace(const AdvectionField& f, glm::dvec3& p, double dt, Integrator inte
       *capped = !fits;
     }
     const double h = last ? remaining : rule.MaximumTexels / glm::length(k1);
-    p = IntegratorStep(f, p, sign * h, k1, integrator);
+    p = IntegratorStep(f, p, t, sign * h, k1, integrator);
     ++taken;
     if (last)
     {
       break;
     }
     remaining -= h;
+    t -= sign * h;
   }
   for (int a = 0; a < 3; ++a)
   {
@@ -356,7 +373,7 @@ void AdvectScalarStep(const AdvectionField& f, const float* in, float* out,
       continue;
     }
     glm::dvec3 p = TexelPosition(f, n);
-    BackTrace(f, p, o.TimeStep, o.Method, o.SubSteps);
+    BackTraceFrom(f, p, o.EndTime, o.TimeStep, o.Method, o.SubSteps);
     float v = static_cast<float>(SamplePadded(f, in, p, o.InflowValue));
     v *= keep;
     if (o.Injection)
@@ -404,6 +421,8 @@ AdvectionStepOptions TransportOnly(const AdvectionStepOptions& options, bool rev
   AdvectionStepOptions o;
   o.Scheme = AdvectionScheme::SemiLagrangian;
   o.TimeStep = reverse ? -options.TimeStep : options.TimeStep;
+  // The reverse predictor traces forward from the step's start.
+  o.EndTime = reverse ? options.EndTime - options.TimeStep : options.EndTime;
   o.Method = options.Method;
   o.InflowValue = options.InflowValue;
   o.SubSteps = options.SubSteps;
@@ -423,7 +442,7 @@ void MacCormackCorrectionStep(const AdvectionField& f, const float* in, const fl
       continue;
     }
     glm::dvec3 p = TexelPosition(f, n);
-    BackTrace(f, p, o.TimeStep, o.Method, o.SubSteps);
+    BackTraceFrom(f, p, o.EndTime, o.TimeStep, o.Method, o.SubSteps);
     float lo, hi;
     SampleRange(f, in, p, o.InflowValue, lo, hi);
     float v = hat[n] + 0.5f * (in[n] - tilde[n]);
@@ -441,7 +460,7 @@ void MacCormackCorrectionStep(const AdvectionField& f, const float* in, const fl
 }
 
 void AdvectCoordinateStep(const AdvectionField& f, const float* in, float* out, double dt,
-  Integrator method, std::int64_t begin, std::int64_t end, const SubStepRule& rule)
+  Integrator method, std::int64_t begin, std::int64_t end, const SubStepRule& rule, double endTime)
 {
   for (std::int64_t n = begin; n < end; ++n)
   {
@@ -449,7 +468,7 @@ void AdvectCoordinateStep(const AdvectionField& f, const float* in, float* out, 
     bool ok = !f.Valid || f.Valid[n];
     if (ok)
     {
-      BackTrace(f, p, dt, method, rule);
+      BackTraceFrom(f, p, endTime, dt, method, rule);
       ok = CanonicalPosition(f, p);
     }
     glm::dvec3 c(0.0);

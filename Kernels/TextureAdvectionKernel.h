@@ -41,13 +41,39 @@ enum class Integrator
   RK4 = 2    ///< classical Runge-Kutta
 };
 
-/// The C-Space velocity texture an advection runs in.
+/**
+ * The C-Space velocity texture an advection runs in. Unsteady flow: with LaterVelocity set and
+ * LaterTime > EarlierTime, Velocity is the field at EarlierTime and LaterVelocity the one at
+ * LaterTime (the two stored steps that bracket the step), and the velocity at time t is
+ * u0 + w (u1 - u0), w = (t - EarlierTime) / (LaterTime - EarlierTime) clamped to [0, 1], at
+ * every stage of every back-trace: exact for a field linear in time, and exactly the steady
+ * field when both are equal. Without LaterVelocity the field is steady and times are ignored.
+ */
 struct AdvectionField
 {
   int Dims[3] = { 1, 1, 1 };
   bool Periodic[3] = { false, false, false };
-  const float* Velocity = nullptr;     ///< 3 per texel, normalised texture units per time
-  const std::uint8_t* Valid = nullptr; ///< optional validity mask (0 = hole)
+  const float* Velocity = nullptr;      ///< 3 per texel, normalised texture units per time
+  const std::uint8_t* Valid = nullptr;  ///< optional validity mask (0 = hole)
+  const float* LaterVelocity = nullptr; ///< optional: the velocity at LaterTime (unsteady)
+  double EarlierTime = 0.0;             ///< the time of Velocity (unsteady)
+  double LaterTime = 0.0;               ///< the time of LaterVelocity (unsteady)
+
+  /// Whether the velocity depends on time.
+  bool IsUnsteady() const
+  {
+    return this->LaterVelocity != nullptr && this->LaterTime > this->EarlierTime;
+  }
+  /// The weight of LaterVelocity at time @p t (0 for a steady field).
+  double LaterWeight(double t) const
+  {
+    if (!this->IsUnsteady())
+    {
+      return 0.0;
+    }
+    const double w = (t - this->EarlierTime) / (this->LaterTime - this->EarlierTime);
+    return w < 0.0 ? 0.0 : (w > 1.0 ? 1.0 : w);
+  }
 
   std::int64_t NumberOfTexels() const
   {
@@ -86,8 +112,15 @@ CURVIFLOWKERNELS_EXPORT double SampleScalar(
 CURVIFLOWKERNELS_EXPORT double SamplePadded(
   const AdvectionField& f, const float* values, const glm::dvec3& p, float inflow);
 
-/// Texel-space velocity u_p = u_s T at position @p p, clamped to the domain (trilinear).
-CURVIFLOWKERNELS_EXPORT glm::dvec3 SampleVelocity(const AdvectionField& f, const glm::dvec3& p);
+/// Texel-space velocity u_p = u_s T at position @p p, clamped to the domain (trilinear), at
+/// time @p t (unsteady fields; the default, LaterTime, is the later stored step's).
+CURVIFLOWKERNELS_EXPORT glm::dvec3 SampleVelocityAt(
+  const AdvectionField& f, const glm::dvec3& p, double t);
+/// SampleVelocityAt at the field's LaterTime (the steady field for a steady one).
+inline glm::dvec3 SampleVelocity(const AdvectionField& f, const glm::dvec3& p)
+{
+  return SampleVelocityAt(f, p, f.LaterTime);
+}
 
 /**
  * Local sub-stepping of a back-trace: each texel integrates its trace over the global step in
@@ -116,6 +149,15 @@ constexpr double DefaultSubStepTexels = 1.0;
  */
 CURVIFLOWKERNELS_EXPORT int BackTrace(const AdvectionField& f, glm::dvec3& p, double dt,
   Integrator integrator, const SubStepRule& rule = SubStepRule(), bool* capped = nullptr);
+
+/**
+ * BackTrace from time @p time (the step's end; unsteady fields): the trace ends at time
+ * @p time - @p dt, and every integrator stage samples the velocity at its own time. BackTrace
+ * starts at the field's LaterTime.
+ */
+CURVIFLOWKERNELS_EXPORT int BackTraceFrom(const AdvectionField& f, glm::dvec3& p, double time,
+  double dt, Integrator integrator, const SubStepRule& rule = SubStepRule(),
+  bool* capped = nullptr);
 
 /// Sub-steps of the back-traces of one step of @p dt over the valid texels of a field.
 struct SubStepStatistics
@@ -146,6 +188,8 @@ struct AdvectionStepOptions
 {
   AdvectionScheme Scheme = AdvectionScheme::SemiLagrangian;
   double TimeStep = 1.0;
+  /// The time at the step's end, where its back-traces start (unsteady fields only).
+  double EndTime = 0.0;
   Integrator Method = Integrator::RK4;
   float InflowValue = 0.0f;         ///< taken where the trace leaves the domain or hits a hole
   float Attenuation = 0.0f;         ///< per-step fading: v <- (1 - a) v (the paper's trail)
@@ -248,14 +292,15 @@ CURVIFLOWKERNELS_EXPORT void SampleRange(const AdvectionField& f, const float* v
   const glm::dvec3& p, float inflow, float& lo, float& hi);
 
 /**
- * One Lagrangian-Eulerian step of the texture coordinates (3 floats per texel, texel space):
+ * One Lagrangian-Eulerian step of the texture coordinates (3 floats per texel, texel space)
+ * ending at time @p endTime (unsteady fields):
  * out(p) = in(backtrace(p)), interpolating the coordinates with periodic unwrapping. Texels
  * whose trace leaves the domain (beyond round-off) or touches a hole get the marker -1 in all
  * components (their final value is the inflow value).
  */
 CURVIFLOWKERNELS_EXPORT void AdvectCoordinateStep(const AdvectionField& f, const float* in,
   float* out, double dt, Integrator method, std::int64_t begin, std::int64_t end,
-  const SubStepRule& rule = SubStepRule());
+  const SubStepRule& rule = SubStepRule(), double endTime = 0.0);
 
 /**
  * The @p quantile (in [0, 1]) of the texel speeds |u_p| (texels per time unit) over the valid

@@ -23,7 +23,8 @@ vtk_add_test_cxx(CurviFlowFiltersCxxTests tests
   TestTextureToGrid.cxx
   TestBlockConnectivity.cxx
   TestBlockHalo.cxx
-  TestChimera.cxx)
+  TestChimera.cxx
+  TestUnsteadyAdvection.cxx)
 vtk_test_cxx_executable(CurviFlowFiltersCxxTests tests
   DISABLE_FLOATING_POINT_EXCEPTIONS)
 target_compile_definitions(CurviFlowFiltersCxxTests PRIVATE
