@@ -3,6 +3,12 @@ target_link_libraries(curviflow-accuracy PRIVATE CurviFlow::Filters VTK::IOParal
 target_compile_definitions(curviflow-accuracy PRIVATE "CURVIFLOW_DATA_DIR=\"${CURVIFLOW_DATA_DIR}\"")
 vtk_module_autoinit(TARGETS curviflow-accuracy MODULES CurviFlow::Filters VTK::IOParallel VTK::IOXML)
 
+# An analytic unsteady flow as a ParaView time series (.vts steps and their .pvd), issue 27.
+add_executable(curviflow-series curviflow-series.cxx)
+target_link_libraries(curviflow-series PRIVATE CurviFlow::Filters VTK::IOXML VTK::vtksys)
+vtk_module_autoinit(TARGETS curviflow-series MODULES CurviFlow::Filters VTK::IOXML)
+install(TARGETS curviflow-series RUNTIME DESTINATION "${CMAKE_INSTALL_BINDIR}")
+
 add_executable(curviflow-render curviflow-render.cxx
   CurviFlowRenderOptions.cxx CurviFlowRenderOutput.cxx
   CurviFlowRenderTextures.cxx)

@@ -93,6 +93,8 @@ std::string Problem(const Options& o)
   }
   if (o.Backend != "auto" && o.Backend != "gpu" && o.Backend != "cpu")
     return "--backend is auto, gpu or cpu, not '" + o.Backend + "'";
+  if (o.TimeGiven && !(o.Time[0] <= o.Time[1]))
+    return "--time T0 T1: T0 must not come after T1";
   if (o.Xyz.empty() != o.Q.empty())
     return "--xyz and --q go together";
   if (!(o.Mode == "percell" || o.Mode == "clustered" || o.Mode == "boundary" ||
@@ -268,6 +270,12 @@ bool ParseJobOption(
   }
   else if (a == "--frames")
     o.Frames = num.Integer(a, next());
+  else if (a == "--time")
+  {
+    o.TimeGiven = true;
+    for (double& t : o.Time)
+      t = num.Real(a, next());
+  }
   else if (a == "--steps-per-frame")
     o.PerFrame = num.Integer(a, next());
   else if (a == "--out")
@@ -393,7 +401,10 @@ void Usage()
        "  --frames N              write N frames, advancing --steps-per-frame steps each\n"
        "  --steps-per-frame K     (default "
     << d.PerFrame
-    << ")\n"
+    << "); a time series: frames spaced evenly in\n"
+       "                          physical time over the interval advected\n"
+       "  --time T0 T1            a time series (a .pvd of .vts/.vtm): advect from T0 to T1\n"
+       "                          (default: through the whole series)\n"
        "  --movie FILE.ogv        the frames also as an Ogg Theora movie (needs --frames)\n"
        "  --save-textures DIR     the advected C-Space textures (textures.vtm of .vti), the\n"
        "                          grid with the texture at its nodes (grid-textures.vtm of .vts)\n"

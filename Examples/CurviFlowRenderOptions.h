@@ -58,6 +58,9 @@ struct Options
   bool Jitter = false;          ///< jittered per-slice samples instead
   bool SeedEverywhere = false;  ///< noise spots in the whole grid, not along walls and cores
   std::string Focus;            ///< --focus q|vorticity: opacity modulated by a feature measure
+  /// --time T0 T1: the interval of a time series advected (default: the whole series).
+  bool TimeGiven = false;
+  double Time[2] = { 0.0, 0.0 };
   ContextOptions Context;
   CameraOptions Camera;
 };

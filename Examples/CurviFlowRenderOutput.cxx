@@ -71,6 +71,13 @@ bool SavePNG(vtkRenderWindow* win, const std::string& file)
   return true;
 }
 
+double SeriesFrameTime(const std::vector<double>& times, const Options& o, int f)
+{
+  const double t0 = o.TimeGiven ? o.Time[0] : times.front();
+  const double t1 = o.TimeGiven ? o.Time[1] : times.back();
+  return o.Frames > 0 ? t0 + (f + 1) * (t1 - t0) / o.Frames : t1;
+}
+
 std::vector<std::string> WriteOutputs(
   vtkRenderWindow* win, vtkCurviFlowPipeline* pipeline, const Options& o)
 {
@@ -99,10 +106,13 @@ std::vector<std::string> WriteOutputs(
     movie->SetQuality(2);
     movie->Start();
   }
+  const std::vector<double>& times = pipeline->GetTimeSteps();
   for (int f = 0; f < o.Frames; ++f)
   {
-    // (The first frame shows the state after --steps.)
-    if (f > 0 && !pipeline->Advance(o.PerFrame))
+    // (The first frame shows the state after --steps; a series' frame its SeriesFrameTime.)
+    const bool next = times.size() >= 2 ? pipeline->AdvanceTo(SeriesFrameTime(times, o, f))
+                                        : (f == 0 || pipeline->Advance(o.PerFrame));
+    if (!next)
       return std::vector<std::string>();
     char name[64];
     std::snprintf(name, sizeof(name), "/curviflow-%04d.png", f);

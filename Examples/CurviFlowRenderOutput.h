@@ -29,6 +29,10 @@ bool SavePNG(vtkRenderWindow* win, const std::string& file);
  * texture stays there; else the advection runs again with more steps). Returns the files
  * written (none, with a message, when one could not be).
  */
+/// The time frame @p f of a time series with stored @p times shows (--frames spaced evenly
+/// over the interval advected, the last at its end; without frames the end).
+double SeriesFrameTime(const std::vector<double>& times, const Options& o, int f);
+
 std::vector<std::string> WriteOutputs(
   vtkRenderWindow* win, vtkCurviFlowPipeline* pipeline, const Options& o);
 

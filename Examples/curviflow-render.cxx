@@ -49,6 +49,9 @@ struct Input
   /// (vtkTextureAdvection's BlocksAsOneField); a rake seeds in every block it crosses.
   /// nullptr for one grid.
   vtkSmartPointer<vtkMultiBlockDataSet> Multi;
+  /// The reader of a time series (two or more steps), whose connection the pipeline takes so
+  /// that it can request each stored time; nullptr otherwise.
+  vtkSmartPointer<vtkCurviFlowReader> Series;
 
   vtkDataObject* DataObject() const
   {
@@ -90,6 +93,8 @@ bool LoadInput(Options& o, Input& in, int& exitCode)
       exitCode = 1;
       return false;
     }
+    if (reader->GetNumberOfTimeSteps() >= 2)
+      in.Series = reader;
     vtkMultiBlockDataSet* blocks = reader->GetOutput();
     in.Grid = vtkStructuredGrid::SafeDownCast(blocks->GetBlock(0)); // (for the defaults below)
     in.Multi = blocks->GetNumberOfBlocks() > 1 ? blocks : nullptr;
@@ -203,6 +208,8 @@ void Configure(vtkCurviFlowPipeline* p, const Options& o)
   p->SetMemoryBudget(o.MemoryBudget);
   p->SetTimeBudget(o.TimeBudget);
   p->SetPlannedFrameSteps(std::max(o.Frames - 1, 0) * o.PerFrame);
+  p->SetUseSeriesTimeRange(!o.TimeGiven);
+  p->SetTimeRange(const_cast<double*>(o.Time));
   p->SetSlicesPerDiagonal(o.Samples);
   p->SetShade(o.Shade);
   p->SetPreIntegration(o.PreIntegration);
@@ -283,11 +290,16 @@ int main(int argc, char* argv[])
     return 1;
   }
   vtkNew<vtkCurviFlowPipeline> pipeline;
-  pipeline->SetInputData(in.DataObject());
+  if (in.Series)
+    pipeline->SetInputConnection(in.Series->GetOutputPort()); // (time requests reach the reader)
+  else
+    pipeline->SetInputData(in.DataObject());
   pipeline->SetRenderer(ren);
   pipeline->GetResample()->AddObserver(vtkCommand::ProgressEvent, progress);
   pipeline->GetAdvection()->AddObserver(vtkCommand::ProgressEvent, progress);
   Configure(pipeline, o);
+  if (in.Series)
+    pipeline->SetAdvectionTime(cfrender::SeriesFrameTime(in.Series->GetTimeSteps(), o, 0));
 
   // The body, the outline and the camera first: the texture's size follows the view.
   clock->StartTimer();
@@ -321,7 +333,7 @@ int main(int argc, char* argv[])
   {
     const std::vector<std::string> saved =
       cfrender::SaveTextures(pipeline->GetResample()->GetOutputDataObject(0),
-        pipeline->GetAdvection()->GetOutputDataObject(0), in.DataObject(), o.SaveTextures);
+        pipeline->GetMapper()->GetInputDataObject(1, 0), in.DataObject(), o.SaveTextures);
     if (saved.empty())
       run.Written.clear(); // (the reason was printed)
     else

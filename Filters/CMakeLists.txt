@@ -5,6 +5,7 @@ set(classes
   vtkCurvilinearWallFilter
   vtkCurviFlowOpacityFocus
   vtkCurviFlowSeedRegionStage
+  vtkGridMotionVelocity
   vtkTextureAdvection
   vtkTextureSeeding
   vtkTextureToGrid

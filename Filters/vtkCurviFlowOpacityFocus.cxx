@@ -10,10 +10,12 @@
 #include "vtkInformationVector.h"
 #include "vtkMath.h"
 #include "vtkObjectFactory.h"
+
 #include "vtkPiecewiseFunction.h"
 #include "vtkPointData.h"
 #include "vtkSmartPointer.h"
 #include "vtkStructuredGrid.h"
+#include <sstream>
 
 #include "CurviFlowSeedRegion.h"
 
@@ -142,6 +144,23 @@ int vtkCurviFlowOpacityFocus::RequestData(
   }
   this->Active = any && this->Top > 0.0;
   return 1;
+}
+
+std::string vtkCurviFlowOpacityFocus::Describe() const
+{
+  std::ostringstream s;
+  if (this->Feature == NO_FOCUS)
+    return "";
+  if (this->Feature == ARRAY_FUNCTION)
+    s << "opacity times the opacity function of '" << this->ArrayName << "'"
+      << (this->Active ? "" : " (no such point array: the texture as it is)");
+  else if (!(this->Top > 0.0))
+    s << "the " << (this->Feature == Q_CRITERION ? "q" : "vorticity")
+      << " feature is zero everywhere: no focus, the texture as it is";
+  else
+    s << "opacity times " << (this->Feature == Q_CRITERION ? "the Q-criterion" : "|vorticity|")
+      << " / " << this->Top << " (its 95th percentile), clamped to 1";
+  return s.str();
 }
 
 void vtkCurviFlowOpacityFocus::PrintSelf(ostream& os, vtkIndent indent)

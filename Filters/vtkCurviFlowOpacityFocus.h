@@ -68,6 +68,8 @@ public:
   double GetTop() const { return this->Top; }
   /// Why the last execution failed ("" when it did not).
   const char* GetLastError() const { return this->LastError.c_str(); }
+  /// What the last execution did to the opacity, in words ("" for NO_FOCUS), for reports.
+  std::string Describe() const;
 
   vtkMTimeType GetMTime() override;
 

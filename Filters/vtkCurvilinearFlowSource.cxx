@@ -2,6 +2,7 @@
 #include "vtkCurvilinearFlowSource.h"
 
 #include "SyntheticGrids.h"
+#include "UnsteadyFlows.h"
 
 #include "vtkDoubleArray.h"
 #include "vtkInformation.h"
@@ -14,7 +15,9 @@
 #include "vtkStructuredGrid.h"
 
 #include <algorithm>
+#include <cmath>
 #include <cstring>
+#include <vector>
 
 vtkStandardNewMacro(vtkCurvilinearFlowSource);
 
@@ -25,7 +28,17 @@ vtkCurvilinearFlowSource::vtkCurvilinearFlowSource()
 
 const char* vtkCurvilinearFlowSource::GetCaseAsString()
 {
-  return curviflow::SyntheticCaseName(static_cast<curviflow::SyntheticCase>(this->Case));
+  switch (this->Case)
+  {
+    case DOUBLE_GYRE:
+      return "DoubleGyre";
+    case ROTATING_GRID:
+      return "RotatingGrid";
+    case VORTEX_STREET:
+      return "VortexStreet";
+    default:
+      return curviflow::SyntheticCaseName(static_cast<curviflow::SyntheticCase>(this->Case));
+  }
 }
 
 int vtkCurvilinearFlowSource::RequestInformation(
@@ -35,6 +48,19 @@ int vtkCurvilinearFlowSource::RequestInformation(
   int extent[6] = { 0, std::max(this->Dimensions[0], 1) - 1, 0,
     std::max(this->Dimensions[1], 1) - 1, 0, std::max(this->Dimensions[2], 1) - 1 };
   outInfo->Set(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT(), extent, 6);
+  outInfo->Remove(vtkStreamingDemandDrivenPipeline::TIME_STEPS());
+  outInfo->Remove(vtkStreamingDemandDrivenPipeline::TIME_RANGE());
+  if (this->IsUnsteadyCase())
+  {
+    std::vector<double> times(static_cast<std::size_t>(this->NumberOfTimeSteps));
+    for (std::size_t k = 0; k < times.size(); ++k)
+    {
+      times[k] = this->StartTime + double(k) * this->TimeStepSpacing;
+    }
+    outInfo->Set(vtkStreamingDemandDrivenPipeline::TIME_STEPS(), times.data(), int(times.size()));
+    const double range[2] = { times.front(), times.back() };
+    outInfo->Set(vtkStreamingDemandDrivenPipeline::TIME_RANGE(), range, 2);
+  }
   return 1;
 }
 
@@ -51,10 +77,61 @@ vtkNew<vtkDoubleArray> MakeVectors(const char* name, const std::vector<double>& 
 }
 }
 
+int vtkCurvilinearFlowSource::RequestUnsteadyData(
+  vtkInformation* outInfo, vtkStructuredGrid* output)
+{
+  curviflow::UnsteadyParameters p;
+  p.Case = static_cast<curviflow::UnsteadyCase>(this->Case - DOUBLE_GYRE);
+  std::copy(this->Dimensions, this->Dimensions + 3, p.Dims);
+  p.Amplitude = this->Amplitude;
+  p.Epsilon = this->Epsilon;
+  p.Omega = this->Omega;
+  p.Grading = this->Grading;
+  p.FreeStream = this->FreeStream;
+  p.WriteGridVelocity = this->WriteGridVelocity;
+  // The last step at or below the requested time (a millionth of the spacing's slack),
+  // clamped to the range: the very values RequestInformation published.
+  const double requested = outInfo->Has(vtkStreamingDemandDrivenPipeline::UPDATE_TIME_STEP())
+    ? outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_TIME_STEP())
+    : this->StartTime;
+  const double steps = std::floor((requested - this->StartTime) / this->TimeStepSpacing + 1e-6);
+  const int k = std::isfinite(steps)
+    ? int(std::min(std::max(steps, 0.0), double(this->NumberOfTimeSteps - 1)))
+    : 0;
+  const double t = this->StartTime + double(k) * this->TimeStepSpacing;
+  const curviflow::UnsteadyStepData step = curviflow::GenerateUnsteadyStep(p, t);
+  if (!step.Grid.Error.empty())
+  {
+    vtkErrorMacro(
+      "Cannot generate the " << this->GetCaseAsString() << " case: " << step.Grid.Error);
+    return 0;
+  }
+  vtkNew<vtkDoubleArray> coords;
+  coords->SetNumberOfComponents(3);
+  coords->SetNumberOfTuples(static_cast<vtkIdType>(step.Grid.Points.size() / 3));
+  std::copy(step.Grid.Points.begin(), step.Grid.Points.end(), coords->GetPointer(0));
+  vtkNew<vtkPoints> points;
+  points->SetData(coords);
+  output->SetDimensions(step.Grid.Dims[0], step.Grid.Dims[1], step.Grid.Dims[2]);
+  output->SetPoints(points);
+  output->GetPointData()->SetVectors(MakeVectors("Velocity", step.Grid.Velocity));
+  output->GetPointData()->AddArray(MakeVectors("ExactIndexVelocity", step.Grid.ExactIndexVelocity));
+  if (!step.GridVelocity.empty())
+  {
+    output->GetPointData()->AddArray(MakeVectors("GridVelocity", step.GridVelocity));
+  }
+  output->GetInformation()->Set(vtkDataObject::DATA_TIME_STEP(), t);
+  return 1;
+}
+
 int vtkCurvilinearFlowSource::RequestData(
   vtkInformation*, vtkInformationVector**, vtkInformationVector* outputVector)
 {
   vtkStructuredGrid* output = vtkStructuredGrid::GetData(outputVector, 0);
+  if (this->IsUnsteadyCase())
+  {
+    return this->RequestUnsteadyData(outputVector->GetInformationObject(0), output);
+  }
   curviflow::SyntheticParameters p;
   p.Case = static_cast<curviflow::SyntheticCase>(this->Case);
   std::copy(this->Dimensions, this->Dimensions + 3, p.Dims);
@@ -113,4 +190,12 @@ void vtkCurvilinearFlowSource::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "WallGradingRatio: " << this->WallGradingRatio << "\n";
   os << indent << "VortexCirculation: " << this->VortexCirculation << "\n";
   os << indent << "VortexCoreRadius: " << this->VortexCoreRadius << "\n";
+  os << indent << "NumberOfTimeSteps: " << this->NumberOfTimeSteps << "\n";
+  os << indent << "TimeStepSpacing: " << this->TimeStepSpacing << "\n";
+  os << indent << "StartTime: " << this->StartTime << "\n";
+  os << indent << "Amplitude: " << this->Amplitude << "\n";
+  os << indent << "Epsilon: " << this->Epsilon << "\n";
+  os << indent << "Omega: " << this->Omega << "\n";
+  os << indent << "Grading: " << this->Grading << "\n";
+  os << indent << "WriteGridVelocity: " << this->WriteGridVelocity << "\n";
 }

@@ -17,12 +17,28 @@
  * the reported failing case has Dimensions 37 x 65 x 65; see curviflow::DeltaWingVelocity in
  * Kernels/SyntheticGrids.h). A Dimensions entry of 1 gives a 2D grid (not for DeltaWingVortex,
  * which needs 3 nodes per axis).
+ *
+ * Unsteady cases (issue 27; the flows of Kernels/UnsteadyFlows.h, see there): DoubleGyre
+ * (Shadden et al.'s double gyre on a static grid graded Grading : 1 toward the walls),
+ * RotatingGrid (an annulus O-grid turning about z at Omega, the fluid at rest; point vectors
+ * "GridVelocity", dX/dt, with WriteGridVelocity) and VortexStreet (a Karman vortex street past
+ * a cylinder, static O-grid graded Grading : 1 toward the wall, FreeStream its speed; the
+ * street's other parameters are UnsteadyParameters' defaults). Dimensions must be >= 2 along
+ * every axis (>= 3 along j, the angle, for the O-grids). For these the source is time-aware:
+ * RequestInformation publishes TIME_STEPS, the NumberOfTimeSteps times StartTime + k
+ * TimeStepSpacing, and TIME_RANGE; RequestData makes the step at UPDATE_TIME_STEP (the last
+ * step at or below it, within a millionth of the spacing, clamped to the range; StartTime
+ * without a request) and sets the output's DATA_TIME_STEP to that step's time. "Velocity" is
+ * the lab-frame velocity, "ExactIndexVelocity" M^-1 (v - dX/dt). The steady cases publish no
+ * time.
  */
 #ifndef vtkCurvilinearFlowSource_h
 #define vtkCurvilinearFlowSource_h
 
 #include "CurviFlowFiltersModule.h" // for export macro
 #include "vtkStructuredGridAlgorithm.h"
+
+class vtkStructuredGrid;
 
 class CURVIFLOWFILTERS_EXPORT vtkCurvilinearFlowSource : public vtkStructuredGridAlgorithm
 {
@@ -40,12 +56,15 @@ public:
     POTENTIAL_CYLINDER = 4,
     BOUNDARY_LAYER = 5,
     FOLDED = 6,
-    DELTA_WING_VORTEX = 7
+    DELTA_WING_VORTEX = 7,
+    DOUBLE_GYRE = 8,
+    ROTATING_GRID = 9,
+    VORTEX_STREET = 10
   };
 
   ///@{
   /// The analytic case (default CYLINDER).
-  vtkSetClampMacro(Case, int, AFFINE, DELTA_WING_VORTEX);
+  vtkSetClampMacro(Case, int, AFFINE, VORTEX_STREET);
   vtkGetMacro(Case, int);
   void SetCaseToAffine() { this->SetCase(AFFINE); }
   void SetCaseToSheared() { this->SetCase(SHEARED); }
@@ -55,7 +74,13 @@ public:
   void SetCaseToBoundaryLayer() { this->SetCase(BOUNDARY_LAYER); }
   void SetCaseToFolded() { this->SetCase(FOLDED); }
   void SetCaseToDeltaWingVortex() { this->SetCase(DELTA_WING_VORTEX); }
+  void SetCaseToDoubleGyre() { this->SetCase(DOUBLE_GYRE); }
+  void SetCaseToRotatingGrid() { this->SetCase(ROTATING_GRID); }
+  void SetCaseToVortexStreet() { this->SetCase(VORTEX_STREET); }
+  /// "Affine", ..., "DeltaWingVortex", "DoubleGyre", "RotatingGrid", "VortexStreet".
   const char* GetCaseAsString();
+  /// True for DOUBLE_GYRE, ROTATING_GRID and VORTEX_STREET (time-aware).
+  bool IsUnsteadyCase() const { return this->Case >= DOUBLE_GYRE; }
   ///@}
 
   ///@{
@@ -158,12 +183,51 @@ public:
   vtkGetMacro(Scale, double);
   ///@}
 
+  ///@{
+  /// Unsteady cases: the number of time steps (default 21), the time between them (default
+  /// 0.5) and the time of the first (default 0).
+  vtkSetClampMacro(NumberOfTimeSteps, int, 1, 1000000);
+  vtkGetMacro(NumberOfTimeSteps, int);
+  vtkSetClampMacro(TimeStepSpacing, double, 1e-12, 1e12);
+  vtkGetMacro(TimeStepSpacing, double);
+  vtkSetMacro(StartTime, double);
+  vtkGetMacro(StartTime, double);
+  ///@}
+
+  ///@{
+  /// DoubleGyre: the amplitude A (default 0.1) and the oscillation eps (default 0.25); Omega:
+  /// the double gyre's angular frequency w and the grid's rotation rate (default 2 pi / 10:
+  /// both periods 10).
+  vtkSetMacro(Amplitude, double);
+  vtkGetMacro(Amplitude, double);
+  vtkSetMacro(Epsilon, double);
+  vtkGetMacro(Epsilon, double);
+  vtkSetMacro(Omega, double);
+  vtkGetMacro(Omega, double);
+  ///@}
+
+  ///@{
+  /// DoubleGyre and VortexStreet: largest / smallest spacing of the stretched axes (default
+  /// 100).
+  vtkSetClampMacro(Grading, double, 1.0, 1e12);
+  vtkGetMacro(Grading, double);
+  ///@}
+
+  ///@{
+  /// RotatingGrid: add the point vectors "GridVelocity", dX/dt (default on).
+  vtkSetMacro(WriteGridVelocity, bool);
+  vtkGetMacro(WriteGridVelocity, bool);
+  vtkBooleanMacro(WriteGridVelocity, bool);
+  ///@}
+
 protected:
   vtkCurvilinearFlowSource();
   ~vtkCurvilinearFlowSource() override = default;
 
   int RequestInformation(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+  /// The unsteady cases' RequestData.
+  int RequestUnsteadyData(vtkInformation* outInfo, vtkStructuredGrid* output);
 
   int Case = CYLINDER;
   int Dimensions[3] = { 16, 16, 16 };
@@ -182,6 +246,14 @@ protected:
   double WallGradingRatio = 1e4;
   double VortexCirculation = 0.8;
   double VortexCoreRadius = 0.06;
+  int NumberOfTimeSteps = 21;
+  double TimeStepSpacing = 0.5;
+  double StartTime = 0.0;
+  double Amplitude = 0.1;
+  double Epsilon = 0.25;
+  double Omega = 2.0 * 3.14159265358979323846 / 10.0;
+  double Grading = 100.0;
+  bool WriteGridVelocity = true;
 
 private:
   vtkCurvilinearFlowSource(const vtkCurvilinearFlowSource&) = delete;

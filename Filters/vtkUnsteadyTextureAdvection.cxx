@@ -4,6 +4,7 @@
 #include "CurviFlowFieldContract.h"
 #include "TextureAdvectionKernel.h"
 
+#include "vtkAlgorithmOutput.h"
 #include "vtkDataArray.h"
 #include "vtkDoubleArray.h"
 #include "vtkFieldData.h"
@@ -66,7 +67,6 @@ struct vtkUnsteadyTextureAdvection::Run
   std::vector<StoredField> Fields; ///< at most two, by increasing index
   vtkSmartPointer<vtkImageData> Latest;
   // This update:
-  bool Iterating = false;
   int Next = -1;
   int StepsThisUpdate = 0, Read = 0, Resident = 0;
   bool Continued = false;
@@ -198,13 +198,10 @@ int vtkUnsteadyTextureAdvection::RequestUpdateExtent(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector*)
 {
   curviflow::RequestWholeExtents(inputVector, 2);
-  if (!this->State || !this->State->Iterating)
+  if (!this->BeginUpdate(inputVector))
   {
-    if (!this->BeginUpdate(inputVector))
-    {
-      this->State.reset();
-      return 1; // RequestData reports the failure
-    }
+    this->State.reset();
+    return 1; // RequestData reports the failure
   }
   vtkInformation* in = inputVector[0]->GetInformationObject(0);
   const Run& r = *this->State;
@@ -248,23 +245,23 @@ void ForTexels(std::int64_t n, Kernel&& kernel)
 }
 }
 
-bool vtkUnsteadyTextureAdvection::TakeStoredStep(vtkInformation* inInfo)
+bool vtkUnsteadyTextureAdvection::TakeStoredStep(vtkDataObject* data, double requested)
 {
   Run& r = *this->State;
-  vtkDataObject* data = inInfo->Get(vtkDataObject::DATA_OBJECT());
-  vtkImageData* image = vtkImageData::SafeDownCast(data);
+  const std::vector<vtkDataObject*> leaves = curviflow::LeavesOf(data);
+  vtkImageData* image = leaves.size() == 1 ? vtkImageData::SafeDownCast(leaves[0]) : nullptr;
   if (!image)
   {
     vtkErrorMacro(<< "The unsteady advection takes the C-Space image of one grid; a "
-                  << (data ? data->GetClassName() : "missing input")
-                  << " (a multi-block series) is not supported.");
+                  << (data ? data->GetClassName() : "missing input") << " of " << leaves.size()
+                  << " blocks (a multi-block series) is not supported.");
     return false;
   }
   const std::vector<double>& t = this->InputTimes;
   const double slack = TimeSlack(t);
-  const double requested = inInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_TIME_STEP());
-  const double delivered = image->GetInformation()->Has(vtkDataObject::DATA_TIME_STEP())
-    ? image->GetInformation()->Get(vtkDataObject::DATA_TIME_STEP())
+  vtkInformation* dataInfo = data->GetInformation();
+  const double delivered = dataInfo->Has(vtkDataObject::DATA_TIME_STEP())
+    ? dataInfo->Get(vtkDataObject::DATA_TIME_STEP())
     : requested;
   const int index =
     static_cast<int>(std::lower_bound(t.begin(), t.end(), delivered - slack) - t.begin());
@@ -506,32 +503,45 @@ void vtkUnsteadyTextureAdvection::FillOutput(vtkImageData* output)
   output->GetInformation()->Set(vtkDataObject::DATA_TIME_STEP(), r.Time);
 }
 
-int vtkUnsteadyTextureAdvection::RequestData(
-  vtkInformation* request, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+bool vtkUnsteadyTextureAdvection::ReadStoredStep(int index)
 {
-  auto fail = [&]()
+  // The upstream executes for the stored time (its output information's UPDATE_TIME_STEP); a
+  // failure there fails this request, with the upstream's error.
+  vtkAlgorithm* upstream = this->GetInputAlgorithm(0, 0);
+  vtkAlgorithmOutput* port = this->GetInputConnection(0, 0);
+  auto* executive = vtkStreamingDemandDrivenPipeline::SafeDownCast(upstream->GetExecutive());
+  const double t = this->InputTimes[index];
+  upstream->GetOutputInformation(port->GetIndex())
+    ->Set(vtkStreamingDemandDrivenPipeline::UPDATE_TIME_STEP(), t);
+  if (!executive || !executive->Update(port->GetIndex()))
   {
-    request->Remove(vtkStreamingDemandDrivenPipeline::CONTINUE_EXECUTING());
-    this->State.reset();
-    return 0;
-  };
+    vtkErrorMacro(<< "Stored step " << index << " (time " << t << ") could not be read.");
+    return false;
+  }
+  return this->TakeStoredStep(upstream->GetOutputDataObject(port->GetIndex()), t);
+}
+
+int vtkUnsteadyTextureAdvection::RequestData(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
   if (!this->State)
   {
-    return fail(); // BeginUpdate said why
+    return 0; // BeginUpdate said why
   }
   Run& r = *this->State;
-  if (!this->TakeStoredStep(inputVector[0]->GetInformationObject(0)) || !this->AdvanceHeld())
+  vtkInformation* in = inputVector[0]->GetInformationObject(0);
+  bool ok = this->TakeStoredStep(in->Get(vtkDataObject::DATA_OBJECT()),
+              in->Get(vtkStreamingDemandDrivenPipeline::UPDATE_TIME_STEP())) &&
+    this->AdvanceHeld();
+  while (ok && r.Next >= 0)
   {
-    return fail();
+    ok = this->ReadStoredStep(r.Next) && this->AdvanceHeld();
   }
-  if (r.Next >= 0)
+  if (!ok)
   {
-    r.Iterating = true;
-    request->Set(vtkStreamingDemandDrivenPipeline::CONTINUE_EXECUTING(), 1);
-    return 1;
+    this->State.reset();
+    return 0;
   }
-  r.Iterating = false;
-  request->Remove(vtkStreamingDemandDrivenPipeline::CONTINUE_EXECUTING());
   this->FillOutput(vtkImageData::GetData(outputVector, 0));
   this->LastTimeStep = r.Step;
   this->LastStepsTaken = r.StepsThisUpdate;

@@ -3,7 +3,8 @@
  * @class   vtkUnsteadyTextureAdvection
  * @brief   dense texture advection in C-Space through the physical time of a time series
  *
- * Input 0: the C-Space images of a time series (vtkCToCSpaceResample's output, one grid, with
+ * Input 0: the C-Space images of a time series (vtkCToCSpaceResample's output, one grid or a
+ * multi-block of one, with
  * the upstream's vtkStreamingDemandDrivenPipeline::TIME_STEPS()). Input 1: the initial texture
  * (active point scalars on the same dimensions, e.g. vtkTextureSeeding's output at the start
  * time), given as data. Output: input 0's geometry at the time reached, with the float32 point
@@ -17,10 +18,11 @@
  * time between the two bracketing stored steps (TextureAdvectionKernel.h, AdvectionField), with
  * the local sub-stepping of the steady advection. Each stored interval is split into equal steps
  * no longer than TimeStep (0, the default: TexelsPerStep texels at the robust texel speed of the
- * first stored step, RobustTexelSpeed), so the stored times are step ends. The stored steps are
- * requested from upstream one at a time with UPDATE_TIME_STEP and CONTINUE_EXECUTING (the
- * pattern of vtkParticleTracerBase): at most two C-Space velocity fields are held here, whatever
- * the series' length.
+ * first stored step, RobustTexelSpeed), so the stored times are step ends. The first stored step
+ * needed comes through the request's UPDATE_TIME_STEP, the next ones by executing the upstream
+ * for each stored time in turn (its output's UPDATE_TIME_STEP) during RequestData, so that a step
+ * that fails upstream fails this request (VTK's CONTINUE_EXECUTING loop would repeat it forever):
+ * at most two C-Space velocity fields are held here, whatever the series' length.
  *
  * Continuation: a request whose EndTime lies at or after the time reached, with the same
  * settings, the same initial texture and the same stored times, continues from there (frames of
@@ -37,7 +39,7 @@
  * Bad input fails the request with an error: no initial texture or one of other dimensions, a
  * stored step whose dimensions or periodicity differ from the first's, times that do not
  * increase, a stored step that the upstream did not deliver at its time, a multi-block C-Space
- * input (one grid only), a time range outside the series, too many steps
+ * input of several blocks, a time range outside the series, too many steps
  * (curviflow::limits::MaximumSteps).
  */
 #ifndef vtkUnsteadyTextureAdvection_h
@@ -163,8 +165,10 @@ private:
   struct Run;
   /// The first iteration of an update: continue the state or start a run (false on error).
   bool BeginUpdate(vtkInformationVector** inputs);
-  /// Store the delivered step and advance as far as the fields allow (false on error).
-  bool TakeStoredStep(vtkInformation* inInfo);
+  /// Store the step @p data delivered for the time @p requested (false on error).
+  bool TakeStoredStep(vtkDataObject* data, double requested);
+  /// Execute the upstream for stored step @p index and store it (false on error).
+  bool ReadStoredStep(int index);
   /// Advance the state through the stored fields held, as far as the target; Next the step to
   /// read when they do not reach it. False when aborted.
   bool AdvanceHeld();

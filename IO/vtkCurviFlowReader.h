@@ -17,6 +17,22 @@
  * A request fails with an error (and GetLastError() for programs' messages) for a missing or
  * unreadable file, an unknown extension, a block that is not a structured grid or has no cell,
  * a missing or non-3-component velocity, and a block index out of range.
+ *
+ * **Time series** (issue 27): a FileName ending in .pvd is ParaView's collection file
+ * (`<VTKFile type="Collection"><Collection><DataSet timestep="t" file="..."/>...`), each
+ * DataSet one time step: a .vts, .pvts or .vtm file (a relative path is relative to the .pvd's
+ * folder), read as above. RequestInformation parses the .pvd and publishes TIME_STEPS (in the
+ * order written, which must be strictly increasing) and TIME_RANGE; a series of one step has
+ * one time value. RequestData reads the one step at UPDATE_TIME_STEP (the last step whose time
+ * is at or below the request, within a millionth of the smallest spacing; the first step for
+ * an earlier time or no request), and only that step's file, and sets the output's
+ * DATA_TIME_STEP to its time. Its blocks must match step 0's: the same number of datasets, each
+ * of the same grid dimensions (step 0's are taken from its header, .vtm: from its data, once;
+ * not compared when step 0 cannot be read). Errors name the step (its index, time and file):
+ * a missing or unreadable step file fails that request only (the other steps stay readable);
+ * blocks unlike step 0's; an empty or malformed .pvd, one without DataSet entries, an entry
+ * without a finite timestep or a file, or times not strictly increasing (naming both entries)
+ * fail RequestInformation. QFileName must be empty with a .pvd.
  */
 #ifndef vtkCurviFlowReader_h
 #define vtkCurviFlowReader_h
@@ -60,21 +76,54 @@ public:
   /// Why the last request failed ("" when it did not).
   const char* GetLastError() const { return this->LastError.c_str(); }
 
+  ///@{
+  /// A .pvd series' number of time steps and their times, in order, after UpdateInformation
+  /// (0 and none for other files, or when the .pvd could not be parsed).
+  int GetNumberOfTimeSteps() { return static_cast<int>(this->Series.size()); }
+  std::vector<double> GetTimeSteps();
+  ///@}
+
 protected:
   vtkCurviFlowReader();
   ~vtkCurviFlowReader() override;
 
+  int RequestInformation(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
-  /// The file's data object, or nullptr (with LastError).
-  vtkSmartPointer<vtkDataObject> ReadFile();
-  /// Fails the request with @p error.
+  /// The data object of @p path (PLOT3D with @p qPath), or nullptr (with LastError).
+  vtkSmartPointer<vtkDataObject> ReadFile(const std::string& path, const std::string& qPath);
+  /// The kept blocks of @p data (read from @p path) into @p output; 0 (with LastError) when
+  /// one cannot be advected.
+  int CollectBlocks(vtkDataObject* data, const std::string& path, vtkMultiBlockDataSet* output);
+  /// Fails the request with @p error (prefixed with StepContext when set).
   int Fail(const std::string& error);
+
+  /// One step of a .pvd series: its time and its file (absolute).
+  struct SeriesStep
+  {
+    double Time;
+    std::string File;
+  };
+  /// Parses the .pvd FileName into Series; "" or why it cannot be read.
+  std::string ParseSeries();
+  /// The index of the step read for time @p t.
+  int SeriesIndex(double t) const;
+  /// Reads series step @p index into @p output (and checks it against step 0).
+  int ReadSeriesStep(int index, vtkMultiBlockDataSet* output);
+  /// Why the grids of @p data, step @p index, differ from step 0's ("" when they do not or
+  /// cannot be compared); step 0's data (@p index 0) is remembered.
+  std::string CompareWithStepZero(vtkDataObject* data, int index);
 
   std::string FileName;
   std::string QFileName;
   std::string VectorsName;
   std::vector<int> Blocks;
   std::string LastError;
+  std::vector<SeriesStep> Series;
+  /// "step 3 (t = 1.5, file ...)" while a series step is read, else "".
+  std::string StepContext;
+  /// Step 0's grid dimensions (one per dataset) and the file and time stamp they are from.
+  std::vector<std::vector<int>> StepZeroDimensions;
+  std::string StepZeroKey;
 
 private:
   vtkCurviFlowReader(const vtkCurviFlowReader&) = delete;

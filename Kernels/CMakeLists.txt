@@ -27,6 +27,7 @@ set(kernels
   SyntheticGrids
   TextureAdvectionKernel
   TextureSizeKernel
+  UnsteadyFlows
   WallFaceKernel)
 set(sources)
 set(headers)

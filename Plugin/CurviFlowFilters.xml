@@ -463,7 +463,7 @@
     <SourceProxy name="CurviFlowCurvilinearFlowSource" class="vtkCurvilinearFlowSource"
                  label="Curvilinear Flow Source">
       <Documentation short_help="Analytic flows on curvilinear grids, built to be hard."
-                     long_help="A structured grid with an analytic point velocity: O-grids about a cylinder (rigid rotation or potential flow), a graded boundary layer, a folded grid, and a delta wing at incidence on a conical grid graded towards the wing with a singular apex line and a pair of leading-edge vortices.">
+                     long_help="A structured grid with an analytic point velocity: O-grids about a cylinder (rigid rotation or potential flow), a graded boundary layer, a folded grid, a delta wing at incidence on a conical grid graded towards the wing with a singular apex line and a pair of leading-edge vortices, and unsteady time series: the double gyre, a rotating grid, a vortex street.">
         The analytic cases the project is tested on, for trying the method on grids that are
         hard by construction: grading of 10^4 : 1 and more, singular lines, thin bodies,
         vortices. The point vectors are "Velocity".
@@ -478,8 +478,12 @@
           <Entry value="5" text="Boundary layer"/>
           <Entry value="6" text="Folded grid"/>
           <Entry value="7" text="Delta wing with leading-edge vortices"/>
+          <Entry value="8" text="Double gyre (unsteady)"/>
+          <Entry value="9" text="Rotating grid (unsteady, moving grid)"/>
+          <Entry value="10" text="Vortex street past a cylinder (unsteady)"/>
         </EnumerationDomain>
-        <Documentation>The analytic case.</Documentation>
+        <Documentation>The analytic case. The unsteady ones (double gyre, rotating grid, vortex
+          street) are time series of NumberOfTimeSteps steps, TimeStepSpacing apart.</Documentation>
       </IntVectorProperty>
       <IntVectorProperty name="Dimensions" command="SetDimensions" number_of_elements="3"
                          default_values="16 16 16">
@@ -506,6 +510,21 @@
         <BooleanDomain name="bool"/>
         <Documentation>Cylinder: radial lines from the axis (a singular line).</Documentation>
       </IntVectorProperty>
+      <IntVectorProperty name="NumberOfTimeSteps" command="SetNumberOfTimeSteps"
+                         number_of_elements="1" default_values="21">
+        <IntRangeDomain name="range" min="1" max="1000000"/>
+        <Documentation>Unsteady cases: the number of time steps.</Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="TimeStepSpacing" command="SetTimeStepSpacing"
+                            number_of_elements="1" default_values="0.5">
+        <DoubleRangeDomain name="range" min="1e-12" max="1e12"/>
+        <Documentation>Unsteady cases: the time between steps (the double gyre and the rotating
+          grid have a period of 10, the vortex street of 5).</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="TimestepValues" information_only="1" repeatable="1">
+        <TimeStepsInformationHelper/>
+        <Documentation>The times of the unsteady cases' steps, for the animation.</Documentation>
+      </DoubleVectorProperty>
       <Hints>
         <ShowInMenu category="CurviFlow"/>
       </Hints>

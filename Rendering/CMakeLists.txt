@@ -53,10 +53,11 @@ vtk_module_add_module(CurviFlow::Rendering
     vtkCurvilinearSliceMapperAdaptive.cxx vtkCurvilinearSliceMapperReference.cxx
     vtkCurvilinearSliceMapperView.cxx
     CurviFlowPipelineReport.cxx CurviFlowSceneContext.cxx CurviFlowTextureBudget.cxx
-    CurviFlowTextureLook.cxx
+    CurviFlowTextureLook.cxx CurviFlowUnsteadyStage.cxx
   NOWRAP_HEADERS CurviFlowPipelineDefaults.h CurviFlowPipelineReport.h CurviFlowSceneContext.h
     CurviFlowTextureBudget.h CurviFlowTextureLook.h
   PRIVATE_HEADERS ${shader_headers} ${private_headers} vtkGPUTextureAdvectorPassScope.h
+    CurviFlowUnsteadyStage.h
     vtkCurvilinearSliceMapperFrame.h vtkCurvilinearSliceMapperInternals.h)
 
 find_package(X11)

@@ -5,6 +5,7 @@
 #include "vtkCurvilinearSliceMapper.h"
 #include "vtkDataArray.h"
 #include "vtkDataObject.h"
+#include "vtkDataSet.h"
 #include "vtkFieldData.h"
 #include "vtkTextureAdvection.h"
 
@@ -190,6 +191,8 @@ std::string PipelineReport::Text() const
     << "seeds:            " << SeedsLine(*this) << "\n";
   if (!this->Focus.empty())
     r << "focus:            " << this->Focus << "\n";
+  if (!this->Unsteady.empty())
+    r << "unsteady:         " << this->Unsteady << "\n";
   return r.str();
 }
 
@@ -239,6 +242,16 @@ long long LocatedSeeds(vtkDataObject* advected, long long& points)
   }
   points = static_cast<long long>(found.size());
   return std::count(found.begin(), found.end(), 1);
+}
+
+std::string SeedsOutside(vtkDataSet* grid)
+{
+  double b[6];
+  grid->GetBounds(b);
+  std::ostringstream m;
+  m << "the seeds lie entirely outside the grid (no seed located); the grid spans x [" << b[0]
+    << ", " << b[1] << "], y [" << b[2] << ", " << b[3] << "], z [" << b[4] << ", " << b[5] << "]";
+  return m.str();
 }
 
 } // namespace curviflow

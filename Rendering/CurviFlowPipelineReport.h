@@ -17,6 +17,7 @@
 
 class vtkCurvilinearSliceMapper;
 class vtkDataObject;
+class vtkDataSet;
 class vtkTextureAdvection;
 
 namespace curviflow
@@ -46,6 +47,7 @@ struct CURVIFLOWRENDERING_EXPORT PipelineReport
   SeedReport Seeds;
   long long SeedsLocated = 0, SeedPoints = 0; ///< dye at P-Space seeds
   std::string Focus;                          ///< what the focus did ("" without one)
+  std::string Unsteady; ///< the advection through a time series ("" without one)
   // The slicing (the mapper's settings and its last frame).
   int Mode = 0; ///< vtkCurvilinearSliceMapper::ModeType
   int Cluster[3] = { 2, 2, 2 };
@@ -80,6 +82,8 @@ CURVIFLOWRENDERING_EXPORT std::string CSpaceQualityOf(vtkDataObject* cspaceOutpu
 /// The seeds that some block of the advection's output located (one on an interface is in
 /// both), of all seed points (@p points).
 CURVIFLOWRENDERING_EXPORT long long LocatedSeeds(vtkDataObject* advected, long long& points);
+/// Why seeds that all lie outside @p grid cannot be drawn, with the grid's extent.
+CURVIFLOWRENDERING_EXPORT std::string SeedsOutside(vtkDataSet* grid);
 
 /// The report's name of a vtkCurvilinearSliceMapper mode ("percell", "clustered", ...).
 CURVIFLOWRENDERING_EXPORT const char* ModeName(int mode);

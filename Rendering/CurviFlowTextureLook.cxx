@@ -1,6 +1,13 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "CurviFlowTextureLook.h"
 
+#include "CurviFlowPipelineDefaults.h"
+
+#include "CurviFlowSeedRegion.h"
+#include "vtkCurviFlowOpacityFocus.h"
+#include "vtkCurvilinearSliceMapper.h"
+#include "vtkExecutive.h"
+
 #include "vtkColorTransferFunction.h"
 #include "vtkDataArray.h"
 #include "vtkDiscretizableColorTransferFunction.h"
@@ -110,5 +117,36 @@ Coloring ColoringOf(vtkVolumeProperty* property, const std::string& pointArray)
   c.Opacity = byArray || !colors ? nullptr : opacity;
   c.Focus = byArray && colors && colors->GetEnableOpacityMapping() ? opacity : nullptr;
   return c;
+}
+void TextureLook::SetMaterial(vtkVolumeProperty* property)
+{
+  property->SetInterpolationTypeToLinear();
+  property->SetAmbient(defaults::ShadeAmbient);
+  property->SetDiffuse(defaults::ShadeDiffuse);
+  property->SetSpecular(defaults::ShadeSpecular);
+  property->SetSpecularPower(defaults::ShadeSpecularPower);
+}
+
+bool TextureLook::ApplyFocus(vtkCurviFlowOpacityFocus* stage, vtkCurvilinearSliceMapper* mapper,
+  vtkAlgorithmOutput* grid, std::string& summary, std::string& error)
+{
+  summary.clear();
+  stage->SetInputConnection(grid);
+  const bool none = stage->GetFeature() == vtkCurviFlowOpacityFocus::NO_FOCUS;
+  mapper->SetInputConnection(none ? grid : stage->GetOutputPort());
+  if (none)
+  {
+    mapper->SetOpacityModulationArrayName(nullptr);
+    return true;
+  }
+  if (!stage->GetExecutive()->Update())
+  {
+    error = std::string("The focus failed: ") + stage->GetLastError();
+    return false;
+  }
+  mapper->SetOpacityModulationArrayName(stage->IsActive() ? FocusArrayName : nullptr);
+  mapper->SetOpacityModulationRange(0.0, stage->IsActive() ? stage->GetTop() : 1.0);
+  summary = stage->Describe();
+  return true;
 }
 } // namespace curviflow

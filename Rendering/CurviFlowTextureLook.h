@@ -15,7 +15,10 @@
 #include <string>
 #include <vector>
 
+class vtkAlgorithmOutput;
 class vtkColorTransferFunction;
+class vtkCurviFlowOpacityFocus;
+class vtkCurvilinearSliceMapper;
 class vtkPiecewiseFunction;
 class vtkStructuredGrid;
 class vtkVolumeProperty;
@@ -45,6 +48,18 @@ public:
    */
   bool Apply(const std::vector<vtkStructuredGrid*>& grids, const LookSettings& s,
     vtkVolumeProperty* property, std::string& error);
+
+  /**
+   * The opacity focus @p stage (its feature and arrays set) on @p grid for @p mapper: the
+   * mapper reads the stage's output and modulates its opacity by the focus array over
+   * [0, top], or reads @p grid itself for NO_FOCUS. @p summary says what the focus did. False
+   * (with @p error) when the stage fails.
+   */
+  /// Linear interpolation and the shading material (CurviFlowPipelineDefaults.h) on @p property.
+  static void SetMaterial(vtkVolumeProperty* property);
+
+  static bool ApplyFocus(vtkCurviFlowOpacityFocus* stage, vtkCurvilinearSliceMapper* mapper,
+    vtkAlgorithmOutput* grid, std::string& summary, std::string& error);
 
 private:
   vtkNew<vtkColorTransferFunction> Colors;

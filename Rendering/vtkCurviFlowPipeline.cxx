@@ -8,7 +8,9 @@
 #include "CurviFlowSeedRegion.h"
 #include "CurviFlowTextureBudget.h"
 #include "CurviFlowTextureLook.h"
+#include "CurviFlowUnsteadyStage.h"
 #include "FlowScaleKernel.h"
+#include "vtkBoundingBox.h"
 #include "vtkCToCSpaceResample.h"
 #include "vtkCurviFlowOpacityFocus.h"
 #include "vtkCurviFlowSeedRegionStage.h"
@@ -35,6 +37,7 @@
 #include "vtkStructuredGrid.h"
 #include "vtkTimerLog.h"
 #include "vtkTrivialProducer.h"
+#include "vtkUnsteadyTextureAdvection.h"
 #include "vtkVolume.h"
 #include "vtkVolumeProperty.h"
 #include "vtkWeakPointer.h"
@@ -58,18 +61,8 @@ public:
   vtkNew<vtkActor> Walls;
   std::vector<vtkStructuredGrid*> Grids;
   std::vector<vtkImageData*> Images;
+  curviflow::UnsteadyStage Unsteady;
 };
-
-namespace
-{
-/// The length of the diagonal of @p bounds.
-double Diagonal(const double b[6])
-{
-  return std::sqrt(
-    (b[1] - b[0]) * (b[1] - b[0]) + (b[3] - b[2]) * (b[3] - b[2]) + (b[5] - b[4]) * (b[5] - b[4]));
-}
-
-} // namespace
 
 vtkCurviFlowPipeline::vtkCurviFlowPipeline()
   : InitialTexture(vtkTextureAdvection::SPARSE_NOISE)
@@ -95,11 +88,7 @@ vtkCurviFlowPipeline::vtkCurviFlowPipeline()
   this->Advection->UseFlowTermDefaults();
   this->Advection->SetAttenuation(0.0); // (the trails fade by TrailBodyLengths)
   this->Mapper->SetTextureConnection(this->Advection->GetOutputPort());
-  this->Property->SetInterpolationTypeToLinear();
-  this->Property->SetAmbient(curviflow::defaults::ShadeAmbient);
-  this->Property->SetDiffuse(curviflow::defaults::ShadeDiffuse);
-  this->Property->SetSpecular(curviflow::defaults::ShadeSpecular);
-  this->Property->SetSpecularPower(curviflow::defaults::ShadeSpecularPower);
+  curviflow::TextureLook::SetMaterial(this->Property);
   this->SliceMode = this->Mapper->GetMode(); // (the mapper's defaults)
   this->Mapper->GetClusterSize(this->ClusterSize);
   curviflow::Palette palette;
@@ -312,13 +301,20 @@ vtkDataObject* vtkCurviFlowPipeline::UpdateInput()
     this->Fail("No input: give a vtkStructuredGrid or a multi-block of them.");
     return nullptr;
   }
-  if (!producer->GetExecutive()->Update(in->GetIndex()))
+  std::string error;
+  curviflow::UnsteadyStage& series = this->Internals->Unsteady;
+  if (series.Detect(in)) // (the steady stages see the grid at the start, as data of its own)
   {
-    this->Fail("The input's pipeline failed.");
+    in = series.StartGrid(
+      in, this->UseSeriesTimeRange ? series.GetTimes().front() : this->TimeRange[0], error);
+    producer = in ? in->GetProducer() : nullptr;
+  }
+  if (!producer || !producer->GetExecutive()->Update(in->GetIndex()))
+  {
+    this->Fail(error.empty() ? "The input's pipeline failed." : error);
     return nullptr;
   }
   vtkDataObject* data = producer->GetOutputDataObject(in->GetIndex());
-  std::string error;
   this->Internals->Grids.clear();
   if (!curviflow::StructuredLeaves(data, this->Internals->Grids, error) ||
     this->Internals->Grids.empty() || this->Internals->Grids[0]->GetNumberOfPoints() == 0)
@@ -435,7 +431,8 @@ void vtkCurviFlowPipeline::ConfigureAdvection(vtkDataObject* input)
                                                             : curviflow::DefaultBodyLengthsPerStep);
   adv->SetTrailBodyLengths(
     adv->GetScheme() == vtkTextureAdvection::LEVEL_SET ? 0.0 : this->TrailBodyLengths);
-  adv->SetNumberOfSteps(this->NumberOfSteps);
+  // (A series: the steady advection gives the step and the fading; the unsteady one advects.)
+  adv->SetNumberOfSteps(this->Internals->Unsteady.IsSeries() ? 0 : this->NumberOfSteps);
   adv->SetTimeStep(this->TimeStep);
   adv->SetContinuousInjection(this->ContinuousInjection);
   adv->SetBackend(
@@ -475,51 +472,21 @@ bool vtkCurviFlowPipeline::CheckSeeds()
   if (this->InitialTexture != vtkTextureAdvection::DYE_SEEDS)
     return true;
   r.SeedsLocated = curviflow::LocatedSeeds(this->Advection->GetOutputDataObject(0), r.SeedPoints);
-  if (r.SeedsLocated > 0 || r.SeedPoints == 0)
-    return true;
-  double b[6];
-  this->Internals->Grids[0]->GetBounds(b);
-  std::ostringstream m;
-  m << "the seeds lie entirely outside the grid (no seed located); the grid spans x [" << b[0]
-    << ", " << b[1] << "], y [" << b[2] << ", " << b[3] << "], z [" << b[4] << ", " << b[5] << "]";
-  return this->Fail(m.str());
+  return r.SeedsLocated > 0 || r.SeedPoints == 0 ||
+    this->Fail(curviflow::SeedsOutside(this->Internals->Grids[0]));
 }
 
 bool vtkCurviFlowPipeline::ConfigureFocus()
 {
-  curviflow::PipelineReport& r = this->Internals->Report;
-  r.Focus.clear();
   vtkCurviFlowOpacityFocus* stage = this->FocusStage;
-  stage->SetInputConnection(this->GridPort);
   stage->SetFeature(this->Focus);
   stage->SetVectorsName(this->ResolvedVectors().c_str());
   stage->SetArrayName(this->FocusArrayName.c_str());
   stage->SetFunction(this->FocusFunction);
-  this->Mapper->SetInputConnection(
-    this->Focus == NO_FOCUS ? this->GridPort : stage->GetOutputPort());
-  if (this->Focus == NO_FOCUS)
-  {
-    this->Mapper->SetOpacityModulationArrayName(nullptr);
-    return true;
-  }
-  if (!stage->GetExecutive()->Update())
-    return this->Fail(std::string("The focus failed: ") + stage->GetLastError());
-  const double top = stage->GetTop();
-  this->Mapper->SetOpacityModulationArrayName(
-    stage->IsActive() ? curviflow::FocusArrayName : nullptr);
-  this->Mapper->SetOpacityModulationRange(0.0, stage->IsActive() ? top : 1.0);
-  std::ostringstream s;
-  if (this->Focus == ARRAY_FUNCTION)
-    s << "opacity times the opacity function of '" << this->FocusArrayName << "'"
-      << (stage->IsActive() ? "" : " (no such point array: the texture as it is)");
-  else if (!(top > 0.0))
-    s << "the " << (this->Focus == Q_CRITERION ? "q" : "vorticity")
-      << " feature is zero everywhere: no focus, the texture as it is";
-  else
-    s << "opacity times " << (this->Focus == Q_CRITERION ? "the Q-criterion" : "|vorticity|")
-      << " / " << top << " (its 95th percentile), clamped to 1";
-  r.Focus = s.str();
-  return true;
+  std::string error;
+  return curviflow::TextureLook::ApplyFocus(
+           stage, this->Mapper, this->GridPort, this->Internals->Report.Focus, error) ||
+    this->Fail(error);
 }
 
 bool vtkCurviFlowPipeline::ConfigureLook()
@@ -537,7 +504,7 @@ bool vtkCurviFlowPipeline::ConfigureLook()
   this->Mapper->SetPreIntegration(this->PreIntegration && !reference);
   double bounds[6];
   this->Mapper->GetBounds(bounds); // (all blocks)
-  const double diagonal = Diagonal(bounds);
+  const double diagonal = vtkBoundingBox(bounds).GetDiagonalLength();
   if (this->SampleDistance > 0.0 || this->SlicesPerDiagonal > 0)
     this->Mapper->SetSampleDistance(
       this->SampleDistance > 0.0 ? this->SampleDistance : diagonal / this->SlicesPerDiagonal);
@@ -610,10 +577,36 @@ bool vtkCurviFlowPipeline::Update()
     this->AdvancedSteps = 0;
     this->Mapper->SetTextureProvider(nullptr);
   }
+  this->Mapper->SetTextureConnection(this->Advection->GetOutputPort());
   if (!this->CheckSeeds() || !this->ConfigureFocus() || !this->ConfigureLook())
+    return false;
+  if (this->Internals->Unsteady.IsSeries() && !this->UpdateSeries())
     return false;
   this->FillReport();
   return true;
+}
+
+bool vtkCurviFlowPipeline::UpdateSeries()
+{
+  curviflow::UnsteadySettings s;
+  s.WholeSeries = this->UseSeriesTimeRange;
+  std::copy(this->TimeRange, this->TimeRange + 2, s.Range);
+  s.To = this->AdvectionTime;
+  s.ContinuousInjection = this->ContinuousInjection;
+  s.Vectors = this->ResolvedVectors();
+  s.Steady = this->Advection;               // (its step, fading, scheme and pulses)
+  s.GridToMapper = this->Focus == NO_FOCUS; // (a moving grid drawn at the time reached)
+  std::string error;
+  if (!this->Internals->Unsteady.Advect(
+        this->Input, s, this->CSpace, this->Seeding->GetOutputDataObject(0), this->Mapper, error))
+    return this->Fail(error);
+  this->Internals->Report.AdvectionSeconds = this->Internals->Unsteady.GetSeconds();
+  return true;
+}
+
+const std::vector<double>& vtkCurviFlowPipeline::GetTimeSteps() const
+{
+  return this->Internals->Unsteady.GetTimes();
 }
 
 void vtkCurviFlowPipeline::FillReport()
@@ -630,6 +623,7 @@ void vtkCurviFlowPipeline::FillReport()
   r.InitialTexture = this->InitialTexture; // (the advection's is the seeding's output)
   r.SeedRegion = this->SeedRegionStage->GetEnabled();
   r.Seeds = this->SeedRegionStage->GetLastReport();
+  r.Unsteady = this->Internals->Unsteady.Summary();
 }
 
 const curviflow::PipelineReport& vtkCurviFlowPipeline::GetReport()
@@ -658,6 +652,13 @@ bool vtkCurviFlowPipeline::Advance(int steps)
   this->LastError.clear();
   if (steps <= 0)
     return true;
+  this->AdvancedSteps += steps;
+  if (this->Internals->Unsteady.IsSeries())
+  {
+    // Physical time moves on by that many steps; the advection continues from where it is.
+    vtkUnsteadyTextureAdvection* u = this->Internals->Unsteady.GetAdvection();
+    return this->AdvanceTo(u->GetLastTime() + steps * u->GetLastTimeStep());
+  }
   if (this->AnimatesOnGPU())
   {
     // The texture stays on the GPU; the mapper draws the advection's current one.
@@ -671,24 +672,21 @@ bool vtkCurviFlowPipeline::Advance(int steps)
     // On the CPU: the run again, that many steps longer (at the next render's update).
     this->Advection->SetNumberOfSteps(this->Advection->GetNumberOfSteps() + steps);
   }
-  this->AdvancedSteps += steps;
   return true;
+}
+
+bool vtkCurviFlowPipeline::AdvanceTo(double time)
+{
+  this->LastError.clear();
+  if (!this->Internals->Unsteady.IsSeries())
+    return this->Fail("AdvanceTo needs a time series on the input (two or more TIME_STEPS).");
+  this->AdvectionTime = time;
+  return this->UpdateSeries();
 }
 
 int vtkCurviFlowPipeline::SettleFrameTime(vtkRenderWindow* window)
 {
-  int frames = 0;
-  double tau = 0.0;
-  while (window && this->Mapper->GetMode() == vtkCurvilinearSliceMapper::ADAPTIVE &&
-    this->Mapper->GetFrameTimeTarget() > 0.0 && frames < MaximumTrialFrames &&
-    tau != this->Mapper->GetLastTau())
-  {
-    tau = this->Mapper->GetLastTau();
-    window->Render();
-    ++frames;
-  }
-  this->Internals->Report.TrialFrames = frames;
-  return frames;
+  return this->Internals->Report.TrialFrames = this->Mapper->SettleTau(window, MaximumTrialFrames);
 }
 
 bool vtkCurviFlowPipeline::AddContext(vtkRenderer* renderer)
@@ -788,6 +786,9 @@ void vtkCurviFlowPipeline::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "FocusFunction: " << this->FocusFunction.GetPointer() << "\n";
   os << indent << "Palette: " << this->Palette << "\n";
   os << indent << "AdvancedSteps: " << this->AdvancedSteps << "\n";
+  os << indent << "UseSeriesTimeRange: " << this->UseSeriesTimeRange << "\n";
+  os << indent << "TimeRange: " << this->TimeRange[0] << " " << this->TimeRange[1] << "\n";
+  os << indent << "AdvectionTime: " << this->AdvectionTime << "\n";
   os << indent << "Resample: " << this->CSpace.GetPointer() << "\n";
   os << indent << "SeedRegionStage: " << this->SeedRegionStage.GetPointer() << "\n";
   os << indent << "Seeding: " << this->Seeding.GetPointer() << "\n";

@@ -49,6 +49,7 @@
 
 #include <memory> // for the report
 #include <string> // for names
+#include <vector> // for the time steps
 
 class vtkActor;
 class vtkAlgorithmOutput;
@@ -192,6 +193,27 @@ public:
   vtkBooleanMacro(Animated, bool);
   ///@}
   ///@{
+  /**
+   * Time series: an input whose producer publishes two or more TIME_STEPS (e.g.
+   * vtkCurviFlowReader on a .pvd) is advected through physical time (CurviFlowUnsteadyStage.h,
+   * vtkUnsteadyTextureAdvection; on the CPU) from the start of the interval (UseSeriesTimeRange,
+   * the default: the whole series, else TimeRange) to AdvectionTime (clamped to the interval;
+   * default its end), with the velocity relative to a moving grid (vtkGridMotionVelocity). The
+   * steady stages see the grid at the interval's start; the step is the flow-term step there;
+   * NumberOfSteps does not apply. Advance(steps) moves AdvectionTime on by that many steps.
+   * GetTimeSteps() gives the stored times after Update (empty: no series).
+   */
+  vtkSetMacro(UseSeriesTimeRange, bool);
+  vtkGetMacro(UseSeriesTimeRange, bool);
+  vtkBooleanMacro(UseSeriesTimeRange, bool);
+  vtkSetVector2Macro(TimeRange, double);
+  vtkGetVector2Macro(TimeRange, double);
+  curviflowSetRangeMacro(AdvectionTime, double, -1e300, 1e300, "Advection Time");
+  vtkGetMacro(AdvectionTime, double);
+  const std::vector<double>& GetTimeSteps() const;
+  ///@}
+
+  ///@{
   /// CPU, GPU (with a CPU fall-back) or AUTOMATIC (default).
   curviflowSetRangeMacro(Backend, int, CPU, AUTOMATIC, "Advection Backend");
   vtkGetMacro(Backend, int);
@@ -283,6 +305,9 @@ public:
    * that many more steps. False (with an error) when it cannot.
    */
   bool Advance(int steps);
+  /// A time series: advect on to @p time (continuing forward, from the start for an earlier
+  /// time; AdvectionTime). False (with an error) for an input that is no series.
+  bool AdvanceTo(double time);
   /// True when Advance continues on the GPU (the last update ran there, as one field).
   bool AnimatesOnGPU();
   /// Steps advanced since the last update.
@@ -365,6 +390,8 @@ protected:
     return this->Backend == CPU ? "cpu" : this->Backend == GPU ? "gpu" : "auto";
   }
   bool CheckSeeds();
+  /// The advection through a time series and the mapper's texture and grid from it.
+  bool UpdateSeries();
   bool ConfigureLook();
   bool ConfigureFocus();
   /// The walls shown when visible, ShowWalls is on and the wall search has its input.
@@ -412,6 +439,9 @@ protected:
   vtkSmartPointer<vtkPiecewiseFunction> FocusFunction;
   std::string Palette = "paraview";
   int AdvancedSteps = 0;
+  bool UseSeriesTimeRange = true;
+  double TimeRange[2] = { 0.0, 0.0 };
+  double AdvectionTime = 1e300;
   std::string LastError;
 
   vtkSmartPointer<vtkAlgorithmOutput> Input;

@@ -77,6 +77,7 @@ class vtkCurvilinearTextureProvider;
 class vtkDataArray;
 class vtkShaderProgram;
 class vtkOpenGLRenderWindow;
+class vtkRenderWindow;
 class vtkWindow;
 
 class CURVIFLOWRENDERING_EXPORT vtkCurvilinearSliceMapper : public vtkVolumeMapper
@@ -129,6 +130,9 @@ public:
    */
   void SetFrameTimeTarget(double seconds);
   vtkGetMacro(FrameTimeTarget, double);
+  /// ADAPTIVE with a frame-time target: render @p window until τ settles (at most
+  /// @p maximumFrames frames; none otherwise); the frames rendered.
+  int SettleTau(vtkRenderWindow* window, int maximumFrames);
   static constexpr double MinimumTargetTau = 0.25;
   static constexpr double MaximumTargetTau = 64.0;
   static constexpr double FrameTimeTauStep = 1.5;

@@ -2,6 +2,8 @@
 // vtkCurvilinearSliceMapper's ADAPTIVE mode: τ, and the frame-time target that chooses it.
 #include "vtkCurvilinearSliceMapper.h"
 
+#include "vtkRenderWindow.h"
+
 #include <algorithm>
 #include <cmath>
 
@@ -74,4 +76,18 @@ void vtkCurvilinearSliceMapper::AdaptTau(double seconds)
     tau = std::max(tau / FrameTimeTauStep, lowest);
   }
   this->TargetTau = tau;
+}
+
+int vtkCurvilinearSliceMapper::SettleTau(vtkRenderWindow* window, int maximumFrames)
+{
+  int frames = 0;
+  double tau = 0.0;
+  while (window && this->Mode == ADAPTIVE && this->FrameTimeTarget > 0.0 &&
+    frames < maximumFrames && tau != this->LastTau)
+  {
+    tau = this->LastTau;
+    window->Render();
+    ++frames;
+  }
+  return frames;
 }

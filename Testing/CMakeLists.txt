@@ -46,6 +46,33 @@ add_test(NAME CurviFlow::Example-data-input
 set_tests_properties(CurviFlow::Example-data-input PROPERTIES LABELS "CurviFlow::Examples"
   FIXTURES_SETUP data-input-files)
 
+# The reader on a .pvd time series written by curviflow-series' writer (issue 27): times, the
+# step at a time, one file read per step, steps unlike step 0, bad .pvd files.
+add_executable(TestSeriesReader TestSeriesReader.cxx)
+target_include_directories(TestSeriesReader PRIVATE "${PROJECT_SOURCE_DIR}/Testing/Include"
+  "${PROJECT_SOURCE_DIR}/Examples")
+target_link_libraries(TestSeriesReader PRIVATE CurviFlow::Filters CurviFlow::IO VTK::IOXML
+  VTK::vtksys)
+vtk_module_autoinit(TARGETS TestSeriesReader MODULES CurviFlow::Filters VTK::IOXML)
+add_test(NAME CurviFlow::Example-series-reader
+  COMMAND TestSeriesReader "${CMAKE_BINARY_DIR}/Testing/Temporary/series-reader")
+set_tests_properties(CurviFlow::Example-series-reader PROPERTIES LABELS "CurviFlow::Examples")
+# curviflow-series writes its series and says so; an output it cannot write is an error.
+curviflow_add_output_test(NAME CurviFlow::Example-curviflow-series
+  COMMAND curviflow-series --case vortex-street --dims 9 17 2 --steps 3 --spacing 0.25
+    --out "${CMAKE_BINARY_DIR}/Testing/Temporary/curviflow-series/street.pvd"
+  MATCH "wrote: [^\n]*/street.pvd: 3 steps of vortex-street \\(9 x 17 x 2 nodes\\), t = 0 to 0.5 \\(period 5\\)"
+  FAIL "rror" LABELS "CurviFlow::Examples")
+curviflow_add_output_test(NAME CurviFlow::Example-curviflow-series-unwritable
+  COMMAND curviflow-series --case double-gyre --dims 5 4 2 --steps 2
+    --out "${CMAKE_BINARY_DIR}/CMakeCache.txt/series/gyre.pvd"
+  MATCH "curviflow-series: error: cannot create the folder [^\n]*CMakeCache.txt/series" EXIT_CODE 1
+  LABELS "CurviFlow::Examples")
+curviflow_add_output_test(NAME CurviFlow::Example-curviflow-series-bad-option
+  COMMAND curviflow-series --case double-gyre --dims 1 4 2 --out x.pvd
+  MATCH "--dims takes 3 integers in \\[2, 100000\\], not '1'" EXIT_CODE 2
+  LABELS "CurviFlow::Examples")
+
 # The plain VTK Python example on every format it reads (the files above, ../shared/data).
 if (CURVIFLOW_PYTHON_PACKAGE_DIR)
   add_test(NAME CurviFlow::Example-python-picture

@@ -24,7 +24,8 @@ vtk_add_test_cxx(CurviFlowFiltersCxxTests tests
   TestBlockConnectivity.cxx
   TestBlockHalo.cxx
   TestChimera.cxx
-  TestUnsteadyAdvection.cxx)
+  TestUnsteadyAdvection.cxx
+  TestUnsteadyFlows.cxx)
 vtk_test_cxx_executable(CurviFlowFiltersCxxTests tests
   DISABLE_FLOATING_POINT_EXCEPTIONS)
 target_compile_definitions(CurviFlowFiltersCxxTests PRIVATE

@@ -296,7 +296,9 @@ int CheckStreamlineTurns()
 int CheckSourceAndResample()
 {
   vtkNew<vtkCurvilinearFlowSource> src;
-  src->SetCase(99);
+  src->SetCase(99); // clamped to the last case
+  CF_CHECK(src->GetCase() == vtkCurvilinearFlowSource::VORTEX_STREET);
+  src->SetCaseToDeltaWingVortex();
   CF_CHECK(src->GetCase() == vtkCurvilinearFlowSource::DELTA_WING_VORTEX);
   CF_CHECK(std::string(src->GetCaseAsString()) == "DeltaWingVortex");
   std::ostringstream printed;

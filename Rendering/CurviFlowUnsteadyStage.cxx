@@ -1,0 +1,234 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "CurviFlowUnsteadyStage.h"
+
+#include "CurviFlowFieldContract.h"
+
+#include "vtkAlgorithmOutput.h"
+#include "vtkCToCSpaceResample.h"
+#include "vtkCommand.h"
+#include "vtkCurvilinearSliceMapper.h"
+#include "vtkDataSetAttributes.h"
+#include "vtkExecutive.h"
+#include "vtkGridMotionVelocity.h"
+#include "vtkInformation.h"
+#include "vtkStreamingDemandDrivenPipeline.h"
+#include "vtkTemporalInterpolator.h"
+#include "vtkTextureAdvection.h"
+#include "vtkTimerLog.h"
+#include "vtkTrivialProducer.h"
+#include "vtkUnsteadyTextureAdvection.h"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+namespace curviflow
+{
+namespace
+{
+/// Keeps the last error message of the stages it observes.
+class LastError : public vtkCommand
+{
+public:
+  static LastError* New() { return new LastError; }
+  std::string Message;
+  void Execute(vtkObject*, unsigned long, void* data) override
+  {
+    this->Message = data ? static_cast<const char*>(data) : "";
+  }
+};
+
+/// A copy of @p data of its own (its own tree, the leaves' arrays shared).
+vtkSmartPointer<vtkDataObject> OwnCopy(vtkDataObject* data)
+{
+  vtkSmartPointer<vtkDataObject> copy;
+  if (data)
+  {
+    copy.TakeReference(data->NewInstance());
+    copy->ShallowCopy(data);
+  }
+  return copy;
+}
+
+/// The resample settings that shape the texture, from @p from onto @p to.
+void CopyResampleSettings(vtkCToCSpaceResample* from, vtkCToCSpaceResample* to)
+{
+  to->SetOutputDimensions(from->GetOutputDimensions());
+  to->SetSamplingFactor(from->GetSamplingFactor());
+  to->SetAxisSamplingFactors(from->GetAxisSamplingFactors());
+  to->SetPowerOfTwo(from->GetPowerOfTwo());
+  to->SetSingularityTolerance(from->GetSingularityTolerance());
+  to->SetDegenerateCellTolerance(from->GetDegenerateCellTolerance());
+  to->SetAutoDetectPeriodicity(from->GetAutoDetectPeriodicity());
+  to->SetPeriodicTolerance(from->GetPeriodicTolerance());
+  to->SetPeriodicAxes(from->GetPeriodicAxes());
+  to->SetUseBlanking(from->GetUseBlanking());
+  to->SetBlankingArrayName(from->GetBlankingArrayName());
+  to->SetSanitizeNonFiniteVectors(from->GetSanitizeNonFiniteVectors());
+  to->SetOutputPrecision(from->GetOutputPrecision());
+  to->SetMaximumOutputMemory(from->GetMaximumOutputMemory());
+}
+}
+
+UnsteadyStage::UnsteadyStage()
+{
+  this->CSpace->SetInputConnection(this->Motion->GetOutputPort());
+  this->CSpace->SetInputArrayToProcess(
+    0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, vtkDataSetAttributes::VECTORS);
+  this->Advection->SetInputConnection(this->CSpace->GetOutputPort());
+}
+
+UnsteadyStage::~UnsteadyStage() = default;
+
+bool UnsteadyStage::Detect(vtkAlgorithmOutput* input)
+{
+  this->Times.clear();
+  vtkAlgorithm* producer = input ? input->GetProducer() : nullptr;
+  if (!producer)
+    return false;
+  producer->UpdateInformation();
+  vtkInformation* info = producer->GetOutputInformation(input->GetIndex());
+  using SDDP = vtkStreamingDemandDrivenPipeline;
+  if (info && info->Has(SDDP::TIME_STEPS()))
+  {
+    const double* t = info->Get(SDDP::TIME_STEPS());
+    this->Times.assign(t, t + info->Length(SDDP::TIME_STEPS()));
+  }
+  return this->IsSeries();
+}
+
+void UnsteadyStage::Interval(const UnsteadySettings& s, double range[2]) const
+{
+  range[0] = s.WholeSeries ? this->Times.front() : s.Range[0];
+  range[1] = s.WholeSeries ? this->Times.back() : s.Range[1];
+}
+
+vtkAlgorithmOutput* UnsteadyStage::StartGrid(
+  vtkAlgorithmOutput* input, double start, std::string& error)
+{
+  vtkAlgorithm* producer = input->GetProducer();
+  if (producer != this->StartProducer || producer->GetMTime() != this->StartState ||
+    start != this->StartTime || !this->Start->GetOutputDataObject(0))
+  {
+    if (!producer->UpdateTimeStep(start))
+    {
+      error = "The input's pipeline failed at the start time " + std::to_string(start) + ".";
+      return nullptr;
+    }
+    this->Start->SetOutput(OwnCopy(producer->GetOutputDataObject(input->GetIndex())));
+    this->StartProducer = producer;
+    this->StartState = producer->GetMTime();
+    this->StartTime = start;
+  }
+  return this->Start->GetOutputPort();
+}
+
+bool UnsteadyStage::Configure(
+  const UnsteadySettings& s, vtkCToCSpaceResample* like, std::string& error)
+{
+  double range[2];
+  this->Interval(s, range);
+  if (!(std::isfinite(range[0]) && std::isfinite(range[1]) && range[0] <= range[1]))
+  {
+    error = "The time range (" + std::to_string(range[0]) + ", " + std::to_string(range[1]) +
+      ") is not an interval.";
+    return false;
+  }
+  if (s.Vectors.empty())
+    this->Motion->SetInputArrayToProcess(
+      0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, vtkDataSetAttributes::VECTORS);
+  else
+    this->Motion->SetInputArrayToProcess(
+      0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, s.Vectors.c_str());
+  CopyResampleSettings(like, this->CSpace);
+  vtkUnsteadyTextureAdvection* adv = this->Advection;
+  adv->UseSeriesTimeRangeOff();
+  adv->SetStartTime(range[0]);
+  adv->SetEndTime(std::min(std::max(s.To, range[0]), range[1]));
+  adv->SetContinuousInjection(s.ContinuousInjection);
+  if (vtkTextureAdvection* steady = s.Steady)
+  {
+    adv->SetTimeStep(steady->GetLastTimeStep());
+    adv->SetAttenuation(steady->GetLastAttenuation());
+    adv->SetScheme(steady->GetScheme() == vtkTextureAdvection::SEMI_LAGRANGIAN
+        ? vtkUnsteadyTextureAdvection::SEMI_LAGRANGIAN
+        : vtkUnsteadyTextureAdvection::MACCORMACK); // (no level set through time)
+    adv->SetInjectionPeriod(steady->GetInjectionPeriod());
+    adv->SetInjectionSteps(steady->GetInjectionSteps());
+  }
+  return true;
+}
+
+bool UnsteadyStage::Advect(vtkAlgorithmOutput* input, const UnsteadySettings& s,
+  vtkCToCSpaceResample* like, vtkDataObject* initial, vtkCurvilinearSliceMapper* mapper,
+  std::string& error)
+{
+  vtkNew<vtkTimerLog> clock;
+  clock->StartTimer();
+  this->Motion->SetInputConnection(input);
+  if (!this->Configure(s, like, error))
+    return false;
+  vtkUnsteadyTextureAdvection* adv = this->Advection;
+  if (adv->GetInputDataObject(1, 0) != initial)
+    adv->SetInitialTextureData(initial);
+  vtkNew<LastError> errors;
+  vtkAlgorithm* stages[3] = { this->Motion, this->CSpace, adv };
+  for (vtkAlgorithm* a : stages)
+    a->AddObserver(vtkCommand::ErrorEvent, errors);
+  const bool ok = adv->GetExecutive()->Update() != 0;
+  for (vtkAlgorithm* a : stages)
+    a->RemoveObserver(errors);
+  if (!ok)
+  {
+    error = "The unsteady advection failed: " +
+      (errors->Message.empty() ? std::string("a stage failed") : errors->Message);
+    return false;
+  }
+  this->Moving = this->Motion->GetLastMoving();
+  if (this->Moving)
+  {
+    // The moving grid at the time reached, between its stored steps.
+    this->Interpolator->SetInputConnection(input);
+    if (!this->Interpolator->UpdateTimeStep(adv->GetLastTime()))
+    {
+      error = "The grid could not be interpolated to the time reached.";
+      return false;
+    }
+    vtkDataObject* moved = this->Interpolator->GetOutputDataObject(0);
+    const std::vector<vtkDataObject*> leaves = LeavesOf(moved);
+    this->Current->SetOutput(OwnCopy(leaves.size() == 1 ? leaves[0] : moved));
+  }
+  mapper->SetTextureProvider(nullptr);
+  mapper->SetTextureConnection(this->TexturePort());
+  if (s.GridToMapper && this->Moving)
+    mapper->SetInputConnection(this->Current->GetOutputPort());
+  clock->StopTimer();
+  this->Seconds = clock->GetElapsedTime();
+  return true;
+}
+
+vtkAlgorithmOutput* UnsteadyStage::TexturePort()
+{
+  return this->Advection->GetOutputPort();
+}
+
+std::string UnsteadyStage::Summary() const
+{
+  if (!this->IsSeries())
+    return "";
+  vtkUnsteadyTextureAdvection* adv = this->Advection;
+  std::ostringstream s;
+  s << this->Times.size() << " stored steps in [" << this->Times.front() << ", "
+    << this->Times.back() << "]; advected " << adv->GetStartTime() << " -> " << adv->GetLastTime()
+    << " in " << adv->GetLastTotalSteps() << " steps of at most " << adv->GetLastTimeStep()
+    << " (this update " << adv->GetLastStepsTaken() << " steps, " << adv->GetLastStoredStepsRead()
+    << " stored steps read, " << (adv->GetLastContinued() ? "continued" : "from the start")
+    << ", at most " << adv->GetLastResidentFields() << " fields held); the grid "
+    << (!this->Moving
+           ? std::string("is static")
+           : std::string("moves (up to ") + std::to_string(this->Motion->GetLastGridSpeed()) +
+             (this->Motion->GetLastFromArray() ? ", the data's grid velocity)"
+                                               : ", estimated from its coordinates)"));
+  return s.str();
+}
+}
