@@ -25,7 +25,8 @@ vtk_add_test_cxx(CurviFlowFiltersCxxTests tests
   TestBlockHalo.cxx
   TestChimera.cxx
   TestUnsteadyAdvection.cxx
-  TestUnsteadyFlows.cxx)
+  TestUnsteadyFlows.cxx
+  TestUnsteadySeries.cxx)
 vtk_test_cxx_executable(CurviFlowFiltersCxxTests tests
   DISABLE_FLOATING_POINT_EXCEPTIONS)
 target_compile_definitions(CurviFlowFiltersCxxTests PRIVATE
