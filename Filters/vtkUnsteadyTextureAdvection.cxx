@@ -32,19 +32,33 @@ namespace
 /// The most steps one run may take (as vtkTextureAdvection's NumberOfSteps).
 constexpr double MaximumRunSteps = 1e6;
 
-/// The settings a run depends on: a request with other settings restarts.
+/// The settings a run depends on: a request with other settings restarts (and one with an
+/// initial texture of other values: InitialEquals).
 struct RunKey
 {
   std::vector<double> Values;
-  vtkDataObject* Initial = nullptr;
-  vtkMTimeType InitialTime = 0;
   std::vector<double> Times;
   bool operator==(const RunKey& o) const
   {
-    return this->Values == o.Values && this->Initial == o.Initial &&
-      this->InitialTime == o.InitialTime && this->Times == o.Times;
+    return this->Values == o.Values && this->Times == o.Times;
   }
 };
+
+/// Whether @p data's point scalars are @p values (an upstream that executes again for the same
+/// initial texture gives a new object of the same values).
+bool InitialEquals(vtkDataObject* data, const std::vector<float>& values)
+{
+  vtkImageData* image = vtkImageData::SafeDownCast(data);
+  vtkDataArray* s = image ? image->GetPointData()->GetScalars() : nullptr;
+  if (!s || s->GetNumberOfTuples() != static_cast<vtkIdType>(values.size()))
+    return false;
+  for (vtkIdType i = 0; i < s->GetNumberOfTuples(); ++i)
+  {
+    if (static_cast<float>(s->GetComponent(i, 0)) != values[i])
+      return false;
+  }
+  return true;
+}
 
 /// One stored step's C-Space velocity.
 struct StoredField
@@ -173,11 +187,10 @@ bool vtkUnsteadyTextureAdvection::BeginUpdate(vtkInformationVector** inputs)
     double(this->Scheme), double(this->Integrator), this->Attenuation,
     double(this->ContinuousInjection), double(this->InjectionPeriod), double(this->InjectionSteps),
     this->InflowValue, double(this->MaximumSubSteps), this->SubStepTexels };
-  key.Initial = vtkDataObject::GetData(inputs[1], 0);
-  key.InitialTime = key.Initial ? key.Initial->GetMTime() : 0;
   key.Times = t;
   const bool keep = this->State && this->State->Initialised && this->State->Key == key &&
-    end >= this->State->Time - slack;
+    end >= this->State->Time - slack &&
+    InitialEquals(vtkDataObject::GetData(inputs[1], 0), this->State->Initial);
   if (!keep)
   {
     this->State.reset(new Run);

@@ -7,10 +7,14 @@
 #include "vtkCToCSpaceResample.h"
 #include "vtkCommand.h"
 #include "vtkCurvilinearSliceMapper.h"
+#include "vtkDataArray.h"
 #include "vtkDataSetAttributes.h"
 #include "vtkExecutive.h"
 #include "vtkGridMotionVelocity.h"
 #include "vtkInformation.h"
+#include "vtkPointData.h"
+#include "vtkPointSet.h"
+#include "vtkPoints.h"
 #include "vtkStreamingDemandDrivenPipeline.h"
 #include "vtkTemporalInterpolator.h"
 #include "vtkTextureAdvection.h"
@@ -20,6 +24,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <sstream>
 
 namespace curviflow
@@ -48,6 +53,39 @@ vtkSmartPointer<vtkDataObject> OwnCopy(vtkDataObject* data)
     copy->ShallowCopy(data);
   }
   return copy;
+}
+
+/// Whether two data objects hold the same leaves, points and point arrays, value for value (a
+/// producer that re-executes for the same time gives new objects of the same content).
+bool SameContent(vtkDataObject* a, vtkDataObject* b)
+{
+  const std::vector<vtkDataObject*> la = LeavesOf(a), lb = LeavesOf(b);
+  if (!a || !b || la.size() != lb.size())
+    return false;
+  auto same = [](vtkDataArray* x, vtkDataArray* y)
+  {
+    return x && y && x->GetDataType() == y->GetDataType() &&
+      x->GetNumberOfValues() == y->GetNumberOfValues() &&
+      (x == y ||
+        std::memcmp(x->GetVoidPointer(0), y->GetVoidPointer(0),
+          x->GetNumberOfValues() * x->GetDataTypeSize()) == 0);
+  };
+  for (std::size_t n = 0; n < la.size(); ++n)
+  {
+    auto* ga = vtkPointSet::SafeDownCast(la[n]);
+    auto* gb = vtkPointSet::SafeDownCast(lb[n]);
+    if (!ga || !gb || !ga->GetPoints() || !gb->GetPoints() ||
+      !same(ga->GetPoints()->GetData(), gb->GetPoints()->GetData()) ||
+      ga->GetPointData()->GetNumberOfArrays() != gb->GetPointData()->GetNumberOfArrays())
+      return false;
+    for (int k = 0; k < ga->GetPointData()->GetNumberOfArrays(); ++k)
+    {
+      vtkDataArray* x = ga->GetPointData()->GetArray(k);
+      if (x && !same(x, gb->GetPointData()->GetArray(x->GetName())))
+        return false;
+    }
+  }
+  return true;
 }
 
 /// The resample settings that shape the texture, from @p from onto @p to.
@@ -115,7 +153,11 @@ vtkAlgorithmOutput* UnsteadyStage::StartGrid(
       error = "The input's pipeline failed at the start time " + std::to_string(start) + ".";
       return nullptr;
     }
-    this->Start->SetOutput(OwnCopy(producer->GetOutputDataObject(input->GetIndex())));
+    // (A producer that re-executes, or one behind a post filter, gives new objects: the held
+    // copy stays when it holds the same, so that the steady stages do not run again.)
+    vtkDataObject* data = producer->GetOutputDataObject(input->GetIndex());
+    if (start != this->StartTime || !SameContent(data, this->Start->GetOutputDataObject(0)))
+      this->Start->SetOutput(OwnCopy(data));
     this->StartProducer = producer;
     this->StartState = producer->GetMTime();
     this->StartTime = start;

@@ -623,13 +623,13 @@ void vtkCurviFlowPipeline::FillReport()
   r.InitialTexture = this->InitialTexture; // (the advection's is the seeding's output)
   r.SeedRegion = this->SeedRegionStage->GetEnabled();
   r.Seeds = this->SeedRegionStage->GetLastReport();
-  r.Unsteady = this->Internals->Unsteady.Summary();
 }
 
 const curviflow::PipelineReport& vtkCurviFlowPipeline::GetReport()
 {
   curviflow::PipelineReport& r = this->Internals->Report;
-  r.FromMapper(this->Mapper); // (the slicing of the last frame)
+  r.FromMapper(this->Mapper);                       // (the slicing of the last frame)
+  r.Unsteady = this->Internals->Unsteady.Summary(); // (the time reached)
   r.SlicesPerDiagonal = this->SlicesPerDiagonal;
   r.ColorArray = this->ColorArrayName;
   return r;

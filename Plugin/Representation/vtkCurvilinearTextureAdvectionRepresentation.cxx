@@ -5,6 +5,7 @@
 #include "CurviFlowSceneContext.h"
 #include "CurviFlowSetRange.h"
 
+#include "vtkAlgorithmOutput.h"
 #include "vtkCompositeDataSet.h"
 #include "vtkCurviFlowPipeline.h"
 #include "vtkCurvilinearSliceMapper.h"
@@ -15,6 +16,7 @@
 #include "vtkObjectFactory.h"
 #include "vtkPVRenderView.h"
 #include "vtkRenderer.h"
+#include "vtkStreamingDemandDrivenPipeline.h"
 #include "vtkVolumeProperty.h"
 
 vtkStandardNewMacro(vtkCurvilinearTextureAdvectionRepresentation);
@@ -104,6 +106,16 @@ int vtkCurvilinearTextureAdvectionRepresentation::RequestData(
     }
   }
   this->Pipeline->SetSeedData(this->Seeds);
+  // A time series: the pipeline asks the input's producer for its stored steps itself.
+  this->SeriesInput = nullptr;
+  vtkInformation* in = inputVector[0]->GetInformationObject(0);
+  using SDDP = vtkStreamingDemandDrivenPipeline;
+  if (in && in->Length(SDDP::TIME_STEPS()) >= 2 && this->GetNumberOfInputConnections(0) == 1)
+  {
+    this->SeriesInput = this->GetInputConnection(0, 0);
+    this->SeriesTime =
+      this->GetUpdateTimeValid() ? this->GetUpdateTime() : in->Get(SDDP::TIME_STEPS())[0];
+  }
   return this->Superclass::RequestData(request, inputVector, outputVector);
 }
 
@@ -129,7 +141,13 @@ int vtkCurvilinearTextureAdvectionRepresentation::ProcessViewRequest(
   {
     // The delivered grid feeds the pipeline (the texture is made here, before the render;
     // an animation advances here too, never inside the mapper's Render).
-    this->Pipeline->SetInputConnection(vtkPVRenderView::GetPieceProducer(inInfo, this));
+    if (this->SeriesInput)
+    {
+      this->Pipeline->SetInputConnection(this->SeriesInput);
+      this->Pipeline->SetAdvectionTime(this->SeriesTime);
+    }
+    else
+      this->Pipeline->SetInputConnection(vtkPVRenderView::GetPieceProducer(inInfo, this));
     this->UpdateTextureProperty();
     if (this->Pipeline->Update() && this->StepsPerFrame > 0 && this->Pipeline->AnimatesOnGPU())
     {
@@ -253,6 +271,8 @@ void vtkCurvilinearTextureAdvectionRepresentation::PrintSelf(ostream& os, vtkInd
   os << "\n" << indent << "AdvectedVectors (last asked): " << this->AdvectedVectors << "\n";
   os << indent << "Cache: " << this->Cache.GetPointer() << "\n";
   os << indent << "Seeds: " << this->Seeds.GetPointer() << "\n";
+  os << indent << "SeriesInput: " << this->SeriesInput.GetPointer() << "\n";
+  os << indent << "SeriesTime: " << this->SeriesTime << "\n";
   os << indent << "Pipeline:\n";
   this->Pipeline->PrintSelf(os, indent.GetNextIndent());
 }

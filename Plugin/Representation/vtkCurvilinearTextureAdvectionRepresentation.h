@@ -13,6 +13,13 @@
  * functions); with StepsPerFrame > 0 every render is preceded by the pipeline's Advance. The
  * texture is made where the grid is rendered; with several pieces (MPI), each rank shows its
  * own piece as a grid of its own.
+ *
+ * A time series (an input with two or more TIME_STEPS, e.g. ParaView's PVD reader) is advected
+ * through physical time up to ParaView's animation time (the representation's update time):
+ * the pipeline takes the representation's own input connection, whose producer it asks for
+ * each stored step (vtkCurviFlowPipeline, CurviFlowUnsteadyStage.h). Stepping the time forward
+ * continues the advection from where it is; a step back or a jump before it restarts from the
+ * series' start (vtkUnsteadyTextureAdvection's policy), with the advection's progress.
  */
 #ifndef vtkCurvilinearTextureAdvectionRepresentation_h
 #define vtkCurvilinearTextureAdvectionRepresentation_h
@@ -23,6 +30,7 @@
 
 #include <string> // for members
 
+class vtkAlgorithmOutput;
 class vtkCurviFlowPipeline;
 class vtkCurvilinearSliceMapper;
 
@@ -86,6 +94,9 @@ protected:
 
   vtkSmartPointer<vtkDataObject> Cache;
   vtkSmartPointer<vtkDataObject> Seeds;
+  /// A time series' connection (nullptr for data of one time) and the time to advect to.
+  vtkSmartPointer<vtkAlgorithmOutput> SeriesInput;
+  double SeriesTime = 0.0;
   vtkSmartPointer<vtkCurviFlowPipeline> Pipeline;
   int StepsPerFrame = 0;
   double BodyView[10] = { 0, 0, 0, 0, 0, 0, 0, 0, 0, 0 };

@@ -25,6 +25,11 @@ if (CURVIFLOW_PVPYTHON)
     "${CURVIFLOW_PVPYTHON}" "${representation}" "${CURVIFLOW_PARAVIEW_PLUGIN_FILE}"
     "${CURVIFLOW_DATA_DIR}" "${out}/pvpython"
     "${CMAKE_CURRENT_SOURCE_DIR}/Baselines/representation.png")
+  # A time series (a .pvd the test writes with curviflow-series) follows the animation time:
+  # forward continues, back restarts from the start.
+  curviflow_paraview_test(pvpython-series
+    "${CURVIFLOW_PVPYTHON}" "${CMAKE_CURRENT_SOURCE_DIR}/TestPluginSeries.py"
+    "${CURVIFLOW_PARAVIEW_PLUGIN_FILE}" "$<TARGET_FILE:curviflow-series>" "${out}/series")
   # The README's pvpython example, as written (walls, the representation, a legend, a PNG).
   curviflow_add_output_test(NAME CurviFlow::ParaView-pvpython-example
     COMMAND "${CURVIFLOW_PVPYTHON}" "${PROJECT_SOURCE_DIR}/Examples/Python/curviflow_paraview.py"
