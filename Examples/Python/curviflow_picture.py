@@ -3,11 +3,12 @@
 Debian's vtkmodules and this project's curviflow package on PYTHONPATH).
 
     curviflow_picture.py [DATA] [--xyz XYZ --q Q] [--array NAME] [--steps N] [--size W H]
-                         [--factor F] [--out PICTURE.png]
+                         [--factor F] [--time T0 T1] [--out PICTURE.png]
 
 DATA is a .vts, .pvts, .vtm (structured grids) or .cgns file (every structured zone; a cell
-velocity is moved to the points); --xyz/--q read PLOT3D (single or multi-grid, velocity =
-momentum / density): the library's vtkCurviFlowReader. Without either: the blunt fin of ../shared/data. The pipeline is the
+velocity is moved to the points), or a .pvd time series of them (advected through physical
+time, by default the whole series; --time T0 T1 to choose); --xyz/--q read PLOT3D (single or
+multi-grid, velocity = momentum / density): the library's vtkCurviFlowReader. Without either: the blunt fin of ../shared/data. The pipeline is the
 library's vtkCurviFlowPipeline with its defaults (the same as curviflow-render's and the
 ParaView representation's): the texture sized from the screen, noise spots along the walls and
 at the vortex cores streaking along the flow, blocks advected as one field across their
@@ -62,6 +63,8 @@ def main():
     p.add_argument("--factor", type=float, default=0.0,
                    help="texels per cell (default: from the screen, within the library's "
                         "memory and time budgets)")
+    p.add_argument("--time", type=float, nargs=2,
+                   help="a time series: advect from T0 to T1 (default: the whole series)")
     p.add_argument("--out", default="curviflow.png")
     args = p.parse_args()
     if not -1 <= args.steps <= 100000 or not all(16 <= s <= 8192 for s in args.size):
@@ -90,6 +93,11 @@ def main():
         pipeline.SetNumberOfSteps(args.steps)
     if args.factor > 0.0:
         pipeline.SetSamplingFactor(args.factor)
+    if args.time:
+        if not args.time[0] <= args.time[1]:
+            fail("--time T0 T1 with T0 <= T1, please")
+        pipeline.SetUseSeriesTimeRange(False)
+        pipeline.SetTimeRange(*args.time)
     # The body (the no-slip walls), the outline and a camera that sees the body across the flow.
     if not pipeline.AddContext(ren):
         fail(pipeline.GetLastError())
