@@ -181,6 +181,17 @@ double RobustTexelSpeed(vtkImageData* image, const ImageAdvectionField& field)
   return robust > 0.0 ? robust : field.MaximumTexelSpeed;
 }
 
+vtkSmartPointer<vtkDataObject> OwnCopy(vtkDataObject* data)
+{
+  vtkSmartPointer<vtkDataObject> copy;
+  if (data)
+  {
+    copy.TakeReference(data->NewInstance());
+    copy->ShallowCopy(data);
+  }
+  return copy;
+}
+
 void RequestWholeExtents(vtkInformationVector** inputs, int ports)
 {
   for (int port = 0; port < ports; ++port)

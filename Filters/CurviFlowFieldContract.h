@@ -13,6 +13,7 @@
 
 #include "CurviFlowFiltersModule.h" // for export macro
 #include "TextureAdvectionKernel.h" // for AdvectionField
+#include "vtkSmartPointer.h"        // for OwnCopy
 
 #include <cmath>
 #include <cstdint>
@@ -136,6 +137,10 @@ CURVIFLOWFILTERS_EXPORT std::string VolumeGridProblem(
  * grids, textures).
  */
 CURVIFLOWFILTERS_EXPORT void RequestWholeExtents(vtkInformationVector** inputs, int ports);
+
+/// A copy of @p data of its own (a new object and tree, the leaves' arrays shared; nullptr for
+/// nullptr): what a stage keeps of an upstream output that the next execution refills.
+CURVIFLOWFILTERS_EXPORT vtkSmartPointer<vtkDataObject> OwnCopy(vtkDataObject* data);
 
 /// @p data itself when it is not a vtkDataObjectTree (nothing for nullptr), else its
 /// non-empty leaves in traversal order (the block order of the multi-block outputs).

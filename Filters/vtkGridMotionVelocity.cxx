@@ -3,9 +3,12 @@
 
 #include "CurviFlowFieldContract.h"
 
+#include "vtkAlgorithmOutput.h"
 #include "vtkDataArray.h"
+#include "vtkDataSet.h"
 #include "vtkDataSetAttributes.h"
 #include "vtkDoubleArray.h"
+#include "vtkExecutive.h"
 #include "vtkFieldData.h"
 #include "vtkFloatArray.h"
 #include "vtkInformation.h"
@@ -25,10 +28,6 @@ vtkStandardNewMacro(vtkGridMotionVelocity);
 
 vtkGridMotionVelocity::vtkGridMotionVelocity()
 {
-  this->SetNumberOfInputPorts(1);
-  this->SetNumberOfOutputPorts(1);
-  this->CacheData = true;
-  this->NumberOfCacheEntries = 3;
   this->SetInputArrayToProcess(
     0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, vtkDataSetAttributes::VECTORS);
 }
@@ -39,31 +38,6 @@ int vtkGridMotionVelocity::FillInputPortInformation(int, vtkInformation* info)
 {
   info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkStructuredGrid");
   info->Append(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkMultiBlockDataSet");
-  return 1;
-}
-
-int vtkGridMotionVelocity::FillOutputPortInformation(int, vtkInformation* info)
-{
-  info->Set(vtkDataObject::DATA_TYPE_NAME(), "vtkDataObject");
-  return 1;
-}
-
-int vtkGridMotionVelocity::RequestDataObject(
-  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
-{
-  vtkDataObject* input = vtkDataObject::GetData(inputVector[0], 0);
-  vtkInformation* outInfo = outputVector->GetInformationObject(0);
-  vtkDataObject* output = outInfo->Get(vtkDataObject::DATA_OBJECT());
-  if (!input)
-  {
-    return 0;
-  }
-  if (!output || !output->IsA(input->GetClassName()))
-  {
-    vtkDataObject* made = input->NewInstance();
-    outInfo->Set(vtkDataObject::DATA_OBJECT(), made);
-    made->Delete();
-  }
   return 1;
 }
 
@@ -91,38 +65,100 @@ int vtkGridMotionVelocity::RequestInformation(
   return 1;
 }
 
+int vtkGridMotionVelocity::StepAt(double time) const
+{
+  const std::vector<double>& t = this->InputTimes;
+  const double slack = t.empty() ? 0.0 : 1e-9 * std::max(1.0, std::abs(t.back() - t.front()));
+  return std::max(
+    0, static_cast<int>(std::upper_bound(t.begin(), t.end(), time + slack) - t.begin()) - 1);
+}
+
 int vtkGridMotionVelocity::RequestUpdateExtent(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
   curviflow::RequestWholeExtents(inputVector, 1);
-  vtkInformation* in = inputVector[0]->GetInformationObject(0);
   vtkInformation* out = outputVector->GetInformationObject(0);
   using SDDP = vtkStreamingDemandDrivenPipeline;
-  const std::vector<double>& t = this->InputTimes;
-  this->RequestedTimes.clear();
-  if (t.empty())
+  if (!this->InputTimes.empty())
   {
-    this->RequestedTimes.push_back(
-      out->Has(SDDP::UPDATE_TIME_STEP()) ? out->Get(SDDP::UPDATE_TIME_STEP()) : 0.0);
-    this->RequestedIndex = 0;
-  }
-  else
-  {
-    const double want =
-      out->Has(SDDP::UPDATE_TIME_STEP()) ? out->Get(SDDP::UPDATE_TIME_STEP()) : t[0];
     // The stored step at or before the request (the first one before the series).
-    const double slack = 1e-9 * std::max(1.0, std::abs(t.back() - t.front()));
-    const int n = static_cast<int>(t.size());
-    const int k = std::max(
-      0, static_cast<int>(std::upper_bound(t.begin(), t.end(), want + slack) - t.begin()) - 1);
-    for (int j = std::max(0, k - 1); j <= std::min(n - 1, k + 1); ++j)
-    {
-      this->RequestedTimes.push_back(t[j]);
-    }
-    this->RequestedIndex = k > 0 ? 1 : 0;
+    const double want = out->Has(SDDP::UPDATE_TIME_STEP()) ? out->Get(SDDP::UPDATE_TIME_STEP())
+                                                           : this->InputTimes.front();
+    inputVector[0]->GetInformationObject(0)->Set(
+      SDDP::UPDATE_TIME_STEP(), this->InputTimes[this->StepAt(want)]);
   }
-  in->Set(vtkMultiTimeStepAlgorithm::UPDATE_TIME_STEPS(), this->RequestedTimes.data(),
-    static_cast<int>(this->RequestedTimes.size()));
+  return 1;
+}
+
+vtkDataObject* vtkGridMotionVelocity::Step(int index)
+{
+  auto it = this->Cache.find(index);
+  if (it != this->Cache.end())
+    return it->second;
+  vtkAlgorithm* upstream = this->GetInputAlgorithm(0, 0);
+  const int port = this->GetInputConnection(0, 0)->GetIndex();
+  auto* executive = vtkStreamingDemandDrivenPipeline::SafeDownCast(upstream->GetExecutive());
+  upstream->GetOutputInformation(port)->Set(
+    vtkStreamingDemandDrivenPipeline::UPDATE_TIME_STEP(), this->InputTimes[index]);
+  if (!executive || !executive->Update(port))
+  {
+    vtkErrorMacro(<< "The neighbouring stored step " << index << " (time "
+                  << this->InputTimes[index] << ") could not be read.");
+    return nullptr;
+  }
+  return this->Cache[index] = curviflow::OwnCopy(upstream->GetOutputDataObject(port));
+}
+
+int vtkGridMotionVelocity::RequestData(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  vtkDataObject* input = vtkDataObject::GetData(inputVector[0], 0);
+  vtkDataObject* output = vtkDataObject::GetData(outputVector, 0);
+  const std::vector<double>& t = this->InputTimes;
+  const int n = static_cast<int>(t.size());
+  const int k = n > 0 ? this->StepAt(input->GetInformation()->Has(vtkDataObject::DATA_TIME_STEP())
+                            ? input->GetInformation()->Get(vtkDataObject::DATA_TIME_STEP())
+                            : t.front())
+                      : 0;
+  if (n < 2)
+  {
+    output->ShallowCopy(input); // (one time: nothing moves)
+    return this->Compute({ output }, { n ? t[0] : 0.0 }, 0, output) ? 1 : 0;
+  }
+  // The step's own copy first (reading a neighbour refills the upstream's output), then the
+  // neighbours, the later one last; at most these three stay cached.
+  this->Cache.erase(k);
+  this->Cache[k] = curviflow::OwnCopy(input);
+  std::vector<int> steps;
+  for (int j : { k - 1, k, k + 1 })
+  {
+    if (j >= 0 && j < n)
+      steps.push_back(j);
+  }
+  const bool own = curviflow::LeavesOf(input).size() > 0 &&
+    vtkDataSet::SafeDownCast(curviflow::LeavesOf(input)[0])
+      ->GetPointData()
+      ->GetArray(this->GridVelocityArrayName.c_str());
+  std::vector<vtkDataObject*> inputs;
+  std::vector<double> times;
+  std::size_t c = 0;
+  for (int j : steps)
+  {
+    if (own && j != k)
+      continue; // (the data's own grid velocity needs no neighbour)
+    vtkDataObject* d = this->Step(j);
+    if (!d)
+      return 0;
+    c = j == k ? inputs.size() : c;
+    inputs.push_back(d);
+    times.push_back(t[j]);
+  }
+  for (auto it = this->Cache.begin(); it != this->Cache.end();)
+    it = std::abs(it->first - k) > 1 ? this->Cache.erase(it) : std::next(it);
+  output->ShallowCopy(this->Cache[k]);
+  if (!this->Compute(inputs, times, c, output))
+    return 0;
+  output->GetInformation()->Set(vtkDataObject::DATA_TIME_STEP(), t[k]);
   return 1;
 }
 
@@ -184,16 +220,9 @@ bool GridVelocityOf(vtkStructuredGrid* grid, vtkStructuredGrid* before, double t
 }
 }
 
-int vtkGridMotionVelocity::Execute(vtkInformation*,
-  const std::vector<vtkSmartPointer<vtkDataObject>>& inputs, vtkInformationVector* outputVector)
+bool vtkGridMotionVelocity::Compute(const std::vector<vtkDataObject*>& inputs,
+  const std::vector<double>& times, std::size_t c, vtkDataObject* output)
 {
-  const std::size_t c = static_cast<std::size_t>(this->RequestedIndex);
-  if (inputs.size() != this->RequestedTimes.size() || c >= inputs.size())
-  {
-    vtkErrorMacro(<< "The upstream delivered " << inputs.size() << " steps for "
-                  << this->RequestedTimes.size() << " requested.");
-    return 0;
-  }
   std::vector<std::vector<vtkStructuredGrid*>> leaves(inputs.size());
   std::string error;
   for (std::size_t s = 0; s < inputs.size(); ++s)
@@ -202,17 +231,15 @@ int vtkGridMotionVelocity::Execute(vtkInformation*,
       (s > c && leaves[s].size() != leaves[c].size()) ||
       (s < c && curviflow::LeavesOf(inputs[c]).size() != leaves[s].size()))
     {
-      vtkErrorMacro(<< "The step at time " << this->RequestedTimes[s] << ": "
+      vtkErrorMacro(<< "The step at time " << times[s] << ": "
                     << (error.empty() ? "its block count differs from its neighbour's" : error)
                     << ".");
-      return 0;
+      return false;
     }
   }
-  vtkDataObject* output = vtkDataObject::GetData(outputVector, 0);
-  output->ShallowCopy(inputs[c]);
   const bool hasBefore = c > 0, hasAfter = c + 1 < inputs.size();
-  const double tBefore = this->RequestedTimes[hasBefore ? c - 1 : c];
-  const double tAfter = this->RequestedTimes[hasAfter ? c + 1 : c];
+  const double tBefore = times[hasBefore ? c - 1 : c];
+  const double tAfter = times[hasAfter ? c + 1 : c];
   this->LastMoving = this->LastFromArray = false;
   this->LastGridSpeed = 0.0;
   const bool ok = curviflow::ForEachLeafCopy(output,
@@ -225,8 +252,7 @@ int vtkGridMotionVelocity::Execute(vtkInformation*,
             hasAfter ? leaves[c + 1][b] : nullptr, tAfter, this->GridVelocityArrayName, gv,
             fromArray, error))
       {
-        vtkErrorMacro(<< "Block " << b << " at time " << this->RequestedTimes[c] << ": " << error
-                      << ".");
+        vtkErrorMacro(<< "Block " << b << " at time " << times[c] << ": " << error << ".");
         return false;
       }
       vtkDataArray* v = this->GetInputArrayToProcess(0, grid);
@@ -240,7 +266,7 @@ int vtkGridMotionVelocity::Execute(vtkInformation*,
       }
       if (!v || v->GetNumberOfComponents() != 3)
       {
-        vtkErrorMacro(<< "Block " << b << " at time " << this->RequestedTimes[c]
+        vtkErrorMacro(<< "Block " << b << " at time " << times[c]
                       << " has no point velocity of 3 components.");
         return false;
       }
@@ -268,11 +294,7 @@ int vtkGridMotionVelocity::Execute(vtkInformation*,
       this->LastGridSpeed = std::max(this->LastGridSpeed, speed);
       return true;
     });
-  if (ok)
-  {
-    output->GetInformation()->Set(vtkDataObject::DATA_TIME_STEP(), this->RequestedTimes[c]);
-  }
-  return ok ? 1 : 0;
+  return ok;
 }
 
 void vtkGridMotionVelocity::PrintSelf(ostream& os, vtkIndent indent)
@@ -280,8 +302,7 @@ void vtkGridMotionVelocity::PrintSelf(ostream& os, vtkIndent indent)
   this->Superclass::PrintSelf(os, indent);
   os << indent << "GridVelocityArrayName: " << this->GridVelocityArrayName << "\n";
   os << indent << "InputTimes: " << this->InputTimes.size() << "\n";
-  os << indent << "RequestedTimes: " << this->RequestedTimes.size() << "\n";
-  os << indent << "RequestedIndex: " << this->RequestedIndex << "\n";
+  os << indent << "Cache: " << this->Cache.size() << " steps\n";
   os << indent << "LastMoving: " << this->LastMoving << "\n";
   os << indent << "LastGridSpeed: " << this->LastGridSpeed << "\n";
   os << indent << "LastFromArray: " << this->LastFromArray << "\n";

@@ -13,7 +13,11 @@
  * GridVelocityArrayName (default "GridVelocity") when the data carries it (a solver's own grid
  * velocity: exact), else the central difference of the coordinates of the stored steps around
  * t_k (one-sided at the series' ends: second order in the steps' spacing inside, first at the
- * ends), requested with vtkMultiTimeStepAlgorithm (at most three steps cached). A grid whose
+ * ends). The requested step comes through UPDATE_TIME_STEP; its neighbours are read by
+ * executing the upstream for their times, the later one last so that the next step's request
+ * finds it there (one read a step going forward), and at most three steps are cached (copies
+ * of the upstream's output). A neighbour that cannot be read fails the request naming it
+ * (vtkMultiTimeStepAlgorithm's CONTINUE_EXECUTING loop would repeat it forever). A grid whose
  * coordinates do not change is passed on as it is, with no relative array (its velocity made the
  * active vectors).
  *
@@ -25,16 +29,19 @@
 #define vtkGridMotionVelocity_h
 
 #include "CurviFlowFiltersModule.h" // for export macro
-#include "vtkMultiTimeStepAlgorithm.h"
+#include "vtkPassInputTypeAlgorithm.h"
+#include "vtkSmartPointer.h" // for the cache
+
+#include <map> // for the cache
 
 #include <string> // for the array name
 #include <vector> // for the times
 
-class CURVIFLOWFILTERS_EXPORT vtkGridMotionVelocity : public vtkMultiTimeStepAlgorithm
+class CURVIFLOWFILTERS_EXPORT vtkGridMotionVelocity : public vtkPassInputTypeAlgorithm
 {
 public:
   static vtkGridMotionVelocity* New();
-  vtkTypeMacro(vtkGridMotionVelocity, vtkMultiTimeStepAlgorithm);
+  vtkTypeMacro(vtkGridMotionVelocity, vtkPassInputTypeAlgorithm);
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
   ///@{
@@ -56,21 +63,26 @@ protected:
   ~vtkGridMotionVelocity() override;
 
   int FillInputPortInformation(int port, vtkInformation* info) override;
-  int FillOutputPortInformation(int port, vtkInformation* info) override;
-  int RequestDataObject(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
   int RequestInformation(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
   int RequestUpdateExtent(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
-  int Execute(vtkInformation* request, const std::vector<vtkSmartPointer<vtkDataObject>>& inputs,
-    vtkInformationVector* outputVector) override;
+  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
 private:
   vtkGridMotionVelocity(const vtkGridMotionVelocity&) = delete;
   void operator=(const vtkGridMotionVelocity&) = delete;
 
   std::string GridVelocityArrayName = "GridVelocity";
+  /// The stored step at or before @p time (0 before the first).
+  int StepAt(double time) const;
+  /// The cached copy of stored step @p index, read from upstream when missing (nullptr, with an
+  /// error, when it cannot be).
+  vtkDataObject* Step(int index);
+  /// The output for the steps @p inputs (the stored times @p times; @p c the output's).
+  bool Compute(const std::vector<vtkDataObject*>& inputs, const std::vector<double>& times,
+    std::size_t c, vtkDataObject* output);
+
   std::vector<double> InputTimes;
-  std::vector<double> RequestedTimes; ///< the stored times of this update's inputs
-  int RequestedIndex = 0;             ///< the index of the step output
+  std::map<int, vtkSmartPointer<vtkDataObject>> Cache; ///< stored step -> its copy
   bool LastMoving = false;
   double LastGridSpeed = 0.0;
   bool LastFromArray = false;

@@ -36,24 +36,17 @@ class LastError : public vtkCommand
 {
 public:
   static LastError* New() { return new LastError; }
-  std::string Message;
+  std::string Message; ///< the messages, in order, without VTK's file and object prefix
   void Execute(vtkObject*, unsigned long, void* data) override
   {
-    this->Message = data ? static_cast<const char*>(data) : "";
+    std::string m = data ? static_cast<const char*>(data) : "";
+    const std::size_t body = m.find("): ");
+    m = body == std::string::npos ? m : m.substr(body + 3);
+    while (!m.empty() && (m.back() == '\n' || m.back() == ' '))
+      m.pop_back();
+    this->Message += (this->Message.empty() ? "" : "; ") + m;
   }
 };
-
-/// A copy of @p data of its own (its own tree, the leaves' arrays shared).
-vtkSmartPointer<vtkDataObject> OwnCopy(vtkDataObject* data)
-{
-  vtkSmartPointer<vtkDataObject> copy;
-  if (data)
-  {
-    copy.TakeReference(data->NewInstance());
-    copy->ShallowCopy(data);
-  }
-  return copy;
-}
 
 /// Whether two data objects hold the same leaves, points and point arrays, value for value (a
 /// producer that re-executes for the same time gives new objects of the same content).
@@ -214,7 +207,7 @@ bool UnsteadyStage::Advect(vtkAlgorithmOutput* input, const UnsteadySettings& s,
   if (adv->GetInputDataObject(1, 0) != initial)
     adv->SetInitialTextureData(initial);
   vtkNew<LastError> errors;
-  vtkAlgorithm* stages[3] = { this->Motion, this->CSpace, adv };
+  vtkAlgorithm* stages[4] = { input->GetProducer(), this->Motion, this->CSpace, adv };
   for (vtkAlgorithm* a : stages)
     a->AddObserver(vtkCommand::ErrorEvent, errors);
   const bool ok = adv->GetExecutive()->Update() != 0;

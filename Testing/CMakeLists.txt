@@ -56,7 +56,9 @@ target_link_libraries(TestSeriesReader PRIVATE CurviFlow::Filters CurviFlow::IO 
 vtk_module_autoinit(TARGETS TestSeriesReader MODULES CurviFlow::Filters VTK::IOXML)
 add_test(NAME CurviFlow::Example-series-reader
   COMMAND TestSeriesReader "${CMAKE_BINARY_DIR}/Testing/Temporary/series-reader")
-set_tests_properties(CurviFlow::Example-series-reader PROPERTIES LABELS "CurviFlow::Examples")
+# (A missing step must fail the unsteady chain, not hang it: TIMEOUT.)
+set_tests_properties(CurviFlow::Example-series-reader PROPERTIES LABELS "CurviFlow::Examples"
+  TIMEOUT 120)
 # curviflow-series writes its series and says so; an output it cannot write is an error.
 curviflow_add_output_test(NAME CurviFlow::Example-curviflow-series
   COMMAND curviflow-series --case vortex-street --dims 9 17 2 --steps 3 --spacing 0.25

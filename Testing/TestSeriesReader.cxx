@@ -5,15 +5,24 @@
 // DATA_TIME_STEP; only that step's file is read (a corrupt and a missing step fail their own
 // requests, naming the step, while the others read); steps unlike step 0 (dimensions, block
 // count) are errors; a one-step series works; empty, malformed, foreign, entry-less,
-// non-increasing and incomplete .pvd files are errors; plain files publish no time.
+// non-increasing and incomplete .pvd files are errors; plain files publish no time. Through the
+// unsteady chain (vtkGridMotionVelocity -> resample -> vtkUnsteadyTextureAdvection): the .pvd
+// gives the texture of vtkCurvilinearFlowSource's series (a moving grid), and a missing step
+// fails the update, naming the step, instead of hanging.
 #include "CurviFlowSeriesWriter.h"
 #include "CurviFlowTestMacros.h"
 #include "UnsteadyFlows.h"
+#include "vtkCToCSpaceResample.h"
 #include "vtkCurviFlowReader.h"
+#include "vtkCurvilinearFlowSource.h"
+#include "vtkGridMotionVelocity.h"
+#include "vtkUnsteadyTextureAdvection.h"
 
 #include "vtkCallbackCommand.h"
 #include "vtkDataArray.h"
 #include "vtkExecutive.h"
+#include "vtkFloatArray.h"
+#include "vtkImageData.h"
 #include "vtkInformation.h"
 #include "vtkMultiBlockDataSet.h"
 #include "vtkNew.h"
@@ -280,6 +289,72 @@ int CheckBadSeries(const std::string& dir)
     "DataSet entry 0 of " + dir + "/nofile.pvd has no file attribute"));
   return EXIT_SUCCESS;
 }
+/// The unsteady chain on @p source's series: the texture (COORDINATES mode's lookup of a ramp)
+/// into @p texture; false when the update fails.
+bool AdvectSeries(vtkAlgorithm* source, std::vector<float>& texture)
+{
+  vtkNew<vtkGridMotionVelocity> motion;
+  motion->SetInputConnection(source->GetOutputPort());
+  vtkNew<vtkCToCSpaceResample> cspace;
+  cspace->SetInputConnection(motion->GetOutputPort());
+  cspace->SetSamplingFactor(1.0);
+  vtkNew<vtkUnsteadyTextureAdvection> adv;
+  adv->SetInputConnection(cspace->GetOutputPort());
+  adv->SetMode(vtkUnsteadyTextureAdvection::COORDINATES);
+  if (!cspace->UpdateTimeStep(0.0))
+    return false;
+  vtkDataObject* first = cspace->GetOutputDataObject(0);
+  vtkImageData* image = vtkImageData::SafeDownCast(first);
+  if (auto* mb = vtkMultiBlockDataSet::SafeDownCast(first))
+    image = vtkImageData::SafeDownCast(mb->GetBlock(0));
+  if (!image)
+    return false;
+  vtkNew<vtkImageData> initial;
+  initial->SetDimensions(image->GetDimensions());
+  vtkNew<vtkFloatArray> ramp;
+  ramp->SetNumberOfTuples(initial->GetNumberOfPoints());
+  for (vtkIdType n = 0; n < ramp->GetNumberOfTuples(); ++n)
+    ramp->SetValue(n, float(n % 97) / 97.0f);
+  initial->GetPointData()->SetScalars(ramp);
+  adv->SetInitialTextureData(initial);
+  if (!adv->GetExecutive()->Update())
+    return false;
+  vtkDataArray* t = adv->GetOutput()->GetPointData()->GetScalars();
+  texture.resize(t->GetNumberOfTuples());
+  for (vtkIdType n = 0; n < t->GetNumberOfTuples(); ++n)
+    texture[n] = float(t->GetComponent(n, 0));
+  return true;
+}
+
+int CheckUnsteadyChain(const std::string& dir)
+{
+  // The rotating grid (moving, its grid velocity in the files) as a .pvd and from the source.
+  const UnsteadyParameters p = Flow(UnsteadyCase::RotatingGrid, 9, 33, 3);
+  CF_CHECK(WriteSeries(dir + "/turning.pvd", p, 5).empty());
+  vtkNew<vtkCurviFlowReader> reader;
+  reader->SetFileName((dir + "/turning.pvd").c_str());
+  vtkNew<vtkCurvilinearFlowSource> source;
+  source->SetCaseToRotatingGrid();
+  source->SetDimensions(9, 33, 3);
+  source->SetNumberOfTimeSteps(5);
+  source->SetTimeStepSpacing(0.5);
+  std::vector<float> fromFile, fromSource;
+  CF_CHECK(AdvectSeries(reader, fromFile) && AdvectSeries(source, fromSource));
+  CF_CHECK(fromFile.size() == fromSource.size() && !fromFile.empty());
+  double worst = 0.0;
+  for (std::size_t n = 0; n < fromFile.size(); ++n)
+    worst = std::max(worst, double(std::abs(fromFile[n] - fromSource[n])));
+  std::cout << "the .pvd and the source give the same texture to " << worst << std::endl;
+  CF_CHECK_MSG(worst < 1e-4, "the .pvd's texture differs from the source's by " << worst);
+  // A missing step: the update fails saying which (never a hang).
+  CF_CHECK(std::remove((dir + "/turning_0003.vts").c_str()) == 0);
+  vtkNew<vtkCurviFlowReader> broken;
+  broken->SetFileName((dir + "/turning.pvd").c_str());
+  ErrorCatcher errors(broken);
+  CF_CHECK(!AdvectSeries(broken, fromFile));
+  CF_CHECK_MSG(errors.Messages.find("step 3 (t = 1.5") != std::string::npos, errors.Messages);
+  return EXIT_SUCCESS;
+}
 } // namespace
 
 int main(int argc, char* argv[])
@@ -287,7 +362,8 @@ int main(int argc, char* argv[])
   const std::string dir = vtksys::SystemTools::CollapseFullPath(argc > 1 ? argv[1] : ".");
   vtksys::SystemTools::MakeDirectory(dir);
   if (CheckTimes(dir) != EXIT_SUCCESS || CheckBrokenSteps(dir) != EXIT_SUCCESS ||
-    CheckUnlikeSteps(dir) != EXIT_SUCCESS || CheckBadSeries(dir) != EXIT_SUCCESS)
+    CheckUnlikeSteps(dir) != EXIT_SUCCESS || CheckBadSeries(dir) != EXIT_SUCCESS ||
+    CheckUnsteadyChain(dir) != EXIT_SUCCESS)
   {
     return EXIT_FAILURE;
   }
