@@ -183,37 +183,6 @@ std::string ValidateParameters(const SyntheticParameters& p)
   return p.Case == SyntheticCase::DeltaWingVortex ? ValidateDeltaWing(p) : std::string();
 }
 
-/// An axis of @p cells cells over [0, @p length] whose spacings grow geometrically from the
-/// first to the last by @p ratio: node m at length expm1(m ln q) / expm1(n ln q), with
-/// q = ratio^(1 / (n - 1)) (uniform for a ratio of 1 or a single cell).
-class GeometricAxis
-{
-public:
-  GeometricAxis(double length, int cells, double ratio)
-    : Length(length)
-    , Cells(std::max(cells, 1))
-    , LogQ(cells > 1 && ratio > 1.0 ? std::log(ratio) / (cells - 1) : 0.0)
-  {
-  }
-  double At(double m) const
-  {
-    return this->LogQ == 0.0
-      ? this->Length * m / this->Cells
-      : this->Length * std::expm1(m * this->LogQ) / std::expm1(this->Cells * this->LogQ);
-  }
-  double Derivative(double m) const
-  {
-    return this->LogQ == 0.0
-      ? this->Length / this->Cells
-      : this->Length * this->LogQ * std::exp(m * this->LogQ) / std::expm1(this->Cells * this->LogQ);
-  }
-
-private:
-  double Length;
-  int Cells;
-  double LogQ;
-};
-
 /// A node of the grid: its position, its P-Space velocity and its exact C-Space velocity
 /// (all before Scale).
 struct NodeSample
@@ -390,6 +359,27 @@ const char* SyntheticCaseName(SyntheticCase c)
       return "DeltaWingVortex";
   }
   return "Unknown";
+}
+
+GeometricAxis::GeometricAxis(double length, int cells, double ratio)
+  : Length(length)
+  , Cells(std::max(cells, 1))
+  , LogQ(cells > 1 && ratio > 1.0 ? std::log(ratio) / (cells - 1) : 0.0)
+{
+}
+
+double GeometricAxis::At(double m) const
+{
+  return this->LogQ == 0.0
+    ? this->Length * m / this->Cells
+    : this->Length * std::expm1(m * this->LogQ) / std::expm1(this->Cells * this->LogQ);
+}
+
+double GeometricAxis::Derivative(double m) const
+{
+  return this->LogQ == 0.0
+    ? this->Length / this->Cells
+    : this->Length * this->LogQ * std::exp(m * this->LogQ) / std::expm1(this->Cells * this->LogQ);
 }
 
 SyntheticGridData GenerateSyntheticGrid(const SyntheticParameters& p)

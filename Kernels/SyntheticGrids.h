@@ -62,6 +62,24 @@ struct SyntheticGridData
   std::string Error;                      ///< non-empty when the parameters are invalid
 };
 
+/**
+ * An axis of @p cells cells over [0, @p length] whose spacings grow geometrically from the
+ * first to the last by @p ratio: node m at length expm1(m ln q) / expm1(n ln q), with
+ * q = ratio^(1 / (n - 1)) (uniform for a ratio of 1 or a single cell).
+ */
+class CURVIFLOWKERNELS_EXPORT GeometricAxis
+{
+public:
+  GeometricAxis(double length, int cells, double ratio);
+  double At(double m) const;         ///< position of index m
+  double Derivative(double m) const; ///< d position / dm
+
+private:
+  double Length;
+  int Cells;
+  double LogQ;
+};
+
 /// Generate the grid. On invalid parameters, returns empty arrays and sets Error.
 CURVIFLOWKERNELS_EXPORT SyntheticGridData GenerateSyntheticGrid(const SyntheticParameters& p);
 

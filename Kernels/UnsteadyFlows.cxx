@@ -17,36 +17,6 @@ constexpr double Pi = 3.14159265358979323846;
 /// DoubleGyre's extent along z.
 constexpr double GyreDepth = 0.2;
 
-/// An axis of @p cells cells over [0, @p length] whose spacings grow geometrically from the
-/// first to the last by @p ratio (uniform for a ratio of 1 or a single cell).
-class GeometricAxis
-{
-public:
-  GeometricAxis(double length, int cells, double ratio)
-    : Length(length)
-    , Cells(std::max(cells, 1))
-    , LogQ(cells > 1 && ratio > 1.0 ? std::log(ratio) / (cells - 1) : 0.0)
-  {
-  }
-  double At(double m) const
-  {
-    return this->LogQ == 0.0
-      ? this->Length * m / this->Cells
-      : this->Length * std::expm1(m * this->LogQ) / std::expm1(this->Cells * this->LogQ);
-  }
-  double Derivative(double m) const
-  {
-    return this->LogQ == 0.0
-      ? this->Length / this->Cells
-      : this->Length * this->LogQ * std::exp(m * this->LogQ) / std::expm1(this->Cells * this->LogQ);
-  }
-
-private:
-  double Length;
-  int Cells;
-  double LogQ;
-};
-
 /// The C-infinity step: 0 for s <= 0, 1 for s >= 1, e^(-1/s) / (e^(-1/s) + e^(-1/(1-s))).
 double SmoothStep(double s)
 {
@@ -268,6 +238,16 @@ double TwoSidedStretching::Derivative(double m) const
   }
   const double b = this->BetaValue, c = std::cosh(b * (m / this->Cells - 0.5));
   return 0.5 * this->Length * b / (this->Cells * std::tanh(0.5 * b) * c * c);
+}
+
+UnsteadyParameters UnsteadyParametersFor(UnsteadyCase c, int ni, int nj, int nk)
+{
+  UnsteadyParameters p;
+  p.Case = c;
+  p.Dims[0] = ni;
+  p.Dims[1] = nj;
+  p.Dims[2] = nk;
+  return p;
 }
 
 const char* UnsteadyCaseName(UnsteadyCase c)

@@ -93,6 +93,10 @@ struct UnsteadyParameters
   bool WriteGridVelocity = true;
 };
 
+/// The parameters of case @p c on @p ni x @p nj x @p nk nodes, the others at their defaults.
+CURVIFLOWKERNELS_EXPORT UnsteadyParameters UnsteadyParametersFor(
+  UnsteadyCase c, int ni, int nj, int nk);
+
 /// "double-gyre", "rotating-grid", "vortex-street" (nullptr for a value out of range).
 CURVIFLOWKERNELS_EXPORT const char* UnsteadyCaseName(UnsteadyCase c);
 

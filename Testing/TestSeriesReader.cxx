@@ -103,16 +103,6 @@ double Difference(vtkStructuredGrid* g, const UnsteadyStepData& s)
   return worst;
 }
 
-UnsteadyParameters Flow(UnsteadyCase c, int ni, int nj, int nk)
-{
-  UnsteadyParameters p;
-  p.Case = c;
-  p.Dims[0] = ni;
-  p.Dims[1] = nj;
-  p.Dims[2] = nk;
-  return p;
-}
-
 std::string WriteSeries(const std::string& out, const UnsteadyParameters& p, int steps)
 {
   SeriesRequest r;
@@ -125,7 +115,7 @@ std::string WriteSeries(const std::string& out, const UnsteadyParameters& p, int
 
 int CheckTimes(const std::string& dir)
 {
-  const UnsteadyParameters p = Flow(UnsteadyCase::DoubleGyre, 9, 6, 3);
+  const UnsteadyParameters p = UnsteadyParametersFor(UnsteadyCase::DoubleGyre, 9, 6, 3);
   const std::string written = WriteSeries(dir + "/gyre.pvd", p, 4);
   CF_CHECK_MSG(written.empty(), written);
   vtkNew<vtkCurviFlowReader> reader;
@@ -150,7 +140,7 @@ int CheckTimes(const std::string& dir)
     CF_CHECK(o.Time == rq[1] && d == 0.0);
   }
   // A moving grid with its grid velocity.
-  const UnsteadyParameters rot = Flow(UnsteadyCase::RotatingGrid, 5, 17, 2);
+  const UnsteadyParameters rot = UnsteadyParametersFor(UnsteadyCase::RotatingGrid, 5, 17, 2);
   CF_CHECK(WriteSeries(dir + "/rotating.pvd", rot, 3).empty());
   vtkNew<vtkCurviFlowReader> moving;
   moving->SetFileName((dir + "/rotating.pvd").c_str());
@@ -177,7 +167,7 @@ bool FailsSaying(const Outcome& o, const std::string& says)
 int CheckBrokenSteps(const std::string& dir)
 {
   // Step 1 corrupt, step 2 missing: those requests fail, steps 0 and 3 read.
-  const UnsteadyParameters p = Flow(UnsteadyCase::VortexStreet, 7, 9, 2);
+  const UnsteadyParameters p = UnsteadyParametersFor(UnsteadyCase::VortexStreet, 7, 9, 2);
   CF_CHECK(WriteSeries(dir + "/broken.pvd", p, 4).empty());
   std::ofstream(dir + "/broken_0001.vts") << "<VTKFile type=\"StructuredGrid\"> not a grid";
   CF_CHECK(std::remove((dir + "/broken_0002.vts").c_str()) == 0);
@@ -207,9 +197,12 @@ void WritePVD(const std::string& path, const std::vector<std::string>& entries)
 int CheckUnlikeSteps(const std::string& dir)
 {
   // Step 1: one more node along k (an absolute path); step 2: two blocks.
-  CF_CHECK(WriteSeries(dir + "/tall.pvd", Flow(UnsteadyCase::DoubleGyre, 9, 6, 4), 1).empty());
+  CF_CHECK(
+    WriteSeries(dir + "/tall.pvd", UnsteadyParametersFor(UnsteadyCase::DoubleGyre, 9, 6, 4), 1)
+      .empty());
   vtkNew<vtkMultiBlockDataSet> two;
-  const UnsteadyStepData s = GenerateUnsteadyStep(Flow(UnsteadyCase::DoubleGyre, 9, 6, 3), 0.0);
+  const UnsteadyStepData s =
+    GenerateUnsteadyStep(UnsteadyParametersFor(UnsteadyCase::DoubleGyre, 9, 6, 3), 0.0);
   two->SetBlock(0, UnsteadyStepGrid(s));
   two->SetBlock(1, UnsteadyStepGrid(s));
   vtkNew<vtkXMLMultiBlockDataWriter> w;
@@ -329,7 +322,7 @@ bool AdvectSeries(vtkAlgorithm* source, std::vector<float>& texture)
 int CheckUnsteadyChain(const std::string& dir)
 {
   // The rotating grid (moving, its grid velocity in the files) as a .pvd and from the source.
-  const UnsteadyParameters p = Flow(UnsteadyCase::RotatingGrid, 9, 33, 3);
+  const UnsteadyParameters p = UnsteadyParametersFor(UnsteadyCase::RotatingGrid, 9, 33, 3);
   CF_CHECK(WriteSeries(dir + "/turning.pvd", p, 5).empty());
   vtkNew<vtkCurviFlowReader> reader;
   reader->SetFileName((dir + "/turning.pvd").c_str());

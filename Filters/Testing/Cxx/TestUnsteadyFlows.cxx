@@ -35,21 +35,12 @@ glm::dvec3 At(const std::vector<double>& a, std::size_t n)
   return glm::dvec3(a[3 * n], a[3 * n + 1], a[3 * n + 2]);
 }
 
-UnsteadyParameters Case(UnsteadyCase c, int ni, int nj, int nk)
-{
-  UnsteadyParameters p;
-  p.Case = c;
-  p.Dims[0] = ni;
-  p.Dims[1] = nj;
-  p.Dims[2] = nk;
-  return p;
-}
-
 /// The three cases at sizes that exercise their grading.
 std::vector<UnsteadyParameters> AllCases()
 {
-  return { Case(UnsteadyCase::DoubleGyre, 41, 21, 5), Case(UnsteadyCase::RotatingGrid, 9, 33, 3),
-    Case(UnsteadyCase::VortexStreet, 33, 65, 3) };
+  return { UnsteadyParametersFor(UnsteadyCase::DoubleGyre, 41, 21, 5),
+    UnsteadyParametersFor(UnsteadyCase::RotatingGrid, 9, 33, 3),
+    UnsteadyParametersFor(UnsteadyCase::VortexStreet, 33, 65, 3) };
 }
 
 /// Sample points of the flow's domain (r >= a for the O-grids).
@@ -109,7 +100,7 @@ int CheckIndexVelocity()
       CF_CHECK(scale > 0.0 && worst <= 1e-7 * scale && pointError == 0.0);
     }
   // The rotating grid: the fluid at rest moves at -Omega / dtheta along j in index space.
-  const UnsteadyParameters rot = Case(UnsteadyCase::RotatingGrid, 9, 33, 3);
+  const UnsteadyParameters rot = UnsteadyParametersFor(UnsteadyCase::RotatingGrid, 9, 33, 3);
   const UnsteadyStepData s = GenerateUnsteadyStep(rot, 2.0);
   const double uj = -rot.Omega * 32 / (2.0 * 3.14159265358979323846);
   for (std::size_t n = 0; n < s.Grid.Velocity.size() / 3; ++n)
@@ -122,7 +113,7 @@ int CheckGridVelocity()
 {
   // Omega e_z x X against time differences of the nodes; static grids have none.
   const double h = 1e-5;
-  UnsteadyParameters p = Case(UnsteadyCase::RotatingGrid, 9, 33, 3);
+  UnsteadyParameters p = UnsteadyParametersFor(UnsteadyCase::RotatingGrid, 9, 33, 3);
   p.Omega = 0.9;
   double worst = 0.0;
   for (const double t : { 0.0, 0.7, 5.0 })
@@ -388,7 +379,7 @@ int CheckSource()
   // The step at a time: the last at or below it, clamped to the range.
   const double requests[][2] = { { -3.0, 0.0 }, { 0.0, 0.0 }, { 2.4, 2.0 }, { 2.5, 2.5 },
     { 2.5 - 1e-9, 2.5 }, { 7.0, 7.0 }, { 100.0, 10.0 } };
-  UnsteadyParameters p = Case(UnsteadyCase::DoubleGyre, 41, 21, 5);
+  UnsteadyParameters p = UnsteadyParametersFor(UnsteadyCase::DoubleGyre, 41, 21, 5);
   for (const auto& rq : requests)
   {
     CF_CHECK(src->UpdateTimeStep(rq[0]) == 1);
@@ -407,7 +398,7 @@ int CheckSource()
   src->SetTimeStepSpacing(0.25);
   src->SetStartTime(1.0);
   CF_CHECK(src->UpdateTimeStep(1.6) == 1);
-  p = Case(UnsteadyCase::RotatingGrid, 9, 33, 3);
+  p = UnsteadyParametersFor(UnsteadyCase::RotatingGrid, 9, 33, 3);
   CF_CHECK(src->GetOutput()->GetInformation()->Get(vtkDataObject::DATA_TIME_STEP()) == 1.5);
   CF_CHECK(SourceDifference(src->GetOutput(), GenerateUnsteadyStep(p, 1.5)) == 0.0);
   CF_CHECK(info->Get(vtkStreamingDemandDrivenPipeline::TIME_RANGE())[1] == 2.0);

@@ -75,9 +75,7 @@ struct Chain
 
 UnsteadyParameters Parameters(UnsteadyCase c, const int dims[3], bool gridVelocity)
 {
-  UnsteadyParameters p;
-  p.Case = c;
-  std::copy(dims, dims + 3, p.Dims);
+  UnsteadyParameters p = UnsteadyParametersFor(c, dims[0], dims[1], dims[2]);
   p.WriteGridVelocity = gridVelocity;
   return p;
 }
