@@ -23,6 +23,7 @@
 
 #include <cmath>
 #include <functional>
+#include <iostream>
 #include <string>
 #include <vector>
 
@@ -336,6 +337,82 @@ int CheckContinuation()
   return EXIT_SUCCESS;
 }
 
+int CheckStreakline()
+{
+  // Continuous injection from a disc of dye (diameter D) in a uniform flow of constant speed
+  // turning at omega: the streak is the disc swept along the analytic streakline
+  // x(tau) = x_s + integral_tau^T u, whose mean over tau is x_s + (1/T) integral_0^T t u(t).
+  // The dye's centroid lies there, with the disc's two half ends at x_s and x(0).
+  const double speed = 1.2, omega = 0.1, end = 10.0, radius = 1.5;
+  auto u = [=](double t)
+  { return speed * glm::dvec3(std::cos(omega * t), std::sin(omega * t), 0.0); };
+  Setup s(
+    Series(11, 1.0), [=](const glm::dvec3&, double t) { return u(t); }, glm::ivec3(48, 40, 3));
+  const glm::dvec3 source(10.0, 12.0, 1.0);
+  vtkDataArray* disc = s.Initial->GetPointData()->GetScalars();
+  const int* d = s.Source->Dims;
+  for (vtkIdType n = 0; n < disc->GetNumberOfTuples(); ++n)
+  {
+    const glm::dvec3 p(n % d[0], (n / d[0]) % d[1], 1.0);
+    disc->SetComponent(n, 0, glm::length(p - source) <= radius ? 1.0 : 0.0);
+  }
+  s.Initial->Modified();
+  s.Advection->SetContinuousInjection(true);
+  s.Advection->SetScheme(vtkUnsteadyTextureAdvection::MACCORMACK);
+  s.Advection->SetTimeStep(0.25);
+  s.Advection->Update();
+  glm::dvec3 mean(0.0), start = source;
+  const int samples = 10000;
+  for (int k = 0; k < samples; ++k)
+  {
+    // x(tau) for tau at the midpoints, the inner integral by the midpoint rule too.
+    const double tau = end * (k + 0.5) / samples;
+    glm::dvec3 x = source;
+    const int inner = 200;
+    for (int j = 0; j < inner; ++j)
+      x += u(tau + (end - tau) * (j + 0.5) / inner) * (end - tau) / double(inner);
+    mean += x / double(samples);
+    if (k == 0)
+      start = x;
+  }
+  const double diameter = 2.0 * radius, length = speed * end,
+               half = 3.14159265 * radius * radius / 2.0;
+  const glm::dvec3 exact =
+    (diameter * length * mean + half * (source + start)) / (diameter * length + 2.0 * half);
+  const float* v = s.Texture();
+  glm::dvec3 centroid(0.0);
+  double mass = 0.0;
+  for (vtkIdType n = 0; n < disc->GetNumberOfTuples(); ++n)
+  {
+    if (n / (d[0] * d[1]) != 1)
+      continue; // (the middle plane)
+    const glm::dvec3 p(n % d[0], (n / d[0]) % d[1], 1.0);
+    centroid += double(v[n]) * p;
+    mass += v[n];
+  }
+  centroid /= mass;
+  const double error = glm::length(centroid - exact);
+  std::cout << "streakline from continuous injection: centroid " << error
+            << " texels from the analytic one (" << mass << " texels of dye)\n";
+  CF_CHECK_MSG(error <= 1.0, "centroid off by " << error << " texels");
+  return EXIT_SUCCESS;
+}
+
+int CheckLongSeries()
+{
+  // 200 stored steps: each read once, at most two fields held whatever the length.
+  Setup s(Series(200, 0.5),
+    [](const glm::dvec3&, double t) { return glm::dvec3(0.3 * std::sin(t), 0.2, 0.0); });
+  s.Advection->SetTimeStep(0.5);
+  s.Advection->Update();
+  CF_CHECK_MSG(s.Advection->GetLastStoredStepsRead() == 200 &&
+      s.Advection->GetLastResidentFields() <= 2 && s.Source->Executions == 200 &&
+      s.Advection->GetLastTotalSteps() == 199,
+    s.Advection->GetLastStoredStepsRead() << " read, " << s.Advection->GetLastResidentFields()
+                                          << " held, " << s.Source->Executions << " executions");
+  return EXIT_SUCCESS;
+}
+
 /// The update fails with an error that contains @p words.
 int ExpectError(vtkAlgorithm* algorithm, const std::string& words)
 {
@@ -385,7 +462,8 @@ int CheckBadInput()
 int TestUnsteadyAdvection(int, char*[])
 {
   if (CheckLinearInTime() || CheckEqualFieldsAreSteady() || CheckAnalyticPathlines() ||
-    CheckSteadySeries() || CheckContinuation() || CheckBadInput())
+    CheckSteadySeries() || CheckContinuation() || CheckBadInput() || CheckStreakline() ||
+    CheckLongSeries())
   {
     return EXIT_FAILURE;
   }
