@@ -60,6 +60,12 @@ if (CURVIFLOW_PARAVIEW_GUI)
     ENVIRONMENT "CURVIFLOW_PLUGIN_TEST_ARGS=${CURVIFLOW_PARAVIEW_PLUGIN_FILE}|${CURVIFLOW_DATA_DIR}|${out}/gui|${CMAKE_CURRENT_SOURCE_DIR}/Baselines/representation.png"
     MATCH "PASS" FAIL "FAIL:" "Traceback" SKIP "SKIP:" SKIP_RETURN_CODE 125
     LABELS "CurviFlow::ParaView")
+  # The time series in the GUI: the animation time drives the advection (TestPluginSeries.py).
+  curviflow_add_output_test(NAME CurviFlow::ParaView-gui-series
+    COMMAND "${CURVIFLOW_PARAVIEW_GUI}" "--script=${CMAKE_CURRENT_SOURCE_DIR}/TestPluginSeries.py" --exit
+    ENVIRONMENT "CURVIFLOW_PLUGIN_TEST_ARGS=${CURVIFLOW_PARAVIEW_PLUGIN_FILE}|$<TARGET_FILE:curviflow-series>|${out}/gui-series"
+    MATCH "PASS" FAIL "FAIL:" "Traceback" SKIP "SKIP:" SKIP_RETURN_CODE 125
+    TIMEOUT 300 LABELS "CurviFlow::ParaView")
   # The first click on every shared data set and the synthetic delta wing: the GUI frames the
   # body, the walls and the texture show, no blocks, the defaults are curviflow-render's
   # (Plugin/Testing/TestPluginFirstClick.py).

@@ -10,13 +10,18 @@ Advection". ParaView's animation time drives the advection through physical time
   gives the picture of a fresh run to that time, within the image tolerance.
 
     pvpython TestPluginSeries.py PLUGIN_FILE CURVIFLOW_SERIES OUT_DIR
+    CURVIFLOW_PLUGIN_TEST_ARGS="PLUGIN_FILE|CURVIFLOW_SERIES|OUT_DIR" \
+        paraview --script=TestPluginSeries.py --exit
 """
 import os
 import re
 import subprocess
 import sys
 
-import plugin_test_display  # noqa: F401 (holds the X display)
+try:
+    import plugin_test_display  # noqa: F401 (holds the X display)
+except ImportError:
+    pass  # (the GUI, through --script: Qt holds its display)
 
 from paraview.simple import (GetActiveViewOrCreate, GetAnimationScene, LoadPlugin,
                              PVDReader, Render, SaveScreenshot, Show, ColorBy, Delete)
@@ -53,7 +58,10 @@ def report_of(rep):
 
 
 def shot(view, rep, scene, time, out, name):
-    scene.AnimationTime = time
+    if scene:
+        scene.AnimationTime = time
+    else:
+        view.ViewTime = time  # (the GUI: what its time toolbar sets; a script's scene time hangs it)
     Render(view)
     png = os.path.join(out, name + ".png")
     SaveScreenshot(png, view, ImageResolution=Size)
@@ -81,17 +89,24 @@ def show(series, view):
 
 
 def main():
-    if len(sys.argv) != 4:
+    # The GUI (paraview --script=THIS --exit) passes no arguments: they come from the
+    # environment, '|'-separated.
+    args = [a for a in sys.argv[1:] if a]
+    gui = not args and bool(os.environ.get("CURVIFLOW_PLUGIN_TEST_ARGS"))
+    if gui:
+        args = os.environ["CURVIFLOW_PLUGIN_TEST_ARGS"].split("|")
+    if len(args) != 3:
         fail("usage: pvpython TestPluginSeries.py PLUGIN_FILE CURVIFLOW_SERIES OUT_DIR")
-    plugin, writer, out = sys.argv[1:]
+    plugin, writer, out = args
     os.makedirs(out, exist_ok=True)
     pvd = os.path.join(out, "gyre", "gyre.pvd")
     subprocess.run([writer, "--case", "double-gyre", "--dims", "41", "21", "3", "--steps", "11",
                     "--out", pvd], check=True, stdout=subprocess.DEVNULL)
     LoadPlugin(plugin, remote=False, ns=globals())
     series = PVDReader(FileName=pvd)
-    scene = GetAnimationScene()
-    scene.UpdateAnimationUsingDataTimeSteps()
+    scene = None if gui else GetAnimationScene()
+    if not gui:
+        scene.UpdateAnimationUsingDataTimeSteps()  # (the GUI's time keeper does; this call hangs it)
     if list(series.TimestepValues)[-1] != 5.0:
         fail(f"the PVD reader's times: {list(series.TimestepValues)}")
     view = GetActiveViewOrCreate("RenderView")
