@@ -26,6 +26,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <fstream>
 #include <locale>
@@ -109,8 +110,93 @@ struct SeriesRequest
   std::vector<std::string> Written; ///< the files written (filled by WriteUnsteadySeries)
 };
 
+/// Writes @p bytes to @p path through a temporary name renamed when complete; false on failure.
+inline bool WriteWhole(const std::string& path, const std::string& bytes)
+{
+  const std::string temporary = path + ".tmp";
+  std::ofstream f(temporary, std::ios::binary | std::ios::trunc);
+  f.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+  f.close();
+  if (!f || std::rename(temporary.c_str(), path.c_str()) != 0)
+  {
+    std::remove(temporary.c_str());
+    return false;
+  }
+  return true;
+}
+
+/// PLOT3D binary (C, little-endian, 32-bit, one 3D grid, no blanking): the grid file of
+/// @p s (dims, then x, y, z) or, with @p solution, its solution file (dims, Mach, alpha, Re,
+/// time, then density 1, the momentum = the velocity, and an energy of 2.5 + |v|^2 / 2).
+inline std::string Plot3DBytes(const UnsteadyStepData& s, bool solution)
+{
+  std::ostringstream b;
+  auto put = [&b](auto v) { b.write(reinterpret_cast<const char*>(&v), sizeof(v)); };
+  for (int a = 0; a < 3; ++a)
+    put(std::int32_t(s.Grid.Dims[a]));
+  const std::size_t n = s.Grid.Points.size() / 3;
+  const std::vector<double>& x = solution ? s.Grid.Velocity : s.Grid.Points;
+  if (solution)
+  {
+    for (const float v : { 0.0f, 0.0f, 0.0f, float(s.Time) })
+      put(v);
+    for (std::size_t i = 0; i < n; ++i)
+      put(1.0f);
+  }
+  for (int c = 0; c < 3; ++c)
+    for (std::size_t i = 0; i < n; ++i)
+      put(float(x[3 * i + c]));
+  for (std::size_t i = 0; solution && i < n; ++i)
+  {
+    const double* v = &x[3 * i];
+    put(float(2.5 + 0.5 * (v[0] * v[0] + v[1] * v[1] + v[2] * v[2])));
+  }
+  return b.str();
+}
+
+/// WriteUnsteadySeries for a DIR/NAME.p3d: PLOT3D files NAME_0000.q ... (and NAME_0000.xyz, one
+/// per step for a moving grid, else one) and the meta file listing them with their times.
+inline std::string WritePlot3DSeries(
+  SeriesRequest& r, const std::string& prefix, const std::string& name)
+{
+  std::ostringstream meta;
+  meta << "{\n  \"auto-detect-format\" : false,\n  \"format\" : \"binary\",\n"
+       << "  \"byte-order\" : \"little\",\n  \"precision\" : 32,\n  \"multi-grid\" : false,\n"
+       << "  \"language\" : \"C\",\n  \"blanking\" : false,\n  \"2D\" : false,\n"
+       << "  \"functions\" : [ 200 ],\n  \"filenames\" : [\n";
+  const bool moving = r.Flow.Case == UnsteadyCase::RotatingGrid;
+  for (int k = 0; k < r.Steps; ++k)
+  {
+    const double t = r.Start + k * r.Spacing;
+    const UnsteadyStepData step = GenerateUnsteadyStep(r.Flow, t);
+    if (!step.Grid.Error.empty())
+      return std::string("cannot generate the ") + UnsteadyCaseName(r.Flow.Case) +
+        " case: " + step.Grid.Error;
+    char number[32];
+    std::snprintf(number, sizeof(number), "_%04d", moving ? k : 0);
+    const std::string xyz = name + number + ".xyz";
+    std::snprintf(number, sizeof(number), "_%04d.q", k);
+    const std::string q = name + number;
+    if ((moving || k == 0) && !WriteWhole(prefix + xyz, Plot3DBytes(step, false)))
+      return "cannot write " + prefix + xyz;
+    if (!WriteWhole(prefix + q, Plot3DBytes(step, true)))
+      return "cannot write " + prefix + q;
+    if (moving || k == 0)
+      r.Written.push_back(prefix + xyz);
+    r.Written.push_back(prefix + q);
+    meta << "    { \"time\" : " << series::ExactText(t) << ", \"xyz\" : \"" << xyz
+         << "\", \"q\" : \"" << q << "\" }" << (k + 1 < r.Steps ? ",\n" : "\n");
+  }
+  meta << "  ]\n}\n";
+  if (!WriteWhole(r.Out, meta.str()))
+    return "cannot write " + r.Out;
+  r.Written.push_back(r.Out);
+  return std::string();
+}
+
 /**
- * Writes @p r's steps (each a vtkXMLStructuredGridWriter file in CurviFlow's readable binary
+ * Writes @p r's steps (for a .p3d output PLOT3D files: WritePlot3DSeries; else each a
+ * vtkXMLStructuredGridWriter file in CurviFlow's readable binary
  * mode, UseReadableDataMode) and the .pvd listing them with their times, each file first
  * under a temporary name (FILE.tmp) renamed when complete; creates DIR when missing. Returns
  * "" on success, else why not (the first failure; the temporary file removed, nothing written
@@ -120,9 +206,10 @@ inline std::string WriteUnsteadySeries(SeriesRequest& r)
 {
   r.Written.clear();
   const std::string& out = r.Out;
-  if (out.size() < 5 || out.compare(out.size() - 4, 4, ".pvd") != 0)
+  const bool plot3d = out.size() >= 5 && out.compare(out.size() - 4, 4, ".p3d") == 0;
+  if (!plot3d && (out.size() < 5 || out.compare(out.size() - 4, 4, ".pvd") != 0))
   {
-    return "the output must be a .pvd file (DIR/NAME.pvd), not '" + out + "'";
+    return "the output must be a .pvd or .p3d file (DIR/NAME.pvd), not '" + out + "'";
   }
   if (r.Steps < 1 || !(r.Spacing > 0.0) || !std::isfinite(r.Spacing) || !std::isfinite(r.Start))
   {
@@ -140,6 +227,10 @@ inline std::string WriteUnsteadySeries(SeriesRequest& r)
     return "cannot create the folder " + dir;
   }
   const std::string prefix = dir.empty() ? std::string() : dir + "/";
+  if (plot3d)
+  {
+    return WritePlot3DSeries(r, prefix, name);
+  }
   std::ostringstream pvd;
   pvd << "<?xml version=\"1.0\"?>\n"
       << "<VTKFile type=\"Collection\" version=\"0.1\" byte_order=\"LittleEndian\">\n"

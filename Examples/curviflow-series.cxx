@@ -37,7 +37,10 @@ const char* const Usage =
   "  --spacing DT        time between steps (default 0.5)\n"
   "  --start T0          time of the first step (default 0); step k is at T0 + k DT\n"
   "  --no-grid-velocity  leave out the GridVelocity array of the moving grid\n"
-  "  --out DIR/NAME.pvd  the collection file; DIR is created when missing\n"
+  "  --out DIR/NAME.pvd  the collection file; DIR is created when missing; DIR/NAME.p3d\n"
+  "                      writes PLOT3D files (NAME_0000.q, ...; the grid NAME_0000.xyz,\n"
+  "                      one per step for the moving grid, which has no GridVelocity there)\n"
+  "                      and the PLOT3D meta file vtkPlot3DMetaReader reads\n"
   "  --help              this text\n"
   "\n"
   "Exit status: 0 written, 1 a file could not be written, 2 bad options.\n";
@@ -127,8 +130,9 @@ std::string ParseOptions(int argc, char* argv[], curviflow::SeriesRequest& r, bo
     return "--case is required";
   if (r.Out.empty())
     return "--out DIR/NAME.pvd is required";
-  if (r.Out.size() < 5 || r.Out.compare(r.Out.size() - 4, 4, ".pvd") != 0)
-    return "--out must name a .pvd file (DIR/NAME.pvd), not '" + r.Out + "'";
+  const std::string ext = r.Out.size() >= 5 ? r.Out.substr(r.Out.size() - 4) : std::string();
+  if (ext != ".pvd" && ext != ".p3d")
+    return "--out must name a .pvd or .p3d file (DIR/NAME.pvd), not '" + r.Out + "'";
   const std::string invalid = curviflow::ValidateUnsteadyParameters(r.Flow);
   return invalid.empty() ? std::string() : "bad --dims: " + invalid;
 }

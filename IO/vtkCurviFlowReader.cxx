@@ -8,13 +8,16 @@
 #include "vtkCellData.h"
 #include "vtkCellDataToPointData.h"
 #include "vtkDataArray.h"
+#include "vtkDataSet.h"
 #include "vtkExecutive.h"
+#include "vtkFloatArray.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
 #include "vtkMultiBlockDataSet.h"
 #include "vtkMultiBlockPLOT3DReader.h"
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"
+#include "vtkPlot3DMetaReader.h"
 #include "vtkPointData.h"
 #include "vtkStreamingDemandDrivenPipeline.h"
 #include "vtkStructuredGrid.h"
@@ -363,6 +366,11 @@ int vtkCurviFlowReader::RequestInformation(
   vtkInformation* outInfo = outputVector->GetInformationObject(0);
   outInfo->Remove(vtkStreamingDemandDrivenPipeline::TIME_STEPS());
   outInfo->Remove(vtkStreamingDemandDrivenPipeline::TIME_RANGE());
+  if (LowerExtension(this->FileName) == ".p3d")
+  {
+    return this->Plot3DMetaInformation(outInfo);
+  }
+  this->Meta = nullptr;
   if (LowerExtension(this->FileName) != ".pvd")
   {
     return 1;
@@ -408,8 +416,99 @@ int vtkCurviFlowReader::RequestData(
     output->GetInformation()->Set(vtkDataObject::DATA_TIME_STEP(), this->Series[index].Time);
     return 1;
   }
+  if (this->Meta)
+  {
+    return this->ReadPlot3DMetaStep(
+      outInfo->Has(vtkStreamingDemandDrivenPipeline::UPDATE_TIME_STEP())
+        ? outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_TIME_STEP())
+        : (this->Series.empty() ? 0.0 : this->Series.front().Time),
+      output);
+  }
   const vtkSmartPointer<vtkDataObject> data = this->ReadFile(this->FileName, this->QFileName);
   return data ? this->CollectBlocks(data, this->FileName, output) : 0;
+}
+
+namespace
+{
+/// PLOT3D's velocity, momentum / density, as "Velocity" on every leaf that has neither it nor
+/// another choice (a .p3d without function 200).
+void AddPlot3DVelocity(vtkDataObject* data)
+{
+  for (vtkDataObject* leaf : curviflow::LeavesOf(data))
+  {
+    auto* ds = vtkDataSet::SafeDownCast(leaf);
+    vtkPointData* pd = ds ? ds->GetPointData() : nullptr;
+    vtkDataArray* m = pd ? pd->GetArray("Momentum") : nullptr;
+    vtkDataArray* rho = pd ? pd->GetArray("Density") : nullptr;
+    if (!m || !rho || pd->GetArray("Velocity") || m->GetNumberOfComponents() != 3)
+      continue;
+    vtkNew<vtkFloatArray> v;
+    v->SetName("Velocity");
+    v->SetNumberOfComponents(3);
+    v->SetNumberOfTuples(m->GetNumberOfTuples());
+    for (vtkIdType i = 0; i < m->GetNumberOfTuples(); ++i)
+      for (int c = 0; c < 3; ++c)
+        v->SetComponent(i, c, m->GetComponent(i, c) / rho->GetComponent(i, 0));
+    pd->AddArray(v);
+  }
+}
+}
+
+int vtkCurviFlowReader::Plot3DMetaInformation(vtkInformation* outInfo)
+{
+  auto meta = vtkSmartPointer<vtkPlot3DMetaReader>::New();
+  meta->SetFileName(this->FileName.c_str());
+  std::string messages;
+  const vtkSmartPointer<vtkCallbackCommand> collect = MessageCollector(messages);
+  meta->AddObserver(vtkCommand::ErrorEvent, collect);
+  meta->GetExecutive()->AddObserver(vtkCommand::ErrorEvent, collect);
+  if (!vtksys::SystemTools::FileExists(this->FileName, true))
+    return this->Fail("no such file: " + this->FileName);
+  if (!meta->GetExecutive()->UpdateInformation() || !messages.empty())
+    return this->Fail("cannot read the PLOT3D meta file " + this->FileName +
+      (messages.empty() ? std::string() : " (" + messages + ")"));
+  this->Meta = meta;
+  vtkInformation* info = meta->GetOutputInformation(0);
+  using SDDP = vtkStreamingDemandDrivenPipeline;
+  if (info->Has(SDDP::TIME_STEPS()))
+  {
+    const double* t = info->Get(SDDP::TIME_STEPS());
+    for (int k = 0; k < info->Length(SDDP::TIME_STEPS()); ++k)
+      this->Series.push_back({ t[k], this->FileName });
+    outInfo->Set(SDDP::TIME_STEPS(), t, info->Length(SDDP::TIME_STEPS()));
+    const double range[2] = { t[0], t[info->Length(SDDP::TIME_STEPS()) - 1] };
+    outInfo->Set(SDDP::TIME_RANGE(), range, 2);
+  }
+  return 1;
+}
+
+int vtkCurviFlowReader::ReadPlot3DMetaStep(double t, vtkMultiBlockDataSet* output)
+{
+  const int index = this->Series.empty() ? -1 : this->SeriesIndex(t);
+  const double time = index < 0 ? t : this->Series[index].Time;
+  std::string messages;
+  const vtkSmartPointer<vtkCallbackCommand> collect = MessageCollector(messages);
+  this->Meta->AddObserver(vtkCommand::ErrorEvent, collect);
+  this->Meta->GetExecutive()->AddObserver(vtkCommand::ErrorEvent, collect);
+  const bool ok = this->Meta->UpdateTimeStep(time) != 0 && messages.empty();
+  this->Meta->RemoveObserver(collect);
+  this->Meta->GetExecutive()->RemoveObserver(collect);
+  this->StepContext = index < 0
+    ? std::string()
+    : "step " + std::to_string(index) + " (t = " + TimeText(time) + ", " + this->FileName + ")";
+  int result = 0;
+  if (!ok)
+    this->Fail("cannot read" + (messages.empty() ? std::string() : " (" + messages + ")"));
+  else
+  {
+    vtkSmartPointer<vtkDataObject> data = curviflow::OwnCopy(this->Meta->GetOutputDataObject(0));
+    AddPlot3DVelocity(data);
+    result = this->CollectBlocks(data, this->FileName, output);
+  }
+  this->StepContext.clear();
+  if (result && index >= 0)
+    output->GetInformation()->Set(vtkDataObject::DATA_TIME_STEP(), time);
+  return result;
 }
 
 std::vector<double> vtkCurviFlowReader::GetTimeSteps()

@@ -33,6 +33,11 @@
  * blocks unlike step 0's; an empty or malformed .pvd, one without DataSet entries, an entry
  * without a finite timestep or a file, or times not strictly increasing (naming both entries)
  * fail RequestInformation. QFileName must be empty with a .pvd.
+ *
+ * A FileName ending in .p3d is a PLOT3D meta file (a JSON list of grid and solution files with
+ * their times, read by VTK's vtkPlot3DMetaReader; a moving grid lists a grid file per time):
+ * its times are published as above and each request reads the step at UPDATE_TIME_STEP. The
+ * velocity is function 200 when the file lists it ("functions": [200]), else momentum / density.
  */
 #ifndef vtkCurviFlowReader_h
 #define vtkCurviFlowReader_h
@@ -119,6 +124,12 @@ protected:
   std::vector<int> Blocks;
   std::string LastError;
   std::vector<SeriesStep> Series;
+  /// The PLOT3D meta file's reader (.p3d), nullptr otherwise.
+  vtkSmartPointer<vtkAlgorithm> Meta;
+  /// Publishes a .p3d's times (RequestInformation); 0 with an error when it cannot be read.
+  int Plot3DMetaInformation(vtkInformation* outInfo);
+  /// Reads the .p3d's step at @p t into @p output.
+  int ReadPlot3DMetaStep(double t, vtkMultiBlockDataSet* output);
   /// "step 3 (t = 1.5, file ...)" while a series step is read, else "".
   std::string StepContext;
   /// Step 0's grid dimensions (one per dataset) and the file and time stamp they are from.

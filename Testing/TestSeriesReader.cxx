@@ -348,6 +348,39 @@ int CheckUnsteadyChain(const std::string& dir)
   CF_CHECK_MSG(errors.Messages.find("step 3 (t = 1.5") != std::string::npos, errors.Messages);
   return EXIT_SUCCESS;
 }
+int CheckPlot3DMeta(const std::string& dir)
+{
+  // The double gyre as a .p3d (PLOT3D files, float32) and as a .pvd: the same times, the same
+  // step at a time (to float precision), the same texture through the unsteady chain.
+  const UnsteadyParameters p = UnsteadyParametersFor(UnsteadyCase::DoubleGyre, 21, 11, 3);
+  CF_CHECK(WriteSeries(dir + "/gyre-p3d.p3d", p, 5).empty());
+  CF_CHECK(WriteSeries(dir + "/gyre-pvd.pvd", p, 5).empty());
+  vtkNew<vtkCurviFlowReader> meta;
+  meta->SetFileName((dir + "/gyre-p3d.p3d").c_str());
+  CF_CHECK(meta->GetExecutive()->UpdateInformation() == 1);
+  CF_CHECK((meta->GetTimeSteps() == std::vector<double>{ 0.0, 0.5, 1.0, 1.5, 2.0 }));
+  const Outcome o = ReadAt(meta, 1.2);
+  CF_CHECK_MSG(o.Ok && o.Time == 1.0, o.Error);
+  const double d = Difference(o.Grid, GenerateUnsteadyStep(p, 1.0));
+  CF_CHECK_MSG(d < 1e-6, "the .p3d's step at t = 1 differs from the analytic one by " << d);
+  vtkNew<vtkCurviFlowReader> pvd;
+  pvd->SetFileName((dir + "/gyre-pvd.pvd").c_str());
+  std::vector<float> a, b;
+  CF_CHECK(AdvectSeries(meta, a) && AdvectSeries(pvd, b) && a.size() == b.size());
+  double worst = 0.0;
+  for (std::size_t n = 0; n < a.size(); ++n)
+    worst = std::max(worst, double(std::abs(a[n] - b[n])));
+  std::cout << "the .p3d and the .pvd give the same texture to " << worst << std::endl;
+  CF_CHECK_MSG(worst < 1e-4, "the .p3d's texture differs from the .pvd's by " << worst);
+  // A moving grid (a grid file per step, its velocity estimated from them) goes through too.
+  CF_CHECK(
+    WriteSeries(dir + "/turn.p3d", UnsteadyParametersFor(UnsteadyCase::RotatingGrid, 7, 17, 2), 3)
+      .empty());
+  vtkNew<vtkCurviFlowReader> turning;
+  turning->SetFileName((dir + "/turn.p3d").c_str());
+  CF_CHECK(AdvectSeries(turning, a));
+  return EXIT_SUCCESS;
+}
 } // namespace
 
 int main(int argc, char* argv[])
@@ -356,7 +389,7 @@ int main(int argc, char* argv[])
   vtksys::SystemTools::MakeDirectory(dir);
   if (CheckTimes(dir) != EXIT_SUCCESS || CheckBrokenSteps(dir) != EXIT_SUCCESS ||
     CheckUnlikeSteps(dir) != EXIT_SUCCESS || CheckBadSeries(dir) != EXIT_SUCCESS ||
-    CheckUnsteadyChain(dir) != EXIT_SUCCESS)
+    CheckUnsteadyChain(dir) != EXIT_SUCCESS || CheckPlot3DMeta(dir) != EXIT_SUCCESS)
   {
     return EXIT_FAILURE;
   }
