@@ -687,4 +687,5 @@ void vtkCurviFlowReader::PrintSelf(ostream& os, vtkIndent indent)
   for (const SeriesStep& step : this->Series)
     os << " " << step.Time;
   os << "\n";
+  os << indent << "Meta (.p3d reader): " << this->Meta.GetPointer() << "\n";
 }
