@@ -15,6 +15,7 @@ Asserts, with nothing but the data file given:
 Usage: TestDeltaWingDefaults.py CURVIFLOW_RENDER OUT_DIR. Exit 125 without a display."""
 import math
 import os
+import shutil
 import subprocess
 import sys
 
@@ -48,8 +49,16 @@ def fail(message):
     sys.exit(1)
 
 
+# Each render runs in an X server of its own (xvfb-run -a, where present): at the defaults the
+# texture's size comes from a step cost measured at run time, and a server that other tests'
+# GL contexts have worn slows that measurement (the rake's reach fell from 98 % to 78 % after
+# TestAnimationSoak in the same server, 2026-12-24, the 2-core VM; a fresh one: 98 %).
+XVFB = shutil.which("xvfb-run")
+OWN_SERVER = [XVFB, "-a", "-s", "-screen 0 1024x768x24"] if XVFB else []
+
+
 def run(args):
-    r = subprocess.run([render] + args, capture_output=True, text=True)
+    r = subprocess.run(OWN_SERVER + [render] + args, capture_output=True, text=True)
     if r.returncode == 125 or "no display to render to" in r.stderr:
         print(r.stderr[-300:])
         sys.exit(125)
