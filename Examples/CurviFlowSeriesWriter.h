@@ -110,6 +110,15 @@ struct SeriesRequest
   std::vector<std::string> Written; ///< the files written (filled by WriteUnsteadySeries)
 };
 
+/// The step of @p r at time @p t into @p step; "" or why it cannot be made.
+inline std::string MakeStep(const SeriesRequest& r, double t, UnsteadyStepData& step)
+{
+  step = GenerateUnsteadyStep(r.Flow, t);
+  return step.Grid.Error.empty() ? std::string()
+                                 : std::string("cannot generate the ") +
+      UnsteadyCaseName(r.Flow.Case) + " case: " + step.Grid.Error;
+}
+
 /// Writes @p bytes to @p path through a temporary name renamed when complete; false on failure.
 inline bool WriteWhole(const std::string& path, const std::string& bytes)
 {
@@ -168,10 +177,10 @@ inline std::string WritePlot3DSeries(
   for (int k = 0; k < r.Steps; ++k)
   {
     const double t = r.Start + k * r.Spacing;
-    const UnsteadyStepData step = GenerateUnsteadyStep(r.Flow, t);
-    if (!step.Grid.Error.empty())
-      return std::string("cannot generate the ") + UnsteadyCaseName(r.Flow.Case) +
-        " case: " + step.Grid.Error;
+    UnsteadyStepData step;
+    const std::string bad = MakeStep(r, t, step);
+    if (!bad.empty())
+      return bad;
     char number[32];
     std::snprintf(number, sizeof(number), "_%04d", moving ? k : 0);
     const std::string xyz = name + number + ".xyz";
@@ -238,12 +247,10 @@ inline std::string WriteUnsteadySeries(SeriesRequest& r)
   for (int k = 0; k < r.Steps; ++k)
   {
     const double t = r.Start + k * r.Spacing;
-    const UnsteadyStepData step = GenerateUnsteadyStep(r.Flow, t);
-    if (!step.Grid.Error.empty())
-    {
-      return std::string("cannot generate the ") + UnsteadyCaseName(r.Flow.Case) +
-        " case: " + step.Grid.Error;
-    }
+    UnsteadyStepData step;
+    const std::string bad = MakeStep(r, t, step);
+    if (!bad.empty())
+      return bad;
     char number[32];
     std::snprintf(number, sizeof(number), "_%04d.vts", k);
     const std::string file = name + number, path = prefix + file, temporary = path + ".tmp";
