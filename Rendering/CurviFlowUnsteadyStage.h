@@ -40,7 +40,7 @@ struct UnsteadySettings
   /// The steady advection at the start time, whose choices the unsteady one takes: its step
   /// (TimeStep, the flow-term step), fading, scheme (the level set as MacCormack) and pulses.
   vtkTextureAdvection* Steady = nullptr;
-  bool GridToMapper = true; ///< a moving grid: the mapper draws it at the time reached
+  bool GridToMapper = true;   ///< a moving grid: the mapper draws it at the time reached
   bool WholeSeries = true;    ///< advect from the series' first to its last time
   double Range[2] = { 0, 0 }; ///< else this interval
   double To = 1e300;          ///< the time to advect to (clamped to the interval)
