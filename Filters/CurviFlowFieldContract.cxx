@@ -1,12 +1,15 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "CurviFlowFieldContract.h"
 
+#include "vtkAlgorithm.h"
+#include "vtkAlgorithmOutput.h"
 #include "vtkArrayDispatch.h"
 #include "vtkDataArray.h"
 #include "vtkDataArrayRange.h"
 #include "vtkDataObjectTree.h"
 #include "vtkDataObjectTreeIterator.h"
 #include "vtkDataSet.h"
+#include "vtkExecutive.h"
 #include "vtkFieldData.h"
 #include "vtkImageData.h"
 #include "vtkInformation.h"
@@ -179,6 +182,21 @@ double RobustTexelSpeed(vtkImageData* image, const ImageAdvectionField& field)
   const double robust = TexelSpeedQuantile(
     field.Field, excluded.empty() ? nullptr : excluded.data(), RobustSpeedQuantile);
   return robust > 0.0 ? robust : field.MaximumTexelSpeed;
+}
+
+vtkDataObject* UpstreamAt(vtkAlgorithm* algorithm, double time)
+{
+  vtkAlgorithm* upstream = algorithm->GetInputAlgorithm(0, 0);
+  const int port = algorithm->GetInputConnection(0, 0)->GetIndex();
+  auto* executive = vtkStreamingDemandDrivenPipeline::SafeDownCast(upstream->GetExecutive());
+  upstream->GetOutputInformation(port)->Set(
+    vtkStreamingDemandDrivenPipeline::UPDATE_TIME_STEP(), time);
+  return executive && executive->Update(port) ? upstream->GetOutputDataObject(port) : nullptr;
+}
+
+double TimeSlack(const std::vector<double>& times)
+{
+  return times.empty() ? 0.0 : 1e-9 * std::max(1.0, std::abs(times.back() - times.front()));
 }
 
 vtkSmartPointer<vtkDataObject> OwnCopy(vtkDataObject* data)

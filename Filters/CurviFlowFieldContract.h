@@ -22,6 +22,7 @@
 #include <string>
 #include <vector>
 
+class vtkAlgorithm;
 class vtkDataObject;
 class vtkDataSet;
 class vtkImageData;
@@ -137,6 +138,18 @@ CURVIFLOWFILTERS_EXPORT std::string VolumeGridProblem(
  * grids, textures).
  */
 CURVIFLOWFILTERS_EXPORT void RequestWholeExtents(vtkInformationVector** inputs, int ports);
+
+/**
+ * Executes the upstream of @p algorithm's input 0 for @p time (its output's UPDATE_TIME_STEP)
+ * and returns that output, nullptr when it fails: how a stage that needs several stored steps
+ * in one request reads those besides the request's own (a failure ends the request, where
+ * VTK's CONTINUE_EXECUTING loop would repeat it forever).
+ */
+CURVIFLOWFILTERS_EXPORT vtkDataObject* UpstreamAt(vtkAlgorithm* algorithm, double time);
+
+/// The slack of comparisons between the stored times @p times: 1e-9 of their span (at least
+/// 1e-9; 0 for none).
+CURVIFLOWFILTERS_EXPORT double TimeSlack(const std::vector<double>& times);
 
 /// A copy of @p data of its own (a new object and tree, the leaves' arrays shared; nullptr for
 /// nullptr): what a stage keeps of an upstream output that the next execution refills.

@@ -68,7 +68,7 @@ int vtkGridMotionVelocity::RequestInformation(
 int vtkGridMotionVelocity::StepAt(double time) const
 {
   const std::vector<double>& t = this->InputTimes;
-  const double slack = t.empty() ? 0.0 : 1e-9 * std::max(1.0, std::abs(t.back() - t.front()));
+  const double slack = curviflow::TimeSlack(t);
   return std::max(
     0, static_cast<int>(std::upper_bound(t.begin(), t.end(), time + slack) - t.begin()) - 1);
 }
@@ -95,18 +95,14 @@ vtkDataObject* vtkGridMotionVelocity::Step(int index)
   auto it = this->Cache.find(index);
   if (it != this->Cache.end())
     return it->second;
-  vtkAlgorithm* upstream = this->GetInputAlgorithm(0, 0);
-  const int port = this->GetInputConnection(0, 0)->GetIndex();
-  auto* executive = vtkStreamingDemandDrivenPipeline::SafeDownCast(upstream->GetExecutive());
-  upstream->GetOutputInformation(port)->Set(
-    vtkStreamingDemandDrivenPipeline::UPDATE_TIME_STEP(), this->InputTimes[index]);
-  if (!executive || !executive->Update(port))
+  vtkDataObject* data = curviflow::UpstreamAt(this, this->InputTimes[index]);
+  if (!data)
   {
     vtkErrorMacro(<< "The neighbouring stored step " << index << " (time "
                   << this->InputTimes[index] << ") could not be read.");
     return nullptr;
   }
-  return this->Cache[index] = curviflow::OwnCopy(upstream->GetOutputDataObject(port));
+  return this->Cache[index] = curviflow::OwnCopy(data);
 }
 
 int vtkGridMotionVelocity::RequestData(

@@ -155,11 +155,6 @@ int BracketStart(const std::vector<double>& times, double t)
   return std::max(0, std::min(k, static_cast<int>(times.size()) - 2));
 }
 
-/// The relative slack of time comparisons.
-double TimeSlack(const std::vector<double>& times)
-{
-  return 1e-9 * std::max(1.0, std::abs(times.back() - times.front()));
-}
 }
 
 bool vtkUnsteadyTextureAdvection::BeginUpdate(vtkInformationVector** inputs)
@@ -174,7 +169,7 @@ bool vtkUnsteadyTextureAdvection::BeginUpdate(vtkInformationVector** inputs)
   }
   const double start = this->UseSeriesTimeRange ? t.front() : this->StartTime;
   const double end = this->UseSeriesTimeRange ? t.back() : this->EndTime;
-  const double slack = TimeSlack(t);
+  const double slack = curviflow::TimeSlack(t);
   if (start < t.front() - slack || end > t.back() + slack || end < start)
   {
     vtkErrorMacro(<< "The time range [" << start << ", " << end
@@ -271,7 +266,7 @@ bool vtkUnsteadyTextureAdvection::TakeStoredStep(vtkDataObject* data, double req
     return false;
   }
   const std::vector<double>& t = this->InputTimes;
-  const double slack = TimeSlack(t);
+  const double slack = curviflow::TimeSlack(t);
   vtkInformation* dataInfo = data->GetInformation();
   const double delivered = dataInfo->Has(vtkDataObject::DATA_TIME_STEP())
     ? dataInfo->Get(vtkDataObject::DATA_TIME_STEP())
@@ -370,7 +365,7 @@ bool vtkUnsteadyTextureAdvection::AdvanceHeld()
 {
   Run& r = *this->State;
   const std::vector<double>& t = this->InputTimes;
-  const double slack = TimeSlack(t);
+  const double slack = curviflow::TimeSlack(t);
   const bool coordinates = this->Mode == COORDINATES;
   const std::int64_t n = static_cast<std::int64_t>(r.Values.size());
   if (coordinates && r.Coordinates.empty())
@@ -518,20 +513,14 @@ void vtkUnsteadyTextureAdvection::FillOutput(vtkImageData* output)
 
 bool vtkUnsteadyTextureAdvection::ReadStoredStep(int index)
 {
-  // The upstream executes for the stored time (its output information's UPDATE_TIME_STEP); a
-  // failure there fails this request, with the upstream's error.
-  vtkAlgorithm* upstream = this->GetInputAlgorithm(0, 0);
-  vtkAlgorithmOutput* port = this->GetInputConnection(0, 0);
-  auto* executive = vtkStreamingDemandDrivenPipeline::SafeDownCast(upstream->GetExecutive());
   const double t = this->InputTimes[index];
-  upstream->GetOutputInformation(port->GetIndex())
-    ->Set(vtkStreamingDemandDrivenPipeline::UPDATE_TIME_STEP(), t);
-  if (!executive || !executive->Update(port->GetIndex()))
+  vtkDataObject* data = curviflow::UpstreamAt(this, t);
+  if (!data)
   {
     vtkErrorMacro(<< "Stored step " << index << " (time " << t << ") could not be read.");
     return false;
   }
-  return this->TakeStoredStep(upstream->GetOutputDataObject(port->GetIndex()), t);
+  return this->TakeStoredStep(data, t);
 }
 
 int vtkUnsteadyTextureAdvection::RequestData(
