@@ -285,6 +285,12 @@ bool vtkUnsteadyTextureAdvection::TakeStoredStep(vtkDataObject* data, double req
   {
     return true;
   }
+  // Only the bracket of the time reached is kept, and what is not is dropped before the new
+  // field is made: at most two fields at any moment.
+  const int k = BracketStart(t, r.Time);
+  r.Fields.erase(std::remove_if(r.Fields.begin(), r.Fields.end(),
+                   [k](const StoredField& s) { return s.Index < k || s.Index > k + 1; }),
+    r.Fields.end());
   StoredField stored;
   stored.Index = index;
   std::string error;
@@ -328,12 +334,7 @@ bool vtkUnsteadyTextureAdvection::TakeStoredStep(vtkDataObject* data, double req
   r.Fields.push_back(std::move(stored));
   std::sort(r.Fields.begin(), r.Fields.end(),
     [](const StoredField& a, const StoredField& b) { return a.Index < b.Index; });
-  // Keep the bracket of the time reached and what follows it: at most two fields.
-  const int k = BracketStart(t, r.Time);
-  r.Fields.erase(std::remove_if(r.Fields.begin(), r.Fields.end(),
-                   [k](const StoredField& s) { return s.Index < k || s.Index > k + 1; }),
-    r.Fields.end());
-  r.Resident = std::max(r.Resident, static_cast<int>(r.Fields.size()) + 0);
+  r.Resident = std::max(r.Resident, static_cast<int>(r.Fields.size()));
   ++r.Read;
   return true;
 }
@@ -371,9 +372,9 @@ bool vtkUnsteadyTextureAdvection::AdvanceHeld()
   if (coordinates && r.Coordinates.empty())
   {
     r.Coordinates.resize(3 * r.Values.size());
+    const std::int64_t ij = r.Dims[0] * std::int64_t(r.Dims[1]);
     for (std::int64_t i = 0; i < n; ++i)
     {
-      const std::int64_t ij = r.Dims[0] * std::int64_t(r.Dims[1]);
       r.Coordinates[3 * i] = float(i % r.Dims[0]);
       r.Coordinates[3 * i + 1] = float((i / r.Dims[0]) % r.Dims[1]);
       r.Coordinates[3 * i + 2] = float(i / ij);
