@@ -191,6 +191,7 @@ bool vtkUnsteadyTextureAdvection::BeginUpdate(vtkInformationVector** inputs)
     this->State.reset(new Run);
     this->State->Key = key;
     this->State->Start = this->State->Time = start;
+    this->StartRun();
   }
   Run& r = *this->State;
   r.Continued = keep;
@@ -406,6 +407,13 @@ bool vtkUnsteadyTextureAdvection::AdvanceHeld()
     f.LaterVelocity = b->Field.Field.Velocity;
     f.EarlierTime = t[k];
     f.LaterTime = t[k + 1];
+    Interval interval;
+    interval.Field = &f;
+    interval.Earlier = &a->Field.Field;
+    interval.Later = &b->Field.Field;
+    interval.EarlierIndex = k;
+    interval.LaterIndex = k + 1;
+    interval.Initial = r.Initial.data();
     const double end = std::min(t[k + 1], r.Target);
     const int steps = std::max(1, static_cast<int>(std::ceil((end - r.Time) / r.Step - 1e-9)));
     const double h = (end - r.Time) / steps;
@@ -427,23 +435,9 @@ bool vtkUnsteadyTextureAdvection::AdvanceHeld()
           });
         r.Coordinates.swap(r.CoordinateScratch);
       }
-      else
+      else if (!this->StepValues(interval, o, r.Values))
       {
-        r.Scratch.resize(r.Values.size());
-        if (o.Scheme == curviflow::AdvectionScheme::MacCormack)
-        {
-          r.Hat.resize(r.Values.size());
-          r.Tilde.resize(r.Values.size());
-          curviflow::MacCormackStep(f, r.Values.data(), r.Hat.data(), r.Tilde.data(),
-            r.Scratch.data(), o, [&](auto&& kernel) { ForTexels(n, kernel); });
-        }
-        else
-        {
-          ForTexels(n,
-            [&](std::int64_t b0, std::int64_t e0)
-            { curviflow::AdvectScalarStep(f, r.Values.data(), r.Scratch.data(), o, b0, e0); });
-        }
-        r.Values.swap(r.Scratch);
+        return false;
       }
       r.Time = o.EndTime;
       ++r.Steps;
@@ -456,6 +450,35 @@ bool vtkUnsteadyTextureAdvection::AdvanceHeld()
     }
   }
   r.Next = -1;
+  return true;
+}
+
+bool vtkUnsteadyTextureAdvection::StepValues(
+  const Interval& interval, const curviflow::AdvectionStepOptions& o, std::vector<float>& values)
+{
+  Run& r = *this->State;
+  const curviflow::AdvectionField& f = *interval.Field;
+  const std::int64_t n = static_cast<std::int64_t>(values.size());
+  r.Scratch.resize(values.size());
+  if (o.Scheme == curviflow::AdvectionScheme::MacCormack)
+  {
+    r.Hat.resize(values.size());
+    r.Tilde.resize(values.size());
+    curviflow::MacCormackStep(f, values.data(), r.Hat.data(), r.Tilde.data(), r.Scratch.data(), o,
+      [&](auto&& kernel) { ForTexels(n, kernel); });
+  }
+  else
+  {
+    ForTexels(n,
+      [&](std::int64_t b0, std::int64_t e0)
+      { curviflow::AdvectScalarStep(f, values.data(), r.Scratch.data(), o, b0, e0); });
+  }
+  values.swap(r.Scratch);
+  return true;
+}
+
+bool vtkUnsteadyTextureAdvection::SyncValues(std::vector<float>&)
+{
   return true;
 }
 
@@ -504,7 +527,7 @@ void vtkUnsteadyTextureAdvection::FillOutput(vtkImageData* output)
   read->InsertNextValue(r.Read);
   vtkNew<vtkStringArray> backend;
   backend->SetName(curviflow::names::AdvectionBackend);
-  backend->InsertNextValue("CPU");
+  backend->InsertNextValue(this->BackendName());
   fd->AddArray(step);
   fd->AddArray(interval);
   fd->AddArray(read);
@@ -540,6 +563,7 @@ int vtkUnsteadyTextureAdvection::RequestData(
   {
     ok = this->ReadStoredStep(r.Next) && this->AdvanceHeld();
   }
+  ok = ok && (this->Mode == COORDINATES || this->SyncValues(r.Values));
   if (!ok)
   {
     this->State.reset();

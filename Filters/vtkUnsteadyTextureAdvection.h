@@ -52,6 +52,12 @@
 #include <memory> // for the run state
 #include <vector> // for the stored times
 
+namespace curviflow
+{
+struct AdvectionField;
+struct AdvectionStepOptions;
+}
+
 class CURVIFLOWFILTERS_EXPORT vtkUnsteadyTextureAdvection : public vtkImageAlgorithm
 {
 public:
@@ -152,6 +158,32 @@ public:
 protected:
   vtkUnsteadyTextureAdvection();
   ~vtkUnsteadyTextureAdvection() override;
+
+  /// One stored interval of a PROPERTY-mode run, for StepValues.
+  struct Interval
+  {
+    const curviflow::AdvectionField* Field = nullptr;   ///< the bracket (Valid: in both steps)
+    const curviflow::AdvectionField* Earlier = nullptr; ///< the earlier stored step (own mask)
+    const curviflow::AdvectionField* Later = nullptr;   ///< the later stored step (own mask)
+    int EarlierIndex = -1;                              ///< the stored steps' indices
+    int LaterIndex = -1;
+    const float* Initial = nullptr; ///< the run's initial texture (the injected dye)
+  };
+  /**
+   * Advance @p values by the one step @p o (its TimeStep, EndTime, FirstStep and Injection set)
+   * in @p interval: here the CPU kernels (AdvectScalarStep, MacCormackStep). A subclass may
+   * advance values it keeps elsewhere (the GPU) and bring them back in SyncValues. False (with
+   * an error) on failure.
+   */
+  virtual bool StepValues(
+    const Interval& interval, const curviflow::AdvectionStepOptions& o, std::vector<float>& values);
+  /// Bring the values StepValues advanced into @p values before the output is made (here they
+  /// are there). False (with an error) on failure.
+  virtual bool SyncValues(std::vector<float>& values);
+  /// A run starts from StartTime: what a subclass kept of the last run is stale.
+  virtual void StartRun() {}
+  /// The output's "AdvectionBackend" ("CPU" here).
+  virtual const char* BackendName() const { return "CPU"; }
 
   int FillInputPortInformation(int port, vtkInformation* info) override;
   int RequestInformation(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;

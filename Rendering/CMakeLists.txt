@@ -5,7 +5,8 @@ set(classes
   vtkCurvilinearTextureProvider
   vtkCurvilinearTextureSizer
   vtkGPUTextureAdvector
-  vtkOpenGLTextureAdvection)
+  vtkOpenGLTextureAdvection
+  vtkOpenGLUnsteadyTextureAdvection)
 
 # GLSL sources, embedded as C strings.
 set(shader_files
@@ -53,11 +54,11 @@ vtk_module_add_module(CurviFlow::Rendering
     vtkCurvilinearSliceMapperAdaptive.cxx vtkCurvilinearSliceMapperReference.cxx
     vtkCurvilinearSliceMapperView.cxx
     CurviFlowPipelineReport.cxx CurviFlowSceneContext.cxx CurviFlowTextureBudget.cxx
-    CurviFlowTextureLook.cxx CurviFlowUnsteadyStage.cxx
+    CurviFlowTextureLook.cxx CurviFlowUnsteadyStage.cxx CurviFlowGPUVelocitySlots.cxx
   NOWRAP_HEADERS CurviFlowPipelineDefaults.h CurviFlowPipelineReport.h CurviFlowSceneContext.h
     CurviFlowTextureBudget.h CurviFlowTextureLook.h
   PRIVATE_HEADERS ${shader_headers} ${private_headers} vtkGPUTextureAdvectorPassScope.h
-    CurviFlowUnsteadyStage.h
+    CurviFlowUnsteadyStage.h CurviFlowGPUVelocitySlots.h
     vtkCurvilinearSliceMapperFrame.h vtkCurvilinearSliceMapperInternals.h)
 
 find_package(X11)

@@ -2,6 +2,7 @@
 #include "vtkGPUTextureAdvector.h"
 
 #include "BlockAtlasKernel.h"
+#include "CurviFlowGPUVelocitySlots.h"
 
 #include "vtkGPUTextureAdvectorPassScope.h"
 
@@ -25,6 +26,7 @@ vtkStandardNewMacro(vtkGPUTextureAdvector);
 
 vtkGPUTextureAdvector::vtkGPUTextureAdvector()
   : GPU(vtkSmartPointer<vtkCurviFlowGPUContext>::New())
+  , Stored(new curviflow::GPUVelocitySlots)
 {
 }
 
@@ -100,7 +102,7 @@ vtkSmartPointer<vtkTextureObject> vtkGPUTextureAdvector::NewTexture(
   return tex;
 }
 
-bool vtkGPUTextureAdvector::SetField(const curviflow::AdvectionField& field)
+bool vtkGPUTextureAdvector::TakeShape(const curviflow::AdvectionField& field)
 {
   if (!this->Context())
   {
@@ -126,9 +128,77 @@ bool vtkGPUTextureAdvector::SetField(const curviflow::AdvectionField& field)
   this->Atlas.reset();
   this->BlockPeriodic.clear();
   this->HaloIndex = this->Gathers = this->HaloSpare = this->HaloFrame = this->FrameMaps = nullptr;
-  this->Velocity = this->NewTexture(4, GL_RGBA32F, VelocityRGBA(field).data(), VTK_FLOAT);
+  this->ForgetStored();
+  this->Velocity = nullptr;
   this->ForgetValues();
+  return true;
+}
+
+bool vtkGPUTextureAdvector::SetField(const curviflow::AdvectionField& field)
+{
+  if (!this->TakeShape(field))
+  {
+    return false;
+  }
+  this->Velocity = this->NewTexture(4, GL_RGBA32F, VelocityRGBA(field).data(), VTK_FLOAT);
   return this->Velocity ? true : this->Fail("cannot create the velocity texture");
+}
+
+void vtkGPUTextureAdvector::ForgetStored()
+{
+  this->Stored->Clear(this->GPU->GetRenderWindow());
+  this->Later = nullptr;
+  this->IntervalStart = this->IntervalLength = 0.0;
+}
+
+bool vtkGPUTextureAdvector::UploadStoredVelocity(
+  long long key, const curviflow::AdvectionField& field, const long long keep[2])
+{
+  vtkOpenGLRenderWindow* ctx = this->Context();
+  if (!ctx)
+  {
+    return false;
+  }
+  const bool same = this->Stored->Resident() > 0 && !this->Atlas &&
+    std::equal(field.Dims, field.Dims + 3, this->Dims) &&
+    std::equal(field.Periodic, field.Periodic + 3, this->Periodic);
+  if (!same && !this->TakeShape(field)) // a new field: nothing resident
+  {
+    return false;
+  }
+  if (!field.Velocity)
+  {
+    return this->Fail("empty velocity field");
+  }
+  std::string error;
+  const auto make = [this]() { return this->NewTexture(4, GL_RGBA32F, nullptr, VTK_FLOAT); };
+  return this->Stored->Upload(ctx, key, field, keep, make, error) ? true : this->Fail(error);
+}
+
+bool vtkGPUTextureAdvector::BindInterval(
+  long long earlier, double earlierTime, long long later, double laterTime)
+{
+  vtkTextureObject* a = this->Stored->Find(earlier);
+  vtkTextureObject* b = this->Stored->Find(later);
+  if (!a || !b || !(laterTime > earlierTime))
+  {
+    return this->Fail("BindInterval needs two resident stored steps at increasing times");
+  }
+  this->Velocity = a;
+  this->Later = b;
+  this->IntervalStart = earlierTime;
+  this->IntervalLength = laterTime - earlierTime;
+  return true;
+}
+
+int vtkGPUTextureAdvector::GetResidentStoredVelocities() const
+{
+  return this->Stored->Resident();
+}
+
+long long vtkGPUTextureAdvector::GetStoredVelocityUploads() const
+{
+  return this->Stored->Uploads();
 }
 
 std::vector<float> vtkGPUTextureAdvector::VelocityRGBA(const curviflow::AdvectionField& field)
@@ -312,6 +382,10 @@ void vtkGPUTextureAdvector::SetTraceUniforms(
   prog->SetUniformi("maxSubSteps", o.SubSteps.MaximumSubSteps);
   prog->SetUniformf("subStepTexels", static_cast<float>(o.SubSteps.MaximumTexels));
   prog->SetUniformi("hardware", this->HardwareInterpolation ? 1 : 0);
+  // Unsteady: times from the earlier step's, in double on the host (float in the shader).
+  prog->SetUniformi("unsteady", this->Later ? 1 : 0);
+  prog->SetUniformf("traceTime", static_cast<float>(o.EndTime - this->IntervalStart));
+  prog->SetUniformf("interval", static_cast<float>(this->Later ? this->IntervalLength : 1.0));
 }
 
 bool vtkGPUTextureAdvector::DrawSlices(vtkShaderProgram* prog, vtkTextureObject* dst)
@@ -367,6 +441,11 @@ bool vtkGPUTextureAdvector::DrawPass(vtkShaderProgram* prog, vtkTextureObject* s
   this->Velocity->Activate();
   prog->SetUniformi("valuesTex", src->GetTextureUnit());
   prog->SetUniformi("velocityTex", this->Velocity->GetTextureUnit());
+  if (this->Later)
+  {
+    this->Later->Activate();
+    prog->SetUniformi("laterTex", this->Later->GetTextureUnit());
+  }
   if (inject)
   {
     this->Injection->Activate();
@@ -396,6 +475,10 @@ bool vtkGPUTextureAdvector::DrawPass(vtkShaderProgram* prog, vtkTextureObject* s
   const bool ok = this->DrawSlices(prog, dst);
   src->Deactivate();
   this->Velocity->Deactivate();
+  if (this->Later)
+  {
+    this->Later->Deactivate();
+  }
   if (inject)
   {
     this->Injection->Deactivate();
@@ -433,6 +516,8 @@ vtkTextureObject* vtkGPUTextureAdvector::GetCurrentTexture()
 
 void vtkGPUTextureAdvector::ReleaseGraphicsResources(vtkWindow* window)
 {
+  this->Stored->Clear(window);
+  this->Later = nullptr;
   for (auto* t : { &this->Velocity, &this->Values[0], &this->Values[1], &this->Injection,
          &this->HaloIndex, &this->Gathers, &this->HaloSpare, &this->HaloFrame, &this->FrameMaps,
          &this->Noise, &this->Predictors[0], &this->Predictors[1], &this->Display,
@@ -466,5 +551,7 @@ void vtkGPUTextureAdvector::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "TexturePrecision: " << precisions[this->TexturePrecision] << "\n";
   os << indent << "Dimensions: " << this->Dims[0] << " " << this->Dims[1] << " " << this->Dims[2]
      << "\n";
+  os << indent << "StoredVelocities: " << this->Stored->Resident() << " resident, "
+     << this->Stored->Uploads() << " uploads\n";
   os << indent << "LastError: " << this->LastError << "\n";
 }

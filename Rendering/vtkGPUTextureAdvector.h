@@ -37,6 +37,7 @@ namespace curviflow
 struct AdvectionField;
 struct AdvectionStepOptions;
 struct BlockAtlas;
+class GPUVelocitySlots;
 struct HaloBlock;
 struct HaloPlan;
 struct NoiseSchedule;
@@ -97,6 +98,29 @@ public:
     const curviflow::HaloPlan& plan, const std::vector<curviflow::AdvectionField>& fields);
   /// The blocks' atlas after SetBlocks (nullptr after SetField).
   const curviflow::BlockAtlas* GetAtlas() const { return this->Atlas.get(); }
+
+  ///@{
+  /**
+   * Unsteady flow, the twin of an AdvectionField with LaterVelocity. UploadStoredVelocity makes
+   * stored step @p key's velocity and validity (@p field's Velocity and its own Valid mask)
+   * resident on the GPU, through a pixel buffer object, at most three steps at once
+   * (CurviFlowGPUVelocitySlots.h), never taking the slots of the two steps @p keep (-1: none).
+   * The first upload, or one of other dimensions or periodic axes, starts a new field as
+   * SetField does. BindInterval makes the resident steps @p earlier (at @p earlierTime) and
+   * @p later (at @p laterTime > @p earlierTime) the field that Advance works in, the values
+   * kept: every back-trace starts at its step's EndTime and every stage samples the velocity
+   * interpolated linearly in time (BackTraceFrom), a texel valid where both steps hold it.
+   * Steady lookups come back with SetField or SetBlocks.
+   */
+  bool UploadStoredVelocity(
+    long long key, const curviflow::AdvectionField& field, const long long keep[2]);
+  bool BindInterval(long long earlier, double earlierTime, long long later, double laterTime);
+  /// Forget the stored steps (the next upload starts a new field).
+  void ForgetStoredVelocities() { this->ForgetStored(); }
+  /// The stored steps' velocities resident on the GPU now, and the uploads since the field began.
+  int GetResidentStoredVelocities() const;
+  long long GetStoredVelocityUploads() const;
+  ///@}
 
   /// Upload the values to advect (one float per texel of the field). @p inflow is the value of
   /// the padding layer (the textures' border colour); Advance must use the same InflowValue.
@@ -178,6 +202,10 @@ protected:
   static std::vector<float> VelocityRGBA(const curviflow::AdvectionField& field);
   /// A new field: the value, injection, noise, predictor and display textures go.
   void ForgetValues();
+  /// A steady field: the stored steps' textures go.
+  void ForgetStored();
+  /// A new field of @p field's dimensions and periodic axes (checked): nothing kept.
+  bool TakeShape(const curviflow::AdvectionField& field);
   /// The MacCormack predictor textures (float32, created once per field).
   bool PreparePredictors();
   /// SetBlocks: the exchange's textures (ghost index, gather table, float32 spare).
@@ -205,6 +233,10 @@ protected:
 
   vtkSmartPointer<vtkCurviFlowGPUContext> GPU;
   vtkSmartPointer<vtkTextureObject> Velocity;
+  vtkSmartPointer<vtkTextureObject> Later;             ///< unsteady: the later step (BindInterval)
+  std::unique_ptr<curviflow::GPUVelocitySlots> Stored; ///< unsteady: the resident steps
+  double IntervalStart = 0.0;                          ///< unsteady: the earlier step's time
+  double IntervalLength = 0.0; ///< unsteady: the later step's time minus the earlier's
   vtkSmartPointer<vtkTextureObject> Values[2];
   vtkSmartPointer<vtkTextureObject> Injection;
   vtkSmartPointer<vtkTextureObject> Noise;

@@ -71,6 +71,7 @@ bool vtkGPUTextureAdvector::SetBlocks(
     this->Dims[a] = atlas->Dims[a];
     this->Periodic[a] = false;
   }
+  this->ForgetStored();
   this->Velocity = this->NewTexture(4, GL_RGBA32F, rgba.data(), VTK_FLOAT);
   this->ForgetValues();
   if (!this->Velocity)

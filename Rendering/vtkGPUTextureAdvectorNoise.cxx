@@ -55,9 +55,9 @@ bool vtkGPUTextureAdvector::ResetNoiseSet(int set, int cycle)
 
 bool vtkGPUTextureAdvector::StartLagrangianNoise(const curviflow::NoiseSchedule& schedule)
 {
-  if (!this->Velocity || !this->Context())
+  if (!this->Velocity || this->Later || !this->Context())
   {
-    return this->Fail("SetField first");
+    return this->Fail("SetField first (the Lagrangian noise runs in a steady field)");
   }
   this->NoisePeriod = schedule.Period;
   this->NoiseSeed = schedule.Seed;

@@ -7,6 +7,10 @@ in vec2 texCoord; // from the full-screen-quad vertex shader (unused: gl_FragCoo
 
 uniform sampler3D valuesTex;    // R: values to advect
 uniform sampler3D velocityTex;  // RGBA: xyz = u_s, a = validity (1 valid, 0 hole)
+uniform sampler3D laterTex;     // unsteady: the later stored step's velocity and validity
+uniform int unsteady;           // 1: the velocity is interpolated in time (AdvectionField)
+uniform float traceTime;        // unsteady: a trace's start time, from the earlier step's
+uniform float interval;         // unsteady: the later step's time, from the earlier step's
 uniform sampler3D injectionTex; // R: dye source
 uniform sampler3D blendTex;     // R: noise of this step
 uniform sampler3D hatTex;       // R: MacCormack forward predictor (correction pass)
@@ -84,16 +88,43 @@ vec3 wrapPeriodic(vec3 p)
   return p;
 }
 
-// Texel-space velocity at p, extended constant beyond the faces.
-vec3 velocityAt(vec3 pIn)
+// Whether texel t (of the block at origin) is valid: in both bracketing steps when unsteady.
+bool validAt(ivec3 t)
 {
+  return texelFetch(velocityTex, t, 0).a > 0.5 &&
+    (unsteady == 0 || texelFetch(laterTex, t, 0).a > 0.5);
+}
+
+// The weight of the later step at time tau (from the earlier step's; 0 when steady).
+float laterWeight(float tau)
+{
+  return unsteady == 0 ? 0.0 : clamp(tau / interval, 0.0, 1.0);
+}
+
+// The stored velocity at texel t (of the block at origin), w the later step's weight.
+vec3 storedVelocity(ivec3 t, float w)
+{
+  vec3 u = texelFetch(velocityTex, t, 0).xyz;
+  return w > 0.0 ? u + w * (texelFetch(laterTex, t, 0).xyz - u) : u;
+}
+
+// Texel-space velocity at p and time tau (curviflow::SampleVelocityAt), extended constant
+// beyond the faces.
+vec3 velocityAt(vec3 pIn, float tau)
+{
+  float lw = laterWeight(tau);
   vec3 p = wrapPeriodic(pIn);
   p = clamp(p, vec3(0.0), vec3(dims - ivec3(1)));
   vec3 u = vec3(0.0);
   if (hardware != 0)
   {
     vec3 size = vec3(textureSize(velocityTex, 0));
-    u = texture(velocityTex, (vec3(origin) + p + vec3(0.5)) / size).xyz;
+    vec3 at = (vec3(origin) + p + vec3(0.5)) / size;
+    u = texture(velocityTex, at).xyz;
+    if (lw > 0.0)
+    {
+      u += lw * (texture(laterTex, at).xyz - u);
+    }
   }
   else
   {
@@ -114,7 +145,7 @@ vec3 velocityAt(vec3 pIn)
       }
       if (cw != 0.0)
       {
-        u += cw * texelFetch(velocityTex, origin + c + o, 0).xyz;
+        u += cw * storedVelocity(origin + c + o, lw);
       }
     }
   }
@@ -129,42 +160,46 @@ vec3 velocityAt(vec3 pIn)
   return v;
 }
 
-// One integrator step of h back from p, k1 the velocity at p.
-vec3 integratorStep(vec3 p, float h, vec3 k1)
+// One integrator step of h back from p at time tau, k1 the velocity there.
+vec3 integratorStep(vec3 p, float tau, float h, vec3 k1)
 {
+  float mid = tau - 0.5 * h;
   if (method == 0)
   {
     return p - h * k1;
   }
   if (method == 1)
   {
-    return p - h * velocityAt(p - 0.5 * h * k1);
+    return p - h * velocityAt(p - 0.5 * h * k1, mid);
   }
-  vec3 k2 = velocityAt(p - 0.5 * h * k1);
-  vec3 k3 = velocityAt(p - 0.5 * h * k2);
-  vec3 k4 = velocityAt(p - h * k3);
+  vec3 k2 = velocityAt(p - 0.5 * h * k1, mid);
+  vec3 k3 = velocityAt(p - 0.5 * h * k2, mid);
+  vec3 k4 = velocityAt(p - h * k3, tau - h);
   return p - h / 6.0 * (k1 + 2.0 * k2 + 2.0 * k3 + k4);
 }
 
-// curviflow::BackTrace: sub-steps of at most subStepTexels texels of travel at their start
-// point's speed, at most maxSubSteps of them, the last one taking the remaining time.
+// curviflow::BackTraceFrom: sub-steps of at most subStepTexels texels of travel at their start
+// point's speed, at most maxSubSteps of them, the last one taking the remaining time; from
+// time traceTime (unsteady), every stage at its own time.
 vec3 backTrace(vec3 p)
 {
   float sgn = dt < 0.0 ? -1.0 : 1.0;
   float remaining = abs(dt);
+  float tau = traceTime;
   int cap = max(maxSubSteps, 1);
   for (int n = 0; n < cap; ++n)
   {
-    vec3 k1 = velocityAt(p);
+    vec3 k1 = velocityAt(p, tau);
     float speed = length(k1);
     bool last = n + 1 == cap || !(speed * remaining > subStepTexels * (1.0 + 1e-5));
     float h = last ? remaining : subStepTexels / speed;
-    p = integratorStep(p, sgn * h, k1);
+    p = integratorStep(p, tau, sgn * h, k1);
     if (last)
     {
       break;
     }
     remaining -= h;
+    tau -= sgn * h;
   }
   return wrapPeriodic(p);
 }
@@ -301,7 +336,7 @@ float renormalise(ivec3 t)
       }
       ivec3 tn = t;
       tn[axis] = m;
-      if (texelFetch(velocityTex, origin + tn, 0).a <= 0.5)
+      if (!validAt(origin + tn))
       {
         continue; // holes carry no distance
       }
@@ -397,7 +432,7 @@ vec3 advectCoordinates(ivec3 t)
     }
   }
   p = backTrace(p);
-  if (texelFetch(velocityTex, origin + t, 0).a <= 0.5 || !canonical(p))
+  if (!validAt(origin + t) || !canonical(p))
   {
     return lost;
   }
@@ -427,7 +462,7 @@ vec3 advectCoordinates(ivec3 t)
     }
     vec3 q = texelFetch(coordsTex, origin + c + o, 0).xyz;
     if (q.x < (blockFrame ? BlockLostBelow : 0.0) ||
-      texelFetch(velocityTex, origin + c + o, 0).a <= 0.5)
+      !validAt(origin + c + o))
     {
       return lost;
     }
@@ -624,7 +659,7 @@ void main()
     gl_FragData[0] = vec4(v, texCoord.x, 0.0, 1.0);
     return;
   }
-  bool valid = texelFetch(velocityTex, origin + t, 0).a > 0.5;
+  bool valid = validAt(origin + t);
   if (pass == 4 || pass == 7)
   {
     gl_FragData[0] = vec4(advectCoordinates(t), texCoord.x);

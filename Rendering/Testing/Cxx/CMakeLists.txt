@@ -9,6 +9,7 @@ vtk_add_test_cxx(CurviFlowRenderingCxxTests tests
   TestGPULagrangianNoise.cxx
   TestGPUSharpAdvection.cxx
   TestGPUTextureAdvection.cxx
+  TestGPUUnsteadyAdvection.cxx
   TestReferenceRenderer.cxx
   TestSliceCulling.cxx
   TestSliceGeometry.cxx
@@ -42,6 +43,7 @@ set_tests_properties("CurviFlow::RenderingCxx-TestBoundarySlice" PROPERTIES SKIP
 set_tests_properties("CurviFlow::RenderingCxx-TestGPUTextureAdvection"
   "CurviFlow::RenderingCxx-TestGPUBlockHalo" "CurviFlow::RenderingCxx-TestReferenceRenderer"
   "CurviFlow::RenderingCxx-TestGPULagrangianNoise" "CurviFlow::RenderingCxx-TestGPUSharpAdvection"
+  "CurviFlow::RenderingCxx-TestGPUUnsteadyAdvection"
   PROPERTIES SKIP_RETURN_CODE 125)
 
 # Image regression tests: baselines in Rendering/Testing/Data/Baseline.
