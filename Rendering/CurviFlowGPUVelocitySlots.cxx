@@ -51,7 +51,8 @@ void GPUVelocitySlots::Clear(vtkWindow* window)
   }
   if (this->Buffer)
   {
-    this->Buffer->ReleaseMemory();
+    // (Frees the buffer in its context when that still exists; nothing when it is gone.)
+    this->Buffer->SetContext(nullptr);
     this->Buffer = nullptr;
   }
   this->Count = 0;

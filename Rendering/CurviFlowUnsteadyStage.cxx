@@ -12,6 +12,8 @@
 #include "vtkExecutive.h"
 #include "vtkGridMotionVelocity.h"
 #include "vtkInformation.h"
+#include "vtkOpenGLTextureAdvection.h"
+#include "vtkOpenGLUnsteadyTextureAdvection.h"
 #include "vtkPointData.h"
 #include "vtkPointSet.h"
 #include "vtkPoints.h"
@@ -20,7 +22,6 @@
 #include "vtkTextureAdvection.h"
 #include "vtkTimerLog.h"
 #include "vtkTrivialProducer.h"
-#include "vtkUnsteadyTextureAdvection.h"
 
 #include <algorithm>
 #include <cmath>
@@ -176,7 +177,7 @@ bool UnsteadyStage::Configure(
     this->Motion->SetInputArrayToProcess(
       0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, s.Vectors.c_str());
   CopyResampleSettings(like, this->CSpace);
-  vtkUnsteadyTextureAdvection* adv = this->Advection;
+  vtkOpenGLUnsteadyTextureAdvection* adv = this->Advection;
   adv->UseSeriesTimeRangeOff();
   adv->SetStartTime(range[0]);
   adv->SetEndTime(std::min(std::max(s.To, range[0]), range[1]));
@@ -191,6 +192,18 @@ bool UnsteadyStage::Configure(
     adv->SetInjectionPeriod(steady->GetInjectionPeriod());
     adv->SetInjectionSteps(steady->GetInjectionSteps());
   }
+  // The steady advection's backend and context (a change restarts the run).
+  vtkOpenGLTextureAdvection* gpu = vtkOpenGLTextureAdvection::SafeDownCast(s.Steady);
+  const int backend = gpu && gpu->GetBackend() == vtkOpenGLTextureAdvection::GPU
+    ? vtkOpenGLUnsteadyTextureAdvection::GPU
+    : vtkOpenGLUnsteadyTextureAdvection::CPU;
+  if (backend != adv->GetBackend())
+  {
+    adv->SetBackend(backend);
+    adv->RestartAdvection();
+  }
+  if (gpu && gpu->GetRenderWindow())
+    adv->SetRenderWindow(gpu->GetRenderWindow());
   return true;
 }
 
@@ -203,7 +216,7 @@ bool UnsteadyStage::Advect(vtkAlgorithmOutput* input, const UnsteadySettings& s,
   this->Motion->SetInputConnection(input);
   if (!this->Configure(s, like, error))
     return false;
-  vtkUnsteadyTextureAdvection* adv = this->Advection;
+  vtkOpenGLUnsteadyTextureAdvection* adv = this->Advection;
   if (adv->GetInputDataObject(1, 0) != initial)
     adv->SetInitialTextureData(initial);
   vtkNew<LastError> errors;
@@ -251,14 +264,19 @@ std::string UnsteadyStage::Summary() const
 {
   if (!this->IsSeries())
     return "";
-  vtkUnsteadyTextureAdvection* adv = this->Advection;
+  vtkOpenGLUnsteadyTextureAdvection* adv = this->Advection;
   std::ostringstream s;
   s << this->Times.size() << " stored steps in [" << this->Times.front() << ", "
     << this->Times.back() << "]; advected " << adv->GetStartTime() << " -> " << adv->GetLastTime()
     << " in " << adv->GetLastTotalSteps() << " steps of at most " << adv->GetLastTimeStep()
     << " (this update " << adv->GetLastStepsTaken() << " steps, " << adv->GetLastStoredStepsRead()
     << " stored steps read, " << (adv->GetLastContinued() ? "continued" : "from the start")
-    << ", at most " << adv->GetLastResidentFields() << " fields held); the grid "
+    << ", at most " << adv->GetLastResidentFields() << " fields held; on the "
+    << adv->GetLastBackend()
+    << (std::strcmp(adv->GetLastBackend(), "GPU") == 0
+           ? ", " + std::to_string(adv->GetLastResidentTextures()) + " stored steps resident"
+           : std::string())
+    << "); the grid "
     << (!this->Moving
            ? std::string("is static")
            : std::string("moves (up to ") + std::to_string(this->Motion->GetLastGridSpeed()) +

@@ -30,7 +30,7 @@ class vtkGridMotionVelocity;
 class vtkTemporalInterpolator;
 class vtkTextureAdvection;
 class vtkTrivialProducer;
-class vtkUnsteadyTextureAdvection;
+class vtkOpenGLUnsteadyTextureAdvection;
 
 namespace curviflow
 {
@@ -84,7 +84,7 @@ public:
 
   /// The advected texture (the mapper's texture connection).
   vtkAlgorithmOutput* TexturePort();
-  vtkUnsteadyTextureAdvection* GetAdvection() { return this->Advection; }
+  vtkOpenGLUnsteadyTextureAdvection* GetAdvection() { return this->Advection; }
   vtkGridMotionVelocity* GetMotion() { return this->Motion; }
   /// The report's line ("" when the input is no series).
   std::string Summary() const;
@@ -93,7 +93,7 @@ private:
   std::vector<double> Times;
   vtkNew<vtkGridMotionVelocity> Motion;
   vtkNew<vtkCToCSpaceResample> CSpace;
-  vtkNew<vtkUnsteadyTextureAdvection> Advection;
+  vtkNew<vtkOpenGLUnsteadyTextureAdvection> Advection;
   vtkNew<vtkTemporalInterpolator> Interpolator;
   vtkNew<vtkTrivialProducer> Start;
   vtkNew<vtkTrivialProducer> Current;

@@ -58,6 +58,9 @@ public:
   vtkRenderWindow* GetRenderWindow();
   ///@}
 
+  /// "GPU" when the last update's values are on the GPU, else "CPU" (the output says it too).
+  const char* GetLastBackend() const { return this->BackendName(); }
+
   /// The GPU advector.
   vtkGPUTextureAdvector* GetAdvector();
 
