@@ -5,14 +5,18 @@
 // continuous injection with fading, pulsed injection), and the vortex street round its O-grid
 // (a periodic axis). Going on: a run continued in two updates equals one run, on the GPU too.
 // Memory: a 40-step series keeps at most three stored steps' velocities on the GPU and uploads
-// each stored step once.
+// each stored step once. Through vtkCurviFlowPipeline: the series advects on the backend asked
+// for, and the GPU's texture equals the CPU's.
 #include "CurviFlowTestMacros.h"
 #include "vtkCToCSpaceResample.h"
+#include "vtkCurviFlowPipeline.h"
 #include "vtkCurvilinearFlowSource.h"
+#include "vtkCurvilinearSliceMapper.h"
 #include "vtkGPUTextureAdvector.h"
 #include "vtkGridMotionVelocity.h"
 #include "vtkOpenGLUnsteadyTextureAdvection.h"
 
+#include "vtkAlgorithmOutput.h"
 #include "vtkDataArray.h"
 #include "vtkExecutive.h"
 #include "vtkFieldData.h"
@@ -20,6 +24,8 @@
 #include "vtkImageData.h"
 #include "vtkNew.h"
 #include "vtkPointData.h"
+#include "vtkRenderWindow.h"
+#include "vtkRenderer.h"
 #include "vtkStringArray.h"
 
 #include <algorithm>
@@ -118,6 +124,61 @@ double GPUVersusCPU(Chain& c)
   return moved > 0.05 ? diff : 1e30;
 }
 
+/// The pipeline's advected series texture on @p backend into @p values; its report's unsteady
+/// line into @p line.
+bool PipelineTexture(int backend, std::vector<float>& values, std::string& line)
+{
+  vtkNew<vtkCurvilinearFlowSource> source;
+  source->SetCaseToDoubleGyre();
+  source->SetDimensions(41, 21, 3);
+  source->SetNumberOfTimeSteps(5);
+  source->SetTimeStepSpacing(0.5);
+  vtkNew<vtkRenderWindow> window;
+  window->SetSize(160, 120);
+  window->SetOffScreenRendering(1);
+  vtkNew<vtkRenderer> ren;
+  window->AddRenderer(ren);
+  vtkNew<vtkCurviFlowPipeline> p;
+  p->SetInputConnection(source->GetOutputPort());
+  p->SetRenderer(ren);
+  p->SetBackend(backend);
+  p->SetSamplingFactor(1.0);
+  if (!p->Update())
+  {
+    std::cerr << p->GetLastError() << "\n";
+    return false;
+  }
+  const std::string report = p->GetReportText();
+  const std::size_t at = report.find("unsteady:");
+  line = at == std::string::npos ? "" : report.substr(at, report.find('\n', at) - at);
+  vtkAlgorithmOutput* port = p->GetMapper()->GetInputConnection(1, 0);
+  vtkImageData* image =
+    port ? vtkImageData::SafeDownCast(port->GetProducer()->GetOutputDataObject(0)) : nullptr;
+  vtkDataArray* s = image ? image->GetPointData()->GetScalars() : nullptr;
+  values.resize(s ? s->GetNumberOfTuples() : 0);
+  for (std::size_t n = 0; n < values.size(); ++n)
+    values[n] = static_cast<float>(s->GetComponent(vtkIdType(n), 0));
+  return !values.empty();
+}
+
+int CheckPipeline()
+{
+  std::vector<float> cpu, gpu;
+  std::string cpuLine, gpuLine;
+  CF_CHECK(PipelineTexture(vtkCurviFlowPipeline::CPU, cpu, cpuLine));
+  CF_CHECK(PipelineTexture(vtkCurviFlowPipeline::GPU, gpu, gpuLine));
+  std::cout << "pipeline, CPU: " << cpuLine << "\npipeline, GPU: " << gpuLine << "\n";
+  CF_CHECK(cpuLine.find("on the CPU") != std::string::npos);
+  CF_CHECK(gpuLine.find("on the GPU, 3 stored steps resident") != std::string::npos);
+  CF_CHECK(cpu.size() == gpu.size());
+  double diff = 0.0;
+  for (std::size_t n = 0; n < cpu.size(); ++n)
+    diff = std::max(diff, double(std::abs(cpu[n] - gpu[n])));
+  std::cout << "pipeline texture, GPU - CPU: " << diff << "\n";
+  CF_CHECK(diff <= Tolerance);
+  return EXIT_SUCCESS;
+}
+
 int CheckCase(Chain& c, const char* what, bool& skipped)
 {
   const double d = GPUVersusCPU(c);
@@ -194,5 +255,5 @@ int TestGPUUnsteadyAdvection(int, char*[])
             << " read\n";
   CF_CHECK(a->GetLastResidentTextures() == 3 && a->GetLastVelocityUploads() == 40);
   CF_CHECK(a->GetAdvector()->GetResidentStoredVelocities() <= 3);
-  return EXIT_SUCCESS;
+  return CheckPipeline();
 }
