@@ -70,3 +70,11 @@ vtk_module_autoinit(TARGETS BenchAdvectionStudy
 add_test(NAME CurviFlow::Bench-gpu-slicing-pictures
   COMMAND BenchGPUSlicing "${CURVIFLOW_DATA_DIR}" 128 64)
 set_tests_properties(CurviFlow::Bench-gpu-slicing-pictures PROPERTIES LABELS "CurviFlow::Benchmarks")
+
+add_executable(BenchUnsteadyAdvection BenchUnsteadyAdvection.cxx)
+target_link_libraries(BenchUnsteadyAdvection PRIVATE CurviFlow::Filters CurviFlow::Rendering
+  VTK::FiltersCore VTK::CommonCore VTK::RenderingOpenGL2)
+vtk_module_autoinit(TARGETS BenchUnsteadyAdvection MODULES CurviFlow::Filters
+  CurviFlow::Rendering VTK::FiltersCore VTK::RenderingOpenGL2)
+target_sources(BenchUnsteadyAdvection PRIVATE
+  "${PROJECT_SOURCE_DIR}/Testing/Include/CurviFlowHoldDisplay.cxx")
