@@ -6,7 +6,9 @@
 //   the velocity estimated from the coordinates the further error falls as the steps' spacing
 //   squared;
 // - the double gyre on a 100:1 graded grid: C-Space pathlines against analytic pathlines
-//   (median and largest error in cells), the error falling with the texture's resolution.
+//   (median and largest error in cells), the error falling with the texture's resolution;
+// - the same pathlines against VTK's vtkParticleTracer on the same source, seeded at the texels'
+//   origins: where the tracer's particles end against the texels, beside its own analytic error.
 #include "CurviFlowTestMacros.h"
 #include "UnsteadyFlows.h"
 #include "vtkCToCSpaceResample.h"
@@ -19,7 +21,10 @@
 #include "vtkFloatArray.h"
 #include "vtkImageData.h"
 #include "vtkNew.h"
+#include "vtkParticleTracer.h"
 #include "vtkPointData.h"
+#include "vtkPoints.h"
+#include "vtkPolyData.h"
 
 #include <algorithm>
 #include <cmath>
@@ -250,11 +255,103 @@ int CheckGyrePathlines()
   CF_CHECK_MSG(std::abs(m3 - m1) < 0.1 * m1, "the time spacing's share: " << m1 << " vs " << m3);
   return EXIT_SUCCESS;
 }
+/// The median of @p v (sorted in place).
+double Median(std::vector<double>& v)
+{
+  std::sort(v.begin(), v.end());
+  return v.empty() ? 0.0 : v[v.size() / 2];
+}
+
+int CheckParticleTracer()
+{
+  // Half a period of the double gyre, stored steps 0.5 apart, one texel per node.
+  const int dims[3] = { 41, 21, 3 };
+  const double spacing = 0.5, end = 5.0;
+  Chain c(vtkCurvilinearFlowSource::DOUBLE_GYRE, dims, 11, spacing, 1.0);
+  int t[3];
+  CF_CHECK(c.Run(t) && c.Coordinates());
+  const UnsteadyParameters p = Parameters(UnsteadyCase::DoubleGyre, dims, true);
+  const TwoSidedStretching x_(2.0, dims[0] - 1, p.Grading), y_(1.0, dims[1] - 1, p.Grading);
+  // Seeds: the texture's origins at the start, for the interior texels of the middle layer.
+  vtkDataArray* q = c.Coordinates();
+  vtkNew<vtkPoints> seeds;
+  std::vector<glm::dvec3> targets; // (node space at the end)
+  for (vtkIdType n = 0; n < q->GetNumberOfTuples(); ++n)
+  {
+    const double* o = q->GetTuple3(n);
+    const double here[3] = { double(n % t[0]), double((n / t[0]) % t[1]),
+      double(n / (t[0] * t[1])) };
+    if (o[0] < 0.0 || here[2] != 1.0 || here[0] < 2.0 || here[0] > dims[0] - 3.0 || here[1] < 2.0 ||
+      here[1] > dims[1] - 3.0)
+      continue;
+    const glm::dvec3 x0 = UnsteadyGridPoint(p, NodeSpace(o, t, dims), 0.0);
+    seeds->InsertNextPoint(x0.x, x0.y, x0.z);
+    targets.push_back(NodeSpace(here, t, dims));
+  }
+  vtkNew<vtkPolyData> seedData;
+  seedData->SetPoints(seeds);
+  vtkNew<vtkParticleTracer> tracer;
+  tracer->SetInputConnection(0, c.Source->GetOutputPort());
+  tracer->SetInputData(1, seedData);
+  tracer->SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, "Velocity");
+  tracer->SetStartTime(0.0);
+  tracer->SetTerminationTime(end);
+  tracer->SetStaticSeeds(1);
+  tracer->SetMeshOverTimeToStatic();
+  tracer->SetIntegratorType(1); // (RK4)
+  tracer->SetComputeVorticity(false);
+  tracer->Update();
+  vtkPolyData* out = tracer->GetOutput();
+  vtkDataArray* ids = out->GetPointData()->GetArray("InjectedPointId");
+  CF_CHECK(ids && out->GetNumberOfPoints() > 0);
+  std::vector<double> versusTracer, tracerVersusExact, versusExact;
+  for (vtkIdType n = 0; n < out->GetNumberOfPoints(); ++n)
+  {
+    const vtkIdType seed = static_cast<vtkIdType>(ids->GetTuple1(n));
+    if (seed < 0 || seed >= static_cast<vtkIdType>(targets.size()))
+      continue;
+    const double* x = out->GetPoint(n);
+    const glm::dvec3& target = targets[seed];
+    versusTracer.push_back(
+      std::hypot(Index(x_, dims[0] - 1, x[0]) - target.x, Index(y_, dims[1] - 1, x[1]) - target.y));
+    const double* s0 = seeds->GetPoint(seed);
+    const glm::dvec3 exact =
+      TraceUnsteadyPathline(p, glm::dvec3(s0[0], s0[1], s0[2]), 0.0, end, 2000);
+    auto cells = [&](const double* a, const glm::dvec3& b)
+    {
+      return std::hypot(Index(x_, dims[0] - 1, a[0]) - Index(x_, dims[0] - 1, b.x),
+        Index(y_, dims[1] - 1, a[1]) - Index(y_, dims[1] - 1, b.y));
+    };
+    tracerVersusExact.push_back(cells(x, exact));
+    const glm::dvec3 here = UnsteadyGridPoint(p, target, end);
+    const double hereP[3] = { here.x, here.y, here.z };
+    versusExact.push_back(cells(hereP, exact));
+  }
+  const std::size_t reached = versusTracer.size();
+  const double median = Median(versusTracer), tracerOwn = Median(tracerVersusExact),
+               ownForward = Median(versusExact);
+  std::cout << "double gyre, half a period: vtkParticleTracer from " << targets.size()
+            << " texels' origins, " << reached << " particles at the end; the texels lie a median "
+            << median << " cells (largest " << versusTracer.back()
+            << ") from the tracer's particles; the tracer's own median error against the "
+               "analytic pathlines "
+            << tracerOwn
+            << " cells, the texels' against the analytic particles from the same "
+               "seeds "
+            << ownForward << " cells\n";
+  // The tracer integrates in P-Space with its own steps: it is the more accurate here, and the
+  // texture's distance to it is the texture's own error (the origin's error carried forward
+  // through the gyre's stretching) within the tracer's.
+  CF_CHECK_MSG(reached > 0.9 * targets.size(), reached << " of " << targets.size());
+  CF_CHECK_MSG(tracerOwn < 0.5 && median < 1.5, tracerOwn << ", " << median);
+  CF_CHECK_MSG(std::abs(median - ownForward) <= tracerOwn, median << " vs " << ownForward);
+  return EXIT_SUCCESS;
+}
 } // namespace
 
 int TestUnsteadySeries(int, char*[])
 {
-  if (CheckFluidAtRest() || CheckGyrePathlines())
+  if (CheckFluidAtRest() || CheckGyrePathlines() || CheckParticleTracer())
   {
     return EXIT_FAILURE;
   }
