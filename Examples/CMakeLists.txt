@@ -5,7 +5,7 @@ vtk_module_autoinit(TARGETS curviflow-accuracy MODULES CurviFlow::Filters VTK::I
 
 # An analytic unsteady flow as a ParaView time series (.vts steps and their .pvd), issue 27.
 add_executable(curviflow-series curviflow-series.cxx)
-target_link_libraries(curviflow-series PRIVATE CurviFlow::Filters VTK::IOXML VTK::vtksys)
+target_link_libraries(curviflow-series PRIVATE CurviFlow::Filters VTK::IOXML VTK::vtksys VTK::cgns)
 vtk_module_autoinit(TARGETS curviflow-series MODULES CurviFlow::Filters VTK::IOXML)
 install(TARGETS curviflow-series RUNTIME DESTINATION "${CMAKE_INSTALL_BINDIR}")
 

@@ -203,8 +203,12 @@ inline std::string WritePlot3DSeries(
   return std::string();
 }
 
+/// WriteUnsteadySeries for a DIR/NAME.cgns (CurviFlowCGNSSeriesWriter.h).
+inline std::string WriteCGNSSeries(SeriesRequest& r);
+
 /**
- * Writes @p r's steps (for a .p3d output PLOT3D files: WritePlot3DSeries; else each a
+ * Writes @p r's steps (for a .p3d output PLOT3D files: WritePlot3DSeries; for a .cgns output
+ * one time-accurate CGNS file: WriteCGNSSeries; else each a
  * vtkXMLStructuredGridWriter file in CurviFlow's readable binary
  * mode, UseReadableDataMode) and the .pvd listing them with their times, each file first
  * under a temporary name (FILE.tmp) renamed when complete; creates DIR when missing. Returns
@@ -216,9 +220,10 @@ inline std::string WriteUnsteadySeries(SeriesRequest& r)
   r.Written.clear();
   const std::string& out = r.Out;
   const bool plot3d = out.size() >= 5 && out.compare(out.size() - 4, 4, ".p3d") == 0;
-  if (!plot3d && (out.size() < 5 || out.compare(out.size() - 4, 4, ".pvd") != 0))
+  const bool cgns = out.size() >= 6 && out.compare(out.size() - 5, 5, ".cgns") == 0;
+  if (!plot3d && !cgns && (out.size() < 5 || out.compare(out.size() - 4, 4, ".pvd") != 0))
   {
-    return "the output must be a .pvd or .p3d file (DIR/NAME.pvd), not '" + out + "'";
+    return "the output must be a .pvd, .p3d or .cgns file (DIR/NAME.pvd), not '" + out + "'";
   }
   if (r.Steps < 1 || !(r.Spacing > 0.0) || !std::isfinite(r.Spacing) || !std::isfinite(r.Start))
   {
@@ -239,6 +244,10 @@ inline std::string WriteUnsteadySeries(SeriesRequest& r)
   if (plot3d)
   {
     return WritePlot3DSeries(r, prefix, name);
+  }
+  if (cgns)
+  {
+    return WriteCGNSSeries(r);
   }
   std::ostringstream pvd;
   pvd << "<?xml version=\"1.0\"?>\n"
@@ -290,5 +299,7 @@ inline std::string WriteUnsteadySeries(SeriesRequest& r)
   return std::string();
 }
 } // namespace curviflow
+
+#include "CurviFlowCGNSSeriesWriter.h" // (WriteCGNSSeries; it includes this file first)
 
 #endif

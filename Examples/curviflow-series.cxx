@@ -40,7 +40,8 @@ const char* const Usage =
   "  --out DIR/NAME.pvd  the collection file; DIR is created when missing; DIR/NAME.p3d\n"
   "                      writes PLOT3D files (NAME_0000.q, ...; the grid NAME_0000.xyz,\n"
   "                      one per step for the moving grid, which has no GridVelocity there)\n"
-  "                      and the PLOT3D meta file vtkPlot3DMetaReader reads\n"
+  "                      and the PLOT3D meta file vtkPlot3DMetaReader reads; DIR/NAME.cgns\n"
+  "                      one time-accurate CGNS file of every step (vtkCGNSReader reads it)\n"
   "  --help              this text\n"
   "\n"
   "Exit status: 0 written, 1 a file could not be written, 2 bad options.\n";
@@ -130,9 +131,13 @@ std::string ParseOptions(int argc, char* argv[], curviflow::SeriesRequest& r, bo
     return "--case is required";
   if (r.Out.empty())
     return "--out DIR/NAME.pvd is required";
-  const std::string ext = r.Out.size() >= 5 ? r.Out.substr(r.Out.size() - 4) : std::string();
-  if (ext != ".pvd" && ext != ".p3d")
-    return "--out must name a .pvd or .p3d file (DIR/NAME.pvd), not '" + r.Out + "'";
+  const std::size_t dot = r.Out.find_last_of('.');
+  const std::size_t slash = r.Out.find_last_of('/');
+  const std::string ext = dot == std::string::npos || (slash != std::string::npos && dot < slash)
+    ? std::string()
+    : r.Out.substr(dot);
+  if (ext != ".pvd" && ext != ".p3d" && ext != ".cgns")
+    return "--out must name a .pvd, .p3d or .cgns file (DIR/NAME.pvd), not '" + r.Out + "'";
   const std::string invalid = curviflow::ValidateUnsteadyParameters(r.Flow);
   return invalid.empty() ? std::string() : "bad --dims: " + invalid;
 }

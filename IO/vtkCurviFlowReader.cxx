@@ -366,11 +366,12 @@ int vtkCurviFlowReader::RequestInformation(
   vtkInformation* outInfo = outputVector->GetInformationObject(0);
   outInfo->Remove(vtkStreamingDemandDrivenPipeline::TIME_STEPS());
   outInfo->Remove(vtkStreamingDemandDrivenPipeline::TIME_RANGE());
-  if (LowerExtension(this->FileName) == ".p3d")
+  const std::string ext = LowerExtension(this->FileName);
+  if (ext == ".p3d" || (ext == ".cgns" && this->QFileName.empty()))
   {
-    return this->Plot3DMetaInformation(outInfo);
+    return this->TimeReaderInformation(outInfo);
   }
-  this->Meta = nullptr;
+  this->TimeReader = nullptr;
   if (LowerExtension(this->FileName) != ".pvd")
   {
     return 1;
@@ -416,9 +417,9 @@ int vtkCurviFlowReader::RequestData(
     output->GetInformation()->Set(vtkDataObject::DATA_TIME_STEP(), this->Series[index].Time);
     return 1;
   }
-  if (this->Meta)
+  if (this->TimeReader)
   {
-    return this->ReadPlot3DMetaStep(
+    return this->ReadTimeReaderStep(
       outInfo->Has(vtkStreamingDemandDrivenPipeline::UPDATE_TIME_STEP())
         ? outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_TIME_STEP())
         : (this->Series.empty() ? 0.0 : this->Series.front().Time),
@@ -454,45 +455,68 @@ void AddPlot3DVelocity(vtkDataObject* data)
 }
 }
 
-int vtkCurviFlowReader::Plot3DMetaInformation(vtkInformation* outInfo)
+int vtkCurviFlowReader::TimeReaderInformation(vtkInformation* outInfo)
 {
-  auto meta = vtkSmartPointer<vtkPlot3DMetaReader>::New();
-  meta->SetFileName(this->FileName.c_str());
+  this->TimeReader = nullptr;
+  const bool plot3d = LowerExtension(this->FileName) == ".p3d";
+  vtkSmartPointer<vtkAlgorithm> reader;
+  if (plot3d)
+  {
+    auto meta = vtkSmartPointer<vtkPlot3DMetaReader>::New();
+    meta->SetFileName(this->FileName.c_str());
+    reader = meta;
+  }
+  else
+  {
+    auto cgns = vtkSmartPointer<vtkCGNSReader>::New();
+    cgns->SetFileName(this->FileName.c_str());
+    reader = cgns;
+  }
   std::string messages;
   const vtkSmartPointer<vtkCallbackCommand> collect = MessageCollector(messages);
-  meta->AddObserver(vtkCommand::ErrorEvent, collect);
-  meta->GetExecutive()->AddObserver(vtkCommand::ErrorEvent, collect);
+  reader->AddObserver(vtkCommand::ErrorEvent, collect);
+  reader->GetExecutive()->AddObserver(vtkCommand::ErrorEvent, collect);
   if (!vtksys::SystemTools::FileExists(this->FileName, true))
     return this->Fail("no such file: " + this->FileName);
-  if (!meta->GetExecutive()->UpdateInformation() || !messages.empty())
-    return this->Fail("cannot read the PLOT3D meta file " + this->FileName +
+  if (!reader->GetExecutive()->UpdateInformation() || !messages.empty())
+    return this->Fail(std::string("cannot read the ") +
+      (plot3d ? "PLOT3D meta file " : "CGNS file ") + this->FileName +
       (messages.empty() ? std::string() : " (" + messages + ")"));
-  this->Meta = meta;
-  vtkInformation* info = meta->GetOutputInformation(0);
+  vtkInformation* info = reader->GetOutputInformation(0);
   using SDDP = vtkStreamingDemandDrivenPipeline;
-  if (info->Has(SDDP::TIME_STEPS()))
+  const int n = info->Has(SDDP::TIME_STEPS()) ? info->Length(SDDP::TIME_STEPS()) : 0;
+  if (!plot3d && n < 2)
+    return 1; // (a steady CGNS file: read whole in RequestData)
+  if (auto* cgns = vtkCGNSReader::SafeDownCast(reader))
+  {
+    cgns->EnableAllBases();
+    cgns->EnableAllPointArrays();
+    cgns->EnableAllCellArrays();
+  }
+  this->TimeReader = reader;
+  if (n > 0)
   {
     const double* t = info->Get(SDDP::TIME_STEPS());
-    for (int k = 0; k < info->Length(SDDP::TIME_STEPS()); ++k)
+    for (int k = 0; k < n; ++k)
       this->Series.push_back({ t[k], this->FileName });
-    outInfo->Set(SDDP::TIME_STEPS(), t, info->Length(SDDP::TIME_STEPS()));
-    const double range[2] = { t[0], t[info->Length(SDDP::TIME_STEPS()) - 1] };
+    outInfo->Set(SDDP::TIME_STEPS(), t, n);
+    const double range[2] = { t[0], t[n - 1] };
     outInfo->Set(SDDP::TIME_RANGE(), range, 2);
   }
   return 1;
 }
 
-int vtkCurviFlowReader::ReadPlot3DMetaStep(double t, vtkMultiBlockDataSet* output)
+int vtkCurviFlowReader::ReadTimeReaderStep(double t, vtkMultiBlockDataSet* output)
 {
   const int index = this->Series.empty() ? -1 : this->SeriesIndex(t);
   const double time = index < 0 ? t : this->Series[index].Time;
   std::string messages;
   const vtkSmartPointer<vtkCallbackCommand> collect = MessageCollector(messages);
-  this->Meta->AddObserver(vtkCommand::ErrorEvent, collect);
-  this->Meta->GetExecutive()->AddObserver(vtkCommand::ErrorEvent, collect);
-  const bool ok = this->Meta->UpdateTimeStep(time) != 0 && messages.empty();
-  this->Meta->RemoveObserver(collect);
-  this->Meta->GetExecutive()->RemoveObserver(collect);
+  this->TimeReader->AddObserver(vtkCommand::ErrorEvent, collect);
+  this->TimeReader->GetExecutive()->AddObserver(vtkCommand::ErrorEvent, collect);
+  const bool ok = this->TimeReader->UpdateTimeStep(time) != 0 && messages.empty();
+  this->TimeReader->RemoveObserver(collect);
+  this->TimeReader->GetExecutive()->RemoveObserver(collect);
   this->StepContext = index < 0
     ? std::string()
     : "step " + std::to_string(index) + " (t = " + TimeText(time) + ", " + this->FileName + ")";
@@ -501,7 +525,8 @@ int vtkCurviFlowReader::ReadPlot3DMetaStep(double t, vtkMultiBlockDataSet* outpu
     this->Fail("cannot read" + (messages.empty() ? std::string() : " (" + messages + ")"));
   else
   {
-    vtkSmartPointer<vtkDataObject> data = curviflow::OwnCopy(this->Meta->GetOutputDataObject(0));
+    vtkSmartPointer<vtkDataObject> data =
+      curviflow::OwnCopy(this->TimeReader->GetOutputDataObject(0));
     AddPlot3DVelocity(data);
     result = this->CollectBlocks(data, this->FileName, output);
   }
@@ -687,5 +712,5 @@ void vtkCurviFlowReader::PrintSelf(ostream& os, vtkIndent indent)
   for (const SeriesStep& step : this->Series)
     os << " " << step.Time;
   os << "\n";
-  os << indent << "Meta (.p3d reader): " << this->Meta.GetPointer() << "\n";
+  os << indent << "TimeReader (.p3d, unsteady .cgns): " << this->TimeReader.GetPointer() << "\n";
 }

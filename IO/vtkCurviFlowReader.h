@@ -38,6 +38,9 @@
  * their times, read by VTK's vtkPlot3DMetaReader; a moving grid lists a grid file per time):
  * its times are published as above and each request reads the step at UPDATE_TIME_STEP. The
  * velocity is function 200 when the file lists it ("functions": [200]), else momentum / density.
+ * A .cgns file with two or more times (BaseIterativeData's TimeValues, the steps' solutions
+ * named by ZoneIterativeData's FlowSolutionPointers, a moving grid's coordinates by its
+ * GridCoordinatesPointers, all read by vtkCGNSReader) is a series in the same way.
  */
 #ifndef vtkCurviFlowReader_h
 #define vtkCurviFlowReader_h
@@ -124,12 +127,14 @@ protected:
   std::vector<int> Blocks;
   std::string LastError;
   std::vector<SeriesStep> Series;
-  /// The PLOT3D meta file's reader (.p3d), nullptr otherwise.
-  vtkSmartPointer<vtkAlgorithm> Meta;
-  /// Publishes a .p3d's times (RequestInformation); 0 with an error when it cannot be read.
-  int Plot3DMetaInformation(vtkInformation* outInfo);
-  /// Reads the .p3d's step at @p t into @p output.
-  int ReadPlot3DMetaStep(double t, vtkMultiBlockDataSet* output);
+  /// The reader of a file that stores its own times: a .p3d's vtkPlot3DMetaReader, or a
+  /// .cgns' vtkCGNSReader when the file has two or more times; nullptr otherwise.
+  vtkSmartPointer<vtkAlgorithm> TimeReader;
+  /// Publishes a .p3d's or a .cgns' times (RequestInformation); 0 with an error when the file
+  /// cannot be read.
+  int TimeReaderInformation(vtkInformation* outInfo);
+  /// Reads the step at @p t of the TimeReader's file into @p output.
+  int ReadTimeReaderStep(double t, vtkMultiBlockDataSet* output);
   /// "step 3 (t = 1.5, file ...)" while a series step is read, else "".
   std::string StepContext;
   /// Step 0's grid dimensions (one per dataset) and the file and time stamp they are from.

@@ -52,7 +52,7 @@ add_executable(TestSeriesReader TestSeriesReader.cxx)
 target_include_directories(TestSeriesReader PRIVATE "${PROJECT_SOURCE_DIR}/Testing/Include"
   "${PROJECT_SOURCE_DIR}/Examples")
 target_link_libraries(TestSeriesReader PRIVATE CurviFlow::Filters CurviFlow::IO VTK::IOXML
-  VTK::vtksys)
+  VTK::vtksys VTK::cgns)
 vtk_module_autoinit(TARGETS TestSeriesReader MODULES CurviFlow::Filters VTK::IOXML)
 add_test(NAME CurviFlow::Example-series-reader
   COMMAND TestSeriesReader "${CMAKE_BINARY_DIR}/Testing/Temporary/series-reader")

@@ -381,6 +381,44 @@ int CheckPlot3DMeta(const std::string& dir)
   CF_CHECK(AdvectSeries(turning, a));
   return EXIT_SUCCESS;
 }
+int CheckCGNS(const std::string& dir)
+{
+  // The double gyre as one time-accurate CGNS file and as a .pvd: the same times, the same step
+  // at a time, the same texture; the rotating grid (a grid per step, GridCoordinatesPointers,
+  // with its grid velocity) as CGNS and as a .pvd: the same texture too.
+  const UnsteadyParameters p = UnsteadyParametersFor(UnsteadyCase::DoubleGyre, 21, 11, 3);
+  CF_CHECK(WriteSeries(dir + "/gyre.cgns", p, 5).empty());
+  CF_CHECK(WriteSeries(dir + "/gyre-cgns.pvd", p, 5).empty());
+  vtkNew<vtkCurviFlowReader> cgns;
+  cgns->SetFileName((dir + "/gyre.cgns").c_str());
+  CF_CHECK(cgns->GetExecutive()->UpdateInformation() == 1);
+  CF_CHECK((cgns->GetTimeSteps() == std::vector<double>{ 0.0, 0.5, 1.0, 1.5, 2.0 }));
+  const Outcome o = ReadAt(cgns, 1.2);
+  CF_CHECK_MSG(o.Ok && o.Time == 1.0, o.Error);
+  const double d = Difference(o.Grid, GenerateUnsteadyStep(p, 1.0));
+  CF_CHECK_MSG(d < 1e-12, "the .cgns' step at t = 1 differs from the analytic one by " << d);
+  vtkNew<vtkCurviFlowReader> pvd;
+  pvd->SetFileName((dir + "/gyre-cgns.pvd").c_str());
+  std::vector<float> a, b;
+  CF_CHECK(AdvectSeries(cgns, a) && AdvectSeries(pvd, b) && a.size() == b.size());
+  double worst = 0.0;
+  for (std::size_t n = 0; n < a.size(); ++n)
+    worst = std::max(worst, double(std::abs(a[n] - b[n])));
+  const UnsteadyParameters q = UnsteadyParametersFor(UnsteadyCase::RotatingGrid, 9, 33, 3);
+  CF_CHECK(WriteSeries(dir + "/turn.cgns", q, 5).empty());
+  CF_CHECK(WriteSeries(dir + "/turn-cgns.pvd", q, 5).empty());
+  vtkNew<vtkCurviFlowReader> turning, turningPVD;
+  turning->SetFileName((dir + "/turn.cgns").c_str());
+  turningPVD->SetFileName((dir + "/turn-cgns.pvd").c_str());
+  CF_CHECK(AdvectSeries(turning, a) && AdvectSeries(turningPVD, b) && a.size() == b.size());
+  double moving = 0.0;
+  for (std::size_t n = 0; n < a.size(); ++n)
+    moving = std::max(moving, double(std::abs(a[n] - b[n])));
+  std::cout << "the .cgns and the .pvd give the same texture to " << worst << " (double gyre), "
+            << moving << " (rotating grid)" << std::endl;
+  CF_CHECK_MSG(worst < 1e-6 && moving < 1e-6, worst << ", " << moving);
+  return EXIT_SUCCESS;
+}
 } // namespace
 
 int main(int argc, char* argv[])
@@ -389,7 +427,8 @@ int main(int argc, char* argv[])
   vtksys::SystemTools::MakeDirectory(dir);
   if (CheckTimes(dir) != EXIT_SUCCESS || CheckBrokenSteps(dir) != EXIT_SUCCESS ||
     CheckUnlikeSteps(dir) != EXIT_SUCCESS || CheckBadSeries(dir) != EXIT_SUCCESS ||
-    CheckUnsteadyChain(dir) != EXIT_SUCCESS || CheckPlot3DMeta(dir) != EXIT_SUCCESS)
+    CheckUnsteadyChain(dir) != EXIT_SUCCESS || CheckPlot3DMeta(dir) != EXIT_SUCCESS ||
+    CheckCGNS(dir) != EXIT_SUCCESS)
   {
     return EXIT_FAILURE;
   }
