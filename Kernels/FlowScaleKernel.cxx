@@ -150,9 +150,10 @@ FlowScales FlowScaleAccumulator::Finish() const
       lo = p == 0 ? along : std::min(lo, along);
       hi = p == 0 ? along : std::max(hi, along);
     }
-    if (hi > lo)
+    s.WallLength = hi - lo;
+    if (s.WallLength > 0.0 && s.WallLength >= MinimumBodyFraction * s.DomainLength)
     {
-      s.BodyLength = hi - lo;
+      s.BodyLength = s.WallLength;
       s.FromWalls = true;
     }
   }

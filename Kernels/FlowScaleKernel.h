@@ -25,6 +25,11 @@ constexpr int DefaultRunSteps = 120;
 constexpr double DefaultRunBodies = 2.0;
 constexpr double DefaultBodyLengthsPerStep = DefaultRunBodies / DefaultRunSteps;
 constexpr double DefaultTrailBodies = 1.0;
+/// Walls whose extent along the mean flow is below this fraction of the domain's do not set
+/// the body length (the domain's does): a few quads found as no-slip at a slip wall's
+/// stagnation points, or a probe, are not the body, and a step set by them would take the run
+/// orders of magnitude more steps.
+constexpr double MinimumBodyFraction = 0.01;
 
 /// The scales of a flow (FlowScaleAccumulator::Finish).
 struct FlowScales
@@ -32,6 +37,7 @@ struct FlowScales
   double MeanFlow[3] = { 1.0, 0.0, 0.0 }; ///< unit direction of the volume-weighted mean velocity
   double ReferenceSpeed = 0.0;            ///< the volume-weighted median of the cells' speeds
   double BodyLength = 0.0;                ///< the walls' extent along MeanFlow, or DomainLength
+  double WallLength = 0.0;                ///< the walls' extent along MeanFlow (0: no walls)
   double DomainLength = 0.0;              ///< the domain's bounding box's width along MeanFlow
   bool FromWalls = false;                 ///< BodyLength is the walls' (not the domain's)
   std::int64_t Cells = 0;                 ///< cells that counted (finite velocity, non-zero volume)

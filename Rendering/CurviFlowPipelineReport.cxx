@@ -2,6 +2,7 @@
 #include "CurviFlowPipelineReport.h"
 
 #include "CurviFlowFieldContract.h"
+#include "FlowScaleKernel.h"
 #include "vtkCurvilinearSliceMapper.h"
 #include "vtkDataArray.h"
 #include "vtkDataObject.h"
@@ -184,7 +185,10 @@ std::string PipelineReport::Text() const
     << "texture size:     " << this->Sizing.Summary() << "\n"
     << "flow scales:      reference speed " << this->ReferenceSpeed
     << " (the cells' volume-weighted median), body length " << this->BodyLength
-    << (this->BodyFromWalls ? " (the walls along the mean flow)" : " (the domain: no walls)")
+    << (this->BodyFromWalls ? std::string(" (the walls along the mean flow)")
+                            : " (the domain: no walls, or none " +
+             std::to_string(int(100 * curviflow::MinimumBodyFraction)) +
+             " % of it long along the mean flow)")
     << "\n"
     << "advection:        " << AdvectionLine(*this) << "\n"
     << "slicing:          " << SlicingLine(*this) << "\n"

@@ -182,6 +182,15 @@ int CheckFlowScales()
   acc.AddWallPoints(walls, 3);
   s = acc.Finish();
   CF_CHECK(s.FromWalls && std::abs(s.BodyLength - 1.5) < 1e-12);
+  // Walls shorter than MinimumBodyFraction of the domain (a slip wall's stagnation quads) do
+  // not set the body: the domain does.
+  FlowScaleAccumulator stagnation;
+  stagnation.AddBlock(box.Dims, box.Points.data(), box.Velocity.data());
+  const double spot[6] = { 1.0, 0.0, 0.0, 1.0 + 0.9 * MinimumBodyFraction * 3.0, 0.0, 0.1 };
+  stagnation.AddWallPoints(spot, 2);
+  const FlowScales ignored = stagnation.Finish();
+  CF_CHECK(
+    !ignored.FromWalls && ignored.BodyLength == ignored.DomainLength && ignored.WallLength > 0.0);
   // The run's step and fading.
   CF_CHECK(std::abs(BodyTimeStep(s, 0.1) - 0.1 * 1.5 / s.ReferenceSpeed) < 1e-15);
   CF_CHECK(
