@@ -5,8 +5,8 @@
 //    (the workspace kept), and vtkResampleToImage on the same step at the same output size;
 // 2. advection steps per second, steady (vtkOpenGLTextureAdvection on one step's field) against
 //    unsteady (vtkOpenGLUnsteadyTextureAdvection between two stored steps, the velocity
-//    interpolated in time), each from the difference of runs of S and 2S steps (the fixed costs
-//    cancel), on the CPU and the GPU;
+//    interpolated in time), each from the difference of the median runs of S and 2S steps (the
+//    fixed costs cancel), on the CPU and the GPU (one render window's context for all);
 // 3. seconds per frame through a series of F stored steps, one frame per stored step (each
 //    update continues the last: the upstream's new step, the resample and the steps to it).
 //
@@ -24,11 +24,13 @@
 #include "vtkMinimalStandardRandomSequence.h"
 #include "vtkNew.h"
 #include "vtkPointData.h"
+#include "vtkRenderWindow.h"
 #include "vtkResampleToImage.h"
 #include "vtkSMPTools.h"
 #include "vtkSmartPointer.h"
 #include "vtkStructuredGrid.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
@@ -76,6 +78,29 @@ vtkSmartPointer<vtkImageData> Noise(vtkImageData* like)
   return image;
 }
 
+/// The double gyre's series (@p stored steps @p spacing apart) -> C-Space -> the unsteady
+/// advection of white noise on @p backend.
+struct UnsteadyChain
+{
+  vtkSmartPointer<vtkCurvilinearFlowSource> Source;
+  vtkNew<vtkCToCSpaceResample> CSpace;
+  vtkNew<vtkOpenGLUnsteadyTextureAdvection> Advection;
+  UnsteadyChain(const Options& o, int stored, double spacing, int backend)
+    : Source(Gyre(o, stored, spacing))
+  {
+    this->CSpace->SetInputConnection(this->Source->GetOutputPort());
+    this->CSpace->UpdateTimeStep(0.0);
+    this->Advection->SetInputConnection(this->CSpace->GetOutputPort());
+    this->Advection->SetInitialTextureData(
+      Noise(vtkImageData::SafeDownCast(this->CSpace->GetOutputDataObject(0))));
+    this->Advection->SetBackend(backend);
+  }
+  double Update()
+  {
+    return Seconds([&] { this->Advection->GetExecutive()->Update(); });
+  }
+};
+
 void NewStep(const Options& o)
 {
   auto source = Gyre(o, 3, 0.5);
@@ -115,10 +140,16 @@ void NewStep(const Options& o)
     "  vtkResampleToImage on the same step %.4f s (%.1fx the new step)\n", tBox, tBox / tNew);
 }
 
-/// Seconds per step of @p run(steps), from runs of S and 2S steps.
+/// Seconds per step of @p run(steps), from the medians of three runs of S and of 2S steps.
 double PerStep(int s, const std::function<double(int)>& run)
 {
-  const double a = run(s), b = run(2 * s);
+  auto median = [&](int steps)
+  {
+    double t[3] = { run(steps), run(steps), run(steps) };
+    std::sort(t, t + 3);
+    return t[1];
+  };
+  const double a = median(s), b = median(2 * s);
   return (b - a) / s;
 }
 
@@ -128,6 +159,8 @@ void StepsPerSecond(const Options& o)
   for (int backend : { 0, 1 })
   {
     const char* name = backend ? "GPU" : "CPU";
+    vtkNew<vtkRenderWindow> window; // (one context for every run: its creation not counted)
+    window->SetOffScreenRendering(1);
     auto steady = [&](int steps)
     {
       auto source = Gyre(o, 1, 1.0);
@@ -136,6 +169,7 @@ void StepsPerSecond(const Options& o)
       vtkNew<vtkOpenGLTextureAdvection> adv;
       adv->SetInputConnection(cspace->GetOutputPort());
       adv->SetBackend(backend);
+      adv->SetRenderWindow(window);
       adv->SetTimeStep(h);
       adv->SetNumberOfSteps(steps);
       cspace->Update();
@@ -144,17 +178,11 @@ void StepsPerSecond(const Options& o)
     std::string used;
     auto unsteady = [&](int steps)
     {
-      auto source = Gyre(o, 2, steps * h);
-      vtkNew<vtkCToCSpaceResample> cspace;
-      cspace->SetInputConnection(source->GetOutputPort());
-      cspace->UpdateTimeStep(0.0);
-      vtkNew<vtkOpenGLUnsteadyTextureAdvection> adv;
-      adv->SetInputConnection(cspace->GetOutputPort());
-      adv->SetInitialTextureData(Noise(vtkImageData::SafeDownCast(cspace->GetOutputDataObject(0))));
-      adv->SetBackend(backend);
-      adv->SetTimeStep(h);
-      const double t = Seconds([&] { adv->GetExecutive()->Update(); });
-      used = adv->GetLastBackend();
+      UnsteadyChain c(o, 2, steps * h, backend);
+      c.Advection->SetRenderWindow(window);
+      c.Advection->SetTimeStep(h);
+      const double t = c.Update();
+      used = c.Advection->GetLastBackend();
       return t;
     };
     const double s = PerStep(o.Steps, steady), u = PerStep(o.Steps, unsteady);
@@ -168,21 +196,15 @@ void Frames(const Options& o)
 {
   for (int backend : { 0, 1 })
   {
-    auto source = Gyre(o, o.Frames, 0.1);
-    vtkNew<vtkCToCSpaceResample> cspace;
-    cspace->SetInputConnection(source->GetOutputPort());
-    cspace->UpdateTimeStep(0.0);
-    vtkNew<vtkOpenGLUnsteadyTextureAdvection> adv;
-    adv->SetInputConnection(cspace->GetOutputPort());
-    adv->SetInitialTextureData(Noise(vtkImageData::SafeDownCast(cspace->GetOutputDataObject(0))));
-    adv->SetBackend(backend);
+    UnsteadyChain c(o, o.Frames, 0.1, backend);
+    vtkOpenGLUnsteadyTextureAdvection* adv = c.Advection;
     adv->UseSeriesTimeRangeOff();
     adv->SetStartTime(0.0);
     double total = 0.0;
     for (int f = 1; f < o.Frames; ++f)
     {
       adv->SetEndTime(0.1 * f);
-      total += Seconds([&] { adv->GetExecutive()->Update(); });
+      total += c.Update();
     }
     std::printf("series of %d stored steps, a frame per step, on the %s: %.4f s per frame (%d "
                 "steps in all, at most %d fields held on the host%s)\n",

@@ -304,7 +304,8 @@ void Usage()
        "  --xyz FILE --q FILE     PLOT3D grid and solution (auto-detected; velocity = fn 200)\n"
        "  --data FILE             structured grids with a velocity: .vts, .pvts, .vtm or\n"
        "                          .cgns (every zone; cell data moved to the points); a time\n"
-       "                          series: .pvd (of .vts/.pvts/.vtm) or .p3d (PLOT3D meta file)\n"
+       "                          series: .pvd (of .vts/.pvts/.vtm), .p3d (PLOT3D meta file)\n"
+       "                          or a time-accurate .cgns (two or more TimeValues)\n"
        "  --array NAME            vector array (default Velocity or the active vectors)\n"
        "  --blocks N,M,..|all     blocks of a multi-block file to show (default all)\n"
        "  --mode percell|clustered|adaptive|boundary|reference  slicing mode (default\n"
@@ -404,7 +405,7 @@ void Usage()
     << d.PerFrame
     << "); a time series: frames spaced evenly in\n"
        "                          physical time over the interval advected\n"
-       "  --time T0 T1            a time series (.pvd, .p3d): advect from T0 to T1\n"
+       "  --time T0 T1            a time series (.pvd, .p3d, .cgns): advect from T0 to T1\n"
        "                          (default: through the whole series)\n"
        "  --movie FILE.ogv        the frames also as an Ogg Theora movie (needs --frames)\n"
        "  --save-textures DIR     the advected C-Space textures (textures.vtm of .vti), the\n"

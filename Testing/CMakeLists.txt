@@ -70,6 +70,15 @@ curviflow_add_output_test(NAME CurviFlow::Example-curviflow-series-unwritable
     --out "${CMAKE_BINARY_DIR}/CMakeCache.txt/series/gyre.pvd"
   MATCH "curviflow-series: error: cannot create the folder [^\n]*CMakeCache.txt/series" EXIT_CODE 1
   LABELS "CurviFlow::Examples")
+curviflow_add_output_test(NAME CurviFlow::Example-curviflow-series-cgns
+  COMMAND curviflow-series --case rotating-grid --dims 5 9 2 --steps 3
+    --out "${CMAKE_BINARY_DIR}/Testing/Temporary/curviflow-series/turn.cgns"
+  MATCH "wrote: [^\n]*/turn.cgns: 3 steps of rotating-grid \\(5 x 9 x 2 nodes\\), t = 0 to 1"
+  FAIL "rror" LABELS "CurviFlow::Examples")
+curviflow_add_output_test(NAME CurviFlow::Example-curviflow-series-cgns-unwritable
+  COMMAND curviflow-series --case double-gyre --dims 5 4 2 --steps 2 --out /proc/gyre.cgns
+  MATCH "curviflow-series: error: cannot write /proc/gyre.cgns \\(cgio_open_file" EXIT_CODE 1
+  LABELS "CurviFlow::Examples")
 curviflow_add_output_test(NAME CurviFlow::Example-curviflow-series-bad-option
   COMMAND curviflow-series --case double-gyre --dims 1 4 2 --out x.pvd
   MATCH "--dims takes 3 integers in \\[2, 100000\\], not '1'" EXIT_CODE 2

@@ -6,7 +6,8 @@ Debian's vtkmodules and this project's curviflow package on PYTHONPATH).
                          [--factor F] [--time T0 T1] [--out PICTURE.png]
 
 DATA is a .vts, .pvts, .vtm (structured grids) or .cgns file (every structured zone; a cell
-velocity is moved to the points), or a .pvd time series of them (advected through physical
+velocity is moved to the points), or a time series: a .pvd of them, a .p3d PLOT3D meta file or a
+time-accurate .cgns (advected through physical
 time, by default the whole series; --time T0 T1 to choose); --xyz/--q read PLOT3D (single or
 multi-grid, velocity = momentum / density): the library's vtkCurviFlowReader. Without either: the blunt fin of ../shared/data. The pipeline is the
 library's vtkCurviFlowPipeline with its defaults (the same as curviflow-render's and the
