@@ -13,6 +13,8 @@
 #include <limits>
 #include <sstream>
 
+#include <vtksys/Glob.hxx>
+
 namespace cfrender
 {
 namespace
@@ -233,13 +235,36 @@ bool ParseTextureOption(
 }
 
 /// Input, slicing and output options; false when @p a is none of them.
+/// --q FILE: the first solution file, then the next ones of a series; a FILE with * or ?
+/// stands for the files it matches, in name order.
+void AddSolutionFiles(const std::string& arg, Options& o)
+{
+  std::vector<std::string> files{ arg };
+  if (arg.find_first_of("*?") != std::string::npos)
+  {
+    vtksys::Glob glob;
+    glob.FindFiles(arg);
+    files = glob.GetFiles();
+    std::sort(files.begin(), files.end());
+    if (files.empty())
+      files.push_back(arg); // (reported as missing by the reader)
+  }
+  for (const std::string& f : files)
+  {
+    if (o.Q.empty())
+      o.Q = f;
+    else
+      o.MoreQ.push_back(f);
+  }
+}
+
 bool ParseJobOption(
   const std::string& a, const std::function<const char*()>& next, Options& o, NumberParser& num)
 {
   if (a == "--xyz")
     o.Xyz = next();
   else if (a == "--q")
-    o.Q = next();
+    AddSolutionFiles(next(), o);
   else if (a == "--vts" || a == "--data")
     o.Vts = next();
   else if (a == "--array")
@@ -301,7 +326,9 @@ void Usage()
   const Options d; // (the defaults, most of them the pipeline's)
   std::cerr
     << "usage: curviflow-render [options]\n"
-       "  --xyz FILE --q FILE     PLOT3D grid and solution (auto-detected; velocity = fn 200)\n"
+       "  --xyz FILE --q FILE     PLOT3D grid and solution (auto-detected; velocity = fn 200);\n"
+       "                          --q again (or a quoted pattern, 'flow_*.q') for a Q-file\n"
+       "                          series on the grid, each file's time from its header\n"
        "  --data FILE             structured grids with a velocity: .vts, .pvts, .vtm or\n"
        "                          .cgns (every zone; cell data moved to the points); a time\n"
        "                          series: .pvd (of .vts/.pvts/.vtm), .p3d (PLOT3D meta file)\n"
@@ -405,7 +432,7 @@ void Usage()
     << d.PerFrame
     << "); a time series: frames spaced evenly in\n"
        "                          physical time over the interval advected\n"
-       "  --time T0 T1            a time series (.pvd, .p3d, .cgns): advect from T0 to T1\n"
+       "  --time T0 T1            a time series (.pvd, .p3d, .cgns, Q files): from T0 to T1\n"
        "                          (default: through the whole series)\n"
        "  --movie FILE.ogv        the frames also as an Ogg Theora movie (needs --frames)\n"
        "  --save-textures DIR     the advected C-Space textures (textures.vtm of .vti), the\n"

@@ -25,6 +25,7 @@ namespace defaults = curviflow::defaults;
 struct Options
 {
   std::string Xyz, Q, Vts, Array, Out = "out", Mode = "percell";
+  std::vector<std::string> MoreQ; ///< --q given again, or its pattern's further files
   int Cluster[3] = { 2, 2, 2 };
   int Samples = defaults::SlicesPerDiagonal, Steps = curviflow::DefaultRunSteps, Frames = 0,
       PerFrame = defaults::StepsPerFrame;

@@ -85,6 +85,8 @@ bool LoadInput(Options& o, Input& in, int& exitCode)
     vtkNew<vtkCurviFlowReader> reader;
     reader->SetFileName(in.Label.c_str());
     reader->SetQFileName(o.Xyz.empty() ? "" : o.Q.c_str());
+    for (const std::string& q : o.MoreQ)
+      reader->AddQFileName(q.c_str());
     reader->SetVectorsName(o.Array.c_str());
     reader->SetBlocks(o.Blocks);
     if (!reader->GetExecutive()->Update())

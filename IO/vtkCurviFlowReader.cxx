@@ -367,7 +367,8 @@ int vtkCurviFlowReader::RequestInformation(
   outInfo->Remove(vtkStreamingDemandDrivenPipeline::TIME_STEPS());
   outInfo->Remove(vtkStreamingDemandDrivenPipeline::TIME_RANGE());
   const std::string ext = LowerExtension(this->FileName);
-  if (ext == ".p3d" || (ext == ".cgns" && this->QFileName.empty()))
+  if (ext == ".p3d" || (ext == ".cgns" && this->QFileName.empty()) ||
+    (!this->QFileName.empty() && !this->MoreQFileNames.empty()))
   {
     return this->TimeReaderInformation(outInfo);
   }
@@ -455,55 +456,110 @@ void AddPlot3DVelocity(vtkDataObject* data)
 }
 }
 
-int vtkCurviFlowReader::TimeReaderInformation(vtkInformation* outInfo)
+vtkSmartPointer<vtkAlgorithm> vtkCurviFlowReader::NewTimeReader()
 {
-  this->TimeReader = nullptr;
-  const bool plot3d = LowerExtension(this->FileName) == ".p3d";
-  vtkSmartPointer<vtkAlgorithm> reader;
-  if (plot3d)
+  std::vector<std::string> files{ this->FileName };
+  const bool qSeries = !this->QFileName.empty();
+  if (qSeries)
+  {
+    files.push_back(this->QFileName);
+    files.insert(files.end(), this->MoreQFileNames.begin(), this->MoreQFileNames.end());
+  }
+  for (const std::string& f : files)
+  {
+    if (!vtksys::SystemTools::FileExists(f, true))
+    {
+      this->Fail("no such file: " + f);
+      return nullptr;
+    }
+  }
+  if (qSeries)
+  {
+    auto r = vtkSmartPointer<vtkMultiBlockPLOT3DReader>::New();
+    r->SetXYZFileName(this->FileName.c_str());
+    for (std::size_t k = 1; k < files.size(); ++k)
+      r->AddFileName(files[k].c_str());
+    r->AutoDetectFormatOn();
+    r->SetVectorFunctionNumber(200); // velocity = momentum / density
+    return r;
+  }
+  if (LowerExtension(this->FileName) == ".p3d")
   {
     auto meta = vtkSmartPointer<vtkPlot3DMetaReader>::New();
     meta->SetFileName(this->FileName.c_str());
-    reader = meta;
+    return meta;
   }
-  else
-  {
-    auto cgns = vtkSmartPointer<vtkCGNSReader>::New();
-    cgns->SetFileName(this->FileName.c_str());
-    reader = cgns;
-  }
+  auto cgns = vtkSmartPointer<vtkCGNSReader>::New();
+  cgns->SetFileName(this->FileName.c_str());
+  return cgns;
+}
+
+int vtkCurviFlowReader::TimeReaderInformation(vtkInformation* outInfo)
+{
+  this->TimeReader = nullptr;
+  const vtkSmartPointer<vtkAlgorithm> reader = this->NewTimeReader();
+  if (!reader)
+    return 0;
+  const bool cgns = reader->IsA("vtkCGNSReader") != 0;
+  const bool qSeries = reader->IsA("vtkMultiBlockPLOT3DReader") != 0;
   std::string messages;
   const vtkSmartPointer<vtkCallbackCommand> collect = MessageCollector(messages);
   reader->AddObserver(vtkCommand::ErrorEvent, collect);
   reader->GetExecutive()->AddObserver(vtkCommand::ErrorEvent, collect);
-  if (!vtksys::SystemTools::FileExists(this->FileName, true))
-    return this->Fail("no such file: " + this->FileName);
   if (!reader->GetExecutive()->UpdateInformation() || !messages.empty())
     return this->Fail(std::string("cannot read the ") +
-      (plot3d ? "PLOT3D meta file " : "CGNS file ") + this->FileName +
-      (messages.empty() ? std::string() : " (" + messages + ")"));
+      (qSeries   ? "PLOT3D Q-file series on "
+          : cgns ? "CGNS file "
+                 : "PLOT3D meta file ") +
+      this->FileName + (messages.empty() ? std::string() : " (" + messages + ")"));
   vtkInformation* info = reader->GetOutputInformation(0);
   using SDDP = vtkStreamingDemandDrivenPipeline;
   const int n = info->Has(SDDP::TIME_STEPS()) ? info->Length(SDDP::TIME_STEPS()) : 0;
-  if (!plot3d && n < 2)
+  if (cgns && n < 2)
     return 1; // (a steady CGNS file: read whole in RequestData)
-  if (auto* cgns = vtkCGNSReader::SafeDownCast(reader))
+  const double* t = n > 0 ? info->Get(SDDP::TIME_STEPS()) : nullptr;
+  if (cgns)
   {
-    cgns->EnableAllBases();
-    cgns->EnableAllPointArrays();
-    cgns->EnableAllCellArrays();
+    auto* r = vtkCGNSReader::SafeDownCast(reader);
+    r->EnableAllBases();
+    r->EnableAllPointArrays();
+    r->EnableAllCellArrays();
   }
   this->TimeReader = reader;
+  for (int k = 0; k < n; ++k)
+  {
+    const int q = qSeries ? std::min(k, this->GetNumberOfQFileNames()) : -1;
+    this->Series.push_back(
+      { t[k], q < 0 ? this->FileName : (q == 0 ? this->QFileName : this->MoreQFileNames[q - 1]) });
+  }
   if (n > 0)
   {
-    const double* t = info->Get(SDDP::TIME_STEPS());
-    for (int k = 0; k < n; ++k)
-      this->Series.push_back({ t[k], this->FileName });
     outInfo->Set(SDDP::TIME_STEPS(), t, n);
     const double range[2] = { t[0], t[n - 1] };
     outInfo->Set(SDDP::TIME_RANGE(), range, 2);
   }
   return 1;
+}
+
+void vtkCurviFlowReader::AddQFileName(const char* name)
+{
+  this->MoreQFileNames.emplace_back(name ? name : "");
+  this->Modified();
+}
+
+void vtkCurviFlowReader::RemoveAllQFileNames()
+{
+  if (!this->MoreQFileNames.empty())
+  {
+    this->MoreQFileNames.clear();
+    this->Modified();
+  }
+}
+
+const char* vtkCurviFlowReader::GetQFileName(int index) const
+{
+  return index >= 0 && index < this->GetNumberOfQFileNames() ? this->MoreQFileNames[index].c_str()
+                                                             : nullptr;
 }
 
 int vtkCurviFlowReader::ReadTimeReaderStep(double t, vtkMultiBlockDataSet* output)
@@ -517,9 +573,9 @@ int vtkCurviFlowReader::ReadTimeReaderStep(double t, vtkMultiBlockDataSet* outpu
   const bool ok = this->TimeReader->UpdateTimeStep(time) != 0 && messages.empty();
   this->TimeReader->RemoveObserver(collect);
   this->TimeReader->GetExecutive()->RemoveObserver(collect);
-  this->StepContext = index < 0
-    ? std::string()
-    : "step " + std::to_string(index) + " (t = " + TimeText(time) + ", " + this->FileName + ")";
+  this->StepContext = index < 0 ? std::string()
+                                : "step " + std::to_string(index) + " (t = " + TimeText(time) +
+      ", " + this->Series[index].File + ")";
   int result = 0;
   if (!ok)
     this->Fail("cannot read" + (messages.empty() ? std::string() : " (" + messages + ")"));
@@ -701,6 +757,7 @@ void vtkCurviFlowReader::PrintSelf(ostream& os, vtkIndent indent)
   this->Superclass::PrintSelf(os, indent);
   os << indent << "FileName: " << this->FileName << "\n";
   os << indent << "QFileName: " << this->QFileName << "\n";
+  os << indent << "MoreQFileNames: " << this->MoreQFileNames.size() << "\n";
   os << indent << "VectorsName: " << this->VectorsName << "\n";
   os << indent << "Blocks:";
   for (const int b : this->Blocks)

@@ -38,8 +38,12 @@
  * their times, read by VTK's vtkPlot3DMetaReader; a moving grid lists a grid file per time):
  * its times are published as above and each request reads the step at UPDATE_TIME_STEP. The
  * velocity is function 200 when the file lists it ("functions": [200]), else momentum / density.
- * A .cgns file with two or more times (BaseIterativeData's TimeValues, the steps' solutions
- * named by ZoneIterativeData's FlowSolutionPointers, a moving grid's coordinates by its
+ * A PLOT3D grid file with two or more solution files (QFileName, then AddQFileName) is a
+ * Q-file series in the same way (vtkMultiBlockPLOT3DReader's file series), with VTK's times: an
+ * Overflow solution's header time, else the file's index (0, 1, 2, ...: VTK does not trust a
+ * plain Q file's time header); a .p3d meta file gives such a series other times. A .cgns file
+ * with two or more times (BaseIterativeData's TimeValues, the steps' solutions named by
+ * ZoneIterativeData's FlowSolutionPointers, a moving grid's coordinates by its
  * GridCoordinatesPointers, all read by vtkCGNSReader) is a series in the same way.
  */
 #ifndef vtkCurviFlowReader_h
@@ -65,6 +69,15 @@ public:
   vtkGetCharFromStdStringMacro(FileName);
   vtkSetStdStringFromCharMacro(QFileName);
   vtkGetCharFromStdStringMacro(QFileName);
+  ///@}
+
+  ///@{
+  /// Further PLOT3D solution files after QFileName: a Q-file series on the one grid
+  /// (vtkMultiBlockPLOT3DReader's file series; its times: see the class comment).
+  void AddQFileName(const char* name);
+  void RemoveAllQFileNames();
+  int GetNumberOfQFileNames() const { return static_cast<int>(this->MoreQFileNames.size()); }
+  const char* GetQFileName(int index) const;
   ///@}
 
   ///@{
@@ -123,6 +136,7 @@ protected:
 
   std::string FileName;
   std::string QFileName;
+  std::vector<std::string> MoreQFileNames;
   std::string VectorsName;
   std::vector<int> Blocks;
   std::string LastError;
@@ -130,9 +144,12 @@ protected:
   /// The reader of a file that stores its own times: a .p3d's vtkPlot3DMetaReader, or a
   /// .cgns' vtkCGNSReader when the file has two or more times; nullptr otherwise.
   vtkSmartPointer<vtkAlgorithm> TimeReader;
-  /// Publishes a .p3d's or a .cgns' times (RequestInformation); 0 with an error when the file
-  /// cannot be read.
+  /// Publishes a .p3d's, a .cgns' or a Q-file series' times (RequestInformation); 0 with an
+  /// error when a file cannot be read.
   int TimeReaderInformation(vtkInformation* outInfo);
+  /// The reader TimeReaderInformation uses, configured for the files; nullptr (with LastError)
+  /// when a file is missing.
+  vtkSmartPointer<vtkAlgorithm> NewTimeReader();
   /// Reads the step at @p t of the TimeReader's file into @p output.
   int ReadTimeReaderStep(double t, vtkMultiBlockDataSet* output);
   /// "step 3 (t = 1.5, file ...)" while a series step is read, else "".

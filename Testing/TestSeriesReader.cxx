@@ -381,6 +381,42 @@ int CheckPlot3DMeta(const std::string& dir)
   CF_CHECK(AdvectSeries(turning, a));
   return EXIT_SUCCESS;
 }
+int CheckQSeries(const std::string& dir)
+{
+  // The .p3d's files as a Q-file series on its grid file: VTK numbers plain Q files 0, 1, ...;
+  // a .p3d listing the same files at those times gives the same texture. A missing file is
+  // named.
+  auto q = [&](int k) { return "gyre-p3d_000" + std::to_string(k) + ".q"; };
+  vtkNew<vtkCurviFlowReader> files;
+  files->SetFileName((dir + "/gyre-p3d_0000.xyz").c_str());
+  files->SetQFileName((dir + "/" + q(0)).c_str());
+  for (int k = 1; k < 5; ++k)
+    files->AddQFileName((dir + "/" + q(k)).c_str());
+  CF_CHECK(files->GetExecutive()->UpdateInformation() == 1);
+  CF_CHECK((files->GetTimeSteps() == std::vector<double>{ 0.0, 1.0, 2.0, 3.0, 4.0 }));
+  std::ofstream meta(dir + "/gyre-indices.p3d");
+  meta << "{ \"functions\" : [ 200 ], \"filenames\" : [\n";
+  for (int k = 0; k < 5; ++k)
+    meta << "  { \"time\" : " << k << ", \"xyz\" : \"gyre-p3d_0000.xyz\", \"q\" : \"" << q(k)
+         << "\" }" << (k < 4 ? ",\n" : "\n");
+  meta << "] }\n";
+  meta.close();
+  vtkNew<vtkCurviFlowReader> indices;
+  indices->SetFileName((dir + "/gyre-indices.p3d").c_str());
+  std::vector<float> a, b;
+  CF_CHECK(AdvectSeries(files, a) && AdvectSeries(indices, b) && a == b && !a.empty());
+  std::cout << "the Q-file series gives the .p3d's texture exactly" << std::endl;
+  vtkNew<vtkCurviFlowReader> missing;
+  missing->SetFileName((dir + "/gyre-p3d_0000.xyz").c_str());
+  missing->SetQFileName((dir + "/" + q(0)).c_str());
+  missing->AddQFileName((dir + "/nothere.q").c_str());
+  ErrorCatcher errors(missing);
+  CF_CHECK(missing->GetExecutive()->UpdateInformation() == 0);
+  CF_CHECK_MSG(std::string(missing->GetLastError()) == "no such file: " + dir + "/nothere.q",
+    missing->GetLastError());
+  return EXIT_SUCCESS;
+}
+
 int CheckCGNS(const std::string& dir)
 {
   // The double gyre as one time-accurate CGNS file and as a .pvd: the same times, the same step
@@ -428,7 +464,7 @@ int main(int argc, char* argv[])
   if (CheckTimes(dir) != EXIT_SUCCESS || CheckBrokenSteps(dir) != EXIT_SUCCESS ||
     CheckUnlikeSteps(dir) != EXIT_SUCCESS || CheckBadSeries(dir) != EXIT_SUCCESS ||
     CheckUnsteadyChain(dir) != EXIT_SUCCESS || CheckPlot3DMeta(dir) != EXIT_SUCCESS ||
-    CheckCGNS(dir) != EXIT_SUCCESS)
+    CheckQSeries(dir) != EXIT_SUCCESS || CheckCGNS(dir) != EXIT_SUCCESS)
   {
     return EXIT_FAILURE;
   }
