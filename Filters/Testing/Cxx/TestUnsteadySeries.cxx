@@ -300,6 +300,10 @@ int CheckParticleTracer()
   tracer->SetMeshOverTimeToStatic();
   tracer->SetIntegratorType(1); // (RK4)
   tracer->SetComputeVorticity(false);
+  // (The point-locator interpolator, the same particles here: with the cell locator,
+  // vtkStaticCellLocator::FindCell inside ParaView 5.11's VTK crashes, SIGSEGV, every time in
+  // the sanitizer build of this test.)
+  tracer->SetInterpolatorTypeToDataSetPointLocator();
   tracer->Update();
   vtkPolyData* out = tracer->GetOutput();
   vtkDataArray* ids = out->GetPointData()->GetArray("InjectedPointId");
