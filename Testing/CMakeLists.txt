@@ -58,7 +58,18 @@ add_test(NAME CurviFlow::Example-series-reader
   COMMAND TestSeriesReader "${CMAKE_BINARY_DIR}/Testing/Temporary/series-reader")
 # (A missing step must fail the unsteady chain, not hang it: TIMEOUT.)
 set_tests_properties(CurviFlow::Example-series-reader PROPERTIES LABELS "CurviFlow::Examples"
-  TIMEOUT 120)
+  TIMEOUT 120 FIXTURES_SETUP curviflow-series-files)
+# curviflow-render on a PLOT3D Q-file series (the reader test's files, a pattern the program
+# expands): advected through VTK's index times 0 to 4.
+set(series_files "${CMAKE_BINARY_DIR}/Testing/Temporary/series-reader")
+curviflow_add_output_test(NAME CurviFlow::Example-curviflow-render-q-series
+  COMMAND curviflow-render --xyz "${series_files}/gyre-p3d_0000.xyz"
+    --q "${series_files}/gyre-p3d_*.q" --factor 1 --size 160 120
+    --out "${CMAKE_BINARY_DIR}/Testing/Temporary/q-series"
+  MATCH "unsteady: +5 stored steps in \\[0, 4\\]; advected 0 -> 4 in [0-9]+ steps"
+  FAIL "rror" LABELS "CurviFlow::Examples")
+set_tests_properties(CurviFlow::Example-curviflow-render-q-series PROPERTIES
+  FIXTURES_REQUIRED curviflow-series-files)
 # curviflow-series writes its series and says so; an output it cannot write is an error.
 curviflow_add_output_test(NAME CurviFlow::Example-curviflow-series
   COMMAND curviflow-series --case vortex-street --dims 9 17 2 --steps 3 --spacing 0.25
