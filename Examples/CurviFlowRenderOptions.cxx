@@ -327,8 +327,7 @@ void Usage()
   std::cerr
     << "usage: curviflow-render [options]\n"
        "  --xyz FILE --q FILE     PLOT3D grid and solution (auto-detected; velocity = fn 200);\n"
-       "                          --q again (or a quoted pattern, 'flow_*.q') for a Q-file\n"
-       "                          series on the grid, each file's time from its header\n"
+       "                          --q again or a quoted 'flow_*.q': a Q-file series\n"
        "  --data FILE             structured grids with a velocity: .vts, .pvts, .vtm or\n"
        "                          .cgns (every zone; cell data moved to the points); a time\n"
        "                          series: .pvd (of .vts/.pvts/.vtm), .p3d (PLOT3D meta file)\n"
