@@ -265,7 +265,7 @@ bool ParseJobOption(
     o.Xyz = next();
   else if (a == "--q")
     AddSolutionFiles(next(), o);
-  else if (a == "--vts" || a == "--data")
+  else if (a == "--vts" || a == "--data" || a == "--p3d")
     o.Vts = next();
   else if (a == "--array")
     o.Array = next();
@@ -328,7 +328,7 @@ void Usage()
     << "usage: curviflow-render [options]\n"
        "  --xyz FILE --q FILE     PLOT3D grid and solution (auto-detected; velocity = fn 200);\n"
        "                          --q again or a quoted 'flow_*.q': a Q-file series\n"
-       "  --data FILE             structured grids with a velocity: .vts, .pvts, .vtm or\n"
+       "  --data FILE, --p3d FILE structured grids with a velocity: .vts, .pvts, .vtm or\n"
        "                          .cgns (every zone; cell data moved to the points); a time\n"
        "                          series: .pvd (of .vts/.pvts/.vtm), .p3d (PLOT3D meta file)\n"
        "                          or a time-accurate .cgns (two or more TimeValues)\n"

@@ -485,8 +485,9 @@ vtkSmartPointer<vtkAlgorithm> vtkCurviFlowReader::NewTimeReader()
   }
   if (LowerExtension(this->FileName) == ".p3d")
   {
+    // (The full path: vtkPlot3DMetaReader finds no grid for a bare relative file name.)
     auto meta = vtkSmartPointer<vtkPlot3DMetaReader>::New();
-    meta->SetFileName(this->FileName.c_str());
+    meta->SetFileName(vtksys::SystemTools::CollapseFullPath(this->FileName).c_str());
     return meta;
   }
   auto cgns = vtkSmartPointer<vtkCGNSReader>::New();

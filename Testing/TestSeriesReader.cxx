@@ -379,6 +379,14 @@ int CheckPlot3DMeta(const std::string& dir)
   vtkNew<vtkCurviFlowReader> turning;
   turning->SetFileName((dir + "/turn.p3d").c_str());
   CF_CHECK(AdvectSeries(turning, a));
+  // A bare file name in the current folder reads too (VTK's meta reader wants the full path).
+  const std::string here = vtksys::SystemTools::GetCurrentWorkingDirectory();
+  CF_CHECK(vtksys::SystemTools::ChangeDirectory(dir).IsSuccess());
+  vtkNew<vtkCurviFlowReader> bare;
+  bare->SetFileName("gyre-p3d.p3d");
+  const Outcome fromHere = ReadAt(bare, 1.0);
+  vtksys::SystemTools::ChangeDirectory(here);
+  CF_CHECK_MSG(fromHere.Ok && fromHere.Time == 1.0, fromHere.Error);
   return EXIT_SUCCESS;
 }
 int CheckQSeries(const std::string& dir)
