@@ -8,10 +8,21 @@
 #include "vtkTextureObject.h"
 #include "vtk_glew.h"
 
+#include <algorithm>
 #include <limits>
 
 namespace curviflow
 {
+void PackVelocityRGBA(const AdvectionField& field, float* rgba)
+{
+  const std::int64_t n = field.NumberOfTexels();
+  for (std::int64_t t = 0; t < n; ++t)
+  {
+    std::copy_n(field.Velocity + 3 * t, 3, rgba + 4 * t);
+    rgba[4 * t + 3] = (!field.Valid || field.Valid[t]) ? 1.0f : 0.0f;
+  }
+}
+
 GPUVelocitySlots::GPUVelocitySlots() = default;
 
 GPUVelocitySlots::~GPUVelocitySlots() = default;
@@ -108,14 +119,7 @@ vtkTextureObject* GPUVelocitySlots::Upload(vtkOpenGLRenderWindow* context, long 
     error = "cannot map the pixel buffer for a stored step's velocity";
     return nullptr;
   }
-  for (std::int64_t t = 0; t < n; ++t)
-  {
-    const float* u = field.Velocity + 3 * t;
-    rgba[4 * t] = u[0];
-    rgba[4 * t + 1] = u[1];
-    rgba[4 * t + 2] = u[2];
-    rgba[4 * t + 3] = (!field.Valid || field.Valid[t]) ? 1.0f : 0.0f;
-  }
+  PackVelocityRGBA(field, rgba);
   this->Buffer->UnmapUnpackedBuffer();
   this->Buffer->Bind(vtkPixelBufferObject::UNPACKED_BUFFER);
   target->Texture->Activate();

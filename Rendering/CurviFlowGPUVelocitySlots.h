@@ -32,6 +32,10 @@ class vtkWindow;
 
 namespace curviflow
 {
+/// The field's velocity and validity (1 valid, 0 hole) as 4 floats per texel into @p rgba: the
+/// layout of the advection shader's velocity textures.
+void PackVelocityRGBA(const AdvectionField& field, float* rgba);
+
 class GPUVelocitySlots
 {
 public:

@@ -203,13 +203,8 @@ long long vtkGPUTextureAdvector::GetStoredVelocityUploads() const
 
 std::vector<float> vtkGPUTextureAdvector::VelocityRGBA(const curviflow::AdvectionField& field)
 {
-  const std::int64_t n = field.NumberOfTexels();
-  std::vector<float> rgba(static_cast<std::size_t>(4 * n));
-  for (std::int64_t t = 0; t < n; ++t)
-  {
-    std::copy_n(field.Velocity + 3 * t, 3, &rgba[4 * t]);
-    rgba[4 * t + 3] = (!field.Valid || field.Valid[t]) ? 1.0f : 0.0f;
-  }
+  std::vector<float> rgba(static_cast<std::size_t>(4 * field.NumberOfTexels()));
+  curviflow::PackVelocityRGBA(field, rgba.data());
   return rgba;
 }
 
