@@ -34,13 +34,13 @@ set(CURVIFLOW_VTK_COMPONENTS
   CommonCore CommonDataModel CommonExecutionModel CommonMath CommonSystem
   FiltersCore FiltersFlowPaths FiltersGeneral FiltersGeometry FiltersSources IOImage IOParallel IOXML IOLegacy
   RenderingCore RenderingVolume RenderingVolumeOpenGL2 RenderingOpenGL2 TestingCore TestingRendering
-  InteractionStyle RenderingFreeType IOCGNSReader cgns IOParallelXML FiltersExtraction)
+  InteractionStyle RenderingFreeType IOCGNSReader cgns IOParallelXML FiltersExtraction ParallelCore)
 # ParaView's CMake package, where it is installed (Debian's paraview-dev), brings ParaView's own
 # VTK (9.2 for ParaView 5.11), which the modules then build on, and the plugin (Plugin/).
 # Without it, a standalone VTK >= 9.1 (Debian's libvtk9-dev) and no plugin.
 find_package(ParaView QUIET)
 find_package(VTK 9.1 REQUIRED COMPONENTS ${CURVIFLOW_VTK_COMPONENTS}
-  OPTIONAL_COMPONENTS WrappingPythonCore Python)
+  OPTIONAL_COMPONENTS WrappingPythonCore Python ParallelMPI)
 find_package(glm REQUIRED)
 if (TARGET glm::glm)
   set(CURVIFLOW_GLM_TARGET glm::glm)

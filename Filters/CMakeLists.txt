@@ -3,6 +3,7 @@ set(classes
   vtkCToCSpaceResample
   vtkCurvilinearFlowSource
   vtkCurvilinearWallFilter
+  vtkCurviFlowGatherPieces
   vtkCurviFlowOpacityFocus
   vtkCurviFlowSeedRegionStage
   vtkGridMotionVelocity

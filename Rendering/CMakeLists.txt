@@ -55,10 +55,11 @@ vtk_module_add_module(CurviFlow::Rendering
     vtkCurvilinearSliceMapperView.cxx
     CurviFlowPipelineReport.cxx CurviFlowSceneContext.cxx CurviFlowTextureBudget.cxx
     CurviFlowTextureLook.cxx CurviFlowUnsteadyStage.cxx CurviFlowGPUVelocitySlots.cxx
+    CurviFlowPipelineInput.cxx
   NOWRAP_HEADERS CurviFlowPipelineDefaults.h CurviFlowPipelineReport.h CurviFlowSceneContext.h
     CurviFlowTextureBudget.h CurviFlowTextureLook.h
   PRIVATE_HEADERS ${shader_headers} ${private_headers} vtkGPUTextureAdvectorPassScope.h
-    CurviFlowUnsteadyStage.h CurviFlowGPUVelocitySlots.h
+    CurviFlowUnsteadyStage.h CurviFlowGPUVelocitySlots.h CurviFlowPipelineInput.h
     vtkCurvilinearSliceMapperFrame.h vtkCurvilinearSliceMapperInternals.h)
 
 find_package(X11)

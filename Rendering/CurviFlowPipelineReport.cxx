@@ -99,7 +99,8 @@ std::string SlicingLine(const PipelineReport& r)
            : r.Jittering      ? "one jittered sample each"
                               : "one sample each")
     << "), " << r.Triangles << " triangles in the last frame (cells left out: " << r.Culled
-    << " outside the view, " << r.Skipped << " empty)";
+    << " outside the view, " << r.Skipped << " empty), blended "
+    << (r.FloatBlending ? "in 32-bit floats" : "in the scene's framebuffer");
   return s.str();
 }
 
@@ -157,6 +158,7 @@ void PipelineReport::FromMapper(vtkCurvilinearSliceMapper* m)
   this->Depth = m->GetSubdivisionDepth();
   this->PreIntegration = m->GetPreIntegration();
   this->Jittering = m->GetUseJittering();
+  this->FloatBlending = m->GetLastFloatingPointBlending();
   this->FrameTimeTarget = m->GetFrameTimeTarget();
   this->Triangles = m->GetLastTriangleCount();
   this->Culled = m->GetLastCulledCells();
@@ -197,6 +199,8 @@ std::string PipelineReport::Text() const
     r << "focus:            " << this->Focus << "\n";
   if (!this->Unsteady.empty())
     r << "unsteady:         " << this->Unsteady << "\n";
+  if (!this->Ranks.empty())
+    r << "ranks:            " << this->Ranks << "\n";
   return r.str();
 }
 

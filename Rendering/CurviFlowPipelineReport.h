@@ -48,12 +48,14 @@ struct CURVIFLOWRENDERING_EXPORT PipelineReport
   long long SeedsLocated = 0, SeedPoints = 0; ///< dye at P-Space seeds
   std::string Focus;                          ///< what the focus did ("" without one)
   std::string Unsteady; ///< the advection through a time series ("" without one)
+  std::string Ranks;    ///< what the MPI ranks did ("" with one)
   // The slicing (the mapper's settings and its last frame).
   int Mode = 0; ///< vtkCurvilinearSliceMapper::ModeType
   int Cluster[3] = { 2, 2, 2 };
   int Depth = 2;
   int SlicesPerDiagonal = 0;
   bool PreIntegration = false, Jittering = false;
+  bool FloatBlending = false; ///< the last frame accumulated its slices in 32-bit floats
   std::string ColorArray;
   double FrameTimeTarget = 0.0;
   int TrialFrames = 0; ///< SettleFrameTime's

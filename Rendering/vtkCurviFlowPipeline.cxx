@@ -3,6 +3,7 @@
 
 #include "CurviFlowFieldContract.h"
 #include "CurviFlowPipelineDefaults.h"
+#include "CurviFlowPipelineInput.h"
 #include "CurviFlowPipelineReport.h"
 #include "CurviFlowSceneContext.h"
 #include "CurviFlowSeedRegion.h"
@@ -59,9 +60,9 @@ public:
   curviflow::ScreenSizing Sizing;
   vtkNew<vtkCurvilinearWallFilter> WallFilter;
   vtkNew<vtkActor> Walls;
-  std::vector<vtkStructuredGrid*> Grids;
   std::vector<vtkImageData*> Images;
   curviflow::UnsteadyStage Unsteady;
+  curviflow::PipelineInput In;
 };
 
 vtkCurviFlowPipeline::vtkCurviFlowPipeline()
@@ -187,6 +188,18 @@ void vtkCurviFlowPipeline::SetPalette(const std::string& name)
   }
 }
 
+void vtkCurviFlowPipeline::SetController(vtkMultiProcessController* controller)
+{
+  this->Internals->In.SetController(controller);
+  this->SetVisibility(this->Visibility);
+  this->Modified();
+}
+
+vtkMultiProcessController* vtkCurviFlowPipeline::GetController()
+{
+  return this->Internals->In.GetController();
+}
+
 void vtkCurviFlowPipeline::SetRenderer(vtkRenderer* renderer)
 {
   if (this->Internals->Renderer != renderer)
@@ -244,7 +257,7 @@ void vtkCurviFlowPipeline::RemoveProps(vtkRenderer* renderer)
 void vtkCurviFlowPipeline::SetVisibility(bool visible)
 {
   this->Visibility = visible;
-  this->Volume->SetVisibility(visible);
+  this->Volume->SetVisibility(visible && !this->Internals->In.IsHelper());
   this->UpdateWallsVisibility();
 }
 
@@ -252,6 +265,7 @@ void vtkCurviFlowPipeline::UpdateWallsVisibility()
 {
   // (before the first Update, the wall search has no input yet)
   this->Internals->Walls->SetVisibility(this->Visibility && this->ShowWalls &&
+    !this->Internals->In.IsHelper() &&
     this->Internals->WallFilter->GetNumberOfInputConnections(0) > 0);
 }
 
@@ -294,59 +308,21 @@ bool vtkCurviFlowPipeline::Fail(const std::string& error)
 
 vtkDataObject* vtkCurviFlowPipeline::UpdateInput()
 {
-  vtkAlgorithmOutput* in = this->Input;
-  vtkAlgorithm* producer = in ? in->GetProducer() : nullptr;
-  if (!producer)
-  {
-    this->Fail("No input: give a vtkStructuredGrid or a multi-block of them.");
-    return nullptr;
-  }
   std::string error;
-  curviflow::UnsteadyStage& series = this->Internals->Unsteady;
-  if (series.Detect(in)) // (the steady stages see the grid at the start, as data of its own)
-  {
-    in = series.StartGrid(
-      in, this->UseSeriesTimeRange ? series.GetTimes().front() : this->TimeRange[0], error);
-    producer = in ? in->GetProducer() : nullptr;
-  }
-  if (!producer || !producer->GetExecutive()->Update(in->GetIndex()))
-  {
-    this->Fail(error.empty() ? "The input's pipeline failed." : error);
-    return nullptr;
-  }
-  vtkDataObject* data = producer->GetOutputDataObject(in->GetIndex());
-  this->Internals->Grids.clear();
-  if (!curviflow::StructuredLeaves(data, this->Internals->Grids, error) ||
-    this->Internals->Grids.empty() || this->Internals->Grids[0]->GetNumberOfPoints() == 0)
-  {
-    this->Fail(
-      error.empty() ? std::string("The input holds no structured grid with points.") : error);
-    return nullptr;
-  }
-  const std::string problem =
-    curviflow::VolumeGridProblem(this->Internals->Grids, this->ResolvedVectors());
-  if (!problem.empty())
-  {
-    this->Fail(problem);
-    return nullptr;
-  }
-  // A composite of one grid (a PLOT3D file's single block) is that grid: one field, which
-  // animates on the GPU as one texture.
-  this->GridPort = in;
-  if (data->IsA("vtkCompositeDataSet") && this->Internals->Grids.size() == 1)
-  {
-    if (this->SingleGrid->GetOutputDataObject(0) != this->Internals->Grids[0])
-      this->SingleGrid->SetOutput(this->Internals->Grids[0]);
-    this->GridPort = this->SingleGrid->GetOutputPort();
-    return this->Internals->Grids[0];
-  }
+  curviflow::PipelineInput::SeriesStart start{ this->UseSeriesTimeRange, this->TimeRange[0] };
+  vtkDataObject* data = this->Internals->In.Update(
+    this->Input, this->Internals->Unsteady, start, this->Seeding, this->VectorsName, error);
+  this->GridPort = this->Internals->In.GetGridPort();
+  if (!data && !error.empty())
+    this->Fail(error);
   return data;
 }
 
 std::string vtkCurviFlowPipeline::ResolvedVectors() const
 {
   return curviflow::ResolveVectors(
-    this->Internals->Grids.empty() ? nullptr : this->Internals->Grids[0], this->VectorsName);
+    this->Internals->In.GetGrids().empty() ? nullptr : this->Internals->In.GetGrids()[0],
+    this->VectorsName);
 }
 
 bool vtkCurviFlowPipeline::Resample(vtkDataObject* input)
@@ -368,7 +344,7 @@ bool vtkCurviFlowPipeline::Resample(vtkDataObject* input)
   images.clear();
   for (vtkDataObject* leaf : curviflow::LeavesOf(this->CSpace->GetOutputDataObject(0)))
     images.push_back(vtkImageData::SafeDownCast(leaf));
-  const auto& grids = this->Internals->Grids;
+  const auto& grids = this->Internals->In.GetGrids();
   if (images.size() != grids.size() || std::count(images.begin(), images.end(), nullptr) > 0)
   {
     return this->Fail("The C-Space transformation gave no image for every block.");
@@ -473,7 +449,7 @@ bool vtkCurviFlowPipeline::CheckSeeds()
     return true;
   r.SeedsLocated = curviflow::LocatedSeeds(this->Advection->GetOutputDataObject(0), r.SeedPoints);
   return r.SeedsLocated > 0 || r.SeedPoints == 0 ||
-    this->Fail(curviflow::SeedsOutside(this->Internals->Grids[0]));
+    this->Fail(curviflow::SeedsOutside(this->Internals->In.GetGrids()[0]));
 }
 
 bool vtkCurviFlowPipeline::ConfigureFocus()
@@ -515,7 +491,7 @@ bool vtkCurviFlowPipeline::ConfigureLook()
   look.Colors = this->UserColors;
   look.Opacity = this->UserOpacity;
   std::string error;
-  if (!this->Internals->Look.Apply(this->Internals->Grids, look, this->Property, error))
+  if (!this->Internals->Look.Apply(this->Internals->In.GetGrids(), look, this->Property, error))
     return this->Fail(error);
   this->Mapper->SetColorArrayName(
     this->ColorArrayName.empty() ? nullptr : this->ColorArrayName.c_str());
@@ -535,7 +511,11 @@ bool vtkCurviFlowPipeline::Update()
   curviflow::PipelineReport& r = this->Internals->Report;
   vtkDataObject* input = this->UpdateInput();
   if (!input)
-    return false;
+  {
+    this->Volume->SetVisibility(false); // (a helper rank draws nothing)
+    this->UpdateWallsVisibility();
+    return this->LastError.empty() && this->Internals->In.IsHelper();
+  }
   // The texture's size: the factor given (checked against the budget first), or from the
   // screen after a first resample at one texel per node (the last sizing kept while it holds).
   const bool fromScreen = this->SamplingFactor <= 0.0 && this->Internals->Renderer;
@@ -613,10 +593,10 @@ void vtkCurviFlowPipeline::FillReport()
 {
   curviflow::PipelineReport& r = this->Internals->Report;
   vtkImageData* image = this->Internals->Images[0];
-  this->Internals->Grids[0]->GetDimensions(r.GridDims);
+  this->Internals->In.GetGrids()[0]->GetDimensions(r.GridDims);
   image->GetDimensions(r.TextureDims);
   curviflow::PeriodicAxes(image, r.TextureDims, r.Periodic);
-  r.Blocks = this->Internals->Grids.size();
+  r.Blocks = this->Internals->In.GetGrids().size();
   r.Interfaces = curviflow::InterfacesOf(this->CSpace->GetOutputDataObject(0));
   r.Quality = curviflow::CSpaceQualityOf(this->CSpace->GetOutputDataObject(0));
   r.FromAdvection(this->Advection);
@@ -630,6 +610,7 @@ const curviflow::PipelineReport& vtkCurviFlowPipeline::GetReport()
   curviflow::PipelineReport& r = this->Internals->Report;
   r.FromMapper(this->Mapper);                       // (the slicing of the last frame)
   r.Unsteady = this->Internals->Unsteady.Summary(); // (the time reached)
+  r.Ranks = this->Internals->In.Summary();
   r.SlicesPerDiagonal = this->SlicesPerDiagonal;
   r.ColorArray = this->ColorArrayName;
   return r;
@@ -650,7 +631,7 @@ bool vtkCurviFlowPipeline::AnimatesOnGPU()
 bool vtkCurviFlowPipeline::Advance(int steps)
 {
   this->LastError.clear();
-  if (steps <= 0)
+  if (steps <= 0 || this->Internals->In.IsHelper())
     return true;
   this->AdvancedSteps += steps;
   if (this->Internals->Unsteady.IsSeries())
@@ -737,6 +718,7 @@ void vtkCurviFlowPipeline::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
   os << indent << "Input: " << this->Input.GetPointer() << "\n";
+  os << indent << "Controller: " << this->GetController() << "\n";
   os << indent << "Renderer: " << this->Internals->Renderer.GetPointer() << "\n";
   os << indent << "VectorsName: " << (this->VectorsName.empty() ? "(automatic)" : this->VectorsName)
      << "\n";

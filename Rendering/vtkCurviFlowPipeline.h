@@ -27,15 +27,15 @@
  * GetMapper(), GetVolumeProperty()); Update() sets only what this object owns (the list in
  * PrintSelf), so a stage's other settings stay as the caller left them.
  *
- * Time and pieces (the design that unsteady flow and MPI extend): the stages are connected
- * through the VTK pipeline from the input connection, so an UPDATE_TIME_STEP request set on
- * the input (vtkStreamingDemandDrivenPipeline's time keys) travels to the reader, and a time
- * series re-executes the resample and the advection for the requested time; the advection's
- * texture is carried from one time to the next by the advection itself (it keeps its own
- * state), not by this object. A piece (UPDATE_PIECE_NUMBER / UPDATE_NUMBER_OF_PIECES) is a
- * set of whole blocks that one rank owns; its ghost layers come from vtkGhostCellsGenerator
- * ahead of the input, and the resample and the advection treat them as any block interface.
- * Neither is implemented yet: today Update() requests the whole data at the input's time.
+ * Time and ranks: the stages are connected through the VTK pipeline from the input connection,
+ * so an UPDATE_TIME_STEP request set on the input (vtkStreamingDemandDrivenPipeline's time
+ * keys) travels to the reader, and a time series re-executes the resample and the advection
+ * for the requested time; the advection's texture is carried from one time to the next by the
+ * advection itself (it keeps its own state), not by this object. Under MPI (Controller with
+ * more than one rank) Update gathers every rank's piece of the grid (and of the seeds) to
+ * rank 0, which makes and draws the one texture; the other ranks' Update, Advance and props
+ * do nothing, so the ranks' images composite to rank 0's picture, the one a single process
+ * makes (CurviFlowPipelineInput.h). Update is then collective: call it on every rank.
  */
 #ifndef vtkCurviFlowPipeline_h
 #define vtkCurviFlowPipeline_h
@@ -60,6 +60,7 @@ class vtkCurviFlowSeedRegionStage;
 class vtkTextureSeeding;
 class vtkCurvilinearSliceMapper;
 class vtkDataObject;
+class vtkMultiProcessController;
 class vtkOpenGLTextureAdvection;
 class vtkPiecewiseFunction;
 class vtkRenderer;
@@ -118,6 +119,12 @@ public:
   const std::string& GetVectorsName() const { return this->VectorsName; }
   ///@}
 
+  ///@{
+  /// The MPI ranks (default vtkMultiProcessController::GetGlobalController(); nullptr or one
+  /// rank: this process alone).
+  void SetController(vtkMultiProcessController* controller);
+  vtkMultiProcessController* GetController();
+  ///@}
   /// The renderer: its window's context runs the GPU advection, its camera sizes the texture.
   /// Held weakly (the renderer holds the volume; no reference cycle).
   void SetRenderer(vtkRenderer* renderer);
@@ -446,8 +453,7 @@ protected:
 
   vtkSmartPointer<vtkAlgorithmOutput> Input;
   vtkNew<vtkTrivialProducer> InputProducer;
-  vtkNew<vtkTrivialProducer> SingleGrid;  ///< a composite's only grid
-  vtkAlgorithmOutput* GridPort = nullptr; ///< what the stages read: Input or SingleGrid's
+  vtkAlgorithmOutput* GridPort = nullptr; ///< what the stages read (CurviFlowPipelineInput.h)
   vtkNew<vtkCToCSpaceResample> CSpace;
   vtkNew<vtkCurviFlowSeedRegionStage> SeedRegionStage;
   vtkNew<vtkTextureSeeding> Seeding;

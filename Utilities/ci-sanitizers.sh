@@ -6,7 +6,8 @@
 # run with Utilities/Sanitizers/nodlclose.c preloaded (Mesa's driver stays mapped, so that its
 # allocations stay reachable and leak stacks name their modules) and with the documented
 # suppressions of Utilities/Sanitizers/lsan-suppressions.txt (X, GLX, Mesa, LLVM); the
-# 1,000-frame TestAnimationSoak (label CurviFlow::Soak) runs only in the README's test command.
+# 1,000-frame TestAnimationSoak (label CurviFlow::Soak) and the MPI tests (label CurviFlow::MPI:
+# OpenMPI under the sanitizers is not what they test) run only in the README's test command.
 # Called by .ci/run after the README's test command.
 set -euo pipefail
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
@@ -26,7 +27,7 @@ cc -shared -fPIC -O2 -o "$build/libnodlclose.so" "$here/Utilities/Sanitizers/nod
 rendering=(env LD_PRELOAD="$build/libnodlclose.so"
   ASAN_OPTIONS=detect_leaks=1:verify_asan_link_order=0:intercept_tls_get_addr=0
   LSAN_OPTIONS="suppressions=$here/Utilities/Sanitizers/lsan-suppressions.txt:print_suppressions=0"
-  ctest --output-on-failure -j "$(nproc)" -L "CurviFlow::Rendering" -LE "CurviFlow::Soak")
+  ctest --output-on-failure -j "$(nproc)" -L "CurviFlow::Rendering" -LE "CurviFlow::Soak|CurviFlow::MPI")
 if [ -n "${DISPLAY:-}" ]; then
   "${rendering[@]}"
 else

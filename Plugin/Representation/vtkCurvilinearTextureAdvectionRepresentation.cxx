@@ -13,8 +13,10 @@
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
 #include "vtkMath.h"
+#include "vtkMultiProcessController.h"
 #include "vtkObjectFactory.h"
 #include "vtkPVRenderView.h"
+#include "vtkProcessModule.h"
 #include "vtkRenderer.h"
 #include "vtkStreamingDemandDrivenPipeline.h"
 #include "vtkVolumeProperty.h"
@@ -31,6 +33,29 @@ void DataBoundsOf(vtkDataObject* data, double bounds[6])
     ds->GetBounds(bounds);
   else if (auto* cds = vtkCompositeDataSet::SafeDownCast(data))
     cds->GetBounds(bounds);
+}
+
+/// Under MPI (@p c with several ranks): the union of every rank's @p bounds on rank 0, where
+/// the pipeline gathers the grid and draws it, and none on the other ranks (collective).
+void GatheredBounds(vtkMultiProcessController* c, double bounds[6])
+{
+  if (!c || c->GetNumberOfProcesses() < 2)
+    return;
+  const bool valid = vtkMath::AreBoundsInitialized(bounds);
+  const double low[3] = { valid ? bounds[0] : VTK_DOUBLE_MAX, valid ? bounds[2] : VTK_DOUBLE_MAX,
+    valid ? bounds[4] : VTK_DOUBLE_MAX };
+  const double high[3] = { valid ? bounds[1] : -VTK_DOUBLE_MAX, valid ? bounds[3] : -VTK_DOUBLE_MAX,
+    valid ? bounds[5] : -VTK_DOUBLE_MAX };
+  double lo[3], hi[3];
+  c->AllReduce(low, lo, 3, vtkCommunicator::MIN_OP);
+  c->AllReduce(high, hi, 3, vtkCommunicator::MAX_OP);
+  vtkMath::UninitializeBounds(bounds);
+  if (c->GetLocalProcessId() == 0 && lo[0] <= hi[0])
+    for (int a = 0; a < 3; ++a)
+    {
+      bounds[2 * a] = lo[a];
+      bounds[2 * a + 1] = hi[a];
+    }
 }
 }
 
@@ -96,6 +121,7 @@ int vtkCurvilinearTextureAdvectionRepresentation::RequestData(
       DataBoundsOf(this->Cache, this->DataBounds);
     }
   }
+  GatheredBounds(this->Pipeline->GetController(), this->DataBounds);
   this->Seeds = nullptr;
   if (this->GetNumberOfInputPorts() > 1 && inputVector[1]->GetNumberOfInformationObjects() == 1)
   {
@@ -130,12 +156,20 @@ int vtkCurvilinearTextureAdvectionRepresentation::ProcessViewRequest(
   {
     vtkPVView::SetPiece(inInfo, this, this->Cache);
     vtkPVRenderView::SetGeometryBounds(inInfo, this, this->DataBounds);
-    // Translucent pieces on several ranks are composited in order; the grid is not moved
-    // between ranks (it must stay structured): the pieces' bounds partition the space.
+    // Under MPI the pipeline gathers the grid to rank 0, which draws it all: rank 0's region
+    // for ordered compositing is the whole grid's box, the other ranks' are empty (so other
+    // data in the view goes to rank 0 too, and every rank's image composites to rank 0's).
     outInfo->Set(vtkPVRenderView::NEED_ORDERED_COMPOSITING(), 1);
     vtkPVRenderView::SetOrderedCompositingConfiguration(
       inInfo, this, vtkPVRenderView::USE_BOUNDS_FOR_REDISTRIBUTION, this->DataBounds);
     vtkPVRenderView::SetRequiresDistributedRendering(inInfo, this, true);
+  }
+  else if (request == vtkPVView::REQUEST_RENDER() &&
+    vtkProcessModule::GetProcessType() == vtkProcessModule::PROCESS_CLIENT)
+  {
+    // A client connected to a pvserver: the server renders this representation (it requires
+    // distributed rendering) and holds the data; the client has nothing to draw.
+    this->Pipeline->SetVisibility(false);
   }
   else if (request == vtkPVView::REQUEST_RENDER())
   {

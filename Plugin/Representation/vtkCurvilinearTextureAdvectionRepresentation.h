@@ -11,8 +11,9 @@
  * point array, its colour map with the texture's opacity, scaled by the array's opacity
  * function when the map's opacity mapping is on; else the texture's value mapped by the
  * functions); with StepsPerFrame > 0 every render is preceded by the pipeline's Advance. The
- * texture is made where the grid is rendered; with several pieces (MPI), each rank shows its
- * own piece as a grid of its own.
+ * texture is made where the grid is rendered; with several pieces (MPI), the pipeline gathers
+ * them to rank 0, which shows the whole grid as one process would (the other ranks draw
+ * nothing of it).
  *
  * A time series (an input with two or more TIME_STEPS, e.g. ParaView's PVD reader) is advected
  * through physical time up to ParaView's animation time (the representation's update time):

@@ -44,10 +44,44 @@ if (CURVIFLOW_PVBATCH)
     set(mpi "${CURVIFLOW_MPIEXEC}" --allow-run-as-root --oversubscribe -np 2 "${CURVIFLOW_PVBATCH}")
     curviflow_paraview_test(pvbatch-mpi-filters
       ${mpi} "${script}" "${CURVIFLOW_PARAVIEW_PLUGIN_FILE}" "${CURVIFLOW_DATA_DIR}")
-    # Each rank shows its piece, composited in order (no baseline: the pieces differ).
+    # The representation's test on 2 ranks (the grid gathered to rank 0; no baseline).
     curviflow_paraview_test(pvbatch-mpi-representation
       ${mpi} "${representation}" "${CURVIFLOW_PARAVIEW_PLUGIN_FILE}" "${CURVIFLOW_DATA_DIR}"
       "${out}/mpi")
+    # One process's picture on 1, 2, 3 and 4 ranks, and through an MPI pvserver
+    # (TestPluginMPI.py): the 1-rank pictures are the reference of the others.
+    set(mpi_script "${CMAKE_CURRENT_SOURCE_DIR}/TestPluginMPI.py")
+    set(mpi_out "${out}/mpi-images")
+    foreach (ranks 1 2 3 4)
+      set(reference "${mpi_out}")
+      if (ranks EQUAL 1)
+        set(reference "")
+      endif ()
+      curviflow_paraview_test(pvbatch-mpi-${ranks}-ranks
+        "${CURVIFLOW_MPIEXEC}" --allow-run-as-root --oversubscribe -np ${ranks} "${CURVIFLOW_PVBATCH}"
+        "${mpi_script}" "${CURVIFLOW_PARAVIEW_PLUGIN_FILE}" "${CURVIFLOW_DATA_DIR}" "${mpi_out}"
+        ${ranks} ${reference})
+      set_tests_properties(CurviFlow::ParaView-pvbatch-mpi-${ranks}-ranks PROPERTIES TIMEOUT 300)
+      if (ranks EQUAL 1)
+        set_tests_properties(CurviFlow::ParaView-pvbatch-mpi-1-ranks PROPERTIES
+          FIXTURES_SETUP curviflow-mpi-reference)
+      else ()
+        set_tests_properties(CurviFlow::ParaView-pvbatch-mpi-${ranks}-ranks PROPERTIES
+          FIXTURES_REQUIRED curviflow-mpi-reference)
+      endif ()
+    endforeach ()
+    find_program(CURVIFLOW_PVSERVER pvserver)
+    find_package(Python3 COMPONENTS Interpreter)
+    if (CURVIFLOW_PVSERVER AND CURVIFLOW_PVPYTHON AND Python3_Interpreter_FOUND)
+      curviflow_paraview_test(pvserver-mpi-2-ranks
+        "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/RunWithPVServer.py"
+        "${CURVIFLOW_MPIEXEC}" 2 "${CURVIFLOW_PVSERVER}" --
+        "${CURVIFLOW_PVPYTHON}" "${mpi_script}" --server localhost:@PORT@
+        "${CURVIFLOW_PARAVIEW_PLUGIN_FILE}" "${CURVIFLOW_DATA_DIR}" "${mpi_out}" pvserver
+        "${mpi_out}")
+      set_tests_properties(CurviFlow::ParaView-pvserver-mpi-2-ranks PROPERTIES TIMEOUT 300
+        FIXTURES_REQUIRED curviflow-mpi-reference)
+    endif ()
   endif ()
 endif ()
 

@@ -65,3 +65,26 @@ set_tests_properties(
   "CurviFlow::RenderingCxx-TestSliceMapperLOXPost"
   "CurviFlow::RenderingCxx-TestSliceMapperMultiBlock"
   PROPERTIES SKIP_RETURN_CODE 125)
+
+# The pipeline over MPI ranks (TestMPIPipeline.cxx): one process (as vtk_add_test_cxx runs
+# it), and 2, 3 and 4 ranks under mpiexec (oversubscribed: this machine may have fewer cores).
+if (TARGET VTK::ParallelMPI)
+  find_program(CURVIFLOW_MPIEXEC NAMES mpiexec mpirun)
+  vtk_add_test_cxx(CurviFlowMPITests mpi_tests NO_DATA NO_VALID NO_OUTPUT TestMPIPipeline.cxx)
+  vtk_test_cxx_executable(CurviFlowMPITests mpi_tests
+    RENDERING_FACTORY DISABLE_FLOATING_POINT_EXCEPTIONS)
+  target_link_libraries(CurviFlowMPITests PRIVATE VTK::ParallelMPI VTK::FiltersExtraction)
+  target_include_directories(CurviFlowMPITests PRIVATE "${PROJECT_SOURCE_DIR}/Testing/Include")
+  # (labelled MPI too: the sanitizer build leaves them out, as it does not build this executable)
+  set_tests_properties("CurviFlow::RenderingCxx-TestMPIPipeline" PROPERTIES
+    LABELS "CurviFlow::Rendering;CurviFlow::MPI")
+  if (CURVIFLOW_MPIEXEC)
+    foreach (ranks 2 3 4)
+      add_test(NAME "CurviFlow::RenderingCxx-TestMPIPipeline-${ranks}-ranks"
+        COMMAND "${CURVIFLOW_MPIEXEC}" --allow-run-as-root --oversubscribe -np ${ranks}
+          "$<TARGET_FILE:CurviFlowMPITests>" TestMPIPipeline)
+      set_tests_properties("CurviFlow::RenderingCxx-TestMPIPipeline-${ranks}-ranks" PROPERTIES
+        TIMEOUT 120 LABELS "CurviFlow::Rendering;CurviFlow::MPI")
+    endforeach ()
+  endif ()
+endif ()

@@ -1,0 +1,344 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "vtkCurviFlowGatherPieces.h"
+
+#include "vtkAppendPolyData.h"
+#include "vtkCellData.h"
+#include "vtkDataObjectTree.h"
+#include "vtkDataObjectTreeIterator.h"
+#include "vtkDataSetAttributes.h"
+#include "vtkInformation.h"
+#include "vtkInformationVector.h"
+#include "vtkMultiBlockDataSet.h"
+#include "vtkMultiProcessController.h"
+#include "vtkObjectFactory.h"
+#include "vtkPointData.h"
+#include "vtkPoints.h"
+#include "vtkPolyData.h"
+#include "vtkSmartPointer.h"
+#include "vtkStructuredGrid.h"
+
+#include <algorithm>
+#include <sstream>
+#include <string>
+#include <vector>
+
+vtkStandardNewMacro(vtkCurviFlowGatherPieces);
+vtkCxxSetObjectMacro(vtkCurviFlowGatherPieces, Controller, vtkMultiProcessController);
+
+namespace
+{
+using Pieces = std::vector<vtkSmartPointer<vtkDataObject>>;
+
+/// The leaves of @p data in traversal order, empty nodes included (nullptr), so that the
+/// same position names the same block on every rank; @p data itself when it is no tree.
+std::vector<vtkDataObject*> LeafSlots(vtkDataObject* data)
+{
+  auto* tree = vtkDataObjectTree::SafeDownCast(data);
+  if (!tree)
+    return { data };
+  std::vector<vtkDataObject*> slots;
+  vtkSmartPointer<vtkDataObjectTreeIterator> it;
+  it.TakeReference(tree->NewTreeIterator());
+  it->SkipEmptyNodesOff();
+  it->VisitOnlyLeavesOn();
+  for (it->InitTraversal(); !it->IsDoneWithTraversal(); it->GoToNextItem())
+    slots.push_back(it->GetCurrentDataObject());
+  return slots;
+}
+
+/// Node (or, with @p cells, cell) count of an extent.
+vtkIdType CountOf(const int e[6], bool cells)
+{
+  vtkIdType n = 1;
+  for (int a = 0; a < 3; ++a)
+  {
+    const int span = e[2 * a + 1] - e[2 * a];
+    n *= cells ? std::max(span, 1) : span + 1;
+  }
+  return n;
+}
+
+/// The index of (i, j, k) in extent @p e (cells: a flat axis has one cell).
+vtkIdType IndexIn(const int e[6], int i, int j, int k, bool cells)
+{
+  const int c = cells ? 0 : 1;
+  const vtkIdType ni = std::max(e[1] - e[0] + c, 1), nj = std::max(e[3] - e[2] + c, 1);
+  return (vtkIdType(k - e[4]) * nj + (j - e[2])) * ni + (i - e[0]);
+}
+
+/// Copies @p from's tuples into @p to at the place of @p part's extent in @p whole.
+void CopyByExtent(vtkDataSetAttributes* from, vtkDataSetAttributes* to, const int part[6],
+  const int whole[6], bool cells)
+{
+  const int c = cells ? 1 : 0;
+  auto last = [&](int a) { return std::max(part[2 * a + 1] - c, part[2 * a]); };
+  for (int k = part[4]; k <= last(2); ++k)
+    for (int j = part[2]; j <= last(1); ++j)
+      for (int i = part[0]; i <= last(0); ++i)
+        to->CopyData(from, IndexIn(part, i, j, k, cells), IndexIn(whole, i, j, k, cells));
+}
+
+/// Why @p a's arrays differ from @p b's ("" when they are the same, ghost markers aside).
+std::string ArraysDiffer(vtkDataSetAttributes* a, vtkDataSetAttributes* b)
+{
+  auto names = [](vtkDataSetAttributes* d)
+  {
+    std::vector<std::string> n;
+    for (int i = 0; i < d->GetNumberOfArrays(); ++i)
+    {
+      vtkAbstractArray* array = d->GetAbstractArray(i);
+      const char* name = array->GetName() ? array->GetName() : "";
+      if (std::string(name) != vtkDataSetAttributes::GhostArrayName())
+        n.push_back(std::string(name) + "/" + std::to_string(array->GetNumberOfComponents()));
+    }
+    std::sort(n.begin(), n.end());
+    return n;
+  };
+  return names(a) == names(b) ? std::string() : std::string("different arrays");
+}
+
+/**
+ * The whole block from its pieces (@p extents: 6 per piece) into @p out; false with @p error
+ * when the pieces do not tile their union or carry different arrays.
+ */
+bool MergeBlock(
+  const Pieces& pieces, const std::vector<int>& extents, vtkStructuredGrid* out, std::string& error)
+{
+  std::vector<std::size_t> filled;
+  int whole[6] = { VTK_INT_MAX, VTK_INT_MIN, VTK_INT_MAX, VTK_INT_MIN, VTK_INT_MAX, VTK_INT_MIN };
+  for (std::size_t r = 0; r < pieces.size(); ++r)
+  {
+    auto* g = vtkStructuredGrid::SafeDownCast(pieces[r]);
+    if (!pieces[r] || pieces[r]->GetNumberOfElements(vtkDataObject::POINT) == 0)
+      continue;
+    const int* e = &extents[6 * r];
+    if (!g || g->GetNumberOfPoints() != CountOf(e, false))
+    {
+      error = g ? "a piece's points do not fill its extent" : "a piece is no vtkStructuredGrid";
+      return false;
+    }
+    filled.push_back(r);
+    for (int a = 0; a < 3; ++a)
+    {
+      whole[2 * a] = std::min(whole[2 * a], e[2 * a]);
+      whole[2 * a + 1] = std::max(whole[2 * a + 1], e[2 * a + 1]);
+    }
+  }
+  out->Initialize();
+  if (filled.empty())
+    return true;
+  auto* first = vtkStructuredGrid::SafeDownCast(pieces[filled[0]]);
+  const vtkIdType nodes = CountOf(whole, false);
+  std::vector<char> covered(static_cast<std::size_t>(nodes), 0);
+  for (std::size_t r : filled)
+  {
+    const int* e = &extents[6 * r];
+    for (int k = e[4]; k <= e[5]; ++k)
+      for (int j = e[2]; j <= e[3]; ++j)
+        for (int i = e[0]; i <= e[1]; ++i)
+          covered[IndexIn(whole, i, j, k, false)] = 1;
+    auto* g = vtkStructuredGrid::SafeDownCast(pieces[r]);
+    if (!ArraysDiffer(g->GetPointData(), first->GetPointData()).empty() ||
+      !ArraysDiffer(g->GetCellData(), first->GetCellData()).empty())
+    {
+      error = "the pieces carry different arrays";
+      return false;
+    }
+  }
+  const auto gap = std::count(covered.begin(), covered.end(), 0);
+  if (gap > 0)
+  {
+    error = "the pieces leave " + std::to_string(gap) + " nodes of their extents' box uncovered";
+    return false;
+  }
+  out->SetExtent(whole);
+  vtkNew<vtkPoints> points;
+  points->SetDataType(first->GetPoints()->GetDataType());
+  points->SetNumberOfPoints(nodes);
+  out->SetPoints(points);
+  const vtkIdType cells = CountOf(whole, true);
+  for (vtkDataSetAttributes* d : { static_cast<vtkDataSetAttributes*>(out->GetPointData()),
+         static_cast<vtkDataSetAttributes*>(out->GetCellData()) })
+    d->CopyFieldOff(vtkDataSetAttributes::GhostArrayName());
+  out->GetPointData()->CopyAllocate(first->GetPointData(), nodes);
+  out->GetCellData()->CopyAllocate(first->GetCellData(), cells);
+  for (std::size_t r : filled)
+  {
+    auto* g = vtkStructuredGrid::SafeDownCast(pieces[r]);
+    const int* e = &extents[6 * r];
+    for (int k = e[4]; k <= e[5]; ++k)
+      for (int j = e[2]; j <= e[3]; ++j)
+        for (int i = e[0]; i <= e[1]; ++i)
+          points->GetData()->SetTuple(
+            IndexIn(whole, i, j, k, false), IndexIn(e, i, j, k, false), g->GetPoints()->GetData());
+    CopyByExtent(g->GetPointData(), out->GetPointData(), e, whole, false);
+    if (g->GetCellData()->GetNumberOfArrays() > 0)
+      CopyByExtent(g->GetCellData(), out->GetCellData(), e, whole, true);
+  }
+  out->GetFieldData()->ShallowCopy(first->GetFieldData());
+  return true;
+}
+}
+
+vtkCurviFlowGatherPieces::vtkCurviFlowGatherPieces()
+{
+  this->SetController(vtkMultiProcessController::GetGlobalController());
+}
+
+vtkCurviFlowGatherPieces::~vtkCurviFlowGatherPieces()
+{
+  this->SetController(nullptr);
+}
+
+bool vtkCurviFlowGatherPieces::IsHelperRank()
+{
+  const int n = this->Controller ? this->Controller->GetNumberOfProcesses() : 1;
+  return n > 1 && this->Controller->GetLocalProcessId() != std::min(this->RootRank, n - 1);
+}
+
+int vtkCurviFlowGatherPieces::FillInputPortInformation(int, vtkInformation* info)
+{
+  info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkStructuredGrid");
+  info->Append(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkMultiBlockDataSet");
+  info->Append(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkPolyData");
+  return 1;
+}
+
+int vtkCurviFlowGatherPieces::RequestDataObject(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  vtkDataObject* input = vtkDataObject::GetData(inputVector[0], 0);
+  if (!input)
+    return 0;
+  vtkDataObject* output = vtkDataObject::GetData(outputVector, 0);
+  if (!output || !output->IsA(input->GetClassName()))
+  {
+    vtkSmartPointer<vtkDataObject> fresh;
+    fresh.TakeReference(input->NewInstance());
+    outputVector->GetInformationObject(0)->Set(vtkDataObject::DATA_OBJECT(), fresh);
+  }
+  return 1;
+}
+
+int vtkCurviFlowGatherPieces::RequestData(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  vtkDataObject* input = vtkDataObject::GetData(inputVector[0], 0);
+  vtkDataObject* output = vtkDataObject::GetData(outputVector, 0);
+  vtkMultiProcessController* c = this->Controller;
+  const int n = c ? c->GetNumberOfProcesses() : 1;
+  this->LastContributingRanks = 1;
+  this->LastError.clear();
+  if (n <= 1)
+  {
+    output->ShallowCopy(input);
+    return 1;
+  }
+  const int root = std::min(this->RootRank, n - 1);
+  const bool isRoot = c->GetLocalProcessId() == root;
+  // Poly data (seeds): appended on the root.
+  if (auto* polys = vtkPolyData::SafeDownCast(input))
+  {
+    Pieces all;
+    c->Gather(polys, all, root);
+    if (!isRoot)
+      return 1;
+    vtkNew<vtkAppendPolyData> append;
+    for (auto& p : all)
+      if (auto* pd = vtkPolyData::SafeDownCast(p))
+        append->AddInputData(pd);
+    append->Update();
+    output->ShallowCopy(append->GetOutput());
+    return 1;
+  }
+  // Blocks: the same slot on every rank (missing slots are empty pieces).
+  std::vector<vtkDataObject*> slots = LeafSlots(input);
+  const int mine = static_cast<int>(slots.size());
+  int most = mine;
+  c->AllReduce(&mine, &most, 1, vtkCommunicator::MAX_OP);
+  slots.resize(static_cast<std::size_t>(most), nullptr);
+  std::vector<vtkSmartPointer<vtkStructuredGrid>> merged(slots.size());
+  std::string error;
+  std::vector<int> contributed(static_cast<std::size_t>(n), 0);
+  for (std::size_t b = 0; b < slots.size(); ++b)
+  {
+    vtkNew<vtkStructuredGrid> empty;
+    auto* piece = vtkStructuredGrid::SafeDownCast(slots[b]);
+    if (slots[b] && !piece && error.empty())
+      error = "block " + std::to_string(b) + " is a " + slots[b]->GetClassName() +
+        " (only structured grids are gathered)";
+    int extent[6] = { 0, -1, 0, -1, 0, -1 };
+    if (piece && piece->GetNumberOfPoints() > 0)
+      piece->GetExtent(extent);
+    else
+      piece = empty;
+    std::vector<int> extents(static_cast<std::size_t>(6 * n));
+    Pieces all;
+    c->Gather(extent, extents.data(), 6, root);
+    c->Gather(piece, all, root);
+    this->UpdateProgress(double(b + 1) / double(slots.size()));
+    if (!isRoot || !error.empty())
+      continue;
+    for (int r = 0; r < n; ++r)
+      contributed[r] |= all[r] && all[r]->GetNumberOfElements(vtkDataObject::POINT) > 0;
+    merged[b] = vtkSmartPointer<vtkStructuredGrid>::New();
+    std::string why;
+    if (!MergeBlock(all, extents, merged[b], why))
+      error = "block " + std::to_string(b) + ": " + why;
+  }
+  // Errors of a rank's own input are reported where they are found; the root reports its.
+  const bool failed = !error.empty();
+  this->LastError = error;
+  if (!isRoot)
+  {
+    if (failed)
+      vtkErrorMacro(<< "Cannot gather the pieces: " << error);
+    output->Initialize();
+    return failed ? 0 : 1;
+  }
+  if (failed)
+  {
+    vtkErrorMacro(<< "Cannot gather the pieces to rank " << root << ": " << error);
+    return 0;
+  }
+  this->LastContributingRanks =
+    static_cast<int>(std::count(contributed.begin(), contributed.end(), 1));
+  if (auto* grid = vtkStructuredGrid::SafeDownCast(output))
+  {
+    grid->ShallowCopy(merged[0]);
+    return 1;
+  }
+  // A tree: the root's own structure where it holds every slot, else a flat multi-block.
+  auto* tree = vtkDataObjectTree::SafeDownCast(output);
+  vtkNew<vtkMultiBlockDataSet> flat;
+  vtkDataObjectTree* target = tree;
+  if (mine == most && vtkDataObjectTree::SafeDownCast(input))
+    tree->CopyStructure(vtkDataObjectTree::SafeDownCast(input));
+  else
+  {
+    flat->SetNumberOfBlocks(static_cast<unsigned int>(most));
+    target = flat;
+  }
+  vtkSmartPointer<vtkDataObjectTreeIterator> it;
+  it.TakeReference(target->NewTreeIterator());
+  it->SkipEmptyNodesOff();
+  it->VisitOnlyLeavesOn();
+  std::size_t b = 0;
+  for (it->InitTraversal(); !it->IsDoneWithTraversal() && b < merged.size(); it->GoToNextItem())
+  {
+    vtkStructuredGrid* whole = merged[b++];
+    target->SetDataSet(it, whole->GetNumberOfPoints() > 0 ? whole : nullptr);
+  }
+  if (target == flat.GetPointer())
+    tree->ShallowCopy(flat);
+  return 1;
+}
+
+void vtkCurviFlowGatherPieces::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "Controller: " << this->Controller << "\n";
+  os << indent << "RootRank: " << this->RootRank << "\n";
+  os << indent << "LastContributingRanks: " << this->LastContributingRanks << "\n";
+  os << indent << "LastError: " << this->LastError << "\n";
+}

@@ -1,0 +1,181 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "CurviFlowPipelineInput.h"
+
+#include "CurviFlowFieldContract.h"
+#include "CurviFlowSceneContext.h"
+#include "CurviFlowUnsteadyStage.h"
+#include "vtkAlgorithmOutput.h"
+#include "vtkCurviFlowGatherPieces.h"
+#include "vtkExecutive.h"
+#include "vtkMultiProcessController.h"
+#include "vtkPolyData.h"
+#include "vtkStructuredGrid.h"
+#include "vtkTextureSeeding.h"
+#include "vtkTrivialProducer.h"
+
+#include <sstream>
+
+namespace curviflow
+{
+
+PipelineInput::PipelineInput()
+{
+  vtkNew<vtkPolyData> none;
+  this->NoSeeds->SetOutput(none);
+  this->SetController(vtkMultiProcessController::GetGlobalController());
+}
+
+PipelineInput::~PipelineInput() = default;
+
+void PipelineInput::SetController(vtkMultiProcessController* controller)
+{
+  this->Controller = controller;
+  this->GridGather->SetController(controller);
+  this->SeedGather->SetController(controller);
+}
+
+vtkMultiProcessController* PipelineInput::GetController() const
+{
+  return this->Controller;
+}
+
+bool PipelineInput::IsDistributed() const
+{
+  return this->Controller && this->Controller->GetNumberOfProcesses() > 1;
+}
+
+bool PipelineInput::IsHelper() const
+{
+  return this->IsDistributed() && this->Controller->GetLocalProcessId() != 0;
+}
+
+vtkDataObject* PipelineInput::Update(vtkAlgorithmOutput* in, UnsteadyStage& series,
+  const SeriesStart& start, vtkTextureSeeding* seeding, const std::string& vectors,
+  std::string& error)
+{
+  vtkAlgorithm* producer = in ? in->GetProducer() : nullptr;
+  if (!producer)
+  {
+    error = "No input: give a vtkStructuredGrid or a multi-block of them.";
+    return nullptr;
+  }
+  if (series.Detect(in)) // (the steady stages see the grid at the start, as data of its own)
+  {
+    if (this->IsDistributed())
+    {
+      error = "A time series is not gathered over MPI ranks yet: run it on one rank.";
+      return nullptr;
+    }
+    in = series.StartGrid(in, start.WholeSeries ? series.GetTimes().front() : start.Time, error);
+    producer = in ? in->GetProducer() : nullptr;
+  }
+  // Under MPI every rank gathers (collective), whatever its own piece gave.
+  const bool updated = producer && producer->GetExecutive()->Update(in->GetIndex());
+  if (producer && this->IsDistributed())
+    in = this->Gather(in, seeding, error);
+  if (!updated || !in)
+  {
+    if (error.empty())
+      error = "The input's pipeline failed.";
+    return nullptr;
+  }
+  if (this->IsHelper())
+    return nullptr; // (no error: the root draws)
+  vtkDataObject* data = in->GetProducer()->GetOutputDataObject(in->GetIndex());
+  this->Grids.clear();
+  if (!StructuredLeaves(data, this->Grids, error) || this->Grids.empty() ||
+    this->Grids[0]->GetNumberOfPoints() == 0)
+  {
+    if (error.empty())
+      error = "The input holds no structured grid with points.";
+    return nullptr;
+  }
+  error = VolumeGridProblem(this->Grids, ResolveVectors(this->Grids[0], vectors));
+  if (!error.empty())
+    return nullptr;
+  // A composite of one grid (a PLOT3D file's single block) is that grid: one field, which
+  // animates on the GPU as one texture.
+  this->GridPort = in;
+  if (data->IsA("vtkCompositeDataSet") && this->Grids.size() == 1)
+  {
+    if (this->SingleGrid->GetOutputDataObject(0) != this->Grids[0])
+      this->SingleGrid->SetOutput(this->Grids[0]);
+    this->GridPort = this->SingleGrid->GetOutputPort();
+    return this->Grids[0];
+  }
+  return data;
+}
+
+bool PipelineInput::Stamp::Changed(vtkAlgorithmOutput* port) const
+{
+  vtkDataObject* data = port ? port->GetProducer()->GetOutputDataObject(port->GetIndex()) : nullptr;
+  return port != this->Port || data != this->Data || (data && data->GetMTime() != this->Time);
+}
+
+void PipelineInput::Stamp::Take(vtkAlgorithmOutput* port)
+{
+  this->Port = port;
+  this->Data = port ? port->GetProducer()->GetOutputDataObject(port->GetIndex()) : nullptr;
+  this->Time = this->Data ? this->Data->GetMTime() : 0;
+}
+
+vtkAlgorithmOutput* PipelineInput::Gather(
+  vtkAlgorithmOutput* in, vtkTextureSeeding* seeding, std::string& error)
+{
+  // The seeds the caller gave the seeding (its seed port, unless that reads the gathered ones).
+  vtkAlgorithmOutput* seeds =
+    seeding->GetNumberOfInputConnections(2) > 0 ? seeding->GetInputConnection(2, 0) : nullptr;
+  if (seeds && seeds == this->GatheredSeeds->GetOutputPort())
+    seeds = this->SeedSource;
+  this->SeedSource = seeds;
+  if (seeds)
+    seeds->GetProducer()->GetExecutive()->Update(seeds->GetIndex());
+  // Whether to gather again is decided by all ranks together (an input that changed on any of
+  // them), never by each rank's own pipeline: the gathers are collective.
+  const int local[3] = { this->GridStamp.Changed(in), this->SeedStamp.Changed(seeds),
+    seeds ? 1 : 0 };
+  int any[3] = { 0, 0, 0 };
+  this->Controller->AllReduce(local, any, 3, vtkCommunicator::MAX_OP);
+  if (any[0])
+  {
+    this->GridGather->SetInputConnection(in);
+    this->GridGather->Modified();
+    this->GridError = this->GridGather->GetExecutive()->Update()
+      ? std::string()
+      : std::string("The grid's pieces on the MPI ranks do not make a whole grid: ") +
+        this->GridGather->GetLastError() + ".";
+    this->GatheredGrid->SetOutput(this->GridGather->GetOutputDataObject(0));
+    this->GridStamp.Take(in);
+  }
+  if (any[2] && any[1])
+  {
+    this->SeedGather->SetInputConnection(seeds ? seeds : this->NoSeeds->GetOutputPort());
+    this->SeedGather->Modified();
+    this->SeedError = this->SeedGather->GetExecutive()->Update()
+      ? std::string()
+      : std::string("The seeds' pieces on the MPI ranks cannot be gathered: ") +
+        this->SeedGather->GetLastError() + ".";
+    this->GatheredSeeds->SetOutput(this->SeedGather->GetOutputDataObject(0));
+    this->SeedStamp.Take(seeds);
+  }
+  if (any[2])
+    seeding->SetSeedConnection(this->GatheredSeeds->GetOutputPort());
+  error = this->IsHelper()     ? std::string()
+    : !this->GridError.empty() ? this->GridError
+                               : (any[2] ? this->SeedError : std::string());
+  // The stages read producers of the results, so that their requests never re-execute a
+  // gather on one rank alone.
+  return error.empty() ? this->GatheredGrid->GetOutputPort() : nullptr;
+}
+
+std::string PipelineInput::Summary() const
+{
+  if (!this->IsDistributed())
+    return std::string();
+  std::ostringstream s;
+  s << "the grid gathered from " << this->GridGather->GetLastContributingRanks() << " of "
+    << this->Controller->GetNumberOfProcesses() << " MPI ranks to rank 0, which advects and draws";
+  return s.str();
+}
+
+} // namespace curviflow

@@ -1,0 +1,229 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// vtkCurviFlowPipeline over MPI ranks (run by mpiexec with 1 to 4 ranks): every rank holds a
+// piece of the grid, the pipeline gathers them to rank 0, which makes the one texture.
+// - vtkCurviFlowGatherPieces: pieces of an O-grid cut along the angle (their boxes overlap)
+//   and along k, sharing their face layers, one rank's piece empty (3 ranks and more), give
+//   the whole grid on rank 0: the same extent, points and arrays bit for bit; a multi-block
+//   whose ranks hold different numbers of blocks gives both blocks;
+// - the pipeline on the pieces (CPU, 20 steps, the seed region, MacCormack): rank 0's texture
+//   equals one process's on the whole grid, max |difference| 0 (the texture across every
+//   piece face is the one-process texture); the other ranks' Update succeeds, draws nothing;
+// - pieces with a gap between them fail on rank 0 with an error that says so, and no rank
+//   hangs (every rank returns from the same number of collective calls).
+#include "CurviFlowTestMacros.h"
+#include "CurviFlowTextureCompare.h"
+#include "vtkCurviFlowGatherPieces.h"
+#include "vtkCurviFlowPipeline.h"
+#include "vtkCurvilinearFlowSource.h"
+#include "vtkOpenGLTextureAdvection.h"
+
+#include "vtkDataArray.h"
+#include "vtkExecutive.h"
+#include "vtkExtractGrid.h"
+#include "vtkMPIController.h"
+#include "vtkMultiBlockDataSet.h"
+#include "vtkNew.h"
+#include "vtkPointData.h"
+#include "vtkPoints.h"
+#include "vtkStructuredGrid.h"
+#include "vtkVolume.h"
+
+#include <cstring>
+#include <iostream>
+#include <string>
+
+namespace
+{
+vtkSmartPointer<vtkStructuredGrid> WholeGrid(int kase, int ni, int nj, int nk)
+{
+  vtkNew<vtkCurvilinearFlowSource> source;
+  source->SetCase(kase);
+  source->SetDimensions(ni, nj, nk);
+  source->Update();
+  auto grid = vtkSmartPointer<vtkStructuredGrid>::New();
+  grid->ShallowCopy(source->GetOutput());
+  return grid;
+}
+
+/**
+ * Rank @p rank's piece of @p whole, cut along @p axis into @p pieces slabs that share their
+ * face layers; with @p gap, neighbours do not share them (a layer of nodes is nobody's).
+ * Ranks beyond @p pieces get an empty grid.
+ */
+vtkSmartPointer<vtkStructuredGrid> PieceOf(
+  vtkStructuredGrid* whole, int axis, int rank, int pieces, bool gap = false)
+{
+  auto out = vtkSmartPointer<vtkStructuredGrid>::New();
+  if (rank >= pieces)
+    return out;
+  int e[6];
+  whole->GetExtent(e);
+  const int lo = e[2 * axis], cells = e[2 * axis + 1] - e[2 * axis];
+  e[2 * axis] = lo + cells * rank / pieces + (gap && rank > 0 ? 2 : 0);
+  e[2 * axis + 1] = lo + cells * (rank + 1) / pieces;
+  vtkNew<vtkExtractGrid> extract;
+  extract->SetInputData(whole);
+  extract->SetVOI(e);
+  extract->Update();
+  out->ShallowCopy(extract->GetOutput());
+  return out;
+}
+
+/// Max |a - b| over the points and every point array; -1 when extents or arrays differ.
+double GridDifference(vtkStructuredGrid* a, vtkStructuredGrid* b)
+{
+  int ea[6], eb[6];
+  a->GetExtent(ea);
+  b->GetExtent(eb);
+  if (std::memcmp(ea, eb, sizeof(ea)) != 0 || a->GetNumberOfPoints() != b->GetNumberOfPoints())
+    return -1.0;
+  double d = 0.0;
+  auto compare = [&d](vtkDataArray* x, vtkDataArray* y)
+  {
+    if (!x || !y || x->GetNumberOfValues() != y->GetNumberOfValues())
+      return false;
+    for (vtkIdType v = 0; v < x->GetNumberOfValues(); ++v)
+      d =
+        std::max(d, std::abs(x->GetVariantValue(v).ToDouble() - y->GetVariantValue(v).ToDouble()));
+    return true;
+  };
+  if (!compare(a->GetPoints()->GetData(), b->GetPoints()->GetData()))
+    return -1.0;
+  for (int i = 0; i < b->GetPointData()->GetNumberOfArrays(); ++i)
+  {
+    vtkDataArray* y = b->GetPointData()->GetArray(i);
+    if (y && !compare(a->GetPointData()->GetArray(y->GetName()), y))
+      return -1.0;
+  }
+  return d;
+}
+
+/// The pipeline's settings of this test: CPU, one texel per node, 20 steps.
+void Configure(vtkCurviFlowPipeline* p)
+{
+  p->SetBackend(vtkCurviFlowPipeline::CPU);
+  p->SetSamplingFactor(1.0);
+  p->SetNumberOfSteps(20);
+}
+
+int CheckGather(vtkMultiProcessController* c, vtkStructuredGrid* whole)
+{
+  const int n = c->GetNumberOfProcesses(), me = c->GetLocalProcessId();
+  const int pieces = n >= 3 ? n - 1 : n; // (3 ranks and more: the last holds nothing)
+  for (int axis : { 1, 2 })
+  {
+    vtkNew<vtkCurviFlowGatherPieces> gather;
+    gather->SetController(c);
+    gather->SetInputData(PieceOf(whole, axis, me, pieces));
+    CF_CHECK(gather->GetExecutive()->Update());
+    auto* out = vtkStructuredGrid::SafeDownCast(gather->GetOutputDataObject(0));
+    CF_CHECK(out);
+    if (me == 0)
+    {
+      const double d = GridDifference(out, whole);
+      std::cout << "gathered along axis " << axis << " from " << gather->GetLastContributingRanks()
+                << " ranks: max |difference| " << d << "\n";
+      CF_CHECK(d == 0.0 && gather->GetLastContributingRanks() == pieces);
+    }
+    else
+      CF_CHECK(out->GetNumberOfPoints() == 0);
+  }
+  // Blocks: block 0 cut over the ranks; block 1 whole on rank 0, missing on the last rank
+  // (whose multi-block has one block only).
+  vtkNew<vtkMultiBlockDataSet> blocks;
+  blocks->SetNumberOfBlocks(me == n - 1 && n > 1 ? 1 : 2);
+  blocks->SetBlock(0, PieceOf(whole, 2, me, n));
+  if (blocks->GetNumberOfBlocks() == 2)
+    blocks->SetBlock(1, me == 0 ? whole : nullptr);
+  vtkNew<vtkCurviFlowGatherPieces> gather;
+  gather->SetController(c);
+  gather->SetInputData(blocks);
+  CF_CHECK(gather->GetExecutive()->Update());
+  auto* out = vtkMultiBlockDataSet::SafeDownCast(gather->GetOutputDataObject(0));
+  CF_CHECK(out);
+  if (me == 0)
+  {
+    CF_CHECK(out->GetNumberOfBlocks() == 2);
+    for (unsigned int b = 0; b < 2; ++b)
+    {
+      auto* g = vtkStructuredGrid::SafeDownCast(out->GetBlock(b));
+      CF_CHECK_MSG(g && GridDifference(g, whole) == 0.0, "block " << b);
+    }
+    std::cout << "multi-block with " << (n > 1 ? "different" : "the same")
+              << " block counts on the ranks: both blocks whole\n";
+  }
+  return EXIT_SUCCESS;
+}
+
+int CheckPipeline(vtkMultiProcessController* c, vtkStructuredGrid* whole)
+{
+  const int n = c->GetNumberOfProcesses(), me = c->GetLocalProcessId();
+  const int pieces = n >= 3 ? n - 1 : n;
+  vtkNew<vtkCurviFlowPipeline> ranks;
+  ranks->SetController(c);
+  Configure(ranks);
+  ranks->SetInputData(PieceOf(whole, 1, me, pieces));
+  const bool ok = ranks->Update();
+  CF_CHECK_MSG(ok, ranks->GetLastError());
+  if (me != 0)
+  {
+    CF_CHECK(!ranks->GetVolume()->GetVisibility());
+    CF_CHECK(ranks->Advance(4));
+    return EXIT_SUCCESS;
+  }
+  vtkNew<vtkCurviFlowPipeline> alone;
+  alone->SetController(nullptr);
+  Configure(alone);
+  alone->SetInputData(whole);
+  CF_CHECK_MSG(alone->Update(), alone->GetLastError());
+  const double d = cftest::MaxTextureDifference(
+    ranks->GetAdvection()->GetOutputDataObject(0), alone->GetAdvection()->GetOutputDataObject(0));
+  std::cout << "texture on " << n << " ranks against one process: max |difference| " << d << "\n"
+            << ranks->GetReportText();
+  CF_CHECK(d == 0.0 && ranks->GetVolume()->GetVisibility());
+  CF_CHECK(std::string(ranks->GetReportText()).find("MPI ranks") != std::string::npos || n == 1);
+  return EXIT_SUCCESS;
+}
+
+int CheckGap(vtkMultiProcessController* c, vtkStructuredGrid* whole)
+{
+  const int n = c->GetNumberOfProcesses(), me = c->GetLocalProcessId();
+  if (n < 2)
+    return EXIT_SUCCESS;
+  vtkNew<vtkCurviFlowPipeline> p;
+  p->SetController(c);
+  Configure(p);
+  p->SetInputData(PieceOf(whole, 2, me, n, true));
+  const bool ok = p->Update();
+  if (me == 0)
+  {
+    std::cout << "pieces with a gap: " << p->GetLastError() << "\n";
+    CF_CHECK(!ok && std::string(p->GetLastError()).find("uncovered") != std::string::npos);
+  }
+  else
+    CF_CHECK(ok);
+  return EXIT_SUCCESS;
+}
+}
+
+int TestMPIPipeline(int argc, char* argv[])
+{
+  vtkNew<vtkMPIController> controller;
+  controller->Initialize(&argc, &argv, 0);
+  vtkMultiProcessController::SetGlobalController(controller);
+  auto grid = WholeGrid(vtkCurvilinearFlowSource::CYLINDER, 20, 33, 12);
+  int result = CheckGather(controller, grid);
+  if (result == EXIT_SUCCESS)
+    result = CheckPipeline(controller, grid);
+  if (result == EXIT_SUCCESS)
+    result = CheckGap(controller, grid);
+  // Every rank's verdict: one failure fails all (mpiexec's exit code is then non-zero).
+  int worst = result;
+  controller->AllReduce(&result, &worst, 1, vtkCommunicator::MAX_OP);
+  if (controller->GetLocalProcessId() == 0)
+    std::cout << (worst == EXIT_SUCCESS ? "PASS" : "FAIL") << " on "
+              << controller->GetNumberOfProcesses() << " ranks\n";
+  vtkMultiProcessController::SetGlobalController(nullptr);
+  controller->Finalize();
+  return worst;
+}
