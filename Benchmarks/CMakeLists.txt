@@ -78,3 +78,12 @@ vtk_module_autoinit(TARGETS BenchUnsteadyAdvection MODULES CurviFlow::Filters
   CurviFlow::Rendering VTK::FiltersCore VTK::RenderingOpenGL2)
 target_sources(BenchUnsteadyAdvection PRIVATE
   "${PROJECT_SOURCE_DIR}/Testing/Include/CurviFlowHoldDisplay.cxx")
+
+# The pipeline over MPI ranks (run under mpiexec; BenchMPIPipeline.cxx).
+if (TARGET VTK::ParallelMPI)
+  add_executable(BenchMPIPipeline BenchMPIPipeline.cxx)
+  target_link_libraries(BenchMPIPipeline PRIVATE CurviFlow::Filters CurviFlow::Rendering
+    VTK::ParallelMPI VTK::FiltersExtraction VTK::CommonSystem VTK::RenderingOpenGL2)
+  vtk_module_autoinit(TARGETS BenchMPIPipeline MODULES CurviFlow::Filters CurviFlow::Rendering
+    VTK::RenderingOpenGL2)
+endif ()

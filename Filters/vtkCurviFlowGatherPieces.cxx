@@ -3,6 +3,7 @@
 
 #include "vtkAppendPolyData.h"
 #include "vtkCellData.h"
+#include "vtkDataArray.h"
 #include "vtkDataObjectTree.h"
 #include "vtkDataObjectTreeIterator.h"
 #include "vtkDataSetAttributes.h"
@@ -18,6 +19,7 @@
 #include "vtkStructuredGrid.h"
 
 #include <algorithm>
+#include <cstring>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -66,16 +68,47 @@ vtkIdType IndexIn(const int e[6], int i, int j, int k, bool cells)
   return (vtkIdType(k - e[4]) * nj + (j - e[2])) * ni + (i - e[0]);
 }
 
-/// Copies @p from's tuples into @p to at the place of @p part's extent in @p whole.
-void CopyByExtent(vtkDataSetAttributes* from, vtkDataSetAttributes* to, const int part[6],
-  const int whole[6], bool cells)
+/// Copies @p from's tuples into @p to at the place of @p part's extent in @p whole: i-rows
+/// by memcpy where both arrays are contiguous of one type, else tuple by tuple.
+void CopyRows(
+  vtkAbstractArray* from, vtkAbstractArray* to, const int part[6], const int whole[6], bool cells)
 {
   const int c = cells ? 1 : 0;
   auto last = [&](int a) { return std::max(part[2 * a + 1] - c, part[2 * a]); };
+  const vtkIdType row = last(0) - part[0] + 1;
+  auto* src = vtkDataArray::FastDownCast(from);
+  auto* dst = vtkDataArray::FastDownCast(to);
+  const bool raw = src && dst && src->GetDataType() == dst->GetDataType() &&
+    src->GetNumberOfComponents() == dst->GetNumberOfComponents() &&
+    src->HasStandardMemoryLayout() && dst->HasStandardMemoryLayout();
+  const std::size_t tuple =
+    raw ? std::size_t(src->GetDataTypeSize()) * std::size_t(src->GetNumberOfComponents()) : 0;
   for (int k = part[4]; k <= last(2); ++k)
     for (int j = part[2]; j <= last(1); ++j)
-      for (int i = part[0]; i <= last(0); ++i)
-        to->CopyData(from, IndexIn(part, i, j, k, cells), IndexIn(whole, i, j, k, cells));
+    {
+      const vtkIdType from0 = IndexIn(part, part[0], j, k, cells);
+      const vtkIdType to0 = IndexIn(whole, part[0], j, k, cells);
+      if (raw)
+        std::memcpy(dst->GetVoidPointer(to0 * dst->GetNumberOfComponents()),
+          src->GetVoidPointer(from0 * src->GetNumberOfComponents()), tuple * std::size_t(row));
+      else
+        for (vtkIdType i = 0; i < row; ++i)
+          to->SetTuple(to0 + i, from0 + i, from);
+    }
+}
+
+/// Every array of @p from (ghost markers aside) into @p to's array of its name.
+void CopyArrays(vtkDataSetAttributes* from, vtkDataSetAttributes* to, const int part[6],
+  const int whole[6], bool cells)
+{
+  for (int a = 0; a < to->GetNumberOfArrays(); ++a)
+  {
+    vtkAbstractArray* target = to->GetAbstractArray(a);
+    vtkAbstractArray* source =
+      target->GetName() ? from->GetAbstractArray(target->GetName()) : nullptr;
+    if (source)
+      CopyRows(source, target, part, whole, cells);
+  }
 }
 
 /// Why @p a's arrays differ from @p b's ("" when they are the same, ghost markers aside).
@@ -162,18 +195,17 @@ bool MergeBlock(
     d->CopyFieldOff(vtkDataSetAttributes::GhostArrayName());
   out->GetPointData()->CopyAllocate(first->GetPointData(), nodes);
   out->GetCellData()->CopyAllocate(first->GetCellData(), cells);
+  for (int a = 0; a < out->GetPointData()->GetNumberOfArrays(); ++a)
+    out->GetPointData()->GetAbstractArray(a)->SetNumberOfTuples(nodes);
+  for (int a = 0; a < out->GetCellData()->GetNumberOfArrays(); ++a)
+    out->GetCellData()->GetAbstractArray(a)->SetNumberOfTuples(cells);
   for (std::size_t r : filled)
   {
     auto* g = vtkStructuredGrid::SafeDownCast(pieces[r]);
     const int* e = &extents[6 * r];
-    for (int k = e[4]; k <= e[5]; ++k)
-      for (int j = e[2]; j <= e[3]; ++j)
-        for (int i = e[0]; i <= e[1]; ++i)
-          points->GetData()->SetTuple(
-            IndexIn(whole, i, j, k, false), IndexIn(e, i, j, k, false), g->GetPoints()->GetData());
-    CopyByExtent(g->GetPointData(), out->GetPointData(), e, whole, false);
-    if (g->GetCellData()->GetNumberOfArrays() > 0)
-      CopyByExtent(g->GetCellData(), out->GetCellData(), e, whole, true);
+    CopyRows(g->GetPoints()->GetData(), points->GetData(), e, whole, false);
+    CopyArrays(g->GetPointData(), out->GetPointData(), e, whole, false);
+    CopyArrays(g->GetCellData(), out->GetCellData(), e, whole, true);
   }
   out->GetFieldData()->ShallowCopy(first->GetFieldData());
   return true;

@@ -70,8 +70,17 @@ if (CURVIFLOW_PVBATCH)
           FIXTURES_REQUIRED curviflow-mpi-reference)
       endif ()
     endforeach ()
-    find_program(CURVIFLOW_PVSERVER pvserver)
+    # A rank lost during a run (it kills itself before the render): the job ends with an
+    # error within the script's deadline, no hang.
     find_package(Python3 COMPONENTS Interpreter)
+    if (Python3_Interpreter_FOUND)
+      curviflow_paraview_test(pvbatch-mpi-rank-lost
+        "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/TestPluginMPIRankLost.py"
+        "${CURVIFLOW_MPIEXEC}" 3 "${CURVIFLOW_PVBATCH}" "${CURVIFLOW_PARAVIEW_PLUGIN_FILE}"
+        "${CURVIFLOW_DATA_DIR}")
+      set_tests_properties(CurviFlow::ParaView-pvbatch-mpi-rank-lost PROPERTIES TIMEOUT 120)
+    endif ()
+    find_program(CURVIFLOW_PVSERVER pvserver)
     if (CURVIFLOW_PVSERVER AND CURVIFLOW_PVPYTHON AND Python3_Interpreter_FOUND)
       curviflow_paraview_test(pvserver-mpi-2-ranks
         "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/RunWithPVServer.py"

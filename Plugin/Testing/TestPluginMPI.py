@@ -27,6 +27,8 @@ try:
 except ImportError:
     pass
 
+from TestPluginRepresentation import pixels  # noqa: E402 (the PNG's RGBA values)
+
 MaxLevels = 2     # grey levels any pixel may differ by
 MaxShare = 0.01   # share of pixels that may differ at all
 Size = [240, 180]
@@ -35,15 +37,6 @@ Size = [240, 180]
 def fail(why):
     print("FAIL:", why)
     sys.exit(1)
-
-
-def pixels(png):
-    from vtkmodules.vtkIOImage import vtkPNGReader
-    from vtkmodules.util.numpy_support import vtk_to_numpy
-    r = vtkPNGReader()
-    r.SetFileName(png)
-    r.Update()
-    return vtk_to_numpy(r.GetOutput().GetPointData().GetScalars()).astype(int)
 
 
 def annulus(out):
@@ -140,13 +133,13 @@ def main():
         png = os.path.join(out, f"{name}-{label}.png")
         SaveScreenshot(png, view, ImageResolution=Size)
         Hide(src, view)
-        a = pixels(png)
+        a = pixels(png)[1]
         lit = float((abs(a[:, :3] - a[0, :3]).max(axis=1) > 8).mean())
         line = f"{name}: wrote {png} ({100 * lit:.1f} % lit)"
         if lit < 0.02:
             failures.append(f"{name}: only {100 * lit:.1f} % of the view lit")
         if reference:
-            b = pixels(os.path.join(reference, f"{name}-1.png"))
+            b = pixels(os.path.join(reference, f"{name}-1.png"))[1]
             d = abs(a[:, :3] - b[:, :3]).max(axis=1)
             share = float((d > 0).mean())
             line += f"; against one rank: max {d.max()} levels, {100 * share:.2f} % of pixels differ"
