@@ -11,6 +11,7 @@
 #include "vtkInformationVector.h"
 #include "vtkMultiBlockDataSet.h"
 #include "vtkMultiProcessController.h"
+#include "vtkMultiProcessStream.h"
 #include "vtkObjectFactory.h"
 #include "vtkPointData.h"
 #include "vtkPoints.h"
@@ -128,6 +129,162 @@ std::string ArraysDiffer(vtkDataSetAttributes* a, vtkDataSetAttributes* b)
     return n;
   };
   return names(a) == names(b) ? std::string() : std::string("different arrays");
+}
+
+/// One array a piece sends: where it lives (points, point data, cell data), its name, type,
+/// components and attribute role (vtkDataSetAttributes::AttributeTypes, -1: none).
+struct ArraySlot
+{
+  int Where = 0; ///< 0 points, 1 point data, 2 cell data
+  std::string Name;
+  int Type = 0, Components = 0, Attribute = -1;
+  bool operator==(const ArraySlot& o) const
+  {
+    return this->Where == o.Where && this->Name == o.Name && this->Type == o.Type &&
+      this->Components == o.Components && this->Attribute == o.Attribute;
+  }
+};
+
+/// @p g's arrays in the order they are sent (points first; ghost markers aside); empty for an
+/// empty piece; false where an array is no vtkDataArray (such pieces go as data objects).
+bool SlotsOf(vtkStructuredGrid* g, std::vector<ArraySlot>& slots)
+{
+  slots.clear();
+  if (!g || g->GetNumberOfPoints() == 0)
+    return true;
+  vtkDataArray* p = g->GetPoints()->GetData();
+  slots.push_back({ 0, "", p->GetDataType(), p->GetNumberOfComponents(), -1 });
+  for (int where : { 1, 2 })
+  {
+    vtkDataSetAttributes* d = where == 1 ? static_cast<vtkDataSetAttributes*>(g->GetPointData())
+                                         : static_cast<vtkDataSetAttributes*>(g->GetCellData());
+    for (int i = 0; i < d->GetNumberOfArrays(); ++i)
+    {
+      vtkAbstractArray* a = d->GetAbstractArray(i);
+      const std::string name = a->GetName() ? a->GetName() : "";
+      if (name == vtkDataSetAttributes::GhostArrayName())
+        continue;
+      if (!vtkDataArray::SafeDownCast(a) || name.empty())
+        return false;
+      slots.push_back({ where, name, a->GetDataType(), a->GetNumberOfComponents(),
+        d->IsArrayAnAttribute(i) });
+    }
+  }
+  return true;
+}
+
+/// The array of @p g that @p slot names.
+vtkDataArray* ArrayOf(vtkStructuredGrid* g, const ArraySlot& slot)
+{
+  return slot.Where == 0 ? g->GetPoints()->GetData()
+    : slot.Where == 1    ? g->GetPointData()->GetArray(slot.Name.c_str())
+                         : g->GetCellData()->GetArray(slot.Name.c_str());
+}
+
+/// The slots of rank @p from on every rank (@p slots is @p from's own there).
+void BroadcastSlots(vtkMultiProcessController* c, int from, std::vector<ArraySlot>& slots)
+{
+  vtkMultiProcessStream stream;
+  if (c->GetLocalProcessId() == from)
+  {
+    stream << static_cast<int>(slots.size());
+    for (const ArraySlot& a : slots)
+      stream << a.Where << a.Name << a.Type << a.Components << a.Attribute;
+  }
+  c->Broadcast(stream, from);
+  int count = 0;
+  stream >> count;
+  slots.assign(static_cast<std::size_t>(count), ArraySlot());
+  for (ArraySlot& a : slots)
+    stream >> a.Where >> a.Name >> a.Type >> a.Components >> a.Attribute;
+}
+
+/**
+ * Every rank's @p piece of one block as pieces on the root (@p all; nullptr for an empty one,
+ * @p extents: 6 per rank there): array by array (GatherV) where every non-empty piece has the
+ * same arrays, else as data objects (VTK's marshalling; the root then names the difference).
+ */
+void GatherPiece(vtkMultiProcessController* c, int root, vtkStructuredGrid* piece,
+  const std::vector<int>& extents, Pieces& all)
+{
+  const int n = c->GetNumberOfProcesses(), me = c->GetLocalProcessId();
+  std::vector<ArraySlot> mine, shared;
+  const int plain = SlotsOf(piece, mine) ? 1 : 0;
+  int first = mine.empty() ? n : me, lowest = n, allPlain = 0;
+  c->AllReduce(&first, &lowest, 1, vtkCommunicator::MIN_OP);
+  c->AllReduce(&plain, &allPlain, 1, vtkCommunicator::MIN_OP);
+  all.assign(me == root ? static_cast<std::size_t>(n) : 0, nullptr);
+  if (lowest == n)
+    return; // (every piece empty)
+  shared = mine;
+  if (allPlain)
+    BroadcastSlots(c, lowest, shared);
+  int differs = !allPlain || (!mine.empty() && !(mine == shared)) ? 1 : 0, any = 0;
+  c->AllReduce(&differs, &any, 1, vtkCommunicator::MAX_OP);
+  if (any)
+  {
+    c->Gather(piece, all, root);
+    return;
+  }
+  if (me == root)
+    for (int r = 0; r < n; ++r)
+      if (CountOf(&extents[6 * r], false) > 0 && extents[6 * r + 1] >= extents[6 * r])
+      {
+        auto g = vtkSmartPointer<vtkStructuredGrid>::New();
+        g->SetExtent(const_cast<int*>(&extents[6 * r]));
+        all[r] = g;
+      }
+  for (const ArraySlot& slot : shared)
+  {
+    vtkSmartPointer<vtkDataArray> send, received;
+    send.TakeReference(vtkDataArray::CreateDataArray(slot.Type));
+    send->SetNumberOfComponents(slot.Components);
+    if (!mine.empty())
+      send = ArrayOf(piece, slot);
+    received.TakeReference(vtkDataArray::CreateDataArray(slot.Type));
+    received->SetNumberOfComponents(slot.Components);
+    c->GatherV(send, received, root);
+    if (me != root)
+      continue;
+    vtkIdType offset = 0;
+    for (int r = 0; r < n; ++r)
+    {
+      auto* g = vtkStructuredGrid::SafeDownCast(all[r]);
+      if (!g)
+        continue;
+      const vtkIdType tuples = CountOf(&extents[6 * r], slot.Where == 2);
+      vtkSmartPointer<vtkDataArray> part;
+      part.TakeReference(vtkDataArray::CreateDataArray(slot.Type));
+      part->SetNumberOfComponents(slot.Components);
+      part->SetNumberOfTuples(tuples);
+      part->SetName(slot.Where == 0 ? nullptr : slot.Name.c_str());
+      part->InsertTuples(0, tuples, offset, received);
+      offset += tuples;
+      if (slot.Where == 0)
+      {
+        vtkNew<vtkPoints> points;
+        points->SetData(part);
+        g->SetPoints(points);
+        continue;
+      }
+      vtkDataSetAttributes* d = slot.Where == 1
+        ? static_cast<vtkDataSetAttributes*>(g->GetPointData())
+        : static_cast<vtkDataSetAttributes*>(g->GetCellData());
+      d->AddArray(part);
+      if (slot.Attribute >= 0)
+        d->SetActiveAttribute(slot.Name.c_str(), slot.Attribute);
+    }
+  }
+  // The field data (the reader's properties) of the first piece.
+  vtkNew<vtkStructuredGrid> carrier;
+  if (me == lowest)
+    carrier->GetFieldData()->ShallowCopy(piece->GetFieldData());
+  if (lowest != root && me == lowest)
+    c->Send(carrier, root, 6028);
+  else if (lowest != root && me == root)
+    c->Receive(carrier, lowest, 6028);
+  if (me == root)
+    vtkStructuredGrid::SafeDownCast(all[lowest])->GetFieldData()->ShallowCopy(carrier->GetFieldData());
 }
 
 /**
@@ -307,7 +464,7 @@ int vtkCurviFlowGatherPieces::RequestData(
     std::vector<int> extents(static_cast<std::size_t>(6 * n));
     Pieces all;
     c->Gather(extent, extents.data(), 6, root);
-    c->Gather(piece, all, root);
+    GatherPiece(c, root, piece, extents, all);
     this->UpdateProgress(double(b + 1) / double(slots.size()));
     if (!isRoot || !error.empty())
       continue;

@@ -16,6 +16,7 @@
 #include "vtkMultiProcessController.h"
 #include "vtkObjectFactory.h"
 #include "vtkPVRenderView.h"
+#include "vtkPVSession.h"
 #include "vtkProcessModule.h"
 #include "vtkRenderer.h"
 #include "vtkStreamingDemandDrivenPipeline.h"
@@ -33,6 +34,16 @@ void DataBoundsOf(vtkDataObject* data, double bounds[6])
     ds->GetBounds(bounds);
   else if (auto* cds = vtkCompositeDataSet::SafeDownCast(data))
     cds->GetBounds(bounds);
+}
+
+/// A client connected to a pvserver (its session serves no data here; a built-in session, as
+/// in pvpython or the GUI alone, does).
+bool IsRemoteClient()
+{
+  auto* session = vtkPVSession::SafeDownCast(vtkProcessModule::GetProcessModule()
+      ? vtkProcessModule::GetProcessModule()->GetActiveSession()
+      : nullptr);
+  return session && !session->HasProcessRole(vtkPVSession::DATA_SERVER);
 }
 
 /// Under MPI (@p c with several ranks): the union of every rank's @p bounds on rank 0, where
@@ -164,8 +175,7 @@ int vtkCurvilinearTextureAdvectionRepresentation::ProcessViewRequest(
       inInfo, this, vtkPVRenderView::USE_BOUNDS_FOR_REDISTRIBUTION, this->DataBounds);
     vtkPVRenderView::SetRequiresDistributedRendering(inInfo, this, true);
   }
-  else if (request == vtkPVView::REQUEST_RENDER() &&
-    vtkProcessModule::GetProcessType() == vtkProcessModule::PROCESS_CLIENT)
+  else if (request == vtkPVView::REQUEST_RENDER() && IsRemoteClient())
   {
     // A client connected to a pvserver: the server renders this representation (it requires
     // distributed rendering) and holds the data; the client has nothing to draw.
