@@ -286,7 +286,7 @@ bool ForEachLeafCopy(
   return true;
 }
 
-std::vector<vtkDataObject*> LeavesOf(vtkDataObject* data)
+std::vector<vtkDataObject*> LeavesOf(vtkDataObject* data, bool keepEmpty)
 {
   std::vector<vtkDataObject*> leaves;
   auto* tree = vtkDataObjectTree::SafeDownCast(data);
@@ -298,7 +298,7 @@ std::vector<vtkDataObject*> LeavesOf(vtkDataObject* data)
   }
   vtkSmartPointer<vtkDataObjectTreeIterator> it;
   it.TakeReference(tree->NewTreeIterator());
-  it->SkipEmptyNodesOn();
+  it->SetSkipEmptyNodes(!keepEmpty);
   it->VisitOnlyLeavesOn();
   for (it->InitTraversal(); !it->IsDoneWithTraversal(); it->GoToNextItem())
   {

@@ -156,8 +156,11 @@ CURVIFLOWFILTERS_EXPORT double TimeSlack(const std::vector<double>& times);
 CURVIFLOWFILTERS_EXPORT vtkSmartPointer<vtkDataObject> OwnCopy(vtkDataObject* data);
 
 /// @p data itself when it is not a vtkDataObjectTree (nothing for nullptr), else its
-/// non-empty leaves in traversal order (the block order of the multi-block outputs).
-CURVIFLOWFILTERS_EXPORT std::vector<vtkDataObject*> LeavesOf(vtkDataObject* data);
+/// non-empty leaves in traversal order (the block order of the multi-block outputs); with
+/// @p keepEmpty, the empty leaves too (as nullptr), so that a position names the same block
+/// in every tree of one structure.
+CURVIFLOWFILTERS_EXPORT std::vector<vtkDataObject*> LeavesOf(
+  vtkDataObject* data, bool keepEmpty = false);
 
 /**
  * Calls @p visit(leaf, index) on every leaf data set of @p output in LeavesOf's order: @p output

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkCurviFlowGatherPieces.h"
 
+#include "CurviFlowFieldContract.h"
+
 #include "vtkAppendPolyData.h"
 #include "vtkCellData.h"
 #include "vtkDataArray.h"
@@ -31,23 +33,6 @@ vtkCxxSetObjectMacro(vtkCurviFlowGatherPieces, Controller, vtkMultiProcessContro
 namespace
 {
 using Pieces = std::vector<vtkSmartPointer<vtkDataObject>>;
-
-/// The leaves of @p data in traversal order, empty nodes included (nullptr), so that the
-/// same position names the same block on every rank; @p data itself when it is no tree.
-std::vector<vtkDataObject*> LeafSlots(vtkDataObject* data)
-{
-  auto* tree = vtkDataObjectTree::SafeDownCast(data);
-  if (!tree)
-    return { data };
-  std::vector<vtkDataObject*> slots;
-  vtkSmartPointer<vtkDataObjectTreeIterator> it;
-  it.TakeReference(tree->NewTreeIterator());
-  it->SkipEmptyNodesOff();
-  it->VisitOnlyLeavesOn();
-  for (it->InitTraversal(); !it->IsDoneWithTraversal(); it->GoToNextItem())
-    slots.push_back(it->GetCurrentDataObject());
-  return slots;
-}
 
 /// Node (or, with @p cells, cell) count of an extent.
 vtkIdType CountOf(const int e[6], bool cells)
@@ -112,8 +97,8 @@ void CopyArrays(vtkDataSetAttributes* from, vtkDataSetAttributes* to, const int 
   }
 }
 
-/// Why @p a's arrays differ from @p b's ("" when they are the same, ghost markers aside).
-std::string ArraysDiffer(vtkDataSetAttributes* a, vtkDataSetAttributes* b)
+/// Whether @p a and @p b carry the same arrays (names and components; ghost markers aside).
+bool SameArrays(vtkDataSetAttributes* a, vtkDataSetAttributes* b)
 {
   auto names = [](vtkDataSetAttributes* d)
   {
@@ -128,7 +113,7 @@ std::string ArraysDiffer(vtkDataSetAttributes* a, vtkDataSetAttributes* b)
     std::sort(n.begin(), n.end());
     return n;
   };
-  return names(a) == names(b) ? std::string() : std::string("different arrays");
+  return names(a) == names(b);
 }
 
 /// One array a piece sends: where it lives (points, point data, cell data), its name, type,
@@ -166,8 +151,8 @@ bool SlotsOf(vtkStructuredGrid* g, std::vector<ArraySlot>& slots)
         continue;
       if (!vtkDataArray::SafeDownCast(a) || name.empty())
         return false;
-      slots.push_back({ where, name, a->GetDataType(), a->GetNumberOfComponents(),
-        d->IsArrayAnAttribute(i) });
+      slots.push_back(
+        { where, name, a->GetDataType(), a->GetNumberOfComponents(), d->IsArrayAnAttribute(i) });
     }
   }
   return true;
@@ -284,7 +269,9 @@ void GatherPiece(vtkMultiProcessController* c, int root, vtkStructuredGrid* piec
   else if (lowest != root && me == root)
     c->Receive(carrier, lowest, 6028);
   if (me == root)
-    vtkStructuredGrid::SafeDownCast(all[lowest])->GetFieldData()->ShallowCopy(carrier->GetFieldData());
+    vtkStructuredGrid::SafeDownCast(all[lowest])
+      ->GetFieldData()
+      ->ShallowCopy(carrier->GetFieldData());
 }
 
 /**
@@ -328,8 +315,8 @@ bool MergeBlock(
         for (int i = e[0]; i <= e[1]; ++i)
           covered[IndexIn(whole, i, j, k, false)] = 1;
     auto* g = vtkStructuredGrid::SafeDownCast(pieces[r]);
-    if (!ArraysDiffer(g->GetPointData(), first->GetPointData()).empty() ||
-      !ArraysDiffer(g->GetCellData(), first->GetCellData()).empty())
+    if (!SameArrays(g->GetPointData(), first->GetPointData()) ||
+      !SameArrays(g->GetCellData(), first->GetCellData()))
     {
       error = "the pieces carry different arrays";
       return false;
@@ -441,7 +428,7 @@ int vtkCurviFlowGatherPieces::RequestData(
     return 1;
   }
   // Blocks: the same slot on every rank (missing slots are empty pieces).
-  std::vector<vtkDataObject*> slots = LeafSlots(input);
+  std::vector<vtkDataObject*> slots = curviflow::LeavesOf(input, true);
   const int mine = static_cast<int>(slots.size());
   int most = mine;
   c->AllReduce(&mine, &most, 1, vtkCommunicator::MAX_OP);

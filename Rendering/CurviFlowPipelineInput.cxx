@@ -46,7 +46,7 @@ bool PipelineInput::IsDistributed() const
 
 bool PipelineInput::IsHelper() const
 {
-  return this->IsDistributed() && this->Controller->GetLocalProcessId() != 0;
+  return this->GridGather->IsHelperRank();
 }
 
 vtkDataObject* PipelineInput::Update(vtkAlgorithmOutput* in, UnsteadyStage& series,
@@ -119,6 +119,17 @@ void PipelineInput::Stamp::Take(vtkAlgorithmOutput* port)
   this->Time = this->Data ? this->Data->GetMTime() : 0;
 }
 
+std::string PipelineInput::Regather(vtkCurviFlowGatherPieces* gather, vtkAlgorithmOutput* in,
+  vtkTrivialProducer* result, Stamp& stamp, const char* what)
+{
+  gather->SetInputConnection(in);
+  gather->Modified();
+  const bool ok = gather->GetExecutive()->Update();
+  result->SetOutput(gather->GetOutputDataObject(0));
+  stamp.Take(in);
+  return ok ? std::string() : std::string(what) + gather->GetLastError() + ".";
+}
+
 vtkAlgorithmOutput* PipelineInput::Gather(
   vtkAlgorithmOutput* in, vtkTextureSeeding* seeding, std::string& error)
 {
@@ -137,27 +148,12 @@ vtkAlgorithmOutput* PipelineInput::Gather(
   int any[3] = { 0, 0, 0 };
   this->Controller->AllReduce(local, any, 3, vtkCommunicator::MAX_OP);
   if (any[0])
-  {
-    this->GridGather->SetInputConnection(in);
-    this->GridGather->Modified();
-    this->GridError = this->GridGather->GetExecutive()->Update()
-      ? std::string()
-      : std::string("The grid's pieces on the MPI ranks do not make a whole grid: ") +
-        this->GridGather->GetLastError() + ".";
-    this->GatheredGrid->SetOutput(this->GridGather->GetOutputDataObject(0));
-    this->GridStamp.Take(in);
-  }
+    this->GridError = this->Regather(this->GridGather, in, this->GatheredGrid, this->GridStamp,
+      "The grid's pieces on the MPI ranks do not make a whole grid: ");
   if (any[2] && any[1])
-  {
-    this->SeedGather->SetInputConnection(seeds ? seeds : this->NoSeeds->GetOutputPort());
-    this->SeedGather->Modified();
-    this->SeedError = this->SeedGather->GetExecutive()->Update()
-      ? std::string()
-      : std::string("The seeds' pieces on the MPI ranks cannot be gathered: ") +
-        this->SeedGather->GetLastError() + ".";
-    this->GatheredSeeds->SetOutput(this->SeedGather->GetOutputDataObject(0));
-    this->SeedStamp.Take(seeds);
-  }
+    this->SeedError = this->Regather(this->SeedGather,
+      seeds ? seeds : this->NoSeeds->GetOutputPort(), this->GatheredSeeds, this->SeedStamp,
+      "The seeds' pieces on the MPI ranks cannot be gathered: ");
   if (any[2])
     seeding->SetSeedConnection(this->GatheredSeeds->GetOutputPort());
   error = this->IsHelper()     ? std::string()

@@ -90,6 +90,10 @@ private:
     bool Changed(vtkAlgorithmOutput* port) const;
     void Take(vtkAlgorithmOutput* port);
   };
+  /// @p gather run on @p in (collective), its output into @p result, @p stamp taken; "" or
+  /// @p what followed by the gather's error.
+  std::string Regather(vtkCurviFlowGatherPieces* gather, vtkAlgorithmOutput* in,
+    vtkTrivialProducer* result, Stamp& stamp, const char* what);
   Stamp GridStamp, SeedStamp;
   vtkAlgorithmOutput* SeedSource = nullptr; ///< the seeds given to the seeding
   std::string GridError, SeedError;

@@ -100,6 +100,7 @@ vtkCurviFlowPipeline::vtkCurviFlowPipeline()
   this->Internals->Walls->VisibilityOff();
   this->Volume->SetMapper(this->Mapper);
   this->Volume->SetProperty(this->Property);
+  this->SetVisibility(this->Visibility); // (hidden on a helper rank under MPI)
 }
 
 vtkCurviFlowPipeline::~vtkCurviFlowPipeline() = default;
@@ -511,11 +512,7 @@ bool vtkCurviFlowPipeline::Update()
   curviflow::PipelineReport& r = this->Internals->Report;
   vtkDataObject* input = this->UpdateInput();
   if (!input)
-  {
-    this->Volume->SetVisibility(false); // (a helper rank draws nothing)
-    this->UpdateWallsVisibility();
-    return this->LastError.empty() && this->Internals->In.IsHelper();
-  }
+    return this->LastError.empty() && this->Internals->In.IsHelper(); // (a helper draws nothing)
   // The texture's size: the factor given (checked against the budget first), or from the
   // screen after a first resample at one texel per node (the last sizing kept while it holds).
   const bool fromScreen = this->SamplingFactor <= 0.0 && this->Internals->Renderer;
