@@ -366,11 +366,11 @@ void Usage()
     << "); a texture\n"
        "                          above it is scaled down (from the screen) or refused (--factor)\n"
        "  --time-budget S         seconds of advection the screen-sized texture may take,\n"
-       "                          from the cost of a step measured on this machine (default "
+       "                          at a nominal cost of a step (the same every run) (default "
     << d.TimeBudget
     << ";\n"
        "                          0: no limit)\n"
-       "  --backend B             auto (default: the faster of the two, measured, for a still\n"
+       "  --backend B             auto (default: the nominally faster of the two for a still\n"
        "                          picture; the GPU for frames), gpu or cpu\n"
        "  --steps N               advection steps before the first frame (default "
     << d.Steps

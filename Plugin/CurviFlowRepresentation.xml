@@ -13,7 +13,7 @@
         <DoubleRangeDomain name="range" min="0" max="64"/>
         <Documentation>Texels per grid cell along every axis; 0 (the default): from the view, a
           texel per pixel of the cells' size on the screen within the memory and time budgets
-          (measured on this machine), sized again only when the view's factors move by half.</Documentation>
+          (at a nominal cost of a step: the same picture every run), sized again only when the view's factors move by half.</Documentation>
       </DoubleVectorProperty>
       <StringVectorProperty name="PipelineError" command="GetLastError" information_only="1">
         <SimpleStringInformationHelper/>
@@ -90,7 +90,7 @@
           <Entry value="1" text="GPU"/>
           <Entry value="2" text="Automatic"/>
         </EnumerationDomain>
-        <Documentation>Automatic (the faster on this machine; the GPU while animating), GPU
+        <Documentation>Automatic (the nominally faster on this machine's kind of GPU; the GPU while animating), GPU
           (CPU fall-back with a warning) or CPU.</Documentation>
       </IntVectorProperty>
       <DoubleVectorProperty name="TextureOpacity" command="SetTextureOpacity"

@@ -7,15 +7,20 @@
 #include "vtkCurvilinearTextureSizer.h"
 #include "vtkDataObject.h"
 #include "vtkExecutive.h"
+#include "vtkGPUTextureAdvector.h"
 #include "vtkImageData.h"
 #include "vtkNew.h"
 #include "vtkOpenGLTextureAdvection.h"
+#include "vtkSMPTools.h"
 #include "vtkTextureAdvection.h"
 #include "vtkTimerLog.h"
 
 #include <algorithm>
+#include <cmath>
+#include <cstdlib>
 #include <sstream>
 #include <string>
+#include <thread>
 #include <vector>
 
 namespace curviflow
@@ -29,10 +34,23 @@ constexpr int LongProbeFactor = 5;
 /// than the short one, or makes MaximumProbeSteps.
 constexpr double MinimumProbeSeconds = 0.1;
 constexpr int MaximumProbeSteps = 1250;
-/// The share of the time budget the sizing plans for: a larger texture costs more per texel
-/// than the small one measured (its textures leave the caches).
-constexpr double TimeBudgetShare = 0.6;
+/// The share of the time budget the sizing plans for (the rest: the model's error).
+constexpr double TimeBudgetShare = 0.8;
 
+/// The nominal costs of one sub-step of one back-trace of one texel on one thread, and of a
+/// step's fixed work (NominalStepCost), per CostBackend. Calibrated with BenchStepCost on the
+/// reference machine (docs/curviflow-render.md); the hardware GPU's are an assumption.
+struct BackendCost
+{
+  double SubStepSeconds;
+  double PassSeconds;
+  const char* Name;
+};
+constexpr BackendCost Costs[] = {
+  { 300e-9, 0.0, "the CPU path" },
+  { 700e-9, 30e-3, "a software rasteriser" },
+  { 1e-9, 1e-4, "a GPU" },
+};
 /// Seconds of one Update of @p adv at @p steps steps (its warnings, e.g. that so few steps
 /// hardly move the texture, are not the user's concern); negative when it fails.
 double TimeRun(vtkTextureAdvection* adv, int steps)
@@ -65,9 +83,15 @@ std::string SizingReport::Summary() const
     << this->PixelsPerTexel << " px per texel";
   if (this->LimitedByMemory)
     s << ", scaled down to the memory budget";
-  if (this->LimitedByTime)
-    s << ", scaled down to the time budget (" << this->TimeBudget << " s at a measured "
-      << this->StepSeconds * 1e9 << " ns per texel-step)";
+  if (this->StepSeconds > 0.0)
+  {
+    s << (this->LimitedByTime ? ", scaled down to" : ", within") << " the time budget ("
+      << this->TimeBudget << " s at a nominal " << this->StepSeconds * 1e9 << " ns per texel-step";
+    if (this->PassSeconds > 0.0)
+      s << " and " << this->PassSeconds * 1e3 << " ms a step";
+    s << ": " << this->CostRule << "; at the probe's " << this->ProbeTexels
+      << " texels, growing with the factor up to x" << this->MaximumGrowth << ")";
+  }
   return s.str();
 }
 
@@ -97,42 +121,125 @@ double MeasureStepCost(vtkTextureAdvection* adv, long long texels, std::string& 
   return std::max(perStep / std::max(texels, 1LL), FloorSeconds);
 }
 
-double ChooseBackend(vtkOpenGLTextureAdvection* adv, long long texels, const std::string& choice,
-  bool still, std::string& why, std::string& error)
+StepCost NominalStepCost(CostBackend backend, int threads, double subSteps, int tracesPerStep)
 {
+  const BackendCost& c = Costs[static_cast<int>(backend)];
+  threads = backend == CostBackend::HardwareGPU ? 1 : std::max(threads, 1);
+  subSteps = std::max(subSteps, 1.0);
+  tracesPerStep = std::max(tracesPerStep, 1);
+  StepCost cost;
+  cost.TexelSeconds = c.SubStepSeconds * subSteps * tracesPerStep / threads;
+  cost.PassSeconds = c.PassSeconds;
+  std::ostringstream s;
+  s << subSteps << " sub-steps per texel x " << tracesPerStep << " back-trace"
+    << (tracesPerStep > 1 ? "s" : "") << " x " << c.SubStepSeconds * 1e9 << " ns on " << c.Name;
+  if (backend != CostBackend::HardwareGPU)
+    s << " / " << threads << " thread" << (threads > 1 ? "s" : "");
+  cost.Rule = s.str();
+  return cost;
+}
+
+namespace
+{
+/// The threads of a software rasteriser: Mesa's LP_NUM_THREADS, else the CPU's cores.
+int RasterizerThreads()
+{
+  const char* env = std::getenv("LP_NUM_THREADS");
+  const int given = env ? std::atoi(env) : 0;
+  return given > 0 ? given : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+}
+
+/// Back-traces per texel and step of @p adv's scheme (MacCormack traces forward and back).
+int TracesPerStep(vtkTextureAdvection* adv)
+{
+  return adv->GetScheme() == vtkTextureAdvection::MACCORMACK ? 2 : 1;
+}
+
+/**
+ * The most texels @p request's time budget allows (0: no limit). The cost of a texel-step
+ * grows with the texture: a texel's sub-steps count its travel in texels, so they grow with
+ * the factor of the texture over the probe's, (texels / probe texels)^(1/3), up to the
+ * request's MaximumGrowth (the sub-step cap). At least one texel: a budget that the steps'
+ * fixed costs exhaust takes the smallest texture.
+ */
+long long TimeTexels(const SizingRequest& request)
+{
+  if (request.TimeBudget <= 0.0 || request.StepSeconds <= 0.0 || request.Steps <= 0)
+    return 0;
+  const double perStep = TimeBudgetShare * request.TimeBudget / request.Steps;
+  const double flat = std::max(perStep - request.PassSeconds, 0.0) / request.StepSeconds;
+  const double probe = static_cast<double>(std::max(request.ProbeTexels, 1LL));
+  double texels = flat;
+  if (flat > probe)
+  {
+    // texels * (texels / probe)^(1/3) = flat, unless the growth reaches its cap first.
+    texels = std::pow(flat, 0.75) * std::pow(probe, 0.25);
+    const double growth = std::cbrt(texels / probe);
+    if (growth > request.MaximumGrowth)
+      texels = flat / request.MaximumGrowth;
+  }
+  return std::max(1LL, static_cast<long long>(texels));
+}
+
+/// Seconds of a whole run of @p steps steps on @p texels texels at @p cost.
+double RunSeconds(const StepCost& cost, double texels, int steps)
+{
+  return steps * (cost.PassSeconds + texels * cost.TexelSeconds);
+}
+} // namespace
+
+bool ChooseBackend(vtkOpenGLTextureAdvection* adv, long long texels, const std::string& choice,
+  bool still, StepCost& cost, std::string& why, std::string& error)
+{
+  // The probe: one step on the backend asked for (auto: the GPU, where it is usable).
+  adv->SetBackend(
+    choice == "cpu" ? vtkOpenGLTextureAdvection::CPU : vtkOpenGLTextureAdvection::GPU);
+  const int steps = adv->GetNumberOfSteps();
+  const bool ran = TimeRun(adv, 1) >= 0.0;
+  adv->SetNumberOfSteps(steps);
+  if (!ran)
+  {
+    error = "the texture advection failed (its one-step probe)";
+    return false;
+  }
+  const double subSteps = std::max(adv->GetLastSubStepMean(), 1.0);
+  const int traces = TracesPerStep(adv);
+  const bool onGPU = std::string(adv->GetLastBackend()) == "GPU";
+  const bool software = onGPU && adv->GetAdvector()->IsSoftwareRasterizer();
+  const StepCost cpu =
+    NominalStepCost(CostBackend::CPU, vtkSMPTools::GetEstimatedNumberOfThreads(), subSteps, traces);
+  const StepCost gpu =
+    NominalStepCost(software ? CostBackend::SoftwareGPU : CostBackend::HardwareGPU,
+      software ? RasterizerThreads() : 1, subSteps, traces);
+  why.clear();
+  cost.MaximumGrowth = std::max(adv->GetMaximumSubSteps() / subSteps, 1.0);
   if (choice != "auto" || !still)
   {
-    adv->SetBackend(
-      choice == "cpu" ? vtkOpenGLTextureAdvection::CPU : vtkOpenGLTextureAdvection::GPU);
+    const double growth = cost.MaximumGrowth;
+    cost = onGPU ? gpu : cpu;
+    cost.MaximumGrowth = growth;
     why = choice == "auto" ? " (auto: frames continue on the GPU)" : "";
-    return MeasureStepCost(adv, texels, error);
+    return true;
   }
-  adv->SetBackend(vtkOpenGLTextureAdvection::GPU);
-  const double gpu = MeasureStepCost(adv, texels, error);
-  const bool ranOnGPU = std::string(adv->GetLastBackend()) == "GPU";
-  adv->SetBackend(vtkOpenGLTextureAdvection::CPU);
-  const double cpu = MeasureStepCost(adv, texels, error);
-  if (gpu < 0.0 || cpu < 0.0)
-  {
-    return -1.0;
-  }
+  // A still picture: the nominally faster, compared on the probe's texels over 100 steps.
+  constexpr int CompareSteps = 100;
+  const double n = static_cast<double>(std::max(texels, 1LL));
+  const bool gpuFaster =
+    onGPU && RunSeconds(gpu, n, CompareSteps) < RunSeconds(cpu, n, CompareSteps);
   std::ostringstream s;
-  s << " (auto: measured " << cpu * 1e9 << " ns per texel-step on the CPU, ";
-  if (!ranOnGPU)
-  {
-    s << "no usable GPU)";
-  }
+  s << " (auto: nominally " << cpu.TexelSeconds * 1e9 << " ns per texel-step on the CPU, ";
+  if (!onGPU)
+    s << "no usable GPU: " << adv->GetAdvector()->GetLastError() << ")";
   else
-  {
-    s << gpu * 1e9 << " on the GPU)";
-  }
+    s << gpu.TexelSeconds * 1e9 << " ns and " << gpu.PassSeconds * 1e3 << " ms a step on "
+      << (software ? "the software rasteriser " : "the GPU ")
+      << adv->GetAdvector()->GetRendererName() << ")";
   why = s.str();
-  if (ranOnGPU && gpu < cpu)
-  {
-    adv->SetBackend(vtkOpenGLTextureAdvection::GPU);
-    return gpu;
-  }
-  return cpu;
+  adv->SetBackend(gpuFaster ? vtkOpenGLTextureAdvection::GPU : vtkOpenGLTextureAdvection::CPU);
+  const double growth = cost.MaximumGrowth;
+  cost = gpuFaster ? gpu : cpu;
+  cost.MaximumGrowth = growth;
+  return true;
 }
 
 bool FactorsFromScreen(vtkDataObject* input, vtkRenderer* ren, const SizingRequest& request,
@@ -148,12 +255,7 @@ bool FactorsFromScreen(vtkDataObject* input, vtkRenderer* ren, const SizingReque
   }
   const bool byMemory = sizer->GetBudgetLimited();
   const long long memoryTexels = sizer->GetTexelCount();
-  long long timeTexels = 0;
-  if (request.TimeBudget > 0.0 && request.StepSeconds > 0.0 && request.Steps > 0)
-  {
-    timeTexels = static_cast<long long>(TimeBudgetShare * request.TimeBudget /
-      (request.StepSeconds * static_cast<double>(request.Steps)));
-  }
+  const long long timeTexels = TimeTexels(request);
   report.LimitedByTime = false;
   if (timeTexels > 0 && timeTexels < memoryTexels)
   {
@@ -171,6 +273,10 @@ bool FactorsFromScreen(vtkDataObject* input, vtkRenderer* ren, const SizingReque
   report.BudgetMiB = request.MemoryBudget;
   report.LimitedByMemory = byMemory && !report.LimitedByTime;
   report.StepSeconds = request.StepSeconds;
+  report.PassSeconds = request.PassSeconds;
+  report.CostRule = request.CostRule;
+  report.ProbeTexels = request.ProbeTexels;
+  report.MaximumGrowth = request.MaximumGrowth;
   report.TimeBudget = request.TimeBudget;
   return true;
 }
@@ -236,9 +342,14 @@ bool ScreenSizing::Size(vtkDataObject* input, vtkRenderer* ren, SizingRequest re
   this->Valid = false;
   if (request.TimeBudget > 0.0)
   {
-    request.StepSeconds = ChooseBackend(adv, texels, backend, still, chosen, error);
-    if (request.StepSeconds < 0.0)
+    StepCost cost;
+    if (!ChooseBackend(adv, texels, backend, still, cost, chosen, error))
       return false;
+    request.StepSeconds = cost.TexelSeconds;
+    request.PassSeconds = cost.PassSeconds;
+    request.CostRule = cost.Rule;
+    request.ProbeTexels = texels;
+    request.MaximumGrowth = cost.MaximumGrowth;
   }
   if (!FactorsFromScreen(input, ren, request, factors, report))
   {
@@ -250,6 +361,7 @@ bool ScreenSizing::Size(vtkDataObject* input, vtkRenderer* ren, SizingRequest re
   this->Time = input->GetMTime();
   this->Request = request;
   this->Backend = backend;
+  this->Chosen = adv->GetBackend();
   std::copy(factors, factors + 3, this->Factors);
   return true;
 }

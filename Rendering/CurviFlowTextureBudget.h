@@ -2,8 +2,10 @@
 /**
  * @file CurviFlowTextureBudget.h
  * @brief vtkCurviFlowPipeline's texture size: from the screen (vtkCurvilinearTextureSizer)
- * within a memory budget and a time budget measured on this machine, or an explicit factor
- * checked against the memory budget; the backend that advects faster here.
+ * within a memory budget and a time budget, or an explicit factor checked against the memory
+ * budget; and the backend. The time budget is turned into texels by a nominal cost of a step
+ * (NominalStepCost), never by a timing, so that the same command on the same machine gives
+ * the same texture and the same picture whatever the load.
  */
 #ifndef CurviFlowTextureBudget_h
 #define CurviFlowTextureBudget_h
@@ -32,17 +34,49 @@ struct CURVIFLOWRENDERING_EXPORT SizingReport
   long long Texels = 0;
   double MiB = 0.0, BudgetMiB = 0.0;
   bool LimitedByMemory = false, LimitedByTime = false;
-  double StepSeconds = 0.0; ///< measured seconds per texel-step (0: not measured)
+  double StepSeconds = 0.0; ///< nominal seconds per texel-step (0: no time budget)
+  double PassSeconds = 0.0; ///< nominal seconds per step besides the texels'
   double TimeBudget = 0.0;
+  std::string CostRule; ///< how the nominal cost came about (NominalStepCost)
+  long long ProbeTexels = 0;
+  double MaximumGrowth = 1.0;
   std::string Summary() const;
 };
 
+/// Where an advection runs, for its nominal cost.
+enum class CostBackend
+{
+  CPU,         ///< the CPU path (vtkSMPTools' threads)
+  SoftwareGPU, ///< OpenGL rasterised on the CPU's cores (Mesa's llvmpipe and the like)
+  HardwareGPU  ///< OpenGL on a graphics processor
+};
+
+/// The nominal cost of an advection step: PassSeconds + texels * TexelSeconds.
+struct StepCost
+{
+  double TexelSeconds = 0.0;  ///< per texel
+  double PassSeconds = 0.0;   ///< per step, whatever the texels (a GPU pass's fixed cost)
+  std::string Rule;           ///< the rule's terms, for the report
+  double MaximumGrowth = 1.0; ///< the most TexelSeconds grows by on a finer texture
+};
+
 /**
- * Seconds per texel and step of @p adv as configured, on its input of @p texels texels: the
- * difference of a short and a longer run, per step and texel (so that set-up costs cancel);
- * negative (with @p error) when a run fails. NumberOfSteps is restored.
+ * The nominal cost of a step on @p backend with @p threads threads (the CPU's SMP threads, a
+ * software rasteriser's; a hardware GPU's are ignored) at @p subSteps sub-steps per texel (the mean; at least 1) and
+ * @p tracesPerStep back-traces per texel and step (the scheme's): a cost per sub-step and
+ * thread per backend, calibrated on a reference machine (docs/curviflow-render.md), so the
+ * same run always gets the same cost.
  */
-double MeasureStepCost(vtkTextureAdvection* adv, long long texels, std::string& error);
+StepCost NominalStepCost(CostBackend backend, int threads, double subSteps, int tracesPerStep);
+
+/**
+ * Seconds per texel and step of @p adv as configured, on its input of @p texels texels,
+ * measured: the difference of a short and a longer run, per step and texel (set-up costs
+ * cancel); negative (with @p error) when a run fails. NumberOfSteps is restored. For the
+ * benchmarks that check NominalStepCost, not for sizing.
+ */
+CURVIFLOWRENDERING_EXPORT double MeasureStepCost(
+  vtkTextureAdvection* adv, long long texels, std::string& error);
 
 /// The budgets and the cost the sizing works with.
 struct SizingRequest
@@ -51,18 +85,24 @@ struct SizingRequest
   double MemoryBudget = 512.0; ///< MiB
   double TimeBudget = 0.0;     ///< seconds of advection; 0: none
   double StepSeconds = 0.0;    ///< seconds per texel-step (with TimeBudget)
+  double PassSeconds = 0.0;    ///< seconds per step besides the texels'
+  std::string CostRule;        ///< how StepSeconds came about
+  long long ProbeTexels = 0;   ///< the texels StepSeconds holds for (finer ones cost more)
+  double MaximumGrowth = 1.0;  ///< the most StepSeconds grows by on a finer texture
   int Steps = 0;               ///< advection steps the run makes (first picture and frames)
 };
 
 /**
- * The cost of a step per texel (MeasureStepCost) of the backend @p adv will run, which
- * @p choice picks: "gpu" or "cpu" that one; "auto" measures both for a still picture
- * (@p still) and keeps the faster (an OpenGL that rasterises on the CPU cores, such as Mesa's
- * llvmpipe, is often slower than the CPU path), and the GPU for frames (they continue on the
- * GPU). @p why says what was chosen and why. Negative (with a message) when a run fails.
+ * The nominal cost of a step (NominalStepCost) of the backend @p adv will run, which
+ * @p choice picks: "gpu" or "cpu" that one; "auto" for a still picture (@p still) the
+ * nominally faster of the two on @p adv's input of @p texels texels (an OpenGL that rasterises on
+ * the CPU's cores, such as Mesa's llvmpipe, may be slower than the CPU path), and the GPU for
+ * frames (they continue on the GPU). A one-step probe run of @p adv gives the sub-steps per texel
+ * and whether the GPU is usable and in hardware. @p why says what was chosen and why. False (with a
+ * message) when the probe fails.
  */
-double ChooseBackend(vtkOpenGLTextureAdvection* adv, long long texels, const std::string& choice,
-  bool still, std::string& why, std::string& error);
+bool ChooseBackend(vtkOpenGLTextureAdvection* adv, long long texels, const std::string& choice,
+  bool still, StepCost& cost, std::string& why, std::string& error);
 
 /**
  * Per-axis sampling factors into @p factors that resolve @p input as @p ren's camera shows
@@ -74,11 +114,11 @@ bool FactorsFromScreen(vtkDataObject* input, vtkRenderer* ren, const SizingReque
 
 /**
  * The texture sized from the screen, kept from one update to the next (vtkCurviFlowPipeline,
- * the ParaView representation's every render): Size measures the step cost (ChooseBackend,
+ * the ParaView representation's every render): Size takes the step cost (ChooseBackend,
  * with a time budget) and sizes (FactorsFromScreen); Keep, for the same input (object and
  * modification time), request and backend, keeps those factors while the view's stay within
  * defaults::ResizeRatio of them on every axis, and adopts the view's beyond it without
- * measuring again.
+ * another probe.
  */
 class CURVIFLOWRENDERING_EXPORT ScreenSizing
 {
@@ -86,13 +126,16 @@ public:
   /// True (with @p factors and, when they changed, @p report) when the last sizing holds.
   bool Keep(vtkDataObject* input, vtkRenderer* ren, const SizingRequest& request,
     const std::string& backend, double factors[3], SizingReport& report);
-  /// Measures (on @p adv's input of @p texels texels, @p backend's choice, @p still) and sizes
-  /// anew; false (with @p error) when a run fails or nothing fits the memory budget.
+  /// Chooses the backend and its cost (@p adv, @p backend's choice, @p still) and sizes
+  /// anew; false (with @p error) when the probe fails or nothing fits the memory budget.
   bool Size(vtkDataObject* input, vtkRenderer* ren, SizingRequest request,
     const std::string& backend, vtkOpenGLTextureAdvection* adv, long long texels, bool still,
     double factors[3], SizingReport& report, std::string& chosen, std::string& error);
   /// Forgets the last sizing.
   void Reset() { this->Valid = false; }
+  /// The backend (vtkOpenGLTextureAdvection::BackendType) the last Size chose; -1 when none
+  /// holds. An automatic choice keeps it for the updates that keep the sizing.
+  int GetChosenBackend() const { return this->Valid ? this->Chosen : -1; }
 
 private:
   bool Valid = false;
@@ -101,6 +144,7 @@ private:
   SizingRequest Request;
   std::string Backend;
   double Factors[3] = { 1.0, 1.0, 1.0 };
+  int Chosen = -1;
 };
 
 /// True when @p factor texels per cell fit @p memoryBudget MiB; else false with @p error.

@@ -9,6 +9,7 @@
 #include <vtksys/SystemTools.hxx>
 
 #include <algorithm>
+#include <cctype>
 #include <chrono>
 #include <cstdlib>
 #include <map>
@@ -190,6 +191,7 @@ bool vtkCurviFlowGPUContext::Initialize()
   std::ostringstream s;
   s << "OpenGL " << this->Major << "." << this->Minor;
   const char* renderer = reinterpret_cast<const char*>(glGetString(GL_RENDERER));
+  this->Renderer = renderer ? renderer : "";
   s << " (" << (renderer ? renderer : "unknown renderer") << "), 3D textures up to "
     << this->Max3DTextureSize;
   if (this->Major * 10 + this->Minor < 32)
@@ -242,4 +244,20 @@ void vtkCurviFlowGPUContext::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "OpenGLMinorVersion: " << this->Minor << "\n";
   os << indent << "Maximum3DTextureSize: " << this->Max3DTextureSize << "\n";
   os << indent << "Status: " << this->Status << "\n";
+  os << indent << "RendererName: " << this->Renderer
+     << (this->IsSoftwareRasterizer() ? " (software)" : "") << "\n";
+}
+
+bool vtkCurviFlowGPUContext::IsSoftwareRendererName(const std::string& renderer)
+{
+  std::string lower(renderer);
+  std::transform(lower.begin(), lower.end(), lower.begin(),
+    [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  for (const char* name :
+    { "llvmpipe", "softpipe", "swrast", "lavapipe", "swr", "software rasterizer", "gdi generic" })
+  {
+    if (lower.find(name) != std::string::npos)
+      return true;
+  }
+  return false;
 }

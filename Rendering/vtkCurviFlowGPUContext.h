@@ -60,6 +60,13 @@ public:
   int GetOpenGLMajorVersion() const { return this->Major; }
   int GetOpenGLMinorVersion() const { return this->Minor; }
   int GetMaximum3DTextureSize() const { return this->Max3DTextureSize; }
+  /// GL_RENDERER ("" before a successful Initialize()).
+  const char* GetRendererName() const { return this->Renderer.c_str(); }
+  /// True when the renderer rasterises on the CPU's cores (Mesa's llvmpipe, softpipe, swrast;
+  /// lavapipe; OpenSWR; Microsoft's GDI renderer), decided from GL_RENDERER.
+  bool IsSoftwareRasterizer() const { return IsSoftwareRendererName(this->Renderer); }
+  /// The rule of IsSoftwareRasterizer, for a GL_RENDERER string.
+  static bool IsSoftwareRendererName(const std::string& renderer);
   ///@}
 
   /// Make the context current again (after other windows rendered). False when unusable.
@@ -96,6 +103,7 @@ protected:
   int Max3DTextureSize = 0;
   int MinimumTextureSize = 256;
   std::string Status = "not initialized";
+  std::string Renderer;
 
 private:
   vtkCurviFlowGPUContext(const vtkCurviFlowGPUContext&) = delete;

@@ -412,8 +412,12 @@ void vtkCurviFlowPipeline::ConfigureAdvection(vtkDataObject* input)
   adv->SetNumberOfSteps(this->Internals->Unsteady.IsSeries() ? 0 : this->NumberOfSteps);
   adv->SetTimeStep(this->TimeStep);
   adv->SetContinuousInjection(this->ContinuousInjection);
-  adv->SetBackend(
-    this->Backend == CPU ? vtkOpenGLTextureAdvection::CPU : vtkOpenGLTextureAdvection::GPU);
+  // (Automatic: a still picture keeps the backend its sizing chose; frames run on the GPU.)
+  const int chosen = this->Internals->Sizing.GetChosenBackend();
+  adv->SetBackend(this->Backend == CPU ? vtkOpenGLTextureAdvection::CPU
+      : this->Backend == AUTOMATIC && !this->Animated && chosen >= 0
+      ? chosen
+      : vtkOpenGLTextureAdvection::GPU);
 }
 
 curviflow::SizingRequest vtkCurviFlowPipeline::SizingRequest() const

@@ -68,6 +68,16 @@ vtkOpenGLRenderWindow* vtkGPUTextureAdvector::Context()
   return vtkOpenGLRenderWindow::SafeDownCast(this->GPU->GetRenderWindow());
 }
 
+const char* vtkGPUTextureAdvector::GetRendererName() const
+{
+  return this->GPU->IsUsable() ? this->GPU->GetRendererName() : "";
+}
+
+bool vtkGPUTextureAdvector::IsSoftwareRasterizer() const
+{
+  return this->GPU->IsUsable() && this->GPU->IsSoftwareRasterizer();
+}
+
 bool vtkGPUTextureAdvector::Initialize()
 {
   return this->Context() != nullptr;

@@ -175,6 +175,11 @@ public:
   /// Why the last call failed.
   const char* GetLastError() const { return this->LastError.c_str(); }
 
+  /// GL_RENDERER of the context after a successful Initialize() (else ""), and whether it
+  /// rasterises on the CPU's cores (vtkCurviFlowGPUContext::IsSoftwareRasterizer).
+  const char* GetRendererName() const;
+  bool IsSoftwareRasterizer() const;
+
   /// Release textures, framebuffer and shader.
   void ReleaseGraphicsResources(vtkWindow* window);
 

@@ -119,8 +119,7 @@ endif ()
 
 # The defaults on a grid of the kind that broke them (the synthetic delta wing, graded 1e4 : 1,
 # a singular apex line): the view, the run in body lengths, the animation, a rake's reach and
-# winding against vtkStreamTracer. Alone (RUN_SERIAL): at its defaults the texture's size comes
-# from a step cost measured at run time (the time budget), which concurrent tests disturb.
+# winding against vtkStreamTracer.
 if (CURVIFLOW_PYTHON_PACKAGE_DIR)
   add_test(NAME CurviFlow::Example-curviflow-render-delta-wing
     COMMAND "${CURVIFLOW_PYTHON_EXECUTABLE}"
@@ -128,14 +127,26 @@ if (CURVIFLOW_PYTHON_PACKAGE_DIR)
       "${CMAKE_BINARY_DIR}/Testing/Temporary/delta-wing")
   set_tests_properties(CurviFlow::Example-curviflow-render-delta-wing PROPERTIES
     ENVIRONMENT "PYTHONPATH=${CURVIFLOW_PYTHON_PACKAGE_DIR}"
-    SKIP_RETURN_CODE 125 LABELS "CurviFlow::Examples" RUN_SERIAL TRUE)
+    SKIP_RETURN_CODE 125 LABELS "CurviFlow::Examples")
 endif ()
 
-# --backend auto measures both backends for a still picture and says which ran and why;
+# Four curviflow-render runs at once under one X server give the lone run's picture byte for
+# byte: the texture's size within the time budget (2 s: it binds) and the backend follow a
+# rule, not timings under the load.
+if (CURVIFLOW_PYTHON_EXECUTABLE)
+  add_test(NAME CurviFlow::Example-curviflow-render-same-picture-under-load
+    COMMAND "${CURVIFLOW_PYTHON_EXECUTABLE}" "${PROJECT_SOURCE_DIR}/Testing/TestConcurrentRuns.py"
+      "${CMAKE_BINARY_DIR}/Testing/Temporary/same-picture" 4 curviflow.png --
+      $<TARGET_FILE:curviflow-render> --size 200 150 --steps 24 --time-budget 2 --out @OUT@)
+  set_tests_properties(CurviFlow::Example-curviflow-render-same-picture-under-load PROPERTIES
+    SKIP_RETURN_CODE 125 LABELS "CurviFlow::Examples" TIMEOUT 600)
+endif ()
+
+# --backend auto takes the nominally faster backend for a still picture and says which ran and why;
 # --backend cpu runs the CPU path.
 curviflow_add_output_test(NAME CurviFlow::Example-curviflow-render-backend-auto
   COMMAND curviflow-render --size 160 120 --steps 8 --out "${CMAKE_BINARY_DIR}/Testing/Temporary/backend-auto"
-  MATCH "on the (CPU|GPU) \\(auto: measured [0-9.e+]+ ns per texel-step on the CPU, ([0-9.e+]+ on the GPU|no usable GPU)\\)"
+  MATCH "on the (CPU|GPU) \\(auto: nominally [0-9.e+]+ ns per texel-step on the CPU, ([0-9.e+]+ ns and [0-9.e+]+ ms a step on the (software rasteriser|GPU) [^)]*|no usable GPU)\\)"
   LABELS "CurviFlow::Examples")
 curviflow_add_output_test(NAME CurviFlow::Example-curviflow-render-backend-cpu
   COMMAND curviflow-render --size 160 120 --steps 8 --backend cpu --frames 2 --out "${CMAKE_BINARY_DIR}/Testing/Temporary/backend-cpu"

@@ -27,10 +27,8 @@ from vtkmodules.vtkFiltersFlowPaths import vtkStreamTracer
 from vtkmodules.vtkIOImage import vtkPNGReader
 from vtkmodules.vtkIOXML import vtkXMLMultiBlockDataReader, vtkXMLStructuredGridWriter
 
-# The motion between frames varies with the texture's size, which the time budget takes from a
-# step cost measured at run time: 0.86 to 1.29 grey levels for 27 to 34 texels along i
-# (--memory-budget 3.6 to 4.6 MiB without a time budget, 2026-12-24, the 2-core VM); a still
-# animation gives 0.
+# The motion between frames at the defaults: 1.43 and 1.27 grey levels (2026-12-24, the 2-core
+# VM; the texture's size follows the time budget's nominal rule); a still animation gives 0.
 MIN_FRAME_LEVELS = 0.75
 render, out = sys.argv[1], sys.argv[2]
 os.makedirs(out, exist_ok=True)
@@ -49,10 +47,8 @@ def fail(message):
     sys.exit(1)
 
 
-# Each render runs in an X server of its own (xvfb-run -a, where present): at the defaults the
-# texture's size comes from a step cost measured at run time, and a server that other tests'
-# GL contexts have worn slows that measurement (the rake's reach fell from 98 % to 78 % after
-# TestAnimationSoak in the same server, 2026-12-24, the 2-core VM; a fresh one: 98 %).
+# Each render runs in an X server of its own (xvfb-run -a, where present): the test does not
+# depend on the state that other tests' GL contexts left in a shared server.
 XVFB = shutil.which("xvfb-run")
 OWN_SERVER = [XVFB, "-a", "-s", "-screen 0 1024x768x24"] if XVFB else []
 

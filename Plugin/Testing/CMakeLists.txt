@@ -40,6 +40,18 @@ endif ()
 if (CURVIFLOW_PVBATCH)
   curviflow_paraview_test(pvbatch-filters
     "${CURVIFLOW_PVBATCH}" "${script}" "${CURVIFLOW_PARAVIEW_PLUGIN_FILE}" "${CURVIFLOW_DATA_DIR}")
+  # Four pvbatch runs at once give the lone run's picture byte for byte (the automatic texture
+  # size and backend follow a rule, not timings under the load).
+  find_package(Python3 COMPONENTS Interpreter)
+  if (Python3_Interpreter_FOUND)
+    curviflow_paraview_test(pvbatch-same-picture-under-load
+      "${Python3_EXECUTABLE}" "${PROJECT_SOURCE_DIR}/Testing/TestConcurrentRuns.py"
+      "${out}/same-picture" 4 picture.png -- "${CURVIFLOW_PVBATCH}"
+      "${CMAKE_CURRENT_SOURCE_DIR}/TestPluginSamePicture.py" "${CURVIFLOW_PARAVIEW_PLUGIN_FILE}"
+      "${CURVIFLOW_DATA_DIR}" @OUT@)
+    set_tests_properties(CurviFlow::ParaView-pvbatch-same-picture-under-load PROPERTIES
+      TIMEOUT 600)
+  endif ()
   if (CURVIFLOW_MPIEXEC)
     set(mpi "${CURVIFLOW_MPIEXEC}" --allow-run-as-root --oversubscribe -np 2 "${CURVIFLOW_PVBATCH}")
     curviflow_paraview_test(pvbatch-mpi-filters
@@ -72,7 +84,6 @@ if (CURVIFLOW_PVBATCH)
     endforeach ()
     # A rank lost during a run (it kills itself before the render): the job ends with an
     # error within the script's deadline, no hang.
-    find_package(Python3 COMPONENTS Interpreter)
     if (Python3_Interpreter_FOUND)
       curviflow_paraview_test(pvbatch-mpi-rank-lost
         "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/TestPluginMPIRankLost.py"
@@ -116,8 +127,7 @@ if (CURVIFLOW_PARAVIEW_GUI)
     COMMAND "${CURVIFLOW_PARAVIEW_GUI}" "--script=${CMAKE_CURRENT_SOURCE_DIR}/TestPluginFirstClick.py" --exit
     ENVIRONMENT "CURVIFLOW_PLUGIN_TEST_ARGS=${CURVIFLOW_PARAVIEW_PLUGIN_FILE}|${CURVIFLOW_DATA_DIR}|${out}/gui-first-click|$<TARGET_FILE:curviflow-render>"
     MATCH "PASS" FAIL "FAIL:" "Traceback" SKIP "SKIP:" SKIP_RETURN_CODE 125
-    TIMEOUT 1200 LABELS "CurviFlow::ParaView")
-  set_tests_properties(CurviFlow::ParaView-gui-first-click PROPERTIES RUN_SERIAL TRUE)
+    TIMEOUT 1800 LABELS "CurviFlow::ParaView")
   # The animation: renders that nobody asked for (the plugin's auto-start component). Without
   # them the GUI idles and the test fails by its TIMEOUT (the judge ends the GUI at 95% of it;
   # the script's own time limit needs a Python thread, which the GUI's interpreter does not

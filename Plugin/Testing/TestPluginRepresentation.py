@@ -53,11 +53,7 @@ def main():
     if len(sys.argv) not in (4, 5):
         sys.exit("usage: TestPluginRepresentation.py PLUGIN_FILE DATA_DIR OUT_DIR [BASELINE]")
     plugin, data, out = sys.argv[1:4]
-    xyz = os.path.join(data, "bluntfin", "bluntfinxyz.bin")
-    q = os.path.join(data, "bluntfin", "bluntfinq.bin")
-    if not (os.path.exists(xyz) and os.path.exists(q)):
-        print("SKIP: no blunt fin in", data)
-        sys.exit(125)
+    xyz, q = fin_files(data)
     os.makedirs(out, exist_ok=True)
     LoadPlugin(plugin, remote=False, ns=globals())
     view = GetActiveViewOrCreate("RenderView")
@@ -76,6 +72,16 @@ def main():
             check_properties(rep, view, out, lit)
             check_multiblock(data, out)
     print("PASS")
+
+
+def fin_files(data):
+    """The blunt fin's grid and solution files in @p data; exits 125 (skipped) without them."""
+    xyz = os.path.join(data, "bluntfin", "bluntfinxyz.bin")
+    q = os.path.join(data, "bluntfin", "bluntfinq.bin")
+    if not (os.path.exists(xyz) and os.path.exists(q)):
+        print("SKIP: no blunt fin in", data)
+        sys.exit(125)
+    return xyz, q
 
 
 def show_fin(xyz, q, view):

@@ -10,6 +10,8 @@
 // - sized from the screen (SamplingFactor 0, a renderer), the texture is kept while the view's
 //   factors stay within defaults::ResizeRatio (an Update after a small zoom re-executes
 //   nothing) and sized again beyond it (a larger zoom gives more texels, without measuring);
+// - within a time budget, the texture follows the nominal rule (CheckTimeRule): the same size
+//   every time, texels growing as the budget^(3/4);
 // - the report says what it chose (texture dims = grid dims at factor 1, the seeds' region);
 // - the bad inputs fail with a message: no input, a colour array the grid lacks, seeds outside
 //   the grid, a factor over the memory budget, a grid without volume.
@@ -17,9 +19,11 @@
 #include "CurviFlowPipelineReport.h"
 #include "CurviFlowSeedRegion.h"
 #include "CurviFlowTestMacros.h"
+#include "CurviFlowTextureBudget.h"
 #include "CurviFlowTextureCompare.h"
 #include "FlowScaleKernel.h"
 #include "vtkCToCSpaceResample.h"
+#include "vtkCurviFlowGPUContext.h"
 #include "vtkCurviFlowPipeline.h"
 #include "vtkCurviFlowSeedRegionStage.h"
 #include "vtkCurvilinearFlowSource.h"
@@ -87,6 +91,60 @@ int CheckScreenSizing(vtkStructuredGrid* grid)
   return EXIT_SUCCESS;
 }
 
+/// Texels of a texture sized from a 480 x 320 view of @p grid within @p budget seconds of
+/// @p steps CPU steps.
+long long TimeBudgetTexels(vtkStructuredGrid* grid, double budget, int steps, std::string& report)
+{
+  vtkNew<vtkRenderWindow> window; // (no context: nothing is rendered)
+  window->SetSize(480, 320);
+  vtkNew<vtkRenderer> ren;
+  window->AddRenderer(ren);
+  ren->ResetCamera(grid->GetBounds());
+  vtkNew<vtkCurviFlowPipeline> p;
+  CPUPipeline(p, grid, steps);
+  p->SetSamplingFactor(0.0);
+  p->SetTimeBudget(budget);
+  p->SetRenderer(ren);
+  if (!p->Update())
+    return -1;
+  report = p->GetReportText();
+  return Texels(p);
+}
+
+/**
+ * The time budget's rule (CurviFlowTextureBudget.h): a nominal cost per sub-step, back-trace
+ * and thread, no timing: the same sizing every time; the texels grow as budget^(3/4) (the
+ * texel-step's cost grows with the texture's factor); software rasterisers by their name.
+ */
+int CheckTimeRule(vtkStructuredGrid* grid)
+{
+  using curviflow::CostBackend;
+  const curviflow::StepCost cpu = curviflow::NominalStepCost(CostBackend::CPU, 2, 3.0, 2);
+  const curviflow::StepCost cpu1 = curviflow::NominalStepCost(CostBackend::CPU, 1, 3.0, 2);
+  const curviflow::StepCost hw = curviflow::NominalStepCost(CostBackend::HardwareGPU, 16, 3.0, 2);
+  const curviflow::StepCost hw1 = curviflow::NominalStepCost(CostBackend::HardwareGPU, 1, 3.0, 2);
+  CF_CHECK(std::abs(cpu1.TexelSeconds - 2.0 * cpu.TexelSeconds) < 1e-20 && cpu.PassSeconds == 0.0);
+  CF_CHECK(hw.TexelSeconds == hw1.TexelSeconds && hw.TexelSeconds < cpu.TexelSeconds);
+  CF_CHECK(curviflow::NominalStepCost(CostBackend::SoftwareGPU, 2, 3.0, 2).PassSeconds > 0.0);
+  CF_CHECK(vtkCurviFlowGPUContext::IsSoftwareRendererName("llvmpipe (LLVM 15.0.6, 256 bits)"));
+  CF_CHECK(vtkCurviFlowGPUContext::IsSoftwareRendererName("Gallium 0.4 on softpipe"));
+  CF_CHECK(!vtkCurviFlowGPUContext::IsSoftwareRendererName("NVIDIA H100 PCIe/PCIe/SSE2"));
+  CF_CHECK(!vtkCurviFlowGPUContext::IsSoftwareRendererName("AMD Radeon RX 7900 XTX"));
+  std::string a, b, c;
+  const long long small = TimeBudgetTexels(grid, 0.4, 40, a);
+  const long long again = TimeBudgetTexels(grid, 0.4, 40, b);
+  const long long large = TimeBudgetTexels(grid, 3.2, 40, c);
+  std::cout << "texels within 0.4 s: " << small << " (again " << again << "), within 3.2 s "
+            << large << " (ratio " << double(large) / double(small) << ", 8^(3/4) = 4.76)\n";
+  CF_CHECK(small > 0 && again == small && a == b);
+  CF_CHECK(a.find("scaled down to the time budget (0.4 s at a nominal") != std::string::npos);
+  CF_CHECK(c.find("scaled down to the time budget") != std::string::npos);
+  // (The sizer rounds each axis to whole texels: the ratio within 20 %.)
+  const double ratio = double(large) / double(small);
+  CF_CHECK(ratio > 0.8 * std::pow(8.0, 0.75) && ratio < 1.2 * std::pow(8.0, 0.75));
+  return EXIT_SUCCESS;
+}
+
 /// True when the last error of @p p contains @p text.
 bool Says(vtkCurviFlowPipeline* p, const char* text)
 {
@@ -149,6 +207,7 @@ int TestCurviFlowPipeline(int, char*[])
     defaults->GetTrailBodyLengths() == curviflow::DefaultTrailBodies);
 
   CF_CHECK(CheckScreenSizing(grid) == EXIT_SUCCESS);
+  CF_CHECK(CheckTimeRule(grid) == EXIT_SUCCESS);
 
   // An Update without changes re-executes nothing; Advance on the CPU runs longer.
   vtkDataObject* before = pipeline->GetAdvection()->GetOutputDataObject(0);
