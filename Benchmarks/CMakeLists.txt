@@ -87,3 +87,11 @@ if (TARGET VTK::ParallelMPI)
   vtk_module_autoinit(TARGETS BenchMPIPipeline MODULES CurviFlow::Filters CurviFlow::Rendering
     VTK::RenderingOpenGL2)
 endif ()
+
+# The time budget's nominal step cost against the clock (BenchStepCost.cxx).
+add_executable(BenchStepCost BenchStepCost.cxx)
+target_link_libraries(BenchStepCost PRIVATE CurviFlow::Filters CurviFlow::Rendering
+  VTK::CommonCore VTK::RenderingOpenGL2)
+vtk_module_autoinit(TARGETS BenchStepCost MODULES CurviFlow::Filters CurviFlow::Rendering
+  VTK::RenderingOpenGL2)
+target_sources(BenchStepCost PRIVATE "${PROJECT_SOURCE_DIR}/Testing/Include/CurviFlowHoldDisplay.cxx")

@@ -10,6 +10,7 @@
 
 #include "vtkCellArray.h"
 #include "vtkCellData.h"
+#include "vtkCompositeDataSet.h"
 #include "vtkDataArray.h"
 #include "vtkDoubleArray.h"
 #include "vtkFieldData.h"
@@ -196,6 +197,18 @@ vtkCSpacePathAccuracy::vtkCSpacePathAccuracy()
   this->SetNumberOfInputPorts(2);
   this->SetInputArrayToProcess(
     0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, vtkDataSetAttributes::VECTORS);
+}
+
+int vtkCSpacePathAccuracy::RequestInformation(
+  vtkInformation* request, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  vtkDataObject* input = vtkDataObject::GetData(inputVector[0], 0);
+  if (vtkCompositeDataSet::SafeDownCast(input) && curviflow::LeavesOf(input).empty())
+  {
+    vtkErrorMacro("The input multi-block holds no structured grid: nothing to trace.");
+    return 0;
+  }
+  return this->Superclass::RequestInformation(request, inputVector, outputVector);
 }
 
 int vtkCSpacePathAccuracy::FillInputPortInformation(int port, vtkInformation* info)

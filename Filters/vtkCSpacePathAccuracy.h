@@ -20,6 +20,7 @@
 #define vtkCSpacePathAccuracy_h
 
 #include "CurviFlowFiltersModule.h" // for export macro
+#include "CurviFlowSetRange.h"      // for curviflowSetRangeMacro
 #include "vtkStructuredGridAlgorithm.h"
 
 class vtkDataArray;
@@ -42,7 +43,7 @@ public:
 
   ///@{
   /// Number of built-in seeds at interior nodes (default 64) and their random seed.
-  vtkSetClampMacro(NumberOfSeeds, int, 1, 100000);
+  curviflowSetRangeMacro(NumberOfSeeds, int, 1, 100000, "");
   vtkGetMacro(NumberOfSeeds, int);
   vtkSetMacro(Seed, int);
   vtkGetMacro(Seed, int);
@@ -50,13 +51,13 @@ public:
 
   ///@{
   /// Path length in cells (median cell size at the seeds; default 10).
-  vtkSetClampMacro(PathLength, double, 1e-3, 1e6);
+  curviflowSetRangeMacro(PathLength, double, 1e-3, 1e6, "");
   vtkGetMacro(PathLength, double);
   ///@}
 
   ///@{
   /// Relative error bound of the P-Space RK45 reference (default 1e-7).
-  vtkSetClampMacro(MaximumError, double, 1e-14, 1.0);
+  curviflowSetRangeMacro(MaximumError, double, 1e-14, 1.0, "");
   vtkGetMacro(MaximumError, double);
   ///@}
 
@@ -65,6 +66,9 @@ protected:
   ~vtkCSpacePathAccuracy() override = default;
 
   int FillInputPortInformation(int port, vtkInformation* info) override;
+  /// A composite input without a structured grid gets an error (the pipeline would run
+  /// RequestData on none of its blocks and give an empty output without a word).
+  int RequestInformation(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
   /// The C-Space field of @p grid (its active vectors), one texel per node; false with an

@@ -56,6 +56,7 @@
 #define vtkCToCSpaceResample_h
 
 #include "CurviFlowFiltersModule.h" // for export macro
+#include "CurviFlowSetRange.h"      // for curviflowSetRangeMacro
 #include "vtkDataObjectAlgorithm.h"
 
 #include <array>   // for the ghost layers
@@ -74,14 +75,14 @@ public:
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
   ///@{
-  /// Texels per axis; an entry <= 0 is derived from SamplingFactor (default 0 0 0).
-  vtkSetVector3Macro(OutputDimensions, int);
+  /// Texels per axis, at most 65536; an entry 0 is derived from SamplingFactor (default 0 0 0).
+  curviflowSetVector3RangeMacro(OutputDimensions, int, 0, 1 << 16, "");
   vtkGetVector3Macro(OutputDimensions, int);
   ///@}
 
   ///@{
   /// Oversampling factor for derived dimensions: T = round(factor (N-1)) + 1 (default 1).
-  vtkSetClampMacro(SamplingFactor, double, 1e-3, 1e3);
+  curviflowSetRangeMacro(SamplingFactor, double, 1e-3, 1e3, "");
   vtkGetMacro(SamplingFactor, double);
   ///@}
 
@@ -90,7 +91,7 @@ public:
    * Per-axis factors multiplying SamplingFactor, T_a = round(SamplingFactor f_a (N_a-1)) + 1
    * (default 1 1 1); vtkCurvilinearTextureSizer derives them from the screen.
    */
-  vtkSetVector3Macro(AxisSamplingFactors, double);
+  curviflowSetVector3RangeMacro(AxisSamplingFactors, double, 1e-3, 1e3, "");
   vtkGetVector3Macro(AxisSamplingFactors, double);
   ///@}
 
@@ -104,14 +105,14 @@ public:
   ///@{
   /// Relative threshold on the reciprocal condition number below which a node's Jacobian is
   /// regularised (default 1e-7, about float precision of the grid coordinates).
-  vtkSetClampMacro(SingularityTolerance, double, 0.0, 1.0);
+  curviflowSetRangeMacro(SingularityTolerance, double, 0.0, 1.0, "");
   vtkGetMacro(SingularityTolerance, double);
   ///@}
 
   ///@{
   /// Scaled corner Jacobian below which a cell is degenerate, or folded when its sign is
   /// opposite to the grid's orientation (default 1e-6).
-  vtkSetClampMacro(DegenerateCellTolerance, double, 0.0, 1.0);
+  curviflowSetRangeMacro(DegenerateCellTolerance, double, 0.0, 1.0, "");
   vtkGetMacro(DegenerateCellTolerance, double);
   ///@}
 
@@ -126,13 +127,13 @@ public:
   /// Seam tolerance relative to the grid's bounding-box diagonal (default 1e-6); with a
   /// multiblock input also the tolerance of the block-to-block interfaces (relative to all
   /// blocks' diagonal), put on the output's field data (names::BlockInterfaces).
-  vtkSetClampMacro(PeriodicTolerance, double, 0.0, 1.0);
+  curviflowSetRangeMacro(PeriodicTolerance, double, 0.0, 1.0, "");
   vtkGetMacro(PeriodicTolerance, double);
   ///@}
 
   ///@{
   /// Periodic axes used when AutoDetectPeriodicity is off (default 0 0 0).
-  vtkSetVector3Macro(PeriodicAxes, int);
+  curviflowSetVector3RangeMacro(PeriodicAxes, int, 0, 1, "");
   vtkGetVector3Macro(PeriodicAxes, int);
   ///@}
 
@@ -154,13 +155,13 @@ public:
 
   ///@{
   /// vtkAlgorithm::SINGLE_PRECISION (default, a GPU texture) or DOUBLE_PRECISION.
-  vtkSetClampMacro(OutputPrecision, int, SINGLE_PRECISION, DOUBLE_PRECISION);
+  curviflowSetRangeMacro(OutputPrecision, int, SINGLE_PRECISION, DOUBLE_PRECISION, "");
   vtkGetMacro(OutputPrecision, int);
   ///@}
 
   ///@{
   /// Size guard: largest output image in MiB (default 4096).
-  vtkSetClampMacro(MaximumOutputMemory, double, 0.0, 1e12);
+  curviflowSetRangeMacro(MaximumOutputMemory, double, 0.0, 1e12, "");
   vtkGetMacro(MaximumOutputMemory, double);
   ///@}
 

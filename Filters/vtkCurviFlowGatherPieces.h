@@ -23,6 +23,7 @@
 #define vtkCurviFlowGatherPieces_h
 
 #include "CurviFlowFiltersModule.h" // for export macro
+#include "CurviFlowSetRange.h"      // for curviflowSetRangeMacro
 #include "vtkDataObjectAlgorithm.h"
 
 #include <string> // for the error
@@ -44,7 +45,7 @@ public:
 
   ///@{
   /// The rank that gets the whole data (default 0); clamped to the controller's ranks.
-  vtkSetClampMacro(RootRank, int, 0, VTK_INT_MAX);
+  curviflowSetRangeMacro(RootRank, int, 0, VTK_INT_MAX, "");
   vtkGetMacro(RootRank, int);
   ///@}
 

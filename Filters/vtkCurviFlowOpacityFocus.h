@@ -18,6 +18,7 @@
 #define vtkCurviFlowOpacityFocus_h
 
 #include "CurviFlowFiltersModule.h" // for export macro
+#include "CurviFlowSetRange.h"      // for curviflowSetRangeMacro
 #include "vtkPassInputTypeAlgorithm.h"
 #include "vtkSmartPointer.h" // for the function
 
@@ -43,7 +44,7 @@ public:
 
   ///@{
   /// What the opacity is scaled by (default NO_FOCUS).
-  vtkSetClampMacro(Feature, int, NO_FOCUS, ARRAY_FUNCTION);
+  curviflowSetRangeMacro(Feature, int, NO_FOCUS, ARRAY_FUNCTION, "");
   vtkGetMacro(Feature, int);
   ///@}
 

@@ -36,6 +36,7 @@
 #define vtkCurvilinearFlowSource_h
 
 #include "CurviFlowFiltersModule.h" // for export macro
+#include "CurviFlowSetRange.h"      // for curviflowSetRangeMacro
 #include "vtkStructuredGridAlgorithm.h"
 
 class vtkStructuredGrid;
@@ -64,7 +65,7 @@ public:
 
   ///@{
   /// The analytic case (default CYLINDER).
-  vtkSetClampMacro(Case, int, AFFINE, VORTEX_STREET);
+  curviflowSetRangeMacro(Case, int, AFFINE, VORTEX_STREET, "");
   vtkGetMacro(Case, int);
   void SetCaseToAffine() { this->SetCase(AFFINE); }
   void SetCaseToSheared() { this->SetCase(SHEARED); }
@@ -85,7 +86,7 @@ public:
 
   ///@{
   /// Number of nodes along i, j, k (default 16x16x16). 1 along an axis gives a 2D grid.
-  vtkSetVector3Macro(Dimensions, int);
+  curviflowSetVector3RangeMacro(Dimensions, int, 1, 1 << 16, "");
   vtkGetVector3Macro(Dimensions, int);
   ///@}
 
@@ -120,7 +121,7 @@ public:
   ///@{
   /// Angular extent in degrees (default 360: a closed O-grid whose first and last theta
   /// planes coincide, a periodic seam).
-  vtkSetClampMacro(SectorAngle, double, 1e-3, 360.0);
+  curviflowSetRangeMacro(SectorAngle, double, 1e-3, 360.0, "");
   vtkGetMacro(SectorAngle, double);
   ///@}
 
@@ -151,14 +152,14 @@ public:
   ///@{
   /// DeltaWingVortex: sweep of the leading edges in degrees (default 65, a half apex angle of
   /// 25 degrees).
-  vtkSetClampMacro(LeadingEdgeSweep, double, 1.0, 89.0);
+  curviflowSetRangeMacro(LeadingEdgeSweep, double, 1.0, 89.0, "");
   vtkGetMacro(LeadingEdgeSweep, double);
   ///@}
 
   ///@{
   /// DeltaWingVortex: largest / smallest wall-normal spacing (default 1e4; 1e6 for stress
   /// tests).
-  vtkSetClampMacro(WallGradingRatio, double, 1.0, 1e12);
+  curviflowSetRangeMacro(WallGradingRatio, double, 1.0, 1e12, "");
   vtkGetMacro(WallGradingRatio, double);
   ///@}
 
@@ -173,7 +174,7 @@ public:
   ///@{
   /// DeltaWingVortex: Lamb-Oseen core radius per unit chordwise distance from the apex
   /// (default 0.06: r_c = 0.06 x).
-  vtkSetClampMacro(VortexCoreRadius, double, 1e-6, 1.0);
+  curviflowSetRangeMacro(VortexCoreRadius, double, 1e-6, 1.0, "");
   vtkGetMacro(VortexCoreRadius, double);
   ///@}
 
@@ -186,9 +187,9 @@ public:
   ///@{
   /// Unsteady cases: the number of time steps (default 21), the time between them (default
   /// 0.5) and the time of the first (default 0).
-  vtkSetClampMacro(NumberOfTimeSteps, int, 1, 1000000);
+  curviflowSetRangeMacro(NumberOfTimeSteps, int, 1, 1000000, "");
   vtkGetMacro(NumberOfTimeSteps, int);
-  vtkSetClampMacro(TimeStepSpacing, double, 1e-12, 1e12);
+  curviflowSetRangeMacro(TimeStepSpacing, double, 1e-12, 1e12, "");
   vtkGetMacro(TimeStepSpacing, double);
   vtkSetMacro(StartTime, double);
   vtkGetMacro(StartTime, double);
@@ -209,7 +210,7 @@ public:
   ///@{
   /// DoubleGyre and VortexStreet: largest / smallest spacing of the stretched axes (default
   /// 100).
-  vtkSetClampMacro(Grading, double, 1.0, 1e12);
+  curviflowSetRangeMacro(Grading, double, 1.0, 1e12, "");
   vtkGetMacro(Grading, double);
   ///@}
 

@@ -39,14 +39,17 @@ namespace
 constexpr double SeamTolerance = 1e-6;
 
 /// The speed of every node of @p vectors (3 components).
-std::vector<double> Speeds(vtkDataArray* vectors)
+/// Node speeds of @p vectors, 0 where the velocity is not finite (counted in @p nonFinite).
+std::vector<double> Speeds(vtkDataArray* vectors, vtkIdType& nonFinite)
 {
   std::vector<double> speed(vectors->GetNumberOfTuples());
+  nonFinite = 0;
   const auto tuples = vtk::DataArrayTupleRange<3>(vectors);
   vtkIdType n = 0;
   for (const auto t : tuples)
   {
     const double s = std::sqrt(double(t[0]) * t[0] + double(t[1]) * t[1] + double(t[2]) * t[2]);
+    nonFinite += std::isfinite(s) ? 0 : 1;
     speed[n++] = std::isfinite(s) ? s : 0.0;
   }
   return speed;
@@ -107,8 +110,18 @@ bool vtkCurvilinearWallFilter::BlockSpeeds(vtkStructuredGrid* grid, std::vector<
   }
   if (vectors)
   {
-    speed = Speeds(vectors);
+    vtkIdType bad = 0;
+    speed = Speeds(vectors, bad);
+    if (bad > 0)
+      vtkWarningMacro(<< bad << " of " << speed.size() << " nodes have a non-finite velocity in '"
+                      << (vectors->GetName() ? vectors->GetName() : "(unnamed)")
+                      << "': they count as at rest");
   }
+  int dims[3];
+  grid->GetDimensions(dims);
+  if (dims[0] < 2 || dims[1] < 2 || dims[2] < 2)
+    vtkWarningMacro("A grid of " << dims[0] << " x " << dims[1] << " x " << dims[2]
+                                 << " nodes has no cells along every axis: no wall faces");
   return true;
 }
 
@@ -201,7 +214,9 @@ int vtkCurvilinearWallFilter::RequestData(
     this->UpdateProgress(double(b + 1) / double(grids.size()));
     append->AddInputData(piece);
   }
-  if (!grids.empty())
+  if (grids.empty())
+    vtkWarningMacro("The input holds no structured grid: no walls.");
+  else
   {
     append->Update();
     output->ShallowCopy(append->GetOutput());

@@ -21,6 +21,7 @@
 #define vtkCurvilinearWallFilter_h
 
 #include "CurviFlowFiltersModule.h" // for export macro
+#include "CurviFlowSetRange.h"      // for curviflowSetRangeMacro
 #include "vtkPolyDataAlgorithm.h"
 
 #include <vector> // for the block speeds
@@ -49,19 +50,19 @@ public:
 
   ///@{
   /// Speed at rest, relative to the input's largest speed (default 1e-3).
-  vtkSetClampMacro(RelativeSpeedTolerance, double, 0.0, 1.0);
+  curviflowSetRangeMacro(RelativeSpeedTolerance, double, 0.0, 1.0, "");
   vtkGetMacro(RelativeSpeedTolerance, double);
   ///@}
 
   ///@{
   /// Faces searched for walls at rest (default ALL_FACES).
-  vtkSetClampMacro(DetectedFaces, int, 0, ALL_FACES);
+  curviflowSetRangeMacro(DetectedFaces, int, 0, ALL_FACES, "");
   vtkGetMacro(DetectedFaces, int);
   ///@}
 
   ///@{
   /// Faces taken whole as walls, whatever the flow (default none).
-  vtkSetClampMacro(ForcedFaces, int, 0, ALL_FACES);
+  curviflowSetRangeMacro(ForcedFaces, int, 0, ALL_FACES, "");
   vtkGetMacro(ForcedFaces, int);
   ///@}
 

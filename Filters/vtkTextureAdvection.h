@@ -29,6 +29,7 @@
 #define vtkTextureAdvection_h
 
 #include "CurviFlowFiltersModule.h" // for export macro
+#include "CurviFlowSetRange.h"      // for curviflowSetRangeMacro
 #include "vtkImageAlgorithm.h"
 #include "vtkTextureSeeding.h" // for the seeding defaults
 
@@ -132,11 +133,11 @@ public:
   /// GetLastTimeStep() and the output's field data "TimeStep"; a step that would move nothing
   /// in the whole run, or (without ContinuousInjection or NoiseBlend to renew the texture)
   /// carry most of it out of the domain, gets a warning.
-  vtkSetClampMacro(NumberOfSteps, int, 0, 1000000);
+  curviflowSetRangeMacro(NumberOfSteps, int, 0, 1000000, "");
   vtkGetMacro(NumberOfSteps, int);
   vtkSetMacro(TimeStep, double);
   vtkGetMacro(TimeStep, double);
-  vtkSetClampMacro(TexelsPerStep, double, 1e-6, 1e6);
+  curviflowSetRangeMacro(TexelsPerStep, double, 1e-6, 1e6, "");
   vtkGetMacro(TexelsPerStep, double);
   vtkGetMacro(LastTimeStep, double);
   ///@}
@@ -164,12 +165,12 @@ public:
   /// DefaultRunSteps steps of DefaultBodyLengthsPerStep, TrailBodyLengths DefaultTrailBodies
   /// (FlowScaleKernel.h), TimeStep 0. Connect the grid (SetGridConnection) too.
   void UseFlowTermDefaults();
-  vtkSetClampMacro(StepRule, int, TEXELS_PER_STEP, BODY_LENGTHS_PER_STEP);
+  curviflowSetRangeMacro(StepRule, int, TEXELS_PER_STEP, BODY_LENGTHS_PER_STEP, "");
   vtkGetMacro(StepRule, int);
   void SetStepRuleToBodyLengths() { this->SetStepRule(BODY_LENGTHS_PER_STEP); }
-  vtkSetClampMacro(BodyLengthsPerStep, double, 1e-9, 1e3);
+  curviflowSetRangeMacro(BodyLengthsPerStep, double, 1e-9, 1e3, "");
   vtkGetMacro(BodyLengthsPerStep, double);
-  vtkSetClampMacro(TrailBodyLengths, double, 0.0, 1e6);
+  curviflowSetRangeMacro(TrailBodyLengths, double, 0.0, 1e6, "");
   vtkGetMacro(TrailBodyLengths, double);
   /// The flow's scales the last run used (0 when it used none) and the fading it applied.
   vtkGetMacro(LastReferenceSpeed, double);
@@ -187,9 +188,9 @@ public:
    * flow while the fast texels of fine cells (graded walls, singular lines) still trace in short
    * steps. The GPU path (vtkOpenGLTextureAdvection) applies the same rule.
    */
-  vtkSetClampMacro(MaximumSubSteps, int, 1, 1024);
+  curviflowSetRangeMacro(MaximumSubSteps, int, 1, 1024, "");
   vtkGetMacro(MaximumSubSteps, int);
-  vtkSetClampMacro(SubStepTexels, double, 0.05, 1e6);
+  curviflowSetRangeMacro(SubStepTexels, double, 0.05, 1e6, "");
   vtkGetMacro(SubStepTexels, double);
   ///@}
 
@@ -205,7 +206,7 @@ public:
 
   ///@{
   /// Back-trace integrator (default RK4).
-  vtkSetClampMacro(Integrator, int, EULER, RK4);
+  curviflowSetRangeMacro(Integrator, int, EULER, RK4, "");
   vtkGetMacro(Integrator, int);
   ///@}
 
@@ -220,7 +221,7 @@ public:
   ///   as a ramp of InterfaceWidth texels, so its edges keep their width for any number of
   ///   steps. Needs FLOAT16 or FLOAT32 storage; Attenuation and NoiseBlend do not apply.
   /// COORDINATES mode ignores the scheme.
-  vtkSetClampMacro(Scheme, int, SEMI_LAGRANGIAN, LEVEL_SET);
+  curviflowSetRangeMacro(Scheme, int, SEMI_LAGRANGIAN, LEVEL_SET, "");
   vtkGetMacro(Scheme, int);
   void SetSchemeToSemiLagrangian() { this->SetScheme(SEMI_LAGRANGIAN); }
   void SetSchemeToMacCormack() { this->SetScheme(MACCORMACK); }
@@ -231,11 +232,11 @@ public:
   /// LEVEL_SET: the narrow band the distance is clamped to (texels, default 4), the width of
   /// the shown edge (texels, default 0.75: the dye ramps from 0 to 1 over phi in [-0.75, 0.75]),
   /// and the steps between renormalisations (default 4).
-  vtkSetClampMacro(LevelSetBand, double, 1.0, 64.0);
+  curviflowSetRangeMacro(LevelSetBand, double, 1.0, 64.0, "");
   vtkGetMacro(LevelSetBand, double);
-  vtkSetClampMacro(InterfaceWidth, double, 0.25, 16.0);
+  curviflowSetRangeMacro(InterfaceWidth, double, 0.25, 16.0, "");
   vtkGetMacro(InterfaceWidth, double);
-  vtkSetClampMacro(ReinitializationInterval, int, 1, 1000);
+  curviflowSetRangeMacro(ReinitializationInterval, int, 1, 1000, "");
   vtkGetMacro(ReinitializationInterval, int);
   ///@}
 
@@ -244,29 +245,29 @@ public:
   /// never greys out or freezes (LagrangianNoiseKernel.h): two coordinate sets, reset half an
   /// interval apart with fresh noise, blended with the noise's variance kept; fresh noise enters
   /// where traces leave the domain. Default 0: one coordinate set looks up the initial texture.
-  vtkSetClampMacro(NoiseResetInterval, int, 0, 1000000);
+  curviflowSetRangeMacro(NoiseResetInterval, int, 0, 1000000, "");
   vtkGetMacro(NoiseResetInterval, int);
   ///@}
 
   ///@{
   /// PROPERTY (default) or COORDINATES advection.
-  vtkSetClampMacro(Mode, int, PROPERTY, COORDINATES);
+  curviflowSetRangeMacro(Mode, int, PROPERTY, COORDINATES, "");
   vtkGetMacro(Mode, int);
   ///@}
 
   ///@{
   /// Initial texture (default WHITE_NOISE; INPUT_TEXTURE uses port 1).
-  vtkSetClampMacro(InitialTexture, int, WHITE_NOISE, DYE_SEEDS);
+  curviflowSetRangeMacro(InitialTexture, int, WHITE_NOISE, DYE_SEEDS, "");
   vtkGetMacro(InitialTexture, int);
   vtkSetMacro(Seed, int);
   vtkGetMacro(Seed, int);
-  vtkSetClampMacro(SpotRadius, double, 0.0, 1e6);
+  curviflowSetRangeMacro(SpotRadius, double, 0.0, 1e6, "");
   vtkGetMacro(SpotRadius, double);
-  vtkSetClampMacro(SpotDensity, double, 0.0, 1.0);
+  curviflowSetRangeMacro(SpotDensity, double, 0.0, 1.0, "");
   vtkGetMacro(SpotDensity, double);
   vtkSetVector3Macro(DyeCenter, double);
   vtkGetVector3Macro(DyeCenter, double);
-  vtkSetClampMacro(DyeRadius, double, 0.0, 1e30);
+  curviflowSetRangeMacro(DyeRadius, double, 0.0, 1e30, "");
   vtkGetMacro(DyeRadius, double);
   vtkSetVector6Macro(DyeBox, double);
   vtkGetVector6Macro(DyeBox, double);
@@ -288,19 +289,19 @@ public:
   ///@{
   /// Per-step fading in [0, 1) (default 0), dye re-injection (default off), noise blending
   /// weight in [0, 1] (default 0), value of inflowing texels (default 0).
-  vtkSetClampMacro(Attenuation, double, 0.0, 1.0);
+  curviflowSetRangeMacro(Attenuation, double, 0.0, 1.0, "");
   vtkGetMacro(Attenuation, double);
   vtkSetMacro(ContinuousInjection, bool);
   vtkGetMacro(ContinuousInjection, bool);
   /// Pulsed injection (with ContinuousInjection): inject only in the first InjectionSteps steps
   /// of every InjectionPeriod steps (default 0: every step), so that the dye leaves in bands
   /// that travel along the flow and an animation shows the flow's direction.
-  vtkSetClampMacro(InjectionPeriod, int, 0, 1000000);
+  curviflowSetRangeMacro(InjectionPeriod, int, 0, 1000000, "");
   vtkGetMacro(InjectionPeriod, int);
-  vtkSetClampMacro(InjectionSteps, int, 0, 1000000);
+  curviflowSetRangeMacro(InjectionSteps, int, 0, 1000000, "");
   vtkGetMacro(InjectionSteps, int);
   vtkBooleanMacro(ContinuousInjection, bool);
-  vtkSetClampMacro(NoiseBlend, double, 0.0, 1.0);
+  curviflowSetRangeMacro(NoiseBlend, double, 0.0, 1.0, "");
   vtkGetMacro(NoiseBlend, double);
   vtkSetMacro(InflowValue, double);
   vtkGetMacro(InflowValue, double);
@@ -309,13 +310,13 @@ public:
   ///@{
   /// Size guard: the largest working memory of an advection, in MiB (default 4096); a larger
   /// texture is an error before anything is allocated (and running out of memory is one too).
-  vtkSetClampMacro(MaximumMemory, double, 0.0, 1e12);
+  curviflowSetRangeMacro(MaximumMemory, double, 0.0, 1e12, "");
   vtkGetMacro(MaximumMemory, double);
   ///@}
 
   ///@{
   /// Storage precision of the texture between steps (default FLOAT32).
-  vtkSetClampMacro(TexturePrecision, int, FLOAT32, UINT8);
+  curviflowSetRangeMacro(TexturePrecision, int, FLOAT32, UINT8, "");
   vtkGetMacro(TexturePrecision, int);
   ///@}
 

@@ -228,6 +228,11 @@ bool vtkTextureAdvection::PrepareBlocks(
   vtkImageData* oneTexture = vtkImageData::GetData(inputVector[1], 0);
   vtkStructuredGrid* oneGrid = vtkStructuredGrid::GetData(inputVector[2], 0);
   output->CopyStructure(vtkMultiBlockDataSet::SafeDownCast(input));
+  if (leaves.empty())
+  {
+    vtkErrorMacro("The input multi-block holds no C-Space texture: nothing to advect.");
+    return false;
+  }
   if (!this->PrepareFlowScales(vtkDataObject::GetData(inputVector[2], 0)))
   {
     return false;

@@ -23,6 +23,7 @@
 #define vtkTextureSeeding_h
 
 #include "CurviFlowFiltersModule.h" // for export macro
+#include "CurviFlowSetRange.h"      // for curviflowSetRangeMacro
 #include "vtkPassInputTypeAlgorithm.h"
 
 #include <string> // for the error
@@ -57,7 +58,7 @@ public:
 
   ///@{
   /// The texture (default SPARSE_NOISE).
-  vtkSetClampMacro(Texture, int, WHITE_NOISE, DYE_SEEDS);
+  curviflowSetRangeMacro(Texture, int, WHITE_NOISE, DYE_SEEDS, "");
   vtkGetMacro(Texture, int);
   ///@}
   ///@{
@@ -66,13 +67,13 @@ public:
   /// node units), the dye box (C-Space, lo hi per axis).
   vtkSetMacro(Seed, int);
   vtkGetMacro(Seed, int);
-  vtkSetClampMacro(SpotRadius, double, 0.0, 1e6);
+  curviflowSetRangeMacro(SpotRadius, double, 0.0, 1e6, "");
   vtkGetMacro(SpotRadius, double);
-  vtkSetClampMacro(SpotDensity, double, 0.0, 1.0);
+  curviflowSetRangeMacro(SpotDensity, double, 0.0, 1.0, "");
   vtkGetMacro(SpotDensity, double);
   vtkSetVector3Macro(DyeCenter, double);
   vtkGetVector3Macro(DyeCenter, double);
-  vtkSetClampMacro(DyeRadius, double, 0.0, 1e30);
+  curviflowSetRangeMacro(DyeRadius, double, 0.0, 1e30, "");
   vtkGetMacro(DyeRadius, double);
   vtkSetVector6Macro(DyeBox, double);
   vtkGetVector6Macro(DyeBox, double);

@@ -2,6 +2,7 @@
 #include "vtkCurviFlowReader.h"
 
 #include "CurviFlowFieldContract.h"
+#include "CurviFlowReadGuard.h"
 
 #include "vtkCGNSReader.h"
 #include "vtkCallbackCommand.h"
@@ -34,6 +35,7 @@
 #include <cctype>
 #include <cmath>
 #include <locale>
+#include <new>
 #include <sstream>
 
 vtkStandardNewMacro(vtkCurviFlowReader);
@@ -312,7 +314,21 @@ vtkSmartPointer<vtkDataObject> vtkCurviFlowReader::ReadFile(
   {
     xml->SetParserErrorObserver(collect); // the XML parser's message comes first
   }
-  const bool updated = reader->GetExecutive()->Update() != 0;
+  std::string error;
+  if (!curviflow::ReadableSizes(reader, messages, path, qPath, error))
+  {
+    this->Fail(error);
+    return nullptr;
+  }
+  bool updated = false;
+  try
+  {
+    updated = reader->GetExecutive()->Update() != 0;
+  }
+  catch (const std::bad_alloc&)
+  {
+    messages += "out of memory";
+  }
   vtkDataObject* data = reader->GetOutputDataObject(0);
   if (!updated || !data || reader->GetErrorCode() != 0)
   {

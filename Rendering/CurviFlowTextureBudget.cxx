@@ -13,7 +13,6 @@
 #include "vtkOpenGLTextureAdvection.h"
 #include "vtkSMPTools.h"
 #include "vtkTextureAdvection.h"
-#include "vtkTimerLog.h"
 
 #include <algorithm>
 #include <cmath>
@@ -27,13 +26,6 @@ namespace curviflow
 {
 namespace
 {
-/// Steps of the short probe run; the long one makes LongProbeFactor times as many.
-constexpr int ProbeSteps = 2;
-constexpr int LongProbeFactor = 5;
-/// The long run repeats with LongProbeFactor times more steps until it takes this much longer
-/// than the short one, or makes MaximumProbeSteps.
-constexpr double MinimumProbeSeconds = 0.1;
-constexpr int MaximumProbeSteps = 1250;
 /// The share of the time budget the sizing plans for (the rest: the model's error).
 constexpr double TimeBudgetShare = 0.8;
 
@@ -51,19 +43,17 @@ constexpr BackendCost Costs[] = {
   { 700e-9, 30e-3, "a software rasteriser" },
   { 1e-9, 1e-4, "a GPU" },
 };
-/// Seconds of one Update of @p adv at @p steps steps (its warnings, e.g. that so few steps
-/// hardly move the texture, are not the user's concern); negative when it fails.
-double TimeRun(vtkTextureAdvection* adv, int steps)
+
+/// One Update of @p adv at @p steps steps (its warnings, e.g. that so few steps hardly move the
+/// texture, are not the user's concern); false when it fails.
+bool QuietRun(vtkTextureAdvection* adv, int steps)
 {
   vtkNew<vtkCallbackCommand> quiet; // (an observer stops vtkWarningMacro's display)
   const unsigned long tag = adv->AddObserver(vtkCommand::WarningEvent, quiet);
   adv->SetNumberOfSteps(steps);
-  vtkNew<vtkTimerLog> clock;
-  clock->StartTimer();
   const bool ok = adv->GetExecutive()->Update() != 0;
-  clock->StopTimer();
   adv->RemoveObserver(tag);
-  return ok ? clock->GetElapsedTime() : -1.0;
+  return ok;
 }
 } // namespace
 
@@ -95,32 +85,6 @@ std::string SizingReport::Summary() const
   return s.str();
 }
 
-double MeasureStepCost(vtkTextureAdvection* adv, long long texels, std::string& error)
-{
-  const int steps = adv->GetNumberOfSteps();
-  const double shortRun = TimeRun(adv, ProbeSteps);
-  // The long run grows until it takes measurably longer than the short one (small textures
-  // step in microseconds).
-  int longSteps = LongProbeFactor * ProbeSteps;
-  double longRun = shortRun < 0.0 ? -1.0 : TimeRun(adv, longSteps);
-  while (
-    longRun >= 0.0 && longRun - shortRun < MinimumProbeSeconds && longSteps < MaximumProbeSteps)
-  {
-    longSteps *= LongProbeFactor;
-    longRun = TimeRun(adv, longSteps);
-  }
-  adv->SetNumberOfSteps(steps);
-  if (longRun < 0.0)
-  {
-    error = "the texture advection failed (measuring the cost of a step)";
-    return -1.0;
-  }
-  const double perStep = (longRun - shortRun) / (longSteps - ProbeSteps);
-  // A run shorter than the clock resolves still costs something: at least 1 ns per texel-step.
-  constexpr double FloorSeconds = 1e-9;
-  return std::max(perStep / std::max(texels, 1LL), FloorSeconds);
-}
-
 StepCost NominalStepCost(CostBackend backend, int threads, double subSteps, int tracesPerStep)
 {
   const BackendCost& c = Costs[static_cast<int>(backend)];
@@ -141,20 +105,6 @@ StepCost NominalStepCost(CostBackend backend, int threads, double subSteps, int 
 
 namespace
 {
-/// The threads of a software rasteriser: Mesa's LP_NUM_THREADS, else the CPU's cores.
-int RasterizerThreads()
-{
-  const char* env = std::getenv("LP_NUM_THREADS");
-  const int given = env ? std::atoi(env) : 0;
-  return given > 0 ? given : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-}
-
-/// Back-traces per texel and step of @p adv's scheme (MacCormack traces forward and back).
-int TracesPerStep(vtkTextureAdvection* adv)
-{
-  return adv->GetScheme() == vtkTextureAdvection::MACCORMACK ? 2 : 1;
-}
-
 /**
  * The most texels @p request's time budget allows (0: no limit). The cost of a texel-step
  * grows with the texture: a texel's sub-steps count its travel in texels, so they grow with
@@ -188,6 +138,22 @@ double RunSeconds(const StepCost& cost, double texels, int steps)
 }
 } // namespace
 
+int CostThreads(CostBackend backend)
+{
+  if (backend == CostBackend::HardwareGPU)
+    return 1;
+  if (backend == CostBackend::CPU)
+    return vtkSMPTools::GetEstimatedNumberOfThreads();
+  const char* env = std::getenv("LP_NUM_THREADS");
+  const int given = env ? std::atoi(env) : 0;
+  return given > 0 ? given : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+}
+
+int BackTracesPerStep(vtkTextureAdvection* adv)
+{
+  return adv->GetScheme() == vtkTextureAdvection::MACCORMACK ? 2 : 1;
+}
+
 bool ChooseBackend(vtkOpenGLTextureAdvection* adv, long long texels, const std::string& choice,
   bool still, StepCost& cost, std::string& why, std::string& error)
 {
@@ -195,7 +161,7 @@ bool ChooseBackend(vtkOpenGLTextureAdvection* adv, long long texels, const std::
   adv->SetBackend(
     choice == "cpu" ? vtkOpenGLTextureAdvection::CPU : vtkOpenGLTextureAdvection::GPU);
   const int steps = adv->GetNumberOfSteps();
-  const bool ran = TimeRun(adv, 1) >= 0.0;
+  const bool ran = QuietRun(adv, 1);
   adv->SetNumberOfSteps(steps);
   if (!ran)
   {
@@ -203,14 +169,13 @@ bool ChooseBackend(vtkOpenGLTextureAdvection* adv, long long texels, const std::
     return false;
   }
   const double subSteps = std::max(adv->GetLastSubStepMean(), 1.0);
-  const int traces = TracesPerStep(adv);
+  const int traces = BackTracesPerStep(adv);
   const bool onGPU = std::string(adv->GetLastBackend()) == "GPU";
   const bool software = onGPU && adv->GetAdvector()->IsSoftwareRasterizer();
+  const CostBackend device = software ? CostBackend::SoftwareGPU : CostBackend::HardwareGPU;
   const StepCost cpu =
-    NominalStepCost(CostBackend::CPU, vtkSMPTools::GetEstimatedNumberOfThreads(), subSteps, traces);
-  const StepCost gpu =
-    NominalStepCost(software ? CostBackend::SoftwareGPU : CostBackend::HardwareGPU,
-      software ? RasterizerThreads() : 1, subSteps, traces);
+    NominalStepCost(CostBackend::CPU, CostThreads(CostBackend::CPU), subSteps, traces);
+  const StepCost gpu = NominalStepCost(device, CostThreads(device), subSteps, traces);
   why.clear();
   cost.MaximumGrowth = std::max(adv->GetMaximumSubSteps() / subSteps, 1.0);
   if (choice != "auto" || !still)

@@ -52,7 +52,7 @@ enum class CostBackend
 };
 
 /// The nominal cost of an advection step: PassSeconds + texels * TexelSeconds.
-struct StepCost
+struct CURVIFLOWRENDERING_EXPORT StepCost
 {
   double TexelSeconds = 0.0;  ///< per texel
   double PassSeconds = 0.0;   ///< per step, whatever the texels (a GPU pass's fixed cost)
@@ -62,21 +62,21 @@ struct StepCost
 
 /**
  * The nominal cost of a step on @p backend with @p threads threads (the CPU's SMP threads, a
- * software rasteriser's; a hardware GPU's are ignored) at @p subSteps sub-steps per texel (the mean; at least 1) and
+ * software rasteriser's; a hardware GPU's are ignored) at @p subSteps sub-steps per texel (the
+ * mean; at least 1) and
  * @p tracesPerStep back-traces per texel and step (the scheme's): a cost per sub-step and
  * thread per backend, calibrated on a reference machine (docs/curviflow-render.md), so the
  * same run always gets the same cost.
  */
-StepCost NominalStepCost(CostBackend backend, int threads, double subSteps, int tracesPerStep);
+CURVIFLOWRENDERING_EXPORT StepCost NominalStepCost(
+  CostBackend backend, int threads, double subSteps, int tracesPerStep);
 
-/**
- * Seconds per texel and step of @p adv as configured, on its input of @p texels texels,
- * measured: the difference of a short and a longer run, per step and texel (set-up costs
- * cancel); negative (with @p error) when a run fails. NumberOfSteps is restored. For the
- * benchmarks that check NominalStepCost, not for sizing.
- */
-CURVIFLOWRENDERING_EXPORT double MeasureStepCost(
-  vtkTextureAdvection* adv, long long texels, std::string& error);
+/// The threads NominalStepCost gives @p backend here: vtkSMPTools' for the CPU path, a software
+/// rasteriser's (Mesa's LP_NUM_THREADS, else the CPU's cores), 1 for a hardware GPU.
+CURVIFLOWRENDERING_EXPORT int CostThreads(CostBackend backend);
+
+/// Back-traces per texel and step of @p adv's scheme (MacCormack traces forward and back).
+CURVIFLOWRENDERING_EXPORT int BackTracesPerStep(vtkTextureAdvection* adv);
 
 /// The budgets and the cost the sizing works with.
 struct SizingRequest

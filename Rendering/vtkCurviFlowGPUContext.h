@@ -15,6 +15,7 @@
 #define vtkCurviFlowGPUContext_h
 
 #include "CurviFlowRenderingModule.h" // for export macro
+#include "CurviFlowSetRange.h"        // for curviflowSetRangeMacro
 #include "vtkObject.h"
 #include "vtkSmartPointer.h" // for member
 #include "vtkWeakPointer.h"  // for member
@@ -42,7 +43,7 @@ public:
 
   ///@{
   /// Smallest acceptable GL_MAX_3D_TEXTURE_SIZE (default 256).
-  vtkSetClampMacro(MinimumTextureSize, int, 1, 1 << 20);
+  curviflowSetRangeMacro(MinimumTextureSize, int, 1, 1 << 20, "");
   vtkGetMacro(MinimumTextureSize, int);
   ///@}
 

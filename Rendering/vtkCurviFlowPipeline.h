@@ -89,7 +89,7 @@ public:
   {
     CPU = 0,
     GPU = 1,
-    AUTOMATIC = 2 ///< a still picture: the faster measured here; frames: the GPU
+    AUTOMATIC = 2 ///< a still picture: the nominally faster here; frames: the GPU
   };
   enum FocusType
   {

@@ -68,6 +68,7 @@
 #define vtkCurvilinearSliceMapper_h
 
 #include "CurviFlowRenderingModule.h" // for export macro
+#include "CurviFlowSetRange.h"        // for curviflowSetRangeMacro
 #include "vtkSmartPointer.h"          // for members
 #include "vtkVolumeMapper.h"
 
@@ -108,7 +109,7 @@ public:
   /// ADAPTIVE: error-bounded clusters (AdaptiveClusterKernel.h), the coarsest tensor-product
   /// clusters of each block that draw every grid node within Tau pixels of where PER_CELL
   /// draws it, chosen again whenever the camera, the viewport or Tau changes.
-  vtkSetClampMacro(Mode, int, PER_CELL, ADAPTIVE);
+  curviflowSetRangeMacro(Mode, int, PER_CELL, ADAPTIVE, "");
   vtkGetMacro(Mode, int);
   void SetModeToPerCell() { this->SetMode(PER_CELL); }
   void SetModeToClustered() { this->SetMode(CLUSTERED); }
@@ -136,15 +137,15 @@ public:
   static constexpr double MinimumTargetTau = 0.25;
   static constexpr double MaximumTargetTau = 64.0;
   static constexpr double FrameTimeTauStep = 1.5;
-  vtkSetVector3Macro(ClusterSize, int);
+  curviflowSetVector3RangeMacro(ClusterSize, int, 1, 256, "");
   vtkGetVector3Macro(ClusterSize, int);
-  vtkSetClampMacro(SubdivisionDepth, int, 0, 8);
+  curviflowSetRangeMacro(SubdivisionDepth, int, 0, 8, "");
   vtkGetMacro(SubdivisionDepth, int);
   /// BOUNDARY_SUBDIVISION: the most slice triangles of a frame (default 2^22). Each plane may
   /// have its share (this over the number of planes); a plane's refinement stops at the last
   /// level within it, so a deep SubdivisionDepth costs bounded memory and time (each level
   /// roughly triples the triangles). A warning and GetLastShallowSlices() say when it did.
-  vtkSetClampMacro(MaximumSliceTriangles, vtkIdType, 1, VTK_ID_MAX);
+  curviflowSetRangeMacro(MaximumSliceTriangles, vtkIdType, 1, VTK_ID_MAX, "");
   vtkGetMacro(MaximumSliceTriangles, vtkIdType);
   ///@}
 
@@ -167,7 +168,7 @@ public:
   ///@{
   /// At most this many slices per frame (default 4096): a smaller SampleDistance is widened
   /// to fit, with a warning, so that a tiny distance cannot exhaust memory.
-  vtkSetClampMacro(MaximumNumberOfPlanes, int, 1, 1000000);
+  curviflowSetRangeMacro(MaximumNumberOfPlanes, int, 1, 1000000, "");
   vtkGetMacro(MaximumNumberOfPlanes, int);
   ///@}
 

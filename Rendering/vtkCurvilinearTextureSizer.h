@@ -22,6 +22,7 @@
 #define vtkCurvilinearTextureSizer_h
 
 #include "CurviFlowRenderingModule.h" // for export macro
+#include "CurviFlowSetRange.h"        // for curviflowSetRangeMacro
 #include "vtkObject.h"
 
 class vtkCamera;
@@ -37,39 +38,39 @@ public:
 
   ///@{
   /// Screen pixels per texel the texture resolves (default 1).
-  vtkSetClampMacro(PixelsPerTexel, double, 0.1, 100.0);
+  curviflowSetRangeMacro(PixelsPerTexel, double, 0.1, 100.0, "");
   vtkGetMacro(PixelsPerTexel, double);
   ///@}
 
   ///@{
   /// Quantile of the projected edge lengths taken as a cell's screen size (default 0.9).
-  vtkSetClampMacro(EdgeQuantile, double, 0.0, 1.0);
+  curviflowSetRangeMacro(EdgeQuantile, double, 0.0, 1.0, "");
   vtkGetMacro(EdgeQuantile, double);
   ///@}
 
   ///@{
   /// Largest sampling factor per axis (default 16).
-  vtkSetClampMacro(MaximumSamplingFactor, double, 1.0, 1000.0);
+  curviflowSetRangeMacro(MaximumSamplingFactor, double, 1.0, 1000.0, "");
   vtkGetMacro(MaximumSamplingFactor, double);
   ///@}
 
   ///@{
   /// Memory of all the scene's textures together, in MiB (default 512).
-  vtkSetClampMacro(MemoryBudget, double, 0.0, 1e9);
+  curviflowSetRangeMacro(MemoryBudget, double, 0.0, 1e9, "");
   vtkGetMacro(MemoryBudget, double);
   ///@}
 
   ///@{
   /// Bytes kept per texel over all textures (default 128: the C-Space image's 22, the GPU
   /// advection's up to 44, the mapper's up to 48, and the advected texture's copies).
-  vtkSetClampMacro(BytesPerTexel, double, 1.0, 1e6);
+  curviflowSetRangeMacro(BytesPerTexel, double, 1.0, 1e6, "");
   vtkGetMacro(BytesPerTexel, double);
   ///@}
 
   ///@{
   /// A further cap on the texels of all blocks together, e.g. from a time budget; 0: none
   /// (default 0).
-  vtkSetClampMacro(MaximumTexels, vtkIdType, 0, VTK_ID_MAX);
+  curviflowSetRangeMacro(MaximumTexels, vtkIdType, 0, VTK_ID_MAX, "");
   vtkGetMacro(MaximumTexels, vtkIdType);
   ///@}
 

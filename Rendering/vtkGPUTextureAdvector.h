@@ -23,6 +23,7 @@
 #define vtkGPUTextureAdvector_h
 
 #include "CurviFlowRenderingModule.h" // for export macro
+#include "CurviFlowSetRange.h"        // for curviflowSetRangeMacro
 #include "vtkObject.h"
 #include "vtkSmartPointer.h"     // for members
 #include "vtkTextureAdvection.h" // for PrecisionType
@@ -75,7 +76,8 @@ public:
   ///@{
   /// Storage of the advected texture, a vtkTextureAdvection::PrecisionType: FLOAT32 (default),
   /// FLOAT16 or UINT8 (unorm).
-  vtkSetClampMacro(TexturePrecision, int, vtkTextureAdvection::FLOAT32, vtkTextureAdvection::UINT8);
+  curviflowSetRangeMacro(
+    TexturePrecision, int, vtkTextureAdvection::FLOAT32, vtkTextureAdvection::UINT8, "");
   vtkGetMacro(TexturePrecision, int);
   ///@}
 

@@ -16,6 +16,7 @@
 #define vtkOpenGLTextureAdvection_h
 
 #include "CurviFlowRenderingModule.h" // for export macro
+#include "CurviFlowSetRange.h"        // for curviflowSetRangeMacro
 #include "vtkSmartPointer.h"          // for member
 #include "vtkTextureAdvection.h"
 
@@ -47,7 +48,7 @@ public:
 
   ///@{
   /// GPU (default, falls back to CPU with a warning) or CPU.
-  vtkSetClampMacro(Backend, int, CPU, GPU);
+  curviflowSetRangeMacro(Backend, int, CPU, GPU, "");
   vtkGetMacro(Backend, int);
   ///@}
 

@@ -42,7 +42,7 @@ target_link_libraries(TestDataInput PRIVATE CurviFlow::Filters CurviFlow::IO VTK
 vtk_module_autoinit(TARGETS TestDataInput MODULES CurviFlow::Filters VTK::IOCGNSReader VTK::IOXML)
 file(MAKE_DIRECTORY "${CMAKE_BINARY_DIR}/Testing/Temporary/data-input")
 add_test(NAME CurviFlow::Example-data-input
-  COMMAND TestDataInput "${CMAKE_BINARY_DIR}/Testing/Temporary/data-input")
+  COMMAND TestDataInput "${CMAKE_BINARY_DIR}/Testing/Temporary/data-input" "${CURVIFLOW_DATA_DIR}")
 set_tests_properties(CurviFlow::Example-data-input PROPERTIES LABELS "CurviFlow::Examples"
   FIXTURES_SETUP data-input-files)
 

@@ -13,6 +13,7 @@ import math
 import os
 import re
 import shutil
+import struct
 import subprocess
 import sys
 
@@ -90,15 +91,77 @@ def short_array(name, components, tuples, value=1.0, kind=vtkFloatArray):
     return a
 
 
+def setter_cases():
+    """Setters refuse values out of their range with an error naming the setting; the value
+    stays (VTK's clamp and plain set macros took them silently: issue 29)."""
+    from curviflow import vtkCSpacePathAccuracy
+    cases = [
+        (vtkCToCSpaceResample, "OutputDimensions", (-5, -5, -5)),
+        (vtkCToCSpaceResample, "SamplingFactor", (-3.0,)),
+        (vtkCToCSpaceResample, "AxisSamplingFactors", (0.0, 1.0, 1.0)),
+        (vtkCToCSpaceResample, "PeriodicAxes", (2, 0, 0)),
+        (vtkTextureAdvection, "NumberOfSteps", (-10,)),
+        (vtkTextureAdvection, "NumberOfSteps", (10000000,)),
+        (vtkTextureAdvection, "SpotDensity", (5.0,)),
+        (vtkCSpacePathAccuracy, "NumberOfSeeds", (-5,)),
+        (vtkCurvilinearSliceMapper, "ClusterSize", (0, 0, 0)),
+        (vtkCurvilinearFlowSource, "Dimensions", (0, 16, 16)),
+    ]
+    for cls, prop, value in cases:
+        o = cls()
+        before = getattr(o, "Get" + prop)()
+        msgs = Messages(o)
+        getattr(o, "Set" + prop)(*value)
+        after = getattr(o, "Get" + prop)()
+        check(msgs.said(prop + " .* is out of range") and after == before,
+              "%s.Set%s%s: an error naming it, the value stays %s" % (cls.__name__, prop, value,
+                                                                     before))
+
+
+def nothing_produced_cases():
+    """Filters that produce nothing say why (issue 29)."""
+    from curviflow import vtkCSpacePathAccuracy, vtkCurvilinearWallFilter
+    from vtkmodules.vtkCommonDataModel import vtkMultiBlockDataSet
+
+    def says(cls, data, pattern, warning):
+        f = cls()
+        f.SetInputData(data)
+        if cls is vtkTextureAdvection:
+            f.SetGridData(data)
+        msgs = Messages(f)
+        ok = f.GetExecutive().Update()
+        return msgs.said(pattern, warnings=warning) and (warning or ok == 0)
+
+    empty = vtkMultiBlockDataSet()
+    check(says(vtkCurvilinearWallFilter, empty, "holds no structured grid", True),
+          "walls: an empty multi-block is a warning (no walls)")
+    check(says(vtkCSpacePathAccuracy, empty, "holds no structured grid", False),
+          "accuracy: an empty multi-block is an error")
+    check(says(vtkTextureAdvection, empty, "holds no C-Space texture", False),
+          "advection: an empty multi-block is an error")
+    check(says(vtkCurvilinearWallFilter, cylinder((9, 17, 1)), "has no cells along every axis",
+               True), "walls: a 2D grid is a warning (no wall faces)")
+    g = cylinder()
+    v = g.GetPointData().GetArray("Velocity")
+    for n in range(v.GetNumberOfTuples()):
+        v.SetTuple3(n, math.nan, math.nan, math.nan)
+    check(says(vtkCurvilinearWallFilter, g, "have a non-finite velocity", True),
+          "walls: NaN velocities are a warning")
+
+
 def library_cases():
-    # vtkCToCSpaceResample: non-finite properties (VTK's clamp macros let NaN through).
+    setter_cases()
+    nothing_produced_cases()
+    # vtkCToCSpaceResample: non-finite properties (VTK's clamp macros let NaN through): the
+    # setter refuses them with an error naming the property, the value stays.
     for prop in ("SamplingFactor", "MaximumOutputMemory", "PeriodicTolerance"):
         f = vtkCToCSpaceResample()
         f.SetInputData(cylinder())
         msgs = Messages(f)
+        before = getattr(f, "Get" + prop)()
         getattr(f, "Set" + prop)(float("nan"))
-        check(f.GetExecutive().Update() == 0 and msgs.said(prop),
-              "resample: a NaN %s is an error naming it" % prop)
+        check(msgs.said(prop + " nan is out of range") and getattr(f, "Get" + prop)() == before,
+              "resample: a NaN %s is an error naming it (the value stays)" % prop)
     # Arrays shorter than the points: the velocity, IBlank, the ghost array.
     for what, add in (("velocity", lambda g: g.GetPointData().AddArray(
                           short_array("Velocity", 3, g.GetNumberOfPoints() - 5))),
@@ -259,6 +322,16 @@ def program_cases():
     for d in ("png-dir/curviflow.png", "report-dir/render-report.txt", "tex-dir/cspace.vtm"):
         os.makedirs(w(d))
     small = ["--size", "64", "48", "--steps", "2", "--factor", "1"]
+    # A PLOT3D grid whose header asks for 60000^3 nodes (VTK's reader aborted: exit 134); an
+    # XML grid whose extents do.
+    with open(w("huge.xyz"), "wb") as f:
+        f.write(struct.pack("<6i", 12, 60000, 60000, 60000, 12, 0))
+    with open(w("small.q"), "wb") as f:
+        f.write(struct.pack("<12i", 12, 2, 2, 2, 12, 16, 0, 0, 0, 0, 16, 160))
+    with open(w("box.vts")) as f:
+        text = f.read()
+    with open(w("huge.vts"), "w") as f:
+        f.write(re.sub('Extent="[^"]*"', 'Extent="0 59999 0 59999 0 59999"', text))
     # (name, command, expected message; every case must exit non-zero without "wrote:")
     cases = [
         ("render --out is a file", [RENDER] + small + ["--out", a_file],
@@ -272,6 +345,15 @@ def program_cases():
         ("render C-Space texture cannot be written",
          [RENDER] + small + ["--out", w("tex-out"), "--save-textures", w("tex-dir")],
          "cannot write .*cspace.vtm"),
+        ("PLOT3D header asks for 60000^3 nodes",
+         [RENDER] + small + ["--xyz", w("huge.xyz"), "--q", w("small.q"), "--out", w("o")],
+         r"huge.xyz is damaged or truncated: its header asks for 1 grid of 60000 x 60000 x 60000 "
+         r"nodes \(Fortran records, little-endian, 3D\), at least 2.592e\+15 bytes, but the file "
+         r"holds 24 bytes"),
+        ("XML extents ask for 60000^3 nodes",
+         [RENDER] + small + ["--data", w("huge.vts"), "--out", w("o")],
+         r"huge.vts: its header asks for 2.16e\+14 nodes, which need .* GiB of memory to read, "
+         r"more than this machine's"),
         ("--steps abc", [RENDER, "--steps", "abc"], "--steps needs an integer, not 'abc'"),
         ("--size --out X", [RENDER, "--size", "--out", "X"], "--size needs an integer"),
         ("--size 0 0", [RENDER, "--size", "0", "0"], r"--size \(width\) 0 is out of range"),

@@ -5,8 +5,11 @@
 // a velocity stored as cell data is moved to the points (a linear field: exact at interior
 // nodes); a .pvts of two pieces reads as one grid; the block set is chosen; a block of
 // another type, a block without cells, a missing velocity and an unknown extension are errors
-// that name the problem.
+// that name the problem; headers that ask for impossible sizes (PLOT3D binary, multi-grid
+// and ASCII; an XML extent, and a .vtm listing it) fail with what they ask for, before
+// anything is allocated.
 #include "CurviFlowFieldContract.h"
+#include "CurviFlowPlot3DHeader.h"
 #include "CurviFlowTestMacros.h"
 #include "CurviFlowXMLWriting.h"
 #include "vtkCToCSpaceResample.h"
@@ -28,12 +31,16 @@
 #include "vtkXMLPStructuredGridWriter.h"
 #include "vtkXMLStructuredGridWriter.h"
 #include "vtk_cgns.h"
+#include <vtksys/SystemTools.hxx>
 #include VTK_CGNS(cgnslib.h)
 
 #include <array>
 #include <cmath>
+#include <cstdint>
 #include <fstream>
 #include <iostream>
+#include <iterator>
+#include <regex>
 #include <string>
 #include <vector>
 
@@ -285,13 +292,113 @@ int CheckBadInput(const std::string& dir)
   CF_CHECK(fails(dir + "/notes.txt", "", "unknown data file type '.txt'"));
   return EXIT_SUCCESS;
 }
+/// Writes 32-bit integers in one byte order.
+struct IntWriter
+{
+  std::ofstream Out;
+  bool Big;
+  void operator()(std::initializer_list<std::int32_t> values)
+  {
+    for (std::int32_t v : values)
+    {
+      const auto u = static_cast<std::uint32_t>(v);
+      for (int b = 0; b < 4; ++b)
+        this->Out.put(static_cast<char>((u >> (this->Big ? 24 - 8 * b : 8 * b)) & 0xff));
+    }
+  }
+};
+
+/// PLOT3D read through vtkCurviFlowReader: fails with @p says in the error (else says why).
+bool Plot3DFails(const std::string& xyz, const std::string& q, const std::string& says)
+{
+  vtkNew<vtkCurviFlowReader> reader;
+  reader->SetFileName(xyz.c_str());
+  reader->SetQFileName(q.c_str());
+  const bool ok = reader->GetExecutive()->Update() != 0;
+  std::cout << xyz << ": " << reader->GetLastError() << std::endl;
+  return !ok && std::string(reader->GetLastError()).find(says) != std::string::npos;
+}
+
+/**
+ * Headers that ask for impossible sizes (VTK 9.1's readers allocated them and aborted the
+ * process): each read fails with a message naming what the header asks for, before anything
+ * is allocated. The header reader on the shared data's layouts (when @p data has them).
+ */
+int CheckHostileHeaders(const std::string& dir, const std::string& data)
+{
+  const std::string q = dir + "/small.q";
+  {
+    IntWriter w{ std::ofstream(dir + "/huge.xyz", std::ios::binary), false };
+    w({ 12, 60000, 60000, 60000, 12, 0 });
+    IntWriter big{ std::ofstream(dir + "/huge-multi.xyz", std::ios::binary), true };
+    big({ 2, 5000, 5000, 5000, 5000, 5000, 5000, 0, 0 });
+    IntWriter s{ std::ofstream(q, std::ios::binary), false };
+    s({ 12, 2, 2, 2, 12, 16, 0, 0, 0, 0, 16, 160 });
+    std::ofstream(dir + "/huge-ascii.xyz") << "100000 100000 100000\n0.0 0.5 1.0\n";
+  }
+  CF_CHECK(Plot3DFails(dir + "/huge.xyz", q,
+    "its header asks for 1 grid of 60000 x 60000 x 60000 nodes (Fortran records, "
+    "little-endian, 3D), at least 2.592e+15 bytes, but the file holds 24 bytes"));
+  CF_CHECK(Plot3DFails(
+    dir + "/huge-multi.xyz", q, "read in any layout its header asks for more than the file holds"));
+  CF_CHECK(Plot3DFails(dir + "/huge-ascii.xyz", q, "1 grid of 100000 x 100000 nodes (ASCII, 2D)"));
+  // An XML grid whose extents say 60000^3 nodes; a .vtm that lists it.
+  vtkNew<vtkXMLStructuredGridWriter> w;
+  curviflow::UseReadableDataMode(w);
+  w->SetInputData(HalfAnnulus(0));
+  w->SetFileName((dir + "/small.vts").c_str());
+  CF_CHECK(w->Write() == 1);
+  std::ifstream in(dir + "/small.vts");
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  std::ofstream(dir + "/huge.vts") << std::regex_replace(
+    text, std::regex("Extent=\"[^\"]*\""), "Extent=\"0 59999 0 59999 0 59999\"");
+  std::ofstream(dir + "/huge.vtm")
+    << "<VTKFile type=\"vtkMultiBlockDataSet\" version=\"1.0\">"
+    << "<vtkMultiBlockDataSet><DataSet index=\"0\" file=\"huge.vts\"/>"
+    << "</vtkMultiBlockDataSet></VTKFile>\n";
+  DataInput none;
+  std::string error;
+  CF_CHECK(!ReadDataFile(dir + "/huge.vts", {}, "", none, error) &&
+    error.find("its header asks for 2.16e+14 nodes") != std::string::npos);
+  std::cout << error << std::endl;
+  CF_CHECK(!ReadDataFile(dir + "/huge.vtm", {}, "", none, error) &&
+    error.find("its blocks' headers ask for 2.16e+14 nodes") != std::string::npos);
+  std::cout << error << std::endl;
+  // The layouts of the shared data's headers.
+  const std::string fin = data + "/bluntfin/bluntfinxyz.bin";
+  if (vtksys::SystemTools::FileExists(fin, true))
+  {
+    double size = 0.0;
+    bool found = false;
+    for (const curviflow::Plot3DLayout& l : curviflow::Plot3DFileLayouts(fin, size))
+      found = found ||
+        (l.BigEndian && !l.ByteCounts && !l.MultiGrid && l.Dimensions == 3 &&
+          l.Grids[0] == std::array<long long, 3>{ 40, 32, 32 } && l.MinimumBytes(false) == size);
+    CF_CHECK(found);
+    CF_CHECK(!curviflow::Plot3DFitsMemory(fin, false, 64.0, 1e3, error) &&
+      error.find("more than this machine's 1000 bytes") != std::string::npos);
+    CF_CHECK(curviflow::Plot3DFitsMemory(fin, false, 64.0, 1e12, error));
+    CF_CHECK(curviflow::ExplainPlot3DFile(fin, false).empty());
+    for (const char* multi :
+      { "/bluntfin_multiblock/multi-bin.xyz", "/bluntfin_multiblock/multi-ascii.xyz" })
+    {
+      found = false;
+      for (const curviflow::Plot3DLayout& l : curviflow::Plot3DFileLayouts(data + multi, size))
+        found = found || (l.MultiGrid && l.Grids.size() == 2 && l.MinimumBytes(false) <= size);
+      CF_CHECK(found && curviflow::ExplainPlot3DFile(data + multi, false).empty());
+    }
+    std::cout << "the shared PLOT3D headers read as their layouts" << std::endl;
+  }
+  return EXIT_SUCCESS;
+}
 } // namespace
 
 int main(int argc, char* argv[])
 {
   const std::string dir = argc > 1 ? argv[1] : ".";
+  const std::string data = argc > 2 ? argv[2] : "";
   if (CheckCGNSAgainstVTM(dir) != EXIT_SUCCESS || CheckCellDataAndPieces(dir) != EXIT_SUCCESS ||
-    CheckBadInput(dir) != EXIT_SUCCESS)
+    CheckBadInput(dir) != EXIT_SUCCESS || CheckHostileHeaders(dir, data) != EXIT_SUCCESS)
   {
     return EXIT_FAILURE;
   }

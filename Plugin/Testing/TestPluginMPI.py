@@ -14,9 +14,10 @@ pixel and under MaxShare of the pixels different at all, else the test fails.
     mpiexec -np N pvbatch TestPluginMPI.py PLUGIN_FILE DATA_DIR OUT_DIR LABEL [REFERENCE_DIR]
     pvpython TestPluginMPI.py --server HOST:PORT PLUGIN_FILE DATA_DIR OUT_DIR LABEL [REFERENCE_DIR]
 
-The texture's size is fixed (TextureSamplingFactor 1; the automatic size comes from the
-advection's measured speed, which depends on the machine's load) and FXAA is off (ParaView
-smooths each rank's image before compositing them, which changes edges by up to ~70 levels).
+The texture's size is fixed (TextureSamplingFactor 1: the scenes stay small; the automatic
+size follows a rule that the load does not change, TestPluginSamePicture.py) and FXAA is off
+(ParaView smooths each rank's image before compositing them, which changes edges by up to ~70
+levels).
 Exits 125 (skipped) without the data.
 """
 import os

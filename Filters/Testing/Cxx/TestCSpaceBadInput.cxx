@@ -21,6 +21,18 @@
 namespace
 {
 /// Runs the filter on @p input; true when it reported an error containing @p expected.
+/// True when @p configure's setter call on a new filter is refused with @p expected.
+bool Refuses(void (*configure)(vtkCToCSpaceResample*), const std::string& expected)
+{
+  vtkNew<vtkCToCSpaceResample> f;
+  cftest::ErrorCatcher errors(f);
+  configure(f);
+  const bool matched = errors.HasError() && errors.Message().find(expected) != std::string::npos;
+  if (!matched)
+    std::cerr << "expected '" << expected << "', got '" << errors.Message() << "'" << std::endl;
+  return matched;
+}
+
 bool FailsWith(vtkDataObject* input, const std::string& expected,
   void (*configure)(vtkCToCSpaceResample*) = nullptr)
 {
@@ -66,18 +78,19 @@ int CheckArraysAndProperties()
   g->GetPointData()->AddArray(iblank);
   CF_CHECK(FailsWith(g, "The blanking array 'IBlank' has 57 values for 60 points"));
   g = Grid();
-  // NaN passes VTK's clamp macros (which clamp +-Inf): a NaN factor gave int(NaN) texels, a
-  // NaN memory guard none. Errors naming the property; a factor that is not positive.
-  CF_CHECK(FailsWith(g, "The property SamplingFactor is not a finite number",
-    [](vtkCToCSpaceResample* f) { f->SetSamplingFactor(std::nan("")); }));
-  CF_CHECK(FailsWith(g, "The property MaximumOutputMemory is not a finite number",
-    [](vtkCToCSpaceResample* f) { f->SetMaximumOutputMemory(std::nan("")); }));
-  CF_CHECK(FailsWith(g, "The property PeriodicTolerance is not a finite number",
-    [](vtkCToCSpaceResample* f) { f->SetPeriodicTolerance(std::nan("")); }));
-  CF_CHECK(FailsWith(g, "The property AxisSamplingFactors is not a finite number",
-    [](vtkCToCSpaceResample* f) { f->SetAxisSamplingFactors(1.0, std::nan(""), 1.0); }));
-  CF_CHECK(FailsWith(g, "AxisSamplingFactors must be positive",
-    [](vtkCToCSpaceResample* f) { f->SetAxisSamplingFactors(1.0, 0.0, 1.0); }));
+  // NaN and values out of range: the setters refuse them with an error naming the property
+  // (the value stays; VTK's clamp macros let NaN through, which gave int(NaN) texels).
+  CF_CHECK(Refuses([](vtkCToCSpaceResample* f) { f->SetSamplingFactor(std::nan("")); },
+    "SamplingFactor nan is out of range"));
+  CF_CHECK(Refuses([](vtkCToCSpaceResample* f) { f->SetMaximumOutputMemory(std::nan("")); },
+    "MaximumOutputMemory nan is out of range"));
+  CF_CHECK(Refuses([](vtkCToCSpaceResample* f) { f->SetPeriodicTolerance(std::nan("")); },
+    "PeriodicTolerance nan is out of range"));
+  CF_CHECK(
+    Refuses([](vtkCToCSpaceResample* f) { f->SetAxisSamplingFactors(1.0, std::nan(""), 1.0); },
+      "AxisSamplingFactors (1, nan, 1) is out of range"));
+  CF_CHECK(Refuses([](vtkCToCSpaceResample* f) { f->SetAxisSamplingFactors(1.0, 0.0, 1.0); },
+    "AxisSamplingFactors (1, 0, 1) is out of range"));
   return EXIT_SUCCESS;
 }
 
@@ -173,7 +186,7 @@ int TestCSpaceBadInput(int, char*[])
   // An output that would not fit: a size guard with a clear message, before allocating.
   g = Grid();
   CF_CHECK(FailsWith(g, "more than MaximumOutputMemory",
-    [](vtkCToCSpaceResample* f) { f->SetOutputDimensions(100000, 100000, 100000); }));
+    [](vtkCToCSpaceResample* f) { f->SetOutputDimensions(60000, 60000, 60000); }));
   CF_CHECK(FailsWith(g, "more than MaximumOutputMemory",
     [](vtkCToCSpaceResample* f)
     {

@@ -17,6 +17,7 @@
 #include "vtkNew.h"
 #include "vtkPolyData.h"
 #include "vtkStructuredGrid.h"
+#include "vtkTestErrorObserver.h"
 
 #include <algorithm>
 #include <array>
@@ -296,8 +297,11 @@ int CheckStreamlineTurns()
 int CheckSourceAndResample()
 {
   vtkNew<vtkCurvilinearFlowSource> src;
-  src->SetCase(99); // clamped to the last case
-  CF_CHECK(src->GetCase() == vtkCurvilinearFlowSource::VORTEX_STREET);
+  vtkNew<vtkTest::ErrorObserver> errors;
+  src->AddObserver(vtkCommand::ErrorEvent, errors);
+  src->SetCase(99); // refused with an error naming it: the case stays
+  CF_CHECK(src->GetCase() != 99 && errors->GetError() &&
+    errors->GetErrorMessage().find("Case 99 is out of range") != std::string::npos);
   src->SetCaseToDeltaWingVortex();
   CF_CHECK(src->GetCase() == vtkCurvilinearFlowSource::DELTA_WING_VORTEX);
   CF_CHECK(std::string(src->GetCaseAsString()) == "DeltaWingVortex");

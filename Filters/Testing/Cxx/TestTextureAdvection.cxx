@@ -248,11 +248,16 @@ int CheckInputTexture(vtkTextureAdvection* adv)
   adv->SetInputConnection(1, nullptr);
   CF_CHECK(Fails(adv, "no texture is connected to port 1"));
   adv->SetInitialTexture(vtkTextureAdvection::WHITE_NOISE);
-  // Non-finite properties pass VTK's clamp macros: an error, not a texture of NaN.
+  // Non-finite properties: the range setters refuse them (DyeRadius stays); those without a
+  // range fail the request, not a texture of NaN.
   const double nan = std::numeric_limits<double>::quiet_NaN();
-  adv->SetDyeRadius(nan);
-  CF_CHECK(Fails(adv, "The property DyeRadius is not a finite number"));
-  adv->SetDyeRadius(1.0);
+  {
+    cftest::ErrorCatcher refused(adv);
+    const double before = adv->GetDyeRadius();
+    adv->SetDyeRadius(nan);
+    CF_CHECK(adv->GetDyeRadius() == before && refused.HasError() &&
+      refused.Message().find("DyeRadius nan is out of range") != std::string::npos);
+  }
   adv->SetAttenuation(std::numeric_limits<double>::infinity());
   adv->SetInflowValue(nan);
   CF_CHECK(Fails(adv, "The property InflowValue is not a finite number"));

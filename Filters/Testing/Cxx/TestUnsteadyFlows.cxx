@@ -406,10 +406,6 @@ int CheckSource()
   p.WriteGridVelocity = false;
   CF_CHECK(src->UpdateTimeStep(1.0) == 1);
   CF_CHECK(SourceDifference(src->GetOutput(), GenerateUnsteadyStep(p, 1.0)) == 0.0);
-  src->SetCase(99);
-  CF_CHECK(src->GetCase() == vtkCurvilinearFlowSource::VORTEX_STREET &&
-    std::string(src->GetCaseAsString()) == "VortexStreet");
-  // Bad dimensions: a failed request with the reason.
   std::string errors;
   vtkNew<vtkCallbackCommand> catcher;
   catcher->SetClientData(&errors);
@@ -417,6 +413,14 @@ int CheckSource()
     { *static_cast<std::string*>(data) += static_cast<const char*>(text); });
   src->AddObserver(vtkCommand::ErrorEvent, catcher);
   src->GetExecutive()->AddObserver(vtkCommand::ErrorEvent, catcher);
+  // A case out of range: refused with an error naming it, the case stays.
+  const int before = src->GetCase();
+  src->SetCase(99);
+  CF_CHECK(src->GetCase() == before &&
+    errors.find("Case 99 is out of range [0, 10]") != std::string::npos);
+  errors.clear();
+  // Bad dimensions: a failed request with the reason.
+  src->SetCaseToVortexStreet();
   src->SetDimensions(9, 33, 1);
   CF_CHECK(src->UpdateTimeStep(1.0) == 0);
   CF_CHECK(errors.find("Cannot generate the VortexStreet case: vortex-street needs at least 2 "

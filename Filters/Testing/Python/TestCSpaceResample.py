@@ -140,7 +140,7 @@ def main():
     check(bad.GetExecutive().Update() == 0 and errors_seen, "NaN coordinate is an error")
     errors_seen.clear()
     bad.SetInputData(src.GetOutput())
-    bad.SetOutputDimensions(100000, 100000, 100000)
+    bad.SetOutputDimensions(60000, 60000, 60000)
     check(bad.GetExecutive().Update() == 0 and errors_seen, "size guard")
 
     # Texture advection (CPU reference) from Python: dye round the cylinder, maximum principle.

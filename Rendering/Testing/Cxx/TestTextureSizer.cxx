@@ -146,10 +146,11 @@ int CheckRefusals()
     errors->GetErrorMessage().find("One texel per grid node already needs 1386 texels") !=
       std::string::npos);
   errors->Clear();
-  // A NaN property (it passes the clamp macros); no grid, no viewport.
+  // A NaN property: refused by its setter, naming it (the value stays); no grid, no viewport.
   sizer->SetPixelsPerTexel(std::nan(""));
-  CF_CHECK(!sizer->Compute(grid, cam, 1000, 500) && errors->GetError() &&
-    errors->GetErrorMessage().find("PixelsPerTexel is not a finite number") != std::string::npos);
+  CF_CHECK(errors->GetError() &&
+    errors->GetErrorMessage().find("PixelsPerTexel nan is out of range") != std::string::npos &&
+    sizer->GetPixelsPerTexel() == 1.0);
   errors->Clear();
   sizer->SetPixelsPerTexel(1.0);
   CF_CHECK(!sizer->CheckBudget(grid, std::nan("")) && errors->GetError());

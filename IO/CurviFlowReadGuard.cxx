@@ -1,0 +1,146 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "CurviFlowReadGuard.h"
+
+#include "CurviFlowPlot3DHeader.h"
+
+#include "vtkAlgorithm.h"
+#include "vtkCallbackCommand.h"
+#include "vtkExecutive.h"
+#include "vtkInformation.h"
+#include "vtkNew.h"
+#include "vtkSmartPointer.h"
+#include "vtkStreamingDemandDrivenPipeline.h"
+#include "vtkXMLPStructuredGridReader.h"
+#include "vtkXMLStructuredGridReader.h"
+
+#include <vtksys/SystemInformation.hxx>
+#include <vtksys/SystemTools.hxx>
+
+#include <fstream>
+#include <iterator>
+#include <regex>
+#include <sstream>
+#include <vector>
+
+namespace curviflow
+{
+namespace
+{
+/// The memory a node takes while it is read: VTK's points (and a PLOT3D solution's five
+/// values), the velocity, CurviFlow's own copy of the points.
+constexpr double ReadBytesPerNode = 64.0;
+
+std::string Extension(const std::string& path)
+{
+  return vtksys::SystemTools::LowerCase(vtksys::SystemTools::GetFilenameLastExtension(path));
+}
+
+std::string Bytes(double b)
+{
+  std::ostringstream s;
+  s.precision(3);
+  s << b / (1024.0 * 1024.0 * 1024.0) << " GiB";
+  return s.str();
+}
+
+/// The nodes of the whole extent in the header of .vts or .pvts @p path (its reader's
+/// RequestInformation, which reads no data); 0 when the header cannot be read (the read
+/// itself then says why).
+double HeaderNodes(const std::string& path)
+{
+  vtkSmartPointer<vtkXMLReader> r;
+  if (Extension(path) == ".pvts")
+    r = vtkSmartPointer<vtkXMLPStructuredGridReader>::New();
+  else
+    r = vtkSmartPointer<vtkXMLStructuredGridReader>::New();
+  vtkNew<vtkCallbackCommand> quiet; // (the read that follows reports the file's errors)
+  r->AddObserver(vtkCommand::ErrorEvent, quiet);
+  r->AddObserver(vtkCommand::WarningEvent, quiet);
+  r->GetExecutive()->AddObserver(vtkCommand::ErrorEvent, quiet);
+  r->SetParserErrorObserver(quiet);
+  r->SetFileName(path.c_str());
+  vtkInformation* info =
+    r->GetExecutive()->UpdateInformation() ? r->GetExecutive()->GetOutputInformation(0) : nullptr;
+  if (!info || !info->Has(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT()))
+    return 0.0;
+  int e[6];
+  info->Get(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT(), e);
+  double nodes = 1.0;
+  for (int a = 0; a < 3; ++a)
+    nodes *= e[2 * a + 1] >= e[2 * a] ? double(e[2 * a + 1]) - double(e[2 * a]) + 1.0 : 0.0;
+  return nodes;
+}
+
+/// The .vts and .pvts files that .vtm @p path lists (relative to its folder).
+std::vector<std::string> ListedGrids(const std::string& path)
+{
+  std::ifstream in(path);
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::string dir = vtksys::SystemTools::GetFilenamePath(path);
+  static const std::regex file("file=\"([^\"]+)\"");
+  std::vector<std::string> grids;
+  for (auto m = std::sregex_iterator(text.begin(), text.end(), file); m != std::sregex_iterator();
+       ++m)
+  {
+    std::string f = (*m)[1];
+    if (Extension(f) != ".vts" && Extension(f) != ".pvts")
+      continue;
+    grids.push_back(vtksys::SystemTools::FileIsFullPath(f) ? f : dir + "/" + f);
+  }
+  return grids;
+}
+
+/// False (with @p error) when the grids of XML file @p path ask for more than the memory.
+bool XMLFitsMemory(const std::string& path, std::string& error)
+{
+  const bool listed = Extension(path) == ".vtm";
+  double nodes = 0.0;
+  for (const std::string& grid : listed ? ListedGrids(path) : std::vector<std::string>{ path })
+    nodes += HeaderNodes(grid);
+  const double memory = MachineMemoryBytes();
+  if (nodes * ReadBytesPerNode <= memory)
+    return true;
+  std::ostringstream s;
+  s << path << (listed ? ": its blocks' headers ask for " : ": its header asks for ") << nodes
+    << " nodes, which need " << Bytes(nodes * ReadBytesPerNode)
+    << " of memory to read, more than this machine's " << Bytes(memory)
+    << " (a damaged header, or a grid for a larger machine)";
+  error = s.str();
+  return false;
+}
+
+bool Plot3DReadable(vtkAlgorithm* reader, const std::string& messages, const std::string& xyz,
+  const std::string& q, std::string& error)
+{
+  const double memory = MachineMemoryBytes();
+  if (!Plot3DFitsMemory(xyz, false, ReadBytesPerNode, memory, error) ||
+    !Plot3DFitsMemory(q, true, ReadBytesPerNode, memory, error))
+    return false;
+  // (VTK detects the layout of binary files only, and reads ASCII ones as their headers say.)
+  std::string why = ExplainPlot3DFile(xyz, false);
+  if (why.empty())
+    why = ExplainPlot3DFile(q, true);
+  if (why.empty() && reader->GetExecutive()->UpdateInformation() && messages.empty())
+    return true;
+  error = (why.empty() ? "cannot read " + xyz : why) +
+    (messages.empty() ? std::string() : " (" + messages + ")");
+  return false;
+}
+} // namespace
+
+double MachineMemoryBytes()
+{
+  vtksys::SystemInformation machine;
+  return static_cast<double>(machine.GetHostMemoryTotal()) * 1024.0; // (KiB)
+}
+
+bool ReadableSizes(vtkAlgorithm* reader, const std::string& messages, const std::string& path,
+  const std::string& q, std::string& error)
+{
+  if (!q.empty())
+    return Plot3DReadable(reader, messages, path, q, error);
+  const std::string ext = Extension(path);
+  return (ext != ".vts" && ext != ".pvts" && ext != ".vtm") || XMLFitsMemory(path, error);
+}
+
+} // namespace curviflow

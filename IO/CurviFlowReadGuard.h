@@ -1,0 +1,40 @@
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @file CurviFlowReadGuard.h
+ * @brief vtkCurviFlowReader's checks before a VTK reader allocates what a file's header asks
+ * for: VTK 9.1's readers allocate the sizes a damaged header states and abort the process
+ * when the allocation fails (PLOT3D grids, XML extents), so the sizes are checked first,
+ * against the file's length where the format allows (CurviFlowPlot3DHeader.h) and against
+ * the machine's memory always.
+ */
+#ifndef CurviFlowReadGuard_h
+#define CurviFlowReadGuard_h
+
+#include <string>
+
+class vtkAlgorithm;
+
+namespace curviflow
+{
+
+/// The machine's physical memory in bytes.
+double MachineMemoryBytes();
+
+/**
+ * Whether VTK's reader @p reader of data file @p path (with PLOT3D solution file @p q, else
+ * "") can read without allocating what a damaged header asks for; its error messages are
+ * collected into @p messages.
+ * - PLOT3D: both files' nodes fit the memory (Plot3DFitsMemory), a layout of each header fits
+ *   the file's length (else the error names what the header asks for: ExplainPlot3DFile),
+ *   and the reader's layout detection (its RequestInformation: the layout whose sizes match
+ *   the file's length) succeeds (VTK 9.1 reads on after a failed detection).
+ * - XML structured grids (.vts, .pvts, and those a .vtm lists): the whole extent of each,
+ *   from its header (RequestInformation), fits the memory.
+ * False with @p error otherwise.
+ */
+bool ReadableSizes(vtkAlgorithm* reader, const std::string& messages, const std::string& path,
+  const std::string& q, std::string& error);
+
+} // namespace curviflow
+
+#endif
