@@ -11,7 +11,7 @@ install(TARGETS curviflow-series RUNTIME DESTINATION "${CMAKE_INSTALL_BINDIR}")
 
 add_executable(curviflow-render curviflow-render.cxx
   CurviFlowRenderOptions.cxx CurviFlowRenderOutput.cxx
-  CurviFlowRenderTextures.cxx)
+  CurviFlowRenderTextures.cxx CurviFlowSafeFile.cxx)
 target_link_libraries(curviflow-render PRIVATE CurviFlow::Filters CurviFlow::IO CurviFlow::Rendering
   VTK::IOParallel VTK::IOXML VTK::IOImage VTK::IOOggTheora VTK::RenderingOpenGL2
   VTK::RenderingVolume VTK::RenderingAnnotation VTK::RenderingFreeType VTK::FiltersCore

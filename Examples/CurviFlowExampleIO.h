@@ -4,6 +4,8 @@
 #ifndef CurviFlowExampleIO_h
 #define CurviFlowExampleIO_h
 
+#include "CurviFlowSafeFile.h"
+
 #include "vtkCommand.h"
 #include "vtkNew.h"
 
@@ -74,10 +76,11 @@ inline const char* NextArgument(int& i, int argc, char* argv[], void (*usage)())
  */
 inline bool WriteReport(const std::string& text, const std::string& path)
 {
-  std::ofstream file(path);
+  SafeFile out(path);
+  std::ofstream file(out.Partial());
   file << text;
   file.close();
-  if (file.fail())
+  if (!out.Commit(!file.fail()))
   {
     std::cout << text.substr(0, text.rfind("wrote:"));
     std::cerr << "cannot write " << path << "\n";

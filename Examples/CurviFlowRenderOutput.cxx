@@ -1,11 +1,15 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "CurviFlowRenderOutput.h"
 
+#include "CurviFlowSafeFile.h"
+
 #include "vtkCallbackCommand.h"
 #include "vtkCurviFlowPipeline.h"
+#include "vtkImageData.h"
 #include "vtkInteractorStyleTrackballCamera.h"
 #include "vtkNew.h"
 #include "vtkOggTheoraWriter.h"
+#include "vtkPNGReader.h"
 #include "vtkPNGWriter.h"
 #include "vtkRenderWindow.h"
 #include "vtkRenderWindowInteractor.h"
@@ -16,6 +20,7 @@
 
 #include <cstdio>
 #include <iostream>
+#include <memory>
 
 namespace cfrender
 {
@@ -51,6 +56,27 @@ void OnTimer(vtkObject*, unsigned long, void* clientData, void*)
   }
 }
 
+/// True when PNG file @p path reads back whole, with the dimensions of @p image (a full disk
+/// leaves a truncated file that VTK's writer does not always report).
+bool WholePNG(const std::string& path, vtkImageData* image)
+{
+  vtkNew<vtkPNGReader> r;
+  vtkNew<vtkCallbackCommand> quiet; // (the caller says what could not be written)
+  bool failed = false;
+  quiet->SetClientData(&failed);
+  quiet->SetCallback([](vtkObject*, unsigned long, void* failedFlag, void*)
+    { *static_cast<bool*>(failedFlag) = true; });
+  r->AddObserver(vtkCommand::ErrorEvent, quiet);
+  r->AddObserver(vtkCommand::WarningEvent, quiet);
+  r->SetFileName(path.c_str());
+  if (!r->CanReadFile(path.c_str()))
+    return false;
+  r->Update();
+  int a[3], b[3];
+  r->GetOutput()->GetDimensions(a);
+  image->GetDimensions(b);
+  return !failed && r->GetErrorCode() == 0 && a[0] == b[0] && a[1] == b[1];
+}
 } // namespace
 
 bool SavePNG(vtkRenderWindow* win, const std::string& file)
@@ -61,9 +87,10 @@ bool SavePNG(vtkRenderWindow* win, const std::string& file)
   grab->ReadFrontBufferOff();
   vtkNew<vtkPNGWriter> w;
   w->SetInputConnection(grab->GetOutputPort());
-  w->SetFileName(file.c_str());
+  cfexample::SafeFile out(file);
+  w->SetFileName(out.Partial().c_str());
   w->Write();
-  if (w->GetErrorCode() != 0 || !vtksys::SystemTools::FileExists(file, true))
+  if (!out.Commit(w->GetErrorCode() == 0 && WholePNG(out.Partial(), grab->GetOutput())))
   {
     std::cerr << "cannot write " << file << "\n";
     return false;
@@ -98,10 +125,12 @@ std::vector<std::string> WriteOutputs(
   movieGrab->SetInput(win);
   movieGrab->ReadFrontBufferOff();
   vtkNew<vtkOggTheoraWriter> movie;
+  std::unique_ptr<cfexample::SafeFile> movieFile;
   if (!o.Movie.empty())
   {
+    movieFile.reset(new cfexample::SafeFile(o.Movie));
     movie->SetInputConnection(movieGrab->GetOutputPort());
-    movie->SetFileName(o.Movie.c_str());
+    movie->SetFileName(movieFile->Partial().c_str());
     movie->SetRate(MovieFramesPerSecond);
     movie->SetQuality(2);
     movie->Start();
@@ -131,7 +160,7 @@ std::vector<std::string> WriteOutputs(
   if (!o.Movie.empty())
   {
     movie->End();
-    if (movie->GetError() || !vtksys::SystemTools::FileExists(o.Movie, true))
+    if (!movieFile->Commit(!movie->GetError()))
     {
       std::cerr << "cannot write the movie " << o.Movie << "\n";
       return std::vector<std::string>();

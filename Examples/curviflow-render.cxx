@@ -273,6 +273,7 @@ std::string Report(const Options& o, const RunSummary& run, vtkCurviFlowPipeline
 
 int main(int argc, char* argv[])
 {
+  cfexample::HandleInterrupts(); // (SIGINT, SIGTERM: no partial file left under a final name)
   Options o;
   Input in;
   int exitCode = 0;

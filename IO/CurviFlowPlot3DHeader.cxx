@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cmath>
 #include <cstdint>
 #include <cstdlib>
 #include <fstream>
@@ -167,6 +168,30 @@ double Plot3DLayout::MinimumBytes(bool solution) const
   return bytes;
 }
 
+double Plot3DLayout::ExactBytes(int precision, bool blanking) const
+{
+  const double records = this->ByteCounts ? 8.0 : 0.0;
+  double bytes = this->HeaderBytes;
+  for (const auto& n : this->Grids)
+  {
+    const double nodes =
+      static_cast<double>(n[0]) * static_cast<double>(n[1]) * static_cast<double>(n[2]);
+    bytes += records + nodes * (this->Dimensions * precision + (blanking ? 4.0 : 0.0));
+  }
+  return bytes;
+}
+
+bool Plot3DLayout::Matches(double size, bool solution) const
+{
+  if (this->Ascii || solution)
+    return this->MinimumBytes(solution) <= size;
+  for (int precision : { 4, 8 })
+    for (bool blanking : { false, true })
+      if (this->ExactBytes(precision, blanking) == size)
+        return true;
+  return false;
+}
+
 std::string Plot3DLayout::Describe() const
 {
   std::ostringstream s;
@@ -216,6 +241,60 @@ std::vector<Plot3DLayout> Plot3DFileLayouts(const std::string& path, double& siz
   return Plot3DLayouts(head);
 }
 
+namespace
+{
+/// The 32-bit integer at byte @p offset of @p in (false when the file is shorter).
+bool IntAt(std::ifstream& in, double offset, bool big, long long& v)
+{
+  in.clear();
+  in.seekg(static_cast<std::streamoff>(offset));
+  std::string bytes(4, '\0');
+  if (!in.read(&bytes[0], 4))
+    return false;
+  Cursor c{ bytes, big };
+  return c.Int(v);
+}
+
+/**
+ * Why the Fortran records of binary grid file @p path (of @p size bytes, layout @p l) do not
+ * hold its grids at any precision and IBlank whose size matches ("" when they do): each grid's
+ * record starts and ends with a marker of its length (VTK 9.1 asserts on a wrong one and
+ * aborts the process). Records of 2^31 bytes or more (split by Fortran) are not checked.
+ */
+std::string GridRecordProblem(const std::string& path, const Plot3DLayout& l, double size)
+{
+  std::ifstream in(path, std::ios::binary);
+  std::string problem;
+  for (int precision : { 4, 8 })
+    for (bool blanking : { false, true })
+    {
+      if (l.ExactBytes(precision, blanking) != size)
+        continue;
+      double offset = l.HeaderBytes;
+      std::string here;
+      for (std::size_t g = 0; g < l.Grids.size() && here.empty(); ++g)
+      {
+        const auto& n = l.Grids[g];
+        const double length =
+          static_cast<double>(n[0]) * n[1] * n[2] * (l.Dimensions * precision + (blanking ? 4 : 0));
+        long long lead = 0, trail = 0;
+        if (length < 2147483647.0 &&
+          (!IntAt(in, offset, l.BigEndian, lead) ||
+            !IntAt(in, offset + 4.0 + length, l.BigEndian, trail) || lead != length ||
+            trail != length))
+          here = "the record of grid " + std::to_string(g) + " is marked " + std::to_string(lead) +
+            " and " + std::to_string(trail) + " bytes where its " + l.Describe() + " need " +
+            std::to_string(static_cast<long long>(length));
+        offset += length + 8.0;
+      }
+      if (here.empty())
+        return std::string();
+      problem = here;
+    }
+  return problem;
+}
+} // namespace
+
 std::string ExplainPlot3DFile(const std::string& path, bool solution)
 {
   double size = 0.0;
@@ -225,20 +304,35 @@ std::string ExplainPlot3DFile(const std::string& path, bool solution)
   if (layouts.empty())
     return file + " is damaged or not a PLOT3D file: no header reads consistently (" + Bytes(size) +
       ")";
+  std::string records;
   for (const Plot3DLayout& l : layouts)
   {
-    if (l.MinimumBytes(solution) <= size)
+    if (!l.Matches(size, solution))
+      continue;
+    const std::string problem =
+      solution || !l.ByteCounts ? std::string() : GridRecordProblem(path, l, size);
+    if (problem.empty())
       return std::string();
+    records = problem;
   }
+  if (!records.empty())
+    return file + " is damaged: " + records;
   // Record markers that match are the strongest evidence of the layout meant; without them,
-  // the layout that asks for the least.
+  // the layout whose size is nearest the file's.
+  const auto distance = [&](const Plot3DLayout& c)
+  { return std::abs(std::log(c.MinimumBytes(solution) / std::max(size, 1.0))); };
   const Plot3DLayout* l = nullptr;
   for (const Plot3DLayout& c : layouts)
   {
     const bool better = !l || (c.ByteCounts && !l->ByteCounts) ||
-      (c.ByteCounts == l->ByteCounts && c.MinimumBytes(solution) < l->MinimumBytes(solution));
+      (c.ByteCounts == l->ByteCounts && distance(c) < distance(*l));
     l = better ? &c : l;
   }
+  if (l->MinimumBytes(solution) <= size) // (a binary grid file longer than its header says)
+    return file + " is damaged: its length matches no layout of its header, e.g. " + l->Describe() +
+      " needs exactly " + Bytes(l->ExactBytes(4, false)) + " (single precision) or " +
+      Bytes(l->ExactBytes(8, false)) + " (double), with IBlank more, but the file holds " +
+      Bytes(size);
   return file + " is damaged or truncated: " +
     (l->ByteCounts ? "its header asks for "
                    : "read in any layout its header asks for more than the file holds, e.g. ") +
@@ -254,7 +348,7 @@ bool Plot3DFitsMemory(const std::string& path, bool solution, double bytesPerNod
   const std::vector<Plot3DLayout> layouts = Plot3DFileLayouts(path, size);
   for (const Plot3DLayout& l : layouts)
   {
-    if (l.MinimumBytes(solution) <= size && (!fits || l.Nodes() < fits->Nodes()))
+    if (l.Matches(size, solution) && (!fits || l.Nodes() < fits->Nodes()))
       fits = &l;
   }
   if (!fits || fits->Nodes() * bytesPerNode <= memoryBytes)

@@ -8,7 +8,8 @@
  *
  * A header is read under every layout PLOT3D files come in: binary (little- or big-endian,
  * with or without Fortran record markers) or ASCII; one grid or a multi-grid count first; 3D
- * or 2D. A layout is consistent when its record markers match and its sizes are positive.
+ * or 2D. A layout is consistent when its record markers match and its sizes are positive; it
+ * fits a file when the file's length can hold it (Plot3DLayout::Matches).
  */
 #ifndef CurviFlowPlot3DHeader_h
 #define CurviFlowPlot3DHeader_h
@@ -36,6 +37,13 @@ struct Plot3DLayout
   /// The fewest bytes a file of this layout holds: single precision, no IBlank (a grid file),
   /// or the solution's free-stream record and its Dimensions + 2 variables (@p solution).
   double MinimumBytes(bool solution) const;
+  /// The bytes of a binary grid file of this layout at @p precision bytes a coordinate (4 or
+  /// 8), with IBlank or without.
+  double ExactBytes(int precision, bool blanking) const;
+  /// Whether a file of @p size bytes can hold this layout: a binary grid file exactly
+  /// (ExactBytes at either precision, with or without IBlank, as VTK's layout detection asks);
+  /// ASCII files and solution files (OVERFLOW's hold more) at least (MinimumBytes).
+  bool Matches(double size, bool solution) const;
   /// "2 grids of 8 x 12 x 12 nodes and more (Fortran records, little-endian, 3D)".
   std::string Describe() const;
 };
@@ -50,7 +58,7 @@ std::vector<Plot3DLayout> Plot3DFileLayouts(const std::string& path, double& siz
 /**
  * Why PLOT3D file @p path (a grid file, or a solution file with @p solution) cannot be read:
  * what its header asks for against what the file holds (naming the file), or that no header
- * reads consistently; "" when a layout fits the file's length.
+ * reads consistently; "" when a layout fits the file's length (Plot3DLayout::Matches).
  */
 std::string ExplainPlot3DFile(const std::string& path, bool solution);
 

@@ -142,6 +142,32 @@ if (CURVIFLOW_PYTHON_EXECUTABLE)
     SKIP_RETURN_CODE 125 LABELS "CurviFlow::Examples" TIMEOUT 600)
 endif ()
 
+# The readers' paths under seeded byte flips and truncations of real files (PLOT3D grid and
+# solution files, a .vts): no read ends in a signal or hangs (Testing/TestReaderFuzz.py).
+if (CURVIFLOW_PYTHON_PACKAGE_DIR)
+  add_test(NAME CurviFlow::Example-reader-fuzz
+    COMMAND "${CURVIFLOW_PYTHON_EXECUTABLE}" "${PROJECT_SOURCE_DIR}/Testing/TestReaderFuzz.py"
+      "${CURVIFLOW_DATA_DIR}" "${CMAKE_BINARY_DIR}/Testing/Temporary/reader-fuzz" 48)
+  set_tests_properties(CurviFlow::Example-reader-fuzz PROPERTIES
+    ENVIRONMENT "PYTHONPATH=${CURVIFLOW_PYTHON_PACKAGE_DIR}" SKIP_RETURN_CODE 125
+    LABELS "CurviFlow::Examples" TIMEOUT 600)
+endif ()
+
+# Writes that cannot complete leave no partial file under a final name: SIGINT during the
+# advection, SIGTERM while frames and a movie are written; a full disk and a read-only folder
+# (a small tmpfs: skipped where it cannot be mounted).
+if (CURVIFLOW_PYTHON_PACKAGE_DIR)
+  foreach (part IN ITEMS signals disk)
+    add_test(NAME CurviFlow::Example-curviflow-render-unfinished-writes-${part}
+      COMMAND "${CURVIFLOW_PYTHON_EXECUTABLE}" "${PROJECT_SOURCE_DIR}/Testing/TestUnfinishedWrites.py"
+        $<TARGET_FILE:curviflow-render> "${CMAKE_BINARY_DIR}/Testing/Temporary/unfinished-${part}"
+        ${part})
+    set_tests_properties(CurviFlow::Example-curviflow-render-unfinished-writes-${part} PROPERTIES
+      ENVIRONMENT "PYTHONPATH=${CURVIFLOW_PYTHON_PACKAGE_DIR}" SKIP_RETURN_CODE 125
+      LABELS "CurviFlow::Examples" TIMEOUT 300)
+  endforeach ()
+endif ()
+
 # --backend auto takes the nominally faster backend for a still picture and says which ran and why;
 # --backend cpu runs the CPU path.
 curviflow_add_output_test(NAME CurviFlow::Example-curviflow-render-backend-auto

@@ -373,7 +373,7 @@ int CheckHostileHeaders(const std::string& dir, const std::string& data)
     for (const curviflow::Plot3DLayout& l : curviflow::Plot3DFileLayouts(fin, size))
       found = found ||
         (l.BigEndian && !l.ByteCounts && !l.MultiGrid && l.Dimensions == 3 &&
-          l.Grids[0] == std::array<long long, 3>{ 40, 32, 32 } && l.MinimumBytes(false) == size);
+          l.Grids[0] == std::array<long long, 3>{ 40, 32, 32 } && l.ExactBytes(4, false) == size);
     CF_CHECK(found);
     CF_CHECK(!curviflow::Plot3DFitsMemory(fin, false, 64.0, 1e3, error) &&
       error.find("more than this machine's 1000 bytes") != std::string::npos);
@@ -384,9 +384,28 @@ int CheckHostileHeaders(const std::string& dir, const std::string& data)
     {
       found = false;
       for (const curviflow::Plot3DLayout& l : curviflow::Plot3DFileLayouts(data + multi, size))
-        found = found || (l.MultiGrid && l.Grids.size() == 2 && l.MinimumBytes(false) <= size);
+        found = found || (l.MultiGrid && l.Grids.size() == 2 && l.Matches(size, false));
       CF_CHECK(found && curviflow::ExplainPlot3DFile(data + multi, false).empty());
     }
+    // No shared file is refused (binary grids: their exact length; solutions, OVERFLOW's too).
+    for (const char* grid :
+      { "/bluntfin/bluntfinxyz.bin", "/bluntfin_multiblock/multi-bin.xyz",
+        "/bluntfin_multiblock/multi-bin-C.xyz", "/combustor/combxyz.bin", "/lox_post/postxyz.bin" })
+      CF_CHECK_MSG(curviflow::ExplainPlot3DFile(data + grid, false).empty(), grid);
+    for (const char* q : { "/bluntfin/bluntfinq.bin", "/bluntfin_multiblock/multi-bin.q",
+           "/bluntfin_multiblock/multi-bin-C.q", "/bluntfin_multiblock/multi-bin-oflow.q",
+           "/combustor/combq.bin", "/lox_post/postq.bin" })
+      CF_CHECK_MSG(curviflow::ExplainPlot3DFile(data + q, true).empty(), q);
+    // The blunt fin with 4 bytes more, and with its third dimension's high byte flipped (a
+    // fuzz case that VTK read on after its failed detection and aborted).
+    std::ifstream original(fin, std::ios::binary);
+    std::string bytes((std::istreambuf_iterator<char>(original)), std::istreambuf_iterator<char>());
+    std::ofstream(dir + "/padded.xyz", std::ios::binary) << bytes << "abcd";
+    bytes[9] = static_cast<char>(bytes[9] ^ 0x20);
+    std::ofstream(dir + "/flipped.xyz", std::ios::binary) << bytes;
+    const std::string finQ = data + "/bluntfin/bluntfinq.bin";
+    CF_CHECK(Plot3DFails(dir + "/padded.xyz", finQ, "its length matches no layout of its header"));
+    CF_CHECK(Plot3DFails(dir + "/flipped.xyz", finQ, "is damaged"));
     std::cout << "the shared PLOT3D headers read as their layouts" << std::endl;
   }
   return EXIT_SUCCESS;
