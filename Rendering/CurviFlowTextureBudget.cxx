@@ -177,10 +177,9 @@ bool ChooseBackend(vtkOpenGLTextureAdvection* adv, long long texels, const std::
     NominalStepCost(CostBackend::CPU, CostThreads(CostBackend::CPU), subSteps, traces);
   const StepCost gpu = NominalStepCost(device, CostThreads(device), subSteps, traces);
   why.clear();
-  cost.MaximumGrowth = std::max(adv->GetMaximumSubSteps() / subSteps, 1.0);
+  const double growth = std::max(adv->GetMaximumSubSteps() / subSteps, 1.0);
   if (choice != "auto" || !still)
   {
-    const double growth = cost.MaximumGrowth;
     cost = onGPU ? gpu : cpu;
     cost.MaximumGrowth = growth;
     why = choice == "auto" ? " (auto: frames continue on the GPU)" : "";
@@ -201,7 +200,6 @@ bool ChooseBackend(vtkOpenGLTextureAdvection* adv, long long texels, const std::
       << adv->GetAdvector()->GetRendererName() << ")";
   why = s.str();
   adv->SetBackend(gpuFaster ? vtkOpenGLTextureAdvection::GPU : vtkOpenGLTextureAdvection::CPU);
-  const double growth = cost.MaximumGrowth;
   cost = gpuFaster ? gpu : cpu;
   cost.MaximumGrowth = growth;
   return true;
