@@ -117,17 +117,18 @@ bool Plot3DReadable(vtkAlgorithm* reader, const std::string& messages, const std
     !Plot3DFitsMemory(q, true, ReadBytesPerNode, memory, error))
     return false;
   // (Our own check first: VTK's detection reports through error events, which a process that
-  // turned VTK's warning display off never gets, and reads on after it fails; VTK detects the
-  // layout of binary files only, and reads ASCII ones as their headers say.)
+  // turned VTK's warning display off never gets, and reads on after it fails.)
   std::string why = ExplainPlot3DFile(xyz, false);
   if (why.empty())
     why = ExplainPlot3DFile(q, true);
   // (VTK's layout detection reads every file as binary: an ASCII one as garbage sizes.)
   for (const std::string& file : { xyz, q })
   {
+    if (!why.empty())
+      break;
     double size = 0.0;
     const std::vector<Plot3DLayout> layouts = Plot3DFileLayouts(file, size);
-    if (why.empty() && !layouts.empty() && layouts.front().Ascii)
+    if (!layouts.empty() && layouts.front().Ascii)
       why = file +
         " is an ASCII PLOT3D file, which the reader's layout detection (VTK 9.1's, "
         "for binary files) cannot read: convert it to binary PLOT3D or to .vts";
