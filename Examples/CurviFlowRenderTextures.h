@@ -22,7 +22,9 @@ namespace cfrender
  * (vtkTextureToGrid) as "grid-textures.vtm", one .vts per block; and the C-Space
  * transformation @p cspace (the resample's output: the velocity the texture moves in, the
  * quality flags) as "cspace.vtm". Returns the three files, or nothing (with a message) when a
- * block is missing or a file could not be written.
+ * block is missing or a file could not be written. The files are written in a staging folder
+ * in @p dir and moved in when all are whole (a failed or interrupted write leaves no final
+ * .vtm).
  */
 std::vector<std::string> SaveTextures(
   vtkDataObject* cspace, vtkDataObject* advected, vtkDataObject* grids, const std::string& dir);

@@ -101,6 +101,11 @@ int vtkTextureSeeding::RequestData(
     curviflow::LeavesOf(vtkDataObject::GetData(inputVector[1], 0));
   auto* seeds = vtkPolyData::GetData(inputVector[2], 0);
   auto* mb = vtkMultiBlockDataSet::SafeDownCast(output);
+  if (outs.empty())
+  {
+    vtkErrorMacro("The input multi-block holds no C-Space texture: nothing to seed.");
+    return 0;
+  }
   for (std::size_t b = 0; b < outs.size(); ++b)
   {
     auto* image = vtkImageData::SafeDownCast(outs[b]);

@@ -30,6 +30,10 @@ double MachineMemoryBytes();
  *   the file's length) succeeds (VTK 9.1 reads on after a failed detection).
  * - XML structured grids (.vts, .pvts, and those a .vtm lists): the whole extent of each,
  *   from its header (RequestInformation), fits the memory.
+ * - A PLOT3D meta file (.p3d): every grid and solution file it lists has a header that a
+ *   layout fits, with nodes that fit the memory (as above; @p reader is not used).
+ * - CGNS: the nodes of its zones, from the zones' headers, fit the memory, and no zone has a
+ *   size below 1 (@p reader is not used).
  * False with @p error otherwise.
  */
 bool ReadableSizes(vtkAlgorithm* reader, const std::string& messages, const std::string& path,

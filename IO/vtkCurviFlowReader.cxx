@@ -519,7 +519,9 @@ int vtkCurviFlowReader::TimeReaderInformation(vtkInformation* outInfo)
     return 0;
   const bool cgns = reader->IsA("vtkCGNSReader") != 0;
   const bool qSeries = reader->IsA("vtkMultiBlockPLOT3DReader") != 0;
-  std::string messages;
+  std::string messages, error; // (the sizes a .p3d's files or the CGNS zones ask for, first)
+  if (!qSeries && !curviflow::ReadableSizes(reader, messages, this->FileName, "", error))
+    return this->Fail(error);
   const vtkSmartPointer<vtkCallbackCommand> collect = MessageCollector(messages);
   reader->AddObserver(vtkCommand::ErrorEvent, collect);
   reader->GetExecutive()->AddObserver(vtkCommand::ErrorEvent, collect);

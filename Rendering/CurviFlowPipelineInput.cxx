@@ -93,17 +93,16 @@ vtkDataObject* PipelineInput::Update(vtkAlgorithmOutput* in, UnsteadyStage& seri
   error = VolumeGridProblem(this->Grids, ResolveVectors(this->Grids[0], vectors));
   if (!error.empty())
     return nullptr;
-  // A composite of one grid (a PLOT3D file's single block) is that grid: one field, which
-  // animates on the GPU as one texture.
-  this->GridPort = in;
-  if (data->IsA("vtkCompositeDataSet") && this->Grids.size() == 1)
-  {
-    if (this->SingleGrid->GetOutputDataObject(0) != this->Grids[0])
-      this->SingleGrid->SetOutput(this->Grids[0]);
-    this->GridPort = this->SingleGrid->GetOutputPort();
-    return this->Grids[0];
-  }
-  return data;
+  // The stages read what was checked here, held by a producer of its own: the input's producer
+  // may hold other data by the time a stage runs (ParaView's piece producer, between the
+  // view's update and render requests). A composite of one grid (a PLOT3D file's single block)
+  // is that grid: one field, which animates on the GPU as one texture.
+  vtkDataObject* checked =
+    data->IsA("vtkCompositeDataSet") && this->Grids.size() == 1 ? this->Grids[0] : data;
+  if (this->Checked->GetOutputDataObject(0) != checked)
+    this->Checked->SetOutput(checked);
+  this->GridPort = this->Checked->GetOutputPort();
+  return checked;
 }
 
 bool PipelineInput::Stamp::Changed(vtkAlgorithmOutput* port) const

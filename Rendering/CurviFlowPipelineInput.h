@@ -67,7 +67,8 @@ public:
   vtkDataObject* Update(vtkAlgorithmOutput* in, UnsteadyStage& series, const SeriesStart& start,
     vtkTextureSeeding* seeding, const std::string& vectors, std::string& error);
 
-  /// What the stages read after Update: the input's port or a producer of its only grid.
+  /// What the stages read after Update: a producer of the data Update checked (of its only
+  /// grid when that is a composite of one).
   vtkAlgorithmOutput* GetGridPort() const { return this->GridPort; }
   /// The grids (the blocks) after Update.
   const std::vector<vtkStructuredGrid*>& GetGrids() const { return this->Grids; }
@@ -102,7 +103,7 @@ private:
   vtkNew<vtkCurviFlowGatherPieces> GridGather;
   vtkNew<vtkCurviFlowGatherPieces> SeedGather;
   vtkNew<vtkTrivialProducer> GatheredGrid, GatheredSeeds; ///< what the stages read
-  vtkNew<vtkTrivialProducer> SingleGrid;                  ///< a composite's only grid
+  vtkNew<vtkTrivialProducer> Checked; ///< the data Prepare checked (a composite's only grid)
   vtkNew<vtkTrivialProducer> NoSeeds; ///< a rank's seeds when others have some and it none
   vtkAlgorithmOutput* GridPort = nullptr;
   std::vector<vtkStructuredGrid*> Grids;

@@ -220,6 +220,40 @@ bool vtkCurviFlowGPUContext::MakeCurrent()
   return this->Window->IsCurrent();
 }
 
+int vtkCurviFlowGPUContext::CountGLObjects(vtkRenderWindow* window, int kind, int maxName)
+{
+  auto* ogl = vtkOpenGLRenderWindow::SafeDownCast(window);
+  if (!ogl || ogl->GetNeverRendered() || maxName < 1)
+  {
+    return -1;
+  }
+  GLboolean (*isObject)(GLuint) = nullptr;
+  switch (kind)
+  {
+    case GLTextures:
+      isObject = [](GLuint name) { return glIsTexture(name); };
+      break;
+    case GLBuffers:
+      isObject = [](GLuint name) { return glIsBuffer(name); };
+      break;
+    case GLFramebuffers:
+      isObject = [](GLuint name) { return glIsFramebuffer(name); };
+      break;
+    case GLPrograms:
+      isObject = [](GLuint name) { return glIsProgram(name); };
+      break;
+    default:
+      return -1;
+  }
+  ogl->MakeCurrent();
+  int count = 0;
+  for (GLuint name = 1; name <= static_cast<GLuint>(maxName); ++name)
+  {
+    count += isObject(name) == GL_TRUE ? 1 : 0;
+  }
+  return count;
+}
+
 void vtkCurviFlowGPUContext::ReleaseGraphicsResources()
 {
   if (this->Window && this->OwnsWindow)

@@ -70,6 +70,23 @@ public:
   static bool IsSoftwareRendererName(const std::string& renderer);
   ///@}
 
+  /// The kinds of OpenGL object CountGLObjects counts.
+  enum GLObjectKind
+  {
+    GLTextures = 0,
+    GLBuffers = 1,
+    GLFramebuffers = 2,
+    GLPrograms = 3
+  };
+
+  /**
+   * The OpenGL objects of @p kind (GLObjectKind) live in @p window's context, found by testing
+   * the names 1 ... @p maxName (glIsTexture and its kin): for leak tests (the count after a
+   * long session against the count after its first frames). Makes the window's context
+   * current. -1 when @p window has not rendered yet (no context) or @p kind is unknown.
+   */
+  static int CountGLObjects(vtkRenderWindow* window, int kind, int maxName = 65536);
+
   /// Make the context current again (after other windows rendered). False when unusable.
   bool MakeCurrent();
 

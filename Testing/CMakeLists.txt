@@ -143,11 +143,13 @@ if (CURVIFLOW_PYTHON_EXECUTABLE)
 endif ()
 
 # The readers' paths under seeded byte flips and truncations of real files (PLOT3D grid and
-# solution files, a .vts): no read ends in a signal or hangs (Testing/TestReaderFuzz.py).
+# solution files, a .vts, a .vtm, an unsteady CGNS file): no read ends in a signal or hangs
+# (Testing/TestReaderFuzz.py).
 if (CURVIFLOW_PYTHON_PACKAGE_DIR)
   add_test(NAME CurviFlow::Example-reader-fuzz
     COMMAND "${CURVIFLOW_PYTHON_EXECUTABLE}" "${PROJECT_SOURCE_DIR}/Testing/TestReaderFuzz.py"
-      "${CURVIFLOW_DATA_DIR}" "${CMAKE_BINARY_DIR}/Testing/Temporary/reader-fuzz" 48)
+      "${CURVIFLOW_DATA_DIR}" "${CMAKE_BINARY_DIR}/Testing/Temporary/reader-fuzz" 56
+      $<TARGET_FILE:curviflow-series>)
   set_tests_properties(CurviFlow::Example-reader-fuzz PROPERTIES
     ENVIRONMENT "PYTHONPATH=${CURVIFLOW_PYTHON_PACKAGE_DIR}" SKIP_RETURN_CODE 125
     LABELS "CurviFlow::Examples" TIMEOUT 600)

@@ -308,7 +308,8 @@ struct IntWriter
   }
 };
 
-/// PLOT3D read through vtkCurviFlowReader: fails with @p says in the error (else says why).
+/// @p xyz (PLOT3D with @p q, or another file) read through vtkCurviFlowReader: fails with
+/// @p says in the error (else says why).
 bool Plot3DFails(const std::string& xyz, const std::string& q, const std::string& says)
 {
   vtkNew<vtkCurviFlowReader> reader;
@@ -342,6 +343,24 @@ int CheckHostileHeaders(const std::string& dir, const std::string& data)
   CF_CHECK(Plot3DFails(
     dir + "/huge-multi.xyz", q, "read in any layout its header asks for more than the file holds"));
   CF_CHECK(Plot3DFails(dir + "/huge-ascii.xyz", q, "1 grid of 100000 x 100000 nodes (ASCII, 2D)"));
+  // A PLOT3D meta file (.p3d) that lists the damaged grid.
+  std::ofstream(dir + "/huge.p3d")
+    << "{ \"auto-detect-format\" : true, \"functions\" : [ 200 ], \"filenames\" : [\n"
+    << "  { \"time\" : 0, \"xyz\" : \"huge.xyz\", \"q\" : \"small.q\" } ] }\n";
+  CF_CHECK(Plot3DFails(dir + "/huge.p3d", "",
+    "huge.p3d: the PLOT3D grid file " + dir +
+      "/huge.xyz is damaged or truncated: its header "
+      "asks for 1 grid of 60000 x 60000 x 60000 nodes"));
+  // A CGNS file whose zone says 60000^3 nodes (and has no coordinates).
+  int fn = 0, base = 0, zone = 0;
+  const cgsize_t sizes[9] = { 60000, 60000, 60000, 59999, 59999, 59999, 0, 0, 0 };
+  CF_CHECK(cg_open((dir + "/huge.cgns").c_str(), CG_MODE_WRITE, &fn) == CG_OK &&
+    cg_base_write(fn, "Base", 3, 3, &base) == CG_OK &&
+    cg_zone_write(fn, base, "Zone", sizes, CGNS_ENUMV(Structured), &zone) == CG_OK &&
+    cg_close(fn) == CG_OK);
+  CF_CHECK(Plot3DFails(dir + "/huge.cgns", "",
+    "its zones ask for 2.16e+14 nodes (the largest, zone 'Zone' of base 'Base': 60000 x 60000 x "
+    "60000), which need 1.29e+07 GiB of memory to read"));
   // An XML grid whose extents say 60000^3 nodes; a .vtm that lists it.
   vtkNew<vtkXMLStructuredGridWriter> w;
   curviflow::UseReadableDataMode(w);

@@ -1,11 +1,13 @@
 # SPDX-License-Identifier: BSD-3-Clause
 """A fuzz test of vtkCurviFlowReader's paths: seeded random byte flips (mostly in the header)
 and truncations of real files, the PLOT3D grid or solution file (the blunt fin, the two-block
-fin) and a .vts; each read runs in a process of its own, and none may end in a signal or hang.
+fin), a .vts, a .vtm of two blocks and an unsteady CGNS file (written by curviflow-series, when
+given); each read runs in a process of its own, and none may end in a signal or hang.
 A read either succeeds or fails with a message (the reader's GetLastError). VTK's warning
 display is off in the readers' processes, so no check relies on VTK's error events.
 
-    TestReaderFuzz.py DATA_DIR WORK_DIR [CASES]     (default 48 cases; exit 125 without data)
+    TestReaderFuzz.py DATA_DIR WORK_DIR [CASES [CURVIFLOW_SERIES]]
+        (default 48 cases; exit 125 without data)
     TestReaderFuzz.py --one XYZ_OR_DATA [Q]          (one read, for the cases)
 """
 import os
@@ -54,6 +56,28 @@ def write_vts(path):
     w.Write()
 
 
+def write_vtm(path):
+    from curviflow import vtkCurvilinearFlowSource
+    from vtkmodules.vtkCommonDataModel import vtkMultiBlockDataSet
+    from vtkmodules.vtkIOXML import vtkXMLMultiBlockDataWriter
+    blocks = vtkMultiBlockDataSet()
+    for b in range(2):
+        src = vtkCurvilinearFlowSource()
+        src.SetDimensions(7 + b, 9, 5)
+        src.Update()
+        blocks.SetBlock(b, src.GetOutput())
+    w = vtkXMLMultiBlockDataWriter()
+    w.SetInputData(blocks)
+    w.SetDataModeToAscii()  # (the text a flip in the header can break: the blocks' own XML)
+    w.SetFileName(path)
+    w.Write()
+
+
+def write_cgns(series, path):
+    subprocess.run([series, "--case", "double-gyre", "--dims", "6", "5", "3", "--steps", "2",
+                    "--out", path], check=True, stdout=subprocess.DEVNULL)
+
+
 def main():
     data, work = sys.argv[1], sys.argv[2]
     cases = int(sys.argv[3]) if len(sys.argv) > 3 else 48
@@ -66,8 +90,14 @@ def main():
     os.makedirs(work)
     vts = os.path.join(work, "grid.vts")
     write_vts(vts)
+    vtm = os.path.join(work, "blocks.vtm")
+    write_vtm(vtm)
     kinds = [("fin grid", fin, 0), ("fin solution", fin, 1), ("two-block grid", two, 0),
-             ("two-block solution", two, 1), (".vts", [vts], 0)]
+             ("two-block solution", two, 1), (".vts", [vts], 0), (".vtm", [vtm], 0)]
+    if len(sys.argv) > 4:
+        cgns = os.path.join(work, "gyre.cgns")
+        write_cgns(sys.argv[4], cgns)
+        kinds.append((".cgns", [cgns], 0))
     failures, outcomes = [], {"read": 0, "refused": 0}
     start = time.time()
     for seed in range(cases):

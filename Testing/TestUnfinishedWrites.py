@@ -9,7 +9,8 @@ whole). Run under an X display.
         the frames written so far whole, no movie, no temporary file.
     TestUnfinishedWrites.py CURVIFLOW_RENDER WORK_DIR disk
         a full disk (a tmpfs of 8 KiB) and a read-only folder (the tmpfs remounted read-only):
-        "cannot write", exit 1, no picture, no temporary file. Exit 125 (skipped) where a tmpfs
+        "cannot write", exit 1, no picture, no temporary file; the textures (--save-textures)
+        into the full disk: the same, no .vtm. Exit 125 (skipped) where a tmpfs
         cannot be mounted (not root, or a container that forbids it).
 """
 import os
@@ -97,6 +98,18 @@ def disk():
         print("SKIP: cannot mount a tmpfs here (needs root outside a restricted container)")
         sys.exit(125)
     try:
+        # The textures (--save-textures) into the full disk, the picture elsewhere.
+        tex = os.path.join(mnt, "tex")
+        p = subprocess.run([RENDER, "--size", "160", "120", "--steps", "4", "--factor", "1",
+                            "--out", os.path.join(WORK, "out"), "--save-textures", tex],
+                           stdout=subprocess.PIPE, stderr=subprocess.STDOUT, timeout=300)
+        text = p.stdout.decode("utf-8", "replace")
+        check(p.returncode == 1 and "cannot write" in text and "wrote:" not in text,
+              "textures on a full disk: exit %d, 'cannot write', no 'wrote:'" % p.returncode)
+        vtm = [f for _, _, files in os.walk(mnt) for f in files if f.endswith(".vtm")]
+        staging = [d for _, dirs, _ in os.walk(mnt) for d in dirs if ".partial-" in d]
+        check(not vtm and not staging and not leftovers(mnt),
+              "textures on a full disk: no .vtm, no staging folder, no temporary file")
         for state in ("full", "read-only"):
             if state == "read-only":
                 subprocess.run(["mount", "-o", "remount,ro", mnt], check=True)

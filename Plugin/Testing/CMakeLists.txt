@@ -8,6 +8,8 @@ find_program(CURVIFLOW_MPIEXEC NAMES mpiexec mpirun)
 find_program(CURVIFLOW_PARAVIEW_GUI paraview)
 set(script "${CMAKE_CURRENT_SOURCE_DIR}/TestPluginFilters.py")
 set(representation "${CMAKE_CURRENT_SOURCE_DIR}/TestPluginRepresentation.py")
+set(wrong_data "${CMAKE_CURRENT_SOURCE_DIR}/TestPluginWrongData.py")
+set(long_session "${CMAKE_CURRENT_SOURCE_DIR}/TestPluginLongSession.py")
 set(out "${CMAKE_BINARY_DIR}/Testing/Temporary/paraview")
 
 # CurviFlow::ParaView-NAME running ARGN; the scripts exit 125 (skipped) without the data.
@@ -30,6 +32,20 @@ if (CURVIFLOW_PVPYTHON)
   curviflow_paraview_test(pvpython-series
     "${CURVIFLOW_PVPYTHON}" "${CMAKE_CURRENT_SOURCE_DIR}/TestPluginSeries.py"
     "${CURVIFLOW_PARAVIEW_PLUGIN_FILE}" "$<TARGET_FILE:curviflow-series>" "${out}/series")
+  # The plugin with data it cannot use: the representation not offered or saying why, every
+  # filter's error, no crash (TestPluginWrongData.py).
+  curviflow_add_output_test(NAME CurviFlow::ParaView-pvpython-wrong-data
+    COMMAND "${CURVIFLOW_PVPYTHON}" "${wrong_data}" "${CURVIFLOW_PARAVIEW_PLUGIN_FILE}"
+    MATCH "PASS" FAIL "FAIL:" "Traceback" LABELS "CurviFlow::ParaView")
+  # A long session: 200 property changes, 500 animated renders, 20 apply/remove cycles; no
+  # OpenGL object leaked, the memory's growth bounded, no error (TestPluginLongSession.py; it
+  # counts the objects with the curviflow package's vtkCurviFlowGPUContext).
+  if (CURVIFLOW_PYTHON_PACKAGE_DIR)
+    curviflow_add_output_test(NAME CurviFlow::ParaView-pvpython-long-session
+      COMMAND "${CURVIFLOW_PVPYTHON}" "${long_session}" "${CURVIFLOW_PARAVIEW_PLUGIN_FILE}"
+      MATCH "PASS" FAIL "FAIL:" "Traceback" "ERR\\|" TIMEOUT 600
+      ENVIRONMENT "PYTHONPATH=${CURVIFLOW_PYTHON_PACKAGE_DIR}" LABELS "CurviFlow::ParaView")
+  endif ()
   # The README's pvpython example, as written (walls, the representation, a legend, a PNG).
   curviflow_add_output_test(NAME CurviFlow::ParaView-pvpython-example
     COMMAND "${CURVIFLOW_PVPYTHON}" "${PROJECT_SOURCE_DIR}/Examples/Python/curviflow_paraview.py"
@@ -128,6 +144,18 @@ if (CURVIFLOW_PARAVIEW_GUI)
     ENVIRONMENT "CURVIFLOW_PLUGIN_TEST_ARGS=${CURVIFLOW_PARAVIEW_PLUGIN_FILE}|${CURVIFLOW_DATA_DIR}|${out}/gui-first-click|$<TARGET_FILE:curviflow-render>"
     MATCH "PASS" FAIL "FAIL:" "Traceback" SKIP "SKIP:" SKIP_RETURN_CODE 125
     TIMEOUT 1800 LABELS "CurviFlow::ParaView")
+  # The wrong data and a long session in the GUI (the apply/remove cycles 20 times).
+  curviflow_add_output_test(NAME CurviFlow::ParaView-gui-wrong-data
+    COMMAND "${CURVIFLOW_PARAVIEW_GUI}" "--script=${wrong_data}" --exit
+    ENVIRONMENT "CURVIFLOW_PLUGIN_TEST_ARGS=${CURVIFLOW_PARAVIEW_PLUGIN_FILE}"
+    MATCH "PASS" FAIL "FAIL:" "Traceback" LABELS "CurviFlow::ParaView")
+  if (CURVIFLOW_PYTHON_PACKAGE_DIR)
+    curviflow_add_output_test(NAME CurviFlow::ParaView-gui-long-session
+      COMMAND "${CURVIFLOW_PARAVIEW_GUI}" "--script=${long_session}" --exit
+      ENVIRONMENT "CURVIFLOW_PLUGIN_TEST_ARGS=${CURVIFLOW_PARAVIEW_PLUGIN_FILE}|72|100|20"
+        "PYTHONPATH=${CURVIFLOW_PYTHON_PACKAGE_DIR}"
+      MATCH "PASS" FAIL "FAIL:" "Traceback" "ERR\\|" TIMEOUT 600 LABELS "CurviFlow::ParaView")
+  endif ()
   # The animation: renders that nobody asked for (the plugin's auto-start component). Without
   # them the GUI idles and the test fails by its TIMEOUT (the judge ends the GUI at 95% of it;
   # the script's own time limit needs a Python thread, which the GUI's interpreter does not

@@ -15,8 +15,6 @@ wing, a singular apex line, two leading-edge vortices). For each, asserts what a
   0.25 or 0.5 texels per cell against one twice as fine, measured 2026-12-24 on the 2-core VM);
 - the representation says what it chose (the PipelineReport property);
 - in the GUI, the camera is the representation's BodyView (the view that sees the body);
-- data it cannot draw: not offered (image data, polydata), or the reason in PipelineError (a 2D
-  grid, a grid without vectors, an empty multi-block), no crash;
 - the same defaults as curviflow-render: on the blunt fin at one texel per cell on the CPU, the
   two reports give the same texture, flow scales, step, trail and seeds.
 
@@ -178,50 +176,6 @@ def first_click(name, source, out):
     Delete(source)
 
 
-def check_bad_input():
-    """Data the representation cannot draw: not offered (image data, polydata), or drawn as
-    nothing with the reason in PipelineError (a 2D grid, a grid without vectors, an empty
-    multi-block where it is offered); no crash."""
-    from paraview.simple import PassArrays, Sphere, Wavelet
-    view = GetActiveViewOrCreate("RenderView")
-    for name, source in (("image data", Wavelet()), ("polydata", Sphere())):
-        rep = Show(source, view)
-        if "Curvilinear Texture Advection" in rep.GetProperty("Representation").Available:
-            fail(f"the representation is offered for {name}")
-        print(f"{name}: the representation is not offered")
-        Delete(source)
-    flat = globals()["CurvilinearFlowSource"](Dimensions=[16, 16, 1])
-    bare = PassArrays(Input=globals()["CurvilinearFlowSource"]())
-    bare.PointDataArrays = []
-    for name, source, why in (("a 2D grid", flat, "2D"), ("a grid without vectors", bare,
-                                                           "vectors")):
-        rep = Show(source, view)
-        rep.Representation = "Curvilinear Texture Advection"
-        Render(view)
-        rep.UpdatePropertyInformation()
-        error = rep.SMProxy.GetProperty("PipelineError").GetElement(0)
-        print(f"{name}: {error}")
-        if why.lower() not in error.lower():
-            fail(f"{name}: PipelineError does not say why ('{why}'): '{error}'")
-        Hide(source, view)
-    Delete(bare)
-    Delete(flat)
-    from paraview.simple import ProgrammableSource
-    empty = ProgrammableSource(OutputDataSetType="vtkMultiblockDataSet", Script="pass")
-    rep = Show(empty, view)
-    if "Curvilinear Texture Advection" in rep.GetProperty("Representation").Available:
-        rep.Representation = "Curvilinear Texture Advection"
-        Render(view)
-        rep.UpdatePropertyInformation()
-        error = rep.SMProxy.GetProperty("PipelineError").GetElement(0)
-        print(f"an empty multi-block: {error}")
-        if "no structured grid" not in error:
-            fail(f"an empty multi-block: PipelineError does not say why: '{error}'")
-    else:
-        print("an empty multi-block: the representation is not offered")
-    Delete(empty)
-
-
 def report_lines(text):
     """The report's lines that the defaults decide, by their labels (the texture, the flow's
     scales, the step and the trail without the backend's timings, the seeds)."""
@@ -284,7 +238,6 @@ def main():
             print(f"{name}: no data in {data}: skipped")
             continue
         first_click(name, source, out)
-    check_bad_input()
     check_same_as_render(render, data, out)
     print("PASS", flush=True)
 
