@@ -24,6 +24,7 @@
 #include "CurviFlowData.h"
 #include "CurviFlowFieldContract.h"
 #include "CurviFlowGridPoints.h"
+#include "CurviFlowThreads.h"
 #include "TextureAdvectionKernel.h"
 #include "vtkCToCSpaceResample.h"
 #include "vtkCurvilinearFlowSource.h"
@@ -515,6 +516,7 @@ bool Write(const std::string& out, const std::vector<Row>& rows)
 
 int main(int argc, char* argv[])
 {
+  curviflow::UseThreadedSMPBackend(); // (the library's default, reported below)
   const std::string dir = argc > 1 ? argv[1] : CURVIFLOW_DATA_DIR;
   const std::string out = argc > 2 ? argv[2] : "out/advection";
   std::setvbuf(stdout, nullptr, _IOLBF, 0);

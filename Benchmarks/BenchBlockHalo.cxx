@@ -9,6 +9,7 @@
 //
 //   xvfb-run -a build/bin/BenchBlockHalo   (without a display: the CPU rows only)
 #include "CurviFlowBenchTiming.h"
+#include "CurviFlowThreads.h"
 #include "vtkCToCSpaceResample.h"
 #include "vtkCurvilinearFlowSource.h"
 #include "vtkOpenGLTextureAdvection.h"
@@ -78,6 +79,7 @@ double ResampleSeconds(vtkDataObject* data, vtkSmartPointer<vtkDataObject>& out,
 
 int main()
 {
+  curviflow::UseThreadedSMPBackend();   // (the library's default, reported below)
   vtkObject::GlobalWarningDisplayOff(); // blocks advected alone leak texture at the interfaces
   std::printf("CurviFlow benchmark: multi-block advection as one field (halo exchange) vs blocks "
               "alone vs the whole grid, CPU (%d threads, %s) and GPU, %d steps, median of %d "

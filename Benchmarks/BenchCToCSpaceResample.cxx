@@ -7,6 +7,7 @@
 //   build/bin/BenchCToCSpaceResample [DATA_DIR]   (default: ../shared/data next to the source)
 #include "CurviFlowBenchTiming.h"
 #include "CurviFlowData.h"
+#include "CurviFlowThreads.h"
 #include "vtkCToCSpaceResample.h"
 #include "vtkCurvilinearFlowSource.h"
 
@@ -85,6 +86,7 @@ void Bench(const char* name, vtkStructuredGrid* grid, bool pow2)
 
 int main(int argc, char* argv[])
 {
+  curviflow::UseThreadedSMPBackend(); // (the library's default, reported below)
   const std::string data = argc > 1 ? argv[1] : CURVIFLOW_DATA_DIR;
   std::printf("CurviFlow benchmark: vtkCToCSpaceResample vs vtkResampleToImage (same grid, same "
               "output size), %d threads (%s), median of 7 / 3 runs\n",

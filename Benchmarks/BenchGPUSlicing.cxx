@@ -19,6 +19,7 @@
 //   xvfb-run -a build/bin/BenchGPUSlicing [DATA_DIR [WIDTH [PLANES]]]
 #include "CurviFlowData.h"
 #include "CurviFlowGridPoints.h"
+#include "CurviFlowThreads.h"
 #include "SliceGeometryKernel.h"
 #include "TextureAdvectionKernel.h"
 #include "vtkCurvilinearFlowSource.h"
@@ -471,6 +472,7 @@ bool Run(const std::string& name, vtkStructuredGrid* grid, int width, int planes
 
 int main(int argc, char* argv[])
 {
+  curviflow::UseThreadedSMPBackend(); // (the library's default, reported below)
   const std::string dir = argc > 1 ? argv[1] : CURVIFLOW_DATA_DIR;
   const int width = argc > 2 ? std::max(64, std::atoi(argv[2])) : DefaultWidth;
   const int planes = argc > 3 ? std::max(1, std::atoi(argv[3])) : DefaultPlanes;

@@ -1,17 +1,18 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// vtkCurviFlowPipeline over MPI ranks (run it under mpiexec -np N; LP_NUM_THREADS=1 and the
-// Sequential SMP backend give one thread per rank): a synthetic O-grid of about CELLS cells
-// (argument 1, default 1e6) cut into slabs along k, one per rank; the pipeline (CPU, one texel
-// per node, STEPS steps, argument 2, default 10) gathers the pieces to rank 0, which resamples
-// and advects. Prints, on rank 0, one line per stage with its seconds and the bytes the ranks
-// sent, the whole update's (the gather, then rank 0's resample and advection), and the peak
-// resident memory of rank 0 and of the largest other rank:
+// vtkCurviFlowPipeline over MPI ranks (run it under mpiexec -np N with LP_NUM_THREADS=1; it
+// runs vtkSMPTools on one thread per rank, on VTK_SMP_MAX_THREADS where set): a synthetic
+// O-grid of about CELLS cells (argument 1, default 1e6) cut into slabs along k, one per rank; the
+// pipeline (CPU, one texel per node, STEPS steps, argument 2, default 10) gathers the pieces to
+// rank 0, which resamples and advects. Prints, on rank 0, one line per stage with its seconds and
+// the bytes the ranks sent, the whole update's (the gather, then rank 0's resample and advection),
+// and the peak resident memory of rank 0 and of the largest other rank:
 //   "ranks N, cells C, S steps: gather G s (B MiB to rank 0), update U s (ok), peak RSS rank 0
 //    M MiB, largest other R MiB"
 // Ratios against one rank are the reader's (run it at 1, 2 and 4 ranks in one session).
 #include "vtkCurviFlowGatherPieces.h"
 #include "vtkCurviFlowPipeline.h"
 #include "vtkCurvilinearFlowSource.h"
+#include "vtkSMPTools.h"
 
 #include "vtkExecutive.h"
 #include "vtkExtractGrid.h"
@@ -41,6 +42,7 @@ int main(int argc, char* argv[])
   vtkNew<vtkMPIController> c;
   c->Initialize(&argc, &argv, 0);
   vtkMultiProcessController::SetGlobalController(c);
+  vtkSMPTools::Initialize(std::getenv("VTK_SMP_MAX_THREADS") ? 0 : 1); // (one thread per rank)
   const double cells = argc > 1 ? std::atof(argv[1]) : 1e6;
   const int steps = argc > 2 ? std::atoi(argv[2]) : 10;
   const int n = c->GetNumberOfProcesses(), me = c->GetLocalProcessId();

@@ -6,6 +6,7 @@
 //
 //   xvfb-run -a build/bin/BenchSliceMapper [DATA_DIR]
 #include "CurviFlowData.h"
+#include "CurviFlowThreads.h"
 #include "vtkCToCSpaceResample.h"
 #include "vtkCurvilinearFlowSource.h"
 #include "vtkCurvilinearSliceMapper.h"
@@ -131,6 +132,7 @@ void DyeRelease(vtkRenderWindow* win, vtkRenderer* ren, vtkCurvilinearSliceMappe
 
 int main(int argc, char* argv[])
 {
+  curviflow::UseThreadedSMPBackend(); // (the library's default, reported below)
   const std::string dir = argc > 1 ? argv[1] : CURVIFLOW_DATA_DIR;
   vtkSmartPointer<vtkStructuredGrid> grid =
     cfdata::ReadPlot3D(dir + "/bluntfin/bluntfinxyz.bin", dir + "/bluntfin/bluntfinq.bin");

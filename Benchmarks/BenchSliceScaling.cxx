@@ -12,6 +12,7 @@
 //
 //   xvfb-run -a build/bin/BenchSliceScaling [OUT_DIR [WIDTH [LARGEST_N]]]
 #include "CurviFlowStudyScene.h"
+#include "CurviFlowThreads.h"
 #include "vtkCToCSpaceResample.h"
 #include "vtkCurvilinearFlowSource.h"
 #include "vtkCurvilinearSliceMapper.h"
@@ -164,6 +165,7 @@ bool Write(const std::string& dir, const std::vector<Row>& rows, int width)
 
 int main(int argc, char* argv[])
 {
+  curviflow::UseThreadedSMPBackend(); // (the library's default, reported below)
   const std::string out = argc > 1 ? argv[1] : "out/scaling";
   const int width = argc > 2 ? std::max(64, std::atoi(argv[2])) : DefaultWidth;
   const int largest = argc > 3 ? std::max(16, std::atoi(argv[3])) : DefaultLargest;

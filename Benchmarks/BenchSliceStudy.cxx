@@ -16,6 +16,7 @@
 #include "CurviFlowData.h"
 #include "CurviFlowStudyBaselines.h"
 #include "CurviFlowStudyScene.h"
+#include "CurviFlowThreads.h"
 #include "vtkCToCSpaceResample.h"
 #include "vtkCurvilinearFlowSource.h"
 #include "vtkCurvilinearSliceMapper.h"
@@ -304,6 +305,7 @@ bool Write(const std::string& dir, const std::vector<Row>& rows, int width)
 
 int main(int argc, char* argv[])
 {
+  curviflow::UseThreadedSMPBackend(); // (the library's default, reported below)
   const std::string dir = argc > 1 ? argv[1] : CURVIFLOW_DATA_DIR;
   const std::string out = argc > 2 ? argv[2] : "out/study";
   const int width = argc > 3 ? std::max(64, std::atoi(argv[3])) : DefaultWidth;

@@ -12,6 +12,7 @@
 //   build/bin/BenchStepCost [--steps S] [--budget B]   (defaults 30 and 5)
 #include "CurviFlowPipelineReport.h"
 #include "CurviFlowTextureBudget.h"
+#include "CurviFlowThreads.h"
 #include "vtkCurviFlowPipeline.h"
 #include "vtkCurvilinearFlowSource.h"
 #include "vtkGPUTextureAdvector.h"
@@ -111,6 +112,7 @@ bool BudgetRow(const Case& c, vtkStructuredGrid* grid, int backend, int steps, d
 
 int main(int argc, char* argv[])
 {
+  curviflow::UseThreadedSMPBackend(); // (the library's default, reported below)
   int steps = 30;
   double budget = 5.0;
   for (int a = 1; a + 1 < argc; a += 2)

@@ -7,6 +7,7 @@
 //   build/bin/BenchTextureAdvection [DATA_DIR]
 #include "CurviFlowData.h"
 #include "CurviFlowFieldContract.h"
+#include "CurviFlowThreads.h"
 #include "LevelSetDyeKernel.h"
 #include "TextureAdvectionKernel.h"
 #include "vtkCToCSpaceResample.h"
@@ -273,6 +274,7 @@ vtkSmartPointer<vtkImageData> Real(const std::string& xyz, const std::string& q)
 
 int main(int argc, char* argv[])
 {
+  curviflow::UseThreadedSMPBackend(); // (the library's default, reported below)
   const std::string data = argc > 1 ? argv[1] : CURVIFLOW_DATA_DIR;
   std::printf("CurviFlow benchmark: texture advection, %d CPU threads (%s)\n",
     vtkSMPTools::GetEstimatedNumberOfThreads(), vtkSMPTools::GetBackend());

@@ -13,6 +13,7 @@
 //   build/bin/BenchUnsteadyAdvection [--dims I J K] [--steps S] [--frames F]
 //   (defaults 81 41 11, 20 and 100)
 #include "CurviFlowBenchTiming.h"
+#include "CurviFlowThreads.h"
 #include "vtkCToCSpaceResample.h"
 #include "vtkCurvilinearFlowSource.h"
 #include "vtkOpenGLTextureAdvection.h"
@@ -218,6 +219,7 @@ void Frames(const Options& o)
 
 int main(int argc, char* argv[])
 {
+  curviflow::UseThreadedSMPBackend(); // (the library's default, reported below)
   Options o;
   for (int a = 1; a < argc; ++a)
   {

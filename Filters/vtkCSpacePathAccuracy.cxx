@@ -2,6 +2,7 @@
 #include "vtkCSpacePathAccuracy.h"
 
 #include "CurviFlowGridPoints.h"
+#include "CurviFlowThreads.h"
 
 #include "CSpacePathKernel.h"
 #include "CellLocationKernel.h"
@@ -194,6 +195,7 @@ void AddStatistics(vtkFieldData* fd, const PathComparison& c, const int dims[3])
 
 vtkCSpacePathAccuracy::vtkCSpacePathAccuracy()
 {
+  curviflow::UseThreadedSMPBackend(); // (its loops on threads: CurviFlowThreads.h)
   this->SetNumberOfInputPorts(2);
   this->SetInputArrayToProcess(
     0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, vtkDataSetAttributes::VECTORS);

@@ -5,6 +5,7 @@
 #include "CurviFlowCSpaceArrays.h"
 #include "CurviFlowChimera.h"
 #include "CurviFlowProgressStages.h"
+#include "CurviFlowThreads.h"
 
 #include "CSpaceTransformKernel.h"
 #include "CurviFlowFieldContract.h"
@@ -279,6 +280,7 @@ struct vtkCToCSpaceResample::Workspace
 vtkCToCSpaceResample::vtkCToCSpaceResample()
   : Scratch(new Workspace)
 {
+  curviflow::UseThreadedSMPBackend(); // (its loops on threads: CurviFlowThreads.h)
   this->SetBlankingArrayName("IBlank");
   this->SetInputArrayToProcess(
     0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, vtkDataSetAttributes::VECTORS);

@@ -3,6 +3,7 @@
 
 #include "CellLocationKernel.h"
 #include "CurviFlowFieldContract.h"
+#include "CurviFlowThreads.h"
 #include "FlowScaleKernel.h"
 #include "LevelSetDyeKernel.h"
 #include "TextureAdvectionKernel.h"
@@ -44,6 +45,7 @@ vtkTextureAdvection::vtkTextureAdvection()
   , MaximumSubSteps(curviflow::DefaultMaximumSubSteps)
   , SubStepTexels(curviflow::DefaultSubStepTexels)
 {
+  curviflow::UseThreadedSMPBackend(); // (its loops on threads: CurviFlowThreads.h)
   this->SetNumberOfInputPorts(4);
   this->SetInputArrayToProcess(
     1, 2, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, vtkDataSetAttributes::VECTORS);

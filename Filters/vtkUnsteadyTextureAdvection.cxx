@@ -2,6 +2,7 @@
 #include "vtkUnsteadyTextureAdvection.h"
 
 #include "CurviFlowFieldContract.h"
+#include "CurviFlowThreads.h"
 #include "TextureAdvectionKernel.h"
 
 #include "vtkAlgorithmOutput.h"
@@ -100,6 +101,7 @@ vtkUnsteadyTextureAdvection::vtkUnsteadyTextureAdvection()
   : MaximumSubSteps(curviflow::DefaultMaximumSubSteps)
   , SubStepTexels(curviflow::DefaultSubStepTexels)
 {
+  curviflow::UseThreadedSMPBackend(); // (its loops on threads: CurviFlowThreads.h)
   this->SetNumberOfInputPorts(2);
 }
 

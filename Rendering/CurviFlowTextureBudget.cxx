@@ -99,6 +99,8 @@ StepCost NominalStepCost(CostBackend backend, int threads, double subSteps, int 
     << (tracesPerStep > 1 ? "s" : "") << " x " << c.SubStepSeconds * 1e9 << " ns on " << c.Name;
   if (backend != CostBackend::HardwareGPU)
     s << " / " << threads << " thread" << (threads > 1 ? "s" : "");
+  if (backend == CostBackend::CPU)
+    s << " (" << vtkSMPTools::GetBackend() << ")";
   cost.Rule = s.str();
   return cost;
 }

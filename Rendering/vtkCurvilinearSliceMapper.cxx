@@ -2,6 +2,7 @@
 #include "vtkCurvilinearSliceMapper.h"
 
 #include "CurviFlowFieldContract.h"
+#include "CurviFlowThreads.h"
 #include "vtkCurvilinearSliceMapperFrame.h"
 #include "vtkCurvilinearSliceMapperInternals.h"
 
@@ -55,6 +56,7 @@ vtkStandardNewMacro(vtkCurvilinearSliceMapper);
 vtkCurvilinearSliceMapper::vtkCurvilinearSliceMapper()
   : Internals(new vtkInternals)
 {
+  curviflow::UseThreadedSMPBackend(); // (its loops on threads: CurviFlowThreads.h)
   this->SetNumberOfInputPorts(2);
 }
 
