@@ -10,7 +10,7 @@ whole). Run under an X display.
     TestUnfinishedWrites.py CURVIFLOW_RENDER WORK_DIR disk
         a full disk (a tmpfs of 8 KiB) and a read-only folder (the tmpfs remounted read-only):
         "cannot write", exit 1, no picture, no temporary file; the textures (--save-textures)
-        into the full disk: the same, no .vtm. Exit 125 (skipped) where a tmpfs
+        and the Python example (curviflow_picture.py) into the full disk: the same, no .vtm. Exit 125 (skipped) where a tmpfs
         cannot be mounted (not root, or a container that forbids it).
 """
 import os
@@ -23,6 +23,7 @@ import time
 from vtkmodules.vtkIOImage import vtkPNGReader
 
 RENDER, WORK, PART = sys.argv[1], sys.argv[2], sys.argv[3]
+HERE = os.path.dirname(os.path.abspath(__file__))
 Deadline = 5.0  # seconds from the signal to the exit
 failures = []
 
@@ -110,6 +111,16 @@ def disk():
         staging = [d for _, dirs, _ in os.walk(mnt) for d in dirs if ".partial-" in d]
         check(not vtm and not staging and not leftovers(mnt),
               "textures on a full disk: no .vtm, no staging folder, no temporary file")
+        # The Python example (Examples/Python/safe_png.py) into the full disk.
+        picture = os.path.join(HERE, "..", "Examples", "Python", "curviflow_picture.py")
+        p = subprocess.run([sys.executable, picture, "--size", "160", "120", "--steps", "4",
+                            "--factor", "1", "--out", os.path.join(mnt, "py.png")],
+                           stdout=subprocess.PIPE, stderr=subprocess.STDOUT, timeout=300)
+        text = p.stdout.decode("utf-8", "replace")
+        check(p.returncode == 1 and "cannot write" in text and
+              not os.path.exists(os.path.join(mnt, "py.png")) and not leftovers(mnt),
+              "the Python example on a full disk: exit %d, 'cannot write', nothing left"
+              % p.returncode)
         for state in ("full", "read-only"):
             if state == "read-only":
                 subprocess.run(["mount", "-o", "remount,ro", mnt], check=True)

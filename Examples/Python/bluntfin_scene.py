@@ -2,14 +2,15 @@
 """The blunt fin's ParaView scene shared by Examples/Python/curviflow_paraview.py and
 Utilities/Scripts/paraview-stream-tracer.py (so that their pictures compare): the arguments,
 the plugin, the reader, a white view, a grey body (the plugin's Curvilinear Walls, or the
-representation's own walls), colours
-by the speed with a legend, the camera, the PNG. Import it before paraview.simple is used:
-it holds the X display first (hold_display.py)."""
+representation's own walls), colours by the speed with a legend, the camera, the PNG (written
+whole or not at all: safe_png.py). Import it before paraview.simple is used: it holds the X
+display first (hold_display.py)."""
 import argparse
 import os
 import sys
 
 import hold_display
+import safe_png
 
 hold_display.hold()  # before ParaView opens any window (an X server without -noreset)
 
@@ -80,6 +81,7 @@ def save(view, out):
     view.CameraFocalPoint = [2.5, 4.0, 2.0]
     view.CameraViewUp = [0.0, 0.0, 1.0]
     Render(view)
-    os.makedirs(os.path.dirname(os.path.abspath(out)), exist_ok=True)
-    SaveScreenshot(out, view, ImageResolution=SIZE)
+    if not safe_png.write_png(out, lambda path: SaveScreenshot(path, view, ImageResolution=SIZE)):
+        print("cannot write", out, file=sys.stderr, flush=True)
+        os._exit(1)  # (pvpython 5.11 fails in its teardown after sys.exit once a view rendered)
     print("wrote", out)

@@ -21,6 +21,7 @@ import argparse
 import os
 import sys
 
+import safe_png
 from curviflow import vtkCurviFlowGPUContext, vtkCurviFlowPipeline, vtkCurviFlowReader
 from vtkmodules.vtkIOImage import vtkPNGWriter
 from vtkmodules.vtkRenderingCore import vtkRenderer, vtkRenderWindow, vtkWindowToImageFilter
@@ -114,10 +115,14 @@ def main():
     grab = vtkWindowToImageFilter()
     grab.SetInput(win)
     writer = vtkPNGWriter()
-    writer.SetFileName(args.out)
     writer.SetInputConnection(grab.GetOutputPort())
-    writer.Write()
-    if writer.GetErrorCode() != 0 or not os.path.isfile(args.out):
+
+    def write(path):
+        writer.SetFileName(path)
+        writer.Write()
+        return writer.GetErrorCode() == 0
+
+    if not safe_png.write_png(args.out, write):  # (whole or not at all)
         fail("cannot write " + args.out)
     print(pipeline.GetReportText(), end="")
     print("wrote: " + args.out)
