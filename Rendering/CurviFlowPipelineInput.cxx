@@ -5,18 +5,75 @@
 #include "CurviFlowSceneContext.h"
 #include "CurviFlowUnsteadyStage.h"
 #include "vtkAlgorithmOutput.h"
+#include "vtkCellData.h"
 #include "vtkCurviFlowGatherPieces.h"
+#include "vtkDataArray.h"
 #include "vtkExecutive.h"
 #include "vtkMultiProcessController.h"
+#include "vtkPointData.h"
+#include "vtkPoints.h"
 #include "vtkPolyData.h"
 #include "vtkStructuredGrid.h"
 #include "vtkTextureSeeding.h"
 #include "vtkTrivialProducer.h"
 
+#include <cstdint>
+#include <cstring>
 #include <sstream>
 
 namespace curviflow
 {
+namespace
+{
+/// FNV-1a over @p bytes bytes at @p data, continuing @p hash.
+std::uint64_t Mix(std::uint64_t hash, const void* data, std::size_t bytes)
+{
+  const auto* b = static_cast<const unsigned char*>(data);
+  for (std::size_t i = 0; i < bytes; ++i)
+    hash = (hash ^ b[i]) * 1099511628211ull;
+  return hash;
+}
+
+std::uint64_t MixArray(std::uint64_t hash, vtkDataArray* a)
+{
+  if (!a)
+    return Mix(hash, "-", 1);
+  if (const char* name = a->GetName())
+    hash = Mix(hash, name, std::strlen(name));
+  const vtkIdType values = a->GetNumberOfValues();
+  hash = Mix(hash, &values, sizeof(values));
+  return Mix(hash, a->GetVoidPointer(0), static_cast<std::size_t>(values) * a->GetDataTypeSize());
+}
+
+/**
+ * A fingerprint of @p data's content: every leaf's extent, points and point and cell arrays,
+ * byte for byte. Equal for a new object that holds the same (ParaView delivers one to the
+ * ranks' piece producers at an update that changed nothing).
+ */
+std::uint64_t ContentHash(vtkDataObject* data)
+{
+  std::uint64_t hash = 1469598103934665603ull;
+  for (vtkDataObject* leaf : LeavesOf(data))
+  {
+    auto* set = vtkDataSet::SafeDownCast(leaf);
+    if (!set)
+    {
+      hash = Mix(hash, "?", 1);
+      continue;
+    }
+    if (auto* grid = vtkStructuredGrid::SafeDownCast(set))
+      hash = Mix(hash, grid->GetExtent(), 6 * sizeof(int));
+    if (auto* points = vtkPointSet::SafeDownCast(set))
+      hash = MixArray(hash, points->GetPoints() ? points->GetPoints()->GetData() : nullptr);
+    for (vtkDataSetAttributes* attributes :
+      { static_cast<vtkDataSetAttributes*>(set->GetPointData()),
+        static_cast<vtkDataSetAttributes*>(set->GetCellData()) })
+      for (int i = 0; i < attributes->GetNumberOfArrays(); ++i)
+        hash = MixArray(hash, attributes->GetArray(i));
+  }
+  return hash;
+}
+} // namespace
 
 PipelineInput::PipelineInput()
 {
@@ -105,10 +162,16 @@ vtkDataObject* PipelineInput::Update(vtkAlgorithmOutput* in, UnsteadyStage& seri
   return checked;
 }
 
-bool PipelineInput::Stamp::Changed(vtkAlgorithmOutput* port) const
+bool PipelineInput::Stamp::Changed(vtkAlgorithmOutput* port)
 {
   vtkDataObject* data = port ? port->GetProducer()->GetOutputDataObject(port->GetIndex()) : nullptr;
-  return port != this->Port || data != this->Data || (data && data->GetMTime() != this->Time);
+  if (port == this->Port && data == this->Data && (!data || data->GetMTime() == this->Time))
+    return false;
+  if (port != this->Port || !data || !this->Data || ContentHash(data) != this->Hash)
+    return true;
+  this->Data = data; // (the same content in a new or modified object)
+  this->Time = data->GetMTime();
+  return false;
 }
 
 void PipelineInput::Stamp::Take(vtkAlgorithmOutput* port)
@@ -116,6 +179,7 @@ void PipelineInput::Stamp::Take(vtkAlgorithmOutput* port)
   this->Port = port;
   this->Data = port ? port->GetProducer()->GetOutputDataObject(port->GetIndex()) : nullptr;
   this->Time = this->Data ? this->Data->GetMTime() : 0;
+  this->Hash = this->Data ? ContentHash(this->Data) : 0;
 }
 
 std::string PipelineInput::Regather(vtkCurviFlowGatherPieces* gather, vtkAlgorithmOutput* in,

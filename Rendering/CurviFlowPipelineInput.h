@@ -20,6 +20,7 @@
 #include "vtkSmartPointer.h"          // for members
 #include "vtkType.h"                  // for vtkMTimeType
 
+#include <cstdint> // for std::uint64_t
 #include <string>
 #include <vector>
 
@@ -82,13 +83,17 @@ private:
   vtkAlgorithmOutput* Gather(
     vtkAlgorithmOutput* in, vtkTextureSeeding* seeding, std::string& error);
 
-  /// What a gather last read from a port (a new object or a modification: gather again).
+  /// What a gather last read from a port: another port, or other content (a new object or a
+  /// modification whose content fingerprint differs), gathers again.
   struct Stamp
   {
     vtkAlgorithmOutput* Port = nullptr;
     vtkDataObject* Data = nullptr;
     vtkMTimeType Time = 0;
-    bool Changed(vtkAlgorithmOutput* port) const;
+    std::uint64_t Hash = 0;
+    /// Whether @p port holds other content than was taken (the same content in another object
+    /// is taken as it is).
+    bool Changed(vtkAlgorithmOutput* port);
     void Take(vtkAlgorithmOutput* port);
   };
   /// @p gather run on @p in (collective), its output into @p result, @p stamp taken; "" or

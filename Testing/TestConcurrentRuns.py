@@ -5,9 +5,10 @@ equal the lone run's byte for byte. The automatic choices (texture size, backend
 a deterministic rule, not timings (Rendering/CurviFlowTextureBudget.h), so the load of the
 concurrent runs must not change them.
 
-    TestConcurrentRuns.py OUT_DIR COPIES PNG_NAME -- COMMAND ...
+    TestConcurrentRuns.py OUT_DIR COPIES PNG_NAME -- COMMAND ... [--copies COPY_COMMAND ...]
 
-Each run gets its own folder OUT_DIR/run-N, which replaces @OUT@ in COMMAND; the picture is
+With --copies, the copies run COPY_COMMAND instead (the same scene another way: under
+mpiexec, say), against the lone run of COMMAND. Each run gets its own folder OUT_DIR/run-N, which replaces @OUT@ in COMMAND; the picture is
 OUT_DIR/run-N/PNG_NAME. A run that exits non-zero (or by a signal) fails the test; a run that
 exits 125 (skipped: no data) skips it.
 """
@@ -55,10 +56,14 @@ def main():
     if len(sys.argv) < 6 or sys.argv[4] != "--":
         sys.exit("usage: TestConcurrentRuns.py OUT_DIR COPIES PNG_NAME -- COMMAND ...")
     out, copies, name, command = sys.argv[1], int(sys.argv[2]), sys.argv[3], sys.argv[5:]
+    copy = command
+    if "--copies" in command:
+        at = command.index("--copies")
+        command, copy = command[:at], command[at + 1:]
     lone = os.path.join(out, "run-0")
     finish([start(command, lone)])
     together = [os.path.join(out, f"run-{n + 1}") for n in range(copies)]
-    finish([start(command, d) for d in together])
+    finish([start(copy, d) for d in together])
     reference = os.path.join(lone, name)
     if not os.path.exists(reference):
         fail(f"the lone run wrote no {reference}")

@@ -111,16 +111,21 @@ def disk():
         staging = [d for _, dirs, _ in os.walk(mnt) for d in dirs if ".partial-" in d]
         check(not vtm and not staging and not leftovers(mnt),
               "textures on a full disk: no .vtm, no staging folder, no temporary file")
-        # The Python example (Examples/Python/safe_png.py) into the full disk.
+        # The Python example (Examples/Python/safe_png.py) into the full disk, on its default
+        # data (the blunt fin, where the shared data are).
         picture = os.path.join(HERE, "..", "Examples", "Python", "curviflow_picture.py")
-        p = subprocess.run([sys.executable, picture, "--size", "160", "120", "--steps", "4",
-                            "--factor", "1", "--out", os.path.join(mnt, "py.png")],
-                           stdout=subprocess.PIPE, stderr=subprocess.STDOUT, timeout=300)
-        text = p.stdout.decode("utf-8", "replace")
-        check(p.returncode == 1 and "cannot write" in text and
-              not os.path.exists(os.path.join(mnt, "py.png")) and not leftovers(mnt),
-              "the Python example on a full disk: exit %d, 'cannot write', nothing left"
-              % p.returncode)
+        fin = os.path.join(HERE, "..", "..", "shared", "data", "bluntfin", "bluntfinxyz.bin")
+        if os.path.exists(fin):
+            p = subprocess.run([sys.executable, picture, "--size", "160", "120", "--steps", "4",
+                                "--factor", "1", "--out", os.path.join(mnt, "py.png")],
+                               stdout=subprocess.PIPE, stderr=subprocess.STDOUT, timeout=300)
+            text = p.stdout.decode("utf-8", "replace")
+            check(p.returncode == 1 and "cannot write" in text and
+                  not os.path.exists(os.path.join(mnt, "py.png")) and not leftovers(mnt),
+                  "the Python example on a full disk: exit %d, 'cannot write', nothing left"
+                  % p.returncode)
+        else:
+            print("skip the Python example on a full disk: no blunt fin at " + fin)
         for state in ("full", "read-only"):
             if state == "read-only":
                 subprocess.run(["mount", "-o", "remount,ro", mnt], check=True)

@@ -47,11 +47,15 @@ if (CURVIFLOW_PVPYTHON)
       ENVIRONMENT "PYTHONPATH=${CURVIFLOW_PYTHON_PACKAGE_DIR}" LABELS "CurviFlow::ParaView")
   endif ()
   # The README's pvpython example, as written (walls, the representation, a legend, a PNG).
-  curviflow_add_output_test(NAME CurviFlow::ParaView-pvpython-example
-    COMMAND "${CURVIFLOW_PVPYTHON}" "${PROJECT_SOURCE_DIR}/Examples/Python/curviflow_paraview.py"
-      --plugin "${CURVIFLOW_PARAVIEW_PLUGIN_FILE}" --data "${CURVIFLOW_DATA_DIR}"
-      --out "${out}/example/paraview-bluntfin.png" --backend CPU
-    MATCH "wrote .*paraview-bluntfin.png" LABELS "CurviFlow::ParaView")
+  # It shows the blunt fin, as a user runs it (exit 1 without the file): registered where the
+  # data are.
+  if (EXISTS "${CURVIFLOW_DATA_DIR}/bluntfin/bluntfinxyz.bin")
+    curviflow_add_output_test(NAME CurviFlow::ParaView-pvpython-example
+      COMMAND "${CURVIFLOW_PVPYTHON}" "${PROJECT_SOURCE_DIR}/Examples/Python/curviflow_paraview.py"
+        --plugin "${CURVIFLOW_PARAVIEW_PLUGIN_FILE}" --data "${CURVIFLOW_DATA_DIR}"
+        --out "${out}/example/paraview-bluntfin.png" --backend CPU
+      MATCH "wrote .*paraview-bluntfin.png" LABELS "CurviFlow::ParaView")
+  endif ()
 endif ()
 if (CURVIFLOW_PVBATCH)
   curviflow_paraview_test(pvbatch-filters
@@ -98,6 +102,22 @@ if (CURVIFLOW_PVBATCH)
           FIXTURES_REQUIRED curviflow-mpi-reference)
       endif ()
     endforeach ()
+    # The automatic texture size and backend under MPI: 2 and 3 ranks give the one-process
+    # picture byte for byte (the ranks' pieces gathered again only when their content changed).
+    if (Python3_Interpreter_FOUND)
+      foreach (ranks 2 3)
+        curviflow_paraview_test(pvbatch-mpi-${ranks}-ranks-automatic-size
+          "${Python3_EXECUTABLE}" "${PROJECT_SOURCE_DIR}/Testing/TestConcurrentRuns.py"
+          "${out}/mpi-automatic-${ranks}" 1 picture.png -- "${CURVIFLOW_PVBATCH}"
+          "${CMAKE_CURRENT_SOURCE_DIR}/TestPluginSamePicture.py" "${CURVIFLOW_PARAVIEW_PLUGIN_FILE}"
+          "${CURVIFLOW_DATA_DIR}" @OUT@ --copies "${CURVIFLOW_MPIEXEC}" --allow-run-as-root
+          --oversubscribe -np ${ranks} "${CURVIFLOW_PVBATCH}"
+          "${CMAKE_CURRENT_SOURCE_DIR}/TestPluginSamePicture.py" "${CURVIFLOW_PARAVIEW_PLUGIN_FILE}"
+          "${CURVIFLOW_DATA_DIR}" @OUT@)
+        set_tests_properties(CurviFlow::ParaView-pvbatch-mpi-${ranks}-ranks-automatic-size
+          PROPERTIES TIMEOUT 600)
+      endforeach ()
+    endif ()
     # A rank lost during a run (it kills itself before the render): the job ends with an
     # error within the script's deadline, no hang.
     if (Python3_Interpreter_FOUND)
