@@ -162,6 +162,9 @@ if (CURVIFLOW_PARAVIEW_GUI)
   curviflow_add_output_test(NAME CurviFlow::ParaView-gui-first-click
     COMMAND "${CURVIFLOW_PARAVIEW_GUI}" "--script=${CMAKE_CURRENT_SOURCE_DIR}/TestPluginFirstClick.py" --exit
     ENVIRONMENT "CURVIFLOW_PLUGIN_TEST_ARGS=${CURVIFLOW_PARAVIEW_PLUGIN_FILE}|${CURVIFLOW_DATA_DIR}|${out}/gui-first-click|$<TARGET_FILE:curviflow-render>"
+      # (One SMP thread: the time budget sizes for the threads it is given, and ctest runs
+      # this longest test beside others; on 2 threads its 5 first clicks took 1443 s.)
+      "VTK_SMP_MAX_THREADS=1"
     MATCH "PASS" FAIL "FAIL:" "Traceback" SKIP "SKIP:" SKIP_RETURN_CODE 125
     TIMEOUT 1800 LABELS "CurviFlow::ParaView")
   # The wrong data and a long session in the GUI (the apply/remove cycles 20 times).
