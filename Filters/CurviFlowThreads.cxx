@@ -7,7 +7,6 @@
 #include <cstdlib>
 #include <cstring>
 #include <mutex>
-#include <sstream>
 
 namespace curviflow
 {
@@ -35,14 +34,6 @@ std::string UseThreadedSMPBackend()
 #endif
     });
   return vtkSMPTools::GetBackend();
-}
-
-std::string SMPThreadsDescription()
-{
-  std::ostringstream s;
-  const int threads = vtkSMPTools::GetEstimatedNumberOfThreads();
-  s << threads << (threads == 1 ? " thread (" : " threads (") << vtkSMPTools::GetBackend() << ")";
-  return s.str();
 }
 
 } // namespace curviflow

@@ -26,9 +26,6 @@ namespace curviflow
  */
 CURVIFLOWFILTERS_EXPORT std::string UseThreadedSMPBackend();
 
-/// "N threads (Backend)": vtkSMPTools' estimated threads and its backend, for reports.
-CURVIFLOWFILTERS_EXPORT std::string SMPThreadsDescription();
-
 } // namespace curviflow
 
 #endif

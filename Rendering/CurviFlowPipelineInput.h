@@ -108,7 +108,7 @@ private:
   vtkNew<vtkCurviFlowGatherPieces> GridGather;
   vtkNew<vtkCurviFlowGatherPieces> SeedGather;
   vtkNew<vtkTrivialProducer> GatheredGrid, GatheredSeeds; ///< what the stages read
-  vtkNew<vtkTrivialProducer> Checked; ///< the data Prepare checked (a composite's only grid)
+  vtkNew<vtkTrivialProducer> Checked; ///< the data Update checked (a composite's only grid)
   vtkNew<vtkTrivialProducer> NoSeeds; ///< a rank's seeds when others have some and it none
   vtkAlgorithmOutput* GridPort = nullptr;
   std::vector<vtkStructuredGrid*> Grids;
