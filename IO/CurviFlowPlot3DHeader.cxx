@@ -241,6 +241,14 @@ std::vector<Plot3DLayout> Plot3DFileLayouts(const std::string& path, double& siz
   return Plot3DLayouts(head);
 }
 
+bool IsPlot3DFile(const std::string& path)
+{
+  double size = 0.0;
+  const std::vector<Plot3DLayout> layouts = Plot3DFileLayouts(path, size);
+  return std::any_of(layouts.begin(), layouts.end(),
+    [size](const Plot3DLayout& l) { return l.Matches(size, false) || l.Matches(size, true); });
+}
+
 namespace
 {
 /// The 32-bit integer at byte @p offset of @p in (false when the file is shorter).

@@ -55,6 +55,10 @@ std::vector<Plot3DLayout> Plot3DLayouts(const std::string& bytes);
 /// The consistent layouts of file @p path's header, with the file's @p size in bytes.
 std::vector<Plot3DLayout> Plot3DFileLayouts(const std::string& path, double& size);
 
+/// Whether file @p path reads as a PLOT3D grid or solution file: a layout of its header fits
+/// its length (Plot3DLayout::Matches).
+bool IsPlot3DFile(const std::string& path);
+
 /**
  * Why PLOT3D file @p path (a grid file, or a solution file with @p solution) cannot be read:
  * what its header asks for against what the file holds (naming the file), or that no header

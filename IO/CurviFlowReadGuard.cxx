@@ -276,4 +276,14 @@ bool ReadableSizes(vtkAlgorithm* reader, const std::string& messages, const std:
   return (ext != ".vts" && ext != ".pvts" && ext != ".vtm") || XMLFitsMemory(path, error);
 }
 
+bool IsReadableFileType(const std::string& path)
+{
+  std::string ext =
+    vtksys::SystemTools::LowerCase(vtksys::SystemTools::GetFilenameLastExtension(path));
+  for (const char* known : { ".vts", ".pvts", ".vtm", ".cgns", ".pvd", ".p3d", ".xyz", ".q" })
+    if (ext == known)
+      return true;
+  return IsPlot3DFile(path);
+}
+
 } // namespace curviflow

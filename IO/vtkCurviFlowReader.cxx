@@ -277,7 +277,7 @@ vtkSmartPointer<vtkDataObject> vtkCurviFlowReader::ReadFile(
   {
     this->Fail("unknown data file type '" + ext +
       "' (.vts, .pvts, .vtm, .cgns, a .pvd series; PLOT3D: a grid file with its solution file, "
-      "--xyz and --q)");
+      "QFileName; curviflow-render: --xyz and --q)");
     return nullptr;
   }
   vtkSmartPointer<vtkAlgorithm> reader;
@@ -560,6 +560,11 @@ int vtkCurviFlowReader::TimeReaderInformation(vtkInformation* outInfo)
   return 1;
 }
 
+int vtkCurviFlowReader::CanReadFile(const char* name)
+{
+  return name && curviflow::IsReadableFileType(name) ? 1 : 0;
+}
+
 void vtkCurviFlowReader::AddQFileName(const char* name)
 {
   this->MoreQFileNames.emplace_back(name ? name : "");
@@ -569,10 +574,8 @@ void vtkCurviFlowReader::AddQFileName(const char* name)
 void vtkCurviFlowReader::RemoveAllQFileNames()
 {
   if (!this->MoreQFileNames.empty())
-  {
-    this->MoreQFileNames.clear();
     this->Modified();
-  }
+  this->MoreQFileNames.clear();
 }
 
 const char* vtkCurviFlowReader::GetQFileName(int index) const

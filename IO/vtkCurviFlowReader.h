@@ -94,6 +94,10 @@ public:
   bool SetBlockList(const std::string& text);
   ///@}
 
+  /// 1 when @p name is a file of a type this reader reads (by its extension; any other: a file
+  /// whose header reads as PLOT3D), else 0: ParaView's reader factory asks.
+  int CanReadFile(const char* name);
+
   /// Why the last request failed ("" when it did not).
   const char* GetLastError() const { return this->LastError.c_str(); }
 

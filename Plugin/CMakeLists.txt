@@ -1,5 +1,5 @@
 # The ParaView plugin: the project's modules (built by the top level against ParaView's VTK),
-# client-server wrapped, with the filters' and the representation's server-manager proxies;
+# client-server wrapped, with the filters', the reader's and the representation's server-manager proxies;
 # in the GUI (ParaView built with Qt), the auto-start components that keep the
 # representation's animation rendering while it is shown and frame the body at its first use.
 set(sources)
@@ -33,8 +33,8 @@ paraview_add_plugin(CurviFlow
   VERSION "${PROJECT_VERSION}"
   UI_INTERFACES ${interfaces}
   SOURCES ${sources}
-  MODULES CurviFlow::Filters CurviFlow::Rendering CurviFlow::ParaViewRepresentation
-  SERVER_MANAGER_XML CurviFlowFilters.xml CurviFlowRepresentation.xml)
+  MODULES CurviFlow::Filters CurviFlow::IO CurviFlow::Rendering CurviFlow::ParaViewRepresentation
+  SERVER_MANAGER_XML CurviFlowFilters.xml CurviFlowReader.xml CurviFlowRepresentation.xml)
 
 if (PARAVIEW_USE_QT)
   target_link_libraries(CurviFlow PRIVATE ParaView::pqCore ParaView::RemotingViews)

@@ -290,6 +290,10 @@ int CheckBadInput(const std::string& dir)
   CF_CHECK(fails(dir + "/annulus.txt", "", "no such file"));
   std::ofstream(dir + "/notes.txt") << "not a grid\n";
   CF_CHECK(fails(dir + "/notes.txt", "", "unknown data file type '.txt'"));
+  // The types ParaView's reader factory is told this reader reads: by extension, else PLOT3D.
+  CF_CHECK(vtkNew<vtkCurviFlowReader>()->CanReadFile((dir + "/notes.txt").c_str()) == 0);
+  CF_CHECK(vtkNew<vtkCurviFlowReader>()->CanReadFile("a/b.VTS") == 1);
+  CF_CHECK(vtkNew<vtkCurviFlowReader>()->CanReadFile(nullptr) == 0);
   return EXIT_SUCCESS;
 }
 /// Writes 32-bit integers in one byte order.
@@ -410,7 +414,11 @@ int CheckHostileHeaders(const std::string& dir, const std::string& data)
     for (const char* grid :
       { "/bluntfin/bluntfinxyz.bin", "/bluntfin_multiblock/multi-bin.xyz",
         "/bluntfin_multiblock/multi-bin-C.xyz", "/combustor/combxyz.bin", "/lox_post/postxyz.bin" })
+    {
       CF_CHECK_MSG(curviflow::ExplainPlot3DFile(data + grid, false).empty(), grid);
+      // ParaView's reader factory offers the CurviFlow Reader for them (any extension).
+      CF_CHECK_MSG(vtkNew<vtkCurviFlowReader>()->CanReadFile((data + grid).c_str()) == 1, grid);
+    }
     for (const char* q : { "/bluntfin/bluntfinq.bin", "/bluntfin_multiblock/multi-bin.q",
            "/bluntfin_multiblock/multi-bin-C.q", "/bluntfin_multiblock/multi-bin-oflow.q",
            "/combustor/combq.bin", "/lox_post/postq.bin" })

@@ -33,9 +33,10 @@ if (CURVIFLOW_PVPYTHON)
     "${CURVIFLOW_PVPYTHON}" "${CMAKE_CURRENT_SOURCE_DIR}/TestPluginSeries.py"
     "${CURVIFLOW_PARAVIEW_PLUGIN_FILE}" "$<TARGET_FILE:curviflow-series>" "${out}/series")
   # The plugin with data it cannot use: the representation not offered or saying why, every
-  # filter's error, no crash (TestPluginWrongData.py).
+  # filter's error, the CurviFlow Reader's on hostile headers, no crash (TestPluginWrongData.py).
   curviflow_add_output_test(NAME CurviFlow::ParaView-pvpython-wrong-data
     COMMAND "${CURVIFLOW_PVPYTHON}" "${wrong_data}" "${CURVIFLOW_PARAVIEW_PLUGIN_FILE}"
+      "${CURVIFLOW_DATA_DIR}"
     MATCH "PASS" FAIL "FAIL:" "Traceback" LABELS "CurviFlow::ParaView")
   # A long session: 200 property changes, 500 animated renders, 20 apply/remove cycles; no
   # OpenGL object leaked, the memory's growth bounded, no error (TestPluginLongSession.py; it
@@ -170,7 +171,7 @@ if (CURVIFLOW_PARAVIEW_GUI)
   # The wrong data and a long session in the GUI (the apply/remove cycles 20 times).
   curviflow_add_output_test(NAME CurviFlow::ParaView-gui-wrong-data
     COMMAND "${CURVIFLOW_PARAVIEW_GUI}" "--script=${wrong_data}" --exit
-    ENVIRONMENT "CURVIFLOW_PLUGIN_TEST_ARGS=${CURVIFLOW_PARAVIEW_PLUGIN_FILE}"
+    ENVIRONMENT "CURVIFLOW_PLUGIN_TEST_ARGS=${CURVIFLOW_PARAVIEW_PLUGIN_FILE}|${CURVIFLOW_DATA_DIR}"
     MATCH "PASS" FAIL "FAIL:" "Traceback" LABELS "CurviFlow::ParaView")
   if (CURVIFLOW_PYTHON_PACKAGE_DIR)
     curviflow_add_output_test(NAME CurviFlow::ParaView-gui-long-session

@@ -13,11 +13,19 @@ without vectors.
   output shows an error (or, for the walls of a flat or empty input, a warning) naming the
   filter's class or the wrong input type; nothing crashes (a signal ends the process and fails
   the test).
+- Files whose headers ask for impossible sizes (a PLOT3D grid of 60000^3 nodes, a .p3d meta
+  file listing it, a .vts whose extents say 60000^3), which ParaView's own readers allocate and
+  abort on: the plugin's CurviFlow Reader is among the readers ParaView offers for them and
+  fails each with an error naming what the header asks for; the process goes on.
+  OpenDataFile still picks ParaView's reader for a .vts (the plugin changes no default). With
+  DATA_DIR, the reader gives the blunt fin (PLOT3D) to the representation.
 
-    pvpython TestPluginWrongData.py PLUGIN_FILE
-    CURVIFLOW_PLUGIN_TEST_ARGS="PLUGIN_FILE" paraview --script=TestPluginWrongData.py --exit
+    pvpython TestPluginWrongData.py PLUGIN_FILE [DATA_DIR]
+    CURVIFLOW_PLUGIN_TEST_ARGS="PLUGIN_FILE[|DATA_DIR]" paraview --script=TestPluginWrongData.py --exit
 """
 import os
+import re
+import struct
 import sys
 import tempfile
 
@@ -27,8 +35,9 @@ except ImportError:
     pass  # (the GUI, through --script: Qt holds its display)
 
 from paraview import servermanager
-from paraview.simple import (Delete, GetActiveViewOrCreate, Hide, LoadPlugin, PassArrays,
-                             ProgrammableSource, Render, Show, Sphere, Tetrahedralize, Wavelet)
+from paraview.simple import (Delete, GetActiveViewOrCreate, Hide, LoadPlugin, OpenDataFile,
+                             PassArrays, ProgrammableSource, Render, SaveData, Show, Sphere,
+                             Tetrahedralize, Wavelet)
 
 Representation = "Curvilinear Texture Advection"
 
@@ -126,14 +135,80 @@ def check_filter(label, cls, name, source):
         fail(f"{label} on {name}: no message naming {cls}:\n{text}")
 
 
+def hostile_files(folder):
+    """(file, Q file, what the error must say) for headers that ask for impossible sizes."""
+    with open(os.path.join(folder, "huge.xyz"), "wb") as f:
+        f.write(struct.pack("<6i", 12, 60000, 60000, 60000, 12, 0))
+    with open(os.path.join(folder, "small.q"), "wb") as f:
+        f.write(struct.pack("<12i", 12, 2, 2, 2, 12, 16, 0, 0, 0, 0, 16, 160))
+    with open(os.path.join(folder, "huge.p3d"), "w") as f:
+        f.write('{ "auto-detect-format" : true, "filenames" : [\n'
+                '  { "time" : 0, "xyz" : "huge.xyz", "q" : "small.q" } ] }\n')
+    small = os.path.join(folder, "small.vts")
+    SaveData(small, proxy=flow_source(Dimensions=[6, 5, 4]))
+    with open(small, "rb") as f:
+        text = f.read()
+    with open(os.path.join(folder, "huge.vts"), "wb") as f:
+        f.write(re.sub(rb'Extent="[^"]*"', b'Extent="0 59999 0 59999 0 59999"', text))
+    asks = "header asks for 1 grid of 60000 x 60000 x 60000 nodes"
+    return [("huge.xyz", "small.q", asks), ("huge.p3d", "", asks),
+            ("huge.vts", "", "its header asks for 2.16e+14 nodes")]
+
+
+def check_reader(folder, data):
+    """The CurviFlow Reader on hostile files, beside ParaView's readers; on the blunt fin."""
+    factory = servermanager.vtkSMProxyManager.GetProxyManager().GetReaderFactory()
+    session = servermanager.ActiveConnection.Session
+    for name, q, says in hostile_files(folder):
+        path = os.path.join(folder, name)
+        offered = factory.GetReaders(path, session)
+        labels = [offered.GetString(i) for i in range(2, offered.GetNumberOfStrings(), 3)]
+        if "CurviFlow Reader" not in labels:
+            fail(f"ParaView does not offer the CurviFlow Reader for {name}: {labels}")
+        with Messages() as messages:
+            reader = globals()["CurviFlowReader"](
+                FileName=path, QFileName=os.path.join(folder, q) if q else "")
+            reader.UpdatePipeline()
+            cells = output_cells(reader)
+            Delete(reader)
+        print(f"CurviFlow Reader on {name} (offered: {', '.join(labels)}): {cells} cells",
+              flush=True)
+        if cells or says not in messages.text:
+            fail(f"{name}: {cells} cells, no error saying '{says}':\n{messages.text}")
+    default = OpenDataFile(os.path.join(folder, "small.vts"))
+    if default.GetXMLName() == "zCurviFlowReader":
+        fail("OpenDataFile picks the plugin's reader for a .vts")
+    print(f"OpenDataFile(small.vts): {default.GetXMLName()}", flush=True)
+    Delete(default)
+    xyz = os.path.join(data or "", "bluntfin", "bluntfinxyz.bin")
+    if not data or not os.path.exists(xyz):
+        print("(no blunt fin: the reader on real data not tried)", flush=True)
+        return
+    fin = globals()["CurviFlowReader"](FileName=xyz, QFileName=xyz.replace("xyz.bin", "q.bin"))
+    view = GetActiveViewOrCreate("RenderView")
+    rep = Show(fin, view)
+    rep.Representation = Representation
+    Render(view)
+    rep.UpdatePropertyInformation()
+    error = rep.SMProxy.GetProperty("PipelineError").GetElement(0)
+    cells = output_cells(fin)
+    print(f"CurviFlow Reader on the blunt fin: {cells} cells, PipelineError '{error}'", flush=True)
+    if cells != 39 * 31 * 31 or error:
+        fail("the blunt fin through the CurviFlow Reader")
+    Hide(fin, view)
+    Delete(fin)
+
+
 def main():
     if len(sys.argv) < 2 and os.environ.get("CURVIFLOW_PLUGIN_TEST_ARGS"):
         sys.argv = ["paraview"] + os.environ["CURVIFLOW_PLUGIN_TEST_ARGS"].split("|")
-    if len(sys.argv) != 2:
-        sys.exit("usage: TestPluginWrongData.py PLUGIN_FILE")
+    if len(sys.argv) not in (2, 3):
+        sys.exit("usage: TestPluginWrongData.py PLUGIN_FILE [DATA_DIR]")
     LoadPlugin(sys.argv[1], remote=False, ns=globals())
     view = GetActiveViewOrCreate("RenderView")
     view.ViewSize = [240, 180]
+    with tempfile.TemporaryDirectory() as folder:
+        check_reader(folder, sys.argv[2] if len(sys.argv) == 3 else None)
     cases = wrong_inputs()
     for name, source, offered, why in cases:
         check_representation(view, name, source, offered, why)
