@@ -6,6 +6,7 @@
 //
 //   xvfb-run -a build/bin/BenchSliceMapper [DATA_DIR]
 #include "CurviFlowData.h"
+#include "CurviFlowStudyScene.h"
 #include "CurviFlowThreads.h"
 #include "vtkCToCSpaceResample.h"
 #include "vtkCurvilinearFlowSource.h"
@@ -93,24 +94,15 @@ const Mode modes[] = { { "PerCell", P, { 1, 1, 1 }, 0, true },
 void DyeRelease(vtkRenderWindow* win, vtkRenderer* ren, vtkCurvilinearSliceMapper* slicer,
   vtkTextureAdvection* adv)
 {
-  struct Sparse
-  {
-    const char* label;
-    int mode;
-    int cluster[3];
-  };
-  const Sparse sparse[] = { { "PerCell", vtkCurvilinearSliceMapper::PER_CELL, { 1, 1, 1 } },
-    { "Clustered 4x4x4", vtkCurvilinearSliceMapper::CLUSTERED, { 4, 4, 4 } },
-    { "Adaptive tau 1 px", vtkCurvilinearSliceMapper::ADAPTIVE, { 1, 1, 1 } } };
   adv->SetInitialTexture(vtkTextureAdvection::DYE_BOX);
   adv->SetDyeBox(12.0, 20.0, 10.0, 18.0, 0.0, 10.0); // node units, by the wall
   adv->Update();
   slicer->SetPreIntegration(true);
   slicer->SetFloatingPointBlending(true);
-  for (const Sparse& m : sparse)
+  for (const cfstudy::Slicing& m : cfstudy::ThreeSlicings())
   {
-    slicer->SetMode(m.mode);
-    slicer->SetClusterSize(const_cast<int*>(m.cluster));
+    slicer->SetMode(m.Mode);
+    slicer->SetClusterSize(const_cast<int*>(m.Cluster));
     double t[2];
     vtkIdType triangles[2], skipped = 0;
     for (int on = 1; on >= 0; --on)
@@ -122,7 +114,7 @@ void DyeRelease(vtkRenderWindow* win, vtkRenderer* ren, vtkCurvilinearSliceMappe
     }
     std::printf("  dye release, %-21s %8.4f s/frame with empty-space skipping (%lld cells "
                 "skipped, %lld triangles), %8.4f without (%lld): %.2fx\n",
-      m.label, t[1], static_cast<long long>(skipped), static_cast<long long>(triangles[1]), t[0],
+      m.Label, t[1], static_cast<long long>(skipped), static_cast<long long>(triangles[1]), t[0],
       static_cast<long long>(triangles[0]), t[0] / t[1]);
   }
   slicer->EmptySpaceSkippingOn();
@@ -134,22 +126,12 @@ int main(int argc, char* argv[])
 {
   curviflow::UseThreadedSMPBackend(); // (the library's default, reported below)
   const std::string dir = argc > 1 ? argv[1] : CURVIFLOW_DATA_DIR;
-  vtkSmartPointer<vtkStructuredGrid> grid =
-    cfdata::ReadPlot3D(dir + "/bluntfin/bluntfinxyz.bin", dir + "/bluntfin/bluntfinq.bin");
   std::string name;
-  if (grid)
+  bool bluntFin = false;
+  vtkSmartPointer<vtkStructuredGrid> grid = cfstudy::BluntFinOrOGrid(dir, name, bluntFin);
+  if (bluntFin)
   {
     grid->GetPointData()->SetActiveScalars("Density");
-    name = "blunt fin 40x32x32";
-  }
-  else
-  {
-    vtkNew<vtkCurvilinearFlowSource> src;
-    src->SetCaseToPotentialCylinder();
-    src->SetDimensions(40, 32, 32);
-    src->Update();
-    grid = src->GetOutput();
-    name = "synthetic O-grid 40x32x32 (no shared/data)";
   }
   vtkNew<vtkCToCSpaceResample> cs;
   cs->SetInputData(grid);

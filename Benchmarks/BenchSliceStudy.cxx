@@ -108,32 +108,6 @@ void Print(const Row& r)
     r.Error.Psnr, 100.0 * r.Error.Over2);
 }
 
-/// The share of @p rgb's pixels that are not background (a channel above 2 levels).
-double Coverage(const std::vector<unsigned char>& rgb)
-{
-  std::size_t covered = 0;
-  for (std::size_t p = 0; p + 2 < rgb.size(); p += 3)
-  {
-    covered += (rgb[p] > 2 || rgb[p + 1] > 2 || rgb[p + 2] > 2) ? 1 : 0;
-  }
-  return double(covered) / std::max<std::size_t>(rgb.size() / 3, 1);
-}
-
-/// The texture of @p grid (one texel per node): 10 steps of dense white noise or sparse spots.
-vtkSmartPointer<vtkImageData> Texture(vtkStructuredGrid* grid, bool sparse)
-{
-  vtkNew<vtkCToCSpaceResample> cs;
-  cs->SetInputData(grid);
-  vtkNew<vtkTextureAdvection> adv;
-  adv->SetInputConnection(cs->GetOutputPort());
-  adv->SetInitialTexture(
-    sparse ? vtkTextureAdvection::SPARSE_NOISE : vtkTextureAdvection::WHITE_NOISE);
-  adv->SetSpotDensity(0.01);
-  adv->SetNumberOfSteps(10);
-  adv->Update();
-  return vtkSmartPointer<vtkImageData>(adv->GetOutput());
-}
-
 /**
  * What a VTK user would pick instead, each against the same @p reference: projected tetrahedra
  * and the unstructured-grid ray caster on the tetrahedralized grid (the texture at its nodes),
@@ -204,7 +178,7 @@ void Study(const std::string& data, vtkStructuredGrid* grid, int width, std::vec
   double coverage = 1.0; // the grid's share of the pixels: the dense texture's picture's
   for (const bool sparse : { false, true })
   {
-    const vtkSmartPointer<vtkImageData> texture = Texture(grid, sparse);
+    const vtkSmartPointer<vtkImageData> texture = cfstudy::NoiseTexture(grid, sparse);
     const std::string kind = sparse ? "sparse spots" : "dense noise";
     Scene scene(width);
     vtkNew<vtkCurvilinearSliceMapper> slicer;
@@ -270,7 +244,7 @@ void Study(const std::string& data, vtkStructuredGrid* grid, int width, std::vec
         data.c_str(), kind.c_str(), m.Label.c_str(), r.Seconds, r.Triangles, r.Error.Rmse,
         r.Error.Max, r.Error.Psnr, 100.0 * r.Error.Over2);
     }
-    coverage = sparse ? coverage : Coverage(reference);
+    coverage = sparse ? coverage : cfstudy::Coverage(reference);
     Baselines(scene, data, kind, grid, texture, reference, planes, coverage, rows);
   }
 }

@@ -43,6 +43,15 @@ target_link_libraries(BenchSliceScaling PRIVATE CurviFlow::Filters CurviFlow::Re
 vtk_module_autoinit(TARGETS BenchSliceScaling MODULES CurviFlow::Filters CurviFlow::Rendering
   VTK::RenderingVolumeOpenGL2 VTK::RenderingOpenGL2)
 
+add_executable(BenchSliceFragments BenchSliceFragments.cxx)
+target_link_libraries(BenchSliceFragments PRIVATE CurviFlow::Filters CurviFlow::Rendering
+  VTK::IOImage VTK::IOParallel VTK::RenderingOpenGL2 VTK::glew VTK::opengl)
+target_include_directories(BenchSliceFragments PRIVATE "${PROJECT_SOURCE_DIR}/Utilities")
+target_compile_definitions(BenchSliceFragments PRIVATE
+  "CURVIFLOW_DATA_DIR=\"${CURVIFLOW_DATA_DIR}\"")
+vtk_module_autoinit(TARGETS BenchSliceFragments MODULES CurviFlow::Filters CurviFlow::Rendering
+  VTK::IOParallel VTK::RenderingOpenGL2)
+
 add_executable(BenchGPUSlicing BenchGPUSlicing.cxx)
 target_link_libraries(BenchGPUSlicing PRIVATE CurviFlow::Filters CurviFlow::Rendering
   VTK::IOParallel VTK::RenderingOpenGL2 VTK::glew VTK::opengl)
@@ -53,7 +62,7 @@ vtk_module_autoinit(TARGETS BenchGPUSlicing MODULES CurviFlow::Filters CurviFlow
 
 # The rendering benchmarks hold their X display from their start (see the file).
 foreach(bench IN ITEMS BenchTextureAdvection BenchSliceMapper BenchBlockHalo BenchSliceStudy
-    BenchSliceScaling BenchGPUSlicing)
+    BenchSliceScaling BenchGPUSlicing BenchSliceFragments)
   target_sources(${bench} PRIVATE "${PROJECT_SOURCE_DIR}/Testing/Include/CurviFlowHoldDisplay.cxx")
 endforeach()
 

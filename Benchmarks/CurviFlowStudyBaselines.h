@@ -10,6 +10,7 @@
 #ifndef CurviFlowStudyBaselines_h
 #define CurviFlowStudyBaselines_h
 
+#include "vtkDataArray.h"
 #include "vtkImageData.h"
 #include "vtkNew.h"
 #include "vtkOpenGLQuadHelper.h"

@@ -3,17 +3,26 @@
  * @file CurviFlowStudyScene.h
  * @brief The slice benchmarks' scene: one volume with a blue-to-yellow colour table and a linear
  * opacity ramp in a render window without multisampling, and the median frame time after a
- * warm-up with the last frame's pixels (BenchSliceStudy, BenchSliceScaling).
+ * warm-up with the last frame's pixels (BenchSliceStudy, BenchSliceScaling, BenchSliceFragments);
+ * the noise textures, the pixel coverage and the three slicings the frame-time benchmarks
+ * compare (BenchSliceMapper too).
  */
 #ifndef CurviFlowStudyScene_h
 #define CurviFlowStudyScene_h
 
+#include "CurviFlowData.h"
+#include "vtkCToCSpaceResample.h"
 #include "vtkCamera.h"
 #include "vtkColorTransferFunction.h"
+#include "vtkCurvilinearFlowSource.h"
+#include "vtkCurvilinearSliceMapper.h"
+#include "vtkImageData.h"
 #include "vtkNew.h"
 #include "vtkPiecewiseFunction.h"
 #include "vtkRenderWindow.h"
 #include "vtkRenderer.h"
+#include "vtkStructuredGrid.h"
+#include "vtkTextureAdvection.h"
 #include "vtkUnsignedCharArray.h"
 #include "vtkVolume.h"
 #include "vtkVolumeProperty.h"
@@ -21,6 +30,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <string>
 #include <vector>
 
 namespace cfstudy
@@ -93,6 +103,69 @@ struct Scene
     return t[t.size() / 2];
   }
 };
+
+/// A slicing of vtkCurvilinearSliceMapper: its mode and cluster size.
+struct Slicing
+{
+  const char* Label;
+  int Mode;
+  int Cluster[3];
+};
+/// Per cell, 4x4x4 clusters and adaptive clusters (tau 1 px, the mapper's default).
+inline const Slicing (&ThreeSlicings())[3]
+{
+  static const Slicing slicings[3] = { { "PerCell", vtkCurvilinearSliceMapper::PER_CELL,
+                                         { 1, 1, 1 } },
+    { "Clustered 4x4x4", vtkCurvilinearSliceMapper::CLUSTERED, { 4, 4, 4 } },
+    { "Adaptive tau 1 px", vtkCurvilinearSliceMapper::ADAPTIVE, { 1, 1, 1 } } };
+  return slicings;
+}
+
+/// The blunt fin of @p dataDir (@p bluntFin true), else the synthetic O-grid of as many nodes
+/// (40x32x32); @p name says which.
+inline vtkSmartPointer<vtkStructuredGrid> BluntFinOrOGrid(
+  const std::string& dataDir, std::string& name, bool& bluntFin)
+{
+  vtkSmartPointer<vtkStructuredGrid> grid =
+    cfdata::ReadPlot3D(dataDir + "/bluntfin/bluntfinxyz.bin", dataDir + "/bluntfin/bluntfinq.bin");
+  bluntFin = grid != nullptr;
+  name = bluntFin ? "blunt fin 40x32x32" : "synthetic O-grid 40x32x32 (no shared/data)";
+  if (!grid)
+  {
+    vtkNew<vtkCurvilinearFlowSource> src;
+    src->SetCaseToPotentialCylinder();
+    src->SetDimensions(40, 32, 32);
+    src->Update();
+    grid = src->GetOutput();
+  }
+  return grid;
+}
+
+/// The texture of @p grid (one texel per node): 10 steps of dense white noise or sparse spots.
+inline vtkSmartPointer<vtkImageData> NoiseTexture(vtkStructuredGrid* grid, bool sparse)
+{
+  vtkNew<vtkCToCSpaceResample> cs;
+  cs->SetInputData(grid);
+  vtkNew<vtkTextureAdvection> adv;
+  adv->SetInputConnection(cs->GetOutputPort());
+  adv->SetInitialTexture(
+    sparse ? vtkTextureAdvection::SPARSE_NOISE : vtkTextureAdvection::WHITE_NOISE);
+  adv->SetSpotDensity(0.01);
+  adv->SetNumberOfSteps(10);
+  adv->Update();
+  return vtkSmartPointer<vtkImageData>(adv->GetOutput());
+}
+
+/// The share of @p rgb's pixels that are not background (a channel above 2 levels).
+inline double Coverage(const std::vector<unsigned char>& rgb)
+{
+  std::size_t covered = 0;
+  for (std::size_t p = 0; p + 2 < rgb.size(); p += 3)
+  {
+    covered += (rgb[p] > 2 || rgb[p + 1] > 2 || rgb[p + 2] > 2) ? 1 : 0;
+  }
+  return double(covered) / std::max<std::size_t>(rgb.size() / 3, 1);
+}
 
 } // namespace cfstudy
 

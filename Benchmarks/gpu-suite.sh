@@ -10,10 +10,10 @@
 #   nothing: without cmake or VTK, run ./curviflow.sh test first. Data: ${CURVIFLOW_DATA_DIR:-
 #   <repo>/../shared/data} (the benchmarks skip the data sets that are not there).
 # - Runs BenchSliceMapper (fixed at 512x512), BenchSliceStudy (the speed/accuracy trade study, in
-#   its smallest honest form: the synthetic O-grid only), BenchSliceScaling and BenchGPUSlicing
-#   (at 1024x1024), BenchTextureAdvection, BenchUnsteadyAdvection and BenchBlockHalo, each under
-#   `timeout`, with an X display from xvfb-run when DISPLAY is unset and VTK is X-only (the rule
-#   of curviflow.sh), each one's whole output in OUT_DIR/logs/NAME.log.
+#   its smallest honest form: the synthetic O-grid only), BenchSliceScaling, BenchGPUSlicing and
+#   BenchSliceFragments (at 1024x1024), BenchTextureAdvection, BenchUnsteadyAdvection and
+#   BenchBlockHalo, each under `timeout`, with an X display from xvfb-run when DISPLAY is unset
+#   and VTK is X-only (the rule of curviflow.sh), each one's whole output in OUT_DIR/logs/NAME.log.
 # - Writes OUT_DIR/gpu-suite.csv (benchmark,case,metric,value,unit,card,date: one row per figure,
 #   plus a "status" and a "wall_s" row per benchmark) and OUT_DIR/gpu-suite.md (card, date,
 #   machine, wall time per benchmark, key figures, and the issue's GPU goals, >= 60 frames/s at
@@ -38,7 +38,7 @@ done
 out="${out:-out/gpu-suite}"
 mkdir -p "$out/logs" && out="$(cd "$out" && pwd)" || exit 2
 benches=(BenchSliceMapper BenchSliceStudy BenchSliceScaling BenchGPUSlicing
-  BenchTextureAdvection BenchUnsteadyAdvection BenchBlockHalo)
+  BenchTextureAdvection BenchUnsteadyAdvection BenchBlockHalo BenchSliceFragments)
 
 # --- Build the benchmarks (incremental: up to date with the sources; never installs anything).
 if command -v cmake >/dev/null; then
@@ -147,9 +147,10 @@ n='([0-9.]+)' # a number in a regular expression
 empty="$out/logs/no-data" && mkdir -p "$empty" && rm -f "$out"/logs/Bench*.log # (no data sets in $empty)
 if [ $quick = 1 ]; then
   W=256 study_w=64 scale_n=32 planes=128 unsteady=(--dims 41 21 7 --steps 10 --frames 10)
-  texdata=$empty lim=(0 240 120 120 180 60 200)
+  texdata=$empty lim=(0 240 120 120 180 60 200 120) fragw=64
 else # the limits add up to 8 minutes
-  W=1024 study_w=1024 scale_n=128 planes=256 unsteady=() texdata=$data lim=(60 150 90 45 60 45 30)
+  W=1024 study_w=1024 scale_n=128 planes=256 unsteady=() texdata=$data
+  lim=(60 120 90 45 60 45 30 30) fragw=1024
 fi
 suite_t0=$(date +%s)
 
@@ -174,6 +175,17 @@ while IFS= read -r l; do
     rows BenchSliceMapper "${BASH_REMATCH[1]}, 512x512" time_vs_projected_tetrahedra:2:"x PT's frame time"
   fi
 done < <(lines BenchSliceMapper)
+
+# The slice program's snippets (pre-integration, shading, 8-bit blending) against the floor.
+run BenchSliceFragments "${lim[7]}" "$data" "$fragw"
+while IFS= read -r l; do
+  if [[ $l =~ ^\ \ (dense\ noise|sparse\ spots)\ +(PerCell|Clustered\ 4x4x4|Adaptive\ tau\ 1\ px)\ +(.*[^ ])\ +$n\ s/frame\ +([0-9]+)\ triangles ]]; then
+    rows BenchSliceFragments "${BASH_REMATCH[1]}, ${BASH_REMATCH[2]}, ${BASH_REMATCH[3]}, ${fragw}x${fragw}" \
+      frame_s:4:s triangles:5:triangles
+  elif [[ $l =~ ^\ \ (dense\ noise|sparse\ spots)\ +(Physical\ floor.*[^ ]|the\ window\ with\ nothing\ to\ draw)\ +$n\ s/frame ]]; then
+    rows BenchSliceFragments "${BASH_REMATCH[1]}, ${BASH_REMATCH[2]}, ${fragw}x${fragw}" frame_s:3:s
+  fi
+done < <(lines BenchSliceFragments)
 
 # The trade study on the synthetic O-grid alone (an empty DATA_DIR): its study.csv converted.
 rm -f "$out/study/study.csv"

@@ -49,6 +49,14 @@ constexpr int VertexStride = vtkCurvilinearSliceProgram::VertexStride;
 constexpr int ColoredVertexStride = vtkCurvilinearSliceProgram::ColoredVertexStride;
 /// Cropping flags that keep all 27 regions.
 constexpr int AllCroppingRegions = 0x7FFFFFF;
+
+/// The slice program's projection for @p blendMode: 0 composite, 1 maximum, 2 minimum intensity.
+int ProjectionKind(int blendMode)
+{
+  return blendMode == vtkVolumeMapper::COMPOSITE_BLEND
+    ? 0
+    : (blendMode == vtkVolumeMapper::MINIMUM_INTENSITY_BLEND ? 2 : 1);
+}
 }
 
 vtkStandardNewMacro(vtkCurvilinearSliceMapper);
@@ -503,11 +511,8 @@ bool vtkCurvilinearSliceMapper::DrawSlices(
   // Maximum / minimum intensity: the slices write the normalised scalar (1 - it for the
   // minimum) and a coverage flag into the floating-point buffer with GL_MAX; the composite
   // pass classifies the extreme value through the transfer functions.
-  const int blendMode = this->BlendMode;
-  const bool projection = blendMode != vtkVolumeMapper::COMPOSITE_BLEND;
-  const int projectionKind =
-    projection ? (blendMode == vtkVolumeMapper::MINIMUM_INTENSITY_BLEND ? 2 : 1) : 0;
-  prog->SetUniformi("projection", projectionKind);
+  const int projectionKind = ProjectionKind(this->BlendMode);
+  const bool projection = projectionKind != 0;
   const bool accumulate =
     (this->FloatingPointBlending || projection) && in.Compositor.Begin(renWin);
   this->LastFloatingPointBlending = accumulate;
@@ -538,8 +543,15 @@ void vtkCurvilinearSliceMapper::Draw(
 {
   vtkInternals& in = *this->Internals;
   const bool clipping = this->ClippingPlanes && this->ClippingPlanes->GetNumberOfItems() > 0;
+  vtkCurvilinearSliceProgram::Textures textures;
+  textures.GradientOpacity = frame.GradientOpacity
+    ? in.Transfer.UpdateGradientOpacity(
+        renWin, vol->GetProperty()->GetGradientOpacity(0), textures.GradientRange)
+    : nullptr;
   const vtkCurvilinearSliceProgram::Variant variant{ frame.ColorByArray || frame.Modulate,
-    this->Cropping != 0, clipping, frame.Shade, frame.PreIntegrate, frame.Jitter };
+    this->Cropping != 0, clipping, frame.Shade, frame.PreIntegrate, frame.Jitter,
+    frame.ColorByArray, frame.Modulate, textures.GradientOpacity != nullptr,
+    !ren->GetActiveCamera()->GetParallelProjection(), ProjectionKind(this->BlendMode) };
   vtkShaderProgram* prog = in.Program.Ready(renWin, in.Vertices, variant);
   if (!prog)
   {
@@ -548,7 +560,6 @@ void vtkCurvilinearSliceMapper::Draw(
   }
   in.Program.SetUniforms(prog, ren, vol, frame.Shift, this->CroppingRegionPlanes,
     this->Cropping ? this->CroppingRegionFlags : AllCroppingRegions, this->ClippingPlanes);
-  vtkCurvilinearSliceProgram::Textures textures;
   textures.Volume = frame.VolumeTexture;
   textures.Transfer = in.Transfer.GetTexture();
   textures.Color = frame.ColorByArray ? in.ColorAtlas.GetTexture() : nullptr;
@@ -570,10 +581,6 @@ void vtkCurvilinearSliceMapper::Draw(
       prog, normal, frame.Spacing, frame.VolumeAtlas, in.Geometry.TexelDims(), frame.VolumeOrigin);
     textures.PreIntegrated = frame.PreIntegrate ? in.Transfer.GetPreIntegratedTexture() : nullptr;
   }
-  textures.GradientOpacity = frame.GradientOpacity
-    ? in.Transfer.UpdateGradientOpacity(
-        renWin, vol->GetProperty()->GetGradientOpacity(0), textures.GradientRange)
-    : nullptr;
   for (int a = 0;
        a < 3 && (frame.Shade || frame.PreIntegrate || frame.Jitter || frame.GradientOpacity); ++a)
   {

@@ -59,6 +59,12 @@ vtkShaderProgram* vtkCurvilinearSliceProgram::Ready(
     fragment, "//VTK::Shading::Impl", variant.Shading ? vtkCurvilinearSliceShadingFS : "");
   vtkShaderProgram::Substitute(
     fragment, "//VTK::Jitter::Impl", variant.Jitter ? vtkCurvilinearSliceJitterFS : "");
+  vtkShaderProgram::Substitute(fragment, "//VTK::Variant::Dec",
+    "const int colorByArray = " + std::to_string(variant.Color ? 1 : 0) +
+      ";\nconst int modulateOpacity = " + std::to_string(variant.Modulation ? 1 : 0) +
+      ";\nconst int gradientOpacity = " + std::to_string(variant.GradientOpacity ? 1 : 0) +
+      ";\nconst int projection = " + std::to_string(variant.Projection) +
+      ";\nconst int perspective = " + std::to_string(variant.Perspective ? 1 : 0) + ";\n");
   vtkShaderProgram* prog =
     window->GetShaderCache()->ReadyShaderProgram(vtkCurvilinearSliceVS, fragment.c_str(), "");
   if (!prog)
@@ -147,8 +153,6 @@ void vtkCurvilinearSliceProgram::SetUniforms(vtkShaderProgram* prog, vtkRenderer
       inverse->SetElement(i, j, mcvc->GetElement(j, i));
   inverse->Invert();
   prog->SetUniformMatrix("normalMatrixMCVC", inverse);
-  // Perspective: the opacity of each fragment follows its ray's path between two slices.
-  prog->SetUniformi("perspective", cam->GetParallelProjection() ? 0 : 1);
   float planes[6];
   for (int c = 0; c < 6; ++c)
   {
@@ -281,7 +285,6 @@ void vtkCurvilinearSliceProgram::Bind(vtkShaderProgram* prog, const Textures& t)
   {
     prog->SetUniformi("colorTex", t.Volume->GetTextureUnit()); // unused, but valid
   }
-  prog->SetUniformi("colorByArray", t.Color ? 1 : 0);
   if (t.Modulation)
   {
     t.Modulation->Activate();
@@ -289,14 +292,12 @@ void vtkCurvilinearSliceProgram::Bind(vtkShaderProgram* prog, const Textures& t)
   }
   prog->SetUniformi(
     "modulationTex", (t.Modulation ? t.Modulation : t.Volume)->GetTextureUnit()); // valid
-  prog->SetUniformi("modulateOpacity", t.Modulation ? 1 : 0);
   if (t.GradientOpacity)
   {
     t.GradientOpacity->Activate();
   }
   prog->SetUniformi("gradientOpacityTex",
     (t.GradientOpacity ? t.GradientOpacity : t.Transfer)->GetTextureUnit()); // valid
-  prog->SetUniformi("gradientOpacity", t.GradientOpacity ? 1 : 0);
   const float grange[2] = { float(t.GradientRange[0]), float(t.GradientRange[1]) };
   prog->SetUniform2f("gradientRange", grange);
   const float mrange[2] = { float(t.ModulationRange[0]), float(t.ModulationRange[1]) };

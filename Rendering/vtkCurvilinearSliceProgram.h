@@ -74,6 +74,11 @@ public:
     bool Shading = false;
     bool PreIntegration = false;
     bool Jitter = false;
+    bool Color = false;           ///< coloured by the array (Textures::Color)
+    bool Modulation = false;      ///< opacity modulation (Textures::Modulation)
+    bool GradientOpacity = false; ///< Textures::GradientOpacity
+    bool Perspective = false;     ///< a perspective camera
+    int Projection = 0;           ///< 0 composite, 1 maximum, 2 minimum intensity
   };
 
   vtkShaderProgram* Ready(

@@ -13,11 +13,8 @@ uniform sampler2D transferTex; // transferTableSize x 1: rgb = colour over color
                                // scalarRange, already corrected for the slice spacing
 uniform vec2 scalarRange;
 uniform vec2 colorRange;
-uniform int colorByArray;
 uniform sampler3D modulationTex; // focus and context: the modulation array's node values
-uniform int modulateOpacity;
 uniform sampler2D gradientOpacityTex; // the property's gradient opacity over gradientRange
-uniform int gradientOpacity;
 uniform vec2 gradientRange;
 uniform vec2 modulationRange;
 uniform float croppingPlanes[6];
@@ -41,9 +38,12 @@ uniform vec3 blockLo[64];     // (0 blocks: no clamp)
 uniform vec3 blockHi[64];
 uniform int numberOfClippingPlanes;
 uniform vec4 clippingPlanes[6]; // model coordinates: kept where dot(plane, (x, 1)) >= 0
-uniform int projection;    // 0 composite; 1 maximum, 2 minimum intensity (blended with GL_MAX)
-uniform int perspective;   // a ray at angle theta to the view axis crosses the slab between
-                           // two slices over spacing / cos(theta)
+// What the draw needs, as constants (vtkCurvilinearSliceProgram::Variant: the compiler drops
+// what a draw does not use, its fetches and its varyings): const int colorByArray (colour by
+// the array's colorTex), modulateOpacity, gradientOpacity (0 or 1); projection (0 composite;
+// 1 maximum, 2 minimum intensity, blended with GL_MAX); perspective (1: a ray at angle theta to
+// the view axis crosses the slab between two slices over spacing / cos(theta)).
+//VTK::Variant::Dec
 //VTK::Output::Dec
 //VTK::TransferTable::Dec
 const float minimumRangeWidth = 1e-30; // a constant field still maps to a valid entry
@@ -59,32 +59,48 @@ vec4 lookup(float v, vec2 range)
   return texture(transferTex, transferTableCoordinate(normalised(v, range)));
 }
 
+// The rows of M^-1 at tc (basisTex0..2, scaled for one-texel differences; bound for shading,
+// pre-integration, jittering and gradient opacity), fetched once per fragment by whichever
+// of them asks first.
+vec3 basisRow[3];
+bool basisFetched = false;
+void fetchBasis()
+{
+  if (!basisFetched)
+  {
+    basisRow[0] = texture(basisTex0, tc).rgb;
+    basisRow[1] = texture(basisTex1, tc).rgb;
+    basisRow[2] = texture(basisTex2, tc).rgb;
+    basisFetched = true;
+  }
+}
+
 // The texture's P-Space gradient at tc, in model coordinates (M^-T grad_xi f): the texture
 // differenced one texel either way along each C-Space axis, the differences weighing the
-// P-Space gradients of the C-Space coordinates (basisTex0..2: rows of M^-1 scaled for the
-// differences; bound for shading, pre-integration and gradient opacity).
+// P-Space gradients of the C-Space coordinates (the rows of M^-1).
 vec3 gradientMC()
 {
+  fetchBasis();
   vec3 d = 1.0 / vec3(textureSize(volumeTex, 0));
   return (texture(volumeTex, tc + vec3(d.x, 0.0, 0.0)).r -
-           texture(volumeTex, tc - vec3(d.x, 0.0, 0.0)).r) * texture(basisTex0, tc).rgb +
+           texture(volumeTex, tc - vec3(d.x, 0.0, 0.0)).r) * basisRow[0] +
     (texture(volumeTex, tc + vec3(0.0, d.y, 0.0)).r -
-      texture(volumeTex, tc - vec3(0.0, d.y, 0.0)).r) * texture(basisTex1, tc).rgb +
+      texture(volumeTex, tc - vec3(0.0, d.y, 0.0)).r) * basisRow[1] +
     (texture(volumeTex, tc + vec3(0.0, 0.0, d.z)).r -
-      texture(volumeTex, tc - vec3(0.0, 0.0, d.z)).r) * texture(basisTex2, tc).rgb;
+      texture(volumeTex, tc - vec3(0.0, 0.0, d.z)).r) * basisRow[2];
 }
 
 // The texture coordinate one slab further along the fragment's ray, kept inside the fragment's
-// block: the C-Space step of that P-Space step dMC comes from the rows of M^-1 (basisTex0..2,
-// scaled for one-texel differences: 2 rows . dMC texels). For pre-integration and jittering.
+// block: the C-Space step of that P-Space step dMC comes from the rows of M^-1 (scaled for
+// one-texel differences: 2 rows . dMC texels). For pre-integration and jittering.
 vec3 slabBackTc()
 {
+  fetchBasis();
   vec3 toBackVC = perspective != 0 ? normalize(positionVC) : vec3(0.0, 0.0, -1.0);
   vec3 dirMC = normalize(transpose(normalMatrixMCVC) * toBackVC);
   float along = max(abs(dot(dirMC, planeNormalMC)), 1e-3);
   vec3 dMC = dirMC * (sliceSpacing / along);
-  vec3 steps = 2.0 * vec3(dot(texture(basisTex0, tc).rgb, dMC), dot(texture(basisTex1, tc).rgb, dMC),
-    dot(texture(basisTex2, tc).rgb, dMC));
+  vec3 steps = 2.0 * vec3(dot(basisRow[0], dMC), dot(basisRow[1], dMC), dot(basisRow[2], dMC));
   // The block whose box holds tc (boxes lie a texel or more apart in the atlas); beyond it lie
   // padding or other blocks.
   vec3 texel = 1.0 / vec3(textureSize(volumeTex, 0));
@@ -126,16 +142,21 @@ void main()
     c.rgb = lookup(texture(colorTex, cc).r, colorRange).rgb;
   }
   //VTK::PreIntegration::Impl
-  if (modulateOpacity != 0)
+  // A transparent fragment writes (0, 0, 0, 0) whatever its colour: what only scales the
+  // opacity or lights the colour is skipped there (the same picture, fewer fetches).
+  if (modulateOpacity != 0 && c.a > 0.0)
   {
     c.a *= normalised(texture(modulationTex, cc).r, modulationRange);
   }
-  if (gradientOpacity != 0)
+  if (gradientOpacity != 0 && c.a > 0.0)
   {
     c.a *= texture(gradientOpacityTex,
       transferTableCoordinate(normalised(length(gradientMC()), gradientRange))).r;
   }
+  if (c.a > 0.0)
+  {
   //VTK::Shading::Impl
+  }
   if (perspective != 0)
   {
     float cosTheta = max(-normalize(positionVC).z, 1e-3);
