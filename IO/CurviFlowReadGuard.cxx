@@ -36,11 +36,6 @@ namespace
 /// values), the velocity, CurviFlow's own copy of the points.
 constexpr double ReadBytesPerNode = 64.0;
 
-std::string Extension(const std::string& path)
-{
-  return vtksys::SystemTools::LowerCase(vtksys::SystemTools::GetFilenameLastExtension(path));
-}
-
 std::string Bytes(double b)
 {
   std::ostringstream s;
@@ -55,7 +50,7 @@ std::string Bytes(double b)
 double HeaderNodes(const std::string& path)
 {
   vtkSmartPointer<vtkXMLReader> r;
-  if (Extension(path) == ".pvts")
+  if (LowerExtension(path) == ".pvts")
     r = vtkSmartPointer<vtkXMLPStructuredGridReader>::New();
   else
     r = vtkSmartPointer<vtkXMLStructuredGridReader>::New();
@@ -89,7 +84,7 @@ std::vector<std::string> ListedGrids(const std::string& path)
        ++m)
   {
     std::string f = (*m)[1];
-    if (Extension(f) != ".vts" && Extension(f) != ".pvts")
+    if (LowerExtension(f) != ".vts" && LowerExtension(f) != ".pvts")
       continue;
     grids.push_back(vtksys::SystemTools::FileIsFullPath(f) ? f : dir + "/" + f);
   }
@@ -99,7 +94,7 @@ std::vector<std::string> ListedGrids(const std::string& path)
 /// False (with @p error) when the grids of XML file @p path ask for more than the memory.
 bool XMLFitsMemory(const std::string& path, std::string& error)
 {
-  const bool listed = Extension(path) == ".vtm";
+  const bool listed = LowerExtension(path) == ".vtm";
   double nodes = 0.0;
   for (const std::string& grid : listed ? ListedGrids(path) : std::vector<std::string>{ path })
     nodes += HeaderNodes(grid);
@@ -268,7 +263,7 @@ bool ReadableSizes(vtkAlgorithm* reader, const std::string& messages, const std:
 {
   if (!q.empty())
     return Plot3DReadable(reader, messages, path, q, error);
-  const std::string ext = Extension(path);
+  const std::string ext = LowerExtension(path);
   if (ext == ".p3d")
     return Plot3DMetaReadable(path, error);
   if (ext == ".cgns")
@@ -278,12 +273,16 @@ bool ReadableSizes(vtkAlgorithm* reader, const std::string& messages, const std:
 
 bool IsReadableFileType(const std::string& path)
 {
-  std::string ext =
-    vtksys::SystemTools::LowerCase(vtksys::SystemTools::GetFilenameLastExtension(path));
+  const std::string ext = LowerExtension(path);
   for (const char* known : { ".vts", ".pvts", ".vtm", ".cgns", ".pvd", ".p3d", ".xyz", ".q" })
     if (ext == known)
       return true;
   return IsPlot3DFile(path);
+}
+
+std::string LowerExtension(const std::string& path)
+{
+  return vtksys::SystemTools::LowerCase(vtksys::SystemTools::GetFilenameLastExtension(path));
 }
 
 } // namespace curviflow

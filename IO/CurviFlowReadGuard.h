@@ -39,6 +39,9 @@ double MachineMemoryBytes();
 bool ReadableSizes(vtkAlgorithm* reader, const std::string& messages, const std::string& path,
   const std::string& q, std::string& error);
 
+/// The last extension of @p path in lower case, with its dot (".vts"; "" when none).
+std::string LowerExtension(const std::string& path);
+
 /// Whether @p path is of a type vtkCurviFlowReader reads, by its extension (.vts, .pvts, .vtm,
 /// .cgns, .pvd, .p3d, .xyz, .q; case-insensitive), or for any other a file whose header reads
 /// as PLOT3D (IsPlot3DFile). Its content is not checked further.

@@ -32,7 +32,6 @@
 #include <vtksys/SystemTools.hxx>
 
 #include <algorithm>
-#include <cctype>
 #include <cmath>
 #include <locale>
 #include <new>
@@ -42,14 +41,6 @@ vtkStandardNewMacro(vtkCurviFlowReader);
 
 namespace
 {
-std::string LowerExtension(const std::string& path)
-{
-  std::string ext = vtksys::SystemTools::GetFilenameLastExtension(path);
-  std::transform(
-    ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return char(std::tolower(c)); });
-  return ext;
-}
-
 /// A reader of the XML class @p R for @p path.
 template <class R>
 vtkSmartPointer<vtkAlgorithm> XMLReader(const std::string& path)
@@ -177,7 +168,7 @@ bool FileDatasetDimensions(const std::string& path, std::vector<std::vector<int>
 {
   std::string messages;
   const vtkSmartPointer<vtkCallbackCommand> quiet = MessageCollector(messages);
-  const std::string ext = LowerExtension(path);
+  const std::string ext = curviflow::LowerExtension(path);
   if (!vtksys::SystemTools::FileExists(path, true) ||
     (ext != ".vts" && ext != ".pvts" && ext != ".vtm"))
   {
@@ -272,7 +263,7 @@ vtkSmartPointer<vtkDataObject> vtkCurviFlowReader::ReadFile(
     this->Fail("no such file: " + missing);
     return nullptr;
   }
-  const std::string ext = LowerExtension(path);
+  const std::string ext = curviflow::LowerExtension(path);
   if (qPath.empty() && ext != ".vts" && ext != ".pvts" && ext != ".vtm" && ext != ".cgns")
   {
     this->Fail("unknown data file type '" + ext +
@@ -382,14 +373,14 @@ int vtkCurviFlowReader::RequestInformation(
   vtkInformation* outInfo = outputVector->GetInformationObject(0);
   outInfo->Remove(vtkStreamingDemandDrivenPipeline::TIME_STEPS());
   outInfo->Remove(vtkStreamingDemandDrivenPipeline::TIME_RANGE());
-  const std::string ext = LowerExtension(this->FileName);
+  const std::string ext = curviflow::LowerExtension(this->FileName);
   if (ext == ".p3d" || (ext == ".cgns" && this->QFileName.empty()) ||
     (!this->QFileName.empty() && !this->MoreQFileNames.empty()))
   {
     return this->TimeReaderInformation(outInfo);
   }
   this->TimeReader = nullptr;
-  if (LowerExtension(this->FileName) != ".pvd")
+  if (curviflow::LowerExtension(this->FileName) != ".pvd")
   {
     return 1;
   }
@@ -416,7 +407,7 @@ int vtkCurviFlowReader::RequestData(
   {
     return this->Fail("no output multi-block data set");
   }
-  if (LowerExtension(this->FileName) == ".pvd")
+  if (curviflow::LowerExtension(this->FileName) == ".pvd")
   {
     if (this->Series.empty())
     {
@@ -499,7 +490,7 @@ vtkSmartPointer<vtkAlgorithm> vtkCurviFlowReader::NewTimeReader()
     r->SetVectorFunctionNumber(200); // velocity = momentum / density
     return r;
   }
-  if (LowerExtension(this->FileName) == ".p3d")
+  if (curviflow::LowerExtension(this->FileName) == ".p3d")
   {
     // (The full path: vtkPlot3DMetaReader finds no grid for a bare relative file name.)
     auto meta = vtkSmartPointer<vtkPlot3DMetaReader>::New();
@@ -761,7 +752,7 @@ int vtkCurviFlowReader::ReadSeriesStep(int index, vtkMultiBlockDataSet* output)
   this->StepContext =
     "step " + std::to_string(index) + " (t = " + TimeText(step.Time) + ", file " + step.File + ")";
   int ok = 0;
-  if (LowerExtension(step.File) == ".pvd")
+  if (curviflow::LowerExtension(step.File) == ".pvd")
   {
     this->Fail("a step of a series cannot be a series (.pvd)");
   }
