@@ -167,19 +167,24 @@ bool PipelineInput::Stamp::Changed(vtkAlgorithmOutput* port)
   vtkDataObject* data = port ? port->GetProducer()->GetOutputDataObject(port->GetIndex()) : nullptr;
   if (port == this->Port && data == this->Data && (!data || data->GetMTime() == this->Time))
     return false;
-  if (port != this->Port || !data || !this->Data || ContentHash(data) != this->Hash)
+  if (port != this->Port || !data || !this->Data)
     return true;
-  this->Data = data; // (the same content in a new or modified object)
+  const std::uint64_t hash = ContentHash(data);
+  const bool changed = hash != this->Hash;
+  this->Data = data; // (the content now read: Take finds it fingerprinted)
   this->Time = data->GetMTime();
-  return false;
+  this->Hash = hash;
+  return changed;
 }
 
 void PipelineInput::Stamp::Take(vtkAlgorithmOutput* port)
 {
+  vtkDataObject* data = port ? port->GetProducer()->GetOutputDataObject(port->GetIndex()) : nullptr;
+  if (!data || data != this->Data || data->GetMTime() != this->Time)
+    this->Hash = data ? ContentHash(data) : 0;
   this->Port = port;
-  this->Data = port ? port->GetProducer()->GetOutputDataObject(port->GetIndex()) : nullptr;
-  this->Time = this->Data ? this->Data->GetMTime() : 0;
-  this->Hash = this->Data ? ContentHash(this->Data) : 0;
+  this->Data = data;
+  this->Time = data ? data->GetMTime() : 0;
 }
 
 std::string PipelineInput::Regather(vtkCurviFlowGatherPieces* gather, vtkAlgorithmOutput* in,

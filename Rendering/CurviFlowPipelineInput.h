@@ -92,7 +92,8 @@ private:
     vtkMTimeType Time = 0;
     std::uint64_t Hash = 0;
     /// Whether @p port holds other content than was taken (the same content in another object
-    /// is taken as it is).
+    /// is taken as it is); the content read is kept fingerprinted for Take, which hashes only
+    /// what Changed did not.
     bool Changed(vtkAlgorithmOutput* port);
     void Take(vtkAlgorithmOutput* port);
   };
