@@ -548,10 +548,10 @@ void vtkCurvilinearSliceMapper::Draw(
     ? in.Transfer.UpdateGradientOpacity(
         renWin, vol->GetProperty()->GetGradientOpacity(0), textures.GradientRange)
     : nullptr;
-  const vtkCurvilinearSliceProgram::Variant variant{ frame.ColorByArray || frame.Modulate,
-    this->Cropping != 0, clipping, frame.Shade, frame.PreIntegrate, frame.Jitter,
-    frame.ColorByArray, frame.Modulate, textures.GradientOpacity != nullptr,
-    !ren->GetActiveCamera()->GetParallelProjection(), ProjectionKind(this->BlendMode) };
+  const vtkCurvilinearSliceProgram::Variant variant{ this->Cropping != 0, clipping, frame.Shade,
+    frame.PreIntegrate, frame.Jitter, frame.ColorByArray, frame.Modulate,
+    textures.GradientOpacity != nullptr, !ren->GetActiveCamera()->GetParallelProjection(),
+    ProjectionKind(this->BlendMode) };
   vtkShaderProgram* prog = in.Program.Ready(renWin, in.Vertices, variant);
   if (!prog)
   {

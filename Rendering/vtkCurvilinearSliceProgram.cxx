@@ -45,7 +45,7 @@ vtkCurvilinearSliceProgram::~vtkCurvilinearSliceProgram() = default;
 vtkShaderProgram* vtkCurvilinearSliceProgram::Ready(
   vtkOpenGLRenderWindow* window, const std::vector<float>& vertices, const Variant& variant)
 {
-  const bool colorByArray = variant.ColorByArray;
+  const bool colorByArray = variant.NodeAtlasCoordinates();
   std::string fragment = vtkCurvilinearSliceFS;
   vtkShaderProgram::Substitute(
     fragment, "//VTK::TransferTable::Dec", vtkCurvilinearTransferTable::ShaderDeclaration());

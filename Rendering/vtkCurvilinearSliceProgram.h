@@ -63,12 +63,9 @@ public:
   vtkCurvilinearSliceProgram(const vtkCurvilinearSliceProgram&) = delete;
   vtkCurvilinearSliceProgram& operator=(const vtkCurvilinearSliceProgram&) = delete;
 
-  /// The program for this draw with @p vertices uploaded and bound; nullptr when the shader
-  /// does not compile.
   /// What the fragment shader is composed of for a draw.
   struct Variant
   {
-    bool ColorByArray = false; ///< vertices carry node-atlas coordinates (colour, modulation)
     bool Cropping = false;
     bool Clipping = false;
     bool Shading = false;
@@ -79,8 +76,12 @@ public:
     bool GradientOpacity = false; ///< Textures::GradientOpacity
     bool Perspective = false;     ///< a perspective camera
     int Projection = 0;           ///< 0 composite, 1 maximum, 2 minimum intensity
+    /// Whether the vertices carry node-atlas coordinates (for the colour or the modulation).
+    bool NodeAtlasCoordinates() const { return this->Color || this->Modulation; }
   };
 
+  /// The program for this draw with @p vertices uploaded and bound; nullptr when the shader
+  /// does not compile.
   vtkShaderProgram* Ready(
     vtkOpenGLRenderWindow* window, const std::vector<float>& vertices, const Variant& variant);
 
