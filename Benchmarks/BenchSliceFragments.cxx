@@ -16,7 +16,6 @@
 #include "CurviFlowThreads.h"
 #include "vtkCurvilinearSliceMapper.h"
 
-#include "vtkDataArray.h"
 #include "vtkImageData.h"
 #include "vtkNew.h"
 #include "vtkOpenGLRenderWindow.h"
@@ -124,12 +123,8 @@ int main(int argc, char* argv[])
       }
     }
     const int planes = slicer->GetLastPlaneCount();
-    vtkDataArray* texels = texture->GetPointData()->GetScalars();
-    std::vector<float> values(static_cast<std::size_t>(texels->GetNumberOfTuples()));
-    for (vtkIdType t = 0; t < texels->GetNumberOfTuples(); ++t)
-      values[t] = static_cast<float>(texels->GetTuple1(t));
     const double floor = cfstudy::PhysicalFloor(vtkOpenGLRenderWindow::SafeDownCast(scene.Window),
-      values, texture->GetDimensions(), planes, coverage, cfstudy::TimedFrames);
+      texture, planes, coverage, cfstudy::TimedFrames);
     std::printf("  %-12s %-59s %8.4f s/frame\n", tname, "the window with nothing to draw", empty);
     std::printf("  %-12s Physical floor (%d quads, 1 fetch, %.0f %% of the pixels) %8.4f s/frame\n",
       tname, planes, 100.0 * coverage, floor);

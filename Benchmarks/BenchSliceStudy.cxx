@@ -155,15 +155,9 @@ void Baselines(Scene& scene, const std::string& data, const std::string& kind,
   }
   // The physical floor: the slices' fragments (as many planes, the grid's pixel coverage)
   // with one texture fetch and a blend each.
-  std::vector<float> texels(static_cast<std::size_t>(texture->GetNumberOfPoints()));
-  vtkDataArray* values = texture->GetPointData()->GetScalars();
-  for (vtkIdType t = 0; t < texture->GetNumberOfPoints(); ++t)
-  {
-    texels[t] = static_cast<float>(values->GetTuple1(t));
-  }
   Row f{ data, kind, "Physical floor (" + std::to_string(planes) + " quads, 1 fetch)" };
-  f.Seconds = cfstudy::PhysicalFloor(vtkOpenGLRenderWindow::SafeDownCast(scene.Window), texels,
-    texture->GetDimensions(), planes, coverage, TimedFrames);
+  f.Seconds = cfstudy::PhysicalFloor(
+    vtkOpenGLRenderWindow::SafeDownCast(scene.Window), texture, planes, coverage, TimedFrames);
   f.Error.Rmse = -1.0; // (no picture)
   rows.push_back(f);
   Print(f);

@@ -52,13 +52,20 @@ inline vtkSmartPointer<vtkSmartVolumeMapper> ResampledMapper(vtkDataSet* grid, i
 
 /**
  * Seconds (median of @p frames) to draw @p planes screen-aligned quads, each covering
- * @p coverage of @p win's pixels, with a fragment shader that fetches @p texels (a 3D texture
- * of @p dims) once and blends: the fragments of that many slices of that area, and nothing
- * else. Negative when the shader or texture cannot be made.
+ * @p coverage of @p win's pixels, with a fragment shader that fetches @p texture's scalars (as
+ * a float 3D texture of its dimensions) once and blends: the fragments of that many slices of
+ * that area, and nothing else. Negative when the shader or texture cannot be made.
  */
-inline double PhysicalFloor(vtkOpenGLRenderWindow* win, const std::vector<float>& texels,
-  const int dims[3], int planes, double coverage, int frames)
+inline double PhysicalFloor(
+  vtkOpenGLRenderWindow* win, vtkImageData* texture, int planes, double coverage, int frames)
 {
+  vtkDataArray* values = texture->GetPointData()->GetScalars();
+  std::vector<float> texels(static_cast<std::size_t>(values->GetNumberOfTuples()));
+  for (vtkIdType t = 0; t < values->GetNumberOfTuples(); ++t)
+  {
+    texels[t] = static_cast<float>(values->GetTuple1(t));
+  }
+  const int* dims = texture->GetDimensions();
   win->MakeCurrent();
   auto tex = vtkSmartPointer<vtkTextureObject>::New();
   tex->SetContext(win);
