@@ -1,7 +1,8 @@
 # The ParaView plugin: the project's modules (built by the top level against ParaView's VTK),
-# client-server wrapped, with the filters', the reader's and the representation's server-manager proxies;
-# in the GUI (ParaView built with Qt), the auto-start components that keep the
-# representation's animation rendering while it is shown and frame the body at its first use.
+# client-server wrapped, with the filters', the reader's and the representation's
+# server-manager proxies; in the GUI (ParaView built with Qt), the auto-start components that
+# keep the representation's animation rendering while it is shown and frame the body at its
+# first use.
 set(sources)
 set(interfaces)
 if (PARAVIEW_USE_QT)
