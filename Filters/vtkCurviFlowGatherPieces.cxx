@@ -3,12 +3,14 @@
 
 #include "CurviFlowFieldContract.h"
 
+#include "vtkAlgorithmOutput.h"
 #include "vtkAppendPolyData.h"
 #include "vtkCellData.h"
 #include "vtkDataArray.h"
 #include "vtkDataObjectTree.h"
 #include "vtkDataObjectTreeIterator.h"
 #include "vtkDataSetAttributes.h"
+#include "vtkExecutive.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
 #include "vtkMultiBlockDataSet.h"
@@ -19,6 +21,7 @@
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
 #include "vtkSmartPointer.h"
+#include "vtkStreamingDemandDrivenPipeline.h"
 #include "vtkStructuredGrid.h"
 
 #include <algorithm>
@@ -396,11 +399,93 @@ int vtkCurviFlowGatherPieces::RequestDataObject(
   return 1;
 }
 
+int vtkCurviFlowGatherPieces::RequestUpdateExtent(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector*)
+{
+  vtkMultiProcessController* c = this->Controller;
+  if (!this->ServeTimes || !c || c->GetNumberOfProcesses() <= 1)
+    return 1;
+  using SDDP = vtkStreamingDemandDrivenPipeline;
+  vtkInformation* in = inputVector[0]->GetInformationObject(0);
+  in->Set(SDDP::UPDATE_PIECE_NUMBER(), c->GetLocalProcessId());
+  in->Set(SDDP::UPDATE_NUMBER_OF_PIECES(), c->GetNumberOfProcesses());
+  in->Set(SDDP::UPDATE_NUMBER_OF_GHOST_LEVELS(), 0);
+  return 1;
+}
+
 int vtkCurviFlowGatherPieces::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
   vtkDataObject* input = vtkDataObject::GetData(inputVector[0], 0);
   vtkDataObject* output = vtkDataObject::GetData(outputVector, 0);
+  using SDDP = vtkStreamingDemandDrivenPipeline;
+  vtkInformation* outInfo = outputVector->GetInformationObject(0);
+  if (this->ServeTimes && this->Controller && this->Controller->GetNumberOfProcesses() > 1 &&
+    !this->IsHelperRank())
+  {
+    // (The ranks in ServeRoot read their pieces at this time, then gather with the root.)
+    double message[2] = { 1.0,
+      outInfo->Has(SDDP::UPDATE_TIME_STEP()) ? outInfo->Get(SDDP::UPDATE_TIME_STEP()) : 0.0 };
+    const int n = this->Controller->GetNumberOfProcesses();
+    this->Controller->Broadcast(message, 2, std::min(this->RootRank, n - 1));
+  }
+  const int ok = this->GatherInto(input, output);
+  if (ok && input && input->GetInformation()->Has(vtkDataObject::DATA_TIME_STEP()))
+    output->GetInformation()->Set(vtkDataObject::DATA_TIME_STEP(),
+      input->GetInformation()->Get(vtkDataObject::DATA_TIME_STEP()));
+  return ok;
+}
+
+bool vtkCurviFlowGatherPieces::ServeRoot()
+{
+  if (!this->IsHelperRank())
+    return true;
+  vtkMultiProcessController* c = this->Controller;
+  vtkAlgorithmOutput* port =
+    this->GetNumberOfInputConnections(0) > 0 ? this->GetInputConnection(0, 0) : nullptr;
+  const int root = std::min(this->RootRank, c->GetNumberOfProcesses() - 1);
+  bool ok = true;
+  for (;;)
+  {
+    double message[2] = { 0.0, 0.0 };
+    c->Broadcast(message, 2, root);
+    if (message[0] == 0.0)
+      return ok;
+    // This rank's piece at the root's time (whatever happens, it takes part in the gather).
+    vtkAlgorithm* producer = port ? port->GetProducer() : nullptr;
+    bool read = producer && producer->GetExecutive()->UpdateInformation();
+    using SDDP = vtkStreamingDemandDrivenPipeline;
+    if (read)
+    {
+      vtkInformation* info = producer->GetOutputInformation(port->GetIndex());
+      info->Set(SDDP::UPDATE_TIME_STEP(), message[1]);
+      info->Set(SDDP::UPDATE_PIECE_NUMBER(), c->GetLocalProcessId());
+      info->Set(SDDP::UPDATE_NUMBER_OF_PIECES(), c->GetNumberOfProcesses());
+      info->Set(SDDP::UPDATE_NUMBER_OF_GHOST_LEVELS(), 0);
+      read = producer->GetExecutive()->Update(port->GetIndex()) != 0;
+    }
+    vtkDataObject* piece = read ? producer->GetOutputDataObject(port->GetIndex()) : nullptr;
+    if (!read)
+      vtkErrorMacro(<< "This rank's piece could not be read at the time " << message[1]
+                    << ": it counts as empty.");
+    ok = ok && read;
+    vtkSmartPointer<vtkDataObject> scratch;
+    scratch.TakeReference(piece ? piece->NewInstance() : vtkStructuredGrid::New());
+    ok = this->GatherInto(piece, scratch) && ok;
+  }
+}
+
+void vtkCurviFlowGatherPieces::EndServing()
+{
+  vtkMultiProcessController* c = this->Controller;
+  if (!c || c->GetNumberOfProcesses() <= 1 || this->IsHelperRank())
+    return;
+  double message[2] = { 0.0, 0.0 };
+  c->Broadcast(message, 2, std::min(this->RootRank, c->GetNumberOfProcesses() - 1));
+}
+
+int vtkCurviFlowGatherPieces::GatherInto(vtkDataObject* input, vtkDataObject* output)
+{
   vtkMultiProcessController* c = this->Controller;
   const int n = c ? c->GetNumberOfProcesses() : 1;
   this->LastContributingRanks = 1;
@@ -515,6 +600,7 @@ void vtkCurviFlowGatherPieces::PrintSelf(ostream& os, vtkIndent indent)
   this->Superclass::PrintSelf(os, indent);
   os << indent << "Controller: " << this->Controller << "\n";
   os << indent << "RootRank: " << this->RootRank << "\n";
+  os << indent << "ServeTimes: " << this->ServeTimes << "\n";
   os << indent << "LastContributingRanks: " << this->LastContributingRanks << "\n";
   os << indent << "LastError: " << this->LastError << "\n";
 }

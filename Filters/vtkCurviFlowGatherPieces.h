@@ -17,6 +17,12 @@
  * block's pieces must tile its extent's box (the union of their extents, no gap) and carry the
  * same arrays; else the request fails on the root with an error that says which block and why.
  *
+ * A time series whose times the root's consumers ask for one after another (an unsteady
+ * advection) is gathered with ServeTimes on: each execution on the root first tells the other
+ * ranks the time it gathers (one broadcast), and they take part through ServeRoot() until the
+ * root calls EndServing(). Each rank then asks its input for its own piece (piece = rank of the
+ * number of ranks, no ghost layers) at that time.
+ *
  * Without a controller, or with one process, the output is the input (shallow).
  */
 #ifndef vtkCurviFlowGatherPieces_h
@@ -55,6 +61,26 @@ public:
   /// Ranks that held a non-empty piece in the last request (on the root; 1 without MPI).
   vtkGetMacro(LastContributingRanks, int);
 
+  ///@{
+  /**
+   * Gather a time series request by request (default off): on the root each execution tells
+   * the other ranks its time first; they must be in ServeRoot() (not Update) meanwhile.
+   */
+  vtkSetMacro(ServeTimes, bool);
+  vtkGetMacro(ServeTimes, bool);
+  vtkBooleanMacro(ServeTimes, bool);
+  ///@}
+
+  /**
+   * On a helper rank with ServeTimes: take part in each of the root's executions (this rank's
+   * input updated at the root's time, its piece gathered) until the root calls EndServing().
+   * False when this rank's input failed at one of the times (its piece then counts as empty;
+   * the root reports the gap). Returns at once on the root and without several ranks.
+   */
+  bool ServeRoot();
+  /// On the root with ServeTimes: let the ranks in ServeRoot() return (a no-op elsewhere).
+  void EndServing();
+
   /// Why the last request failed on this rank ("" when it did not).
   const char* GetLastError() { return this->LastError.c_str(); }
 
@@ -65,10 +91,15 @@ protected:
   int FillInputPortInformation(int port, vtkInformation* info) override;
   /// The output is of the input's type.
   int RequestDataObject(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+  /// With ServeTimes: this rank's piece at the requested time.
+  int RequestUpdateExtent(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+  /// The collective part of a request: @p input's pieces made whole into @p output on the root.
+  int GatherInto(vtkDataObject* input, vtkDataObject* output);
 
   vtkMultiProcessController* Controller = nullptr;
   int RootRank = 0;
+  bool ServeTimes = false;
   int LastContributingRanks = 1;
   std::string LastError;
 

@@ -48,6 +48,7 @@ int vtkCurvilinearFlowSource::RequestInformation(
   int extent[6] = { 0, std::max(this->Dimensions[0], 1) - 1, 0,
     std::max(this->Dimensions[1], 1) - 1, 0, std::max(this->Dimensions[2], 1) - 1 };
   outInfo->Set(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT(), extent, 6);
+  outInfo->Set(CAN_PRODUCE_SUB_EXTENT(), 1);
   outInfo->Remove(vtkStreamingDemandDrivenPipeline::TIME_STEPS());
   outInfo->Remove(vtkStreamingDemandDrivenPipeline::TIME_RANGE());
   if (this->IsUnsteadyCase())
@@ -128,10 +129,29 @@ int vtkCurvilinearFlowSource::RequestData(
   vtkInformation*, vtkInformationVector**, vtkInformationVector* outputVector)
 {
   vtkStructuredGrid* output = vtkStructuredGrid::GetData(outputVector, 0);
-  if (this->IsUnsteadyCase())
+  vtkInformation* outInfo = outputVector->GetInformationObject(0);
+  if (!(this->IsUnsteadyCase() ? this->RequestUnsteadyData(outInfo, output)
+                               : this->RequestSteadyData(output)))
   {
-    return this->RequestUnsteadyData(outputVector->GetInformationObject(0), output);
+    return 0;
   }
+  // A piece: the requested sub-extent of the whole grid.
+  using SDDP = vtkStreamingDemandDrivenPipeline;
+  if (outInfo->Has(SDDP::UPDATE_EXTENT()))
+  {
+    int piece[6], whole[6];
+    outInfo->Get(SDDP::UPDATE_EXTENT(), piece);
+    output->GetExtent(whole);
+    if (!std::equal(piece, piece + 6, whole))
+    {
+      output->Crop(piece);
+    }
+  }
+  return 1;
+}
+
+int vtkCurvilinearFlowSource::RequestSteadyData(vtkStructuredGrid* output)
+{
   curviflow::SyntheticParameters p;
   p.Case = static_cast<curviflow::SyntheticCase>(this->Case);
   std::copy(this->Dimensions, this->Dimensions + 3, p.Dims);

@@ -31,6 +31,10 @@
  * without a request) and sets the output's DATA_TIME_STEP to that step's time. "Velocity" is
  * the lab-frame velocity, "ExactIndexVelocity" M^-1 (v - dX/dt). The steady cases publish no
  * time.
+ *
+ * A piece request (UPDATE_PIECE_NUMBER of UPDATE_NUMBER_OF_PIECES, e.g. pvbatch's ranks) gives
+ * the piece's sub-extent of the whole grid (CAN_PRODUCE_SUB_EXTENT), its values those of the
+ * whole grid there.
  */
 #ifndef vtkCurvilinearFlowSource_h
 #define vtkCurvilinearFlowSource_h
@@ -229,6 +233,8 @@ protected:
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
   /// The unsteady cases' RequestData.
   int RequestUnsteadyData(vtkInformation* outInfo, vtkStructuredGrid* output);
+  /// The steady cases' RequestData.
+  int RequestSteadyData(vtkStructuredGrid* output);
 
   int Case = CYLINDER;
   int Dimensions[3] = { 16, 16, 16 };

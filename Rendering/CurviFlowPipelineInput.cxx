@@ -116,13 +116,9 @@ vtkDataObject* PipelineInput::Update(vtkAlgorithmOutput* in, UnsteadyStage& seri
     error = "No input: give a vtkStructuredGrid or a multi-block of them.";
     return nullptr;
   }
+  series.SetController(this->Controller);
   if (series.Detect(in)) // (the steady stages see the grid at the start, as data of its own)
   {
-    if (this->IsDistributed())
-    {
-      error = "A time series is not gathered over MPI ranks yet: run it on one rank.";
-      return nullptr;
-    }
     in = series.StartGrid(in, start.WholeSeries ? series.GetTimes().front() : start.Time, error);
     producer = in ? in->GetProducer() : nullptr;
   }

@@ -6,12 +6,14 @@
 #include "vtkAlgorithmOutput.h"
 #include "vtkCToCSpaceResample.h"
 #include "vtkCommand.h"
+#include "vtkCurviFlowGatherPieces.h"
 #include "vtkCurvilinearSliceMapper.h"
 #include "vtkDataArray.h"
 #include "vtkDataSetAttributes.h"
 #include "vtkExecutive.h"
 #include "vtkGridMotionVelocity.h"
 #include "vtkInformation.h"
+#include "vtkMultiProcessController.h"
 #include "vtkOpenGLTextureAdvection.h"
 #include "vtkOpenGLUnsteadyTextureAdvection.h"
 #include "vtkPointData.h"
@@ -104,6 +106,8 @@ void CopyResampleSettings(vtkCToCSpaceResample* from, vtkCToCSpaceResample* to)
 
 UnsteadyStage::UnsteadyStage()
 {
+  this->Gather->SetController(nullptr);
+  this->Gather->ServeTimesOn();
   this->CSpace->SetInputConnection(this->Motion->GetOutputPort());
   this->CSpace->SetInputArrayToProcess(
     0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, vtkDataSetAttributes::VECTORS);
@@ -111,6 +115,39 @@ UnsteadyStage::UnsteadyStage()
 }
 
 UnsteadyStage::~UnsteadyStage() = default;
+
+void UnsteadyStage::SetController(vtkMultiProcessController* controller)
+{
+  if (this->Gather->GetController() != controller)
+    this->Gather->SetController(controller);
+}
+
+bool UnsteadyStage::IsDistributed() const
+{
+  vtkMultiProcessController* c = this->Gather->GetController();
+  return c && c->GetNumberOfProcesses() > 1;
+}
+
+vtkAlgorithmOutput* UnsteadyStage::Source(vtkAlgorithmOutput* input)
+{
+  if (!this->IsDistributed())
+    return input;
+  this->Gather->SetInputConnection(input);
+  return this->Gather->GetOutputPort();
+}
+
+void UnsteadyStage::Synchronize(vtkAlgorithmOutput* input)
+{
+  if (!this->IsDistributed())
+    return;
+  if (this->Gather->IsHelperRank())
+  {
+    this->Gather->SetInputConnection(input);
+    this->Gather->ServeRoot();
+  }
+  else
+    this->Gather->EndServing();
+}
 
 bool UnsteadyStage::Detect(vtkAlgorithmOutput* input)
 {
@@ -142,7 +179,11 @@ vtkAlgorithmOutput* UnsteadyStage::StartGrid(
   if (producer != this->StartProducer || producer->GetMTime() != this->StartState ||
     start != this->StartTime || !this->Start->GetOutputDataObject(0))
   {
-    if (!producer->UpdateTimeStep(start))
+    // (Under MPI this rank's piece: the pipeline gathers the start grid.)
+    vtkMultiProcessController* c = this->Gather->GetController();
+    const bool split = this->IsDistributed();
+    if (!producer->UpdateTimeStep(
+          start, split ? c->GetLocalProcessId() : -1, split ? c->GetNumberOfProcesses() : 1))
     {
       error = "The input's pipeline failed at the start time " + std::to_string(start) + ".";
       return nullptr;
@@ -213,14 +254,15 @@ bool UnsteadyStage::Advect(vtkAlgorithmOutput* input, const UnsteadySettings& s,
 {
   vtkNew<vtkTimerLog> clock;
   clock->StartTimer();
-  this->Motion->SetInputConnection(input);
+  vtkAlgorithmOutput* source = this->Source(input);
+  this->Motion->SetInputConnection(source);
   if (!this->Configure(s, like, error))
     return false;
   vtkOpenGLUnsteadyTextureAdvection* adv = this->Advection;
   if (adv->GetInputDataObject(1, 0) != initial)
     adv->SetInitialTextureData(initial);
   vtkNew<LastError> errors;
-  vtkAlgorithm* stages[4] = { input->GetProducer(), this->Motion, this->CSpace, adv };
+  vtkAlgorithm* stages[5] = { input->GetProducer(), this->Gather, this->Motion, this->CSpace, adv };
   for (vtkAlgorithm* a : stages)
     a->AddObserver(vtkCommand::ErrorEvent, errors);
   const bool ok = adv->GetExecutive()->Update() != 0;
@@ -236,7 +278,7 @@ bool UnsteadyStage::Advect(vtkAlgorithmOutput* input, const UnsteadySettings& s,
   if (this->Moving)
   {
     // The moving grid at the time reached, between its stored steps.
-    this->Interpolator->SetInputConnection(input);
+    this->Interpolator->SetInputConnection(source);
     if (!this->Interpolator->UpdateTimeStep(adv->GetLastTime()))
     {
       error = "The grid could not be interpolated to the time reached.";
@@ -282,6 +324,9 @@ std::string UnsteadyStage::Summary() const
            : std::string("moves (up to ") + std::to_string(this->Motion->GetLastGridSpeed()) +
              (this->Motion->GetLastFromArray() ? ", the data's grid velocity)"
                                                : ", estimated from its coordinates)"));
+  if (this->IsDistributed())
+    s << "; the stored steps gathered from " << this->Gather->GetLastContributingRanks() << " of "
+      << this->Gather->GetController()->GetNumberOfProcesses() << " MPI ranks";
   return s.str();
 }
 }

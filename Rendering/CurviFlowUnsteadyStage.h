@@ -12,6 +12,11 @@
  * stays the same object and the advection continues frame after frame. A moving grid is shown
  * at the time reached, its coordinates interpolated linearly between the stored steps
  * (vtkTemporalInterpolator).
+ *
+ * Under MPI (a controller with several ranks) each rank's input gives its piece: the start
+ * grid is this rank's piece (the pipeline gathers it), and the advection on the root reads the
+ * stored steps through a vtkCurviFlowGatherPieces with ServeTimes, which the other ranks serve
+ * in Synchronize until the root's Synchronize ends it.
  */
 #ifndef CurviFlowUnsteadyStage_h
 #define CurviFlowUnsteadyStage_h
@@ -24,6 +29,8 @@
 
 class vtkAlgorithmOutput;
 class vtkCToCSpaceResample;
+class vtkCurviFlowGatherPieces;
+class vtkMultiProcessController;
 class vtkCurvilinearSliceMapper;
 class vtkDataObject;
 class vtkGridMotionVelocity;
@@ -60,6 +67,17 @@ public:
   UnsteadyStage(const UnsteadyStage&) = delete;
   UnsteadyStage& operator=(const UnsteadyStage&) = delete;
 
+  /// The MPI ranks (nullptr or one rank: no gather).
+  void SetController(vtkMultiProcessController* controller);
+  bool IsDistributed() const;
+
+  /**
+   * After the root's Advect, or instead of it on the other ranks: under MPI the other ranks
+   * serve the root's reads of @p input's stored steps until the root, arriving here, ends them.
+   * Every rank calls it once per Advect of the root (a no-op without MPI).
+   */
+  void Synchronize(vtkAlgorithmOutput* input);
+
   /// Whether @p input's producer publishes two or more stored times (after UpdateInformation).
   bool Detect(vtkAlgorithmOutput* input);
   bool IsSeries() const { return this->Times.size() >= 2; }
@@ -91,6 +109,7 @@ public:
 
 private:
   std::vector<double> Times;
+  vtkNew<vtkCurviFlowGatherPieces> Gather; ///< the stored steps on the root, under MPI
   vtkNew<vtkGridMotionVelocity> Motion;
   vtkNew<vtkCToCSpaceResample> CSpace;
   vtkNew<vtkOpenGLUnsteadyTextureAdvection> Advection;
@@ -99,6 +118,8 @@ private:
   vtkNew<vtkTrivialProducer> Current;
   bool Moving = false;
   double Seconds = 0.0;
+  /// @p input, or under MPI the gather of its pieces (the stages' source).
+  vtkAlgorithmOutput* Source(vtkAlgorithmOutput* input);
   /// The stages' settings from @p s; false with @p error when they are not valid.
   bool Configure(const UnsteadySettings& s, vtkCToCSpaceResample* like, std::string& error);
   // The start grid's key: the producer, its state and the time.

@@ -511,6 +511,15 @@ bool vtkCurviFlowPipeline::ConfigureLook()
 
 bool vtkCurviFlowPipeline::Update()
 {
+  const bool ok = this->UpdateStages();
+  // (Under MPI the other ranks serve a series' reads until rank 0, done, arrives here.)
+  if (this->Internals->Unsteady.IsSeries())
+    this->Internals->Unsteady.Synchronize(this->Input);
+  return ok;
+}
+
+bool vtkCurviFlowPipeline::UpdateStages()
+{
   this->LastError.clear();
   vtkNew<vtkTimerLog> clock;
   curviflow::PipelineReport& r = this->Internals->Report;
@@ -626,16 +635,18 @@ bool vtkCurviFlowPipeline::AnimatesOnGPU()
 {
   vtkOpenGLTextureAdvection* adv = this->Advection;
   const bool blocks = vtkMultiBlockDataSet::SafeDownCast(adv->GetOutputDataObject(0)) != nullptr;
-  return std::string(adv->GetLastBackend()) == "GPU" && (!blocks || adv->HoldsBlocksOnGPU());
+  return std::string(adv->GetLastBackend()) == "GPU" && (!blocks || adv->HoldsBlocksOnGPU()) &&
+    !(this->Internals->Unsteady.IsSeries() && this->Internals->In.IsDistributed());
 }
 
 bool vtkCurviFlowPipeline::Advance(int steps)
 {
   this->LastError.clear();
-  if (steps <= 0 || this->Internals->In.IsHelper())
+  const bool series = this->Internals->Unsteady.IsSeries();
+  if (steps <= 0 || (this->Internals->In.IsHelper() && !series))
     return true;
   this->AdvancedSteps += steps;
-  if (this->Internals->Unsteady.IsSeries())
+  if (series)
   {
     // Physical time moves on by that many steps; the advection continues from where it is.
     vtkUnsteadyTextureAdvection* u = this->Internals->Unsteady.GetAdvection();
@@ -663,7 +674,9 @@ bool vtkCurviFlowPipeline::AdvanceTo(double time)
   if (!this->Internals->Unsteady.IsSeries())
     return this->Fail("AdvanceTo needs a time series on the input (two or more TIME_STEPS).");
   this->AdvectionTime = time;
-  return this->UpdateSeries();
+  const bool ok = this->Internals->In.IsHelper() || this->UpdateSeries(); // (a helper serves)
+  this->Internals->Unsteady.Synchronize(this->Input);
+  return ok;
 }
 
 int vtkCurviFlowPipeline::SettleFrameTime(vtkRenderWindow* window)

@@ -35,7 +35,10 @@
  * more than one rank) Update gathers every rank's piece of the grid (and of the seeds) to
  * rank 0, which makes and draws the one texture; the other ranks' Update, Advance and props
  * do nothing, so the ranks' images composite to rank 0's picture, the one a single process
- * makes (CurviFlowPipelineInput.h). Update is then collective: call it on every rank.
+ * makes (CurviFlowPipelineInput.h). Update is then collective: call it on every rank. A time
+ * series is read piece by piece on the ranks and gathered step by step as rank 0's advection
+ * asks for it (CurviFlowUnsteadyStage.h): Update, Advance and AdvanceTo are then collective
+ * too, and AnimatesOnGPU is false on every rank (the advection follows AdvectionTime).
  */
 #ifndef vtkCurviFlowPipeline_h
 #define vtkCurviFlowPipeline_h
@@ -386,6 +389,8 @@ protected:
   ~vtkCurviFlowPipeline() override;
 
   vtkDataObject* UpdateInput();
+  /// Update's stages (Update adds the ranks' end of a series' gathers).
+  bool UpdateStages();
   bool Resample(vtkDataObject* input);
   void ConfigureAdvection(vtkDataObject* input);
   bool SizeTexture(vtkDataObject* input);

@@ -5,7 +5,9 @@ connected to an MPI pvserver). Three scenes, each with the advection on (CPU, 20
 - the blunt fin (PLOT3D; ParaView's reader gives each rank a slab of the grid),
 - the two-block fin (PLOT3D multi-grid: blocks and pieces together),
 - an O-grid annulus cut along its angle into pieces whose boxes overlap (a .pvts this script
-  writes, 6 pieces, so that the ranks hold different numbers of them, one rank none at 4+).
+  writes, 6 pieces, so that the ranks hold different numbers of them, one rank none at 4+),
+- a time series: the plugin's Curvilinear Flow Source's double gyre (11 stored steps, each
+  rank generating its piece of each), advected through physical time to the animation time 2.
 
 Each picture is written to OUT_DIR/<scene>-<LABEL>.png. With REFERENCE_DIR (the 1-rank run's
 OUT_DIR) every picture is compared with the reference's: at most MaxLevels grey levels on any
@@ -77,9 +79,19 @@ def annulus(out):
     return path
 
 
+SeriesTime = 2.0  # the animation time the series scene is advected to
+
+
 def scene(name, data, out, view):
-    from paraview.simple import PLOT3DReader, XMLPartitionedStructuredGridReader, Show, Hide
-    if name == "annulus":
+    from paraview.simple import (PLOT3DReader, XMLPartitionedStructuredGridReader, Show,
+                                 GetAnimationScene)
+    if name == "series":
+        src = CurvilinearFlowSource(Case=8, Dimensions=[41, 21, 3],  # noqa: F821 (the plugin's)
+                                    NumberOfTimeSteps=11, TimeStepSpacing=0.5)
+        scene = GetAnimationScene()
+        scene.UpdateAnimationUsingDataTimeSteps()
+        scene.AnimationTime = SeriesTime
+    elif name == "annulus":
         src = XMLPartitionedStructuredGridReader(FileName=[annulus(out)])
     else:
         base = (os.path.join(data, "bluntfin", "bluntfin") if name == "fin"
@@ -94,6 +106,8 @@ def scene(name, data, out, view):
     rep.TextureSamplingFactor = 1
     rep.AdvectionSteps = 20
     view.ResetCamera()
+    if name == "series":
+        view.ViewTime = SeriesTime
     return src, rep
 
 
@@ -124,13 +138,19 @@ def main():
     view.OrientationAxesVisibility = 0
     view.UseFXAA = 0
     failures = []
-    for name in ("fin", "two-block", "annulus"):
+    for name in ("fin", "two-block", "annulus", "series"):
         src, rep = scene(name, data, out, view)
         Render(view)
         rep.UpdatePropertyInformation()
         error = rep.GetProperty("PipelineError").GetData()
         if error:
             failures.append(f"{name}: {error}")
+        if name == "series" and not server:  # (a client's representation runs no pipeline)
+            report = rep.GetProperty("PipelineReport").GetData()
+            line = next((l for l in report.splitlines() if l.startswith("unsteady:")), "")
+            print(f"{name}: {line}")
+            if f"-> {SeriesTime:g} " not in line:
+                failures.append(f"{name}: not advected to t = {SeriesTime}: {line or report}")
         png = os.path.join(out, f"{name}-{label}.png")
         SaveScreenshot(png, view, ImageResolution=Size)
         Hide(src, view)

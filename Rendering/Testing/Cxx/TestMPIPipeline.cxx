@@ -9,7 +9,12 @@
 //   equals one process's on the whole grid, max |difference| 0 (the texture across every
 //   piece face is the one-process texture); the other ranks' Update succeeds, draws nothing;
 // - pieces with a gap between them fail on rank 0 with an error that says so, and no rank
-//   hangs (every rank returns from the same number of collective calls).
+//   hangs (every rank returns from the same number of collective calls);
+// - a time series read piece by piece on the ranks (vtkCurvilinearFlowSource gives each rank
+//   its sub-extent of every stored step): the double gyre on a static grid and the rotating
+//   O-grid (a moving grid, its velocity estimated from the coordinates), advected to t = 1 by
+//   Update, on to 2 by AdvanceTo (continued) and 2 steps more by Advance, every stored step
+//   gathered from all ranks: rank 0's texture equals one process's, max |difference| 0.
 #include "CurviFlowTestMacros.h"
 #include "CurviFlowTextureCompare.h"
 #include "vtkCurviFlowGatherPieces.h"
@@ -17,6 +22,7 @@
 #include "vtkCurvilinearFlowSource.h"
 #include "vtkOpenGLTextureAdvection.h"
 
+#include "vtkCurvilinearSliceMapper.h"
 #include "vtkDataArray.h"
 #include "vtkExecutive.h"
 #include "vtkExtractGrid.h"
@@ -204,6 +210,58 @@ int CheckGap(vtkMultiProcessController* c, vtkStructuredGrid* whole)
     CF_CHECK(ok);
   return EXIT_SUCCESS;
 }
+
+/// The time series of case @p kase: rank 0's texture against one process's (see the top).
+int CheckSeries(vtkMultiProcessController* c, int kase)
+{
+  const int me = c->GetLocalProcessId();
+  vtkNew<vtkCurvilinearFlowSource> pieces, whole;
+  for (vtkCurvilinearFlowSource* s : { pieces.GetPointer(), whole.GetPointer() })
+  {
+    s->SetCase(kase);
+    s->SetDimensions(25, 17, 3);
+    s->SetNumberOfTimeSteps(6);
+    s->SetTimeStepSpacing(0.5);
+    s->SetWriteGridVelocity(false); // (a moving grid's velocity from its coordinates' steps)
+  }
+  vtkNew<vtkCurviFlowPipeline> ranks, alone;
+  ranks->SetController(c);
+  alone->SetController(nullptr);
+  for (vtkCurviFlowPipeline* p : { ranks.GetPointer(), alone.GetPointer() })
+  {
+    Configure(p);
+    p->SetAdvectionTime(1.0);
+    p->SetInputConnection((p == ranks ? pieces : whole)->GetOutputPort());
+  }
+  // (Every call on every rank, whatever the last gave: they are collective.)
+  bool ok = ranks->Update();
+  ok = ranks->AdvanceTo(2.0) && ok;
+  ok = ranks->Advance(2) && ok;
+  CF_CHECK_MSG(ok, ranks->GetLastError());
+  if (me != 0)
+  {
+    CF_CHECK(!ranks->GetVolume()->GetVisibility());
+    return EXIT_SUCCESS;
+  }
+  CF_CHECK_MSG(
+    alone->Update() && alone->AdvanceTo(2.0) && alone->Advance(2), alone->GetLastError());
+  const double d = cftest::MaxTextureDifference(
+    ranks->GetMapper()->GetInputDataObject(1, 0), alone->GetMapper()->GetInputDataObject(1, 0));
+  const std::string report = ranks->GetReportText();
+  std::cout << pieces->GetCaseAsString() << " series on " << c->GetNumberOfProcesses()
+            << " ranks against one process: max |difference| " << d << "\n"
+            << report;
+  CF_CHECK(d == 0.0 && ranks->GetVolume()->GetVisibility());
+  CF_CHECK(report.find("continued") != std::string::npos);
+  // The grid drawn (a moving one at the time reached) is one process's too.
+  auto* drawn = vtkStructuredGrid::SafeDownCast(ranks->GetMapper()->GetInputDataObject(0, 0));
+  auto* drawnAlone = vtkStructuredGrid::SafeDownCast(alone->GetMapper()->GetInputDataObject(0, 0));
+  CF_CHECK(drawn && drawnAlone && GridDifference(drawn, drawnAlone) == 0.0);
+  const std::string all = std::to_string(c->GetNumberOfProcesses());
+  CF_CHECK(c->GetNumberOfProcesses() == 1 ||
+    report.find("stored steps gathered from " + all + " of " + all) != std::string::npos);
+  return EXIT_SUCCESS;
+}
 }
 
 int TestMPIPipeline(int argc, char* argv[])
@@ -217,6 +275,10 @@ int TestMPIPipeline(int argc, char* argv[])
     result = CheckPipeline(controller, grid);
   if (result == EXIT_SUCCESS)
     result = CheckGap(controller, grid);
+  for (int kase :
+    { vtkCurvilinearFlowSource::DOUBLE_GYRE, vtkCurvilinearFlowSource::ROTATING_GRID })
+    if (result == EXIT_SUCCESS)
+      result = CheckSeries(controller, kase);
   // Every rank's verdict: one failure fails all (mpiexec's exit code is then non-zero).
   int worst = result;
   controller->AllReduce(&result, &worst, 1, vtkCommunicator::MAX_OP);
