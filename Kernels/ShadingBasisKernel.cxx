@@ -71,4 +71,23 @@ void TexelInverseJacobianRows(const StructuredGrid& grid, const double* rows,
   }
 }
 
+void PackValueAndDifferences(
+  const float* values, const int dims[3], std::int64_t begin, std::int64_t end, float* rgba)
+{
+  const std::int64_t nx = dims[0], ny = dims[1], nxy = nx * ny;
+  const std::int64_t stride[3] = { 1, nx, nxy };
+  for (std::int64_t n = begin; n < end; ++n)
+  {
+    const std::int64_t c[3] = { n % nx, (n / nx) % ny, n / nxy };
+    float* out = rgba + 4 * n;
+    out[0] = values[n];
+    for (int a = 0; a < 3; ++a)
+    {
+      const std::int64_t up = c[a] + 1 < dims[a] ? n + stride[a] : n;
+      const std::int64_t down = c[a] > 0 ? n - stride[a] : n;
+      out[1 + a] = values[up] - values[down];
+    }
+  }
+}
+
 } // namespace curviflow

@@ -33,6 +33,18 @@ CURVIFLOWKERNELS_EXPORT void TexelInverseJacobianRows(const StructuredGrid& grid
   const double* rows, const TextureAxis axes[3], const double rowScale[3], std::int64_t begin,
   std::int64_t end, float* out);
 
+/**
+ * The texture @p values (@p dims texels, x fastest) beside their one-texel differences, four
+ * floats per texel t in [begin, end) into @p rgba + 4 t: (v, v[i+1] - v[i-1], v[j+1] - v[j-1],
+ * v[k+1] - v[k-1]), a neighbour beyond the lattice taken as the edge texel. A linear (or
+ * nearest) sample of the differences at a point p within the box of the texel centres equals
+ * the difference of the samples at p one texel either way, taken by a sampler clamped to its
+ * edges (the weights are the same, shifted by a whole texel): a shader's central differences
+ * in one fetch.
+ */
+CURVIFLOWKERNELS_EXPORT void PackValueAndDifferences(
+  const float* values, const int dims[3], std::int64_t begin, std::int64_t end, float* rgba);
+
 } // namespace curviflow
 
 #endif

@@ -186,6 +186,9 @@ void vtkCurvilinearSliceMapper::Render(vtkRenderer* ren, vtkVolume* vol)
     return;
   }
   Frame frame;
+  // (Shading and gradient opacity difference the texture: the atlas holds the differences.)
+  frame.Differences = blendMode == vtkVolumeMapper::COMPOSITE_BLEND &&
+    (vol->GetProperty()->GetShade(0) || vol->GetProperty()->HasGradientOpacity(0));
   if (!this->CollectBlocks(ren, vol) || !this->UpdateVolumeTexture(renWin, frame))
   {
     return;
@@ -293,6 +296,7 @@ bool vtkCurvilinearSliceMapper::UpdateVolumeTexture(vtkOpenGLRenderWindow* renWi
   this->LastTextureFromGPU = in.Provider != nullptr;
   if (in.Provider)
   {
+    frame.Differences = false; // (the provider's texture holds the values alone)
     std::vector<std::array<int, 3>> texels;
     std::string error;
     frame.VolumeTexture =
@@ -347,10 +351,11 @@ bool vtkCurvilinearSliceMapper::UpdateVolumeTexture(vtkOpenGLRenderWindow* renWi
   this->LastTextureFromGPU = this->UseTextureOnGPU(renWin, atlasBlocks[0].Array, frame);
   if (this->LastTextureFromGPU)
   {
+    frame.Differences = false;
     return true;
   }
   std::string error;
-  if (!in.VolumeAtlas.Update(renWin, atlasBlocks, false, dataTime, error))
+  if (!in.VolumeAtlas.Update(renWin, atlasBlocks, false, frame.Differences, dataTime, error))
   {
     vtkErrorMacro("The textures need " << error);
     return false;
@@ -551,7 +556,7 @@ void vtkCurvilinearSliceMapper::Draw(
   const vtkCurvilinearSliceProgram::Variant variant{ this->Cropping != 0, clipping, frame.Shade,
     frame.PreIntegrate, frame.Jitter, frame.ColorByArray, frame.Modulate,
     textures.GradientOpacity != nullptr, !ren->GetActiveCamera()->GetParallelProjection(),
-    ProjectionKind(this->BlendMode) };
+    ProjectionKind(this->BlendMode), frame.Differences };
   vtkShaderProgram* prog = in.Program.Ready(renWin, in.Vertices, variant);
   if (!prog)
   {

@@ -24,7 +24,8 @@ struct vtkCurvilinearSliceMapper::Frame
   bool Shade = false;        ///< gradient shading (vtkVolumeProperty::ShadeOn, composite blending)
   bool PreIntegrate = false; ///< pre-integrated classification (composite blending)
   bool Jitter = false;       ///< jittered samples (UseJittering, per-slice classification)
-  bool GradientOpacity = false;                 ///< the volume property's gradient opacity
+  bool GradientOpacity = false; ///< the volume property's gradient opacity
+  bool Differences = false;     ///< VolumeTexture holds the values' differences (the atlas' own)
   vtkTextureObject* VolumeTexture = nullptr;    ///< the atlas or the provider's texture
   const int* VolumeAtlas = nullptr;             ///< texels of VolumeTexture
   double DataRange[2] = { 0.0, 1.0 };           ///< of the values in VolumeTexture

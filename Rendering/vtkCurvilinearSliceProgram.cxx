@@ -64,7 +64,8 @@ vtkShaderProgram* vtkCurvilinearSliceProgram::Ready(
       ";\nconst int modulateOpacity = " + std::to_string(variant.Modulation ? 1 : 0) +
       ";\nconst int gradientOpacity = " + std::to_string(variant.GradientOpacity ? 1 : 0) +
       ";\nconst int projection = " + std::to_string(variant.Projection) +
-      ";\nconst int perspective = " + std::to_string(variant.Perspective ? 1 : 0) + ";\n");
+      ";\nconst int perspective = " + std::to_string(variant.Perspective ? 1 : 0) +
+      ";\nconst int volumeDifferences = " + std::to_string(variant.Differences ? 1 : 0) + ";\n");
   vtkShaderProgram* prog =
     window->GetShaderCache()->ReadyShaderProgram(vtkCurvilinearSliceVS, fragment.c_str(), "");
   if (!prog)

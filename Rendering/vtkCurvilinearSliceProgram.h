@@ -76,6 +76,9 @@ public:
     bool GradientOpacity = false; ///< Textures::GradientOpacity
     bool Perspective = false;     ///< a perspective camera
     int Projection = 0;           ///< 0 composite, 1 maximum, 2 minimum intensity
+    /// Textures::Volume holds the value and its one-texel differences (four channels,
+    /// curviflow::PackValueAndDifferences): the gradient is one fetch, not six.
+    bool Differences = false;
     /// Whether the vertices carry node-atlas coordinates (for the colour or the modulation).
     bool NodeAtlasCoordinates() const { return this->Color || this->Modulation; }
   };

@@ -11,10 +11,12 @@
 
 #include "vtkVolumeMapper.h"
 
+#include "ShadingBasisKernel.h"
 #include "vtkArrayDispatch.h"
 #include "vtkDataArray.h"
 #include "vtkDataArrayRange.h"
 #include "vtkOpenGLRenderWindow.h"
+#include "vtkSMPTools.h"
 #include "vtkTextureObject.h"
 #include "vtk_glew.h"
 
@@ -127,7 +129,8 @@ void vtkCurvilinearTextureAtlas::Upload(
 }
 
 bool vtkCurvilinearTextureAtlas::Update(vtkOpenGLRenderWindow* window,
-  const std::vector<Block>& blocks, bool magnitude, vtkMTimeType dataTime, std::string& error)
+  const std::vector<Block>& blocks, bool magnitude, bool differences, vtkMTimeType dataTime,
+  std::string& error)
 {
   std::array<int, 3> dims{ { 1, 1, 0 } };
   std::vector<int> z0;
@@ -148,14 +151,23 @@ bool vtkCurvilinearTextureAtlas::Update(vtkOpenGLRenderWindow* window,
     return false;
   }
   if (sameLayout && dataTime <= this->UploadTime && arrays == this->Arrays &&
-    magnitude == this->Magnitude)
+    magnitude == this->Magnitude && differences == this->Differences)
   {
     return true;
   }
-  std::vector<float> values;
+  std::vector<float> values, packed;
   this->Upload(blocks, magnitude, values);
+  if (differences)
+  {
+    packed.resize(4 * values.size());
+    vtkSMPTools::For(0, vtkIdType(values.size()),
+      [&](vtkIdType begin, vtkIdType end) {
+        curviflow::PackValueAndDifferences(values.data(), dims.data(), begin, end, packed.data());
+      });
+  }
   vtkSmartPointer<vtkTextureObject> tex = NewClampedLinearTexture(window);
-  if (!tex->Create3DFromRaw(dims[0], dims[1], dims[2], 1, VTK_FLOAT, values.data()))
+  if (!tex->Create3DFromRaw(dims[0], dims[1], dims[2], differences ? 4 : 1, VTK_FLOAT,
+        differences ? packed.data() : values.data()))
   {
     error = "Cannot create the 3D texture of " + std::to_string(dims[0]) + "x" +
       std::to_string(dims[1]) + "x" + std::to_string(dims[2]) + " texels.";
@@ -166,6 +178,7 @@ bool vtkCurvilinearTextureAtlas::Update(vtkOpenGLRenderWindow* window,
   this->UploadTime = dataTime;
   this->Arrays = arrays;
   this->Magnitude = magnitude;
+  this->Differences = differences;
   return true;
 }
 
@@ -209,7 +222,7 @@ bool vtkCurvilinearTextureAtlas::UpdateNodeArray(vtkOpenGLRenderWindow* window,
     atlasBlocks.push_back(ab);
     time = std::max({ time, a->GetMTime(), blk.Grid->GetMTime() });
   }
-  if (!this->Update(window, atlasBlocks, true, time, error))
+  if (!this->Update(window, atlasBlocks, true, false, time, error))
   {
     error = "the array's values need " + error;
     return false;

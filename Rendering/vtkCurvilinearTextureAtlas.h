@@ -48,11 +48,13 @@ public:
 
   /**
    * Lay out @p blocks and upload their values when anything changed since the last upload
-   * (the arrays, @p dataTime, the layout, @p magnitude). False, with @p error saying why, when
-   * the atlas exceeds the context's 3D texture size or the texture cannot be created.
+   * (the arrays, @p dataTime, the layout, @p magnitude, @p differences). With @p differences
+   * each texel holds four floats, the value and its one-texel differences along the atlas' axes
+   * (curviflow::PackValueAndDifferences), else one. False, with @p error saying why, when the
+   * atlas exceeds the context's 3D texture size or the texture cannot be created.
    */
   bool Update(vtkOpenGLRenderWindow* window, const std::vector<Block>& blocks, bool magnitude,
-    vtkMTimeType dataTime, std::string& error);
+    bool differences, vtkMTimeType dataTime, std::string& error);
 
   /**
    * Update with the point array @p name (its magnitude) of every block's grid at the blocks'
@@ -99,6 +101,7 @@ private:
   vtkMTimeType UploadTime = 0;
   std::vector<vtkDataArray*> Arrays; ///< the arrays in the texture (compared only)
   bool Magnitude = false;
+  bool Differences = false;
   int MaximumSize = 0; ///< the context's GL_MAX_3D_TEXTURE_SIZE (0: not queried yet)
 };
 

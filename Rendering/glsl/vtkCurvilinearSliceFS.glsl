@@ -42,7 +42,9 @@ uniform vec4 clippingPlanes[6]; // model coordinates: kept where dot(plane, (x, 
 // what a draw does not use, its fetches and its varyings): const int colorByArray (colour by
 // the array's colorTex), modulateOpacity, gradientOpacity (0 or 1); projection (0 composite;
 // 1 maximum, 2 minimum intensity, blended with GL_MAX); perspective (1: a ray at angle theta to
-// the view axis crosses the slab between two slices over spacing / cos(theta)).
+// the view axis crosses the slab between two slices over spacing / cos(theta));
+// volumeDifferences (1: volumeTex's gba hold the one-texel differences along its axes, which
+// equal those of the samples one texel either way, so the gradient is one fetch).
 //VTK::Variant::Dec
 //VTK::Output::Dec
 //VTK::TransferTable::Dec
@@ -81,6 +83,11 @@ void fetchBasis()
 vec3 gradientMC()
 {
   fetchBasis();
+  if (volumeDifferences != 0)
+  {
+    vec3 diff = texture(volumeTex, tc).gba;
+    return diff.x * basisRow[0] + diff.y * basisRow[1] + diff.z * basisRow[2];
+  }
   vec3 d = 1.0 / vec3(textureSize(volumeTex, 0));
   return (texture(volumeTex, tc + vec3(d.x, 0.0, 0.0)).r -
            texture(volumeTex, tc - vec3(d.x, 0.0, 0.0)).r) * basisRow[0] +

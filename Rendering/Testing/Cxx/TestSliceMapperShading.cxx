@@ -7,10 +7,15 @@
 // all round its axis; clustered and boundary slicing are lit as per cell. Opacity is unchanged
 // by shading
 // (red dye over a green background: the green channel is 255 (1 - alpha)). The volume
-// property's gradient opacity takes the same P-Space gradient.
+// property's gradient opacity takes the same P-Space gradient. The texture the shader
+// differences holds its one-texel differences (curviflow::PackValueAndDifferences): a linear
+// sample of them equals the difference of the linear samples one texel either way, clamped to
+// the edges as the sampler clamps, to float round-off (checked at 2000 points of a random
+// 5 x 4 x 3 texture within its texel centres, where fragments sample).
 #include "CurviFlowImageCompare.h"
 #include "CurviFlowSliceScene.h"
 #include "CurviFlowTestMacros.h"
+#include "ShadingBasisKernel.h"
 #include "vtkCurvilinearFlowSource.h"
 #include "vtkCurvilinearSliceMapper.h"
 
@@ -88,6 +93,67 @@ struct Scene : cftest::SliceScene
     return cftest::Capture(this->Window);
   }
 };
+
+/// A sampler clamped to its edges, linear: @p v (@p d texels, x fastest, @p stride floats a
+/// texel) at texel coordinates @p x (texel centres at integers).
+double Linear(const float* v, const int d[3], int stride, const double x[3])
+{
+  int lo[3];
+  double w[3];
+  for (int a = 0; a < 3; ++a)
+  {
+    const double c = std::min(std::max(x[a], 0.0), double(d[a] - 1));
+    lo[a] = std::min(int(std::floor(c)), d[a] - 1);
+    w[a] = c - lo[a];
+  }
+  double sum = 0.0;
+  for (int corner = 0; corner < 8; ++corner)
+  {
+    double weight = 1.0;
+    int at[3];
+    for (int a = 0; a < 3; ++a)
+    {
+      const int up = (corner >> a) & 1;
+      at[a] = std::min(lo[a] + up, d[a] - 1);
+      weight *= up ? w[a] : 1.0 - w[a];
+    }
+    sum += weight * v[stride * ((at[2] * d[1] + at[1]) * d[0] + at[0])];
+  }
+  return sum;
+}
+
+int CheckDifferences()
+{
+  const int d[3] = { 5, 4, 3 };
+  const int n = d[0] * d[1] * d[2];
+  std::vector<float> v(n), packed(4 * n);
+  unsigned state = 12345u;
+  auto random = [&state]()
+  { return double((state = state * 1664525u + 1013904223u) >> 8) / double(1u << 24); };
+  for (float& x : v)
+    x = float(random());
+  curviflow::PackValueAndDifferences(v.data(), d, 0, n, packed.data());
+  double worst = 0.0;
+  for (int t = 0; t < n; ++t)
+    CF_CHECK(packed[4 * t] == v[t]);
+  for (int s = 0; s < 2000; ++s)
+  {
+    const double x[3] = { (d[0] - 1.0) * random(), (d[1] - 1.0) * random(),
+      (d[2] - 1.0) * random() };
+    for (int a = 0; a < 3; ++a)
+    {
+      double up[3] = { x[0], x[1], x[2] }, down[3] = { x[0], x[1], x[2] };
+      up[a] += 1.0;
+      down[a] -= 1.0;
+      const double expected = Linear(v.data(), d, 1, up) - Linear(v.data(), d, 1, down);
+      worst = std::max(worst, std::abs(Linear(packed.data() + 1 + a, d, 4, x) - expected));
+    }
+  }
+  std::cout << "differences in the texture against differenced samples: max |error| " << worst
+            << "\n";
+  CF_CHECK(worst < 1e-6);
+  return EXIT_SUCCESS;
+}
 
 int Pixel(const std::vector<unsigned char>& img, double fx, double fy, int c)
 {
@@ -191,6 +257,10 @@ int CheckCylinder(Scene& s)
 
 int TestSliceMapperShading(int, char*[])
 {
+  if (CheckDifferences() != EXIT_SUCCESS)
+  {
+    return EXIT_FAILURE;
+  }
   Scene s;
   const double oblique[3] = { 1.0, 0.0, 1.0 }, across[3] = { 0.0, 1.0, 1.0 };
   for (double shear : { 0.0, 0.4 })
