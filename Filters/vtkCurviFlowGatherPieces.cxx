@@ -423,11 +423,23 @@ int vtkCurviFlowGatherPieces::RequestData(
   if (this->ServeTimes && this->Controller && this->Controller->GetNumberOfProcesses() > 1 &&
     !this->IsHelperRank())
   {
-    // (The ranks in ServeRoot read their pieces at this time, then gather with the root.)
+    // (The ranks in ServeRoot read their pieces at this time, say whether they could, then
+    // gather with the root.)
     double message[2] = { 1.0,
       outInfo->Has(SDDP::UPDATE_TIME_STEP()) ? outInfo->Get(SDDP::UPDATE_TIME_STEP()) : 0.0 };
     const int n = this->Controller->GetNumberOfProcesses();
     this->Controller->Broadcast(message, 2, std::min(this->RootRank, n - 1));
+    const int none = -1;
+    int failed = -1;
+    this->Controller->AllReduce(&none, &failed, 1, vtkCommunicator::MAX_OP);
+    if (failed >= 0)
+    {
+      std::ostringstream why;
+      why << "rank " << failed << " could not read its piece at the time " << message[1];
+      this->LastError = why.str();
+      vtkErrorMacro(<< "Cannot gather the pieces: " << this->LastError << ".");
+      return 0;
+    }
   }
   const int ok = this->GatherInto(input, output);
   if (ok && input && input->GetInformation()->Has(vtkDataObject::DATA_TIME_STEP()))
@@ -466,9 +478,14 @@ bool vtkCurviFlowGatherPieces::ServeRoot()
     }
     vtkDataObject* piece = read ? producer->GetOutputDataObject(port->GetIndex()) : nullptr;
     if (!read)
-      vtkErrorMacro(<< "This rank's piece could not be read at the time " << message[1]
-                    << ": it counts as empty.");
+      vtkErrorMacro(<< "This rank's piece could not be read at the time " << message[1] << ".");
     ok = ok && read;
+    // (A rank that could not read fails the root's request: nobody gathers.)
+    const int mine = read ? -1 : c->GetLocalProcessId();
+    int failed = -1;
+    c->AllReduce(&mine, &failed, 1, vtkCommunicator::MAX_OP);
+    if (failed >= 0)
+      continue;
     vtkSmartPointer<vtkDataObject> scratch;
     scratch.TakeReference(piece ? piece->NewInstance() : vtkStructuredGrid::New());
     ok = this->GatherInto(piece, scratch) && ok;

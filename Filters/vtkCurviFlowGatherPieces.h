@@ -74,8 +74,8 @@ public:
   /**
    * On a helper rank with ServeTimes: take part in each of the root's executions (this rank's
    * input updated at the root's time, its piece gathered) until the root calls EndServing().
-   * False when this rank's input failed at one of the times (its piece then counts as empty;
-   * the root reports the gap). Returns at once on the root and without several ranks.
+   * False when this rank's input failed at one of the times; the root's request then fails,
+   * naming the rank and the time. Returns at once on the root and without several ranks.
    */
   bool ServeRoot();
   /// On the root with ServeTimes: let the ranks in ServeRoot() return (a no-op elsewhere).

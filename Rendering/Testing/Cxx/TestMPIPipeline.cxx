@@ -14,7 +14,9 @@
 //   its sub-extent of every stored step): the double gyre on a static grid and the rotating
 //   O-grid (a moving grid, its velocity estimated from the coordinates), advected to t = 1 by
 //   Update, on to 2 by AdvanceTo (continued) and 2 steps more by Advance, every stored step
-//   gathered from all ranks: rank 0's texture equals one process's, max |difference| 0.
+//   gathered from all ranks: rank 0's texture equals one process's, max |difference| 0;
+// - a series whose last rank cannot make its piece beyond t = 1.7: AdvanceTo(2) fails on rank
+//   0 with an error naming that rank and the time, and every rank returns (no hang).
 #include "CurviFlowTestMacros.h"
 #include "CurviFlowTextureCompare.h"
 #include "vtkCurviFlowGatherPieces.h"
@@ -26,11 +28,15 @@
 #include "vtkDataArray.h"
 #include "vtkExecutive.h"
 #include "vtkExtractGrid.h"
+#include "vtkInformation.h"
+#include "vtkInformationVector.h"
 #include "vtkMPIController.h"
 #include "vtkMultiBlockDataSet.h"
 #include "vtkNew.h"
+#include "vtkObjectFactory.h"
 #include "vtkPointData.h"
 #include "vtkPoints.h"
+#include "vtkStreamingDemandDrivenPipeline.h"
 #include "vtkStructuredGrid.h"
 #include "vtkVolume.h"
 
@@ -211,6 +217,60 @@ int CheckGap(vtkMultiProcessController* c, vtkStructuredGrid* whole)
   return EXIT_SUCCESS;
 }
 
+/// The double gyre, except that rank @p Failing cannot make its piece beyond t = 1.7.
+class FailingSource : public vtkCurvilinearFlowSource
+{
+public:
+  static FailingSource* New();
+  vtkTypeMacro(FailingSource, vtkCurvilinearFlowSource);
+  int Failing = -1;
+
+protected:
+  int RequestData(
+    vtkInformation* request, vtkInformationVector** in, vtkInformationVector* out) override
+  {
+    vtkInformation* info = out->GetInformationObject(0);
+    using SDDP = vtkStreamingDemandDrivenPipeline;
+    const double t = info->Has(SDDP::UPDATE_TIME_STEP()) ? info->Get(SDDP::UPDATE_TIME_STEP()) : 0;
+    if (t > 1.7 &&
+      vtkMultiProcessController::GetGlobalController()->GetLocalProcessId() == this->Failing)
+    {
+      vtkErrorMacro(<< "(on purpose) no piece at t = " << t);
+      return 0;
+    }
+    return this->Superclass::RequestData(request, in, out);
+  }
+};
+vtkStandardNewMacro(FailingSource);
+
+int CheckSeriesFailure(vtkMultiProcessController* c)
+{
+  const int n = c->GetNumberOfProcesses(), me = c->GetLocalProcessId();
+  if (n < 2)
+    return EXIT_SUCCESS;
+  vtkNew<FailingSource> source;
+  source->SetCaseToDoubleGyre();
+  source->SetDimensions(25, 17, 3);
+  source->SetNumberOfTimeSteps(6);
+  source->SetTimeStepSpacing(0.5);
+  source->Failing = n - 1;
+  vtkNew<vtkCurviFlowPipeline> p;
+  p->SetController(c);
+  Configure(p);
+  p->SetAdvectionTime(1.0);
+  p->SetInputConnection(source->GetOutputPort());
+  const bool updated = p->Update();
+  const bool advanced = p->AdvanceTo(2.0);
+  if (me == 0)
+  {
+    std::cout << "a rank without its piece at t = 2: " << p->GetLastError() << "\n";
+    const std::string rank = "rank " + std::to_string(n - 1) + " could not read its piece";
+    CF_CHECK_MSG(updated, p->GetLastError());
+    CF_CHECK(!advanced && std::string(p->GetLastError()).find(rank) != std::string::npos);
+  }
+  return EXIT_SUCCESS;
+}
+
 /// The time series of case @p kase: rank 0's texture against one process's (see the top).
 int CheckSeries(vtkMultiProcessController* c, int kase)
 {
@@ -279,6 +339,8 @@ int TestMPIPipeline(int argc, char* argv[])
     { vtkCurvilinearFlowSource::DOUBLE_GYRE, vtkCurvilinearFlowSource::ROTATING_GRID })
     if (result == EXIT_SUCCESS)
       result = CheckSeries(controller, kase);
+  if (result == EXIT_SUCCESS)
+    result = CheckSeriesFailure(controller);
   // Every rank's verdict: one failure fails all (mpiexec's exit code is then non-zero).
   int worst = result;
   controller->AllReduce(&result, &worst, 1, vtkCommunicator::MAX_OP);
