@@ -79,6 +79,8 @@ PipelineInput::PipelineInput()
 {
   vtkNew<vtkPolyData> none;
   this->NoSeeds->SetOutput(none);
+  vtkNew<vtkStructuredGrid> noGrid;
+  this->NoGrid->SetOutput(noGrid);
   this->SetController(vtkMultiProcessController::GetGlobalController());
 }
 
@@ -117,15 +119,18 @@ vtkDataObject* PipelineInput::Update(vtkAlgorithmOutput* in, UnsteadyStage& seri
     return nullptr;
   }
   series.SetController(this->Controller);
+  bool failed = false;
   if (series.Detect(in)) // (the steady stages see the grid at the start, as data of its own)
   {
     in = series.StartGrid(in, start.WholeSeries ? series.GetTimes().front() : start.Time, error);
+    failed = !in;
+    in = in ? in : (this->IsDistributed() ? this->NoGrid->GetOutputPort() : nullptr);
     producer = in ? in->GetProducer() : nullptr;
   }
-  // Under MPI every rank gathers (collective), whatever its own piece gave.
-  const bool updated = producer && producer->GetExecutive()->Update(in->GetIndex());
+  // Under MPI every rank takes part in the gather (collective), whatever its own piece gave.
+  const bool updated = !failed && producer && producer->GetExecutive()->Update(in->GetIndex());
   if (producer && this->IsDistributed())
-    in = this->Gather(in, seeding, error);
+    in = this->Gather(in, seeding, !updated, error);
   if (!updated || !in)
   {
     if (error.empty())
@@ -195,7 +200,7 @@ std::string PipelineInput::Regather(vtkCurviFlowGatherPieces* gather, vtkAlgorit
 }
 
 vtkAlgorithmOutput* PipelineInput::Gather(
-  vtkAlgorithmOutput* in, vtkTextureSeeding* seeding, std::string& error)
+  vtkAlgorithmOutput* in, vtkTextureSeeding* seeding, bool failed, std::string& error)
 {
   // The seeds the caller gave the seeding (its seed port, unless that reads the gathered ones).
   vtkAlgorithmOutput* seeds =
@@ -207,10 +212,22 @@ vtkAlgorithmOutput* PipelineInput::Gather(
     seeds->GetProducer()->GetExecutive()->Update(seeds->GetIndex());
   // Whether to gather again is decided by all ranks together (an input that changed on any of
   // them), never by each rank's own pipeline: the gathers are collective.
-  const int local[3] = { this->GridStamp.Changed(in), this->SeedStamp.Changed(seeds),
-    seeds ? 1 : 0 };
-  int any[3] = { 0, 0, 0 };
-  this->Controller->AllReduce(local, any, 3, vtkCommunicator::MAX_OP);
+  // A rank whose input failed fails the request on every rank (the highest such, plus one).
+  const int me = this->Controller->GetLocalProcessId();
+  const int local[4] = { this->GridStamp.Changed(in), this->SeedStamp.Changed(seeds), seeds ? 1 : 0,
+    failed ? me + 1 : 0 };
+  int any[4] = { 0, 0, 0, 0 };
+  this->Controller->AllReduce(local, any, 4, vtkCommunicator::MAX_OP);
+  if (any[3])
+  {
+    if (!failed && !this->IsHelper())
+      error = "The input's pipeline failed on MPI rank " + std::to_string(any[3] - 1) + ".";
+    else if (failed && error.empty())
+      error = "The input's pipeline failed.";
+    this->GridStamp = Stamp(); // (the next request gathers whatever it finds)
+    this->SeedStamp = Stamp();
+    return nullptr;
+  }
   if (any[0])
     this->GridError = this->Regather(this->GridGather, in, this->GatheredGrid, this->GridStamp,
       "The grid's pieces on the MPI ranks do not make a whole grid: ");

@@ -79,9 +79,10 @@ public:
 
 private:
   /// The grid and the seeds gathered (collective), when either changed on any rank; the
-  /// gathered grid's port, or nullptr with @p error (on the root).
+  /// gathered grid's port, or nullptr with @p error (on the root, and on a rank whose input
+  /// @p failed). When a rank's input failed, nobody gathers and the root names that rank.
   vtkAlgorithmOutput* Gather(
-    vtkAlgorithmOutput* in, vtkTextureSeeding* seeding, std::string& error);
+    vtkAlgorithmOutput* in, vtkTextureSeeding* seeding, bool failed, std::string& error);
 
   /// What a gather last read from a port: another port, or other content (a new object or a
   /// modification whose content fingerprint differs), gathers again.
@@ -111,6 +112,7 @@ private:
   vtkNew<vtkTrivialProducer> GatheredGrid, GatheredSeeds; ///< what the stages read
   vtkNew<vtkTrivialProducer> Checked; ///< the data Update checked (a composite's only grid)
   vtkNew<vtkTrivialProducer> NoSeeds; ///< a rank's seeds when others have some and it none
+  vtkNew<vtkTrivialProducer> NoGrid;  ///< a rank's grid when its series failed at the start
   vtkAlgorithmOutput* GridPort = nullptr;
   std::vector<vtkStructuredGrid*> Grids;
 };

@@ -16,7 +16,8 @@
 //   Update, on to 2 by AdvanceTo (continued) and 2 steps more by Advance, every stored step
 //   gathered from all ranks: rank 0's texture equals one process's, max |difference| 0;
 // - a series whose last rank cannot make its piece beyond t = 1.7: AdvanceTo(2) fails on rank
-//   0 with an error naming that rank and the time, and every rank returns (no hang).
+//   0 with an error naming that rank and the time; one whose last rank cannot make it at all:
+//   Update fails on rank 0 naming that rank; every rank returns (no hang).
 #include "CurviFlowTestMacros.h"
 #include "CurviFlowTextureCompare.h"
 #include "vtkCurviFlowGatherPieces.h"
@@ -217,13 +218,14 @@ int CheckGap(vtkMultiProcessController* c, vtkStructuredGrid* whole)
   return EXIT_SUCCESS;
 }
 
-/// The double gyre, except that rank @p Failing cannot make its piece beyond t = 1.7.
+/// The double gyre, except that rank @p Failing cannot make its piece beyond @p FailBeyond.
 class FailingSource : public vtkCurvilinearFlowSource
 {
 public:
   static FailingSource* New();
   vtkTypeMacro(FailingSource, vtkCurvilinearFlowSource);
   int Failing = -1;
+  double FailBeyond = 0.0;
 
 protected:
   int RequestData(
@@ -232,7 +234,7 @@ protected:
     vtkInformation* info = out->GetInformationObject(0);
     using SDDP = vtkStreamingDemandDrivenPipeline;
     const double t = info->Has(SDDP::UPDATE_TIME_STEP()) ? info->Get(SDDP::UPDATE_TIME_STEP()) : 0;
-    if (t > 1.7 &&
+    if (t > this->FailBeyond &&
       vtkMultiProcessController::GetGlobalController()->GetLocalProcessId() == this->Failing)
     {
       vtkErrorMacro(<< "(on purpose) no piece at t = " << t);
@@ -243,7 +245,9 @@ protected:
 };
 vtkStandardNewMacro(FailingSource);
 
-int CheckSeriesFailure(vtkMultiProcessController* c)
+/// The last rank fails beyond @p beyond: at the start (-1: Update fails) or later (1.7:
+/// AdvanceTo(2) fails); rank 0 names the rank, every rank returns.
+int CheckSeriesFailure(vtkMultiProcessController* c, double beyond)
 {
   const int n = c->GetNumberOfProcesses(), me = c->GetLocalProcessId();
   if (n < 2)
@@ -254,19 +258,23 @@ int CheckSeriesFailure(vtkMultiProcessController* c)
   source->SetNumberOfTimeSteps(6);
   source->SetTimeStepSpacing(0.5);
   source->Failing = n - 1;
+  source->FailBeyond = beyond;
   vtkNew<vtkCurviFlowPipeline> p;
   p->SetController(c);
   Configure(p);
   p->SetAdvectionTime(1.0);
   p->SetInputConnection(source->GetOutputPort());
   const bool updated = p->Update();
+  const std::string first = p->GetLastError();
   const bool advanced = p->AdvanceTo(2.0);
   if (me == 0)
   {
-    std::cout << "a rank without its piece at t = 2: " << p->GetLastError() << "\n";
-    const std::string rank = "rank " + std::to_string(n - 1) + " could not read its piece";
-    CF_CHECK_MSG(updated, p->GetLastError());
-    CF_CHECK(!advanced && std::string(p->GetLastError()).find(rank) != std::string::npos);
+    const std::string error = beyond < 0 ? first : std::string(p->GetLastError());
+    std::cout << "a rank without its piece beyond t = " << beyond << ": " << error << "\n";
+    const std::string rank = beyond < 0
+      ? "failed on MPI rank " + std::to_string(n - 1)
+      : "rank " + std::to_string(n - 1) + " could not read its piece";
+    CF_CHECK(updated == (beyond >= 0) && !advanced && error.find(rank) != std::string::npos);
   }
   return EXIT_SUCCESS;
 }
@@ -339,8 +347,9 @@ int TestMPIPipeline(int argc, char* argv[])
     { vtkCurvilinearFlowSource::DOUBLE_GYRE, vtkCurvilinearFlowSource::ROTATING_GRID })
     if (result == EXIT_SUCCESS)
       result = CheckSeries(controller, kase);
-  if (result == EXIT_SUCCESS)
-    result = CheckSeriesFailure(controller);
+  for (double beyond : { -1.0, 1.7 })
+    if (result == EXIT_SUCCESS)
+      result = CheckSeriesFailure(controller, beyond);
   // Every rank's verdict: one failure fails all (mpiexec's exit code is then non-zero).
   int worst = result;
   controller->AllReduce(&result, &worst, 1, vtkCommunicator::MAX_OP);
