@@ -5,8 +5,9 @@ whole). Run under an X display.
 
     TestUnfinishedWrites.py CURVIFLOW_RENDER WORK_DIR signals
         SIGINT during the advection: exit 130 within Deadline seconds, "interrupted", no
-        picture, no temporary file; SIGTERM while frames and a movie are written: exit 143,
-        the frames written so far whole, no movie, no temporary file.
+        picture, no temporary file; SIGTERM while frames and a movie are written: exit 143
+        within Deadline seconds plus the longest time between two frames (the frame in flight
+        is finished), the frames written so far whole, no movie, no temporary file.
     TestUnfinishedWrites.py CURVIFLOW_RENDER WORK_DIR disk
         a full disk (a tmpfs of 8 KiB) and a read-only folder (the tmpfs remounted read-only):
         "cannot write", exit 1, no picture, no temporary file; the textures (--save-textures)
@@ -84,8 +85,14 @@ def signals():
     code, seconds, text = stop(small + ["--steps", "8", "--frames", "400", "--movie", movie,
                                         "--out", out], signal.SIGTERM, lambda: len(frames()) >= 3)
     written = sorted(frames())
-    check(code == 143 and seconds < Deadline and "terminated (SIGTERM)" in text,
-          "SIGTERM while writing frames: exit %s after %.2f s, says so" % (code, seconds))
+    # The frame in flight is finished first: the deadline adds the longest time between two
+    # frames written (the machine's load, not the program, sets it; ignoring the signal would
+    # take ~400 of them).
+    times = sorted(os.path.getmtime(os.path.join(out, f)) for f in written)
+    period = max((b - a for a, b in zip(times, times[1:])), default=0.0)
+    check(code == 143 and seconds < Deadline + period and "terminated (SIGTERM)" in text,
+          "SIGTERM while writing frames: exit %s after %.2f s (a frame took up to %.2f s), says so"
+          % (code, seconds, period))
     check(len(written) >= 3 and all(whole_png(os.path.join(out, f)) for f in written),
           "SIGTERM: the %d frames written are whole" % len(written))
     check(not os.path.exists(movie) and not leftovers(WORK), "SIGTERM: no movie, no temporary file")
