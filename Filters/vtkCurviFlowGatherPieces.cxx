@@ -399,17 +399,25 @@ int vtkCurviFlowGatherPieces::RequestDataObject(
   return 1;
 }
 
+namespace
+{
+/// @p info asks for this rank's piece of @p c's ranks, without ghost layers.
+void RequestRankPiece(vtkInformation* info, vtkMultiProcessController* c)
+{
+  using SDDP = vtkStreamingDemandDrivenPipeline;
+  info->Set(SDDP::UPDATE_PIECE_NUMBER(), c->GetLocalProcessId());
+  info->Set(SDDP::UPDATE_NUMBER_OF_PIECES(), c->GetNumberOfProcesses());
+  info->Set(SDDP::UPDATE_NUMBER_OF_GHOST_LEVELS(), 0);
+}
+}
+
 int vtkCurviFlowGatherPieces::RequestUpdateExtent(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector*)
 {
   vtkMultiProcessController* c = this->Controller;
   if (!this->ServeTimes || !c || c->GetNumberOfProcesses() <= 1)
     return 1;
-  using SDDP = vtkStreamingDemandDrivenPipeline;
-  vtkInformation* in = inputVector[0]->GetInformationObject(0);
-  in->Set(SDDP::UPDATE_PIECE_NUMBER(), c->GetLocalProcessId());
-  in->Set(SDDP::UPDATE_NUMBER_OF_PIECES(), c->GetNumberOfProcesses());
-  in->Set(SDDP::UPDATE_NUMBER_OF_GHOST_LEVELS(), 0);
+  RequestRankPiece(inputVector[0]->GetInformationObject(0), c);
   return 1;
 }
 
@@ -471,9 +479,7 @@ bool vtkCurviFlowGatherPieces::ServeRoot()
     {
       vtkInformation* info = producer->GetOutputInformation(port->GetIndex());
       info->Set(SDDP::UPDATE_TIME_STEP(), message[1]);
-      info->Set(SDDP::UPDATE_PIECE_NUMBER(), c->GetLocalProcessId());
-      info->Set(SDDP::UPDATE_NUMBER_OF_PIECES(), c->GetNumberOfProcesses());
-      info->Set(SDDP::UPDATE_NUMBER_OF_GHOST_LEVELS(), 0);
+      RequestRankPiece(info, c);
       read = producer->GetExecutive()->Update(port->GetIndex()) != 0;
     }
     vtkDataObject* piece = read ? producer->GetOutputDataObject(port->GetIndex()) : nullptr;

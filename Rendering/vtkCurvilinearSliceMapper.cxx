@@ -186,30 +186,28 @@ void vtkCurvilinearSliceMapper::Render(vtkRenderer* ren, vtkVolume* vol)
     return;
   }
   Frame frame;
-  // (Shading and gradient opacity difference the texture: the atlas holds the differences.)
-  frame.Differences = blendMode == vtkVolumeMapper::COMPOSITE_BLEND &&
-    (vol->GetProperty()->GetShade(0) || vol->GetProperty()->HasGradientOpacity(0));
-  if (!this->CollectBlocks(ren, vol) || !this->UpdateVolumeTexture(renWin, frame))
-  {
-    return;
-  }
-  // (The intensity projections classify the rendered scalar alone.)
-  frame.ColorByArray =
-    this->ColorArrayName && *this->ColorArrayName && blendMode == vtkVolumeMapper::COMPOSITE_BLEND;
-  frame.Modulate = this->OpacityModulationArrayName && *this->OpacityModulationArrayName &&
-    blendMode == vtkVolumeMapper::COMPOSITE_BLEND;
-  if ((frame.ColorByArray && !this->UpdateNodeTexture(renWin, false)) ||
-    (frame.Modulate && !this->UpdateNodeTexture(renWin, true)) ||
-    !this->SlicePlanes(ren, vol, frame))
-  {
-    return;
-  }
   const bool composite = blendMode == vtkVolumeMapper::COMPOSITE_BLEND;
   vtkVolumeProperty* property = vol->GetProperty();
   frame.Shade = property->GetShade(0) && composite;
   frame.PreIntegrate = this->PreIntegration && composite;
   frame.Jitter = this->UseJittering && composite && !frame.PreIntegrate;
   frame.GradientOpacity = composite && property->HasGradientOpacity(0);
+  // (Shading and gradient opacity difference the texture: the atlas holds the differences.)
+  frame.Differences = frame.Shade || frame.GradientOpacity;
+  if (!this->CollectBlocks(ren, vol) || !this->UpdateVolumeTexture(renWin, frame))
+  {
+    return;
+  }
+  // (The intensity projections classify the rendered scalar alone.)
+  frame.ColorByArray = this->ColorArrayName && *this->ColorArrayName && composite;
+  frame.Modulate =
+    this->OpacityModulationArrayName && *this->OpacityModulationArrayName && composite;
+  if ((frame.ColorByArray && !this->UpdateNodeTexture(renWin, false)) ||
+    (frame.Modulate && !this->UpdateNodeTexture(renWin, true)) ||
+    !this->SlicePlanes(ren, vol, frame))
+  {
+    return;
+  }
   std::string error; // the rows of M^-1, for shading, pre-integration, gradient opacity
   if ((frame.Shade || frame.PreIntegrate || frame.Jitter || frame.GradientOpacity) &&
     !in.Shading.Update(renWin, in.Geometry.Blocks(), frame.VolumeAtlas, frame.VolumeOrigin, error))

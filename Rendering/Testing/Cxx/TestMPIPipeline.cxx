@@ -218,6 +218,15 @@ int CheckGap(vtkMultiProcessController* c, vtkStructuredGrid* whole)
   return EXIT_SUCCESS;
 }
 
+/// The series of these checks: case @p kase, 25 x 17 x 3 nodes, 6 stored steps 0.5 apart.
+void SeriesSource(vtkCurvilinearFlowSource* s, int kase)
+{
+  s->SetCase(kase);
+  s->SetDimensions(25, 17, 3);
+  s->SetNumberOfTimeSteps(6);
+  s->SetTimeStepSpacing(0.5);
+}
+
 /// The double gyre, except that rank @p Failing cannot make its piece beyond @p FailBeyond.
 class FailingSource : public vtkCurvilinearFlowSource
 {
@@ -253,10 +262,7 @@ int CheckSeriesFailure(vtkMultiProcessController* c, double beyond)
   if (n < 2)
     return EXIT_SUCCESS;
   vtkNew<FailingSource> source;
-  source->SetCaseToDoubleGyre();
-  source->SetDimensions(25, 17, 3);
-  source->SetNumberOfTimeSteps(6);
-  source->SetTimeStepSpacing(0.5);
+  SeriesSource(source, vtkCurvilinearFlowSource::DOUBLE_GYRE);
   source->Failing = n - 1;
   source->FailBeyond = beyond;
   vtkNew<vtkCurviFlowPipeline> p;
@@ -286,10 +292,7 @@ int CheckSeries(vtkMultiProcessController* c, int kase)
   vtkNew<vtkCurvilinearFlowSource> pieces, whole;
   for (vtkCurvilinearFlowSource* s : { pieces.GetPointer(), whole.GetPointer() })
   {
-    s->SetCase(kase);
-    s->SetDimensions(25, 17, 3);
-    s->SetNumberOfTimeSteps(6);
-    s->SetTimeStepSpacing(0.5);
+    SeriesSource(s, kase);
     s->SetWriteGridVelocity(false); // (a moving grid's velocity from its coordinates' steps)
   }
   vtkNew<vtkCurviFlowPipeline> ranks, alone;
