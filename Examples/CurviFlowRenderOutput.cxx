@@ -180,7 +180,7 @@ int RunInteractive(vtkRenderWindowInteractor* iren, vtkRenderWindow* win,
   state.Window = win;
   state.ExitAfter = o.ExitAfter;
   state.Start = vtkTimerLog::GetUniversalTime();
-  state.Pipeline = pipeline->AnimatesOnGPU() ? pipeline : nullptr;
+  state.Pipeline = pipeline->Animates() ? pipeline : nullptr;
   state.StepsPerFrame = o.PerFrame;
   vtkNew<vtkCallbackCommand> timer;
   timer->SetCallback(OnTimer);

@@ -2,6 +2,7 @@
 #include "vtkTextureAdvection.h"
 
 #include "CellLocationKernel.h"
+#include "CurviFlowAdvectionState.h"
 #include "CurviFlowFieldContract.h"
 #include "CurviFlowThreads.h"
 #include "FlowScaleKernel.h"
@@ -41,7 +42,8 @@ vtkTextureAdvection::~vtkTextureAdvection()
 }
 
 vtkTextureAdvection::vtkTextureAdvection()
-  : BodyLengthsPerStep(curviflow::DefaultBodyLengthsPerStep)
+  : State(new curviflow::AdvectionState)
+  , BodyLengthsPerStep(curviflow::DefaultBodyLengthsPerStep)
   , MaximumSubSteps(curviflow::DefaultMaximumSubSteps)
   , SubStepTexels(curviflow::DefaultSubStepTexels)
 {
@@ -49,6 +51,51 @@ vtkTextureAdvection::vtkTextureAdvection()
   this->SetNumberOfInputPorts(4);
   this->SetInputArrayToProcess(
     1, 2, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, vtkDataSetAttributes::VECTORS);
+}
+
+void vtkTextureAdvection::Modified()
+{
+  // (A setter assigns before it calls Modified: a change of the steps shows in them.)
+  const bool steps =
+    this->TrackedSteps[0] != this->NumberOfSteps || this->TrackedSteps[1] != this->ContinuedSteps;
+  this->TrackedSteps[0] = this->NumberOfSteps;
+  this->TrackedSteps[1] = this->ContinuedSteps;
+  if (!steps && this->State)
+  {
+    this->State->Clear();
+  }
+  this->Superclass::Modified();
+}
+
+void vtkTextureAdvection::PlanRun(vtkInformationVector** inputVector)
+{
+  using curviflow::AdvectionState;
+  const int target = this->NumberOfSteps + this->ContinuedSteps;
+  this->LastContinued = this->ContinuesOnCPU() &&
+    this->State->CanContinue(AdvectionState::StampsOf(inputVector, AdvectionState::Ports), target);
+  if (!this->LastContinued)
+  {
+    this->State->Clear();
+  }
+  this->RunFirstStep = this->LastContinued ? this->State->GetSteps() : 0;
+  this->RunEndStep = this->LastContinued ? target : this->NumberOfSteps;
+}
+
+void vtkTextureAdvection::KeepState(
+  vtkInformationVector** inputVector, std::vector<std::vector<float>> values)
+{
+  using curviflow::AdvectionState;
+  this->LastNumberOfSteps = this->RunEndStep;
+  if (this->ContinuesOnCPU())
+  {
+    this->State->Keep(AdvectionState::StampsOf(inputVector, AdvectionState::Ports),
+      this->RunEndStep, std::move(values));
+  }
+}
+
+const std::vector<float>* vtkTextureAdvection::ContinuedValues(std::size_t b) const
+{
+  return this->LastContinued ? this->State->Block(b) : nullptr;
 }
 
 int vtkTextureAdvection::FillInputPortInformation(int port, vtkInformation* info)
@@ -108,7 +155,7 @@ bool vtkTextureAdvection::AdvectValues(const curviflow::AdvectionField& field,
     noise.resize(n);
     o.Blend = noise.data();
   }
-  for (int step = 0; step < this->NumberOfSteps; ++step)
+  for (int step = this->RunFirstStep; step < this->RunEndStep; ++step)
   {
     if (!noise.empty())
     {
@@ -135,7 +182,7 @@ bool vtkTextureAdvection::AdvectValues(const curviflow::AdvectionField& field,
       values.swap(next);
     }
     this->Quantise(values);
-    this->UpdateProgress(double(step + 1) / std::max(this->NumberOfSteps, 1));
+    this->UpdateProgress(this->RunProgress(step));
     if (this->GetAbortExecute())
     {
       vtkErrorMacro("Aborted.");
@@ -375,6 +422,7 @@ int vtkTextureAdvection::Advect(
     return 0;
   }
   this->ChooseAttenuation();
+  this->PlanRun(inputVector);
 
   // The output has the input's geometry (CopyStructure resets the output, field data too).
   output->CopyStructure(input);
@@ -396,9 +444,10 @@ int vtkTextureAdvection::Advect(
 
   std::vector<float> result;
   this->LastBackend = "CPU";
+  std::vector<std::vector<float>> working(1);
   if (this->Mode == PROPERTY)
   {
-    if (!this->AdvectProperty(field.Field, initial, result))
+    if (!this->AdvectProperty(field.Field, initial, result, 0, &working[0]))
     {
       return 0;
     }
@@ -407,6 +456,7 @@ int vtkTextureAdvection::Advect(
   {
     this->AdvectCoordinates(field.Field, initial, result);
   }
+  this->KeepState(inputVector, std::move(working));
   this->StoreResult(input, output, result);
   vtkNew<vtkDoubleArray> dt;
   dt->SetName("TimeStep");
@@ -421,6 +471,10 @@ void vtkTextureAdvection::PrintSelf(ostream& os, vtkIndent indent)
   this->Superclass::PrintSelf(os, indent);
   os << indent << "MaximumMemory: " << this->MaximumMemory << " MiB\n";
   os << indent << "NumberOfSteps: " << this->NumberOfSteps << "\n";
+  os << indent << "ContinuedSteps: " << this->ContinuedSteps << "\n";
+  os << indent << "LastNumberOfSteps: " << this->LastNumberOfSteps << "\n";
+  os << indent << "LastContinued: " << this->LastContinued << "\n";
+  os << indent << "Kept state: " << this->State->GetSteps() << " steps\n";
   os << indent << "TimeStep: " << this->TimeStep << "\n";
   os << indent << "TexelsPerStep: " << this->TexelsPerStep << "\n";
   os << indent << "StepRule: "

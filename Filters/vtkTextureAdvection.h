@@ -33,8 +33,10 @@
 #include "vtkImageAlgorithm.h"
 #include "vtkTextureSeeding.h" // for the seeding defaults
 
-#include <string> // for the scales' array name
-#include <vector> // for the texture buffers
+#include <cstddef> // for std::size_t
+#include <memory>  // for the kept state
+#include <string>  // for the scales' array name
+#include <vector>  // for the texture buffers
 
 class vtkDataArray;
 class vtkFieldData;
@@ -45,6 +47,7 @@ class vtkPolyData;
 class vtkStructuredGrid;
 namespace curviflow
 {
+class AdvectionState;
 class StructuredCellLocator;
 struct AdvectionField;
 struct BlockInterface;
@@ -141,6 +144,29 @@ public:
   vtkGetMacro(TexelsPerStep, double);
   vtkGetMacro(LastTimeStep, double);
   ///@}
+
+  ///@{
+  /**
+   * Continuing the last run. ContinuedSteps (default 0) are steps beyond NumberOfSteps that a
+   * run advects when it can continue the last one: the same inputs (data objects and their
+   * modification times), PROPERTY mode on the CPU, and since that run only NumberOfSteps or
+   * ContinuedSteps changed, towards NumberOfSteps + ContinuedSteps steps at least as many as
+   * it showed. It then starts from the last run's texture (CurviFlowAdvectionState.h) and
+   * advects only the steps it lacks; the texture equals, bit for bit, that of a run of as many
+   * steps from the start. A run that cannot continue advects NumberOfSteps steps from the
+   * initial texture. GetLastNumberOfSteps() is the number of steps the output shows,
+   * GetLastContinued() whether the last run continued. vtkOpenGLTextureAdvection's GPU backend
+   * never continues here (it animates with AdvanceOnGPU).
+   */
+  curviflowSetRangeMacro(ContinuedSteps, int, 0, 100000000, "");
+  vtkGetMacro(ContinuedSteps, int);
+  vtkGetMacro(LastNumberOfSteps, int);
+  vtkGetMacro(LastContinued, bool);
+  ///@}
+
+  /// Any change but of NumberOfSteps or ContinuedSteps also forgets the texture a later run
+  /// could continue from.
+  void Modified() override;
 
   ///@{
   /**
@@ -377,7 +403,8 @@ protected:
   bool AdvectBlocks(const std::vector<curviflow::AdvectionField>& fields,
     const std::vector<curviflow::HaloBlock>& blocks,
     const std::vector<curviflow::BlockInterface>& interfaces,
-    const std::vector<curviflow::FringeTexel>& fringe, std::vector<std::vector<float>>& values);
+    const std::vector<curviflow::FringeTexel>& fringe, std::vector<std::vector<float>>& values,
+    std::vector<std::vector<float>>& working);
   /// COORDINATES-mode advection of the blocks as one field across @p interfaces: texture
   /// coordinates that cross interfaces (BlockCoordinateKernel.h), then @p values (initial
   /// in) looked up once per texel in the block that holds its origin, or the blocks'
@@ -392,7 +419,7 @@ protected:
   void BlocksToLevelSet(const curviflow::HaloPlan& plan,
     const std::vector<curviflow::AdvectionField>& fields, std::vector<std::vector<float>>& values,
     std::vector<std::vector<float>>& injection);
-  /// NumberOfSteps steps of all blocks' extended textures, ghosts refreshed after each pass
+  /// This run's steps of all blocks' extended textures, ghosts refreshed after each pass
   /// (vtkOpenGLTextureAdvection: on the GPU).
   virtual bool StepBlocks(const curviflow::HaloPlan& plan,
     const std::vector<curviflow::AdvectionField>& fields, std::vector<std::vector<float>>& values,
@@ -436,9 +463,13 @@ protected:
   /// Copy component 0 of @p texture's point scalars (@p dims texels, finite) into @p initial;
   /// false with an error when it is missing, of other dimensions, or not finite.
   bool ReadInitialTexture(vtkImageData* texture, const int dims[3], std::vector<float>& initial);
-  /// PROPERTY mode: holes set to InflowValue, quantised, then AdvectValues. False on failure.
+  /**
+   * PROPERTY mode: holes set to InflowValue, quantised, then AdvectValues; a continued run
+   * starts from block @p block's kept values instead. @p working (optional) gets the values
+   * after the last step in the steps' form (a level set's distances). False on failure.
+   */
   bool AdvectProperty(const curviflow::AdvectionField& field, const std::vector<float>& initial,
-    std::vector<float>& result);
+    std::vector<float>& result, std::size_t block = 0, std::vector<float>* working = nullptr);
   /// COORDINATES mode: advect texel coordinates, then look @p initial up once per texel.
   void AdvectCoordinates(const curviflow::AdvectionField& field, const std::vector<float>& initial,
     std::vector<float>& result);
@@ -446,7 +477,7 @@ protected:
   /// plus the seeding results already on @p output and "AdvectionBackend".
   void StoreResult(vtkImageData* input, vtkImageData* output, const std::vector<float>& result);
   /**
-   * Advance @p values by NumberOfSteps PROPERTY-mode steps with the current settings
+   * Advance @p values by this run's PROPERTY-mode steps (RunFirstStep to RunEndStep)
    * (@p injection empty when ContinuousInjection is off). This is the CPU reference;
    * vtkOpenGLTextureAdvection overrides it with the GPU path. False on failure.
    */
@@ -508,6 +539,32 @@ protected:
   void Quantise(std::vector<float>& values) const;
 
   const char* LastBackend = "CPU";
+
+  /**
+   * Whether this run may continue from the kept state: PROPERTY mode and, for
+   * vtkOpenGLTextureAdvection, the CPU backend.
+   */
+  virtual bool ContinuesOnCPU() const { return this->Mode == PROPERTY; }
+  /// The run about to start: the first step and the end from the kept state of @p inputs (the
+  /// state cleared when it cannot be continued); RunFirstStep, RunEndStep, LastContinued.
+  void PlanRun(vtkInformationVector** inputVector);
+  /// Keep @p values (per block, the steps' working form) as the end of this run.
+  void KeepState(vtkInformationVector** inputVector, std::vector<std::vector<float>> values);
+  /// Block @p b's kept values when this run continues (nullptr otherwise).
+  const std::vector<float>* ContinuedValues(std::size_t b) const;
+  /// The progress after step @p step of this run, in [0, 1].
+  double RunProgress(int step) const
+  {
+    const int n = this->RunEndStep - this->RunFirstStep;
+    return n > 0 ? double(step + 1 - this->RunFirstStep) / n : 1.0;
+  }
+  std::unique_ptr<curviflow::AdvectionState> State;
+  int RunFirstStep = 0; ///< the steps of this run: [RunFirstStep, RunEndStep)
+  int RunEndStep = 0;
+  int TrackedSteps[2] = { -1, -1 }; ///< NumberOfSteps, ContinuedSteps at the last Modified()
+  int ContinuedSteps = 0;
+  int LastNumberOfSteps = 0;
+  bool LastContinued = false;
 
   int NumberOfSteps = 10;
   double TimeStep = 0.0;

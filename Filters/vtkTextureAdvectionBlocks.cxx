@@ -273,6 +273,7 @@ bool vtkTextureAdvection::PrepareBlocks(
   this->PassesThroughInterfaces = false;
   this->LastTimeStep = dt;
   this->ChooseAttenuation();
+  this->PlanRun(inputVector);
   for (std::size_t b = 0; b < leaves.size(); ++b)
   {
     vtkNew<vtkImageData> out;
@@ -311,7 +312,7 @@ int vtkTextureAdvection::AdvectMultiBlock(
   this->LastBackend = "CPU";
   this->LastHaloWidth = 0;
   this->LastHaloTexels = 0;
-  std::vector<std::vector<float>> results(run.Values.size());
+  std::vector<std::vector<float>> results(run.Values.size()), working(run.Values.size());
   if (run.Joined)
   {
     std::vector<AdvectionField> fields;
@@ -324,7 +325,7 @@ int vtkTextureAdvection::AdvectMultiBlock(
     results = run.Values;
     const std::vector<FringeTexel> fringe = FringeTexels(run.Donors, blocks);
     const bool joined = this->Mode == PROPERTY
-      ? this->AdvectBlocks(fields, blocks, run.Interfaces, fringe, results)
+      ? this->AdvectBlocks(fields, blocks, run.Interfaces, fringe, results, working)
       : this->AdvectBlockCoordinates(fields, blocks, run.Interfaces, fringe, results);
     if (!joined)
     {
@@ -339,12 +340,14 @@ int vtkTextureAdvection::AdvectMultiBlock(
       {
         this->AdvectCoordinates(run.Fields[b].Field, run.Values[b], results[b]);
       }
-      else if (!this->AdvectProperty(run.Fields[b].Field, run.Values[b], results[b]))
+      else if (!this->AdvectProperty(
+                 run.Fields[b].Field, run.Values[b], results[b], b, &working[b]))
       {
         return 0;
       }
     }
   }
+  this->KeepState(inputVector, std::move(working));
   vtkSmartPointer<vtkDataObjectTreeIterator> in;
   in.TakeReference(vtkMultiBlockDataSet::SafeDownCast(input)->NewTreeIterator());
   in->VisitOnlyLeavesOn();
@@ -377,7 +380,8 @@ int vtkTextureAdvection::AdvectMultiBlock(
 bool vtkTextureAdvection::AdvectBlocks(const std::vector<curviflow::AdvectionField>& own,
   const std::vector<curviflow::HaloBlock>& blocks,
   const std::vector<curviflow::BlockInterface>& interfaces,
-  const std::vector<curviflow::FringeTexel>& fringe, std::vector<std::vector<float>>& values)
+  const std::vector<curviflow::FringeTexel>& fringe, std::vector<std::vector<float>>& values,
+  std::vector<std::vector<float>>& working)
 {
   using namespace curviflow;
   const bool levelSet = this->Scheme == LEVEL_SET;
@@ -413,14 +417,19 @@ bool vtkTextureAdvection::AdvectBlocks(const std::vector<curviflow::AdvectionFie
   {
     this->BlocksToLevelSet(plan, fields, cur, injection);
   }
-  for (auto& v : cur)
+  for (std::size_t b = 0; b < nb; ++b)
   {
-    this->Quantise(v);
+    this->Quantise(cur[b]);
+    if (const std::vector<float>* kept = this->ContinuedValues(b))
+    {
+      cur[b] = *kept; // (ghosts included; the injection is the initial texture's)
+    }
   }
   if (!this->StepBlocks(plan, fields, cur, injection))
   {
     return false;
   }
+  working = cur;
   const LevelSetDye dye(this->StepOptions());
   for (std::size_t b = 0; b < nb; ++b)
   {
@@ -485,7 +494,7 @@ bool vtkTextureAdvection::StepBlocks(const curviflow::HaloPlan& plan,
     noise = values;
   }
   const AdvectionStepOptions forward = TransportOnly(o, false), reverse = TransportOnly(o, true);
-  for (int step = 0; step < this->NumberOfSteps; ++step)
+  for (int step = this->RunFirstStep; step < this->RunEndStep; ++step)
   {
     for (std::size_t b = 0; b < noise.size(); ++b)
     {
@@ -539,7 +548,7 @@ bool vtkTextureAdvection::StepBlocks(const curviflow::HaloPlan& plan,
     {
       this->Quantise(values[b]);
     }
-    this->UpdateProgress(double(step + 1) / std::max(this->NumberOfSteps, 1));
+    this->UpdateProgress(this->RunProgress(step));
     if (this->GetAbortExecute())
     {
       vtkErrorMacro("Aborted.");

@@ -93,7 +93,8 @@ curviflow::AdvectionStepOptions vtkTextureAdvection::StepOptions() const
 }
 
 bool vtkTextureAdvection::AdvectProperty(const curviflow::AdvectionField& field,
-  const std::vector<float>& initial, std::vector<float>& result)
+  const std::vector<float>& initial, std::vector<float>& result, std::size_t block,
+  std::vector<float>* working)
 {
   using namespace curviflow;
   const bool levelSet = this->Scheme == LEVEL_SET;
@@ -130,9 +131,17 @@ bool vtkTextureAdvection::AdvectProperty(const curviflow::AdvectionField& field,
     }
   }
   this->Quantise(result);
+  if (const std::vector<float>* kept = this->ContinuedValues(block))
+  {
+    result = *kept; // (the injection is the initial texture's, as at the start)
+  }
   if (!this->AdvectValues(field, result, injection))
   {
     return false;
+  }
+  if (working)
+  {
+    *working = result;
   }
   if (levelSet)
   {
@@ -177,7 +186,7 @@ bool vtkTextureAdvection::CheckProperties(vtkIdType texels)
   }
   // The CPU path's arrays per texel: the velocity (12 bytes), two value buffers and the
   // initial texture (12), a scheme's temporaries (8), injection and noise (8), the output (4),
-  // and margin.
+  // and the texture kept for a continued run (4).
   constexpr double WorkingBytesPerTexel = 48.0;
   constexpr double BytesPerMiB = 1048576.0;
   const double mib = static_cast<double>(texels) * WorkingBytesPerTexel / BytesPerMiB;

@@ -180,14 +180,16 @@ bool ChooseBackend(vtkOpenGLTextureAdvection* adv, long long texels, const std::
   const StepCost gpu = NominalStepCost(device, CostThreads(device), subSteps, traces);
   why.clear();
   const double growth = std::max(adv->GetMaximumSubSteps() / subSteps, 1.0);
-  if (choice != "auto" || !still)
+  // (Frames continue on the CPU too, but in COORDINATES mode, which advects again.)
+  const bool continues = still || adv->GetMode() == vtkTextureAdvection::PROPERTY;
+  if (choice != "auto" || !continues)
   {
     cost = onGPU ? gpu : cpu;
     cost.MaximumGrowth = growth;
     why = choice == "auto" ? " (auto: frames continue on the GPU)" : "";
     return true;
   }
-  // A still picture: the nominally faster, compared on the probe's texels over 100 steps.
+  // The nominally faster, compared on the probe's texels over 100 steps.
   constexpr int CompareSteps = 100;
   const double n = static_cast<double>(std::max(texels, 1LL));
   const bool gpuFaster =

@@ -94,10 +94,11 @@ struct SizingRequest
 
 /**
  * The nominal cost of a step (NominalStepCost) of the backend @p adv will run, which
- * @p choice picks: "gpu" or "cpu" that one; "auto" for a still picture (@p still) the
- * nominally faster of the two on @p adv's input of @p texels texels (an OpenGL that rasterises on
- * the CPU's cores, such as Mesa's llvmpipe, may be slower than the CPU path), and the GPU for
- * frames (they continue on the GPU). A one-step probe run of @p adv gives the sub-steps per texel
+ * @p choice picks: "gpu" or "cpu" that one; "auto" the nominally faster of the two on @p adv's
+ * input of @p texels texels (an OpenGL that rasterises on the CPU's cores, such as Mesa's
+ * llvmpipe, may be slower than the CPU path), for a still picture (@p still) and for frames in
+ * PROPERTY mode (both backends continue them), the GPU for frames in COORDINATES mode (the CPU
+ * would advect again from the start). A one-step probe run of @p adv gives the sub-steps per texel
  * and whether the GPU is usable and in hardware. @p why says what was chosen and why. False (with a
  * message) when the probe fails.
  */

@@ -132,15 +132,6 @@ void vtkCurviFlowPipeline::SetSeedData(vtkDataObject* data)
   this->Modified();
 }
 
-void vtkCurviFlowPipeline::SetFocusArrayName(const std::string& name)
-{
-  if (this->FocusArrayName != name)
-  {
-    this->FocusArrayName = name;
-    this->Modified();
-  }
-}
-
 void vtkCurviFlowPipeline::SetFocusFunction(vtkPiecewiseFunction* function)
 {
   if (this->FocusFunction != function)
@@ -160,33 +151,6 @@ void vtkCurviFlowPipeline::ColorLike(vtkVolumeProperty* property, const std::str
   this->SetFocusArrayName(c.Focus ? pointArray : std::string());
   this->SetFocusFunction(c.Focus);
   this->SetOpacityUnitDistance(property->GetScalarOpacityUnitDistance(0));
-}
-
-void vtkCurviFlowPipeline::SetVectorsName(const std::string& name)
-{
-  if (this->VectorsName != name)
-  {
-    this->VectorsName = name;
-    this->Modified();
-  }
-}
-
-void vtkCurviFlowPipeline::SetColorArrayName(const std::string& name)
-{
-  if (this->ColorArrayName != name)
-  {
-    this->ColorArrayName = name;
-    this->Modified();
-  }
-}
-
-void vtkCurviFlowPipeline::SetPalette(const std::string& name)
-{
-  if (this->Palette != name)
-  {
-    this->Palette = name;
-    this->Modified();
-  }
 }
 
 void vtkCurviFlowPipeline::SetController(vtkMultiProcessController* controller)
@@ -412,12 +376,14 @@ void vtkCurviFlowPipeline::ConfigureAdvection(vtkDataObject* input)
   adv->SetNumberOfSteps(this->Internals->Unsteady.IsSeries() ? 0 : this->NumberOfSteps);
   adv->SetTimeStep(this->TimeStep);
   adv->SetContinuousInjection(this->ContinuousInjection);
-  // (Automatic: a still picture keeps the backend its sizing chose; frames run on the GPU.)
+  // (Automatic: the backend its sizing chose.)
   const int chosen = this->Internals->Sizing.GetChosenBackend();
-  adv->SetBackend(this->Backend == CPU ? vtkOpenGLTextureAdvection::CPU
-      : this->Backend == AUTOMATIC && !this->Animated && chosen >= 0
-      ? chosen
-      : vtkOpenGLTextureAdvection::GPU);
+  adv->SetBackend(this->Backend == CPU            ? vtkOpenGLTextureAdvection::CPU
+      : this->Backend == AUTOMATIC && chosen >= 0 ? chosen
+                                                  : vtkOpenGLTextureAdvection::GPU);
+  // (On the CPU the frames advanced continue the last run; the GPU holds its own.)
+  const bool cpu = adv->GetBackend() == vtkOpenGLTextureAdvection::CPU;
+  adv->SetContinuedSteps(cpu ? this->AdvancedSteps : 0);
 }
 
 curviflow::SizingRequest vtkCurviFlowPipeline::SizingRequest() const
@@ -562,9 +528,11 @@ bool vtkCurviFlowPipeline::UpdateStages()
   clock->StopTimer();
   if (this->Advection->GetOutputDataObject(0)->GetMTime() != advected)
   {
-    // A new texture: the mapper draws the output's own (its GPU copy) until Advance.
+    // A new texture: the mapper draws the output's own (its GPU copy) until Advance; the
+    // steps beyond NumberOfSteps it shows when it continued the CPU run.
     r.AdvectionSeconds = clock->GetElapsedTime();
-    this->AdvancedSteps = 0;
+    this->AdvancedSteps =
+      std::max(this->Advection->GetLastNumberOfSteps() - this->Advection->GetNumberOfSteps(), 0);
     this->Mapper->SetTextureProvider(nullptr);
   }
   this->Mapper->SetTextureConnection(this->Advection->GetOutputPort());
@@ -639,6 +607,14 @@ bool vtkCurviFlowPipeline::AnimatesOnGPU()
     !(this->Internals->Unsteady.IsSeries() && this->Internals->In.IsDistributed());
 }
 
+bool vtkCurviFlowPipeline::Animates()
+{
+  vtkOpenGLTextureAdvection* adv = this->Advection;
+  return this->AnimatesOnGPU() ||
+    (!this->Internals->Unsteady.IsSeries() && adv->GetBackend() == vtkOpenGLTextureAdvection::CPU &&
+      adv->GetMode() == vtkTextureAdvection::PROPERTY);
+}
+
 bool vtkCurviFlowPipeline::Advance(int steps)
 {
   this->LastError.clear();
@@ -662,8 +638,13 @@ bool vtkCurviFlowPipeline::Advance(int steps)
   }
   else
   {
-    // On the CPU: the run again, that many steps longer (at the next render's update).
-    this->Advection->SetNumberOfSteps(this->Advection->GetNumberOfSteps() + steps);
+    // On the CPU: the last run continued by that many steps (at the next render's update);
+    // COORDINATES mode runs again from the start, that many steps longer.
+    vtkOpenGLTextureAdvection* adv = this->Advection;
+    if (adv->GetMode() == vtkTextureAdvection::PROPERTY)
+      adv->SetContinuedSteps(this->AdvancedSteps);
+    else
+      adv->SetNumberOfSteps(adv->GetNumberOfSteps() + steps);
   }
   return true;
 }

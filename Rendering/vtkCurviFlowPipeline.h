@@ -18,8 +18,8 @@
  * Use: SetInputData or SetInputConnection (a vtkStructuredGrid or a multi-block of them),
  * SetRenderer, the settings, Update() (false, with an error, when a stage fails), then
  * GetVolume() into the renderer. Advance(steps) moves the flow on between renders (on the GPU
- * where the last update ran there, else by advecting again); the mapper only draws the texture
- * it is handed. GetReport() says what was chosen and found. AddContext, AddLegend and
+ * where the last update ran there, else by continuing the CPU advection); the mapper only draws the
+ * texture it is handed. GetReport() says what was chosen and found. AddContext, AddLegend and
  * FrameCamera are the separate calls that put the body's walls, the outline, the axes, a
  * legend and a camera that sees the body into a renderer.
  *
@@ -92,7 +92,7 @@ public:
   {
     CPU = 0,
     GPU = 1,
-    AUTOMATIC = 2 ///< a still picture: the nominally faster here; frames: the GPU
+    AUTOMATIC = 2 ///< the nominally faster here (frames of COORDINATES mode: the GPU)
   };
   enum FocusType
   {
@@ -118,7 +118,7 @@ public:
   ///@{
   /// The grid's point vectors (empty, the default: "Velocity" where the grid has it, else its
   /// active vectors).
-  void SetVectorsName(const std::string& name);
+  vtkSetMacro(VectorsName, std::string);
   const std::string& GetVectorsName() const { return this->VectorsName; }
   ///@}
 
@@ -196,8 +196,8 @@ public:
   vtkGetMacro(InjectionPulse, int);
   ///@}
   ///@{
-  /// Frames follow the first picture (Advance): the backend stays on the GPU and the
-  /// injection pulses. Default off.
+  /// Frames follow the first picture (Advance): the injection pulses, and AUTOMATIC picks
+  /// the backend that continues them nominally faster. Default off.
   vtkSetMacro(Animated, bool);
   vtkGetMacro(Animated, bool);
   vtkBooleanMacro(Animated, bool);
@@ -252,7 +252,7 @@ public:
   /// The look: colour by a point array's magnitude (empty: by the texture's value), the
   /// slices per diagonal (the mapper's sample distance; 0: the mapper's own), shading and
   /// pre-integration (both off in the mapper's REFERENCE mode), the texture's opacity ramp.
-  void SetColorArrayName(const std::string& name);
+  vtkSetMacro(ColorArrayName, std::string);
   const std::string& GetColorArrayName() const { return this->ColorArrayName; }
   curviflowSetRangeMacro(
     SlicesPerDiagonal, int, 0, curviflow::limits::MaximumSlicesPerDiagonal, "");
@@ -295,7 +295,7 @@ public:
   /// vtkCurviFlowOpacityFocus): focus and context.
   curviflowSetRangeMacro(Focus, int, NO_FOCUS, ARRAY_FUNCTION, "");
   vtkGetMacro(Focus, int);
-  void SetFocusArrayName(const std::string& name);
+  vtkSetMacro(FocusArrayName, std::string);
   const std::string& GetFocusArrayName() const { return this->FocusArrayName; }
   void SetFocusFunction(vtkPiecewiseFunction* function);
   ///@}
@@ -311,8 +311,9 @@ public:
 
   /**
    * The flow @p steps steps further, for the next render: on the GPU where the last update's
-   * texture is there (the mapper then draws it from the GPU), else by advecting again with
-   * that many more steps. False (with an error) when it cannot.
+   * texture is there (the mapper then draws it from the GPU), else by continuing the CPU
+   * advection for that many steps (vtkTextureAdvection's ContinuedSteps; COORDINATES mode
+   * advects again from the start). False (with an error) when it cannot.
    */
   bool Advance(int steps);
   /// A time series: advect on to @p time (continuing forward, from the start for an earlier
@@ -320,6 +321,10 @@ public:
   bool AdvanceTo(double time);
   /// True when Advance continues on the GPU (the last update ran there, as one field).
   bool AnimatesOnGPU();
+  /// True when Advance continues the texture at the cost of its new steps only: on the GPU
+  /// (AnimatesOnGPU) or on the CPU backend in PROPERTY mode; false for a time series (its
+  /// advection follows AdvectionTime).
+  bool Animates();
   /// Steps advanced since the last update.
   vtkGetMacro(AdvancedSteps, int);
 
@@ -375,7 +380,7 @@ public:
     vtkRenderer* renderer, const curviflow::ContextReport& r, const curviflow::CameraOptions& c);
   /// A colour legend of the colour array (nothing when colouring by the texture).
   void AddLegend(vtkRenderer* renderer);
-  void SetPalette(const std::string& name);
+  vtkSetMacro(Palette, std::string);
   const std::string& GetPalette() const { return this->Palette; }
   ///@}
 

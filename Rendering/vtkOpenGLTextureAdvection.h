@@ -131,6 +131,11 @@ protected:
     const std::vector<float>& injection) override;
   bool AdvectLagrangianNoise(
     const curviflow::AdvectionField& field, std::vector<float>& result) override;
+  /// The CPU backend continues a run (ContinuedSteps); the GPU animates with AdvanceOnGPU.
+  bool ContinuesOnCPU() const override
+  {
+    return this->Backend == CPU && this->Superclass::ContinuesOnCPU();
+  }
   /// Blocks as one field on the GPU (vtkGPUTextureAdvector::SetBlocks); the CPU reference when
   /// the GPU cannot (with a warning saying why). The result is read back: the slice mapper
   /// draws it from the output, and AdvanceOnGPU does not continue it.

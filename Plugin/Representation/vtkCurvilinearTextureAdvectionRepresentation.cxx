@@ -193,9 +193,11 @@ int vtkCurvilinearTextureAdvectionRepresentation::ProcessViewRequest(
     else
       this->Pipeline->SetInputConnection(vtkPVRenderView::GetPieceProducer(inInfo, this));
     this->UpdateTextureProperty();
-    if (this->Pipeline->Update() && this->StepsPerFrame > 0 && this->Pipeline->AnimatesOnGPU())
+    if (this->Pipeline->Update() && this->StepsPerFrame > 0 && this->Pipeline->Animates())
     {
-      this->Pipeline->Advance(this->StepsPerFrame);
+      // (The GPU advances at once; the CPU continues its run in the second Update.)
+      if (this->Pipeline->Advance(this->StepsPerFrame) && !this->Pipeline->AnimatesOnGPU())
+        this->Pipeline->Update();
     }
   }
   return 1;

@@ -168,18 +168,20 @@ def check_properties(rep, view, out, lit):
     dye = check_lit(shot(view, out, "dye-seeds"), 0.002)
     if not dye < 0.8 * lit:
         fail(f"the dye at 9 seeds lit as much as the noise ({dye:.3f} against {lit:.3f})")
-    # The animation: on the GPU, with StepsPerFrame > 0, every render advances the texture
-    # (the injection pulses, so that bands travel).
+    # The animation: with StepsPerFrame > 0 every render advances the texture (the injection
+    # pulses, so that bands travel), on the GPU and on the CPU (which continues its run).
     rep.AdvectedTexture = "Sparse noise"
-    rep.AdvectionBackend = "GPU"
     rep.AdvectionSteps = 10
-    rep.StepsPerFrame = 4
-    a = pixels(shot(view, out, "animation-1"))[1]
-    b = pixels(shot(view, out, "animation-2"))[1]
-    moved = float((abs(a[:, :3] - b[:, :3]).max(axis=1) > MaxLevels).mean())
-    print(f"animation: {100 * moved:.2f} % of pixels changed between two renders")
-    if moved < MinMoved:
-        fail("with StepsPerFrame > 0 the picture did not move between renders")
+    for backend in ("GPU", "CPU"):
+        rep.AdvectionBackend = backend
+        rep.StepsPerFrame = 4
+        a = pixels(shot(view, out, f"animation-{backend}-1"))[1]
+        b = pixels(shot(view, out, f"animation-{backend}-2"))[1]
+        moved = float((abs(a[:, :3] - b[:, :3]).max(axis=1) > MaxLevels).mean())
+        print(f"animation ({backend}): {100 * moved:.2f} % of pixels changed between two renders")
+        if moved < MinMoved:
+            fail(f"with StepsPerFrame > 0 on the {backend} the picture did not move between renders")
+        rep.StepsPerFrame = 0
 
 
 def check_multiblock(data, out):

@@ -11,6 +11,7 @@ vtk_add_test_cxx(CurviFlowFiltersCxxTests tests
   TestCSpacePipeline.cxx
   TestTextureAdvectionKernel.cxx
   TestTextureAdvection.cxx
+  TestAdvectionContinuation.cxx
   TestPSpaceSeeding.cxx
   TestLagrangianNoise.cxx
   TestSharpAdvection.cxx

@@ -209,17 +209,33 @@ int TestCurviFlowPipeline(int, char*[])
   CF_CHECK(CheckScreenSizing(grid) == EXIT_SUCCESS);
   CF_CHECK(CheckTimeRule(grid) == EXIT_SUCCESS);
 
-  // An Update without changes re-executes nothing; Advance on the CPU runs longer.
+  // An Update without changes re-executes nothing; Advance on the CPU continues the run (its
+  // new steps only): the texture of the hand-wired filter run that many steps longer.
   vtkDataObject* before = pipeline->GetAdvection()->GetOutputDataObject(0);
   const vtkMTimeType time = before->GetMTime();
   CF_CHECK(pipeline->Update());
   CF_CHECK(
     pipeline->GetAdvection()->GetOutputDataObject(0) == before && before->GetMTime() == time);
-  CF_CHECK(!pipeline->AnimatesOnGPU() && pipeline->Advance(5));
-  CF_CHECK(
-    pipeline->GetAdvancedSteps() == 5 && pipeline->GetAdvection()->GetNumberOfSteps() == Steps + 5);
-  CF_CHECK(pipeline->Update() && pipeline->GetAdvancedSteps() == 0 &&
-    pipeline->GetAdvection()->GetNumberOfSteps() == Steps);
+  vtkOpenGLTextureAdvection* own = pipeline->GetAdvection();
+  CF_CHECK(!pipeline->AnimatesOnGPU() && pipeline->Animates() && pipeline->Advance(5));
+  CF_CHECK(pipeline->GetAdvancedSteps() == 5 && pipeline->Update());
+  CF_CHECK_MSG(pipeline->GetAdvancedSteps() == 5 && own->GetLastContinued() &&
+      own->GetLastNumberOfSteps() == Steps + 5 && own->GetNumberOfSteps() == Steps,
+    own->GetLastNumberOfSteps() << " steps, continued " << own->GetLastContinued());
+  CF_CHECK(pipeline->Advance(3) && pipeline->Update() && own->GetLastContinued() &&
+    own->GetLastNumberOfSteps() == Steps + 8 && pipeline->GetAdvancedSteps() == 8);
+  const vtkMTimeType advanced = own->GetOutputDataObject(0)->GetMTime();
+  CF_CHECK(pipeline->Update() && own->GetOutputDataObject(0)->GetMTime() == advanced);
+  adv->SetNumberOfSteps(Steps + 8);
+  adv->Update();
+  const double later = cftest::MaxTextureDifference(
+    vtkImageData::SafeDownCast(own->GetOutputDataObject(0)), adv->GetOutput());
+  CF_CHECK_MSG(later == 0.0, "the advanced texture differs from the hand-wired one by " << later);
+  // A changed setting starts over at NumberOfSteps.
+  pipeline->SetSpotDensity(2.0 * pipeline->GetSpotDensity());
+  CF_CHECK(pipeline->Update() && !own->GetLastContinued() && own->GetLastNumberOfSteps() == Steps &&
+    pipeline->GetAdvancedSteps() == 0);
+  pipeline->SetSpotDensity(adv->GetSpotDensity());
 
   // Bad input: a clear error (GetLastError; not displayed here) and a failed update.
   vtkObject::GlobalWarningDisplayOff();
