@@ -370,8 +370,8 @@ void Usage()
     << d.TimeBudget
     << ";\n"
        "                          0: no limit)\n"
-       "  --backend B             auto (default: the nominally faster of the two for a still\n"
-       "                          picture; the GPU for frames), gpu or cpu\n"
+       "  --backend B             auto (default: the nominally faster of the two; both\n"
+       "                          continue frames), gpu or cpu\n"
        "  --steps N               advection steps before the first frame (default "
     << d.Steps
     << ")\n"

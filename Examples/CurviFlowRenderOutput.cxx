@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "CurviFlowRenderOutput.h"
 
+#include "CurviFlowPipelineDefaults.h"
+
 #include "CurviFlowSafeFile.h"
 
 #include "vtkCallbackCommand.h"
@@ -18,6 +20,7 @@
 
 #include <vtksys/SystemTools.hxx>
 
+#include <algorithm>
 #include <cstdio>
 #include <iostream>
 #include <memory>
@@ -46,8 +49,14 @@ struct InteractiveState
 void OnTimer(vtkObject*, unsigned long, void* clientData, void*)
 {
   auto* s = static_cast<InteractiveState*>(clientData);
+  namespace d = curviflow::defaults;
+  const double frame = 1.0 / d::InteractiveFramesPerSecond;
+  const double start = vtkTimerLog::GetUniversalTime();
   if (s->Pipeline)
     s->Pipeline->Advance(s->StepsPerFrame);
+  // The slicing's level of detail holds what the advection left of the frame.
+  const double left = frame - (vtkTimerLog::GetUniversalTime() - start);
+  s->Window->SetDesiredUpdateRate(1.0 / std::max(left, d::InteractiveSlicingShare * frame));
   s->Window->Render();
   ++s->Frames;
   if (s->ExitAfter > 0.0 && vtkTimerLog::GetUniversalTime() - s->Start >= s->ExitAfter)
@@ -175,6 +184,10 @@ int RunInteractive(vtkRenderWindowInteractor* iren, vtkRenderWindow* win,
 {
   vtkNew<vtkInteractorStyleTrackballCamera> style;
   iren->SetInteractorStyle(style);
+  // Every frame, orbiting or not, at the interactive rate (the mapper's level of detail).
+  iren->SetDesiredUpdateRate(curviflow::defaults::InteractiveFramesPerSecond);
+  iren->SetStillUpdateRate(curviflow::defaults::InteractiveFramesPerSecond);
+  win->SetDesiredUpdateRate(curviflow::defaults::InteractiveFramesPerSecond);
   InteractiveState state;
   state.Interactor = iren;
   state.Window = win;

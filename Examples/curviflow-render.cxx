@@ -4,6 +4,7 @@
 // and runs P-Space -> C-Space resampling, texture advection and viewport-aligned slicing
 // offscreen, writing a PNG (or, with --frames, a PNG sequence of the moving flow) and a report.
 #include "CurviFlowExampleIO.h"
+#include "CurviFlowPipelineDefaults.h"
 #include "CurviFlowPipelineReport.h"
 #include "CurviFlowRenderOptions.h"
 #include "CurviFlowRenderOutput.h"
@@ -240,7 +241,8 @@ struct RunSummary
   double WallViewShare = 0.0; ///< the walls' projected area in the view / their largest
   /// Wall-clock seconds: the context (walls, outline), the first frame, all frames.
   double ContextSeconds = 0.0, FirstFrame = 0.0, AllFrames = 0.0;
-  int InteractiveFrames = -1; ///< drawn in the --interactive window (-1: none)
+  int InteractiveFrames = -1;  ///< drawn in the --interactive window (-1: none)
+  double InteractiveTau = 0.0; ///< the level of detail's τ in its last frame (0: none)
   std::vector<std::string> Written;
 };
 
@@ -261,7 +263,14 @@ std::string Report(const Options& o, const RunSummary& run, vtkCurviFlowPipeline
     << ", first frame " << run.FirstFrame << " (slice geometry " << p.GeometrySeconds
     << "), all frames " << run.AllFrames << "\n";
   if (run.InteractiveFrames >= 0)
-    r << "interactive:      " << run.InteractiveFrames << " frames drawn\n";
+  {
+    r << "interactive:      " << run.InteractiveFrames << " frames drawn";
+    if (run.InteractiveTau > 0.0)
+      r << ", the last as adaptive clusters of tau " << run.InteractiveTau
+        << " px (the level of detail for " << curviflow::defaults::InteractiveFramesPerSecond
+        << " frames a second)";
+    r << "\n";
+  }
   r << "wrote:            ";
   for (const auto& w : run.Written)
     r << w << " ";
@@ -347,6 +356,8 @@ int main(int argc, char* argv[])
   if (!run.Written.empty() && o.Interactive)
   {
     run.InteractiveFrames = cfrender::RunInteractive(iren, win, pipeline, o);
+    vtkCurvilinearSliceMapper* m = pipeline->GetMapper();
+    run.InteractiveTau = m->GetLastInteractive() ? m->GetLastTau() : 0.0;
   }
   // (When nothing was written, the reason was printed.)
   return !run.Written.empty() &&

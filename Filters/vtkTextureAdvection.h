@@ -521,7 +521,8 @@ protected:
   /// The sub-step rule of the back-traces (MaximumSubSteps, SubStepTexels).
   curviflow::SubStepRule SubStepRuleInUse() const;
   /// The sub-step statistics of one step of LastTimeStep over @p fields into the Last*
-  /// members and the field data @p fd ("SubSteps").
+  /// members and the field data @p fd ("SubSteps"); a continued run keeps the last run's (the
+  /// same field and step).
   void MeasureSubSteps(
     const std::vector<const curviflow::AdvectionField*>& fields, vtkFieldData* fd);
 

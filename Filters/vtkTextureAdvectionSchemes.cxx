@@ -46,18 +46,23 @@ void vtkTextureAdvection::MeasureSubSteps(
   std::int64_t texels = 0, capped = 0;
   double total = 0.0;
   int most = 0;
-  for (const curviflow::AdvectionField* f : fields)
+  // (A continued run has the last run's field and step, so its statistics.)
+  for (std::size_t b = 0; !this->LastContinued && b < fields.size(); ++b)
   {
-    const curviflow::SubStepStatistics s = curviflow::MeasureSubSteps(*f, this->LastTimeStep,
-      static_cast<curviflow::Integrator>(this->Integrator), this->SubStepRuleInUse());
+    const curviflow::SubStepStatistics s =
+      curviflow::MeasureSubSteps(*fields[b], this->LastTimeStep,
+        static_cast<curviflow::Integrator>(this->Integrator), this->SubStepRuleInUse());
     texels += s.Texels;
     capped += s.Capped;
     total += s.Mean * double(s.Texels);
     most = std::max(most, s.Maximum);
   }
-  this->LastSubStepMean = texels > 0 ? total / double(texels) : 0.0;
-  this->LastSubStepMaximum = most;
-  this->LastCappedFraction = texels > 0 ? double(capped) / double(texels) : 0.0;
+  if (!this->LastContinued)
+  {
+    this->LastSubStepMean = texels > 0 ? total / double(texels) : 0.0;
+    this->LastSubStepMaximum = most;
+    this->LastCappedFraction = texels > 0 ? double(capped) / double(texels) : 0.0;
+  }
   vtkNew<vtkDoubleArray> a;
   a->SetName("SubSteps");
   a->InsertNextValue(this->LastSubStepMean);

@@ -90,8 +90,8 @@
           <Entry value="1" text="GPU"/>
           <Entry value="2" text="Automatic"/>
         </EnumerationDomain>
-        <Documentation>Automatic (the nominally faster on this machine's kind of GPU; the GPU while animating), GPU
-          (CPU fall-back with a warning) or CPU.</Documentation>
+        <Documentation>Automatic (the nominally faster on this machine's kind of GPU; both
+          continue an animation), GPU (CPU fall-back with a warning) or CPU.</Documentation>
       </IntVectorProperty>
       <DoubleVectorProperty name="TextureOpacity" command="SetTextureOpacity"
                             number_of_elements="1" default_values="0.9">

@@ -20,6 +20,12 @@ constexpr double DyeRadius = 1.0;
 constexpr int AnimationPulse = 24;
 /// Steps between the frames of an animation (Advance): bands that visibly travel.
 constexpr int StepsPerFrame = 8;
+/// Frames a second an interactive window asks for (its render window's DesiredUpdateRate:
+/// the slice mapper's level of detail holds the time the advection leaves of the frame).
+constexpr double InteractiveFramesPerSecond = 5.0;
+/// The slicing's share of an interactive frame is at least this fraction of it, however long
+/// the advection takes.
+constexpr double InteractiveSlicingShare = 0.25;
 /// The texture from the screen: texels per pixel of the cells' screen size, the memory budget
 /// of all textures (MiB) and the time budget of the advection (seconds; 0: none).
 constexpr double PixelsPerTexel = 1.0;

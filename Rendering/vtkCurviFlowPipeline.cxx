@@ -624,9 +624,12 @@ bool vtkCurviFlowPipeline::Advance(int steps)
   this->AdvancedSteps += steps;
   if (series)
   {
-    // Physical time moves on by that many steps; the advection continues from where it is.
+    // Physical time moves on by that many steps; the advection continues from where it is
+    // (a helper rank only serves rank 0's reads: its own advection never runs).
     vtkUnsteadyTextureAdvection* u = this->Internals->Unsteady.GetAdvection();
-    return this->AdvanceTo(u->GetLastTime() + steps * u->GetLastTimeStep());
+    return this->AdvanceTo(this->Internals->In.IsHelper()
+        ? this->AdvectionTime
+        : u->GetLastTime() + steps * u->GetLastTimeStep());
   }
   if (this->AnimatesOnGPU())
   {
@@ -636,16 +639,18 @@ bool vtkCurviFlowPipeline::Advance(int steps)
         std::string("The flow cannot advance on the GPU: ") + this->Advection->GetGPUError());
     this->Mapper->SetTextureProvider(this->Advection->GetTextureProvider());
   }
-  else
+  else if (this->Animates())
   {
-    // On the CPU: the last run continued by that many steps (at the next render's update);
-    // COORDINATES mode runs again from the start, that many steps longer.
+    // On the CPU: the last run continued by that many steps, now (as on the GPU, so that no
+    // other rank has to take part in a later update).
     vtkOpenGLTextureAdvection* adv = this->Advection;
-    if (adv->GetMode() == vtkTextureAdvection::PROPERTY)
-      adv->SetContinuedSteps(this->AdvancedSteps);
-    else
-      adv->SetNumberOfSteps(adv->GetNumberOfSteps() + steps);
+    adv->SetContinuedSteps(this->AdvancedSteps);
+    if (!adv->GetExecutive()->Update())
+      return this->Fail("The texture advection failed.");
+    this->AdvancedSteps = std::max(adv->GetLastNumberOfSteps() - adv->GetNumberOfSteps(), 0);
   }
+  else // (COORDINATES mode, a GPU fallen back: again from the start at the next render)
+    this->Advection->SetNumberOfSteps(this->Advection->GetNumberOfSteps() + steps);
   return true;
 }
 

@@ -311,9 +311,10 @@ public:
 
   /**
    * The flow @p steps steps further, for the next render: on the GPU where the last update's
-   * texture is there (the mapper then draws it from the GPU), else by continuing the CPU
-   * advection for that many steps (vtkTextureAdvection's ContinuedSteps; COORDINATES mode
-   * advects again from the start). False (with an error) when it cannot.
+   * texture is there (the mapper then draws it from the GPU), or by continuing the CPU
+   * advection's run for that many steps, at once (vtkTextureAdvection's ContinuedSteps; where
+   * Animates is false, COORDINATES mode, it advects again from the start at the next render).
+   * Never collective for a steady input. False (with an error) when it cannot.
    */
   bool Advance(int steps);
   /// A time series: advect on to @p time (continuing forward, from the start for an earlier

@@ -185,6 +185,7 @@ void vtkCurvilinearSliceMapper::Render(vtkRenderer* ren, vtkVolume* vol)
                                    "projects the maximum or minimum intensity.");
     return;
   }
+  this->ChooseFrameMode(renWin);
   Frame frame;
   const bool composite = blendMode == vtkVolumeMapper::COMPOSITE_BLEND;
   vtkVolumeProperty* property = vol->GetProperty();
@@ -223,7 +224,7 @@ void vtkCurvilinearSliceMapper::Render(vtkRenderer* ren, vtkVolume* vol)
     in.WarnedClipping = true;
   }
   this->UpdateTransferTable(renWin, vol, frame);
-  if (this->Mode == REFERENCE)
+  if (this->FrameMode == REFERENCE)
   {
     this->DrawReference(ren, vol, renWin, frame);
   }
@@ -231,7 +232,7 @@ void vtkCurvilinearSliceMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   {
     this->Draw(ren, vol, renWin, frame);
   }
-  if (this->Mode == ADAPTIVE && this->FrameTimeTarget > 0.0)
+  if (this->FrameMode == ADAPTIVE && this->FrameTarget() > 0.0)
   {
     glFinish(); // (the frame's time includes its drawing)
     this->AdaptTau(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
@@ -258,23 +259,23 @@ bool vtkCurvilinearSliceMapper::CollectBlocks(vtkRenderer* ren, vtkVolume* vol)
   // Geometry per block, cached: depends only on the grid, its periodic axes, the mode and the
   // cluster size.
   const int one[3] = { 1, 1, 1 };
-  const int* cluster = this->Mode == CLUSTERED ? this->ClusterSize : one;
+  const int* cluster = this->FrameMode == CLUSTERED ? this->ClusterSize : one;
   vtkDataObject* metaData = in.Provider ? in.Provider->GetTextureMetaData() : nullptr;
   vtkCurvilinearSliceGeometry::AdaptiveView adaptive;
-  if (this->Mode == ADAPTIVE)
+  if (this->FrameMode == ADAPTIVE)
   {
     adaptive.View = vtkCurvilinearSliceModelToPixels(ren, vol);
     adaptive.Tau = this->FrameTau();
   }
-  if (!in.Geometry.Update(this->Mode, cluster, metaData, error, &adaptive))
+  if (!in.Geometry.Update(this->FrameMode, cluster, metaData, error, &adaptive))
   {
     vtkErrorMacro(<< error);
     return false;
   }
   this->LastAdaptiveClusters = 0;
   this->LastAdaptiveDeviation = 0.0;
-  this->LastTau = this->Mode == ADAPTIVE ? adaptive.Tau : 0.0;
-  if (this->Mode == ADAPTIVE)
+  this->LastTau = this->FrameMode == ADAPTIVE ? adaptive.Tau : 0.0;
+  if (this->FrameMode == ADAPTIVE)
   {
     for (const auto& blk : in.Geometry.Blocks())
     {
@@ -650,6 +651,10 @@ void vtkCurvilinearSliceMapper::PrintSelf(ostream& os, vtkIndent indent)
      << this->ClusterSize[2] << "\n";
   os << indent << "Tau: " << this->Tau << "\n";
   os << indent << "FrameTimeTarget: " << this->FrameTimeTarget << "\n";
+  os << indent << "InteractiveLevelOfDetail: " << this->InteractiveLevelOfDetail << "\n";
+  os << indent << "LastInteractive: " << this->LastInteractive << "\n";
+  os << indent << "InteractiveTau: " << this->InteractiveTau
+     << ", InteractiveSpacing: " << this->InteractiveSpacing << "\n";
   os << indent << "SubdivisionDepth: " << this->SubdivisionDepth << "\n";
   os << indent << "SampleDistance: " << this->SampleDistance << "\n";
   os << indent << "SliceCountFromTexture: " << this->SliceCountFromTexture << "\n";

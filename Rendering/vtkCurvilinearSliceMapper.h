@@ -134,6 +134,25 @@ public:
   /// ADAPTIVE with a frame-time target: render @p window until τ settles (at most
   /// @p maximumFrames frames; none otherwise); the frames rendered.
   int SettleTau(vtkRenderWindow* window, int maximumFrames);
+  ///@{
+  /**
+   * Level of detail for interactive renders (default on): a render whose window asks for more
+   * than InteractiveUpdateRate frames a second (vtkRenderWindow's DesiredUpdateRate, which
+   * VTK's interactors raise while the camera moves) draws PER_CELL, CLUSTERED and ADAPTIVE as
+   * ADAPTIVE clusters whose τ is chosen frame by frame, by FrameTimeTarget's rule, for
+   * 1 / DesiredUpdateRate seconds a frame; once τ reaches MaximumTargetTau, slower frames widen
+   * the slices' spacing too (by FrameTimeTauStep, up to MaximumInteractiveSpacing times), and
+   * faster ones narrow it back before τ falls. That level is kept from one interaction to the
+   * next, apart from a still frame-time target's; every other render draws the Mode as set.
+   * GetLastInteractive() says whether the last frame was drawn so.
+   */
+  vtkSetMacro(InteractiveLevelOfDetail, bool);
+  vtkGetMacro(InteractiveLevelOfDetail, bool);
+  vtkBooleanMacro(InteractiveLevelOfDetail, bool);
+  vtkGetMacro(LastInteractive, bool);
+  static constexpr double InteractiveUpdateRate = 1.0;
+  static constexpr double MaximumInteractiveSpacing = 4.0;
+  ///@}
   static constexpr double MinimumTargetTau = 0.25;
   static constexpr double MaximumTargetTau = 64.0;
   static constexpr double FrameTimeTauStep = 1.5;
@@ -348,6 +367,19 @@ protected:
   double FrameTimeTarget = 0.0;
   double TargetTau = 0.0; ///< the frame-time target's τ for the next frame (0: Tau)
   bool WarnedTarget = false;
+  bool InteractiveLevelOfDetail = true;
+  bool LastInteractive = false;    ///< this frame is an interactive one (InteractiveLevelOfDetail)
+  double InteractiveTau = 0.0;     ///< the interactive frames' τ for the next one (0: Tau)
+  double InteractiveSpacing = 1.0; ///< their slice spacing over the still one
+  double InteractiveTarget = 0.0;  ///< this interactive frame's seconds (1 / DesiredUpdateRate)
+  int FrameMode = PER_CELL;        ///< the mode this frame draws (Mode, or ADAPTIVE)
+  /// The frame's mode and target from @p window's desired update rate (InteractiveLevelOfDetail).
+  void ChooseFrameMode(vtkRenderWindow* window);
+  /// The frame-time target of this frame (0: none).
+  double FrameTarget() const
+  {
+    return this->LastInteractive ? this->InteractiveTarget : this->FrameTimeTarget;
+  }
   /// ADAPTIVE: the τ this frame uses.
   double FrameTau() const;
   /// ADAPTIVE with a frame-time target: the next frame's τ after a frame of @p seconds.

@@ -48,19 +48,40 @@ void vtkCurvilinearSliceMapper::SetFrameTimeTarget(double seconds)
   }
 }
 
+void vtkCurvilinearSliceMapper::ChooseFrameMode(vtkRenderWindow* window)
+{
+  const double rate = window ? window->GetDesiredUpdateRate() : 0.0;
+  this->LastInteractive = this->InteractiveLevelOfDetail && rate > InteractiveUpdateRate &&
+    (this->Mode == PER_CELL || this->Mode == CLUSTERED || this->Mode == ADAPTIVE);
+  this->InteractiveTarget = this->LastInteractive ? 1.0 / rate : 0.0;
+  this->FrameMode = this->LastInteractive ? static_cast<int>(ADAPTIVE) : this->Mode;
+}
+
 double vtkCurvilinearSliceMapper::FrameTau() const
 {
-  return this->FrameTimeTarget > 0.0 && this->TargetTau > 0.0 ? this->TargetTau : this->Tau;
+  const double chosen = this->LastInteractive ? this->InteractiveTau : this->TargetTau;
+  return this->FrameTarget() > 0.0 && chosen > 0.0 ? chosen : this->Tau;
 }
 
 void vtkCurvilinearSliceMapper::AdaptTau(double seconds)
 {
   this->LastFrameTime = seconds;
   const double lowest = std::min(this->Tau, MinimumTargetTau);
+  const double target = this->FrameTarget();
   double tau = this->FrameTau();
-  if (seconds > SlowerThanTarget * this->FrameTimeTarget)
+  double& spacing = this->InteractiveSpacing;
+  if (this->LastInteractive && seconds > SlowerThanTarget * target && tau >= MaximumTargetTau)
   {
-    if (tau >= MaximumTargetTau && !this->WarnedTarget)
+    spacing = std::min(spacing * FrameTimeTauStep, MaximumInteractiveSpacing);
+  }
+  else if (this->LastInteractive && seconds < FasterThanTarget * target && spacing > 1.0)
+  {
+    spacing = std::max(spacing / FrameTimeTauStep, 1.0);
+  }
+  else if (seconds > SlowerThanTarget * target)
+  {
+    // (An interactive frame rate is the window's wish, not the user's target: no warning.)
+    if (tau >= MaximumTargetTau && !this->WarnedTarget && !this->LastInteractive)
     {
       vtkWarningMacro("The frame-time target of " << this->FrameTimeTarget
                                                   << " s is not reached with the coarsest clusters "
@@ -71,11 +92,11 @@ void vtkCurvilinearSliceMapper::AdaptTau(double seconds)
     }
     tau = std::min(tau * FrameTimeTauStep, MaximumTargetTau);
   }
-  else if (seconds < FasterThanTarget * this->FrameTimeTarget)
+  else if (seconds < FasterThanTarget * target)
   {
     tau = std::max(tau / FrameTimeTauStep, lowest);
   }
-  this->TargetTau = tau;
+  (this->LastInteractive ? this->InteractiveTau : this->TargetTau) = tau;
 }
 
 int vtkCurvilinearSliceMapper::SettleTau(vtkRenderWindow* window, int maximumFrames)

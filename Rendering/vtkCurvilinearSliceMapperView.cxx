@@ -165,6 +165,10 @@ bool vtkCurvilinearSliceMapper::PlaneRange(vtkRenderer* ren, vtkVolume* vol, Fra
     this->LastSlicesFromTexture = texelSpacing > frame.Spacing;
     frame.Spacing = std::max(frame.Spacing, texelSpacing);
   }
+  if (this->LastInteractive)
+  {
+    frame.Spacing *= this->InteractiveSpacing; // (the level of detail's sampling)
+  }
   if (std::isfinite(clip[0]) && std::isfinite(clip[1]) && len > 0.0)
   {
     lo = std::max(lo, std::min(clip[0], clip[1]));
@@ -204,7 +208,7 @@ bool vtkCurvilinearSliceMapper::SlicePlanes(vtkRenderer* ren, vtkVolume* vol, Fr
     frame.Planes.push_back(d); // farthest first
   }
   this->LastPlaneCount = static_cast<int>(frame.Planes.size());
-  if (this->Mode == REFERENCE)
+  if (this->FrameMode == REFERENCE)
   {
     return true; // (rays, not slices)
   }

@@ -195,9 +195,7 @@ int vtkCurvilinearTextureAdvectionRepresentation::ProcessViewRequest(
     this->UpdateTextureProperty();
     if (this->Pipeline->Update() && this->StepsPerFrame > 0 && this->Pipeline->Animates())
     {
-      // (The GPU advances at once; the CPU continues its run in the second Update.)
-      if (this->Pipeline->Advance(this->StepsPerFrame) && !this->Pipeline->AnimatesOnGPU())
-        this->Pipeline->Update();
+      this->Pipeline->Advance(this->StepsPerFrame); // (the GPU's textures, or the CPU's run)
     }
   }
   return 1;

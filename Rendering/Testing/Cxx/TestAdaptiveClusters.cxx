@@ -203,6 +203,53 @@ struct ErrorCounter : vtkCommand
   void Execute(vtkObject*, unsigned long, void*) override { ++this->Errors; }
 };
 
+/**
+ * InteractiveLevelOfDetail: a window that asks for 1e9 frames a second draws PER_CELL as
+ * adaptive clusters coarsened frame by frame to the largest τ, then a quarter of the slices,
+ * with no warning; a still one
+ * (VTK's default rate) draws per cell again, the same picture to the bit; off, per cell always.
+ */
+int CheckInteractive(
+  cftest::ScalarScene& s, const std::vector<unsigned char>& perCell, vtkIdType perCellTriangles)
+{
+  vtkNew<ErrorCounter> warnings;
+  s.Mapper->AddObserver(vtkCommand::WarningEvent, warnings);
+  s.Mapper->SetModeToPerCell();
+  const double still = s.Window->GetDesiredUpdateRate();
+  s.Window->SetDesiredUpdateRate(1e9);
+  const int stillPlanes = s.Mapper->GetLastPlaneCount();
+  constexpr int Frames = 14 + 4; // enough factors of 1.5 between 0.25 and 64, then 1 and 4
+  for (int f = 0; f < Frames; ++f)
+    s.Window->Render();
+  const double tau = s.Mapper->GetLastTau();
+  const int planes = s.Mapper->GetLastPlaneCount();
+  const vtkIdType triangles = s.Mapper->GetLastTriangleCount();
+  CF_CHECK(
+    s.Mapper->GetLastInteractive() && s.Mapper->GetMode() == vtkCurvilinearSliceMapper::PER_CELL);
+  s.Window->SetDesiredUpdateRate(still);
+  s.Window->Render();
+  const std::vector<unsigned char> again = cftest::Capture(s.Window);
+  CF_CHECK(!s.Mapper->GetLastInteractive() &&
+    s.Mapper->GetLastTriangleCount() == perCellTriangles &&
+    s.Mapper->GetLastPlaneCount() == stillPlanes);
+  s.Mapper->InteractiveLevelOfDetailOff();
+  s.Window->SetDesiredUpdateRate(1e9);
+  s.Window->Render();
+  const vtkIdType off = s.Mapper->GetLastTriangleCount();
+  s.Window->SetDesiredUpdateRate(still);
+  s.Mapper->InteractiveLevelOfDetailOn();
+  std::cout << "interactive (1e9 frames a second asked): tau " << tau << " px, " << triangles
+            << " triangles (per cell " << perCellTriangles << "), " << planes << " slices (still "
+            << stillPlanes << "), " << warnings->Errors
+            << " warnings; still again: per cell, the same picture " << (again == perCell)
+            << "; level of detail off: " << off << " triangles" << std::endl;
+  CF_CHECK(tau == vtkCurvilinearSliceMapper::MaximumTargetTau && triangles < perCellTriangles &&
+    std::abs(planes * vtkCurvilinearSliceMapper::MaximumInteractiveSpacing - stillPlanes) <=
+      vtkCurvilinearSliceMapper::MaximumInteractiveSpacing &&
+    warnings->Errors == 0 && again == perCell && off == perCellTriangles);
+  return EXIT_SUCCESS;
+}
+
 int CheckMapper()
 {
   auto grid = cftest::ScalarCylinder({ { 12, 49, 8 } }, 1.0, { { 0.0, 0.0, 0.0 } });
@@ -281,7 +328,8 @@ int CheckMapper()
   s.Mapper->SetFrameTimeTarget(-1.0);
   s.Mapper->SetFrameTimeTarget(std::numeric_limits<double>::quiet_NaN());
   CF_CHECK(errors->Errors == 6 && s.Mapper->GetFrameTimeTarget() == 1000.0);
-  return EXIT_SUCCESS;
+  s.Mapper->SetFrameTimeTarget(0.0);
+  return CheckInteractive(s, perCell, perCellTriangles);
 }
 }
 
