@@ -162,6 +162,9 @@ public:
   vtkGetMacro(ContinuedSteps, int);
   vtkGetMacro(LastNumberOfSteps, int);
   vtkGetMacro(LastContinued, bool);
+  /// Whether a run may continue the last one with these settings: PROPERTY mode and, for
+  /// vtkOpenGLTextureAdvection, the CPU backend.
+  virtual bool ContinuesOnCPU() const { return this->Mode == PROPERTY; }
   ///@}
 
   /// Any change but of NumberOfSteps or ContinuedSteps also forgets the texture a later run
@@ -541,11 +544,6 @@ protected:
 
   const char* LastBackend = "CPU";
 
-  /**
-   * Whether this run may continue from the kept state: PROPERTY mode and, for
-   * vtkOpenGLTextureAdvection, the CPU backend.
-   */
-  virtual bool ContinuesOnCPU() const { return this->Mode == PROPERTY; }
   /// The run about to start: the first step and the end from the kept state of @p inputs (the
   /// state cleared when it cannot be continued); RunFirstStep, RunEndStep, LastContinued.
   void PlanRun(vtkInformationVector** inputVector);

@@ -429,7 +429,10 @@ bool vtkTextureAdvection::AdvectBlocks(const std::vector<curviflow::AdvectionFie
   {
     return false;
   }
-  working = cur;
+  if (this->ContinuesOnCPU())
+  {
+    working = cur;
+  }
   const LevelSetDye dye(this->StepOptions());
   for (std::size_t b = 0; b < nb; ++b)
   {

@@ -107,10 +107,12 @@ bool vtkTextureAdvection::AdvectProperty(const curviflow::AdvectionField& field,
   {
     return false;
   }
-  result = initial;
+  // (A continued run starts from its kept values: only the injection is prepared anew.)
+  const std::vector<float>* kept = this->ContinuedValues(block);
+  result = kept ? std::vector<float>() : initial;
   std::vector<float> injection = this->ContinuousInjection ? initial : std::vector<float>();
-  const vtkIdType n = static_cast<vtkIdType>(result.size());
-  for (vtkIdType t = 0; field.Valid && t < n; ++t)
+  const vtkIdType n = static_cast<vtkIdType>(initial.size());
+  for (vtkIdType t = 0; field.Valid && !result.empty() && t < n; ++t)
   {
     result[t] = field.Valid[t] ? result[t] : static_cast<float>(this->InflowValue);
   }
@@ -136,15 +138,15 @@ bool vtkTextureAdvection::AdvectProperty(const curviflow::AdvectionField& field,
     }
   }
   this->Quantise(result);
-  if (const std::vector<float>* kept = this->ContinuedValues(block))
+  if (kept)
   {
-    result = *kept; // (the injection is the initial texture's, as at the start)
+    result = *kept;
   }
   if (!this->AdvectValues(field, result, injection))
   {
     return false;
   }
-  if (working)
+  if (working && this->ContinuesOnCPU())
   {
     *working = result;
   }

@@ -50,6 +50,15 @@
 
 vtkStandardNewMacro(vtkCurviFlowPipeline);
 
+namespace
+{
+/// The steps beyond NumberOfSteps that @p adv's output shows (a continued CPU run's).
+int StepsContinued(vtkTextureAdvection* adv)
+{
+  return std::max(adv->GetLastNumberOfSteps() - adv->GetNumberOfSteps(), 0);
+}
+}
+
 class vtkCurviFlowPipeline::vtkInternals
 {
 public:
@@ -382,8 +391,7 @@ void vtkCurviFlowPipeline::ConfigureAdvection(vtkDataObject* input)
       : this->Backend == AUTOMATIC && chosen >= 0 ? chosen
                                                   : vtkOpenGLTextureAdvection::GPU);
   // (On the CPU the frames advanced continue the last run; the GPU holds its own.)
-  const bool cpu = adv->GetBackend() == vtkOpenGLTextureAdvection::CPU;
-  adv->SetContinuedSteps(cpu ? this->AdvancedSteps : 0);
+  adv->SetContinuedSteps(adv->ContinuesOnCPU() ? this->AdvancedSteps : 0);
 }
 
 curviflow::SizingRequest vtkCurviFlowPipeline::SizingRequest() const
@@ -531,8 +539,7 @@ bool vtkCurviFlowPipeline::UpdateStages()
     // A new texture: the mapper draws the output's own (its GPU copy) until Advance; the
     // steps beyond NumberOfSteps it shows when it continued the CPU run.
     r.AdvectionSeconds = clock->GetElapsedTime();
-    this->AdvancedSteps =
-      std::max(this->Advection->GetLastNumberOfSteps() - this->Advection->GetNumberOfSteps(), 0);
+    this->AdvancedSteps = StepsContinued(this->Advection);
     this->Mapper->SetTextureProvider(nullptr);
   }
   this->Mapper->SetTextureConnection(this->Advection->GetOutputPort());
@@ -610,9 +617,7 @@ bool vtkCurviFlowPipeline::AnimatesOnGPU()
 bool vtkCurviFlowPipeline::Animates()
 {
   vtkOpenGLTextureAdvection* adv = this->Advection;
-  return this->AnimatesOnGPU() ||
-    (!this->Internals->Unsteady.IsSeries() && adv->GetBackend() == vtkOpenGLTextureAdvection::CPU &&
-      adv->GetMode() == vtkTextureAdvection::PROPERTY);
+  return this->AnimatesOnGPU() || (!this->Internals->Unsteady.IsSeries() && adv->ContinuesOnCPU());
 }
 
 bool vtkCurviFlowPipeline::Advance(int steps)
@@ -647,7 +652,7 @@ bool vtkCurviFlowPipeline::Advance(int steps)
     adv->SetContinuedSteps(this->AdvancedSteps);
     if (!adv->GetExecutive()->Update())
       return this->Fail("The texture advection failed.");
-    this->AdvancedSteps = std::max(adv->GetLastNumberOfSteps() - adv->GetNumberOfSteps(), 0);
+    this->AdvancedSteps = StepsContinued(adv);
   }
   else // (COORDINATES mode, a GPU fallen back: again from the start at the next render)
     this->Advection->SetNumberOfSteps(this->Advection->GetNumberOfSteps() + steps);

@@ -224,7 +224,7 @@ void vtkCurvilinearSliceMapper::Render(vtkRenderer* ren, vtkVolume* vol)
     in.WarnedClipping = true;
   }
   this->UpdateTransferTable(renWin, vol, frame);
-  if (this->FrameMode == REFERENCE)
+  if (this->FrameMode() == REFERENCE)
   {
     this->DrawReference(ren, vol, renWin, frame);
   }
@@ -232,7 +232,7 @@ void vtkCurvilinearSliceMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   {
     this->Draw(ren, vol, renWin, frame);
   }
-  if (this->FrameMode == ADAPTIVE && this->FrameTarget() > 0.0)
+  if (this->FrameMode() == ADAPTIVE && this->FrameTarget() > 0.0)
   {
     glFinish(); // (the frame's time includes its drawing)
     this->AdaptTau(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
@@ -259,23 +259,23 @@ bool vtkCurvilinearSliceMapper::CollectBlocks(vtkRenderer* ren, vtkVolume* vol)
   // Geometry per block, cached: depends only on the grid, its periodic axes, the mode and the
   // cluster size.
   const int one[3] = { 1, 1, 1 };
-  const int* cluster = this->FrameMode == CLUSTERED ? this->ClusterSize : one;
+  const int* cluster = this->FrameMode() == CLUSTERED ? this->ClusterSize : one;
   vtkDataObject* metaData = in.Provider ? in.Provider->GetTextureMetaData() : nullptr;
   vtkCurvilinearSliceGeometry::AdaptiveView adaptive;
-  if (this->FrameMode == ADAPTIVE)
+  if (this->FrameMode() == ADAPTIVE)
   {
     adaptive.View = vtkCurvilinearSliceModelToPixels(ren, vol);
     adaptive.Tau = this->FrameTau();
   }
-  if (!in.Geometry.Update(this->FrameMode, cluster, metaData, error, &adaptive))
+  if (!in.Geometry.Update(this->FrameMode(), cluster, metaData, error, &adaptive))
   {
     vtkErrorMacro(<< error);
     return false;
   }
   this->LastAdaptiveClusters = 0;
   this->LastAdaptiveDeviation = 0.0;
-  this->LastTau = this->FrameMode == ADAPTIVE ? adaptive.Tau : 0.0;
-  if (this->FrameMode == ADAPTIVE)
+  this->LastTau = this->FrameMode() == ADAPTIVE ? adaptive.Tau : 0.0;
+  if (this->FrameMode() == ADAPTIVE)
   {
     for (const auto& blk : in.Geometry.Blocks())
     {

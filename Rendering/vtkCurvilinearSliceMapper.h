@@ -372,9 +372,10 @@ protected:
   double InteractiveTau = 0.0;     ///< the interactive frames' τ for the next one (0: Tau)
   double InteractiveSpacing = 1.0; ///< their slice spacing over the still one
   double InteractiveTarget = 0.0;  ///< this interactive frame's seconds (1 / DesiredUpdateRate)
-  int FrameMode = PER_CELL;        ///< the mode this frame draws (Mode, or ADAPTIVE)
-  /// The frame's mode and target from @p window's desired update rate (InteractiveLevelOfDetail).
+  /// Whether this frame is interactive, and its target, from @p window's desired update rate.
   void ChooseFrameMode(vtkRenderWindow* window);
+  /// The mode this frame draws: Mode, or ADAPTIVE for an interactive one.
+  int FrameMode() const { return this->LastInteractive ? static_cast<int>(ADAPTIVE) : this->Mode; }
   /// The frame-time target of this frame (0: none).
   double FrameTarget() const
   {

@@ -54,7 +54,6 @@ void vtkCurvilinearSliceMapper::ChooseFrameMode(vtkRenderWindow* window)
   this->LastInteractive = this->InteractiveLevelOfDetail && rate > InteractiveUpdateRate &&
     (this->Mode == PER_CELL || this->Mode == CLUSTERED || this->Mode == ADAPTIVE);
   this->InteractiveTarget = this->LastInteractive ? 1.0 / rate : 0.0;
-  this->FrameMode = this->LastInteractive ? static_cast<int>(ADAPTIVE) : this->Mode;
 }
 
 double vtkCurvilinearSliceMapper::FrameTau() const

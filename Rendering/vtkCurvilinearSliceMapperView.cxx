@@ -208,7 +208,7 @@ bool vtkCurvilinearSliceMapper::SlicePlanes(vtkRenderer* ren, vtkVolume* vol, Fr
     frame.Planes.push_back(d); // farthest first
   }
   this->LastPlaneCount = static_cast<int>(frame.Planes.size());
-  if (this->FrameMode == REFERENCE)
+  if (this->FrameMode() == REFERENCE)
   {
     return true; // (rays, not slices)
   }

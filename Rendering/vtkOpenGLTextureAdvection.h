@@ -39,6 +39,11 @@ public:
   static vtkOpenGLTextureAdvection* New();
   vtkTypeMacro(vtkOpenGLTextureAdvection, vtkTextureAdvection);
   void PrintSelf(ostream& os, vtkIndent indent) override;
+  /// The CPU backend continues a run (ContinuedSteps); the GPU animates with AdvanceOnGPU.
+  bool ContinuesOnCPU() const override
+  {
+    return this->Backend == CPU && this->Superclass::ContinuesOnCPU();
+  }
 
   enum BackendType
   {
@@ -131,11 +136,6 @@ protected:
     const std::vector<float>& injection) override;
   bool AdvectLagrangianNoise(
     const curviflow::AdvectionField& field, std::vector<float>& result) override;
-  /// The CPU backend continues a run (ContinuedSteps); the GPU animates with AdvanceOnGPU.
-  bool ContinuesOnCPU() const override
-  {
-    return this->Backend == CPU && this->Superclass::ContinuesOnCPU();
-  }
   /// Blocks as one field on the GPU (vtkGPUTextureAdvector::SetBlocks); the CPU reference when
   /// the GPU cannot (with a warning saying why). The result is read back: the slice mapper
   /// draws it from the output, and AdvanceOnGPU does not continue it.

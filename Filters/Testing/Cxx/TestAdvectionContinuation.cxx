@@ -40,6 +40,7 @@ struct Settings
   double Noise = 0.0;  ///< NoiseBlend
   bool Half = false;   ///< FLOAT16 storage
   bool Coordinates = false;
+  double Attenuation = -1.0; ///< (negative: 0.02 with Inject, else 0)
 };
 
 void Configure(vtkTextureAdvection* adv, const Settings& s, int steps)
@@ -53,7 +54,7 @@ void Configure(vtkTextureAdvection* adv, const Settings& s, int steps)
   adv->SetInjectionPeriod(s.Pulse);
   adv->SetInjectionSteps(s.Pulse / 2);
   const bool levelSet = s.Scheme == vtkTextureAdvection::LEVEL_SET;
-  adv->SetAttenuation(s.Inject && !levelSet ? 0.02 : 0.0);
+  adv->SetAttenuation(s.Attenuation >= 0.0 ? s.Attenuation : (s.Inject && !levelSet ? 0.02 : 0.0));
   adv->SetNoiseBlend(levelSet ? 0.0 : s.Noise);
   adv->SetTexturePrecision(s.Half ? vtkTextureAdvection::FLOAT16 : vtkTextureAdvection::FLOAT32);
 }
@@ -120,15 +121,22 @@ struct Input
   }
 };
 
-/// A fresh filter's texture after @p steps steps.
-std::vector<float> Fresh(const Input& in, const Settings& s, int steps, bool joined = true)
+/// A new filter on @p in with @p s, run for @p steps steps.
+vtkSmartPointer<vtkTextureAdvection> Run(
+  const Input& in, const Settings& s, int steps, bool joined = true)
 {
-  vtkNew<vtkTextureAdvection> adv;
+  auto adv = vtkSmartPointer<vtkTextureAdvection>::New();
   in.Connect(adv);
   Configure(adv, s, steps);
   adv->SetBlocksAsOneField(joined);
   adv->Update();
-  return Values(adv);
+  return adv;
+}
+
+/// A fresh filter's texture after @p steps steps.
+std::vector<float> Fresh(const Input& in, const Settings& s, int steps, bool joined = true)
+{
+  return Values(Run(in, s, steps, joined));
 }
 
 /// @p first steps, then continued by each of @p more in turn: every continued texture equals
@@ -136,11 +144,7 @@ std::vector<float> Fresh(const Input& in, const Settings& s, int steps, bool joi
 int CheckContinues(
   const Input& in, const Settings& s, int first, const std::vector<int>& more, bool joined = true)
 {
-  vtkNew<vtkTextureAdvection> adv;
-  in.Connect(adv);
-  Configure(adv, s, first);
-  adv->SetBlocksAsOneField(joined);
-  adv->Update();
+  const vtkSmartPointer<vtkTextureAdvection> adv = Run(in, s, first, joined);
   CF_CHECK(!adv->GetLastContinued() && adv->GetLastNumberOfSteps() == first);
   int total = first;
   for (int m : more)
@@ -184,10 +188,7 @@ int CheckRestarts(const Input& in)
   Settings s;
   s.Scheme = vtkTextureAdvection::MACCORMACK;
   s.Inject = true;
-  vtkNew<vtkTextureAdvection> adv;
-  in.Connect(adv);
-  Configure(adv, s, 10);
-  adv->Update();
+  const vtkSmartPointer<vtkTextureAdvection> adv = Run(in, s, 10);
   adv->SetNumberOfSteps(18);
   adv->Update();
   CF_CHECK(adv->GetLastContinued() && adv->GetLastNumberOfSteps() == 18);
@@ -198,14 +199,9 @@ int CheckRestarts(const Input& in)
   adv->SetAttenuation(0.05);
   adv->Update();
   CF_CHECK(!adv->GetLastContinued() && adv->GetLastNumberOfSteps() == 18);
-  {
-    vtkNew<vtkTextureAdvection> ref;
-    in.Connect(ref);
-    Configure(ref, s, 18);
-    ref->SetAttenuation(0.05);
-    ref->Update();
-    CF_CHECK(Difference(Values(adv), Values(ref)) == 0.0);
-  }
+  Settings faded = s;
+  faded.Attenuation = 0.05;
+  CF_CHECK(Difference(Values(adv), Fresh(in, faded, 18)) == 0.0);
   // Steps only: continued again (18 -> 23).
   adv->SetContinuedSteps(6);
   adv->Update();
@@ -226,10 +222,7 @@ int CheckRestarts(const Input& in)
   // COORDINATES mode never continues.
   Settings c;
   c.Coordinates = true;
-  vtkNew<vtkTextureAdvection> coords;
-  in.Connect(coords);
-  Configure(coords, c, 10);
-  coords->Update();
+  const vtkSmartPointer<vtkTextureAdvection> coords = Run(in, c, 10);
   coords->SetContinuedSteps(5);
   coords->Update();
   CF_CHECK(!coords->GetLastContinued() && coords->GetLastNumberOfSteps() == 10);
