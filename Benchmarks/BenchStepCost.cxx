@@ -74,10 +74,11 @@ bool CostRow(const Case& c, vtkStructuredGrid* grid, double factor, int backend,
   const curviflow::CostBackend where = !onGPU ? curviflow::CostBackend::CPU
     : software                                ? curviflow::CostBackend::SoftwareGPU
                                               : curviflow::CostBackend::HardwareGPU;
-  const curviflow::StepCost cost = curviflow::NominalStepCost(
-    where, curviflow::CostThreads(where), r.SubStepMean, curviflow::BackTracesPerStep(adv));
+  curviflow::StepCost cost = curviflow::NominalStepCost(where, curviflow::CostThreads(where),
+    r.SubStepMean, curviflow::BackTracesPerStep(adv), curviflow::LooksUpDepartures(adv));
   const double texels = double(r.TextureDims[0]) * r.TextureDims[1] * r.TextureDims[2];
-  const double nominal = steps * (cost.PassSeconds + texels * cost.TexelSeconds);
+  cost.ProbeTexels = static_cast<long long>(texels); // (this run's sub-steps: no growth)
+  const double nominal = cost.RunSeconds(texels, steps);
   std::printf("%-20s %4.1f %-4s %9.0f %6.2f %9.3f %9.3f %6.2f\n", c.Name, factor, r.Backend.c_str(),
     texels, r.SubStepMean, r.AdvectionSeconds, nominal, r.AdvectionSeconds / nominal);
   return true;

@@ -1,7 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // Benchmark: texture advection throughput in voxel-steps per second, CPU reference (vtkSMPTools)
 // and GPU (vtkGPUTextureAdvector, exact fp32 and hardware-filtered lookups), each against a
-// plain copy of the same texture in the same run (the memory-bandwidth floor of its device).
+// plain copy of the same texture in the same run (the memory-bandwidth floor of its device);
+// the CPU steps on departure points traced once against the traced steps.
 // Needs an OpenGL context for the GPU rows (run under xvfb-run on X-only VTK builds).
 //
 //   build/bin/BenchTextureAdvection [DATA_DIR]
@@ -87,6 +88,54 @@ void BenchSchemes(const curviflow::AdvectionField& field, double dt, int steps,
     std::printf("  %-34s %10.3g voxel-steps/s  (%.3gx a semi-Lagrangian RK4 step)\n",
       levelSet ? "CPU level set, RK4" : "CPU MacCormack, RK4", double(n) * steps / t,
       t / tProperty);
+  }
+}
+
+/// Semi-Lagrangian and MacCormack steps (RK4) on departure points traced once for the run
+/// (DeparturePoints: a steady field's steps repeat their traces), tracing included, against the
+/// same scheme's traced steps in the same run.
+void BenchDepartures(
+  const curviflow::AdvectionField& field, double dt, int steps, std::vector<float> a)
+{
+  using namespace curviflow;
+  const std::int64_t n = field.NumberOfTexels();
+  std::vector<float> b(n), hat(n), tilde(n);
+  auto pass = [&](auto&& kernel) { vtkSMPTools::For(0, n, kernel); };
+  for (AdvectionScheme scheme : { AdvectionScheme::SemiLagrangian, AdvectionScheme::MacCormack })
+  {
+    const bool mc = scheme == AdvectionScheme::MacCormack;
+    double t[2];
+    for (int cached = 0; cached < 2; ++cached)
+    {
+      AdvectionStepOptions o;
+      o.TimeStep = dt;
+      o.Scheme = scheme;
+      DeparturePoints d;
+      t[cached] = Seconds(
+        [&]
+        {
+          if (cached)
+          {
+            d.Prepare(o, n, mc);
+            for (int r = 0; r < (mc ? 2 : 1); ++r)
+              pass([&](vtkIdType i0, vtkIdType i1)
+                { TraceDepartures(field, o, r == 1, (r ? d.Reverse : d.Forward).data(), i0, i1); });
+            d.Attach(o);
+          }
+          for (int s = 0; s < steps; ++s)
+          {
+            if (mc)
+              MacCormackStep(field, a.data(), hat.data(), tilde.data(), b.data(), o, pass);
+            else
+              pass([&](vtkIdType i0, vtkIdType i1)
+                { AdvectScalarStep(field, a.data(), b.data(), o, i0, i1); });
+            a.swap(b);
+          }
+        });
+    }
+    std::printf("  %-34s %10.3g voxel-steps/s  (%.3gx the traced steps' speed)\n",
+      mc ? "CPU MacCormack, departure points" : "CPU RK4, departure points",
+      double(n) * steps / t[1], t[0] / t[1]);
   }
 }
 
@@ -176,6 +225,7 @@ void Bench(const char* name, const Field& f)
     tProperty = t;
   }
   BenchSchemes(field, f.CFL, steps, a, tProperty);
+  BenchDepartures(field, f.CFL, steps, a);
 
   vtkNew<vtkGPUTextureAdvector> gpu;
   if (!gpu->Initialize())

@@ -211,6 +211,12 @@ void Configure(vtkCurviFlowPipeline* p, const Options& o)
   p->SetMemoryBudget(o.MemoryBudget);
   p->SetTimeBudget(o.TimeBudget);
   p->SetPlannedFrameSteps(std::max(o.Frames - 1, 0) * o.PerFrame);
+  if (o.Interactive) // (its frames keep their rate: the advection's share of a frame)
+  {
+    p->SetFrameTimeBudget(curviflow::defaults::InteractiveAdvectionShare /
+      curviflow::defaults::InteractiveFramesPerSecond);
+    p->SetFrameSteps(o.PerFrame);
+  }
   p->SetUseSeriesTimeRange(!o.TimeGiven);
   p->SetTimeRange(const_cast<double*>(o.Time));
   p->SetSlicesPerDiagonal(o.Samples);

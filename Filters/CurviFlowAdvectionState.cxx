@@ -28,6 +28,7 @@ void AdvectionState::Clear()
   this->Valid = false;
   this->Steps = 0;
   this->Values.clear();
+  this->Points.clear();
 }
 
 bool AdvectionState::CanContinue(const Stamps& inputs, int steps) const
@@ -46,6 +47,15 @@ void AdvectionState::Keep(const Stamps& inputs, int steps, std::vector<std::vect
 const std::vector<float>* AdvectionState::Block(std::size_t b) const
 {
   return this->Valid && b < this->Values.size() ? &this->Values[b] : nullptr;
+}
+
+DeparturePoints& AdvectionState::Departures(std::size_t b)
+{
+  if (b >= this->Points.size())
+  {
+    this->Points.resize(b + 1);
+  }
+  return this->Points[b];
 }
 
 } // namespace curviflow

@@ -10,11 +10,14 @@
  * steps they show, and a stamp of the inputs (each port's data object and its modification
  * time). The filter clears it whenever a setting other than the number of steps changes, so a
  * continued run gives the texture a run of that many steps from the start gives, bit for bit.
+ * It also holds each block's departure points (DeparturePoints) for the runs it continues;
+ * Clear forgets them too.
  */
 #ifndef CurviFlowAdvectionState_h
 #define CurviFlowAdvectionState_h
 
-#include "vtkType.h" // for vtkMTimeType
+#include "TextureAdvectionKernel.h" // for DeparturePoints
+#include "vtkType.h"                // for vtkMTimeType
 
 #include <array>
 #include <cstddef>
@@ -51,12 +54,15 @@ public:
   int GetSteps() const { return this->Valid ? this->Steps : 0; }
   /// Block @p b's kept values (nullptr when none is kept for it).
   const std::vector<float>* Block(std::size_t b) const;
+  /// Block @p b's departure points (empty until a run traces them).
+  DeparturePoints& Departures(std::size_t b);
 
 private:
   bool Valid = false;
   int Steps = 0;
   Stamps Inputs;
   std::vector<std::vector<float>> Values;
+  std::vector<DeparturePoints> Points;
 };
 
 } // namespace curviflow

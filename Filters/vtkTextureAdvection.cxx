@@ -143,12 +143,13 @@ void vtkTextureAdvection::StepNoise(int step, float* noise, vtkIdType n) const
 }
 
 bool vtkTextureAdvection::AdvectValues(const curviflow::AdvectionField& field,
-  std::vector<float>& values, const std::vector<float>& injection)
+  std::vector<float>& values, const std::vector<float>& injection, std::size_t block)
 {
   using namespace curviflow;
   const vtkIdType n = static_cast<vtkIdType>(values.size());
   std::vector<float> next(n), noise;
   AdvectionStepOptions o = this->StepOptions();
+  this->AttachDepartures(field, o, block, n);
   const float* source = injection.empty() ? nullptr : injection.data();
   if (o.BlendWeight > 0.0f)
   {
@@ -470,6 +471,8 @@ void vtkTextureAdvection::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
   os << indent << "MaximumMemory: " << this->MaximumMemory << " MiB\n";
+  os << indent << "CacheDepartures: " << this->CacheDepartures << "\n";
+  os << indent << "LastDeparturesCached: " << this->LastDeparturesCached << "\n";
   os << indent << "NumberOfSteps: " << this->NumberOfSteps << "\n";
   os << indent << "ContinuedSteps: " << this->ContinuedSteps << "\n";
   os << indent << "LastNumberOfSteps: " << this->LastNumberOfSteps << "\n";

@@ -34,6 +34,7 @@
 #include "vtkTextureSeeding.h" // for the seeding defaults
 
 #include <cstddef> // for std::size_t
+#include <cstdint> // for std::int64_t
 #include <memory>  // for the kept state
 #include <string>  // for the scales' array name
 #include <vector>  // for the texture buffers
@@ -56,6 +57,7 @@ struct HaloBlock;
 struct HaloPlan;
 struct AdvectionStepOptions;
 struct SubStepRule;
+struct SubStepStatistics;
 struct FlowScales;
 struct ImageAdvectionField;
 struct NoiseSchedule;
@@ -221,6 +223,22 @@ public:
   vtkGetMacro(MaximumSubSteps, int);
   curviflowSetRangeMacro(SubStepTexels, double, 0.05, 1e6, "");
   vtkGetMacro(SubStepTexels, double);
+  ///@}
+
+  ///@{
+  /**
+   * Departure points (TextureAdvectionKernel.h, DeparturePoints): on a steady field every step
+   * repeats the same back-traces, so with CacheDepartures (default on) a PROPERTY-mode run on the
+   * CPU traces each texel once and every step then looks the traces' end points up: one lookup
+   * per texel and step instead of a trace of several sub-steps, the same texture bit for bit.
+   * The points cost 24 bytes per texel (48 for MACCORMACK and LEVEL_SET), counted in
+   * MaximumMemory: where they do not fit, every step traces. A continued run keeps the last
+   * run's points. GetLastDeparturesCached() tells whether the last run used them.
+   */
+  vtkSetMacro(CacheDepartures, bool);
+  vtkGetMacro(CacheDepartures, bool);
+  vtkBooleanMacro(CacheDepartures, bool);
+  vtkGetMacro(LastDeparturesCached, bool);
   ///@}
 
   ///@{
@@ -481,11 +499,12 @@ protected:
   void StoreResult(vtkImageData* input, vtkImageData* output, const std::vector<float>& result);
   /**
    * Advance @p values by this run's PROPERTY-mode steps (RunFirstStep to RunEndStep)
-   * (@p injection empty when ContinuousInjection is off). This is the CPU reference;
-   * vtkOpenGLTextureAdvection overrides it with the GPU path. False on failure.
+   * (@p injection empty when ContinuousInjection is off) of block @p block (its departure
+   * points). This is the CPU reference; vtkOpenGLTextureAdvection overrides it with the GPU
+   * path. False on failure.
    */
   virtual bool AdvectValues(const curviflow::AdvectionField& field, std::vector<float>& values,
-    const std::vector<float>& injection);
+    const std::vector<float>& injection, std::size_t block);
 
   /// Noise mixed in at step @p step when NoiseBlend > 0 (reproducible from Seed).
   void StepNoise(int step, float* noise, vtkIdType n) const;
@@ -528,6 +547,8 @@ protected:
   /// same field and step).
   void MeasureSubSteps(
     const std::vector<const curviflow::AdvectionField*>& fields, vtkFieldData* fd);
+  /// The sub-step statistics of one step of LastTimeStep over @p field (on vtkSMPTools' threads).
+  curviflow::SubStepStatistics MeasureBlockSubSteps(const curviflow::AdvectionField& field) const;
 
   /// The options of one step from the properties (the level set's inflow as phi).
   curviflow::AdvectionStepOptions StepOptions() const;
@@ -538,6 +559,17 @@ protected:
   void MacCormackStep(const curviflow::AdvectionField& field, const std::vector<float>& values,
     std::vector<float>& next, const curviflow::AdvectionStepOptions& options);
   std::vector<float> Predictor, Reverse; ///< MACCORMACK scratch textures
+
+  /**
+   * Hand block @p block's departure points to the steps of @p o on @p field (traced now unless
+   * the kept state holds them for these options), when CacheDepartures is on, the field is
+   * steady and the points of the run's @p runTexels texels fit in MaximumMemory; sets
+   * LastDeparturesCached.
+   */
+  void AttachDepartures(const curviflow::AdvectionField& field, curviflow::AdvectionStepOptions& o,
+    std::size_t block, std::int64_t runTexels);
+  /// The working memory of the CPU path per texel (without departure points).
+  static constexpr double WorkingBytesPerTexel = 48.0;
 
   /// Quantise values as the TexturePrecision storage would.
   void Quantise(std::vector<float>& values) const;
@@ -564,6 +596,8 @@ protected:
   int ContinuedSteps = 0;
   int LastNumberOfSteps = 0;
   bool LastContinued = false;
+  bool CacheDepartures = true;
+  bool LastDeparturesCached = false;
 
   int NumberOfSteps = 10;
   double TimeStep = 0.0;

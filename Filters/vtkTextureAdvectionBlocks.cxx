@@ -496,7 +496,19 @@ bool vtkTextureAdvection::StepBlocks(const curviflow::HaloPlan& plan,
   {
     noise = values;
   }
-  const AdvectionStepOptions forward = TransportOnly(o, false), reverse = TransportOnly(o, true);
+  // Each block's options with its departure points, and its predictors' (MacCormack).
+  std::int64_t texels = 0;
+  for (const AdvectionField& f : fields)
+  {
+    texels += f.NumberOfTexels();
+  }
+  std::vector<AdvectionStepOptions> blockOptions(nb, o), forward(nb), reverse(nb);
+  for (std::size_t b = 0; b < nb; ++b)
+  {
+    this->AttachDepartures(fields[b], blockOptions[b], b, texels);
+    forward[b] = TransportOnly(blockOptions[b], false);
+    reverse[b] = TransportOnly(blockOptions[b], true);
+  }
   for (int step = this->RunFirstStep; step < this->RunEndStep; ++step)
   {
     for (std::size_t b = 0; b < noise.size(); ++b)
@@ -508,7 +520,7 @@ bool vtkTextureAdvection::StepBlocks(const curviflow::HaloPlan& plan,
     const bool inject = o.InjectsAt(step) && !injection.empty();
     auto stepOptions = [&](std::size_t b)
     {
-      AdvectionStepOptions ob = o;
+      AdvectionStepOptions ob = blockOptions[b];
       ob.Injection = inject ? injection[b].data() : nullptr;
       ob.Blend = noise.empty() ? nullptr : noise[b].data();
       return ob;
@@ -517,11 +529,11 @@ bool vtkTextureAdvection::StepBlocks(const curviflow::HaloPlan& plan,
     {
       ForEachBlock(fields,
         [&](std::size_t b, vtkIdType i, vtkIdType e)
-        { AdvectScalarStep(fields[b], values[b].data(), hat[b].data(), forward, i, e); });
+        { AdvectScalarStep(fields[b], values[b].data(), hat[b].data(), forward[b], i, e); });
       ExchangeHalo(plan, Pointers(hat));
       ForEachBlock(fields,
         [&](std::size_t b, vtkIdType i, vtkIdType e)
-        { AdvectScalarStep(fields[b], hat[b].data(), tilde[b].data(), reverse, i, e); });
+        { AdvectScalarStep(fields[b], hat[b].data(), tilde[b].data(), reverse[b], i, e); });
       ExchangeHalo(plan, Pointers(tilde));
       ForEachBlock(fields,
         [&](std::size_t b, vtkIdType i, vtkIdType e)

@@ -3,6 +3,7 @@
 // (semi-Lagrangian, MacCormack, level-set dye). The pipeline side is vtkTextureAdvection.cxx.
 #include "vtkTextureAdvection.h"
 
+#include "CurviFlowAdvectionState.h"
 #include "CurviFlowFieldContract.h"
 #include "LagrangianNoiseKernel.h"
 #include "LevelSetDyeKernel.h"
@@ -13,6 +14,7 @@
 #include "vtkImageData.h"
 #include "vtkNew.h"
 #include "vtkPointData.h"
+#include "vtkSMPThreadLocal.h"
 #include "vtkSMPTools.h"
 
 #include <algorithm>
@@ -32,12 +34,61 @@ void vtkTextureAdvection::MacCormackStep(const curviflow::AdvectionField& field,
     next.data(), o, [n](auto&& kernel) { vtkSMPTools::For(0, n, kernel); });
 }
 
+void vtkTextureAdvection::AttachDepartures(const curviflow::AdvectionField& field,
+  curviflow::AdvectionStepOptions& o, std::size_t block, std::int64_t runTexels)
+{
+  using namespace curviflow;
+  const bool reverse = o.Scheme == AdvectionScheme::MacCormack;
+  constexpr double BytesPerMiB = 1048576.0;
+  const double bytes = WorkingBytesPerTexel + DeparturePoints::BytesPerTexel * (reverse ? 2 : 1);
+  this->LastDeparturesCached = this->CacheDepartures && !field.IsUnsteady() &&
+    double(runTexels) * bytes / BytesPerMiB <= this->MaximumMemory;
+  if (!this->LastDeparturesCached)
+  {
+    return;
+  }
+  DeparturePoints& d = this->State->Departures(block);
+  const std::int64_t n = field.NumberOfTexels();
+  if (!d.Serves(o, n, reverse))
+  {
+    d.Prepare(o, n, reverse);
+    for (int r = 0; r < (reverse ? 2 : 1); ++r)
+    {
+      glm::dvec3* out = r ? d.Reverse.data() : d.Forward.data();
+      vtkSMPTools::For(0, static_cast<vtkIdType>(n),
+        [&](vtkIdType b, vtkIdType e) { TraceDepartures(field, o, r == 1, out, b, e); });
+    }
+  }
+  d.Attach(o);
+}
+
 curviflow::SubStepRule vtkTextureAdvection::SubStepRuleInUse() const
 {
   curviflow::SubStepRule rule;
   rule.MaximumSubSteps = this->MaximumSubSteps;
   rule.MaximumTexels = this->SubStepTexels;
   return rule;
+}
+
+curviflow::SubStepStatistics vtkTextureAdvection::MeasureBlockSubSteps(
+  const curviflow::AdvectionField& field) const
+{
+  using namespace curviflow;
+  vtkSMPThreadLocal<SubStepStatistics> local;
+  const auto method = static_cast<curviflow::Integrator>(this->Integrator);
+  const SubStepRule rule = this->SubStepRuleInUse();
+  vtkSMPTools::For(0, static_cast<vtkIdType>(field.NumberOfTexels()),
+    [&](vtkIdType b, vtkIdType e)
+    {
+      SubStepStatistics& s = local.Local();
+      s = Combine(s, curviflow::MeasureSubSteps(field, this->LastTimeStep, method, rule, b, e));
+    });
+  SubStepStatistics all;
+  for (const SubStepStatistics& s : local)
+  {
+    all = Combine(all, s);
+  }
+  return all;
 }
 
 void vtkTextureAdvection::MeasureSubSteps(
@@ -49,9 +100,7 @@ void vtkTextureAdvection::MeasureSubSteps(
   // (A continued run has the last run's field and step, so its statistics.)
   for (std::size_t b = 0; !this->LastContinued && b < fields.size(); ++b)
   {
-    const curviflow::SubStepStatistics s =
-      curviflow::MeasureSubSteps(*fields[b], this->LastTimeStep,
-        static_cast<curviflow::Integrator>(this->Integrator), this->SubStepRuleInUse());
+    const curviflow::SubStepStatistics s = this->MeasureBlockSubSteps(*fields[b]);
     texels += s.Texels;
     capped += s.Capped;
     total += s.Mean * double(s.Texels);
@@ -142,7 +191,7 @@ bool vtkTextureAdvection::AdvectProperty(const curviflow::AdvectionField& field,
   {
     result = *kept;
   }
-  if (!this->AdvectValues(field, result, injection))
+  if (!this->AdvectValues(field, result, injection, block))
   {
     return false;
   }
@@ -194,7 +243,6 @@ bool vtkTextureAdvection::CheckProperties(vtkIdType texels)
   // The CPU path's arrays per texel: the velocity (12 bytes), two value buffers and the
   // initial texture (12), a scheme's temporaries (8), injection and noise (8), the output (4),
   // and the texture kept for a continued run (4).
-  constexpr double WorkingBytesPerTexel = 48.0;
   constexpr double BytesPerMiB = 1048576.0;
   const double mib = static_cast<double>(texels) * WorkingBytesPerTexel / BytesPerMiB;
   if (mib > this->MaximumMemory)

@@ -359,6 +359,53 @@ glm::dvec3 TexelPosition(const AdvectionField& f, std::int64_t n)
   const int t0 = f.Dims[0], t1 = f.Dims[1];
   return glm::dvec3(double(n % t0), double((n / t0) % t1), double(n / (std::int64_t(t0) * t1)));
 }
+
+/// Where the back-trace of texel @p n over the step of @p o ends: given, or traced.
+glm::dvec3 DeparturePoint(const AdvectionField& f, const AdvectionStepOptions& o, std::int64_t n)
+{
+  if (o.Departures)
+  {
+    return o.Departures[n];
+  }
+  glm::dvec3 p = TexelPosition(f, n);
+  BackTraceFrom(f, p, o.EndTime, o.TimeStep, o.Method, o.SubSteps);
+  return p;
+}
+}
+
+void TraceDepartures(const AdvectionField& f, const AdvectionStepOptions& o, bool reverse,
+  glm::dvec3* out, std::int64_t begin, std::int64_t end)
+{
+  AdvectionStepOptions trace = reverse ? TransportOnly(o, true) : o;
+  trace.Departures = nullptr;
+  for (std::int64_t n = begin; n < end; ++n)
+  {
+    out[n] = (f.Valid && !f.Valid[n]) ? TexelPosition(f, n) : DeparturePoint(f, trace, n);
+  }
+}
+
+bool DeparturePoints::Serves(const AdvectionStepOptions& o, std::int64_t texels, bool reverse) const
+{
+  const auto n = static_cast<std::size_t>(texels);
+  return this->TimeStep == o.TimeStep && this->Method == o.Method &&
+    this->SubSteps.MaximumTexels == o.SubSteps.MaximumTexels &&
+    this->SubSteps.MaximumSubSteps == o.SubSteps.MaximumSubSteps && this->Forward.size() == n &&
+    (!reverse || this->Reverse.size() == n);
+}
+
+void DeparturePoints::Prepare(const AdvectionStepOptions& o, std::int64_t texels, bool reverse)
+{
+  this->TimeStep = o.TimeStep;
+  this->Method = o.Method;
+  this->SubSteps = o.SubSteps;
+  this->Forward.resize(static_cast<std::size_t>(texels));
+  this->Reverse.resize(reverse ? static_cast<std::size_t>(texels) : 0);
+}
+
+void DeparturePoints::Attach(AdvectionStepOptions& o) const
+{
+  o.Departures = this->Forward.empty() ? nullptr : this->Forward.data();
+  o.ReverseDepartures = this->Reverse.empty() ? nullptr : this->Reverse.data();
 }
 
 void AdvectScalarStep(const AdvectionField& f, const float* in, float* out,
@@ -372,8 +419,7 @@ void AdvectScalarStep(const AdvectionField& f, const float* in, float* out,
       out[n] = o.InflowValue; // holes hold the inflow value
       continue;
     }
-    glm::dvec3 p = TexelPosition(f, n);
-    BackTraceFrom(f, p, o.EndTime, o.TimeStep, o.Method, o.SubSteps);
+    const glm::dvec3 p = DeparturePoint(f, o, n);
     float v = static_cast<float>(SamplePadded(f, in, p, o.InflowValue));
     v *= keep;
     if (o.Injection)
@@ -426,6 +472,7 @@ AdvectionStepOptions TransportOnly(const AdvectionStepOptions& options, bool rev
   o.Method = options.Method;
   o.InflowValue = options.InflowValue;
   o.SubSteps = options.SubSteps;
+  o.Departures = reverse ? options.ReverseDepartures : options.Departures;
   return o;
 }
 
@@ -441,8 +488,7 @@ void MacCormackCorrectionStep(const AdvectionField& f, const float* in, const fl
       out[n] = o.InflowValue;
       continue;
     }
-    glm::dvec3 p = TexelPosition(f, n);
-    BackTraceFrom(f, p, o.EndTime, o.TimeStep, o.Method, o.SubSteps);
+    const glm::dvec3 p = DeparturePoint(f, o, n);
     float lo, hi;
     SampleRange(f, in, p, o.InflowValue, lo, hi);
     float v = hat[n] + 0.5f * (in[n] - tilde[n]);
@@ -519,9 +565,30 @@ void AdvectCoordinateStep(const AdvectionField& f, const float* in, float* out, 
 SubStepStatistics MeasureSubSteps(
   const AdvectionField& f, double dt, Integrator integrator, const SubStepRule& rule)
 {
+  return MeasureSubSteps(f, dt, integrator, rule, 0, f.NumberOfTexels());
+}
+
+SubStepStatistics Combine(const SubStepStatistics& a, const SubStepStatistics& b)
+{
+  SubStepStatistics s;
+  s.Texels = a.Texels + b.Texels;
+  s.Mean =
+    s.Texels > 0 ? (a.Mean * double(a.Texels) + b.Mean * double(b.Texels)) / double(s.Texels) : 0.0;
+  s.Maximum = std::max(a.Maximum, b.Maximum);
+  s.Capped = a.Capped + b.Capped;
+  for (int bin = 0; bin < 6; ++bin)
+  {
+    s.Histogram[bin] = a.Histogram[bin] + b.Histogram[bin];
+  }
+  return s;
+}
+
+SubStepStatistics MeasureSubSteps(const AdvectionField& f, double dt, Integrator integrator,
+  const SubStepRule& rule, std::int64_t begin, std::int64_t end)
+{
   SubStepStatistics s;
   double total = 0.0;
-  for (std::int64_t n = 0; n < f.NumberOfTexels(); ++n)
+  for (std::int64_t n = begin; n < end; ++n)
   {
     if (f.Valid && !f.Valid[n])
     {

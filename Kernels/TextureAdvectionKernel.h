@@ -30,6 +30,7 @@
 #include <glm/glm.hpp>
 
 #include <cstdint>
+#include <vector>
 
 namespace curviflow
 {
@@ -175,6 +176,12 @@ struct SubStepStatistics
  */
 CURVIFLOWKERNELS_EXPORT SubStepStatistics MeasureSubSteps(
   const AdvectionField& f, double dt, Integrator integrator, const SubStepRule& rule);
+/// MeasureSubSteps over the valid texels among [begin, end) only (a chunk of a parallel loop).
+CURVIFLOWKERNELS_EXPORT SubStepStatistics MeasureSubSteps(const AdvectionField& f, double dt,
+  Integrator integrator, const SubStepRule& rule, std::int64_t begin, std::int64_t end);
+/// The statistics of the texels of @p a and @p b together.
+CURVIFLOWKERNELS_EXPORT SubStepStatistics Combine(
+  const SubStepStatistics& a, const SubStepStatistics& b);
 
 /// How a step transports the values.
 enum class AdvectionScheme
@@ -212,6 +219,15 @@ struct AdvectionStepOptions
   /// run), so the dye leaves in bands that travel with the flow.
   int InjectionPeriod = 0;
   int InjectionSteps = 0;
+  ///@}
+
+  ///@{
+  /// Optional departure points (TraceDepartures): per texel, where this step's back-trace ends,
+  /// and where the reverse predictor's does (MacCormack). A step given them looks them up
+  /// instead of tracing; traced with these options on this steady field, they give the same
+  /// values, bit for bit.
+  const glm::dvec3* Departures = nullptr;
+  const glm::dvec3* ReverseDepartures = nullptr;
   ///@}
 
   /// Whether step @p step (counted from FirstStep) injects the source.
@@ -282,6 +298,40 @@ void MacCormackStep(const AdvectionField& f, const float* in, float* hat, float*
   forEach([&](std::int64_t b, std::int64_t e)
     { MacCormackCorrectionStep(f, in, hat, tilde, out, options, b, e); });
 }
+
+/**
+ * The departure points of texels [begin, end): @p out[n] is where the back-trace of texel n
+ * over one step of @p o ends (its TimeStep from its EndTime, its integrator and sub-step rule);
+ * with @p reverse, the reverse predictor's (TransportOnly(o, true)). Holes get their own
+ * position, which no step reads. A steady field's steps repeat these traces, so a run traces
+ * them once and hands them to every step (AdvectionStepOptions::Departures).
+ */
+CURVIFLOWKERNELS_EXPORT void TraceDepartures(const AdvectionField& f, const AdvectionStepOptions& o,
+  bool reverse, glm::dvec3* out, std::int64_t begin, std::int64_t end);
+
+/**
+ * A steady field's departure points (TraceDepartures), forward and, for MacCormack, reverse,
+ * with the time step, integrator and sub-step rule they were traced for.
+ */
+struct CURVIFLOWKERNELS_EXPORT DeparturePoints
+{
+  /// The memory of one texel's forward or reverse point.
+  static constexpr double BytesPerTexel = sizeof(glm::dvec3);
+
+  double TimeStep = 0.0;
+  Integrator Method = Integrator::RK4;
+  SubStepRule SubSteps;
+  std::vector<glm::dvec3> Forward, Reverse;
+
+  /// Whether the points serve steps of @p o on @p texels texels (the reverse ones as well
+  /// when @p reverse).
+  bool Serves(const AdvectionStepOptions& o, std::int64_t texels, bool reverse) const;
+  /// Note the key of @p o and size the points for @p texels texels (reverse ones as well when
+  /// @p reverse); TraceDepartures then fills them.
+  void Prepare(const AdvectionStepOptions& o, std::int64_t texels, bool reverse);
+  /// Hand the points to the steps of @p o.
+  void Attach(AdvectionStepOptions& o) const;
+};
 
 /**
  * Range [lo, hi] of the values a padded trilinear lookup at canonical position @p p

@@ -26,6 +26,9 @@ constexpr double InteractiveFramesPerSecond = 5.0;
 /// The slicing's share of an interactive frame is at least this fraction of it, however long
 /// the advection takes.
 constexpr double InteractiveSlicingShare = 0.25;
+/// The advection's nominal share of an interactive frame: the window's texture is sized so that
+/// a frame's steps take at most this fraction of it (vtkCurviFlowPipeline::FrameTimeBudget).
+constexpr double InteractiveAdvectionShare = 0.5;
 /// The texture from the screen: texels per pixel of the cells' screen size, the memory budget
 /// of all textures (MiB) and the time budget of the advection (seconds; 0: none).
 constexpr double PixelsPerTexel = 1.0;

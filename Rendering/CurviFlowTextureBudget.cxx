@@ -29,20 +29,25 @@ namespace
 /// The share of the time budget the sizing plans for (the rest: the model's error).
 constexpr double TimeBudgetShare = 0.8;
 
-/// The nominal costs of one sub-step of one back-trace of one texel on one thread, and of a
-/// step's fixed work (NominalStepCost), per CostBackend. Calibrated with BenchStepCost on the
-/// reference machine (docs/curviflow-render.md); the hardware GPU's are an assumption.
+/// The nominal costs of one sub-step of one back-trace of one texel on one thread, of a
+/// step's fixed work, and of one pass of departure-point lookups over a texel (the CPU path's;
+/// NominalStepCost), per CostBackend. Calibrated with BenchStepCost on the reference machine
+/// (docs/curviflow-render.md); the hardware GPU's are an assumption.
 struct BackendCost
 {
   double SubStepSeconds;
   double PassSeconds;
+  double LookupSeconds;
   const char* Name;
 };
 constexpr BackendCost Costs[] = {
-  { 300e-9, 0.0, "the CPU path" },
-  { 700e-9, 30e-3, "a software rasteriser" },
-  { 1e-9, 1e-4, "a GPU" },
+  { 300e-9, 0.0, 20e-9, "the CPU path" },
+  { 700e-9, 30e-3, 0.0, "a software rasteriser" },
+  { 1e-9, 1e-4, 0.0, "a GPU" },
 };
+
+/// The texels the time budget allows are found to this relative precision.
+constexpr double TexelPrecision = 1e-3;
 
 /// One Update of @p adv at @p steps steps (its warnings, e.g. that so few steps hardly move the
 /// texture, are not the user's concern); false when it fails.
@@ -73,30 +78,69 @@ std::string SizingReport::Summary() const
     << this->PixelsPerTexel << " px per texel";
   if (this->LimitedByMemory)
     s << ", scaled down to the memory budget";
-  if (this->StepSeconds > 0.0)
+  if (this->Costed)
   {
+    const StepCost& c = this->Cost;
     s << (this->LimitedByTime ? ", scaled down to" : ", within") << " the time budget ("
-      << this->TimeBudget << " s at a nominal " << this->StepSeconds * 1e9 << " ns per texel-step";
-    if (this->PassSeconds > 0.0)
-      s << " and " << this->PassSeconds * 1e3 << " ms a step";
-    s << ": " << this->CostRule << "; at the probe's " << this->ProbeTexels
-      << " texels, growing with the factor up to x" << this->MaximumGrowth << ")";
+      << this->TimeBudget << " s at a nominal " << c.PerTexelStep(this->Steps) * 1e9
+      << " ns per texel-step over " << this->Steps << " steps";
+    if (c.PassSeconds > 0.0)
+      s << " and " << c.PassSeconds * 1e3 << " ms a step";
+    s << ": " << c.Rule << "; at the probe's " << c.ProbeTexels
+      << " texels, the traces growing with the factor up to x" << c.MaximumGrowth << ")";
   }
   return s.str();
 }
 
-StepCost NominalStepCost(CostBackend backend, int threads, double subSteps, int tracesPerStep)
+double StepCost::Growth(double texels) const
+{
+  const double probe = static_cast<double>(std::max(this->ProbeTexels, 1LL));
+  return texels > probe ? std::min(std::cbrt(texels / probe), std::max(this->MaximumGrowth, 1.0))
+                        : 1.0;
+}
+
+double StepCost::RunSeconds(double texels, int steps, bool setup) const
+{
+  const double once = setup ? this->SetupSeconds : 0.0;
+  const double grown = this->Growth(texels) * (once + steps * this->TexelSeconds);
+  return steps * this->PassSeconds + texels * (grown + steps * this->LookupSeconds);
+}
+
+double StepCost::PerTexelStep(int steps) const
+{
+  steps = std::max(steps, 1);
+  return this->SetupSeconds / steps + this->TexelSeconds + this->LookupSeconds;
+}
+
+StepCost NominalStepCost(
+  CostBackend backend, int threads, double subSteps, int tracesPerStep, bool departures)
 {
   const BackendCost& c = Costs[static_cast<int>(backend)];
   threads = backend == CostBackend::HardwareGPU ? 1 : std::max(threads, 1);
   subSteps = std::max(subSteps, 1.0);
   tracesPerStep = std::max(tracesPerStep, 1);
+  departures = departures && backend == CostBackend::CPU;
   StepCost cost;
-  cost.TexelSeconds = c.SubStepSeconds * subSteps * tracesPerStep / threads;
-  cost.PassSeconds = c.PassSeconds;
+  const double trace = c.SubStepSeconds * subSteps / threads;
   std::ostringstream s;
   s << subSteps << " sub-steps per texel x " << tracesPerStep << " back-trace"
     << (tracesPerStep > 1 ? "s" : "") << " x " << c.SubStepSeconds * 1e9 << " ns on " << c.Name;
+  if (departures)
+  {
+    // Traced once (and once more for the sub-step statistics); a lookup pass per trace and
+    // step, and one more for MacCormack's limiter.
+    const int passes = tracesPerStep > 1 ? tracesPerStep + 1 : 1;
+    cost.SetupSeconds = trace * (tracesPerStep + 1);
+    cost.LookupSeconds = c.LookupSeconds * passes / threads;
+    s << ", traced once (the departure points, and the sub-step statistics), then " << passes
+      << " lookup pass" << (passes > 1 ? "es" : "") << " x " << c.LookupSeconds * 1e9
+      << " ns a step";
+  }
+  else
+  {
+    cost.TexelSeconds = trace * tracesPerStep;
+  }
+  cost.PassSeconds = c.PassSeconds;
   if (backend != CostBackend::HardwareGPU)
     s << " / " << threads << " thread" << (threads > 1 ? "s" : "");
   if (backend == CostBackend::CPU)
@@ -108,35 +152,46 @@ StepCost NominalStepCost(CostBackend backend, int threads, double subSteps, int 
 namespace
 {
 /**
- * The most texels @p request's time budget allows (0: no limit). The cost of a texel-step
- * grows with the texture: a texel's sub-steps count its travel in texels, so they grow with
- * the factor of the texture over the probe's, (texels / probe texels)^(1/3), up to the
- * request's MaximumGrowth (the sub-step cap). At least one texel: a budget that the steps'
- * fixed costs exhaust takes the smallest texture.
+ * The most texels whose nominal @p steps steps (StepCost::RunSeconds, with the run's setup or
+ * not) take less than @p seconds; at least one texel: a budget that the steps' fixed costs
+ * exhaust takes the smallest texture. The seconds grow with the texels: bisected between a
+ * texture that fits and one that does not (found by doubling).
+ */
+long long TexelsWithin(const StepCost& cost, double seconds, int steps, bool setup)
+{
+  auto fits = [&](double texels) { return cost.RunSeconds(texels, steps, setup) < seconds; };
+  if (!fits(1.0))
+    return 1;
+  double lo = 1.0, hi = 2.0;
+  while (fits(hi) && hi < 1e18)
+  {
+    lo = hi;
+    hi *= 2.0;
+  }
+  while (hi - lo > TexelPrecision * lo)
+  {
+    const double mid = 0.5 * (lo + hi);
+    (fits(mid) ? lo : hi) = mid;
+  }
+  return std::max(1LL, static_cast<long long>(lo));
+}
+
+/**
+ * The most texels @p request's time budget allows (0: no limit): the largest texture whose
+ * nominal run takes at most the budget's planned share, and with FrameSeconds whose frame of
+ * FrameSteps steps (continuing the run) takes at most that share of it.
  */
 long long TimeTexels(const SizingRequest& request)
 {
-  if (request.TimeBudget <= 0.0 || request.StepSeconds <= 0.0 || request.Steps <= 0)
+  if (request.TimeBudget <= 0.0 || !request.Costed || request.Steps <= 0)
     return 0;
-  const double perStep = TimeBudgetShare * request.TimeBudget / request.Steps;
-  const double flat = std::max(perStep - request.PassSeconds, 0.0) / request.StepSeconds;
-  const double probe = static_cast<double>(std::max(request.ProbeTexels, 1LL));
-  double texels = flat;
-  if (flat > probe)
-  {
-    // texels * (texels / probe)^(1/3) = flat, unless the growth reaches its cap first.
-    texels = std::pow(flat, 0.75) * std::pow(probe, 0.25);
-    const double growth = std::cbrt(texels / probe);
-    if (growth > request.MaximumGrowth)
-      texels = flat / request.MaximumGrowth;
-  }
-  return std::max(1LL, static_cast<long long>(texels));
-}
-
-/// Seconds of a whole run of @p steps steps on @p texels texels at @p cost.
-double RunSeconds(const StepCost& cost, double texels, int steps)
-{
-  return steps * (cost.PassSeconds + texels * cost.TexelSeconds);
+  long long texels =
+    TexelsWithin(request.Cost, TimeBudgetShare * request.TimeBudget, request.Steps, true);
+  if (request.FrameSeconds > 0.0 && request.FrameSteps > 0)
+    texels = std::min(texels,
+      TexelsWithin(
+        request.Cost, TimeBudgetShare * request.FrameSeconds, request.FrameSteps, false));
+  return texels;
 }
 } // namespace
 
@@ -153,7 +208,12 @@ int CostThreads(CostBackend backend)
 
 int BackTracesPerStep(vtkTextureAdvection* adv)
 {
-  return adv->GetScheme() == vtkTextureAdvection::MACCORMACK ? 2 : 1;
+  return adv->GetScheme() == vtkTextureAdvection::SEMI_LAGRANGIAN ? 1 : 2;
+}
+
+bool LooksUpDepartures(vtkTextureAdvection* adv)
+{
+  return adv->GetCacheDepartures() && adv->GetMode() == vtkTextureAdvection::PROPERTY;
 }
 
 bool ChooseBackend(vtkOpenGLTextureAdvection* adv, long long texels, const std::string& choice,
@@ -175,37 +235,39 @@ bool ChooseBackend(vtkOpenGLTextureAdvection* adv, long long texels, const std::
   const bool onGPU = std::string(adv->GetLastBackend()) == "GPU";
   const bool software = onGPU && adv->GetAdvector()->IsSoftwareRasterizer();
   const CostBackend device = software ? CostBackend::SoftwareGPU : CostBackend::HardwareGPU;
-  const StepCost cpu =
-    NominalStepCost(CostBackend::CPU, CostThreads(CostBackend::CPU), subSteps, traces);
-  const StepCost gpu = NominalStepCost(device, CostThreads(device), subSteps, traces);
+  StepCost cpu = NominalStepCost(
+    CostBackend::CPU, CostThreads(CostBackend::CPU), subSteps, traces, LooksUpDepartures(adv));
+  StepCost gpu = NominalStepCost(device, CostThreads(device), subSteps, traces);
   why.clear();
-  const double growth = std::max(adv->GetMaximumSubSteps() / subSteps, 1.0);
+  for (StepCost* c : { &cpu, &gpu })
+  {
+    c->MaximumGrowth = std::max(adv->GetMaximumSubSteps() / subSteps, 1.0);
+    c->ProbeTexels = std::max(texels, 1LL);
+  }
   // (Frames continue on the CPU too, but in COORDINATES mode, which advects again.)
   const bool continues = still || adv->GetMode() == vtkTextureAdvection::PROPERTY;
   if (choice != "auto" || !continues)
   {
     cost = onGPU ? gpu : cpu;
-    cost.MaximumGrowth = growth;
     why = choice == "auto" ? " (auto: frames continue on the GPU)" : "";
     return true;
   }
   // The nominally faster, compared on the probe's texels over 100 steps.
   constexpr int CompareSteps = 100;
   const double n = static_cast<double>(std::max(texels, 1LL));
-  const bool gpuFaster =
-    onGPU && RunSeconds(gpu, n, CompareSteps) < RunSeconds(cpu, n, CompareSteps);
+  const bool gpuFaster = onGPU && gpu.RunSeconds(n, CompareSteps) < cpu.RunSeconds(n, CompareSteps);
   std::ostringstream s;
-  s << " (auto: nominally " << cpu.TexelSeconds * 1e9 << " ns per texel-step on the CPU, ";
+  s << " (auto: nominally " << cpu.PerTexelStep(CompareSteps) * 1e9 << " ns per texel-step over "
+    << CompareSteps << " steps on the CPU, ";
   if (!onGPU)
     s << "no usable GPU: " << adv->GetAdvector()->GetLastError() << ")";
   else
-    s << gpu.TexelSeconds * 1e9 << " ns and " << gpu.PassSeconds * 1e3 << " ms a step on "
-      << (software ? "the software rasteriser " : "the GPU ")
+    s << gpu.PerTexelStep(CompareSteps) * 1e9 << " ns and " << gpu.PassSeconds * 1e3
+      << " ms a step on " << (software ? "the software rasteriser " : "the GPU ")
       << adv->GetAdvector()->GetRendererName() << ")";
   why = s.str();
   adv->SetBackend(gpuFaster ? vtkOpenGLTextureAdvection::GPU : vtkOpenGLTextureAdvection::CPU);
   cost = gpuFaster ? gpu : cpu;
-  cost.MaximumGrowth = growth;
   return true;
 }
 
@@ -239,11 +301,9 @@ bool FactorsFromScreen(vtkDataObject* input, vtkRenderer* ren, const SizingReque
   report.MiB = sizer->MemoryOf(sizer->GetTexelCount());
   report.BudgetMiB = request.MemoryBudget;
   report.LimitedByMemory = byMemory && !report.LimitedByTime;
-  report.StepSeconds = request.StepSeconds;
-  report.PassSeconds = request.PassSeconds;
-  report.CostRule = request.CostRule;
-  report.ProbeTexels = request.ProbeTexels;
-  report.MaximumGrowth = request.MaximumGrowth;
+  report.Costed = request.Costed && request.TimeBudget > 0.0;
+  report.Cost = request.Cost;
+  report.Steps = request.Steps;
   report.TimeBudget = request.TimeBudget;
   return true;
 }
@@ -274,10 +334,11 @@ bool ScreenSizing::Keep(vtkDataObject* input, vtkRenderer* ren, const SizingRequ
   const std::string& backend, double factors[3], SizingReport& report)
 {
   const SizingRequest& k = this->Request;
-  if (!this->Valid || input != this->Input || input->GetMTime() != this->Time ||
-    backend != this->Backend || request.PixelsPerTexel != k.PixelsPerTexel ||
-    request.MemoryBudget != k.MemoryBudget || request.TimeBudget != k.TimeBudget ||
-    request.Steps != k.Steps)
+  if (!this->Valid || this->FactorGiven || input != this->Input ||
+    input->GetMTime() != this->Time || backend != this->Backend ||
+    request.PixelsPerTexel != k.PixelsPerTexel || request.MemoryBudget != k.MemoryBudget ||
+    request.TimeBudget != k.TimeBudget || request.Steps != k.Steps ||
+    request.FrameSeconds != k.FrameSeconds || request.FrameSteps != k.FrameSteps)
   {
     return false;
   }
@@ -307,29 +368,54 @@ bool ScreenSizing::Size(vtkDataObject* input, vtkRenderer* ren, SizingRequest re
   double factors[3], SizingReport& report, std::string& chosen, std::string& error)
 {
   this->Valid = false;
-  if (request.TimeBudget > 0.0)
-  {
-    StepCost cost;
-    if (!ChooseBackend(adv, texels, backend, still, cost, chosen, error))
-      return false;
-    request.StepSeconds = cost.TexelSeconds;
-    request.PassSeconds = cost.PassSeconds;
-    request.CostRule = cost.Rule;
-    request.ProbeTexels = texels;
-    request.MaximumGrowth = cost.MaximumGrowth;
-  }
+  // (The backend is chosen without a time budget too; only the budget needs its cost.)
+  StepCost cost;
+  if (!ChooseBackend(adv, texels, backend, still, cost, chosen, error))
+    return false;
+  request.Costed = request.TimeBudget > 0.0;
+  request.Cost = cost;
   if (!FactorsFromScreen(input, ren, request, factors, report))
   {
     error = "The texture does not fit the memory budget (see the sizer's message).";
     return false;
   }
+  this->Remember(input, backend, adv, still, false);
+  this->Request = request;
+  std::copy(factors, factors + 3, this->Factors);
+  return true;
+}
+
+void ScreenSizing::Remember(vtkDataObject* input, const std::string& backend,
+  vtkOpenGLTextureAdvection* adv, bool still, bool factorGiven)
+{
   this->Valid = true;
+  this->FactorGiven = factorGiven;
   this->Input = input;
   this->Time = input->GetMTime();
-  this->Request = request;
   this->Backend = backend;
+  this->Still = still;
   this->Chosen = adv->GetBackend();
-  std::copy(factors, factors + 3, this->Factors);
+}
+
+bool ScreenSizing::Choose(vtkDataObject* input, const std::string& backend,
+  vtkOpenGLTextureAdvection* adv, long long texels, bool still, std::string& chosen,
+  std::string& error)
+{
+  if (this->Valid && this->FactorGiven && input == this->Input && input->GetMTime() == this->Time &&
+    backend == this->Backend && still == this->Still)
+  {
+    return true; // (ConfigureAdvection gave the advection the kept choice)
+  }
+  if (backend != "auto")
+  {
+    this->Valid = false;
+    return true; // (ConfigureAdvection gave the advection the backend asked for: no probe)
+  }
+  this->Valid = false;
+  StepCost cost;
+  if (!ChooseBackend(adv, texels, backend, still, cost, chosen, error))
+    return false;
+  this->Remember(input, backend, adv, still, true);
   return true;
 }
 

@@ -83,6 +83,7 @@ vtkCurviFlowPipeline::vtkCurviFlowPipeline()
   , PixelsPerTexel(curviflow::defaults::PixelsPerTexel)
   , MemoryBudget(curviflow::defaults::MemoryBudget)
   , TimeBudget(curviflow::defaults::TimeBudget)
+  , FrameSteps(curviflow::defaults::StepsPerFrame)
   , SlicesPerDiagonal(curviflow::defaults::SlicesPerDiagonal)
   , TextureOpacity(curviflow::defaults::TextureOpacity)
   , OpacityThreshold(curviflow::defaults::OpacityThreshold)
@@ -401,10 +402,12 @@ curviflow::SizingRequest vtkCurviFlowPipeline::SizingRequest() const
   request.MemoryBudget = this->MemoryBudget;
   request.TimeBudget = this->TimeBudget;
   request.Steps = this->NumberOfSteps + this->PlannedFrameSteps;
+  request.FrameSeconds = this->FrameTimeBudget;
+  request.FrameSteps = this->FrameSteps;
   return request;
 }
 
-bool vtkCurviFlowPipeline::SizeTexture(vtkDataObject* input)
+bool vtkCurviFlowPipeline::SizeTexture(vtkDataObject* input, bool fromScreen)
 {
   curviflow::PipelineReport& r = this->Internals->Report;
   long long texels = 0;
@@ -412,9 +415,13 @@ bool vtkCurviFlowPipeline::SizeTexture(vtkDataObject* input)
     texels += image->GetNumberOfPoints();
   double f[3];
   std::string error;
-  if (!this->Internals->Sizing.Size(input, this->Internals->Renderer, this->SizingRequest(),
-        this->BackendChoice(), this->Advection, texels, !this->Animated, f, r.Sizing, r.Chosen,
-        error))
+  curviflow::ScreenSizing& sizing = this->Internals->Sizing;
+  if (!fromScreen) // (the factor given: the backend alone)
+    return sizing.Choose(input, this->BackendChoice(), this->Advection, texels, !this->Animated,
+             r.Chosen, error) ||
+      this->Fail(error);
+  if (!sizing.Size(input, this->Internals->Renderer, this->SizingRequest(), this->BackendChoice(),
+        this->Advection, texels, !this->Animated, f, r.Sizing, r.Chosen, error))
     return this->Fail(error);
   this->CSpace->SetAxisSamplingFactors(f);
   return (f[0] == 1.0 && f[1] == 1.0 && f[2] == 1.0) || this->Resample(input);
@@ -512,8 +519,6 @@ bool vtkCurviFlowPipeline::UpdateStages()
   const double factor = this->SamplingFactor > 0.0 ? this->SamplingFactor : 1.0;
   if (!fromScreen && !curviflow::FactorFits(input, factor, this->MemoryBudget, r.Sizing, error))
     return this->Fail(error);
-  if (!fromScreen)
-    this->Internals->Sizing.Reset();
   if (!kept)
     r.Chosen.clear();
   this->CSpace->SetAxisSamplingFactors(f);
@@ -524,7 +529,7 @@ bool vtkCurviFlowPipeline::UpdateStages()
   r.ResampleSeconds = clock->GetElapsedTime();
   this->ConfigureAdvection(input);
   clock->StartTimer();
-  if (fromScreen && !kept && !this->SizeTexture(input))
+  if (!kept && !this->SizeTexture(input, fromScreen))
     return false;
   clock->StopTimer();
   r.SizingSeconds = fromScreen && !kept ? clock->GetElapsedTime() : 0.0;
@@ -749,6 +754,8 @@ void vtkCurviFlowPipeline::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "MemoryBudget: " << this->MemoryBudget << "\n";
   os << indent << "TimeBudget: " << this->TimeBudget << "\n";
   os << indent << "PlannedFrameSteps: " << this->PlannedFrameSteps << "\n";
+  os << indent << "FrameTimeBudget: " << this->FrameTimeBudget << " s\n";
+  os << indent << "FrameSteps: " << this->FrameSteps << "\n";
   os << indent << "ColorArrayName: " << this->ColorArrayName << "\n";
   os << indent << "SlicesPerDiagonal: " << this->SlicesPerDiagonal << "\n";
   os << indent << "Shade: " << this->Shade << "\n";

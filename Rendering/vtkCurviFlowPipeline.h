@@ -246,6 +246,13 @@ public:
   /// Steps the frames after the first picture will add (for the time budget).
   curviflowSetRangeMacro(PlannedFrameSteps, int, 0, 100000000, "");
   vtkGetMacro(PlannedFrameSteps, int);
+  /// Seconds of advection a frame of FrameSteps steps (Advance) may take, nominally, within the
+  /// time budget (0, the default: no limit): an interactive window's texture is sized so that
+  /// its frames keep their rate. FrameSteps defaults to defaults::StepsPerFrame.
+  curviflowSetRangeMacro(FrameTimeBudget, double, 0.0, 1e7, "");
+  vtkGetMacro(FrameTimeBudget, double);
+  curviflowSetRangeMacro(FrameSteps, int, 1, 100000000, "");
+  vtkGetMacro(FrameSteps, int);
   ///@}
 
   ///@{
@@ -399,7 +406,9 @@ protected:
   bool UpdateStages();
   bool Resample(vtkDataObject* input);
   void ConfigureAdvection(vtkDataObject* input);
-  bool SizeTexture(vtkDataObject* input);
+  /// The texture's size from the screen, and the backend (AUTOMATIC: by its probe); with the
+  /// factor given (@p fromScreen false) the backend alone.
+  bool SizeTexture(vtkDataObject* input, bool fromScreen);
   /// The budgets of a sizing from the screen.
   curviflow::SizingRequest SizingRequest() const;
   /// "cpu", "gpu" or "auto" (Backend).
@@ -439,6 +448,8 @@ protected:
   double MemoryBudget;
   double TimeBudget;
   int PlannedFrameSteps = 0;
+  double FrameTimeBudget = 0.0;
+  int FrameSteps;
   std::string ColorArrayName;
   int SlicesPerDiagonal;
   double SampleDistance = 0.0;

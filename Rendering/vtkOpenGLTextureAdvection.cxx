@@ -308,11 +308,11 @@ const char* vtkOpenGLTextureAdvection::GetGPUError() const
 }
 
 bool vtkOpenGLTextureAdvection::AdvectValues(const curviflow::AdvectionField& field,
-  std::vector<float>& values, const std::vector<float>& injection)
+  std::vector<float>& values, const std::vector<float>& injection, std::size_t block)
 {
   if (this->Backend == CPU)
   {
-    return this->Superclass::AdvectValues(field, values, injection);
+    return this->Superclass::AdvectValues(field, values, injection, block);
   }
   this->GPUValueCount = 0;
   this->AnimationSteps = 0;
@@ -332,7 +332,7 @@ bool vtkOpenGLTextureAdvection::AdvectValues(const curviflow::AdvectionField& fi
   {
     vtkWarningMacro("GPU texture advection is not available (" << gpu->GetLastError()
                                                                << "); using the CPU backend.");
-    return this->Superclass::AdvectValues(field, values, injection);
+    return this->Superclass::AdvectValues(field, values, injection, block);
   }
   values.swap(result);
   this->LastBackend = "GPU";

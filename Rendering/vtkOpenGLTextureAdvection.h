@@ -133,7 +133,7 @@ protected:
   int RequestData(
     vtkInformation* request, vtkInformationVector** inputs, vtkInformationVector* outputs) override;
   bool AdvectValues(const curviflow::AdvectionField& field, std::vector<float>& values,
-    const std::vector<float>& injection) override;
+    const std::vector<float>& injection, std::size_t block) override;
   bool AdvectLagrangianNoise(
     const curviflow::AdvectionField& field, std::vector<float>& result) override;
   /// Blocks as one field on the GPU (vtkGPUTextureAdvector::SetBlocks); the CPU reference when

@@ -174,7 +174,7 @@ endif ()
 # --backend cpu runs the CPU path.
 curviflow_add_output_test(NAME CurviFlow::Example-curviflow-render-backend-auto
   COMMAND curviflow-render --size 160 120 --steps 8 --out "${CMAKE_BINARY_DIR}/Testing/Temporary/backend-auto"
-  MATCH "on the (CPU|GPU) \\(auto: nominally [0-9.e+]+ ns per texel-step on the CPU, ([0-9.e+]+ ns and [0-9.e+]+ ms a step on the (software rasteriser|GPU) [^)]*|no usable GPU)\\)"
+  MATCH "on the (CPU|GPU) \\(auto: nominally [0-9.e+]+ ns per texel-step over [0-9]+ steps on the CPU, ([0-9.e+]+ ns and [0-9.e+]+ ms a step on the (software rasteriser|GPU) [^)]*|no usable GPU)\\)"
   LABELS "CurviFlow::Examples")
 curviflow_add_output_test(NAME CurviFlow::Example-curviflow-render-backend-cpu
   COMMAND curviflow-render --size 160 120 --steps 8 --backend cpu --frames 2 --out "${CMAKE_BINARY_DIR}/Testing/Temporary/backend-cpu"

@@ -106,13 +106,16 @@ for f in range(2):
         fail(f"consecutive frames differ by {diff:.2f} grey levels on average "
              f"(< {MIN_FRAME_LEVELS})")
 
-# A rake across the starboard core near its start.
+# A rake across the starboard core near its start, on the texture a 5 s time budget gives
+# (86-112 texels along i): the winding criterion below compares sectors with the ring's peak,
+# which sharpens as a finer texture diffuses less (the default 20 s budget's 170 x 137 x 63
+# texels: the same sectors outside the peak, 0.08-0.18, and a peak of 0.24 instead of 0.19).
 x0 = 0.15
 c0 = core(x0)
 rake = [c0[0], c0[1], c0[2], c0[0], c0[1] + 2.0 * CORE_RADIUS * x0, c0[2]]
 run(["--vts", vts, "--size", "240", "180", "--rake"] + [str(v) for v in rake] +
-    ["--seeds", "7", "--save-textures", os.path.join(out, "textures"), "--out",
-     os.path.join(out, "rake")])
+    ["--seeds", "7", "--time-budget", "5", "--save-textures", os.path.join(out, "textures"),
+     "--out", os.path.join(out, "rake")])
 reader = vtkXMLMultiBlockDataReader()
 reader.SetFileName(os.path.join(out, "textures", "grid-textures.vtm"))
 reader.Update()

@@ -6,7 +6,9 @@
 // noise blending, float16 storage, in one continuation and in several; NumberOfSteps raised
 // continues too. A changed setting, a modified input, fewer steps than the kept texture shows and
 // COORDINATES mode start over (NumberOfSteps from the initial texture). A multi-block cut into 4
-// blocks, as one field and alone, continues alike.
+// blocks, as one field and alone, continues alike. The continued runs look up the departure
+// points (CacheDepartures), the fresh runs they are compared with trace every step; points that
+// do not fit in MaximumMemory are left out.
 #include "CSpaceTestUtilities.h"
 #include "CurviFlowAnnulusBlocks.h"
 #include "CurviFlowFieldContract.h"
@@ -121,22 +123,25 @@ struct Input
   }
 };
 
-/// A new filter on @p in with @p s, run for @p steps steps.
+/// A new filter on @p in with @p s, run for @p steps steps (with departure points when
+/// @p cache).
 vtkSmartPointer<vtkTextureAdvection> Run(
-  const Input& in, const Settings& s, int steps, bool joined = true)
+  const Input& in, const Settings& s, int steps, bool joined = true, bool cache = true)
 {
   auto adv = vtkSmartPointer<vtkTextureAdvection>::New();
   in.Connect(adv);
   Configure(adv, s, steps);
   adv->SetBlocksAsOneField(joined);
+  adv->SetCacheDepartures(cache);
   adv->Update();
   return adv;
 }
 
-/// A fresh filter's texture after @p steps steps.
+/// A fresh filter's texture after @p steps steps, every step tracing (no departure points).
 std::vector<float> Fresh(const Input& in, const Settings& s, int steps, bool joined = true)
 {
-  return Values(Run(in, s, steps, joined));
+  const vtkSmartPointer<vtkTextureAdvection> adv = Run(in, s, steps, joined, false);
+  return adv->GetLastDeparturesCached() ? std::vector<float>() : Values(adv);
 }
 
 /// @p first steps, then continued by each of @p more in turn: every continued texture equals
@@ -146,13 +151,15 @@ int CheckContinues(
 {
   const vtkSmartPointer<vtkTextureAdvection> adv = Run(in, s, first, joined);
   CF_CHECK(!adv->GetLastContinued() && adv->GetLastNumberOfSteps() == first);
+  CF_CHECK(adv->GetLastDeparturesCached() == !s.Coordinates);
   int total = first;
   for (int m : more)
   {
     total += m;
     adv->SetContinuedSteps(total - first);
     adv->Update();
-    CF_CHECK_MSG(adv->GetLastContinued() && adv->GetLastNumberOfSteps() == total,
+    CF_CHECK_MSG(adv->GetLastContinued() && adv->GetLastNumberOfSteps() == total &&
+        adv->GetLastDeparturesCached(),
       "scheme " << s.Scheme << ", " << total << " steps");
     const double d = Difference(Values(adv), Fresh(in, s, total, joined));
     CF_CHECK_MSG(d == 0.0,
@@ -231,6 +238,28 @@ int CheckRestarts(const Input& in)
   return EXIT_SUCCESS;
 }
 
+/// Departure points that do not fit in MaximumMemory are not kept: every step traces, to the
+/// same texture.
+int CheckDepartureMemory(const Input& in)
+{
+  Settings s;
+  s.Scheme = vtkTextureAdvection::MACCORMACK;
+  s.Inject = true;
+  auto adv = vtkSmartPointer<vtkTextureAdvection>::New();
+  in.Connect(adv);
+  Configure(adv, s, 12);
+  const double texels = double(vtkImageData::SafeDownCast(in.Images)->GetNumberOfPoints());
+  // Room for the working memory (48 bytes a texel), not for the points besides (48 more).
+  adv->SetMaximumMemory(texels * 72.0 / 1048576.0);
+  adv->Update();
+  CF_CHECK(!adv->GetLastDeparturesCached() && Values(adv) == Fresh(in, s, 12));
+  adv->SetMaximumMemory(texels * 96.0 / 1048576.0);
+  adv->Update();
+  CF_CHECK(adv->GetLastDeparturesCached() && Values(adv) == Fresh(in, s, 12));
+  std::cout << "departure points: left out where MaximumMemory has no room, the same texture\n";
+  return EXIT_SUCCESS;
+}
+
 int CheckBlocks()
 {
   const Input in(4);
@@ -253,7 +282,7 @@ int CheckBlocks()
 int TestAdvectionContinuation(int, char*[])
 {
   const Input whole(1);
-  if (CheckSchemes(whole) || CheckRestarts(whole) || CheckBlocks())
+  if (CheckSchemes(whole) || CheckRestarts(whole) || CheckDepartureMemory(whole) || CheckBlocks())
     return EXIT_FAILURE;
   return EXIT_SUCCESS;
 }

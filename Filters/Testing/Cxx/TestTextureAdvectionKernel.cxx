@@ -2,7 +2,8 @@
 // CPU reference of texture advection (TextureAdvectionKernel): identity at zero velocity,
 // exact shifts, the maximum principle for steps from 1e-6 to 1e3 CFL steps, accumulation of
 // tiny steps (and uint8 stagnation), periodic wrapping, and a dye blob carried once round the
-// synthetic cylinder returning to its start (RK4, centroid error <= 1 texel).
+// synthetic cylinder returning to its start (RK4, centroid error <= 1 texel); steps on a
+// steady field's departure points equal the traced steps.
 #include "CSpaceTestUtilities.h"
 #include "CurviFlowTestFlows.h"
 #include "TextureAdvectionKernel.h"
@@ -13,6 +14,7 @@
 #include "vtkNew.h"
 #include "vtkUnsignedCharArray.h"
 
+#include <iostream>
 #include <vector>
 
 using namespace curviflow;
@@ -121,30 +123,46 @@ int CheckPeriodicWrap()
   return EXIT_SUCCESS;
 }
 
+/// The potential cylinder's C-Space field (periodic along j) with one hole.
+struct CylinderField
+{
+  vtkNew<vtkCToCSpaceResample> CSpace;
+  std::vector<std::uint8_t> Valid;
+  AdvectionField F;
+  CylinderField()
+  {
+    vtkNew<vtkCurvilinearFlowSource> src;
+    src->SetCaseToPotentialCylinder();
+    src->SetDimensions(17, 49, 5);
+    this->CSpace->SetInputConnection(src->GetOutputPort());
+    this->CSpace->SetSamplingFactor(2.0);
+    this->CSpace->Update();
+    vtkImageData* img = vtkImageData::SafeDownCast(this->CSpace->GetOutputDataObject(0));
+    img->GetDimensions(this->F.Dims);
+    this->F.Periodic[1] = true;
+    auto vel = vtkFloatArray::SafeDownCast(img->GetPointData()->GetArray("CSpaceVelocity"));
+    this->F.Velocity = vel->GetPointer(0);
+    this->Valid.assign(this->F.NumberOfTexels(), 1);
+    this->Valid[this->F.Index(10, 20, 3)] = 0;
+    this->F.Valid = this->Valid.data();
+  }
+  /// The time step of one texel at the fastest texel's speed.
+  double CflStep() const
+  {
+    double umax = 0.0;
+    for (std::int64_t n = 0; n < this->F.NumberOfTexels(); ++n)
+      for (int a = 0; a < 3; ++a)
+        umax = std::max(umax, std::abs(double(this->F.Velocity[3 * n + a])) * this->F.Dims[a]);
+    return 1.0 / umax;
+  }
+};
+
 /// Maximum principle: any step from 1e-6 to 1e3 CFL steps, on a curved field with holes.
 int CheckMaximumPrinciple()
 {
-  vtkNew<vtkCurvilinearFlowSource> src;
-  src->SetCaseToPotentialCylinder();
-  src->SetDimensions(17, 49, 5);
-  vtkNew<vtkCToCSpaceResample> cs;
-  cs->SetInputConnection(src->GetOutputPort());
-  cs->SetSamplingFactor(2.0);
-  cs->Update();
-  vtkImageData* img = vtkImageData::SafeDownCast(cs->GetOutputDataObject(0));
-  AdvectionField f;
-  img->GetDimensions(f.Dims);
-  f.Periodic[1] = true;
-  auto vel = vtkFloatArray::SafeDownCast(img->GetPointData()->GetArray("CSpaceVelocity"));
-  f.Velocity = vel->GetPointer(0);
-  std::vector<std::uint8_t> valid(f.NumberOfTexels(), 1);
-  valid[f.Index(10, 20, 3)] = 0;
-  f.Valid = valid.data();
-  double umax = 0.0;
-  for (std::int64_t n = 0; n < f.NumberOfTexels(); ++n)
-    for (int a = 0; a < 3; ++a)
-      umax = std::max(umax, std::abs(double(f.Velocity[3 * n + a])) * f.Dims[a]);
-  const double cfl = 1.0 / umax;
+  const CylinderField cylinder;
+  const AdvectionField& f = cylinder.F;
+  const double cfl = cylinder.CflStep();
   for (double factor : { 1e-6, 1e-3, 1.0, 7.5, 1e3 })
     for (Integrator m : { Integrator::Euler, Integrator::RK4 })
     {
@@ -161,6 +179,62 @@ int CheckMaximumPrinciple()
         CF_CHECK_MSG(std::isfinite(x) && x >= 0.25f - 1e-6f && x <= 0.75f + 1e-6f,
           "dt " << factor << " CFL: " << x);
     }
+  return EXIT_SUCCESS;
+}
+
+/// Departure points: steps that look up TraceDepartures' points give the traced steps' values
+/// bit for bit (semi-Lagrangian and MacCormack; sub-steps, traces leaving the domain, a hole, a
+/// periodic seam), and the points serve only the options they were traced for.
+int CheckDepartures()
+{
+  const CylinderField cylinder;
+  const AdvectionField& f = cylinder.F;
+  const std::int64_t n = f.NumberOfTexels();
+  auto forEach = [n](auto&& kernel) { kernel(std::int64_t(0), n); };
+  for (AdvectionScheme scheme : { AdvectionScheme::SemiLagrangian, AdvectionScheme::MacCormack })
+  {
+    AdvectionStepOptions o;
+    o.Scheme = scheme;
+    o.TimeStep = 7.5 * cylinder.CflStep(); // (sub-steps; traces leave the domain)
+    o.InflowValue = 0.25f;
+    o.SubSteps.MaximumSubSteps = 16;
+    const bool reverse = scheme == AdvectionScheme::MacCormack;
+    DeparturePoints d;
+    CF_CHECK(!d.Serves(o, n, reverse));
+    d.Prepare(o, n, reverse);
+    TraceDepartures(f, o, false, d.Forward.data(), 0, n);
+    if (reverse)
+      TraceDepartures(f, o, true, d.Reverse.data(), 0, n);
+    CF_CHECK(d.Serves(o, n, reverse) && d.Serves(o, n, false) && !d.Serves(o, n + 1, reverse));
+    AdvectionStepOptions other = o;
+    other.TimeStep = 0.5 * o.TimeStep;
+    CF_CHECK(!d.Serves(other, n, reverse));
+    other = o;
+    other.SubSteps.MaximumSubSteps = 8;
+    CF_CHECK(!d.Serves(other, n, reverse));
+    AdvectionStepOptions cached = o;
+    d.Attach(cached);
+    CF_CHECK(
+      cached.Departures == d.Forward.data() && (cached.ReverseDepartures != nullptr) == reverse);
+    std::vector<float> traced(n), looked(n), next(n), hat(n), tilde(n);
+    for (std::int64_t t = 0; t < n; ++t)
+      traced[t] = looked[t] = HashUniform(t, 5);
+    int moved = 0;
+    for (int step = 0; step < 3; ++step)
+      for (const AdvectionStepOptions* opt : { &o, &cached })
+      {
+        std::vector<float>& v = opt == &o ? traced : looked;
+        if (reverse)
+          MacCormackStep(f, v.data(), hat.data(), tilde.data(), next.data(), *opt, forEach);
+        else
+          AdvectScalarStep(f, v.data(), next.data(), *opt, 0, n);
+        moved += next != v ? 1 : 0;
+        v.swap(next);
+      }
+    CF_CHECK_MSG(traced == looked && moved == 6,
+      "scheme " << int(scheme) << ": the looked-up steps differ from the traced ones");
+  }
+  std::cout << "departure points: semi-Lagrangian and MacCormack steps equal the traced ones\n";
   return EXIT_SUCCESS;
 }
 
@@ -260,7 +334,8 @@ int TestTextureAdvectionKernel(int, char*[])
 {
   if (CheckZeroVelocity() != EXIT_SUCCESS || CheckExactShift() != EXIT_SUCCESS ||
     CheckPeriodicWrap() != EXIT_SUCCESS || CheckMaximumPrinciple() != EXIT_SUCCESS ||
-    CheckTinySteps() != EXIT_SUCCESS || CheckBlobRevolution() != EXIT_SUCCESS)
+    CheckTinySteps() != EXIT_SUCCESS || CheckBlobRevolution() != EXIT_SUCCESS ||
+    CheckDepartures() != EXIT_SUCCESS)
   {
     return EXIT_FAILURE;
   }

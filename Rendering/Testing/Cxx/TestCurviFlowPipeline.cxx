@@ -91,9 +91,15 @@ int CheckScreenSizing(vtkStructuredGrid* grid)
   return EXIT_SUCCESS;
 }
 
-/// Texels of a texture sized from a 480 x 320 view of @p grid within @p budget seconds of
-/// @p steps CPU steps.
-long long TimeBudgetTexels(vtkStructuredGrid* grid, double budget, int steps, std::string& report)
+/// A texture sized from a 480 x 320 view of @p grid within @p budget seconds of @p steps CPU
+/// steps (and @p frame seconds a frame of 8 steps); its texels and the nominal cost it used.
+struct Sized
+{
+  long long Texels = -1;
+  curviflow::StepCost Cost;
+  std::string Report;
+};
+Sized TimeBudgetTexels(vtkStructuredGrid* grid, double budget, int steps, double frame = 0.0)
 {
   vtkNew<vtkRenderWindow> window; // (no context: nothing is rendered)
   window->SetSize(480, 320);
@@ -104,44 +110,70 @@ long long TimeBudgetTexels(vtkStructuredGrid* grid, double budget, int steps, st
   CPUPipeline(p, grid, steps);
   p->SetSamplingFactor(0.0);
   p->SetTimeBudget(budget);
+  p->SetFrameTimeBudget(frame);
+  p->SetFrameSteps(8);
   p->SetRenderer(ren);
+  Sized s;
   if (!p->Update())
-    return -1;
-  report = p->GetReportText();
-  return Texels(p);
+    return s;
+  s.Report = p->GetReportText();
+  s.Cost = p->GetReport().Sizing.Cost;
+  s.Texels = Texels(p);
+  return s;
 }
 
 /**
  * The time budget's rule (CurviFlowTextureBudget.h): a nominal cost per sub-step, back-trace
- * and thread, no timing: the same sizing every time; the texels grow as budget^(3/4) (the
- * texel-step's cost grows with the texture's factor); software rasterisers by their name.
+ * and thread, no timing: the same sizing every time. The CPU path traces its departure points
+ * once and looks them up every step. The texture is the largest whose nominal run fits the
+ * budget's planned share (0.8), and with a frame budget whose frame of steps fits too;
+ * software rasterisers by their name.
  */
 int CheckTimeRule(vtkStructuredGrid* grid)
 {
   using curviflow::CostBackend;
-  const curviflow::StepCost cpu = curviflow::NominalStepCost(CostBackend::CPU, 2, 3.0, 2);
-  const curviflow::StepCost cpu1 = curviflow::NominalStepCost(CostBackend::CPU, 1, 3.0, 2);
-  const curviflow::StepCost hw = curviflow::NominalStepCost(CostBackend::HardwareGPU, 16, 3.0, 2);
-  const curviflow::StepCost hw1 = curviflow::NominalStepCost(CostBackend::HardwareGPU, 1, 3.0, 2);
+  using curviflow::NominalStepCost;
+  const curviflow::StepCost cpu = NominalStepCost(CostBackend::CPU, 2, 3.0, 2);
+  const curviflow::StepCost cpu1 = NominalStepCost(CostBackend::CPU, 1, 3.0, 2);
+  const curviflow::StepCost hw = NominalStepCost(CostBackend::HardwareGPU, 16, 3.0, 2);
+  const curviflow::StepCost hw1 = NominalStepCost(CostBackend::HardwareGPU, 1, 3.0, 2);
   CF_CHECK(std::abs(cpu1.TexelSeconds - 2.0 * cpu.TexelSeconds) < 1e-20 && cpu.PassSeconds == 0.0);
   CF_CHECK(hw.TexelSeconds == hw1.TexelSeconds && hw.TexelSeconds < cpu.TexelSeconds);
-  CF_CHECK(curviflow::NominalStepCost(CostBackend::SoftwareGPU, 2, 3.0, 2).PassSeconds > 0.0);
+  CF_CHECK(NominalStepCost(CostBackend::SoftwareGPU, 2, 3.0, 2).PassSeconds > 0.0);
+  // Departure points: three traces once (two and the statistics), three lookup passes a step.
+  const curviflow::StepCost looked = NominalStepCost(CostBackend::CPU, 2, 3.0, 2, true);
+  CF_CHECK(looked.TexelSeconds == 0.0 && looked.LookupSeconds > 0.0);
+  CF_CHECK(std::abs(looked.SetupSeconds - 1.5 * cpu.TexelSeconds) < 1e-20);
+  CF_CHECK(std::abs(looked.RunSeconds(1e5, 20) -
+             1e5 * (looked.SetupSeconds + 20 * looked.LookupSeconds)) < 1e-12);
+  CF_CHECK(NominalStepCost(CostBackend::SoftwareGPU, 2, 3.0, 2, true).SetupSeconds == 0.0);
   CF_CHECK(vtkCurviFlowGPUContext::IsSoftwareRendererName("llvmpipe (LLVM 15.0.6, 256 bits)"));
   CF_CHECK(vtkCurviFlowGPUContext::IsSoftwareRendererName("Gallium 0.4 on softpipe"));
   CF_CHECK(!vtkCurviFlowGPUContext::IsSoftwareRendererName("NVIDIA H100 PCIe/PCIe/SSE2"));
   CF_CHECK(!vtkCurviFlowGPUContext::IsSoftwareRendererName("AMD Radeon RX 7900 XTX"));
-  std::string a, b, c;
-  const long long small = TimeBudgetTexels(grid, 0.4, 40, a);
-  const long long again = TimeBudgetTexels(grid, 0.4, 40, b);
-  const long long large = TimeBudgetTexels(grid, 3.2, 40, c);
-  std::cout << "texels within 0.4 s: " << small << " (again " << again << "), within 3.2 s "
-            << large << " (ratio " << double(large) / double(small) << ", 8^(3/4) = 4.76)\n";
-  CF_CHECK(small > 0 && again == small && a == b);
-  CF_CHECK(a.find("scaled down to the time budget (0.4 s at a nominal") != std::string::npos);
-  CF_CHECK(c.find("scaled down to the time budget") != std::string::npos);
-  // (The sizer rounds each axis to whole texels: the ratio within 20 %.)
-  const double ratio = double(large) / double(small);
-  CF_CHECK(ratio > 0.8 * std::pow(8.0, 0.75) && ratio < 1.2 * std::pow(8.0, 0.75));
+  const Sized small = TimeBudgetTexels(grid, 0.04, 40);
+  const Sized again = TimeBudgetTexels(grid, 0.04, 40);
+  const Sized large = TimeBudgetTexels(grid, 0.32, 40);
+  const Sized framed = TimeBudgetTexels(grid, 0.32, 40, 0.005);
+  std::cout << "texels within 0.04 s: " << small.Texels << " (again " << again.Texels
+            << "), within 0.32 s " << large.Texels << ", and 5 ms a frame of 8 steps "
+            << framed.Texels << "\n";
+  CF_CHECK(small.Texels > 0 && again.Texels == small.Texels && small.Report == again.Report);
+  CF_CHECK(
+    small.Report.find("scaled down to the time budget (0.04 s at a nominal") != std::string::npos);
+  CF_CHECK(small.Report.find("traced once (the departure points") != std::string::npos);
+  CF_CHECK(large.Report.find("scaled down to the time budget") != std::string::npos);
+  // The planned share of the budget, nominally; the sizer rounds each axis to whole texels.
+  for (const Sized* s : { &small, &large, &framed })
+  {
+    const double run = s->Cost.RunSeconds(double(s->Texels), 40);
+    const double budget = 0.8 * (s == &small ? 0.04 : 0.32);
+    CF_CHECK_MSG(run <= 1.02 * budget && (s == &framed || run >= 0.5 * budget),
+      s->Texels << " texels: nominally " << run << " s");
+  }
+  CF_CHECK(large.Texels > 4 * small.Texels && framed.Texels < large.Texels / 2);
+  const double frame = framed.Cost.RunSeconds(double(framed.Texels), 8, false);
+  CF_CHECK_MSG(frame <= 1.02 * 0.8 * 0.005 && frame >= 0.5 * 0.8 * 0.005, frame << " s a frame");
   return EXIT_SUCCESS;
 }
 
