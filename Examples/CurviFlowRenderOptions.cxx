@@ -439,7 +439,7 @@ void Usage()
        "                          and the C-Space velocity with its quality flags (cspace.vtm)\n"
        "  --interactive           then a window to orbit in (trackball camera), the flow moving\n"
        "                          --steps-per-frame steps per frame (needs a display)\n"
-       "  --exit-after S          close that window after S seconds (default: when closed)\n"
+       "  --exit-after S          close it after S s, writing its last frame interactive-last.png\n"
        "  --out DIR               output folder (default out)\n";
 }
 

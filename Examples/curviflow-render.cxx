@@ -247,8 +247,9 @@ struct RunSummary
   double WallViewShare = 0.0; ///< the walls' projected area in the view / their largest
   /// Wall-clock seconds: the context (walls, outline), the first frame, all frames.
   double ContextSeconds = 0.0, FirstFrame = 0.0, AllFrames = 0.0;
-  int InteractiveFrames = -1;  ///< drawn in the --interactive window (-1: none)
-  double InteractiveTau = 0.0; ///< the level of detail's τ in its last frame (0: none)
+  int InteractiveFrames = -1;    ///< drawn in the --interactive window (-1: none)
+  double InteractiveTau = 0.0;   ///< the level of detail's τ in its last frame (0: none)
+  bool InteractivePlain = false; ///< its last frame drawn plain (no shading, pre-integration)
   std::vector<std::string> Written;
 };
 
@@ -272,8 +273,9 @@ std::string Report(const Options& o, const RunSummary& run, vtkCurviFlowPipeline
   {
     r << "interactive:      " << run.InteractiveFrames << " frames drawn";
     if (run.InteractiveTau > 0.0)
-      r << ", the last as adaptive clusters of tau " << run.InteractiveTau
-        << " px (the level of detail for " << curviflow::defaults::InteractiveFramesPerSecond
+      r << ", the last as adaptive clusters of tau " << run.InteractiveTau << " px"
+        << (run.InteractivePlain ? ", plain (no shading, no pre-integration)" : "")
+        << " (the level of detail for " << curviflow::defaults::InteractiveFramesPerSecond
         << " frames a second)";
     r << "\n";
   }
@@ -364,6 +366,11 @@ int main(int argc, char* argv[])
     run.InteractiveFrames = cfrender::RunInteractive(iren, win, pipeline, o);
     vtkCurvilinearSliceMapper* m = pipeline->GetMapper();
     run.InteractiveTau = m->GetLastInteractive() ? m->GetLastTau() : 0.0;
+    run.InteractivePlain = m->GetLastInteractive() && m->GetLastPlain();
+    // (Closed by --exit-after, the window still holds its last frame: kept, as it showed.)
+    const std::string last = o.Out + "/interactive-last.png";
+    if (o.ExitAfter > 0.0 && cfrender::SavePNG(win, last))
+      run.Written.push_back(last);
   }
   // (When nothing was written, the reason was printed.)
   return !run.Written.empty() &&

@@ -189,8 +189,8 @@ void vtkCurvilinearSliceMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   Frame frame;
   const bool composite = blendMode == vtkVolumeMapper::COMPOSITE_BLEND;
   vtkVolumeProperty* property = vol->GetProperty();
-  frame.Shade = property->GetShade(0) && composite;
-  frame.PreIntegrate = this->PreIntegration && composite;
+  frame.Shade = property->GetShade(0) && composite && !this->LastPlain;
+  frame.PreIntegrate = this->PreIntegration && composite && !this->LastPlain;
   frame.Jitter = this->UseJittering && composite && !frame.PreIntegrate;
   frame.GradientOpacity = composite && property->HasGradientOpacity(0);
   // (Shading and gradient opacity difference the texture: the atlas holds the differences.)
@@ -654,7 +654,9 @@ void vtkCurvilinearSliceMapper::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "InteractiveLevelOfDetail: " << this->InteractiveLevelOfDetail << "\n";
   os << indent << "LastInteractive: " << this->LastInteractive << "\n";
   os << indent << "InteractiveTau: " << this->InteractiveTau
-     << ", InteractiveSpacing: " << this->InteractiveSpacing << "\n";
+     << ", InteractiveSpacing: " << this->InteractiveSpacing
+     << ", InteractivePlain: " << this->InteractivePlain << "\n";
+  os << indent << "LastPlain: " << this->LastPlain << "\n";
   os << indent << "SubdivisionDepth: " << this->SubdivisionDepth << "\n";
   os << indent << "SampleDistance: " << this->SampleDistance << "\n";
   os << indent << "SliceCountFromTexture: " << this->SliceCountFromTexture << "\n";

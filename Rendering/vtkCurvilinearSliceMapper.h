@@ -140,22 +140,33 @@ public:
    * than InteractiveUpdateRate frames a second (vtkRenderWindow's DesiredUpdateRate, which
    * VTK's interactors raise while the camera moves) draws PER_CELL, CLUSTERED and ADAPTIVE as
    * ADAPTIVE clusters whose τ is chosen frame by frame, by FrameTimeTarget's rule, for
-   * 1 / DesiredUpdateRate seconds a frame; once τ reaches MaximumTargetTau, slower frames widen
+   * 1 / DesiredUpdateRate seconds a frame (coarsening by up to MaximumInteractiveTauStep at
+   * once); once τ reaches MaximumTargetTau, slower frames widen
    * the slices' spacing too (by FrameTimeTauStep, up to MaximumInteractiveSpacing times), and
-   * faster ones narrow it back before τ falls. That level is kept from one interaction to the
-   * next, apart from a still frame-time target's; every other render draws the Mode as set.
-   * GetLastInteractive() says whether the last frame was drawn so.
+   * then frames still slower are drawn plain: without shading and pre-integration (one sample
+   * per slice). Faster frames go back the same way: the full program once a plain frame takes
+   * less than PlainProgramShare of the faster-frame threshold, then narrower slices, then a
+   * finer τ. That level is kept from one interaction to the next, apart from a still frame-time
+   * target's; every other render draws the Mode as set. GetLastInteractive() says whether the
+   * last frame was drawn so, GetLastPlain() whether it was drawn plain.
    */
   vtkSetMacro(InteractiveLevelOfDetail, bool);
   vtkGetMacro(InteractiveLevelOfDetail, bool);
   vtkBooleanMacro(InteractiveLevelOfDetail, bool);
   vtkGetMacro(LastInteractive, bool);
+  vtkGetMacro(LastPlain, bool);
+  /// A plain frame's time over the full program's: about half on llvmpipe (the blunt fin at
+  /// 600x450: 39 plain frames against 19 in the same 10 s).
+  static constexpr double PlainProgramShare = 0.5;
   static constexpr double InteractiveUpdateRate = 1.0;
   static constexpr double MaximumInteractiveSpacing = 4.0;
   ///@}
   static constexpr double MinimumTargetTau = 0.25;
   static constexpr double MaximumTargetTau = 64.0;
   static constexpr double FrameTimeTauStep = 1.5;
+  /// An interactive frame slower than its target coarsens τ (or the spacing) by its time over
+  /// the target, at least FrameTimeTauStep, at most this.
+  static constexpr double MaximumInteractiveTauStep = 4.0;
   curviflowSetVector3RangeMacro(ClusterSize, int, 1, 256, "");
   vtkGetVector3Macro(ClusterSize, int);
   curviflowSetRangeMacro(SubdivisionDepth, int, 0, 8, "");
@@ -371,6 +382,8 @@ protected:
   bool LastInteractive = false;    ///< this frame is an interactive one (InteractiveLevelOfDetail)
   double InteractiveTau = 0.0;     ///< the interactive frames' τ for the next one (0: Tau)
   double InteractiveSpacing = 1.0; ///< their slice spacing over the still one
+  bool InteractivePlain = false;   ///< they are drawn without shading and pre-integration
+  bool LastPlain = false;          ///< this frame is (LastInteractive and InteractivePlain)
   double InteractiveTarget = 0.0;  ///< this interactive frame's seconds (1 / DesiredUpdateRate)
   /// Whether this frame is interactive, and its target, from @p window's desired update rate.
   void ChooseFrameMode(vtkRenderWindow* window);

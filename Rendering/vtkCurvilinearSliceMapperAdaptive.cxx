@@ -54,6 +54,7 @@ void vtkCurvilinearSliceMapper::ChooseFrameMode(vtkRenderWindow* window)
   this->LastInteractive = this->InteractiveLevelOfDetail && rate > InteractiveUpdateRate &&
     (this->Mode == PER_CELL || this->Mode == CLUSTERED || this->Mode == ADAPTIVE);
   this->InteractiveTarget = this->LastInteractive ? 1.0 / rate : 0.0;
+  this->LastPlain = this->LastInteractive && this->InteractivePlain;
 }
 
 double vtkCurvilinearSliceMapper::FrameTau() const
@@ -69,9 +70,20 @@ void vtkCurvilinearSliceMapper::AdaptTau(double seconds)
   const double target = this->FrameTarget();
   double tau = this->FrameTau();
   double& spacing = this->InteractiveSpacing;
+  // (An interactive frame far slower than its target coarsens by up to its excess at once.)
+  const double coarser = this->LastInteractive
+    ? std::min(std::max(seconds / target, FrameTimeTauStep), MaximumInteractiveTauStep)
+    : FrameTimeTauStep;
   if (this->LastInteractive && seconds > SlowerThanTarget * target && tau >= MaximumTargetTau)
   {
-    spacing = std::min(spacing * FrameTimeTauStep, MaximumInteractiveSpacing);
+    // (The last rung: the widest slices, then plain frames.)
+    this->InteractivePlain = this->InteractivePlain || spacing >= MaximumInteractiveSpacing;
+    spacing = std::min(spacing * coarser, MaximumInteractiveSpacing);
+  }
+  else if (this->LastPlain)
+  {
+    // Plain frames hold their level until the full program would be faster than it too.
+    this->InteractivePlain = !(seconds < PlainProgramShare * FasterThanTarget * target);
   }
   else if (this->LastInteractive && seconds < FasterThanTarget * target && spacing > 1.0)
   {
@@ -89,7 +101,7 @@ void vtkCurvilinearSliceMapper::AdaptTau(double seconds)
                                                   << seconds << " s.");
       this->WarnedTarget = true;
     }
-    tau = std::min(tau * FrameTimeTauStep, MaximumTargetTau);
+    tau = std::min(tau * coarser, MaximumTargetTau);
   }
   else if (seconds < FasterThanTarget * target)
   {

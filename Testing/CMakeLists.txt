@@ -238,12 +238,12 @@ curviflow_add_output_test(NAME CurviFlow::Example-curviflow-render-screen-size
   MATCH "texture size: +factors [0-9.]+ x [0-9.]+ x [0-9.]+ texels per cell, [0-9.]+ MiB of textures \\(budget 16 MiB\\); from the screen: cells of [0-9.]+ x [0-9.]+ x [0-9.]+ px \\(90th percentile of the edges\\), 1 px per texel, scaled down to the memory budget"
   FAIL "ERR\\||rror"
   LABELS "CurviFlow::Examples")
-# --interactive: a window on the display to orbit in, the flow moving (closed after 1 s), and
-# a clear refusal without a display.
+# --interactive: a window on the display to orbit in, the flow moving (closed after 1 s, its
+# last frame written), and a clear refusal without a display.
 curviflow_add_output_test(NAME CurviFlow::Example-curviflow-render-interactive
   COMMAND curviflow-render --interactive --exit-after 1 --steps 4 --size 160 120 --samples 32
     --time-budget 1 --out "${CMAKE_BINARY_DIR}/Testing/Temporary/curviflow-render-interactive"
-  MATCH "interactive: +[1-9][0-9]* frames drawn"
+  MATCH "interactive: +[1-9][0-9]* frames drawn[^\n]*\nwrote: +[^\n]*interactive-last\\.png"
   FAIL "ERR\\||rror" LABELS "CurviFlow::Examples")
 curviflow_add_output_test(NAME CurviFlow::Example-curviflow-render-interactive-no-display
   COMMAND "${CMAKE_COMMAND}" -E env --unset=DISPLAY $<TARGET_FILE:curviflow-render> --interactive

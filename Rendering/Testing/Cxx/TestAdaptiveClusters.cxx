@@ -218,18 +218,19 @@ int CheckInteractive(
   const double still = s.Window->GetDesiredUpdateRate();
   s.Window->SetDesiredUpdateRate(1e9);
   const int stillPlanes = s.Mapper->GetLastPlaneCount();
-  constexpr int Frames = 14 + 4; // enough factors of 1.5 between 0.25 and 64, then 1 and 4
+  constexpr int Frames = 14 + 4; // enough coarser steps between 0.25 and 64, then 1, 4, plain
   for (int f = 0; f < Frames; ++f)
     s.Window->Render();
   const double tau = s.Mapper->GetLastTau();
   const int planes = s.Mapper->GetLastPlaneCount();
   const vtkIdType triangles = s.Mapper->GetLastTriangleCount();
+  const bool plain = s.Mapper->GetLastPlain();
   CF_CHECK(
     s.Mapper->GetLastInteractive() && s.Mapper->GetMode() == vtkCurvilinearSliceMapper::PER_CELL);
   s.Window->SetDesiredUpdateRate(still);
   s.Window->Render();
   const std::vector<unsigned char> again = cftest::Capture(s.Window);
-  CF_CHECK(!s.Mapper->GetLastInteractive() &&
+  CF_CHECK(!s.Mapper->GetLastInteractive() && !s.Mapper->GetLastPlain() &&
     s.Mapper->GetLastTriangleCount() == perCellTriangles &&
     s.Mapper->GetLastPlaneCount() == stillPlanes);
   s.Mapper->InteractiveLevelOfDetailOff();
@@ -240,10 +241,11 @@ int CheckInteractive(
   s.Mapper->InteractiveLevelOfDetailOn();
   std::cout << "interactive (1e9 frames a second asked): tau " << tau << " px, " << triangles
             << " triangles (per cell " << perCellTriangles << "), " << planes << " slices (still "
-            << stillPlanes << "), " << warnings->Errors
+            << stillPlanes << "), plain " << plain << ", " << warnings->Errors
             << " warnings; still again: per cell, the same picture " << (again == perCell)
             << "; level of detail off: " << off << " triangles" << std::endl;
   CF_CHECK(tau == vtkCurvilinearSliceMapper::MaximumTargetTau && triangles < perCellTriangles &&
+    plain &&
     std::abs(planes * vtkCurvilinearSliceMapper::MaximumInteractiveSpacing - stillPlanes) <=
       vtkCurvilinearSliceMapper::MaximumInteractiveSpacing &&
     warnings->Errors == 0 && again == perCell && off == perCellTriangles);
