@@ -155,8 +155,9 @@ public:
   vtkBooleanMacro(InteractiveLevelOfDetail, bool);
   vtkGetMacro(LastInteractive, bool);
   vtkGetMacro(LastPlain, bool);
-  /// A plain frame's time over the full program's: about half on llvmpipe (the blunt fin at
-  /// 600x450: 39 plain frames against 19 in the same 10 s).
+  /// The share of the full program's time a plain frame is taken to need (measured in
+  /// docs/performance.md): a plain frame faster than this share of the faster-frame threshold
+  /// returns to the full program.
   static constexpr double PlainProgramShare = 0.5;
   static constexpr double InteractiveUpdateRate = 1.0;
   static constexpr double MaximumInteractiveSpacing = 4.0;
