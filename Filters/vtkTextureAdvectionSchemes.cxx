@@ -22,6 +22,11 @@
 #include <cstdint>
 #include <vector>
 
+namespace
+{
+constexpr double BytesPerMiB = 1048576.0;
+}
+
 void vtkTextureAdvection::MacCormackStep(const curviflow::AdvectionField& field,
   const std::vector<float>& values, std::vector<float>& next,
   const curviflow::AdvectionStepOptions& o)
@@ -39,7 +44,6 @@ void vtkTextureAdvection::AttachDepartures(const curviflow::AdvectionField& fiel
 {
   using namespace curviflow;
   const bool reverse = o.Scheme == AdvectionScheme::MacCormack;
-  constexpr double BytesPerMiB = 1048576.0;
   const double bytes = WorkingBytesPerTexel + DeparturePoints::BytesPerTexel * (reverse ? 2 : 1);
   this->LastDeparturesCached = this->CacheDepartures && !field.IsUnsteady() &&
     double(runTexels) * bytes / BytesPerMiB <= this->MaximumMemory;
@@ -243,7 +247,6 @@ bool vtkTextureAdvection::CheckProperties(vtkIdType texels)
   // The CPU path's arrays per texel: the velocity (12 bytes), two value buffers and the
   // initial texture (12), a scheme's temporaries (8), injection and noise (8), the output (4),
   // and the texture kept for a continued run (4).
-  constexpr double BytesPerMiB = 1048576.0;
   const double mib = static_cast<double>(texels) * WorkingBytesPerTexel / BytesPerMiB;
   if (mib > this->MaximumMemory)
   {
